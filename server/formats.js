@@ -1,0 +1,30 @@
+// The clip formats the server accepts, by file extension, and how their bytes are served.
+// The real check is the project's reader (web/src/formats/read-clip.js); this table only lets
+// the server refuse an unknown type before reading the whole upload.
+import path from 'node:path';
+
+export const CLIP_FORMATS = {
+  bvh: { contentType: 'text/plain; charset=utf-8' }, // BVH is plain ASCII text
+  fbx: { contentType: 'application/octet-stream' }, // FBX is binary (or ASCII); served as bytes
+};
+
+/** 'bvh' | 'fbx' | null from a file name. */
+export function formatOfName(fileName) {
+  const ext = path.extname(String(fileName || '')).slice(1).toLowerCase();
+  return Object.hasOwn(CLIP_FORMATS, ext) ? ext : null;
+}
+
+export function contentTypeOf(format) {
+  return (CLIP_FORMATS[format] || { contentType: 'application/octet-stream' }).contentType;
+}
+
+/**
+ * The name kept as metadata: the last path segment, control characters removed, at most 255
+ * characters. It is never used to build a storage path (that is the sha256).
+ */
+export function cleanClipName(fileName) {
+  let name = String(fileName || '').split(/[\\/]/).pop() || '';
+  name = name.replace(/[\u0000-\u001f\u007f]/g, '').trim();
+  if (name === '' || name === '.' || name === '..') name = 'clip';
+  return name.length > 255 ? name.slice(name.length - 255) : name;
+}

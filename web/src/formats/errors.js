@@ -1,0 +1,21 @@
+// Errors that format readers throw: they always say which file and, where there is one, which
+// line, so a user (or the server's 400 answer) can point at the problem.
+
+export class FormatError extends Error {
+  constructor(message, { file = '', line = 0 } = {}) {
+    const where = file ? (line ? `${file}:${line}: ` : `${file}: `) : (line ? `line ${line}: ` : '');
+    super(where + message);
+    this.name = 'FormatError';
+    this.file = file;
+    this.line = line;
+    this.reason = message;
+  }
+}
+
+export class UnsupportedFormatError extends Error {
+  constructor(fileName) {
+    super(`${fileName}: unsupported file type (expected .bvh or .fbx)`);
+    this.name = 'UnsupportedFormatError';
+    this.file = fileName;
+  }
+}

@@ -1,0 +1,39 @@
+// One entry point for every clip format: bytes + file name -> Scene. Used by the browser,
+// the CLI and the server's upload validation, so a file that opens in one opens in all.
+
+import { parseBVH } from './bvh.js';
+import { FormatError, UnsupportedFormatError } from './errors.js';
+import { makeScene } from '../scene/scene.js';
+
+const FBX_BINARY_MAGIC = 'Kaydara FBX Binary';
+
+export function clipFormat(fileName) {
+  const ext = fileName.toLowerCase().replace(/^.*\./, '');
+  if (ext === 'bvh') return 'bvh';
+  if (ext === 'fbx') return 'fbx';
+  return null;
+}
+
+/** readClipFile(bytes, fileName, options) -> Scene (one character per BVH; FBX may hold several). */
+export async function readClipFile(bytes, fileName, options = {}) {
+  const format = clipFormat(fileName);
+  if (!format) throw new UnsupportedFormatError(fileName);
+  const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
+  if (format === 'bvh') {
+    if (u8.indexOf(0) !== -1) throw new FormatError('not a text BVH file (binary data found)', { file: fileName, line: 1 });
+    const text = new TextDecoder('utf-8').decode(u8);
+    return makeScene([parseBVH(text, { ...options, file: fileName })]);
+  }
+  let parseFBX;
+  try {
+    ({ parseFBX } = await import('./fbx.js'));
+  } catch (e) {
+    throw new FormatError(`FBX support is not available (${e.message})`, { file: fileName });
+  }
+  const head = new TextDecoder('latin1').decode(u8.subarray(0, 32));
+  if (!head.startsWith(FBX_BINARY_MAGIC) && !/^\s*;|FBXHeaderExtension/.test(new TextDecoder('latin1').decode(u8.subarray(0, 2048)))) {
+    throw new FormatError('not an FBX file (no binary FBX header and no ASCII FBX header)', { file: fileName, line: 0 });
+  }
+  const result = parseFBX(u8, { ...options, file: fileName });
+  return makeScene(result.characters, { fps: result.fps });
+}

@@ -1,0 +1,66 @@
+// Interaction-mesh vertices of a scene: every joint of every character, with joints that
+// coincide in every frame merged into one vertex (a zero offset and no position channels:
+// CMU's LHipJoint, LowerBack, Neck, LeftShoulder, finger bases), End Sites included.
+
+import { characterPositionsMeters } from './fk.js';
+
+const COINCIDENT = 1e-9; // file units: offsets this short are the same point
+
+/** jointToVertex for one character (local vertex indices) and the representative joint of each. */
+export function mergeCoincidentJoints(character) {
+  const { joints } = character;
+  const jointToVertex = new Int32Array(joints.length);
+  const vertexJoint = [];
+  joints.forEach((j, i) => {
+    const zero = Math.hypot(...j.offset) < COINCIDENT;
+    const moves = j.channels.some((c) => c.endsWith('position'));
+    if (j.parent >= 0 && zero && !moves) {
+      jointToVertex[i] = jointToVertex[j.parent];
+    } else {
+      jointToVertex[i] = vertexJoint.length;
+      vertexJoint.push(i);
+    }
+  });
+  return { jointToVertex, vertexJoint };
+}
+
+/**
+ * sceneVertices(scene) -> { count, characterOf, vertexJoint, jointToVertex, firstVertex,
+ *   bones, positionsAt(frame, out?) }.
+ * Vertices of character c occupy [firstVertex[c], firstVertex[c+1]). bones are
+ * { a, b, character, joint } vertex pairs (parent vertex a, child vertex b) for every joint
+ * whose vertex differs from its parent's. Positions are in metres.
+ */
+export function sceneVertices(scene) {
+  const characterOf = [];
+  const vertexJoint = [];
+  const jointToVertex = [];
+  const firstVertex = [];
+  const bones = [];
+  const positions = [];
+  scene.characters.forEach((ch, c) => {
+    const base = characterOf.length;
+    firstVertex.push(base);
+    const m = mergeCoincidentJoints(ch);
+    const global = Int32Array.from(m.jointToVertex, (v) => v + base);
+    jointToVertex.push(global);
+    m.vertexJoint.forEach((j) => { characterOf.push(c); vertexJoint.push(j); });
+    ch.joints.forEach((j, i) => {
+      if (j.parent >= 0 && global[i] !== global[j.parent]) bones.push({ a: global[j.parent], b: global[i], character: c, joint: i });
+    });
+    positions.push({ all: characterPositionsMeters(ch), J: ch.joints.length, vertexJoint: m.vertexJoint, base });
+  });
+  firstVertex.push(characterOf.length);
+  const count = characterOf.length;
+  const positionsAt = (frame, out = new Float64Array(3 * count)) => {
+    for (const p of positions) {
+      const off = frame * p.J * 3;
+      p.vertexJoint.forEach((j, v) => {
+        const o = 3 * (p.base + v);
+        out[o] = p.all[off + 3 * j]; out[o + 1] = p.all[off + 3 * j + 1]; out[o + 2] = p.all[off + 3 * j + 2];
+      });
+    }
+    return out;
+  };
+  return { count, characterOf: Int32Array.from(characterOf), vertexJoint, jointToVertex, firstVertex, bones, positionsAt };
+}

@@ -1,0 +1,108 @@
+// One character drawn as shaded capsules, one per bone (an open cylinder plus a sphere at each
+// end), all in two InstancedMeshes so a figure costs two draw calls whatever its joint count.
+// Input is plain data (no scene model, no React):
+//   { name, color, jointNames: string[], parents: ArrayLike<number>,
+//     frames: Float64Array(frameCount * J * 3) world positions in metres, frameCount }
+import * as THREE from 'three';
+
+const UNIT_CYLINDER = new THREE.CylinderGeometry(1, 1, 1, 18, 1, true);
+const UNIT_SPHERE = new THREE.SphereGeometry(1, 20, 14);
+const Y = new THREE.Vector3(0, 1, 0);
+const MIN_BONE = 0.005; // metres; shorter bones (BVH "HipJoint" stubs) are not drawn
+
+// Capsule radius (metres) by body part. A bone (parent -> child) is the parent's segment
+// (LeftForeArm -> LeftHand is the forearm), so it is classified by the parent's name.
+const RADII = [
+  [/head/, 0.09],
+  [/neck/, 0.045],
+  [/finger|thumb|index|middle|ring|pinky/, 0.016],
+  [/hand|wrist/, 0.03],
+  [/toe/, 0.028],
+  [/foot|ankle/, 0.038],
+  [/upleg|thigh|upperleg/, 0.06],
+  [/leg|knee|shin|calf/, 0.047],
+  [/forearm|lowerarm|elbow/, 0.035],
+  [/arm/, 0.042],
+  [/shoulder|clavicle|collar/, 0.04],
+  [/hipjoint/, 0.055],
+  [/hips|pelvis|spine|back|chest|torso|abdomen|root/, 0.075],
+];
+
+export function boneRadius(parentName = '') {
+  const n = parentName.toLowerCase();
+  for (const [re, r] of RADII) if (re.test(n)) return r;
+  return 0.04;
+}
+
+export function createCapsuleFigure(character) {
+  const { parents, frames, frameCount } = character;
+  const names = character.jointNames ?? [];
+  const J = parents.length;
+
+  // Bones: (parent, child) pairs long enough to see (measured on the first frame).
+  const bones = [];
+  for (let j = 0; j < J; j++) {
+    const p = parents[j];
+    if (p < 0) continue;
+    const dx = frames[3 * j] - frames[3 * p], dy = frames[3 * j + 1] - frames[3 * p + 1], dz = frames[3 * j + 2] - frames[3 * p + 2];
+    if (Math.hypot(dx, dy, dz) < MIN_BONE) continue;
+    bones.push({ parent: p, child: j, radius: boneRadius(names[p] ?? '') });
+  }
+
+  const color = new THREE.Color(character.color);
+  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05 });
+  const cylinders = new THREE.InstancedMesh(UNIT_CYLINDER, material, Math.max(1, bones.length));
+  const spheres = new THREE.InstancedMesh(UNIT_SPHERE, material, Math.max(1, 2 * bones.length));
+  cylinders.count = bones.length;
+  spheres.count = 2 * bones.length;
+  for (const m of [cylinders, spheres]) {
+    m.castShadow = true;
+    m.receiveShadow = true;
+    m.frustumCulled = false; // instances move every frame; the bounding sphere would go stale
+    m.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+  }
+  const group = new THREE.Group();
+  group.name = character.name ?? 'character';
+  group.add(cylinders, spheres);
+
+  const a = new THREE.Vector3(), b = new THREE.Vector3(), mid = new THREE.Vector3();
+  const dir = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3(), m4 = new THREE.Matrix4();
+  const noRotation = new THREE.Quaternion();
+
+  function setFrame(frame) {
+    const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
+    const base = f * J * 3;
+    for (let i = 0; i < bones.length; i++) {
+      const { parent, child, radius } = bones[i];
+      a.fromArray(frames, base + 3 * parent);
+      b.fromArray(frames, base + 3 * child);
+      dir.subVectors(b, a);
+      const len = dir.length();
+      if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len)); else q.identity();
+      mid.addVectors(a, b).multiplyScalar(0.5);
+      cylinders.setMatrixAt(i, m4.compose(mid, q, s.set(radius, len, radius)));
+      s.setScalar(radius);
+      spheres.setMatrixAt(2 * i, m4.compose(a, noRotation, s));
+      spheres.setMatrixAt(2 * i + 1, m4.compose(b, noRotation, s));
+    }
+    cylinders.instanceMatrix.needsUpdate = true;
+    spheres.instanceMatrix.needsUpdate = true;
+  }
+
+  /** Box3 of every joint over every frame. */
+  function bounds(box = new THREE.Box3()) {
+    box.makeEmpty();
+    const v = new THREE.Vector3();
+    for (let k = 0; k < frameCount * J; k++) box.expandByPoint(v.fromArray(frames, 3 * k));
+    return box;
+  }
+
+  function dispose() {
+    material.dispose();
+    cylinders.dispose();
+    spheres.dispose();
+  }
+
+  setFrame(0);
+  return { object: group, setFrame, bounds, dispose, boneCount: bones.length };
+}
