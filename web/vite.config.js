@@ -53,6 +53,7 @@ export default defineConfig({
     outDir: path.resolve(webDir, '../build/web'),
     emptyOutDir: true,
     target: 'es2022',
+    chunkSizeWarningLimit: 1200, // three.js alone is ~700 kB minified
   },
   worker: {
     // The solver worker is a module worker (new Worker(url, { type: 'module' })).

@@ -79,7 +79,9 @@ export function makeQueries(db) {
     allClipShas: () => new Set(s.allSha.all().map((r) => r.sha256)),
     sharesUsingClip: (id) => s.sharesUsingClip.all(id).map((r) => r.share_id),
     missingClips: (ids) => ids.filter((id) => !s.clipExists.get(id)),
-    insertShare: db.transaction((row, clipIds) => {
+    /** `check` runs first inside the transaction and may throw to abort it. */
+    insertShare: db.transaction((row, clipIds, check) => {
+      check?.();
       s.insertShare.run(row);
       for (const clipId of clipIds) s.insertShareClip.run(row.id, clipId);
     }),

@@ -5,15 +5,15 @@
 //     frames: Float64Array(frameCount * J * 3) world positions in metres, frameCount }
 import * as THREE from 'three';
 
-const UNIT_CYLINDER = new THREE.CylinderGeometry(1, 1, 1, 18, 1, true);
-const UNIT_SPHERE = new THREE.SphereGeometry(1, 20, 14);
+const UNIT_CYLINDER = new THREE.CylinderGeometry(1, 1, 1, 24, 1, true);
+const UNIT_SPHERE = new THREE.SphereGeometry(1, 24, 16);
 const Y = new THREE.Vector3(0, 1, 0);
 const MIN_BONE = 0.005; // metres; shorter bones (BVH "HipJoint" stubs) are not drawn
 
 // Capsule radius (metres) by body part. A bone (parent -> child) is the parent's segment
 // (LeftForeArm -> LeftHand is the forearm), so it is classified by the parent's name.
 const RADII = [
-  [/head/, 0.09],
+  [/head/, 0.078],
   [/neck/, 0.045],
   [/finger|thumb|index|middle|ring|pinky/, 0.016],
   [/hand|wrist/, 0.03],
@@ -25,7 +25,7 @@ const RADII = [
   [/arm/, 0.042],
   [/shoulder|clavicle|collar/, 0.04],
   [/hipjoint/, 0.055],
-  [/hips|pelvis|spine|back|chest|torso|abdomen|root/, 0.075],
+  [/hips|pelvis|spine|back|chest|torso|abdomen|root/, 0.09],
 ];
 
 export function boneRadius(parentName = '') {

@@ -7,6 +7,16 @@ import * as THREE from 'three';
 
 const CROSS_COLOR = new THREE.Color(0xffd34d);
 
+/** Drops pairs that point outside the vertex track (a stale answer for another scene). */
+function validEdges(e, count) {
+  let ok = true;
+  for (let k = 0; k < e.length && ok; k++) ok = e[k] < count;
+  if (ok) return e.length & 1 ? e.subarray(0, e.length - 1) : e;
+  const kept = [];
+  for (let k = 0; k + 1 < e.length; k += 2) if (e[k] < count && e[k + 1] < count) kept.push(e[k], e[k + 1]);
+  return kept.length ? Uint32Array.from(kept) : null;
+}
+
 export function createMeshOverlay() {
   const group = new THREE.Group();
   group.name = 'interaction-mesh';
@@ -82,7 +92,7 @@ export function createMeshOverlay() {
     },
     /** Edges (vertex index pairs) to draw, or null for none. Returns the number drawn. */
     setEdges(e) {
-      edges = e && e.length >= 2 ? e : null;
+      edges = e && e.length >= 2 && vertices ? validEdges(e, vertices.count) : null;
       rebuild();
       return edges ? edges.length >> 1 : 0;
     },

@@ -5,9 +5,9 @@ import * as THREE from 'three';
 
 export const STAGE_COLORS = {
   background: 0x15181e,
-  ground: 0x1c2027,
-  gridMajor: 0x3a414d,
-  gridMinor: 0x262b33,
+  ground: 0x1d2128,
+  gridMajor: 0x3e4654,
+  gridMinor: 0x2a2f38,
 };
 
 export function createStage(scene) {
@@ -30,25 +30,19 @@ export function createStage(scene) {
   rim.position.set(-4, 3, -5);
   scene.add(rim);
 
+  // The ground carries its grid as a texture (1 m cells, 20 cm subdivisions): it receives
+  // shadows, fades into the fog and has no long GL lines (SwiftShader drops lines that cross
+  // the camera plane).
+  const GROUND_RADIUS = 60;
+  const gridTexture = makeGridTexture();
+  gridTexture.repeat.set(2 * GROUND_RADIUS, 2 * GROUND_RADIUS);
   const ground = new THREE.Mesh(
-    new THREE.CircleGeometry(60, 64),
-    new THREE.MeshStandardMaterial({ color: STAGE_COLORS.ground, roughness: 0.95, metalness: 0 }),
+    new THREE.CircleGeometry(GROUND_RADIUS, 96),
+    new THREE.MeshStandardMaterial({ color: 0xffffff, map: gridTexture, roughness: 0.95, metalness: 0 }),
   );
   ground.rotation.x = -Math.PI / 2;
   ground.receiveShadow = true;
   scene.add(ground);
-
-  // 1 m major cells, 20 cm minor cells; both slightly above the ground to avoid z-fighting.
-  const gridMinor = new THREE.GridHelper(40, 200, STAGE_COLORS.gridMinor, STAGE_COLORS.gridMinor);
-  gridMinor.position.y = 0.001;
-  const gridMajor = new THREE.GridHelper(40, 40, STAGE_COLORS.gridMajor, STAGE_COLORS.gridMajor);
-  gridMajor.position.y = 0.002;
-  for (const g of [gridMinor, gridMajor]) {
-    g.material.transparent = true;
-    g.material.opacity = 0.9;
-    g.material.depthWrite = false;
-  }
-  scene.add(gridMinor, gridMajor);
 
   const lightDir = key.position.clone().normalize();
 
@@ -63,17 +57,45 @@ export function createStage(scene) {
     cam.left = -radius; cam.right = radius; cam.top = radius; cam.bottom = -radius;
     cam.near = 0.1; cam.far = radius * 6;
     cam.updateProjectionMatrix();
-    const gx = Math.round(center.x), gz = Math.round(center.z);
-    gridMinor.position.x = gridMajor.position.x = gx;
-    gridMinor.position.z = gridMajor.position.z = gz;
-    ground.position.x = gx; ground.position.z = gz;
+    // Whole metres keep the 1 m texture cells on whole-metre world coordinates.
+    ground.position.x = Math.round(center.x);
+    ground.position.z = Math.round(center.z);
   }
 
   function dispose() {
-    ground.geometry.dispose(); ground.material.dispose();
-    for (const g of [gridMinor, gridMajor]) { g.geometry.dispose(); g.material.dispose(); }
+    ground.geometry.dispose(); ground.material.dispose(); gridTexture.dispose();
     key.shadow.map?.dispose();
   }
 
-  return { fitTo, dispose };
+  return {
+    fitTo,
+    /** Sharper grid at grazing angles (call once the renderer is known). */
+    setMaxAnisotropy(n) { gridTexture.anisotropy = Math.min(8, n); gridTexture.needsUpdate = true; },
+    dispose,
+  };
+}
+
+function hex(c) { return `#${c.toString(16).padStart(6, '0')}`; }
+
+/** One 1 m grid cell: ground colour, minor lines every 20 cm, a major line on the border. */
+function makeGridTexture() {
+  const size = 500;
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = size;
+  const g = canvas.getContext('2d');
+  g.fillStyle = hex(STAGE_COLORS.ground);
+  g.fillRect(0, 0, size, size);
+  g.fillStyle = hex(STAGE_COLORS.gridMinor);
+  for (let k = 1; k < 5; k++) {
+    g.fillRect(k * 100 - 1, 0, 2, size);
+    g.fillRect(0, k * 100 - 1, size, 2);
+  }
+  g.fillStyle = hex(STAGE_COLORS.gridMajor);
+  g.fillRect(0, 0, 3, size); g.fillRect(size - 3, 0, 3, size);
+  g.fillRect(0, 0, size, 3); g.fillRect(0, size - 3, size, 3);
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+  texture.anisotropy = 8;
+  return texture;
 }

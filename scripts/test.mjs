@@ -1,0 +1,158 @@
+#!/usr/bin/env node
+// Duet test runner (what `npm test` runs after setup and build).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+//   node scripts/test.mjs [--only=suite,suite]     suites: native, web, server, cross, wasm-js, e2e
+//
+// In order: ctest in build/native (GoogleTests); node --test over the *.test.js files under
+// web/test, server/test, tests/cross and wasm/test-js (one suite each; the files are
+// collected here since Node 20's --test does not expand globs); the Playwright end-to-end
+// tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). A failing suite does
+// not stop the others. At the end: one line per suite, then exactly one line
+//   N passed, N failed[, N skipped]
+// and the exit status is 1 if anything failed, a suite could not run, or no test ran at all.
+// Machine-readable results: build/test-results/ (ctest JUnit XML, node TAP).
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const results = path.join(root, 'build', 'test-results');
+fs.mkdirSync(results, { recursive: true });
+
+const onlyArg = process.argv.find((a) => a.startsWith('--only='));
+const ONLY = onlyArg ? new Set(onlyArg.slice(7).split(',')) : null;
+const SUITE_TIMEOUT_MS = Number(process.env.DUET_SUITE_TIMEOUT_MS || 30 * 60 * 1000);
+
+function collect(dir, out = []) {
+  let entries;
+  try {
+    entries = fs.readdirSync(dir, { withFileTypes: true });
+  } catch {
+    return out;
+  }
+  for (const e of entries.sort((a, b) => a.name.localeCompare(b.name))) {
+    if (e.name.startsWith('.') || e.name === 'node_modules') continue;
+    const p = path.join(dir, e.name);
+    if (e.isDirectory()) collect(p, out);
+    else if (e.isFile() && e.name.endsWith('.test.js')) out.push(p);
+  }
+  return out;
+}
+
+function run(cmd, args, opts = {}) {
+  return new Promise((resolve) => {
+    const child = spawn(cmd, args, { cwd: root, stdio: ['ignore', 'inherit', 'inherit'], ...opts });
+    const timer = setTimeout(() => {
+      console.error(`test: ${path.basename(cmd)} timed out after ${SUITE_TIMEOUT_MS / 1000} s, stopping it`);
+      child.kill('SIGTERM');
+      setTimeout(() => child.kill('SIGKILL'), 10000).unref();
+    }, SUITE_TIMEOUT_MS);
+    child.on('error', (err) => { clearTimeout(timer); resolve({ code: -1, error: err }); });
+    child.on('exit', (code, signal) => { clearTimeout(timer); resolve({ code: code ?? 1, signal }); });
+  });
+}
+
+function attr(xml, tag, name) {
+  const m = new RegExp(`<${tag}\\b[^>]*\\b${name}="(\\d+)"`).exec(xml);
+  return m ? Number(m[1]) : 0;
+}
+
+async function ctestSuite() {
+  const dir = path.join(root, 'build', 'native');
+  if (!fs.existsSync(path.join(dir, 'CTestTestfile.cmake'))) {
+    return { error: 'build/native has no tests: run node scripts/build.mjs' };
+  }
+  const junit = path.join(results, 'ctest.xml');
+  fs.rmSync(junit, { force: true });
+  const r = await run('ctest', ['--test-dir', dir, '--output-on-failure', '--no-tests=error',
+    '--output-junit', junit, '-j', process.env.DUET_JOBS || '2']);
+  if (r.error) return { error: `cannot run ctest: ${r.error.code || r.error.message}` };
+  if (!fs.existsSync(junit)) return { error: `ctest exited with ${r.code} and wrote no results` };
+  const xml = fs.readFileSync(junit, 'utf8');
+  const tests = attr(xml, 'testsuite', 'tests');
+  const failed = attr(xml, 'testsuite', 'failures') + attr(xml, 'testsuite', 'errors');
+  const skipped = attr(xml, 'testsuite', 'skipped') + attr(xml, 'testsuite', 'disabled');
+  const res = { passed: tests - failed - skipped, failed, skipped };
+  if (r.code !== 0 && failed === 0) res.error = `ctest exited with ${r.code}`;
+  return res;
+}
+
+function parseTap(file) {
+  const text = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : '';
+  const num = (k) => {
+    const all = [...text.matchAll(new RegExp(`^# ${k} (\\d+)$`, 'gm'))];
+    return all.length ? Number(all[all.length - 1][1]) : null;
+  };
+  const pass = num('pass');
+  if (pass === null) return null;
+  return {
+    passed: pass,
+    failed: (num('fail') || 0) + (num('cancelled') || 0),
+    skipped: (num('skipped') || 0) + (num('todo') || 0),
+  };
+}
+
+async function nodeSuite(name, files, extra = []) {
+  if (files.length === 0) return { none: true };
+  const tap = path.join(results, `${name}.tap`);
+  fs.rmSync(tap, { force: true });
+  const r = await run(process.execPath, ['--test', ...extra,
+    '--test-reporter=spec', '--test-reporter-destination=stdout',
+    '--test-reporter=tap', `--test-reporter-destination=${tap}`,
+    ...files.map((f) => path.relative(root, f))]);
+  if (r.error) return { error: `cannot run node: ${r.error.message}` };
+  const counts = parseTap(tap);
+  if (!counts) return { error: `node --test exited with ${r.code ?? r.signal} and reported no counts` };
+  if (r.code !== 0 && counts.failed === 0) counts.error = `node --test exited with ${r.code}`;
+  return counts;
+}
+
+const suites = [
+  ['native', 'ctest (GoogleTest, build/native)', ctestSuite],
+  ['web', 'web/test', () => nodeSuite('web', collect(path.join(root, 'web', 'test')))],
+  ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
+  ['cross', 'tests/cross', () => nodeSuite('cross', collect(path.join(root, 'tests', 'cross')))],
+  ['wasm-js', 'wasm/test-js', () => nodeSuite('wasm-js', collect(path.join(root, 'wasm', 'test-js')))],
+  ['e2e', 'tests/e2e (Playwright, Chromium)', () => nodeSuite('e2e',
+    collect(path.join(root, 'tests', 'e2e')).filter((f) => path.dirname(f) === path.join(root, 'tests', 'e2e')),
+    ['--test-concurrency=1'])],
+];
+
+const summary = [];
+for (const [name, label, fn] of suites) {
+  if (ONLY && !ONLY.has(name)) continue;
+  console.log(`\n=== ${label} ===`);
+  const t0 = performance.now();
+  let res;
+  try {
+    res = await fn();
+  } catch (e) {
+    res = { error: e.stack || String(e) };
+  }
+  res.seconds = (performance.now() - t0) / 1000;
+  summary.push([name, res]);
+}
+
+let passed = 0, failed = 0, skipped = 0;
+console.log('\n=== summary ===');
+for (const [name, r] of summary) {
+  if (r.none) {
+    console.log(`  ${name.padEnd(8)} no test files`);
+    continue;
+  }
+  const p = r.passed || 0, f = r.failed || 0, s = r.skipped || 0;
+  passed += p;
+  failed += f;
+  skipped += s;
+  let line = `  ${name.padEnd(8)} ${p} passed, ${f} failed${s ? `, ${s} skipped` : ''} (${r.seconds.toFixed(1)} s)`;
+  if (r.error) {
+    line += `  ERROR: ${r.error}`;
+    if (f === 0) failed += 1; // a suite that could not run counts as a failure
+  }
+  console.log(line);
+}
+if (passed + failed === 0) console.log('  no test ran');
+console.log(`${passed} passed, ${failed} failed${skipped ? `, ${skipped} skipped` : ''}`);
+process.exit(failed > 0 || passed === 0 ? 1 : 0);

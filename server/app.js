@@ -1,0 +1,75 @@
+// buildApp(): the whole server as a Fastify instance that is not listening yet (tests use it).
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import Fastify from 'fastify';
+import multipart from '@fastify/multipart';
+import rateLimit from '@fastify/rate-limit';
+import { installSecurityHeaders } from './headers.js';
+import { installErrorHandlers, ApiError } from './errors.js';
+import { openStore } from './storage/store.js';
+import { loadClipReader } from './clip-reader.js';
+import healthRoutes from './routes/health.js';
+import clipRoutes from './routes/clips.js';
+import shareRoutes from './routes/shares.js';
+import staticRoutes from './routes/static.js';
+
+const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'), 'utf8')).version;
+
+/**
+ * @param {object} opts
+ * @param {string} opts.dataDir            folder for duet.sqlite, clips/, shares/ (created)
+ * @param {number} [opts.maxUploadMb=64]   upload limit (MiB); larger uploads get 413
+ * @param {string} [opts.staticDir]        the built web app (build/web); missing -> 503 on /
+ * @param {boolean|object} [opts.logger]   Fastify logger option
+ * @param {{max:number,timeWindowMs:number}|false} [opts.writeRateLimit]  per-IP limit on POST/DELETE
+ * @param {Function} [opts.readClipFile]   override of web/src/formats/read-clip.js (tests only)
+ */
+export async function buildApp({
+  dataDir,
+  maxUploadMb = 64,
+  staticDir = null,
+  logger = false,
+  writeRateLimit = { max: 300, timeWindowMs: 60_000 },
+  readClipFile = null,
+} = {}) {
+  if (!dataDir) throw new Error('buildApp: dataDir is required');
+  if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
+  fs.mkdirSync(dataDir, { recursive: true });
+  const maxUploadBytes = Math.floor(maxUploadMb * 1024 * 1024);
+  const reader = readClipFile || (await loadClipReader());
+
+  const app = Fastify({
+    logger,
+    bodyLimit: 1024 * 1024, // JSON bodies; the share route raises it, uploads count their own bytes
+    forceCloseConnections: true,
+    return503OnClosing: true,
+  });
+  const store = openStore(dataDir, app.log);
+  app.addHook('onClose', async () => store.close());
+  app.decorate('store', store);
+
+  installSecurityHeaders(app);
+  installErrorHandlers(app, { maxUploadMb });
+
+  await app.register(rateLimit, {
+    global: false,
+    errorResponseBuilder: (request, context) =>
+      new ApiError(429, 'rate_limited', `Too many writes from this address; retry in ${context.after}.`),
+  });
+  const limit = writeRateLimit
+    ? { max: writeRateLimit.max, timeWindow: writeRateLimit.timeWindowMs, groupId: 'writes' }
+    : false;
+
+  await app.register(multipart, { throwFileSizeLimit: true });
+
+  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, writeRateLimit: limit, version: VERSION, staticDir };
+  healthRoutes(app, ctx);
+  clipRoutes(app, ctx);
+  shareRoutes(app, ctx);
+  await staticRoutes(app, ctx);
+  return app;
+}
+
+export { REPO_ROOT, VERSION };

@@ -1,0 +1,198 @@
+// Clips: upload (validated with the project's reader), metadata, bytes, delete by the owner.
+//   POST   /api/clips            multipart, one or more .bvh/.fbx files (any field name)
+//   GET    /api/clips/:id        metadata
+//   GET    /api/clips/:id/file   the exact uploaded bytes
+//   DELETE /api/clips/:id        owner token in `Authorization: Bearer <t>` or `x-clip-token`
+import fs from 'node:fs';
+import { createHash } from 'node:crypto';
+import { ApiError, notFound } from '../errors.js';
+import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId } from '../ids.js';
+import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
+import { summarizeScene } from '../clip-reader.js';
+import { openTempFile } from '../storage/blobs.js';
+import { drainRequest } from '../drain.js';
+
+const MAX_FILES_PER_UPLOAD = 32;
+
+export function clipJson(row) {
+  return {
+    id: row.id,
+    name: row.name,
+    format: row.format,
+    characters: row.characters,
+    joints: row.joints,
+    frames: row.frames,
+    fps: row.fps,
+    size: row.size,
+    sha256: row.sha256,
+    uploadedAt: row.uploaded_at,
+  };
+}
+
+export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb, writeRateLimit }) {
+  const tooLarge = () =>
+    new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
+  const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
+
+  const findClip = (id) => {
+    const row = looksLikeId(id) ? store.q.getClip(id) : null;
+    if (!row) throw notFound('clip', id);
+    return row;
+  };
+
+  app.post('/api/clips', {
+    config: { rateLimit: writeRateLimit },
+    onRequest: async (request) => {
+      // Refuse a declared oversize body before reading any of it (multipart envelope allowed).
+      const declared = Number(request.headers['content-length']);
+      if (Number.isFinite(declared) && declared > maxUploadBytes + 1024 * 1024) throw tooLarge();
+    },
+  }, async (request, reply) => {
+    if (!request.isMultipart()) {
+      throw new ApiError(415, 'unsupported_media_type', 'Send clips as multipart/form-data with one or more files.');
+    }
+    const staged = []; // { temp, name, format, sha256, size, summary }
+    let total = 0;
+    try {
+      const parts = request.parts({
+        limits: { fileSize: maxUploadBytes + 1, files: MAX_FILES_PER_UPLOAD, fields: 64, fieldSize: 64 * 1024 },
+      });
+      for await (const part of parts) {
+        if (part.type !== 'file') continue; // form fields are ignored
+        const name = cleanClipName(part.filename);
+        const format = formatOfName(name);
+        if (!format) {
+          throw new ApiError(415, 'unsupported_format', `${name}: unsupported file type; accepted: ${accepted}.`);
+        }
+        const entry = { temp: await openTempFile(store.clipsDir), name, format };
+        staged.push(entry);
+        const hash = createHash('sha256');
+        const chunks = [];
+        let size = 0;
+        for await (const chunk of part.file) {
+          size += chunk.length;
+          total += chunk.length;
+          if (total > maxUploadBytes) throw tooLarge();
+          hash.update(chunk);
+          chunks.push(chunk);
+          await entry.temp.write(chunk);
+        }
+        if (part.file.truncated) throw tooLarge();
+        const bytes = Buffer.concat(chunks, size);
+        // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
+        const scene = await readClipFile(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), name);
+        entry.summary = summarizeScene(scene, name);
+        entry.sha256 = hash.digest('hex');
+        entry.size = size;
+        await entry.temp.flush(); // fsync now, outside the locks
+      }
+      if (staged.length === 0) {
+        throw new ApiError(400, 'no_file', `No file in the upload; send one or more ${accepted} files.`);
+      }
+
+      const now = new Date().toISOString();
+      const rows = staged.map((e) => ({
+        id: randomId(16),
+        token: newToken(),
+        name: e.name,
+        format: e.format,
+        characters: e.summary.characters,
+        joints: e.summary.joints,
+        frames: e.summary.frames,
+        fps: e.summary.fps,
+        size: e.size,
+        sha256: e.sha256,
+        uploaded_at: now,
+      }));
+      // Bytes first (durable under their hash), then all rows in one transaction.
+      const shas = [...new Set(staged.map((e) => e.sha256))].sort();
+      await withLocks(store.withLock, shas, async () => {
+        for (const e of staged) {
+          const finalPath = store.clipPath(e.sha256);
+          if (fs.existsSync(finalPath)) await e.temp.discard(); // same bytes already stored
+          else await e.temp.commit(finalPath);
+        }
+        store.q.insertClips(rows.map(({ token, characters, ...r }) => ({
+          ...r,
+          token_hash: sha256Hex(token),
+          characters: JSON.stringify(characters),
+        })));
+      });
+      staged.length = 0;
+      reply.code(201);
+      return {
+        clips: rows.map((r) => ({
+          id: r.id,
+          token: r.token,
+          name: r.name,
+          format: r.format,
+          characters: r.characters,
+          frames: r.frames,
+          fps: r.fps,
+          joints: r.joints,
+          size: r.size,
+          sha256: r.sha256,
+        })),
+      };
+    } catch (err) {
+      await Promise.all(staged.map((e) => e.temp.discard()));
+      drainRequest(request.raw, 2 * maxUploadBytes + 1024 * 1024);
+      throw err;
+    }
+  });
+
+  app.get('/api/clips/:id', async (request) => clipJson(findClip(request.params.id)));
+
+  app.get('/api/clips/:id/file', async (request, reply) => {
+    const row = findClip(request.params.id);
+    const etag = `"${row.sha256}"`;
+    reply.header('etag', etag).header('cache-control', 'private, no-cache');
+    if (request.headers['if-none-match'] === etag) return reply.code(304).send();
+    reply
+      .type(contentTypeOf(row.format))
+      .header('content-length', row.size)
+      .header('content-disposition', `attachment; filename*=UTF-8''${encodeURIComponent(row.name)}`);
+    return reply.send(fs.createReadStream(store.clipPath(row.sha256)));
+  });
+
+  app.delete('/api/clips/:id', { config: { rateLimit: writeRateLimit } }, async (request) => {
+    const row = findClip(request.params.id);
+    const token = tokenFrom(request.headers);
+    if (!token) {
+      throw new ApiError(401, 'token_required',
+        'Deleting a clip needs its owner token: `Authorization: Bearer <token>` or `x-clip-token`.');
+    }
+    if (!tokenMatches(token, row.token_hash)) {
+      throw new ApiError(403, 'forbidden', 'The token does not own this clip.');
+    }
+    // Check and delete in one synchronous step, so no share can slip in between.
+    const users = store.q.sharesUsingClip(row.id);
+    if (users.length > 0) {
+      throw new ApiError(409, 'clip_in_use',
+        `Clip "${row.name}" is used by ${users.length === 5 ? 'at least 5 shares' : `${users.length} share(s)`} ` +
+        `(${users.map((s) => '/s/' + s).join(', ')}) and cannot be deleted while a share names it.`);
+    }
+    store.q.deleteClip(row.id);
+    // The bytes go when no other clip row has the same content (a crash here leaves a file
+    // no row names, which the next startup removes).
+    await store.withLock(row.sha256, async () => {
+      if (!store.q.shaInUse(row.sha256)) await fs.promises.rm(store.clipPath(row.sha256), { force: true });
+    });
+    return { id: row.id, deleted: true };
+  });
+}
+
+function tokenFrom(headers) {
+  const auth = headers.authorization;
+  if (typeof auth === 'string') {
+    const m = /^Bearer\s+(\S+)\s*$/i.exec(auth);
+    if (m) return m[1];
+  }
+  const t = headers['x-clip-token'];
+  return typeof t === 'string' && t.trim() ? t.trim() : null;
+}
+
+async function withLocks(withLock, keys, fn) {
+  if (keys.length === 0) return fn();
+  return withLock(keys[0], () => withLocks(withLock, keys.slice(1), fn));
+}

@@ -1,0 +1,4 @@
+// GET /api/health -> { ok: true, version }
+export default function healthRoutes(app, { version }) {
+  app.get('/api/health', async () => ({ ok: true, version }));
+}

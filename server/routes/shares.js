@@ -1,0 +1,114 @@
+// Shares: a retargeted result under an unguessable id. A share names its clips (it does not
+// copy them); the solved result is kept as binary (little-endian Float32) in a file.
+//   POST /api/shares              JSON { scene: { clips: [id...], ... }, settings, edits, result }
+//   GET  /api/shares/:id          the same JSON back (+ id, url, createdAt)
+//   GET  /api/shares/:id/result   the result bytes alone (application/octet-stream)
+import fs from 'node:fs';
+import { ApiError, notFound } from '../errors.js';
+import { randomId, looksLikeId } from '../ids.js';
+import { writeFileDurable } from '../storage/blobs.js';
+
+const MAX_CLIPS_PER_SHARE = 64;
+const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
+
+const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+const bad = (detail) => new ApiError(400, 'invalid_share', detail);
+
+/** Checks a POSTed share; returns { doc, clipIds, bytes|null }. */
+export function parseShare(body) {
+  if (!isPlainObject(body)) throw bad('The body must be a JSON object { scene, settings, edits, result }.');
+  const { scene, settings = {}, edits = [], result = null } = body;
+  if (!isPlainObject(scene)) throw bad('`scene` must be an object with `clips`, a list of clip ids.');
+  const clips = scene.clips;
+  if (!Array.isArray(clips) || clips.length === 0 || clips.length > MAX_CLIPS_PER_SHARE ||
+      !clips.every((c) => typeof c === 'string')) {
+    throw bad(`\`scene.clips\` must list 1 to ${MAX_CLIPS_PER_SHARE} clip ids (strings).`);
+  }
+  if (!isPlainObject(settings)) throw bad('`settings` must be an object.');
+  if (!Array.isArray(edits)) throw bad('`edits` must be an array.');
+
+  let bytes = null;
+  let resultMeta = null;
+  if (result !== null) {
+    if (!isPlainObject(result)) throw bad('`result` must be an object or null.');
+    const { data, ...meta } = result;
+    if (result.encoding !== 'f32-base64') {
+      throw new ApiError(400, 'unsupported_encoding',
+        `result.encoding must be "f32-base64" (base64 of a little-endian Float32Array), not ${JSON.stringify(result.encoding)}.`);
+    }
+    if (typeof data !== 'string' || data.length % 4 !== 0 || !BASE64.test(data)) {
+      throw bad('result.data must be standard base64 (padded) of a little-endian Float32Array.');
+    }
+    bytes = Buffer.from(data, 'base64');
+    if (bytes.length % 4 !== 0) throw bad(`result.data decodes to ${bytes.length} bytes, not a whole number of float32s.`);
+    const floats = bytes.length / 4;
+    if (meta.frames !== undefined) {
+      if (!Number.isInteger(meta.frames) || meta.frames < 0) throw bad('result.frames must be a whole number.');
+      if (meta.frames > 0 && floats % meta.frames !== 0) {
+        throw bad(`result.data holds ${floats} floats, which does not split into ${meta.frames} frames.`);
+      }
+    }
+    resultMeta = meta;
+  }
+  return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], bytes };
+}
+
+export default function shareRoutes(app, { store, maxUploadBytes, writeRateLimit }) {
+  const missingClipsError = (missing) =>
+    new ApiError(404, 'clip_not_found', `The share names clip(s) that do not exist: ${missing.join(', ')}.`);
+
+  const findShare = (id) => {
+    const row = looksLikeId(id) ? store.q.getShare(id) : null;
+    if (!row) throw notFound('share', id);
+    return row;
+  };
+
+  app.post('/api/shares', {
+    // base64 is 4/3 of the bytes; allow the rest of the JSON on top.
+    bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
+    config: { rateLimit: writeRateLimit },
+  }, async (request, reply) => {
+    const { doc, clipIds, bytes } = parseShare(request.body);
+    const missing = store.q.missingClips(clipIds);
+    if (missing.length) throw missingClipsError(missing);
+
+    const id = randomId(16);
+    const resultFile = bytes ? `${id}.f32` : null;
+    if (bytes) await writeFileDurable(store.sharePath(resultFile), bytes);
+    try {
+      // Re-checked inside the transaction: a clip deleted meanwhile fails the share, not the clip.
+      store.q.insertShare(
+        { id, doc: JSON.stringify(doc), result_file: resultFile, result_bytes: bytes ? bytes.length : null,
+          created_at: new Date().toISOString() },
+        clipIds,
+        () => {
+          const gone = store.q.missingClips(clipIds);
+          if (gone.length) throw missingClipsError(gone);
+        },
+      );
+    } catch (err) {
+      if (resultFile) await fs.promises.rm(store.sharePath(resultFile), { force: true });
+      throw err;
+    }
+    reply.code(201);
+    return { id, url: `/s/${id}` };
+  });
+
+  app.get('/api/shares/:id', async (request) => {
+    const row = findShare(request.params.id);
+    const doc = JSON.parse(row.doc);
+    if (row.result_file && doc.result) {
+      const bytes = await fs.promises.readFile(store.sharePath(row.result_file));
+      doc.result = { ...doc.result, data: bytes.toString('base64') };
+    }
+    return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc };
+  });
+
+  app.get('/api/shares/:id/result', async (request, reply) => {
+    const row = findShare(request.params.id);
+    if (!row.result_file) throw new ApiError(404, 'no_result', 'This share has no solved result.');
+    reply.type('application/octet-stream').header('content-length', row.result_bytes)
+      .header('cache-control', 'public, max-age=31536000, immutable');
+    return reply.send(fs.createReadStream(store.sharePath(row.result_file)));
+  });
+}

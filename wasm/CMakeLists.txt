@@ -1,0 +1,106 @@
+# Duet engine: one source tree, two builds.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+#   native (g++/clang):  static library duet_core, GoogleTests (ctest), the duet-native CLI
+#   WebAssembly (emcmake): duet.js + duet.wasm + duet.worker.js (pthreads, MODULARIZE)
+#
+# Driven by scripts/build.mjs, which first builds the spade crate (wasm/spade) for the
+# host and for wasm32 and passes the archive as DUET_SPADE_LIB. By hand:
+#   cmake -S wasm -B build/native -G Ninja -DCMAKE_BUILD_TYPE=Release -DDUET_SPADE_LIB=...
+#   emcmake cmake -S wasm -B build/wasm -G Ninja -DCMAKE_BUILD_TYPE=Release -DDUET_SPADE_LIB=...
+cmake_minimum_required(VERSION 3.24)
+project(duet_engine VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(DUET_SPADE_LIB "" CACHE FILEPATH "libduet_spade.a for this target (built by scripts/build.mjs)")
+set(DUET_EIGEN_INCLUDE_DIR "/usr/include/eigen3" CACHE PATH "Eigen 3 headers")
+set(DUET_PTHREAD_POOL_SIZE "4" CACHE STRING "WASM: pthread workers created when the module starts, unless Module.duetPoolSize says otherwise")
+set(DUET_INITIAL_MEMORY "536870912" CACHE STRING "WASM: fixed linear memory in bytes (no growth: growth with threads makes JS heap access slow)")
+set(DUET_WASM_EXCEPTIONS "js" CACHE STRING "WASM: C++ exceptions, js (-fexceptions, default) or wasm (-fwasm-exceptions: with -pthread in emcc 3.1.6 catch clauses do not match types, CGAL breaks)")
+
+if(NOT DUET_SPADE_LIB OR NOT EXISTS "${DUET_SPADE_LIB}")
+  message(FATAL_ERROR "DUET_SPADE_LIB='${DUET_SPADE_LIB}' is missing: build the spade crate first (node scripts/build.mjs does)")
+endif()
+
+# Everything under src/ is the engine (the solver files the lead adds are picked up on the next build).
+file(GLOB_RECURSE DUET_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+file(GLOB_RECURSE DUET_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.h")
+
+# CGAL: header-only, no GMP (the same exact number types natively and in WASM).
+set(DUET_DEFINES CGAL_DISABLE_GMP DUET_ENGINE_VERSION="${PROJECT_VERSION}")
+
+add_library(duet_spade STATIC IMPORTED GLOBAL)
+set_target_properties(duet_spade PROPERTIES IMPORTED_LOCATION "${DUET_SPADE_LIB}")
+
+if(EMSCRIPTEN)
+  # Never -I/usr/include in WASM (it drags in glibc): a folder of symlinks to CGAL and Boost only.
+  set(DUET_SYSDEPS "${CMAKE_BINARY_DIR}/sysdeps")
+  file(MAKE_DIRECTORY "${DUET_SYSDEPS}")
+  foreach(dep CGAL boost)
+    if(NOT EXISTS "${DUET_SYSDEPS}/${dep}")
+      if(NOT EXISTS "/usr/include/${dep}")
+        message(FATAL_ERROR "/usr/include/${dep} is missing (apt-get install libcgal-dev libboost-dev)")
+      endif()
+      file(CREATE_LINK "/usr/include/${dep}" "${DUET_SYSDEPS}/${dep}" SYMBOLIC)
+    endif()
+  endforeach()
+  # WASM has no FPU rounding modes: CGAL's interval filters must assume round-to-nearest.
+  list(APPEND DUET_DEFINES CGAL_ALWAYS_ROUND_TO_NEAREST)
+  if(DUET_WASM_EXCEPTIONS STREQUAL "js")
+    set(DUET_EH -fexceptions)
+  else()
+    set(DUET_EH -fwasm-exceptions)
+  endif()
+  set(DUET_WASM_FLAGS -pthread ${DUET_EH})
+
+  add_executable(duet ${DUET_SOURCES})
+  target_include_directories(duet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_EIGEN_INCLUDE_DIR}" "${DUET_SYSDEPS}")
+  target_compile_definitions(duet PRIVATE ${DUET_DEFINES})
+  target_compile_options(duet PRIVATE ${DUET_WASM_FLAGS} -O3)
+  target_link_libraries(duet PRIVATE duet_spade)
+  set(DUET_EXPORTED_RUNTIME "ccall,cwrap,UTF8ToString,HEAP8,HEAPU8,HEAP32,HEAPU32,HEAPF64")
+  target_link_options(duet PRIVATE
+    ${DUET_WASM_FLAGS} -O3
+    "-sINITIAL_MEMORY=${DUET_INITIAL_MEMORY}"
+    -sALLOW_MEMORY_GROWTH=0
+    "-sPTHREAD_POOL_SIZE=(Module['duetPoolSize']||${DUET_PTHREAD_POOL_SIZE})"
+    -sMODULARIZE=1
+    -sEXPORT_NAME=createDuetModule
+    -sENVIRONMENT=web,worker,node
+    "-sEXPORTED_FUNCTIONS=_malloc,_free"
+    "-sEXPORTED_RUNTIME_METHODS=${DUET_EXPORTED_RUNTIME}"
+    -sTOTAL_STACK=5242880
+    -sDEFAULT_PTHREAD_STACK_SIZE=2097152)
+  set_target_properties(duet PROPERTIES SUFFIX ".js" LINK_DEPENDS "${DUET_SPADE_LIB}")
+else()
+  find_package(Threads REQUIRED)
+  add_library(duet_core STATIC ${DUET_SOURCES} ${DUET_HEADERS})
+  target_include_directories(duet_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_EIGEN_INCLUDE_DIR}")
+  target_compile_definitions(duet_core PUBLIC ${DUET_DEFINES})
+  target_compile_options(duet_core PRIVATE -Wall -Wextra)
+  # The Rust staticlib needs libpthread, libdl and libm on Linux.
+  target_link_libraries(duet_core PUBLIC duet_spade Threads::Threads ${CMAKE_DL_LIBS} m)
+
+  file(GLOB DUET_TOOL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tools/duet_native*.cpp")
+  add_executable(duet-native ${DUET_TOOL_SOURCES})
+  target_link_libraries(duet-native PRIVATE duet_core)
+
+  option(DUET_BUILD_TESTS "GoogleTests (wasm/tests/*_test.cpp)" ON)
+  if(DUET_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+    file(GLOB DUET_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/*_test.cpp")
+    add_executable(duet_tests ${DUET_TEST_SOURCES})
+    target_include_directories(duet_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+    target_link_libraries(duet_tests PRIVATE duet_core GTest::gtest GTest::gtest_main)
+    gtest_discover_tests(duet_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
+endif()

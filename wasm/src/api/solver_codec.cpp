@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "api/solver_codec.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+namespace duet {
+namespace {
+
+struct Reader {
+  const uint8_t* p;
+  size_t n, i = 0;
+  template <class T> T get() {
+    if (i + sizeof(T) > n) throw std::invalid_argument("scene data ends early (truncated buffer)");
+    T v;
+    std::memcpy(&v, p + i, sizeof(T));
+    i += sizeof(T);
+    return v;
+  }
+};
+
+template <class T> void put(std::vector<uint8_t>& out, T v) {
+  const auto* b = reinterpret_cast<const uint8_t*>(&v);
+  out.insert(out.end(), b, b + sizeof(T));
+}
+
+std::vector<double> numbers(const std::string& key, const std::string& value) {
+  std::vector<double> out;
+  std::stringstream ss(value);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(tok.c_str(), &end);
+    if (tok.empty() || *end != '\0' || !std::isfinite(v)) throw std::invalid_argument("setting '" + key + "': '" + tok + "' is not a number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+int integer(const std::string& key, const std::string& value, int lo, int hi) {
+  const auto v = numbers(key, value);
+  if (v.size() != 1 || v[0] != std::floor(v[0]) || v[0] < lo || v[0] > hi)
+    throw std::invalid_argument("setting '" + key + "' must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return int(v[0]);
+}
+
+double real(const std::string& key, const std::string& value, double lo, double hi) {
+  const auto v = numbers(key, value);
+  if (v.size() != 1 || v[0] < lo || v[0] > hi) throw std::invalid_argument("setting '" + key + "' is out of range");
+  return v[0];
+}
+
+void json(std::ostringstream& o, const std::vector<IterationStats>& s) {
+  o << '[';
+  for (size_t i = 0; i < s.size(); i++)
+    o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct
+      << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
+  o << ']';
+}
+
+void json(std::ostringstream& o, const Metrics& m) {
+  o << "{\"boneErrorPct\":" << m.boneErrorPct << ",\"boneErrorPctPerCharacter\":[";
+  for (size_t i = 0; i < m.boneErrorPctPerCharacter.size(); i++) o << (i ? "," : "") << m.boneErrorPctPerCharacter[i];
+  o << "],\"jointVelocityDiff\":" << m.jointVelocityDiff << ",\"jointVelocityUnit\":\"(m/s)^2\""
+    << ",\"contactErrorMm\":" << m.contactErrorMm << ",\"contactPairs\":" << m.contactPairs
+    << ",\"penetrationMaxMm\":" << m.penetrationMaxMm << ",\"penetrationFrames\":" << m.penetrationFrames
+    << ",\"referencePenetrationMaxMm\":" << m.referencePenetrationMaxMm
+    << ",\"referencePenetrationFrames\":" << m.referencePenetrationFrames << ",\"footSlideMm\":" << m.footSlideMm
+    << ",\"footSlideMaxMm\":" << m.footSlideMaxMm << ",\"laplacianEnergy\":" << m.laplacianEnergy
+    << ",\"boneErrorPctPerFrame\":[";
+  for (size_t i = 0; i < m.boneErrorPctPerFrame.size(); i++) o << (i ? "," : "") << m.boneErrorPctPerFrame[i];
+  o << "]}";
+}
+
+}  // namespace
+
+SceneInput decodeScene(const uint8_t* bytes, size_t size) {
+  Reader r{bytes, size};
+  if (size < 8 || std::memcmp(bytes, "DUETSCN1", 8) != 0) throw std::invalid_argument("not a Duet scene buffer (bad magic)");
+  r.i = 8;
+  SceneInput s;
+  s.frames = r.get<int32_t>();
+  s.vertices = r.get<int32_t>();
+  const int C = r.get<int32_t>(), B = r.get<int32_t>();
+  if (s.frames < 1 || s.vertices < 1 || C < 1 || B < 0 || s.frames > 1000000 || s.vertices > 100000 || C > 64)
+    throw std::invalid_argument("scene header out of range");
+  s.fps = r.get<double>();
+  s.floorY = r.get<double>();
+  const size_t np = size_t(s.frames) * s.vertices * 3;
+  if (r.i + np * 8 > size) throw std::invalid_argument("scene data ends early (positions)");
+  s.positions.resize(np);
+  std::memcpy(s.positions.data(), bytes + r.i, np * 8);
+  r.i += np * 8;
+  for (int v = 0; v < s.vertices; v++) s.vertexCharacter.push_back(r.get<int32_t>());
+  for (int b = 0; b < B; b++) {
+    Bone bone;
+    bone.a = r.get<int32_t>();
+    bone.b = r.get<int32_t>();
+    bone.character = r.get<int32_t>();
+    bone.segment = r.get<int32_t>();
+    bone.radius = r.get<double>();
+    bone.mass = r.get<double>();
+    s.bones.push_back(bone);
+  }
+  for (int c = 0; c < C; c++) {
+    CharacterInfo ch;
+    ch.root = r.get<int32_t>();
+    const int feet = r.get<int32_t>();
+    if (feet < 0 || feet > 8) throw std::invalid_argument("a character has an unreasonable number of feet");
+    for (int k = 0; k < feet; k++) {
+      Foot f;
+      f.ankle = r.get<int32_t>();
+      f.toe = r.get<int32_t>();
+      ch.feet.push_back(f);
+    }
+    s.characters.push_back(ch);
+  }
+  if (r.i != size) throw std::invalid_argument("scene buffer has trailing bytes");
+  return s;
+}
+
+std::vector<uint8_t> encodeScene(const SceneInput& s) {
+  std::vector<uint8_t> out(reinterpret_cast<const uint8_t*>("DUETSCN1"), reinterpret_cast<const uint8_t*>("DUETSCN1") + 8);
+  put<int32_t>(out, s.frames);
+  put<int32_t>(out, s.vertices);
+  put<int32_t>(out, int32_t(s.characters.size()));
+  put<int32_t>(out, int32_t(s.bones.size()));
+  put<double>(out, s.fps);
+  put<double>(out, s.floorY);
+  for (double v : s.positions) put<double>(out, v);
+  for (int c : s.vertexCharacter) put<int32_t>(out, c);
+  for (const Bone& b : s.bones) {
+    put<int32_t>(out, b.a); put<int32_t>(out, b.b); put<int32_t>(out, b.character); put<int32_t>(out, b.segment);
+    put<double>(out, b.radius); put<double>(out, b.mass);
+  }
+  for (const CharacterInfo& c : s.characters) {
+    put<int32_t>(out, c.root);
+    put<int32_t>(out, int32_t(c.feet.size()));
+    for (const Foot& f : c.feet) { put<int32_t>(out, f.ankle); put<int32_t>(out, f.toe); }
+  }
+  return out;
+}
+
+Settings parseSettings(const std::string& text, int characters) {
+  Settings st;
+  st.scale.assign(characters, 1.0);
+  st.segmentScale.assign(characters, {1.0, 1.0, 1.0, 1.0});
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("setting line '" + line + "' has no '='");
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    if (key == "method") {
+      if (value == "mr") st.method = Method::MR;
+      else if (value == "sp") st.method = Method::SP;
+      else throw std::invalid_argument("setting 'method' must be mr or sp");
+    } else if (key == "scale") {
+      const auto v = numbers(key, value);
+      if (int(v.size()) != characters) throw std::invalid_argument("setting 'scale' needs one value per character (" + std::to_string(characters) + ")");
+      st.scale = v;
+    } else if (key == "segmentScale") {  // c,spine,head,arms,legs
+      const auto v = numbers(key, value);
+      if (v.size() != 5 || v[0] < 0 || v[0] >= characters) throw std::invalid_argument("setting 'segmentScale' is character,spine,head,arms,legs");
+      for (int k = 0; k < 4; k++) st.segmentScale[int(v[0])][k] = v[k + 1];
+    } else if (key == "spIterations") st.spIterations = integer(key, value, 0, 1000);
+    else if (key == "lv0") st.lv0Iterations = integer(key, value, 0, 1000);
+    else if (key == "lv1") st.lv1Iterations = integer(key, value, 0, 1000);
+    else if (key == "morphFraction") st.morphFraction = real(key, value, 0, 1);
+    else if (key == "keyframeMethod") {
+      if (value == "fd") st.keyframeMethod = KeyframeMethod::FrameDecimation;
+      else if (value == "cs") st.keyframeMethod = KeyframeMethod::CurveSimplification;
+      else throw std::invalid_argument("setting 'keyframeMethod' must be fd or cs");
+    } else if (key == "keyframes") st.keyframeCount = integer(key, value, 0, 1000000);
+    else if (key == "maxGap") st.maxGap = integer(key, value, 1, 1000000);
+    else if (key == "collisions") st.collisions = integer(key, value, 0, 1) == 1;
+    else if (key == "balance") st.balance = integer(key, value, 0, 1) == 1;
+    else if (key == "threads") st.threads = integer(key, value, 1, 256);
+    else if (key == "playhead") st.playhead = integer(key, value, 0, 100000000);
+    else if (key == "w.laplacian") st.weights.laplacian = real(key, value, 0, 1e6);
+    else if (key == "w.acceleration") st.weights.acceleration = real(key, value, 0, 1e6);
+    else if (key == "w.bone") st.weights.bone = real(key, value, 0, 1e6);
+    else if (key == "w.collision") st.weights.collision = real(key, value, 0, 1e6);
+    else if (key == "w.balance") st.weights.balance = real(key, value, 0, 1e6);
+    else if (key == "w.position") st.weights.position = real(key, value, 0, 1e6);
+    else if (key == "w.edit") st.weights.edit = real(key, value, 0, 1e6);
+    else if (key == "w.ground") st.weights.ground = real(key, value, 0, 1e6);
+    else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]
+      const auto v = numbers(key, value);
+      if (v.size() != 7 && v.size() != 8) throw std::invalid_argument("setting 'edit' is vertex,frame,x,y,z,fadeIn,fadeOut[,weight]");
+      PositionEdit e;
+      e.vertex = int(v[0]); e.frame = int(v[1]); e.target = {v[2], v[3], v[4]};
+      e.fadeIn = std::max(0, int(v[5])); e.fadeOut = std::max(0, int(v[6]));
+      if (v.size() == 8) e.weight = v[7];
+      st.edits.push_back(e);
+    } else {
+      throw std::invalid_argument("unknown setting '" + key + "'");
+    }
+  }
+  return st;
+}
+
+std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics& naive, const Preprocessed& pre, const Settings& st) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "{\"method\":\"" << (st.method == Method::SP ? "sp" : "mr") << "\",\"threads\":" << r.threads
+    << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";
+  for (size_t i = 0; i < r.keyframes.size(); i++) o << (i ? "," : "") << r.keyframes[i];
+  o << "],\"windows\":[";
+  for (size_t i = 0; i < r.windows.size(); i++) o << (i ? "," : "") << '[' << r.windows[i].first << ',' << r.windows[i].second << ']';
+  o << "],\"stats\":{\"sp\":";
+  json(o, r.spStats);
+  o << ",\"lv0\":";
+  json(o, r.lv0Stats);
+  o << ",\"lv1\":[";
+  for (size_t i = 0; i < r.lv1Stats.size(); i++) { if (i) o << ','; json(o, r.lv1Stats[i]); }
+  o << "]},\"timing\":{\"preprocessMs\":" << pre.milliseconds << ",\"keyframesMs\":" << r.keyframesMs << ",\"lv0Ms\":" << r.lv0Ms
+    << ",\"lv1Ms\":" << r.lv1Ms << ",\"spMs\":" << r.spMs << ",\"totalMs\":" << r.totalMs << "},\"plants\":[";
+  bool first = true;
+  for (size_t v = 0; v < pre.plants.size(); v++)
+    for (auto [a, b] : pre.plants[v]) { o << (first ? "" : ",") << '[' << v << ',' << a << ',' << b << ']'; first = false; }
+  o << "],\"meshEdgesPerFrame\":" << (pre.meshEdgeCount.empty() ? 0 : pre.meshEdgeCount[0]) << ",\"metrics\":";
+  json(o, m);
+  o << ",\"naive\":";
+  json(o, naive);
+  o << '}';
+  return o.str();
+}
+
+}  // namespace duet

@@ -1,0 +1,33 @@
+// Duet - how a scene, settings and results cross the engine boundary (WASM heap or the
+// native CLI's files). One format serves both engines, so they get the same bytes.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Scene (little endian): "DUETSCN1", i32 frames, vertices, characters, bones; f64 fps, floorY;
+//   f64 positions[frames*vertices*3] (metres); i32 vertexCharacter[vertices];
+//   per bone: i32 a, b, character, segment; f64 radius, mass;
+//   per character: i32 root, feet; per foot: i32 ankle, toe.
+// Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
+//   bad values are errors that name the key.
+// Report: JSON (keyframes, windows, per-iteration stats, timing, metrics of the result and of
+//   the naive retarget).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/metrics.h"
+#include "solver/retarget.h"
+#include "solver/types.h"
+
+namespace duet {
+
+SceneInput decodeScene(const uint8_t* bytes, size_t size);     // throws std::invalid_argument
+std::vector<uint8_t> encodeScene(const SceneInput& scene);
+Settings parseSettings(const std::string& text, int characters);  // throws std::invalid_argument
+
+std::string reportJson(const RetargetResult& result, const Metrics& metrics, const Metrics& naive,
+                       const Preprocessed& pre, const Settings& settings);
+
+}  // namespace duet

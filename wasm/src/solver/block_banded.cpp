@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/block_banded.h"
+
+namespace duet {
+
+void BlockBandedMatrix::resize(const std::vector<int>& sizes) {
+  size = sizes;
+  const int T = int(sizes.size());
+  diag.resize(T);
+  up1.resize(T);
+  up2.resize(T);
+  for (int t = 0; t < T; t++) {
+    diag[t].setZero(sizes[t], sizes[t]);
+    up1[t].setZero(sizes[t], t + 1 < T ? sizes[t + 1] : 0);
+    up2[t].setZero(sizes[t], t + 2 < T ? sizes[t + 2] : 0);
+  }
+}
+
+void BlockBandedMatrix::multiply(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const {
+  const int T = blocks();
+  y.resize(T);
+  for (int t = 0; t < T; t++) {
+    y[t].noalias() = diag[t] * x[t];
+    if (t + 1 < T) y[t].noalias() += up1[t] * x[t + 1];
+    if (t + 2 < T) y[t].noalias() += up2[t] * x[t + 2];
+    if (t >= 1) y[t].noalias() += up1[t - 1].transpose() * x[t - 1];
+    if (t >= 2) y[t].noalias() += up2[t - 2].transpose() * x[t - 2];
+  }
+}
+
+bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
+  const int T = A.blocks();
+  Ldiag_.resize(T);
+  L1_.resize(T);
+  L2_.resize(T);
+  Eigen::MatrixXd S;
+  for (int t = 0; t < T; t++) {
+    // S = A_tt - L_{t,t-1} L_{t,t-1}^T - L_{t,t-2} L_{t,t-2}^T
+    S = A.diag[t];
+    if (t >= 1) S.noalias() -= L1_[t - 1] * L1_[t - 1].transpose();
+    if (t >= 2) S.noalias() -= L2_[t - 2] * L2_[t - 2].transpose();
+    Eigen::LLT<Eigen::MatrixXd> llt(S);
+    if (llt.info() != Eigen::Success) return false;
+    Ldiag_[t] = llt.matrixL();
+    const auto Ltt = Ldiag_[t].triangularView<Eigen::Lower>();
+    if (t + 1 < T) {
+      // L_{t+1,t} = (A_{t+1,t} - L_{t+1,t-1} L_{t,t-1}^T) L_tt^{-T}
+      Eigen::MatrixXd B = A.up1[t].transpose();
+      if (t >= 1) B.noalias() -= L2_[t - 1] * L1_[t - 1].transpose();
+      // X L_tt^T = B  <=>  L_tt X^T = B^T
+      L1_[t] = Ltt.solve(B.transpose()).transpose();
+    } else {
+      L1_[t].resize(0, 0);
+    }
+    if (t + 2 < T) {
+      L2_[t] = Ltt.solve(Eigen::MatrixXd(A.up2[t])).transpose();
+    } else {
+      L2_[t].resize(0, 0);
+    }
+  }
+  return true;
+}
+
+void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
+  const int T = int(Ldiag_.size());
+  // forward: L y = b
+  for (int t = 0; t < T; t++) {
+    if (t >= 1) b[t].noalias() -= L1_[t - 1] * b[t - 1];
+    if (t >= 2) b[t].noalias() -= L2_[t - 2] * b[t - 2];
+    Ldiag_[t].triangularView<Eigen::Lower>().solveInPlace(b[t]);
+  }
+  // backward: L^T x = y
+  for (int t = T - 1; t >= 0; t--) {
+    if (t + 1 < T) b[t].noalias() -= L1_[t].transpose() * b[t + 1];
+    if (t + 2 < T) b[t].noalias() -= L2_[t].transpose() * b[t + 2];
+    Ldiag_[t].triangularView<Eigen::Lower>().transpose().solveInPlace(b[t]);
+  }
+}
+
+}  // namespace duet

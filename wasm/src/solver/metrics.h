@@ -1,0 +1,43 @@
+// Duet solver - the measures of a retargeted motion (the paper's and ours).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// boneErrorPct       eq. 5: mean over frames and bones of |l_target - l| / l_target, in %.
+// jointVelocityDiff  eq. 6: mean over frames i >= 1 and vertices of |v_i - v_ref,i|^2, with
+//                    v_i = (p_i - p_{i-1}) / dt; unit (m/s)^2.
+// contactErrorMm     inter-character vertex pairs closer than contactThreshold in the reference
+//                    frame: mean | |p_a - p_b| - |r_a - r_b| | over those pairs and frames, mm.
+// penetration        deepest overlap r1 + r2 - d of capsules of different characters (mm), and
+//                    the frames with an overlap over 1 mm; the reference's own with unscaled radii.
+// footSlideMm        per plant phase of each contact vertex, the largest horizontal distance from
+//                    its position at the phase start; mean and max over phases, mm.
+// laplacianEnergy    sum over frames of |L X - delta'|^2 with the scaled targets (m^2).
+#pragma once
+
+#include <vector>
+
+#include "solver/preprocess.h"
+#include "solver/targets.h"
+#include "solver/types.h"
+
+namespace duet {
+
+struct Metrics {
+  double boneErrorPct = 0;
+  std::vector<double> boneErrorPctPerCharacter;
+  double jointVelocityDiff = 0;
+  double contactErrorMm = 0;
+  int contactPairs = 0;
+  double penetrationMaxMm = 0;
+  int penetrationFrames = 0;
+  double referencePenetrationMaxMm = 0;
+  int referencePenetrationFrames = 0;
+  double footSlideMm = 0;
+  double footSlideMaxMm = 0;
+  double laplacianEnergy = 0;
+  std::vector<double> boneErrorPctPerFrame;  // for plots
+};
+
+Metrics measure(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
+                const double* positions, double contactThreshold = 0.25);
+
+}  // namespace duet

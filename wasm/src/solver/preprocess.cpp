@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/preprocess.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "mesh/interaction_mesh.h"
+#include "solver/capsules.h"
+#include "solver/foot_plants.h"
+
+namespace duet {
+
+void validateScene(const SceneInput& s) {
+  auto fail = [](const std::string& m) { throw std::invalid_argument(m); };
+  if (s.frames < 1) fail("the scene has no frames");
+  if (s.vertices < 2) fail("the scene has fewer than two vertices");
+  if (s.positions.size() != size_t(s.frames) * s.vertices * 3) fail("positions must hold frames * vertices * 3 values");
+  if (int(s.vertexCharacter.size()) != s.vertices) fail("vertexCharacter must hold one entry per vertex");
+  if (!(s.fps > 0)) fail("fps must be positive");
+  for (double v : s.positions) if (!std::isfinite(v)) fail("positions contain a non-finite value");
+  const int C = int(s.characters.size());
+  for (int c : s.vertexCharacter) if (c < 0 || c >= C) fail("vertexCharacter names a character that does not exist");
+  for (const Bone& b : s.bones) {
+    if (b.a < 0 || b.b < 0 || b.a >= s.vertices || b.b >= s.vertices || b.a == b.b) fail("a bone names a vertex out of range");
+    if (b.character < 0 || b.character >= C) fail("a bone names a character that does not exist");
+    if (b.segment < 0 || b.segment >= kSegmentCount) fail("a bone has an unknown segment class");
+  }
+  for (const CharacterInfo& ch : s.characters) {
+    if (ch.root < 0 || ch.root >= s.vertices) fail("a character's root vertex is out of range");
+    for (const Foot& f : ch.feet)
+      for (int v : {f.ankle, f.toe}) if (v >= s.vertices) fail("a foot vertex is out of range");
+  }
+}
+
+void meshPositions(const SceneInput& s, const Preprocessed& pre, int f, double* out) {
+  std::copy_n(s.positions.data() + size_t(f) * s.vertices * 3, s.vertices * 3, out);
+  std::copy(pre.ground.begin(), pre.ground.end(), out + s.vertices * 3);
+}
+
+// A 3 x 3 grid on the floor over the area the characters' roots cover, 0.5 m beyond it.
+static std::vector<double> groundGrid(const SceneInput& s) {
+  double lo[2] = {1e30, 1e30}, hi[2] = {-1e30, -1e30};
+  for (const CharacterInfo& ch : s.characters) {
+    for (int f = 0; f < s.frames; f++) {
+      const double* p = s.positions.data() + (size_t(f) * s.vertices + ch.root) * 3;
+      lo[0] = std::min(lo[0], p[0]); hi[0] = std::max(hi[0], p[0]);
+      lo[1] = std::min(lo[1], p[2]); hi[1] = std::max(hi[1], p[2]);
+    }
+  }
+  std::vector<double> g;
+  for (int i = 0; i < 3; i++) {
+    for (int k = 0; k < 3; k++) {
+      g.push_back(lo[0] - 0.5 + (hi[0] - lo[0] + 1.0) * i / 2.0);
+      g.push_back(s.floorY);
+      g.push_back(lo[1] - 0.5 + (hi[1] - lo[1] + 1.0) * k / 2.0);
+    }
+  }
+  return g;
+}
+
+Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn& progress) {
+  validateScene(s);
+  const auto t0 = std::chrono::steady_clock::now();
+  Preprocessed pre;
+  pre.frames = s.frames;
+  pre.vertices = s.vertices;
+  if (groundPoints) pre.ground = groundGrid(s);
+  pre.groundCount = int(pre.ground.size() / 3);
+  pre.meshVertices = pre.vertices + pre.groundCount;
+  const int M = pre.meshVertices;
+  pre.laplacian.resize(s.frames);
+  pre.meshEdgeCount.resize(s.frames);
+  pre.delta.resize(size_t(s.frames) * M * 3);
+  std::vector<double> xyz(M * 3);
+  for (int f = 0; f < s.frames; f++) {
+    meshPositions(s, pre, f, xyz.data());
+    const auto edges = interactionMeshEdges(xyz.data(), M);
+    pre.meshEdgeCount[f] = int(edges.size());
+    pre.laplacian[f] = laplacianOperator(xyz.data(), M, edges);
+    const auto d = laplacianCoordinates(pre.laplacian[f], xyz.data());
+    std::copy(d.begin(), d.end(), pre.delta.begin() + size_t(f) * M * 3);
+    if (progress && (f % 32 == 0 || f == s.frames - 1)) progress({"preprocess", f + 1, s.frames});
+  }
+  // reference bone lengths
+  for (const Bone& b : s.bones) {
+    double sum = 0;
+    for (int f = 0; f < s.frames; f++) {
+      const double* p = s.positions.data() + size_t(f) * s.vertices * 3;
+      sum += std::sqrt((p[3 * b.a] - p[3 * b.b]) * (p[3 * b.a] - p[3 * b.b]) +
+                       (p[3 * b.a + 1] - p[3 * b.b + 1]) * (p[3 * b.a + 1] - p[3 * b.b + 1]) +
+                       (p[3 * b.a + 2] - p[3 * b.b + 2]) * (p[3 * b.a + 2] - p[3 * b.b + 2]));
+    }
+    pre.boneLength.push_back(sum / s.frames);
+  }
+  pre.plants = detectPlants(s);
+  // capsule pairs: different characters, or the same character without a shared vertex
+  // (adjacent segments always touch at their joint).
+  const int B = int(s.bones.size());
+  for (int i = 0; i < B; i++) {
+    for (int j = i + 1; j < B; j++) {
+      const Bone &a = s.bones[i], &b = s.bones[j];
+      if (a.character == b.character) {
+        if (a.a == b.a || a.a == b.b || a.b == b.a || a.b == b.b) continue;
+        // segments of one body that overlap somewhere in the reference (thighs at the hips,
+        // upper arms at the chest) are the capsules' approximation, not a collision to undo
+        bool overlaps = false;
+        for (int f = 0; f < s.frames && !overlaps; f++) {
+          const double* p = s.positions.data() + size_t(f) * s.vertices * 3;
+          auto v3 = [&](int k) { return Eigen::Vector3d(p[3 * k], p[3 * k + 1], p[3 * k + 2]); };
+          overlaps = closestSegmentPoints(v3(a.a), v3(a.b), v3(b.a), v3(b.b)).distance < a.radius + b.radius;
+        }
+        if (overlaps) continue;
+      }
+      pre.capsulePairs.emplace_back(i, j);
+    }
+  }
+  // centre of gravity: each segment's mass at its midpoint
+  pre.massWeights.resize(s.characters.size());
+  for (size_t c = 0; c < s.characters.size(); c++) {
+    std::vector<double> w(s.vertices, 0.0);
+    double total = 0;
+    for (const Bone& b : s.bones) {
+      if (b.character != int(c)) continue;
+      w[b.a] += 0.5 * b.mass;
+      w[b.b] += 0.5 * b.mass;
+      total += b.mass;
+    }
+    if (total <= 0) continue;
+    for (int v = 0; v < s.vertices; v++) if (w[v] > 0) pre.massWeights[c].emplace_back(v, w[v] / total);
+  }
+  pre.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return pre;
+}
+
+}  // namespace duet

@@ -1,0 +1,39 @@
+// Duet solver - per-scene preprocessing, done once and reused by every solve of the scene:
+// ground points, the interaction mesh and its Laplacian coordinates per frame, reference bone
+// lengths, planted-foot phases, capsule pairs that may collide, and segment mass weights.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "solver/laplacian.h"
+#include "solver/types.h"
+
+namespace duet {
+
+struct Preprocessed {
+  int frames = 0;
+  int vertices = 0;       // scene vertices
+  int groundCount = 0;    // fixed points on the floor, appended after the scene vertices
+  int meshVertices = 0;   // vertices + groundCount
+  std::vector<double> ground;                  // groundCount * 3
+  std::vector<LaplacianOperator> laplacian;    // per frame, over mesh vertices
+  std::vector<int> meshEdgeCount;              // per frame
+  std::vector<double> delta;                   // frames * meshVertices * 3, reference
+  std::vector<double> boneLength;              // per bone, mean over the reference frames
+  std::vector<std::vector<std::pair<int, int>>> plants;  // per vertex, inclusive frame ranges
+  std::vector<std::pair<int, int>> capsulePairs;         // bone pairs checked for collision
+  std::vector<std::vector<std::pair<int, double>>> massWeights;  // per character: (vertex, weight), sum 1
+  double milliseconds = 0;
+};
+
+// positions of mesh vertices in frame f: the scene's, then the ground points.
+void meshPositions(const SceneInput& scene, const Preprocessed& pre, int f, double* out);
+
+Preprocessed preprocess(const SceneInput& scene, bool groundPoints, const ProgressFn& progress = nullptr);
+
+// Throws std::invalid_argument with a clear message when the arrays do not fit together.
+void validateScene(const SceneInput& scene);
+
+}  // namespace duet

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/retarget.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "solver/keyframes.h"
+#include "solver/spacetime_problem.h"
+
+namespace duet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+int morphIterationsOf(int iterations, double fraction) {
+  return fraction <= 0 ? 0 : std::max(1, int(std::lround(iterations * fraction)));
+}
+
+}  // namespace
+
+Retargeter::Retargeter(SceneInput scene, bool groundPoints, const ProgressFn& progress)
+    : scene_(std::move(scene)), pre_(preprocess(scene_, groundPoints, progress)) {}
+
+std::vector<int> Retargeter::keyframes(const Settings& st) {
+  const int method = int(st.keyframeMethod);
+  for (const KeyCache& k : keyCache_)
+    if (k.method == method && k.count == st.keyframeCount && k.maxGap == st.maxGap) return k.keys;
+  const auto t0 = Clock::now();
+  auto keys = st.keyframeMethod == KeyframeMethod::FrameDecimation
+                  ? frameDecimation(scene_.positions.data(), scene_.frames, scene_.vertices, st.keyframeCount, st.maxGap)
+                  : curveSimplification(scene_.positions.data(), scene_.frames, scene_.vertices, st.keyframeCount, st.maxGap);
+  keyCache_.push_back({method, st.keyframeCount, st.maxGap, keys, msSince(t0)});
+  return keys;
+}
+
+std::vector<int> windowOrder(const std::vector<std::pair<int, int>>& windows, int playhead) {
+  std::vector<int> order;
+  for (size_t w = 0; w < windows.size(); w++) if (windows[w].second > playhead) order.push_back(int(w));
+  for (size_t w = 0; w < windows.size(); w++) if (windows[w].second <= playhead) order.push_back(int(w));
+  return order;
+}
+
+RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel, const WindowFn& onWindow) {
+  const auto tStart = Clock::now();
+  const Targets targets = makeTargets(scene_, pre_, st);
+  SolveContext ctx{&scene_, &pre_, &st, &targets};
+  const int F = scene_.frames, V = scene_.vertices;
+  const size_t frameSize = size_t(V) * 3;
+  RetargetResult res;
+  res.positions = scene_.positions;
+  res.threads = std::max(1, st.threads);
+
+  if (st.method == Method::SP) {
+    const auto t0 = Clock::now();
+    std::vector<SpacetimeProblem::Node> nodes;
+    for (int f = 0; f < F; f++) nodes.push_back({f, true});
+    SpacetimeProblem p(ctx, nodes, scene_.positions.data());
+    int done = 0;
+    CancelFn tick = [&]() {
+      if (progress) progress({"sp", done++, st.spIterations});
+      return cancel && cancel();
+    };
+    res.spStats = p.solve(st.spIterations, morphIterationsOf(st.spIterations, st.morphFraction), res.positions.data(), tick);
+    res.cancelled = p.cancelled();
+    res.spMs = msSince(t0);
+    res.totalMs = msSince(tStart);
+    if (progress && !res.cancelled) progress({"sp", st.spIterations, st.spIterations});
+    return res;
+  }
+
+  // MR: keyframes, then Lv0
+  auto tk = Clock::now();
+  res.keyframes = keyframes(st);
+  res.keyframesMs = msSince(tk);
+  const std::vector<int>& keys = res.keyframes;
+  auto t0 = Clock::now();
+  {
+    std::vector<SpacetimeProblem::Node> nodes;
+    for (int f : keys) nodes.push_back({f, true});
+    SpacetimeProblem p(ctx, nodes, scene_.positions.data());
+    int done = 0;
+    CancelFn tick = [&]() {
+      if (progress) progress({"lv0", done++, st.lv0Iterations});
+      return cancel && cancel();
+    };
+    res.lv0Stats = p.solve(st.lv0Iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), res.positions.data(), tick);
+    if (p.cancelled()) { res.cancelled = true; res.lv0Ms = msSince(t0); res.totalMs = msSince(tStart); return res; }
+  }
+  // interpolate the keyframe displacements into the in-between frames
+  for (size_t i = 0; i + 1 < keys.size(); i++) {
+    const int k0 = keys[i], k1 = keys[i + 1];
+    for (int f = k0 + 1; f < k1; f++) {
+      const double a = double(f - k0) / double(k1 - k0);
+      for (size_t q = 0; q < frameSize; q++) {
+        const double d0 = res.positions[k0 * frameSize + q] - scene_.positions[k0 * frameSize + q];
+        const double d1 = res.positions[k1 * frameSize + q] - scene_.positions[k1 * frameSize + q];
+        res.positions[f * frameSize + q] = scene_.positions[f * frameSize + q] + (1 - a) * d0 + a * d1;
+      }
+    }
+  }
+  // planted vertices of in-between frames sit at their plant targets in the preview too
+  for (int f = 0; f < F; f++)
+    for (int v = 0; v < V; v++)
+      if (targets.planted[size_t(f) * V + v])
+        std::copy_n(&targets.plantTarget[(size_t(f) * V + v) * 3], 3, &res.positions[(size_t(f) * V + v) * 3]);
+  res.preview = res.positions;
+  res.lv0Ms = msSince(t0);
+  if (progress) progress({"lv0", st.lv0Iterations, st.lv0Iterations});
+
+  // Lv1 windows
+  for (size_t i = 0; i + 1 < keys.size(); i++)
+    if (keys[i + 1] - keys[i] >= 2) res.windows.emplace_back(keys[i], keys[i + 1]);
+  res.lv1Stats.resize(res.windows.size());
+  const std::vector<int> order = windowOrder(res.windows, st.playhead);
+  t0 = Clock::now();
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex report;
+  int finished = 0;
+  std::exception_ptr failure;
+  auto worker = [&]() {
+    for (;;) {
+      const int n = next.fetch_add(1);
+      if (n >= int(order.size()) || stop.load()) return;
+      const int w = order[n];
+      const auto [k0, k1] = res.windows[w];
+      try {
+        std::vector<SpacetimeProblem::Node> nodes;
+        if (k0 > 0) nodes.push_back({k0 - 1, false});
+        nodes.push_back({k0, false});
+        for (int f = k0 + 1; f < k1; f++) nodes.push_back({f, true});
+        nodes.push_back({k1, false});
+        if (k1 + 1 < F) nodes.push_back({k1 + 1, false});
+        SpacetimeProblem p(ctx, nodes, res.preview.data());
+        CancelFn c = [&]() { return stop.load() || (cancel && cancel()); };
+        auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c);
+        if (p.cancelled()) { stop = true; return; }
+        std::lock_guard<std::mutex> lock(report);
+        res.lv1Stats[w] = std::move(stats);
+        finished++;
+        if (onWindow) onWindow(w, k0 + 1, k1 - 1, res.positions.data());
+        if (progress) progress({"lv1", finished, int(order.size()), k0 + 1, k1 - 1});
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+        return;
+      }
+    }
+  };
+  const int threads = std::min<int>(res.threads, std::max<size_t>(1, order.size()));
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int i = 0; i < threads; i++) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  res.cancelled = stop.load() && finished < int(order.size());
+  res.lv1Ms = msSince(t0);
+  res.totalMs = msSince(tStart);
+  return res;
+}
+
+}  // namespace duet

@@ -1,0 +1,59 @@
+// Duet solver - the retargeting method: SP (one spacetime problem over the whole clip, the
+// baseline of Ho et al. 2010) and MR (the paper's multiresolution method: Lv0 on keyframes,
+// then Lv1 windows between consecutive keyframes, keyframes fixed, solved in parallel).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Lv1's initial guess is the reference plus the keyframe displacements interpolated linearly
+// (interpolating postures would lose the reference's detail between keyframes), and each window
+// sees the frame just outside it on either side as fixed context in its acceleration term, so
+// velocity stays continuous across window borders. Results do not depend on the thread count.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "solver/preprocess.h"
+#include "solver/targets.h"
+#include "solver/types.h"
+
+namespace duet {
+
+struct RetargetResult {
+  std::vector<double> positions;    // frames * vertices * 3: the solved motion
+  std::vector<double> preview;      // MR: the Lv0 keyframes with interpolated in-betweens
+  std::vector<int> keyframes;       // MR
+  std::vector<std::pair<int, int>> windows;  // MR: [k0, k1] of each Lv1 window
+  std::vector<IterationStats> spStats, lv0Stats;
+  std::vector<std::vector<IterationStats>> lv1Stats;  // per window
+  double keyframesMs = 0, lv0Ms = 0, lv1Ms = 0, spMs = 0, totalMs = 0;
+  int threads = 1;
+  bool cancelled = false;
+};
+
+// Called (from a worker thread, serialised) when an Lv1 window's frames are final.
+using WindowFn = std::function<void(int window, int firstFrame, int lastFrame, const double* positions)>;
+
+class Retargeter {
+ public:
+  explicit Retargeter(SceneInput scene, bool groundPoints = true, const ProgressFn& progress = nullptr);
+
+  const SceneInput& scene() const { return scene_; }
+  const Preprocessed& preprocessed() const { return pre_; }
+
+  std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
+  RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr,
+                     const CancelFn& cancel = nullptr, const WindowFn& onWindow = nullptr);
+
+ private:
+  SceneInput scene_;
+  Preprocessed pre_;
+  struct KeyCache { int method, count, maxGap; std::vector<int> keys; double ms; };
+  std::vector<KeyCache> keyCache_;
+};
+
+// Lv1 windows in playback order from the playhead, wrapping around to the start.
+std::vector<int> windowOrder(const std::vector<std::pair<int, int>>& windows, int playhead);
+
+}  // namespace duet

@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/spacetime_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "geometry/support_polygon.h"
+#include "solver/capsules.h"
+
+namespace duet {
+namespace {
+
+constexpr double kTikhonov = 1e-9;
+constexpr double kContactMargin = 0.005;  // metres: capsules this close keep their distance
+constexpr double kFootHalfWidth = 0.04;   // metres: support area around a planted contact
+
+inline Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
+
+}  // namespace
+
+SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> nodes, const double* source)
+    : ctx_(ctx), nodes_(std::move(nodes)) {
+  const SceneInput& s = *ctx_.scene;
+  const Preprocessed& pre = *ctx_.pre;
+  const Targets& tg = *ctx_.targets;
+  V_ = s.vertices;
+  M_ = pre.meshVertices;
+  const int N = int(nodes_.size());
+  pos_.assign(size_t(N) * M_ * 3, 0.0);
+  var_.assign(size_t(N) * M_, -1);
+  nodeBlock_.assign(N, -1);
+  for (int t = 0; t < N; t++) {
+    const int f = nodes_[t].frame;
+    if (f < 0 || f >= s.frames) throw std::invalid_argument("a problem node lies outside the clip");
+    if (t > 0 && f <= nodes_[t - 1].frame) throw std::invalid_argument("problem nodes must be in increasing frame order");
+    std::copy_n(source + size_t(f) * V_ * 3, V_ * 3, pos(t, 0));
+    std::copy(pre.ground.begin(), pre.ground.end(), pos(t, V_));
+    if (!nodes_[t].free) continue;
+    if (!blockNode_.empty() && blockNode_.back() != t - 1) throw std::invalid_argument("free nodes must be consecutive");
+    int n = 0;
+    for (int v = 0; v < V_; v++) {
+      if (tg.planted[size_t(f) * V_ + v]) {
+        std::copy_n(&tg.plantTarget[(size_t(f) * V_ + v) * 3], 3, pos(t, v));
+      } else {
+        var_[size_t(t) * M_ + v] = n++;
+      }
+    }
+    nodeBlock_[t] = int(blockNode_.size());
+    blockNode_.push_back(t);
+    blockSize_.push_back(n);
+  }
+  activePairs_.assign(blockNode_.size(), {});
+  buildConstantPart();
+}
+
+void SpacetimeProblem::addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A,
+                                    std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs,
+                                    const double* target, int coordMask) {
+  double fixedSum[3] = {0, 0, 0};
+  if (fixedToRhs) {
+    for (int a = 0; a < n; a++) {
+      if (var(k[a].node, k[a].vertex) >= 0) continue;
+      const double* p = pos(k[a].node, k[a].vertex);
+      for (int c = 0; c < 3; c++) fixedSum[c] += k[a].c * p[c];
+    }
+  }
+  for (int a = 0; a < n; a++) {
+    const int i = var(k[a].node, k[a].vertex);
+    if (i < 0) continue;
+    const int ba = nodeBlock_[k[a].node];
+    for (int c = 0; c < 3; c++) {
+      if (!(coordMask & (1 << c))) continue;
+      double r = 0;
+      if (target) r += target[c];
+      if (fixedToRhs) r -= fixedSum[c];
+      rhs[ba](i, c) += w * k[a].c * r;
+    }
+    if (!addMatrix) continue;
+    for (int b = 0; b < n; b++) {
+      const int j = var(k[b].node, k[b].vertex);
+      if (j < 0) continue;
+      const int bb = nodeBlock_[k[b].node];
+      const double v = w * k[a].c * k[b].c;
+      if (bb == ba) A.diag[ba](i, j) += v;
+      else if (bb == ba + 1) A.up1[ba](i, j) += v;
+      else if (bb == ba + 2) A.up2[ba](i, j) += v;
+      // bb < ba: the symmetric entry is added when the pair comes in the other order
+    }
+  }
+}
+
+void SpacetimeProblem::buildConstantPart() {
+  const SceneInput& s = *ctx_.scene;
+  const Preprocessed& pre = *ctx_.pre;
+  const Settings& st = *ctx_.settings;
+  const Weights& W = st.weights;
+  A0_.resize(blockSize_);
+  rhs0_.resize(blockSize_.size());
+  for (size_t b = 0; b < blockSize_.size(); b++) {
+    rhs0_[b].setZero(blockSize_[b], 3);
+    A0_.diag[b].diagonal().array() += kTikhonov;
+  }
+  std::vector<Coef> k;
+  // Laplacian rows: the matrix and the fixed vertices' share (targets come per iteration)
+  for (size_t b = 0; b < blockNode_.size(); b++) {
+    const int t = blockNode_[b];
+    const LaplacianOperator& L = pre.laplacian[nodes_[t].frame];
+    for (int r = 0; r < M_; r++) {
+      k.clear();
+      k.push_back({t, r, 1.0});
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) k.push_back({t, L.neighbour[e], -L.weight[e]});
+      const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
+      addQuadratic(k.data(), int(k.size()), w, A0_, rhs0_, true, true, nullptr, 7);
+    }
+  }
+  // acceleration of the displacement over consecutive node triples touching a free node
+  for (int t = 1; t + 1 < int(nodes_.size()); t++) {
+    if (!nodes_[t - 1].free && !nodes_[t].free && !nodes_[t + 1].free) continue;
+    const double h1 = nodes_[t].frame - nodes_[t - 1].frame, h2 = nodes_[t + 1].frame - nodes_[t].frame;
+    const double a[3] = {2.0 / (h1 * (h1 + h2)), -2.0 / (h1 * h2), 2.0 / (h2 * (h1 + h2))};
+    const double w = W.acceleration * 0.5 * (h1 + h2);
+    for (int v = 0; v < V_; v++) {
+      Coef kk[3] = {{t - 1, v, a[0]}, {t, v, a[1]}, {t + 1, v, a[2]}};
+      double r[3] = {0, 0, 0};
+      for (int q = 0; q < 3; q++) {
+        const double* ref = &s.positions[(size_t(nodes_[t - 1 + q].frame) * V_ + v) * 3];
+        for (int c = 0; c < 3; c++) r[c] += a[q] * ref[c];
+      }
+      addQuadratic(kk, 3, w, A0_, rhs0_, true, true, r, 7);
+    }
+  }
+  // bones: constant matrix, fixed share now, targets per iteration
+  for (size_t b = 0; b < blockNode_.size(); b++) {
+    const int t = blockNode_[b];
+    for (const Bone& bone : s.bones) {
+      Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
+      addQuadratic(kk, 2, W.bone, A0_, rhs0_, true, true, nullptr, 7);
+    }
+    for (const CharacterInfo& ch : s.characters) {
+      Coef kk[1] = {{t, ch.root, 1.0}};
+      addQuadratic(kk, 1, W.position, A0_, rhs0_, true, false, nullptr, 7);
+    }
+    const int f = nodes_[t].frame;
+    for (const PositionEdit& e : st.edits) {
+      const int d = f - e.frame;
+      const int fade = d < 0 ? e.fadeIn : e.fadeOut;
+      if (std::abs(d) > fade) continue;
+      const double phi = 1.0 - double(std::abs(d)) / double(fade + 1);
+      Coef kk[1] = {{t, e.vertex, 1.0}};
+      addQuadratic(kk, 1, (e.weight > 0 ? e.weight : W.edit) * phi, A0_, rhs0_, true, false, e.target.data(), 7);
+    }
+  }
+}
+
+std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIterations, double* out, const CancelFn& cancel) {
+  const SceneInput& s = *ctx_.scene;
+  const Preprocessed& pre = *ctx_.pre;
+  const Settings& st = *ctx_.settings;
+  const Targets& tg = *ctx_.targets;
+  const Weights& W = st.weights;
+  const int B = int(blockNode_.size());
+  std::vector<IterationStats> stats;
+  if (B == 0) return stats;
+  BlockBandedCholesky chol0;
+  if (!chol0.factorize(A0_)) throw std::runtime_error("the spacetime system is not positive definite");
+  std::vector<Eigen::MatrixXd> rhs(B);
+  std::vector<double> refMesh(M_ * 3);
+  std::vector<Coef> k;
+  for (int it = 0; it < iterations; it++) {
+    if (cancel && cancel()) { cancelled_ = true; break; }
+    const double mu = morphIterations > 0 ? std::min(1.0, double(it + 1) / morphIterations) : 1.0;
+    for (int b = 0; b < B; b++) rhs[b] = rhs0_[b];
+    BlockBandedMatrix Ay, Axz;
+    bool collide = false, balance = false;
+    int activeCollisions = 0, activeBalance = 0;
+    for (int b = 0; b < B; b++) {
+      const int t = blockNode_[b];
+      const int f = nodes_[t].frame;
+      // Laplacian targets delta'(mu) from the reference frame, edges scaled
+      std::copy_n(&s.positions[size_t(f) * V_ * 3], V_ * 3, refMesh.begin());
+      std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V_ * 3);
+      const LaplacianOperator& L = pre.laplacian[f];
+      for (int r = 0; r < M_; r++) {
+        double d[3] = {0, 0, 0};
+        for (int e = L.start[r]; e < L.start[r + 1]; e++) {
+          const int q = L.neighbour[e];
+          const double sc = morphedScale(0.5 * (tg.vertexScale[r] + tg.vertexScale[q]), mu) * L.weight[e];
+          for (int c = 0; c < 3; c++) d[c] += sc * (refMesh[3 * r + c] - refMesh[3 * q + c]);
+        }
+        const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
+        k.clear();
+        k.push_back({t, r, 1.0});
+        for (int e = L.start[r]; e < L.start[r + 1]; e++) k.push_back({t, L.neighbour[e], -L.weight[e]});
+        addQuadratic(k.data(), int(k.size()), w, A0_, rhs, false, false, d, 7);
+      }
+      // bones: current direction, morphed length
+      for (size_t i = 0; i < s.bones.size(); i++) {
+        const Bone& bone = s.bones[i];
+        Eigen::Vector3d dir = vec(pos(t, bone.a)) - vec(pos(t, bone.b));
+        double len = dir.norm();
+        if (len < 1e-9) {
+          dir = vec(&s.positions[(size_t(f) * V_ + bone.a) * 3]) - vec(&s.positions[(size_t(f) * V_ + bone.b) * 3]);
+          len = std::max(dir.norm(), 1e-9);
+        }
+        const double l = pre.boneLength[i] + mu * (tg.boneLength[i] - pre.boneLength[i]);
+        const Eigen::Vector3d r = dir * (l / len);
+        Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
+        addQuadratic(kk, 2, W.bone, A0_, rhs, false, false, r.data(), 7);
+      }
+      // morph layout of each root
+      for (const CharacterInfo& ch : s.characters) {
+        double r[3];
+        for (int c = 0; c < 3; c++) {
+          const size_t o = (size_t(f) * V_ + ch.root) * 3 + c;
+          r[c] = s.positions[o] + mu * (tg.naive[o] - s.positions[o]);
+        }
+        Coef kk[1] = {{t, ch.root, 1.0}};
+        addQuadratic(kk, 1, W.position, A0_, rhs, false, false, r, 7);
+      }
+      // capsules: pairs closer than they may be
+      if (st.collisions) {
+        for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
+          const auto [i, j] = pre.capsulePairs[pi];
+          const Bone &P = s.bones[i], &Q = s.bones[j];
+          const double ri = morphedScale(tg.boneScale[i], mu) * P.radius, rj = morphedScale(tg.boneScale[j], mu) * Q.radius;
+          const Eigen::Vector3d a = vec(pos(t, P.a)), bb = vec(pos(t, P.b)), c = vec(pos(t, Q.a)), d = vec(pos(t, Q.b));
+          if (!capsuleBoxesOverlap(a, bb, ri + kContactMargin, c, d, rj)) continue;
+          const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
+          if (cl.distance >= ri + rj + kContactMargin) continue;
+          const double* R = &s.positions[size_t(f) * V_ * 3];
+          const double dref = closestSegmentPoints(vec(R + 3 * P.a), vec(R + 3 * P.b), vec(R + 3 * Q.a), vec(R + 3 * Q.b)).distance;
+          // a pair that already touches in the reference may keep touching, at the scaled distance
+          const double pairScale = 0.5 * (morphedScale(tg.boneScale[i], mu) + morphedScale(tg.boneScale[j], mu));
+          const double allowed = std::min(ri + rj, dref * pairScale);
+          if (cl.distance >= allowed + kContactMargin) continue;
+          Eigen::Vector3d n = (a + cl.u * (bb - a)) - (c + cl.v * (d - c));
+          if (n.norm() < 1e-9) continue;  // no separating direction: leave it to the mesh
+          n.normalize();
+          const double sep = std::max(cl.distance, allowed);
+          if (cl.distance < allowed) activeCollisions++;
+          if (!collide) { Ay = A0_; collide = true; }
+          Coef kk[4] = {{t, P.a, 1 - cl.u}, {t, P.b, cl.u}, {t, Q.a, -(1 - cl.v)}, {t, Q.b, -cl.v}};
+          const Eigen::Vector3d r = sep * n;
+          addQuadratic(kk, 4, W.collision, Ay, rhs, true, true, r.data(), 7);
+        }
+      }
+    }
+    // balance: centre of gravity over the support polygon of the planted feet
+    if (st.balance) {
+      for (int b = 0; b < B; b++) {
+        const int t = blockNode_[b];
+        const int f = nodes_[t].frame;
+        for (size_t ch = 0; ch < s.characters.size(); ch++) {
+          std::vector<Eigen::Vector2d> pts;
+          for (const Foot& foot : s.characters[ch].feet) {
+            for (int v : {foot.ankle, foot.toe}) {
+              if (v < 0 || !tg.planted[size_t(f) * V_ + v]) continue;
+              const double* p = pos(t, v);
+              for (int sx : {-1, 1}) for (int sz : {-1, 1}) pts.emplace_back(p[0] + sx * kFootHalfWidth, p[2] + sz * kFootHalfWidth);
+            }
+          }
+          if (pts.empty() || pre.massWeights[ch].empty()) continue;
+          const auto poly = supportPolygon(pts);
+          Eigen::Vector2d cog(0, 0);
+          for (auto [v, w] : pre.massWeights[ch]) cog += w * Eigen::Vector2d(pos(t, v)[0], pos(t, v)[2]);
+          const Eigen::Vector2d cop = closestPointInPolygon(poly, cog);
+          if ((cop - cog).norm() < 1e-6) continue;
+          activeBalance++;
+          if (!balance) { Axz = collide ? Ay : A0_; balance = true; }
+          k.clear();
+          for (auto [v, w] : pre.massWeights[ch]) k.push_back({t, v, w});
+          const double r[3] = {cop.x(), 0.0, cop.y()};
+          addQuadratic(k.data(), int(k.size()), W.balance, Axz, rhs, true, true, r, 1 | 4);
+        }
+      }
+    }
+    // global step
+    if (!collide && !balance) {
+      chol0.solveInPlace(rhs);
+    } else {
+      BlockBandedCholesky cy;
+      if (!cy.factorize(collide ? Ay : A0_)) throw std::runtime_error("the spacetime system is not positive definite");
+      if (!balance) {
+        cy.solveInPlace(rhs);
+      } else {
+        BlockBandedCholesky cxz;
+        if (!cxz.factorize(Axz)) throw std::runtime_error("the spacetime system is not positive definite");
+        std::vector<Eigen::MatrixXd> ry(B), rxz(B);
+        for (int b = 0; b < B; b++) {
+          ry[b] = rhs[b].col(1);
+          rxz[b].resize(rhs[b].rows(), 2);
+          rxz[b].col(0) = rhs[b].col(0);
+          rxz[b].col(1) = rhs[b].col(2);
+        }
+        cy.solveInPlace(ry);
+        cxz.solveInPlace(rxz);
+        for (int b = 0; b < B; b++) {
+          rhs[b].col(1) = ry[b].col(0);
+          rhs[b].col(0) = rxz[b].col(0);
+          rhs[b].col(2) = rxz[b].col(1);
+        }
+      }
+    }
+    double err = 0;
+    int count = 0;
+    for (int b = 0; b < B; b++) {
+      const int t = blockNode_[b];
+      for (int v = 0; v < V_; v++) {
+        const int i = var(t, v);
+        if (i < 0) continue;
+        double* p = pos(t, v);
+        p[0] = rhs[b](i, 0); p[1] = rhs[b](i, 1); p[2] = rhs[b](i, 2);
+      }
+      for (size_t i = 0; i < s.bones.size(); i++) {
+        const double len = (vec(pos(t, s.bones[i].a)) - vec(pos(t, s.bones[i].b))).norm();
+        err += std::abs(len - tg.boneLength[i]) / tg.boneLength[i];
+        count++;
+      }
+    }
+    IterationStats is;
+    is.iteration = it + 1;
+    is.boneErrorPct = count ? 100.0 * err / count : 0.0;
+    is.activeCollisions = activeCollisions;
+    is.activeBalance = activeBalance;
+    stats.push_back(is);
+  }
+  for (int b = 0; b < B; b++) {
+    const int t = blockNode_[b];
+    std::copy_n(pos(t, 0), V_ * 3, out + size_t(nodes_[t].frame) * V_ * 3);
+  }
+  return stats;
+}
+
+}  // namespace duet

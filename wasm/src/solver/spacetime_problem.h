@@ -1,0 +1,86 @@
+// Duet solver - one spacetime problem: a run of consecutive time nodes (frames), some free,
+// some fixed, solved for the free frames' vertex positions.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Objective over the free frames i (positions X_i, metres):
+//   E =  wL  sum_i |L_i X_i - delta'_i|^2                        Laplacian deformation
+//      + wA  sum_triples h |D''|^2, D = X - X_ref                 acceleration of the displacement
+//      + wB  sum_bones |x_a - x_b - l n_ab|^2                     bone length (n_ab: current direction)
+//      + wP  sum_chars |x_root - naive_root|^2                    morph layout
+//      + wE  sum_edits phi(t) |x_v - target|^2                    posture edits
+//      + wC  sum_active |c1 - c2 - t n|^2                         capsule separation
+//      + wBal sum_active |CoG_xz - CoP|^2                          balance (x and z)
+// with planted-foot vertices and ground points fixed (eliminated). delta' are the reference
+// Laplacian coordinates with every edge scaled by the mean scale of its two vertices, so a
+// uniformly scaled body has no deformation energy. The triples' second difference is scaled
+// for non-uniform spacing (keyframes): D'' = 2/(h1+h2) ((D2-D1)/h2 - (D1-D0)/h1), frames as
+// the time unit.
+//
+// The solve is local-global: each iteration fixes the bone directions, capsule normals and
+// centres of pressure from the current positions, then solves one linear least-squares
+// problem. Its matrix is the same for x, y and z and, without active capsules or balance
+// terms, the same in every iteration: factorised once (block-banded Cholesky), each iteration
+// is then three back-substitutions.
+#pragma once
+
+#include <vector>
+
+#include "solver/block_banded.h"
+#include "solver/preprocess.h"
+#include "solver/targets.h"
+#include "solver/types.h"
+
+namespace duet {
+
+struct SolveContext {
+  const SceneInput* scene = nullptr;
+  const Preprocessed* pre = nullptr;
+  const Settings* settings = nullptr;
+  const Targets* targets = nullptr;
+};
+
+class SpacetimeProblem {
+ public:
+  struct Node {
+    int frame = 0;
+    bool free = false;
+  };
+
+  // source: frames * vertices * 3 positions; fixed nodes read their values from it and free
+  // nodes their initial guess (planted vertices are then set to their plant targets).
+  SpacetimeProblem(const SolveContext& ctx, std::vector<Node> nodes, const double* source);
+
+  // Runs the iterations; morph ramps bone targets and layout from the reference to the scaled
+  // body over the first morphIterations (0: scaled from the start). Writes the free frames to
+  // out (frames * vertices * 3). Returns per-iteration statistics; stops early when cancel()
+  // says so (cancelled() then reports true).
+  std::vector<IterationStats> solve(int iterations, int morphIterations, double* out, const CancelFn& cancel = nullptr);
+
+  bool cancelled() const { return cancelled_; }
+  int freeFrames() const { return int(blockNode_.size()); }
+
+ private:
+  struct Coef { int node; int vertex; double c; };
+  void buildConstantPart();
+  void addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A, std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs, const double* target, int coordMask);
+  double* pos(int node, int v) { return &pos_[(size_t(node) * M_ + v) * 3]; }
+  const double* pos(int node, int v) const { return &pos_[(size_t(node) * M_ + v) * 3]; }
+  int var(int node, int v) const { return var_[size_t(node) * M_ + v]; }
+  double morphedScale(double s, double mu) const { return 1.0 + mu * (s - 1.0); }
+
+  SolveContext ctx_;
+  std::vector<Node> nodes_;
+  int M_ = 0;                        // mesh vertices (scene + ground)
+  int V_ = 0;                        // scene vertices
+  std::vector<double> pos_;          // nodes * M * 3 current positions
+  std::vector<int> var_;             // nodes * M: index within the node's block, -1 if fixed
+  std::vector<int> nodeBlock_;       // node -> block (-1 for fixed nodes)
+  std::vector<int> blockNode_;       // block -> node
+  std::vector<int> blockSize_;
+  BlockBandedMatrix A0_;             // constant part of the normal matrix
+  std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
+  std::vector<std::vector<int>> activePairs_;  // per block: capsule pairs once found colliding
+  bool cancelled_ = false;
+};
+
+}  // namespace duet

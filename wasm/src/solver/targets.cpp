@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/targets.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace duet {
+
+double boneScaleOf(const Bone& b, const Settings& st) {
+  double s = b.character < int(st.scale.size()) ? st.scale[b.character] : 1.0;
+  if (b.character < int(st.segmentScale.size())) s *= st.segmentScale[b.character][b.segment];
+  return s;
+}
+
+std::vector<double> naiveRetarget(const SceneInput& s, const Settings& st) {
+  const int V = s.vertices;
+  std::vector<double> out(s.positions.size());
+  std::vector<char> done(V);
+  for (int f = 0; f < s.frames; f++) {
+    const double* ref = s.positions.data() + size_t(f) * V * 3;
+    double* p = out.data() + size_t(f) * V * 3;
+    std::fill(done.begin(), done.end(), 0);
+    for (size_t c = 0; c < s.characters.size(); c++) {
+      const int r = s.characters[c].root;
+      double sc = c < st.scale.size() ? st.scale[c] : 1.0;
+      const double legs = c < st.segmentScale.size() ? st.segmentScale[c][kLegs] : 1.0;
+      p[3 * r] = ref[3 * r];
+      p[3 * r + 1] = s.floorY + sc * legs * (ref[3 * r + 1] - s.floorY);
+      p[3 * r + 2] = ref[3 * r + 2];
+      done[r] = 1;
+    }
+    for (const Bone& b : s.bones) {
+      const double k = boneScaleOf(b, st);
+      if (!done[b.a]) throw std::invalid_argument("bones must list parents before children");
+      for (int c = 0; c < 3; c++) p[3 * b.b + c] = p[3 * b.a + c] + k * (ref[3 * b.b + c] - ref[3 * b.a + c]);
+      done[b.b] = 1;
+    }
+    for (int v = 0; v < V; v++) {
+      if (done[v]) continue;  // a vertex no bone reaches: scale about its character's root
+      const int c = s.vertexCharacter[v];
+      const int r = s.characters[c].root;
+      const double sc = c < int(st.scale.size()) ? st.scale[c] : 1.0;
+      for (int k = 0; k < 3; k++) p[3 * v + k] = p[3 * r + k] + sc * (ref[3 * v + k] - ref[3 * r + k]);
+    }
+  }
+  return out;
+}
+
+Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings& st) {
+  const int C = int(s.characters.size());
+  if (!st.scale.empty() && int(st.scale.size()) != C) throw std::invalid_argument("give one scale per character");
+  for (double k : st.scale) if (!(k > 0.1 && k < 10)) throw std::invalid_argument("a character scale must lie between 0.1 and 10");
+  for (const auto& seg : st.segmentScale)
+    for (double k : seg) if (!(k > 0.1 && k < 10)) throw std::invalid_argument("a segment scale must lie between 0.1 and 10");
+  for (const PositionEdit& e : st.edits)
+    if (e.vertex < 0 || e.vertex >= s.vertices || e.frame < 0 || e.frame >= s.frames) throw std::invalid_argument("a posture edit names a vertex or frame out of range");
+  Targets t;
+  const int V = s.vertices, F = s.frames;
+  std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0);
+  for (size_t i = 0; i < s.bones.size(); i++) {
+    const double k = boneScaleOf(s.bones[i], st);
+    t.boneScale.push_back(k);
+    t.boneLength.push_back(k * pre.boneLength[i]);
+    t.boneRadius.push_back(k * s.bones[i].radius);
+    for (int v : {s.bones[i].a, s.bones[i].b}) { sum[v] += k; count[v] += 1; }
+  }
+  t.vertexScale.assign(pre.meshVertices, 1.0);
+  for (int v = 0; v < V; v++) {
+    if (count[v] > 0) t.vertexScale[v] = sum[v] / count[v];
+    else {
+      const int c = s.vertexCharacter[v];
+      t.vertexScale[v] = c < int(st.scale.size()) ? st.scale[c] : 1.0;
+    }
+  }
+  t.naive = naiveRetarget(s, st);
+  // A planted vertex holds still at the mean of its naive positions over the phase: the
+  // reference's own small slide is removed and the scaled body's feet land where it stands.
+  t.planted.assign(size_t(F) * V, 0);
+  t.plantTarget.assign(size_t(F) * V * 3, 0.0);
+  for (int v = 0; v < V; v++) {
+    for (auto [a, b] : pre.plants[v]) {
+      double m[3] = {0, 0, 0};
+      for (int f = a; f <= b; f++) for (int c = 0; c < 3; c++) m[c] += t.naive[(size_t(f) * V + v) * 3 + c];
+      for (int c = 0; c < 3; c++) m[c] /= (b - a + 1);
+      for (int f = a; f <= b; f++) {
+        t.planted[size_t(f) * V + v] = 1;
+        for (int c = 0; c < 3; c++) t.plantTarget[(size_t(f) * V + v) * 3 + c] = m[c];
+      }
+    }
+  }
+  return t;
+}
+
+}  // namespace duet

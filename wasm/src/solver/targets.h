@@ -1,0 +1,34 @@
+// Duet solver - what the settings ask of the scene: scaled bone lengths and capsule radii,
+// the naive retarget (each character scaled on its own about its ground-projected root, what
+// ordinary retargeting tools do; it is the morph layout and the baseline of the measures), and
+// the hard positions of planted feet.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "solver/preprocess.h"
+#include "solver/types.h"
+
+namespace duet {
+
+struct Targets {
+  std::vector<double> boneScale;    // per bone: character scale x segment scale
+  std::vector<double> boneLength;   // per bone, metres
+  std::vector<double> boneRadius;   // per bone, metres
+  std::vector<double> vertexScale;  // per mesh vertex: mean scale of its bones (ground: 1)
+  std::vector<double> naive;        // frames * vertices * 3
+  std::vector<uint8_t> planted;     // frames * vertices
+  std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)
+};
+
+// Scale factor of bone b under the settings.
+double boneScaleOf(const Bone& b, const Settings& settings);
+
+std::vector<double> naiveRetarget(const SceneInput& scene, const Settings& settings);
+
+// Throws std::invalid_argument for settings that do not fit the scene.
+Targets makeTargets(const SceneInput& scene, const Preprocessed& pre, const Settings& settings);
+
+}  // namespace duet

@@ -1,0 +1,112 @@
+// Duet solver - the data that crosses the solver's API: a scene as arrays (no files, no
+// skeleton formats), settings, and results. Units: metres, frames (at the scene's fps).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace duet {
+
+// Body-segment classes that per-segment scale factors address.
+enum Segment : int { kSpine = 0, kHead = 1, kArms = 2, kLegs = 3, kSegmentCount = 4 };
+
+// A bone of one character: the segment between parent vertex a and child vertex b. It is a
+// bone-length constraint and a collision capsule of the given radius (metres, before scaling).
+struct Bone {
+  int a = 0, b = 0;
+  int character = 0;
+  int segment = kSpine;
+  double radius = 0.05;
+  double mass = 0.0;  // fraction of the character's body mass carried by this segment
+};
+
+// A foot: the vertices that touch the floor. ankle is the heel proxy, toe the ball of the foot.
+struct Foot {
+  int ankle = -1, toe = -1;
+};
+
+struct CharacterInfo {
+  int root = 0;             // vertex of the root joint (hips)
+  std::vector<Foot> feet;   // usually left and right
+};
+
+// The reference motion: every frame's vertex positions for all characters in one world frame.
+struct SceneInput {
+  int frames = 0;
+  int vertices = 0;
+  double fps = 30.0;
+  std::vector<double> positions;      // frames * vertices * 3, metres, Y up
+  std::vector<int> vertexCharacter;   // vertices
+  std::vector<Bone> bones;            // parents before children within a character
+  std::vector<CharacterInfo> characters;
+  double floorY = 0.0;                // height of the floor
+};
+
+// A user's posture edit: vertex should be at target at frame, fading linearly to nothing
+// over fadeIn frames before and fadeOut frames after.
+struct PositionEdit {
+  int vertex = 0;
+  int frame = 0;
+  std::array<double, 3> target{0, 0, 0};
+  int fadeIn = 10, fadeOut = 10;
+  double weight = 0.0;  // 0 means "use Weights::edit"
+};
+
+// Energy and constraint weights (the paper's: acceleration 0.2, bone 4, collision 5,
+// balance 5, position 0.4; Laplacian deformation 1).
+struct Weights {
+  double laplacian = 1.0;
+  double acceleration = 0.2;
+  double bone = 4.0;
+  double collision = 5.0;
+  double balance = 5.0;
+  double position = 0.4;   // morph targets (root layout)
+  double edit = 4.0;       // user posture edits: stronger than the morph layout
+  double ground = 1.0;     // rows of the fixed ground points in the Laplacian
+};
+
+enum class Method { SP, MR };
+enum class KeyframeMethod { FrameDecimation, CurveSimplification };
+
+struct Settings {
+  Method method = Method::MR;
+  std::vector<double> scale;                              // per character, uniform
+  std::vector<std::array<double, kSegmentCount>> segmentScale;  // per character, x uniform
+  int spIterations = 10;
+  int lv0Iterations = 10;
+  int lv1Iterations = 5;
+  double morphFraction = 0.5;      // bone targets reach their scaled length after this share of iterations
+  KeyframeMethod keyframeMethod = KeyframeMethod::FrameDecimation;
+  int keyframeCount = 0;           // 0: as few as maxGap allows
+  int maxGap = 8;                  // frames between consecutive keyframes, at most
+  bool collisions = true;
+  bool balance = false;
+  bool groundPoints = true;
+  Weights weights;
+  std::vector<PositionEdit> edits;
+  int threads = 1;
+  int playhead = 0;                // Lv1 windows are scheduled from here, in playback order
+};
+
+// Per-iteration statistics of one spacetime problem.
+struct IterationStats {
+  int iteration = 0;
+  double boneErrorPct = 0;   // eq. 5 over the problem's free frames
+  double energy = 0;         // total objective after the iteration
+  int activeCollisions = 0;
+  int activeBalance = 0;
+};
+
+// Progress report: stage ("preprocess", "lv0", "lv1", "sp"), done and total units of it.
+struct Progress {
+  std::string stage;
+  int done = 0, total = 0;
+  int windowFirst = -1, windowLast = -1;  // the frames a finished Lv1 window covers
+};
+using ProgressFn = std::function<void(const Progress&)>;
+using CancelFn = std::function<bool()>;   // true: stop at the next iteration boundary
+
+}  // namespace duet

@@ -1,0 +1,69 @@
+// duet-native solve: the native engine of the `duet retarget` CLI and the benchmarks.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+//   duet-native solve SCENE.bin SETTINGS.txt [OUT_POSITIONS.bin] [--repeat N]
+// SCENE.bin: the scene buffer (api/solver_codec.h), SETTINGS.txt: key=value lines. Prints the
+// report JSON on stdout; writes the solved positions (f64, frames*vertices*3) when asked.
+// Progress lines go to stderr. --repeat N runs the solve N times (benchmarks: the report's
+// timing is the fastest run). Exit status: 0 ok, 1 bad input, 2 usage.
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "api/solver_codec.h"
+#include "solver/metrics.h"
+#include "solver/retarget.h"
+#include "solver/targets.h"
+
+int duetNativeSolve(int argc, char** argv) {
+  using namespace duet;
+  std::vector<std::string> args;
+  int repeat = 1;
+  bool quiet = false;
+  for (int i = 1; i < argc; i++) {
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
+    else args.push_back(argv[i]);
+  }
+  if (args.size() < 2) {
+    std::fprintf(stderr, "usage: duet-native solve SCENE.bin SETTINGS.txt [OUT.bin] [--repeat N] [--quiet]\n");
+    return 2;
+  }
+  try {
+    std::ifstream sf(args[0], std::ios::binary);
+    if (!sf) throw std::invalid_argument("cannot read " + args[0]);
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(sf)), std::istreambuf_iterator<char>());
+    std::ifstream tf(args[1]);
+    if (!tf) throw std::invalid_argument("cannot read " + args[1]);
+    const std::string text((std::istreambuf_iterator<char>(tf)), std::istreambuf_iterator<char>());
+    SceneInput scene = decodeScene(bytes.data(), bytes.size());
+    const int C = int(scene.characters.size());
+    const Settings st = parseSettings(text, C);
+    ProgressFn progress = [&](const Progress& p) {
+      if (!quiet) std::fprintf(stderr, "progress %s %d/%d\n", p.stage.c_str(), p.done, p.total);
+    };
+    Retargeter r(std::move(scene), st.groundPoints, progress);
+    RetargetResult best;
+    for (int k = 0; k < repeat; k++) {
+      RetargetResult res = r.run(st, k == 0 ? progress : ProgressFn());
+      if (k == 0 || res.totalMs < best.totalMs) best = std::move(res);
+    }
+    const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+    const Metrics m = measure(r.scene(), r.preprocessed(), tg, best.positions.data());
+    const Metrics naive = measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
+    std::cout << reportJson(best, m, naive, r.preprocessed(), st) << std::endl;
+    if (args.size() >= 3) {
+      std::ofstream out(args[2], std::ios::binary);
+      out.write(reinterpret_cast<const char*>(best.positions.data()), std::streamsize(best.positions.size() * sizeof(double)));
+      if (!out) throw std::runtime_error("cannot write " + args[2]);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "duet-native solve: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,43 @@
+// Playback clock: the current frame, playing or paused, seeking. Real time at the scene's fps,
+// looping at the end. Holds no scene data.
+import { useCallback, useEffect, useRef, useState } from 'react';
+
+export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
+  const [frame, setFrame] = useState(0);
+  const [playing, setPlaying] = useState(false);
+  const [origin, setOrigin] = useState(0); // bumps to restart the clock from the current frame
+  const frameRef = useRef(0);
+  frameRef.current = frame;
+
+  useEffect(() => {
+    if (frame >= frameCount && frameCount > 0) setFrame(0);
+  }, [frameCount, frame]);
+
+  useEffect(() => {
+    if (!playing || frameCount < 2 || !(fps > 0)) return undefined;
+    const startFrame = frameRef.current;
+    let startTime = null;
+    let raf = 0;
+    const tick = (now) => {
+      if (startTime === null) startTime = now;
+      const f = (startFrame + Math.floor(((now - startTime) / 1000) * fps)) % frameCount;
+      if (f !== frameRef.current) { frameRef.current = f; setFrame(f); }
+      raf = requestAnimationFrame(tick);
+    };
+    raf = requestAnimationFrame(tick);
+    return () => cancelAnimationFrame(raf);
+  }, [playing, fps, frameCount, origin]);
+
+  const seek = useCallback((f) => {
+    const clamped = Math.max(0, Math.min(Math.max(0, frameCount - 1), Math.round(f)));
+    frameRef.current = clamped;
+    setFrame(clamped);
+    setOrigin((o) => o + 1);
+  }, [frameCount]);
+
+  const play = useCallback(() => setPlaying(true), []);
+  const pause = useCallback(() => setPlaying(false), []);
+  const toggle = useCallback(() => setPlaying((p) => !p), []);
+
+  return { frame, playing, play, pause, toggle, seek };
+}

@@ -1,0 +1,83 @@
+// Duet - the page's handle on the solver worker. SPDX-License-Identifier: GPL-3.0-or-later
+//
+//   const solver = createSolverClient();
+//   const { threads, version } = await solver.ready;   // rejects if the module cannot load
+//   const edges = await solver.meshEdges(positions);   // Float64Array -> Uint32Array (i<j pairs)
+//   const poly = await solver.supportPolygon(xz);      // Float64Array -> Float64Array (CCW)
+//   solver.dispose();
+//
+// Also: solver.request(type, fields, transfer) for request types added to solver.worker.js,
+// and solver.worker (the Worker). See solver.worker.js for the message protocol.
+// options: { worker? (an existing Worker, for tests), scriptUrl?, wasmUrl?, poolSize? }.
+
+export function createSolverClient(options = {}) {
+  const worker = options.worker ||
+    new Worker(new URL('./solver.worker.js', import.meta.url), { type: 'module', name: 'duet-solver' });
+  let nextId = 1;
+  let disposed = false;
+  const pending = new Map();
+  let readyResolve, readyReject;
+  const ready = new Promise((resolve, reject) => { readyResolve = resolve; readyReject = reject; });
+  ready.catch(() => {}); // an unobserved failure is reported through every request anyway
+
+  function failAll(err) {
+    readyReject(err);
+    for (const { reject } of pending.values()) reject(err);
+    pending.clear();
+  }
+
+  worker.onmessage = (e) => {
+    const msg = e.data || {};
+    if (msg.type === 'ready') {
+      readyResolve({ threads: msg.threads, version: msg.version, poolSize: msg.poolSize, crossOriginIsolated: msg.crossOriginIsolated });
+      return;
+    }
+    if (msg.type === 'error' && (msg.id === null || msg.id === undefined)) {
+      failAll(new Error(msg.message));
+      return;
+    }
+    const p = pending.get(msg.id);
+    if (!p) return;
+    pending.delete(msg.id);
+    if (msg.type === 'error') p.reject(new Error(msg.message));
+    else p.resolve(msg);
+  };
+  worker.onerror = (e) => {
+    if (e && typeof e.preventDefault === 'function') e.preventDefault();
+    failAll(new Error(`solver worker failed: ${(e && e.message) || 'could not start'}`));
+  };
+
+  const { worker: _w, ...initOptions } = options;
+  worker.postMessage({ type: 'init', options: initOptions });
+
+  function request(type, fields = {}, transfer = []) {
+    if (disposed) return Promise.reject(new Error('solver client disposed'));
+    const id = nextId++;
+    return new Promise((resolve, reject) => {
+      pending.set(id, { resolve, reject });
+      worker.postMessage({ ...fields, type, id }, transfer);
+    });
+  }
+
+  return {
+    ready,
+    worker,
+    request,
+    async meshEdges(positions) {
+      const copy = Float64Array.from(positions); // transferred: the caller keeps its array
+      const msg = await request('meshEdges', { positions: copy }, [copy.buffer]);
+      return msg.edges;
+    },
+    async supportPolygon(points) {
+      const copy = Float64Array.from(points);
+      const msg = await request('supportPolygon', { points: copy }, [copy.buffer]);
+      return msg.polygon;
+    },
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      failAll(new Error('solver client disposed'));
+      worker.terminate();
+    },
+  };
+}

@@ -1,0 +1,73 @@
+// Duet - the solver worker: a dedicated Web Worker that owns the engine's WASM module
+// (pthreads: the module's own pthread pool lives in nested workers) and answers typed
+// messages. SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Started by solver-client.js as
+//   new Worker(new URL('./solver.worker.js', import.meta.url), { type: 'module' })
+// (Vite bundles it; the WASM files themselves are loaded at run time from /wasm/, which
+// Vite serves from public/). The page must be cross-origin isolated.
+//
+// Messages in (page -> worker) and out (worker -> page):
+//   { type: 'init', options? }            -> { type: 'ready', threads, poolSize, crossOriginIsolated, version }
+//        options: { scriptUrl?, wasmUrl?, poolSize? } for loadDuetModule (wasm-module.js).
+//        Sent once; any other request before it initialises with default options.
+//   { type: 'meshEdges', id, positions }  -> { type: 'meshEdges', id, edges }
+//        positions: Float64Array (x,y,z per vertex, metres); edges: Uint32Array of i<j pairs
+//        (interaction mesh, Delaunay tetrahedralization), transferred.
+//   { type: 'supportPolygon', id, points } -> { type: 'supportPolygon', id, polygon }
+//        points: Float64Array (x,z ground-plane pairs); polygon: Float64Array CCW hull points.
+//   any failure                            -> { type: 'error', id, message }
+//        (id is null for an initialisation failure that no request caused).
+// Handlers for further request types register in `handlers` (the solver's duet_solver_*
+// entry points go there): handler(module, msg) -> { reply, transfer? } or a promise of it.
+import { disposeDuetModule, duetThreads, interactionMeshEdges, loadDuetModule, supportPolygon } from './wasm-module.js';
+
+let modulePromise = null;
+
+function init(options = {}) {
+  if (!modulePromise) modulePromise = loadDuetModule(options);
+  return modulePromise;
+}
+
+export const handlers = {
+  meshEdges(module, msg) {
+    const edges = interactionMeshEdges(module, msg.positions);
+    return { reply: { edges }, transfer: [edges.buffer] };
+  },
+  supportPolygon(module, msg) {
+    const polygon = supportPolygon(module, msg.points);
+    return { reply: { polygon }, transfer: [polygon.buffer] };
+  },
+};
+
+async function onMessage(msg) {
+  const id = msg.id ?? null;
+  try {
+    if (msg.type === 'init') {
+      const module = await init(msg.options);
+      self.postMessage({
+        type: 'ready',
+        threads: duetThreads(module),
+        poolSize: module.duetPoolSize,
+        crossOriginIsolated: Boolean(self.crossOriginIsolated),
+        version: module.duetVersion,
+      });
+      return;
+    }
+    if (msg.type === 'dispose') {
+      if (modulePromise) disposeDuetModule(await modulePromise);
+      modulePromise = null;
+      self.postMessage({ type: 'disposed', id });
+      return;
+    }
+    const handler = handlers[msg.type];
+    if (!handler) throw new Error(`unknown request type ${JSON.stringify(msg.type)}`);
+    const module = await init();
+    const { reply, transfer = [] } = await handler(module, msg);
+    self.postMessage({ ...reply, type: msg.type, id }, transfer);
+  } catch (e) {
+    self.postMessage({ type: 'error', id, message: (e && e.message) || String(e) });
+  }
+}
+
+self.onmessage = (e) => { onMessage(e.data || {}); };
