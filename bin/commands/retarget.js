@@ -1,0 +1,170 @@
+// duet retarget: read clips, solve with the chosen engine, write one BVH per character and a
+// JSON report. Progress to stderr; errors are one line and a non-zero exit (bin/duet.js).
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { spawn } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { readClipFile } from '../../web/src/formats/read-clip.js';
+import { writeBVH } from '../../web/src/formats/bvh.js';
+import { makeScene } from '../../web/src/scene/scene.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../../web/src/solver/solver-input.js';
+import { boneKind, SEGMENTS } from '../../web/src/solver/body-model.js';
+import { exportDeviation, fitCharacterMotion } from '../../web/src/solver/fit-rotations.js';
+import { numberOption, parseArgs } from './parse-args.js';
+
+const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+export const NATIVE_ENGINE = path.join(repoRoot, 'build/native/duet-native');
+
+const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [options]
+  --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
+  --method mr|sp          multiresolution (default) or one spacetime problem
+  --iterations N          SP iterations (default 10)
+  --lv0 N --lv1 N         MR iterations (default 10, 5)
+  --keyframes N | --max-gap F   keyframe count, or the widest gap in frames (default gap 8)
+  --keyframe-method fd|cs frame decimation (default) or curve simplification
+  --fps F                 solver frame rate (default 30)
+  --start F --end F       first and last frame of the input to use
+  --balance               keep each centre of gravity over its support polygon
+  --no-collisions         switch capsule collisions off
+  --engine native|wasm    solver engine (default native)
+  --threads N             Lv1 worker threads (default: all cores)
+  --report FILE           write the JSON report there`;
+
+const SPEC = {
+  scale: 'v', 'segment-scale': 'v', method: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
+  'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
+  threads: 'v', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+};
+
+export async function loadScene(files) {
+  const characters = [];
+  for (const file of files) {
+    let bytes;
+    try { bytes = fs.readFileSync(file); } catch (e) { throw new Error(`cannot read ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`); }
+    const scene = await readClipFile(bytes, path.basename(file));
+    for (const c of scene.characters) characters.push({ ...c, source: { ...c.source, path: file } });
+  }
+  const names = new Set();
+  for (const c of characters) { let n = c.name, k = 2; while (names.has(n)) n = `${c.name}-${k++}`; c.name = n; names.add(n); }
+  return makeScene(characters);
+}
+
+function segmentScales(values, characters) {
+  const out = characters.map(() => ({ spine: 1, head: 1, arms: 1, legs: 1 }));
+  for (const item of values) {
+    const m = /^([^=]+)=(.+)$/.exec(item);
+    if (!m) throw new Error(`--segment-scale '${item}' is not C=segment:factor,...`);
+    const c = /^\d+$/.test(m[1]) ? Number(m[1]) : characters.findIndex((ch) => ch.name === m[1]);
+    if (!(c >= 0 && c < characters.length)) throw new Error(`--segment-scale: no character '${m[1]}'`);
+    for (const part of m[2].split(',')) {
+      const [seg, f] = part.split(':');
+      if (!SEGMENTS.includes(seg)) throw new Error(`--segment-scale: unknown segment '${seg}' (${SEGMENTS.join(', ')})`);
+      out[c][seg] = numberOption(f, 'segment-scale', { min: 0.5, max: 1.5 });
+    }
+  }
+  return out;
+}
+
+export function runNativeEngine(sceneBytes, settings, { quiet = false, repeat = 1 } = {}) {
+  if (!fs.existsSync(NATIVE_ENGINE)) throw new Error(`the native engine is not built (${path.relative(process.cwd(), NATIVE_ENGINE)}): run npm run build`);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-'));
+  const sceneFile = path.join(dir, 'scene.bin'), settingsFile = path.join(dir, 'settings.txt'), outFile = path.join(dir, 'positions.bin');
+  fs.writeFileSync(sceneFile, sceneBytes);
+  fs.writeFileSync(settingsFile, settings);
+  return new Promise((resolve, reject) => {
+    const child = spawn(NATIVE_ENGINE, ['solve', sceneFile, settingsFile, outFile, '--repeat', String(repeat)], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let stdout = '', stderr = '';
+    child.stdout.on('data', (d) => { stdout += d; });
+    child.stderr.on('data', (d) => {
+      stderr += d;
+      if (!quiet) for (const line of String(d).split('\n')) if (line.startsWith('progress')) process.stderr.write(`${line}\n`);
+    });
+    child.on('error', reject);
+    child.on('close', (code) => {
+      try {
+        if (code !== 0) throw new Error((stderr.split('\n').filter((l) => l && !l.startsWith('progress')).pop() || `native engine exited with ${code}`).replace(/^duet-native solve: /, ''));
+        const buf = fs.readFileSync(outFile);
+        resolve({ report: JSON.parse(stdout), positions: new Float64Array(buf.buffer, buf.byteOffset, buf.byteLength / 8) });
+      } catch (e) { reject(e); } finally { fs.rmSync(dir, { recursive: true, force: true }); }
+    });
+  });
+}
+
+export async function retargetCommand(args) {
+  const o = parseArgs(args, SPEC);
+  if (o.help) { console.log(HELP); return 0; }
+  if (!o._.length) throw new Error('name at least one clip (A.bvh B.bvh ...)');
+  if (!o.out) throw new Error('--out DIR is required');
+  const engine = o.engine ?? 'native';
+  if (!['native', 'wasm'].includes(engine)) throw new Error(`--engine must be native or wasm (got '${engine}')`);
+  if (engine === 'wasm') throw new Error('--engine wasm: the solver is not yet exported by the WebAssembly build; use --engine native');
+  const method = o.method ?? 'mr';
+  if (!['mr', 'sp'].includes(method)) throw new Error(`--method must be mr or sp (got '${method}')`);
+  const kfMethod = o['keyframe-method'] ?? 'fd';
+  if (!['fd', 'cs'].includes(kfMethod)) throw new Error(`--keyframe-method must be fd or cs (got '${kfMethod}')`);
+  if (o.keyframes && o['max-gap']) throw new Error('give --keyframes or --max-gap, not both');
+
+  const scene = await loadScene(o._);
+  const C = scene.characters.length;
+  const scale = o.scale ? o.scale.split(',').map((v) => numberOption(v, 'scale', { min: 0.5, max: 1.5 })) : scene.characters.map(() => 1);
+  if (scale.length !== C) throw new Error(`--scale needs ${C} values, one per character (got ${scale.length})`);
+  const segs = segmentScales(o['segment-scale'] ? o['segment-scale'].split(/;(?=[^,:]+=)/) : [], scene.characters);
+  const fps = o.fps ? numberOption(o.fps, 'fps', { min: 1, max: 240 }) : 30;
+  const start = o.start ? numberOption(o.start, 'start', { min: 0, max: scene.frameCount - 1, integer: true }) : 0;
+  const end = o.end ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true }) : scene.frameCount - 1;
+  const threads = o.threads ? numberOption(o.threads, 'threads', { min: 1, max: 256, integer: true }) : os.availableParallelism();
+  const settings = {
+    method, scale, segmentScale: segs, threads,
+    spIterations: o.iterations ? numberOption(o.iterations, 'iterations', { min: 0, max: 1000, integer: true }) : 10,
+    lv0: o.lv0 ? numberOption(o.lv0, 'lv0', { min: 0, max: 1000, integer: true }) : 10,
+    lv1: o.lv1 ? numberOption(o.lv1, 'lv1', { min: 0, max: 1000, integer: true }) : 5,
+    keyframeMethod: kfMethod,
+    keyframes: o.keyframes ? numberOption(o.keyframes, 'keyframes', { min: 2, integer: true }) : undefined,
+    maxGap: o['max-gap'] ? numberOption(o['max-gap'], 'max-gap', { min: 1, integer: true }) : (o.keyframes ? 1000000 : 8),
+    balance: Boolean(o.balance), collisions: !o['no-collisions'],
+  };
+  const input = buildSolverInput(scene, { fps, start, end });
+  if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
+  const { report, positions } = await runNativeEngine(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet });
+
+  fs.mkdirSync(o.out, { recursive: true });
+  const v = input.vertexInfo;
+  let worstDeviation = 0;
+  const written = [];
+  scene.characters.forEach((ch, c) => {
+    const map = v.jointToVertex[c];
+    const seg = segs[c];
+    const jointScale = ch.joints.map((j, i) => (j.parent < 0 ? 1 : scale[c] * seg[boneKind(ch.joints, i).segment]));
+    const joints = (f) => {
+      const out = new Float64Array(3 * ch.joints.length);
+      for (let j = 0; j < ch.joints.length; j++) for (let k = 0; k < 3; k++) out[3 * j + k] = positions[(f * input.vertices + map[j]) * 3 + k];
+      return out;
+    };
+    const fitted = fitCharacterMotion(ch, jointScale, joints, input.frames, (f) => input.frameMap[f]);
+    fitted.frameTime = 1 / fps;
+    worstDeviation = Math.max(worstDeviation, exportDeviation(fitted, joints));
+    const file = path.join(o.out, `${ch.name}.bvh`);
+    fs.writeFileSync(file, writeBVH(fitted));
+    written.push(file);
+  });
+  const full = {
+    method, engine, threads: report.threads, frames: input.frames, fps,
+    characters: scene.characters.map((ch, c) => ({ name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c] })),
+    keyframes: report.keyframes,
+    iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
+    metrics: { ...report.metrics, exportMaxDeviationMm: worstDeviation * 1000 },
+    naive: report.naive,
+    timing: {
+      ...report.timing,
+      lv1MsPerFrameIteration: method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,
+    },
+    stats: report.stats, plants: report.plants, windows: report.windows, outputs: written,
+  };
+  if (o.report) fs.writeFileSync(o.report, JSON.stringify(full, null, 2));
+  if (!o.quiet) {
+    const m = full.metrics;
+    process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);
+  }
+  return 0;
+}
