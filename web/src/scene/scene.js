@@ -7,7 +7,7 @@
  */
 export function makeScene(characters, { fps } = {}) {
   if (!characters.length) throw new Error('a scene needs at least one character');
-  const rate = fps ?? 1 / characters[0].frameTime;
+  const rate = fps ?? snapFrameRate(1 / characters[0].frameTime);
   const frameCount = Math.min(...characters.map((c) => c.frameCount));
   return { fps: rate, frameCount, characters };
 }
@@ -15,4 +15,12 @@ export function makeScene(characters, { fps } = {}) {
 /** Duration of the scene in seconds. */
 export function sceneDuration(scene) {
   return scene.frameCount / scene.fps;
+}
+
+const COMMON_RATES = [24, 25, 30, 48, 50, 60, 90, 100, 120, 240];
+
+/** A rate within 0.01% of a common one is that one: BVH's "Frame Time: .0083333" means 120 fps. */
+export function snapFrameRate(fps) {
+  for (const r of COMMON_RATES) if (Math.abs(fps - r) <= 1e-4 * r) return r;
+  return fps;
 }

@@ -1,0 +1,63 @@
+// The duet CLI end to end on a CMU take: BVH files that read back with the scaled bone
+// lengths, a report with every field, and clear one-line errors for bad input.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { parseBVH } from '../../web/src/formats/bvh.js';
+import { cmuTakes, repoRoot } from '../data-dir.js';
+
+const [A, B] = cmuTakes()[0];
+const cli = (args) => spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], { encoding: 'utf8' });
+
+test('duet retarget writes scaled BVH files and a full report', () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-cli-'));
+  const report = path.join(out, 'report.json');
+  const r = cli(['retarget', A, B, '--scale', '1.1,0.9', '--end', '240', '--out', out, '--report', report, '--threads', '2']);
+  assert.equal(r.status, 0, r.stderr);
+  assert.match(r.stderr, /progress lv1/);
+  const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
+  for (const k of ['method', 'engine', 'threads', 'frames', 'fps', 'characters', 'keyframes', 'iterations', 'metrics', 'naive', 'timing']) assert.ok(k in rep, k);
+  for (const k of ['boneErrorPct', 'jointVelocityDiff', 'jointVelocityUnit', 'contactErrorMm', 'penetrationMaxMm', 'penetrationFrames', 'footSlideMm', 'laplacianEnergy', 'exportMaxDeviationMm']) assert.ok(k in rep.metrics, k);
+  for (const k of ['preprocessMs', 'keyframesMs', 'lv0Ms', 'lv1Ms', 'totalMs', 'lv1MsPerFrameIteration']) assert.ok(k in rep.timing, k);
+  assert.equal(rep.frames, 61); // frames 0..240 at 120 fps -> 30 fps
+  assert.ok(rep.metrics.contactErrorMm < rep.naive.contactErrorMm, 'contacts kept better than naive');
+  assert.ok(rep.metrics.footSlideMm < 1, `planted feet slide ${rep.metrics.footSlideMm} mm`);
+  const src = [A, B].map((f) => parseBVH(fs.readFileSync(f, 'utf8')));
+  rep.characters.forEach((c, i) => {
+    const back = parseBVH(fs.readFileSync(path.join(out, `${c.name}.bvh`), 'utf8'));
+    assert.equal(back.frameCount, 61);
+    assert.ok(Math.abs(1 / back.frameTime - 30) < 1e-6);
+    back.joints.forEach((j, k) => {
+      const want = Math.hypot(...src[i].joints[k].offset) * (j.parent < 0 ? 1 : c.scale);
+      const got = Math.hypot(...j.offset);
+      assert.ok(Math.abs(got - want) <= 1e-6 * Math.max(1, want), `${j.name}: ${got} vs ${want}`);
+    });
+  });
+});
+
+test('duet retarget: bad arguments and unreadable files give one clear line', () => {
+  const cases = [
+    [['retarget', A, B, '--scale', '1.1', '--out', '/tmp/x'], /--scale needs 2 values/],
+    [['retarget', A, B, '--scale', 'big,0.9', '--out', '/tmp/x'], /--scale must be a number/],
+    [['retarget', A, B, '--out', '/tmp/x', '--method', 'fast'], /--method must be mr or sp/],
+    [['retarget', A, B], /--out DIR is required/],
+    [['retarget', '/nonexistent.bvh', '--out', '/tmp/x'], /cannot read \/nonexistent\.bvh: no such file/],
+    [['retarget', A, B, '--out', '/tmp/x', '--bogus'], /unknown option --bogus/],
+    [['frobnicate'], /unknown command 'frobnicate'/],
+  ];
+  for (const [args, message] of cases) {
+    const r = cli(args);
+    assert.notEqual(r.status, 0, args.join(' '));
+    assert.match(r.stderr, message);
+    assert.ok(r.stderr.trim().split('\n').length <= 12, 'short message, no stack trace');
+    assert.doesNotMatch(r.stderr, /at .*\.js:\d+/);
+  }
+  const bad = path.join(os.tmpdir(), 'duet-bad.bvh');
+  fs.writeFileSync(bad, 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0\n');
+  const r = cli(['retarget', bad, '--out', '/tmp/x']);
+  assert.equal(r.status, 1);
+  assert.match(r.stderr, /duet-bad\.bvh:5: expected an OFFSET z value/);
+});
