@@ -178,6 +178,7 @@ Settings parseSettings(const std::string& text, int characters) {
     } else if (key == "keyframes") st.keyframeCount = integer(key, value, 0, 1000000);
     else if (key == "maxGap") st.maxGap = integer(key, value, 1, 1000000);
     else if (key == "collisions") st.collisions = integer(key, value, 0, 1) == 1;
+    else if (key == "rotationInvariant") st.rotationInvariant = integer(key, value, 0, 1) == 1;
     else if (key == "balance") st.balance = integer(key, value, 0, 1) == 1;
     else if (key == "threads") st.threads = integer(key, value, 1, 256);
     else if (key == "playhead") st.playhead = integer(key, value, 0, 100000000);
@@ -188,6 +189,7 @@ Settings parseSettings(const std::string& text, int characters) {
     else if (key == "w.balance") st.weights.balance = real(key, value, 0, 1e6);
     else if (key == "w.position") st.weights.position = real(key, value, 0, 1e6);
     else if (key == "w.edit") st.weights.edit = real(key, value, 0, 1e6);
+    else if (key == "w.contact") st.weights.contact = real(key, value, 0, 1e6);
     else if (key == "w.ground") st.weights.ground = real(key, value, 0, 1e6);
     else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]
       const auto v = numbers(key, value);

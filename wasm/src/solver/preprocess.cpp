@@ -118,6 +118,19 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
       pre.capsulePairs.emplace_back(i, j);
     }
   }
+  // close pairs of different characters: the contacts an interaction is made of
+  pre.contacts.resize(s.frames);
+  for (int f = 0; f < s.frames; f++) {
+    const double* p = s.positions.data() + size_t(f) * s.vertices * 3;
+    for (int a = 0; a < s.vertices; a++) {
+      for (int b = a + 1; b < s.vertices; b++) {
+        if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
+        const double d = std::sqrt((p[3 * a] - p[3 * b]) * (p[3 * a] - p[3 * b]) + (p[3 * a + 1] - p[3 * b + 1]) * (p[3 * a + 1] - p[3 * b + 1]) +
+                                   (p[3 * a + 2] - p[3 * b + 2]) * (p[3 * a + 2] - p[3 * b + 2]));
+        if (d < pre.contactRadius) pre.contacts[f].push_back({a, b, d});
+      }
+    }
+  }
   // centre of gravity: each segment's mass at its midpoint
   pre.massWeights.resize(s.characters.size());
   for (size_t c = 0; c < s.characters.size(); c++) {

@@ -25,6 +25,9 @@ struct Preprocessed {
   std::vector<std::vector<std::pair<int, int>>> plants;  // per vertex, inclusive frame ranges
   std::vector<std::pair<int, int>> capsulePairs;         // bone pairs checked for collision
   std::vector<std::vector<std::pair<int, double>>> massWeights;  // per character: (vertex, weight), sum 1
+  struct Contact { int a, b; double distance; };
+  std::vector<std::vector<Contact>> contacts;  // per frame: vertex pairs of different characters closer than contactRadius
+  double contactRadius = 0.25;
   double milliseconds = 0;
 };
 

@@ -8,6 +8,8 @@
 #include "geometry/support_polygon.h"
 #include "solver/capsules.h"
 
+#include <Eigen/Geometry>
+
 namespace duet {
 namespace {
 
@@ -16,6 +18,21 @@ constexpr double kContactMargin = 0.005;  // metres: capsules this close keep th
 constexpr double kFootHalfWidth = 0.04;   // metres: support area around a planted contact
 
 inline Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
+
+// The rotation R maximising tr(R^T A), i.e. the one that best maps the reference edges onto the
+// current ones (A = sum w cur ref^T), warm-started from q (Mueller et al. 2016).
+void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
+  for (int it = 0; it < 8; it++) {
+    const Eigen::Matrix3d R = q.toRotationMatrix();
+    const Eigen::Vector3d omega = R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2));
+    const double denom = std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) + 1e-12;
+    const Eigen::Vector3d w = omega / denom;
+    const double angle = w.norm();
+    if (angle < 1e-10) break;
+    q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle)) * q;
+    q.normalize();
+  }
+}
 
 }  // namespace
 
@@ -51,6 +68,7 @@ SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> no
     blockSize_.push_back(n);
   }
   activePairs_.assign(blockNode_.size(), {});
+  rotation_.assign(blockNode_.size() * size_t(M_), Eigen::Quaterniond::Identity());
   buildConstantPart();
 }
 
@@ -137,6 +155,11 @@ void SpacetimeProblem::buildConstantPart() {
       Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
       addQuadratic(kk, 2, W.bone, A0_, rhs0_, true, true, nullptr, 7);
     }
+    for (const Preprocessed::Contact& c : pre.contacts[nodes_[t].frame]) {
+      const double w = W.contact * (1 - c.distance / pre.contactRadius) * (1 - c.distance / pre.contactRadius);
+      Coef kk[2] = {{t, c.a, 1.0}, {t, c.b, -1.0}};
+      addQuadratic(kk, 2, w, A0_, rhs0_, true, true, nullptr, 7);
+    }
     for (const CharacterInfo& ch : s.characters) {
       Coef kk[1] = {{t, ch.root, 1.0}};
       addQuadratic(kk, 1, W.position, A0_, rhs0_, true, false, nullptr, 7);
@@ -182,12 +205,21 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V_ * 3);
       const LaplacianOperator& L = pre.laplacian[f];
       for (int r = 0; r < M_; r++) {
-        double d[3] = {0, 0, 0};
+        Eigen::Vector3d dv(0, 0, 0);
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
         for (int e = L.start[r]; e < L.start[r + 1]; e++) {
           const int q = L.neighbour[e];
           const double sc = morphedScale(0.5 * (tg.vertexScale[r] + tg.vertexScale[q]), mu) * L.weight[e];
-          for (int c = 0; c < 3; c++) d[c] += sc * (refMesh[3 * r + c] - refMesh[3 * q + c]);
+          const Eigen::Vector3d refEdge(refMesh[3 * r] - refMesh[3 * q], refMesh[3 * r + 1] - refMesh[3 * q + 1], refMesh[3 * r + 2] - refMesh[3 * q + 2]);
+          dv += sc * refEdge;
+          if (st.rotationInvariant) cov += L.weight[e] * (vec(pos(t, r)) - vec(pos(t, q))) * refEdge.transpose();
         }
+        if (st.rotationInvariant && r < V_) {
+          Eigen::Quaterniond& q = rotation_[size_t(b) * M_ + r];
+          fitRotation(cov, q);
+          dv = q * dv;
+        }
+        const double* d = dv.data();
         const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
         k.clear();
         k.push_back({t, r, 1.0});
@@ -207,6 +239,17 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         const Eigen::Vector3d r = dir * (l / len);
         Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
         addQuadratic(kk, 2, W.bone, A0_, rhs, false, false, r.data(), 7);
+      }
+      // contacts keep their (scaled) distance along the current direction
+      for (const Preprocessed::Contact& c : pre.contacts[f]) {
+        const double w = W.contact * (1 - c.distance / pre.contactRadius) * (1 - c.distance / pre.contactRadius);
+        Eigen::Vector3d dir = vec(pos(t, c.a)) - vec(pos(t, c.b));
+        const double len = dir.norm();
+        if (len < 1e-9) continue;
+        const double target = c.distance * morphedScale(0.5 * (tg.vertexScale[c.a] + tg.vertexScale[c.b]), mu);
+        const Eigen::Vector3d r = dir * (target / len);
+        Coef kk[2] = {{t, c.a, 1.0}, {t, c.b, -1.0}};
+        addQuadratic(kk, 2, w, A0_, rhs, false, false, r.data(), 7);
       }
       // morph layout of each root
       for (const CharacterInfo& ch : s.characters) {

@@ -25,6 +25,8 @@
 
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "solver/block_banded.h"
 #include "solver/preprocess.h"
 #include "solver/targets.h"
@@ -80,6 +82,7 @@ class SpacetimeProblem {
   BlockBandedMatrix A0_;             // constant part of the normal matrix
   std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
   std::vector<std::vector<int>> activePairs_;  // per block: capsule pairs once found colliding
+  std::vector<Eigen::Quaterniond> rotation_;   // per block and mesh vertex: fitted neighbourhood rotation
   bool cancelled_ = false;
 };
 

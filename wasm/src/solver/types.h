@@ -58,14 +58,15 @@ struct PositionEdit {
 // Energy and constraint weights (the paper's: acceleration 0.2, bone 4, collision 5,
 // balance 5, position 0.4; Laplacian deformation 1).
 struct Weights {
-  double laplacian = 1.0;
+  double laplacian = 0.05;   // see wasm/BENCHMARKS.md: the paper leaves E_L's scale open; 0.05 balances bones and contacts
   double acceleration = 0.2;
   double bone = 4.0;
   double collision = 5.0;
   double balance = 5.0;
-  double position = 0.4;   // morph targets (root layout)
+  double position = 0.02;  // morph targets (root layout): weak, scaled with the Laplacian (paper: 0.4 with E_L at 1)
   double edit = 4.0;       // user posture edits: stronger than the morph layout
   double ground = 1.0;     // rows of the fixed ground points in the Laplacian
+  double contact = 4.0;    // distance of close inter-character pairs, x (1 - d / contactRadius)^2
 };
 
 enum class Method { SP, MR };
@@ -85,6 +86,7 @@ struct Settings {
   bool collisions = true;
   bool balance = false;
   bool groundPoints = true;
+  bool rotationInvariant = true;   // Laplacian targets follow each neighbourhood's fitted rotation
   Weights weights;
   std::vector<PositionEdit> edits;
   int threads = 1;
