@@ -12,6 +12,8 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../../web/src
 import { boneKind, SEGMENTS } from '../../web/src/solver/body-model.js';
 import { exportDeviation, fitCharacterMotion } from '../../web/src/solver/fit-rotations.js';
 import { numberOption, parseArgs } from './parse-args.js';
+import { createWasmSolver } from '../../web/src/solver/wasm-engine.js';
+import { disposeDuetModule, loadDuetModule } from '../../web/src/solver/wasm-module.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const NATIVE_ENGINE = path.join(repoRoot, 'build/native/duet-native');
@@ -27,7 +29,7 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --start F --end F       first and last frame of the input to use
   --balance               keep each centre of gravity over its support polygon
   --no-collisions         switch capsule collisions off
-  --engine native|wasm    solver engine (default native)
+  --engine wasm|native    solver engine: the WebAssembly module (default) or build/native/duet-native
   --threads N             Lv1 worker threads (default: all cores)
   --report FILE           write the JSON report there`;
 
@@ -91,14 +93,29 @@ export function runNativeEngine(sceneBytes, settings, { quiet = false, repeat = 
   });
 }
 
+/** The same solve on the WebAssembly module, in this process (pthreads on worker threads). */
+export async function runWasmEngine(sceneBytes, settings, { threads } = {}) {
+  const module = await loadDuetModule({ poolSize: threads });
+  try {
+    const solver = createWasmSolver(module, sceneBytes);
+    try {
+      const out = solver.run(settings);
+      return { report: out.report, positions: out.positions };
+    } finally {
+      solver.dispose();
+    }
+  } finally {
+    disposeDuetModule(module);
+  }
+}
+
 export async function retargetCommand(args) {
   const o = parseArgs(args, SPEC);
   if (o.help) { console.log(HELP); return 0; }
   if (!o._.length) throw new Error('name at least one clip (A.bvh B.bvh ...)');
   if (!o.out) throw new Error('--out DIR is required');
-  const engine = o.engine ?? 'native';
+  const engine = o.engine ?? 'wasm';
   if (!['native', 'wasm'].includes(engine)) throw new Error(`--engine must be native or wasm (got '${engine}')`);
-  if (engine === 'wasm') throw new Error('--engine wasm: the solver is not yet exported by the WebAssembly build; use --engine native');
   const method = o.method ?? 'mr';
   if (!['mr', 'sp'].includes(method)) throw new Error(`--method must be mr or sp (got '${method}')`);
   const kfMethod = o['keyframe-method'] ?? 'fd';
@@ -126,7 +143,8 @@ export async function retargetCommand(args) {
   };
   const input = buildSolverInput(scene, { fps, start, end });
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
-  const { report, positions } = await runNativeEngine(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet });
+  const run = engine === 'native' ? runNativeEngine : runWasmEngine;
+  const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
   fs.mkdirSync(o.out, { recursive: true });
   const v = input.vertexInfo;

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "api/duet_solver_api.h"
+
+#include <atomic>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "api/solver_codec.h"
+#include "solver/metrics.h"
+#include "solver/retarget.h"
+#include "solver/targets.h"
+
+namespace {
+
+thread_local std::string lastError;
+
+struct SolverHandle {
+  std::unique_ptr<duet::Retargeter> retargeter;
+  duet::RetargetResult result;
+  std::string report;
+  std::atomic<int32_t> cancel{0};
+};
+
+SolverHandle* get(void* h) { return static_cast<SolverHandle*>(h); }
+
+}  // namespace
+
+extern "C" {
+
+const char* duet_last_error(void) { return lastError.c_str(); }
+
+void* duet_solver_create(const uint8_t* scene, int length) {
+  try {
+    if (!scene || length <= 0) throw std::invalid_argument("no scene data");
+    auto h = std::make_unique<SolverHandle>();
+    duet::SceneInput s = duet::decodeScene(scene, size_t(length));
+    h->retargeter = std::make_unique<duet::Retargeter>(std::move(s), true);
+    return h.release();
+  } catch (const std::exception& e) {
+    lastError = e.what();
+    return nullptr;
+  }
+}
+
+void duet_solver_destroy(void* handle) { delete get(handle); }
+
+int duet_solver_frames(void* h) { return h ? get(h)->retargeter->scene().frames : 0; }
+int duet_solver_vertices(void* h) { return h ? get(h)->retargeter->scene().vertices : 0; }
+double duet_solver_preprocess_ms(void* h) { return h ? get(h)->retargeter->preprocessed().milliseconds : 0; }
+
+int duet_solver_run(void* handle, const char* settingsText) {
+  if (!handle || !settingsText) { lastError = "no solver or no settings"; return -1; }
+  SolverHandle& h = *get(handle);
+  try {
+    const duet::Retargeter& r = *h.retargeter;
+    const duet::Settings st = duet::parseSettings(settingsText, int(r.scene().characters.size()));
+    h.cancel.store(0);
+    h.result = h.retargeter->run(st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; });
+    const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
+    const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
+    const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
+    h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
+    return h.result.cancelled ? 1 : 0;
+  } catch (const std::exception& e) {
+    lastError = e.what();
+    return -1;
+  }
+}
+
+const double* duet_solver_positions(void* h) { return h ? get(h)->result.positions.data() : nullptr; }
+const double* duet_solver_preview(void* h) { return h && !get(h)->result.preview.empty() ? get(h)->result.preview.data() : nullptr; }
+const char* duet_solver_report(void* h) { return h ? get(h)->report.c_str() : ""; }
+int32_t* duet_solver_cancel_flag(void* h) { return h ? reinterpret_cast<int32_t*>(&get(h)->cancel) : nullptr; }
+
+int duet_solver_mesh_edges(void* handle, int frame, int* edges_out, int max_edges) {
+  if (!handle || !edges_out) return -1;
+  const duet::Preprocessed& pre = get(handle)->retargeter->preprocessed();
+  if (frame < 0 || frame >= pre.frames) return -1;
+  const duet::LaplacianOperator& L = pre.laplacian[frame];
+  int n = 0;
+  for (int j = 0; j < L.n; j++)
+    for (int e = L.start[j]; e < L.start[j + 1]; e++)
+      if (L.neighbour[e] > j) n++;
+  if (n > max_edges) return -n;
+  int k = 0;
+  for (int j = 0; j < L.n; j++)
+    for (int e = L.start[j]; e < L.start[j + 1]; e++)
+      if (L.neighbour[e] > j) { edges_out[2 * k] = j; edges_out[2 * k + 1] = L.neighbour[e]; k++; }
+  return n;
+}
+
+}  // extern "C"

@@ -1,0 +1,51 @@
+// The solver on the WebAssembly module (wasm/src/api/duet_solver_api.h): one handle per
+// preprocessed scene. Used by the solver worker in the browser and by the CLI's wasm engine.
+
+/** createWasmSolver(module, sceneBytes: Uint8Array) -> solver; throws with the engine's message. */
+export function createWasmSolver(module, sceneBytes) {
+  const ptr = module._malloc(sceneBytes.length);
+  if (!ptr) throw new Error(`the scene (${(sceneBytes.length / 1048576).toFixed(1)} MiB) does not fit in the solver's memory`);
+  module.HEAPU8.set(sceneBytes, ptr);
+  const handle = module._duet_solver_create(ptr, sceneBytes.length);
+  module._free(ptr);
+  if (!handle) throw new Error(module.UTF8ToString(module._duet_last_error()));
+  const frames = module._duet_solver_frames(handle);
+  const vertices = module._duet_solver_vertices(handle);
+  const cancelIndex = module._duet_solver_cancel_flag(handle) >> 2;
+  const n = frames * vertices * 3;
+  const readF64 = (p) => (p ? new Float64Array(module.HEAPF64.buffer, p, n).slice() : null);
+  return {
+    frames, vertices,
+    preprocessMs: module._duet_solver_preprocess_ms(handle),
+    /** Synchronous solve: { status: 'done' | 'cancelled', report, positions, preview }. */
+    run(settings) {
+      const bytes = new TextEncoder().encode(settings);
+      const sp = module._malloc(bytes.length + 1);
+      module.HEAPU8.set(bytes, sp);
+      module.HEAPU8[sp + bytes.length] = 0;
+      const status = module._duet_solver_run(handle, sp);
+      module._free(sp);
+      if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
+      return {
+        status: status === 1 ? 'cancelled' : 'done',
+        report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle))),
+        positions: readF64(module._duet_solver_positions(handle)),
+        preview: readF64(module._duet_solver_preview(handle)),
+      };
+    },
+    /** Safe from another thread that shares the module's memory. */
+    cancel() { Atomics.store(module.HEAP32, cancelIndex, 1); },
+    meshEdges(frame) {
+      let cap = 1024;
+      for (;;) {
+        const out = module._malloc(cap * 8);
+        const got = module._duet_solver_mesh_edges(handle, frame, out, cap);
+        const edges = got > 0 ? new Uint32Array(module.HEAP32.buffer, out, 2 * got).slice() : new Uint32Array(0);
+        module._free(out);
+        if (got >= -1) return edges;
+        cap = -got;
+      }
+    },
+    dispose() { module._duet_solver_destroy(handle); },
+  };
+}
