@@ -14,7 +14,7 @@ namespace duet {
 namespace {
 
 constexpr double kTikhonov = 1e-9;
-constexpr double kContactMargin = 0.005;  // metres: capsules this close keep their distance
+constexpr int kMaxPcgTerms = 2;        // more active terms than this: refactorise instead
 constexpr double kFootHalfWidth = 0.04;   // metres: support area around a planted contact
 
 inline Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
@@ -28,7 +28,7 @@ void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
     const double denom = std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) + 1e-12;
     const Eigen::Vector3d w = omega / denom;
     const double angle = w.norm();
-    if (angle < 1e-10) break;
+    if (angle < 1e-7) break;  // warm-started: usually one or two steps
     q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle)) * q;
     q.normalize();
   }
@@ -68,6 +68,7 @@ SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> no
     blockSize_.push_back(n);
   }
   activePairs_.assign(blockNode_.size(), {});
+  activeBalance_.assign(blockNode_.size(), {});
   rotation_.assign(blockNode_.size() * size_t(M_), Eigen::Quaterniond::Identity());
   buildConstantPart();
 }
@@ -176,6 +177,104 @@ void SpacetimeProblem::buildConstantPart() {
   }
 }
 
+void SpacetimeProblem::applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const {
+  for (const Extra& e : extra_) {
+    double dot[3] = {0, 0, 0};
+    for (const Coef& c : e.coefs) {
+      const int i = var(c.node, c.vertex);
+      if (i < 0) continue;
+      const int b = nodeBlock_[c.node];
+      for (int col = 0; col < 3; col++) dot[col] += c.c * x[b](i, col);
+    }
+    for (const Coef& c : e.coefs) {
+      const int i = var(c.node, c.vertex);
+      if (i < 0) continue;
+      const int b = nodeBlock_[c.node];
+      for (int col = 0; col < 3; col++) if (e.mask & (1 << col)) y[b](i, col) += e.w * c.c * dot[col];
+    }
+  }
+}
+
+// Conjugate gradients on (A0 + sum of rank-one terms) x = b, preconditioned by A0's factors:
+// in exact arithmetic at most (terms + 1) steps.
+void SpacetimeProblem::solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const {
+  const int B = int(b.size());
+  std::vector<Eigen::MatrixXd> x = b, r(B), z(B), p(B), q(B);
+  chol0.solveInPlace(x);
+  A0_.multiply(x, q);
+  applyExtras(x, q);
+  Eigen::Array3d bnorm = Eigen::Array3d::Zero(), rz = Eigen::Array3d::Zero();
+  for (int k = 0; k < B; k++) {
+    r[k] = b[k] - q[k];
+    bnorm += b[k].colwise().squaredNorm().transpose().array();
+  }
+  z = r;
+  chol0.solveInPlace(z);
+  for (int k = 0; k < B; k++) rz += (r[k].array() * z[k].array()).colwise().sum().transpose();
+  p = z;
+  for (int it = 0; it < 2 * kMaxPcgTerms + 10; it++) {
+    Eigen::Array3d rr = Eigen::Array3d::Zero();
+    for (int k = 0; k < B; k++) rr += r[k].colwise().squaredNorm().transpose().array();
+    if ((rr <= 1e-24 * bnorm.max(1e-30)).all()) break;
+    A0_.multiply(p, q);
+    applyExtras(p, q);
+    Eigen::Array3d pq = Eigen::Array3d::Zero();
+    for (int k = 0; k < B; k++) pq += (p[k].array() * q[k].array()).colwise().sum().transpose();
+    const Eigen::Array3d alpha = (pq > 0).select(rz / pq, 0.0);
+    for (int k = 0; k < B; k++) {
+      x[k] += p[k] * alpha.matrix().asDiagonal();
+      r[k] -= q[k] * alpha.matrix().asDiagonal();
+    }
+    z = r;
+    chol0.solveInPlace(z);
+    Eigen::Array3d rzNew = Eigen::Array3d::Zero();
+    for (int k = 0; k < B; k++) rzNew += (r[k].array() * z[k].array()).colwise().sum().transpose();
+    const Eigen::Array3d beta = (rz > 0).select(rzNew / rz, 0.0);
+    rz = rzNew;
+    for (int k = 0; k < B; k++) p[k] = z[k] + p[k] * beta.matrix().asDiagonal();
+  }
+  b = std::move(x);
+}
+
+// Many active terms: factorise A0 + terms (y alone, and x/z with the balance terms). The
+// factors serve until the set of terms grows.
+void SpacetimeProblem::refactorWithExtras() {
+  std::vector<Eigen::MatrixXd> unused(blockSize_.size());
+  for (size_t k = 0; k < unused.size(); k++) unused[k].setZero(blockSize_[k], 3);
+  BlockBandedMatrix Ay = A0_;
+  xzSeparate_ = false;
+  for (const Extra& e : extra_) {
+    if (e.mask == 7) addQuadratic(e.coefs.data(), int(e.coefs.size()), e.w, Ay, unused, true, false, nullptr, 7);
+    else xzSeparate_ = true;
+  }
+  if (!cy_.factorize(Ay)) throw std::runtime_error("the spacetime system is not positive definite");
+  if (xzSeparate_) {
+    for (const Extra& e : extra_)
+      if (e.mask != 7) addQuadratic(e.coefs.data(), int(e.coefs.size()), e.w, Ay, unused, true, false, nullptr, 7);
+    if (!cxz_.factorize(Ay)) throw std::runtime_error("the spacetime system is not positive definite");
+  }
+  factoredTerms_ = int(extra_.size());
+}
+
+void SpacetimeProblem::solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const {
+  if (!xzSeparate_) { cy_.solveInPlace(rhs); return; }
+  const int B = int(rhs.size());
+  std::vector<Eigen::MatrixXd> ry(B), rxz(B);
+  for (int k = 0; k < B; k++) {
+    ry[k] = rhs[k].col(1);
+    rxz[k].resize(rhs[k].rows(), 2);
+    rxz[k].col(0) = rhs[k].col(0);
+    rxz[k].col(1) = rhs[k].col(2);
+  }
+  cy_.solveInPlace(ry);
+  cxz_.solveInPlace(rxz);
+  for (int k = 0; k < B; k++) {
+    rhs[k].col(1) = ry[k].col(0);
+    rhs[k].col(0) = rxz[k].col(0);
+    rhs[k].col(2) = rxz[k].col(1);
+  }
+}
+
 std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIterations, double* out, const CancelFn& cancel) {
   const SceneInput& s = *ctx_.scene;
   const Preprocessed& pre = *ctx_.pre;
@@ -194,8 +293,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     if (cancel && cancel()) { cancelled_ = true; break; }
     const double mu = morphIterations > 0 ? std::min(1.0, double(it + 1) / morphIterations) : 1.0;
     for (int b = 0; b < B; b++) rhs[b] = rhs0_[b];
-    BlockBandedMatrix Ay, Axz;
-    bool collide = false, balance = false;
+    extra_.clear();
     int activeCollisions = 0, activeBalance = 0;
     for (int b = 0; b < B; b++) {
       const int t = blockNode_[b];
@@ -263,29 +361,48 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       }
       // capsules: pairs closer than they may be
       if (st.collisions) {
+        // broad phase: one box per capsule
+        boxLo_.resize(s.bones.size());
+        boxHi_.resize(s.bones.size());
+        for (size_t i = 0; i < s.bones.size(); i++) {
+          const double r = morphedScale(tg.boneScale[i], mu) * s.bones[i].radius;
+          const Eigen::Vector3d a = vec(pos(t, s.bones[i].a)), c = vec(pos(t, s.bones[i].b));
+          boxLo_[i] = a.cwiseMin(c).array() - r;
+          boxHi_[i] = a.cwiseMax(c).array() + r;
+        }
         for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
           const auto [i, j] = pre.capsulePairs[pi];
+          auto& active = activePairs_[b];
+          auto found = std::find_if(active.begin(), active.end(), [&](const ActivePair& q) { return q.pair == int(pi); });
+          const bool wasActive = found != active.end();
+          if (!wasActive && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
           const Bone &P = s.bones[i], &Q = s.bones[j];
           const double ri = morphedScale(tg.boneScale[i], mu) * P.radius, rj = morphedScale(tg.boneScale[j], mu) * Q.radius;
           const Eigen::Vector3d a = vec(pos(t, P.a)), bb = vec(pos(t, P.b)), c = vec(pos(t, Q.a)), d = vec(pos(t, Q.b));
-          if (!capsuleBoxesOverlap(a, bb, ri + kContactMargin, c, d, rj)) continue;
           const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
-          if (cl.distance >= ri + rj + kContactMargin) continue;
+          if (!wasActive && cl.distance >= ri + rj) continue;
           const double* R = &s.positions[size_t(f) * V_ * 3];
           const double dref = closestSegmentPoints(vec(R + 3 * P.a), vec(R + 3 * P.b), vec(R + 3 * Q.a), vec(R + 3 * Q.b)).distance;
           // a pair that already touches in the reference may keep touching, at the scaled distance
           const double pairScale = 0.5 * (morphedScale(tg.boneScale[i], mu) + morphedScale(tg.boneScale[j], mu));
           const double allowed = std::min(ri + rj, dref * pairScale);
-          if (cl.distance >= allowed + kContactMargin) continue;
-          Eigen::Vector3d n = (a + cl.u * (bb - a)) - (c + cl.v * (d - c));
-          if (n.norm() < 1e-9) continue;  // no separating direction: leave it to the mesh
-          n.normalize();
-          const double sep = std::max(cl.distance, allowed);
-          if (cl.distance < allowed) activeCollisions++;
-          if (!collide) { Ay = A0_; collide = true; }
-          Coef kk[4] = {{t, P.a, 1 - cl.u}, {t, P.b, cl.u}, {t, Q.a, -(1 - cl.v)}, {t, Q.b, -cl.v}};
+          if (!wasActive && cl.distance >= allowed) continue;
+          // A pair found colliding keeps its term, on the closest points found then, for the rest of
+          // the problem (holding it at its distance once separated): the active set does not flip
+          // between iterations and the matrix changes only when a new pair joins.
+          if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v});
+          const double u = found->u, v = found->v;
+          const Eigen::Vector3d pa = a + u * (bb - a), pb = c + v * (d - c);
+          Eigen::Vector3d n = pa - pb;
+          const double dist = n.norm();
+          if (dist < 1e-9) continue;  // no separating direction: leave it to the mesh
+          n /= dist;
+          const double sep = std::max(dist, allowed);
+          if (dist < allowed) activeCollisions++;
+          Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
           const Eigen::Vector3d r = sep * n;
-          addQuadratic(kk, 4, W.collision, Ay, rhs, true, true, r.data(), 7);
+          addQuadratic(kk, 4, W.collision, A0_, rhs, false, true, r.data(), 7);
+          extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7});
         }
       }
     }
@@ -308,42 +425,29 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           Eigen::Vector2d cog(0, 0);
           for (auto [v, w] : pre.massWeights[ch]) cog += w * Eigen::Vector2d(pos(t, v)[0], pos(t, v)[2]);
           const Eigen::Vector2d cop = closestPointInPolygon(poly, cog);
-          if ((cop - cog).norm() < 1e-6) continue;
-          activeBalance++;
-          if (!balance) { Axz = collide ? Ay : A0_; balance = true; }
+          auto& active = activeBalance_[b];
+          const bool wasActive = std::find(active.begin(), active.end(), int(ch)) != active.end();
+          const bool outside = (cop - cog).norm() >= 1e-6;
+          if (!wasActive && !outside) continue;
+          if (!wasActive) active.push_back(int(ch));  // kept, like capsule pairs
+          if (outside) activeBalance++;
           k.clear();
           for (auto [v, w] : pre.massWeights[ch]) k.push_back({t, v, w});
           const double r[3] = {cop.x(), 0.0, cop.y()};
-          addQuadratic(k.data(), int(k.size()), W.balance, Axz, rhs, true, true, r, 1 | 4);
+          addQuadratic(k.data(), int(k.size()), W.balance, A0_, rhs, false, true, r, 1 | 4);
+          extra_.push_back({k, W.balance, 1 | 4});
         }
       }
     }
-    // global step
-    if (!collide && !balance) {
+    // global step: the fixed factorisation, or with active capsule/balance terms either
+    // preconditioned conjugate gradients around it (few terms) or a new factorisation
+    if (extra_.empty()) {
       chol0.solveInPlace(rhs);
+    } else if (int(extra_.size()) <= kMaxPcgTerms) {
+      solveWithExtras(chol0, rhs);
     } else {
-      BlockBandedCholesky cy;
-      if (!cy.factorize(collide ? Ay : A0_)) throw std::runtime_error("the spacetime system is not positive definite");
-      if (!balance) {
-        cy.solveInPlace(rhs);
-      } else {
-        BlockBandedCholesky cxz;
-        if (!cxz.factorize(Axz)) throw std::runtime_error("the spacetime system is not positive definite");
-        std::vector<Eigen::MatrixXd> ry(B), rxz(B);
-        for (int b = 0; b < B; b++) {
-          ry[b] = rhs[b].col(1);
-          rxz[b].resize(rhs[b].rows(), 2);
-          rxz[b].col(0) = rhs[b].col(0);
-          rxz[b].col(1) = rhs[b].col(2);
-        }
-        cy.solveInPlace(ry);
-        cxz.solveInPlace(rxz);
-        for (int b = 0; b < B; b++) {
-          rhs[b].col(1) = ry[b].col(0);
-          rhs[b].col(0) = rxz[b].col(0);
-          rhs[b].col(2) = rxz[b].col(1);
-        }
-      }
+      if (int(extra_.size()) != factoredTerms_) refactorWithExtras();
+      solveWithFactors(rhs);
     }
     double err = 0;
     int count = 0;

@@ -63,7 +63,12 @@ class SpacetimeProblem {
 
  private:
   struct Coef { int node; int vertex; double c; };
+  struct Extra { std::vector<Coef> coefs; double w; int mask; };  // w |sum c x|^2 on the masked coordinates
   void buildConstantPart();
+  void applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const;
+  void solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const;
+  void refactorWithExtras();
+  void solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const;
   void addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A, std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs, const double* target, int coordMask);
   double* pos(int node, int v) { return &pos_[(size_t(node) * M_ + v) * 3]; }
   const double* pos(int node, int v) const { return &pos_[(size_t(node) * M_ + v) * 3]; }
@@ -81,8 +86,15 @@ class SpacetimeProblem {
   std::vector<int> blockSize_;
   BlockBandedMatrix A0_;             // constant part of the normal matrix
   std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
-  std::vector<std::vector<int>> activePairs_;  // per block: capsule pairs once found colliding
+  struct ActivePair { int pair; double u, v; };
+  std::vector<std::vector<ActivePair>> activePairs_;  // per block: capsule pairs once found colliding
+  std::vector<std::vector<int>> activeBalance_;       // per block: characters once found off balance
+  BlockBandedCholesky cy_, cxz_;                      // factors of A0 + extra terms
+  int factoredTerms_ = -1;
+  std::vector<Eigen::Array3d> boxLo_, boxHi_;         // capsule boxes of the block being scanned
+  bool xzSeparate_ = false;
   std::vector<Eigen::Quaterniond> rotation_;   // per block and mesh vertex: fitted neighbourhood rotation
+  std::vector<Extra> extra_;                   // this iteration's capsule and balance terms
   bool cancelled_ = false;
 };
 
