@@ -121,7 +121,8 @@ int supportPolygonText() {
 
 }  // namespace
 
-int duetNativeSolve(int argc, char** argv);  // duet_native_solve.cpp
+int duetNativeSolve(int argc, char** argv);      // duet_native_solve.cpp
+int duetNativeKeyframes(int argc, char** argv);  // duet_native_solve.cpp
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -131,6 +132,7 @@ int main(int argc, char** argv) {
   }
   std::string cmd = argv[1];
   if (cmd == "solve") return duetNativeSolve(argc - 1, argv + 1);
+  if (cmd == "keyframes") return duetNativeKeyframes(argc - 1, argv + 1);
   bool bin = false, timing = false;
   for (int i = 2; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--bin")) bin = true;

@@ -6,6 +6,7 @@
 // report JSON on stdout; writes the solved positions (f64, frames*vertices*3) when asked.
 // Progress lines go to stderr. --repeat N runs the solve N times (benchmarks: the report's
 // timing is the fastest run). Exit status: 0 ok, 1 bad input, 2 usage.
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "api/solver_codec.h"
+#include "solver/keyframes.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
@@ -64,6 +66,42 @@ int duetNativeSolve(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "duet-native solve: %s\n", e.what());
+    return 1;
+  }
+}
+
+// duet-native keyframes SCENE.bin fd|cs COUNT[,COUNT...]: the reconstruction error (eq. 4, m^2)
+// of each keyframe count, as JSON lines {"method","count","keyframes","error","ms"}.
+int duetNativeKeyframes(int argc, char** argv) {
+  using namespace duet;
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: duet-native keyframes SCENE.bin fd|cs COUNT[,COUNT...]\n");
+    return 2;
+  }
+  try {
+    std::ifstream sf(argv[1], std::ios::binary);
+    if (!sf) throw std::invalid_argument(std::string("cannot read ") + argv[1]);
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(sf)), std::istreambuf_iterator<char>());
+    const SceneInput s = decodeScene(bytes.data(), bytes.size());
+    const std::string method = argv[2];
+    if (method != "fd" && method != "cs") throw std::invalid_argument("method must be fd or cs");
+    std::string counts = argv[3];
+    size_t start = 0;
+    while (start <= counts.size()) {
+      size_t end = counts.find(',', start);
+      if (end == std::string::npos) end = counts.size();
+      const int n = std::atoi(counts.substr(start, end - start).c_str());
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto keys = method == "fd" ? frameDecimation(s.positions.data(), s.frames, s.vertices, n, s.frames)
+                                       : curveSimplification(s.positions.data(), s.frames, s.vertices, n, s.frames);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("{\"method\":\"%s\",\"count\":%d,\"keyframes\":%zu,\"error\":%.9g,\"ms\":%.3f}\n", method.c_str(), n, keys.size(),
+                  reconstructionError(s.positions.data(), s.frames, s.vertices, keys), ms);
+      start = end + 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "duet-native keyframes: %s\n", e.what());
     return 1;
   }
 }

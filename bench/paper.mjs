@@ -1,0 +1,84 @@
+// npm run bench:paper: the paper's experiments on the CMU takes, native engine, one thread.
+// For every take at 30 fps and scalings +-10/15/20 % (first character up, second down): the
+// naive retarget, SP with 10/20/30 iterations, MR with two keyframe counts and (Lv0, Lv1) of
+// (10,5), (15,5), (10,10); and FD vs CS reconstruction error against keyframe count (Figure 3).
+// Prints markdown tables shaped like the paper's Tables 1-4; writes build/bench/paper.{md,json}
+// and build/bench/figure3.svg. Times are the fastest of --repeat runs (default 3).
+import fs from 'node:fs';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { cmuTakes, repoRoot } from '../tests/data-dir.js';
+import { loadScene, NATIVE_ENGINE, runNativeEngine } from '../bin/commands/retarget.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../web/src/solver/solver-input.js';
+import { figure3Svg } from './figure3-svg.js';
+
+const args = process.argv.slice(2);
+const opt = (name, def) => { const i = args.indexOf(`--${name}`); return i >= 0 ? args[i + 1] : def; };
+const repeat = Number(opt('repeat', 3));
+const only = opt('take', null);
+const outDir = path.join(repoRoot, 'build/bench');
+fs.mkdirSync(outDir, { recursive: true });
+
+const SCALINGS = [0.1, 0.15, 0.2];
+const SP_ITERATIONS = [10, 20, 30];
+const MR_ITERATIONS = [[10, 5], [15, 5], [10, 10]];
+const fmt = (v, d = 2) => (v === null || v === undefined ? '-' : Number(v).toFixed(d));
+
+const results = [];
+const figure3 = [];
+let md = `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
+  `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs (ms).\n` +
+  'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n';
+
+for (const [A, B] of cmuTakes()) {
+  const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
+  if (only && !take.includes(only)) continue;
+  const scene = await loadScene([A, B]);
+  const input = buildSolverInput(scene, { fps: 30 });
+  const bytes = encodeSolverInput(input);
+  const sceneFile = path.join(outDir, `${take}.scene.bin`);
+  fs.writeFileSync(sceneFile, bytes);
+  // Figure 3: reconstruction error against keyframe count
+  const counts = [];
+  for (let n = 4; n <= Math.min(60, input.frames); n += Math.max(1, Math.round(input.frames / 40))) counts.push(n);
+  const curve = { take, frames: input.frames, fd: [], cs: [] };
+  for (const method of ['fd', 'cs']) {
+    const r = spawnSync(NATIVE_ENGINE, ['keyframes', sceneFile, method, counts.join(',')], { encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(r.stderr);
+    curve[method] = r.stdout.trim().split('\n').map((l) => JSON.parse(l));
+  }
+  figure3.push(curve);
+  const kfCounts = [Math.round(input.frames / 8), Math.round(input.frames / 5)];
+  for (const s of SCALINGS) {
+    const base = { scale: [1 + s, 1 - s], threads: 1 };
+    const rows = [];
+    const run = async (label, settings) => {
+      const { report } = await runNativeEngine(bytes, settingsText({ ...base, ...settings }), { quiet: true, repeat });
+      rows.push({ label, settings, report });
+      process.stderr.write(`${take} +-${s * 100}% ${label}: bone ${report.metrics.boneErrorPct.toFixed(3)}% in ${report.timing.totalMs.toFixed(1)} ms\n`);
+      return report;
+    };
+    for (const n of SP_ITERATIONS) await run(`SP ${n}`, { method: 'sp', spIterations: n });
+    for (const k of kfCounts) for (const [l0, l1] of MR_ITERATIONS) await run(`MR ${k} kf (${l0},${l1})`, { method: 'mr', keyframes: k, maxGap: 1000000, lv0: l0, lv1: l1 });
+    const naive = rows[0].report.naive;
+    results.push({ take, frames: input.frames, scaling: s, naive, rows: rows.map((r) => ({ label: r.label, settings: r.settings, metrics: r.report.metrics, timing: r.report.timing, keyframes: r.report.keyframes.length })) });
+    md += `\n## ${take} (${input.frames} frames), scaled +${s * 100}% / -${s * 100}%\n\n` +
+      '| Method | Keyframes | Lv0 | Lv1 | Bone length error (%) | Joint velocity difference | Lv0 (ms) | Total (ms) | Contact (mm) | Penetration max (mm) | Foot slide max (mm) | Laplacian energy |\n' +
+      '|---|---|---|---|---|---|---|---|---|---|---|---|\n' +
+      `| Naive | - | - | - | ${fmt(naive.boneErrorPct)} | ${fmt(naive.jointVelocityDiff, 4)} | - | - | ${fmt(naive.contactErrorMm, 1)} | ${fmt(naive.penetrationMaxMm, 1)} | ${fmt(naive.footSlideMaxMm, 1)} | ${fmt(naive.laplacianEnergy, 3)} |\n`;
+    for (const r of rows) {
+      const m = r.report.metrics, t = r.report.timing, st = r.settings;
+      md += st.method === 'sp'
+        ? `| SP | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
+        : `| MR (FD) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
+    }
+  }
+}
+
+md += '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
+for (const c of figure3) c.fd.forEach((p, i) => { md += `| ${c.take} | ${p.count} | ${fmt(p.error, 4)} | ${fmt(c.cs[i].error, 4)} |\n`; });
+fs.writeFileSync(path.join(outDir, 'paper.md'), md);
+fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3 }, null, 1));
+fs.writeFileSync(path.join(outDir, 'figure3.svg'), figure3Svg(figure3));
+console.log(md);
+console.log(`wrote ${path.relative(process.cwd(), outDir)}/paper.md, paper.json, figure3.svg`);
