@@ -27,6 +27,7 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --keyframe-method fd|cs frame decimation (default) or curve simplification
   --fps F                 solver frame rate (default 30)
   --start F --end F       first and last frame of the input to use
+  --morph F               share of iterations over which bone targets grow from the reference (default 0)
   --balance               keep each centre of gravity over its support polygon
   --no-collisions         switch capsule collisions off
   --engine wasm|native    solver engine: the WebAssembly module (default) or build/native/duet-native
@@ -36,7 +37,7 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
 const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
-  threads: 'v', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+  threads: 'v', morph: 'v', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
 };
 
 export async function loadScene(files) {
@@ -140,6 +141,7 @@ export async function retargetCommand(args) {
     keyframes: o.keyframes ? numberOption(o.keyframes, 'keyframes', { min: 2, integer: true }) : undefined,
     maxGap: o['max-gap'] ? numberOption(o['max-gap'], 'max-gap', { min: 1, integer: true }) : (o.keyframes ? 1000000 : 8),
     balance: Boolean(o.balance), collisions: !o['no-collisions'],
+    morphFraction: o.morph ? numberOption(o.morph, 'morph', { min: 0, max: 1 }) : undefined,
   };
   const input = buildSolverInput(scene, { fps, start, end });
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);

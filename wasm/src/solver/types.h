@@ -66,7 +66,7 @@ struct Weights {
   double position = 0.02;  // morph targets (root layout): weak, scaled with the Laplacian (paper: 0.4 with E_L at 1)
   double edit = 4.0;       // user posture edits: stronger than the morph layout
   double ground = 1.0;     // rows of the fixed ground points in the Laplacian
-  double contact = 4.0;    // distance of close inter-character pairs, x (1 - d / contactRadius)^2
+  double contact = 10.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2
 };
 
 enum class Method { SP, MR };
@@ -79,7 +79,7 @@ struct Settings {
   int spIterations = 10;
   int lv0Iterations = 10;
   int lv1Iterations = 5;
-  double morphFraction = 0.5;      // bone targets reach their scaled length after this share of iterations
+  double morphFraction = 0.0;      // share of iterations over which targets morph from the reference (0: scaled at once, measured best; see BENCHMARKS.md)
   KeyframeMethod keyframeMethod = KeyframeMethod::FrameDecimation;
   int keyframeCount = 0;           // 0: as few as maxGap allows
   int maxGap = 8;                  // frames between consecutive keyframes, at most
