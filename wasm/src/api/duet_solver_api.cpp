@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "api/duet_solver_api.h"
 
+#include <algorithm>
 #include <atomic>
+#include <thread>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -20,7 +22,26 @@ struct SolverHandle {
   duet::RetargetResult result;
   std::string report;
   std::atomic<int32_t> cancel{0};
+  // asynchronous runs
+  duet::RunControl control;
+  std::vector<double> live;
+  std::vector<int32_t> windowStates, windows;
+  std::thread thread;
+  std::string asyncError;
+  int asyncStatus = 0;
 };
+
+// Runs the solve, then the measures and the report, into h (the synchronous and the
+// asynchronous entry points share it). Returns 0 done, 1 cancelled.
+int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control) {
+  const duet::Retargeter& r = *h.retargeter;
+  h.result = h.retargeter->run(st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, nullptr, control);
+  const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
+  const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
+  const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
+  h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
+  return h.result.cancelled ? 1 : 0;
+}
 
 SolverHandle* get(void* h) { return static_cast<SolverHandle*>(h); }
 
@@ -43,7 +64,12 @@ void* duet_solver_create(const uint8_t* scene, int length) {
   }
 }
 
-void duet_solver_destroy(void* handle) { delete get(handle); }
+void duet_solver_destroy(void* handle) {
+  if (!handle) return;
+  SolverHandle* h = get(handle);
+  if (h->thread.joinable()) { h->cancel.store(1); h->thread.join(); }
+  delete h;
+}
 
 int duet_solver_frames(void* h) { return h ? get(h)->retargeter->scene().frames : 0; }
 int duet_solver_vertices(void* h) { return h ? get(h)->retargeter->scene().vertices : 0; }
@@ -53,15 +79,10 @@ int duet_solver_run(void* handle, const char* settingsText) {
   if (!handle || !settingsText) { lastError = "no solver or no settings"; return -1; }
   SolverHandle& h = *get(handle);
   try {
-    const duet::Retargeter& r = *h.retargeter;
-    const duet::Settings st = duet::parseSettings(settingsText, int(r.scene().characters.size()));
+    if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
+    const duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
     h.cancel.store(0);
-    h.result = h.retargeter->run(st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; });
-    const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
-    const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
-    const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
-    h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
-    return h.result.cancelled ? 1 : 0;
+    return runInto(h, st, nullptr);
   } catch (const std::exception& e) {
     lastError = e.what();
     return -1;
@@ -88,6 +109,59 @@ int duet_solver_mesh_edges(void* handle, int frame, int* edges_out, int max_edge
     for (int e = L.start[j]; e < L.start[j + 1]; e++)
       if (L.neighbour[e] > j) { edges_out[2 * k] = j; edges_out[2 * k + 1] = L.neighbour[e]; k++; }
   return n;
+}
+
+int duet_solver_start(void* handle, const char* settingsText) {
+  if (!handle || !settingsText) { lastError = "no solver or no settings"; return -1; }
+  SolverHandle& h = *get(handle);
+  try {
+    if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
+    duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    duet::makeTargets(h.retargeter->scene(), h.retargeter->preprocessed(), st);  // validates now, not on the thread
+    const duet::SceneInput& s = h.retargeter->scene();
+    h.live.assign(s.positions.begin(), s.positions.end());
+    const auto keys = st.method == duet::Method::MR ? h.retargeter->keyframes(st) : std::vector<int>{};
+    const auto w = duet::lv1Windows(keys);
+    h.windows.clear();
+    for (auto [a, b] : w) { h.windows.push_back(a); h.windows.push_back(b); }
+    h.windowStates.assign(std::max<size_t>(1, w.size()), 0);
+    h.control.live = h.live.data();
+    h.control.windowState = h.windowStates.data();
+    h.control.windowCapacity = int(w.size());
+    h.control.stage.store(1);
+    h.control.playhead.store(st.playhead);
+    h.cancel.store(0);
+    h.asyncError.clear();
+    h.thread = std::thread([&h, st]() {
+      try {
+        h.asyncStatus = runInto(h, st, &h.control);
+      } catch (const std::exception& e) {
+        h.asyncError = e.what();
+        h.asyncStatus = -1;
+        h.control.stage.store(6);
+      }
+    });
+    return 0;
+  } catch (const std::exception& e) {
+    lastError = e.what();
+    return -1;
+  }
+}
+
+int32_t* duet_solver_stage(void* h) { return h ? reinterpret_cast<int32_t*>(&get(h)->control.stage) : nullptr; }
+int32_t* duet_solver_playhead(void* h) { return h ? reinterpret_cast<int32_t*>(&get(h)->control.playhead) : nullptr; }
+double* duet_solver_live(void* h) { return h && !get(h)->live.empty() ? get(h)->live.data() : nullptr; }
+int32_t* duet_solver_window_states(void* h) { return h ? get(h)->windowStates.data() : nullptr; }
+int32_t* duet_solver_windows(void* h) { return h ? get(h)->windows.data() : nullptr; }
+int duet_solver_window_count(void* h) { return h ? int(get(h)->windows.size() / 2) : 0; }
+
+int duet_solver_finish(void* handle) {
+  if (!handle) return -1;
+  SolverHandle& h = *get(handle);
+  if (!h.thread.joinable()) { lastError = "no run to finish"; return -1; }
+  h.thread.join();
+  if (h.asyncStatus < 0) lastError = h.asyncError;
+  return h.asyncStatus;
 }
 
 }  // extern "C"

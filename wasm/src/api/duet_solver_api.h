@@ -35,6 +35,24 @@ DUET_API const char* duet_solver_report(void* handle);
 
 DUET_API int32_t* duet_solver_cancel_flag(void* handle);
 
+// Asynchronous runs, for the browser's solver worker: start returns at once (the run goes on
+// on a pthread), and the caller watches shared memory: duet_solver_live() (frames*vertices*3:
+// the Lv0 preview as soon as Lv0 is done, then each Lv1 window when it is solved),
+// duet_solver_window_states() (0 pending, 1 solving, 2 solved; duet_solver_window_count()
+// windows, whose [k0, k1] pairs are at duet_solver_windows()), duet_solver_stage() (0 idle,
+// 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error). Storing a frame in
+// duet_solver_playhead() reorders the windows not yet taken. After stage 4/5/6 call
+// duet_solver_finish() (joins the thread; then report/positions hold the run's result).
+// Returns 0, or -1 (bad settings: duet_last_error()).
+DUET_API int duet_solver_start(void* handle, const char* settings);
+DUET_API int32_t* duet_solver_stage(void* handle);
+DUET_API int32_t* duet_solver_playhead(void* handle);
+DUET_API double* duet_solver_live(void* handle);
+DUET_API int32_t* duet_solver_window_states(void* handle);
+DUET_API int32_t* duet_solver_windows(void* handle);
+DUET_API int duet_solver_window_count(void* handle);
+DUET_API int duet_solver_finish(void* handle);
+
 // The interaction mesh of a frame of the preprocessed scene (scene vertices and ground
 // points): as duet_interaction_mesh_edges.
 DUET_API int duet_solver_mesh_edges(void* handle, int frame, int* edges_out, int max_edges);

@@ -45,7 +45,16 @@ std::vector<int> windowOrder(const std::vector<std::pair<int, int>>& windows, in
   return order;
 }
 
-RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel, const WindowFn& onWindow) {
+std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keys) {
+  std::vector<std::pair<int, int>> w;
+  for (size_t i = 0; i + 1 < keys.size(); i++)
+    if (keys[i + 1] - keys[i] >= 2) w.emplace_back(keys[i], keys[i + 1]);
+  return w;
+}
+
+RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel, const WindowFn& onWindow,
+                               RunControl* control) {
+  auto setStage = [&](int s) { if (control) control->stage.store(s); };
   const auto tStart = Clock::now();
   const Targets targets = makeTargets(scene_, pre_, st);
   SolveContext ctx{&scene_, &pre_, &st, &targets};
@@ -74,11 +83,13 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   }
 
   // MR: keyframes, then Lv0
+  setStage(1);
   auto tk = Clock::now();
   res.keyframes = keyframes(st);
   res.keyframesMs = msSince(tk);
   const std::vector<int>& keys = res.keyframes;
   auto t0 = Clock::now();
+  setStage(2);
   {
     std::vector<SpacetimeProblem::Node> nodes;
     for (int f : keys) nodes.push_back({f, true});
@@ -89,7 +100,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
       return cancel && cancel();
     };
     res.lv0Stats = p.solve(st.lv0Iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), res.positions.data(), tick);
-    if (p.cancelled()) { res.cancelled = true; res.lv0Ms = msSince(t0); res.totalMs = msSince(tStart); return res; }
+    if (p.cancelled()) { res.cancelled = true; res.lv0Ms = msSince(t0); res.totalMs = msSince(tStart); setStage(5); return res; }
   }
   // interpolate the keyframe displacements into the in-between frames
   for (size_t i = 0; i + 1 < keys.size(); i++) {
@@ -112,22 +123,36 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   res.lv0Ms = msSince(t0);
   if (progress) progress({"lv0", st.lv0Iterations, st.lv0Iterations});
 
-  // Lv1 windows
-  for (size_t i = 0; i + 1 < keys.size(); i++)
-    if (keys[i + 1] - keys[i] >= 2) res.windows.emplace_back(keys[i], keys[i + 1]);
+  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead
+  res.windows = lv1Windows(keys);
   res.lv1Stats.resize(res.windows.size());
-  const std::vector<int> order = windowOrder(res.windows, st.playhead);
+  const int W = int(res.windows.size());
+  if (control && control->live) std::copy(res.preview.begin(), res.preview.end(), control->live);
+  const bool liveStates = control && control->windowState && control->windowCapacity >= W;
+  if (liveStates) std::fill(control->windowState, control->windowState + W, 0);
+  setStage(3);
   t0 = Clock::now();
-  std::atomic<int> next{0};
+  std::vector<char> taken(W, 0);
   std::atomic<bool> stop{false};
   std::mutex report;
   int finished = 0;
   std::exception_ptr failure;
+  auto pick = [&]() {
+    std::lock_guard<std::mutex> lock(report);
+    const int playhead = control ? control->playhead.load() : st.playhead;
+    for (int w : windowOrder(res.windows, playhead)) {
+      if (taken[w]) continue;
+      taken[w] = 1;
+      if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
+      return w;
+    }
+    return -1;
+  };
   auto worker = [&]() {
     for (;;) {
-      const int n = next.fetch_add(1);
-      if (n >= int(order.size()) || stop.load()) return;
-      const int w = order[n];
+      if (stop.load()) return;
+      const int w = pick();
+      if (w < 0) return;
       const auto [k0, k1] = res.windows[w];
       try {
         std::vector<SpacetimeProblem::Node> nodes;
@@ -143,8 +168,11 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         std::lock_guard<std::mutex> lock(report);
         res.lv1Stats[w] = std::move(stats);
         finished++;
+        if (control && control->live)
+          std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize, control->live + (k0 + 1) * frameSize);
+        if (liveStates) __atomic_store_n(&control->windowState[w], 2, __ATOMIC_SEQ_CST);
         if (onWindow) onWindow(w, k0 + 1, k1 - 1, res.positions.data());
-        if (progress) progress({"lv1", finished, int(order.size()), k0 + 1, k1 - 1});
+        if (progress) progress({"lv1", finished, W, k0 + 1, k1 - 1});
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
@@ -153,18 +181,20 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
       }
     }
   };
-  const int threads = std::min<int>(res.threads, std::max<size_t>(1, order.size()));
+  const int threads = std::min<int>(res.threads, std::max(1, W));
   if (threads <= 1) {
     worker();
   } else {
-    std::vector<std::thread> pool;
-    for (int i = 0; i < threads; i++) pool.emplace_back(worker);
+    std::vector<std::thread> pool;  // this thread is one of the workers
+    for (int i = 1; i < threads; i++) pool.emplace_back(worker);
+    worker();
     for (auto& th : pool) th.join();
   }
-  if (failure) std::rethrow_exception(failure);
-  res.cancelled = stop.load() && finished < int(order.size());
+  if (failure) { setStage(6); std::rethrow_exception(failure); }
+  res.cancelled = stop.load() && finished < W;
   res.lv1Ms = msSince(t0);
   res.totalMs = msSince(tStart);
+  setStage(res.cancelled ? 5 : 4);
   return res;
 }
 

@@ -9,6 +9,8 @@
 // velocity stays continuous across window borders. Results do not depend on the thread count.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <utility>
@@ -35,6 +37,17 @@ struct RetargetResult {
 // Called (from a worker thread, serialised) when an Lv1 window's frames are final.
 using WindowFn = std::function<void(int window, int firstFrame, int lastFrame, const double* positions)>;
 
+// Live control of a run from another thread (the browser's solver worker): the playhead picks
+// the next Lv1 window (the first pending one from the playhead in playback order), and live
+// results land in caller-owned memory as soon as they are final.
+struct RunControl {
+  std::atomic<int> playhead{0};
+  double* live = nullptr;            // frames * vertices * 3: the Lv0 preview, then each solved window
+  int32_t* windowState = nullptr;    // per window: 0 pending, 1 solving, 2 solved (sized by the caller)
+  int windowCapacity = 0;
+  std::atomic<int> stage{0};         // 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error
+};
+
 class Retargeter {
  public:
   explicit Retargeter(SceneInput scene, bool groundPoints = true, const ProgressFn& progress = nullptr);
@@ -44,7 +57,8 @@ class Retargeter {
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr,
-                     const CancelFn& cancel = nullptr, const WindowFn& onWindow = nullptr);
+                     const CancelFn& cancel = nullptr, const WindowFn& onWindow = nullptr,
+                     RunControl* control = nullptr);
 
  private:
   SceneInput scene_;
@@ -55,5 +69,8 @@ class Retargeter {
 
 // Lv1 windows in playback order from the playhead, wrapping around to the start.
 std::vector<int> windowOrder(const std::vector<std::pair<int, int>>& windows, int playhead);
+
+// Lv1 windows of a keyframe list: [k0, k1] for consecutive keyframes with frames between them.
+std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keyframes);
 
 }  // namespace duet
