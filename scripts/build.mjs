@@ -8,7 +8,7 @@
 //   spade-wasm  wasm/spade for wasm32 (Debian's cargo, -Zbuild-std, atomics+bulk-memory)
 //                                                             -> build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a
 //   native      CMake/Ninja Release in build/native: libduet_core.a, duet_tests (ctest), duet-native
-//   wasm        emcmake CMake/Ninja in build/wasm -> public/wasm/{duet.js,duet.wasm,duet.worker.js}
+//   wasm        emcmake CMake/Ninja in build/wasm -> public/wasm/{duet.js,duet.mjs,duet.wasm,duet.worker.js}
 //   demo        node scripts/make-demo.mjs when public/demo is missing or older than web/src/demo/**
 //   web         vite build --config web/vite.config.js into build/web when web/ or public/ changed
 // Settings: --pool-size=N or DUET_PTHREAD_POOL_SIZE (default 4): the WASM pthread pool when
@@ -222,7 +222,7 @@ const steps = [
   },
   {
     name: 'wasm',
-    outputs: ['duet.js', 'duet.wasm', 'duet.worker.js', 'package.json'].map((f) => R('public', 'wasm', f)),
+    outputs: ['duet.js', 'duet.mjs', 'duet.wasm', 'duet.worker.js', 'package.json'].map((f) => R('public', 'wasm', f)),
     inputs: () => fingerprint([...ENGINE_INPUTS, 'build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a'],
       { emcc: version('emcc'), pool: POOL }),
     build() {
@@ -237,6 +237,11 @@ const steps = [
       }
       run('wasm', 'cmake', ['--build', dir, '-j', JOBS], { env });
       for (const f of ['duet.js', 'duet.wasm', 'duet.worker.js']) copyIfChanged(path.join(dir, f), R('public', 'wasm', f));
+      // duet.mjs: the same script as an ES module, for module workers under a CSP without
+      // 'unsafe-eval' (a module worker cannot importScripts). The pthread workers keep duet.js.
+      const mjs = fs.readFileSync(path.join(dir, 'duet.js'), 'utf8') + '\nexport default createDuetModule;\n';
+      const mjsPath = R('public', 'wasm', 'duet.mjs');
+      if (!fs.existsSync(mjsPath) || fs.readFileSync(mjsPath, 'utf8') !== mjs) fs.writeFileSync(mjsPath, mjs);
       // The repo is "type": "module"; Node must load the Emscripten output as CommonJS.
       fs.writeFileSync(R('public', 'wasm', 'package.json'), '{ "type": "commonjs" }\n');
     },

@@ -41,16 +41,25 @@ function collect(dir, out = []) {
   return out;
 }
 
+let current = null; // the running suite's process, stopped with us
+for (const sig of ['SIGINT', 'SIGTERM', 'SIGHUP']) {
+  process.on(sig, () => {
+    if (current) current.kill('SIGTERM');
+    process.exit(1);
+  });
+}
+
 function run(cmd, args, opts = {}) {
   return new Promise((resolve) => {
     const child = spawn(cmd, args, { cwd: root, stdio: ['ignore', 'inherit', 'inherit'], ...opts });
+    current = child;
     const timer = setTimeout(() => {
       console.error(`test: ${path.basename(cmd)} timed out after ${SUITE_TIMEOUT_MS / 1000} s, stopping it`);
       child.kill('SIGTERM');
       setTimeout(() => child.kill('SIGKILL'), 10000).unref();
     }, SUITE_TIMEOUT_MS);
     child.on('error', (err) => { clearTimeout(timer); resolve({ code: -1, error: err }); });
-    child.on('exit', (code, signal) => { clearTimeout(timer); resolve({ code: code ?? 1, signal }); });
+    child.on('exit', (code, signal) => { clearTimeout(timer); current = null; resolve({ code: code ?? 1, signal }); });
   });
 }
 

@@ -15,6 +15,7 @@ import shareRoutes from './routes/shares.js';
 import staticRoutes from './routes/static.js';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const WRITE_METHODS = new Set(['POST', 'PUT', 'PATCH', 'DELETE']);
 const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'), 'utf8')).version;
 
 /**
@@ -43,8 +44,15 @@ export async function buildApp({
   const app = Fastify({
     logger,
     bodyLimit: 1024 * 1024, // JSON bodies; the share route raises it, uploads count their own bytes
-    forceCloseConnections: true,
     return503OnClosing: true,
+  });
+  // Graceful close: in-flight requests finish, and a keep-alive connection is closed as soon
+  // as it goes idle (Node closes only the connections idle at the moment close() starts).
+  app.addHook('preClose', (done) => {
+    const timer = setInterval(() => app.server.closeIdleConnections?.(), 50);
+    timer.unref();
+    app.server.once('close', () => clearInterval(timer));
+    done();
   });
   const store = openStore(dataDir, app.log);
   app.addHook('onClose', async () => store.close());
@@ -53,18 +61,21 @@ export async function buildApp({
   installSecurityHeaders(app);
   installErrorHandlers(app, { maxUploadMb });
 
-  await app.register(rateLimit, {
-    global: false,
-    errorResponseBuilder: (request, context) =>
-      new ApiError(429, 'rate_limited', `Too many writes from this address; retry in ${context.after}.`),
-  });
-  const limit = writeRateLimit
-    ? { max: writeRateLimit.max, timeWindow: writeRateLimit.timeWindowMs, groupId: 'writes' }
-    : false;
+  if (writeRateLimit) {
+    // One shared per-IP budget for every write (POST, PUT, PATCH, DELETE); reads are free.
+    await app.register(rateLimit, {
+      global: true,
+      max: writeRateLimit.max,
+      timeWindow: writeRateLimit.timeWindowMs,
+      allowList: (request) => !WRITE_METHODS.has(request.method),
+      errorResponseBuilder: (request, context) =>
+        new ApiError(429, 'rate_limited', `Too many writes from this address; retry in ${context.after}.`),
+    });
+  }
 
   await app.register(multipart, { throwFileSizeLimit: true });
 
-  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, writeRateLimit: limit, version: VERSION, staticDir };
+  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, version: VERSION, staticDir };
   healthRoutes(app, ctx);
   clipRoutes(app, ctx);
   shareRoutes(app, ctx);

@@ -69,10 +69,11 @@ export function toErrorResponse(err, { maxUploadMb } = {}) {
 
 /** A FormatError as a JSON body: the reader's message with the file name and line. */
 export function formatErrorBody(err) {
-  const where = [err.file, err.line != null ? `line ${err.line}` : null].filter(Boolean).join(', ');
+  const where = [err.file, err.line > 0 ? `line ${err.line}` : null].filter(Boolean).join(', ');
   const msg = String(err.message || 'malformed file');
   const detail = where && !msg.includes(String(err.file || '\u0000')) ? `${where}: ${msg}` : msg;
-  return { error: 'malformed_file', detail, file: err.file ?? null, line: err.line ?? null };
+  // The reader uses line 0 for "no particular line" (binary files).
+  return { error: 'malformed_file', detail, file: err.file || null, line: err.line > 0 ? err.line : null };
 }
 
 /** Installs the error handler and the 404 handler on a Fastify instance. */

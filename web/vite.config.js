@@ -56,8 +56,11 @@ export default defineConfig({
     chunkSizeWarningLimit: 1200, // three.js alone is ~700 kB minified
   },
   worker: {
-    // The solver worker is a module worker (new Worker(url, { type: 'module' })).
-    format: 'es',
+    // Built workers are classic scripts: the solver worker loads the Emscripten module with
+    // importScripts(), which module workers lack, and the server's CSP (script-src 'self')
+    // rules out evaluating it as a string. The dev server serves workers unbundled, as ES
+    // modules, so there the solver client has to start it with { type: 'module' }.
+    format: 'iife',
   },
   server: {
     headers: isolationHeaders,

@@ -29,7 +29,7 @@ export function clipJson(row) {
   };
 }
 
-export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb, writeRateLimit }) {
+export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb }) {
   const tooLarge = () =>
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
@@ -41,7 +41,6 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
   };
 
   app.post('/api/clips', {
-    config: { rateLimit: writeRateLimit },
     onRequest: async (request) => {
       // Refuse a declared oversize body before reading any of it (multipart envelope allowed).
       const declared = Number(request.headers['content-length']);
@@ -53,6 +52,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     }
     const staged = []; // { temp, name, format, sha256, size, summary }
     let total = 0;
+    let receiving = true; // errors while reading the body are the client's (bad multipart)
     try {
       const parts = request.parts({
         limits: { fileSize: maxUploadBytes + 1, files: MAX_FILES_PER_UPLOAD, fields: 64, fieldSize: 64 * 1024 },
@@ -79,13 +79,16 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         }
         if (part.file.truncated) throw tooLarge();
         const bytes = Buffer.concat(chunks, size);
+        receiving = false;
         // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
         const scene = await readClipFile(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), name);
         entry.summary = summarizeScene(scene, name);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks
+        receiving = true;
       }
+      receiving = false;
       if (staged.length === 0) {
         throw new ApiError(400, 'no_file', `No file in the upload; send one or more ${accepted} files.`);
       }
@@ -137,7 +140,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     } catch (err) {
       await Promise.all(staged.map((e) => e.temp.discard()));
       drainRequest(request.raw, 2 * maxUploadBytes + 1024 * 1024);
-      throw err;
+      throw receiving ? asClientError(err) : err;
     }
   });
 
@@ -151,11 +154,11 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     reply
       .type(contentTypeOf(row.format))
       .header('content-length', row.size)
-      .header('content-disposition', `attachment; filename*=UTF-8''${encodeURIComponent(row.name)}`);
+      .header('content-disposition', contentDisposition(row.name));
     return reply.send(fs.createReadStream(store.clipPath(row.sha256)));
   });
 
-  app.delete('/api/clips/:id', { config: { rateLimit: writeRateLimit } }, async (request) => {
+  app.delete('/api/clips/:id', async (request) => {
     const row = findClip(request.params.id);
     const token = tokenFrom(request.headers);
     if (!token) {
@@ -180,6 +183,20 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     });
     return { id: row.id, deleted: true };
   });
+}
+
+// A parser failure (truncated or malformed multipart body, client gone) is a 400, not a 500;
+// disk errors (they carry a syscall) stay server errors.
+function asClientError(err) {
+  if (err instanceof ApiError || err?.statusCode || err?.syscall) return err;
+  return new ApiError(400, 'bad_multipart', `The multipart body could not be read: ${String(err?.message || err)}.`);
+}
+
+// RFC 6266/5987: an ASCII fallback plus the exact UTF-8 name.
+function contentDisposition(name) {
+  const ascii = name.replace(/[^\x20-\x7e]|["\\]/g, '_');
+  const utf8 = encodeURIComponent(name).replace(/['()*]/g, (c) => '%' + c.charCodeAt(0).toString(16).toUpperCase());
+  return `attachment; filename="${ascii}"; filename*=UTF-8''${utf8}`;
 }
 
 function tokenFrom(headers) {

@@ -53,7 +53,7 @@ export function parseShare(body) {
   return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], bytes };
 }
 
-export default function shareRoutes(app, { store, maxUploadBytes, writeRateLimit }) {
+export default function shareRoutes(app, { store, maxUploadBytes }) {
   const missingClipsError = (missing) =>
     new ApiError(404, 'clip_not_found', `The share names clip(s) that do not exist: ${missing.join(', ')}.`);
 
@@ -66,7 +66,6 @@ export default function shareRoutes(app, { store, maxUploadBytes, writeRateLimit
   app.post('/api/shares', {
     // base64 is 4/3 of the bytes; allow the rest of the JSON on top.
     bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
-    config: { rateLimit: writeRateLimit },
   }, async (request, reply) => {
     const { doc, clipIds, bytes } = parseShare(request.body);
     const missing = store.q.missingClips(clipIds);

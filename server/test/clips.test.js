@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createHash } from 'node:crypto';
-import { startApp, upload, cmuTakes, getJson, rmrf, tinyBvh } from './helpers.js';
+import { startApp, upload, cmuTakes, getJson, rmrf, tinyBvh, repoRoot } from './helpers.js';
 
 const sha = (b) => createHash('sha256').update(b).digest('hex');
 let s;
@@ -48,6 +48,11 @@ test(`each of the ${takes.length} CMU takes uploads, validates and comes back by
     assert.match(fr.headers.get('content-type'), /^text\/plain/);
     assert.equal(fr.headers.get('cross-origin-resource-policy'), 'same-origin');
     assert.match(fr.headers.get('content-disposition'), new RegExp(take.name.replace('.', '\\.')));
+
+    const etag = fr.headers.get('etag');
+    assert.equal(etag, `"${sha(take.bytes)}"`);
+    const again = await fetch(`${s.url}/api/clips/${c.id}/file`, { headers: { 'if-none-match': etag } });
+    assert.equal(again.status, 304);
 
     const meta = await getJson(`${s.url}/api/clips/${c.id}`);
     assert.equal(meta.res.status, 200);
@@ -140,3 +145,26 @@ test('unknown clip ids answer 404 JSON', async () => {
     assert.match(body.detail, /clip/);
   }
 });
+
+const fbxDir = path.join(repoRoot, 'tests', 'fixtures', 'fbx');
+const fbxFixtures = ['demo-duet.fbx', 'two-bone-ascii.fbx'].map((n) => path.join(fbxDir, n));
+test('FBX fixtures (binary with two characters, ASCII) upload and come back byte-identical; a skeleton-less FBX is 400',
+  { skip: !fbxFixtures.every((f) => fs.existsSync(f)) && `FBX fixtures missing in ${fbxDir}` }, async () => {
+    const files = fbxFixtures.map((f) => ({ name: path.basename(f), bytes: fs.readFileSync(f) }));
+    const { res, body } = await upload(s.url, files);
+    assert.equal(res.status, 201, JSON.stringify(body));
+    assert.deepEqual(body.clips.map((c) => c.format), ['fbx', 'fbx']);
+    assert.equal(body.clips[0].characters.length, 2, 'demo-duet.fbx holds two characters');
+    for (const [i, c] of body.clips.entries()) {
+      const { res: fr, bytes } = await fileBytes(c.id);
+      assert.ok(bytes.equals(files[i].bytes), `${c.name}: bytes differ`);
+      assert.equal(fr.headers.get('content-type'), 'application/octet-stream');
+    }
+    const noSkel = path.join(fbxDir, 'no-skeleton.fbx');
+    if (fs.existsSync(noSkel)) {
+      const bad = await upload(s.url, [{ name: 'no-skeleton.fbx', bytes: fs.readFileSync(noSkel) }]);
+      assert.equal(bad.res.status, 400);
+      assert.equal(bad.body.error, 'malformed_file');
+      assert.match(bad.body.detail, /no-skeleton\.fbx/);
+    }
+  });

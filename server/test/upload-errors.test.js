@@ -141,7 +141,8 @@ test('a 100 MiB streamed upload (no Content-Length) gets 413 before it is all se
   const pump = (async () => {
     while (sentMiB < 100 && !answered) {
       sentMiB++;
-      if (!req.write(MiB)) await new Promise((r) => req.once('drain', r));
+      // Once answered, Node's client stops forwarding 'drain': wait for either.
+      if (!req.write(MiB)) await new Promise((r) => { req.once('drain', r); answer.finally(r).catch(() => {}); });
     }
     if (!answered) req.end(`\r\n--${boundary}--\r\n`);
   })();

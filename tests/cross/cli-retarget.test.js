@@ -17,7 +17,7 @@ test('duet retarget writes scaled BVH files and a full report', () => {
   const report = path.join(out, 'report.json');
   const r = cli(['retarget', A, B, '--scale', '1.1,0.9', '--end', '240', '--out', out, '--report', report, '--threads', '2']);
   assert.equal(r.status, 0, r.stderr);
-  assert.match(r.stderr, /progress lv1/);
+  assert.match(r.stderr, /duet: 2 characters, 61 frames at 30 fps/);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
   for (const k of ['method', 'engine', 'threads', 'frames', 'fps', 'characters', 'keyframes', 'iterations', 'metrics', 'naive', 'timing']) assert.ok(k in rep, k);
   for (const k of ['boneErrorPct', 'jointVelocityDiff', 'jointVelocityUnit', 'contactErrorMm', 'penetrationMaxMm', 'penetrationFrames', 'footSlideMm', 'laplacianEnergy', 'exportMaxDeviationMm']) assert.ok(k in rep.metrics, k);
@@ -36,6 +36,29 @@ test('duet retarget writes scaled BVH files and a full report', () => {
       assert.ok(Math.abs(got - want) <= 1e-6 * Math.max(1, want), `${j.name}: ${got} vs ${want}`);
     });
   });
+});
+
+test('the wasm and native engines give the same retargeted motion', () => {
+  const outs = ['wasm', 'native'].map((engine) => {
+    const out = fs.mkdtempSync(path.join(os.tmpdir(), `duet-${engine}-`));
+    const r = cli(['retarget', A, B, '--scale', '1.15,0.85', '--end', '300', '--out', out, '--report', path.join(out, 'r.json'), '--engine', engine, '--threads', engine === 'wasm' ? '2' : '1', '--quiet']);
+    assert.equal(r.status, 0, r.stderr);
+    return out;
+  });
+  const [w, n] = outs.map((o) => JSON.parse(fs.readFileSync(path.join(o, 'r.json'), 'utf8')));
+  assert.equal(w.engine, 'wasm');
+  assert.equal(n.engine, 'native');
+  assert.deepEqual(w.keyframes, n.keyframes);
+  for (const k of ['boneErrorPct', 'contactErrorMm', 'laplacianEnergy', 'jointVelocityDiff']) {
+    assert.ok(Math.abs(w.metrics[k] - n.metrics[k]) <= 1e-9 * Math.max(1, Math.abs(n.metrics[k])), `${k}: ${w.metrics[k]} vs ${n.metrics[k]}`);
+  }
+  for (const c of w.characters) {
+    const a = parseBVH(fs.readFileSync(path.join(outs[0], `${c.name}.bvh`), 'utf8'));
+    const b = parseBVH(fs.readFileSync(path.join(outs[1], `${c.name}.bvh`), 'utf8'));
+    let worst = 0;
+    for (let i = 0; i < a.motion.length; i++) worst = Math.max(worst, Math.abs(a.motion[i] - b.motion[i]));
+    assert.ok(worst <= 2e-6, `${c.name}: channels differ by ${worst}`);
+  }
 });
 
 test('duet retarget: bad arguments and unreadable files give one clear line', () => {

@@ -44,10 +44,12 @@ test('the WASM module loads in its worker and reports a version and threads', as
   const threads = Number(await status.getAttribute('data-solver-threads'));
   assert.ok(version && version.length > 0, 'a module version is shown');
   assert.ok(threads >= 1, `thread count ${threads}`);
-  assert.ok(text.includes(version), `status line "${text}" shows the version`);
+  const shown = version.replace(/\s*\(.*$/, ''); // the status line shows the part before " (...)"
+  assert.ok(shown.length > 0 && text.includes(shown), `status line "${text}" shows the version "${shown}"`);
+  assert.match(text, new RegExp(`${threads} threads?`));
 });
 
-test('the demo scene loads and both characters are drawn in their colours', async () => {
+test('the demo scene loads and both characters are drawn in their colours', async (t) => {
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
   const count = Number(await viewport().getAttribute('data-characters'));
   assert.ok(count >= 2, `characters drawn: ${count}`);
@@ -58,13 +60,14 @@ test('the demo scene loads and both characters are drawn in their colours', asyn
   await page.waitForTimeout(300);
   const png = await shot();
   const stats = await probe.stats(png, { colors });
+  t.diagnostic(`foreground ${stats.foregroundFraction.toFixed(3)}, ${stats.distinctColors} colours, per character ${stats.colorFractions.map((f) => f.toFixed(3))}`);
   assert.ok(stats.foregroundFraction > 0.05, `canvas is not blank (foreground ${stats.foregroundFraction})`);
   assert.ok(stats.distinctColors > 50, `shaded, not flat (${stats.distinctColors} colours)`);
   stats.colorFractions.forEach((f, i) => assert.ok(f > 0.002, `character ${i} (${colors[i]}) covers ${f} of the canvas`));
   saveArtifact('foundation-paused.png', await page.screenshot());
 });
 
-test('Play advances the timeline and changes the picture; Pause stops it', async () => {
+test('Play advances the timeline and changes the picture; Pause stops it', async (t) => {
   const timeline = page.getByRole('slider', { name: 'Timeline' });
   const before0 = Number(await timeline.inputValue());
   await page.getByRole('button', { name: 'Play', exact: true }).click();
@@ -74,6 +77,7 @@ test('Play advances the timeline and changes the picture; Pause stops it', async
   await page.waitForTimeout(1000);
   const b = await shot();
   const diff = await probe.diff(a, b);
+  t.diagnostic(`changed while playing: ${diff.fraction.toFixed(4)}`);
   assert.ok(diff.fraction > 0.002, `picture changes while playing (${diff.fraction} of pixels)`);
   const playing = Number(await timeline.inputValue());
   assert.ok(playing !== before0, `timeline moved from ${before0} (now ${playing})`);
@@ -103,7 +107,9 @@ test('the timeline scrubs to a frame and shows its number and time', async () =>
   assert.ok(diff.fraction > 0.002, `scrubbing redraws the pose (${diff.fraction})`);
 });
 
-test('"Interaction mesh" overlays the mesh edges computed by the solver', async () => {
+test('"Interaction mesh" overlays the mesh edges computed by the solver', async (t) => {
+  const status = page.locator('.status-line');
+  assert.equal(await status.getAttribute('data-solver-state'), 'ready', `needs the solver: ${await status.innerText()}`);
   assert.equal(await viewport().getAttribute('data-mesh-edges'), '0');
   const a = await shot();
   const toggle = page.getByRole('checkbox', { name: 'Interaction mesh' });
@@ -114,6 +120,7 @@ test('"Interaction mesh" overlays the mesh edges computed by the solver', async 
   await page.waitForTimeout(200);
   const b = await shot();
   const diff = await probe.diff(a, b);
+  t.diagnostic(`${edges} edges; overlay changed ${diff.fraction.toFixed(4)} of the canvas`);
   assert.ok(diff.fraction > 0.005, `the overlay changes the picture (${diff.fraction})`);
   saveArtifact('foundation.png', await page.screenshot());
 

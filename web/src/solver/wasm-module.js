@@ -5,8 +5,9 @@
 // Works in:
 // - a browser Web Worker (classic or module): the Emscripten script (emcc 3.1.6, pthreads,
 //   MODULARIZE, EXPORT_NAME=createDuetModule) is loaded with importScripts() in a classic
-//   worker, or fetched and evaluated with new Function in a module worker (where it is given
-//   an importScripts binding so that Emscripten sees a worker environment). The pthread
+//   worker; in a module worker (where importScripts exists but throws) its ES-module copy
+//   public/wasm/duet.mjs is import()ed (CSP-safe), and only if that fails the classic script is
+//   fetched and evaluated with new Function (needs a CSP with 'unsafe-eval'). The pthread
 //   workers load `mainScriptUrlOrBlob` (the absolute URL of duet.js) and `duet.worker.js`
 //   next to it. WASM threads need a cross-origin-isolated page (COOP same-origin + COEP
 //   require-corp), otherwise SharedArrayBuffer is missing and loading fails.
@@ -19,7 +20,7 @@
 // Native code must not run more threads at once than module.duetPoolSize.
 //
 // API
-//   loadDuetModule({ scriptUrl?, wasmUrl?, poolSize?, wasmBinary?, print?, printErr? })
+//   loadDuetModule({ scriptUrl?, moduleUrl?, wasmUrl?, poolSize?, wasmBinary?, print?, printErr? })
 //       -> Promise<Module>   (module.duetPoolSize, module.duetVersion are set)
 //   interactionMeshEdges(module, positions: Float64Array (3n)) -> Uint32Array (2E: i<j pairs)
 //   supportPolygon(module, xy: Float64Array (2n)) -> Float64Array (2h, CCW hull points)
@@ -43,7 +44,8 @@ async function loadInNode(opts) {
   // Variable specifiers keep bundlers (Vite) from trying to resolve Node built-ins.
   const nm = 'node:module', nf = 'node:fs', np = 'node:path', no = 'node:os', nu = 'node:url';
   const [{ createRequire }, fs, path, os, url] = await Promise.all([
-    import(nm), import(nf), import(np), import(no), import(nu),
+    import(/* @vite-ignore */ nm), import(/* @vite-ignore */ nf), import(/* @vite-ignore */ np),
+    import(/* @vite-ignore */ no), import(/* @vite-ignore */ nu),
   ]);
   const here = path.dirname(url.fileURLToPath(import.meta.url));
   const defaultDir = process.env.DUET_WASM_DIR || path.resolve(here, '../../../public/wasm');
@@ -85,17 +87,40 @@ async function loadInBrowser(opts) {
     throw new Error('WASM threads need a cross-origin-isolated page (COOP: same-origin, COEP: require-corp)');
   }
   let factory;
+  let importError = null;
   if (typeof importScripts === 'function') {
-    // classic worker
-    importScripts(scriptUrl);
-    factory = self.createDuetModule;
-  } else {
+    // Classic worker: importScripts works. A module worker has the function too, but it throws.
+    try {
+      importScripts(scriptUrl);
+      factory = self.createDuetModule;
+    } catch { factory = undefined; }
+  }
+  if (typeof factory !== 'function') {
+    // Module worker: import the ES-module copy (duet.mjs, written by scripts/build.mjs).
+    // CSP-safe ('self'), unlike evaluating the text.
+    const mjsUrl = opts.moduleUrl ? new URL(opts.moduleUrl, self.location.href).href : scriptUrl.replace(/\.js($|\?)/, '.mjs$1');
+    try {
+      factory = (await import(/* @vite-ignore */ mjsUrl)).default;
+    } catch (e) {
+      importError = e;
+    }
+  }
+  if (typeof factory !== 'function') {
+    // Last resort (e.g. a dev server that refuses to serve public/ files as modules): fetch
+    // and evaluate the classic script; needs a CSP that allows it.
     const res = await fetch(scriptUrl);
     if (!res.ok) throw new Error(`cannot load ${scriptUrl}: HTTP ${res.status}`);
     const text = await res.text();
-    const stub = function importScripts() { throw new Error('importScripts is not available here'); };
-    // eslint-disable-next-line no-new-func
-    factory = new Function('importScripts', `${text}\n;return createDuetModule;`)(stub);
+    // Emscripten tells a worker by typeof importScripts == 'function' (it never calls it in
+    // the main module); give it a binding in case the global one is missing.
+    const shim = typeof importScripts === 'function' ? importScripts
+      : function importScripts() { throw new Error('importScripts is not available here'); };
+    try {
+      // eslint-disable-next-line no-new-func
+      factory = new Function('importScripts', `${text}\n;return createDuetModule;`)(shim);
+    } catch (e) {
+      throw new Error(`cannot load the WASM module script: ${importError ? importError.message : ''} / ${e.message}`);
+    }
   }
   if (typeof factory !== 'function') throw new Error(`${scriptUrl} did not define createDuetModule`);
   const hw = (typeof navigator !== 'undefined' && navigator.hardwareConcurrency) || 4;

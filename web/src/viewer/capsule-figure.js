@@ -97,6 +97,14 @@ export function createCapsuleFigure(character) {
     return box;
   }
 
+  /** Mean joint position in one frame. */
+  function centroidAt(frame, out = new THREE.Vector3()) {
+    const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
+    out.set(0, 0, 0);
+    for (let j = 0; j < J; j++) out.x += frames[(f * J + j) * 3], out.y += frames[(f * J + j) * 3 + 1], out.z += frames[(f * J + j) * 3 + 2];
+    return out.multiplyScalar(1 / Math.max(1, J));
+  }
+
   function dispose() {
     material.dispose();
     cylinders.dispose();
@@ -104,5 +112,5 @@ export function createCapsuleFigure(character) {
   }
 
   setFrame(0);
-  return { object: group, setFrame, bounds, dispose, boneCount: bones.length };
+  return { object: group, setFrame, bounds, centroidAt, dispose, boneCount: bones.length };
 }

@@ -45,12 +45,26 @@ export function createStage(scene) {
   scene.add(ground);
 
   const lightDir = key.position.clone().normalize();
+  const rimDir = rim.position.clone().normalize();
 
-  /** Aim the key light's shadow camera at a box in world space (THREE.Box3). */
-  function fitTo(box) {
+  /**
+   * Light a box in world space (THREE.Box3) as seen from `toCamera` (unit vector from the box
+   * towards the camera): the key light comes from above, 40 degrees to the camera's right, so
+   * the lit side faces the viewer and the shadows fall away; the rim light from behind.
+   */
+  function fitTo(box, toCamera = null) {
     const center = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3());
     const radius = Math.max(1, 0.5 * size.length());
+    if (toCamera) {
+      const flat = new THREE.Vector3(toCamera.x, 0, toCamera.z);
+      if (flat.lengthSq() < 1e-6) flat.set(0, 0, 1);
+      flat.normalize().applyAxisAngle(new THREE.Vector3(0, 1, 0), THREE.MathUtils.degToRad(40));
+      const up = Math.sin(THREE.MathUtils.degToRad(55)), out = Math.cos(THREE.MathUtils.degToRad(55));
+      lightDir.set(flat.x * out, up, flat.z * out);
+      rimDir.set(-flat.x * 0.8, 0.45, -flat.z * 0.8).normalize();
+    }
+    rim.position.copy(center).addScaledVector(rimDir, radius * 3);
     key.target.position.copy(center);
     key.position.copy(center).addScaledVector(lightDir, radius * 3);
     const cam = key.shadow.camera;

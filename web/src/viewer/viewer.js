@@ -34,6 +34,8 @@ export function createViewer(canvas, { onRender } = {}) {
   controls.maxDistance = 40;
   controls.target.set(0, 0.9, 0);
   controls.addEventListener('change', requestRender);
+  let userMovedCamera = false; // until then, resizing re-frames the characters
+  controls.addEventListener('start', () => { userMovedCamera = true; });
 
   const figuresGroup = new THREE.Group();
   scene.add(figuresGroup);
@@ -63,51 +65,54 @@ export function createViewer(canvas, { onRender } = {}) {
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    if (!userMovedCamera && figures.length) frameCamera();
     requestRender();
   }
   const resizeObserver = new ResizeObserver(resize);
   resizeObserver.observe(canvas);
 
-  /** Put the camera on a three-quarter view across the line between the characters. */
+  /**
+   * Put the camera on a three-quarter view across the line between the first two characters
+   * (as they stand in the first frame), far enough that everything the clip ever covers fits.
+   */
   function frameCamera() {
     const box = new THREE.Box3();
-    const centres = figures.map((f) => {
-      const b = f.bounds();
-      box.union(b);
-      return b.getCenter(new THREE.Vector3());
-    });
+    for (const f of figures) box.union(f.bounds());
     if (box.isEmpty()) return;
-    const centre = box.getCenter(new THREE.Vector3());
-    const size = box.getSize(new THREE.Vector3());
-    stage.fitTo(box);
 
-    // Look perpendicular to the pair's axis so neither character hides the other.
     let side = new THREE.Vector3(1, 0, 0);
-    if (centres.length >= 2) {
-      const axis = centres[1].clone().sub(centres[0]).setY(0);
-      if (axis.lengthSq() > 1e-6) side = axis.normalize();
+    if (figures.length >= 2) {
+      const axis = figures[1].centroidAt(0).sub(figures[0].centroidAt(0)).setY(0);
+      if (axis.lengthSq() > 1e-4) side = axis.normalize();
     }
-    const view = new THREE.Vector3(-side.z, 0, side.x); // horizontal normal to the pair axis
-    view.applyAxisAngle(new THREE.Vector3(0, 1, 0), THREE.MathUtils.degToRad(25)).normalize();
+    // Horizontal normal to the pair axis (so neither hides the other), turned a little.
+    const toCamera = new THREE.Vector3(-side.z, 0, side.x)
+      .applyAxisAngle(new THREE.Vector3(0, 1, 0), THREE.MathUtils.degToRad(25));
+    const elevation = THREE.MathUtils.degToRad(14);
+    toCamera.multiplyScalar(Math.cos(elevation)).setY(Math.sin(elevation)).normalize();
 
-    const target = new THREE.Vector3(centre.x, Math.min(1.0, Math.max(0.6, 0.5 * box.max.y)), centre.z);
-    // Fit most of the bounding sphere of everything the clip ever covers (the sphere is loose
-    // around a box; the figures rarely fill its corners).
-    const radius = Math.max(0.9, 0.38 * size.length());
-    const fov = THREE.MathUtils.degToRad(camera.fov);
-    const fitH = radius / Math.sin(fov / 2);
-    const fitW = radius / Math.sin(Math.atan(Math.tan(fov / 2) * camera.aspect));
-    const dist = 1.05 * Math.max(fitH, fitW);
-    const elevation = THREE.MathUtils.degToRad(16);
-    camera.position.copy(target)
-      .addScaledVector(view, dist * Math.cos(elevation))
-      .add(new THREE.Vector3(0, dist * Math.sin(elevation), 0));
+    stage.fitTo(box, toCamera);
+    const target = box.getCenter(new THREE.Vector3());
+    const forward = toCamera.clone().negate();
+    const right = new THREE.Vector3().crossVectors(forward, camera.up).normalize();
+    const up = new THREE.Vector3().crossVectors(right, forward);
+    const tanV = Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2);
+    const tanH = tanV * camera.aspect;
+    const margin = 1.12;
+    let dist = 0.5;
+    const corner = new THREE.Vector3();
+    for (let k = 0; k < 8; k++) {
+      corner.set(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z).sub(target);
+      const x = Math.abs(corner.dot(right)) * margin, y = Math.abs(corner.dot(up)) * margin, z = corner.dot(forward);
+      dist = Math.max(dist, x / tanH - z, y / tanV - z);
+    }
+    camera.position.copy(target).addScaledVector(toCamera, dist);
     controls.target.copy(target);
-    scene.fog.near = dist * 1.2;
-    scene.fog.far = dist * 4.5;
     camera.near = Math.max(0.01, dist / 100);
     camera.far = dist * 20;
     camera.updateProjectionMatrix();
+    scene.fog.near = dist * 1.2;
+    scene.fog.far = dist * 4.5;
     controls.update();
     requestRender();
   }
@@ -116,6 +121,7 @@ export function createViewer(canvas, { onRender } = {}) {
     for (const f of figures) { figuresGroup.remove(f.object); f.dispose(); }
     figures = (characters ?? []).map(createCapsuleFigure);
     for (const f of figures) { figuresGroup.add(f.object); f.setFrame(frame); }
+    userMovedCamera = false;
     resize();
     frameCamera();
   }
@@ -133,7 +139,8 @@ export function createViewer(canvas, { onRender } = {}) {
   return {
     setCharacters,
     setFrame,
-    frameCamera,
+    /** Back to the automatic view of the whole clip. */
+    frameCamera() { userMovedCamera = false; frameCamera(); },
     /** The vertex track the mesh edges index into: { count, characterOf, positionsAt }. */
     setMeshVertices(vertices, colors = []) { overlay.setVertices(vertices, colors); overlay.setFrame(frame); requestRender(); },
     /** Edges as vertex index pairs (Uint32Array) or null. Returns how many are drawn. */

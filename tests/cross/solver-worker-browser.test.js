@@ -1,0 +1,109 @@
+// The solver worker in Chromium: web/src/solver/solver-client.js starts solver.worker.js as
+// a module worker (unbundled ES modules, as the Vite dev server serves them), which loads
+// /wasm/duet.js with its pthread pool in nested workers, in a cross-origin-isolated page.
+// The page has a CSP like server/headers.js (no 'unsafe-eval'). Compares the worker's mesh
+// edges with the same module's in Node.
+// Needs `node scripts/build.mjs` and Debian's chromium. SPDX-License-Identifier: GPL-3.0-or-later
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+import { disposeDuetModule, interactionMeshEdges, loadDuetModule } from '../../web/src/solver/wasm-module.js';
+
+const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const CHROMIUM = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
+const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.html': 'text/html', '.json': 'application/json' };
+
+const PAGE = `<!doctype html><meta charset="utf-8"><title>solver worker</title>
+<script type="module" src="/page.js"></script>`;
+const PAGE_JS = `
+import { createSolverClient } from '/src/solver/solver-client.js';
+window.run = async (points) => {
+  const client = createSolverClient();
+  try {
+    const info = await client.ready;
+    const edges = await client.meshEdges(new Float64Array(points));
+    const poly = await client.supportPolygon(new Float64Array([0, 0, 1, 0, 1, 1, 0, 1, 0.5, 0.5]));
+    let badError = null;
+    try { await client.meshEdges(new Float64Array([0, 0, NaN])); } catch (e) { badError = e.message; }
+    return { info, edges: Array.from(edges), poly: Array.from(poly), badError, isolated: crossOriginIsolated };
+  } finally { client.dispose(); }
+};
+window.pageReady = true;
+`;
+
+let server, base, browser;
+
+before(async () => {
+  server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://x').pathname;
+    let file = null;
+    if (url === '/') file = null;
+    else if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
+    else if (url.startsWith('/src/solver/')) file = path.join(repoRoot, 'web', url);
+    const headers = {
+      'Cross-Origin-Opener-Policy': 'same-origin',
+      'Cross-Origin-Embedder-Policy': 'require-corp',
+      'Cache-Control': 'no-store',
+      // as strict as server/headers.js: no 'unsafe-eval', so the worker must not eval
+      'Content-Security-Policy': "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'",
+    };
+    if (url === '/' || url === '/page.js') {
+      res.writeHead(200, { ...headers, 'Content-Type': url === '/' ? 'text/html' : 'text/javascript' });
+      res.end(url === '/' ? PAGE : PAGE_JS);
+      return;
+    }
+    if (!file || !file.startsWith(repoRoot) || !fs.existsSync(file)) {
+      res.writeHead(404, headers);
+      res.end('not found');
+      return;
+    }
+    res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
+    res.end(fs.readFileSync(file));
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  base = `http://127.0.0.1:${server.address().port}`;
+  browser = await chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) server.close();
+});
+
+test('solver worker in Chromium answers ready, meshEdges, supportPolygon and errors like the Node module', async (t) => {
+  assert.ok(fs.existsSync(path.join(repoRoot, 'public/wasm/duet.js')), 'public/wasm/duet.js missing: run node scripts/build.mjs');
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(base + '/');
+  await page.waitForFunction(() => window.pageReady === true);
+  let seed = 3;
+  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const points = Array.from({ length: 62 * 3 }, rnd);
+  const r = await page.evaluate((p) => window.run(p), points);
+  t.diagnostic(`worker ready: ${JSON.stringify(r.info)}`);
+  assert.equal(r.isolated, true);
+  assert.equal(r.info.crossOriginIsolated, true);
+  assert.match(r.info.version, /^duet-engine .*\(wasm, pthreads/);
+  assert.ok(r.info.threads >= 1);
+  assert.deepEqual(r.poly, [0, 0, 1, 0, 1, 1, 0, 1]);
+  assert.match(r.badError || '', /multiple of 3|invalid/);
+
+  const module = await loadDuetModule();
+  try {
+    assert.deepEqual(r.edges, Array.from(interactionMeshEdges(module, new Float64Array(points))));
+  } finally {
+    disposeDuetModule(module);
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});
