@@ -26,8 +26,13 @@ export function createSolverClient(options = {}) {
     pending.clear();
   }
 
+  const solveListeners = new Set();
   worker.onmessage = (e) => {
     const msg = e.data || {};
+    if (msg.type === 'solveEvent') {
+      for (const cb of solveListeners) cb(msg);
+      return;
+    }
     if (msg.type === 'ready') {
       readyResolve({ threads: msg.threads, version: msg.version, poolSize: msg.poolSize, crossOriginIsolated: msg.crossOriginIsolated });
       return;
@@ -63,6 +68,8 @@ export function createSolverClient(options = {}) {
     ready,
     worker,
     request,
+    /** Streamed retargeting events (see solve-session.js); returns an unsubscribe function. */
+    onSolveEvent(cb) { solveListeners.add(cb); return () => solveListeners.delete(cb); },
     async meshEdges(positions) {
       const copy = Float64Array.from(positions); // transferred: the caller keeps its array
       const msg = await request('meshEdges', { positions: copy }, [copy.buffer]);

@@ -18,9 +18,11 @@
 //        points: Float64Array (x,z ground-plane pairs); polygon: Float64Array CCW hull points.
 //   any failure                            -> { type: 'error', id, message }
 //        (id is null for an initialisation failure that no request caused).
-// Handlers for further request types register in `handlers` (the solver's duet_solver_*
-// entry points go there): handler(module, msg) -> { reply, transfer? } or a promise of it.
+//   setScene / solve / playhead / cancel and the streamed solveEvent messages: solve-session.js.
+// Handlers for further request types register in `handlers`:
+// handler(module, msg) -> { reply, transfer? } or a promise of it.
 import { disposeDuetModule, duetThreads, interactionMeshEdges, loadDuetModule, supportPolygon } from './wasm-module.js';
+import { createSolveSession } from './solve-session.js';
 
 let modulePromise = null;
 
@@ -38,6 +40,8 @@ export const handlers = {
     const polygon = supportPolygon(module, msg.points);
     return { reply: { polygon }, transfer: [polygon.buffer] };
   },
+  // setScene, solve, playhead, cancel: on-the-fly retargeting (solve-session.js)
+  ...createSolveSession((msg, transfer) => self.postMessage(msg, transfer)),
 };
 
 async function onMessage(msg) {

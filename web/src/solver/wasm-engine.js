@@ -46,6 +46,39 @@ export function createWasmSolver(module, sceneBytes) {
         cap = -got;
       }
     },
+    /**
+     * Asynchronous run (pthread): returns { windows: Int32Array of [k0, k1] pairs } at once; then
+     * watch stage(), windowStates(), live(); call finish() once stage() >= 4.
+     */
+    start(settings, playhead = 0) {
+      const bytes = new TextEncoder().encode(settings);
+      const sp = module._malloc(bytes.length + 1);
+      module.HEAPU8.set(bytes, sp);
+      module.HEAPU8[sp + bytes.length] = 0;
+      const status = module._duet_solver_start(handle, sp);
+      module._free(sp);
+      if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
+      this.setPlayhead(playhead);
+      const count = module._duet_solver_window_count(handle);
+      const wp = module._duet_solver_windows(handle);
+      return { windows: count ? new Int32Array(module.HEAP32.buffer, wp, 2 * count).slice() : new Int32Array(0) };
+    },
+    /** 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error. */
+    stage() { return Atomics.load(module.HEAP32, module._duet_solver_stage(handle) >> 2); },
+    setPlayhead(frame) { Atomics.store(module.HEAP32, module._duet_solver_playhead(handle) >> 2, frame | 0); },
+    windowState(w) { return Atomics.load(module.HEAP32, (module._duet_solver_window_states(handle) >> 2) + w); },
+    /** Frames [first, last] of the live buffer as a Float32Array copy (metres). */
+    liveFrames(first, last) {
+      const base = module._duet_solver_live(handle);
+      const from = base + first * vertices * 3 * 8;
+      return Float32Array.from(new Float64Array(module.HEAPF64.buffer, from, (last - first + 1) * vertices * 3));
+    },
+    /** After stage() >= 4: joins the run; { status, report } (status 'done' | 'cancelled'). */
+    finish() {
+      const status = module._duet_solver_finish(handle);
+      if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
+      return { status: status === 1 ? 'cancelled' : 'done', report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle) ) || 'null') };
+    },
     dispose() { module._duet_solver_destroy(handle); },
   };
 }

@@ -1,0 +1,152 @@
+// On-the-fly retargeting in Chromium: the solver worker (web/src/solver) preprocesses a CMU
+// take, solves MR with the live stream (Lv0 preview, then windows), restarts on a new setting
+// (the old run is cancelled), and solves the window under the playhead first after a seek.
+// Results equal the same module's in Node. Prints the timings it saw (not asserted: the
+// machine is shared). Needs `node scripts/build.mjs` and Debian's chromium.
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { after, before, test } from 'node:test';
+import { chromium } from 'playwright-core';
+import { cmuTakes, repoRoot } from '../data-dir.js';
+import { loadScene } from '../../bin/commands/retarget.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../../web/src/solver/solver-input.js';
+import { createWasmSolver } from '../../web/src/solver/wasm-engine.js';
+import { disposeDuetModule, loadDuetModule } from '../../web/src/solver/wasm-module.js';
+
+const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.bvh': 'text/plain' };
+const [A, B] = cmuTakes().find((t) => t[0].includes('22_17')) ?? cmuTakes()[0];
+
+const PAGE_JS = `
+import { createSolverClient } from '/src/solver/solver-client.js';
+import { createRetargetSession } from '/src/solver/retarget-session.js';
+import { parseBVH } from '/src/formats/bvh.js';
+import { makeScene } from '/src/scene/scene.js';
+window.setup = async (files) => {
+  const chars = [];
+  for (const f of files) chars.push(parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
+  window.client = createSolverClient();
+  const info = await client.ready;
+  window.session = createRetargetSession(client);
+  const t0 = performance.now();
+  const s = await session.setScene(makeScene(chars), { fps: 30 });
+  return { info, frames: s.frames, vertices: s.vertices, preprocessMs: s.preprocessMs, setSceneMs: performance.now() - t0 };
+};
+window.solveOnce = async (settings, seekTo) => {
+  const order = [];
+  const off = session.onChange((live) => { order.push(Array.from(live.windowState).join('')); });
+  const t0 = performance.now();
+  const job = session.solve(settings, { playhead: 0 });
+  if (seekTo !== undefined) await session.seek(seekTo);
+  const report = await job.done;
+  off();
+  const live = session.live;
+  return { ms: performance.now() - t0, timing: live.timing, windows: live.windows, order, report, positions: Array.from(live.positions) };
+};
+window.restart = async (a, b) => {
+  const first = session.solve(a);
+  const second = session.solve(b);
+  const [r1, r2] = await Promise.all([first.done, second.done]);
+  return { firstReport: r1, secondBone: r2 && r2.metrics.boneErrorPct, positions: Array.from(session.live.positions) };
+};
+window.clickLatency = async (settings) => {
+  const btn = document.createElement('button'); document.body.append(btn);
+  const lat = [];
+  btn.onclick = (e) => lat.push(performance.now() - e.timeStamp);
+  const job = session.solve(settings);
+  const clicks = setInterval(() => btn.click(), 20);
+  await job.done;
+  clearInterval(clicks);
+  return lat;
+};
+window.pageReady = true;
+`;
+
+let server, base, browser, page;
+
+before(async () => {
+  server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://x').pathname;
+    const headers = {
+      'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cache-Control': 'no-store',
+      'Content-Security-Policy': "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'",
+    };
+    if (url === '/' || url === '/page.js') {
+      res.writeHead(200, { ...headers, 'Content-Type': url === '/' ? 'text/html' : 'text/javascript' });
+      res.end(url === '/' ? '<!doctype html><meta charset="utf-8"><script type="module" src="/page.js"></script>' : PAGE_JS);
+      return;
+    }
+    let file = null;
+    if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
+    else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
+    else if (url.startsWith('/data/')) file = [A, B].find((f) => path.basename(f) === path.basename(url)) ?? null;
+    if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end('not found'); return; }
+    res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
+    res.end(fs.readFileSync(file));
+  });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  base = `http://127.0.0.1:${server.address().port}`;
+  browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'] });
+  page = await browser.newPage();
+  page.on('pageerror', (e) => console.error('page error:', e.message));
+  await page.goto(base + '/');
+  await page.waitForFunction(() => window.pageReady === true);
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) server.close();
+});
+
+const SETTINGS = { method: 'mr', scale: [1.1, 0.9], lv0: 10, lv1: 5 };
+
+test('the browser streams Lv0 then every window, and ends where Node ends', async () => {
+  const info = await page.evaluate((f) => window.setup(f), [path.basename(A), path.basename(B)]);
+  assert.ok(info.info.crossOriginIsolated);
+  assert.ok(info.frames > 60);
+  const r = await page.evaluate((s) => window.solveOnce(s), SETTINGS);
+  assert.ok(r.report, 'the run finished');
+  assert.ok(r.windows.length >= 5);
+  assert.ok(r.timing.lv0Ms !== null && r.timing.firstWindowMs !== null && r.timing.lv0Ms <= r.timing.firstWindowMs);
+  // the stream: windows go from pending to solved, never back
+  const last = r.order[r.order.length - 1];
+  assert.equal(last, '2'.repeat(r.windows.length));
+  console.log(`browser: ${info.frames} frames, preprocess ${info.preprocessMs.toFixed(0)} ms, Lv0 at ${r.timing.lv0Ms.toFixed(0)} ms, first window ${r.timing.firstWindowMs.toFixed(0)} ms, done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s per wall s), threads ${info.info.poolSize}`);
+  // same module in Node
+  const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
+  const module = await loadDuetModule({ poolSize: 2 });
+  try {
+    const solver = createWasmSolver(module, encodeSolverInput(input));
+    const out = solver.run(settingsText({ ...SETTINGS, threads: 1 }));
+    solver.dispose();
+    let worst = 0;
+    for (let i = 0; i < out.positions.length; i++) worst = Math.max(worst, Math.abs(out.positions[i] - r.positions[i]));
+    assert.ok(worst < 1e-6, `browser and Node differ by ${worst} m`);
+    assert.ok(Math.abs(out.report.metrics.boneErrorPct - r.report.metrics.boneErrorPct) < 1e-9);
+  } finally { disposeDuetModule(module); }
+});
+
+test('a new setting cancels the run in flight and the new one completes', async () => {
+  const r = await page.evaluate((s) => window.restart({ ...s, scale: [1.2, 0.8], lv1: 30 }, s), SETTINGS);
+  assert.equal(r.firstReport, null, 'the first run was cancelled');
+  assert.ok(r.secondBone > 0 && r.secondBone < 1);
+});
+
+test('after a seek the window under the playhead is solved next', async () => {
+  const r = await page.evaluate((s) => window.solveOnce({ ...s, lv1: 20 }, 150), { ...SETTINGS, threads: 1 });
+  const target = r.windows.findIndex(([k0, k1]) => 150 > k0 && 150 < k1) >= 0 ? r.windows.findIndex(([k0, k1]) => 150 > k0 && 150 < k1) : r.windows.findIndex(([, k1]) => k1 > 150);
+  // the first snapshot where the target window is solved: few windows before it may be solved
+  const snap = r.order.find((o) => o[target] === '2');
+  const solvedBefore = [...snap].filter((c, i) => c === '2' && i < target).length;
+  assert.ok(solvedBefore <= 2, `windows before the playhead solved first: ${solvedBefore} (${snap})`);
+});
+
+test('the page handles clicks while the solver works', async () => {
+  const lat = await page.evaluate((s) => window.clickLatency(s), { ...SETTINGS, lv1: 20 });
+  assert.ok(lat.length >= 3, `clicks handled during the solve: ${lat.length}`);
+  const worst = Math.max(...lat);
+  console.log(`click latency during a solve: worst ${worst.toFixed(1)} ms over ${lat.length} clicks`);
+  assert.ok(worst < 100, `a click waited ${worst} ms`);
+});

@@ -1,0 +1,118 @@
+// The page's side of on-the-fly retargeting: send a scene once, then settings on every change;
+// keep a live motion that always has something to show for every frame, the reference until
+// Lv0 is done, the Lv0 preview until a frame's window is solved, then the solved frames.
+//
+//   const session = createRetargetSession(client);
+//   const info = await session.setScene(scene, { fps: 30 });   // solver frames, vertex map
+//   session.onChange((live) => redraw(live));                 // after every streamed piece
+//   const job = session.solve({ scale: [1.1, 0.9], ... });     // settings object (solver-input.js)
+//   const report = await job.done;                             // null if cancelled
+//   session.seek(frame);                                       // solve the window under the playhead next
+//
+// live: { frames, vertices, positions: Float32Array (metres), frameState: Uint8Array
+//   (0 reference, 1 preview, 2 solved), windows: [[k0, k1], ...], windowState: Uint8Array
+//   (0 pending, 2 solved), keyframes, job, timing: { lv0Ms, firstWindowMs, doneMs } }
+import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
+
+export const FRAME_REFERENCE = 0, FRAME_PREVIEW = 1, FRAME_SOLVED = 2;
+
+export function createRetargetSession(client) {
+  let input = null;
+  let live = null;
+  const listeners = new Set();
+  const jobs = new Map(); // job id -> { resolve, reject }
+  let lastJob = 0;
+  const notify = () => { for (const cb of listeners) cb(live); };
+
+  client.onSolveEvent((msg) => {
+    if (!live || msg.job !== live.job) {
+      const j = jobs.get(msg.job);
+      if (j && (msg.event === 'cancelled' || msg.event === 'done' || msg.event === 'error')) { jobs.delete(msg.job); j.resolve(null); }
+      return;
+    }
+    const j = jobs.get(msg.job);
+    const V3 = live.vertices * 3;
+    switch (msg.event) {
+      case 'started':
+        live.windows = [];
+        for (let i = 0; i < msg.windows.length; i += 2) live.windows.push([msg.windows[i], msg.windows[i + 1]]);
+        live.windowState = new Uint8Array(live.windows.length);
+        live.keyframes = live.windows.length ? [live.windows[0][0], ...live.windows.map((w) => w[1])] : [];
+        break;
+      case 'lv0':
+        live.positions.set(msg.positions);
+        live.frameState.fill(FRAME_PREVIEW);
+        for (const k of live.keyframes) live.frameState[k] = FRAME_SOLVED;
+        live.timing.lv0Ms = msg.ms;
+        break;
+      case 'window':
+        live.positions.set(msg.positions, msg.first * V3);
+        live.frameState.fill(FRAME_SOLVED, msg.first, msg.last + 1);
+        live.windowState[msg.index] = FRAME_SOLVED;
+        if (live.timing.firstWindowMs === null) live.timing.firstWindowMs = msg.ms;
+        break;
+      case 'done':
+        live.frameState.fill(FRAME_SOLVED);
+        live.report = msg.report;
+        live.timing.doneMs = msg.ms;
+        jobs.delete(msg.job);
+        j?.resolve(msg.report);
+        break;
+      case 'cancelled':
+        jobs.delete(msg.job);
+        j?.resolve(null);
+        return;
+      case 'error':
+        live.error = msg.message;
+        jobs.delete(msg.job);
+        j?.reject(new Error(msg.message));
+        break;
+      default:
+        return;
+    }
+    notify();
+  });
+
+  return {
+    get input() { return input; },
+    get live() { return live; },
+    onChange(cb) { listeners.add(cb); return () => listeners.delete(cb); },
+
+    /** Preprocesses the scene in the worker (once per scene). */
+    async setScene(scene, { fps = 30, start, end } = {}) {
+      input = buildSolverInput(scene, { fps, start, end });
+      const bytes = encodeSolverInput(input);
+      const reply = await client.request('setScene', { scene: bytes }, [bytes.buffer]);
+      live = null;
+      return { ...reply, input };
+    },
+
+    /** Starts a solve with a settings object; the previous one is cancelled. */
+    solve(settings, { playhead = 0, threads } = {}) {
+      if (!input) throw new Error('no scene: call setScene first');
+      const job = ++lastJob;
+      const text = settingsText({ ...settings, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
+      let resolve, reject;
+      const done = new Promise((res, rej) => { resolve = res; reject = rej; });
+      done.catch(() => {});
+      jobs.set(job, { resolve, reject });
+      live = {
+        job, frames: input.frames, vertices: input.vertices,
+        positions: Float32Array.from(input.positions), frameState: new Uint8Array(input.frames),
+        windows: [], windowState: new Uint8Array(0), keyframes: [], report: null, error: null,
+        timing: { lv0Ms: null, firstWindowMs: null, doneMs: null },
+      };
+      notify();
+      const started = client.request('solve', { job, settings: text, playhead: Math.round(playhead) }).then(() => job, (e) => {
+        jobs.delete(job);
+        reject(e);
+        throw e;
+      });
+      started.catch(() => {});
+      return { job, started, done };
+    },
+
+    seek(frame) { return client.request('playhead', { frame: Math.round(frame) }); },
+    cancel() { return client.request('cancel'); },
+  };
+}

@@ -1,0 +1,102 @@
+// The solver worker's side of on-the-fly retargeting (the paper's section 5.3): one scene at a
+// time, one run at a time. A new solve cancels the run in flight (it stops within one
+// iteration) and starts when that one has ended. While a run goes on, the worker watches the
+// module's shared memory and streams to the page, as soon as each is final: the Lv0 preview
+// (keyframes solved, in-betweens interpolated), then every Lv1 window, then the report.
+//
+// Requests (page -> worker), replies by id:
+//   { type: 'setScene', id, scene: Uint8Array }  -> { frames, vertices, preprocessMs }
+//   { type: 'solve', id, job, settings: string, playhead } -> { job }   (job: the page's number)
+//   { type: 'playhead', id, frame }                -> {}   (reorders the windows not yet taken)
+//   { type: 'cancel', id }                         -> {}
+// Events (worker -> page), no id:
+//   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...] }
+//   { type: 'solveEvent', job, event: 'lv0', positions: Float32Array (frames*vertices*3), ms }
+//   { type: 'solveEvent', job, event: 'window', index, first, last, positions: Float32Array, ms }
+//   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, ms }
+//   { type: 'solveEvent', job, event: 'error', message }
+import { createWasmSolver } from './wasm-engine.js';
+
+const POLL_MS = 2;
+
+export function createSolveSession(post) {
+  let solver = null;
+  let run = null;       // { job, windows, sent: Uint8Array, lv0Sent, t0 }
+  let queued = null;    // { job, settings, playhead }
+
+  function startQueued() {
+    if (!queued || run) return;
+    const { job, settings, playhead } = queued;
+    queued = null;
+    try {
+      const { windows } = solver.start(settings, playhead);
+      run = { job, windows, sent: new Uint8Array(windows.length / 2), lv0Sent: false, t0: performance.now() };
+      post({ type: 'solveEvent', job, event: 'started', windows }, []);
+      setTimeout(poll, POLL_MS);
+    } catch (e) {
+      post({ type: 'solveEvent', job, event: 'error', message: e.message }, []);
+      startQueued();
+    }
+  }
+
+  function poll() {
+    if (!run) return;
+    const stage = solver.stage();
+    const ms = performance.now() - run.t0;
+    if (stage >= 3 && !run.lv0Sent && stage !== 5 && stage !== 6) {
+      run.lv0Sent = true;
+      const positions = solver.liveFrames(0, solver.frames - 1);
+      post({ type: 'solveEvent', job: run.job, event: 'lv0', positions, ms }, [positions.buffer]);
+    }
+    if (run.lv0Sent) {
+      for (let w = 0; w < run.sent.length; w++) {
+        if (run.sent[w] || solver.windowState(w) !== 2) continue;
+        run.sent[w] = 1;
+        const first = run.windows[2 * w] + 1, last = run.windows[2 * w + 1] - 1;
+        const positions = solver.liveFrames(first, last);
+        post({ type: 'solveEvent', job: run.job, event: 'window', index: w, first, last, positions, ms }, [positions.buffer]);
+      }
+    }
+    if (stage >= 4) {
+      const job = run.job;
+      run = null;
+      try {
+        const { status, report } = solver.finish();
+        post({ type: 'solveEvent', job, event: status, report, ms }, []);
+      } catch (e) {
+        post({ type: 'solveEvent', job, event: 'error', message: e.message }, []);
+      }
+      startQueued();
+      return;
+    }
+    setTimeout(poll, POLL_MS);
+  }
+
+  return {
+    setScene(module, msg) {
+      if (run) throw new Error('a solve is running: cancel it before changing the scene');
+      if (solver) solver.dispose();
+      solver = null;
+      solver = createWasmSolver(module, msg.scene);
+      return { reply: { frames: solver.frames, vertices: solver.vertices, preprocessMs: solver.preprocessMs } };
+    },
+    solve(module, msg) {
+      if (!solver) throw new Error('no scene: send setScene first');
+      const job = msg.job;
+      if (queued) post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []);
+      queued = { job, settings: msg.settings, playhead: msg.playhead ?? 0 };
+      if (run) solver.cancel();
+      else startQueued();
+      return { reply: { job } };
+    },
+    playhead(module, msg) {
+      if (solver) solver.setPlayhead(msg.frame);
+      return { reply: {} };
+    },
+    cancel() {
+      if (queued) { post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []); queued = null; }
+      if (run) solver.cancel();
+      return { reply: {} };
+    },
+  };
+}
