@@ -9,8 +9,8 @@ import { readClipFile } from '../../web/src/formats/read-clip.js';
 import { writeBVH } from '../../web/src/formats/bvh.js';
 import { makeScene } from '../../web/src/scene/scene.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../../web/src/solver/solver-input.js';
-import { boneKind, SEGMENTS } from '../../web/src/solver/body-model.js';
-import { exportDeviation, fitCharacterMotion } from '../../web/src/solver/fit-rotations.js';
+import { SEGMENTS } from '../../web/src/solver/body-model.js';
+import { retargetedCharacters } from '../../web/src/solver/export-motion.js';
 import { numberOption, parseArgs } from './parse-args.js';
 import { createWasmSolver } from '../../web/src/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../web/src/solver/wasm-module.js';
@@ -149,24 +149,12 @@ export async function retargetCommand(args) {
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
   fs.mkdirSync(o.out, { recursive: true });
-  const v = input.vertexInfo;
-  let worstDeviation = 0;
-  const written = [];
-  scene.characters.forEach((ch, c) => {
-    const map = v.jointToVertex[c];
-    const seg = segs[c];
-    const jointScale = ch.joints.map((j, i) => (j.parent < 0 ? 1 : scale[c] * seg[boneKind(ch.joints, i).segment]));
-    const joints = (f) => {
-      const out = new Float64Array(3 * ch.joints.length);
-      for (let j = 0; j < ch.joints.length; j++) for (let k = 0; k < 3; k++) out[3 * j + k] = positions[(f * input.vertices + map[j]) * 3 + k];
-      return out;
-    };
-    const fitted = fitCharacterMotion(ch, jointScale, joints, input.frames, (f) => input.frameMap[f]);
-    fitted.frameTime = 1 / fps;
-    worstDeviation = Math.max(worstDeviation, exportDeviation(fitted, joints));
+  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs });
+  const worstDeviation = maxDeviationM;
+  const written = fitted.map((ch) => {
     const file = path.join(o.out, `${ch.name}.bvh`);
-    fs.writeFileSync(file, writeBVH(fitted));
-    written.push(file);
+    fs.writeFileSync(file, writeBVH(ch));
+    return file;
   });
   const full = {
     method, engine, threads: report.threads, frames: input.frames, fps,

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "api/solver_codec.h"
+#include "solver/keyframes.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
@@ -25,7 +26,7 @@ struct SolverHandle {
   // asynchronous runs
   duet::RunControl control;
   std::vector<double> live;
-  std::vector<int32_t> windowStates, windows;
+  std::vector<int32_t> windowStates, windows, keyframes;
   std::thread thread;
   std::string asyncError;
   int asyncStatus = 0;
@@ -94,6 +95,14 @@ const double* duet_solver_preview(void* h) { return h && !get(h)->result.preview
 const char* duet_solver_report(void* h) { return h ? get(h)->report.c_str() : ""; }
 int32_t* duet_solver_cancel_flag(void* h) { return h ? reinterpret_cast<int32_t*>(&get(h)->cancel) : nullptr; }
 
+double duet_solver_keyframe_error(void* handle, int method, int count) {
+  if (!handle || count < 2 || (method != 0 && method != 1)) return -1;
+  const duet::SceneInput& s = get(handle)->retargeter->scene();
+  const auto keys = method == 0 ? duet::frameDecimation(s.positions.data(), s.frames, s.vertices, count, s.frames)
+                                : duet::curveSimplification(s.positions.data(), s.frames, s.vertices, count, s.frames);
+  return duet::reconstructionError(s.positions.data(), s.frames, s.vertices, keys);
+}
+
 int duet_solver_mesh_edges(void* handle, int frame, int* edges_out, int max_edges) {
   if (!handle || !edges_out) return -1;
   const duet::Preprocessed& pre = get(handle)->retargeter->preprocessed();
@@ -122,6 +131,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
     h.live.assign(s.positions.begin(), s.positions.end());
     const auto keys = st.method == duet::Method::MR ? h.retargeter->keyframes(st) : std::vector<int>{};
     const auto w = duet::lv1Windows(keys);
+    h.keyframes.assign(keys.begin(), keys.end());
     h.windows.clear();
     for (auto [a, b] : w) { h.windows.push_back(a); h.windows.push_back(b); }
     h.windowStates.assign(std::max<size_t>(1, w.size()), 0);
@@ -154,6 +164,8 @@ double* duet_solver_live(void* h) { return h && !get(h)->live.empty() ? get(h)->
 int32_t* duet_solver_window_states(void* h) { return h ? get(h)->windowStates.data() : nullptr; }
 int32_t* duet_solver_windows(void* h) { return h ? get(h)->windows.data() : nullptr; }
 int duet_solver_window_count(void* h) { return h ? int(get(h)->windows.size() / 2) : 0; }
+int32_t* duet_solver_keyframes(void* h) { return h ? get(h)->keyframes.data() : nullptr; }
+int duet_solver_keyframe_count(void* h) { return h ? int(get(h)->keyframes.size()) : 0; }
 
 int duet_solver_finish(void* handle) {
   if (!handle) return -1;

@@ -35,6 +35,10 @@ DUET_API const char* duet_solver_report(void* handle);
 
 DUET_API int32_t* duet_solver_cancel_flag(void* handle);
 
+// Reconstruction error (eq. 4, m^2) of `count` keyframes chosen by Frame Decimation (method 0)
+// or Curve Simplification (method 1) from the scene's reference motion; -1 on bad arguments.
+DUET_API double duet_solver_keyframe_error(void* handle, int method, int count);
+
 // Asynchronous runs, for the browser's solver worker: start returns at once (the run goes on
 // on a pthread), and the caller watches shared memory: duet_solver_live() (frames*vertices*3:
 // the Lv0 preview as soon as Lv0 is done, then each Lv1 window when it is solved),
@@ -51,6 +55,8 @@ DUET_API double* duet_solver_live(void* handle);
 DUET_API int32_t* duet_solver_window_states(void* handle);
 DUET_API int32_t* duet_solver_windows(void* handle);
 DUET_API int duet_solver_window_count(void* handle);
+DUET_API int32_t* duet_solver_keyframes(void* handle);   // of the started run (MR)
+DUET_API int duet_solver_keyframe_count(void* handle);
 DUET_API int duet_solver_finish(void* handle);
 
 // The interaction mesh of a frame of the preprocessed scene (scene vertices and ground

@@ -57,7 +57,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   auto setStage = [&](int s) { if (control) control->stage.store(s); };
   const auto tStart = Clock::now();
   const Targets targets = makeTargets(scene_, pre_, st);
-  SolveContext ctx{&scene_, &pre_, &st, &targets};
+  SolveContext ctx{&scene_, &pre_, &st, &targets, &systems_};
   const int F = scene_.frames, V = scene_.vertices;
   const size_t frameSize = size_t(V) * 3;
   RetargetResult res;

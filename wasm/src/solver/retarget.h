@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "solver/preprocess.h"
+#include "solver/spacetime_problem.h"
 #include "solver/targets.h"
 #include "solver/types.h"
 
@@ -56,6 +57,8 @@ class Retargeter {
   const Preprocessed& preprocessed() const { return pre_; }
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
+  void clearCaches() { systems_.clear(); keyCache_.clear(); }
+  size_t cachedSystems() const { return systems_.size(); }
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr,
                      const CancelFn& cancel = nullptr, const WindowFn& onWindow = nullptr,
                      RunControl* control = nullptr);
@@ -63,6 +66,7 @@ class Retargeter {
  private:
   SceneInput scene_;
   Preprocessed pre_;
+  SystemCache systems_;  // factorised constant systems, reused across runs (e.g. slider moves)
   struct KeyCache { int method, count, maxGap; std::vector<int> keys; double ms; };
   std::vector<KeyCache> keyCache_;
 };

@@ -70,7 +70,47 @@ SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> no
   activePairs_.assign(blockNode_.size(), {});
   activeBalance_.assign(blockNode_.size(), {});
   rotation_.assign(blockNode_.size() * size_t(M_), Eigen::Quaterniond::Identity());
-  buildConstantPart();
+  const std::string key = ctx_.cache ? systemKey() : std::string();
+  if (ctx_.cache) system_ = ctx_.cache->find(key);
+  buildConstantPart(!system_);
+  if (ctx_.cache && !ctx_.cache->find(key)) ctx_.cache->store(key, system_);
+}
+
+std::string SpacetimeProblem::systemKey() const {
+  const Weights& W = ctx_.settings->weights;
+  std::string k;
+  k.reserve(64 + 8 * nodes_.size());
+  auto add = [&k](double v) { k.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  for (const Node& n : nodes_) add(n.free ? n.frame + 0.5 : n.frame);
+  for (double w : {W.laplacian, W.acceleration, W.bone, W.position, W.edit, W.ground, W.contact}) add(w);
+  const int lo = nodes_.front().frame, hi = nodes_.back().frame;
+  for (const PositionEdit& e : ctx_.settings->edits) {
+    if (e.frame + e.fadeOut < lo || e.frame - e.fadeIn > hi) continue;
+    for (double v : {double(e.vertex), double(e.frame), double(e.fadeIn), double(e.fadeOut), e.weight}) add(v);
+  }
+  return k;
+}
+
+std::shared_ptr<const ConstantSystem> SystemCache::find(const std::string& key) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = map_.find(key);
+  return it == map_.end() ? nullptr : it->second;
+}
+
+void SystemCache::store(const std::string& key, std::shared_ptr<const ConstantSystem> system) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (map_.size() > 4096) map_.clear();  // a bound, not a policy: settings rarely cycle that much
+  map_[key] = std::move(system);
+}
+
+void SystemCache::clear() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  map_.clear();
+}
+
+size_t SystemCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return map_.size();
 }
 
 void SpacetimeProblem::addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A,
@@ -109,16 +149,18 @@ void SpacetimeProblem::addQuadratic(const Coef* k, int n, double w, BlockBandedM
   }
 }
 
-void SpacetimeProblem::buildConstantPart() {
+void SpacetimeProblem::buildConstantPart(bool withMatrix) {
   const SceneInput& s = *ctx_.scene;
   const Preprocessed& pre = *ctx_.pre;
   const Settings& st = *ctx_.settings;
   const Weights& W = st.weights;
-  A0_.resize(blockSize_);
+  auto sys = withMatrix ? std::make_shared<ConstantSystem>() : nullptr;
+  BlockBandedMatrix& A0 = withMatrix ? sys->A : scratch_;
+  if (withMatrix) A0.resize(blockSize_);
   rhs0_.resize(blockSize_.size());
   for (size_t b = 0; b < blockSize_.size(); b++) {
     rhs0_[b].setZero(blockSize_[b], 3);
-    A0_.diag[b].diagonal().array() += kTikhonov;
+    if (withMatrix) A0.diag[b].diagonal().array() += kTikhonov;
   }
   std::vector<Coef> k;
   // Laplacian rows: the matrix and the fixed vertices' share (targets come per iteration)
@@ -130,7 +172,7 @@ void SpacetimeProblem::buildConstantPart() {
       k.push_back({t, r, 1.0});
       for (int e = L.start[r]; e < L.start[r + 1]; e++) k.push_back({t, L.neighbour[e], -L.weight[e]});
       const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
-      addQuadratic(k.data(), int(k.size()), w, A0_, rhs0_, true, true, nullptr, 7);
+      addQuadratic(k.data(), int(k.size()), w, A0, rhs0_, withMatrix, true, nullptr, 7);
     }
   }
   // acceleration of the displacement over consecutive node triples touching a free node
@@ -146,7 +188,7 @@ void SpacetimeProblem::buildConstantPart() {
         const double* ref = &s.positions[(size_t(nodes_[t - 1 + q].frame) * V_ + v) * 3];
         for (int c = 0; c < 3; c++) r[c] += a[q] * ref[c];
       }
-      addQuadratic(kk, 3, w, A0_, rhs0_, true, true, r, 7);
+      addQuadratic(kk, 3, w, A0, rhs0_, withMatrix, true, r, 7);
     }
   }
   // bones: constant matrix, fixed share now, targets per iteration
@@ -154,16 +196,16 @@ void SpacetimeProblem::buildConstantPart() {
     const int t = blockNode_[b];
     for (const Bone& bone : s.bones) {
       Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
-      addQuadratic(kk, 2, W.bone, A0_, rhs0_, true, true, nullptr, 7);
+      addQuadratic(kk, 2, W.bone, A0, rhs0_, withMatrix, true, nullptr, 7);
     }
     for (const Preprocessed::Contact& c : pre.contacts[nodes_[t].frame]) {
       const double w = W.contact * (1 - c.distance / pre.contactRadius) * (1 - c.distance / pre.contactRadius);
       Coef kk[2] = {{t, c.a, 1.0}, {t, c.b, -1.0}};
-      addQuadratic(kk, 2, w, A0_, rhs0_, true, true, nullptr, 7);
+      addQuadratic(kk, 2, w, A0, rhs0_, withMatrix, true, nullptr, 7);
     }
     for (const CharacterInfo& ch : s.characters) {
       Coef kk[1] = {{t, ch.root, 1.0}};
-      addQuadratic(kk, 1, W.position, A0_, rhs0_, true, false, nullptr, 7);
+      addQuadratic(kk, 1, W.position, A0, rhs0_, withMatrix, false, nullptr, 7);
     }
     const int f = nodes_[t].frame;
     for (const PositionEdit& e : st.edits) {
@@ -172,8 +214,12 @@ void SpacetimeProblem::buildConstantPart() {
       if (std::abs(d) > fade) continue;
       const double phi = 1.0 - double(std::abs(d)) / double(fade + 1);
       Coef kk[1] = {{t, e.vertex, 1.0}};
-      addQuadratic(kk, 1, (e.weight > 0 ? e.weight : W.edit) * phi, A0_, rhs0_, true, false, e.target.data(), 7);
+      addQuadratic(kk, 1, (e.weight > 0 ? e.weight : W.edit) * phi, A0, rhs0_, withMatrix, false, e.target.data(), 7);
     }
+  }
+  if (withMatrix) {
+    if (!sys->chol.factorize(sys->A)) throw std::runtime_error("the spacetime system is not positive definite");
+    system_ = std::move(sys);
   }
 }
 
@@ -201,7 +247,7 @@ void SpacetimeProblem::solveWithExtras(const BlockBandedCholesky& chol0, std::ve
   const int B = int(b.size());
   std::vector<Eigen::MatrixXd> x = b, r(B), z(B), p(B), q(B);
   chol0.solveInPlace(x);
-  A0_.multiply(x, q);
+  system_->A.multiply(x, q);
   applyExtras(x, q);
   Eigen::Array3d bnorm = Eigen::Array3d::Zero(), rz = Eigen::Array3d::Zero();
   for (int k = 0; k < B; k++) {
@@ -216,7 +262,7 @@ void SpacetimeProblem::solveWithExtras(const BlockBandedCholesky& chol0, std::ve
     Eigen::Array3d rr = Eigen::Array3d::Zero();
     for (int k = 0; k < B; k++) rr += r[k].colwise().squaredNorm().transpose().array();
     if ((rr <= 1e-24 * bnorm.max(1e-30)).all()) break;
-    A0_.multiply(p, q);
+    system_->A.multiply(p, q);
     applyExtras(p, q);
     Eigen::Array3d pq = Eigen::Array3d::Zero();
     for (int k = 0; k < B; k++) pq += (p[k].array() * q[k].array()).colwise().sum().transpose();
@@ -241,7 +287,7 @@ void SpacetimeProblem::solveWithExtras(const BlockBandedCholesky& chol0, std::ve
 void SpacetimeProblem::refactorWithExtras() {
   std::vector<Eigen::MatrixXd> unused(blockSize_.size());
   for (size_t k = 0; k < unused.size(); k++) unused[k].setZero(blockSize_[k], 3);
-  BlockBandedMatrix Ay = A0_;
+  BlockBandedMatrix Ay = system_->A;
   xzSeparate_ = false;
   for (const Extra& e : extra_) {
     if (e.mask == 7) addQuadratic(e.coefs.data(), int(e.coefs.size()), e.w, Ay, unused, true, false, nullptr, 7);
@@ -284,8 +330,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
   const int B = int(blockNode_.size());
   std::vector<IterationStats> stats;
   if (B == 0) return stats;
-  BlockBandedCholesky chol0;
-  if (!chol0.factorize(A0_)) throw std::runtime_error("the spacetime system is not positive definite");
+  const BlockBandedCholesky& chol0 = system_->chol;
   std::vector<Eigen::MatrixXd> rhs(B);
   std::vector<double> refMesh(M_ * 3);
   std::vector<Coef> k;
@@ -322,7 +367,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         k.clear();
         k.push_back({t, r, 1.0});
         for (int e = L.start[r]; e < L.start[r + 1]; e++) k.push_back({t, L.neighbour[e], -L.weight[e]});
-        addQuadratic(k.data(), int(k.size()), w, A0_, rhs, false, false, d, 7);
+        addQuadratic(k.data(), int(k.size()), w, scratch_, rhs, false, false, d, 7);
       }
       // bones: current direction, morphed length
       for (size_t i = 0; i < s.bones.size(); i++) {
@@ -336,7 +381,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         const double l = pre.boneLength[i] + mu * (tg.boneLength[i] - pre.boneLength[i]);
         const Eigen::Vector3d r = dir * (l / len);
         Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
-        addQuadratic(kk, 2, W.bone, A0_, rhs, false, false, r.data(), 7);
+        addQuadratic(kk, 2, W.bone, scratch_, rhs, false, false, r.data(), 7);
       }
       // contacts keep their (scaled) distance along the current direction
       for (const Preprocessed::Contact& c : pre.contacts[f]) {
@@ -347,7 +392,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         const double target = c.distance * morphedScale(0.5 * (tg.vertexScale[c.a] + tg.vertexScale[c.b]), mu);
         const Eigen::Vector3d r = dir * (target / len);
         Coef kk[2] = {{t, c.a, 1.0}, {t, c.b, -1.0}};
-        addQuadratic(kk, 2, w, A0_, rhs, false, false, r.data(), 7);
+        addQuadratic(kk, 2, w, scratch_, rhs, false, false, r.data(), 7);
       }
       // morph layout of each root
       for (const CharacterInfo& ch : s.characters) {
@@ -357,7 +402,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           r[c] = s.positions[o] + mu * (tg.naive[o] - s.positions[o]);
         }
         Coef kk[1] = {{t, ch.root, 1.0}};
-        addQuadratic(kk, 1, W.position, A0_, rhs, false, false, r, 7);
+        addQuadratic(kk, 1, W.position, scratch_, rhs, false, false, r, 7);
       }
       // capsules: pairs closer than they may be
       if (st.collisions) {
@@ -401,7 +446,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           if (dist < allowed) activeCollisions++;
           Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
           const Eigen::Vector3d r = sep * n;
-          addQuadratic(kk, 4, W.collision, A0_, rhs, false, true, r.data(), 7);
+          addQuadratic(kk, 4, W.collision, scratch_, rhs, false, true, r.data(), 7);
           extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7});
         }
       }
@@ -434,7 +479,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           k.clear();
           for (auto [v, w] : pre.massWeights[ch]) k.push_back({t, v, w});
           const double r[3] = {cop.x(), 0.0, cop.y()};
-          addQuadratic(k.data(), int(k.size()), W.balance, A0_, rhs, false, true, r, 1 | 4);
+          addQuadratic(k.data(), int(k.size()), W.balance, scratch_, rhs, false, true, r, 1 | 4);
           extra_.push_back({k, W.balance, 1 | 4});
         }
       }

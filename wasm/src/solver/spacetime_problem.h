@@ -23,6 +23,10 @@
 // is then three back-substitutions.
 #pragma once
 
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -34,11 +38,32 @@
 
 namespace duet {
 
+// The constant part of a problem's normal matrix and its factors. It depends on the frames,
+// the planted vertices, the weights and the posture edits, not on the scale factors: a slider
+// change reuses it (SystemCache).
+struct ConstantSystem {
+  BlockBandedMatrix A;
+  BlockBandedCholesky chol;
+};
+
+class SystemCache {
+ public:
+  std::shared_ptr<const ConstantSystem> find(const std::string& key) const;
+  void store(const std::string& key, std::shared_ptr<const ConstantSystem> system);
+  void clear();
+  size_t size() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::unordered_map<std::string, std::shared_ptr<const ConstantSystem>> map_;
+};
+
 struct SolveContext {
   const SceneInput* scene = nullptr;
   const Preprocessed* pre = nullptr;
   const Settings* settings = nullptr;
   const Targets* targets = nullptr;
+  SystemCache* cache = nullptr;  // optional
 };
 
 class SpacetimeProblem {
@@ -64,7 +89,8 @@ class SpacetimeProblem {
  private:
   struct Coef { int node; int vertex; double c; };
   struct Extra { std::vector<Coef> coefs; double w; int mask; };  // w |sum c x|^2 on the masked coordinates
-  void buildConstantPart();
+  void buildConstantPart(bool withMatrix);
+  std::string systemKey() const;
   void applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const;
   void solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const;
   void refactorWithExtras();
@@ -84,7 +110,8 @@ class SpacetimeProblem {
   std::vector<int> nodeBlock_;       // node -> block (-1 for fixed nodes)
   std::vector<int> blockNode_;       // block -> node
   std::vector<int> blockSize_;
-  BlockBandedMatrix A0_;             // constant part of the normal matrix
+  std::shared_ptr<const ConstantSystem> system_;  // constant part of the normal matrix, factorised
+  BlockBandedMatrix scratch_;        // unused matrix argument while only right-hand sides are built
   std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
   struct ActivePair { int pair; double u, v; };
   std::vector<std::vector<ActivePair>> activePairs_;  // per block: capsule pairs once found colliding

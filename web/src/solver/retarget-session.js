@@ -37,7 +37,7 @@ export function createRetargetSession(client) {
         live.windows = [];
         for (let i = 0; i < msg.windows.length; i += 2) live.windows.push([msg.windows[i], msg.windows[i + 1]]);
         live.windowState = new Uint8Array(live.windows.length);
-        live.keyframes = live.windows.length ? [live.windows[0][0], ...live.windows.map((w) => w[1])] : [];
+        live.keyframes = Array.from(msg.keyframes);
         break;
       case 'lv0':
         live.positions.set(msg.positions);
@@ -113,6 +113,10 @@ export function createRetargetSession(client) {
     },
 
     seek(frame) { return client.request('playhead', { frame: Math.round(frame) }); },
+    /** FD and CS reconstruction error (eq. 4) for each keyframe count: { counts, fd, cs }. */
+    keyframeCurve(counts) { return client.request('keyframeCurve', { counts }); },
+    /** The interaction mesh of a solver frame (scene vertices, then ground points). */
+    async meshEdges(frame) { return (await client.request('sceneMeshEdges', { frame: Math.round(frame) })).edges; },
     cancel() { return client.request('cancel'); },
   };
 }

@@ -9,8 +9,10 @@
 //   { type: 'solve', id, job, settings: string, playhead } -> { job }   (job: the page's number)
 //   { type: 'playhead', id, frame }                -> {}   (reorders the windows not yet taken)
 //   { type: 'cancel', id }                         -> {}
+//   { type: 'keyframeCurve', id, counts: number[] } -> { fd: number[], cs: number[] } (eq. 4, m^2)
+//   { type: 'sceneMeshEdges', id, frame }          -> { edges: Uint32Array } (the preprocessed mesh)
 // Events (worker -> page), no id:
-//   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...] }
+//   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...], keyframes: Int32Array }
 //   { type: 'solveEvent', job, event: 'lv0', positions: Float32Array (frames*vertices*3), ms }
 //   { type: 'solveEvent', job, event: 'window', index, first, last, positions: Float32Array, ms }
 //   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, ms }
@@ -29,9 +31,9 @@ export function createSolveSession(post) {
     const { job, settings, playhead } = queued;
     queued = null;
     try {
-      const { windows } = solver.start(settings, playhead);
+      const { windows, keyframes } = solver.start(settings, playhead);
       run = { job, windows, sent: new Uint8Array(windows.length / 2), lv0Sent: false, t0: performance.now() };
-      post({ type: 'solveEvent', job, event: 'started', windows }, []);
+      post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
       setTimeout(poll, POLL_MS);
     } catch (e) {
       post({ type: 'solveEvent', job, event: 'error', message: e.message }, []);
@@ -92,6 +94,17 @@ export function createSolveSession(post) {
     playhead(module, msg) {
       if (solver) solver.setPlayhead(msg.frame);
       return { reply: {} };
+    },
+    keyframeCurve(module, msg) {
+      if (!solver) throw new Error('no scene: send setScene first');
+      const fd = msg.counts.map((n) => solver.keyframeError('fd', n));
+      const cs = msg.counts.map((n) => solver.keyframeError('cs', n));
+      return { reply: { counts: msg.counts, fd, cs } };
+    },
+    sceneMeshEdges(module, msg) {
+      if (!solver) throw new Error('no scene: send setScene first');
+      const edges = solver.meshEdges(msg.frame);
+      return { reply: { edges }, transfer: [edges.buffer] };
     },
     cancel() {
       if (queued) { post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []); queued = null; }

@@ -35,6 +35,8 @@ export function createWasmSolver(module, sceneBytes) {
     },
     /** Safe from another thread that shares the module's memory. */
     cancel() { Atomics.store(module.HEAP32, cancelIndex, 1); },
+    /** Reconstruction error (eq. 4) of count keyframes by 'fd' or 'cs'. */
+    keyframeError(method, count) { return module._duet_solver_keyframe_error(handle, method === 'cs' ? 1 : 0, count); },
     meshEdges(frame) {
       let cap = 1024;
       for (;;) {
@@ -61,7 +63,12 @@ export function createWasmSolver(module, sceneBytes) {
       this.setPlayhead(playhead);
       const count = module._duet_solver_window_count(handle);
       const wp = module._duet_solver_windows(handle);
-      return { windows: count ? new Int32Array(module.HEAP32.buffer, wp, 2 * count).slice() : new Int32Array(0) };
+      const kc = module._duet_solver_keyframe_count(handle);
+      const kp = module._duet_solver_keyframes(handle);
+      return {
+        windows: count ? new Int32Array(module.HEAP32.buffer, wp, 2 * count).slice() : new Int32Array(0),
+        keyframes: kc ? new Int32Array(module.HEAP32.buffer, kp, kc).slice() : new Int32Array(0),
+      };
     },
     /** 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error. */
     stage() { return Atomics.load(module.HEAP32, module._duet_solver_stage(handle) >> 2); },
