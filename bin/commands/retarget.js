@@ -23,7 +23,7 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --method mr|sp          multiresolution (default) or one spacetime problem
   --iterations N          SP iterations (default 10)
   --lv0 N --lv1 N         MR iterations (default 10, 5)
-  --keyframes N | --max-gap F   keyframe count, or the widest gap in frames (default gap 8)
+  --keyframes N | --max-gap F   keyframe count, or the widest gap in frames (default 10)
   --keyframe-method fd|cs frame decimation (default) or curve simplification
   --fps F                 solver frame rate (default 30)
   --start F --end F       first and last frame of the input to use
@@ -139,7 +139,7 @@ export async function retargetCommand(args) {
     lv1: o.lv1 ? numberOption(o.lv1, 'lv1', { min: 0, max: 1000, integer: true }) : 5,
     keyframeMethod: kfMethod,
     keyframes: o.keyframes ? numberOption(o.keyframes, 'keyframes', { min: 2, integer: true }) : undefined,
-    maxGap: o['max-gap'] ? numberOption(o['max-gap'], 'max-gap', { min: 1, integer: true }) : (o.keyframes ? 1000000 : 8),
+    maxGap: o['max-gap'] ? numberOption(o['max-gap'], 'max-gap', { min: 1, integer: true }) : (o.keyframes ? 1000000 : 10),
     balance: Boolean(o.balance), collisions: !o['no-collisions'],
     morphFraction: o.morph ? numberOption(o.morph, 'morph', { min: 0, max: 1 }) : undefined,
   };

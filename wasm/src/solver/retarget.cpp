@@ -62,13 +62,16 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   const size_t frameSize = size_t(V) * 3;
   RetargetResult res;
   res.positions = scene_.positions;
+  // SP and Lv0 start from the reference (contacts exact, bodies unscaled): measured to keep
+  // contacts better in few iterations than starting from the naive retarget.
+  const double* initialGuess = scene_.positions.data();
   res.threads = std::max(1, st.threads);
 
   if (st.method == Method::SP) {
     const auto t0 = Clock::now();
     std::vector<SpacetimeProblem::Node> nodes;
     for (int f = 0; f < F; f++) nodes.push_back({f, true});
-    SpacetimeProblem p(ctx, nodes, scene_.positions.data());
+    SpacetimeProblem p(ctx, nodes, initialGuess);
     int done = 0;
     CancelFn tick = [&]() {
       if (progress) progress({"sp", done++, st.spIterations});
@@ -93,7 +96,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   {
     std::vector<SpacetimeProblem::Node> nodes;
     for (int f : keys) nodes.push_back({f, true});
-    SpacetimeProblem p(ctx, nodes, scene_.positions.data());
+    SpacetimeProblem p(ctx, nodes, initialGuess);
     int done = 0;
     CancelFn tick = [&]() {
       if (progress) progress({"lv0", done++, st.lv0Iterations});

@@ -404,8 +404,9 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         Coef kk[1] = {{t, ch.root, 1.0}};
         addQuadratic(kk, 1, W.position, scratch_, rhs, false, false, r, 7);
       }
-      // capsules: pairs closer than they may be
-      if (st.collisions) {
+      // capsules: pairs closer than they may be. Not on the first iteration: its positions are
+      // the initial guess (unscaled bodies with scaled radii), whose overlaps are not the solution's.
+      if (st.collisions && it > 0) {
         // broad phase: one box per capsule
         boxLo_.resize(s.bones.size());
         boxHi_.resize(s.bones.size());

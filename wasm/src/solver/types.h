@@ -82,7 +82,7 @@ struct Settings {
   double morphFraction = 0.0;      // share of iterations over which targets morph from the reference (0: scaled at once, measured best; see BENCHMARKS.md)
   KeyframeMethod keyframeMethod = KeyframeMethod::FrameDecimation;
   int keyframeCount = 0;           // 0: as few as maxGap allows
-  int maxGap = 8;                  // frames between consecutive keyframes, at most
+  int maxGap = 10;                 // frames between consecutive keyframes, at most (windows under 10 frames, as the paper)
   bool collisions = true;
   bool balance = false;
   bool groundPoints = true;

@@ -1,0 +1,75 @@
+// Times on-the-fly retargeting in headless Chromium: serves web/src and public/wasm with the
+// isolation headers, loads a solver input, solves once (warm-up), changes the scale and times
+// Lv0, the first window and the whole run as the page sees them.
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+import { repoRoot } from '../tests/data-dir.js';
+import { encodeSolverInput } from '../web/src/solver/solver-input.js';
+
+const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm' };
+const PAGE_JS = `
+import { createSolverClient } from '/src/solver/solver-client.js';
+import { settingsText } from '/src/solver/solver-input.js';
+window.time = async (settings, frames, fps) => {
+  const client = createSolverClient();
+  const info = await client.ready;
+  const bytes = new Uint8Array(await (await fetch('/scene.bin')).arrayBuffer());
+  await client.request('setScene', { scene: bytes }, [bytes.buffer]);
+  const run = (scale, job) => new Promise((resolve) => {
+    const t = { windows: [] };
+    const t0 = performance.now();
+    const off = client.onSolveEvent((m) => {
+      if (m.job !== job) return;
+      const ms = performance.now() - t0;
+      if (m.event === 'started') t.list = Array.from(m.windows);
+      if (m.event === 'lv0') t.lv0Ms = ms;
+      if (m.event === 'window') { t.windows.push({ first: m.first, ms }); if (t.firstWindowMs === undefined) t.firstWindowMs = ms; }
+      if (m.event === 'done') { t.doneMs = ms; t.report = m.report; off(); resolve(t); }
+      if (m.event === 'error') { off(); resolve({ error: m.message }); }
+    });
+    client.request('solve', { job, settings: settingsText({ ...settings, scale, threads: info.poolSize }), playhead: 0 });
+  });
+  await run([1.05, 0.95], 1);
+  const t = await run([1.1, 0.9], 2);
+  // ahead of playback: playback starts when Lv0 is done; frame f is shown at lv0Ms + f / fps s
+  t.aheadOfPlayback = t.windows.every((w) => w.ms <= t.lv0Ms + (w.first / fps) * 1000);
+  t.threads = info.poolSize;
+  t.lv1Ms = t.report.timing.lv1Ms;
+  client.dispose();
+  return t;
+};
+window.pageReady = true;
+`;
+
+export async function browserTiming(input, settings) {
+  const scene = Buffer.from(encodeSolverInput(input));
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://x').pathname;
+    const headers = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cache-Control': 'no-store' };
+    if (url === '/') { res.writeHead(200, { ...headers, 'Content-Type': 'text/html' }); res.end('<script type="module" src="/page.js"></script>'); return; }
+    if (url === '/page.js') { res.writeHead(200, { ...headers, 'Content-Type': 'text/javascript' }); res.end(PAGE_JS); return; }
+    if (url === '/scene.bin') { res.writeHead(200, { ...headers, 'Content-Type': 'application/octet-stream' }); res.end(scene); return; }
+    let file = null;
+    if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
+    else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
+    if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end(); return; }
+    res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
+    res.end(fs.readFileSync(file));
+  });
+  await new Promise((r) => server.listen(0, '127.0.0.1', r));
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'] });
+  try {
+    const page = await browser.newPage();
+    await page.goto(`http://127.0.0.1:${server.address().port}/`);
+    await page.waitForFunction(() => window.pageReady === true);
+    const t = await page.evaluate(([s, f, fps]) => window.time(s, f, fps), [settings, input.frames, input.fps]);
+    if (t.error) throw new Error(t.error);
+    return t;
+  } finally {
+    await browser.close();
+    server.close();
+  }
+}

@@ -1,0 +1,114 @@
+// npm run bench:wasm: the WebAssembly engine against the native one, and in Chromium.
+//  1. WASM/native time for MR (10,5), one thread, on every CMU take at 30 fps: the first solve
+//     of a scene (cold) and a re-solve after a scale change (warm: factorisations reused).
+//  2. Lv1 speed-up from 1 to 2 threads (native and WASM), on a 20 s ping-pong of the longest take.
+//  3. Cost against clip length (5, 10, 20, 40 s ping-pong), native, one thread.
+//  4. In headless Chromium, a 10 s clip: after a scale change, when Lv0 is done, when the first
+//     window arrives, when the whole MR (10,5) is done; the real-time factor.
+//  5. Memory: a 60 s two-character clip in the module's fixed 512 MiB.
+// Prints a markdown report (also build/bench/wasm.md) with the paper's figures beside ours.
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { cmuTakes, repoRoot } from '../tests/data-dir.js';
+import { loadScene, runNativeEngine } from '../bin/commands/retarget.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../web/src/solver/solver-input.js';
+import { createWasmSolver } from '../web/src/solver/wasm-engine.js';
+import { disposeDuetModule, loadDuetModule } from '../web/src/solver/wasm-module.js';
+import { pingPongInput } from './long-input.js';
+import { browserTiming } from './browser-timing.js';
+
+const outDir = path.join(repoRoot, 'build/bench');
+fs.mkdirSync(outDir, { recursive: true });
+const MR = { method: 'mr', lv0: 10, lv1: 5 };
+const min = (xs) => Math.min(...xs);
+const f1 = (v) => (v === null || v === undefined ? '-' : v.toFixed(1));
+const lines = [];
+const say = (s = '') => { lines.push(s); console.log(s); };
+
+async function nativeTimes(bytes, settings) {
+  const cold = (await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 1 })).report.timing;
+  const warm = (await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 4 })).report.timing;
+  return { cold, warm };
+}
+
+function wasmTimes(module, bytes, settings) {
+  const solver = createWasmSolver(module, bytes);
+  try {
+    const text = settingsText(settings);
+    const cold = solver.run(text).report.timing;
+    const warm = [1, 2, 3].map(() => solver.run(text).report.timing).sort((a, b) => a.totalMs - b.totalMs)[0];
+    return { cold, warm, preprocessMs: solver.preprocessMs };
+  } finally { solver.dispose(); }
+}
+
+const module = await loadDuetModule({ poolSize: Math.max(2, os.availableParallelism()) });
+try {
+  say(`# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms; warm = fastest of re-solves with the factorisations reused.\n`);
+  say('## 1. WASM / native, MR (10,5), one thread\n');
+  say('| Take | Frames | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
+  say('|---|---|---|---|---|---|---|---|');
+  let longest = null;
+  {
+    // warm-up: the first solve in a process pays for JIT compilation and the worker pool
+    const [A, B] = cmuTakes()[0];
+    const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
+    wasmTimes(module, bytes, { ...MR, scale: [1.1, 0.9], threads: 1 });
+    await nativeTimes(bytes, { ...MR, scale: [1.1, 0.9], threads: 1 });
+  }
+  for (const [A, B] of cmuTakes()) {
+    const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
+    const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
+    if (!longest || input.frames > longest.frames) longest = input;
+    const bytes = encodeSolverInput(input);
+    const st = { ...MR, scale: [1.1, 0.9], threads: 1 };
+    const n = await nativeTimes(bytes, st);
+    const w = wasmTimes(module, bytes, st);
+    say(`| ${take} | ${input.frames} | ${f1(n.cold.totalMs)} | ${f1(w.cold.totalMs)} | ${(w.cold.totalMs / n.cold.totalMs).toFixed(2)} | ${f1(n.warm.totalMs)} | ${f1(w.warm.totalMs)} | ${(w.warm.totalMs / n.warm.totalMs).toFixed(2)} |`);
+  }
+
+  say('\n## 2. Lv1 speed-up from 1 to 2 threads (20 s ping-pong of the longest take, warm)\n');
+  const long20 = pingPongInput(longest, 600);
+  const bytes20 = encodeSolverInput(long20);
+  const n1 = (await nativeTimes(bytes20, { ...MR, scale: [1.1, 0.9], threads: 1 })).warm;
+  const n2 = (await nativeTimes(bytes20, { ...MR, scale: [1.1, 0.9], threads: 2 })).warm;
+  const w1 = wasmTimes(module, bytes20, { ...MR, scale: [1.1, 0.9], threads: 1 }).warm;
+  const w2 = wasmTimes(module, bytes20, { ...MR, scale: [1.1, 0.9], threads: 2 }).warm;
+  say('| Engine | Lv1 1 thread | Lv1 2 threads | speed-up |\n|---|---|---|---|');
+  say(`| native | ${f1(n1.lv1Ms)} | ${f1(n2.lv1Ms)} | ${(n1.lv1Ms / n2.lv1Ms).toFixed(2)} |`);
+  say(`| WASM | ${f1(w1.lv1Ms)} | ${f1(w2.lv1Ms)} | ${(w1.lv1Ms / w2.lv1Ms).toFixed(2)} |`);
+
+  say('\n## 3. Cost against clip length, native, one thread, MR (10,5)\n');
+  say('| Clip (s) | Frames | preprocess | Lv0 | Lv1 | total cold | total warm | Lv1 ms/frame/iteration |\n|---|---|---|---|---|---|---|---|');
+  for (const seconds of [5, 10, 20, 40]) {
+    const inp = pingPongInput(longest, seconds * 30);
+    const t = await nativeTimes(encodeSolverInput(inp), { ...MR, scale: [1.1, 0.9], threads: 1 });
+    say(`| ${seconds} | ${inp.frames} | ${f1(t.cold.preprocessMs)} | ${f1(t.cold.lv0Ms)} | ${f1(t.cold.lv1Ms)} | ${f1(t.cold.totalMs)} | ${f1(t.warm.totalMs)} | ${(t.warm.lv1Ms / (inp.frames * 5)).toFixed(3)} |`);
+  }
+
+  say('\n## 4. In headless Chromium, 10 s clip (ping-pong of the longest take), after a scale change\n');
+  const b = await browserTiming(pingPongInput(longest, 300), { ...MR });
+  say('| | ours | the paper (GPU, 4 CPU threads) |\n|---|---|---|');
+  say(`| Lv0 done | ${f1(b.lv0Ms)} ms | 690 ms |`);
+  say(`| first solved window | ${f1(b.firstWindowMs)} ms | - |`);
+  say(`| whole MR (10,5) | ${f1(b.doneMs)} ms | 3470 ms |`);
+  say(`| Lv1 per frame per iteration | ${(b.lv1Ms / (300 * 5)).toFixed(3)} ms | 6.12 ms |`);
+  say(`| real-time factor (clip s solved per wall s) | ${(10 / (b.doneMs / 1000)).toFixed(1)} | - |`);
+  say(`| keeps ahead of 30 fps playback from the first frame | ${b.aheadOfPlayback ? 'yes' : 'no'} (every window solved before playback reaches it, starting when Lv0 is done) | - |`);
+  say(`| threads | ${b.threads} | - |`);
+
+  say('\n## 5. Memory: 60 s clip in the fixed 512 MiB module\n');
+  const long60 = pingPongInput(longest, 1800);
+  const heapBefore = module.HEAPU8.length;
+  try {
+    const solver = createWasmSolver(module, encodeSolverInput(long60));
+    const r = solver.run(settingsText({ ...MR, scale: [1.1, 0.9], threads: 2 }));
+    solver.dispose();
+    say(`60 s (1800 frames): solved in ${f1(r.report.timing.totalMs)} ms within the ${(heapBefore / 1048576).toFixed(0)} MiB heap.`);
+  } catch (e) {
+    say(`60 s (1800 frames): ${e.message}`);
+  }
+} finally {
+  disposeDuetModule(module);
+}
+fs.writeFileSync(path.join(outDir, 'wasm.md'), lines.join('\n') + '\n');
