@@ -68,8 +68,10 @@ let server, base, browser, page;
 before(async () => {
   server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://x').pathname;
+    const isolated = !req.url.includes('plain=1') && !(req.headers.referer || '').includes('plain=1');
     const headers = {
-      'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cache-Control': 'no-store',
+      ...(isolated ? { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } : {}),
+      'Cache-Control': 'no-store',
       'Content-Security-Policy': "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'",
     };
     if (url === '/' || url === '/page.js') {
@@ -149,4 +151,18 @@ test('the page handles clicks while the solver works', async () => {
   const worst = Math.max(...lat);
   console.log(`click latency during a solve: worst ${worst.toFixed(1)} ms over ${lat.length} clicks`);
   assert.ok(worst < 100, `a click waited ${worst} ms`);
+});
+
+test('a page that is not cross-origin isolated gets a clear message, not a hang', async () => {
+  const plain = await browser.newPage();
+  await plain.goto(base + '/?plain=1');
+  await plain.waitForFunction(() => window.pageReady === true);
+  const r = await plain.evaluate(async () => {
+    const { createSolverClient } = await import('/src/solver/solver-client.js');
+    const client = createSolverClient();
+    try { await client.ready; return { isolated: crossOriginIsolated, error: null }; } catch (e) { return { isolated: crossOriginIsolated, error: e.message }; }
+  });
+  await plain.close();
+  assert.equal(r.isolated, false);
+  assert.match(r.error, /cross-origin-isolated page \(COOP: same-origin, COEP: require-corp\)/);
 });

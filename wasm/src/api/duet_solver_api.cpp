@@ -4,9 +4,15 @@
 #include <algorithm>
 #include <atomic>
 #include <thread>
+#include <cstring>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten/heap.h>
+#endif
 
 #include "api/solver_codec.h"
 #include "solver/keyframes.h"
@@ -17,6 +23,13 @@
 namespace {
 
 thread_local std::string lastError;
+
+// What a failed allocation means to the user: the clip does not fit in the engine's memory.
+std::string tooLarge(const duet::SceneInput* s) {
+  std::string m = "the scene is too large for the solver's memory";
+  if (s) m += " (" + std::to_string(s->frames) + " frames x " + std::to_string(s->vertices) + " vertices)";
+  return m + ": use a shorter range (--start/--end) or a lower frame rate";
+}
 
 struct SolverHandle {
   std::unique_ptr<duet::Retargeter> retargeter;
@@ -57,8 +70,26 @@ void* duet_solver_create(const uint8_t* scene, int length) {
     if (!scene || length <= 0) throw std::invalid_argument("no scene data");
     auto h = std::make_unique<SolverHandle>();
     duet::SceneInput s = duet::decodeScene(scene, size_t(length));
+#ifdef __EMSCRIPTEN__
+    // The module's memory is fixed: refuse clearly, before preprocessing, what cannot fit.
+    // Per frame: about 14 copies of the positions, the mesh and its Laplacian, and the
+    // block matrices of Lv0 and of one Lv1 window per thread (measured, with margin).
+    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 14 + size_t(s.vertices + 9) * 200 + size_t(s.vertices) * s.vertices * 8 * 4;
+    const size_t heap = emscripten_get_heap_size();
+    if (size_t(s.frames) * perFrame > heap / 10 * 7) throw std::bad_alloc();
+#endif
     h->retargeter = std::make_unique<duet::Retargeter>(std::move(s), true);
     return h.release();
+  } catch (const std::bad_alloc&) {
+    lastError = tooLarge(nullptr);
+    if (scene && length >= 24) {
+      int32_t frames = 0, vertices = 0;
+      std::memcpy(&frames, scene + 8, 4);
+      std::memcpy(&vertices, scene + 12, 4);
+      lastError = "the scene is too large for the solver's memory (" + std::to_string(frames) + " frames x " + std::to_string(vertices) +
+                  " vertices): use a shorter range (--start/--end) or a lower frame rate";
+    }
+    return nullptr;
   } catch (const std::exception& e) {
     lastError = e.what();
     return nullptr;
@@ -84,6 +115,9 @@ int duet_solver_run(void* handle, const char* settingsText) {
     const duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
     h.cancel.store(0);
     return runInto(h, st, nullptr);
+  } catch (const std::bad_alloc&) {
+    lastError = tooLarge(&h.retargeter->scene());
+    return -1;
   } catch (const std::exception& e) {
     lastError = e.what();
     return -1;
@@ -145,6 +179,10 @@ int duet_solver_start(void* handle, const char* settingsText) {
     h.thread = std::thread([&h, st]() {
       try {
         h.asyncStatus = runInto(h, st, &h.control);
+      } catch (const std::bad_alloc&) {
+        h.asyncError = tooLarge(&h.retargeter->scene());
+        h.asyncStatus = -1;
+        h.control.stage.store(6);
       } catch (const std::exception& e) {
         h.asyncError = e.what();
         h.asyncStatus = -1;

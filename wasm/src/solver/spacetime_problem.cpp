@@ -98,14 +98,19 @@ std::shared_ptr<const ConstantSystem> SystemCache::find(const std::string& key) 
 }
 
 void SystemCache::store(const std::string& key, std::shared_ptr<const ConstantSystem> system) {
+  size_t bytes = 0;
+  for (int t = 0; t < system->A.blocks(); t++)
+    bytes += 2 * sizeof(double) * size_t(system->A.diag[t].size() + system->A.up1[t].size() + system->A.up2[t].size());
   std::lock_guard<std::mutex> lock(mutex_);
-  if (map_.size() > 4096) map_.clear();  // a bound, not a policy: settings rarely cycle that much
+  if (bytes_ + bytes > maxBytes_ || map_.count(key)) return;
+  bytes_ += bytes;
   map_[key] = std::move(system);
 }
 
 void SystemCache::clear() {
   std::lock_guard<std::mutex> lock(mutex_);
   map_.clear();
+  bytes_ = 0;
 }
 
 size_t SystemCache::size() const {

@@ -48,6 +48,7 @@ struct ConstantSystem {
 
 class SystemCache {
  public:
+  explicit SystemCache(size_t maxBytes = size_t(128) << 20) : maxBytes_(maxBytes) {}
   std::shared_ptr<const ConstantSystem> find(const std::string& key) const;
   void store(const std::string& key, std::shared_ptr<const ConstantSystem> system);
   void clear();
@@ -56,6 +57,7 @@ class SystemCache {
  private:
   mutable std::mutex mutex_;
   std::unordered_map<std::string, std::shared_ptr<const ConstantSystem>> map_;
+  size_t bytes_ = 0, maxBytes_;  // beyond the bound new systems are not kept (memory, not speed, wins)
 };
 
 struct SolveContext {
