@@ -61,6 +61,23 @@ test('the wasm and native engines give the same retargeted motion', () => {
   }
 });
 
+test('duet retarget opens a two-skeleton FBX like two BVH files', () => {
+  const fbx = path.join(repoRoot, 'tests/fixtures/fbx/demo-duet.fbx');
+  const bvh = ['demo-lead.bvh', 'demo-follow.bvh'].map((f) => path.join(repoRoot, 'tests/fixtures/fbx', f));
+  const outs = [[fbx], bvh].map((inputs) => {
+    const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-fbx-'));
+    const r = cli(['retarget', ...inputs, '--scale', '1.1,0.9', '--out', out, '--report', path.join(out, 'r.json'), '--quiet']);
+    assert.equal(r.status, 0, r.stderr);
+    return JSON.parse(fs.readFileSync(path.join(out, 'r.json'), 'utf8'));
+  });
+  const [fromFbx, fromBvh] = outs;
+  assert.equal(fromFbx.characters.length, 2);
+  assert.equal(fromFbx.frames, fromBvh.frames);
+  // the same motion in, the same retargeting out (FBX positions match the BVH within 1 mm)
+  assert.ok(Math.abs(fromFbx.metrics.boneErrorPct - fromBvh.metrics.boneErrorPct) < 0.01, `${fromFbx.metrics.boneErrorPct} vs ${fromBvh.metrics.boneErrorPct}`);
+  assert.ok(Math.abs(fromFbx.naive.contactErrorMm - fromBvh.naive.contactErrorMm) < 1);
+});
+
 test('duet retarget: bad arguments and unreadable files give one clear line', () => {
   const cases = [
     [['retarget', A, B, '--scale', '1.1', '--out', '/tmp/x'], /--scale needs 2 values/],

@@ -1,66 +1,246 @@
-// The page: loads the demo scene, plays it, and overlays the interaction mesh on request.
-// State lives here and flows one way into the viewer and the controls.
-import { useCallback, useMemo, useState } from 'react';
-import { useScene } from './useScene.js';
+// The editor page. State lives here and in small hooks, and flows one way:
+// clips (useProject) + the editor document (useEditorDoc, undo/redo) -> edited scene ->
+// solver input -> retarget session (useRetarget, streams the live result) -> viewer,
+// timeline, measures and export.
+import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { useProject } from './useProject.js';
+import { useEditorDoc } from './useEditorDoc.js';
 import { usePlayback } from './usePlayback.js';
 import { useSolver } from './useSolver.js';
+import { useRetarget } from './useRetarget.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
+import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
+import { boneErrorPerCharacter, iterationSeries, keyframeCounts } from './measures.js';
+import { retargetedScene, exportBVH } from './export-bvh.js';
+import { exportGLTF } from './export-gltf.js';
+import { shareResult } from './share.js';
+import { characterColor } from './colors.js';
+import { editedScene } from '../editor/edited-scene.js';
+import { initialDocument, sceneKey, solverSettings } from '../editor/document.js';
+import { buildSolverInput } from '../solver/solver-input.js';
+import { SEGMENTS } from '../solver/body-model.js';
 import { Viewport } from '../ui/Viewport.jsx';
-import { Transport } from '../ui/Transport.jsx';
+import { Timeline } from '../ui/Timeline.jsx';
 import { StatusLine } from '../ui/StatusLine.jsx';
 import { Toggle } from '../ui/Toggle.jsx';
 import { Panel } from '../ui/Panel.jsx';
-import { CharacterList } from '../ui/CharacterList.jsx';
+import { ScenePanel } from '../ui/ScenePanel.jsx';
+import { SolverPanel } from '../ui/SolverPanel.jsx';
+import { EditsPanel } from '../ui/EditsPanel.jsx';
+import { MeasuresPanel } from '../ui/MeasuresPanel.jsx';
+import { ProgressBar } from '../ui/ProgressBar.jsx';
+import { OpenClips } from '../ui/OpenClips.jsx';
+import { MessageBar } from '../ui/MessageBar.jsx';
+
+const SOLVER_FPS = 30;
+const NO_LAYERS = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
 
 export default function App() {
-  const loaded = useScene();
-  const { scene, characters, vertices } = loaded;
-  const fps = scene?.fps ?? 30;
-  const frameCount = scene?.frameCount ?? 0;
-  const playback = usePlayback({ fps, frameCount });
+  const { project, message, setMessage, busy, loadDemo, openFiles } = useProject();
+  const editor = useEditorDoc();
+  const { reset } = editor;
   const solver = useSolver();
-  const [showMesh, setShowMesh] = useState(false);
-  const mesh = useMeshEdges({ client: solver.client, vertices, frame: playback.frame, enabled: showMesh });
-  const meshColors = useMemo(() => characters.map((c) => c.color), [characters]);
 
+  // A new project starts a fresh document (and undo history).
+  useEffect(() => {
+    if (project.characters) reset(initialDocument({ characters: project.characters }, project.id));
+  }, [project.id, project.characters, reset]);
+  const doc = editor.doc && editor.doc.projectId === project.id ? editor.doc : null;
+
+  // clips + units/offsets -> scene -> solver input (the timeline runs on solver frames)
+  const geometryKey = doc ? sceneKey(doc) : '';
+  const scene = useMemo(
+    () => (doc && project.characters ? editedScene(project.characters, doc.characters) : null),
+    [project.characters, geometryKey], // eslint-disable-line react-hooks/exhaustive-deps
+  );
+  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS }) : null), [scene]);
+  const names = useMemo(() => doc?.characters.map((c) => c.name) ?? [], [doc]);
+  const colors = useMemo(() => (scene ? scene.characters.map((_, i) => characterColor(i)) : []), [scene]);
+
+  const frameCount = input?.frames ?? 0;
+  const fps = input?.fps ?? SOLVER_FPS;
+  const playback = usePlayback({ fps, frameCount });
+  const playheadRef = useRef(0);
+  playheadRef.current = playback.frame;
+
+  const settings = useMemo(() => (doc ? solverSettings(doc) : null), [doc]);
+  const rt = useRetarget({ solver, scene, settings, playheadRef });
+  const live = rt.scene === scene && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
+
+  // what the viewer draws
+  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []), [scene, input]);
+  const ghost = figures;
+  const frames = useMemo(() => (live ? scene.characters.map((_, c) => jointFrames(input, c, live.positions)) : null),
+    [live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
+  const track = useMemo(() => (input ? vertexTrack(input, live ? live.positions : input.positions) : null),
+    [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
+  const [layers, setLayers] = useState(NO_LAYERS);
+  const [follow, setFollow] = useState(false);
+  const [cameraReset, setCameraReset] = useState(0);
+  const setLayer = (k) => (v) => setLayers((l) => ({ ...l, [k]: v }));
+
+  const sessionReady = rt.scene === scene && rt.sceneId > 0 && rt.phase !== 'preprocessing' && rt.controller;
+  const fetchEdges = useMemo(() => {
+    if (sessionReady) return (f) => rt.controller.meshEdges(f);
+    if (solver.state === 'ready' && input) {
+      const ref = vertexTrack(input, input.positions);
+      return (f) => solver.client.meshEdges(ref.positionsAt(f));
+    }
+    return null;
+  }, [sessionReady, rt.controller, rt.sceneId, solver.state, solver.client, input]); // eslint-disable-line react-hooks/exhaustive-deps
+  const mesh = useMeshEdges({ fetchEdges, frame: playback.frame, enabled: layers.mesh });
+
+  const bones = useMemo(() => (input && doc ? input.bones.map((b) => ({
+    a: b.a, b: b.b, character: b.character,
+    radius: b.radius * (doc.characters[b.character]?.scale ?? 1) * (doc.characters[b.character]?.segmentScale[SEGMENTS[b.segment]] ?? 1),
+  })) : []), [input, doc]);
+  const bodies = useMemo(() => (input ? input.characters.map((ch, c) => ({
+    color: colors[c],
+    bones: input.bones.filter((b) => b.character === c),
+    feet: ch.feet.flatMap((f) => [f.ankle, f.toe]).filter((v) => v >= 0),
+  })) : []), [input, colors]);
+
+  // the last finished run: measures, plants, per-character bone error
+  const [result, setResult] = useState(null);
+  const [curve, setCurve] = useState(null);
+  useEffect(() => { setResult(null); setCurve(null); }, [scene]);
+  useEffect(() => {
+    if (!live?.report || !doc) return;
+    setResult({
+      report: live.report,
+      perCharacter: boneErrorPerCharacter(input, live.positions, settings.scale, settings.segmentScale),
+      iterations: iterationSeries(live.report),
+    });
+  }, [live?.report]); // eslint-disable-line react-hooks/exhaustive-deps
+  useEffect(() => {
+    if (!result || curve || !sessionReady) return;
+    let alive = true;
+    rt.controller.keyframeCurve(keyframeCounts(input.frames)).then((c) => { if (alive) setCurve(c); }, () => {});
+    return () => { alive = false; };
+  }, [result, curve, sessionReady]); // eslint-disable-line react-hooks/exhaustive-deps
+
+  // playback, seeking, keyboard
   const { seek, frame } = playback;
-  const step = useCallback((d) => seek(frameCount ? (frame + d + frameCount) % frameCount : 0), [seek, frame, frameCount]);
-  useKeyboard({ onToggle: playback.toggle, onStep: step });
+  const controller = rt.controller;
+  const userSeek = useCallback((f) => { seek(f); controller?.seek(f); }, [seek, controller]);
+  const step = useCallback((d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0), [userSeek, frame, frameCount]);
+  useKeyboard({ onToggle: playback.toggle, onStep: step, onUndo: editor.undo, onRedo: editor.redo });
 
+  // posture edits
+  const [selection, setSelection] = useState(null);
+  const [selectedEdit, setSelectedEdit] = useState(null);
+  useEffect(() => { setSelection(null); setSelectedEdit(null); }, [project.id]);
+  const editsRef = useRef([]);
+  editsRef.current = doc?.edits ?? [];
+  const onSelectJoint = useCallback((sel) => {
+    setSelection(sel);
+    const e = sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint && x.frame === playheadRef.current);
+    setSelectedEdit(e ? e.id : null);
+  }, []);
+  const dispatch = editor.dispatch;
+  const onDragJoint = useCallback(({ character, joint, position }) => {
+    if (!input) return;
+    const vertex = input.vertexInfo.jointToVertex[character][joint];
+    const f = playheadRef.current;
+    const existing = editsRef.current.find((e) => e.vertex === vertex && e.frame === f);
+    if (existing) {
+      dispatch({ type: 'updateEdit', id: existing.id, patch: { target: position } });
+      setSelectedEdit(existing.id);
+    } else {
+      const id = Date.now();
+      dispatch({ type: 'addEdit', edit: { id, character, joint, vertex, frame: f, target: position, fadeIn: 10, fadeOut: 10 } });
+      setSelectedEdit(id);
+    }
+  }, [input, dispatch]);
+  const edits = doc?.edits ?? [];
+  useEffect(() => { if (selectedEdit && !edits.some((e) => e.id === selectedEdit)) setSelectedEdit(null); }, [edits, selectedEdit]);
+  const selectEdit = useCallback((id) => {
+    setSelectedEdit(id);
+    const e = editsRef.current.find((x) => x.id === id);
+    if (e) setSelection({ character: e.character, joint: e.joint });
+  }, []);
+
+  // export and share
+  const [exporting, setExporting] = useState(null);
+  const runExport = async (kind) => {
+    if (!live || !scene) return;
+    setExporting({ label: kind === 'bvh' ? 'Exporting BVH' : 'Exporting glTF', since: performance.now() });
+    await new Promise((r) => setTimeout(r, 30)); // let the progress state paint
+    try {
+      const retargeted = retargetedScene(scene, input, live.positions, doc);
+      const done = kind === 'bvh' ? await exportBVH(retargeted) : [await exportGLTF(retargeted, project.title || 'duet-scene')];
+      setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${live.report ? '' : ' (from the unfinished solve)'}` });
+    } catch (e) {
+      setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
+    } finally { setExporting(null); }
+  };
+  const onShare = async () => {
+    const r = await shareResult({
+      files: project.files,
+      characters: doc?.characters.map(({ name, unitMeters, offset }) => ({ name, unitMeters, offset })) ?? [],
+      settings, edits, live: live ? { frames: live.frames, vertices: live.vertices, positions: live.positions, report: live.report } : null,
+    });
+    setMessage({ tone: r.ok ? 'ok' : 'wait', text: r.message });
+  };
+
+  // progress for anything slower than half a second
+  const windows = live?.windows ?? [];
+  const solvedWindows = live ? live.windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
+  let task = exporting ?? busy ?? null;
+  if (!task && rt.phase === 'preprocessing' && rt.scene === scene) task = { label: 'Preprocessing the scene', fraction: null, since: rt.preprocessStartedAt ?? 0 };
+  if (!task && rt.phase === 'solving' && live) {
+    task = { label: 'Solving', since: rt.solveStartedAt, fraction: (live.timing.lv0Ms !== null ? 0.15 : 0) + 0.85 * (windows.length ? solvedWindows / windows.length : 0) };
+  }
+
+  const stateCode = live?.frameState?.[Math.min(frame, frameCount - 1)];
+  const frameState = stateCode === 2 ? 'solved' : stateCode === 1 ? 'preview' : 'original';
   const isolated = typeof window !== 'undefined' && window.crossOriginIsolated === true;
   const edgeCount = mesh.edges ? mesh.edges.length >> 1 : 0;
   let meshHint = null;
-  if (showMesh) {
+  if (layers.mesh) {
     if (solver.state !== 'ready') meshHint = solver.state === 'error' ? 'solver unavailable' : 'waiting for solver…';
-    else meshHint = mesh.edges ? `${edgeCount} edges · ${vertices?.count ?? 0} vertices` : 'computing…';
+    else meshHint = mesh.edges ? `${edgeCount} edges · ${input?.vertices ?? 0} vertices` : 'computing…';
   }
+  const sceneState = project.state === 'ready' && scene ? 'ready' : project.state;
+  const viewerCharactersForList = figures.map((f, i) => ({ ...f, color: colors[i] }));
+  const jointNames = useMemo(() => scene?.characters.map((c) => c.joints.map((j) => j.name)) ?? [], [scene]);
 
   return (
-    <div className="app" data-scene-state={loaded.state}>
+    <div
+      className="app"
+      data-scene-state={sceneState}
+      data-solve-phase={rt.scene === scene ? rt.phase : 'idle'}
+      data-undo={editor.steps}
+      onDragOver={(e) => { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; }}
+      onDrop={(e) => { e.preventDefault(); openFiles(e.dataTransfer.files); }}
+    >
       <header className="topbar">
         <h1 className="brand">Duet</h1>
+        <OpenClips onFiles={openFiles} onDemo={loadDemo} />
         <span className="scene-title">
-          {loaded.state === 'ready' && (loaded.manifest?.name ?? characters.map((c) => c.name).join(' + '))}
-          {loaded.state === 'loading' && 'Loading demo scene…'}
+          {sceneState === 'ready' && project.title}
+          {sceneState === 'loading' && 'Loading demo scene…'}
         </span>
-        <StatusLine isolated={isolated} solver={solver} sceneError={loaded.error} meshError={showMesh ? mesh.error : null} />
+        <div className="topbar-actions">
+          <button type="button" className="small-button" onClick={editor.undo} disabled={!editor.canUndo} title="Ctrl+Z">Undo</button>
+          <button type="button" className="small-button" onClick={editor.redo} disabled={!editor.canRedo} title="Ctrl+Shift+Z">Redo</button>
+          <button type="button" className="small-button" onClick={() => runExport('bvh')} disabled={!live || !!exporting}>Export BVH</button>
+          <button type="button" className="small-button" onClick={() => runExport('gltf')} disabled={!live || !!exporting}>Export glTF</button>
+          <button type="button" className="small-button" onClick={onShare} disabled={!scene}>Share</button>
+        </div>
+        <StatusLine isolated={isolated} solver={solver} sceneError={project.error} meshError={layers.mesh ? mesh.error : null}
+          solveError={rt.scene === scene ? rt.error : null} />
       </header>
+      <ProgressBar task={task} />
+      <MessageBar message={message} onClose={() => setMessage(null)} />
       <main className="workspace">
-        <Viewport
-          characters={characters}
-          frame={playback.frame}
-          meshVertices={vertices}
-          meshColors={meshColors}
-          meshEdges={mesh.edges}
-          meshVisible={showMesh}
-        />
-        <aside className="side-panel">
+        <aside className="side-panel left">
           <Panel title="Characters">
-            <CharacterList characters={characters} />
+            <ScenePanel characters={viewerCharactersForList} doc={doc} dispatch={dispatch} disabled={!scene} />
           </Panel>
-          <Panel title="View">
-            <Toggle label="Interaction mesh" checked={showMesh} onChange={setShowMesh} disabled={!scene} hint={meshHint} />
+          <Panel title="Solver">
+            <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
           </Panel>
           {scene && (
             <Panel title="Clip">
@@ -68,20 +248,76 @@ export default function App() {
                 <dt>Frames</dt><dd>{frameCount}</dd>
                 <dt>Rate</dt><dd>{Math.round(fps * 100) / 100} fps</dd>
                 <dt>Length</dt><dd>{(frameCount / fps).toFixed(2)} s</dd>
+                <dt>Source</dt><dd>{scene.frameCount} frames at {Math.round(scene.fps * 100) / 100}/s</dd>
+                <dt>Vertices</dt><dd>{input?.vertices}</dd>
               </dl>
             </Panel>
           )}
         </aside>
+        <Viewport
+          figures={figures}
+          frames={frames}
+          ghost={ghost}
+          frame={playback.frame}
+          track={track}
+          trackColors={colors}
+          floorY={input?.floorY ?? 0}
+          meshEdges={mesh.edges}
+          layers={layers}
+          bones={bones}
+          plants={result?.report?.plants}
+          bodies={bodies}
+          follow={follow}
+          selection={selection}
+          onSelectJoint={onSelectJoint}
+          onDragJoint={onDragJoint}
+          cameraResetToken={cameraReset}
+        >
+          <span className={`frame-badge ${frameState}`} aria-hidden="true">{frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}</span>
+        </Viewport>
+        <aside className="side-panel right">
+          <Panel title="View">
+            <div className="toggles">
+              <Toggle label="Original motion (ghost)" checked={layers.ghost} onChange={setLayer('ghost')} disabled={!scene} />
+              <Toggle label="Interaction mesh" checked={layers.mesh} onChange={setLayer('mesh')} disabled={!scene} hint={meshHint} />
+              <Toggle label="Planted feet" checked={layers.plants} onChange={setLayer('plants')} disabled={!scene} hint={layers.plants && !result ? 'after the first solve' : null} />
+              <Toggle label="Collision capsules" checked={layers.capsules} onChange={setLayer('capsules')} disabled={!scene} />
+              <Toggle label="Centre of gravity and support" checked={layers.balance} onChange={setLayer('balance')} disabled={!scene} />
+              <Toggle label="Follow the pair" checked={follow} onChange={setFollow} disabled={!scene} />
+            </div>
+            <button type="button" className="small-button" onClick={() => setCameraReset((n) => n + 1)} disabled={!scene}>Reset camera</button>
+          </Panel>
+          <Panel title="Posture edits">
+            <EditsPanel edits={edits} names={names} jointNames={jointNames} selectedId={selectedEdit} onSelect={selectEdit}
+              dispatch={dispatch} onGoTo={userSeek} />
+          </Panel>
+          <Panel title="Measures">
+            <MeasuresPanel report={result?.report} stale={rt.phase === 'solving'} perCharacter={result?.perCharacter}
+              names={names} colors={colors} curve={curve} iterations={result?.iterations} frame={playback.frame} />
+          </Panel>
+        </aside>
       </main>
       <footer className="transport-bar">
-        <Transport
+        <Timeline
           frame={playback.frame}
           frameCount={frameCount}
           fps={fps}
           playing={playback.playing}
           onToggle={playback.toggle}
-          onSeek={playback.seek}
+          onSeek={userSeek}
+          onStep={step}
+          loop={playback.loop}
+          onLoop={playback.setLoop}
+          speed={playback.speed}
+          onSpeed={playback.setSpeed}
           disabled={!scene}
+          windows={windows}
+          windowState={live?.windowState}
+          solving={rt.phase === 'solving'}
+          keyframes={live?.keyframes ?? []}
+          edits={edits}
+          selectedEdit={selectedEdit}
+          frameState={frameState}
         />
       </footer>
     </div>

@@ -22,7 +22,7 @@ function entryOf(item, character) {
 }
 
 /**
- * loadSceneManifest(url) -> { scene, manifest }. The manifest is the parsed scene.json; its
+ * loadSceneManifest(url) -> { scene, manifest, files: [{ name, bytes }] }. The manifest is the parsed scene.json; its
  * other fields (name, fps, ...) are passed through for the UI.
  */
 export async function loadSceneManifest(url = DEMO_SCENE_URL, { signal } = {}) {
@@ -31,13 +31,15 @@ export async function loadSceneManifest(url = DEMO_SCENE_URL, { signal } = {}) {
   const files = Array.isArray(manifest.files) ? manifest.files : [];
   if (!files.length) throw new Error(`${url} lists no files`);
   const names = Array.isArray(manifest.characters) ? manifest.characters : [];
+  const sourceFiles = [];
   const characters = await Promise.all(files.map(async (item, i) => {
     const { path, name } = entryOf(item, names[i]);
     const fileUrl = new URL(path, manifestUrl);
     const text = await (await fetchOk(fileUrl, 'clip', signal)).text();
     const file = fileUrl.pathname.replace(/^.*\//, '');
+    sourceFiles.push({ name: file, bytes: new TextEncoder().encode(text) });
     return parseBVH(text, name ? { file, name } : { file });
   }));
   const scene = makeScene(characters, manifest.fps ? { fps: manifest.fps } : {});
-  return { scene, manifest };
+  return { scene, manifest, files: sourceFiles };
 }

@@ -1,8 +1,10 @@
-// Asks the solver for the interaction mesh of the frames the user is looking at: at most one
-// request in flight, the newest wanted frame wins, answers cached per frame. No React here.
+// Asks for the interaction mesh of the frames the user is looking at: at most one request in
+// flight, the newest wanted frame wins, answers cached per frame. No React here.
+// fetchEdges(frame) -> Promise<Uint32Array> (the solver session's preprocessed mesh, or the
+// solver client's mesh of the positions shown).
 const MAX_CACHED = 20000;
 
-export function createMeshEdgeFeed({ client, vertices, onEdges, onError }) {
+export function createMeshEdgeFeed({ fetchEdges, onEdges, onError }) {
   const cache = new Map();
   let busy = false;
   let wanted = null;
@@ -14,8 +16,7 @@ export function createMeshEdgeFeed({ client, vertices, onEdges, onError }) {
     wanted = null;
     busy = true;
     try {
-      // A fresh array per request: the client may transfer its buffer to the worker.
-      const edges = await client.meshEdges(vertices.positionsAt(frame, new Float64Array(3 * vertices.count)));
+      const edges = await fetchEdges(frame);
       if (cache.size >= MAX_CACHED) cache.clear();
       cache.set(frame, edges);
       if (!disposed) onEdges(edges, frame);

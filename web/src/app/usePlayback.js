@@ -1,10 +1,12 @@
-// Playback clock: the current frame, playing or paused, seeking. Real time at the scene's fps,
-// looping at the end. Holds no scene data.
+// Playback clock: the current frame, playing or paused, seeking, loop and speed. Real time at
+// the timeline's fps times speed; at the end it loops or stops. Holds no scene data.
 import { useCallback, useEffect, useRef, useState } from 'react';
 
 export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
   const [frame, setFrame] = useState(0);
   const [playing, setPlaying] = useState(false);
+  const [loop, setLoop] = useState(true);
+  const [speed, setSpeed] = useState(1);
   const [origin, setOrigin] = useState(0); // bumps to restart the clock from the current frame
   const frameRef = useRef(0);
   frameRef.current = frame;
@@ -15,18 +17,23 @@ export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
 
   useEffect(() => {
     if (!playing || frameCount < 2 || !(fps > 0)) return undefined;
-    const startFrame = frameRef.current;
+    let startFrame = frameRef.current;
+    if (!loop && startFrame >= frameCount - 1) startFrame = 0;
     let startTime = null;
     let raf = 0;
     const tick = (now) => {
       if (startTime === null) startTime = now;
-      const f = (startFrame + Math.floor(((now - startTime) / 1000) * fps)) % frameCount;
+      let f = startFrame + Math.floor(((now - startTime) / 1000) * fps * speed);
+      if (f >= frameCount) {
+        if (!loop) { frameRef.current = frameCount - 1; setFrame(frameCount - 1); setPlaying(false); return; }
+        f %= frameCount;
+      }
       if (f !== frameRef.current) { frameRef.current = f; setFrame(f); }
       raf = requestAnimationFrame(tick);
     };
     raf = requestAnimationFrame(tick);
     return () => cancelAnimationFrame(raf);
-  }, [playing, fps, frameCount, origin]);
+  }, [playing, fps, frameCount, origin, loop, speed]);
 
   const seek = useCallback((f) => {
     const clamped = Math.max(0, Math.min(Math.max(0, frameCount - 1), Math.round(f)));
@@ -39,5 +46,5 @@ export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
   const pause = useCallback(() => setPlaying(false), []);
   const toggle = useCallback(() => setPlaying((p) => !p), []);
 
-  return { frame, playing, play, pause, toggle, seek };
+  return { frame, playing, play, pause, toggle, seek, loop, setLoop, speed, setSpeed };
 }

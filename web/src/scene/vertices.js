@@ -3,16 +3,26 @@
 // CMU's LHipJoint, LowerBack, Neck, LeftShoulder, finger bases), End Sites included.
 
 import { characterPositionsMeters } from './fk.js';
+import { restPoseExtent } from './units.js';
 
-const COINCIDENT = 1e-9; // file units: offsets this short are the same point
+// Offsets shorter than this share of the skeleton's size are the same point: exporters write
+// 1e-6 cm where a BVH has 0 (about 0.2 mm on a human).
+const COINCIDENT = 1e-4;
+
+/** A test for offsets that are the same point as their parent, for this character's size. */
+export function coincidentOffsetTest(character) {
+  const tiny = COINCIDENT * Math.max(restPoseExtent(character), 1e-12);
+  return (offset) => Math.hypot(...offset) < tiny;
+}
 
 /** jointToVertex for one character (local vertex indices) and the representative joint of each. */
 export function mergeCoincidentJoints(character) {
   const { joints } = character;
   const jointToVertex = new Int32Array(joints.length);
   const vertexJoint = [];
+  const coincident = coincidentOffsetTest(character);
   joints.forEach((j, i) => {
-    const zero = Math.hypot(...j.offset) < COINCIDENT;
+    const zero = coincident(j.offset);
     const moves = j.channels.some((c) => c.endsWith('position'));
     if (j.parent >= 0 && zero && !moves) {
       jointToVertex[i] = jointToVertex[j.parent];

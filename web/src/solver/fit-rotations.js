@@ -7,6 +7,7 @@
 
 import { forwardKinematics } from '../scene/fk.js';
 import { matrixToEuler, mul3 } from '../scene/rotation.js';
+import { coincidentOffsetTest } from '../scene/vertices.js';
 
 const transpose3 = (m) => Float64Array.of(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]);
 
@@ -62,13 +63,13 @@ const apply = (m, v) => [m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + 
 const unit = (v) => { const n = Math.hypot(...v); return n > 1e-12 ? v.map((x) => x / n) : null; };
 
 /** Children reached through zero-length offsets: the joints that give a joint its direction. */
-function effectiveChildren(joints) {
+function effectiveChildren(joints, coincident) {
   const kids = joints.map(() => []);
   joints.forEach((j, i) => { if (j.parent >= 0) kids[j.parent].push(i); });
   const eff = joints.map(() => []);
   const walk = (root, j) => {
     for (const c of kids[j]) {
-      if (Math.hypot(...joints[c].offset) < 1e-9) walk(root, c);
+      if (coincident(joints[c].offset)) walk(root, c);
       else eff[root].push(c);
     }
   };
@@ -85,7 +86,7 @@ function effectiveChildren(joints) {
 export function fitCharacterMotion(character, jointScale, solvedJointPositions, frames, refFrameOf = (f) => f) {
   const { joints, channelCount } = character;
   const J = joints.length, s = character.unitMeters;
-  const eff = effectiveChildren(joints);
+  const eff = effectiveChildren(joints, coincidentOffsetTest(character));
   const out = {
     ...character,
     joints: joints.map((j, i) => ({ ...j, offset: j.offset.map((x) => x * jointScale[i]), channels: [...j.channels] })),

@@ -8,7 +8,7 @@ export function shortVersion(version) {
   return String(version ?? '').replace(/\s*\(.*$/, '');
 }
 
-export function StatusLine({ isolated, solver, sceneError, meshError }) {
+export function StatusLine({ isolated, solver, sceneError, meshError, solveError }) {
   return (
     <div
       className="status-line"
@@ -29,6 +29,7 @@ export function StatusLine({ isolated, solver, sceneError, meshError }) {
       {solver.state === 'error' && <Item tone="bad">Solver error: {solver.error}</Item>}
       {sceneError && <Item tone="bad">Scene error: {sceneError}</Item>}
       {meshError && <Item tone="bad">Mesh error: {meshError}</Item>}
+      {solveError && <Item tone="bad">Solve error: {solveError}</Item>}
     </div>
   );
 }

@@ -1,34 +1,58 @@
 // Hosts the three.js viewer in a canvas and pushes props into it (one way: props -> viewer).
 // Exposes what it draws as data attributes for tests and tools:
-//   data-characters, data-frame, data-mesh-edges (edges drawn now; 0 when hidden).
+//   data-characters, data-frame, data-mesh-edges (edges drawn now; 0 when hidden),
+//   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or "").
+// window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels).
 import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
-export function Viewport({ characters, frame, meshVertices, meshColors, meshEdges, meshVisible }) {
+export function Viewport({
+  figures, frames, ghost, frame, track, trackColors, floorY, meshEdges, layers, bones, plants, bodies, follow,
+  selection, onSelectJoint, onDragJoint, editing = true, cameraResetToken = 0, children,
+}) {
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
-  const [drawnEdges, setDrawnEdges] = useState(0);
+  const [info, setInfo] = useState({});
 
   useEffect(() => {
     const v = createViewer(canvasRef.current);
     setViewer(v);
-    return () => { v.dispose(); setViewer(null); };
+    window.duetView = { projectJoint: (c, j) => v.projectJoint(c, j), info: () => v.info() };
+    return () => { v.dispose(); setViewer(null); delete window.duetView; };
   }, []);
 
-  useEffect(() => { viewer?.setCharacters(characters); }, [viewer, characters]);
-  useEffect(() => { viewer?.setMeshVertices(meshVertices, meshColors); }, [viewer, meshVertices, meshColors]);
-  useEffect(() => { if (viewer) setDrawnEdges(viewer.setMeshEdges(meshEdges)); }, [viewer, meshEdges, meshVertices]);
-  useEffect(() => { viewer?.setMeshVisible(meshVisible); }, [viewer, meshVisible]);
+  useEffect(() => { viewer?.setCharacters(figures ?? []); }, [viewer, figures]);
+  useEffect(() => { if (frames) viewer?.setCharacterFrames(frames); }, [viewer, frames, figures]);
+  useEffect(() => { viewer?.setGhost(ghost ?? null); }, [viewer, ghost]);
+  useEffect(() => { if (track) viewer?.setTrack(track, trackColors, floorY); }, [viewer, track, trackColors, floorY]);
+  useEffect(() => { viewer?.setMeshEdges(meshEdges ?? null); }, [viewer, meshEdges, track]);
+  useEffect(() => { viewer?.setBones(bones ?? []); }, [viewer, bones]);
+  useEffect(() => { viewer?.setPlants(plants ?? []); }, [viewer, plants]);
+  useEffect(() => { viewer?.setBodies(bodies ?? []); }, [viewer, bodies]);
+  useEffect(() => { viewer?.setLayers(layers); }, [viewer, layers]);
+  useEffect(() => { viewer?.setFollow(follow); }, [viewer, follow]);
   useEffect(() => { viewer?.setFrame(frame); }, [viewer, frame]);
+  useEffect(() => { if (cameraResetToken) viewer?.frameCamera(); }, [viewer, cameraResetToken]);
+  useEffect(() => {
+    viewer?.setJointEditing({ enabled: editing, selection, onSelect: onSelectJoint, onDragEnd: onDragJoint });
+  }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
+  // what is drawn, for the data attributes
+  useEffect(() => { if (viewer) setInfo(viewer.info()); }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures]);
 
   return (
     <div
       className="viewport"
-      data-characters={characters.length}
+      data-characters={info.characters ?? 0}
       data-frame={frame}
-      data-mesh-edges={meshVisible ? drawnEdges : 0}
+      data-mesh-edges={info.meshEdges ?? 0}
+      data-ghosts={info.ghosts ?? 0}
+      data-capsules={info.capsules ?? 0}
+      data-plants={info.plants ?? 0}
+      data-balance={info.balance ?? 0}
+      data-selection={info.selection ? `${info.selection.character}:${info.selection.joint}` : ''}
     >
       <canvas ref={canvasRef} className="viewport-canvas" aria-label="3D view of the characters" />
+      {children}
     </div>
   );
 }

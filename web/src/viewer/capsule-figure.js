@@ -34,8 +34,9 @@ export function boneRadius(parentName = '') {
   return 0.04;
 }
 
-export function createCapsuleFigure(character) {
-  const { parents, frames, frameCount } = character;
+export function createCapsuleFigure(character, { opacity = 1, castShadow = true, radiusScale = 1 } = {}) {
+  const { parents } = character;
+  let { frames, frameCount } = character;
   const names = character.jointNames ?? [];
   const J = parents.length;
 
@@ -46,18 +47,20 @@ export function createCapsuleFigure(character) {
     if (p < 0) continue;
     const dx = frames[3 * j] - frames[3 * p], dy = frames[3 * j + 1] - frames[3 * p + 1], dz = frames[3 * j + 2] - frames[3 * p + 2];
     if (Math.hypot(dx, dy, dz) < MIN_BONE) continue;
-    bones.push({ parent: p, child: j, radius: boneRadius(names[p] ?? '') });
+    bones.push({ parent: p, child: j, radius: boneRadius(names[p] ?? '') * radiusScale });
   }
 
   const color = new THREE.Color(character.color);
   const material = new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05 });
+  if (opacity < 1) { material.transparent = true; material.opacity = opacity; material.depthWrite = false; }
   const cylinders = new THREE.InstancedMesh(UNIT_CYLINDER, material, Math.max(1, bones.length));
   const spheres = new THREE.InstancedMesh(UNIT_SPHERE, material, Math.max(1, 2 * bones.length));
   cylinders.count = bones.length;
   spheres.count = 2 * bones.length;
   for (const m of [cylinders, spheres]) {
-    m.castShadow = true;
-    m.receiveShadow = true;
+    m.castShadow = castShadow;
+    m.receiveShadow = opacity >= 1;
+    if (opacity < 1) m.renderOrder = 2;
     m.frustumCulled = false; // instances move every frame; the bounding sphere would go stale
     m.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
   }
@@ -69,7 +72,9 @@ export function createCapsuleFigure(character) {
   const dir = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3(), m4 = new THREE.Matrix4();
   const noRotation = new THREE.Quaternion();
 
+  let current = 0;
   function setFrame(frame) {
+    current = frame;
     const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
     const base = f * J * 3;
     for (let i = 0; i < bones.length; i++) {
@@ -87,6 +92,19 @@ export function createCapsuleFigure(character) {
     }
     cylinders.instanceMatrix.needsUpdate = true;
     spheres.instanceMatrix.needsUpdate = true;
+  }
+
+  /** New motion for the same skeleton (a re-solve): same bones, new positions. */
+  function setFrames(next, count = frameCount) {
+    frames = next;
+    frameCount = count;
+    setFrame(current);
+  }
+
+  /** World position of joint j in the frame shown now. */
+  function jointAt(j, out = new THREE.Vector3()) {
+    const f = Math.max(0, Math.min(frameCount - 1, current | 0));
+    return out.fromArray(frames, (f * J + j) * 3);
   }
 
   /** Box3 of every joint over every frame. */
@@ -112,5 +130,9 @@ export function createCapsuleFigure(character) {
   }
 
   setFrame(0);
-  return { object: group, setFrame, bounds, centroidAt, dispose, boneCount: bones.length };
+  return {
+    object: group, setFrame, setFrames, jointAt, bounds, centroidAt, dispose,
+    boneCount: bones.length, jointCount: J, material,
+    setVisible(on) { group.visible = !!on; },
+  };
 }

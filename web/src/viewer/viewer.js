@@ -1,19 +1,32 @@
-// The three.js viewer: a canvas, a stage, one capsule figure per character, the interaction
-// mesh overlay and an orbit camera. It knows nothing about React or the scene model; callers
-// hand it plain arrays (see capsule-figure.js and mesh-overlay.js) and push state one way:
+// The three.js viewer: a canvas, a stage, one capsule figure per character (plus an optional
+// translucent ghost of the original motion), overlays (interaction mesh, collision capsules,
+// planted feet, centre of gravity and support polygon), joint picking with a 3D gizmo and an
+// orbit camera that can follow the pair. It knows nothing about React or the scene model;
+// callers hand it plain arrays and push state one way:
 //   const viewer = createViewer(canvas);
 //   viewer.setCharacters([{ name, color, jointNames, parents, frames, frameCount }]);
-//   viewer.setFrame(f);
-//   viewer.setMeshVertices({ count, characterOf, positionsAt }); viewer.setMeshEdges(edges);
+//   viewer.setCharacterFrames([frames, ...]);     // a new solve: same skeletons, new motion
+//   viewer.setGhost([...] | null); viewer.setFrame(f);
+//   viewer.setTrack({ count, characterOf, positionsAt }, colors, floorY)  // overlays' vertices
+//   viewer.setMeshEdges(edges); viewer.setBones(bones); viewer.setPlants(plants); viewer.setBodies(bodies)
+//   viewer.setLayers({ mesh, ghost, capsules, plants, balance }); viewer.setFollow(on)
+//   viewer.setJointEditing({ selection, onSelect, onDragEnd })
 // It renders on demand (after a change or while the camera is moving), not in a busy loop.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createStage } from './stage.js';
 import { createCapsuleFigure } from './capsule-figure.js';
 import { createMeshOverlay } from './mesh-overlay.js';
+import { createCollisionCapsules } from './collision-capsules.js';
+import { createPlantsOverlay } from './plants-overlay.js';
+import { createBalanceOverlay } from './balance-overlay.js';
+import { createJointEditor } from './joint-editor.js';
+import { frameCameraOn } from './camera-framing.js';
+
+const GHOST_COLOR = '#d9dee8';
 
 export function createViewer(canvas, { onRender } = {}) {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' });
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance', preserveDrawingBuffer: false });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.shadowMap.enabled = true;
   renderer.shadowMap.type = THREE.PCFShadowMap;
@@ -26,6 +39,8 @@ export function createViewer(canvas, { onRender } = {}) {
   const camera = new THREE.PerspectiveCamera(40, 1, 0.05, 200);
   camera.position.set(3, 2, 5);
 
+  // The gizmo listens first, so a drag on it never turns the camera.
+  const joints = createJointEditor({ camera, canvas, scene, onChange: requestRender });
   const controls = new OrbitControls(camera, canvas);
   controls.enableDamping = true;
   controls.dampingFactor = 0.12;
@@ -36,13 +51,22 @@ export function createViewer(canvas, { onRender } = {}) {
   controls.addEventListener('change', requestRender);
   let userMovedCamera = false; // until then, resizing re-frames the characters
   controls.addEventListener('start', () => { userMovedCamera = true; });
+  joints.gizmo.addEventListener('dragging-changed', (e) => { controls.enabled = !e.value; });
 
   const figuresGroup = new THREE.Group();
-  scene.add(figuresGroup);
-  const overlay = createMeshOverlay();
-  scene.add(overlay.object);
+  const ghostGroup = new THREE.Group();
+  scene.add(figuresGroup, ghostGroup);
+  const mesh = createMeshOverlay();
+  const capsules = createCollisionCapsules();
+  const plants = createPlantsOverlay();
+  const balance = createBalanceOverlay();
+  scene.add(mesh.object, capsules.object, plants.object, balance.object);
 
   let figures = [];
+  let ghosts = [];
+  let layers = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
+  let follow = false;
+  let followAnchor = null;
   let frame = 0;
   let raf = 0;
   let disposed = false;
@@ -71,56 +95,38 @@ export function createViewer(canvas, { onRender } = {}) {
   const resizeObserver = new ResizeObserver(resize);
   resizeObserver.observe(canvas);
 
-  /**
-   * Put the camera on a three-quarter view across the line between the first two characters
-   * (as they stand in the first frame), far enough that everything the clip ever covers fits.
-   */
   function frameCamera() {
     const box = new THREE.Box3();
     for (const f of figures) box.union(f.bounds());
     if (box.isEmpty()) return;
-
-    let side = new THREE.Vector3(1, 0, 0);
-    if (figures.length >= 2) {
-      const axis = figures[1].centroidAt(0).sub(figures[0].centroidAt(0)).setY(0);
-      if (axis.lengthSq() > 1e-4) side = axis.normalize();
-    }
-    // Horizontal normal to the pair axis (so neither hides the other), turned a little.
-    const toCamera = new THREE.Vector3(-side.z, 0, side.x)
-      .applyAxisAngle(new THREE.Vector3(0, 1, 0), THREE.MathUtils.degToRad(25));
-    const elevation = THREE.MathUtils.degToRad(14);
-    toCamera.multiplyScalar(Math.cos(elevation)).setY(Math.sin(elevation)).normalize();
-
-    stage.fitTo(box, toCamera);
-    const target = box.getCenter(new THREE.Vector3());
-    const forward = toCamera.clone().negate();
-    const right = new THREE.Vector3().crossVectors(forward, camera.up).normalize();
-    const up = new THREE.Vector3().crossVectors(right, forward);
-    const tanV = Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2);
-    const tanH = tanV * camera.aspect;
-    const margin = 1.12;
-    let dist = 0.5;
-    const corner = new THREE.Vector3();
-    for (let k = 0; k < 8; k++) {
-      corner.set(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z).sub(target);
-      const x = Math.abs(corner.dot(right)) * margin, y = Math.abs(corner.dot(up)) * margin, z = corner.dot(forward);
-      dist = Math.max(dist, x / tanH - z, y / tanV - z);
-    }
-    camera.position.copy(target).addScaledVector(toCamera, dist);
-    controls.target.copy(target);
-    camera.near = Math.max(0.01, dist / 100);
-    camera.far = dist * 20;
-    camera.updateProjectionMatrix();
-    scene.fog.near = dist * 1.2;
-    scene.fog.far = dist * 4.5;
-    controls.update();
+    frameCameraOn({ box, figures, camera, controls, stage, fog: scene.fog });
+    followAnchor = pairCentre();
     requestRender();
+  }
+
+  function pairCentre() {
+    if (!figures.length) return null;
+    const c = new THREE.Vector3(), t = new THREE.Vector3();
+    for (const f of figures) c.add(f.centroidAt(frame, t));
+    return c.multiplyScalar(1 / figures.length).setY(0);
+  }
+
+  function applyFollow() {
+    if (!follow || !figures.length) return;
+    const now = pairCentre();
+    if (followAnchor) {
+      const d = now.clone().sub(followAnchor);
+      camera.position.add(d);
+      controls.target.add(d);
+    }
+    followAnchor = now;
   }
 
   function setCharacters(characters) {
     for (const f of figures) { figuresGroup.remove(f.object); f.dispose(); }
-    figures = (characters ?? []).map(createCapsuleFigure);
+    figures = (characters ?? []).map((c) => createCapsuleFigure(c));
     for (const f of figures) { figuresGroup.add(f.object); f.setFrame(frame); }
+    joints.setFigures(figures);
     userMovedCamera = false;
     resize();
     frameCamera();
@@ -129,7 +135,10 @@ export function createViewer(canvas, { onRender } = {}) {
   function setFrame(f) {
     frame = f;
     for (const fig of figures) fig.setFrame(f);
-    overlay.setFrame(f);
+    for (const g of ghosts) g.setFrame(f);
+    mesh.setFrame(f); capsules.setFrame(f); plants.setFrame(f); balance.setFrame(f);
+    applyFollow();
+    joints.update();
     requestRender();
   }
 
@@ -139,23 +148,76 @@ export function createViewer(canvas, { onRender } = {}) {
   return {
     setCharacters,
     setFrame,
+    /** New motion for the current figures (same skeletons): [frames per character]. */
+    setCharacterFrames(list) {
+      figures.forEach((f, i) => { if (list?.[i]) f.setFrames(list[i]); });
+      joints.update();
+      requestRender();
+    },
+    /** The original motion as translucent figures ([{ parents, jointNames, frames, frameCount }] or null). */
+    setGhost(characters) {
+      for (const g of ghosts) { ghostGroup.remove(g.object); g.dispose(); }
+      ghosts = (characters ?? []).map((c) => createCapsuleFigure({ ...c, color: GHOST_COLOR }, { opacity: 0.3, castShadow: false, radiusScale: 1.02 }));
+      for (const g of ghosts) { ghostGroup.add(g.object); g.setFrame(frame); }
+      ghostGroup.visible = layers.ghost;
+      requestRender();
+    },
     /** Back to the automatic view of the whole clip. */
     frameCamera() { userMovedCamera = false; frameCamera(); },
-    /** The vertex track the mesh edges index into: { count, characterOf, positionsAt }. */
-    setMeshVertices(vertices, colors = []) { overlay.setVertices(vertices, colors); overlay.setFrame(frame); requestRender(); },
+    setFollow(on) { follow = !!on; followAnchor = pairCentre(); requestRender(); },
+    /** The vertex track the overlays draw from: { count, characterOf, positionsAt }. */
+    setTrack(track, colors = [], floorY = 0) {
+      mesh.setVertices(track, colors); mesh.setFrame(frame);
+      capsules.setTrack(track); plants.setTrack(track, floorY); balance.setTrack(track, floorY);
+      requestRender();
+    },
+    /** Backwards-compatible name for setTrack. */
+    setMeshVertices(track, colors = []) { mesh.setVertices(track, colors); mesh.setFrame(frame); requestRender(); },
     /** Edges as vertex index pairs (Uint32Array) or null. Returns how many are drawn. */
-    setMeshEdges(edges) { const n = overlay.setEdges(edges); overlay.setFrame(frame); requestRender(); return n; },
-    setMeshVisible(on) { overlay.setVisible(on); requestRender(); },
+    setMeshEdges(edges) { const n = mesh.setEdges(edges); mesh.setFrame(frame); requestRender(); return n; },
+    setMeshVisible(on) { layers = { ...layers, mesh: !!on }; mesh.setVisible(on); requestRender(); },
+    setBones(bones) { capsules.setBones(bones); capsules.setFrame(frame); requestRender(); },
+    setPlants(list) { plants.setPlants(list); balance.setPlants(list); requestRender(); },
+    setBodies(bodies) { balance.setBodies(bodies); balance.setFrame(frame); requestRender(); },
+    setLayers(next) {
+      layers = { ...layers, ...next };
+      mesh.setVisible(layers.mesh);
+      ghostGroup.visible = !!layers.ghost;
+      capsules.setVisible(layers.capsules); capsules.setFrame(frame);
+      plants.setVisible(layers.plants); plants.setFrame(frame);
+      balance.setVisible(layers.balance); balance.setFrame(frame);
+      requestRender();
+    },
+    /** Joint picking and the gizmo: { enabled, selection, onSelect, onDragEnd }. */
+    setJointEditing({ enabled = true, selection = null, onSelect, onDragEnd } = {}) {
+      joints.setCallbacks({ onSelect, onDragEnd });
+      joints.setEnabled(enabled);
+      joints.setSelection(enabled ? selection : null);
+      requestRender();
+    },
+    projectJoint(character, joint) { return joints.projectJoint(character, joint); },
     info() {
-      return { characters: figures.length, frame, meshEdges: overlay.object.visible ? overlay.edgeCount : 0 };
+      return {
+        characters: figures.length,
+        frame,
+        meshEdges: mesh.object.visible ? mesh.edgeCount : 0,
+        ghosts: ghostGroup.visible ? ghosts.length : 0,
+        capsules: capsules.count,
+        plants: plants.count,
+        balance: balance.count,
+        selection: joints.selection,
+        dragging: joints.dragging,
+      };
     },
     dispose() {
       disposed = true;
       if (raf) cancelAnimationFrame(raf);
       resizeObserver.disconnect();
+      joints.dispose();
       controls.dispose();
       for (const f of figures) f.dispose();
-      overlay.dispose();
+      for (const g of ghosts) g.dispose();
+      mesh.dispose(); capsules.dispose(); plants.dispose(); balance.dispose();
       stage.dispose();
       renderer.dispose();
     },

@@ -1,0 +1,26 @@
+// The retargeted result -> one BVH per character (rotations fitted to the scaled skeleton).
+import { retargetedCharacters } from '../solver/export-motion.js';
+import { writeBVH } from '../formats/bvh.js';
+import { download, safeName } from './download.js';
+
+/** retargetedScene(scene, input, positions, doc) -> { characters (named as in the document), maxDeviationM } */
+export function retargetedScene(scene, input, positions, doc) {
+  const out = retargetedCharacters(scene, input, positions, {
+    scale: doc.characters.map((c) => c.scale),
+    segmentScale: doc.characters.map((c) => ({ ...c.segmentScale })),
+  });
+  out.characters.forEach((c, i) => { c.name = doc.characters[i]?.name ?? c.name; });
+  return out;
+}
+
+/** Downloads <name>.bvh for every character; returns the file names. */
+export async function exportBVH(retargeted) {
+  const names = [];
+  for (const c of retargeted.characters) {
+    const name = `${safeName(c.name)}.bvh`;
+    download(name, writeBVH(c, { includeRestFrame: false }), 'text/plain');
+    names.push(name);
+    await new Promise((r) => setTimeout(r, 150)); // one download at a time
+  }
+  return names;
+}

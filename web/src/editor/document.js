@@ -1,0 +1,103 @@
+// The editor document: everything an animator changes, as one immutable object. The scene's
+// clips are not in it (they are the input); the document holds what is done to them:
+//   { characters: [{ name, unitMeters, offset, scale, segmentScale: { spine, head, arms, legs } }],
+//     settings: { method, keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
+//                 lv0, lv1, spIterations, collisions, balance, weights: {...} },
+//     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }] }
+// editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
+// No React here.
+
+export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
+
+export const DEFAULT_WEIGHTS = {
+  laplacian: 0.05, acceleration: 0.2, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 10, edit: 4,
+};
+
+export const DEFAULT_SETTINGS = {
+  method: 'mr',
+  keyframeMethod: 'fd',
+  keyframeMode: 'gap',
+  keyframes: 20,
+  maxGap: 8,
+  lv0: 10,
+  lv1: 5,
+  spIterations: 10,
+  collisions: true,
+  balance: false,
+  weights: DEFAULT_WEIGHTS,
+};
+
+export function initialDocument(scene, projectId = 0) {
+  return {
+    projectId,
+    characters: scene.characters.map((c) => ({
+      name: c.name,
+      unitMeters: c.unitMeters,
+      offset: 0,
+      scale: 1,
+      segmentScale: { arms: 1, legs: 1, spine: 1, head: 1 },
+    })),
+    settings: DEFAULT_SETTINGS,
+    edits: [],
+  };
+}
+
+const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
+let nextEditId = 1;
+
+function setCharacter(doc, index, patch) {
+  return { ...doc, characters: doc.characters.map((c, i) => (i === index ? { ...c, ...patch } : c)) };
+}
+
+export function editorReducer(doc, action) {
+  switch (action.type) {
+    case 'rename': return setCharacter(doc, action.index, { name: String(action.name) });
+    case 'units': return setCharacter(doc, action.index, { unitMeters: Number(action.unitMeters) });
+    case 'offset': return setCharacter(doc, action.index, { offset: Math.round(Number(action.offset) || 0) });
+    case 'scale': return setCharacter(doc, action.index, { scale: clamp(Number(action.scale), 0.5, 1.5) });
+    case 'segmentScale': {
+      const c = doc.characters[action.index];
+      return setCharacter(doc, action.index, { segmentScale: { ...c.segmentScale, [action.segment]: clamp(Number(action.value), 0.5, 1.5) } });
+    }
+    case 'settings': return { ...doc, settings: { ...doc.settings, ...action.patch } };
+    case 'weight': return { ...doc, settings: { ...doc.settings, weights: { ...doc.settings.weights, [action.name]: Math.max(0, Number(action.value) || 0) } } };
+    case 'resetWeights': return { ...doc, settings: { ...doc.settings, weights: DEFAULT_WEIGHTS } };
+    case 'addEdit': {
+      const edit = { fadeIn: 10, fadeOut: 10, weight: 0, ...action.edit, id: action.edit.id ?? nextEditId++ };
+      nextEditId = Math.max(nextEditId, edit.id + 1);
+      return { ...doc, edits: [...doc.edits, edit] };
+    }
+    case 'updateEdit':
+      return { ...doc, edits: doc.edits.map((e) => (e.id === action.id ? { ...e, ...action.patch } : e)) };
+    case 'removeEdit': return { ...doc, edits: doc.edits.filter((e) => e.id !== action.id) };
+    default: throw new Error(`unknown editor action ${action.type}`);
+  }
+}
+
+/** The solver's settings object (web/src/solver/solver-input.js settingsText) for a document. */
+export function solverSettings(doc) {
+  const s = doc.settings;
+  const byCount = s.keyframeMode === 'count';
+  return {
+    method: s.method,
+    scale: doc.characters.map((c) => c.scale),
+    segmentScale: doc.characters.map((c) => ({ ...c.segmentScale })),
+    spIterations: s.spIterations,
+    lv0: s.lv0,
+    lv1: s.lv1,
+    keyframeMethod: s.keyframeMethod,
+    keyframes: byCount ? s.keyframes : undefined,
+    maxGap: byCount ? 1000000 : s.maxGap,
+    collisions: s.collisions,
+    balance: s.balance,
+    weights: { ...s.weights },
+    edits: doc.edits.map((e) => ({
+      vertex: e.vertex, frame: e.frame, target: e.target, fadeIn: e.fadeIn, fadeOut: e.fadeOut, weight: e.weight || 0,
+    })),
+  };
+}
+
+/** The part of the document that changes the scene geometry (needs a new preprocess). */
+export function sceneKey(doc) {
+  return doc.characters.map((c) => `${c.unitMeters}@${c.offset}`).join('|');
+}

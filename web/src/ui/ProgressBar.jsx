@@ -1,0 +1,26 @@
+// A progress bar for work that has taken longer than half a second: { label, fraction (0..1 or
+// null for indeterminate), since (performance.now() when it started) }.
+import { useEffect, useState } from 'react';
+
+const DELAY_MS = 500;
+
+export function ProgressBar({ task }) {
+  const [shown, setShown] = useState(false);
+  useEffect(() => {
+    if (!task) { setShown(false); return undefined; }
+    const wait = DELAY_MS - (performance.now() - task.since);
+    if (wait <= 0) { setShown(true); return undefined; }
+    setShown(false);
+    const t = setTimeout(() => setShown(true), wait);
+    return () => clearTimeout(t);
+  }, [task?.label, task?.since]); // eslint-disable-line react-hooks/exhaustive-deps
+  if (!task || !shown) return <div className="progress idle" aria-hidden="true" />;
+  const pct = task.fraction === null || task.fraction === undefined ? null : Math.round(100 * task.fraction);
+  return (
+    <div className="progress" role="progressbar" aria-label={task.label} aria-valuemin={0} aria-valuemax={100}
+      aria-valuenow={pct ?? undefined} data-testid="progress">
+      <div className={`progress-fill${pct === null ? ' indeterminate' : ''}`} style={pct === null ? undefined : { width: `${pct}%` }} />
+      <span className="progress-label">{task.label}{pct !== null ? ` ${pct}%` : '…'}</span>
+    </div>
+  );
+}

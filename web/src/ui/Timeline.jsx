@@ -1,0 +1,87 @@
+// The transport: Play/Pause, step, loop, speed, and the timeline with its tracks: each Lv1
+// window's state (pending, solving, solved), keyframe markers and posture-edit markers with
+// their fade ranges, over the scrub slider ("Timeline").
+function PlayIcon() {
+  return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z" fill="currentColor" /></svg>;
+}
+function StepIcon({ back }) {
+  return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" style={back ? { transform: 'scaleX(-1)' } : undefined}><path d="M3 3v10l7-5zM11 3h2v10h-2z" fill="currentColor" /></svg>;
+}
+function LoopIcon() {
+  return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M4 5h7V3l3 3-3 3V7H4v2H2V7a2 2 0 0 1 2-2zm8 6H5v2l-3-3 3-3v2h7V7h2v2a2 2 0 0 1-2 2z" fill="currentColor" /></svg>;
+}
+function PauseIcon() {
+  return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z" fill="currentColor" /></svg>;
+}
+
+const SPEEDS = [0.25, 0.5, 1, 1.5, 2];
+
+function pct(f, last) { return `${last > 0 ? (100 * f) / last : 0}%`; }
+
+export function Timeline({
+  frame, frameCount, fps, playing, onToggle, onSeek, onStep, loop, onLoop, speed, onSpeed, disabled,
+  windows = [], windowState = null, solving = false, keyframes = [], edits = [], selectedEdit = null, frameState = 'original',
+}) {
+  const last = Math.max(0, frameCount - 1);
+  const seconds = (f) => (fps > 0 ? f / fps : 0).toFixed(2);
+  const solved = windowState ? windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
+  return (
+    <div className="transport">
+      <div className="transport-buttons">
+        <button type="button" className="icon-button" aria-label="Previous frame" onClick={() => onStep(-1)} disabled={disabled}><StepIcon back /></button>
+        <button type="button" className="play-button" onClick={onToggle} disabled={disabled}>
+          {playing ? <PauseIcon /> : <PlayIcon />}
+          <span>{playing ? 'Pause' : 'Play'}</span>
+        </button>
+        <button type="button" className="icon-button" aria-label="Next frame" onClick={() => onStep(1)} disabled={disabled}><StepIcon /></button>
+        <button type="button" className={`icon-button${loop ? ' on' : ''}`} aria-label="Loop" aria-pressed={loop} onClick={() => onLoop(!loop)}><LoopIcon /></button>
+        <select aria-label="Speed" value={speed} onChange={(e) => onSpeed(Number(e.target.value))}>
+          {SPEEDS.map((s) => <option key={s} value={s}>{s}×</option>)}
+        </select>
+      </div>
+      <div className="timeline-stack">
+        <div className="tracks" aria-hidden="true">
+          <div className="track windows" data-testid="window-track" data-windows={windows.length} data-solved={solved}>
+            {windows.map(([k0, k1], i) => {
+              const state = windowState?.[i] === 2 ? 'solved' : solving ? 'solving' : 'pending';
+              return <span key={i} className={`win ${state}`} data-state={state} style={{ left: pct(k0, last), width: `calc(${pct(k1, last)} - ${pct(k0, last)})` }} />;
+            })}
+          </div>
+          <div className="track marks">
+            {keyframes.map((k) => <span key={k} className="keyframe" style={{ left: pct(k, last) }} />)}
+            {edits.map((e) => (
+              <span key={e.id} className={`edit-range${e.id === selectedEdit ? ' selected' : ''}`}
+                style={{ left: pct(Math.max(0, e.frame - e.fadeIn), last), width: `calc(${pct(Math.min(last, e.frame + e.fadeOut), last)} - ${pct(Math.max(0, e.frame - e.fadeIn), last)})` }}>
+                <i className="edit-mark" style={{ left: `${(100 * Math.min(e.fadeIn, e.frame)) / Math.max(1, Math.min(last, e.frame + e.fadeOut) - Math.max(0, e.frame - e.fadeIn))}%` }} />
+              </span>
+            ))}
+          </div>
+        </div>
+        <input
+          className="timeline"
+          type="range"
+          aria-label="Timeline"
+          min={0}
+          max={last}
+          step={1}
+          value={Math.min(frame, last)}
+          disabled={disabled}
+          aria-valuetext={`frame ${frame}, ${seconds(frame)} seconds`}
+          onChange={(e) => onSeek(Number(e.target.value))}
+          style={{ '--progress': pct(frame, last) }}
+        />
+      </div>
+      <div className="readout" aria-live="off">
+        <span className="readout-frame" data-testid="frame-readout">
+          Frame <strong>{frame}</strong><span className="dim"> / {last}</span>
+        </span>
+        <span className="readout-time" data-testid="time-readout">
+          <strong>{seconds(frame)} s</strong><span className="dim"> / {seconds(last)} s</span>
+        </span>
+        <span className={`frame-state ${frameState}`} data-testid="frame-state" data-state={frameState}>
+          {frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}
+        </span>
+      </div>
+    </div>
+  );
+}

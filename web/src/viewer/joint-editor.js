@@ -1,0 +1,118 @@
+// Posture editing in the view: a click near a joint selects it (screen-space pick), a
+// TransformControls gizmo on the selected joint drags it in 3D. Reports through callbacks
+// only: onSelect({ character, joint } | null), onDragEnd({ character, joint, position: [x,y,z] }).
+// Plain data in: figures with jointAt(j) and jointCount; knows nothing about edits or React.
+import * as THREE from 'three';
+import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
+
+const PICK_PX = 16;
+const CLICK_PX = 5;
+
+export function createJointEditor({ camera, canvas, scene, onChange }) {
+  const proxy = new THREE.Object3D();
+  proxy.name = 'joint-proxy';
+  scene.add(proxy);
+  const gizmo = new TransformControls(camera, canvas);
+  gizmo.setMode('translate');
+  gizmo.setSize(0.8);
+  const helper = gizmo.getHelper();
+  scene.add(helper);
+  gizmo.addEventListener('change', () => onChange?.());
+
+  const marker = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 16, 12),
+    new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0.85, depthTest: false }),
+  );
+  marker.renderOrder = 20;
+  marker.visible = false;
+  scene.add(marker);
+
+  let figures = [];
+  let selected = null; // { character, joint }
+  let enabled = true;
+  let down = null;
+  let callbacks = {};
+  const v = new THREE.Vector3();
+
+  function screenOf(world) {
+    v.copy(world).project(camera);
+    const r = canvas.getBoundingClientRect();
+    return { x: (v.x * 0.5 + 0.5) * r.width, y: (-v.y * 0.5 + 0.5) * r.height, inFront: v.z < 1 };
+  }
+
+  function pick(clientX, clientY) {
+    const r = canvas.getBoundingClientRect();
+    const x = clientX - r.left, y = clientY - r.top;
+    let best = null, bestD = PICK_PX;
+    const w = new THREE.Vector3();
+    figures.forEach((fig, c) => {
+      for (let j = 0; j < fig.jointCount; j++) {
+        const s = screenOf(fig.jointAt(j, w));
+        if (!s.inFront) continue;
+        const d = Math.hypot(s.x - x, s.y - y);
+        if (d < bestD) { bestD = d; best = { character: c, joint: j }; }
+      }
+    });
+    return best;
+  }
+
+  function place() {
+    const fig = selected && figures[selected.character];
+    if (!fig || selected.joint >= fig.jointCount) { gizmo.detach(); marker.visible = false; return; }
+    if (!gizmo.dragging) fig.jointAt(selected.joint, proxy.position);
+    marker.position.copy(proxy.position);
+    marker.scale.setScalar(0.025 * Math.max(1, camera.position.distanceTo(proxy.position) / 4));
+    marker.visible = true;
+    if (gizmo.object !== proxy) gizmo.attach(proxy);
+  }
+
+  gizmo.addEventListener('mouseUp', () => {
+    if (!selected) return;
+    const p = proxy.position;
+    callbacks.onDragEnd?.({ ...selected, position: [p.x, p.y, p.z] });
+  });
+  gizmo.addEventListener('objectChange', () => { marker.position.copy(proxy.position); });
+
+  const onDown = (e) => { if (e.button === 0) down = { x: e.clientX, y: e.clientY, onGizmo: gizmo.axis !== null }; };
+  const onUp = (e) => {
+    if (!down || e.button !== 0) return;
+    const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
+    const wasGizmo = down.onGizmo;
+    down = null;
+    if (!enabled || wasGizmo || moved > CLICK_PX) return;
+    const hit = pick(e.clientX, e.clientY);
+    callbacks.onSelect?.(hit);
+  };
+  canvas.addEventListener('pointerdown', onDown, true);
+  canvas.addEventListener('pointerup', onUp);
+
+  return {
+    gizmo,
+    setCallbacks(cb) { callbacks = cb ?? {}; },
+    setFigures(list) { figures = list; place(); },
+    setSelection(sel) {
+      selected = sel && Number.isInteger(sel.character) ? { character: sel.character, joint: sel.joint } : null;
+      if (!selected) { gizmo.detach(); marker.visible = false; return; }
+      place();
+    },
+    get selection() { return selected; },
+    get dragging() { return gizmo.dragging; },
+    setEnabled(on) { enabled = !!on; gizmo.enabled = enabled; if (!enabled) { gizmo.detach(); marker.visible = false; } else place(); },
+    /** Follow the joint after a frame change or a new solve (not while dragging). */
+    update() { if (selected) place(); },
+    /** Screen position (CSS pixels in the canvas) of a joint, for tools and tests. */
+    projectJoint(character, joint) {
+      const fig = figures[character];
+      if (!fig) return null;
+      const s = screenOf(fig.jointAt(joint, new THREE.Vector3()));
+      return { x: s.x, y: s.y };
+    },
+    dispose() {
+      canvas.removeEventListener('pointerdown', onDown, true);
+      canvas.removeEventListener('pointerup', onUp);
+      gizmo.detach(); gizmo.dispose();
+      scene.remove(helper, proxy, marker);
+      marker.geometry.dispose(); marker.material.dispose();
+    },
+  };
+}
