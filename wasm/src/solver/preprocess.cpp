@@ -62,7 +62,7 @@ static std::vector<double> groundGrid(const SceneInput& s) {
   return g;
 }
 
-Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn& progress) {
+Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn& progress, bool relativeBoneWeights) {
   validateScene(s);
   const auto t0 = std::chrono::steady_clock::now();
   Preprocessed pre;
@@ -96,6 +96,9 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
     }
     pre.boneLength.push_back(sum / s.frames);
   }
+  double meanLength = 0;
+  for (double l : pre.boneLength) meanLength += l / std::max<size_t>(1, pre.boneLength.size());
+  for (double l : pre.boneLength) pre.boneWeight.push_back(relativeBoneWeights ? std::clamp(meanLength * meanLength / std::max(l * l, 1e-12), 0.1, 100.0) : 1.0);
   pre.plants = detectPlants(s);
   // capsule pairs: different characters, or the same character without a shared vertex
   // (adjacent segments always touch at their joint).

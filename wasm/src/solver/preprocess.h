@@ -22,6 +22,9 @@ struct Preprocessed {
   std::vector<int> meshEdgeCount;              // per frame
   std::vector<double> delta;                   // frames * meshVertices * 3, reference
   std::vector<double> boneLength;              // per bone, mean over the reference frames
+  // Per-bone weight factor (mean length / length)^2: the bone residual becomes relative, as the
+  // bone-length error (eq. 5) is, so a 3 cm finger bone is held as firmly as a 40 cm femur.
+  std::vector<double> boneWeight;
   std::vector<std::vector<std::pair<int, int>>> plants;  // per vertex, inclusive frame ranges
   std::vector<std::pair<int, int>> capsulePairs;         // bone pairs checked for collision
   std::vector<std::vector<std::pair<int, double>>> massWeights;  // per character: (vertex, weight), sum 1
@@ -34,7 +37,7 @@ struct Preprocessed {
 // positions of mesh vertices in frame f: the scene's, then the ground points.
 void meshPositions(const SceneInput& scene, const Preprocessed& pre, int f, double* out);
 
-Preprocessed preprocess(const SceneInput& scene, bool groundPoints, const ProgressFn& progress = nullptr);
+Preprocessed preprocess(const SceneInput& scene, bool groundPoints, const ProgressFn& progress = nullptr, bool relativeBoneWeights = true);
 
 // Throws std::invalid_argument with a clear message when the arrays do not fit together.
 void validateScene(const SceneInput& scene);

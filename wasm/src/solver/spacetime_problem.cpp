@@ -199,9 +199,10 @@ void SpacetimeProblem::buildConstantPart(bool withMatrix) {
   // bones: constant matrix, fixed share now, targets per iteration
   for (size_t b = 0; b < blockNode_.size(); b++) {
     const int t = blockNode_[b];
-    for (const Bone& bone : s.bones) {
+    for (size_t i = 0; i < s.bones.size(); i++) {
+      const Bone& bone = s.bones[i];
       Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
-      addQuadratic(kk, 2, W.bone, A0, rhs0_, withMatrix, true, nullptr, 7);
+      addQuadratic(kk, 2, W.bone * pre.boneWeight[i], A0, rhs0_, withMatrix, true, nullptr, 7);
     }
     for (const Preprocessed::Contact& c : pre.contacts[nodes_[t].frame]) {
       const double w = W.contact * (1 - c.distance / pre.contactRadius) * (1 - c.distance / pre.contactRadius);
@@ -386,7 +387,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         const double l = pre.boneLength[i] + mu * (tg.boneLength[i] - pre.boneLength[i]);
         const Eigen::Vector3d r = dir * (l / len);
         Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
-        addQuadratic(kk, 2, W.bone, scratch_, rhs, false, false, r.data(), 7);
+        addQuadratic(kk, 2, W.bone * pre.boneWeight[i], scratch_, rhs, false, false, r.data(), 7);
       }
       // contacts keep their (scaled) distance along the current direction
       for (const Preprocessed::Contact& c : pre.contacts[f]) {
