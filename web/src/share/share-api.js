@@ -1,0 +1,81 @@
+// Shares through the server's API (server/README.md): upload the clips a scene names (once per
+// file: the server stores content-addressed), create a share with the settings, the posture
+// edits and the solved result (Float32 positions as base64), and open one again.
+// Runs in the browser and in Node 20 (fetch, FormData and Blob are global there).
+
+const KNOWN = new Map(); // sha256 of the bytes -> clip id, for this page's lifetime
+
+async function sha256Hex(bytes) {
+  const digest = await crypto.subtle.digest('SHA-256', bytes);
+  return Array.from(new Uint8Array(digest), (b) => b.toString(16).padStart(2, '0')).join('');
+}
+
+export function float32ToBase64(f32) {
+  const bytes = new Uint8Array(f32.buffer, f32.byteOffset, f32.byteLength);
+  let s = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) s += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(s);
+}
+
+export function base64ToFloat32(b64) {
+  const s = atob(b64);
+  const bytes = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) bytes[i] = s.charCodeAt(i);
+  return new Float32Array(bytes.buffer);
+}
+
+async function check(res, what) {
+  if (res.ok) return res.json();
+  let detail = `${res.status} ${res.statusText}`;
+  try { const body = await res.json(); detail = body.detail || body.error || detail; } catch { /* not JSON */ }
+  throw new Error(`${what}: ${detail}`);
+}
+
+/**
+ * uploadClips([{ name, bytes: Uint8Array }], { base }) -> [clipId] in the same order; files
+ * already uploaded from this page are not sent again.
+ */
+export async function uploadClips(files, { base = '' } = {}) {
+  const hashes = await Promise.all(files.map((f) => sha256Hex(f.bytes)));
+  const missing = files.filter((f, i) => !KNOWN.has(hashes[i]));
+  if (missing.length) {
+    const form = new FormData();
+    missing.forEach((f) => form.append('clips', new Blob([f.bytes]), f.name));
+    const { clips } = await check(await fetch(`${base}/api/clips`, { method: 'POST', body: form }), 'upload');
+    clips.forEach((c, i) => KNOWN.set(hashes[files.indexOf(missing[i])], c.id));
+  }
+  return hashes.map((h) => KNOWN.get(h));
+}
+
+/**
+ * createShare({ files, scene, settings, edits, result: { positions: Float32Array, frames, vertices } })
+ * -> { id, url }. scene: anything the editor needs to rebuild the scene besides the clips
+ * (character names, time offsets, units); the clips are uploaded first.
+ */
+export async function createShare({ files, scene = {}, settings = {}, edits = [], result = null }, { base = '' } = {}) {
+  const clips = await uploadClips(files, { base });
+  const body = {
+    scene: { ...scene, clips, files: files.map((f) => f.name) },
+    settings, edits,
+    result: result && { encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions) },
+  };
+  return check(await fetch(`${base}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) }), 'share');
+}
+
+/** loadShare(id) -> { scene, settings, edits, result: { frames, vertices, positions } | null, files: [{ name, bytes }] }. */
+export async function loadShare(id, { base = '' } = {}) {
+  const share = await check(await fetch(`${base}/api/shares/${encodeURIComponent(id)}`), 'share');
+  const files = await Promise.all(share.scene.clips.map(async (clipId, i) => {
+    const res = await fetch(`${base}/api/clips/${encodeURIComponent(clipId)}/file`);
+    if (!res.ok) throw new Error(`share: clip ${clipId} is no longer stored`);
+    return { name: share.scene.files?.[i] ?? `${clipId}.bvh`, bytes: new Uint8Array(await res.arrayBuffer()) };
+  }));
+  const result = share.result ? { frames: share.result.frames, vertices: share.result.vertices, positions: base64ToFloat32(share.result.data) } : null;
+  return { ...share, result, files };
+}
+
+/** The share id of a /s/<id> path, or null. */
+export function shareIdFromPath(pathname) {
+  const m = /^\/s\/([A-Za-z0-9_-]{16,})\/?$/.exec(pathname);
+  return m ? m[1] : null;
+}
