@@ -166,3 +166,10 @@ test('a page that is not cross-origin isolated gets a clear message, not a hang'
   assert.equal(r.isolated, false);
   assert.match(r.error, /cross-origin-isolated page \(COOP: same-origin, COEP: require-corp\)/);
 });
+
+test('SP runs through the same stream and ends with a report', async () => {
+  const r = await page.evaluate(() => window.solveOnce({ method: 'sp', scale: [1.1, 0.9], spIterations: 3 }));
+  assert.ok(r.report, 'SP finished');
+  assert.equal(r.report.method, 'sp');
+  assert.equal(r.report.stats.sp.length, 3);
+});

@@ -67,21 +67,31 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   const double* initialGuess = scene_.positions.data();
   res.threads = std::max(1, st.threads);
 
-  if (st.method == Method::SP) {
-    const auto t0 = Clock::now();
+  // one spacetime problem over the given frames, all free (SP: every frame; Lv0: keyframes)
+  auto solveAllFree = [&](const std::vector<int>& frames, int iterations, const char* stage, std::vector<IterationStats>& stats) {
     std::vector<SpacetimeProblem::Node> nodes;
-    for (int f = 0; f < F; f++) nodes.push_back({f, true});
+    for (int f : frames) nodes.push_back({f, true});
     SpacetimeProblem p(ctx, nodes, initialGuess);
     int done = 0;
     CancelFn tick = [&]() {
-      if (progress) progress({"sp", done++, st.spIterations});
+      if (progress) progress({stage, done++, iterations});
       return cancel && cancel();
     };
-    res.spStats = p.solve(st.spIterations, morphIterationsOf(st.spIterations, st.morphFraction), res.positions.data(), tick);
-    res.cancelled = p.cancelled();
+    stats = p.solve(iterations, morphIterationsOf(iterations, st.morphFraction), res.positions.data(), tick);
+    if (progress && !p.cancelled()) progress({stage, iterations, iterations});
+    return !p.cancelled();
+  };
+
+  if (st.method == Method::SP) {
+    const auto t0 = Clock::now();
+    setStage(2);
+    std::vector<int> all(F);
+    for (int f = 0; f < F; f++) all[f] = f;
+    res.cancelled = !solveAllFree(all, st.spIterations, "sp", res.spStats);
     res.spMs = msSince(t0);
     res.totalMs = msSince(tStart);
-    if (progress && !res.cancelled) progress({"sp", st.spIterations, st.spIterations});
+    if (control && control->live) std::copy(res.positions.begin(), res.positions.end(), control->live);
+    setStage(res.cancelled ? 5 : 4);
     return res;
   }
 
@@ -93,17 +103,12 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   const std::vector<int>& keys = res.keyframes;
   auto t0 = Clock::now();
   setStage(2);
-  {
-    std::vector<SpacetimeProblem::Node> nodes;
-    for (int f : keys) nodes.push_back({f, true});
-    SpacetimeProblem p(ctx, nodes, initialGuess);
-    int done = 0;
-    CancelFn tick = [&]() {
-      if (progress) progress({"lv0", done++, st.lv0Iterations});
-      return cancel && cancel();
-    };
-    res.lv0Stats = p.solve(st.lv0Iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), res.positions.data(), tick);
-    if (p.cancelled()) { res.cancelled = true; res.lv0Ms = msSince(t0); res.totalMs = msSince(tStart); setStage(5); return res; }
+  if (!solveAllFree(keys, st.lv0Iterations, "lv0", res.lv0Stats)) {
+    res.cancelled = true;
+    res.lv0Ms = msSince(t0);
+    res.totalMs = msSince(tStart);
+    setStage(5);
+    return res;
   }
   // interpolate the keyframe displacements into the in-between frames
   for (size_t i = 0; i + 1 < keys.size(); i++) {
@@ -124,7 +129,6 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         std::copy_n(&targets.plantTarget[(size_t(f) * V + v) * 3], 3, &res.positions[(size_t(f) * V + v) * 3]);
   res.preview = res.positions;
   res.lv0Ms = msSince(t0);
-  if (progress) progress({"lv0", st.lv0Iterations, st.lv0Iterations});
 
   // Lv1 windows, each picked when a thread is free: the first pending one from the playhead
   res.windows = lv1Windows(keys);

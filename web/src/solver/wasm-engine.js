@@ -14,18 +14,23 @@ export function createWasmSolver(module, sceneBytes) {
   const cancelIndex = module._duet_solver_cancel_flag(handle) >> 2;
   const n = frames * vertices * 3;
   const readF64 = (p) => (p ? new Float64Array(module.HEAPF64.buffer, p, n).slice() : null);
+  // Calls fn(handle, settingsPointer) with the settings as a C string; throws the engine's error.
+  const withSettings = (settings, fn) => {
+    const bytes = new TextEncoder().encode(settings);
+    const sp = module._malloc(bytes.length + 1);
+    module.HEAPU8.set(bytes, sp);
+    module.HEAPU8[sp + bytes.length] = 0;
+    const status = fn(handle, sp);
+    module._free(sp);
+    if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
+    return status;
+  };
   return {
     frames, vertices,
     preprocessMs: module._duet_solver_preprocess_ms(handle),
     /** Synchronous solve: { status: 'done' | 'cancelled', report, positions, preview }. */
     run(settings) {
-      const bytes = new TextEncoder().encode(settings);
-      const sp = module._malloc(bytes.length + 1);
-      module.HEAPU8.set(bytes, sp);
-      module.HEAPU8[sp + bytes.length] = 0;
-      const status = module._duet_solver_run(handle, sp);
-      module._free(sp);
-      if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
+      const status = withSettings(settings, module._duet_solver_run);
       return {
         status: status === 1 ? 'cancelled' : 'done',
         report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle))),
@@ -53,13 +58,7 @@ export function createWasmSolver(module, sceneBytes) {
      * watch stage(), windowStates(), live(); call finish() once stage() >= 4.
      */
     start(settings, playhead = 0) {
-      const bytes = new TextEncoder().encode(settings);
-      const sp = module._malloc(bytes.length + 1);
-      module.HEAPU8.set(bytes, sp);
-      module.HEAPU8[sp + bytes.length] = 0;
-      const status = module._duet_solver_start(handle, sp);
-      module._free(sp);
-      if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
+      withSettings(settings, module._duet_solver_start);
       this.setPlayhead(playhead);
       const count = module._duet_solver_window_count(handle);
       const wp = module._duet_solver_windows(handle);
