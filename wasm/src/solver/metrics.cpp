@@ -122,7 +122,7 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
         for (int e = L.start[r]; e < L.start[r + 1]; e++) {
           const int q = L.neighbour[e];
           lx -= L.weight[e] * mesh[3 * q + c];
-          d += L.weight[e] * 0.5 * (tg.vertexScale[r] + tg.vertexScale[q]) * (refMesh[3 * r + c] - refMesh[3 * q + c]);
+          d += L.weight[e] * edgeScale(tg, r, q, V) * (refMesh[3 * r + c] - refMesh[3 * q + c]);
         }
         m.laplacianEnergy += (lx - d) * (lx - d);
       }

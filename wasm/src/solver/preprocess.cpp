@@ -98,7 +98,7 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
   }
   double meanLength = 0;
   for (double l : pre.boneLength) meanLength += l / std::max<size_t>(1, pre.boneLength.size());
-  for (double l : pre.boneLength) pre.boneWeight.push_back(relativeBoneWeights ? std::clamp(meanLength * meanLength / std::max(l * l, 1e-12), 0.1, 100.0) : 1.0);
+  for (double l : pre.boneLength) pre.boneWeight.push_back(relativeBoneWeights ? std::clamp(meanLength * meanLength / std::max(l * l, 1e-12), 0.3, 100.0) : 1.0);
   pre.plants = detectPlants(s);
   // capsule pairs: different characters, or the same character without a shared vertex
   // (adjacent segments always touch at their joint).

@@ -22,8 +22,9 @@ struct Preprocessed {
   std::vector<int> meshEdgeCount;              // per frame
   std::vector<double> delta;                   // frames * meshVertices * 3, reference
   std::vector<double> boneLength;              // per bone, mean over the reference frames
-  // Per-bone weight factor (mean length / length)^2: the bone residual becomes relative, as the
-  // bone-length error (eq. 5) is, so a 3 cm finger bone is held as firmly as a 40 cm femur.
+  // Per-bone weight factor (mean length / length)^2, at least 0.3: the bone residual becomes
+  // relative, as the bone-length error (eq. 5) is, so a 3 cm finger bone is held as firmly as a
+  // 40 cm femur; the floor keeps long bones from going slack (measured, BENCHMARKS.md).
   std::vector<double> boneWeight;
   std::vector<std::vector<std::pair<int, int>>> plants;  // per vertex, inclusive frame ranges
   std::vector<std::pair<int, int>> capsulePairs;         // bone pairs checked for collision

@@ -358,7 +358,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
         for (int e = L.start[r]; e < L.start[r + 1]; e++) {
           const int q = L.neighbour[e];
-          const double sc = morphedScale(0.5 * (tg.vertexScale[r] + tg.vertexScale[q]), mu) * L.weight[e];
+          const double sc = morphedScale(edgeScale(tg, r, q, V_), mu) * L.weight[e];
           const Eigen::Vector3d refEdge(refMesh[3 * r] - refMesh[3 * q], refMesh[3 * r + 1] - refMesh[3 * q + 1], refMesh[3 * r + 2] - refMesh[3 * q + 2]);
           dv += sc * refEdge;
           if (st.rotationInvariant) cov += L.weight[e] * (vec(pos(t, r)) - vec(pos(t, q))) * refEdge.transpose();

@@ -88,6 +88,31 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
       }
     }
   }
+  // A foot planted at heel and ball at once must keep its own length between the two targets:
+  // each ankle phase that overlaps a toe phase puts the ankle at the foot's scaled length from
+  // the toe target, in the direction of the means.
+  for (const CharacterInfo& ch : s.characters) {
+    for (const Foot& foot : ch.feet) {
+      if (foot.ankle < 0 || foot.toe < 0) continue;
+      double length = -1;
+      for (size_t i = 0; i < s.bones.size(); i++)
+        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) length = t.boneLength[i];
+      if (length <= 0) continue;
+      for (auto [a, b] : pre.plants[foot.ankle]) {
+        int f = a;
+        while (f <= b && !t.planted[size_t(f) * V + foot.toe]) f++;
+        if (f > b) continue;
+        const double* toe = &t.plantTarget[(size_t(f) * V + foot.toe) * 3];
+        const double* ankle = &t.plantTarget[(size_t(a) * V + foot.ankle) * 3];
+        double d[3] = {ankle[0] - toe[0], ankle[1] - toe[1], ankle[2] - toe[2]};
+        const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        if (n < 1e-9) continue;
+        double fixed[3];
+        for (int c = 0; c < 3; c++) fixed[c] = toe[c] + d[c] * (length / n);
+        for (int g = a; g <= b; g++) std::copy_n(fixed, 3, &t.plantTarget[(size_t(g) * V + foot.ankle) * 3]);
+      }
+    }
+  }
   return t;
 }
 

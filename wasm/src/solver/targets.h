@@ -23,6 +23,15 @@ struct Targets {
   std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)
 };
 
+// Scale of the mesh edge (r, q) for the Laplacian targets: the mean of its vertices' scales,
+// except that an edge to a fixed ground point takes its body vertex's scale (the floor does not
+// grow, and a mean would pull a shrunk body up off its feet).
+inline double edgeScale(const Targets& t, int r, int q, int sceneVertices) {
+  if (r >= sceneVertices) return t.vertexScale[q];
+  if (q >= sceneVertices) return t.vertexScale[r];
+  return 0.5 * (t.vertexScale[r] + t.vertexScale[q]);
+}
+
 // Scale factor of bone b under the settings.
 double boneScaleOf(const Bone& b, const Settings& settings);
 
