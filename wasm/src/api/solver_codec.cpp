@@ -56,7 +56,7 @@ void json(std::ostringstream& o, const std::vector<IterationStats>& s) {
   o << '[';
   for (size_t i = 0; i < s.size(); i++)
     o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct
-      << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
+      << ",\"energy\":" << s[i].energy << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
   o << ']';
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solver/capsules.h"
+#include "solver/residuals.h"
 
 namespace duet {
 namespace {
@@ -40,8 +41,7 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
   for (int f = 0; f < F; f++) {
     double frameErr = 0;
     for (size_t i = 0; i < s.bones.size(); i++) {
-      const double l = (at(p, V, f, s.bones[i].a) - at(p, V, f, s.bones[i].b)).norm();
-      const double e = std::abs(tg.boneLength[i] - l) / tg.boneLength[i];
+      const double e = std::abs(boneResidual(at(p, V, f, s.bones[i].a), at(p, V, f, s.bones[i].b), tg.boneLength[i])) / tg.boneLength[i];
       frameErr += e;
       perChar[s.bones[i].character] += e;
       perCharCount[s.bones[i].character]++;

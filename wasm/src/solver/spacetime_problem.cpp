@@ -7,6 +7,7 @@
 
 #include "geometry/support_polygon.h"
 #include "solver/capsules.h"
+#include "solver/residuals.h"
 
 #include <Eigen/Geometry>
 
@@ -229,6 +230,52 @@ void SpacetimeProblem::buildConstantPart(bool withMatrix) {
   }
 }
 
+// The objective after an iteration, from the residuals (residuals.h): Laplacian deformation
+// against this iteration's targets, bones and contacts at their target lengths, acceleration
+// of the displacement over the triples, root layout (capsule and balance terms are left out:
+// they come and go with the active set).
+double SpacetimeProblem::objective(const std::vector<Eigen::Vector3d>& targetDelta) const {
+  const SceneInput& s = *ctx_.scene;
+  const Preprocessed& pre = *ctx_.pre;
+  const Targets& tg = *ctx_.targets;
+  const Weights& W = ctx_.settings->weights;
+  double e = 0;
+  std::vector<Eigen::Vector3d> nb;
+  std::vector<double> w;
+  for (size_t b = 0; b < blockNode_.size(); b++) {
+    const int t = blockNode_[b];
+    const int f = nodes_[t].frame;
+    const LaplacianOperator& L = pre.laplacian[f];
+    for (int r = 0; r < M_; r++) {
+      nb.clear();
+      w.clear();
+      for (int k = L.start[r]; k < L.start[r + 1]; k++) { nb.push_back(vec(pos(t, L.neighbour[k]))); w.push_back(L.weight[k]); }
+      e += W.laplacian * (r >= V_ ? W.ground : 1.0) * laplacianResidual(vec(pos(t, r)), nb, w, targetDelta[b * M_ + r]).squaredNorm();
+    }
+    for (size_t i = 0; i < s.bones.size(); i++) {
+      const double r = boneResidual(vec(pos(t, s.bones[i].a)), vec(pos(t, s.bones[i].b)), tg.boneLength[i]);
+      e += W.bone * pre.boneWeight[i] * r * r;
+    }
+    for (const Preprocessed::Contact& c : pre.contacts[f]) {
+      const double k = (1 - c.distance / pre.contactRadius);
+      const double r = contactResidual(vec(pos(t, c.a)), vec(pos(t, c.b)), c.distance * edgeScale(tg, c.a, c.b, V_));
+      e += W.contact * k * k * r * r;
+    }
+    for (const CharacterInfo& ch : s.characters)
+      e += W.position * (vec(pos(t, ch.root)) - vec(&tg.naive[(size_t(f) * V_ + ch.root) * 3])).squaredNorm();
+  }
+  for (int t = 1; t + 1 < int(nodes_.size()); t++) {
+    if (!nodes_[t - 1].free && !nodes_[t].free && !nodes_[t + 1].free) continue;
+    const double h1 = nodes_[t].frame - nodes_[t - 1].frame, h2 = nodes_[t + 1].frame - nodes_[t].frame;
+    for (int v = 0; v < V_; v++) {
+      Eigen::Vector3d x[3], ref[3];
+      for (int q = 0; q < 3; q++) { x[q] = vec(pos(t - 1 + q, v)); ref[q] = vec(&s.positions[(size_t(nodes_[t - 1 + q].frame) * V_ + v) * 3]); }
+      e += W.acceleration * 0.5 * (h1 + h2) * accelerationResidual(x, ref, h1, h2).squaredNorm();
+    }
+  }
+  return e;
+}
+
 void SpacetimeProblem::applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const {
   for (const Extra& e : extra_) {
     double dot[3] = {0, 0, 0};
@@ -339,6 +386,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
   const BlockBandedCholesky& chol0 = system_->chol;
   std::vector<Eigen::MatrixXd> rhs(B);
   std::vector<double> refMesh(M_ * 3);
+  std::vector<Eigen::Vector3d> targetDelta(size_t(B) * M_);  // this iteration's Laplacian targets
   std::vector<Coef> k;
   for (int it = 0; it < iterations; it++) {
     if (cancel && cancel()) { cancelled_ = true; break; }
@@ -368,6 +416,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           fitRotation(cov, q);
           dv = q * dv;
         }
+        targetDelta[size_t(b) * M_ + r] = dv;
         const double* d = dv.data();
         const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
         k.clear();
@@ -518,6 +567,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       }
     }
     IterationStats is;
+    is.energy = objective(targetDelta);
     is.iteration = it + 1;
     is.boneErrorPct = count ? 100.0 * err / count : 0.0;
     is.activeCollisions = activeCollisions;

@@ -93,6 +93,7 @@ class SpacetimeProblem {
   struct Extra { std::vector<Coef> coefs; double w; int mask; };  // w |sum c x|^2 on the masked coordinates
   void buildConstantPart(bool withMatrix);
   std::string systemKey() const;
+  double objective(const std::vector<Eigen::Vector3d>& targetDelta) const;
   void applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const;
   void solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const;
   void refactorWithExtras();
