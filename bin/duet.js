@@ -8,6 +8,9 @@ commands:
   retarget A.bvh B.bvh --scale 1.1,0.9 --out DIR [options]   retarget an interaction (duet retarget --help)
   info FILE...                                              what a clip holds (characters, joints, frames, fps)`;
 
+// `duet ... | head` closes stdout early: that is the reader's choice, not an error.
+process.stdout.on('error', (e) => { if (e.code === 'EPIPE') process.exit(0); throw e; });
+
 const [cmd, ...args] = process.argv.slice(2);
 const commands = { retarget: retargetCommand, info: infoCommand };
 if (!cmd || cmd === '--help' || cmd === '-h') {

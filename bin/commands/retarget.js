@@ -32,12 +32,13 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --no-collisions         switch capsule collisions off
   --engine wasm|native    solver engine: the WebAssembly module (default) or build/native/duet-native
   --threads N             Lv1 worker threads (default: all cores)
-  --report FILE           write the JSON report there`;
+  --report FILE           write the JSON report there
+  --print-plants          print the detected foot-plant phases (character, joint, frames, seconds)`;
 
 const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
-  threads: 'v', morph: 'v', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+  threads: 'v', morph: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
 };
 
 export async function loadScene(files) {
@@ -170,6 +171,14 @@ export async function retargetCommand(args) {
     stats: report.stats, plants: report.plants, windows: report.windows, outputs: written,
   };
   if (o.report) fs.writeFileSync(o.report, JSON.stringify(full, null, 2));
+  if (o['print-plants']) {
+    const v = input.vertexInfo;
+    for (const [vertex, first, last] of report.plants) {
+      const c = v.characterOf[vertex];
+      const joint = scene.characters[c].joints[v.vertexJoint[vertex]].name;
+      console.log(`plant ${scene.characters[c].name} ${joint}: frames ${first}-${last} (${(first / fps).toFixed(2)}-${(last / fps).toFixed(2)} s)`);
+    }
+  }
   if (!o.quiet) {
     const m = full.metrics;
     process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);

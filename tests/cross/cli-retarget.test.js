@@ -38,6 +38,15 @@ test('duet retarget writes scaled BVH files and a full report', () => {
   });
 });
 
+test('duet retarget --print-plants lists each foot phase', () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-plants-'));
+  const r = cli(['retarget', A, B, '--scale', '1.1,0.9', '--end', '240', '--out', out, '--print-plants', '--quiet']);
+  assert.equal(r.status, 0, r.stderr);
+  const lines = r.stdout.trim().split('\n').filter((l) => l.startsWith('plant '));
+  assert.ok(lines.length >= 2, r.stdout);
+  for (const l of lines) assert.match(l, /^plant \S+ (Left|Right)(Foot|ToeBase): frames \d+-\d+ \(\d+\.\d\d-\d+\.\d\d s\)$/);
+});
+
 test('the wasm and native engines give the same retargeted motion', () => {
   const outs = ['wasm', 'native'].map((engine) => {
     const out = fs.mkdtempSync(path.join(os.tmpdir(), `duet-${engine}-`));
