@@ -41,6 +41,8 @@ void meshPositions(const SceneInput& s, const Preprocessed& pre, int f, double* 
   std::copy(pre.ground.begin(), pre.ground.end(), out + s.vertices * 3);
 }
 
+constexpr double kFloorLevel = 0.15;  // metres above the floor: the feet
+
 // A 3 x 3 grid on the floor over the area the characters' roots cover, 0.5 m beyond it.
 static std::vector<double> groundGrid(const SceneInput& s) {
   double lo[2] = {1e30, 1e30}, hi[2] = {-1e30, -1e30};
@@ -128,11 +130,17 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
     for (int a = 0; a < s.vertices; a++) {
       for (int b = a + 1; b < s.vertices; b++) {
         if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
+        // two feet near each other on the floor (dance steps) are held by their plants, not
+        // by a contact: holding them would pull whichever foot is free off its own bones
+        if (p[3 * a + 1] - s.floorY < kFloorLevel && p[3 * b + 1] - s.floorY < kFloorLevel) continue;
         const double d = std::sqrt((p[3 * a] - p[3 * b]) * (p[3 * a] - p[3 * b]) + (p[3 * a + 1] - p[3 * b + 1]) * (p[3 * a + 1] - p[3 * b + 1]) +
                                    (p[3 * a + 2] - p[3 * b + 2]) * (p[3 * a + 2] - p[3 * b + 2]));
-        if (d < pre.contactRadius) pre.contacts[f].push_back({a, b, d});
+        if (d < pre.contactRadius) pre.contacts[f].push_back({a, b, d, (1 - d / pre.contactRadius) * (1 - d / pre.contactRadius)});
       }
     }
+    std::vector<double> sum(s.vertices, 0.0);
+    for (const auto& c : pre.contacts[f]) { sum[c.a] += c.weight; sum[c.b] += c.weight; }
+    for (auto& c : pre.contacts[f]) c.weight /= std::max(1.0, std::max(sum[c.a], sum[c.b]));
   }
   // centre of gravity: each segment's mass at its midpoint
   pre.massWeights.resize(s.characters.size());

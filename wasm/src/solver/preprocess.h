@@ -29,7 +29,10 @@ struct Preprocessed {
   std::vector<std::vector<std::pair<int, int>>> plants;  // per vertex, inclusive frame ranges
   std::vector<std::pair<int, int>> capsulePairs;         // bone pairs checked for collision
   std::vector<std::vector<std::pair<int, double>>> massWeights;  // per character: (vertex, weight), sum 1
-  struct Contact { int a, b; double distance; };
+  // weight: (1 - d / contactRadius)^2, divided by the larger of its two vertices' sums of those
+  // (when over 1), so a vertex in a tight embrace with many close partners is not held harder
+  // than one with a single touch
+  struct Contact { int a, b; double distance; double weight; };
   std::vector<std::vector<Contact>> contacts;  // per frame: vertex pairs of different characters closer than contactRadius
   double contactRadius = 0.25;
   double milliseconds = 0;

@@ -206,7 +206,7 @@ void SpacetimeProblem::buildConstantPart(bool withMatrix) {
       addQuadratic(kk, 2, W.bone * pre.boneWeight[i], A0, rhs0_, withMatrix, true, nullptr, 7);
     }
     for (const Preprocessed::Contact& c : pre.contacts[nodes_[t].frame]) {
-      const double w = W.contact * (1 - c.distance / pre.contactRadius) * (1 - c.distance / pre.contactRadius);
+      const double w = W.contact * c.weight;
       Coef kk[2] = {{t, c.a, 1.0}, {t, c.b, -1.0}};
       addQuadratic(kk, 2, w, A0, rhs0_, withMatrix, true, nullptr, 7);
     }
@@ -257,9 +257,8 @@ double SpacetimeProblem::objective(const std::vector<Eigen::Vector3d>& targetDel
       e += W.bone * pre.boneWeight[i] * r * r;
     }
     for (const Preprocessed::Contact& c : pre.contacts[f]) {
-      const double k = (1 - c.distance / pre.contactRadius);
       const double r = contactResidual(vec(pos(t, c.a)), vec(pos(t, c.b)), c.distance * edgeScale(tg, c.a, c.b, V_));
-      e += W.contact * k * k * r * r;
+      e += W.contact * c.weight * r * r;
     }
     for (const CharacterInfo& ch : s.characters)
       e += W.position * (vec(pos(t, ch.root)) - vec(&tg.naive[(size_t(f) * V_ + ch.root) * 3])).squaredNorm();
@@ -440,7 +439,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       }
       // contacts keep their (scaled) distance along the current direction
       for (const Preprocessed::Contact& c : pre.contacts[f]) {
-        const double w = W.contact * (1 - c.distance / pre.contactRadius) * (1 - c.distance / pre.contactRadius);
+        const double w = W.contact * c.weight;
         Eigen::Vector3d dir = vec(pos(t, c.a)) - vec(pos(t, c.b));
         const double len = dir.norm();
         if (len < 1e-9) continue;
