@@ -111,6 +111,7 @@ export default function App() {
       report: live.report,
       perCharacter: boneErrorPerCharacter(input, live.positions, settings.scale, settings.segmentScale),
       iterations: iterationSeries(live.report),
+      scale: settings.scale,
     });
   }, [live?.report]); // eslint-disable-line react-hooks/exhaustive-deps
   useEffect(() => {
@@ -293,7 +294,8 @@ export default function App() {
           </Panel>
           <Panel title="Measures">
             <MeasuresPanel report={result?.report} stale={rt.phase === 'solving'} perCharacter={result?.perCharacter}
-              names={names} colors={colors} curve={curve} iterations={result?.iterations} frame={playback.frame} />
+              names={names} colors={colors} curve={curve} iterations={result?.iterations} frame={playback.frame}
+              scale={result?.scale} />
           </Panel>
         </aside>
       </main>

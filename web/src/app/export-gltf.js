@@ -1,5 +1,5 @@
 // The retargeted result -> one glTF (binary .glb) of the whole scene: per character a joint
-// hierarchy (nodes named "<character>/<joint>") with a small capsule mesh on every bone, and
+// hierarchy (nodes named "<character>-<joint>") with a small capsule mesh on every bone, and
 // one animation clip with the root translation and every joint's rotation at the solver's
 // frame rate. Uses three.js's GLTFExporter.
 import * as THREE from 'three';
@@ -9,6 +9,8 @@ import { characterColor } from './colors.js';
 import { download, safeName } from './download.js';
 
 const m3 = new THREE.Matrix4();
+// Animation tracks address nodes by name; three's PropertyBinding reserves [ ] . : /
+const nodeName = (s) => String(s).replace(/[^\w-]+/g, '_');
 
 function localQuaternion(R, q) {
   m3.set(R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, 0, 0, 0, 1);
@@ -17,11 +19,11 @@ function localQuaternion(R, q) {
 
 function characterNodes(ch, index, tracks) {
   const s = ch.unitMeters;
-  const prefix = safeName(ch.name);
+  const prefix = nodeName(ch.name);
   const material = new THREE.MeshStandardMaterial({ color: characterColor(index), roughness: 0.6 });
   const nodes = ch.joints.map((j) => {
     const o = new THREE.Object3D();
-    o.name = `${prefix}/${j.name}`;
+    o.name = `${prefix}-${nodeName(j.name)}`;
     o.position.set(j.offset[0] * s, j.offset[1] * s, j.offset[2] * s);
     return o;
   });
@@ -32,7 +34,7 @@ function characterNodes(ch, index, tracks) {
       const len = Math.hypot(...j.offset) * s;
       if (len > 0.005) {
         const bone = new THREE.Mesh(new THREE.CylinderGeometry(0.03, 0.03, len, 10), material);
-        bone.name = `${prefix}/${j.name}/bone`;
+        bone.name = `${prefix}-${nodeName(j.name)}-bone`;
         const dir = new THREE.Vector3(...j.offset).normalize();
         bone.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), dir);
         bone.position.copy(dir).multiplyScalar(len / 2);

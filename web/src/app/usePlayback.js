@@ -19,20 +19,21 @@ export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
     if (!playing || frameCount < 2 || !(fps > 0)) return undefined;
     let startFrame = frameRef.current;
     if (!loop && startFrame >= frameCount - 1) startFrame = 0;
-    let startTime = null;
-    let raf = 0;
-    const tick = (now) => {
-      if (startTime === null) startTime = now;
-      let f = startFrame + Math.floor(((now - startTime) / 1000) * fps * speed);
+    // A timer, not requestAnimationFrame: the clock keeps time even when frames are slow to
+    // draw (software WebGL, a busy GPU); the viewer draws the newest frame when it can.
+    const startTime = performance.now();
+    let timer = 0;
+    const tick = () => {
+      let f = startFrame + Math.floor(((performance.now() - startTime) / 1000) * fps * speed);
       if (f >= frameCount) {
         if (!loop) { frameRef.current = frameCount - 1; setFrame(frameCount - 1); setPlaying(false); return; }
         f %= frameCount;
       }
       if (f !== frameRef.current) { frameRef.current = f; setFrame(f); }
-      raf = requestAnimationFrame(tick);
+      timer = setTimeout(tick, Math.max(4, 1000 / (fps * speed) / 2));
     };
-    raf = requestAnimationFrame(tick);
-    return () => cancelAnimationFrame(raf);
+    timer = setTimeout(tick, 0);
+    return () => clearTimeout(timer);
   }, [playing, fps, frameCount, origin, loop, speed]);
 
   const seek = useCallback((f) => {

@@ -10,11 +10,11 @@ function value(v, digits) {
   return typeof v === 'number' && Number.isFinite(v) ? v.toFixed(digits) : '–';
 }
 
-export function MeasuresPanel({ report, stale, perCharacter, names, colors, curve, iterations, frame }) {
+export function MeasuresPanel({ report, stale, perCharacter, names, colors, curve, iterations, frame, scale }) {
   if (!report) return <p className="dim" data-testid="measures-empty">Measures appear when a solve has finished.</p>;
   const m = report.metrics, n = report.naive;
   return (
-    <div className={`measures${stale ? ' stale' : ''}`} data-testid="measures" data-stale={String(!!stale)}>
+    <div className={`measures${stale ? ' stale' : ''}`} data-testid="measures" data-stale={String(!!stale)} data-scale={scale?.join(',') ?? ''}>
       <table className="metrics">
         <thead><tr><th scope="col">Measure</th><th scope="col">Result</th><th scope="col">Naive</th></tr></thead>
         <tbody>

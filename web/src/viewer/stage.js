@@ -20,7 +20,7 @@ export function createStage(scene) {
   const key = new THREE.DirectionalLight(0xfff4e6, 2.4);
   key.position.set(3, 6, 4);
   key.castShadow = true;
-  key.shadow.mapSize.set(2048, 2048);
+  key.shadow.mapSize.set(1024, 1024);
   key.shadow.bias = -0.0004;
   key.shadow.normalBias = 0.02;
   key.shadow.radius = 4;
