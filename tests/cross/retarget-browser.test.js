@@ -173,3 +173,20 @@ test('SP runs through the same stream and ends with a report', async () => {
   assert.equal(r.report.method, 'sp');
   assert.equal(r.report.stats.sp.length, 3);
 });
+
+test('a new scene cancels the run in flight', async () => {
+  const r = await page.evaluate(async (files) => {
+    const job = session.solve({ method: 'mr', scale: [1.2, 0.8], lv1: 40 });
+    await job.started;
+    const chars = [];
+    for (const f of files) chars.push((await import('/src/formats/bvh.js')).parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
+    const { makeScene } = await import('/src/scene/scene.js');
+    const s = await session.setScene(makeScene(chars), { fps: 30 });
+    const report = await job.done;
+    const again = await session.solve({ method: 'mr', scale: [1.1, 0.9] }).done;
+    return { report, frames: s.frames, again: again && again.metrics.boneErrorPct };
+  }, [path.basename(A), path.basename(B)]);
+  assert.equal(r.report, null, 'the old run ended as cancelled');
+  assert.ok(r.frames > 0);
+  assert.ok(r.again > 0, 'the new scene solves');
+});

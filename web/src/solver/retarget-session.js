@@ -78,9 +78,10 @@ export function createRetargetSession(client) {
     get live() { return live; },
     onChange(cb) { listeners.add(cb); return () => listeners.delete(cb); },
 
-    /** Preprocesses the scene in the worker (once per scene). */
-    async setScene(scene, { fps = 30, start, end } = {}) {
-      input = buildSolverInput(scene, { fps, start, end });
+    /** Preprocesses the scene in the worker (once per scene); a solver input already built
+     *  from the scene can be passed as `input`. A run in flight is cancelled. */
+    async setScene(scene, { fps = 30, start, end, input: prebuilt } = {}) {
+      input = prebuilt ?? buildSolverInput(scene, { fps, start, end });
       const bytes = encodeSolverInput(input);
       const reply = await client.request('setScene', { scene: bytes }, [bytes.buffer]);
       live = null;

@@ -6,6 +6,7 @@
 //
 // Requests (page -> worker), replies by id:
 //   { type: 'setScene', id, scene: Uint8Array }  -> { frames, vertices, preprocessMs }
+//        (a run in flight is cancelled first and its job ends with 'cancelled')
 //   { type: 'solve', id, job, settings: string, playhead } -> { job }   (job: the page's number)
 //   { type: 'playhead', id, frame }                -> {}   (reorders the windows not yet taken)
 //   { type: 'cancel', id }                         -> {}
@@ -75,8 +76,13 @@ export function createSolveSession(post) {
   }
 
   return {
-    setScene(module, msg) {
-      if (run) throw new Error('a solve is running: cancel it before changing the scene');
+    async setScene(module, msg) {
+      // a new scene ends the work on the old one: drop what is queued, stop what runs
+      if (queued) { post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []); queued = null; }
+      if (run) {
+        solver.cancel();
+        while (run) await new Promise((r) => setTimeout(r, POLL_MS));
+      }
       if (solver) solver.dispose();
       solver = null;
       solver = createWasmSolver(module, msg.scene);
