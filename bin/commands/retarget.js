@@ -32,21 +32,22 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --no-collisions         switch capsule collisions off
   --engine wasm|native    solver engine: the WebAssembly module (default) or build/native/duet-native
   --threads N             Lv1 worker threads (default: all cores)
+  --take T                FBX: the animation stack to read, by index or name (default: the first)
   --report FILE           write the JSON report there
   --print-plants          print the detected foot-plant phases (character, joint, frames, seconds)`;
 
 const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
-  threads: 'v', morph: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+  threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
 };
 
-export async function loadScene(files) {
+export async function loadScene(files, readOptions = {}) {
   const characters = [];
   for (const file of files) {
     let bytes;
     try { bytes = fs.readFileSync(file); } catch (e) { throw new Error(`cannot read ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`); }
-    const scene = await readClipFile(bytes, path.basename(file));
+    const scene = await readClipFile(bytes, path.basename(file), readOptions);
     for (const c of scene.characters) characters.push({ ...c, source: { ...c.source, path: file } });
   }
   const names = new Set();
@@ -124,7 +125,7 @@ export async function retargetCommand(args) {
   if (!['fd', 'cs'].includes(kfMethod)) throw new Error(`--keyframe-method must be fd or cs (got '${kfMethod}')`);
   if (o.keyframes && o['max-gap']) throw new Error('give --keyframes or --max-gap, not both');
 
-  const scene = await loadScene(o._);
+  const scene = await loadScene(o._, o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take });
   const C = scene.characters.length;
   const scale = o.scale ? o.scale.split(',').map((v) => numberOption(v, 'scale', { min: 0.5, max: 1.5 })) : scene.characters.map(() => 1);
   if (scale.length !== C) throw new Error(`--scale needs ${C} values, one per character (got ${scale.length})`);

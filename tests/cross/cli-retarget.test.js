@@ -87,6 +87,26 @@ test('duet retarget opens a two-skeleton FBX like two BVH files', () => {
   assert.ok(Math.abs(fromFbx.naive.contactErrorMm - fromBvh.naive.contactErrorMm) < 1);
 });
 
+test('duet retarget --take chooses an FBX animation stack', () => {
+  const fbx = path.join(repoRoot, 'tests/fixtures/fbx/demo-lead-takes-zup.fbx');
+  const info = spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), 'info', fbx], { encoding: 'utf8' });
+  assert.match(info.stdout, /takes 0: .* \(read\), 1: .*reversed/);
+  const motion = ['0', '1'].map((take) => {
+    const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-take-'));
+    const r = cli(['retarget', fbx, '--take', take, '--out', out, '--quiet']);
+    assert.equal(r.status, 0, r.stderr);
+    return parseBVH(fs.readFileSync(path.join(out, 'demo-lead.bvh'), 'utf8'));
+  });
+  // the second take is the first played backwards: its first frame is the first take's last
+  const C = motion[0].channelCount, F = motion[0].frameCount;
+  let worst = 0;
+  for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(motion[1].motion[k] - motion[0].motion[(F - 1) * C + k]));
+  assert.ok(worst < 0.02, `root position differs by ${worst}`);
+  const bad = cli(['retarget', fbx, '--take', 'nosuch', '--out', '/tmp/x']);
+  assert.equal(bad.status, 1);
+  assert.match(bad.stderr, /no take "nosuch" \(takes: /);
+});
+
 test('duet retarget: bad arguments and unreadable files give one clear line', () => {
   const cases = [
     [['retarget', A, B, '--scale', '1.1', '--out', '/tmp/x'], /--scale needs 2 values/],

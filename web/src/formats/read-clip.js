@@ -14,7 +14,11 @@ export function clipFormat(fileName) {
   return null;
 }
 
-/** readClipFile(bytes, fileName, options) -> Scene (one character per BVH; FBX may hold several). */
+/**
+ * readClipFile(bytes, fileName, options) -> Scene (one character per BVH; FBX may hold several).
+ * options: keepRestFrame, unitMeters (BVH); take (FBX: index or name, first by default), fps.
+ * An FBX scene also carries `takes` (all names) and `take` (the one read).
+ */
 export async function readClipFile(bytes, fileName, options = {}) {
   const format = clipFormat(fileName);
   if (!format) throw new UnsupportedFormatError(fileName);
@@ -35,5 +39,8 @@ export async function readClipFile(bytes, fileName, options = {}) {
     throw new FormatError('not an FBX file (no binary FBX header and no ASCII FBX header)', { file: fileName, line: 0 });
   }
   const result = parseFBX(u8, { ...options, file: fileName });
-  return makeScene(result.characters, { fps: result.fps });
+  const scene = makeScene(result.characters, { fps: result.fps });
+  scene.takes = result.takes;   // the file's animation stacks, for a chooser
+  scene.take = result.take;     // the one read
+  return scene;
 }
