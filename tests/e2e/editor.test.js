@@ -243,9 +243,11 @@ test('CMU take: Export glTF downloads one binary glTF with the animation', { tim
   assert.ok(gltf.nodes.length > 60 && gltf.meshes.length > 0);
 });
 
-test('Share says it is not available yet', async () => {
-  await page.getByRole('button', { name: 'Share' }).click();
-  assert.match(await page.getByTestId('message').innerText(), /not available yet/i);
+test('Share makes a link for the finished result', async () => {
+  await page.getByRole('button', { name: 'Share', exact: true }).click();
+  const field = page.getByRole('textbox', { name: 'Share link' });
+  await field.waitFor({ timeout: 30_000 });
+  assert.match(await field.inputValue(), /\/s\/[A-Za-z0-9_-]{22}$/);
 });
 
 test('no page errors or failed requests', () => {

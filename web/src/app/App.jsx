@@ -1,7 +1,8 @@
 // The editor page. State lives here and in small hooks, and flows one way:
 // clips (useProject) + the editor document (useEditorDoc, undo/redo) -> edited scene ->
 // solver input -> retarget session (useRetarget, streams the live result) -> viewer,
-// timeline, measures and export.
+// timeline, measures and export. A shared result (/s/<id>) rebuilds its document and shows
+// the stored positions and report as they are (nothing is solved) until "Re-solve" or a change.
 import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { useProject } from './useProject.js';
 import { useEditorDoc } from './useEditorDoc.js';
@@ -17,7 +18,7 @@ import { exportGLTF } from './export-gltf.js';
 import { shareResult } from './share.js';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
-import { initialDocument, sceneKey, solverSettings } from '../editor/document.js';
+import { initialDocument, documentFromShare, sceneKey, solverSettings } from '../editor/document.js';
 import { buildSolverInput } from '../solver/solver-input.js';
 import { SEGMENTS } from '../solver/body-model.js';
 import { Viewport } from '../ui/Viewport.jsx';
@@ -32,9 +33,25 @@ import { MeasuresPanel } from '../ui/MeasuresPanel.jsx';
 import { ProgressBar } from '../ui/ProgressBar.jsx';
 import { OpenClips } from '../ui/OpenClips.jsx';
 import { MessageBar } from '../ui/MessageBar.jsx';
+import { ShareLink } from '../ui/ShareLink.jsx';
 
 const SOLVER_FPS = 30;
 const NO_LAYERS = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
+const holdKeyOf = (doc) => `${sceneKey(doc)}#${JSON.stringify(solverSettings(doc))}`;
+
+/** A share's stored result as a finished live result, when it fits the solver input. */
+function storedLive(share, input) {
+  const r = share?.result;
+  if (!r || !input || r.frames !== input.frames || r.vertices !== input.vertices
+    || r.positions.length !== input.frames * input.vertices * 3) return null;
+  const windows = Array.isArray(share.run?.windows) ? share.run.windows : [];
+  return {
+    job: 0, stored: true, frames: r.frames, vertices: r.vertices, positions: r.positions,
+    frameState: new Uint8Array(r.frames).fill(2), windows, windowState: new Uint8Array(windows.length).fill(2),
+    keyframes: Array.isArray(share.run?.keyframes) ? share.run.keyframes : [], report: share.run?.report ?? null,
+    error: null, timing: { lv0Ms: null, firstWindowMs: null, doneMs: null },
+  };
+}
 
 export default function App() {
   const { project, message, setMessage, busy, loadDemo, openFiles } = useProject();
@@ -42,11 +59,26 @@ export default function App() {
   const { reset } = editor;
   const solver = useSolver();
 
-  // A new project starts a fresh document (and undo history).
+  // A new project starts a fresh document (and undo history); a shared one rebuilds the
+  // share's document and holds its stored result (no solve) until Re-solve or a change.
+  const [hold, setHold] = useState(null); // { projectId, key } while the stored result is shown
   useEffect(() => {
-    if (project.characters) reset(initialDocument({ characters: project.characters }, project.id));
-  }, [project.id, project.characters, reset]);
+    if (!project.characters) return;
+    const fresh = () => initialDocument({ characters: project.characters }, project.id);
+    let d = fresh();
+    if (project.share) {
+      try { d = documentFromShare({ characters: project.characters }, project.share.doc, project.id); } catch (e) {
+        setMessage({ tone: 'bad', text: `The shared document does not fit its clips (${e?.message ?? e}); opened them with the defaults.` });
+      }
+    }
+    reset(d);
+    setHold(project.share?.result ? { projectId: project.id, key: holdKeyOf(d) } : null);
+  }, [project.id, project.characters, reset]); // eslint-disable-line react-hooks/exhaustive-deps
   const doc = editor.doc && editor.doc.projectId === project.id ? editor.doc : null;
+  const docKey = doc ? holdKeyOf(doc) : '';
+  const holding = !!(hold && doc && hold.projectId === project.id && hold.key === docKey);
+  // any change of the scene geometry or the settings lets go of the stored result
+  useEffect(() => { if (hold && doc && hold.projectId === project.id && hold.key !== docKey) setHold(null); }, [hold, doc, docKey, project.id]);
 
   // clips + units/offsets -> scene -> solver input (the timeline runs on solver frames)
   const geometryKey = doc ? sceneKey(doc) : '';
@@ -65,8 +97,17 @@ export default function App() {
   playheadRef.current = playback.frame;
 
   const settings = useMemo(() => (doc ? solverSettings(doc) : null), [doc]);
-  const rt = useRetarget({ solver, scene, settings, playheadRef });
-  const live = rt.scene === scene && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
+  const rt = useRetarget({ solver, scene, settings, playheadRef, hold: holding });
+  const stored = useMemo(() => (holding ? storedLive(project.share, input) : null), [holding, project.share, input]);
+  useEffect(() => {
+    if (!holding || !input || stored) return;
+    setMessage({ tone: 'bad', text: 'The stored result does not fit the shared clips; solving them again.' });
+    setHold(null);
+  }, [holding, input, stored, setMessage]);
+  const rtLive = rt.scene === scene && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
+  const live = holding ? stored : rtLive;
+  // a finished result that belongs to the document as it is now (what Share may send)
+  const finished = holding ? !!stored?.report : !!(rtLive?.report && rt.phase === 'done' && rt.upToDate);
 
   // what the viewer draws
   const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []), [scene, input]);
@@ -176,19 +217,45 @@ export default function App() {
       setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
     } finally { setExporting(null); }
   };
-  const onShare = async () => {
-    const r = await shareResult({
-      files: project.files,
-      characters: doc?.characters.map(({ name, unitMeters, offset }) => ({ name, unitMeters, offset })) ?? [],
-      settings, edits, live: live ? { frames: live.frames, vertices: live.vertices, positions: live.positions, report: live.report } : null,
-    });
-    setMessage({ tone: r.ok ? 'ok' : 'wait', text: r.message });
+  const [sharing, setSharing] = useState(null); // progress task while uploading
+  const [shareLink, setShareLink] = useState(null);
+  const shareWhenDone = useRef(false);
+  const runShare = async () => {
+    setShareLink(null);
+    const since = performance.now();
+    setSharing({ label: 'Sharing', fraction: null, since });
+    try {
+      const r = await shareResult({ files: project.files, doc, live, title: project.title },
+        { onStage: (label) => setSharing({ label, fraction: null, since }) });
+      if (r.ok) { setShareLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
+    } finally { setSharing(null); }
   };
+  const solveUnderway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
+    && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving' || (!holding && !rt.upToDate));
+  const onShare = () => {
+    if (sharing) return;
+    if (finished) { shareWhenDone.current = false; runShare(); return; }
+    if (solveUnderway) {
+      shareWhenDone.current = true;
+      setMessage({ tone: 'wait', text: 'The solve is still running: the link is made as soon as it has finished.' });
+      return;
+    }
+    setMessage({ tone: 'bad', text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).' });
+  };
+  useEffect(() => {
+    if (!shareWhenDone.current) return;
+    if (finished) { shareWhenDone.current = false; runShare(); } else if (rt.phase === 'error') {
+      shareWhenDone.current = false;
+      setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
+    }
+  }, [finished, rt.phase]); // eslint-disable-line react-hooks/exhaustive-deps
+  useEffect(() => { shareWhenDone.current = false; setShareLink(null); }, [project.id]);
+  const onResolve = () => { if (holding) setHold(null); else rt.resolve(); };
 
   // progress for anything slower than half a second
   const windows = live?.windows ?? [];
   const solvedWindows = live ? live.windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
-  let task = exporting ?? busy ?? null;
+  let task = exporting ?? sharing ?? busy ?? null;
   if (!task && rt.phase === 'preprocessing' && rt.scene === scene) task = { label: 'Preprocessing the scene', fraction: null, since: rt.preprocessStartedAt ?? 0 };
   if (!task && rt.phase === 'solving' && live) {
     task = { label: 'Solving', since: rt.solveStartedAt, fraction: (live.timing.lv0Ms !== null ? 0.15 : 0) + 0.85 * (windows.length ? solvedWindows / windows.length : 0) };
@@ -213,6 +280,8 @@ export default function App() {
       data-scene-state={sceneState}
       data-solve-phase={rt.scene === scene ? rt.phase : 'idle'}
       data-undo={editor.steps}
+      data-solves={rt.solves}
+      data-result={holding && stored ? 'stored' : live ? (live.report ? 'solved' : 'solving') : 'none'}
       onDragOver={(e) => { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; }}
       onDrop={(e) => { e.preventDefault(); openFiles(e.dataTransfer.files); }}
     >
@@ -221,20 +290,24 @@ export default function App() {
         <OpenClips onFiles={openFiles} onDemo={loadDemo} />
         <span className="scene-title">
           {sceneState === 'ready' && project.title}
-          {sceneState === 'loading' && 'Loading demo scene…'}
+          {sceneState === 'loading' && (busy?.label ? `${busy.label}…` : 'Loading…')}
         </span>
+        {holding && stored && <span className="stored-badge" data-testid="stored-result" title="The shared positions and measures, as stored; nothing has been solved here yet">Shared result, as stored</span>}
         <div className="topbar-actions">
           <button type="button" className="small-button" onClick={editor.undo} disabled={!editor.canUndo} title="Ctrl+Z">Undo</button>
           <button type="button" className="small-button" onClick={editor.redo} disabled={!editor.canRedo} title="Ctrl+Shift+Z">Redo</button>
           <button type="button" className="small-button" onClick={() => runExport('bvh')} disabled={!live || !!exporting}>Export BVH</button>
           <button type="button" className="small-button" onClick={() => runExport('gltf')} disabled={!live || !!exporting}>Export glTF</button>
-          <button type="button" className="small-button" onClick={onShare} disabled={!scene}>Share</button>
+          <button type="button" className="small-button" onClick={onResolve} disabled={!scene || !rt.controller || (!holding && rt.phase === 'solving')}
+            title="Run the solver again with these settings">Re-solve</button>
+          <button type="button" className="small-button" onClick={onShare} disabled={!scene || !!sharing}>Share</button>
         </div>
         <StatusLine isolated={isolated} solver={solver} sceneError={project.error} meshError={layers.mesh ? mesh.error : null}
           solveError={rt.scene === scene ? rt.error : null} />
       </header>
       <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
+      <ShareLink link={shareLink} onClose={() => setShareLink(null)} />
       <main className="workspace">
         <aside className="side-panel left">
           <Panel title="Characters">

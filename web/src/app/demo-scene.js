@@ -37,7 +37,7 @@ export async function loadSceneManifest(url = DEMO_SCENE_URL, { signal } = {}) {
     const fileUrl = new URL(path, manifestUrl);
     const text = await (await fetchOk(fileUrl, 'clip', signal)).text();
     const file = fileUrl.pathname.replace(/^.*\//, '');
-    sourceFiles.push({ name: file, bytes: new TextEncoder().encode(text) });
+    sourceFiles[i] = { name: file, bytes: new TextEncoder().encode(text) }; // in the characters' order (shares rely on it)
     return parseBVH(text, name ? { file, name } : { file });
   }));
   const scene = makeScene(characters, manifest.fps ? { fps: manifest.fps } : {});

@@ -1,9 +1,65 @@
-// The Share hook: receives everything needed to reproduce a result elsewhere. Sharing is wired
-// by the server side next; until then it says so. Keep the payload shape:
-//   { files: [{ name, bytes: Uint8Array }], characters: [{ name, unitMeters, offset }],
-//     settings (the solver settings object, edits included), edits (the editor's edit list),
-//     live: { frames, vertices, positions: Float32Array, report } | null }
-export async function shareResult(payload) {
-  void payload;
-  return { ok: false, message: 'Sharing is not available yet.' };
+// Sharing a finished result (web/src/share/share-api.js does the HTTP): upload the clips the
+// server does not hold yet, then create the share with everything needed to reproduce the
+// result elsewhere. No React here.
+//
+//   shareResult({ files, doc, live, title }, { onStage }) -> { ok, id, url, link } | { ok: false, message }
+//     files: [{ name, bytes: Uint8Array }] (project.files, in the characters' order)
+//     doc:   the editor document (characters, settings, edits)
+//     live:  the finished run: { frames, vertices, positions: Float32Array, report, windows, keyframes }
+//     onStage(label) is called before each network step (for the progress bar).
+//
+// The share: scene = { characters (everything the document holds per character), title, fps,
+// report (the run's measures, shown at once when the share is opened), windows, keyframes,
+// solverSettings (what the solver was given, for tools) } (+ clips, files from share-api),
+// settings = doc.settings, edits = doc.edits, result = the solved positions (Float32).
+import { createShare, uploadClips } from '../share/share-api.js';
+import { sharedCharacters, solverSettings } from '../editor/document.js';
+
+export const SHARE_FPS = 30;
+
+/** The share's body (before share-api adds the clip ids): pure, for tests and tools. */
+export function sharePayload({ files, doc, live, title = '' }) {
+  return {
+    files,
+    scene: {
+      characters: sharedCharacters(doc),
+      title,
+      fps: SHARE_FPS,
+      report: live.report,
+      windows: live.windows ?? [],
+      keyframes: live.keyframes ?? [],
+      solverSettings: solverSettings(doc),
+    },
+    settings: doc.settings,
+    edits: doc.edits,
+    result: { positions: live.positions, frames: live.frames, vertices: live.vertices },
+  };
+}
+
+/** A failed share -> a sentence for the message bar. */
+export function shareErrorText(e) {
+  const m = String(e?.message ?? e);
+  if (e instanceof TypeError || /failed to fetch|networkerror|load failed/i.test(m)) {
+    return 'Could not share: the server cannot be reached. Check the connection and try again.';
+  }
+  if (/too large|payload_too_large|413|too_many_parts/i.test(m)) {
+    return `Could not share: the server refuses something this large (${m.replace(/^(upload|share): /, '')}).`;
+  }
+  if (/rate_limited|429|too many requests/i.test(m)) return 'Could not share: too many requests just now. Try again in a minute.';
+  return `Could not share: ${m}`;
+}
+
+export async function shareResult({ files, doc, live, title }, { onStage = () => {} } = {}) {
+  if (!doc || !files?.length) return { ok: false, message: 'Nothing to share: open clips first.' };
+  if (!live?.report) return { ok: false, message: 'Only a finished result can be shared: wait for the solve to finish.' };
+  const payload = sharePayload({ files, doc, live, title });
+  try {
+    onStage('Uploading the clips');
+    await uploadClips(files); // only what the server does not hold yet; createShare reuses the ids
+    onStage('Creating the share link');
+    const { id, url } = await createShare(payload);
+    return { ok: true, id, url, link: new URL(url, window.location.origin).href };
+  } catch (e) {
+    return { ok: false, message: shareErrorText(e) };
+  }
 }

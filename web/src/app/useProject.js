@@ -1,23 +1,53 @@
-// The clips being edited: the demo scene or files the user opened. A bad file leaves the
-// current project as it was and sets `message` (which file, what is wrong).
+// The clips being edited: the demo scene, files the user opened, or a shared result (/s/<id>).
+// A bad file leaves the current project as it was and sets `message` (which file, what is
+// wrong). A share that cannot be loaded says why and falls back to the demo.
+// project.share (only for a shared result): { id, url, doc: { characters, settings, edits },
+//   result: { frames, vertices, positions: Float32Array } | null, run: { report, windows, keyframes } }
 import { useCallback, useEffect, useState } from 'react';
 import { loadSceneManifest } from './demo-scene.js';
 import { loadClipFiles } from '../editor/clip-files.js';
+import { loadShare, shareIdFromPath } from '../share/share-api.js';
+
+/** Leaves a /s/<id> address once the page shows something else (the demo, opened files). */
+function leaveSharePath() {
+  if (typeof window !== 'undefined' && shareIdFromPath(window.location.pathname)) window.history.replaceState(null, '', '/');
+}
+
+/** A share as the editor needs it: the clips read as opening files does, the document's parts. */
+export async function readShare(id) {
+  const share = await loadShare(id);
+  const asFiles = share.files.map((f) => ({ name: f.name, arrayBuffer: async () => f.bytes.slice().buffer }));
+  const { characters, files, errors } = await loadClipFiles(asFiles);
+  if (errors.length) throw new Error(errors.join('; '));
+  const scene = share.scene ?? {};
+  return {
+    characters,
+    files,
+    title: scene.title || files.map((f) => f.name).join(' + '),
+    share: {
+      id,
+      url: share.url ?? `/s/${id}`,
+      doc: { characters: scene.characters, settings: share.settings, edits: share.edits },
+      result: share.result,
+      run: { report: scene.report ?? null, windows: scene.windows ?? [], keyframes: scene.keyframes ?? [] },
+    },
+  };
+}
 
 export function useProject() {
-  const [project, setProject] = useState({ state: 'loading', characters: null, files: [], title: '', error: null, id: 0 });
+  const [project, setProject] = useState({ state: 'loading', characters: null, files: [], title: '', error: null, id: 0, share: null });
   const [message, setMessage] = useState(null);
   const [busy, setBusy] = useState(null); // { label, since } while reading
 
-  const loadDemo = useCallback(async () => {
+  const loadDemo = useCallback(async ({ keepMessage = false } = {}) => {
     setBusy({ label: 'Loading the demo scene', since: performance.now() });
     try {
       const { scene, manifest, files } = await loadSceneManifest();
-      setProject((p) => ({ state: 'ready', characters: scene.characters, files, title: manifest.name ?? 'Demo', error: null, id: p.id + 1 }));
-      setMessage(null);
+      setProject((p) => ({ state: 'ready', characters: scene.characters, files, title: manifest.name ?? 'Demo', error: null, id: p.id + 1, share: null }));
+      if (!keepMessage) { setMessage(null); leaveSharePath(); }
     } catch (e) {
       setProject((p) => (p.characters ? p : { ...p, state: 'error', error: e?.message ?? String(e) }));
-      setMessage({ tone: 'bad', text: `Could not load the demo scene: ${e?.message ?? e}` });
+      setMessage((m) => ({ tone: 'bad', text: `${m && keepMessage ? `${m.text}\n` : ''}Could not load the demo scene: ${e?.message ?? e}` }));
     } finally { setBusy(null); }
   }, []);
 
@@ -31,12 +61,37 @@ export function useProject() {
         setMessage({ tone: 'bad', text: errors.join('\n') });
         return;
       }
-      setProject((p) => ({ state: 'ready', characters, files: kept, title: files.map((f) => f.name).join(' + '), error: null, id: p.id + 1 }));
+      setProject((p) => ({ state: 'ready', characters, files: kept, title: files.map((f) => f.name).join(' + '), error: null, id: p.id + 1, share: null }));
       setMessage({ tone: 'ok', text: `Opened ${files.map((f) => f.name).join(', ')}` });
+      leaveSharePath();
     } finally { setBusy(null); }
   }, []);
 
-  useEffect(() => { loadDemo(); }, [loadDemo]);
+  const openShare = useCallback(async (id) => {
+    setBusy({ label: 'Loading the shared result', since: performance.now() });
+    try {
+      const { characters, files, title, share } = await readShare(id);
+      setProject((p) => ({ state: 'ready', characters, files, title, error: null, id: p.id + 1, share }));
+      setMessage(null);
+      return true;
+    } catch (e) {
+      const why = e?.message ?? String(e);
+      setMessage({ tone: 'bad', text: `Could not open the shared result: ${why.replace(/^share: /, '').replace(/\.?$/, '.')} Showing the demo scene instead.` });
+      return false;
+    } finally { setBusy(null); }
+  }, []);
+
+  useEffect(() => {
+    const path = typeof window !== 'undefined' ? window.location.pathname : '/';
+    const id = shareIdFromPath(path);
+    if (!id && path.startsWith('/s/')) {
+      setMessage({ tone: 'bad', text: `Could not open the shared result: "${path}" is not a share link. Showing the demo scene instead.` });
+      loadDemo({ keepMessage: true });
+      return;
+    }
+    if (!id) { loadDemo(); return; }
+    openShare(id).then((ok) => { if (!ok) loadDemo({ keepMessage: true }); });
+  }, [loadDemo, openShare]);
 
   return { project, message, setMessage, busy, loadDemo, openFiles };
 }

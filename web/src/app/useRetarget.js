@@ -1,15 +1,20 @@
 // React glue for the retarget controller: one controller per solver client; a new scene is
 // preprocessed once; every settings change re-solves after a short debounce (slider drags),
-// from the playhead. Returns the controller's state (phase, input, live, version).
-import { useEffect, useRef, useState } from 'react';
+// from the playhead. Returns the controller's state (phase, input, live, version) and
+// resolve() (run the solver again with the current settings) and upToDate.
+// hold: while true nothing is solved automatically (a shared result is shown as stored; the
+// scene is still preprocessed); when it turns false the current settings are solved.
+import { useCallback, useEffect, useRef, useState } from 'react';
 import { createRetargetController } from './retarget-controller.js';
 
 const DEBOUNCE_MS = 120;
 
-export function useRetarget({ solver, scene, settings, playheadRef }) {
+export function useRetarget({ solver, scene, settings, playheadRef, hold = false }) {
   const [state, setState] = useState({ phase: 'idle', input: null, live: null, error: null, sceneId: 0, version: 0 });
   const [controller, setController] = useState(null);
   const sceneReady = useRef(0);
+  const [asked, setAsked] = useState(''); // the settings of the last solve asked for
+  const [solves, setSolves] = useState(0); // solves started on this page (tests read it)
 
   useEffect(() => {
     if (solver.state !== 'ready' || !solver.client) return undefined;
@@ -25,11 +30,22 @@ export function useRetarget({ solver, scene, settings, playheadRef }) {
 
   const settingsKey = settings ? JSON.stringify(settings) : '';
   useEffect(() => {
-    if (!controller || !scene || !settings) return undefined;
-    const t = setTimeout(() => controller.solve(settings, playheadRef?.current ?? 0), DEBOUNCE_MS);
+    if (!controller || !scene || !settings || hold) return undefined;
+    const t = setTimeout(() => { controller.solve(settings, playheadRef?.current ?? 0); setAsked(settingsKey); setSolves((n) => n + 1); }, DEBOUNCE_MS);
     return () => clearTimeout(t);
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [controller, scene, settingsKey]);
+  }, [controller, scene, settingsKey, hold]);
 
-  return { ...state, controller };
+  const settingsRef = useRef(settings);
+  settingsRef.current = settings;
+  const resolve = useCallback(() => {
+    if (!controller || !settingsRef.current) return;
+    controller.solve(settingsRef.current, playheadRef?.current ?? 0);
+    setAsked(JSON.stringify(settingsRef.current));
+    setSolves((n) => n + 1);
+  }, [controller, playheadRef]);
+
+  // upToDate: the live result (when done) belongs to the current settings, not to the ones
+  // before a change that is still in its debounce
+  return { ...state, controller, resolve, solves, upToDate: !!settingsKey && asked === settingsKey };
 }

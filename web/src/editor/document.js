@@ -101,3 +101,53 @@ export function solverSettings(doc) {
 export function sceneKey(doc) {
   return doc.characters.map((c) => `${c.unitMeters}@${c.offset}`).join('|');
 }
+
+const finite = (v, fallback) => (typeof v === 'number' && Number.isFinite(v) ? v : fallback);
+
+/** What a share stores of the document's characters (everything the document holds per character). */
+export function sharedCharacters(doc) {
+  return doc.characters.map(({ name, unitMeters, offset, scale, segmentScale }) => ({
+    name, unitMeters, offset, scale, segmentScale: { ...segmentScale },
+  }));
+}
+
+/**
+ * documentFromShare(scene (from the clips), { characters, settings, edits }, projectId) -> doc.
+ * Starts from initialDocument and takes the share's values where they are valid, so an old or
+ * partial share still opens. Throws when the share names a different number of characters.
+ */
+export function documentFromShare(scene, shared, projectId = 0) {
+  const doc = initialDocument(scene, projectId);
+  const chars = Array.isArray(shared?.characters) ? shared.characters : [];
+  if (chars.length && chars.length !== doc.characters.length) {
+    throw new Error(`the share names ${chars.length} characters, its clips hold ${doc.characters.length}`);
+  }
+  const characters = doc.characters.map((c, i) => {
+    const s = chars[i];
+    if (!s) return c;
+    const seg = s.segmentScale ?? {};
+    return {
+      name: typeof s.name === 'string' && s.name ? s.name : c.name,
+      unitMeters: finite(s.unitMeters, 0) > 0 ? s.unitMeters : c.unitMeters,
+      offset: Math.round(finite(s.offset, 0)),
+      scale: clamp(finite(s.scale, 1), 0.5, 1.5),
+      segmentScale: Object.fromEntries(SEGMENT_NAMES.map((k) => [k, clamp(finite(seg[k], 1), 0.5, 1.5)])),
+    };
+  });
+  const st = shared?.settings && typeof shared.settings === 'object' ? shared.settings : {};
+  const settings = { ...DEFAULT_SETTINGS };
+  for (const k of Object.keys(DEFAULT_SETTINGS)) {
+    if (k !== 'weights' && typeof st[k] === typeof DEFAULT_SETTINGS[k]) settings[k] = st[k];
+  }
+  settings.weights = { ...DEFAULT_WEIGHTS };
+  for (const k of Object.keys(DEFAULT_WEIGHTS)) settings.weights[k] = Math.max(0, finite(st.weights?.[k], DEFAULT_WEIGHTS[k]));
+  const edits = (Array.isArray(shared?.edits) ? shared.edits : [])
+    .filter((e) => e && Number.isInteger(e.vertex) && Number.isInteger(e.frame) && Array.isArray(e.target) && e.target.length === 3)
+    .map((e, i) => ({
+      fadeIn: 10, fadeOut: 10, weight: 0, ...e,
+      id: Number.isFinite(e.id) ? e.id : i + 1,
+      target: e.target.map(Number),
+    }));
+  for (const e of edits) nextEditId = Math.max(nextEditId, e.id + 1);
+  return { projectId, characters, settings, edits };
+}

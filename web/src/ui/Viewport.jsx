@@ -2,7 +2,9 @@
 // Exposes what it draws as data attributes for tests and tools:
 //   data-characters, data-frame, data-mesh-edges (edges drawn now; 0 when hidden),
 //   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or "").
-// window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels).
+// window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
+// window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
+// [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }).
 import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
@@ -13,11 +15,21 @@ export function Viewport({
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
   const [info, setInfo] = useState({});
+  const trackRef = useRef(track);
+  trackRef.current = track;
 
   useEffect(() => {
     const v = createViewer(canvasRef.current);
     setViewer(v);
-    window.duetView = { projectJoint: (c, j) => v.projectJoint(c, j), info: () => v.info() };
+    window.duetView = {
+      projectJoint: (c, j) => v.projectJoint(c, j),
+      info: () => v.info(),
+      positions: (f) => (trackRef.current ? Array.from(trackRef.current.positionsAt(f)) : null),
+      track: () => {
+        const t = trackRef.current;
+        return t ? { frames: t.frames, vertices: t.count, positions: Array.from(t.positions) } : null;
+      },
+    };
     return () => { v.dispose(); setViewer(null); delete window.duetView; };
   }, []);
 
