@@ -44,3 +44,21 @@ test('an FBX without a skeleton names the file and the problem, and the scene st
   assert.match(text, /skeleton/i);
   assert.ok(await page.getByRole('slider', { name: 'demo-lead scale', exact: true }).isVisible(), 'the previous scene is still open');
 });
+
+test('an FBX with two takes offers both, and choosing the other reads it', async () => {
+  await page.getByLabel('Open clips').setInputFiles(path.join(FIXTURES, 'demo-lead-takes-zup.fbx'));
+  const picker = page.getByRole('combobox', { name: 'demo-lead-takes-zup.fbx take', exact: true });
+  await picker.waitFor({ timeout: 30_000 });
+  const options = await picker.locator('option').allInnerTexts();
+  assert.equal(options.length, 2);
+  assert.equal(await picker.inputValue(), options[0], 'the first take by default');
+  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done', null, { timeout: 90_000, polling: 50 });
+  const first = await page.evaluate(() => window.duetView.positions(0));
+  await picker.selectOption(options[1]);
+  await page.waitForFunction((name) => document.querySelector('[aria-label$=" take"]')?.value === name, options[1], { timeout: 30_000 });
+  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done', null, { timeout: 90_000, polling: 50 });
+  const second = await page.evaluate(() => window.duetView.positions(0));
+  let worst = 0;
+  for (let i = 0; i < first.length; i++) worst = Math.max(worst, Math.abs(first[i] - second[i]));
+  assert.ok(worst > 0.01, `the reversed take starts elsewhere (moved ${worst} m)`);
+});

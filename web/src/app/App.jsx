@@ -32,6 +32,7 @@ import { EditsPanel } from '../ui/EditsPanel.jsx';
 import { MeasuresPanel } from '../ui/MeasuresPanel.jsx';
 import { ProgressBar } from '../ui/ProgressBar.jsx';
 import { OpenClips } from '../ui/OpenClips.jsx';
+import { TakePicker } from '../ui/TakePicker.jsx';
 import { MessageBar } from '../ui/MessageBar.jsx';
 import { ShareLink } from '../ui/ShareLink.jsx';
 
@@ -54,7 +55,7 @@ function storedLive(share, input) {
 }
 
 export default function App() {
-  const { project, message, setMessage, busy, loadDemo, openFiles } = useProject();
+  const { project, message, setMessage, busy, loadDemo, openFiles, chooseTake } = useProject();
   const editor = useEditorDoc();
   const { reset } = editor;
   const solver = useSolver();
@@ -225,7 +226,7 @@ export default function App() {
     const since = performance.now();
     setSharing({ label: 'Sharing', fraction: null, since });
     try {
-      const r = await shareResult({ files: project.files, doc, live, title: project.title },
+      const r = await shareResult({ files: project.files, doc, live, title: project.title, takes: project.takes },
         { onStage: (label) => setSharing({ label, fraction: null, since }) });
       if (r.ok) { setShareLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
     } finally { setSharing(null); }
@@ -310,6 +311,11 @@ export default function App() {
       <ShareLink link={shareLink} onClose={() => setShareLink(null)} />
       <main className="workspace">
         <aside className="side-panel left">
+          {project.takeInfo?.length > 0 && (
+            <Panel title="Takes">
+              <TakePicker takeInfo={project.takeInfo} onChoose={chooseTake} />
+            </Panel>
+          )}
           <Panel title="Characters">
             <ScenePanel characters={viewerCharactersForList} doc={doc} dispatch={dispatch} disabled={!scene} />
           </Panel>

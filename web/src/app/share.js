@@ -18,12 +18,13 @@ import { sharedCharacters, solverSettings } from '../editor/document.js';
 export const SHARE_FPS = 30;
 
 /** The share's body (before share-api adds the clip ids): pure, for tests and tools. */
-export function sharePayload({ files, doc, live, title = '' }) {
+export function sharePayload({ files, doc, live, title = '', takes = {} }) {
   return {
     files,
     scene: {
       characters: sharedCharacters(doc),
       title,
+      takes,
       fps: SHARE_FPS,
       report: live.report,
       windows: live.windows ?? [],
@@ -49,10 +50,10 @@ export function shareErrorText(e) {
   return `Could not share: ${m}`;
 }
 
-export async function shareResult({ files, doc, live, title }, { onStage = () => {} } = {}) {
+export async function shareResult({ files, doc, live, title, takes }, { onStage = () => {} } = {}) {
   if (!doc || !files?.length) return { ok: false, message: 'Nothing to share: open clips first.' };
   if (!live?.report) return { ok: false, message: 'Only a finished result can be shared: wait for the solve to finish.' };
-  const payload = sharePayload({ files, doc, live, title });
+  const payload = sharePayload({ files, doc, live, title, takes });
   try {
     onStage('Uploading the clips');
     await uploadClips(files); // only what the server does not hold yet; createShare reuses the ids

@@ -3,7 +3,7 @@
 // wrong). A share that cannot be loaded says why and falls back to the demo.
 // project.share (only for a shared result): { id, url, doc: { characters, settings, edits },
 //   result: { frames, vertices, positions: Float32Array } | null, run: { report, windows, keyframes } }
-import { useCallback, useEffect, useState } from 'react';
+import { useCallback, useEffect, useRef, useState } from 'react';
 import { loadSceneManifest } from './demo-scene.js';
 import { loadClipFiles } from '../editor/clip-files.js';
 import { loadShare, shareIdFromPath } from '../share/share-api.js';
@@ -17,13 +17,15 @@ function leaveSharePath() {
 export async function readShare(id) {
   const share = await loadShare(id);
   const asFiles = share.files.map((f) => ({ name: f.name, arrayBuffer: async () => f.bytes.slice().buffer }));
-  const { characters, files, errors } = await loadClipFiles(asFiles);
-  if (errors.length) throw new Error(errors.join('; '));
   const scene = share.scene ?? {};
+  const { characters, files, errors, takeInfo } = await loadClipFiles(asFiles, { takes: scene.takes ?? {} });
+  if (errors.length) throw new Error(errors.join('; '));
   return {
     characters,
     files,
     title: scene.title || files.map((f) => f.name).join(' + '),
+    takes: scene.takes ?? {},
+    takeInfo,
     share: {
       id,
       url: share.url ?? `/s/${id}`,
@@ -35,7 +37,7 @@ export async function readShare(id) {
 }
 
 export function useProject() {
-  const [project, setProject] = useState({ state: 'loading', characters: null, files: [], title: '', error: null, id: 0, share: null });
+  const [project, setProject] = useState({ state: 'loading', characters: null, files: [], title: '', error: null, id: 0, share: null, takes: {}, takeInfo: [] });
   const [message, setMessage] = useState(null);
   const [busy, setBusy] = useState(null); // { label, since } while reading
 
@@ -43,7 +45,7 @@ export function useProject() {
     setBusy({ label: 'Loading the demo scene', since: performance.now() });
     try {
       const { scene, manifest, files } = await loadSceneManifest();
-      setProject((p) => ({ state: 'ready', characters: scene.characters, files, title: manifest.name ?? 'Demo', error: null, id: p.id + 1, share: null }));
+      setProject((p) => ({ state: 'ready', characters: scene.characters, files, title: manifest.name ?? 'Demo', error: null, id: p.id + 1, share: null, takes: {}, takeInfo: [] }));
       if (!keepMessage) { setMessage(null); leaveSharePath(); }
     } catch (e) {
       setProject((p) => (p.characters ? p : { ...p, state: 'error', error: e?.message ?? String(e) }));
@@ -51,18 +53,18 @@ export function useProject() {
     } finally { setBusy(null); }
   }, []);
 
-  const openFiles = useCallback(async (fileList) => {
+  const openFiles = useCallback(async (fileList, { takes = {}, said } = {}) => {
     const files = Array.from(fileList ?? []);
     if (!files.length) return;
     setBusy({ label: `Reading ${files.length} file${files.length > 1 ? 's' : ''}`, since: performance.now() });
     try {
-      const { characters, files: kept, errors } = await loadClipFiles(files);
+      const { characters, files: kept, errors, takeInfo } = await loadClipFiles(files, { takes });
       if (errors.length) {
         setMessage({ tone: 'bad', text: errors.join('\n') });
         return;
       }
-      setProject((p) => ({ state: 'ready', characters, files: kept, title: files.map((f) => f.name).join(' + '), error: null, id: p.id + 1, share: null }));
-      setMessage({ tone: 'ok', text: `Opened ${files.map((f) => f.name).join(', ')}` });
+      setProject((p) => ({ state: 'ready', characters, files: kept, title: files.map((f) => f.name).join(' + '), error: null, id: p.id + 1, share: null, takes, takeInfo }));
+      setMessage({ tone: 'ok', text: said ?? `Opened ${files.map((f) => f.name).join(', ')}` });
       leaveSharePath();
     } finally { setBusy(null); }
   }, []);
@@ -70,8 +72,8 @@ export function useProject() {
   const openShare = useCallback(async (id) => {
     setBusy({ label: 'Loading the shared result', since: performance.now() });
     try {
-      const { characters, files, title, share } = await readShare(id);
-      setProject((p) => ({ state: 'ready', characters, files, title, error: null, id: p.id + 1, share }));
+      const { characters, files, title, share, takes, takeInfo } = await readShare(id);
+      setProject((p) => ({ state: 'ready', characters, files, title, error: null, id: p.id + 1, share, takes, takeInfo }));
       setMessage(null);
       return true;
     } catch (e) {
@@ -93,5 +95,14 @@ export function useProject() {
     openShare(id).then((ok) => { if (!ok) loadDemo({ keepMessage: true }); });
   }, [loadDemo, openShare]);
 
-  return { project, message, setMessage, busy, loadDemo, openFiles };
+  // another take of an FBX file: the same files read again with that take (a new document)
+  const projectRef = useRef(project);
+  projectRef.current = project;
+  const chooseTake = useCallback((file, take) => {
+    const p = projectRef.current;
+    const asFiles = p.files.map((f) => ({ name: f.name, arrayBuffer: async () => f.bytes.slice().buffer }));
+    openFiles(asFiles, { takes: { ...p.takes, [file]: take }, said: `${file}: take "${take}"` });
+  }, [openFiles]);
+
+  return { project, message, setMessage, busy, loadDemo, openFiles, chooseTake };
 }

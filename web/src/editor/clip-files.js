@@ -3,17 +3,23 @@
 // so the caller can keep its current scene when anything is wrong. No React here.
 import { readClipFile } from '../formats/read-clip.js';
 
-/** files: File[] (or { name, arrayBuffer() }) -> { characters, files: [{ name, bytes }], errors: string[] } */
-export async function loadClipFiles(files) {
+/**
+ * files: File[] (or { name, arrayBuffer() }), { takes: { [fileName]: take index or name } } ->
+ * { characters, files: [{ name, bytes }], errors: string[], takeInfo: [{ file, takes, take }] }
+ * (takeInfo lists the FBX files that hold more than one take, with the one read).
+ */
+export async function loadClipFiles(files, { takes = {} } = {}) {
   const characters = [];
   const kept = [];
   const errors = [];
+  const takeInfo = [];
   for (const file of files) {
     try {
       const bytes = new Uint8Array(await file.arrayBuffer());
-      const scene = await readClipFile(bytes, file.name);
+      const scene = await readClipFile(bytes, file.name, takes[file.name] === undefined ? {} : { take: takes[file.name] });
       for (const c of scene.characters) characters.push(c);
       kept.push({ name: file.name, bytes });
+      if (scene.takes?.length > 1) takeInfo.push({ file: file.name, takes: scene.takes, take: scene.take });
     } catch (e) {
       const msg = e?.message ?? String(e);
       errors.push(msg.includes(file.name) ? msg : `${file.name}: ${msg}`);
@@ -28,5 +34,5 @@ export async function loadClipFiles(files) {
     c.name = n;
     names.add(n);
   }
-  return { characters, files: kept, errors };
+  return { characters, files: kept, errors, takeInfo };
 }

@@ -18,7 +18,7 @@ export const DEFAULT_SETTINGS = {
   keyframeMethod: 'fd',
   keyframeMode: 'gap',
   keyframes: 20,
-  maxGap: 8,
+  maxGap: 10,
   lv0: 10,
   lv1: 5,
   spIterations: 10,
