@@ -29,7 +29,7 @@ const app = await buildApp({
   dataDir,
   maxUploadMb,
   staticDir,
-  logger: { level: process.env.LOG_LEVEL || 'info' },
+  logger: { level: process.env.LOG_LEVEL || 'warn' }, // LOG_LEVEL=info logs every request
   writeRateLimit: rateMax > 0 ? { max: rateMax, timeWindowMs: numberFromEnv('WRITE_RATE_LIMIT_WINDOW_MS', 60_000) } : false,
 });
 
