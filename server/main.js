@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // Entry point: `node server/main.js`. Environment: PORT (8080), HOST (0.0.0.0),
 // DATA_DIR (<repo>/data), MAX_UPLOAD_MB (64), WRITE_RATE_LIMIT_MAX (300 per window),
-// WRITE_RATE_LIMIT_WINDOW_MS (60000), LOG_LEVEL (info). Serves <repo>/build/web.
+// WRITE_RATE_LIMIT_WINDOW_MS (60000), LOG_LEVEL (warn). Serves <repo>/build/web.
 import fs from 'node:fs';
 import path from 'node:path';
 import { buildApp, REPO_ROOT } from './app.js';
