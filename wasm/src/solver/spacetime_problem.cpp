@@ -396,6 +396,14 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     for (int b = 0; b < B; b++) {
       const int t = blockNode_[b];
       const int f = nodes_[t].frame;
+      // rhs += w c * target for a free vertex (the right-hand side of a term's fixed matrix part)
+      auto scatter = [&](int vertex, double wc, const double* target) {
+        const int i = var(t, vertex);
+        if (i < 0) return;
+        rhs[b](i, 0) += wc * target[0];
+        rhs[b](i, 1) += wc * target[1];
+        rhs[b](i, 2) += wc * target[2];
+      };
       // Laplacian targets delta'(mu) from the reference frame, edges scaled
       std::copy_n(&s.positions[size_t(f) * V_ * 3], V_ * 3, refMesh.begin());
       std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V_ * 3);
@@ -418,10 +426,8 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         targetDelta[size_t(b) * M_ + r] = dv;
         const double* d = dv.data();
         const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
-        k.clear();
-        k.push_back({t, r, 1.0});
-        for (int e = L.start[r]; e < L.start[r + 1]; e++) k.push_back({t, L.neighbour[e], -L.weight[e]});
-        addQuadratic(k.data(), int(k.size()), w, scratch_, rhs, false, false, d, 7);
+        scatter(r, w, d);
+        for (int e = L.start[r]; e < L.start[r + 1]; e++) scatter(L.neighbour[e], -w * L.weight[e], d);
       }
       // bones: current direction, morphed length
       for (size_t i = 0; i < s.bones.size(); i++) {
@@ -434,8 +440,9 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         }
         const double l = pre.boneLength[i] + mu * (tg.boneLength[i] - pre.boneLength[i]);
         const Eigen::Vector3d r = dir * (l / len);
-        Coef kk[2] = {{t, bone.a, 1.0}, {t, bone.b, -1.0}};
-        addQuadratic(kk, 2, W.bone * pre.boneWeight[i], scratch_, rhs, false, false, r.data(), 7);
+        const double w = W.bone * pre.boneWeight[i];
+        scatter(bone.a, w, r.data());
+        scatter(bone.b, -w, r.data());
       }
       // contacts keep their (scaled) distance along the current direction
       for (const Preprocessed::Contact& c : pre.contacts[f]) {
@@ -445,8 +452,8 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         if (len < 1e-9) continue;
         const double target = c.distance * morphedScale(0.5 * (tg.vertexScale[c.a] + tg.vertexScale[c.b]), mu);
         const Eigen::Vector3d r = dir * (target / len);
-        Coef kk[2] = {{t, c.a, 1.0}, {t, c.b, -1.0}};
-        addQuadratic(kk, 2, w, scratch_, rhs, false, false, r.data(), 7);
+        scatter(c.a, w, r.data());
+        scatter(c.b, -w, r.data());
       }
       // morph layout of each root
       for (const CharacterInfo& ch : s.characters) {
@@ -455,8 +462,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           const size_t o = (size_t(f) * V_ + ch.root) * 3 + c;
           r[c] = s.positions[o] + mu * (tg.naive[o] - s.positions[o]);
         }
-        Coef kk[1] = {{t, ch.root, 1.0}};
-        addQuadratic(kk, 1, W.position, scratch_, rhs, false, false, r, 7);
+        scatter(ch.root, W.position, r);
       }
       // capsules: pairs closer than they may be. Not on the first iteration: its positions are
       // the initial guess (unscaled bodies with scaled radii), whose overlaps are not the solution's.
