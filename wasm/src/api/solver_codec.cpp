@@ -54,9 +54,12 @@ double real(const std::string& key, const std::string& value, double lo, double 
 
 void json(std::ostringstream& o, const std::vector<IterationStats>& s) {
   o << '[';
-  for (size_t i = 0; i < s.size(); i++)
-    o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct
-      << ",\"energy\":" << s[i].energy << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
+  for (size_t i = 0; i < s.size(); i++) {
+    o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct << ",\"energy\":";
+    if (s[i].energy >= 0) o << s[i].energy;
+    else o << "null";
+    o << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
+  }
   o << ']';
 }
 
@@ -178,6 +181,7 @@ Settings parseSettings(const std::string& text, int characters) {
     } else if (key == "keyframes") st.keyframeCount = integer(key, value, 0, 1000000);
     else if (key == "maxGap") st.maxGap = integer(key, value, 1, 1000000);
     else if (key == "collisions") st.collisions = integer(key, value, 0, 1) == 1;
+    else if (key == "traceEnergy") st.traceEnergy = integer(key, value, 0, 1) == 1;
     else if (key == "rotationInvariant") st.rotationInvariant = integer(key, value, 0, 1) == 1;
     else if (key == "balance") st.balance = integer(key, value, 0, 1) == 1;
     else if (key == "threads") st.threads = integer(key, value, 1, 256);

@@ -23,14 +23,15 @@ inline Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
 // The rotation R maximising tr(R^T A), i.e. the one that best maps the reference edges onto the
 // current ones (A = sum w cur ref^T), warm-started from q (Mueller et al. 2016).
 void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
-  for (int it = 0; it < 8; it++) {
+  for (int it = 0; it < 12; it++) {
     const Eigen::Matrix3d R = q.toRotationMatrix();
     const Eigen::Vector3d omega = R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2));
     const double denom = std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) + 1e-12;
     const Eigen::Vector3d w = omega / denom;
     const double angle = w.norm();
     if (angle < 1e-7) break;  // warm-started: usually one or two steps
-    q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle)) * q;
+    // first-order rotation step (no trigonometry): the fixed point, omega = 0, is the same
+    q = Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()) * q;
     q.normalize();
   }
 }
@@ -572,7 +573,8 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       }
     }
     IterationStats is;
-    is.energy = objective(targetDelta);
+    // the objective costs about a tenth of an iteration: every iteration when traced, else the last
+    is.energy = (st.traceEnergy || it + 1 == iterations) ? objective(targetDelta) : -1.0;
     is.iteration = it + 1;
     is.boneErrorPct = count ? 100.0 * err / count : 0.0;
     is.activeCollisions = activeCollisions;

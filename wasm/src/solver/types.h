@@ -87,6 +87,7 @@ struct Settings {
   bool balance = false;
   bool groundPoints = true;
   bool rotationInvariant = true;   // Laplacian targets follow each neighbourhood's fitted rotation
+  bool traceEnergy = false;        // the objective after every iteration (else after the last only)
   Weights weights;
   std::vector<PositionEdit> edits;
   int threads = 1;
@@ -97,7 +98,7 @@ struct Settings {
 struct IterationStats {
   int iteration = 0;
   double boneErrorPct = 0;   // eq. 5 over the problem's free frames
-  double energy = 0;         // total objective after the iteration
+  double energy = -1;        // objective after the iteration (-1: not computed, see traceEnergy)
   int activeCollisions = 0;
   int activeBalance = 0;
 };
