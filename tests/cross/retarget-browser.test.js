@@ -115,6 +115,7 @@ test('the browser streams Lv0 then every window, and ends where Node ends', asyn
   // the stream: windows go from pending to solved, never back
   const last = r.order[r.order.length - 1];
   assert.equal(last, '2'.repeat(r.windows.length));
+  assert.ok(r.order.some((o) => o.includes('1')), 'windows are seen being solved (state 1) before they are done');
   console.log(`browser: ${info.frames} frames, preprocess ${info.preprocessMs.toFixed(0)} ms, Lv0 at ${r.timing.lv0Ms.toFixed(0)} ms, first window ${r.timing.firstWindowMs.toFixed(0)} ms, done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s per wall s), threads ${info.info.poolSize}`);
   // same module in Node
   const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });

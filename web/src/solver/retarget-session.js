@@ -11,7 +11,7 @@
 //
 // live: { frames, vertices, positions: Float32Array (metres), frameState: Uint8Array
 //   (0 reference, 1 preview, 2 solved), windows: [[k0, k1], ...], windowState: Uint8Array
-//   (0 pending, 2 solved), keyframes, job, timing: { lv0Ms, firstWindowMs, doneMs } }
+//   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { lv0Ms, firstWindowMs, doneMs } }
 import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
 
 export const FRAME_REFERENCE = 0, FRAME_PREVIEW = 1, FRAME_SOLVED = 2;
@@ -44,6 +44,9 @@ export function createRetargetSession(client) {
         live.frameState.fill(FRAME_PREVIEW);
         for (const k of live.keyframes) live.frameState[k] = FRAME_SOLVED;
         live.timing.lv0Ms = msg.ms;
+        break;
+      case 'solving':
+        if (live.windowState[msg.index] !== FRAME_SOLVED) live.windowState[msg.index] = 1;
         break;
       case 'window':
         live.positions.set(msg.positions, msg.first * V3);

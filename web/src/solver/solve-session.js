@@ -15,6 +15,7 @@
 // Events (worker -> page), no id:
 //   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...], keyframes: Int32Array }
 //   { type: 'solveEvent', job, event: 'lv0', positions: Float32Array (frames*vertices*3), ms }
+//   { type: 'solveEvent', job, event: 'solving', index, ms }   (a thread took the window)
 //   { type: 'solveEvent', job, event: 'window', index, first, last, positions: Float32Array, ms }
 //   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, ms }
 //   { type: 'solveEvent', job, event: 'error', message }
@@ -33,7 +34,7 @@ export function createSolveSession(post) {
     queued = null;
     try {
       const { windows, keyframes } = solver.start(settings, playhead);
-      run = { job, windows, sent: new Uint8Array(windows.length / 2), lv0Sent: false, t0: performance.now() };
+      run = { job, windows, sent: new Uint8Array(windows.length / 2), taken: new Uint8Array(windows.length / 2), lv0Sent: false, t0: performance.now() };
       post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
       setTimeout(poll, POLL_MS);
     } catch (e) {
@@ -53,7 +54,12 @@ export function createSolveSession(post) {
     }
     if (run.lv0Sent) {
       for (let w = 0; w < run.sent.length; w++) {
-        if (run.sent[w] || solver.windowState(w) !== 2) continue;
+        const state = run.sent[w] ? 2 : solver.windowState(w);
+        if (state === 1 && !run.taken[w]) {
+          run.taken[w] = 1;
+          post({ type: 'solveEvent', job: run.job, event: 'solving', index: w, ms }, []);
+        }
+        if (run.sent[w] || state !== 2) continue;
         run.sent[w] = 1;
         const first = run.windows[2 * w] + 1, last = run.windows[2 * w + 1] - 1;
         const positions = solver.liveFrames(first, last);

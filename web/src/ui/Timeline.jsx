@@ -43,7 +43,7 @@ export function Timeline({
         <div className="tracks" aria-hidden="true">
           <div className="track windows" data-testid="window-track" data-windows={windows.length} data-solved={solved}>
             {windows.map(([k0, k1], i) => {
-              const state = windowState?.[i] === 2 ? 'solved' : solving ? 'solving' : 'pending';
+              const state = windowState?.[i] === 2 ? 'solved' : windowState?.[i] === 1 && solving ? 'solving' : 'pending';
               return <span key={i} className={`win ${state}`} data-state={state} style={{ left: pct(k0, last), width: `calc(${pct(k1, last)} - ${pct(k0, last)})` }} />;
             })}
           </div>
