@@ -193,6 +193,7 @@ Settings parseSettings(const std::string& text, int characters) {
     else if (key == "w.balance") st.weights.balance = real(key, value, 0, 1e6);
     else if (key == "w.position") st.weights.position = real(key, value, 0, 1e6);
     else if (key == "w.edit") st.weights.edit = real(key, value, 0, 1e6);
+    else if (key == "w.approach") st.weights.approach = real(key, value, 0, 1e6);
     else if (key == "w.contact") st.weights.contact = real(key, value, 0, 1e6);
     else if (key == "w.ground") st.weights.ground = real(key, value, 0, 1e6);
     else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]

@@ -84,7 +84,7 @@ std::string SpacetimeProblem::systemKey() const {
   k.reserve(64 + 8 * nodes_.size());
   auto add = [&k](double v) { k.append(reinterpret_cast<const char*>(&v), sizeof v); };
   for (const Node& n : nodes_) add(n.free ? n.frame + 0.5 : n.frame);
-  for (double w : {W.laplacian, W.acceleration, W.bone, W.position, W.edit, W.ground, W.contact}) add(w);
+  for (double w : {W.laplacian, W.acceleration, W.bone, W.position, W.edit, W.ground, W.contact, W.approach}) add(w);
   const int lo = nodes_.front().frame, hi = nodes_.back().frame;
   for (const PositionEdit& e : ctx_.settings->edits) {
     if (e.frame + e.fadeOut < lo || e.frame - e.fadeIn > hi) continue;
@@ -216,6 +216,10 @@ void SpacetimeProblem::buildConstantPart(bool withMatrix) {
       addQuadratic(kk, 1, W.position, A0, rhs0_, withMatrix, false, nullptr, 7);
     }
     const int f = nodes_[t].frame;
+    for (const Targets::Approach& ap : ctx_.targets->approach[f]) {
+      Coef kk[1] = {{t, ap.vertex, 1.0}};
+      addQuadratic(kk, 1, W.approach * ap.weight, A0, rhs0_, withMatrix, false, ap.target, 7);
+    }
     for (const PositionEdit& e : st.edits) {
       const int d = f - e.frame;
       const int fade = d < 0 ? e.fadeIn : e.fadeOut;

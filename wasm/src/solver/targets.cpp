@@ -6,6 +6,8 @@
 
 namespace duet {
 
+constexpr double kApproachSeconds = 0.15;  // frames around a plant that ease the foot in and out
+
 double boneScaleOf(const Bone& b, const Settings& st) {
   double s = b.character < int(st.scale.size()) ? st.scale[b.character] : 1.0;
   if (b.character < int(st.segmentScale.size())) s *= st.segmentScale[b.character][b.segment];
@@ -110,6 +112,26 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
         double fixed[3];
         for (int c = 0; c < 3; c++) fixed[c] = toe[c] + d[c] * (length / n);
         for (int g = a; g <= b; g++) std::copy_n(fixed, 3, &t.plantTarget[(size_t(g) * V + foot.ankle) * 3]);
+      }
+    }
+  }
+  // approaches into and out of each plant phase
+  t.approach.assign(F, {});
+  const int K = std::max(1, int(std::lround(s.fps * kApproachSeconds)));
+  for (int v = 0; v < V; v++) {
+    for (auto [a, b] : pre.plants[v]) {
+      for (int side = 0; side < 2; side++) {
+        const int edge = side == 0 ? a : b;
+        const double* target = &t.plantTarget[(size_t(edge) * V + v) * 3];
+        const double* naiveEdge = &t.naive[(size_t(edge) * V + v) * 3];
+        for (int k = 1; k <= K; k++) {
+          const int f = side == 0 ? a - k : b + k;
+          if (f < 0 || f >= F || t.planted[size_t(f) * V + v]) continue;
+          const double alpha = 1.0 - double(k) / double(K + 1);
+          Targets::Approach ap{v, {0, 0, 0}, alpha};
+          for (int c = 0; c < 3; c++) ap.target[c] = t.naive[(size_t(f) * V + v) * 3 + c] + (target[c] - naiveEdge[c]);
+          t.approach[f].push_back(ap);
+        }
       }
     }
   }

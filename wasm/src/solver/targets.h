@@ -21,6 +21,11 @@ struct Targets {
   std::vector<double> naive;        // frames * vertices * 3
   std::vector<uint8_t> planted;     // frames * vertices
   std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)
+  // Soft targets that carry a foot into and out of its plant: in the few frames around a phase
+  // the foot is pulled toward its naive path shifted by the plant's offset, fading out, so the
+  // fixed plant position is not a jump (a velocity spike) from the free motion.
+  struct Approach { int vertex; double target[3]; double weight; };
+  std::vector<std::vector<Approach>> approach;  // per frame
 };
 
 // Scale of the mesh edge (r, q) for the Laplacian targets: the mean of its vertices' scales,

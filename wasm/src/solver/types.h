@@ -66,6 +66,7 @@ struct Weights {
   double position = 0.02;  // morph targets (root layout): weak, scaled with the Laplacian (paper: 0.4 with E_L at 1)
   double edit = 4.0;       // user posture edits: stronger than the morph layout
   double ground = 1.0;     // rows of the fixed ground points in the Laplacian
+  double approach = 4.0;   // feet eased into and out of their plants (x fade)
   double contact = 40.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2 (see BENCHMARKS.md)
 };
 
