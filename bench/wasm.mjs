@@ -26,25 +26,36 @@ const f1 = (v) => (v === null || v === undefined ? '-' : v.toFixed(1));
 const lines = [];
 const say = (s = '') => { lines.push(s); console.log(s); };
 
+// cold: the first solve of a freshly preprocessed scene; warm: a re-solve with the
+// factorisations reused. Each is the fastest of three, as this machine is shared and noisy.
+const COLD_RUNS = 3;
+const fastest = (timings) => timings.sort((a, b) => a.totalMs - b.totalMs)[0];
+
 async function nativeTimes(bytes, settings) {
-  const cold = (await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 1 })).report.timing;
+  const colds = [];
+  for (let i = 0; i < COLD_RUNS; i++) colds.push((await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 1 })).report.timing);
   const warm = (await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 4 })).report.timing;
-  return { cold, warm };
+  return { cold: fastest(colds), warm };
 }
 
 function wasmTimes(module, bytes, settings) {
-  const solver = createWasmSolver(module, bytes);
-  try {
-    const text = settingsText(settings);
-    const cold = solver.run(text).report.timing;
-    const warm = [1, 2, 3].map(() => solver.run(text).report.timing).sort((a, b) => a.totalMs - b.totalMs)[0];
-    return { cold, warm, preprocessMs: solver.preprocessMs };
-  } finally { solver.dispose(); }
+  const text = settingsText(settings);
+  const colds = [];
+  let warm = null, preprocessMs = 0;
+  for (let i = 0; i < COLD_RUNS; i++) {
+    const solver = createWasmSolver(module, bytes);
+    try {
+      colds.push(solver.run(text).report.timing);
+      preprocessMs = solver.preprocessMs;
+      if (i === COLD_RUNS - 1) warm = fastest([1, 2, 3].map(() => solver.run(text).report.timing));
+    } finally { solver.dispose(); }
+  }
+  return { cold: fastest(colds), warm, preprocessMs };
 }
 
 const module = await loadDuetModule({ poolSize: Math.max(2, os.availableParallelism()) });
 try {
-  say(`# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms; warm = fastest of re-solves with the factorisations reused.\n`);
+  say(`# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n`);
   say('## 1. WASM / native, MR (10,5), one thread\n');
   say('| Take | Frames | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
   say('|---|---|---|---|---|---|---|---|');
