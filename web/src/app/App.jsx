@@ -98,7 +98,7 @@ export default function App() {
   playheadRef.current = playback.frame;
 
   const settings = useMemo(() => (doc ? solverSettings(doc) : null), [doc]);
-  const rt = useRetarget({ solver, scene, settings, playheadRef, hold: holding });
+  const rt = useRetarget({ solver, scene, input, settings, playheadRef, hold: holding });
   const stored = useMemo(() => (holding ? storedLive(project.share, input) : null), [holding, project.share, input]);
   useEffect(() => {
     if (!holding || !input || stored) return;

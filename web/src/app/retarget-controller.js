@@ -3,7 +3,8 @@
 // get the live result after every streamed piece. No React here.
 //
 //   const rc = createRetargetController(client, { threads, onState });
-//   rc.setScene(scene)          -> Promise<{ input, frames, vertices, preprocessMs }>
+//   rc.setScene(scene, input?)  -> Promise<{ input, frames, vertices, preprocessMs }>
+//                                  (input: the scene's solver input when the caller built it)
 //   rc.solve(settings, playhead)   starts a run (settings object, solver-input.js)
 //   rc.seek(frame)                 solve the window under the playhead next
 // onState({ phase: 'idle'|'preprocessing'|'solving'|'done'|'error', input, live, error, ... })
@@ -46,13 +47,13 @@ export function createRetargetController(client, { threads, onState }) {
   return {
     session,
     get state() { return state; },
-    async setScene(scene) {
+    async setScene(scene, prebuiltInput) {
       const token = ++sceneToken;
       pendingSolve = null;
       emit({ phase: 'preprocessing', scene, input: null, live: null, error: null, preprocessStartedAt: performance.now() });
       await stopRun();
       if (token !== sceneToken) return null;
-      const p = session.setScene(scene, { fps: 30 });
+      const p = session.setScene(scene, { fps: 30, input: prebuiltInput });
       const input = session.input; // built synchronously, before the worker preprocesses
       emit({ input });
       try {

@@ -9,7 +9,7 @@ import { createRetargetController } from './retarget-controller.js';
 
 const DEBOUNCE_MS = 120;
 
-export function useRetarget({ solver, scene, settings, playheadRef, hold = false }) {
+export function useRetarget({ solver, scene, input, settings, playheadRef, hold = false }) {
   const [state, setState] = useState({ phase: 'idle', input: null, live: null, error: null, sceneId: 0, version: 0 });
   const [controller, setController] = useState(null);
   const sceneReady = useRef(0);
@@ -25,8 +25,8 @@ export function useRetarget({ solver, scene, settings, playheadRef, hold = false
 
   useEffect(() => {
     if (!controller || !scene) return;
-    controller.setScene(scene).then((info) => { if (info) sceneReady.current += 1; }, () => {});
-  }, [controller, scene]);
+    controller.setScene(scene, input).then((info) => { if (info) sceneReady.current += 1; }, () => {});
+  }, [controller, scene, input]);
 
   const settingsKey = settings ? JSON.stringify(settings) : '';
   useEffect(() => {
