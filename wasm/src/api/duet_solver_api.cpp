@@ -25,11 +25,12 @@ namespace {
 thread_local std::string lastError;
 
 // What a failed allocation means to the user: the clip does not fit in the engine's memory.
-std::string tooLarge(const duet::SceneInput* s) {
+std::string tooLarge(int frames, int vertices) {
   std::string m = "the scene is too large for the solver's memory";
-  if (s) m += " (" + std::to_string(s->frames) + " frames x " + std::to_string(s->vertices) + " vertices)";
+  if (frames > 0) m += " (" + std::to_string(frames) + " frames x " + std::to_string(vertices) + " vertices)";
   return m + ": use a shorter range (--start/--end) or a lower frame rate";
 }
+std::string tooLarge(const duet::SceneInput& s) { return tooLarge(s.frames, s.vertices); }
 
 struct SolverHandle {
   std::unique_ptr<duet::Retargeter> retargeter;
@@ -81,14 +82,12 @@ void* duet_solver_create(const uint8_t* scene, int length) {
     h->retargeter = std::make_unique<duet::Retargeter>(std::move(s), true);
     return h.release();
   } catch (const std::bad_alloc&) {
-    lastError = tooLarge(nullptr);
-    if (scene && length >= 24) {
-      int32_t frames = 0, vertices = 0;
+    int32_t frames = 0, vertices = 0;  // from the buffer's header (api/solver_codec.h)
+    if (scene && length >= 16) {
       std::memcpy(&frames, scene + 8, 4);
       std::memcpy(&vertices, scene + 12, 4);
-      lastError = "the scene is too large for the solver's memory (" + std::to_string(frames) + " frames x " + std::to_string(vertices) +
-                  " vertices): use a shorter range (--start/--end) or a lower frame rate";
     }
+    lastError = tooLarge(frames, vertices);
     return nullptr;
   } catch (const std::exception& e) {
     lastError = e.what();
@@ -116,7 +115,7 @@ int duet_solver_run(void* handle, const char* settingsText) {
     h.cancel.store(0);
     return runInto(h, st, nullptr);
   } catch (const std::bad_alloc&) {
-    lastError = tooLarge(&h.retargeter->scene());
+    lastError = tooLarge(h.retargeter->scene());
     return -1;
   } catch (const std::exception& e) {
     lastError = e.what();
@@ -180,7 +179,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
       try {
         h.asyncStatus = runInto(h, st, &h.control);
       } catch (const std::bad_alloc&) {
-        h.asyncError = tooLarge(&h.retargeter->scene());
+        h.asyncError = tooLarge(h.retargeter->scene());
         h.asyncStatus = -1;
         h.control.stage.store(6);
       } catch (const std::exception& e) {
