@@ -50,7 +50,7 @@ struct SolverHandle {
 // asynchronous entry points share it). Returns 0 done, 1 cancelled.
 int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control) {
   const duet::Retargeter& r = *h.retargeter;
-  h.result = h.retargeter->run(st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, nullptr, control);
+  h.result = h.retargeter->run(st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, control);
   const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
   const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());

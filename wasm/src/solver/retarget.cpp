@@ -52,8 +52,7 @@ std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keys) {
   return w;
 }
 
-RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel, const WindowFn& onWindow,
-                               RunControl* control) {
+RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel, RunControl* control) {
   auto setStage = [&](int s) { if (control) control->stage.store(s); };
   const auto tStart = Clock::now();
   const Targets targets = makeTargets(scene_, pre_, st);
@@ -178,7 +177,6 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         if (control && control->live)
           std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize, control->live + (k0 + 1) * frameSize);
         if (liveStates) __atomic_store_n(&control->windowState[w], 2, __ATOMIC_SEQ_CST);
-        if (onWindow) onWindow(w, k0 + 1, k1 - 1, res.positions.data());
         if (progress) progress({"lv1", finished, W, k0 + 1, k1 - 1});
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);

@@ -35,9 +35,6 @@ struct RetargetResult {
   bool cancelled = false;
 };
 
-// Called (from a worker thread, serialised) when an Lv1 window's frames are final.
-using WindowFn = std::function<void(int window, int firstFrame, int lastFrame, const double* positions)>;
-
 // Live control of a run from another thread (the browser's solver worker): the playhead picks
 // the next Lv1 window (the first pending one from the playhead in playback order), and live
 // results land in caller-owned memory as soon as they are final.
@@ -57,11 +54,8 @@ class Retargeter {
   const Preprocessed& preprocessed() const { return pre_; }
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
-  void clearCaches() { systems_.clear(); keyCache_.clear(); }
-  size_t cachedSystems() const { return systems_.size(); }
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr,
-                     const CancelFn& cancel = nullptr, const WindowFn& onWindow = nullptr,
-                     RunControl* control = nullptr);
+                     const CancelFn& cancel = nullptr, RunControl* control = nullptr);
 
  private:
   SceneInput scene_;

@@ -109,17 +109,6 @@ void SystemCache::store(const std::string& key, std::shared_ptr<const ConstantSy
   map_[key] = std::move(system);
 }
 
-void SystemCache::clear() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  map_.clear();
-  bytes_ = 0;
-}
-
-size_t SystemCache::size() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return map_.size();
-}
-
 void SpacetimeProblem::addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A,
                                     std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs,
                                     const double* target, int coordMask) {

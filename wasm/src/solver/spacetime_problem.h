@@ -51,8 +51,6 @@ class SystemCache {
   explicit SystemCache(size_t maxBytes = size_t(128) << 20) : maxBytes_(maxBytes) {}
   std::shared_ptr<const ConstantSystem> find(const std::string& key) const;
   void store(const std::string& key, std::shared_ptr<const ConstantSystem> system);
-  void clear();
-  size_t size() const;
 
  private:
   mutable std::mutex mutex_;
@@ -86,7 +84,6 @@ class SpacetimeProblem {
   std::vector<IterationStats> solve(int iterations, int morphIterations, double* out, const CancelFn& cancel = nullptr);
 
   bool cancelled() const { return cancelled_; }
-  int freeFrames() const { return int(blockNode_.size()); }
 
  private:
   struct Coef { int node; int vertex; double c; };

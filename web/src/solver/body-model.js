@@ -8,7 +8,6 @@ export const SEGMENTS = ['spine', 'head', 'arms', 'legs'];
 
 const RULES = [
   // [pattern on the child joint's name, segment, radius (m), mass fraction]
-  [/end$/i, null, null, null], // handled by the parent's kind below
   [/(toe)/i, 'legs', 0.03, 0.004],
   [/(foot|ankle)/i, 'legs', 0.045, 0.0105],
   [/(upleg|thigh|hip(?!s))/i, 'legs', 0.075, 0.1],
@@ -26,7 +25,6 @@ export function boneKind(joints, jointIndex) {
   const endSite = j.isEndSite;
   if (endSite) j = joints[j.parent];
   for (const [re, segment, radius, mass] of RULES) {
-    if (segment === null) continue;
     if (re.test(j.name)) {
       // an End Site segment (toe tip, head top, finger tip) is light and thin
       return endSite ? { segment, radius: radius * 0.8, mass: mass * 0.3 } : { segment, radius, mass };
