@@ -2,8 +2,12 @@
 // For every take at 30 fps and scalings +-10/15/20 % (first character up, second down): the
 // naive retarget, SP with 10/20/30 iterations, MR with two keyframe counts and (Lv0, Lv1) of
 // (10,5), (15,5), (10,10); and FD vs CS reconstruction error against keyframe count (Figure 3).
-// Prints markdown tables shaped like the paper's Tables 1-4; writes build/bench/paper.{md,json}
-// and build/bench/figure3.svg. Times are the fastest of --repeat runs (default 3).
+// Beside the default local-global solver, the Gauss-Newton one (the paper's formulation): SP 10
+// and MR (10,5) at every scaling, and at +-20 % the bone error of SP after every iteration of
+// both solvers against time, with the MR runs as points (equal-time plot). Last, speed on a 10 s
+// clip. Prints markdown tables shaped like the paper's Tables 1-4; writes
+// build/bench/paper.{md,json}, figure3.svg and equal-time.svg. Times are the fastest of --repeat
+// runs (default 3); Gauss-Newton runs once (seconds per run).
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -11,6 +15,8 @@ import { cmuTakes, repoRoot } from '../tests/data-dir.js';
 import { loadScene, NATIVE_ENGINE, runNativeEngine } from '../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../web/src/solver/solver-input.js';
 import { figure3Svg } from './figure3-svg.js';
+import { equalTimeSvg } from './equal-time-svg.js';
+import { pingPongInput } from './long-input.js';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(`--${name}`); return i >= 0 ? args[i + 1] : def; };
@@ -26,6 +32,8 @@ const fmt = (v, d = 2) => (v === null || v === undefined ? '-' : Number(v).toFix
 
 const results = [];
 const figure3 = [];
+const equalTime = [];
+let longest = null, longestTake = '';
 let md = `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
   `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs (ms).\n` +
   'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n';
@@ -36,6 +44,7 @@ for (const [A, B] of cmuTakes()) {
   const scene = await loadScene([A, B]);
   const input = buildSolverInput(scene, { fps: 30 });
   const bytes = encodeSolverInput(input);
+  if (!longest || input.frames > longest.frames) { longest = input; longestTake = take; }
   const sceneFile = path.join(outDir, `${take}.scene.bin`);
   fs.writeFileSync(sceneFile, bytes);
   // Figure 3: reconstruction error against keyframe count
@@ -53,13 +62,25 @@ for (const [A, B] of cmuTakes()) {
     const base = { scale: [1 + s, 1 - s], threads: 1 };
     const rows = [];
     const run = async (label, settings) => {
-      const { report } = await runNativeEngine(bytes, settingsText({ ...base, ...settings }), { quiet: true, repeat });
+      const { report } = await runNativeEngine(bytes, settingsText({ ...base, ...settings }), { quiet: true, repeat: settings.solver === 'gn' ? 1 : repeat });
       rows.push({ label, settings, report });
       process.stderr.write(`${take} +-${s * 100}% ${label}: bone ${report.metrics.boneErrorPct.toFixed(3)}% in ${report.timing.totalMs.toFixed(1)} ms\n`);
       return report;
     };
     for (const n of SP_ITERATIONS) await run(`SP ${n}`, { method: 'sp', spIterations: n });
     for (const k of kfCounts) for (const [l0, l1] of MR_ITERATIONS) await run(`MR ${k} kf (${l0},${l1})`, { method: 'mr', keyframes: k, maxGap: 1000000, lv0: l0, lv1: l1 });
+    await run('SP 10 GN', { method: 'sp', spIterations: 10, solver: 'gn' });
+    await run(`MR ${kfCounts[0]} kf (10,5) GN`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, solver: 'gn' });
+    if (s === 0.2) {
+      // equal time: SP's bone error after each iteration against the time spent, both solvers
+      const trace = { take, scaling: s, sp: {}, mr: [] };
+      for (const solver of ['lg', 'gn']) {
+        const { report } = await runNativeEngine(bytes, settingsText({ ...base, method: 'sp', spIterations: 30, solver }), { quiet: true, repeat: 1 });
+        trace.sp[solver] = report.stats.sp.map((x) => ({ ms: x.ms, boneErrorPct: x.boneErrorPct }));
+      }
+      for (const r of rows) if (r.settings.method === 'mr') trace.mr.push({ label: r.label, solver: r.settings.solver ?? 'lg', ms: r.report.timing.totalMs, boneErrorPct: r.report.metrics.boneErrorPct });
+      equalTime.push(trace);
+    }
     const naive = rows[0].report.naive;
     results.push({ take, frames: input.frames, scaling: s, naive, rows: rows.map((r) => ({ label: r.label, settings: r.settings, metrics: r.report.metrics, timing: r.report.timing, keyframes: r.report.keyframes.length })) });
     md += `\n## ${take} (${input.frames} frames), scaled +${s * 100}% / -${s * 100}%\n\n` +
@@ -68,17 +89,35 @@ for (const [A, B] of cmuTakes()) {
       `| Naive | - | - | - | ${fmt(naive.boneErrorPct)} | ${fmt(naive.jointVelocityDiff, 4)} | - | - | ${fmt(naive.contactErrorMm, 1)} | ${fmt(naive.penetrationMaxMm, 1)} | ${fmt(naive.footSlideMaxMm, 1)} | ${fmt(naive.laplacianEnergy, 3)} |\n`;
     for (const r of rows) {
       const m = r.report.metrics, t = r.report.timing, st = r.settings;
+      const gn = st.solver === 'gn' ? ', GN' : '';
       md += st.method === 'sp'
-        ? `| SP | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
-        : `| MR (FD) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
+        ? `| SP${gn ? ' (GN)' : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
+        : `| MR (FD${gn}) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
     }
   }
+}
+
+// speed on a 10 s clip (ping-pong of the longest take), one thread
+if (longest) {
+  const bytes10 = encodeSolverInput(pingPongInput(longest, 300));
+  md += `\n## Speed, native, one thread, 10 s clip (300 frames, ping-pong of ${longestTake}), +10 % / -10 %\n\n` +
+    '| Method | Solver | Bone length error (%) | Total (ms) | x MR (10,5) local-global |\n|---|---|---|---|---|\n';
+  const speed = [];
+  for (const [label, st] of [['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }], ['SP 10', { method: 'sp', spIterations: 10 }],
+    ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5, solver: 'gn' }], ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn' }]]) {
+    const { report } = await runNativeEngine(bytes10, settingsText({ scale: [1.1, 0.9], threads: 1, ...st }), { quiet: true, repeat: st.solver === 'gn' ? 1 : repeat });
+    speed.push({ label, solver: st.solver ?? 'lg', boneErrorPct: report.metrics.boneErrorPct, totalMs: report.timing.totalMs });
+    process.stderr.write(`10 s ${label} ${st.solver ?? 'lg'}: ${report.timing.totalMs.toFixed(0)} ms\n`);
+  }
+  for (const r of speed) md += `| ${r.label} | ${r.solver === 'gn' ? 'Gauss-Newton' : 'local-global'} | ${fmt(r.boneErrorPct)} | ${fmt(r.totalMs, 1)} | ${fmt(r.totalMs / speed[0].totalMs, 1)} |\n`;
+  results.push({ speed10s: speed });
 }
 
 md += '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
 for (const c of figure3) c.fd.forEach((p, i) => { md += `| ${c.take} | ${p.count} | ${fmt(p.error, 4)} | ${fmt(c.cs[i].error, 4)} |\n`; });
 fs.writeFileSync(path.join(outDir, 'paper.md'), md);
-fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3 }, null, 1));
+fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3, equalTime }, null, 1));
 fs.writeFileSync(path.join(outDir, 'figure3.svg'), figure3Svg(figure3));
+fs.writeFileSync(path.join(outDir, 'equal-time.svg'), equalTimeSvg(equalTime));
 console.log(md);
-console.log(`wrote ${path.relative(process.cwd(), outDir)}/paper.md, paper.json, figure3.svg`);
+console.log(`wrote ${path.relative(process.cwd(), outDir)}/paper.md, paper.json, figure3.svg, equal-time.svg`);

@@ -21,6 +21,7 @@ export const NATIVE_ENGINE = path.join(repoRoot, 'build/native/duet-native');
 const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [options]
   --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
   --method mr|sp          multiresolution (default) or one spacetime problem
+  --solver lg|gn          local-global iterations (default) or Gauss-Newton (the paper's, slower)
   --iterations N          SP iterations (default 10)
   --lv0 N --lv1 N         MR iterations (default 10, 5)
   --keyframes N | --max-gap F   keyframe count, or the widest gap in frames (default 10)
@@ -37,7 +38,7 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --print-plants          print the detected foot-plant phases (character, joint, frames, seconds)`;
 
 const SPEC = {
-  scale: 'v', 'segment-scale': 'v', method: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
+  scale: 'v', 'segment-scale': 'v', method: 'v', solver: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
   threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
 };
@@ -121,6 +122,8 @@ export async function retargetCommand(args) {
   if (!['native', 'wasm'].includes(engine)) throw new Error(`--engine must be native or wasm (got '${engine}')`);
   const method = o.method ?? 'mr';
   if (!['mr', 'sp'].includes(method)) throw new Error(`--method must be mr or sp (got '${method}')`);
+  const solver = o.solver ?? 'lg';
+  if (!['lg', 'gn'].includes(solver)) throw new Error(`--solver must be lg or gn (got '${solver}')`);
   const kfMethod = o['keyframe-method'] ?? 'fd';
   if (!['fd', 'cs'].includes(kfMethod)) throw new Error(`--keyframe-method must be fd or cs (got '${kfMethod}')`);
   if (o.keyframes && o['max-gap']) throw new Error('give --keyframes or --max-gap, not both');
@@ -135,7 +138,7 @@ export async function retargetCommand(args) {
   const end = o.end ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true }) : scene.frameCount - 1;
   const threads = o.threads ? numberOption(o.threads, 'threads', { min: 1, max: 256, integer: true }) : os.availableParallelism();
   const settings = {
-    method, scale, segmentScale: segs, threads,
+    method, solver, scale, segmentScale: segs, threads,
     spIterations: o.iterations ? numberOption(o.iterations, 'iterations', { min: 0, max: 1000, integer: true }) : 10,
     lv0: o.lv0 ? numberOption(o.lv0, 'lv0', { min: 0, max: 1000, integer: true }) : 10,
     lv1: o.lv1 ? numberOption(o.lv1, 'lv1', { min: 0, max: 1000, integer: true }) : 5,
@@ -159,7 +162,7 @@ export async function retargetCommand(args) {
     return file;
   });
   const full = {
-    method, engine, threads: report.threads, frames: input.frames, fps,
+    method, solver, engine, threads: report.threads, frames: input.frames, fps,
     characters: scene.characters.map((ch, c) => ({ name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c] })),
     keyframes: report.keyframes,
     iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
@@ -169,7 +172,7 @@ export async function retargetCommand(args) {
       ...report.timing,
       lv1MsPerFrameIteration: method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,
     },
-    stats: report.stats, plants: report.plants, windows: report.windows, outputs: written,
+    weights: report.weights, stats: report.stats, plants: report.plants, windows: report.windows, outputs: written,
   };
   if (o.report) fs.writeFileSync(o.report, JSON.stringify(full, null, 2));
   if (o['print-plants']) {

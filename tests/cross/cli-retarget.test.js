@@ -7,6 +7,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { parseBVH } from '../../web/src/formats/bvh.js';
+import { DEFAULT_WEIGHTS } from '../../web/src/editor/document.js';
 import { cmuTakes, repoRoot } from '../data-dir.js';
 
 const [A, B] = cmuTakes()[0];
@@ -19,10 +20,13 @@ test('duet retarget writes scaled BVH files and a full report', () => {
   assert.equal(r.status, 0, r.stderr);
   assert.match(r.stderr, /duet: 2 characters, 61 frames at 30 fps/);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
-  for (const k of ['method', 'engine', 'threads', 'frames', 'fps', 'characters', 'keyframes', 'iterations', 'metrics', 'naive', 'timing']) assert.ok(k in rep, k);
+  for (const k of ['method', 'solver', 'weights', 'engine', 'threads', 'frames', 'fps', 'characters', 'keyframes', 'iterations', 'metrics', 'naive', 'timing']) assert.ok(k in rep, k);
   for (const k of ['boneErrorPct', 'jointVelocityDiff', 'jointVelocityUnit', 'contactErrorMm', 'penetrationMaxMm', 'penetrationFrames', 'footSlideMm', 'laplacianEnergy', 'exportMaxDeviationMm']) assert.ok(k in rep.metrics, k);
   for (const k of ['preprocessMs', 'keyframesMs', 'lv0Ms', 'lv1Ms', 'totalMs', 'lv1MsPerFrameIteration']) assert.ok(k in rep.timing, k);
   assert.equal(rep.frames, 61); // frames 0..240 at 120 fps -> 30 fps
+  assert.equal(rep.solver, 'lg');
+  // the editor starts from the solver's own defaults (one set of defaults, checked here)
+  for (const [k, v] of Object.entries(DEFAULT_WEIGHTS)) assert.equal(rep.weights[k], v, `weight ${k}`);
   assert.ok(rep.metrics.contactErrorMm < rep.naive.contactErrorMm, 'contacts kept better than naive');
   assert.ok(rep.metrics.footSlideMm < 1, `planted feet slide ${rep.metrics.footSlideMm} mm`);
   const src = [A, B].map((f) => parseBVH(fs.readFileSync(f, 'utf8')));
@@ -36,6 +40,24 @@ test('duet retarget writes scaled BVH files and a full report', () => {
       assert.ok(Math.abs(got - want) <= 1e-6 * Math.max(1, want), `${j.name}: ${got} vs ${want}`);
     });
   });
+});
+
+test('duet retarget --solver gn: Gauss-Newton iterations reach a lower bone error than local-global ones', () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-cli-gn-'));
+  const run = (solver) => {
+    const report = path.join(out, `${solver}.json`);
+    const r = cli(['retarget', A, B, '--scale', '1.2,0.8', '--end', '120', '--method', 'sp', '--iterations', '6', '--solver', solver, '--engine', 'native', '--out', out, '--report', report, '--quiet']);
+    assert.equal(r.status, 0, r.stderr);
+    return JSON.parse(fs.readFileSync(report, 'utf8'));
+  };
+  const gn = run('gn'), lg = run('lg');
+  assert.equal(gn.solver, 'gn');
+  assert.equal(gn.stats.sp.length, 6);
+  assert.ok(gn.metrics.boneErrorPct < lg.metrics.boneErrorPct, `GN ${gn.metrics.boneErrorPct} % vs LG ${lg.metrics.boneErrorPct} %`);
+  assert.ok(gn.stats.sp.every((s, i) => i === 0 || s.ms > gn.stats.sp[i - 1].ms), 'per-iteration times grow');
+  const bad = cli(['retarget', A, B, '--solver', 'newton', '--out', out]);
+  assert.notEqual(bad.status, 0);
+  assert.match(bad.stderr, /--solver must be lg or gn/);
 });
 
 test('duet retarget --print-plants lists each foot phase', () => {

@@ -106,3 +106,42 @@ TEST(Retarget, WindowsArePlayedFromThePlayhead) {
   EXPECT_EQ(windowOrder(w, 11), (std::vector<int>{2, 3, 0, 1}));
   EXPECT_EQ(windowOrder(w, 15), (std::vector<int>{3, 0, 1, 2}));
 }
+
+// Gauss-Newton and local-global minimise the same objective: Gauss-Newton goes down it in fewer
+// (dearer) iterations, its backtracking never lets the objective grow, and 40 of its
+// iterations end lower than 200 local-global ones.
+TEST(GaussNewton, ConvergesInFewerIterations) {
+  Retargeter r(fixture::twoCharacterScene());
+  auto run = [&](Solver solver, int iterations) {
+    Settings st = scaled(Method::SP, 1.2, 0.8);
+    st.solver = solver;
+    st.spIterations = iterations;
+    st.traceEnergy = true;
+    st.collisions = false;  // capsule terms come and go with the active set; the objective leaves them out
+    return r.run(st).spStats;
+  };
+  const auto gn = run(Solver::GaussNewton, 40), lg = run(Solver::LocalGlobal, 12), lgLong = run(Solver::LocalGlobal, 200);
+  ASSERT_EQ(gn.size(), 40u);
+  for (size_t i = 2; i < gn.size(); i++) EXPECT_LE(gn[i].energy, gn[i - 1].energy * (1 + 1e-6)) << i;
+  EXPECT_LT(gn[2].boneErrorPct, lg[2].boneErrorPct);
+  EXPECT_LT(gn[11].energy, lg.back().energy);
+  EXPECT_LT(gn.back().energy, lgLong.back().energy);
+}
+
+TEST(GaussNewton, RefusesAProblemTooLargeForItsMemoryBound) {
+#ifdef __EMSCRIPTEN__
+  const int frames = 1500;
+#else
+  const int frames = 9000;  // the native bound is 2 GiB
+#endif
+  Retargeter r(fixture::twoCharacterScene(frames));
+  Settings st = scaled(Method::SP);
+  st.solver = Solver::GaussNewton;
+  st.spIterations = 1;
+  try {
+    r.run(st);
+    FAIL() << "expected a refusal";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("Gauss-Newton on " + std::to_string(frames) + " frames needs"), std::string::npos) << e.what();
+  }
+}

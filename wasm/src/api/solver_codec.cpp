@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,7 +59,7 @@ void json(std::ostringstream& o, const std::vector<IterationStats>& s) {
     o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct << ",\"energy\":";
     if (s[i].energy >= 0) o << s[i].energy;
     else o << "null";
-    o << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
+    o << ",\"ms\":" << s[i].ms << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
   }
   o << ']';
 }
@@ -162,6 +163,10 @@ Settings parseSettings(const std::string& text, int characters) {
       if (value == "mr") st.method = Method::MR;
       else if (value == "sp") st.method = Method::SP;
       else throw std::invalid_argument("setting 'method' must be mr or sp");
+    } else if (key == "solver") {
+      if (value == "lg") st.solver = Solver::LocalGlobal;
+      else if (value == "gn") st.solver = Solver::GaussNewton;
+      else throw std::invalid_argument("setting 'solver' must be lg (local-global) or gn (Gauss-Newton)");
     } else if (key == "scale") {
       const auto v = numbers(key, value);
       if (int(v.size()) != characters) throw std::invalid_argument("setting 'scale' needs one value per character (" + std::to_string(characters) + ")");
@@ -214,7 +219,15 @@ Settings parseSettings(const std::string& text, int characters) {
 std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics& naive, const Preprocessed& pre, const Settings& st) {
   std::ostringstream o;
   o.precision(9);
-  o << "{\"method\":\"" << (st.method == Method::SP ? "sp" : "mr") << "\",\"threads\":" << r.threads
+  o << "{\"method\":\"" << (st.method == Method::SP ? "sp" : "mr") << "\",\"solver\":\""
+    << (st.solver == Solver::GaussNewton ? "gn" : "lg") << "\",\"weights\":{";
+  const Weights& w = st.weights;
+  const std::pair<const char*, double> weights[] = {
+      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"bone", w.bone}, {"collision", w.collision},
+      {"balance", w.balance}, {"position", w.position}, {"edit", w.edit}, {"ground", w.ground},
+      {"approach", w.approach}, {"contact", w.contact}};
+  for (size_t i = 0; i < std::size(weights); i++) o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;
+  o << "},\"threads\":" << r.threads
     << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";
   for (size_t i = 0; i < r.keyframes.size(); i++) o << (i ? "," : "") << r.keyframes[i];
   o << "],\"windows\":[";

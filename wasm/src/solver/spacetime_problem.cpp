@@ -17,6 +17,11 @@ namespace {
 constexpr double kTikhonov = 1e-9;
 constexpr int kMaxPcgTerms = 2;        // more active terms than this: refactorise instead
 constexpr double kFootHalfWidth = 0.04;   // metres: support area around a planted contact
+#ifdef __EMSCRIPTEN__
+constexpr double kMaxGaussNewtonBytes = 320.0 * (1 << 20);  // fits the module's fixed 512 MiB beside a scene
+#else
+constexpr double kMaxGaussNewtonBytes = 2048.0 * (1 << 20);
+#endif
 
 inline Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
 
@@ -68,6 +73,14 @@ SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> no
     nodeBlock_[t] = int(blockNode_.size());
     blockNode_.push_back(t);
     blockSize_.push_back(n);
+  }
+  if (ctx_.settings->solver == Solver::GaussNewton) {
+    // dense 3n x 3n diagonal and two off-diagonal blocks per frame, matrix and factors
+    double bytes = 0;
+    for (int n : blockSize_) bytes += 6.0 * 8.0 * 9.0 * double(n) * n;
+    if (bytes > kMaxGaussNewtonBytes)
+      throw std::invalid_argument("Gauss-Newton on " + std::to_string(blockSize_.size()) + " frames needs " +
+                                  std::to_string(int(bytes / (1 << 20))) + " MiB; use the local-global solver or MR (shorter problems)");
   }
   activePairs_.assign(blockNode_.size(), {});
   activeBalance_.assign(blockNode_.size(), {});
@@ -381,8 +394,10 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
   std::vector<double> refMesh(M_ * 3);
   std::vector<Eigen::Vector3d> targetDelta(size_t(B) * M_);  // this iteration's Laplacian targets
   std::vector<Coef> k;
+  const bool gaussNewton = st.solver == Solver::GaussNewton;
   for (int it = 0; it < iterations; it++) {
     if (cancel && cancel()) { cancelled_ = true; break; }
+    directional_.clear();
     const double mu = morphIterations > 0 ? std::min(1.0, double(it + 1) / morphIterations) : 1.0;
     for (int b = 0; b < B; b++) rhs[b] = rhs0_[b];
     extra_.clear();
@@ -437,6 +452,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         const double w = W.bone * pre.boneWeight[i];
         scatter(bone.a, w, r.data());
         scatter(bone.b, -w, r.data());
+        if (gaussNewton) directional_.push_back({{{t, bone.a, 1.0}, {t, bone.b, -1.0}}, 2, w, dir / len});
       }
       // contacts keep their (scaled) distance along the current direction
       for (const Preprocessed::Contact& c : pre.contacts[f]) {
@@ -448,6 +464,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         const Eigen::Vector3d r = dir * (target / len);
         scatter(c.a, w, r.data());
         scatter(c.b, -w, r.data());
+        if (gaussNewton) directional_.push_back({{{t, c.a, 1.0}, {t, c.b, -1.0}}, 2, w, dir / len});
       }
       // morph layout of each root
       for (const CharacterInfo& ch : s.characters) {
@@ -503,6 +520,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           const Eigen::Vector3d r = sep * n;
           addQuadratic(kk, 4, W.collision, scratch_, rhs, false, true, r.data(), 7);
           extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7});
+          if (gaussNewton) directional_.push_back({{kk[0], kk[1], kk[2], kk[3]}, 4, W.collision, n});
         }
       }
     }
@@ -541,7 +559,9 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     }
     // global step: the fixed factorisation, or with active capsule/balance terms either
     // preconditioned conjugate gradients around it (few terms) or a new factorisation
-    if (extra_.empty()) {
+    if (gaussNewton && solveGaussNewton(rhs)) {
+      backtrackGaussNewtonStep(rhs, targetDelta);
+    } else if (extra_.empty()) {
       chol0.solveInPlace(rhs);
     } else if (int(extra_.size()) <= kMaxPcgTerms) {
       solveWithExtras(chol0, rhs);
@@ -569,6 +589,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     // the objective costs about a tenth of an iteration: every iteration when traced, else the last
     is.energy = (st.traceEnergy || it + 1 == iterations) ? objective(targetDelta) : -1.0;
     is.iteration = it + 1;
+    is.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setUp_).count();
     is.boneErrorPct = count ? 100.0 * err / count : 0.0;
     is.activeCollisions = activeCollisions;
     is.activeBalance = activeBalance;

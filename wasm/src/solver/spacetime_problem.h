@@ -20,9 +20,11 @@
 // centres of pressure from the current positions, then solves one linear least-squares
 // problem. Its matrix is the same for x, y and z and, without active capsules or balance
 // terms, the same in every iteration: factorised once (block-banded Cholesky), each iteration
-// is then three back-substitutions.
+// is then three back-substitutions. With Settings::solver = GaussNewton the same local step
+// feeds a Gauss-Newton global step instead (spacetime_gauss_newton.cpp).
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -95,6 +97,8 @@ class SpacetimeProblem {
   void solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const;
   void refactorWithExtras();
   void solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const;
+  bool solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs);
+  void backtrackGaussNewtonStep(std::vector<Eigen::MatrixXd>& x, const std::vector<Eigen::Vector3d>& targetDelta);
   void addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A, std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs, const double* target, int coordMask);
   double* pos(int node, int v) { return &pos_[(size_t(node) * M_ + v) * 3]; }
   const double* pos(int node, int v) const { return &pos_[(size_t(node) * M_ + v) * 3]; }
@@ -122,7 +126,13 @@ class SpacetimeProblem {
   bool xzSeparate_ = false;
   std::vector<Eigen::Quaterniond> rotation_;   // per block and mesh vertex: fitted neighbourhood rotation
   std::vector<Extra> extra_;                   // this iteration's capsule and balance terms
+  // Gauss-Newton: this iteration's direction-linearised terms, w (n . sum c x - target)^2
+  struct Directional { Coef coefs[4]; int count; double w; Eigen::Vector3d n; };
+  std::vector<Directional> directional_;
+  BlockBandedMatrix gnMatrix_;                 // the 3n-block Gauss-Newton normal matrix
+  BlockBandedCholesky gnFactors_;
   bool cancelled_ = false;
+  std::chrono::steady_clock::time_point setUp_ = std::chrono::steady_clock::now();  // before the constructor body runs
 };
 
 }  // namespace duet

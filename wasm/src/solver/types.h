@@ -71,10 +71,17 @@ struct Weights {
 };
 
 enum class Method { SP, MR };
+// How an iteration treats the nonlinear terms (bones, contacts, capsules). LocalGlobal projects
+// each onto its target (x_a - x_b -> l n) and keeps one matrix for x, y, z and every iteration,
+// factorised once. GaussNewton linearises each along its current direction (n . (x_a - x_b) = l),
+// which couples x, y and z, and factorises a new 3n-block system every iteration (the paper's
+// formulation, Ho et al. 2010).
+enum class Solver { LocalGlobal, GaussNewton };
 enum class KeyframeMethod { FrameDecimation, CurveSimplification };
 
 struct Settings {
   Method method = Method::MR;
+  Solver solver = Solver::LocalGlobal;  // measured faster at equal bone error (wasm/BENCHMARKS.md)
   std::vector<double> scale;                              // per character, uniform
   std::vector<std::array<double, kSegmentCount>> segmentScale;  // per character, x uniform
   int spIterations = 10;
@@ -100,6 +107,7 @@ struct IterationStats {
   int iteration = 0;
   double boneErrorPct = 0;   // eq. 5 over the problem's free frames
   double energy = -1;        // objective after the iteration (-1: not computed, see traceEnergy)
+  double ms = 0;             // since the problem was set up (its factorisation included)
   int activeCollisions = 0;
   int activeBalance = 0;
 };

@@ -1,7 +1,7 @@
 // The editor document: everything an animator changes, as one immutable object. The scene's
 // clips are not in it (they are the input); the document holds what is done to them:
 //   { characters: [{ name, unitMeters, offset, scale, segmentScale: { spine, head, arms, legs } }],
-//     settings: { method, keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
+//     settings: { method, solver: 'lg'|'gn', keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
 //                 lv0, lv1, spIterations, collisions, balance, weights: {...} },
 //     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }] }
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
@@ -10,11 +10,12 @@
 export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
 
 export const DEFAULT_WEIGHTS = {
-  laplacian: 0.05, acceleration: 0.2, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 10, edit: 4,
+  laplacian: 0.05, acceleration: 0.2, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 40, edit: 4,
 };
 
 export const DEFAULT_SETTINGS = {
   method: 'mr',
+  solver: 'lg',
   keyframeMethod: 'fd',
   keyframeMode: 'gap',
   keyframes: 20,
@@ -26,6 +27,9 @@ export const DEFAULT_SETTINGS = {
   balance: false,
   weights: DEFAULT_WEIGHTS,
 };
+
+// The settings that take one of a few words; a share with another value gets the default.
+const SETTING_CHOICES = { method: ['mr', 'sp'], solver: ['lg', 'gn'], keyframeMethod: ['fd', 'cs'], keyframeMode: ['count', 'gap'] };
 
 export function initialDocument(scene, projectId = 0) {
   return {
@@ -80,6 +84,7 @@ export function solverSettings(doc) {
   const byCount = s.keyframeMode === 'count';
   return {
     method: s.method,
+    solver: s.solver,
     scale: doc.characters.map((c) => c.scale),
     segmentScale: doc.characters.map((c) => ({ ...c.segmentScale })),
     spIterations: s.spIterations,
@@ -139,6 +144,7 @@ export function documentFromShare(scene, shared, projectId = 0) {
   for (const k of Object.keys(DEFAULT_SETTINGS)) {
     if (k !== 'weights' && typeof st[k] === typeof DEFAULT_SETTINGS[k]) settings[k] = st[k];
   }
+  for (const [k, allowed] of Object.entries(SETTING_CHOICES)) if (!allowed.includes(settings[k])) settings[k] = DEFAULT_SETTINGS[k];
   settings.weights = { ...DEFAULT_WEIGHTS };
   for (const k of Object.keys(DEFAULT_WEIGHTS)) settings.weights[k] = Math.max(0, finite(st.weights?.[k], DEFAULT_WEIGHTS[k]));
   const edits = (Array.isArray(shared?.edits) ? shared.edits : [])

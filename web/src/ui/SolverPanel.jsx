@@ -17,6 +17,8 @@ export function SolverPanel({ settings, dispatch, disabled }) {
     <div className="solver-settings">
       <Select label="Method" value={settings.method} disabled={disabled}
         options={[['mr', 'Multiresolution (MR)'], ['sp', 'Spacetime (SP)']]} onChange={(v) => set({ method: v })} />
+      <Select label="Solver" value={settings.solver} disabled={disabled}
+        options={[['lg', 'Local-global (fast)'], ['gn', 'Gauss-Newton (precise, ~15x slower)']]} onChange={(v) => set({ solver: v })} />
       {mr && (
         <>
           <Select label="Keyframe method" value={settings.keyframeMethod} disabled={disabled}
