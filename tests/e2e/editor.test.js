@@ -109,6 +109,28 @@ test('demo: keyboard plays, pauses and steps', async () => {
   assert.ok(Number(await viewport().getAttribute('data-frame')) !== null);
 });
 
+test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-global comes back', { timeout: 180_000 }, async (t) => {
+  await slider('Lead scale').fill('1.2');
+  await solving();
+  await solved();
+  const lg = await metric('boneErrorPct');
+  const solver = page.getByRole('combobox', { name: 'Solver', exact: true });
+  await solver.selectOption('gn');
+  await solving();
+  const t0 = Date.now();
+  await solved(150_000);
+  const gn = await metric('boneErrorPct');
+  t.diagnostic(`bone error at 1.2: local-global ${lg} %, Gauss-Newton ${gn} % (${Date.now() - t0} ms)`);
+  assert.ok(gn < lg, `Gauss-Newton ${gn} % < local-global ${lg} %`);
+  await solver.selectOption('lg');
+  await solving();
+  await solved();
+  assert.equal(await metric('boneErrorPct'), lg, 'the same local-global result again');
+  await slider('Lead scale').fill('1');
+  await solving();
+  await solved();
+});
+
 test('demo: ghost, collision capsules, planted feet and centre of gravity draw over the figures', async (t) => {
   await page.getByRole('slider', { name: 'Timeline' }).fill('60');
   await page.locator('.viewport[data-frame="60"]').waitFor();

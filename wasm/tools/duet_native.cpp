@@ -10,6 +10,8 @@
 //       --bin: stdin is a stream of frames, each  uint32 n, then 3n float64 (little endian);
 //       for each frame stdout gets  uint32 m, then 2m uint32 (the edges, i<j, sorted).
 //       --time: prints "frames F, mean T ms/frame" to stderr at the end.
+//   duet-native velocity SCENE.bin SETTINGS.txt [--top N]
+//       where the joint velocity difference (eq. 6) of a solve comes from (duet_native_velocity.cpp).
 //   duet-native support-polygon
 //       stdin: numbers x0 y0 x1 y1 ...; prints {"polygon":[[x,y],...]} (CCW).
 // Exit status: 0 ok, 1 bad input, 2 usage.
@@ -123,6 +125,7 @@ int supportPolygonText() {
 
 int duetNativeSolve(int argc, char** argv);      // duet_native_solve.cpp
 int duetNativeKeyframes(int argc, char** argv);  // duet_native_solve.cpp
+int duetNativeVelocity(int argc, char** argv);   // duet_native_velocity.cpp
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -133,6 +136,7 @@ int main(int argc, char** argv) {
   std::string cmd = argv[1];
   if (cmd == "solve") return duetNativeSolve(argc - 1, argv + 1);
   if (cmd == "keyframes") return duetNativeKeyframes(argc - 1, argv + 1);
+  if (cmd == "velocity") return duetNativeVelocity(argc - 1, argv + 1);
   bool bin = false, timing = false;
   for (int i = 2; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--bin")) bin = true;

@@ -193,6 +193,7 @@ Settings parseSettings(const std::string& text, int characters) {
     else if (key == "playhead") st.playhead = integer(key, value, 0, 100000000);
     else if (key == "w.laplacian") st.weights.laplacian = real(key, value, 0, 1e6);
     else if (key == "w.acceleration") st.weights.acceleration = real(key, value, 0, 1e6);
+    else if (key == "w.velocity") st.weights.velocity = real(key, value, 0, 1e6);
     else if (key == "w.bone") st.weights.bone = real(key, value, 0, 1e6);
     else if (key == "w.collision") st.weights.collision = real(key, value, 0, 1e6);
     else if (key == "w.balance") st.weights.balance = real(key, value, 0, 1e6);
@@ -223,7 +224,7 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
     << (st.solver == Solver::GaussNewton ? "gn" : "lg") << "\",\"weights\":{";
   const Weights& w = st.weights;
   const std::pair<const char*, double> weights[] = {
-      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"bone", w.bone}, {"collision", w.collision},
+      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"velocity", w.velocity}, {"bone", w.bone}, {"collision", w.collision},
       {"balance", w.balance}, {"position", w.position}, {"edit", w.edit}, {"ground", w.ground},
       {"approach", w.approach}, {"contact", w.contact}};
   for (size_t i = 0; i < std::size(weights); i++) o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;

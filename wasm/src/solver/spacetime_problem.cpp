@@ -15,7 +15,7 @@ namespace duet {
 namespace {
 
 constexpr double kTikhonov = 1e-9;
-constexpr int kMaxPcgTerms = 2;        // more active terms than this: refactorise instead
+constexpr int kMaxWoodburyTerms = 48;  // more active terms than this: refactorise instead
 constexpr double kFootHalfWidth = 0.04;   // metres: support area around a planted contact
 #ifdef __EMSCRIPTEN__
 constexpr double kMaxGaussNewtonBytes = 320.0 * (1 << 20);  // fits the module's fixed 512 MiB beside a scene
@@ -97,7 +97,7 @@ std::string SpacetimeProblem::systemKey() const {
   k.reserve(64 + 8 * nodes_.size());
   auto add = [&k](double v) { k.append(reinterpret_cast<const char*>(&v), sizeof v); };
   for (const Node& n : nodes_) add(n.free ? n.frame + 0.5 : n.frame);
-  for (double w : {W.laplacian, W.acceleration, W.bone, W.position, W.edit, W.ground, W.contact, W.approach}) add(w);
+  for (double w : {W.laplacian, W.acceleration, W.velocity, W.bone, W.position, W.edit, W.ground, W.contact, W.approach}) add(w);
   const int lo = nodes_.front().frame, hi = nodes_.back().frame;
   for (const PositionEdit& e : ctx_.settings->edits) {
     if (e.frame + e.fadeOut < lo || e.frame - e.fadeIn > hi) continue;
@@ -200,6 +200,21 @@ void SpacetimeProblem::buildConstantPart(bool withMatrix) {
       addQuadratic(kk, 3, w, A0, rhs0_, withMatrix, true, r, 7);
     }
   }
+  // velocity of the displacement over consecutive node pairs touching a free node:
+  // h |(D1 - D0) / h|^2, D = X - X_ref (eq. 6's quantity, per frame)
+  if (W.velocity > 0) {
+    for (int t = 1; t < int(nodes_.size()); t++) {
+      if (!nodes_[t - 1].free && !nodes_[t].free) continue;
+      const double h = nodes_[t].frame - nodes_[t - 1].frame;
+      for (int v = 0; v < V_; v++) {
+        Coef kk[2] = {{t - 1, v, -1.0 / h}, {t, v, 1.0 / h}};
+        const double* r0 = &s.positions[(size_t(nodes_[t - 1].frame) * V_ + v) * 3];
+        const double* r1 = &s.positions[(size_t(nodes_[t].frame) * V_ + v) * 3];
+        const double r[3] = {(r1[0] - r0[0]) / h, (r1[1] - r0[1]) / h, (r1[2] - r0[2]) / h};
+        addQuadratic(kk, 2, W.velocity * h, A0, rhs0_, withMatrix, true, r, 7);
+      }
+    }
+  }
   // bones: constant matrix, fixed share now, targets per iteration
   for (size_t b = 0; b < blockNode_.size(); b++) {
     const int t = blockNode_[b];
@@ -279,66 +294,73 @@ double SpacetimeProblem::objective(const std::vector<Eigen::Vector3d>& targetDel
       e += W.acceleration * 0.5 * (h1 + h2) * accelerationResidual(x, ref, h1, h2).squaredNorm();
     }
   }
+  for (int t = 1; W.velocity > 0 && t < int(nodes_.size()); t++) {
+    if (!nodes_[t - 1].free && !nodes_[t].free) continue;
+    const double h = nodes_[t].frame - nodes_[t - 1].frame;
+    for (int v = 0; v < V_; v++) {
+      const Eigen::Vector3d x0 = vec(pos(t - 1, v)), x1 = vec(pos(t, v));
+      const Eigen::Vector3d r0 = vec(&s.positions[(size_t(nodes_[t - 1].frame) * V_ + v) * 3]), r1 = vec(&s.positions[(size_t(nodes_[t].frame) * V_ + v) * 3]);
+      e += W.velocity * h * (((x1 - r1) - (x0 - r0)) / h).squaredNorm();
+    }
+  }
   return e;
 }
 
-void SpacetimeProblem::applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const {
-  for (const Extra& e : extra_) {
-    double dot[3] = {0, 0, 0};
-    for (const Coef& c : e.coefs) {
-      const int i = var(c.node, c.vertex);
-      if (i < 0) continue;
-      const int b = nodeBlock_[c.node];
-      for (int col = 0; col < 3; col++) dot[col] += c.c * x[b](i, col);
-    }
-    for (const Coef& c : e.coefs) {
-      const int i = var(c.node, c.vertex);
-      if (i < 0) continue;
-      const int b = nodeBlock_[c.node];
-      for (int col = 0; col < 3; col++) if (e.mask & (1 << col)) y[b](i, col) += e.w * c.c * dot[col];
-    }
-  }
-}
-
-// Conjugate gradients on (A0 + sum of rank-one terms) x = b, preconditioned by A0's factors:
-// in exact arithmetic at most (terms + 1) steps.
-void SpacetimeProblem::solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const {
+// (A0 + sum_j w_j u_j u_j^T) x = b by the Woodbury identity around A0's factors:
+//   x = x0 - Z (W^-1 + U^T Z)^-1 U^T x0,  x0 = A0^-1 b,  Z = A0^-1 U,
+// per coordinate over the terms acting on it. A term's coefficients stay fixed while it is
+// active (capsule pairs keep their closest points, balance its mass weights), so its column of Z
+// is solved once, when it joins; an iteration then costs one solve and k x k algebra.
+void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) {
   const int B = int(b.size());
-  std::vector<Eigen::MatrixXd> x = b, r(B), z(B), p(B), q(B);
-  chol0.solveInPlace(x);
-  system_->A.multiply(x, q);
-  applyExtras(x, q);
-  Eigen::Array3d bnorm = Eigen::Array3d::Zero(), rz = Eigen::Array3d::Zero();
-  for (int k = 0; k < B; k++) {
-    r[k] = b[k] - q[k];
-    bnorm += b[k].colwise().squaredNorm().transpose().array();
+  std::vector<int> column(extra_.size());
+  std::vector<int> joining;
+  for (size_t j = 0; j < extra_.size(); j++) {
+    auto it = zColumn_.find(extra_[j].key);
+    if (it == zColumn_.end()) { joining.push_back(int(j)); column[j] = -1; }
+    else column[j] = it->second;
   }
-  z = r;
-  chol0.solveInPlace(z);
-  for (int k = 0; k < B; k++) rz += (r[k].array() * z[k].array()).colwise().sum().transpose();
-  p = z;
-  for (int it = 0; it < 2 * kMaxPcgTerms + 10; it++) {
-    Eigen::Array3d rr = Eigen::Array3d::Zero();
-    for (int k = 0; k < B; k++) rr += r[k].colwise().squaredNorm().transpose().array();
-    if ((rr <= 1e-24 * bnorm.max(1e-30)).all()) break;
-    system_->A.multiply(p, q);
-    applyExtras(p, q);
-    Eigen::Array3d pq = Eigen::Array3d::Zero();
-    for (int k = 0; k < B; k++) pq += (p[k].array() * q[k].array()).colwise().sum().transpose();
-    const Eigen::Array3d alpha = (pq > 0).select(rz / pq, 0.0);
+  if (!joining.empty()) {
+    const int K0 = z_.empty() ? 0 : int(z_[0].cols()), n = int(joining.size());
+    std::vector<Eigen::MatrixXd> u(B);
+    for (int k = 0; k < B; k++) u[k].setZero(blockSize_[k], n);
+    for (int q = 0; q < n; q++)
+      for (const Coef& c : extra_[joining[q]].coefs)
+        if (var(c.node, c.vertex) >= 0) u[nodeBlock_[c.node]](var(c.node, c.vertex), q) += c.c;
+    chol0.solveInPlace(u);
+    z_.resize(B);
     for (int k = 0; k < B; k++) {
-      x[k] += p[k] * alpha.matrix().asDiagonal();
-      r[k] -= q[k] * alpha.matrix().asDiagonal();
+      z_[k].conservativeResize(blockSize_[k], K0 + n);
+      z_[k].rightCols(n) = u[k];
     }
-    z = r;
-    chol0.solveInPlace(z);
-    Eigen::Array3d rzNew = Eigen::Array3d::Zero();
-    for (int k = 0; k < B; k++) rzNew += (r[k].array() * z[k].array()).colwise().sum().transpose();
-    const Eigen::Array3d beta = (rz > 0).select(rzNew / rz, 0.0);
-    rz = rzNew;
-    for (int k = 0; k < B; k++) p[k] = z[k] + p[k] * beta.matrix().asDiagonal();
+    for (int q = 0; q < n; q++) { zColumn_[extra_[joining[q]].key] = K0 + q; column[joining[q]] = K0 + q; }
   }
-  b = std::move(x);
+  chol0.solveInPlace(b);
+  // u^T v: a term's coefficients against column col of the stacked vector v
+  auto dot = [&](const Extra& e, const std::vector<Eigen::MatrixXd>& v, int col) {
+    double d = 0;
+    for (const Coef& c : e.coefs) {
+      const int i = var(c.node, c.vertex);
+      if (i >= 0) d += c.c * v[nodeBlock_[c.node]](i, col);
+    }
+    return d;
+  };
+  for (int coord = 0; coord < 3; coord++) {
+    std::vector<int> J;
+    for (size_t j = 0; j < extra_.size(); j++) if (extra_[j].mask & (1 << coord)) J.push_back(int(j));
+    if (J.empty()) continue;
+    const int k = int(J.size());
+    Eigen::MatrixXd S(k, k);
+    Eigen::VectorXd t(k);
+    for (int p = 0; p < k; p++) {
+      for (int q = 0; q < k; q++) S(p, q) = dot(extra_[J[p]], z_, column[J[q]]);
+      S(p, p) += 1.0 / extra_[J[p]].w;
+      t(p) = dot(extra_[J[p]], b, coord);
+    }
+    const Eigen::VectorXd sol = S.ldlt().solve(t);
+    for (int q = 0; q < k; q++)
+      for (int blk = 0; blk < B; blk++) b[blk].col(coord) -= sol(q) * z_[blk].col(column[J[q]]);
+  }
 }
 
 // Many active terms: factorise A0 + terms (y alone, and x/z with the balance terms). The
@@ -519,7 +541,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
           const Eigen::Vector3d r = sep * n;
           addQuadratic(kk, 4, W.collision, scratch_, rhs, false, true, r.data(), 7);
-          extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7});
+          extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7, int64_t(b) * int64_t(pre.capsulePairs.size()) + int64_t(pi)});
           if (gaussNewton) directional_.push_back({{kk[0], kk[1], kk[2], kk[3]}, 4, W.collision, n});
         }
       }
@@ -553,18 +575,19 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
           for (auto [v, w] : pre.massWeights[ch]) k.push_back({t, v, w});
           const double r[3] = {cop.x(), 0.0, cop.y()};
           addQuadratic(k.data(), int(k.size()), W.balance, scratch_, rhs, false, true, r, 1 | 4);
-          extra_.push_back({k, W.balance, 1 | 4});
+          extra_.push_back({k, W.balance, 1 | 4, -1 - (int64_t(b) * int64_t(s.characters.size()) + int64_t(ch))});
         }
       }
     }
     // global step: the fixed factorisation, or with active capsule/balance terms either
-    // preconditioned conjugate gradients around it (few terms) or a new factorisation
+    // the Woodbury identity around it (up to kMaxWoodburyTerms) or a new factorisation; or the
+    // Gauss-Newton step
     if (gaussNewton && solveGaussNewton(rhs)) {
       backtrackGaussNewtonStep(rhs, targetDelta);
     } else if (extra_.empty()) {
       chol0.solveInPlace(rhs);
-    } else if (int(extra_.size()) <= kMaxPcgTerms) {
-      solveWithExtras(chol0, rhs);
+    } else if (int(extra_.size()) <= kMaxWoodburyTerms) {
+      solveWoodbury(chol0, rhs);
     } else {
       if (int(extra_.size()) != factoredTerms_) refactorWithExtras();
       solveWithFactors(rhs);

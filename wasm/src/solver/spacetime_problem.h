@@ -5,6 +5,7 @@
 // Objective over the free frames i (positions X_i, metres):
 //   E =  wL  sum_i |L_i X_i - delta'_i|^2                        Laplacian deformation
 //      + wA  sum_triples h |D''|^2, D = X - X_ref                 acceleration of the displacement
+//      + wV  sum_pairs h |D'|^2, D' = (D1 - D0) / h                velocity of the displacement
 //      + wB  sum_bones |x_a - x_b - l n_ab|^2                     bone length (n_ab: current direction)
 //      + wP  sum_chars |x_root - naive_root|^2                    morph layout
 //      + wE  sum_edits phi(t) |x_v - target|^2                    posture edits
@@ -14,7 +15,10 @@
 // Laplacian coordinates with every edge scaled by the mean scale of its two vertices, so a
 // uniformly scaled body has no deformation energy. The triples' second difference is scaled
 // for non-uniform spacing (keyframes): D'' = 2/(h1+h2) ((D2-D1)/h2 - (D1-D0)/h1), frames as
-// the time unit.
+// the time unit. The acceleration term barely sees slow drift: a sway of angular frequency w
+// (radians per frame) costs it w^2 times what it costs the velocity term (w^2 ~ 0.04 for a
+// one-second sway), and such sways (bodies bobbing to follow the changing mesh and contacts,
+// under-converged growth at the clip ends) were most of eq. 6's excess over the naive retarget.
 //
 // The solve is local-global: each iteration fixes the bone directions, capsule normals and
 // centres of pressure from the current positions, then solves one linear least-squares
@@ -25,6 +29,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -89,12 +94,11 @@ class SpacetimeProblem {
 
  private:
   struct Coef { int node; int vertex; double c; };
-  struct Extra { std::vector<Coef> coefs; double w; int mask; };  // w |sum c x|^2 on the masked coordinates
+  struct Extra { std::vector<Coef> coefs; double w; int mask; int64_t key; };  // w |sum c x|^2 on the masked coordinates; key: which term
   void buildConstantPart(bool withMatrix);
   std::string systemKey() const;
   double objective(const std::vector<Eigen::Vector3d>& targetDelta) const;
-  void applyExtras(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const;
-  void solveWithExtras(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) const;
+  void solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b);
   void refactorWithExtras();
   void solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const;
   bool solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs);
@@ -126,6 +130,8 @@ class SpacetimeProblem {
   bool xzSeparate_ = false;
   std::vector<Eigen::Quaterniond> rotation_;   // per block and mesh vertex: fitted neighbourhood rotation
   std::vector<Extra> extra_;                   // this iteration's capsule and balance terms
+  std::unordered_map<int64_t, int> zColumn_;     // term key -> its column of z_
+  std::vector<Eigen::MatrixXd> z_;             // per block: A0^-1 u of every term seen so far
   // Gauss-Newton: this iteration's direction-linearised terms, w (n . sum c x - target)^2
   struct Directional { Coef coefs[4]; int count; double w; Eigen::Vector3d n; };
   std::vector<Directional> directional_;

@@ -56,10 +56,11 @@ struct PositionEdit {
 };
 
 // Energy and constraint weights (the paper's: acceleration 0.2, bone 4, collision 5,
-// balance 5, position 0.4; Laplacian deformation 1).
+// balance 5, position 0.4; Laplacian deformation 1; the velocity term is ours).
 struct Weights {
   double laplacian = 0.05;   // see wasm/BENCHMARKS.md: the paper leaves E_L's scale open; 0.05 balances bones and contacts
   double acceleration = 0.2;
+  double velocity = 0.3;     // velocity of the displacement: holds the low-frequency body drift the acceleration term lets through (eq. 6; see BENCHMARKS.md)
   double bone = 4.0;
   double collision = 5.0;
   double balance = 5.0;
@@ -67,7 +68,7 @@ struct Weights {
   double edit = 4.0;       // user posture edits: stronger than the morph layout
   double ground = 1.0;     // rows of the fixed ground points in the Laplacian
   double approach = 4.0;   // feet eased into and out of their plants (x fade)
-  double contact = 40.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2 (see BENCHMARKS.md)
+  double contact = 60.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2; raised from 40 with the velocity term, which pulls against contacts (see BENCHMARKS.md)
 };
 
 enum class Method { SP, MR };

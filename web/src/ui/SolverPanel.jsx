@@ -5,7 +5,7 @@ import { Toggle } from './Toggle.jsx';
 import { DEFAULT_WEIGHTS } from '../editor/document.js';
 
 const WEIGHT_LABELS = {
-  laplacian: 'Laplacian', acceleration: 'Acceleration', bone: 'Bone length', collision: 'Collision',
+  laplacian: 'Laplacian', acceleration: 'Acceleration', velocity: 'Velocity', bone: 'Bone length', collision: 'Collision',
   balance: 'Balance', position: 'Position (layout)', contact: 'Contact', edit: 'Posture edit',
 };
 
