@@ -1,10 +1,12 @@
-// Tests of the solver's building blocks: Laplacian, capsules, keyframes, block Cholesky.
+// Tests of the solver's building blocks: Laplacian, capsules, keyframes, block Cholesky,
+// Anderson acceleration.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <random>
 
+#include "solver/anderson.h"
 #include "solver/block_banded.h"
 #include "solver/capsules.h"
 #include "solver/keyframes.h"
@@ -140,4 +142,29 @@ TEST(BlockBanded, CholeskySolvesAPentadiagonalBlockSystem) {
   A.multiply(rhs, y);
   for (int t = 0; t < 6; t++) EXPECT_LT((y[t] - b.block(off[t], 0, sizes[t], 3)).norm(), 1e-10);
   (void)R;
+}
+
+// On a linear contraction x <- T x + c of dimension d, Anderson with a history of d reaches the
+// fixed point after about d + 1 steps (it is then GMRES); the plain iteration is still far off.
+TEST(Anderson, SolvesALinearFixedPointInAboutItsDimension) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const int d = 4;
+  Eigen::MatrixXd Q = Eigen::MatrixXd::NullaryExpr(d, d, [&]() { return U(rng); });
+  Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ();
+  const Eigen::VectorXd eig = (Eigen::VectorXd(d) << 0.95, 0.9, 0.5, -0.3).finished();
+  const Eigen::MatrixXd T = Q * eig.asDiagonal() * Q.transpose();
+  const Eigen::VectorXd c = Eigen::VectorXd::NullaryExpr(d, [&]() { return U(rng); });
+  const Eigen::VectorXd fixed = (Eigen::MatrixXd::Identity(d, d) - T).lu().solve(c);
+  AndersonAcceleration aa(d);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(d), plain = x;
+  for (int k = 0; k < d + 2; k++) {
+    x = aa.next(x, T * x + c);
+    plain = T * plain + c;
+  }
+  EXPECT_LT((x - fixed).norm(), 1e-8 * fixed.norm());
+  EXPECT_GT((plain - fixed).norm(), 0.3 * fixed.norm());
+  aa.reset();
+  const Eigen::VectorXd g = T * x + c;
+  EXPECT_EQ(aa.next(x, g), g) << "after a reset the first step is the plain one";
 }

@@ -27,6 +27,7 @@ TEST(Retarget, BoneErrorFallsWithIterationsAndEndsSmall) {
     Settings st = scaled(m);
     st.spIterations = 20;
     st.lv0Iterations = 20;
+    st.anderson = 0;  // plain local-global: each step lowers the error (acceleration trades that for speed)
     const RetargetResult res = r.run(st);
     const auto& stats = m == Method::SP ? res.spStats : res.lv0Stats;
     ASSERT_EQ(int(stats.size()), 20);
@@ -108,13 +109,14 @@ TEST(Retarget, WindowsArePlayedFromThePlayhead) {
 }
 
 // Gauss-Newton and local-global minimise the same objective: Gauss-Newton goes down it in fewer
-// (dearer) iterations, its backtracking never lets the objective grow, and 40 of its
+// (dearer) iterations than plain local-global, its backtracking never lets the objective grow, and 40 of its
 // iterations end lower than 200 local-global ones.
 TEST(GaussNewton, ConvergesInFewerIterations) {
   Retargeter r(fixture::twoCharacterScene());
   auto run = [&](Solver solver, int iterations) {
     Settings st = scaled(Method::SP, 1.2, 0.8);
     st.solver = solver;
+    st.anderson = 0;  // against plain local-global
     st.spIterations = iterations;
     st.traceEnergy = true;
     st.collisions = false;  // capsule terms come and go with the active set; the objective leaves them out
@@ -144,4 +146,23 @@ TEST(GaussNewton, RefusesAProblemTooLargeForItsMemoryBound) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("Gauss-Newton on " + std::to_string(frames) + " frames needs"), std::string::npos) << e.what();
   }
+}
+
+// Anderson acceleration of the local-global iterations: at equal iterations a lower objective
+// and bone error than plain local-global; its safeguard keeps the objective from growing.
+TEST(LocalGlobal, AndersonAccelerationLowersTheObjectiveAtEqualIterations) {
+  Retargeter r(fixture::twoCharacterScene());
+  auto run = [&](int history) {
+    Settings st = scaled(Method::SP, 1.2, 0.8);
+    st.anderson = history;
+    st.spIterations = 15;
+    st.traceEnergy = true;
+    st.collisions = false;
+    return r.run(st).spStats;
+  };
+  const auto plain = run(0), aa = run(5);
+  ASSERT_EQ(aa.size(), 15u);
+  EXPECT_LT(aa.back().energy, 0.95 * plain.back().energy);
+  EXPECT_LT(aa.back().boneErrorPct, plain.back().boneErrorPct);
+  for (size_t i = 2; i < aa.size(); i++) EXPECT_LE(aa[i].energy, aa[i - 1].energy * (1 + 1e-3)) << i;
 }

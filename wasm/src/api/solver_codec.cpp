@@ -176,6 +176,7 @@ Settings parseSettings(const std::string& text, int characters) {
       if (v.size() != 5 || v[0] < 0 || v[0] >= characters) throw std::invalid_argument("setting 'segmentScale' is character,spine,head,arms,legs");
       for (int k = 0; k < 4; k++) st.segmentScale[int(v[0])][k] = v[k + 1];
     } else if (key == "spIterations") st.spIterations = integer(key, value, 0, 1000);
+    else if (key == "anderson") st.anderson = integer(key, value, 0, 50);
     else if (key == "lv0") st.lv0Iterations = integer(key, value, 0, 1000);
     else if (key == "lv1") st.lv1Iterations = integer(key, value, 0, 1000);
     else if (key == "morphFraction") st.morphFraction = real(key, value, 0, 1);

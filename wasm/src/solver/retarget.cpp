@@ -62,7 +62,8 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   RetargetResult res;
   res.positions = scene_.positions;
   // SP and Lv0 start from the reference (contacts exact, bodies unscaled): measured to keep
-  // contacts better in few iterations than starting from the naive retarget.
+  // contacts better in few iterations than starting from the naive retarget (again with
+  // Anderson acceleration: MR (10,5) at +-20 % on 22_07, 0.18 vs 0.42 % bone error, 2.4 vs 8.9 mm).
   const double* initialGuess = scene_.positions.data();
   res.threads = std::max(1, st.threads);
 

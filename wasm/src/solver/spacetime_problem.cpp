@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "geometry/support_polygon.h"
+#include "solver/anderson.h"
 #include "solver/capsules.h"
 #include "solver/residuals.h"
 
@@ -402,182 +404,259 @@ void SpacetimeProblem::solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const
   }
 }
 
-std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIterations, double* out, const CancelFn& cancel) {
+// The local step at the current positions: this iteration's Laplacian targets (each
+// neighbourhood's fitted rotation), bone, contact and layout targets in the right-hand side,
+// and the capsule pairs and balance terms now active (extra_). Adds to out.penalty the
+// capsule and balance terms' energy, which objective() leaves out.
+SpacetimeProblem::LocalStep SpacetimeProblem::localStep(int it, double mu, std::vector<Eigen::MatrixXd>& rhs,
+                                                        std::vector<Eigen::Vector3d>& targetDelta) {
   const SceneInput& s = *ctx_.scene;
   const Preprocessed& pre = *ctx_.pre;
   const Settings& st = *ctx_.settings;
   const Targets& tg = *ctx_.targets;
   const Weights& W = st.weights;
   const int B = int(blockNode_.size());
+  const bool gaussNewton = st.solver == Solver::GaussNewton;
+  std::vector<double> refMesh(M_ * 3);
+  std::vector<Coef> k;
+  directional_.clear();
+  for (int b = 0; b < B; b++) rhs[b] = rhs0_[b];
+  extra_.clear();
+  LocalStep out;
+  for (int b = 0; b < B; b++) {
+    const int t = blockNode_[b];
+    const int f = nodes_[t].frame;
+    // rhs += w c * target for a free vertex (the right-hand side of a term's fixed matrix part)
+    auto scatter = [&](int vertex, double wc, const double* target) {
+      const int i = var(t, vertex);
+      if (i < 0) return;
+      rhs[b](i, 0) += wc * target[0];
+      rhs[b](i, 1) += wc * target[1];
+      rhs[b](i, 2) += wc * target[2];
+    };
+    // Laplacian targets delta'(mu) from the reference frame, edges scaled
+    std::copy_n(&s.positions[size_t(f) * V_ * 3], V_ * 3, refMesh.begin());
+    std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V_ * 3);
+    const LaplacianOperator& L = pre.laplacian[f];
+    for (int r = 0; r < M_; r++) {
+      Eigen::Vector3d dv(0, 0, 0);
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) {
+        const int q = L.neighbour[e];
+        const double sc = morphedScale(edgeScale(tg, r, q, V_), mu) * L.weight[e];
+        const Eigen::Vector3d refEdge(refMesh[3 * r] - refMesh[3 * q], refMesh[3 * r + 1] - refMesh[3 * q + 1], refMesh[3 * r + 2] - refMesh[3 * q + 2]);
+        dv += sc * refEdge;
+        if (st.rotationInvariant) cov += L.weight[e] * (vec(pos(t, r)) - vec(pos(t, q))) * refEdge.transpose();
+      }
+      if (st.rotationInvariant && r < V_) {
+        Eigen::Quaterniond& q = rotation_[size_t(b) * M_ + r];
+        fitRotation(cov, q);
+        dv = q * dv;
+      }
+      targetDelta[size_t(b) * M_ + r] = dv;
+      const double* d = dv.data();
+      const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
+      scatter(r, w, d);
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) scatter(L.neighbour[e], -w * L.weight[e], d);
+    }
+    // bones: current direction, morphed length
+    for (size_t i = 0; i < s.bones.size(); i++) {
+      const Bone& bone = s.bones[i];
+      Eigen::Vector3d dir = vec(pos(t, bone.a)) - vec(pos(t, bone.b));
+      double len = dir.norm();
+      if (len < 1e-9) {
+        dir = vec(&s.positions[(size_t(f) * V_ + bone.a) * 3]) - vec(&s.positions[(size_t(f) * V_ + bone.b) * 3]);
+        len = std::max(dir.norm(), 1e-9);
+      }
+      const double l = pre.boneLength[i] + mu * (tg.boneLength[i] - pre.boneLength[i]);
+      const Eigen::Vector3d r = dir * (l / len);
+      const double w = W.bone * pre.boneWeight[i];
+      scatter(bone.a, w, r.data());
+      scatter(bone.b, -w, r.data());
+      if (gaussNewton) directional_.push_back({{{t, bone.a, 1.0}, {t, bone.b, -1.0}}, 2, w, dir / len});
+    }
+    // contacts keep their (scaled) distance along the current direction
+    for (const Preprocessed::Contact& c : pre.contacts[f]) {
+      const double w = W.contact * c.weight;
+      Eigen::Vector3d dir = vec(pos(t, c.a)) - vec(pos(t, c.b));
+      const double len = dir.norm();
+      if (len < 1e-9) continue;
+      const double target = c.distance * morphedScale(0.5 * (tg.vertexScale[c.a] + tg.vertexScale[c.b]), mu);
+      const Eigen::Vector3d r = dir * (target / len);
+      scatter(c.a, w, r.data());
+      scatter(c.b, -w, r.data());
+      if (gaussNewton) directional_.push_back({{{t, c.a, 1.0}, {t, c.b, -1.0}}, 2, w, dir / len});
+    }
+    // morph layout of each root
+    for (const CharacterInfo& ch : s.characters) {
+      double r[3];
+      for (int c = 0; c < 3; c++) {
+        const size_t o = (size_t(f) * V_ + ch.root) * 3 + c;
+        r[c] = s.positions[o] + mu * (tg.naive[o] - s.positions[o]);
+      }
+      scatter(ch.root, W.position, r);
+    }
+    // capsules: pairs closer than they may be. Not on the first iteration: its positions are
+    // the initial guess (unscaled bodies with scaled radii), whose overlaps are not the solution's.
+    if (st.collisions && it > 0) {
+      // broad phase: one box per capsule
+      boxLo_.resize(s.bones.size());
+      boxHi_.resize(s.bones.size());
+      for (size_t i = 0; i < s.bones.size(); i++) {
+        const double r = morphedScale(tg.boneScale[i], mu) * s.bones[i].radius;
+        const Eigen::Vector3d a = vec(pos(t, s.bones[i].a)), c = vec(pos(t, s.bones[i].b));
+        boxLo_[i] = a.cwiseMin(c).array() - r;
+        boxHi_[i] = a.cwiseMax(c).array() + r;
+      }
+      for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
+        const auto [i, j] = pre.capsulePairs[pi];
+        auto& active = activePairs_[b];
+        auto found = std::find_if(active.begin(), active.end(), [&](const ActivePair& q) { return q.pair == int(pi); });
+        const bool wasActive = found != active.end();
+        if (!wasActive && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
+        const Bone &P = s.bones[i], &Q = s.bones[j];
+        const double ri = morphedScale(tg.boneScale[i], mu) * P.radius, rj = morphedScale(tg.boneScale[j], mu) * Q.radius;
+        const Eigen::Vector3d a = vec(pos(t, P.a)), bb = vec(pos(t, P.b)), c = vec(pos(t, Q.a)), d = vec(pos(t, Q.b));
+        const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
+        if (!wasActive && cl.distance >= ri + rj) continue;
+        const double* R = &s.positions[size_t(f) * V_ * 3];
+        const double dref = closestSegmentPoints(vec(R + 3 * P.a), vec(R + 3 * P.b), vec(R + 3 * Q.a), vec(R + 3 * Q.b)).distance;
+        // a pair that already touches in the reference may keep touching, at the scaled distance
+        const double pairScale = 0.5 * (morphedScale(tg.boneScale[i], mu) + morphedScale(tg.boneScale[j], mu));
+        const double allowed = std::min(ri + rj, dref * pairScale);
+        if (!wasActive && cl.distance >= allowed) continue;
+        // A pair found colliding keeps its term, on the closest points found then, for the rest of
+        // the problem (holding it at its distance once separated): the active set does not flip
+        // between iterations and the matrix changes only when a new pair joins.
+        if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v});
+        const double u = found->u, v = found->v;
+        const Eigen::Vector3d pa = a + u * (bb - a), pb = c + v * (d - c);
+        Eigen::Vector3d n = pa - pb;
+        const double dist = n.norm();
+        if (dist < 1e-9) continue;  // no separating direction: leave it to the mesh
+        n /= dist;
+        const double sep = std::max(dist, allowed);
+        if (dist < allowed) {
+          out.activeCollisions++;
+          out.penalty += W.collision * (allowed - dist) * (allowed - dist);
+        }
+        Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
+        const Eigen::Vector3d r = sep * n;
+        addQuadratic(kk, 4, W.collision, scratch_, rhs, false, true, r.data(), 7);
+        extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7, int64_t(b) * int64_t(pre.capsulePairs.size()) + int64_t(pi)});
+        if (gaussNewton) directional_.push_back({{kk[0], kk[1], kk[2], kk[3]}, 4, W.collision, n});
+      }
+    }
+  }
+  // balance: centre of gravity over the support polygon of the planted feet
+  if (st.balance) {
+    for (int b = 0; b < B; b++) {
+      const int t = blockNode_[b];
+      const int f = nodes_[t].frame;
+      for (size_t ch = 0; ch < s.characters.size(); ch++) {
+        std::vector<Eigen::Vector2d> pts;
+        for (const Foot& foot : s.characters[ch].feet) {
+          for (int v : {foot.ankle, foot.toe}) {
+            if (v < 0 || !tg.planted[size_t(f) * V_ + v]) continue;
+            const double* p = pos(t, v);
+            for (int sx : {-1, 1}) for (int sz : {-1, 1}) pts.emplace_back(p[0] + sx * kFootHalfWidth, p[2] + sz * kFootHalfWidth);
+          }
+        }
+        if (pts.empty() || pre.massWeights[ch].empty()) continue;
+        const auto poly = supportPolygon(pts);
+        Eigen::Vector2d cog(0, 0);
+        for (auto [v, w] : pre.massWeights[ch]) cog += w * Eigen::Vector2d(pos(t, v)[0], pos(t, v)[2]);
+        const Eigen::Vector2d cop = closestPointInPolygon(poly, cog);
+        auto& active = activeBalance_[b];
+        const bool wasActive = std::find(active.begin(), active.end(), int(ch)) != active.end();
+        const bool outside = (cop - cog).norm() >= 1e-6;
+        if (!wasActive && !outside) continue;
+        if (!wasActive) active.push_back(int(ch));  // kept, like capsule pairs
+        if (outside) {
+          out.activeBalance++;
+          out.penalty += W.balance * (cop - cog).squaredNorm();
+        }
+        k.clear();
+        for (auto [v, w] : pre.massWeights[ch]) k.push_back({t, v, w});
+        const double r[3] = {cop.x(), 0.0, cop.y()};
+        addQuadratic(k.data(), int(k.size()), W.balance, scratch_, rhs, false, true, r, 1 | 4);
+        extra_.push_back({k, W.balance, 1 | 4, -1 - (int64_t(b) * int64_t(s.characters.size()) + int64_t(ch))});
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIterations, double* out, const CancelFn& cancel) {
+  const SceneInput& s = *ctx_.scene;
+  const Settings& st = *ctx_.settings;
+  const Targets& tg = *ctx_.targets;
+  const int B = int(blockNode_.size());
   std::vector<IterationStats> stats;
   if (B == 0) return stats;
   const BlockBandedCholesky& chol0 = system_->chol;
   std::vector<Eigen::MatrixXd> rhs(B);
-  std::vector<double> refMesh(M_ * 3);
   std::vector<Eigen::Vector3d> targetDelta(size_t(B) * M_);  // this iteration's Laplacian targets
-  std::vector<Coef> k;
   const bool gaussNewton = st.solver == Solver::GaussNewton;
-  for (int it = 0; it < iterations; it++) {
-    if (cancel && cancel()) { cancelled_ = true; break; }
-    directional_.clear();
-    const double mu = morphIterations > 0 ? std::min(1.0, double(it + 1) / morphIterations) : 1.0;
-    for (int b = 0; b < B; b++) rhs[b] = rhs0_[b];
-    extra_.clear();
-    int activeCollisions = 0, activeBalance = 0;
+  // Anderson acceleration of the local-global iterations (once the morph is done, as it moves
+  // the targets): the free positions as one vector, in the layout of rhs (per block, n x 3
+  // column-major)
+  const bool accelerate = !gaussNewton && st.anderson > 0;
+  AndersonAcceleration anderson(std::max(1, st.anderson));
+  int freeCount = 0;
+  for (int n : blockSize_) freeCount += 3 * n;
+  auto gather = [&](const std::vector<Eigen::MatrixXd>& m) {
+    Eigen::VectorXd v(freeCount);
+    for (int b = 0, o = 0; b < B; o += int(m[b].size()), b++) v.segment(o, m[b].size()) = Eigen::Map<const Eigen::VectorXd>(m[b].data(), m[b].size());
+    return v;
+  };
+  auto scatterTo = [&](const Eigen::VectorXd& v, std::vector<Eigen::MatrixXd>& m) {
+    for (int b = 0, o = 0; b < B; o += int(m[b].size()), b++) Eigen::Map<Eigen::VectorXd>(m[b].data(), m[b].size()) = v.segment(o, m[b].size());
+  };
+  auto currentFree = [&]() {
+    std::vector<Eigen::MatrixXd> m(B);
     for (int b = 0; b < B; b++) {
-      const int t = blockNode_[b];
-      const int f = nodes_[t].frame;
-      // rhs += w c * target for a free vertex (the right-hand side of a term's fixed matrix part)
-      auto scatter = [&](int vertex, double wc, const double* target) {
-        const int i = var(t, vertex);
-        if (i < 0) return;
-        rhs[b](i, 0) += wc * target[0];
-        rhs[b](i, 1) += wc * target[1];
-        rhs[b](i, 2) += wc * target[2];
-      };
-      // Laplacian targets delta'(mu) from the reference frame, edges scaled
-      std::copy_n(&s.positions[size_t(f) * V_ * 3], V_ * 3, refMesh.begin());
-      std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V_ * 3);
-      const LaplacianOperator& L = pre.laplacian[f];
-      for (int r = 0; r < M_; r++) {
-        Eigen::Vector3d dv(0, 0, 0);
-        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-        for (int e = L.start[r]; e < L.start[r + 1]; e++) {
-          const int q = L.neighbour[e];
-          const double sc = morphedScale(edgeScale(tg, r, q, V_), mu) * L.weight[e];
-          const Eigen::Vector3d refEdge(refMesh[3 * r] - refMesh[3 * q], refMesh[3 * r + 1] - refMesh[3 * q + 1], refMesh[3 * r + 2] - refMesh[3 * q + 2]);
-          dv += sc * refEdge;
-          if (st.rotationInvariant) cov += L.weight[e] * (vec(pos(t, r)) - vec(pos(t, q))) * refEdge.transpose();
-        }
-        if (st.rotationInvariant && r < V_) {
-          Eigen::Quaterniond& q = rotation_[size_t(b) * M_ + r];
-          fitRotation(cov, q);
-          dv = q * dv;
-        }
-        targetDelta[size_t(b) * M_ + r] = dv;
-        const double* d = dv.data();
-        const double w = W.laplacian * (r >= V_ ? W.ground : 1.0);
-        scatter(r, w, d);
-        for (int e = L.start[r]; e < L.start[r + 1]; e++) scatter(L.neighbour[e], -w * L.weight[e], d);
-      }
-      // bones: current direction, morphed length
-      for (size_t i = 0; i < s.bones.size(); i++) {
-        const Bone& bone = s.bones[i];
-        Eigen::Vector3d dir = vec(pos(t, bone.a)) - vec(pos(t, bone.b));
-        double len = dir.norm();
-        if (len < 1e-9) {
-          dir = vec(&s.positions[(size_t(f) * V_ + bone.a) * 3]) - vec(&s.positions[(size_t(f) * V_ + bone.b) * 3]);
-          len = std::max(dir.norm(), 1e-9);
-        }
-        const double l = pre.boneLength[i] + mu * (tg.boneLength[i] - pre.boneLength[i]);
-        const Eigen::Vector3d r = dir * (l / len);
-        const double w = W.bone * pre.boneWeight[i];
-        scatter(bone.a, w, r.data());
-        scatter(bone.b, -w, r.data());
-        if (gaussNewton) directional_.push_back({{{t, bone.a, 1.0}, {t, bone.b, -1.0}}, 2, w, dir / len});
-      }
-      // contacts keep their (scaled) distance along the current direction
-      for (const Preprocessed::Contact& c : pre.contacts[f]) {
-        const double w = W.contact * c.weight;
-        Eigen::Vector3d dir = vec(pos(t, c.a)) - vec(pos(t, c.b));
-        const double len = dir.norm();
-        if (len < 1e-9) continue;
-        const double target = c.distance * morphedScale(0.5 * (tg.vertexScale[c.a] + tg.vertexScale[c.b]), mu);
-        const Eigen::Vector3d r = dir * (target / len);
-        scatter(c.a, w, r.data());
-        scatter(c.b, -w, r.data());
-        if (gaussNewton) directional_.push_back({{{t, c.a, 1.0}, {t, c.b, -1.0}}, 2, w, dir / len});
-      }
-      // morph layout of each root
-      for (const CharacterInfo& ch : s.characters) {
-        double r[3];
-        for (int c = 0; c < 3; c++) {
-          const size_t o = (size_t(f) * V_ + ch.root) * 3 + c;
-          r[c] = s.positions[o] + mu * (tg.naive[o] - s.positions[o]);
-        }
-        scatter(ch.root, W.position, r);
-      }
-      // capsules: pairs closer than they may be. Not on the first iteration: its positions are
-      // the initial guess (unscaled bodies with scaled radii), whose overlaps are not the solution's.
-      if (st.collisions && it > 0) {
-        // broad phase: one box per capsule
-        boxLo_.resize(s.bones.size());
-        boxHi_.resize(s.bones.size());
-        for (size_t i = 0; i < s.bones.size(); i++) {
-          const double r = morphedScale(tg.boneScale[i], mu) * s.bones[i].radius;
-          const Eigen::Vector3d a = vec(pos(t, s.bones[i].a)), c = vec(pos(t, s.bones[i].b));
-          boxLo_[i] = a.cwiseMin(c).array() - r;
-          boxHi_[i] = a.cwiseMax(c).array() + r;
-        }
-        for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
-          const auto [i, j] = pre.capsulePairs[pi];
-          auto& active = activePairs_[b];
-          auto found = std::find_if(active.begin(), active.end(), [&](const ActivePair& q) { return q.pair == int(pi); });
-          const bool wasActive = found != active.end();
-          if (!wasActive && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
-          const Bone &P = s.bones[i], &Q = s.bones[j];
-          const double ri = morphedScale(tg.boneScale[i], mu) * P.radius, rj = morphedScale(tg.boneScale[j], mu) * Q.radius;
-          const Eigen::Vector3d a = vec(pos(t, P.a)), bb = vec(pos(t, P.b)), c = vec(pos(t, Q.a)), d = vec(pos(t, Q.b));
-          const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
-          if (!wasActive && cl.distance >= ri + rj) continue;
-          const double* R = &s.positions[size_t(f) * V_ * 3];
-          const double dref = closestSegmentPoints(vec(R + 3 * P.a), vec(R + 3 * P.b), vec(R + 3 * Q.a), vec(R + 3 * Q.b)).distance;
-          // a pair that already touches in the reference may keep touching, at the scaled distance
-          const double pairScale = 0.5 * (morphedScale(tg.boneScale[i], mu) + morphedScale(tg.boneScale[j], mu));
-          const double allowed = std::min(ri + rj, dref * pairScale);
-          if (!wasActive && cl.distance >= allowed) continue;
-          // A pair found colliding keeps its term, on the closest points found then, for the rest of
-          // the problem (holding it at its distance once separated): the active set does not flip
-          // between iterations and the matrix changes only when a new pair joins.
-          if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v});
-          const double u = found->u, v = found->v;
-          const Eigen::Vector3d pa = a + u * (bb - a), pb = c + v * (d - c);
-          Eigen::Vector3d n = pa - pb;
-          const double dist = n.norm();
-          if (dist < 1e-9) continue;  // no separating direction: leave it to the mesh
-          n /= dist;
-          const double sep = std::max(dist, allowed);
-          if (dist < allowed) activeCollisions++;
-          Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
-          const Eigen::Vector3d r = sep * n;
-          addQuadratic(kk, 4, W.collision, scratch_, rhs, false, true, r.data(), 7);
-          extra_.push_back({std::vector<Coef>(kk, kk + 4), W.collision, 7, int64_t(b) * int64_t(pre.capsulePairs.size()) + int64_t(pi)});
-          if (gaussNewton) directional_.push_back({{kk[0], kk[1], kk[2], kk[3]}, 4, W.collision, n});
-        }
+      m[b].resize(blockSize_[b], 3);
+      for (int v = 0; v < V_; v++) {
+        const int i = var(blockNode_[b], v);
+        if (i >= 0) m[b].row(i) = Eigen::RowVector3d(pos(blockNode_[b], v));
       }
     }
-    // balance: centre of gravity over the support polygon of the planted feet
-    if (st.balance) {
-      for (int b = 0; b < B; b++) {
-        const int t = blockNode_[b];
-        const int f = nodes_[t].frame;
-        for (size_t ch = 0; ch < s.characters.size(); ch++) {
-          std::vector<Eigen::Vector2d> pts;
-          for (const Foot& foot : s.characters[ch].feet) {
-            for (int v : {foot.ankle, foot.toe}) {
-              if (v < 0 || !tg.planted[size_t(f) * V_ + v]) continue;
-              const double* p = pos(t, v);
-              for (int sx : {-1, 1}) for (int sz : {-1, 1}) pts.emplace_back(p[0] + sx * kFootHalfWidth, p[2] + sz * kFootHalfWidth);
-            }
-          }
-          if (pts.empty() || pre.massWeights[ch].empty()) continue;
-          const auto poly = supportPolygon(pts);
-          Eigen::Vector2d cog(0, 0);
-          for (auto [v, w] : pre.massWeights[ch]) cog += w * Eigen::Vector2d(pos(t, v)[0], pos(t, v)[2]);
-          const Eigen::Vector2d cop = closestPointInPolygon(poly, cog);
-          auto& active = activeBalance_[b];
-          const bool wasActive = std::find(active.begin(), active.end(), int(ch)) != active.end();
-          const bool outside = (cop - cog).norm() >= 1e-6;
-          if (!wasActive && !outside) continue;
-          if (!wasActive) active.push_back(int(ch));  // kept, like capsule pairs
-          if (outside) activeBalance++;
-          k.clear();
-          for (auto [v, w] : pre.massWeights[ch]) k.push_back({t, v, w});
-          const double r[3] = {cop.x(), 0.0, cop.y()};
-          addQuadratic(k.data(), int(k.size()), W.balance, scratch_, rhs, false, true, r, 1 | 4);
-          extra_.push_back({k, W.balance, 1 | 4, -1 - (int64_t(b) * int64_t(s.characters.size()) + int64_t(ch))});
-        }
+    return m;
+  };
+  auto placeFree = [&](const std::vector<Eigen::MatrixXd>& m) {
+    for (int b = 0; b < B; b++)
+      for (int v = 0; v < V_; v++) {
+        const int i = var(blockNode_[b], v);
+        if (i < 0) continue;
+        double* p = pos(blockNode_[b], v);
+        p[0] = m[b](i, 0); p[1] = m[b](i, 1); p[2] = m[b](i, 2);
       }
+  };
+  Eigen::VectorXd plain;  // the last un-accelerated update G(x)
+  double previousEnergy = std::numeric_limits<double>::infinity();
+  bool extrapolated = false;
+  for (int it = 0; it < iterations; it++) {
+    if (cancel && cancel()) { cancelled_ = true; break; }
+    const double mu = morphIterations > 0 ? std::min(1.0, double(it + 1) / morphIterations) : 1.0;
+    LocalStep local = localStep(it, mu, rhs, targetDelta);
+    const bool accelerating = accelerate && mu == 1.0;
+    Eigen::VectorXd x;
+    if (accelerating) {
+      const double e = objective(targetDelta) + local.penalty;
+      if (extrapolated && e > previousEnergy) {
+        // the accelerated point is worse than its predecessor: take the plain update instead
+        std::vector<Eigen::MatrixXd> m(B);
+        for (int b = 0; b < B; b++) m[b].resize(blockSize_[b], 3);
+        scatterTo(plain, m);
+        placeFree(m);
+        anderson.reset();
+        local = localStep(it, mu, rhs, targetDelta);
+        previousEnergy = objective(targetDelta) + local.penalty;
+      } else {
+        previousEnergy = e;
+      }
+      x = gather(currentFree());
     }
     // global step: the fixed factorisation, or with active capsule/balance terms either
     // the Woodbury identity around it (up to kMaxWoodburyTerms) or a new factorisation; or the
@@ -591,6 +670,13 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     } else {
       if (int(extra_.size()) != factoredTerms_) refactorWithExtras();
       solveWithFactors(rhs);
+    }
+    extrapolated = false;
+    if (accelerating && it + 1 < iterations) {  // the last iteration returns a plain update
+      plain = gather(rhs);
+      const Eigen::VectorXd next = anderson.next(x, plain);
+      extrapolated = true;
+      scatterTo(next, rhs);
     }
     double err = 0;
     int count = 0;
@@ -614,8 +700,8 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     is.iteration = it + 1;
     is.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setUp_).count();
     is.boneErrorPct = count ? 100.0 * err / count : 0.0;
-    is.activeCollisions = activeCollisions;
-    is.activeBalance = activeBalance;
+    is.activeCollisions = local.activeCollisions;
+    is.activeBalance = local.activeBalance;
     stats.push_back(is);
   }
   for (int b = 0; b < B; b++) {

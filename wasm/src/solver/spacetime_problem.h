@@ -95,6 +95,8 @@ class SpacetimeProblem {
  private:
   struct Coef { int node; int vertex; double c; };
   struct Extra { std::vector<Coef> coefs; double w; int mask; int64_t key; };  // w |sum c x|^2 on the masked coordinates; key: which term
+  struct LocalStep { int activeCollisions = 0, activeBalance = 0; double penalty = 0; };
+  LocalStep localStep(int it, double mu, std::vector<Eigen::MatrixXd>& rhs, std::vector<Eigen::Vector3d>& targetDelta);
   void buildConstantPart(bool withMatrix);
   std::string systemKey() const;
   double objective(const std::vector<Eigen::Vector3d>& targetDelta) const;

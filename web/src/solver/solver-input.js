@@ -95,6 +95,7 @@ export function settingsText(s) {
   const put = (k, v) => { if (v !== undefined && v !== null) lines.push(`${k}=${v}`); };
   put('method', s.method);
   put('solver', s.solver);
+  put('anderson', s.anderson);
   if (s.scale) put('scale', s.scale.join(','));
   (s.segmentScale ?? []).forEach((seg, c) => { if (seg) put('segmentScale', [c, seg.spine ?? 1, seg.head ?? 1, seg.arms ?? 1, seg.legs ?? 1].join(',')); });
   put('spIterations', s.spIterations);
