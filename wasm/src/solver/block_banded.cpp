@@ -61,19 +61,27 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
   return true;
 }
 
+// Column by column: a solve has three right-hand sides (x, y, z), too few for Eigen's
+// matrix-matrix kernels to pay for packing the factors on every call; matrix-vector products
+// and triangular vector solves read the factors as they are.
 void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
   const int T = int(Ldiag_.size());
-  // forward: L y = b
-  for (int t = 0; t < T; t++) {
-    if (t >= 1) b[t].noalias() -= L1_[t - 1] * b[t - 1];
-    if (t >= 2) b[t].noalias() -= L2_[t - 2] * b[t - 2];
-    Ldiag_[t].triangularView<Eigen::Lower>().solveInPlace(b[t]);
-  }
-  // backward: L^T x = y
-  for (int t = T - 1; t >= 0; t--) {
-    if (t + 1 < T) b[t].noalias() -= L1_[t].transpose() * b[t + 1];
-    if (t + 2 < T) b[t].noalias() -= L2_[t].transpose() * b[t + 2];
-    Ldiag_[t].triangularView<Eigen::Lower>().transpose().solveInPlace(b[t]);
+  const Eigen::Index cols = T ? b[0].cols() : 0;
+  for (Eigen::Index c = 0; c < cols; c++) {
+    // forward: L y = b
+    for (int t = 0; t < T; t++) {
+      auto bt = b[t].col(c);
+      if (t >= 1) bt.noalias() -= L1_[t - 1] * b[t - 1].col(c);
+      if (t >= 2) bt.noalias() -= L2_[t - 2] * b[t - 2].col(c);
+      Ldiag_[t].triangularView<Eigen::Lower>().solveInPlace(bt);
+    }
+    // backward: L^T x = y
+    for (int t = T - 1; t >= 0; t--) {
+      auto bt = b[t].col(c);
+      if (t + 1 < T) bt.noalias() -= L1_[t].transpose() * b[t + 1].col(c);
+      if (t + 2 < T) bt.noalias() -= L2_[t].transpose() * b[t + 2].col(c);
+      Ldiag_[t].triangularView<Eigen::Lower>().transpose().solveInPlace(bt);
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 #include "solver/capsules.h"
 #include "solver/residuals.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
 namespace duet {
@@ -28,15 +29,22 @@ constexpr double kMaxGaussNewtonBytes = 2048.0 * (1 << 20);
 inline Eigen::Vector3d vec(const double* p) { return {p[0], p[1], p[2]}; }
 
 // The rotation R maximising tr(R^T A), i.e. the one that best maps the reference edges onto the
-// current ones (A = sum w cur ref^T), warm-started from q (Mueller et al. 2016).
+// current ones (A = sum w cur ref^T), warm-started from q. Newton steps on R <- exp([w]) R:
+// with M = R A^T the gradient is omega = sum_i R_i x A_i (columns) and the Hessian
+// sym(M) - tr(M) I, so w = (tr(M) I - sym(M))^-1 omega. Mueller et al. 2016 take the scalar
+// tr(M) for the matrix: that converges linearly (11 of 12 allowed steps on average here),
+// Newton in two or three.
 void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
   for (int it = 0; it < 12; it++) {
     const Eigen::Matrix3d R = q.toRotationMatrix();
     const Eigen::Vector3d omega = R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2));
-    const double denom = std::abs(R.col(0).dot(A.col(0)) + R.col(1).dot(A.col(1)) + R.col(2).dot(A.col(2))) + 1e-12;
-    const Eigen::Vector3d w = omega / denom;
-    const double angle = w.norm();
-    if (angle < 1e-7) break;  // warm-started: usually one or two steps
+    const Eigen::Matrix3d M = R * A.transpose();
+    const double tr = M.trace();
+    const Eigen::Matrix3d H = tr * Eigen::Matrix3d::Identity() - 0.5 * (M + M.transpose());
+    const Eigen::LLT<Eigen::Matrix3d> llt(H);
+    // far from the maximum H need not be positive definite: a scaled gradient step there
+    const Eigen::Vector3d w = llt.info() == Eigen::Success ? Eigen::Vector3d(llt.solve(omega)) : Eigen::Vector3d(omega / (std::abs(tr) + 1e-12));
+    if (w.norm() < 1e-7) break;
     // first-order rotation step (no trigonometry): the fixed point, omega = 0, is the same
     q = Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()) * q;
     q.normalize();
@@ -264,17 +272,16 @@ double SpacetimeProblem::objective(const std::vector<Eigen::Vector3d>& targetDel
   const Targets& tg = *ctx_.targets;
   const Weights& W = ctx_.settings->weights;
   double e = 0;
-  std::vector<Eigen::Vector3d> nb;
-  std::vector<double> w;
   for (size_t b = 0; b < blockNode_.size(); b++) {
     const int t = blockNode_[b];
     const int f = nodes_[t].frame;
     const LaplacianOperator& L = pre.laplacian[f];
     for (int r = 0; r < M_; r++) {
-      nb.clear();
-      w.clear();
-      for (int k = L.start[r]; k < L.start[r + 1]; k++) { nb.push_back(vec(pos(t, L.neighbour[k]))); w.push_back(L.weight[k]); }
-      e += W.laplacian * (r >= V_ ? W.ground : 1.0) * laplacianResidual(vec(pos(t, r)), nb, w, targetDelta[b * M_ + r]).squaredNorm();
+      // laplacianResidual (residuals.h), without gathering the neighbours: this runs every
+      // iteration for the acceleration's safeguard
+      Eigen::Vector3d res = vec(pos(t, r)) - targetDelta[b * M_ + r];
+      for (int k = L.start[r]; k < L.start[r + 1]; k++) res -= L.weight[k] * vec(pos(t, L.neighbour[k]));
+      e += W.laplacian * (r >= V_ ? W.ground : 1.0) * res.squaredNorm();
     }
     for (size_t i = 0; i < s.bones.size(); i++) {
       const double r = boneResidual(vec(pos(t, s.bones[i].a)), vec(pos(t, s.bones[i].b)), tg.boneLength[i]);
@@ -441,14 +448,16 @@ SpacetimeProblem::LocalStep SpacetimeProblem::localStep(int it, double mu, std::
     for (int r = 0; r < M_; r++) {
       Eigen::Vector3d dv(0, 0, 0);
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      const bool rotates = st.rotationInvariant && r < V_;  // ground points keep their frame
+      const Eigen::Vector3d pr = vec(pos(t, r));
       for (int e = L.start[r]; e < L.start[r + 1]; e++) {
         const int q = L.neighbour[e];
         const double sc = morphedScale(edgeScale(tg, r, q, V_), mu) * L.weight[e];
         const Eigen::Vector3d refEdge(refMesh[3 * r] - refMesh[3 * q], refMesh[3 * r + 1] - refMesh[3 * q + 1], refMesh[3 * r + 2] - refMesh[3 * q + 2]);
         dv += sc * refEdge;
-        if (st.rotationInvariant) cov += L.weight[e] * (vec(pos(t, r)) - vec(pos(t, q))) * refEdge.transpose();
+        if (rotates) cov.noalias() += (L.weight[e] * (pr - vec(pos(t, q)))) * refEdge.transpose();
       }
-      if (st.rotationInvariant && r < V_) {
+      if (rotates) {
         Eigen::Quaterniond& q = rotation_[size_t(b) * M_ + r];
         fitRotation(cov, q);
         dv = q * dv;
