@@ -10,7 +10,7 @@ function panel(trace, x0, y0, w, h) {
   const lx = pts.map((p) => Math.log10(p.ms)), ly = pts.map((p) => Math.log10(p.boneErrorPct));
   const [xLo, xHi] = [Math.floor(Math.min(...lx)), Math.ceil(Math.max(...lx))];
   const [yLo, yHi] = [Math.min(...ly) - 0.05, Math.max(...ly) + 0.05];
-  const pad = { l: 50, r: 10, t: 24, b: 36 };
+  const pad = { l: 50, r: 24, t: 24, b: 36 };
   const X = (ms) => x0 + pad.l + ((Math.log10(ms) - xLo) / Math.max(1e-9, xHi - xLo)) * (w - pad.l - pad.r);
   const Y = (e) => y0 + pad.t + (1 - (Math.log10(e) - yLo) / Math.max(1e-9, yHi - yLo)) * (h - pad.t - pad.b);
   let g = `<text x="${x0 + w / 2}" y="${y0 + 16}" text-anchor="middle" font-size="13">${trace.take}, +-${Math.round(trace.scaling * 100)} %</text>`;

@@ -2,8 +2,9 @@
 // For every take at 30 fps and scalings +-10/15/20 % (first character up, second down): the
 // naive retarget, SP with 10/20/30 iterations, MR with two keyframe counts and (Lv0, Lv1) of
 // (10,5), (15,5), (10,10); and FD vs CS reconstruction error against keyframe count (Figure 3).
-// Beside the default local-global solver, the Gauss-Newton one (the paper's formulation): SP 10
-// and MR (10,5) at every scaling, and at +-20 % the bone error of SP after every iteration of
+// Beside the default local-global solver (Anderson-accelerated), MR (10,5) without the
+// acceleration and the Gauss-Newton solver (the paper's formulation): SP 10 and MR (10,5) at
+// every scaling, and at +-20 % the bone error of SP after every iteration of
 // both solvers against time, with the MR runs as points (equal-time plot). Last, speed on a 10 s
 // clip. Prints markdown tables shaped like the paper's Tables 1-4; writes
 // build/bench/paper.{md,json}, figure3.svg and equal-time.svg. Times are the fastest of --repeat
@@ -35,8 +36,9 @@ const figure3 = [];
 const equalTime = [];
 let longest = null, longestTake = '';
 let md = `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
-  `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs (ms).\n` +
-  'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n';
+  `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs in one process (ms; after the first run the factorisations are reused, as after a slider change).\n` +
+  'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
+  'Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton) or no AA (plain local-global).\n';
 
 for (const [A, B] of cmuTakes()) {
   const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
@@ -69,6 +71,7 @@ for (const [A, B] of cmuTakes()) {
     };
     for (const n of SP_ITERATIONS) await run(`SP ${n}`, { method: 'sp', spIterations: n });
     for (const k of kfCounts) for (const [l0, l1] of MR_ITERATIONS) await run(`MR ${k} kf (${l0},${l1})`, { method: 'mr', keyframes: k, maxGap: 1000000, lv0: l0, lv1: l1 });
+    await run(`MR ${kfCounts[0]} kf (10,5) no Anderson`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, anderson: 0 });
     await run('SP 10 GN', { method: 'sp', spIterations: 10, solver: 'gn' });
     await run(`MR ${kfCounts[0]} kf (10,5) GN`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, solver: 'gn' });
     if (s === 0.2) {
@@ -89,7 +92,7 @@ for (const [A, B] of cmuTakes()) {
       `| Naive | - | - | - | ${fmt(naive.boneErrorPct)} | ${fmt(naive.jointVelocityDiff, 4)} | - | - | ${fmt(naive.contactErrorMm, 1)} | ${fmt(naive.penetrationMaxMm, 1)} | ${fmt(naive.footSlideMaxMm, 1)} | ${fmt(naive.laplacianEnergy, 3)} |\n`;
     for (const r of rows) {
       const m = r.report.metrics, t = r.report.timing, st = r.settings;
-      const gn = st.solver === 'gn' ? ', GN' : '';
+      const gn = st.solver === 'gn' ? ', GN' : st.anderson === 0 ? ', no AA' : '';
       md += st.method === 'sp'
         ? `| SP${gn ? ' (GN)' : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
         : `| MR (FD${gn}) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
@@ -101,15 +104,22 @@ for (const [A, B] of cmuTakes()) {
 if (longest) {
   const bytes10 = encodeSolverInput(pingPongInput(longest, 300));
   md += `\n## Speed, native, one thread, 10 s clip (300 frames, ping-pong of ${longestTake}), +10 % / -10 %\n\n` +
-    '| Method | Solver | Bone length error (%) | Total (ms) | x MR (10,5) local-global |\n|---|---|---|---|---|\n';
+    'Cold: a fresh process (preprocess, then the first solve, factorisations included; fastest of 3). ' +
+    'Warm: the same solve again in that process (factorisations reused, as after a slider change).\n\n' +
+    '| Method | Solver | Bone length error (%) | Cold (ms) | Warm (ms) | cold x MR (10,5) local-global |\n|---|---|---|---|---|---|\n';
   const speed = [];
   for (const [label, st] of [['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }], ['SP 10', { method: 'sp', spIterations: 10 }],
     ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5, solver: 'gn' }], ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn' }]]) {
-    const { report } = await runNativeEngine(bytes10, settingsText({ scale: [1.1, 0.9], threads: 1, ...st }), { quiet: true, repeat: st.solver === 'gn' ? 1 : repeat });
-    speed.push({ label, solver: st.solver ?? 'lg', boneErrorPct: report.metrics.boneErrorPct, totalMs: report.timing.totalMs });
-    process.stderr.write(`10 s ${label} ${st.solver ?? 'lg'}: ${report.timing.totalMs.toFixed(0)} ms\n`);
+    const text = settingsText({ scale: [1.1, 0.9], threads: 1, ...st });
+    const gn = st.solver === 'gn';
+    const colds = [];
+    let report;
+    for (let i = 0; i < (gn ? 1 : 3); i++) { ({ report } = await runNativeEngine(bytes10, text, { quiet: true, repeat: 1 })); colds.push(report.timing.totalMs); }
+    const warm = gn ? null : (await runNativeEngine(bytes10, text, { quiet: true, repeat: 4 })).report.timing.totalMs;
+    speed.push({ label, solver: st.solver ?? 'lg', boneErrorPct: report.metrics.boneErrorPct, coldMs: Math.min(...colds), warmMs: warm });
+    process.stderr.write(`10 s ${label} ${st.solver ?? 'lg'}: cold ${Math.min(...colds).toFixed(0)} ms\n`);
   }
-  for (const r of speed) md += `| ${r.label} | ${r.solver === 'gn' ? 'Gauss-Newton' : 'local-global'} | ${fmt(r.boneErrorPct)} | ${fmt(r.totalMs, 1)} | ${fmt(r.totalMs / speed[0].totalMs, 1)} |\n`;
+  for (const r of speed) md += `| ${r.label} | ${r.solver === 'gn' ? 'Gauss-Newton' : 'local-global'} | ${fmt(r.boneErrorPct)} | ${fmt(r.coldMs, 1)} | ${fmt(r.warmMs, 1)} | ${fmt(r.coldMs / speed[0].coldMs, 1)} |\n`;
   results.push({ speed10s: speed });
 }
 

@@ -25,6 +25,14 @@ test('duet retarget writes scaled BVH files and a full report', () => {
   for (const k of ['preprocessMs', 'keyframesMs', 'lv0Ms', 'lv1Ms', 'totalMs', 'lv1MsPerFrameIteration']) assert.ok(k in rep.timing, k);
   assert.equal(rep.frames, 61); // frames 0..240 at 120 fps -> 30 fps
   assert.equal(rep.solver, 'lg');
+  // per character and frame, consistent with the per-character means
+  const perFrame = rep.metrics.boneErrorPctPerCharacterPerFrame;
+  assert.equal(perFrame.length, 2);
+  perFrame.forEach((series, c) => {
+    assert.equal(series.length, 61);
+    const mean = series.reduce((a, b) => a + b, 0) / series.length;
+    assert.ok(Math.abs(mean - rep.metrics.boneErrorPctPerCharacter[c]) < 1e-6, `character ${c}: ${mean} vs ${rep.metrics.boneErrorPctPerCharacter[c]}`);
+  });
   // the editor starts from the solver's own defaults (one set of defaults, checked here)
   for (const [k, v] of Object.entries(DEFAULT_WEIGHTS)) assert.equal(rep.weights[k], v, `weight ${k}`);
   assert.ok(rep.metrics.contactErrorMm < rep.naive.contactErrorMm, 'contacts kept better than naive');

@@ -75,6 +75,12 @@ void json(std::ostringstream& o, const Metrics& m) {
     << ",\"footSlideMaxMm\":" << m.footSlideMaxMm << ",\"laplacianEnergy\":" << m.laplacianEnergy
     << ",\"boneErrorPctPerFrame\":[";
   for (size_t i = 0; i < m.boneErrorPctPerFrame.size(); i++) o << (i ? "," : "") << m.boneErrorPctPerFrame[i];
+  o << "],\"boneErrorPctPerCharacterPerFrame\":[";
+  for (size_t c = 0; c < m.boneErrorPctPerCharacterFrame.size(); c++) {
+    o << (c ? "," : "") << '[';
+    for (size_t f = 0; f < m.boneErrorPctPerCharacterFrame[c].size(); f++) o << (f ? "," : "") << m.boneErrorPctPerCharacterFrame[c][f];
+    o << ']';
+  }
   o << "]}";
 }
 

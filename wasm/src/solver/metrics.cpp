@@ -38,13 +38,18 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
   std::vector<int> perCharCount(C, 0);
   double total = 0;
   m.boneErrorPctPerFrame.assign(F, 0.0);
+  m.boneErrorPctPerCharacterFrame.assign(C, std::vector<double>(F, 0.0));
+  std::vector<int> bonesOf(C, 0);
+  for (const Bone& b : s.bones) bonesOf[b.character]++;
   for (int f = 0; f < F; f++) {
     double frameErr = 0;
     for (size_t i = 0; i < s.bones.size(); i++) {
+      const int c = s.bones[i].character;
       const double e = std::abs(boneResidual(at(p, V, f, s.bones[i].a), at(p, V, f, s.bones[i].b), tg.boneLength[i])) / tg.boneLength[i];
       frameErr += e;
-      perChar[s.bones[i].character] += e;
-      perCharCount[s.bones[i].character]++;
+      perChar[c] += e;
+      perCharCount[c]++;
+      m.boneErrorPctPerCharacterFrame[c][f] += 100.0 * e / bonesOf[c];
     }
     m.boneErrorPctPerFrame[f] = s.bones.empty() ? 0 : 100.0 * frameErr / s.bones.size();
     total += frameErr;

@@ -35,6 +35,7 @@ struct Metrics {
   double footSlideMaxMm = 0;
   double laplacianEnergy = 0;
   std::vector<double> boneErrorPctPerFrame;  // for plots
+  std::vector<std::vector<double>> boneErrorPctPerCharacterFrame;  // [character][frame], eq. 5 over that character's bones
 };
 
 Metrics measure(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,

@@ -12,7 +12,7 @@ import { useRetarget } from './useRetarget.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
-import { boneErrorPerCharacter, iterationSeries, keyframeCounts } from './measures.js';
+import { iterationSeries, keyframeCounts } from './measures.js';
 import { retargetedScene, exportBVH } from './export-bvh.js';
 import { exportGLTF } from './export-gltf.js';
 import { shareResult } from './share.js';
@@ -151,7 +151,7 @@ export default function App() {
     if (!live?.report || !doc) return;
     setResult({
       report: live.report,
-      perCharacter: boneErrorPerCharacter(input, live.positions, settings.scale, settings.segmentScale),
+      perCharacter: live.report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
       iterations: iterationSeries(live.report),
       scale: settings.scale,
     });

@@ -1,29 +1,6 @@
-// Numbers for the Measures panel, from the solver input and a vertex track: bone-length error
-// per frame and character (eq. 5: mean |length - target| / target, in %), and the iteration
-// series from the report's stats. No React here.
-
-/** boneErrorPerCharacter(input, positions, scale[], segmentScale[]) -> Float64Array[] (per frame, %) */
-export function boneErrorPerCharacter(input, positions, scale, segmentScale) {
-  const C = input.characters.length, V = input.vertices, F = input.frames;
-  const SEG = ['spine', 'head', 'arms', 'legs'];
-  const ref = input.positions;
-  const len = (p, f, a, b) => {
-    const i = (f * V + a) * 3, k = (f * V + b) * 3;
-    return Math.hypot(p[i] - p[k], p[i + 1] - p[k + 1], p[i + 2] - p[k + 2]);
-  };
-  const targets = input.bones.map((b) => len(ref, 0, b.a, b.b) * (scale?.[b.character] ?? 1) * (segmentScale?.[b.character]?.[SEG[b.segment]] ?? 1));
-  const out = Array.from({ length: C }, () => new Float64Array(F));
-  const counts = new Int32Array(C);
-  input.bones.forEach((b, i) => { if (targets[i] > 1e-6) counts[b.character]++; });
-  for (let f = 0; f < F; f++) {
-    input.bones.forEach((b, i) => {
-      const t = targets[i];
-      if (t > 1e-6) out[b.character][f] += Math.abs(len(positions, f, b.a, b.b) - t) / t;
-    });
-    for (let c = 0; c < C; c++) out[c][f] *= 100 / Math.max(1, counts[c]);
-  }
-  return out;
-}
+// Numbers for the Measures panel from the solver's report: the iteration series from its
+// stats, the keyframe counts of the reconstruction curve. (Bone error per character and frame
+// comes computed in the report, boneErrorPctPerCharacterPerFrame.) No React here.
 
 /** Report stats -> plot series of bone error per iteration: Lv0 (or SP) and the mean of Lv1 windows. */
 export function iterationSeries(report) {
