@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "api/solver_codec.h"
+#include "duet_native_io.h"
 #include "solver/keyframes.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
@@ -36,12 +37,8 @@ int duetNativeSolve(int argc, char** argv) {
     return 2;
   }
   try {
-    std::ifstream sf(args[0], std::ios::binary);
-    if (!sf) throw std::invalid_argument("cannot read " + args[0]);
-    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(sf)), std::istreambuf_iterator<char>());
-    std::ifstream tf(args[1]);
-    if (!tf) throw std::invalid_argument("cannot read " + args[1]);
-    const std::string text((std::istreambuf_iterator<char>(tf)), std::istreambuf_iterator<char>());
+    const std::vector<uint8_t> bytes = tools::readBytes(args[0]);
+    const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
     const int C = int(scene.characters.size());
     const Settings st = parseSettings(text, C);
@@ -79,9 +76,7 @@ int duetNativeKeyframes(int argc, char** argv) {
     return 2;
   }
   try {
-    std::ifstream sf(argv[1], std::ios::binary);
-    if (!sf) throw std::invalid_argument(std::string("cannot read ") + argv[1]);
-    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(sf)), std::istreambuf_iterator<char>());
+    const std::vector<uint8_t> bytes = tools::readBytes(argv[1]);
     const SceneInput s = decodeScene(bytes.data(), bytes.size());
     const std::string method = argv[2];
     if (method != "fd" && method != "cs") throw std::invalid_argument("method must be fd or cs");

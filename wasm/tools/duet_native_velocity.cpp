@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "api/solver_codec.h"
+#include "duet_native_io.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
@@ -55,12 +56,8 @@ int duetNativeVelocity(int argc, char** argv) {
     return 2;
   }
   try {
-    std::ifstream sf(args[0], std::ios::binary);
-    if (!sf) throw std::invalid_argument("cannot read " + args[0]);
-    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(sf)), std::istreambuf_iterator<char>());
-    std::ifstream tf(args[1]);
-    if (!tf) throw std::invalid_argument("cannot read " + args[1]);
-    const std::string text((std::istreambuf_iterator<char>(tf)), std::istreambuf_iterator<char>());
+    const std::vector<uint8_t> bytes = tools::readBytes(args[0]);
+    const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
     const Settings st = parseSettings(text, int(scene.characters.size()));
     Retargeter r(std::move(scene), st.groundPoints);

@@ -105,23 +105,11 @@ bool SpacetimeProblem::solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs) {
 // objective, with this iteration's Laplacian targets, does not grow.
 void SpacetimeProblem::backtrackGaussNewtonStep(std::vector<Eigen::MatrixXd>& x, const std::vector<Eigen::Vector3d>& targetDelta) {
   const int B = int(blockSize_.size());
-  std::vector<Eigen::MatrixXd> x0(B);
-  for (int b = 0; b < B; b++) {
-    x0[b].resize(blockSize_[b], 3);
-    for (int v = 0; v < V_; v++) {
-      const int i = var(blockNode_[b], v);
-      if (i >= 0) x0[b].row(i) = Eigen::RowVector3d(pos(blockNode_[b], v));
-    }
-  }
+  const std::vector<Eigen::MatrixXd> x0 = freePositions();
+  std::vector<Eigen::MatrixXd> trial(B);
   auto place = [&](double alpha) {
-    for (int b = 0; b < B; b++)
-      for (int v = 0; v < V_; v++) {
-        const int i = var(blockNode_[b], v);
-        if (i < 0) continue;
-        const Eigen::RowVector3d p = x0[b].row(i) + alpha * (x[b].row(i) - x0[b].row(i));
-        double* q = pos(blockNode_[b], v);
-        q[0] = p[0]; q[1] = p[1]; q[2] = p[2];
-      }
+    for (int b = 0; b < B; b++) trial[b] = x0[b] + alpha * (x[b] - x0[b]);
+    setFreePositions(trial);
   };
   const double e0 = objective(targetDelta);
   double alpha = 1.0;

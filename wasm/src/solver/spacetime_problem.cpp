@@ -596,6 +596,28 @@ SpacetimeProblem::LocalStep SpacetimeProblem::localStep(int it, double mu, std::
   return out;
 }
 
+std::vector<Eigen::MatrixXd> SpacetimeProblem::freePositions() const {
+  std::vector<Eigen::MatrixXd> m(blockSize_.size());
+  for (size_t b = 0; b < blockSize_.size(); b++) {
+    m[b].resize(blockSize_[b], 3);
+    for (int v = 0; v < V_; v++) {
+      const int i = var(blockNode_[b], v);
+      if (i >= 0) m[b].row(i) = Eigen::RowVector3d(pos(blockNode_[b], v));
+    }
+  }
+  return m;
+}
+
+void SpacetimeProblem::setFreePositions(const std::vector<Eigen::MatrixXd>& m) {
+  for (size_t b = 0; b < blockSize_.size(); b++)
+    for (int v = 0; v < V_; v++) {
+      const int i = var(blockNode_[b], v);
+      if (i < 0) continue;
+      double* p = pos(blockNode_[b], v);
+      p[0] = m[b](i, 0); p[1] = m[b](i, 1); p[2] = m[b](i, 2);
+    }
+}
+
 std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIterations, double* out, const CancelFn& cancel) {
   const SceneInput& s = *ctx_.scene;
   const Settings& st = *ctx_.settings;
@@ -622,26 +644,6 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
   auto scatterTo = [&](const Eigen::VectorXd& v, std::vector<Eigen::MatrixXd>& m) {
     for (int b = 0, o = 0; b < B; o += int(m[b].size()), b++) Eigen::Map<Eigen::VectorXd>(m[b].data(), m[b].size()) = v.segment(o, m[b].size());
   };
-  auto currentFree = [&]() {
-    std::vector<Eigen::MatrixXd> m(B);
-    for (int b = 0; b < B; b++) {
-      m[b].resize(blockSize_[b], 3);
-      for (int v = 0; v < V_; v++) {
-        const int i = var(blockNode_[b], v);
-        if (i >= 0) m[b].row(i) = Eigen::RowVector3d(pos(blockNode_[b], v));
-      }
-    }
-    return m;
-  };
-  auto placeFree = [&](const std::vector<Eigen::MatrixXd>& m) {
-    for (int b = 0; b < B; b++)
-      for (int v = 0; v < V_; v++) {
-        const int i = var(blockNode_[b], v);
-        if (i < 0) continue;
-        double* p = pos(blockNode_[b], v);
-        p[0] = m[b](i, 0); p[1] = m[b](i, 1); p[2] = m[b](i, 2);
-      }
-  };
   Eigen::VectorXd plain;  // the last un-accelerated update G(x)
   double previousEnergy = std::numeric_limits<double>::infinity();
   bool extrapolated = false;
@@ -655,17 +657,16 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       const double e = objective(targetDelta) + local.penalty;
       if (extrapolated && e > previousEnergy) {
         // the accelerated point is worse than its predecessor: take the plain update instead
-        std::vector<Eigen::MatrixXd> m(B);
-        for (int b = 0; b < B; b++) m[b].resize(blockSize_[b], 3);
+        std::vector<Eigen::MatrixXd> m = freePositions();
         scatterTo(plain, m);
-        placeFree(m);
+        setFreePositions(m);
         anderson.reset();
         local = localStep(it, mu, rhs, targetDelta);
         previousEnergy = objective(targetDelta) + local.penalty;
       } else {
         previousEnergy = e;
       }
-      x = gather(currentFree());
+      x = gather(freePositions());
     }
     // global step: the fixed factorisation, or with active capsule/balance terms either
     // the Woodbury identity around it (up to kMaxWoodburyTerms) or a new factorisation; or the
@@ -687,16 +688,11 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       extrapolated = true;
       scatterTo(next, rhs);
     }
+    setFreePositions(rhs);
     double err = 0;
     int count = 0;
     for (int b = 0; b < B; b++) {
       const int t = blockNode_[b];
-      for (int v = 0; v < V_; v++) {
-        const int i = var(t, v);
-        if (i < 0) continue;
-        double* p = pos(t, v);
-        p[0] = rhs[b](i, 0); p[1] = rhs[b](i, 1); p[2] = rhs[b](i, 2);
-      }
       for (size_t i = 0; i < s.bones.size(); i++) {
         const double len = (vec(pos(t, s.bones[i].a)) - vec(pos(t, s.bones[i].b))).norm();
         err += std::abs(len - tg.boneLength[i]) / tg.boneLength[i];

@@ -103,6 +103,9 @@ class SpacetimeProblem {
   void solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b);
   void refactorWithExtras();
   void solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const;
+  // the free vertices' positions, per block n x 3 (the layout of the right-hand sides)
+  std::vector<Eigen::MatrixXd> freePositions() const;
+  void setFreePositions(const std::vector<Eigen::MatrixXd>& m);
   bool solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs);
   void backtrackGaussNewtonStep(std::vector<Eigen::MatrixXd>& x, const std::vector<Eigen::Vector3d>& targetDelta);
   void addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A, std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs, const double* target, int coordMask);
