@@ -38,7 +38,7 @@ let longest = null, longestTake = '';
 let md = `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
   `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs in one process (ms; after the first run the factorisations are reused, as after a slider change).\n` +
   'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
-  'Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton) or no AA (plain local-global).\n';
+  'Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper\'s iteration, full steps) or no AA (plain local-global).\n';
 
 for (const [A, B] of cmuTakes()) {
   const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
@@ -73,17 +73,17 @@ for (const [A, B] of cmuTakes()) {
     for (const k of kfCounts) for (const [l0, l1] of MR_ITERATIONS) await run(`MR ${k} kf (${l0},${l1})`, { method: 'mr', keyframes: k, maxGap: 1000000, lv0: l0, lv1: l1 });
     await run(`MR ${kfCounts[0]} kf (10,5) no Anderson`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, anderson: 0 });
     await run('SP 10 GN', { method: 'sp', spIterations: 10, solver: 'gn' });
+    await run('SP 10 GN plain', { method: 'sp', spIterations: 10, solver: 'gn', backtracking: false });
     await run(`MR ${kfCounts[0]} kf (10,5) GN`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, solver: 'gn' });
-    if (s === 0.2) {
-      // equal time: SP's bone error after each iteration against the time spent, both solvers
-      const trace = { take, scaling: s, sp: {}, mr: [] };
-      for (const solver of ['lg', 'gn']) {
-        const { report } = await runNativeEngine(bytes, settingsText({ ...base, method: 'sp', spIterations: 30, solver }), { quiet: true, repeat: 1 });
-        trace.sp[solver] = report.stats.sp.map((x) => ({ ms: x.ms, boneErrorPct: x.boneErrorPct }));
-      }
-      for (const r of rows) if (r.settings.method === 'mr') trace.mr.push({ label: r.label, solver: r.settings.solver ?? 'lg', ms: r.report.timing.totalMs, boneErrorPct: r.report.metrics.boneErrorPct });
-      equalTime.push(trace);
+    // equal time: SP's bone error after each iteration against the time spent (warm, as the
+    // table's times: the second of two runs in one process), both solvers at +-20 %
+    const trace = { take, scaling: s, sp: {}, mr: [] };
+    for (const solver of s === 0.2 ? ['lg', 'gn'] : ['lg']) {
+      const { report } = await runNativeEngine(bytes, settingsText({ ...base, method: 'sp', spIterations: 30, solver }), { quiet: true, repeat: solver === 'gn' ? 1 : 2 });
+      trace.sp[solver] = report.stats.sp.map((x) => ({ ms: x.ms, boneErrorPct: x.boneErrorPct }));
     }
+    for (const r of rows) if (r.settings.method === 'mr') trace.mr.push({ label: r.label, solver: r.settings.solver ?? 'lg', ms: r.report.timing.totalMs, boneErrorPct: r.report.metrics.boneErrorPct });
+    equalTime.push(trace);
     const naive = rows[0].report.naive;
     results.push({ take, frames: input.frames, scaling: s, naive, rows: rows.map((r) => ({ label: r.label, settings: r.settings, metrics: r.report.metrics, timing: r.report.timing, keyframes: r.report.keyframes.length })) });
     md += `\n## ${take} (${input.frames} frames), scaled +${s * 100}% / -${s * 100}%\n\n` +
@@ -92,9 +92,9 @@ for (const [A, B] of cmuTakes()) {
       `| Naive | - | - | - | ${fmt(naive.boneErrorPct)} | ${fmt(naive.jointVelocityDiff, 4)} | - | - | ${fmt(naive.contactErrorMm, 1)} | ${fmt(naive.penetrationMaxMm, 1)} | ${fmt(naive.footSlideMaxMm, 1)} | ${fmt(naive.laplacianEnergy, 3)} |\n`;
     for (const r of rows) {
       const m = r.report.metrics, t = r.report.timing, st = r.settings;
-      const gn = st.solver === 'gn' ? ', GN' : st.anderson === 0 ? ', no AA' : '';
+      const gn = st.solver === 'gn' ? (st.backtracking === false ? ', GN plain' : ', GN') : st.anderson === 0 ? ', no AA' : '';
       md += st.method === 'sp'
-        ? `| SP${gn ? ' (GN)' : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
+        ? `| SP${gn ? ` (${gn.slice(2)})` : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
         : `| MR (FD${gn}) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
     }
   }
@@ -109,18 +109,32 @@ if (longest) {
     '| Method | Solver | Bone length error (%) | Cold (ms) | Warm (ms) | cold x MR (10,5) local-global |\n|---|---|---|---|---|---|\n';
   const speed = [];
   for (const [label, st] of [['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }], ['SP 10', { method: 'sp', spIterations: 10 }],
-    ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5, solver: 'gn' }], ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn' }]]) {
+    ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5, solver: 'gn' }], ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn' }],
+    ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn', backtracking: false }]]) {
     const text = settingsText({ scale: [1.1, 0.9], threads: 1, ...st });
     const gn = st.solver === 'gn';
     const colds = [];
     let report;
     for (let i = 0; i < (gn ? 1 : 3); i++) { ({ report } = await runNativeEngine(bytes10, text, { quiet: true, repeat: 1 })); colds.push(report.timing.totalMs); }
     const warm = gn ? null : (await runNativeEngine(bytes10, text, { quiet: true, repeat: 4 })).report.timing.totalMs;
-    speed.push({ label, solver: st.solver ?? 'lg', boneErrorPct: report.metrics.boneErrorPct, coldMs: Math.min(...colds), warmMs: warm });
+    speed.push({ label, solver: st.solver === 'gn' ? (st.backtracking === false ? 'Gauss-Newton, plain (the paper\'s)' : 'Gauss-Newton') : 'local-global', boneErrorPct: report.metrics.boneErrorPct, coldMs: Math.min(...colds), warmMs: warm });
     process.stderr.write(`10 s ${label} ${st.solver ?? 'lg'}: cold ${Math.min(...colds).toFixed(0)} ms\n`);
   }
-  for (const r of speed) md += `| ${r.label} | ${r.solver === 'gn' ? 'Gauss-Newton' : 'local-global'} | ${fmt(r.boneErrorPct)} | ${fmt(r.coldMs, 1)} | ${fmt(r.warmMs, 1)} | ${fmt(r.coldMs / speed[0].coldMs, 1)} |\n`;
+  for (const r of speed) md += `| ${r.label} | ${r.solver} | ${fmt(r.boneErrorPct)} | ${fmt(r.coldMs, 1)} | ${fmt(r.warmMs, 1)} | ${fmt(r.coldMs / speed[0].coldMs, 1)} |\n`;
   results.push({ speed10s: speed });
+}
+
+// SP's bone error when it has spent as long as MR (10,5): its per-iteration trace, read at MR's
+// time (the last iteration finished by then)
+md += '\n## Equal time: MR (10,5) against SP after the same time (local-global, warm)\n\n' +
+  '| Take | Scaling | MR (10,5) ms | MR bone (%) | SP iterations done by then | SP bone then (%) | SP iterations to reach MR\'s bone error | their ms |\n|---|---|---|---|---|---|---|---|\n';
+for (const t of equalTime) {
+  const mr = t.mr.find((m) => m.label.endsWith('kf (10,5)'));
+  const sp = t.sp.lg;
+  const done = sp.filter((p) => p.ms <= mr.ms);
+  const reach = sp.findIndex((p) => p.boneErrorPct <= mr.boneErrorPct);
+  md += `| ${t.take} | +-${Math.round(t.scaling * 100)} % | ${fmt(mr.ms, 1)} | ${fmt(mr.boneErrorPct, 3)} | ${done.length} | ${done.length ? fmt(done[done.length - 1].boneErrorPct, 3) : 'none'} | ` +
+    `${reach >= 0 ? reach + 1 : '> 30'} | ${reach >= 0 ? fmt(sp[reach].ms, 1) : '-'} |\n`;
 }
 
 md += '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
@@ -128,6 +142,6 @@ for (const c of figure3) c.fd.forEach((p, i) => { md += `| ${c.take} | ${p.count
 fs.writeFileSync(path.join(outDir, 'paper.md'), md);
 fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3, equalTime }, null, 1));
 fs.writeFileSync(path.join(outDir, 'figure3.svg'), figure3Svg(figure3));
-fs.writeFileSync(path.join(outDir, 'equal-time.svg'), equalTimeSvg(equalTime));
+fs.writeFileSync(path.join(outDir, 'equal-time.svg'), equalTimeSvg(equalTime.filter((t) => t.scaling === 0.2)));
 console.log(md);
 console.log(`wrote ${path.relative(process.cwd(), outDir)}/paper.md, paper.json, figure3.svg, equal-time.svg`);

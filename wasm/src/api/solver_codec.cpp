@@ -183,6 +183,7 @@ Settings parseSettings(const std::string& text, int characters) {
       for (int k = 0; k < 4; k++) st.segmentScale[int(v[0])][k] = v[k + 1];
     } else if (key == "spIterations") st.spIterations = integer(key, value, 0, 1000);
     else if (key == "anderson") st.anderson = integer(key, value, 0, 50);
+    else if (key == "backtracking") st.backtracking = integer(key, value, 0, 1) == 1;
     else if (key == "lv0") st.lv0Iterations = integer(key, value, 0, 1000);
     else if (key == "lv1") st.lv1Iterations = integer(key, value, 0, 1000);
     else if (key == "morphFraction") st.morphFraction = real(key, value, 0, 1);

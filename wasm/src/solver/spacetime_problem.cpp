@@ -672,7 +672,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     // the Woodbury identity around it (up to kMaxWoodburyTerms) or a new factorisation; or the
     // Gauss-Newton step
     if (gaussNewton && solveGaussNewton(rhs)) {
-      backtrackGaussNewtonStep(rhs, targetDelta);
+      if (st.backtracking) backtrackGaussNewtonStep(rhs, targetDelta);
     } else if (extra_.empty()) {
       chol0.solveInPlace(rhs);
     } else if (int(extra_.size()) <= kMaxWoodburyTerms) {

@@ -96,6 +96,7 @@ export function settingsText(s) {
   put('method', s.method);
   put('solver', s.solver);
   put('anderson', s.anderson);
+  if (s.backtracking !== undefined) put('backtracking', s.backtracking ? 1 : 0);
   if (s.scale) put('scale', s.scale.join(','));
   (s.segmentScale ?? []).forEach((seg, c) => { if (seg) put('segmentScale', [c, seg.spine ?? 1, seg.head ?? 1, seg.arms ?? 1, seg.legs ?? 1].join(',')); });
   put('spIterations', s.spIterations);

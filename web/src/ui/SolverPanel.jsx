@@ -18,7 +18,7 @@ export function SolverPanel({ settings, dispatch, disabled }) {
       <Select label="Method" value={settings.method} disabled={disabled}
         options={[['mr', 'Multiresolution (MR)'], ['sp', 'Spacetime (SP)']]} onChange={(v) => set({ method: v })} />
       <Select label="Solver" value={settings.solver} disabled={disabled}
-        options={[['lg', 'Local-global (fast)'], ['gn', 'Gauss-Newton (precise, ~15x slower)']]} onChange={(v) => set({ solver: v })} />
+        options={[['lg', 'Local-global (fast)'], ['gn', 'Gauss-Newton (precise, 10-50x slower)']]} onChange={(v) => set({ solver: v })} />
       {mr && (
         <>
           <Select label="Keyframe method" value={settings.keyframeMethod} disabled={disabled}
