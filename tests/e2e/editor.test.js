@@ -55,10 +55,13 @@ test('demo: the solve streams its windows and the measures show beside the naive
   const bone = await metric('boneErrorPct'), naiveBone = await metric('boneErrorPct', 1);
   t.diagnostic(`bone error ${bone} % (naive ${naiveBone} %)`);
   assert.ok(Number.isFinite(bone) && Number.isFinite(naiveBone));
-  for (const key of ['contactErrorMm', 'penetrationMaxMm', 'footSlideMm', 'jointVelocityDiff']) {
+  for (const key of ['contactErrorMm', 'penetrationMaxMm', 'referencePenetrationMaxMm', 'footSlideMm', 'jointVelocityDiff']) {
     assert.ok(Number.isFinite(await metric(key)), `${key} shown`);
     assert.ok(Number.isFinite(await metric(key, 1)), `naive ${key} shown`);
   }
+  const pen = await metric('penetrationMaxMm'), inputPen = await metric('referencePenetrationMaxMm');
+  t.diagnostic(`deepest capsule overlap ${pen} mm, in the input ${inputPen} mm`);
+  assert.ok(pen <= inputPen + 1, 'no deeper overlap than the input motion has');
   await page.getByRole('img', { name: 'Bone length error over time' }).waitFor();
   await page.getByRole('img', { name: 'Bone error per iteration' }).waitFor();
   await page.getByRole('img', { name: 'Reconstruction error vs keyframes' }).waitFor({ timeout: 20_000 });

@@ -38,6 +38,9 @@ export const METRIC_ROWS = [
   ['contactErrorMm', 'Contact distance error', 'mm', 1],
   ['penetrationMaxMm', 'Deepest penetration', 'mm', 1],
   ['penetrationFrames', 'Frames with penetration', '', 0],
+  // capsules are coarse: hands resting on a back already overlap in the input, so the result is
+  // judged against the input's own overlap
+  ['referencePenetrationMaxMm', 'Deepest penetration in the input', 'mm', 1],
   ['footSlideMm', 'Foot slide (mean)', 'mm', 1],
   ['footSlideMaxMm', 'Foot slide (max)', 'mm', 1],
   ['laplacianEnergy', 'Laplacian energy', '', 3],
