@@ -62,7 +62,7 @@ TEST(Residuals, CapsuleJacobianWhileOverlapping) {
   EXPECT_GT(overlapping, 50);
 }
 
-TEST(Residuals, LaplacianAccelerationAndBalanceAreLinearWithTheStatedCoefficients) {
+TEST(Residuals, LaplacianAccelerationVelocityAndBalanceAreLinearWithTheStatedCoefficients) {
   const std::vector<double> w = {0.5, 0.3, 0.2};
   const Eigen::Vector3d pj = rand3(), delta = rand3();
   std::vector<Eigen::Vector3d> nb = {rand3(), rand3(), rand3()};
@@ -87,6 +87,15 @@ TEST(Residuals, LaplacianAccelerationAndBalanceAreLinearWithTheStatedCoefficient
   accelerationResidual(x, ref, 1.0, 1.0, a);
   EXPECT_DOUBLE_EQ(a[0], 1.0);
   EXPECT_DOUBLE_EQ(a[1], -2.0);
+  // velocity of the displacement, nodes 2 frames apart
+  const Eigen::Vector3d v0 = rand3(), v1 = rand3(), r0 = rand3(), r1 = rand3();
+  for (int c = 0; c < 3; c++) {
+    const auto f0 = [&](const Eigen::Vector3d& y) { return velocityResidual(y, v1, r0, r1, 2.0)[c]; };
+    const auto f1 = [&](const Eigen::Vector3d& y) { return velocityResidual(v0, y, r0, r1, 2.0)[c]; };
+    EXPECT_LT((numericGradient(f0, v0) + 0.5 * Eigen::Vector3d::Unit(c)).norm(), 1e-7);
+    EXPECT_LT((numericGradient(f1, v1) - 0.5 * Eigen::Vector3d::Unit(c)).norm(), 1e-7);
+  }
+  EXPECT_LT(velocityResidual(v0, v1, v0 + r0, v1 + r0, 2.0).norm(), 1e-12) << "a constant displacement has no velocity";
   const std::vector<Eigen::Vector3d> p = {rand3(), rand3()};
   const std::vector<double> m = {0.7, 0.3};
   const auto fb = [&](const Eigen::Vector3d& y) { auto q = p; q[0] = y; return balanceResidual(q, m, {0.1, 0.2})[1]; };

@@ -34,8 +34,6 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
   const int F = s.frames, V = s.vertices;
   const double* ref = s.positions.data();
   const int C = int(s.characters.size());
-  std::vector<double> perChar(C, 0.0);
-  std::vector<int> perCharCount(C, 0);
   double total = 0;
   m.boneErrorPctPerFrame.assign(F, 0.0);
   m.boneErrorPctPerCharacterFrame.assign(C, std::vector<double>(F, 0.0));
@@ -47,15 +45,17 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
       const int c = s.bones[i].character;
       const double e = std::abs(boneResidual(at(p, V, f, s.bones[i].a), at(p, V, f, s.bones[i].b), tg.boneLength[i])) / tg.boneLength[i];
       frameErr += e;
-      perChar[c] += e;
-      perCharCount[c]++;
       m.boneErrorPctPerCharacterFrame[c][f] += 100.0 * e / bonesOf[c];
     }
     m.boneErrorPctPerFrame[f] = s.bones.empty() ? 0 : 100.0 * frameErr / s.bones.size();
     total += frameErr;
   }
   m.boneErrorPct = s.bones.empty() ? 0 : 100.0 * total / (double(F) * s.bones.size());
-  for (int c = 0; c < C; c++) m.boneErrorPctPerCharacter.push_back(perCharCount[c] ? 100.0 * perChar[c] / perCharCount[c] : 0);
+  for (int c = 0; c < C; c++) {  // every frame has each of the character's bones: the mean of its series
+    double sum = 0;
+    for (double v : m.boneErrorPctPerCharacterFrame[c]) sum += v;
+    m.boneErrorPctPerCharacter.push_back(F > 0 ? sum / F : 0);
+  }
 
   const double dt = 1.0 / s.fps;
   double vel = 0;

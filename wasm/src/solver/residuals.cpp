@@ -47,6 +47,11 @@ Eigen::Vector3d accelerationResidual(const Eigen::Vector3d x[3], const Eigen::Ve
   return r;
 }
 
+Eigen::Vector3d velocityResidual(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, const Eigen::Vector3d& ref0,
+                                 const Eigen::Vector3d& ref1, double h) {
+  return ((x1 - ref1) - (x0 - ref0)) / h;
+}
+
 Eigen::Vector2d balanceResidual(const std::vector<Eigen::Vector3d>& p, const std::vector<double>& mass, const Eigen::Vector2d& cop) {
   Eigen::Vector2d g(0, 0);
   for (size_t i = 0; i < p.size(); i++) g += mass[i] * Eigen::Vector2d(p[i].x(), p[i].z());

@@ -32,6 +32,11 @@ Eigen::Vector3d laplacianResidual(const Eigen::Vector3d& pj, const std::vector<E
 // a = 2/(h1(h1+h2)), -2/(h1 h2), 2/(h2(h1+h2)); J wrt x_k is a_k I.
 Eigen::Vector3d accelerationResidual(const Eigen::Vector3d x[3], const Eigen::Vector3d ref[3], double h1, double h2, double a[3] = nullptr);
 
+// Velocity of the displacement between two nodes h frames apart: r = ((x1 - ref1) - (x0 - ref0)) / h
+// (3 values); J wrt x0 is -I/h, wrt x1 is I/h.
+Eigen::Vector3d velocityResidual(const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, const Eigen::Vector3d& ref0,
+                                 const Eigen::Vector3d& ref1, double h);
+
 // Balance: r = CoG_xz - CoP (2 values), CoG = sum m_i p_i; J wrt p_i is m_i on x and z.
 Eigen::Vector2d balanceResidual(const std::vector<Eigen::Vector3d>& p, const std::vector<double>& mass, const Eigen::Vector2d& cop);
 

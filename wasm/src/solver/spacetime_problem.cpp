@@ -309,7 +309,7 @@ double SpacetimeProblem::objective(const std::vector<Eigen::Vector3d>& targetDel
     for (int v = 0; v < V_; v++) {
       const Eigen::Vector3d x0 = vec(pos(t - 1, v)), x1 = vec(pos(t, v));
       const Eigen::Vector3d r0 = vec(&s.positions[(size_t(nodes_[t - 1].frame) * V_ + v) * 3]), r1 = vec(&s.positions[(size_t(nodes_[t].frame) * V_ + v) * 3]);
-      e += W.velocity * h * (((x1 - r1) - (x0 - r0)) / h).squaredNorm();
+      e += W.velocity * h * velocityResidual(x0, x1, r0, r1, h).squaredNorm();
     }
   }
   return e;

@@ -82,7 +82,7 @@ enum class KeyframeMethod { FrameDecimation, CurveSimplification };
 
 struct Settings {
   Method method = Method::MR;
-  Solver solver = Solver::LocalGlobal;  // measured faster at equal bone error (wasm/BENCHMARKS.md)
+  Solver solver = Solver::LocalGlobal;  // lower bone error at equal time; Gauss-Newton lower per iteration (wasm/BENCHMARKS.md)
   bool backtracking = true;             // Gauss-Newton: halve steps that raise the objective (off: the paper's plain iteration)
   int anderson = 5;                     // local-global: Anderson acceleration over this many past iterates (0: off; see BENCHMARKS.md)
   std::vector<double> scale;                              // per character, uniform
