@@ -1,4 +1,4 @@
-// Times on-the-fly retargeting in headless Chromium: serves web/src and public/wasm with the
+// Times on-the-fly retargeting in headless Chromium: serves web/src, core and public/wasm with the
 // isolation headers, loads a solver input, solves once (warm-up), changes the scale and times
 // Lv0, the first window and the whole run as the page sees them.
 import fs from 'node:fs';
@@ -6,12 +6,12 @@ import http from 'node:http';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
 import { repoRoot } from '../tests/data-dir.js';
-import { encodeSolverInput } from '../web/src/solver/solver-input.js';
+import { encodeSolverInput } from '../core/solver/solver-input.js';
 
 const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm' };
 const PAGE_JS = `
 import { createSolverClient } from '/src/solver/solver-client.js';
-import { settingsText } from '/src/solver/solver-input.js';
+import { settingsText } from '/core/solver/solver-input.js';
 window.time = async (settings, frames, fps) => {
   const client = createSolverClient();
   const info = await client.ready;
@@ -54,6 +54,7 @@ export async function browserTiming(input, settings) {
     let file = null;
     if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
     else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
+    else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
     if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end(); return; }
     res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
     res.end(fs.readFileSync(file));

@@ -14,7 +14,7 @@ import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { cmuTakes, repoRoot } from '../tests/data-dir.js';
 import { loadScene, NATIVE_ENGINE, runNativeEngine } from '../bin/commands/retarget.js';
-import { buildSolverInput, encodeSolverInput, settingsText } from '../web/src/solver/solver-input.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
 import { figure3Svg } from './figure3-svg.js';
 import { equalTimeSvg } from './equal-time-svg.js';
 import { pingPongInput } from './long-input.js';

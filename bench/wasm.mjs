@@ -12,9 +12,9 @@ import os from 'node:os';
 import path from 'node:path';
 import { cmuTakes, repoRoot } from '../tests/data-dir.js';
 import { loadScene, runNativeEngine } from '../bin/commands/retarget.js';
-import { buildSolverInput, encodeSolverInput, settingsText } from '../web/src/solver/solver-input.js';
-import { createWasmSolver } from '../web/src/solver/wasm-engine.js';
-import { disposeDuetModule, loadDuetModule } from '../web/src/solver/wasm-module.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
+import { createWasmSolver } from '../core/solver/wasm-engine.js';
+import { disposeDuetModule, loadDuetModule } from '../core/solver/wasm-module.js';
 import { pingPongInput } from './long-input.js';
 import { browserTiming } from './browser-timing.js';
 

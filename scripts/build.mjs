@@ -9,8 +9,8 @@
 //                                                             -> build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a
 //   native      CMake/Ninja Release in build/native: libduet_core.a, duet_tests (ctest), duet-native
 //   wasm        emcmake CMake/Ninja in build/wasm -> public/wasm/{duet.js,duet.mjs,duet.wasm,duet.worker.js}
-//   demo        node scripts/make-demo.mjs when public/demo is missing or older than web/src/demo/**
-//   web         vite build --config web/vite.config.js into build/web when web/ or public/ changed
+//   demo        node scripts/make-demo.mjs when public/demo is missing or older than core/demo/**
+//   web         vite build --config web/vite.config.js into build/web when web/, core/ or public/ changed
 // Settings: --pool-size=N or DUET_PTHREAD_POOL_SIZE (default 4): the WASM pthread pool when
 // the loader does not pass Module.duetPoolSize. DUET_JOBS (default 2): parallel jobs.
 // Logs of each tool go to build/logs/<step>.log; on failure the tail is printed, then one
@@ -253,7 +253,7 @@ const steps = [
       const script = [R('scripts', 'make-demo.mjs'), R('public', 'make-demo.mjs')].find((p) => fs.existsSync(p));
       if (!script) return 'skipped: scripts/make-demo.mjs does not exist yet';
       const out = R('public', 'demo');
-      const inputsAt = Math.max(newestMtime(['web/src/demo', path.relative(root, script)]), 0);
+      const inputsAt = Math.max(newestMtime(['core/demo', path.relative(root, script)]), 0);
       if (!FORCE && fs.existsSync(out) && newestMtime(['public/demo']) >= inputsAt) return 'up to date';
       run('demo', process.execPath, [script]);
       return 'built';
@@ -267,11 +267,11 @@ const steps = [
       if (!fs.existsSync(config)) return 'skipped: web/vite.config.js does not exist yet';
       const vite = R('node_modules', 'vite', 'bin', 'vite.js');
       if (!fs.existsSync(vite)) throw new BuildError('node_modules/vite missing (run scripts/setup.sh)');
-      const fp = fingerprint(['web', 'public', 'package-lock.json'], { node: process.version });
+      const fp = fingerprint(['web', 'core', 'public', 'package-lock.json'], { node: process.version });
       if (upToDate('web', fp, [B('web', 'index.html')])) return 'up to date';
       run('web', process.execPath, [vite, 'build', '--config', config, '--outDir', B('web'), '--emptyOutDir'],
         { env: { NODE_ENV: 'production' } });
-      stamp('web', fingerprint(['web', 'public', 'package-lock.json'], { node: process.version }));
+      stamp('web', fingerprint(['web', 'core', 'public', 'package-lock.json'], { node: process.version }));
       return 'built';
     },
   },

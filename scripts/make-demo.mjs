@@ -1,13 +1,13 @@
 #!/usr/bin/env node
-// Writes the demo scene made by web/src/demo/make-demo-scene.js to public/demo/: one BVH per
+// Writes the demo scene made by core/demo/make-demo-scene.js to public/demo/: one BVH per
 // character plus scene.json. Deterministic: the same bytes on every run.
 //   node scripts/make-demo.mjs [outDir]
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { DEMO_TITLE, makeDemoScene } from '../web/src/demo/make-demo-scene.js';
-import { writeBVH } from '../web/src/formats/bvh.js';
+import { DEMO_TITLE, makeDemoScene } from '../core/demo/make-demo-scene.js';
+import { writeBVH } from '../core/formats/bvh.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const outDir = resolve(process.argv[2] ?? join(root, 'public', 'demo'));

@@ -1,14 +1,14 @@
 #!/usr/bin/env node
 // Writes the source BVH clips that scripts/make-fbx-fixtures.sh turns into FBX fixtures: the
-// project's own demo scene (web/src/demo, Lead and Follow), cut to FRAMES frames from FIRST
+// project's own demo scene (core/demo, Lead and Follow), cut to FRAMES frames from FIRST
 // at 30 fps, written with the project's BVH writer. Deterministic: the same files every run.
 //
 //   node scripts/make-fbx-source-bvh.mjs <out-dir>
 
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { writeBVH } from '../web/src/formats/bvh.js';
-import { makeDemoScene } from '../web/src/demo/make-demo-scene.js';
+import { writeBVH } from '../core/formats/bvh.js';
+import { makeDemoScene } from '../core/demo/make-demo-scene.js';
 
 const FPS = 30;
 const FIRST = 60; // 2.0 s: the couple starts turning and stepping

@@ -2,10 +2,10 @@
 // Duet test runner (what `npm test` runs after setup and build).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   node scripts/test.mjs [--only=suite,suite]     suites: native, web, server, cross, wasm-js, e2e
+//   node scripts/test.mjs [--only=suite,suite]     suites: native, core, server, cross, wasm-js, e2e
 //
 // In order: ctest in build/native (GoogleTests); node --test over the *.test.js files under
-// web/test, server/test, tests/cross and wasm/test-js (one suite each; the files are
+// core/test, server/test, tests/cross and wasm/test-js (one suite each; the files are
 // collected here since Node 20's --test does not expand globs); the Playwright end-to-end
 // tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). A failing suite does
 // not stop the others. At the end: one line per suite, then exactly one line
@@ -120,7 +120,7 @@ async function nodeSuite(name, files, extra = []) {
 
 const suites = [
   ['native', 'ctest (GoogleTest, build/native)', ctestSuite],
-  ['web', 'web/test', () => nodeSuite('web', collect(path.join(root, 'web', 'test')))],
+  ['core', 'core/test', () => nodeSuite('core', collect(path.join(root, 'core', 'test')))],
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
   ['cross', 'tests/cross', () => nodeSuite('cross', collect(path.join(root, 'tests', 'cross')))],
   ['wasm-js', 'wasm/test-js', () => nodeSuite('wasm-js', collect(path.join(root, 'wasm', 'test-js')))],

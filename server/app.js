@@ -25,7 +25,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {string} [opts.staticDir]        the built web app (build/web); missing -> 503 on /
  * @param {boolean|object} [opts.logger]   Fastify logger option
  * @param {{max:number,timeWindowMs:number}|false} [opts.writeRateLimit]  per-IP limit on POST/DELETE
- * @param {Function} [opts.readClipFile]   override of web/src/formats/read-clip.js (tests only)
+ * @param {Function} [opts.readClipFile]   override of core/formats/read-clip.js (tests only)
  */
 export async function buildApp({
   dataDir,

@@ -1,9 +1,9 @@
 // Upload validation with the project's own format reader, the same one the browser and the CLI
-// use (web/src/formats/read-clip.js), so a file the server accepts opens everywhere.
+// use (core/formats/read-clip.js), so a file the server accepts opens everywhere.
 
 import { ApiError } from './errors.js';
 
-const READER_URL = new URL('../web/src/formats/read-clip.js', import.meta.url);
+const READER_URL = new URL('../core/formats/read-clip.js', import.meta.url);
 
 /** Loads readClipFile(bytes: Uint8Array, fileName: string) -> Scene. */
 export async function loadClipReader() {

@@ -33,7 +33,7 @@ export function toErrorResponse(err, { maxUploadMb } = {}) {
   if (err instanceof ApiError) {
     return { statusCode: err.statusCode, body: { error: err.error, detail: err.detail, ...err.extra } };
   }
-  // The project's format reader (web/src/formats/errors.js).
+  // The project's format reader (core/formats/errors.js).
   if (err && err.name === 'UnsupportedFormatError') {
     return { statusCode: 415, body: { error: 'unsupported_format', detail: err.message } };
   }

@@ -1,5 +1,5 @@
 // The clip formats the server accepts, by file extension, and how their bytes are served.
-// The real check is the project's reader (web/src/formats/read-clip.js); this table only lets
+// The real check is the project's reader (core/formats/read-clip.js); this table only lets
 // the server refuse an unknown type before reading the whole upload.
 import path from 'node:path';
 

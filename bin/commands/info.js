@@ -1,7 +1,7 @@
 // duet info FILE...: one line per character of each clip.
 import fs from 'node:fs';
 import path from 'node:path';
-import { readClipFile } from '../../web/src/formats/read-clip.js';
+import { readClipFile } from '../../core/formats/read-clip.js';
 
 export async function infoCommand(files) {
   if (!files.length) throw new Error('name at least one clip file');

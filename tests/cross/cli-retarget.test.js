@@ -6,8 +6,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { parseBVH } from '../../web/src/formats/bvh.js';
-import { DEFAULT_WEIGHTS } from '../../web/src/editor/document.js';
+import { parseBVH } from '../../core/formats/bvh.js';
+import { DEFAULT_WEIGHTS } from '../../core/editor/document.js';
 import { cmuTakes, repoRoot } from '../data-dir.js';
 
 const [A, B] = cmuTakes()[0];

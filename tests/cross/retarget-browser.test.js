@@ -1,4 +1,4 @@
-// On-the-fly retargeting in Chromium: the solver worker (web/src/solver) preprocesses a CMU
+// On-the-fly retargeting in Chromium: the solver worker (web/src/solver, over core/solver) preprocesses a CMU
 // take, solves MR with the live stream (Lv0 preview, then windows), restarts on a new setting
 // (the old run is cancelled), and solves the window under the playhead first after a seek.
 // Results equal the same module's in Node. Prints the timings it saw (not asserted: the
@@ -11,18 +11,18 @@ import { after, before, test } from 'node:test';
 import { chromium } from 'playwright-core';
 import { cmuTakes, repoRoot } from '../data-dir.js';
 import { loadScene } from '../../bin/commands/retarget.js';
-import { buildSolverInput, encodeSolverInput, settingsText } from '../../web/src/solver/solver-input.js';
-import { createWasmSolver } from '../../web/src/solver/wasm-engine.js';
-import { disposeDuetModule, loadDuetModule } from '../../web/src/solver/wasm-module.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
+import { createWasmSolver } from '../../core/solver/wasm-engine.js';
+import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 
 const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.bvh': 'text/plain' };
 const [A, B] = cmuTakes().find((t) => t[0].includes('22_17')) ?? cmuTakes()[0];
 
 const PAGE_JS = `
 import { createSolverClient } from '/src/solver/solver-client.js';
-import { createRetargetSession } from '/src/solver/retarget-session.js';
-import { parseBVH } from '/src/formats/bvh.js';
-import { makeScene } from '/src/scene/scene.js';
+import { createRetargetSession } from '/core/solver/retarget-session.js';
+import { parseBVH } from '/core/formats/bvh.js';
+import { makeScene } from '/core/scene/scene.js';
 window.setup = async (files) => {
   const chars = [];
   for (const f of files) chars.push(parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
@@ -82,6 +82,7 @@ before(async () => {
     let file = null;
     if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
     else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
+    else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
     else if (url.startsWith('/data/')) file = [A, B].find((f) => path.basename(f) === path.basename(url)) ?? null;
     if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end('not found'); return; }
     res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
@@ -180,8 +181,8 @@ test('a new scene cancels the run in flight', async () => {
     const job = session.solve({ method: 'mr', scale: [1.2, 0.8], lv1: 40 });
     await job.started;
     const chars = [];
-    for (const f of files) chars.push((await import('/src/formats/bvh.js')).parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
-    const { makeScene } = await import('/src/scene/scene.js');
+    for (const f of files) chars.push((await import('/core/formats/bvh.js')).parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
+    const { makeScene } = await import('/core/scene/scene.js');
     const s = await session.setScene(makeScene(chars), { fps: 30 });
     const report = await job.done;
     const again = await session.solve({ method: 'mr', scale: [1.1, 0.9] }).done;

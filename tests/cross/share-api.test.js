@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { buildApp } from '../../server/app.js';
-import { createShare, loadShare, shareIdFromPath, uploadClips } from '../../web/src/share/share-api.js';
+import { createShare, loadShare, shareIdFromPath, uploadClips } from '../../core/share/share-api.js';
 import { cmuTakes } from '../data-dir.js';
 
 test('share round trip through the server', async () => {

@@ -12,7 +12,7 @@ import { after, before, test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
-import { disposeDuetModule, interactionMeshEdges, loadDuetModule } from '../../web/src/solver/wasm-module.js';
+import { disposeDuetModule, interactionMeshEdges, loadDuetModule } from '../../core/solver/wasm-module.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const CHROMIUM = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -45,6 +45,7 @@ before(async () => {
     if (url === '/') file = null;
     else if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
     else if (url.startsWith('/src/solver/')) file = path.join(repoRoot, 'web', url);
+    else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
     const headers = {
       'Cross-Origin-Opener-Policy': 'same-origin',
       'Cross-Origin-Embedder-Policy': 'require-corp',

@@ -1,4 +1,4 @@
-// The WASM module in Node through web/src/solver/wasm-module.js: loading, the C API's buffer
+// The WASM module in Node through core/solver/wasm-module.js: loading, the C API's buffer
 // protocol, errors, the support polygon (spade inside the same module), version and threads.
 // Needs `node scripts/build.mjs` first. SPDX-License-Identifier: GPL-3.0-or-later
 import assert from 'node:assert/strict';
@@ -7,7 +7,7 @@ import { after, before, test } from 'node:test';
 
 import {
   disposeDuetModule, duetThreads, duetVersion, interactionMeshEdges, loadDuetModule, supportPolygon,
-} from '../../web/src/solver/wasm-module.js';
+} from '../../core/solver/wasm-module.js';
 
 let module;
 before(async () => { module = await loadDuetModule(); });

@@ -1,6 +1,6 @@
 // Cross test: the WASM engine (loaded in Node) and the native engine (build/native/duet-native)
 // compute the same interaction mesh for every frame of a CMU two-person take, from the
-// vertices the JS scene code makes (web/src/formats/bvh.js + web/src/scene/vertices.js).
+// vertices the JS scene code makes (core/formats/bvh.js + core/scene/vertices.js).
 // Data: $DUET_DATA_DIR or ../shared/data/cmu beside the repository (read in place, never
 // copied). Needs `node scripts/build.mjs` first.
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -11,9 +11,9 @@ import path from 'node:path';
 import { test } from 'node:test';
 import { fileURLToPath } from 'node:url';
 
-import { parseBVH } from '../../web/src/formats/bvh.js';
-import { sceneVertices } from '../../web/src/scene/vertices.js';
-import { disposeDuetModule, interactionMeshEdges, loadDuetModule } from '../../web/src/solver/wasm-module.js';
+import { parseBVH } from '../../core/formats/bvh.js';
+import { sceneVertices } from '../../core/scene/vertices.js';
+import { disposeDuetModule, interactionMeshEdges, loadDuetModule } from '../../core/solver/wasm-module.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const dataDir = process.env.DUET_DATA_DIR || path.resolve(repoRoot, '../shared/data/cmu');

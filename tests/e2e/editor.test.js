@@ -12,7 +12,7 @@ import { launchBrowser, openPage } from './helpers/browser.js';
 import { createPixelProbe } from './helpers/pixels.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
-import { parseBVH } from '../../web/src/formats/bvh.js';
+import { parseBVH } from '../../core/formats/bvh.js';
 
 let server, browser, probe, page, errors;
 const canvas = () => page.locator('canvas.viewport-canvas');

@@ -1,7 +1,7 @@
 // Loads the demo scene: /demo/scene.json lists BVH files (relative to it); each is parsed into
 // a Character and the lot becomes one Scene. No React here.
-import { parseBVH } from '../formats/bvh.js';
-import { makeScene } from '../scene/scene.js';
+import { parseBVH } from '../../../core/formats/bvh.js';
+import { makeScene } from '../../../core/scene/scene.js';
 
 export const DEMO_SCENE_URL = '/demo/scene.json';
 

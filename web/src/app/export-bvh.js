@@ -1,6 +1,6 @@
 // The retargeted result -> one BVH per character (rotations fitted to the scaled skeleton).
-import { retargetedCharacters } from '../solver/export-motion.js';
-import { writeBVH } from '../formats/bvh.js';
+import { retargetedCharacters } from '../../../core/solver/export-motion.js';
+import { writeBVH } from '../../../core/formats/bvh.js';
 import { download, safeName } from './download.js';
 
 /** retargetedScene(scene, input, positions, doc) -> { characters (named as in the document), maxDeviationM } */

@@ -4,7 +4,7 @@
 // frame rate. Uses three.js's GLTFExporter.
 import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
-import { jointLocalTransform } from '../scene/fk.js';
+import { jointLocalTransform } from '../../../core/scene/fk.js';
 import { characterColor } from './colors.js';
 import { download, safeName } from './download.js';
 

@@ -8,7 +8,7 @@
 //   rc.solve(settings, playhead)   starts a run (settings object, solver-input.js)
 //   rc.seek(frame)                 solve the window under the playhead next
 // onState({ phase: 'idle'|'preprocessing'|'solving'|'done'|'error', input, live, error, ... })
-import { createRetargetSession } from '../solver/retarget-session.js';
+import { createRetargetSession } from '../../../core/solver/retarget-session.js';
 
 export function createRetargetController(client, { threads, onState }) {
   const session = createRetargetSession(client);

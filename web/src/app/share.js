@@ -1,4 +1,4 @@
-// Sharing a finished result (web/src/share/share-api.js does the HTTP): upload the clips the
+// Sharing a finished result (core/share/share-api.js does the HTTP): upload the clips the
 // server does not hold yet, then create the share with everything needed to reproduce the
 // result elsewhere. No React here.
 //
@@ -12,8 +12,8 @@
 // report (the run's measures, shown at once when the share is opened), windows, keyframes,
 // solverSettings (what the solver was given, for tools) } (+ clips, files from share-api),
 // settings = doc.settings, edits = doc.edits, result = the solved positions (Float32).
-import { createShare, uploadClips } from '../share/share-api.js';
-import { sharedCharacters, solverSettings } from '../editor/document.js';
+import { createShare, uploadClips } from '../../../core/share/share-api.js';
+import { sharedCharacters, solverSettings } from '../../../core/editor/document.js';
 
 export const SHARE_FPS = 30;
 

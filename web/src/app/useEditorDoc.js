@@ -1,7 +1,7 @@
-// The editor document with undo/redo (web/src/editor). A new project resets it.
+// The editor document with undo/redo (core/editor/document.js, web/src/editor/history.js). A new project resets it.
 import { useCallback, useReducer } from 'react';
 import { createHistory, pushHistory, undo, redo, canUndo, canRedo } from '../editor/history.js';
-import { editorReducer } from '../editor/document.js';
+import { editorReducer } from '../../../core/editor/document.js';
 
 function reduce(h, a) {
   switch (a.kind) {

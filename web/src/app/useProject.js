@@ -6,7 +6,7 @@
 import { useCallback, useEffect, useRef, useState } from 'react';
 import { loadSceneManifest } from './demo-scene.js';
 import { loadClipFiles } from '../editor/clip-files.js';
-import { loadShare, shareIdFromPath } from '../share/share-api.js';
+import { loadShare, shareIdFromPath } from '../../../core/share/share-api.js';
 
 /** Leaves a /s/<id> address once the page shows something else (the demo, opened files). */
 function leaveSharePath() {

@@ -2,7 +2,7 @@
 import { useEffect, useMemo, useState } from 'react';
 import { loadSceneManifest, DEMO_SCENE_URL } from './demo-scene.js';
 import { viewerCharacters } from './viewer-data.js';
-import { sceneVertices } from '../scene/vertices.js';
+import { sceneVertices } from '../../../core/scene/vertices.js';
 
 export function useScene(url = DEMO_SCENE_URL) {
   const [loaded, setLoaded] = useState({ state: 'loading', scene: null, manifest: null, error: null });

@@ -1,5 +1,5 @@
 // Adapts the Scene model to the plain arrays the viewer draws (the viewer never sees a Scene).
-import { characterPositionsMeters } from '../scene/fk.js';
+import { characterPositionsMeters } from '../../../core/scene/fk.js';
 import { characterColor } from './colors.js';
 
 /** Scene -> [{ name, color, jointNames, parents, frames (metres), frameCount }]. */

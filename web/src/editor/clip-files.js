@@ -1,7 +1,7 @@
 // Files the user opened -> scene characters, or a message per bad file. Reading never throws:
 // loadClipFiles returns { characters, files, errors }, errors naming the file and the problem,
 // so the caller can keep its current scene when anything is wrong. No React here.
-import { readClipFile } from '../formats/read-clip.js';
+import { readClipFile } from '../../../core/formats/read-clip.js';
 
 /**
  * files: File[] (or { name, arrayBuffer() }), { takes: { [fileName]: take index or name } } ->

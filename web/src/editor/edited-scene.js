@@ -2,7 +2,7 @@
 // A positive offset delays a character by that many of its frames (its first frame is held),
 // a negative one starts it later in its clip. Names are not applied here (renaming must not
 // re-solve); they are display and export data. No React here.
-import { makeScene } from '../scene/scene.js';
+import { makeScene } from '../../../core/scene/scene.js';
 
 function shiftMotion(ch, offset) {
   if (!offset) return ch;

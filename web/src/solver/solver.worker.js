@@ -21,8 +21,8 @@
 //   setScene / solve / playhead / cancel and the streamed solveEvent messages: solve-session.js.
 // Handlers for further request types register in `handlers`:
 // handler(module, msg) -> { reply, transfer? } or a promise of it.
-import { disposeDuetModule, duetThreads, interactionMeshEdges, loadDuetModule, supportPolygon } from './wasm-module.js';
-import { createSolveSession } from './solve-session.js';
+import { disposeDuetModule, duetThreads, interactionMeshEdges, loadDuetModule, supportPolygon } from '../../../core/solver/wasm-module.js';
+import { createSolveSession } from '../../../core/solver/solve-session.js';
 
 let modulePromise = null;
 

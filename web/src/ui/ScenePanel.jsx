@@ -1,7 +1,7 @@
 // The scene's characters: colour, name (renamable), units, time offset, uniform scale and
 // per-segment scales. Sliders are named "<character> scale" and "<character> arms scale".
 import { Slider, NumberField, Select } from './Slider.jsx';
-import { UNIT_CANDIDATES } from '../scene/units.js';
+import { UNIT_CANDIDATES } from '../../../core/scene/units.js';
 
 const SEGMENTS = ['arms', 'legs', 'spine', 'head'];
 

@@ -2,7 +2,7 @@
 // "Advanced". Every change re-solves (the app debounces).
 import { NumberField, Select } from './Slider.jsx';
 import { Toggle } from './Toggle.jsx';
-import { DEFAULT_WEIGHTS } from '../editor/document.js';
+import { DEFAULT_WEIGHTS } from '../../../core/editor/document.js';
 
 const WEIGHT_LABELS = {
   laplacian: 'Laplacian', acceleration: 'Acceleration', velocity: 'Velocity', bone: 'Bone length', collision: 'Collision',

@@ -2,9 +2,9 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { parseBVH, writeBVH } from '../src/formats/bvh.js';
-import { FormatError } from '../src/formats/errors.js';
-import { forwardKinematics } from '../src/scene/fk.js';
+import { parseBVH, writeBVH } from '../formats/bvh.js';
+import { FormatError } from '../formats/errors.js';
+import { forwardKinematics } from '../scene/fk.js';
 import { cmuFiles, cmuTakes } from '../../tests/data-dir.js';
 
 const files = cmuFiles();

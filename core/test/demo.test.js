@@ -1,5 +1,5 @@
-// Tests for the synthetic demo scene (web/src/demo) and scripts/make-demo.mjs.
-// Run: node --test web/test/demo.test.js
+// Tests for the synthetic demo scene (core/demo) and scripts/make-demo.mjs.
+// Run: node --test core/test/demo.test.js
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -8,9 +8,9 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { makeDemoScene } from '../src/demo/make-demo-scene.js';
-import { parseBVH, writeBVH } from '../src/formats/bvh.js';
-import { forwardKinematics } from '../src/scene/fk.js';
+import { makeDemoScene } from '../demo/make-demo-scene.js';
+import { parseBVH, writeBVH } from '../formats/bvh.js';
+import { forwardKinematics } from '../scene/fk.js';
 
 const repo = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const scene = makeDemoScene();

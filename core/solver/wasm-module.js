@@ -48,7 +48,7 @@ async function loadInNode(opts) {
     import(/* @vite-ignore */ no), import(/* @vite-ignore */ nu),
   ]);
   const here = path.dirname(url.fileURLToPath(import.meta.url));
-  const defaultDir = process.env.DUET_WASM_DIR || path.resolve(here, '../../../public/wasm');
+  const defaultDir = process.env.DUET_WASM_DIR || path.resolve(here, '../../public/wasm');
   const scriptPath = opts.scriptUrl
     ? (String(opts.scriptUrl).startsWith('file:') ? url.fileURLToPath(opts.scriptUrl) : path.resolve(String(opts.scriptUrl)))
     : path.join(defaultDir, 'duet.js');

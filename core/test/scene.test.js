@@ -2,13 +2,13 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { parseBVH } from '../src/formats/bvh.js';
-import { readClipFile } from '../src/formats/read-clip.js';
-import { FormatError, UnsupportedFormatError } from '../src/formats/errors.js';
-import { axisRotation, matrixToEuler, mul3 } from '../src/scene/rotation.js';
-import { makeScene } from '../src/scene/scene.js';
-import { sceneVertices } from '../src/scene/vertices.js';
-import { detectUnitMeters } from '../src/scene/units.js';
+import { parseBVH } from '../formats/bvh.js';
+import { readClipFile } from '../formats/read-clip.js';
+import { FormatError, UnsupportedFormatError } from '../formats/errors.js';
+import { axisRotation, matrixToEuler, mul3 } from '../scene/rotation.js';
+import { makeScene } from '../scene/scene.js';
+import { sceneVertices } from '../scene/vertices.js';
+import { detectUnitMeters } from '../scene/units.js';
 import { cmuTakes } from '../../tests/data-dir.js';
 
 test('Euler angles round-trip through matrices in all six orders', () => {

@@ -1,15 +1,15 @@
 // FBX reader tests: fixtures made by scripts/make-fbx-fixtures.sh (Blender 3.4 from the demo
 // BVH) and the hand-written ASCII fixture (tests/fixtures/fbx/README.md).
-//   node --test web/test/fbx.test.js
+//   node --test core/test/fbx.test.js
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { parseFBX, listFBXTakes } from '../src/formats/fbx.js';
-import { parseBVH } from '../src/formats/bvh.js';
-import { FormatError } from '../src/formats/errors.js';
-import { characterPositionsMeters, forwardKinematics } from '../src/scene/fk.js';
+import { parseFBX, listFBXTakes } from '../formats/fbx.js';
+import { parseBVH } from '../formats/bvh.js';
+import { FormatError } from '../formats/errors.js';
+import { characterPositionsMeters, forwardKinematics } from '../scene/fk.js';
 
 const DIR = fileURLToPath(new URL('../../tests/fixtures/fbx/', import.meta.url));
 const bytes = (name) => new Uint8Array(readFileSync(DIR + name));

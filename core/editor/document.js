@@ -78,7 +78,7 @@ export function editorReducer(doc, action) {
   }
 }
 
-/** The solver's settings object (web/src/solver/solver-input.js settingsText) for a document. */
+/** The solver's settings object (core/solver/solver-input.js settingsText) for a document. */
 export function solverSettings(doc) {
   const s = doc.settings;
   const byCount = s.keyframeMode === 'count';
