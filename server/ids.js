@@ -27,3 +27,14 @@ export function tokenMatches(token, storedHashHex) {
 export function looksLikeId(s) {
   return typeof s === 'string' && /^[A-Za-z0-9_-]{16,64}$/.test(s);
 }
+
+/** The owner token a request presents: `Authorization: Bearer <t>` or the `altHeader` header. */
+export function tokenFrom(headers, altHeader) {
+  const auth = headers.authorization;
+  if (typeof auth === 'string') {
+    const m = /^Bearer\s+(\S+)\s*$/i.exec(auth);
+    if (m) return m[1];
+  }
+  const t = headers[altHeader];
+  return typeof t === 'string' && t.trim() ? t.trim() : null;
+}

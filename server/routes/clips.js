@@ -6,7 +6,7 @@
 import fs from 'node:fs';
 import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
-import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId } from '../ids.js';
+import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
 import { summarizeScene } from '../clip-reader.js';
 import { openTempFile } from '../storage/blobs.js';
@@ -160,7 +160,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
 
   app.delete('/api/clips/:id', async (request) => {
     const row = findClip(request.params.id);
-    const token = tokenFrom(request.headers);
+    const token = tokenFrom(request.headers, 'x-clip-token');
     if (!token) {
       throw new ApiError(401, 'token_required',
         'Deleting a clip needs its owner token: `Authorization: Bearer <token>` or `x-clip-token`.');
@@ -168,20 +168,14 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     if (!tokenMatches(token, row.token_hash)) {
       throw new ApiError(403, 'forbidden', 'The token does not own this clip.');
     }
-    // Check and delete in one synchronous step, so no share can slip in between.
-    const users = store.q.sharesUsingClip(row.id);
-    if (users.length > 0) {
-      throw new ApiError(409, 'clip_in_use',
-        `Clip "${row.name}" is used by ${users.length === 5 ? 'at least 5 shares' : `${users.length} share(s)`} ` +
-        `(${users.map((s) => '/s/' + s).join(', ')}) and cannot be deleted while a share names it.`);
-    }
-    store.q.deleteClip(row.id);
+    // The owner decides: shares that name the clip stay and report it under `removedClips`.
+    const shares = store.q.deleteClip(row.id);
     // The bytes go when no other clip row has the same content (a crash here leaves a file
     // no row names, which the next startup removes).
     await store.withLock(row.sha256, async () => {
       if (!store.q.shaInUse(row.sha256)) await fs.promises.rm(store.clipPath(row.sha256), { force: true });
     });
-    return { id: row.id, deleted: true };
+    return { id: row.id, deleted: true, shares };
   });
 }
 
@@ -197,16 +191,6 @@ function contentDisposition(name) {
   const ascii = name.replace(/[^\x20-\x7e]|["\\]/g, '_');
   const utf8 = encodeURIComponent(name).replace(/['()*]/g, (c) => '%' + c.charCodeAt(0).toString(16).toUpperCase());
   return `attachment; filename="${ascii}"; filename*=UTF-8''${utf8}`;
-}
-
-function tokenFrom(headers) {
-  const auth = headers.authorization;
-  if (typeof auth === 'string') {
-    const m = /^Bearer\s+(\S+)\s*$/i.exec(auth);
-    if (m) return m[1];
-  }
-  const t = headers['x-clip-token'];
-  return typeof t === 'string' && t.trim() ? t.trim() : null;
 }
 
 async function withLocks(withLock, keys, fn) {

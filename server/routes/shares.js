@@ -1,11 +1,13 @@
 // Shares: a retargeted result under an unguessable id. A share names its clips (it does not
 // copy them); the solved result is kept as binary (little-endian Float32) in a file.
-//   POST /api/shares              JSON { scene: { clips: [id...], ... }, settings, edits, result }
-//   GET  /api/shares/:id          the same JSON back (+ id, url, createdAt)
-//   GET  /api/shares/:id/result   the result bytes alone (application/octet-stream)
+// Only a clip's owner may name it: the request presents each clip's owner token.
+//   POST   /api/shares              JSON { scene: { clips: [id...], ... }, clipTokens, settings, edits, result }
+//   GET    /api/shares/:id          the same JSON back (+ id, url, createdAt, removedClips)
+//   GET    /api/shares/:id/result   the result bytes alone (application/octet-stream)
+//   DELETE /api/shares/:id          the share's owner token in `Authorization: Bearer <t>` or `x-share-token`
 import fs from 'node:fs';
 import { ApiError, notFound } from '../errors.js';
-import { randomId, looksLikeId } from '../ids.js';
+import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
 import { writeFileDurable } from '../storage/blobs.js';
 
 const MAX_CLIPS_PER_SHARE = 64;
@@ -14,10 +16,11 @@ const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
 const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 const bad = (detail) => new ApiError(400, 'invalid_share', detail);
 
-/** Checks a POSTed share; returns { doc, clipIds, bytes|null }. */
+/** Checks a POSTed share; returns { doc, clipIds, clipTokens, bytes|null }. */
 export function parseShare(body) {
   if (!isPlainObject(body)) throw bad('The body must be a JSON object { scene, settings, edits, result }.');
-  const { scene, settings = {}, edits = [], result = null } = body;
+  const { scene, settings = {}, edits = [], result = null, clipTokens = {} } = body;
+  if (!isPlainObject(clipTokens)) throw bad('`clipTokens` must be an object { clipId: ownerToken }.');
   if (!isPlainObject(scene)) throw bad('`scene` must be an object with `clips`, a list of clip ids.');
   const clips = scene.clips;
   if (!Array.isArray(clips) || clips.length === 0 || clips.length > MAX_CLIPS_PER_SHARE ||
@@ -50,7 +53,7 @@ export function parseShare(body) {
     }
     resultMeta = meta;
   }
-  return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], bytes };
+  return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], clipTokens, bytes };
 }
 
 export default function shareRoutes(app, { store, maxUploadBytes }) {
@@ -67,18 +70,26 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     // base64 is 4/3 of the bytes; allow the rest of the JSON on top.
     bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
   }, async (request, reply) => {
-    const { doc, clipIds, bytes } = parseShare(request.body);
+    const { doc, clipIds, clipTokens, bytes } = parseShare(request.body);
     const missing = store.q.missingClips(clipIds);
     if (missing.length) throw missingClipsError(missing);
+    // Naming a clip pins it in other people's links: only its owner may do that.
+    const notOwned = clipIds.filter((c) =>
+      !tokenMatches(Object.hasOwn(clipTokens, c) ? clipTokens[c] : null, store.q.clipTokenHash(c)));
+    if (notOwned.length) {
+      throw new ApiError(403, 'forbidden', `A share may only name clips whose owner token it presents ` +
+        `(\`clipTokens: { "<clipId>": "<token>" }\`); missing or wrong for: ${notOwned.join(', ')}.`);
+    }
 
     const id = randomId(16);
+    const token = newToken();
     const resultFile = bytes ? `${id}.f32` : null;
     if (bytes) await writeFileDurable(store.sharePath(resultFile), bytes);
     try {
       // Re-checked inside the transaction: a clip deleted meanwhile fails the share, not the clip.
       store.q.insertShare(
         { id, doc: JSON.stringify(doc), result_file: resultFile, result_bytes: bytes ? bytes.length : null,
-          created_at: new Date().toISOString() },
+          created_at: new Date().toISOString(), token_hash: sha256Hex(token) },
         clipIds,
         () => {
           const gone = store.q.missingClips(clipIds);
@@ -90,7 +101,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       throw err;
     }
     reply.code(201);
-    return { id, url: `/s/${id}` };
+    return { id, url: `/s/${id}`, token };
   });
 
   app.get('/api/shares/:id', async (request) => {
@@ -100,7 +111,9 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       const bytes = await fs.promises.readFile(store.sharePath(row.result_file));
       doc.result = { ...doc.result, data: bytes.toString('base64') };
     }
-    return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc };
+    // Clips their owners deleted since: the share stays, and says which ones are gone.
+    const removedClips = store.q.missingClips([...new Set(doc.scene?.clips ?? [])]);
+    return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc, removedClips };
   });
 
   app.get('/api/shares/:id/result', async (request, reply) => {
@@ -109,5 +122,22 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     reply.type('application/octet-stream').header('content-length', row.result_bytes)
       .header('cache-control', 'public, max-age=31536000, immutable');
     return reply.send(fs.createReadStream(store.sharePath(row.result_file)));
+  });
+
+  app.delete('/api/shares/:id', async (request) => {
+    const row = findShare(request.params.id);
+    const token = tokenFrom(request.headers, 'x-share-token');
+    if (!token) {
+      throw new ApiError(401, 'token_required',
+        'Deleting a share needs its owner token: `Authorization: Bearer <token>` or `x-share-token`.');
+    }
+    if (!row.token_hash || !tokenMatches(token, row.token_hash)) {
+      throw new ApiError(403, 'forbidden', row.token_hash ? 'The token does not own this share.'
+        : 'This share was made before shares had owner tokens and cannot be deleted through the API.');
+    }
+    store.q.deleteShare(row.id);
+    // After the row: a crash in between leaves a file no row names, removed at the next start.
+    if (row.result_file) await fs.promises.rm(store.sharePath(row.result_file), { force: true });
+    return { id: row.id, deleted: true };
   });
 }

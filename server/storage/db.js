@@ -23,9 +23,11 @@ CREATE TABLE IF NOT EXISTS shares (
   doc          TEXT NOT NULL,         -- JSON { scene, settings, edits, result (without data) }
   result_file  TEXT,                  -- file name under DATA_DIR/shares/, null without result data
   result_bytes INTEGER,
-  created_at   TEXT NOT NULL
+  created_at   TEXT NOT NULL,
+  token_hash   TEXT                   -- sha256 hex of the share's owner token (null: made before tokens)
 );
 
+-- The clips a share names that are still stored (a deleted clip's rows go with it).
 CREATE TABLE IF NOT EXISTS share_clips (
   share_id TEXT NOT NULL REFERENCES shares(id),
   clip_id  TEXT NOT NULL REFERENCES clips(id),
@@ -41,6 +43,11 @@ export function openDatabase(file) {
   db.pragma('foreign_keys = ON');
   db.pragma('busy_timeout = 5000');
   db.exec(SCHEMA);
+  // Data folders made before shares had owner tokens: add the column (old shares keep null,
+  // so nobody can delete them through the API).
+  if (!db.prepare('PRAGMA table_info(shares)').all().some((c) => c.name === 'token_hash')) {
+    db.exec('ALTER TABLE shares ADD COLUMN token_hash TEXT');
+  }
   return db;
 }
 
@@ -54,15 +61,20 @@ export function makeQueries(db) {
       @frames, @fps, @size, @sha256, @uploaded_at)`),
     getClip: db.prepare(`SELECT ${CLIP_COLUMNS}, token_hash FROM clips WHERE id = ?`),
     deleteClip: db.prepare('DELETE FROM clips WHERE id = ?'),
+    unlinkClip: db.prepare('DELETE FROM share_clips WHERE clip_id = ?'),
+    countSharesUsing: db.prepare('SELECT COUNT(*) AS n FROM share_clips WHERE clip_id = ?'),
     countSha: db.prepare('SELECT COUNT(*) AS n FROM clips WHERE sha256 = ?'),
     allSha: db.prepare('SELECT DISTINCT sha256 FROM clips'),
     sharesUsingClip: db.prepare('SELECT share_id FROM share_clips WHERE clip_id = ? LIMIT 5'),
-    insertShare: db.prepare(`INSERT INTO shares (id, doc, result_file, result_bytes, created_at)
-      VALUES (@id, @doc, @result_file, @result_bytes, @created_at)`),
+    insertShare: db.prepare(`INSERT INTO shares (id, doc, result_file, result_bytes, created_at, token_hash)
+      VALUES (@id, @doc, @result_file, @result_bytes, @created_at, @token_hash)`),
+    deleteShare: db.prepare('DELETE FROM shares WHERE id = ?'),
+    unlinkShare: db.prepare('DELETE FROM share_clips WHERE share_id = ?'),
     insertShareClip: db.prepare('INSERT OR IGNORE INTO share_clips (share_id, clip_id) VALUES (?, ?)'),
-    getShare: db.prepare('SELECT id, doc, result_file, result_bytes, created_at FROM shares WHERE id = ?'),
+    getShare: db.prepare('SELECT id, doc, result_file, result_bytes, created_at, token_hash FROM shares WHERE id = ?'),
     allShareFiles: db.prepare('SELECT result_file FROM shares WHERE result_file IS NOT NULL'),
     clipExists: db.prepare('SELECT 1 FROM clips WHERE id = ?'),
+    clipTokenHash: db.prepare('SELECT token_hash FROM clips WHERE id = ?'),
   };
 
   return {
@@ -74,7 +86,19 @@ export function makeQueries(db) {
       if (!row) return null;
       return { ...row, characters: JSON.parse(row.characters) };
     },
-    deleteClip: (id) => s.deleteClip.run(id).changes > 0,
+    /** Deletes a clip and its links to shares; returns how many shares named it. */
+    deleteClip: db.transaction((id) => {
+      const shares = s.countSharesUsing.get(id).n;
+      s.unlinkClip.run(id);
+      s.deleteClip.run(id);
+      return shares;
+    }),
+    /** Deletes a share and its links; true when there was one. */
+    deleteShare: db.transaction((id) => {
+      s.unlinkShare.run(id);
+      return s.deleteShare.run(id).changes > 0;
+    }),
+    clipTokenHash: (id) => s.clipTokenHash.get(id)?.token_hash ?? null,
     shaInUse: (sha) => s.countSha.get(sha).n > 0,
     allClipShas: () => new Set(s.allSha.all().map((r) => r.sha256)),
     sharesUsingClip: (id) => s.sharesUsingClip.all(id).map((r) => r.share_id),

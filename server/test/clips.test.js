@@ -111,7 +111,7 @@ test('delete needs the owner token; shared bytes stay until the last clip naming
 
   res = await fetch(`${s.url}/api/clips/${a.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${a.token}` } });
   assert.equal(res.status, 200);
-  assert.deepEqual(await res.json(), { id: a.id, deleted: true });
+  assert.deepEqual(await res.json(), { id: a.id, deleted: true, shares: 0 });
   assert.equal((await getJson(`${s.url}/api/clips/${a.id}`)).res.status, 404);
   assert.equal((await fetch(`${s.url}/api/clips/${a.id}/file`)).status, 404);
   assert.ok(fs.existsSync(stored), 'b still names the same bytes');

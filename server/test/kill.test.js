@@ -66,7 +66,8 @@ test('SIGKILL mid-upload: restart is clean, earlier clips and shares intact; SIG
     const earlier = body.clips;
     const shareRes = await fetch(`${url}/api/shares`, {
       method: 'POST', headers: { 'content-type': 'application/json' },
-      body: JSON.stringify({ scene: { clips: earlier.map((c) => c.id) } }),
+      body: JSON.stringify({ scene: { clips: earlier.map((c) => c.id) },
+        clipTokens: Object.fromEntries(earlier.map((c) => [c.id, c.token])) }),
     });
     assert.equal(shareRes.status, 201);
     const share = await shareRes.json();

@@ -5,6 +5,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createHash } from 'node:crypto';
+import Database from 'better-sqlite3';
 import { startApp, upload, cmuTakes, rmrf, getJson, tempDataDir, tinyBvh } from './helpers.js';
 
 const takes = cmuTakes();
@@ -21,6 +22,7 @@ test('close and rebuild on the same DATA_DIR: clips, bytes, shares and tokens su
     const shareRes = await fetch(`${s.url}/api/shares`, {
       method: 'POST', headers: { 'content-type': 'application/json' },
       body: JSON.stringify({ scene: { clips: [clips[0].id, clips[1].id] }, settings: { k: 1 }, edits: [],
+        clipTokens: { [clips[0].id]: clips[0].token, [clips[1].id]: clips[1].token },
         result: { encoding: 'f32-base64', frames: 1, data: result.toString('base64') } }),
     });
     assert.equal(shareRes.status, 201);
@@ -45,9 +47,10 @@ test('close and rebuild on the same DATA_DIR: clips, bytes, shares and tokens su
       const last = clips.at(-1);
       const del = await fetch(`${s.url}/api/clips/${last.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${last.token}` } });
       assert.equal(del.status, 200);
-      // ...and a shared clip is still pinned.
-      const pinned = await fetch(`${s.url}/api/clips/${clips[0].id}`, { method: 'DELETE', headers: { authorization: `Bearer ${clips[0].token}` } });
-      assert.equal(pinned.status, 409);
+      // ...and so does the share's.
+      const gone = await fetch(`${s.url}/api/shares/${share.id}`, { method: 'DELETE', headers: { 'x-share-token': share.token } });
+      assert.equal(gone.status, 200);
+      assert.equal((await fetch(`${s.url}/api/shares/${share.id}`)).status, 404);
     } finally {
       await s.close();
     }
@@ -99,5 +102,37 @@ test('close() returns promptly after downloads (idle keep-alive connections are 
   } finally {
     s.app.server.closeAllConnections();
     rmrf(s.dataDir);
+  }
+});
+
+test('a data folder from before share tokens opens: its shares read, cannot be deleted, new ones can', async () => {
+  const dataDir = tempDataDir();
+  try {
+    const old = new Database(path.join(dataDir, 'duet.sqlite'));
+    old.exec(`CREATE TABLE shares (id TEXT PRIMARY KEY, doc TEXT NOT NULL, result_file TEXT, result_bytes INTEGER,
+      created_at TEXT NOT NULL)`);
+    old.prepare('INSERT INTO shares VALUES (?, ?, NULL, NULL, ?)')
+      .run('OldShareOldShareOldSh', JSON.stringify({ scene: { clips: [] }, settings: {}, edits: [], result: null }), 'then');
+    old.close();
+    const s = await startApp({ dataDir });
+    try {
+      const back = await getJson(`${s.url}/api/shares/OldShareOldShareOldSh`);
+      assert.equal(back.res.status, 200);
+      const del = await fetch(`${s.url}/api/shares/OldShareOldShareOldSh`, { method: 'DELETE', headers: { 'x-share-token': 'guess' } });
+      assert.equal(del.status, 403);
+      assert.match((await del.json()).detail, /before shares had owner tokens/);
+      const { body } = await upload(s.url, [{ name: 'a.bvh', bytes: tinyBvh() }]);
+      const c = body.clips[0];
+      const made = await fetch(`${s.url}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' },
+        body: JSON.stringify({ scene: { clips: [c.id] }, clipTokens: { [c.id]: c.token } }) });
+      assert.equal(made.status, 201);
+      const { id, token } = await made.json();
+      const ok = await fetch(`${s.url}/api/shares/${id}`, { method: 'DELETE', headers: { authorization: `Bearer ${token}` } });
+      assert.equal(ok.status, 200);
+    } finally {
+      await s.close();
+    }
+  } finally {
+    rmrf(dataDir);
   }
 });

@@ -1,5 +1,5 @@
 // Shares: a round trip keeps every field and the exact Float32 result; ids are unguessable;
-// shares name clips (no copies), refuse unknown clips, and pin them against deletion.
+// shares name clips (no copies) and refuse unknown clips (ownership: share-owner.test.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -10,9 +10,11 @@ const takes = cmuTakes();
 let s;
 let clips;
 
+// Every share here presents the owner tokens of the clips uploaded in before().
 const postShare = async (body) => {
+  const clipTokens = Object.fromEntries(clips.map((c) => [c.id, c.token]));
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body),
+    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ clipTokens, ...body }),
   });
   return { res, body: await res.json() };
 };
@@ -125,19 +127,4 @@ test('malformed shares are refused with 400 and a clear error word', async () =>
   const badBody = await bad.json();
   assert.equal(typeof badBody.error, 'string');
   assert.equal(badBody.stack, undefined);
-});
-
-test('a clip named by a share cannot be deleted (409)', async () => {
-  const { res: up, body: ub } = await upload(s.url, [{ name: 'pinned.bvh', bytes: takes[2].bytes }]);
-  assert.equal(up.status, 201);
-  const c = ub.clips[0];
-  const { body: share } = await postShare({ scene: { clips: [c.id] } });
-  const res = await fetch(`${s.url}/api/clips/${c.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${c.token}` } });
-  assert.equal(res.status, 409);
-  const body = await res.json();
-  assert.equal(body.error, 'clip_in_use');
-  assert.match(body.detail, new RegExp(share.id));
-  const still = await fetch(`${s.url}/api/clips/${c.id}/file`);
-  assert.equal(still.status, 200);
-  assert.ok(Buffer.from(await still.arrayBuffer()).equals(takes[2].bytes));
 });

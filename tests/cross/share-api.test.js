@@ -1,12 +1,16 @@
 // The share module against the real server: a share round trip keeps the scene, settings,
-// edits and the Float32 result exactly; clips are uploaded once; unknown ids are clear errors.
+// edits and the Float32 result exactly; clips are uploaded once; unknown ids are clear errors;
+// the share presents the clips' owner tokens and keeps its own, which deletes it; a share whose
+// clip its owner deleted says so.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { buildApp } from '../../server/app.js';
-import { createShare, loadShare, shareIdFromPath, uploadClips } from '../../web/src/share/share-api.js';
+import {
+  createShare, loadShare, shareIdFromPath, uploadClips, clipToken, shareToken, deleteShare,
+} from '../../web/src/share/share-api.js';
 import { cmuTakes } from '../data-dir.js';
 
 test('share round trip through the server', async () => {
@@ -35,6 +39,19 @@ test('share round trip through the server', async () => {
     assert.equal(back.files.length, 2);
     back.files.forEach((f, i) => assert.ok(Buffer.from(f.bytes).equals(Buffer.from(files[i].bytes)), `${f.name} bytes`));
     await assert.rejects(loadShare('A'.repeat(22), { base }), /share: /);
+
+    // Tokens: the share was accepted because it presented the clips' tokens; its own is kept.
+    assert.ok(ids.every((id) => /^[A-Za-z0-9_-]{40,}$/.test(clipToken(id))), 'the clip tokens are kept');
+    assert.equal(shareToken(share.id), share.token);
+    assert.deepEqual(await deleteShare(share.id, { base }), { id: share.id, deleted: true });
+    assert.equal(shareToken(share.id), null, 'forgotten once deleted');
+    await assert.rejects(loadShare(share.id, { base }), /share: .*No share/);
+
+    // The clip owner deletes a clip a share names: the share says which clip is gone.
+    const second = await createShare({ files, result: { positions, frames: 5, vertices: 4 } }, { base });
+    const del = await fetch(`${base}/api/clips/${ids[1]}`, { method: 'DELETE', headers: { authorization: `Bearer ${clipToken(ids[1])}` } });
+    assert.equal(del.status, 200);
+    await assert.rejects(loadShare(second.id, { base }), new RegExp(`clip removed by its owner \\(${files[1].name}\\)`));
   } finally {
     await app.close();
   }

@@ -1,6 +1,7 @@
 // Sharing a finished result (web/src/share/share-api.js does the HTTP): upload the clips the
 // server does not hold yet, then create the share with everything needed to reproduce the
-// result elsewhere. No React here.
+// result elsewhere. share-api keeps the clips' owner tokens (the share presents them) and the
+// share's own token (shareToken(id), deleteShare(id)). No React here.
 //
 //   shareResult({ files, doc, live, title }, { onStage }) -> { ok, id, url, link } | { ok: false, message }
 //     files: [{ name, bytes: Uint8Array }] (project.files, in the characters' order)

@@ -1,9 +1,41 @@
 // Shares through the server's API (server/README.md): upload the clips a scene names (once per
 // file: the server stores content-addressed), create a share with the settings, the posture
-// edits and the solved result (Float32 positions as base64), and open one again.
+// edits and the solved result (Float32 positions as base64), open one again, delete one.
 // Runs in the browser and in Node 20 (fetch, FormData and Blob are global there).
+//
+// Owner tokens: the server lets a share name only clips whose owner token it presents, and
+// answers each upload and each share with a token shown once. They are kept here, per clip id
+// and per share id, in localStorage when there is one (so a reload can still delete them), in
+// memory otherwise.
 
 const KNOWN = new Map(); // sha256 of the bytes -> clip id, for this page's lifetime
+const CLIP_TOKENS = 'duet.clipTokens';
+const SHARE_TOKENS = 'duet.shareTokens';
+
+const memory = new Map();
+function tokenBook(key) {
+  const storage = typeof localStorage !== 'undefined' ? localStorage : null;
+  const read = () => {
+    if (!storage) return memory.get(key) ?? {};
+    try { return JSON.parse(storage.getItem(key) ?? '{}') ?? {}; } catch { return {}; }
+  };
+  const write = (book) => {
+    if (!storage) { memory.set(key, book); return; }
+    try { storage.setItem(key, JSON.stringify(book)); } catch { memory.set(key, book); } // quota, private mode
+  };
+  return {
+    get: (id) => (Object.hasOwn(read(), id) ? read()[id] : null),
+    set: (id, token) => write({ ...read(), [id]: token }),
+    forget: (id) => { const book = read(); delete book[id]; write(book); },
+  };
+}
+const clipTokens = tokenBook(CLIP_TOKENS);
+const shareTokens = tokenBook(SHARE_TOKENS);
+
+/** The owner token of a clip this browser uploaded, or null. */
+export const clipToken = (clipId) => clipTokens.get(clipId);
+/** The owner token of a share this browser made, or null. */
+export const shareToken = (shareId) => shareTokens.get(shareId);
 
 async function sha256Hex(bytes) {
   const digest = await crypto.subtle.digest('SHA-256', bytes);
@@ -42,29 +74,54 @@ export async function uploadClips(files, { base = '' } = {}) {
     const form = new FormData();
     missing.forEach((f) => form.append('clips', new Blob([f.bytes]), f.name));
     const { clips } = await check(await fetch(`${base}/api/clips`, { method: 'POST', body: form }), 'upload');
-    clips.forEach((c, i) => KNOWN.set(hashes[files.indexOf(missing[i])], c.id));
+    clips.forEach((c, i) => {
+      KNOWN.set(hashes[files.indexOf(missing[i])], c.id);
+      clipTokens.set(c.id, c.token);
+    });
   }
   return hashes.map((h) => KNOWN.get(h));
 }
 
 /**
  * createShare({ files, scene, settings, edits, result: { positions: Float32Array, frames, vertices } })
- * -> { id, url }. scene: anything the editor needs to rebuild the scene besides the clips
- * (character names, time offsets, units); the clips are uploaded first.
+ * -> { id, url, token }. scene: anything the editor needs to rebuild the scene besides the clips
+ * (character names, time offsets, units); the clips are uploaded first, and the share presents
+ * their owner tokens. The share's own token is kept (shareToken(id), deleteShare(id)).
  */
 export async function createShare({ files, scene = {}, settings = {}, edits = [], result = null }, { base = '' } = {}) {
   const clips = await uploadClips(files, { base });
   const body = {
     scene: { ...scene, clips, files: files.map((f) => f.name) },
+    clipTokens: Object.fromEntries(clips.map((id) => [id, clipTokens.get(id)]).filter(([, t]) => t)),
     settings, edits,
     result: result && { encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions) },
   };
-  return check(await fetch(`${base}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body) }), 'share');
+  const share = await check(await fetch(`${base}/api/shares`, {
+    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body),
+  }), 'share');
+  if (share.token) shareTokens.set(share.id, share.token);
+  return share;
+}
+
+/** deleteShare(id) with the token this browser kept (or `token`) -> { id, deleted: true }. */
+export async function deleteShare(id, { base = '', token = shareTokens.get(id) } = {}) {
+  if (!token) throw new Error('share: this browser holds no owner token for that share');
+  const res = await fetch(`${base}/api/shares/${encodeURIComponent(id)}`, {
+    method: 'DELETE', headers: { authorization: `Bearer ${token}` },
+  });
+  const done = await check(res, 'share');
+  shareTokens.forget(id);
+  return done;
 }
 
 /** loadShare(id) -> { scene, settings, edits, result: { frames, vertices, positions } | null, files: [{ name, bytes }] }. */
 export async function loadShare(id, { base = '' } = {}) {
   const share = await check(await fetch(`${base}/api/shares/${encodeURIComponent(id)}`), 'share');
+  const removed = share.removedClips ?? [];
+  if (removed.length) {
+    const names = removed.map((c) => share.scene.files?.[share.scene.clips.indexOf(c)] ?? c);
+    throw new Error(`share: clip removed by its owner (${names.join(', ')}); the shared result cannot be shown without it`);
+  }
   const files = await Promise.all(share.scene.clips.map(async (clipId, i) => {
     const res = await fetch(`${base}/api/clips/${encodeURIComponent(clipId)}/file`);
     if (!res.ok) throw new Error(`share: clip ${clipId} is no longer stored`);
