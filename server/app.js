@@ -9,6 +9,8 @@ import { installSecurityHeaders } from './headers.js';
 import { installErrorHandlers, ApiError } from './errors.js';
 import { openStore } from './storage/store.js';
 import { loadClipReader } from './clip-reader.js';
+import { DEFAULTS } from './settings.js';
+import { timeoutOptions } from './timeouts.js';
 import healthRoutes from './routes/health.js';
 import clipRoutes from './routes/clips.js';
 import shareRoutes from './routes/shares.js';
@@ -19,20 +21,28 @@ const WRITE_METHODS = new Set(['POST', 'PUT', 'PATCH', 'DELETE']);
 const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'), 'utf8')).version;
 
 /**
+ * Options not given take their defaults from settings.js (which says what each one means).
  * @param {object} opts
  * @param {string} opts.dataDir            folder for duet.sqlite, clips/, shares/ (created)
- * @param {number} [opts.maxUploadMb=64]   upload limit (MiB); larger uploads get 413
+ * @param {number} [opts.maxUploadMb]      upload limit (MiB); larger uploads get 413
  * @param {string} [opts.staticDir]        the built web app (build/web); missing -> 503 on /
  * @param {boolean|object} [opts.logger]   Fastify logger option
  * @param {{max:number,timeWindowMs:number}|false} [opts.writeRateLimit]  per-IP limit on POST/DELETE
+ * @param {number} [opts.requestTimeoutMs] [opts.headersTimeoutMs] [opts.idleTimeoutMs] [opts.keepAliveTimeoutMs]
+ * @param {number} [opts.maxUploadsPerClient]  concurrent uploads per client address
  * @param {Function} [opts.readClipFile]   override of web/src/formats/read-clip.js (tests only)
  */
 export async function buildApp({
   dataDir,
-  maxUploadMb = 64,
+  maxUploadMb = DEFAULTS.maxUploadMb,
   staticDir = null,
   logger = false,
-  writeRateLimit = { max: 300, timeWindowMs: 60_000 },
+  writeRateLimit = { max: DEFAULTS.writeRateLimitMax, timeWindowMs: DEFAULTS.writeRateLimitWindowMs },
+  requestTimeoutMs = DEFAULTS.requestTimeoutMs,
+  headersTimeoutMs = DEFAULTS.headersTimeoutMs,
+  idleTimeoutMs = DEFAULTS.idleTimeoutMs,
+  keepAliveTimeoutMs = DEFAULTS.keepAliveTimeoutMs,
+  maxUploadsPerClient = DEFAULTS.maxUploadsPerClient,
   readClipFile = null,
 } = {}) {
   if (!dataDir) throw new Error('buildApp: dataDir is required');
@@ -45,6 +55,7 @@ export async function buildApp({
     logger,
     bodyLimit: 1024 * 1024, // JSON bodies; the share route raises it, uploads count their own bytes
     return503OnClosing: true,
+    ...timeoutOptions({ requestTimeoutMs, headersTimeoutMs, idleTimeoutMs, keepAliveTimeoutMs }),
   });
   // Graceful close: in-flight requests finish, and a keep-alive connection is closed as soon
   // as it goes idle (Node closes only the connections idle at the moment close() starts).
@@ -75,7 +86,7 @@ export async function buildApp({
 
   await app.register(multipart, { throwFileSizeLimit: true });
 
-  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, version: VERSION, staticDir };
+  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, version: VERSION, staticDir, maxUploadsPerClient };
   healthRoutes(app, ctx);
   clipRoutes(app, ctx);
   shareRoutes(app, ctx);

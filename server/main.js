@@ -1,36 +1,29 @@
 #!/usr/bin/env node
-// Entry point: `node server/main.js`. Environment: PORT (8080), HOST (0.0.0.0),
-// DATA_DIR (<repo>/data), MAX_UPLOAD_MB (64), WRITE_RATE_LIMIT_MAX (300 per window),
-// WRITE_RATE_LIMIT_WINDOW_MS (60000), LOG_LEVEL (warn). Serves <repo>/build/web.
+// Entry point: `node server/main.js`. The environment variables and their defaults are in
+// settings.js (PORT, HOST, DATA_DIR, MAX_UPLOAD_MB, timeouts, ...). Serves <repo>/build/web.
 import fs from 'node:fs';
 import path from 'node:path';
 import { buildApp, REPO_ROOT } from './app.js';
+import { settingsFromEnv } from './settings.js';
 
-function numberFromEnv(name, fallback) {
-  const raw = process.env[name];
-  if (raw === undefined || raw === '') return fallback;
-  const n = Number(raw);
-  if (!Number.isFinite(n) || n < 0) {
-    console.error(`${name} must be a non-negative number, got ${JSON.stringify(raw)}`);
-    process.exit(2);
-  }
-  return n;
+let settings;
+try {
+  settings = settingsFromEnv(process.env);
+} catch (err) {
+  console.error(err.message);
+  process.exit(2);
 }
-
-const port = numberFromEnv('PORT', 8080);
-const host = process.env.HOST || '0.0.0.0';
-const dataDir = path.resolve(process.env.DATA_DIR || path.join(REPO_ROOT, 'data'));
-const maxUploadMb = numberFromEnv('MAX_UPLOAD_MB', 64);
-const rateMax = numberFromEnv('WRITE_RATE_LIMIT_MAX', 300);
+const { port, host, logLevel, writeRateLimitMax, writeRateLimitWindowMs, ...appSettings } = settings;
+const dataDir = path.resolve(settings.dataDir || path.join(REPO_ROOT, 'data'));
 const staticDir = path.join(REPO_ROOT, 'build', 'web');
 
 fs.mkdirSync(dataDir, { recursive: true });
 const app = await buildApp({
+  ...appSettings,
   dataDir,
-  maxUploadMb,
   staticDir,
-  logger: { level: process.env.LOG_LEVEL || 'warn' }, // LOG_LEVEL=info logs every request
-  writeRateLimit: rateMax > 0 ? { max: rateMax, timeWindowMs: numberFromEnv('WRITE_RATE_LIMIT_WINDOW_MS', 60_000) } : false,
+  logger: { level: logLevel }, // LOG_LEVEL=info logs every request
+  writeRateLimit: writeRateLimitMax > 0 ? { max: writeRateLimitMax, timeWindowMs: writeRateLimitWindowMs } : false,
 });
 
 let closing = false;

@@ -29,7 +29,7 @@ export function clipJson(row) {
   };
 }
 
-export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb }) {
+export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
   const tooLarge = () =>
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
@@ -40,11 +40,29 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     return row;
   };
 
+  // Uploads in flight per client address: a few slow clients cannot hold every connection.
+  const uploading = new Map();
+  const countUpload = (request, reply) => {
+    const n = uploading.get(request.ip) || 0;
+    if (n >= maxUploadsPerClient) {
+      throw new ApiError(429, 'too_many_uploads',
+        `This address already has ${n} upload(s) in progress; wait for one to finish.`);
+    }
+    uploading.set(request.ip, n + 1);
+    const done = () => {
+      const left = (uploading.get(request.ip) || 1) - 1;
+      if (left > 0) uploading.set(request.ip, left);
+      else uploading.delete(request.ip);
+    };
+    reply.raw.once('close', done); // answered, or the connection is gone
+  };
+
   app.post('/api/clips', {
-    onRequest: async (request) => {
+    onRequest: async (request, reply) => {
       // Refuse a declared oversize body before reading any of it (multipart envelope allowed).
       const declared = Number(request.headers['content-length']);
       if (Number.isFinite(declared) && declared > maxUploadBytes + 1024 * 1024) throw tooLarge();
+      if (maxUploadsPerClient > 0) countUpload(request, reply);
     },
   }, async (request, reply) => {
     if (!request.isMultipart()) {

@@ -12,7 +12,8 @@ let s;
 const takes = cmuTakes();
 
 before(async () => {
-  s = await startApp();
+  // The parallel-upload test sends 20 at once from one address, past the default per-client cap.
+  s = await startApp({ maxUploadsPerClient: 20 });
 });
 after(async () => {
   await s.close();
