@@ -55,6 +55,8 @@ export async function buildApp({
     logger,
     bodyLimit: 1024 * 1024, // JSON bodies; the share route raises it, uploads count their own bytes
     return503OnClosing: true,
+    // Schemas check types as sent: no "42" for 42, and unknown properties are refused, not dropped.
+    ajv: { customOptions: { coerceTypes: false, removeAdditional: false } },
     ...timeoutOptions({ requestTimeoutMs, headersTimeoutMs, idleTimeoutMs, keepAliveTimeoutMs }),
   });
   // Graceful close: in-flight requests finish, and a keep-alive connection is closed as soon

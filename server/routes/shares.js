@@ -9,31 +9,20 @@ import fs from 'node:fs';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
 import { writeFileDurable } from '../storage/blobs.js';
+import { shareBodySchema, shareSchemaError, checkJsonLimits, SHARE_LIMITS } from '../share-schema.js';
 
-const MAX_CLIPS_PER_SHARE = 64;
 const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
 
 const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 const bad = (detail) => new ApiError(400, 'invalid_share', detail);
 
-/** Checks a POSTed share; returns { doc, clipIds, clipTokens, bytes|null }. */
+/** A POSTed share (its shape already checked by shareBodySchema) -> { doc, clipIds, clipTokens, bytes|null }. */
 export function parseShare(body) {
-  if (!isPlainObject(body)) throw bad('The body must be a JSON object { scene, settings, edits, result }.');
   const { scene, settings = {}, edits = [], result = null, clipTokens = {} } = body;
-  if (!isPlainObject(clipTokens)) throw bad('`clipTokens` must be an object { clipId: ownerToken }.');
-  if (!isPlainObject(scene)) throw bad('`scene` must be an object with `clips`, a list of clip ids.');
   const clips = scene.clips;
-  if (!Array.isArray(clips) || clips.length === 0 || clips.length > MAX_CLIPS_PER_SHARE ||
-      !clips.every((c) => typeof c === 'string')) {
-    throw bad(`\`scene.clips\` must list 1 to ${MAX_CLIPS_PER_SHARE} clip ids (strings).`);
-  }
-  if (!isPlainObject(settings)) throw bad('`settings` must be an object.');
-  if (!Array.isArray(edits)) throw bad('`edits` must be an array.');
-
   let bytes = null;
   let resultMeta = null;
   if (result !== null) {
-    if (!isPlainObject(result)) throw bad('`result` must be an object or null.');
     const { data, ...meta } = result;
     if (result.encoding !== 'f32-base64') {
       throw new ApiError(400, 'unsupported_encoding',
@@ -45,11 +34,8 @@ export function parseShare(body) {
     bytes = Buffer.from(data, 'base64');
     if (bytes.length % 4 !== 0) throw bad(`result.data decodes to ${bytes.length} bytes, not a whole number of float32s.`);
     const floats = bytes.length / 4;
-    if (meta.frames !== undefined) {
-      if (!Number.isInteger(meta.frames) || meta.frames < 0) throw bad('result.frames must be a whole number.');
-      if (meta.frames > 0 && floats % meta.frames !== 0) {
-        throw bad(`result.data holds ${floats} floats, which does not split into ${meta.frames} frames.`);
-      }
+    if (meta.frames > 0 && floats % meta.frames !== 0) {
+      throw bad(`result.data holds ${floats} floats, which does not split into ${meta.frames} frames.`);
     }
     resultMeta = meta;
   }
@@ -69,8 +55,22 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
   app.post('/api/shares', {
     // base64 is 4/3 of the bytes; allow the rest of the JSON on top.
     bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
+    // Before the schema: the limits no schema can say, on the parsed body.
+    preValidation: async (request) => {
+      if (!isPlainObject(request.body)) {
+        throw bad('The body must be a JSON object { scene, clipTokens, settings, edits, result }.');
+      }
+      checkJsonLimits(request.body, { skip: (where) => where === 'body.result.data' });
+    },
+    schema: { body: shareBodySchema },
+    schemaErrorFormatter: shareSchemaError,
   }, async (request, reply) => {
     const { doc, clipIds, clipTokens, bytes } = parseShare(request.body);
+    const docJson = JSON.stringify(doc);
+    if (docJson.length > SHARE_LIMITS.maxDocBytes) {
+      throw new ApiError(413, 'share_too_large',
+        `The share without its result is ${docJson.length} bytes of JSON; at most ${SHARE_LIMITS.maxDocBytes}.`);
+    }
     const missing = store.q.missingClips(clipIds);
     if (missing.length) throw missingClipsError(missing);
     // Naming a clip pins it in other people's links: only its owner may do that.
@@ -88,7 +88,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     try {
       // Re-checked inside the transaction: a clip deleted meanwhile fails the share, not the clip.
       store.q.insertShare(
-        { id, doc: JSON.stringify(doc), result_file: resultFile, result_bytes: bytes ? bytes.length : null,
+        { id, doc: docJson, result_file: resultFile, result_bytes: bytes ? bytes.length : null,
           created_at: new Date().toISOString(), token_hash: sha256Hex(token) },
         clipIds,
         () => {
