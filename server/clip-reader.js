@@ -2,6 +2,7 @@
 // use (web/src/formats/read-clip.js), so a file the server accepts opens everywhere.
 
 import { ApiError } from './errors.js';
+import { storedName, shownName } from './names.js';
 
 const READER_URL = new URL('../web/src/formats/read-clip.js', import.meta.url);
 
@@ -18,8 +19,8 @@ export async function loadClipReader() {
 export function summarizeScene(scene, fileName) {
   const characters = Array.isArray(scene?.characters) ? scene.characters : [];
   if (characters.length === 0) {
-    throw new ApiError(400, 'malformed_file', `${fileName}: the file holds no character.`, {
-      file: fileName,
+    throw new ApiError(400, 'malformed_file', `${shownName(fileName)}: the file holds no character.`, {
+      file: shownName(fileName),
       line: null,
     });
   }
@@ -30,7 +31,7 @@ export function summarizeScene(scene, fileName) {
   const frames = Number(scene.frameCount ?? characters[0].frameCount ?? 0);
   const fps = Number(scene.fps ?? (characters[0].frameTime ? 1 / characters[0].frameTime : 0));
   return {
-    characters: characters.map((c, i) => String(c.name ?? `character ${i + 1}`)),
+    characters: characters.map((c, i) => storedName(c.name ?? `character ${i + 1}`)),
     joints,
     frames: Number.isFinite(frames) ? Math.trunc(frames) : 0,
     fps: Number.isFinite(fps) ? fps : 0,

@@ -1,5 +1,6 @@
 // One error shape for every failure: { error: "<machine word>", detail: "<human text>" }.
 // The client never sees a stack trace; unexpected errors are logged and answered with 500.
+import { shownName } from './names.js';
 
 export class ApiError extends Error {
   /**
@@ -73,7 +74,8 @@ export function formatErrorBody(err) {
   const msg = String(err.message || 'malformed file');
   const detail = where && !msg.includes(String(err.file || '\u0000')) ? `${where}: ${msg}` : msg;
   // The reader uses line 0 for "no particular line" (binary files).
-  return { error: 'malformed_file', detail, file: err.file || null, line: err.line > 0 ? err.line : null };
+  return { error: 'malformed_file', detail: shownName(detail), file: err.file ? shownName(err.file) : null,
+    line: err.line > 0 ? err.line : null };
 }
 
 /** Installs the error handler and the 404 handler on a Fastify instance. */

@@ -2,6 +2,7 @@
 // The real check is the project's reader (web/src/formats/read-clip.js); this table only lets
 // the server refuse an unknown type before reading the whole upload.
 import path from 'node:path';
+import { storedName } from './names.js';
 
 export const CLIP_FORMATS = {
   bvh: { contentType: 'text/plain; charset=utf-8' }, // BVH is plain ASCII text
@@ -20,11 +21,11 @@ export function contentTypeOf(format) {
 
 /**
  * The name kept as metadata: the last path segment, control characters removed, at most 255
- * characters. It is never used to build a storage path (that is the sha256).
+ * UTF-16 code units (the end kept, with the extension; never half a surrogate pair). Bidi
+ * controls stay: names.js neutralises them where the name is shown. It is never used to build
+ * a storage path (that is the sha256).
  */
 export function cleanClipName(fileName) {
-  let name = String(fileName || '').split(/[\\/]/).pop() || '';
-  name = name.replace(/[\u0000-\u001f\u007f]/g, '').trim();
-  if (name === '' || name === '.' || name === '..') name = 'clip';
-  return name.length > 255 ? name.slice(name.length - 255) : name;
+  const name = storedName(String(fileName || '').split(/[\\/]/).pop() || '', { keepEnd: true }).trim();
+  return name === '' || name === '.' || name === '..' ? 'clip' : name;
 }

@@ -9,6 +9,7 @@ import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
 import { summarizeScene } from '../clip-reader.js';
+import { shownName } from '../names.js';
 import { openTempFile } from '../storage/blobs.js';
 import { drainRequest } from '../drain.js';
 
@@ -17,9 +18,9 @@ const MAX_FILES_PER_UPLOAD = 32;
 export function clipJson(row) {
   return {
     id: row.id,
-    name: row.name,
+    name: shownName(row.name),
     format: row.format,
-    characters: row.characters,
+    characters: row.characters.map(shownName),
     joints: row.joints,
     frames: row.frames,
     fps: row.fps,
@@ -80,7 +81,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         const name = cleanClipName(part.filename);
         const format = formatOfName(name);
         if (!format) {
-          throw new ApiError(415, 'unsupported_format', `${name}: unsupported file type; accepted: ${accepted}.`);
+          throw new ApiError(415, 'unsupported_format', `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
         }
         const entry = { temp: await openTempFile(store.clipsDir), name, format };
         staged.push(entry);
@@ -145,9 +146,9 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         clips: rows.map((r) => ({
           id: r.id,
           token: r.token,
-          name: r.name,
+          name: shownName(r.name),
           format: r.format,
-          characters: r.characters,
+          characters: r.characters.map(shownName),
           frames: r.frames,
           fps: r.fps,
           joints: r.joints,
@@ -172,7 +173,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     reply
       .type(contentTypeOf(row.format))
       .header('content-length', row.size)
-      .header('content-disposition', contentDisposition(row.name));
+      .header('content-disposition', contentDisposition(shownName(row.name)));
     return reply.send(fs.createReadStream(store.clipPath(row.sha256)));
   });
 
