@@ -7,6 +7,8 @@ import fastifyStatic from '@fastify/static';
 import { cacheControlFor, NO_CACHE } from '../headers.js';
 import { ApiError } from '../errors.js';
 
+const DOCUMENTATION = /\.(md|markdown)$/i;
+
 export default async function staticRoutes(app, { staticDir }) {
   const built = Boolean(staticDir) && fs.existsSync(path.join(staticDir, 'index.html'));
   if (!built) {
@@ -30,6 +32,9 @@ export default async function staticRoutes(app, { staticDir }) {
     index: ['index.html'],
     cacheControl: false, // set below, per file
     dotfiles: 'ignore',
+    // build/web is the app plus a copy of public/, which carries its README: documentation is
+    // not part of the app (and says how the server is laid out), so it is not served.
+    allowedPath: (pathname) => !DOCUMENTATION.test(pathname),
     setHeaders(reply, filePath) {
       const rel = path.isAbsolute(filePath) ? path.relative(root, filePath) : filePath;
       reply.header('cache-control', cacheControlFor(rel));
