@@ -31,6 +31,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {number} [opts.requestTimeoutMs] [opts.headersTimeoutMs] [opts.idleTimeoutMs] [opts.keepAliveTimeoutMs]
  * @param {number} [opts.maxUploadsPerClient]  concurrent uploads per client address
  * @param {Function} [opts.readClipFile]   override of web/src/formats/read-clip.js (tests only)
+ * @param {object} [opts.blobFs]           the promises-fs clip and share bytes go through (tests only)
  */
 export async function buildApp({
   dataDir,
@@ -44,6 +45,7 @@ export async function buildApp({
   keepAliveTimeoutMs = DEFAULTS.keepAliveTimeoutMs,
   maxUploadsPerClient = DEFAULTS.maxUploadsPerClient,
   readClipFile = null,
+  blobFs = undefined,
 } = {}) {
   if (!dataDir) throw new Error('buildApp: dataDir is required');
   if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
@@ -67,7 +69,7 @@ export async function buildApp({
     app.server.once('close', () => clearInterval(timer));
     done();
   });
-  const store = openStore(dataDir, app.log);
+  const store = openStore(dataDir, app.log, { fsp: blobFs });
   app.addHook('onClose', async () => store.close());
   app.decorate('store', store);
 

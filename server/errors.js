@@ -29,6 +29,9 @@ const WORD_BY_STATUS = {
   431: 'headers_too_large', 503: 'unavailable',
 };
 
+// A full disk or quota (files), a full database (SQLite).
+const NO_SPACE = new Set(['ENOSPC', 'EDQUOT', 'SQLITE_FULL']);
+
 /** Maps any thrown value to { statusCode, body }. */
 export function toErrorResponse(err, { maxUploadMb } = {}) {
   if (err instanceof ApiError) {
@@ -42,6 +45,12 @@ export function toErrorResponse(err, { maxUploadMb } = {}) {
     return { statusCode: 400, body: formatErrorBody(err) };
   }
   const code = err && err.code;
+  if (NO_SPACE.has(code)) {
+    return {
+      statusCode: 507,
+      body: { error: 'insufficient_storage', detail: 'The server has no room to store this right now; nothing was kept. Try again later.' },
+    };
+  }
   if (code === 'FST_REQ_FILE_TOO_LARGE' || code === 'FST_ERR_CTP_BODY_TOO_LARGE') {
     return {
       statusCode: 413,
@@ -82,7 +91,8 @@ export function formatErrorBody(err) {
 export function installErrorHandlers(app, { maxUploadMb }) {
   app.setErrorHandler((err, request, reply) => {
     const { statusCode, body } = toErrorResponse(err, { maxUploadMb });
-    if (statusCode >= 500) request.log.error({ err }, 'request failed');
+    if (statusCode === 507) request.log.warn({ code: err.code }, 'no space to store a write');
+    else if (statusCode >= 500) request.log.error({ err }, 'request failed');
     else request.log.info({ status: statusCode, error: body.error }, 'request refused');
     if (err && err.headers && statusCode === 429) reply.headers(err.headers);
     reply.code(statusCode).type('application/json; charset=utf-8').send(body);

@@ -10,7 +10,6 @@ import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } f
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
 import { summarizeScene } from '../clip-reader.js';
 import { shownName } from '../names.js';
-import { openTempFile } from '../storage/blobs.js';
 import { drainRequest } from '../drain.js';
 
 const MAX_FILES_PER_UPLOAD = 32;
@@ -83,7 +82,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         if (!format) {
           throw new ApiError(415, 'unsupported_format', `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
         }
-        const entry = { temp: await openTempFile(store.clipsDir), name, format };
+        const entry = { temp: await store.openTempFile(store.clipsDir), name, format };
         staged.push(entry);
         const hash = createHash('sha256');
         const chunks = [];
@@ -192,7 +191,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     // The bytes go when no other clip row has the same content (a crash here leaves a file
     // no row names, which the next startup removes).
     await store.withLock(row.sha256, async () => {
-      if (!store.q.shaInUse(row.sha256)) await fs.promises.rm(store.clipPath(row.sha256), { force: true });
+      if (!store.q.shaInUse(row.sha256)) await store.remove(store.clipPath(row.sha256));
     });
     return { id: row.id, deleted: true, shares };
   });

@@ -8,7 +8,6 @@
 import fs from 'node:fs';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
-import { writeFileDurable } from '../storage/blobs.js';
 import { shareBodySchema, shareSchemaError, checkJsonLimits, SHARE_LIMITS } from '../share-schema.js';
 
 const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
@@ -84,7 +83,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     const id = randomId(16);
     const token = newToken();
     const resultFile = bytes ? `${id}.f32` : null;
-    if (bytes) await writeFileDurable(store.sharePath(resultFile), bytes);
+    if (bytes) await store.writeFileDurable(store.sharePath(resultFile), bytes);
     try {
       // Re-checked inside the transaction: a clip deleted meanwhile fails the share, not the clip.
       store.q.insertShare(
@@ -97,7 +96,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
         },
       );
     } catch (err) {
-      if (resultFile) await fs.promises.rm(store.sharePath(resultFile), { force: true });
+      if (resultFile) await store.remove(store.sharePath(resultFile));
       throw err;
     }
     reply.code(201);
@@ -137,7 +136,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     }
     store.q.deleteShare(row.id);
     // After the row: a crash in between leaves a file no row names, removed at the next start.
-    if (row.result_file) await fs.promises.rm(store.sharePath(row.result_file), { force: true });
+    if (row.result_file) await store.remove(store.sharePath(row.result_file));
     return { id: row.id, deleted: true };
   });
 }

@@ -1,8 +1,10 @@
 // Durable files: bytes go to a temp file in the same folder, are fsynced, then renamed into
 // place (and the folder fsynced), so a file under its final name is always complete.
 // Temp files start with TEMP_PREFIX; whatever a crash leaves behind is removed at startup.
+// Writes go through the promises-fs the writer is made with (node:fs/promises; tests pass one
+// that fails with ENOSPC to see what a full disk does).
 import fs from 'node:fs';
-import fsp from 'node:fs/promises';
+import nodeFsp from 'node:fs/promises';
 import path from 'node:path';
 import { randomBytes } from 'node:crypto';
 
@@ -13,7 +15,7 @@ export function tempPathIn(dir) {
 }
 
 /** fsync a directory so a rename in it survives a power cut. */
-export async function syncDir(dir) {
+async function syncDir(fsp, dir) {
   let fh;
   try {
     fh = await fsp.open(dir, 'r');
@@ -30,7 +32,7 @@ export async function syncDir(dir) {
  * A temp file being written. `write(chunk)` appends, `commit(finalPath)` makes it durable and
  * renames it, `discard()` removes it. Exactly one of commit/discard should end its life.
  */
-export async function openTempFile(dir) {
+async function openTempFile(fsp, dir) {
   const tmp = tempPathIn(dir);
   const fh = await fsp.open(tmp, 'wx', 0o644);
   let closed = false;
@@ -59,7 +61,7 @@ export async function openTempFile(dir) {
     async commit(finalPath) {
       await this.flush();
       await fsp.rename(tmp, finalPath);
-      await syncDir(path.dirname(finalPath));
+      await syncDir(fsp, path.dirname(finalPath));
     },
     async discard() {
       await close().catch(() => {});
@@ -69,8 +71,8 @@ export async function openTempFile(dir) {
 }
 
 /** Writes a whole buffer durably to finalPath. */
-export async function writeFileDurable(finalPath, bytes) {
-  const t = await openTempFile(path.dirname(finalPath));
+async function writeFileDurable(fsp, finalPath, bytes) {
+  const t = await openTempFile(fsp, path.dirname(finalPath));
   try {
     await t.write(bytes);
     await t.commit(finalPath);
@@ -78,6 +80,15 @@ export async function writeFileDurable(finalPath, bytes) {
     await t.discard();
     throw err;
   }
+}
+
+/** The durable-write operations over one promises-fs: { openTempFile, writeFileDurable, remove }. */
+export function blobWriter(fsp = nodeFsp) {
+  return {
+    openTempFile: (dir) => openTempFile(fsp, dir),
+    writeFileDurable: (finalPath, bytes) => writeFileDurable(fsp, finalPath, bytes),
+    remove: (file) => fsp.rm(file, { force: true }),
+  };
 }
 
 /**

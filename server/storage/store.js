@@ -4,9 +4,10 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { openDatabase, makeQueries } from './db.js';
-import { sweepFolder, keyedLock } from './blobs.js';
+import { sweepFolder, keyedLock, blobWriter } from './blobs.js';
 
-export function openStore(dataDir, log = console) {
+/** `fsp`: the promises-fs every write and delete of bytes goes through (tests inject faults). */
+export function openStore(dataDir, log = console, { fsp } = {}) {
   const clipsDir = path.join(dataDir, 'clips');
   const sharesDir = path.join(dataDir, 'shares');
   fs.mkdirSync(clipsDir, { recursive: true });
@@ -33,6 +34,7 @@ export function openStore(dataDir, log = console) {
     clipPath: (sha) => path.join(clipsDir, sha),
     sharePath: (file) => path.join(sharesDir, file),
     withLock: keyedLock(),
+    ...blobWriter(fsp), // openTempFile(dir), writeFileDurable(path, bytes), remove(path)
     close: () => db.close(),
   };
 }
