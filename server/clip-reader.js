@@ -15,6 +15,30 @@ export async function loadClipReader() {
   return mod.readClipFile;
 }
 
+// fbx.js wraps whatever three.js's FBXLoader throws as "could not read the FBX (<its message>)",
+// and for a damaged file that message is the JavaScript engine's or zlib's ("Offset is outside
+// the bounds of the DataView", "invalid distance"): internals, not something a user can act on.
+const WRAPPED_INTERNAL = /^could not read the FBX \(/;
+
+/**
+ * readClipFile for an upload: the reader's own FormatError and UnsupportedFormatError go to the
+ * client as they are; anything else it throws (a wrapped loader error, an exception from
+ * inside the reader) is logged and answered as a plain "damaged or truncated" 400.
+ */
+export async function readUpload(readClipFile, bytes, fileName, log) {
+  try {
+    return await readClipFile(bytes, fileName);
+  } catch (err) {
+    if (err?.name === 'UnsupportedFormatError') throw err;
+    if (err?.name === 'FormatError' && !WRAPPED_INTERNAL.test(String(err.reason ?? ''))) throw err;
+    log?.warn({ err, file: fileName }, 'the clip reader failed on an upload');
+    const kind = String(fileName).toLowerCase().endsWith('.fbx') ? 'an FBX' : 'a BVH';
+    throw new ApiError(400, 'malformed_file',
+      `${shownName(fileName)}: could not be read as ${kind} file; it is damaged or truncated.`,
+      { file: shownName(fileName), line: null });
+  }
+}
+
 /** The metadata the server keeps about a clip, from the reader's Scene. */
 export function summarizeScene(scene, fileName) {
   const characters = Array.isArray(scene?.characters) ? scene.characters : [];

@@ -8,7 +8,7 @@ import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
-import { summarizeScene } from '../clip-reader.js';
+import { summarizeScene, readUpload } from '../clip-reader.js';
 import { shownName } from '../names.js';
 import { drainRequest } from '../drain.js';
 
@@ -40,6 +40,8 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     return row;
   };
 
+  app.decorateRequest('bytesBefore', 0); // the socket's bytesRead when the upload's headers came
+
   // Uploads in flight per client address: a few slow clients cannot hold every connection.
   const uploading = new Map();
   const countUpload = (request, reply) => {
@@ -63,6 +65,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
       const declared = Number(request.headers['content-length']);
       if (Number.isFinite(declared) && declared > maxUploadBytes + 1024 * 1024) throw tooLarge();
       if (maxUploadsPerClient > 0) countUpload(request, reply);
+      request.bytesBefore = request.raw.socket?.bytesRead ?? 0;
     },
   }, async (request, reply) => {
     if (!request.isMultipart()) {
@@ -98,8 +101,9 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         if (part.file.truncated) throw tooLarge();
         const bytes = Buffer.concat(chunks, size);
         receiving = false;
-        // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
-        const scene = await readClipFile(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), name);
+        // Throws a 400 malformed_file or 415, answered by the error handler.
+        const view = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+        const scene = await readUpload(readClipFile, view, name, request.log);
         entry.summary = summarizeScene(scene, name);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
@@ -158,6 +162,10 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     } catch (err) {
       await Promise.all(staged.map((e) => e.temp.discard()));
       drainRequest(request.raw, 2 * maxUploadBytes + 1024 * 1024);
+      // A body cut off past the limit is refused for its size, not for the broken multipart
+      // (the parser can fail before every byte has been counted above).
+      const received = (request.raw.socket?.bytesRead ?? 0) - request.bytesBefore;
+      if (receiving && !(err instanceof ApiError) && !err?.syscall && received > maxUploadBytes) throw tooLarge();
       throw receiving ? asClientError(err) : err;
     }
   });

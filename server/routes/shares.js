@@ -56,6 +56,9 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
     // Before the schema: the limits no schema can say, on the parsed body.
     preValidation: async (request) => {
+      if (!/^application\/json\s*(;|$)/i.test(request.headers['content-type'] || '')) {
+        throw new ApiError(415, 'unsupported_media_type', 'Send a share as application/json.');
+      }
       if (!isPlainObject(request.body)) {
         throw bad('The body must be a JSON object { scene, clipTokens, settings, edits, result }.');
       }
