@@ -8,7 +8,8 @@ import rateLimit from '@fastify/rate-limit';
 import { installSecurityHeaders } from './headers.js';
 import { installErrorHandlers, ApiError } from './errors.js';
 import { openStore } from './storage/store.js';
-import { loadClipReader } from './clip-reader.js';
+import { inThread } from './clip-reader.js';
+import { parsePool } from './parse-pool.js';
 import { DEFAULTS } from './settings.js';
 import { timeoutOptions } from './timeouts.js';
 import healthRoutes from './routes/health.js';
@@ -30,7 +31,8 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {{max:number,timeWindowMs:number}|false} [opts.writeRateLimit]  per-IP limit on POST/DELETE
  * @param {number} [opts.requestTimeoutMs] [opts.headersTimeoutMs] [opts.idleTimeoutMs] [opts.keepAliveTimeoutMs]
  * @param {number} [opts.maxUploadsPerClient]  concurrent uploads per client address
- * @param {Function} [opts.readClipFile]   override of web/src/formats/read-clip.js (tests only)
+ * @param {number} [opts.parseWorkers] [opts.parseTimeoutMs] [opts.parseMemoryMb]  the upload readers
+ * @param {Function} [opts.readClipFile]   a reader run in this thread instead of the workers (tests only)
  * @param {object} [opts.blobFs]           the promises-fs clip and share bytes go through (tests only)
  */
 export async function buildApp({
@@ -44,6 +46,9 @@ export async function buildApp({
   idleTimeoutMs = DEFAULTS.idleTimeoutMs,
   keepAliveTimeoutMs = DEFAULTS.keepAliveTimeoutMs,
   maxUploadsPerClient = DEFAULTS.maxUploadsPerClient,
+  parseWorkers = DEFAULTS.parseWorkers,
+  parseTimeoutMs = DEFAULTS.parseTimeoutMs,
+  parseMemoryMb = DEFAULTS.parseMemoryMb,
   readClipFile = null,
   blobFs = undefined,
 } = {}) {
@@ -51,7 +56,6 @@ export async function buildApp({
   if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
   fs.mkdirSync(dataDir, { recursive: true });
   const maxUploadBytes = Math.floor(maxUploadMb * 1024 * 1024);
-  const reader = readClipFile || (await loadClipReader());
 
   const app = Fastify({
     logger,
@@ -71,6 +75,14 @@ export async function buildApp({
   });
   const store = openStore(dataDir, app.log, { fsp: blobFs });
   app.addHook('onClose', async () => store.close());
+  let summarize;
+  if (readClipFile) {
+    summarize = inThread(readClipFile);
+  } else {
+    const pool = parsePool({ workers: Math.max(1, parseWorkers), timeoutMs: parseTimeoutMs, memoryMb: parseMemoryMb, log: app.log });
+    app.addHook('onClose', () => pool.close());
+    summarize = pool.summarize;
+  }
   app.decorate('store', store);
 
   installSecurityHeaders(app);
@@ -90,7 +102,7 @@ export async function buildApp({
 
   await app.register(multipart, { throwFileSizeLimit: true });
 
-  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, version: VERSION, staticDir, maxUploadsPerClient };
+  const ctx = { store, summarize, maxUploadBytes, maxUploadMb, version: VERSION, staticDir, maxUploadsPerClient };
   healthRoutes(app, ctx);
   clipRoutes(app, ctx);
   shareRoutes(app, ctx);

@@ -1,5 +1,7 @@
 // Upload validation with the project's own format reader, the same one the browser and the CLI
-// use (web/src/formats/read-clip.js), so a file the server accepts opens everywhere.
+// use (web/src/formats/read-clip.js), so a file the server accepts opens everywhere. The
+// server reads uploads in worker threads (parse-pool.js, parse-worker.js); this file holds
+// what both sides share: loading the reader, the summary kept of a Scene, the error rules.
 
 import { ApiError } from './errors.js';
 import { storedName, shownName } from './names.js';
@@ -21,15 +23,17 @@ export async function loadClipReader() {
 const WRAPPED_INTERNAL = /^could not read the FBX \(/;
 
 /**
- * readClipFile for an upload: the reader's own FormatError and UnsupportedFormatError go to the
- * client as they are; anything else it throws (a wrapped loader error, an exception from
- * inside the reader) is logged and answered as a plain "damaged or truncated" 400.
+ * Reads an upload with `summarize(bytes, fileName) -> summary` (a worker pool, or the reader in
+ * this thread): the reader's own FormatError and UnsupportedFormatError go to the client as
+ * they are, and so do the pool's ApiErrors (timeout, memory); anything else (a wrapped loader
+ * error, an exception inside the reader) is logged and answered as a "damaged or truncated" 400.
  */
-export async function readUpload(readClipFile, bytes, fileName, log) {
+export async function readUpload(summarize, bytes, fileName, log) {
+  let summary;
   try {
-    return await readClipFile(bytes, fileName);
+    summary = await summarize(bytes, fileName);
   } catch (err) {
-    if (err?.name === 'UnsupportedFormatError') throw err;
+    if (err instanceof ApiError || err?.name === 'UnsupportedFormatError') throw err;
     if (err?.name === 'FormatError' && !WRAPPED_INTERNAL.test(String(err.reason ?? ''))) throw err;
     log?.warn({ err, file: fileName }, 'the clip reader failed on an upload');
     const kind = String(fileName).toLowerCase().endsWith('.fbx') ? 'an FBX' : 'a BVH';
@@ -37,23 +41,27 @@ export async function readUpload(readClipFile, bytes, fileName, log) {
       `${shownName(fileName)}: could not be read as ${kind} file; it is damaged or truncated.`,
       { file: shownName(fileName), line: null });
   }
-}
-
-/** The metadata the server keeps about a clip, from the reader's Scene. */
-export function summarizeScene(scene, fileName) {
-  const characters = Array.isArray(scene?.characters) ? scene.characters : [];
-  if (characters.length === 0) {
+  if (summary.characters.length === 0) {
     throw new ApiError(400, 'malformed_file', `${shownName(fileName)}: the file holds no character.`, {
       file: shownName(fileName),
       line: null,
     });
   }
+  return summary;
+}
+
+/** summarize() for readUpload with a reader run in this thread (tests that replace the reader). */
+export const inThread = (readClipFile) => async (bytes, fileName) => sceneSummary(await readClipFile(bytes, fileName));
+
+/** The metadata the server keeps about a clip, from the reader's Scene (no character: []). */
+export function sceneSummary(scene) {
+  const characters = Array.isArray(scene?.characters) ? scene.characters : [];
   const joints = characters.reduce(
     (n, c) => n + (Array.isArray(c.joints) ? c.joints.filter((j) => !j.isEndSite).length : 0),
     0,
   );
-  const frames = Number(scene.frameCount ?? characters[0].frameCount ?? 0);
-  const fps = Number(scene.fps ?? (characters[0].frameTime ? 1 / characters[0].frameTime : 0));
+  const frames = Number(scene?.frameCount ?? characters[0]?.frameCount ?? 0);
+  const fps = Number(scene?.fps ?? (characters[0]?.frameTime ? 1 / characters[0].frameTime : 0));
   return {
     characters: characters.map((c, i) => storedName(c.name ?? `character ${i + 1}`)),
     joints,

@@ -8,7 +8,7 @@ import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
-import { summarizeScene, readUpload } from '../clip-reader.js';
+import { readUpload } from '../clip-reader.js';
 import { shownName } from '../names.js';
 import { drainRequest } from '../drain.js';
 
@@ -29,7 +29,7 @@ export function clipJson(row) {
   };
 }
 
-export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
+export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
   const tooLarge = () =>
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
@@ -103,8 +103,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         receiving = false;
         // Throws a 400 malformed_file or 415, answered by the error handler.
         const view = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-        const scene = await readUpload(readClipFile, view, name, request.log);
-        entry.summary = summarizeScene(scene, name);
+        entry.summary = await readUpload(summarize, view, name, request.log);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks

@@ -4,6 +4,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import net from 'node:net';
+import { spawn } from 'node:child_process';
 import { buildApp } from '../app.js';
 
 export const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -58,4 +60,40 @@ export function tinyBvh(frames = 2) {
   ];
   for (let i = 0; i < frames; i++) lines.push(`${i} 30 0 0 ${i} 0 0 0 0`);
   return Buffer.from(lines.join('\n') + '\n');
+}
+
+/** A free TCP port on 127.0.0.1. */
+export function freePort() {
+  return new Promise((resolve, reject) => {
+    const srv = net.createServer();
+    srv.once('error', reject);
+    srv.listen(0, '127.0.0.1', () => {
+      const { port } = srv.address();
+      srv.close(() => resolve(port));
+    });
+  });
+}
+
+/** Spawns `node server/main.js`; resolves once it prints its URL. */
+export function startServer(env) {
+  const child = spawn(process.execPath, [path.join(repoRoot, 'server', 'main.js')], {
+    env: { ...process.env, LOG_LEVEL: 'warn', HOST: '127.0.0.1', ...env },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let out = '';
+  const exited = new Promise((resolve) => child.once('exit', (code, signal) => resolve({ code, signal })));
+  const ready = new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`server did not start:\n${out}`)), 20_000);
+    const onData = (d) => {
+      out += d;
+      if (/listening on http:\/\/\S+/.test(out)) {
+        clearTimeout(timer);
+        resolve();
+      }
+    };
+    child.stdout.on('data', onData);
+    child.stderr.on('data', (d) => (out += d));
+    exited.then(({ code, signal }) => reject(new Error(`server exited (${code ?? signal}):\n${out}`)));
+  });
+  return { child, ready, exited, output: () => out };
 }

@@ -5,51 +5,14 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import net from 'node:net';
 import http from 'node:http';
-import { spawn } from 'node:child_process';
 import { createHash } from 'node:crypto';
 import Database from 'better-sqlite3';
-import { repoRoot, cmuTakes, upload, rmrf, tempDataDir, getJson } from './helpers.js';
+import { cmuTakes, upload, rmrf, tempDataDir, getJson, freePort, startServer } from './helpers.js';
 
 const takes = cmuTakes();
 const sha = (b) => createHash('sha256').update(b).digest('hex');
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const srv = net.createServer();
-    srv.once('error', reject);
-    srv.listen(0, '127.0.0.1', () => {
-      const { port } = srv.address();
-      srv.close(() => resolve(port));
-    });
-  });
-}
-
-/** Spawns `node server/main.js`; resolves once it prints its URL. */
-function startServer(env) {
-  const child = spawn(process.execPath, [path.join(repoRoot, 'server', 'main.js')], {
-    env: { ...process.env, LOG_LEVEL: 'warn', HOST: '127.0.0.1', ...env },
-    stdio: ['ignore', 'pipe', 'pipe'],
-  });
-  let out = '';
-  const exited = new Promise((resolve) => child.once('exit', (code, signal) => resolve({ code, signal })));
-  const ready = new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`server did not start:\n${out}`)), 20_000);
-    const onData = (d) => {
-      out += d;
-      if (/listening on http:\/\/\S+/.test(out)) {
-        clearTimeout(timer);
-        resolve();
-      }
-    };
-    child.stdout.on('data', onData);
-    child.stderr.on('data', (d) => (out += d));
-    exited.then(({ code, signal }) => reject(new Error(`server exited (${code ?? signal}):\n${out}`)));
-  });
-  return { child, ready, exited, output: () => out };
-}
 
 test('SIGKILL mid-upload: restart is clean, earlier clips and shares intact; SIGTERM exits 0', async () => {
   const dataDir = tempDataDir();
