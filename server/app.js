@@ -79,7 +79,9 @@ export async function buildApp({
   if (readClipFile) {
     summarize = inThread(readClipFile);
   } else {
-    const pool = parsePool({ workers: Math.max(1, parseWorkers), timeoutMs: parseTimeoutMs, memoryMb: parseMemoryMb, log: app.log });
+    const pool = parsePool({
+      workers: Math.max(1, parseWorkers), timeoutMs: parseTimeoutMs, memoryMb: parseMemoryMb, log: app.log,
+    });
     app.addHook('onClose', () => pool.close());
     summarize = pool.summarize;
   }

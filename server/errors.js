@@ -48,7 +48,10 @@ export function toErrorResponse(err, { maxUploadMb } = {}) {
   if (NO_SPACE.has(code)) {
     return {
       statusCode: 507,
-      body: { error: 'insufficient_storage', detail: 'The server has no room to store this right now; nothing was kept. Try again later.' },
+      body: {
+        error: 'insufficient_storage',
+        detail: 'The server has no room to store this right now; nothing was kept. Try again later.',
+      },
     };
   }
   if (code === 'FST_REQ_FILE_TOO_LARGE' || code === 'FST_ERR_CTP_BODY_TOO_LARGE') {

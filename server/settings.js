@@ -40,7 +40,9 @@ export function settingsFromEnv(env = process.env) {
       out[key] = raw;
     } else {
       const n = Number(raw);
-      if (!Number.isFinite(n) || n < 0) throw new Error(`${name} must be a non-negative number, got ${JSON.stringify(raw)}`);
+      if (!Number.isFinite(n) || n < 0) {
+        throw new Error(`${name} must be a non-negative number, got ${JSON.stringify(raw)}`);
+      }
       out[key] = n;
     }
   }

@@ -26,7 +26,9 @@ export const shareBodySchema = {
       type: 'object',
       required: ['clips'],
       properties: {
-        clips: { type: 'array', minItems: 1, maxItems: L.maxClips, items: { type: 'string', minLength: 1, maxLength: 64 } },
+        clips: {
+          type: 'array', minItems: 1, maxItems: L.maxClips, items: { type: 'string', minLength: 1, maxLength: 64 },
+        },
         files: { type: 'array', maxItems: L.maxClips, items: { type: 'string', maxLength: L.maxNameLength } },
         title: { type: 'string', maxLength: L.maxNameLength },
       },
@@ -76,7 +78,8 @@ export function checkJsonLimits(value, { skip = () => false } = {}) {
       }
     } else if (v !== null && typeof v === 'object') {
       if (depth >= L.maxDepth) {
-        throw new ApiError(400, 'too_deep', `The share nests deeper than ${L.maxDepth} levels (at ${shorten(pathOf(e))}).`);
+        throw new ApiError(400, 'too_deep',
+          `The share nests deeper than ${L.maxDepth} levels (at ${shorten(pathOf(e))}).`);
       }
       for (const key of Object.keys(v)) {
         if (key.length > L.maxStringLength) {

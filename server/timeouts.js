@@ -19,7 +19,8 @@ function clientErrorHandler(err, socket) {
     if (answered) return;
     answered = true;
     if (socket.writable) {
-      socket.end(`HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\nContent-Type: application/json; charset=utf-8\r\n` +
+      socket.end(`HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\n` +
+        'Content-Type: application/json; charset=utf-8\r\n' +
         `Content-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`);
     }
     // end() lets the answer reach the client; the socket goes when the client closes its side

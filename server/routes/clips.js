@@ -83,7 +83,8 @@ export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxU
         const name = cleanClipName(part.filename);
         const format = formatOfName(name);
         if (!format) {
-          throw new ApiError(415, 'unsupported_format', `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
+          throw new ApiError(415, 'unsupported_format',
+            `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
         }
         const entry = { temp: await store.openTempFile(store.clipsDir), name, format };
         staged.push(entry);

@@ -9,7 +9,8 @@ import path from 'node:path';
 import { startApp, upload, rmrf, getJson, tinyBvh, cmuTakes } from './helpers.js';
 
 const disk = { full: null, writtenWhileFull: 0 }; // full: null | 'ENOSPC' | 'EDQUOT'
-const noSpace = (code) => Object.assign(new Error(`${code}: no space left on device, write`), { code, errno: -28, syscall: 'write' });
+const noSpace = (code) => Object.assign(new Error(`${code}: no space left on device, write`),
+  { code, errno: -28, syscall: 'write' });
 
 // Writes succeed for a first few bytes once full, so a failure can land mid-upload.
 const faultyFs = {
@@ -38,7 +39,9 @@ let share;
 const takes = cmuTakes();
 before(async () => {
   s = await startApp({ blobFs: faultyFs });
-  const { body } = await upload(s.url, [{ name: 'kept.bvh', bytes: tinyBvh(4) }, { name: 'gone.bvh', bytes: tinyBvh(5) }]);
+  const { body } = await upload(s.url, [
+    { name: 'kept.bvh', bytes: tinyBvh(4) }, { name: 'gone.bvh', bytes: tinyBvh(5) },
+  ]);
   kept = body.clips;
   const res = await fetch(`${s.url}/api/shares`, {
     method: 'POST', headers: { 'content-type': 'application/json' },
@@ -100,9 +103,10 @@ test('while the disk is full, reads and deletes still work; afterwards writes wo
     const file = await fetch(`${s.url}/api/clips/${kept[0].id}/file`);
     assert.ok(Buffer.from(await file.arrayBuffer()).equals(tinyBvh(4)));
     assert.equal((await getJson(`${s.url}/api/shares/${share.id}`)).res.status, 200);
-    const del = await fetch(`${s.url}/api/clips/${kept[1].id}`, { method: 'DELETE', headers: { authorization: `Bearer ${kept[1].token}` } });
+    const bearer = (t) => ({ method: 'DELETE', headers: { authorization: `Bearer ${t}` } });
+    const del = await fetch(`${s.url}/api/clips/${kept[1].id}`, bearer(kept[1].token));
     assert.equal(del.status, 200);
-    const delShare = await fetch(`${s.url}/api/shares/${share.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${share.token}` } });
+    const delShare = await fetch(`${s.url}/api/shares/${share.id}`, bearer(share.token));
     assert.equal(delShare.status, 200);
   } finally {
     disk.full = null;

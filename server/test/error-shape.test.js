@@ -15,7 +15,9 @@ let s;
 let boom; // set to make the injected reader throw like a bug inside it
 before(async () => {
   const { readClipFile } = await import('../../web/src/formats/read-clip.js');
-  s = await startApp({ maxUploadMb: MAX_MB, readClipFile: (bytes, name) => (boom ? boom() : readClipFile(bytes, name)) });
+  s = await startApp({
+    maxUploadMb: MAX_MB, readClipFile: (bytes, name) => (boom ? boom() : readClipFile(bytes, name)),
+  });
 });
 after(async () => {
   await s.close();
@@ -133,7 +135,8 @@ test('404s, bad JSON, wrong content types, schema failures and huge headers shar
   ];
   for (const [method, url, body, headers, status, error] of cases) {
     if (status === 431) {
-      const [r] = await rawExchange(`GET ${url} HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: ${headers['x-big'].repeat(4)}\r\n\r\n`);
+      const big = headers['x-big'].repeat(4);
+      const [r] = await rawExchange(`GET ${url} HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Big: ${big}\r\n\r\n`);
       assert.equal(r?.status, 431);
       assertShape(r.body, 431, error);
       continue;

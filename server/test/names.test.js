@@ -28,7 +28,8 @@ test('a long name of astral characters is cut at 255 code units between pairs, a
   assert.equal(meta.body.name, c.name);
   const file = await fetch(`${s.url}/api/clips/${c.id}/file`);
   assert.equal(file.status, 200, 'the download names it in Content-Disposition');
-  assert.ok(decodeURIComponent(/filename\*=UTF-8''(.*)$/.exec(file.headers.get('content-disposition'))[1]).endsWith('.bvh'));
+  const utf8Name = /filename\*=UTF-8''(.*)$/.exec(file.headers.get('content-disposition'))[1];
+  assert.ok(decodeURIComponent(utf8Name).endsWith('.bvh'));
 });
 
 test('bidi override characters are kept in the database but never shown', async () => {

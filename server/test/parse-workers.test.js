@@ -109,7 +109,9 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
     // The stopped worker is replaced; a small file (the reader loads in well under the limit
     // once warm, so allow a retry for the cold start) goes through.
     let ok;
-    for (let i = 0; i < 5 && ok?.res.status !== 201; i++) ok = await upload(quick.url, [{ name: 'small.bvh', bytes: tinyBvh() }]);
+    for (let i = 0; i < 5 && ok?.res.status !== 201; i++) {
+      ok = await upload(quick.url, [{ name: 'small.bvh', bytes: tinyBvh() }]);
+    }
     assert.equal(ok.res.status, 201, JSON.stringify(ok.body));
   } finally {
     await quick.close();

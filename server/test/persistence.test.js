@@ -48,7 +48,8 @@ test('close and rebuild on the same DATA_DIR: clips, bytes, shares and tokens su
       const del = await fetch(`${s.url}/api/clips/${last.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${last.token}` } });
       assert.equal(del.status, 200);
       // ...and so does the share's.
-      const gone = await fetch(`${s.url}/api/shares/${share.id}`, { method: 'DELETE', headers: { 'x-share-token': share.token } });
+      const gone = await fetch(`${s.url}/api/shares/${share.id}`,
+        { method: 'DELETE', headers: { 'x-share-token': share.token } });
       assert.equal(gone.status, 200);
       assert.equal((await fetch(`${s.url}/api/shares/${share.id}`)).status, 404);
     } finally {
@@ -118,7 +119,8 @@ test('a data folder from before share tokens opens: its shares read, cannot be d
     try {
       const back = await getJson(`${s.url}/api/shares/OldShareOldShareOldSh`);
       assert.equal(back.res.status, 200);
-      const del = await fetch(`${s.url}/api/shares/OldShareOldShareOldSh`, { method: 'DELETE', headers: { 'x-share-token': 'guess' } });
+      const del = await fetch(`${s.url}/api/shares/OldShareOldShareOldSh`,
+        { method: 'DELETE', headers: { 'x-share-token': 'guess' } });
       assert.equal(del.status, 403);
       assert.match((await del.json()).detail, /before shares had owner tokens/);
       const { body } = await upload(s.url, [{ name: 'a.bvh', bytes: tinyBvh() }]);
@@ -127,7 +129,8 @@ test('a data folder from before share tokens opens: its shares read, cannot be d
         body: JSON.stringify({ scene: { clips: [c.id] }, clipTokens: { [c.id]: c.token } }) });
       assert.equal(made.status, 201);
       const { id, token } = await made.json();
-      const ok = await fetch(`${s.url}/api/shares/${id}`, { method: 'DELETE', headers: { authorization: `Bearer ${token}` } });
+      const ok = await fetch(`${s.url}/api/shares/${id}`,
+        { method: 'DELETE', headers: { authorization: `Bearer ${token}` } });
       assert.equal(ok.status, 200);
     } finally {
       await s.close();

@@ -20,7 +20,9 @@ after(async () => {
 const base = () => ({ scene: { clips: [clip.id] }, clipTokens: { [clip.id]: clip.token } });
 async function post(json) {
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' }, body: typeof json === 'string' ? json : JSON.stringify(json),
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: typeof json === 'string' ? json : JSON.stringify(json),
   });
   const body = await res.json();
   assert.deepEqual(Object.keys(body).sort(), res.ok ? Object.keys(body).sort() : ['detail', 'error'], JSON.stringify(body));
@@ -65,7 +67,8 @@ test('too many values, or too large a document, is 413 share_too_large', async (
   assert.equal(r.status, 413);
   assert.equal(r.body.error, 'share_too_large');
   const chunk = 'y'.repeat(SHARE_LIMITS.maxStringLength - 10);
-  const settings = Object.fromEntries(Array.from({ length: Math.ceil(SHARE_LIMITS.maxDocBytes / chunk.length) + 1 }, (_, i) => [`k${i}`, chunk]));
+  const count = Math.ceil(SHARE_LIMITS.maxDocBytes / chunk.length) + 1;
+  const settings = Object.fromEntries(Array.from({ length: count }, (_, i) => [`k${i}`, chunk]));
   r = await post({ ...base(), settings });
   assert.equal(r.status, 413);
   assert.equal(r.body.error, 'share_too_large');

@@ -31,7 +31,9 @@ async function myClip(frames = 3) {
   assert.equal(res.status, 201, JSON.stringify(body));
   return body.clips[0];
 }
-const result = { encoding: 'f32-base64', frames: 1, data: Buffer.from(new Float32Array([1, 2, 3]).buffer).toString('base64') };
+const result = {
+  encoding: 'f32-base64', frames: 1, data: Buffer.from(new Float32Array([1, 2, 3]).buffer).toString('base64'),
+};
 
 test("a stranger's share naming my clip is refused (403); my own share with my token is made", async () => {
   const mine = await myClip(3);
@@ -99,7 +101,9 @@ test('deleting a clip that shares name: the clip goes, the shares say which clip
   const a = await myClip(6);
   const b = await myClip(7);
   const tokens = { [a.id]: a.token, [b.id]: b.token };
-  const { body: share } = await postShare({ scene: { clips: [a.id, b.id], files: ['a.bvh', 'b.bvh'] }, clipTokens: tokens, result });
+  const { body: share } = await postShare({
+    scene: { clips: [a.id, b.id], files: ['a.bvh', 'b.bvh'] }, clipTokens: tokens, result,
+  });
   assert.ok(share.id, JSON.stringify(share));
   const before = await getJson(`${s.url}/api/shares/${share.id}`);
   assert.deepEqual(before.body.removedClips, []);

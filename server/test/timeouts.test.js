@@ -19,8 +19,8 @@ after(async () => {
 });
 
 const BOUNDARY = 'duetDrip';
-const HEAD = `POST /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: multipart/form-data; boundary=${BOUNDARY}\r\n` +
-  'Transfer-Encoding: chunked\r\n\r\n';
+const HEAD = 'POST /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\n' +
+  `Content-Type: multipart/form-data; boundary=${BOUNDARY}\r\nTransfer-Encoding: chunked\r\n\r\n`;
 const chunk = (text) => `${Buffer.byteLength(text).toString(16)}\r\n${text}\r\n`;
 const PART = `--${BOUNDARY}\r\nContent-Disposition: form-data; name="f"; filename="drip.bvh"\r\n` +
   'Content-Type: application/octet-stream\r\n\r\n' + tinyBvh(2).toString().slice(0, 80);
@@ -83,7 +83,8 @@ test('a stalled upload (nothing sent after the first bytes) is dropped at the id
 
 test('headers dripped in slowly get a 408 { error, detail } at the headers timeout', async () => {
   let n = 0;
-  const r = await client('GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\n', { everyMs: 100, drip: () => `X-Slow-${n++}: 1\r\n` });
+  const r = await client('GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\n',
+    { everyMs: 100, drip: () => `X-Slow-${n++}: 1\r\n` });
   assert.notEqual(r.closedAfterMs, null, 'the slow headers held the connection');
   assert.ok(r.closedAfterMs < LIMITS.headersTimeoutMs + 1500, `closed after ${r.closedAfterMs} ms`);
   assert.match(r.response, /^HTTP\/1\.1 408 /);

@@ -49,7 +49,8 @@ test('share round trip through the server', async () => {
 
     // The clip owner deletes a clip a share names: the share says which clip is gone.
     const second = await createShare({ files, result: { positions, frames: 5, vertices: 4 } }, { base });
-    const del = await fetch(`${base}/api/clips/${ids[1]}`, { method: 'DELETE', headers: { authorization: `Bearer ${clipToken(ids[1])}` } });
+    const del = await fetch(`${base}/api/clips/${ids[1]}`,
+      { method: 'DELETE', headers: { authorization: `Bearer ${clipToken(ids[1])}` } });
     assert.equal(del.status, 200);
     await assert.rejects(loadShare(second.id, { base }), new RegExp(`clip removed by its owner \\(${files[1].name}\\)`));
   } finally {

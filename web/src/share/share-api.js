@@ -120,7 +120,8 @@ export async function loadShare(id, { base = '' } = {}) {
   const removed = share.removedClips ?? [];
   if (removed.length) {
     const names = removed.map((c) => share.scene.files?.[share.scene.clips.indexOf(c)] ?? c);
-    throw new Error(`share: clip removed by its owner (${names.join(', ')}); the shared result cannot be shown without it`);
+    throw new Error(`share: clip removed by its owner (${names.join(', ')}); `
+      + 'the shared result cannot be shown without it');
   }
   const files = await Promise.all(share.scene.clips.map(async (clipId, i) => {
     const res = await fetch(`${base}/api/clips/${encodeURIComponent(clipId)}/file`);
