@@ -9,10 +9,36 @@ import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
 import { readUpload } from '../clip-reader.js';
-import { shownName } from '../names.js';
+import { shownName, MAX_NAME_LENGTH } from '../names.js';
 import { drainRequest } from '../drain.js';
 
 const MAX_FILES_PER_UPLOAD = 32;
+
+// What the API says about a clip, as response schemas: Fastify serializes by them, so only these
+// fields, with these types, ever leave the server (never token_hash, say).
+const CLIP_FIELDS = {
+  id: { type: 'string' },
+  name: { type: 'string', maxLength: MAX_NAME_LENGTH },
+  format: { type: 'string', enum: Object.keys(CLIP_FORMATS) },
+  characters: { type: 'array', items: { type: 'string', maxLength: MAX_NAME_LENGTH } },
+  joints: { type: 'integer', minimum: 0 },
+  frames: { type: 'integer', minimum: 0 },
+  fps: { type: 'number', minimum: 0 },
+  size: { type: 'integer', minimum: 0 },
+  sha256: { type: 'string' },
+};
+const clipSchema = {
+  type: 'object', additionalProperties: false, properties: { ...CLIP_FIELDS, uploadedAt: { type: 'string' } },
+};
+const uploadedSchema = {
+  type: 'object',
+  properties: {
+    clips: {
+      type: 'array',
+      items: { type: 'object', additionalProperties: false, properties: { ...CLIP_FIELDS, token: { type: 'string' } } },
+    },
+  },
+};
 
 export function clipJson(row) {
   return {
@@ -60,6 +86,7 @@ export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxU
   };
 
   app.post('/api/clips', {
+    schema: { response: { 201: uploadedSchema } },
     onRequest: async (request, reply) => {
       // Refuse a declared oversize body before reading any of it (multipart envelope allowed).
       const declared = Number(request.headers['content-length']);
@@ -170,7 +197,8 @@ export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxU
     }
   });
 
-  app.get('/api/clips/:id', async (request) => clipJson(findClip(request.params.id)));
+  app.get('/api/clips/:id', { schema: { response: { 200: clipSchema } } },
+    async (request) => clipJson(findClip(request.params.id)));
 
   app.get('/api/clips/:id/file', async (request, reply) => {
     const row = findClip(request.params.id);

@@ -1,5 +1,6 @@
 // Names from uploads (issue 16): stored as given within 255 code units, truncation never splits
-// a surrogate pair, and bidi controls are removed wherever a name is shown.
+// a surrogate pair, and bidi controls are removed wherever a name is shown; clip answers follow
+// their response schemas.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startApp, upload, rmrf, getJson, tinyBvh } from './helpers.js';
@@ -56,4 +57,15 @@ test('truncateName and shownName on their own', () => {
   assert.equal(truncateName('abcd', 3), 'abc');
   assert.equal(shownName('a\u202Ab\u202Bc\u202Cd\u202De\u202Ef\u2066g\u2067h\u2068i\u2069'), 'abcdefghi');
   assert.equal(shownName('a\ud800b'), 'a\ufffdb', 'a lone surrogate is shown as U+FFFD');
+});
+
+test('clip answers carry exactly the documented fields (response schemas), never the token hash', async () => {
+  const { body } = await upload(s.url, [{ name: 'fields.bvh', bytes: tinyBvh() }]);
+  const c = body.clips[0];
+  assert.deepEqual(Object.keys(c).sort(),
+    ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'token']);
+  const meta = await getJson(`${s.url}/api/clips/${c.id}`);
+  assert.deepEqual(Object.keys(meta.body).sort(),
+    ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'uploadedAt']);
+  assert.equal(JSON.stringify(meta.body).includes(s.app.store.q.getClip(c.id).token_hash), false);
 });
