@@ -24,7 +24,10 @@ function tokenBook(key) {
     try { storage.setItem(key, JSON.stringify(book)); } catch { memory.set(key, book); } // quota, private mode
   };
   return {
-    get: (id) => (Object.hasOwn(read(), id) ? read()[id] : null),
+    get: (id) => {
+      const book = read();
+      return Object.hasOwn(book, id) ? book[id] : null;
+    },
     set: (id, token) => write({ ...read(), [id]: token }),
     forget: (id) => { const book = read(); delete book[id]; write(book); },
   };
