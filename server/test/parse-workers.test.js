@@ -1,5 +1,6 @@
 // Uploads are read off the event loop (issue 16): /api/health answers in under 100 ms while a
-// large bad BVH is being read; a read past its time limit is refused and its worker replaced.
+// large bad BVH is being read; a read past its time or memory limit is refused and its worker
+// replaced.
 // The health check runs here, the server (node server/main.js) and the uploader each in their
 // own process, so what is timed is the server's event loop, not this one's.
 import { test, before, after } from 'node:test';
@@ -116,5 +117,20 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
   } finally {
     await quick.close();
     rmrf(quick.dataDir);
+  }
+});
+
+test('a read that needs more than the worker heap is refused (413 too_complex); the next one works', async () => {
+  const tight = await startApp({ parseWorkers: 1, parseMemoryMb: 32 });
+  try {
+    const { res, body } = await upload(tight.url, [{ name: 'huge.bvh', bytes: big }]);
+    assert.equal(res.status, 413, JSON.stringify(body));
+    assert.equal(body.error, 'too_complex');
+    assert.match(body.detail, /huge\.bvh: reading this file needs more memory than the server allows \(32 MB\)/);
+    const ok = await upload(tight.url, [{ name: 'small.bvh', bytes: tinyBvh() }]);
+    assert.equal(ok.res.status, 201, JSON.stringify(ok.body));
+  } finally {
+    await tight.close();
+    rmrf(tight.dataDir);
   }
 });
