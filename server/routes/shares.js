@@ -121,8 +121,9 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
   app.get('/api/shares/:id/result', async (request, reply) => {
     const row = findShare(request.params.id);
     if (!row.result_file) throw new ApiError(404, 'no_result', 'This share has no solved result.');
+    // The bytes never change, but the share can be deleted: caches ask again each time.
     reply.type('application/octet-stream').header('content-length', row.result_bytes)
-      .header('cache-control', 'public, max-age=31536000, immutable');
+      .header('cache-control', 'no-cache');
     return reply.send(fs.createReadStream(store.sharePath(row.result_file)));
   });
 

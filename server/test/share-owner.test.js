@@ -75,6 +75,9 @@ test('a share is deleted with its token, and not without it', async () => {
   assert.equal(res.status, 201, JSON.stringify(share));
   const f32 = path.join(s.dataDir, 'shares', `${share.id}.f32`);
   assert.ok(fs.existsSync(f32));
+  const raw = await fetch(`${s.url}/api/shares/${share.id}/result`);
+  assert.equal(raw.headers.get('cache-control'), 'no-cache', 'a deletable result is not cached as immutable');
+  await raw.arrayBuffer();
 
   const none = await del('shares', share.id, null);
   assert.equal(none.res.status, 401);
@@ -91,6 +94,7 @@ test('a share is deleted with its token, and not without it', async () => {
   assert.equal(after.res.status, 404);
   assert.equal(after.body.error, 'not_found');
   assert.equal(fs.existsSync(f32), false, 'the result file is removed');
+  assert.equal((await fetch(`${s.url}/api/shares/${share.id}/result`)).status, 404);
   assert.equal((await del('shares', share.id, share.token)).res.status, 404);
   // The clip stays, and is no longer named by any share.
   assert.equal((await fetch(`${s.url}/api/clips/${c.id}`)).status, 200);

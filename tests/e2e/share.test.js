@@ -4,6 +4,8 @@
 // fresh browser context shows the same characters, scales, measures and positions at once,
 // with no solve, until "Re-solve" reproduces the stored positions (float32 tolerance); a
 // change re-solves as usual. Failures (413, server unreachable) and an unknown share say so.
+// The sharing page keeps the clips' and the share's owner tokens; after the owner deletes a
+// clip the link says "clip removed", and the share's token deletes the share.
 // Screenshots go to tests/artifacts/share-*.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -215,6 +217,34 @@ test('an unknown share says so and shows the demo', { timeout: 90_000 }, async (
     assert.deepEqual(errors.filter((e) => !e.includes('/api/shares/AAAAAAAAAAAAAAAAAAAAAA') && !/status of 404/.test(e)), [], 'only the expected 404');
     saveArtifact('share-unknown.png', await page.screenshot());
   } finally { await context.close(); }
+});
+
+test('the sharing page keeps the owner tokens; a clip its owner deletes makes the link say so', { timeout: 90_000 }, async () => {
+  const { page } = first;
+  const id = first.link.replace(/^.*\/s\//, '');
+  const books = await page.evaluate(() => ({
+    clips: JSON.parse(localStorage.getItem('duet.clipTokens') ?? '{}'),
+    shares: JSON.parse(localStorage.getItem('duet.shareTokens') ?? '{}'),
+  }));
+  assert.match(books.shares[id] ?? '', /^[A-Za-z0-9_-]{40,}$/, 'the share token is kept in localStorage');
+  const body = await (await fetch(`${server.url}/api/shares/${id}`)).json();
+  const [clipA] = body.scene.clips;
+  assert.ok(books.clips[clipA], 'the clip tokens are kept');
+  // The owner deletes a clip the share names: allowed; the link then says the clip is gone.
+  const del = await fetch(`${server.url}/api/clips/${clipA}`, { method: 'DELETE', headers: { authorization: `Bearer ${books.clips[clipA]}` } });
+  assert.equal(del.status, 200);
+  const { page: later, context } = await openPage(browser, first.link);
+  try {
+    await later.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+    const msg = later.getByTestId('message');
+    await msg.waitFor({ timeout: 10_000 });
+    assert.match(await msg.innerText(), new RegExp(`clip removed by its owner \\(${path.basename(take[0])}\\).*demo`, 's'));
+    saveArtifact('share-clip-removed.png', await later.screenshot());
+  } finally { await context.close(); }
+  // ...and the share's token deletes the share.
+  const gone = await fetch(`${server.url}/api/shares/${id}`, { method: 'DELETE', headers: { authorization: `Bearer ${books.shares[id]}` } });
+  assert.equal(gone.status, 200);
+  assert.equal((await fetch(`${server.url}/api/shares/${id}`)).status, 404);
 });
 
 test('no page errors or failed requests on the shared page', () => {
