@@ -8,6 +8,7 @@
 import fs from 'node:fs';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
+import { shownName } from '../names.js';
 import { shareBodySchema, shareSchemaError, checkJsonLimits, SHARE_LIMITS } from '../share-schema.js';
 
 const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
@@ -39,6 +40,16 @@ export function parseShare(body) {
     resultMeta = meta;
   }
   return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], clipTokens, bytes };
+}
+
+/** The names in a share's scene that the editor shows (title, files, characters), shown safely. */
+function shownNames(scene) {
+  if (!isPlainObject(scene)) return;
+  if (typeof scene.title === 'string') scene.title = shownName(scene.title);
+  if (Array.isArray(scene.files)) scene.files = scene.files.map((f) => (typeof f === 'string' ? shownName(f) : f));
+  if (Array.isArray(scene.characters)) {
+    for (const c of scene.characters) if (isPlainObject(c) && typeof c.name === 'string') c.name = shownName(c.name);
+  }
 }
 
 export default function shareRoutes(app, { store, maxUploadBytes }) {
@@ -113,6 +124,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       const bytes = await fs.promises.readFile(store.sharePath(row.result_file));
       doc.result = { ...doc.result, data: bytes.toString('base64') };
     }
+    shownNames(doc.scene);
     // Clips their owners deleted since: the share stays, and says which ones are gone.
     const removedClips = store.q.missingClips([...new Set(doc.scene?.clips ?? [])]);
     return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc, removedClips };

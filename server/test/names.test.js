@@ -69,3 +69,20 @@ test('clip answers carry exactly the documented fields (response schemas), never
     ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'uploadedAt']);
   assert.equal(JSON.stringify(meta.body).includes(s.app.store.q.getClip(c.id).token_hash), false);
 });
+
+test("a share's title, file names and character names come back without bidi controls", async () => {
+  const { body } = await upload(s.url, [{ name: 'a.bvh', bytes: tinyBvh() }]);
+  const c = body.clips[0];
+  const scene = {
+    clips: [c.id], title: 'duet\u202E4pm.exe', files: ['a\u2066.bvh'], characters: [{ name: 'Lead\u202D' }],
+  };
+  const res = await fetch(`${s.url}/api/shares`, {
+    method: 'POST', headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({ scene, clipTokens: { [c.id]: c.token } }),
+  });
+  assert.equal(res.status, 201);
+  const back = await getJson(`${s.url}/api/shares/${(await res.json()).id}`);
+  assert.equal(back.body.scene.title, 'duet4pm.exe');
+  assert.deepEqual(back.body.scene.files, ['a.bvh']);
+  assert.equal(back.body.scene.characters[0].name, 'Lead');
+});
