@@ -11,7 +11,7 @@ import { openStore } from './storage/store.js';
 import { inThread } from './clip-reader.js';
 import { parsePool } from './parse-pool.js';
 import { DEFAULTS } from './settings.js';
-import { timeoutOptions } from './timeouts.js';
+import { timeoutOptions, keepBusyConnections } from './timeouts.js';
 import healthRoutes from './routes/health.js';
 import clipRoutes from './routes/clips.js';
 import shareRoutes from './routes/shares.js';
@@ -65,6 +65,7 @@ export async function buildApp({
     ajv: { customOptions: { coerceTypes: false, removeAdditional: false } },
     ...timeoutOptions({ requestTimeoutMs, headersTimeoutMs, idleTimeoutMs, keepAliveTimeoutMs }),
   });
+  keepBusyConnections(app.server);
   // Graceful close: in-flight requests finish, and a keep-alive connection is closed as soon
   // as it goes idle (Node closes only the connections idle at the moment close() starts).
   app.addHook('preClose', (done) => {

@@ -55,3 +55,17 @@ export function timeoutOptions({ requestTimeoutMs, headersTimeoutMs, idleTimeout
     clientErrorHandler,
   };
 }
+
+/**
+ * The idle timeout is for clients that stop sending: a connection whose request has fully
+ * arrived and is being worked on (a long read of a clip) is the server's silence, not the
+ * client's, so it is kept; the read has its own time limit. Without this listener Node would
+ * destroy every socket idle for connectionTimeout.
+ */
+export function keepBusyConnections(server) {
+  server.on('timeout', (socket) => {
+    const res = socket._httpMessage;
+    if (res && !res.writableEnded && res.req?.complete) return; // re-armed by the answer's bytes
+    socket.destroy();
+  });
+}

@@ -1,7 +1,8 @@
 // Timeouts (issue 16): a client that drips an upload cannot hold a connection past the request
 // timeout, a stalled one is dropped after the idle timeout, slow headers get a 408 in the API's
-// error shape, and each drop removes the partial bytes. One address has a cap on concurrent
-// uploads. Every client here talks to 127.0.0.1 and is bounded in time.
+// error shape, and each drop removes the partial bytes; a request the server is still working
+// on is not "idle". One address has a cap on concurrent uploads. Every client here talks to
+// 127.0.0.1 and is bounded in time.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -109,4 +110,22 @@ test('one address may have only maxUploadsPerClient uploads in flight (429 too_m
     ok = await upload(s.url, [{ name: 'fourth.bvh', bytes: tinyBvh(2) }]);
   }
   assert.equal(ok.res.status, 201, 'the slots are free again once those uploads end');
+});
+
+test('a request being worked on longer than the idle timeout is answered, not dropped', async () => {
+  const slow = await startApp({
+    ...LIMITS,
+    readClipFile: async (bytes, name) => {
+      await new Promise((r) => setTimeout(r, LIMITS.idleTimeoutMs * 2)); // a long read: no bytes move
+      const { readClipFile } = await import('../../web/src/formats/read-clip.js');
+      return readClipFile(bytes, name);
+    },
+  });
+  try {
+    const { res, body } = await upload(slow.url, [{ name: 'slow-read.bvh', bytes: tinyBvh(2) }]);
+    assert.equal(res.status, 201, JSON.stringify(body));
+  } finally {
+    await slow.close();
+    rmrf(slow.dataDir);
+  }
 });
