@@ -60,9 +60,10 @@ async function noTempFilesSoon() {
 }
 const rowCount = () => s.app.store.q.allClipShas().size;
 
-test('an upload dripping a byte every 100 ms is cut at the request timeout; its bytes are removed', async () => {
+test('an upload dripping a byte every 100 ms is cut at the request timeout; its bytes are removed', async (t) => {
   const rows = rowCount();
   const r = await client(HEAD + chunk(PART), { everyMs: 100, drip: () => chunk('0') });
+  t.diagnostic(`dripping upload closed after ${r.closedAfterMs} ms; answer ${r.response.split('\r\n')[0] || 'none'}`);
   assert.notEqual(r.closedAfterMs, null, `the server kept the dripping upload open for ${CLIENT_BOUND_MS} ms`);
   assert.ok(r.closedAfterMs >= LIMITS.requestTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1500,
     `closed after ${r.closedAfterMs} ms (request timeout ${LIMITS.requestTimeoutMs} ms)`);
@@ -74,8 +75,9 @@ test('an upload dripping a byte every 100 ms is cut at the request timeout; its 
   assert.equal(rowCount(), rows, 'no clip row');
 });
 
-test('a stalled upload (nothing sent after the first bytes) is dropped at the idle timeout', async () => {
+test('a stalled upload (nothing sent after the first bytes) is dropped at the idle timeout', async (t) => {
   const r = await client(HEAD + chunk(PART));
+  t.diagnostic(`stalled upload dropped after ${r.closedAfterMs} ms`);
   assert.notEqual(r.closedAfterMs, null, 'the stalled upload was never dropped');
   assert.ok(r.closedAfterMs >= LIMITS.idleTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1000,
     `dropped after ${r.closedAfterMs} ms (idle timeout ${LIMITS.idleTimeoutMs} ms)`);
