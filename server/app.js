@@ -8,7 +8,10 @@ import rateLimit from '@fastify/rate-limit';
 import { installSecurityHeaders } from './headers.js';
 import { installErrorHandlers, ApiError } from './errors.js';
 import { openStore } from './storage/store.js';
-import { loadClipReader } from './clip-reader.js';
+import { inThread } from './clip-reader.js';
+import { parsePool } from './parse-pool.js';
+import { DEFAULTS } from './settings.js';
+import { timeoutOptions, keepBusyConnections } from './timeouts.js';
 import healthRoutes from './routes/health.js';
 import clipRoutes from './routes/clips.js';
 import shareRoutes from './routes/shares.js';
@@ -19,33 +22,50 @@ const WRITE_METHODS = new Set(['POST', 'PUT', 'PATCH', 'DELETE']);
 const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'), 'utf8')).version;
 
 /**
+ * Options not given take their defaults from settings.js (which says what each one means).
  * @param {object} opts
  * @param {string} opts.dataDir            folder for duet.sqlite, clips/, shares/ (created)
- * @param {number} [opts.maxUploadMb=64]   upload limit (MiB); larger uploads get 413
+ * @param {number} [opts.maxUploadMb]      upload limit (MiB); larger uploads get 413
  * @param {string} [opts.staticDir]        the built web app (build/web); missing -> 503 on /
  * @param {boolean|object} [opts.logger]   Fastify logger option
  * @param {{max:number,timeWindowMs:number}|false} [opts.writeRateLimit]  per-IP limit on POST/DELETE
- * @param {Function} [opts.readClipFile]   override of core/formats/read-clip.js (tests only)
+ * @param {number} [opts.requestTimeoutMs] [opts.headersTimeoutMs] [opts.idleTimeoutMs] [opts.keepAliveTimeoutMs]
+ * @param {number} [opts.maxUploadsPerClient]  concurrent uploads per client address
+ * @param {number} [opts.parseWorkers] [opts.parseTimeoutMs] [opts.parseMemoryMb]  the upload readers
+ * @param {Function} [opts.readClipFile]   a reader run in this thread instead of the workers (tests only)
+ * @param {object} [opts.blobFs]           the promises-fs clip and share bytes go through (tests only)
  */
 export async function buildApp({
   dataDir,
-  maxUploadMb = 64,
+  maxUploadMb = DEFAULTS.maxUploadMb,
   staticDir = null,
   logger = false,
-  writeRateLimit = { max: 300, timeWindowMs: 60_000 },
+  writeRateLimit = { max: DEFAULTS.writeRateLimitMax, timeWindowMs: DEFAULTS.writeRateLimitWindowMs },
+  requestTimeoutMs = DEFAULTS.requestTimeoutMs,
+  headersTimeoutMs = DEFAULTS.headersTimeoutMs,
+  idleTimeoutMs = DEFAULTS.idleTimeoutMs,
+  keepAliveTimeoutMs = DEFAULTS.keepAliveTimeoutMs,
+  maxUploadsPerClient = DEFAULTS.maxUploadsPerClient,
+  parseWorkers = DEFAULTS.parseWorkers,
+  parseTimeoutMs = DEFAULTS.parseTimeoutMs,
+  parseMemoryMb = DEFAULTS.parseMemoryMb,
   readClipFile = null,
+  blobFs = undefined,
 } = {}) {
   if (!dataDir) throw new Error('buildApp: dataDir is required');
   if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
   fs.mkdirSync(dataDir, { recursive: true });
   const maxUploadBytes = Math.floor(maxUploadMb * 1024 * 1024);
-  const reader = readClipFile || (await loadClipReader());
 
   const app = Fastify({
     logger,
     bodyLimit: 1024 * 1024, // JSON bodies; the share route raises it, uploads count their own bytes
     return503OnClosing: true,
+    // Schemas check types as sent: no "42" for 42, and unknown properties are refused, not dropped.
+    ajv: { customOptions: { coerceTypes: false, removeAdditional: false } },
+    ...timeoutOptions({ requestTimeoutMs, headersTimeoutMs, idleTimeoutMs, keepAliveTimeoutMs }),
   });
+  keepBusyConnections(app.server);
   // Graceful close: in-flight requests finish, and a keep-alive connection is closed as soon
   // as it goes idle (Node closes only the connections idle at the moment close() starts).
   app.addHook('preClose', (done) => {
@@ -54,8 +74,18 @@ export async function buildApp({
     app.server.once('close', () => clearInterval(timer));
     done();
   });
-  const store = openStore(dataDir, app.log);
+  const store = openStore(dataDir, app.log, { fsp: blobFs });
   app.addHook('onClose', async () => store.close());
+  let summarize;
+  if (readClipFile) {
+    summarize = inThread(readClipFile);
+  } else {
+    const pool = parsePool({
+      workers: Math.max(1, parseWorkers), timeoutMs: parseTimeoutMs, memoryMb: parseMemoryMb, log: app.log,
+    });
+    app.addHook('onClose', () => pool.close());
+    summarize = pool.summarize;
+  }
   app.decorate('store', store);
 
   installSecurityHeaders(app);
@@ -75,7 +105,7 @@ export async function buildApp({
 
   await app.register(multipart, { throwFileSizeLimit: true });
 
-  const ctx = { store, readClipFile: reader, maxUploadBytes, maxUploadMb, version: VERSION, staticDir };
+  const ctx = { store, summarize, maxUploadBytes, maxUploadMb, version: VERSION, staticDir, maxUploadsPerClient };
   healthRoutes(app, ctx);
   clipRoutes(app, ctx);
   shareRoutes(app, ctx);

@@ -6,20 +6,46 @@
 import fs from 'node:fs';
 import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
-import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId } from '../ids.js';
+import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
-import { summarizeScene } from '../clip-reader.js';
-import { openTempFile } from '../storage/blobs.js';
+import { readUpload } from '../clip-reader.js';
+import { shownName, MAX_NAME_LENGTH } from '../names.js';
 import { drainRequest } from '../drain.js';
 
 const MAX_FILES_PER_UPLOAD = 32;
 
+// What the API says about a clip, as response schemas: Fastify serializes by them, so only these
+// fields, with these types, ever leave the server (never token_hash, say).
+const CLIP_FIELDS = {
+  id: { type: 'string' },
+  name: { type: 'string', maxLength: MAX_NAME_LENGTH },
+  format: { type: 'string', enum: Object.keys(CLIP_FORMATS) },
+  characters: { type: 'array', items: { type: 'string', maxLength: MAX_NAME_LENGTH } },
+  joints: { type: 'integer', minimum: 0 },
+  frames: { type: 'integer', minimum: 0 },
+  fps: { type: 'number', minimum: 0 },
+  size: { type: 'integer', minimum: 0 },
+  sha256: { type: 'string' },
+};
+const clipSchema = {
+  type: 'object', additionalProperties: false, properties: { ...CLIP_FIELDS, uploadedAt: { type: 'string' } },
+};
+const uploadedSchema = {
+  type: 'object',
+  properties: {
+    clips: {
+      type: 'array',
+      items: { type: 'object', additionalProperties: false, properties: { ...CLIP_FIELDS, token: { type: 'string' } } },
+    },
+  },
+};
+
 export function clipJson(row) {
   return {
     id: row.id,
-    name: row.name,
+    name: shownName(row.name),
     format: row.format,
-    characters: row.characters,
+    characters: row.characters.map(shownName),
     joints: row.joints,
     frames: row.frames,
     fps: row.fps,
@@ -29,7 +55,7 @@ export function clipJson(row) {
   };
 }
 
-export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb }) {
+export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
   const tooLarge = () =>
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
@@ -40,11 +66,33 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     return row;
   };
 
+  app.decorateRequest('bytesBefore', 0); // the socket's bytesRead when the upload's headers came
+
+  // Uploads in flight per client address: a few slow clients cannot hold every connection.
+  const uploading = new Map();
+  const countUpload = (request, reply) => {
+    const n = uploading.get(request.ip) || 0;
+    if (n >= maxUploadsPerClient) {
+      throw new ApiError(429, 'too_many_uploads',
+        `This address already has ${n} upload(s) in progress; wait for one to finish.`);
+    }
+    uploading.set(request.ip, n + 1);
+    const done = () => {
+      const left = (uploading.get(request.ip) || 1) - 1;
+      if (left > 0) uploading.set(request.ip, left);
+      else uploading.delete(request.ip);
+    };
+    reply.raw.once('close', done); // answered, or the connection is gone
+  };
+
   app.post('/api/clips', {
-    onRequest: async (request) => {
+    schema: { response: { 201: uploadedSchema } },
+    onRequest: async (request, reply) => {
       // Refuse a declared oversize body before reading any of it (multipart envelope allowed).
       const declared = Number(request.headers['content-length']);
       if (Number.isFinite(declared) && declared > maxUploadBytes + 1024 * 1024) throw tooLarge();
+      if (maxUploadsPerClient > 0) countUpload(request, reply);
+      request.bytesBefore = request.raw.socket?.bytesRead ?? 0;
     },
   }, async (request, reply) => {
     if (!request.isMultipart()) {
@@ -62,9 +110,10 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         const name = cleanClipName(part.filename);
         const format = formatOfName(name);
         if (!format) {
-          throw new ApiError(415, 'unsupported_format', `${name}: unsupported file type; accepted: ${accepted}.`);
+          throw new ApiError(415, 'unsupported_format',
+            `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
         }
-        const entry = { temp: await openTempFile(store.clipsDir), name, format };
+        const entry = { temp: await store.openTempFile(store.clipsDir), name, format };
         staged.push(entry);
         const hash = createHash('sha256');
         const chunks = [];
@@ -80,9 +129,9 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         if (part.file.truncated) throw tooLarge();
         const bytes = Buffer.concat(chunks, size);
         receiving = false;
-        // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
-        const scene = await readClipFile(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), name);
-        entry.summary = summarizeScene(scene, name);
+        // Throws a 400 malformed_file or 415, answered by the error handler.
+        const view = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+        entry.summary = await readUpload(summarize, view, name, request.log);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks
@@ -127,9 +176,9 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         clips: rows.map((r) => ({
           id: r.id,
           token: r.token,
-          name: r.name,
+          name: shownName(r.name),
           format: r.format,
-          characters: r.characters,
+          characters: r.characters.map(shownName),
           frames: r.frames,
           fps: r.fps,
           joints: r.joints,
@@ -140,11 +189,16 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     } catch (err) {
       await Promise.all(staged.map((e) => e.temp.discard()));
       drainRequest(request.raw, 2 * maxUploadBytes + 1024 * 1024);
+      // A body cut off past the limit is refused for its size, not for the broken multipart
+      // (the parser can fail before every byte has been counted above).
+      const received = (request.raw.socket?.bytesRead ?? 0) - request.bytesBefore;
+      if (receiving && !(err instanceof ApiError) && !err?.syscall && received > maxUploadBytes) throw tooLarge();
       throw receiving ? asClientError(err) : err;
     }
   });
 
-  app.get('/api/clips/:id', async (request) => clipJson(findClip(request.params.id)));
+  app.get('/api/clips/:id', { schema: { response: { 200: clipSchema } } },
+    async (request) => clipJson(findClip(request.params.id)));
 
   app.get('/api/clips/:id/file', async (request, reply) => {
     const row = findClip(request.params.id);
@@ -154,13 +208,13 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     reply
       .type(contentTypeOf(row.format))
       .header('content-length', row.size)
-      .header('content-disposition', contentDisposition(row.name));
+      .header('content-disposition', contentDisposition(shownName(row.name)));
     return reply.send(fs.createReadStream(store.clipPath(row.sha256)));
   });
 
   app.delete('/api/clips/:id', async (request) => {
     const row = findClip(request.params.id);
-    const token = tokenFrom(request.headers);
+    const token = tokenFrom(request.headers, 'x-clip-token');
     if (!token) {
       throw new ApiError(401, 'token_required',
         'Deleting a clip needs its owner token: `Authorization: Bearer <token>` or `x-clip-token`.');
@@ -168,20 +222,14 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     if (!tokenMatches(token, row.token_hash)) {
       throw new ApiError(403, 'forbidden', 'The token does not own this clip.');
     }
-    // Check and delete in one synchronous step, so no share can slip in between.
-    const users = store.q.sharesUsingClip(row.id);
-    if (users.length > 0) {
-      throw new ApiError(409, 'clip_in_use',
-        `Clip "${row.name}" is used by ${users.length === 5 ? 'at least 5 shares' : `${users.length} share(s)`} ` +
-        `(${users.map((s) => '/s/' + s).join(', ')}) and cannot be deleted while a share names it.`);
-    }
-    store.q.deleteClip(row.id);
+    // The owner decides: shares that name the clip stay and report it under `removedClips`.
+    const shares = store.q.deleteClip(row.id);
     // The bytes go when no other clip row has the same content (a crash here leaves a file
     // no row names, which the next startup removes).
     await store.withLock(row.sha256, async () => {
-      if (!store.q.shaInUse(row.sha256)) await fs.promises.rm(store.clipPath(row.sha256), { force: true });
+      if (!store.q.shaInUse(row.sha256)) await store.remove(store.clipPath(row.sha256));
     });
-    return { id: row.id, deleted: true };
+    return { id: row.id, deleted: true, shares };
   });
 }
 
@@ -197,16 +245,6 @@ function contentDisposition(name) {
   const ascii = name.replace(/[^\x20-\x7e]|["\\]/g, '_');
   const utf8 = encodeURIComponent(name).replace(/['()*]/g, (c) => '%' + c.charCodeAt(0).toString(16).toUpperCase());
   return `attachment; filename="${ascii}"; filename*=UTF-8''${utf8}`;
-}
-
-function tokenFrom(headers) {
-  const auth = headers.authorization;
-  if (typeof auth === 'string') {
-    const m = /^Bearer\s+(\S+)\s*$/i.exec(auth);
-    if (m) return m[1];
-  }
-  const t = headers['x-clip-token'];
-  return typeof t === 'string' && t.trim() ? t.trim() : null;
 }
 
 async function withLocks(withLock, keys, fn) {

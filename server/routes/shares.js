@@ -1,36 +1,28 @@
 // Shares: a retargeted result under an unguessable id. A share names its clips (it does not
 // copy them); the solved result is kept as binary (little-endian Float32) in a file.
-//   POST /api/shares              JSON { scene: { clips: [id...], ... }, settings, edits, result }
-//   GET  /api/shares/:id          the same JSON back (+ id, url, createdAt)
-//   GET  /api/shares/:id/result   the result bytes alone (application/octet-stream)
+// Only a clip's owner may name it: the request presents each clip's owner token.
+//   POST   /api/shares              JSON { scene: { clips: [id...], ... }, clipTokens, settings, edits, result }
+//   GET    /api/shares/:id          the same JSON back (+ id, url, createdAt, removedClips)
+//   GET    /api/shares/:id/result   the result bytes alone (application/octet-stream)
+//   DELETE /api/shares/:id          the share's owner token in `Authorization: Bearer <t>` or `x-share-token`
 import fs from 'node:fs';
 import { ApiError, notFound } from '../errors.js';
-import { randomId, looksLikeId } from '../ids.js';
-import { writeFileDurable } from '../storage/blobs.js';
+import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
+import { shownName } from '../names.js';
+import { shareBodySchema, shareSchemaError, checkJsonLimits, SHARE_LIMITS } from '../share-schema.js';
 
-const MAX_CLIPS_PER_SHARE = 64;
 const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
 
 const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 const bad = (detail) => new ApiError(400, 'invalid_share', detail);
 
-/** Checks a POSTed share; returns { doc, clipIds, bytes|null }. */
+/** A POSTed share (its shape already checked by shareBodySchema) -> { doc, clipIds, clipTokens, bytes|null }. */
 export function parseShare(body) {
-  if (!isPlainObject(body)) throw bad('The body must be a JSON object { scene, settings, edits, result }.');
-  const { scene, settings = {}, edits = [], result = null } = body;
-  if (!isPlainObject(scene)) throw bad('`scene` must be an object with `clips`, a list of clip ids.');
+  const { scene, settings = {}, edits = [], result = null, clipTokens = {} } = body;
   const clips = scene.clips;
-  if (!Array.isArray(clips) || clips.length === 0 || clips.length > MAX_CLIPS_PER_SHARE ||
-      !clips.every((c) => typeof c === 'string')) {
-    throw bad(`\`scene.clips\` must list 1 to ${MAX_CLIPS_PER_SHARE} clip ids (strings).`);
-  }
-  if (!isPlainObject(settings)) throw bad('`settings` must be an object.');
-  if (!Array.isArray(edits)) throw bad('`edits` must be an array.');
-
   let bytes = null;
   let resultMeta = null;
   if (result !== null) {
-    if (!isPlainObject(result)) throw bad('`result` must be an object or null.');
     const { data, ...meta } = result;
     if (result.encoding !== 'f32-base64') {
       throw new ApiError(400, 'unsupported_encoding',
@@ -42,15 +34,22 @@ export function parseShare(body) {
     bytes = Buffer.from(data, 'base64');
     if (bytes.length % 4 !== 0) throw bad(`result.data decodes to ${bytes.length} bytes, not a whole number of float32s.`);
     const floats = bytes.length / 4;
-    if (meta.frames !== undefined) {
-      if (!Number.isInteger(meta.frames) || meta.frames < 0) throw bad('result.frames must be a whole number.');
-      if (meta.frames > 0 && floats % meta.frames !== 0) {
-        throw bad(`result.data holds ${floats} floats, which does not split into ${meta.frames} frames.`);
-      }
+    if (meta.frames > 0 && floats % meta.frames !== 0) {
+      throw bad(`result.data holds ${floats} floats, which does not split into ${meta.frames} frames.`);
     }
     resultMeta = meta;
   }
-  return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], bytes };
+  return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], clipTokens, bytes };
+}
+
+/** The names in a share's scene that the editor shows (title, files, characters), shown safely. */
+function shownNames(scene) {
+  if (!isPlainObject(scene)) return;
+  if (typeof scene.title === 'string') scene.title = shownName(scene.title);
+  if (Array.isArray(scene.files)) scene.files = scene.files.map((f) => (typeof f === 'string' ? shownName(f) : f));
+  if (Array.isArray(scene.characters)) {
+    for (const c of scene.characters) if (isPlainObject(c) && typeof c.name === 'string') c.name = shownName(c.name);
+  }
 }
 
 export default function shareRoutes(app, { store, maxUploadBytes }) {
@@ -66,19 +65,44 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
   app.post('/api/shares', {
     // base64 is 4/3 of the bytes; allow the rest of the JSON on top.
     bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
+    // Before the schema: the limits no schema can say, on the parsed body.
+    preValidation: async (request) => {
+      if (!/^application\/json\s*(;|$)/i.test(request.headers['content-type'] || '')) {
+        throw new ApiError(415, 'unsupported_media_type', 'Send a share as application/json.');
+      }
+      if (!isPlainObject(request.body)) {
+        throw bad('The body must be a JSON object { scene, clipTokens, settings, edits, result }.');
+      }
+      checkJsonLimits(request.body, { skip: (where) => where === 'body.result.data' });
+    },
+    schema: { body: shareBodySchema },
+    schemaErrorFormatter: shareSchemaError,
   }, async (request, reply) => {
-    const { doc, clipIds, bytes } = parseShare(request.body);
+    const { doc, clipIds, clipTokens, bytes } = parseShare(request.body);
+    const docJson = JSON.stringify(doc);
+    if (docJson.length > SHARE_LIMITS.maxDocBytes) {
+      throw new ApiError(413, 'share_too_large',
+        `The share without its result is ${docJson.length} bytes of JSON; at most ${SHARE_LIMITS.maxDocBytes}.`);
+    }
     const missing = store.q.missingClips(clipIds);
     if (missing.length) throw missingClipsError(missing);
+    // Naming a clip pins it in other people's links: only its owner may do that.
+    const notOwned = clipIds.filter((c) =>
+      !tokenMatches(Object.hasOwn(clipTokens, c) ? clipTokens[c] : null, store.q.clipTokenHash(c)));
+    if (notOwned.length) {
+      throw new ApiError(403, 'forbidden', `A share may only name clips whose owner token it presents ` +
+        `(\`clipTokens: { "<clipId>": "<token>" }\`); missing or wrong for: ${notOwned.join(', ')}.`);
+    }
 
     const id = randomId(16);
+    const token = newToken();
     const resultFile = bytes ? `${id}.f32` : null;
-    if (bytes) await writeFileDurable(store.sharePath(resultFile), bytes);
+    if (bytes) await store.writeFileDurable(store.sharePath(resultFile), bytes);
     try {
       // Re-checked inside the transaction: a clip deleted meanwhile fails the share, not the clip.
       store.q.insertShare(
-        { id, doc: JSON.stringify(doc), result_file: resultFile, result_bytes: bytes ? bytes.length : null,
-          created_at: new Date().toISOString() },
+        { id, doc: docJson, result_file: resultFile, result_bytes: bytes ? bytes.length : null,
+          created_at: new Date().toISOString(), token_hash: sha256Hex(token) },
         clipIds,
         () => {
           const gone = store.q.missingClips(clipIds);
@@ -86,11 +110,11 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
         },
       );
     } catch (err) {
-      if (resultFile) await fs.promises.rm(store.sharePath(resultFile), { force: true });
+      if (resultFile) await store.remove(store.sharePath(resultFile));
       throw err;
     }
     reply.code(201);
-    return { id, url: `/s/${id}` };
+    return { id, url: `/s/${id}`, token };
   });
 
   app.get('/api/shares/:id', async (request) => {
@@ -100,14 +124,35 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       const bytes = await fs.promises.readFile(store.sharePath(row.result_file));
       doc.result = { ...doc.result, data: bytes.toString('base64') };
     }
-    return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc };
+    shownNames(doc.scene);
+    // Clips their owners deleted since: the share stays, and says which ones are gone.
+    const removedClips = store.q.missingClips([...new Set(doc.scene?.clips ?? [])]);
+    return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc, removedClips };
   });
 
   app.get('/api/shares/:id/result', async (request, reply) => {
     const row = findShare(request.params.id);
     if (!row.result_file) throw new ApiError(404, 'no_result', 'This share has no solved result.');
+    // The bytes never change, but the share can be deleted: caches ask again each time.
     reply.type('application/octet-stream').header('content-length', row.result_bytes)
-      .header('cache-control', 'public, max-age=31536000, immutable');
+      .header('cache-control', 'no-cache');
     return reply.send(fs.createReadStream(store.sharePath(row.result_file)));
+  });
+
+  app.delete('/api/shares/:id', async (request) => {
+    const row = findShare(request.params.id);
+    const token = tokenFrom(request.headers, 'x-share-token');
+    if (!token) {
+      throw new ApiError(401, 'token_required',
+        'Deleting a share needs its owner token: `Authorization: Bearer <token>` or `x-share-token`.');
+    }
+    if (!row.token_hash || !tokenMatches(token, row.token_hash)) {
+      throw new ApiError(403, 'forbidden', row.token_hash ? 'The token does not own this share.'
+        : 'This share was made before shares had owner tokens and cannot be deleted through the API.');
+    }
+    store.q.deleteShare(row.id);
+    // After the row: a crash in between leaves a file no row names, removed at the next start.
+    if (row.result_file) await store.remove(store.sharePath(row.result_file));
+    return { id: row.id, deleted: true };
   });
 }
