@@ -14,7 +14,7 @@ const fbxPath = path.join(repoRoot, 'tests', 'fixtures', 'fbx', 'demo-duet.fbx')
 let s;
 let boom; // set to make the injected reader throw like a bug inside it
 before(async () => {
-  const { readClipFile } = await import('../../web/src/formats/read-clip.js');
+  const { readClipFile } = await import('../../core/formats/read-clip.js');
   s = await startApp({
     maxUploadMb: MAX_MB, readClipFile: (bytes, name) => (boom ? boom() : readClipFile(bytes, name)),
   });

@@ -119,7 +119,7 @@ test('a request being worked on longer than the idle timeout is answered, not dr
     ...LIMITS,
     readClipFile: async (bytes, name) => {
       await new Promise((r) => setTimeout(r, LIMITS.idleTimeoutMs * 2)); // a long read: no bytes move
-      const { readClipFile } = await import('../../web/src/formats/read-clip.js');
+      const { readClipFile } = await import('../../core/formats/read-clip.js');
       return readClipFile(bytes, name);
     },
   });
