@@ -53,6 +53,11 @@ test('share round trip through the server', async () => {
       { method: 'DELETE', headers: { authorization: `Bearer ${clipToken(ids[1])}` } });
     assert.equal(del.status, 200);
     await assert.rejects(loadShare(second.id, { base }), new RegExp(`clip removed by its owner \\(${files[1].name}\\)`));
+    // Sharing the same files again uploads the deleted one anew instead of naming it.
+    const third = await createShare({ files }, { base });
+    const back3 = await loadShare(third.id, { base });
+    assert.notEqual(back3.scene.clips[1], ids[1], 'a new clip for the deleted one');
+    assert.equal(back3.scene.clips[0], ids[0], 'the clip still stored is named again');
   } finally {
     await app.close();
   }

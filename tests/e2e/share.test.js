@@ -5,7 +5,8 @@
 // with no solve, until "Re-solve" reproduces the stored positions (float32 tolerance); a
 // change re-solves as usual. Failures (413, server unreachable) and an unknown share say so.
 // The sharing page keeps the clips' and the share's owner tokens; after the owner deletes a
-// clip the link says "clip removed", and the share's token deletes the share.
+// clip the link says "clip removed", and the share's token deletes the share; sharing again
+// uploads the deleted clip anew, and "Delete link" deletes that share.
 // Screenshots go to tests/artifacts/share-*.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -245,6 +246,21 @@ test('the sharing page keeps the owner tokens; a clip its owner deletes makes th
   const gone = await fetch(`${server.url}/api/shares/${id}`, { method: 'DELETE', headers: { authorization: `Bearer ${books.shares[id]}` } });
   assert.equal(gone.status, 200);
   assert.equal((await fetch(`${server.url}/api/shares/${id}`)).status, 404);
+
+  // Sharing again from the first page uploads the deleted clip anew; "Delete link" deletes that share.
+  if (await page.getByRole('button', { name: 'Dismiss message' }).count()) await page.getByRole('button', { name: 'Dismiss message' }).click();
+  await page.getByRole('button', { name: 'Share', exact: true }).click();
+  const field = page.getByRole('textbox', { name: 'Share link' });
+  await field.waitFor({ timeout: 60_000 });
+  const again = (await field.inputValue()).replace(/^.*\/s\//, '');
+  const againBody = await (await fetch(`${server.url}/api/shares/${again}`)).json();
+  assert.notEqual(againBody.scene.clips[0], clipA, 'the deleted clip was uploaded again as a new clip');
+  assert.deepEqual(againBody.removedClips, []);
+  await page.getByRole('button', { name: 'Delete link' }).click();
+  await page.getByTestId('message').filter({ hasText: 'share link is deleted' }).waitFor({ timeout: 10_000 });
+  assert.equal(await field.count(), 0, 'the link field goes');
+  assert.equal((await fetch(`${server.url}/api/shares/${again}`)).status, 404);
+  assert.equal(await page.evaluate((sid) => JSON.parse(localStorage.getItem('duet.shareTokens') ?? '{}')[sid] ?? null, again), null);
 });
 
 test('no page errors or failed requests on the shared page', () => {

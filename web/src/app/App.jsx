@@ -15,7 +15,7 @@ import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
 import { retargetedScene, exportBVH } from './export-bvh.js';
 import { exportGLTF } from './export-gltf.js';
-import { shareResult } from './share.js';
+import { shareResult, deleteSharedLink } from './share.js';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
 import { initialDocument, documentFromShare, sceneKey, solverSettings } from '../editor/document.js';
@@ -251,6 +251,11 @@ export default function App() {
     }
   }, [finished, rt.phase]); // eslint-disable-line react-hooks/exhaustive-deps
   useEffect(() => { shareWhenDone.current = false; setShareLink(null); }, [project.id]);
+  const onDeleteShare = async () => {
+    const r = await deleteSharedLink(shareLink);
+    if (r.ok) setShareLink(null);
+    setMessage({ tone: r.ok ? 'ok' : 'bad', text: r.message });
+  };
   const onResolve = () => { if (holding) setHold(null); else rt.resolve(); };
 
   // progress for anything slower than half a second
@@ -308,7 +313,7 @@ export default function App() {
       </header>
       <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
-      <ShareLink link={shareLink} onClose={() => setShareLink(null)} />
+      <ShareLink link={shareLink} onClose={() => setShareLink(null)} onDelete={onDeleteShare} />
       <main className="workspace">
         <aside className="side-panel left">
           {project.takeInfo?.length > 0 && (

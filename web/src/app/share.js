@@ -4,6 +4,7 @@
 // share's own token (shareToken(id), deleteShare(id)). No React here.
 //
 //   shareResult({ files, doc, live, title }, { onStage }) -> { ok, id, url, link } | { ok: false, message }
+//   deleteSharedLink(link) -> { ok, message }   (the "Delete link" button)
 //     files: [{ name, bytes: Uint8Array }] (project.files, in the characters' order)
 //     doc:   the editor document (characters, settings, edits)
 //     live:  the finished run: { frames, vertices, positions: Float32Array, report, windows, keyframes }
@@ -13,7 +14,7 @@
 // report (the run's measures, shown at once when the share is opened), windows, keyframes,
 // solverSettings (what the solver was given, for tools) } (+ clips, files from share-api),
 // settings = doc.settings, edits = doc.edits, result = the solved positions (Float32).
-import { createShare, uploadClips } from '../share/share-api.js';
+import { createShare, uploadClips, deleteShare, shareIdFromPath } from '../share/share-api.js';
 import { sharedCharacters, solverSettings } from '../editor/document.js';
 
 export const SHARE_FPS = 30;
@@ -63,5 +64,17 @@ export async function shareResult({ files, doc, live, title, takes }, { onStage 
     return { ok: true, id, url, link: new URL(url, window.location.origin).href };
   } catch (e) {
     return { ok: false, message: shareErrorText(e) };
+  }
+}
+
+/** "Delete link": the share made here, deleted with the token this browser kept. -> { ok, message } */
+export async function deleteSharedLink(link) {
+  const id = shareIdFromPath(new URL(link, window.location.origin).pathname);
+  try {
+    await deleteShare(id);
+    return { ok: true, message: 'The share link is deleted: it no longer opens.' };
+  } catch (e) {
+    const m = String(e?.message ?? e).replace(/^share: /, '');
+    return { ok: false, message: `Could not delete the share link: ${m}` };
   }
 }

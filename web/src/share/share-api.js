@@ -92,16 +92,33 @@ export async function uploadClips(files, { base = '' } = {}) {
  * their owner tokens. The share's own token is kept (shareToken(id), deleteShare(id)).
  */
 export async function createShare({ files, scene = {}, settings = {}, edits = [], result = null }, { base = '' } = {}) {
-  const clips = await uploadClips(files, { base });
-  const body = {
-    scene: { ...scene, clips, files: files.map((f) => f.name) },
-    clipTokens: Object.fromEntries(clips.map((id) => [id, clipTokens.get(id)]).filter(([, t]) => t)),
-    settings, edits,
-    result: result && { encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions) },
+  const encoded = result && {
+    encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions),
   };
-  const share = await check(await fetch(`${base}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body),
-  }), 'share');
+  const post = (clips) => fetch(`${base}/api/shares`, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({
+      scene: { ...scene, clips, files: files.map((f) => f.name) },
+      clipTokens: Object.fromEntries(clips.map((id) => [id, clipTokens.get(id)]).filter(([, t]) => t)),
+      settings, edits, result: encoded,
+    }),
+  });
+  let clips = await uploadClips(files, { base });
+  let res = await post(clips);
+  if (res.status === 404 || res.status === 403) {
+    // A clip this page uploaded earlier was deleted since, or its token is gone (storage
+    // cleared): upload those files again, once, as new clips.
+    const stale = new Set();
+    await Promise.all(clips.map(async (id) => {
+      const gone = (await fetch(`${base}/api/clips/${encodeURIComponent(id)}`)).status === 404;
+      if (gone || !clipTokens.get(id)) stale.add(id);
+    }));
+    for (const [hash, id] of KNOWN) if (stale.has(id)) KNOWN.delete(hash);
+    clips = await uploadClips(files, { base });
+    res = await post(clips);
+  }
+  const share = await check(res, 'share');
   if (share.token) shareTokens.set(share.id, share.token);
   return share;
 }

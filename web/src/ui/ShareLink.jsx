@@ -1,4 +1,5 @@
-// The link of a share just made: a read-only field ("Share link") and "Copy link" beside it.
+// The link of a share just made: a read-only field ("Share link"), "Copy link" beside it, and
+// "Delete link" (the share's owner token is kept in this browser).
 import { useEffect, useRef, useState } from 'react';
 
 async function copyText(text, input) {
@@ -14,7 +15,7 @@ async function copyText(text, input) {
   }
 }
 
-export function ShareLink({ link, onClose }) {
+export function ShareLink({ link, onClose, onDelete }) {
   const inputRef = useRef(null);
   const [copied, setCopied] = useState(null); // null | 'Copied' | 'Copy failed: select the link and copy it'
   useEffect(() => { setCopied(null); inputRef.current?.select(); }, [link]);
@@ -31,6 +32,7 @@ export function ShareLink({ link, onClose }) {
       <button type="button" className="small-button" onClick={copy}>Copy link</button>
       <span className="share-copied" role="status" aria-live="polite">{copied ?? ''}</span>
       <a className="dim" href={link} target="_blank" rel="noreferrer">Open</a>
+      {onDelete && <button type="button" className="small-button" onClick={onDelete}>Delete link</button>}
       <button type="button" className="icon-button" aria-label="Close share link" onClick={onClose}>✕</button>
     </div>
   );
