@@ -29,14 +29,14 @@ function clientErrorHandler(err, socket) {
     setTimeout(() => socket.destroy(), 1000).unref();
   };
   const inFlight = socket._httpMessage;
-  if (inFlight?.headersSent) return void socket.destroy(); // too late for another status line
   // Bytes past a complete request's Content-Length parse as a broken next request while the
-  // first one is still being answered: let that answer go out first, then say what was wrong.
+  // first one is still being answered: let that answer go out whole, then say what was wrong.
   if (inFlight && !inFlight.writableFinished && inFlight.req?.complete && err.code !== 'ERR_HTTP_REQUEST_TIMEOUT') {
     inFlight.once('finish', answer);
     inFlight.once('close', answer);
     return;
   }
+  if (inFlight?.headersSent) return void socket.destroy(); // too late for another status line
   answer();
 }
 

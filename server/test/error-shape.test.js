@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import net from 'node:net';
 import path from 'node:path';
-import { startApp, upload, rmrf, tinyBvh, repoRoot } from './helpers.js';
+import { startApp, upload, rmrf, tinyBvh, repoRoot, cmuTakes } from './helpers.js';
 
 const MAX_MB = 1;
 const fbxPath = path.join(repoRoot, 'tests', 'fixtures', 'fbx', 'demo-duet.fbx');
@@ -43,12 +43,14 @@ function rawExchange(bytes, ms = 1500) {
       const re = /HTTP\/1\.1 (\d{3})[^]*?content-length: (\d+)\r\n[^]*?\r\n\r\n/gi;
       let m;
       while ((m = re.exec(text))) {
-        out.push({ status: Number(m[1]), body: JSON.parse(text.slice(re.lastIndex, re.lastIndex + Number(m[2]))) });
+        const raw = text.slice(re.lastIndex, re.lastIndex + Number(m[2]));
+        out.push({ status: Number(m[1]), raw, body: raw.startsWith('{') ? JSON.parse(raw) : null });
         re.lastIndex += Number(m[2]);
       }
       resolve(out);
     };
     const bound = setTimeout(() => sock.destroy(), ms);
+    sock.setEncoding('latin1');
     sock.on('data', (d) => { text += d; });
     sock.on('error', () => {});
     sock.on('close', done);
@@ -63,6 +65,18 @@ test('a body longer than its Content-Length: the request is answered, then the e
   assert.equal(rs.length, 2, JSON.stringify(rs));
   assert.equal(rs[0].status, 404);
   assertShape(rs[0].body, 404, 'clip_not_found');
+  assert.equal(rs[1].status, 400);
+  assertShape(rs[1].body, 400, 'bad_request');
+});
+
+test('bytes past a request arriving while a download is streamed: the download completes, then a 400', async () => {
+  const take = cmuTakes()[0];
+  const { body } = await upload(s.url, [{ name: take.name, bytes: take.bytes }]);
+  const id = body.clips[0].id;
+  const rs = await rawExchange(`GET /api/clips/${id}/file HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\nNOT HTTP AT ALL\r\n\r\n`, 4000);
+  assert.equal(rs.length, 2, rs.map((r) => r.status).join(', '));
+  assert.equal(rs[0].status, 200);
+  assert.ok(Buffer.from(rs[0].raw, 'latin1').equals(take.bytes), 'the whole file, byte for byte');
   assert.equal(rs[1].status, 400);
   assertShape(rs[1].body, 400, 'bad_request');
 });
