@@ -3,55 +3,60 @@
 
 import { FormatError } from './errors.js';
 import { detectUnitMeters } from '../scene/units.js';
+import { LIMITS } from './limits.js';
+import { TextScanner, strictDecimal } from './text-scan.js';
 
 const POSITION_CHANNELS = new Set(['Xposition', 'Yposition', 'Zposition']);
 const ROTATION_CHANNELS = new Set(['Xrotation', 'Yrotation', 'Zrotation']);
 
-/** Splits text into tokens that remember their 1-based line. */
-function tokenize(text) {
-  const tokens = [];
-  const lines = text.split(/\r\n|\r|\n/);
-  for (let i = 0; i < lines.length; i++) {
-    const parts = lines[i].trim().split(/\s+/);
-    for (const p of parts) if (p) tokens.push({ s: p, line: i + 1 });
-  }
-  return { tokens, lineCount: lines.length };
-}
+const SHOWN = 60; // characters of a bad word quoted in a message
 
+/** Words of the hierarchy and header, with errors that name the file, line and field. */
 class Cursor {
-  constructor(tokens, file, lastLine) { this.t = tokens; this.i = 0; this.file = file; this.lastLine = lastLine; }
-  fail(expected, tok = this.t[this.i]) {
-    const line = tok ? tok.line : this.lastLine;
-    const found = tok ? `'${tok.s}'` : 'end of file';
-    throw new FormatError(`expected ${expected}, found ${found}`, { file: this.file, line });
+  constructor(scan, file) { this.scan = scan; this.file = file; }
+  error(message, line = this.scan.line) { return new FormatError(message, { file: this.file, line }); }
+  fail(expected, tok) {
+    const found = tok ? `'${tok.s.length > SHOWN ? tok.s.slice(0, SHOWN) + '...' : tok.s}'` : 'end of file';
+    throw this.error(`expected ${expected}, found ${found}`, tok ? tok.line : this.scan.line);
   }
-  peek() { return this.t[this.i]; }
-  next(expected) { const tok = this.t[this.i]; if (!tok) this.fail(expected); this.i++; return tok; }
+  next(expected) { const tok = this.scan.word(); if (!tok) this.fail(expected, null); return tok; }
   expect(word) { const tok = this.next(`'${word}'`); if (tok.s !== word) this.fail(`'${word}'`, tok); return tok; }
-  number(expected) {
-    const tok = this.next(expected);
-    const v = Number(tok.s);
-    if (!Number.isFinite(v) || tok.s === '') this.fail(expected, tok);
+  /** A strict decimal number within [min, max]: '0x10', 'nan', '1e400' are refused by name. */
+  number(field, min = -LIMITS.maxAbsValue, max = LIMITS.maxAbsValue) {
+    this.scan.skipSpace();
+    const line = this.scan.line;
+    const w = this.scan.wordBounds();
+    if (!w) this.fail(field, null);
+    const v = strictDecimal(this.scan.b, w[0], w[1]);
+    const tok = { s: this.scan.text(w[0], w[1]), line };
+    if (Number.isNaN(v)) this.fail(`${field} (a decimal number)`, tok);
+    if (!(v >= min && v <= max)) this.fail(`${field} from ${min} to ${max}`, tok);
     return v;
   }
-  integer(expected) {
-    const tok = this.next(expected);
-    if (!/^[+]?\d+$/.test(tok.s)) this.fail(expected, tok);
-    return Number(tok.s);
+  integer(field, max) {
+    const tok = this.next(field);
+    if (!/^[+]?\d+$/.test(tok.s)) this.fail(field, tok);
+    const v = Number(tok.s);
+    if (v > max) throw this.error(`${field} is ${tok.s}, more than the limit of ${max}`, tok.line);
+    return v;
   }
 }
 
-function parseJoint(cur, joints, parent, isRoot, state) {
-  const nameTok = cur.next('a joint name');
-  const index = joints.length;
-  const joint = { name: nameTok.s, parent, offset: [0, 0, 0], channels: [], channelOffset: state.channels, isEndSite: false };
-  joints.push(joint);
-  cur.expect('{');
+const OFFSET_FIELDS = ['an OFFSET x value', 'an OFFSET y value', 'an OFFSET z value'];
+
+function readOffset(cur) {
   cur.expect('OFFSET');
-  joint.offset = [cur.number('an OFFSET x value'), cur.number('an OFFSET y value'), cur.number('an OFFSET z value')];
+  return OFFSET_FIELDS.map((f) => cur.number(f));
+}
+
+/** One ROOT/JOINT header up to its channels (the '{' and what follows are the caller's). */
+function readJoint(cur, joints, parent, state) {
+  const nameTok = cur.next('a joint name');
+  const joint = { name: nameTok.s, parent, offset: [0, 0, 0], channels: [], channelOffset: state.channels, isEndSite: false };
+  cur.expect('{');
+  joint.offset = readOffset(cur);
   cur.expect('CHANNELS');
-  const n = cur.integer('a channel count');
-  if (n > 6) cur.fail('a channel count of at most 6', cur.t[cur.i - 1]);
+  const n = cur.integer('a channel count', 6);
   for (let k = 0; k < n; k++) {
     const c = cur.next('a channel name');
     if (!POSITION_CHANNELS.has(c.s) && !ROTATION_CHANNELS.has(c.s)) {
@@ -61,24 +66,110 @@ function parseJoint(cur, joints, parent, isRoot, state) {
     joint.channels.push(c.s);
   }
   state.channels += n;
+  addJoint(cur, joints, joint, nameTok.line);
+}
+
+function addJoint(cur, joints, joint, line) {
+  if (joints.length >= LIMITS.maxJoints) {
+    throw cur.error(`more than ${LIMITS.maxJoints} joints (End Sites included), the limit`, line);
+  }
+  joints.push(joint);
+}
+
+/**
+ * The hierarchy, read iteratively (a stack of open joints, not recursion) so a hostile
+ * nesting depth is a clear error at LIMITS.maxDepth, never a stack overflow.
+ */
+function readHierarchy(cur) {
+  const joints = [];
+  const state = { channels: 0 };
+  const open = [];
+  cur.expect('HIERARCHY');
   for (;;) {
-    const tok = cur.peek();
-    if (!tok) cur.fail("'JOINT', 'End Site' or '}'");
-    if (tok.s === '}') { cur.i++; break; }
-    if (tok.s === 'JOINT') { cur.i++; parseJoint(cur, joints, index, false, state); continue; }
+    if (open.length === 0) {
+      const tok = cur.scan.word();
+      if (tok && tok.s === 'ROOT') { readJoint(cur, joints, -1, state); open.push(joints.length - 1); continue; }
+      if (joints.length === 0) cur.fail("'ROOT'", tok);
+      if (!tok || tok.s !== 'MOTION') cur.fail("'MOTION'", tok);
+      return { joints, channelCount: state.channels };
+    }
+    const tok = cur.next("'JOINT', 'End Site' or '}'");
+    const parent = open[open.length - 1];
+    if (tok.s === '}') { open.pop(); continue; }
+    if (tok.s === 'JOINT') {
+      if (open.length >= LIMITS.maxDepth) {
+        throw cur.error(`the hierarchy is nested deeper than ${LIMITS.maxDepth} joints, the limit`, tok.line);
+      }
+      readJoint(cur, joints, parent, state);
+      open.push(joints.length - 1);
+      continue;
+    }
     if (tok.s === 'End') {
-      cur.i++;
       cur.expect('Site');
       cur.expect('{');
-      cur.expect('OFFSET');
-      const offset = [cur.number('an OFFSET x value'), cur.number('an OFFSET y value'), cur.number('an OFFSET z value')];
+      const offset = readOffset(cur);
       cur.expect('}');
-      joints.push({ name: `${joint.name}_End`, parent: index, offset, channels: [], channelOffset: state.channels, isEndSite: true });
+      const end = { name: `${joints[parent].name}_End`, parent, offset, channels: [], channelOffset: state.channels, isEndSite: true };
+      addJoint(cur, joints, end, tok.line);
       continue;
     }
     cur.fail("'JOINT', 'End Site' or '}'", tok);
   }
-  void isRoot;
+}
+
+/** Which field channel c of a frame is, for messages: 'Yrotation of Hips'. */
+function channelName(joints, c) {
+  for (const j of joints) {
+    if (c >= j.channelOffset && c < j.channelOffset + j.channels.length) return `${j.channels[c - j.channelOffset]} of ${j.name}`;
+  }
+  return `channel ${c + 1}`;
+}
+
+/**
+ * The motion lines, one frame a line, read in place into one Float64Array: no string or
+ * array per line or value, so memory is the file plus 8 bytes a value.
+ */
+function readMotion(cur, joints, frames, C, framesLine) {
+  const { scan } = cur;
+  scan.skipSpace();
+  const remaining = scan.b.length - scan.i;
+  // each value takes at least two bytes (a digit and a separator): a count that cannot fit
+  // is refused before anything is allocated
+  if (frames * C > (remaining + 1) / 2) {
+    throw cur.error(`Frames: ${frames}, but the motion has ${scan.countLines()} frame lines`, framesLine);
+  }
+  const values = new Float64Array(frames * C);
+  const b = scan.b;
+  for (let f = 0; f < frames; f++) {
+    scan.skipSpace();
+    if (scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has ${f} frame lines`, framesLine);
+    const line = scan.line;
+    for (let c = 0; c < C; c++) {
+      if (scan.atLineEnd()) {
+        throw cur.error(`expected ${C} values on this frame line, found ${c}`, line);
+      }
+      const s = scan.i;
+      let e = s;
+      while (e < b.length && b[e] !== 32 && b[e] !== 9 && b[e] !== 10 && b[e] !== 13) e++;
+      scan.i = e;
+      const v = strictDecimal(b, s, e);
+      if (!(Math.abs(v) <= LIMITS.maxAbsValue)) {
+        const tok = { s: scan.text(s, e), line };
+        const what = `frame ${f + 1}, channel ${c + 1} of ${C}: ${channelName(joints, c)}`;
+        if (Number.isNaN(v)) cur.fail(`a number (${what})`, tok);
+        cur.fail(`a value from -${LIMITS.maxAbsValue} to ${LIMITS.maxAbsValue} (${what})`, tok);
+      }
+      values[f * C + c] = v;
+    }
+    if (!scan.atLineEnd()) {
+      let n = C;
+      while (!scan.atLineEnd()) { scan.wordBounds(); n++; }
+      throw cur.error(`expected ${C} values on this frame line, found ${n}`, line);
+    }
+  }
+  scan.skipSpace();
+  if (!scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has more frame lines (line ${scan.line} on)`);
+  return values;
 }
 
 /**
@@ -101,59 +192,31 @@ export function looksLikeRestFrame(joints, frame0, frame1) {
 }
 
 /**
- * parseBVH(text, options) -> Character.
+ * parseBVH(textOrBytes, options) -> Character (bytes: a Uint8Array of UTF-8, read in place).
  * options: file (for messages and source), name (default: file name without extension),
  * keepRestFrame (default false: a detected T-pose first frame goes to restFrame),
  * unitMeters (default: detected from the skeleton's size).
- * Throws FormatError naming the line and what was expected.
+ * Throws FormatError naming the line and what was expected; every value is bounded by LIMITS.
  */
 export function parseBVH(text, options = {}) {
   const file = options.file ?? '';
-  if (typeof text !== 'string') text = new TextDecoder().decode(text);
-  if (text.charCodeAt(0) === 0xfeff) text = text.slice(1);
-  const { tokens, lineCount } = tokenize(text);
-  const cur = new Cursor(tokens, file, lineCount);
-  cur.expect('HIERARCHY');
-  const joints = [];
-  const state = { channels: 0 };
-  while (cur.peek() && cur.peek().s === 'ROOT') { cur.i++; parseJoint(cur, joints, -1, true, state); }
-  if (joints.length === 0) cur.fail("'ROOT'");
-  cur.expect('MOTION');
-  cur.expect('Frames:');
-  const frames = cur.integer('the frame count after Frames:');
+  let bytes = typeof text === 'string' ? new TextEncoder().encode(text) : text;
+  if (bytes instanceof ArrayBuffer) bytes = new Uint8Array(bytes);
+  if (bytes[0] === 0xef && bytes[1] === 0xbb && bytes[2] === 0xbf) bytes = bytes.subarray(3);
+  const cur = new Cursor(new TextScanner(bytes), file);
+  const { joints, channelCount } = readHierarchy(cur);
+  const framesLine = cur.expect('Frames:').line;
+  const frames = cur.integer('the frame count after Frames:', LIMITS.maxFrames);
   const ft1 = cur.next("'Frame Time:'");
   if (ft1.s !== 'Frame') cur.fail("'Frame Time:'", ft1);
   cur.expect('Time:');
-  const frameTime = cur.number('the frame time in seconds');
-  if (!(frameTime > 0)) cur.fail('a positive frame time', cur.t[cur.i - 1]);
-  const channelCount = state.channels;
+  const frameTime = cur.number('a frame time in seconds', LIMITS.minFrameTime, LIMITS.maxFrameTime);
   if (channelCount === 0) throw new FormatError('the hierarchy has no channels', { file, line: 1 });
-  const values = new Float64Array(frames * channelCount);
-  const firstDataIndex = cur.i;
-  for (let f = 0; f < frames; f++) {
-    for (let c = 0; c < channelCount; c++) {
-      const tok = cur.t[cur.i];
-      if (!tok) {
-        throw new FormatError(`expected ${frames} frames of ${channelCount} values, the file ends in frame ${f + 1}`, { file, line: lineCount });
-      }
-      const v = Number(tok.s);
-      if (!Number.isFinite(v)) cur.fail(`a number (frame ${f + 1}, channel ${c + 1} of ${channelCount})`, tok);
-      values[f * channelCount + c] = v;
-      cur.i++;
-    }
-    // A frame is one line in every BVH we know; a line with the wrong count is an error there.
-    const startTok = cur.t[firstDataIndex + f * channelCount];
-    const endTok = cur.t[cur.i - 1];
-    if (startTok.line !== endTok.line && tokensOnLine(cur.t, startTok.line, firstDataIndex) !== channelCount) {
-      const n = tokensOnLine(cur.t, startTok.line, firstDataIndex);
-      throw new FormatError(`expected ${channelCount} values on this frame line, found ${n}`, { file, line: startTok.line });
-    }
+  if (frames * channelCount > LIMITS.maxValues) {
+    throw cur.error(`Frames: ${frames} of ${channelCount} channels is more than the limit of ${LIMITS.maxValues} values`);
   }
-  if (cur.i < cur.t.length) {
-    const tok = cur.t[cur.i];
-    throw new FormatError(`expected ${frames} frames (Frames: ${frames}), found more data`, { file, line: tok.line });
-  }
-  if (frames === 0) throw new FormatError('the motion has no frames', { file, line: lineCount });
+  if (frames === 0) throw cur.error('the motion has no frames');
+  const values = readMotion(cur, joints, frames, channelCount, framesLine);
 
   let motion = values;
   let frameCount = frames;
@@ -161,7 +224,7 @@ export function parseBVH(text, options = {}) {
   if (!options.keepRestFrame && frames >= 2 &&
       looksLikeRestFrame(joints, values.subarray(0, channelCount), values.subarray(channelCount, 2 * channelCount))) {
     restFrame = values.slice(0, channelCount);
-    motion = values.slice(channelCount);
+    motion = values.subarray(channelCount); // no copy of the whole motion
     frameCount = frames - 1;
   }
   const name = options.name ?? (file ? file.replace(/^.*[\\/]/, '').replace(/\.[^.]*$/, '') : 'character');
@@ -171,12 +234,6 @@ export function parseBVH(text, options = {}) {
   };
   character.unitMeters = options.unitMeters ?? detectUnitMeters(character);
   return character;
-}
-
-function tokensOnLine(tokens, line, from) {
-  let n = 0;
-  for (let i = from; i < tokens.length && tokens[i].line <= line; i++) if (tokens[i].line === line) n++;
-  return n;
 }
 
 /** Shortest decimal text that keeps the value to 1e-6 (degrees or file units). */

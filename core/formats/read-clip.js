@@ -25,8 +25,7 @@ export async function readClipFile(bytes, fileName, options = {}) {
   const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
   if (format === 'bvh') {
     if (u8.indexOf(0) !== -1) throw new FormatError('not a text BVH file (binary data found)', { file: fileName, line: 1 });
-    const text = new TextDecoder('utf-8').decode(u8);
-    return makeScene([parseBVH(text, { ...options, file: fileName })]);
+    return makeScene([parseBVH(u8, { ...options, file: fileName })]);
   }
   let parseFBX;
   try {

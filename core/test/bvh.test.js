@@ -63,14 +63,14 @@ test('per-joint channel orders are honoured', () => {
 const MALFORMED = [
   ['empty file', '', /expected 'HIERARCHY', found end of file/, 1],
   ['missing brace', 'HIERARCHY\nROOT Hips\nOFFSET 0 0 0\n', /expected '\{', found 'OFFSET'/, 3],
-  ['bad offset', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 x 0\n', /expected an OFFSET y value, found 'x'/, 4],
+  ['bad offset', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 x 0\n', /expected an OFFSET y value \(a decimal number\), found 'x'/, 4],
   ['bad channel', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Wrotation\n}\nMOTION\n', /expected a channel name/, 5],
   ['no motion', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\n', /expected 'MOTION', found end of file/, 7],
-  ['truncated frames', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2\n3 4\n', /expected 3 frames of 2 values, the file ends in frame 3/, 12],
+  ['truncated frames', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2\n3 4\n', /Frames: 3, but the motion has 2 frame lines/, 8],
   ['short line', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1\n2 3\n4\n', /expected 2 values on this frame line, found 1/, 10],
-  ['not a number', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 abc\n', /expected a number \(frame 1, channel 2 of 2\), found 'abc'/, 10],
-  ['bad frame time', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: -1\n0\n', /expected a positive frame time/, 9],
-  ['extra data', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0\n5\n', /found more data/, 11],
+  ['not a number', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 abc\n', /expected a number \(frame 1, channel 2 of 2: Yrotation of Hips\), found 'abc'/, 10],
+  ['bad frame time', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: -1\n0\n', /expected a frame time in seconds from 0.001 to 1, found '-1'/, 9],
+  ['extra data', 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0\n5\n', /Frames: 1, but the motion has more frame lines \(line 11 on\)/, 11],
 ];
 for (const [what, text, message, line] of MALFORMED) {
   test(`malformed BVH (${what}) names the line and what was expected`, () => {
