@@ -34,6 +34,7 @@ import { LoadingManager, PropertyBinding, Texture } from 'three';
 import { FormatError } from './errors.js';
 import { fileFrameRate, readFBXHeader } from './fbx-header.js';
 import { matrixToEuler } from '../scene/rotation.js';
+import { checkSampling } from './limits.js';
 
 const END_MARKER = /(?:[_\s.:-](?:end|nub|site|tip)|[a-z0-9](?:End|Nub|Site|Tip))$/i;
 
@@ -321,6 +322,9 @@ export function parseFBX(bytes, options = {}) {
     if (hi >= lo) { start = stack.localStart ?? lo; stop = Math.max(hi, start); }
   }
   const frameCount = Math.max(1, Math.floor((stop - start) * fps + 1e-6) + 1);
+  let boneCount = 0;
+  root.traverse((o) => { if (o.isBone) boneCount++; });
+  checkSampling({ fps, frameCount, bones: boneCount }, file); // before the sampling buffers exist
 
   // rest pose, as loaded
   const rest = [];

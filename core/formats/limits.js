@@ -6,6 +6,8 @@
 // (72,000 frames x 192 channels = 13.8 M values) with room to spare, and keep the
 // reader's memory to the motion itself (8 bytes a value) plus the file's bytes.
 
+import { FormatError } from './errors.js';
+
 export const LIMITS = Object.freeze({
   /** Seconds per frame: 1000 fps to 1 fps. Outside this a timeline cannot be built sensibly. */
   minFrameTime: 0.001,
@@ -28,4 +30,42 @@ export function describeLimits() {
   const L = LIMITS;
   return `frame time ${L.minFrameTime}-${L.maxFrameTime} s, at most ${L.maxFrames} frames, ${L.maxJoints} joints, ` +
     `depth ${L.maxDepth}, ${L.maxValues} values, |value| <= ${L.maxAbsValue}`;
+}
+
+/**
+ * checkCharacter(character, file): the same bounds on a reader's result (FBX values come
+ * from three's loader, not from text this module reads), so every format is held to them.
+ * Throws FormatError naming the file, the character and the field.
+ */
+export function checkCharacter(ch, file) {
+  const L = LIMITS;
+  const fail = (what) => { throw new FormatError(`${ch.name}: ${what}`, { file }); };
+  if (!(ch.frameTime >= L.minFrameTime && ch.frameTime <= L.maxFrameTime)) {
+    fail(`a frame rate of ${1 / ch.frameTime} fps is outside ${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`);
+  }
+  if (!(ch.frameCount >= 1 && ch.frameCount <= L.maxFrames)) fail(`${ch.frameCount} frames is outside 1-${L.maxFrames}`);
+  if (ch.joints.length > L.maxJoints) fail(`${ch.joints.length} joints is more than the limit of ${L.maxJoints}`);
+  for (const j of ch.joints) {
+    if (!j.offset.every((v) => Math.abs(v) <= L.maxAbsValue)) fail(`the offset of ${j.name} (${j.offset}) is outside +-${L.maxAbsValue}`);
+  }
+  const C = ch.channelCount, m = ch.motion;
+  for (let k = 0; k < m.length; k++) {
+    if (!(Math.abs(m[k]) <= L.maxAbsValue)) {
+      const j = ch.joints.find((jt) => k % C >= jt.channelOffset && k % C < jt.channelOffset + jt.channels.length);
+      const field = j ? `${j.channels[(k % C) - j.channelOffset]} of ${j.name}` : `channel ${(k % C) + 1}`;
+      fail(`${field} in frame ${Math.floor(k / C) + 1} is ${m[k]}, outside +-${L.maxAbsValue}`);
+    }
+  }
+}
+
+/** The frames an FBX take would be sampled to, refused before any sampling buffer exists. */
+export function checkSampling({ fps, frameCount, bones }, file) {
+  const L = LIMITS;
+  if (!(fps >= 1 / L.maxFrameTime && fps <= 1 / L.minFrameTime)) {
+    throw new FormatError(`a frame rate of ${fps} fps is outside ${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`, { file });
+  }
+  if (!(frameCount <= L.maxFrames) || !(frameCount * bones * 6 <= L.maxValues)) {
+    throw new FormatError(`the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +
+      `(${L.maxFrames} frames, ${L.maxValues} values)`, { file });
+  }
 }

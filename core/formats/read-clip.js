@@ -4,6 +4,7 @@
 import { parseBVH } from './bvh.js';
 import { FormatError, UnsupportedFormatError } from './errors.js';
 import { makeScene } from '../scene/scene.js';
+import { checkCharacter } from './limits.js';
 
 const FBX_BINARY_MAGIC = 'Kaydara FBX Binary';
 
@@ -18,8 +19,23 @@ export function clipFormat(fileName) {
  * readClipFile(bytes, fileName, options) -> Scene (one character per BVH; FBX may hold several).
  * options: keepRestFrame, unitMeters (BVH); take (FBX: index or name, first by default), fps.
  * An FBX scene also carries `takes` (all names) and `take` (the one read).
+ * Every error is a FormatError (or UnsupportedFormatError) naming the file; every character
+ * read is held to core/formats/limits.js.
  */
 export async function readClipFile(bytes, fileName, options = {}) {
+  let scene;
+  try {
+    scene = await readScene(bytes, fileName, options);
+  } catch (e) {
+    if (e instanceof FormatError || e instanceof UnsupportedFormatError) throw e;
+    // a reader's own failure (a RangeError deep in a loader, say) still names the file
+    throw new FormatError(`could not read the file (${e?.name ?? 'Error'}: ${e?.message ?? e})`, { file: fileName });
+  }
+  for (const c of scene.characters) checkCharacter(c, fileName);
+  return scene;
+}
+
+async function readScene(bytes, fileName, options) {
   const format = clipFormat(fileName);
   if (!format) throw new UnsupportedFormatError(fileName);
   const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);

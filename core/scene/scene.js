@@ -24,3 +24,16 @@ export function snapFrameRate(fps) {
   for (const r of COMMON_RATES) if (Math.abs(fps - r) <= 1e-4 * r) return r;
   return fps;
 }
+
+/**
+ * Joints of a character: those with channels' places in the hierarchy, End Sites not
+ * counted (they are fixed tips, listed by endSiteCount). The one definition the CLI's info,
+ * the server's clip metadata and the editor show.
+ */
+export function jointCount(character) {
+  return character.joints.reduce((n, j) => n + (j.isEndSite ? 0 : 1), 0);
+}
+
+export function endSiteCount(character) {
+  return character.joints.length - jointCount(character);
+}
