@@ -2,6 +2,7 @@
 // The duet command line: `duet retarget ...`, `duet info FILE...`. See README.md.
 import { retargetCommand } from './commands/retarget.js';
 import { infoCommand } from './commands/info.js';
+import { exitCodeOf } from './commands/errors.js';
 
 const USAGE = `usage: duet <command> [options]
 commands:
@@ -21,9 +22,16 @@ if (!commands[cmd]) {
   console.error(`duet: unknown command '${cmd}'\n${USAGE}`);
   process.exit(2);
 }
+// an error that escapes the command (a worker's, a stream's) is still one line and exit 1
+const fail = (e) => {
+  console.error(`duet ${cmd}: ${e?.message ?? e}`);
+  process.exit(exitCodeOf(e));
+};
+process.on('uncaughtException', fail);
+process.on('unhandledRejection', fail);
 try {
   process.exitCode = await commands[cmd](args);
 } catch (e) {
-  console.error(`duet ${cmd}: ${e.message}`);
-  process.exitCode = 1;
+  console.error(`duet ${cmd}: ${e?.message ?? e}`);
+  process.exitCode = exitCodeOf(e);
 }

@@ -5,13 +5,15 @@ import os from 'node:os';
 import path from 'node:path';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { readClipFile } from '../../core/formats/read-clip.js';
 import { writeBVH } from '../../core/formats/bvh.js';
 import { makeScene } from '../../core/scene/scene.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
 import { SEGMENTS } from '../../core/solver/body-model.js';
 import { retargetedCharacters } from '../../core/solver/export-motion.js';
 import { numberOption, parseArgs } from './parse-args.js';
+import { readClipArg } from './inputs.js';
+import { prepareOutputs } from './outputs.js';
+import { UsageError } from './errors.js';
 import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 
@@ -46,9 +48,7 @@ const SPEC = {
 export async function loadScene(files, readOptions = {}) {
   const characters = [];
   for (const file of files) {
-    let bytes;
-    try { bytes = fs.readFileSync(file); } catch (e) { throw new Error(`cannot read ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`); }
-    const scene = await readClipFile(bytes, path.basename(file), readOptions);
+    const scene = await readClipArg(file, readOptions);
     for (const c of scene.characters) characters.push({ ...c, source: { ...c.source, path: file } });
   }
   const names = new Set();
@@ -116,8 +116,9 @@ export async function runWasmEngine(sceneBytes, settings, { threads } = {}) {
 export async function retargetCommand(args) {
   const o = parseArgs(args, SPEC);
   if (o.help) { console.log(HELP); return 0; }
-  if (!o._.length) throw new Error('name at least one clip (A.bvh B.bvh ...)');
+  if (!o._.length) throw new UsageError('name at least one clip (A.bvh B.bvh ...)');
   if (!o.out) throw new Error('--out DIR is required');
+  const outputs = prepareOutputs({ folder: o.out, files: o.report ? [o.report] : [] }); // before the solve
   const engine = o.engine ?? 'wasm';
   if (!['native', 'wasm'].includes(engine)) throw new Error(`--engine must be native or wasm (got '${engine}')`);
   const method = o.method ?? 'mr';
@@ -153,14 +154,9 @@ export async function retargetCommand(args) {
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
-  fs.mkdirSync(o.out, { recursive: true });
   const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs });
   const worstDeviation = maxDeviationM;
-  const written = fitted.map((ch) => {
-    const file = path.join(o.out, `${ch.name}.bvh`);
-    fs.writeFileSync(file, writeBVH(ch));
-    return file;
-  });
+  const written = fitted.map((ch) => outputs.stage(path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)));
   const full = {
     method, solver, engine, threads: report.threads, frames: input.frames, fps,
     characters: scene.characters.map((ch, c) => ({ name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c] })),
@@ -174,7 +170,8 @@ export async function retargetCommand(args) {
     },
     weights: report.weights, stats: report.stats, plants: report.plants, windows: report.windows, outputs: written,
   };
-  if (o.report) fs.writeFileSync(o.report, JSON.stringify(full, null, 2));
+  if (o.report) outputs.stageJSON(o.report, full);
+  outputs.commit(); // every output made and checked: now they take their names
   if (o['print-plants']) {
     const v = input.vertexInfo;
     for (const [vertex, first, last] of report.plants) {

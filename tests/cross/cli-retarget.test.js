@@ -138,18 +138,21 @@ test('duet retarget --take chooses an FBX animation stack', () => {
 });
 
 test('duet retarget: bad arguments and unreadable files give one clear line', () => {
+  // exit code 2: the command line cannot be run as given; 1: an input or output is bad
   const cases = [
-    [['retarget', A, B, '--scale', '1.1', '--out', '/tmp/x'], /--scale needs 2 values/],
-    [['retarget', A, B, '--scale', 'big,0.9', '--out', '/tmp/x'], /--scale must be a number/],
-    [['retarget', A, B, '--out', '/tmp/x', '--method', 'fast'], /--method must be mr or sp/],
-    [['retarget', A, B], /--out DIR is required/],
-    [['retarget', '/nonexistent.bvh', '--out', '/tmp/x'], /cannot read \/nonexistent\.bvh: no such file/],
-    [['retarget', A, B, '--out', '/tmp/x', '--bogus'], /unknown option --bogus/],
-    [['frobnicate'], /unknown command 'frobnicate'/],
+    [['retarget', A, B, '--scale', '1.1', '--out', '/tmp/x'], /--scale needs 2 values/, 2],
+    [['retarget', A, B, '--scale', 'big,0.9', '--out', '/tmp/x'], /--scale must be a number/, 2],
+    [['retarget', A, B, '--out', '/tmp/x', '--method', 'fast'], /--method must be mr or sp/, 2],
+    [['retarget', A, B], /--out DIR is required/, 2],
+    [['retarget', '--out', '/tmp/x'], /name at least one clip/, 2],
+    [['retarget', '/nonexistent.bvh', '--out', '/tmp/x'], /\/nonexistent\.bvh: cannot read: no such file/, 1],
+    [['retarget', os.tmpdir(), '--out', '/tmp/x'], /: cannot read: is a folder, not a clip file/, 1],
+    [['retarget', A, B, '--out', '/tmp/x', '--bogus'], /unknown option --bogus/, 2],
+    [['frobnicate'], /unknown command 'frobnicate'/, 2],
   ];
-  for (const [args, message] of cases) {
+  for (const [args, message, status] of cases) {
     const r = cli(args);
-    assert.notEqual(r.status, 0, args.join(' '));
+    assert.equal(r.status, status, `${args.join(' ')}: ${r.stderr}`);
     assert.match(r.stderr, message);
     assert.ok(r.stderr.trim().split('\n').length <= 12, 'short message, no stack trace');
     assert.doesNotMatch(r.stderr, /at .*\.js:\d+/);
