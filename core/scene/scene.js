@@ -1,15 +1,25 @@
 // A Scene: characters sharing one world frame and one timeline (see README.md).
+import { resampleCharacter } from './resample.js';
 
 /**
- * makeScene(characters, { fps }) -> Scene. The timeline runs at the first character's frame
- * rate unless fps is given; frameCount is the shortest character's, so every frame has every
- * character.
+ * makeScene(characters, { fps }) -> Scene. The timeline runs at fps when given, else at the
+ * highest of the characters' rates (so no character loses frames); a character at another
+ * rate is resampled onto it (core/scene/resample.js) and listed in scene.resampled as
+ * { index, name, fromFps, toFps }. frameCount is the shortest character's, so every frame
+ * has every character.
  */
 export function makeScene(characters, { fps } = {}) {
   if (!characters.length) throw new Error('a scene needs at least one character');
-  const rate = fps ?? snapFrameRate(1 / characters[0].frameTime);
-  const frameCount = Math.min(...characters.map((c) => c.frameCount));
-  return { fps: rate, frameCount, characters };
+  const rates = characters.map((c) => snapFrameRate(1 / c.frameTime));
+  const rate = fps ?? Math.max(...rates);
+  const resampled = [];
+  const chars = characters.map((c, index) => {
+    if (Math.abs(rates[index] - rate) <= 1e-4 * rate) return c;
+    resampled.push({ index, name: c.name, fromFps: rates[index], toFps: rate });
+    return resampleCharacter(c, rate);
+  });
+  const frameCount = Math.min(...chars.map((c) => c.frameCount));
+  return { fps: rate, frameCount, characters: chars, resampled };
 }
 
 /** Duration of the scene in seconds. */
