@@ -134,9 +134,10 @@ function readMotion(cur, joints, frames, C, framesLine) {
   scan.skipSpace();
   const remaining = scan.b.length - scan.i;
   // each value takes at least two bytes (a digit and a separator): a count that cannot fit
-  // is refused before anything is allocated
+  // is refused before anything is allocated, unless the lines are there and too short
   if (frames * C > (remaining + 1) / 2) {
-    throw cur.error(`Frames: ${frames}, but the motion has ${scan.countLines()} frame lines`, framesLine);
+    const lines = scan.countLines();
+    if (lines !== frames) throw cur.error(`Frames: ${frames}, but the motion has ${lines} frame lines`, framesLine);
   }
   const values = new Float64Array(frames * C);
   const b = scan.b;

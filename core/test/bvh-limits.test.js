@@ -54,6 +54,7 @@ test('the frame count matches the motion lines and is bounded before anything is
   refused(clip({ frames: 1 }), /Frames: 1, but the motion has more frame lines \(line 15 on\)/);
   refused(clip({ frames: '1e9' }), /frame count after Frames:, found '1e9'/, 12);
   refused(clip({ lines: ['1 2 3', '4 5'] }), /expected 2 values on this frame line, found 3/, 14);
+  refused(clip({ lines: ['1', '4 5'] }), /expected 2 values on this frame line, found 1/, 14);
   refused(clip({ lines: ['1 2 3 4'] }), /expected 2 values on this frame line, found 4/, 14);
   // blank lines between and after frames are not frames
   assert.equal(parseBVH(clip({ lines: ['1 2', '', '3 4', '', ''] })).frameCount, 2);
