@@ -2,10 +2,10 @@
 // Duet test runner (what `npm test` runs after setup and build).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   node scripts/test.mjs [--only=suite,suite]     suites: native, core, server, cross, wasm-js, e2e
+//   node scripts/test.mjs [--only=suite,suite]     suites: native, core, server, cross, robustness, wasm-js, e2e
 //
 // In order: ctest in build/native (GoogleTests); node --test over the *.test.js files under
-// core/test, server/test, tests/cross and wasm/test-js (one suite each; the files are
+// core/test, server/test, tests/cross, tests/robustness and wasm/test-js (one suite each; the files are
 // collected here since Node 20's --test does not expand globs); the Playwright end-to-end
 // tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). A failing suite does
 // not stop the others. At the end: one line per suite, then exactly one line
@@ -123,6 +123,7 @@ const suites = [
   ['core', 'core/test', () => nodeSuite('core', collect(path.join(root, 'core', 'test')))],
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
   ['cross', 'tests/cross', () => nodeSuite('cross', collect(path.join(root, 'tests', 'cross')))],
+  ['robustness', 'tests/robustness (generated corpus)', () => nodeSuite('robustness', collect(path.join(root, 'tests', 'robustness')))],
   ['wasm-js', 'wasm/test-js', () => nodeSuite('wasm-js', collect(path.join(root, 'wasm', 'test-js')))],
   ['e2e', 'tests/e2e (Playwright, Chromium)', () => nodeSuite('e2e',
     collect(path.join(root, 'tests', 'e2e')).filter((f) => path.dirname(f) === path.join(root, 'tests', 'e2e')),

@@ -162,7 +162,9 @@ function loadWithThree(u8, header, file) {
   try {
     return new FBXLoader(manager).parse(buffer, '');
   } catch (e) {
-    throw new FormatError(`could not read the FBX (${e.message.replace(/^THREE\.FBXLoader:\s*/, '')})`, { file });
+    // the loader's own messages are about its internals: say first what they mean for the user
+    const why = String(e?.message ?? e).replace(/^THREE\.FBXLoader:\s*/, '');
+    throw new FormatError(`could not read the FBX: damaged, or content the reader does not support (${why})`, { file });
   }
 }
 
