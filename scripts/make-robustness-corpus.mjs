@@ -31,10 +31,13 @@ function rng(seed) {
   };
 }
 
-const BVH_HEAD = 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n' +
+const BVH_HEAD = 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\n' +
+  'CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n' +
   'JOINT Chest\n{\nOFFSET 0 10 0\nCHANNELS 3 Zrotation Yrotation Xrotation\nEnd Site\n{\nOFFSET 0 5 0\n}\n}\n}\n';
-const small = ({ offset = '0 0 0', frames = 2, frameTime = '0.01', rows = ['0 0 0 0 0 0 0 0 0', '1 1 1 1 1 1 1 1 1'] } = {}) =>
-  BVH_HEAD.replace('OFFSET 0 0 0', `OFFSET ${offset}`) + `MOTION\nFrames: ${frames}\nFrame Time: ${frameTime}\n${rows.join('\n')}\n`;
+const ROWS = ['0 0 0 0 0 0 0 0 0', '1 1 1 1 1 1 1 1 1'];
+const small = ({ offset = '0 0 0', frames = 2, frameTime = '0.01', rows = ROWS } = {}) =>
+  BVH_HEAD.replace('OFFSET 0 0 0', `OFFSET ${offset}`) +
+  `MOTION\nFrames: ${frames}\nFrame Time: ${frameTime}\n${rows.join('\n')}\n`;
 
 function deepHierarchy(depth) {
   let t = 'HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n';
@@ -48,11 +51,12 @@ function handCases() {
     ['frame-time-1e300.bvh', small({ frameTime: '1e300' }), /frame time in seconds from 0\.001 to 1/],
     ['frame-time-1e-300.bvh', small({ frameTime: '1e-300' }), /frame time in seconds from 0\.001 to 1/],
     ['offset-1e308.bvh', small({ offset: '1e308 0 0' }), /OFFSET x value from -1000000 to 1000000/],
-    ['value-1e308.bvh', small({ rows: ['0 0 0 0 0 0 0 0 0', '1e308 1 1 1 1 1 1 1 1'] }), /frame 2, channel 1 of 9: Xposition of Hips/],
+    ['value-1e308.bvh', small({ rows: [ROWS[0], '1e308 1 1 1 1 1 1 1 1'] }),
+      /frame 2, channel 1 of 9: Xposition of Hips/],
     ['frames-1e9.bvh', small({ frames: 1000000000 }), new RegExp(`more than the limit of ${LIMITS.maxFrames}`)],
     ['frames-too-many.bvh', small({ frames: 400000 }), /Frames: 400000, but the motion has 2 frame lines/],
     ['hex-0x10.bvh', small({ offset: '0x10 0 0' }), /a decimal number\), found '0x10'/],
-    ['value-nan.bvh', small({ rows: ['0 0 0 0 0 nan 0 0 0', '1 1 1 1 1 1 1 1 1'] }), /expected a number \(frame 1, channel 6/],
+    ['value-nan.bvh', small({ rows: ['0 0 0 0 0 nan 0 0 0', ROWS[1]] }), /expected a number \(frame 1, channel 6/],
     ['deep-10000.bvh', deepHierarchy(10000), new RegExp(`nested deeper than ${LIMITS.maxDepth} joints`)],
     ['short-row.bvh', small({ rows: ['0 0 0', '1 1 1 1 1 1 1 1 1'] }), /expected 9 values on this frame line, found 3/],
     ['no-frames.bvh', small({ frames: 0, rows: [] }), /the motion has no frames/],
@@ -65,13 +69,16 @@ function handCases() {
 /** The same defects in an ASCII FBX: its frame rate, its take's length, its key values. */
 function fbxHandCases() {
   const text = fs.readFileSync(path.join(FBX_DIR, 'two-bone-ascii.fbx'), 'latin1');
-  const edit = (from, to) => { if (!text.includes(from)) throw new Error(`fixture lacks ${from}`); return Buffer.from(text.replace(from, to), 'latin1'); };
+  const edit = (from, to) => {
+    if (!text.includes(from)) throw new Error(`fixture lacks ${from}`);
+    return Buffer.from(text.replace(from, to), 'latin1');
+  };
   const rate = (r) => edit('"TimeMode", "enum", "", "",11\n\t\tP: "CustomFrameRate", "double", "Number", "",-1',
     `"TimeMode", "enum", "", "",14\n\t\tP: "CustomFrameRate", "double", "Number", "",${r}`);
   return [
     ['fbx-rate-1e300.fbx', rate('1e300'), /a frame rate of 1e\+300 fps is outside 1-1000 fps/],
     ['fbx-rate-1e-300.fbx', rate('1e-300'), /a frame rate of 1e-300 fps is outside 1-1000 fps/],
-    ['fbx-take-1e6-s.fbx', edit('"LocalStop", "KTime", "Time", "",7697693000', '"LocalStop", "KTime", "Time", "",46186158000000000'),
+    ['fbx-take-1e6-s.fbx', edit('"Time", "",7697693000', '"Time", "",46186158000000000'),
       /the take spans \d+ frames of \d+ bones, more than the limits/],
     ['fbx-key-1e30.fbx', edit('a: 0,4,8,12,16', 'a: 0,4,8,12,1e30'), /in frame \d+ is .*outside \+-1000000/],
     ['fbx-key-nan.fbx', edit('a: 0,4,8,12,16', 'a: 0,4,8,12,nan'), /in frame \d+ is NaN, outside/],
@@ -102,7 +109,8 @@ function bvhMutants(name, bytes, rand, n) {
   for (let k = 0; k < n.numbers; k++) {
     const m = numbers[Math.floor(rand() * numbers.length)];
     const v = HUGE[k % HUGE.length];
-    out.push([`number-${k}-${v}`, Buffer.from(text.slice(0, m.index) + v + text.slice(m.index + m[0].length), 'latin1')]);
+    const mutated = text.slice(0, m.index) + v + text.slice(m.index + m[0].length);
+    out.push([`number-${k}-${v}`, Buffer.from(mutated, 'latin1')]);
   }
   const lines = text.split('\n');
   for (let k = 0; k < n.lines; k++) {
@@ -125,7 +133,8 @@ function fbxMutants(name, bytes, rand, count) {
       const b = Buffer.from(bytes);
       const flips = 1 + Math.floor(rand() * 4);
       // the first kilobytes hold the header, GlobalSettings and the first record lengths
-      for (let f = 0; f < flips; f++) b[Math.floor(rand() * Math.min(b.length, k % 4 === 1 ? 4096 : b.length))] ^= 1 << Math.floor(rand() * 8);
+      const span = Math.min(b.length, k % 4 === 1 ? 4096 : b.length);
+      for (let f = 0; f < flips; f++) b[Math.floor(rand() * span)] ^= 1 << Math.floor(rand() * 8);
       out.push([`flip-${k}`, b]);
     }
   }
@@ -138,7 +147,10 @@ const BVH_SOURCES = [
   ['19_05.bvh', { cuts: 8, flips: 12, numbers: 12, lines: 4 }],
   ['22_17.bvh', { cuts: 8, flips: 12, numbers: 12, lines: 4 }],
 ];
-const FBX_SOURCES = [['two-bone-ascii.fbx', 20], ['no-skeleton.fbx', 8], ['no-animation.fbx', 8], ['demo-lead.fbx', 16], ['demo-duet.fbx', 6]];
+const FBX_SOURCES = [
+  ['two-bone-ascii.fbx', 20], ['no-skeleton.fbx', 8], ['no-animation.fbx', 8],
+  ['demo-lead.fbx', 16], ['demo-duet.fbx', 6],
+];
 
 export function makeCorpus(outDir, { seed = 1 } = {}) {
   const rand = rng(seed);
@@ -149,7 +161,9 @@ export function makeCorpus(outDir, { seed = 1 } = {}) {
     fs.writeFileSync(path.join(outDir, c.file), c.bytes);
     cases.push({ file: c.file, from: c.from, how: c.how, expect, reason: reason ? reason.source : null });
   };
-  for (const [file, bytes, reason] of handCases()) add({ file, from: 'hand', how: file, bytes: Buffer.from(bytes) }, 'error', reason);
+  for (const [file, bytes, reason] of handCases()) {
+    add({ file, from: 'hand', how: file, bytes: Buffer.from(bytes) }, 'error', reason);
+  }
   for (const [name, n] of BVH_SOURCES) {
     for (const c of bvhMutants(name, fs.readFileSync(path.join(cmuDir, name)), rand, n)) add(c, 'any');
   }
@@ -162,6 +176,7 @@ export function makeCorpus(outDir, { seed = 1 } = {}) {
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   const arg = (k, d) => { const i = process.argv.indexOf(`--${k}`); return i > 0 ? process.argv[i + 1] : d; };
-  const { dir, cases } = makeCorpus(path.resolve(arg('out', path.join(root, 'build/robustness'))), { seed: Number(arg('seed', 1)) });
+  const out = path.resolve(arg('out', path.join(root, 'build/robustness')));
+  const { dir, cases } = makeCorpus(out, { seed: Number(arg('seed', 1)) });
   console.log(`${cases.length} cases in ${dir}`);
 }

@@ -12,12 +12,22 @@ export function checkFolder(dir) {
   let p = path.resolve(dir);
   for (;;) {
     let st = null;
-    try { st = fs.statSync(p); } catch (e) { if (e.code !== 'ENOENT' && e.code !== 'ENOTDIR') throw new FileError(dir, `cannot use as output folder: ${e.message}`); }
+    try {
+      st = fs.statSync(p);
+    } catch (e) {
+      const absent = e.code === 'ENOENT' || e.code === 'ENOTDIR';
+      if (!absent) throw new FileError(dir, `cannot use as output folder: ${e.message}`);
+    }
     if (st) {
       if (!st.isDirectory()) {
-        throw new FileError(dir, p === path.resolve(dir) ? 'is a file, not a folder' : `cannot be made: ${p} is a file`);
+        const self = p === path.resolve(dir);
+        throw new FileError(dir, self ? 'is a file, not a folder' : `cannot be made: ${p} is a file`);
       }
-      try { fs.accessSync(p, fs.constants.W_OK | fs.constants.X_OK); } catch { throw new FileError(dir, `cannot write in ${p}`); }
+      try {
+        fs.accessSync(p, fs.constants.W_OK | fs.constants.X_OK);
+      } catch {
+        throw new FileError(dir, `cannot write in ${p}`);
+      }
       return;
     }
     const up = path.dirname(p);

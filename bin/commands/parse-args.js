@@ -19,7 +19,8 @@ export function parseArgs(args, spec) {
 export function numberOption(value, name, { min = -Infinity, max = Infinity, integer = false } = {}) {
   const v = Number(value);
   if (value === undefined || value === '' || !Number.isFinite(v) || v < min || v > max || (integer && !Number.isInteger(v))) {
-    throw new UsageError(`--${name} must be ${integer ? 'a whole number' : 'a number'}${Number.isFinite(min) ? ` from ${min}` : ''}${Number.isFinite(max) ? ` to ${max}` : ''} (got '${value}')`);
+    const range = `${Number.isFinite(min) ? ` from ${min}` : ''}${Number.isFinite(max) ? ` to ${max}` : ''}`;
+    throw new UsageError(`--${name} must be ${integer ? 'a whole number' : 'a number'}${range} (got '${value}')`);
   }
   return v;
 }

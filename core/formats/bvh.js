@@ -52,7 +52,9 @@ function readOffset(cur) {
 /** One ROOT/JOINT header up to its channels (the '{' and what follows are the caller's). */
 function readJoint(cur, joints, parent, state) {
   const nameTok = cur.next('a joint name');
-  const joint = { name: nameTok.s, parent, offset: [0, 0, 0], channels: [], channelOffset: state.channels, isEndSite: false };
+  const joint = {
+    name: nameTok.s, parent, offset: [0, 0, 0], channels: [], channelOffset: state.channels, isEndSite: false,
+  };
   cur.expect('{');
   joint.offset = readOffset(cur);
   cur.expect('CHANNELS');
@@ -109,7 +111,10 @@ function readHierarchy(cur) {
       cur.expect('{');
       const offset = readOffset(cur);
       cur.expect('}');
-      const end = { name: `${joints[parent].name}_End`, parent, offset, channels: [], channelOffset: state.channels, isEndSite: true };
+      const end = {
+        name: `${joints[parent].name}_End`, parent, offset, channels: [],
+        channelOffset: state.channels, isEndSite: true,
+      };
       addJoint(cur, joints, end, tok.line);
       continue;
     }
@@ -120,7 +125,8 @@ function readHierarchy(cur) {
 /** Which field channel c of a frame is, for messages: 'Yrotation of Hips'. */
 function channelName(joints, c) {
   for (const j of joints) {
-    if (c >= j.channelOffset && c < j.channelOffset + j.channels.length) return `${j.channels[c - j.channelOffset]} of ${j.name}`;
+    const k = c - j.channelOffset;
+    if (k >= 0 && k < j.channels.length) return `${j.channels[k]} of ${j.name}`;
   }
   return `channel ${c + 1}`;
 }
@@ -214,7 +220,8 @@ export function parseBVH(text, options = {}) {
   const frameTime = cur.number('a frame time in seconds', LIMITS.minFrameTime, LIMITS.maxFrameTime);
   if (channelCount === 0) throw new FormatError('the hierarchy has no channels', { file, line: 1 });
   if (frames * channelCount > LIMITS.maxValues) {
-    throw cur.error(`Frames: ${frames} of ${channelCount} channels is more than the limit of ${LIMITS.maxValues} values`);
+    const what = `${frames} frames of ${channelCount} channels`;
+    throw cur.error(`${what} is more than the limit of ${LIMITS.maxValues} values`, framesLine);
   }
   if (frames === 0) throw cur.error('the motion has no frames');
   const values = readMotion(cur, joints, frames, channelCount, framesLine);

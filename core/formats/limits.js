@@ -43,10 +43,14 @@ export function checkCharacter(ch, file) {
   if (!(ch.frameTime >= L.minFrameTime && ch.frameTime <= L.maxFrameTime)) {
     fail(`a frame rate of ${1 / ch.frameTime} fps is outside ${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`);
   }
-  if (!(ch.frameCount >= 1 && ch.frameCount <= L.maxFrames)) fail(`${ch.frameCount} frames is outside 1-${L.maxFrames}`);
+  if (!(ch.frameCount >= 1 && ch.frameCount <= L.maxFrames)) {
+    fail(`${ch.frameCount} frames is outside 1-${L.maxFrames}`);
+  }
   if (ch.joints.length > L.maxJoints) fail(`${ch.joints.length} joints is more than the limit of ${L.maxJoints}`);
   for (const j of ch.joints) {
-    if (!j.offset.every((v) => Math.abs(v) <= L.maxAbsValue)) fail(`the offset of ${j.name} (${j.offset}) is outside +-${L.maxAbsValue}`);
+    if (!j.offset.every((v) => Math.abs(v) <= L.maxAbsValue)) {
+      fail(`the offset of ${j.name} (${j.offset}) is outside +-${L.maxAbsValue}`);
+    }
   }
   const C = ch.channelCount, m = ch.motion;
   for (let k = 0; k < m.length; k++) {
@@ -62,7 +66,8 @@ export function checkCharacter(ch, file) {
 export function checkSampling({ fps, frameCount, bones }, file) {
   const L = LIMITS;
   if (!(fps >= 1 / L.maxFrameTime && fps <= 1 / L.minFrameTime)) {
-    throw new FormatError(`a frame rate of ${fps} fps is outside ${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`, { file });
+    const range = `${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`;
+    throw new FormatError(`a frame rate of ${fps} fps is outside ${range}`, { file });
   }
   if (!(frameCount <= L.maxFrames) || !(frameCount * bones * 6 <= L.maxValues)) {
     throw new FormatError(`the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +

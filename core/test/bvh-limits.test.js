@@ -9,7 +9,8 @@ import { strictDecimal } from '../formats/text-scan.js';
 
 const HEAD = 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xposition Yrotation\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n';
 const clip = ({ offset = '0 0 0', frames = 2, frameTime = '0.01', lines = ['1 2', '3 4'] } = {}) =>
-  HEAD.replace('OFFSET 0 0 0', `OFFSET ${offset}`) + `MOTION\nFrames: ${frames}\nFrame Time: ${frameTime}\n${lines.join('\n')}\n`;
+  HEAD.replace('OFFSET 0 0 0', `OFFSET ${offset}`) +
+  `MOTION\nFrames: ${frames}\nFrame Time: ${frameTime}\n${lines.join('\n')}\n`;
 
 function refused(text, message, line) {
   assert.throws(() => parseBVH(text, { file: 'bad.bvh' }), (e) => {
@@ -32,7 +33,8 @@ test('the frame time is between 1/1000 s and 1 s', () => {
 
 test('numbers have a strict decimal syntax: hex, nan, infinity and the like are refused', () => {
   refused(clip({ offset: '0x10 0 0' }), /OFFSET x value \(a decimal number\), found '0x10'/, 4);
-  refused(clip({ lines: ['1 0x10', '3 4'] }), /a number \(frame 1, channel 2 of 2: Yrotation of Hips\), found '0x10'/, 14);
+  refused(clip({ lines: ['1 0x10', '3 4'] }),
+    /a number \(frame 1, channel 2 of 2: Yrotation of Hips\), found '0x10'/, 14);
   for (const bad of ['nan', 'NaN', 'Infinity', '-Infinity', '1e', '.', '-', '1.2.3', '1_0', '1,5', '0b1', '+-1']) {
     refused(clip({ lines: [`1 ${bad}`, '3 4'] }), /expected a number/, 14);
   }
@@ -41,9 +43,11 @@ test('numbers have a strict decimal syntax: hex, nan, infinity and the like are 
 });
 
 test('offsets and channel values are finite and within the stated bound', () => {
-  refused(clip({ offset: '1e308 0 0' }), new RegExp(`OFFSET x value from -${LIMITS.maxAbsValue} to ${LIMITS.maxAbsValue}, found '1e308'`), 4);
+  const bound = LIMITS.maxAbsValue;
+  refused(clip({ offset: '1e308 0 0' }), new RegExp(`OFFSET x value from -${bound} to ${bound}, found '1e308'`), 4);
   refused(clip({ offset: '0 1e400 0' }), /OFFSET y value from/, 4);
-  refused(clip({ lines: ['1 2', '1e308 4'] }), /a value from -1000000 to 1000000 \(frame 2, channel 1 of 2: Xposition of Hips\), found '1e308'/, 15);
+  refused(clip({ lines: ['1 2', '1e308 4'] }),
+    /a value from -1000000 to 1000000 \(frame 2, channel 1 of 2: Xposition of Hips\), found '1e308'/, 15);
   refused(clip({ lines: ['1 2', '3 -1e7'] }), /frame 2, channel 2 of 2/, 15);
 });
 
@@ -68,6 +72,14 @@ test('a 10,000-deep hierarchy is a clear error at the depth limit, not a stack o
   refused(text, new RegExp(`nested deeper than ${LIMITS.maxDepth} joints`), 2 + 4 * LIMITS.maxDepth);
 });
 
+test('more frames x channels than the limit is refused before allocating', () => {
+  const six = 'CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation';
+  let text = `HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\n${six}\n`;
+  for (let k = 0; k < 40; k++) text += `JOINT J${k}\n{\nOFFSET 0 1 0\n${six}\n}\n`;
+  refused(`${text}}\nMOTION\nFrames: 400000\nFrame Time: 0.01\n0\n`,
+    new RegExp(`400000 frames of 246 channels is more than the limit of ${LIMITS.maxValues} values`), 208);
+});
+
 test('more joints than the limit is a clear error', () => {
   let text = 'HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\nCHANNELS 3 Zrotation Yrotation Xrotation\n';
   for (let k = 0; k < LIMITS.maxJoints; k++) text += `JOINT J${k}\n{\nOFFSET 0 1 0\nCHANNELS 1 Zrotation\n}\n`;
@@ -80,7 +92,8 @@ test('strictDecimal gives exactly what Number gives for every decimal it accepts
   const bytes = (s) => new TextEncoder().encode(s);
   for (let k = 0; k < 20000; k++) {
     const digits = (n) => Array.from({ length: n }, () => rnd(10)).join('');
-    const s = `${['', '-', '+'][rnd(3)]}${digits(rnd(12))}.${digits(1 + rnd(19))}${rnd(4) ? '' : `e${rnd(2) ? '-' : ''}${rnd(320)}`}`;
+    const exponent = rnd(4) ? '' : `e${rnd(2) ? '-' : ''}${rnd(320)}`;
+    const s = `${['', '-', '+'][rnd(3)]}${digits(rnd(12))}.${digits(1 + rnd(19))}${exponent}`;
     assert.equal(strictDecimal(bytes(s), 0, s.length), Number(s), s);
   }
   for (const s of ['.0083333', '-0', '0.0', '123456789012345678901234', '1e-400', '4.9e-324']) {

@@ -19,7 +19,8 @@ const [A, B] = cmuTakes()[0];
 
 function cli(args) {
   return new Promise((resolve) => {
-    const child = spawn(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const child = spawn(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args],
+      { stdio: ['ignore', 'pipe', 'pipe'] });
     let stdout = '', stderr = '';
     child.stdout.on('data', (d) => { stdout += d; });
     child.stderr.on('data', (d) => { stderr += d; });
@@ -76,7 +77,8 @@ test('duet retarget --engine native: a 60 fps clip beside a 120 fps one keeps it
   const at = text.findIndex((l) => l.startsWith('Frame Time'));
   const rows = text.slice(at + 1).filter(Boolean).filter((_, i) => i % 2 === 0);
   const slow = path.join(tmp, 'slow60.bvh');
-  fs.writeFileSync(slow, [...text.slice(0, at - 1), `Frames: ${rows.length}`, 'Frame Time: .0166667', ...rows, ''].join('\n'));
+  const header = text.slice(0, at - 1);
+  fs.writeFileSync(slow, [...header, `Frames: ${rows.length}`, 'Frame Time: .0166667', ...rows, ''].join('\n'));
   const out = path.join(tmp, 'mixed');
   const r = await cli(['retarget', A, slow, '--scale', '1,1', '--end', '240', '--out', out, ...native]);
   assert.equal(r.status, 0, r.stderr);
@@ -88,7 +90,10 @@ test('duet retarget --engine native: a 60 fps clip beside a 120 fps one keeps it
   // (the first line of the result is the rest frame; scale 1 keeps the motion)
   let worst = 0;
   for (let k = 0; k < 60; k++) {
-    for (const a of [0, 2]) worst = Math.max(worst, Math.abs(res.motion[(k + 1) * res.channelCount + a] - orig.motion[4 * k * orig.channelCount + a]));
+    for (const a of [0, 2]) {
+      const d = res.motion[(k + 1) * res.channelCount + a] - orig.motion[4 * k * orig.channelCount + a];
+      worst = Math.max(worst, Math.abs(d));
+    }
   }
   assert.ok(worst * orig.unitMeters < 0.05, `root off by ${(worst * orig.unitMeters * 1000).toFixed(0)} mm`);
 });
@@ -105,7 +110,11 @@ test('duet retarget: a bad clip is exit 1 naming it, and nothing is written', as
 test('duet retarget: an output folder that is a file, or a report under a file, fails before the solve', async () => {
   const file = path.join(tmp, 'a-file');
   fs.writeFileSync(file, 'x');
-  for (const args of [['--out', file], ['--out', path.join(file, 'sub')], ['--out', path.join(tmp, 'ok'), '--report', path.join(file, 'r.json')]]) {
+  const bad = [
+    ['--out', file], ['--out', path.join(file, 'sub')],
+    ['--out', path.join(tmp, 'ok'), '--report', path.join(file, 'r.json')],
+  ];
+  for (const args of bad) {
     const r = await cli(['retarget', A, B, ...args, ...native]);
     assert.equal(r.status, 1, r.stderr);
     assert.match(oneErrorLine(r), /a-file.*(is a file|cannot be made)/);
