@@ -69,7 +69,8 @@ export function checkSampling({ fps, frameCount, bones }, file) {
     const range = `${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`;
     throw new FormatError(`a frame rate of ${fps} fps is outside ${range}`, { file });
   }
-  if (!(frameCount <= L.maxFrames) || !(frameCount * bones * 6 <= L.maxValues)) {
+  // the sampler keeps a world position and rotation (12 values) per bone and frame
+  if (!(frameCount <= L.maxFrames) || !(frameCount * bones * 12 <= L.maxValues)) {
     throw new FormatError(`the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +
       `(${L.maxFrames} frames, ${L.maxValues} values)`, { file });
   }
