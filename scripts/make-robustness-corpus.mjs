@@ -54,7 +54,7 @@ function handCases() {
     ['value-1e308.bvh', small({ rows: [ROWS[0], '1e308 1 1 1 1 1 1 1 1'] }),
       /frame 2, channel 1 of 9: Xposition of Hips/],
     ['frames-1e9.bvh', small({ frames: 1000000000 }), new RegExp(`more than the limit of ${LIMITS.maxFrames}`)],
-    ['frames-too-many.bvh', small({ frames: 400000 }), /Frames: 400000, but the motion has 2 frame lines/],
+    ['frames-too-many.bvh', small({ frames: 300000 }), /Frames: 300000, but the motion has 2 frame lines/],
     ['hex-0x10.bvh', small({ offset: '0x10 0 0' }), /a decimal number\), found '0x10'/],
     ['value-nan.bvh', small({ rows: ['0 0 0 0 0 nan 0 0 0', ROWS[1]] }), /expected a number \(frame 1, channel 6/],
     ['deep-10000.bvh', deepHierarchy(10000), new RegExp(`nested deeper than ${LIMITS.maxDepth} joints`)],

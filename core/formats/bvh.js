@@ -224,6 +224,10 @@ export function parseBVH(text, options = {}) {
     throw cur.error(`${what} is more than the limit of ${LIMITS.maxValues} values`, framesLine);
   }
   if (frames === 0) throw cur.error('the motion has no frames');
+  if (frames * frameTime > LIMITS.maxSeconds) {
+    const what = `Frames: ${frames} at ${frameTime} s a frame is ${(frames * frameTime).toFixed(0)} s`;
+    throw cur.error(`${what}, more than the limit of ${LIMITS.maxSeconds} s`, framesLine);
+  }
   const values = readMotion(cur, joints, frames, channelCount, framesLine);
 
   let motion = values;

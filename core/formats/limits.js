@@ -12,8 +12,10 @@ export const LIMITS = Object.freeze({
   /** Seconds per frame: 1000 fps to 1 fps. Outside this a timeline cannot be built sensibly. */
   minFrameTime: 0.001,
   maxFrameTime: 1,
-  /** Frames of one clip (69 minutes at 120 fps). */
+  /** Frames of one clip (an hour at 120 fps fits; 69 minutes). */
   maxFrames: 500000,
+  /** Seconds of one clip: with the CLI's --fps up to 240 the solver input stays finite in size. */
+  maxSeconds: 3600,
   /** Joints of one file, End Sites included. */
   maxJoints: 1000,
   /** Nesting depth of a hierarchy (real skeletons are under 30 deep). */
@@ -24,13 +26,6 @@ export const LIMITS = Object.freeze({
    *  world positions and their squares finite in forward kinematics and the solver. */
   maxAbsValue: 1e6,
 });
-
-/** A readable description of the limits, for documentation and error messages. */
-export function describeLimits() {
-  const L = LIMITS;
-  return `frame time ${L.minFrameTime}-${L.maxFrameTime} s, at most ${L.maxFrames} frames, ${L.maxJoints} joints, ` +
-    `depth ${L.maxDepth}, ${L.maxValues} values, |value| <= ${L.maxAbsValue}`;
-}
 
 /**
  * checkCharacter(character, file): the same bounds on a reader's result (FBX values come
@@ -45,6 +40,9 @@ export function checkCharacter(ch, file) {
   }
   if (!(ch.frameCount >= 1 && ch.frameCount <= L.maxFrames)) {
     fail(`${ch.frameCount} frames is outside 1-${L.maxFrames}`);
+  }
+  if (!(ch.frameCount * ch.frameTime <= L.maxSeconds)) {
+    fail(`${(ch.frameCount * ch.frameTime).toFixed(0)} s of motion is more than the limit of ${L.maxSeconds} s`);
   }
   if (ch.joints.length > L.maxJoints) fail(`${ch.joints.length} joints is more than the limit of ${L.maxJoints}`);
   for (const j of ch.joints) {
@@ -70,8 +68,9 @@ export function checkSampling({ fps, frameCount, bones }, file) {
     throw new FormatError(`a frame rate of ${fps} fps is outside ${range}`, { file });
   }
   // the sampler keeps a world position and rotation (12 values) per bone and frame
-  if (!(frameCount <= L.maxFrames) || !(frameCount * bones * 12 <= L.maxValues)) {
+  const long = !(frameCount <= L.maxFrames) || !(frameCount <= L.maxSeconds * fps);
+  if (long || !(frameCount * bones * 12 <= L.maxValues)) {
     throw new FormatError(`the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +
-      `(${L.maxFrames} frames, ${L.maxValues} values)`, { file });
+      `(${L.maxFrames} frames, ${L.maxSeconds} s, ${L.maxValues} values)`, { file });
   }
 }

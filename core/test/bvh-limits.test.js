@@ -53,10 +53,11 @@ test('offsets and channel values are finite and within the stated bound', () => 
 
 test('the frame count matches the motion lines and is bounded before anything is allocated', () => {
   refused(clip({ frames: 1000000000 }), new RegExp(`more than the limit of ${LIMITS.maxFrames}`), 12);
-  refused(clip({ frames: 400000 }), /Frames: 400000, but the motion has 2 frame lines/, 12);
+  refused(clip({ frames: 300000 }), /Frames: 300000, but the motion has 2 frame lines/, 12);
   refused(clip({ frames: 3 }), /Frames: 3, but the motion has 2 frame lines/, 12);
   refused(clip({ frames: 1 }), /Frames: 1, but the motion has more frame lines \(line 15 on\)/);
   refused(clip({ frames: '1e9' }), /frame count after Frames:, found '1e9'/, 12);
+  refused(clip({ frames: 4000, frameTime: '1' }), new RegExp(`4000 s, more than the limit of ${LIMITS.maxSeconds} s`), 12);
   refused(clip({ lines: ['1 2 3', '4 5'] }), /expected 2 values on this frame line, found 3/, 14);
   refused(clip({ lines: ['1', '4 5'] }), /expected 2 values on this frame line, found 1/, 14);
   refused(clip({ lines: ['1 2 3 4'] }), /expected 2 values on this frame line, found 4/, 14);
