@@ -1,8 +1,8 @@
 #!/usr/bin/env node
 // The duet command line: `duet retarget ...`, `duet info FILE...`. See README.md.
+import { exitCodeOf } from './commands/errors.js';
 import { retargetCommand } from './commands/retarget.js';
 import { infoCommand } from './commands/info.js';
-import { exitCodeOf } from './commands/errors.js';
 
 const USAGE = `usage: duet <command> [options]
 commands:
