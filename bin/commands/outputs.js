@@ -53,7 +53,7 @@ export function firstNonFinite(value, at = '') {
 }
 
 /**
- * prepareOutputs({ folder, files }) -> { stage(file, text), stageJSON(file, value), commit() }.
+ * prepareOutputs({ folder, files }) -> { stage(file, text | bytes), stageJSON(file, value), commit(), discard() }.
  * folder: where staged files go unless named elsewhere; files: other paths (a report) to
  * check now. Call before the solve: a bad folder fails in a second, not after minutes.
  */
@@ -68,7 +68,10 @@ export function prepareOutputs({ folder, files = [] }) {
   const discard = () => { if (!done) for (const [tmp] of staged) fs.rmSync(tmp, { force: true }); };
   process.once('exit', discard);
   const stage = (file, text) => {
-    if (/\bNaN\b|\bInfinity\b/.test(text)) throw new FileError(file, 'not written: the result holds NaN or Infinity');
+    // text outputs (BVH) are checked here; binary ones (a GLB) are their maker's to check
+    if (typeof text === 'string' && /\bNaN\b|\bInfinity\b/.test(text)) {
+      throw new FileError(file, 'not written: the result holds NaN or Infinity');
+    }
     fs.mkdirSync(path.dirname(path.resolve(file)), { recursive: true });
     const tmp = `${file}.${process.pid}.partial`;
     staged.push([tmp, file]);
