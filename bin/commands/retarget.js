@@ -53,7 +53,10 @@ export async function loadScene(files, readOptions = {}) {
   }
   const names = new Set();
   for (const c of characters) { let n = c.name, k = 2; while (names.has(n)) n = `${c.name}-${k++}`; c.name = n; names.add(n); }
-  return makeScene(characters);
+  const scene = makeScene(characters);
+  // a clip at another frame rate is resampled onto the scene's: say so, it changes its frames
+  for (const r of scene.resampled) process.stderr.write(`duet: ${r.name} resampled from ${r.fromFps} to ${r.toFps} fps\n`);
+  return scene;
 }
 
 function segmentScales(values, characters) {

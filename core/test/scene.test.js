@@ -6,7 +6,7 @@ import { parseBVH } from '../formats/bvh.js';
 import { readClipFile } from '../formats/read-clip.js';
 import { FormatError, UnsupportedFormatError } from '../formats/errors.js';
 import { axisRotation, matrixToEuler, mul3 } from '../scene/rotation.js';
-import { makeScene } from '../scene/scene.js';
+import { endSiteCount, jointCount, makeScene } from '../scene/scene.js';
 import { sceneVertices } from '../scene/vertices.js';
 import { detectUnitMeters } from '../scene/units.js';
 import { cmuTakes } from '../../tests/data-dir.js';
@@ -72,4 +72,11 @@ test('readClipFile: BVH bytes give a scene; other types and binary junk are refu
   const junk = new Uint8Array(4096).map((_, i) => (i * 7919) % 256);
   await assert.rejects(readClipFile(junk, 'junk.bvh'), FormatError);
   await assert.rejects(readClipFile(new TextEncoder().encode('HIERARCHY\nROOT'), 'short.bvh'), /short\.bvh:\d+: expected/);
+});
+
+test('jointCount: the joints with channels, End Sites counted apart (CMU: 31 and 7)', () => {
+  const a = parseBVH(fs.readFileSync(takeA, 'utf8'), { file: path.basename(takeA) });
+  assert.equal(a.joints.length, 38);
+  assert.equal(jointCount(a), 31);
+  assert.equal(endSiteCount(a), 7);
 });

@@ -83,6 +83,7 @@ test('duet retarget --engine native: a 60 fps clip beside a 120 fps one keeps it
   const r = await cli(['retarget', A, slow, '--scale', '1,1', '--end', '240', '--out', out, ...native]);
   assert.equal(r.status, 0, r.stderr);
   assert.match(r.stderr, /2 characters, 61 frames at 30 fps/);
+  assert.match(r.stderr, /duet: slow60 resampled from 60 to 120 fps/);
   const orig = parseBVH(fs.readFileSync(B), { file: 'B.bvh' });
   const res = parseBVH(fs.readFileSync(path.join(out, 'slow60.bvh')), { file: 'slow60.bvh', keepRestFrame: true });
   assert.doesNotMatch(fs.readFileSync(path.join(out, 'slow60.bvh'), 'utf8'), /NaN|Infinity/);
