@@ -4,6 +4,7 @@
 // crash, a hang (CASE_MS a case) or a memory blow-up (WORKER_MB a worker). Two workers.
 import test from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { Worker } from 'node:worker_threads';
@@ -92,3 +93,5 @@ test('the corpus is the size it says, and every case answered', async () => {
   console.log(`${corpus.cases.length} cases, ${accepted} valid scenes, slowest ${slowest.file} ` +
     `${slowest.ms.toFixed(0)} ms`);
 });
+
+test.after(() => fs.rmSync(corpus.dir, { recursive: true, force: true }));
