@@ -34,6 +34,7 @@ import { LoadingManager, PropertyBinding, Texture } from 'three';
 import { FormatError } from './errors.js';
 import { fileFrameRate, readFBXHeader } from './fbx-header.js';
 import { matrixToEuler } from '../scene/rotation.js';
+import { checkSampling } from './limits.js';
 
 const END_MARKER = /(?:[_\s.:-](?:end|nub|site|tip)|[a-z0-9](?:End|Nub|Site|Tip))$/i;
 
@@ -161,7 +162,9 @@ function loadWithThree(u8, header, file) {
   try {
     return new FBXLoader(manager).parse(buffer, '');
   } catch (e) {
-    throw new FormatError(`could not read the FBX (${e.message.replace(/^THREE\.FBXLoader:\s*/, '')})`, { file });
+    // the loader's own messages are about its internals: say first what they mean for the user
+    const why = String(e?.message ?? e).replace(/^THREE\.FBXLoader:\s*/, '');
+    throw new FormatError(`could not read the FBX: damaged, or content the reader does not support (${why})`, { file });
   }
 }
 
@@ -321,6 +324,9 @@ export function parseFBX(bytes, options = {}) {
     if (hi >= lo) { start = stack.localStart ?? lo; stop = Math.max(hi, start); }
   }
   const frameCount = Math.max(1, Math.floor((stop - start) * fps + 1e-6) + 1);
+  let boneCount = 0;
+  root.traverse((o) => { if (o.isBone) boneCount++; });
+  checkSampling({ fps, frameCount, bones: boneCount }, file); // before the sampling buffers exist
 
   // rest pose, as loaded
   const rest = [];
