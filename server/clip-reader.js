@@ -5,6 +5,7 @@
 
 import { ApiError } from './errors.js';
 import { storedName, shownName } from './names.js';
+import { jointCount } from '../core/scene/scene.js';
 
 const READER_URL = new URL('../core/formats/read-clip.js', import.meta.url);
 
@@ -57,7 +58,7 @@ export const inThread = (readClipFile) => async (bytes, fileName) => sceneSummar
 export function sceneSummary(scene) {
   const characters = Array.isArray(scene?.characters) ? scene.characters : [];
   const joints = characters.reduce(
-    (n, c) => n + (Array.isArray(c.joints) ? c.joints.filter((j) => !j.isEndSite).length : 0),
+    (n, c) => n + (Array.isArray(c.joints) ? jointCount(c) : 0),
     0,
   );
   const frames = Number(scene?.frameCount ?? characters[0]?.frameCount ?? 0);
