@@ -162,9 +162,12 @@ function loadWithThree(u8, header, file) {
   try {
     return new FBXLoader(manager).parse(buffer, '');
   } catch (e) {
-    // the loader's own messages are about its internals: say first what they mean for the user
-    const why = String(e?.message ?? e).replace(/^THREE\.FBXLoader:\s*/, '');
-    throw new FormatError(`could not read the FBX: damaged, or content the reader does not support (${why})`, { file });
+    // The loader's own messages are about its internals (DataView offsets, zlib): they stay out
+    // of the message a user or the server's answer shows, and ride along as `cause` for a debugger.
+    const err = new FormatError('could not read the FBX: the file is damaged, or holds content the reader does not support',
+      { file });
+    err.cause = e;
+    throw err;
   }
 }
 
