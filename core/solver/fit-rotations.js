@@ -12,7 +12,7 @@ import { coincidentOffsetTest } from '../scene/vertices.js';
 const transpose3 = (m) => Float64Array.of(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]);
 
 /** Rotation (row-major 3x3) taking unit vector a onto unit vector b by the shortest arc. */
-function swing(a, b) {
+export function swingRotation(a, b) {
   const c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const v = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   if (c < -1 + 1e-12) {
@@ -31,7 +31,7 @@ function swing(a, b) {
 }
 
 /** Least-squares rotation R minimising sum |R a_i - b_i|^2 (Horn's quaternion method). */
-function fitRotation(as, bs) {
+export function fitRotation(as, bs) {
   const S = new Float64Array(9);
   as.forEach((a, i) => { const b = bs[i]; for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) S[3 * r + c] += a[r] * b[c]; });
   const [xx, xy, xz, yx, yy, yz, zx, zy, zz] = S;
@@ -111,7 +111,7 @@ export function fitCharacterMotion(character, jointScale, solvedJointPositions, 
         const b = unit([p[3 * c] - p[3 * j], p[3 * c + 1] - p[3 * j + 1], p[3 * c + 2] - p[3 * j + 2]]);
         if (a && b) { as.push(a); bs.push(b); }
       }
-      if (as.length === 1) W = mul3(swing(as[0], bs[0]), Rref);
+      if (as.length === 1) W = mul3(swingRotation(as[0], bs[0]), Rref);
       else if (as.length > 1) W = mul3(fitRotation(as, bs), Rref);
       worldR.set(W, 9 * j);
       if (joint.isEndSite) continue;

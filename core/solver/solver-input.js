@@ -4,16 +4,21 @@
 
 import { sceneVertices } from '../scene/vertices.js';
 import { SEGMENTS, boneKind, findFeet } from './body-model.js';
+import { rigLengthTargets } from '../rig/lengths.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
 
 /**
- * buildSolverInput(scene, { fps, start, end }) -> { frames, vertices, fps, positions,
- *   vertexCharacter, bones, characters, floorY, frameMap, vertexInfo }.
+ * buildSolverInput(scene, { fps, start, end, targets }) -> { frames, vertices, fps, positions,
+ *   vertexCharacter, bones, characters, floorY, frameMap, vertexInfo, lengthTargets }.
  * frameMap[i] is the scene frame (fractional when resampled) of solver frame i.
+ * targets[c] = { rig, targetToSource } retargets character c onto a user's rig (core/rig): each
+ * bone gets lengthScale = the rig's length / the capture's (1 without a target; the settings'
+ * scale and segmentScale multiply on top in the solver) and radii scale with the rig's height.
+ * lengthTargets[c] is rigLengthTargets' result (or null), for the report.
  */
-export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1 } = {}) {
+export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1, targets = [] } = {}) {
   const v = sceneVertices(scene);
   const step = scene.fps / fps;
   const frameMap = [];
@@ -53,17 +58,22 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       size,
     };
   });
+  const lengthTargets = scene.characters.map((ch, c) => (targets[c]
+    ? rigLengthTargets(ch, v.jointToVertex[c], targets[c].rig, targets[c].targetToSource) : null));
   const bones = v.bones.map((bone) => {
     const kind = boneKind(scene.characters[bone.character].joints, bone.joint);
+    const lt = lengthTargets[bone.character];
+    const radiusScale = lt ? lt.heightRatio : 1;
     return {
       a: bone.a, b: bone.b, character: bone.character, joint: bone.joint,
-      segment: SEGMENTS.indexOf(kind.segment), radius: kind.radius * characters[bone.character].size, mass: kind.mass,
+      segment: SEGMENTS.indexOf(kind.segment), radius: kind.radius * characters[bone.character].size * radiusScale,
+      mass: kind.mass, lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
   });
   return {
     frames, vertices: v.count, fps, positions, vertexCharacter: v.characterOf, bones,
     characters: characters.map(({ root, feet }) => ({ root, feet })), floorY, frameMap,
-    vertexInfo: v,
+    vertexInfo: v, lengthTargets,
   };
 }
 

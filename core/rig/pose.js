@@ -1,0 +1,158 @@
+// Motion on the user's rig: per frame local rotations of every rig joint and the hips'
+// translation, from the solved capture positions (or, for the naive baseline, from the
+// capture's rotations alone). For each mapped rig joint:
+//   rest alignment A: the rotation taking the capture's rest directions of the joint's bone(s)
+//     onto the rig's (a T-pose capture onto an A-pose rig: the arms' A is 45 degrees), so the
+//     rig takes the capture's posture, not its rest pose plus the capture's rotations;
+//   W0 = D * A^T * Q, D the capture joint's world rotation at the frame relative to its rest
+//     (the twist comes from here), Q the rig joint's rest world rotation: the naive copy;
+//   solved: W = S * W0, S the rotation (shortest arc for one child, least squares for several)
+//     that turns the predicted directions to the next mapped joints onto the solved ones.
+// Unmapped rig joints (twist, roll, fingers, helpers, chain joints between mapped ends) keep
+// their rest local transform: they follow their parent.
+
+import { forwardKinematics } from '../scene/fk.js';
+import { mul3 } from '../scene/rotation.js';
+import { swingRotation, fitRotation } from '../solver/fit-rotations.js';
+import { apply3, matrixToQuat, rigFromCharacter, rigRestPose, transpose3 } from './rig.js';
+
+const I3 = Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
+const unit = (v) => { const n = Math.hypot(...v); return n > 1e-12 ? v.map((x) => x / n) : null; };
+const sub = (P, i, Q, j) => [P[3 * i] - Q[3 * j], P[3 * i + 1] - Q[3 * j + 1], P[3 * i + 2] - Q[3 * j + 2]];
+
+/**
+ * The constant part of a character -> rig transfer: direction targets and rest alignments.
+ * jointToVertex: the character's joint -> (global) solver vertex map.
+ */
+export function rigTransfer(character, rig, targetToSource, jointToVertex) {
+  const J = rig.joints.length;
+  const rest = rigRestPose(rig);
+  const srcRest = rigRestPose(rigFromCharacter(character)).positions;
+  const vOf = (t) => (targetToSource[t] >= 0 ? jointToVertex[targetToSource[t]] : -1);
+  const kids = rig.joints.map(() => []);
+  rig.joints.forEach((j, t) => { if (j.parent >= 0) kids[j.parent].push(t); });
+  // direction targets: the nearest mapped joints below, in another capture vertex (a clavicle
+  // mapped into the chest's vertex turns with its own bone, not the chest's)
+  const dirs = rig.joints.map((_, t) => {
+    if (targetToSource[t] < 0) return [];
+    const out = [];
+    const walk = (x) => { for (const c of kids[x]) { if (targetToSource[c] < 0) walk(c); else if (vOf(c) !== vOf(t)) out.push(c); } };
+    walk(t);
+    return out;
+  });
+  const align = new Array(J);
+  const hips = rig.joints.findIndex((_, t) => targetToSource[t] >= 0 && character.joints[targetToSource[t]].parent < 0);
+  rig.joints.forEach((j, t) => {
+    let p = j.parent;
+    while (p >= 0 && targetToSource[p] < 0) p = rig.joints[p].parent;
+    const inherited = p >= 0 ? align[p] : I3;
+    if (targetToSource[t] < 0) { align[t] = inherited; return; }
+    const as = [], bs = [];
+    for (const c of dirs[t]) {
+      const a = unit(sub(srcRest, targetToSource[c], srcRest, targetToSource[t]));
+      const b = unit(sub(rest.positions, c, rest.positions, t));
+      if (a && b) { as.push(a); bs.push(b); }
+    }
+    align[t] = as.length === 1 ? swingRotation(as[0], bs[0]) : as.length > 1 ? fitRotation(as, bs) : inherited;
+  });
+  const localRest = rig.joints.map((j, t) => {
+    const R = rest.rotations.subarray(9 * t, 9 * t + 9);
+    if (j.parent < 0) return { p: [rest.positions[3 * t], rest.positions[3 * t + 1], rest.positions[3 * t + 2]], R: Float64Array.from(R) };
+    const Rp = transpose3(rest.rotations.subarray(9 * j.parent, 9 * j.parent + 9));
+    return { p: apply3(Rp, sub(rest.positions, t, rest.positions, j.parent)), R: mul3(Rp, R) };
+  });
+  // the naive root motion scales with the hips' height over the feet (rest poses)
+  const low = (P) => { let lo = Infinity; for (let i = 1; i < P.length; i += 3) lo = Math.min(lo, P[i]); return lo; };
+  const srcHips = targetToSource[hips];
+  const legRatio = (rest.positions[3 * hips + 1] - low(rest.positions)) / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
+  return { rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, align, localRest, hips, legRatio };
+}
+
+/**
+ * The capture's world rotation for rig joint t at a frame, relative to the capture's rest
+ * (BVH rest rotations are the identity): the rotation of the capture joint that carries the
+ * bone to t's direction target (CMU's finger base, not the hand, turns the hand->finger bone),
+ * turned so the capture's rest directions land exactly on its posed ones.
+ */
+function captureDelta(tr, t, srcPos, srcR) {
+  const { targetToSource: t2s, character: ch, srcRest } = tr;
+  const s = t2s[t], dirs = tr.dirs[t];
+  const carrier = dirs.length === 1 ? ch.joints[t2s[dirs[0]]].parent : s;
+  const D = srcR.subarray(9 * carrier, 9 * carrier + 9);
+  if (!dirs.length) return D;
+  const as = [], bs = [];
+  for (const c of dirs) {
+    const a = unit(apply3(D, sub(srcRest, t2s[c], srcRest, s)));
+    const b = unit(sub(srcPos, t2s[c], srcPos, s));
+    if (a && b) { as.push(a); bs.push(b); }
+  }
+  if (!as.length) return D;
+  return mul3(as.length === 1 ? swingRotation(as[0], bs[0]) : fitRotation(as, bs), D);
+}
+
+/**
+ * rigMotion(transfer, { frames, refFrameOf, positions?, vertices, floorY }) -> { frames,
+ * quaternions: Float64Array(F*J*4) local [x,y,z,w], hipsLocal: Float64Array(F*3), world:
+ * Float64Array(F*J*3) metres }. With positions (solved, F*V*3) the rig follows the solve; without
+ * them it is the naive copy: rotations from the capture, the hips' motion scaled by legRatio
+ * about the floor.
+ */
+export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0 }) {
+  const { rig, character: ch, targetToSource: t2s, jointToVertex: j2v } = tr;
+  const J = rig.joints.length, S = ch.joints.length, u = ch.unitMeters;
+  const quaternions = new Float64Array(frames * J * 4), hipsLocal = new Float64Array(frames * 3);
+  const world = new Float64Array(frames * J * 3);
+  const srcPos = new Float64Array(3 * S), srcR = new Float64Array(9 * S);
+  const W = new Float64Array(9 * J), x = new Float64Array(3 * J);
+  for (let f = 0; f < frames; f++) {
+    const ref = Math.min(Math.round(refFrameOf(f)), ch.frameCount - 1);
+    forwardKinematics(ch, ref, srcPos, srcR);
+    const solved = (s) => {
+      const o = (f * vertices + j2v[s]) * 3;
+      return [positions[o], positions[o + 1], positions[o + 2]];
+    };
+    for (let t = 0; t < J; t++) {
+      const p = rig.joints[t].parent, lr = tr.localRest[t];
+      const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
+      const xp = p >= 0 ? [x[3 * p], x[3 * p + 1], x[3 * p + 2]] : [0, 0, 0];
+      let pos = apply3(Wp, lr.p).map((v, k) => v + xp[k]);
+      if (t === tr.hips) {
+        const s = t2s[t];
+        if (positions) pos = solved(s);
+        else {
+          const r = [srcPos[3 * s] * u, srcPos[3 * s + 1] * u, srcPos[3 * s + 2] * u];
+          pos = [r[0] * tr.legRatio, floorY + (r[1] - floorY) * tr.legRatio, r[2] * tr.legRatio];
+        }
+      }
+      x.set(pos, 3 * t);
+      let Wt;
+      if (t2s[t] < 0) Wt = mul3(Wp, lr.R);
+      else {
+        const Q = tr.rest.rotations.subarray(9 * t, 9 * t + 9);
+        const D = captureDelta(tr, t, srcPos, srcR);
+        const W0 = mul3(mul3(D, transpose3(tr.align[t])), Q);
+        Wt = W0;
+        if (positions && tr.dirs[t].length) {
+          const as = [], bs = [];
+          const M = mul3(D, transpose3(tr.align[t]));
+          for (const c of tr.dirs[t]) {
+            const a = unit(apply3(M, sub(tr.rest.positions, c, tr.rest.positions, t)));
+            const b = unit(solved(t2s[c]).map((v, k) => v - pos[k]));
+            if (a && b) { as.push(a); bs.push(b); }
+          }
+          if (as.length === 1) Wt = mul3(swingRotation(as[0], bs[0]), W0);
+          else if (as.length > 1) Wt = mul3(fitRotation(as, bs), W0);
+        }
+      }
+      W.set(Wt, 9 * t);
+      const q = matrixToQuat(mul3(transpose3(Wp), Wt)), o = (f * J + t) * 4;
+      // the same hemisphere as the previous frame's, so keyframe interpolation takes the short way
+      if (f > 0 && q[0] * quaternions[o - 4 * J] + q[1] * quaternions[o - 4 * J + 1] + q[2] * quaternions[o - 4 * J + 2]
+        + q[3] * quaternions[o - 4 * J + 3] < 0) for (let k = 0; k < 4; k++) q[k] = -q[k];
+      quaternions.set(q, o);
+      if (t === tr.hips) hipsLocal.set(apply3(transpose3(Wp), pos.map((v, k) => v - xp[k])), f * 3);
+    }
+    world.set(x, f * J * 3);
+  }
+  return { frames, quaternions, hipsLocal, world };
+}
