@@ -38,7 +38,7 @@ import { matrixToEuler } from '../scene/rotation.js';
 const END_MARKER = /(?:[_\s.:-](?:end|nub|site|tip)|[a-z0-9](?:End|Nub|Site|Tip))$/i;
 
 /** A plain Uint8Array view (a Node Buffer's slice() would share memory, not copy). */
-function toU8(bytes) {
+export function toU8(bytes) {
   if (bytes instanceof ArrayBuffer) return new Uint8Array(bytes);
   if (ArrayBuffer.isView(bytes)) return new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   throw new TypeError('parseFBX expects an ArrayBuffer or a Uint8Array');
@@ -148,7 +148,8 @@ function stubTextureLoader() {
   };
 }
 
-function loadWithThree(u8, header, file) {
+/** The file parsed by three's FBXLoader, made ready for it as above (also used by ../rig/fbx-rig.js). */
+export function loadWithThree(u8, header, file) {
   if (header.format === 'ascii' && header.version < 7000) {
     throw new FormatError(`ASCII FBX version ${header.version} is not supported (7.0 or later is)`, { file });
   }

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Makes the rig fixtures in tests/fixtures/rigs/ (README.md there): the project's own humanoid
+# designs (scripts/blender/rig_specs.py) built in Debian's Blender 3.4, run headless, and
+# exported as binary FBX and GLB with a skinned low-poly body; the negative fixtures; a BVH;
+# rigs.json, the designed numbers the tests compare with.
+#
+#   bash scripts/make-rig-fixtures.sh      (needs: blender python3-numpy; apt-get install blender python3-numpy)
+#
+# The 300,000-vertex GLB of the limits test is not kept here: scripts/make-big-rig.mjs writes
+# it on demand. Blender is not needed to run the tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT=tests/fixtures/rigs
+mkdir -p "$OUT"
+LOG=$(mktemp)
+blender --background --factory-startup --python scripts/blender/make_rigs.py -- --out "$OUT" \
+  > "$LOG" 2>&1 || { cat "$LOG"; rm -f "$LOG"; exit 1; }
+grep '^make_rigs:' "$LOG"
+rm -f "$LOG"
+ls -l "$OUT"
