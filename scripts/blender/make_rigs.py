@@ -154,7 +154,8 @@ def to_y_up(p):
 def make_rig(out, name, bones, fbx_units='units', fbx_up='Y', body=True):
     clear_scene()
     arm = build_armature(name, bones)
-    entry = {'joints': [{'name': b['name'], 'parent': b['parent'], 'head': to_y_up(b['head'])} for b in bones]}
+    entry = {'joints': [{'name': b['name'], 'parent': b['parent'], 'head': to_y_up(b['head']),
+                         'tail': to_y_up(b['tail']), 'radius': round(b['radius'], 6)} for b in bones]}
     if body:
         verts, faces, weights = body_mesh(bones)
         mesh = build_mesh(name + '_body', verts, faces)
