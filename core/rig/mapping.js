@@ -81,7 +81,8 @@ function coincidentWithParent(rig, positions) {
  * Pairs a target chain with the source's. Equal chains (same joints at the same places) map one
  * to one. Otherwise joints at their parent's place are left out on both sides (a zero-length
  * source bone cannot carry a target bone's length), equal remaining counts map one to one, and
- * else the chain ends are mapped and the joints between them distributed (null).
+ * else the chain ends are mapped (a chain of one joint: the end, where branches leave) and the
+ * joints between them distributed (null).
  */
 function pairChain(ch, tc, sc, tZero, sZero, reasons, setPair) {
   const same = tc.length === sc.length && tc.every((t, k) => tZero[t] === sZero[sc[k]]);
@@ -92,8 +93,9 @@ function pairChain(ch, tc, sc, tZero, sZero, reasons, setPair) {
     if (!ds.length) return setPair(t, -1, slot, `${ch} chain: no source chain, follows parent`);
     if (k < 0) return setPair(t, -1, slot, `${ch} chain: at its parent's place, follows parent`);
     if (dt.length === ds.length) return setPair(t, ds[k], slot, `${ch} chain joint ${k + 1} of ${dt.length}: ${reasons[t]}`);
-    if (k === 0) return setPair(t, ds[0], slot, `${ch} chain start (${dt.length} vs ${ds.length} joints): ${reasons[t]}`);
+    // the end first: a one-joint chain is where the chain's branches leave (Rigify's chest)
     if (k === dt.length - 1) return setPair(t, ds[ds.length - 1], slot, `${ch} chain end (${dt.length} vs ${ds.length} joints): ${reasons[t]}`);
+    if (k === 0) return setPair(t, ds[0], slot, `${ch} chain start (${dt.length} vs ${ds.length} joints): ${reasons[t]}`);
     return setPair(t, -1, slot, `${ch} chain: distributed between the chain ends (${dt.length} vs ${ds.length} joints)`);
   });
 }

@@ -74,7 +74,8 @@ export const slotName = (side, slot) => (side ? `${side}${slot[0].toUpperCase()}
  */
 export function classifyByName(joints) {
   const hasChild = joints.map(() => false);
-  joints.forEach((j) => { if (j.parent >= 0) hasChild[j.parent] = true; });
+  // End Site children do not count: a BVH's HeadTop_End JOINT with an End Site is still a tip
+  joints.forEach((j) => { if (j.parent >= 0 && !j.isEndSite) hasChild[j.parent] = true; });
   return joints.map((j, i) => {
     const { side, tokens, base } = splitSide(j.name);
     if (tokens.some((t) => HELPER_TOKENS.has(t))) return { kind: 'helper', rule: 'twist/roll/helper name' };

@@ -7,7 +7,8 @@ import fs from 'node:fs';
 import { parseBVH } from '../formats/bvh.js';
 import { autoMap, validateMapping } from '../rig/mapping.js';
 import { makeRig, rigFromCharacter } from '../rig/rig.js';
-import { cmuFiles } from '../../tests/data-dir.js';
+import { readRig } from '../rig/read-rig.js';
+import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
 import { mannequinRig, mixamoRig, rigifyRig, stripNames, vrmRig } from './rig-tables.js';
 
 const source = parseBVH(fs.readFileSync(cmuFiles()[0], 'utf8'), { file: 'a.bvh', name: 'A' });
@@ -37,24 +38,50 @@ const SLOT_SOURCE = { hips: 'Hips', head: 'Head', headEnd: 'Head_End', neck0: 'N
   leftThumb1: 'LThumb', leftThigh: 'LeftUpLeg', leftShin: 'LeftLeg', leftFoot: 'LeftFoot', leftToe: 'LeftToeBase',
   leftToeEnd: 'LeftToeBase_End' };
 
+// the fixture rigs (tests/fixtures/rigs, made in Blender), as readRig gives them
+const FIXTURE_EXPECTED = {
+  mixamo: 'hips=mixamorig:Hips spine0=mixamorig:Spine spine1=mixamorig:Spine1 spine2=mixamorig:Spine2 neck0=mixamorig:Neck '
+    + 'head=mixamorig:Head headEnd=mixamorig:HeadTop_End leftShoulder=mixamorig:LeftShoulder leftUpperArm=mixamorig:LeftArm '
+    + 'leftForearm=mixamorig:LeftForeArm leftHand=mixamorig:LeftHand leftThigh=mixamorig:LeftUpLeg leftShin=mixamorig:LeftLeg '
+    + 'leftFoot=mixamorig:LeftFoot leftToe=mixamorig:LeftToeBase leftToeEnd=mixamorig:LeftToe_End',
+  mannequin: 'hips=pelvis spine0=spine_01 spine1=spine_02 spine2=spine_03 neck0=neck_01 head=head leftShoulder=clavicle_l '
+    + 'leftUpperArm=upperarm_l leftForearm=lowerarm_l leftHand=hand_l leftThigh=thigh_l leftShin=calf_l leftFoot=foot_l '
+    + 'leftToe=ball_l',
+  rigify: 'hips=DEF-spine spine0=DEF-spine.001 neck0=DEF-spine.004 head=DEF-spine.006 leftShoulder=DEF-shoulder.L '
+    + 'leftUpperArm=DEF-upper_arm.L leftForearm=DEF-forearm.L leftHand=DEF-hand.L leftThigh=DEF-thigh.L leftShin=DEF-shin.L '
+    + 'leftFoot=DEF-foot.L leftToe=DEF-toe.L',
+  vrm: 'hips=hips spine0=spine spine1=chest spine2=upperChest neck0=neck head=head leftShoulder=leftShoulder '
+    + 'leftUpperArm=leftUpperArm leftForearm=leftLowerArm leftHand=leftHand leftIndex1=leftIndexProximal '
+    + 'leftThumb1=leftThumbMetacarpal leftThigh=leftUpperLeg leftShin=leftLowerLeg leftFoot=leftFoot leftToe=leftToes',
+};
+const fixture = (name, ext = 'glb') => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.${ext}`), { file: `${name}.${ext}` });
+
 const slotsOf = (mapping) => Object.entries(mapping.joints).filter(([, e]) => e.slot).map(([n, e]) => `${e.slot}=${n}`).sort();
 
+function checkSlots(m, expected, label) {
+  const want = [...expected.split(' '), ...mirror(expected).split(' ').filter((x) => /^right/.test(x))].sort();
+  assert.deepEqual(slotsOf(m), want, label);
+  for (const [slot, src] of Object.entries(SLOT_SOURCE)) {
+    const e = Object.values(m.joints).find((x) => x.slot === slot);
+    if (e) assert.equal(e.source, src, `${label} ${slot}`);
+  }
+  // the spine chain: its first and last joint map to the capture's (Spine, Spine1), the rest is
+  // distributed; a one-joint spine is the chest, where the arms leave (Spine1)
+  const spine = Object.values(m.joints).filter((e) => /^spine/.test(e.slot));
+  if (spine.length > 1) assert.equal(spine[0].source, 'Spine', label);
+  assert.equal(spine[spine.length - 1].source, 'Spine1', label);
+  for (const e of spine.slice(1, -1)) assert.equal(e.source, null, label);
+  for (const e of Object.values(m.joints)) assert.ok(e.reason, JSON.stringify(e));
+}
+
 for (const [name, make] of Object.entries({ mixamo: mixamoRig, mannequin: mannequinRig, rigify: rigifyRig, vrm: vrmRig })) {
-  test(`name rules: every slot of the ${name} rig`, () => {
-    const m = autoMap(source, make());
-    const want = [...EXPECTED[name].split(' '), ...mirror(EXPECTED[name]).split(' ').filter((s) => /^right/.test(s))].sort();
-    assert.deepEqual(slotsOf(m), want);
-    for (const [slot, src] of Object.entries(SLOT_SOURCE)) {
-      const e = Object.values(m.joints).find((x) => x.slot === slot);
-      if (e) assert.equal(e.source, src, `${name} ${slot}`);
-    }
-    // the spine chain: its first and last joint map to the capture's (Spine, Spine1), the rest is distributed
-    const spine = Object.values(m.joints).filter((e) => /^spine/.test(e.slot));
-    assert.equal(spine[0].source, 'Spine');
-    assert.equal(spine[spine.length - 1].source, 'Spine1');
-    for (const e of spine.slice(1, -1)) assert.equal(e.source, null);
-    // every joint has a reason; twist and finger joints follow their parent
-    for (const e of Object.values(m.joints)) assert.ok(e.reason, JSON.stringify(e));
+  test(`name rules: every slot of the ${name} rig built in code`, () => checkSlots(autoMap(source, make()), EXPECTED[name], name));
+}
+
+for (const name of Object.keys(FIXTURE_EXPECTED)) {
+  test(`name rules: every slot of the ${name} fixture (GLB and FBX)`, async () => {
+    checkSlots(autoMap(source, await fixture(name)), FIXTURE_EXPECTED[name], `${name}.glb`);
+    checkSlots(autoMap(source, await fixture(name, 'fbx')), FIXTURE_EXPECTED[name], `${name}.fbx`);
   });
 }
 
@@ -73,16 +100,17 @@ test('the capture skeleton maps onto itself joint for joint', () => {
   assert.deepEqual(Array.from(validateMapping(m, source, rigFromCharacter(source))), source.joints.map((_, i) => i));
 });
 
-test('topology fallback: names stripped, the same slots', () => {
-  for (const make of [mixamoRig, mannequinRig]) {
-    const named = autoMap(source, make()), stripped = autoMap(source, stripNames(make()));
+test('topology fallback: names stripped, the same slots', async () => {
+  const rigs = [mixamoRig(), mannequinRig(), await fixture('mixamo'), await fixture('mannequin'), await fixture('vrm')];
+  for (const rig of rigs) {
+    const named = autoMap(source, rig), stripped = autoMap(source, stripNames(rig));
     const byIndex = (m) => Object.values(m.joints).map((e) => e.source);
     const namedSrc = byIndex(named), strippedSrc = byIndex(stripped);
     let compared = 0;
     Object.values(named.joints).forEach((e, i) => {
       // the slots the skeleton itself says: trunk and limbs (not fingers and tips, which need names)
       if (!e.slot || /Index|Thumb|End$/.test(e.slot)) return;
-      assert.equal(strippedSrc[i], namedSrc[i], `${make.name} joint ${i} (${e.slot})`);
+      assert.equal(strippedSrc[i], namedSrc[i], `${rig.name} joint ${i} (${e.slot})`);
       if (strippedSrc[i]) assert.match(Object.values(stripped.joints)[i].reason, /topology/);
       compared++;
     });
@@ -90,7 +118,7 @@ test('topology fallback: names stripped, the same slots', () => {
   }
 });
 
-test('a non-humanoid target is refused, naming what is missing', () => {
+test('a non-humanoid target is refused, naming what is missing', async () => {
   const snake = makeRig('snake', [['a', null, [0, 0.1, 0]], ['b', 'a', [0, 0.1, 0.5]], ['c', 'b', [0, 0.1, 1]]]);
   assert.throws(() => autoMap(source, snake), /the target snake is not a humanoid skeleton: found no hips, spine, head, leftThigh.*two leg chains/);
   const oneLeg = mixamoRig();
@@ -100,6 +128,8 @@ test('a non-humanoid target is refused, naming what is missing', () => {
   oneLeg.joints = oneLeg.joints.map((j) => ({ ...j, parent: j.parent < 0 ? -1 : idx.get(keep.get(j.parent)) }));
   assert.throws(() => autoMap(source, oneLeg), /not a humanoid skeleton: found no .*rightThigh/);
   assert.throws(() => autoMap(source, { name: 'empty', joints: [] }), /no skeleton/);
+  const snakeFixture = await fixture('snake');
+  assert.throws(() => autoMap(source, snakeFixture), /the target snake is not a humanoid skeleton: found no hips/);
 });
 
 test('validateMapping names joints that do not exist and reversed pairs', () => {
