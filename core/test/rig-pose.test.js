@@ -1,0 +1,122 @@
+// Lengths and motion on the user's rig: lengthScale 1 for the capture's own skeleton and the
+// rig's rest distances otherwise (through twist bones); a T-pose capture on an A-pose rig takes
+// the capture's bone directions (not its rest pose plus 45 degrees); the solved path puts the
+// rig's mapped joints on the solved positions when the lengths agree.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import { parseBVH } from '../formats/bvh.js';
+import { makeScene } from '../scene/scene.js';
+import { forwardKinematics } from '../scene/fk.js';
+import { buildSolverInput } from '../solver/solver-input.js';
+import { autoMap, validateMapping } from '../rig/mapping.js';
+import { makeRig, rigFromCharacter, rigRestPose } from '../rig/rig.js';
+import { rigMotion, rigTransfer } from '../rig/pose.js';
+import { readRig } from '../rig/read-rig.js';
+import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
+
+const source = parseBVH(fs.readFileSync(cmuFiles()[0], 'utf8'), { file: 'a.bvh', name: 'A' });
+const scene = makeScene([source]);
+const fixture = (name) => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.glb`), { file: `${name}.glb` });
+const setup = (rig, opts = {}) => {
+  const targetToSource = validateMapping(autoMap(source, rig), source, rig);
+  const input = buildSolverInput(scene, { fps: 30, end: opts.end ?? scene.frameCount - 1, targets: [{ rig, targetToSource }] });
+  return { targetToSource, input, tr: rigTransfer(source, rig, targetToSource, input.vertexInfo.jointToVertex[0]) };
+};
+const angle = (a, b) => (Math.acos(Math.min(1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / Math.hypot(...a) / Math.hypot(...b))) * 180) / Math.PI;
+const at = (P, o) => [P[o], P[o + 1], P[o + 2]];
+const minus = (a, b) => a.map((x, k) => x - b[k]);
+
+test('lengthScale: 1 on every bone for the capture itself', () => {
+  const { input } = setup(rigFromCharacter(source), { end: 20 });
+  for (const b of input.bones) assert.ok(Math.abs(b.lengthScale - 1) < 1e-12, `${source.joints[b.joint].name} ${b.lengthScale}`);
+});
+
+test('lengthScale: the rig rest distance over the capture bone, through twist bones; fingers inherit', async () => {
+  const rig = await fixture('mannequin');
+  const { input } = setup(rig, { end: 20 });
+  const P = rigRestPose(rig).positions, name = (n) => rig.joints.findIndex((j) => j.name === n);
+  const d = (a, b) => Math.hypot(...minus(at(P, 3 * name(a)), at(P, 3 * name(b))));
+  const capture = (j) => Math.hypot(...source.joints[j].offset) * source.unitMeters;
+  const bone = (n) => input.bones.find((b) => source.joints[b.joint].name === n);
+  const want = { LeftForeArm: d('upperarm_l', 'lowerarm_l'), LeftHand: d('lowerarm_l', 'hand_l'), LeftLeg: d('thigh_l', 'calf_l'),
+    RightFoot: d('calf_r', 'foot_r'), LeftArm: d('spine_03', 'upperarm_l'), Head: d('neck_01', 'head') };
+  for (const [n, m] of Object.entries(want)) {
+    const b = bone(n);
+    assert.ok(Math.abs(b.lengthScale * capture(b.joint) - m) < 1e-9, `${n}: ${b.lengthScale * capture(b.joint)} vs ${m}`);
+  }
+  // the capture's fingers: the rig has none, they take the hand's ratio
+  assert.equal(bone('LeftHandIndex1').lengthScale, bone('LeftHand').lengthScale);
+  // capsule radii scale with the rig's height against the capture's
+  const ref = buildSolverInput(scene, { fps: 30, end: 20 });
+  const k = input.lengthTargets[0].heightRatio;
+  assert.ok(Math.abs(k - 1) > 0.01, `height ratio ${k}`);
+  input.bones.forEach((b, i) => assert.ok(Math.abs(b.radius - ref.bones[i].radius * k) < 1e-12));
+});
+
+for (const name of ['mannequin', 'rigify', 'mixamo', 'vrm']) {
+  test(`naive copy onto the ${name} fixture: every mapped bone points where the capture's does`, async () => {
+    const rig = await fixture(name);
+    const { input, tr, targetToSource } = setup(rig);
+    const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], floorY: input.floorY });
+    const J = rig.joints.length, S = source.joints.length;
+    const p = new Float64Array(3 * S);
+    let worst = 0, checked = 0;
+    for (let f = 0; f < input.frames; f++) {
+      forwardKinematics(source, Math.round(input.frameMap[f]), p);
+      rig.joints.forEach((_, t) => {
+        if (tr.dirs[t].length !== 1) return; // a joint with several bones (hips, chest) fits them in least squares
+        const c = tr.dirs[t][0];
+        const a = minus(at(m.world, 3 * (f * J + c)), at(m.world, 3 * (f * J + t)));
+        const b = minus(at(p, 3 * targetToSource[c]), at(p, 3 * targetToSource[t]));
+        worst = Math.max(worst, angle(a, b));
+        checked++;
+      });
+    }
+    assert.ok(checked > input.frames * 10, `${checked} bones checked`);
+    assert.ok(worst < 3, `worst ${worst.toFixed(2)} degrees`);
+  });
+}
+
+/** The capture's own skeleton in an A-pose (arms 45 degrees down) with its joint axes turned at random. */
+function aPoseCapture() {
+  const base = rigFromCharacter(source), P = rigRestPose(base).positions;
+  let seed = 7;
+  const rnd = () => { seed = (seed * 16807) % 2147483647; return seed / 2147483647 - 0.5; };
+  const under = (j, root) => { for (let x = j; x >= 0; x = base.joints[x].parent) if (x === root) return true; return false; };
+  const pivots = ['LeftArm', 'RightArm'].map((n) => base.joints.findIndex((j) => j.name === n));
+  const rows = base.joints.map((j, i) => {
+    let q = at(P, 3 * i);
+    pivots.forEach((pv, s) => {
+      if (!under(i, pv) || i === pv) return;
+      const c = at(P, 3 * pv), a = ((s === 0 ? -45 : 45) * Math.PI) / 180, x = q[0] - c[0], y = q[1] - c[1];
+      q = [c[0] + x * Math.cos(a) - y * Math.sin(a), c[1] + x * Math.sin(a) + y * Math.cos(a), q[2]];
+    });
+    const r = [rnd(), rnd(), rnd(), rnd() + 1], n = Math.hypot(...r);
+    return [j.name, j.parent < 0 ? null : base.joints[j.parent].name, q, r.map((v) => v / n)];
+  });
+  return makeRig('capture-apose', rows);
+}
+
+test('solved path: an A-pose rig with the capture\'s lengths lands on the solved positions', () => {
+  const rig = aPoseCapture();
+  const { input, tr, targetToSource } = setup(rig);
+  const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], positions: input.positions, vertices: input.vertices });
+  const J = rig.joints.length, j2v = input.vertexInfo.jointToVertex[0];
+  let worst = 0;
+  for (let f = 0; f < input.frames; f++) {
+    targetToSource.forEach((s, t) => {
+      if (s < 0) return;
+      worst = Math.max(worst, Math.hypot(...minus(at(m.world, 3 * (f * J + t)), at(input.positions, 3 * (f * input.vertices + j2v[s])))));
+    });
+  }
+  assert.ok(worst < 1e-6, `worst ${worst} m`);
+  // and the naive copy of the same rig gives the same posture (rest alignment), off only by root motion scaling
+  const naive = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], floorY: input.floorY });
+  const arm = rig.joints.findIndex((j) => j.name === 'LeftArm'), fore = rig.joints.findIndex((j) => j.name === 'LeftForeArm');
+  for (let f = 0; f < input.frames; f += 10) {
+    const a = minus(at(naive.world, 3 * (f * J + fore)), at(naive.world, 3 * (f * J + arm)));
+    const b = minus(at(m.world, 3 * (f * J + fore)), at(m.world, 3 * (f * J + arm)));
+    assert.ok(angle(a, b) < 1e-3, `frame ${f}: ${angle(a, b)} degrees`);
+  }
+});
