@@ -1,4 +1,5 @@
-// A small argument parser: --key value, --flag, positionals; unknown options are errors.
+// A small argument parser: --key value, --flag, --key value repeatable ('list': an array),
+// positionals; unknown options are errors.
 export function parseArgs(args, spec) {
   const out = { _: [] };
   for (let i = 0; i < args.length; i++) {
@@ -8,7 +9,8 @@ export function parseArgs(args, spec) {
     if (!(key in spec)) throw new Error(`unknown option --${key}`);
     if (spec[key] === 'flag') { out[key] = true; continue; }
     if (i + 1 >= args.length) throw new Error(`--${key} needs a value`);
-    out[key] = args[++i];
+    if (spec[key] === 'list') (out[key] ??= []).push(args[++i]);
+    else out[key] = args[++i];
   }
   return out;
 }

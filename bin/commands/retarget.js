@@ -14,11 +14,15 @@ import { retargetedCharacters } from '../../core/solver/export-motion.js';
 import { numberOption, parseArgs } from './parse-args.js';
 import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
+import { characterIndex, parseTargets, rigOutputs } from './rig-targets.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const NATIVE_ENGINE = path.join(repoRoot, 'build/native/duet-native');
 
 const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [options]
+  --target C=FILE         retarget character C (index or name) onto the rig in FILE (.glb, .gltf, .fbx, .bvh);
+                          repeatable; writes NAME.glb and NAME.bvh on the rig (duet map shows the joint mapping)
+  --map C=mapping.json    character C's joint mapping (the JSON duet map prints) instead of the automatic one
   --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
   --method mr|sp          multiresolution (default) or one spacetime problem
   --solver lg|gn          local-global iterations (default) or Gauss-Newton (the paper's, slower)
@@ -41,6 +45,7 @@ const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', solver: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
   threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+  target: 'list', map: 'list',
 };
 
 export async function loadScene(files, readOptions = {}) {
@@ -61,8 +66,7 @@ function segmentScales(values, characters) {
   for (const item of values) {
     const m = /^([^=]+)=(.+)$/.exec(item);
     if (!m) throw new Error(`--segment-scale '${item}' is not C=segment:factor,...`);
-    const c = /^\d+$/.test(m[1]) ? Number(m[1]) : characters.findIndex((ch) => ch.name === m[1]);
-    if (!(c >= 0 && c < characters.length)) throw new Error(`--segment-scale: no character '${m[1]}'`);
+    const c = characterIndex(m[1], characters, '--segment-scale');
     for (const part of m[2].split(',')) {
       const [seg, f] = part.split(':');
       if (!SEGMENTS.includes(seg)) throw new Error(`--segment-scale: unknown segment '${seg}' (${SEGMENTS.join(', ')})`);
@@ -148,26 +152,32 @@ export async function retargetCommand(args) {
     balance: Boolean(o.balance), collisions: !o['no-collisions'],
     morphFraction: o.morph ? numberOption(o.morph, 'morph', { min: 0, max: 1 }) : undefined,
   };
-  const input = buildSolverInput(scene, { fps, start, end });
+  const targets = await parseTargets(o.target, o.map, scene);
+  const input = buildSolverInput(scene, { fps, start, end, targets });
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
-  fs.mkdirSync(o.out, { recursive: true });
+  // every output is made in memory first: a failure leaves no half-written set of files
   const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs });
   const worstDeviation = maxDeviationM;
-  const written = fitted.map((ch) => {
-    const file = path.join(o.out, `${ch.name}.bvh`);
-    fs.writeFileSync(file, writeBVH(ch));
-    return file;
-  });
+  const hasRigs = targets.some(Boolean);
+  const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, { fps, plants: report.plants, scale, outDir: o.out }) : null;
+  const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);
+  if (rigs) files.push(...rigs.files);
+  fs.mkdirSync(o.out, { recursive: true });
+  for (const [file, bytes] of files) fs.writeFileSync(file, bytes);
+  const written = files.map(([file]) => file);
   const full = {
     method, solver, engine, threads: report.threads, frames: input.frames, fps,
-    characters: scene.characters.map((ch, c) => ({ name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c] })),
+    characters: scene.characters.map((ch, c) => ({
+      name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c], ...(rigs?.characters[c] ? { target: rigs.characters[c] } : {}),
+    })),
     keyframes: report.keyframes,
     iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
     metrics: { ...report.metrics, exportMaxDeviationMm: worstDeviation * 1000 },
     naive: report.naive,
+    ...(rigs ? { rigMetrics: rigs.metrics } : {}),
     timing: {
       ...report.timing,
       lv1MsPerFrameIteration: method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,
@@ -186,6 +196,11 @@ export async function retargetCommand(args) {
   if (!o.quiet) {
     const m = full.metrics;
     process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);
+    if (rigs) {
+      const r = rigs.metrics;
+      const bone = r.solved.boneError.map((b) => `${scene.characters[b.character].name} ${b.meanPct.toFixed(2)}% (max ${b.maxPct.toFixed(2)}%)`).join(', ');
+      process.stderr.write(`duet: on the rigs: contact error ${r.result.contactErrorMm?.toFixed(1)} mm (naive rotation copy ${r.naive.contactErrorMm?.toFixed(1)} mm), bone error against the rigs' lengths ${bone}, foot slide ${r.result.footSlideMm.toFixed(2)} mm, deepest overlap ${r.result.penetrationMaxMm.toFixed(1)} mm (input ${r.reference.penetrationMaxMm.toFixed(1)} mm)\n`);
+    }
   }
   return 0;
 }

@@ -1,0 +1,135 @@
+// duet retarget --target C=FILE [--map C=mapping.json]: the users' rigs of the retargeted
+// characters (read, mapped, validated before anything is solved) and, after the solve, their
+// motions, files and measures (computed in memory: nothing is written unless all of it worked).
+import fs from 'node:fs';
+import path from 'node:path';
+import '../../core/rig/node-file-reader.js';
+import { writeBVH } from '../../core/formats/bvh.js';
+import { readRig } from '../../core/rig/read-rig.js';
+import { autoMap, validateMapping } from '../../core/rig/mapping.js';
+import { rigMotion, rigTransfer } from '../../core/rig/pose.js';
+import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
+import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
+
+/** The character index of C (an index or a name), as --segment-scale takes it. */
+export function characterIndex(key, characters, option) {
+  const c = /^\d+$/.test(key) ? Number(key) : characters.findIndex((ch) => ch.name === key);
+  if (!(c >= 0 && c < characters.length)) throw new Error(`${option}: no character '${key}' (${characters.map((ch, i) => `${i}: ${ch.name}`).join(', ')})`);
+  return c;
+}
+
+function readBytes(file, what) {
+  try { return fs.readFileSync(file); } catch (e) {
+    throw new Error(`cannot read ${what} ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`);
+  }
+}
+
+/** A rig file -> Rig, every error naming the file. */
+export async function loadRig(file) {
+  const bytes = readBytes(file, 'the rig');
+  const rig = await readRig(bytes, { file: path.basename(file) });
+  rig.file = file;
+  return rig;
+}
+
+/** A mapping file (the JSON `duet map` prints) -> its object, errors naming the file. */
+export function loadMapping(file) {
+  const text = readBytes(file, 'the mapping').toString('utf8');
+  try { return JSON.parse(text); } catch (e) { throw new Error(`${file}: not a JSON mapping (${e.message})`); }
+}
+
+/**
+ * parseTargets(targetItems, mapItems, scene) -> per character { file, rig, mapping,
+ * targetToSource } or null. Throws naming the file for a rig with no skeleton, a non-humanoid
+ * skeleton or a mapping with joints that do not exist.
+ */
+export async function parseTargets(targetItems = [], mapItems = [], scene) {
+  const targets = scene.characters.map(() => null);
+  const split = (item, option) => {
+    const m = /^([^=]+)=(.+)$/.exec(item);
+    if (!m) throw new Error(`${option} '${item}' is not C=FILE`);
+    return [characterIndex(m[1], scene.characters, option), m[2]];
+  };
+  const maps = new Map(mapItems.map((item) => split(item, '--map')));
+  for (const item of targetItems) {
+    const [c, file] = split(item, '--target');
+    if (targets[c]) throw new Error(`--target: character '${scene.characters[c].name}' has two targets`);
+    const rig = await loadRig(file);
+    const ch = scene.characters[c];
+    let mapping;
+    const mapFile = maps.get(c);
+    try {
+      mapping = mapFile ? loadMapping(mapFile) : autoMap(ch, rig);
+    } catch (e) { throw new Error(`${file}: ${e.message}`); }
+    let targetToSource;
+    try { targetToSource = validateMapping(mapping, ch, rig); } catch (e) { throw new Error(`${mapFile ?? file}: ${e.message}`); }
+    targets[c] = { file, rig, mapping, targetToSource };
+  }
+  for (const c of maps.keys()) if (!targets[c]) throw new Error(`--map: character '${scene.characters[c].name}' has no --target`);
+  return targets;
+}
+
+/** Reference positions of characters without a rig, scaled about their root's ground point (the naive retarget). */
+function scaledReference(input, scale) {
+  const out = Float64Array.from(input.positions), V = input.vertices, v = input.vertexInfo;
+  input.characters.forEach((ch, c) => {
+    const s = scale[c] ?? 1;
+    for (let f = 0; f < input.frames; f++) {
+      const r = (f * V + ch.root) * 3;
+      const cx = input.positions[r], cz = input.positions[r + 2], cy = input.floorY;
+      for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
+        const o = (f * V + k) * 3;
+        out[o] = cx + (out[o] - cx) * s; out[o + 1] = cy + (out[o + 1] - cy) * s; out[o + 2] = cz + (out[o + 2] - cz) * s;
+      }
+    }
+  });
+  return out;
+}
+
+/**
+ * rigOutputs(scene, input, positions, targets, { fps, plants, scale, outDir }) -> { files:
+ * [[path, bytes]], characters: report entries per character (null without a rig), metrics }.
+ */
+export async function rigOutputs(scene, input, positions, targets, { fps, plants, scale, outDir }) {
+  const files = [];
+  const solvedEntries = [], naiveEntries = [];
+  const characters = [];
+  for (const [c, t] of targets.entries()) {
+    if (!t) { characters.push(null); solvedEntries.push(null); naiveEntries.push(null); continue; }
+    const ch = scene.characters[c];
+    const tr = rigTransfer(ch, t.rig, t.targetToSource, input.vertexInfo.jointToVertex[c]);
+    const common = { frames: input.frames, refFrameOf: (f) => input.frameMap[f], vertices: input.vertices, floorY: input.floorY };
+    const motion = rigMotion(tr, { ...common, positions });
+    const naive = rigMotion(tr, common);
+    solvedEntries.push({ transfer: tr, motion });
+    naiveEntries.push({ transfer: tr, motion: naive });
+    const bvh = writeBVH(rigCharacter(t.rig, motion, { fps, name: ch.name, animated: [tr.hips] }));
+    const glb = await rigGLB(t.rig, motion, { fps, hips: tr.hips, name: `${ch.name} on ${t.rig.name}` });
+    files.push([path.join(outDir, `${ch.name}.bvh`), bvh], [path.join(outDir, `${ch.name}.glb`), glb]);
+    // how far the rig's joints are from the solved positions (the rig keeps its own bone lengths)
+    const J = t.rig.joints.length, j2v = input.vertexInfo.jointToVertex[c];
+    let worst = 0;
+    for (let f = 0; f < input.frames; f++) {
+      t.targetToSource.forEach((s, j) => {
+        if (s < 0) return;
+        const o = (f * J + j) * 3, p = (f * input.vertices + j2v[s]) * 3;
+        worst = Math.max(worst, Math.hypot(motion.world[o] - positions[p], motion.world[o + 1] - positions[p + 1], motion.world[o + 2] - positions[p + 2]));
+      });
+    }
+    characters.push({
+      file: t.file, rig: t.rig.name, joints: t.rig.joints.length, mesh: Boolean(t.rig.mesh), warnings: t.rig.warnings ?? [],
+      mapping: t.mapping, lengthTargets: input.lengthTargets[c]?.segments ?? [], rigMaxDeviationMm: worst * 1000,
+    });
+  }
+  const naiveOthers = scaledReference(input, scale);
+  const resultOnRigs = rigVertexPositions(input, solvedEntries, positions, positions);
+  const naiveOnRigs = rigVertexPositions(input, naiveEntries, naiveOthers, input.positions);
+  const metrics = {
+    // the solver's vertices against the rigs' lengths; the rigs' joints (what the user gets) for the rest
+    solved: rigMeasures(input, positions, plants, scale),
+    result: rigMeasures(input, resultOnRigs, plants, scale, { bones: false }),
+    naive: rigMeasures(input, naiveOnRigs, plants, scale, { bones: false }),
+    reference: penetrationMaxMm(input, input.positions),
+  };
+  return { files, characters, metrics };
+}

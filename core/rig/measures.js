@@ -1,0 +1,168 @@
+// The measures of a retarget onto users' rigs, in JavaScript on the solver's vertices (the
+// solver's own report measures against its own targets; these take the rigs' lengths): contact
+// error against the reference, bone error against the lengthScale targets, foot slide over the
+// solver's plant phases, deepest capsule overlap between characters. Definitions follow
+// wasm/src/solver/metrics.h so the figures compare with the solver's.
+
+const CONTACT_THRESHOLD_M = 0.25; // metrics.h: inter-character pairs closer than this in the reference
+
+const at = (P, o) => [P[o], P[o + 1], P[o + 2]];
+
+/**
+ * rigVertexPositions(input, characters, others, carried) -> Float64Array(F*V*3): per vertex of a
+ * retargeted character the rig joint mapped to the vertex's own capture joint (else the
+ * shallowest rig joint mapped into it), from that rig's world positions. A vertex with no rig
+ * joint (capture fingers on a rig without them) is carried by its nearest ancestor vertex that
+ * has one: that joint's rig position plus the vertex's offset from it in `carried` (F*V*3), so
+ * a contact made with the fingers is still measured at the rig's hand. Other characters'
+ * vertices come from `others` (F*V*3).
+ */
+export function rigVertexPositions(input, characters, others, carried) {
+  const V = input.vertices, F = input.frames, v = input.vertexInfo;
+  const out = Float64Array.from(others);
+  characters.forEach((entry, c) => {
+    if (!entry) return;
+    const { transfer: tr, motion } = entry;
+    const J = tr.rig.joints.length, joints = tr.character.joints, j2v = v.jointToVertex[c];
+    const chosen = new Map();
+    tr.targetToSource.forEach((s, t) => {
+      if (s < 0) return;
+      const vert = j2v[s];
+      const own = v.vertexJoint[vert] === s;
+      const prev = chosen.get(vert);
+      if (prev === undefined || (own && !prev.own)) chosen.set(vert, { t, own });
+    });
+    for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
+      let a = v.vertexJoint[k];
+      while (a >= 0 && !chosen.has(j2v[a])) a = joints[a].parent;
+      if (a < 0) { for (let f = 0; f < F; f++) out.fill(NaN, (f * V + k) * 3, (f * V + k) * 3 + 3); continue; }
+      const anchor = j2v[a], t = chosen.get(anchor).t;
+      for (let f = 0; f < F; f++) {
+        for (let d = 0; d < 3; d++) {
+          const offset = anchor === k ? 0 : carried[(f * V + k) * 3 + d] - carried[(f * V + anchor) * 3 + d];
+          out[(f * V + k) * 3 + d] = motion.world[(f * J + t) * 3 + d] + offset;
+        }
+      }
+    }
+  });
+  return out;
+}
+
+/** Mean change of inter-character distances of pairs within 0.25 m in the reference (mm); NaN vertices skipped. */
+export function contactErrorMm(input, positions) {
+  const V = input.vertices, ch = input.vertexCharacter, ref = input.positions;
+  let sum = 0, n = 0;
+  for (let f = 0; f < input.frames; f++) {
+    const o = f * V * 3;
+    for (let a = 0; a < V; a++) {
+      for (let b = a + 1; b < V; b++) {
+        if (ch[a] === ch[b]) continue;
+        const r = Math.hypot(ref[o + 3 * a] - ref[o + 3 * b], ref[o + 3 * a + 1] - ref[o + 3 * b + 1], ref[o + 3 * a + 2] - ref[o + 3 * b + 2]);
+        if (r >= CONTACT_THRESHOLD_M) continue;
+        const d = Math.hypot(positions[o + 3 * a] - positions[o + 3 * b], positions[o + 3 * a + 1] - positions[o + 3 * b + 1],
+          positions[o + 3 * a + 2] - positions[o + 3 * b + 2]);
+        if (!Number.isFinite(d)) continue;
+        sum += Math.abs(d - r); n++;
+      }
+    }
+  }
+  return { contactErrorMm: n ? (sum / n) * 1000 : null, contactPairFrames: n };
+}
+
+/**
+ * Bone error against the targets: per bone |l - l_target| / l_target with l_target =
+ * lengthScale x reference length x the settings' uniform scale; mean (eq. 5) and worst, in %,
+ * per character.
+ */
+export function boneErrorPct(input, positions, scale = []) {
+  const V = input.vertices, ref = input.positions;
+  const per = new Map();
+  for (const b of input.bones) {
+    const r = Math.hypot(...[0, 1, 2].map((k) => ref[3 * b.a + k] - ref[3 * b.b + k]));
+    const target = r * (b.lengthScale ?? 1) * (scale[b.character] ?? 1);
+    if (target < 1e-6) continue;
+    const e = per.get(b.character) ?? { sum: 0, n: 0, max: 0 };
+    for (let f = 0; f < input.frames; f++) {
+      const o = f * V * 3;
+      const l = Math.hypot(...[0, 1, 2].map((k) => positions[o + 3 * b.a + k] - positions[o + 3 * b.b + k]));
+      if (!Number.isFinite(l)) continue;
+      const err = Math.abs(l - target) / target;
+      e.sum += err; e.n++; e.max = Math.max(e.max, err);
+    }
+    per.set(b.character, e);
+  }
+  return [...per.entries()].map(([character, e]) => ({ character, meanPct: (e.sum / Math.max(1, e.n)) * 100, maxPct: e.max * 100 }));
+}
+
+/** Planted vertices' horizontal drift from the phase start (mm): mean and max over phases. */
+export function footSlideMm(input, positions, plants) {
+  const V = input.vertices;
+  let sum = 0, max = 0, n = 0;
+  for (const [vert, first, last] of plants) {
+    const p0 = at(positions, (first * V + vert) * 3);
+    if (!Number.isFinite(p0[0])) continue;
+    let worst = 0;
+    for (let f = first; f <= last; f++) {
+      const p = at(positions, (f * V + vert) * 3);
+      worst = Math.max(worst, Math.hypot(p[0] - p0[0], p[2] - p0[2]));
+    }
+    sum += worst; max = Math.max(max, worst); n++;
+  }
+  return { footSlideMm: n ? (sum / n) * 1000 : 0, footSlideMaxMm: max * 1000 };
+}
+
+/** Closest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9). */
+function segmentDistance(p1, q1, p2, q2) {
+  const d1 = q1.map((x, k) => x - p1[k]), d2 = q2.map((x, k) => x - p2[k]), r = p1.map((x, k) => x - p2[k]);
+  const dot = (u, w) => u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+  const a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
+  let s, t;
+  if (a < 1e-12 && e < 1e-12) return Math.sqrt(dot(r, r));
+  if (a < 1e-12) { s = 0; t = Math.min(1, Math.max(0, f / e)); } else {
+    const c = dot(d1, r);
+    if (e < 1e-12) { t = 0; s = Math.min(1, Math.max(0, -c / a)); } else {
+      const b = dot(d1, d2), den = a * e - b * b;
+      s = den > 1e-12 ? Math.min(1, Math.max(0, (b * f - c * e) / den)) : 0;
+      t = (b * s + f) / e;
+      if (t < 0) { t = 0; s = Math.min(1, Math.max(0, -c / a)); } else if (t > 1) { t = 1; s = Math.min(1, Math.max(0, (b - c) / a)); }
+    }
+  }
+  const c1 = p1.map((x, k) => x + d1[k] * s), c2 = p2.map((x, k) => x + d2[k] * t);
+  return Math.hypot(c1[0] - c2[0], c1[1] - c2[1], c1[2] - c2[2]);
+}
+
+/** Deepest overlap r1 + r2 - d of capsules (the solver's bones and radii) of different characters (mm). */
+export function penetrationMaxMm(input, positions) {
+  const V = input.vertices;
+  let worst = 0, frames = 0;
+  const bones = input.bones;
+  for (let f = 0; f < input.frames; f++) {
+    const o = f * V * 3;
+    let overlapped = false;
+    for (let i = 0; i < bones.length; i++) {
+      const A = bones[i], pa = at(positions, o + 3 * A.a), qa = at(positions, o + 3 * A.b);
+      if (!Number.isFinite(pa[0] + qa[0])) continue;
+      for (let j = i + 1; j < bones.length; j++) {
+        const B = bones[j];
+        if (B.character === A.character) continue;
+        const pb = at(positions, o + 3 * B.a), qb = at(positions, o + 3 * B.b);
+        if (!Number.isFinite(pb[0] + qb[0])) continue;
+        const depth = A.radius + B.radius - segmentDistance(pa, qa, pb, qb);
+        if (depth > 0.001) overlapped = true;
+        worst = Math.max(worst, depth);
+      }
+    }
+    if (overlapped) frames++;
+  }
+  return { penetrationMaxMm: worst * 1000, penetrationFrames: frames };
+}
+
+/** Every measure above for one set of positions (bone error only where the bones are the solver's). */
+export function rigMeasures(input, positions, plants, scale, { bones = true } = {}) {
+  return {
+    ...contactErrorMm(input, positions),
+    ...(bones ? { boneError: boneErrorPct(input, positions, scale) } : {}),
+    ...footSlideMm(input, positions, plants),
+    ...penetrationMaxMm(input, positions),
+  };
+}
