@@ -22,7 +22,7 @@ function worldRotations(rig, quaternions, f) {
 
 /**
  * rigCharacter(rig, motion, { fps, name }) -> a scene Character (BVH semantics) of the rig: one
- * JOINT per rig joint (End Sites for its leaves), offsets from the rest pose in centimetres,
+ * JOINT per rig joint (an End Site for each leaf; a BVH rig's End Sites stay End Sites), offsets from the rest pose in centimetres,
  * joint frames world-aligned at rest (BVH has no rest orientation), ZYX rotation channels, and
  * position channels on the roots and on the joint whose translation is animated (the hips).
  */
@@ -37,6 +37,10 @@ export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] 
     const j = rig.joints[t];
     const offset = j.parent < 0 ? [...rest.positions.subarray(3 * t, 3 * t + 3)].map((v) => v / CM)
       : [0, 1, 2].map((k) => (rest.positions[3 * t + k] - rest.positions[3 * j.parent + k]) / CM);
+    if (j.isEndSite && parent >= 0 && !kids[t].length) { // a BVH rig's End Site stays one
+      joints.push({ name: j.name, parent, offset, channels: [], channelOffset: channels, isEndSite: true });
+      return;
+    }
     const ch = j.parent < 0 || moving.has(t) ? ['Xposition', 'Yposition', 'Zposition'] : [];
     ch.push('Zrotation', 'Yrotation', 'Xrotation');
     index[t] = joints.length;

@@ -137,7 +137,8 @@ export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null,
           const M = mul3(D, transpose3(tr.align[t]));
           for (const c of tr.dirs[t]) {
             const a = unit(apply3(M, sub(tr.rest.positions, c, tr.rest.positions, t)));
-            const b = unit(solved(t2s[c]).map((v, k) => v - pos[k]));
+            const from = solved(t2s[t]); // solved to solved, as fit-rotations.js: the capture itself reproduces it
+            const b = unit(solved(t2s[c]).map((v, k) => v - from[k]));
             if (a && b) { as.push(a); bs.push(b); }
           }
           if (as.length === 1) Wt = mul3(swingRotation(as[0], bs[0]), W0);
