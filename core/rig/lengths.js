@@ -19,7 +19,8 @@ function heightOf(P) {
 /**
  * rigLengthTargets(character, jointToVertex, rig, targetToSource) -> { scaleOfJoint: Float64Array
  * (per source joint: lengthScale of the bone ending there, 1 where no bone ends), segments: [{
- * joint, from, to, targetM, sourceM, ratio }] (for the report), heightRatio }.
+ * joint, from, to, targetM, sourceM, ratio, pair: [rig joint, rig joint] | undefined }] (for the
+ * report and the radii), segmentOfJoint (source joint -> its segment), heightRatio }.
  * jointToVertex: the character's joint -> vertex map (any numbering); targetToSource from
  * validateMapping.
  */
@@ -44,7 +45,7 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
   const heightRatio = heightOf(Pt) / heightOf(Ps);
 
   const scaleOfJoint = new Float64Array(src.length).fill(1);
-  const segments = [];
+  const segments = [], segmentOfJoint = new Map();
   src.forEach((j, i) => {
     if (j.parent < 0 || jointToVertex[i] === jointToVertex[j.parent]) return;
     // the anchor above: the first ancestor whose vertex has a target joint
@@ -59,6 +60,7 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     if (up < 0 || down < 0) {
       // nothing of the rig below (or above): the ratio of the bone above this one
       scaleOfJoint[i] = up >= 0 && src[up].parent >= 0 ? scaleOfJoint[nearestBoneEnd(src, jointToVertex, up)] : heightRatio;
+      segmentOfJoint.set(i, segments.length);
       segments.push({ joint: j.name, from: up >= 0 ? src[up].name : null, to: null, ratio: scaleOfJoint[i], inherited: true });
       return;
     }
@@ -68,9 +70,11 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     const targetM = pair ? dist(Pt, pair[1], Pt, pair[0]) : sourceM * heightRatio;
     const ratio = sourceM > 1e-9 ? targetM / sourceM : heightRatio;
     scaleOfJoint[i] = ratio;
-    segments.push({ joint: j.name, from: pair ? tj[pair[0]].name : null, to: pair ? tj[pair[1]].name : null, targetM, sourceM, ratio });
+    segmentOfJoint.set(i, segments.length);
+    segments.push({ joint: j.name, from: pair ? tj[pair[0]].name : null, to: pair ? tj[pair[1]].name : null, targetM, sourceM, ratio,
+      pair });
   });
-  return { scaleOfJoint, segments, heightRatio };
+  return { scaleOfJoint, segments, segmentOfJoint, heightRatio };
 }
 
 /** The joint whose bone ends at joint j's vertex (j itself, or the merged joint that has the bone). */

@@ -5,6 +5,7 @@
 import { sceneVertices } from '../scene/vertices.js';
 import { SEGMENTS, boneKind, findFeet } from './body-model.js';
 import { rigLengthTargets } from '../rig/lengths.js';
+import { meshRadii } from '../rig/radii.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
@@ -15,7 +16,8 @@ const ADULT_HEIGHT_M = 1.75;
  * frameMap[i] is the scene frame (fractional when resampled) of solver frame i.
  * targets[c] = { rig, targetToSource } retargets character c onto a user's rig (core/rig): each
  * bone gets lengthScale = the rig's length / the capture's (1 without a target; the settings'
- * scale and segmentScale multiply on top in the solver) and radii scale with the rig's height.
+ * scale and segmentScale multiply on top in the solver) and a radius from the rig's skin
+ * (rig/radii.js), else the body model's scaled with the rig's height.
  * lengthTargets[c] is rigLengthTargets' result (or null), for the report.
  */
 export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1, targets = [] } = {}) {
@@ -58,15 +60,19 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       size,
     };
   });
-  const lengthTargets = scene.characters.map((ch, c) => (targets[c]
-    ? rigLengthTargets(ch, v.jointToVertex[c], targets[c].rig, targets[c].targetToSource) : null));
+  const lengthTargets = scene.characters.map((ch, c) => {
+    if (!targets[c]) return null;
+    const lt = rigLengthTargets(ch, v.jointToVertex[c], targets[c].rig, targets[c].targetToSource);
+    return { ...lt, radii: meshRadii(targets[c].rig, targets[c].targetToSource, lt.segments) };
+  });
   const bones = v.bones.map((bone) => {
     const kind = boneKind(scene.characters[bone.character].joints, bone.joint);
     const lt = lengthTargets[bone.character];
-    const radiusScale = lt ? lt.heightRatio : 1;
+    // a rig's skin gives the radius where it covers the bone; else the body model's, scaled
+    const skin = lt ? lt.radii[lt.segmentOfJoint.get(bone.joint)] : null;
+    const radius = skin ?? kind.radius * characters[bone.character].size * (lt ? lt.heightRatio : 1);
     return {
-      a: bone.a, b: bone.b, character: bone.character, joint: bone.joint,
-      segment: SEGMENTS.indexOf(kind.segment), radius: kind.radius * characters[bone.character].size * radiusScale,
+      a: bone.a, b: bone.b, character: bone.character, joint: bone.joint, segment: SEGMENTS.indexOf(kind.segment), radius,
       mass: kind.mass, lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
   });

@@ -47,11 +47,17 @@ test('lengthScale: the rig rest distance over the capture bone, through twist bo
   }
   // the capture's fingers: the rig has none, they take the hand's ratio
   assert.equal(bone('LeftHandIndex1').lengthScale, bone('LeftHand').lengthScale);
-  // capsule radii scale with the rig's height against the capture's
+  // capsule radii the skin does not give (capture fingers) scale with the rig's height against the capture's
   const ref = buildSolverInput(scene, { fps: 30, end: 20 });
-  const k = input.lengthTargets[0].heightRatio;
+  const lt = input.lengthTargets[0], k = lt.heightRatio;
   assert.ok(Math.abs(k - 1) > 0.01, `height ratio ${k}`);
-  input.bones.forEach((b, i) => assert.ok(Math.abs(b.radius - ref.bones[i].radius * k) < 1e-12));
+  let unskinned = 0;
+  input.bones.forEach((b, i) => {
+    if (lt.radii[lt.segmentOfJoint.get(b.joint)] !== null) return;
+    assert.ok(Math.abs(b.radius - ref.bones[i].radius * k) < 1e-12);
+    unskinned++;
+  });
+  assert.ok(unskinned > 0);
 });
 
 for (const name of ['mannequin', 'rigify', 'mixamo', 'vrm']) {
@@ -119,4 +125,28 @@ test('solved path: an A-pose rig with the capture\'s lengths lands on the solved
     const b = minus(at(m.world, 3 * (f * J + fore)), at(m.world, 3 * (f * J + arm)));
     assert.ok(angle(a, b) < 1e-3, `frame ${f}: ${angle(a, b)} degrees`);
   }
+});
+
+test('capsule radii from the skin: the fixtures\' limb tubes as Blender made them', async () => {
+  const truth = JSON.parse(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/rigs.json`, 'utf8'));
+  for (const name of ['mixamo', 'mannequin', 'rigify', 'vrm']) {
+    const rig = await fixture(name);
+    const { input } = setup(rig, { end: 5 });
+    const lt = input.lengthTargets[0];
+    const tube = new Map(truth[name].joints.map((j) => [j.name, j.radius]));
+    let checked = 0;
+    for (const n of ['LeftLeg', 'LeftFoot', 'RightLeg', 'RightFoot', 'LeftForeArm', 'LeftHand', 'RightForeArm', 'RightHand', 'Head']) {
+      const j = source.joints.findIndex((x) => x.name === n);
+      const s = lt.segments[lt.segmentOfJoint.get(j)];
+      const want = tube.get(rig.joints[rig.joints[s.pair[1]].parent].name); // the rig bone that ends at the segment's lower joint
+      const bone = input.bones.find((b) => b.joint === j);
+      assert.ok(Math.abs(bone.radius - want) <= 0.1 * want, `${name} ${n}: ${bone.radius.toFixed(4)} vs ${want}`);
+      checked++;
+    }
+    assert.equal(checked, 9);
+  }
+  // without a mesh: the body model's radius scaled with the height
+  const { input } = setup(rigFromCharacter(source), { end: 5 });
+  const ref = buildSolverInput(scene, { fps: 30, end: 5 });
+  input.bones.forEach((b, i) => assert.ok(Math.abs(b.radius - ref.bones[i].radius) < 1e-12));
 });
