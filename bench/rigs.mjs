@@ -1,0 +1,60 @@
+#!/usr/bin/env node
+// Retargeting onto users' rigs on every CMU pair: each performer onto a different fixture rig
+// (tests/fixtures/rigs), through the CLI (duet retarget --target), the report's measures on
+// the rigs against the naive rotation copy. Writes build/bench/rigs.md and rigs.json.
+//
+//   node bench/rigs.mjs [--engine native|wasm] [--take 22_07]
+import fs from 'node:fs';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { cmuTakes, repoRoot } from '../tests/data-dir.js';
+
+const RIGS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
+const arg = (k, d) => { const i = process.argv.indexOf(`--${k}`); return i > 0 ? process.argv[i + 1] : d; };
+const engine = arg('engine', 'native'), only = arg('take', null);
+const outDir = path.join(repoRoot, 'build/bench');
+fs.mkdirSync(outDir, { recursive: true });
+
+/** One CLI run; its report. */
+export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = [] } = {}) {
+  const dir = fs.mkdtempSync(path.join(outDir, 'rigs-'));
+  const report = path.join(dir, 'report.json');
+  const rig = (n) => path.join(repoRoot, 'tests/fixtures/rigs', `${n}.glb`);
+  const r = spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), 'retarget', A, B, '--target', `0=${rig(rigA)}`,
+    '--target', `1=${rig(rigB)}`, '--engine', eng, '--out', dir, '--report', report, '--quiet', ...extra], { encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(r.stderr);
+  const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
+  fs.rmSync(dir, { recursive: true, force: true });
+  return rep;
+}
+
+/** The figures of one report, per take and rig pair. */
+export function figures(rep) {
+  const m = rep.rigMetrics;
+  return {
+    take: rep.characters.map((c) => c.name).join('+'), rigs: rep.characters.map((c) => c.target.rig).join('+'),
+    contactMm: m.result.contactErrorMm, naiveContactMm: m.naive.contactErrorMm, contactPairFrames: m.result.contactPairFrames,
+    boneMeanPct: m.solved.boneError.map((b) => b.meanPct), boneMaxPct: m.solved.boneError.map((b) => b.maxPct),
+    footSlideMm: m.result.footSlideMm, footSlideMaxMm: m.result.footSlideMaxMm, naiveFootSlideMm: m.naive.footSlideMm,
+    penetrationMm: m.result.penetrationMaxMm, naivePenetrationMm: m.naive.penetrationMaxMm, inputPenetrationMm: m.reference.penetrationMaxMm,
+    rigDeviationMm: rep.characters.map((c) => c.target.rigMaxDeviationMm), totalMs: rep.timing.totalMs,
+  };
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const rows = [];
+  cmuTakes().forEach((pair, i) => {
+    if (only && !pair.some((f) => path.basename(f).includes(only))) return;
+    const rigs = [RIGS[i % RIGS.length], RIGS[(i + 1) % RIGS.length]];
+    const row = figures(runPair(pair, rigs));
+    rows.push(row);
+    process.stderr.write(`${row.take} on ${row.rigs}: contact ${row.contactMm?.toFixed(1)} mm (naive ${row.naiveContactMm?.toFixed(1)})\n`);
+  });
+  const f = (x, d = 1) => (x === null || x === undefined ? '-' : x.toFixed(d));
+  const md = ['| take | rigs | contact error mm (naive copy) | bone error vs rig mean % (max) | foot slide mm mean/max (naive) | deepest overlap mm (naive, input) | rig vs solve max mm |',
+    '| --- | --- | --- | --- | --- | --- | --- |',
+    ...rows.map((r) => `| ${r.take} | ${r.rigs} | ${f(r.contactMm)} (${f(r.naiveContactMm)}) | ${r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)})`).join(', ')} | ${f(r.footSlideMm, 2)}/${f(r.footSlideMaxMm, 1)} (${f(r.naiveFootSlideMm, 1)}) | ${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)}) | ${r.rigDeviationMm.map((x) => f(x)).join(', ')} |`)];
+  fs.writeFileSync(path.join(outDir, 'rigs.md'), `${md.join('\n')}\n`);
+  fs.writeFileSync(path.join(outDir, 'rigs.json'), JSON.stringify(rows, null, 2));
+  console.log(md.join('\n'));
+}
