@@ -162,7 +162,7 @@ export async function retargetCommand(args) {
   const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs });
   const worstDeviation = maxDeviationM;
   const hasRigs = targets.some(Boolean);
-  const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, { fps, plants: report.plants, scale, outDir: o.out }) : null;
+  const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, { fps, plants: report.plants, scale, segmentScale: segs, outDir: o.out }) : null;
   const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);
   if (rigs) files.push(...rigs.files);
   fs.mkdirSync(o.out, { recursive: true });

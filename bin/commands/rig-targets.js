@@ -9,6 +9,7 @@ import { readRig } from '../../core/rig/read-rig.js';
 import { autoMap, validateMapping } from '../../core/rig/mapping.js';
 import { rigMotion, rigTransfer } from '../../core/rig/pose.js';
 import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
+import { scaleRig } from '../../core/rig/scale-rig.js';
 import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
 
 /** The character index of C (an index or a name), as --segment-scale takes it. */
@@ -87,27 +88,29 @@ function scaledReference(input, scale) {
 }
 
 /**
- * rigOutputs(scene, input, positions, targets, { fps, plants, scale, outDir }) -> { files:
- * [[path, bytes]], characters: report entries per character (null without a rig), metrics }.
+ * rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale, outDir }) ->
+ * { files: [[path, bytes]], characters: report entries per character (null without a rig),
+ * metrics }. The rigs are exported with the user's scale on their bones (scale-rig.js).
  */
-export async function rigOutputs(scene, input, positions, targets, { fps, plants, scale, outDir }) {
+export async function rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale = [], outDir }) {
   const files = [];
   const solvedEntries = [], naiveEntries = [];
   const characters = [];
   for (const [c, t] of targets.entries()) {
     if (!t) { characters.push(null); solvedEntries.push(null); naiveEntries.push(null); continue; }
     const ch = scene.characters[c];
-    const tr = rigTransfer(ch, t.rig, t.targetToSource, input.vertexInfo.jointToVertex[c]);
+    const rig = scaleRig(t.rig, ch, t.targetToSource, scale[c] ?? 1, segmentScale[c] ?? {});
+    const tr = rigTransfer(ch, rig, t.targetToSource, input.vertexInfo.jointToVertex[c]);
     const common = { frames: input.frames, refFrameOf: (f) => input.frameMap[f], vertices: input.vertices, floorY: input.floorY };
     const motion = rigMotion(tr, { ...common, positions });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });
-    const bvh = writeBVH(rigCharacter(t.rig, motion, { fps, name: ch.name, animated: [tr.hips] }));
-    const glb = await rigGLB(t.rig, motion, { fps, hips: tr.hips, name: `${ch.name} on ${t.rig.name}` });
+    const bvh = writeBVH(rigCharacter(rig, motion, { fps, name: ch.name, animated: [tr.hips] }));
+    const glb = await rigGLB(rig, motion, { fps, hips: tr.hips, name: `${ch.name} on ${rig.name}` });
     files.push([path.join(outDir, `${ch.name}.bvh`), bvh], [path.join(outDir, `${ch.name}.glb`), glb]);
     // how far the rig's joints are from the solved positions (the rig keeps its own bone lengths)
-    const J = t.rig.joints.length, j2v = input.vertexInfo.jointToVertex[c];
+    const J = rig.joints.length, j2v = input.vertexInfo.jointToVertex[c];
     let worst = 0;
     for (let f = 0; f < input.frames; f++) {
       t.targetToSource.forEach((s, j) => {
@@ -126,9 +129,9 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
   const naiveOnRigs = rigVertexPositions(input, naiveEntries, naiveOthers, input.positions);
   const metrics = {
     // the solver's vertices against the rigs' lengths; the rigs' joints (what the user gets) for the rest
-    solved: rigMeasures(input, positions, plants, scale),
-    result: rigMeasures(input, resultOnRigs, plants, scale, { bones: false }),
-    naive: rigMeasures(input, naiveOnRigs, plants, scale, { bones: false }),
+    solved: rigMeasures(input, positions, plants, { scale, segmentScale }),
+    result: rigMeasures(input, resultOnRigs, plants, { scale, segmentScale }, { bones: false }),
+    naive: rigMeasures(input, naiveOnRigs, plants, { scale, segmentScale }, { bones: false }),
     reference: penetrationMaxMm(input, input.positions),
   };
   return { files, characters, metrics };

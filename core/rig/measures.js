@@ -4,6 +4,8 @@
 // solver's plant phases, deepest capsule overlap between characters. Definitions follow
 // wasm/src/solver/metrics.h so the figures compare with the solver's.
 
+import { SEGMENTS } from '../solver/body-model.js';
+
 const CONTACT_THRESHOLD_M = 0.25; // metrics.h: inter-character pairs closer than this in the reference
 
 const at = (P, o) => [P[o], P[o + 1], P[o + 2]];
@@ -71,15 +73,16 @@ export function contactErrorMm(input, positions) {
 
 /**
  * Bone error against the targets: per bone |l - l_target| / l_target with l_target =
- * lengthScale x reference length x the settings' uniform scale; mean (eq. 5) and worst, in %,
- * per character.
+ * lengthScale x reference length x the settings' scale x segmentScale (as the solver's targets);
+ * mean (eq. 5) and worst, in %, per character.
  */
-export function boneErrorPct(input, positions, scale = []) {
+export function boneErrorPct(input, positions, { scale = [], segmentScale = [] } = {}) {
   const V = input.vertices, ref = input.positions;
   const per = new Map();
   for (const b of input.bones) {
     const r = Math.hypot(...[0, 1, 2].map((k) => ref[3 * b.a + k] - ref[3 * b.b + k]));
-    const target = r * (b.lengthScale ?? 1) * (scale[b.character] ?? 1);
+    const seg = segmentScale[b.character]?.[SEGMENTS[b.segment]] ?? 1;
+    const target = r * (b.lengthScale ?? 1) * (scale[b.character] ?? 1) * seg;
     if (target < 1e-6) continue;
     const e = per.get(b.character) ?? { sum: 0, n: 0, max: 0 };
     for (let f = 0; f < input.frames; f++) {
@@ -158,10 +161,10 @@ export function penetrationMaxMm(input, positions) {
 }
 
 /** Every measure above for one set of positions (bone error only where the bones are the solver's). */
-export function rigMeasures(input, positions, plants, scale, { bones = true } = {}) {
+export function rigMeasures(input, positions, plants, scales, { bones = true } = {}) {
   return {
     ...contactErrorMm(input, positions),
-    ...(bones ? { boneError: boneErrorPct(input, positions, scale) } : {}),
+    ...(bones ? { boneError: boneErrorPct(input, positions, scales) } : {}),
     ...footSlideMm(input, positions, plants),
     ...penetrationMaxMm(input, positions),
   };

@@ -103,10 +103,11 @@ test('bad rigs and mappings: one clear line naming the file, non-zero exit, noth
   assert.match(r.stderr, /duet map: snake\.glb: the target snake is not a humanoid skeleton/);
 });
 
-test('identity: the capture\'s own BVH as target gives lengthScale 1 and today\'s scaled-copy output within 1 mm', () => {
+test('identity: the capture\'s own BVH as target gives lengthScale 1 and today\'s scaled-copy output within 1 mm, scaled', () => {
   const out = tmp('identity'), plain = tmp('plain');
   const report = path.join(out, 'report.json');
-  const args = [A, B, '--end', '120', '--threads', '2', '--quiet'];
+  // the user's uniform and per-segment scale on top: the rig grows with it as today's skeleton does
+  const args = [A, B, '--end', '120', '--threads', '2', '--quiet', '--scale', '1.1,0.9', '--segment-scale', '0=arms:1.2'];
   const r = cli(['retarget', ...args, '--target', `0=${A}`, '--target', `1=${B}`, '--out', out, '--report', report]);
   assert.equal(r.status, 0, r.stderr);
   const p = cli(['retarget', ...args, '--out', plain]);
