@@ -15,12 +15,15 @@ export async function mapCommand(args) {
   if (o.help) { console.log(HELP); return 0; }
   if (o._.length !== 1) throw new Error(`name one rig file\n${HELP}`);
   if (!o.source) throw new Error('--source CLIP is required (the capture the rig will be driven by)');
-  const scene = await loadScene([o.source], o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take });
+  const take = o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take };
+  const scene = await loadScene([o.source], take);
   const c = characterIndex(o.character ?? '0', scene.characters, '--character');
   const file = o._[0];
   const rig = await loadRig(file);
   let mapping;
-  try { mapping = autoMap(scene.characters[c], rig); } catch (e) { throw new Error(`${path.basename(file)}: ${e.message}`); }
+  try {
+    mapping = autoMap(scene.characters[c], rig);
+  } catch (e) { throw new Error(`${path.basename(file)}: ${e.message}`); }
   console.log(JSON.stringify(mapping, null, 2));
   return 0;
 }

@@ -15,7 +15,8 @@ import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/ri
 /** The character index of C (an index or a name), as --segment-scale takes it. */
 export function characterIndex(key, characters, option) {
   const c = /^\d+$/.test(key) ? Number(key) : characters.findIndex((ch) => ch.name === key);
-  if (!(c >= 0 && c < characters.length)) throw new Error(`${option}: no character '${key}' (${characters.map((ch, i) => `${i}: ${ch.name}`).join(', ')})`);
+  const known = characters.map((ch, i) => `${i}: ${ch.name}`).join(', ');
+  if (!(c >= 0 && c < characters.length)) throw new Error(`${option}: no character '${key}' (${known})`);
   return c;
 }
 
@@ -63,10 +64,14 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
       mapping = mapFile ? loadMapping(mapFile) : autoMap(ch, rig);
     } catch (e) { throw new Error(`${file}: ${e.message}`); }
     let targetToSource;
-    try { targetToSource = validateMapping(mapping, ch, rig); } catch (e) { throw new Error(`${mapFile ?? file}: ${e.message}`); }
+    try {
+      targetToSource = validateMapping(mapping, ch, rig);
+    } catch (e) { throw new Error(`${mapFile ?? file}: ${e.message}`); }
     targets[c] = { file, rig, mapping, targetToSource };
   }
-  for (const c of maps.keys()) if (!targets[c]) throw new Error(`--map: character '${scene.characters[c].name}' has no --target`);
+  for (const c of maps.keys()) {
+    if (!targets[c]) throw new Error(`--map: character '${scene.characters[c].name}' has no --target`);
+  }
   return targets;
 }
 
@@ -80,7 +85,9 @@ function scaledReference(input, scale) {
       const cx = input.positions[r], cz = input.positions[r + 2], cy = input.floorY;
       for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
         const o = (f * V + k) * 3;
-        out[o] = cx + (out[o] - cx) * s; out[o + 1] = cy + (out[o + 1] - cy) * s; out[o + 2] = cz + (out[o + 2] - cz) * s;
+        out[o] = cx + (out[o] - cx) * s;
+        out[o + 1] = cy + (out[o + 1] - cy) * s;
+        out[o + 2] = cz + (out[o + 2] - cz) * s;
       }
     }
   });
@@ -101,7 +108,8 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
     const ch = scene.characters[c];
     const rig = scaleRig(t.rig, ch, t.targetToSource, scale[c] ?? 1, segmentScale[c] ?? {});
     const tr = rigTransfer(ch, rig, t.targetToSource, input.vertexInfo.jointToVertex[c]);
-    const common = { frames: input.frames, refFrameOf: (f) => input.frameMap[f], vertices: input.vertices, floorY: input.floorY };
+    const common = { frames: input.frames, refFrameOf: (f) => input.frameMap[f], vertices: input.vertices,
+      floorY: input.floorY };
     const motion = rigMotion(tr, { ...common, positions });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
@@ -116,11 +124,14 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
       t.targetToSource.forEach((s, j) => {
         if (s < 0) return;
         const o = (f * J + j) * 3, p = (f * input.vertices + j2v[s]) * 3;
-        worst = Math.max(worst, Math.hypot(motion.world[o] - positions[p], motion.world[o + 1] - positions[p + 1], motion.world[o + 2] - positions[p + 2]));
+        const d = Math.hypot(motion.world[o] - positions[p], motion.world[o + 1] - positions[p + 1],
+          motion.world[o + 2] - positions[p + 2]);
+        worst = Math.max(worst, d);
       });
     }
     characters.push({
-      file: t.file, rig: t.rig.name, joints: t.rig.joints.length, mesh: Boolean(t.rig.mesh), warnings: t.rig.warnings ?? [],
+      file: t.file, rig: t.rig.name, joints: t.rig.joints.length, mesh: Boolean(t.rig.mesh),
+      warnings: t.rig.warnings ?? [],
       mapping: t.mapping, lengthTargets: input.lengthTargets[c]?.segments ?? [], rigMaxDeviationMm: worst * 1000,
     });
   }

@@ -22,7 +22,8 @@ function worldRotations(rig, quaternions, f) {
 
 /**
  * rigCharacter(rig, motion, { fps, name }) -> a scene Character (BVH semantics) of the rig: one
- * JOINT per rig joint (an End Site for each leaf; a BVH rig's End Sites stay End Sites), offsets from the rest pose in centimetres,
+ * JOINT per rig joint (an End Site for each leaf; a BVH rig's End Sites stay End Sites), offsets
+ * from the rest pose in centimetres,
  * joint frames world-aligned at rest (BVH has no rest orientation), ZYX rotation channels, and
  * position channels on the roots and on the joint whose translation is animated (the hips).
  */
@@ -51,7 +52,8 @@ export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] 
     if (!kids[t].length) {
       const len = Math.hypot(...offset);
       const tip = len > 1e-6 ? offset.map((v) => v * 0.5) : [0, 1, 0];
-      joints.push({ name: `${j.name}_End`, parent: me, offset: tip, channels: [], channelOffset: channels, isEndSite: true });
+      joints.push({ name: `${j.name}_End`, parent: me, offset: tip, channels: [], channelOffset: channels,
+        isEndSite: true });
     }
   };
   rig.joints.forEach((j, t) => { if (j.parent < 0) visit(t, -1); });
@@ -69,7 +71,8 @@ export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] 
       let k = 0;
       if (bj.channels.length === 6) {
         const w = motion.world.subarray((f * J + t) * 3, (f * J + t) * 3 + 3);
-        const rel = p < 0 ? [...w] : apply3(transpose3(D[p]), [0, 1, 2].map((i) => w[i] - motion.world[(f * J + p) * 3 + i]));
+        const fromParent = [0, 1, 2].map((i) => w[i] - motion.world[(f * J + p) * 3 + i]);
+        const rel = p < 0 ? [...w] : apply3(transpose3(D[p]), fromParent);
         for (; k < 3; k++) out[row + k] = rel[k] / CM - bj.offset[k];
       }
       out[row + k] = z; out[row + k + 1] = y; out[row + k + 2] = x;
@@ -115,10 +118,15 @@ export function rigClip(rig, bones, motion, { fps, name = 'retarget', hips }) {
   const J = rig.joints.length, times = Float32Array.from({ length: motion.frames }, (_, f) => f / fps);
   const tracks = bones.map((b, t) => {
     const v = new Float32Array(motion.frames * 4);
-    for (let f = 0; f < motion.frames; f++) v.set(motion.quaternions.subarray((f * J + t) * 4, (f * J + t) * 4 + 4), f * 4);
+    for (let f = 0; f < motion.frames; f++) {
+      v.set(motion.quaternions.subarray((f * J + t) * 4, (f * J + t) * 4 + 4), f * 4);
+    }
     return new THREE.QuaternionKeyframeTrack(`${b.uuid}.quaternion`, times, v);
   });
-  if (hips >= 0) tracks.push(new THREE.VectorKeyframeTrack(`${bones[hips].uuid}.position`, times, Float32Array.from(motion.hipsLocal)));
+  if (hips >= 0) {
+    const hipsTrack = `${bones[hips].uuid}.position`;
+    tracks.push(new THREE.VectorKeyframeTrack(hipsTrack, times, Float32Array.from(motion.hipsLocal)));
+  }
   return new THREE.AnimationClip(name, -1, tracks);
 }
 

@@ -59,9 +59,11 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     }
     if (up < 0 || down < 0) {
       // nothing of the rig below (or above): the ratio of the bone above this one
-      scaleOfJoint[i] = up >= 0 && src[up].parent >= 0 ? scaleOfJoint[nearestBoneEnd(src, jointToVertex, up)] : heightRatio;
+      const above = up >= 0 && src[up].parent >= 0 ? nearestBoneEnd(src, jointToVertex, up) : -1;
+      scaleOfJoint[i] = above >= 0 ? scaleOfJoint[above] : heightRatio;
       segmentOfJoint.set(i, segments.length);
-      segments.push({ joint: j.name, from: up >= 0 ? src[up].name : null, to: null, ratio: scaleOfJoint[i], inherited: true });
+      const from = up >= 0 ? src[up].name : null;
+      segments.push({ joint: j.name, from, to: null, ratio: scaleOfJoint[i], inherited: true });
       return;
     }
     const U = jointToVertex[up], D = jointToVertex[down];
@@ -71,8 +73,8 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     const ratio = sourceM > 1e-9 ? targetM / sourceM : heightRatio;
     scaleOfJoint[i] = ratio;
     segmentOfJoint.set(i, segments.length);
-    segments.push({ joint: j.name, from: pair ? tj[pair[0]].name : null, to: pair ? tj[pair[1]].name : null, targetM, sourceM, ratio,
-      pair });
+    const [from, to] = pair ? [tj[pair[0]].name, tj[pair[1]].name] : [null, null];
+    segments.push({ joint: j.name, from, to, targetM, sourceM, ratio, pair });
   });
   return { scaleOfJoint, segments, segmentOfJoint, heightRatio };
 }

@@ -13,7 +13,11 @@ import { checkRig, rigFromCharacter, rigRestPose } from './rig.js';
 
 export const MAPPING_FORMAT = 'duet-mapping/1';
 
-const ancestorsOf = (joints, j) => { const a = new Set(); for (let p = joints[j].parent; p >= 0; p = joints[p].parent) a.add(p); return a; };
+const ancestorsOf = (joints, j) => {
+  const a = new Set();
+  for (let p = joints[j].parent; p >= 0; p = joints[p].parent) a.add(p);
+  return a;
+};
 
 /**
  * classifySkeleton(joints, positions) -> { slots: { slot: joint }, chains: { spine, neck },
@@ -28,7 +32,8 @@ export function classifySkeleton(joints, positions, label = 'skeleton') {
     if (CHAIN_SLOTS.includes(c.slot)) { chains[c.slot].push(j); reasons[j] = c.rule; return; }
     if (slots[c.slot] === undefined) { slots[c.slot] = j; reasons[j] = c.rule; }
   });
-  const missing = () => REQUIRED_SLOTS.filter((s) => (CHAIN_SLOTS.includes(s) ? !chains[s].length : slots[s] === undefined));
+  const missing = () => REQUIRED_SLOTS.filter((s) => (CHAIN_SLOTS.includes(s) ? !chains[s].length
+    : slots[s] === undefined));
   let topo = null;
   if (missing().length || !chains.neck.length) {
     topo = topologySlots(joints, positions);
@@ -49,7 +54,9 @@ export function classifySkeleton(joints, positions, label = 'skeleton') {
     for (const ch of CHAIN_SLOTS) for (const j of chains[ch]) reasons[j] ??= topo.reasons[j];
   }
   // a chain only holds joints between the hips and the head
-  if (slots.hips !== undefined) for (const ch of CHAIN_SLOTS) chains[ch] = chains[ch].filter((j) => ancestorsOf(joints, j).has(slots.hips));
+  if (slots.hips !== undefined) {
+    for (const ch of CHAIN_SLOTS) chains[ch] = chains[ch].filter((j) => ancestorsOf(joints, j).has(slots.hips));
+  }
   const lacking = missing();
   if (lacking.length) {
     const why = topo?.missing.length ? ` (${topo.missing.join('; ')})` : '';
@@ -62,7 +69,10 @@ export function classifySkeleton(joints, positions, label = 'skeleton') {
     const p = joints[j].parent;
     if (c.kind === 'end' && p >= 0 && slotOf.has(p) && !slotOf.has(j)) {
       const parentSlot = CHAIN_SLOTS.some((ch) => chains[ch].includes(p)) ? null : slotOf.get(p);
-      if (parentSlot && ends[`${parentSlot}End`] === undefined) { ends[`${parentSlot}End`] = j; reasons[j] = `end of ${parentSlot}`; }
+      if (parentSlot && ends[`${parentSlot}End`] === undefined) {
+        ends[`${parentSlot}End`] = j;
+        reasons[j] = `end of ${parentSlot}`;
+      }
     }
   });
   return { slots, chains, ends, kinds: byName, reasons };
@@ -92,11 +102,13 @@ function pairChain(ch, tc, sc, tZero, sZero, reasons, setPair) {
     const k = dt.indexOf(t), slot = `${ch}${tc.indexOf(t)}`;
     if (!ds.length) return setPair(t, -1, slot, `${ch} chain: no source chain, follows parent`);
     if (k < 0) return setPair(t, -1, slot, `${ch} chain: at its parent's place, follows parent`);
-    if (dt.length === ds.length) return setPair(t, ds[k], slot, `${ch} chain joint ${k + 1} of ${dt.length}: ${reasons[t]}`);
+    const counts = `${dt.length} vs ${ds.length} joints`;
+    if (dt.length === ds.length) return setPair(t, ds[k], slot, 
+      `${ch} chain joint ${k + 1} of ${dt.length}: ${reasons[t]}`);
     // the end first: a one-joint chain is where the chain's branches leave (Rigify's chest)
-    if (k === dt.length - 1) return setPair(t, ds[ds.length - 1], slot, `${ch} chain end (${dt.length} vs ${ds.length} joints): ${reasons[t]}`);
-    if (k === 0) return setPair(t, ds[0], slot, `${ch} chain start (${dt.length} vs ${ds.length} joints): ${reasons[t]}`);
-    return setPair(t, -1, slot, `${ch} chain: distributed between the chain ends (${dt.length} vs ${ds.length} joints)`);
+    if (k === dt.length - 1) return setPair(t, ds[ds.length - 1], slot, `${ch} chain end (${counts}): ${reasons[t]}`);
+    if (k === 0) return setPair(t, ds[0], slot, `${ch} chain start (${counts}): ${reasons[t]}`);
+    return setPair(t, -1, slot, `${ch} chain: distributed between the chain ends (${counts})`);
   });
 }
 
@@ -109,18 +121,21 @@ export function autoMap(sourceCharacter, rig) {
   const T = classifySkeleton(rig.joints, tRest, `the target ${rig.name}`);
   const entry = rig.joints.map(() => null);
   const setPair = (t, s, slot, reason) => { entry[t] = { source: s >= 0 ? src.joints[s].name : null, slot, reason }; };
-  for (const [slot, t] of Object.entries(T.slots)) {
-    const s = S.slots[slot];
-    setPair(t, s ?? -1, slot, s === undefined ? `${slot}: no source joint, follows parent` : `${slot}: ${T.reasons[t]}`);
-  }
-  for (const ch of CHAIN_SLOTS) pairChain(ch, T.chains[ch], S.chains[ch], coincidentWithParent(rig, tRest), coincidentWithParent(src, sRest), T.reasons, setPair);
-  for (const [slot, t] of Object.entries(T.ends)) {
-    const s = S.ends[slot];
-    setPair(t, s ?? -1, slot, s === undefined ? `${slot}: no source joint, follows parent` : `${slot}: ${T.reasons[t]}`);
-  }
+  const bySlot = (targetSlots, sourceSlots) => {
+    for (const [slot, t] of Object.entries(targetSlots)) {
+      const s = sourceSlots[slot];
+      const reason = s === undefined ? `${slot}: no source joint, follows parent` : `${slot}: ${T.reasons[t]}`;
+      setPair(t, s ?? -1, slot, reason);
+    }
+  };
+  bySlot(T.slots, S.slots);
+  const tZero = coincidentWithParent(rig, tRest), sZero = coincidentWithParent(src, sRest);
+  for (const ch of CHAIN_SLOTS) pairChain(ch, T.chains[ch], S.chains[ch], tZero, sZero, T.reasons, setPair);
+  bySlot(T.ends, S.ends);
   const aboveHips = ancestorsOf(rig.joints, T.slots.hips);
   const KIND_REASON = { helper: 'twist/roll/helper bone: follows parent', finger: 'finger: follows parent',
-    end: 'end/tip: follows parent', unknown: 'no slot: follows parent', slot: 'second joint of its slot: follows parent' };
+    end: 'end/tip: follows parent', unknown: 'no slot: follows parent',
+    slot: 'second joint of its slot: follows parent' };
   rig.joints.forEach((j, t) => {
     if (entry[t]) return;
     const reason = aboveHips.has(t) ? 'above the hips: keeps its rest' : KIND_REASON[T.kinds[t].kind];
@@ -150,19 +165,24 @@ export function validateMapping(mapping, sourceCharacter, rig) {
     if (t === undefined) { problems.push(`no target joint '${name}' in ${rig.name}`); continue; }
     const s = typeof e === 'string' || e === null ? e : e?.source;
     if (s === null || s === undefined) continue;
-    if (!srcIndex.has(s)) { problems.push(`no source joint '${s}' in ${sourceCharacter.name} (mapped from '${name}')`); continue; }
+    if (!srcIndex.has(s)) {
+      problems.push(`no source joint '${s}' in ${sourceCharacter.name} (mapped from '${name}')`);
+      continue;
+    }
     out[t] = srcIndex.get(s);
   }
   if (!problems.length) {
     const root = sourceCharacter.joints.findIndex((j) => j.parent < 0);
-    if (!out.includes(root)) problems.push(`no target joint is mapped to the source root '${sourceCharacter.joints[root].name}'`);
+    const rootName = sourceCharacter.joints[root].name;
+    if (!out.includes(root)) problems.push(`no target joint is mapped to the source root '${rootName}'`);
     const srcAnc = (s) => ancestorsOf(sourceCharacter.joints, s);
     rig.joints.forEach((j, t) => {
       if (out[t] < 0) return;
       for (let p = j.parent; p >= 0; p = rig.joints[p].parent) {
         if (out[p] < 0) continue;
         if (out[p] !== out[t] && !srcAnc(out[t]).has(out[p])) {
-          problems.push(`'${rig.joints[p].name}' -> '${sourceCharacter.joints[out[p]].name}' is not above '${j.name}' -> '${sourceCharacter.joints[out[t]].name}' in the source`);
+          const pair = (x) => `'${rig.joints[x].name}' -> '${sourceCharacter.joints[out[x]].name}'`;
+          problems.push(`${pair(p)} is not above ${pair(t)} in the source`);
         }
         break;
       }

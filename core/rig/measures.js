@@ -9,6 +9,7 @@ import { SEGMENTS } from '../solver/body-model.js';
 const CONTACT_THRESHOLD_M = 0.25; // metrics.h: inter-character pairs closer than this in the reference
 
 const at = (P, o) => [P[o], P[o + 1], P[o + 2]];
+const dist3 = (P, i, j) => Math.hypot(P[i] - P[j], P[i + 1] - P[j + 1], P[i + 2] - P[j + 2]);
 
 /**
  * rigVertexPositions(input, characters, others, carried) -> Float64Array(F*V*3): per vertex of a
@@ -59,10 +60,9 @@ export function contactErrorMm(input, positions) {
     for (let a = 0; a < V; a++) {
       for (let b = a + 1; b < V; b++) {
         if (ch[a] === ch[b]) continue;
-        const r = Math.hypot(ref[o + 3 * a] - ref[o + 3 * b], ref[o + 3 * a + 1] - ref[o + 3 * b + 1], ref[o + 3 * a + 2] - ref[o + 3 * b + 2]);
+        const r = dist3(ref, o + 3 * a, o + 3 * b);
         if (r >= CONTACT_THRESHOLD_M) continue;
-        const d = Math.hypot(positions[o + 3 * a] - positions[o + 3 * b], positions[o + 3 * a + 1] - positions[o + 3 * b + 1],
-          positions[o + 3 * a + 2] - positions[o + 3 * b + 2]);
+        const d = dist3(positions, o + 3 * a, o + 3 * b);
         if (!Number.isFinite(d)) continue;
         sum += Math.abs(d - r); n++;
       }
@@ -94,7 +94,8 @@ export function boneErrorPct(input, positions, { scale = [], segmentScale = [] }
     }
     per.set(b.character, e);
   }
-  return [...per.entries()].map(([character, e]) => ({ character, meanPct: (e.sum / Math.max(1, e.n)) * 100, maxPct: e.max * 100 }));
+  return [...per.entries()].map(([character, e]) => ({
+    character, meanPct: (e.sum / Math.max(1, e.n)) * 100, maxPct: e.max * 100 }));
 }
 
 /** Planted vertices' horizontal drift from the phase start (mm): mean and max over phases. */
@@ -127,7 +128,8 @@ function segmentDistance(p1, q1, p2, q2) {
       const b = dot(d1, d2), den = a * e - b * b;
       s = den > 1e-12 ? Math.min(1, Math.max(0, (b * f - c * e) / den)) : 0;
       t = (b * s + f) / e;
-      if (t < 0) { t = 0; s = Math.min(1, Math.max(0, -c / a)); } else if (t > 1) { t = 1; s = Math.min(1, Math.max(0, (b - c) / a)); }
+      if (t < 0) { t = 0; s = Math.min(1, Math.max(0, -c / a)); }
+      else if (t > 1) { t = 1; s = Math.min(1, Math.max(0, (b - c) / a)); }
     }
   }
   const c1 = p1.map((x, k) => x + d1[k] * s), c2 = p2.map((x, k) => x + d2[k] * t);

@@ -6,7 +6,8 @@ if (typeof globalThis.FileReader === 'undefined') {
     constructor() { this.result = null; this.onload = null; this.onloadend = null; this.onerror = null; }
     readAsArrayBuffer(blob) { this.#read(blob.arrayBuffer()); }
     readAsDataURL(blob) {
-      this.#read(blob.arrayBuffer().then((b) => `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from(b).toString('base64')}`));
+      const type = blob.type || 'application/octet-stream';
+      this.#read(blob.arrayBuffer().then((b) => `data:${type};base64,${Buffer.from(b).toString('base64')}`));
     }
     #read(promise) {
       promise.then((r) => {

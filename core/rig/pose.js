@@ -36,7 +36,12 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   const dirs = rig.joints.map((_, t) => {
     if (targetToSource[t] < 0) return [];
     const out = [];
-    const walk = (x) => { for (const c of kids[x]) { if (targetToSource[c] < 0) walk(c); else if (vOf(c) !== vOf(t)) out.push(c); } };
+    const walk = (x) => {
+      for (const c of kids[x]) {
+        if (targetToSource[c] < 0) walk(c);
+        else if (vOf(c) !== vOf(t)) out.push(c);
+      }
+    };
     walk(t);
     return out;
   });
@@ -57,14 +62,15 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   });
   const localRest = rig.joints.map((j, t) => {
     const R = rest.rotations.subarray(9 * t, 9 * t + 9);
-    if (j.parent < 0) return { p: [rest.positions[3 * t], rest.positions[3 * t + 1], rest.positions[3 * t + 2]], R: Float64Array.from(R) };
+    if (j.parent < 0) return { p: [...rest.positions.subarray(3 * t, 3 * t + 3)], R: Float64Array.from(R) };
     const Rp = transpose3(rest.rotations.subarray(9 * j.parent, 9 * j.parent + 9));
     return { p: apply3(Rp, sub(rest.positions, t, rest.positions, j.parent)), R: mul3(Rp, R) };
   });
   // the naive root motion scales with the hips' height over the feet (rest poses)
   const low = (P) => { let lo = Infinity; for (let i = 1; i < P.length; i += 3) lo = Math.min(lo, P[i]); return lo; };
   const srcHips = targetToSource[hips];
-  const legRatio = (rest.positions[3 * hips + 1] - low(rest.positions)) / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
+  const legRatio = (rest.positions[3 * hips + 1] - low(rest.positions))
+    / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
   return { rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, align, localRest, hips, legRatio };
 }
 

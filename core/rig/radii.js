@@ -51,7 +51,11 @@ export function meshRadii(rig, targetToSource, segments) {
     const joints = new Set(own);
     for (const x of own) for (const c of kids[x]) if (!mappedBelow[c]) joints.add(c); // twist / helper children
     const dists = [];
-    for (const x of joints) for (const v of byJoint[x]) dists.push(segmentDistance([m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]], P[tU], P[tD]));
+    for (const x of joints) {
+      for (const v of byJoint[x]) {
+        dists.push(segmentDistance([m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]], P[tU], P[tD]));
+      }
+    }
     if (dists.length < MIN_VERTICES) return null;
     dists.sort((a, b) => a - b);
     return dists[Math.floor(dists.length / 2)];

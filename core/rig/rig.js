@@ -19,7 +19,10 @@ export function matrixToQuat(m) {
   const tr = a + e + i;
   let q;
   if (tr > 0) { const s = 2 * Math.sqrt(tr + 1); q = [(h - f) / s, (c - g) / s, (d - b) / s, s / 4]; }
-  else if (a > e && a > i) { const s = 2 * Math.sqrt(1 + a - e - i); q = [s / 4, (b + d) / s, (c + g) / s, (h - f) / s]; }
+  else if (a > e && a > i) {
+    const s = 2 * Math.sqrt(1 + a - e - i);
+    q = [s / 4, (b + d) / s, (c + g) / s, (h - f) / s];
+  }
   else if (e > i) { const s = 2 * Math.sqrt(1 + e - a - i); q = [(b + d) / s, s / 4, (f + h) / s, (c - g) / s]; }
   else { const s = 2 * Math.sqrt(1 + i - a - e); q = [(c + g) / s, (f + h) / s, s / 4, (d - b) / s]; }
   const n = Math.hypot(...q);
@@ -28,7 +31,9 @@ export function matrixToQuat(m) {
 
 export const transpose3 = (m) => Float64Array.of(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]);
 export const apply3 = (m, v) => [
-  m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2], m[6] * v[0] + m[7] * v[1] + m[8] * v[2]];
+  m[0] * v[0] + m[1] * v[1] + m[2] * v[2],
+  m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
+  m[6] * v[0] + m[7] * v[1] + m[8] * v[2]];
 
 // A rig's rest transform may come as { position|translation, quaternion|rotation } or as a
 // column-major 4x4 matrix (glTF's layout); readers differ, consumers should not.

@@ -28,7 +28,8 @@ export function scaleRig(rig, character, targetToSource, scale = 1, segmentScale
   const scaled = { ...rig, joints };
   const rest = rigRestPose(scaled); // restWorld from the scaled offsets (rotations unchanged)
   joints.forEach((j, t) => {
-    j.restWorld = { position: [...rest.positions.subarray(3 * t, 3 * t + 3)], quaternion: rig.joints[t].restWorld.quaternion };
+    const position = [...rest.positions.subarray(3 * t, 3 * t + 3)];
+    j.restWorld = { position, quaternion: rig.joints[t].restWorld.quaternion };
   });
   return scaled;
 }

@@ -79,7 +79,8 @@ export function classifyByName(joints) {
   return joints.map((j, i) => {
     const { side, tokens, base } = splitSide(j.name);
     if (tokens.some((t) => HELPER_TOKENS.has(t))) return { kind: 'helper', rule: 'twist/roll/helper name' };
-    if (!hasChild[i] && (j.isEndSite || END_TOKENS.has(tokens[tokens.length - 1]))) return { kind: 'end', rule: 'end/tip leaf name' };
+    const tip = !hasChild[i] && (j.isEndSite || END_TOKENS.has(tokens[tokens.length - 1]));
+    if (tip) return { kind: 'end', rule: 'end/tip leaf name' };
     for (const [slot, re] of NAME_RULES) {
       if (!re.test(base)) continue;
       const sided = SIDED_SLOTS.includes(slot);
@@ -87,7 +88,8 @@ export function classifyByName(joints) {
       if (!sided && side) continue;
       return { kind: 'slot', slot: slotName(sided ? side : null, slot), side: sided ? side : null, rule: `name ${re}` };
     }
-    if (tokens.some((t) => FINGER_TOKENS.has(t) || /^(index|middle|ring|pinky|thumb)\d/.test(t))) return { kind: 'finger', rule: 'finger name' };
+    const finger = tokens.some((t) => FINGER_TOKENS.has(t) || /^(index|middle|ring|pinky|thumb)\d/.test(t));
+    if (finger) return { kind: 'finger', rule: 'finger name' };
     return { kind: 'unknown', rule: 'no name rule' };
   });
 }

@@ -30,7 +30,11 @@ export function topologySlots(joints, positions) {
     if (p >= 0) { sub[p].lo = Math.min(sub[p].lo, sub[i].lo); sub[p].hi = Math.max(sub[p].hi, sub[i].hi); }
   }
   const out = { slots: {}, chains: { spine: [], neck: [] }, reasons: {}, missing: [] };
-  const put = (slot, j, why) => { if (j === undefined || j < 0) return; out.slots[slot] = j; out.reasons[j] = `topology: ${why}`; };
+  const put = (slot, j, why) => {
+    if (j === undefined || j < 0) return;
+    out.slots[slot] = j;
+    out.reasons[j] = `topology: ${why}`;
+  };
 
   const depth = depthsOf(joints);
   const hipsCandidates = joints.map((_, h) => h).filter((h) => {
@@ -44,7 +48,8 @@ export function topologySlots(joints, positions) {
   }
   const hips = hipsCandidates[0];
   put('hips', hips, 'root of the two leg chains and the spine');
-  const legRoots = kids[hips].filter((c) => sub[c].lo < y(hips) - REACH * H).sort((a, b) => sub[a].lo - sub[b].lo).slice(0, 2);
+  const legRoots = kids[hips].filter((c) => sub[c].lo < y(hips) - REACH * H)
+    .sort((a, b) => sub[a].lo - sub[b].lo).slice(0, 2);
   const spineRoot = kids[hips].filter((c) => !legRoots.includes(c)).sort((a, b) => sub[b].hi - sub[a].hi)[0];
 
   // a path down a branch: at each joint the child whose subtree reaches lowest (legs), highest
@@ -64,14 +69,19 @@ export function topologySlots(joints, positions) {
   }
   const fn = Math.hypot(fx, fz);
   if (fn < 0.02 * H) { fx = 0; fz = 1; } else { fx /= fn; fz /= fn; }
-  const lateral = (i, from) => (positions[3 * i] - positions[3 * from]) * fz - (positions[3 * i + 2] - positions[3 * from + 2]) * fx;
+  const lateral = (i, from) => (positions[3 * i] - positions[3 * from]) * fz
+    - (positions[3 * i + 2] - positions[3 * from + 2]) * fx;
 
   for (const p of legPaths) {
     const side = lateral(p[1] ?? p[0], hips) >= 0 ? 'left' : 'right';
     const S = side;
     let k = 0;
-    if (dist(p[0], hips) < COINCIDENT * H && p.length > 4) put(`${S}HipJoint`, p[k++], `${side} leg chain, at the hips`);
-    ['Thigh', 'Shin', 'Foot', 'Toe'].forEach((name, n) => put(`${S}${name}`, p[k + n], `${side} leg chain, joint ${n + 1}`));
+    if (dist(p[0], hips) < COINCIDENT * H && p.length > 4) {
+      put(`${S}HipJoint`, p[k++], `${side} leg chain, at the hips`);
+    }
+    ['Thigh', 'Shin', 'Foot', 'Toe'].forEach((name, n) => {
+      put(`${S}${name}`, p[k + n], `${side} leg chain, joint ${n + 1}`);
+    });
   }
 
   const spinePath = spineRoot === undefined ? [] : pathFrom(spineRoot, (c) => sub[c].hi);
@@ -79,7 +89,11 @@ export function topologySlots(joints, positions) {
   const reach = (c, from) => {
     let best = 0;
     const stack = [c];
-    while (stack.length) { const i = stack.pop(); best = Math.max(best, Math.abs(lateral(i, from))); stack.push(...kids[i]); }
+    while (stack.length) {
+      const i = stack.pop();
+      best = Math.max(best, Math.abs(lateral(i, from)));
+      stack.push(...kids[i]);
+    }
     return best;
   };
   const chestAt = spinePath.findIndex((j) => sideBranches(j).filter((c) => reach(c, j) > LATERAL * H).length >= 2);
@@ -109,7 +123,9 @@ export function topologySlots(joints, positions) {
     const p = pathFrom(root, far(chest));
     const tipLateral = p.map((i) => lateral(i, chest)).reduce((a, b) => (Math.abs(b) > Math.abs(a) ? b : a), 0);
     const S = tipLateral >= 0 ? 'left' : 'right';
-    ['Shoulder', 'UpperArm', 'Forearm', 'Hand'].forEach((name, n) => put(`${S}${name}`, p[n], `${S} arm chain, joint ${n + 1}`));
+    ['Shoulder', 'UpperArm', 'Forearm', 'Hand'].forEach((name, n) => {
+      put(`${S}${name}`, p[n], `${S} arm chain, joint ${n + 1}`);
+    });
   }
   return out;
 }
