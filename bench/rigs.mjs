@@ -20,8 +20,9 @@ export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = []
   const dir = fs.mkdtempSync(path.join(outDir, 'rigs-'));
   const report = path.join(dir, 'report.json');
   const rig = (n) => path.join(repoRoot, 'tests/fixtures/rigs', `${n}.glb`);
-  const r = spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), 'retarget', A, B, '--target', `0=${rig(rigA)}`,
-    '--target', `1=${rig(rigB)}`, '--engine', eng, '--out', dir, '--report', report, '--quiet', ...extra], { encoding: 'utf8' });
+  const args = ['retarget', A, B, '--target', `0=${rig(rigA)}`, '--target', `1=${rig(rigB)}`, '--engine', eng,
+    '--out', dir, '--report', report, '--quiet', ...extra];
+  const r = spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(r.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
   fs.rmSync(dir, { recursive: true, force: true });
@@ -33,10 +34,12 @@ export function figures(rep) {
   const m = rep.rigMetrics;
   return {
     take: rep.characters.map((c) => c.name).join('+'), rigs: rep.characters.map((c) => c.target.rig).join('+'),
-    contactMm: m.result.contactErrorMm, naiveContactMm: m.naive.contactErrorMm, contactPairFrames: m.result.contactPairFrames,
+    contactMm: m.result.contactErrorMm, naiveContactMm: m.naive.contactErrorMm,
+    contactPairFrames: m.result.contactPairFrames,
     boneMeanPct: m.solved.boneError.map((b) => b.meanPct), boneMaxPct: m.solved.boneError.map((b) => b.maxPct),
     footSlideMm: m.result.footSlideMm, footSlideMaxMm: m.result.footSlideMaxMm, naiveFootSlideMm: m.naive.footSlideMm,
-    penetrationMm: m.result.penetrationMaxMm, naivePenetrationMm: m.naive.penetrationMaxMm, inputPenetrationMm: m.reference.penetrationMaxMm,
+    penetrationMm: m.result.penetrationMaxMm, naivePenetrationMm: m.naive.penetrationMaxMm,
+    inputPenetrationMm: m.reference.penetrationMaxMm,
     rigDeviationMm: rep.characters.map((c) => c.target.rigMaxDeviationMm), totalMs: rep.timing.totalMs,
   };
 }
@@ -48,12 +51,19 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     const rigs = [RIGS[i % RIGS.length], RIGS[(i + 1) % RIGS.length]];
     const row = figures(runPair(pair, rigs));
     rows.push(row);
-    process.stderr.write(`${row.take} on ${row.rigs}: contact ${row.contactMm?.toFixed(1)} mm (naive ${row.naiveContactMm?.toFixed(1)})\n`);
+    const contact = `contact ${row.contactMm?.toFixed(1)} mm (naive ${row.naiveContactMm?.toFixed(1)})`;
+    process.stderr.write(`${row.take} on ${row.rigs}: ${contact}\n`);
   });
   const f = (x, d = 1) => (x === null || x === undefined ? '-' : x.toFixed(d));
-  const md = ['| take | rigs | contact error mm (naive copy) | bone error vs rig mean % (max) | foot slide mm mean/max (naive) | deepest overlap mm (naive, input) | rig vs solve max mm |',
-    '| --- | --- | --- | --- | --- | --- | --- |',
-    ...rows.map((r) => `| ${r.take} | ${r.rigs} | ${f(r.contactMm)} (${f(r.naiveContactMm)}) | ${r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)})`).join(', ')} | ${f(r.footSlideMm, 2)}/${f(r.footSlideMaxMm, 1)} (${f(r.naiveFootSlideMm, 1)}) | ${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)}) | ${r.rigDeviationMm.map((x) => f(x)).join(', ')} |`)];
+  const head = ['take', 'rigs', 'contact error mm (naive copy)', 'bone error vs rig mean % (max)',
+    'foot slide mm mean/max (naive)', 'deepest overlap mm (naive, input)', 'rig vs solve max mm'];
+  const cells = (r) => [r.take, r.rigs, `${f(r.contactMm)} (${f(r.naiveContactMm)})`,
+    r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)})`).join(', '),
+    `${f(r.footSlideMm, 2)}/${f(r.footSlideMaxMm, 1)} (${f(r.naiveFootSlideMm, 1)})`,
+    `${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)})`,
+    r.rigDeviationMm.map((x) => f(x)).join(', ')];
+  const line = (xs) => `| ${xs.join(' | ')} |`;
+  const md = [line(head), line(head.map(() => '---')), ...rows.map((r) => line(cells(r)))];
   fs.writeFileSync(path.join(outDir, 'rigs.md'), `${md.join('\n')}\n`);
   fs.writeFileSync(path.join(outDir, 'rigs.json'), JSON.stringify(rows, null, 2));
   console.log(md.join('\n'));

@@ -17,20 +17,33 @@ const mirror = (slots) => slots.replace(/left/g, 'right').replace(/Left/g, 'Righ
 
 // slot=targetJoint for the trunk and the left side; the right side is the mirror image
 const EXPECTED = {
-  mixamo: 'hips=mixamorig:Hips spine0=mixamorig:Spine spine1=mixamorig:Spine1 spine2=mixamorig:Spine2 '
-    + 'neck0=mixamorig:Neck head=mixamorig:Head headEnd=mixamorig:HeadTop_End leftShoulder=mixamorig:LeftShoulder '
-    + 'leftUpperArm=mixamorig:LeftArm leftForearm=mixamorig:LeftForeArm leftHand=mixamorig:LeftHand '
-    + 'leftIndex1=mixamorig:LeftHandIndex1 leftThumb1=mixamorig:LeftHandThumb1 leftThigh=mixamorig:LeftUpLeg '
-    + 'leftShin=mixamorig:LeftLeg leftFoot=mixamorig:LeftFoot leftToe=mixamorig:LeftToeBase leftToeEnd=mixamorig:LeftToe_End',
-  mannequin: 'hips=pelvis spine0=spine_01 spine1=spine_02 spine2=spine_03 neck0=neck_01 head=head leftShoulder=clavicle_l '
-    + 'leftUpperArm=upperarm_l leftForearm=lowerarm_l leftHand=hand_l leftIndex1=index_01_l leftThumb1=thumb_01_l '
-    + 'leftThigh=thigh_l leftShin=calf_l leftFoot=foot_l leftToe=ball_l',
-  rigify: 'hips=DEF-spine spine0=DEF-spine.001 spine1=DEF-spine.002 neck0=DEF-spine.003 head=DEF-spine.004 '
-    + 'leftShoulder=DEF-shoulder.L leftUpperArm=DEF-upper_arm.L leftForearm=DEF-forearm.L leftHand=DEF-hand.L '
-    + 'leftThigh=DEF-thigh.L leftShin=DEF-shin.L leftFoot=DEF-foot.L leftToe=DEF-toe.L',
-  vrm: 'hips=hips spine0=spine spine1=chest spine2=upperChest neck0=neck head=head leftShoulder=leftShoulder '
-    + 'leftUpperArm=leftUpperArm leftForearm=leftLowerArm leftHand=leftHand leftIndex1=leftIndexProximal '
-    + 'leftThumb1=leftThumbMetacarpal leftThigh=leftUpperLeg leftShin=leftLowerLeg leftFoot=leftFoot leftToe=leftToes',
+  mixamo: [
+    'hips=mixamorig:Hips spine0=mixamorig:Spine spine1=mixamorig:Spine1 spine2=mixamorig:Spine2',
+    'neck0=mixamorig:Neck head=mixamorig:Head headEnd=mixamorig:HeadTop_End',
+    'leftShoulder=mixamorig:LeftShoulder leftUpperArm=mixamorig:LeftArm',
+    'leftForearm=mixamorig:LeftForeArm leftHand=mixamorig:LeftHand',
+    'leftIndex1=mixamorig:LeftHandIndex1 leftThumb1=mixamorig:LeftHandThumb1',
+    'leftThigh=mixamorig:LeftUpLeg leftShin=mixamorig:LeftLeg leftFoot=mixamorig:LeftFoot',
+    'leftToe=mixamorig:LeftToeBase leftToeEnd=mixamorig:LeftToe_End',
+  ].join(' '),
+  mannequin: [
+    'hips=pelvis spine0=spine_01 spine1=spine_02 spine2=spine_03 neck0=neck_01 head=head',
+    'leftShoulder=clavicle_l leftUpperArm=upperarm_l leftForearm=lowerarm_l leftHand=hand_l',
+    'leftIndex1=index_01_l leftThumb1=thumb_01_l leftThigh=thigh_l leftShin=calf_l leftFoot=foot_l',
+    'leftToe=ball_l',
+  ].join(' '),
+  rigify: [
+    'hips=DEF-spine spine0=DEF-spine.001 spine1=DEF-spine.002 neck0=DEF-spine.003 head=DEF-spine.004',
+    'leftShoulder=DEF-shoulder.L leftUpperArm=DEF-upper_arm.L leftForearm=DEF-forearm.L',
+    'leftHand=DEF-hand.L leftThigh=DEF-thigh.L leftShin=DEF-shin.L leftFoot=DEF-foot.L',
+    'leftToe=DEF-toe.L',
+  ].join(' '),
+  vrm: [
+    'hips=hips spine0=spine spine1=chest spine2=upperChest neck0=neck head=head',
+    'leftShoulder=leftShoulder leftUpperArm=leftUpperArm leftForearm=leftLowerArm leftHand=leftHand',
+    'leftIndex1=leftIndexProximal leftThumb1=leftThumbMetacarpal leftThigh=leftUpperLeg',
+    'leftShin=leftLowerLeg leftFoot=leftFoot leftToe=leftToes',
+  ].join(' '),
 };
 // the source joint each slot takes (CMU names); chain joints between the ends take none
 const SLOT_SOURCE = { hips: 'Hips', head: 'Head', headEnd: 'Head_End', neck0: 'Neck1', leftShoulder: 'LeftShoulder',
@@ -40,23 +53,37 @@ const SLOT_SOURCE = { hips: 'Hips', head: 'Head', headEnd: 'Head_End', neck0: 'N
 
 // the fixture rigs (tests/fixtures/rigs, made in Blender), as readRig gives them
 const FIXTURE_EXPECTED = {
-  mixamo: 'hips=mixamorig:Hips spine0=mixamorig:Spine spine1=mixamorig:Spine1 spine2=mixamorig:Spine2 neck0=mixamorig:Neck '
-    + 'head=mixamorig:Head headEnd=mixamorig:HeadTop_End leftShoulder=mixamorig:LeftShoulder leftUpperArm=mixamorig:LeftArm '
-    + 'leftForearm=mixamorig:LeftForeArm leftHand=mixamorig:LeftHand leftThigh=mixamorig:LeftUpLeg leftShin=mixamorig:LeftLeg '
-    + 'leftFoot=mixamorig:LeftFoot leftToe=mixamorig:LeftToeBase leftToeEnd=mixamorig:LeftToe_End',
-  mannequin: 'hips=pelvis spine0=spine_01 spine1=spine_02 spine2=spine_03 neck0=neck_01 head=head leftShoulder=clavicle_l '
-    + 'leftUpperArm=upperarm_l leftForearm=lowerarm_l leftHand=hand_l leftThigh=thigh_l leftShin=calf_l leftFoot=foot_l '
-    + 'leftToe=ball_l',
-  rigify: 'hips=DEF-spine spine0=DEF-spine.001 neck0=DEF-spine.004 head=DEF-spine.006 leftShoulder=DEF-shoulder.L '
-    + 'leftUpperArm=DEF-upper_arm.L leftForearm=DEF-forearm.L leftHand=DEF-hand.L leftThigh=DEF-thigh.L leftShin=DEF-shin.L '
-    + 'leftFoot=DEF-foot.L leftToe=DEF-toe.L',
-  vrm: 'hips=hips spine0=spine spine1=chest spine2=upperChest neck0=neck head=head leftShoulder=leftShoulder '
-    + 'leftUpperArm=leftUpperArm leftForearm=leftLowerArm leftHand=leftHand leftIndex1=leftIndexProximal '
-    + 'leftThumb1=leftThumbMetacarpal leftThigh=leftUpperLeg leftShin=leftLowerLeg leftFoot=leftFoot leftToe=leftToes',
+  mixamo: [
+    'hips=mixamorig:Hips spine0=mixamorig:Spine spine1=mixamorig:Spine1 spine2=mixamorig:Spine2',
+    'neck0=mixamorig:Neck head=mixamorig:Head headEnd=mixamorig:HeadTop_End',
+    'leftShoulder=mixamorig:LeftShoulder leftUpperArm=mixamorig:LeftArm',
+    'leftForearm=mixamorig:LeftForeArm leftHand=mixamorig:LeftHand leftThigh=mixamorig:LeftUpLeg',
+    'leftShin=mixamorig:LeftLeg leftFoot=mixamorig:LeftFoot leftToe=mixamorig:LeftToeBase',
+    'leftToeEnd=mixamorig:LeftToe_End',
+  ].join(' '),
+  mannequin: [
+    'hips=pelvis spine0=spine_01 spine1=spine_02 spine2=spine_03 neck0=neck_01 head=head',
+    'leftShoulder=clavicle_l leftUpperArm=upperarm_l leftForearm=lowerarm_l leftHand=hand_l',
+    'leftThigh=thigh_l leftShin=calf_l leftFoot=foot_l leftToe=ball_l',
+  ].join(' '),
+  rigify: [
+    'hips=DEF-spine spine0=DEF-spine.001 neck0=DEF-spine.004 head=DEF-spine.006',
+    'leftShoulder=DEF-shoulder.L leftUpperArm=DEF-upper_arm.L leftForearm=DEF-forearm.L',
+    'leftHand=DEF-hand.L leftThigh=DEF-thigh.L leftShin=DEF-shin.L leftFoot=DEF-foot.L',
+    'leftToe=DEF-toe.L',
+  ].join(' '),
+  vrm: [
+    'hips=hips spine0=spine spine1=chest spine2=upperChest neck0=neck head=head',
+    'leftShoulder=leftShoulder leftUpperArm=leftUpperArm leftForearm=leftLowerArm leftHand=leftHand',
+    'leftIndex1=leftIndexProximal leftThumb1=leftThumbMetacarpal leftThigh=leftUpperLeg',
+    'leftShin=leftLowerLeg leftFoot=leftFoot leftToe=leftToes',
+  ].join(' '),
 };
-const fixture = (name, ext = 'glb') => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.${ext}`), { file: `${name}.${ext}` });
+const fixture = (name, ext = 'glb') => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.${ext}`),
+  { file: `${name}.${ext}` });
 
-const slotsOf = (mapping) => Object.entries(mapping.joints).filter(([, e]) => e.slot).map(([n, e]) => `${e.slot}=${n}`).sort();
+const slotsOf = (mapping) => Object.entries(mapping.joints).filter(([, e]) => e.slot)
+  .map(([n, e]) => `${e.slot}=${n}`).sort();
 
 function checkSlots(m, expected, label) {
   const want = [...expected.split(' '), ...mirror(expected).split(' ').filter((x) => /^right/.test(x))].sort();
@@ -74,8 +101,11 @@ function checkSlots(m, expected, label) {
   for (const e of Object.values(m.joints)) assert.ok(e.reason, JSON.stringify(e));
 }
 
-for (const [name, make] of Object.entries({ mixamo: mixamoRig, mannequin: mannequinRig, rigify: rigifyRig, vrm: vrmRig })) {
-  test(`name rules: every slot of the ${name} rig built in code`, () => checkSlots(autoMap(source, make()), EXPECTED[name], name));
+const TABLE_RIGS = { mixamo: mixamoRig, mannequin: mannequinRig, rigify: rigifyRig, vrm: vrmRig };
+for (const [name, make] of Object.entries(TABLE_RIGS)) {
+  test(`name rules: every slot of the ${name} rig built in code`, () => {
+    checkSlots(autoMap(source, make()), EXPECTED[name], name);
+  });
 }
 
 for (const name of Object.keys(FIXTURE_EXPECTED)) {
@@ -87,7 +117,8 @@ for (const name of Object.keys(FIXTURE_EXPECTED)) {
 
 test('name rules: twist and helper bones follow their parent', () => {
   const m = autoMap(source, mannequinRig());
-  for (const n of ['upperarm_twist_01_l', 'lowerarm_twist_01_r', 'thigh_twist_01_l', 'calf_twist_01_r', 'ik_foot_root']) {
+  const helpers = ['upperarm_twist_01_l', 'lowerarm_twist_01_r', 'thigh_twist_01_l', 'calf_twist_01_r', 'ik_foot_root'];
+  for (const n of helpers) {
     assert.equal(m.joints[n].source, null, n);
     assert.match(m.joints[n].reason, /follows parent/, n);
   }
@@ -120,7 +151,8 @@ test('topology fallback: names stripped, the same slots', async () => {
 
 test('a non-humanoid target is refused, naming what is missing', async () => {
   const snake = makeRig('snake', [['a', null, [0, 0.1, 0]], ['b', 'a', [0, 0.1, 0.5]], ['c', 'b', [0, 0.1, 1]]]);
-  assert.throws(() => autoMap(source, snake), /the target snake is not a humanoid skeleton: found no hips, spine, head, leftThigh.*two leg chains/);
+  assert.throws(() => autoMap(source, snake),
+    /the target snake is not a humanoid skeleton: found no hips, spine, head, leftThigh.*two leg chains/);
   const oneLeg = mixamoRig();
   oneLeg.joints = oneLeg.joints.filter((j) => !/Right(UpLeg|Leg|Foot|Toe)/.test(j.name));
   const keep = new Map(mixamoRig().joints.map((j, i) => [i, j.name]));

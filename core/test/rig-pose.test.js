@@ -17,19 +17,26 @@ import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
 
 const source = parseBVH(fs.readFileSync(cmuFiles()[0], 'utf8'), { file: 'a.bvh', name: 'A' });
 const scene = makeScene([source]);
-const fixture = (name) => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.glb`), { file: `${name}.glb` });
+const fixture = (name) => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.glb`),
+  { file: `${name}.glb` });
 const setup = (rig, opts = {}) => {
   const targetToSource = validateMapping(autoMap(source, rig), source, rig);
-  const input = buildSolverInput(scene, { fps: 30, end: opts.end ?? scene.frameCount - 1, targets: [{ rig, targetToSource }] });
+  const end = opts.end ?? scene.frameCount - 1;
+  const input = buildSolverInput(scene, { fps: 30, end, targets: [{ rig, targetToSource }] });
   return { targetToSource, input, tr: rigTransfer(source, rig, targetToSource, input.vertexInfo.jointToVertex[0]) };
 };
-const angle = (a, b) => (Math.acos(Math.min(1, (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / Math.hypot(...a) / Math.hypot(...b))) * 180) / Math.PI;
+const angle = (a, b) => {
+  const c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / Math.hypot(...a) / Math.hypot(...b);
+  return (Math.acos(Math.min(1, c)) * 180) / Math.PI;
+};
 const at = (P, o) => [P[o], P[o + 1], P[o + 2]];
 const minus = (a, b) => a.map((x, k) => x - b[k]);
 
 test('lengthScale: 1 on every bone for the capture itself', () => {
   const { input } = setup(rigFromCharacter(source), { end: 20 });
-  for (const b of input.bones) assert.ok(Math.abs(b.lengthScale - 1) < 1e-12, `${source.joints[b.joint].name} ${b.lengthScale}`);
+  for (const b of input.bones) {
+    assert.ok(Math.abs(b.lengthScale - 1) < 1e-12, `${source.joints[b.joint].name} ${b.lengthScale}`);
+  }
 });
 
 test('lengthScale: the rig rest distance over the capture bone, through twist bones; fingers inherit', async () => {
@@ -39,11 +46,13 @@ test('lengthScale: the rig rest distance over the capture bone, through twist bo
   const d = (a, b) => Math.hypot(...minus(at(P, 3 * name(a)), at(P, 3 * name(b))));
   const capture = (j) => Math.hypot(...source.joints[j].offset) * source.unitMeters;
   const bone = (n) => input.bones.find((b) => source.joints[b.joint].name === n);
-  const want = { LeftForeArm: d('upperarm_l', 'lowerarm_l'), LeftHand: d('lowerarm_l', 'hand_l'), LeftLeg: d('thigh_l', 'calf_l'),
-    RightFoot: d('calf_r', 'foot_r'), LeftArm: d('spine_03', 'upperarm_l'), Head: d('neck_01', 'head') };
+  const want = { LeftForeArm: d('upperarm_l', 'lowerarm_l'), LeftHand: d('lowerarm_l', 'hand_l'),
+    LeftLeg: d('thigh_l', 'calf_l'), RightFoot: d('calf_r', 'foot_r'), LeftArm: d('spine_03', 'upperarm_l'),
+    Head: d('neck_01', 'head') };
   for (const [n, m] of Object.entries(want)) {
     const b = bone(n);
-    assert.ok(Math.abs(b.lengthScale * capture(b.joint) - m) < 1e-9, `${n}: ${b.lengthScale * capture(b.joint)} vs ${m}`);
+    const got = b.lengthScale * capture(b.joint);
+    assert.ok(Math.abs(got - m) < 1e-9, `${n}: ${got} vs ${m}`);
   }
   // the capture's fingers: the rig has none, they take the hand's ratio
   assert.equal(bone('LeftHandIndex1').lengthScale, bone('LeftHand').lengthScale);
@@ -89,7 +98,10 @@ function aPoseCapture() {
   const base = rigFromCharacter(source), P = rigRestPose(base).positions;
   let seed = 7;
   const rnd = () => { seed = (seed * 16807) % 2147483647; return seed / 2147483647 - 0.5; };
-  const under = (j, root) => { for (let x = j; x >= 0; x = base.joints[x].parent) if (x === root) return true; return false; };
+  const under = (j, root) => {
+    for (let x = j; x >= 0; x = base.joints[x].parent) if (x === root) return true;
+    return false;
+  };
   const pivots = ['LeftArm', 'RightArm'].map((n) => base.joints.findIndex((j) => j.name === n));
   const rows = base.joints.map((j, i) => {
     let q = at(P, 3 * i);
@@ -107,19 +119,22 @@ function aPoseCapture() {
 test('solved path: an A-pose rig with the capture\'s lengths lands on the solved positions', () => {
   const rig = aPoseCapture();
   const { input, tr, targetToSource } = setup(rig);
-  const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], positions: input.positions, vertices: input.vertices });
+  const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], positions: input.positions,
+    vertices: input.vertices });
   const J = rig.joints.length, j2v = input.vertexInfo.jointToVertex[0];
   let worst = 0;
   for (let f = 0; f < input.frames; f++) {
     targetToSource.forEach((s, t) => {
       if (s < 0) return;
-      worst = Math.max(worst, Math.hypot(...minus(at(m.world, 3 * (f * J + t)), at(input.positions, 3 * (f * input.vertices + j2v[s])))));
+      const solved = at(input.positions, 3 * (f * input.vertices + j2v[s]));
+      worst = Math.max(worst, Math.hypot(...minus(at(m.world, 3 * (f * J + t)), solved)));
     });
   }
   assert.ok(worst < 1e-6, `worst ${worst} m`);
   // and the naive copy of the same rig gives the same posture (rest alignment), off only by root motion scaling
   const naive = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], floorY: input.floorY });
-  const arm = rig.joints.findIndex((j) => j.name === 'LeftArm'), fore = rig.joints.findIndex((j) => j.name === 'LeftForeArm');
+  const arm = rig.joints.findIndex((j) => j.name === 'LeftArm');
+  const fore = rig.joints.findIndex((j) => j.name === 'LeftForeArm');
   for (let f = 0; f < input.frames; f += 10) {
     const a = minus(at(naive.world, 3 * (f * J + fore)), at(naive.world, 3 * (f * J + arm)));
     const b = minus(at(m.world, 3 * (f * J + fore)), at(m.world, 3 * (f * J + arm)));
@@ -135,10 +150,13 @@ test('capsule radii from the skin: the fixtures\' limb tubes as Blender made the
     const lt = input.lengthTargets[0];
     const tube = new Map(truth[name].joints.map((j) => [j.name, j.radius]));
     let checked = 0;
-    for (const n of ['LeftLeg', 'LeftFoot', 'RightLeg', 'RightFoot', 'LeftForeArm', 'LeftHand', 'RightForeArm', 'RightHand', 'Head']) {
+    const limbs = ['LeftLeg', 'LeftFoot', 'RightLeg', 'RightFoot', 'LeftForeArm', 'LeftHand', 'RightForeArm',
+      'RightHand', 'Head'];
+    for (const n of limbs) {
       const j = source.joints.findIndex((x) => x.name === n);
       const s = lt.segments[lt.segmentOfJoint.get(j)];
-      const want = tube.get(rig.joints[rig.joints[s.pair[1]].parent].name); // the rig bone that ends at the segment's lower joint
+      // the rig bone that ends at the segment's lower joint
+      const want = tube.get(rig.joints[rig.joints[s.pair[1]].parent].name);
       const bone = input.bones.find((b) => b.joint === j);
       assert.ok(Math.abs(bone.radius - want) <= 0.1 * want, `${name} ${n}: ${bone.radius.toFixed(4)} vs ${want}`);
       checked++;

@@ -37,7 +37,8 @@ export function mixamoRig() {
       [n(`${S}HandIndex1`), n(`${S}Hand`), b.index1], [n(`${S}HandIndex2`), n(`${S}HandIndex1`), b.index2],
       [n(`${S}HandIndex3`), n(`${S}HandIndex2`), b.indexEnd], [n(`${S}HandThumb1`), n(`${S}Hand`), b.thumb1],
       [n(`${S}HandThumb2`), n(`${S}HandThumb1`), b.thumbEnd],
-      [n(`${S}UpLeg`), n('Hips'), b.hip], [n(`${S}Leg`), n(`${S}UpLeg`), b.knee], [n(`${S}Foot`), n(`${S}Leg`), b.ankle],
+      [n(`${S}UpLeg`), n('Hips'), b.hip], [n(`${S}Leg`), n(`${S}UpLeg`), b.knee],
+      [n(`${S}Foot`), n(`${S}Leg`), b.ankle],
       [n(`${S}ToeBase`), n(`${S}Foot`), b.ball], [n(`${S}Toe_End`), n(`${S}ToeBase`), b.toeEnd]);
   }
   return makeRig('mixamo', rows);
@@ -51,7 +52,8 @@ export function mannequinRig({ armDrop = 45 } = {}) {
   for (const [s, sx] of [['l', 1], ['r', -1]]) {
     const b = body(sx, armDrop);
     rows.push([`clavicle_${s}`, 'spine_03', b.clav], [`upperarm_${s}`, `clavicle_${s}`, b.shoulder],
-      [`upperarm_twist_01_${s}`, `upperarm_${s}`, mid(b.shoulder, b.elbow)], [`lowerarm_${s}`, `upperarm_${s}`, b.elbow],
+      [`upperarm_twist_01_${s}`, `upperarm_${s}`, mid(b.shoulder, b.elbow)],
+      [`lowerarm_${s}`, `upperarm_${s}`, b.elbow],
       [`lowerarm_twist_01_${s}`, `lowerarm_${s}`, mid(b.elbow, b.wrist)], [`hand_${s}`, `lowerarm_${s}`, b.wrist],
       [`index_01_${s}`, `hand_${s}`, b.index1], [`index_02_${s}`, `index_01_${s}`, b.index2],
       [`thumb_01_${s}`, `hand_${s}`, b.thumb1],
@@ -65,13 +67,16 @@ export function mannequinRig({ armDrop = 45 } = {}) {
 
 export function rigifyRig() {
   const c = body(1, 0);
-  const rows = [['DEF-spine', null, c.hips], ['DEF-spine.001', 'DEF-spine', c.spineB], ['DEF-spine.002', 'DEF-spine.001', c.chest],
+  const rows = [['DEF-spine', null, c.hips], ['DEF-spine.001', 'DEF-spine', c.spineB],
+    ['DEF-spine.002', 'DEF-spine.001', c.chest],
     ['DEF-spine.003', 'DEF-spine.002', c.neck], ['DEF-spine.004', 'DEF-spine.003', c.head]];
   for (const [s, sx] of [['L', 1], ['R', -1]]) {
     const b = body(sx, 0);
     rows.push([`DEF-shoulder.${s}`, 'DEF-spine.002', b.clav], [`DEF-upper_arm.${s}`, `DEF-shoulder.${s}`, b.shoulder],
-      [`DEF-upper_arm.${s}.001`, `DEF-upper_arm.${s}`, mid(b.shoulder, b.elbow)], [`DEF-forearm.${s}`, `DEF-upper_arm.${s}.001`, b.elbow],
-      [`DEF-forearm.${s}.001`, `DEF-forearm.${s}`, mid(b.elbow, b.wrist)], [`DEF-hand.${s}`, `DEF-forearm.${s}.001`, b.wrist],
+      [`DEF-upper_arm.${s}.001`, `DEF-upper_arm.${s}`, mid(b.shoulder, b.elbow)],
+      [`DEF-forearm.${s}`, `DEF-upper_arm.${s}.001`, b.elbow],
+      [`DEF-forearm.${s}.001`, `DEF-forearm.${s}`, mid(b.elbow, b.wrist)],
+      [`DEF-hand.${s}`, `DEF-forearm.${s}.001`, b.wrist],
       [`DEF-thigh.${s}`, 'DEF-spine', b.hip], [`DEF-thigh.${s}.001`, `DEF-thigh.${s}`, mid(b.hip, b.knee)],
       [`DEF-shin.${s}`, `DEF-thigh.${s}.001`, b.knee], [`DEF-shin.${s}.001`, `DEF-shin.${s}`, mid(b.knee, b.ankle)],
       [`DEF-foot.${s}`, `DEF-shin.${s}.001`, b.ankle], [`DEF-toe.${s}`, `DEF-foot.${s}`, b.ball]);

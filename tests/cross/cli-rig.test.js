@@ -22,10 +22,13 @@ const tmp = (name) => fs.mkdtempSync(path.join(os.tmpdir(), `duet-rig-${name}-`)
 /** Joint world positions (metres) of a BVH file per frame: Map name -> Float64Array(3F). */
 function bvhJoints(file) {
   const ch = parseBVH(fs.readFileSync(file, 'utf8'), { file, unitMeters: /\.bvh$/.test(file) ? undefined : 1 });
-  const p = new Float64Array(3 * ch.joints.length), out = new Map(ch.joints.map((j) => [j.name, new Float64Array(3 * ch.frameCount)]));
+  const p = new Float64Array(3 * ch.joints.length);
+  const out = new Map(ch.joints.map((j) => [j.name, new Float64Array(3 * ch.frameCount)]));
   for (let f = 0; f < ch.frameCount; f++) {
     forwardKinematics(ch, f, p);
-    ch.joints.forEach((j, i) => { for (let k = 0; k < 3; k++) out.get(j.name)[3 * f + k] = p[3 * i + k] * ch.unitMeters; });
+    ch.joints.forEach((j, i) => {
+      for (let k = 0; k < 3; k++) out.get(j.name)[3 * f + k] = p[3 * i + k] * ch.unitMeters;
+    });
   }
   return { out, frames: ch.frameCount, fps: 1 / ch.frameTime };
 }
@@ -33,7 +36,8 @@ function bvhJoints(file) {
 /** The same from a GLB through three's GLTFLoader and AnimationMixer. */
 async function glbJoints(file, names, frames, fps) {
   const bytes = fs.readFileSync(file);
-  const gltf = await new Promise((res, rej) => new GLTFLoader().parse(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), '', res, rej));
+  const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
+  const gltf = await new Promise((res, rej) => new GLTFLoader().parse(buffer, '', res, rej));
   const mixer = new THREE.AnimationMixer(gltf.scene);
   const action = mixer.clipAction(gltf.animations[0]);
   action.setLoop(THREE.LoopOnce); action.clampWhenFinished = true; action.play();
@@ -49,7 +53,13 @@ async function glbJoints(file, names, frames, fps) {
   return { out, skinned: Boolean(gltf.scene.getObjectByProperty('isSkinnedMesh', true)) };
 }
 
-const maxDistance = (a, b) => { let w = 0; for (let i = 0; i < a.length; i += 3) w = Math.max(w, Math.hypot(a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2])); return w; };
+const maxDistance = (a, b) => {
+  let w = 0;
+  for (let i = 0; i < a.length; i += 3) {
+    w = Math.max(w, Math.hypot(a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]));
+  }
+  return w;
+};
 
 test('duet map prints the mapping that --map reads back', () => {
   const out = tmp('map');
@@ -64,15 +74,16 @@ test('duet map prints the mapping that --map reads back', () => {
   const mapFile = path.join(out, 'map.json');
   fs.writeFileSync(mapFile, JSON.stringify(m));
   const report = path.join(out, 'report.json');
-  const run = cli(['retarget', A, B, '--target', `0=${path.join(rigs, 'mannequin.glb')}`, '--map', `0=${mapFile}`, '--end', '60',
+  const run = cli(['retarget', A, B, '--target', `0=${path.join(rigs, 'mannequin.glb')}`, '--map', `0=${mapFile}`,
+    '--end', '60',
     '--out', out, '--report', report, '--quiet', '--threads', '2']);
   assert.equal(run.status, 0, run.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
   assert.equal(rep.characters[0].target.rig, 'mannequin');
   assert.equal(rep.characters[0].target.mapping.joints.hand_l.source, null);
-  for (const f of ['A.glb', 'A.bvh', 'B.bvh'].map((n) => n.replace('A', path.basename(A, '.bvh')).replace('B', path.basename(B, '.bvh')))) {
-    assert.ok(fs.existsSync(path.join(out, f)), f);
-  }
+  const [a, b] = [A, B].map((f) => path.basename(f, '.bvh'));
+  for (const f of [`${a}.glb`, `${a}.bvh`, `${b}.bvh`]) assert.ok(fs.existsSync(path.join(out, f)), f);
+  assert.ok(!fs.existsSync(path.join(out, `${b}.glb`)), 'no GLB for the character without a rig');
 });
 
 test('bad rigs and mappings: one clear line naming the file, non-zero exit, nothing written', () => {
@@ -86,7 +97,8 @@ test('bad rigs and mappings: one clear line naming the file, non-zero exit, noth
     assert.ok(!fs.existsSync(out), 'no output directory');
   };
   bad(['--target', `0=${path.join(rigs, 'no-skeleton.glb')}`], /no-skeleton\.glb has no skeleton/);
-  bad(['--target', `1=${path.join(rigs, 'snake.glb')}`], /snake\.glb: the target snake is not a humanoid skeleton: found no hips/);
+  bad(['--target', `1=${path.join(rigs, 'snake.glb')}`],
+    /snake\.glb: the target snake is not a humanoid skeleton: found no hips/);
   bad(['--target', `0=${path.join(rigs, 'missing.glb')}`], /cannot read the rig .*missing\.glb: no such file/);
   bad(['--target', `7=${path.join(rigs, 'mixamo.glb')}`], /--target: no character '7'/);
   const mapFile = path.join(path.dirname(out), 'bad-map.json');
@@ -94,8 +106,9 @@ test('bad rigs and mappings: one clear line naming the file, non-zero exit, noth
   m.joints['mixamorig:Tail'] = { source: 'Hips' };
   m.joints['mixamorig:LeftArm'].source = 'LeftWing';
   fs.writeFileSync(mapFile, JSON.stringify(m));
-  bad(['--target', `0=${path.join(rigs, 'mixamo.glb')}`, '--map', `0=${mapFile}`], /bad-map\.json: bad mapping: .*no target joint 'mixamorig:Tail'/);
-  bad(['--target', `0=${path.join(rigs, 'mixamo.glb')}`, '--map', `0=${mapFile}`], /bad-map\.json: bad mapping: .*no source joint 'LeftWing'/);
+  const withMap = ['--target', `0=${path.join(rigs, 'mixamo.glb')}`, '--map', `0=${mapFile}`];
+  bad(withMap, /bad-map\.json: bad mapping: .*no target joint 'mixamorig:Tail'/);
+  bad(withMap, /bad-map\.json: bad mapping: .*no source joint 'LeftWing'/);
   fs.writeFileSync(mapFile, '{ not json');
   bad(['--target', `0=${path.join(rigs, 'mixamo.glb')}`, '--map', `0=${mapFile}`], /bad-map\.json: not a JSON mapping/);
   const r = cli(['map', path.join(rigs, 'snake.glb'), '--source', A]);
@@ -103,22 +116,27 @@ test('bad rigs and mappings: one clear line naming the file, non-zero exit, noth
   assert.match(r.stderr, /duet map: snake\.glb: the target snake is not a humanoid skeleton/);
 });
 
-test('identity: the capture\'s own BVH as target gives lengthScale 1 and today\'s scaled-copy output within 1 mm, scaled', () => {
+test('identity: the capture\'s own BVH as target: lengthScale 1, today\'s scaled-copy output within 1 mm', () => {
   const out = tmp('identity'), plain = tmp('plain');
   const report = path.join(out, 'report.json');
   // the user's uniform and per-segment scale on top: the rig grows with it as today's skeleton does
-  const args = [A, B, '--end', '120', '--threads', '2', '--quiet', '--scale', '1.1,0.9', '--segment-scale', '0=arms:1.2'];
+  const args = [A, B, '--end', '120', '--threads', '2', '--quiet', '--scale', '1.1,0.9',
+    '--segment-scale', '0=arms:1.2'];
   const r = cli(['retarget', ...args, '--target', `0=${A}`, '--target', `1=${B}`, '--out', out, '--report', report]);
   assert.equal(r.status, 0, r.stderr);
   const p = cli(['retarget', ...args, '--out', plain]);
   assert.equal(p.status, 0, p.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
-  for (const c of rep.characters) for (const s of c.target.lengthTargets) assert.ok(Math.abs(s.ratio - 1) < 1e-6, `${c.name} ${s.joint} ${s.ratio}`);
+  for (const c of rep.characters) {
+    for (const s of c.target.lengthTargets) assert.ok(Math.abs(s.ratio - 1) < 1e-6, `${c.name} ${s.joint} ${s.ratio}`);
+  }
   let worst = 0;
   for (const c of rep.characters) {
     const mine = bvhJoints(path.join(out, `${c.name}.bvh`)), today = bvhJoints(path.join(plain, `${c.name}.bvh`));
     assert.equal(mine.frames, today.frames);
-    for (const [name, track] of today.out) if (mine.out.has(name)) worst = Math.max(worst, maxDistance(track, mine.out.get(name)));
+    for (const [name, track] of today.out) {
+      if (mine.out.has(name)) worst = Math.max(worst, maxDistance(track, mine.out.get(name)));
+    }
   }
   assert.ok(worst < 1e-3, `worst ${(worst * 1000).toFixed(3)} mm`);
 });
@@ -142,5 +160,6 @@ test('round trip: the GLB read by three\'s GLTFLoader matches the BVH export and
   // against the solve: a rigid skeleton cannot follow the solve's own bone-length residuals (at
   // planted feet), so the capture's own skeleton as a rig is held to today's export bound
   const own = rep.characters[1].target.rigMaxDeviationMm;
-  assert.ok(own <= rep.metrics.exportMaxDeviationMm + 1e-6, `rig vs solve ${own} mm, today's export ${rep.metrics.exportMaxDeviationMm} mm`);
+  const today = rep.metrics.exportMaxDeviationMm;
+  assert.ok(own <= today + 1e-6, `rig vs solve ${own} mm, today's export ${today} mm`);
 });

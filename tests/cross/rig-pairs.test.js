@@ -11,7 +11,8 @@ import { cmuTakes } from '../data-dir.js';
 import { figures, runPair } from '../../bench/rigs.mjs';
 
 const RIGS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
-const probe = encodeSolverInput({ frames: 0, vertices: 0, fps: 30, floorY: 0, positions: new Float64Array(0), vertexCharacter: [], bones: [], characters: [] });
+const probe = encodeSolverInput({ frames: 0, vertices: 0, fps: 30, floorY: 0, positions: new Float64Array(0),
+  vertexCharacter: [], bones: [], characters: [] });
 const lengthScaleSolver = new TextDecoder().decode(probe.subarray(0, 8)) === 'DUETSCN2';
 
 cmuTakes().forEach((pair, i) => {
@@ -23,6 +24,7 @@ cmuTakes().forEach((pair, i) => {
       assert.ok(r.contactMm <= r.naiveContactMm / 3, `contact ${r.contactMm} mm vs naive copy ${r.naiveContactMm} mm`);
       for (const m of r.boneMaxPct) assert.ok(m <= 1, `bone error max ${m} % against the rig`);
       assert.ok(r.footSlideMaxMm < 1, `foot slide ${r.footSlideMaxMm} mm`);
-      assert.ok(r.penetrationMm <= r.inputPenetrationMm + 1, `overlap ${r.penetrationMm} mm, input ${r.inputPenetrationMm} mm`);
+      const overlap = `overlap ${r.penetrationMm} mm, input ${r.inputPenetrationMm} mm`;
+      assert.ok(r.penetrationMm <= r.inputPenetrationMm + 1, overlap);
     });
 });
