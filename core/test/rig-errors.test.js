@@ -18,7 +18,9 @@ const bytes = (name) => new Uint8Array(readFileSync(DIR + name));
 /** The error readRig rejects with, or a failure if it resolves or takes longer than ms. */
 async function failure(u8, file, options = {}, ms = 5000) {
   let timer;
-  const timeout = new Promise((_, reject) => { timer = setTimeout(() => reject(new Error(`${file}: no answer in ${ms} ms`)), ms); });
+  const timeout = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(new Error(`${file}: no answer in ${ms} ms`)), ms);
+  });
   try {
     await Promise.race([readRig(u8, { file, ...options }), timeout]);
   } catch (e) {

@@ -25,7 +25,8 @@ function composed(rig, j) {
   const m = new Matrix4();
   for (const joint of chain) {
     const l = joint.restLocal;
-    m.multiply(new Matrix4().compose(new Vector3(...l.position), new Quaternion(...l.quaternion), new Vector3(1, 1, 1)));
+    const one = new Vector3(1, 1, 1);
+    m.multiply(new Matrix4().compose(new Vector3(...l.position), new Quaternion(...l.quaternion), one));
   }
   return m;
 }
@@ -55,7 +56,8 @@ for (const name of [...HUMANOIDS, 'snake']) {
       rig.joints.forEach((joint, j) => {
         composed(rig, j).decompose(p, q, s);
         assert.ok(dist(p.toArray(), joint.restWorld.position) < 1e-6, `${joint.name} position`);
-        assert.ok(Math.abs(Math.abs(q.dot(new Quaternion(...joint.restWorld.quaternion))) - 1) < 1e-6, `${joint.name} turn`);
+        const turn = Math.abs(q.dot(new Quaternion(...joint.restWorld.quaternion)));
+        assert.ok(Math.abs(turn - 1) < 1e-6, `${joint.name} turn`);
         const w = new Matrix4().compose(new Vector3(...joint.restWorld.position),
           new Quaternion(...joint.restWorld.quaternion), new Vector3(1, 1, 1));
         const product = w.multiply(new Matrix4().fromArray(rig.mesh.inverseBind, 16 * j)).elements;
@@ -88,7 +90,10 @@ for (const name of [...HUMANOIDS, 'snake']) {
       assert.ok(blended > 0, 'some vertices blend two joints (the weights were carried, not flattened)');
       for (const i of mesh.indices) assert.ok(i < n);
       let lo = Infinity, hi = -Infinity;
-      for (let v = 0; v < n; v++) { lo = Math.min(lo, mesh.positions[3 * v + 1]); hi = Math.max(hi, mesh.positions[3 * v + 1]); }
+      for (let v = 0; v < n; v++) {
+        lo = Math.min(lo, mesh.positions[3 * v + 1]);
+        hi = Math.max(hi, mesh.positions[3 * v + 1]);
+      }
       assert.ok(Math.abs(hi - lo - design.height) < MM, `mesh height ${hi - lo} vs ${design.height}`);
       if (design.design_height) assert.ok(Math.abs(lo) < MM, 'the feet stand on the ground (y = 0)');
     });
@@ -187,6 +192,8 @@ test('VRM fingers and mannequin twist bones are joints with their parents', asyn
   // the twist bone carries half the weight of the forearm's outer rings
   const t = man.joints.indexOf(twist);
   let weighted = 0;
-  for (let k = 0; k < man.mesh.skinIndex.length; k++) if (man.mesh.skinIndex[k] === t && man.mesh.skinWeight[k] > 0) weighted++;
+  for (let k = 0; k < man.mesh.skinIndex.length; k++) {
+    if (man.mesh.skinIndex[k] === t && man.mesh.skinWeight[k] > 0) weighted++;
+  }
   assert.ok(weighted >= 16, `${weighted} vertices move with the twist bone`);
 });
