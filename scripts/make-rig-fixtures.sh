@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Makes the rig fixtures in tests/fixtures/rigs/ (README.md there): the project's own humanoid
 # designs (scripts/blender/rig_specs.py) built in Debian's Blender 3.4, run headless, and
-# exported as binary FBX and GLB with a skinned low-poly body; the negative fixtures; a BVH;
+# exported as binary FBX and GLB with a skinned low-poly body; one ASCII FBX (converted from the
+# binary by scripts/fbx-to-ascii.mjs); the negative fixtures; a BVH;
 # rigs.json, the designed numbers the tests compare with.
 #
 #   bash scripts/make-rig-fixtures.sh      (needs: blender python3-numpy; apt-get install blender python3-numpy)
@@ -17,4 +18,6 @@ blender --background --factory-startup --python scripts/blender/make_rigs.py -- 
   > "$LOG" 2>&1 || { cat "$LOG"; rm -f "$LOG"; exit 1; }
 grep '^make_rigs:' "$LOG"
 rm -f "$LOG"
+# Blender writes only binary FBX: the ASCII fixture is the Z-up mannequin rewritten as text
+node scripts/fbx-to-ascii.mjs "$OUT/mannequin.fbx" "$OUT/mannequin-ascii.fbx"
 ls -l "$OUT"

@@ -197,3 +197,25 @@ test('VRM fingers and mannequin twist bones are joints with their parents', asyn
   }
   assert.ok(weighted >= 16, `${weighted} vertices move with the twist bone`);
 });
+
+test('mannequin-ascii.fbx (ASCII FBX 7.4, Z up) reads as the binary mannequin.fbx it was converted from', async () => {
+  const [text, binary] = [await load('mannequin-ascii.fbx'), await load('mannequin.fbx')];
+  const head = readFileSync(DIR + 'mannequin-ascii.fbx', 'latin1').slice(0, 200);
+  assert.match(head, /^; FBX 7\.4\.0 project file/);
+  assert.equal(text.source.format, 'fbx');
+  assert.deepEqual(text.warnings, []);
+  assert.deepEqual(text.joints.map((j) => [j.name, j.parent]), binary.joints.map((j) => [j.name, j.parent]));
+  text.joints.forEach((j, i) => {
+    assert.ok(dist(j.restWorld.position, binary.joints[i].restWorld.position) < 1e-6, j.name);
+  });
+  assert.equal(text.mesh.positions.length, binary.mesh.positions.length);
+  let worst = 0;
+  for (let k = 0; k < text.mesh.positions.length; k++) {
+    worst = Math.max(worst, Math.abs(text.mesh.positions[k] - binary.mesh.positions[k]));
+  }
+  assert.ok(worst < 1e-6, `vertices agree (worst ${worst} m)`);
+  assert.deepEqual(text.mesh.skinIndex, binary.mesh.skinIndex);
+  assert.deepEqual(text.mesh.indices, binary.mesh.indices);
+  const design = byName({ joints: DESIGN.mannequin.joints });
+  for (const j of text.joints) assert.ok(dist(j.restWorld.position, design.get(j.name).head) < MM, j.name);
+});
