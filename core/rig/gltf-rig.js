@@ -1,48 +1,16 @@
 // glTF 2.0 (GLB or JSON with embedded buffers) -> Rig, with three's GLTFLoader. glTF is
 // metres, Y up, +Z front by definition, so only the nodes' own transforms are baked in.
 // The container and the vertex count are checked from the JSON before the loader decodes
-// anything, so a damaged or oversized file fails fast with a clear message.
+// anything, so a damaged or oversized file fails fast with a clear message; the loader gets
+// the geometry and nodes only (gltf-container.js).
 
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { LoadingManager } from 'three';
+import { forRig, readContainer, toGLB } from './gltf-container.js';
 import { NO_SKELETON, RIG_LIMITS, rigError } from './limits.js';
 import { rigFromScene } from './skin.js';
 
-const GLB_MAGIC = 0x46546c67; // 'glTF'
-const CHUNK_JSON = 0x4e4f534a;
 const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
-
-export function isGLB(u8) {
-  return u8.length >= 4 && new DataView(u8.buffer, u8.byteOffset, 4).getUint32(0, true) === GLB_MAGIC;
-}
-
-/** The JSON of a GLB or a .gltf, checked for what the loader would choke or hang on. */
-function readJson(u8, file) {
-  const damaged = (why) => rigError('damaged', `is a damaged glTF (${why})`, file);
-  let text;
-  if (isGLB(u8)) {
-    if (u8.length < 20) throw damaged('the GLB header is cut off');
-    const dv = new DataView(u8.buffer, u8.byteOffset, u8.byteLength);
-    const version = dv.getUint32(4, true), length = dv.getUint32(8, true);
-    if (version !== 2) throw rigError('unsupported', `is a glTF ${version} file (glTF 2.0 is supported)`, file);
-    if (length > u8.length) throw damaged(`the file is ${u8.length} bytes, its header says ${length}: it is cut off`);
-    const chunkLength = dv.getUint32(12, true);
-    if (dv.getUint32(16, true) !== CHUNK_JSON || 20 + chunkLength > length) throw damaged('no JSON chunk');
-    text = new TextDecoder().decode(u8.subarray(20, 20 + chunkLength));
-  } else {
-    text = new TextDecoder().decode(u8);
-  }
-  let json;
-  try { json = JSON.parse(text); } catch (e) { throw damaged(`its JSON does not parse: ${e.message}`); }
-  if (!json || typeof json !== 'object' || !json.asset) throw damaged('no "asset" in its JSON');
-  for (const b of json.buffers ?? []) {
-    if (b.uri !== undefined && !String(b.uri).startsWith('data:')) {
-      const why = `refers to the external file "${b.uri}": load a .glb, or a .gltf with embedded buffers`;
-      throw rigError('unsupported', why, file);
-    }
-  }
-  return json;
-}
 
 /** Vertices of every mesh instance, from the accessor counts. */
 function vertexCount(json) {
@@ -54,8 +22,7 @@ function vertexCount(json) {
   return n;
 }
 
-function parse(u8, file) {
-  const buffer = u8.byteOffset === 0 && u8.byteLength === u8.buffer.byteLength ? u8.buffer : u8.slice().buffer;
+function parse(buffer, file) {
   const loader = new GLTFLoader(new LoadingManager());
   return new Promise((resolve, reject) => {
     try {
@@ -83,14 +50,14 @@ function nodeTreeJoints(scene) {
 
 /** readGLTFRig(u8, { file, maxVertices }) -> { joints, mesh, warnings } */
 export async function readGLTFRig(u8, { file = '', maxVertices = RIG_LIMITS.maxVertices } = {}) {
-  const json = readJson(u8, file);
+  const { json, bin } = readContainer(u8, file);
   const count = vertexCount(json);
   if (count > maxVertices) {
     throw rigError('too-many-vertices', `has ${count} vertices; the limit is ${maxVertices}: ` +
       'decimate the mesh (a retarget target needs a few thousand)', file);
   }
   if (!(json.nodes ?? []).length) throw rigError('no-skeleton', NO_SKELETON, file);
-  const gltf = await parse(u8, file);
+  const gltf = await parse(toGLB(forRig(json), bin), file);
   const warnings = [];
   let isJoint = (o) => o.isBone === true;
   let hasBone = false;

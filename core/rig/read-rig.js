@@ -5,7 +5,8 @@
 import { isAsciiFBX, isBinaryFBX } from '../formats/fbx-header.js';
 import { readBVHRig } from './bvh-rig.js';
 import { readFBXRig } from './fbx-rig.js';
-import { isGLB, readGLTFRig } from './gltf-rig.js';
+import { isGLB } from './gltf-container.js';
+import { readGLTFRig } from './gltf-rig.js';
 import { RIG_LIMITS, rigError } from './limits.js';
 
 export { RIG_LIMITS } from './limits.js';
