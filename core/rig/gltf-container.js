@@ -10,7 +10,8 @@ const GLB_MAGIC = 0x46546c67; // 'glTF'
 const CHUNK_JSON = 0x4e4f534a;
 const CHUNK_BIN = 0x004e4942;
 // extensions that make the geometry unreadable without a decoder the rig reader does not load
-const UNDECODABLE = ['KHR_draco_mesh_compression', 'EXT_meshopt_compression', 'KHR_mesh_quantization'];
+// (GLTFLoader reads KHR_mesh_quantization itself: it is only integer attributes)
+const UNDECODABLE = ['KHR_draco_mesh_compression', 'EXT_meshopt_compression'];
 
 const pad4 = (n) => (n + 3) & ~3;
 

@@ -105,3 +105,33 @@ test('a Draco-compressed glTF is refused with a reason, not a loader crash', asy
     return true;
   });
 });
+
+test('two skinned meshes on one skeleton are merged into one mesh, indices offset', async () => {
+  const { json, bin } = split(glb('snake.glb'));
+  const body = json.nodes.findIndex((n) => n.mesh !== undefined);
+  json.nodes.push({ name: 'second_body', mesh: json.nodes[body].mesh, skin: json.nodes[body].skin });
+  json.scenes[json.scene ?? 0].nodes.push(json.nodes.length - 1);
+  const two = await readRig(join(json, bin), { file: 'two.glb' });
+  const one = await readRig(glb('snake.glb'), { file: 'snake.glb' });
+  const n = one.mesh.positions.length / 3;
+  assert.equal(two.mesh.positions.length / 3, 2 * n);
+  assert.deepEqual(two.mesh.positions.subarray(3 * n), one.mesh.positions);
+  const second = Array.from(two.mesh.indices.subarray(one.mesh.indices.length));
+  assert.deepEqual(second, Array.from(one.mesh.indices, (i) => i + n));
+  assert.deepEqual(two.mesh.skinIndex.subarray(4 * n), one.mesh.skinIndex);
+});
+
+test('a glTF with no skin at all: its node tree is the skeleton, with a warning', async () => {
+  const { json, bin } = split(glb('skeleton-only.glb'));
+  delete json.skins;
+  const rig = await readRig(join(json, bin), { file: 'nodes.glb' });
+  // nothing tells the armature's own node from the root bone: it becomes the root joint
+  assert.equal(rig.joints.length, 26);
+  assert.equal(rig.joints[0].name, 'bones_only');
+  assert.equal(rig.joints.find((j) => j.name === 'mixamorig:Hips').parent, 0);
+  assert.deepEqual(rig.warnings, ['the file has no skin: its node tree of 26 nodes is taken as the skeleton',
+    'the file has no mesh: only the skeleton is read']);
+  const mixamo = await readRig(glb('mixamo.glb'), { file: 'mixamo.glb' });
+  const hand = (r) => r.joints.find((j) => j.name === 'mixamorig:LeftHand').restWorld.position;
+  assert.deepEqual(hand(rig), hand(mixamo));
+});
