@@ -43,20 +43,31 @@ for (const file of ['no-skeleton.glb', 'no-skeleton.fbx']) {
   });
 }
 
-test('no-skin.glb: the skeleton is read, the unbound mesh left out with a warning', async () => {
-  const rig = await readRig(bytes('no-skin.glb'), { file: 'no-skin.glb' });
-  const mixamo = await readRig(bytes('mixamo.glb'), { file: 'mixamo.glb' });
-  assert.equal(rig.mesh, null);
-  assert.deepEqual(rig.warnings, ['the mesh is not skinned to the skeleton: it is left out (skeleton only)']);
-  assert.deepEqual(rig.joints.map((j) => j.name), mixamo.joints.map((j) => j.name));
-  rig.joints.forEach((j, i) => assert.deepEqual(j.restWorld.position, mixamo.joints[i].restWorld.position));
-});
+for (const ext of ['glb', 'fbx']) {
+  test(`no-skin.${ext}: the skeleton is read, the unbound mesh left out with a warning`, async () => {
+    const rig = await readRig(bytes(`no-skin.${ext}`), { file: `no-skin.${ext}` });
+    const mixamo = await readRig(bytes(`mixamo.${ext}`), { file: `mixamo.${ext}` });
+    assert.equal(rig.mesh, null);
+    assert.deepEqual(rig.warnings, ['the mesh is not skinned to the skeleton: it is left out (skeleton only)']);
+    const at = new Map(mixamo.joints.map((j) => [j.name, j.restWorld.position]));
+    assert.deepEqual(rig.joints.map((j) => j.name).sort(), [...at.keys()].sort());
+    for (const j of rig.joints) {
+      assert.ok(Math.hypot(...j.restWorld.position.map((v, a) => v - at.get(j.name)[a])) < 1e-3, j.name);
+    }
+  });
+}
 
 test('skeleton-only.glb: an armature with no mesh is a rig without a mesh', async () => {
   const rig = await readRig(bytes('skeleton-only.glb'), { file: 'skeleton-only.glb' });
   assert.equal(rig.mesh, null);
   assert.equal(rig.joints.length, 25);
   assert.deepEqual(rig.warnings, ['the file has no mesh: only the skeleton is read']);
+});
+
+test('quadruped.fbx: four legs, a tail and a head read as a rig of 15 joints', async () => {
+  const rig = await readRig(bytes('quadruped.fbx'), { file: 'quadruped.fbx' });
+  assert.equal(rig.joints.length, 15);
+  assert.equal(rig.joints.filter((j) => /^leg_.*lower/.test(j.name)).length, 4);
 });
 
 test('snake.glb: a skeleton that is not a humanoid still reads (the mapping refuses it, not the reader)', async () => {

@@ -31,7 +31,7 @@ function composed(rig, j) {
   return m;
 }
 
-for (const name of [...HUMANOIDS, 'snake']) {
+for (const name of [...HUMANOIDS, 'snake', 'quadruped']) {
   for (const ext of ['glb', 'fbx']) {
     test(`${name}.${ext}: joints, hierarchy and rest positions are Blender's`, async () => {
       const rig = await load(`${name}.${ext}`);

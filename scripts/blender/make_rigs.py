@@ -179,6 +179,7 @@ def make_negatives(out):
     clear_scene()
     build_armature('unbound', bones)
     build_mesh('unbound_body', verts, faces)
+    export_fbx(os.path.join(out, 'no-skin.fbx'))
     export_glb(os.path.join(out, 'no-skin.glb'))
     # an armature and nothing else
     clear_scene()
@@ -197,6 +198,7 @@ def main():
         manifest[name].update(design_height=spec['height'], arm_down=spec['arm_down'],
                               fbx_units=fbx_units, fbx_up=fbx_up)
     manifest['snake'] = make_rig(args.out, 'snake', rig_specs.snake())
+    manifest['quadruped'] = make_rig(args.out, 'quadruped', rig_specs.quadruped())
     # the mixamo design as a BVH in centimetres whose first frame holds the arms in an A-pose
     turns = {'mixamorig:LeftArm': -45.0, 'mixamorig:RightArm': 45.0}
     elbows = ('mixamorig:LeftForeArm', 'mixamorig:RightForeArm')

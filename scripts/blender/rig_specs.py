@@ -188,3 +188,28 @@ def snake(segments=12, length=3.0):
                           radius=0.05 * (1 - 0.5 * k / segments), deform=True))
         parent = bones[-1]['name']
     return bones
+
+
+def quadruped(length=1.2, height=0.7):
+    """A four-legged tree: a level spine, neck and head in front, a tail, four two-bone legs."""
+    bones = []
+
+    def bone(name, parent, head, tail, radius):
+        bones.append(dict(name=name, parent=parent, head=head, tail=tail, radius=radius, deform=True))
+        return name
+
+    z = height
+    back = (0, length / 2, z)
+    parent = bone('pelvis', None, back, (0, length / 4, z), 0.09)
+    for k in range(3):
+        y0, y1 = length / 4 - k * length / 4, length / 4 - (k + 1) * length / 4
+        parent = bone('spine_%d' % k, parent, (0, y0, z), (0, y1, z), 0.1)
+    neck = bone('neck', parent, (0, -length / 2, z), (0, -length / 2 - 0.2, z + 0.2), 0.06)
+    bone('head', neck, (0, -length / 2 - 0.2, z + 0.2), (0, -length / 2 - 0.45, z + 0.15), 0.07)
+    bone('tail', 'pelvis', back, (0, length / 2 + 0.5, z + 0.1), 0.03)
+    for end, owner, y in (('front', parent, -length / 2 + 0.05), ('back', 'pelvis', length / 2 - 0.05)):
+        for side, sx in SIDES:
+            x = sx * 0.15
+            upper = bone('leg_%s_upper.%s' % (end, side), owner, (x, y, z), (x, y, z / 2), 0.045)
+            bone('leg_%s_lower.%s' % (end, side), upper, (x, y, z / 2), (x, y, 0.035), 0.035)
+    return bones
