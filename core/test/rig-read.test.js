@@ -14,7 +14,12 @@ const DIR = fileURLToPath(new URL('../../tests/fixtures/rigs/', import.meta.url)
 const DESIGN = JSON.parse(readFileSync(DIR + 'rigs.json', 'utf8'));
 const HUMANOIDS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
 const MM = 0.001;
-const load = (name) => readRig(new Uint8Array(readFileSync(DIR + name)), { file: name });
+// each file is read once: the tests only look at the Rig, and FBX parsing is the slow part
+const cache = new Map();
+const load = (name) => {
+  if (!cache.has(name)) cache.set(name, readRig(new Uint8Array(readFileSync(DIR + name)), { file: name }));
+  return cache.get(name);
+};
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 const byName = (rig) => new Map(rig.joints.map((j) => [j.name, j]));
 
