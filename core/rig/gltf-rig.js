@@ -7,7 +7,7 @@
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { LoadingManager } from 'three';
 import { forRig, readContainer, toGLB } from './gltf-container.js';
-import { NO_SKELETON, RIG_LIMITS, rigError } from './limits.js';
+import { NO_SKELETON, RIG_LIMITS, rigError, tooManyVertices } from './limits.js';
 import { rigFromScene } from './skin.js';
 
 const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -52,12 +52,10 @@ function nodeTreeJoints(scene) {
 export async function readGLTFRig(u8, { file = '', maxVertices = RIG_LIMITS.maxVertices } = {}) {
   const { json, bin } = readContainer(u8, file);
   const count = vertexCount(json);
-  if (count > maxVertices) {
-    throw rigError('too-many-vertices', `has ${count} vertices; the limit is ${maxVertices}: ` +
-      'decimate the mesh (a retarget target needs a few thousand)', file);
-  }
+  if (count > maxVertices) throw tooManyVertices(file, count, maxVertices);
   if (!(json.nodes ?? []).length) throw rigError('no-skeleton', NO_SKELETON, file);
   const gltf = await parse(toGLB(forRig(json), bin), file);
+  if (!gltf.scene) throw rigError('no-skeleton', NO_SKELETON, file); // nodes, but no scene shows them
   const warnings = [];
   let isJoint = (o) => o.isBone === true;
   let hasBone = false;

@@ -24,3 +24,8 @@ export function rigError(code, reason, file) {
 }
 
 export const NO_SKELETON = 'has no skeleton (no bones or joints): load a rigged character';
+
+export function tooManyVertices(file, count, max) {
+  return rigError('too-many-vertices', `has ${count} vertices; the limit is ${max}: ` +
+    'decimate the mesh (a retarget target needs a few thousand)', file);
+}

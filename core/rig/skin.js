@@ -5,7 +5,7 @@
 
 import { BufferAttribute, BufferGeometry, Matrix4, Quaternion, Vector3 } from 'three';
 import { mergeVertices } from 'three/addons/utils/BufferGeometryUtils.js';
-import { NO_SKELETON, RIG_LIMITS, rigError } from './limits.js';
+import { NO_SKELETON, RIG_LIMITS, rigError, tooManyVertices } from './limits.js';
 
 // a triangle mesh has about six corners per vertex: more than this many corners per allowed
 // vertex is over the limit before the corners are merged
@@ -227,11 +227,6 @@ export function rigFromScene(root, options) {
     },
     warnings,
   };
-}
-
-function tooManyVertices(file, count, max) {
-  return rigError('too-many-vertices', `has ${count} vertices; the limit is ${max}: ` +
-    'decimate the mesh (a retarget target needs a few thousand)', file);
 }
 
 /** Inverse of each joint's rigid restWorld matrix, column-major, 16 per joint. */

@@ -135,3 +135,12 @@ test('a glTF with no skin at all: its node tree is the skeleton, with a warning'
   const hand = (r) => r.joints.find((j) => j.name === 'mixamorig:LeftHand').restWorld.position;
   assert.deepEqual(hand(rig), hand(mixamo));
 });
+
+test('a glTF 1.0 file and a glTF with nodes but no scene are refused with their reasons', async () => {
+  const old = new TextEncoder().encode(JSON.stringify({ asset: { version: '1.0' }, nodes: [{}] }));
+  await assert.rejects(readRig(old, { file: 'old.gltf' }), (e) => e.code === 'unsupported' &&
+    e.message === 'old.gltf is a glTF 1.0 file (glTF 2.0 is supported)');
+  const { json, bin } = split(glb('snake.glb'));
+  delete json.scenes; delete json.scene;
+  await assert.rejects(readRig(join(json, bin), { file: 'unseen.glb' }), (e) => e.code === 'no-skeleton');
+});
