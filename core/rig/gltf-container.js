@@ -55,9 +55,8 @@ export function readContainer(u8, file) {
   try { json = JSON.parse(text); } catch (e) { throw damaged(`its JSON does not parse: ${e.message}`); }
   if (!json || typeof json !== 'object' || !json.asset) throw damaged('no "asset" in its JSON');
   const major = parseInt(String(json.asset.version ?? ''), 10);
-  if (!(major >= 2)) {
-    throw rigError('unsupported', `is a glTF ${json.asset.version ?? '(no version)'} file (glTF 2.0 is supported)`, file);
-  }
+  const version = json.asset.version ?? '(no version)';
+  if (!(major >= 2)) throw rigError('unsupported', `is a glTF ${version} file (glTF 2.0 is supported)`, file);
   const used = (json.extensionsRequired ?? []).concat(json.extensionsUsed ?? []);
   const blocked = UNDECODABLE.find((x) => used.includes(x));
   if (blocked) {
