@@ -1,7 +1,9 @@
 // The few FBX values three's FBXLoader parses but does not hand out: GlobalSettings (unit
 // scale, axes, frame rate), the animation stacks (takes) in file order with their time spans,
 // and where the Model names and types and the UpAxis value sit in the bytes (so fbx.js can
-// make the loader's node names unique and keep it from touching the DOM or the axes).
+// make the loader's node names unique and keep it from touching the DOM or the axes); and each
+// Geometry's control-point count, read from its array header (so the rig reader can refuse an
+// oversized mesh before the loader decodes it).
 //
 // This is not an FBX parser: it walks the node records only far enough to reach those few
 // records and skips everything else (geometry, curves, arrays) by the records' own lengths.
@@ -43,6 +45,7 @@ export function isAsciiFBX(u8) {
  *   globals: { [name]: number | string },   // GlobalSettings Properties70 scalars
  *   stacks: [{ name, localStart, localStop }], // seconds; file order
  *   models: [{ id, name, type, at, length, typeAt }], // name bytes at [at, at + length)
+ *   geometries: [{ id, vertices }],            // control points (Vertices values / 3)
  *   patches: { upAxis: { at, length, value } | null },
  * }
  */
@@ -62,7 +65,7 @@ function readBinary(u8, file) {
   const fail = (what) => { throw new FormatError(`damaged binary FBX (${what})`, { file }); };
   const u64 = (at) => dv.getUint32(at, true) + dv.getUint32(at + 4, true) * 2 ** 32;
   const result = {
-    format: 'binary', version, globals: {}, stacks: [], models: [],
+    format: 'binary', version, globals: {}, stacks: [], models: [], geometries: [],
     patches: { upAxis: null },
   };
 
@@ -160,6 +163,15 @@ function readBinary(u8, file) {
               typeAt: pl[2]?.type === 'S' ? pl[2].at : -1,
             });
           }
+        } else if (obj.name === 'Geometry') {
+          const pl = props(obj);
+          if (pl[2]?.value !== 'Mesh') return; // blend shapes are Geometry too, with sparse Vertices
+          children(obj, (c) => {
+            // an array property: type byte ('d' or 'f'), then uint32 element count (values not decoded)
+            if (c.name === 'Vertices' && c.count >= 1 && (u8[c.propsAt] === 0x64 || u8[c.propsAt] === 0x66)) {
+              result.geometries.push({ id: pl[0].value, vertices: dv.getUint32(c.propsAt + 1, true) / 3 });
+            }
+          });
         } else if (obj.name === 'AnimationStack') {
           const pl = props(obj);
           const stack = { name: pl[1]?.value ?? '', localStart: null, localStop: null };
@@ -206,11 +218,11 @@ function splitValues(text, base) {
 function readAscii(u8, file) {
   const text = latin1(u8);
   const result = {
-    format: 'ascii', version: 0, globals: {}, stacks: [], models: [],
+    format: 'ascii', version: 0, globals: {}, stacks: [], models: [], geometries: [],
     patches: { upAxis: null },
   };
   const path = [];
-  let stack = null;
+  let stack = null, geometryId = null;
   let lineStart = 0;
   while (lineStart < text.length) {
     let lineEnd = text.indexOf('\n', lineStart);
@@ -230,6 +242,14 @@ function readAscii(u8, file) {
     if (opens) rest = rest.replace(/\{\s*$/, '');
     const parent = path.join('/');
     if (key === 'FBXVersion' && parent === 'FBXHeaderExtension') result.version = Number(rest.trim());
+    if (key === 'Vertices' && parent === 'Objects/Geometry' && geometryId !== null) {
+      const count = /^\s*\*(\d+)/.exec(rest);
+      if (count) result.geometries.push({ id: geometryId, vertices: Number(count[1]) / 3 });
+    }
+    if (opens && parent === 'Objects' && key === 'Geometry') {
+      const vals = splitValues(rest, restAt); // blend shapes are Geometry too, with sparse Vertices
+      geometryId = vals[2]?.value === 'Mesh' ? Number(vals[0]?.value) : null;
+    }
     if (key === 'P' && parent.endsWith('Properties70')) {
       const vals = splitValues(rest, restAt);
       const name = vals[0]?.value;

@@ -6,19 +6,19 @@
 
 import { axisMatrix, loadWithThree, toU8 } from '../formats/fbx.js';
 import { readFBXHeader } from '../formats/fbx-header.js';
-import { RIG_LIMITS, rigError } from './limits.js';
+import { RIG_LIMITS, rigError, tooManyVertices } from './limits.js';
 import { rigFromScene } from './skin.js';
 
 /** readFBXRig(bytes, { file, maxVertices }) -> { joints, mesh, warnings } */
 export function readFBXRig(bytes, { file = '', maxVertices = RIG_LIMITS.maxVertices } = {}) {
   const u8 = toU8(bytes);
+  const damaged = (e) => rigError('damaged', `is a damaged or unreadable FBX (${e.reason ?? e.message})`, file);
   let header, root;
-  try {
-    header = readFBXHeader(u8, file);
-    root = loadWithThree(u8, header, file);
-  } catch (e) {
-    throw rigError('damaged', `is a damaged or unreadable FBX (${e.reason ?? e.message})`, file);
-  }
+  try { header = readFBXHeader(u8, file); } catch (e) { throw damaged(e); }
+  // control points are at most the welded vertices: over the limit here is over it for sure
+  const points = header.geometries.reduce((a, g) => a + g.vertices, 0);
+  if (points > maxVertices) throw tooManyVertices(file, points, maxVertices);
+  try { root = loadWithThree(u8, header, file); } catch (e) { throw damaged(e); }
   const names = new Map(header.models.map((m) => [m.id, m.name]));
   const unit = header.globals.UnitScaleFactor > 0 ? header.globals.UnitScaleFactor : 1;
   return rigFromScene(root, {

@@ -99,12 +99,17 @@ test('a 300,000-vertex GLB is refused quickly with the vertex limit; a raised li
   }
 });
 
-test('a small limit applies to FBX meshes too (counted after welding the corners)', async () => {
-  const e = await failure(bytes('mixamo.fbx'), 'mixamo.fbx', { maxVertices: 500 });
-  assert.equal(e.code, 'too-many-vertices');
-  assert.match(e.message, /^mixamo\.fbx has 572 vertices; the limit is 500/);
-  const rig = await readRig(bytes('mixamo.fbx'), { file: 'mixamo.fbx', maxVertices: 572 });
-  assert.equal(rig.mesh.positions.length / 3, 572);
+test('a small limit applies to FBX meshes too, binary and ASCII, before the loader runs', async () => {
+  for (const file of ['mixamo.fbx', 'mannequin-ascii.fbx']) {
+    const e = await failure(bytes(file), file, { maxVertices: 500 });
+    assert.equal(e.code, 'too-many-vertices');
+    assert.equal(e.message.split(';')[0], `${file} has 572 vertices`);
+    const rig = await readRig(bytes(file), { file, maxVertices: 572 });
+    assert.equal(rig.mesh.positions.length / 3, 572);
+  }
+  // the count comes from the Geometry's array header, not from a parse
+  const { readFBXHeader } = await import('../formats/fbx-header.js');
+  assert.deepEqual(readFBXHeader(bytes('vrm.fbx')).geometries.map((g) => g.vertices), [1040]);
 });
 
 for (const source of ['mixamo.glb', 'vrm.fbx', 'mixamo-apose.bvh']) {
