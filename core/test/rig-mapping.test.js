@@ -162,6 +162,10 @@ test('a non-humanoid target is refused, naming what is missing', async () => {
   assert.throws(() => autoMap(source, { name: 'empty', joints: [] }), /no skeleton/);
   const snakeFixture = await fixture('snake');
   assert.throws(() => autoMap(source, snakeFixture), /the target snake is not a humanoid skeleton: found no hips/);
+  for (const ext of ['glb', 'fbx']) { // four legs and a tail: legs, but no arms and hands
+    const quadruped = await fixture('quadruped', ext);
+    assert.throws(() => autoMap(source, quadruped), /the target quadruped is not a humanoid skeleton: found no .*leftHand/);
+  }
 });
 
 test('validateMapping names joints that do not exist and reversed pairs', () => {
