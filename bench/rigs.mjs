@@ -3,7 +3,7 @@
 // (tests/fixtures/rigs), through the CLI (duet retarget --target), the report's measures on
 // the rigs against the naive rotation copy. Writes build/bench/rigs.md and rigs.json.
 //
-//   node bench/rigs.mjs [--engine native|wasm] [--take 22_07]
+//   node bench/rigs.mjs [--engine native|wasm] [--take 22_07] [--limb-ik]
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -12,11 +12,12 @@ import { cmuTakes, repoRoot } from '../tests/data-dir.js';
 const RIGS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
 const arg = (k, d) => { const i = process.argv.indexOf(`--${k}`); return i > 0 ? process.argv[i + 1] : d; };
 const engine = arg('engine', 'native'), only = arg('take', null);
+const EXTRA = process.argv.includes('--limb-ik') ? ['--limb-ik'] : [];
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
 
 /** One CLI run; its report. */
-export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = [] } = {}) {
+export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = EXTRA } = {}) {
   const dir = fs.mkdtempSync(path.join(outDir, 'rigs-'));
   const report = path.join(dir, 'report.json');
   const rig = (n) => path.join(repoRoot, 'tests/fixtures/rigs', `${n}.glb`);

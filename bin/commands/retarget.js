@@ -23,6 +23,8 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --target C=FILE         retarget character C (index or name) onto the rig in FILE (.glb, .gltf, .fbx, .bvh);
                           repeatable; writes NAME.glb and NAME.bvh on the rig (duet map shows the joint mapping)
   --map C=mapping.json    character C's joint mapping (the JSON duet map prints) instead of the automatic one
+  --limb-ik               put the rigs' ankles and wrists on the solved ones (two-bone IK; the knees and elbows
+                          then take the solve's length residuals)
   --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
   --method mr|sp          multiresolution (default) or one spacetime problem
   --solver lg|gn          local-global iterations (default) or Gauss-Newton (the paper's, slower)
@@ -45,7 +47,7 @@ const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', solver: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
   threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
-  target: 'list', map: 'list',
+  target: 'list', map: 'list', 'limb-ik': 'flag',
 };
 
 export async function loadScene(files, readOptions = {}) {
@@ -159,10 +161,12 @@ export async function retargetCommand(args) {
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
   // every output is made in memory first: a failure leaves no half-written set of files
-  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs });
+  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions,
+    { scale, segmentScale: segs });
   const worstDeviation = maxDeviationM;
   const hasRigs = targets.some(Boolean);
-  const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, { fps, plants: report.plants, scale, segmentScale: segs, outDir: o.out }) : null;
+  const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, {
+    fps, plants: report.plants, scale, segmentScale: segs, outDir: o.out, limbIK: Boolean(o['limb-ik']) }) : null;
   const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);
   if (rigs) files.push(...rigs.files);
   fs.mkdirSync(o.out, { recursive: true });
@@ -198,8 +202,13 @@ export async function retargetCommand(args) {
     process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);
     if (rigs) {
       const r = rigs.metrics;
-      const bone = r.solved.boneError.map((b) => `${scene.characters[b.character].name} ${b.meanPct.toFixed(2)}% (max ${b.maxPct.toFixed(2)}%)`).join(', ');
-      process.stderr.write(`duet: on the rigs: contact error ${r.result.contactErrorMm?.toFixed(1)} mm (naive rotation copy ${r.naive.contactErrorMm?.toFixed(1)} mm), bone error against the rigs' lengths ${bone}, foot slide ${r.result.footSlideMm.toFixed(2)} mm, deepest overlap ${r.result.penetrationMaxMm.toFixed(1)} mm (input ${r.reference.penetrationMaxMm.toFixed(1)} mm)\n`);
+      const bone = r.solved.boneError.map((b) => `${scene.characters[b.character].name} ${b.meanPct.toFixed(2)}% `
+        + `(max ${b.maxPct.toFixed(2)}%)`).join(', ');
+      const mm = (v, d = 1) => (v === null || v === undefined ? '-' : v.toFixed(d));
+      process.stderr.write(`duet: on the rigs: contact error ${mm(r.result.contactErrorMm)} mm (naive rotation copy `
+        + `${mm(r.naive.contactErrorMm)} mm), bone error against the rigs' lengths ${bone}, foot slide `
+        + `${mm(r.result.footSlideMm, 2)} mm, deepest overlap ${mm(r.result.penetrationMaxMm)} mm `
+        + `(input ${mm(r.reference.penetrationMaxMm)} mm)\n`);
     }
   }
   return 0;

@@ -95,11 +95,12 @@ function scaledReference(input, scale) {
 }
 
 /**
- * rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale, outDir }) ->
+ * rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale, outDir, limbIK }) ->
  * { files: [[path, bytes]], characters: report entries per character (null without a rig),
  * metrics }. The rigs are exported with the user's scale on their bones (scale-rig.js).
  */
-export async function rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale = [], outDir }) {
+export async function rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale = [], outDir,
+  limbIK = false }) {
   const files = [];
   const solvedEntries = [], naiveEntries = [];
   const characters = [];
@@ -110,7 +111,7 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
     const tr = rigTransfer(ch, rig, t.targetToSource, input.vertexInfo.jointToVertex[c]);
     const common = { frames: input.frames, refFrameOf: (f) => input.frameMap[f], vertices: input.vertices,
       floorY: input.floorY };
-    const motion = rigMotion(tr, { ...common, positions });
+    const motion = rigMotion(tr, { ...common, positions, limbIK });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });

@@ -15,6 +15,12 @@ import { forwardKinematics } from '../scene/fk.js';
 import { mul3 } from '../scene/rotation.js';
 import { swingRotation, fitRotation } from '../solver/fit-rotations.js';
 import { apply3, matrixToQuat, rigFromCharacter, rigRestPose, transpose3 } from './rig.js';
+import { classifySkeleton } from './mapping.js';
+import { applyLimbIK, twoBoneIK } from './limb-ik.js';
+
+// the limbs two-bone IK places on the solve: [root, mid, end] slots of the capture
+const LIMBS = ['left', 'right'].flatMap((s) => [[`${s}Thigh`, `${s}Shin`, `${s}Foot`],
+  [`${s}UpperArm`, `${s}Forearm`, `${s}Hand`]]);
 
 const I3 = Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
 const unit = (v) => { const n = Math.hypot(...v); return n > 1e-12 ? v.map((x) => x / n) : null; };
@@ -71,7 +77,18 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   const srcHips = targetToSource[hips];
   const legRatio = (rest.positions[3 * hips + 1] - low(rest.positions))
     / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
-  return { rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, align, localRest, hips, legRatio };
+  // rig joints of each limb (mapped from the capture's limb slots), root above mid above end
+  const src = classifySkeleton(character.joints, srcRest, `the source ${character.name}`);
+  const rigJointOf = (slot) => (src.slots[slot] === undefined ? -1 : targetToSource.indexOf(src.slots[slot]));
+  const above = (a, b) => {
+    for (let x = rig.joints[b].parent; x >= 0; x = rig.joints[x].parent) if (x === a) return true;
+    return false;
+  };
+  const limbs = LIMBS.map((l) => l.map(rigJointOf))
+    .filter(([r, m, e]) => r >= 0 && m >= 0 && e >= 0 && above(r, m) && above(m, e));
+  return {
+    rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, align, localRest, hips, legRatio, limbs,
+  };
 }
 
 /**
@@ -97,19 +114,34 @@ function captureDelta(tr, t, srcPos, srcR) {
 }
 
 /**
- * rigMotion(transfer, { frames, refFrameOf, positions?, vertices, floorY }) -> { frames,
+ * rigMotion(transfer, { frames, refFrameOf, positions?, vertices, floorY, limbIK }) -> { frames,
  * quaternions: Float64Array(F*J*4) local [x,y,z,w], hipsLocal: Float64Array(F*3), world:
- * Float64Array(F*J*3) metres }. With positions (solved, F*V*3) the rig follows the solve; without
+ * Float64Array(F*J*3) metres }. With positions (solved, F*V*3) the rig follows the solve (and
+ * with limbIK its ankles and wrists land on the solved ones, limb-ik.js; off by default, so the
+ * capture's own skeleton reproduces fit-rotations.js exactly: IK moves the solve's length
+ * residuals from the feet into the knees); without
  * them it is the naive copy: rotations from the capture, the hips' motion scaled by legRatio
  * about the floor.
  */
-export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0 }) {
+export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0,
+  limbIK = false }) {
   const { rig, character: ch, targetToSource: t2s, jointToVertex: j2v } = tr;
   const J = rig.joints.length, S = ch.joints.length, u = ch.unitMeters;
   const quaternions = new Float64Array(frames * J * 4), hipsLocal = new Float64Array(frames * 3);
   const world = new Float64Array(frames * J * 3);
   const srcPos = new Float64Array(3 * S), srcR = new Float64Array(9 * S);
   const W = new Float64Array(9 * J), x = new Float64Array(3 * J);
+  let hipsPos = null;
+  // forward kinematics: mapped joints keep their world rotation, the others their rest local one
+  const fk = () => {
+    for (let t = 0; t < J; t++) {
+      const p = rig.joints[t].parent, lr = tr.localRest[t];
+      const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
+      const pos = t === tr.hips ? hipsPos : apply3(Wp, lr.p).map((v, k) => v + (p >= 0 ? x[3 * p + k] : 0));
+      x.set(pos, 3 * t);
+      if (t2s[t] < 0) W.set(mul3(Wp, lr.R), 9 * t);
+    }
+  };
   for (let f = 0; f < frames; f++) {
     const ref = Math.min(Math.round(refFrameOf(f)), ch.frameCount - 1);
     forwardKinematics(ch, ref, srcPos, srcR);
@@ -117,47 +149,53 @@ export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null,
       const o = (f * vertices + j2v[s]) * 3;
       return [positions[o], positions[o + 1], positions[o + 2]];
     };
+    const s0 = t2s[tr.hips];
+    const r = [srcPos[3 * s0] * u, srcPos[3 * s0 + 1] * u, srcPos[3 * s0 + 2] * u];
+    hipsPos = positions ? solved(s0)
+      : [r[0] * tr.legRatio, floorY + (r[1] - floorY) * tr.legRatio, r[2] * tr.legRatio];
     for (let t = 0; t < J; t++) {
-      const p = rig.joints[t].parent, lr = tr.localRest[t];
-      const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
-      const xp = p >= 0 ? [x[3 * p], x[3 * p + 1], x[3 * p + 2]] : [0, 0, 0];
-      let pos = apply3(Wp, lr.p).map((v, k) => v + xp[k]);
-      if (t === tr.hips) {
-        const s = t2s[t];
-        if (positions) pos = solved(s);
-        else {
-          const r = [srcPos[3 * s] * u, srcPos[3 * s + 1] * u, srcPos[3 * s + 2] * u];
-          pos = [r[0] * tr.legRatio, floorY + (r[1] - floorY) * tr.legRatio, r[2] * tr.legRatio];
+      if (t2s[t] < 0) continue; // filled in by fk()
+      const Q = tr.rest.rotations.subarray(9 * t, 9 * t + 9);
+      const D = captureDelta(tr, t, srcPos, srcR);
+      const M = mul3(D, transpose3(tr.align[t]));
+      let Wt = mul3(M, Q);
+      if (positions && tr.dirs[t].length) {
+        const as = [], bs = [];
+        const from = solved(t2s[t]); // solved to solved, as fit-rotations.js: the capture itself reproduces it
+        for (const c of tr.dirs[t]) {
+          const a = unit(apply3(M, sub(tr.rest.positions, c, tr.rest.positions, t)));
+          const b = unit(solved(t2s[c]).map((v, k) => v - from[k]));
+          if (a && b) { as.push(a); bs.push(b); }
         }
-      }
-      x.set(pos, 3 * t);
-      let Wt;
-      if (t2s[t] < 0) Wt = mul3(Wp, lr.R);
-      else {
-        const Q = tr.rest.rotations.subarray(9 * t, 9 * t + 9);
-        const D = captureDelta(tr, t, srcPos, srcR);
-        const W0 = mul3(mul3(D, transpose3(tr.align[t])), Q);
-        Wt = W0;
-        if (positions && tr.dirs[t].length) {
-          const as = [], bs = [];
-          const M = mul3(D, transpose3(tr.align[t]));
-          for (const c of tr.dirs[t]) {
-            const a = unit(apply3(M, sub(tr.rest.positions, c, tr.rest.positions, t)));
-            const from = solved(t2s[t]); // solved to solved, as fit-rotations.js: the capture itself reproduces it
-            const b = unit(solved(t2s[c]).map((v, k) => v - from[k]));
-            if (a && b) { as.push(a); bs.push(b); }
-          }
-          if (as.length === 1) Wt = mul3(swingRotation(as[0], bs[0]), W0);
-          else if (as.length > 1) Wt = mul3(fitRotation(as, bs), W0);
-        }
+        if (as.length === 1) Wt = mul3(swingRotation(as[0], bs[0]), Wt);
+        else if (as.length > 1) Wt = mul3(fitRotation(as, bs), Wt);
       }
       W.set(Wt, 9 * t);
-      const q = matrixToQuat(mul3(transpose3(Wp), Wt)), o = (f * J + t) * 4;
+    }
+    fk();
+    if (positions && limbIK) {
+      for (const [root, mid, end] of tr.limbs) {
+        const at = (t) => [x[3 * t], x[3 * t + 1], x[3 * t + 2]];
+        const sH = solved(t2s[root]), sK = solved(t2s[mid]), sA = solved(t2s[end]);
+        const plane = [0, 1, 2].map((k) => [(sH[1] - sK[1]) * (sA[2] - sK[2]) - (sH[2] - sK[2]) * (sA[1] - sK[1]),
+          (sH[2] - sK[2]) * (sA[0] - sK[0]) - (sH[0] - sK[0]) * (sA[2] - sK[2]),
+          (sH[0] - sK[0]) * (sA[1] - sK[1]) - (sH[1] - sK[1]) * (sA[0] - sK[0])][k]);
+        const ik = twoBoneIK(at(root), at(mid), at(end), sA, plane);
+        if (ik) { applyLimbIK(W, root, mid, ik); fk(); }
+      }
+    }
+    for (let t = 0; t < J; t++) {
+      const p = rig.joints[t].parent;
+      const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
+      const q = matrixToQuat(mul3(transpose3(Wp), W.subarray(9 * t, 9 * t + 9))), o = (f * J + t) * 4;
       // the same hemisphere as the previous frame's, so keyframe interpolation takes the short way
       if (f > 0 && q[0] * quaternions[o - 4 * J] + q[1] * quaternions[o - 4 * J + 1] + q[2] * quaternions[o - 4 * J + 2]
         + q[3] * quaternions[o - 4 * J + 3] < 0) for (let k = 0; k < 4; k++) q[k] = -q[k];
       quaternions.set(q, o);
-      if (t === tr.hips) hipsLocal.set(apply3(transpose3(Wp), pos.map((v, k) => v - xp[k])), f * 3);
+      if (t === tr.hips) {
+        const xp = p >= 0 ? [x[3 * p], x[3 * p + 1], x[3 * p + 2]] : [0, 0, 0];
+        hipsLocal.set(apply3(transpose3(Wp), hipsPos.map((v, k) => v - xp[k])), f * 3);
+      }
     }
     world.set(x, f * J * 3);
   }

@@ -168,3 +168,36 @@ test('capsule radii from the skin: the fixtures\' limb tubes as Blender made the
   const ref = buildSolverInput(scene, { fps: 30, end: 5 });
   input.bones.forEach((b, i) => assert.ok(Math.abs(b.radius - ref.bones[i].radius) < 1e-12));
 });
+
+test('limb IK: the rig\'s ankles and wrists land on solved ones the rig can reach', () => {
+  const rig = aPoseCapture();
+  const { input, tr, targetToSource } = setup(rig, { end: 60 });
+  // every solved ankle and wrist 2 cm closer to its hip or shoulder: reachable, off the rig's plain aim
+  const positions = Float64Array.from(input.positions), V = input.vertices, j2v = input.vertexInfo.jointToVertex[0];
+  const names = (n) => source.joints.findIndex((j) => j.name === n);
+  const ends = [['LeftUpLeg', 'LeftFoot'], ['RightUpLeg', 'RightFoot'], ['LeftArm', 'LeftHand'],
+    ['RightArm', 'RightHand']];
+  for (let f = 0; f < input.frames; f++) {
+    for (const [root, end] of ends) {
+      const r = (f * V + j2v[names(root)]) * 3, e = (f * V + j2v[names(end)]) * 3;
+      const d = Math.hypot(...minus(at(positions, e), at(positions, r)));
+      for (let k = 0; k < 3; k++) positions[e + k] -= ((positions[e + k] - positions[r + k]) / d) * 0.02;
+    }
+  }
+  const J = rig.joints.length;
+  const error = (limbIK) => {
+    const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], positions, vertices: V,
+      limbIK });
+    let worst = 0;
+    for (let f = 0; f < input.frames; f++) {
+      for (const [, end] of ends) {
+        const t = targetToSource.indexOf(names(end));
+        const solved = at(positions, 3 * (f * V + j2v[names(end)]));
+        worst = Math.max(worst, Math.hypot(...minus(at(m.world, 3 * (f * J + t)), solved)));
+      }
+    }
+    return worst;
+  };
+  assert.ok(error(false) > 0.005, `without IK the ends are off by ${error(false)} m`);
+  assert.ok(error(true) < 1e-6, `with IK ${error(true)} m`);
+});
