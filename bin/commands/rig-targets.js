@@ -133,7 +133,10 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
     characters.push({
       file: t.file, rig: t.rig.name, joints: t.rig.joints.length, mesh: Boolean(t.rig.mesh),
       warnings: t.rig.warnings ?? [],
-      mapping: t.mapping, lengthTargets: input.lengthTargets[c]?.segments ?? [], rigMaxDeviationMm: worst * 1000,
+      mapping: t.mapping, rigMaxDeviationMm: worst * 1000,
+      // per capture bone: the rig joints it spans, both lengths, the ratio and the skin's radius (null: none)
+      lengthTargets: (input.lengthTargets[c]?.segments ?? [])
+        .map((sg, i) => ({ ...sg, skinRadiusM: input.lengthTargets[c].radii[i] })),
     });
   }
   const naiveOthers = scaledReference(input, scale);
