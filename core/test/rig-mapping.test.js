@@ -9,7 +9,7 @@ import { autoMap, validateMapping } from '../rig/mapping.js';
 import { makeRig, rigFromCharacter } from '../rig/rig.js';
 import { readRig } from '../rig/read-rig.js';
 import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
-import { mannequinRig, mixamoRig, rigifyRig, stripNames, vrmRig } from './rig-tables.js';
+import { mannequinRig, mixamoRig, rigifyRig, stripNames, turnedStripped, vrmRig } from './rig-tables.js';
 
 const source = parseBVH(fs.readFileSync(cmuFiles()[0], 'utf8'), { file: 'a.bvh', name: 'A' });
 const mirror = (slots) => slots.replace(/left/g, 'right').replace(/Left/g, 'Right').replace(/_l\b/g, '_r')
@@ -131,10 +131,10 @@ test('the capture skeleton maps onto itself joint for joint', () => {
   assert.deepEqual(Array.from(validateMapping(m, source, rigFromCharacter(source))), source.joints.map((_, i) => i));
 });
 
-test('topology fallback: names stripped, the same slots', async () => {
+test('topology fallback: names stripped (and the rig facing -Z), the same slots', async () => {
   const rigs = [mixamoRig(), mannequinRig(), await fixture('mixamo'), await fixture('mannequin'), await fixture('vrm')];
-  for (const rig of rigs) {
-    const named = autoMap(source, rig), stripped = autoMap(source, stripNames(rig));
+  for (const [rig, strip] of rigs.flatMap((r) => [[r, stripNames], [r, turnedStripped]])) {
+    const named = autoMap(source, rig), stripped = autoMap(source, strip(rig));
     const byIndex = (m) => Object.values(m.joints).map((e) => e.source);
     const namedSrc = byIndex(named), strippedSrc = byIndex(stripped);
     let compared = 0;

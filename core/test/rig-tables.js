@@ -1,7 +1,7 @@
 // Rigs built in code for the rig tests (the conventions of the fixture rigs: Mixamo T-pose,
 // Unreal mannequin A-pose with twist bones and a floor root, Rigify DEF- bones with a short
 // spine, VRM humanoid names). One body layout (metres, facing +Z, left at +X), named four ways.
-import { makeRig } from '../rig/rig.js';
+import { makeRig, rigRestPose } from '../rig/rig.js';
 
 const rotZ = (p, c, deg) => { // p rotated about the Z axis through c
   const a = (deg * Math.PI) / 180, x = p[0] - c[0], y = p[1] - c[1];
@@ -102,4 +102,11 @@ export function vrmRig() {
 /** The same rig with every joint renamed bone0..N (for the topology fallback). */
 export function stripNames(rig) {
   return { ...rig, name: `${rig.name}-stripped`, joints: rig.joints.map((j, i) => ({ ...j, name: `bone${i}` })) };
+}
+
+/** The rig turned half round about Y (facing -Z) with its joints renamed bone0..N. */
+export function turnedStripped(rig) {
+  const P = rigRestPose(rig).positions;
+  return makeRig(`${rig.name}-turned`, rig.joints.map((j, i) => [`bone${i}`, j.parent < 0 ? null : `bone${j.parent}`,
+    [-P[3 * i], P[3 * i + 1], -P[3 * i + 2]]]));
 }
