@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { parseBVH } from '../formats/bvh.js';
 import { autoMap, validateMapping } from '../rig/mapping.js';
+import { splitSide } from '../rig/slots.js';
 import { makeRig, rigFromCharacter } from '../rig/rig.js';
 import { readRig } from '../rig/read-rig.js';
 import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
@@ -184,4 +185,17 @@ test('validateMapping names joints that do not exist and reversed pairs', () => 
   const rootless = structuredClone(m);
   rootless.joints['mixamorig:Hips'].source = null;
   assert.throws(() => validateMapping(rootless, source, rig), /source root 'Hips'/);
+});
+
+test('side conventions: Left, L_, .L, _l, l_ and camelCase, and names without a side', () => {
+  const left = ['LeftArm', 'L_Arm', 'upper_arm.L', 'upperarm_l', 'l_arm', 'leftUpperArm', 'LThumb', 'Arm_L', 'arm.l',
+    'J_Bip_L_UpperArm', 'mixamorig:LeftArm', 'DEF-upper_arm.L', 'Bip01 L UpperArm'];
+  for (const n of left) {
+    assert.equal(splitSide(n).side, 'left', n);
+    assert.equal(splitSide(n.replace(/Left/, 'Right').replace(/left/, 'right').replace(/\bL\b|(?<=_)L|L(?=[_A-Z])|(?<=\.)L/, 'R')
+      .replace(/_l$|\.l$|^l_/, (m) => m.replace('l', 'r'))).side, 'right', n);
+  }
+  for (const n of ['LowerBack', 'Lower_Leg', 'pelvis', 'spine_01', 'Head', 'neck']) assert.equal(splitSide(n).side, null, n);
+  assert.equal(splitSide('upper_arm.L').base, 'upperarm');
+  assert.equal(splitSide('mixamorig:LeftHandIndex1').base, 'handindex1');
 });
