@@ -165,7 +165,8 @@ test('a non-humanoid target is refused, naming what is missing', async () => {
   assert.throws(() => autoMap(source, snakeFixture), /the target snake is not a humanoid skeleton: found no hips/);
   for (const ext of ['glb', 'fbx']) { // four legs and a tail: legs, but no arms and hands
     const quadruped = await fixture('quadruped', ext);
-    assert.throws(() => autoMap(source, quadruped), /the target quadruped is not a humanoid skeleton: found no .*leftHand/);
+    assert.throws(() => autoMap(source, quadruped),
+      /the target quadruped is not a humanoid skeleton: found no .*leftHand/);
   }
 });
 
@@ -192,10 +193,13 @@ test('side conventions: Left, L_, .L, _l, l_ and camelCase, and names without a 
     'J_Bip_L_UpperArm', 'mixamorig:LeftArm', 'DEF-upper_arm.L', 'Bip01 L UpperArm'];
   for (const n of left) {
     assert.equal(splitSide(n).side, 'left', n);
-    assert.equal(splitSide(n.replace(/Left/, 'Right').replace(/left/, 'right').replace(/\bL\b|(?<=_)L|L(?=[_A-Z])|(?<=\.)L/, 'R')
-      .replace(/_l$|\.l$|^l_/, (m) => m.replace('l', 'r'))).side, 'right', n);
+    const right = n.replace(/Left/, 'Right').replace(/left/, 'right')
+      .replace(/\bL\b|(?<=_)L|L(?=[_A-Z])|(?<=\.)L/, 'R').replace(/_l$|\.l$|^l_/, (m) => m.replace('l', 'r'));
+    assert.equal(splitSide(right).side, 'right', right);
   }
-  for (const n of ['LowerBack', 'Lower_Leg', 'pelvis', 'spine_01', 'Head', 'neck']) assert.equal(splitSide(n).side, null, n);
+  for (const n of ['LowerBack', 'Lower_Leg', 'pelvis', 'spine_01', 'Head', 'neck']) {
+    assert.equal(splitSide(n).side, null, n);
+  }
   assert.equal(splitSide('upper_arm.L').base, 'upperarm');
   assert.equal(splitSide('mixamorig:LeftHandIndex1').base, 'handindex1');
 });
