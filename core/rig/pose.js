@@ -7,7 +7,8 @@
 //   W0 = D * A^T * Q, D the capture joint's world rotation at the frame relative to its rest
 //     (the twist comes from here), Q the rig joint's rest world rotation: the naive copy;
 //   solved: W = S * W0, S the rotation (shortest arc for one child, least squares for several)
-//     that turns the predicted directions to the next mapped joints onto the solved ones.
+//     that turns the predicted directions to the next mapped joints onto the solved capture
+//     bones (solved joint to solved joint, as fit-rotations.js aims the capture's own bones).
 // Unmapped rig joints (twist, roll, fingers, helpers, chain joints between mapped ends) keep
 // their rest local transform: they follow their parent.
 
@@ -78,8 +79,11 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   const legRatio = (rest.positions[3 * hips + 1] - low(rest.positions))
     / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
   // rig joints of each limb (mapped from the capture's limb slots), root above mid above end
-  const src = classifySkeleton(character.joints, srcRest, `the source ${character.name}`);
-  const rigJointOf = (slot) => (src.slots[slot] === undefined ? -1 : targetToSource.indexOf(src.slots[slot]));
+  let slots = {};
+  try { slots = classifySkeleton(character.joints, srcRest, `the source ${character.name}`).slots; } catch {
+    // a capture that is no humanoid by its own names and shape (a user mapping drives it): no limb IK
+  }
+  const rigJointOf = (slot) => (slots[slot] === undefined ? -1 : targetToSource.indexOf(slots[slot]));
   const above = (a, b) => {
     for (let x = rig.joints[b].parent; x >= 0; x = rig.joints[x].parent) if (x === a) return true;
     return false;
