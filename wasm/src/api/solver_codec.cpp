@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "solver/terms/term_table.h"
+
 namespace duet {
 namespace {
 
@@ -59,7 +61,14 @@ void json(std::ostringstream& o, const std::vector<IterationStats>& s) {
     o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct << ",\"energy\":";
     if (s[i].energy >= 0) o << s[i].energy;
     else o << "null";
-    o << ",\"ms\":" << s[i].ms << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance << '}';
+    o << ",\"ms\":" << s[i].ms << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance;
+    if (!s[i].termEnergy.empty()) {  // per row of the term table, where the energy was computed
+      o << ",\"termEnergy\":{";
+      for (size_t k = 0; k < s[i].termEnergy.size(); k++)
+        o << (k ? "," : "") << '"' << termTable()[k].name << "\":" << s[i].termEnergy[k];
+      o << '}';
+    }
+    o << '}';
   }
   o << ']';
 }

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "solver/capsules.h"
-#include "solver/residuals.h"
 
 namespace duet {
 namespace {
@@ -43,7 +42,7 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     double frameErr = 0;
     for (size_t i = 0; i < s.bones.size(); i++) {
       const int c = s.bones[i].character;
-      const double e = std::abs(boneResidual(at(p, V, f, s.bones[i].a), at(p, V, f, s.bones[i].b), tg.boneLength[i])) / tg.boneLength[i];
+      const double e = std::abs((at(p, V, f, s.bones[i].a) - at(p, V, f, s.bones[i].b)).norm() - tg.boneLength[i]) / tg.boneLength[i];
       frameErr += e;
       m.boneErrorPctPerCharacterFrame[c][f] += 100.0 * e / bonesOf[c];
     }

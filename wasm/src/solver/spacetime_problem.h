@@ -2,30 +2,19 @@
 // some fixed, solved for the free frames' vertex positions.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Objective over the free frames i (positions X_i, metres):
-//   E =  wL  sum_i |L_i X_i - delta'_i|^2                        Laplacian deformation
-//      + wA  sum_triples h |D''|^2, D = X - X_ref                 acceleration of the displacement
-//      + wV  sum_pairs h |D'|^2, D' = (D1 - D0) / h                velocity of the displacement
-//      + wB  sum_bones |x_a - x_b - l n_ab|^2                     bone length (n_ab: current direction)
-//      + wP  sum_chars |x_root - naive_root|^2                    morph layout
-//      + wE  sum_edits phi(t) |x_v - target|^2                    posture edits
-//      + wC  sum_active |c1 - c2 - t n|^2                         capsule separation
-//      + wBal sum_active |CoG_xz - CoP|^2                          balance (x and z)
-// with planted-foot vertices and ground points fixed (eliminated). delta' are the reference
-// Laplacian coordinates with every edge scaled by the mean scale of its two vertices, so a
-// uniformly scaled body has no deformation energy. The triples' second difference is scaled
-// for non-uniform spacing (keyframes): D'' = 2/(h1+h2) ((D2-D1)/h2 - (D1-D0)/h1), frames as
-// the time unit. The acceleration term barely sees slow drift: a sway of angular frequency w
-// (radians per frame) costs it w^2 times what it costs the velocity term (w^2 ~ 0.04 for a
-// one-second sway), and such sways (bodies bobbing to follow the changing mesh and contacts,
-// under-converged growth at the clip ends) were most of eq. 6's excess over the naive retarget.
+// The objective is the sum of the energy terms of terms/term_table.cpp (Laplacian deformation,
+// ground anchoring, acceleration and velocity of the displacement, bone lengths, contacts, morph
+// layout, foot-plant approach, posture edits, capsule separation, balance), each defined in its
+// own file, with planted-foot vertices and ground points fixed (eliminated). This class composes
+// them and knows none of their formulas.
 //
-// The solve is local-global: each iteration fixes the bone directions, capsule normals and
-// centres of pressure from the current positions, then solves one linear least-squares
-// problem. Its matrix is the same for x, y and z and, without active capsules or balance
-// terms, the same in every iteration: factorised once (block-banded Cholesky), each iteration
-// is then three back-substitutions. With Settings::solver = GaussNewton the same local step
-// feeds a Gauss-Newton global step instead (spacetime_gauss_newton.cpp).
+// The solve is local-global: each iteration's local step asks every term for its targets at the
+// current positions (bone directions, capsule normals, centres of pressure, fitted rotations),
+// then the global step solves one linear least-squares problem. Its matrix is the same for x, y
+// and z and, without active capsule or balance terms, the same in every iteration: factorised
+// once (block-banded Cholesky), each iteration is then three back-substitutions; active terms
+// are added by the Woodbury identity (spacetime_global_step.cpp). With Settings::solver =
+// GaussNewton the same local step feeds a Gauss-Newton global step (spacetime_gauss_newton.cpp).
 #pragma once
 
 #include <chrono>
@@ -36,11 +25,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include "solver/block_banded.h"
-#include "solver/preprocess.h"
-#include "solver/targets.h"
+#include "solver/problem_state.h"
+#include "solver/terms/term_table.h"
 #include "solver/types.h"
 
 namespace duet {
@@ -65,20 +52,16 @@ class SystemCache {
   size_t bytes_ = 0, maxBytes_;  // beyond the bound new systems are not kept (memory, not speed, wins)
 };
 
-struct SolveContext {
-  const SceneInput* scene = nullptr;
-  const Preprocessed* pre = nullptr;
-  const Settings* settings = nullptr;
-  const Targets* targets = nullptr;
-  SystemCache* cache = nullptr;  // optional
-};
+// The Gauss-Newton system at the current positions (3n unknowns per block, x y z interleaved):
+// the constant matrix expanded to coordinates, the extra terms, minus w J^T P J of every
+// direction-linearised term; rhs (n x 3 per block, the local-global one) becomes r (3n x 1).
+void assembleGaussNewton(const ProblemState& s, const BlockBandedMatrix& A0, const std::vector<Eigen::MatrixXd>& rhs,
+                         const std::vector<Extra>& extra, const std::vector<Directional>& directional,
+                         BlockBandedMatrix& G, std::vector<Eigen::MatrixXd>& r);
 
 class SpacetimeProblem {
  public:
-  struct Node {
-    int frame = 0;
-    bool free = false;
-  };
+  using Node = ProblemNode;
 
   // source: frames * vertices * 3 positions; fixed nodes read their values from it and free
   // nodes their initial guess (planted vertices are then set to their plant targets).
@@ -91,59 +74,41 @@ class SpacetimeProblem {
   std::vector<IterationStats> solve(int iterations, int morphIterations, double* out, const CancelFn& cancel = nullptr);
 
   bool cancelled() const { return cancelled_; }
+  // The terms, in the table's order, and the objective: what the report and the tests read.
+  const std::vector<NamedTerm>& terms() const { return terms_; }
+  const ProblemState& state() const { return state_; }
+  double objective() const;  // sum of the EnergyUse::Objective terms' energies
 
  private:
-  struct Coef { int node; int vertex; double c; };
-  struct Extra { std::vector<Coef> coefs; double w; int mask; int64_t key; };  // w |sum c x|^2 on the masked coordinates; key: which term
-  struct LocalStep { int activeCollisions = 0, activeBalance = 0; double penalty = 0; };
-  LocalStep localStep(int it, double mu, std::vector<Eigen::MatrixXd>& rhs, std::vector<Eigen::Vector3d>& targetDelta);
+  struct LocalStepStats {
+    int activeCollisions = 0, activeBalance = 0;
+  };
+  LocalStepStats localStep(int it, double mu, std::vector<Eigen::MatrixXd>& rhs);
   void buildConstantPart(bool withMatrix);
   std::string systemKey() const;
-  double objective(const std::vector<Eigen::Vector3d>& targetDelta) const;
+  double safeguardEnergy() const;  // the objective and the active-set terms
   void solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b);
   void refactorWithExtras();
   void solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const;
-  // the free vertices' positions, per block n x 3 (the layout of the right-hand sides)
-  std::vector<Eigen::MatrixXd> freePositions() const;
-  void setFreePositions(const std::vector<Eigen::MatrixXd>& m);
   bool solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs);
-  void backtrackGaussNewtonStep(std::vector<Eigen::MatrixXd>& x, const std::vector<Eigen::Vector3d>& targetDelta);
-  void addQuadratic(const Coef* k, int n, double w, BlockBandedMatrix& A, std::vector<Eigen::MatrixXd>& rhs, bool addMatrix, bool fixedToRhs, const double* target, int coordMask);
-  double* pos(int node, int v) { return &pos_[(size_t(node) * M_ + v) * 3]; }
-  const double* pos(int node, int v) const { return &pos_[(size_t(node) * M_ + v) * 3]; }
-  int var(int node, int v) const { return var_[size_t(node) * M_ + v]; }
-  double morphedScale(double s, double mu) const { return 1.0 + mu * (s - 1.0); }
+  void backtrackGaussNewtonStep(std::vector<Eigen::MatrixXd>& x);
 
-  SolveContext ctx_;
-  std::vector<Node> nodes_;
-  int M_ = 0;                        // mesh vertices (scene + ground)
-  int V_ = 0;                        // scene vertices
-  std::vector<double> pos_;          // nodes * M * 3 current positions
-  std::vector<int> var_;             // nodes * M: index within the node's block, -1 if fixed
-  std::vector<int> nodeBlock_;       // node -> block (-1 for fixed nodes)
-  std::vector<int> blockNode_;       // block -> node
-  std::vector<int> blockSize_;
+  // first member: the set-up time includes the state's copy and the factorisation
+  std::chrono::steady_clock::time_point setUp_ = std::chrono::steady_clock::now();
+  ProblemState state_;
+  std::vector<NamedTerm> terms_;
   std::shared_ptr<const ConstantSystem> system_;  // constant part of the normal matrix, factorised
-  BlockBandedMatrix scratch_;        // unused matrix argument while only right-hand sides are built
-  std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
-  struct ActivePair { int pair; double u, v; };
-  std::vector<std::vector<ActivePair>> activePairs_;  // per block: capsule pairs once found colliding
-  std::vector<std::vector<int>> activeBalance_;       // per block: characters once found off balance
-  BlockBandedCholesky cy_, cxz_;                      // factors of A0 + extra terms
+  std::vector<Eigen::MatrixXd> rhs0_;             // constant part of the right-hand side (3 columns)
+  std::vector<Extra> extra_;                      // this iteration's capsule and balance terms
+  std::vector<Directional> directional_;          // Gauss-Newton: this iteration's linearised terms
+  BlockBandedCholesky cy_, cxz_;                  // factors of A0 + extra terms
   int factoredTerms_ = -1;
-  std::vector<Eigen::Array3d> boxLo_, boxHi_;         // capsule boxes of the block being scanned
   bool xzSeparate_ = false;
-  std::vector<Eigen::Quaterniond> rotation_;   // per block and mesh vertex: fitted neighbourhood rotation
-  std::vector<Extra> extra_;                   // this iteration's capsule and balance terms
-  std::unordered_map<int64_t, int> zColumn_;     // term key -> its column of z_
-  std::vector<Eigen::MatrixXd> z_;             // per block: A0^-1 u of every term seen so far
-  // Gauss-Newton: this iteration's direction-linearised terms, w (n . sum c x - target)^2
-  struct Directional { Coef coefs[4]; int count; double w; Eigen::Vector3d n; };
-  std::vector<Directional> directional_;
-  BlockBandedMatrix gnMatrix_;                 // the 3n-block Gauss-Newton normal matrix
+  std::unordered_map<int64_t, int> zColumn_;  // term key -> its column of z_
+  std::vector<Eigen::MatrixXd> z_;            // per block: A0^-1 u of every term seen so far
+  BlockBandedMatrix gnMatrix_;                // the 3n-block Gauss-Newton normal matrix
   BlockBandedCholesky gnFactors_;
   bool cancelled_ = false;
-  std::chrono::steady_clock::time_point setUp_ = std::chrono::steady_clock::now();  // before the constructor body runs
 };
 
 }  // namespace duet

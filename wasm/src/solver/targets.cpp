@@ -62,6 +62,7 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
   for (size_t i = 0; i < s.bones.size(); i++) {
     const double k = boneScaleOf(s.bones[i], st);
     t.boneScale.push_back(k);
+    t.radiusScale.push_back(k);
     t.boneLength.push_back(k * pre.boneLength[i]);
     t.boneRadius.push_back(k * s.bones[i].radius);
     for (int v : {s.bones[i].a, s.bones[i].b}) { sum[v] += k; count[v] += 1; }

@@ -15,6 +15,7 @@ namespace duet {
 
 struct Targets {
   std::vector<double> boneScale;    // per bone: character scale x segment scale
+  std::vector<double> radiusScale;  // per bone: the scale of its capsule radius
   std::vector<double> boneLength;   // per bone, metres
   std::vector<double> boneRadius;   // per bone, metres
   std::vector<double> vertexScale;  // per mesh vertex: mean scale of its bones (ground: 1)

@@ -113,6 +113,7 @@ struct IterationStats {
   double ms = 0;             // since the problem was set up (its factorisation included)
   int activeCollisions = 0;
   int activeBalance = 0;
+  std::vector<double> termEnergy;  // per row of terms/term_table.cpp, where energy is computed
 };
 
 // Progress report: stage ("preprocess", "lv0", "lv1", "sp"), done and total units of it.

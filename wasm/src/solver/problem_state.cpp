@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/problem_state.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace duet {
+
+ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode> problemNodes, const double* source)
+    : ctx(context), nodes(std::move(problemNodes)) {
+  const SceneInput& s = *ctx.scene;
+  const Preprocessed& pre = *ctx.pre;
+  const Targets& tg = *ctx.targets;
+  V = s.vertices;
+  M = pre.meshVertices;
+  const int N = int(nodes.size());
+  xyz.assign(size_t(N) * M * 3, 0.0);
+  variable.assign(size_t(N) * M, -1);
+  nodeBlock.assign(N, -1);
+  for (int t = 0; t < N; t++) {
+    const int f = nodes[t].frame;
+    if (f < 0 || f >= s.frames) throw std::invalid_argument("a problem node lies outside the clip");
+    if (t > 0 && f <= nodes[t - 1].frame)
+      throw std::invalid_argument("problem nodes must be in increasing frame order");
+    std::copy_n(source + size_t(f) * V * 3, V * 3, pos(t, 0));
+    std::copy(pre.ground.begin(), pre.ground.end(), pos(t, V));
+    if (!nodes[t].free) continue;
+    if (!blockNode.empty() && blockNode.back() != t - 1) throw std::invalid_argument("free nodes must be consecutive");
+    int n = 0;
+    for (int v = 0; v < V; v++) {
+      if (tg.planted[size_t(f) * V + v]) {
+        std::copy_n(&tg.plantTarget[(size_t(f) * V + v) * 3], 3, pos(t, v));
+      } else {
+        variable[size_t(t) * M + v] = n++;
+      }
+    }
+    nodeBlock[t] = int(blockNode.size());
+    blockNode.push_back(t);
+    blockSize.push_back(n);
+  }
+}
+
+std::vector<Eigen::MatrixXd> ProblemState::freePositions() const {
+  std::vector<Eigen::MatrixXd> m(blockSize.size());
+  for (size_t b = 0; b < blockSize.size(); b++) {
+    m[b].resize(blockSize[b], 3);
+    for (int v = 0; v < V; v++) {
+      const int i = var(blockNode[b], v);
+      if (i >= 0) m[b].row(i) = Eigen::RowVector3d(pos(blockNode[b], v));
+    }
+  }
+  return m;
+}
+
+void ProblemState::setFreePositions(const std::vector<Eigen::MatrixXd>& m) {
+  for (size_t b = 0; b < blockSize.size(); b++)
+    for (int v = 0; v < V; v++) {
+      const int i = var(blockNode[b], v);
+      if (i < 0) continue;
+      double* p = pos(blockNode[b], v);
+      p[0] = m[b](i, 0);
+      p[1] = m[b](i, 1);
+      p[2] = m[b](i, 2);
+    }
+}
+
+void NormalEquations::add(const ProblemState& s, const Coef* k, int n, double w, const double* target, int mask) {
+  double fixedSum[3] = {0, 0, 0};
+  for (int a = 0; a < n; a++) {
+    if (s.var(k[a].node, k[a].vertex) >= 0) continue;
+    const double* p = s.pos(k[a].node, k[a].vertex);
+    for (int c = 0; c < 3; c++) fixedSum[c] += k[a].c * p[c];
+  }
+  for (int a = 0; a < n; a++) {
+    const int i = s.var(k[a].node, k[a].vertex);
+    if (i < 0) continue;
+    const int ba = s.nodeBlock[k[a].node];
+    for (int c = 0; c < 3; c++) {
+      if (!(mask & (1 << c))) continue;
+      double r = 0;
+      if (target) r += target[c];
+      r -= fixedSum[c];
+      (*rhs)[ba](i, c) += w * k[a].c * r;
+    }
+    if (!A) continue;
+    for (int b = 0; b < n; b++) {
+      const int j = s.var(k[b].node, k[b].vertex);
+      if (j < 0) continue;
+      const int bb = s.nodeBlock[k[b].node];
+      const double v = w * k[a].c * k[b].c;
+      // bb < ba: the symmetric entry is added when the pair comes in the other order
+      if (bb == ba) A->diag[ba](i, j) += v;
+      else if (bb == ba + 1) A->up1[ba](i, j) += v;
+      else if (bb == ba + 2) A->up2[ba](i, j) += v;
+    }
+  }
+}
+
+}  // namespace duet

@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/terms/capsule_term.h"
+
+#include <algorithm>
+
+#include "solver/capsules.h"
+
+namespace duet {
+
+void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
+  if (!on_ || step.iteration == 0) return;
+  const SceneInput& sc = *s.ctx.scene;
+  const Preprocessed& pre = *s.ctx.pre;
+  const Targets& tg = *s.ctx.targets;
+  const std::vector<Bone>& bones = sc.bones;
+  active_.resize(s.blocks());
+  for (int b = 0; b < s.blocks(); b++) {
+    const int t = s.blockNode[b];
+    const int f = s.frameOf(t);
+    // broad phase: one box per capsule
+    boxLo_.resize(bones.size());
+    boxHi_.resize(bones.size());
+    for (size_t i = 0; i < bones.size(); i++) {
+      const double r = step.morphed(tg.radiusScale[i]) * bones[i].radius;
+      const Eigen::Vector3d a = s.at(t, bones[i].a), c = s.at(t, bones[i].b);
+      boxLo_[i] = a.cwiseMin(c).array() - r;
+      boxHi_[i] = a.cwiseMax(c).array() + r;
+    }
+    std::vector<Active>& active = active_[b];
+    for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
+      const auto [i, j] = pre.capsulePairs[pi];
+      auto found = std::find_if(active.begin(), active.end(), [&](const Active& q) { return q.pair == int(pi); });
+      const bool wasActive = found != active.end();
+      if (!wasActive && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
+      const Bone &P = bones[i], &Q = bones[j];
+      const double ri = step.morphed(tg.radiusScale[i]) * P.radius, rj = step.morphed(tg.radiusScale[j]) * Q.radius;
+      const Eigen::Vector3d a = s.at(t, P.a), bb = s.at(t, P.b), c = s.at(t, Q.a), d = s.at(t, Q.b);
+      const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
+      if (!wasActive && cl.distance >= ri + rj) continue;
+      const Eigen::Vector3d ra(s.reference(f, P.a)), rb(s.reference(f, P.b)), rc(s.reference(f, Q.a)),
+          rd(s.reference(f, Q.b));
+      const double dref = closestSegmentPoints(ra, rb, rc, rd).distance;
+      // the reference distance scales with the bones (boneScale), not with their radii
+      const double pairScale = 0.5 * (step.morphed(tg.boneScale[i]) + step.morphed(tg.boneScale[j]));
+      const double allowed = std::min(ri + rj, dref * pairScale);
+      if (!wasActive && cl.distance >= allowed) continue;
+      if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed});
+      found->allowed = allowed;
+      const double u = found->u, v = found->v;
+      const Eigen::Vector3d pa = a + u * (bb - a), pb = c + v * (d - c);
+      Eigen::Vector3d n = pa - pb;
+      const double dist = n.norm();
+      if (dist < 1e-9) continue;  // no separating direction: leave it to the mesh
+      n /= dist;
+      const double sep = std::max(dist, allowed);
+      if (dist < allowed) step.activeCollisions++;
+      Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
+      const Eigen::Vector3d r = sep * n;
+      step.eq.add(s, kk, 4, w_, r.data());
+      const int64_t key = int64_t(b) * int64_t(pre.capsulePairs.size()) + int64_t(pi);
+      step.extra->push_back({std::vector<Coef>(kk, kk + 4), w_, 7, key});
+      step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w_, n});
+    }
+  }
+}
+
+double CapsuleTerm::energy(const ProblemState& s) const {
+  double e = 0;
+  const std::vector<Bone>& bones = s.ctx.scene->bones;
+  for (size_t b = 0; b < active_.size(); b++) {
+    const int t = s.blockNode[b];
+    for (const Active& q : active_[b]) {
+      const auto [i, j] = s.ctx.pre->capsulePairs[q.pair];
+      const Bone &P = bones[i], &Q = bones[j];
+      const Eigen::Vector3d pa = s.at(t, P.a) + q.u * (s.at(t, P.b) - s.at(t, P.a));
+      const Eigen::Vector3d pb = s.at(t, Q.a) + q.v * (s.at(t, Q.b) - s.at(t, Q.a));
+      const double dist = (pa - pb).norm();
+      if (dist < 1e-9 || dist >= q.allowed) continue;
+      e += w_ * (q.allowed - dist) * (q.allowed - dist);
+    }
+  }
+  return e;
+}
+
+}  // namespace duet

@@ -1,0 +1,37 @@
+// Duet solver - capsule separation (collision) of bone pairs.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+//   E_K = wK sum_active (max(0, s - |c1 - c2|))^2                                    (metres^2)
+//   c1 = a + u (b - a), c2 = c + v (d - c) at the closest points (u, v) found when the pair
+//   joined; s = min(r1 + r2, d_ref x pair scale): a pair already touching in the reference may
+//   keep touching at its scaled distance. Radii: Targets::boneRadius under the morph.
+// A pair joins when its capsules overlap (not on the first iteration: the initial guess has
+// unscaled bodies with scaled radii) and then keeps its term, on the same closest points, for
+// the rest of the problem: held at its distance once separated, so the active set does not flip
+// between iterations and the system changes only when a pair joins. Local step: target
+// max(|g|, s) n along n = g / |g|, g = c1 - c2; Gauss-Newton linearises along n.
+#pragma once
+
+#include "solver/terms/term.h"
+
+namespace duet {
+
+class CapsuleTerm : public Term {
+ public:
+  explicit CapsuleTerm(const Settings& st) : w_(st.weights.collision), on_(st.collisions) {}
+  void localStep(const ProblemState& s, LocalStep& step) override;
+  double energy(const ProblemState& s) const override;
+
+ private:
+  struct Active {
+    int pair;
+    double u, v;
+    double allowed;  // s of the last local step
+  };
+  double w_;
+  bool on_;
+  std::vector<std::vector<Active>> active_;  // per block
+  std::vector<Eigen::Array3d> boxLo_, boxHi_;
+};
+
+}  // namespace duet

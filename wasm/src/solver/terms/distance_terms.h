@@ -1,0 +1,45 @@
+// Duet solver - the distance terms: bone lengths and inter-character contacts.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+//   E_B = wB sum_frames sum_bones beta_i (|x_a - x_b| - l_i)^2                      (metres^2)
+//     l_i = Targets::boneLength (user scale x lengthScale x reference length), beta_i
+//     = Preprocessed::boneWeight (relative residuals: a finger is held like a femur)
+//   E_C = wC sum_frames sum_contacts gamma (|x_a - x_b| - s d_ref)^2                 (metres^2)
+//     pairs of different characters closer than 25 cm in the reference keep their distance
+//     scaled by their vertices' mean scale, gamma = Contact::weight (ours; BENCHMARKS.md)
+// Local step: the current direction n of d = x_a - x_b gives the target l n (w |d - l n|^2,
+// constant matrix); Gauss-Newton linearises along n. During a morph l moves from the reference.
+#pragma once
+
+#include "solver/terms/term.h"
+
+namespace duet {
+
+// r = |a - b| - l, with dr/da = n, dr/db = -n
+double distanceResidual(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double l, Eigen::Vector3d* n = nullptr);
+
+class BoneTerm : public Term {
+ public:
+  explicit BoneTerm(const Settings& st) : w_(st.weights.bone) {}
+  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  void addConstant(const ProblemState& s, NormalEquations& eq) const override;
+  void localStep(const ProblemState& s, LocalStep& step) override;
+  double energy(const ProblemState& s) const override;
+
+ private:
+  double w_;
+};
+
+class ContactTerm : public Term {
+ public:
+  explicit ContactTerm(const Settings& st) : w_(st.weights.contact) {}
+  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  void addConstant(const ProblemState& s, NormalEquations& eq) const override;
+  void localStep(const ProblemState& s, LocalStep& step) override;
+  double energy(const ProblemState& s) const override;
+
+ private:
+  double w_;
+};
+
+}  // namespace duet

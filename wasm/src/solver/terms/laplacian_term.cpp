@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/terms/laplacian_term.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+namespace duet {
+
+// Newton steps on R <- exp([w]) R: with M = R A^T the gradient is omega = sum_i R_i x A_i
+// (columns) and the Hessian sym(M) - tr(M) I, so w = (tr(M) I - sym(M))^-1 omega. Mueller et al.
+// 2016 take the scalar tr(M) for the matrix: that converges linearly (11 of 12 allowed steps on
+// average here), Newton in two or three.
+void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
+  for (int it = 0; it < 12; it++) {
+    const Eigen::Matrix3d R = q.toRotationMatrix();
+    const Eigen::Vector3d omega = R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2));
+    const Eigen::Matrix3d M = R * A.transpose();
+    const double tr = M.trace();
+    const Eigen::Matrix3d H = tr * Eigen::Matrix3d::Identity() - 0.5 * (M + M.transpose());
+    const Eigen::LLT<Eigen::Matrix3d> llt(H);
+    // far from the maximum H need not be positive definite: a scaled gradient step there
+    const Eigen::Vector3d w = llt.info() == Eigen::Success ? Eigen::Vector3d(llt.solve(omega))
+                                                           : Eigen::Vector3d(omega / (std::abs(tr) + 1e-12));
+    if (w.norm() < 1e-7) break;
+    // first-order rotation step (no trigonometry): the fixed point, omega = 0, is the same
+    q = Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()) * q;
+    q.normalize();
+  }
+}
+
+LaplacianTerm::LaplacianTerm(const Settings& st, Rows rows)
+    : rows_(rows),
+      w_(st.weights.laplacian * (rows == GroundPoints ? st.weights.ground : 1.0)),
+      rotates_(rows == SceneVertices && st.rotationInvariant) {}
+
+void LaplacianTerm::appendKey(const ProblemState&, std::string& key) const { appendNumber(key, w_); }
+
+void LaplacianTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
+  std::vector<Coef> k;
+  for (int b = 0; b < s.blocks(); b++) {
+    const int t = s.blockNode[b];
+    const LaplacianOperator& L = s.ctx.pre->laplacian[s.frameOf(t)];
+    for (int r = first(s); r < last(s); r++) {
+      k.clear();
+      k.push_back({t, r, 1.0});
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) k.push_back({t, L.neighbour[e], -L.weight[e]});
+      eq.add(s, k.data(), int(k.size()), w_, nullptr);
+    }
+  }
+}
+
+void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
+  const Preprocessed& pre = *s.ctx.pre;
+  const Targets& tg = *s.ctx.targets;
+  const int B = s.blocks(), M = s.M, V = s.V;
+  target_.resize(size_t(B) * M);
+  if (rotates_ && rotation_.empty()) rotation_.assign(size_t(B) * M, Eigen::Quaterniond::Identity());
+  refMesh_.resize(size_t(M) * 3);
+  for (int b = 0; b < B; b++) {
+    const int t = s.blockNode[b];
+    const int f = s.frameOf(t);
+    std::copy_n(s.reference(f, 0), V * 3, refMesh_.begin());
+    std::copy(pre.ground.begin(), pre.ground.end(), refMesh_.begin() + V * 3);
+    const double* ref = refMesh_.data();
+    const LaplacianOperator& L = pre.laplacian[f];
+    for (int r = first(s); r < last(s); r++) {
+      Eigen::Vector3d dv(0, 0, 0);
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      const Eigen::Vector3d pr = s.at(t, r);
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) {
+        const int q = L.neighbour[e];
+        const double sc = step.morphed(edgeScale(tg, r, q, V)) * L.weight[e];
+        const Eigen::Vector3d refEdge(ref[3 * r] - ref[3 * q], ref[3 * r + 1] - ref[3 * q + 1],
+                                      ref[3 * r + 2] - ref[3 * q + 2]);
+        dv += sc * refEdge;
+        if (rotates_) cov.noalias() += (L.weight[e] * (pr - s.at(t, q))) * refEdge.transpose();
+      }
+      if (rotates_) {
+        Eigen::Quaterniond& q = rotation_[size_t(b) * M + r];
+        fitRotation(cov, q);
+        dv = q * dv;
+      }
+      target_[size_t(b) * M + r] = dv;
+      const double* d = dv.data();
+      step.eq.scatter(s, t, r, w_, d);
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) step.eq.scatter(s, t, L.neighbour[e], -w_ * L.weight[e], d);
+    }
+  }
+}
+
+double LaplacianTerm::energy(const ProblemState& s) const {
+  double e = 0;
+  for (int b = 0; b < s.blocks(); b++) {
+    const int t = s.blockNode[b];
+    const LaplacianOperator& L = s.ctx.pre->laplacian[s.frameOf(t)];
+    for (int r = first(s); r < last(s); r++) {
+      Eigen::Vector3d res = s.at(t, r) - target_[size_t(b) * s.M + r];
+      for (int k = L.start[r]; k < L.start[r + 1]; k++) res -= L.weight[k] * s.at(t, L.neighbour[k]);
+      e += w_ * res.squaredNorm();
+    }
+  }
+  return e;
+}
+
+}  // namespace duet

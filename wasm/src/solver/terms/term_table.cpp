@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/terms/term_table.h"
+
+#include "solver/terms/balance_term.h"
+#include "solver/terms/capsule_term.h"
+#include "solver/terms/distance_terms.h"
+#include "solver/terms/laplacian_term.h"
+#include "solver/terms/point_terms.h"
+#include "solver/terms/temporal_terms.h"
+
+namespace duet {
+namespace {
+template <class T>
+std::unique_ptr<Term> make(const Settings& st) {
+  return std::make_unique<T>(st);
+}
+std::unique_ptr<Term> sceneLaplacian(const Settings& st) {
+  return std::make_unique<LaplacianTerm>(st, LaplacianTerm::SceneVertices);
+}
+std::unique_ptr<Term> groundAnchoring(const Settings& st) {
+  return std::make_unique<LaplacianTerm>(st, LaplacianTerm::GroundPoints);
+}
+}  // namespace
+
+// The approach and edit terms are left out of the objective's sums as they were when the
+// Anderson safeguard and the backtracking were measured (BENCHMARKS.md); putting them in is a
+// change of the method to be measured, not a refactoring.
+const std::vector<TermRow>& termTable() {
+  static const std::vector<TermRow> table = {
+      {"laplacian", EnergyUse::Objective, sceneLaplacian},
+      {"ground", EnergyUse::Objective, groundAnchoring},
+      {"acceleration", EnergyUse::Objective, make<AccelerationTerm>},
+      {"velocity", EnergyUse::Objective, make<VelocityTerm>},
+      {"bone", EnergyUse::Objective, make<BoneTerm>},
+      {"contact", EnergyUse::Objective, make<ContactTerm>},
+      {"layout", EnergyUse::Objective, make<LayoutTerm>},
+      {"approach", EnergyUse::Reported, make<ApproachTerm>},
+      {"edit", EnergyUse::Reported, make<EditTerm>},
+      {"capsule", EnergyUse::Safeguard, make<CapsuleTerm>},
+      {"balance", EnergyUse::Safeguard, make<BalanceTerm>},
+  };
+  return table;
+}
+
+std::vector<NamedTerm> makeTerms(const Settings& settings) {
+  std::vector<NamedTerm> terms;
+  for (const TermRow& row : termTable()) terms.push_back({row.name, row.use, row.make(settings)});
+  return terms;
+}
+
+}  // namespace duet

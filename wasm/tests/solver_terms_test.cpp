@@ -1,0 +1,202 @@
+// Tests of the energy terms through the objects the solver runs (terms/term_table.h): each
+// term's gradient (J^T r, from its local-global and its Gauss-Newton system) against central
+// finite differences of its energy; the reported objective is the sum of the terms' energies;
+// local-global and Gauss-Newton reach the same minimum.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "solver/preprocess.h"
+#include "solver/retarget.h"
+#include "solver/spacetime_problem.h"
+#include "solver/targets.h"
+#include "solver_fixture.h"
+
+using namespace duet;
+
+namespace {
+
+// A small problem whose every term is active: uneven node spacing with fixed end nodes (the
+// temporal terms' fixed share), scaled bodies starting unscaled and shaken (bones and contacts
+// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit.
+struct TermScene {
+  SceneInput scene = fixture::twoCharacterScene(30);
+  Preprocessed pre;
+  Settings st;
+  Targets tg;
+  std::vector<double> source;
+  std::vector<ProblemNode> nodes = {{10, false}, {11, true}, {13, true}, {14, true}, {16, false}};
+
+  TermScene() {
+    // character 1 lifts its left foot from frame 12: a plant ends inside the problem (approach)
+    for (int f = 12; f < scene.frames; f++)
+      for (int v : {17 + 12, 17 + 15}) scene.positions[(size_t(f) * scene.vertices + v) * 3 + 1] += 0.1 * (f - 11);
+    pre = preprocess(scene, true);
+    st.scale = {1.3, 0.8};
+    st.balance = true;
+    st.edits.push_back({5, 13, {0.3, 1.5, 0.1}, 3, 3, 0.0});
+    tg = makeTargets(scene, pre, st);
+    source = scene.positions;
+    std::mt19937 rng(7);
+    std::normal_distribution<double> N(0.0, 0.02);
+    for (double& v : source) v += N(rng);
+    for (int f = 0; f < scene.frames; f++)
+      for (int v = 0; v < 17; v++) source[(size_t(f) * scene.vertices + v) * 3] += 0.25;
+  }
+  SolveContext ctx() const { return {&scene, &pre, &st, &tg, nullptr}; }
+};
+
+// 2 (A x + extras(x) - rhs): the local-global model's gradient at the current positions
+Eigen::VectorXd localGlobalGradient(const ProblemState& s, const BlockBandedMatrix& A,
+                                    const std::vector<Eigen::MatrixXd>& rhs, const std::vector<Extra>& extra) {
+  std::vector<Eigen::MatrixXd> x = s.freePositions(), y;
+  A.multiply(x, y);
+  for (const Extra& e : extra) {
+    Eigen::RowVector3d sum(0, 0, 0);
+    for (const Coef& c : e.coefs)
+      if (s.var(c.node, c.vertex) >= 0) sum += c.c * x[s.nodeBlock[c.node]].row(s.var(c.node, c.vertex));
+    for (const Coef& c : e.coefs) {
+      if (s.var(c.node, c.vertex) < 0) continue;
+      for (int k = 0; k < 3; k++)
+        if (e.mask & (1 << k)) y[s.nodeBlock[c.node]](s.var(c.node, c.vertex), k) += e.w * c.c * sum[k];
+    }
+  }
+  std::vector<Eigen::VectorXd> parts;
+  Eigen::Index n = 0;
+  for (int b = 0; b < s.blocks(); b++) n += 3 * s.blockSize[b];
+  Eigen::VectorXd g(n);
+  for (int b = 0, o = 0; b < s.blocks(); b++)
+    for (int i = 0; i < s.blockSize[b]; i++)
+      for (int k = 0; k < 3; k++) g(o++) = 2 * (y[b](i, k) - rhs[b](i, k));
+  return g;
+}
+
+// 2 (G x - r): the Gauss-Newton model's gradient at the current positions
+Eigen::VectorXd gaussNewtonGradient(const ProblemState& s, const BlockBandedMatrix& A,
+                                    const std::vector<Eigen::MatrixXd>& rhs, const std::vector<Extra>& extra,
+                                    const std::vector<Directional>& directional) {
+  BlockBandedMatrix G;
+  std::vector<Eigen::MatrixXd> r, x, y;
+  assembleGaussNewton(s, A, rhs, extra, directional, G, r);
+  for (const Eigen::MatrixXd& m : s.freePositions()) {
+    Eigen::MatrixXd t = m.transpose();
+    x.push_back(Eigen::Map<Eigen::VectorXd>(t.data(), t.size()));
+  }
+  G.multiply(x, y);
+  Eigen::VectorXd g(0);
+  for (int b = 0; b < s.blocks(); b++) {
+    g.conservativeResize(g.size() + y[b].size());
+    g.tail(y[b].size()) = 2 * (y[b] - r[b]);
+  }
+  return g;
+}
+
+// d energy / d free positions, central differences, in the gradients' order
+Eigen::VectorXd numericGradient(ProblemState& s, const Term& term) {
+  std::vector<double> g;
+  const double h = 1e-6;
+  for (int b = 0; b < s.blocks(); b++) {
+    const int t = s.blockNode[b];
+    std::vector<int> vertexOf(s.blockSize[b]);
+    for (int v = 0; v < s.V; v++)
+      if (s.var(t, v) >= 0) vertexOf[s.var(t, v)] = v;
+    for (int i = 0; i < s.blockSize[b]; i++)
+      for (int k = 0; k < 3; k++) {
+        double& p = s.pos(t, vertexOf[i])[k];
+        const double p0 = p;
+        p = p0 + h;
+        const double ep = term.energy(s);
+        p = p0 - h;
+        const double em = term.energy(s);
+        p = p0;
+        g.push_back((ep - em) / (2 * h));
+      }
+  }
+  return Eigen::Map<Eigen::VectorXd>(g.data(), Eigen::Index(g.size()));
+}
+
+}  // namespace
+
+TEST(Terms, EveryGradientMatchesFiniteDifferencesInBothSolvers) {
+  const TermScene setup;
+  const std::vector<TermRow>& table = termTable();
+  for (size_t k = 0; k < table.size(); k++) {
+    ProblemState s(setup.ctx(), setup.nodes, setup.source.data());
+    std::vector<NamedTerm> terms = makeTerms(setup.st);
+    Term& term = *terms[k].term;
+    BlockBandedMatrix A;
+    A.resize(s.blockSize);
+    std::vector<Eigen::MatrixXd> rhs;
+    for (int n : s.blockSize) rhs.push_back(Eigen::MatrixXd::Zero(n, 3));
+    NormalEquations constant{&A, &rhs};
+    term.addConstant(s, constant);
+    std::vector<Extra> extra;
+    std::vector<Directional> directional;
+    LocalStep step;
+    step.iteration = 1;  // capsules join from the second iteration
+    step.eq.rhs = &rhs;
+    step.extra = &extra;
+    step.directional = &directional;
+    term.localStep(s, step);
+    const double energy = term.energy(s);
+    EXPECT_GT(energy, 0.0) << table[k].name << " is not exercised";
+    const Eigen::VectorXd fd = numericGradient(s, term);
+    const Eigen::VectorXd lg = localGlobalGradient(s, A, rhs, extra);
+    const Eigen::VectorXd gn = gaussNewtonGradient(s, A, rhs, extra, directional);
+    ASSERT_EQ(fd.size(), lg.size());
+    const double tol = 1e-6 * (1.0 + fd.cwiseAbs().maxCoeff());
+    EXPECT_LT((lg - fd).cwiseAbs().maxCoeff(), tol) << table[k].name << " (local-global), |g| " << fd.norm();
+    EXPECT_LT((gn - fd).cwiseAbs().maxCoeff(), tol) << table[k].name << " (Gauss-Newton), |g| " << fd.norm();
+  }
+}
+
+TEST(Terms, TheReportedObjectiveIsTheSumOfTheTermsEnergies) {
+  const TermScene setup;
+  Settings st = setup.st;
+  st.traceEnergy = true;
+  const SolveContext ctx{&setup.scene, &setup.pre, &st, &setup.tg, nullptr};
+  std::vector<ProblemNode> nodes;
+  for (int f = 0; f < setup.scene.frames; f++) nodes.push_back({f, true});
+  SpacetimeProblem problem(ctx, nodes, setup.scene.positions.data());
+  std::vector<double> out(setup.scene.positions.size());
+  const auto stats = problem.solve(6, 0, out.data());
+  ASSERT_EQ(stats.size(), 6u);
+  for (const IterationStats& is : stats) {
+    ASSERT_EQ(is.termEnergy.size(), termTable().size());
+    double sum = 0;
+    for (size_t k = 0; k < is.termEnergy.size(); k++)
+      if (termTable()[k].use == EnergyUse::Objective) sum += is.termEnergy[k];
+    EXPECT_EQ(is.energy, sum);
+  }
+  EXPECT_EQ(stats.back().energy, problem.objective());
+  EXPECT_GT(stats.back().termEnergy[0], 0.0);
+}
+
+// Both solvers stop where the gradient of the same objective vanishes: from the same start on
+// a small problem they end at the same energy (1e-4 relative) and positions (1 mm). Collisions
+// off (the active set depends on the path) and fixed Laplacian targets: with the fitted
+// rotations both crawl along a flat valley (the bodies' common drift) for thousands of
+// iterations. Gauss-Newton's backtracked steps need ~300 iterations here, local-global ~500.
+TEST(Terms, LocalGlobalAndGaussNewtonReachTheSameMinimum) {
+  Retargeter r(fixture::twoCharacterScene(6));
+  auto run = [&](Solver solver, int iterations) {
+    Settings st;
+    st.method = Method::SP;
+    st.scale = {1.2, 0.8};
+    st.solver = solver;
+    st.spIterations = iterations;
+    st.collisions = false;
+    st.rotationInvariant = false;
+    st.traceEnergy = true;
+    return r.run(st);
+  };
+  const RetargetResult lg = run(Solver::LocalGlobal, 1000), gn = run(Solver::GaussNewton, 400);
+  const double elg = lg.spStats.back().energy, egn = gn.spStats.back().energy;
+  EXPECT_NEAR(elg, egn, 1e-4 * egn) << "local-global " << elg << ", Gauss-Newton " << egn;
+  double worst = 0;
+  for (size_t q = 0; q < lg.positions.size(); q++) worst = std::max(worst, std::abs(lg.positions[q] - gn.positions[q]));
+  EXPECT_LT(worst, 1e-3) << "metres";
+  std::printf("energy: local-global %.9g, Gauss-Newton %.9g; largest position difference %.2g m\n", elg, egn, worst);
+}
