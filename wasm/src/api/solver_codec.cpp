@@ -97,7 +97,9 @@ void json(std::ostringstream& o, const Metrics& m) {
 
 SceneInput decodeScene(const uint8_t* bytes, size_t size) {
   Reader r{bytes, size};
-  if (size < 8 || std::memcmp(bytes, "DUETSCN1", 8) != 0) throw std::invalid_argument("not a Duet scene buffer (bad magic)");
+  const bool v1 = size >= 8 && std::memcmp(bytes, "DUETSCN1", 8) == 0;
+  if (!v1 && (size < 8 || std::memcmp(bytes, "DUETSCN2", 8) != 0))
+    throw std::invalid_argument("not a Duet scene buffer (bad magic)");
   r.i = 8;
   SceneInput s;
   s.frames = r.get<int32_t>();
@@ -121,6 +123,7 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     bone.segment = r.get<int32_t>();
     bone.radius = r.get<double>();
     bone.mass = r.get<double>();
+    if (!v1) bone.lengthScale = r.get<double>();
     s.bones.push_back(bone);
   }
   for (int c = 0; c < C; c++) {
@@ -141,7 +144,8 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
 }
 
 std::vector<uint8_t> encodeScene(const SceneInput& s) {
-  std::vector<uint8_t> out(reinterpret_cast<const uint8_t*>("DUETSCN1"), reinterpret_cast<const uint8_t*>("DUETSCN1") + 8);
+  const char* magic = "DUETSCN2";
+  std::vector<uint8_t> out(magic, magic + 8);
   put<int32_t>(out, s.frames);
   put<int32_t>(out, s.vertices);
   put<int32_t>(out, int32_t(s.characters.size()));
@@ -152,7 +156,9 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
   for (int c : s.vertexCharacter) put<int32_t>(out, c);
   for (const Bone& b : s.bones) {
     put<int32_t>(out, b.a); put<int32_t>(out, b.b); put<int32_t>(out, b.character); put<int32_t>(out, b.segment);
-    put<double>(out, b.radius); put<double>(out, b.mass);
+    put<double>(out, b.radius);
+    put<double>(out, b.mass);
+    put<double>(out, b.lengthScale);
   }
   for (const CharacterInfo& c : s.characters) {
     put<int32_t>(out, c.root);

@@ -2,9 +2,10 @@
 // native CLI's files). One format serves both engines, so they get the same bytes.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Scene (little endian): "DUETSCN1", i32 frames, vertices, characters, bones; f64 fps, floorY;
+// Scene (little endian): "DUETSCN2", i32 frames, vertices, characters, bones; f64 fps, floorY;
 //   f64 positions[frames*vertices*3] (metres); i32 vertexCharacter[vertices];
-//   per bone: i32 a, b, character, segment; f64 radius, mass;
+//   per bone: i32 a, b, character, segment; f64 radius, mass, lengthScale (Bone, types.h);
+//   ("DUETSCN1", without lengthScale, is still read: lengthScale 1)
 //   per character: i32 root, feet; per foot: i32 ankle, toe.
 // Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
 //   bad values are errors that name the key.

@@ -28,6 +28,7 @@ void validateScene(const SceneInput& s) {
     if (b.a < 0 || b.b < 0 || b.a >= s.vertices || b.b >= s.vertices || b.a == b.b) fail("a bone names a vertex out of range");
     if (b.character < 0 || b.character >= C) fail("a bone names a character that does not exist");
     if (b.segment < 0 || b.segment >= kSegmentCount) fail("a bone has an unknown segment class");
+    if (!(b.lengthScale > 0.1 && b.lengthScale < 10)) fail("a bone's lengthScale must lie between 0.1 and 10");
   }
   for (const CharacterInfo& ch : s.characters) {
     if (ch.root < 0 || ch.root >= s.vertices) fail("a character's root vertex is out of range");

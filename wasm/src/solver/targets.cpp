@@ -18,6 +18,13 @@ std::vector<double> naiveRetarget(const SceneInput& s, const Settings& st) {
   const int V = s.vertices;
   std::vector<double> out(s.positions.size());
   std::vector<char> done(V);
+  std::vector<double> legFactor(s.characters.size(), 0.0), legCount(s.characters.size(), 0.0);
+  for (const Bone& b : s.bones)
+    if (b.segment == kLegs) {
+      legFactor[b.character] += b.lengthScale;
+      legCount[b.character] += 1;
+    }
+  for (size_t c = 0; c < legFactor.size(); c++) legFactor[c] = legCount[c] > 0 ? legFactor[c] / legCount[c] : 1.0;
   for (int f = 0; f < s.frames; f++) {
     const double* ref = s.positions.data() + size_t(f) * V * 3;
     double* p = out.data() + size_t(f) * V * 3;
@@ -27,12 +34,13 @@ std::vector<double> naiveRetarget(const SceneInput& s, const Settings& st) {
       double sc = c < st.scale.size() ? st.scale[c] : 1.0;
       const double legs = c < st.segmentScale.size() ? st.segmentScale[c][kLegs] : 1.0;
       p[3 * r] = ref[3 * r];
-      p[3 * r + 1] = s.floorY + sc * legs * (ref[3 * r + 1] - s.floorY);
+      // the hips stand as high as the legs have grown
+      p[3 * r + 1] = s.floorY + sc * legs * legFactor[c] * (ref[3 * r + 1] - s.floorY);
       p[3 * r + 2] = ref[3 * r + 2];
       done[r] = 1;
     }
     for (const Bone& b : s.bones) {
-      const double k = boneScaleOf(b, st);
+      const double k = boneScaleOf(b, st) * b.lengthScale;
       if (!done[b.a]) throw std::invalid_argument("bones must list parents before children");
       for (int c = 0; c < 3; c++) p[3 * b.b + c] = p[3 * b.a + c] + k * (ref[3 * b.b + c] - ref[3 * b.a + c]);
       done[b.b] = 1;
@@ -60,11 +68,11 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
   const int V = s.vertices, F = s.frames;
   std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0);
   for (size_t i = 0; i < s.bones.size(); i++) {
-    const double k = boneScaleOf(s.bones[i], st);
+    const double user = boneScaleOf(s.bones[i], st), k = user * s.bones[i].lengthScale;
     t.boneScale.push_back(k);
-    t.radiusScale.push_back(k);
+    t.radiusScale.push_back(user);
     t.boneLength.push_back(k * pre.boneLength[i]);
-    t.boneRadius.push_back(k * s.bones[i].radius);
+    t.boneRadius.push_back(user * s.bones[i].radius);
     for (int v : {s.bones[i].a, s.bones[i].b}) { sum[v] += k; count[v] += 1; }
   }
   t.vertexScale.assign(pre.meshVertices, 1.0);

@@ -13,12 +13,16 @@
 
 namespace duet {
 
+// A bone's target length is userScale x lengthScale x its reference length: the user's scale
+// (character x segment, the settings) times the scene's own factor (the target rig's rest length
+// over the capture's, Bone::lengthScale). Its capsule radius is given for the target rig, so only
+// the user's scale applies to it.
 struct Targets {
-  std::vector<double> boneScale;    // per bone: character scale x segment scale
-  std::vector<double> radiusScale;  // per bone: the scale of its capsule radius
+  std::vector<double> boneScale;    // per bone: userScale x lengthScale (what the geometry scales by)
+  std::vector<double> radiusScale;  // per bone: userScale (what the capsule radius scales by)
   std::vector<double> boneLength;   // per bone, metres
   std::vector<double> boneRadius;   // per bone, metres
-  std::vector<double> vertexScale;  // per mesh vertex: mean scale of its bones (ground: 1)
+  std::vector<double> vertexScale;  // per mesh vertex: mean boneScale of its bones (ground: 1)
   std::vector<double> naive;        // frames * vertices * 3
   std::vector<uint8_t> planted;     // frames * vertices
   std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)
@@ -38,7 +42,7 @@ inline double edgeScale(const Targets& t, int r, int q, int sceneVertices) {
   return 0.5 * (t.vertexScale[r] + t.vertexScale[q]);
 }
 
-// Scale factor of bone b under the settings.
+// The user's scale factor of bone b under the settings (character x segment; no lengthScale).
 double boneScaleOf(const Bone& b, const Settings& settings);
 
 std::vector<double> naiveRetarget(const SceneInput& scene, const Settings& settings);

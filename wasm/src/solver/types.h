@@ -19,8 +19,9 @@ struct Bone {
   int a = 0, b = 0;
   int character = 0;
   int segment = kSpine;
-  double radius = 0.05;
-  double mass = 0.0;  // fraction of the character's body mass carried by this segment
+  double radius = 0.05;       // capsule radius before the user's scale (metres)
+  double mass = 0.0;          // fraction of the character's body mass carried by this segment
+  double lengthScale = 1.0;   // the target rig's rest length / the capture's reference length
 };
 
 // A foot: the vertices that touch the floor. ankle is the heel proxy, toe the ball of the foot.

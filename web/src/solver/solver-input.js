@@ -71,11 +71,11 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
 export function encodeSolverInput(input) {
   const C = input.characters.length, B = input.bones.length, V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
-  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 16) + C * 8 + feet * 8;
+  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
-  for (const ch of 'DUETSCN1') dv.setUint8(o++, ch.charCodeAt(0));
+  for (const ch of 'DUETSCN2') dv.setUint8(o++, ch.charCodeAt(0));
   const i32 = (x) => { dv.setInt32(o, x, true); o += 4; };
   const f64 = (x) => { dv.setFloat64(o, x, true); o += 8; };
   i32(input.frames); i32(V); i32(C); i32(B);
@@ -83,7 +83,10 @@ export function encodeSolverInput(input) {
   new Float64Array(buf, o, input.positions.length).set(input.positions); // o is a multiple of 8 here
   o += input.positions.length * 8;
   for (let k = 0; k < V; k++) i32(input.vertexCharacter[k]);
-  for (const b of input.bones) { i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); }
+  // lengthScale: the target rig's rest length / the capture's (own characters); 1 = the capture's
+  for (const b of input.bones) {
+    i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); f64(b.lengthScale ?? 1);
+  }
   for (const c of input.characters) { i32(c.root); i32(c.feet.length); for (const f of c.feet) { i32(f.ankle); i32(f.toe); } }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);

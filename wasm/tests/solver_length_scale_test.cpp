@@ -1,0 +1,114 @@
+// Per-bone target length factors from the scene (Bone::lengthScale: an own character's rest
+// lengths over the capture's): the same bone targets as the user's scale, and a rig of mixed
+// proportions solves to every bone's own length.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "api/solver_codec.h"
+#include "solver/metrics.h"
+#include "solver/retarget.h"
+#include "solver_fixture.h"
+
+using namespace duet;
+
+namespace {
+// mean over frames of |length - target| / target, per bone
+std::vector<double> perBoneError(const SceneInput& s, const Targets& tg, const std::vector<double>& p) {
+  std::vector<double> e(s.bones.size(), 0.0);
+  for (int f = 0; f < s.frames; f++)
+    for (size_t i = 0; i < s.bones.size(); i++) {
+      const double* a = &p[(size_t(f) * s.vertices + s.bones[i].a) * 3];
+      const double* b = &p[(size_t(f) * s.vertices + s.bones[i].b) * 3];
+      const double l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      e[i] += std::abs(l - tg.boneLength[i]) / tg.boneLength[i] / s.frames;
+    }
+  return e;
+}
+}  // namespace
+
+TEST(LengthScale, SceneFactorsReachTheSameBoneLengthsAsTheUsersScale) {
+  const SceneInput plain = fixture::twoCharacterScene();
+  SceneInput own = plain;
+  for (Bone& b : own.bones) b.lengthScale = 1.2;
+  Retargeter rUser(plain), rOwn(own);
+  Settings user, mine;
+  user.scale = {1.2, 1.2};
+  mine.scale = {1.0, 1.0};
+  const RetargetResult a = rUser.run(user), b = rOwn.run(mine);
+  const Targets ta = makeTargets(plain, rUser.preprocessed(), user), tb = makeTargets(own, rOwn.preprocessed(), mine);
+  for (size_t i = 0; i < plain.bones.size(); i++) EXPECT_DOUBLE_EQ(ta.boneLength[i], tb.boneLength[i]);
+  EXPECT_EQ(ta.naive, tb.naive) << "the naive retarget stands the hips as high";
+  // the capsules keep their radii (given for the target rig), so collisions differ a little
+  const std::vector<double> ea = perBoneError(plain, ta, a.positions), eb = perBoneError(own, tb, b.positions);
+  const Metrics ma = measure(plain, rUser.preprocessed(), ta, a.positions.data());
+  const Metrics mb = measure(own, rOwn.preprocessed(), tb, b.positions.data());
+  EXPECT_NEAR(mb.boneErrorPct, ma.boneErrorPct, 0.1) << "percent";
+  for (size_t i = 0; i < ea.size(); i++) EXPECT_NEAR(eb[i], ea[i], 0.01) << "bone " << i;
+}
+
+// The fixture's own figures are the yardstick: its procedural bones stretch in the reference
+// itself, so a scaled fixture ends at about 1 % bone error where the CMU takes end at 0.1-0.3 %.
+TEST(LengthScale, MixedProportionsReachEveryBonesOwnTarget) {
+  const SceneInput plain = fixture::twoCharacterScene();
+  SceneInput s = plain;
+  const double bySegment[2][kSegmentCount] = {{1.0, 1.1, 1.25, 0.9}, {0.95, 0.9, 0.8, 1.15}};
+  for (Bone& b : s.bones) b.lengthScale = bySegment[b.character][b.segment];
+  Retargeter r(s), rUser(plain);
+  Settings st, user;
+  st.scale = user.scale = {1.0, 1.0};
+  for (int c = 0; c < 2; c++) user.segmentScale.push_back({bySegment[c][0], bySegment[c][1], bySegment[c][2], bySegment[c][3]});
+  const RetargetResult res = r.run(st), resUser = rUser.run(user);
+  const Targets tg = makeTargets(s, r.preprocessed(), st), tu = makeTargets(plain, rUser.preprocessed(), user);
+  for (size_t i = 0; i < s.bones.size(); i++) {
+    EXPECT_DOUBLE_EQ(tg.boneLength[i], r.preprocessed().boneLength[i] * s.bones[i].lengthScale);
+    EXPECT_DOUBLE_EQ(tg.boneLength[i], tu.boneLength[i]);
+  }
+  const Metrics m = measure(s, r.preprocessed(), tg, res.positions.data());
+  const Metrics mu = measure(plain, rUser.preprocessed(), tu, resUser.positions.data());
+  const Metrics naive = measure(s, r.preprocessed(), tg, tg.naive.data());
+  // the same scaling by segment scales, and a uniform +-20 % (the benchmark's hardest) of the fixture
+  Settings uniform;
+  uniform.scale = {1.2, 0.8};
+  const RetargetResult resUniform = rUser.run(uniform);
+  const Targets tUniform = makeTargets(plain, rUser.preprocessed(), uniform);
+  const Metrics mUniform = measure(plain, rUser.preprocessed(), tUniform, resUniform.positions.data());
+  std::printf("bone error: lengthScale %.3f %%, segment scales %.3f %%, uniform +-20 %% %.3f %%, naive %.3f %%\n",
+              m.boneErrorPct, mu.boneErrorPct, mUniform.boneErrorPct, naive.boneErrorPct);
+  EXPECT_NEAR(m.boneErrorPct, mu.boneErrorPct, 0.1) << "percent";
+  EXPECT_LT(m.boneErrorPct, 1.5 * mUniform.boneErrorPct) << "percent";
+  const std::vector<double> e = perBoneError(s, tg, res.positions), eu = perBoneError(plain, tu, resUser.positions);
+  const std::vector<double> eUniform = perBoneError(plain, tUniform, resUniform.positions);
+  const double worstUniform = *std::max_element(eUniform.begin(), eUniform.end());
+  std::printf("worst bone: lengthScale %.4f, segment scales %.4f, uniform %.4f\n", *std::max_element(e.begin(), e.end()),
+              *std::max_element(eu.begin(), eu.end()), worstUniform);
+  for (size_t i = 0; i < e.size(); i++) {
+    EXPECT_NEAR(e[i], eu[i], 0.01) << "bone " << i;
+    EXPECT_LT(e[i], 1.5 * worstUniform) << "bone " << i;
+  }
+  EXPECT_LT(m.contactErrorMm, naive.contactErrorMm);
+}
+
+TEST(LengthScale, TheSceneBufferCarriesItAndReadsOldBuffersAsOne) {
+  SceneInput s = fixture::twoCharacterScene(4);
+  for (size_t i = 0; i < s.bones.size(); i++) s.bones[i].lengthScale = 1.0 + 0.01 * double(i);
+  std::vector<uint8_t> bytes = encodeScene(s);
+  ASSERT_EQ(std::string(bytes.begin(), bytes.begin() + 8), "DUETSCN2");
+  const SceneInput back = decodeScene(bytes.data(), bytes.size());
+  for (size_t i = 0; i < s.bones.size(); i++) EXPECT_EQ(back.bones[i].lengthScale, s.bones[i].lengthScale);
+  // the same scene as version 1: no lengthScale after each bone's mass
+  std::vector<uint8_t> v1(bytes.begin(), bytes.end());
+  std::copy_n("DUETSCN1", 8, v1.begin());
+  const size_t bonesAt = 8 + 16 + 16 + s.positions.size() * 8 + s.vertices * 4;
+  for (size_t i = s.bones.size(); i-- > 0;) {
+    const size_t at = bonesAt + i * 40 + 32;
+    v1.erase(v1.begin() + at, v1.begin() + at + 8);
+  }
+  const SceneInput old = decodeScene(v1.data(), v1.size());
+  ASSERT_EQ(old.bones.size(), s.bones.size());
+  for (const Bone& b : old.bones) EXPECT_EQ(b.lengthScale, 1.0);
+  EXPECT_EQ(old.positions, s.positions);
+}
