@@ -23,7 +23,8 @@ std::vector<double> perBoneError(const SceneInput& s, const Targets& tg, const s
     for (size_t i = 0; i < s.bones.size(); i++) {
       const double* a = &p[(size_t(f) * s.vertices + s.bones[i].a) * 3];
       const double* b = &p[(size_t(f) * s.vertices + s.bones[i].b) * 3];
-      const double l = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+      const double l =
+          std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
       e[i] += std::abs(l - tg.boneLength[i]) / tg.boneLength[i] / s.frames;
     }
   return e;
@@ -60,7 +61,8 @@ TEST(LengthScale, MixedProportionsReachEveryBonesOwnTarget) {
   Retargeter r(s), rUser(plain);
   Settings st, user;
   st.scale = user.scale = {1.0, 1.0};
-  for (int c = 0; c < 2; c++) user.segmentScale.push_back({bySegment[c][0], bySegment[c][1], bySegment[c][2], bySegment[c][3]});
+  for (int c = 0; c < 2; c++)
+    user.segmentScale.push_back({bySegment[c][0], bySegment[c][1], bySegment[c][2], bySegment[c][3]});
   const RetargetResult res = r.run(st), resUser = rUser.run(user);
   const Targets tg = makeTargets(s, r.preprocessed(), st), tu = makeTargets(plain, rUser.preprocessed(), user);
   for (size_t i = 0; i < s.bones.size(); i++) {
@@ -83,8 +85,8 @@ TEST(LengthScale, MixedProportionsReachEveryBonesOwnTarget) {
   const std::vector<double> e = perBoneError(s, tg, res.positions), eu = perBoneError(plain, tu, resUser.positions);
   const std::vector<double> eUniform = perBoneError(plain, tUniform, resUniform.positions);
   const double worstUniform = *std::max_element(eUniform.begin(), eUniform.end());
-  std::printf("worst bone: lengthScale %.4f, segment scales %.4f, uniform %.4f\n", *std::max_element(e.begin(), e.end()),
-              *std::max_element(eu.begin(), eu.end()), worstUniform);
+  std::printf("worst bone: lengthScale %.4f, segment scales %.4f, uniform %.4f\n",
+              *std::max_element(e.begin(), e.end()), *std::max_element(eu.begin(), eu.end()), worstUniform);
   for (size_t i = 0; i < e.size(); i++) {
     EXPECT_NEAR(e[i], eu[i], 0.01) << "bone " << i;
     EXPECT_LT(e[i], 1.5 * worstUniform) << "bone " << i;

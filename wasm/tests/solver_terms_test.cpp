@@ -196,7 +196,8 @@ TEST(Terms, LocalGlobalAndGaussNewtonReachTheSameMinimum) {
   const double elg = lg.spStats.back().energy, egn = gn.spStats.back().energy;
   EXPECT_NEAR(elg, egn, 1e-4 * egn) << "local-global " << elg << ", Gauss-Newton " << egn;
   double worst = 0;
-  for (size_t q = 0; q < lg.positions.size(); q++) worst = std::max(worst, std::abs(lg.positions[q] - gn.positions[q]));
+  for (size_t q = 0; q < lg.positions.size(); q++)
+    worst = std::max(worst, std::abs(lg.positions[q] - gn.positions[q]));
   EXPECT_LT(worst, 1e-3) << "metres";
   std::printf("energy: local-global %.9g, Gauss-Newton %.9g; largest position difference %.2g m\n", elg, egn, worst);
 }

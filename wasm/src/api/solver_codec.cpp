@@ -15,7 +15,8 @@ namespace {
 struct Reader {
   const uint8_t* p;
   size_t n, i = 0;
-  template <class T> T get() {
+  template <class T>
+  T get() {
     if (i + sizeof(T) > n) throw std::invalid_argument("scene data ends early (truncated buffer)");
     T v;
     std::memcpy(&v, p + i, sizeof(T));
@@ -24,7 +25,8 @@ struct Reader {
   }
 };
 
-template <class T> void put(std::vector<uint8_t>& out, T v) {
+template <class T>
+void put(std::vector<uint8_t>& out, T v) {
   const auto* b = reinterpret_cast<const uint8_t*>(&v);
   out.insert(out.end(), b, b + sizeof(T));
 }
@@ -36,7 +38,8 @@ std::vector<double> numbers(const std::string& key, const std::string& value) {
   while (std::getline(ss, tok, ',')) {
     char* end = nullptr;
     const double v = std::strtod(tok.c_str(), &end);
-    if (tok.empty() || *end != '\0' || !std::isfinite(v)) throw std::invalid_argument("setting '" + key + "': '" + tok + "' is not a number");
+    if (tok.empty() || *end != '\0' || !std::isfinite(v))
+      throw std::invalid_argument("setting '" + key + "': '" + tok + "' is not a number");
     out.push_back(v);
   }
   return out;
@@ -45,7 +48,8 @@ std::vector<double> numbers(const std::string& key, const std::string& value) {
 int integer(const std::string& key, const std::string& value, int lo, int hi) {
   const auto v = numbers(key, value);
   if (v.size() != 1 || v[0] != std::floor(v[0]) || v[0] < lo || v[0] > hi)
-    throw std::invalid_argument("setting '" + key + "' must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi));
+    throw std::invalid_argument("setting '" + key + "' must be a whole number from " + std::to_string(lo) + " to " +
+                                std::to_string(hi));
   return int(v[0]);
 }
 
@@ -58,10 +62,14 @@ double real(const std::string& key, const std::string& value, double lo, double 
 void json(std::ostringstream& o, const std::vector<IterationStats>& s) {
   o << '[';
   for (size_t i = 0; i < s.size(); i++) {
-    o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct << ",\"energy\":";
-    if (s[i].energy >= 0) o << s[i].energy;
-    else o << "null";
-    o << ",\"ms\":" << s[i].ms << ",\"activeCollisions\":" << s[i].activeCollisions << ",\"activeBalance\":" << s[i].activeBalance;
+    o << (i ? "," : "") << "{\"iteration\":" << s[i].iteration << ",\"boneErrorPct\":" << s[i].boneErrorPct
+      << ",\"energy\":";
+    if (s[i].energy >= 0)
+      o << s[i].energy;
+    else
+      o << "null";
+    o << ",\"ms\":" << s[i].ms << ",\"activeCollisions\":" << s[i].activeCollisions
+      << ",\"activeBalance\":" << s[i].activeBalance;
     if (!s[i].termEnergy.empty()) {  // per row of the term table, where the energy was computed
       o << ",\"termEnergy\":{";
       for (size_t k = 0; k < s[i].termEnergy.size(); k++)
@@ -87,7 +95,8 @@ void json(std::ostringstream& o, const Metrics& m) {
   o << "],\"boneErrorPctPerCharacterPerFrame\":[";
   for (size_t c = 0; c < m.boneErrorPctPerCharacterFrame.size(); c++) {
     o << (c ? "," : "") << '[';
-    for (size_t f = 0; f < m.boneErrorPctPerCharacterFrame[c].size(); f++) o << (f ? "," : "") << m.boneErrorPctPerCharacterFrame[c][f];
+    for (size_t f = 0; f < m.boneErrorPctPerCharacterFrame[c].size(); f++)
+      o << (f ? "," : "") << m.boneErrorPctPerCharacterFrame[c][f];
     o << ']';
   }
   o << "]}";
@@ -155,7 +164,10 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
   for (double v : s.positions) put<double>(out, v);
   for (int c : s.vertexCharacter) put<int32_t>(out, c);
   for (const Bone& b : s.bones) {
-    put<int32_t>(out, b.a); put<int32_t>(out, b.b); put<int32_t>(out, b.character); put<int32_t>(out, b.segment);
+    put<int32_t>(out, b.a);
+    put<int32_t>(out, b.b);
+    put<int32_t>(out, b.character);
+    put<int32_t>(out, b.segment);
     put<double>(out, b.radius);
     put<double>(out, b.mass);
     put<double>(out, b.lengthScale);
@@ -163,7 +175,10 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
   for (const CharacterInfo& c : s.characters) {
     put<int32_t>(out, c.root);
     put<int32_t>(out, int32_t(c.feet.size()));
-    for (const Foot& f : c.feet) { put<int32_t>(out, f.ankle); put<int32_t>(out, f.toe); }
+    for (const Foot& f : c.feet) {
+      put<int32_t>(out, f.ankle);
+      put<int32_t>(out, f.toe);
+    }
   }
   return out;
 }
@@ -181,56 +196,97 @@ Settings parseSettings(const std::string& text, int characters) {
     if (eq == std::string::npos) throw std::invalid_argument("setting line '" + line + "' has no '='");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
     if (key == "method") {
-      if (value == "mr") st.method = Method::MR;
-      else if (value == "sp") st.method = Method::SP;
-      else throw std::invalid_argument("setting 'method' must be mr or sp");
+      if (value == "mr")
+        st.method = Method::MR;
+      else if (value == "sp")
+        st.method = Method::SP;
+      else
+        throw std::invalid_argument("setting 'method' must be mr or sp");
     } else if (key == "solver") {
-      if (value == "lg") st.solver = Solver::LocalGlobal;
-      else if (value == "gn") st.solver = Solver::GaussNewton;
-      else throw std::invalid_argument("setting 'solver' must be lg (local-global) or gn (Gauss-Newton)");
+      if (value == "lg")
+        st.solver = Solver::LocalGlobal;
+      else if (value == "gn")
+        st.solver = Solver::GaussNewton;
+      else
+        throw std::invalid_argument("setting 'solver' must be lg (local-global) or gn (Gauss-Newton)");
     } else if (key == "scale") {
       const auto v = numbers(key, value);
-      if (int(v.size()) != characters) throw std::invalid_argument("setting 'scale' needs one value per character (" + std::to_string(characters) + ")");
+      if (int(v.size()) != characters)
+        throw std::invalid_argument("setting 'scale' needs one value per character (" + std::to_string(characters) +
+                                    ")");
       st.scale = v;
     } else if (key == "segmentScale") {  // c,spine,head,arms,legs
       const auto v = numbers(key, value);
-      if (v.size() != 5 || v[0] < 0 || v[0] >= characters) throw std::invalid_argument("setting 'segmentScale' is character,spine,head,arms,legs");
+      if (v.size() != 5 || v[0] < 0 || v[0] >= characters)
+        throw std::invalid_argument("setting 'segmentScale' is character,spine,head,arms,legs");
       for (int k = 0; k < 4; k++) st.segmentScale[int(v[0])][k] = v[k + 1];
-    } else if (key == "spIterations") st.spIterations = integer(key, value, 0, 1000);
-    else if (key == "anderson") st.anderson = integer(key, value, 0, 50);
-    else if (key == "backtracking") st.backtracking = integer(key, value, 0, 1) == 1;
-    else if (key == "lv0") st.lv0Iterations = integer(key, value, 0, 1000);
-    else if (key == "lv1") st.lv1Iterations = integer(key, value, 0, 1000);
-    else if (key == "morphFraction") st.morphFraction = real(key, value, 0, 1);
+    } else if (key == "spIterations")
+      st.spIterations = integer(key, value, 0, 1000);
+    else if (key == "anderson")
+      st.anderson = integer(key, value, 0, 50);
+    else if (key == "backtracking")
+      st.backtracking = integer(key, value, 0, 1) == 1;
+    else if (key == "lv0")
+      st.lv0Iterations = integer(key, value, 0, 1000);
+    else if (key == "lv1")
+      st.lv1Iterations = integer(key, value, 0, 1000);
+    else if (key == "morphFraction")
+      st.morphFraction = real(key, value, 0, 1);
     else if (key == "keyframeMethod") {
-      if (value == "fd") st.keyframeMethod = KeyframeMethod::FrameDecimation;
-      else if (value == "cs") st.keyframeMethod = KeyframeMethod::CurveSimplification;
-      else throw std::invalid_argument("setting 'keyframeMethod' must be fd or cs");
-    } else if (key == "keyframes") st.keyframeCount = integer(key, value, 0, 1000000);
-    else if (key == "maxGap") st.maxGap = integer(key, value, 1, 1000000);
-    else if (key == "collisions") st.collisions = integer(key, value, 0, 1) == 1;
-    else if (key == "traceEnergy") st.traceEnergy = integer(key, value, 0, 1) == 1;
-    else if (key == "rotationInvariant") st.rotationInvariant = integer(key, value, 0, 1) == 1;
-    else if (key == "balance") st.balance = integer(key, value, 0, 1) == 1;
-    else if (key == "threads") st.threads = integer(key, value, 1, 256);
-    else if (key == "playhead") st.playhead = integer(key, value, 0, 100000000);
-    else if (key == "w.laplacian") st.weights.laplacian = real(key, value, 0, 1e6);
-    else if (key == "w.acceleration") st.weights.acceleration = real(key, value, 0, 1e6);
-    else if (key == "w.velocity") st.weights.velocity = real(key, value, 0, 1e6);
-    else if (key == "w.bone") st.weights.bone = real(key, value, 0, 1e6);
-    else if (key == "w.collision") st.weights.collision = real(key, value, 0, 1e6);
-    else if (key == "w.balance") st.weights.balance = real(key, value, 0, 1e6);
-    else if (key == "w.position") st.weights.position = real(key, value, 0, 1e6);
-    else if (key == "w.edit") st.weights.edit = real(key, value, 0, 1e6);
-    else if (key == "w.approach") st.weights.approach = real(key, value, 0, 1e6);
-    else if (key == "w.contact") st.weights.contact = real(key, value, 0, 1e6);
-    else if (key == "w.ground") st.weights.ground = real(key, value, 0, 1e6);
+      if (value == "fd")
+        st.keyframeMethod = KeyframeMethod::FrameDecimation;
+      else if (value == "cs")
+        st.keyframeMethod = KeyframeMethod::CurveSimplification;
+      else
+        throw std::invalid_argument("setting 'keyframeMethod' must be fd or cs");
+    } else if (key == "keyframes")
+      st.keyframeCount = integer(key, value, 0, 1000000);
+    else if (key == "maxGap")
+      st.maxGap = integer(key, value, 1, 1000000);
+    else if (key == "collisions")
+      st.collisions = integer(key, value, 0, 1) == 1;
+    else if (key == "traceEnergy")
+      st.traceEnergy = integer(key, value, 0, 1) == 1;
+    else if (key == "rotationInvariant")
+      st.rotationInvariant = integer(key, value, 0, 1) == 1;
+    else if (key == "balance")
+      st.balance = integer(key, value, 0, 1) == 1;
+    else if (key == "threads")
+      st.threads = integer(key, value, 1, 256);
+    else if (key == "playhead")
+      st.playhead = integer(key, value, 0, 100000000);
+    else if (key == "w.laplacian")
+      st.weights.laplacian = real(key, value, 0, 1e6);
+    else if (key == "w.acceleration")
+      st.weights.acceleration = real(key, value, 0, 1e6);
+    else if (key == "w.velocity")
+      st.weights.velocity = real(key, value, 0, 1e6);
+    else if (key == "w.bone")
+      st.weights.bone = real(key, value, 0, 1e6);
+    else if (key == "w.collision")
+      st.weights.collision = real(key, value, 0, 1e6);
+    else if (key == "w.balance")
+      st.weights.balance = real(key, value, 0, 1e6);
+    else if (key == "w.position")
+      st.weights.position = real(key, value, 0, 1e6);
+    else if (key == "w.edit")
+      st.weights.edit = real(key, value, 0, 1e6);
+    else if (key == "w.approach")
+      st.weights.approach = real(key, value, 0, 1e6);
+    else if (key == "w.contact")
+      st.weights.contact = real(key, value, 0, 1e6);
+    else if (key == "w.ground")
+      st.weights.ground = real(key, value, 0, 1e6);
     else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]
       const auto v = numbers(key, value);
-      if (v.size() != 7 && v.size() != 8) throw std::invalid_argument("setting 'edit' is vertex,frame,x,y,z,fadeIn,fadeOut[,weight]");
+      if (v.size() != 7 && v.size() != 8)
+        throw std::invalid_argument("setting 'edit' is vertex,frame,x,y,z,fadeIn,fadeOut[,weight]");
       PositionEdit e;
-      e.vertex = int(v[0]); e.frame = int(v[1]); e.target = {v[2], v[3], v[4]};
-      e.fadeIn = std::max(0, int(v[5])); e.fadeOut = std::max(0, int(v[6]));
+      e.vertex = int(v[0]);
+      e.frame = int(v[1]);
+      e.target = {v[2], v[3], v[4]};
+      e.fadeIn = std::max(0, int(v[5]));
+      e.fadeOut = std::max(0, int(v[6]));
       if (v.size() == 8) e.weight = v[7];
       st.edits.push_back(e);
     } else {
@@ -240,33 +296,42 @@ Settings parseSettings(const std::string& text, int characters) {
   return st;
 }
 
-std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics& naive, const Preprocessed& pre, const Settings& st) {
+std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics& naive, const Preprocessed& pre,
+                       const Settings& st) {
   std::ostringstream o;
   o.precision(9);
   o << "{\"method\":\"" << (st.method == Method::SP ? "sp" : "mr") << "\",\"solver\":\""
     << (st.solver == Solver::GaussNewton ? "gn" : "lg") << "\",\"weights\":{";
   const Weights& w = st.weights;
   const std::pair<const char*, double> weights[] = {
-      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"velocity", w.velocity}, {"bone", w.bone}, {"collision", w.collision},
-      {"balance", w.balance}, {"position", w.position}, {"edit", w.edit}, {"ground", w.ground},
-      {"approach", w.approach}, {"contact", w.contact}};
-  for (size_t i = 0; i < std::size(weights); i++) o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;
-  o << "},\"threads\":" << r.threads
-    << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";
+      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"velocity", w.velocity}, {"bone", w.bone},
+      {"collision", w.collision}, {"balance", w.balance},           {"position", w.position}, {"edit", w.edit},
+      {"ground", w.ground},       {"approach", w.approach},         {"contact", w.contact}};
+  for (size_t i = 0; i < std::size(weights); i++)
+    o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;
+  o << "},\"threads\":" << r.threads << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";
   for (size_t i = 0; i < r.keyframes.size(); i++) o << (i ? "," : "") << r.keyframes[i];
   o << "],\"windows\":[";
-  for (size_t i = 0; i < r.windows.size(); i++) o << (i ? "," : "") << '[' << r.windows[i].first << ',' << r.windows[i].second << ']';
+  for (size_t i = 0; i < r.windows.size(); i++)
+    o << (i ? "," : "") << '[' << r.windows[i].first << ',' << r.windows[i].second << ']';
   o << "],\"stats\":{\"sp\":";
   json(o, r.spStats);
   o << ",\"lv0\":";
   json(o, r.lv0Stats);
   o << ",\"lv1\":[";
-  for (size_t i = 0; i < r.lv1Stats.size(); i++) { if (i) o << ','; json(o, r.lv1Stats[i]); }
-  o << "]},\"timing\":{\"preprocessMs\":" << pre.milliseconds << ",\"keyframesMs\":" << r.keyframesMs << ",\"lv0Ms\":" << r.lv0Ms
-    << ",\"lv1Ms\":" << r.lv1Ms << ",\"spMs\":" << r.spMs << ",\"totalMs\":" << r.totalMs << "},\"plants\":[";
+  for (size_t i = 0; i < r.lv1Stats.size(); i++) {
+    if (i) o << ',';
+    json(o, r.lv1Stats[i]);
+  }
+  o << "]},\"timing\":{\"preprocessMs\":" << pre.milliseconds << ",\"keyframesMs\":" << r.keyframesMs
+    << ",\"lv0Ms\":" << r.lv0Ms << ",\"lv1Ms\":" << r.lv1Ms << ",\"spMs\":" << r.spMs << ",\"totalMs\":" << r.totalMs
+    << "},\"plants\":[";
   bool first = true;
   for (size_t v = 0; v < pre.plants.size(); v++)
-    for (auto [a, b] : pre.plants[v]) { o << (first ? "" : ",") << '[' << v << ',' << a << ',' << b << ']'; first = false; }
+    for (auto [a, b] : pre.plants[v]) {
+      o << (first ? "" : ",") << '[' << v << ',' << a << ',' << b << ']';
+      first = false;
+    }
   o << "],\"meshEdgesPerFrame\":" << (pre.meshEdgeCount.empty() ? 0 : pre.meshEdgeCount[0]) << ",\"metrics\":";
   json(o, m);
   o << ",\"naive\":";

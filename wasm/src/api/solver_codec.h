@@ -24,7 +24,7 @@
 
 namespace duet {
 
-SceneInput decodeScene(const uint8_t* bytes, size_t size);     // throws std::invalid_argument
+SceneInput decodeScene(const uint8_t* bytes, size_t size);  // throws std::invalid_argument
 std::vector<uint8_t> encodeScene(const SceneInput& scene);
 Settings parseSettings(const std::string& text, int characters);  // throws std::invalid_argument
 

@@ -14,7 +14,8 @@ inline Eigen::Vector3d at(const double* p, int V, int f, int v) {
 }
 
 // deepest inter-character capsule overlap in frame f (metres, <= 0 means none)
-double deepestOverlap(const SceneInput& s, const Preprocessed& pre, const double* p, int f, const std::vector<double>& radius) {
+double deepestOverlap(const SceneInput& s, const Preprocessed& pre, const double* p, int f,
+                      const std::vector<double>& radius) {
   double worst = 0;
   for (auto [i, j] : pre.capsulePairs) {
     const Bone &P = s.bones[i], &Q = s.bones[j];
@@ -42,7 +43,8 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     double frameErr = 0;
     for (size_t i = 0; i < s.bones.size(); i++) {
       const int c = s.bones[i].character;
-      const double e = std::abs((at(p, V, f, s.bones[i].a) - at(p, V, f, s.bones[i].b)).norm() - tg.boneLength[i]) / tg.boneLength[i];
+      const double e = std::abs((at(p, V, f, s.bones[i].a) - at(p, V, f, s.bones[i].b)).norm() - tg.boneLength[i]) /
+                       tg.boneLength[i];
       frameErr += e;
       m.boneErrorPctPerCharacterFrame[c][f] += 100.0 * e / bonesOf[c];
     }
@@ -61,7 +63,8 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
   for (int f = 1; f < F; f++) {
     double sum = 0;
     for (int v = 0; v < V; v++) {
-      const Eigen::Vector3d d = (at(p, V, f, v) - at(p, V, f - 1, v)) / dt - (at(ref, V, f, v) - at(ref, V, f - 1, v)) / dt;
+      const Eigen::Vector3d d =
+          (at(p, V, f, v) - at(p, V, f - 1, v)) / dt - (at(ref, V, f, v) - at(ref, V, f - 1, v)) / dt;
       sum += d.squaredNorm();
     }
     vel += sum / V;

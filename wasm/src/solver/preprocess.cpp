@@ -18,14 +18,18 @@ void validateScene(const SceneInput& s) {
   auto fail = [](const std::string& m) { throw std::invalid_argument(m); };
   if (s.frames < 1) fail("the scene has no frames");
   if (s.vertices < 2) fail("the scene has fewer than two vertices");
-  if (s.positions.size() != size_t(s.frames) * s.vertices * 3) fail("positions must hold frames * vertices * 3 values");
+  if (s.positions.size() != size_t(s.frames) * s.vertices * 3)
+    fail("positions must hold frames * vertices * 3 values");
   if (int(s.vertexCharacter.size()) != s.vertices) fail("vertexCharacter must hold one entry per vertex");
   if (!(s.fps > 0)) fail("fps must be positive");
-  for (double v : s.positions) if (!std::isfinite(v)) fail("positions contain a non-finite value");
+  for (double v : s.positions)
+    if (!std::isfinite(v)) fail("positions contain a non-finite value");
   const int C = int(s.characters.size());
-  for (int c : s.vertexCharacter) if (c < 0 || c >= C) fail("vertexCharacter names a character that does not exist");
+  for (int c : s.vertexCharacter)
+    if (c < 0 || c >= C) fail("vertexCharacter names a character that does not exist");
   for (const Bone& b : s.bones) {
-    if (b.a < 0 || b.b < 0 || b.a >= s.vertices || b.b >= s.vertices || b.a == b.b) fail("a bone names a vertex out of range");
+    if (b.a < 0 || b.b < 0 || b.a >= s.vertices || b.b >= s.vertices || b.a == b.b)
+      fail("a bone names a vertex out of range");
     if (b.character < 0 || b.character >= C) fail("a bone names a character that does not exist");
     if (b.segment < 0 || b.segment >= kSegmentCount) fail("a bone has an unknown segment class");
     if (!(b.lengthScale > 0.1 && b.lengthScale < 10)) fail("a bone's lengthScale must lie between 0.1 and 10");
@@ -33,7 +37,8 @@ void validateScene(const SceneInput& s) {
   for (const CharacterInfo& ch : s.characters) {
     if (ch.root < 0 || ch.root >= s.vertices) fail("a character's root vertex is out of range");
     for (const Foot& f : ch.feet)
-      for (int v : {f.ankle, f.toe}) if (v >= s.vertices) fail("a foot vertex is out of range");
+      for (int v : {f.ankle, f.toe})
+        if (v >= s.vertices) fail("a foot vertex is out of range");
   }
 }
 
@@ -50,8 +55,10 @@ static std::vector<double> groundGrid(const SceneInput& s) {
   for (const CharacterInfo& ch : s.characters) {
     for (int f = 0; f < s.frames; f++) {
       const double* p = s.positions.data() + (size_t(f) * s.vertices + ch.root) * 3;
-      lo[0] = std::min(lo[0], p[0]); hi[0] = std::max(hi[0], p[0]);
-      lo[1] = std::min(lo[1], p[2]); hi[1] = std::max(hi[1], p[2]);
+      lo[0] = std::min(lo[0], p[0]);
+      hi[0] = std::max(hi[0], p[0]);
+      lo[1] = std::min(lo[1], p[2]);
+      hi[1] = std::max(hi[1], p[2]);
     }
   }
   std::vector<double> g;
@@ -101,7 +108,9 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
   }
   double meanLength = 0;
   for (double l : pre.boneLength) meanLength += l / std::max<size_t>(1, pre.boneLength.size());
-  for (double l : pre.boneLength) pre.boneWeight.push_back(relativeBoneWeights ? std::clamp(meanLength * meanLength / std::max(l * l, 1e-12), 0.3, 100.0) : 1.0);
+  for (double l : pre.boneLength)
+    pre.boneWeight.push_back(
+        relativeBoneWeights ? std::clamp(meanLength * meanLength / std::max(l * l, 1e-12), 0.3, 100.0) : 1.0);
   pre.plants = detectPlants(s);
   // capsule pairs: different characters, or the same character without a shared vertex
   // (adjacent segments always touch at their joint).
@@ -134,13 +143,18 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
         // two feet near each other on the floor (dance steps) are held by their plants, not
         // by a contact: holding them would pull whichever foot is free off its own bones
         if (p[3 * a + 1] - s.floorY < kFloorLevel && p[3 * b + 1] - s.floorY < kFloorLevel) continue;
-        const double d = std::sqrt((p[3 * a] - p[3 * b]) * (p[3 * a] - p[3 * b]) + (p[3 * a + 1] - p[3 * b + 1]) * (p[3 * a + 1] - p[3 * b + 1]) +
+        const double d = std::sqrt((p[3 * a] - p[3 * b]) * (p[3 * a] - p[3 * b]) +
+                                   (p[3 * a + 1] - p[3 * b + 1]) * (p[3 * a + 1] - p[3 * b + 1]) +
                                    (p[3 * a + 2] - p[3 * b + 2]) * (p[3 * a + 2] - p[3 * b + 2]));
-        if (d < pre.contactRadius) pre.contacts[f].push_back({a, b, d, (1 - d / pre.contactRadius) * (1 - d / pre.contactRadius)});
+        if (d < pre.contactRadius)
+          pre.contacts[f].push_back({a, b, d, (1 - d / pre.contactRadius) * (1 - d / pre.contactRadius)});
       }
     }
     std::vector<double> sum(s.vertices, 0.0);
-    for (const auto& c : pre.contacts[f]) { sum[c.a] += c.weight; sum[c.b] += c.weight; }
+    for (const auto& c : pre.contacts[f]) {
+      sum[c.a] += c.weight;
+      sum[c.b] += c.weight;
+    }
     for (auto& c : pre.contacts[f]) c.weight /= std::max(1.0, std::max(sum[c.a], sum[c.b]));
   }
   // centre of gravity: each segment's mass at its midpoint
@@ -155,7 +169,8 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
       total += b.mass;
     }
     if (total <= 0) continue;
-    for (int v = 0; v < s.vertices; v++) if (w[v] > 0) pre.massWeights[c].emplace_back(v, w[v] / total);
+    for (int v = 0; v < s.vertices; v++)
+      if (w[v] > 0) pre.massWeights[c].emplace_back(v, w[v] / total);
   }
   pre.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return pre;

@@ -89,9 +89,12 @@ void NormalEquations::add(const ProblemState& s, const Coef* k, int n, double w,
       const int bb = s.nodeBlock[k[b].node];
       const double v = w * k[a].c * k[b].c;
       // bb < ba: the symmetric entry is added when the pair comes in the other order
-      if (bb == ba) A->diag[ba](i, j) += v;
-      else if (bb == ba + 1) A->up1[ba](i, j) += v;
-      else if (bb == ba + 2) A->up2[ba](i, j) += v;
+      if (bb == ba)
+        A->diag[ba](i, j) += v;
+      else if (bb == ba + 1)
+        A->up1[ba](i, j) += v;
+      else if (bb == ba + 2)
+        A->up2[ba](i, j) += v;
     }
   }
 }

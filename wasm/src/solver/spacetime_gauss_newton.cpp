@@ -18,9 +18,12 @@ namespace {
 // A(i, j) += v where the symmetric band stores blocks (ba, bb) with bb in ba..ba+2; entries
 // below the band's diagonal blocks are the transposes of ones added in the other order.
 inline void addBandEntry(BlockBandedMatrix& A, int ba, int i, int bb, int j, double v) {
-  if (bb == ba) A.diag[ba](i, j) += v;
-  else if (bb == ba + 1) A.up1[ba](i, j) += v;
-  else if (bb == ba + 2) A.up2[ba](i, j) += v;
+  if (bb == ba)
+    A.diag[ba](i, j) += v;
+  else if (bb == ba + 1)
+    A.up1[ba](i, j) += v;
+  else if (bb == ba + 2)
+    A.up2[ba](i, j) += v;
 }
 
 // D = S (x) I_3 on interleaved coordinates (row 3 i + c is coordinate c of variable i).
@@ -73,7 +76,8 @@ void assembleGaussNewton(const ProblemState& s, const BlockBandedMatrix& A0, con
     const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - d.n * d.n.transpose();
     Eigen::Vector3d fixedSum(0, 0, 0);
     for (int a = 0; a < d.count; a++)
-      if (s.var(d.coefs[a].node, d.coefs[a].vertex) < 0) fixedSum += d.coefs[a].c * s.at(d.coefs[a].node, d.coefs[a].vertex);
+      if (s.var(d.coefs[a].node, d.coefs[a].vertex) < 0)
+        fixedSum += d.coefs[a].c * s.at(d.coefs[a].node, d.coefs[a].vertex);
     const Eigen::Vector3d Ps = P * fixedSum;
     for (int a = 0; a < d.count; a++) {
       const Coef& p = d.coefs[a];

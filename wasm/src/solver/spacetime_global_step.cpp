@@ -20,8 +20,11 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
   std::vector<int> joining;
   for (size_t j = 0; j < extra_.size(); j++) {
     auto it = zColumn_.find(extra_[j].key);
-    if (it == zColumn_.end()) { joining.push_back(int(j)); column[j] = -1; }
-    else column[j] = it->second;
+    if (it == zColumn_.end()) {
+      joining.push_back(int(j));
+      column[j] = -1;
+    } else
+      column[j] = it->second;
   }
   if (!joining.empty()) {
     const int K0 = z_.empty() ? 0 : int(z_[0].cols()), n = int(joining.size());
@@ -36,7 +39,10 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
       z_[k].conservativeResize(state_.blockSize[k], K0 + n);
       z_[k].rightCols(n) = u[k];
     }
-    for (int q = 0; q < n; q++) { zColumn_[extra_[joining[q]].key] = K0 + q; column[joining[q]] = K0 + q; }
+    for (int q = 0; q < n; q++) {
+      zColumn_[extra_[joining[q]].key] = K0 + q;
+      column[joining[q]] = K0 + q;
+    }
   }
   chol0.solveInPlace(b);
   // u^T v: a term's coefficients against column col of the stacked vector v
@@ -50,7 +56,8 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
   };
   for (int coord = 0; coord < 3; coord++) {
     std::vector<int> J;
-    for (size_t j = 0; j < extra_.size(); j++) if (extra_[j].mask & (1 << coord)) J.push_back(int(j));
+    for (size_t j = 0; j < extra_.size(); j++)
+      if (extra_[j].mask & (1 << coord)) J.push_back(int(j));
     if (J.empty()) continue;
     const int k = int(J.size());
     Eigen::MatrixXd S(k, k);
@@ -75,8 +82,10 @@ void SpacetimeProblem::refactorWithExtras() {
   NormalEquations eq{&Ay, &unused};  // the right-hand side is not needed
   xzSeparate_ = false;
   for (const Extra& e : extra_) {
-    if (e.mask == 7) eq.add(state_, e.coefs.data(), int(e.coefs.size()), e.w, nullptr);
-    else xzSeparate_ = true;
+    if (e.mask == 7)
+      eq.add(state_, e.coefs.data(), int(e.coefs.size()), e.w, nullptr);
+    else
+      xzSeparate_ = true;
   }
   if (!cy_.factorize(Ay)) throw std::runtime_error("the spacetime system is not positive definite");
   if (xzSeparate_) {
@@ -88,7 +97,10 @@ void SpacetimeProblem::refactorWithExtras() {
 }
 
 void SpacetimeProblem::solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const {
-  if (!xzSeparate_) { cy_.solveInPlace(rhs); return; }
+  if (!xzSeparate_) {
+    cy_.solveInPlace(rhs);
+    return;
+  }
   const int B = int(rhs.size());
   std::vector<Eigen::MatrixXd> ry(B), rxz(B);
   for (int k = 0; k < B; k++) {

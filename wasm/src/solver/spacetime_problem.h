@@ -71,7 +71,8 @@ class SpacetimeProblem {
   // body over the first morphIterations (0: scaled from the start). Writes the free frames to
   // out (frames * vertices * 3). Returns per-iteration statistics; stops early when cancel()
   // says so (cancelled() then reports true).
-  std::vector<IterationStats> solve(int iterations, int morphIterations, double* out, const CancelFn& cancel = nullptr);
+  std::vector<IterationStats> solve(int iterations, int morphIterations, double* out,
+                                    const CancelFn& cancel = nullptr);
 
   bool cancelled() const { return cancelled_; }
   // The terms, in the table's order, and the objective: what the report and the tests read.

@@ -59,11 +59,14 @@ std::vector<double> naiveRetarget(const SceneInput& s, const Settings& st) {
 Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings& st) {
   const int C = int(s.characters.size());
   if (!st.scale.empty() && int(st.scale.size()) != C) throw std::invalid_argument("give one scale per character");
-  for (double k : st.scale) if (!(k > 0.1 && k < 10)) throw std::invalid_argument("a character scale must lie between 0.1 and 10");
+  for (double k : st.scale)
+    if (!(k > 0.1 && k < 10)) throw std::invalid_argument("a character scale must lie between 0.1 and 10");
   for (const auto& seg : st.segmentScale)
-    for (double k : seg) if (!(k > 0.1 && k < 10)) throw std::invalid_argument("a segment scale must lie between 0.1 and 10");
+    for (double k : seg)
+      if (!(k > 0.1 && k < 10)) throw std::invalid_argument("a segment scale must lie between 0.1 and 10");
   for (const PositionEdit& e : st.edits)
-    if (e.vertex < 0 || e.vertex >= s.vertices || e.frame < 0 || e.frame >= s.frames) throw std::invalid_argument("a posture edit names a vertex or frame out of range");
+    if (e.vertex < 0 || e.vertex >= s.vertices || e.frame < 0 || e.frame >= s.frames)
+      throw std::invalid_argument("a posture edit names a vertex or frame out of range");
   Targets t;
   const int V = s.vertices, F = s.frames;
   std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0);
@@ -73,11 +76,15 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     t.radiusScale.push_back(user);
     t.boneLength.push_back(k * pre.boneLength[i]);
     t.boneRadius.push_back(user * s.bones[i].radius);
-    for (int v : {s.bones[i].a, s.bones[i].b}) { sum[v] += k; count[v] += 1; }
+    for (int v : {s.bones[i].a, s.bones[i].b}) {
+      sum[v] += k;
+      count[v] += 1;
+    }
   }
   t.vertexScale.assign(pre.meshVertices, 1.0);
   for (int v = 0; v < V; v++) {
-    if (count[v] > 0) t.vertexScale[v] = sum[v] / count[v];
+    if (count[v] > 0)
+      t.vertexScale[v] = sum[v] / count[v];
     else {
       const int c = s.vertexCharacter[v];
       t.vertexScale[v] = c < int(st.scale.size()) ? st.scale[c] : 1.0;
@@ -91,7 +98,8 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
   for (int v = 0; v < V; v++) {
     for (auto [a, b] : pre.plants[v]) {
       double m[3] = {0, 0, 0};
-      for (int f = a; f <= b; f++) for (int c = 0; c < 3; c++) m[c] += t.naive[(size_t(f) * V + v) * 3 + c];
+      for (int f = a; f <= b; f++)
+        for (int c = 0; c < 3; c++) m[c] += t.naive[(size_t(f) * V + v) * 3 + c];
       for (int c = 0; c < 3; c++) m[c] /= (b - a + 1);
       for (int f = a; f <= b; f++) {
         t.planted[size_t(f) * V + v] = 1;

@@ -29,7 +29,11 @@ struct Targets {
   // Soft targets that carry a foot into and out of its plant: in the few frames around a phase
   // the foot is pulled toward its naive path shifted by the plant's offset, fading out, so the
   // fixed plant position is not a jump (a velocity spike) from the free motion.
-  struct Approach { int vertex; double target[3]; double weight; };
+  struct Approach {
+    int vertex;
+    double target[3];
+    double weight;
+  };
   std::vector<std::vector<Approach>> approach;  // per frame
 };
 

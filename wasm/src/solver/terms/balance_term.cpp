@@ -60,7 +60,8 @@ void BalanceTerm::localStep(const ProblemState& s, LocalStep& step) {
 double BalanceTerm::energy(const ProblemState& s) const {
   double e = 0;
   for (size_t b = 0; b < active_.size(); b++)
-    for (const Active& a : active_[b]) e += w_ * (centreOfGravity(s, s.blockNode[b], a.character) - a.cop).squaredNorm();
+    for (const Active& a : active_[b])
+      e += w_ * (centreOfGravity(s, s.blockNode[b], a.character) - a.cop).squaredNorm();
   return e;
 }
 

@@ -102,7 +102,8 @@ double EditTerm::energy(const ProblemState& s) const {
   double e = 0;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
-    for (const PositionEdit& ed : *edits_) e += editWeight(ed, w_, s.frameOf(t)) * (s.at(t, ed.vertex) - point(ed.target.data())).squaredNorm();
+    for (const PositionEdit& ed : *edits_)
+      e += editWeight(ed, w_, s.frameOf(t)) * (s.at(t, ed.vertex) - point(ed.target.data())).squaredNorm();
   }
   return e;
 }

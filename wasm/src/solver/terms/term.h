@@ -48,12 +48,12 @@ struct Directional {
 // What a local step produces: the right-hand side (starting from the constant one), this
 // iteration's extra terms, and (Gauss-Newton only) the direction-linearised terms.
 struct LocalStep {
-  int iteration = 0;  // 0-based
-  double mu = 1.0;    // morph: 0 reference body, 1 scaled body
-  NormalEquations eq;                           // rhs only: the matrix is constant
+  int iteration = 0;   // 0-based
+  double mu = 1.0;     // morph: 0 reference body, 1 scaled body
+  NormalEquations eq;  // rhs only: the matrix is constant
   std::vector<Extra>* extra = nullptr;
   std::vector<Directional>* directional = nullptr;  // null: local-global
-  int activeCollisions = 0, activeBalance = 0;  // for the statistics
+  int activeCollisions = 0, activeBalance = 0;      // for the statistics
 
   double morphed(double scale) const { return 1.0 + mu * (scale - 1.0); }
   void linearise(const Directional& d) const {
