@@ -6,9 +6,9 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { cmuTakes } from '../data-dir.js';
 import { loadScene } from '../../bin/commands/retarget.js';
-import { buildSolverInput, encodeSolverInput, settingsText } from '../../web/src/solver/solver-input.js';
-import { createWasmSolver } from '../../web/src/solver/wasm-engine.js';
-import { disposeDuetModule, loadDuetModule } from '../../web/src/solver/wasm-module.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
+import { createWasmSolver } from '../../core/solver/wasm-engine.js';
+import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 
 const [A, B] = cmuTakes()[0];
 
