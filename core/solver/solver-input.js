@@ -4,16 +4,23 @@
 
 import { sceneVertices } from '../scene/vertices.js';
 import { SEGMENTS, boneKind, findFeet } from './body-model.js';
+import { rigLengthTargets } from '../rig/lengths.js';
+import { meshRadii } from '../rig/radii.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
 
 /**
- * buildSolverInput(scene, { fps, start, end }) -> { frames, vertices, fps, positions,
- *   vertexCharacter, bones, characters, floorY, frameMap, vertexInfo }.
+ * buildSolverInput(scene, { fps, start, end, targets }) -> { frames, vertices, fps, positions,
+ *   vertexCharacter, bones, characters, floorY, frameMap, vertexInfo, lengthTargets }.
  * frameMap[i] is the scene frame (fractional when resampled) of solver frame i.
+ * targets[c] = { rig, targetToSource } retargets character c onto a user's rig (core/rig): each
+ * bone gets lengthScale = the rig's length / the capture's (1 without a target; the settings'
+ * scale and segmentScale multiply on top in the solver) and a radius from the rig's skin
+ * (rig/radii.js), else the body model's scaled with the rig's height.
+ * lengthTargets[c] is rigLengthTargets' result (or null), for the report.
  */
-export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1 } = {}) {
+export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1, targets = [] } = {}) {
   const v = sceneVertices(scene);
   const step = scene.fps / fps;
   const frameMap = [];
@@ -53,17 +60,26 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       size,
     };
   });
+  const lengthTargets = scene.characters.map((ch, c) => {
+    if (!targets[c]) return null;
+    const lt = rigLengthTargets(ch, v.jointToVertex[c], targets[c].rig, targets[c].targetToSource);
+    return { ...lt, radii: meshRadii(targets[c].rig, targets[c].targetToSource, lt.segments) };
+  });
   const bones = v.bones.map((bone) => {
     const kind = boneKind(scene.characters[bone.character].joints, bone.joint);
+    const lt = lengthTargets[bone.character];
+    // a rig's skin gives the radius where it covers the bone; else the body model's, scaled
+    const skin = lt ? lt.radii[lt.segmentOfJoint.get(bone.joint)] : null;
+    const radius = skin ?? kind.radius * characters[bone.character].size * (lt ? lt.heightRatio : 1);
     return {
-      a: bone.a, b: bone.b, character: bone.character, joint: bone.joint,
-      segment: SEGMENTS.indexOf(kind.segment), radius: kind.radius * characters[bone.character].size, mass: kind.mass,
+      a: bone.a, b: bone.b, character: bone.character, joint: bone.joint, segment: SEGMENTS.indexOf(kind.segment), radius,
+      mass: kind.mass, lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
   });
   return {
     frames, vertices: v.count, fps, positions, vertexCharacter: v.characterOf, bones,
     characters: characters.map(({ root, feet }) => ({ root, feet })), floorY, frameMap,
-    vertexInfo: v,
+    vertexInfo: v, lengthTargets,
   };
 }
 
@@ -71,11 +87,11 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
 export function encodeSolverInput(input) {
   const C = input.characters.length, B = input.bones.length, V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
-  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 16) + C * 8 + feet * 8;
+  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
-  for (const ch of 'DUETSCN1') dv.setUint8(o++, ch.charCodeAt(0));
+  for (const ch of 'DUETSCN2') dv.setUint8(o++, ch.charCodeAt(0));
   const i32 = (x) => { dv.setInt32(o, x, true); o += 4; };
   const f64 = (x) => { dv.setFloat64(o, x, true); o += 8; };
   i32(input.frames); i32(V); i32(C); i32(B);
@@ -83,7 +99,10 @@ export function encodeSolverInput(input) {
   new Float64Array(buf, o, input.positions.length).set(input.positions); // o is a multiple of 8 here
   o += input.positions.length * 8;
   for (let k = 0; k < V; k++) i32(input.vertexCharacter[k]);
-  for (const b of input.bones) { i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); }
+  // lengthScale: the target rig's rest length / the capture's (own characters); 1 = the capture's
+  for (const b of input.bones) {
+    i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); f64(b.lengthScale ?? 1);
+  }
   for (const c of input.characters) { i32(c.root); i32(c.feet.length); for (const f of c.feet) { i32(f.ankle); i32(f.toe); } }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);
