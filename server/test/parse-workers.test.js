@@ -35,6 +35,19 @@ function largeBadBvh(mb) {
 }
 
 const big = largeBadBvh(16);
+
+/**
+ * An ASCII FBX of about `mb` MB whose one animation curve holds millions of keys: three's
+ * ASCII parser keeps every value as a JS number on the heap (the BVH reader streams motion into
+ * one typed array outside the heap, so a BVH no longer makes a read heap-bound).
+ */
+function heapHeavyFbx(mb) {
+  const text = fs.readFileSync(new URL('../../tests/fixtures/fbx/two-bone-ascii.fbx', import.meta.url), 'latin1');
+  const count = Math.floor((mb * 1024 * 1024) / 8);
+  const values = Array.from({ length: count }, (_, i) => (i % 1000) / 10).join(',');
+  return Buffer.from(text.replace(/KeyValueFloat: \*5 \{\s*a: [^\n]*/, `KeyValueFloat: *${count} {\n\t\t\ta: ${values}`),
+    'latin1');
+}
 let server;
 let url;
 let dataDir;
@@ -123,10 +136,10 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
 test('a read that needs more than the worker heap is refused (413 too_complex); the next one works', async () => {
   const tight = await startApp({ parseWorkers: 1, parseMemoryMb: 32 });
   try {
-    const { res, body } = await upload(tight.url, [{ name: 'huge.bvh', bytes: big }]);
+    const { res, body } = await upload(tight.url, [{ name: 'huge.fbx', bytes: heapHeavyFbx(16) }]);
     assert.equal(res.status, 413, JSON.stringify(body));
     assert.equal(body.error, 'too_complex');
-    assert.match(body.detail, /huge\.bvh: reading this file needs more memory than the server allows \(32 MB\)/);
+    assert.match(body.detail, /huge\.fbx: reading this file needs more memory than the server allows \(32 MB\)/);
     const ok = await upload(tight.url, [{ name: 'small.bvh', bytes: tinyBvh() }]);
     assert.equal(ok.res.status, 201, JSON.stringify(ok.body));
   } finally {
