@@ -1,6 +1,6 @@
 // Upload validation with the project's own format reader, the same one the browser and the CLI
 // use (core/formats/read-clip.js), so a file the server accepts opens everywhere. The
-// server reads uploads in worker threads (parse-pool.js, parse-worker.js); this file holds
+// server reads uploads in child processes (parse-pool.js, parse-child.js); this file holds
 // what both sides share: loading the reader, the summary kept of a Scene, the error rules.
 
 import { ApiError } from './errors.js';
