@@ -160,6 +160,9 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
       // busy one may be inside synchronous reader code. Resolves once every one has exited.
       const children = [...all];
       for (const c of children) {
+        // Held again (they were unref'd), or the process could end before seeing them exit.
+        c.ref();
+        c.stderr.ref?.();
         c.killedByUs = true;
         c.kill('SIGKILL');
       }

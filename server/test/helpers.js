@@ -62,6 +62,21 @@ export function tinyBvh(frames = 2) {
   return Buffer.from(lines.join('\n') + '\n');
 }
 
+/** A BVH of about `mb` MB: a CMU take's motion repeated, with a short last line (malformed). */
+export function largeBadBvh(mb) {
+  const text = cmuTakes()[0].bytes.toString('latin1').replace(/\r/g, '');
+  const [head, motion] = text.split(/\nMOTION\n/);
+  const lines = motion.split('\n').slice(2).filter(Boolean);
+  const body = [];
+  for (let size = 0; size < mb * 1024 * 1024;) {
+    const line = lines[body.length % lines.length];
+    body.push(line);
+    size += line.length + 1;
+  }
+  body.push('1 2 3');
+  return Buffer.from(`${head}\nMOTION\nFrames: ${body.length}\nFrame Time: 0.008333\n${body.join('\n')}\n`, 'latin1');
+}
+
 /** A free TCP port on 127.0.0.1. */
 export function freePort() {
   return new Promise((resolve, reject) => {

@@ -9,7 +9,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFile } from 'node:child_process';
 import {
-  startApp, upload, rmrf, tinyBvh, cmuTakes, freePort, startServer, tempDataDir,
+  startApp, upload, rmrf, tinyBvh, largeBadBvh, freePort, startServer, tempDataDir,
 } from './helpers.js';
 
 const HEALTH_BUDGET_MS = 100;
@@ -18,21 +18,6 @@ const HEALTH_BUDGET_MS = 100;
 // budget holds for the 95th percentile, and no check may wait a second; reading in the event
 // loop instead blocked every check for the whole read (5-6 s for this file).
 const BLOCKED_MS = 1000;
-
-/** A BVH of about `mb` MB: a CMU take's motion repeated, with a short last line (malformed). */
-function largeBadBvh(mb) {
-  const text = cmuTakes()[0].bytes.toString('latin1').replace(/\r/g, '');
-  const [head, motion] = text.split(/\nMOTION\n/);
-  const lines = motion.split('\n').slice(2).filter(Boolean);
-  const body = [];
-  for (let size = 0; size < mb * 1024 * 1024;) {
-    const line = lines[body.length % lines.length];
-    body.push(line);
-    size += line.length + 1;
-  }
-  body.push('1 2 3');
-  return Buffer.from(`${head}\nMOTION\nFrames: ${body.length}\nFrame Time: 0.008333\n${body.join('\n')}\n`, 'latin1');
-}
 
 const big = largeBadBvh(16);
 
