@@ -32,7 +32,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {number} [opts.requestTimeoutMs] [opts.headersTimeoutMs] [opts.idleTimeoutMs] [opts.keepAliveTimeoutMs]
  * @param {number} [opts.maxUploadsPerClient]  concurrent uploads per client address
  * @param {number} [opts.parseWorkers] [opts.parseTimeoutMs] [opts.parseMemoryMb]  the upload readers
- * @param {Function} [opts.readClipFile]   a reader run in this thread instead of the workers (tests only)
+ * @param {Function} [opts.readClipFile]   a reader run in this thread instead of the reader processes (tests only)
  * @param {object} [opts.blobFs]           the promises-fs clip and share bytes go through (tests only)
  */
 export async function buildApp({

@@ -24,8 +24,8 @@ export async function loadClipReader() {
 const WRAPPED_INTERNAL = /^could not read the FBX \(/;
 
 /**
- * Reads an upload with `summarize(bytes, fileName) -> summary` (a worker pool, or the reader in
- * this thread): the reader's own FormatError and UnsupportedFormatError go to the client as
+ * Reads an upload with `summarize(bytes, fileName) -> summary` (the reader processes, or the
+ * reader in this thread): the reader's own FormatError and UnsupportedFormatError go to the client as
  * they are, and so do the pool's ApiErrors (timeout, memory); anything else (a wrapped loader
  * error, an exception inside the reader) is logged and answered as a "damaged or truncated" 400.
  */

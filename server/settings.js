@@ -21,10 +21,10 @@ export const SETTINGS = {
   keepAliveTimeoutMs: { env: 'KEEP_ALIVE_TIMEOUT_MS', default: 5_000 },
   // Uploads (POST /api/clips) one client address may have in flight at once.
   maxUploadsPerClient: { env: 'MAX_UPLOADS_PER_CLIENT', default: 4 },
-  // Worker threads that read uploads (off the event loop), and the limits of one read.
+  // Child processes that read uploads (off the event loop; parse-pool.js), and the limits of one read.
   parseWorkers: { env: 'PARSE_WORKERS', default: 2 },
   parseTimeoutMs: { env: 'PARSE_TIMEOUT_MS', default: 60_000 },
-  parseMemoryMb: { env: 'PARSE_MEMORY_MB', default: 1024 }, // a worker's heap
+  parseMemoryMb: { env: 'PARSE_MEMORY_MB', default: 1024 }, // a reader process's heap (--max-old-space-size)
 };
 
 export const DEFAULTS = Object.fromEntries(Object.entries(SETTINGS).map(([k, v]) => [k, v.default]));

@@ -11,6 +11,7 @@ import {
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const hasProc = fs.existsSync('/proc/self/stat');
+const skip = !hasProc && 'needs /proc';
 
 /** /proc/<pid>/stat's fields after the command name: [state, ppid, ..., utime (11), stime (12)]. */
 function stat(pid) {
@@ -57,7 +58,7 @@ const slow = largeBadBvh(16);
 const busy = (pid, base) => until(() => cpuTicks(pid) > base + 20);
 
 test('a reader killed from outside mid-read: its upload is a 500 in the error shape; the next one works',
-  { skip: !hasProc && 'needs /proc' }, async () => {
+  { skip }, async () => {
     const app = await startApp({ parseWorkers: 1 });
     try {
       const warm = await upload(app.url, [{ name: 'warm.bvh', bytes: tinyBvh() }]);
@@ -84,7 +85,7 @@ test('a reader killed from outside mid-read: its upload is a 500 in the error sh
     }
   });
 
-test('app close leaves no reader process alive, idle or busy', { skip: !hasProc && 'needs /proc' }, async () => {
+test('app close leaves no reader process alive, idle or busy', { skip }, async () => {
   const app = await startApp({ parseWorkers: 2 });
   let pids = [];
   try {
@@ -107,7 +108,7 @@ test('app close leaves no reader process alive, idle or busy', { skip: !hasProc 
   assert.deepEqual(readerPids(process.pid), []);
 });
 
-test('a server killed with SIGKILL mid-read leaves no reader behind', { skip: !hasProc && 'needs /proc' }, async () => {
+test('a server killed with SIGKILL mid-read leaves no reader behind', { skip }, async () => {
   const dataDir = tempDataDir();
   const port = await freePort();
   const url = `http://127.0.0.1:${port}`;

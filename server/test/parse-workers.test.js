@@ -1,6 +1,6 @@
 // Uploads are read off the event loop (issue 16): /api/health answers in under 100 ms while a
-// large bad BVH is being read; a read past its time or memory limit is refused and its worker
-// replaced.
+// large bad BVH is being read; a read past its time or memory limit is refused and its reader
+// process replaced (the memory case once aborted the whole server, when readers were threads).
 // The health check runs here, the server (node server/main.js) and the uploader each in their
 // own process, so what is timed is the server's event loop, not this one's.
 import { test, before, after } from 'node:test';
@@ -60,7 +60,7 @@ before(async () => {
   url = `http://127.0.0.1:${port}`;
   server = startServer({ PORT: String(port), DATA_DIR: path.join(dataDir, 'data'), PARSE_WORKERS: '1' });
   await server.ready;
-  const warm = await upload(url, [{ name: 'warm.bvh', bytes: tinyBvh() }]); // starts the worker
+  const warm = await upload(url, [{ name: 'warm.bvh', bytes: tinyBvh() }]); // starts the reader
   assert.equal(warm.res.status, 201);
 });
 after(async () => {
@@ -97,7 +97,7 @@ test('/api/health answers in under 100 ms (95th percentile; none blocked) while 
   assert.ok(worst < BLOCKED_MS, `worst /api/health ${worst.toFixed(1)} ms: ${latencies.map((l) => l.toFixed(0))}`);
 });
 
-test('a read past the time limit is refused (400 parse_timeout); the next upload is read by a new worker', async () => {
+test('a read past the time limit is refused (400 parse_timeout); the next upload is read by a new reader', async () => {
   const quick = await startApp({ parseWorkers: 1, parseTimeoutMs: 200 });
   try {
     const { res, body } = await upload(quick.url, [{ name: 'slow.bvh', bytes: big }]);
@@ -105,7 +105,7 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
     assert.deepEqual(Object.keys(body).sort(), ['detail', 'error']);
     assert.equal(body.error, 'parse_timeout');
     assert.match(body.detail, /slow\.bvh: reading the file took longer than 0\.2 s/);
-    // The stopped worker is replaced; a small file (the reader loads in well under the limit
+    // The stopped reader is replaced; a small file (the reader loads in well under the limit
     // once warm, so allow a retry for the cold start) goes through.
     let ok;
     for (let i = 0; i < 5 && ok?.res.status !== 201; i++) {
@@ -118,13 +118,16 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
   }
 });
 
-test('a read that needs more than the worker heap is refused (413 too_complex); the next one works', async () => {
+test('a read that needs more than the reader heap is refused (413 too_complex); the next one works', async () => {
   const tight = await startApp({ parseWorkers: 1, parseMemoryMb: 32 });
   try {
     const { res, body } = await upload(tight.url, [{ name: 'huge.fbx', bytes: heapHeavyFbx(16) }]);
     assert.equal(res.status, 413, JSON.stringify(body));
     assert.equal(body.error, 'too_complex');
     assert.match(body.detail, /huge\.fbx: reading this file needs more memory than the server allows \(32 MB\)/);
+    // The server lived through it (with worker threads, this process died of SIGABRT here).
+    const health = await fetch(`${tight.url}/api/health`);
+    assert.equal(health.status, 200);
     const ok = await upload(tight.url, [{ name: 'small.bvh', bytes: tinyBvh() }]);
     assert.equal(ok.res.status, 201, JSON.stringify(ok.body));
   } finally {
