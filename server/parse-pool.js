@@ -109,7 +109,11 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
     } else if (!closed && !c.killedByUs) {
       log?.warn({ err, code, signal, stderr: c.stderrTail }, 'an idle parse child died');
     }
-    if (!closed) pump();
+    if (closed) return;
+    // A warm reader is replaced at once, so the next upload does not wait for the reader to load;
+    // one that died while starting is not (that could loop), the queue starts one when needed.
+    if (c.ready && all.size < workers) spawn();
+    pump();
   }
 
   function release(c) {

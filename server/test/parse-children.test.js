@@ -74,6 +74,8 @@ test('a reader killed from outside mid-read: its upload is a 500 in the error sh
       assert.deepEqual(Object.keys(body).sort(), ['detail', 'error']);
       assert.equal(body.error, 'reader_failed');
       assert.match(body.detail, /^victim\.bvh: the process reading this file stopped unexpectedly/);
+      // Replaced at once, before any upload asks for it (the pool stays warm).
+      assert.ok(await until(() => readerPids(process.pid).some((p) => p !== pid)), 'a new reader started');
       const ok = await upload(app.url, [{ name: 'after.bvh', bytes: tinyBvh() }]);
       assert.equal(ok.res.status, 201, JSON.stringify(ok.body));
       const now = readerPids(process.pid);
