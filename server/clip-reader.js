@@ -1,6 +1,6 @@
 // Upload validation with the project's own format reader, the same one the browser and the CLI
 // use (core/formats/read-clip.js), so a file the server accepts opens everywhere. The
-// server reads uploads in worker threads (parse-pool.js, parse-worker.js); this file holds
+// server reads uploads in child processes (parse-pool.js, parse-child.js); this file holds
 // what both sides share: loading the reader, the summary kept of a Scene, the error rules.
 
 import { ApiError } from './errors.js';
@@ -24,8 +24,8 @@ export async function loadClipReader() {
 const WRAPPED_INTERNAL = /^could not read the FBX \(/;
 
 /**
- * Reads an upload with `summarize(bytes, fileName) -> summary` (a worker pool, or the reader in
- * this thread): the reader's own FormatError and UnsupportedFormatError go to the client as
+ * Reads an upload with `summarize(bytes, fileName) -> summary` (the reader processes, or the
+ * reader in this thread): the reader's own FormatError and UnsupportedFormatError go to the client as
  * they are, and so do the pool's ApiErrors (timeout, memory); anything else (a wrapped loader
  * error, an exception inside the reader) is logged and answered as a "damaged or truncated" 400.
  */

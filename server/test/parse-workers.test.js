@@ -1,6 +1,6 @@
 // Uploads are read off the event loop (issue 16): /api/health answers in under 100 ms while a
-// large bad BVH is being read; a read past its time or memory limit is refused and its worker
-// replaced.
+// large bad BVH is being read; a read past its time or memory limit is refused and its reader
+// process replaced (the memory case once aborted the whole server, when readers were threads).
 // The health check runs here, the server (node server/main.js) and the uploader each in their
 // own process, so what is timed is the server's event loop, not this one's.
 import { test, before, after } from 'node:test';
@@ -9,7 +9,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { execFile } from 'node:child_process';
 import {
-  startApp, upload, rmrf, tinyBvh, cmuTakes, freePort, startServer, tempDataDir,
+  startApp, upload, rmrf, tinyBvh, largeBadBvh, freePort, startServer, tempDataDir,
 } from './helpers.js';
 
 const HEALTH_BUDGET_MS = 100;
@@ -19,22 +19,20 @@ const HEALTH_BUDGET_MS = 100;
 // loop instead blocked every check for the whole read (5-6 s for this file).
 const BLOCKED_MS = 1000;
 
-/** A BVH of about `mb` MB: a CMU take's motion repeated, with a short last line (malformed). */
-function largeBadBvh(mb) {
-  const text = cmuTakes()[0].bytes.toString('latin1').replace(/\r/g, '');
-  const [head, motion] = text.split(/\nMOTION\n/);
-  const lines = motion.split('\n').slice(2).filter(Boolean);
-  const body = [];
-  for (let size = 0; size < mb * 1024 * 1024;) {
-    const line = lines[body.length % lines.length];
-    body.push(line);
-    size += line.length + 1;
-  }
-  body.push('1 2 3');
-  return Buffer.from(`${head}\nMOTION\nFrames: ${body.length}\nFrame Time: 0.008333\n${body.join('\n')}\n`, 'latin1');
-}
-
 const big = largeBadBvh(16);
+
+/**
+ * An ASCII FBX of about `mb` MB whose one animation curve holds millions of keys: three's
+ * ASCII parser keeps every value as a JS number on the heap (the BVH reader streams motion into
+ * one typed array outside the heap, so a BVH no longer makes a read heap-bound).
+ */
+function heapHeavyFbx(mb) {
+  const text = fs.readFileSync(new URL('../../tests/fixtures/fbx/two-bone-ascii.fbx', import.meta.url), 'latin1');
+  const count = Math.floor((mb * 1024 * 1024) / 8);
+  const values = Array.from({ length: count }, (_, i) => (i % 1000) / 10).join(',');
+  return Buffer.from(text.replace(/KeyValueFloat: \*5 \{\s*a: [^\n]*/, `KeyValueFloat: *${count} {\n\t\t\ta: ${values}`),
+    'latin1');
+}
 let server;
 let url;
 let dataDir;
@@ -62,7 +60,7 @@ before(async () => {
   url = `http://127.0.0.1:${port}`;
   server = startServer({ PORT: String(port), DATA_DIR: path.join(dataDir, 'data'), PARSE_WORKERS: '1' });
   await server.ready;
-  const warm = await upload(url, [{ name: 'warm.bvh', bytes: tinyBvh() }]); // starts the worker
+  const warm = await upload(url, [{ name: 'warm.bvh', bytes: tinyBvh() }]); // starts the reader
   assert.equal(warm.res.status, 201);
 });
 after(async () => {
@@ -99,7 +97,7 @@ test('/api/health answers in under 100 ms (95th percentile; none blocked) while 
   assert.ok(worst < BLOCKED_MS, `worst /api/health ${worst.toFixed(1)} ms: ${latencies.map((l) => l.toFixed(0))}`);
 });
 
-test('a read past the time limit is refused (400 parse_timeout); the next upload is read by a new worker', async () => {
+test('a read past the time limit is refused (400 parse_timeout); the next upload is read by a new reader', async () => {
   const quick = await startApp({ parseWorkers: 1, parseTimeoutMs: 200 });
   try {
     const { res, body } = await upload(quick.url, [{ name: 'slow.bvh', bytes: big }]);
@@ -107,7 +105,7 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
     assert.deepEqual(Object.keys(body).sort(), ['detail', 'error']);
     assert.equal(body.error, 'parse_timeout');
     assert.match(body.detail, /slow\.bvh: reading the file took longer than 0\.2 s/);
-    // The stopped worker is replaced; a small file (the reader loads in well under the limit
+    // The stopped reader is replaced; a small file (the reader loads in well under the limit
     // once warm, so allow a retry for the cold start) goes through.
     let ok;
     for (let i = 0; i < 5 && ok?.res.status !== 201; i++) {
@@ -120,13 +118,16 @@ test('a read past the time limit is refused (400 parse_timeout); the next upload
   }
 });
 
-test('a read that needs more than the worker heap is refused (413 too_complex); the next one works', async () => {
+test('a read that needs more than the reader heap is refused (413 too_complex); the next one works', async () => {
   const tight = await startApp({ parseWorkers: 1, parseMemoryMb: 32 });
   try {
-    const { res, body } = await upload(tight.url, [{ name: 'huge.bvh', bytes: big }]);
+    const { res, body } = await upload(tight.url, [{ name: 'huge.fbx', bytes: heapHeavyFbx(16) }]);
     assert.equal(res.status, 413, JSON.stringify(body));
     assert.equal(body.error, 'too_complex');
-    assert.match(body.detail, /huge\.bvh: reading this file needs more memory than the server allows \(32 MB\)/);
+    assert.match(body.detail, /huge\.fbx: reading this file needs more memory than the server allows \(32 MB\)/);
+    // The server lived through it (with worker threads, this process died of SIGABRT here).
+    const health = await fetch(`${tight.url}/api/health`);
+    assert.equal(health.status, 200);
     const ok = await upload(tight.url, [{ name: 'small.bvh', bytes: tinyBvh() }]);
     assert.equal(ok.res.status, 201, JSON.stringify(ok.body));
   } finally {
