@@ -8,7 +8,8 @@
 // both solvers against time, with the MR runs as points (equal-time plot). Last, speed on a 10 s
 // clip. Prints markdown tables shaped like the paper's Tables 1-4; writes
 // build/bench/paper.{md,json}, figure3.svg and equal-time.svg. Times are the fastest of --repeat
-// runs (default 3); Gauss-Newton runs once (seconds per run).
+// runs (default 3); Gauss-Newton runs once (seconds per run). Then the fidelity tables (issue
+// #13, bench/fidelity.js); --fidelity-only runs just those.
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -18,11 +19,13 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solve
 import { figure3Svg } from './figure3-svg.js';
 import { equalTimeSvg } from './equal-time-svg.js';
 import { pingPongInput } from './long-input.js';
+import { fidelityMarkdown, fidelityRows } from './fidelity.js';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => { const i = args.indexOf(`--${name}`); return i >= 0 ? args[i + 1] : def; };
 const repeat = Number(opt('repeat', 3));
 const only = opt('take', null);
+const fidelityOnly = args.includes('--fidelity-only');
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
 
@@ -32,6 +35,7 @@ const MR_ITERATIONS = [[10, 5], [15, 5], [10, 10]];
 const fmt = (v, d = 2) => (v === null || v === undefined ? '-' : Number(v).toFixed(d));
 
 const results = [];
+const fidelity = [];
 const figure3 = [];
 const equalTime = [];
 let longest = null, longestTake = '';
@@ -49,6 +53,8 @@ for (const [A, B] of cmuTakes()) {
   if (!longest || input.frames > longest.frames) { longest = input; longestTake = take; }
   const sceneFile = path.join(outDir, `${take}.scene.bin`);
   fs.writeFileSync(sceneFile, bytes);
+  fidelity.push(...await fidelityRows(take, [A, B], scene, input, bytes, repeat));
+  if (fidelityOnly) continue;
   // Figure 3: reconstruction error against keyframe count
   const counts = [];
   for (let n = 4; n <= Math.min(60, input.frames); n += Math.max(1, Math.round(input.frames / 40))) counts.push(n);
@@ -101,7 +107,7 @@ for (const [A, B] of cmuTakes()) {
 }
 
 // speed on a 10 s clip (ping-pong of the longest take), one thread
-if (longest) {
+if (longest && !fidelityOnly) {
   const bytes10 = encodeSolverInput(pingPongInput(longest, 300));
   md += `\n## Speed, native, one thread, 10 s clip (300 frames, ping-pong of ${longestTake}), +10 % / -10 %\n\n` +
     'Cold: a fresh process (preprocess, then the first solve, factorisations included; fastest of 3). ' +
@@ -126,7 +132,7 @@ if (longest) {
 
 // SP's bone error when it has spent as long as MR (10,5): its per-iteration trace, read at MR's
 // time (the last iteration finished by then)
-md += '\n## Equal time: MR (10,5) against SP after the same time (local-global, warm)\n\n' +
+if (!fidelityOnly) md += '\n## Equal time: MR (10,5) against SP after the same time (local-global, warm)\n\n' +
   '| Take | Scaling | MR (10,5) ms | MR bone (%) | SP iterations done by then | SP bone then (%) | SP iterations to reach MR\'s bone error | their ms |\n|---|---|---|---|---|---|---|---|\n';
 for (const t of equalTime) {
   const mr = t.mr.find((m) => m.label.endsWith('kf (10,5)'));
@@ -137,10 +143,12 @@ for (const t of equalTime) {
     `${reach >= 0 ? reach + 1 : '> 30'} | ${reach >= 0 ? fmt(sp[reach].ms, 1) : '-'} |\n`;
 }
 
-md += '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
+md += fidelityMarkdown(fidelity);
+
+if (!fidelityOnly) md += '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
 for (const c of figure3) c.fd.forEach((p, i) => { md += `| ${c.take} | ${p.count} | ${fmt(p.error, 4)} | ${fmt(c.cs[i].error, 4)} |\n`; });
 fs.writeFileSync(path.join(outDir, 'paper.md'), md);
-fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3, equalTime }, null, 1));
+fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3, equalTime, fidelity }, null, 1));
 fs.writeFileSync(path.join(outDir, 'figure3.svg'), figure3Svg(figure3));
 fs.writeFileSync(path.join(outDir, 'equal-time.svg'), equalTimeSvg(equalTime.filter((t) => t.scaling === 0.2)));
 console.log(md);

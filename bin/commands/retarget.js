@@ -16,7 +16,8 @@ import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-export const NATIVE_ENGINE = path.join(repoRoot, 'build/native/duet-native');
+// DUET_NATIVE_ENGINE: another build of the engine (benchmarks of a before/after pair)
+export const NATIVE_ENGINE = process.env.DUET_NATIVE_ENGINE || path.join(repoRoot, 'build/native/duet-native');
 
 const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [options]
   --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
@@ -167,7 +168,7 @@ export async function retargetCommand(args) {
     keyframes: report.keyframes,
     iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
     metrics: { ...report.metrics, exportMaxDeviationMm: worstDeviation * 1000 },
-    naive: report.naive,
+    naive: report.naive, fidelity: report.fidelity,
     timing: {
       ...report.timing,
       lv1MsPerFrameIteration: method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,

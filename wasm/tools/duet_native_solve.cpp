@@ -15,8 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "api/settings_text.h"
 #include "api/solver_codec.h"
 #include "duet_native_io.h"
+#include "solver/fidelity.h"
 #include "solver/keyframes.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
@@ -41,7 +43,7 @@ int duetNativeSolve(int argc, char** argv) {
     const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
     const int C = int(scene.characters.size());
-    const Settings st = parseSettings(text, C);
+    const Settings st = parseSolverSettings(text, C);
     ProgressFn progress = [&](const Progress& p) {
       if (!quiet) std::fprintf(stderr, "progress %s %d/%d\n", p.stage.c_str(), p.done, p.total);
     };
@@ -54,7 +56,7 @@ int duetNativeSolve(int argc, char** argv) {
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
     const Metrics m = measure(r.scene(), r.preprocessed(), tg, best.positions.data());
     const Metrics naive = measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
-    std::cout << reportJson(best, m, naive, r.preprocessed(), st) << std::endl;
+    std::cout << withFidelity(reportJson(best, m, naive, r.preprocessed(), st), measureFidelity(r.scene(), r.preprocessed(), tg, st, best)) << std::endl;
     if (args.size() >= 3) {
       std::ofstream out(args[2], std::ios::binary);
       out.write(reinterpret_cast<const char*>(best.positions.data()), std::streamsize(best.positions.size() * sizeof(double)));

@@ -14,7 +14,9 @@
 #include <emscripten/heap.h>
 #endif
 
+#include "api/settings_text.h"
 #include "api/solver_codec.h"
+#include "solver/fidelity.h"
 #include "solver/keyframes.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
@@ -55,6 +57,7 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
   const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
   h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
+  h.report = duet::withFidelity(h.report, duet::measureFidelity(r.scene(), r.preprocessed(), tg, st, h.result));
   return h.result.cancelled ? 1 : 0;
 }
 
@@ -111,7 +114,7 @@ int duet_solver_run(void* handle, const char* settingsText) {
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
-    const duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    const duet::Settings st = duet::parseSolverSettings(settingsText, int(h.retargeter->scene().characters.size()));
     h.cancel.store(0);
     return runInto(h, st, nullptr);
   } catch (const std::bad_alloc&) {
@@ -158,7 +161,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
-    duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    duet::Settings st = duet::parseSolverSettings(settingsText, int(h.retargeter->scene().characters.size()));
     duet::makeTargets(h.retargeter->scene(), h.retargeter->preprocessed(), st);  // validates now, not on the thread
     const duet::SceneInput& s = h.retargeter->scene();
     h.live.assign(s.positions.begin(), s.positions.end());

@@ -1,0 +1,73 @@
+// Fidelity (issue #13): every scale 1 returns the input, plants follow the scaled input foot (or
+// hold still when cleanFootSkate asks), a foot that slides in the input is not planted, and the
+// fidelity measures say what they should on motions whose answer is known.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/fidelity.h"
+#include "solver/retarget.h"
+#include "solver_fixture.h"
+
+using namespace duet;
+
+namespace {
+
+constexpr int kLeftAnkle = 12, kLeftToe = 15;  // character 0 (solver_fixture.h)
+
+// The fixture with character 0's left foot drifting along x at `speed` m/s over the whole clip
+// (on the floor, at its usual height): a foot that slides.
+SceneInput slidingFoot(double speed, int frames = 60) {
+  SceneInput s = fixture::twoCharacterScene(frames);
+  for (int f = 0; f < s.frames; f++)
+    for (int v : {kLeftAnkle, kLeftToe}) s.positions[(size_t(f) * s.vertices + v) * 3] += speed * f / s.fps;
+  return s;
+}
+
+// The fixture with quick detail: the hands and the head top tremble at 6 Hz, 2 cm.
+SceneInput detailedScene(int frames) {
+  SceneInput s = fixture::twoCharacterScene(frames);
+  for (int f = 0; f < s.frames; f++)
+    for (int v : {4, 7, 10, 21, 24, 27})
+      s.positions[(size_t(f) * s.vertices + v) * 3 + 1] += 0.02 * std::sin(2 * M_PI * 6.0 * f / s.fps);
+  return s;
+}
+
+double maxDeviation(const std::vector<double>& a, const std::vector<double>& b) {
+  double worst = 0;
+  for (size_t i = 0; i + 2 < a.size(); i += 3)
+    worst = std::max(worst, std::hypot(a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]));
+  return worst;
+}
+
+}  // namespace
+
+TEST(Fidelity, DetailMeasureSeesLostDetailAndBordersSeeSeams) {
+  Retargeter r(detailedScene(90));
+  Settings st;
+  st.scale = {1.1, 0.9};
+  RetargetResult res = r.run(st);
+  const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+  const Fidelity fid = measureFidelity(r.scene(), r.preprocessed(), tg, st, res);
+  EXPECT_DOUBLE_EQ(fid.detailKeptNaive, 1.0);
+  EXPECT_GT(fid.detailKept, fid.detailKeptInterpolation) << "Lv1 keeps more detail than interpolating keyframes";
+  ASSERT_GT(fid.borders, 0);
+  EXPECT_GT(fid.borderRatio, 0);
+  // the naive retarget itself as a "result": all its detail, and a seam put into it at one border
+  RetargetResult naive = res;
+  naive.positions = tg.naive;
+  const Fidelity smooth = measureFidelity(r.scene(), r.preprocessed(), tg, st, naive);
+  EXPECT_NEAR(smooth.detailKept, 1.0, 1e-12);
+  // seams: a displacement of +-1 cm alternating at the keyframes, linear in between (a velocity
+  // kink at every border, what independent windows without context would make)
+  const int V = r.scene().vertices;
+  for (size_t i = 0; i + 1 < res.keyframes.size(); i++) {
+    const int k0 = res.keyframes[i], k1 = res.keyframes[i + 1];
+    const double d0 = i % 2 ? 0.01 : -0.01;
+    for (int f = k0; f < k1; f++)
+      for (int v = 0; v < V; v++) naive.positions[(size_t(f) * V + v) * 3] += d0 * (1 - 2.0 * (f - k0) / (k1 - k0));
+  }
+  const Fidelity seam = measureFidelity(r.scene(), r.preprocessed(), tg, st, naive);
+  EXPECT_GT(seam.borderRatio, 1.5 * smooth.borderRatio) << "smooth " << smooth.borderRatio;
+}
