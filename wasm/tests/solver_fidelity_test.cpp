@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "api/settings_text.h"
 #include "solver/fidelity.h"
 #include "solver/retarget.h"
 #include "solver_fixture.h"
@@ -22,6 +23,25 @@ SceneInput slidingFoot(double speed, int frames = 60) {
   SceneInput s = fixture::twoCharacterScene(frames);
   for (int f = 0; f < s.frames; f++)
     for (int v : {kLeftAnkle, kLeftToe}) s.positions[(size_t(f) * s.vertices + v) * 3] += speed * f / s.fps;
+  return s;
+}
+
+// Rigid bodies (every bone keeps its length, as in a BVH): the fixture's first frame, character 0
+// gliding along x at `speed` m/s (its feet with it), character 1 swinging its left forearm
+// about the elbow.
+SceneInput rigidScene(double speed, int frames = 60) {
+  SceneInput s = fixture::twoCharacterScene(frames);
+  const int V = s.vertices, P = V / 2;
+  for (int f = 0; f < s.frames; f++) {
+    double* p = &s.positions[size_t(f) * V * 3];
+    std::copy_n(s.positions.begin(), V * 3, p);
+    for (int v = 0; v < P; v++) p[3 * v] += speed * f / s.fps;
+    const double a = 0.4 * std::sin(3.0 * f / s.fps);
+    const int e = 3 * (P + 6), h = 3 * (P + 7);
+    const double dy = p[h + 1] - p[e + 1], dz = p[h + 2] - p[e + 2];
+    p[h + 1] = p[e + 1] + std::cos(a) * dy - std::sin(a) * dz;
+    p[h + 2] = p[e + 2] + std::sin(a) * dy + std::cos(a) * dz;
+  }
   return s;
 }
 
@@ -42,6 +62,47 @@ double maxDeviation(const std::vector<double>& a, const std::vector<double>& b) 
 }
 
 }  // namespace
+
+TEST(Fidelity, EveryScaleOneReturnsTheInput) {
+  // a slow drift below the plant speed limit: the feet are planted and their reference moves
+  Retargeter r(rigidScene(0.05));
+  ASSERT_FALSE(r.preprocessed().plants[kLeftAnkle].empty()) << "the drifting foot is still planted (below the limit)";
+  for (Method m : {Method::MR, Method::SP}) {
+    Settings st;
+    st.method = m;
+    st.scale = {1.0, 1.0};
+    const RetargetResult res = r.run(st);
+    EXPECT_LT(maxDeviation(res.positions, r.scene().positions), 1e-6) << (m == Method::MR ? "MR" : "SP");
+    const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+    const Fidelity fid = measureFidelity(r.scene(), r.preprocessed(), tg, st, res);
+    EXPECT_TRUE(fid.identity);
+    EXPECT_LT(fid.identityMaxMm, 1e-3);
+    EXPECT_GT(fid.inputFootSlideMaxMm, 10.0) << "the input's own drift is reported";
+  }
+}
+
+TEST(Fidelity, PlantsFollowTheScaledInputUnlessCleanFootSkate) {
+  const SceneInput s = slidingFoot(0.05);
+  const Preprocessed pre = preprocess(s, true);
+  const auto& phases = pre.plants[kLeftToe];
+  ASSERT_FALSE(phases.empty());
+  const auto [a, b] = phases.front();
+  ASSERT_GT(b - a, 5);
+  const int V = s.vertices;
+  for (bool clean : {false, true}) {
+    Settings st = parseSolverSettings(std::string("scale=1.2,0.8\n") + (clean ? "cleanFootSkate=1\n" : ""), 2);
+    EXPECT_EQ(st.cleanFootSkate, clean);
+    const Targets tg = makeTargets(s, pre, st);
+    for (int f = a + 1; f <= b; f++) {
+      for (int c = 0; c < 3; c++) {
+        const double step = tg.plantTarget[(size_t(f) * V + kLeftToe) * 3 + c] - tg.plantTarget[(size_t(f - 1) * V + kLeftToe) * 3 + c];
+        const double refStep = s.positions[(size_t(f) * V + kLeftToe) * 3 + c] - s.positions[(size_t(f - 1) * V + kLeftToe) * 3 + c];
+        EXPECT_NEAR(step, clean ? 0.0 : 1.2 * refStep, 1e-12) << "frame " << f << " axis " << c;
+      }
+    }
+  }
+  EXPECT_THROW(parseSolverSettings("cleanFootSkate=2\n", 2), std::invalid_argument);
+}
 
 TEST(Fidelity, DetailMeasureSeesLostDetailAndBordersSeeSeams) {
   Retargeter r(detailedScene(90));

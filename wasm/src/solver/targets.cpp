@@ -75,43 +75,61 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     }
   }
   t.naive = naiveRetarget(s, st);
-  // A planted vertex holds still at the mean of its naive positions over the phase: the
-  // reference's own small slide is removed and the scaled body's feet land where it stands.
+  // Plant targets. A planted vertex follows its reference path transformed by the retarget:
+  //   target(f) = mean naive + k (ref(f) - mean ref)      over the phase, k the foot's scale,
+  // so a still reference foot gives a still target where the scaled body stands, and with every
+  // scale 1 the target is the reference itself (the retarget does no harm). cleanFootSkate
+  // freezes it at the mean naive position instead: the input's own slide inside the phase goes.
   t.planted.assign(size_t(F) * V, 0);
   t.plantTarget.assign(size_t(F) * V * 3, 0.0);
+  const double follow = st.cleanFootSkate ? 0.0 : 1.0;
+  std::vector<double> footScale(V, 0.0);  // the foot bone's scale at its ankle and toe
+  for (const CharacterInfo& ch : s.characters)
+    for (const Foot& foot : ch.feet)
+      for (size_t i = 0; i < s.bones.size(); i++)
+        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) footScale[foot.ankle] = footScale[foot.toe] = t.boneScale[i];
+  auto ref = [&](int f, int v) { return &s.positions[(size_t(f) * V + v) * 3]; };
   for (int v = 0; v < V; v++) {
+    const double k = footScale[v] > 0 ? footScale[v] : t.vertexScale[v];
     for (auto [a, b] : pre.plants[v]) {
-      double m[3] = {0, 0, 0};
-      for (int f = a; f <= b; f++) for (int c = 0; c < 3; c++) m[c] += t.naive[(size_t(f) * V + v) * 3 + c];
-      for (int c = 0; c < 3; c++) m[c] /= (b - a + 1);
+      double m[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+      for (int f = a; f <= b; f++)
+        for (int c = 0; c < 3; c++) { m[c] += t.naive[(size_t(f) * V + v) * 3 + c]; r[c] += ref(f, v)[c]; }
+      for (int c = 0; c < 3; c++) { m[c] /= (b - a + 1); r[c] /= (b - a + 1); }
       for (int f = a; f <= b; f++) {
         t.planted[size_t(f) * V + v] = 1;
-        for (int c = 0; c < 3; c++) t.plantTarget[(size_t(f) * V + v) * 3 + c] = m[c];
+        for (int c = 0; c < 3; c++) t.plantTarget[(size_t(f) * V + v) * 3 + c] = m[c] + follow * k * (ref(f, v)[c] - r[c]);
       }
     }
   }
   // A foot planted at heel and ball at once must keep its own length between the two targets:
-  // each ankle phase that overlaps a toe phase puts the ankle at the foot's scaled length from
-  // the toe target, in the direction of the means.
+  // an ankle phase that overlaps a toe phase is anchored to the toe target at the first frame f0
+  // they share, at the foot's scaled length (following: k (ref_ankle(f0) - ref_toe(f0)), then
+  // the ankle's own scaled reference path; frozen: along the direction of the two means).
   for (const CharacterInfo& ch : s.characters) {
     for (const Foot& foot : ch.feet) {
-      if (foot.ankle < 0 || foot.toe < 0) continue;
+      if (foot.ankle < 0 || foot.toe < 0 || footScale[foot.ankle] <= 0) continue;
+      const double k = footScale[foot.ankle];
       double length = -1;
       for (size_t i = 0; i < s.bones.size(); i++)
         if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) length = t.boneLength[i];
-      if (length <= 0) continue;
       for (auto [a, b] : pre.plants[foot.ankle]) {
-        int f = a;
-        while (f <= b && !t.planted[size_t(f) * V + foot.toe]) f++;
-        if (f > b) continue;
-        const double* toe = &t.plantTarget[(size_t(f) * V + foot.toe) * 3];
-        const double* ankle = &t.plantTarget[(size_t(a) * V + foot.ankle) * 3];
-        double d[3] = {ankle[0] - toe[0], ankle[1] - toe[1], ankle[2] - toe[2]};
-        const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        if (n < 1e-9) continue;
-        double fixed[3];
-        for (int c = 0; c < 3; c++) fixed[c] = toe[c] + d[c] * (length / n);
-        for (int g = a; g <= b; g++) std::copy_n(fixed, 3, &t.plantTarget[(size_t(g) * V + foot.ankle) * 3]);
+        int f0 = a;
+        while (f0 <= b && !t.planted[size_t(f0) * V + foot.toe]) f0++;
+        if (f0 > b) continue;
+        const double* toe = &t.plantTarget[(size_t(f0) * V + foot.toe) * 3];
+        const double* ankle = &t.plantTarget[(size_t(f0) * V + foot.ankle) * 3];
+        double shift[3];
+        if (st.cleanFootSkate) {
+          const double d[3] = {ankle[0] - toe[0], ankle[1] - toe[1], ankle[2] - toe[2]};
+          const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          if (n < 1e-9) continue;
+          for (int c = 0; c < 3; c++) shift[c] = toe[c] + d[c] * (length / n) - ankle[c];
+        } else {
+          for (int c = 0; c < 3; c++) shift[c] = toe[c] + k * (ref(f0, foot.ankle)[c] - ref(f0, foot.toe)[c]) - ankle[c];
+        }
+        for (int g = a; g <= b; g++)
+          for (int c = 0; c < 3; c++) t.plantTarget[(size_t(g) * V + foot.ankle) * 3 + c] += shift[c];
       }
     }
   }
