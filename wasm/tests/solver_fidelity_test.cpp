@@ -8,6 +8,7 @@
 
 #include "api/settings_text.h"
 #include "solver/fidelity.h"
+#include "solver/foot_plants.h"
 #include "solver/retarget.h"
 #include "solver_fixture.h"
 
@@ -102,6 +103,23 @@ TEST(Fidelity, PlantsFollowTheScaledInputUnlessCleanFootSkate) {
     }
   }
   EXPECT_THROW(parseSolverSettings("cleanFootSkate=2\n", 2), std::invalid_argument);
+}
+
+TEST(Fidelity, AFootThatSlidesInTheInputIsNotPlanted) {
+  // 0.3 m/s: under the old speed limit (0.35 m/s), which planted it and pinned a sliding foot
+  const auto plants = detectPlants(slidingFoot(0.3));
+  EXPECT_TRUE(plants[kLeftAnkle].empty());
+  EXPECT_TRUE(plants[kLeftToe].empty());
+  EXPECT_FALSE(plants[14].empty()) << "the still right foot is planted";
+  EXPECT_FALSE(plants[16].empty());
+  // whatever is planted is really still: the reference speed inside phases stays under the limit
+  const SceneInput s = slidingFoot(0.1);
+  Retargeter r(s);
+  Settings st;
+  st.scale = {1.0, 1.0};
+  const RetargetResult res = r.run(st);
+  const Fidelity fid = measureFidelity(r.scene(), r.preprocessed(), makeTargets(r.scene(), r.preprocessed(), st), st, res);
+  EXPECT_LE(fid.plantSpeedMax, PlantDetection{}.speedLimit + 1e-12);
 }
 
 TEST(Fidelity, DetailMeasureSeesLostDetailAndBordersSeeSeams) {

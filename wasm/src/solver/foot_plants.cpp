@@ -19,26 +19,35 @@ std::vector<std::vector<std::pair<int, int>>> detectPlants(const SceneInput& s, 
         if (v < 0 || F < 3) continue;
         double minH = 1e30;
         for (int f = 0; f < F; f++) minH = std::min(minH, P(f, v, 1));
-        std::vector<char> on(F, 0);
+        std::vector<char> on(F, 0), slow(F, 0);
         for (int f = 0; f < F; f++) {
           const int a = std::max(0, f - 1), b = std::min(F - 1, f + 1);
           double d2 = 0;
           for (int c = 0; c < 3; c++) d2 += (P(b, v, c) - P(a, v, c)) * (P(b, v, c) - P(a, v, c));
-          const double speed = std::sqrt(d2) / (dt * (b - a));
-          on[f] = (P(f, v, 1) - minH <= o.heightTolerance) && speed <= o.speedLimit;
+          slow[f] = std::sqrt(d2) / (dt * (b - a)) <= o.speedLimit;
+          on[f] = (P(f, v, 1) - minH <= o.heightTolerance) && slow[f];
         }
-        // fill short gaps, then drop short phases
+        // fill short gaps where the vertex only rose a little (never where it moved: a plant
+        // holds the input's foot, so a frame in it must be still), then drop short phases
         for (int f = 0; f < F;) {
           if (on[f]) { f++; continue; }
           int g = f;
           while (g < F && !on[g]) g++;
-          if (f > 0 && g < F && g - f <= maxGap) std::fill(on.begin() + f, on.begin() + g, 1);
+          const bool still = std::all_of(slow.begin() + f, slow.begin() + g, [](char x) { return x != 0; });
+          if (f > 0 && g < F && g - f <= maxGap && still) std::fill(on.begin() + f, on.begin() + g, 1);
           f = g;
         }
+        // a phase ends where the vertex has left its first position by more than driftTolerance
+        // (slow steady slides pass the speed test frame by frame), then short phases are dropped
         for (int f = 0; f < F;) {
           if (!on[f]) { f++; continue; }
-          int g = f;
-          while (g < F && on[g]) g++;
+          int g = f + 1;
+          auto drift = [&](int k) {
+            double d2 = 0;
+            for (int c = 0; c < 3; c++) d2 += (P(k, v, c) - P(f, v, c)) * (P(k, v, c) - P(f, v, c));
+            return std::sqrt(d2);
+          };
+          while (g < F && on[g] && drift(g) <= o.driftTolerance) g++;
           if (g - f >= minFrames) phases[v].emplace_back(f, g - 1);
           f = g;
         }
