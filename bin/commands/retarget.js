@@ -28,6 +28,10 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --keyframes N | --max-gap F   keyframe count, or the widest gap in frames (default 10)
   --keyframe-method fd|cs frame decimation (default) or curve simplification
   --fps F                 solver frame rate (default 30)
+  --export-fps F          frame rate of the written BVH (default: the input's; the solved change is
+                          interpolated onto those frames and added to the input motion)
+  --clean-foot-skate      hold planted feet still at their phase's mean (removes the input's own foot
+                          skate; default: planted feet follow the scaled input)
   --start F --end F       first and last frame of the input to use
   --morph F               share of iterations over which bone targets grow from the reference (default 0)
   --balance               keep each centre of gravity over its support polygon
@@ -42,6 +46,7 @@ const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', solver: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
   threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+  'export-fps': 'v', 'clean-foot-skate': 'flag',
 };
 
 export async function loadScene(files, readOptions = {}) {
@@ -135,6 +140,7 @@ export async function retargetCommand(args) {
   if (scale.length !== C) throw new Error(`--scale needs ${C} values, one per character (got ${scale.length})`);
   const segs = segmentScales(o['segment-scale'] ? o['segment-scale'].split(/;(?=[^,:]+=)/) : [], scene.characters);
   const fps = o.fps ? numberOption(o.fps, 'fps', { min: 1, max: 240 }) : 30;
+  const exportFps = o['export-fps'] ? numberOption(o['export-fps'], 'export-fps', { min: 1, max: 240 }) : scene.fps;
   const start = o.start ? numberOption(o.start, 'start', { min: 0, max: scene.frameCount - 1, integer: true }) : 0;
   const end = o.end ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true }) : scene.frameCount - 1;
   const threads = o.threads ? numberOption(o.threads, 'threads', { min: 1, max: 256, integer: true }) : os.availableParallelism();
@@ -148,6 +154,7 @@ export async function retargetCommand(args) {
     maxGap: o['max-gap'] ? numberOption(o['max-gap'], 'max-gap', { min: 1, integer: true }) : (o.keyframes ? 1000000 : 10),
     balance: Boolean(o.balance), collisions: !o['no-collisions'],
     morphFraction: o.morph ? numberOption(o.morph, 'morph', { min: 0, max: 1 }) : undefined,
+    cleanFootSkate: Boolean(o['clean-foot-skate']),
   };
   const input = buildSolverInput(scene, { fps, start, end });
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
@@ -155,7 +162,7 @@ export async function retargetCommand(args) {
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
   fs.mkdirSync(o.out, { recursive: true });
-  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs });
+  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, { scale, segmentScale: segs, exportFps, end });
   const worstDeviation = maxDeviationM;
   const written = fitted.map((ch) => {
     const file = path.join(o.out, `${ch.name}.bvh`);
@@ -164,6 +171,7 @@ export async function retargetCommand(args) {
   });
   const full = {
     method, solver, engine, threads: report.threads, frames: input.frames, fps,
+    export: { fps: exportFps, frames: fitted[0]?.frameCount ?? 0 }, cleanFootSkate: settings.cleanFootSkate,
     characters: scene.characters.map((ch, c) => ({ name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c] })),
     keyframes: report.keyframes,
     iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
@@ -186,6 +194,10 @@ export async function retargetCommand(args) {
   }
   if (!o.quiet) {
     const m = full.metrics;
+    const f = report.fidelity;
+    process.stderr.write(`duet: the input's own foot skate inside its ${f.plantPhases} plant phases: mean ${f.inputFootSlideMm.toFixed(1)} mm, ` +
+      `max ${f.inputFootSlideMaxMm.toFixed(1)} mm (${settings.cleanFootSkate ? 'removed: --clean-foot-skate' : 'kept; --clean-foot-skate removes it'})\n`);
+    if (f.identity) process.stderr.write(`duet: every scale 1: the result is the input within ${f.identityMaxMm.toFixed(3)} mm (max over joints and frames)\n`);
     process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);
   }
   return 0;

@@ -108,6 +108,7 @@ export function settingsText(s) {
   put('maxGap', s.maxGap);
   if (s.collisions !== undefined) put('collisions', s.collisions ? 1 : 0);
   if (s.balance !== undefined) put('balance', s.balance ? 1 : 0);
+  if (s.cleanFootSkate) put('cleanFootSkate', 1);
   put('threads', s.threads);
   put('playhead', s.playhead);
   for (const [k, v] of Object.entries(s.weights ?? {})) put(`w.${k}`, v);

@@ -36,12 +36,13 @@ test('duet retarget writes scaled BVH files and a full report', () => {
   // the editor starts from the solver's own defaults (one set of defaults, checked here)
   for (const [k, v] of Object.entries(DEFAULT_WEIGHTS)) assert.equal(rep.weights[k], v, `weight ${k}`);
   assert.ok(rep.metrics.contactErrorMm < rep.naive.contactErrorMm, 'contacts kept better than naive');
-  assert.ok(rep.metrics.footSlideMm < 1, `planted feet slide ${rep.metrics.footSlideMm} mm`);
+  // planted feet follow the scaled input foot: they slide no more than it does (scaled)
+  assert.ok(rep.metrics.footSlideMaxMm <= 1.1 * rep.fidelity.inputFootSlideMaxMm + 0.5, `planted feet slide ${rep.metrics.footSlideMaxMm} mm`);
   const src = [A, B].map((f) => parseBVH(fs.readFileSync(f, 'utf8')));
   rep.characters.forEach((c, i) => {
     const back = parseBVH(fs.readFileSync(path.join(out, `${c.name}.bvh`), 'utf8'));
-    assert.equal(back.frameCount, 61);
-    assert.ok(Math.abs(1 / back.frameTime - 30) < 1e-6);
+    assert.equal(back.frameCount, 241, 'the capture\'s frames 0..240 at its own rate');
+    assert.equal(back.frameTime, src[i].frameTime);
     back.joints.forEach((j, k) => {
       const want = Math.hypot(...src[i].joints[k].offset) * (j.parent < 0 ? 1 : c.scale);
       const got = Math.hypot(...j.offset);
