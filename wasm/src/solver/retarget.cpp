@@ -110,15 +110,25 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     setStage(5);
     return res;
   }
-  // interpolate the keyframe displacements into the in-between frames
-  for (size_t i = 0; i + 1 < keys.size(); i++) {
+  // interpolate the keyframe displacements into the in-between frames: cubic Hermite with
+  // Catmull-Rom tangents m_i = (d_{i+1} - d_{i-1}) / (t_{i+1} - t_{i-1}) (one-sided at the ends),
+  // so the displacement is C1 across keyframes and the fixed context frames either side of a
+  // window border lie on one smooth curve (linear interpolation kinks at every keyframe, and both
+  // windows were held to that kink)
+  auto disp = [&](int k, size_t q) { return res.positions[k * frameSize + q] - scene_.positions[k * frameSize + q]; };
+  const int K = int(keys.size());
+  for (int i = 0; i + 1 < K; i++) {
     const int k0 = keys[i], k1 = keys[i + 1];
+    const int km = keys[std::max(0, i - 1)], kp = keys[std::min(K - 1, i + 2)];
+    const double h = k1 - k0;
     for (int f = k0 + 1; f < k1; f++) {
-      const double a = double(f - k0) / double(k1 - k0);
+      const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
+      const double h00 = 2 * a3 - 3 * a2 + 1, h10 = a3 - 2 * a2 + a, h01 = -2 * a3 + 3 * a2, h11 = a3 - a2;
       for (size_t q = 0; q < frameSize; q++) {
-        const double d0 = res.positions[k0 * frameSize + q] - scene_.positions[k0 * frameSize + q];
-        const double d1 = res.positions[k1 * frameSize + q] - scene_.positions[k1 * frameSize + q];
-        res.positions[f * frameSize + q] = scene_.positions[f * frameSize + q] + (1 - a) * d0 + a * d1;
+        const double d0 = disp(k0, q), d1 = disp(k1, q);
+        const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
+        const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
+        res.positions[f * frameSize + q] = scene_.positions[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
       }
     }
   }

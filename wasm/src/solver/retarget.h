@@ -3,8 +3,9 @@
 // then Lv1 windows between consecutive keyframes, keyframes fixed, solved in parallel).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Lv1's initial guess is the reference plus the keyframe displacements interpolated linearly
-// (interpolating postures would lose the reference's detail between keyframes), and each window
+// Lv1's initial guess is the reference plus the keyframe displacements interpolated by cubic
+// Hermite curves with Catmull-Rom tangents (interpolating postures would lose the reference's
+// detail between keyframes; a linear interpolation kinks at every keyframe), and each window
 // sees the frame just outside it on either side as fixed context in its acceleration term, so
 // velocity stays continuous across window borders. Results do not depend on the thread count.
 #pragma once
