@@ -33,12 +33,16 @@ function exportedFrameOf(scene, input, exported) {
 
 export async function fidelityRows(take, files, scene, input, bytes, repeat) {
   const rows = [];
-  const identity = await runNativeEngine(bytes, settingsText({ scale: scene.characters.map(() => 1), threads: 1 }), { quiet: true });
+  const ones = settingsText({ scale: scene.characters.map(() => 1), threads: 1 });
+  const identity = await runNativeEngine(bytes, ones, { quiet: true });
   const exported = exportIdentityDeviation(scene, input, identity.positions, files);
-  rows.push({ take, scaling: 0, label: 'MR (10,5)', fidelity: identity.report.fidelity, metrics: identity.report.metrics, exported });
+  const { fidelity, metrics } = identity.report;
+  rows.push({ take, scaling: 0, label: 'MR (10,5)', fidelity, metrics, exported });
+  const methods = [['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }], ['SP 10', { method: 'sp', spIterations: 10 }]];
   for (const s of [0.1, 0.15, 0.2]) {
-    for (const [label, st] of [['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }], ['SP 10', { method: 'sp', spIterations: 10 }]]) {
-      const { report } = await runNativeEngine(bytes, settingsText({ scale: [1 + s, 1 - s], threads: 1, ...st }), { quiet: true, repeat });
+    for (const [label, st] of methods) {
+      const text = settingsText({ scale: [1 + s, 1 - s], threads: 1, ...st });
+      const { report } = await runNativeEngine(bytes, text, { quiet: true, repeat });
       rows.push({ take, scaling: s, label, fidelity: report.fidelity, metrics: report.metrics, naive: report.naive });
       process.stderr.write(`fidelity ${take} +-${s * 100}% ${label}: detail ${fmt(report.fidelity.detailKept, 3)}\n`);
     }
@@ -46,24 +50,32 @@ export async function fidelityRows(take, files, scene, input, bytes, repeat) {
   return rows;
 }
 
+const row = (cells) => `| ${cells.join(' | ')} |\n`;
+const header = (cells) => row(cells) + row(cells.map(() => '---'));
+
 export function fidelityMarkdown(rows) {
   let md = '\n## Fidelity (issue #13): every scale 1, exported BVH against the input (three.js BVHLoader)\n\n' +
-    '| Take | Export max (mm) | Export mean (mm) | Engine max (mm) | Engine mean (mm) | Plant phases | Input skate in plants mean / max (mm) | Plant reference speed mean / max (m/s) |\n' +
-    '|---|---|---|---|---|---|---|---|\n';
+    header(['Take', 'Export max (mm)', 'Export mean (mm)', 'Engine max (mm)', 'Engine mean (mm)', 'Plant phases',
+      'Input skate in plants mean / max (mm)', 'Plant reference speed mean / max (m/s)']);
   for (const r of rows.filter((x) => x.scaling === 0)) {
     const f = r.fidelity;
-    md += `| ${r.take} | ${fmt(r.exported.maxMm, 2)} | ${fmt(r.exported.meanMm, 2)} | ${fmt(f.identityMaxMm, 2)} | ${fmt(f.identityMeanMm, 2)} | ` +
-      `${f.plantPhases} | ${fmt(f.inputFootSlideMm, 1)} / ${fmt(f.inputFootSlideMaxMm, 1)} | ${fmt(f.plantReferenceSpeedMean, 3)} / ${fmt(f.plantReferenceSpeedMax, 3)} |\n`;
+    md += row([r.take, fmt(r.exported.maxMm), fmt(r.exported.meanMm), fmt(f.identityMaxMm), fmt(f.identityMeanMm),
+      f.plantPhases, `${fmt(f.inputFootSlideMm, 1)} / ${fmt(f.inputFootSlideMaxMm, 1)}`,
+      `${fmt(f.plantReferenceSpeedMean, 3)} / ${fmt(f.plantReferenceSpeedMax, 3)}`]);
   }
+  const window = rows[0]?.fidelity.detailWindowSeconds ?? 0.2;
   md += '\n## Fidelity at +-10/15/20 % (default keyframes, max gap 10)\n\n' +
-    `Detail kept: high-frequency motion (trajectory minus its ${rows[0]?.fidelity.detailWindowSeconds ?? 0.2} s moving average) kept against the naive retarget (1 = all). ` +
-    'Interpolation: the result\'s keyframes interpolated linearly (the paper\'s plain Lv1 start). Border: mean acceleration jump at Lv1 window borders / inside windows (result; the input on the same frames).\n\n' +
-    '| Take | Scaling | Method | Detail kept | Naive | Interpolation | Border ratio | Input border ratio | Foot slide max (mm) | Bone error (%) | Contact (mm) | Naive contact (mm) |\n' +
-    '|---|---|---|---|---|---|---|---|---|---|---|---|\n';
+    `Detail kept: high-frequency motion (trajectory minus its ${window} s moving average) kept against the naive ` +
+    'retarget (1 = all). Interpolation: the result\'s keyframes interpolated linearly (the paper\'s plain Lv1 ' +
+    'start). Border: mean acceleration jump at Lv1 window borders / inside windows (result; the input on the ' +
+    'same frames).\n\n' +
+    header(['Take', 'Scaling', 'Method', 'Detail kept', 'Naive', 'Interpolation', 'Border ratio', 'Input border ratio',
+      'Foot slide max (mm)', 'Bone error (%)', 'Contact (mm)', 'Naive contact (mm)']);
   for (const r of rows.filter((x) => x.scaling > 0)) {
     const f = r.fidelity, m = r.metrics;
-    md += `| ${r.take} | +-${Math.round(r.scaling * 100)} % | ${r.label} | ${fmt(f.detailKept, 3)} | ${fmt(f.detailKeptNaive, 3)} | ${fmt(f.detailKeptInterpolation, 3)} | ` +
-      `${fmt(f.borderAccelerationRatio, 2)} | ${fmt(f.referenceBorderAccelerationRatio, 2)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.boneErrorPct, 3)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(r.naive.contactErrorMm, 1)} |\n`;
+    md += row([r.take, `+-${Math.round(r.scaling * 100)} %`, r.label, fmt(f.detailKept, 3), fmt(f.detailKeptNaive, 3),
+      fmt(f.detailKeptInterpolation, 3), fmt(f.borderAccelerationRatio), fmt(f.referenceBorderAccelerationRatio),
+      fmt(m.footSlideMaxMm, 1), fmt(m.boneErrorPct, 3), fmt(m.contactErrorMm, 1), fmt(r.naive.contactErrorMm, 1)]);
   }
   return md;
 }

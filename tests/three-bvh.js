@@ -45,7 +45,8 @@ export function bvhDeviation(textA, textB, unitMeters, frameOf = null) {
     const g = frameOf ? frameOf(f) : f;
     for (let j = 0; j < J; j++) {
       const p = (g * J + j) * 3, q = (f * J + j) * 3;
-      const d = unitMeters * Math.hypot(a.positions[p] - b.positions[q], a.positions[p + 1] - b.positions[q + 1], a.positions[p + 2] - b.positions[q + 2]);
+      const d = unitMeters * Math.hypot(a.positions[p] - b.positions[q], a.positions[p + 1] - b.positions[q + 1],
+        a.positions[p + 2] - b.positions[q + 2]);
       sum += d;
       if (d > maxM) { maxM = d; worst = { frame: f, bone: j }; }
     }

@@ -11,7 +11,8 @@ import { exportJointTracks, exportTimes } from './export-frames.js';
  * The motion is written at exportFps (default: the scene's, the capture's own frames) over the
  * solved range up to scene frame `end` (export-frames.js).
  */
-export function retargetedCharacters(scene, input, positions, { scale, segmentScale = [], exportFps = scene.fps, end }) {
+export function retargetedCharacters(scene, input, positions, options) {
+  const { scale, segmentScale = [], exportFps = scene.fps, end } = options;
   const times = exportTimes(scene, input, { exportFps, end });
   const tracks = exportJointTracks(scene, input, positions, times);
   let maxDeviationM = 0;

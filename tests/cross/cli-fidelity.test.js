@@ -90,7 +90,8 @@ test('--clean-foot-skate holds planted feet still; by default they keep the inpu
   const clean = retarget([A, B], ['--scale', '1,1', '--end', '240', '--clean-foot-skate']).report;
   assert.equal(clean.cleanFootSkate, true);
   assert.ok(plain.fidelity.inputFootSlideMaxMm > 2, `the input's own skate: ${plain.fidelity.inputFootSlideMaxMm} mm`);
-  assert.ok(Math.abs(plain.metrics.footSlideMaxMm - plain.fidelity.inputFootSlideMaxMm) < 0.5, 'default: the input\'s slide, unchanged');
+  const unchanged = Math.abs(plain.metrics.footSlideMaxMm - plain.fidelity.inputFootSlideMaxMm);
+  assert.ok(unchanged < 0.5, 'default: the input\'s slide, unchanged');
   assert.ok(clean.metrics.footSlideMaxMm < 1, `cleaned: ${clean.metrics.footSlideMaxMm} mm`);
   assert.ok(clean.fidelity.identityMaxMm > 1, 'cleaning changes the motion (it is not the identity)');
 });

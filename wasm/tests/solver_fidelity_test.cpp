@@ -96,8 +96,8 @@ TEST(Fidelity, PlantsFollowTheScaledInputUnlessCleanFootSkate) {
     const Targets tg = makeTargets(s, pre, st);
     for (int f = a + 1; f <= b; f++) {
       for (int c = 0; c < 3; c++) {
-        const double step = tg.plantTarget[(size_t(f) * V + kLeftToe) * 3 + c] - tg.plantTarget[(size_t(f - 1) * V + kLeftToe) * 3 + c];
-        const double refStep = s.positions[(size_t(f) * V + kLeftToe) * 3 + c] - s.positions[(size_t(f - 1) * V + kLeftToe) * 3 + c];
+        const size_t i = (size_t(f) * V + kLeftToe) * 3 + c, h = (size_t(f - 1) * V + kLeftToe) * 3 + c;
+        const double step = tg.plantTarget[i] - tg.plantTarget[h], refStep = s.positions[i] - s.positions[h];
         EXPECT_NEAR(step, clean ? 0.0 : 1.2 * refStep, 1e-12) << "frame " << f << " axis " << c;
       }
     }
@@ -118,7 +118,8 @@ TEST(Fidelity, AFootThatSlidesInTheInputIsNotPlanted) {
   Settings st;
   st.scale = {1.0, 1.0};
   const RetargetResult res = r.run(st);
-  const Fidelity fid = measureFidelity(r.scene(), r.preprocessed(), makeTargets(r.scene(), r.preprocessed(), st), st, res);
+  const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+  const Fidelity fid = measureFidelity(r.scene(), r.preprocessed(), tg, st, res);
   EXPECT_LE(fid.plantSpeedMax, PlantDetection{}.speedLimit + 1e-12);
 }
 
@@ -149,4 +150,37 @@ TEST(Fidelity, DetailMeasureSeesLostDetailAndBordersSeeSeams) {
   }
   const Fidelity seam = measureFidelity(r.scene(), r.preprocessed(), tg, st, naive);
   EXPECT_GT(seam.borderRatio, 1.5 * smooth.borderRatio) << "smooth " << smooth.borderRatio;
+}
+
+TEST(Fidelity, HeelAndBallTargetsKeepTheFootAndDoNotJumpBetweenPieces) {
+  // 0.1 m/s: the drift limit cuts the plants into pieces that touch
+  const SceneInput s = slidingFoot(0.1, 90);
+  const Preprocessed pre = preprocess(s, true);
+  ASSERT_GE(pre.plants[kLeftToe].size(), 2u);
+  Settings st;
+  st.scale = {1.2, 0.8};
+  const Targets tg = makeTargets(s, pre, st);
+  const int V = s.vertices;
+  auto at = [&](const std::vector<double>& p, int f, int v, int c) { return p[(size_t(f) * V + v) * 3 + c]; };
+  int both = 0, steps = 0;
+  for (int f = 1; f < s.frames; f++) {
+    for (int v : {kLeftAnkle, kLeftToe}) {
+      if (!tg.planted[size_t(f) * V + v] || !tg.planted[size_t(f - 1) * V + v]) continue;
+      steps++;
+      for (int c = 0; c < 3; c++)
+        EXPECT_NEAR(at(tg.plantTarget, f, v, c) - at(tg.plantTarget, f - 1, v, c),
+                    1.2 * (at(s.positions, f, v, c) - at(s.positions, f - 1, v, c)), 1e-12)
+            << "vertex " << v << " frame " << f;
+    }
+    if (!tg.planted[size_t(f) * V + kLeftAnkle] || !tg.planted[size_t(f) * V + kLeftToe]) continue;
+    both++;
+    double target = 0, reference = 0;
+    for (int c = 0; c < 3; c++) {
+      target += std::pow(at(tg.plantTarget, f, kLeftAnkle, c) - at(tg.plantTarget, f, kLeftToe, c), 2);
+      reference += std::pow(at(s.positions, f, kLeftAnkle, c) - at(s.positions, f, kLeftToe, c), 2);
+    }
+    EXPECT_NEAR(std::sqrt(target), 1.2 * std::sqrt(reference), 1e-12) << "frame " << f;
+  }
+  EXPECT_GT(both, 10);
+  EXPECT_GT(steps, 20);
 }

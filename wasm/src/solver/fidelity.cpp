@@ -54,7 +54,8 @@ double accelerationJump(const double* p, int V, int f, double fps) {
 }
 
 // mean J over window borders / mean J inside windows; -1 when either set is empty
-double borderRatioOf(const double* p, int F, int V, double fps, const std::vector<std::pair<int, int>>& windows, int* borders) {
+double borderRatioOf(const double* p, int F, int V, double fps, const std::vector<std::pair<int, int>>& windows,
+                     int* borders) {
   double border = 0, inside = 0;
   int nb = 0, ni = 0;
   for (size_t w = 0; w < windows.size(); w++) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "solver/targets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -75,61 +76,66 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     }
   }
   t.naive = naiveRetarget(s, st);
-  // Plant targets. A planted vertex follows its reference path transformed by the retarget:
-  //   target(f) = mean naive + k (ref(f) - mean ref)      over the phase, k the foot's scale,
-  // so a still reference foot gives a still target where the scaled body stands, and with every
-  // scale 1 the target is the reference itself (the retarget does no harm). cleanFootSkate
-  // freezes it at the mean naive position instead: the input's own slide inside the phase goes.
+  // Plant targets, per group of a foot's phases that overlap or touch (heel and ball together,
+  // and the pieces of one long plant), k the foot bone's scale:
+  //   following (default): target_v(f) = o + k ref_v(f), o the group's mean of naive - k ref
+  //     over its planted frames: a still reference foot gives a still target where the scaled
+  //     body stands, heel and ball stay the foot's scaled length apart, nothing jumps inside a
+  //     group, and with every scale 1 the target is the reference itself (no harm done);
+  //   cleanFootSkate: each vertex held at its mean naive position over the group (the input's
+  //     own slide goes), the heel put at the foot's scaled length from the ball.
   t.planted.assign(size_t(F) * V, 0);
   t.plantTarget.assign(size_t(F) * V * 3, 0.0);
-  const double follow = st.cleanFootSkate ? 0.0 : 1.0;
-  std::vector<double> footScale(V, 0.0);  // the foot bone's scale at its ankle and toe
-  for (const CharacterInfo& ch : s.characters)
-    for (const Foot& foot : ch.feet)
-      for (size_t i = 0; i < s.bones.size(); i++)
-        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) footScale[foot.ankle] = footScale[foot.toe] = t.boneScale[i];
   auto ref = [&](int f, int v) { return &s.positions[(size_t(f) * V + v) * 3]; };
-  for (int v = 0; v < V; v++) {
-    const double k = footScale[v] > 0 ? footScale[v] : t.vertexScale[v];
-    for (auto [a, b] : pre.plants[v]) {
-      double m[3] = {0, 0, 0}, r[3] = {0, 0, 0};
-      for (int f = a; f <= b; f++)
-        for (int c = 0; c < 3; c++) { m[c] += t.naive[(size_t(f) * V + v) * 3 + c]; r[c] += ref(f, v)[c]; }
-      for (int c = 0; c < 3; c++) { m[c] /= (b - a + 1); r[c] /= (b - a + 1); }
-      for (int f = a; f <= b; f++) {
-        t.planted[size_t(f) * V + v] = 1;
-        for (int c = 0; c < 3; c++) t.plantTarget[(size_t(f) * V + v) * 3 + c] = m[c] + follow * k * (ref(f, v)[c] - r[c]);
-      }
-    }
-  }
-  // A foot planted at heel and ball at once must keep its own length between the two targets:
-  // an ankle phase that overlaps a toe phase is anchored to the toe target at the first frame f0
-  // they share, at the foot's scaled length (following: k (ref_ankle(f0) - ref_toe(f0)), then
-  // the ankle's own scaled reference path; frozen: along the direction of the two means).
+  auto naive = [&](int f, int v) { return &t.naive[(size_t(f) * V + v) * 3]; };
+  auto target = [&](int f, int v) { return &t.plantTarget[(size_t(f) * V + v) * 3]; };
   for (const CharacterInfo& ch : s.characters) {
     for (const Foot& foot : ch.feet) {
-      if (foot.ankle < 0 || foot.toe < 0 || footScale[foot.ankle] <= 0) continue;
-      const double k = footScale[foot.ankle];
-      double length = -1;
+      double k = -1, length = -1;
       for (size_t i = 0; i < s.bones.size(); i++)
-        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) length = t.boneLength[i];
-      for (auto [a, b] : pre.plants[foot.ankle]) {
-        int f0 = a;
-        while (f0 <= b && !t.planted[size_t(f0) * V + foot.toe]) f0++;
-        if (f0 > b) continue;
-        const double* toe = &t.plantTarget[(size_t(f0) * V + foot.toe) * 3];
-        const double* ankle = &t.plantTarget[(size_t(f0) * V + foot.ankle) * 3];
-        double shift[3];
-        if (st.cleanFootSkate) {
-          const double d[3] = {ankle[0] - toe[0], ankle[1] - toe[1], ankle[2] - toe[2]};
-          const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-          if (n < 1e-9) continue;
-          for (int c = 0; c < 3; c++) shift[c] = toe[c] + d[c] * (length / n) - ankle[c];
-        } else {
-          for (int c = 0; c < 3; c++) shift[c] = toe[c] + k * (ref(f0, foot.ankle)[c] - ref(f0, foot.toe)[c]) - ankle[c];
+        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) { k = t.boneScale[i]; length = t.boneLength[i]; }
+      struct Phase { int a, b, v; };
+      std::vector<Phase> phases;
+      for (int v : {foot.ankle, foot.toe})
+        if (v >= 0) for (auto [a, b] : pre.plants[v]) phases.push_back({a, b, v});
+      std::sort(phases.begin(), phases.end(), [](const Phase& x, const Phase& y) { return x.a < y.a; });
+      for (size_t g0 = 0; g0 < phases.size();) {
+        size_t g1 = g0 + 1;
+        int end = phases[g0].b;
+        while (g1 < phases.size() && phases[g1].a <= end + 1) end = std::max(end, phases[g1++].b);
+        double o[3] = {0, 0, 0}, frozen[2][3] = {{0, 0, 0}, {0, 0, 0}}, count[2] = {0, 0};
+        int n = 0;
+        for (size_t i = g0; i < g1; i++) {
+          const Phase& ph = phases[i];
+          const double kv = k > 0 ? k : t.vertexScale[ph.v];
+          const int side = ph.v == foot.toe;
+          for (int f = ph.a; f <= ph.b; f++, n++) {
+            t.planted[size_t(f) * V + ph.v] = 1;
+            for (int c = 0; c < 3; c++) {
+              o[c] += naive(f, ph.v)[c] - kv * ref(f, ph.v)[c];
+              frozen[side][c] += naive(f, ph.v)[c];
+            }
+            count[side]++;
+          }
         }
-        for (int g = a; g <= b; g++)
-          for (int c = 0; c < 3; c++) t.plantTarget[(size_t(g) * V + foot.ankle) * 3 + c] += shift[c];
+        for (int c = 0; c < 3; c++) {
+          o[c] /= n;
+          for (int side = 0; side < 2; side++) frozen[side][c] /= std::max(1.0, count[side]);
+        }
+        if (st.cleanFootSkate && count[0] > 0 && count[1] > 0 && length > 0) {
+          double d[3], dn = 0;
+          for (int c = 0; c < 3; c++) { d[c] = frozen[0][c] - frozen[1][c]; dn += d[c] * d[c]; }
+          dn = std::sqrt(dn);
+          if (dn > 1e-9) for (int c = 0; c < 3; c++) frozen[0][c] = frozen[1][c] + d[c] * (length / dn);
+        }
+        for (size_t i = g0; i < g1; i++) {
+          const Phase& ph = phases[i];
+          const double kv = k > 0 ? k : t.vertexScale[ph.v];
+          for (int f = ph.a; f <= ph.b; f++)
+            for (int c = 0; c < 3; c++)
+              target(f, ph.v)[c] = st.cleanFootSkate ? frozen[ph.v == foot.toe][c] : o[c] + kv * ref(f, ph.v)[c];
+        }
+        g0 = g1;
       }
     }
   }
