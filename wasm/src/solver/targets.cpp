@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "solver/targets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -91,44 +92,66 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     }
   }
   t.naive = naiveRetarget(s, st);
-  // A planted vertex holds still at the mean of its naive positions over the phase: the
-  // reference's own small slide is removed and the scaled body's feet land where it stands.
+  // Plant targets, per group of a foot's phases that overlap or touch (heel and ball together,
+  // and the pieces of one long plant), k the foot bone's scale:
+  //   following (default): target_v(f) = o + k ref_v(f), o the group's mean of naive - k ref
+  //     over its planted frames: a still reference foot gives a still target where the scaled
+  //     body stands, heel and ball stay the foot's scaled length apart, nothing jumps inside a
+  //     group, and with every scale 1 the target is the reference itself (no harm done);
+  //   cleanFootSkate: each vertex held at its mean naive position over the group (the input's
+  //     own slide goes), the heel put at the foot's scaled length from the ball.
   t.planted.assign(size_t(F) * V, 0);
   t.plantTarget.assign(size_t(F) * V * 3, 0.0);
-  for (int v = 0; v < V; v++) {
-    for (auto [a, b] : pre.plants[v]) {
-      double m[3] = {0, 0, 0};
-      for (int f = a; f <= b; f++)
-        for (int c = 0; c < 3; c++) m[c] += t.naive[(size_t(f) * V + v) * 3 + c];
-      for (int c = 0; c < 3; c++) m[c] /= (b - a + 1);
-      for (int f = a; f <= b; f++) {
-        t.planted[size_t(f) * V + v] = 1;
-        for (int c = 0; c < 3; c++) t.plantTarget[(size_t(f) * V + v) * 3 + c] = m[c];
-      }
-    }
-  }
-  // A foot planted at heel and ball at once must keep its own length between the two targets:
-  // each ankle phase that overlaps a toe phase puts the ankle at the foot's scaled length from
-  // the toe target, in the direction of the means.
+  auto ref = [&](int f, int v) { return &s.positions[(size_t(f) * V + v) * 3]; };
+  auto naive = [&](int f, int v) { return &t.naive[(size_t(f) * V + v) * 3]; };
+  auto target = [&](int f, int v) { return &t.plantTarget[(size_t(f) * V + v) * 3]; };
   for (const CharacterInfo& ch : s.characters) {
     for (const Foot& foot : ch.feet) {
-      if (foot.ankle < 0 || foot.toe < 0) continue;
-      double length = -1;
+      double k = -1, length = -1;
       for (size_t i = 0; i < s.bones.size(); i++)
-        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) length = t.boneLength[i];
-      if (length <= 0) continue;
-      for (auto [a, b] : pre.plants[foot.ankle]) {
-        int f = a;
-        while (f <= b && !t.planted[size_t(f) * V + foot.toe]) f++;
-        if (f > b) continue;
-        const double* toe = &t.plantTarget[(size_t(f) * V + foot.toe) * 3];
-        const double* ankle = &t.plantTarget[(size_t(a) * V + foot.ankle) * 3];
-        double d[3] = {ankle[0] - toe[0], ankle[1] - toe[1], ankle[2] - toe[2]};
-        const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        if (n < 1e-9) continue;
-        double fixed[3];
-        for (int c = 0; c < 3; c++) fixed[c] = toe[c] + d[c] * (length / n);
-        for (int g = a; g <= b; g++) std::copy_n(fixed, 3, &t.plantTarget[(size_t(g) * V + foot.ankle) * 3]);
+        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) { k = t.boneScale[i]; length = t.boneLength[i]; }
+      struct Phase { int a, b, v; };
+      std::vector<Phase> phases;
+      for (int v : {foot.ankle, foot.toe})
+        if (v >= 0) for (auto [a, b] : pre.plants[v]) phases.push_back({a, b, v});
+      std::sort(phases.begin(), phases.end(), [](const Phase& x, const Phase& y) { return x.a < y.a; });
+      for (size_t g0 = 0; g0 < phases.size();) {
+        size_t g1 = g0 + 1;
+        int end = phases[g0].b;
+        while (g1 < phases.size() && phases[g1].a <= end + 1) end = std::max(end, phases[g1++].b);
+        double o[3] = {0, 0, 0}, frozen[2][3] = {{0, 0, 0}, {0, 0, 0}}, count[2] = {0, 0};
+        int n = 0;
+        for (size_t i = g0; i < g1; i++) {
+          const Phase& ph = phases[i];
+          const double kv = k > 0 ? k : t.vertexScale[ph.v];
+          const int side = ph.v == foot.toe;
+          for (int f = ph.a; f <= ph.b; f++, n++) {
+            t.planted[size_t(f) * V + ph.v] = 1;
+            for (int c = 0; c < 3; c++) {
+              o[c] += naive(f, ph.v)[c] - kv * ref(f, ph.v)[c];
+              frozen[side][c] += naive(f, ph.v)[c];
+            }
+            count[side]++;
+          }
+        }
+        for (int c = 0; c < 3; c++) {
+          o[c] /= n;
+          for (int side = 0; side < 2; side++) frozen[side][c] /= std::max(1.0, count[side]);
+        }
+        if (st.cleanFootSkate && count[0] > 0 && count[1] > 0 && length > 0) {
+          double d[3], dn = 0;
+          for (int c = 0; c < 3; c++) { d[c] = frozen[0][c] - frozen[1][c]; dn += d[c] * d[c]; }
+          dn = std::sqrt(dn);
+          if (dn > 1e-9) for (int c = 0; c < 3; c++) frozen[0][c] = frozen[1][c] + d[c] * (length / dn);
+        }
+        for (size_t i = g0; i < g1; i++) {
+          const Phase& ph = phases[i];
+          const double kv = k > 0 ? k : t.vertexScale[ph.v];
+          for (int f = ph.a; f <= ph.b; f++)
+            for (int c = 0; c < 3; c++)
+              target(f, ph.v)[c] = st.cleanFootSkate ? frozen[ph.v == foot.toe][c] : o[c] + kv * ref(f, ph.v)[c];
+        }
+        g0 = g1;
       }
     }
   }
