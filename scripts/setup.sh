@@ -6,7 +6,9 @@
 #
 # - Debian packages for the engine build (emscripten, Eigen, CGAL, Boost, Debian's Rust with
 #   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, pkg-config); with --test
-#   also chromium for the Playwright tests. Checked with dpkg -s; apt-get runs only when
+#   also chromium for the Playwright tests, and postgresql-15 for the server-pg suite.
+# - With --test: SeaweedFS's weed (the S3 store of the server-pg suite), built once per machine
+#   into ~/.cache/duet by scripts/build-weed.sh (minutes the first time, nothing afterwards). Checked with dpkg -s; apt-get runs only when
 #   something is missing.
 # - rustup's host toolchain is used when present (~/.cargo/bin); otherwise Debian's cargo
 #   builds the host crate too.
@@ -20,7 +22,7 @@ WANT_TEST=0
 for a in "$@"; do
   case "$a" in
     --test) WANT_TEST=1 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "setup: unknown argument $a" >&2; exit 2 ;;
   esac
 done
@@ -36,7 +38,7 @@ fi
 # Keep this list in step with the Dockerfile.
 PKGS=(emscripten libeigen3-dev libcgal-dev libboost-dev rustc-web cargo-web rust-web-src lld-22
       googletest libgtest-dev cmake ninja-build g++ ca-certificates)
-if [ "$WANT_TEST" -eq 1 ]; then PKGS+=(chromium); fi
+if [ "$WANT_TEST" -eq 1 ]; then PKGS+=(chromium postgresql-15); fi
 
 missing=()
 for p in "${PKGS[@]}"; do
@@ -107,4 +109,10 @@ echo "  cargo  $(v /usr/bin/cargo --version) (Debian, wasm32); host: $(v "$HOST_
 echo "  cmake  $(v cmake --version)"
 echo "  ninja  $(v ninja --version)"
 echo "  c++    $(v c++ --version)"
-if [ "$WANT_TEST" -eq 1 ]; then echo "  chromium $(v chromium --version)"; fi
+if [ "$WANT_TEST" -eq 1 ]; then
+  echo "  chromium $(v chromium --version)"
+  echo "  postgres $(v /usr/lib/postgresql/15/bin/postgres --version)"
+  t0=$SECONDS
+  WEED=$(bash scripts/build-weed.sh) || die "building SeaweedFS failed (scripts/build-weed.sh)"
+  echo "  weed     $(v "$WEED" version) ($WEED, $((SECONDS - t0)) s)"
+fi
