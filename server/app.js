@@ -7,7 +7,7 @@ import multipart from '@fastify/multipart';
 import rateLimit from '@fastify/rate-limit';
 import { installSecurityHeaders } from './headers.js';
 import { installErrorHandlers, ApiError } from './errors.js';
-import { openStore } from './storage/store.js';
+import { openStorage } from './storage/open.js';
 import { loadClipReader } from './clip-reader.js';
 import { DEFAULTS } from './settings.js';
 import { timeoutOptions } from './timeouts.js';
@@ -32,6 +32,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {number} [opts.maxUploadsPerClient]  concurrent uploads per client address
  * @param {Function} [opts.readClipFile]   override of web/src/formats/read-clip.js (tests only)
  * @param {object} [opts.blobFs]           the promises-fs clip and share bytes go through (tests only)
+ * @param {string} [opts.databaseUrl] [opts.s3Endpoint] [opts.s3Bucket] ...  the studio store (settings.js)
  */
 export async function buildApp({
   dataDir,
@@ -46,6 +47,7 @@ export async function buildApp({
   maxUploadsPerClient = DEFAULTS.maxUploadsPerClient,
   readClipFile = null,
   blobFs = undefined,
+  ...storage // databaseUrl, s3Bucket, ...: settings.js's storage settings
 } = {}) {
   if (!dataDir) throw new Error('buildApp: dataDir is required');
   if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
@@ -69,7 +71,7 @@ export async function buildApp({
     app.server.once('close', () => clearInterval(timer));
     done();
   });
-  const store = openStore(dataDir, app.log, { fsp: blobFs });
+  const store = await openStorage({ ...storageDefaults(), ...storage, dataDir, log: app.log, fsp: blobFs });
   app.addHook('onClose', async () => store.close());
   app.decorate('store', store);
 
@@ -97,5 +99,9 @@ export async function buildApp({
   await staticRoutes(app, ctx);
   return app;
 }
+
+const STORAGE_KEYS = ['databaseUrl', 'databaseSchema', 'databasePoolMax', 's3Endpoint', 's3Bucket', 's3Region',
+  's3Prefix', 'orphanGraceMs', 'sweepIntervalMs'];
+const storageDefaults = () => Object.fromEntries(STORAGE_KEYS.map((k) => [k, DEFAULTS[k]]));
 
 export { REPO_ROOT, VERSION };

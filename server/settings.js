@@ -21,6 +21,26 @@ export const SETTINGS = {
   keepAliveTimeoutMs: { env: 'KEEP_ALIVE_TIMEOUT_MS', default: 5_000 },
   // Uploads (POST /api/clips) one client address may have in flight at once.
   maxUploadsPerClient: { env: 'MAX_UPLOADS_PER_CLIENT', default: 4 },
+  // The studio store (storage/pg-s3.js): all of DATABASE_URL, S3_ENDPOINT, S3_BUCKET, or none
+  // for the embedded one. Credentials: the standard AWS_ACCESS_KEY_ID / AWS_SECRET_ACCESS_KEY.
+  databaseUrl: { env: 'DATABASE_URL', default: null, text: true }, // postgres://user:pw@host:5432/db
+  databaseSchema: { env: 'DATABASE_SCHEMA', default: 'public', text: true },
+  databasePoolMax: { env: 'DATABASE_POOL_MAX', default: 10 }, // connections per server process
+  s3Endpoint: { env: 'S3_ENDPOINT', default: null, text: true }, // http://host:8333
+  s3Bucket: { env: 'S3_BUCKET', default: null, text: true },
+  s3Region: { env: 'AWS_REGION', default: 'us-east-1', text: true },
+  s3Prefix: { env: 'S3_PREFIX', default: '', text: true }, // key prefix, e.g. 'duet/' to share a bucket
+  // An object no row names is removed once older than this: younger ones may belong to an
+  // upload another process is about to insert the row of.
+  orphanGraceMs: { env: 'ORPHAN_GRACE_MS', default: 3_600_000 },
+  sweepIntervalMs: { env: 'SWEEP_INTERVAL_MS', default: 600_000 }, // 0: only at start
+  // Batch retargeting (`duet batch`, `duet worker`) on pg-boss, in the studio's PostgreSQL.
+  jobsSchema: { env: 'JOBS_SCHEMA', default: 'pgboss', text: true },
+  // A job still running after this is taken for dead (its worker killed) and retried elsewhere.
+  jobExpireSeconds: { env: 'JOB_EXPIRE_SECONDS', default: 1800 },
+  jobRetryLimit: { env: 'JOB_RETRY_LIMIT', default: 3 },
+  // How often pg-boss looks for expired jobs (and archives finished ones).
+  jobMaintenanceSeconds: { env: 'JOB_MAINTENANCE_SECONDS', default: 30 },
 };
 
 export const DEFAULTS = Object.fromEntries(Object.entries(SETTINGS).map(([k, v]) => [k, v.default]));

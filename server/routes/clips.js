@@ -3,7 +3,6 @@
 //   GET    /api/clips/:id        metadata
 //   GET    /api/clips/:id/file   the exact uploaded bytes
 //   DELETE /api/clips/:id        owner token in `Authorization: Bearer <t>` or `x-clip-token`
-import fs from 'node:fs';
 import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
@@ -34,8 +33,8 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
 
-  const findClip = (id) => {
-    const row = looksLikeId(id) ? store.q.getClip(id) : null;
+  const findClip = async (id) => {
+    const row = looksLikeId(id) ? await store.q.getClip(id) : null;
     if (!row) throw notFound('clip', id);
     return row;
   };
@@ -82,7 +81,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         if (!format) {
           throw new ApiError(415, 'unsupported_format', `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
         }
-        const entry = { temp: await store.openTempFile(store.clipsDir), name, format };
+        const entry = { temp: await store.clips.stage(), name, format };
         staged.push(entry);
         const hash = createHash('sha256');
         const chunks = [];
@@ -129,11 +128,10 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
       const shas = [...new Set(staged.map((e) => e.sha256))].sort();
       await withLocks(store.withLock, shas, async () => {
         for (const e of staged) {
-          const finalPath = store.clipPath(e.sha256);
-          if (fs.existsSync(finalPath)) await e.temp.discard(); // same bytes already stored
-          else await e.temp.commit(finalPath);
+          if (await store.clips.has(e.sha256)) await e.temp.discard(); // same bytes already stored
+          else await e.temp.commit(e.sha256);
         }
-        store.q.insertClips(rows.map(({ token, characters, ...r }) => ({
+        await store.q.insertClips(rows.map(({ token, characters, ...r }) => ({
           ...r,
           token_hash: sha256Hex(token),
           characters: JSON.stringify(characters),
@@ -162,22 +160,23 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     }
   });
 
-  app.get('/api/clips/:id', async (request) => clipJson(findClip(request.params.id)));
+  app.get('/api/clips/:id', async (request) => clipJson(await findClip(request.params.id)));
 
   app.get('/api/clips/:id/file', async (request, reply) => {
-    const row = findClip(request.params.id);
+    const row = await findClip(request.params.id);
     const etag = `"${row.sha256}"`;
     reply.header('etag', etag).header('cache-control', 'private, no-cache');
     if (request.headers['if-none-match'] === etag) return reply.code(304).send();
+    const body = await store.clips.stream(row.sha256); // before the headers: a store outage is a 503
     reply
       .type(contentTypeOf(row.format))
       .header('content-length', row.size)
       .header('content-disposition', contentDisposition(shownName(row.name)));
-    return reply.send(fs.createReadStream(store.clipPath(row.sha256)));
+    return reply.send(body);
   });
 
   app.delete('/api/clips/:id', async (request) => {
-    const row = findClip(request.params.id);
+    const row = await findClip(request.params.id);
     const token = tokenFrom(request.headers, 'x-clip-token');
     if (!token) {
       throw new ApiError(401, 'token_required',
@@ -187,11 +186,11 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
       throw new ApiError(403, 'forbidden', 'The token does not own this clip.');
     }
     // The owner decides: shares that name the clip stay and report it under `removedClips`.
-    const shares = store.q.deleteClip(row.id);
+    const shares = await store.q.deleteClip(row.id);
     // The bytes go when no other clip row has the same content (a crash here leaves a file
     // no row names, which the next startup removes).
     await store.withLock(row.sha256, async () => {
-      if (!store.q.shaInUse(row.sha256)) await store.remove(store.clipPath(row.sha256));
+      if (!(await store.q.shaInUse(row.sha256))) await store.clips.remove(row.sha256);
     });
     return { id: row.id, deleted: true, shares };
   });

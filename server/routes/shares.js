@@ -5,12 +5,14 @@
 //   GET    /api/shares/:id          the same JSON back (+ id, url, createdAt, removedClips)
 //   GET    /api/shares/:id/result   the result bytes alone (application/octet-stream)
 //   DELETE /api/shares/:id          the share's owner token in `Authorization: Bearer <t>` or `x-share-token`
-import fs from 'node:fs';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
 import { shareBodySchema, shareSchemaError, checkJsonLimits, SHARE_LIMITS } from '../share-schema.js';
 
 const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
+
+/** f(v) now for a value, after it for a promise. */
+const andThen = (v, f) => (typeof v?.then === 'function' ? v.then(f) : f(v));
 
 const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 const bad = (detail) => new ApiError(400, 'invalid_share', detail);
@@ -45,8 +47,8 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
   const missingClipsError = (missing) =>
     new ApiError(404, 'clip_not_found', `The share names clip(s) that do not exist: ${missing.join(', ')}.`);
 
-  const findShare = (id) => {
-    const row = looksLikeId(id) ? store.q.getShare(id) : null;
+  const findShare = async (id) => {
+    const row = looksLikeId(id) ? await store.q.getShare(id) : null;
     if (!row) throw notFound('share', id);
     return row;
   };
@@ -70,11 +72,12 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       throw new ApiError(413, 'share_too_large',
         `The share without its result is ${docJson.length} bytes of JSON; at most ${SHARE_LIMITS.maxDocBytes}.`);
     }
-    const missing = store.q.missingClips(clipIds);
+    const missing = await store.q.missingClips(clipIds);
     if (missing.length) throw missingClipsError(missing);
     // Naming a clip pins it in other people's links: only its owner may do that.
-    const notOwned = clipIds.filter((c) =>
-      !tokenMatches(Object.hasOwn(clipTokens, c) ? clipTokens[c] : null, store.q.clipTokenHash(c)));
+    const hashes = await Promise.all(clipIds.map((c) => store.q.clipTokenHash(c)));
+    const notOwned = clipIds.filter((c, i) =>
+      !tokenMatches(Object.hasOwn(clipTokens, c) ? clipTokens[c] : null, hashes[i]));
     if (notOwned.length) {
       throw new ApiError(403, 'forbidden', `A share may only name clips whose owner token it presents ` +
         `(\`clipTokens: { "<clipId>": "<token>" }\`); missing or wrong for: ${notOwned.join(', ')}.`);
@@ -83,20 +86,20 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     const id = randomId(16);
     const token = newToken();
     const resultFile = bytes ? `${id}.f32` : null;
-    if (bytes) await store.writeFileDurable(store.sharePath(resultFile), bytes);
+    if (bytes) await store.shares.put(resultFile, bytes);
     try {
       // Re-checked inside the transaction: a clip deleted meanwhile fails the share, not the clip.
-      store.q.insertShare(
+      await store.q.insertShare(
         { id, doc: docJson, result_file: resultFile, result_bytes: bytes ? bytes.length : null,
           created_at: new Date().toISOString(), token_hash: sha256Hex(token) },
         clipIds,
-        () => {
-          const gone = store.q.missingClips(clipIds);
+        // SQLite's transaction is synchronous and gets the ids, PostgreSQL's awaits a promise.
+        () => andThen(store.q.missingClips(clipIds), (gone) => {
           if (gone.length) throw missingClipsError(gone);
-        },
+        }),
       );
     } catch (err) {
-      if (resultFile) await store.remove(store.sharePath(resultFile));
+      if (resultFile) await store.shares.remove(resultFile);
       throw err;
     }
     reply.code(201);
@@ -104,27 +107,28 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
   });
 
   app.get('/api/shares/:id', async (request) => {
-    const row = findShare(request.params.id);
+    const row = await findShare(request.params.id);
     const doc = JSON.parse(row.doc);
     if (row.result_file && doc.result) {
-      const bytes = await fs.promises.readFile(store.sharePath(row.result_file));
+      const bytes = await store.shares.read(row.result_file);
       doc.result = { ...doc.result, data: bytes.toString('base64') };
     }
     // Clips their owners deleted since: the share stays, and says which ones are gone.
-    const removedClips = store.q.missingClips([...new Set(doc.scene?.clips ?? [])]);
+    const removedClips = await store.q.missingClips([...new Set(doc.scene?.clips ?? [])]);
     return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc, removedClips };
   });
 
   app.get('/api/shares/:id/result', async (request, reply) => {
-    const row = findShare(request.params.id);
+    const row = await findShare(request.params.id);
     if (!row.result_file) throw new ApiError(404, 'no_result', 'This share has no solved result.');
+    const body = await store.shares.stream(row.result_file);
     reply.type('application/octet-stream').header('content-length', row.result_bytes)
       .header('cache-control', 'public, max-age=31536000, immutable');
-    return reply.send(fs.createReadStream(store.sharePath(row.result_file)));
+    return reply.send(body);
   });
 
   app.delete('/api/shares/:id', async (request) => {
-    const row = findShare(request.params.id);
+    const row = await findShare(request.params.id);
     const token = tokenFrom(request.headers, 'x-share-token');
     if (!token) {
       throw new ApiError(401, 'token_required',
@@ -134,9 +138,9 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       throw new ApiError(403, 'forbidden', row.token_hash ? 'The token does not own this share.'
         : 'This share was made before shares had owner tokens and cannot be deleted through the API.');
     }
-    store.q.deleteShare(row.id);
+    await store.q.deleteShare(row.id);
     // After the row: a crash in between leaves a file no row names, removed at the next start.
-    if (row.result_file) await store.remove(store.sharePath(row.result_file));
+    if (row.result_file) await store.shares.remove(row.result_file);
     return { id: row.id, deleted: true };
   });
 }

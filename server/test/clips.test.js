@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { createHash } from 'node:crypto';
 import { startApp, upload, cmuTakes, getJson, rmrf, tinyBvh, repoRoot } from './helpers.js';
+import { readBlob, blobNames, hasBlob } from './stored.js';
 
 const sha = (b) => createHash('sha256').update(b).digest('hex');
 let s;
@@ -63,7 +64,7 @@ test(`each of the ${takes.length} CMU takes uploads, validates and comes back by
     assert.equal(meta.body.token, undefined, 'metadata must not reveal the token');
     assert.equal(meta.body.token_hash, undefined, 'metadata must not reveal the token hash');
     // Content-addressed storage.
-    const stored = fs.readFileSync(path.join(s.dataDir, 'clips', sha(take.bytes)));
+    const stored = await readBlob(s.dataDir, 'clips', sha(take.bytes));
     assert.ok(stored.equals(take.bytes));
   }
 });
@@ -92,7 +93,7 @@ test('20 parallel uploads all succeed with their own bytes', async () => {
   assert.equal(new Set(ids).size, 20, 'ids must be distinct');
   const back = await Promise.all(ids.map((id) => fileBytes(id)));
   for (const [i, b] of back.entries()) assert.ok(b.bytes.equals(jobs[i].bytes), `upload ${i}: bytes differ`);
-  const tmp = fs.readdirSync(path.join(s.dataDir, 'clips')).filter((n) => n.startsWith('.tmp-'));
+  const tmp = (await blobNames(s.dataDir, 'clips')).filter((n) => n.startsWith('.tmp-'));
   assert.deepEqual(tmp, [], 'no temp files left');
 });
 
@@ -100,7 +101,7 @@ test('delete needs the owner token; shared bytes stay until the last clip naming
   const take = takes[0];
   const a = (await upload(s.url, [{ name: 'a.bvh', bytes: take.bytes }])).body.clips[0];
   const b = (await upload(s.url, [{ name: 'b.bvh', bytes: take.bytes }])).body.clips[0];
-  const stored = path.join(s.dataDir, 'clips', sha(take.bytes));
+  const stored = () => hasBlob(s.dataDir, 'clips', sha(take.bytes));
 
   let res = await fetch(`${s.url}/api/clips/${a.id}`, { method: 'DELETE' });
   assert.equal(res.status, 401);
@@ -115,14 +116,14 @@ test('delete needs the owner token; shared bytes stay until the last clip naming
   assert.deepEqual(await res.json(), { id: a.id, deleted: true, shares: 0 });
   assert.equal((await getJson(`${s.url}/api/clips/${a.id}`)).res.status, 404);
   assert.equal((await fetch(`${s.url}/api/clips/${a.id}/file`)).status, 404);
-  assert.ok(fs.existsSync(stored), 'b still names the same bytes');
+  assert.ok(await stored(), 'b still names the same bytes');
   assert.ok((await fileBytes(b.id)).bytes.equals(take.bytes));
 
   res = await fetch(`${s.url}/api/clips/${b.id}`, { method: 'DELETE', headers: { 'x-clip-token': b.token } });
   assert.equal(res.status, 200);
   // Other uploads of this take from earlier tests still exist, so count rows by sha instead.
-  const rows = s.app.store.q.shaInUse(sha(take.bytes));
-  assert.equal(fs.existsSync(stored), rows, 'file kept exactly when some clip still names it');
+  const rows = await s.app.store.q.shaInUse(sha(take.bytes));
+  assert.equal(await stored(), rows, 'file kept exactly when some clip still names it');
 
   const gone = await fetch(`${s.url}/api/clips/${b.id}`, { method: 'DELETE', headers: { 'x-clip-token': b.token } });
   assert.equal(gone.status, 404);
@@ -131,11 +132,11 @@ test('delete needs the owner token; shared bytes stay until the last clip naming
 test('the last clip with some content takes its file with it', async () => {
   const bytes = tinyBvh(77);
   const c = (await upload(s.url, [{ name: 'only.bvh', bytes }])).body.clips[0];
-  const stored = path.join(s.dataDir, 'clips', sha(bytes));
-  assert.ok(fs.existsSync(stored));
+  const stored = () => hasBlob(s.dataDir, 'clips', sha(bytes));
+  assert.ok(await stored());
   const res = await fetch(`${s.url}/api/clips/${c.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${c.token}` } });
   assert.equal(res.status, 200);
-  assert.equal(fs.existsSync(stored), false);
+  assert.equal(await stored(), false);
 });
 
 test('unknown clip ids answer 404 JSON', async () => {

@@ -5,6 +5,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { buildApp } from '../app.js';
+import { storeOptions } from './stored.js';
 
 export const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const cmuDir = process.env.DUET_DATA_DIR || path.resolve(repoRoot, '../shared/data/cmu');
@@ -23,7 +24,7 @@ export function tempDataDir() {
 /** Builds and starts the app on 127.0.0.1:<free port>. Returns { app, url, dataDir, close }. */
 export async function startApp(opts = {}) {
   const dataDir = opts.dataDir || tempDataDir();
-  const app = await buildApp({ dataDir, logger: false, ...opts });
+  const app = await buildApp({ dataDir, logger: false, ...storeOptions(dataDir), ...opts });
   await app.listen({ port: 0, host: '127.0.0.1' });
   const { port } = app.server.address();
   return { app, url: `http://127.0.0.1:${port}`, dataDir, close: () => app.close() };

@@ -23,7 +23,7 @@ test('a long name of astral characters is cut at 255 code units between pairs, a
   assert.ok(c.name.length <= 255 && c.name.length >= 254, `${c.name.length} code units`);
   assert.ok(c.name.endsWith('\u{1F600}.bvh'), 'the end (with the extension) is kept');
   assert.doesNotMatch(c.name, LONE_SURROGATE);
-  assert.doesNotMatch(s.app.store.q.getClip(c.id).name, LONE_SURROGATE, 'stored well-formed');
+  assert.doesNotMatch((await s.app.store.q.getClip(c.id)).name, LONE_SURROGATE, 'stored well-formed');
   const meta = await getJson(`${s.url}/api/clips/${c.id}`);
   assert.equal(meta.body.name, c.name);
   const file = await fetch(`${s.url}/api/clips/${c.id}/file`);
@@ -37,7 +37,7 @@ test('bidi override characters are kept in the database but never shown', async 
   assert.equal(res.status, 201);
   const c = body.clips[0];
   assert.equal(c.name, 'reportfdp.x.bvh');
-  assert.equal(s.app.store.q.getClip(c.id).name, name, 'stored as given');
+  assert.equal((await s.app.store.q.getClip(c.id)).name, name, 'stored as given');
   const meta = await getJson(`${s.url}/api/clips/${c.id}`);
   assert.doesNotMatch(meta.body.name, BIDI);
   meta.body.characters.forEach((ch) => assert.doesNotMatch(ch, BIDI));

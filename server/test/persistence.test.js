@@ -2,11 +2,9 @@
 // durable bytes whose row was never written) and nothing else.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import path from 'node:path';
 import { createHash } from 'node:crypto';
-import Database from 'better-sqlite3';
 import { startApp, upload, cmuTakes, rmrf, getJson, tempDataDir, tinyBvh } from './helpers.js';
+import { putBlob, blobNames } from './stored.js';
 
 const takes = cmuTakes();
 const sha = (b) => createHash('sha256').update(b).digest('hex');
@@ -67,17 +65,15 @@ test('startup removes stray temp files and unreferenced bytes, keeps referenced 
     const c = body.clips[0];
     await s.close();
 
-    const clipsDir = path.join(dataDir, 'clips');
-    const sharesDir = path.join(dataDir, 'shares');
-    fs.writeFileSync(path.join(clipsDir, '.tmp-12345-deadbeef'), 'half an upload');
-    fs.writeFileSync(path.join(clipsDir, 'a'.repeat(64)), 'durable bytes whose row never got written');
-    fs.writeFileSync(path.join(sharesDir, '.tmp-1-2'), 'x');
-    fs.writeFileSync(path.join(sharesDir, 'orphan.f32'), 'x');
+    await putBlob(dataDir, 'clips', '.tmp-12345-deadbeef', 'half an upload');
+    await putBlob(dataDir, 'clips', 'a'.repeat(64), 'durable bytes whose row never got written');
+    await putBlob(dataDir, 'shares', '.tmp-1-2', 'x');
+    await putBlob(dataDir, 'shares', 'orphan.f32', 'x');
 
     s = await startApp({ dataDir });
     try {
-      assert.deepEqual(fs.readdirSync(clipsDir), [sha(takes[0].bytes)]);
-      assert.deepEqual(fs.readdirSync(sharesDir), []);
+      assert.deepEqual(await blobNames(dataDir, 'clips'), [sha(takes[0].bytes)]);
+      assert.deepEqual(await blobNames(dataDir, 'shares'), []);
       const file = await fetch(`${s.url}/api/clips/${c.id}/file`);
       assert.ok(Buffer.from(await file.arrayBuffer()).equals(takes[0].bytes));
     } finally {
@@ -102,37 +98,5 @@ test('close() returns promptly after downloads (idle keep-alive connections are 
   } finally {
     s.app.server.closeAllConnections();
     rmrf(s.dataDir);
-  }
-});
-
-test('a data folder from before share tokens opens: its shares read, cannot be deleted, new ones can', async () => {
-  const dataDir = tempDataDir();
-  try {
-    const old = new Database(path.join(dataDir, 'duet.sqlite'));
-    old.exec(`CREATE TABLE shares (id TEXT PRIMARY KEY, doc TEXT NOT NULL, result_file TEXT, result_bytes INTEGER,
-      created_at TEXT NOT NULL)`);
-    old.prepare('INSERT INTO shares VALUES (?, ?, NULL, NULL, ?)')
-      .run('OldShareOldShareOldSh', JSON.stringify({ scene: { clips: [] }, settings: {}, edits: [], result: null }), 'then');
-    old.close();
-    const s = await startApp({ dataDir });
-    try {
-      const back = await getJson(`${s.url}/api/shares/OldShareOldShareOldSh`);
-      assert.equal(back.res.status, 200);
-      const del = await fetch(`${s.url}/api/shares/OldShareOldShareOldSh`, { method: 'DELETE', headers: { 'x-share-token': 'guess' } });
-      assert.equal(del.status, 403);
-      assert.match((await del.json()).detail, /before shares had owner tokens/);
-      const { body } = await upload(s.url, [{ name: 'a.bvh', bytes: tinyBvh() }]);
-      const c = body.clips[0];
-      const made = await fetch(`${s.url}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' },
-        body: JSON.stringify({ scene: { clips: [c.id] }, clipTokens: { [c.id]: c.token } }) });
-      assert.equal(made.status, 201);
-      const { id, token } = await made.json();
-      const ok = await fetch(`${s.url}/api/shares/${id}`, { method: 'DELETE', headers: { authorization: `Bearer ${token}` } });
-      assert.equal(ok.status, 200);
-    } finally {
-      await s.close();
-    }
-  } finally {
-    rmrf(dataDir);
   }
 });

@@ -3,9 +3,8 @@
 // shares name is the owner's choice: the clip goes and those shares report it as removed.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import path from 'node:path';
 import { startApp, upload, rmrf, getJson, tinyBvh } from './helpers.js';
+import { hasBlob } from './stored.js';
 
 let s;
 before(async () => { s = await startApp(); });
@@ -63,16 +62,16 @@ test("a stranger's share naming my clip is refused (403); my own share with my t
   const back = await getJson(`${s.url}/api/shares/${body.id}`);
   assert.equal(back.body.token, undefined, 'the token is never shown again');
   assert.equal(back.body.clipTokens, undefined, 'clip tokens are not stored in the share');
-  assert.doesNotMatch(s.app.store.q.getShare(body.id).doc, new RegExp(theirs.token), 'nor written to the database');
-  assert.notEqual(s.app.store.q.getShare(body.id).token_hash, body.token, 'stored hashed');
+  assert.doesNotMatch((await s.app.store.q.getShare(body.id)).doc, new RegExp(theirs.token), 'nor written to the database');
+  assert.notEqual((await s.app.store.q.getShare(body.id)).token_hash, body.token, 'stored hashed');
 });
 
 test('a share is deleted with its token, and not without it', async () => {
   const c = await myClip(5);
   const { res, body: share } = await postShare({ scene: { clips: [c.id] }, clipTokens: { [c.id]: c.token }, result });
   assert.equal(res.status, 201, JSON.stringify(share));
-  const f32 = path.join(s.dataDir, 'shares', `${share.id}.f32`);
-  assert.ok(fs.existsSync(f32));
+  const f32 = () => hasBlob(s.dataDir, 'shares', `${share.id}.f32`);
+  assert.ok(await f32());
 
   const none = await del('shares', share.id, null);
   assert.equal(none.res.status, 401);
@@ -88,11 +87,11 @@ test('a share is deleted with its token, and not without it', async () => {
   const after = await getJson(`${s.url}/api/shares/${share.id}`);
   assert.equal(after.res.status, 404);
   assert.equal(after.body.error, 'not_found');
-  assert.equal(fs.existsSync(f32), false, 'the result file is removed');
+  assert.equal(await f32(), false, 'the result file is removed');
   assert.equal((await del('shares', share.id, share.token)).res.status, 404);
   // The clip stays, and is no longer named by any share.
   assert.equal((await fetch(`${s.url}/api/clips/${c.id}`)).status, 200);
-  assert.deepEqual(s.app.store.q.sharesUsingClip(c.id), []);
+  assert.deepEqual(await s.app.store.q.sharesUsingClip(c.id), []);
 });
 
 test('deleting a clip that shares name: the clip goes, the shares say which clips were removed', async () => {

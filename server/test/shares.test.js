@@ -2,9 +2,8 @@
 // shares name clips (no copies) and refuse unknown clips (ownership: share-owner.test.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import path from 'node:path';
 import { startApp, upload, cmuTakes, rmrf, getJson } from './helpers.js';
+import { blobNames, readBlob, hasBlob } from './stored.js';
 
 const takes = cmuTakes();
 let s;
@@ -62,9 +61,8 @@ test('a share round trip returns the same JSON and the exact Float32 result', as
   assert.deepEqual(Buffer.from(got.buffer), Buffer.from(floats.buffer));
 
   // Kept as binary, not as JSON numbers.
-  const f32 = path.join(s.dataDir, 'shares', `${body.id}.f32`);
-  assert.equal(fs.statSync(f32).size, floats.byteLength);
-  const row = s.app.store.q.getShare(body.id);
+  assert.equal((await readBlob(s.dataDir, 'shares', `${body.id}.f32`)).length, floats.byteLength);
+  const row = await s.app.store.q.getShare(body.id);
   assert.ok(row.doc.length < 2000, 'the stored JSON does not hold the result numbers');
 
   const raw = await fetch(`${s.url}/api/shares/${body.id}/result`);
@@ -88,10 +86,10 @@ test('share ids are distinct and random', async () => {
 });
 
 test('a share names clips; it does not copy them', async () => {
-  const before = fs.readdirSync(path.join(s.dataDir, 'clips')).sort();
+  const before = await blobNames(s.dataDir, 'clips');
   const { res } = await postShare({ scene: { clips: [clips[0].id, clips[1].id] }, result: { encoding: 'f32-base64', data: sampleResult(2, 2).data } });
   assert.equal(res.status, 201);
-  assert.deepEqual(fs.readdirSync(path.join(s.dataDir, 'clips')).sort(), before);
+  assert.deepEqual(await blobNames(s.dataDir, 'clips'), before);
 });
 
 test('unknown clips -> 404 naming them; unknown share -> 404', async () => {

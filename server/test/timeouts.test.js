@@ -4,10 +4,9 @@
 // uploads. Every client here talks to 127.0.0.1 and is bounded in time.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import net from 'node:net';
-import path from 'node:path';
 import { startApp, rmrf, tinyBvh, upload } from './helpers.js';
+import { blobNames } from './stored.js';
 
 const LIMITS = { requestTimeoutMs: 1500, headersTimeoutMs: 800, idleTimeoutMs: 700, maxUploadsPerClient: 2 };
 const CLIENT_BOUND_MS = 8000; // no client below lives longer than this, whatever the server does
@@ -52,15 +51,15 @@ function client(first, { everyMs = 0, drip = () => chunk('0') } = {}) {
   });
 }
 
-const tempFiles = () => fs.readdirSync(path.join(s.dataDir, 'clips')).filter((n) => n.startsWith('.tmp-'));
+const tempFiles = async () => (await blobNames(s.dataDir, 'clips')).filter((n) => n.startsWith('.tmp-'));
 async function noTempFilesSoon() {
-  for (let i = 0; i < 40 && tempFiles().length; i++) await new Promise((r) => setTimeout(r, 50));
+  for (let i = 0; i < 40 && (await tempFiles()).length; i++) await new Promise((r) => setTimeout(r, 50));
   return tempFiles();
 }
-const rowCount = () => s.app.store.q.allClipShas().size;
+const rowCount = async () => (await s.app.store.q.allClipShas()).size;
 
 test('an upload dripping a byte every 100 ms is cut at the request timeout; its bytes are removed', async () => {
-  const rows = rowCount();
+  const rows = await rowCount();
   const r = await client(HEAD + chunk(PART), { everyMs: 100, drip: () => chunk('0') });
   assert.notEqual(r.closedAfterMs, null, `the server kept the dripping upload open for ${CLIENT_BOUND_MS} ms`);
   assert.ok(r.closedAfterMs >= LIMITS.requestTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1500,
@@ -70,7 +69,7 @@ test('an upload dripping a byte every 100 ms is cut at the request timeout; its 
     assert.deepEqual(Object.keys(JSON.parse(r.response.slice(r.response.indexOf('\r\n\r\n') + 4))), ['error', 'detail']);
   }
   assert.deepEqual(await noTempFilesSoon(), [], 'no partial bytes left');
-  assert.equal(rowCount(), rows, 'no clip row');
+  assert.equal(await rowCount(), rows, 'no clip row');
 });
 
 test('a stalled upload (nothing sent after the first bytes) is dropped at the idle timeout', async () => {

@@ -8,6 +8,7 @@ import path from 'node:path';
 import http from 'node:http';
 import { randomBytes } from 'node:crypto';
 import { startApp, upload, cmuTakes, rmrf, tinyBvh, getJson } from './helpers.js';
+import { blobNames, hasBlob } from './stored.js';
 
 const takes = cmuTakes();
 let s; // default limits (64 MB)
@@ -25,15 +26,15 @@ after(async () => {
 });
 
 function clipFiles(dataDir) {
-  return fs.readdirSync(path.join(dataDir, 'clips'));
+  return blobNames(dataDir, 'clips');
 }
-function clipRows(server) {
-  return server.app.store.q.allClipShas().size;
+async function clipRows(server) {
+  return (await server.app.store.q.allClipShas()).size;
 }
 
 async function assertRefused(server, files, status, error, check) {
-  const filesBefore = clipFiles(server.dataDir).length;
-  const rowsBefore = clipRows(server);
+  const filesBefore = (await clipFiles(server.dataDir)).length;
+  const rowsBefore = await clipRows(server);
   const { res, body } = await upload(server.url, files);
   assert.equal(res.status, status, JSON.stringify(body));
   assert.equal(body.error, error);
@@ -41,8 +42,8 @@ async function assertRefused(server, files, status, error, check) {
   assert.equal(body.stack, undefined);
   assert.match(res.headers.get('content-type'), /^application\/json/);
   check?.(body);
-  assert.equal(clipFiles(server.dataDir).length, filesBefore, 'no file left behind');
-  assert.equal(clipRows(server), rowsBefore, 'no row left behind');
+  assert.equal((await clipFiles(server.dataDir)).length, filesBefore, 'no file left behind');
+  assert.equal(await clipRows(server), rowsBefore, 'no row left behind');
 }
 
 test('a truncated BVH is refused with 400 and the reader\'s file name and line', async () => {
@@ -93,9 +94,9 @@ test('a path-like file name is metadata only; the file is stored under its hash'
   assert.doesNotMatch(c.name, /[/\\]/, 'no path separators in the kept name');
   assert.match(c.name, /passwd\.bvh$/);
   const meta = (await getJson(`${s.url}/api/clips/${c.id}`)).body;
-  assert.ok(fs.existsSync(path.join(s.dataDir, 'clips', meta.sha256)));
+  assert.ok(await hasBlob(s.dataDir, 'clips', meta.sha256));
   assert.ok(!fs.existsSync(path.join(s.dataDir, '..', 'etc', 'passwd.bvh')));
-  assert.ok(!fs.existsSync(path.join(s.dataDir, 'clips', c.name)));
+  assert.ok(!(await hasBlob(s.dataDir, 'clips', c.name)));
   const back = await fetch(`${s.url}/api/clips/${c.id}/file`);
   assert.ok(Buffer.from(await back.arrayBuffer()).equals(tinyBvh(3)));
   // Backslashes and control characters are dropped too.
@@ -154,7 +155,7 @@ test('a 100 MiB streamed upload (no Content-Length) gets 413 before it is all se
   assert.equal(body.error, 'payload_too_large');
   assert.ok(sentMiB < 100, `answered after ${sentMiB} MiB; expected before the whole 100 MiB`);
   assert.ok(Date.now() - t0 < 30_000);
-  assert.deepEqual(clipFiles(s.dataDir).filter((n) => n.startsWith('.tmp-')), [], 'temp file removed');
+  assert.deepEqual((await clipFiles(s.dataDir)).filter((n) => n.startsWith('.tmp-')), [], 'temp file removed');
   const health = await getJson(`${s.url}/api/health`);
   assert.equal(health.body.ok, true, 'server still answers');
 });
