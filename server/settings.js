@@ -21,6 +21,10 @@ export const SETTINGS = {
   keepAliveTimeoutMs: { env: 'KEEP_ALIVE_TIMEOUT_MS', default: 5_000 },
   // Uploads (POST /api/clips) one client address may have in flight at once.
   maxUploadsPerClient: { env: 'MAX_UPLOADS_PER_CLIENT', default: 4 },
+  // Worker threads that read uploads (off the event loop), and the limits of one read.
+  parseWorkers: { env: 'PARSE_WORKERS', default: 2 },
+  parseTimeoutMs: { env: 'PARSE_TIMEOUT_MS', default: 60_000 },
+  parseMemoryMb: { env: 'PARSE_MEMORY_MB', default: 1024 }, // a worker's heap
   // The studio store (storage/pg-s3.js): all of DATABASE_URL, S3_ENDPOINT, S3_BUCKET, or none
   // for the embedded one. Credentials: the standard AWS_ACCESS_KEY_ID / AWS_SECRET_ACCESS_KEY.
   databaseUrl: { env: 'DATABASE_URL', default: null, text: true }, // postgres://user:pw@host:5432/db
@@ -56,7 +60,9 @@ export function settingsFromEnv(env = process.env) {
       out[key] = raw;
     } else {
       const n = Number(raw);
-      if (!Number.isFinite(n) || n < 0) throw new Error(`${name} must be a non-negative number, got ${JSON.stringify(raw)}`);
+      if (!Number.isFinite(n) || n < 0) {
+        throw new Error(`${name} must be a non-negative number, got ${JSON.stringify(raw)}`);
+      }
       out[key] = n;
     }
   }

@@ -7,11 +7,37 @@ import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
-import { summarizeScene } from '../clip-reader.js';
-import { shownName } from '../names.js';
+import { readUpload } from '../clip-reader.js';
+import { shownName, MAX_NAME_LENGTH } from '../names.js';
 import { drainRequest } from '../drain.js';
 
 const MAX_FILES_PER_UPLOAD = 32;
+
+// What the API says about a clip, as response schemas: Fastify serializes by them, so only these
+// fields, with these types, ever leave the server (never token_hash, say).
+const CLIP_FIELDS = {
+  id: { type: 'string' },
+  name: { type: 'string', maxLength: MAX_NAME_LENGTH },
+  format: { type: 'string', enum: Object.keys(CLIP_FORMATS) },
+  characters: { type: 'array', items: { type: 'string', maxLength: MAX_NAME_LENGTH } },
+  joints: { type: 'integer', minimum: 0 },
+  frames: { type: 'integer', minimum: 0 },
+  fps: { type: 'number', minimum: 0 },
+  size: { type: 'integer', minimum: 0 },
+  sha256: { type: 'string' },
+};
+const clipSchema = {
+  type: 'object', additionalProperties: false, properties: { ...CLIP_FIELDS, uploadedAt: { type: 'string' } },
+};
+const uploadedSchema = {
+  type: 'object',
+  properties: {
+    clips: {
+      type: 'array',
+      items: { type: 'object', additionalProperties: false, properties: { ...CLIP_FIELDS, token: { type: 'string' } } },
+    },
+  },
+};
 
 export function clipJson(row) {
   return {
@@ -28,7 +54,7 @@ export function clipJson(row) {
   };
 }
 
-export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
+export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
   const tooLarge = () =>
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
@@ -38,6 +64,8 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     if (!row) throw notFound('clip', id);
     return row;
   };
+
+  app.decorateRequest('bytesBefore', 0); // the socket's bytesRead when the upload's headers came
 
   // Uploads in flight per client address: a few slow clients cannot hold every connection.
   const uploading = new Map();
@@ -57,11 +85,13 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
   };
 
   app.post('/api/clips', {
+    schema: { response: { 201: uploadedSchema } },
     onRequest: async (request, reply) => {
       // Refuse a declared oversize body before reading any of it (multipart envelope allowed).
       const declared = Number(request.headers['content-length']);
       if (Number.isFinite(declared) && declared > maxUploadBytes + 1024 * 1024) throw tooLarge();
       if (maxUploadsPerClient > 0) countUpload(request, reply);
+      request.bytesBefore = request.raw.socket?.bytesRead ?? 0;
     },
   }, async (request, reply) => {
     if (!request.isMultipart()) {
@@ -79,7 +109,8 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         const name = cleanClipName(part.filename);
         const format = formatOfName(name);
         if (!format) {
-          throw new ApiError(415, 'unsupported_format', `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
+          throw new ApiError(415, 'unsupported_format',
+            `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
         }
         const entry = { temp: await store.clips.stage(), name, format };
         staged.push(entry);
@@ -97,9 +128,9 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         if (part.file.truncated) throw tooLarge();
         const bytes = Buffer.concat(chunks, size);
         receiving = false;
-        // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
-        const scene = await readClipFile(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), name);
-        entry.summary = summarizeScene(scene, name);
+        // Throws a 400 malformed_file or 415, answered by the error handler.
+        const view = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+        entry.summary = await readUpload(summarize, view, name, request.log);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks
@@ -156,11 +187,16 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     } catch (err) {
       await Promise.all(staged.map((e) => e.temp.discard()));
       drainRequest(request.raw, 2 * maxUploadBytes + 1024 * 1024);
+      // A body cut off past the limit is refused for its size, not for the broken multipart
+      // (the parser can fail before every byte has been counted above).
+      const received = (request.raw.socket?.bytesRead ?? 0) - request.bytesBefore;
+      if (receiving && !(err instanceof ApiError) && !err?.syscall && received > maxUploadBytes) throw tooLarge();
       throw receiving ? asClientError(err) : err;
     }
   });
 
-  app.get('/api/clips/:id', async (request) => clipJson(await findClip(request.params.id)));
+  app.get('/api/clips/:id', { schema: { response: { 200: clipSchema } } },
+    async (request) => clipJson(await findClip(request.params.id)));
 
   app.get('/api/clips/:id/file', async (request, reply) => {
     const row = await findClip(request.params.id);

@@ -7,6 +7,7 @@
 //   DELETE /api/shares/:id          the share's owner token in `Authorization: Bearer <t>` or `x-share-token`
 import { ApiError, notFound } from '../errors.js';
 import { randomId, looksLikeId, newToken, sha256Hex, tokenMatches, tokenFrom } from '../ids.js';
+import { shownName } from '../names.js';
 import { shareBodySchema, shareSchemaError, checkJsonLimits, SHARE_LIMITS } from '../share-schema.js';
 
 const BASE64 = /^[A-Za-z0-9+/]*={0,2}$/;
@@ -43,6 +44,16 @@ export function parseShare(body) {
   return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], clipTokens, bytes };
 }
 
+/** The names in a share's scene that the editor shows (title, files, characters), shown safely. */
+function shownNames(scene) {
+  if (!isPlainObject(scene)) return;
+  if (typeof scene.title === 'string') scene.title = shownName(scene.title);
+  if (Array.isArray(scene.files)) scene.files = scene.files.map((f) => (typeof f === 'string' ? shownName(f) : f));
+  if (Array.isArray(scene.characters)) {
+    for (const c of scene.characters) if (isPlainObject(c) && typeof c.name === 'string') c.name = shownName(c.name);
+  }
+}
+
 export default function shareRoutes(app, { store, maxUploadBytes }) {
   const missingClipsError = (missing) =>
     new ApiError(404, 'clip_not_found', `The share names clip(s) that do not exist: ${missing.join(', ')}.`);
@@ -58,6 +69,9 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     bodyLimit: Math.ceil((maxUploadBytes * 4) / 3) + 1024 * 1024,
     // Before the schema: the limits no schema can say, on the parsed body.
     preValidation: async (request) => {
+      if (!/^application\/json\s*(;|$)/i.test(request.headers['content-type'] || '')) {
+        throw new ApiError(415, 'unsupported_media_type', 'Send a share as application/json.');
+      }
       if (!isPlainObject(request.body)) {
         throw bad('The body must be a JSON object { scene, clipTokens, settings, edits, result }.');
       }
@@ -113,6 +127,7 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
       const bytes = await store.shares.read(row.result_file);
       doc.result = { ...doc.result, data: bytes.toString('base64') };
     }
+    shownNames(doc.scene);
     // Clips their owners deleted since: the share stays, and says which ones are gone.
     const removedClips = await store.q.missingClips([...new Set(doc.scene?.clips ?? [])]);
     return { id: row.id, url: `/s/${row.id}`, createdAt: row.created_at, ...doc, removedClips };
@@ -122,8 +137,9 @@ export default function shareRoutes(app, { store, maxUploadBytes }) {
     const row = await findShare(request.params.id);
     if (!row.result_file) throw new ApiError(404, 'no_result', 'This share has no solved result.');
     const body = await store.shares.stream(row.result_file);
+    // The bytes never change, but the share can be deleted: caches ask again each time.
     reply.type('application/octet-stream').header('content-length', row.result_bytes)
-      .header('cache-control', 'public, max-age=31536000, immutable');
+      .header('cache-control', 'no-cache');
     return reply.send(body);
   });
 

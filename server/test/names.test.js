@@ -1,5 +1,6 @@
 // Names from uploads (issue 16): stored as given within 255 code units, truncation never splits
-// a surrogate pair, and bidi controls are removed wherever a name is shown.
+// a surrogate pair, and bidi controls are removed wherever a name is shown; clip answers follow
+// their response schemas.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startApp, upload, rmrf, getJson, tinyBvh } from './helpers.js';
@@ -28,7 +29,8 @@ test('a long name of astral characters is cut at 255 code units between pairs, a
   assert.equal(meta.body.name, c.name);
   const file = await fetch(`${s.url}/api/clips/${c.id}/file`);
   assert.equal(file.status, 200, 'the download names it in Content-Disposition');
-  assert.ok(decodeURIComponent(/filename\*=UTF-8''(.*)$/.exec(file.headers.get('content-disposition'))[1]).endsWith('.bvh'));
+  const utf8Name = /filename\*=UTF-8''(.*)$/.exec(file.headers.get('content-disposition'))[1];
+  assert.ok(decodeURIComponent(utf8Name).endsWith('.bvh'));
 });
 
 test('bidi override characters are kept in the database but never shown', async () => {
@@ -55,4 +57,32 @@ test('truncateName and shownName on their own', () => {
   assert.equal(truncateName('abcd', 3), 'abc');
   assert.equal(shownName('a\u202Ab\u202Bc\u202Cd\u202De\u202Ef\u2066g\u2067h\u2068i\u2069'), 'abcdefghi');
   assert.equal(shownName('a\ud800b'), 'a\ufffdb', 'a lone surrogate is shown as U+FFFD');
+});
+
+test('clip answers carry exactly the documented fields (response schemas), never the token hash', async () => {
+  const { body } = await upload(s.url, [{ name: 'fields.bvh', bytes: tinyBvh() }]);
+  const c = body.clips[0];
+  assert.deepEqual(Object.keys(c).sort(),
+    ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'token']);
+  const meta = await getJson(`${s.url}/api/clips/${c.id}`);
+  assert.deepEqual(Object.keys(meta.body).sort(),
+    ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'uploadedAt']);
+  assert.equal(JSON.stringify(meta.body).includes((await s.app.store.q.getClip(c.id)).token_hash), false);
+});
+
+test("a share's title, file names and character names come back without bidi controls", async () => {
+  const { body } = await upload(s.url, [{ name: 'a.bvh', bytes: tinyBvh() }]);
+  const c = body.clips[0];
+  const scene = {
+    clips: [c.id], title: 'duet\u202E4pm.exe', files: ['a\u2066.bvh'], characters: [{ name: 'Lead\u202D' }],
+  };
+  const res = await fetch(`${s.url}/api/shares`, {
+    method: 'POST', headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({ scene, clipTokens: { [c.id]: c.token } }),
+  });
+  assert.equal(res.status, 201);
+  const back = await getJson(`${s.url}/api/shares/${(await res.json()).id}`);
+  assert.equal(back.body.scene.title, 'duet4pm.exe');
+  assert.deepEqual(back.body.scene.files, ['a.bvh']);
+  assert.equal(back.body.scene.characters[0].name, 'Lead');
 });

@@ -46,7 +46,8 @@ test('close and rebuild on the same DATA_DIR: clips, bytes, shares and tokens su
       const del = await fetch(`${s.url}/api/clips/${last.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${last.token}` } });
       assert.equal(del.status, 200);
       // ...and so does the share's.
-      const gone = await fetch(`${s.url}/api/shares/${share.id}`, { method: 'DELETE', headers: { 'x-share-token': share.token } });
+      const gone = await fetch(`${s.url}/api/shares/${share.id}`,
+        { method: 'DELETE', headers: { 'x-share-token': share.token } });
       assert.equal(gone.status, 200);
       assert.equal((await fetch(`${s.url}/api/shares/${share.id}`)).status, 404);
     } finally {

@@ -30,7 +30,9 @@ async function myClip(frames = 3) {
   assert.equal(res.status, 201, JSON.stringify(body));
   return body.clips[0];
 }
-const result = { encoding: 'f32-base64', frames: 1, data: Buffer.from(new Float32Array([1, 2, 3]).buffer).toString('base64') };
+const result = {
+  encoding: 'f32-base64', frames: 1, data: Buffer.from(new Float32Array([1, 2, 3]).buffer).toString('base64'),
+};
 
 test("a stranger's share naming my clip is refused (403); my own share with my token is made", async () => {
   const mine = await myClip(3);
@@ -72,6 +74,9 @@ test('a share is deleted with its token, and not without it', async () => {
   assert.equal(res.status, 201, JSON.stringify(share));
   const f32 = () => hasBlob(s.dataDir, 'shares', `${share.id}.f32`);
   assert.ok(await f32());
+  const raw = await fetch(`${s.url}/api/shares/${share.id}/result`);
+  assert.equal(raw.headers.get('cache-control'), 'no-cache', 'a deletable result is not cached as immutable');
+  await raw.arrayBuffer();
 
   const none = await del('shares', share.id, null);
   assert.equal(none.res.status, 401);
@@ -88,6 +93,7 @@ test('a share is deleted with its token, and not without it', async () => {
   assert.equal(after.res.status, 404);
   assert.equal(after.body.error, 'not_found');
   assert.equal(await f32(), false, 'the result file is removed');
+  assert.equal((await fetch(`${s.url}/api/shares/${share.id}/result`)).status, 404);
   assert.equal((await del('shares', share.id, share.token)).res.status, 404);
   // The clip stays, and is no longer named by any share.
   assert.equal((await fetch(`${s.url}/api/clips/${c.id}`)).status, 200);
@@ -98,7 +104,9 @@ test('deleting a clip that shares name: the clip goes, the shares say which clip
   const a = await myClip(6);
   const b = await myClip(7);
   const tokens = { [a.id]: a.token, [b.id]: b.token };
-  const { body: share } = await postShare({ scene: { clips: [a.id, b.id], files: ['a.bvh', 'b.bvh'] }, clipTokens: tokens, result });
+  const { body: share } = await postShare({
+    scene: { clips: [a.id, b.id], files: ['a.bvh', 'b.bvh'] }, clipTokens: tokens, result,
+  });
   assert.ok(share.id, JSON.stringify(share));
   const before = await getJson(`${s.url}/api/shares/${share.id}`);
   assert.deepEqual(before.body.removedClips, []);

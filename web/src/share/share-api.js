@@ -24,7 +24,10 @@ function tokenBook(key) {
     try { storage.setItem(key, JSON.stringify(book)); } catch { memory.set(key, book); } // quota, private mode
   };
   return {
-    get: (id) => (Object.hasOwn(read(), id) ? read()[id] : null),
+    get: (id) => {
+      const book = read();
+      return Object.hasOwn(book, id) ? book[id] : null;
+    },
     set: (id, token) => write({ ...read(), [id]: token }),
     forget: (id) => { const book = read(); delete book[id]; write(book); },
   };
@@ -120,7 +123,8 @@ export async function loadShare(id, { base = '' } = {}) {
   const removed = share.removedClips ?? [];
   if (removed.length) {
     const names = removed.map((c) => share.scene.files?.[share.scene.clips.indexOf(c)] ?? c);
-    throw new Error(`share: clip removed by its owner (${names.join(', ')}); the shared result cannot be shown without it`);
+    throw new Error(`share: clip removed by its owner (${names.join(', ')}); `
+      + 'the shared result cannot be shown without it');
   }
   const files = await Promise.all(share.scene.clips.map(async (clipId, i) => {
     const res = await fetch(`${base}/api/clips/${encodeURIComponent(clipId)}/file`);
