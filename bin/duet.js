@@ -1,18 +1,22 @@
 #!/usr/bin/env node
-// The duet command line: `duet retarget ...`, `duet info FILE...`. See README.md.
+// The duet command line: `duet retarget ...`, `duet info FILE...`, `duet batch ...`, `duet worker`. See README.md.
 import { retargetCommand } from './commands/retarget.js';
 import { infoCommand } from './commands/info.js';
+import { batchCommand } from './commands/batch.js';
+import { workerCommand } from './commands/worker.js';
 
 const USAGE = `usage: duet <command> [options]
 commands:
   retarget A.bvh B.bvh --scale 1.1,0.9 --out DIR [options]   retarget an interaction (duet retarget --help)
-  info FILE...                                              what a clip holds (characters, joints, frames, fps)`;
+  info FILE...                                              what a clip holds (characters, joints, frames, fps)
+  batch FOLDER|CLIP... --recipe recipe.json [--status]      one retarget job per take (duet batch --help)
+  worker                                                    solve queued batch jobs (needs DATABASE_URL)`;
 
 // `duet ... | head` closes stdout early: that is the reader's choice, not an error.
 process.stdout.on('error', (e) => { if (e.code === 'EPIPE') process.exit(0); throw e; });
 
 const [cmd, ...args] = process.argv.slice(2);
-const commands = { retarget: retargetCommand, info: infoCommand };
+const commands = { retarget: retargetCommand, info: infoCommand, batch: batchCommand, worker: workerCommand };
 if (!cmd || cmd === '--help' || cmd === '-h') {
   console.log(USAGE);
   process.exit(cmd ? 0 : 2);
