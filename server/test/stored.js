@@ -18,7 +18,7 @@ export function storeOptions(dataDir) {
   return {
     databaseUrl: process.env.DATABASE_URL,
     databaseSchema: `t_${tag(dataDir)}`,
-    databasePoolMax: 4,
+    databasePoolMax: 8,
     s3Endpoint: process.env.S3_ENDPOINT,
     s3Bucket: process.env.S3_BUCKET,
     s3Prefix: `${tag(dataDir)}/`,
