@@ -2,12 +2,15 @@
 // Duet test runner (what `npm test` runs after setup and build).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   node scripts/test.mjs [--only=suite,suite]     suites: native, web, server, cross, wasm-js, e2e
+//   node scripts/test.mjs [--only=suite,suite]     suites: native, web, server, server-pg, cross, wasm-js, e2e
 //
 // In order: ctest in build/native (GoogleTests); node --test over the *.test.js files under
 // web/test, server/test, tests/cross and wasm/test-js (one suite each; the files are
 // collected here since Node 20's --test does not expand globs); the Playwright end-to-end
-// tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). A failing suite does
+// tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). server-pg runs server/test
+// again on PostgreSQL + SeaweedFS's S3 (started here, in temp folders on loopback ports, stopped
+// at the end; the suite fails if they cannot start), less the files about the embedded store
+// alone, plus server/test-studio (several server processes on that shared store). A failing suite does
 // not stop the others. At the end: one line per suite, then exactly one line
 //   N passed, N failed[, N skipped]
 // and the exit status is 1 if anything failed, a suite could not run, or no test ran at all.
@@ -103,14 +106,14 @@ function parseTap(file) {
   };
 }
 
-async function nodeSuite(name, files, extra = []) {
+async function nodeSuite(name, files, extra = [], env = null) {
   if (files.length === 0) return { none: true };
   const tap = path.join(results, `${name}.tap`);
   fs.rmSync(tap, { force: true });
   const r = await run(process.execPath, ['--test', ...extra,
     '--test-reporter=spec', '--test-reporter-destination=stdout',
     '--test-reporter=tap', `--test-reporter-destination=${tap}`,
-    ...files.map((f) => path.relative(root, f))]);
+    ...files.map((f) => path.relative(root, f))], env ? { env: { ...process.env, ...env } } : {});
   if (r.error) return { error: `cannot run node: ${r.error.message}` };
   const counts = parseTap(tap);
   if (!counts) return { error: `node --test exited with ${r.code ?? r.signal} and reported no counts` };
@@ -118,10 +121,32 @@ async function nodeSuite(name, files, extra = []) {
   return counts;
 }
 
+// About the embedded store only: its promises-fs (disk-full), its SQLite file (kill: SIGKILL
+// and reopen; server/test-studio has the studio store's), its SQLite history.
+const EMBEDDED_ONLY = new Set(['disk-full.test.js', 'kill.test.js', 'persistence-sqlite.test.js']);
+
+async function studioSuite() {
+  const { startStudioServices } = await import('../tests/services/studio.js');
+  const t0 = performance.now();
+  const services = await startStudioServices();
+  console.log(`test: PostgreSQL at ${services.pg.url}, S3 at ${services.s3.endpoint} ` +
+    `(started in ${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  try {
+    const files = [
+      ...collect(path.join(root, 'server', 'test')).filter((f) => !EMBEDDED_ONLY.has(path.basename(f))),
+      ...collect(path.join(root, 'server', 'test-studio')),
+    ];
+    return await nodeSuite('server-pg', files, [], { ...services.env, DUET_TEST_STORE: 'pg-s3' });
+  } finally {
+    await services.stop();
+  }
+}
+
 const suites = [
   ['native', 'ctest (GoogleTest, build/native)', ctestSuite],
   ['web', 'web/test', () => nodeSuite('web', collect(path.join(root, 'web', 'test')))],
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
+  ['server-pg', 'server/test + server/test-studio on PostgreSQL + S3 (SeaweedFS)', studioSuite],
   ['cross', 'tests/cross', () => nodeSuite('cross', collect(path.join(root, 'tests', 'cross')))],
   ['wasm-js', 'wasm/test-js', () => nodeSuite('wasm-js', collect(path.join(root, 'wasm', 'test-js')))],
   ['e2e', 'tests/e2e (Playwright, Chromium)', () => nodeSuite('e2e',
@@ -148,14 +173,14 @@ let passed = 0, failed = 0, skipped = 0;
 console.log('\n=== summary ===');
 for (const [name, r] of summary) {
   if (r.none) {
-    console.log(`  ${name.padEnd(8)} no test files`);
+    console.log(`  ${name.padEnd(9)} no test files`);
     continue;
   }
   const p = r.passed || 0, f = r.failed || 0, s = r.skipped || 0;
   passed += p;
   failed += f;
   skipped += s;
-  let line = `  ${name.padEnd(8)} ${p} passed, ${f} failed${s ? `, ${s} skipped` : ''} (${r.seconds.toFixed(1)} s)`;
+  let line = `  ${name.padEnd(9)} ${p} passed, ${f} failed${s ? `, ${s} skipped` : ''} (${r.seconds.toFixed(1)} s)`;
   if (r.error) {
     line += `  ERROR: ${r.error}`;
     if (f === 0) failed += 1; // a suite that could not run counts as a failure

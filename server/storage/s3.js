@@ -25,7 +25,7 @@ export function s3Client({ endpoint, region = 'us-east-1', forcePathStyle = true
     region,
     forcePathStyle, // SeaweedFS, MinIO and most self-hosted stores serve buckets by path
     maxAttempts: 2, // one retry; a store that is down must answer 503 promptly, not after minutes
-    requestHandler: { connectionTimeout: 3000, requestTimeout: 30_000 },
+    requestHandler: { connectionTimeout: 3000, requestTimeout: 30_000, throwOnRequestTimeout: true },
   });
 }
 
