@@ -100,6 +100,9 @@ export async function buildApp({
       max: writeRateLimit.max,
       timeWindow: writeRateLimit.timeWindowMs,
       allowList: (request) => !WRITE_METHODS.has(request.method),
+      // The studio store counts for all its processes at once (storage/pg-rate-limit.js); when
+      // PostgreSQL is down the write fails with 503 on its own, so the count is not needed then.
+      ...(store.rateLimitStore && { store: store.rateLimitStore, skipOnError: true }),
       errorResponseBuilder: (request, context) =>
         new ApiError(429, 'rate_limited', `Too many writes from this address; retry in ${context.after}.`),
     });

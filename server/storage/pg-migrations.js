@@ -60,6 +60,16 @@ CREATE TABLE batch_results (
   FOREIGN KEY (batch, take) REFERENCES batch_takes(batch, take)
 );`,
   },
+  {
+    version: 3,
+    name: 'rate_limits (the write rate limit per deployment; SQLite has none: one process counts in memory)',
+    sql: `
+CREATE TABLE rate_limits (
+  key          TEXT PRIMARY KEY,       -- the rate-limit plugin's key (the client address)
+  count        INTEGER NOT NULL,
+  window_start TIMESTAMPTZ NOT NULL
+);`,
+  },
 ];
 
 // Any constant: every server process takes this lock while it migrates, so two starting at

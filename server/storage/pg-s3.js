@@ -13,6 +13,7 @@ import { openPgMetadata } from './pg.js';
 import { s3Client, ensureBucket, s3Bucket } from './s3.js';
 import { TEMP_PREFIX } from './blobs.js';
 import { guarded } from './unavailable.js';
+import { pgRateLimitStore } from './pg-rate-limit.js';
 
 export async function openPgS3Store({ databaseUrl, databaseSchema, databasePoolMax, s3Endpoint, s3Bucket: bucket,
   s3Region, s3Prefix = '', orphanGraceMs, sweepIntervalMs, log = console }) {
@@ -69,6 +70,7 @@ export async function openPgS3Store({ databaseUrl, databaseSchema, databasePoolM
     withLock: meta.withLock,
     sweep,
     pool: meta.pool,
+    rateLimitStore: pgRateLimitStore(meta.pool), // one write budget per client for every process
     close: async () => {
       if (timer) clearInterval(timer);
       client.destroy();

@@ -21,7 +21,7 @@ export function weedBinary() {
 
 async function waitReady(endpoint, bucket, proc, timeoutMs) {
   const client = new S3Client({ endpoint, region: 'us-east-1', forcePathStyle: true, credentials: S3_CREDENTIALS,
-    maxAttempts: 1, requestHandler: { connectionTimeout: 1000, requestTimeout: 5000 } });
+    maxAttempts: 1, requestHandler: { connectionTimeout: 1000, requestTimeout: 5000, throwOnRequestTimeout: true } });
   const t0 = Date.now();
   let last;
   try {
