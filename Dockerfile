@@ -4,6 +4,9 @@
 #   docker build -t duet .
 #   docker run -p 8080:8080 -v duet-data:/data duet
 #
+# That is the embedded store (SQLite and files in /data, one process). docker-compose.yml runs
+# this image twice behind nginx on PostgreSQL and SeaweedFS instead (docker compose up --build).
+#
 # The build stage installs the toolchain with the project's own scripts/setup.sh (Debian 12
 # packages: emscripten, Eigen, CGAL, Boost, Debian's Rust for wasm32, GoogleTest, CMake,
 # Ninja; npm ci) and builds with scripts/build.mjs, exactly as a developer machine does.
