@@ -64,7 +64,7 @@ test('200 parallel uploads over both processes: every file read back byte-exact 
   assert.equal([...objects].filter((n) => n.startsWith('.tmp-')).length, 0, 'no temp objects left');
 });
 
-test('SIGKILL mid-upload three times: no row without its object, the sweep removes orphans, the other serves', async () => {
+test('SIGKILL mid-upload three times: no row without its object, the sweep removes orphans, the other serves', async (t) => {
   let survivorOk = 0;
   for (let round = 0; round < 3; round++) {
     const victim = round === 0 ? a : await startServer({ ...ns, ORPHAN_GRACE_MS: String(GRACE_MS) });
@@ -84,6 +84,8 @@ test('SIGKILL mid-upload three times: no row without its object, the sweep remov
     for (const s of await look.rowShas()) assert.ok(objects.has(s), `round ${round}: a row without its object (${s})`);
   }
   assert.equal(survivorOk, 3);
+  const rowsBefore = new Set(await look.rowShas());
+  t.diagnostic(`objects no row names after the kills: ${(await look.objects()).filter((n) => !rowsBefore.has(n)).length}`);
   // An orphan as a crash between commit and insert leaves it, on top of whatever the kills left.
   await look.put('clips', 'f'.repeat(64), 'bytes whose row never got written');
   await look.put('clips', '.tmp-1-dead', 'half an upload');
