@@ -32,7 +32,8 @@ export async function openQueue(settings, log = console) {
 
 export async function openResults(settings, log = { info() {}, warn() {} }) {
   if (!settings.databaseUrl || !settings.s3Bucket || !settings.s3Endpoint) {
-    throw new Error('a queued batch needs DATABASE_URL, S3_ENDPOINT and S3_BUCKET (without DATABASE_URL it runs locally)');
+    throw new Error('a queued batch needs DATABASE_URL, S3_ENDPOINT and S3_BUCKET ' +
+      '(without DATABASE_URL it runs locally)');
   }
   const meta = await openPgMetadata({ url: settings.databaseUrl, schema: settings.databaseSchema, poolMax: 3, log });
   const client = s3Client({ endpoint: settings.s3Endpoint, region: settings.s3Region });
@@ -66,7 +67,8 @@ export async function openResults(settings, log = { info() {}, warn() {} }) {
         JSON.stringify(report), `${os.hostname()}:${process.pid}`, new Date().toISOString()]);
       return rows.length === 1;
     },
-    results: (batch) => sql('SELECT take, files, report, worker FROM batch_results WHERE batch = $1 ORDER BY take', [batch]),
+    results: (batch) =>
+      sql('SELECT take, files, report, worker FROM batch_results WHERE batch = $1 ORDER BY take', [batch]),
     read: (sha) => bucket.read(sha),
     async close() {
       client.destroy();

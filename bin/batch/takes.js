@@ -29,7 +29,8 @@ export function findTakes(inputs) {
     byTake.get(take).push(f);
   }
   if (byTake.size === 0) throw new Error(`no .bvh or .fbx clips in ${inputs.join(', ')}`);
-  return [...byTake.entries()].sort(([a], [b]) => a.localeCompare(b)).map(([take, fs2]) => ({ take, files: fs2.sort() }));
+  return [...byTake.entries()].sort(([a], [b]) => a.localeCompare(b))
+    .map(([take, fs2]) => ({ take, files: fs2.sort() }));
 }
 
 // Recipe keys that `duet retarget` takes as options (the output and report are the batch's).
@@ -46,7 +47,9 @@ export function recipeArgs(recipe) {
   for (const [key, value] of Object.entries({ threads: 1, ...recipe })) {
     if (!OPTIONS.has(key)) throw new Error(`recipe: unknown setting "${key}" (known: ${[...OPTIONS].join(', ')})`);
     if (value === true) args.push(`--${key}`);
-    else if (value !== false && value !== null) args.push(`--${key}`, Array.isArray(value) ? value.join(',') : String(value));
+    else if (value !== false && value !== null) {
+      args.push(`--${key}`, Array.isArray(value) ? value.join(',') : String(value));
+    }
   }
   return [...args, '--engine', 'native', '--quiet'];
 }

@@ -44,8 +44,9 @@ async function enqueue(settings, name, o) {
       // The id makes a second send of the same take a no-op (pg-boss returns null for it).
       await boss.send(QUEUE, { batch: name, take: t.take, files: t.files, args }, { id: jobId(name, t.take) });
     }
-    console.log(`batch ${name}: queued ${added.length} take(s)${takes.length > added.length
-      ? `, ${takes.length - added.length} already in the batch` : ''}; \`duet batch --status --name ${name}\` follows them`);
+    const old = takes.length - added.length;
+    console.log(`batch ${name}: queued ${added.length} take(s)${old ? `, ${old} already in the batch` : ''}; ` +
+      `\`duet batch --status --name ${name}\` follows them`);
     return 0;
   } finally {
     await boss.stop({ graceful: false, wait: true });
@@ -117,6 +118,8 @@ async function runLocally(o) {
 
 function localStatus(out) {
   const takes = fs.existsSync(out) ? fs.readdirSync(out).sort() : [];
-  for (const t of takes) console.log(`${t}\t${fs.existsSync(path.join(out, t, 'report.json')) ? 'done' : 'incomplete'}`);
+  for (const t of takes) {
+    console.log(`${t}\t${fs.existsSync(path.join(out, t, 'report.json')) ? 'done' : 'incomplete'}`);
+  }
   return 0;
 }

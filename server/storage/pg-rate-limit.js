@@ -7,9 +7,11 @@ INSERT INTO rate_limits AS r (key, count, window_start) VALUES ($1, 1, now())
 ON CONFLICT (key) DO UPDATE SET
   count = CASE WHEN r.window_start + $2 * interval '1 millisecond' <= now() THEN 1 ELSE r.count + 1 END,
   window_start = CASE WHEN r.window_start + $2 * interval '1 millisecond' <= now() THEN now() ELSE r.window_start END
-RETURNING count, GREATEST(0, EXTRACT(EPOCH FROM (window_start + $2 * interval '1 millisecond' - now())) * 1000)::int AS ttl`;
-const READ = `SELECT count, GREATEST(0, EXTRACT(EPOCH FROM (window_start + $2 * interval '1 millisecond' - now())) * 1000)::int
-  AS ttl FROM rate_limits WHERE key = $1 AND window_start + $2 * interval '1 millisecond' > now()`;
+RETURNING count,
+  GREATEST(0, EXTRACT(EPOCH FROM (window_start + $2 * interval '1 millisecond' - now())) * 1000)::int AS ttl`;
+const READ = `SELECT count,
+  GREATEST(0, EXTRACT(EPOCH FROM (window_start + $2 * interval '1 millisecond' - now())) * 1000)::int AS ttl
+  FROM rate_limits WHERE key = $1 AND window_start + $2 * interval '1 millisecond' > now()`;
 
 /** A store class for @fastify/rate-limit's `store` option, over `pool`. */
 export function pgRateLimitStore(pool) {

@@ -9,7 +9,9 @@ import { migrate } from './pg-migrations.js';
 
 const CLIP_COLUMNS = 'id, name, format, characters, joints, frames, fps, size, sha256, uploaded_at';
 const ident = (name) => {
-  if (!/^[a-z_][a-z0-9_]{0,62}$/.test(name)) throw new Error(`DATABASE_SCHEMA must be a plain lower-case name, got ${name}`);
+  if (!/^[a-z_][a-z0-9_]{0,62}$/.test(name)) {
+    throw new Error(`DATABASE_SCHEMA must be a plain lower-case name, got ${name}`);
+  }
   return name;
 };
 
@@ -70,8 +72,8 @@ export async function openPgMetadata({ url, schema = 'public', poolMax = 10, log
           r.characters, r.joints, r.frames, r.fps, r.size, r.sha256, r.uploaded_at]);
       }
     }),
-    getClip: async (id) => clipRow((await query(`SELECT ${CLIP_COLUMNS}, token_hash FROM clips WHERE id = $1`, [id]))[0])
-      || null,
+    getClip: async (id) =>
+      clipRow((await query(`SELECT ${CLIP_COLUMNS}, token_hash FROM clips WHERE id = $1`, [id]))[0]) || null,
     /** Deletes a clip and its links to shares; returns how many shares named it. */
     deleteClip: (id) => tx(async () => {
       const [{ n }] = await query('SELECT COUNT(*)::int AS n FROM share_clips WHERE clip_id = $1', [id]);
@@ -83,7 +85,8 @@ export async function openPgMetadata({ url, schema = 'public', poolMax = 10, log
       await query('DELETE FROM share_clips WHERE share_id = $1', [id]);
       return (await db().query('DELETE FROM shares WHERE id = $1', [id])).rowCount > 0;
     }),
-    clipTokenHash: async (id) => (await query('SELECT token_hash FROM clips WHERE id = $1', [id]))[0]?.token_hash ?? null,
+    clipTokenHash: async (id) =>
+      (await query('SELECT token_hash FROM clips WHERE id = $1', [id]))[0]?.token_hash ?? null,
     shaInUse: async (sha) => (await query('SELECT 1 FROM clips WHERE sha256 = $1 LIMIT 1', [sha])).length > 0,
     allClipShas: async () => new Set((await query('SELECT DISTINCT sha256 FROM clips')).map((r) => r.sha256)),
     sharesUsingClip: async (id) =>
@@ -99,14 +102,16 @@ export async function openPgMetadata({ url, schema = 'public', poolMax = 10, log
     insertShare: (row, clipIds, check) => tx(async () => {
       await check?.();
       await query(`INSERT INTO shares (id, doc, result_file, result_bytes, created_at, token_hash)
-        VALUES ($1,$2,$3,$4,$5,$6)`, [row.id, row.doc, row.result_file, row.result_bytes, row.created_at, row.token_hash]);
+        VALUES ($1,$2,$3,$4,$5,$6)`,
+      [row.id, row.doc, row.result_file, row.result_bytes, row.created_at, row.token_hash]);
       for (const clipId of clipIds) {
-        await query('INSERT INTO share_clips (share_id, clip_id) VALUES ($1, $2) ON CONFLICT DO NOTHING', [row.id, clipId]);
+        await query('INSERT INTO share_clips (share_id, clip_id) VALUES ($1, $2) ON CONFLICT DO NOTHING',
+          [row.id, clipId]);
       }
     }),
     getShare: async (id) => {
-      const r = (await query('SELECT id, doc, result_file, result_bytes, created_at, token_hash FROM shares WHERE id = $1',
-        [id]))[0];
+      const r = (await query(
+        'SELECT id, doc, result_file, result_bytes, created_at, token_hash FROM shares WHERE id = $1', [id]))[0];
       return r ? { ...r, result_bytes: r.result_bytes === null ? null : Number(r.result_bytes) } : null;
     },
     allShareFiles: async () =>

@@ -41,7 +41,8 @@ export async function ensureBucket(client, bucket) {
   }
 }
 
-const notFound = (err) => err?.name === 'NoSuchKey' || err?.name === 'NotFound' || err?.$metadata?.httpStatusCode === 404;
+const notFound = (err) =>
+  err?.name === 'NoSuchKey' || err?.name === 'NotFound' || err?.$metadata?.httpStatusCode === 404;
 
 /** One kind of blob ('clips', 'shares') in the bucket. */
 export function s3Bucket(client, bucket, prefix, kind) {
@@ -61,7 +62,8 @@ export function s3Bucket(client, bucket, prefix, kind) {
     const out = [];
     let token;
     do {
-      const page = await client.send(new ListObjectsV2Command({ Bucket: bucket, Prefix: base, ContinuationToken: token }));
+      const page = await client.send(new ListObjectsV2Command({ Bucket: bucket, Prefix: base,
+        ContinuationToken: token }));
       for (const o of page.Contents || []) out.push({ name: o.Key.slice(base.length), modified: o.LastModified });
       token = page.IsTruncated ? page.NextContinuationToken : undefined;
     } while (token);

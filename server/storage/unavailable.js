@@ -22,7 +22,8 @@ export function isUnavailable(err) {
 export function asUnavailable(err, what) {
   if (!isUnavailable(err)) return err;
   const e = new ApiError(503, 'storage_unavailable',
-    `The ${what} is not reachable right now (${err.code || err.name || 'error'}); nothing was changed. Try again shortly.`);
+    `The ${what} is not reachable right now (${err.code || err.name || 'error'}); nothing was changed. ` +
+    'Try again shortly.');
   e.cause = err;
   return e;
 }

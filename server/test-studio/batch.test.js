@@ -73,7 +73,9 @@ test('duet batch + two workers, one killed mid-job: one result per take, equal t
     const s = cli(['batch', '--status', '--name', 'cmu']);
     return new RegExp(`${takes.length} done`).test(s.stdout) && s.stdout;
   }, 240_000);
-  for (const t of takes) assert.match(status, new RegExp(`${path.basename(t[0]).split('_')[1].replace('.bvh', '')}\\tdone`));
+  for (const t of takes) {
+    assert.match(status, new RegExp(`${path.basename(t[0]).split('_')[1].replace('.bvh', '')}\\tdone`));
+  }
   assert.match(b.out, new RegExp(`cmu/${victimTake} started`), 'the killed job was retried by the other worker');
 
   const results = await openResults(settingsFromEnv(env));

@@ -36,17 +36,20 @@ test('a clip uploaded through one process is read, shared and deleted through th
   assert.ok((await bytesOf(b.url, c.id)).equals(takes[0].bytes));
   const made = await fetch(`${b.url}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' },
     body: JSON.stringify({ scene: { clips: [c.id] }, clipTokens: { [c.id]: c.token },
-      result: { encoding: 'f32-base64', frames: 1, data: Buffer.from(new Float32Array([1, 2]).buffer).toString('base64') } }) });
+      result: { encoding: 'f32-base64', frames: 1,
+        data: Buffer.from(new Float32Array([1, 2]).buffer).toString('base64') } }) });
   assert.equal(made.status, 201);
   const share = await made.json();
   const back = await (await fetch(`${a.url}/api/shares/${share.id}`)).json();
   assert.deepEqual(back.scene.clips, [c.id]);
   assert.equal(Buffer.from(back.result.data, 'base64').length, 8);
-  const del = await fetch(`${b.url}/api/clips/${c.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${c.token}` } });
+  const del = await fetch(`${b.url}/api/clips/${c.id}`,
+    { method: 'DELETE', headers: { authorization: `Bearer ${c.token}` } });
   assert.equal(del.status, 200);
   assert.equal((await fetch(`${a.url}/api/clips/${c.id}`)).status, 404);
   assert.deepEqual((await (await fetch(`${a.url}/api/shares/${share.id}`)).json()).removedClips, [c.id]);
-  const gone = await fetch(`${a.url}/api/shares/${share.id}`, { method: 'DELETE', headers: { 'x-share-token': share.token } });
+  const gone = await fetch(`${a.url}/api/shares/${share.id}`,
+    { method: 'DELETE', headers: { 'x-share-token': share.token } });
   assert.equal(gone.status, 200);
   assert.equal((await fetch(`${b.url}/api/shares/${share.id}/result`)).status, 404);
 });
@@ -58,13 +61,13 @@ test('200 parallel uploads over both processes: every file read back byte-exact 
   const results = await Promise.all(files.map((f, i) => upload(i % 2 ? b.url : a.url, [f])));
   results.forEach((r, i) => assert.equal(r.res.status, 201, `upload ${i}: ${JSON.stringify(r.body)}`));
   const back = await Promise.all(results.map((r, i) => bytesOf(i % 2 ? a.url : b.url, r.body.clips[0].id)));
-  back.forEach((bytes, i) => assert.ok(bytes.equals(files[i].bytes), `upload ${i} differs read from the other process`));
+  back.forEach((bytes, i) => assert.ok(bytes.equals(files[i].bytes), `upload ${i} differs, read from the other`));
   const objects = new Set(await look.objects());
   for (const s of await look.rowShas()) assert.ok(objects.has(s), `row without object ${s}`);
   assert.equal([...objects].filter((n) => n.startsWith('.tmp-')).length, 0, 'no temp objects left');
 });
 
-test('SIGKILL mid-upload three times: no row without its object, the sweep removes orphans, the other serves', async (t) => {
+test('SIGKILL mid-upload three times: no row without its object, orphans swept, the other serves', async (t) => {
   let survivorOk = 0;
   for (let round = 0; round < 3; round++) {
     const victim = round === 0 ? a : await startServer({ ...ns, ORPHAN_GRACE_MS: String(GRACE_MS) });
@@ -85,7 +88,8 @@ test('SIGKILL mid-upload three times: no row without its object, the sweep remov
   }
   assert.equal(survivorOk, 3);
   const rowsBefore = new Set(await look.rowShas());
-  t.diagnostic(`objects no row names after the kills: ${(await look.objects()).filter((n) => !rowsBefore.has(n)).length}`);
+  const orphans = (await look.objects()).filter((n) => !rowsBefore.has(n));
+  t.diagnostic(`objects no row names after the kills: ${orphans.length}`);
   // An orphan as a crash between commit and insert leaves it, on top of whatever the kills left.
   await look.put('clips', 'f'.repeat(64), 'bytes whose row never got written');
   await look.put('clips', '.tmp-1-dead', 'half an upload');

@@ -38,7 +38,8 @@ export function inspect(ns) {
     },
     put: async (kind, name, body) => {
       const { PutObjectCommand } = await import('@aws-sdk/client-s3');
-      await s3.send(new PutObjectCommand({ Bucket: process.env.S3_BUCKET, Key: `${ns.S3_PREFIX}${kind}/${name}`, Body: body }));
+      await s3.send(new PutObjectCommand({ Bucket: process.env.S3_BUCKET, Key: `${ns.S3_PREFIX}${kind}/${name}`,
+        Body: body }));
     },
     close: async () => {
       s3.destroy();

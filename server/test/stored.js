@@ -28,7 +28,8 @@ export function storeOptions(dataDir) {
 }
 
 let client;
-const s3 = () => (client ||= new S3Client({ endpoint: process.env.S3_ENDPOINT, region: 'us-east-1', forcePathStyle: true }));
+const s3 = () =>
+  (client ||= new S3Client({ endpoint: process.env.S3_ENDPOINT, region: 'us-east-1', forcePathStyle: true }));
 const key = (dataDir, kind, name) => `${tag(dataDir)}/${kind}/${name}`;
 
 /** Names stored under kind ('clips' | 'shares'), temp ones included, sorted. */

@@ -15,7 +15,8 @@ function asPostgres(cmd, args, opts = {}) {
   const [file, argv] = root ? ['runuser', ['-u', 'postgres', '--', cmd, ...args]] : [cmd, args];
   const r = spawnSync(file, argv, { encoding: 'utf8', ...opts });
   if (r.status !== 0) {
-    throw new Error(`${path.basename(cmd)} failed (${r.status ?? r.error?.code}): ${(r.stderr || r.stdout || '').slice(-2000)}`);
+    const said = (r.stderr || r.stdout || '').slice(-2000);
+    throw new Error(`${path.basename(cmd)} failed (${r.status ?? r.error?.code}): ${said}`);
   }
   return r.stdout;
 }
@@ -32,7 +33,8 @@ export async function startPostgres({ maxConnections = 300 } = {}) {
   // Tests only: no fsync (the data is thrown away), sockets in the temp folder, TCP on loopback.
   const opts = `-p ${port} -k ${dir} -c listen_addresses=127.0.0.1 -c fsync=off -c synchronous_commit=off ` +
     `-c full_page_writes=off -c max_connections=${maxConnections}`;
-  asPostgres(path.join(PG_BIN, 'pg_ctl'), ['-D', data, '-o', opts, '-l', path.join(dir, 'log'), '-w', '-t', '60', 'start']);
+  asPostgres(path.join(PG_BIN, 'pg_ctl'),
+    ['-D', data, '-o', opts, '-l', path.join(dir, 'log'), '-w', '-t', '60', 'start']);
   let stopped = false;
   return {
     url: `postgres://postgres@127.0.0.1:${port}/postgres`,

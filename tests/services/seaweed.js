@@ -15,7 +15,8 @@ export const S3_CREDENTIALS = { accessKeyId: 'duet-test', secretAccessKey: 'duet
 
 /** The weed binary's path; builds it when missing (minutes, once per machine). */
 export function weedBinary() {
-  return execFileSync('bash', [path.join(root, 'scripts', 'build-weed.sh')], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] })
+  return execFileSync('bash', [path.join(root, 'scripts', 'build-weed.sh')],
+    { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] })
     .trim().split('\n').pop();
 }
 
@@ -54,7 +55,9 @@ export async function startSeaweed({ bucket = 'duet', timeoutMs = 90_000 } = {})
   fs.writeFileSync(config, JSON.stringify({ identities: [{ name: 'duet', credentials: [{
     accessKey: S3_CREDENTIALS.accessKeyId, secretKey: S3_CREDENTIALS.secretAccessKey }],
   actions: ['Admin', 'Read', 'Write', 'List', 'Tagging'] }] }));
-  const [master, volume, filer, s3] = [await freePortPair(), await freePortPair(), await freePortPair(), await freePortPair()];
+  const ports = [];
+  while (ports.length < 4) ports.push(await freePortPair());
+  const [master, volume, filer, s3] = ports;
   const endpoint = `http://127.0.0.1:${s3}`;
   let proc = null;
   const logFile = path.join(dir, 'weed.log');

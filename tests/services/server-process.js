@@ -27,7 +27,10 @@ export async function startServer(env = {}) {
       }
     });
     child.stderr.on('data', (d) => (out += d));
-    exited.then(({ code, signal }) => { clearTimeout(timer); reject(new Error(`server exited (${code ?? signal}):\n${out}`)); });
+    exited.then(({ code, signal }) => {
+      clearTimeout(timer);
+      reject(new Error(`server exited (${code ?? signal}):\n${out}`));
+    });
   });
   return {
     url: `http://127.0.0.1:${port}`, child, exited, output: () => out,
