@@ -7,7 +7,7 @@ import multipart from '@fastify/multipart';
 import rateLimit from '@fastify/rate-limit';
 import { installSecurityHeaders } from './headers.js';
 import { installErrorHandlers, ApiError } from './errors.js';
-import { openStore } from './storage/store.js';
+import { openStorage } from './storage/open.js';
 import { inThread } from './clip-reader.js';
 import { parsePool } from './parse-pool.js';
 import { DEFAULTS } from './settings.js';
@@ -34,6 +34,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {number} [opts.parseWorkers] [opts.parseTimeoutMs] [opts.parseMemoryMb]  the upload readers
  * @param {Function} [opts.readClipFile]   a reader run in this thread instead of the reader processes (tests only)
  * @param {object} [opts.blobFs]           the promises-fs clip and share bytes go through (tests only)
+ * @param {string} [opts.databaseUrl] [opts.s3Endpoint] [opts.s3Bucket] ...  the studio store (settings.js)
  */
 export async function buildApp({
   dataDir,
@@ -51,6 +52,7 @@ export async function buildApp({
   parseMemoryMb = DEFAULTS.parseMemoryMb,
   readClipFile = null,
   blobFs = undefined,
+  ...storage // databaseUrl, s3Bucket, ...: settings.js's storage settings
 } = {}) {
   if (!dataDir) throw new Error('buildApp: dataDir is required');
   if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
@@ -74,7 +76,7 @@ export async function buildApp({
     app.server.once('close', () => clearInterval(timer));
     done();
   });
-  const store = openStore(dataDir, app.log, { fsp: blobFs });
+  const store = await openStorage({ ...storageDefaults(), ...storage, dataDir, log: app.log, fsp: blobFs });
   app.addHook('onClose', async () => store.close());
   let summarize;
   if (readClipFile) {
@@ -98,6 +100,9 @@ export async function buildApp({
       max: writeRateLimit.max,
       timeWindow: writeRateLimit.timeWindowMs,
       allowList: (request) => !WRITE_METHODS.has(request.method),
+      // The studio store counts for all its processes at once (storage/pg-rate-limit.js); when
+      // PostgreSQL is down the write fails with 503 on its own, so the count is not needed then.
+      ...(store.rateLimitStore && { store: store.rateLimitStore, skipOnError: true }),
       errorResponseBuilder: (request, context) =>
         new ApiError(429, 'rate_limited', `Too many writes from this address; retry in ${context.after}.`),
     });
@@ -112,5 +117,9 @@ export async function buildApp({
   await staticRoutes(app, ctx);
   return app;
 }
+
+const STORAGE_KEYS = ['databaseUrl', 'databaseSchema', 'databasePoolMax', 's3Endpoint', 's3Bucket', 's3Region',
+  's3Prefix', 'orphanGraceMs', 'sweepIntervalMs'];
+const storageDefaults = () => Object.fromEntries(STORAGE_KEYS.map((k) => [k, DEFAULTS[k]]));
 
 export { REPO_ROOT, VERSION };

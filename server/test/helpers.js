@@ -7,6 +7,7 @@ import { fileURLToPath } from 'node:url';
 import net from 'node:net';
 import { spawn } from 'node:child_process';
 import { buildApp } from '../app.js';
+import { storeOptions } from './stored.js';
 
 export const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const cmuDir = process.env.DUET_DATA_DIR || path.resolve(repoRoot, '../shared/data/cmu');
@@ -25,7 +26,7 @@ export function tempDataDir() {
 /** Builds and starts the app on 127.0.0.1:<free port>. Returns { app, url, dataDir, close }. */
 export async function startApp(opts = {}) {
   const dataDir = opts.dataDir || tempDataDir();
-  const app = await buildApp({ dataDir, logger: false, ...opts });
+  const app = await buildApp({ dataDir, logger: false, ...storeOptions(dataDir), ...opts });
   await app.listen({ port: 0, host: '127.0.0.1' });
   const { port } = app.server.address();
   return { app, url: `http://127.0.0.1:${port}`, dataDir, close: () => app.close() };
