@@ -15,6 +15,25 @@ export async function loadClipReader() {
   return mod.readClipFile;
 }
 
+const RIG_READER_URL = new URL('../core/rig/read-rig.js', import.meta.url);
+let rigReader = null;
+
+/** readRig(bytes, { file }) -> Rig, loaded on the first rig upload (it brings three's loaders). */
+export async function readRigFile(bytes, fileName) {
+  rigReader ??= (await import(RIG_READER_URL.href)).readRig;
+  return rigReader(bytes, { file: fileName });
+}
+
+/** The metadata kept about a rig: its name and joints; no frames (a rig is a character, not a motion). */
+export function summarizeRig(rig) {
+  return {
+    characters: [storedName(rig.name || 'character')],
+    joints: rig.joints.filter((j) => !j.isEndSite).length,
+    frames: 0,
+    fps: 0,
+  };
+}
+
 /** The metadata the server keeps about a clip, from the reader's Scene. */
 export function summarizeScene(scene, fileName) {
   const characters = Array.isArray(scene?.characters) ? scene.characters : [];

@@ -9,14 +9,22 @@ export const CLIP_FORMATS = {
   fbx: { contentType: 'application/octet-stream' }, // FBX is binary (or ASCII); served as bytes
 };
 
-/** 'bvh' | 'fbx' | null from a file name. */
-export function formatOfName(fileName) {
+// A user's own character (a rig, issue #11) uploaded with `kind=rig`: the clip formats, whose
+// rig need not move, and glTF (checked with core/rig/read-rig.js instead of the clip reader).
+export const RIG_FORMATS = {
+  ...CLIP_FORMATS,
+  glb: { contentType: 'model/gltf-binary' },
+  gltf: { contentType: 'model/gltf+json' },
+};
+
+/** 'bvh' | 'fbx' | null from a file name ('glb' | 'gltf' too for kind 'rig'). */
+export function formatOfName(fileName, kind = 'clip') {
   const ext = path.extname(String(fileName || '')).slice(1).toLowerCase();
-  return Object.hasOwn(CLIP_FORMATS, ext) ? ext : null;
+  return Object.hasOwn(kind === 'rig' ? RIG_FORMATS : CLIP_FORMATS, ext) ? ext : null;
 }
 
 export function contentTypeOf(format) {
-  return (CLIP_FORMATS[format] || { contentType: 'application/octet-stream' }).contentType;
+  return (RIG_FORMATS[format] || { contentType: 'application/octet-stream' }).contentType;
 }
 
 /**

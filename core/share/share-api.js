@@ -64,14 +64,16 @@ async function check(res, what) {
 }
 
 /**
- * uploadClips([{ name, bytes: Uint8Array }], { base }) -> [clipId] in the same order; files
- * already uploaded from this page are not sent again.
+ * uploadClips([{ name, bytes: Uint8Array }], { base, kind }) -> [clipId] in the same order; files
+ * already uploaded from this page are not sent again. kind 'rig': the files are characters
+ * (GLB/glTF/FBX/BVH rigs, checked by the server with core/rig/read-rig.js).
  */
-export async function uploadClips(files, { base = '' } = {}) {
-  const hashes = await Promise.all(files.map((f) => sha256Hex(f.bytes)));
+export async function uploadClips(files, { base = '', kind = 'clip' } = {}) {
+  const hashes = (await Promise.all(files.map((f) => sha256Hex(f.bytes)))).map((h) => `${kind}:${h}`);
   const missing = files.filter((f, i) => !KNOWN.has(hashes[i]));
   if (missing.length) {
     const form = new FormData();
+    if (kind !== 'clip') form.append('kind', kind); // before the files: the server reads it first
     missing.forEach((f) => form.append('clips', new Blob([f.bytes]), f.name));
     const { clips } = await check(await fetch(`${base}/api/clips`, { method: 'POST', body: form }), 'upload');
     clips.forEach((c, i) => {
@@ -83,15 +85,20 @@ export async function uploadClips(files, { base = '' } = {}) {
 }
 
 /**
- * createShare({ files, scene, settings, edits, result: { positions: Float32Array, frames, vertices } })
+ * createShare({ files, rigs, scene, settings, edits, result: { positions: Float32Array, frames, vertices } })
  * -> { id, url, token }. scene: anything the editor needs to rebuild the scene besides the clips
  * (character names, time offsets, units); the clips are uploaded first, and the share presents
  * their owner tokens. The share's own token is kept (shareToken(id), deleteShare(id)).
+ * rigs ([{ name, bytes }], the performers' own characters) are uploaded as kind 'rig' and
+ * named after the clips in scene.clips (so the server checks them as it checks clips), their
+ * ids listed in scene.rigs.
  */
-export async function createShare({ files, scene = {}, settings = {}, edits = [], result = null }, { base = '' } = {}) {
-  const clips = await uploadClips(files, { base });
+export async function createShare({ files, rigs = [], scene = {}, settings = {}, edits = [], result = null }, { base = '' } = {}) {
+  const clipIds = await uploadClips(files, { base });
+  const rigIds = rigs.length ? await uploadClips(rigs, { base, kind: 'rig' }) : [];
+  const clips = [...clipIds, ...rigIds];
   const body = {
-    scene: { ...scene, clips, files: files.map((f) => f.name) },
+    scene: { ...scene, clips, files: [...files, ...rigs].map((f) => f.name), ...(rigIds.length ? { rigs: rigIds } : {}) },
     clipTokens: Object.fromEntries(clips.map((id) => [id, clipTokens.get(id)]).filter(([, t]) => t)),
     settings, edits,
     result: result && { encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions) },
@@ -114,7 +121,10 @@ export async function deleteShare(id, { base = '', token = shareTokens.get(id) }
   return done;
 }
 
-/** loadShare(id) -> { scene, settings, edits, result: { frames, vertices, positions } | null, files: [{ name, bytes }] }. */
+/**
+ * loadShare(id) -> { scene, settings, edits, result: { frames, vertices, positions } | null, files: [{ name, bytes }],
+ * rigs: [{ id, name, bytes }] } (files: the clips; rigs: the characters in scene.rigs, in that order).
+ */
 export async function loadShare(id, { base = '' } = {}) {
   const share = await check(await fetch(`${base}/api/shares/${encodeURIComponent(id)}`), 'share');
   const removed = share.removedClips ?? [];
@@ -128,7 +138,13 @@ export async function loadShare(id, { base = '' } = {}) {
     return { name: share.scene.files?.[i] ?? `${clipId}.bvh`, bytes: new Uint8Array(await res.arrayBuffer()) };
   }));
   const result = share.result ? { frames: share.result.frames, vertices: share.result.vertices, positions: base64ToFloat32(share.result.data) } : null;
-  return { ...share, result, files };
+  const rigIds = Array.isArray(share.scene.rigs) ? share.scene.rigs : [];
+  const isRig = share.scene.clips.map((c) => rigIds.includes(c));
+  const rigs = rigIds.map((rid) => {
+    const i = share.scene.clips.indexOf(rid);
+    return { id: rid, name: files[i]?.name ?? `${rid}.glb`, bytes: files[i]?.bytes };
+  }).filter((r) => r.bytes);
+  return { ...share, result, files: files.filter((_, i) => !isRig[i]), rigs };
 }
 
 /** The share id of a /s/<id> path, or null. */

@@ -1,5 +1,7 @@
 // Clips: upload (validated with the project's reader), metadata, bytes, delete by the owner.
-//   POST   /api/clips            multipart, one or more .bvh/.fbx files (any field name)
+//   POST   /api/clips            multipart, one or more .bvh/.fbx files (any field name); with a
+//                                 field kind=rig before the files: characters (.glb/.gltf/.fbx/.bvh)
+//                                 checked with core/rig/read-rig.js (issue #11: shares carry them)
 //   GET    /api/clips/:id        metadata
 //   GET    /api/clips/:id/file   the exact uploaded bytes
 //   DELETE /api/clips/:id        owner token in `Authorization: Bearer <t>` or `x-clip-token`
@@ -7,8 +9,8 @@ import fs from 'node:fs';
 import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
-import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS } from '../formats.js';
-import { summarizeScene } from '../clip-reader.js';
+import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS, RIG_FORMATS } from '../formats.js';
+import { summarizeScene, readRigFile, summarizeRig } from '../clip-reader.js';
 import { shownName } from '../names.js';
 import { drainRequest } from '../drain.js';
 
@@ -33,6 +35,7 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
   const tooLarge = () =>
     new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
   const accepted = Object.keys(CLIP_FORMATS).map((e) => '.' + e).join(', ');
+  const acceptedRigs = Object.keys(RIG_FORMATS).map((e) => '.' + e).join(', ');
 
   const findClip = (id) => {
     const row = looksLikeId(id) ? store.q.getClip(id) : null;
@@ -71,16 +74,21 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
     const staged = []; // { temp, name, format, sha256, size, summary }
     let total = 0;
     let receiving = true; // errors while reading the body are the client's (bad multipart)
+    let kind = 'clip'; // the field kind=rig (sent before the files) makes the files characters
     try {
       const parts = request.parts({
         limits: { fileSize: maxUploadBytes + 1, files: MAX_FILES_PER_UPLOAD, fields: 64, fieldSize: 64 * 1024 },
       });
       for await (const part of parts) {
-        if (part.type !== 'file') continue; // form fields are ignored
+        if (part.type !== 'file') { // other form fields are ignored
+          if (part.fieldname === 'kind' && part.value === 'rig') kind = 'rig';
+          continue;
+        }
         const name = cleanClipName(part.filename);
-        const format = formatOfName(name);
+        const format = formatOfName(name, kind);
         if (!format) {
-          throw new ApiError(415, 'unsupported_format', `${shownName(name)}: unsupported file type; accepted: ${accepted}.`);
+          throw new ApiError(415, 'unsupported_format',
+            `${shownName(name)}: unsupported file type; accepted: ${kind === 'rig' ? acceptedRigs : accepted}.`);
         }
         const entry = { temp: await store.openTempFile(store.clipsDir), name, format };
         staged.push(entry);
@@ -99,8 +107,8 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         const bytes = Buffer.concat(chunks, size);
         receiving = false;
         // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
-        const scene = await readClipFile(new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength), name);
-        entry.summary = summarizeScene(scene, name);
+        const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+        entry.summary = kind === 'rig' ? summarizeRig(await readRigFile(u8, name)) : summarizeScene(await readClipFile(u8, name), name);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks

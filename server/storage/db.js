@@ -7,7 +7,7 @@ CREATE TABLE IF NOT EXISTS clips (
   id          TEXT PRIMARY KEY,
   token_hash  TEXT NOT NULL,          -- sha256 hex of the owner token; the token is never stored
   name        TEXT NOT NULL,          -- the uploaded file name (metadata only, never a path)
-  format      TEXT NOT NULL,          -- 'bvh' | 'fbx'
+  format      TEXT NOT NULL,          -- 'bvh' | 'fbx' (| 'glb' | 'gltf' for a rig, frames 0)
   characters  TEXT NOT NULL,          -- JSON array of character names
   joints      INTEGER NOT NULL,       -- joints over all characters, End Sites excluded
   frames      INTEGER NOT NULL,
