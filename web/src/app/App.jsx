@@ -13,8 +13,8 @@ import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
-import { retargetedScene, exportBVH } from './export-bvh.js';
-import { exportGLTF } from './export-gltf.js';
+import { useExport } from './useExport.js';
+import { useTargets, useTargetMotions, useTargetView, useSolveInputProbe } from './useTargets.js';
 import { shareResult } from './share.js';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
@@ -35,9 +35,13 @@ import { OpenClips } from '../ui/OpenClips.jsx';
 import { TakePicker } from '../ui/TakePicker.jsx';
 import { MessageBar } from '../ui/MessageBar.jsx';
 import { ShareLink } from '../ui/ShareLink.jsx';
+import { TargetPanel } from '../ui/TargetPanel.jsx';
+import { TargetToggles } from '../ui/TargetToggles.jsx';
 
 const SOLVER_FPS = 30;
-const NO_LAYERS = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
+const NO_LAYERS = {
+  mesh: false, ghost: false, capsules: false, plants: false, balance: false, targets: true, naive: false, restGhost: true, chains: true,
+};
 const holdKeyOf = (doc) => `${sceneKey(doc)}#${JSON.stringify(solverSettings(doc))}`;
 
 /** A share's stored result as a finished live result, when it fits the solver input. */
@@ -59,6 +63,7 @@ export default function App() {
   const editor = useEditorDoc();
   const { reset } = editor;
   const solver = useSolver();
+  const tg = useTargets({ project, setMessage }); // the performers' own characters (issue #11)
 
   // A new project starts a fresh document (and undo history); a shared one rebuilds the
   // share's document and holds its stored result (no solve) until Re-solve or a change.
@@ -87,7 +92,8 @@ export default function App() {
     () => (doc && project.characters ? editedScene(project.characters, doc.characters) : null),
     [project.characters, geometryKey], // eslint-disable-line react-hooks/exhaustive-deps
   );
-  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS }) : null), [scene]);
+  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets: tg.solver }) : null),
+    [scene, tg.solver]);
   const names = useMemo(() => doc?.characters.map((c) => c.name) ?? [], [doc]);
   const colors = useMemo(() => (scene ? scene.characters.map((_, i) => characterColor(i)) : []), [scene]);
 
@@ -105,7 +111,7 @@ export default function App() {
     setMessage({ tone: 'bad', text: 'The stored result does not fit the shared clips; solving them again.' });
     setHold(null);
   }, [holding, input, stored, setMessage]);
-  const rtLive = rt.scene === scene && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
+  const rtLive = rt.scene === scene && rt.input === input && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
   const live = holding ? stored : rtLive;
   // a finished result that belongs to the document as it is now (what Share may send)
   const finished = holding ? !!stored?.report : !!(rtLive?.report && rt.phase === 'done' && rt.upToDate);
@@ -118,6 +124,10 @@ export default function App() {
   const track = useMemo(() => (input ? vertexTrack(input, live ? live.positions : input.positions) : null),
     [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const [layers, setLayers] = useState(NO_LAYERS);
+  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, setMessage });
+  const targetView = useTargetView({ targets: tg.targets, key: tg.key, scene, figures, motions: tm.motions, layers, colors,
+    floorY: input?.floorY ?? 0 });
+  useSolveInputProbe(rt.input, rt.scene);
   const [follow, setFollow] = useState(false);
   const [cameraReset, setCameraReset] = useState(0);
   const setLayer = (k) => (v) => setLayers((l) => ({ ...l, [k]: v }));
@@ -205,19 +215,9 @@ export default function App() {
   }, []);
 
   // export and share
-  const [exporting, setExporting] = useState(null);
-  const runExport = async (kind) => {
-    if (!live || !scene) return;
-    setExporting({ label: kind === 'bvh' ? 'Exporting BVH' : 'Exporting glTF', since: performance.now() });
-    await new Promise((r) => setTimeout(r, 30)); // let the progress state paint
-    try {
-      const retargeted = retargetedScene(scene, input, live.positions, doc);
-      const done = kind === 'bvh' ? await exportBVH(retargeted) : [await exportGLTF(retargeted, project.title || 'duet-scene')];
-      setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${live.report ? '' : ' (from the unfinished solve)'}` });
-    } catch (e) {
-      setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
-    } finally { setExporting(null); }
-  };
+  const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, setMessage });
+  const exporting = exp.task;
+  const runExport = exp.run;
   const [sharing, setSharing] = useState(null); // progress task while uploading
   const [shareLink, setShareLink] = useState(null);
   const shareWhenDone = useRef(false);
@@ -226,7 +226,7 @@ export default function App() {
     const since = performance.now();
     setSharing({ label: 'Sharing', fraction: null, since });
     try {
-      const r = await shareResult({ files: project.files, doc, live, title: project.title, takes: project.takes },
+      const r = await shareResult({ files: project.files, doc, live, title: project.title, takes: project.takes, targets: tg.targets },
         { onStage: (label) => setSharing({ label, fraction: null, since }) });
       if (r.ok) { setShareLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
     } finally { setSharing(null); }
@@ -256,7 +256,7 @@ export default function App() {
   // progress for anything slower than half a second
   const windows = live?.windows ?? [];
   const solvedWindows = live ? live.windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
-  let task = exporting ?? sharing ?? busy ?? null;
+  let task = exporting ?? sharing ?? busy ?? tg.task ?? tm.task ?? null;
   if (!task && rt.phase === 'preprocessing' && rt.scene === scene) task = { label: 'Preprocessing the scene', fraction: null, since: rt.preprocessStartedAt ?? 0 };
   if (!task && rt.phase === 'solving' && live) {
     task = { label: 'Solving', since: rt.solveStartedAt, fraction: (live.timing.lv0Ms !== null ? 0.15 : 0) + 0.85 * (windows.length ? solvedWindows / windows.length : 0) };
@@ -317,7 +317,12 @@ export default function App() {
             </Panel>
           )}
           <Panel title="Characters">
-            <ScenePanel characters={viewerCharactersForList} doc={doc} dispatch={dispatch} disabled={!scene} />
+            <ScenePanel characters={viewerCharactersForList} doc={doc} dispatch={dispatch} disabled={!scene}
+              extra={(i, name) => (
+                <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
+                  onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, s) => tg.edit(i, j, s)}
+                  onReset={() => tg.reset(i)} />
+              )} />
           </Panel>
           <Panel title="Solver">
             <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
@@ -352,6 +357,10 @@ export default function App() {
           onSelectJoint={onSelectJoint}
           onDragJoint={onDragJoint}
           cameraResetToken={cameraReset}
+          targets={targetView.targets}
+          targetMotions={targetView.motions}
+          targetGhosts={targetView.ghosts}
+          sourceColors={targetView.sourceColors}
         >
           <span className={`frame-badge ${frameState}`} aria-hidden="true">{frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}</span>
         </Viewport>
@@ -365,6 +374,7 @@ export default function App() {
               <Toggle label="Centre of gravity and support" checked={layers.balance} onChange={setLayer('balance')} disabled={!scene} />
               <Toggle label="Follow the pair" checked={follow} onChange={setFollow} disabled={!scene} />
             </div>
+            {tg.targets.some(Boolean) && <TargetToggles layers={layers} setLayer={setLayer} solved={!!finished} />}
             <button type="button" className="small-button" onClick={() => setCameraReset((n) => n + 1)} disabled={!scene}>Reset camera</button>
           </Panel>
           <Panel title="Posture edits">

@@ -13,16 +13,28 @@
 // report (the run's measures, shown at once when the share is opened), windows, keyframes,
 // solverSettings (what the solver was given, for tools) } (+ clips, files from share-api),
 // settings = doc.settings, edits = doc.edits, result = the solved positions (Float32).
+// The performers' own characters (targets, issue #11) go as rig uploads (`rigs`) and
+// scene.targets = per character null or { rig: index into rigs, file, mapping (target joint ->
+// source joint or null) }.
 import { createShare, uploadClips } from '../../../core/share/share-api.js';
 import { sharedCharacters, solverSettings } from '../../../core/editor/document.js';
+import { sharedTargets } from './targets.js';
 
 export const SHARE_FPS = 30;
 
 /** The share's body (before share-api adds the clip ids): pure, for tests and tools. */
-export function sharePayload({ files, doc, live, title = '', takes = {} }) {
+export function sharePayload({ files, doc, live, title = '', takes = {}, targets = [] }) {
+  const rigs = [];
+  const shared = sharedTargets(targets).map((t, c) => {
+    if (!t) return null;
+    rigs.push({ name: t.file, bytes: targets[c].bytes });
+    return { ...t, rig: rigs.length - 1 };
+  });
   return {
     files,
+    rigs,
     scene: {
+      ...(rigs.length ? { targets: shared } : {}),
       characters: sharedCharacters(doc),
       title,
       takes,
@@ -51,10 +63,10 @@ export function shareErrorText(e) {
   return `Could not share: ${m}`;
 }
 
-export async function shareResult({ files, doc, live, title, takes }, { onStage = () => {} } = {}) {
+export async function shareResult({ files, doc, live, title, takes, targets }, { onStage = () => {} } = {}) {
   if (!doc || !files?.length) return { ok: false, message: 'Nothing to share: open clips first.' };
   if (!live?.report) return { ok: false, message: 'Only a finished result can be shared: wait for the solve to finish.' };
-  const payload = sharePayload({ files, doc, live, title, takes });
+  const payload = sharePayload({ files, doc, live, title, takes, targets });
   try {
     onStage('Uploading the clips');
     await uploadClips(files); // only what the server does not hold yet; createShare reuses the ids

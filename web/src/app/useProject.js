@@ -32,6 +32,9 @@ export async function readShare(id) {
       doc: { characters: scene.characters, settings: share.settings, edits: share.edits },
       result: share.result,
       run: { report: scene.report ?? null, windows: scene.windows ?? [], keyframes: scene.keyframes ?? [] },
+      // the performers' own characters: { file, bytes, mapping } per character or null (useTargets reads them)
+      targets: Array.isArray(scene.targets) ? scene.targets.map((t) => (t && share.rigs?.[t.rig]
+        ? { file: t.file ?? share.rigs[t.rig].name, bytes: share.rigs[t.rig].bytes, mapping: t.mapping } : null)) : null,
     },
   };
 }

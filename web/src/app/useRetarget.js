@@ -33,8 +33,9 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
     if (!controller || !scene || !settings || hold) return undefined;
     const t = setTimeout(() => { controller.solve(settings, playheadRef?.current ?? 0); setAsked(settingsKey); setSolves((n) => n + 1); }, DEBOUNCE_MS);
     return () => clearTimeout(t);
-    // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [controller, scene, settingsKey, hold]);
+    // a new input (another target character's bone lengths) is a new scene for the solver too
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- the settings object is read through settingsKey
+  }, [controller, scene, input, settingsKey, hold]);
 
   const settingsRef = useRef(settings);
   settingsRef.current = settings;

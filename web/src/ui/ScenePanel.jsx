@@ -1,5 +1,6 @@
 // The scene's characters: colour, name (renamable), units, time offset, uniform scale and
-// per-segment scales. Sliders are named "<character> scale" and "<character> arms scale".
+// per-segment scales, and what `extra(i, name)` adds to a card (the target character).
+// Sliders are named "<character> scale" and "<character> arms scale".
 import { Slider, NumberField, Select } from './Slider.jsx';
 import { UNIT_CANDIDATES } from '../../../core/scene/units.js';
 
@@ -11,7 +12,7 @@ function unitOptions(current) {
   return opts;
 }
 
-export function ScenePanel({ characters, doc, dispatch, disabled }) {
+export function ScenePanel({ characters, doc, dispatch, disabled, extra = null }) {
   if (!characters.length || !doc) return <p className="dim">No characters loaded.</p>;
   return (
     <ul className="character-list">
@@ -40,6 +41,7 @@ export function ScenePanel({ characters, doc, dispatch, disabled }) {
               <NumberField label={`${name} time offset (frames)`} value={d.offset} min={-10000} max={10000} disabled={disabled}
                 onChange={(v) => dispatch({ type: 'offset', index: i, offset: v }, `offset:${i}`)} />
             </details>
+            {extra?.(i, name)}
           </li>
         );
       })}

@@ -1,7 +1,11 @@
 // Hosts the three.js viewer in a canvas and pushes props into it (one way: props -> viewer).
 // Exposes what it draws as data attributes for tests and tools:
 //   data-characters, data-frame, data-mesh-edges (edges drawn now; 0 when hidden),
-//   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or "").
+//   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or ""),
+//   data-targets (characters drawn as their target character), data-skinned (of those, with a
+//   skinned mesh), data-target-ghosts (target rest poses drawn), data-highlight (figures with
+//   the mapped chains coloured). window.duetView.targetBox(c): the screen rectangle of
+//   character c's target as drawn now (CSS pixels) or null.
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }).
@@ -11,6 +15,7 @@ import { createViewer } from '../viewer/viewer.js';
 export function Viewport({
   figures, frames, ghost, frame, track, trackColors, floorY, meshEdges, layers, bones, plants, bodies, follow,
   selection, onSelectJoint, onDragJoint, editing = true, cameraResetToken = 0, children,
+  targets = null, targetMotions = null, targetGhosts = null, sourceColors = null,
 }) {
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
@@ -24,6 +29,7 @@ export function Viewport({
     window.duetView = {
       projectJoint: (c, j) => v.projectJoint(c, j),
       info: () => v.info(),
+      targetBox: (c) => v.targetScreenBox(c),
       positions: (f) => (trackRef.current ? Array.from(trackRef.current.positionsAt(f)) : null),
       track: () => {
         const t = trackRef.current;
@@ -41,6 +47,10 @@ export function Viewport({
   useEffect(() => { viewer?.setBones(bones ?? []); }, [viewer, bones]);
   useEffect(() => { viewer?.setPlants(plants ?? []); }, [viewer, plants]);
   useEffect(() => { viewer?.setBodies(bodies ?? []); }, [viewer, bodies]);
+  useEffect(() => { viewer?.setTargets(targets ?? []); }, [viewer, targets]);
+  useEffect(() => { viewer?.setTargetMotions(targetMotions ?? []); }, [viewer, targets, targetMotions, figures]);
+  useEffect(() => { viewer?.setTargetGhosts(targetGhosts ?? []); }, [viewer, targetGhosts]);
+  useEffect(() => { viewer?.setSourceColors(sourceColors ?? []); }, [viewer, sourceColors, figures]);
   useEffect(() => { viewer?.setLayers(layers); }, [viewer, layers]);
   useEffect(() => { viewer?.setFollow(follow); }, [viewer, follow]);
   useEffect(() => { viewer?.setFrame(frame); }, [viewer, frame]);
@@ -49,7 +59,8 @@ export function Viewport({
     viewer?.setJointEditing({ enabled: editing, selection, onSelect: onSelectJoint, onDragEnd: onDragJoint });
   }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
   // what is drawn, for the data attributes
-  useEffect(() => { if (viewer) setInfo(viewer.info()); }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures]);
+  useEffect(() => { if (viewer) setInfo(viewer.info()); }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
+    targets, targetMotions, targetGhosts]);
 
   return (
     <div
@@ -62,6 +73,10 @@ export function Viewport({
       data-plants={info.plants ?? 0}
       data-balance={info.balance ?? 0}
       data-selection={info.selection ? `${info.selection.character}:${info.selection.joint}` : ''}
+      data-targets={info.targets ?? 0}
+      data-skinned={info.skinned ?? 0}
+      data-target-ghosts={info.targetGhosts ?? 0}
+      data-highlight={(sourceColors ?? []).filter(Boolean).length}
     >
       <canvas ref={canvasRef} className="viewport-canvas" aria-label="3D view of the characters" />
       {children}

@@ -51,7 +51,8 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   }
 
   const color = new THREE.Color(character.color);
-  const material = new THREE.MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05 });
+  // white material, colour per instance: a bone can take its own colour (setJointColors)
+  const material = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
   if (opacity < 1) { material.transparent = true; material.opacity = opacity; material.depthWrite = false; }
   const cylinders = new THREE.InstancedMesh(UNIT_CYLINDER, material, Math.max(1, bones.length));
   const spheres = new THREE.InstancedMesh(UNIT_SPHERE, material, Math.max(1, 2 * bones.length));
@@ -64,6 +65,20 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     m.frustumCulled = false; // instances move every frame; the bounding sphere would go stale
     m.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
   }
+  const tint = new THREE.Color();
+  /** Per joint colours (the bone ending at a joint takes its colour; null: the figure's colour). */
+  function setJointColors(colors = null) {
+    bones.forEach((bone, i) => {
+      const c = colors?.[bone.child];
+      tint.set(c ?? color);
+      cylinders.setColorAt(i, tint);
+      spheres.setColorAt(2 * i, tint);
+      spheres.setColorAt(2 * i + 1, tint);
+    });
+    for (const m of [cylinders, spheres]) if (m.instanceColor) m.instanceColor.needsUpdate = true;
+  }
+  setJointColors(null);
+
   const group = new THREE.Group();
   group.name = character.name ?? 'character';
   group.add(cylinders, spheres);
@@ -131,7 +146,7 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
 
   setFrame(0);
   return {
-    object: group, setFrame, setFrames, jointAt, bounds, centroidAt, dispose,
+    object: group, setFrame, setFrames, setJointColors, jointAt, bounds, centroidAt, dispose,
     boneCount: bones.length, jointCount: J, material,
     setVisible(on) { group.visible = !!on; },
   };

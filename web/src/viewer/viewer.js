@@ -11,6 +11,9 @@
 //   viewer.setMeshEdges(edges); viewer.setBones(bones); viewer.setPlants(plants); viewer.setBodies(bodies)
 //   viewer.setLayers({ mesh, ghost, capsules, plants, balance }); viewer.setFollow(on)
 //   viewer.setJointEditing({ selection, onSelect, onDragEnd })
+//   viewer.setTargets([...]); viewer.setTargetMotions([...]); viewer.setTargetGhosts([...])
+//   viewer.setSourceColors([colors | null, ...])   (target-layer.js: the user's own characters)
+//   viewer.setLayers({ targets, restGhost })      targets: draw a character as its target
 // It renders on demand (after a change or while the camera is moving), not in a busy loop.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -22,6 +25,7 @@ import { createPlantsOverlay } from './plants-overlay.js';
 import { createBalanceOverlay } from './balance-overlay.js';
 import { createJointEditor } from './joint-editor.js';
 import { frameCameraOn } from './camera-framing.js';
+import { createTargetLayer } from './target-layer.js';
 
 const GHOST_COLOR = '#d9dee8';
 
@@ -60,11 +64,12 @@ export function createViewer(canvas, { onRender } = {}) {
   const capsules = createCollisionCapsules();
   const plants = createPlantsOverlay();
   const balance = createBalanceOverlay();
-  scene.add(mesh.object, capsules.object, plants.object, balance.object);
+  const targets = createTargetLayer();
+  scene.add(mesh.object, capsules.object, plants.object, balance.object, targets.object);
 
   let figures = [];
   let ghosts = [];
-  let layers = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
+  let layers = { mesh: false, ghost: false, capsules: false, plants: false, balance: false, targets: true, restGhost: true };
   let follow = false;
   let followAnchor = null;
   let frame = 0;
@@ -122,6 +127,9 @@ export function createViewer(canvas, { onRender } = {}) {
     followAnchor = now;
   }
 
+  // a character drawn as its target hides its capsules
+  function showFigures() { figures.forEach((f, i) => f.setVisible(!targets.replaces(i))); }
+
   function setCharacters(characters) {
     for (const f of figures) { figuresGroup.remove(f.object); f.dispose(); }
     figures = (characters ?? []).map((c) => createCapsuleFigure(c));
@@ -136,6 +144,7 @@ export function createViewer(canvas, { onRender } = {}) {
     frame = f;
     for (const fig of figures) fig.setFrame(f);
     for (const g of ghosts) g.setFrame(f);
+    targets.setFrame(f);
     mesh.setFrame(f); capsules.setFrame(f); plants.setFrame(f); balance.setFrame(f);
     applyFollow();
     joints.update();
@@ -179,8 +188,19 @@ export function createViewer(canvas, { onRender } = {}) {
     setBones(bones) { capsules.setBones(bones); capsules.setFrame(frame); requestRender(); },
     setPlants(list) { plants.setPlants(list); balance.setPlants(list); requestRender(); },
     setBodies(bodies) { balance.setBodies(bodies); balance.setFrame(frame); requestRender(); },
+    /** The performers' target characters: [{ name, color, joints, mesh } | null] per character. */
+    setTargets(list) { targets.setTargets(list); showFigures(); requestRender(); },
+    /** Their motion: [{ frames, quaternions, hipsLocal, world, hips } | null] per character. */
+    setTargetMotions(list) { targets.setMotions(list); targets.setFrame(frame); showFigures(); requestRender(); },
+    /** Their rest poses over the capture: [{ jointNames, parents, positions, colors } | null]. */
+    setTargetGhosts(list) { targets.setGhosts(list); requestRender(); },
+    /** Colours per joint of the capture figures (the mapped chains), or null per character. */
+    setSourceColors(list) { figures.forEach((f, i) => f.setJointColors(list?.[i] ?? null)); requestRender(); },
+    /** The screen rectangle (CSS pixels) of character i's target as drawn now, or null. */
+    targetScreenBox(i) { return targets.screenBox(i, camera, canvas); },
     setLayers(next) {
       layers = { ...layers, ...next };
+      targets.setLayers(layers); showFigures();
       mesh.setVisible(layers.mesh);
       ghostGroup.visible = !!layers.ghost;
       capsules.setVisible(layers.capsules); capsules.setFrame(frame);
@@ -207,6 +227,7 @@ export function createViewer(canvas, { onRender } = {}) {
         balance: balance.count,
         selection: joints.selection,
         dragging: joints.dragging,
+        ...targets.info(),
       };
     },
     dispose() {
@@ -217,6 +238,7 @@ export function createViewer(canvas, { onRender } = {}) {
       controls.dispose();
       for (const f of figures) f.dispose();
       for (const g of ghosts) g.dispose();
+      targets.dispose();
       mesh.dispose(); capsules.dispose(); plants.dispose(); balance.dispose();
       stage.dispose();
       renderer.dispose();

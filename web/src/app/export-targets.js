@@ -1,0 +1,41 @@
+// Exports of the performers that have a target character, each on its own rig (core/rig
+// export-rig.js): a GLB with the rig's mesh, skin and the animation, and a BVH in the rig's
+// hierarchy and joint names. The motion is fitted onto the rig from the positions shown now
+// (the rig worker). Performers without a target are exported as before (export-bvh.js,
+// export-gltf.js). No React here.
+import { rigCharacter, rigGLB } from '../../../core/rig/export-rig.js';
+import { writeBVH } from '../../../core/formats/bvh.js';
+import { getRigClient } from '../rig/rig-client.js';
+import { download, safeName } from './download.js';
+
+/** The motion on target t of character c for a vertex track (solved positions). */
+export function fitTarget(t, c, { scene, input, positions }, opts) {
+  return getRigClient().motion(t.key, {
+    character: scene.characters[c], targetToSource: t.targetToSource, jointToVertex: input.vertexInfo.jointToVertex[c],
+    frames: input.frames, frameMap: input.frameMap, vertices: input.vertices, floorY: input.floorY, positions,
+  }, opts);
+}
+
+/**
+ * exportTargets(kind, { targets, names, scene, input, positions }) -> file names written. kind
+ * 'gltf': <name>.glb per target; 'bvh': <name>.bvh per target. Only targets with a usable mapping.
+ */
+export async function exportTargets(kind, { targets, names, scene, input, positions }, { onProgress } = {}) {
+  const written = [];
+  for (const [c, t] of targets.entries()) {
+    if (!t?.targetToSource) continue;
+    const motion = await fitTarget(t, c, { scene, input, positions }, { onProgress });
+    const base = safeName(names[c] ?? t.rig.name);
+    if (kind === 'gltf') {
+      const glb = await rigGLB(t.rig, motion, { fps: input.fps, hips: motion.hips, name: `${base}-retarget` });
+      download(`${base}.glb`, glb, 'model/gltf-binary');
+      written.push(`${base}.glb`);
+    } else {
+      const ch = rigCharacter(t.rig, motion, { fps: input.fps, name: base, animated: [motion.hips] });
+      download(`${base}.bvh`, writeBVH(ch, { includeRestFrame: false }), 'text/plain');
+      written.push(`${base}.bvh`);
+    }
+    await new Promise((r) => setTimeout(r, 150)); // one download at a time
+  }
+  return written;
+}

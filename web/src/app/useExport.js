@@ -1,0 +1,33 @@
+// "Export BVH" / "Export glTF": the retargeted characters as files. A performer with a target
+// character is exported on its own rig (export-targets.js); the others as before, one BVH
+// each or together in one .glb. Reports through the message bar; returns the progress task.
+import { useState } from 'react';
+import { retargetedScene, exportBVH } from './export-bvh.js';
+import { exportGLTF } from './export-gltf.js';
+import { exportTargets } from './export-targets.js';
+
+export function useExport({ live, scene, input, doc, title, targets, setMessage }) {
+  const [task, setTask] = useState(null);
+  const run = async (kind) => {
+    if (!live || !scene) return;
+    const since = performance.now();
+    const label = kind === 'bvh' ? 'Exporting BVH' : 'Exporting glTF';
+    setTask({ label, since });
+    await new Promise((r) => setTimeout(r, 30)); // let the progress state paint
+    try {
+      const names = doc.characters.map((c) => c.name);
+      const onRig = targets.map((t) => !!t?.targetToSource);
+      const done = await exportTargets(kind, { targets, names, scene, input, positions: live.positions },
+        { onProgress: (fraction) => setTask({ label, since, fraction }) });
+      if (onRig.some((x) => !x)) {
+        const retargeted = retargetedScene(scene, input, live.positions, doc);
+        retargeted.characters = retargeted.characters.filter((_, c) => !onRig[c]);
+        done.push(...(kind === 'bvh' ? await exportBVH(retargeted) : [await exportGLTF(retargeted, title || 'duet-scene')]));
+      }
+      setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${live.report ? '' : ' (from the unfinished solve)'}` });
+    } catch (e) {
+      setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
+    } finally { setTask(null); }
+  };
+  return { run, task };
+}

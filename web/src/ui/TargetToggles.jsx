@@ -1,0 +1,17 @@
+// View switches for the performers' target characters (shown once one is loaded): the target
+// characters or the capsules (one click), the naive rotation copy instead of the solved motion,
+// the target's rest pose over the capture (beside the capsules), and the mapped chains in colour.
+import { Toggle } from './Toggle.jsx';
+
+export function TargetToggles({ layers, setLayer, solved }) {
+  return (
+    <div className="toggles target-toggles">
+      <Toggle label="Target characters" checked={layers.targets} onChange={setLayer('targets')}
+        hint={layers.targets && !solved && !layers.naive ? 'after the solve' : null} />
+      <Toggle label="Naive copy (rotations)" checked={layers.naive} onChange={setLayer('naive')} />
+      <Toggle label="Target rest pose (ghost)" checked={layers.restGhost} onChange={setLayer('restGhost')}
+        hint={layers.restGhost && layers.targets && solved ? 'with the capsules' : null} />
+      <Toggle label="Mapped chains" checked={layers.chains} onChange={setLayer('chains')} />
+    </div>
+  );
+}
