@@ -93,12 +93,15 @@ export async function uploadClips(files, { base = '', kind = 'clip' } = {}) {
  * named after the clips in scene.clips (so the server checks them as it checks clips), their
  * ids listed in scene.rigs.
  */
-export async function createShare({ files, rigs = [], scene = {}, settings = {}, edits = [], result = null }, { base = '' } = {}) {
+export async function createShare({ files, rigs = [], scene = {}, settings = {}, edits = [], result = null },
+  { base = '' } = {}) {
   const clipIds = await uploadClips(files, { base });
   const rigIds = rigs.length ? await uploadClips(rigs, { base, kind: 'rig' }) : [];
   const clips = [...clipIds, ...rigIds];
   const body = {
-    scene: { ...scene, clips, files: [...files, ...rigs].map((f) => f.name), ...(rigIds.length ? { rigs: rigIds } : {}) },
+    scene: {
+      ...scene, clips, files: [...files, ...rigs].map((f) => f.name), ...(rigIds.length ? { rigs: rigIds } : {}),
+    },
     clipTokens: Object.fromEntries(clips.map((id) => [id, clipTokens.get(id)]).filter(([, t]) => t)),
     settings, edits,
     result: result && { encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions) },

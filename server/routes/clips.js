@@ -108,7 +108,8 @@ export default function clipRoutes(app, { store, readClipFile, maxUploadBytes, m
         receiving = false;
         // Throws FormatError (400) or UnsupportedFormatError (415), answered by the error handler.
         const u8 = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-        entry.summary = kind === 'rig' ? summarizeRig(await readRigFile(u8, name)) : summarizeScene(await readClipFile(u8, name), name);
+        entry.summary = kind === 'rig'
+          ? summarizeRig(await readRigFile(u8, name)) : summarizeScene(await readClipFile(u8, name), name);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks

@@ -45,13 +45,33 @@ async function loadTarget(name, file) {
 async function canvasClip(box) {
   const c = await page.locator('canvas.viewport-canvas').boundingBox();
   const x = Math.max(0, Math.floor(box.x)), y = Math.max(0, Math.floor(box.y));
-  const clip = { x: c.x + x, y: c.y + y, width: Math.min(c.width - x, Math.ceil(box.width)), height: Math.min(c.height - y, Math.ceil(box.height)) };
-  return page.screenshot({ clip });
+  const width = Math.min(c.width - x, Math.ceil(box.width)), height = Math.min(c.height - y, Math.ceil(box.height));
+  return page.screenshot({ clip: { x: c.x + x, y: c.y + y, width, height } });
 }
 const union = (a, b) => {
   const x = Math.min(a.x, b.x), y = Math.min(a.y, b.y);
-  return { x, y, width: Math.max(a.x + a.width, b.x + b.width) - x, height: Math.max(a.y + a.height, b.y + b.height) - y };
+  const x1 = Math.max(a.x + a.width, b.x + b.width), y1 = Math.max(a.y + a.height, b.y + b.height);
+  return { x, y, width: x1 - x, height: y1 - y };
 };
+/** Waits until the viewport's data-<key> reads `value`. */
+const viewIs = (key, value, timeout = 20_000, p = page) => p.waitForFunction(([k, v]) =>
+  document.querySelector('.viewport')?.dataset[k] === v, [key, value], { timeout });
+/** Waits until the length target of Lead's LeftForeArm bone is (or is no longer, `changed`) `a`. */
+const foreArm = (changed, a) => page.waitForFunction(([away, x]) => {
+  const b = window.duetSolveInput.lengthScales(0)?.find((e) => e.name === 'LeftForeArm');
+  return b && (away ? Math.abs(b.lengthScale - x) > 1e-3 : Math.abs(b.lengthScale - x) < 1e-9);
+}, [changed, a], { timeout: 20_000 });
+/** Clicks a button and collects `n` downloads. */
+async function downloadsOf(button, n) {
+  const downloads = [];
+  const got = new Promise((resolve) => {
+    page.on('download', (d) => { downloads.push(d); if (downloads.length === n) resolve(); });
+  });
+  await page.getByRole('button', { name: button }).click();
+  const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
+  try { await Promise.race([got, late]); } finally { page.removeAllListeners('download'); }
+  return downloads;
+}
 const parseGLB = (buf) => new Promise((resolve, reject) => {
   const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength);
   new GLTFLoader().parse(ab, '', resolve, reject);
@@ -70,7 +90,9 @@ after(async () => {
   await server?.stop();
 });
 
-test('a target rig per performer: GLB and FBX, mapped automatically, rest poses drawn over the capture', { timeout: 180_000 }, async (t) => {
+test('a target rig per performer: GLB and FBX, mapped automatically, rest poses drawn over the capture', {
+  timeout: 180_000,
+}, async (t) => {
   await solved();
   assert.equal(await targetCard('Lead').getAttribute('data-target'), '', 'scaled copy by default');
   const before0 = await lengthScales(0);
@@ -79,12 +101,13 @@ test('a target rig per performer: GLB and FBX, mapped automatically, rest poses 
   await loadTarget('Follow', 'mixamo.fbx');
   // the capsules with the targets' rest poses over them (the view for checking the mapping)
   await page.getByRole('checkbox', { name: 'Target characters' }).uncheck();
-  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.targetGhosts === '2', null, { timeout: 20_000 });
+  await viewIs('targetGhosts', '2');
   assert.equal((await view()).highlight, '2', 'the mapped chains are coloured on both capture figures');
-  await page.waitForFunction(() => (window.duetSolveInput.lengthScales(0) ?? []).some((b) => Math.abs(b.lengthScale - 1) > 0.01),
-    null, { timeout: 20_000 });
+  await page.waitForFunction(() => (window.duetSolveInput.lengthScales(0) ?? [])
+    .some((b) => Math.abs(b.lengthScale - 1) > 0.01), null, { timeout: 20_000 });
   const lead = await lengthScales(0), follow = await lengthScales(1);
-  t.diagnostic(`Lead LeftForeArm x${scaleOf(lead, 'LeftForeArm').toFixed(3)}, Follow x${scaleOf(follow, 'LeftForeArm').toFixed(3)}`);
+  const fmt = (list) => scaleOf(list, 'LeftForeArm').toFixed(3);
+  t.diagnostic(`LeftForeArm length targets: Lead x${fmt(lead)}, Follow x${fmt(follow)}`);
   assert.ok(follow.some((b) => Math.abs(b.lengthScale - 1) > 0.01), 'the FBX rig gives length targets too');
   await targetCard('Lead').getByText('Joint mapping').click();
   const table = page.getByTestId('mapping-Lead');
@@ -92,12 +115,15 @@ test('a target rig per performer: GLB and FBX, mapped automatically, rest poses 
   assert.equal(await table.getAttribute('data-valid'), 'true');
   assert.equal(await table.locator('tr[data-joint="pelvis"]').getAttribute('data-source'), 'Hips');
   assert.equal(await table.locator('tr[data-joint="lowerarm_l"]').getAttribute('data-source'), 'LeftForeArm');
-  assert.equal(await table.locator('tr[data-joint="lowerarm_twist_01_l"]').getAttribute('data-source'), '', 'twist bones follow their parent');
+  const twist = table.locator('tr[data-joint="lowerarm_twist_01_l"]');
+  assert.equal(await twist.getAttribute('data-source'), '', 'twist bones follow their parent');
   saveArtifact('targets-loaded.png', await page.screenshot());
   await page.getByRole('checkbox', { name: 'Target characters' }).check();
 });
 
-test('one mapping entry changed by hand reaches the solve (a bone\'s length target), and back', { timeout: 240_000 }, async (t) => {
+test('one mapping entry changed by hand reaches the solve (a bone\'s length target), and back', {
+  timeout: 240_000,
+}, async (t) => {
   const table = page.getByTestId('mapping-Lead');
   await table.getByRole('searchbox').fill('lowerarm_l');
   assert.equal(await table.locator('tbody tr').count(), 1, 'the search keeps the one row');
@@ -107,24 +133,24 @@ test('one mapping entry changed by hand reaches the solve (a bone\'s length targ
   const row = table.locator('tr[data-joint="lowerarm_l"]');
   assert.equal(await row.getAttribute('data-edited'), 'true');
   assert.equal(await row.getAttribute('data-source'), '');
-  await page.waitForFunction((a) => Math.abs((window.duetSolveInput.lengthScales(0)?.find((b) => b.name === 'LeftForeArm')?.lengthScale ?? a) - a) > 1e-3,
-    auto, { timeout: 20_000 });
+  await foreArm(true, auto);
   const edited = scaleOf(await lengthScales(0), 'LeftForeArm');
-  t.diagnostic(`LeftForeArm length target x${auto.toFixed(4)} -> x${edited.toFixed(4)} (forearm spans the elbow to the hand)`);
+  t.diagnostic(`LeftForeArm length target x${auto.toFixed(4)} -> x${edited.toFixed(4)} (elbow to hand unmapped)`);
   await solved(150_000);
   assert.ok(Number((await appData()).solves) > solves, 'the edit started a new solve');
   saveArtifact('targets-mapping-edited.png', await page.screenshot());
   // corrected back by hand: the automatic target again
   await page.getByLabel('Lead lowerarm_l source').selectOption('LeftForeArm');
   assert.equal(await row.getAttribute('data-edited'), 'false');
-  await page.waitForFunction((a) => Math.abs((window.duetSolveInput.lengthScales(0)?.find((b) => b.name === 'LeftForeArm')?.lengthScale ?? a) - a) < 1e-9,
-    auto, { timeout: 20_000 });
+  await foreArm(false, auto);
   await table.getByRole('searchbox').fill('');
   await solved(150_000);
 });
 
-test('the solve plays as the skinned meshes; capsules and the naive copy one click away', { timeout: 180_000 }, async (t) => {
-  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.skinned === '2', null, { timeout: 60_000 });
+test('the solve plays as the skinned meshes; capsules and the naive copy one click away', {
+  timeout: 180_000,
+}, async (t) => {
+  await viewIs('skinned', '2', 60_000);
   assert.equal((await view()).targets, '2');
   const boxAt = async (frame) => {
     await page.getByRole('slider', { name: 'Timeline', exact: true }).fill(String(frame));
@@ -140,7 +166,8 @@ test('the solve plays as the skinned meshes; capsules and the naive copy one cli
   await boxAt(150);
   const b = await canvasClip(area);
   const d = await probe.diff(a, b);
-  t.diagnostic(`Lead's mesh area ${Math.round(area.width)}x${Math.round(area.height)} px: ${(100 * d.fraction).toFixed(1)} % of its pixels change from frame 30 to 150`);
+  const size = `${Math.round(area.width)}x${Math.round(area.height)} px`;
+  t.diagnostic(`Lead's mesh area ${size}: ${(100 * d.fraction).toFixed(1)} % of its pixels change, frame 30 to 150`);
   assert.ok(d.fraction > 0.03, 'the skinned mesh moves');
   saveArtifact('targets-playing.png', await page.screenshot());
   saveArtifact('targets-mesh-area.png', b);
@@ -155,34 +182,35 @@ test('the solve plays as the skinned meshes; capsules and the naive copy one cli
   await page.getByRole('checkbox', { name: 'Naive copy (rotations)' }).uncheck();
 
   await page.getByRole('checkbox', { name: 'Target characters' }).uncheck();
-  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.skinned === '0', null, { timeout: 5000 });
+  await viewIs('skinned', '0', 5000);
   assert.equal((await view()).characters, '2', 'the capsule figures are back');
   saveArtifact('targets-capsules.png', await page.screenshot());
   await page.getByRole('checkbox', { name: 'Target characters' }).check();
-  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.skinned === '2', null, { timeout: 5000 });
+  await viewIs('skinned', '2', 5000);
 });
 
-test('Export glTF: one GLB per character that GLTFLoader reads with the rig\'s joints, skin and animation', { timeout: 120_000 }, async () => {
-  const downloads = [];
-  const got = new Promise((resolve) => { page.on('download', (d) => { downloads.push(d); if (downloads.length === 2) resolve(); }); });
-  await page.getByRole('button', { name: 'Export glTF' }).click();
-  await Promise.race([got, new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000))]);
-  page.removeAllListeners('download');
+test('Export glTF: one GLB per character that GLTFLoader reads with the rig\'s joints, skin and animation', {
+  timeout: 120_000,
+}, async () => {
+  const downloads = await downloadsOf('Export glTF', 2);
   assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), ['Follow.glb', 'Lead.glb']);
   const frames = Number(await page.getByRole('slider', { name: 'Timeline', exact: true }).getAttribute('max')) + 1;
-  const expect = { 'Lead.glb': ['pelvis', 'lowerarm_l', 'hand_r', 'upperarm_twist_01_l'], 'Follow.glb': ['mixamorigHips', 'mixamorigLeftForeArm'] };
+  const expect = { // GLTFLoader drops the ':' of Mixamo's names (three's PropertyBinding reserves it)
+    'Lead.glb': ['pelvis', 'lowerarm_l', 'hand_r', 'upperarm_twist_01_l'],
+    'Follow.glb': ['mixamorigHips', 'mixamorigLeftForeArm'],
+  };
   for (const d of downloads) {
     const gltf = await parseGLB(fs.readFileSync(await d.path()));
     const names = [];
     let skinned = null;
     gltf.scene.traverse((o) => { if (o.isBone) names.push(o.name); if (o.isSkinnedMesh) skinned = o; });
-    for (const n of expect[d.suggestedFilename()]) assert.ok(names.includes(n), `${d.suggestedFilename()} has joint ${n}`);
+    for (const n of expect[d.suggestedFilename()]) assert.ok(names.includes(n), `${d.suggestedFilename()}: joint ${n}`);
     assert.ok(skinned && skinned.skeleton.bones.length >= 25, 'a skinned mesh bound to the skeleton');
     assert.ok(skinned.geometry.attributes.position.count > 500, 'the rig\'s mesh');
     assert.equal(gltf.animations.length, 1);
     const clip = gltf.animations[0];
     assert.ok(clip.tracks.length >= 25, `a track per joint (${clip.tracks.length})`);
-    assert.ok(Math.abs(clip.duration - (frames - 1) / 30) < 0.05, `the clip's length: ${clip.duration} s for ${frames} frames`);
+    assert.ok(Math.abs(clip.duration - (frames - 1) / 30) < 0.05, `length ${clip.duration} s for ${frames} frames`);
     let moved = 0; // the largest change of any joint's rotation from the first key
     for (const q of clip.tracks.filter((tr) => tr.name.endsWith('.quaternion'))) {
       for (let k = 4; k < q.values.length; k++) moved = Math.max(moved, Math.abs(q.values[k] - q.values[k % 4]));
@@ -192,25 +220,25 @@ test('Export glTF: one GLB per character that GLTFLoader reads with the rig\'s j
 });
 
 test('Export BVH: each character in its rig\'s hierarchy and joint names', { timeout: 120_000 }, async () => {
-  const downloads = [];
-  const got = new Promise((resolve) => { page.on('download', (d) => { downloads.push(d); if (downloads.length === 2) resolve(); }); });
-  await page.getByRole('button', { name: 'Export BVH' }).click();
-  await Promise.race([got, new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000))]);
-  page.removeAllListeners('download');
+  const downloads = await downloadsOf('Export BVH', 2);
   const lead = downloads.find((d) => d.suggestedFilename() === 'Lead.bvh');
   const bvh = parseBVH(fs.readFileSync(await lead.path(), 'utf8'), { file: 'Lead.bvh' });
   const names = bvh.joints.filter((j) => !j.isEndSite).map((j) => j.name);
-  assert.ok(['root', 'pelvis', 'spine_01', 'lowerarm_twist_01_l', 'ball_r'].every((n) => names.includes(n)), names.join(','));
+  const want = ['root', 'pelvis', 'spine_01', 'lowerarm_twist_01_l', 'ball_r'];
+  assert.ok(want.every((n) => names.includes(n)), names.join(','));
   assert.equal(names.length, 31, 'every joint of the mannequin');
   assert.ok(bvh.frameCount > 100);
 });
 
-test('a share link carries the rigs and the mapping: a second context sees the same characters', { timeout: 240_000 }, async (t) => {
+test('a share link carries the rigs and the mapping: a second context sees the same characters', {
+  timeout: 240_000,
+}, async (t) => {
   // an entry changed by hand first, so the shared mapping is not just the automatic one
   await page.getByTestId('target-Follow').getByText('Joint mapping').click();
   await page.getByLabel('Follow mixamorig:LeftToe_End source').selectOption('');
   await solved(150_000);
-  const rows = (p) => p.locator('[data-testid="mapping-Follow"] tbody tr').evaluateAll((trs) => trs.map((r) => [r.dataset.joint, r.dataset.source, r.dataset.edited]));
+  const rows = (p) => p.locator('[data-testid="mapping-Follow"] tbody tr')
+    .evaluateAll((trs) => trs.map((r) => [r.dataset.joint, r.dataset.source, r.dataset.edited]));
   const mine = { lead: await lengthScales(0), follow: await lengthScales(1), rows: await rows(page) };
   assert.deepEqual(mine.rows.find((r) => r[0] === 'mixamorig:LeftToe_End'), ['mixamorig:LeftToe_End', '', 'true']);
   await page.getByRole('button', { name: 'Share', exact: true }).click();
@@ -231,8 +259,9 @@ test('a share link carries the rigs and the mapping: a second context sees the s
     await p.locator('[data-testid="target-Follow"][data-target="mixamo.fbx"]').waitFor({ timeout: 60_000 });
     await p.getByTestId('target-Follow').getByText('Joint mapping').click();
     assert.deepEqual(await rows(p), mine.rows, 'the same mapping, row for row (the hand edit marked)');
-    await p.waitForFunction(() => document.querySelector('.viewport')?.dataset.skinned === '2', null, { timeout: 60_000 });
-    const theirs = { lead: await p.evaluate(() => window.duetSolveInput.lengthScales(0)), follow: await p.evaluate(() => window.duetSolveInput.lengthScales(1)) };
+    await viewIs('skinned', '2', 60_000, p);
+    const scales = (c) => p.evaluate((i) => window.duetSolveInput.lengthScales(i), c);
+    const theirs = { lead: await scales(0), follow: await scales(1) };
     assert.deepEqual(theirs.lead, mine.lead, 'the same length targets for Lead');
     assert.deepEqual(theirs.follow, mine.follow, 'the same length targets for Follow');
     assert.equal((await p.locator('.app').evaluate((e) => e.dataset.solves)), '0', 'shown as stored, nothing solved');
@@ -242,22 +271,26 @@ test('a share link carries the rigs and the mapping: a second context sees the s
   } finally { await other.context.close(); }
 });
 
-test('bad character files say why and leave the scene and the targets as they were', { timeout: 180_000 }, async (t) => {
+test('bad character files say why and leave the scene and the targets as they were', {
+  timeout: 180_000,
+}, async (t) => {
   const before1 = { title: await page.locator('.scene-title').innerText(), view: await view() };
   const msg = page.getByTestId('message');
   const tryFile = async (file, pattern) => {
     await page.getByLabel('Lead target character').setInputFiles(file);
-    await page.waitForFunction((re) => new RegExp(re).test(document.querySelector('[data-testid="message"]')?.textContent ?? ''),
-      pattern.source, { timeout: 60_000 });
+    await page.waitForFunction((re) => new RegExp(re)
+      .test(document.querySelector('[data-testid="message"]')?.textContent ?? ''), pattern.source, { timeout: 60_000 });
     const text = await msg.innerText();
     t.diagnostic(text);
-    assert.equal(await targetCard('Lead').getAttribute('data-target'), 'mannequin.glb', `${path.basename(file)}: the target stays`);
+    const kept = await targetCard('Lead').getAttribute('data-target');
+    assert.equal(kept, 'mannequin.glb', `${path.basename(file)}: the target stays`);
     assert.equal((await appData()).sceneState, 'ready');
     assert.equal(await page.locator('.scene-title').innerText(), before1.title, 'the scene stays');
     assert.equal((await view()).characters, '2');
     return text;
   };
-  assert.match(await tryFile(rigFile('no-skeleton.glb'), /no-skeleton\.glb has no skeleton/), /load a rigged character/);
+  assert.match(await tryFile(rigFile('no-skeleton.glb'), /no-skeleton\.glb has no skeleton/),
+    /load a rigged character/);
   assert.match(await tryFile(rigFile('snake.glb'), /not a humanoid skeleton/), /snake.*found no hips/);
   const big = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'duet-big-')), 'big.glb');
   fs.writeFileSync(big, bigRigGLB(300_000));
@@ -277,8 +310,11 @@ test('bad character files say why and leave the scene and the targets as they we
   saveArtifact('targets-no-skin.png', await page.screenshot());
 });
 
-test('phone-sized viewport: the characters panel with a target loaded fits, no horizontal scroll', { timeout: 120_000 }, async () => {
-  const phone = await openPage(browser, `${server.url}/`, { viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
+test('phone-sized viewport: the characters panel with a target loaded fits, no horizontal scroll', {
+  timeout: 120_000,
+}, async () => {
+  const phone = await openPage(browser, `${server.url}/`,
+    { viewport: { width: 390, height: 844 }, deviceScaleFactor: 2 });
   try {
     const p = phone.page;
     await p.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
@@ -288,12 +324,17 @@ test('phone-sized viewport: the characters panel with a target loaded fits, no h
     const table = p.getByTestId('mapping-Lead');
     await table.waitFor();
     await table.scrollIntoViewIfNeeded();
-    const widths = await p.evaluate(() => ({ doc: document.documentElement.scrollWidth, body: document.body.scrollWidth, inner: window.innerWidth }));
-    assert.ok(widths.doc <= widths.inner && widths.body <= widths.inner, `no horizontal scroll: ${JSON.stringify(widths)}`);
+    const widths = await p.evaluate(() => ({
+      doc: document.documentElement.scrollWidth, body: document.body.scrollWidth, inner: window.innerWidth,
+    }));
+    const fits = widths.doc <= widths.inner && widths.body <= widths.inner;
+    assert.ok(fits, `no sideways scroll: ${JSON.stringify(widths)}`);
     const box = await table.boundingBox();
-    assert.ok(box.x >= 0 && box.x + box.width <= 390 + 0.5, `the mapping table fits the screen: ${JSON.stringify(box)}`);
+    assert.ok(box.x >= 0 && box.x + box.width <= 390 + 0.5, `the mapping table fits: ${JSON.stringify(box)}`);
+    // the panel is not squeezed: the whole table is laid out (the page scrolls down to it)
+    assert.ok(box.height > 25 * 18, `every row of the table has its height: ${JSON.stringify(box)}`);
     const select = await p.getByLabel('Lead pelvis source').boundingBox();
-    assert.ok(select.width >= 80 && select.x + select.width <= 390, `the dropdowns are usable: ${JSON.stringify(select)}`);
+    assert.ok(select.width >= 80 && select.x + select.width <= 390, `usable dropdowns: ${JSON.stringify(select)}`);
     saveArtifact('targets-phone.png', await p.screenshot());
     saveArtifact('targets-phone-panel.png', await p.locator('section[aria-label="Characters"]').screenshot());
     assert.deepEqual(phone.errors, []);

@@ -15,7 +15,7 @@ import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
 import { useExport } from './useExport.js';
 import { useTargets, useTargetMotions, useTargetView, useSolveInputProbe } from './useTargets.js';
-import { shareResult } from './share.js';
+import { useShare } from './useShare.js';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
 import { initialDocument, documentFromShare, sceneKey, solverSettings } from '../../../core/editor/document.js';
@@ -117,15 +117,18 @@ export default function App() {
   const finished = holding ? !!stored?.report : !!(rtLive?.report && rt.phase === 'done' && rt.upToDate);
 
   // what the viewer draws
-  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []), [scene, input]);
+  // a target's length targets make a new input with the same positions: the figures (and the camera) stay
+  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []),
+    [scene, input?.frames, input?.vertices]); // eslint-disable-line react-hooks/exhaustive-deps
   const ghost = figures;
   const frames = useMemo(() => (live ? scene.characters.map((_, c) => jointFrames(input, c, live.positions)) : null),
     [live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const track = useMemo(() => (input ? vertexTrack(input, live ? live.positions : input.positions) : null),
     [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const [layers, setLayers] = useState(NO_LAYERS);
-  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, setMessage });
-  const targetView = useTargetView({ targets: tg.targets, key: tg.key, scene, figures, motions: tm.motions, layers, colors,
+  const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
+  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales, setMessage });
+  const targetView = useTargetView({ targets: tg.targets, scene, figures, motions: tm.motions, layers, colors,
     floorY: input?.floorY ?? 0 });
   useSolveInputProbe(rt.input, rt.scene);
   const [follow, setFollow] = useState(false);
@@ -218,39 +221,10 @@ export default function App() {
   const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, setMessage });
   const exporting = exp.task;
   const runExport = exp.run;
-  const [sharing, setSharing] = useState(null); // progress task while uploading
-  const [shareLink, setShareLink] = useState(null);
-  const shareWhenDone = useRef(false);
-  const runShare = async () => {
-    setShareLink(null);
-    const since = performance.now();
-    setSharing({ label: 'Sharing', fraction: null, since });
-    try {
-      const r = await shareResult({ files: project.files, doc, live, title: project.title, takes: project.takes, targets: tg.targets },
-        { onStage: (label) => setSharing({ label, fraction: null, since }) });
-      if (r.ok) { setShareLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
-    } finally { setSharing(null); }
-  };
   const solveUnderway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
     && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving' || (!holding && !rt.upToDate));
-  const onShare = () => {
-    if (sharing) return;
-    if (finished) { shareWhenDone.current = false; runShare(); return; }
-    if (solveUnderway) {
-      shareWhenDone.current = true;
-      setMessage({ tone: 'wait', text: 'The solve is still running: the link is made as soon as it has finished.' });
-      return;
-    }
-    setMessage({ tone: 'bad', text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).' });
-  };
-  useEffect(() => {
-    if (!shareWhenDone.current) return;
-    if (finished) { shareWhenDone.current = false; runShare(); } else if (rt.phase === 'error') {
-      shareWhenDone.current = false;
-      setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
-    }
-  }, [finished, rt.phase]); // eslint-disable-line react-hooks/exhaustive-deps
-  useEffect(() => { shareWhenDone.current = false; setShareLink(null); }, [project.id]);
+  const share = useShare({ project, doc, live, targets: tg.targets, finished, solveUnderway, rt, setMessage });
+  const sharing = share.task;
   const onResolve = () => { if (holding) setHold(null); else rt.resolve(); };
 
   // progress for anything slower than half a second
@@ -301,14 +275,14 @@ export default function App() {
           <button type="button" className="small-button" onClick={() => runExport('gltf')} disabled={!live || !!exporting}>Export glTF</button>
           <button type="button" className="small-button" onClick={onResolve} disabled={!scene || !rt.controller || (!holding && rt.phase === 'solving')}
             title="Run the solver again with these settings">Re-solve</button>
-          <button type="button" className="small-button" onClick={onShare} disabled={!scene || !!sharing}>Share</button>
+          <button type="button" className="small-button" onClick={share.onShare} disabled={!scene || !!sharing}>Share</button>
         </div>
         <StatusLine isolated={isolated} solver={solver} sceneError={project.error} meshError={layers.mesh ? mesh.error : null}
           solveError={rt.scene === scene ? rt.error : null} />
       </header>
       <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
-      <ShareLink link={shareLink} onClose={() => setShareLink(null)} />
+      <ShareLink link={share.link} onClose={share.clearLink} />
       <main className="workspace">
         <aside className="side-panel left">
           {project.takeInfo?.length > 0 && (

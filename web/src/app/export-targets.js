@@ -4,34 +4,40 @@
 // (the rig worker). Performers without a target are exported as before (export-bvh.js,
 // export-gltf.js). No React here.
 import { rigCharacter, rigGLB } from '../../../core/rig/export-rig.js';
+import { scaleRig } from '../../../core/rig/scale-rig.js';
 import { writeBVH } from '../../../core/formats/bvh.js';
 import { getRigClient } from '../rig/rig-client.js';
 import { download, safeName } from './download.js';
 
 /** The motion on target t of character c for a vertex track (solved positions). */
-export function fitTarget(t, c, { scene, input, positions }, opts) {
+export function fitTarget(t, c, { scene, input, positions, scale = 1, segmentScale = {} }, opts) {
   return getRigClient().motion(t.key, {
     character: scene.characters[c], targetToSource: t.targetToSource, jointToVertex: input.vertexInfo.jointToVertex[c],
     frames: input.frames, frameMap: input.frameMap, vertices: input.vertices, floorY: input.floorY, positions,
+    scale, segmentScale,
   }, opts);
 }
 
 /**
- * exportTargets(kind, { targets, names, scene, input, positions }) -> file names written. kind
- * 'gltf': <name>.glb per target; 'bvh': <name>.bvh per target. Only targets with a usable mapping.
+ * exportTargets(kind, { targets, names, scene, input, positions, scales }) -> file names written.
+ * kind 'gltf': <name>.glb per target; 'bvh': <name>.bvh per target. Only targets with a usable
+ * mapping. scales: { scale, segmentScale } per character (the rig's bones grow with them, as the
+ * solver's length targets did; the skin keeps its bind and stretches).
  */
-export async function exportTargets(kind, { targets, names, scene, input, positions }, { onProgress } = {}) {
+export async function exportTargets(kind, { targets, names, scene, input, positions, scales }, { onProgress } = {}) {
   const written = [];
   for (const [c, t] of targets.entries()) {
     if (!t?.targetToSource) continue;
-    const motion = await fitTarget(t, c, { scene, input, positions }, { onProgress });
+    const scale = scales.scale[c] ?? 1, segmentScale = scales.segmentScale[c] ?? {};
+    const motion = await fitTarget(t, c, { scene, input, positions, scale, segmentScale }, { onProgress });
+    const rig = scaleRig(t.rig, scene.characters[c], t.targetToSource, scale, segmentScale);
     const base = safeName(names[c] ?? t.rig.name);
     if (kind === 'gltf') {
-      const glb = await rigGLB(t.rig, motion, { fps: input.fps, hips: motion.hips, name: `${base}-retarget` });
+      const glb = await rigGLB(rig, motion, { fps: input.fps, hips: motion.hips, name: `${base}-retarget` });
       download(`${base}.glb`, glb, 'model/gltf-binary');
       written.push(`${base}.glb`);
     } else {
-      const ch = rigCharacter(t.rig, motion, { fps: input.fps, name: base, animated: [motion.hips] });
+      const ch = rigCharacter(rig, motion, { fps: input.fps, name: base, animated: [motion.hips] });
       download(`${base}.bvh`, writeBVH(ch, { includeRestFrame: false }), 'text/plain');
       written.push(`${base}.bvh`);
     }

@@ -9,7 +9,8 @@ import { rigRestPose } from '../../../core/rig/rig.js';
 
 /** What autoMap needs of a capture character (the worker gets no motion). */
 export function sourceOfCharacter(ch) {
-  return { name: ch.name, joints: ch.joints, unitMeters: ch.unitMeters, channelCount: ch.channelCount, source: ch.source };
+  const { name, joints, unitMeters, channelCount, source } = ch;
+  return { name, joints, unitMeters, channelCount, source };
 }
 
 /** The mapping checked against the two skeletons: targetToSource, or the reason it cannot be used. */
@@ -48,7 +49,8 @@ export function mappingRows(target, query = '') {
       return { index, joint: j.name, source: e.source ?? null, slot: e.slot ?? null, reason: e.reason ?? '',
         edited: (e.source ?? null) !== auto, isEndSite: !!j.isEndSite };
     })
-    .filter((r) => !r.isEndSite && (!q || r.joint.toLowerCase().includes(q) || (r.source ?? 'unmapped').toLowerCase().includes(q)));
+    .filter((r) => !r.isEndSite
+      && (!q || r.joint.toLowerCase().includes(q) || (r.source ?? 'unmapped').toLowerCase().includes(q)));
 }
 
 // Chains by slot name: the same colour on both skeletons shows what follows what.
@@ -92,7 +94,10 @@ export function alignedRestPose(target, character, sourceFrame0, floorY = 0) {
   const rig = target.rig, P = rigRestPose(rig).positions, J = rig.joints.length;
   const src = new Map(character.joints.map((j, i) => [j.name, i]));
   const bySlot = {};
-  rig.joints.forEach((j, t) => { const e = target.mapping.joints[j.name]; if (e?.slot) bySlot[e.slot] = { t, s: src.get(e.source) }; });
+  rig.joints.forEach((j, t) => {
+    const e = target.mapping.joints[j.name];
+    if (e?.slot) bySlot[e.slot] = { t, s: src.get(e.source) };
+  });
   const at = (A, i) => [A[3 * i], A[3 * i + 1], A[3 * i + 2]];
   const hips = bySlot.hips ?? { t: 0, s: 0 };
   let yaw = 0;
@@ -131,7 +136,8 @@ export function mappingFromShare(auto, shared) {
   for (const [name, source] of Object.entries(shared?.joints ?? {})) {
     if (!joints[name]) continue;
     const s = typeof source === 'string' ? source : null;
-    if (s !== (joints[name].source ?? null)) joints[name] = { ...joints[name], source: s, reason: s ? 'set by hand' : 'unmapped by hand' };
+    if (s === (joints[name].source ?? null)) continue;
+    joints[name] = { ...joints[name], source: s, reason: s ? 'set by hand' : 'unmapped by hand' };
   }
   return { ...auto, joints };
 }

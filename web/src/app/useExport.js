@@ -17,14 +17,18 @@ export function useExport({ live, scene, input, doc, title, targets, setMessage 
     try {
       const names = doc.characters.map((c) => c.name);
       const onRig = targets.map((t) => !!t?.targetToSource);
-      const done = await exportTargets(kind, { targets, names, scene, input, positions: live.positions },
+      const scales = { scale: doc.characters.map((c) => c.scale),
+        segmentScale: doc.characters.map((c) => c.segmentScale) };
+      const done = await exportTargets(kind, { targets, names, scene, input, positions: live.positions, scales },
         { onProgress: (fraction) => setTask({ label, since, fraction }) });
       if (onRig.some((x) => !x)) {
         const retargeted = retargetedScene(scene, input, live.positions, doc);
         retargeted.characters = retargeted.characters.filter((_, c) => !onRig[c]);
-        done.push(...(kind === 'bvh' ? await exportBVH(retargeted) : [await exportGLTF(retargeted, title || 'duet-scene')]));
+        if (kind === 'bvh') done.push(...await exportBVH(retargeted));
+        else done.push(await exportGLTF(retargeted, title || 'duet-scene'));
       }
-      setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${live.report ? '' : ' (from the unfinished solve)'}` });
+      const unfinished = live.report ? '' : ' (from the unfinished solve)';
+      setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${unfinished}` });
     } catch (e) {
       setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
     } finally { setTask(null); }

@@ -6,7 +6,8 @@
 import { useCallback, useEffect, useMemo, useState } from 'react';
 import { getRigClient } from '../rig/rig-client.js';
 import {
-  alignedRestPose, chainColors, editMapping, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey, withMapping,
+  alignedRestPose, chainColors, editMapping, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey,
+  withMapping,
 } from './targets.js';
 
 let nextKey = 1;
@@ -65,7 +66,8 @@ export function useTargets({ project, setMessage }) {
       setTargets((list) => list.map((x, i) => (i === c ? t : x)));
       const warn = t.rig.warnings?.length ? ` (${t.rig.warnings.join('; ')})` : '';
       const broken = t.mappingError ? ` The mapping needs fixing: ${t.mappingError}` : '';
-      setMessage({ tone: warn || broken ? 'bad' : 'ok', text: `${file.name}: ${t.rig.joints.length} joints${t.rig.mesh ? ', skinned mesh' : ', no mesh'}${warn}.${broken}` });
+      const what = `${t.rig.joints.length} joints${t.rig.mesh ? ', skinned mesh' : ', no mesh'}`;
+      setMessage({ tone: warn || broken ? 'bad' : 'ok', text: `${file.name}: ${what}${warn}.${broken}` });
     } catch (e) {
       setMessage({ tone: 'bad', text: e?.message ?? String(e) });
     } finally { setTask(null); }
@@ -85,16 +87,18 @@ export function useTargets({ project, setMessage }) {
   }, [setTargets, characters]);
 
   const key = targetsKey(targets);
+  // a new list only when what the solver gets changes (key), not on every edit that keeps it
   const solver = useMemo(() => solverTargets(targets), [key]); // eslint-disable-line react-hooks/exhaustive-deps
   return { targets, solver, key, load, clear, edit, reset, task };
 }
 
 /**
- * useTargetMotions({ targets, key, scene, input, live, finished, setMessage }) -> { motions: per
- * character { naive, solved } | null, task }: the naive rotation copy for the solver input as
- * soon as a mapping is usable, the solved motion once a run has finished.
+ * useTargetMotions({ targets, key, scene, input, live, finished, scales, setMessage }) -> { motions:
+ * per character { naive, solved } | null, task }: the naive rotation copy for the solver input as
+ * soon as a mapping is usable, the solved motion once a run has finished; scales ({ scale,
+ * segmentScale } per character, the solver settings') grow the rig's bones as the solver's targets.
  */
-export function useTargetMotions({ targets, key, scene, input, live, finished, setMessage }) {
+export function useTargetMotions({ targets, key, scene, input, live, finished, scales, setMessage }) {
   const [motions, setMotions] = useState([]);
   const [task, setTask] = useState(null);
   const solvedKey = finished && live ? live : null;
@@ -105,22 +109,27 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
     const jobs = targets.map(async (t, c) => {
       if (!t?.targetToSource) return null;
       const fields = {
-        character: scene.characters[c], targetToSource: t.targetToSource, jointToVertex: input.vertexInfo.jointToVertex[c],
+        character: scene.characters[c], targetToSource: t.targetToSource,
+        jointToVertex: input.vertexInfo.jointToVertex[c],
         frames: input.frames, frameMap: input.frameMap, vertices: input.vertices, floorY: input.floorY,
+        scale: scales?.scale[c] ?? 1, segmentScale: scales?.segmentScale[c] ?? {},
       };
       const onProgress = (fraction) => {
-        if (alive && performance.now() - since > SLOW_MS && fraction < 1) setTask({ label: `Fitting the motion onto ${t.rig.name}`, fraction, since });
+        if (!alive || performance.now() - since < SLOW_MS || fraction >= 1) return;
+        setTask({ label: `Fitting the motion onto ${t.rig.name}`, fraction, since });
       };
       const rc = getRigClient();
       const naive = await rc.motion(t.key, fields, { onProgress });
-      const solved = solvedKey ? await rc.motion(t.key, { ...fields, positions: solvedKey.positions }, { onProgress }) : null;
+      const solved = solvedKey
+        ? await rc.motion(t.key, { ...fields, positions: solvedKey.positions }, { onProgress }) : null;
       return { naive, solved };
     });
     Promise.all(jobs).then((m) => { if (alive) setMotions(m); }, (e) => {
       if (alive) setMessage({ tone: 'bad', text: `Could not fit the motion onto the character: ${e?.message ?? e}` });
     }).finally(() => { if (alive) setTask((x) => (x?.label?.startsWith('Fitting') ? null : x)); });
     return () => { alive = false; };
-  }, [scene, input, key, solvedKey]); // eslint-disable-line react-hooks/exhaustive-deps -- targets follow key
+    // the targets by their key, the scales by value (a new settings object each render)
+  }, [scene, input, key, solvedKey, JSON.stringify(scales)]); // eslint-disable-line react-hooks/exhaustive-deps
 
   return { motions, task };
 }
@@ -141,18 +150,22 @@ export function useSolveInputProbe(input, scene) {
  * solved motion, or the naive copy when layers.naive), ghosts (rest poses over the capture),
  * sourceColors (mapped chains on the capture figures) }.
  */
-export function useTargetView({ targets, key, scene, figures, motions, layers, colors, floorY }) {
+export function useTargetView({ targets, scene, figures, motions, layers, colors, floorY }) {
   const view = useMemo(() => targets.map((t, c) => (t ? {
     name: t.rig.name, color: colors[c] ?? '#9aa7b8', mesh: t.rig.mesh,
-    joints: t.rig.joints.map((j) => ({ name: j.name, parent: j.parent, position: j.restLocal.position, quaternion: j.restLocal.quaternion })),
-  } : null)), [targets.map((t) => t?.key ?? '-').join('|'), colors]); // eslint-disable-line react-hooks/exhaustive-deps -- rigs by key
+    joints: t.rig.joints.map((j) => ({
+      name: j.name, parent: j.parent, position: j.restLocal.position, quaternion: j.restLocal.quaternion,
+    })),
+    // by rig: a mapping edit keeps the rig (and the mesh drawn)
+  } : null)), [targets.map((t) => t?.key ?? '-').join('|'), colors]); // eslint-disable-line react-hooks/exhaustive-deps
   const chains = useMemo(() => targets.map((t, c) => (t && scene ? chainColors(t, scene.characters[c]) : null)),
-    [key, targets, scene]); // eslint-disable-line react-hooks/exhaustive-deps
+    [targets, scene]);
   const ghosts = useMemo(() => targets.map((t, c) => {
     if (!t || !scene || !figures[c]) return null;
     const J = scene.characters[c].joints.length;
     return {
-      name: `${t.rig.name}-rest`, jointNames: t.rig.joints.map((j) => j.name), parents: Int32Array.from(t.rig.joints, (j) => j.parent),
+      name: `${t.rig.name}-rest`, jointNames: t.rig.joints.map((j) => j.name),
+      parents: Int32Array.from(t.rig.joints, (j) => j.parent),
       positions: alignedRestPose(t, scene.characters[c], figures[c].frames.subarray(0, 3 * J), floorY),
       colors: layers.chains ? chains[c]?.target : null,
     };
@@ -162,6 +175,7 @@ export function useTargetView({ targets, key, scene, figures, motions, layers, c
     if (!t || !m) return null;
     return layers.naive ? m.naive : m.solved;
   }), [targets, motions, layers.naive]);
-  const sourceColors = useMemo(() => (layers.chains ? chains.map((x) => x?.source ?? null) : null), [chains, layers.chains]);
+  const sourceColors = useMemo(() => (layers.chains ? chains.map((x) => x?.source ?? null) : null),
+    [chains, layers.chains]);
   return { targets: view, motions: shown, ghosts, sourceColors };
 }

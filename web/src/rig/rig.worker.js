@@ -7,23 +7,29 @@
 //        (the rig is kept under `key` for later 'motion' requests; source: a character's
 //         name, joints, unitMeters, channelCount for autoMap)
 //   { type: 'motion', id, key, character, targetToSource, jointToVertex, frames, frameMap,
-//     positions?, vertices, floorY } -> { frames, quaternions, hipsLocal, world, hips }
-//        (positions: solved vertex track; without it the naive rotation copy)
+//     positions?, vertices, floorY, scale, segmentScale }
+//     -> { frames, quaternions, hipsLocal, world, hips, restPositions }
+//        (positions: solved vertex track; without it the naive rotation copy. The rig's bones
+//         grow with the character's scale and segment scales as the solver's targets do,
+//         core/rig/scale-rig.js; restPositions: its joints' rest offsets, 3 per joint)
 //   { type: 'drop', key }  forgets a rig
 // Progress of a long 'motion': { type: 'progress', id, fraction }.
 import { readRig } from '../../../core/rig/read-rig.js';
 import { autoMap } from '../../../core/rig/mapping.js';
 import { rigTransfer, rigMotion } from '../../../core/rig/pose.js';
+import { scaleRig } from '../../../core/rig/scale-rig.js';
 
 const rigs = new Map(); // key -> Rig
 const CHUNK = 120; // frames per piece of a motion fit, so progress is posted as it goes
 
 function fitMotion(msg) {
-  const rig = rigs.get(msg.key);
-  if (!rig) throw new Error('the rig is no longer loaded');
+  const loaded = rigs.get(msg.key);
+  if (!loaded) throw new Error('the rig is no longer loaded');
+  const rig = scaleRig(loaded, msg.character, msg.targetToSource, msg.scale ?? 1, msg.segmentScale ?? {});
   const tr = rigTransfer(msg.character, rig, msg.targetToSource, msg.jointToVertex);
   const F = msg.frames, J = rig.joints.length, V = msg.vertices;
-  const quaternions = new Float64Array(F * J * 4), hipsLocal = new Float64Array(F * 3), world = new Float64Array(F * J * 3);
+  const quaternions = new Float64Array(F * J * 4), hipsLocal = new Float64Array(F * 3);
+  const world = new Float64Array(F * J * 3);
   for (let f0 = 0; f0 < F; f0 += CHUNK) {
     const n = Math.min(CHUNK, F - f0);
     const part = rigMotion(tr, {
@@ -36,7 +42,8 @@ function fitMotion(msg) {
         const a = ((f0 - 1) * J + t) * 4, b = t * 4;
         let dot = 0;
         for (let k = 0; k < 4; k++) dot += quaternions[a + k] * part.quaternions[b + k];
-        if (dot < 0) for (let f = 0; f < n; f++) for (let k = 0; k < 4; k++) part.quaternions[(f * J + t) * 4 + k] *= -1;
+        if (dot >= 0) continue;
+        for (let f = 0; f < n; f++) for (let k = 0; k < 4; k++) part.quaternions[(f * J + t) * 4 + k] *= -1;
       }
     }
     quaternions.set(part.quaternions, f0 * J * 4);
@@ -44,7 +51,11 @@ function fitMotion(msg) {
     world.set(part.world, f0 * J * 3);
     self.postMessage({ type: 'progress', id: msg.id, fraction: (f0 + n) / F });
   }
-  return { reply: { frames: F, quaternions, hipsLocal, world, hips: tr.hips }, transfer: [quaternions.buffer, hipsLocal.buffer, world.buffer] };
+  return {
+    reply: { frames: F, quaternions, hipsLocal, world, hips: tr.hips,
+      restPositions: Float64Array.from(rig.joints.flatMap((j) => j.restLocal.position)) },
+    transfer: [quaternions.buffer, hipsLocal.buffer, world.buffer],
+  };
 }
 
 async function handle(msg) {

@@ -4,7 +4,8 @@
 // joints' world positions instead. Plain data in, no scene model:
 //   createSkinnedFigure({ name, color, joints: [{ name, parent, position, quaternion }] (rest,
 //     local), mesh: { positions, normals, indices, skinIndex, skinWeight, inverseBind } | null })
-//   figure.setMotion({ frames, quaternions (F*J*4 local), hipsLocal (F*3), world (F*J*3), hips })
+//   figure.setMotion({ frames, quaternions (F*J*4 local), hipsLocal (F*3), world (F*J*3), hips,
+//     restPositions? (3J: the bones' offsets when the character is scaled; the skin stretches) })
 import * as THREE from 'three';
 import { createCapsuleFigure } from './capsule-figure.js';
 
@@ -56,6 +57,7 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
     for (let t = 0; t < J; t++) {
       bones[t].quaternion.fromArray(motion.quaternions, (f * J + t) * 4);
       if (t === motion.hips) bones[t].position.fromArray(motion.hipsLocal, f * 3);
+      else if (motion.restPositions) bones[t].position.fromArray(motion.restPositions, 3 * t);
       else bones[t].position.copy(rest[t].p);
     }
     group.updateMatrixWorld(true);
@@ -67,7 +69,8 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
     if (!skinned) {
       if (capsules) { group.remove(capsules.object); capsules.dispose(); capsules = null; }
       if (next) {
-        capsules = createCapsuleFigure({ name, color, jointNames, parents, frames: Float32Array.from(next.world), frameCount: next.frames });
+        const frames = Float32Array.from(next.world);
+        capsules = createCapsuleFigure({ name, color, jointNames, parents, frames, frameCount: next.frames });
         group.add(capsules.object);
       }
     }

@@ -1,0 +1,42 @@
+// "Share": makes a link for the finished result (share.js does the work). Pressed while a solve
+// runs, it says so and makes the link as soon as the run has finished (or says why it cannot).
+// Returns { onShare, task (progress while uploading), link, clearLink }.
+import { useEffect, useRef, useState } from 'react';
+import { shareResult } from './share.js';
+
+export function useShare({ project, doc, live, targets, finished, solveUnderway, rt, setMessage }) {
+  const [task, setTask] = useState(null); // progress task while uploading
+  const [link, setLink] = useState(null);
+  const whenDone = useRef(false);
+  const run = async () => {
+    setLink(null);
+    const since = performance.now();
+    setTask({ label: 'Sharing', fraction: null, since });
+    try {
+      const { files, title, takes } = project;
+      const r = await shareResult({ files, doc, live, title, takes, targets },
+        { onStage: (label) => setTask({ label, fraction: null, since }) });
+      if (r.ok) { setLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
+    } finally { setTask(null); }
+  };
+  const onShare = () => {
+    if (task) return;
+    if (finished) { whenDone.current = false; run(); return; }
+    if (solveUnderway) {
+      whenDone.current = true;
+      setMessage({ tone: 'wait', text: 'The solve is still running: the link is made as soon as it has finished.' });
+      return;
+    }
+    setMessage({ tone: 'bad',
+      text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).' });
+  };
+  useEffect(() => {
+    if (!whenDone.current) return;
+    if (finished) { whenDone.current = false; run(); } else if (rt.phase === 'error') {
+      whenDone.current = false;
+      setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
+    }
+  }, [finished, rt.phase]); // eslint-disable-line react-hooks/exhaustive-deps -- run reads the newest state
+  useEffect(() => { whenDone.current = false; setLink(null); }, [project.id]);
+  return { onShare, task, link, clearLink: () => setLink(null) };
+}
