@@ -180,6 +180,17 @@ test('the solve plays as the skinned meshes; capsules and the naive copy one cli
   assert.ok(dn.fraction > 0.005, 'the naive copy is drawn differently');
   saveArtifact('targets-naive.png', await page.screenshot());
   await page.getByRole('checkbox', { name: 'Naive copy (rotations)' }).uncheck();
+  // wrists and ankles on the solved ones (two-bone IK): the rig's arms bend to the solve's hands
+  await page.getByRole('checkbox', { name: 'Hands and feet on the solve (IK)' }).check();
+  await page.locator('.app[data-target-ik="on"]').waitFor({ timeout: 30_000 });
+  await page.waitForTimeout(300);
+  const ik = await canvasClip(area);
+  const di = await probe.diff(b, ik);
+  t.diagnostic(`limb IK vs plain solved motion at frame 150: ${(100 * di.fraction).toFixed(1)} % of the area differs`);
+  assert.ok(di.fraction > 0.002, 'the IK pose is drawn');
+  saveArtifact('targets-ik.png', await page.screenshot());
+  await page.getByRole('checkbox', { name: 'Hands and feet on the solve (IK)' }).uncheck();
+  await page.locator('.app[data-target-ik="off"]').waitFor({ timeout: 30_000 });
 
   await page.getByRole('checkbox', { name: 'Target characters' }).uncheck();
   await viewIs('skinned', '0', 5000);

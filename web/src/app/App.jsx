@@ -40,7 +40,8 @@ import { TargetToggles } from '../ui/TargetToggles.jsx';
 
 const SOLVER_FPS = 30;
 const NO_LAYERS = {
-  mesh: false, ghost: false, capsules: false, plants: false, balance: false, targets: true, naive: false, restGhost: true, chains: true,
+  mesh: false, ghost: false, capsules: false, plants: false, balance: false,
+  targets: true, naive: false, restGhost: true, chains: true, limbIK: false, // the performers' own characters
 };
 const holdKeyOf = (doc) => `${sceneKey(doc)}#${JSON.stringify(solverSettings(doc))}`;
 
@@ -127,7 +128,8 @@ export default function App() {
     [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const [layers, setLayers] = useState(NO_LAYERS);
   const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
-  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales, setMessage });
+  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales,
+    limbIK: layers.limbIK, setMessage });
   const targetView = useTargetView({ targets: tg.targets, scene, figures, motions: tm.motions, layers, colors,
     floorY: input?.floorY ?? 0 });
   useSolveInputProbe(rt.input, rt.scene);
@@ -218,7 +220,8 @@ export default function App() {
   }, []);
 
   // export and share
-  const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, setMessage });
+  const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, limbIK: layers.limbIK,
+    setMessage });
   const exporting = exp.task;
   const runExport = exp.run;
   const solveUnderway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
@@ -257,6 +260,7 @@ export default function App() {
       data-undo={editor.steps}
       data-solves={rt.solves}
       data-result={holding && stored ? 'stored' : live ? (live.report ? 'solved' : 'solving') : 'none'}
+      data-target-ik={tm.limbIK ? 'on' : 'off'}
       onDragOver={(e) => { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; }}
       onDrop={(e) => { e.preventDefault(); openFiles(e.dataTransfer.files); }}
     >

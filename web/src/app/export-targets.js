@@ -10,11 +10,11 @@ import { getRigClient } from '../rig/rig-client.js';
 import { download, safeName } from './download.js';
 
 /** The motion on target t of character c for a vertex track (solved positions). */
-export function fitTarget(t, c, { scene, input, positions, scale = 1, segmentScale = {} }, opts) {
+export function fitTarget(t, c, { scene, input, positions, scale = 1, segmentScale = {}, limbIK = false }, opts) {
   return getRigClient().motion(t.key, {
     character: scene.characters[c], targetToSource: t.targetToSource, jointToVertex: input.vertexInfo.jointToVertex[c],
     frames: input.frames, frameMap: input.frameMap, vertices: input.vertices, floorY: input.floorY, positions,
-    scale, segmentScale,
+    scale, segmentScale, limbIK,
   }, opts);
 }
 
@@ -22,14 +22,15 @@ export function fitTarget(t, c, { scene, input, positions, scale = 1, segmentSca
  * exportTargets(kind, { targets, names, scene, input, positions, scales }) -> file names written.
  * kind 'gltf': <name>.glb per target; 'bvh': <name>.bvh per target. Only targets with a usable
  * mapping. scales: { scale, segmentScale } per character (the rig's bones grow with them, as the
- * solver's length targets did; the skin keeps its bind and stretches).
+ * solver's length targets did; the skin keeps its bind and stretches); limbIK as in the view.
  */
-export async function exportTargets(kind, { targets, names, scene, input, positions, scales }, { onProgress } = {}) {
+export async function exportTargets(kind, { targets, names, scene, input, positions, scales, limbIK },
+  { onProgress } = {}) {
   const written = [];
   for (const [c, t] of targets.entries()) {
     if (!t?.targetToSource) continue;
     const scale = scales.scale[c] ?? 1, segmentScale = scales.segmentScale[c] ?? {};
-    const motion = await fitTarget(t, c, { scene, input, positions, scale, segmentScale }, { onProgress });
+    const motion = await fitTarget(t, c, { scene, input, positions, scale, segmentScale, limbIK }, { onProgress });
     const rig = scaleRig(t.rig, scene.characters[c], t.targetToSource, scale, segmentScale);
     const base = safeName(names[c] ?? t.rig.name);
     if (kind === 'gltf') {

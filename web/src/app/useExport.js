@@ -6,7 +6,7 @@ import { retargetedScene, exportBVH } from './export-bvh.js';
 import { exportGLTF } from './export-gltf.js';
 import { exportTargets } from './export-targets.js';
 
-export function useExport({ live, scene, input, doc, title, targets, setMessage }) {
+export function useExport({ live, scene, input, doc, title, targets, limbIK, setMessage }) {
   const [task, setTask] = useState(null);
   const run = async (kind) => {
     if (!live || !scene) return;
@@ -19,7 +19,8 @@ export function useExport({ live, scene, input, doc, title, targets, setMessage 
       const onRig = targets.map((t) => !!t?.targetToSource);
       const scales = { scale: doc.characters.map((c) => c.scale),
         segmentScale: doc.characters.map((c) => c.segmentScale) };
-      const done = await exportTargets(kind, { targets, names, scene, input, positions: live.positions, scales },
+      const positions = live.positions;
+      const done = await exportTargets(kind, { targets, names, scene, input, positions, scales, limbIK },
         { onProgress: (fraction) => setTask({ label, since, fraction }) });
       if (onRig.some((x) => !x)) {
         const retargeted = retargetedScene(scene, input, live.positions, doc);

@@ -96,9 +96,10 @@ export function useTargets({ project, setMessage }) {
  * useTargetMotions({ targets, key, scene, input, live, finished, scales, setMessage }) -> { motions:
  * per character { naive, solved } | null, task }: the naive rotation copy for the solver input as
  * soon as a mapping is usable, the solved motion once a run has finished; scales ({ scale,
- * segmentScale } per character, the solver settings') grow the rig's bones as the solver's targets.
+ * segmentScale } per character, the solver settings') grow the rig's bones as the solver's targets;
+ * limbIK puts the rigs' wrists and ankles on the solved ones (rigMotion's two-bone IK).
  */
-export function useTargetMotions({ targets, key, scene, input, live, finished, scales, setMessage }) {
+export function useTargetMotions({ targets, key, scene, input, live, finished, scales, limbIK, setMessage }) {
   const [motions, setMotions] = useState([]);
   const [task, setTask] = useState(null);
   const solvedKey = finished && live ? live : null;
@@ -112,7 +113,7 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
         character: scene.characters[c], targetToSource: t.targetToSource,
         jointToVertex: input.vertexInfo.jointToVertex[c],
         frames: input.frames, frameMap: input.frameMap, vertices: input.vertices, floorY: input.floorY,
-        scale: scales?.scale[c] ?? 1, segmentScale: scales?.segmentScale[c] ?? {},
+        scale: scales?.scale[c] ?? 1, segmentScale: scales?.segmentScale[c] ?? {}, limbIK,
       };
       const onProgress = (fraction) => {
         if (!alive || performance.now() - since < SLOW_MS || fraction >= 1) return;
@@ -124,14 +125,14 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
         ? await rc.motion(t.key, { ...fields, positions: solvedKey.positions }, { onProgress }) : null;
       return { naive, solved };
     });
-    Promise.all(jobs).then((m) => { if (alive) setMotions(m); }, (e) => {
+    Promise.all(jobs).then((m) => { if (alive) setMotions(Object.assign(m, { limbIK })); }, (e) => {
       if (alive) setMessage({ tone: 'bad', text: `Could not fit the motion onto the character: ${e?.message ?? e}` });
     }).finally(() => { if (alive) setTask((x) => (x?.label?.startsWith('Fitting') ? null : x)); });
     return () => { alive = false; };
     // the targets by their key, the scales by value (a new settings object each render)
-  }, [scene, input, key, solvedKey, JSON.stringify(scales)]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [scene, input, key, solvedKey, JSON.stringify(scales), limbIK]); // eslint-disable-line react-hooks/exhaustive-deps
 
-  return { motions, task };
+  return { motions, task, limbIK: !!motions.limbIK }; // limbIK: what the motions shown were fitted with
 }
 
 /** window.duetSolveInput.lengthScales(c): [{ name, lengthScale }] per bone, the length targets the solver was given. */

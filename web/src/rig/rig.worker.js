@@ -7,11 +7,12 @@
 //        (the rig is kept under `key` for later 'motion' requests; source: a character's
 //         name, joints, unitMeters, channelCount for autoMap)
 //   { type: 'motion', id, key, character, targetToSource, jointToVertex, frames, frameMap,
-//     positions?, vertices, floorY, scale, segmentScale }
+//     positions?, vertices, floorY, scale, segmentScale, limbIK }
 //     -> { frames, quaternions, hipsLocal, world, hips, restPositions }
 //        (positions: solved vertex track; without it the naive rotation copy. The rig's bones
 //         grow with the character's scale and segment scales as the solver's targets do,
-//         core/rig/scale-rig.js; restPositions: its joints' rest offsets, 3 per joint)
+//         core/rig/scale-rig.js; restPositions: its joints' rest offsets, 3 per joint; limbIK:
+//         wrists and ankles put on the solved ones by two-bone IK, core/rig/pose.js)
 //   { type: 'drop', key }  forgets a rig
 // Progress of a long 'motion': { type: 'progress', id, fraction }.
 import { readRig } from '../../../core/rig/read-rig.js';
@@ -34,7 +35,7 @@ function fitMotion(msg) {
     const n = Math.min(CHUNK, F - f0);
     const part = rigMotion(tr, {
       frames: n, refFrameOf: (f) => msg.frameMap[f0 + f], vertices: V, floorY: msg.floorY,
-      positions: msg.positions ? msg.positions.subarray(f0 * V * 3, (f0 + n) * V * 3) : null,
+      positions: msg.positions ? msg.positions.subarray(f0 * V * 3, (f0 + n) * V * 3) : null, limbIK: !!msg.limbIK,
     });
     // rigMotion keeps each quaternion in the previous frame's hemisphere; do the same across pieces
     if (f0 > 0) {
