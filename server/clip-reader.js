@@ -18,6 +18,25 @@ export async function loadClipReader() {
   return mod.readClipFile;
 }
 
+const RIG_READER_URL = new URL('../core/rig/read-rig.js', import.meta.url);
+let rigReader = null;
+
+/** readRig(bytes, { file }) -> Rig, loaded on the first rig upload (it brings three's loaders). */
+export async function readRigFile(bytes, fileName) {
+  rigReader ??= (await import(RIG_READER_URL.href)).readRig;
+  return rigReader(bytes, { file: fileName });
+}
+
+/** The metadata kept about a rig: its name and joints; no frames (a rig is a character, not a motion). */
+export function summarizeRig(rig) {
+  return {
+    characters: [storedName(rig.name || 'character')],
+    joints: jointCount(rig),
+    frames: 0,
+    fps: 0,
+  };
+}
+
 // fbx.js wraps whatever three.js's FBXLoader throws as "could not read the FBX (<its message>)",
 // and for a damaged file that message is the JavaScript engine's or zlib's ("Offset is outside
 // the bounds of the DataView", "invalid distance"): internals, not something a user can act on.

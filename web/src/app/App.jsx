@@ -13,9 +13,9 @@ import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
-import { retargetedScene, exportBVH } from './export-bvh.js';
-import { exportGLTF } from './export-gltf.js';
-import { shareResult, deleteSharedLink } from './share.js';
+import { useExport } from './useExport.js';
+import { useTargets, useTargetMotions, useTargetView, useSolveInputProbe } from './useTargets.js';
+import { useShare } from './useShare.js';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
 import { initialDocument, documentFromShare, sceneKey, solverSettings } from '../../../core/editor/document.js';
@@ -35,9 +35,14 @@ import { OpenClips } from '../ui/OpenClips.jsx';
 import { TakePicker } from '../ui/TakePicker.jsx';
 import { MessageBar } from '../ui/MessageBar.jsx';
 import { ShareLink } from '../ui/ShareLink.jsx';
+import { TargetPanel } from '../ui/TargetPanel.jsx';
+import { TargetToggles } from '../ui/TargetToggles.jsx';
 
 const SOLVER_FPS = 30;
-const NO_LAYERS = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
+const NO_LAYERS = {
+  mesh: false, ghost: false, capsules: false, plants: false, balance: false,
+  targets: true, naive: false, restGhost: true, chains: true, limbIK: false, // the performers' own characters
+};
 const holdKeyOf = (doc) => `${sceneKey(doc)}#${JSON.stringify(solverSettings(doc))}`;
 
 /** A share's stored result as a finished live result, when it fits the solver input. */
@@ -59,6 +64,7 @@ export default function App() {
   const editor = useEditorDoc();
   const { reset } = editor;
   const solver = useSolver();
+  const tg = useTargets({ project, setMessage }); // the performers' own characters (issue #11)
 
   // A new project starts a fresh document (and undo history); a shared one rebuilds the
   // share's document and holds its stored result (no solve) until Re-solve or a change.
@@ -87,7 +93,8 @@ export default function App() {
     () => (doc && project.characters ? editedScene(project.characters, doc.characters) : null),
     [project.characters, geometryKey], // eslint-disable-line react-hooks/exhaustive-deps
   );
-  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS }) : null), [scene]);
+  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets: tg.solver }) : null),
+    [scene, tg.solver]);
   const names = useMemo(() => doc?.characters.map((c) => c.name) ?? [], [doc]);
   const colors = useMemo(() => (scene ? scene.characters.map((_, i) => characterColor(i)) : []), [scene]);
 
@@ -105,19 +112,27 @@ export default function App() {
     setMessage({ tone: 'bad', text: 'The stored result does not fit the shared clips; solving them again.' });
     setHold(null);
   }, [holding, input, stored, setMessage]);
-  const rtLive = rt.scene === scene && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
+  const rtLive = rt.scene === scene && rt.input === input && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
   const live = holding ? stored : rtLive;
   // a finished result that belongs to the document as it is now (what Share may send)
   const finished = holding ? !!stored?.report : !!(rtLive?.report && rt.phase === 'done' && rt.upToDate);
 
   // what the viewer draws
-  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []), [scene, input]);
+  // a target's length targets make a new input with the same positions: the figures (and the camera) stay
+  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []),
+    [scene, input?.frames, input?.vertices]); // eslint-disable-line react-hooks/exhaustive-deps
   const ghost = figures;
   const frames = useMemo(() => (live ? scene.characters.map((_, c) => jointFrames(input, c, live.positions)) : null),
     [live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const track = useMemo(() => (input ? vertexTrack(input, live ? live.positions : input.positions) : null),
     [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const [layers, setLayers] = useState(NO_LAYERS);
+  const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
+  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales,
+    limbIK: layers.limbIK, setMessage });
+  const targetView = useTargetView({ targets: tg.targets, scene, figures, motions: tm.motions, layers, colors,
+    floorY: input?.floorY ?? 0 });
+  useSolveInputProbe(rt.input, rt.scene);
   const [follow, setFollow] = useState(false);
   const [cameraReset, setCameraReset] = useState(0);
   const setLayer = (k) => (v) => setLayers((l) => ({ ...l, [k]: v }));
@@ -205,63 +220,20 @@ export default function App() {
   }, []);
 
   // export and share
-  const [exporting, setExporting] = useState(null);
-  const runExport = async (kind) => {
-    if (!live || !scene) return;
-    setExporting({ label: kind === 'bvh' ? 'Exporting BVH' : 'Exporting glTF', since: performance.now() });
-    await new Promise((r) => setTimeout(r, 30)); // let the progress state paint
-    try {
-      const retargeted = retargetedScene(scene, input, live.positions, doc);
-      const done = kind === 'bvh' ? await exportBVH(retargeted) : [await exportGLTF(retargeted, project.title || 'duet-scene')];
-      setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${live.report ? '' : ' (from the unfinished solve)'}` });
-    } catch (e) {
-      setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
-    } finally { setExporting(null); }
-  };
-  const [sharing, setSharing] = useState(null); // progress task while uploading
-  const [shareLink, setShareLink] = useState(null);
-  const shareWhenDone = useRef(false);
-  const runShare = async () => {
-    setShareLink(null);
-    const since = performance.now();
-    setSharing({ label: 'Sharing', fraction: null, since });
-    try {
-      const r = await shareResult({ files: project.files, doc, live, title: project.title, takes: project.takes },
-        { onStage: (label) => setSharing({ label, fraction: null, since }) });
-      if (r.ok) { setShareLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
-    } finally { setSharing(null); }
-  };
+  const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, limbIK: layers.limbIK,
+    setMessage });
+  const exporting = exp.task;
+  const runExport = exp.run;
   const solveUnderway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
     && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving' || (!holding && !rt.upToDate));
-  const onShare = () => {
-    if (sharing) return;
-    if (finished) { shareWhenDone.current = false; runShare(); return; }
-    if (solveUnderway) {
-      shareWhenDone.current = true;
-      setMessage({ tone: 'wait', text: 'The solve is still running: the link is made as soon as it has finished.' });
-      return;
-    }
-    setMessage({ tone: 'bad', text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).' });
-  };
-  useEffect(() => {
-    if (!shareWhenDone.current) return;
-    if (finished) { shareWhenDone.current = false; runShare(); } else if (rt.phase === 'error') {
-      shareWhenDone.current = false;
-      setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
-    }
-  }, [finished, rt.phase]); // eslint-disable-line react-hooks/exhaustive-deps
-  useEffect(() => { shareWhenDone.current = false; setShareLink(null); }, [project.id]);
-  const onDeleteShare = async () => {
-    const r = await deleteSharedLink(shareLink);
-    if (r.ok) setShareLink(null);
-    setMessage({ tone: r.ok ? 'ok' : 'bad', text: r.message });
-  };
+  const share = useShare({ project, doc, live, targets: tg.targets, finished, solveUnderway, rt, setMessage });
+  const sharing = share.task;
   const onResolve = () => { if (holding) setHold(null); else rt.resolve(); };
 
   // progress for anything slower than half a second
   const windows = live?.windows ?? [];
   const solvedWindows = live ? live.windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
-  let task = exporting ?? sharing ?? busy ?? null;
+  let task = exporting ?? sharing ?? busy ?? tg.task ?? tm.task ?? null;
   if (!task && rt.phase === 'preprocessing' && rt.scene === scene) task = { label: 'Preprocessing the scene', fraction: null, since: rt.preprocessStartedAt ?? 0 };
   if (!task && rt.phase === 'solving' && live) {
     task = { label: 'Solving', since: rt.solveStartedAt, fraction: (live.timing.lv0Ms !== null ? 0.15 : 0) + 0.85 * (windows.length ? solvedWindows / windows.length : 0) };
@@ -288,6 +260,7 @@ export default function App() {
       data-undo={editor.steps}
       data-solves={rt.solves}
       data-result={holding && stored ? 'stored' : live ? (live.report ? 'solved' : 'solving') : 'none'}
+      data-target-ik={tm.limbIK ? 'on' : 'off'}
       onDragOver={(e) => { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; }}
       onDrop={(e) => { e.preventDefault(); openFiles(e.dataTransfer.files); }}
     >
@@ -306,14 +279,14 @@ export default function App() {
           <button type="button" className="small-button" onClick={() => runExport('gltf')} disabled={!live || !!exporting}>Export glTF</button>
           <button type="button" className="small-button" onClick={onResolve} disabled={!scene || !rt.controller || (!holding && rt.phase === 'solving')}
             title="Run the solver again with these settings">Re-solve</button>
-          <button type="button" className="small-button" onClick={onShare} disabled={!scene || !!sharing}>Share</button>
+          <button type="button" className="small-button" onClick={share.onShare} disabled={!scene || !!sharing}>Share</button>
         </div>
         <StatusLine isolated={isolated} solver={solver} sceneError={project.error} meshError={layers.mesh ? mesh.error : null}
           solveError={rt.scene === scene ? rt.error : null} />
       </header>
       <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
-      <ShareLink link={shareLink} onClose={() => setShareLink(null)} onDelete={onDeleteShare} />
+      <ShareLink link={share.link} onClose={share.clearLink} onDelete={share.onDelete} />
       <main className="workspace">
         <aside className="side-panel left">
           {project.takeInfo?.length > 0 && (
@@ -322,7 +295,12 @@ export default function App() {
             </Panel>
           )}
           <Panel title="Characters">
-            <ScenePanel characters={viewerCharactersForList} doc={doc} dispatch={dispatch} disabled={!scene} />
+            <ScenePanel characters={viewerCharactersForList} doc={doc} dispatch={dispatch} disabled={!scene}
+              extra={(i, name) => (
+                <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
+                  onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, s) => tg.edit(i, j, s)}
+                  onReset={() => tg.reset(i)} />
+              )} />
           </Panel>
           <Panel title="Solver">
             <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
@@ -357,6 +335,10 @@ export default function App() {
           onSelectJoint={onSelectJoint}
           onDragJoint={onDragJoint}
           cameraResetToken={cameraReset}
+          targets={targetView.targets}
+          targetMotions={targetView.motions}
+          targetGhosts={targetView.ghosts}
+          sourceColors={targetView.sourceColors}
         >
           <span className={`frame-badge ${frameState}`} aria-hidden="true">{frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}</span>
         </Viewport>
@@ -370,6 +352,7 @@ export default function App() {
               <Toggle label="Centre of gravity and support" checked={layers.balance} onChange={setLayer('balance')} disabled={!scene} />
               <Toggle label="Follow the pair" checked={follow} onChange={setFollow} disabled={!scene} />
             </div>
+            {tg.targets.some(Boolean) && <TargetToggles layers={layers} setLayer={setLayer} solved={!!finished} />}
             <button type="button" className="small-button" onClick={() => setCameraReset((n) => n + 1)} disabled={!scene}>Reset camera</button>
           </Panel>
           <Panel title="Posture edits">
