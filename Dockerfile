@@ -6,7 +6,7 @@
 #
 # The build stage installs the toolchain with the project's own scripts/setup.sh (Debian 12
 # packages: emscripten, Eigen, CGAL, Boost, Debian's Rust for wasm32, GoogleTest, CMake,
-# Ninja; npm ci) and builds with scripts/build.mjs, exactly as a developer machine does.
+# Ninja, clang-format; npm ci) and builds with scripts/build.mjs, exactly as a developer machine does.
 # The node image has no rustup: Debian's cargo builds the host crate too.
 
 FROM node:20-bookworm AS build

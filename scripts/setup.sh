@@ -5,7 +5,7 @@
 #   bash scripts/setup.sh [--test]
 #
 # - Debian packages for the engine build (emscripten, Eigen, CGAL, Boost, Debian's Rust with
-#   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, pkg-config); with --test
+#   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, clang-format, pkg-config); with --test
 #   also chromium for the Playwright tests. Checked with dpkg -s; apt-get runs only when
 #   something is missing.
 # - rustup's host toolchain is used when present (~/.cargo/bin); otherwise Debian's cargo
@@ -35,7 +35,7 @@ fi
 
 # Keep this list in step with the Dockerfile.
 PKGS=(emscripten libeigen3-dev libcgal-dev libboost-dev rustc-web cargo-web rust-web-src lld-22
-      googletest libgtest-dev cmake ninja-build g++ ca-certificates)
+      googletest libgtest-dev cmake ninja-build g++ clang-format ca-certificates)
 if [ "$WANT_TEST" -eq 1 ]; then PKGS+=(chromium); fi
 
 missing=()

@@ -2,9 +2,10 @@
 // Duet test runner (what `npm test` runs after setup and build).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   node scripts/test.mjs [--only=suite,suite]     suites: native, web, server, cross, wasm-js, e2e
+//   node scripts/test.mjs [--only=suite,suite]     suites: native, format, web, server, cross, wasm-js, e2e
 //
-// In order: ctest in build/native (GoogleTests); node --test over the *.test.js files under
+// In order: ctest in build/native (GoogleTests); clang-format --dry-run --Werror over the C++ of
+// wasm/src, wasm/tests and wasm/tools (wasm/.clang-format; one test per file); node --test over the *.test.js files under
 // web/test, server/test, tests/cross and wasm/test-js (one suite each; the files are
 // collected here since Node 20's --test does not expand globs); the Playwright end-to-end
 // tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). A failing suite does
@@ -88,6 +89,29 @@ async function ctestSuite() {
   return res;
 }
 
+// The engine's C++ against wasm/.clang-format: one test per file, failed if clang-format would
+// change it (its messages name the lines).
+async function formatSuite() {
+  const files = [];
+  for (const dir of ['src', 'tests', 'tools']) {
+    const walk = (d) => {
+      for (const e of fs.readdirSync(d, { withFileTypes: true })) {
+        const p = path.join(d, e.name);
+        if (e.isDirectory()) walk(p);
+        else if (/\.(cpp|h)$/.test(e.name)) files.push(p);
+      }
+    };
+    walk(path.join(root, 'wasm', dir));
+  }
+  let failed = 0;
+  for (const f of files.sort()) {
+    const r = await run('clang-format', ['--dry-run', '--Werror', '--ferror-limit=3', path.relative(root, f)]);
+    if (r.error) return { error: `cannot run clang-format: ${r.error.code || r.error.message} (apt-get install clang-format; scripts/setup.sh does)` };
+    if (r.code !== 0) failed += 1;
+  }
+  return { passed: files.length - failed, failed, skipped: 0 };
+}
+
 function parseTap(file) {
   const text = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : '';
   const num = (k) => {
@@ -120,6 +144,7 @@ async function nodeSuite(name, files, extra = []) {
 
 const suites = [
   ['native', 'ctest (GoogleTest, build/native)', ctestSuite],
+  ['format', 'clang-format (wasm/src, wasm/tests, wasm/tools)', formatSuite],
   ['web', 'web/test', () => nodeSuite('web', collect(path.join(root, 'web', 'test')))],
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
   ['cross', 'tests/cross', () => nodeSuite('cross', collect(path.join(root, 'tests', 'cross')))],

@@ -42,8 +42,8 @@ LD det3(LD a, LD b, LD c, LD d, LD e, LD f, LD g, LD h, LD i) {
 
 // orientation of (a,b,c,d): > 0 if d is on the positive side
 LD orient(const double* a, const double* b, const double* c, const double* d) {
-  return det3(LD(b[0]) - a[0], LD(b[1]) - a[1], LD(b[2]) - a[2], LD(c[0]) - a[0], LD(c[1]) - a[1],
-              LD(c[2]) - a[2], LD(d[0]) - a[0], LD(d[1]) - a[1], LD(d[2]) - a[2]);
+  return det3(LD(b[0]) - a[0], LD(b[1]) - a[1], LD(b[2]) - a[2], LD(c[0]) - a[0], LD(c[1]) - a[1], LD(c[2]) - a[2],
+              LD(d[0]) - a[0], LD(d[1]) - a[1], LD(d[2]) - a[2]);
 }
 
 // > 0 if e is inside the circumsphere of the (positively oriented) tetrahedron abcd.
@@ -248,7 +248,8 @@ TEST(InteractionMesh, CoplanarPointsGive2dDelaunay) {
     auto A = P(a), B = P(b), C = P(c), D = P(d);
     LD o = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
     auto r = [&](std::array<LD, 2> q) {
-      return std::array<LD, 3>{q[0] - D[0], q[1] - D[1], (q[0] - D[0]) * (q[0] - D[0]) + (q[1] - D[1]) * (q[1] - D[1])};
+      return std::array<LD, 3>{q[0] - D[0], q[1] - D[1],
+                               (q[0] - D[0]) * (q[0] - D[0]) + (q[1] - D[1]) * (q[1] - D[1])};
     };
     auto ra = r(A), rb = r(B), rc = r(C);
     LD det = det3(ra[0], ra[1], ra[2], rb[0], rb[1], rb[2], rc[0], rc[1], rc[2]);
@@ -301,11 +302,11 @@ TEST(InteractionMesh, TPoseSkeletonWithManyCoplanarJoints) {
     p.push_back(z);
   };
   for (double zc : {0.0, 0.8}) {
-    for (double y : {0.0, 0.45, 0.9, 1.0, 1.2, 1.35, 1.5, 1.6}) add(0.0, y, zc);            // spine + head
-    for (double x : {0.15, 0.3, 0.55, 0.8, 0.95}) add(x, 1.4, zc), add(-x, 1.4, zc);        // arms
-    for (double y : {0.95, 0.5, 0.08}) add(0.1, y, zc), add(-0.1, y, zc);                  // legs
-    add(0.1, 0.0, zc + 0.15), add(-0.1, 0.0, zc + 0.15);                                   // toes
-    add(0.0, 1.7, zc + 0.1);                                                                // nose
+    for (double y : {0.0, 0.45, 0.9, 1.0, 1.2, 1.35, 1.5, 1.6}) add(0.0, y, zc);      // spine + head
+    for (double x : {0.15, 0.3, 0.55, 0.8, 0.95}) add(x, 1.4, zc), add(-x, 1.4, zc);  // arms
+    for (double y : {0.95, 0.5, 0.08}) add(0.1, y, zc), add(-0.1, y, zc);             // legs
+    add(0.1, 0.0, zc + 0.15), add(-0.1, 0.0, zc + 0.15);                              // toes
+    add(0.0, 1.7, zc + 0.1);                                                          // nose
   }
   const int n = int(p.size() / 3);
   auto e = interactionMeshEdges(p.data(), n);

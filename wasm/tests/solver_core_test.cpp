@@ -31,9 +31,11 @@ TEST(Laplacian, CoordinatesIgnoreTranslation) {
   std::uniform_real_distribution<double> U(-1, 1);
   std::vector<double> a(30), b(30);
   for (double& v : a) v = U(rng);
-  for (int i = 0; i < 10; i++) for (int c = 0; c < 3; c++) b[3 * i + c] = a[3 * i + c] + (c + 1) * 0.7;
+  for (int i = 0; i < 10; i++)
+    for (int c = 0; c < 3; c++) b[3 * i + c] = a[3 * i + c] + (c + 1) * 0.7;
   std::vector<std::pair<int, int>> edges;
-  for (int i = 0; i < 10; i++) for (int j = i + 1; j < 10; j += 3) edges.emplace_back(i, j);
+  for (int i = 0; i < 10; i++)
+    for (int j = i + 1; j < 10; j += 3) edges.emplace_back(i, j);
   const auto L = laplacianOperator(a.data(), 10, edges);
   const auto da = laplacianCoordinates(L, a.data()), db = laplacianCoordinates(L, b.data());
   for (size_t k = 0; k < da.size(); k++) EXPECT_NEAR(da[k], db[k], 1e-12);
@@ -52,10 +54,13 @@ TEST(Capsules, ClosestPointsOfCrossingAndParallelSegments) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-1, 1);
   for (int n = 0; n < 200; n++) {
-    Eigen::Vector3d a(U(rng), U(rng), U(rng)), b(U(rng), U(rng), U(rng)), c(U(rng), U(rng), U(rng)), d(U(rng), U(rng), U(rng));
+    Eigen::Vector3d a(U(rng), U(rng), U(rng)), b(U(rng), U(rng), U(rng)), c(U(rng), U(rng), U(rng)),
+        d(U(rng), U(rng), U(rng));
     const auto q = closestSegmentPoints(a, b, c, d);
     double best = 1e9;
-    for (int i = 0; i <= 200; i++) for (int j = 0; j <= 200; j++) best = std::min(best, ((a + (b - a) * (i / 200.0)) - (c + (d - c) * (j / 200.0))).norm());
+    for (int i = 0; i <= 200; i++)
+      for (int j = 0; j <= 200; j++)
+        best = std::min(best, ((a + (b - a) * (i / 200.0)) - (c + (d - c) * (j / 200.0))).norm());
     EXPECT_LE(q.distance, best + 1e-12);
     EXPECT_GE(q.distance, best - 0.02);
   }
@@ -66,7 +71,8 @@ TEST(Keyframes, KeepEndsRespectGapAndMatchBruteForceDecimation) {
   std::vector<double> p(F * V * 3);
   for (int f = 0; f < F; f++)
     for (int v = 0; v < V; v++)
-      for (int c = 0; c < 3; c++) p[(f * V + v) * 3 + c] = std::sin(0.05 * f * (v + 1) + c) + (f > 60 ? 0.02 * (f - 60) : 0);
+      for (int c = 0; c < 3; c++)
+        p[(f * V + v) * 3 + c] = std::sin(0.05 * f * (v + 1) + c) + (f > 60 ? 0.02 * (f - 60) : 0);
   for (int count : {12, 20, 40}) {
     const auto fd = frameDecimation(p.data(), F, V, count, 12);
     const auto cs = curveSimplification(p.data(), F, V, count, 12);
@@ -92,7 +98,10 @@ TEST(Keyframes, KeepEndsRespectGapAndMatchBruteForceDecimation) {
         std::vector<int> without = keys;
         without.erase(without.begin() + i);
         const double c = reconstructionError(p.data(), G, V, without);
-        if (c < best - 1e-15) { best = c; bi = i; }
+        if (c < best - 1e-15) {
+          best = c;
+          bi = i;
+        }
       }
       keys.erase(keys.begin() + bi);
     }
@@ -112,9 +121,13 @@ TEST(BlockBanded, CholeskySolvesAPentadiagonalBlockSystem) {
   A.resize(sizes);
   int n = 0;
   std::vector<int> off;
-  for (int s : sizes) { off.push_back(n); n += s; }
+  for (int s : sizes) {
+    off.push_back(n);
+    n += s;
+  }
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, n);
-  // random banded B, A = B B^T + I is SPD with bandwidth two blocks only if B is block-lower-bidiagonal... build directly:
+  // random banded B, A = B B^T + I is SPD with bandwidth two blocks only if B is block-lower-bidiagonal... build
+  // directly:
   Eigen::MatrixXd Dense = Eigen::MatrixXd::Zero(n, n);
   for (int t = 0; t < 6; t++) {
     for (int u = t; u < std::min(6, t + 3); u++) {

@@ -23,12 +23,25 @@ inline SceneInput twoCharacterScene(int frames = 60, double fps = 30.0) {
   for (int c = 0; c < 2; c++) {
     const int o = c * P;
     for (int v = 0; v < P; v++) s.vertexCharacter.push_back(c);
-    auto bone = [&](int a, int b, int seg, double r, double mass) { s.bones.push_back({o + a, o + b, c, seg, r, mass}); };
-    bone(0, 1, kSpine, 0.12, 0.2); bone(1, 2, kSpine, 0.13, 0.25); bone(2, 3, kHead, 0.06, 0.02); bone(3, 4, kHead, 0.1, 0.06);
-    bone(2, 5, kArms, 0.05, 0.01); bone(5, 6, kArms, 0.05, 0.03); bone(6, 7, kArms, 0.04, 0.02);
-    bone(2, 8, kArms, 0.05, 0.01); bone(8, 9, kArms, 0.05, 0.03); bone(9, 10, kArms, 0.04, 0.02);
-    bone(0, 11, kLegs, 0.07, 0.1); bone(11, 12, kLegs, 0.05, 0.05); bone(12, 15, kLegs, 0.04, 0.015);
-    bone(0, 13, kLegs, 0.07, 0.1); bone(13, 14, kLegs, 0.05, 0.05); bone(14, 16, kLegs, 0.04, 0.015);
+    auto bone = [&](int a, int b, int seg, double r, double mass) {
+      s.bones.push_back({o + a, o + b, c, seg, r, mass});
+    };
+    bone(0, 1, kSpine, 0.12, 0.2);
+    bone(1, 2, kSpine, 0.13, 0.25);
+    bone(2, 3, kHead, 0.06, 0.02);
+    bone(3, 4, kHead, 0.1, 0.06);
+    bone(2, 5, kArms, 0.05, 0.01);
+    bone(5, 6, kArms, 0.05, 0.03);
+    bone(6, 7, kArms, 0.04, 0.02);
+    bone(2, 8, kArms, 0.05, 0.01);
+    bone(8, 9, kArms, 0.05, 0.03);
+    bone(9, 10, kArms, 0.04, 0.02);
+    bone(0, 11, kLegs, 0.07, 0.1);
+    bone(11, 12, kLegs, 0.05, 0.05);
+    bone(12, 15, kLegs, 0.04, 0.015);
+    bone(0, 13, kLegs, 0.07, 0.1);
+    bone(13, 14, kLegs, 0.05, 0.05);
+    bone(14, 16, kLegs, 0.04, 0.015);
     CharacterInfo ch;
     ch.root = o;
     ch.feet = {{o + 12, o + 15}, {o + 14, o + 16}};
@@ -41,15 +54,30 @@ inline SceneInput twoCharacterScene(int frames = 60, double fps = 30.0) {
       const double z0 = c == 0 ? -0.3 : 0.3;
       const double sway = 0.04 * std::sin(2.0 * t + c);
       double* p = &s.positions[(size_t(f) * s.vertices + c * P) * 3];
-      auto set = [&](int v, double x, double y, double z) { p[3 * v] = x + sway; p[3 * v + 1] = y; p[3 * v + 2] = z0 + dir * z; };
-      set(0, 0, 0.95, 0); set(1, 0, 1.2, 0.0); set(2, 0, 1.42, 0.02); set(3, 0, 1.55, 0.02); set(4, 0, 1.72, 0.02);
-      set(5, 0.18, 1.42, 0.02); set(8, -0.18, 1.42, 0.02);
+      auto set = [&](int v, double x, double y, double z) {
+        p[3 * v] = x + sway;
+        p[3 * v + 1] = y;
+        p[3 * v + 2] = z0 + dir * z;
+      };
+      set(0, 0, 0.95, 0);
+      set(1, 0, 1.2, 0.0);
+      set(2, 0, 1.42, 0.02);
+      set(3, 0, 1.55, 0.02);
+      set(4, 0, 1.72, 0.02);
+      set(5, 0.18, 1.42, 0.02);
+      set(8, -0.18, 1.42, 0.02);
       // left arm reaches forward toward the partner, its hand rising and falling
       const double reach = 0.5 + 0.1 * std::sin(3.0 * t);
-      set(6, 0.22, 1.25, 0.2 * reach + 0.05); set(7, 0.2, 1.3 + 0.05 * std::sin(3.0 * t), 0.28 + 0.15 * reach);
-      set(9, -0.22, 1.15, 0.05); set(10, -0.22, 0.9, 0.08);
-      set(11, 0.1, 0.5, 0.04); set(12, 0.1, 0.08, 0.0); set(15, 0.1, 0.02, 0.14);
-      set(13, -0.1, 0.5, 0.04); set(14, -0.1, 0.08, 0.0); set(16, -0.1, 0.02, 0.14);
+      set(6, 0.22, 1.25, 0.2 * reach + 0.05);
+      set(7, 0.2, 1.3 + 0.05 * std::sin(3.0 * t), 0.28 + 0.15 * reach);
+      set(9, -0.22, 1.15, 0.05);
+      set(10, -0.22, 0.9, 0.08);
+      set(11, 0.1, 0.5, 0.04);
+      set(12, 0.1, 0.08, 0.0);
+      set(15, 0.1, 0.02, 0.14);
+      set(13, -0.1, 0.5, 0.04);
+      set(14, -0.1, 0.08, 0.0);
+      set(16, -0.1, 0.02, 0.14);
       // feet do not sway: they are planted
       for (int v : {12, 14, 15, 16}) p[3 * v] -= sway;
     }

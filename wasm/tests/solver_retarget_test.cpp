@@ -41,7 +41,8 @@ TEST(Retarget, BoneErrorFallsWithIterationsAndEndsSmall) {
     EXPECT_LT(naive.boneErrorPct, 0.5);
     EXPECT_LT(mm.boneErrorPct, 5.0) << (m == Method::SP ? "SP" : "MR");
     EXPECT_LT(mm.boneErrorPct, stats[4].boneErrorPct) << "iterations after the morph reduce the error";
-    EXPECT_LT(mm.contactErrorMm, naive.contactErrorMm) << "contacts are kept better than by scaling each character alone";
+    EXPECT_LT(mm.contactErrorMm, naive.contactErrorMm)
+        << "contacts are kept better than by scaling each character alone";
   }
 }
 
@@ -55,7 +56,8 @@ TEST(Retarget, PlantedFeetAreExactlyFixed) {
     for (int v = 0; v < V; v++) {
       if (!tg.planted[size_t(f) * V + v]) continue;
       planted++;
-      for (int c = 0; c < 3; c++) EXPECT_EQ(res.positions[(size_t(f) * V + v) * 3 + c], tg.plantTarget[(size_t(f) * V + v) * 3 + c]);
+      for (int c = 0; c < 3; c++)
+        EXPECT_EQ(res.positions[(size_t(f) * V + v) * 3 + c], tg.plantTarget[(size_t(f) * V + v) * 3 + c]);
     }
   }
   EXPECT_GT(planted, r.scene().frames * 4);  // the fixture's feet never move
@@ -76,7 +78,8 @@ TEST(Retarget, Lv1LeavesKeyframesUntouched) {
     for (size_t q = 0; q < fs; q++) EXPECT_EQ(full.positions[k * fs + q], lv0.positions[k * fs + q]);
   // ... and does change the in-between frames
   double moved = 0;
-  for (size_t q = 0; q < full.positions.size(); q++) moved = std::max(moved, std::abs(full.positions[q] - full.preview[q]));
+  for (size_t q = 0; q < full.positions.size(); q++)
+    moved = std::max(moved, std::abs(full.positions[q] - full.preview[q]));
   EXPECT_GT(moved, 1e-4);
 }
 
@@ -122,9 +125,12 @@ TEST(GaussNewton, ConvergesInFewerIterations) {
     st.collisions = false;  // capsule terms come and go with the active set; the objective leaves them out
     return r.run(st).spStats;
   };
-  const auto gn = run(Solver::GaussNewton, 40), lg = run(Solver::LocalGlobal, 12), lgLong = run(Solver::LocalGlobal, 200);
+  const auto gn = run(Solver::GaussNewton, 40), lg = run(Solver::LocalGlobal, 12),
+             lgLong = run(Solver::LocalGlobal, 200);
   ASSERT_EQ(gn.size(), 40u);
-  for (size_t i = 2; i < gn.size(); i++) EXPECT_LE(gn[i].energy, gn[i - 1].energy * (1 + 1e-4)) << i;  // the rotation fit (tr(R^T A)) is not the objective: tiny rises
+  for (size_t i = 2; i < gn.size(); i++)
+    EXPECT_LE(gn[i].energy, gn[i - 1].energy * (1 + 1e-4))
+        << i;  // the rotation fit (tr(R^T A)) is not the objective: tiny rises
   EXPECT_LT(gn[2].boneErrorPct, lg[2].boneErrorPct);
   EXPECT_LT(gn[11].energy, lg.back().energy);
   EXPECT_LT(gn.back().energy, lgLong.back().energy);
@@ -144,7 +150,9 @@ TEST(GaussNewton, RefusesAProblemTooLargeForItsMemoryBound) {
     r.run(st);
     FAIL() << "expected a refusal";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("Gauss-Newton on " + std::to_string(frames) + " frames needs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Gauss-Newton on " + std::to_string(frames) + " frames needs"),
+              std::string::npos)
+        << e.what();
   }
 }
 

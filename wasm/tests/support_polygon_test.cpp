@@ -30,10 +30,10 @@ double signedArea(const Poly& p) {
 }  // namespace
 
 TEST(SupportPolygon, SquareWithDuplicatesAndCollinearPoints) {
-  Poly pts = {{0, 0}, {2, 0}, {2, 2}, {0, 2},             // corners
-              {1, 0}, {2, 1}, {1, 2}, {0, 1}, {0.5, 0},   // on the edges
-              {1, 1}, {0.3, 1.7},                         // inside
-              {2, 2}, {0, 0}, {1, 0}};                    // duplicates
+  Poly pts = {{0, 0}, {2, 0},     {2, 2}, {0, 2},            // corners
+              {1, 0}, {2, 1},     {1, 2}, {0, 1}, {0.5, 0},  // on the edges
+              {1, 1}, {0.3, 1.7},                            // inside
+              {2, 2}, {0, 0},     {1, 0}};                   // duplicates
   EXPECT_EQ(convexHullIndices2d(pts), (std::vector<int>{0, 1, 2, 3}));
   Poly poly = supportPolygon(pts);
   ASSERT_EQ(poly.size(), 4u);
@@ -81,11 +81,11 @@ TEST(SupportPolygon, RandomPointsHullContainsAll) {
 
 TEST(ClosestPointInPolygon, InsideOutsideAndVertexRegions) {
   Poly sq = supportPolygon({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
-  expectNear(closestPointInPolygon(sq, V(0.3, 0.6)), V(0.3, 0.6));   // inside: q itself
-  expectNear(closestPointInPolygon(sq, V(1.0, 0.5)), V(1.0, 0.5));   // on the boundary
-  expectNear(closestPointInPolygon(sq, V(0.4, -2)), V(0.4, 0));      // outside, edge region
+  expectNear(closestPointInPolygon(sq, V(0.3, 0.6)), V(0.3, 0.6));  // inside: q itself
+  expectNear(closestPointInPolygon(sq, V(1.0, 0.5)), V(1.0, 0.5));  // on the boundary
+  expectNear(closestPointInPolygon(sq, V(0.4, -2)), V(0.4, 0));     // outside, edge region
   expectNear(closestPointInPolygon(sq, V(3, 0.25)), V(1, 0.25));
-  expectNear(closestPointInPolygon(sq, V(2, 3)), V(1, 1));           // vertex region
+  expectNear(closestPointInPolygon(sq, V(2, 3)), V(1, 1));  // vertex region
   expectNear(closestPointInPolygon(sq, V(-1, -0.5)), V(0, 0));
   Poly tri = supportPolygon({{0, 0}, {4, 0}, {0, 3}});
   expectNear(closestPointInPolygon(tri, V(4, 3)), V(2.56, 1.08), 1e-12);

@@ -139,8 +139,10 @@ int main(int argc, char** argv) {
   if (cmd == "velocity") return duetNativeVelocity(argc - 1, argv + 1);
   bool bin = false, timing = false;
   for (int i = 2; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--bin")) bin = true;
-    else if (!std::strcmp(argv[i], "--time")) timing = true;
+    if (!std::strcmp(argv[i], "--bin"))
+      bin = true;
+    else if (!std::strcmp(argv[i], "--time"))
+      timing = true;
     else {
       std::fprintf(stderr, "duet-native: unknown option %s\n", argv[i]);
       return 2;

@@ -28,9 +28,12 @@ int duetNativeSolve(int argc, char** argv) {
   int repeat = 1;
   bool quiet = false;
   for (int i = 1; i < argc; i++) {
-    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--quiet")) quiet = true;
-    else args.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--quiet"))
+      quiet = true;
+    else
+      args.push_back(argv[i]);
   }
   if (args.size() < 2) {
     std::fprintf(stderr, "usage: duet-native solve SCENE.bin SETTINGS.txt [OUT.bin] [--repeat N] [--quiet]\n");
@@ -57,7 +60,8 @@ int duetNativeSolve(int argc, char** argv) {
     std::cout << reportJson(best, m, naive, r.preprocessed(), st) << std::endl;
     if (args.size() >= 3) {
       std::ofstream out(args[2], std::ios::binary);
-      out.write(reinterpret_cast<const char*>(best.positions.data()), std::streamsize(best.positions.size() * sizeof(double)));
+      out.write(reinterpret_cast<const char*>(best.positions.data()),
+                std::streamsize(best.positions.size() * sizeof(double)));
       if (!out) throw std::runtime_error("cannot write " + args[2]);
     }
     return 0;
@@ -90,8 +94,8 @@ int duetNativeKeyframes(int argc, char** argv) {
       const auto keys = method == "fd" ? frameDecimation(s.positions.data(), s.frames, s.vertices, n, s.frames)
                                        : curveSimplification(s.positions.data(), s.frames, s.vertices, n, s.frames);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("{\"method\":\"%s\",\"count\":%d,\"keyframes\":%zu,\"error\":%.9g,\"ms\":%.3f}\n", method.c_str(), n, keys.size(),
-                  reconstructionError(s.positions.data(), s.frames, s.vertices, keys), ms);
+      std::printf("{\"method\":\"%s\",\"count\":%d,\"keyframes\":%zu,\"error\":%.9g,\"ms\":%.3f}\n", method.c_str(), n,
+                  keys.size(), reconstructionError(s.positions.data(), s.frames, s.vertices, keys), ms);
       start = end + 1;
     }
     return 0;

@@ -33,7 +33,11 @@ namespace {
 struct Share {
   double total = 0, naive = 0;  // sums of |v - vref|^2 and |vnaive - vref|^2
   long terms = 0;
-  void add(double e, double n) { total += e; naive += n; terms++; }
+  void add(double e, double n) {
+    total += e;
+    naive += n;
+    terms++;
+  }
 };
 
 void printShare(const char* label, const Share& s, double norm) {
@@ -48,8 +52,10 @@ int duetNativeVelocity(int argc, char** argv) {
   int top = 12;
   std::vector<std::string> args;
   for (int i = 1; i < argc; i++) {
-    if (!std::strcmp(argv[i], "--top") && i + 1 < argc) top = std::atoi(argv[++i]);
-    else args.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--top") && i + 1 < argc)
+      top = std::atoi(argv[++i]);
+    else
+      args.push_back(argv[i]);
   }
   if (args.size() < 2) {
     std::fprintf(stderr, "usage: duet-native velocity SCENE.bin SETTINGS.txt [--top N]\n");
@@ -75,7 +81,9 @@ int duetNativeVelocity(int argc, char** argv) {
     // per vertex role
     std::vector<int> contact(V, 0);
     for (const CharacterInfo& ch : s.characters)
-      for (const Foot& ft : ch.feet) for (int v : {ft.ankle, ft.toe}) if (v >= 0) contact[v] = 1;
+      for (const Foot& ft : ch.feet)
+        for (int v : {ft.ankle, ft.toe})
+          if (v >= 0) contact[v] = 1;
     const int K = std::max(1, int(std::lround(fps * 0.15)));
     std::vector<char> band(size_t(F) * V, 0);  // within K frames of a plant phase, not planted
     for (int v = 0; v < V; v++)
@@ -96,7 +104,8 @@ int duetNativeVelocity(int argc, char** argv) {
         for (int c = 0; c < 3; c++) {
           const double dv = fps * (P(res.positions, f, v, c) - P(res.positions, f - 1, v, c));
           const double dn = fps * (P(tg.naive, f, v, c) - P(tg.naive, f - 1, v, c));
-          const double dr = fps * (s.positions[(size_t(f) * V + v) * 3 + c] - s.positions[(size_t(f - 1) * V + v) * 3 + c]);
+          const double dr =
+              fps * (s.positions[(size_t(f) * V + v) * 3 + c] - s.positions[(size_t(f - 1) * V + v) * 3 + c]);
           e += (dv - dr) * (dv - dr);
           n += (dn - dr) * (dn - dr);
           u2 += (dv - dn) * (dv - dn);
@@ -109,9 +118,11 @@ int duetNativeVelocity(int argc, char** argv) {
         perVertex[v].add(e, n);
         perFrame[f].add(e, n);
         const bool p0 = tg.planted[size_t(f - 1) * V + v], p1 = tg.planted[size_t(f) * V + v];
-        std::string cls = p0 && p1 ? "planted both ends" : (p0 || p1) ? "plant boundary (one end planted)"
-                        : (band[size_t(f - 1) * V + v] || band[size_t(f) * V + v]) ? "approach band (0.15 s)"
-                        : contact[v] ? "contact vertex, free" : "other vertices";
+        std::string cls = p0 && p1     ? "planted both ends"
+                          : (p0 || p1) ? "plant boundary (one end planted)"
+                          : (band[size_t(f - 1) * V + v] || band[size_t(f) * V + v]) ? "approach band (0.15 s)"
+                          : contact[v]                                               ? "contact vertex, free"
+                                                                                     : "other vertices";
         perClass[cls].add(e, n);
         if (mr) perClass[key[f - 1] || key[f] ? "MR: step touches a keyframe" : "MR: step inside a window"].add(e, n);
       }
@@ -127,7 +138,8 @@ int duetNativeVelocity(int argc, char** argv) {
           if (s.vertexCharacter[v] != int(ch)) continue;
           n++;
           for (int c = 0; c < 3; c++) {
-            const double dr = fps * (s.positions[(size_t(f) * V + v) * 3 + c] - s.positions[(size_t(f - 1) * V + v) * 3 + c]);
+            const double dr =
+                fps * (s.positions[(size_t(f) * V + v) * 3 + c] - s.positions[(size_t(f - 1) * V + v) * 3 + c]);
             mean[c] += fps * (P(res.positions, f, v, c) - P(res.positions, f - 1, v, c)) - dr;
             meanN[c] += fps * (P(tg.naive, f, v, c) - P(tg.naive, f - 1, v, c)) - dr;
           }
@@ -141,14 +153,17 @@ int duetNativeVelocity(int argc, char** argv) {
     std::printf("eq. 6 %.5f (m/s)^2 (metrics %.5f), naive %.5f; |v-vnaive|^2 %.5f, 2 (v-vnaive).(vnaive-vref) %.5f\n",
                 all.total * norm, m.jointVelocityDiff, mn.jointVelocityDiff, uu * norm, un * norm);
     std::printf("bone %.3f %%, contact %.2f mm (naive %.2f), slide max %.2f mm, penetration %.2f mm, %d keyframes\n",
-                m.boneErrorPct, m.contactErrorMm, mn.contactErrorMm, m.footSlideMaxMm, m.penetrationMaxMm, int(res.keyframes.size()));
+                m.boneErrorPct, m.contactErrorMm, mn.contactErrorMm, m.footSlideMaxMm, m.penetrationMaxMm,
+                int(res.keyframes.size()));
     std::printf("per class (share of eq. 6):\n");
     for (const auto& [label, sh] : perClass) printShare(label.c_str(), sh, norm);
     std::printf("per character:\n");
-    for (size_t c = 0; c < perChar.size(); c++) printShare(("character " + std::to_string(c)).c_str(), perChar[c], norm);
     for (size_t c = 0; c < perChar.size(); c++)
-      std::printf("  character %zu whole-body drift %9.5f  naive %9.5f; relative motion %9.5f  naive %9.5f\n", c, common[c] * norm,
-                  commonNaive[c] * norm, (perChar[c].total - common[c]) * norm, (perChar[c].naive - commonNaive[c]) * norm);
+      printShare(("character " + std::to_string(c)).c_str(), perChar[c], norm);
+    for (size_t c = 0; c < perChar.size(); c++)
+      std::printf("  character %zu whole-body drift %9.5f  naive %9.5f; relative motion %9.5f  naive %9.5f\n", c,
+                  common[c] * norm, commonNaive[c] * norm, (perChar[c].total - common[c]) * norm,
+                  (perChar[c].naive - commonNaive[c]) * norm);
     std::vector<int> order(V);
     for (int v = 0; v < V; v++) order[v] = v;
     std::sort(order.begin(), order.end(), [&](int a, int b) { return perVertex[a].total > perVertex[b].total; });
@@ -163,7 +178,8 @@ int duetNativeVelocity(int argc, char** argv) {
     std::printf("top frame steps (i-1 -> i):\n");
     for (int k = 0; k < std::min<int>(top, int(frames.size())); k++) {
       const int f = frames[k];
-      printShare(("step " + std::to_string(f) + (mr && (key[f - 1] || key[f]) ? " (keyframe)" : "")).c_str(), perFrame[f], norm);
+      printShare(("step " + std::to_string(f) + (mr && (key[f - 1] || key[f]) ? " (keyframe)" : "")).c_str(),
+                 perFrame[f], norm);
     }
     std::printf("per-frame series (x1000, share of eq. 6): ");
     for (int f = 1; f < F; f++) std::printf("%s%.1f", f > 1 ? " " : "", 1000 * perFrame[f].total * norm);
@@ -176,7 +192,10 @@ int duetNativeVelocity(int argc, char** argv) {
             double d = 0;
             int n = 0;
             for (int v = 0; v < V; v++)
-              if (s.vertexCharacter[v] == int(ch)) { d += P(*x, f, v, c) - s.positions[(size_t(f) * V + v) * 3 + c]; n++; }
+              if (s.vertexCharacter[v] == int(ch)) {
+                d += P(*x, f, v, c) - s.positions[(size_t(f) * V + v) * 3 + c];
+                n++;
+              }
             std::printf(" %.1f", 100 * d / n);
           }
         }

@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 #include <cstring>
 #include <memory>
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten/heap.h>
@@ -50,7 +50,8 @@ struct SolverHandle {
 // asynchronous entry points share it). Returns 0 done, 1 cancelled.
 int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control) {
   const duet::Retargeter& r = *h.retargeter;
-  h.result = h.retargeter->run(st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, control);
+  h.result = h.retargeter->run(
+      st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, control);
   const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
   const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
@@ -75,7 +76,8 @@ void* duet_solver_create(const uint8_t* scene, int length) {
     // The module's memory is fixed: refuse clearly, before preprocessing, what cannot fit.
     // Per frame: about 14 copies of the positions, the mesh and its Laplacian, and the
     // block matrices of Lv0 and of one Lv1 window per thread (measured, with margin).
-    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 14 + size_t(s.vertices + 9) * 200 + size_t(s.vertices) * s.vertices * 8 * 4;
+    const size_t perFrame =
+        size_t(s.vertices) * 3 * 8 * 14 + size_t(s.vertices + 9) * 200 + size_t(s.vertices) * s.vertices * 8 * 4;
     const size_t heap = emscripten_get_heap_size();
     if (size_t(s.frames) * perFrame > heap / 10 * 7) throw std::bad_alloc();
 #endif
@@ -98,7 +100,10 @@ void* duet_solver_create(const uint8_t* scene, int length) {
 void duet_solver_destroy(void* handle) {
   if (!handle) return;
   SolverHandle* h = get(handle);
-  if (h->thread.joinable()) { h->cancel.store(1); h->thread.join(); }
+  if (h->thread.joinable()) {
+    h->cancel.store(1);
+    h->thread.join();
+  }
   delete h;
 }
 
@@ -107,7 +112,10 @@ int duet_solver_vertices(void* h) { return h ? get(h)->retargeter->scene().verti
 double duet_solver_preprocess_ms(void* h) { return h ? get(h)->retargeter->preprocessed().milliseconds : 0; }
 
 int duet_solver_run(void* handle, const char* settingsText) {
-  if (!handle || !settingsText) { lastError = "no solver or no settings"; return -1; }
+  if (!handle || !settingsText) {
+    lastError = "no solver or no settings";
+    return -1;
+  }
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
@@ -124,7 +132,9 @@ int duet_solver_run(void* handle, const char* settingsText) {
 }
 
 const double* duet_solver_positions(void* h) { return h ? get(h)->result.positions.data() : nullptr; }
-const double* duet_solver_preview(void* h) { return h && !get(h)->result.preview.empty() ? get(h)->result.preview.data() : nullptr; }
+const double* duet_solver_preview(void* h) {
+  return h && !get(h)->result.preview.empty() ? get(h)->result.preview.data() : nullptr;
+}
 const char* duet_solver_report(void* h) { return h ? get(h)->report.c_str() : ""; }
 int32_t* duet_solver_cancel_flag(void* h) { return h ? reinterpret_cast<int32_t*>(&get(h)->cancel) : nullptr; }
 
@@ -149,12 +159,19 @@ int duet_solver_mesh_edges(void* handle, int frame, int* edges_out, int max_edge
   int k = 0;
   for (int j = 0; j < L.n; j++)
     for (int e = L.start[j]; e < L.start[j + 1]; e++)
-      if (L.neighbour[e] > j) { edges_out[2 * k] = j; edges_out[2 * k + 1] = L.neighbour[e]; k++; }
+      if (L.neighbour[e] > j) {
+        edges_out[2 * k] = j;
+        edges_out[2 * k + 1] = L.neighbour[e];
+        k++;
+      }
   return n;
 }
 
 int duet_solver_start(void* handle, const char* settingsText) {
-  if (!handle || !settingsText) { lastError = "no solver or no settings"; return -1; }
+  if (!handle || !settingsText) {
+    lastError = "no solver or no settings";
+    return -1;
+  }
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
@@ -166,7 +183,10 @@ int duet_solver_start(void* handle, const char* settingsText) {
     const auto w = duet::lv1Windows(keys);
     h.keyframes.assign(keys.begin(), keys.end());
     h.windows.clear();
-    for (auto [a, b] : w) { h.windows.push_back(a); h.windows.push_back(b); }
+    for (auto [a, b] : w) {
+      h.windows.push_back(a);
+      h.windows.push_back(b);
+    }
     h.windowStates.assign(std::max<size_t>(1, w.size()), 0);
     h.control.live = h.live.data();
     h.control.windowState = h.windowStates.data();
@@ -207,7 +227,10 @@ int duet_solver_keyframe_count(void* h) { return h ? int(get(h)->keyframes.size(
 int duet_solver_finish(void* handle) {
   if (!handle) return -1;
   SolverHandle& h = *get(handle);
-  if (!h.thread.joinable()) { lastError = "no run to finish"; return -1; }
+  if (!h.thread.joinable()) {
+    lastError = "no run to finish";
+    return -1;
+  }
   h.thread.join();
   if (h.asyncStatus < 0) lastError = h.asyncError;
   return h.asyncStatus;

@@ -55,7 +55,7 @@ DUET_API double* duet_solver_live(void* handle);
 DUET_API int32_t* duet_solver_window_states(void* handle);
 DUET_API int32_t* duet_solver_windows(void* handle);
 DUET_API int duet_solver_window_count(void* handle);
-DUET_API int32_t* duet_solver_keyframes(void* handle);   // of the started run (MR)
+DUET_API int32_t* duet_solver_keyframes(void* handle);  // of the started run (MR)
 DUET_API int duet_solver_keyframe_count(void* handle);
 DUET_API int duet_solver_finish(void* handle);
 

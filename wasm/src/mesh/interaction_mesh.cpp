@@ -22,8 +22,8 @@ using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
 
 struct Prepared {
-  std::vector<int> rep;  // rep[i] = representative (lowest index) of point i's duplicate group
-  std::vector<int> reps; // the representatives, ascending
+  std::vector<int> rep;   // rep[i] = representative (lowest index) of point i's duplicate group
+  std::vector<int> reps;  // the representatives, ascending
 };
 
 Prepared prepare(const double* xyz, int n) {

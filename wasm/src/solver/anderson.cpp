@@ -10,7 +10,10 @@ Eigen::VectorXd AndersonAcceleration::next(const Eigen::VectorXd& x, const Eigen
   if (fPrev_.size() == f.size()) {
     dF_.push_back(f - fPrev_);
     dG_.push_back(g - gPrev_);
-    if (int(dF_.size()) > m_) { dF_.pop_front(); dG_.pop_front(); }
+    if (int(dF_.size()) > m_) {
+      dF_.pop_front();
+      dG_.pop_front();
+    }
   }
   fPrev_ = f;
   gPrev_ = g;

@@ -10,17 +10,17 @@
 // same matrix serves x, y and z, and solves take three right-hand-side columns at once.
 #pragma once
 
-#include <Eigen/Core>
 #include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <vector>
 
 namespace duet {
 
 struct BlockBandedMatrix {
-  std::vector<int> size;                // n_t per block
-  std::vector<Eigen::MatrixXd> diag;    // A_tt
-  std::vector<Eigen::MatrixXd> up1;     // A_{t,t+1}  (n_t x n_{t+1})
-  std::vector<Eigen::MatrixXd> up2;     // A_{t,t+2}
+  std::vector<int> size;              // n_t per block
+  std::vector<Eigen::MatrixXd> diag;  // A_tt
+  std::vector<Eigen::MatrixXd> up1;   // A_{t,t+1}  (n_t x n_{t+1})
+  std::vector<Eigen::MatrixXd> up2;   // A_{t,t+2}
 
   void resize(const std::vector<int>& sizes);
   int blocks() const { return int(size.size()); }

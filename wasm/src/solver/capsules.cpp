@@ -7,8 +7,8 @@
 namespace duet {
 
 // Ericson, Real-Time Collision Detection, 5.1.9, with clamping of both parameters.
-SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                    const Eigen::Vector3d& d) {
   const Eigen::Vector3d d1 = b - a, d2 = d - c, r = a - c;
   const double A = d1.squaredNorm(), E = d2.squaredNorm(), F = d2.dot(r);
   constexpr double eps = 1e-14;
@@ -28,8 +28,13 @@ SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vecto
       const double denom = A * E - B * B;
       s = denom > eps ? std::clamp((B * F - C * E) / denom, 0.0, 1.0) : 0.0;
       t = (B * s + F) / E;
-      if (t < 0) { t = 0; s = std::clamp(-C / A, 0.0, 1.0); }
-      else if (t > 1) { t = 1; s = std::clamp((B - C) / A, 0.0, 1.0); }
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-C / A, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((B - C) / A, 0.0, 1.0);
+      }
     }
   }
   SegmentClosest out;
@@ -39,8 +44,8 @@ SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vecto
   return out;
 }
 
-bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra,
-                         const Eigen::Vector3d& c, const Eigen::Vector3d& d, double rc) {
+bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, const Eigen::Vector3d& c,
+                         const Eigen::Vector3d& d, double rc) {
   for (int k = 0; k < 3; k++) {
     const double lo1 = std::min(a[k], b[k]) - ra, hi1 = std::max(a[k], b[k]) + ra;
     const double lo2 = std::min(c[k], d[k]) - rc, hi2 = std::max(c[k], d[k]) + rc;

@@ -15,11 +15,11 @@ struct SegmentClosest {
   double distance = 0;
 };
 
-SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const Eigen::Vector3d& c, const Eigen::Vector3d& d);
+SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                    const Eigen::Vector3d& d);
 
 // Axis-aligned boxes of the two capsules overlap (the broad phase).
-bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra,
-                         const Eigen::Vector3d& c, const Eigen::Vector3d& d, double rc);
+bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, const Eigen::Vector3d& c,
+                         const Eigen::Vector3d& d, double rc);
 
 }  // namespace duet

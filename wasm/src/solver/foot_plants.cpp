@@ -29,14 +29,20 @@ std::vector<std::vector<std::pair<int, int>>> detectPlants(const SceneInput& s, 
         }
         // fill short gaps, then drop short phases
         for (int f = 0; f < F;) {
-          if (on[f]) { f++; continue; }
+          if (on[f]) {
+            f++;
+            continue;
+          }
           int g = f;
           while (g < F && !on[g]) g++;
           if (f > 0 && g < F && g - f <= maxGap) std::fill(on.begin() + f, on.begin() + g, 1);
           f = g;
         }
         for (int f = 0; f < F;) {
-          if (!on[f]) { f++; continue; }
+          if (!on[f]) {
+            f++;
+            continue;
+          }
           int g = f;
           while (g < F && on[g]) g++;
           if (g - f >= minFrames) phases[v].emplace_back(f, g - 1);

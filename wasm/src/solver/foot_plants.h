@@ -24,6 +24,7 @@ struct PlantDetection {
 
 // Inclusive frame ranges [first, last] during which vertex v is planted, for every contact
 // vertex of every foot; index by vertex (empty for vertices that are not contacts).
-std::vector<std::vector<std::pair<int, int>>> detectPlants(const SceneInput& scene, const PlantDetection& options = {});
+std::vector<std::vector<std::pair<int, int>>> detectPlants(const SceneInput& scene,
+                                                           const PlantDetection& options = {});
 
 }  // namespace duet

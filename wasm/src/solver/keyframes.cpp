@@ -35,8 +35,14 @@ std::pair<int, double> largestDeviation(const double* p, int V, int k0, int k1) 
     const double t = double(f - k0) / double(k1 - k0);
     const double* o = p + size_t(f) * V * 3;
     double e = 0;
-    for (int i = 0; i < 3 * V; i++) { const double d = a[i] + t * (b[i] - a[i]) - o[i]; e += d * d; }
-    if (e > worst) { worst = e; best = f; }
+    for (int i = 0; i < 3 * V; i++) {
+      const double d = a[i] + t * (b[i] - a[i]) - o[i];
+      e += d * d;
+    }
+    if (e > worst) {
+      worst = e;
+      best = f;
+    }
   }
   return {best, worst};
 }
@@ -51,11 +57,18 @@ double reconstructionError(const double* positions, int frames, int vertices, co
 }
 
 std::vector<int> frameDecimation(const double* p, int frames, int V, int count, int maxGap) {
-  if (frames <= 2) { std::vector<int> all; for (int f = 0; f < frames; f++) all.push_back(f); return all; }
+  if (frames <= 2) {
+    std::vector<int> all;
+    for (int f = 0; f < frames; f++) all.push_back(f);
+    return all;
+  }
   maxGap = std::max(maxGap, 1);
   std::vector<int> prev(frames), next(frames), version(frames, 0);
   std::vector<char> alive(frames, 1);
-  for (int f = 0; f < frames; f++) { prev[f] = f - 1; next[f] = f + 1; }
+  for (int f = 0; f < frames; f++) {
+    prev[f] = f - 1;
+    next[f] = f + 1;
+  }
   constexpr double inf = std::numeric_limits<double>::infinity();
   auto cost = [&](int f) {
     const int a = prev[f], b = next[f];
@@ -83,13 +96,17 @@ std::vector<int> frameDecimation(const double* p, int frames, int V, int count, 
     }
   }
   std::vector<int> keys;
-  for (int f = 0; f < frames; f++) if (alive[f]) keys.push_back(f);
+  for (int f = 0; f < frames; f++)
+    if (alive[f]) keys.push_back(f);
   return keys;
 }
 
 std::vector<int> curveSimplification(const double* p, int frames, int V, int count, int maxGap) {
   std::vector<int> keys;
-  if (frames <= 2) { for (int f = 0; f < frames; f++) keys.push_back(f); return keys; }
+  if (frames <= 2) {
+    for (int f = 0; f < frames; f++) keys.push_back(f);
+    return keys;
+  }
   maxGap = std::max(maxGap, 1);
   keys = {0, frames - 1};
   // Segments ranked by: too wide first (must split), then by largest deviation.

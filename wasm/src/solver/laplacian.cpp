@@ -9,13 +9,19 @@ LaplacianOperator laplacianOperator(const double* xyz, int n, const std::vector<
   LaplacianOperator L;
   L.n = n;
   std::vector<int> degree(n, 0);
-  for (auto [a, b] : edges) { degree[a]++; degree[b]++; }
+  for (auto [a, b] : edges) {
+    degree[a]++;
+    degree[b]++;
+  }
   L.start.assign(n + 1, 0);
   for (int j = 0; j < n; j++) L.start[j + 1] = L.start[j] + degree[j];
   L.neighbour.assign(L.start[n], 0);
   L.weight.assign(L.start[n], 0.0);
   std::vector<int> fill(L.start.begin(), L.start.end() - 1);
-  for (auto [a, b] : edges) { L.neighbour[fill[a]++] = b; L.neighbour[fill[b]++] = a; }
+  for (auto [a, b] : edges) {
+    L.neighbour[fill[a]++] = b;
+    L.neighbour[fill[b]++] = a;
+  }
   for (int j = 0; j < n; j++) {
     double sum = 0;
     for (int e = L.start[j]; e < L.start[j + 1]; e++) {

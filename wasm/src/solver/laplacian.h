@@ -15,9 +15,9 @@ namespace duet {
 // One frame's Laplacian operator in compressed rows: row j holds (k, w_jk) for k in N_j.
 struct LaplacianOperator {
   int n = 0;
-  std::vector<int> start;     // n + 1
+  std::vector<int> start;  // n + 1
   std::vector<int> neighbour;
-  std::vector<double> weight; // sums to 1 over each row
+  std::vector<double> weight;  // sums to 1 over each row
 };
 
 // Weights from positions xyz (n points) and undirected edges.

@@ -35,10 +35,11 @@ struct Metrics {
   double footSlideMaxMm = 0;
   double laplacianEnergy = 0;
   std::vector<double> boneErrorPctPerFrame;  // for plots
-  std::vector<std::vector<double>> boneErrorPctPerCharacterFrame;  // [character][frame], eq. 5 over that character's bones
+  // [character][frame], eq. 5 over that character's bones
+  std::vector<std::vector<double>> boneErrorPctPerCharacterFrame;
 };
 
-Metrics measure(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
-                const double* positions, double contactThreshold = 0.25);
+Metrics measure(const SceneInput& scene, const Preprocessed& pre, const Targets& targets, const double* positions,
+                double contactThreshold = 0.25);
 
 }  // namespace duet

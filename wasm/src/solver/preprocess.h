@@ -14,26 +14,31 @@ namespace duet {
 
 struct Preprocessed {
   int frames = 0;
-  int vertices = 0;       // scene vertices
-  int groundCount = 0;    // fixed points on the floor, appended after the scene vertices
-  int meshVertices = 0;   // vertices + groundCount
-  std::vector<double> ground;                  // groundCount * 3
-  std::vector<LaplacianOperator> laplacian;    // per frame, over mesh vertices
-  std::vector<int> meshEdgeCount;              // per frame
-  std::vector<double> delta;                   // frames * meshVertices * 3, reference
-  std::vector<double> boneLength;              // per bone, mean over the reference frames
+  int vertices = 0;                          // scene vertices
+  int groundCount = 0;                       // fixed points on the floor, appended after the scene vertices
+  int meshVertices = 0;                      // vertices + groundCount
+  std::vector<double> ground;                // groundCount * 3
+  std::vector<LaplacianOperator> laplacian;  // per frame, over mesh vertices
+  std::vector<int> meshEdgeCount;            // per frame
+  std::vector<double> delta;                 // frames * meshVertices * 3, reference
+  std::vector<double> boneLength;            // per bone, mean over the reference frames
   // Per-bone weight factor (mean length / length)^2, at least 0.3: the bone residual becomes
   // relative, as the bone-length error (eq. 5) is, so a 3 cm finger bone is held as firmly as a
   // 40 cm femur; the floor keeps long bones from going slack (measured, BENCHMARKS.md).
   std::vector<double> boneWeight;
-  std::vector<std::vector<std::pair<int, int>>> plants;  // per vertex, inclusive frame ranges
-  std::vector<std::pair<int, int>> capsulePairs;         // bone pairs checked for collision
+  std::vector<std::vector<std::pair<int, int>>> plants;          // per vertex, inclusive frame ranges
+  std::vector<std::pair<int, int>> capsulePairs;                 // bone pairs checked for collision
   std::vector<std::vector<std::pair<int, double>>> massWeights;  // per character: (vertex, weight), sum 1
   // weight: (1 - d / contactRadius)^2, divided by the larger of its two vertices' sums of those
   // (when over 1), so a vertex in a tight embrace with many close partners is not held harder
   // than one with a single touch
-  struct Contact { int a, b; double distance; double weight; };
-  std::vector<std::vector<Contact>> contacts;  // per frame: vertex pairs of different characters closer than contactRadius
+  struct Contact {
+    int a, b;
+    double distance;
+    double weight;
+  };
+  // per frame: vertex pairs of different characters closer than contactRadius
+  std::vector<std::vector<Contact>> contacts;
   double contactRadius = 0.25;
   double milliseconds = 0;
 };
@@ -41,7 +46,8 @@ struct Preprocessed {
 // positions of mesh vertices in frame f: the scene's, then the ground points.
 void meshPositions(const SceneInput& scene, const Preprocessed& pre, int f, double* out);
 
-Preprocessed preprocess(const SceneInput& scene, bool groundPoints, const ProgressFn& progress = nullptr, bool relativeBoneWeights = true);
+Preprocessed preprocess(const SceneInput& scene, bool groundPoints, const ProgressFn& progress = nullptr,
+                        bool relativeBoneWeights = true);
 
 // Throws std::invalid_argument with a clear message when the arrays do not fit together.
 void validateScene(const SceneInput& scene);

@@ -31,17 +31,20 @@ std::vector<int> Retargeter::keyframes(const Settings& st) {
   for (const KeyCache& k : keyCache_)
     if (k.method == method && k.count == st.keyframeCount && k.maxGap == st.maxGap) return k.keys;
   const auto t0 = Clock::now();
-  auto keys = st.keyframeMethod == KeyframeMethod::FrameDecimation
-                  ? frameDecimation(scene_.positions.data(), scene_.frames, scene_.vertices, st.keyframeCount, st.maxGap)
-                  : curveSimplification(scene_.positions.data(), scene_.frames, scene_.vertices, st.keyframeCount, st.maxGap);
+  auto keys =
+      st.keyframeMethod == KeyframeMethod::FrameDecimation
+          ? frameDecimation(scene_.positions.data(), scene_.frames, scene_.vertices, st.keyframeCount, st.maxGap)
+          : curveSimplification(scene_.positions.data(), scene_.frames, scene_.vertices, st.keyframeCount, st.maxGap);
   keyCache_.push_back({method, st.keyframeCount, st.maxGap, keys, msSince(t0)});
   return keys;
 }
 
 std::vector<int> windowOrder(const std::vector<std::pair<int, int>>& windows, int playhead) {
   std::vector<int> order;
-  for (size_t w = 0; w < windows.size(); w++) if (windows[w].second > playhead) order.push_back(int(w));
-  for (size_t w = 0; w < windows.size(); w++) if (windows[w].second <= playhead) order.push_back(int(w));
+  for (size_t w = 0; w < windows.size(); w++)
+    if (windows[w].second > playhead) order.push_back(int(w));
+  for (size_t w = 0; w < windows.size(); w++)
+    if (windows[w].second <= playhead) order.push_back(int(w));
   return order;
 }
 
@@ -52,8 +55,11 @@ std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keys) {
   return w;
 }
 
-RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel, RunControl* control) {
-  auto setStage = [&](int s) { if (control) control->stage.store(s); };
+RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel,
+                               RunControl* control) {
+  auto setStage = [&](int s) {
+    if (control) control->stage.store(s);
+  };
   const auto tStart = Clock::now();
   const Targets targets = makeTargets(scene_, pre_, st);
   SolveContext ctx{&scene_, &pre_, &st, &targets, &systems_};
@@ -68,7 +74,8 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   res.threads = std::max(1, st.threads);
 
   // one spacetime problem over the given frames, all free (SP: every frame; Lv0: keyframes)
-  auto solveAllFree = [&](const std::vector<int>& frames, int iterations, const char* stage, std::vector<IterationStats>& stats) {
+  auto solveAllFree = [&](const std::vector<int>& frames, int iterations, const char* stage,
+                          std::vector<IterationStats>& stats) {
     std::vector<SpacetimeProblem::Node> nodes;
     for (int f : frames) nodes.push_back({f, true});
     SpacetimeProblem p(ctx, nodes, initialGuess);
@@ -171,12 +178,16 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         SpacetimeProblem p(ctx, nodes, res.preview.data());
         CancelFn c = [&]() { return stop.load() || (cancel && cancel()); };
         auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c);
-        if (p.cancelled()) { stop = true; return; }
+        if (p.cancelled()) {
+          stop = true;
+          return;
+        }
         std::lock_guard<std::mutex> lock(report);
         res.lv1Stats[w] = std::move(stats);
         finished++;
         if (control && control->live)
-          std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize, control->live + (k0 + 1) * frameSize);
+          std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
+                    control->live + (k0 + 1) * frameSize);
         if (liveStates) __atomic_store_n(&control->windowState[w], 2, __ATOMIC_SEQ_CST);
         if (progress) progress({"lv1", finished, W, k0 + 1, k1 - 1});
       } catch (...) {
@@ -196,7 +207,10 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     worker();
     for (auto& th : pool) th.join();
   }
-  if (failure) { setStage(6); std::rethrow_exception(failure); }
+  if (failure) {
+    setStage(6);
+    std::rethrow_exception(failure);
+  }
   res.cancelled = stop.load() && finished < W;
   res.lv1Ms = msSince(t0);
   res.totalMs = msSince(tStart);

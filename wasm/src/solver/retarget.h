@@ -24,9 +24,9 @@
 namespace duet {
 
 struct RetargetResult {
-  std::vector<double> positions;    // frames * vertices * 3: the solved motion
-  std::vector<double> preview;      // MR: the Lv0 keyframes with interpolated in-betweens
-  std::vector<int> keyframes;       // MR
+  std::vector<double> positions;             // frames * vertices * 3: the solved motion
+  std::vector<double> preview;               // MR: the Lv0 keyframes with interpolated in-betweens
+  std::vector<int> keyframes;                // MR
   std::vector<std::pair<int, int>> windows;  // MR: [k0, k1] of each Lv1 window
   std::vector<IterationStats> spStats, lv0Stats;
   std::vector<std::vector<IterationStats>> lv1Stats;  // per window
@@ -40,10 +40,10 @@ struct RetargetResult {
 // results land in caller-owned memory as soon as they are final.
 struct RunControl {
   std::atomic<int> playhead{0};
-  double* live = nullptr;            // frames * vertices * 3: the Lv0 preview, then each solved window
-  int32_t* windowState = nullptr;    // per window: 0 pending, 1 solving, 2 solved (sized by the caller)
+  double* live = nullptr;          // frames * vertices * 3: the Lv0 preview, then each solved window
+  int32_t* windowState = nullptr;  // per window: 0 pending, 1 solving, 2 solved (sized by the caller)
   int windowCapacity = 0;
-  std::atomic<int> stage{0};         // 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error
+  std::atomic<int> stage{0};  // 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error
 };
 
 class Retargeter {
@@ -54,14 +54,18 @@ class Retargeter {
   const Preprocessed& preprocessed() const { return pre_; }
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
-  RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr,
-                     const CancelFn& cancel = nullptr, RunControl* control = nullptr);
+  RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr, const CancelFn& cancel = nullptr,
+                     RunControl* control = nullptr);
 
  private:
   SceneInput scene_;
   Preprocessed pre_;
   SystemCache systems_;  // factorised constant systems, reused across runs (e.g. slider moves)
-  struct KeyCache { int method, count, maxGap; std::vector<int> keys; double ms; };
+  struct KeyCache {
+    int method, count, maxGap;
+    std::vector<int> keys;
+    double ms;
+  };
   std::vector<KeyCache> keyCache_;
 };
 
