@@ -5,7 +5,7 @@
 #   bash scripts/setup.sh [--test]
 #
 # - Debian packages for the engine build (emscripten, Eigen, CGAL, Boost, Debian's Rust with
-#   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, pkg-config); with --test
+#   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, clang-format, pkg-config); with --test
 #   also chromium for the Playwright tests, and postgresql-15 for the server-pg suite.
 # - With --test: SeaweedFS's weed (the S3 store of the server-pg suite), built once per machine
 #   into ~/.cache/duet by scripts/build-weed.sh (minutes the first time, nothing afterwards). Checked with dpkg -s; apt-get runs only when
@@ -37,7 +37,7 @@ fi
 
 # Keep this list in step with the Dockerfile.
 PKGS=(emscripten libeigen3-dev libcgal-dev libboost-dev rustc-web cargo-web rust-web-src lld-22
-      googletest libgtest-dev cmake ninja-build g++ ca-certificates)
+      googletest libgtest-dev cmake ninja-build g++ clang-format ca-certificates)
 if [ "$WANT_TEST" -eq 1 ]; then PKGS+=(chromium postgresql-15); fi
 
 missing=()

@@ -30,7 +30,10 @@ std::vector<std::vector<std::pair<int, int>>> detectPlants(const SceneInput& s, 
         // fill short gaps where the vertex only rose a little (never where it moved: a plant
         // holds the input's foot, so a frame in it must be still), then drop short phases
         for (int f = 0; f < F;) {
-          if (on[f]) { f++; continue; }
+          if (on[f]) {
+            f++;
+            continue;
+          }
           int g = f;
           while (g < F && !on[g]) g++;
           const bool still = std::all_of(slow.begin() + f, slow.begin() + g, [](char x) { return x != 0; });
