@@ -59,7 +59,9 @@ int duetNativeSolve(int argc, char** argv) {
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
     const Metrics m = measure(r.scene(), r.preprocessed(), tg, best.positions.data());
     const Metrics naive = measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
-    std::cout << withFidelity(reportJson(best, m, naive, r.preprocessed(), st), measureFidelity(r.scene(), r.preprocessed(), tg, st, best)) << std::endl;
+    std::cout << withFidelity(reportJson(best, m, naive, r.preprocessed(), st),
+                              measureFidelity(r.scene(), r.preprocessed(), tg, st, best))
+              << std::endl;
     if (args.size() >= 3) {
       std::ofstream out(args[2], std::ios::binary);
       out.write(reinterpret_cast<const char*>(best.positions.data()),

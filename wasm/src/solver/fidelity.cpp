@@ -33,13 +33,18 @@ std::vector<double> highFrequency(const double* p, int F, int V, double fps) {
 
 double detailKeptOf(const std::vector<double>& hfX, const std::vector<double>& hfN) {
   double err = 0, norm = 0;
-  for (size_t i = 0; i < hfN.size(); i++) { err += (hfX[i] - hfN[i]) * (hfX[i] - hfN[i]); norm += hfN[i] * hfN[i]; }
+  for (size_t i = 0; i < hfN.size(); i++) {
+    err += (hfX[i] - hfN[i]) * (hfX[i] - hfN[i]);
+    norm += hfN[i] * hfN[i];
+  }
   return norm > 0 ? 1.0 - std::sqrt(err / norm) : 1.0;
 }
 
 // J_f (see the header), m/s^2 per frame
 double accelerationJump(const double* p, int V, int f, double fps) {
-  auto acc = [&](int g, int v, int c) { return at(p, V, g + 1, v)[c] - 2 * at(p, V, g, v)[c] + at(p, V, g - 1, v)[c]; };
+  auto acc = [&](int g, int v, int c) {
+    return at(p, V, g + 1, v)[c] - 2 * at(p, V, g, v)[c] + at(p, V, g - 1, v)[c];
+  };
   double sum = 0;
   for (int v = 0; v < V; v++) {
     double in = 0, out = 0;
@@ -60,7 +65,10 @@ double borderRatioOf(const double* p, int F, int V, double fps, const std::vecto
   int nb = 0, ni = 0;
   for (size_t w = 0; w < windows.size(); w++) {
     const auto [k0, k1] = windows[w];
-    for (int f = k0 + 2; f <= k1 - 2; f++) { inside += accelerationJump(p, V, f, fps); ni++; }
+    for (int f = k0 + 2; f <= k1 - 2; f++) {
+      inside += accelerationJump(p, V, f, fps);
+      ni++;
+    }
     if (w + 1 < windows.size() && windows[w + 1].first == k1 && k1 >= 2 && k1 + 2 < F) {
       border += accelerationJump(p, V, k1, fps);
       nb++;
@@ -73,8 +81,11 @@ double borderRatioOf(const double* p, int F, int V, double fps, const std::vecto
 }  // namespace
 
 bool isIdentity(const Settings& st) {
-  for (double s : st.scale) if (s != 1.0) return false;
-  for (const auto& seg : st.segmentScale) for (double s : seg) if (s != 1.0) return false;
+  for (double s : st.scale)
+    if (s != 1.0) return false;
+  for (const auto& seg : st.segmentScale)
+    for (double s : seg)
+      if (s != 1.0) return false;
   return st.edits.empty();
 }
 
@@ -143,16 +154,22 @@ Fidelity measureFidelity(const SceneInput& s, const Preprocessed& pre, const Tar
 std::string withFidelity(const std::string& report, const Fidelity& m) {
   std::ostringstream o;
   o.precision(9);
-  auto opt = [&](double v) -> std::ostringstream& { if (v < 0) o << "null"; else o << v; return o; };
+  auto opt = [&](double v) -> std::ostringstream& {
+    if (v < 0)
+      o << "null";
+    else
+      o << v;
+    return o;
+  };
   o << ",\"fidelity\":{\"identity\":" << (m.identity ? "true" : "false") << ",\"identityMaxMm\":";
   opt(m.identity ? m.identityMaxMm : -1) << ",\"identityMeanMm\":";
-  opt(m.identity ? m.identityMeanMm : -1) << ",\"plantPhases\":" << m.plantPhases
-    << ",\"inputFootSlideMm\":" << m.inputFootSlideMm << ",\"inputFootSlideMaxMm\":" << m.inputFootSlideMaxMm
-    << ",\"plantReferenceSpeedMean\":" << m.plantSpeedMean << ",\"plantReferenceSpeedMax\":" << m.plantSpeedMax
-    << ",\"speedUnit\":\"m/s\",\"detailKept\":" << m.detailKept << ",\"detailKeptNaive\":" << m.detailKeptNaive
-    << ",\"detailKeptInterpolation\":";
+  opt(m.identity ? m.identityMeanMm : -1)
+      << ",\"plantPhases\":" << m.plantPhases << ",\"inputFootSlideMm\":" << m.inputFootSlideMm
+      << ",\"inputFootSlideMaxMm\":" << m.inputFootSlideMaxMm << ",\"plantReferenceSpeedMean\":" << m.plantSpeedMean
+      << ",\"plantReferenceSpeedMax\":" << m.plantSpeedMax << ",\"speedUnit\":\"m/s\",\"detailKept\":" << m.detailKept
+      << ",\"detailKeptNaive\":" << m.detailKeptNaive << ",\"detailKeptInterpolation\":";
   opt(m.detailKeptInterpolation) << ",\"detailWindowSeconds\":" << kDetailSeconds << ",\"borders\":" << m.borders
-    << ",\"borderAccelerationRatio\":";
+                                 << ",\"borderAccelerationRatio\":";
   opt(m.borderRatio) << ",\"referenceBorderAccelerationRatio\":";
   opt(m.referenceBorderRatio) << '}';
   const size_t close = report.find_last_of('}');

@@ -45,7 +45,7 @@ struct Fidelity {
   double plantSpeedMean = 0, plantSpeedMax = 0;
   double detailKept = 1, detailKeptNaive = 1, detailKeptInterpolation = -1;  // -1: not measured
   int borders = 0;
-  double borderRatio = -1, referenceBorderRatio = -1;                      // -1: not measured
+  double borderRatio = -1, referenceBorderRatio = -1;  // -1: not measured
 };
 
 // True when the settings ask for no change at all: every scale 1, no posture edits.

@@ -43,7 +43,10 @@ std::vector<std::vector<std::pair<int, int>>> detectPlants(const SceneInput& s, 
         // a phase ends where the vertex has left its first position by more than driftTolerance
         // (slow steady slides pass the speed test frame by frame), then short phases are dropped
         for (int f = 0; f < F;) {
-          if (!on[f]) { f++; continue; }
+          if (!on[f]) {
+            f++;
+            continue;
+          }
           int g = f + 1;
           auto drift = [&](int k) {
             double d2 = 0;

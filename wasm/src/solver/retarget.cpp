@@ -135,7 +135,8 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         const double d0 = disp(k0, q), d1 = disp(k1, q);
         const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
         const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
-        res.positions[f * frameSize + q] = scene_.positions[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
+        res.positions[f * frameSize + q] =
+            scene_.positions[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
       }
     }
   }

@@ -109,11 +109,17 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     for (const Foot& foot : ch.feet) {
       double k = -1, length = -1;
       for (size_t i = 0; i < s.bones.size(); i++)
-        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) { k = t.boneScale[i]; length = t.boneLength[i]; }
-      struct Phase { int a, b, v; };
+        if (s.bones[i].a == foot.ankle && s.bones[i].b == foot.toe) {
+          k = t.boneScale[i];
+          length = t.boneLength[i];
+        }
+      struct Phase {
+        int a, b, v;
+      };
       std::vector<Phase> phases;
       for (int v : {foot.ankle, foot.toe})
-        if (v >= 0) for (auto [a, b] : pre.plants[v]) phases.push_back({a, b, v});
+        if (v >= 0)
+          for (auto [a, b] : pre.plants[v]) phases.push_back({a, b, v});
       std::sort(phases.begin(), phases.end(), [](const Phase& x, const Phase& y) { return x.a < y.a; });
       for (size_t g0 = 0; g0 < phases.size();) {
         size_t g1 = g0 + 1;
@@ -140,9 +146,13 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
         }
         if (st.cleanFootSkate && count[0] > 0 && count[1] > 0 && length > 0) {
           double d[3], dn = 0;
-          for (int c = 0; c < 3; c++) { d[c] = frozen[0][c] - frozen[1][c]; dn += d[c] * d[c]; }
+          for (int c = 0; c < 3; c++) {
+            d[c] = frozen[0][c] - frozen[1][c];
+            dn += d[c] * d[c];
+          }
           dn = std::sqrt(dn);
-          if (dn > 1e-9) for (int c = 0; c < 3; c++) frozen[0][c] = frozen[1][c] + d[c] * (length / dn);
+          if (dn > 1e-9)
+            for (int c = 0; c < 3; c++) frozen[0][c] = frozen[1][c] + d[c] * (length / dn);
         }
         for (size_t i = g0; i < g1; i++) {
           const Phase& ph = phases[i];

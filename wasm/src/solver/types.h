@@ -103,9 +103,10 @@ struct Settings {
   bool collisions = true;
   bool balance = false;
   bool groundPoints = true;
-  bool rotationInvariant = true;   // Laplacian targets follow each neighbourhood's fitted rotation
-  bool cleanFootSkate = false;     // plants hold still at their phase's mean (removes the input's own skate); off: they follow the scaled input
-  bool traceEnergy = false;        // the objective after every iteration (else after the last only)
+  bool rotationInvariant = true;  // Laplacian targets follow each neighbourhood's fitted rotation
+  bool cleanFootSkate = false;    // plants hold still at their phase's mean (removes the input's own skate); off: they
+                                  // follow the scaled input
+  bool traceEnergy = false;       // the objective after every iteration (else after the last only)
   Weights weights;
   std::vector<PositionEdit> edits;
   int threads = 1;
