@@ -87,12 +87,14 @@ test('duet retarget --engine native: a 60 fps clip beside a 120 fps one keeps it
   const orig = parseBVH(fs.readFileSync(B), { file: 'B.bvh' });
   const res = parseBVH(fs.readFileSync(path.join(out, 'slow60.bvh')), { file: 'slow60.bvh', keepRestFrame: true });
   assert.doesNotMatch(fs.readFileSync(path.join(out, 'slow60.bvh'), 'utf8'), /NaN|Infinity/);
-  // the result's root at 30 fps frame k is where the input's root is at 120 fps frame 4k
-  // (the first line of the result is the rest frame; scale 1 keeps the motion)
+  // The export has the scene's frame rate (120 fps: slow60 was resampled to it), so the result's
+  // root at frame k is where the original 120 fps take's root is at frame k (the first line of
+  // the result is the rest frame; scale 1 keeps the motion; the 60 fps copy lost every other line).
+  assert.ok(Math.abs(res.frameTime - 1 / 120) < 1e-6, `frame time ${res.frameTime}`);
   let worst = 0;
-  for (let k = 0; k < 60; k++) {
+  for (let k = 0; k < 240; k++) {
     for (const a of [0, 2]) {
-      const d = res.motion[(k + 1) * res.channelCount + a] - orig.motion[4 * k * orig.channelCount + a];
+      const d = res.motion[(k + 1) * res.channelCount + a] - orig.motion[k * orig.channelCount + a];
       worst = Math.max(worst, Math.abs(d));
     }
   }
