@@ -108,8 +108,8 @@ test('demo: keyboard plays, pauses and steps', async () => {
   await page.getByRole('button', { name: 'Pause', exact: true }).waitFor({ timeout: 3000 });
   await page.keyboard.press('Space');
   await page.getByRole('button', { name: 'Play', exact: true }).waitFor({ timeout: 3000 });
-  await page.getByRole('button', { name: 'Next frame' }).click();
-  assert.ok(Number(await viewport().getAttribute('data-frame')) !== null);
+  await page.getByRole('button', { name: 'Go to start' }).click();
+  await page.locator('.viewport[data-frame="0"]').waitFor({ timeout: 3000 });
 });
 
 test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-global comes back', { timeout: 180_000 }, async (t) => {

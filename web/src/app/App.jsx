@@ -11,6 +11,7 @@ import { useSolver } from './useSolver.js';
 import { useRetarget } from './useRetarget.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
+import { markFrames } from './timeline-marks.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
 import { retargetedScene, exportBVH } from './export-bvh.js';
@@ -168,7 +169,6 @@ export default function App() {
   const controller = rt.controller;
   const userSeek = useCallback((f) => { seek(f); controller?.seek(f); }, [seek, controller]);
   const step = useCallback((d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0), [userSeek, frame, frameCount]);
-  useKeyboard({ onToggle: playback.toggle, onStep: step, onUndo: editor.undo, onRedo: editor.redo });
 
   // posture edits
   const [selection, setSelection] = useState(null);
@@ -181,6 +181,8 @@ export default function App() {
     const e = sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint && x.frame === playheadRef.current);
     setSelectedEdit(e ? e.id : null);
   }, []);
+  useKeyboard({ onToggle: playback.toggle, onStep: step, onSeek: userSeek, onUndo: editor.undo, onRedo: editor.redo,
+    onDeselect: () => onSelectJoint(null), frame, frameCount, marks: markFrames(live?.keyframes, doc?.edits) });
   const dispatch = editor.dispatch;
   const onDragJoint = useCallback(({ character, joint, position }) => {
     if (!input) return;

@@ -1,28 +1,77 @@
-// Page-wide shortcuts: Space plays/pauses, arrows step a frame (Shift: 10), Ctrl+Z undoes,
-// Ctrl+Shift+Z (or Ctrl+Y) redoes. Not while typing in a text field.
-import { useEffect } from 'react';
+// Page-wide shortcuts, as animators know them from Blender, Maya and MotionBuilder: Space
+// plays/pauses, arrows step a frame (Shift: 10), Home/End jump to the start/end, [ and ] to
+// the previous/next keyframe or edit, Esc deselects the edited joint, Ctrl+Z undoes,
+// Ctrl+Shift+Z (or Ctrl+Y) redoes. They win over a focused button, toggle or slider (which
+// would otherwise click, flip or move and re-solve); text fields and selects keep their keys.
+import { useEffect, useRef } from 'react';
+import { previousMark, nextMark } from './timeline-marks.js';
 
-const TEXT_INPUT = /^(text|number|search|email|url|password)$/;
+const TEXT_INPUT = /^(text|number|search|email|url|password|tel)$/;
 
-export function useKeyboard({ onToggle, onStep, onUndo, onRedo }) {
+function keepsKeys(t) {
+  if (!(t instanceof HTMLElement)) return false;
+  return t.isContentEditable || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT'
+    || (t.tagName === 'INPUT' && TEXT_INPUT.test(t.type));
+}
+
+/** The transport action of a key, or null. */
+function transportAction(e) {
+  if (e.code === 'Space' || e.key === ' ') return { kind: 'toggle' };
+  if (e.key === 'ArrowRight') return { kind: 'step', by: e.shiftKey ? 10 : 1 };
+  if (e.key === 'ArrowLeft') return { kind: 'step', by: e.shiftKey ? -10 : -1 };
+  if (e.key === 'Home') return { kind: 'start' };
+  if (e.key === 'End') return { kind: 'end' };
+  if (e.key === '[') return { kind: 'previousMark' };
+  if (e.key === ']') return { kind: 'nextMark' };
+  if (e.key === 'Escape') return { kind: 'deselect' };
+  return null;
+}
+
+export function useKeyboard({
+  onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, frame = 0, frameCount = 0, marks = [],
+}) {
+  // the newest values, read when a key comes (the listeners stay put)
+  const latest = useRef(null);
+  latest.current = { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, frame, frameCount, marks };
   useEffect(() => {
     const onKey = (e) => {
+      const h = latest.current;
       const t = e.target;
       if (e.defaultPrevented || e.altKey) return;
-      const typing = t instanceof HTMLElement && (t.isContentEditable || t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && TEXT_INPUT.test(t.type)));
+      const typing = keepsKeys(t);
       if (e.ctrlKey || e.metaKey) {
         if (typing) return;
         const k = e.key.toLowerCase();
-        if (k === 'z' && !e.shiftKey) { e.preventDefault(); onUndo?.(); }
-        else if ((k === 'z' && e.shiftKey) || k === 'y') { e.preventDefault(); onRedo?.(); }
+        if (k === 'z' && !e.shiftKey) { e.preventDefault(); h.onUndo?.(); }
+        else if ((k === 'z' && e.shiftKey) || k === 'y') { e.preventDefault(); h.onRedo?.(); }
         return;
       }
-      if (t instanceof HTMLElement && (typing || /^(INPUT|SELECT|BUTTON)$/.test(t.tagName))) return;
-      if (e.code === 'Space') { e.preventDefault(); onToggle(); }
-      else if (e.key === 'ArrowRight') { e.preventDefault(); onStep(e.shiftKey ? 10 : 1); }
-      else if (e.key === 'ArrowLeft') { e.preventDefault(); onStep(e.shiftKey ? -10 : -1); }
+      if (typing) return;
+      const a = transportAction(e);
+      if (!a) return;
+      // a focused button, checkbox or range input does not get the key as well
+      e.preventDefault();
+      e.stopPropagation();
+      if (e.repeat && a.kind === 'toggle') return;
+      const last = Math.max(0, h.frameCount - 1);
+      if (a.kind === 'toggle') h.onToggle?.();
+      else if (a.kind === 'step') h.onStep?.(a.by);
+      else if (a.kind === 'start') h.onSeek?.(0);
+      else if (a.kind === 'end') h.onSeek?.(last);
+      else if (a.kind === 'deselect') h.onDeselect?.();
+      else {
+        const to = a.kind === 'previousMark' ? previousMark(h.marks, h.frame) : nextMark(h.marks, h.frame);
+        if (to !== null) h.onSeek?.(to);
+      }
     };
-    window.addEventListener('keydown', onKey);
-    return () => window.removeEventListener('keydown', onKey);
-  }, [onToggle, onStep, onUndo, onRedo]);
+    // Space clicks a focused button and flips a checkbox on key-up: that is refused too
+    const onKeyUp = (e) => { if ((e.code === 'Space' || e.key === ' ') && !keepsKeys(e.target)) e.preventDefault(); };
+    // capture: before React's handlers and before the focused control acts
+    window.addEventListener('keydown', onKey, true);
+    window.addEventListener('keyup', onKeyUp, true);
+    return () => {
+      window.removeEventListener('keydown', onKey, true);
+      window.removeEventListener('keyup', onKeyUp, true);
+    };
+  }, []);
 }

@@ -1,8 +1,17 @@
 // The transport: Play/Pause, step, loop, speed, and the timeline with its tracks: each Lv1
 // window's state (pending, solving, solved), keyframe markers and posture-edit markers with
-// their fade ranges, over the scrub slider ("Timeline").
+// their fade ranges, over the scrub slider ("Timeline"). |< and >| jump to the start and end,
+// the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
+import { FrameField } from './FrameField.jsx';
+import { markFrames, previousMark, nextMark } from '../app/timeline-marks.js';
+
 function PlayIcon() {
   return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z" fill="currentColor" /></svg>;
+}
+function MarkIcon({ back }) {
+  const flip = back ? { transform: 'scaleX(-1)' } : undefined;
+  return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" style={flip}>
+    <path d="M2 3v10l6-5zM12 4l4 4-4 4-4-4z" fill="currentColor" /></svg>;
 }
 function StepIcon({ back }) {
   return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" style={back ? { transform: 'scaleX(-1)' } : undefined}><path d="M3 3v10l7-5zM11 3h2v10h-2z" fill="currentColor" /></svg>;
@@ -18,6 +27,17 @@ const SPEEDS = [0.25, 0.5, 1, 1.5, 2];
 
 function pct(f, last) { return `${last > 0 ? (100 * f) / last : 0}%`; }
 
+/** Pointer on the window strip -> the frame under it (press and drag scrubs). */
+function scrubHandler(last, onSeek) {
+  return (e) => {
+    if (e.type === 'pointermove' && !(e.buttons & 1)) return;
+    const r = e.currentTarget.getBoundingClientRect();
+    if (r.width <= 0) return;
+    const x = Math.min(1, Math.max(0, (e.clientX - r.left) / r.width));
+    onSeek(Math.round(x * last));
+  };
+}
+
 export function Timeline({
   frame, frameCount, fps, playing, onToggle, onSeek, onStep, loop, onLoop, speed, onSpeed, disabled,
   windows = [], windowState = null, solving = false, keyframes = [], edits = [], selectedEdit = null, frameState = 'original',
@@ -25,15 +45,27 @@ export function Timeline({
   const last = Math.max(0, frameCount - 1);
   const seconds = (f) => (fps > 0 ? f / fps : 0).toFixed(2);
   const solved = windowState ? windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
+  const marks = markFrames(keyframes, edits);
+  const prevMark = previousMark(marks, frame), followingMark = nextMark(marks, frame);
+  const scrub = disabled ? undefined : scrubHandler(last, onSeek);
   return (
     <div className="transport">
       <div className="transport-buttons">
-        <button type="button" className="icon-button" aria-label="Previous frame" onClick={() => onStep(-1)} disabled={disabled}><StepIcon back /></button>
-        <button type="button" className="play-button" onClick={onToggle} disabled={disabled}>
+        <button type="button" className="icon-button" aria-label="Go to start" title="Go to start (Home)"
+          onClick={() => onSeek(0)} disabled={disabled}><StepIcon back /></button>
+        <button type="button" className="icon-button" aria-label="Previous keyframe or edit"
+          title="Previous keyframe or edit ([)"
+          onClick={() => onSeek(prevMark)} disabled={disabled || prevMark === null}><MarkIcon back /></button>
+        <button type="button" className="play-button" onClick={onToggle} disabled={disabled}
+          title="Play / pause (Space)">
           {playing ? <PauseIcon /> : <PlayIcon />}
           <span>{playing ? 'Pause' : 'Play'}</span>
         </button>
-        <button type="button" className="icon-button" aria-label="Next frame" onClick={() => onStep(1)} disabled={disabled}><StepIcon /></button>
+        <button type="button" className="icon-button" aria-label="Next keyframe or edit"
+          title="Next keyframe or edit (])"
+          onClick={() => onSeek(followingMark)} disabled={disabled || followingMark === null}><MarkIcon /></button>
+        <button type="button" className="icon-button" aria-label="Go to end" title="Go to end (End)"
+          onClick={() => onSeek(last)} disabled={disabled}><StepIcon /></button>
         <button type="button" className={`icon-button${loop ? ' on' : ''}`} aria-label="Loop" aria-pressed={loop} onClick={() => onLoop(!loop)}><LoopIcon /></button>
         <select aria-label="Speed" value={speed} onChange={(e) => onSpeed(Number(e.target.value))}>
           {SPEEDS.map((s) => <option key={s} value={s}>{s}×</option>)}
@@ -41,13 +73,14 @@ export function Timeline({
       </div>
       <div className="timeline-stack">
         <div className="tracks" aria-hidden="true">
-          <div className="track windows" data-testid="window-track" data-windows={windows.length} data-solved={solved}>
+          <div className="track windows" data-testid="window-track" data-windows={windows.length} data-solved={solved}
+            onPointerDown={scrub} onPointerMove={scrub}>
             {windows.map(([k0, k1], i) => {
               const state = windowState?.[i] === 2 ? 'solved' : windowState?.[i] === 1 && solving ? 'solving' : 'pending';
               return <span key={i} className={`win ${state}`} data-state={state} style={{ left: pct(k0, last), width: `calc(${pct(k1, last)} - ${pct(k0, last)})` }} />;
             })}
           </div>
-          <div className="track marks">
+          <div className="track marks" data-testid="mark-track" data-marks={marks.join(',')}>
             {keyframes.map((k) => <span key={k} className="keyframe" style={{ left: pct(k, last) }} />)}
             {edits.map((e) => (
               <span key={e.id} className={`edit-range${e.id === selectedEdit ? ' selected' : ''}`}
@@ -73,7 +106,8 @@ export function Timeline({
       </div>
       <div className="readout" aria-live="off">
         <span className="readout-frame" data-testid="frame-readout">
-          Frame <strong>{frame}</strong><span className="dim"> / {last}</span>
+          Frame <FrameField frame={frame} last={last} onSeek={onSeek} disabled={disabled} />
+          <span className="dim"> / {last}</span>
         </span>
         <span className="readout-time" data-testid="time-readout">
           <strong>{seconds(frame)} s</strong><span className="dim"> / {seconds(last)} s</span>
