@@ -1,6 +1,7 @@
 // The scene's characters: colour, name (renamable), units, time offset, uniform scale and
 // per-segment scales. Sliders are named "<character> scale" and "<character> arms scale".
 import { Slider, NumberField, Select } from './Slider.jsx';
+import { CharacterHeight } from './CharacterHeight.jsx';
 import { UNIT_CANDIDATES } from '../../../core/scene/units.js';
 
 const SEGMENTS = ['arms', 'legs', 'spine', 'head'];
@@ -29,6 +30,7 @@ export function ScenePanel({ characters, doc, dispatch, disabled }) {
             </div>
             <Slider label={`${name} scale`} value={d.scale} min={0.5} max={1.5} step={0.01} disabled={disabled}
               onChange={(v) => dispatch({ type: 'scale', index: i, scale: v }, `scale:${i}`)} />
+            <CharacterHeight figure={c} name={name} scale={d.scale} index={i} />
             <details className="segments">
               <summary>Segments, units, time offset</summary>
               {SEGMENTS.map((s) => (

@@ -1,14 +1,37 @@
-// A labelled range input with its value shown; the label is the accessible name.
-import { useId } from 'react';
+// A labelled range input with a number field beside it, bound to the same value: typing a
+// value commits on Enter or on leaving the field, clamped to the range (an empty or
+// unreadable entry brings the old value back). The label is the slider's accessible name;
+// the field is "<label> value".
+import { useId, useState } from 'react';
 
-export function Slider({ label, value, min, max, step = 0.01, onChange, disabled, format = (v) => v.toFixed(2), className = '' }) {
+const decimalsOf = (step) => (String(step).split('.')[1] ?? '').length;
+
+export function Slider({
+  label, value, min, max, step = 0.01, onChange, disabled, format = (v) => v.toFixed(2), className = '',
+}) {
   const id = useId();
+  const [draft, setDraft] = useState(null); // text while typing
+  const commit = () => {
+    if (draft === null) return;
+    const v = Number(draft.trim());
+    setDraft(null);
+    if (draft.trim() === '' || !Number.isFinite(v)) return;
+    const k = 10 ** decimalsOf(step);
+    const clamped = Math.min(max, Math.max(min, Math.round(v * k) / k));
+    if (clamped !== value) onChange(clamped);
+  };
   return (
     <div className={`slider ${className}`}>
       <label htmlFor={id}>{label}</label>
       <input id={id} type="range" min={min} max={max} step={step} value={value} disabled={disabled}
         onChange={(e) => onChange(Number(e.target.value))} aria-valuetext={format(value)} />
-      <output htmlFor={id}>{format(value)}</output>
+      <input className="slider-value" type="number" min={min} max={max} step={step} aria-label={`${label} value`}
+        disabled={disabled} title={`${min} to ${max}; Enter to apply`} value={draft ?? format(value)}
+        onChange={(e) => setDraft(e.target.value)} onBlur={commit}
+        onKeyDown={(e) => {
+          if (e.key === 'Enter') { e.preventDefault(); commit(); }
+          else if (e.key === 'Escape') setDraft(null);
+        }} />
     </div>
   );
 }
