@@ -31,14 +31,18 @@ export const DEFAULT_SETTINGS = {
 // The settings that take one of a few words; a share with another value gets the default.
 const SETTING_CHOICES = { method: ['mr', 'sp'], solver: ['lg', 'gn'], keyframeMethod: ['fd', 'cs'], keyframeMode: ['count', 'gap'] };
 
-export function initialDocument(scene, projectId = 0) {
+const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
+const finite = (v, fallback) => (typeof v === 'number' && Number.isFinite(v) ? v : fallback);
+
+/** The document a scene opens with; `scales` (one per character, e.g. the demo's) start the uniform scales. */
+export function initialDocument(scene, projectId = 0, { scales = null } = {}) {
   return {
     projectId,
-    characters: scene.characters.map((c) => ({
+    characters: scene.characters.map((c, i) => ({
       name: c.name,
       unitMeters: c.unitMeters,
       offset: 0,
-      scale: 1,
+      scale: clamp(finite(scales?.[i], 1), 0.5, 1.5),
       segmentScale: { arms: 1, legs: 1, spine: 1, head: 1 },
     })),
     settings: DEFAULT_SETTINGS,
@@ -46,7 +50,6 @@ export function initialDocument(scene, projectId = 0) {
   };
 }
 
-const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 let nextEditId = 1;
 
 function setCharacter(doc, index, patch) {
@@ -106,8 +109,6 @@ export function solverSettings(doc) {
 export function sceneKey(doc) {
   return doc.characters.map((c) => `${c.unitMeters}@${c.offset}`).join('|');
 }
-
-const finite = (v, fallback) => (typeof v === 'number' && Number.isFinite(v) ? v : fallback);
 
 /** What a share stores of the document's characters (everything the document holds per character). */
 export function sharedCharacters(doc) {

@@ -13,6 +13,7 @@ import { createPixelProbe } from './helpers/pixels.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
 import { parseBVH } from '../../core/formats/bvh.js';
+import { DEMO_SCALES } from '../../core/demo/demo-defaults.js';
 
 let server, browser, probe, page, errors;
 const canvas = () => page.locator('canvas.viewport-canvas');
@@ -90,7 +91,7 @@ test('demo: a scale change re-solves while playback goes on, preview first; undo
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
 
   await page.keyboard.press('Control+z');
-  assert.equal(await slider('Lead scale').inputValue(), '1');
+  assert.equal(await slider('Lead scale').inputValue(), String(DEMO_SCALES[0]), 'back to the scale the demo opens with');
   await page.keyboard.press('Control+Shift+z');
   assert.equal(await slider('Lead scale').inputValue(), '1.3');
   await page.keyboard.press('Control+z');
@@ -113,7 +114,7 @@ test('demo: keyboard plays, pauses and steps', async () => {
 });
 
 test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-global comes back', { timeout: 180_000 }, async (t) => {
-  await slider('Lead scale').fill('1.2');
+  await slider('Lead scale').fill('1.3'); // the demo opens at DEMO_SCALES: a change starts a solve
   await solving();
   await solved();
   const lg = await metric('boneErrorPct');
@@ -123,13 +124,13 @@ test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-globa
   const t0 = Date.now();
   await solved(150_000);
   const gn = await metric('boneErrorPct');
-  t.diagnostic(`bone error at 1.2: local-global ${lg} %, Gauss-Newton ${gn} % (${Date.now() - t0} ms)`);
+  t.diagnostic(`bone error at 1.3: local-global ${lg} %, Gauss-Newton ${gn} % (${Date.now() - t0} ms)`);
   assert.ok(gn < lg, `Gauss-Newton ${gn} % < local-global ${lg} %`);
   await solver.selectOption('lg');
   await solving();
   await solved();
   assert.equal(await metric('boneErrorPct'), lg, 'the same local-global result again');
-  await slider('Lead scale').fill('1');
+  await slider('Lead scale').fill(String(DEMO_SCALES[0]));
   await solving();
   await solved();
 });

@@ -11,6 +11,7 @@ import { useSolver } from './useSolver.js';
 import { useRetarget } from './useRetarget.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
+import { useFileDrop } from './useFileDrop.js';
 import { markFrames } from './timeline-marks.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
@@ -36,6 +37,7 @@ import { OpenClips } from '../ui/OpenClips.jsx';
 import { TakePicker } from '../ui/TakePicker.jsx';
 import { MessageBar } from '../ui/MessageBar.jsx';
 import { ShareLink } from '../ui/ShareLink.jsx';
+import { DropHint, Pitch } from '../ui/DropHint.jsx';
 
 const SOLVER_FPS = 30;
 const NO_LAYERS = { mesh: false, ghost: false, capsules: false, plants: false, balance: false };
@@ -57,6 +59,7 @@ function storedLive(share, input) {
 
 export default function App() {
   const { project, message, setMessage, busy, loadDemo, openFiles, chooseTake } = useProject();
+  const drop = useFileDrop(openFiles);
   const editor = useEditorDoc();
   const { reset } = editor;
   const solver = useSolver();
@@ -66,7 +69,7 @@ export default function App() {
   const [hold, setHold] = useState(null); // { projectId, key } while the stored result is shown
   useEffect(() => {
     if (!project.characters) return;
-    const fresh = () => initialDocument({ characters: project.characters }, project.id);
+    const fresh = () => initialDocument({ characters: project.characters }, project.id, { scales: project.scales });
     let d = fresh();
     if (project.share) {
       try { d = documentFromShare({ characters: project.characters }, project.share.doc, project.id); } catch (e) {
@@ -290,11 +293,12 @@ export default function App() {
       data-undo={editor.steps}
       data-solves={rt.solves}
       data-result={holding && stored ? 'stored' : live ? (live.report ? 'solved' : 'solving') : 'none'}
-      onDragOver={(e) => { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; }}
-      onDrop={(e) => { e.preventDefault(); openFiles(e.dataTransfer.files); }}
+      data-dragging={drop.dragging}
+      {...drop.handlers}
     >
       <header className="topbar">
         <h1 className="brand">Duet</h1>
+        <Pitch />
         <OpenClips onFiles={openFiles} onDemo={loadDemo} />
         <span className="scene-title">
           {sceneState === 'ready' && project.title}
@@ -360,6 +364,7 @@ export default function App() {
           onDragJoint={onDragJoint}
           cameraResetToken={cameraReset}
         >
+          <DropHint empty={!scene} dragging={drop.dragging} />
           <span className={`frame-badge ${frameState}`} aria-hidden="true">{frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}</span>
         </Viewport>
         <aside className="side-panel right">

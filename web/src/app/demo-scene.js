@@ -4,6 +4,7 @@ import { parseBVH } from '../../../core/formats/bvh.js';
 import { makeScene } from '../../../core/scene/scene.js';
 
 export const DEMO_SCENE_URL = '/demo/scene.json';
+export { DEMO_SCALES } from '../../../core/demo/demo-defaults.js'; // the scales the demo opens with
 
 async function fetchOk(url, kind, signal) {
   const res = await fetch(url, { signal });

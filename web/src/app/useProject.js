@@ -1,10 +1,11 @@
 // The clips being edited: the demo scene, files the user opened, or a shared result (/s/<id>).
 // A bad file leaves the current project as it was and sets `message` (which file, what is
 // wrong). A share that cannot be loaded says why and falls back to the demo.
+// project.scales: the document's starting scales (the demo's; null: 1 each).
 // project.share (only for a shared result): { id, url, doc: { characters, settings, edits },
 //   result: { frames, vertices, positions: Float32Array } | null, run: { report, windows, keyframes } }
 import { useCallback, useEffect, useRef, useState } from 'react';
-import { loadSceneManifest } from './demo-scene.js';
+import { loadSceneManifest, DEMO_SCALES } from './demo-scene.js';
 import { loadClipFiles } from '../editor/clip-files.js';
 import { loadShare, shareIdFromPath } from '../../../core/share/share-api.js';
 
@@ -45,7 +46,8 @@ export function useProject() {
     setBusy({ label: 'Loading the demo scene', since: performance.now() });
     try {
       const { scene, manifest, files } = await loadSceneManifest();
-      setProject((p) => ({ state: 'ready', characters: scene.characters, files, title: manifest.name ?? 'Demo', error: null, id: p.id + 1, share: null, takes: {}, takeInfo: [] }));
+      setProject((p) => ({ state: 'ready', characters: scene.characters, files, title: manifest.name ?? 'Demo', error: null, id: p.id + 1, share: null, takes: {}, takeInfo: [],
+        scales: DEMO_SCALES }));
       if (!keepMessage) { setMessage(null); leaveSharePath(); }
     } catch (e) {
       setProject((p) => (p.characters ? p : { ...p, state: 'error', error: e?.message ?? String(e) }));
