@@ -2,13 +2,10 @@
 // interaction mesh), and three plots: bone error over time per character, reconstruction
 // error against keyframe count (FD and CS), and bone error per iteration.
 import { LinePlot } from './LinePlot.jsx';
-import { METRIC_ROWS } from '../app/measures.js';
+import { MetricRow } from './MetricRow.jsx';
+import { METRIC_ROWS, REFERENCE_METRICS } from '../app/measures.js';
 
 const ITER_COLORS = ['#ffd34d', '#7dd3fc', '#c4b5fd'];
-
-function value(v, digits) {
-  return typeof v === 'number' && Number.isFinite(v) ? v.toFixed(digits) : '–';
-}
 
 export function MeasuresPanel({ report, stale, perCharacter, names, colors, curve, iterations, frame, scale }) {
   if (!report) return <p className="dim" data-testid="measures-empty">Measures appear when a solve has finished.</p>;
@@ -16,21 +13,16 @@ export function MeasuresPanel({ report, stale, perCharacter, names, colors, curv
   return (
     <div className={`measures${stale ? ' stale' : ''}`} data-testid="measures" data-stale={String(!!stale)} data-scale={scale?.join(',') ?? ''}>
       <table className="metrics">
-        <thead><tr><th scope="col">Measure</th><th scope="col">Result</th><th scope="col">Naive</th></tr></thead>
+        <thead><tr><th scope="col">Measure</th><th scope="col">Result</th><th scope="col">Naive</th><th scope="col">vs naive</th></tr></thead>
         <tbody>
-          {METRIC_ROWS.map(([key, label, unit, digits]) => (
-            <tr key={key} data-metric={key}>
-              <th scope="row">{label}{unit && <span className="dim"> {unit}</span>}</th>
-              <td>{value(m?.[key], digits)}</td>
-              <td>{value(n?.[key], digits)}</td>
-            </tr>
+          {METRIC_ROWS.map(([key, label, unit, digits, help]) => (
+            <MetricRow key={key} id={key} label={label} unit={unit} digits={digits} help={help}
+              result={m?.[key]} naive={n?.[key]} reference={REFERENCE_METRICS.has(key)} />
           ))}
           {(m?.boneErrorPctPerCharacter ?? []).map((v, c) => (
-            <tr key={`c${c}`} data-metric={`boneErrorPct:${c}`}>
-              <th scope="row">Bone error, {names[c]}<span className="dim"> %</span></th>
-              <td>{value(v, 2)}</td>
-              <td>{value(n?.boneErrorPctPerCharacter?.[c], 2)}</td>
-            </tr>
+            <MetricRow key={`c${c}`} id={`boneErrorPct:${c}`} label={`Bone error, ${names[c]}`} unit="%" digits={2}
+              help={`how far ${names[c]}'s bone lengths stray from the scaled skeleton's`}
+              result={v} naive={n?.boneErrorPctPerCharacter?.[c]} />
           ))}
         </tbody>
       </table>
