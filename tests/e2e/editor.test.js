@@ -240,11 +240,12 @@ test('CMU take: Export BVH downloads one file per character with the scaled bone
   await Promise.race([got, new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000))]);
   page.removeAllListeners('download');
   const names = downloads.map((d) => d.suggestedFilename()).sort();
-  assert.deepEqual(names, take.map((f) => path.basename(f)).sort());
+  const exported = (f) => `${path.basename(f, '.bvh')}_retargeted.bvh`; // never the input's own name
+  assert.deepEqual(names, take.map(exported).sort());
   for (const d of downloads) {
     const text = fs.readFileSync(await d.path(), 'utf8');
     const out = parseBVH(text, { file: d.suggestedFilename() });
-    const i = take.findIndex((f) => path.basename(f) === d.suggestedFilename());
+    const i = take.findIndex((f) => exported(f) === d.suggestedFilename());
     const ref = parseBVH(fs.readFileSync(take[i], 'utf8'), { file: path.basename(take[i]) });
     assert.equal(out.joints.length, ref.joints.length);
     let worst = 0;

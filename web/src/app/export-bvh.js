@@ -1,7 +1,7 @@
 // The retargeted result -> one BVH per character (rotations fitted to the scaled skeleton).
 import { retargetedCharacters } from '../../../core/solver/export-motion.js';
 import { writeBVH } from '../../../core/formats/bvh.js';
-import { download, safeName } from './download.js';
+import { download, exportName } from './download.js';
 
 /** retargetedScene(scene, input, positions, doc) -> { characters (named as in the document), maxDeviationM } */
 export function retargetedScene(scene, input, positions, doc) {
@@ -13,11 +13,12 @@ export function retargetedScene(scene, input, positions, doc) {
   return out;
 }
 
-/** Downloads <name>.bvh for every character; returns the file names. */
+/** Downloads <name>_retargeted.bvh for every character; returns the file names. */
 export async function exportBVH(retargeted) {
   const names = [];
+  const taken = new Set();
   for (const c of retargeted.characters) {
-    const name = `${safeName(c.name)}.bvh`;
+    const name = exportName(c.name, 'bvh', taken);
     download(name, writeBVH(c, { includeRestFrame: false }), 'text/plain');
     names.push(name);
     await new Promise((r) => setTimeout(r, 150)); // one download at a time

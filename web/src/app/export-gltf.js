@@ -6,7 +6,7 @@ import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { jointLocalTransform } from '../../../core/scene/fk.js';
 import { characterColor } from './colors.js';
-import { download, safeName } from './download.js';
+import { download, exportName, sceneStem } from './download.js';
 
 const m3 = new THREE.Matrix4();
 // Animation tracks address nodes by name; three's PropertyBinding reserves [ ] . : /
@@ -76,9 +76,11 @@ export async function sceneToGLB(retargeted, name = 'duet') {
   return new GLTFExporter().parseAsync(root, { binary: true, animations: [clip], onlyVisible: false });
 }
 
-export async function exportGLTF(retargeted, sceneName = 'duet-scene') {
-  const glb = await sceneToGLB(retargeted, sceneName);
-  const name = `${safeName(sceneName)}.glb`;
+/** Downloads the scene as <scene>_retargeted.glb (named after the scene's title); returns the name. */
+export async function exportGLTF(retargeted, sceneTitle = 'duet-scene') {
+  const stem = sceneStem(sceneTitle);
+  const glb = await sceneToGLB(retargeted, stem);
+  const name = exportName(stem, 'glb');
   download(name, glb, 'model/gltf-binary');
   return name;
 }
