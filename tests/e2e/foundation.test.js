@@ -81,7 +81,8 @@ test('Play advances the timeline and changes the picture; Pause stops it', async
   assert.ok(diff.fraction > 0.002, `picture changes while playing (${diff.fraction} of pixels)`);
   const playing = Number(await timeline.inputValue());
   assert.ok(playing !== before0, `timeline moved from ${before0} (now ${playing})`);
-  assert.match(await page.getByTestId('frame-readout').innerText(), /Frame \d+/);
+  // the frame counter is a typed field ("Frame"): its value is the frame shown
+  assert.match(await page.getByRole('textbox', { name: 'Frame', exact: true }).inputValue(), /^\d+$/);
 
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
   await page.getByRole('button', { name: 'Play', exact: true }).waitFor({ timeout: 5000 });
@@ -99,7 +100,7 @@ test('the timeline scrubs to a frame and shows its number and time', async () =>
   await timeline.fill(String(target));
   await page.locator(`.viewport[data-frame="${target}"]`).waitFor({ timeout: 5000 });
   const fps = Number((await page.locator('.facts').innerText()).match(/([\d.]+) fps/)[1]);
-  assert.match(await page.getByTestId('frame-readout').innerText(), new RegExp(`Frame ${target}\\b`));
+  assert.equal(await page.getByRole('textbox', { name: 'Frame', exact: true }).inputValue(), String(target));
   const seconds = (target / fps).toFixed(2);
   assert.ok((await page.getByTestId('time-readout').innerText()).includes(`${seconds} s`), `time ${seconds} s shown`);
   await page.waitForTimeout(200);
