@@ -11,6 +11,8 @@ import { useSolver } from './useSolver.js';
 import { useRetarget } from './useRetarget.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
+import { useFileDrop } from './useFileDrop.js';
+import { markFrames } from './timeline-marks.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
 import { useExport } from './useExport.js';
@@ -37,6 +39,7 @@ import { MessageBar } from '../ui/MessageBar.jsx';
 import { ShareLink } from '../ui/ShareLink.jsx';
 import { TargetPanel } from '../ui/TargetPanel.jsx';
 import { TargetToggles } from '../ui/TargetToggles.jsx';
+import { DropHint, Pitch } from '../ui/DropHint.jsx';
 
 const SOLVER_FPS = 30;
 const NO_LAYERS = {
@@ -61,6 +64,7 @@ function storedLive(share, input) {
 
 export default function App() {
   const { project, message, setMessage, busy, loadDemo, openFiles, chooseTake } = useProject();
+  const drop = useFileDrop(openFiles);
   const editor = useEditorDoc();
   const { reset } = editor;
   const solver = useSolver();
@@ -71,7 +75,7 @@ export default function App() {
   const [hold, setHold] = useState(null); // { projectId, key } while the stored result is shown
   useEffect(() => {
     if (!project.characters) return;
-    const fresh = () => initialDocument({ characters: project.characters }, project.id);
+    const fresh = () => initialDocument({ characters: project.characters }, project.id, { scales: project.scales });
     let d = fresh();
     if (project.share) {
       try { d = documentFromShare({ characters: project.characters }, project.share.doc, project.id); } catch (e) {
@@ -183,7 +187,6 @@ export default function App() {
   const controller = rt.controller;
   const userSeek = useCallback((f) => { seek(f); controller?.seek(f); }, [seek, controller]);
   const step = useCallback((d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0), [userSeek, frame, frameCount]);
-  useKeyboard({ onToggle: playback.toggle, onStep: step, onUndo: editor.undo, onRedo: editor.redo });
 
   // posture edits
   const [selection, setSelection] = useState(null);
@@ -196,6 +199,8 @@ export default function App() {
     const e = sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint && x.frame === playheadRef.current);
     setSelectedEdit(e ? e.id : null);
   }, []);
+  useKeyboard({ onToggle: playback.toggle, onStep: step, onSeek: userSeek, onUndo: editor.undo, onRedo: editor.redo,
+    onDeselect: () => onSelectJoint(null), frame, frameCount, marks: markFrames(live?.keyframes, doc?.edits) });
   const dispatch = editor.dispatch;
   const onDragJoint = useCallback(({ character, joint, position }) => {
     if (!input) return;
@@ -261,11 +266,12 @@ export default function App() {
       data-solves={rt.solves}
       data-result={holding && stored ? 'stored' : live ? (live.report ? 'solved' : 'solving') : 'none'}
       data-target-ik={tm.limbIK ? 'on' : 'off'}
-      onDragOver={(e) => { e.preventDefault(); e.dataTransfer.dropEffect = 'copy'; }}
-      onDrop={(e) => { e.preventDefault(); openFiles(e.dataTransfer.files); }}
+      data-dragging={drop.dragging}
+      {...drop.handlers}
     >
       <header className="topbar">
         <h1 className="brand">Duet</h1>
+        <Pitch />
         <OpenClips onFiles={openFiles} onDemo={loadDemo} />
         <span className="scene-title">
           {sceneState === 'ready' && project.title}
@@ -340,6 +346,7 @@ export default function App() {
           targetGhosts={targetView.ghosts}
           sourceColors={targetView.sourceColors}
         >
+          <DropHint empty={!scene} dragging={drop.dragging} />
           <span className={`frame-badge ${frameState}`} aria-hidden="true">{frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}</span>
         </Viewport>
         <aside className="side-panel right">

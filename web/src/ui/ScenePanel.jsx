@@ -2,6 +2,7 @@
 // per-segment scales, and what `extra(i, name)` adds to a card (the target character).
 // Sliders are named "<character> scale" and "<character> arms scale".
 import { Slider, NumberField, Select } from './Slider.jsx';
+import { CharacterHeight } from './CharacterHeight.jsx';
 import { UNIT_CANDIDATES } from '../../../core/scene/units.js';
 
 const SEGMENTS = ['arms', 'legs', 'spine', 'head'];
@@ -30,6 +31,7 @@ export function ScenePanel({ characters, doc, dispatch, disabled, extra = null }
             </div>
             <Slider label={`${name} scale`} value={d.scale} min={0.5} max={1.5} step={0.01} disabled={disabled}
               onChange={(v) => dispatch({ type: 'scale', index: i, scale: v }, `scale:${i}`)} />
+            <CharacterHeight figure={c} name={name} scale={d.scale} index={i} />
             <details className="segments">
               <summary>Segments, units, time offset</summary>
               {SEGMENTS.map((s) => (
