@@ -48,10 +48,10 @@ const WRAPPED_INTERNAL = /^could not read the FBX \(/;
  * they are, and so do the pool's ApiErrors (timeout, memory); anything else (a wrapped loader
  * error, an exception inside the reader) is logged and answered as a "damaged or truncated" 400.
  */
-export async function readUpload(summarize, bytes, fileName, log) {
+export async function readUpload(summarize, bytes, fileName, log, kind = 'clip') {
   let summary;
   try {
-    summary = await summarize(bytes, fileName);
+    summary = await summarize(bytes, fileName, kind);
   } catch (err) {
     if (err instanceof ApiError || err?.name === 'UnsupportedFormatError') throw err;
     if (err?.name === 'FormatError' && !WRAPPED_INTERNAL.test(String(err.reason ?? ''))) throw err;
@@ -70,8 +70,9 @@ export async function readUpload(summarize, bytes, fileName, log) {
   return summary;
 }
 
-/** summarize() for readUpload with a reader run in this thread (tests that replace the reader). */
-export const inThread = (readClipFile) => async (bytes, fileName) => sceneSummary(await readClipFile(bytes, fileName));
+/** summarize() for readUpload with a reader run in this thread (tests that replace the reader); rigs as the children do. */
+export const inThread = (readClipFile) => async (bytes, fileName, kind = 'clip') => (kind === 'rig'
+  ? summarizeRig(await readRigFile(bytes, fileName)) : sceneSummary(await readClipFile(bytes, fileName)));
 
 /** The metadata the server keeps about a clip, from the reader's Scene (no character: []). */
 export function sceneSummary(scene) {

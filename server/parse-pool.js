@@ -18,7 +18,7 @@ const shuttingDown = () => new ApiError(503, 'unavailable', 'The server is shutt
 
 /**
  * @param {{ workers:number, timeoutMs:number, memoryMb:number, log?:object }} opts
- * @returns {{ summarize(bytes: Uint8Array, name: string): Promise<object>, close(): Promise<void>,
+ * @returns {{ summarize(bytes: Uint8Array, name: string, kind?: 'clip'|'rig'): Promise<object>, close(): Promise<void>,
  *   pids(): number[] }}
  */
 export function parsePool({ workers, timeoutMs, memoryMb, log }) {
@@ -136,7 +136,7 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
         c.kill('SIGKILL'); // a read can be stuck in synchronous code: no gentler signal reaches it
       }, timeoutMs);
       job.timer.unref?.();
-      c.send({ id: job.id, bytes: job.bytes, name: job.name }, (err) => {
+      c.send({ id: job.id, bytes: job.bytes, name: job.name, kind: job.kind }, (err) => {
         if (err && !c.gone) c.emit('error', err);
       });
       job.bytes = null; // serialized into the pipe; the pool needs them no more
@@ -146,10 +146,10 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
   }
 
   return {
-    summarize(bytes, name) {
+    summarize(bytes, name, kind = 'clip') {
       if (closed) return Promise.reject(shuttingDown());
       return new Promise((resolve, reject) => {
-        queue.push({ bytes, name, resolve, reject });
+        queue.push({ bytes, name, kind, resolve, reject });
         pump();
       });
     },

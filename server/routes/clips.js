@@ -9,7 +9,7 @@ import { createHash } from 'node:crypto';
 import { ApiError, notFound } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS, RIG_FORMATS } from '../formats.js';
-import { readUpload, readRigFile, summarizeRig } from '../clip-reader.js';
+import { readUpload } from '../clip-reader.js';
 import { shownName, MAX_NAME_LENGTH } from '../names.js';
 import { drainRequest } from '../drain.js';
 
@@ -137,9 +137,9 @@ export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxU
         receiving = false;
         // Throws a 400 malformed_file or 415, answered by the error handler.
         const view = new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-        // A rig (a character to retarget onto, issue #11) has no motion: its own reader checks it.
-        entry.summary = kind === 'rig'
-          ? summarizeRig(await readRigFile(view, name)) : await readUpload(summarize, view, name, request.log);
+        // A rig (a character to retarget onto, issue #11) has no motion: its own reader checks it,
+        // in the same reader processes and limits as a clip.
+        entry.summary = await readUpload(summarize, view, name, request.log, kind);
         entry.sha256 = hash.digest('hex');
         entry.size = size;
         await entry.temp.flush(); // fsync now, outside the locks

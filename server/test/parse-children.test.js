@@ -51,8 +51,9 @@ async function until(fn, ms = 20_000) {
   return v;
 }
 
-// A malformed BVH the reader needs seconds for (its last frame is short).
-const slow = largeBadBvh(16);
+// A malformed BVH the reader needs seconds for (its last frame is short): large, because the
+// streaming BVH reader gets through 16 MB in well under a second on a quiet machine.
+const slow = largeBadBvh(48);
 
 /** Waits until the reader `pid` has burnt CPU since `base` ticks: it is reading, not idle. */
 const busy = (pid, base) => until(() => cpuTicks(pid) > base + 20);
