@@ -6,8 +6,8 @@
 //   - one worst-case file: a CMU take's motion repeated to just under MAX_UPLOAD_MB (a valid BVH,
 //     the largest the limits admit), built in memory,
 // while /api/health is polled every 20 ms (from a worker thread: health-poller.js). Prints health
-// latency percentiles, upload statuses, the server's open file descriptors and RSS (and its reader children's) before, at peak and
-// after, and whether the dripping clients were dropped and their partial bytes removed.
+// latency percentiles, upload statuses, the server's open file descriptors and RSS (and its
+// reader children's) before, at peak and after, and whether the dripping clients were dropped and their partial bytes removed.
 // Also writes build/bench/load.json. The whole run is bounded by RUN_MS and stops by itself.
 import fs from 'node:fs';
 import os from 'node:os';
