@@ -7,7 +7,8 @@
 //     the largest the limits admit), built in memory,
 // while /api/health is polled every 20 ms (from a worker thread: health-poller.js). Prints health
 // latency percentiles, upload statuses, the server's open file descriptors and RSS (and its
-// reader children's) before, at peak and after, and whether the dripping clients were dropped and their partial bytes removed.
+// reader children's) before, at peak and after, and whether the dripping clients were dropped
+// and their partial bytes removed.
 // Also writes build/bench/load.json. The whole run is bounded by RUN_MS and stops by itself.
 import fs from 'node:fs';
 import os from 'node:os';

@@ -10,6 +10,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { makeCorpus } from '../../scripts/make-robustness-corpus.mjs';
 import { buildApp } from '../../server/app.js';
+import { cmuDir, repoRoot } from '../data-dir.js';
 
 const SEED = Number(process.env.DUET_CORPUS_SEED || 1);
 const SAMPLE = Number(process.env.DUET_SERVER_CORPUS_CASES || 40);
@@ -82,9 +83,9 @@ test('the sample mixes the kinds of defect', () => {
   }
 });
 
-async function post(c, signal) {
+async function post(c, signal, bytes = fs.readFileSync(path.join(corpus.dir, c.file))) {
   const form = new FormData();
-  form.append('file', new Blob([fs.readFileSync(path.join(corpus.dir, c.file))]), c.file);
+  form.append('file', new Blob([bytes]), c.file);
   const res = await fetch(`${server.url}/api/clips`, { method: 'POST', body: form, signal });
   const text = await res.text();
   let body = null;
@@ -92,8 +93,20 @@ async function post(c, signal) {
   return { status: res.status, body, text };
 }
 
+// The unmutated sources must be accepted: otherwise a sample refused whole (seed 1's is) would
+// pass against a server that refuses everything, and the 201 checks below would never run.
+for (const [file, dir] of [['18_01.bvh', cmuDir], ['two-bone-ascii.fbx', 'tests/fixtures/fbx']]) {
+  test(`the unmutated ${file} is accepted with finite metadata`, async () => {
+    const r = await post({ file }, AbortSignal.timeout(CASE_MS), fs.readFileSync(path.resolve(repoRoot, dir, file)));
+    assert.equal(r.status, 201, r.text.slice(0, 300));
+    const [clip] = r.body.clips;
+    assert.ok(Number.isFinite(clip.fps) && clip.fps > 0, `fps ${clip.fps}`);
+    assert.ok(Number.isInteger(clip.frames) && clip.frames > 1, `frames ${clip.frames}`);
+  });
+}
+
 for (const c of picked) {
-  test(`${c.file} (${c.from}, ${c.how}; seed ${SEED}): 201 or a 4xx naming it, then health`, async () => {
+  test(`${c.file} (${c.from}, ${c.how}; seed ${SEED}): 201 or a 4xx naming it, then health`, async (t) => {
     const t0 = performance.now();
     let r;
     try {
@@ -102,6 +115,7 @@ for (const c of picked) {
       assert.fail(`no answer in ${CASE_MS} ms (${err.name}: ${err.message})`);
     }
     const ms = performance.now() - t0;
+    t.diagnostic(`${r.status} ${r.body?.error ?? ''} in ${ms.toFixed(0)} ms`);
     assert.ok(r.body, `the answer (${r.status}) is JSON: ${r.text.slice(0, 200)}`);
     assert.ok(r.status < 500, `a server error ${r.status}: ${r.text.slice(0, 300)}`);
     if (r.status === 201) {
