@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { makeCorpus } from '../../scripts/make-robustness-corpus.mjs';
+import { makeCorpus, rng } from '../../scripts/make-robustness-corpus.mjs';
 import { buildApp } from '../../server/app.js';
 import { cmuDir, repoRoot } from '../data-dir.js';
 
@@ -16,18 +16,6 @@ const SEED = Number(process.env.DUET_CORPUS_SEED || 1);
 const SAMPLE = Number(process.env.DUET_SERVER_CORPUS_CASES || 40);
 const CASE_MS = 20_000;
 const corpus = makeCorpus(path.join(os.tmpdir(), `duet-robustness-server-${process.pid}`), { seed: SEED });
-
-/** mulberry32 again (the generator's is private): the sample is as reproducible as the corpus. */
-function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // Every kind of defect in the sample, not 40 bit flips: the cases are grouped by kind (hand-made,
 // cut, flip, number, line, and BVH or FBX), then drawn round-robin from the shuffled groups.
