@@ -3,7 +3,9 @@
 // (tests/fixtures/rigs), through the CLI (duet retarget --target), the report's measures on
 // the rigs against the naive rotation copy. Writes build/bench/rigs.md and rigs.json.
 //
-//   node bench/rigs.mjs [--engine native|wasm] [--take 22_07] [--limb-ik]
+//   node bench/rigs.mjs [--engine native|wasm] [--take 22_07] [CLI options: --limb-ik, --weight rigShape=100, ...]
+// The rigs are solved with --clean-foot-skate (the bars ask planted feet to stand still; by
+// default they follow the input's own skate, about 10 mm on these takes).
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -12,12 +14,15 @@ import { cmuTakes, repoRoot } from '../tests/data-dir.js';
 const RIGS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
 const arg = (k, d) => { const i = process.argv.indexOf(`--${k}`); return i > 0 ? process.argv[i + 1] : d; };
 const engine = arg('engine', 'native'), only = arg('take', null);
-const EXTRA = process.argv.includes('--limb-ik') ? ['--limb-ik'] : [];
+const OWN = new Set(['--engine', '--take']);
+const passed = process.argv.slice(2).filter((a, i, all) => !OWN.has(a) && !OWN.has(all[i - 1]));
+export const RIG_OPTIONS = ['--clean-foot-skate'];
+const EXTRA = [...RIG_OPTIONS, ...passed];
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
 
 /** One CLI run; its report. */
-export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = EXTRA } = {}) {
+export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = RIG_OPTIONS } = {}) {
   const dir = fs.mkdtempSync(path.join(outDir, 'rigs-'));
   const report = path.join(dir, 'report.json');
   const rig = (n) => path.join(repoRoot, 'tests/fixtures/rigs', `${n}.glb`);
@@ -50,7 +55,7 @@ if (import.meta.url === `file://${process.argv[1]}`) {
   cmuTakes().forEach((pair, i) => {
     if (only && !pair.some((f) => path.basename(f).includes(only))) return;
     const rigs = [RIGS[i % RIGS.length], RIGS[(i + 1) % RIGS.length]];
-    const row = figures(runPair(pair, rigs));
+    const row = figures(runPair(pair, rigs, { extra: EXTRA }));
     rows.push(row);
     const contact = `contact ${row.contactMm?.toFixed(1)} mm (naive ${row.naiveContactMm?.toFixed(1)})`;
     process.stderr.write(`${row.take} on ${row.rigs}: ${contact}\n`);

@@ -42,6 +42,8 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
                           skate; default: planted feet follow the scaled input)
   --start F --end F       first and last frame of the input to use
   --morph F               share of iterations over which bone targets grow from the reference (default 0)
+  --weight NAME=W         an energy term's weight (repeatable; the names the report's "weights" lists,
+                          e.g. rigShape=1000): for tuning
   --balance               keep each centre of gravity over its support polygon
   --no-collisions         switch capsule collisions off
   --engine wasm|native    solver engine: the WebAssembly module (default) or build/native/duet-native
@@ -55,7 +57,7 @@ const SPEC = {
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
   threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
   target: 'list', map: 'list', 'limb-ik': 'flag',
-  'export-fps': 'v', 'clean-foot-skate': 'flag',
+  'export-fps': 'v', 'clean-foot-skate': 'flag', weight: 'list',
 };
 
 export async function loadScene(files, readOptions = {}) {
@@ -165,6 +167,11 @@ export async function retargetCommand(args) {
     balance: Boolean(o.balance), collisions: !o['no-collisions'],
     morphFraction: o.morph ? numberOption(o.morph, 'morph', { min: 0, max: 1 }) : undefined,
     cleanFootSkate: Boolean(o['clean-foot-skate']),
+    weights: Object.fromEntries((o.weight ?? []).map((item) => {
+      const m = /^([A-Za-z]+)=(.+)$/.exec(item);
+      if (!m) throw new UsageError(`--weight '${item}' is not NAME=W`);
+      return [m[1], numberOption(m[2], 'weight', { min: 0, max: 1e6 })];
+    })),
   };
   const targets = await parseTargets(o.target, o.map, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });

@@ -118,12 +118,13 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
     const bvh = writeBVH(rigCharacter(rig, motion, { fps, name: ch.name, animated: [tr.hips] }));
     const glb = await rigGLB(rig, motion, { fps, hips: tr.hips, name: `${ch.name} on ${rig.name}` });
     files.push([path.join(outDir, `${ch.name}.bvh`), bvh], [path.join(outDir, `${ch.name}.glb`), glb]);
-    // how far the rig's joints are from the solved positions (the rig keeps its own bone lengths)
+    // how far the rig's joints are from the solved positions (the rig keeps its own bone lengths);
+    // a joint off its vertex's place (a clavicle in the chest's vertex) has no solved place
     const J = rig.joints.length, j2v = input.vertexInfo.jointToVertex[c];
     let worst = 0;
     for (let f = 0; f < input.frames; f++) {
       t.targetToSource.forEach((s, j) => {
-        if (s < 0) return;
+        if (s < 0 || tr.anchors[j] >= 0) return;
         const o = (f * J + j) * 3, p = (f * input.vertices + j2v[s]) * 3;
         const d = Math.hypot(motion.world[o] - positions[p], motion.world[o + 1] - positions[p + 1],
           motion.world[o + 2] - positions[p + 2]);

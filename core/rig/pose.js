@@ -18,6 +18,7 @@ import { swingRotation, fitRotation } from '../solver/fit-rotations.js';
 import { apply3, matrixToQuat, rigFromCharacter, rigRestPose, transpose3 } from './rig.js';
 import { classifySkeleton } from './mapping.js';
 import { applyLimbIK, twoBoneIK } from './limb-ik.js';
+import { offPlaceAnchors, rigidPoints } from './shape.js';
 
 // the limbs two-bone IK places on the solve: [root, mid, end] slots of the capture
 const LIMBS = ['left', 'right'].flatMap((s) => [[`${s}Thigh`, `${s}Shin`, `${s}Foot`],
@@ -36,22 +37,12 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   const rest = rigRestPose(rig);
   const srcRest = rigRestPose(rigFromCharacter(character)).positions;
   const vOf = (t) => (targetToSource[t] >= 0 ? jointToVertex[targetToSource[t]] : -1);
-  const kids = rig.joints.map(() => []);
-  rig.joints.forEach((j, t) => { if (j.parent >= 0) kids[j.parent].push(t); });
-  // direction targets: the nearest mapped joints below, in another capture vertex (a clavicle
-  // mapped into the chest's vertex turns with its own bone, not the chest's)
-  const dirs = rig.joints.map((_, t) => {
-    if (targetToSource[t] < 0) return [];
-    const out = [];
-    const walk = (x) => {
-      for (const c of kids[x]) {
-        if (targetToSource[c] < 0) walk(c);
-        else if (vOf(c) !== vOf(t)) out.push(c);
-      }
-    };
-    walk(t);
-    return out;
-  });
+  // direction targets: the mapped joints held at fixed offsets in the joint's frame, in other
+  // vertices (rig/shape.js, the rigid shapes the solver's rig shape term gave the solve)
+  const dirs = rigidPoints(rig, targetToSource, vOf, rest);
+  // a mapped joint off its vertex's place (a clavicle in the chest's vertex) aims from where the
+  // rigid shape puts it, not from the vertex
+  const anchors = offPlaceAnchors(rig, targetToSource, vOf, rest);
   const align = new Array(J);
   const hips = rig.joints.findIndex((_, t) => targetToSource[t] >= 0 && character.joints[targetToSource[t]].parent < 0);
   rig.joints.forEach((j, t) => {
@@ -91,7 +82,8 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   const limbs = LIMBS.map((l) => l.map(rigJointOf))
     .filter(([r, m, e]) => r >= 0 && m >= 0 && e >= 0 && above(r, m) && above(m, e));
   return {
-    rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, align, localRest, hips, legRatio, limbs,
+    rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, anchors, align, localRest, hips, legRatio,
+    limbs,
   };
 }
 
@@ -157,15 +149,23 @@ export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null,
     const r = [srcPos[3 * s0] * u, srcPos[3 * s0 + 1] * u, srcPos[3 * s0 + 2] * u];
     hipsPos = positions ? solved(s0)
       : [r[0] * tr.legRatio, floorY + (r[1] - floorY) * tr.legRatio, r[2] * tr.legRatio];
+    // parents before children: each mapped joint's place is known when its rotation is fitted
     for (let t = 0; t < J; t++) {
-      if (t2s[t] < 0) continue; // filled in by fk()
+      const p = rig.joints[t].parent, lr = tr.localRest[t];
+      const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
+      x.set(t === tr.hips ? hipsPos : apply3(Wp, lr.p).map((v, k) => v + (p >= 0 ? x[3 * p + k] : 0)), 3 * t);
+      if (t2s[t] < 0) { W.set(mul3(Wp, lr.R), 9 * t); continue; }
       const Q = tr.rest.rotations.subarray(9 * t, 9 * t + 9);
       const D = captureDelta(tr, t, srcPos, srcR);
       const M = mul3(D, transpose3(tr.align[t]));
       let Wt = mul3(M, Q);
       if (positions && tr.dirs[t].length) {
         const as = [], bs = [];
-        const from = solved(t2s[t]); // solved to solved, as fit-rotations.js: the capture itself reproduces it
+        // solved to solved, as fit-rotations.js (the capture itself reproduces it); a joint off
+        // its vertex's place from the vertex plus its offset from the joint there
+        const a0 = tr.anchors[t];
+        const from = a0 < 0 ? solved(t2s[t])
+          : solved(t2s[a0]).map((v, k) => v + x[3 * t + k] - x[3 * a0 + k]);
         for (const c of tr.dirs[t]) {
           const a = unit(apply3(M, sub(tr.rest.positions, c, tr.rest.positions, t)));
           const b = unit(solved(t2s[c]).map((v, k) => v - from[k]));
@@ -176,7 +176,6 @@ export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null,
       }
       W.set(Wt, 9 * t);
     }
-    fk();
     if (positions && limbIK) {
       for (const [root, mid, end] of tr.limbs) {
         const at = (t) => [x[3 * t], x[3 * t + 1], x[3 * t + 2]];

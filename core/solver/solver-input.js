@@ -6,6 +6,7 @@ import { sceneVertices } from '../scene/vertices.js';
 import { SEGMENTS, boneKind, findFeet } from './body-model.js';
 import { rigLengthTargets } from '../rig/lengths.js';
 import { meshRadii } from '../rig/radii.js';
+import { rigShapeClusters } from '../rig/shape.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
@@ -76,10 +77,14 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       mass: kind.mass, lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
   });
+  // the rigs' rigid shapes (rig/shape.js), for the solver's rig shape term
+  const shapeClusters = scene.characters.flatMap((ch, c) => (!targets[c] ? []
+    : rigShapeClusters(ch, v.jointToVertex[c], targets[c].rig, targets[c].targetToSource,
+      bones.filter((b) => b.character === c)).map((cl) => ({ character: c, ...cl }))));
   return {
     frames, vertices: v.count, fps, positions, vertexCharacter: v.characterOf, bones,
     characters: characters.map(({ root, feet }) => ({ root, feet })), floorY, frameMap,
-    vertexInfo: v, lengthTargets,
+    vertexInfo: v, lengthTargets, shapeClusters,
   };
 }
 
@@ -87,7 +92,10 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
 export function encodeSolverInput(input) {
   const C = input.characters.length, B = input.bones.length, V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
-  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8;
+  const clusters = input.shapeClusters ?? [];
+  const points = clusters.reduce((n, c) => n + c.points.length, 0);
+  const shapeBytes = clusters.length ? 8 + 4 + clusters.length * 12 + points * 32 : 0;
+  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + shapeBytes;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
@@ -104,6 +112,15 @@ export function encodeSolverInput(input) {
     i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); f64(b.lengthScale ?? 1);
   }
   for (const c of input.characters) { i32(c.root); i32(c.feet.length); for (const f of c.feet) { i32(f.ankle); i32(f.toe); } }
+  if (clusters.length) {
+    // section RSHP (solver_codec.h): the rigs' rigid shapes
+    for (const ch of 'RSHP') dv.setUint8(o++, ch.charCodeAt(0));
+    i32(shapeBytes - 8); i32(clusters.length);
+    for (const c of clusters) {
+      i32(c.character); i32(c.root); i32(c.points.length);
+      for (const p of c.points) { i32(p.vertex); i32(p.segment); p.offset.forEach(f64); }
+    }
+  }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);
 }

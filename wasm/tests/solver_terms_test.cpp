@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "solver/preprocess.h"
 #include "solver/retarget.h"
 #include "solver/spacetime_problem.h"
 #include "solver/targets.h"
+#include "solver/terms/rig_shape_term.h"
 #include "solver_fixture.h"
 
 using namespace duet;
@@ -33,6 +36,20 @@ struct TermScene {
     // character 1 lifts its left foot from frame 12: a plant ends inside the problem (approach)
     for (int f = 12; f < scene.frames; f++)
       for (int v : {17 + 12, 17 + 15}) scene.positions[(size_t(f) * scene.vertices + v) * 3 + 1] += 0.1 * (f - 11);
+    // rig shapes: character 0's chest with its neck and shoulders, character 1's pelvis, taken
+    // from frame 0 turned and stretched so they are off target
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
+    auto at0 = [&](int v) { return Eigen::Vector3d(&scene.positions[size_t(v) * 3]); };
+    auto cluster = [&](int c, int root, std::vector<int> points) {
+      ShapeCluster k{c, 17 * c + root, {}};
+      for (int p : points) {
+        const Eigen::Vector3d o = 1.1 * turn * (at0(17 * c + p) - at0(17 * c + root));
+        k.points.push_back({17 * c + p, p == 3 ? kHead : kArms, {o.x(), o.y(), o.z()}});
+      }
+      scene.shapeClusters.push_back(k);
+    };
+    cluster(0, 2, {3, 5, 8});
+    cluster(1, 0, {1, 11, 13});
     pre = preprocess(scene, true);
     st.scale = {1.3, 0.8};
     st.balance = true;
@@ -150,6 +167,42 @@ TEST(Terms, EveryGradientMatchesFiniteDifferencesInBothSolvers) {
     EXPECT_LT((lg - fd).cwiseAbs().maxCoeff(), tol) << table[k].name << " (local-global), |g| " << fd.norm();
     EXPECT_LT((gn - fd).cwiseAbs().maxCoeff(), tol) << table[k].name << " (Gauss-Newton), |g| " << fd.norm();
   }
+}
+
+// The capture's own skeleton as the rig: a joint's children sit at fixed offsets in its frame,
+// so clusters taken from one frame of a rigid motion cost nothing in every frame.
+TEST(Terms, RigShapesOfTheReferenceCostNothing) {
+  SceneInput scene = fixture::twoCharacterScene(12);
+  const int V = scene.vertices;
+  for (int f = 0; f < scene.frames; f++) {  // character 0 turns rigidly about its root
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.05 * f, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Vector3d r0(&scene.positions[size_t(f) * V * 3]);
+    for (int v = 1; v < 17; v++) {
+      double* p = &scene.positions[(size_t(f) * V + v) * 3];
+      const Eigen::Vector3d q = r0 + R * (Eigen::Vector3d(p) - r0);
+      p[0] = q.x(), p[1] = q.y(), p[2] = q.z();
+    }
+  }
+  ShapeCluster k{0, 2, {}};
+  for (int p : {3, 5, 8}) {
+    const Eigen::Vector3d o = Eigen::Vector3d(&scene.positions[size_t(p) * 3]) - Eigen::Vector3d(&scene.positions[6]);
+    k.points.push_back({p, kArms, {o.x(), o.y(), o.z()}});
+  }
+  scene.shapeClusters.push_back(k);
+  const Preprocessed pre = preprocess(scene, true);
+  Settings st;
+  const Targets tg = makeTargets(scene, pre, st);
+  const SolveContext ctx{&scene, &pre, &st, &tg, nullptr};
+  std::vector<ProblemNode> nodes;
+  for (int f = 0; f < scene.frames; f++) nodes.push_back({f, true});
+  ProblemState s(ctx, nodes, scene.positions.data());
+  RigShapeTerm term(st);
+  std::vector<Eigen::MatrixXd> rhs;
+  for (int n : s.blockSize) rhs.push_back(Eigen::MatrixXd::Zero(n, 3));
+  LocalStep step;
+  step.eq.rhs = &rhs;
+  term.localStep(s, step);
+  EXPECT_LT(term.energy(s), 1e-20);
 }
 
 TEST(Terms, TheReportedObjectiveIsTheSumOfTheTermsEnergies) {

@@ -102,6 +102,53 @@ void json(std::ostringstream& o, const Metrics& m) {
   o << "]}";
 }
 
+// Section "RSHP", the target rigs' rigid shapes (types.h ShapeCluster): i32 clusters; per
+// cluster i32 character, root, points; per point i32 vertex, segment, f64 offset x, y, z.
+void decodeShapeClusters(Reader& r, SceneInput& s) {
+  const int n = r.get<int32_t>();
+  if (n < 0 || n > 100000) throw std::invalid_argument("scene section RSHP: cluster count out of range");
+  const auto vertex = [&](int v) {
+    if (v < 0 || v >= s.vertices) throw std::invalid_argument("scene section RSHP: a vertex out of range");
+    return v;
+  };
+  for (int k = 0; k < n; k++) {
+    ShapeCluster c;
+    c.character = r.get<int32_t>();
+    c.root = vertex(r.get<int32_t>());
+    const int points = r.get<int32_t>();
+    if (c.character < 0 || c.character >= int(s.characters.size()) || points < 1 || points > 64)
+      throw std::invalid_argument("scene section RSHP: a cluster's character or point count out of range");
+    for (int i = 0; i < points; i++) {
+      ShapePoint p;
+      p.vertex = vertex(r.get<int32_t>());
+      p.segment = r.get<int32_t>();
+      for (double& x : p.offset) x = r.get<double>();
+      if (p.segment < 0 || p.segment >= kSegmentCount) throw std::invalid_argument("scene section RSHP: bad segment");
+      c.points.push_back(p);
+    }
+    s.shapeClusters.push_back(std::move(c));
+  }
+}
+
+void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
+  for (char ch : std::string("RSHP")) out.push_back(uint8_t(ch));
+  const size_t lengthAt = out.size();
+  put<int32_t>(out, 0);
+  put<int32_t>(out, int32_t(s.shapeClusters.size()));
+  for (const ShapeCluster& c : s.shapeClusters) {
+    put<int32_t>(out, c.character);
+    put<int32_t>(out, c.root);
+    put<int32_t>(out, int32_t(c.points.size()));
+    for (const ShapePoint& p : c.points) {
+      put<int32_t>(out, p.vertex);
+      put<int32_t>(out, p.segment);
+      for (double x : p.offset) put<double>(out, x);
+    }
+  }
+  const int32_t length = int32_t(out.size() - lengthAt - 4);
+  std::memcpy(out.data() + lengthAt, &length, 4);
+}
+
 }  // namespace
 
 SceneInput decodeScene(const uint8_t* bytes, size_t size) {
@@ -148,7 +195,20 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     }
     s.characters.push_back(ch);
   }
-  if (r.i != size) throw std::invalid_argument("scene buffer has trailing bytes");
+  // optional sections after the characters, each "TAG " + i32 byte length + its bytes
+  while (r.i < size) {
+    if (r.i + 8 > size) throw std::invalid_argument("scene buffer has trailing bytes");
+    const std::string tag(reinterpret_cast<const char*>(bytes + r.i), 4);
+    r.i += 4;
+    const int32_t length = r.get<int32_t>();
+    if (length < 0 || r.i + size_t(length) > size) throw std::invalid_argument("scene section " + tag + " ends early");
+    const size_t end = r.i + size_t(length);
+    if (tag == "RSHP")
+      decodeShapeClusters(r, s);
+    else
+      throw std::invalid_argument("scene buffer has an unknown section '" + tag + "'");
+    if (r.i != end) throw std::invalid_argument("scene section " + tag + " has the wrong length");
+  }
   return s;
 }
 
@@ -180,6 +240,7 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
       put<int32_t>(out, f.toe);
     }
   }
+  if (!s.shapeClusters.empty()) encodeShapeClusters(s, out);
   return out;
 }
 
@@ -277,6 +338,8 @@ Settings parseSettings(const std::string& text, int characters) {
       st.weights.contact = real(key, value, 0, 1e6);
     else if (key == "w.ground")
       st.weights.ground = real(key, value, 0, 1e6);
+    else if (key == "w.rigShape")
+      st.weights.rigShape = real(key, value, 0, 1e6);
     else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]
       const auto v = numbers(key, value);
       if (v.size() != 7 && v.size() != 8)
@@ -303,10 +366,12 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
   o << "{\"method\":\"" << (st.method == Method::SP ? "sp" : "mr") << "\",\"solver\":\""
     << (st.solver == Solver::GaussNewton ? "gn" : "lg") << "\",\"weights\":{";
   const Weights& w = st.weights;
-  const std::pair<const char*, double> weights[] = {
-      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"velocity", w.velocity}, {"bone", w.bone},
-      {"collision", w.collision}, {"balance", w.balance},           {"position", w.position}, {"edit", w.edit},
-      {"ground", w.ground},       {"approach", w.approach},         {"contact", w.contact}};
+  const std::pair<const char*, double> weights[] = {{"laplacian", w.laplacian}, {"acceleration", w.acceleration},
+                                                    {"velocity", w.velocity},   {"bone", w.bone},
+                                                    {"collision", w.collision}, {"balance", w.balance},
+                                                    {"position", w.position},   {"edit", w.edit},
+                                                    {"ground", w.ground},       {"approach", w.approach},
+                                                    {"contact", w.contact},     {"rigShape", w.rigShape}};
   for (size_t i = 0; i < std::size(weights); i++)
     o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;
   o << "},\"threads\":" << r.threads << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";

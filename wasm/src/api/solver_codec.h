@@ -7,6 +7,8 @@
 //   per bone: i32 a, b, character, segment; f64 radius, mass, lengthScale (Bone, types.h);
 //   ("DUETSCN1", without lengthScale, is still read: lengthScale 1)
 //   per character: i32 root, feet; per foot: i32 ankle, toe.
+//   then optional sections, each char[4] tag, i32 byte length, its bytes (an unknown tag is an
+//   error): "RSHP" the target rigs' rigid shapes (SceneInput::shapeClusters, solver_codec.cpp).
 // Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
 //   bad values are errors that name the key.
 // Report: JSON (keyframes, windows, per-iteration stats, timing, metrics of the result and of

@@ -34,6 +34,21 @@ struct CharacterInfo {
   std::vector<Foot> feet;  // usually left and right
 };
 
+// A user's rig's rigid shape around one of its joints (core/rig/shape.js): the vertex of the
+// joint (root) and the vertices held at fixed offsets in its frame, with their rest offsets
+// (metres, the rig's rest pose, before the user's scale) and the segment whose user scale they
+// grow by. The rig shape term (terms/rig_shape_term.h) holds them.
+struct ShapePoint {
+  int vertex = 0;
+  int segment = kSpine;
+  std::array<double, 3> offset{0, 0, 0};
+};
+struct ShapeCluster {
+  int character = 0;
+  int root = 0;
+  std::vector<ShapePoint> points;
+};
+
 // The reference motion: every frame's vertex positions for all characters in one world frame.
 struct SceneInput {
   int frames = 0;
@@ -43,7 +58,8 @@ struct SceneInput {
   std::vector<int> vertexCharacter;  // vertices
   std::vector<Bone> bones;           // parents before children within a character
   std::vector<CharacterInfo> characters;
-  double floorY = 0.0;  // height of the floor
+  double floorY = 0.0;                      // height of the floor
+  std::vector<ShapeCluster> shapeClusters;  // the target rigs' rigid shapes (none: scaled copies)
 };
 
 // A user's posture edit: vertex should be at target at frame, fading linearly to nothing
@@ -73,6 +89,7 @@ struct Weights {
   double approach = 4.0;   // feet eased into and out of their plants (x fade)
   double contact = 60.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2; raised from 40 with
                            // the velocity term, which pulls against contacts (see BENCHMARKS.md)
+  double rigShape = 20.0;  // a user's rig's rigid shapes (terms/rig_shape_term.h); tuning: wasm/README.md
 };
 
 enum class Method { SP, MR };

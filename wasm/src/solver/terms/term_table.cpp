@@ -6,6 +6,7 @@
 #include "solver/terms/distance_terms.h"
 #include "solver/terms/laplacian_term.h"
 #include "solver/terms/point_terms.h"
+#include "solver/terms/rig_shape_term.h"
 #include "solver/terms/temporal_terms.h"
 
 namespace duet {
@@ -38,6 +39,7 @@ const std::vector<TermRow>& termTable() {
       {"edit", EnergyUse::Reported, make<EditTerm>},
       {"capsule", EnergyUse::Safeguard, make<CapsuleTerm>},
       {"balance", EnergyUse::Safeguard, make<BalanceTerm>},
+      {"rigShape", EnergyUse::Objective, make<RigShapeTerm>},
   };
   return table;
 }
