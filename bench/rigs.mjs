@@ -43,6 +43,7 @@ export function figures(rep) {
     contactMm: m.result.contactErrorMm, naiveContactMm: m.naive.contactErrorMm,
     contactPairFrames: m.result.contactPairFrames,
     boneMeanPct: m.solved.boneError.map((b) => b.meanPct), boneMaxPct: m.solved.boneError.map((b) => b.maxPct),
+    mappedBoneMaxPct: m.solved.mappedBoneError?.map((b) => b.maxPct) ?? [],
     footSlideMm: m.result.footSlideMm, footSlideMaxMm: m.result.footSlideMaxMm, naiveFootSlideMm: m.naive.footSlideMm,
     penetrationMm: m.result.penetrationMaxMm, naivePenetrationMm: m.naive.penetrationMaxMm,
     inputPenetrationMm: m.reference.penetrationMaxMm,
@@ -61,10 +62,10 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     process.stderr.write(`${row.take} on ${row.rigs}: ${contact}\n`);
   });
   const f = (x, d = 1) => (x === null || x === undefined ? '-' : x.toFixed(d));
-  const head = ['take', 'rigs', 'contact error mm (naive copy)', 'bone error vs rig mean % (max)',
+  const head = ['take', 'rigs', 'contact error mm (naive copy)', 'bone error vs rig mean % (max; max of mapped bones)',
     'foot slide mm mean/max (naive)', 'deepest overlap mm (naive, input)', 'rig vs solve max mm'];
   const cells = (r) => [r.take, r.rigs, `${f(r.contactMm)} (${f(r.naiveContactMm)})`,
-    r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)})`).join(', '),
+    r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)}; ${f(r.mappedBoneMaxPct[k], 1)})`).join(', '),
     `${f(r.footSlideMm, 2)}/${f(r.footSlideMaxMm, 1)} (${f(r.naiveFootSlideMm, 1)})`,
     `${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)})`,
     r.rigDeviationMm.map((x) => f(x)).join(', ')];

@@ -185,7 +185,8 @@ export async function retargetCommand(args) {
   const worstDeviation = maxDeviationM;
   const hasRigs = targets.some(Boolean);
   const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, {
-    fps, plants: report.plants, scale, segmentScale: segs, outDir: o.out, limbIK: Boolean(o['limb-ik']) }) : null;
+    exportFps, end, plants: report.plants, scale, segmentScale: segs, outDir: o.out, limbIK: Boolean(o['limb-ik']) })
+    : null;
   const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);
   if (rigs) files.push(...rigs.files);
   const written = files.map(([file, bytes]) => outputs.stage(file, bytes));

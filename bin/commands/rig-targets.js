@@ -11,6 +11,7 @@ import { rigMotion, rigTransfer } from '../../core/rig/pose.js';
 import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
 import { scaleRig } from '../../core/rig/scale-rig.js';
 import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
+import { exportTimes, exportVertexPositions } from '../../core/solver/export-frames.js';
 
 /** The character index of C (an index or a name), as --segment-scale takes it. */
 export function characterIndex(key, characters, option) {
@@ -95,13 +96,17 @@ function scaledReference(input, scale) {
 }
 
 /**
- * rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale, outDir, limbIK }) ->
+ * rigOutputs(scene, input, positions, targets, { exportFps, end, plants, scale, segmentScale, outDir, limbIK }) ->
  * { files: [[path, bytes]], characters: report entries per character (null without a rig),
- * metrics }. The rigs are exported with the user's scale on their bones (scale-rig.js).
+ * metrics }. The rigs are exported with the user's scale on their bones (scale-rig.js), at
+ * exportFps (default the capture's) over the frames plain exports take (export-frames.js); the
+ * measures are taken at the solver's frames.
  */
-export async function rigOutputs(scene, input, positions, targets, { fps, plants, scale, segmentScale = [], outDir,
-  limbIK = false }) {
+export async function rigOutputs(scene, input, positions, targets, { exportFps = scene.fps, end, plants, scale,
+  segmentScale = [], outDir, limbIK = false }) {
   const files = [];
+  const times = exportTimes(scene, input, { exportFps, end });
+  const exported = exportVertexPositions(input, positions, times);
   const solvedEntries = [], naiveEntries = [];
   const characters = [];
   for (const [c, t] of targets.entries()) {
@@ -115,8 +120,11 @@ export async function rigOutputs(scene, input, positions, targets, { fps, plants
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });
-    const bvh = writeBVH(rigCharacter(rig, motion, { fps, name: ch.name, animated: [tr.hips] }));
-    const glb = await rigGLB(rig, motion, { fps, hips: tr.hips, name: `${ch.name} on ${rig.name}` });
+    const written = rigMotion(tr, { ...common, frames: times.length, refFrameOf: (k) => times[k], positions: exported,
+      limbIK });
+    const fps = exportFps;
+    const bvh = writeBVH(rigCharacter(rig, written, { fps, name: ch.name, animated: [tr.hips] }));
+    const glb = await rigGLB(rig, written, { fps, hips: tr.hips, name: `${ch.name} on ${rig.name}` });
     files.push([path.join(outDir, `${ch.name}.bvh`), bvh], [path.join(outDir, `${ch.name}.glb`), glb]);
     // how far the rig's joints are from the solved positions (the rig keeps its own bone lengths);
     // a joint off its vertex's place (a clavicle in the chest's vertex) has no solved place

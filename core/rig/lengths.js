@@ -4,7 +4,8 @@
 // length is the rig's rest distance between the two mapped target joints (twist bones lie on
 // the bone, so that is the chain length through them) and every bone of the segment takes the
 // segment's ratio (a capture chain of other joint count keeps its shape). Bones below the last
-// anchor (capture fingers when the rig has none) take the ratio of the bone above them.
+// anchor (capture fingers when the rig has none) take the ratio of the bone above them. A
+// segment's capture length is its length along the bones (chainLength).
 
 import { rigFromCharacter, rigRestPose } from './rig.js';
 
@@ -68,7 +69,7 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     }
     const U = jointToVertex[up], D = jointToVertex[down];
     const pair = targetPair(tj, tDepth, targetToSource, jointToVertex, atVertex.get(D), U);
-    const sourceM = dist(Ps, vertexJoint.get(D), Ps, vertexJoint.get(U));
+    const sourceM = chainLength(src, jointToVertex, Ps, down, U);
     const targetM = pair ? dist(Pt, pair[1], Pt, pair[0]) : sourceM * heightRatio;
     const ratio = sourceM > 1e-9 ? targetM / sourceM : heightRatio;
     scaleOfJoint[i] = ratio;
@@ -77,6 +78,24 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     segments.push({ joint: j.name, from, to, targetM, sourceM, ratio, pair });
   });
   return { scaleOfJoint, segments, segmentOfJoint, heightRatio };
+}
+
+/**
+ * The capture's rest length along its bones from joint `from` up to the vertex U: the straight
+ * distance for one bone; for a chain of several (a capture spine onto a rig spine of fewer
+ * joints) the sum, so the rig's straight segment takes the chain stretched straight and the
+ * joints between sit on it at their share of the length (shape.js holds them there).
+ */
+export function chainLength(src, jointToVertex, Ps, from, U) {
+  let sum = 0;
+  for (let x = from; x >= 0 && jointToVertex[x] !== U;) {
+    let p = src[x].parent;
+    while (p >= 0 && jointToVertex[p] === jointToVertex[x]) p = src[p].parent;
+    if (p < 0) break;
+    sum += dist(Ps, x, Ps, p);
+    x = p;
+  }
+  return sum;
 }
 
 /** The joint whose bone ends at joint j's vertex (j itself, or the merged joint that has the bone). */

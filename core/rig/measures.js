@@ -76,10 +76,11 @@ export function contactErrorMm(input, positions) {
  * lengthScale x reference length x the settings' scale x segmentScale (as the solver's targets);
  * mean (eq. 5) and worst, in %, per character.
  */
-export function boneErrorPct(input, positions, { scale = [], segmentScale = [] } = {}) {
+export function boneErrorPct(input, positions, { scale = [], segmentScale = [] } = {}, only = () => true) {
   const V = input.vertices, ref = input.positions;
   const per = new Map();
   for (const b of input.bones) {
+    if (!only(b)) continue;
     const r = Math.hypot(...[0, 1, 2].map((k) => ref[3 * b.a + k] - ref[3 * b.b + k]));
     const seg = segmentScale[b.character]?.[SEGMENTS[b.segment]] ?? 1;
     const target = r * (b.lengthScale ?? 1) * (scale[b.character] ?? 1) * seg;
@@ -162,11 +163,23 @@ export function penetrationMaxMm(input, positions) {
   return { penetrationMaxMm: worst * 1000, penetrationFrames: frames };
 }
 
-/** Every measure above for one set of positions (bone error only where the bones are the solver's). */
+/**
+ * Whether a solver bone is a mapped one: its length target is the rest distance of two rig
+ * joints (lengths.js), not inherited (capture fingers and head ends on rigs without them).
+ */
+export function isMappedBone(input, b) {
+  const lt = input.lengthTargets?.[b.character];
+  if (!lt) return true;
+  const sg = lt.segments[lt.segmentOfJoint.get(b.joint)];
+  return Boolean(sg?.pair);
+}
+
+/** Every measure above for one set of positions (bone errors only where the bones are the solver's). */
 export function rigMeasures(input, positions, plants, scales, { bones = true } = {}) {
   return {
     ...contactErrorMm(input, positions),
-    ...(bones ? { boneError: boneErrorPct(input, positions, scales) } : {}),
+    ...(bones ? { boneError: boneErrorPct(input, positions, scales),
+      mappedBoneError: boneErrorPct(input, positions, scales, (b) => isMappedBone(input, b)) } : {}),
     ...footSlideMm(input, positions, plants),
     ...penetrationMaxMm(input, positions),
   };

@@ -12,7 +12,8 @@
 
 import { boneKind } from '../solver/body-model.js';
 import { SEGMENTS } from '../solver/body-model.js';
-import { rigRestPose } from './rig.js';
+import { rigFromCharacter, rigRestPose } from './rig.js';
+import { chainLength } from './lengths.js';
 
 // A joint of the same vertex closer than this share of the rig's height is at its parent's place
 const AT_PLACE = 1e-3;
@@ -78,7 +79,8 @@ export function offPlaceAnchors(rig, targetToSource, vertexOf, rest = rigRestPos
  * at a fixed distance); a bone of the capture's own length is the bone term's, as in a scaled copy.
  */
 export function rigShapeClusters(character, jointToVertex, rig, targetToSource, bones = []) {
-  const rest = rigRestPose(rig), P = rest.positions;
+  const rest = rigRestPose(rig), P = rest.positions, src = character.joints;
+  const Ps = rigRestPose(rigFromCharacter(character)).positions;
   const vOf = (t) => (targetToSource[t] >= 0 ? jointToVertex[targetToSource[t]] : -1);
   const key = (a, b) => `${Math.min(a, b)},${Math.max(a, b)}`;
   const ownLength = new Set(bones.filter((b) => Math.abs((b.lengthScale ?? 1) - 1) < 1e-6).map((b) => key(b.a, b.b)));
@@ -95,6 +97,16 @@ export function rigShapeClusters(character, jointToVertex, rig, targetToSource, 
       const offset = [0, 1, 2].map((k) => P[3 * c + k] - P[3 * t + k]);
       const segment = SEGMENTS.indexOf(boneKind(character.joints, targetToSource[c]).segment);
       points.push({ vertex, offset, segment });
+      // capture joints between (a capture spine onto a rig spine of fewer joints): on the rig's
+      // straight segment at their share of the capture's length along the bones (lengths.js)
+      const total = chainLength(src, jointToVertex, Ps, targetToSource[c], root);
+      for (let x = src[targetToSource[c]].parent; x >= 0 && jointToVertex[x] !== root; x = src[x].parent) {
+        const u = jointToVertex[x];
+        if (seen.has(u) || total < 1e-9) continue;
+        seen.add(u);
+        const share = chainLength(src, jointToVertex, Ps, x, root) / total;
+        points.push({ vertex: u, offset: offset.map((o) => o * share), segment: SEGMENTS.indexOf(boneKind(src, x).segment) });
+      }
     }
     if (!points.length) return;
     if (points.length === 1 && ownLength.has(key(root, points[0].vertex))) return;

@@ -54,3 +54,30 @@ export function exportJointTracks(scene, input, positions, times) {
     };
   });
 }
+
+/**
+ * exportVertexPositions(input, positions, times) -> Float64Array(times.length * V * 3): the
+ * solver's vertices at the export times, x(t) = ref(t) + D(t) as for the joints above (the
+ * users' rigs are fitted to these, so they are written at the same frames as plain exports).
+ */
+export function exportVertexPositions(input, positions, times) {
+  const V = input.vertices, map = input.frameMap, v = input.vertexInfo;
+  const out = new Float64Array(times.length * V * 3);
+  const a = new Float64Array(3 * V), b = new Float64Array(3 * V);
+  let i = 0;
+  times.forEach((t, k) => {
+    while (i + 1 < map.length && map[i + 1] <= t + 1e-9) i++;
+    const j = Math.min(i + 1, map.length - 1);
+    const w = j > i ? Math.min(1, Math.max(0, (t - map[i]) / (map[j] - map[i]))) : 0;
+    const f0 = Math.floor(t + 1e-9), u = Math.max(0, t - f0);
+    v.positionsAt(f0, a);
+    if (u > 1e-9) v.positionsAt(f0 + 1, b);
+    for (let q = 0; q < 3 * V; q++) {
+      const r = u > 1e-9 ? a[q] * (1 - u) + b[q] * u : a[q];
+      const D = (1 - w) * (positions[i * V * 3 + q] - input.positions[i * V * 3 + q])
+        + w * (positions[j * V * 3 + q] - input.positions[j * V * 3 + q]);
+      out[k * V * 3 + q] = r + D;
+    }
+  });
+  return out;
+}

@@ -124,8 +124,8 @@ test('identity: the capture\'s own BVH as target: lengthScale 1, today\'s scaled
     '--segment-scale', '0=arms:1.2'];
   const r = cli(['retarget', ...args, '--target', `0=${A}`, '--target', `1=${B}`, '--out', out, '--report', report]);
   assert.equal(r.status, 0, r.stderr);
-  // the rigs' files are written at the solver's rate (30 fps): compare with the plain export there
-  const p = cli(['retarget', ...args, '--export-fps', '30', '--out', plain]);
+  // the rigs' files are written at the capture's rate, as the plain export
+  const p = cli(['retarget', ...args, '--out', plain]);
   assert.equal(p.status, 0, p.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
   for (const c of rep.characters) {

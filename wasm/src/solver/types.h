@@ -89,7 +89,7 @@ struct Weights {
   double approach = 4.0;   // feet eased into and out of their plants (x fade)
   double contact = 60.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2; raised from 40 with
                            // the velocity term, which pulls against contacts (see BENCHMARKS.md)
-  double rigShape = 20.0;  // a user's rig's rigid shapes (terms/rig_shape_term.h); tuning: wasm/README.md
+  double rigShape = 1000.0;  // a user's rig's rigid shapes (terms/rig_shape_term.h); tuning: wasm/README.md
 };
 
 enum class Method { SP, MR };
