@@ -40,6 +40,8 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   // direction targets: the mapped joints held at fixed offsets in the joint's frame, in other
   // vertices (rig/shape.js, the rigid shapes the solver's rig shape term gave the solve)
   const dirs = rigidPoints(rig, targetToSource, vOf, rest);
+  // the rest alignment and the capture's turn (the naive copy) keep the bones they always had
+  const alignDirs = rigidPoints(rig, targetToSource, vOf, rest, { offPlace: false });
   // a mapped joint off its vertex's place (a clavicle in the chest's vertex) aims from where the
   // rigid shape puts it, not from the vertex
   const anchors = offPlaceAnchors(rig, targetToSource, vOf, rest);
@@ -51,7 +53,7 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
     const inherited = p >= 0 ? align[p] : I3;
     if (targetToSource[t] < 0) { align[t] = inherited; return; }
     const as = [], bs = [];
-    for (const c of dirs[t]) {
+    for (const c of alignDirs[t]) {
       const a = unit(sub(srcRest, targetToSource[c], srcRest, targetToSource[t]));
       const b = unit(sub(rest.positions, c, rest.positions, t));
       if (a && b) { as.push(a); bs.push(b); }
@@ -82,8 +84,8 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
   const limbs = LIMBS.map((l) => l.map(rigJointOf))
     .filter(([r, m, e]) => r >= 0 && m >= 0 && e >= 0 && above(r, m) && above(m, e));
   return {
-    rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, anchors, align, localRest, hips, legRatio,
-    limbs,
+    rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, alignDirs, anchors, align, localRest, hips,
+    legRatio, limbs,
   };
 }
 
@@ -95,7 +97,7 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
  */
 function captureDelta(tr, t, srcPos, srcR) {
   const { targetToSource: t2s, character: ch, srcRest } = tr;
-  const s = t2s[t], dirs = tr.dirs[t];
+  const s = t2s[t], dirs = tr.alignDirs[t];
   const carrier = dirs.length === 1 ? ch.joints[t2s[dirs[0]]].parent : s;
   const D = srcR.subarray(9 * carrier, 9 * carrier + 9);
   if (!dirs.length) return D;

@@ -10,13 +10,14 @@
 // per mapped joint with points, the root vertex and per point its vertex and its rest offset
 // from the root (metres, the rig's rest pose), with the user's scale segment of the point.
 
-import { boneKind } from '../solver/body-model.js';
-import { SEGMENTS } from '../solver/body-model.js';
+import { SEGMENTS, boneKind } from '../solver/body-model.js';
 import { rigFromCharacter, rigRestPose } from './rig.js';
 import { chainLength } from './lengths.js';
 
 // A joint of the same vertex closer than this share of the rig's height is at its parent's place
 const AT_PLACE = 1e-3;
+
+const distance = (P, a, b) => Math.hypot(P[3 * a] - P[3 * b], P[3 * a + 1] - P[3 * b + 1], P[3 * a + 2] - P[3 * b + 2]);
 
 function heightOf(P) {
   let lo = Infinity, hi = -Infinity;
@@ -25,15 +26,17 @@ function heightOf(P) {
 }
 
 /**
- * rigidPoints(rig, targetToSource, vertexOf, rest?) -> per rig joint the rig joints held at fixed
- * offsets in its frame and mapped into other vertices (empty for unmapped joints). vertexOf(t):
- * the solver vertex of rig joint t (-1 unmapped). rest: rigRestPose(rig), when the caller has it.
+ * rigidPoints(rig, targetToSource, vertexOf, rest?, { offPlace }) -> per rig joint the rig joints
+ * held at fixed offsets in its frame and mapped into other vertices (empty for unmapped joints).
+ * vertexOf(t): the solver vertex of rig joint t (-1 unmapped). rest: rigRestPose(rig), when the
+ * caller has it. offPlace false: not through joints off their vertex's place (the bones the naive
+ * copy's rest alignment has always used: a chest's neck, not its shoulders).
  */
-export function rigidPoints(rig, targetToSource, vertexOf, rest = rigRestPose(rig)) {
+export function rigidPoints(rig, targetToSource, vertexOf, rest = rigRestPose(rig), { offPlace = true } = {}) {
   const P = rest.positions, tol = AT_PLACE * heightOf(P);
   const kids = rig.joints.map(() => []);
   rig.joints.forEach((j, t) => { if (j.parent >= 0) kids[j.parent].push(t); });
-  const away = (a, b) => Math.hypot(P[3 * a] - P[3 * b], P[3 * a + 1] - P[3 * b + 1], P[3 * a + 2] - P[3 * b + 2]) >= tol;
+  const away = (a, b) => distance(P, a, b) >= tol;
   return rig.joints.map((_, t) => {
     if (targetToSource[t] < 0) return [];
     const out = [];
@@ -41,7 +44,7 @@ export function rigidPoints(rig, targetToSource, vertexOf, rest = rigRestPose(ri
       for (const c of kids[x]) {
         if (targetToSource[c] < 0) walk(c);
         else if (vertexOf(c) !== vertexOf(t)) out.push(c);
-        else if (away(c, t)) walk(c);
+        else if (offPlace && away(c, t)) walk(c);
       }
     };
     walk(t);
@@ -56,7 +59,7 @@ export function rigidPoints(rig, targetToSource, vertexOf, rest = rigRestPose(ri
  */
 export function offPlaceAnchors(rig, targetToSource, vertexOf, rest = rigRestPose(rig)) {
   const P = rest.positions, tol = AT_PLACE * heightOf(P);
-  const away = (a, b) => Math.hypot(P[3 * a] - P[3 * b], P[3 * a + 1] - P[3 * b + 1], P[3 * a + 2] - P[3 * b + 2]) >= tol;
+  const away = (a, b) => distance(P, a, b) >= tol;
   const anchor = new Array(rig.joints.length).fill(-1);
   rig.joints.forEach((j, t) => {
     if (targetToSource[t] < 0) return;
@@ -105,7 +108,8 @@ export function rigShapeClusters(character, jointToVertex, rig, targetToSource, 
         if (seen.has(u) || total < 1e-9) continue;
         seen.add(u);
         const share = chainLength(src, jointToVertex, Ps, x, root) / total;
-        points.push({ vertex: u, offset: offset.map((o) => o * share), segment: SEGMENTS.indexOf(boneKind(src, x).segment) });
+        const seg = SEGMENTS.indexOf(boneKind(src, x).segment);
+        points.push({ vertex: u, offset: offset.map((o) => o * share), segment: seg });
       }
     }
     if (!points.length) return;

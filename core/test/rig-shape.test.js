@@ -1,6 +1,6 @@
 // The rigs' rigid shapes (rig/shape.js) the solver's rig shape term holds: the capture's own
-// skeleton as a rig gives shapes its reference already has in every frame (the identity costs
-// nothing); a fixture rig's pelvis and chest hold its legs, spine, neck and arms at the rig's
+// skeleton as a rig gives the solver none, and every shape of it holds in every reference frame
+// (the identity costs nothing); a fixture rig's pelvis and chest hold its legs, spine, neck and arms at the rig's
 // rest offsets; the clusters reach the scene buffer as section RSHP.
 import test from 'node:test';
 import assert from 'node:assert/strict';
@@ -11,6 +11,7 @@ import { buildSolverInput, encodeSolverInput } from '../solver/solver-input.js';
 import { autoMap, validateMapping } from '../rig/mapping.js';
 import { rigFromCharacter, rigRestPose } from '../rig/rig.js';
 import { fitRotation } from '../solver/fit-rotations.js';
+import { rigShapeClusters } from '../rig/shape.js';
 import { readRig } from '../rig/read-rig.js';
 import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
 
@@ -24,12 +25,12 @@ const setup = (rig, end = 60) => {
 const sub = (P, i, j) => [P[3 * i] - P[3 * j], P[3 * i + 1] - P[3 * j + 1], P[3 * i + 2] - P[3 * j + 2]];
 const apply = (m, v) => [0, 1, 2].map((r) => m[3 * r] * v[0] + m[3 * r + 1] * v[1] + m[3 * r + 2] * v[2]);
 
-/** The largest residual |(x_i - x_r) - R o_i| of the clusters over the input's frames (metres), R by Kabsch. */
-function worstResidual(input) {
+/** The largest residual |(x_i - x_r) - R o_i| of clusters over the input's frames (metres), R by Kabsch. */
+function worstResidual(input, clusters = input.shapeClusters) {
   let worst = 0;
   for (let f = 0; f < input.frames; f++) {
     const P = input.positions.subarray(f * input.vertices * 3, (f + 1) * input.vertices * 3);
-    for (const c of input.shapeClusters) {
+    for (const c of clusters) {
       const ds = c.points.map((p) => sub(P, p.vertex, c.root));
       const R = fitRotation(c.points.map((p) => p.offset), ds);
       c.points.forEach((p, i) => {
@@ -41,15 +42,21 @@ function worstResidual(input) {
   return worst;
 }
 
-test('the capture itself as the rig: its shapes hold in every frame of the reference', async () => {
+test('the capture itself as the rig: no cluster for the solver; every shape of it holds in the reference', async () => {
   for (const rig of [rigFromCharacter(source), await readRig(new TextEncoder().encode(text), { file: 'a.bvh' })]) {
     const input = setup(rig);
-    const worst = worstResidual(input);
+    // every shape of the capture's own skeleton is a bone of its own length: the bone term's
+    assert.equal(input.shapeClusters.length, 0, rig.name);
+    // all of them (no bone known to hold its length): satisfied by every reference frame
+    const t2s = validateMapping(autoMap(source, rig), source, rig);
+    const all = rigShapeClusters(source, input.vertexInfo.jointToVertex[0], rig, t2s, []);
+    assert.ok(all.length > 10, `${all.length} shapes`);
+    const worst = worstResidual(input, all);
     assert.ok(worst < 1e-6, `${rig.name}: ${(worst * 1000).toFixed(4)} mm`);
   }
 });
 
-test('a fixture rig: the pelvis holds both legs and the spine, the chest the neck and both arms, at rest offsets', async () => {
+test('a fixture rig: the pelvis holds the legs and the spine, the chest the neck and the arms, at rest offsets', async () => {
   const rig = await readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/mixamo.glb`), { file: 'mixamo.glb' });
   const input = setup(rig, 10);
   const vertexOf = (name) => input.vertexInfo.jointToVertex[0][source.joints.findIndex((j) => j.name === name)];
@@ -58,7 +65,7 @@ test('a fixture rig: the pelvis holds both legs and the spine, the chest the nec
   const pelvis = of('Hips'), chest = of('Spine1');
   assert.deepEqual(new Set(pelvis.points.map((p) => p.vertex)),
     new Set([vertexOf('LeftUpLeg'), vertexOf('RightUpLeg'), vertexOf('Spine')]));
-  assert.ok(chest.points.some((p) => p.vertex === vertexOf('LeftArm')) && chest.points.some((p) => p.vertex === vertexOf('RightArm')));
+  for (const arm of ['LeftArm', 'RightArm']) assert.ok(chest.points.some((p) => p.vertex === vertexOf(arm)), arm);
   const leg = pelvis.points.find((p) => p.vertex === vertexOf('LeftUpLeg'));
   const want = sub(P, t('LeftUpLeg'), t('Hips'));
   assert.ok(Math.hypot(...leg.offset.map((x, k) => x - want[k])) < 1e-9);

@@ -1,8 +1,8 @@
 // Exports of the performers that have a target character, each on its own rig (core/rig
 // export-rig.js): a GLB with the rig's mesh, skin and the animation, and a BVH in the rig's
 // hierarchy and joint names. The motion is fitted onto the rig from the positions shown now
-// (the rig worker), at the capture's frame rate as the plain exports. Performers without a target are exported as before (export-bvh.js,
-// export-gltf.js). No React here.
+// (the rig worker), at the capture's frame rate as the plain exports. Performers without a
+// target are exported as before (export-bvh.js, export-gltf.js). No React here.
 import { rigCharacter, rigGLB } from '../../../core/rig/export-rig.js';
 import { scaleRig } from '../../../core/rig/scale-rig.js';
 import { writeBVH } from '../../../core/formats/bvh.js';
