@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -121,8 +122,11 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   // Catmull-Rom tangents m_i = (d_{i+1} - d_{i-1}) / (t_{i+1} - t_{i-1}) (one-sided at the ends),
   // so the displacement is C1 across keyframes and the fixed context frames either side of a
   // window border lie on one smooth curve (linear interpolation kinks at every keyframe, and both
-  // windows were held to that kink)
-  auto disp = [&](int k, size_t q) { return res.positions[k * frameSize + q] - scene_.positions[k * frameSize + q]; };
+  // windows were held to that kink). The displacement is from the naive retarget, as in the
+  // temporal terms: the in-between frames start with the input's detail at the scaled size
+  // (from the input, they carried its unscaled detail, and Lv1's few iterations kept much of it)
+  const std::vector<double>& origin = targets.naive;
+  auto disp = [&](int k, size_t q) { return res.positions[k * frameSize + q] - origin[k * frameSize + q]; };
   const int K = int(keys.size());
   for (int i = 0; i + 1 < K; i++) {
     const int k0 = keys[i], k1 = keys[i + 1];
@@ -136,7 +140,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
         const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
         res.positions[f * frameSize + q] =
-            scene_.positions[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
+            origin[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
       }
     }
   }
@@ -148,7 +152,12 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   res.preview = res.positions;
   res.lv0Ms = msSince(t0);
 
-  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead
+  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead, in
+  // two passes (red-black). The first pass solves every other window (even index) between the
+  // preview's context frames; the second the rest, whose context frames (k0 - 1, k1 + 1) are
+  // then their neighbours' solved frames: each border is solved once against the motion really
+  // on its other side, as the paper's overlap (the previous window's last frames held fixed in
+  // the acceleration energy), and each pass still runs on every thread.
   res.windows = lv1Windows(keys);
   res.lv1Stats.resize(res.windows.size());
   const int W = int(res.windows.size());
@@ -162,14 +171,25 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   std::mutex report;
   int finished = 0;
   std::exception_ptr failure;
+  int firstPassLeft = (W + 1) / 2;
+  std::condition_variable firstPassDone;
+  auto halt = [&]() {  // under the lock
+    stop = true;
+    firstPassDone.notify_all();
+  };
   auto pick = [&]() {
-    std::lock_guard<std::mutex> lock(report);
-    const int playhead = control ? control->playhead.load() : st.playhead;
-    for (int w : windowOrder(res.windows, playhead)) {
-      if (taken[w]) continue;
-      taken[w] = 1;
-      if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
-      return w;
+    std::unique_lock<std::mutex> lock(report);
+    for (int pass = 0; pass < 2; pass++) {
+      const int playhead = control ? control->playhead.load() : st.playhead;
+      for (int w : windowOrder(res.windows, playhead)) {
+        if (taken[w] || w % 2 != pass) continue;
+        taken[w] = 1;
+        if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
+        return w;
+      }
+      // the second pass reads the first's frames
+      if (pass == 0) firstPassDone.wait(lock, [&]() { return stop.load() || firstPassLeft == 0; });
+      if (stop.load()) return -1;
     }
     return -1;
   };
@@ -186,16 +206,19 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         for (int f = k0 + 1; f < k1; f++) nodes.push_back({f, true});
         nodes.push_back({k1, false});
         if (k1 + 1 < F) nodes.push_back({k1 + 1, false});
-        SpacetimeProblem p(ctx, nodes, res.preview.data());
+        // free frames start from the preview (no other window writes them), context frames are
+        // the preview's in the first pass and the first pass's result in the second
+        SpacetimeProblem p(ctx, nodes, res.positions.data());
         CancelFn c = [&]() { return stop.load() || (cancel && cancel()); };
         auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c);
+        std::lock_guard<std::mutex> lock(report);
         if (p.cancelled()) {
-          stop = true;
+          halt();
           return;
         }
-        std::lock_guard<std::mutex> lock(report);
         res.lv1Stats[w] = std::move(stats);
         finished++;
+        if (w % 2 == 0 && --firstPassLeft == 0) firstPassDone.notify_all();
         if (control && control->live)
           std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
                     control->live + (k0 + 1) * frameSize);
@@ -204,7 +227,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
-        stop = true;
+        halt();
         return;
       }
     }

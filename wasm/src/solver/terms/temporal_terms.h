@@ -1,5 +1,6 @@
 // Duet solver - the two temporal terms: acceleration and velocity of the displacement
-// D = X - X_ref over consecutive nodes (frames as the time unit; keyframes are unevenly spaced).
+// D = X - N over consecutive nodes, N the naive retarget (Targets::naive: the input scaled about
+// each character's root; frames as the time unit; keyframes are unevenly spaced).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 //   E_A = wA sum_triples (h1 + h2) / 2 |D''|^2,  D'' = 2/(h1+h2) ((D2-D1)/h2 - (D1-D0)/h1)
@@ -8,8 +9,11 @@
 // frames) hold the free ones to the motion around them. The acceleration term (the paper's)
 // barely sees slow drift: a sway of angular frequency w (radians per frame) costs it w^2 times
 // what it costs the velocity term (w^2 ~ 0.04 for a one-second sway), and such sways were most
-// of eq. 6's excess over the naive retarget (BENCHMARKS.md). Both are linear with constant
-// targets: everything is in the constant part.
+// of eq. 6's excess over the naive retarget (BENCHMARKS.md). Measured from the unscaled input
+// (D = X - X_ref) the terms kept the input's detail at the input's size, where a character
+// scaled by s should have s times it: that alone capped the detail kept near 1 - |1 - s| / s.
+// Both are linear with constant targets: the matrix is constant, the targets (N) are in the
+// constant right-hand side, which depends on the scales and is rebuilt with every problem.
 #pragma once
 
 #include "solver/terms/term.h"
