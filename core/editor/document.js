@@ -2,7 +2,7 @@
 // clips are not in it (they are the input); the document holds what is done to them:
 //   { characters: [{ name, unitMeters, offset, scale, segmentScale: { spine, head, arms, legs } }],
 //     settings: { method, solver: 'lg'|'gn', keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
-//                 lv0, lv1, spIterations, collisions, balance, weights: {...} },
+//                 lv0, lv1, spIterations, collisions, balance, cleanFootSkate, weights: {...} },
 //     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }] }
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
 // No React here.
@@ -25,6 +25,7 @@ export const DEFAULT_SETTINGS = {
   spIterations: 10,
   collisions: true,
   balance: false,
+  cleanFootSkate: false, // plants held still (the input's own foot skate removed); off: feet follow the input
   weights: DEFAULT_WEIGHTS,
 };
 
@@ -98,6 +99,7 @@ export function solverSettings(doc) {
     maxGap: byCount ? 1000000 : s.maxGap,
     collisions: s.collisions,
     balance: s.balance,
+    cleanFootSkate: s.cleanFootSkate,
     weights: { ...s.weights },
     edits: doc.edits.map((e) => ({
       vertex: e.vertex, frame: e.frame, target: e.target, fadeIn: e.fadeIn, fadeOut: e.fadeOut, weight: e.weight || 0,

@@ -17,3 +17,13 @@ test('starting scales are clamped to the sliders\' range; a missing one is 1', (
   assert.deepEqual(initialDocument(scene, 0, { scales: [9, 'x'] }).characters.map((c) => c.scale), [1.5, 1]);
   assert.deepEqual(initialDocument(scene, 0, { scales: [0.1] }).characters.map((c) => c.scale), [0.5, 1]);
 });
+
+test('the clean-foot-skate toggle is off by default and reaches the solver\'s settings text', async () => {
+  const { editorReducer, solverSettings } = await import('../editor/document.js');
+  const { settingsText } = await import('../solver/solver-input.js');
+  const doc = initialDocument(scene);
+  assert.equal(solverSettings(doc).cleanFootSkate, false);
+  assert.doesNotMatch(settingsText(solverSettings(doc)), /cleanFootSkate/);
+  const on = editorReducer(doc, { type: 'settings', patch: { cleanFootSkate: true } });
+  assert.match(settingsText(solverSettings(on)), /^cleanFootSkate=1$/m);
+});

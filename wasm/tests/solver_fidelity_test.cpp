@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "api/settings_text.h"
+#include "api/solver_codec.h"
 #include "solver/fidelity.h"
 #include "solver/foot_plants.h"
 #include "solver/retarget.h"
@@ -91,7 +91,7 @@ TEST(Fidelity, PlantsFollowTheScaledInputUnlessCleanFootSkate) {
   ASSERT_GT(b - a, 5);
   const int V = s.vertices;
   for (bool clean : {false, true}) {
-    Settings st = parseSolverSettings(std::string("scale=1.2,0.8\n") + (clean ? "cleanFootSkate=1\n" : ""), 2);
+    Settings st = parseSettings(std::string("scale=1.2,0.8\n") + (clean ? "cleanFootSkate=1\n" : ""), 2);
     EXPECT_EQ(st.cleanFootSkate, clean);
     const Targets tg = makeTargets(s, pre, st);
     for (int f = a + 1; f <= b; f++) {
@@ -102,7 +102,7 @@ TEST(Fidelity, PlantsFollowTheScaledInputUnlessCleanFootSkate) {
       }
     }
   }
-  EXPECT_THROW(parseSolverSettings("cleanFootSkate=2\n", 2), std::invalid_argument);
+  EXPECT_THROW(parseSettings("cleanFootSkate=2\n", 2), std::invalid_argument);
 }
 
 TEST(Fidelity, AFootThatSlidesInTheInputIsNotPlanted) {

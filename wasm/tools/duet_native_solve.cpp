@@ -15,7 +15,6 @@
 #include <string>
 #include <vector>
 
-#include "api/settings_text.h"
 #include "api/solver_codec.h"
 #include "duet_native_io.h"
 #include "solver/fidelity.h"
@@ -46,7 +45,7 @@ int duetNativeSolve(int argc, char** argv) {
     const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
     const int C = int(scene.characters.size());
-    const Settings st = parseSolverSettings(text, C);
+    const Settings st = parseSettings(text, C);
     ProgressFn progress = [&](const Progress& p) {
       if (!quiet) std::fprintf(stderr, "progress %s %d/%d\n", p.stage.c_str(), p.done, p.total);
     };

@@ -22,7 +22,6 @@
 #include <string>
 #include <vector>
 
-#include "api/settings_text.h"
 #include "api/solver_codec.h"
 #include "duet_native_io.h"
 #include "solver/metrics.h"
@@ -66,7 +65,7 @@ int duetNativeVelocity(int argc, char** argv) {
     const std::vector<uint8_t> bytes = tools::readBytes(args[0]);
     const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
-    const Settings st = parseSolverSettings(text, int(scene.characters.size()));
+    const Settings st = parseSettings(text, int(scene.characters.size()));
     Retargeter r(std::move(scene), st.groundPoints);
     const RetargetResult res = r.run(st);
     const SceneInput& s = r.scene();

@@ -14,7 +14,6 @@
 #include <emscripten/heap.h>
 #endif
 
-#include "api/settings_text.h"
 #include "api/solver_codec.h"
 #include "solver/fidelity.h"
 #include "solver/keyframes.h"
@@ -122,7 +121,7 @@ int duet_solver_run(void* handle, const char* settingsText) {
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
-    const duet::Settings st = duet::parseSolverSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    const duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
     h.cancel.store(0);
     return runInto(h, st, nullptr);
   } catch (const std::bad_alloc&) {
@@ -178,7 +177,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
-    duet::Settings st = duet::parseSolverSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    duet::Settings st = duet::parseSettings(settingsText, int(h.retargeter->scene().characters.size()));
     duet::makeTargets(h.retargeter->scene(), h.retargeter->preprocessed(), st);  // validates now, not on the thread
     const duet::SceneInput& s = h.retargeter->scene();
     h.live.assign(s.positions.begin(), s.positions.end());

@@ -251,6 +251,8 @@ Settings parseSettings(const std::string& text, int characters) {
       st.rotationInvariant = integer(key, value, 0, 1) == 1;
     else if (key == "balance")
       st.balance = integer(key, value, 0, 1) == 1;
+    else if (key == "cleanFootSkate")
+      st.cleanFootSkate = integer(key, value, 0, 1) == 1;
     else if (key == "threads")
       st.threads = integer(key, value, 1, 256);
     else if (key == "playhead")

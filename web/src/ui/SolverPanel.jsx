@@ -1,4 +1,4 @@
-// Solver settings: method, keyframes, iterations; weights, collisions and balance under
+// Solver settings: method, keyframes, iterations, clean foot skate; weights, collisions and balance under
 // "Advanced". Every change re-solves (the app debounces).
 import { NumberField, Select } from './Slider.jsx';
 import { Toggle } from './Toggle.jsx';
@@ -33,6 +33,9 @@ export function SolverPanel({ settings, dispatch, disabled }) {
         </>
       )}
       {!mr && <NumberField label="SP iterations" value={settings.spIterations} min={0} max={200} disabled={disabled} onChange={(v) => set({ spIterations: Math.max(0, Math.round(v)) }, 'sp')} />}
+      <Toggle label="Clean foot skate" checked={settings.cleanFootSkate} disabled={disabled}
+        hint="planted feet held still, the input's own skate removed (off: feet follow the input)"
+        onChange={(v) => set({ cleanFootSkate: v })} />
       <details className="advanced">
         <summary>Advanced</summary>
         <Toggle label="Collisions" checked={settings.collisions} disabled={disabled} onChange={(v) => set({ collisions: v })} />

@@ -40,11 +40,13 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       const Eigen::Vector3d ra(s.reference(f, P.a)), rb(s.reference(f, P.b)), rc(s.reference(f, Q.a)),
           rd(s.reference(f, Q.b));
       const double dref = closestSegmentPoints(ra, rb, rc, rd).distance;
-      // only overlap beyond the input's own at this frame (its segments' distance, with these
-      // capsules): the capsule model is fatter than real limbs, and limbs the capture has in
-      // contact overlap by centimetres, which the contact term and the Laplacian keep. Held
-      // apart at the scaled reference distance, such pairs fought both (the demo's embrace).
-      const double allowed = std::min(ri + rj, dref);
+      // never farther apart than the input has the pair at this frame: the capsule model is
+      // fatter than real limbs, and limbs the capture has in contact overlap by centimetres,
+      // which the contact term and the Laplacian keep; held at the grown distance (d_ref times
+      // the pair's scale above 1) such pairs fought both (the demo's embrace). A shrunk pair may
+      // come as close as its scaled distance (the bones scale it, boneScale, not the radii).
+      const double pairScale = 0.5 * (step.morphed(tg.boneScale[i]) + step.morphed(tg.boneScale[j]));
+      const double allowed = std::min(ri + rj, dref * std::min(1.0, pairScale));
       if (!wasActive && cl.distance >= allowed) continue;
       if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed});
       found->allowed = allowed;

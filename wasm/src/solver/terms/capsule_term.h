@@ -3,9 +3,10 @@
 //
 //   E_K = wK sum_active (max(0, s - |c1 - c2|))^2                                    (metres^2)
 //   c1 = a + u (b - a), c2 = c + v (d - c) at the closest points (u, v) found when the pair
-//   joined; s = min(r1 + r2, d_ref), d_ref the pair's segment distance in the reference frame:
-//   only overlap beyond the input's own is penalised (pairs the capture has in contact may stay
-//   as close as they are there). Radii: Targets::boneRadius under the morph.
+//   joined; s = min(r1 + r2, d_ref min(1, pair scale)), d_ref the pair's segment distance in
+//   the reference frame: only overlap beyond the input's own is penalised (pairs the capture has
+//   in contact may stay as close as they are there; shrunk pairs as their scaled distance).
+//   Radii: Targets::boneRadius under the morph.
 // A pair joins when its capsules overlap (not on the first iteration: the initial guess has
 // unscaled bodies with scaled radii) and then keeps its term, on the same closest points, for
 // the rest of the problem: held at its distance once separated, so the active set does not flip
