@@ -10,7 +10,7 @@
 export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
 
 export const DEFAULT_WEIGHTS = {
-  laplacian: 0.05, acceleration: 10, velocity: 0.3, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 60, edit: 4,
+  laplacian: 0.05, acceleration: 15, velocity: 0.3, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 60, edit: 4,
 };
 
 export const DEFAULT_SETTINGS = {

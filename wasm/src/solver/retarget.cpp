@@ -152,12 +152,14 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   res.preview = res.positions;
   res.lv0Ms = msSince(t0);
 
-  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead, in
-  // two passes (red-black). The first pass solves every other window (even index) between the
-  // preview's context frames; the second the rest, whose context frames (k0 - 1, k1 + 1) are
-  // then their neighbours' solved frames: each border is solved once against the motion really
-  // on its other side, as the paper's overlap (the previous window's last frames held fixed in
-  // the acceleration energy), and each pass still runs on every thread.
+  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead, red
+  // and black. Even windows are solved between the preview's context frames; an odd window only
+  // once both its neighbours are solved, so its context frames (k0 - 1, k1 + 1) are their solved
+  // frames: each border is solved once against the motion really on its other side, as the
+  // paper's overlap (the previous window's last frames held fixed in the acceleration energy).
+  // An even window's context is always the preview (its odd neighbours wait for it), so the
+  // result does not depend on the threads or the playhead; an odd window under the playhead has
+  // its neighbours solved first.
   res.windows = lv1Windows(keys);
   res.lv1Stats.resize(res.windows.size());
   const int W = int(res.windows.size());
@@ -166,32 +168,41 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   if (liveStates) std::fill(control->windowState, control->windowState + W, 0);
   setStage(3);
   t0 = Clock::now();
-  std::vector<char> taken(W, 0);
+  std::vector<char> taken(W, 0), solved(W, 0);
   std::atomic<bool> stop{false};
   std::mutex report;
   int finished = 0;
   std::exception_ptr failure;
-  int firstPassLeft = (W + 1) / 2;
-  std::condition_variable firstPassDone;
+  std::condition_variable windowSolved;
   auto halt = [&]() {  // under the lock
     stop = true;
-    firstPassDone.notify_all();
+    windowSolved.notify_all();
+  };
+  auto ready = [&](int w) { return w % 2 == 0 || ((w == 0 || solved[w - 1]) && (w + 1 == W || solved[w + 1])); };
+  // under the lock: the first window from the playhead that can start, or an even neighbour
+  // that an odd window before it waits for; -1 if none can start now
+  auto next = [&]() {
+    const int playhead = control ? control->playhead.load() : st.playhead;
+    for (int w : windowOrder(res.windows, playhead)) {
+      if (taken[w]) continue;
+      if (ready(w)) return w;
+      for (int n : {w - 1, w + 1})
+        if (n >= 0 && n < W && !taken[n]) return n;
+    }
+    return -1;
   };
   auto pick = [&]() {
     std::unique_lock<std::mutex> lock(report);
-    for (int pass = 0; pass < 2; pass++) {
-      const int playhead = control ? control->playhead.load() : st.playhead;
-      for (int w : windowOrder(res.windows, playhead)) {
-        if (taken[w] || w % 2 != pass) continue;
+    for (;;) {
+      if (stop.load() || std::all_of(taken.begin(), taken.end(), [](char t) { return t != 0; })) return -1;
+      const int w = next();
+      if (w >= 0) {
         taken[w] = 1;
         if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
         return w;
       }
-      // the second pass reads the first's frames
-      if (pass == 0) firstPassDone.wait(lock, [&]() { return stop.load() || firstPassLeft == 0; });
-      if (stop.load()) return -1;
+      windowSolved.wait(lock);  // an odd window waits for a neighbour in progress
     }
-    return -1;
   };
   auto worker = [&]() {
     for (;;) {
@@ -206,8 +217,8 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         for (int f = k0 + 1; f < k1; f++) nodes.push_back({f, true});
         nodes.push_back({k1, false});
         if (k1 + 1 < F) nodes.push_back({k1 + 1, false});
-        // free frames start from the preview (no other window writes them), context frames are
-        // the preview's in the first pass and the first pass's result in the second
+        // free frames start from the preview (no other window writes them); context frames are
+        // the preview's for an even window, its solved neighbours' for an odd one
         SpacetimeProblem p(ctx, nodes, res.positions.data());
         CancelFn c = [&]() { return stop.load() || (cancel && cancel()); };
         auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c);
@@ -218,7 +229,8 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         }
         res.lv1Stats[w] = std::move(stats);
         finished++;
-        if (w % 2 == 0 && --firstPassLeft == 0) firstPassDone.notify_all();
+        solved[w] = 1;
+        windowSolved.notify_all();
         if (control && control->live)
           std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
                     control->live + (k0 + 1) * frameSize);

@@ -62,9 +62,9 @@ struct Weights {
   // wasm/BENCHMARKS.md: the paper leaves E_L's scale open; 0.05 balances bones and contacts
   double laplacian = 0.05;
   // acceleration of the displacement from the naive retarget: holds the input's detail at the scaled
-  // size; 0.2 -> 10 took detail kept at +-20 % from 0.83-0.84 to 0.90-0.92 on the two tuning takes
-  // (18_01, 22_12; BENCHMARKS.md, "Fidelity")
-  double acceleration = 10.0;
+  // size; 0.2 -> 15 took detail kept at +-20 % from 0.83-0.84 to 0.91-0.92 on the two tuning takes
+  // (18_01, 22_12; BENCHMARKS.md, "Fidelity, second part")
+  double acceleration = 15.0;
   double velocity = 0.3;  // velocity of the displacement: holds the low-frequency body drift the acceleration term
                           // lets through (eq. 6; see BENCHMARKS.md)
   double bone = 4.0;
