@@ -1,5 +1,6 @@
 // End-to-end: the editor (issue 5). One page, the real server and Chromium: first the demo
-// scene (on-the-fly solve, measures, layers, re-solve while playing, undo, keyboard, a bad
+// scene (on-the-fly solve, measures, layers, re-solve while playing, undo, keyboard, the solver and
+// clean-foot-skate settings, a bad
 // file), then a CMU two-subject take opened through "Open clips" (scale 1.1 / 0.9, metrics,
 // dragging a hand with the gizmo, undo, BVH export read back with parseBVH, glTF export).
 // Screenshots go to tests/artifacts/editor-*.png.
@@ -133,6 +134,21 @@ test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-globa
   await slider('Lead scale').fill(String(DEMO_SCALES[0]));
   await solving();
   await solved();
+});
+
+test('demo: "Clean foot skate" holds planted feet still; off, they follow the input again', { timeout: 180_000 }, async () => {
+  const slide = await metric('footSlideMaxMm');
+  assert.ok(slide > 1, `the demo's planted feet follow its input (${slide} mm)`);
+  const toggle = page.getByRole('checkbox', { name: 'Clean foot skate', exact: true });
+  assert.equal(await toggle.isChecked(), false, 'off by default');
+  await toggle.check();
+  await solving();
+  await solved();
+  assert.ok(await metric('footSlideMaxMm') < 0.1, 'planted feet held still');
+  await toggle.uncheck();
+  await solving();
+  await solved();
+  assert.equal(await metric('footSlideMaxMm'), slide, 'the same result again');
 });
 
 test('demo: ghost, collision capsules, planted feet and centre of gravity draw over the figures', async (t) => {
