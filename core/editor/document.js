@@ -2,7 +2,7 @@
 // clips are not in it (they are the input); the document holds what is done to them:
 //   { characters: [{ name, unitMeters, offset, scale, segmentScale: { spine, head, arms, legs } }],
 //     settings: { method, solver: 'lg'|'gn', keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
-//                 lv0, lv1, spIterations, collisions, balance, weights: {...} },
+//                 lv0, lv1, spIterations, collisions, balance, cleanFootSkate, weights: {...} },
 //     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }] }
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
 // No React here.
@@ -10,7 +10,7 @@
 export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
 
 export const DEFAULT_WEIGHTS = {
-  laplacian: 0.05, acceleration: 0.2, velocity: 0.3, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 60, edit: 4,
+  laplacian: 0.05, acceleration: 15, velocity: 0.3, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 60, edit: 4,
 };
 
 export const DEFAULT_SETTINGS = {
@@ -25,6 +25,7 @@ export const DEFAULT_SETTINGS = {
   spIterations: 10,
   collisions: true,
   balance: false,
+  cleanFootSkate: false, // plants held still (the input's own foot skate removed); off: feet follow the input
   weights: DEFAULT_WEIGHTS,
 };
 
@@ -98,6 +99,7 @@ export function solverSettings(doc) {
     maxGap: byCount ? 1000000 : s.maxGap,
     collisions: s.collisions,
     balance: s.balance,
+    cleanFootSkate: s.cleanFootSkate,
     weights: { ...s.weights },
     edits: doc.edits.map((e) => ({
       vertex: e.vertex, frame: e.frame, target: e.target, fadeIn: e.fadeIn, fadeOut: e.fadeOut, weight: e.weight || 0,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -121,8 +122,11 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   // Catmull-Rom tangents m_i = (d_{i+1} - d_{i-1}) / (t_{i+1} - t_{i-1}) (one-sided at the ends),
   // so the displacement is C1 across keyframes and the fixed context frames either side of a
   // window border lie on one smooth curve (linear interpolation kinks at every keyframe, and both
-  // windows were held to that kink)
-  auto disp = [&](int k, size_t q) { return res.positions[k * frameSize + q] - scene_.positions[k * frameSize + q]; };
+  // windows were held to that kink). The displacement is from the naive retarget, as in the
+  // temporal terms: the in-between frames start with the input's detail at the scaled size
+  // (from the input, they carried its unscaled detail, and Lv1's few iterations kept much of it)
+  const std::vector<double>& origin = targets.naive;
+  auto disp = [&](int k, size_t q) { return res.positions[k * frameSize + q] - origin[k * frameSize + q]; };
   const int K = int(keys.size());
   for (int i = 0; i + 1 < K; i++) {
     const int k0 = keys[i], k1 = keys[i + 1];
@@ -136,7 +140,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
         const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
         res.positions[f * frameSize + q] =
-            scene_.positions[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
+            origin[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
       }
     }
   }
@@ -148,7 +152,14 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   res.preview = res.positions;
   res.lv0Ms = msSince(t0);
 
-  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead
+  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead, red
+  // and black. Even windows are solved between the preview's context frames; an odd window only
+  // once both its neighbours are solved, so its context frames (k0 - 1, k1 + 1) are their solved
+  // frames: each border is solved once against the motion really on its other side, as the
+  // paper's overlap (the previous window's last frames held fixed in the acceleration energy).
+  // An even window's context is always the preview (its odd neighbours wait for it), so the
+  // result does not depend on the threads or the playhead; an odd window under the playhead has
+  // its neighbours solved first.
   res.windows = lv1Windows(keys);
   res.lv1Stats.resize(res.windows.size());
   const int W = int(res.windows.size());
@@ -157,21 +168,41 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   if (liveStates) std::fill(control->windowState, control->windowState + W, 0);
   setStage(3);
   t0 = Clock::now();
-  std::vector<char> taken(W, 0);
+  std::vector<char> taken(W, 0), solved(W, 0);
   std::atomic<bool> stop{false};
   std::mutex report;
   int finished = 0;
   std::exception_ptr failure;
-  auto pick = [&]() {
-    std::lock_guard<std::mutex> lock(report);
+  std::condition_variable windowSolved;
+  auto halt = [&]() {  // under the lock
+    stop = true;
+    windowSolved.notify_all();
+  };
+  auto ready = [&](int w) { return w % 2 == 0 || ((w == 0 || solved[w - 1]) && (w + 1 == W || solved[w + 1])); };
+  // under the lock: the first window from the playhead that can start, or an even neighbour
+  // that an odd window before it waits for; -1 if none can start now
+  auto next = [&]() {
     const int playhead = control ? control->playhead.load() : st.playhead;
     for (int w : windowOrder(res.windows, playhead)) {
       if (taken[w]) continue;
-      taken[w] = 1;
-      if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
-      return w;
+      if (ready(w)) return w;
+      for (int n : {w - 1, w + 1})
+        if (n >= 0 && n < W && !taken[n]) return n;
     }
     return -1;
+  };
+  auto pick = [&]() {
+    std::unique_lock<std::mutex> lock(report);
+    for (;;) {
+      if (stop.load() || std::all_of(taken.begin(), taken.end(), [](char t) { return t != 0; })) return -1;
+      const int w = next();
+      if (w >= 0) {
+        taken[w] = 1;
+        if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
+        return w;
+      }
+      windowSolved.wait(lock);  // an odd window waits for a neighbour in progress
+    }
   };
   auto worker = [&]() {
     for (;;) {
@@ -186,16 +217,20 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         for (int f = k0 + 1; f < k1; f++) nodes.push_back({f, true});
         nodes.push_back({k1, false});
         if (k1 + 1 < F) nodes.push_back({k1 + 1, false});
-        SpacetimeProblem p(ctx, nodes, res.preview.data());
+        // free frames start from the preview (no other window writes them); context frames are
+        // the preview's for an even window, its solved neighbours' for an odd one
+        SpacetimeProblem p(ctx, nodes, res.positions.data());
         CancelFn c = [&]() { return stop.load() || (cancel && cancel()); };
         auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c);
+        std::lock_guard<std::mutex> lock(report);
         if (p.cancelled()) {
-          stop = true;
+          halt();
           return;
         }
-        std::lock_guard<std::mutex> lock(report);
         res.lv1Stats[w] = std::move(stats);
         finished++;
+        solved[w] = 1;
+        windowSolved.notify_all();
         if (control && control->live)
           std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
                     control->live + (k0 + 1) * frameSize);
@@ -204,7 +239,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
-        stop = true;
+        halt();
         return;
       }
     }
