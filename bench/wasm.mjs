@@ -21,7 +21,6 @@ import { browserTiming } from './browser-timing.js';
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
 const MR = { method: 'mr', lv0: 10, lv1: 5 };
-const min = (xs) => Math.min(...xs);
 const f1 = (v) => (v === null || v === undefined ? '-' : v.toFixed(1));
 const lines = [];
 const say = (s = '') => { lines.push(s); console.log(s); };

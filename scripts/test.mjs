@@ -2,10 +2,11 @@
 // Duet test runner (what `npm test` runs after setup and build).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   node scripts/test.mjs [--only=suite,suite]     suites: native, format, core, server, server-pg, cross, robustness, wasm-js, e2e
+//   node scripts/test.mjs [--only=suite,suite]     suites: native, format, lint, core, server, server-pg, cross, robustness, wasm-js, e2e
 //
 // In order: ctest in build/native (GoogleTests); clang-format --dry-run --Werror over the C++ of
-// wasm/src, wasm/tests and wasm/tools (wasm/.clang-format; one test per file); node --test over the *.test.js files under
+// wasm/src, wasm/tests and wasm/tools (wasm/.clang-format; one test per file); ESLint and Prettier over
+// the JavaScript (lintSuite); node --test over the *.test.js files under
 // core/test, server/test, tests/cross, tests/robustness and wasm/test-js (one suite each; the files are
 // collected here since Node 20's --test does not expand globs); the Playwright end-to-end
 // tests tests/e2e/*.test.js, one file at a time (--test-concurrency=1). server-pg runs server/test
@@ -115,6 +116,53 @@ async function formatSuite() {
   return { passed: files.length - failed, failed, skipped: 0 };
 }
 
+// ESLint (eslint.config.js) and Prettier (.prettierrc.json) over the JavaScript of LINT_DIRS:
+// one test per file and tool, failed if ESLint reports anything (a warning too) or Prettier
+// would change the file. The findings are printed as file:line:col message (rule).
+const LINT_DIRS = ['core', 'web', 'server', 'bin', 'bench', 'scripts', 'tests'];
+
+function lintFiles() {
+  const files = [path.join(root, 'eslint.config.js')];
+  const walk = (d) => {
+    for (const e of fs.readdirSync(d, { withFileTypes: true })) {
+      if (e.name.startsWith('.') || e.name === 'node_modules' || e.name === 'fixtures') continue;
+      const p = path.join(d, e.name);
+      if (e.isDirectory()) walk(p);
+      else if (/\.(js|jsx|mjs|cjs)$/.test(e.name)) files.push(p);
+    }
+  };
+  for (const dir of LINT_DIRS) walk(path.join(root, dir));
+  return files.sort().map((f) => path.relative(root, f));
+}
+
+async function lintSuite() {
+  const files = lintFiles();
+  const bin = (name) => path.join(root, 'node_modules', '.bin', name);
+  const report = path.join(results, 'eslint.json');
+  fs.rmSync(report, { force: true });
+  const es = await run(bin('eslint'), ['--max-warnings', '0', '--format', 'json', '--output-file', report, ...files]);
+  if (es.error) return { error: `cannot run eslint: ${es.error.code || es.error.message} (npm ci installs it)` };
+  if (!fs.existsSync(report)) return { error: `eslint exited with ${es.code} and wrote no results` };
+  let failed = 0;
+  for (const r of JSON.parse(fs.readFileSync(report, 'utf8'))) {
+    if (!r.messages.length) continue;
+    failed += 1;
+    for (const m of r.messages) {
+      console.log(`eslint: ${path.relative(root, r.filePath)}:${m.line}:${m.column} ${m.message} (${m.ruleId ?? 'parse'})`);
+    }
+  }
+  const listed = path.join(results, 'prettier.txt');
+  const out = fs.openSync(listed, 'w');
+  const pr = await run(bin('prettier'), ['--list-different', ...files], { stdio: ['ignore', out, 'inherit'] });
+  fs.closeSync(out);
+  if (pr.error) return { error: `cannot run prettier: ${pr.error.code || pr.error.message} (npm ci installs it)` };
+  const unformatted = fs.readFileSync(listed, 'utf8').split('\n').filter(Boolean);
+  for (const f of unformatted) console.log(`prettier: ${f} is not formatted (npx prettier --write ${f})`);
+  if (pr.code > 1) return { error: `prettier exited with ${pr.code}` };
+  failed += unformatted.length;
+  return { passed: 2 * files.length - failed, failed, skipped: 0 };
+}
+
 function parseTap(file) {
   const text = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : '';
   const num = (k) => {
@@ -169,6 +217,7 @@ async function studioSuite() {
 const suites = [
   ['native', 'ctest (GoogleTest, build/native)', ctestSuite],
   ['format', 'clang-format (wasm/src, wasm/tests, wasm/tools)', formatSuite],
+  ['lint', 'ESLint + Prettier (core, web, server, bin, bench, scripts, tests)', lintSuite],
   ['core', 'core/test', () => nodeSuite('core', collect(path.join(root, 'core', 'test')))],
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
   ['server-pg', 'server/test + server/test-studio on PostgreSQL + S3 (SeaweedFS)', studioSuite],

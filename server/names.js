@@ -23,7 +23,8 @@ export function truncateName(s, max = MAX_NAME_LENGTH, { keepEnd = false } = {})
 
 /** A name as stored: control characters removed (they are never part of a name), bounded. */
 export function storedName(s, opts) {
-  return truncateName(String(s ?? '').replace(/[\u0000-\u001f\u007f]/g, ''), MAX_NAME_LENGTH, opts);
+  const kept = [...String(s ?? '')].filter((ch) => ch > '\u001f' && ch !== '\u007f').join('');
+  return truncateName(kept, MAX_NAME_LENGTH, opts);
 }
 
 /** A name as shown: bidi controls removed, broken surrogates replaced by U+FFFD. */

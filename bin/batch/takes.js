@@ -59,7 +59,7 @@ export function readRecipe(file) {
   try {
     recipe = JSON.parse(fs.readFileSync(file, 'utf8'));
   } catch (e) {
-    throw new Error(`recipe ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`);
+    throw new Error(`recipe ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`, { cause: e });
   }
   recipeArgs(recipe); // refuses unknown settings now, not in every job
   return recipe;

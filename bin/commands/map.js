@@ -23,7 +23,7 @@ export async function mapCommand(args) {
   let mapping;
   try {
     mapping = autoMap(scene.characters[c], rig);
-  } catch (e) { throw new Error(`${path.basename(file)}: ${e.message}`); }
+  } catch (e) { throw new Error(`${path.basename(file)}: ${e.message}`, { cause: e }); }
   console.log(JSON.stringify(mapping, null, 2));
   return 0;
 }

@@ -22,7 +22,7 @@ export function characterIndex(key, characters, option) {
 
 function readBytes(file, what) {
   try { return fs.readFileSync(file); } catch (e) {
-    throw new Error(`cannot read ${what} ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`);
+    throw new Error(`cannot read ${what} ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`, { cause: e });
   }
 }
 
@@ -37,7 +37,7 @@ export async function loadRig(file) {
 /** A mapping file (the JSON `duet map` prints) -> its object, errors naming the file. */
 export function loadMapping(file) {
   const text = readBytes(file, 'the mapping').toString('utf8');
-  try { return JSON.parse(text); } catch (e) { throw new Error(`${file}: not a JSON mapping (${e.message})`); }
+  try { return JSON.parse(text); } catch (e) { throw new Error(`${file}: not a JSON mapping (${e.message})`, { cause: e }); }
 }
 
 /**
@@ -62,11 +62,11 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
     const mapFile = maps.get(c);
     try {
       mapping = mapFile ? loadMapping(mapFile) : autoMap(ch, rig);
-    } catch (e) { throw new Error(`${file}: ${e.message}`); }
+    } catch (e) { throw new Error(`${file}: ${e.message}`, { cause: e }); }
     let targetToSource;
     try {
       targetToSource = validateMapping(mapping, ch, rig);
-    } catch (e) { throw new Error(`${mapFile ?? file}: ${e.message}`); }
+    } catch (e) { throw new Error(`${mapFile ?? file}: ${e.message}`, { cause: e }); }
     targets[c] = { file, rig, mapping, targetToSource };
   }
   for (const c of maps.keys()) {

@@ -454,7 +454,7 @@ function buildCharacter(c, { file, fps, frameCount, unitMeters, name, names }) {
       else tMul(R.subarray((f * J + p) * 9, (f * J + p) * 9 + 9), Rj, rel);
       const e = continuous(matrixToEuler(rel, 'ZYX'), prev[j]);
       prev[j] = e;
-      motion[k++] = e[0]; motion[k++] = e[1]; motion[k++] = e[2];
+      motion[k] = e[0]; motion[k + 1] = e[1]; motion[k + 2] = e[2];
     }
   }
 

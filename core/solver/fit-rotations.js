@@ -59,7 +59,6 @@ export function fitRotation(as, bs) {
     2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y));
 }
 
-const apply = (m, v) => [m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2], m[6] * v[0] + m[7] * v[1] + m[8] * v[2]];
 const unit = (v) => { const n = Math.hypot(...v); return n > 1e-12 ? v.map((x) => x / n) : null; };
 
 /** Children reached through zero-length offsets: the joints that give a joint its direction. */

@@ -116,10 +116,10 @@ async function loadInBrowser(opts) {
     const shim = typeof importScripts === 'function' ? importScripts
       : function importScripts() { throw new Error('importScripts is not available here'); };
     try {
-      // eslint-disable-next-line no-new-func
       factory = new Function('importScripts', `${text}\n;return createDuetModule;`)(shim);
     } catch (e) {
-      throw new Error(`cannot load the WASM module script: ${importError ? importError.message : ''} / ${e.message}`);
+      throw new Error(`cannot load the WASM module script: ${importError ? importError.message : ''} / ${e.message}`,
+        { cause: e });
     }
   }
   if (typeof factory !== 'function') throw new Error(`${scriptUrl} did not define createDuetModule`);

@@ -193,7 +193,7 @@ const HAND_JOINTS = (side) => [`${side}Hand`, `${side}HandIndex1`, `${side}HandI
 test("each hand rests within 8 cm of the partner's skeleton on most frames", () => {
   for (const c of scene.characters) {
     const o = partnerOf(c);
-    const ob = bones(o).filter(([p, j]) => len(o.joints[j].offset) > 0);
+    const ob = bones(o).filter(([, j]) => len(o.joints[j].offset) > 0);
     for (const side of ['Left', 'Right']) {
       const hj = HAND_JOINTS(side).map((n) => idx(c, n));
       let near = 0;

@@ -23,7 +23,7 @@ export async function openPgS3Store({ databaseUrl, databaseSchema, databasePoolM
     await ensureBucket(client, bucket);
   } catch (err) {
     await meta.close();
-    throw new Error(`object store ${s3Endpoint} bucket ${bucket}: ${err.name}: ${err.message}`);
+    throw new Error(`object store ${s3Endpoint} bucket ${bucket}: ${err.name}: ${err.message}`, { cause: err });
   }
   const clips = s3Bucket(client, bucket, s3Prefix, 'clips');
   const shares = s3Bucket(client, bucket, s3Prefix, 'shares');

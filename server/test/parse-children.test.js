@@ -4,7 +4,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import path from 'node:path';
 import {
   startApp, startServer, upload, rmrf, tinyBvh, largeBadBvh, freePort, tempDataDir,
 } from './helpers.js';
@@ -30,7 +29,7 @@ function readerPids(ppid) {
     if (!/^\d+$/.test(name)) continue;
     const s = stat(name);
     if (!s || s[0] === 'Z' || Number(s[1]) !== ppid) continue;
-    let cmd = '';
+    let cmd;
     try { cmd = fs.readFileSync(`/proc/${name}/cmdline`, 'utf8'); } catch { continue; }
     if (cmd.includes('parse-child.js')) out.push(Number(name));
   }

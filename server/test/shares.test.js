@@ -3,7 +3,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startApp, upload, cmuTakes, rmrf, getJson } from './helpers.js';
-import { blobNames, readBlob, hasBlob } from './stored.js';
+import { blobNames, readBlob } from './stored.js';
 
 const takes = cmuTakes();
 let s;

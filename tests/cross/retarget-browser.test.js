@@ -178,14 +178,14 @@ test('SP runs through the same stream and ends with a report', async () => {
 
 test('a new scene cancels the run in flight', async () => {
   const r = await page.evaluate(async (files) => {
-    const job = session.solve({ method: 'mr', scale: [1.2, 0.8], lv1: 40 });
+    const job = window.session.solve({ method: 'mr', scale: [1.2, 0.8], lv1: 40 });
     await job.started;
     const chars = [];
     for (const f of files) chars.push((await import('/core/formats/bvh.js')).parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
     const { makeScene } = await import('/core/scene/scene.js');
-    const s = await session.setScene(makeScene(chars), { fps: 30 });
+    const s = await window.session.setScene(makeScene(chars), { fps: 30 });
     const report = await job.done;
-    const again = await session.solve({ method: 'mr', scale: [1.1, 0.9] }).done;
+    const again = await window.session.solve({ method: 'mr', scale: [1.1, 0.9] }).done;
     return { report, frames: s.frames, again: again && again.metrics.boneErrorPct };
   }, [path.basename(A), path.basename(B)]);
   assert.equal(r.report, null, 'the old run ended as cancelled');

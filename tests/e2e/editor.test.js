@@ -19,7 +19,6 @@ let server, browser, probe, page, errors;
 const canvas = () => page.locator('canvas.viewport-canvas');
 const shot = () => canvas().screenshot();
 const viewport = () => page.locator('.viewport');
-const app = () => page.locator('.app');
 const slider = (name) => page.getByRole('slider', { name, exact: true });
 const take = cmuTakes().find((t) => t[0].includes('22_07')) ?? cmuTakes()[0];
 

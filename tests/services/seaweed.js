@@ -75,7 +75,7 @@ export async function startSeaweed({ bucket = 'duet', timeoutMs = 90_000 } = {})
     } catch (err) {
       proc.kill('SIGKILL');
       const tail = fs.readFileSync(logFile, 'utf8').slice(-1500);
-      throw new Error(`${err.message}\n--- weed.log ---\n${tail}`);
+      throw new Error(`${err.message}\n--- weed.log ---\n${tail}`, { cause: err });
     }
   }
 

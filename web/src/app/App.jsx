@@ -3,7 +3,7 @@
 // solver input -> retarget session (useRetarget, streams the live result) -> viewer,
 // timeline, measures and export. A shared result (/s/<id>) rebuilds its document and shows
 // the stored positions and report as they are (nothing is solved) until "Re-solve" or a change.
-import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { useCallback, useEffect, useEffectEvent, useMemo, useRef, useState } from 'react';
 import { useProject } from './useProject.js';
 import { useEditorDoc } from './useEditorDoc.js';
 import { usePlayback } from './usePlayback.js';
@@ -12,6 +12,7 @@ import { useRetarget } from './useRetarget.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyboard } from './useKeyboard.js';
 import { useFileDrop } from './useFileDrop.js';
+import { useKeyed } from './useKeyed.js';
 import { markFrames } from './timeline-marks.js';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { iterationSeries, keyframeCounts } from './measures.js';
@@ -42,6 +43,7 @@ import { TargetToggles } from '../ui/TargetToggles.jsx';
 import { DropHint, Pitch } from '../ui/DropHint.jsx';
 
 const SOLVER_FPS = 30;
+const NO_EDITS = [];
 const NO_LAYERS = {
   mesh: false, ghost: false, capsules: false, plants: false, balance: false,
   targets: true, naive: false, restGhost: true, chains: true, limbIK: false, // the performers' own characters
@@ -84,7 +86,7 @@ export default function App() {
     }
     reset(d);
     setHold(project.share?.result ? { projectId: project.id, key: holdKeyOf(d) } : null);
-  }, [project.id, project.characters, reset]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [project.id, project.characters, project.share, project.scales, reset, setMessage]);
   const doc = editor.doc && editor.doc.projectId === project.id ? editor.doc : null;
   const docKey = doc ? holdKeyOf(doc) : '';
   const holding = !!(hold && doc && hold.projectId === project.id && hold.key === docKey);
@@ -92,10 +94,10 @@ export default function App() {
   useEffect(() => { if (hold && doc && hold.projectId === project.id && hold.key !== docKey) setHold(null); }, [hold, doc, docKey, project.id]);
 
   // clips + units/offsets -> scene -> solver input (the timeline runs on solver frames)
-  const geometryKey = doc ? sceneKey(doc) : '';
+  const docCharacters = useKeyed(doc?.characters ?? null, doc ? sceneKey(doc) : '');
   const scene = useMemo(
-    () => (doc && project.characters ? editedScene(project.characters, doc.characters) : null),
-    [project.characters, geometryKey], // eslint-disable-line react-hooks/exhaustive-deps
+    () => (docCharacters && project.characters ? editedScene(project.characters, docCharacters) : null),
+    [project.characters, docCharacters],
   );
   const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets: tg.solver }) : null),
     [scene, tg.solver]);
@@ -123,13 +125,20 @@ export default function App() {
 
   // what the viewer draws
   // a target's length targets make a new input with the same positions: the figures (and the camera) stay
-  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []),
-    [scene, input?.frames, input?.vertices]); // eslint-disable-line react-hooks/exhaustive-deps
+  const figureInput = useKeyed(input, [scene, input?.frames, input?.vertices]);
+  const figures = useMemo(
+    () => (scene && figureInput ? viewerFigures(scene, figureInput, figureInput.positions) : []),
+    [scene, figureInput],
+  );
   const ghost = figures;
-  const frames = useMemo(() => (live ? scene.characters.map((_, c) => jointFrames(input, c, live.positions)) : null),
-    [live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
-  const track = useMemo(() => (input ? vertexTrack(input, live ? live.positions : input.positions) : null),
-    [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
+  // the live result is filled in place as windows stream in: a new view per controller version
+  const livePositions = useMemo(() => (live ? { positions: live.positions, version: rt.version } : null),
+    [live, rt.version]);
+  const frames = useMemo(() => (livePositions && scene
+    ? scene.characters.map((_, c) => jointFrames(input, c, livePositions.positions)) : null),
+  [livePositions, scene, input]);
+  const track = useMemo(() => (input ? vertexTrack(input, livePositions ? livePositions.positions : input.positions) : null),
+    [input, livePositions]);
   const [layers, setLayers] = useState(NO_LAYERS);
   const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
   const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales,
@@ -142,14 +151,16 @@ export default function App() {
   const setLayer = (k) => (v) => setLayers((l) => ({ ...l, [k]: v }));
 
   const sessionReady = rt.scene === scene && rt.sceneId > 0 && rt.phase !== 'preprocessing' && rt.controller;
+  const controller = rt.controller;
+  const sessionScene = sessionReady ? rt.sceneId : 0; // a new scene in the same session fetches anew
   const fetchEdges = useMemo(() => {
-    if (sessionReady) return (f) => rt.controller.meshEdges(f);
+    if (sessionScene) return (f) => controller.meshEdges(f);
     if (solver.state === 'ready' && input) {
       const ref = vertexTrack(input, input.positions);
       return (f) => solver.client.meshEdges(ref.positionsAt(f));
     }
     return null;
-  }, [sessionReady, rt.controller, rt.sceneId, solver.state, solver.client, input]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [sessionScene, controller, solver.state, solver.client, input]);
   const mesh = useMeshEdges({ fetchEdges, frame: playback.frame, enabled: layers.mesh });
 
   const bones = useMemo(() => (input && doc ? input.bones.map((b) => ({
@@ -166,25 +177,27 @@ export default function App() {
   const [result, setResult] = useState(null);
   const [curve, setCurve] = useState(null);
   useEffect(() => { setResult(null); setCurve(null); }, [scene]);
-  useEffect(() => {
-    if (!live?.report || !doc) return;
+  // a new report (and only that) makes a new result, with the settings' scale it was solved with
+  const onReport = useEffectEvent((report) => {
+    if (!doc) return;
     setResult({
-      report: live.report,
-      perCharacter: live.report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
-      iterations: iterationSeries(live.report),
+      report,
+      perCharacter: report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
+      iterations: iterationSeries(report),
       scale: settings.scale,
     });
-  }, [live?.report]); // eslint-disable-line react-hooks/exhaustive-deps
+  });
+  const report = live?.report;
+  useEffect(() => { if (report) onReport(report); }, [report]);
   useEffect(() => {
     if (!result || curve || !sessionReady) return;
     let alive = true;
-    rt.controller.keyframeCurve(keyframeCounts(input.frames)).then((c) => { if (alive) setCurve(c); }, () => {});
+    controller.keyframeCurve(keyframeCounts(frameCount)).then((c) => { if (alive) setCurve(c); }, () => {});
     return () => { alive = false; };
-  }, [result, curve, sessionReady]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [result, curve, sessionReady, controller, frameCount]);
 
   // playback, seeking, keyboard
   const { seek, frame } = playback;
-  const controller = rt.controller;
   const userSeek = useCallback((f) => { seek(f); controller?.seek(f); }, [seek, controller]);
   const step = useCallback((d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0), [userSeek, frame, frameCount]);
 
@@ -216,7 +229,7 @@ export default function App() {
       setSelectedEdit(id);
     }
   }, [input, dispatch]);
-  const edits = doc?.edits ?? [];
+  const edits = doc?.edits ?? NO_EDITS;
   useEffect(() => { if (selectedEdit && !edits.some((e) => e.id === selectedEdit)) setSelectedEdit(null); }, [edits, selectedEdit]);
   const selectEdit = useCallback((id) => {
     setSelectedEdit(id);
@@ -381,7 +394,6 @@ export default function App() {
           playing={playback.playing}
           onToggle={playback.toggle}
           onSeek={userSeek}
-          onStep={step}
           loop={playback.loop}
           onLoop={playback.setLoop}
           speed={playback.speed}

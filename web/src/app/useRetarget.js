@@ -29,14 +29,6 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
   }, [controller, scene, input]);
 
   const settingsKey = settings ? JSON.stringify(settings) : '';
-  useEffect(() => {
-    if (!controller || !scene || !settings || hold) return undefined;
-    const t = setTimeout(() => { controller.solve(settings, playheadRef?.current ?? 0); setAsked(settingsKey); setSolves((n) => n + 1); }, DEBOUNCE_MS);
-    return () => clearTimeout(t);
-    // a new input (another target character's bone lengths) is a new scene for the solver too
-    // eslint-disable-next-line react-hooks/exhaustive-deps -- the settings object is read through settingsKey
-  }, [controller, scene, input, settingsKey, hold]);
-
   const settingsRef = useRef(settings);
   settingsRef.current = settings;
   const resolve = useCallback(() => {
@@ -45,6 +37,14 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
     setAsked(JSON.stringify(settingsRef.current));
     setSolves((n) => n + 1);
   }, [controller, playheadRef]);
+
+  // every settings change (by value), and a new input (another target character's bone lengths,
+  // a new scene for the solver too), re-solves after the debounce
+  useEffect(() => {
+    if (!scene || !settingsKey || hold) return undefined;
+    const t = setTimeout(resolve, DEBOUNCE_MS);
+    return () => clearTimeout(t);
+  }, [resolve, scene, input, settingsKey, hold]);
 
   // upToDate: the live result (when done) belongs to the current settings, not to the ones
   // before a change that is still in its debounce

@@ -1,7 +1,7 @@
 // "Share": makes a link for the finished result (share.js does the work). Pressed while a solve
 // runs, it says so and makes the link as soon as the run has finished (or says why it cannot).
 // Returns { onShare, task (progress while uploading), link, clearLink, onDelete (the link's "Delete link") }.
-import { useEffect, useRef, useState } from 'react';
+import { useEffect, useEffectEvent, useRef, useState } from 'react';
 import { deleteSharedLink, shareResult } from './share.js';
 
 export function useShare({ project, doc, live, targets, finished, solveUnderway, rt, setMessage }) {
@@ -30,13 +30,15 @@ export function useShare({ project, doc, live, targets, finished, solveUnderway,
     setMessage({ tone: 'bad',
       text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).' });
   };
-  useEffect(() => {
+  // a share asked for during a solve runs when it has finished, with the newest state
+  const onSettled = useEffectEvent((done, phase) => {
     if (!whenDone.current) return;
-    if (finished) { whenDone.current = false; run(); } else if (rt.phase === 'error') {
+    if (done) { whenDone.current = false; run(); } else if (phase === 'error') {
       whenDone.current = false;
       setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
     }
-  }, [finished, rt.phase]); // eslint-disable-line react-hooks/exhaustive-deps -- run reads the newest state
+  });
+  useEffect(() => onSettled(finished, rt.phase), [finished, rt.phase]);
   useEffect(() => { whenDone.current = false; setLink(null); }, [project.id]);
   const onDelete = async () => {
     const r = await deleteSharedLink(link);

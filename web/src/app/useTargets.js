@@ -5,6 +5,7 @@
 // work and the messages. A file that cannot be a target says why and changes nothing.
 import { useCallback, useEffect, useMemo, useState } from 'react';
 import { getRigClient } from '../rig/rig-client.js';
+import { useKeyed } from './useKeyed.js';
 import {
   alignedRestPose, chainColors, editMapping, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey,
   withMapping,
@@ -55,7 +56,7 @@ export function useTargets({ project, setMessage }) {
       })
       .finally(() => { if (alive) setTask(null); });
     return () => { alive = false; };
-  }, [project.id]); // eslint-disable-line react-hooks/exhaustive-deps -- once per project
+  }, [project.id, project.share, characters, setMessage]); // all three change with the project
 
   const load = useCallback(async (c, file) => {
     if (!file || !characters?.[c]) return;
@@ -88,7 +89,8 @@ export function useTargets({ project, setMessage }) {
 
   const key = targetsKey(targets);
   // a new list only when what the solver gets changes (key), not on every edit that keeps it
-  const solver = useMemo(() => solverTargets(targets), [key]); // eslint-disable-line react-hooks/exhaustive-deps
+  const keyed = useKeyed(targets, key);
+  const solver = useMemo(() => solverTargets(keyed), [keyed]);
   return { targets, solver, key, load, clear, edit, reset, task };
 }
 
@@ -103,7 +105,11 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
   const [motions, setMotions] = useState([]);
   const [task, setTask] = useState(null);
   const solvedKey = finished && live ? live : null;
+  // the targets by their key, the scales by value (a new settings object each render)
+  const keyedTargets = useKeyed(targets, key);
+  const keyedScales = useKeyed(scales, JSON.stringify(scales));
   useEffect(() => {
+    const targets = keyedTargets, scales = keyedScales;
     if (!scene || !input) { setMotions([]); return undefined; }
     let alive = true;
     const since = performance.now();
@@ -129,8 +135,7 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
       if (alive) setMessage({ tone: 'bad', text: `Could not fit the motion onto the character: ${e?.message ?? e}` });
     }).finally(() => { if (alive) setTask((x) => (x?.label?.startsWith('Fitting') ? null : x)); });
     return () => { alive = false; };
-    // the targets by their key, the scales by value (a new settings object each render)
-  }, [scene, input, key, solvedKey, JSON.stringify(scales), limbIK]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [scene, input, keyedTargets, solvedKey, keyedScales, limbIK, setMessage]);
 
   return { motions, task, limbIK: !!motions.limbIK }; // limbIK: what the motions shown were fitted with
 }
@@ -152,13 +157,14 @@ export function useSolveInputProbe(input, scene) {
  * sourceColors (mapped chains on the capture figures) }.
  */
 export function useTargetView({ targets, scene, figures, motions, layers, colors, floorY }) {
-  const view = useMemo(() => targets.map((t, c) => (t ? {
+  // by rig: a mapping edit keeps the rig (and the mesh drawn)
+  const rigs = useKeyed(targets, targets.map((t) => t?.key ?? '-').join('|'));
+  const view = useMemo(() => rigs.map((t, c) => (t ? {
     name: t.rig.name, color: colors[c] ?? '#9aa7b8', mesh: t.rig.mesh,
     joints: t.rig.joints.map((j) => ({
       name: j.name, parent: j.parent, position: j.restLocal.position, quaternion: j.restLocal.quaternion,
     })),
-    // by rig: a mapping edit keeps the rig (and the mesh drawn)
-  } : null)), [targets.map((t) => t?.key ?? '-').join('|'), colors]); // eslint-disable-line react-hooks/exhaustive-deps
+  } : null)), [rigs, colors]);
   const chains = useMemo(() => targets.map((t, c) => (t && scene ? chainColors(t, scene.characters[c]) : null)),
     [targets, scene]);
   const ghosts = useMemo(() => targets.map((t, c) => {

@@ -6,14 +6,15 @@ const DELAY_MS = 500;
 
 export function ProgressBar({ task }) {
   const [shown, setShown] = useState(false);
+  const since = task ? task.since : null; // a new task (or stage) keeps its start
   useEffect(() => {
-    if (!task) { setShown(false); return undefined; }
-    const wait = DELAY_MS - (performance.now() - task.since);
+    if (since === null) { setShown(false); return undefined; }
+    const wait = DELAY_MS - (performance.now() - since);
     if (wait <= 0) { setShown(true); return undefined; }
     setShown(false);
     const t = setTimeout(() => setShown(true), wait);
     return () => clearTimeout(t);
-  }, [task?.label, task?.since]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [since]);
   if (!task || !shown) return <div className="progress idle" aria-hidden="true" />;
   const pct = task.fraction === null || task.fraction === undefined ? null : Math.round(100 * task.fraction);
   return (

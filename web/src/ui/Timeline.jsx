@@ -39,7 +39,7 @@ function scrubHandler(last, onSeek) {
 }
 
 export function Timeline({
-  frame, frameCount, fps, playing, onToggle, onSeek, onStep, loop, onLoop, speed, onSpeed, disabled,
+  frame, frameCount, fps, playing, onToggle, onSeek, loop, onLoop, speed, onSpeed, disabled,
   windows = [], windowState = null, solving = false, keyframes = [], edits = [], selectedEdit = null, frameState = 'original',
 }) {
   const last = Math.max(0, frameCount - 1);
