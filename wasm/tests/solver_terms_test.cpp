@@ -172,6 +172,15 @@ TEST(Terms, TheReportedObjectiveIsTheSumOfTheTermsEnergies) {
   }
   EXPECT_EQ(stats.back().energy, problem.objective());
   EXPECT_GT(stats.back().termEnergy[0], 0.0);
+  // every term with a constant part is in the sum, the approach and the edit terms too, and the
+  // scene exercises them (a plant ends inside the problem, an edit at frame 13)
+  for (const char* name : {"approach", "edit"}) {
+    size_t k = 0;
+    while (k < termTable().size() && termTable()[k].name != std::string(name)) k++;
+    ASSERT_LT(k, termTable().size()) << name;
+    EXPECT_EQ(termTable()[k].use, EnergyUse::Objective) << name;
+    EXPECT_GT(stats.back().termEnergy[k], 0.0) << name;
+  }
 }
 
 // Both solvers stop where the gradient of the same objective vanishes: from the same start on

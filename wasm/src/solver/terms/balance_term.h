@@ -12,9 +12,11 @@
 
 namespace duet {
 
-class BalanceTerm : public Term {
+class BalanceTerm : public WeightedTerm {
  public:
-  explicit BalanceTerm(const Settings& st) : w_(st.weights.balance), on_(st.balance) {}
+  explicit BalanceTerm(const Settings& st) : WeightedTerm(st.weights.balance), on_(st.balance) {}
+  // its rows come and go with the active set (Extra, not the constant part): no share in the key
+  void appendKey(const ProblemState&, std::string&) const override {}
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
 
@@ -23,7 +25,6 @@ class BalanceTerm : public Term {
     int character;
     Eigen::Vector2d cop;  // of the last local step
   };
-  double w_;
   bool on_;
   std::vector<std::vector<Active>> active_;  // per block
 };

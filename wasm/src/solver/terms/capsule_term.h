@@ -16,9 +16,11 @@
 
 namespace duet {
 
-class CapsuleTerm : public Term {
+class CapsuleTerm : public WeightedTerm {
  public:
-  explicit CapsuleTerm(const Settings& st) : w_(st.weights.collision), on_(st.collisions) {}
+  explicit CapsuleTerm(const Settings& st) : WeightedTerm(st.weights.collision), on_(st.collisions) {}
+  // its rows come and go with the active set (Extra, not the constant part): no share in the key
+  void appendKey(const ProblemState&, std::string&) const override {}
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
 
@@ -28,7 +30,6 @@ class CapsuleTerm : public Term {
     double u, v;
     double allowed;  // s of the last local step
   };
-  double w_;
   bool on_;
   std::vector<std::vector<Active>> active_;  // per block
   std::vector<Eigen::Array3d> boxLo_, boxHi_;

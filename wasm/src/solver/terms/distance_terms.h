@@ -18,28 +18,20 @@ namespace duet {
 // r = |a - b| - l, with dr/da = n, dr/db = -n
 double distanceResidual(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double l, Eigen::Vector3d* n = nullptr);
 
-class BoneTerm : public Term {
+class BoneTerm : public WeightedTerm {
  public:
-  explicit BoneTerm(const Settings& st) : w_(st.weights.bone) {}
-  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  explicit BoneTerm(const Settings& st) : WeightedTerm(st.weights.bone) {}
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
-
- private:
-  double w_;
 };
 
-class ContactTerm : public Term {
+class ContactTerm : public WeightedTerm {
  public:
-  explicit ContactTerm(const Settings& st) : w_(st.weights.contact) {}
-  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  explicit ContactTerm(const Settings& st) : WeightedTerm(st.weights.contact) {}
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
-
- private:
-  double w_;
 };
 
 }  // namespace duet

@@ -31,11 +31,9 @@ void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
 }
 
 LaplacianTerm::LaplacianTerm(const Settings& st, Rows rows)
-    : rows_(rows),
-      w_(st.weights.laplacian * (rows == GroundPoints ? st.weights.ground : 1.0)),
+    : WeightedTerm(st.weights.laplacian * (rows == GroundPoints ? st.weights.ground : 1.0)),
+      rows_(rows),
       rotates_(rows == SceneVertices && st.rotationInvariant) {}
-
-void LaplacianTerm::appendKey(const ProblemState&, std::string& key) const { appendNumber(key, w_); }
 
 void LaplacianTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
   std::vector<Coef> k;

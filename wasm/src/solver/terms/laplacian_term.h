@@ -19,11 +19,10 @@
 
 namespace duet {
 
-class LaplacianTerm : public Term {
+class LaplacianTerm : public WeightedTerm {
  public:
   enum Rows { SceneVertices, GroundPoints };
   LaplacianTerm(const Settings& settings, Rows rows);
-  void appendKey(const ProblemState& s, std::string& key) const override;
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
@@ -32,7 +31,6 @@ class LaplacianTerm : public Term {
   int first(const ProblemState& s) const { return rows_ == SceneVertices ? 0 : s.V; }
   int last(const ProblemState& s) const { return rows_ == SceneVertices ? s.V : s.M; }
   Rows rows_;
-  double w_;
   bool rotates_;
   std::vector<Eigen::Vector3d> target_;       // per block and row: this iteration's delta'
   std::vector<Eigen::Quaterniond> rotation_;  // per block and row: the fitted rotation (warm start)

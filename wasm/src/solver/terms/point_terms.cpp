@@ -77,7 +77,7 @@ double ApproachTerm::energy(const ProblemState& s) const {
 }
 
 void EditTerm::appendKey(const ProblemState& s, std::string& key) const {
-  appendNumber(key, w_);
+  WeightedTerm::appendKey(s, key);
   const int lo = s.nodes.front().frame, hi = s.nodes.back().frame;
   for (const PositionEdit& e : *edits_) {
     if (e.frame + e.fadeOut < lo || e.frame - e.fadeIn > hi) continue;  // no share in this problem

@@ -17,38 +17,29 @@
 
 namespace duet {
 
-class LayoutTerm : public Term {
+class LayoutTerm : public WeightedTerm {
  public:
-  explicit LayoutTerm(const Settings& st) : w_(st.weights.position) {}
-  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  explicit LayoutTerm(const Settings& st) : WeightedTerm(st.weights.position) {}
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
-
- private:
-  double w_;
 };
 
-class ApproachTerm : public Term {
+class ApproachTerm : public WeightedTerm {
  public:
-  explicit ApproachTerm(const Settings& st) : w_(st.weights.approach) {}
-  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  explicit ApproachTerm(const Settings& st) : WeightedTerm(st.weights.approach) {}
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   double energy(const ProblemState& s) const override;
-
- private:
-  double w_;
 };
 
-class EditTerm : public Term {
+class EditTerm : public WeightedTerm {
  public:
-  explicit EditTerm(const Settings& st) : w_(st.weights.edit), edits_(&st.edits) {}
+  explicit EditTerm(const Settings& st) : WeightedTerm(st.weights.edit), edits_(&st.edits) {}
   void appendKey(const ProblemState& s, std::string& key) const override;
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   double energy(const ProblemState& s) const override;
 
  private:
-  double w_;
   const std::vector<PositionEdit>* edits_;
 };
 

@@ -16,10 +16,9 @@
 
 namespace duet {
 
-class AccelerationTerm : public Term {
+class AccelerationTerm : public WeightedTerm {
  public:
-  explicit AccelerationTerm(const Settings& st) : w_(st.weights.acceleration) {}
-  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  explicit AccelerationTerm(const Settings& st) : WeightedTerm(st.weights.acceleration) {}
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   double energy(const ProblemState& s) const override;
   // the second-difference coefficients of nodes h1 and h2 frames apart
@@ -28,20 +27,13 @@ class AccelerationTerm : public Term {
     a[1] = -2.0 / (h1 * h2);
     a[2] = 2.0 / (h2 * (h1 + h2));
   }
-
- private:
-  double w_;
 };
 
-class VelocityTerm : public Term {
+class VelocityTerm : public WeightedTerm {
  public:
-  explicit VelocityTerm(const Settings& st) : w_(st.weights.velocity) {}
-  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+  explicit VelocityTerm(const Settings& st) : WeightedTerm(st.weights.velocity) {}
   void addConstant(const ProblemState& s, NormalEquations& eq) const override;
   double energy(const ProblemState& s) const override;
-
- private:
-  double w_;
 };
 
 }  // namespace duet

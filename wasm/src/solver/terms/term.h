@@ -66,8 +66,9 @@ struct LocalStep {
 enum class EnergyUse {
   Objective,  // the reported objective, backtracking and the safeguard
   Safeguard,  // active-set terms: they come and go, so only the safeguard at its own local step
-  Reported,   // listed per term, in no sum (kept out when the objective was settled; see term_table.cpp)
 };
+
+inline void appendNumber(std::string& key, double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); }
 
 class Term {
  public:
@@ -91,6 +92,15 @@ class Term {
   virtual double energy(const ProblemState& s) const = 0;
 };
 
-inline void appendNumber(std::string& key, double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); }
+// A term scaled by one weight of the settings (Weights, from core/solver/settings-schema.js):
+// it holds the weight, and the constant part it builds depends on it (the cache key).
+class WeightedTerm : public Term {
+ public:
+  explicit WeightedTerm(double w) : w_(w) {}
+  void appendKey(const ProblemState&, std::string& key) const override { appendNumber(key, w_); }
+
+ protected:
+  double w_;
+};
 
 }  // namespace duet

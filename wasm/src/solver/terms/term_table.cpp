@@ -22,9 +22,8 @@ std::unique_ptr<Term> groundAnchoring(const Settings& st) {
 }
 }  // namespace
 
-// The approach and edit terms are left out of the objective's sums as they were when the
-// Anderson safeguard and the backtracking were measured (BENCHMARKS.md); putting them in is a
-// change of the method to be measured, not a refactoring.
+// Every term with a constant part is in the objective (the report's energy, Gauss-Newton's
+// backtracking, the Anderson safeguard); the active-set terms only in the safeguard.
 const std::vector<TermRow>& termTable() {
   static const std::vector<TermRow> table = {
       {"laplacian", EnergyUse::Objective, sceneLaplacian},
@@ -34,8 +33,8 @@ const std::vector<TermRow>& termTable() {
       {"bone", EnergyUse::Objective, make<BoneTerm>},
       {"contact", EnergyUse::Objective, make<ContactTerm>},
       {"layout", EnergyUse::Objective, make<LayoutTerm>},
-      {"approach", EnergyUse::Reported, make<ApproachTerm>},
-      {"edit", EnergyUse::Reported, make<EditTerm>},
+      {"approach", EnergyUse::Objective, make<ApproachTerm>},
+      {"edit", EnergyUse::Objective, make<EditTerm>},
       {"capsule", EnergyUse::Safeguard, make<CapsuleTerm>},
       {"balance", EnergyUse::Safeguard, make<BalanceTerm>},
   };
