@@ -178,7 +178,9 @@ const debEnv = {
 const SPADE_INPUTS = ['wasm/spade/Cargo.toml', 'wasm/spade/Cargo.lock', 'wasm/spade/src'];
 const spadeHostLib = B('spade-host', 'release', 'libduet_spade.a');
 const spadeWasmLib = B('spade-wasm', 'wasm32-unknown-unknown', 'release', 'libduet_spade.a');
-const ENGINE_INPUTS = ['wasm/CMakeLists.txt', 'wasm/cmake', 'wasm/src', 'wasm/tools'];
+// the settings schema, the boundary's codes and their generator make the engine's generated headers
+const ENGINE_INPUTS = ['wasm/CMakeLists.txt', 'wasm/cmake', 'wasm/src', 'wasm/tools', 'core/solver/settings-schema.js',
+  'core/solver/engine-codes.js', 'scripts/gen-engine-headers.mjs'];
 
 const steps = [
   {

@@ -33,6 +33,22 @@ endif()
 file(GLOB_RECURSE DUET_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 file(GLOB_RECURSE DUET_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.h")
 
+# The settings' defaults, parser and report echo, generated from core/solver/settings-schema.js
+# (the one declaration the CLI, the editor and settingsText read too), and the boundary's codes
+# from core/solver/engine-codes.js, by a Node script.
+find_program(DUET_NODE NAMES node nodejs REQUIRED)
+set(DUET_GENERATED "${CMAKE_BINARY_DIR}/generated")
+set(DUET_SCHEMA_GEN "${CMAKE_CURRENT_SOURCE_DIR}/../scripts/gen-engine-headers.mjs")
+add_custom_command(
+  OUTPUT "${DUET_GENERATED}/settings_defaults.h" "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h"
+  COMMAND "${DUET_NODE}" "${DUET_SCHEMA_GEN}" "${DUET_GENERATED}"
+  DEPENDS "${DUET_SCHEMA_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-schema.js"
+          "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/engine-codes.js"
+  COMMENT "settings schema -> ${DUET_GENERATED}"
+  VERBATIM)
+add_custom_target(duet_settings_schema DEPENDS "${DUET_GENERATED}/settings_defaults.h"
+  "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h")
+
 # CGAL: header-only, no GMP (the same exact number types natively and in WASM).
 set(DUET_DEFINES CGAL_DISABLE_GMP DUET_ENGINE_VERSION="${PROJECT_VERSION}")
 
@@ -61,7 +77,9 @@ if(EMSCRIPTEN)
   set(DUET_WASM_FLAGS -pthread ${DUET_EH})
 
   add_executable(duet ${DUET_SOURCES})
-  target_include_directories(duet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_EIGEN_INCLUDE_DIR}" "${DUET_SYSDEPS}")
+  target_include_directories(duet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_GENERATED}" "${DUET_EIGEN_INCLUDE_DIR}"
+    "${DUET_SYSDEPS}")
+  add_dependencies(duet duet_settings_schema)
   target_compile_definitions(duet PRIVATE ${DUET_DEFINES})
   target_compile_options(duet PRIVATE ${DUET_WASM_FLAGS} -O3)
   target_link_libraries(duet PRIVATE duet_spade)
@@ -85,7 +103,8 @@ if(EMSCRIPTEN)
 else()
   find_package(Threads REQUIRED)
   add_library(duet_core STATIC ${DUET_SOURCES} ${DUET_HEADERS})
-  target_include_directories(duet_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_EIGEN_INCLUDE_DIR}")
+  target_include_directories(duet_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_GENERATED}" "${DUET_EIGEN_INCLUDE_DIR}")
+  add_dependencies(duet_core duet_settings_schema)
   target_compile_definitions(duet_core PUBLIC ${DUET_DEFINES})
   target_compile_options(duet_core PRIVATE -Wall -Wextra)
   # The Rust staticlib needs libpthread, libdl and libm on Linux.
@@ -94,6 +113,7 @@ else()
   file(GLOB DUET_TOOL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tools/duet_native*.cpp")
   add_executable(duet-native ${DUET_TOOL_SOURCES})
   target_link_libraries(duet-native PRIVATE duet_core)
+  add_dependencies(duet-native duet_settings_schema)
 
   option(DUET_BUILD_TESTS "GoogleTests (wasm/tests/*_test.cpp)" ON)
   if(DUET_BUILD_TESTS)
@@ -104,6 +124,7 @@ else()
     add_executable(duet_tests ${DUET_TEST_SOURCES})
     target_include_directories(duet_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     target_link_libraries(duet_tests PRIVATE duet_core GTest::gtest GTest::gtest_main)
+    add_dependencies(duet_tests duet_settings_schema)
     gtest_discover_tests(duet_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endif()
 endif()

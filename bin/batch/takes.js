@@ -2,6 +2,7 @@
 // retarget` options every take is solved with).
 import fs from 'node:fs';
 import path from 'node:path';
+import { SOLVER_OPTIONS } from '../commands/solver-options.js';
 
 const CLIP = /\.(bvh|fbx)$/i;
 
@@ -33,9 +34,9 @@ export function findTakes(inputs) {
     .map(([take, fs2]) => ({ take, files: fs2.sort() }));
 }
 
-// Recipe keys that `duet retarget` takes as options (the output and report are the batch's).
-const OPTIONS = new Set(['scale', 'segment-scale', 'method', 'solver', 'iterations', 'lv0', 'lv1', 'keyframes',
-  'max-gap', 'keyframe-method', 'fps', 'start', 'end', 'balance', 'no-collisions', 'threads', 'morph', 'take']);
+// Recipe keys that `duet retarget` takes as options (the output and report are the batch's):
+// the solver's from the settings schema, and the scene's.
+const OPTIONS = new Set([...SOLVER_OPTIONS.map((s) => s.cli.name), 'scale', 'segment-scale', 'fps', 'start', 'end', 'take']);
 
 /**
  * A recipe (JSON: { "scale": [1.1, 0.9], "lv0": 10, "balance": true, ... }) as `duet retarget`

@@ -12,6 +12,7 @@ import { SEGMENTS } from '../../core/solver/body-model.js';
 import { retargetedCharacters } from '../../core/solver/export-motion.js';
 import { numberOption, parseArgs } from './parse-args.js';
 import { readClipArg } from './inputs.js';
+import { solverOptionHelp, solverOptionSpec, solverOptionValues } from './solver-options.js';
 import { prepareOutputs } from './outputs.js';
 import { UsageError } from './errors.js';
 import { createWasmSolver } from '../../core/solver/wasm-engine.js';
@@ -29,33 +30,22 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --limb-ik               put the rigs' ankles and wrists on the solved ones (two-bone IK; the knees and elbows
                           then take the solve's length residuals)
   --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
-  --method mr|sp          multiresolution (default) or one spacetime problem
-  --solver lg|gn          local-global iterations (default) or Gauss-Newton (the paper's, slower)
-  --iterations N          SP iterations (default 10)
-  --lv0 N --lv1 N         MR iterations (default 10, 5)
-  --keyframes N | --max-gap F   keyframe count, or the widest gap in frames (default 10)
-  --keyframe-method fd|cs frame decimation (default) or curve simplification
+${solverOptionHelp()}
   --fps F                 solver frame rate (default 30)
   --export-fps F          frame rate of the written BVH (default: the input's; the solved change is
                           interpolated onto those frames and added to the input motion)
-  --clean-foot-skate      hold planted feet still at their phase's mean (removes the input's own foot
-                          skate; default: planted feet follow the scaled input)
   --start F --end F       first and last frame of the input to use
-  --morph F               share of iterations over which bone targets grow from the reference (default 0)
-  --balance               keep each centre of gravity over its support polygon
-  --no-collisions         switch capsule collisions off
+  (--keyframes and --max-gap: one or the other; solver options above: core/solver/settings-schema.js)
   --engine wasm|native    solver engine: the WebAssembly module (default) or build/native/duet-native
-  --threads N             Lv1 worker threads (default: all cores)
   --take T                FBX: the animation stack to read, by index or name (default: the first)
   --report FILE           write the JSON report there
   --print-plants          print the detected foot-plant phases (character, joint, frames, seconds)`;
 
 const SPEC = {
-  scale: 'v', 'segment-scale': 'v', method: 'v', solver: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
-  'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
-  threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
-  target: 'list', map: 'list', 'limb-ik': 'flag',
-  'export-fps': 'v', 'clean-foot-skate': 'flag',
+  ...solverOptionSpec(),
+  scale: 'v', 'segment-scale': 'v', fps: 'v', start: 'v', end: 'v', engine: 'v',
+  take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
+  target: 'list', map: 'list', 'limb-ik': 'flag', 'export-fps': 'v',
 };
 
 export async function loadScene(files, readOptions = {}) {
@@ -136,12 +126,8 @@ export async function retargetCommand(args) {
   const outputs = prepareOutputs({ folder: o.out, files: o.report ? [o.report] : [] }); // before the solve
   const engine = o.engine ?? 'wasm';
   if (!['native', 'wasm'].includes(engine)) throw new Error(`--engine must be native or wasm (got '${engine}')`);
-  const method = o.method ?? 'mr';
-  if (!['mr', 'sp'].includes(method)) throw new Error(`--method must be mr or sp (got '${method}')`);
-  const solver = o.solver ?? 'lg';
-  if (!['lg', 'gn'].includes(solver)) throw new Error(`--solver must be lg or gn (got '${solver}')`);
-  const kfMethod = o['keyframe-method'] ?? 'fd';
-  if (!['fd', 'cs'].includes(kfMethod)) throw new Error(`--keyframe-method must be fd or cs (got '${kfMethod}')`);
+  const solved = solverOptionValues(o);
+  const method = solved.method;
   if (o.keyframes && o['max-gap']) throw new Error('give --keyframes or --max-gap, not both');
 
   const scene = await loadScene(o._, o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take });
@@ -153,19 +139,9 @@ export async function retargetCommand(args) {
   const exportFps = o['export-fps'] ? numberOption(o['export-fps'], 'export-fps', { min: 1, max: 240 }) : scene.fps;
   const start = o.start ? numberOption(o.start, 'start', { min: 0, max: scene.frameCount - 1, integer: true }) : 0;
   const end = o.end ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true }) : scene.frameCount - 1;
-  const threads = o.threads ? numberOption(o.threads, 'threads', { min: 1, max: 256, integer: true }) : os.availableParallelism();
-  const settings = {
-    method, solver, scale, segmentScale: segs, threads,
-    spIterations: o.iterations ? numberOption(o.iterations, 'iterations', { min: 0, max: 1000, integer: true }) : 10,
-    lv0: o.lv0 ? numberOption(o.lv0, 'lv0', { min: 0, max: 1000, integer: true }) : 10,
-    lv1: o.lv1 ? numberOption(o.lv1, 'lv1', { min: 0, max: 1000, integer: true }) : 5,
-    keyframeMethod: kfMethod,
-    keyframes: o.keyframes ? numberOption(o.keyframes, 'keyframes', { min: 2, integer: true }) : undefined,
-    maxGap: o['max-gap'] ? numberOption(o['max-gap'], 'max-gap', { min: 1, integer: true }) : (o.keyframes ? 1000000 : 10),
-    balance: Boolean(o.balance), collisions: !o['no-collisions'],
-    morphFraction: o.morph ? numberOption(o.morph, 'morph', { min: 0, max: 1 }) : undefined,
-    cleanFootSkate: Boolean(o['clean-foot-skate']),
-  };
+  const threads = solved.threads ?? os.availableParallelism();
+  // a keyframe count lifts the gap limit (the count decides)
+  const settings = { ...solved, scale, segmentScale: segs, threads, maxGap: o.keyframes ? 1000000 : solved.maxGap };
   const targets = await parseTargets(o.target, o.map, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
@@ -183,7 +159,7 @@ export async function retargetCommand(args) {
   if (rigs) files.push(...rigs.files);
   const written = files.map(([file, bytes]) => outputs.stage(file, bytes));
   const full = {
-    method, solver, engine, threads: report.threads, frames: input.frames, fps,
+    method, solver: settings.solver, engine, threads: report.threads, frames: input.frames, fps,
     export: { fps: exportFps, frames: fitted[0]?.frameCount ?? 0 }, cleanFootSkate: settings.cleanFootSkate,
     characters: scene.characters.map((ch, c) => ({
       name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c], ...(rigs?.characters[c] ? { target: rigs.characters[c] } : {}),

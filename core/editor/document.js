@@ -6,30 +6,29 @@
 //     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }] }
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
 // No React here.
+import { EDIT_FADE_FRAMES, SETTINGS } from '../solver/settings-schema.js';
 
 export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
 
-export const DEFAULT_WEIGHTS = {
-  laplacian: 0.05, acceleration: 0.2, velocity: 0.3, bone: 4, collision: 5, balance: 5, position: 0.02, contact: 60, edit: 4,
-};
+// The editor's settings are the schema's entries with a `ui` (core/solver/settings-schema.js), at
+// their defaults (ui.default where the editor starts elsewhere); keyframeMode is the editor's own.
+const EDITOR_SETTINGS = SETTINGS.filter((s) => s.ui);
+const uiDefault = (s) => s.ui.default ?? s.default;
+
+export const DEFAULT_WEIGHTS = Object.fromEntries(EDITOR_SETTINGS.filter((s) => s.key.startsWith('w.'))
+  .map((s) => [s.key.slice(2), uiDefault(s)]));
 
 export const DEFAULT_SETTINGS = {
-  method: 'mr',
-  solver: 'lg',
-  keyframeMethod: 'fd',
+  ...Object.fromEntries(EDITOR_SETTINGS.filter((s) => !s.key.startsWith('w.')).map((s) => [s.key, uiDefault(s)])),
   keyframeMode: 'gap',
-  keyframes: 20,
-  maxGap: 10,
-  lv0: 10,
-  lv1: 5,
-  spIterations: 10,
-  collisions: true,
-  balance: false,
   weights: DEFAULT_WEIGHTS,
 };
 
 // The settings that take one of a few words; a share with another value gets the default.
-const SETTING_CHOICES = { method: ['mr', 'sp'], solver: ['lg', 'gn'], keyframeMethod: ['fd', 'cs'], keyframeMode: ['count', 'gap'] };
+const SETTING_CHOICES = {
+  ...Object.fromEntries(EDITOR_SETTINGS.filter((s) => s.type === 'choice').map((s) => [s.key, Object.keys(s.choices)])),
+  keyframeMode: ['count', 'gap'],
+};
 
 const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
 const finite = (v, fallback) => (typeof v === 'number' && Number.isFinite(v) ? v : fallback);
@@ -70,7 +69,7 @@ export function editorReducer(doc, action) {
     case 'weight': return { ...doc, settings: { ...doc.settings, weights: { ...doc.settings.weights, [action.name]: Math.max(0, Number(action.value) || 0) } } };
     case 'resetWeights': return { ...doc, settings: { ...doc.settings, weights: DEFAULT_WEIGHTS } };
     case 'addEdit': {
-      const edit = { fadeIn: 10, fadeOut: 10, weight: 0, ...action.edit, id: action.edit.id ?? nextEditId++ };
+      const edit = { fadeIn: EDIT_FADE_FRAMES, fadeOut: EDIT_FADE_FRAMES, weight: 0, ...action.edit, id: action.edit.id ?? nextEditId++ };
       nextEditId = Math.max(nextEditId, edit.id + 1);
       return { ...doc, edits: [...doc.edits, edit] };
     }
@@ -151,7 +150,7 @@ export function documentFromShare(scene, shared, projectId = 0) {
   const edits = (Array.isArray(shared?.edits) ? shared.edits : [])
     .filter((e) => e && Number.isInteger(e.vertex) && Number.isInteger(e.frame) && Array.isArray(e.target) && e.target.length === 3)
     .map((e, i) => ({
-      fadeIn: 10, fadeOut: 10, weight: 0, ...e,
+      fadeIn: EDIT_FADE_FRAMES, fadeOut: EDIT_FADE_FRAMES, weight: 0, ...e,
       id: Number.isFinite(e.id) ? e.id : i + 1,
       target: e.target.map(Number),
     }));

@@ -20,6 +20,7 @@
 //   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, ms }
 //   { type: 'solveEvent', job, event: 'error', message }
 import { createWasmSolver } from './wasm-engine.js';
+import { WINDOW_STATE, previewReady, runStopped } from './engine-codes.js';
 
 const POLL_MS = 2;
 
@@ -47,26 +48,26 @@ export function createSolveSession(post) {
     if (!run) return;
     const stage = solver.stage();
     const ms = performance.now() - run.t0;
-    if (stage >= 3 && !run.lv0Sent && stage !== 5 && stage !== 6) {
+    if (previewReady(stage) && !run.lv0Sent) {
       run.lv0Sent = true;
       const positions = solver.liveFrames(0, solver.frames - 1);
       post({ type: 'solveEvent', job: run.job, event: 'lv0', positions, ms }, [positions.buffer]);
     }
     if (run.lv0Sent) {
       for (let w = 0; w < run.sent.length; w++) {
-        const state = run.sent[w] ? 2 : solver.windowState(w);
-        if (state === 1 && !run.taken[w]) {
+        const state = run.sent[w] ? WINDOW_STATE.solved : solver.windowState(w);
+        if (state === WINDOW_STATE.solving && !run.taken[w]) {
           run.taken[w] = 1;
           post({ type: 'solveEvent', job: run.job, event: 'solving', index: w, ms }, []);
         }
-        if (run.sent[w] || state !== 2) continue;
+        if (run.sent[w] || state !== WINDOW_STATE.solved) continue;
         run.sent[w] = 1;
         const first = run.windows[2 * w] + 1, last = run.windows[2 * w + 1] - 1;
         const positions = solver.liveFrames(first, last);
         post({ type: 'solveEvent', job: run.job, event: 'window', index: w, first, last, positions, ms }, [positions.buffer]);
       }
     }
-    if (stage >= 4) {
+    if (runStopped(stage)) {
       const job = run.job;
       run = null;
       try {

@@ -6,6 +6,8 @@ import { sceneVertices } from '../scene/vertices.js';
 import { SEGMENTS, boneKind, findFeet } from './body-model.js';
 import { rigLengthTargets } from '../rig/lengths.js';
 import { meshRadii } from '../rig/radii.js';
+import { EDIT_FADE_FRAMES, SETTINGS, readSetting, settingValueText } from './settings-schema.js';
+import { SCENE_MAGIC } from './scene-codec.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
@@ -83,7 +85,7 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
   };
 }
 
-/** The scene buffer of wasm/src/api/solver_codec.h. */
+/** The scene buffer, in the layout of scene-codec.js (SCENE_LAYOUT; the engine's decodeScene reads it). */
 export function encodeSolverInput(input) {
   const C = input.characters.length, B = input.bones.length, V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
@@ -91,7 +93,7 @@ export function encodeSolverInput(input) {
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
-  for (const ch of 'DUETSCN2') dv.setUint8(o++, ch.charCodeAt(0));
+  for (const ch of SCENE_MAGIC) dv.setUint8(o++, ch.charCodeAt(0));
   const i32 = (x) => { dv.setInt32(o, x, true); o += 4; };
   const f64 = (x) => { dv.setFloat64(o, x, true); o += 8; };
   i32(input.frames); i32(V); i32(C); i32(B);
@@ -108,29 +110,24 @@ export function encodeSolverInput(input) {
   return new Uint8Array(buf);
 }
 
-/** Settings object -> the key=value text of parseSettings (wasm/src/api/solver_codec.cpp). */
+/**
+ * Settings object -> the key=value text of parseSettings (wasm/src/api/solver_codec.cpp): the
+ * scalar settings of core/solver/settings-schema.js by their field (s.lv0, s.weights.bone; a value
+ * left out is the engine's default, one out of range throws naming it), then the list settings.
+ */
 export function settingsText(s) {
   const lines = [];
-  const put = (k, v) => { if (v !== undefined && v !== null) lines.push(`${k}=${v}`); };
-  put('method', s.method);
-  put('solver', s.solver);
-  put('anderson', s.anderson);
-  if (s.backtracking !== undefined) put('backtracking', s.backtracking ? 1 : 0);
-  if (s.scale) put('scale', s.scale.join(','));
-  (s.segmentScale ?? []).forEach((seg, c) => { if (seg) put('segmentScale', [c, seg.spine ?? 1, seg.head ?? 1, seg.arms ?? 1, seg.legs ?? 1].join(',')); });
-  put('spIterations', s.spIterations);
-  put('lv0', s.lv0);
-  put('lv1', s.lv1);
-  put('morphFraction', s.morphFraction);
-  put('keyframeMethod', s.keyframeMethod);
-  put('keyframes', s.keyframes);
-  put('maxGap', s.maxGap);
-  if (s.collisions !== undefined) put('collisions', s.collisions ? 1 : 0);
-  if (s.balance !== undefined) put('balance', s.balance ? 1 : 0);
-  if (s.cleanFootSkate) put('cleanFootSkate', 1);
-  put('threads', s.threads);
-  put('playhead', s.playhead);
-  for (const [k, v] of Object.entries(s.weights ?? {})) put(`w.${k}`, v);
-  for (const e of s.edits ?? []) put('edit', [e.vertex, e.frame, ...e.target, e.fadeIn ?? 10, e.fadeOut ?? 10, e.weight ?? 0].join(','));
+  for (const entry of SETTINGS) {
+    const v = readSetting(s, entry);
+    if (v !== undefined && v !== null) lines.push(`${entry.key}=${settingValueText(entry, v)}`);
+  }
+  if (s.scale) lines.push(`scale=${s.scale.join(',')}`);
+  (s.segmentScale ?? []).forEach((seg, c) => {
+    if (seg) lines.push(`segmentScale=${[c, seg.spine ?? 1, seg.head ?? 1, seg.arms ?? 1, seg.legs ?? 1].join(',')}`);
+  });
+  for (const e of s.edits ?? []) {
+    const fade = [e.fadeIn ?? EDIT_FADE_FRAMES, e.fadeOut ?? EDIT_FADE_FRAMES];
+    lines.push(`edit=${[e.vertex, e.frame, ...e.target, ...fade, e.weight ?? 0].join(',')}`);
+  }
   return lines.join('\n') + '\n';
 }

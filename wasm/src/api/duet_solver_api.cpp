@@ -59,7 +59,7 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
   h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
   h.report = duet::withFidelity(h.report, duet::measureFidelity(r.scene(), r.preprocessed(), tg, st, h.result));
-  return h.result.cancelled ? 1 : 0;
+  return h.result.cancelled ? duet::kRunCancelled : duet::kRunDone;
 }
 
 SolverHandle* get(void* h) { return static_cast<SolverHandle*>(h); }
@@ -142,10 +142,11 @@ const char* duet_solver_report(void* h) { return h ? get(h)->report.c_str() : ""
 int32_t* duet_solver_cancel_flag(void* h) { return h ? reinterpret_cast<int32_t*>(&get(h)->cancel) : nullptr; }
 
 double duet_solver_keyframe_error(void* handle, int method, int count) {
-  if (!handle || count < 2 || (method != 0 && method != 1)) return -1;
+  if (!handle || count < 2 || (method != duet::kKeyframesFd && method != duet::kKeyframesCs)) return -1;
   const duet::SceneInput& s = get(handle)->retargeter->scene();
-  const auto keys = method == 0 ? duet::frameDecimation(s.positions.data(), s.frames, s.vertices, count, s.frames)
-                                : duet::curveSimplification(s.positions.data(), s.frames, s.vertices, count, s.frames);
+  const auto keys = method == duet::kKeyframesFd
+                        ? duet::frameDecimation(s.positions.data(), s.frames, s.vertices, count, s.frames)
+                        : duet::curveSimplification(s.positions.data(), s.frames, s.vertices, count, s.frames);
   return duet::reconstructionError(s.positions.data(), s.frames, s.vertices, keys);
 }
 
@@ -194,7 +195,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
     h.control.live = h.live.data();
     h.control.windowState = h.windowStates.data();
     h.control.windowCapacity = int(w.size());
-    h.control.stage.store(1);
+    h.control.stage.store(duet::kStageKeyframes);
     h.control.playhead.store(st.playhead);
     h.cancel.store(0);
     h.asyncError.clear();
@@ -204,11 +205,11 @@ int duet_solver_start(void* handle, const char* settingsText) {
       } catch (const std::bad_alloc&) {
         h.asyncError = tooLarge(h.retargeter->scene());
         h.asyncStatus = -1;
-        h.control.stage.store(6);
+        h.control.stage.store(duet::kStageError);
       } catch (const std::exception& e) {
         h.asyncError = e.what();
         h.asyncStatus = -1;
-        h.control.stage.store(6);
+        h.control.stage.store(duet::kStageError);
       }
     });
     return 0;

@@ -24,7 +24,10 @@ DUET_API int duet_solver_frames(void* handle);
 DUET_API int duet_solver_vertices(void* handle);
 DUET_API double duet_solver_preprocess_ms(void* handle);
 
-// Runs with the settings text (key=value lines). 0: done, 1: cancelled, -1: error.
+// The numbers below are named once in core/solver/engine-codes.js (generated engine_codes.h:
+// RunStage, WindowState, RunStatus, KeyframeMethodCode; JS: STAGE, WINDOW_STATE, ...).
+
+// Runs with the settings text (key=value lines). A RunStatus (0 done, 1 cancelled), -1: error.
 DUET_API int duet_solver_run(void* handle, const char* settings);
 
 // Of the last run: frames*vertices*3 solved positions (metres), the Lv0 preview (MR), the
@@ -36,14 +39,14 @@ DUET_API const char* duet_solver_report(void* handle);
 DUET_API int32_t* duet_solver_cancel_flag(void* handle);
 
 // Reconstruction error (eq. 4, m^2) of `count` keyframes chosen by Frame Decimation (method 0)
-// or Curve Simplification (method 1) from the scene's reference motion; -1 on bad arguments.
+// or Curve Simplification (method 1: KeyframeMethodCode) from the scene's reference motion; -1 on bad arguments.
 DUET_API double duet_solver_keyframe_error(void* handle, int method, int count);
 
 // Asynchronous runs, for the browser's solver worker: start returns at once (the run goes on
 // on a pthread), and the caller watches shared memory: duet_solver_live() (frames*vertices*3:
 // the Lv0 preview as soon as Lv0 is done, then each Lv1 window when it is solved),
-// duet_solver_window_states() (0 pending, 1 solving, 2 solved; duet_solver_window_count()
-// windows, whose [k0, k1] pairs are at duet_solver_windows()), duet_solver_stage() (0 idle,
+// duet_solver_window_states() (WindowState: 0 pending, 1 solving, 2 solved; duet_solver_window_count()
+// windows, whose [k0, k1] pairs are at duet_solver_windows()), duet_solver_stage() (RunStage: 0 idle,
 // 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error). Storing a frame in
 // duet_solver_playhead() reorders the windows not yet taken. After stage 4/5/6 call
 // duet_solver_finish() (joins the thread; then report/positions hold the run's result).

@@ -1,8 +1,5 @@
-// Duet - the settings text as the engines read it: parseSettings (solver_codec.h) plus the keys
-// the fidelity work added, which are taken out of the text before parseSettings sees it
-// (solver_codec.cpp is being reshaped on another branch; these fold into it after the merge):
-//   cleanFootSkate=0|1   plants held at the mean of their phase (1) instead of following the
-//                        scaled reference foot (0, default: the input's own motion is kept)
+// Duet - the settings text as the engines read it: parseSettings (solver_codec.h), whose scalar
+// keys are those of core/solver/settings-schema.js (generated settings_table.inc).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 

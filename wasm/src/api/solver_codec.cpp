@@ -102,6 +102,8 @@ void json(std::ostringstream& o, const Metrics& m) {
   o << "]}";
 }
 
+#include "settings_table.inc"  // generated from core/solver/settings-schema.js (build/*/generated)
+
 }  // namespace
 
 SceneInput decodeScene(const uint8_t* bytes, size_t size) {
@@ -195,20 +197,8 @@ Settings parseSettings(const std::string& text, int characters) {
     const size_t eq = line.find('=');
     if (eq == std::string::npos) throw std::invalid_argument("setting line '" + line + "' has no '='");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    if (key == "method") {
-      if (value == "mr")
-        st.method = Method::MR;
-      else if (value == "sp")
-        st.method = Method::SP;
-      else
-        throw std::invalid_argument("setting 'method' must be mr or sp");
-    } else if (key == "solver") {
-      if (value == "lg")
-        st.solver = Solver::LocalGlobal;
-      else if (value == "gn")
-        st.solver = Solver::GaussNewton;
-      else
-        throw std::invalid_argument("setting 'solver' must be lg (local-global) or gn (Gauss-Newton)");
+    if (applySchemaSetting(st, key, value)) {
+      // a scalar setting of core/solver/settings-schema.js (settings_table.inc)
     } else if (key == "scale") {
       const auto v = numbers(key, value);
       if (int(v.size()) != characters)
@@ -220,64 +210,7 @@ Settings parseSettings(const std::string& text, int characters) {
       if (v.size() != 5 || v[0] < 0 || v[0] >= characters)
         throw std::invalid_argument("setting 'segmentScale' is character,spine,head,arms,legs");
       for (int k = 0; k < 4; k++) st.segmentScale[int(v[0])][k] = v[k + 1];
-    } else if (key == "spIterations")
-      st.spIterations = integer(key, value, 0, 1000);
-    else if (key == "anderson")
-      st.anderson = integer(key, value, 0, 50);
-    else if (key == "backtracking")
-      st.backtracking = integer(key, value, 0, 1) == 1;
-    else if (key == "lv0")
-      st.lv0Iterations = integer(key, value, 0, 1000);
-    else if (key == "lv1")
-      st.lv1Iterations = integer(key, value, 0, 1000);
-    else if (key == "morphFraction")
-      st.morphFraction = real(key, value, 0, 1);
-    else if (key == "keyframeMethod") {
-      if (value == "fd")
-        st.keyframeMethod = KeyframeMethod::FrameDecimation;
-      else if (value == "cs")
-        st.keyframeMethod = KeyframeMethod::CurveSimplification;
-      else
-        throw std::invalid_argument("setting 'keyframeMethod' must be fd or cs");
-    } else if (key == "keyframes")
-      st.keyframeCount = integer(key, value, 0, 1000000);
-    else if (key == "maxGap")
-      st.maxGap = integer(key, value, 1, 1000000);
-    else if (key == "collisions")
-      st.collisions = integer(key, value, 0, 1) == 1;
-    else if (key == "traceEnergy")
-      st.traceEnergy = integer(key, value, 0, 1) == 1;
-    else if (key == "rotationInvariant")
-      st.rotationInvariant = integer(key, value, 0, 1) == 1;
-    else if (key == "balance")
-      st.balance = integer(key, value, 0, 1) == 1;
-    else if (key == "threads")
-      st.threads = integer(key, value, 1, 256);
-    else if (key == "playhead")
-      st.playhead = integer(key, value, 0, 100000000);
-    else if (key == "w.laplacian")
-      st.weights.laplacian = real(key, value, 0, 1e6);
-    else if (key == "w.acceleration")
-      st.weights.acceleration = real(key, value, 0, 1e6);
-    else if (key == "w.velocity")
-      st.weights.velocity = real(key, value, 0, 1e6);
-    else if (key == "w.bone")
-      st.weights.bone = real(key, value, 0, 1e6);
-    else if (key == "w.collision")
-      st.weights.collision = real(key, value, 0, 1e6);
-    else if (key == "w.balance")
-      st.weights.balance = real(key, value, 0, 1e6);
-    else if (key == "w.position")
-      st.weights.position = real(key, value, 0, 1e6);
-    else if (key == "w.edit")
-      st.weights.edit = real(key, value, 0, 1e6);
-    else if (key == "w.approach")
-      st.weights.approach = real(key, value, 0, 1e6);
-    else if (key == "w.contact")
-      st.weights.contact = real(key, value, 0, 1e6);
-    else if (key == "w.ground")
-      st.weights.ground = real(key, value, 0, 1e6);
-    else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]
+    } else if (key == "edit") {  // vertex,frame,x,y,z,fadeIn,fadeOut[,weight]
       const auto v = numbers(key, value);
       if (v.size() != 7 && v.size() != 8)
         throw std::invalid_argument("setting 'edit' is vertex,frame,x,y,z,fadeIn,fadeOut[,weight]");
@@ -301,14 +234,10 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
   std::ostringstream o;
   o.precision(9);
   o << "{\"method\":\"" << (st.method == Method::SP ? "sp" : "mr") << "\",\"solver\":\""
-    << (st.solver == Solver::GaussNewton ? "gn" : "lg") << "\",\"weights\":{";
-  const Weights& w = st.weights;
-  const std::pair<const char*, double> weights[] = {
-      {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"velocity", w.velocity}, {"bone", w.bone},
-      {"collision", w.collision}, {"balance", w.balance},           {"position", w.position}, {"edit", w.edit},
-      {"ground", w.ground},       {"approach", w.approach},         {"contact", w.contact}};
-  for (size_t i = 0; i < std::size(weights); i++)
-    o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;
+    << (st.solver == Solver::GaussNewton ? "gn" : "lg") << "\",\"settings\":{";
+  echoSettings(o, st);  // every scalar setting as the engine read it (the schema's keys)
+  o << "},\"weights\":{";
+  echoWeights(o, st);
   o << "},\"threads\":" << r.threads << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";
   for (size_t i = 0; i < r.keyframes.size(); i++) o << (i ? "," : "") << r.keyframes[i];
   o << "],\"windows\":[";

@@ -57,7 +57,7 @@ std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keys) {
 
 RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel,
                                RunControl* control) {
-  auto setStage = [&](int s) {
+  auto setStage = [&](RunStage s) {
     if (control) control->stage.store(s);
   };
   const auto tStart = Clock::now();
@@ -91,30 +91,30 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
 
   if (st.method == Method::SP) {
     const auto t0 = Clock::now();
-    setStage(2);
+    setStage(kStageLv0);
     std::vector<int> all(F);
     for (int f = 0; f < F; f++) all[f] = f;
     res.cancelled = !solveAllFree(all, st.spIterations, "sp", res.spStats);
     res.spMs = msSince(t0);
     res.totalMs = msSince(tStart);
     if (control && control->live) std::copy(res.positions.begin(), res.positions.end(), control->live);
-    setStage(res.cancelled ? 5 : 4);
+    setStage(res.cancelled ? kStageCancelled : kStageDone);
     return res;
   }
 
   // MR: keyframes, then Lv0
-  setStage(1);
+  setStage(kStageKeyframes);
   auto tk = Clock::now();
   res.keyframes = keyframes(st);
   res.keyframesMs = msSince(tk);
   const std::vector<int>& keys = res.keyframes;
   auto t0 = Clock::now();
-  setStage(2);
+  setStage(kStageLv0);
   if (!solveAllFree(keys, st.lv0Iterations, "lv0", res.lv0Stats)) {
     res.cancelled = true;
     res.lv0Ms = msSince(t0);
     res.totalMs = msSince(tStart);
-    setStage(5);
+    setStage(kStageCancelled);
     return res;
   }
   // interpolate the keyframe displacements into the in-between frames: cubic Hermite with
@@ -154,8 +154,8 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   const int W = int(res.windows.size());
   if (control && control->live) std::copy(res.preview.begin(), res.preview.end(), control->live);
   const bool liveStates = control && control->windowState && control->windowCapacity >= W;
-  if (liveStates) std::fill(control->windowState, control->windowState + W, 0);
-  setStage(3);
+  if (liveStates) std::fill(control->windowState, control->windowState + W, int32_t(kWindowPending));
+  setStage(kStageLv1);
   t0 = Clock::now();
   std::vector<char> taken(W, 0);
   std::atomic<bool> stop{false};
@@ -168,7 +168,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     for (int w : windowOrder(res.windows, playhead)) {
       if (taken[w]) continue;
       taken[w] = 1;
-      if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
+      if (liveStates) __atomic_store_n(&control->windowState[w], int32_t(kWindowSolving), __ATOMIC_SEQ_CST);
       return w;
     }
     return -1;
@@ -199,7 +199,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
         if (control && control->live)
           std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
                     control->live + (k0 + 1) * frameSize);
-        if (liveStates) __atomic_store_n(&control->windowState[w], 2, __ATOMIC_SEQ_CST);
+        if (liveStates) __atomic_store_n(&control->windowState[w], int32_t(kWindowSolved), __ATOMIC_SEQ_CST);
         if (progress) progress({"lv1", finished, W, k0 + 1, k1 - 1});
       } catch (...) {
         std::lock_guard<std::mutex> lock(report);
@@ -219,13 +219,13 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     for (auto& th : pool) th.join();
   }
   if (failure) {
-    setStage(6);
+    setStage(kStageError);
     std::rethrow_exception(failure);
   }
   res.cancelled = stop.load() && finished < W;
   res.lv1Ms = msSince(t0);
   res.totalMs = msSince(tStart);
-  setStage(res.cancelled ? 5 : 4);
+  setStage(res.cancelled ? kStageCancelled : kStageDone);
   return res;
 }
 

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine_codes.h"  // generated from core/solver/engine-codes.js (build/*/generated)
 #include "solver/preprocess.h"
 #include "solver/spacetime_problem.h"
 #include "solver/targets.h"
@@ -42,9 +43,9 @@ struct RetargetResult {
 struct RunControl {
   std::atomic<int> playhead{0};
   double* live = nullptr;          // frames * vertices * 3: the Lv0 preview, then each solved window
-  int32_t* windowState = nullptr;  // per window: 0 pending, 1 solving, 2 solved (sized by the caller)
+  int32_t* windowState = nullptr;  // per window: a WindowState (engine_codes.h; sized by the caller)
   int windowCapacity = 0;
-  std::atomic<int> stage{0};  // 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error
+  std::atomic<int> stage{kStageIdle};  // a RunStage (engine_codes.h, from core/solver/engine-codes.js)
 };
 
 class Retargeter {

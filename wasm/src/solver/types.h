@@ -8,6 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "settings_defaults.h"  // generated from core/solver/settings-schema.js (build/*/generated)
+#include "solver/setting_enums.h"
+
 namespace duet {
 
 // Body-segment classes that per-segment scale factors address.
@@ -52,65 +55,53 @@ struct PositionEdit {
   int vertex = 0;
   int frame = 0;
   std::array<double, 3> target{0, 0, 0};
-  int fadeIn = 10, fadeOut = 10;
+  int fadeIn = settings_defaults::editFadeFrames, fadeOut = settings_defaults::editFadeFrames;
   double weight = 0.0;  // 0 means "use Weights::edit"
 };
 
 // Energy and constraint weights (the paper's: acceleration 0.2, bone 4, collision 5,
-// balance 5, position 0.4; Laplacian deformation 1; the velocity term is ours).
+// balance 5, position 0.4; Laplacian deformation 1; the velocity term is ours). The values and
+// their reasons: core/solver/settings-schema.js (w.*) and wasm/BENCHMARKS.md.
 struct Weights {
-  // wasm/BENCHMARKS.md: the paper leaves E_L's scale open; 0.05 balances bones and contacts
-  double laplacian = 0.05;
-  double acceleration = 0.2;
-  double velocity = 0.3;  // velocity of the displacement: holds the low-frequency body drift the acceleration term
-                          // lets through (eq. 6; see BENCHMARKS.md)
-  double bone = 4.0;
-  double collision = 5.0;
-  double balance = 5.0;
-  double position = 0.02;  // morph targets (root layout): weak, scaled with the Laplacian (paper: 0.4 with E_L at 1)
-  double edit = 4.0;       // user posture edits: stronger than the morph layout
-  double ground = 1.0;     // rows of the fixed ground points in the Laplacian
-  double approach = 4.0;   // feet eased into and out of their plants (x fade)
-  double contact = 60.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2; raised from 40 with
-                           // the velocity term, which pulls against contacts (see BENCHMARKS.md)
+  double laplacian = settings_defaults::weights_laplacian;
+  double acceleration = settings_defaults::weights_acceleration;
+  double velocity = settings_defaults::weights_velocity;
+  double bone = settings_defaults::weights_bone;
+  double collision = settings_defaults::weights_collision;
+  double balance = settings_defaults::weights_balance;
+  double position = settings_defaults::weights_position;
+  double edit = settings_defaults::weights_edit;
+  double ground = settings_defaults::weights_ground;
+  double approach = settings_defaults::weights_approach;
+  double contact = settings_defaults::weights_contact;
 };
 
-enum class Method { SP, MR };
-// How an iteration treats the nonlinear terms (bones, contacts, capsules). LocalGlobal projects
-// each onto its target (x_a - x_b -> l n) and keeps one matrix for x, y, z and every iteration,
-// factorised once. GaussNewton linearises each along its current direction (n . (x_a - x_b) = l),
-// which couples x, y and z, and factorises a new 3n-block system every iteration (the paper's
-// formulation, Ho et al. 2010).
-enum class Solver { LocalGlobal, GaussNewton };
-enum class KeyframeMethod { FrameDecimation, CurveSimplification };
-
+// The solver's settings. Every scalar one is declared in core/solver/settings-schema.js (its
+// default, range, unit and reason); the defaults here are that schema's, generated.
 struct Settings {
-  Method method = Method::MR;
-  // local-global: lower bone error at equal time; Gauss-Newton: lower per iteration (wasm/BENCHMARKS.md)
-  Solver solver = Solver::LocalGlobal;
-  bool backtracking = true;  // Gauss-Newton: halve steps that raise the objective (off: the paper's plain iteration)
-  int anderson = 5;  // local-global: Anderson acceleration over this many past iterates (0: off; see BENCHMARKS.md)
+  Method method = settings_defaults::method;
+  Solver solver = settings_defaults::solver;
+  bool backtracking = settings_defaults::backtracking;
+  int anderson = settings_defaults::anderson;
   std::vector<double> scale;                                    // per character, uniform
   std::vector<std::array<double, kSegmentCount>> segmentScale;  // per character, x uniform
-  int spIterations = 10;
-  int lv0Iterations = 10;
-  int lv1Iterations = 5;
-  double morphFraction = 0.0;  // share of iterations over which targets morph from the reference (0: scaled at once,
-                               // measured best; see BENCHMARKS.md)
-  KeyframeMethod keyframeMethod = KeyframeMethod::FrameDecimation;
-  int keyframeCount = 0;  // 0: as few as maxGap allows
-  int maxGap = 10;        // frames between consecutive keyframes, at most (windows under 10 frames, as the paper)
-  bool collisions = true;
-  bool balance = false;
-  bool groundPoints = true;
-  bool rotationInvariant = true;  // Laplacian targets follow each neighbourhood's fitted rotation
-  bool cleanFootSkate = false;    // plants hold still at their phase's mean (removes the input's own skate); off: they
-                                  // follow the scaled input
-  bool traceEnergy = false;       // the objective after every iteration (else after the last only)
+  int spIterations = settings_defaults::spIterations;
+  int lv0Iterations = settings_defaults::lv0Iterations;
+  int lv1Iterations = settings_defaults::lv1Iterations;
+  double morphFraction = settings_defaults::morphFraction;
+  KeyframeMethod keyframeMethod = settings_defaults::keyframeMethod;
+  int keyframeCount = settings_defaults::keyframeCount;
+  int maxGap = settings_defaults::maxGap;
+  bool collisions = settings_defaults::collisions;
+  bool balance = settings_defaults::balance;
+  bool groundPoints = true;  // not a setting: the tests switch the ground rows off
+  bool rotationInvariant = settings_defaults::rotationInvariant;
+  bool cleanFootSkate = settings_defaults::cleanFootSkate;
+  bool traceEnergy = settings_defaults::traceEnergy;
   Weights weights;
   std::vector<PositionEdit> edits;
-  int threads = 1;
-  int playhead = 0;  // Lv1 windows are scheduled from here, in playback order
+  int threads = settings_defaults::threads;
+  int playhead = settings_defaults::playhead;
 };
 
 // Per-iteration statistics of one spacetime problem.

@@ -2,45 +2,56 @@
 // "Advanced". Every change re-solves (the app debounces).
 import { NumberField, Select } from './Slider.jsx';
 import { Toggle } from './Toggle.jsx';
-import { DEFAULT_WEIGHTS } from '../../../core/editor/document.js';
+import { SETTING, SETTINGS } from '../../../core/solver/settings-schema.js';
 
-const WEIGHT_LABELS = {
-  laplacian: 'Laplacian', acceleration: 'Acceleration', velocity: 'Velocity', bone: 'Bone length', collision: 'Collision',
-  balance: 'Balance', position: 'Position (layout)', contact: 'Contact', edit: 'Posture edit',
-};
+// Labels, ranges, words and help of the controls: core/solver/settings-schema.js (entries with a ui).
+const WEIGHTS = SETTINGS.filter((s) => s.ui && s.key.startsWith('w.'));
+const options = (key) => Object.entries(SETTING[key].choices);
+
+function SettingSelect({ name, settings, set, disabled }) {
+  const s = SETTING[name];
+  return <Select label={s.ui.label} value={settings[name]} disabled={disabled} options={options(name)}
+    onChange={(v) => set({ [name]: v })} />;
+}
+
+// A whole number of the schema's, within the editor's range (ui.min/max, else the engine's).
+function SettingNumber({ name, settings, set, disabled, debounceKey }) {
+  const s = SETTING[name];
+  const min = s.ui.min ?? s.min, max = s.ui.max ?? s.max;
+  return <NumberField label={s.ui.label} value={settings[name]} min={min} max={max} disabled={disabled}
+    onChange={(v) => set({ [name]: Math.min(max, Math.max(min, Math.round(v))) }, debounceKey ?? name)} />;
+}
 
 export function SolverPanel({ settings, dispatch, disabled }) {
   if (!settings) return null;
   const set = (patch, key) => dispatch({ type: 'settings', patch }, key);
   const mr = settings.method === 'mr';
+  const field = { settings, set, disabled };
   return (
     <div className="solver-settings">
-      <Select label="Method" value={settings.method} disabled={disabled}
-        options={[['mr', 'Multiresolution (MR)'], ['sp', 'Spacetime (SP)']]} onChange={(v) => set({ method: v })} />
-      <Select label="Solver" value={settings.solver} disabled={disabled}
-        options={[['lg', 'Local-global (fast)'], ['gn', 'Gauss-Newton (precise, 10-50x slower)']]} onChange={(v) => set({ solver: v })} />
+      <SettingSelect name="method" {...field} />
+      <SettingSelect name="solver" {...field} />
       {mr && (
         <>
-          <Select label="Keyframe method" value={settings.keyframeMethod} disabled={disabled}
-            options={[['fd', 'Frame decimation (FD)'], ['cs', 'Curve simplification (CS)']]} onChange={(v) => set({ keyframeMethod: v })} />
+          <SettingSelect name="keyframeMethod" {...field} />
           <Select label="Keyframes by" value={settings.keyframeMode} disabled={disabled}
             options={[['gap', 'Maximum gap'], ['count', 'Count']]} onChange={(v) => set({ keyframeMode: v })} />
-          {settings.keyframeMode === 'count'
-            ? <NumberField label="Keyframe count" value={settings.keyframes} min={2} max={2000} disabled={disabled} onChange={(v) => set({ keyframes: Math.max(2, Math.round(v)) }, 'keyframes')} />
-            : <NumberField label="Maximum gap (frames)" value={settings.maxGap} min={1} max={200} disabled={disabled} onChange={(v) => set({ maxGap: Math.max(1, Math.round(v)) }, 'maxGap')} />}
-          <NumberField label="Lv0 iterations" value={settings.lv0} min={0} max={200} disabled={disabled} onChange={(v) => set({ lv0: Math.max(0, Math.round(v)) }, 'lv0')} />
-          <NumberField label="Lv1 iterations" value={settings.lv1} min={0} max={200} disabled={disabled} onChange={(v) => set({ lv1: Math.max(0, Math.round(v)) }, 'lv1')} />
+          <SettingNumber name={settings.keyframeMode === 'count' ? 'keyframes' : 'maxGap'} {...field} />
+          <SettingNumber name="lv0" {...field} />
+          <SettingNumber name="lv1" {...field} />
         </>
       )}
-      {!mr && <NumberField label="SP iterations" value={settings.spIterations} min={0} max={200} disabled={disabled} onChange={(v) => set({ spIterations: Math.max(0, Math.round(v)) }, 'sp')} />}
+      {!mr && <SettingNumber name="spIterations" debounceKey="sp" {...field} />}
       <details className="advanced">
         <summary>Advanced</summary>
-        <Toggle label="Collisions" checked={settings.collisions} disabled={disabled} onChange={(v) => set({ collisions: v })} />
-        <Toggle label="Balance constraint" checked={settings.balance} disabled={disabled} onChange={(v) => set({ balance: v })} />
-        {Object.keys(DEFAULT_WEIGHTS).map((k) => (
-          <NumberField key={k} label={`${WEIGHT_LABELS[k]} weight`} value={settings.weights[k]} min={0} max={1000} step="any" disabled={disabled}
-            onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)} />
+        {['collisions', 'balance'].map((k) => (
+          <Toggle key={k} label={SETTING[k].ui.label} checked={settings[k]} disabled={disabled} onChange={(v) => set({ [k]: v })} />
         ))}
+        {WEIGHTS.map((s) => {
+          const k = s.key.slice(2);
+          return <NumberField key={k} label={`${s.ui.label} weight`} value={settings.weights[k]} min={s.min} max={s.ui.max}
+            step="any" disabled={disabled} onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)} />;
+        })}
         <button type="button" className="small-button" disabled={disabled} onClick={() => dispatch({ type: 'resetWeights' })}>Default weights</button>
       </details>
     </div>

@@ -1,0 +1,56 @@
+// The solver settings `duet retarget` takes as options, read from core/solver/settings-schema.js
+// (the entries with a `cli`): the parser's spec, the --help lines and the parsed values.
+import { SETTINGS } from '../../core/solver/settings-schema.js';
+import { numberOption } from './parse-args.js';
+
+export const SOLVER_OPTIONS = SETTINGS.filter((s) => s.cli);
+
+/** { name: 'v' | 'flag' } for parseArgs. */
+export function solverOptionSpec() {
+  return Object.fromEntries(SOLVER_OPTIONS.map((s) => [s.cli.name, s.type === 'bool' ? 'flag' : 'v']));
+}
+
+const ARG = { int: ' N', number: ' F', bool: '' };
+
+/** One --help line per option: name, argument, help, range and default. */
+export function solverOptionHelp() {
+  return SOLVER_OPTIONS.map((s) => {
+    const arg = s.type === 'choice' ? ` ${Object.keys(s.choices).join('|')}` : ARG[s.type];
+    const min = s.cli.min ?? s.min,
+      max = s.cli.max ?? s.max;
+    let tail = '';
+    if (s.type === 'choice') tail = ` (default ${s.default})`;
+    else if (s.type !== 'bool')
+      tail = ` (${min} to ${max}${s.unit ? ` ${s.unit}` : ''}, default ${s.cli.defaultText ?? s.default})`;
+    return `  ${`--${s.cli.name}${arg}`.padEnd(24)}${s.cli.help ?? s.help}${tail}`;
+  }).join('\n');
+}
+
+/**
+ * The parsed options (parseArgs' object) -> { [setting key]: value } for every solver option;
+ * an option not given is the schema's default (threads: undefined, its default is the caller's).
+ * Throws `--NAME must be ...` for a value out of range or not one of the words.
+ */
+export function solverOptionValues(o) {
+  const out = {};
+  for (const s of SOLVER_OPTIONS) {
+    const name = s.cli.name,
+      v = o[name];
+    if (v === undefined) {
+      out[s.key] = s.cli.callerDefault ? undefined : s.default;
+    } else if (s.type === 'bool') {
+      out[s.key] = !s.cli.negate;
+    } else if (s.type === 'choice') {
+      const words = Object.keys(s.choices);
+      if (!words.includes(v)) throw new Error(`--${name} must be ${words.join(' or ')} (got '${v}')`);
+      out[s.key] = v;
+    } else {
+      out[s.key] = numberOption(v, name, {
+        min: s.cli.min ?? s.min,
+        max: s.cli.max ?? s.max,
+        integer: s.type === 'int',
+      });
+    }
+  }
+  return out;
+}
