@@ -116,19 +116,20 @@ async function formatSuite() {
   return { passed: files.length - failed, failed, skipped: 0 };
 }
 
-// ESLint (eslint.config.js) and Prettier (.prettierrc.json) over the JavaScript of LINT_DIRS:
-// one test per file and tool, failed if ESLint reports anything (a warning too) or Prettier
-// would change the file. The findings are printed as file:line:col message (rule).
+// ESLint (eslint.config.js) and Prettier (.prettierrc.json) over the JavaScript of LINT_DIRS
+// (Prettier over the TypeScript declarations too): one test per file and tool, failed if ESLint
+// reports anything (a warning too) or Prettier would change the file; and one test for tsc over
+// the typed boundary (tests/types/tsconfig.json). Findings print as file:line:col message (rule).
 const LINT_DIRS = ['core', 'web', 'server', 'bin', 'bench', 'scripts', 'tests'];
 
-function lintFiles() {
+function lintFiles(pattern = /\.(js|jsx|mjs|cjs)$/) {
   const files = [path.join(root, 'eslint.config.js')];
   const walk = (d) => {
     for (const e of fs.readdirSync(d, { withFileTypes: true })) {
       if (e.name.startsWith('.') || e.name === 'node_modules' || e.name === 'fixtures') continue;
       const p = path.join(d, e.name);
       if (e.isDirectory()) walk(p);
-      else if (/\.(js|jsx|mjs|cjs)$/.test(e.name)) files.push(p);
+      else if (pattern.test(e.name)) files.push(p);
     }
   };
   for (const dir of LINT_DIRS) walk(path.join(root, dir));
@@ -153,14 +154,18 @@ async function lintSuite() {
   }
   const listed = path.join(results, 'prettier.txt');
   const out = fs.openSync(listed, 'w');
-  const pr = await run(bin('prettier'), ['--list-different', ...files], { stdio: ['ignore', out, 'inherit'] });
+  const typed = lintFiles(/\.ts$/).filter((f) => f !== 'eslint.config.js');
+  const pr = await run(bin('prettier'), ['--list-different', ...files, ...typed], { stdio: ['ignore', out, 'inherit'] });
   fs.closeSync(out);
   if (pr.error) return { error: `cannot run prettier: ${pr.error.code || pr.error.message} (npm ci installs it)` };
   const unformatted = fs.readFileSync(listed, 'utf8').split('\n').filter(Boolean);
   for (const f of unformatted) console.log(`prettier: ${f} is not formatted (npx prettier --write ${f})`);
   if (pr.code > 1) return { error: `prettier exited with ${pr.code}` };
   failed += unformatted.length;
-  return { passed: 2 * files.length - failed, failed, skipped: 0 };
+  const tsc = await run(bin('tsc'), ['-p', path.join('tests', 'types', 'tsconfig.json')]);
+  if (tsc.error) return { error: `cannot run tsc: ${tsc.error.code || tsc.error.message} (npm ci installs it)` };
+  if (tsc.code !== 0) failed += 1;
+  return { passed: 2 * files.length + typed.length + 1 - failed, failed, skipped: 0 };
 }
 
 function parseTap(file) {

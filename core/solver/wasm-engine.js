@@ -1,7 +1,19 @@
+// @ts-check
 // The solver on the WebAssembly module (wasm/src/api/duet_solver_api.h): one handle per
 // preprocessed scene. Used by the solver worker in the browser and by the CLI's wasm engine.
+// Its API is typed in wasm-engine.d.ts; the codes it reads are named in engine-codes.js.
+import { KEYFRAME_METHOD, RUN_STATUS } from './engine-codes.js';
 
-/** createWasmSolver(module, sceneBytes: Uint8Array) -> solver; throws with the engine's message. */
+/** @param {number} status @returns {'done' | 'cancelled'} */
+const statusName = (status) => (status === RUN_STATUS.cancelled ? 'cancelled' : 'done');
+
+/**
+ * createWasmSolver(module, sceneBytes) -> solver; throws with the engine's message. Checked
+ * against wasm-engine.d.ts (`npm run typecheck`).
+ * @param {import('./wasm-module.js').DuetModule} module
+ * @param {Uint8Array} sceneBytes
+ * @returns {import('./wasm-engine.js').WasmSolver}
+ */
 export function createWasmSolver(module, sceneBytes) {
   const ptr = module._malloc(sceneBytes.length);
   if (!ptr) throw new Error(`the scene (${(sceneBytes.length / 1048576).toFixed(1)} MiB) does not fit in the solver's memory`);
@@ -13,8 +25,10 @@ export function createWasmSolver(module, sceneBytes) {
   const vertices = module._duet_solver_vertices(handle);
   const cancelIndex = module._duet_solver_cancel_flag(handle) >> 2;
   const n = frames * vertices * 3;
+  /** @param {number} p */
   const readF64 = (p) => (p ? new Float64Array(module.HEAPF64.buffer, p, n).slice() : null);
   // Calls fn(handle, settingsPointer) with the settings as a C string; throws the engine's error.
+  /** @param {string} settings @param {(handle: number, settings: number) => number} fn */
   const withSettings = (settings, fn) => {
     const bytes = new TextEncoder().encode(settings);
     const sp = module._malloc(bytes.length + 1);
@@ -32,7 +46,7 @@ export function createWasmSolver(module, sceneBytes) {
     run(settings) {
       const status = withSettings(settings, module._duet_solver_run);
       return {
-        status: status === 1 ? 'cancelled' : 'done',
+        status: statusName(status),
         report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle))),
         positions: readF64(module._duet_solver_positions(handle)),
         preview: readF64(module._duet_solver_preview(handle)),
@@ -41,7 +55,7 @@ export function createWasmSolver(module, sceneBytes) {
     /** Safe from another thread that shares the module's memory. */
     cancel() { Atomics.store(module.HEAP32, cancelIndex, 1); },
     /** Reconstruction error (eq. 4) of count keyframes by 'fd' or 'cs'. */
-    keyframeError(method, count) { return module._duet_solver_keyframe_error(handle, method === 'cs' ? 1 : 0, count); },
+    keyframeError(method, count) { return module._duet_solver_keyframe_error(handle, KEYFRAME_METHOD[method] ?? -1, count); },
     meshEdges(frame) {
       let cap = 1024;
       for (;;) {
@@ -55,7 +69,7 @@ export function createWasmSolver(module, sceneBytes) {
     },
     /**
      * Asynchronous run (pthread): returns { windows: Int32Array of [k0, k1] pairs } at once; then
-     * watch stage(), windowStates(), live(); call finish() once stage() >= 4.
+     * watch stage(), windowState(w), liveFrames(); call finish() once runStopped(stage()).
      */
     start(settings, playhead = 0) {
       withSettings(settings, module._duet_solver_start);
@@ -69,9 +83,10 @@ export function createWasmSolver(module, sceneBytes) {
         keyframes: kc ? new Int32Array(module.HEAP32.buffer, kp, kc).slice() : new Int32Array(0),
       };
     },
-    /** 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error. */
+    /** The run's STAGE code (engine-codes.js: idle, keyframes, lv0, lv1, done, cancelled, error). */
     stage() { return Atomics.load(module.HEAP32, module._duet_solver_stage(handle) >> 2); },
     setPlayhead(frame) { Atomics.store(module.HEAP32, module._duet_solver_playhead(handle) >> 2, frame | 0); },
+    /** Window w's WINDOW_STATE code (pending, solving, solved). */
     windowState(w) { return Atomics.load(module.HEAP32, (module._duet_solver_window_states(handle) >> 2) + w); },
     /** Frames [first, last] of the live buffer as a Float32Array copy (metres). */
     liveFrames(first, last) {
@@ -79,11 +94,11 @@ export function createWasmSolver(module, sceneBytes) {
       const from = base + first * vertices * 3 * 8;
       return Float32Array.from(new Float64Array(module.HEAPF64.buffer, from, (last - first + 1) * vertices * 3));
     },
-    /** After stage() >= 4: joins the run; { status, report } (status 'done' | 'cancelled'). */
+    /** Once runStopped(stage()): joins the run; { status, report } (status 'done' | 'cancelled'). */
     finish() {
       const status = module._duet_solver_finish(handle);
       if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
-      return { status: status === 1 ? 'cancelled' : 'done', report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle) ) || 'null') };
+      return { status: statusName(status), report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle) ) || 'null') };
     },
     dispose() { module._duet_solver_destroy(handle); },
   };

@@ -2,7 +2,9 @@
 // native CLI's files). One format serves both engines, so they get the same bytes.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Scene (little endian): "DUETSCN2", i32 frames, vertices, characters, bones; f64 fps, floorY;
+// Scene: the layout is declared once in core/solver/scene-codec.js (SCENE_LAYOUT; the test
+// tests/cross/scene-codec.test.js holds both codecs to it). In short (little endian):
+//   "DUETSCN2", i32 frames, vertices, characters, bones; f64 fps, floorY;
 //   f64 positions[frames*vertices*3] (metres); i32 vertexCharacter[vertices];
 //   per bone: i32 a, b, character, segment; f64 radius, mass, lengthScale (Bone, types.h);
 //   ("DUETSCN1", without lengthScale, is still read: lengthScale 1)
