@@ -23,7 +23,7 @@ test('the clean-foot-skate toggle is off by default and reaches the solver\'s se
   const { settingsText } = await import('../solver/solver-input.js');
   const doc = initialDocument(scene);
   assert.equal(solverSettings(doc).cleanFootSkate, false);
-  assert.doesNotMatch(settingsText(solverSettings(doc)), /cleanFootSkate/);
+  assert.match(settingsText(solverSettings(doc)), /^cleanFootSkate=0$/m);
   const on = editorReducer(doc, { type: 'settings', patch: { cleanFootSkate: true } });
   assert.match(settingsText(solverSettings(on)), /^cleanFootSkate=1$/m);
 });
