@@ -17,6 +17,9 @@ import { UsageError } from './errors.js';
 import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 import { characterIndex, parseTargets, rigOutputs } from './rig-targets.js';
+import { parseProps } from './props.js';
+import { exportedProps, propFiles } from '../../core/solver/export-props.js';
+import { exportTimes } from '../../core/solver/export-frames.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // DUET_NATIVE_ENGINE: another build of the engine (benchmarks of a before/after pair)
@@ -25,6 +28,10 @@ export const NATIVE_ENGINE = process.env.DUET_NATIVE_ENGINE || path.join(repoRoo
 const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [options]
   --target C=FILE         retarget character C (index or name) onto the rig in FILE (.glb, .gltf, .fbx, .bvh);
                           repeatable; writes NAME.glb and NAME.bvh on the rig (duet map shows the joint mapping)
+  --prop FILE[:fixed|moving][:scale=C]   a prop (.glb/.gltf: its mesh's box, its node's motion; .bvh: one root):
+                          moving (solved as a rigid body, scaled with character C when given) or fixed
+                          (environment, never moves); default: moving when animated; repeatable;
+                          writes NAME.glb (and NAME.bvh for a moving prop)
   --map C=mapping.json    character C's joint mapping (the JSON duet map prints) instead of the automatic one
   --limb-ik               put the rigs' ankles and wrists on the solved ones (two-bone IK; the knees and elbows
                           then take the solve's length residuals)
@@ -54,7 +61,7 @@ const SPEC = {
   scale: 'v', 'segment-scale': 'v', method: 'v', solver: 'v', iterations: 'v', lv0: 'v', lv1: 'v', keyframes: 'v', 'max-gap': 'v',
   'keyframe-method': 'v', fps: 'v', start: 'v', end: 'v', balance: 'flag', 'no-collisions': 'flag', engine: 'v',
   threads: 'v', morph: 'v', take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
-  target: 'list', map: 'list', 'limb-ik': 'flag',
+  target: 'list', map: 'list', 'limb-ik': 'flag', prop: 'list',
   'export-fps': 'v', 'clean-foot-skate': 'flag',
 };
 
@@ -167,8 +174,10 @@ export async function retargetCommand(args) {
     cleanFootSkate: Boolean(o['clean-foot-skate']),
   };
   const targets = await parseTargets(o.target, o.map, scene);
+  scene.props = parseProps(o.prop, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });
-  if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
+  const P = scene.props.length;
+  if (!o.quiet) process.stderr.write(`duet: ${C} characters${P ? `, ${P} prop${P > 1 ? 's' : ''}` : ''}, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
 
@@ -181,6 +190,8 @@ export async function retargetCommand(args) {
     fps, plants: report.plants, scale, segmentScale: segs, outDir: o.out, limbIK: Boolean(o['limb-ik']) }) : null;
   const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);
   if (rigs) files.push(...rigs.files);
+  const times = exportTimes(scene, input, { exportFps, end });
+  for (const [name, bytes] of propFiles(exportedProps(input, positions, times), 1 / exportFps)) files.push([path.join(o.out, name), bytes]);
   const written = files.map(([file, bytes]) => outputs.stage(file, bytes));
   const full = {
     method, solver, engine, threads: report.threads, frames: input.frames, fps,
@@ -192,6 +203,8 @@ export async function retargetCommand(args) {
     iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
     metrics: { ...report.metrics, exportMaxDeviationMm: worstDeviation * 1000 },
     naive: report.naive, fidelity: report.fidelity,
+    ...(P ? { props: { ...report.props, list: scene.props.map((p) => ({ name: p.name, file: p.source.path, kind: p.kind, scaleWith: p.scaleWith })) } } : {}),
+    balance: report.balance,
     ...(rigs ? { rigMetrics: rigs.metrics } : {}),
     timing: {
       ...report.timing,
@@ -216,6 +229,17 @@ export async function retargetCommand(args) {
       `max ${f.inputFootSlideMaxMm.toFixed(1)} mm (${settings.cleanFootSkate ? 'removed: --clean-foot-skate' : 'kept; --clean-foot-skate removes it'})\n`);
     if (f.identity) process.stderr.write(`duet: every scale 1: the result is the input within ${f.identityMaxMm.toFixed(3)} mm (max over joints and frames)\n`);
     process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);
+    if (P) {
+      const r = report.props.result, n = report.props.naive;
+      process.stderr.write(`duet: props: contact points' distance change ${r.contactChangeMm.toFixed(1)} mm (naive ${n.contactChangeMm.toFixed(1)} mm, `
+        + `${r.contactPairs} pairs), deepest capsule in a prop ${r.penetrationMaxMm.toFixed(1)} mm (input ${r.referencePenetrationMaxMm.toFixed(1)} mm), `
+        + `fixed props moved ${r.fixedDisplacementMaxMm.toFixed(2)} mm, moving props' rigidity ${r.rigidityMaxPct.toFixed(3)}%\n`);
+    }
+    if (settings.balance) {
+      const b = report.balance.result;
+      process.stderr.write(`duet: balance: centre of gravity over the support polygon in ${(100 * b.supportedShare).toFixed(1)}% of ${b.frames} `
+        + `body-frames (worst ${b.worstMm.toFixed(1)} mm off; naive ${(100 * report.balance.naive.supportedShare).toFixed(1)}%)\n`);
+    }
     if (rigs) {
       const r = rigs.metrics;
       const bone = r.solved.boneError.map((b) => `${scene.characters[b.character].name} ${b.meanPct.toFixed(2)}% `

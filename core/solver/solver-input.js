@@ -6,6 +6,7 @@ import { sceneVertices } from '../scene/vertices.js';
 import { SEGMENTS, boneKind, findFeet } from './body-model.js';
 import { rigLengthTargets } from '../rig/lengths.js';
 import { meshRadii } from '../rig/radii.js';
+import { PROP_POINTS, propLocalPoints, propPoseAt, transformPoints } from '../scene/prop.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
@@ -26,23 +27,26 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
   const frameMap = [];
   for (let t = start; t <= end + 1e-9; t += step) frameMap.push(t);
   const frames = frameMap.length;
-  const positions = new Float64Array(frames * v.count * 3);
+  const props = propVertices(scene, v.count);
+  const bodyCount = v.count, count = v.count + props.count;
+  const positions = new Float64Array(frames * count * 3);
   const a = new Float64Array(3 * v.count), b = new Float64Array(3 * v.count);
   frameMap.forEach((t, i) => {
     const f0 = Math.floor(t), f1 = Math.min(f0 + 1, scene.frameCount - 1), w = t - f0;
     v.positionsAt(f0, a);
     if (w > 1e-9) {
       v.positionsAt(f1, b);
-      for (let k = 0; k < a.length; k++) positions[i * a.length + k] = a[k] * (1 - w) + b[k] * w;
+      for (let k = 0; k < a.length; k++) positions[i * count * 3 + k] = a[k] * (1 - w) + b[k] * w;
     } else {
-      positions.set(a, i * a.length);
+      positions.set(a, i * count * 3);
     }
+    props.positionsAt(t, positions.subarray((i * count + bodyCount) * 3, (i + 1) * count * 3));
   });
   // floor: the 2nd percentile of each frame's lowest point
   const lows = [];
   for (let i = 0; i < frames; i++) {
     let lo = Infinity;
-    for (let k = 0; k < v.count; k++) lo = Math.min(lo, positions[(i * v.count + k) * 3 + 1]);
+    for (let k = 0; k < bodyCount; k++) lo = Math.min(lo, positions[(i * count + k) * 3 + 1]);
     lows.push(lo);
   }
   lows.sort((x, y) => x - y);
@@ -76,18 +80,43 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       mass: kind.mass, lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
   });
+  const C = scene.characters.length;
+  const vertexCharacter = new Int32Array(count);
+  vertexCharacter.set(v.characterOf);
+  props.list.forEach((p, k) => vertexCharacter.fill(C + k, p.first, p.first + PROP_POINTS));
   return {
-    frames, vertices: v.count, fps, positions, vertexCharacter: v.characterOf, bones,
-    characters: characters.map(({ root, feet }) => ({ root, feet })), floorY, frameMap,
-    vertexInfo: v, lengthTargets,
+    frames, vertices: count, fps, positions, vertexCharacter, bones,
+    characters: characters.map(({ root, feet }) => ({ root, feet }))
+      .concat(props.list.map((p) => ({ root: p.first, feet: [] }))), floorY, frameMap,
+    vertexInfo: v, lengthTargets, bodyVertices: bodyCount,
+    props: props.list.map((p, k) => ({ ...p, character: C + k })),
   };
+}
+
+/**
+ * The props' sample points (core/scene/prop.js) after the bodies' vertices: list[k] = { first,
+ * fixed, scaleWith (-1: none), points (vertex indices, the box corners first), prop };
+ * positionsAt(t, out) writes every prop's points at scene frame t.
+ */
+export function propVertices(scene, base) {
+  const props = scene.props ?? [];
+  const local = props.map((p) => propLocalPoints(p.box));
+  const list = props.map((prop, k) => {
+    const first = base + k * PROP_POINTS;
+    const scaleWith = prop.kind === 'moving' && Number.isInteger(prop.scaleWith) ? prop.scaleWith : -1;
+    return { first, fixed: prop.kind === 'fixed', scaleWith, points: Array.from({ length: PROP_POINTS }, (_, i) => first + i), prop };
+  });
+  const positionsAt = (t, out) => props.forEach((p, k) => transformPoints(propPoseAt(p, t), local[k], out.subarray(k * PROP_POINTS * 3, (k + 1) * PROP_POINTS * 3)));
+  return { list, count: props.length * PROP_POINTS, positionsAt };
 }
 
 /** The scene buffer of wasm/src/api/solver_codec.h. */
 export function encodeSolverInput(input) {
   const C = input.characters.length, B = input.bones.length, V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
-  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8;
+  const props = input.props ?? [];
+  const propBytes = props.length ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length, 0) : 0;
+  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + propBytes;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
@@ -104,6 +133,12 @@ export function encodeSolverInput(input) {
     i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); f64(b.lengthScale ?? 1);
   }
   for (const c of input.characters) { i32(c.root); i32(c.feet.length); for (const f of c.feet) { i32(f.ankle); i32(f.toe); } }
+  // the props section (solver_codec.h): "DUETPRP1", count, per prop character, fixed, scaleWith, points
+  if (props.length) {
+    for (const ch of 'DUETPRP1') dv.setUint8(o++, ch.charCodeAt(0));
+    i32(props.length);
+    for (const p of props) { i32(p.character); i32(p.fixed ? 1 : 0); i32(p.scaleWith); i32(p.points.length); p.points.forEach(i32); }
+  }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);
 }

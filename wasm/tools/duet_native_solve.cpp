@@ -21,6 +21,7 @@
 #include "solver/fidelity.h"
 #include "solver/keyframes.h"
 #include "solver/metrics.h"
+#include "solver/prop_metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
 
@@ -45,8 +46,7 @@ int duetNativeSolve(int argc, char** argv) {
     const std::vector<uint8_t> bytes = tools::readBytes(args[0]);
     const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
-    const int C = int(scene.characters.size());
-    const Settings st = parseSolverSettings(text, C);
+    const Settings st = parseSolverSettings(text, scene);
     ProgressFn progress = [&](const Progress& p) {
       if (!quiet) std::fprintf(stderr, "progress %s %d/%d\n", p.stage.c_str(), p.done, p.total);
     };
@@ -59,9 +59,9 @@ int duetNativeSolve(int argc, char** argv) {
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
     const Metrics m = measure(r.scene(), r.preprocessed(), tg, best.positions.data());
     const Metrics naive = measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
-    std::cout << withFidelity(reportJson(best, m, naive, r.preprocessed(), st),
-                              measureFidelity(r.scene(), r.preprocessed(), tg, st, best))
-              << std::endl;
+    const std::string report = withFidelity(reportJson(best, m, naive, r.preprocessed(), st),
+                                            measureFidelity(r.scene(), r.preprocessed(), tg, st, best));
+    std::cout << withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data()) << std::endl;
     if (args.size() >= 3) {
       std::ofstream out(args[2], std::ios::binary);
       out.write(reinterpret_cast<const char*>(best.positions.data()),

@@ -66,7 +66,7 @@ int duetNativeVelocity(int argc, char** argv) {
     const std::vector<uint8_t> bytes = tools::readBytes(args[0]);
     const std::string text = tools::readFile(args[1]);
     SceneInput scene = decodeScene(bytes.data(), bytes.size());
-    const Settings st = parseSolverSettings(text, int(scene.characters.size()));
+    const Settings st = parseSolverSettings(text, scene);
     Retargeter r(std::move(scene), st.groundPoints);
     const RetargetResult res = r.run(st);
     const SceneInput& s = r.scene();

@@ -19,6 +19,7 @@
 #include "solver/fidelity.h"
 #include "solver/keyframes.h"
 #include "solver/metrics.h"
+#include "solver/prop_metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
 
@@ -59,6 +60,7 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
   h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
   h.report = duet::withFidelity(h.report, duet::measureFidelity(r.scene(), r.preprocessed(), tg, st, h.result));
+  h.report = duet::withPropMeasures(h.report, r.scene(), r.preprocessed(), tg, h.result.positions.data());
   return h.result.cancelled ? 1 : 0;
 }
 
@@ -122,7 +124,7 @@ int duet_solver_run(void* handle, const char* settingsText) {
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
-    const duet::Settings st = duet::parseSolverSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    const duet::Settings st = duet::parseSolverSettings(settingsText, h.retargeter->scene());
     h.cancel.store(0);
     return runInto(h, st, nullptr);
   } catch (const std::bad_alloc&) {
@@ -178,7 +180,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
   SolverHandle& h = *get(handle);
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
-    duet::Settings st = duet::parseSolverSettings(settingsText, int(h.retargeter->scene().characters.size()));
+    duet::Settings st = duet::parseSolverSettings(settingsText, h.retargeter->scene());
     duet::makeTargets(h.retargeter->scene(), h.retargeter->preprocessed(), st);  // validates now, not on the thread
     const duet::SceneInput& s = h.retargeter->scene();
     h.live.assign(s.positions.begin(), s.positions.end());

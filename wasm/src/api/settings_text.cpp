@@ -28,4 +28,15 @@ Settings parseSolverSettings(const std::string& text, int characters) {
   return st;
 }
 
+Settings parseSolverSettings(const std::string& text, const SceneInput& scene) {
+  const int bodies = int(scene.characters.size() - scene.props.size());
+  Settings st = parseSolverSettings(text, bodies);
+  for (const Prop& p : scene.props) {
+    const bool scaled = !p.fixed && p.scaleWith >= 0 && p.scaleWith < bodies;
+    st.scale.push_back(scaled ? st.scale[p.scaleWith] : 1.0);
+    st.segmentScale.push_back({1.0, 1.0, 1.0, 1.0});
+  }
+  return st;
+}
+
 }  // namespace duet

@@ -14,4 +14,8 @@ namespace duet {
 
 Settings parseSolverSettings(const std::string& text, int characters);  // throws std::invalid_argument
 
+// The settings of a scene with props: the text names the bodies only (scale, segmentScale); each
+// prop then takes its scaleWith character's uniform scale (a fixed prop and one without: 1).
+Settings parseSolverSettings(const std::string& text, const SceneInput& scene);
+
 }  // namespace duet

@@ -102,6 +102,39 @@ void json(std::ostringstream& o, const Metrics& m) {
   o << "]}";
 }
 
+// The props section (appended after the characters, optional): "DUETPRP1", i32 count; per prop
+// i32 character, fixed, scaleWith, points; i32 point vertices[points] (Prop, types.h).
+constexpr char kPropsTag[] = "DUETPRP1";
+
+void decodeProps(Reader& r, SceneInput& s) {
+  r.i += 8;
+  const int count = r.get<int32_t>();
+  if (count < 0 || count > 64) throw std::invalid_argument("the scene has an unreasonable number of props");
+  for (int k = 0; k < count; k++) {
+    Prop p;
+    p.character = r.get<int32_t>();
+    p.fixed = r.get<int32_t>() != 0;
+    p.scaleWith = r.get<int32_t>();
+    const int n = r.get<int32_t>();
+    if (n < 8 || n > 4096) throw std::invalid_argument("a prop needs 8 to 4096 sample points");
+    for (int i = 0; i < n; i++) p.points.push_back(r.get<int32_t>());
+    s.props.push_back(std::move(p));
+  }
+}
+
+void encodeProps(const SceneInput& s, std::vector<uint8_t>& out) {
+  if (s.props.empty()) return;
+  out.insert(out.end(), kPropsTag, kPropsTag + 8);
+  put<int32_t>(out, int32_t(s.props.size()));
+  for (const Prop& p : s.props) {
+    put<int32_t>(out, p.character);
+    put<int32_t>(out, p.fixed ? 1 : 0);
+    put<int32_t>(out, p.scaleWith);
+    put<int32_t>(out, int32_t(p.points.size()));
+    for (int v : p.points) put<int32_t>(out, v);
+  }
+}
+
 }  // namespace
 
 SceneInput decodeScene(const uint8_t* bytes, size_t size) {
@@ -148,6 +181,7 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     }
     s.characters.push_back(ch);
   }
+  if (r.i + 8 <= size && std::memcmp(bytes + r.i, kPropsTag, 8) == 0) decodeProps(r, s);
   if (r.i != size) throw std::invalid_argument("scene buffer has trailing bytes");
   return s;
 }
@@ -180,6 +214,7 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
       put<int32_t>(out, f.toe);
     }
   }
+  encodeProps(s, out);
   return out;
 }
 
@@ -273,6 +308,8 @@ Settings parseSettings(const std::string& text, int characters) {
       st.weights.edit = real(key, value, 0, 1e6);
     else if (key == "w.approach")
       st.weights.approach = real(key, value, 0, 1e6);
+    else if (key == "w.rigid")
+      st.weights.rigid = real(key, value, 0, 1e6);
     else if (key == "w.contact")
       st.weights.contact = real(key, value, 0, 1e6);
     else if (key == "w.ground")
@@ -306,7 +343,7 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
   const std::pair<const char*, double> weights[] = {
       {"laplacian", w.laplacian}, {"acceleration", w.acceleration}, {"velocity", w.velocity}, {"bone", w.bone},
       {"collision", w.collision}, {"balance", w.balance},           {"position", w.position}, {"edit", w.edit},
-      {"ground", w.ground},       {"approach", w.approach},         {"contact", w.contact}};
+      {"ground", w.ground},       {"approach", w.approach},         {"contact", w.contact},   {"rigid", w.rigid}};
   for (size_t i = 0; i < std::size(weights); i++)
     o << (i ? "," : "") << '"' << weights[i].first << "\":" << weights[i].second;
   o << "},\"threads\":" << r.threads << ",\"cancelled\":" << (r.cancelled ? "true" : "false") << ",\"keyframes\":[";

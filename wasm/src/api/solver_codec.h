@@ -7,6 +7,8 @@
 //   per bone: i32 a, b, character, segment; f64 radius, mass, lengthScale (Bone, types.h);
 //   ("DUETSCN1", without lengthScale, is still read: lengthScale 1)
 //   per character: i32 root, feet; per foot: i32 ankle, toe.
+//   optional props section: "DUETPRP1", i32 props; per prop: i32 character, fixed, scaleWith,
+//   points, i32 vertex[points] (Prop, types.h; the props' characters follow the bodies').
 // Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
 //   bad values are errors that name the key.
 // Report: JSON (keyframes, windows, per-iteration stats, timing, metrics of the result and of

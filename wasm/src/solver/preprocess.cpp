@@ -40,6 +40,18 @@ void validateScene(const SceneInput& s) {
       for (int v : {f.ankle, f.toe})
         if (v >= s.vertices) fail("a foot vertex is out of range");
   }
+  const int bodies = C - int(s.props.size());
+  for (size_t k = 0; k < s.props.size(); k++) {
+    const Prop& p = s.props[k];
+    if (p.character != bodies + int(k)) fail("props' characters must follow the bodies', in order");
+    if (p.scaleWith >= bodies) fail("a prop scales with a character that is not a body");
+    if (p.points.size() < 8) fail("a prop needs its 8 box corners");
+    for (int v : p.points)
+      if (v < 0 || v >= s.vertices || s.vertexCharacter[v] != p.character)
+        fail("a prop's point is not one of its character's vertices");
+  }
+  for (const Bone& b : s.bones)
+    if (b.character >= bodies) fail("a prop has no bones (its rigidity is its own term)");
 }
 
 void meshPositions(const SceneInput& s, const Preprocessed& pre, int f, double* out) {

@@ -165,6 +165,15 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
       }
     }
   }
+  // a fixed prop is environment: its points are hard-held where the reference has them
+  for (const Prop& prop : s.props) {
+    if (!prop.fixed) continue;
+    for (int f = 0; f < F; f++)
+      for (int v : prop.points) {
+        t.planted[size_t(f) * V + v] = 1;
+        std::copy_n(ref(f, v), 3, target(f, v));
+      }
+  }
   // approaches into and out of each plant phase
   t.approach.assign(F, {});
   const int K = std::max(1, int(std::lround(s.fps * kApproachSeconds)));

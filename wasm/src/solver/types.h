@@ -34,6 +34,18 @@ struct CharacterInfo {
   std::vector<Foot> feet;  // usually left and right
 };
 
+// A prop: a rigid object in the scene (a carried box, a chair, a wall). It is a character without
+// bones or feet whose vertices are sample points of its box: points[0..7] are the box corners,
+// corner k at +x if bit 0 of k, +y if bit 1, +z if bit 2 (in the box's own frame); the rest are
+// more points on its surface. A moving prop is solved as a rigid body (its points' distances held,
+// x the scale of character scaleWith, or 1 when -1); a fixed prop never moves (hard constraint).
+struct Prop {
+  int character = 0;  // the SceneInput::characters entry the prop's vertices belong to
+  bool fixed = false;
+  int scaleWith = -1;       // a body character, or -1: the prop keeps its size
+  std::vector<int> points;  // vertex indices, at least the 8 corners
+};
+
 // The reference motion: every frame's vertex positions for all characters in one world frame.
 struct SceneInput {
   int frames = 0;
@@ -43,7 +55,8 @@ struct SceneInput {
   std::vector<int> vertexCharacter;  // vertices
   std::vector<Bone> bones;           // parents before children within a character
   std::vector<CharacterInfo> characters;
-  double floorY = 0.0;  // height of the floor
+  double floorY = 0.0;      // height of the floor
+  std::vector<Prop> props;  // their characters come after the bodies' (api/solver_codec.h)
 };
 
 // A user's posture edit: vertex should be at target at frame, fading linearly to nothing
@@ -71,6 +84,7 @@ struct Weights {
   double edit = 4.0;       // user posture edits: stronger than the morph layout
   double ground = 1.0;     // rows of the fixed ground points in the Laplacian
   double approach = 4.0;   // feet eased into and out of their plants (x fade)
+  double rigid = 40.0;     // a moving prop's point distances (10 x bone: a prop is rigid, a body is not)
   double contact = 60.0;   // distance of close inter-character pairs, x (1 - d / contactRadius)^2; raised from 40 with
                            // the velocity term, which pulls against contacts (see BENCHMARKS.md)
 };

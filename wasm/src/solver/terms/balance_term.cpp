@@ -7,7 +7,6 @@
 
 namespace duet {
 namespace {
-constexpr double kFootHalfWidth = 0.04;  // metres: support area around a planted contact
 
 Eigen::Vector2d centreOfGravity(const ProblemState& s, int t, int character) {
   Eigen::Vector2d cog(0, 0);

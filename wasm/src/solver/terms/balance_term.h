@@ -12,6 +12,8 @@
 
 namespace duet {
 
+constexpr double kFootHalfWidth = 0.04;  // metres: support area around a planted contact
+
 class BalanceTerm : public Term {
  public:
   explicit BalanceTerm(const Settings& st) : w_(st.weights.balance), on_(st.balance) {}

@@ -37,9 +37,11 @@ struct Extra {
   int64_t key;
 };
 
-// A distance term linearised along n for Gauss-Newton: w (n . sum c x - target)^2.
+// A distance term linearised along n for Gauss-Newton: w (n . sum c x - target)^2. Up to 10
+// coefficients: a capsule point (2) against a point of a prop's box (its 8 corners).
+constexpr int kMaxDirectionalCoefs = 10;
 struct Directional {
-  Coef coefs[4];
+  Coef coefs[kMaxDirectionalCoefs];
   int count;
   double w;
   Eigen::Vector3d n;

@@ -6,6 +6,8 @@
 #include "solver/terms/distance_terms.h"
 #include "solver/terms/laplacian_term.h"
 #include "solver/terms/point_terms.h"
+#include "solver/terms/prop_collision_term.h"
+#include "solver/terms/prop_rigidity_term.h"
 #include "solver/terms/temporal_terms.h"
 
 namespace duet {
@@ -38,6 +40,8 @@ const std::vector<TermRow>& termTable() {
       {"edit", EnergyUse::Reported, make<EditTerm>},
       {"capsule", EnergyUse::Safeguard, make<CapsuleTerm>},
       {"balance", EnergyUse::Safeguard, make<BalanceTerm>},
+      {"propRigidity", EnergyUse::Objective, make<PropRigidityTerm>},
+      {"propCollision", EnergyUse::Safeguard, make<PropCollisionTerm>},
   };
   return table;
 }

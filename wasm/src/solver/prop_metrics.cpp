@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/prop_metrics.h"
+
+#include <algorithm>
+#include <array>
+#include <sstream>
+
+#include "geometry/prop_box.h"
+#include "geometry/support_polygon.h"
+#include "solver/terms/balance_term.h"
+
+namespace duet {
+namespace {
+Eigen::Vector3d at(const double* p, int V, int f, int v) {
+  const double* q = p + (size_t(f) * V + v) * 3;
+  return {q[0], q[1], q[2]};
+}
+
+// deepest overlap (metres, >= 0) of a body bone into any prop at frame f
+double deepest(const SceneInput& s, const double* p, int f, const std::vector<double>& radius) {
+  double worst = 0;
+  for (const Prop& prop : s.props) {
+    std::array<Eigen::Vector3d, 8> c;
+    for (int k = 0; k < 8; k++) c[k] = at(p, s.vertices, f, prop.points[k]);
+    const PropBox box = boxFromCorners(c);
+    for (size_t i = 0; i < s.bones.size(); i++) {
+      const double d =
+          nearestSegmentBoxPoint(box, at(p, s.vertices, f, s.bones[i].a), at(p, s.vertices, f, s.bones[i].b))
+              .box.distance;
+      worst = std::max(worst, radius[i] - d);
+    }
+  }
+  return worst;
+}
+}  // namespace
+
+PropMetrics measureProps(const SceneInput& s, const Targets& tg, const double* p) {
+  PropMetrics m;
+  const int V = s.vertices, F = s.frames;
+  const double* ref = s.positions.data();
+  const int bodies = int(s.characters.size() - s.props.size());
+  std::vector<double> unscaled;
+  for (const Bone& b : s.bones) unscaled.push_back(b.radius);
+  double change = 0;
+  long pairs = 0;
+  for (int f = 0; f < F; f++) {
+    for (const Prop& prop : s.props) {
+      for (int a : prop.points) {
+        for (int v = 0; v < V; v++) {
+          if (s.vertexCharacter[v] >= bodies) continue;
+          const double dr = (at(ref, V, f, a) - at(ref, V, f, v)).norm();
+          if (dr >= kPropContactRadius) continue;
+          change += std::abs((at(p, V, f, a) - at(p, V, f, v)).norm() - dr);
+          pairs++;
+        }
+        if (prop.fixed) {
+          const double moved = (at(p, V, f, a) - at(ref, V, f, a)).norm();
+          m.fixedDisplacementMaxMm = std::max(m.fixedDisplacementMaxMm, 1000 * moved);
+        }
+      }
+      if (prop.fixed) continue;
+      for (size_t i = 0; i < prop.points.size(); i++)
+        for (size_t j = i + 1; j < prop.points.size(); j++) {
+          const int a = prop.points[i], b = prop.points[j];
+          const double l = tg.vertexScale[a] * (at(ref, V, f, a) - at(ref, V, f, b)).norm();
+          if (l < 1e-9) continue;
+          const double e = std::abs((at(p, V, f, a) - at(p, V, f, b)).norm() - l) / l;
+          m.rigidityMaxPct = std::max(m.rigidityMaxPct, 100 * e);
+        }
+    }
+    m.penetrationMaxMm = std::max(m.penetrationMaxMm, 1000 * deepest(s, p, f, tg.boneRadius));
+    m.referencePenetrationMaxMm = std::max(m.referencePenetrationMaxMm, 1000 * deepest(s, ref, f, unscaled));
+  }
+  m.contactPairs = int(pairs / std::max(1, F));
+  m.contactChangeMm = pairs ? 1000 * change / double(pairs) : 0;
+  return m;
+}
+
+BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p) {
+  BalanceMetrics m;
+  const int V = s.vertices;
+  int inside = 0;
+  for (int f = 0; f < s.frames; f++) {
+    for (size_t c = 0; c < s.characters.size(); c++) {
+      if (pre.massWeights[c].empty()) continue;
+      std::vector<Eigen::Vector2d> pts;
+      for (const Foot& foot : s.characters[c].feet)
+        for (int v : {foot.ankle, foot.toe}) {
+          if (v < 0 || !tg.planted[size_t(f) * V + v]) continue;
+          const Eigen::Vector3d q = at(p, V, f, v);
+          for (int sx : {-1, 1})
+            for (int sz : {-1, 1}) pts.emplace_back(q.x() + sx * kFootHalfWidth, q.z() + sz * kFootHalfWidth);
+        }
+      if (pts.empty()) continue;
+      Eigen::Vector2d cog(0, 0);
+      for (auto [v, w] : pre.massWeights[c]) cog += w * Eigen::Vector2d(at(p, V, f, v).x(), at(p, V, f, v).z());
+      const double mm = 1000 * (closestPointInPolygon(supportPolygon(pts), cog) - cog).norm();
+      m.frames++;
+      if (mm <= kBalanceToleranceMm) inside++;
+      m.worstMm = std::max(m.worstMm, mm);
+    }
+  }
+  m.supportedShare = m.frames ? double(inside) / m.frames : 1;
+  return m;
+}
+
+std::string withPropMeasures(const std::string& report, const SceneInput& s, const Preprocessed& pre,
+                             const Targets& tg, const double* positions) {
+  std::ostringstream o;
+  o.precision(9);
+  auto props = [&](const PropMetrics& m) {
+    o << "{\"contactPairs\":" << m.contactPairs << ",\"contactChangeMm\":" << m.contactChangeMm
+      << ",\"penetrationMaxMm\":" << m.penetrationMaxMm
+      << ",\"referencePenetrationMaxMm\":" << m.referencePenetrationMaxMm
+      << ",\"fixedDisplacementMaxMm\":" << m.fixedDisplacementMaxMm << ",\"rigidityMaxPct\":" << m.rigidityMaxPct
+      << '}';
+  };
+  auto balance = [&](const BalanceMetrics& m) {
+    o << "{\"frames\":" << m.frames << ",\"supportedShare\":" << m.supportedShare << ",\"worstMm\":" << m.worstMm
+      << ",\"toleranceMm\":" << kBalanceToleranceMm << '}';
+  };
+  if (!s.props.empty()) {
+    o << ",\"props\":{\"count\":" << s.props.size() << ",\"contactRadius\":" << kPropContactRadius << ",\"result\":";
+    props(measureProps(s, tg, positions));
+    o << ",\"naive\":";
+    props(measureProps(s, tg, tg.naive.data()));
+    o << '}';
+  }
+  o << ",\"balance\":{\"result\":";
+  balance(measureBalance(s, pre, tg, positions));
+  o << ",\"naive\":";
+  balance(measureBalance(s, pre, tg, tg.naive.data()));
+  o << '}';
+  const size_t close = report.find_last_of('}');
+  if (close == std::string::npos) return report;
+  return report.substr(0, close) + o.str() + report.substr(close);
+}
+
+}  // namespace duet

@@ -1,0 +1,51 @@
+// Duet solver - the measures of props and of balance (issue 18; the paper's section 6.4).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// contactChangeMm     pairs (prop point, body vertex) closer than kPropContactRadius in the
+//                     reference frame: mean | |p_a - p_b| - |r_a - r_b| | over pairs and frames (mm)
+// penetrationMaxMm    deepest capsule-box overlap r - d (geometry/prop_box.h) of a body bone into a
+//                     prop, scaled radii; referencePenetrationMaxMm: the input's, unscaled radii (mm)
+// fixedDisplacementMaxMm  largest |p - r| of a fixed prop's point (mm)
+// rigidityMaxPct      moving props: largest | |p_a - p_b| - k |r_a - r_b| | / (k |r_a - r_b|) over
+//                     point pairs and frames, k the prop's scale (%)
+// balance             per body and frame with a planted foot: the distance of the ground projection
+//                     of its centre of gravity (Preprocessed::massWeights) from its support polygon
+//                     (the planted contacts, kFootHalfWidth around each; terms/balance_term.h); the
+//                     share of those frames within kBalanceToleranceMm, and the worst distance (mm)
+#pragma once
+
+#include <string>
+
+#include "solver/preprocess.h"
+#include "solver/targets.h"
+#include "solver/types.h"
+
+namespace duet {
+
+constexpr double kPropContactRadius = 0.15;  // metres
+constexpr double kBalanceToleranceMm = 1.0;
+
+struct PropMetrics {
+  int contactPairs = 0;
+  double contactChangeMm = 0;
+  double penetrationMaxMm = 0, referencePenetrationMaxMm = 0;
+  double fixedDisplacementMaxMm = 0;
+  double rigidityMaxPct = 0;
+};
+
+struct BalanceMetrics {
+  int frames = 0;  // body-frames with support
+  double supportedShare = 1;
+  double worstMm = 0;
+};
+
+PropMetrics measureProps(const SceneInput& scene, const Targets& targets, const double* positions);
+BalanceMetrics measureBalance(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
+                              const double* positions);
+
+// The report with "props":{"result":..,"naive":..} (when the scene has props) and
+// "balance":{"result":..,"naive":..} added as its last fields.
+std::string withPropMeasures(const std::string& report, const SceneInput& scene, const Preprocessed& pre,
+                             const Targets& targets, const double* positions);
+
+}  // namespace duet

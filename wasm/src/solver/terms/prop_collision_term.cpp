@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/terms/prop_collision_term.h"
+
+#include <algorithm>
+
+#include "geometry/prop_box.h"
+
+namespace duet {
+namespace {
+template <class P>
+PropBox boxOf(const Prop& prop, P position) {
+  std::array<Eigen::Vector3d, 8> c;
+  for (int k = 0; k < 8; k++) c[k] = position(prop.points[k]);
+  return boxFromCorners(c);
+}
+
+// c - q, the box point blended from the corners, and the coefficients of that linear form
+struct Gap {
+  Eigen::Vector3d g;
+  Coef coefs[kMaxDirectionalCoefs];
+  int count = 0;
+};
+
+Gap gapOf(const ProblemState& s, int t, const Prop& prop, const Bone& bone, double u,
+          const std::array<double, 3>& fraction) {
+  Gap gap;
+  gap.g = (1 - u) * s.at(t, bone.a) + u * s.at(t, bone.b);
+  gap.coefs[gap.count++] = {t, bone.a, 1 - u};
+  gap.coefs[gap.count++] = {t, bone.b, u};
+  const std::array<double, 8> w = cornerWeights(fraction);
+  for (int k = 0; k < 8; k++) {
+    if (w[k] < 1e-12) continue;
+    gap.g -= w[k] * s.at(t, prop.points[k]);
+    gap.coefs[gap.count++] = {t, prop.points[k], -w[k]};
+  }
+  return gap;
+}
+
+// the separating direction and the signed distance along it
+double separation(const Gap& gap, const Eigen::Vector3d& faceNormal, Eigen::Vector3d* n) {
+  const double along = gap.g.dot(faceNormal), len = gap.g.norm();
+  if (along > 1e-4 && len > 1e-9) {
+    *n = gap.g / len;
+    return len;
+  }
+  *n = faceNormal;
+  return along;
+}
+}  // namespace
+
+void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
+  if (!on_ || step.iteration == 0 || s.ctx.scene->props.empty()) return;
+  const SceneInput& sc = *s.ctx.scene;
+  const Targets& tg = *s.ctx.targets;
+  const int B = int(sc.bones.size()), P = int(sc.props.size());
+  active_.resize(s.blocks());
+  for (int b = 0; b < s.blocks(); b++) {
+    const int t = s.blockNode[b];
+    const int f = s.frameOf(t);
+    std::vector<Active>& active = active_[b];
+    for (int pi = 0; pi < P; pi++) {
+      const Prop& prop = sc.props[pi];
+      const PropBox box = boxOf(prop, [&](int v) { return s.at(t, v); });
+      const PropBox ref = boxOf(prop, [&](int v) { return Eigen::Vector3d(s.reference(f, v)); });
+      Eigen::Array3d lo = s.at(t, prop.points[0]).array(), hi = lo;
+      for (int k = 1; k < 8; k++) {
+        lo = lo.min(s.at(t, prop.points[k]).array());
+        hi = hi.max(s.at(t, prop.points[k]).array());
+      }
+      for (int bi = 0; bi < B; bi++) {
+        const Bone& bone = sc.bones[bi];
+        auto found =
+            std::find_if(active.begin(), active.end(), [&](const Active& q) { return q.prop == pi && q.bone == bi; });
+        const double r = step.morphed(tg.radiusScale[bi]) * bone.radius;
+        const Eigen::Vector3d a = s.at(t, bone.a), c = s.at(t, bone.b);
+        if (found == active.end()) {
+          const Eigen::Array3d clo = a.cwiseMin(c).array() - r, chi = a.cwiseMax(c).array() + r;
+          if ((chi < lo).any() || (hi < clo).any()) continue;  // broad phase: the boxes apart
+        }
+        const Eigen::Vector3d ra(s.reference(f, bone.a)), rc(s.reference(f, bone.b));
+        const double inputDepth = std::max(0.0, bone.radius - nearestSegmentBoxPoint(ref, ra, rc).box.distance);
+        const double allowed = r - inputDepth;
+        if (found == active.end()) {
+          const SegmentBoxPoint near = nearestSegmentBoxPoint(box, a, c);
+          if (near.box.distance >= allowed) continue;
+          found = active.insert(active.end(), {pi, bi, near.u, near.box.fraction, near.box.face, allowed});
+        }
+        found->allowed = allowed;
+        const Gap gap = gapOf(s, t, prop, bone, found->u, found->fraction);
+        Eigen::Vector3d n;
+        const double d = separation(gap, outwardNormal(box, found->face), &n);
+        if (d < allowed) step.activeCollisions++;
+        const Eigen::Vector3d target = std::max(d, allowed) * n;
+        step.eq.add(s, gap.coefs, gap.count, w_, target.data());
+        // keys apart from the capsule pairs' (>= 0, < 2^50) and the balance's (< 0)
+        const int64_t key = (int64_t(1) << 50) + (int64_t(b) * P + pi) * B + bi;
+        step.extra->push_back({std::vector<Coef>(gap.coefs, gap.coefs + gap.count), w_, 7, key});
+        Directional dir{};
+        std::copy_n(gap.coefs, gap.count, dir.coefs);
+        dir.count = gap.count;
+        dir.w = w_;
+        dir.n = n;
+        step.linearise(dir);
+      }
+    }
+  }
+}
+
+double PropCollisionTerm::energy(const ProblemState& s) const {
+  double e = 0;
+  const SceneInput& sc = *s.ctx.scene;
+  for (size_t b = 0; b < active_.size(); b++) {
+    const int t = s.blockNode[b];
+    for (const Active& q : active_[b]) {
+      const Prop& prop = sc.props[q.prop];
+      const PropBox box = boxOf(prop, [&](int v) { return s.at(t, v); });
+      Eigen::Vector3d n;
+      const double d =
+          separation(gapOf(s, t, prop, sc.bones[q.bone], q.u, q.fraction), outwardNormal(box, q.face), &n);
+      if (d < q.allowed) e += w_ * (q.allowed - d) * (q.allowed - d);
+    }
+  }
+  return e;
+}
+
+}  // namespace duet

@@ -1,0 +1,43 @@
+// Duet solver - the bodies' capsules kept out of the props' boxes.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+//   E_P = wK sum_frames sum_active (bone, prop) (max(0, s - d))^2                       (metres^2)
+//   d: the signed distance (metres) from the capsule's axis point c = a + u (b - a) to the box
+//   point q = sum_k w_k corner_k (trilinear weights of its fractions on the box, geometry/prop_box.h),
+//   along n = (c - q) / |c - q| when c is outside that face, else the face's outward normal (d < 0
+//   inside). s = r - max(0, r_ref - d_ref): the capsule radius r (Targets::boneRadius under the
+//   morph) less the input's own depth at that frame (r_ref, d_ref: unscaled radius, reference
+//   distance), so a hand that grips a box may press into it as much as the input's did, no more.
+// A pair joins when the capsule comes within s of the box (not on the first iteration, as the
+// capsule pairs: terms/capsule_term.h) and keeps its u and box point for the rest of the problem,
+// so its coefficients stay fixed for the Woodbury solve. Local step: target max(d, s) n for c - q;
+// Gauss-Newton linearises along n. A fixed prop's corners are fixed: only the body moves.
+// Weight: the collision weight (Weights::collision), as the capsule pairs.
+#pragma once
+
+#include <array>
+
+#include "solver/terms/term.h"
+
+namespace duet {
+
+class PropCollisionTerm : public Term {
+ public:
+  explicit PropCollisionTerm(const Settings& st) : w_(st.weights.collision), on_(st.collisions) {}
+  void localStep(const ProblemState& s, LocalStep& step) override;
+  double energy(const ProblemState& s) const override;
+
+ private:
+  struct Active {
+    int prop, bone;
+    double u;
+    std::array<double, 3> fraction;
+    int face;
+    double allowed;
+  };
+  double w_;
+  bool on_;
+  std::vector<std::vector<Active>> active_;  // per block
+};
+
+}  // namespace duet
