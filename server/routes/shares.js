@@ -44,13 +44,16 @@ export function parseShare(body) {
   return { doc: { scene, settings, edits, result: resultMeta }, clipIds: [...new Set(clips)], clipTokens, bytes };
 }
 
-/** The names in a share's scene that the editor shows (title, files, characters), shown safely. */
+/** The names in a share's scene that the editor shows (title, files, characters, props), shown safely. */
 function shownNames(scene) {
   if (!isPlainObject(scene)) return;
   if (typeof scene.title === 'string') scene.title = shownName(scene.title);
   if (Array.isArray(scene.files)) scene.files = scene.files.map((f) => (typeof f === 'string' ? shownName(f) : f));
   if (Array.isArray(scene.characters)) {
     for (const c of scene.characters) if (isPlainObject(c) && typeof c.name === 'string') c.name = shownName(c.name);
+  }
+  if (Array.isArray(scene.props)) {
+    for (const p of scene.props) if (isPlainObject(p) && typeof p.name === 'string') p.name = shownName(p.name);
   }
 }
 

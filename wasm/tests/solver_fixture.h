@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -83,6 +85,46 @@ inline SceneInput twoCharacterScene(int frames = 60, double fps = 30.0) {
     }
   }
   return s;
+}
+
+// Appends a box prop (a new character, 8 corners then the 6 face centres; Prop, types.h) with
+// centre c(f) and half extents h, turning by `turn` radians per frame about y (0: still).
+template <class Centre>
+inline void addBoxProp(SceneInput& s, Centre c, std::array<double, 3> h, bool fixed, double turn = 0.0) {
+  std::vector<std::array<double, 3>> local;
+  for (int k = 0; k < 8; k++) local.push_back({k & 1 ? h[0] : -h[0], k & 2 ? h[1] : -h[1], k & 4 ? h[2] : -h[2]});
+  for (int a = 0; a < 3; a++)
+    for (double side : {-1.0, 1.0}) {
+      std::array<double, 3> q{0, 0, 0};
+      q[a] = side * h[a];
+      local.push_back(q);
+    }
+  const int V0 = s.vertices, n = int(local.size()), C = int(s.characters.size());
+  std::vector<double> pos(size_t(s.frames) * (V0 + n) * 3);
+  for (int f = 0; f < s.frames; f++) {
+    std::copy_n(&s.positions[size_t(f) * V0 * 3], V0 * 3, &pos[size_t(f) * (V0 + n) * 3]);
+    const std::array<double, 3> o = c(f);
+    const double a = turn * f, cs = std::cos(a), sn = std::sin(a);
+    for (int k = 0; k < n; k++) {
+      double* p = &pos[(size_t(f) * (V0 + n) + V0 + k) * 3];
+      p[0] = o[0] + cs * local[k][0] + sn * local[k][2];
+      p[1] = o[1] + local[k][1];
+      p[2] = o[2] - sn * local[k][0] + cs * local[k][2];
+    }
+  }
+  s.positions = std::move(pos);
+  s.vertices = V0 + n;
+  Prop prop;
+  prop.character = C;
+  prop.fixed = fixed;
+  for (int k = 0; k < n; k++) {
+    s.vertexCharacter.push_back(C);
+    prop.points.push_back(V0 + k);
+  }
+  CharacterInfo ch;
+  ch.root = V0;
+  s.characters.push_back(ch);
+  s.props.push_back(prop);
 }
 
 }  // namespace duet::fixture

@@ -20,7 +20,8 @@ namespace {
 
 // A small problem whose every term is active: uneven node spacing with fixed end nodes (the
 // temporal terms' fixed share), scaled bodies starting unscaled and shaken (bones and contacts
-// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit.
+// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit, and a
+// moving box around character 0's left hand (its rigidity shaken, the hand's capsule inside it).
 struct TermScene {
   SceneInput scene = fixture::twoCharacterScene(30);
   Preprocessed pre;
@@ -33,8 +34,14 @@ struct TermScene {
     // character 1 lifts its left foot from frame 12: a plant ends inside the problem (approach)
     for (int f = 12; f < scene.frames; f++)
       for (int v : {17 + 12, 17 + 15}) scene.positions[(size_t(f) * scene.vertices + v) * 3 + 1] += 0.1 * (f - 11);
+    fixture::addBoxProp(
+        scene,
+        [](int) {
+          return std::array<double, 3>{0.45, 1.3, 0.05};
+        },
+        {0.1, 0.1, 0.1}, false, 0.02);
     pre = preprocess(scene, true);
-    st.scale = {1.3, 0.8};
+    st.scale = {1.3, 0.8, 1.0};
     st.balance = true;
     st.edits.push_back({5, 13, {0.3, 1.5, 0.1}, 3, 3, 0.0});
     tg = makeTargets(scene, pre, st);

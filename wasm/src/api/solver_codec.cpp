@@ -310,6 +310,8 @@ Settings parseSettings(const std::string& text, int characters) {
       st.weights.approach = real(key, value, 0, 1e6);
     else if (key == "w.rigid")
       st.weights.rigid = real(key, value, 0, 1e6);
+    else if (key == "w.propCollision")
+      st.weights.propCollision = real(key, value, 0, 1e6);
     else if (key == "w.contact")
       st.weights.contact = real(key, value, 0, 1e6);
     else if (key == "w.ground")

@@ -12,7 +12,8 @@
 // capsule pairs: terms/capsule_term.h) and keeps its u and box point for the rest of the problem,
 // so its coefficients stay fixed for the Woodbury solve. Local step: target max(d, s) n for c - q;
 // Gauss-Newton linearises along n. A fixed prop's corners are fixed: only the body moves.
-// Weight: the collision weight (Weights::collision), as the capsule pairs.
+// Weight: Weights::propCollision, stronger than the capsule pairs': a prop's contact points pull its
+// surface toward the hands (the contact term), which the capsule pairs between bodies do not face.
 #pragma once
 
 #include <array>
@@ -23,7 +24,7 @@ namespace duet {
 
 class PropCollisionTerm : public Term {
  public:
-  explicit PropCollisionTerm(const Settings& st) : w_(st.weights.collision), on_(st.collisions) {}
+  explicit PropCollisionTerm(const Settings& st) : w_(st.weights.propCollision), on_(st.collisions) {}
   void localStep(const ProblemState& s, LocalStep& step) override;
   double energy(const ProblemState& s) const override;
 

@@ -1,0 +1,48 @@
+#!/usr/bin/env node
+// bench:props (issue 18): the generated prop scenes (core/demo/prop-scenes.js) retargeted at
+// +-20 % with the native engine: the props' measures against the naive retarget (contact points'
+// distance change, deepest capsule in a prop against the input's, fixed props' displacement,
+// moving props' rigidity); then the paper's section 6.4 case: the carry retargeted to 10 % larger
+// carriers with balance on, with and without the box: the share of body-frames whose centre of
+// gravity is over the support polygon, and the worst distance. Options: --weights k=v,... (w.*).
+import { makePropScene, PROP_SCENES } from '../core/demo/prop-scenes.js';
+import { makeScene } from '../core/scene/scene.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
+import { runNativeEngine } from '../bin/commands/retarget.js';
+
+const args = process.argv.slice(2);
+const weights = Object.fromEntries((args[args.indexOf('--weights') + 1] && args.includes('--weights')
+  ? args[args.indexOf('--weights') + 1].split(',') : []).map((kv) => kv.split('=')).map(([k, v]) => [k, Number(v)]));
+const only = args.includes('--case') ? args[args.indexOf('--case') + 1].split(',') : PROP_SCENES;
+
+export async function solveProps(name, scale, { props = true, balance = false, extra = {} } = {}) {
+  const made = makePropScene(name);
+  const scene = makeScene(made.characters);
+  scene.props = props ? made.props : [];
+  const input = buildSolverInput(scene, { fps: 30 });
+  const text = settingsText({ scale: made.characters.map(() => scale), threads: 1, balance, weights: { ...weights, ...extra } });
+  const { report } = await runNativeEngine(encodeSolverInput(input), text, { quiet: true });
+  return report;
+}
+
+const f = (v, d = 1) => Number(v).toFixed(d);
+if (import.meta.url === `file://${process.argv[1]}`) {
+  console.log('| case | scale | contact change mm (naive) | pairs | deepest mm (input) | fixed moved mm | rigidity % | bone err % | ms |');
+  console.log('|---|---|---|---|---|---|---|---|---|');
+  for (const name of only) for (const scale of [1.2, 0.8]) {
+    const r = await solveProps(name, scale);
+    const p = r.props.result, n = r.props.naive;
+    console.log(`| ${name} | ${scale} | ${f(p.contactChangeMm)} (${f(n.contactChangeMm)}) | ${p.contactPairs} | ${f(p.penetrationMaxMm)} `
+      + `(${f(p.referencePenetrationMaxMm)}) | ${f(p.fixedDisplacementMaxMm, 3)} | ${f(p.rigidityMaxPct, 3)} | ${f(r.metrics.boneErrorPct, 2)} | ${f(r.timing.totalMs, 0)} |`);
+  }
+  if (only.includes('carry')) {
+    console.log('\nSection 6.4: carry at 1.1 x, balance on');
+    console.log('| props | balance | supported share (naive) | worst mm (naive) | frames |');
+    console.log('|---|---|---|---|---|');
+    for (const props of [true, false]) for (const balance of [false, true]) {
+      const r = await solveProps('carry', 1.1, { props, balance });
+      const b = r.balance.result, n = r.balance.naive;
+      console.log(`| ${props ? 'box' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% (${f(100 * n.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}) | ${b.frames} |`);
+    }
+  }
+}

@@ -1,0 +1,99 @@
+// Props (issue 18) in the solver: the scene codec carries them, the settings give each its
+// scale, a fixed prop never moves, a moving prop stays rigid and is pushed out of the bodies'
+// capsules, the box geometry's signed distance.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include "api/settings_text.h"
+#include "api/solver_codec.h"
+#include "geometry/prop_box.h"
+#include "solver/prop_metrics.h"
+#include "solver/retarget.h"
+#include "solver/targets.h"
+#include "solver_fixture.h"
+
+using namespace duet;
+
+namespace {
+// a box between the two characters' reaching left hands (x 0.2, z near 0)
+SceneInput carryScene(bool fixed) {
+  SceneInput s = fixture::twoCharacterScene(40);
+  fixture::addBoxProp(
+      s,
+      [](int f) {
+        return std::array<double, 3>{0.2 + 0.04 * std::sin(2.0 * f / 30.0), 1.3, 0.0};
+      },
+      {0.08, 0.08, 0.12}, fixed, fixed ? 0.0 : 0.01);
+  return s;
+}
+}  // namespace
+
+TEST(Props, TheCodecCarriesThePropsSection) {
+  SceneInput s = carryScene(false);
+  s.props[0].scaleWith = 1;
+  const std::vector<uint8_t> bytes = encodeScene(s);
+  const SceneInput back = decodeScene(bytes.data(), bytes.size());
+  ASSERT_EQ(back.props.size(), 1u);
+  EXPECT_EQ(back.props[0].character, 2);
+  EXPECT_FALSE(back.props[0].fixed);
+  EXPECT_EQ(back.props[0].scaleWith, 1);
+  EXPECT_EQ(back.props[0].points, s.props[0].points);
+  std::vector<uint8_t> cut(bytes.begin(), bytes.end() - 4);
+  EXPECT_THROW(decodeScene(cut.data(), cut.size()), std::invalid_argument);
+}
+
+TEST(Props, SettingsNameTheBodiesAndThePropTakesItsCharactersScale) {
+  SceneInput s = carryScene(false);
+  s.props[0].scaleWith = 0;
+  const Settings st = parseSolverSettings("scale=1.2,0.8\n", s);
+  ASSERT_EQ(st.scale.size(), 3u);
+  EXPECT_DOUBLE_EQ(st.scale[2], 1.2);
+  s.props[0].fixed = true;
+  EXPECT_DOUBLE_EQ(parseSolverSettings("scale=1.2,0.8\n", s).scale[2], 1.0);
+  EXPECT_THROW(parseSolverSettings("scale=1.2,0.8,1\n", s), std::invalid_argument);
+}
+
+TEST(Props, APropWithBonesOrForeignPointsIsRefused) {
+  SceneInput s = carryScene(false);
+  s.props[0].points[3] = 0;  // a body's vertex
+  EXPECT_THROW(validateScene(s), std::invalid_argument);
+  s = carryScene(false);
+  s.bones.push_back({s.props[0].points[0], s.props[0].points[1], 2, kSpine, 0.05, 0.0});
+  EXPECT_THROW(validateScene(s), std::invalid_argument);
+}
+
+TEST(Props, AFixedPropStaysAndAMovingOneStaysRigidAndOutOfTheCapsules) {
+  for (bool fixed : {true, false}) {
+    Retargeter r(carryScene(fixed));
+    const Settings st = parseSolverSettings("scale=1.2,1.2\n", r.scene());
+    const RetargetResult res = r.run(st);
+    const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+    const PropMetrics m = measureProps(r.scene(), tg, res.positions.data());
+    const PropMetrics naive = measureProps(r.scene(), tg, tg.naive.data());
+    if (fixed)
+      EXPECT_EQ(m.fixedDisplacementMaxMm, 0.0);
+    else
+      EXPECT_LT(m.rigidityMaxPct, 0.1);
+    EXPECT_LE(m.penetrationMaxMm, std::max(m.referencePenetrationMaxMm, naive.penetrationMaxMm) + 0.5)
+        << (fixed ? "fixed" : "moving");
+    EXPECT_LT(m.contactChangeMm, naive.contactChangeMm) << (fixed ? "fixed" : "moving");
+  }
+}
+
+TEST(Props, BoxSignedDistance) {
+  std::array<Eigen::Vector3d, 8> c;
+  for (int k = 0; k < 8; k++) c[k] = Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 2 : -2, k & 4 ? 3 : -3);
+  const PropBox box = boxFromCorners(c);
+  EXPECT_NEAR(nearestBoxPoint(box, {0, 0, 0}).distance, -1.0, 1e-12);
+  EXPECT_NEAR(nearestBoxPoint(box, {2, 0, 0}).distance, 1.0, 1e-12);
+  EXPECT_NEAR(nearestBoxPoint(box, {2, 3, 0}).distance, std::sqrt(2.0), 1e-12);
+  const BoxPoint p = nearestBoxPoint(box, {0.5, 1.9, 0});
+  EXPECT_EQ(p.face, 3);  // +y
+  EXPECT_NEAR(p.distance, -0.1, 1e-12);
+  const auto w = cornerWeights(p.fraction);
+  Eigen::Vector3d q(0, 0, 0);
+  for (int k = 0; k < 8; k++) q += w[k] * c[k];
+  EXPECT_NEAR((q - Eigen::Vector3d(0.5, 2, 0)).norm(), 0.0, 1e-12);
+  const SegmentBoxPoint sp = nearestSegmentBoxPoint(box, {-3, 0, 0}, {3, 0, 0});
+  EXPECT_NEAR(sp.box.distance, -1.0, 1e-9);
+}
