@@ -18,6 +18,9 @@ import { iterationSeries, keyframeCounts } from './measures.js';
 import { useExport } from './useExport.js';
 import { useTargets, useTargetMotions, useTargetView, useSolveInputProbe } from './useTargets.js';
 import { useShare } from './useShare.js';
+import { useProps } from './useProps.js';
+import { solvedPropPoses } from '../../../core/solver/export-props.js';
+import { PropsPanel } from '../ui/PropsPanel.jsx';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
 import { initialDocument, documentFromShare, sceneKey, solverSettings } from '../../../core/editor/document.js';
@@ -69,6 +72,7 @@ export default function App() {
   const { reset } = editor;
   const solver = useSolver();
   const tg = useTargets({ project, setMessage }); // the performers' own characters (issue #11)
+  const pr = useProps({ project, setMessage }); // props (issue #18)
 
   // A new project starts a fresh document (and undo history); a shared one rebuilds the
   // share's document and holds its stored result (no solve) until Re-solve or a change.
@@ -94,8 +98,8 @@ export default function App() {
   // clips + units/offsets -> scene -> solver input (the timeline runs on solver frames)
   const geometryKey = doc ? sceneKey(doc) : '';
   const scene = useMemo(
-    () => (doc && project.characters ? editedScene(project.characters, doc.characters) : null),
-    [project.characters, geometryKey], // eslint-disable-line react-hooks/exhaustive-deps
+    () => (doc && project.characters ? { ...editedScene(project.characters, doc.characters), props: pr.props } : null),
+    [project.characters, geometryKey, pr.props], // eslint-disable-line react-hooks/exhaustive-deps
   );
   const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets: tg.solver }) : null),
     [scene, tg.solver]);
@@ -130,6 +134,8 @@ export default function App() {
     [live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const track = useMemo(() => (input ? vertexTrack(input, live ? live.positions : input.positions) : null),
     [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
+  const propViews = useMemo(() => (input?.props?.length ? solvedPropPoses(input, live ? live.positions : input.positions)
+    .map((poses, k) => ({ ...input.props[k].prop, poses })) : []), [input, live, rt.version]); // eslint-disable-line react-hooks/exhaustive-deps
   const [layers, setLayers] = useState(NO_LAYERS);
   const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
   const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales,
@@ -231,7 +237,7 @@ export default function App() {
   const runExport = exp.run;
   const solveUnderway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
     && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving' || (!holding && !rt.upToDate));
-  const share = useShare({ project, doc, live, targets: tg.targets, finished, solveUnderway, rt, setMessage });
+  const share = useShare({ project, doc, live, targets: tg.targets, props: pr.props, finished, solveUnderway, rt, setMessage });
   const sharing = share.task;
   const onResolve = () => { if (holding) setHold(null); else rt.resolve(); };
 
@@ -307,6 +313,7 @@ export default function App() {
                   onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, s) => tg.edit(i, j, s)}
                   onReset={() => tg.reset(i)} />
               )} />
+            <PropsPanel props={pr.props} names={names} disabled={!scene} onAdd={pr.add} onUpdate={pr.update} onRemove={pr.remove} />
           </Panel>
           <Panel title="Solver">
             <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
@@ -345,6 +352,7 @@ export default function App() {
           targetMotions={targetView.motions}
           targetGhosts={targetView.ghosts}
           sourceColors={targetView.sourceColors}
+          props={propViews}
         >
           <DropHint empty={!scene} dragging={drop.dragging} />
           <span className={`frame-badge ${frameState}`} aria-hidden="true">{frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}</span>

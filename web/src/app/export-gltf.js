@@ -7,6 +7,7 @@ import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { jointLocalTransform } from '../../../core/scene/fk.js';
 import { characterColor } from './colors.js';
 import { download, exportName, sceneStem } from './download.js';
+import { addPropNodes } from './export-props-gltf.js';
 
 const m3 = new THREE.Matrix4();
 // Animation tracks address nodes by name; three's PropertyBinding reserves [ ] . : /
@@ -71,6 +72,7 @@ export async function sceneToGLB(retargeted, name = 'duet') {
   root.name = name;
   const tracks = [];
   retargeted.characters.forEach((ch, i) => root.add(characterNodes(ch, i, tracks)));
+  addPropNodes(root, retargeted.props, retargeted.propFrameTime, tracks); // issue 18
   const duration = Math.max(...retargeted.characters.map((c) => c.frameCount * c.frameTime));
   const clip = new THREE.AnimationClip('retargeted', duration, tracks);
   return new GLTFExporter().parseAsync(root, { binary: true, animations: [clip], onlyVisible: false });

@@ -20,11 +20,12 @@
 import { createShare, uploadClips, deleteShare, shareIdFromPath } from '../../../core/share/share-api.js';
 import { sharedCharacters, solverSettings } from '../../../core/editor/document.js';
 import { sharedTargets } from './targets.js';
+import { sharedProps } from '../../../core/share/share-props.js';
 
 export const SHARE_FPS = 30;
 
 /** The share's body (before share-api adds the clip ids): pure, for tests and tools. */
-export function sharePayload({ files, doc, live, title = '', takes = {}, targets = [] }) {
+export function sharePayload({ files, doc, live, title = '', takes = {}, targets = [], props = [] }) {
   const rigs = [];
   const shared = sharedTargets(targets).map((t, c) => {
     if (!t) return null;
@@ -36,6 +37,7 @@ export function sharePayload({ files, doc, live, title = '', takes = {}, targets
     rigs,
     scene: {
       ...(rigs.length ? { targets: shared } : {}),
+      ...(props.length ? { props: sharedProps(props) } : {}),
       characters: sharedCharacters(doc),
       title,
       takes,
@@ -64,10 +66,10 @@ export function shareErrorText(e) {
   return `Could not share: ${m}`;
 }
 
-export async function shareResult({ files, doc, live, title, takes, targets }, { onStage = () => {} } = {}) {
+export async function shareResult({ files, doc, live, title, takes, targets, props }, { onStage = () => {} } = {}) {
   if (!doc || !files?.length) return { ok: false, message: 'Nothing to share: open clips first.' };
   if (!live?.report) return { ok: false, message: 'Only a finished result can be shared: wait for the solve to finish.' };
-  const payload = sharePayload({ files, doc, live, title, takes, targets });
+  const payload = sharePayload({ files, doc, live, title, takes, targets, props });
   try {
     onStage('Uploading the clips');
     await uploadClips(files); // only what the server does not hold yet; createShare reuses the ids

@@ -5,6 +5,10 @@ import { useState } from 'react';
 import { retargetedScene, exportBVH } from './export-bvh.js';
 import { exportGLTF } from './export-gltf.js';
 import { exportTargets } from './export-targets.js';
+import { exportedProps, propCharacter } from '../../../core/solver/export-props.js';
+import { exportTimes } from '../../../core/solver/export-frames.js';
+import { writeBVH } from '../../../core/formats/bvh.js';
+import { download, exportName } from './download.js';
 
 export function useExport({ live, scene, input, doc, title, targets, limbIK, setMessage }) {
   const [task, setTask] = useState(null);
@@ -22,11 +26,21 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
       const positions = live.positions;
       const done = await exportTargets(kind, { targets, names, scene, input, positions, scales, limbIK },
         { onProgress: (fraction) => setTask({ label, since, fraction }) });
-      if (onRig.some((x) => !x)) {
+      // the props at the characters' export frames (the capture's), as solved (issue 18)
+      const props = input.props?.length ? exportedProps(input, positions, exportTimes(scene, input)) : [];
+      if (onRig.some((x) => !x) || props.length) {
         const retargeted = retargetedScene(scene, input, live.positions, doc);
         retargeted.characters = retargeted.characters.filter((_, c) => !onRig[c]);
-        if (kind === 'bvh') done.push(...await exportBVH(retargeted));
-        else done.push(await exportGLTF(retargeted, title || 'duet-scene'));
+        retargeted.props = props;
+        retargeted.propFrameTime = scene.characters[0].frameTime;
+        if (kind === 'bvh') {
+          done.push(...await exportBVH(retargeted));
+          for (const { prop, poses } of props.filter((p) => p.prop.kind === 'moving')) {
+            const name = exportName(prop.name, 'bvh');
+            download(name, writeBVH(propCharacter(prop, poses, retargeted.propFrameTime), { includeRestFrame: false }), 'text/plain');
+            done.push(name);
+          }
+        } else done.push(await exportGLTF(retargeted, title || 'duet-scene'));
       }
       const unfinished = live.report ? '' : ' (from the unfinished solve)';
       setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${unfinished}` });

@@ -4,7 +4,7 @@
 import { useEffect, useRef, useState } from 'react';
 import { deleteSharedLink, shareResult } from './share.js';
 
-export function useShare({ project, doc, live, targets, finished, solveUnderway, rt, setMessage }) {
+export function useShare({ project, doc, live, targets, props = [], finished, solveUnderway, rt, setMessage }) {
   const [task, setTask] = useState(null); // progress task while uploading
   const [link, setLink] = useState(null);
   const whenDone = useRef(false);
@@ -14,7 +14,7 @@ export function useShare({ project, doc, live, targets, finished, solveUnderway,
     setTask({ label: 'Sharing', fraction: null, since });
     try {
       const { files, title, takes } = project;
-      const r = await shareResult({ files, doc, live, title, takes, targets },
+      const r = await shareResult({ files, doc, live, title, takes, targets, props },
         { onStage: (label) => setTask({ label, fraction: null, since }) });
       if (r.ok) { setLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
     } finally { setTask(null); }

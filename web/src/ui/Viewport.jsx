@@ -1,6 +1,6 @@
 // Hosts the three.js viewer in a canvas and pushes props into it (one way: props -> viewer).
 // Exposes what it draws as data attributes for tests and tools:
-//   data-characters, data-frame, data-mesh-edges (edges drawn now; 0 when hidden),
+//   data-characters, data-props (props drawn), data-frame, data-mesh-edges (edges drawn now; 0 when hidden),
 //   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or ""),
 //   data-targets (characters drawn as their target character), data-skinned (of those, with a
 //   skinned mesh), data-target-ghosts (target rest poses drawn), data-highlight (figures with
@@ -15,7 +15,7 @@ import { createViewer } from '../viewer/viewer.js';
 export function Viewport({
   figures, frames, ghost, frame, track, trackColors, floorY, meshEdges, layers, bones, plants, bodies, follow,
   selection, onSelectJoint, onDragJoint, editing = true, cameraResetToken = 0, children,
-  targets = null, targetMotions = null, targetGhosts = null, sourceColors = null,
+  targets = null, targetMotions = null, targetGhosts = null, sourceColors = null, props = null,
 }) {
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
@@ -52,6 +52,7 @@ export function Viewport({
   useEffect(() => { viewer?.setTargetGhosts(targetGhosts ?? []); }, [viewer, targetGhosts]);
   useEffect(() => { viewer?.setSourceColors(sourceColors ?? []); }, [viewer, sourceColors, figures]);
   useEffect(() => { viewer?.setLayers(layers); }, [viewer, layers]);
+  useEffect(() => { viewer?.setProps(props ?? []); }, [viewer, props]);
   useEffect(() => { viewer?.setFollow(follow); }, [viewer, follow]);
   useEffect(() => { viewer?.setFrame(frame); }, [viewer, frame]);
   useEffect(() => { if (cameraResetToken) viewer?.frameCamera(); }, [viewer, cameraResetToken]);
@@ -60,12 +61,13 @@ export function Viewport({
   }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
   // what is drawn, for the data attributes
   useEffect(() => { if (viewer) setInfo(viewer.info()); }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
-    targets, targetMotions, targetGhosts]);
+    targets, targetMotions, targetGhosts, props]);
 
   return (
     <div
       className="viewport"
       data-characters={info.characters ?? 0}
+      data-props={info.props ?? 0}
       data-frame={frame}
       data-mesh-edges={info.meshEdges ?? 0}
       data-ghosts={info.ghosts ?? 0}

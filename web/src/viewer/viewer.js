@@ -14,6 +14,7 @@
 //   viewer.setTargets([...]); viewer.setTargetMotions([...]); viewer.setTargetGhosts([...])
 //   viewer.setSourceColors([colors | null, ...])   (target-layer.js: the user's own characters)
 //   viewer.setLayers({ targets, restGhost })      targets: draw a character as its target
+//   viewer.setProps([{ name, box, poses, kind }])   the scene's props (prop-meshes.js)
 // It renders on demand (after a change or while the camera is moving), not in a busy loop.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -26,6 +27,7 @@ import { createBalanceOverlay } from './balance-overlay.js';
 import { createJointEditor } from './joint-editor.js';
 import { frameCameraOn } from './camera-framing.js';
 import { createTargetLayer } from './target-layer.js';
+import { createPropMeshes } from './prop-meshes.js';
 
 const GHOST_COLOR = '#d9dee8';
 
@@ -140,8 +142,12 @@ export function createViewer(canvas, { onRender } = {}) {
     frameCamera();
   }
 
+  const propMeshes = createPropMeshes();
+  scene.add(propMeshes.object);
+
   function setFrame(f) {
     frame = f;
+    propMeshes.setFrame(f);
     for (const fig of figures) fig.setFrame(f);
     for (const g of ghosts) g.setFrame(f);
     targets.setFrame(f);
@@ -156,6 +162,8 @@ export function createViewer(canvas, { onRender } = {}) {
 
   return {
     setCharacters,
+    /** The props: [{ name, kind, box, poses (12 per solver frame) }]. */
+    setProps(list) { propMeshes.setProps(list); propMeshes.setFrame(frame); requestRender(); },
     setFrame,
     /** New motion for the current figures (same skeletons): [frames per character]. */
     setCharacterFrames(list) {
@@ -225,6 +233,7 @@ export function createViewer(canvas, { onRender } = {}) {
         capsules: capsules.count,
         plants: plants.count,
         balance: balance.count,
+        props: propMeshes.count,
         selection: joints.selection,
         dragging: joints.dragging,
         ...targets.info(),

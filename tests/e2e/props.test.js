@@ -1,0 +1,99 @@
+// End-to-end: props (issue 18). The real server and Chromium on the demo scene: "Add prop" with a
+// moving box (a GLB the project's own writer makes, animated beside the dancers) puts it in the
+// characters panel, its points join the solver's vertices, the solve finishes, the box is drawn
+// in the viewport (and moves between frames); Export glTF holds its node and its motion, Export
+// BVH writes its one-root BVH; marking it fixed re-solves; Remove takes it out again.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { startServer } from './helpers/server.js';
+import { launchBrowser, openPage } from './helpers/browser.js';
+import { saveArtifact } from './helpers/artifacts.js';
+import { makePropScene } from '../../core/demo/prop-scenes.js';
+import { writePropGLB } from '../../core/formats/prop-gltf-write.js';
+import { readPropFile } from '../../core/formats/prop-file.js';
+
+let server, browser, page, errors;
+const view = () => page.locator('.viewport').evaluate((e) => ({ ...e.dataset }));
+const solves = () => page.locator('.app').evaluate((e) => Number(e.dataset.solves));
+async function solved(timeout = 120_000) {
+  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
+    && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout, polling: 50 });
+}
+async function downloadsOf(button, n) {
+  const downloads = [];
+  const got = new Promise((resolve) => { page.on('download', (d) => { downloads.push(d); if (downloads.length === n) resolve(); }); });
+  await page.getByRole('button', { name: button }).click();
+  const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
+  try { await Promise.race([got, late]); } finally { page.removeAllListeners('download'); }
+  return downloads;
+}
+const parseGLB = (buf) => new Promise((resolve, reject) => {
+  new GLTFLoader().parse(buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength), '', resolve, reject);
+});
+
+// the generator's carried box, moved 1.5 m to the dancers' side
+function boxFile() {
+  const [box] = makePropScene('carry').props;
+  for (let f = 0; f < box.frameCount; f++) box.pose[f * 12 + 9] += 1.5;
+  const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'duet-e2e-props-')), 'box.glb');
+  fs.writeFileSync(file, writePropGLB(box));
+  return file;
+}
+
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openPage(browser, `${server.url}/`));
+  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+test('Add prop: the box joins the scene, is solved, drawn, and exported', { timeout: 300_000 }, async () => {
+  await solved();
+  const before0 = await page.evaluate(() => window.duetView.track().vertices);
+  assert.equal((await view()).props, '0');
+  const n0 = await solves();
+  await page.getByTestId('prop-file').setInputFiles(boxFile());
+  await page.getByTestId('prop-card').waitFor({ timeout: 20_000 });
+  await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n0, { timeout: 60_000 });
+  await solved();
+  assert.equal((await view()).props, '1', 'the box is drawn');
+  const track = await page.evaluate(() => window.duetView.track());
+  assert.equal(track.vertices, before0 + 26, 'its 26 sample points are solver vertices');
+  // the drawn box moves: its first point at two frames
+  const at = (f) => track.positions.slice((f * track.vertices + before0) * 3, (f * track.vertices + before0) * 3 + 3);
+  const a = at(0), b = at(30);
+  assert.ok(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) > 0.01, 'the box moves');
+  saveArtifact('props-box.png', await page.screenshot());
+
+  const [glb] = await downloadsOf('Export glTF', 1);
+  const gltf = await parseGLB(fs.readFileSync(await glb.path()));
+  const node = gltf.scene.getObjectByName('prop-box');
+  assert.ok(node?.isMesh, 'the glTF has the box node');
+  const tracks = gltf.animations[0].tracks.map((t) => t.name);
+  assert.ok(tracks.includes('prop-box.position') && tracks.includes('prop-box.quaternion'), tracks.filter((t) => t.startsWith('prop')).join());
+
+  const bvhs = await downloadsOf('Export BVH', 3);
+  const names = bvhs.map((d) => d.suggestedFilename()).sort();
+  assert.ok(names.includes('box_retargeted.bvh'), names.join());
+  const boxBvh = bvhs.find((d) => d.suggestedFilename() === 'box_retargeted.bvh');
+  const back = readPropFile(fs.readFileSync(await boxBvh.path()), 'box.bvh');
+  assert.ok(back.frameCount > 100, `the box's BVH has its motion (${back.frameCount} frames)`);
+
+  // fixed: a new solve; removed: back to the dancers alone
+  const n1 = await solves();
+  await page.getByLabel('box kind').selectOption('fixed');
+  await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n1, { timeout: 60_000 });
+  await solved();
+  await page.getByTestId('prop-card').getByRole('button', { name: 'Remove' }).click();
+  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.props === '0', null, { timeout: 20_000 });
+  assert.deepEqual(errors, [], 'no page errors');
+});
