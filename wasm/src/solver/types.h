@@ -85,7 +85,8 @@ struct Weights {
   double ground = 1.0;     // rows of the fixed ground points in the Laplacian
   double approach = 4.0;   // feet eased into and out of their plants (x fade)
   double rigid = 1000.0;   // a moving prop's point distances: 0.1 % rigidity needs ~250 x bone (bench/props.mjs)
-  double propCollision = 50.0;  // capsules out of props: 10 x the capsule pairs, against the prop's contacts
+  double propCollision = 1000.0;  // capsules out of props: they face the props' contacts (60); residual depth 0.1-0.2
+                                  // mm (bench/props.mjs)
   double contact = 60.0;  // distance of close inter-character pairs, x (1 - d / contactRadius)^2; raised from 40 with
                           // the velocity term, which pulls against contacts (see BENCHMARKS.md)
 };

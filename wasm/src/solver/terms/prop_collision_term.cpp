@@ -7,6 +7,9 @@
 
 namespace duet {
 namespace {
+constexpr int kMaxSlots = 3;           // points of contact held per capsule and prop
+constexpr double kSlotSpacing = 0.15;  // along the capsule (u), between two of them
+
 template <class P>
 PropBox boxOf(const Prop& prop, P position) {
   std::array<Eigen::Vector3d, 8> c;
@@ -69,38 +72,43 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
       }
       for (int bi = 0; bi < B; bi++) {
         const Bone& bone = sc.bones[bi];
-        auto found =
-            std::find_if(active.begin(), active.end(), [&](const Active& q) { return q.prop == pi && q.bone == bi; });
+        int slots = 0;
+        for (const Active& q : active) slots += q.prop == pi && q.bone == bi;
         const double r = step.morphed(tg.radiusScale[bi]) * bone.radius;
         const Eigen::Vector3d a = s.at(t, bone.a), c = s.at(t, bone.b);
-        if (found == active.end()) {
+        if (slots == 0) {
           const Eigen::Array3d clo = a.cwiseMin(c).array() - r, chi = a.cwiseMax(c).array() + r;
           if ((chi < lo).any() || (hi < clo).any()) continue;  // broad phase: the boxes apart
         }
         const Eigen::Vector3d ra(s.reference(f, bone.a)), rc(s.reference(f, bone.b));
         const double inputDepth = std::max(0.0, bone.radius - nearestSegmentBoxPoint(ref, ra, rc).box.distance);
         const double allowed = r - inputDepth;
-        if (found == active.end()) {
-          const SegmentBoxPoint near = nearestSegmentBoxPoint(box, a, c);
-          if (near.box.distance >= allowed) continue;
-          found = active.insert(active.end(), {pi, bi, near.u, near.box.fraction, near.box.face, allowed});
+        // a new point of contact joins where the capsule is deepest now, unless one is held near it
+        const SegmentBoxPoint near = nearestSegmentBoxPoint(box, a, c);
+        const bool held = std::any_of(active.begin(), active.end(), [&](const Active& q) {
+          return q.prop == pi && q.bone == bi && std::abs(q.u - near.u) < kSlotSpacing;
+        });
+        if (near.box.distance < allowed && !held && slots < kMaxSlots)
+          active.push_back({pi, bi, slots, near.u, near.box.fraction, near.box.face, allowed});
+        for (Active& q : active) {
+          if (q.prop != pi || q.bone != bi) continue;
+          q.allowed = allowed;
+          const Gap gap = gapOf(s, t, prop, bone, q.u, q.fraction);
+          Eigen::Vector3d n;
+          const double d = separation(gap, outwardNormal(box, q.face), &n);
+          if (d < allowed) step.activeCollisions++;
+          const Eigen::Vector3d target = std::max(d, allowed) * n;
+          step.eq.add(s, gap.coefs, gap.count, w_, target.data());
+          // keys apart from the capsule pairs' (>= 0, < 2^50) and the balance's (< 0)
+          const int64_t key = (int64_t(1) << 50) + ((int64_t(b) * P + pi) * B + bi) * kMaxSlots + q.slot;
+          step.extra->push_back({std::vector<Coef>(gap.coefs, gap.coefs + gap.count), w_, 7, key});
+          Directional dir{};
+          std::copy_n(gap.coefs, gap.count, dir.coefs);
+          dir.count = gap.count;
+          dir.w = w_;
+          dir.n = n;
+          step.linearise(dir);
         }
-        found->allowed = allowed;
-        const Gap gap = gapOf(s, t, prop, bone, found->u, found->fraction);
-        Eigen::Vector3d n;
-        const double d = separation(gap, outwardNormal(box, found->face), &n);
-        if (d < allowed) step.activeCollisions++;
-        const Eigen::Vector3d target = std::max(d, allowed) * n;
-        step.eq.add(s, gap.coefs, gap.count, w_, target.data());
-        // keys apart from the capsule pairs' (>= 0, < 2^50) and the balance's (< 0)
-        const int64_t key = (int64_t(1) << 50) + (int64_t(b) * P + pi) * B + bi;
-        step.extra->push_back({std::vector<Coef>(gap.coefs, gap.coefs + gap.count), w_, 7, key});
-        Directional dir{};
-        std::copy_n(gap.coefs, gap.count, dir.coefs);
-        dir.count = gap.count;
-        dir.w = w_;
-        dir.n = n;
-        step.linearise(dir);
       }
     }
   }

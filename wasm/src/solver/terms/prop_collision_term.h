@@ -8,12 +8,13 @@
 //   inside). s = r - max(0, r_ref - d_ref): the capsule radius r (Targets::boneRadius under the
 //   morph) less the input's own depth at that frame (r_ref, d_ref: unscaled radius, reference
 //   distance), so a hand that grips a box may press into it as much as the input's did, no more.
-// A pair joins when the capsule comes within s of the box (not on the first iteration, as the
-// capsule pairs: terms/capsule_term.h) and keeps its u and box point for the rest of the problem,
-// so its coefficients stay fixed for the Woodbury solve. Local step: target max(d, s) n for c - q;
-// Gauss-Newton linearises along n. A fixed prop's corners are fixed: only the body moves.
-// Weight: Weights::propCollision, stronger than the capsule pairs': a prop's contact points pull its
-// surface toward the hands (the contact term), which the capsule pairs between bodies do not face.
+// A point of contact joins where the capsule is deepest within s of the box (not on the first
+// iteration, as the capsule pairs: terms/capsule_term.h) and keeps its u and box point for the rest
+// of the problem, so its coefficients stay fixed for the Woodbury solve; a capsule that turns along
+// the box gets another point (up to 3 per capsule and prop, 0.15 apart along it) where it goes deepest. Local step:
+// target max(d, s) n for c - q; Gauss-Newton linearises along n. A fixed prop's corners are fixed: only the body
+// moves. Weight: Weights::propCollision, stronger than the capsule pairs': a prop's contact points pull its surface
+// toward the hands (the contact term), which the capsule pairs between bodies do not face.
 #pragma once
 
 #include <array>
@@ -30,7 +31,7 @@ class PropCollisionTerm : public Term {
 
  private:
   struct Active {
-    int prop, bone;
+    int prop, bone, slot;
     double u;
     std::array<double, 3> fraction;
     int face;
