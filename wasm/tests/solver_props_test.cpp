@@ -15,15 +15,15 @@
 using namespace duet;
 
 namespace {
-// a box between the two characters' reaching left hands (x 0.2, z near 0)
+// a box under character 0's hanging right hand, which rests on it (1 cm into it, the capsules' skin)
 SceneInput carryScene(bool fixed) {
   SceneInput s = fixture::twoCharacterScene(40);
   fixture::addBoxProp(
       s,
       [](int f) {
-        return std::array<double, 3>{0.2 + 0.04 * std::sin(2.0 * f / 30.0), 1.3, 0.0};
+        return std::array<double, 3>{-0.24 + 0.01 * std::sin(2.0 * f / 30.0), 0.79, -0.22};
       },
-      {0.08, 0.08, 0.12}, fixed, fixed ? 0.0 : 0.01);
+      {0.08, 0.08, 0.08}, fixed, fixed ? 0.0 : 0.01);
   return s;
 }
 }  // namespace
@@ -74,8 +74,8 @@ TEST(Props, AFixedPropStaysAndAMovingOneStaysRigidAndOutOfTheCapsules) {
       EXPECT_EQ(m.fixedDisplacementMaxMm, 0.0);
     else
       EXPECT_LT(m.rigidityMaxPct, 0.1);
-    EXPECT_LE(m.penetrationMaxMm, std::max(m.referencePenetrationMaxMm, naive.penetrationMaxMm) + 0.5)
-        << (fixed ? "fixed" : "moving");
+    EXPECT_LE(m.penetrationMaxMm, m.referencePenetrationMaxMm + 1.0)
+        << (fixed ? "fixed" : "moving") << ", naive " << naive.penetrationMaxMm;
     EXPECT_LT(m.contactChangeMm, naive.contactChangeMm) << (fixed ? "fixed" : "moving");
   }
 }

@@ -9,6 +9,7 @@ namespace duet {
 namespace {
 constexpr int kMaxSlots = 3;           // points of contact held per capsule and prop
 constexpr double kSlotSpacing = 0.15;  // along the capsule (u), between two of them
+constexpr double kSlotReach = 0.03;    // metres on the box: a point slid further is a new contact
 
 template <class P>
 PropBox boxOf(const Prop& prop, P position) {
@@ -39,15 +40,15 @@ Gap gapOf(const ProblemState& s, int t, const Prop& prop, const Bone& bone, doub
   return gap;
 }
 
-// the separating direction and the signed distance along it
-double separation(const Gap& gap, const Eigen::Vector3d& faceNormal, Eigen::Vector3d* n) {
-  const double along = gap.g.dot(faceNormal), len = gap.g.norm();
-  if (along > 1e-4 && len > 1e-9) {
-    *n = gap.g / len;
-    return len;
-  }
-  *n = faceNormal;
-  return along;
+// the separating direction n = +-(c - q) / |c - q| (+ when c is outside the box point's face) and
+// the signed distance d along it (c - q = d n), or 0 when c sits on q (no direction to push along)
+bool separation(const Gap& gap, const Eigen::Vector3d& faceNormal, Eigen::Vector3d* n, double* d) {
+  const double len = gap.g.norm();
+  if (len < 1e-9) return false;
+  const double sign = gap.g.dot(faceNormal) >= 0 ? 1.0 : -1.0;
+  *n = sign * gap.g / len;
+  *d = sign * len;
+  return true;
 }
 }  // namespace
 
@@ -85,8 +86,13 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
         const double allowed = r - inputDepth;
         // a new point of contact joins where the capsule is deepest now, unless one is held near it
         const SegmentBoxPoint near = nearestSegmentBoxPoint(box, a, c);
+        const std::array<double, 8> wNear = cornerWeights(near.box.fraction);
         const bool held = std::any_of(active.begin(), active.end(), [&](const Active& q) {
-          return q.prop == pi && q.bone == bi && std::abs(q.u - near.u) < kSlotSpacing;
+          if (q.prop != pi || q.bone != bi || std::abs(q.u - near.u) >= kSlotSpacing) return false;
+          const std::array<double, 8> wq = cornerWeights(q.fraction);
+          Eigen::Vector3d apart(0, 0, 0);
+          for (int k = 0; k < 8; k++) apart += (wq[k] - wNear[k]) * s.at(t, prop.points[k]);
+          return apart.norm() < kSlotReach;
         });
         if (near.box.distance < allowed && !held && slots < kMaxSlots)
           active.push_back({pi, bi, slots, near.u, near.box.fraction, near.box.face, allowed});
@@ -95,7 +101,8 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
           q.allowed = allowed;
           const Gap gap = gapOf(s, t, prop, bone, q.u, q.fraction);
           Eigen::Vector3d n;
-          const double d = separation(gap, outwardNormal(box, q.face), &n);
+          double d;
+          if (!separation(gap, outwardNormal(box, q.face), &n, &d)) continue;
           if (d < allowed) step.activeCollisions++;
           const Eigen::Vector3d target = std::max(d, allowed) * n;
           step.eq.add(s, gap.coefs, gap.count, w_, target.data());
@@ -123,8 +130,9 @@ double PropCollisionTerm::energy(const ProblemState& s) const {
       const Prop& prop = sc.props[q.prop];
       const PropBox box = boxOf(prop, [&](int v) { return s.at(t, v); });
       Eigen::Vector3d n;
-      const double d =
-          separation(gapOf(s, t, prop, sc.bones[q.bone], q.u, q.fraction), outwardNormal(box, q.face), &n);
+      double d;
+      const Gap gap = gapOf(s, t, prop, sc.bones[q.bone], q.u, q.fraction);
+      if (!separation(gap, outwardNormal(box, q.face), &n, &d)) continue;
       if (d < q.allowed) e += w_ * (q.allowed - d) * (q.allowed - d);
     }
   }

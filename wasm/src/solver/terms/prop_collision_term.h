@@ -2,16 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 //   E_P = wK sum_frames sum_active (bone, prop) (max(0, s - d))^2                       (metres^2)
-//   d: the signed distance (metres) from the capsule's axis point c = a + u (b - a) to the box
-//   point q = sum_k w_k corner_k (trilinear weights of its fractions on the box, geometry/prop_box.h),
-//   along n = (c - q) / |c - q| when c is outside that face, else the face's outward normal (d < 0
-//   inside). s = r - max(0, r_ref - d_ref): the capsule radius r (Targets::boneRadius under the
-//   morph) less the input's own depth at that frame (r_ref, d_ref: unscaled radius, reference
-//   distance), so a hand that grips a box may press into it as much as the input's did, no more.
+//   d = +-|c - q|: the capsule's axis point c = a + u (b - a) against the box point
+//   q = sum_k w_k corner_k (trilinear weights of its fractions on the box, geometry/prop_box.h),
+//   + when c is on the outer side of q's face, - inside; n = (c - q) / d. s = r - max(0, r_ref - d_ref): the capsule
+//   radius r (Targets::boneRadius under the morph) less the input's own depth at that frame (r_ref, d_ref: unscaled
+//   radius, reference distance), so a hand that grips a box may press into it as much as the input's did, no more.
 // A point of contact joins where the capsule is deepest within s of the box (not on the first
 // iteration, as the capsule pairs: terms/capsule_term.h) and keeps its u and box point for the rest
-// of the problem, so its coefficients stay fixed for the Woodbury solve; a capsule that turns along
-// the box gets another point (up to 3 per capsule and prop, 0.15 apart along it) where it goes deepest. Local step:
+// of the problem, so its coefficients stay fixed for the Woodbury solve; a capsule that turns or
+// slides along the box gets another point where it goes deepest (up to 3 per capsule and prop,
+// 0.15 apart along it or 3 cm apart on the box). Local step:
 // target max(d, s) n for c - q; Gauss-Newton linearises along n. A fixed prop's corners are fixed: only the body
 // moves. Weight: Weights::propCollision, stronger than the capsule pairs': a prop's contact points pull its surface
 // toward the hands (the contact term), which the capsule pairs between bodies do not face.
