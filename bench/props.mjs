@@ -15,12 +15,12 @@ const weights = Object.fromEntries((args[args.indexOf('--weights') + 1] && args.
   ? args[args.indexOf('--weights') + 1].split(',') : []).map((kv) => kv.split('=')).map(([k, v]) => [k, Number(v)]));
 const only = args.includes('--case') ? args[args.indexOf('--case') + 1].split(',') : PROP_SCENES;
 
-export async function solveProps(name, scale, { props = true, balance = false, extra = {} } = {}) {
+export async function solveProps(name, scale, { props = true, balance = false, extra = {}, scales = null } = {}) {
   const made = makePropScene(name);
   const scene = makeScene(made.characters);
   scene.props = props ? made.props : [];
   const input = buildSolverInput(scene, { fps: 30 });
-  const text = settingsText({ scale: made.characters.map(() => scale), threads: 1, balance, weights: { ...weights, ...extra } });
+  const text = settingsText({ scale: scales ?? made.characters.map(() => scale), threads: 1, balance, weights: { ...weights, ...extra } });
   const { report } = await runNativeEngine(encodeSolverInput(input), text, { quiet: true });
   return report;
 }
@@ -36,13 +36,14 @@ if (import.meta.url === `file://${process.argv[1]}`) {
       + `(${f(p.referencePenetrationMaxMm)}) | ${f(p.fixedDisplacementMaxMm, 3)} | ${f(p.rigidityMaxPct, 3)} | ${f(r.metrics.boneErrorPct, 2)} | ${f(r.timing.totalMs, 0)} |`);
   }
   if (only.includes('carry')) {
-    console.log('\nSection 6.4: carry at 1.1 x, balance on');
-    console.log('| props | balance | supported share (naive) | worst mm (naive) | frames |');
-    console.log('|---|---|---|---|---|');
-    for (const props of [true, false]) for (const balance of [false, true]) {
-      const r = await solveProps('carry', 1.1, { props, balance });
+    console.log('\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), balance off and on');
+    console.log('| scales | props | balance | supported share (naive) | worst mm (naive) | body-frames | contact change mm |');
+    console.log('|---|---|---|---|---|---|---|');
+    for (const scales of [[1.1, 1.1], [1.1, 1]]) for (const props of [true, false]) for (const balance of [false, true]) {
+      const r = await solveProps('carry', 1.1, { props, balance, scales });
       const b = r.balance.result, n = r.balance.naive;
-      console.log(`| ${props ? 'box' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% (${f(100 * n.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}) | ${b.frames} |`);
+      console.log(`| ${scales.join(', ')} | ${props ? 'box' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% (${f(100 * n.supportedShare)}%) `
+        + `| ${f(b.worstMm)} (${f(n.worstMm)}) | ${b.frames} | ${props ? f(r.props.result.contactChangeMm) : '-'} |`);
     }
   }
 }

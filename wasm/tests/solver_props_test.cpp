@@ -97,3 +97,20 @@ TEST(Props, BoxSignedDistance) {
   const SegmentBoxPoint sp = nearestSegmentBoxPoint(box, {-3, 0, 0}, {3, 0, 0});
   EXPECT_NEAR(sp.box.distance, -1.0, 1e-9);
 }
+
+TEST(Props, TheBalanceMeasureSeesABodyOffItsFeet) {
+  Retargeter r(fixture::twoCharacterScene(30));
+  const Settings st = parseSolverSettings("scale=1,1\n", r.scene());
+  const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+  const BalanceMetrics still = measureBalance(r.scene(), r.preprocessed(), tg, r.scene().positions.data());
+  EXPECT_GT(still.frames, 0);
+  EXPECT_EQ(still.supportedShare, 1.0);
+  // character 0's body (not its feet) 25 cm to the side: its centre of gravity leaves the support
+  std::vector<double> off = r.scene().positions;
+  const int V = r.scene().vertices;
+  for (int f = 0; f < r.scene().frames; f++)
+    for (int v : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13}) off[(size_t(f) * V + v) * 3] += 0.25;
+  const BalanceMetrics pushed = measureBalance(r.scene(), r.preprocessed(), tg, off.data());
+  EXPECT_NEAR(pushed.supportedShare, 0.5, 1e-9);  // character 1 still stands
+  EXPECT_GT(pushed.worstMm, 100.0);
+}
