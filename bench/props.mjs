@@ -36,14 +36,16 @@ if (import.meta.url === `file://${process.argv[1]}`) {
       + `(${f(p.referencePenetrationMaxMm)}) | ${f(p.fixedDisplacementMaxMm, 3)} | ${f(p.rigidityMaxPct, 3)} | ${f(r.metrics.boneErrorPct, 2)} | ${f(r.timing.totalMs, 0)} |`);
   }
   if (only.includes('carry')) {
-    console.log('\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), balance off and on');
-    console.log('| scales | props | balance | supported share (naive) | worst mm (naive) | body-frames | contact change mm |');
-    console.log('|---|---|---|---|---|---|---|');
-    for (const scales of [[1.1, 1.1], [1.1, 1]]) for (const props of [true, false]) for (const balance of [false, true]) {
-      const r = await solveProps('carry', 1.1, { props, balance, scales });
-      const b = r.balance.result, n = r.balance.naive;
-      console.log(`| ${scales.join(', ')} | ${props ? 'box' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% (${f(100 * n.supportedShare)}%) `
-        + `| ${f(b.worstMm)} (${f(n.worstMm)}) | ${b.frames} | ${props ? f(r.props.result.contactChangeMm) : '-'} |`);
+    console.log('\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), and the sitter 10 % larger'
+      + ' (a stool it rests on is support), balance off and on, with and without the prop');
+    console.log('| case | scales | props | balance | supported share (naive; input) | worst mm (naive; input) | body-frames | contact change mm |');
+    console.log('|---|---|---|---|---|---|---|---|');
+    for (const [name, scales] of [['carry', [1.1, 1.1]], ['carry', [1.1, 1]], ['sit', [1.1]]]) for (const props of [true, false]) for (const balance of [false, true]) {
+      const r = await solveProps(name, 1.1, { props, balance, scales });
+      const b = r.balance.result, n = r.balance.naive, i = r.balance.input;
+      console.log(`| ${name} | ${scales.join(', ')} | ${props ? 'yes' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% `
+        + `(${f(100 * n.supportedShare)}%; ${f(100 * i.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}; ${f(i.worstMm)}) | ${b.frames} `
+        + `| ${props ? f(r.props.result.contactChangeMm) : '-'} |`);
     }
   }
 }

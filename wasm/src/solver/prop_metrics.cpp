@@ -7,6 +7,7 @@
 
 #include "geometry/prop_box.h"
 #include "geometry/support_polygon.h"
+#include "solver/prop_support.h"
 #include "solver/terms/balance_term.h"
 
 namespace duet {
@@ -91,6 +92,7 @@ BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, cons
           for (int sx : {-1, 1})
             for (int sz : {-1, 1}) pts.emplace_back(q.x() + sx * kFootHalfWidth, q.z() + sz * kFootHalfWidth);
         }
+      for (int v : restingVertices(s, int(c), f)) pts.emplace_back(at(p, V, f, v).x(), at(p, V, f, v).z());
       if (pts.empty()) continue;
       Eigen::Vector2d cog(0, 0);
       for (auto [v, w] : pre.massWeights[c]) cog += w * Eigen::Vector2d(at(p, V, f, v).x(), at(p, V, f, v).z());
@@ -130,6 +132,8 @@ std::string withPropMeasures(const std::string& report, const SceneInput& s, con
   balance(measureBalance(s, pre, tg, positions));
   o << ",\"naive\":";
   balance(measureBalance(s, pre, tg, tg.naive.data()));
+  o << ",\"input\":";
+  balance(measureBalance(s, pre, tg, s.positions.data()));
   o << '}';
   const size_t close = report.find_last_of('}');
   if (close == std::string::npos) return report;

@@ -10,7 +10,8 @@
 //                     point pairs and frames, k the prop's scale (%)
 // balance             per body and frame with a planted foot: the distance of the ground projection
 //                     of its centre of gravity (Preprocessed::massWeights) from its support polygon
-//                     (the planted contacts, kFootHalfWidth around each; terms/balance_term.h); the
+//                     (the planted contacts, kFootHalfWidth around each; terms/balance_term.h; and
+//                     the vertices resting on a fixed prop, solver/prop_support.h); the
 //                     share of those frames within kBalanceToleranceMm, and the worst distance (mm)
 #pragma once
 
@@ -44,7 +45,7 @@ BalanceMetrics measureBalance(const SceneInput& scene, const Preprocessed& pre, 
                               const double* positions);
 
 // The report with "props":{"result":..,"naive":..} (when the scene has props) and
-// "balance":{"result":..,"naive":..} added as its last fields.
+// "balance":{"result":..,"naive":..,"input":..} added as its last fields.
 std::string withPropMeasures(const std::string& report, const SceneInput& scene, const Preprocessed& pre,
                              const Targets& targets, const double* positions);
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "geometry/support_polygon.h"
+#include "solver/prop_support.h"
 
 namespace duet {
 namespace {
@@ -35,6 +36,7 @@ void BalanceTerm::localStep(const ProblemState& s, LocalStep& step) {
             for (int sz : {-1, 1}) pts.emplace_back(p[0] + sx * kFootHalfWidth, p[2] + sz * kFootHalfWidth);
         }
       }
+      for (int v : restingVertices(sc, int(ch), f)) pts.emplace_back(s.pos(t, v)[0], s.pos(t, v)[2]);  // a seat
       if (pts.empty() || pre.massWeights[ch].empty()) continue;
       const auto poly = supportPolygon(pts);
       const Eigen::Vector2d cog = centreOfGravity(s, t, int(ch));

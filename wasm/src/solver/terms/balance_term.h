@@ -3,9 +3,10 @@
 //
 //   E_Bal = wBal sum_active |CoG_xz - CoP|^2,  CoG = sum_i m_i x_i                    (metres^2)
 // m_i: Preprocessed::massWeights (the segments' mass at their vertices, sum 1); CoP: the point
-// of the support polygon (the planted feet's contacts, 4 cm around each) closest to the CoG,
-// fixed in the local step. x and z only: height does not tip a body over. A character found
-// off balance keeps its term for the rest of the problem (as capsule pairs do).
+// of the support polygon (the planted feet's contacts, 4 cm around each, and the vertices resting
+// on a fixed prop: a seat, solver/prop_support.h) closest to the CoG, fixed in the local step.
+// x and z only: height does not tip a body over. A character found off balance keeps its term for
+// the rest of the problem (as capsule pairs do).
 #pragma once
 
 #include "solver/terms/term.h"
