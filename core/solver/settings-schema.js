@@ -234,6 +234,10 @@ export const SETTINGS = [
   weight('approach', 4, 'Approach', 'feet eased into and out of their plants', false),
   // tuned on 18_01 and 22_07 (20 to 10000), 100 and 1000 run on all five takes: wasm/README.md
   weight('rigShape', 1000, 'Rig shape', "a user's rig's rigid shapes (terms/rig_shape_term.h)", false),
+  // a moving prop's point distances: 0.1 % rigidity needs ~250 x bone (bench/props.mjs)
+  weight('rigid', 1000, 'Prop rigidity', "a moving prop's point distances (terms/prop_rigidity_term.h)", false),
+  // capsules out of props: they face the props' contacts (60); residual depth 0.1-0.2 mm (bench/props.mjs)
+  weight('propCollision', 1000, 'Prop collision', 'capsules out of the props (terms/prop_collision_term.h)', false),
 ];
 
 /**

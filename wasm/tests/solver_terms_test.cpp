@@ -23,7 +23,8 @@ namespace {
 
 // A small problem whose every term is active: uneven node spacing with fixed end nodes (the
 // temporal terms' fixed share), scaled bodies starting unscaled and shaken (bones and contacts
-// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit.
+// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit, and a
+// moving box around character 0's left hand (its rigidity shaken, the hand's capsule inside it).
 struct TermScene {
   SceneInput scene = fixture::twoCharacterScene(30);
   Preprocessed pre;
@@ -50,8 +51,14 @@ struct TermScene {
     };
     cluster(0, 2, {3, 5, 8});
     cluster(1, 0, {1, 11, 13});
+    fixture::addBoxProp(
+        scene,
+        [](int) {
+          return std::array<double, 3>{0.45, 1.3, 0.05};
+        },
+        {0.1, 0.1, 0.1}, false, 0.02);
     pre = preprocess(scene, true);
-    st.scale = {1.3, 0.8};
+    st.scale = {1.3, 0.8, 1.0};
     st.balance = true;
     st.edits.push_back({5, 13, {0.3, 1.5, 0.1}, 3, 3, 0.0});
     tg = makeTargets(scene, pre, st);

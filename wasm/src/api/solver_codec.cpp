@@ -148,6 +148,39 @@ void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
   const int32_t length = int32_t(out.size() - lengthAt - 4);
   std::memcpy(out.data() + lengthAt, &length, 4);
 }
+
+// Section "PROP", the props: i32 count; per prop i32 character, fixed, scaleWith, points; i32 point
+// vertices[points] (Prop, types.h).
+void decodeProps(Reader& r, SceneInput& s) {
+  const int count = r.get<int32_t>();
+  if (count < 0 || count > 64) throw std::invalid_argument("the scene has an unreasonable number of props");
+  for (int k = 0; k < count; k++) {
+    Prop p;
+    p.character = r.get<int32_t>();
+    p.fixed = r.get<int32_t>() != 0;
+    p.scaleWith = r.get<int32_t>();
+    const int n = r.get<int32_t>();
+    if (n < 8 || n > 4096) throw std::invalid_argument("a prop needs 8 to 4096 sample points");
+    for (int i = 0; i < n; i++) p.points.push_back(r.get<int32_t>());
+    s.props.push_back(std::move(p));
+  }
+}
+
+void encodeProps(const SceneInput& s, std::vector<uint8_t>& out) {
+  for (char ch : std::string("PROP")) out.push_back(uint8_t(ch));
+  const size_t lengthAt = out.size();
+  put<int32_t>(out, 0);
+  put<int32_t>(out, int32_t(s.props.size()));
+  for (const Prop& p : s.props) {
+    put<int32_t>(out, p.character);
+    put<int32_t>(out, p.fixed ? 1 : 0);
+    put<int32_t>(out, p.scaleWith);
+    put<int32_t>(out, int32_t(p.points.size()));
+    for (int v : p.points) put<int32_t>(out, v);
+  }
+  const int32_t length = int32_t(out.size() - lengthAt - 4);
+  std::memcpy(out.data() + lengthAt, &length, 4);
+}
 #include "settings_table.inc"  // generated from core/solver/settings-schema.js (build/*/generated)
 
 }  // namespace
@@ -206,6 +239,8 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     const size_t end = r.i + size_t(length);
     if (tag == "RSHP")
       decodeShapeClusters(r, s);
+    else if (tag == "PROP")
+      decodeProps(r, s);
     else
       throw std::invalid_argument("scene buffer has an unknown section '" + tag + "'");
     if (r.i != end) throw std::invalid_argument("scene section " + tag + " has the wrong length");
@@ -242,6 +277,7 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
     }
   }
   if (!s.shapeClusters.empty()) encodeShapeClusters(s, out);
+  if (!s.props.empty()) encodeProps(s, out);
   return out;
 }
 
@@ -285,6 +321,17 @@ Settings parseSettings(const std::string& text, int characters) {
     } else {
       throw std::invalid_argument("unknown setting '" + key + "'");
     }
+  }
+  return st;
+}
+
+Settings parseSettings(const std::string& text, const SceneInput& scene) {
+  const int bodies = int(scene.characters.size() - scene.props.size());
+  Settings st = parseSettings(text, bodies);
+  for (const Prop& p : scene.props) {
+    const bool scaled = !p.fixed && p.scaleWith >= 0 && p.scaleWith < bodies;
+    st.scale.push_back(scaled ? st.scale[p.scaleWith] : 1.0);
+    st.segmentScale.push_back({1.0, 1.0, 1.0, 1.0});
   }
   return st;
 }

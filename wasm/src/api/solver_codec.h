@@ -9,8 +9,10 @@
 //   per bone: i32 a, b, character, segment; f64 radius, mass, lengthScale (Bone, types.h);
 //   ("DUETSCN1", without lengthScale, is still read: lengthScale 1)
 //   per character: i32 root, feet; per foot: i32 ankle, toe.
-//   then optional sections, each char[4] tag, i32 byte length, its bytes (an unknown tag is an
-//   error): "RSHP" the target rigs' rigid shapes (SceneInput::shapeClusters, solver_codec.cpp).
+//   then optional sections, each char[4] tag, i32 byte length, its bytes, in any order (an unknown
+//   tag is an error): "RSHP" the target rigs' rigid shapes (SceneInput::shapeClusters); "PROP" the
+//   props: i32 props; per prop i32 character, fixed, scaleWith, points, i32 vertex[points] (Prop,
+//   types.h; the props' characters follow the bodies').
 // Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
 //   bad values are errors that name the key.
 // Report: JSON (keyframes, windows, per-iteration stats, timing, metrics of the result and of
@@ -31,6 +33,10 @@ namespace duet {
 SceneInput decodeScene(const uint8_t* bytes, size_t size);  // throws std::invalid_argument
 std::vector<uint8_t> encodeScene(const SceneInput& scene);
 Settings parseSettings(const std::string& text, int characters);  // throws std::invalid_argument
+
+// The settings of a scene with props: the text names the bodies only (scale, segmentScale); each
+// prop then takes its scaleWith character's uniform scale (a fixed prop and one without: 1).
+Settings parseSettings(const std::string& text, const SceneInput& scene);
 
 std::string reportJson(const RetargetResult& result, const Metrics& metrics, const Metrics& naive,
                        const Preprocessed& pre, const Settings& settings);

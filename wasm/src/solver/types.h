@@ -52,6 +52,18 @@ struct ShapeCluster {
   std::vector<ShapePoint> points;
 };
 
+// A prop: a rigid object in the scene (a carried box, a chair, a wall). It is a character without
+// bones or feet whose vertices are sample points of its box: points[0..7] are the box corners,
+// corner k at +x if bit 0 of k, +y if bit 1, +z if bit 2 (in the box's own frame); the rest are
+// more points on its surface. A moving prop is solved as a rigid body (its points' distances held,
+// x the scale of character scaleWith, or 1 when -1); a fixed prop never moves (hard constraint).
+struct Prop {
+  int character = 0;  // the SceneInput::characters entry the prop's vertices belong to
+  bool fixed = false;
+  int scaleWith = -1;       // a body character, or -1: the prop keeps its size
+  std::vector<int> points;  // vertex indices, at least the 8 corners
+};
+
 // The reference motion: every frame's vertex positions for all characters in one world frame.
 struct SceneInput {
   int frames = 0;
@@ -63,6 +75,7 @@ struct SceneInput {
   std::vector<CharacterInfo> characters;
   double floorY = 0.0;                      // height of the floor
   std::vector<ShapeCluster> shapeClusters;  // the target rigs' rigid shapes (none: scaled copies)
+  std::vector<Prop> props;                  // their characters come after the bodies' (api/solver_codec.h)
 };
 
 // A user's posture edit: vertex should be at target at frame, fading linearly to nothing
@@ -91,6 +104,8 @@ struct Weights {
   double approach = settings_defaults::weights_approach;
   double contact = settings_defaults::weights_contact;
   double rigShape = settings_defaults::weights_rigShape;
+  double rigid = settings_defaults::weights_rigid;
+  double propCollision = settings_defaults::weights_propCollision;
 };
 
 // The solver's settings. Every scalar one is declared in core/solver/settings-schema.js (its

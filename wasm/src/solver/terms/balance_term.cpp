@@ -4,10 +4,10 @@
 #include <algorithm>
 
 #include "geometry/support_polygon.h"
+#include "solver/prop_support.h"
 
 namespace duet {
 namespace {
-constexpr double kFootHalfWidth = 0.04;  // metres: support area around a planted contact
 
 Eigen::Vector2d centreOfGravity(const ProblemState& s, int t, int character) {
   Eigen::Vector2d cog(0, 0);
@@ -36,6 +36,7 @@ void BalanceTerm::localStep(const ProblemState& s, LocalStep& step) {
             for (int sz : {-1, 1}) pts.emplace_back(p[0] + sx * kFootHalfWidth, p[2] + sz * kFootHalfWidth);
         }
       }
+      for (int v : restingVertices(sc, int(ch), f)) pts.emplace_back(s.pos(t, v)[0], s.pos(t, v)[2]);  // a seat
       if (pts.empty() || pre.massWeights[ch].empty()) continue;
       const auto poly = supportPolygon(pts);
       const Eigen::Vector2d cog = centreOfGravity(s, t, int(ch));

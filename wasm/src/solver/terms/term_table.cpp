@@ -7,6 +7,8 @@
 #include "solver/terms/laplacian_term.h"
 #include "solver/terms/point_terms.h"
 #include "solver/terms/rig_shape_term.h"
+#include "solver/terms/prop_collision_term.h"
+#include "solver/terms/prop_rigidity_term.h"
 #include "solver/terms/temporal_terms.h"
 
 namespace duet {
@@ -39,6 +41,8 @@ const std::vector<TermRow>& termTable() {
       {"capsule", EnergyUse::Safeguard, make<CapsuleTerm>},
       {"balance", EnergyUse::Safeguard, make<BalanceTerm>},
       {"rigShape", EnergyUse::Objective, make<RigShapeTerm>},
+      {"propRigidity", EnergyUse::Objective, make<PropRigidityTerm>},
+      {"propCollision", EnergyUse::Safeguard, make<PropCollisionTerm>},
   };
   return table;
 }
