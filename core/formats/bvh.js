@@ -256,7 +256,17 @@ function num(v) {
 }
 
 /** writeBVH(character, { includeRestFrame }) -> BVH text (LF line endings). */
-export function writeBVH(character, { includeRestFrame = true } = {}) {
+export function writeBVH(character, options = {}) {
+  return Array.from(bvhChunks(character, options)).join('');
+}
+
+/**
+ * bvhChunks(character, { includeRestFrame, framesPerChunk }) yields the text of writeBVH in
+ * pieces (the header, then framesPerChunk motion lines at a time), so a long take is written
+ * to a stream or a Blob without one string of the whole file; each piece after the header
+ * reports its progress through `onFrames(framesDone, frameCount)`.
+ */
+export function* bvhChunks(character, { includeRestFrame = true, framesPerChunk = 2048, onFrames } = {}) {
   const { joints } = character;
   const children = joints.map(() => []);
   joints.forEach((j, i) => { if (j.parent >= 0) children[j.parent].push(i); });
@@ -279,10 +289,16 @@ export function writeBVH(character, { includeRestFrame = true } = {}) {
   const C = character.channelCount;
   out.push('MOTION', `Frames: ${character.frameCount + rest.length}`, `Frame Time: ${character.frameTime}`);
   for (const r of rest) out.push(Array.from(r, num).join(' '));
-  for (let f = 0; f < character.frameCount; f++) {
-    const row = new Array(C);
-    for (let c = 0; c < C; c++) row[c] = num(character.motion[f * C + c]);
-    out.push(row.join(' '));
+  yield out.join('\n') + '\n';
+  const row = new Array(C);
+  for (let f0 = 0; f0 < character.frameCount; f0 += framesPerChunk) {
+    const f1 = Math.min(character.frameCount, f0 + framesPerChunk);
+    const lines = [];
+    for (let f = f0; f < f1; f++) {
+      for (let c = 0; c < C; c++) row[c] = num(character.motion[f * C + c]);
+      lines.push(row.join(' '));
+    }
+    yield lines.join('\n') + '\n';
+    if (onFrames) onFrames(f1, character.frameCount);
   }
-  return out.join('\n') + '\n';
 }
