@@ -22,7 +22,7 @@ endif()
 set(DUET_SPADE_LIB "" CACHE FILEPATH "libduet_spade.a for this target (built by scripts/build.mjs)")
 set(DUET_EIGEN_INCLUDE_DIR "/usr/include/eigen3" CACHE PATH "Eigen 3 headers")
 set(DUET_PTHREAD_POOL_SIZE "4" CACHE STRING "WASM: pthread workers created when the module starts, unless Module.duetPoolSize says otherwise")
-set(DUET_INITIAL_MEMORY "536870912" CACHE STRING "WASM: fixed linear memory in bytes (no growth: growth with threads makes JS heap access slow)")
+set(DUET_WASM_MEMORY "1073741824" CACHE STRING "WASM: fixed linear memory in bytes (no growth: growth with threads makes JS heap access slow); 1 GiB holds a 10-minute take, pages are committed only when touched")
 set(DUET_WASM_EXCEPTIONS "js" CACHE STRING "WASM: C++ exceptions, js (-fexceptions, default) or wasm (-fwasm-exceptions: with -pthread in emcc 3.1.6 catch clauses do not match types, CGAL breaks)")
 
 if(NOT DUET_SPADE_LIB OR NOT EXISTS "${DUET_SPADE_LIB}")
@@ -58,7 +58,9 @@ if(EMSCRIPTEN)
   else()
     set(DUET_EH -fwasm-exceptions)
   endif()
-  set(DUET_WASM_FLAGS -pthread ${DUET_EH})
+  # -msimd128: 128-bit SIMD (every browser with WASM threads has it); Eigen's loops and the
+  # compiler's vectoriser use it (bench/wasm.mjs measures the stages)
+  set(DUET_WASM_FLAGS -pthread ${DUET_EH} -msimd128)
 
   add_executable(duet ${DUET_SOURCES})
   target_include_directories(duet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_EIGEN_INCLUDE_DIR}" "${DUET_SYSDEPS}")
@@ -68,7 +70,7 @@ if(EMSCRIPTEN)
   set(DUET_EXPORTED_RUNTIME "ccall,cwrap,UTF8ToString,HEAP8,HEAPU8,HEAP32,HEAPU32,HEAPF64")
   target_link_options(duet PRIVATE
     ${DUET_WASM_FLAGS} -O3
-    "-sINITIAL_MEMORY=${DUET_INITIAL_MEMORY}"
+    "-sINITIAL_MEMORY=${DUET_WASM_MEMORY}"
     -sALLOW_MEMORY_GROWTH=0
     -sABORTING_MALLOC=0
     -sNODEJS_CATCH_EXIT=0

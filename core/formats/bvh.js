@@ -10,6 +10,7 @@ const POSITION_CHANNELS = new Set(['Xposition', 'Yposition', 'Zposition']);
 const ROTATION_CHANNELS = new Set(['Xrotation', 'Yrotation', 'Zrotation']);
 
 const SHOWN = 60; // characters of a bad word quoted in a message
+const PROGRESS_FRAMES = 4096; // frames read between two onProgress calls
 
 /** Words of the hierarchy and header, with errors that name the file, line and field. */
 class Cursor {
@@ -135,7 +136,7 @@ function channelName(joints, c) {
  * The motion lines, one frame a line, read in place into one Float64Array: no string or
  * array per line or value, so memory is the file plus 8 bytes a value.
  */
-function readMotion(cur, joints, frames, C, framesLine) {
+function readMotion(cur, joints, frames, C, framesLine, onProgress) {
   const { scan } = cur;
   scan.skipSpace();
   const remaining = scan.b.length - scan.i;
@@ -148,6 +149,7 @@ function readMotion(cur, joints, frames, C, framesLine) {
   const values = new Float64Array(frames * C);
   const b = scan.b;
   for (let f = 0; f < frames; f++) {
+    if (onProgress && f % PROGRESS_FRAMES === 0) onProgress(f / frames);
     scan.skipSpace();
     if (scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has ${f} frame lines`, framesLine);
     const line = scan.line;
@@ -202,7 +204,8 @@ export function looksLikeRestFrame(joints, frame0, frame1) {
  * parseBVH(textOrBytes, options) -> Character (bytes: a Uint8Array of UTF-8, read in place).
  * options: file (for messages and source), name (default: file name without extension),
  * keepRestFrame (default false: a detected T-pose first frame goes to restFrame),
- * unitMeters (default: detected from the skeleton's size).
+ * unitMeters (default: detected from the skeleton's size), onProgress (fraction of the motion read, 0..1,
+ * every few thousand frames: a long take's reader in a worker reports it to a progress bar).
  * Throws FormatError naming the line and what was expected; every value is bounded by LIMITS.
  */
 export function parseBVH(text, options = {}) {
@@ -228,7 +231,7 @@ export function parseBVH(text, options = {}) {
     const what = `Frames: ${frames} at ${frameTime} s a frame is ${(frames * frameTime).toFixed(0)} s`;
     throw cur.error(`${what}, more than the limit of ${LIMITS.maxSeconds} s`, framesLine);
   }
-  const values = readMotion(cur, joints, frames, channelCount, framesLine);
+  const values = readMotion(cur, joints, frames, channelCount, framesLine, options.onProgress);
 
   let motion = values;
   let frameCount = frames;

@@ -11,7 +11,8 @@
 //
 // live: { frames, vertices, positions: Float32Array (metres), frameState: Uint8Array
 //   (0 reference, 1 preview, 2 solved), windows: [[k0, k1], ...], windowState: Uint8Array
-//   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { lv0Ms, firstWindowMs, doneMs } }
+//   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { previewMs (the first preview),
+//   lv0Ms (the whole preview), firstWindowMs, doneMs } }
 import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
 
 export const FRAME_REFERENCE = 0, FRAME_PREVIEW = 1, FRAME_SOLVED = 2;
@@ -39,10 +40,19 @@ export function createRetargetSession(client) {
         live.windowState = new Uint8Array(live.windows.length);
         live.keyframes = Array.from(msg.keyframes);
         break;
+      case 'preview':
+        // frames first..last hold no solved window yet (the worker sends a preview first)
+        live.positions.set(msg.positions, msg.first * V3);
+        live.frameState.fill(FRAME_PREVIEW, msg.first, msg.last + 1);
+        for (const k of live.keyframes) if (k >= msg.first && k <= msg.last) live.frameState[k] = FRAME_SOLVED;
+        if (live.timing.previewMs === null) live.timing.previewMs = msg.ms;
+        break;
       case 'lv0':
-        live.positions.set(msg.positions);
-        live.frameState.fill(FRAME_PREVIEW);
-        for (const k of live.keyframes) live.frameState[k] = FRAME_SOLVED;
+        if (msg.positions) {
+          live.positions.set(msg.positions);
+          live.frameState.fill(FRAME_PREVIEW);
+          for (const k of live.keyframes) live.frameState[k] = FRAME_SOLVED;
+        }
         live.timing.lv0Ms = msg.ms;
         break;
       case 'solving':
@@ -104,7 +114,7 @@ export function createRetargetSession(client) {
         job, frames: input.frames, vertices: input.vertices,
         positions: Float32Array.from(input.positions), frameState: new Uint8Array(input.frames),
         windows: [], windowState: new Uint8Array(0), keyframes: [], report: null, error: null,
-        timing: { lv0Ms: null, firstWindowMs: null, doneMs: null },
+        timing: { previewMs: null, lv0Ms: null, firstWindowMs: null, doneMs: null },
       };
       notify();
       const started = client.request('solve', { job, settings: text, playhead: Math.round(playhead) }).then(() => job, (e) => {

@@ -2,7 +2,9 @@
 // time, one run at a time. A new solve cancels the run in flight (it stops within one
 // iteration) and starts when that one has ended. While a run goes on, the worker watches the
 // module's shared memory and streams to the page, as soon as each is final: the Lv0 preview
-// (keyframes solved, in-betweens interpolated), then every Lv1 window, then the report.
+// (keyframes solved, in-betweens interpolated) of each run of windows whose Lv0 chunks are
+// solved (a long take's Lv0 comes in chunks, from the playhead outward: solver/multiresolution.h),
+// every Lv1 window, 'lv0' when the whole preview is done, then the report.
 //
 // Requests (page -> worker), replies by id:
 //   { type: 'setScene', id, scene: Uint8Array }  -> { frames, vertices, preprocessMs }
@@ -14,7 +16,10 @@
 //   { type: 'sceneMeshEdges', id, frame }          -> { edges: Uint32Array } (the preprocessed mesh)
 // Events (worker -> page), no id:
 //   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...], keyframes: Int32Array }
-//   { type: 'solveEvent', job, event: 'lv0', positions: Float32Array (frames*vertices*3), ms }
+//   { type: 'solveEvent', job, event: 'preview', first, last, positions: Float32Array, ms }
+//        (frames first..last of the Lv0 preview, keyframes included; before any window in them)
+//   { type: 'solveEvent', job, event: 'lv0', positions?: Float32Array (frames*vertices*3), ms }
+//        (every chunk done; positions only when no preview came before: a take without windows)
 //   { type: 'solveEvent', job, event: 'solving', index, ms }   (a thread took the window)
 //   { type: 'solveEvent', job, event: 'window', index, first, last, positions: Float32Array, ms }
 //   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, ms }
@@ -28,13 +33,30 @@ export function createSolveSession(post) {
   let run = null;       // { job, windows, sent: Uint8Array, lv0Sent, t0 }
   let queued = null;    // { job, settings, playhead }
 
+  // One 'preview' event per run of adjacent windows whose preview became final since the last poll.
+  function sendPreviews(states, ms) {
+    const W = states.length;
+    for (let w = 0; w < W; w++) {
+      if (run.previewed[w] || states[w] === 0) continue;
+      let end = w;
+      run.previewed[w] = 1;
+      while (end + 1 < W && !run.previewed[end + 1] && states[end + 1] !== 0 &&
+        run.windows[2 * (end + 1)] === run.windows[2 * end + 1]) run.previewed[++end] = 1;
+      const first = run.windows[2 * w], last = run.windows[2 * end + 1];
+      const positions = solver.liveFrames(first, last);
+      post({ type: 'solveEvent', job: run.job, event: 'preview', first, last, positions, ms }, [positions.buffer]);
+      w = end;
+    }
+  }
+
   function startQueued() {
     if (!queued || run) return;
     const { job, settings, playhead } = queued;
     queued = null;
     try {
       const { windows, keyframes } = solver.start(settings, playhead);
-      run = { job, windows, sent: new Uint8Array(windows.length / 2), taken: new Uint8Array(windows.length / 2), lv0Sent: false, t0: performance.now() };
+      const W = windows.length / 2;
+      run = { job, windows, sent: new Uint8Array(W), taken: new Uint8Array(W), previewed: new Uint8Array(W), lv0Sent: false, t0: performance.now() };
       post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
       setTimeout(poll, POLL_MS);
     } catch (e) {
@@ -47,24 +69,31 @@ export function createSolveSession(post) {
     if (!run) return;
     const stage = solver.stage();
     const ms = performance.now() - run.t0;
+    const W = run.sent.length;
+    // windowState: 0 pending, 3 its preview is final, 1 solving, 2 solved (retarget.h)
+    const states = new Int32Array(W);
+    for (let w = 0; w < W; w++) states[w] = run.sent[w] ? 2 : solver.windowState(w);
+    sendPreviews(states, ms);
     if (stage >= 3 && !run.lv0Sent && stage !== 5 && stage !== 6) {
       run.lv0Sent = true;
-      const positions = solver.liveFrames(0, solver.frames - 1);
-      post({ type: 'solveEvent', job: run.job, event: 'lv0', positions, ms }, [positions.buffer]);
-    }
-    if (run.lv0Sent) {
-      for (let w = 0; w < run.sent.length; w++) {
-        const state = run.sent[w] ? 2 : solver.windowState(w);
-        if (state === 1 && !run.taken[w]) {
-          run.taken[w] = 1;
-          post({ type: 'solveEvent', job: run.job, event: 'solving', index: w, ms }, []);
-        }
-        if (run.sent[w] || state !== 2) continue;
-        run.sent[w] = 1;
-        const first = run.windows[2 * w] + 1, last = run.windows[2 * w + 1] - 1;
-        const positions = solver.liveFrames(first, last);
-        post({ type: 'solveEvent', job: run.job, event: 'window', index: w, first, last, positions, ms }, [positions.buffer]);
+      if (W === 0) {
+        const positions = solver.liveFrames(0, solver.frames - 1);
+        post({ type: 'solveEvent', job: run.job, event: 'lv0', positions, ms }, [positions.buffer]);
+      } else {
+        post({ type: 'solveEvent', job: run.job, event: 'lv0', ms }, []);
       }
+    }
+    for (let w = 0; w < W; w++) {
+      const state = states[w];
+      if (state === 1 && !run.taken[w]) {
+        run.taken[w] = 1;
+        post({ type: 'solveEvent', job: run.job, event: 'solving', index: w, ms }, []);
+      }
+      if (run.sent[w] || state !== 2) continue;
+      run.sent[w] = 1;
+      const first = run.windows[2 * w] + 1, last = run.windows[2 * w + 1] - 1;
+      const positions = solver.liveFrames(first, last);
+      post({ type: 'solveEvent', job: run.job, event: 'window', index: w, first, last, positions, ms }, [positions.buffer]);
     }
     if (stage >= 4) {
       const job = run.job;

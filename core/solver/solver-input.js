@@ -125,6 +125,8 @@ export function settingsText(s) {
   put('keyframeMethod', s.keyframeMethod);
   put('keyframes', s.keyframes);
   put('maxGap', s.maxGap);
+  put('lv0Chunk', s.lv0Chunk);
+  put('lv0Overlap', s.lv0Overlap);
   if (s.collisions !== undefined) put('collisions', s.collisions ? 1 : 0);
   if (s.balance !== undefined) put('balance', s.balance ? 1 : 0);
   if (s.cleanFootSkate) put('cleanFootSkate', 1);

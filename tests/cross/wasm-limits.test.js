@@ -1,5 +1,5 @@
-// The WebAssembly engine's fixed memory: a 60 s two-character clip solves in it, a clip too
-// large for it is refused with a clear message before any work (never an abort).
+// The WebAssembly engine's fixed memory (1 GiB): a 60 s two-character clip solves in it, a 10-minute
+// one is admitted, a clip too large for it (an hour) is refused with a clear message before any work (never an abort).
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { cmuTakes } from '../data-dir.js';
@@ -11,7 +11,7 @@ import { pingPongInput } from '../../bench/long-input.js';
 
 const [A, B] = cmuTakes()[0];
 
-test('60 s at 30 fps fits; 10 minutes is refused with a clear message', async () => {
+test('60 s at 30 fps solves; 10 minutes is admitted; an hour is refused with a clear message', async () => {
   const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
   const module = await loadDuetModule({ poolSize: 2 });
   try {
@@ -20,9 +20,13 @@ test('60 s at 30 fps fits; 10 minutes is refused with a clear message', async ()
     assert.equal(out.status, 'done');
     assert.equal(out.positions.length, 1800 * input.vertices * 3);
     solver.dispose();
+    // 10 minutes: preprocessed (the length cap that refused it is gone; its solve is bench/long-takes.mjs')
+    const long = createWasmSolver(module, encodeSolverInput(pingPongInput(input, 18000)));
+    assert.equal(long.frames, 18000);
+    long.dispose();
     const t0 = Date.now();
-    assert.throws(() => createWasmSolver(module, encodeSolverInput(pingPongInput(input, 18000))),
-      /too large for the solver's memory \(18000 frames x \d+ vertices\): use a shorter range/);
+    assert.throws(() => createWasmSolver(module, encodeSolverInput(pingPongInput(input, 108000))),
+      /too large for the solver's memory \(108000 frames x \d+ vertices\): use a shorter range/);
     assert.ok(Date.now() - t0 < 5000, 'refused before preprocessing');
     // the module is still usable afterwards
     const again = createWasmSolver(module, encodeSolverInput(input));

@@ -76,13 +76,15 @@ void* duet_solver_create(const uint8_t* scene, int length) {
     auto h = std::make_unique<SolverHandle>();
     duet::SceneInput s = duet::decodeScene(scene, size_t(length));
 #ifdef __EMSCRIPTEN__
-    // The module's memory is fixed: refuse clearly, before preprocessing, what cannot fit.
-    // Per frame: about 14 copies of the positions, the mesh and its Laplacian, and the
-    // block matrices of Lv0 and of one Lv1 window per thread (measured, with margin).
-    const size_t perFrame =
-        size_t(s.vertices) * 3 * 8 * 14 + size_t(s.vertices + 9) * 200 + size_t(s.vertices) * s.vertices * 8 * 4;
+    // The module's memory is fixed: refuse clearly, before preprocessing, what cannot fit. Per
+    // frame: about 16 copies of the positions (scene, targets, preview, live, result, measures)
+    // and the mesh with its Laplacian; beside them, bounded by the tasks in flight and not by the
+    // take, the cache of factorised systems (SystemCache) and one Lv0 chunk or Lv1 window per
+    // thread (solver/lv0_chunks.h: dense blocks of the chunk's keyframes).
+    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 16 + size_t(s.vertices + 9) * 220;
+    const size_t inFlight = (size_t(128) << 20) + size_t(16) * 60 * 3 * size_t(s.vertices) * s.vertices * 8 * 2;
     const size_t heap = emscripten_get_heap_size();
-    if (size_t(s.frames) * perFrame > heap / 10 * 7) throw std::bad_alloc();
+    if (size_t(s.frames) * perFrame + inFlight > heap / 10 * 8) throw std::bad_alloc();
 #endif
     h->retargeter = std::make_unique<duet::Retargeter>(std::move(s), true);
     return h.release();

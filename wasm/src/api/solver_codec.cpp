@@ -243,6 +243,10 @@ Settings parseSettings(const std::string& text, int characters) {
       st.keyframeCount = integer(key, value, 0, 1000000);
     else if (key == "maxGap")
       st.maxGap = integer(key, value, 1, 1000000);
+    else if (key == "lv0Chunk")
+      st.lv0Chunk = integer(key, value, 1, 1000000);
+    else if (key == "lv0Overlap")
+      st.lv0Overlap = integer(key, value, 0, 1000);
     else if (key == "collisions")
       st.collisions = integer(key, value, 0, 1) == 1;
     else if (key == "traceEnergy")
@@ -324,7 +328,7 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
     json(o, r.lv1Stats[i]);
   }
   o << "]},\"timing\":{\"preprocessMs\":" << pre.milliseconds << ",\"keyframesMs\":" << r.keyframesMs
-    << ",\"lv0Ms\":" << r.lv0Ms << ",\"lv1Ms\":" << r.lv1Ms << ",\"spMs\":" << r.spMs << ",\"totalMs\":" << r.totalMs
+    << ",\"lv0Chunks\":" << r.lv0Chunks << ",\"lv0Ms\":" << r.lv0Ms << ",\"lv1Ms\":" << r.lv1Ms << ",\"spMs\":" << r.spMs << ",\"totalMs\":" << r.totalMs
     << "},\"plants\":[";
   bool first = true;
   for (size_t v = 0; v < pre.plants.size(); v++)

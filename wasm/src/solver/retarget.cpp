@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "solver/keyframes.h"
+#include "solver/multiresolution.h"
 #include "solver/spacetime_problem.h"
 
 namespace duet {
@@ -16,10 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-int morphIterationsOf(int iterations, double fraction) {
-  return fraction <= 0 ? 0 : std::max(1, int(std::lround(iterations * fraction)));
-}
 
 }  // namespace
 
@@ -102,128 +99,18 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     return res;
   }
 
-  // MR: keyframes, then Lv0
+  // MR: keyframes, then Lv0 chunks and Lv1 windows on one pool of threads (multiresolution.h)
   setStage(1);
   auto tk = Clock::now();
   res.keyframes = keyframes(st);
   res.keyframesMs = msSince(tk);
-  const std::vector<int>& keys = res.keyframes;
-  auto t0 = Clock::now();
   setStage(2);
-  if (!solveAllFree(keys, st.lv0Iterations, "lv0", res.lv0Stats)) {
-    res.cancelled = true;
-    res.lv0Ms = msSince(t0);
-    res.totalMs = msSince(tStart);
-    setStage(5);
-    return res;
-  }
-  // interpolate the keyframe displacements into the in-between frames: cubic Hermite with
-  // Catmull-Rom tangents m_i = (d_{i+1} - d_{i-1}) / (t_{i+1} - t_{i-1}) (one-sided at the ends),
-  // so the displacement is C1 across keyframes and the fixed context frames either side of a
-  // window border lie on one smooth curve (linear interpolation kinks at every keyframe, and both
-  // windows were held to that kink)
-  auto disp = [&](int k, size_t q) { return res.positions[k * frameSize + q] - scene_.positions[k * frameSize + q]; };
-  const int K = int(keys.size());
-  for (int i = 0; i + 1 < K; i++) {
-    const int k0 = keys[i], k1 = keys[i + 1];
-    const int km = keys[std::max(0, i - 1)], kp = keys[std::min(K - 1, i + 2)];
-    const double h = k1 - k0;
-    for (int f = k0 + 1; f < k1; f++) {
-      const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
-      const double h00 = 2 * a3 - 3 * a2 + 1, h10 = a3 - 2 * a2 + a, h01 = -2 * a3 + 3 * a2, h11 = a3 - a2;
-      for (size_t q = 0; q < frameSize; q++) {
-        const double d0 = disp(k0, q), d1 = disp(k1, q);
-        const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
-        const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
-        res.positions[f * frameSize + q] =
-            scene_.positions[f * frameSize + q] + h00 * d0 + h10 * h * m0 + h01 * d1 + h11 * h * m1;
-      }
-    }
-  }
-  // planted vertices of in-between frames sit at their plant targets in the preview too
-  for (int f = 0; f < F; f++)
-    for (int v = 0; v < V; v++)
-      if (targets.planted[size_t(f) * V + v])
-        std::copy_n(&targets.plantTarget[(size_t(f) * V + v) * 3], 3, &res.positions[(size_t(f) * V + v) * 3]);
-  res.preview = res.positions;
-  res.lv0Ms = msSince(t0);
-
-  // Lv1 windows, each picked when a thread is free: the first pending one from the playhead
-  res.windows = lv1Windows(keys);
-  res.lv1Stats.resize(res.windows.size());
-  const int W = int(res.windows.size());
-  if (control && control->live) std::copy(res.preview.begin(), res.preview.end(), control->live);
-  const bool liveStates = control && control->windowState && control->windowCapacity >= W;
-  if (liveStates) std::fill(control->windowState, control->windowState + W, 0);
-  setStage(3);
-  t0 = Clock::now();
-  std::vector<char> taken(W, 0);
-  std::atomic<bool> stop{false};
-  std::mutex report;
-  int finished = 0;
-  std::exception_ptr failure;
-  auto pick = [&]() {
-    std::lock_guard<std::mutex> lock(report);
-    const int playhead = control ? control->playhead.load() : st.playhead;
-    for (int w : windowOrder(res.windows, playhead)) {
-      if (taken[w]) continue;
-      taken[w] = 1;
-      if (liveStates) __atomic_store_n(&control->windowState[w], 1, __ATOMIC_SEQ_CST);
-      return w;
-    }
-    return -1;
-  };
-  auto worker = [&]() {
-    for (;;) {
-      if (stop.load()) return;
-      const int w = pick();
-      if (w < 0) return;
-      const auto [k0, k1] = res.windows[w];
-      try {
-        std::vector<SpacetimeProblem::Node> nodes;
-        if (k0 > 0) nodes.push_back({k0 - 1, false});
-        nodes.push_back({k0, false});
-        for (int f = k0 + 1; f < k1; f++) nodes.push_back({f, true});
-        nodes.push_back({k1, false});
-        if (k1 + 1 < F) nodes.push_back({k1 + 1, false});
-        SpacetimeProblem p(ctx, nodes, res.preview.data());
-        CancelFn c = [&]() { return stop.load() || (cancel && cancel()); };
-        auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c);
-        if (p.cancelled()) {
-          stop = true;
-          return;
-        }
-        std::lock_guard<std::mutex> lock(report);
-        res.lv1Stats[w] = std::move(stats);
-        finished++;
-        if (control && control->live)
-          std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
-                    control->live + (k0 + 1) * frameSize);
-        if (liveStates) __atomic_store_n(&control->windowState[w], 2, __ATOMIC_SEQ_CST);
-        if (progress) progress({"lv1", finished, W, k0 + 1, k1 - 1});
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(report);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-        return;
-      }
-    }
-  };
-  const int threads = std::min<int>(res.threads, std::max(1, W));
-  if (threads <= 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;  // this thread is one of the workers
-    for (int i = 1; i < threads; i++) pool.emplace_back(worker);
-    worker();
-    for (auto& th : pool) th.join();
-  }
-  if (failure) {
+  try {
+    runMultiresolution(ctx, targets, res, progress, cancel, control);
+  } catch (...) {
     setStage(6);
-    std::rethrow_exception(failure);
+    throw;
   }
-  res.cancelled = stop.load() && finished < W;
-  res.lv1Ms = msSince(t0);
   res.totalMs = msSince(tStart);
   setStage(res.cancelled ? 5 : 4);
   return res;

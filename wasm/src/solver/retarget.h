@@ -31,7 +31,10 @@ struct RetargetResult {
   std::vector<std::pair<int, int>> windows;  // MR: [k0, k1] of each Lv1 window
   std::vector<IterationStats> spStats, lv0Stats;
   std::vector<std::vector<IterationStats>> lv1Stats;  // per window
+  // lv0Ms: from the start of Lv0 to its last chunk; lv1Ms: from the first window taken to the end (they overlap
+  // when Lv0 has several chunks); lv0Chunks: how many
   double keyframesMs = 0, lv0Ms = 0, lv1Ms = 0, spMs = 0, totalMs = 0;
+  int lv0Chunks = 0;
   int threads = 1;
   bool cancelled = false;
 };
@@ -41,10 +44,13 @@ struct RetargetResult {
 // results land in caller-owned memory as soon as they are final.
 struct RunControl {
   std::atomic<int> playhead{0};
-  double* live = nullptr;          // frames * vertices * 3: the Lv0 preview, then each solved window
-  int32_t* windowState = nullptr;  // per window: 0 pending, 1 solving, 2 solved (sized by the caller)
+  double* live = nullptr;  // frames * vertices * 3: the Lv0 preview, then each solved window
+  // per window: 0 pending, 3 its preview (frames k0..k1) is in live, 1 solving, 2 solved (sized by the caller)
+  int32_t* windowState = nullptr;
   int windowCapacity = 0;
-  std::atomic<int> stage{0};  // 0 idle, 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error
+  // 0 idle, 1 keyframes, 2 lv0 (Lv1 windows may already run beside later chunks), 3 every chunk of Lv0 done,
+  // 4 done, 5 cancelled, 6 error
+  std::atomic<int> stage{0};
 };
 
 class Retargeter {

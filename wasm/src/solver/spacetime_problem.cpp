@@ -211,7 +211,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     is.activeBalance = local.activeBalance;
     stats.push_back(is);
   }
-  for (int b = 0; b < B; b++) {
+  for (int b = 0; out && b < B; b++) {
     const int t = state_.blockNode[b];
     std::copy_n(state_.pos(t, 0), state_.V * 3, out + size_t(state_.frameOf(t)) * state_.V * 3);
   }

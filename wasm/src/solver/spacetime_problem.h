@@ -69,8 +69,8 @@ class SpacetimeProblem {
 
   // Runs the iterations; morph ramps bone targets and layout from the reference to the scaled
   // body over the first morphIterations (0: scaled from the start). Writes the free frames to
-  // out (frames * vertices * 3). Returns per-iteration statistics; stops early when cancel()
-  // says so (cancelled() then reports true).
+  // out (frames * vertices * 3; null: read them from state()). Returns per-iteration statistics; stops early when
+  // cancel() says so (cancelled() then reports true).
   std::vector<IterationStats> solve(int iterations, int morphIterations, double* out,
                                     const CancelFn& cancel = nullptr);
 

@@ -100,6 +100,10 @@ struct Settings {
   KeyframeMethod keyframeMethod = KeyframeMethod::FrameDecimation;
   int keyframeCount = 0;  // 0: as few as maxGap allows
   int maxGap = 10;        // frames between consecutive keyframes, at most (windows under 10 frames, as the paper)
+  // Lv0 of a long take in chunks of about this many keyframes with lv0Overlap keyframes of context on each side
+  // (solver/lv0_chunks.h); a take of at most lv0Chunk + 2 lv0Overlap keyframes (20 s at 30 fps) is one problem
+  int lv0Chunk = 40;
+  int lv0Overlap = 10;
   bool collisions = true;
   bool balance = false;
   bool groundPoints = true;

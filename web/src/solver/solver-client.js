@@ -6,7 +6,9 @@
 //   const poly = await solver.supportPolygon(xz);      // Float64Array -> Float64Array (CCW)
 //   solver.dispose();
 //
-// Also: solver.request(type, fields, transfer) for request types added to solver.worker.js,
+//   const scene = await solver.readClip(bytes, 'take.bvh', { onProgress });  // off the page's thread
+//   const blob = await solver.writeBVH(character, { onProgress });          // BVH in pieces
+// Also: solver.request(type, fields, transfer, onProgress?) for request types added to solver.worker.js,
 // and solver.worker (the Worker). See solver.worker.js for the message protocol.
 // options: { worker? (an existing Worker, for tests), scriptUrl?, wasmUrl?, poolSize? }.
 
@@ -43,6 +45,7 @@ export function createSolverClient(options = {}) {
     }
     const p = pending.get(msg.id);
     if (!p) return;
+    if (msg.type === 'progress') { p.onProgress?.(msg.fraction); return; }
     pending.delete(msg.id);
     if (msg.type === 'error') p.reject(new Error(msg.message));
     else p.resolve(msg);
@@ -55,11 +58,11 @@ export function createSolverClient(options = {}) {
   const { worker: _w, ...initOptions } = options;
   worker.postMessage({ type: 'init', options: initOptions });
 
-  function request(type, fields = {}, transfer = []) {
+  function request(type, fields = {}, transfer = [], onProgress = null) {
     if (disposed) return Promise.reject(new Error('solver client disposed'));
     const id = nextId++;
     return new Promise((resolve, reject) => {
-      pending.set(id, { resolve, reject });
+      pending.set(id, { resolve, reject, onProgress });
       worker.postMessage({ ...fields, type, id }, transfer);
     });
   }
@@ -79,6 +82,15 @@ export function createSolverClient(options = {}) {
       const copy = Float64Array.from(points);
       const msg = await request('supportPolygon', { points: copy }, [copy.buffer]);
       return msg.polygon;
+    },
+    /** A clip file read in the worker: bytes (transferred) -> Scene; onProgress(fraction). */
+    async readClip(bytes, name, { onProgress, ...options } = {}) {
+      const msg = await request('readClip', { bytes, name, options }, [bytes.buffer], onProgress);
+      return msg.scene;
+    },
+    /** A character's BVH made in the worker, in pieces: -> Blob; onProgress(fraction). */
+    async writeBVH(character, { onProgress, ...options } = {}) {
+      return (await request('writeBVH', { character, options }, [], onProgress)).blob;
     },
     dispose() {
       if (disposed) return;

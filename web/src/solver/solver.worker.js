@@ -18,13 +18,21 @@
 //        points: Float64Array (x,z ground-plane pairs); polygon: Float64Array CCW hull points.
 //   any failure                            -> { type: 'error', id, message }
 //        (id is null for an initialisation failure that no request caused).
+//   { type: 'readClip', id, bytes: Uint8Array, name, options? } -> { type: 'readClip', id, scene }
+//        a clip file read off the page's thread (core/formats/read-clip.js), with
+//        { type: 'progress', id, fraction } on the way (BVH: as the motion is read)
+//   { type: 'writeBVH', id, character, options? } -> { type: 'writeBVH', id, blob: Blob }
+//        BVH text made in pieces into a Blob (never one string), with progress as above
 //   setScene / solve / playhead / cancel and the streamed solveEvent messages: solve-session.js.
 // Handlers for further request types register in `handlers`:
 // handler(module, msg) -> { reply, transfer? } or a promise of it.
 import { disposeDuetModule, duetThreads, interactionMeshEdges, loadDuetModule, supportPolygon } from '../../../core/solver/wasm-module.js';
 import { createSolveSession } from '../../../core/solver/solve-session.js';
+import { readClipFile } from '../../../core/formats/read-clip.js';
+import { bvhChunks } from '../../../core/formats/bvh.js';
 
 let modulePromise = null;
+const NO_MODULE = new Set(['readClip', 'writeBVH']); // file work that needs no engine
 
 function init(options = {}) {
   if (!modulePromise) modulePromise = loadDuetModule(options);
@@ -39,6 +47,17 @@ export const handlers = {
   supportPolygon(module, msg) {
     const polygon = supportPolygon(module, msg.points);
     return { reply: { polygon }, transfer: [polygon.buffer] };
+  },
+  async readClip(module, msg) {
+    const onProgress = (fraction) => self.postMessage({ type: 'progress', id: msg.id, fraction });
+    const scene = await readClipFile(msg.bytes, msg.name, { ...(msg.options || {}), onProgress });
+    onProgress(1);
+    return { reply: { scene } };
+  },
+  writeBVH(module, msg) {
+    const onFrames = (done, total) => self.postMessage({ type: 'progress', id: msg.id, fraction: done / total });
+    const blob = new Blob(Array.from(bvhChunks(msg.character, { ...(msg.options || {}), onFrames })), { type: 'text/plain' });
+    return { reply: { blob } };
   },
   // setScene, solve, playhead, cancel: on-the-fly retargeting (solve-session.js)
   ...createSolveSession((msg, transfer) => self.postMessage(msg, transfer)),
@@ -66,7 +85,7 @@ async function onMessage(msg) {
     }
     const handler = handlers[msg.type];
     if (!handler) throw new Error(`unknown request type ${JSON.stringify(msg.type)}`);
-    const module = await init();
+    const module = NO_MODULE.has(msg.type) ? null : await init();
     const { reply, transfer = [] } = await handler(module, msg);
     self.postMessage({ ...reply, type: msg.type, id }, transfer);
   } catch (e) {

@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/multiresolution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "solver/lv0_chunks.h"
+#include "solver/spacetime_problem.h"
+
+namespace duet {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// Lv0's statistics over its chunks: energies summed, bone error weighted by the chunk's keys.
+void mergeStats(std::vector<IterationStats>& into, const std::vector<IterationStats>& add, int addKeys,
+                int keysSoFar) {
+  if (into.empty()) {
+    into = add;
+    return;
+  }
+  for (size_t i = 0; i < into.size() && i < add.size(); i++) {
+    IterationStats& a = into[i];
+    const IterationStats& b = add[i];
+    a.boneErrorPct = (a.boneErrorPct * keysSoFar + b.boneErrorPct * addKeys) / double(keysSoFar + addKeys);
+    if (a.energy >= 0 && b.energy >= 0) a.energy += b.energy;
+    a.ms = std::max(a.ms, b.ms);
+    a.activeCollisions += b.activeCollisions;
+    a.activeBalance += b.activeBalance;
+    for (size_t t = 0; t < a.termEnergy.size() && t < b.termEnergy.size(); t++) a.termEnergy[t] += b.termEnergy[t];
+  }
+}
+
+}  // namespace
+
+int morphIterationsOf(int iterations, double fraction) {
+  return fraction <= 0 ? 0 : std::max(1, int(std::lround(iterations * fraction)));
+}
+
+void runMultiresolution(const SolveContext& ctx, const Targets& targets, RetargetResult& res,
+                        const ProgressFn& progress, const CancelFn& cancel, RunControl* control) {
+  const SceneInput& scene = *ctx.scene;
+  const Settings& st = *ctx.settings;
+  const int V = scene.vertices;
+  const size_t frameSize = size_t(V) * 3;
+  const std::vector<int>& keys = res.keyframes;
+  const int K = int(keys.size());
+  const std::vector<Lv0Chunk> chunks = lv0Chunks(K, st.lv0Chunk, st.lv0Overlap);
+  const int C = int(chunks.size());
+  res.lv0Chunks = C;
+  std::vector<int> keyChunk(K, 0);
+  for (int c = 0; c < C; c++)
+    for (int i = chunks[c].ownFirst; i <= chunks[c].ownLast; i++) keyChunk[i] = c;
+  res.windows = lv1Windows(keys);
+  const int W = int(res.windows.size());
+  res.lv1Stats.resize(W);
+  std::vector<int> windowKey, segmentWindow(std::max(0, K - 1), -1);  // window -> its k0's key index, and back
+  for (int i = 0; i + 1 < K; i++)
+    if (keys[i + 1] - keys[i] >= 2) {
+      segmentWindow[i] = int(windowKey.size());
+      windowKey.push_back(i);
+    }
+  res.preview = scene.positions;
+  const bool liveStates = control && control->windowState && control->windowCapacity >= W;
+  if (liveStates) std::fill(control->windowState, control->windowState + W, 0);
+  const auto setState = [&](int w, int s) {
+    if (liveStates) __atomic_store_n(&control->windowState[w], s, __ATOMIC_SEQ_CST);
+  };
+
+  // The preview of segment i (frames keys[i]..keys[i+1]): the keyframe displacements by cubic
+  // Hermite curves with Catmull-Rom tangents m_i = (d_{i+1} - d_{i-1}) / (t_{i+1} - t_{i-1})
+  // (one-sided at the ends), so the displacement is C1 across keyframes and the fixed context
+  // frames either side of a window border lie on one smooth curve (linear interpolation kinks
+  // at every keyframe, and both windows were held to that kink); planted vertices sit at their
+  // plant targets. Needs the Lv0 result of keys i-1..i+2.
+  const double* ref = scene.positions.data();
+  auto previewSegment = [&](int i) {
+    double* out = res.preview.data();
+    const int k0 = keys[i], k1 = keys[i + 1];
+    const int km = keys[std::max(0, i - 1)], kp = keys[std::min(K - 1, i + 2)];
+    const double h = k1 - k0;
+    auto disp = [&](int k, size_t q) { return out[k * frameSize + q] - ref[k * frameSize + q]; };
+    for (int f = k0 + 1; f < k1; f++) {
+      const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
+      const double h00 = 2 * a3 - 3 * a2 + 1, h10 = a3 - 2 * a2 + a, h01 = -2 * a3 + 3 * a2, h11 = a3 - a2;
+      for (size_t q = 0; q < frameSize; q++) {
+        const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
+        const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
+        out[f * frameSize + q] =
+            ref[f * frameSize + q] + h00 * disp(k0, q) + h10 * h * m0 + h01 * disp(k1, q) + h11 * h * m1;
+      }
+    }
+    for (int f = k0 + 1; f < k1; f++)
+      for (int v = 0; v < V; v++)
+        if (targets.planted[size_t(f) * V + v])
+          std::copy_n(&targets.plantTarget[(size_t(f) * V + v) * 3], 3, &out[(size_t(f) * V + v) * 3]);
+    std::copy(out + size_t(k0) * frameSize, out + size_t(k1 + 1) * frameSize, res.positions.begin() + k0 * frameSize);
+    if (control && control->live)
+      std::copy(out + size_t(k0) * frameSize, out + size_t(k1 + 1) * frameSize, control->live + k0 * frameSize);
+  };
+
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::vector<char> chunkState(C, 0), segmentDone(std::max(0, K - 1), 0), taken(W, 0);
+  int chunksDone = 0, windowsDone = 0, keysMerged = 0;
+  bool stop = false, lv1Started = false;
+  std::exception_ptr failure;
+  const auto tLv0 = Clock::now();
+  Clock::time_point tLv1 = tLv0;
+  auto chunkDone = [&](int c) { return chunkState[c] == 2; };
+  // key indices [a, b] clamped, all solved?
+  auto keysSolved = [&](int a, int b) {
+    a = std::max(0, a), b = std::min(K - 1, b);
+    for (int c = keyChunk[a]; c <= keyChunk[b]; c++)
+      if (!chunkDone(c)) return false;
+    return true;
+  };
+  auto segmentsReady = [&](int i) {  // a window reads the preview of its segment and its neighbours'
+    for (int j = std::max(0, i - 1); j <= std::min(K - 2, i + 1); j++)
+      if (!segmentDone[j]) return false;
+    return true;
+  };
+  // after chunk c: every segment whose keys are now solved gets its preview (under the lock)
+  auto publishPreviews = [&](int c) {
+    for (int i = std::max(0, chunks[c].ownFirst - 2); i <= std::min(K - 2, chunks[c].ownLast + 1); i++) {
+      if (segmentDone[i] || !keysSolved(i - 1, i + 2)) continue;
+      previewSegment(i);
+      segmentDone[i] = 1;
+      if (segmentWindow[i] >= 0) setState(segmentWindow[i], 3);
+    }
+    if (K == 1) std::copy_n(res.preview.begin(), frameSize, res.positions.begin());
+  };
+  struct Task {
+    int kind, index;  // kind: 0 wait, 1 chunk, 2 window, -1 no work left
+  };
+  auto pick = [&]() -> Task {
+    const int playhead = control ? control->playhead.load() : st.playhead;
+    bool open = false;
+    for (int w : windowOrder(res.windows, playhead)) {
+      if (taken[w]) continue;
+      open = true;
+      const int i = windowKey[w];
+      if (segmentsReady(i)) {
+        taken[w] = 1;
+        setState(w, 1);
+        if (!lv1Started) tLv1 = Clock::now();
+        lv1Started = true;
+        return {2, w};
+      }
+      const int a = std::max(0, i - 2), b = std::min(K - 1, i + 3);
+      for (int c = keyChunk[a]; c <= keyChunk[b]; c++)
+        if (chunkState[c] == 0) {
+          chunkState[c] = 1;
+          return {1, c};
+        }
+    }
+    for (int c = 0; c < C; c++)
+      if (chunkState[c] == 0) {
+        chunkState[c] = 1;
+        return {1, c};
+      }
+    return {open || chunksDone < C ? 0 : -1, -1};
+  };
+
+  auto solveChunk = [&](int c) {
+    const Lv0Chunk& ch = chunks[c];
+    std::vector<SpacetimeProblem::Node> nodes;
+    for (int i = ch.first; i <= ch.last; i++) nodes.push_back({keys[i], true});
+    // Lv0 starts from the reference (contacts exact, bodies unscaled): measured to keep contacts
+    // better in few iterations than starting from the naive retarget (again with Anderson
+    // acceleration: MR (10,5) at +-20 % on 22_07, 0.18 vs 0.42 % bone error, 2.4 vs 8.9 mm)
+    SpacetimeProblem p(ctx, nodes, ref);
+    CancelFn c2 = [&]() { return stop || (cancel && cancel()); };
+    auto stats = p.solve(st.lv0Iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2);
+    if (p.cancelled()) return false;
+    std::lock_guard<std::mutex> lock(mutex);
+    for (int i = ch.ownFirst; i <= ch.ownLast; i++)
+      std::copy_n(p.state().pos(i - ch.first, 0), frameSize, res.preview.begin() + size_t(keys[i]) * frameSize);
+    mergeStats(res.lv0Stats, stats, ch.ownLast - ch.ownFirst + 1, keysMerged);
+    keysMerged += ch.ownLast - ch.ownFirst + 1;
+    chunkState[c] = 2;
+    chunksDone++;
+    publishPreviews(c);
+    if (chunksDone == C) {
+      res.lv0Ms = msSince(tLv0);
+      if (control) control->stage.store(3);
+    }
+    if (progress) progress({"lv0", chunksDone, C});
+    return true;
+  };
+  auto solveWindow = [&](int w) {
+    const auto [k0, k1] = res.windows[w];
+    std::vector<SpacetimeProblem::Node> nodes;
+    if (k0 > 0) nodes.push_back({k0 - 1, false});
+    nodes.push_back({k0, false});
+    for (int f = k0 + 1; f < k1; f++) nodes.push_back({f, true});
+    nodes.push_back({k1, false});
+    if (k1 + 1 < scene.frames) nodes.push_back({k1 + 1, false});
+    // the preview's frames this window reads are final (segmentsReady) and no task writes them again
+    SpacetimeProblem p(ctx, nodes, res.preview.data());
+    CancelFn c2 = [&]() { return stop || (cancel && cancel()); };
+    auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c2);
+    if (p.cancelled()) return false;
+    std::lock_guard<std::mutex> lock(mutex);
+    res.lv1Stats[w] = std::move(stats);
+    windowsDone++;
+    if (control && control->live)
+      std::copy(res.positions.begin() + (k0 + 1) * frameSize, res.positions.begin() + k1 * frameSize,
+                control->live + (k0 + 1) * frameSize);
+    setState(w, 2);
+    if (progress) progress({"lv1", windowsDone, W, k0 + 1, k1 - 1});
+    return true;
+  };
+  auto worker = [&]() {
+    for (;;) {
+      Task t{0, -1};
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        for (;;) {
+          if (stop) return;
+          t = pick();
+          if (t.kind != 0) break;
+          wake.wait(lock);
+        }
+      }
+      if (t.kind < 0) return;
+      bool ok = false;
+      try {
+        ok = t.kind == 1 ? solveChunk(t.index) : solveWindow(t.index);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!ok) stop = true;
+      wake.notify_all();
+    }
+  };
+  const int threads = std::max(1, std::min(res.threads, std::max(C, W)));
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;  // this thread is one of the workers
+    for (int i = 1; i < threads; i++) pool.emplace_back(worker);
+    worker();
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  res.cancelled = stop && (windowsDone < W || chunksDone < C);
+  if (chunksDone < C) res.lv0Ms = msSince(tLv0);
+  res.lv1Ms = lv1Started ? msSince(tLv1) : 0;
+}
+
+}  // namespace duet
