@@ -2,7 +2,7 @@
 // is sent to the worker (setScene: preprocessing), solved once (cold), then the scale changes
 // with the playhead in the middle of the take; the page records when the playhead's frame
 // first shows a preview and a solved window, and when the whole take is done. Chromium's
-// memory (every process of the browser, resident) is sampled while it runs.
+// memory (the proportional set size of every process of the browser) is sampled while it runs.
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -28,8 +28,9 @@ window.time = async (settings, playhead) => {
     const off = client.onSolveEvent((m) => {
       if (m.job !== job) return;
       const ms = performance.now() - t0;
-      const covers = m.first <= playhead && playhead <= m.last;
-      if (m.event === 'preview' && covers && t.previewMs === undefined) t.previewMs = ms;
+      // a window's event holds its in-betweens; the keyframes either side are its too
+      const covers = m.first - (m.event === 'window' ? 1 : 0) <= playhead && playhead <= m.last + (m.event === 'window' ? 1 : 0);
+      if ((m.event === 'preview' || (m.event === 'lv0' && m.positions)) && t.previewMs === undefined && (covers || m.event === 'lv0')) t.previewMs = ms;
       if (m.event === 'window' && covers && t.windowMs === undefined) t.windowMs = ms;
       if (m.event === 'window' && t.firstWindowMs === undefined) t.firstWindowMs = ms;
       if (m.event === 'done') { t.doneMs = ms; t.report = m.report; off(); resolve(t); }
@@ -45,17 +46,27 @@ window.time = async (settings, playhead) => {
 window.pageReady = true;
 `;
 
-/** Resident memory (MiB) of a process and all its descendants (Linux ps). */
-function treeRssMiB(rootPid) {
-  const out = execFileSync('ps', ['-e', '-o', 'pid=,ppid=,rss='], { encoding: 'utf8' });
+/**
+ * Memory (MiB) of this process's descendants (the browser's processes): the sum of their
+ * proportional set sizes (Linux /proc/PID/smaps_rollup), so pages the processes share (the
+ * browser's own code) count once, not once per process as a sum of RSS would.
+ */
+function treeRssMiB(rootPid = process.pid) {
+  const out = execFileSync('ps', ['-e', '-o', 'pid=,ppid='], { encoding: 'utf8' });
   const rows = out.trim().split('\n').map((l) => l.trim().split(/\s+/).map(Number));
   const kids = new Map();
   for (const [pid, ppid] of rows) { if (!kids.has(ppid)) kids.set(ppid, []); kids.get(ppid).push(pid); }
-  const rss = new Map(rows.map(([pid, , r]) => [pid, r]));
-  let total = 0;
-  const stack = [rootPid];
-  while (stack.length) { const p = stack.pop(); total += rss.get(p) || 0; stack.push(...(kids.get(p) || [])); }
-  return total / 1024;
+  let kib = 0;
+  const stack = [...(kids.get(rootPid) || [])];
+  while (stack.length) {
+    const p = stack.pop();
+    try {
+      const m = /^Pss:\s+(\d+) kB/m.exec(fs.readFileSync(`/proc/${p}/smaps_rollup`, 'utf8'));
+      if (m) kib += Number(m[1]);
+    } catch { /* the process has ended */ }
+    stack.push(...(kids.get(p) || []));
+  }
+  return kib / 1024;
 }
 
 export async function longBrowserTiming(input, settings, playhead) {
@@ -77,17 +88,16 @@ export async function longBrowserTiming(input, settings, playhead) {
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', headless: true,
     args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'] });
-  const pid = browser.process()?.pid;
   let peakMiB = 0;
-  const sampler = setInterval(() => { try { peakMiB = Math.max(peakMiB, treeRssMiB(pid)); } catch { /* ps failed */ } }, 100);
+  const sampler = setInterval(() => { try { peakMiB = Math.max(peakMiB, treeRssMiB()); } catch { /* ps failed */ } }, 100);
   try {
     const page = await browser.newPage();
     await page.goto(`http://127.0.0.1:${server.address().port}/`);
     await page.waitForFunction(() => window.pageReady === true);
-    const idleMiB = treeRssMiB(pid);
+    const idleMiB = treeRssMiB();
     const t = await page.evaluate(([s, p]) => window.time(s, p), [settings, playhead]);
     if (t.cold.error || t.warm.error) throw new Error(t.cold.error || t.warm.error);
-    peakMiB = Math.max(peakMiB, treeRssMiB(pid));
+    peakMiB = Math.max(peakMiB, treeRssMiB());
     return { ...t, peakMiB, idleMiB };
   } finally {
     clearInterval(sampler);

@@ -97,12 +97,12 @@ for (const r of rows.filter((x) => x.native || x.nativeError)) {
 }
 if (rows.some((x) => x.browser)) {
   say('\n## Chromium (the solver worker, WASM)\n');
-  say('| Take | setScene ms | first solve ms | ms/frame cold | ratio | after a scale change: preview at playhead ms | solved window at playhead ms | whole take ms | ms/frame | ratio | total (setScene + first solve) s | peak MiB |');
-  say('|---|---|---|---|---|---|---|---|---|---|---|---|');
+  say('| Take | setScene ms | first solve ms | ms/frame cold | ratio | after a scale change: preview at playhead ms | solved window at playhead ms | whole take ms | ms/frame | ratio | total (setScene + first solve) s | peak MiB (PSS) | idle page MiB |');
+  say('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
   for (const r of rows.filter((x) => x.browser || x.browserError)) {
     const b = r.browser;
     if (!b) { say(`| ${r.seconds} s | ${r.browserError} |`); continue; }
-    say(`| ${r.seconds} s | ${f1(b.setSceneMs)} | ${f1(b.cold.doneMs)} | ${f3(b.msPerFrameCold)} | ${(base.browser ? b.msPerFrameCold / base.browser.msPerFrameCold : NaN).toFixed(2)} | ${f1(b.warm.previewMs)} | ${f1(b.warm.windowMs)} | ${f1(b.warm.doneMs)} | ${f3(b.msPerFrameWarm)} | ${(base.browser ? b.msPerFrameWarm / base.browser.msPerFrameWarm : NaN).toFixed(2)} | ${((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2)} | ${f1(b.peakMiB)} |`);
+    say(`| ${r.seconds} s | ${f1(b.setSceneMs)} | ${f1(b.cold.doneMs)} | ${f3(b.msPerFrameCold)} | ${(base.browser ? b.msPerFrameCold / base.browser.msPerFrameCold : NaN).toFixed(2)} | ${f1(b.warm.previewMs)} | ${f1(b.warm.windowMs)} | ${f1(b.warm.doneMs)} | ${f3(b.msPerFrameWarm)} | ${(base.browser ? b.msPerFrameWarm / base.browser.msPerFrameWarm : NaN).toFixed(2)} | ${((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2)} | ${f1(b.peakMiB)} | ${f1(b.idleMiB)} |`);
   }
 }
 const series = [];
