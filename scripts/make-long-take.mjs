@@ -37,7 +37,9 @@ export function longTake(pairs, frames, blend) {
   const C = pairs[0][0].channelCount;
   const joints = pairs[0][0].joints;
   const rotation = new Uint8Array(C);
-  for (const j of joints) j.channels.forEach((c, k) => { rotation[j.channelOffset + k] = c.endsWith('rotation') ? 1 : 0; });
+  for (const j of joints) {
+    j.channels.forEach((c, k) => { rotation[j.channelOffset + k] = c.endsWith('rotation') ? 1 : 0; });
+  }
   const root = joints.find((j) => j.parent < 0);
   const px = root.channelOffset + root.channels.indexOf('Xposition');
   const pz = root.channelOffset + root.channels.indexOf('Zposition');

@@ -12,6 +12,7 @@
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten/heap.h>
+#include <emscripten/threading.h>
 #endif
 
 #include "api/settings_text.h"
@@ -77,12 +78,14 @@ void* duet_solver_create(const uint8_t* scene, int length) {
     duet::SceneInput s = duet::decodeScene(scene, size_t(length));
 #ifdef __EMSCRIPTEN__
     // The module's memory is fixed: refuse clearly, before preprocessing, what cannot fit. Per
-    // frame: about 16 copies of the positions (scene, targets, preview, live, result, measures)
-    // and the mesh with its Laplacian; beside them, bounded by the tasks in flight and not by the
-    // take, the cache of factorised systems (SystemCache) and one Lv0 chunk or Lv1 window per
-    // thread (solver/lv0_chunks.h: dense blocks of the chunk's keyframes).
-    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 16 + size_t(s.vertices + 9) * 220;
-    const size_t inFlight = (size_t(128) << 20) + size_t(16) * 60 * 3 * size_t(s.vertices) * s.vertices * 8 * 2;
+    // frame: about 12 copies of the positions (scene, targets, preview, live, result, measures)
+    // and the mesh with its Laplacian (the native engine holds 24 KB a frame for 56 vertices, this
+    // counts 30); beside them, bounded by the tasks in flight and not by the take, the cache of
+    // factorised systems (SystemCache) and one Lv0 chunk or Lv1 window per pthread of the pool
+    // (one per logical core, solver/lv0_chunks.h: dense blocks of up to 60 keyframes).
+    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 12 + size_t(s.vertices + 9) * 220;
+    const size_t threads = size_t(std::clamp(emscripten_num_logical_cores(), 1, 16));
+    const size_t inFlight = (size_t(128) << 20) + threads * 60 * 3 * size_t(s.vertices) * s.vertices * 8 * 2;
     const size_t heap = emscripten_get_heap_size();
     if (size_t(s.frames) * perFrame + inFlight > heap / 10 * 8) throw std::bad_alloc();
 #endif
