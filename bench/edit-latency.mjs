@@ -32,7 +32,9 @@ window.drag = async ({ vertex, playhead, start, moves, singles }) => {
     if (!j) return;
     const hit = m.event === 'window' && m.first - 1 <= playhead && playhead <= m.last + 1;
     if (hit && j.windowMs === undefined) { j.windowMs = performance.now() - j.t0; j.resolve(); }
-    if (m.event === 'cancelled') { j.dropped = true; j.resolve(); }
+    // dropped: cancelled by a later move before it showed anything (after its window, a later
+    // move cancelling the rest of its run is the normal course)
+    if (m.event === 'cancelled') { if (j.windowMs === undefined) j.dropped = true; j.resolve(); }
     if (m.event === 'done' || m.event === 'error') j.resolve();
   });
   const solve = (dx) => {

@@ -56,7 +56,10 @@ export function createSolveSession(post) {
     try {
       const { windows, keyframes } = solver.start(settings, playhead);
       const W = windows.length / 2;
-      run = { job, windows, sent: new Uint8Array(W), taken: new Uint8Array(W), previewed: new Uint8Array(W), lv0Sent: false, t0: performance.now() };
+      run = {
+        job, windows, sent: new Uint8Array(W), taken: new Uint8Array(W), previewed: new Uint8Array(W),
+        lv0Sent: false, t0: performance.now(),
+      };
       post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
       setTimeout(poll, POLL_MS);
     } catch (e) {

@@ -13,6 +13,8 @@ import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 import { disposeDuetModule, interactionMeshEdges, loadDuetModule } from '../../core/solver/wasm-module.js';
+import { parseBVH, writeBVH } from '../../core/formats/bvh.js';
+import { cmuFiles } from '../data-dir.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const CHROMIUM = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -31,6 +33,19 @@ window.run = async (points) => {
     let badError = null;
     try { await client.meshEdges(new Float64Array([0, 0, NaN])); } catch (e) { badError = e.message; }
     return { info, edges: Array.from(edges), poly: Array.from(poly), badError, isolated: crossOriginIsolated };
+  } finally { client.dispose(); }
+};
+// a clip read and a BVH written in the worker, with their progress
+window.files = async (bytes, name) => {
+  const client = createSolverClient();
+  try {
+    const readProgress = [], writeProgress = [];
+    const scene = await client.readClip(new Uint8Array(bytes), name, { onProgress: (f) => readProgress.push(f) });
+    const blob = await client.writeBVH(scene.characters[0], { onProgress: (f) => writeProgress.push(f), framesPerChunk: 100 });
+    let bad = null;
+    try { await client.readClip(new TextEncoder().encode('HIERARCHY ROOT'), 'bad.bvh'); } catch (e) { bad = e.message; }
+    return { frames: scene.frameCount, motion: Array.from(scene.characters[0].motion.slice(0, 200)),
+      text: await blob.text(), readProgress, writeProgress, bad };
   } finally { client.dispose(); }
 };
 window.pageReady = true;
@@ -106,5 +121,22 @@ test('solver worker in Chromium answers ready, meshEdges, supportPolygon and err
     disposeDuetModule(module);
   }
   assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the worker reads a clip and writes a BVH off the page, with progress, as Node does', async () => {
+  const file = cmuFiles().find((f) => f.endsWith('22_17.bvh')) ?? cmuFiles()[0];
+  const bytes = fs.readFileSync(file);
+  const page = await browser.newPage();
+  await page.goto(base + '/');
+  await page.waitForFunction(() => window.pageReady === true);
+  const r = await page.evaluate(([b, n]) => window.files(b, n), [Array.from(bytes), path.basename(file)]);
+  const own = parseBVH(bytes, { file: path.basename(file) });
+  assert.equal(r.frames, own.frameCount);
+  assert.deepEqual(r.motion, Array.from(own.motion.slice(0, 200)));
+  assert.equal(r.text, writeBVH(own));
+  assert.ok(r.readProgress.length >= 2 && r.readProgress.at(-1) === 1, `read progress ${r.readProgress}`);
+  assert.ok(r.writeProgress.length > 2 && r.writeProgress.at(-1) === 1, `write progress ${r.writeProgress}`);
+  assert.match(r.bad ?? '', /bad\.bvh/);
   await page.close();
 });

@@ -56,8 +56,8 @@ export const handlers = {
   },
   writeBVH(module, msg) {
     const onFrames = (done, total) => self.postMessage({ type: 'progress', id: msg.id, fraction: done / total });
-    const blob = new Blob(Array.from(bvhChunks(msg.character, { ...(msg.options || {}), onFrames })), { type: 'text/plain' });
-    return { reply: { blob } };
+    const chunks = Array.from(bvhChunks(msg.character, { ...(msg.options || {}), onFrames }));
+    return { reply: { blob: new Blob(chunks, { type: 'text/plain' }) } };
   },
   // setScene, solve, playhead, cancel: on-the-fly retargeting (solve-session.js)
   ...createSolveSession((msg, transfer) => self.postMessage(msg, transfer)),
