@@ -10,6 +10,7 @@ const POSITION_CHANNELS = new Set(['Xposition', 'Yposition', 'Zposition']);
 const ROTATION_CHANNELS = new Set(['Xrotation', 'Yrotation', 'Zrotation']);
 
 const SHOWN = 60; // characters of a bad word quoted in a message
+const PROGRESS_FRAMES = 4096; // frames read between two onProgress calls
 
 /** Words of the hierarchy and header, with errors that name the file, line and field. */
 class Cursor {
@@ -135,7 +136,7 @@ function channelName(joints, c) {
  * The motion lines, one frame a line, read in place into one Float64Array: no string or
  * array per line or value, so memory is the file plus 8 bytes a value.
  */
-function readMotion(cur, joints, frames, C, framesLine) {
+function readMotion(cur, joints, frames, C, framesLine, onProgress) {
   const { scan } = cur;
   scan.skipSpace();
   const remaining = scan.b.length - scan.i;
@@ -148,6 +149,7 @@ function readMotion(cur, joints, frames, C, framesLine) {
   const values = new Float64Array(frames * C);
   const b = scan.b;
   for (let f = 0; f < frames; f++) {
+    if (onProgress && f % PROGRESS_FRAMES === 0) onProgress(f / frames);
     scan.skipSpace();
     if (scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has ${f} frame lines`, framesLine);
     const line = scan.line;
@@ -202,7 +204,8 @@ export function looksLikeRestFrame(joints, frame0, frame1) {
  * parseBVH(textOrBytes, options) -> Character (bytes: a Uint8Array of UTF-8, read in place).
  * options: file (for messages and source), name (default: file name without extension),
  * keepRestFrame (default false: a detected T-pose first frame goes to restFrame),
- * unitMeters (default: detected from the skeleton's size).
+ * unitMeters (default: detected from the skeleton's size), onProgress (fraction of the motion read, 0..1,
+ * every few thousand frames: a long take's reader in a worker reports it to a progress bar).
  * Throws FormatError naming the line and what was expected; every value is bounded by LIMITS.
  */
 export function parseBVH(text, options = {}) {
@@ -228,7 +231,7 @@ export function parseBVH(text, options = {}) {
     const what = `Frames: ${frames} at ${frameTime} s a frame is ${(frames * frameTime).toFixed(0)} s`;
     throw cur.error(`${what}, more than the limit of ${LIMITS.maxSeconds} s`, framesLine);
   }
-  const values = readMotion(cur, joints, frames, channelCount, framesLine);
+  const values = readMotion(cur, joints, frames, channelCount, framesLine, options.onProgress);
 
   let motion = values;
   let frameCount = frames;
@@ -256,7 +259,17 @@ function num(v) {
 }
 
 /** writeBVH(character, { includeRestFrame }) -> BVH text (LF line endings). */
-export function writeBVH(character, { includeRestFrame = true } = {}) {
+export function writeBVH(character, options = {}) {
+  return Array.from(bvhChunks(character, options)).join('');
+}
+
+/**
+ * bvhChunks(character, { includeRestFrame, framesPerChunk }) yields the text of writeBVH in
+ * pieces (the header, then framesPerChunk motion lines at a time), so a long take is written
+ * to a stream or a Blob without one string of the whole file; each piece after the header
+ * reports its progress through `onFrames(framesDone, frameCount)`.
+ */
+export function* bvhChunks(character, { includeRestFrame = true, framesPerChunk = 2048, onFrames } = {}) {
   const { joints } = character;
   const children = joints.map(() => []);
   joints.forEach((j, i) => { if (j.parent >= 0) children[j.parent].push(i); });
@@ -279,10 +292,16 @@ export function writeBVH(character, { includeRestFrame = true } = {}) {
   const C = character.channelCount;
   out.push('MOTION', `Frames: ${character.frameCount + rest.length}`, `Frame Time: ${character.frameTime}`);
   for (const r of rest) out.push(Array.from(r, num).join(' '));
-  for (let f = 0; f < character.frameCount; f++) {
-    const row = new Array(C);
-    for (let c = 0; c < C; c++) row[c] = num(character.motion[f * C + c]);
-    out.push(row.join(' '));
+  yield out.join('\n') + '\n';
+  const row = new Array(C);
+  for (let f0 = 0; f0 < character.frameCount; f0 += framesPerChunk) {
+    const f1 = Math.min(character.frameCount, f0 + framesPerChunk);
+    const lines = [];
+    for (let f = f0; f < f1; f++) {
+      for (let c = 0; c < C; c++) row[c] = num(character.motion[f * C + c]);
+      lines.push(row.join(' '));
+    }
+    yield lines.join('\n') + '\n';
+    if (onFrames) onFrames(f1, character.frameCount);
   }
-  return out.join('\n') + '\n';
 }

@@ -155,6 +155,27 @@ export const SETTINGS = [
     ui: { label: 'Maximum gap (frames)', max: 200 },
   },
   {
+    key: 'lv0Chunk',
+    type: 'int',
+    default: 40,
+    min: 1,
+    max: 1000000,
+    unit: 'keyframes',
+    cpp: 'lv0Chunk',
+    help: 'Lv0 of a long take in chunks of about this many keyframes (a take of at most lv0Chunk + 2 lv0Overlap is one problem)',
+  },
+  {
+    key: 'lv0Overlap',
+    type: 'int',
+    default: 10,
+    min: 0,
+    max: 1000,
+    unit: 'keyframes',
+    cpp: 'lv0Overlap',
+    // tuned on the 60 s take: overlap 6 left 17.9 mm max against one problem, 16 left 3.5 mm (wasm/BENCHMARKS.md)
+    help: "keyframes of context on each side of an Lv0 chunk",
+  },
+  {
     key: 'collisions',
     type: 'bool',
     default: true,

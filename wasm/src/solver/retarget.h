@@ -32,7 +32,10 @@ struct RetargetResult {
   std::vector<std::pair<int, int>> windows;  // MR: [k0, k1] of each Lv1 window
   std::vector<IterationStats> spStats, lv0Stats;
   std::vector<std::vector<IterationStats>> lv1Stats;  // per window
+  // lv0Ms: from the start of Lv0 to its last chunk; lv1Ms: from the first window taken to the end (they overlap
+  // when Lv0 has several chunks); lv0Chunks: how many
   double keyframesMs = 0, lv0Ms = 0, lv1Ms = 0, spMs = 0, totalMs = 0;
+  int lv0Chunks = 0;
   int threads = 1;
   bool cancelled = false;
 };
@@ -42,10 +45,14 @@ struct RetargetResult {
 // results land in caller-owned memory as soon as they are final.
 struct RunControl {
   std::atomic<int> playhead{0};
-  double* live = nullptr;          // frames * vertices * 3: the Lv0 preview, then each solved window
-  int32_t* windowState = nullptr;  // per window: a WindowState (engine_codes.h; sized by the caller)
+  double* live = nullptr;  // frames * vertices * 3: the Lv0 preview, then each solved window
+  // per window: a WindowState (engine_codes.h): pending, previewed (its preview, frames k0..k1, is in
+  // live), solving, solved; sized by the caller
+  int32_t* windowState = nullptr;
   int windowCapacity = 0;
-  std::atomic<int> stage{kStageIdle};  // a RunStage (engine_codes.h, from core/solver/engine-codes.js)
+  // a RunStage (engine_codes.h, from core/solver/engine-codes.js); lv0: Lv1 windows may already run
+  // beside later chunks; lv1: every chunk of Lv0 done
+  std::atomic<int> stage{kStageIdle};
 };
 
 class Retargeter {

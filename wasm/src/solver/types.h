@@ -124,6 +124,8 @@ struct Settings {
   KeyframeMethod keyframeMethod = settings_defaults::keyframeMethod;
   int keyframeCount = settings_defaults::keyframeCount;
   int maxGap = settings_defaults::maxGap;
+  int lv0Chunk = settings_defaults::lv0Chunk;
+  int lv0Overlap = settings_defaults::lv0Overlap;
   bool collisions = settings_defaults::collisions;
   bool balance = settings_defaults::balance;
   bool groundPoints = true;  // not a setting: the tests switch the ground rows off
