@@ -7,7 +7,7 @@
 //                                  (input: the scene's solver input when the caller built it)
 //   rc.solve(settings, playhead)   starts a run (settings object, solver-input.js)
 //   rc.seek(frame)                 solve the window under the playhead next
-// onState({ phase: 'idle'|'preprocessing'|'solving'|'done'|'error', input, live, error, ... })
+// onState({ phase: 'idle'|'preprocessing'|'solving'|'done'|'error', input, live, error, settings (the run's), ... })
 import { createRetargetSession } from '../../../core/solver/retarget-session.js';
 
 export function createRetargetController(client, { threads, onState }) {
@@ -39,7 +39,7 @@ export function createRetargetController(client, { threads, onState }) {
   function startSolve(settings, playhead) {
     const job = session.solve(settings, { playhead, threads });
     currentJob = job;
-    emit({ phase: 'solving', live: session.live, error: null, solveStartedAt: performance.now() });
+    emit({ phase: 'solving', live: session.live, error: null, solveStartedAt: performance.now(), settings });
     job.started.catch((e) => { if (currentJob === job) emit({ phase: 'error', error: e.message }); });
     job.done.catch((e) => { if (currentJob === job) emit({ phase: 'error', error: e.message }); });
   }

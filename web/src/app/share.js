@@ -19,7 +19,7 @@
 // source joint or null) }.
 import { createShare, uploadClips, deleteShare, shareIdFromPath } from '../../../core/share/share-api.js';
 import { sharedCharacters, solverSettings } from '../../../core/editor/document.js';
-import { sharedTargets } from './targets.js';
+import { sharedTargets } from '../model/targets.js';
 
 export const SHARE_FPS = 30;
 

@@ -4,7 +4,7 @@
 // Ctrl+Shift+Z (or Ctrl+Y) redoes. They win over a focused button, toggle or slider (which
 // would otherwise click, flip or move and re-solve); text fields and selects keep their keys.
 import { useEffect, useRef } from 'react';
-import { previousMark, nextMark } from './timeline-marks.js';
+import { previousMark, nextMark } from '../model/timeline-marks.js';
 
 const TEXT_INPUT = /^(text|number|search|email|url|password|tel)$/;
 

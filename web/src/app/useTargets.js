@@ -8,7 +8,7 @@ import { getRigClient } from '../rig/rig-client.js';
 import {
   alignedRestPose, chainColors, editMapping, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey,
   withMapping,
-} from './targets.js';
+} from '../model/targets.js';
 
 let nextKey = 1;
 const SLOW_MS = 500; // progress is shown for work that takes longer than this (ProgressBar)

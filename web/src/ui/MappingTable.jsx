@@ -3,7 +3,7 @@
 // chain colour of each mapped joint (the same colour marks the chain on both skeletons).
 // Rows expose data-joint / data-source / data-edited for tests and tools.
 import { useId, useMemo, useState } from 'react';
-import { CHAIN_COLORS, chainOf, mappingRows } from '../app/targets.js';
+import { CHAIN_COLORS, chainOf, mappingRows } from '../model/targets.js';
 
 export function MappingTable({ name, target, sourceJoints, onEdit, onReset }) {
   const [query, setQuery] = useState('');

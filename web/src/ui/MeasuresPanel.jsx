@@ -3,7 +3,7 @@
 // error against keyframe count (FD and CS), and bone error per iteration.
 import { LinePlot } from './LinePlot.jsx';
 import { MetricRow } from './MetricRow.jsx';
-import { METRIC_ROWS, REFERENCE_METRICS } from '../app/measures.js';
+import { METRIC_ROWS, REFERENCE_METRICS } from '../model/measures.js';
 
 const ITER_COLORS = ['#ffd34d', '#7dd3fc', '#c4b5fd'];
 

@@ -3,7 +3,7 @@
 // their fade ranges, over the scrub slider ("Timeline"). |< and >| jump to the start and end,
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
 import { FrameField } from './FrameField.jsx';
-import { markFrames, previousMark, nextMark } from '../app/timeline-marks.js';
+import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
 
 function PlayIcon() {
   return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z" fill="currentColor" /></svg>;

@@ -1,0 +1,18 @@
+// What the view shows: the layers (overlays, the performers' own characters), following the
+// pair, and a token that asks the viewer to frame the pair again.
+import { useCallback, useState } from 'react';
+
+export const DEFAULT_LAYERS = Object.freeze({
+  mesh: false, ghost: false, capsules: false, plants: false, balance: false,
+  // the performers' own characters (issue #11)
+  targets: true, naive: false, restGhost: true, chains: true, limbIK: false,
+});
+
+export function useViewLayers() {
+  const [layers, setLayers] = useState(DEFAULT_LAYERS);
+  const [follow, setFollow] = useState(false);
+  const [cameraReset, setCameraReset] = useState(0);
+  const setLayer = useCallback((k) => (v) => setLayers((l) => ({ ...l, [k]: v })), []);
+  const resetCamera = useCallback(() => setCameraReset((n) => n + 1), []);
+  return { layers, setLayer, follow, setFollow, cameraReset, resetCamera };
+}

@@ -1,0 +1,39 @@
+// What the viewer draws of the scene and the result: the figures (the input's skeletons; a
+// target's length targets make a new input with the same positions, so the figures and the
+// camera stay), their joint frames from the result shown, the vertex track the overlays read,
+// and the interaction mesh at the playhead (from the session once it is ready, else from the
+// solver module on the input).
+import { useMemo } from 'react';
+import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
+import { useMeshEdges } from './useMeshEdges.js';
+
+/** positions: the vertex track shown (the result, or null for the input); version bumps as it streams in. */
+export function useViewerData({ scene, input, positions, version, solver, session, frame, meshShown }) {
+  const frameCount = input?.frames, vertices = input?.vertices;
+  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []),
+    // by the input's shape, not its identity (see above)
+    [scene, frameCount, vertices]); // eslint-disable-line react-hooks/exhaustive-deps
+  const frames = useMemo(() => (positions && scene ? scene.characters.map((_, c) => jointFrames(input, c, positions)) : null),
+    // the live result streams into the same array: version says it changed
+    [positions, version]); // eslint-disable-line react-hooks/exhaustive-deps
+  const track = useMemo(() => (input ? vertexTrack(input, positions ?? input.positions) : null),
+    [input, positions, version]); // eslint-disable-line react-hooks/exhaustive-deps
+
+  const { ready, controller, sceneId } = session;
+  const fetchEdges = useMemo(() => {
+    if (ready) return (f) => controller.meshEdges(f);
+    if (solver.state === 'ready' && input) {
+      const ref = vertexTrack(input, input.positions);
+      return (f) => solver.client.meshEdges(ref.positionsAt(f));
+    }
+    return null;
+    // a new session (sceneId) is a fresh cache of edges
+  }, [ready, controller, sceneId, solver.state, solver.client, input]); // eslint-disable-line react-hooks/exhaustive-deps
+  const mesh = useMeshEdges({ fetchEdges, frame, enabled: meshShown });
+  let meshHint = null;
+  if (meshShown) {
+    if (solver.state !== 'ready') meshHint = solver.state === 'error' ? 'solver unavailable' : 'waiting for solver…';
+    else meshHint = mesh.edges ? `${mesh.edges.length >> 1} edges · ${vertices ?? 0} vertices` : 'computing…';
+  }
+  return { figures, frames, track, mesh, meshHint };
+}

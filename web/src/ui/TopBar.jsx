@@ -1,0 +1,30 @@
+// The header: brand and pitch, opening clips, the scene's title, the document's actions (undo,
+// redo, export, re-solve, share) and the status line.
+import { OpenClips } from './OpenClips.jsx';
+import { Pitch } from './DropHint.jsx';
+import { StatusLine } from './StatusLine.jsx';
+
+export function TopBar({ onFiles, onDemo, title, storedShown, actions, status, children }) {
+  const { undo, redo, canUndo, canRedo, exportAs, canExport, resolve, canResolve, share, canShare } = actions;
+  return (
+    <header className="topbar">
+      <h1 className="brand">Duet</h1>
+      <Pitch />
+      <OpenClips onFiles={onFiles} onDemo={onDemo} />
+      <span className="scene-title">{title}</span>
+      {storedShown && <span className="stored-badge" data-testid="stored-result"
+        title="The shared positions and measures, as stored; nothing has been solved here yet">Shared result, as stored</span>}
+      <div className="topbar-actions">
+        <button type="button" className="small-button" onClick={undo} disabled={!canUndo} title="Ctrl+Z">Undo</button>
+        <button type="button" className="small-button" onClick={redo} disabled={!canRedo} title="Ctrl+Shift+Z">Redo</button>
+        <button type="button" className="small-button" onClick={() => exportAs('bvh')} disabled={!canExport}>Export BVH</button>
+        <button type="button" className="small-button" onClick={() => exportAs('gltf')} disabled={!canExport}>Export glTF</button>
+        <button type="button" className="small-button" onClick={resolve} disabled={!canResolve}
+          title="Run the solver again with these settings">Re-solve</button>
+        <button type="button" className="small-button" onClick={share} disabled={!canShare}>Share</button>
+        {children}
+      </div>
+      <StatusLine {...status} />
+    </header>
+  );
+}
