@@ -1,24 +1,51 @@
 #!/usr/bin/env node
-// Writes the demo scene made by core/demo/make-demo-scene.js to public/demo/: one BVH per
-// character plus scene.json. Deterministic: the same bytes on every run.
-//   node scripts/make-demo.mjs [outDir]
-
-import { mkdirSync, writeFileSync } from 'node:fs';
+// Writes the demo scene to public/demo/: one BVH per character plus scene.json (and README.txt
+// with the data's acknowledgement). Deterministic: the same bytes on every run.
+//   node scripts/make-demo.mjs [outDir]              the CMU pair of core/demo/demo-defaults.js,
+//                                                    copied unchanged from DUET_DATA_DIR
+//                                                    (default ../shared/data/cmu)
+//   node scripts/make-demo.mjs --synthetic [outDir]  the synthetic dance of core/demo/make-demo-scene.js
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { DEMO_TITLE, makeDemoScene } from '../core/demo/make-demo-scene.js';
+import { DEMO_CREDIT, DEMO_PAIR } from '../core/demo/demo-defaults.js';
 import { writeBVH } from '../core/formats/bvh.js';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
-const outDir = resolve(process.argv[2] ?? join(root, 'public', 'demo'));
+const args = process.argv.slice(2);
+const synthetic = args.includes('--synthetic');
+const outDir = resolve(args.find((a) => !a.startsWith('--')) ?? join(root, 'public', 'demo'));
+const dataDir = process.env.DUET_DATA_DIR || resolve(root, '../shared/data/cmu');
 
-const scene = makeDemoScene({ seconds: 8, fps: 30 });
-mkdirSync(outDir, { recursive: true });
-const files = [];
-for (const c of scene.characters) {
-  writeFileSync(join(outDir, c.source.file), writeBVH(c));
-  files.push(c.source.file);
+function writeManifest(manifest) {
+  writeFileSync(join(outDir, 'scene.json'), JSON.stringify(manifest, null, 2) + '\n');
 }
-const manifest = { name: DEMO_TITLE, fps: scene.fps, files, characters: scene.characters.map((c) => c.name) };
-writeFileSync(join(outDir, 'scene.json'), JSON.stringify(manifest, null, 2) + '\n');
-console.log(`wrote ${files.join(', ')} and scene.json (${scene.frameCount} frames at ${scene.fps} fps) to ${outDir}`);
+
+mkdirSync(outDir, { recursive: true });
+if (synthetic) {
+  const scene = makeDemoScene({ seconds: 8, fps: 30 });
+  const files = [];
+  for (const c of scene.characters) {
+    writeFileSync(join(outDir, c.source.file), writeBVH(c));
+    files.push(c.source.file);
+  }
+  writeManifest({ name: DEMO_TITLE, fps: scene.fps, files, characters: scene.characters.map((c) => c.name) });
+  console.log(`wrote ${files.join(', ')} and scene.json (${scene.frameCount} frames at ${scene.fps} fps) to ${outDir}`);
+} else {
+  const missing = DEMO_PAIR.files.filter((f) => !existsSync(join(dataDir, f)));
+  if (missing.length) {
+    console.error(`make-demo: ${missing.join(', ')} not found in ${dataDir} (set DUET_DATA_DIR to the CMU folder, `
+      + 'or pass --synthetic for the synthetic dance)');
+    process.exit(1);
+  }
+  // the bytes, not the file (the data folder is read-only; its mode would come along)
+  for (const f of DEMO_PAIR.files) writeFileSync(join(outDir, f), readFileSync(join(dataDir, f)));
+  writeManifest({ name: DEMO_PAIR.title, files: DEMO_PAIR.files, characters: DEMO_PAIR.characters, credit: DEMO_CREDIT });
+  writeFileSync(join(outDir, 'README.txt'), [
+    `${DEMO_PAIR.title}: ${DEMO_PAIR.files.join(' + ')}, unchanged.`, '',
+    `Source: ${DEMO_CREDIT.source}`, `"${DEMO_CREDIT.acknowledgement}"`, DEMO_CREDIT.conversion,
+    `Terms: ${DEMO_CREDIT.terms}`, '',
+  ].join('\n'));
+  console.log(`copied ${DEMO_PAIR.files.join(', ')} from ${dataDir}; wrote scene.json and README.txt to ${outDir}`);
+}

@@ -9,7 +9,8 @@ import assert from 'node:assert/strict';
 import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
-import { DEMO_SCALES } from '../../core/demo/demo-defaults.js';
+import { DEMO_PAIR, DEMO_SCALES } from '../../core/demo/demo-defaults.js';
+import { exportName, sceneStem } from '../../web/src/app/download.js';
 
 let server, browser, page;
 const slider = (name) => page.getByRole('slider', { name, exact: true });
@@ -231,7 +232,8 @@ test('exports are named after the characters and the scene, never as the inputs'
   await page.waitForTimeout(500);
   page.removeAllListeners('download');
   assert.deepEqual(downloads.sort(),
-    ['Demo_slow_dance_sway_and_turn_retargeted.glb', 'Follow_retargeted.bvh', 'Lead_retargeted.bvh']);
+    [exportName(sceneStem(DEMO_PAIR.title), 'glb'), 'Follow_retargeted.bvh', 'Lead_retargeted.bvh']);
+  assert.match(downloads[0], /^Demo_rush_up_arm_wrestle/, 'named after the scene');
 
   // the demo's own clips opened as a user's: they open at 1.00, and the glTF is named after them
   const manifest = await (await fetch(`${server.url}/demo/scene.json`)).json();

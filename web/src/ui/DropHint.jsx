@@ -11,7 +11,7 @@ export function DropHint({ empty, dragging }) {
       data-mode={dragging ? 'dragging' : 'empty'} role="note">
       <strong>{dragging ? 'Drop the clips to open them' : 'No clips open'}</strong>
       <span>{DROP_HINT}</span>
-      <span className="dim">Or press “Demo scene” to see two dancers retargeted to new sizes.</span>
+      <span className="dim">Or press “Demo scene” to see a captured arm wrestle retargeted to new sizes.</span>
     </div>
   );
 }
