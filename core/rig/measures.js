@@ -51,10 +51,13 @@ export function rigVertexPositions(input, characters, others, carried) {
   return out;
 }
 
-/** Mean change of inter-character distances of pairs within 0.25 m in the reference (mm); NaN vertices skipped. */
-export function contactErrorMm(input, positions) {
+/**
+ * Per frame, the sum and count of |d - r| over inter-character vertex pairs within 0.25 m in
+ * the reference (metres; NaN positions skipped): contactErrorMm and its per-frame series.
+ */
+function contactDrift(input, positions) {
   const V = input.vertices, ch = input.vertexCharacter, ref = input.positions;
-  let sum = 0, n = 0;
+  const sum = new Float64Array(input.frames), count = new Uint32Array(input.frames);
   for (let f = 0; f < input.frames; f++) {
     const o = f * V * 3;
     for (let a = 0; a < V; a++) {
@@ -64,11 +67,24 @@ export function contactErrorMm(input, positions) {
         if (r >= CONTACT_THRESHOLD_M) continue;
         const d = dist3(positions, o + 3 * a, o + 3 * b);
         if (!Number.isFinite(d)) continue;
-        sum += Math.abs(d - r); n++;
+        sum[f] += Math.abs(d - r); count[f]++;
       }
     }
   }
-  return { contactErrorMm: n ? (sum / n) * 1000 : null, contactPairFrames: n };
+  return { sum, count };
+}
+
+/** Mean change of inter-character distances of pairs within 0.25 m in the reference (mm); NaN vertices skipped. */
+export function contactErrorMm(input, positions) {
+  const { sum, count } = contactDrift(input, positions);
+  const total = sum.reduce((x, y) => x + y, 0), n = count.reduce((x, y) => x + y, 0);
+  return { contactErrorMm: n ? (total / n) * 1000 : null, contactPairFrames: n };
+}
+
+/** contactErrorMm of each frame alone (mm; 0 where the frame has no close pair). */
+export function contactErrorPerFrameMm(input, positions) {
+  const { sum, count } = contactDrift(input, positions);
+  return Float64Array.from(sum, (x, f) => (count[f] ? (x / count[f]) * 1000 : 0));
 }
 
 /**
@@ -98,21 +114,38 @@ export function boneErrorPct(input, positions, { scale = [], segmentScale = [] }
     character, meanPct: (e.sum / Math.max(1, e.n)) * 100, maxPct: e.max * 100 }));
 }
 
+/** Each plant phase's horizontal drift from its start, frame by frame: onFrame(frame, metres); returns the worst. */
+function plantDrift(positions, V, [vert, first, last], onFrame = null) {
+  const p0 = at(positions, (first * V + vert) * 3);
+  if (!Number.isFinite(p0[0])) return NaN;
+  let worst = 0;
+  for (let f = first; f <= last; f++) {
+    const p = at(positions, (f * V + vert) * 3);
+    const d = Math.hypot(p[0] - p0[0], p[2] - p0[2]);
+    if (onFrame) onFrame(f, d);
+    worst = Math.max(worst, d);
+  }
+  return worst;
+}
+
 /** Planted vertices' horizontal drift from the phase start (mm): mean and max over phases. */
 export function footSlideMm(input, positions, plants) {
-  const V = input.vertices;
   let sum = 0, max = 0, n = 0;
-  for (const [vert, first, last] of plants) {
-    const p0 = at(positions, (first * V + vert) * 3);
-    if (!Number.isFinite(p0[0])) continue;
-    let worst = 0;
-    for (let f = first; f <= last; f++) {
-      const p = at(positions, (f * V + vert) * 3);
-      worst = Math.max(worst, Math.hypot(p[0] - p0[0], p[2] - p0[2]));
-    }
+  for (const plant of plants) {
+    const worst = plantDrift(positions, input.vertices, plant);
+    if (!Number.isFinite(worst)) continue;
     sum += worst; max = Math.max(max, worst); n++;
   }
   return { footSlideMm: n ? (sum / n) * 1000 : 0, footSlideMaxMm: max * 1000 };
+}
+
+/** Per frame, the furthest any planted vertex has slid from where its phase started (mm). */
+export function footSlidePerFrameMm(input, positions, plants) {
+  const out = new Float64Array(input.frames);
+  for (const plant of plants) {
+    plantDrift(positions, input.vertices, plant, (f, d) => { out[f] = Math.max(out[f], d * 1000); });
+  }
+  return out;
 }
 
 /** Closest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9). */
@@ -136,14 +169,17 @@ function segmentDistance(p1, q1, p2, q2) {
   return Math.hypot(c1[0] - c2[0], c1[1] - c2[1], c1[2] - c2[2]);
 }
 
-/** Deepest overlap r1 + r2 - d of capsules (the solver's bones and radii) of different characters (mm). */
-export function penetrationMaxMm(input, positions) {
-  const V = input.vertices;
-  let worst = 0, frames = 0;
-  const bones = input.bones;
+/**
+ * Per frame, the deepest overlap r1 + r2 - d of capsules of different characters (mm; 0: none),
+ * with the solver's bones and `radii` (per bone, metres; default the input's own radii).
+ */
+export function penetrationPerFrameMm(input, positions, radii = null) {
+  const V = input.vertices, bones = input.bones;
+  const radius = radii ?? bones.map((b) => b.radius);
+  const out = new Float64Array(input.frames);
   for (let f = 0; f < input.frames; f++) {
     const o = f * V * 3;
-    let overlapped = false;
+    let worst = 0;
     for (let i = 0; i < bones.length; i++) {
       const A = bones[i], pa = at(positions, o + 3 * A.a), qa = at(positions, o + 3 * A.b);
       if (!Number.isFinite(pa[0] + qa[0])) continue;
@@ -152,14 +188,22 @@ export function penetrationMaxMm(input, positions) {
         if (B.character === A.character) continue;
         const pb = at(positions, o + 3 * B.a), qb = at(positions, o + 3 * B.b);
         if (!Number.isFinite(pb[0] + qb[0])) continue;
-        const depth = A.radius + B.radius - segmentDistance(pa, qa, pb, qb);
-        if (depth > 0.001) overlapped = true;
-        worst = Math.max(worst, depth);
+        worst = Math.max(worst, radius[i] + radius[j] - segmentDistance(pa, qa, pb, qb));
       }
     }
-    if (overlapped) frames++;
+    out[f] = worst * 1000;
   }
-  return { penetrationMaxMm: worst * 1000, penetrationFrames: frames };
+  return out;
+}
+
+/** Frames whose overlap passes this count as penetrating (metrics.h: over 1 mm). */
+export const PENETRATION_FRAME_MM = 1;
+
+/** Deepest overlap of capsules of different characters over the clip (mm), and the frames over 1 mm. */
+export function penetrationMaxMm(input, positions, radii = null) {
+  const per = penetrationPerFrameMm(input, positions, radii);
+  return { penetrationMaxMm: per.reduce((x, y) => Math.max(x, y), 0),
+    penetrationFrames: per.reduce((n, x) => n + (x > PENETRATION_FRAME_MM ? 1 : 0), 0) };
 }
 
 /** Every measure above for one set of positions (bone error only where the bones are the solver's). */

@@ -14,6 +14,7 @@ import { useSolveResult } from './useSolveResult.js';
 import { useRunResult } from './useRunResult.js';
 import { useViewerData } from './useViewerData.js';
 import { useViewLayers } from './useViewLayers.js';
+import { useNaiveView } from './useNaiveView.js';
 import { usePostureEdits } from './usePostureEdits.js';
 import { useKeyboard } from './useKeyboard.js';
 import { useFileDrop } from './useFileDrop.js';
@@ -39,6 +40,7 @@ import { DropHint } from '../ui/DropHint.jsx';
 import { TopBar } from '../ui/TopBar.jsx';
 import { ViewPanel } from '../ui/ViewPanel.jsx';
 import { ClipFacts } from '../ui/ClipFacts.jsx';
+import { CompareSwitch } from '../ui/CompareSwitch.jsx';
 
 const BADGE = { preview: 'Lv0 preview', solved: 'Solved', original: 'Original' };
 
@@ -52,7 +54,6 @@ export default function App() {
   const { scene, input, names, colors, jointNames, bones, bodies } = useSceneInput({
     characters: project.characters, doc, targets: tg.solver });
   const view = useViewLayers();
-  const { layers } = view;
 
   const frameCount = input?.frames ?? 0;
   const fps = input?.fps ?? SOLVER_FPS;
@@ -65,16 +66,21 @@ export default function App() {
     setMessage });
   const { rt, live, finished } = sr;
   const sessionReady = !!(rt.scene === scene && rt.sceneId > 0 && rt.phase !== 'preprocessing' && rt.controller);
-  const runScale = holding ? settings?.scale : rt.settings?.scale;
-  const { result, curve } = useRunResult({ scene, input, report: live?.report ?? null, runScale,
-    controller: rt.controller, sessionReady });
-  const vd = useViewerData({ scene, input, positions: live?.positions ?? null, version: rt.version, solver,
-    session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId }, frame: playback.frame,
-    meshShown: layers.mesh });
+  const { result, curve } = useRunResult({ scene, input, report: live?.report ?? null, positions: live?.positions,
+    run: holding ? settings : rt.settings, controller: rt.controller, sessionReady });
 
   const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
   const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales,
-    limbIK: layers.limbIK, setMessage });
+    limbIK: view.layers.limbIK, setMessage });
+  // naive vs solved: the naive retarget instead of the result, or as a ghost over it
+  const nv = useNaiveView({ scene, input, settings, result, targetMotions: tm.motions, targets: tg.targets });
+  const { compare } = view;
+  const layers = useMemo(() => ({ ...view.layers, ghost: view.layers.ghost || compare === 'both',
+    naive: view.layers.naive || compare === 'naive' }), [view.layers, compare]);
+  const naiveShown = compare === 'naive' && !!nv.positions;
+  const vd = useViewerData({ scene, input, positions: naiveShown ? nv.positions : live?.positions ?? null,
+    version: naiveShown ? 0 : rt.version, solver, session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId },
+    frame: playback.frame, meshShown: layers.mesh });
   const targetView = useTargetView({ targets: tg.targets, scene, figures: vd.figures, motions: tm.motions, layers, colors,
     floorY: input?.floorY ?? 0 });
   useSolveInputProbe(rt.input, rt.scene);
@@ -111,6 +117,7 @@ export default function App() {
       data-result={holding && sr.stored ? 'stored' : live ? (live.report ? 'solved' : 'solving') : 'none'}
       data-target-ik={tm.limbIK ? 'on' : 'off'}
       data-dragging={drop.dragging}
+      data-compare={compare}
       {...drop.handlers}
     >
       <TopBar onFiles={openFiles} onDemo={loadDemo} title={title} storedShown={holding && !!sr.stored}
@@ -154,7 +161,7 @@ export default function App() {
         <Viewport
           figures={vd.figures}
           frames={vd.frames}
-          ghost={vd.figures}
+          ghost={compare === 'both' && nv.figures ? nv.figures : vd.figures}
           frame={playback.frame}
           track={vd.track}
           trackColors={colors}
@@ -175,12 +182,15 @@ export default function App() {
           sourceColors={targetView.sourceColors}
         >
           <DropHint empty={!scene} dragging={drop.dragging} />
-          <span className={`frame-badge ${frameState}`} aria-hidden="true">{BADGE[frameState]}</span>
+          {scene && <CompareSwitch value={compare} onChange={view.setCompare} />}
+          <span className={`frame-badge ${naiveShown ? 'naive' : frameState}`} aria-hidden="true">
+            {naiveShown ? 'Naive retarget' : BADGE[frameState]}</span>
         </Viewport>
         <aside className="side-panel right">
           <Panel title="View">
-            <ViewPanel layers={layers} setLayer={view.setLayer} follow={view.follow} setFollow={view.setFollow}
-              disabled={!scene} meshHint={vd.meshHint} plantsHint={layers.plants && !result ? 'after the first solve' : null}
+            <ViewPanel layers={view.layers} setLayer={view.setLayer} follow={view.follow} setFollow={view.setFollow}
+              disabled={!scene} ghostHint={compare === 'both' ? 'showing the naive retarget' : null} meshHint={vd.meshHint}
+              plantsHint={layers.plants && !result ? 'after the first solve' : null}
               targets={tg.targets.some(Boolean)} solved={!!finished} onResetCamera={view.resetCamera} />
           </Panel>
           <Panel title="Posture edits">
@@ -215,6 +225,7 @@ export default function App() {
           edits={edits}
           selectedEdit={pe.selectedEdit}
           frameState={frameState}
+          breaks={nv.breaks}
         />
       </footer>
     </div>

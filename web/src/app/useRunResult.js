@@ -4,8 +4,11 @@
 import { useEffect, useState } from 'react';
 import { iterationSeries, keyframeCounts } from '../model/measures.js';
 
-/** runScale: the scales the report was solved at (the run's settings, not the document's now). */
-export function useRunResult({ scene, input, report, runScale, controller, sessionReady }) {
+/**
+ * run: the settings the report was solved with (not the document's now); positions: the run's
+ * result (final once the report is there).
+ */
+export function useRunResult({ scene, input, report, positions, run, controller, sessionReady }) {
   const [result, setResult] = useState(null);
   const [curve, setCurve] = useState(null);
   useEffect(() => { setResult(null); setCurve(null); }, [scene]);
@@ -15,9 +18,12 @@ export function useRunResult({ scene, input, report, runScale, controller, sessi
       report,
       perCharacter: report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
       iterations: iterationSeries(report),
-      scale: runScale,
+      scale: run?.scale ?? null,
+      scales: run ? { scale: run.scale, segmentScale: run.segmentScale } : null,
+      positions,
     });
-  }, [report, runScale]);
+    // a new report (with its positions and settings) is a new result; nothing else is
+  }, [report]); // eslint-disable-line react-hooks/exhaustive-deps
   const frames = input?.frames ?? 0;
   useEffect(() => {
     if (!result || curve || !sessionReady || !controller || !frames) return undefined;

@@ -1,5 +1,6 @@
-// What the view shows: the layers (overlays, the performers' own characters), following the
-// pair, and a token that asks the viewer to frame the pair again.
+// What the view shows: the layers (overlays, the performers' own characters), naive vs solved
+// (compare: 'solved' | 'naive' | 'both'), following the pair, and a token that asks the viewer
+// to frame the pair again.
 import { useCallback, useState } from 'react';
 
 export const DEFAULT_LAYERS = Object.freeze({
@@ -10,9 +11,10 @@ export const DEFAULT_LAYERS = Object.freeze({
 
 export function useViewLayers() {
   const [layers, setLayers] = useState(DEFAULT_LAYERS);
+  const [compare, setCompare] = useState('solved');
   const [follow, setFollow] = useState(false);
   const [cameraReset, setCameraReset] = useState(0);
   const setLayer = useCallback((k) => (v) => setLayers((l) => ({ ...l, [k]: v })), []);
   const resetCamera = useCallback(() => setCameraReset((n) => n + 1), []);
-  return { layers, setLayer, follow, setFollow, cameraReset, resetCamera };
+  return { layers, setLayer, compare, setCompare, follow, setFollow, cameraReset, resetCamera };
 }

@@ -2,8 +2,11 @@
 // window's state (pending, solving, solved), keyframe markers and posture-edit markers with
 // their fade ranges, over the scrub slider ("Timeline"). |< and >| jump to the start and end,
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
+// Under them, once a run has finished, the frames where the naive retarget breaks a contact,
+// slides a foot or interpenetrates (one row each; the legend says how often the result does).
 import { FrameField } from './FrameField.jsx';
 import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
+import { BREAK_KINDS, runsOf } from '../model/naive-breaks.js';
 
 function PlayIcon() {
   return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z" fill="currentColor" /></svg>;
@@ -38,9 +41,35 @@ function scrubHandler(last, onSeek) {
   };
 }
 
+/** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend. */
+function BreakTracks({ breaks, last, frameCount, scrub }) {
+  const flagsOf = (frames) => {
+    const flags = new Array(frameCount).fill(false);
+    for (const f of frames) flags[f] = true;
+    return flags;
+  };
+  return (
+    <div className="break-tracks" data-testid="naive-breaks" onPointerDown={scrub} onPointerMove={scrub}>
+      {BREAK_KINDS.map(([kind, words, help]) => {
+        const frames = breaks.naive[kind], mine = breaks.result?.[kind]?.length ?? null;
+        return (
+          <div key={kind} className={`track break ${kind}`} data-kind={kind} data-frames={frames.join(',')}
+            data-result-frames={mine ?? ''} title={`Naive ${words} on ${frames.length} frames: ${help}`}>
+            {runsOf(flagsOf(frames)).map(([a, b]) => (
+              <span key={a} className="break-run" style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
+            ))}
+            <span className="break-label">Naive {words}: {frames.length}{mine !== null ? ` · result ${mine}` : ''}</span>
+          </div>
+        );
+      })}
+    </div>
+  );
+}
+
 export function Timeline({
   frame, frameCount, fps, playing, onToggle, onSeek, onStep, loop, onLoop, speed, onSpeed, disabled,
   windows = [], windowState = null, solving = false, keyframes = [], edits = [], selectedEdit = null, frameState = 'original',
+  breaks = null,
 }) {
   const last = Math.max(0, frameCount - 1);
   const seconds = (f) => (fps > 0 ? f / fps : 0).toFixed(2);
@@ -90,6 +119,7 @@ export function Timeline({
             ))}
           </div>
         </div>
+        {breaks && <BreakTracks breaks={breaks} last={last} frameCount={frameCount} scrub={scrub} />}
         <input
           className="timeline"
           type="range"

@@ -3,13 +3,14 @@
 import { Toggle } from './Toggle.jsx';
 import { TargetToggles } from './TargetToggles.jsx';
 
-export function ViewPanel({ layers, setLayer, follow, setFollow, disabled, meshHint, plantsHint, targets, solved,
+export function ViewPanel({ layers, setLayer, follow, setFollow, disabled, ghostHint, meshHint, plantsHint, targets, solved,
   onResetCamera, children }) {
   return (
     <>
       {children}
       <div className="toggles">
-        <Toggle label="Original motion (ghost)" checked={layers.ghost} onChange={setLayer('ghost')} disabled={disabled} />
+        <Toggle label="Original motion (ghost)" checked={layers.ghost} onChange={setLayer('ghost')}
+          disabled={disabled || !!ghostHint} hint={ghostHint} />
         <Toggle label="Interaction mesh" checked={layers.mesh} onChange={setLayer('mesh')} disabled={disabled} hint={meshHint} />
         <Toggle label="Planted feet" checked={layers.plants} onChange={setLayer('plants')} disabled={disabled} hint={plantsHint} />
         <Toggle label="Collision capsules" checked={layers.capsules} onChange={setLayer('capsules')} disabled={disabled} />
