@@ -3,7 +3,9 @@
 //   { characters: [{ name, unitMeters, offset, scale, segmentScale: { spine, head, arms, legs } }],
 //     settings: { method, solver: 'lg'|'gn', keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
 //                 lv0, lv1, spIterations, collisions, balance, weights: {...} },
-//     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }] }
+//     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }],
+//     mappings: per character null or { rig (the target's key), joints: { [target joint]: source joint | null } }:
+//               the joint-mapping entries changed by hand over the loaded mapping of that rig }
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
 // No React here.
 
@@ -47,6 +49,7 @@ export function initialDocument(scene, projectId = 0, { scales = null } = {}) {
     })),
     settings: DEFAULT_SETTINGS,
     edits: [],
+    mappings: scene.characters.map(() => null),
   };
 }
 
@@ -54,6 +57,11 @@ let nextEditId = 1;
 
 function setCharacter(doc, index, patch) {
   return { ...doc, characters: doc.characters.map((c, i) => (i === index ? { ...c, ...patch } : c)) };
+}
+
+function setMapping(doc, index, mapping) {
+  const mappings = doc.characters.map((_, i) => (i === index ? mapping : doc.mappings?.[i] ?? null));
+  return { ...doc, mappings };
 }
 
 export function editorReducer(doc, action) {
@@ -77,6 +85,12 @@ export function editorReducer(doc, action) {
     case 'updateEdit':
       return { ...doc, edits: doc.edits.map((e) => (e.id === action.id ? { ...e, ...action.patch } : e)) };
     case 'removeEdit': return { ...doc, edits: doc.edits.filter((e) => e.id !== action.id) };
+    case 'mapJoint': { // { character, rig, joint, source }: a mapping entry by hand (another rig starts afresh)
+      const old = doc.mappings?.[action.character];
+      const joints = old && old.rig === action.rig ? old.joints : {};
+      return setMapping(doc, action.character, { rig: action.rig, joints: { ...joints, [action.joint]: action.source ?? null } });
+    }
+    case 'resetMapping': return setMapping(doc, action.character, null);
     default: throw new Error(`unknown editor action ${action.type}`);
   }
 }

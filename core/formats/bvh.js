@@ -1,7 +1,7 @@
 // BVH reader and writer: a pure parse from text to a scene Character and back (see
 // ../scene/README.md for the Character model). No rendering, no I/O.
 
-import { FormatError } from './errors.js';
+import { FormatError, TruncatedMotionError } from './errors.js';
 import { detectUnitMeters } from '../scene/units.js';
 import { LIMITS } from './limits.js';
 import { TextScanner, strictDecimal } from './text-scan.js';
@@ -135,25 +135,32 @@ function channelName(joints, c) {
  * The motion lines, one frame a line, read in place into one Float64Array: no string or
  * array per line or value, so memory is the file plus 8 bytes a value.
  */
-function readMotion(cur, joints, frames, C, framesLine) {
+function readMotion(cur, joints, frames, C, framesLine, upTo = frames) {
   const { scan } = cur;
+  const cut = (message, f, line) => new TruncatedMotionError(message, { file: cur.file, line, intactFrames: f, frames });
   scan.skipSpace();
   const remaining = scan.b.length - scan.i;
   // each value takes at least two bytes (a digit and a separator): a count that cannot fit
-  // is refused before anything is allocated, unless the lines are there and too short
-  if (frames * C > (remaining + 1) / 2) {
+  // is refused before anything is allocated, unless the lines are there and too short; fewer
+  // lines than frames is a cut-off file, read up to the cut to say how much is whole
+  let room = upTo;
+  if (upTo * C > (remaining + 1) / 2) {
     const lines = scan.countLines();
-    if (lines !== frames) throw cur.error(`Frames: ${frames}, but the motion has ${lines} frame lines`, framesLine);
+    if (lines > upTo) throw cur.error(`Frames: ${frames}, but the motion has ${lines} frame lines`, framesLine);
+    room = lines;
   }
-  const values = new Float64Array(frames * C);
+  const values = new Float64Array(room * C);
   const b = scan.b;
-  for (let f = 0; f < frames; f++) {
+  for (let f = 0; f < upTo; f++) {
     scan.skipSpace();
-    if (scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has ${f} frame lines`, framesLine);
+    if (scan.atEnd() || f >= room) throw cut(`Frames: ${frames}, but the motion has ${f} frame lines`, f, framesLine);
     const line = scan.line;
     for (let c = 0; c < C; c++) {
       if (scan.atLineEnd()) {
-        throw cur.error(`expected ${C} values on this frame line, found ${c}`, line);
+        const message = `expected ${C} values on this frame line, found ${c}`;
+        scan.skipSpace();
+        if (scan.atEnd()) throw cut(`${message} (the file ends there)`, f, line);
+        throw cur.error(message, line);
       }
       const s = scan.i;
       let e = s;
@@ -163,6 +170,8 @@ function readMotion(cur, joints, frames, C, framesLine) {
       if (!(Math.abs(v) <= LIMITS.maxAbsValue)) {
         const tok = { s: scan.text(s, e), line };
         const what = `frame ${f + 1}, channel ${c + 1} of ${C}: ${channelName(joints, c)}`;
+        // a number cut in the middle by the end of the file is a cut too
+        if (Number.isNaN(v) && e >= b.length) throw cut(`the last frame line stops in a value (${what})`, f, line);
         if (Number.isNaN(v)) cur.fail(`a number (${what})`, tok);
         cur.fail(`a value from -${LIMITS.maxAbsValue} to ${LIMITS.maxAbsValue} (${what})`, tok);
       }
@@ -174,8 +183,10 @@ function readMotion(cur, joints, frames, C, framesLine) {
       throw cur.error(`expected ${C} values on this frame line, found ${n}`, line);
     }
   }
-  scan.skipSpace();
-  if (!scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has more frame lines (line ${scan.line} on)`);
+  if (upTo === frames) {
+    scan.skipSpace();
+    if (!scan.atEnd()) throw cur.error(`Frames: ${frames}, but the motion has more frame lines (line ${scan.line} on)`);
+  }
   return values;
 }
 
@@ -202,7 +213,8 @@ export function looksLikeRestFrame(joints, frame0, frame1) {
  * parseBVH(textOrBytes, options) -> Character (bytes: a Uint8Array of UTF-8, read in place).
  * options: file (for messages and source), name (default: file name without extension),
  * keepRestFrame (default false: a detected T-pose first frame goes to restFrame),
- * unitMeters (default: detected from the skeleton's size).
+ * unitMeters (default: detected from the skeleton's size), intactFrames (read only that many
+ * frames, what a TruncatedMotionError offers for a cut-off file; the rest is not read).
  * Throws FormatError naming the line and what was expected; every value is bounded by LIMITS.
  */
 export function parseBVH(text, options = {}) {
@@ -228,16 +240,18 @@ export function parseBVH(text, options = {}) {
     const what = `Frames: ${frames} at ${frameTime} s a frame is ${(frames * frameTime).toFixed(0)} s`;
     throw cur.error(`${what}, more than the limit of ${LIMITS.maxSeconds} s`, framesLine);
   }
-  const values = readMotion(cur, joints, frames, channelCount, framesLine);
+  const upTo = Number.isInteger(options.intactFrames) && options.intactFrames > 0
+    ? Math.min(frames, options.intactFrames) : frames;
+  const values = readMotion(cur, joints, frames, channelCount, framesLine, upTo);
 
   let motion = values;
-  let frameCount = frames;
+  let frameCount = upTo;
   let restFrame = null;
-  if (!options.keepRestFrame && frames >= 2 &&
+  if (!options.keepRestFrame && upTo >= 2 &&
       looksLikeRestFrame(joints, values.subarray(0, channelCount), values.subarray(channelCount, 2 * channelCount))) {
     restFrame = values.slice(0, channelCount);
     motion = values.subarray(channelCount); // no copy of the whole motion
-    frameCount = frames - 1;
+    frameCount = upTo - 1;
   }
   const name = options.name ?? (file ? file.replace(/^.*[\\/]/, '').replace(/\.[^.]*$/, '') : 'character');
   const character = {

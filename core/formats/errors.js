@@ -19,3 +19,17 @@ export class UnsupportedFormatError extends Error {
     this.file = fileName;
   }
 }
+
+/**
+ * A motion that stops early (a cut-off download or copy): the frames before the cut are whole.
+ * intactFrames: how many frame lines are complete; frames: what the header says. Reading the
+ * file again with { intactFrames } (parseBVH) opens those.
+ */
+export class TruncatedMotionError extends FormatError {
+  constructor(message, { file = '', line = 0, intactFrames = 0, frames = 0 } = {}) {
+    super(message, { file, line });
+    this.name = 'TruncatedMotionError';
+    this.intactFrames = intactFrames;
+    this.frames = frames;
+  }
+}

@@ -118,6 +118,7 @@ test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-globa
   await solving();
   await solved();
   const lg = await metric('boneErrorPct');
+  await page.locator('.solver-settings > details.advanced > summary').click(); // the paper's terms are under Advanced
   const solver = page.getByRole('combobox', { name: 'Solver', exact: true });
   await solver.selectOption('gn');
   await solving();

@@ -29,7 +29,9 @@ after(async () => {
 test('the page is cross-origin isolated', async () => {
   assert.equal(await page.evaluate(() => window.crossOriginIsolated), true);
   await assert.doesNotReject(page.locator('.status-line[data-isolated="true"]').waitFor({ timeout: 5000 }));
-  assert.match(await page.locator('.status-line').innerText(), /Cross-origin isolated/);
+  // the engine's state is in About (the header only shows what needs attention)
+  assert.doesNotMatch(await page.locator('.status-line').innerText(), /isolated/);
+  assert.match(await page.getByTestId('engine-status').innerText(), /Cross-origin isolated/);
 });
 
 test('the WASM module loads in its worker and reports a version and threads', async () => {
@@ -38,14 +40,19 @@ test('the WASM module loads in its worker and reports a version and threads', as
     const s = document.querySelector('.status-line')?.dataset.solverState;
     return s === 'ready' || s === 'error';
   }, null, { timeout: 60_000 });
-  const text = await status.innerText();
-  assert.equal(await status.getAttribute('data-solver-state'), 'ready', `solver failed: ${text}`);
+  assert.equal(await status.getAttribute('data-solver-state'), 'ready', `solver failed: ${await status.innerText()}`);
+  await page.getByRole('button', { name: 'About' }).click();
+  const about = page.getByTestId('about');
+  await about.waitFor();
+  const text = await page.getByTestId('engine-status').innerText();
+  await about.getByRole('button', { name: 'Close' }).click();
+  await about.waitFor({ state: 'hidden' });
   const version = await status.getAttribute('data-solver-version');
   const threads = Number(await status.getAttribute('data-solver-threads'));
   assert.ok(version && version.length > 0, 'a module version is shown');
   assert.ok(threads >= 1, `thread count ${threads}`);
   const shown = version.replace(/\s*\(.*$/, ''); // the status line shows the part before " (...)"
-  assert.ok(shown.length > 0 && text.includes(shown), `status line "${text}" shows the version "${shown}"`);
+  assert.ok(shown.length > 0 && text.includes(shown), `About "${text}" shows the version "${shown}"`);
   assert.match(text, new RegExp(`${threads} threads?`));
 });
 

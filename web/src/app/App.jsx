@@ -4,7 +4,7 @@
 // the stored result (useSolveResult) -> the last finished run (useRunResult) -> viewer
 // (useViewerData), timeline, measures, export (useExport), share (useShare). A shared result
 // (/s/<id>) shows the stored positions and report as they are until "Re-solve" or a change.
-import { useCallback, useMemo, useRef } from 'react';
+import { useCallback, useMemo, useRef, useState } from 'react';
 import { useProject } from './useProject.js';
 import { useProjectDocument } from './useProjectDocument.js';
 import { useSceneInput, SOLVER_FPS } from './useSceneInput.js';
@@ -50,7 +50,9 @@ export default function App() {
   const { editor, doc, holding, release } = useProjectDocument({ project, setMessage });
   const { dispatch } = editor;
   const solver = useSolver();
-  const tg = useTargets({ project, setMessage }); // the performers' own characters (issue #11)
+  // the performers' own characters (issue #11); their mapping edits are document changes
+  const tg = useTargets({ project, setMessage, mappings: doc?.mappings ?? null, dispatch });
+  const [hoverJoint, setHoverJoint] = useState(null); // { character, joint }: a mapping row under the pointer
   const { scene, input, names, colors, jointNames, bones, bodies } = useSceneInput({
     characters: project.characters, doc, targets: tg.solver });
   const view = useViewLayers();
@@ -82,7 +84,7 @@ export default function App() {
     version: naiveShown ? 0 : rt.version, solver, session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId },
     frame: playback.frame, meshShown: layers.mesh });
   const targetView = useTargetView({ targets: tg.targets, scene, figures: vd.figures, motions: tm.motions, layers, colors,
-    floorY: input?.floorY ?? 0 });
+    floorY: input?.floorY ?? 0, hover: hoverJoint });
   useSolveInputProbe(rt.input, rt.scene);
 
   // playback, seeking, posture edits, keyboard
@@ -134,7 +136,7 @@ export default function App() {
       <MessageBar message={message} onClose={() => setMessage(null)} />
       <ShareLink link={share.link} onClose={share.clearLink} onDelete={share.onDelete} />
       <main className="workspace">
-        <aside className="side-panel left">
+        <aside className="side-panel left" aria-label="Characters and solver">
           {project.takeInfo?.length > 0 && (
             <Panel title="Takes">
               <TakePicker takeInfo={project.takeInfo} onChoose={chooseTake} />
@@ -145,7 +147,7 @@ export default function App() {
               extra={(i, name) => (
                 <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
                   onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, s) => tg.edit(i, j, s)}
-                  onReset={() => tg.reset(i)} />
+                  onReset={() => tg.reset(i)} onHover={(joint) => setHoverJoint(joint ? { character: i, joint } : null)} />
               )} />
           </Panel>
           <Panel title="Solver">
@@ -186,7 +188,7 @@ export default function App() {
           <span className={`frame-badge ${naiveShown ? 'naive' : frameState}`} aria-hidden="true">
             {naiveShown ? 'Naive retarget' : BADGE[frameState]}</span>
         </Viewport>
-        <aside className="side-panel right">
+        <aside className="side-panel right" aria-label="View, edits and measures">
           <Panel title="View">
             <ViewPanel layers={view.layers} setLayer={view.setLayer} follow={view.follow} setFollow={view.setFollow}
               disabled={!scene} ghostHint={compare === 'both' ? 'showing the naive retarget' : null} meshHint={vd.meshHint}

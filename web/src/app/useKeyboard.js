@@ -2,7 +2,8 @@
 // plays/pauses, arrows step a frame (Shift: 10), Home/End jump to the start/end, [ and ] to
 // the previous/next keyframe or edit, Esc deselects the edited joint, Ctrl+Z undoes,
 // Ctrl+Shift+Z (or Ctrl+Y) redoes. They win over a focused button, toggle or slider (which
-// would otherwise click, flip or move and re-solve); text fields and selects keep their keys.
+// would otherwise click, flip or move and re-solve); text fields and selects keep their keys,
+// and an open dialog all of them.
 import { useEffect, useRef } from 'react';
 import { previousMark, nextMark } from '../model/timeline-marks.js';
 
@@ -38,6 +39,7 @@ export function useKeyboard({
       const h = latest.current;
       const t = e.target;
       if (e.defaultPrevented || e.altKey) return;
+      if (document.querySelector('dialog[open]')) return; // a modal view (About) has the keys: Esc closes it
       const typing = keepsKeys(t);
       if (e.ctrlKey || e.metaKey) {
         if (typing) return;

@@ -58,18 +58,28 @@ export function useProject() {
     } finally { setBusy(null); }
   }, []);
 
-  const openFiles = useCallback(async (fileList, { takes = {}, said } = {}) => {
+  const openFiles = useCallback(async function open(fileList, { takes = {}, said, intact = {} } = {}) {
     const files = Array.from(fileList ?? []);
     if (!files.length) return;
     setBusy({ label: `Reading ${files.length} file${files.length > 1 ? 's' : ''}`, since: performance.now() });
     try {
-      const { characters, files: kept, errors, takeInfo } = await loadClipFiles(files, { takes });
-      if (errors.length) {
-        setMessage({ tone: 'bad', text: errors.join('\n') });
+      const { characters, files: kept, problems, truncated, takeInfo } = await loadClipFiles(files, { takes, intact });
+      const words = { text: problems.map((p) => p.plain).join('\n'), detail: problems.map((p) => p.detail).filter(Boolean).join('\n') };
+      // a cut-off file: offer its whole frames (with the pair's other files), open nothing yet
+      if (truncated.length) {
+        const more = Object.fromEntries(truncated.map((t) => [t.file, t.intactFrames]));
+        const label = truncated.length === 1 ? `Open its ${truncated[0].intactFrames} whole frames` : 'Open their whole frames';
+        setMessage({ tone: 'bad', ...words, action: { label, run: () => open(files, { takes, said, intact: { ...intact, ...more } }) } });
         return;
       }
-      setProject((p) => ({ state: 'ready', characters, files: kept, title: files.map((f) => f.name).join(' + '), error: null, id: p.id + 1, share: null, takes, takeInfo }));
-      setMessage({ tone: 'ok', text: said ?? `Opened ${files.map((f) => f.name).join(', ')}` });
+      if (!characters.length) { setMessage({ tone: 'bad', ...words }); return; }
+      setProject((p) => ({ state: 'ready', characters, files: kept, title: kept.map((f) => f.name).join(' + '), error: null,
+        id: p.id + 1, share: null, takes, takeInfo }));
+      const cut = Object.entries(intact).map(([f, n]) => `${f}: the first ${n} frames`);
+      const opened = `Opened ${kept.map((f) => f.name).join(', ')}${cut.length ? ` (${cut.join('; ')})` : ''}`;
+      // one bad file of a pair does not stop the good one
+      if (problems.length) setMessage({ tone: 'bad', text: `${words.text}\n${opened}; the others are not open.`, detail: words.detail });
+      else setMessage({ tone: 'ok', text: said ?? opened });
       leaveSharePath();
     } finally { setBusy(null); }
   }, []);

@@ -6,7 +6,7 @@
 import { useCallback, useEffect, useMemo, useState } from 'react';
 import { getRigClient } from '../rig/rig-client.js';
 import {
-  alignedRestPose, chainColors, editMapping, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey,
+  alignedRestPose, chainColors, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey, withHandEdits,
   withMapping,
 } from '../model/targets.js';
 
@@ -24,15 +24,19 @@ export async function readTarget(file, bytes, character, sharedMapping = null) {
 }
 
 /**
- * useTargets({ project, setMessage }) -> { targets, solver (buildSolverInput's targets), key,
- * load(c, File), clear(c), edit(c, joint, source), reset(c), task (progress) }.
+ * useTargets({ project, setMessage, mappings, dispatch }) -> { targets, solver (buildSolverInput's
+ * targets), key, load(c, File), clear(c), edit(c, joint, source), reset(c), task (progress) }.
+ * The rigs loaded live here; the mapping entries changed by hand live in the editor document
+ * (mappings, changed through dispatch), so they undo and redo like any other change.
  */
-export function useTargets({ project, setMessage }) {
+export function useTargets({ project, setMessage, mappings = null, dispatch }) {
   const [state, setState] = useState({ projectId: -1, targets: [] });
   const [task, setTask] = useState(null);
   const characters = project.characters;
-  const targets = useMemo(() => (state.projectId === project.id ? state.targets : (characters ?? []).map(() => null)),
+  const loaded = useMemo(() => (state.projectId === project.id ? state.targets : (characters ?? []).map(() => null)),
     [state, project.id, characters]);
+  const targets = useMemo(() => loaded.map((t, c) => withHandEdits(t, characters?.[c], mappings?.[c])),
+    [loaded, characters, mappings]);
   const setTargets = useCallback((fn) => setState((s) => {
     const base = s.projectId === project.id ? s.targets : (characters ?? []).map(() => null);
     return { projectId: project.id, targets: fn(base) };
@@ -80,11 +84,14 @@ export function useTargets({ project, setMessage }) {
     }));
   }, [setTargets]);
   const edit = useCallback((c, joint, source) => {
-    setTargets((list) => list.map((x, i) => (i === c && x ? editMapping(x, characters[c], joint, source) : x)));
-  }, [setTargets, characters]);
+    const rig = loaded[c]?.key;
+    if (rig) dispatch({ type: 'mapJoint', character: c, rig, joint, source });
+  }, [loaded, dispatch]);
+  // back to the automatic mapping: the hand edits go (one undo step) and the loaded mapping is the auto one
   const reset = useCallback((c) => {
+    dispatch({ type: 'resetMapping', character: c });
     setTargets((list) => list.map((x, i) => (i === c && x ? withMapping(x, characters[c], x.auto) : x)));
-  }, [setTargets, characters]);
+  }, [dispatch, setTargets, characters]);
 
   const key = targetsKey(targets);
   // a new list only when what the solver gets changes (key), not on every edit that keeps it
@@ -146,12 +153,20 @@ export function useSolveInputProbe(input, scene) {
   }, [input, scene]);
 }
 
+/** chainColors reduced to the chain of target joint `joint` (its colour; nothing when it is unmapped). */
+function hoveredChain(target, all, joint) {
+  const t = target.rig.joints.findIndex((j) => j.name === joint);
+  const color = t >= 0 ? all.target[t] : null;
+  const keep = (list) => list.map((x) => (color && x === color ? x : null));
+  return { target: keep(all.target), source: keep(all.source) };
+}
+
 /**
  * What the viewer draws of the targets: { targets (skeleton + mesh per character), motions (the
  * solved motion, or the naive copy when layers.naive), ghosts (rest poses over the capture),
  * sourceColors (mapped chains on the capture figures) }.
  */
-export function useTargetView({ targets, scene, figures, motions, layers, colors, floorY }) {
+export function useTargetView({ targets, scene, figures, motions, layers, colors, floorY, hover = null }) {
   const view = useMemo(() => targets.map((t, c) => (t ? {
     name: t.rig.name, color: colors[c] ?? '#9aa7b8', mesh: t.rig.mesh,
     joints: t.rig.joints.map((j) => ({
@@ -159,8 +174,12 @@ export function useTargetView({ targets, scene, figures, motions, layers, colors
     })),
     // by rig: a mapping edit keeps the rig (and the mesh drawn)
   } : null)), [targets.map((t) => t?.key ?? '-').join('|'), colors]); // eslint-disable-line react-hooks/exhaustive-deps
-  const chains = useMemo(() => targets.map((t, c) => (t && scene ? chainColors(t, scene.characters[c]) : null)),
-    [targets, scene]);
+  // a mapping row under the pointer: only its chain keeps its colour on that performer's two skeletons
+  const chains = useMemo(() => targets.map((t, c) => {
+    if (!t || !scene) return null;
+    const all = chainColors(t, scene.characters[c]);
+    return hover?.character === c ? hoveredChain(t, all, hover.joint) : all;
+  }), [targets, scene, hover]);
   const ghosts = useMemo(() => targets.map((t, c) => {
     if (!t || !scene || !figures[c]) return null;
     const J = scene.characters[c].joints.length;

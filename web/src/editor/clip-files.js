@@ -1,31 +1,40 @@
-// Files the user opened -> scene characters, or a message per bad file. Reading never throws:
-// loadClipFiles returns { characters, files, errors }, errors naming the file and the problem,
-// so the caller can keep its current scene when anything is wrong. No React here.
+// Files the user opened -> scene characters, and one message per bad file. Reading never
+// throws: loadClipFiles returns { characters, files, errors, problems, truncated }, so the
+// caller can open the good files of a pair and keep its scene when none is good. No React here.
 import { readClipFile } from '../../../core/formats/read-clip.js';
+import { errorWords } from '../model/error-words.js';
 
 /**
- * files: File[] (or { name, arrayBuffer() }), { takes: { [fileName]: take index or name } } ->
- * { characters, files: [{ name, bytes }], errors: string[], takeInfo: [{ file, takes, take }] }
- * (takeInfo lists the FBX files that hold more than one take, with the one read).
+ * files: File[] (or { name, arrayBuffer() }), { takes: { [fileName]: take index or name },
+ * intact: { [fileName]: frames } (open only that many frames of a cut-off BVH) } ->
+ * { characters, files: [{ name, bytes }], errors: string[] (plain words, then the reader's
+ * line), problems: [{ file, plain, detail }], truncated: [{ file, intactFrames, frames }],
+ * takeInfo: [{ file, takes, take }] } (takeInfo: the FBX files with more than one take).
  */
-export async function loadClipFiles(files, { takes = {} } = {}) {
+export async function loadClipFiles(files, { takes = {}, intact = {} } = {}) {
   const characters = [];
   const kept = [];
-  const errors = [];
+  const problems = [];
+  const truncated = [];
   const takeInfo = [];
   for (const file of files) {
     try {
       const bytes = new Uint8Array(await file.arrayBuffer());
-      const scene = await readClipFile(bytes, file.name, takes[file.name] === undefined ? {} : { take: takes[file.name] });
+      const options = takes[file.name] === undefined ? {} : { take: takes[file.name] };
+      if (intact[file.name]) options.intactFrames = intact[file.name];
+      const scene = await readClipFile(bytes, file.name, options);
       for (const c of scene.characters) characters.push(c);
       kept.push({ name: file.name, bytes });
       if (scene.takes?.length > 1) takeInfo.push({ file: file.name, takes: scene.takes, take: scene.take });
     } catch (e) {
-      const msg = e?.message ?? String(e);
-      errors.push(msg.includes(file.name) ? msg : `${file.name}: ${msg}`);
+      const { plain, detail } = errorWords(e, file.name);
+      problems.push({ file: file.name, plain, detail: detail.includes(file.name) ? detail : `${file.name}: ${detail}` });
+      if (e?.name === 'TruncatedMotionError' && e.intactFrames > 1) {
+        truncated.push({ file: file.name, intactFrames: e.intactFrames, frames: e.frames });
+      }
     }
   }
-  if (!errors.length && !characters.length) errors.push('no clips to open');
+  if (!problems.length && !characters.length) problems.push({ file: '', plain: 'No clips to open.', detail: '' });
   // unique names
   const names = new Set();
   for (const c of characters) {
@@ -34,5 +43,6 @@ export async function loadClipFiles(files, { takes = {} } = {}) {
     c.name = n;
     names.add(n);
   }
-  return { characters, files: kept, errors, takeInfo };
+  const errors = problems.map((p) => (p.detail ? `${p.plain}\n${p.detail}` : p.plain));
+  return { characters, files: kept, errors, problems, truncated, takeInfo };
 }

@@ -29,6 +29,15 @@ export function editMapping(target, character, joint, source) {
   return withMapping(target, character, { ...target.mapping, joints: { ...target.mapping.joints, [joint]: entry } });
 }
 
+/**
+ * The target with the document's hand edits (core/editor/document.js mappings[c]) over its
+ * loaded mapping; edits made on another rig (another key) do not apply.
+ */
+export function withHandEdits(target, character, edits) {
+  if (!target || !edits || edits.rig !== target.key) return target;
+  return Object.entries(edits.joints).reduce((t, [joint, source]) => editMapping(t, character, joint, source), target);
+}
+
 /** buildSolverInput's `targets`: one per character, only where the mapping can be used. */
 export function solverTargets(targets) {
   return targets.map((t) => (t?.targetToSource ? { rig: t.rig, targetToSource: t.targetToSource } : null));

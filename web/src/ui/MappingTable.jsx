@@ -1,11 +1,12 @@
 // The joint mapping of one performer onto its target character: a row per target joint with
 // a dropdown of the capture's joints ("unmapped" first), a search box over both names, and the
 // chain colour of each mapped joint (the same colour marks the chain on both skeletons).
+// A row under the pointer (or with focus) highlights its chain alone on both skeletons (onHover).
 // Rows expose data-joint / data-source / data-edited for tests and tools.
 import { useId, useMemo, useState } from 'react';
 import { CHAIN_COLORS, chainOf, mappingRows } from '../model/targets.js';
 
-export function MappingTable({ name, target, sourceJoints, onEdit, onReset }) {
+export function MappingTable({ name, target, sourceJoints, onEdit, onReset, onHover = () => {} }) {
   const [query, setQuery] = useState('');
   const searchId = useId();
   const rows = useMemo(() => mappingRows(target, query), [target, query]);
@@ -30,7 +31,9 @@ export function MappingTable({ name, target, sourceJoints, onEdit, onReset }) {
             return (
               <tr key={r.joint} data-joint={r.joint} data-source={r.source ?? ''}
                 data-edited={r.edited ? 'true' : 'false'}
-                className={r.edited ? 'edited' : ''} title={r.reason}>
+                className={r.edited ? 'edited' : ''} title={r.reason}
+                onPointerEnter={() => onHover(r.joint)} onPointerLeave={() => onHover(null)}
+                onFocus={() => onHover(r.joint)} onBlur={() => onHover(null)}>
                 <th scope="row">
                   <i className="chain-dot" aria-hidden="true"
                     style={{ background: chain ? CHAIN_COLORS[chain] : 'transparent' }} />

@@ -36,27 +36,36 @@ export function Slider({
   );
 }
 
-/** A labelled number field that commits on change. */
-export function NumberField({ label, value, min, max, step = 1, onChange, disabled }) {
+/** A one-line help under a field, its accessible description. */
+function Hint({ id, children }) {
+  return children ? <span id={id} className="field-hint">{children}</span> : null;
+}
+
+/** A labelled number field that commits on change; hint: one line of help under it. */
+export function NumberField({ label, value, min, max, step = 1, onChange, disabled, hint }) {
   const id = useId();
   return (
     <div className="number-field">
       <label htmlFor={id}>{label}</label>
       <input id={id} type="number" min={min} max={max} step={step} value={value} disabled={disabled}
+        aria-describedby={hint ? `${id}-hint` : undefined}
         onChange={(e) => { const v = Number(e.target.value); if (e.target.value !== '' && Number.isFinite(v)) onChange(v); }} />
+      <Hint id={`${id}-hint`}>{hint}</Hint>
     </div>
   );
 }
 
-/** A labelled select. options: [[value, text], ...] */
-export function Select({ label, value, options, onChange, disabled }) {
+/** A labelled select, the label above it so no option is cut short. options: [[value, text], ...] */
+export function Select({ label, value, options, onChange, disabled, hint }) {
   const id = useId();
   return (
-    <div className="number-field">
+    <div className="number-field select-field">
       <label htmlFor={id}>{label}</label>
-      <select id={id} value={value} disabled={disabled} onChange={(e) => onChange(e.target.value)}>
+      <select id={id} value={value} disabled={disabled} onChange={(e) => onChange(e.target.value)}
+        aria-describedby={hint ? `${id}-hint` : undefined}>
         {options.map(([v, t]) => <option key={v} value={v}>{t}</option>)}
       </select>
+      <Hint id={`${id}-hint`}>{hint}</Hint>
     </div>
   );
 }

@@ -1,4 +1,6 @@
-// One line of system state: cross-origin isolation, solver module version and threads, errors.
+// The header's status: only what needs attention (not cross-origin isolated, the solver still
+// loading, an error), and the "About" button that opens the engine's full state. The data
+// attributes keep the engine's state for tests and tools.
 function Item({ tone, children, ...rest }) {
   return <span className={`status-item status-${tone}`} {...rest}><i className="dot" aria-hidden="true" />{children}</span>;
 }
@@ -8,7 +10,7 @@ export function shortVersion(version) {
   return String(version ?? '').replace(/\s*\(.*$/, '');
 }
 
-export function StatusLine({ isolated, solver, sceneError, meshError, solveError }) {
+export function StatusLine({ isolated, solver, sceneError, meshError, solveError, onAbout }) {
   return (
     <div
       className="status-line"
@@ -19,17 +21,14 @@ export function StatusLine({ isolated, solver, sceneError, meshError, solveError
       data-solver-version={solver.version ?? ''}
       data-solver-threads={solver.threads ?? ''}
     >
-      <Item tone={isolated ? 'ok' : 'bad'}>{isolated ? 'Cross-origin isolated' : 'Not cross-origin isolated: WASM threads unavailable'}</Item>
+      {!isolated && <Item tone="bad">Not cross-origin isolated: WASM threads unavailable</Item>}
       {solver.state === 'loading' && <Item tone="wait">Solver loading…</Item>}
-      {solver.state === 'ready' && (
-        <Item tone="ok" title={solver.version} data-testid="solver-version">
-          WASM {shortVersion(solver.version)} · {solver.threads} thread{solver.threads === 1 ? '' : 's'}
-        </Item>
-      )}
       {solver.state === 'error' && <Item tone="bad">Solver error: {solver.error}</Item>}
       {sceneError && <Item tone="bad">Scene error: {sceneError}</Item>}
       {meshError && <Item tone="bad">Mesh error: {meshError}</Item>}
       {solveError && <Item tone="bad">Solve error: {solveError}</Item>}
+      <button type="button" className="small-button about-button" onClick={onAbout}
+        title="What Duet does, the method, the engine, credits and licence">About</button>
     </div>
   );
 }

@@ -6,7 +6,7 @@ import { MappingTable } from './MappingTable.jsx';
 
 export const TARGET_ACCEPT = '.glb,.gltf,.fbx,.bvh';
 
-export function TargetPanel({ name, target, sourceJoints, onLoad, onClear, onEdit, onReset, disabled }) {
+export function TargetPanel({ name, target, sourceJoints, onLoad, onClear, onEdit, onReset, onHover, disabled }) {
   const id = useId();
   const [over, setOver] = useState(false);
   const drop = (e) => {
@@ -36,7 +36,8 @@ export function TargetPanel({ name, target, sourceJoints, onLoad, onClear, onEdi
       {target && (
         <details className="mapping-details">
           <summary>Joint mapping{target.targetToSource ? '' : ' (not usable)'}</summary>
-          <MappingTable name={name} target={target} sourceJoints={sourceJoints} onEdit={onEdit} onReset={onReset} />
+          <MappingTable name={name} target={target} sourceJoints={sourceJoints} onEdit={onEdit} onReset={onReset}
+            onHover={onHover} />
         </details>
       )}
     </div>

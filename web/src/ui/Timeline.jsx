@@ -41,27 +41,34 @@ function scrubHandler(last, onSeek) {
   };
 }
 
-/** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend. */
+/** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below. */
 function BreakTracks({ breaks, last, frameCount, scrub }) {
   const flagsOf = (frames) => {
     const flags = new Array(frameCount).fill(false);
     for (const f of frames) flags[f] = true;
     return flags;
   };
+  const rows = BREAK_KINDS.map(([kind, words, help]) => ({ kind, words, help, frames: breaks.naive[kind],
+    mine: breaks.result?.[kind]?.length ?? null }));
   return (
-    <div className="break-tracks" data-testid="naive-breaks" onPointerDown={scrub} onPointerMove={scrub}>
-      {BREAK_KINDS.map(([kind, words, help]) => {
-        const frames = breaks.naive[kind], mine = breaks.result?.[kind]?.length ?? null;
-        return (
+    <div className="break-tracks" data-testid="naive-breaks">
+      <div className="break-rows" onPointerDown={scrub} onPointerMove={scrub}>
+        {rows.map(({ kind, words, help, frames, mine }) => (
           <div key={kind} className={`track break ${kind}`} data-kind={kind} data-frames={frames.join(',')}
             data-result-frames={mine ?? ''} title={`Naive ${words} on ${frames.length} frames: ${help}`}>
             {runsOf(flagsOf(frames)).map(([a, b]) => (
               <span key={a} className="break-run" style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
             ))}
-            <span className="break-label">Naive {words}: {frames.length}{mine !== null ? ` · result ${mine}` : ''}</span>
           </div>
-        );
-      })}
+        ))}
+      </div>
+      <p className="break-legend">
+        <span className="dim">Naive</span>
+        {rows.map(({ kind, words, frames, mine }) => (
+          <span key={kind} className={`break-key ${kind}`}><i aria-hidden="true" />{words}: {frames.length} frames
+            {mine !== null && <span className="dim"> (result {mine})</span>}</span>
+        ))}
+      </p>
     </div>
   );
 }

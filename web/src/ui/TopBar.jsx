@@ -1,10 +1,13 @@
 // The header: brand and pitch, opening clips, the scene's title, the document's actions (undo,
-// redo, export, re-solve, share) and the status line.
+// redo, export, re-solve, share), the status line and the About view it opens.
 import { OpenClips } from './OpenClips.jsx';
 import { Pitch } from './DropHint.jsx';
 import { StatusLine } from './StatusLine.jsx';
+import { AboutDialog } from './AboutDialog.jsx';
+import { useState } from 'react';
 
 export function TopBar({ onFiles, onDemo, title, storedShown, actions, status, children }) {
+  const [about, setAbout] = useState(false);
   const { undo, redo, canUndo, canRedo, exportAs, canExport, resolve, canResolve, share, canShare } = actions;
   return (
     <header className="topbar">
@@ -24,7 +27,8 @@ export function TopBar({ onFiles, onDemo, title, storedShown, actions, status, c
         <button type="button" className="small-button" onClick={share} disabled={!canShare}>Share</button>
         {children}
       </div>
-      <StatusLine {...status} />
+      <StatusLine {...status} onAbout={() => setAbout(true)} />
+      <AboutDialog open={about} onClose={() => setAbout(false)} isolated={status.isolated} solver={status.solver} />
     </header>
   );
 }

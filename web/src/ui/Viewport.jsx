@@ -4,7 +4,8 @@
 //   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or ""),
 //   data-targets (characters drawn as their target character), data-skinned (of those, with a
 //   skinned mesh), data-target-ghosts (target rest poses drawn), data-highlight (figures with
-//   the mapped chains coloured). window.duetView.targetBox(c): the screen rectangle of
+//   the mapped chains coloured), data-chain-joints (capture joints coloured).
+//   window.duetView.targetBox(c): the screen rectangle of
 //   character c's target as drawn now (CSS pixels) or null.
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
@@ -77,6 +78,7 @@ export function Viewport({
       data-skinned={info.skinned ?? 0}
       data-target-ghosts={info.targetGhosts ?? 0}
       data-highlight={(sourceColors ?? []).filter(Boolean).length}
+      data-chain-joints={(sourceColors ?? []).reduce((n, list) => n + (list ?? []).filter(Boolean).length, 0)}
     >
       <canvas ref={canvasRef} className="viewport-canvas" aria-label="3D view of the characters" />
       {children}
