@@ -9,7 +9,8 @@
 //   character c's target as drawn now (CSS pixels) or null.
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
-// [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }).
+// [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
+// window.duetView.renders() how many frames the viewer has drawn.
 import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
@@ -25,9 +26,11 @@ export function Viewport({
   trackRef.current = track;
 
   useEffect(() => {
-    const v = createViewer(canvasRef.current);
+    let renders = 0; // frames the viewer has drawn (bench/playback.mjs counts them)
+    const v = createViewer(canvasRef.current, { onRender: () => { renders += 1; } });
     setViewer(v);
     window.duetView = {
+      renders: () => renders,
       projectJoint: (c, j) => v.projectJoint(c, j),
       info: () => v.info(),
       targetBox: (c) => v.targetScreenBox(c),
