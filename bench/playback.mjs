@@ -1,13 +1,19 @@
 #!/usr/bin/env node
-// Playback frame rate in headless Chromium (software WebGL), on the editor as served: the demo
+// Playback frame rate in headless Chromium (software WebGL), on the editor as built: the demo
 // (CMU 22/23 #17, the arm wrestle: 6.9 s, 208 solver frames, the longest pair in the CMU folder),
-// solved at its opening scales. Three phases of PHASE_S seconds each: paused, playing, and
-// playing while a solve runs (a scale change re-solves). For each: frames the viewer drew per
-// second, playback frames shown per second, requestAnimationFrame callbacks per second, and the
-// main thread's task time (Chrome's Performance.getMetrics TaskDuration) per second and per
-// drawn frame; playing minus paused is what playback costs. Prints a table; `--json` the figures.
-//   node bench/playback.mjs [--seconds 5] [--json]       (build first: node scripts/build.mjs)
-import { startServer } from '../tests/e2e/helpers/server.js';
+// solved at its opening scales. Three phases of --seconds each: paused, playing, and playing
+// while a solve runs (a scale change re-solves). For each: frames the viewer drew per second,
+// playback frames shown per second, requestAnimationFrame callbacks per second, and the main
+// thread's task time (Chrome's Performance.getMetrics TaskDuration) per second and per drawn
+// frame; playing minus paused is what playback costs. With --baseline DIR (another vite build
+// of the editor, e.g. of an older commit: npx vite build --config web/vite.config.js --outDir
+// ../build/web-baseline) both builds are measured in the same run, alternating, --rounds times,
+// served by vite preview with the isolation headers; the ratios are the figures to read on a
+// busy machine.
+//   node bench/playback.mjs [--seconds 5] [--baseline build/web-baseline] [--rounds 2] [--json]
+import { spawn } from 'node:child_process';
+import path from 'node:path';
+import { freePort, REPO_ROOT, BUILD_DIR } from '../tests/e2e/helpers/server.js';
 import { launchBrowser, openPage } from '../tests/e2e/helpers/browser.js';
 
 const arg = (name, fallback) => {
@@ -15,6 +21,30 @@ const arg = (name, fallback) => {
   return i >= 0 ? process.argv[i + 1] : fallback;
 };
 const PHASE_S = Number(arg('seconds', 5));
+const BASELINE = arg('baseline', null);
+const ROUNDS = Number(arg('rounds', BASELINE ? 2 : 1));
+
+/** vite preview of one build folder (COOP/COEP from web/vite.config.js) -> { url, stop }. */
+async function preview(dir) {
+  const port = await freePort();
+  const child = spawn(process.execPath, [path.join(REPO_ROOT, 'node_modules/vite/bin/vite.js'), 'preview', '--config',
+    'web/vite.config.js', '--outDir', path.resolve(REPO_ROOT, dir), '--host', '127.0.0.1', '--port', String(port),
+    '--strictPort', '--bypass-lock'], { cwd: REPO_ROOT, stdio: ['ignore', 'ignore', 'pipe'] }); // two builds at once
+  let log = '';
+  child.stderr.on('data', (d) => { log += d; });
+  const url = `http://127.0.0.1:${port}`;
+  for (let i = 0; ; i++) {
+    try { if ((await fetch(url)).ok) break; } catch { /* not yet */ }
+    if (child.exitCode !== null || i > 200) throw new Error(`vite preview of ${dir} did not start: ${log}`);
+    await new Promise((r) => setTimeout(r, 150));
+  }
+  const stop = () => new Promise((r) => {
+    if (child.exitCode !== null || child.signalCode !== null) { r(); return; }
+    child.once('exit', r);
+    child.kill('SIGTERM');
+  });
+  return { url, stop };
+}
 
 async function measure(page, cdp, seconds) {
   const task = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'TaskDuration').value;
@@ -40,44 +70,83 @@ async function measure(page, cdp, seconds) {
   };
 }
 
-const server = await startServer();
-const browser = await launchBrowser();
-try {
-  const { page } = await openPage(browser, `${server.url}/`, { viewport: { width: 1366, height: 768 } });
-  const cdp = await page.context().newCDPSession(page);
-  await cdp.send('Performance.enable');
-  const solved = () => page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
-    && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout: 300_000, polling: 100 });
-  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
-  await solved();
-  const frames = await page.evaluate(() => window.duetView.track().frames);
-  const rows = {};
-  rows.paused = await measure(page, cdp, PHASE_S);
-  await page.getByRole('button', { name: 'Play', exact: true }).click();
-  rows.playing = await measure(page, cdp, PHASE_S);
-  // a solve while playing: a new scale re-solves (the measure covers the solve's first PHASE_S s)
-  await page.getByRole('spinbutton', { name: 'Lead scale value' }).fill('1.25');
-  await page.getByRole('spinbutton', { name: 'Lead scale value' }).press('Enter');
-  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'solving', null, { timeout: 10_000 });
-  await page.locator('.timeline').focus(); // the keys and the focus back on the page, not in the field
-  rows.solving = await measure(page, cdp, PHASE_S);
-  const solveStillRunning = await page.evaluate(() => document.querySelector('.app')?.dataset.solvePhase === 'solving');
-  if (process.argv.includes('--json')) {
-    console.log(JSON.stringify({ frames, rows, solveStillRunning }, null, 2));
-  } else {
-    console.log(`playback on the demo (${frames} solver frames at 30 fps), headless Chromium, SwiftShader, ${PHASE_S} s a phase`);
-    console.log('| phase | drawn frames/s | playback frames shown/s | rAF/s | main-thread ms/s | main-thread ms/drawn frame |');
-    console.log('|---|---|---|---|---|---|');
-    const f = (x, d = 1) => (x === null ? '–' : x.toFixed(d));
-    for (const [name, r] of Object.entries(rows)) {
-      console.log(`| ${name} | ${f(r.drawnPerS)} | ${f(r.shownPerS)} | ${f(r.rafPerS)} | ${f(r.mainMsPerS, 0)} | ${f(r.mainMsPerDrawn)} |`);
-    }
-    const extra = rows.playing.mainMsPerS - rows.paused.mainMsPerS;
-    console.log(`playing costs ${f(extra, 0)} ms of main-thread time a second more than paused`
-      + ` (${f(rows.playing.drawnPerS ? extra / rows.playing.drawnPerS : null)} ms per drawn frame)`);
-    if (!solveStillRunning) console.log('(the solve finished within the last phase)');
+/** The three phases on one build: { paused, playing, solving } figures. */
+async function phases(browser, url) {
+  const { page, context } = await openPage(browser, `${url}/`, { viewport: { width: 1366, height: 768 } });
+  try {
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Performance.enable');
+    const solved = () => page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
+      && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout: 300_000, polling: 100 });
+    await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
+    await solved();
+    const rows = { frames: await page.evaluate(() => window.duetView.track().frames) };
+    rows.paused = await measure(page, cdp, PHASE_S);
+    await page.getByRole('button', { name: 'Play', exact: true }).click();
+    rows.playing = await measure(page, cdp, PHASE_S);
+    // a solve while playing: a new scale re-solves (the phase covers the solve's first seconds)
+    const solves = await page.evaluate(() => Number(document.querySelector('.app').dataset.solves));
+    await page.getByRole('slider', { name: 'Lead scale', exact: true }).fill('1.25');
+    await page.waitForFunction((n) => Number(document.querySelector('.app').dataset.solves) > n, solves, { timeout: 30_000 });
+    rows.solving = await measure(page, cdp, PHASE_S);
+    rows.solveOutlasted = await page.evaluate(() => document.querySelector('.app')?.dataset.solvePhase === 'solving');
+    return rows;
+  } finally {
+    await context.close();
   }
+}
+
+const builds = [...(BASELINE ? [['baseline', BASELINE]] : []), ['current', path.relative(REPO_ROOT, BUILD_DIR)]];
+const servers = [];
+const runs = builds.map(() => []);
+let browser = null;
+try {
+  for (const [, dir] of builds) servers.push(await preview(dir)); // one at a time: each takes a free port
+  browser = await launchBrowser();
+  for (let r = 0; r < ROUNDS; r++) {
+    for (let b = 0; b < builds.length; b++) runs[b].push(await phases(browser, servers[b].url));
+  }
+} catch (e) {
+  console.error(`bench/playback: ${e.stack ?? e}`);
+  process.exitCode = 1;
 } finally {
-  await browser.close();
-  await server.stop();
+  await browser?.close();
+  await Promise.all(servers.map((s) => s.stop()));
+}
+
+if (process.exitCode) process.exit();
+// per build, the mean over rounds of each figure
+const mean = (list, phase, key) => {
+  const xs = list.map((r) => r[phase][key]).filter((x) => x !== null);
+  return xs.length ? xs.reduce((a, x) => a + x, 0) / xs.length : null;
+};
+const figures = builds.map(([name, dir], b) => ({ name, dir, rounds: runs[b], mean: Object.fromEntries(['paused', 'playing', 'solving']
+  .map((phase) => [phase, Object.fromEntries(['drawnPerS', 'shownPerS', 'rafPerS', 'mainMsPerS', 'mainMsPerDrawn']
+    .map((k) => [k, mean(runs[b], phase, k)]))])) }));
+if (process.argv.includes('--json')) {
+  console.log(JSON.stringify(figures, null, 2));
+} else {
+  const f = (x, d = 1) => (x === null || x === undefined ? '–' : x.toFixed(d));
+  console.log(`playback on the demo (${runs[0][0].frames} solver frames at 30 fps), headless Chromium, SwiftShader,`
+    + ` ${PHASE_S} s a phase, ${ROUNDS} round(s), mean over rounds`);
+  console.log('| build | phase | drawn frames/s | playback frames shown/s | rAF/s | main-thread ms/s | main-thread ms/drawn frame |');
+  console.log('|---|---|---|---|---|---|---|');
+  for (const { name, mean: m } of figures) {
+    for (const phase of ['paused', 'playing', 'solving']) {
+      const r = m[phase];
+      console.log(`| ${name} | ${phase} | ${f(r.drawnPerS)} | ${f(r.shownPerS)} | ${f(r.rafPerS)} | ${f(r.mainMsPerS, 0)} | ${f(r.mainMsPerDrawn)} |`);
+    }
+  }
+  for (const { name, mean: m } of figures) {
+    const extra = m.playing.mainMsPerS - m.paused.mainMsPerS;
+    console.log(`${name}: playing costs ${f(extra, 0)} ms/s of main-thread time more than paused,`
+      + ` ${f(m.playing.mainMsPerDrawn)} ms per drawn frame while playing`);
+  }
+  if (figures.length === 2) {
+    const [a, c] = figures.map((x) => x.mean);
+    const ratio = (x, y) => (x && y ? (y / x).toFixed(2) : '–');
+    console.log(`current / baseline: drawn frames/s playing x${ratio(a.playing.drawnPerS, c.playing.drawnPerS)},`
+      + ` during a solve x${ratio(a.solving.drawnPerS, c.solving.drawnPerS)};`
+      + ` main-thread ms per drawn frame playing x${ratio(a.playing.mainMsPerDrawn, c.playing.mainMsPerDrawn)}`);
+  }
 }

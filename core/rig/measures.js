@@ -174,21 +174,30 @@ function segmentDistance(p1, q1, p2, q2) {
  * with the solver's bones and `radii` (per bone, metres; default the input's own radii).
  */
 export function penetrationPerFrameMm(input, positions, radii = null) {
-  const V = input.vertices, bones = input.bones;
+  const V = input.vertices, bones = input.bones, B = bones.length;
   const radius = radii ?? bones.map((b) => b.radius);
   const out = new Float64Array(input.frames);
+  // per bone its midpoint and half length: pairs whose bounding spheres are apart are skipped
+  const mid = new Float64Array(3 * B), half = new Float64Array(B);
   for (let f = 0; f < input.frames; f++) {
     const o = f * V * 3;
+    for (let i = 0; i < B; i++) {
+      const a = o + 3 * bones[i].a, b = o + 3 * bones[i].b;
+      for (let d = 0; d < 3; d++) mid[3 * i + d] = (positions[a + d] + positions[b + d]) / 2;
+      half[i] = dist3(positions, a, b) / 2;
+    }
     let worst = 0;
-    for (let i = 0; i < bones.length; i++) {
-      const A = bones[i], pa = at(positions, o + 3 * A.a), qa = at(positions, o + 3 * A.b);
-      if (!Number.isFinite(pa[0] + qa[0])) continue;
-      for (let j = i + 1; j < bones.length; j++) {
-        const B = bones[j];
-        if (B.character === A.character) continue;
-        const pb = at(positions, o + 3 * B.a), qb = at(positions, o + 3 * B.b);
-        if (!Number.isFinite(pb[0] + qb[0])) continue;
-        worst = Math.max(worst, radius[i] + radius[j] - segmentDistance(pa, qa, pb, qb));
+    for (let i = 0; i < B; i++) {
+      const A = bones[i];
+      if (!Number.isFinite(mid[3 * i] + half[i])) continue;
+      for (let j = i + 1; j < B; j++) {
+        const Q = bones[j];
+        if (Q.character === A.character || !Number.isFinite(mid[3 * j] + half[j])) continue;
+        const reach = half[i] + half[j] + radius[i] + radius[j] - worst;
+        if (dist3(mid, 3 * i, 3 * j) >= reach) continue; // cannot overlap deeper than the worst so far
+        const depth = radius[i] + radius[j] - segmentDistance(at(positions, o + 3 * A.a), at(positions, o + 3 * A.b),
+          at(positions, o + 3 * Q.a), at(positions, o + 3 * Q.b));
+        worst = Math.max(worst, depth);
       }
     }
     out[f] = worst * 1000;

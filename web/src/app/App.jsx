@@ -94,8 +94,9 @@ export default function App() {
   const step = useCallback((d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0), [userSeek, frame, frameCount]);
   const edits = useMemo(() => doc?.edits ?? [], [doc]);
   const pe = usePostureEdits({ projectId: project.id, input, edits, dispatch, playheadRef });
+  const marks = useMemo(() => markFrames(live?.keyframes, edits), [live?.keyframes, edits]);
   useKeyboard({ onToggle: playback.toggle, onStep: step, onSeek: userSeek, onUndo: editor.undo, onRedo: editor.redo,
-    onDeselect: pe.deselect, frame, frameCount, marks: markFrames(live?.keyframes, edits) });
+    onDeselect: pe.deselect, frame, frameCount, marks });
 
   // export and share
   const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, limbIK: layers.limbIK,
@@ -108,6 +109,23 @@ export default function App() {
   const sceneState = project.state === 'ready' && scene ? 'ready' : project.state;
   const characterList = useMemo(() => vd.figures.map((f, i) => ({ ...f, color: colors[i] })), [vd.figures, colors]);
   const title = sceneState === 'ready' ? project.title : sceneState === 'loading' ? `${busy?.label ?? 'Loading'}…` : '';
+  // the page re-renders on every frame of playback: what the memoised panels get stays the same object
+  const canExport = !!live && !exp.task;
+  const canResolve = !!scene && !!rt.controller && (holding || rt.phase !== 'solving');
+  const canShare = !!scene && !share.task;
+  const actions = useMemo(() => ({
+    undo: editor.undo, redo: editor.redo, canUndo: editor.canUndo, canRedo: editor.canRedo,
+    exportAs: exp.run, canExport, resolve: sr.resolve, canResolve, share: share.onShare, canShare,
+  }), [editor.undo, editor.redo, editor.canUndo, editor.canRedo, exp.run, canExport, sr.resolve, canResolve,
+    share.onShare, canShare]);
+  const meshError = layers.mesh ? vd.mesh.error : null, solveError = rt.scene === scene ? rt.error : null;
+  const status = useMemo(() => ({ isolated: typeof window !== 'undefined' && window.crossOriginIsolated === true, solver,
+    sceneError: project.error, meshError, solveError }), [solver, project.error, meshError, solveError]);
+  const targetCard = useCallback((i, name) => (
+    <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
+      onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, src) => tg.edit(i, j, src)}
+      onReset={() => tg.reset(i)} onHover={(joint) => setHoverJoint(joint ? { character: i, joint } : null)} />
+  ), [tg, jointNames, scene]);
 
   return (
     <div
@@ -122,16 +140,8 @@ export default function App() {
       data-compare={compare}
       {...drop.handlers}
     >
-      <TopBar onFiles={openFiles} onDemo={loadDemo} title={title} storedShown={holding && !!sr.stored}
-        actions={{
-          undo: editor.undo, redo: editor.redo, canUndo: editor.canUndo, canRedo: editor.canRedo,
-          exportAs: exp.run, canExport: !!live && !exp.task,
-          resolve: sr.resolve, canResolve: !!scene && !!rt.controller && (holding || rt.phase !== 'solving'),
-          share: share.onShare, canShare: !!scene && !share.task,
-        }}
-        status={{ isolated: typeof window !== 'undefined' && window.crossOriginIsolated === true, solver,
-          sceneError: project.error, meshError: layers.mesh ? vd.mesh.error : null,
-          solveError: rt.scene === scene ? rt.error : null }} />
+      <TopBar onFiles={openFiles} onDemo={loadDemo} title={title} storedShown={holding && !!sr.stored} actions={actions}
+        status={status} />
       <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
       <ShareLink link={share.link} onClose={share.clearLink} onDelete={share.onDelete} />
@@ -143,12 +153,7 @@ export default function App() {
             </Panel>
           )}
           <Panel title="Characters">
-            <ScenePanel characters={characterList} doc={doc} dispatch={dispatch} disabled={!scene}
-              extra={(i, name) => (
-                <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
-                  onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, s) => tg.edit(i, j, s)}
-                  onReset={() => tg.reset(i)} onHover={(joint) => setHoverJoint(joint ? { character: i, joint } : null)} />
-              )} />
+            <ScenePanel characters={characterList} doc={doc} dispatch={dispatch} disabled={!scene} extra={targetCard} />
           </Panel>
           <Panel title="Solver">
             <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />

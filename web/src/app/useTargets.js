@@ -96,7 +96,9 @@ export function useTargets({ project, setMessage, mappings = null, dispatch }) {
   const key = targetsKey(targets);
   // a new list only when what the solver gets changes (key), not on every edit that keeps it
   const solver = useMemo(() => solverTargets(targets), [key]); // eslint-disable-line react-hooks/exhaustive-deps
-  return { targets, solver, key, load, clear, edit, reset, task };
+  // one object while nothing changes (the characters panel is memoised on it)
+  return useMemo(() => ({ targets, solver, key, load, clear, edit, reset, task }),
+    [targets, solver, key, load, clear, edit, reset, task]);
 }
 
 /**

@@ -1,5 +1,6 @@
 // The clip's facts: solver frames, rate and length, the source's frames and rate, vertices.
-export function ClipFacts({ frames, fps, sourceFrames, sourceFps, vertices }) {
+import { memo } from 'react';
+function ClipFactsView({ frames, fps, sourceFrames, sourceFps, vertices }) {
   const rate = (x) => Math.round(x * 100) / 100;
   return (
     <dl className="facts">
@@ -11,3 +12,6 @@ export function ClipFacts({ frames, fps, sourceFrames, sourceFps, vertices }) {
     </dl>
   );
 }
+
+/** Memoised: the page re-renders on every frame of playback, this only when its props change. */
+export const ClipFacts = memo(ClipFactsView);

@@ -1,8 +1,9 @@
 // Posture edits: one row per edit (character, joint, frame), selectable; the selected one can
 // change its frame, fade range and target, or be deleted.
+import { memo } from 'react';
 import { NumberField } from './Slider.jsx';
 
-export function EditsPanel({ edits, names, jointNames, selectedId, onSelect, dispatch, onGoTo }) {
+function EditsPanelView({ edits, names, jointNames, selectedId, onSelect, dispatch, onGoTo }) {
   if (!edits.length) return <p className="dim">Click a joint in the view, then drag the gizmo to add a posture edit.</p>;
   const sel = edits.find((e) => e.id === selectedId);
   return (
@@ -33,3 +34,6 @@ export function EditsPanel({ edits, names, jointNames, selectedId, onSelect, dis
     </div>
   );
 }
+
+/** Memoised: the page re-renders on every frame of playback, this only when its props change. */
+export const EditsPanel = memo(EditsPanelView);

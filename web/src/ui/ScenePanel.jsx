@@ -1,6 +1,7 @@
 // The scene's characters: colour, name (renamable), units, time offset, uniform scale and
 // per-segment scales, and what `extra(i, name)` adds to a card (the target character).
 // Sliders are named "<character> scale" and "<character> arms scale".
+import { memo } from 'react';
 import { Slider, NumberField, Select } from './Slider.jsx';
 import { CharacterHeight } from './CharacterHeight.jsx';
 import { UNIT_CANDIDATES } from '../../../core/scene/units.js';
@@ -13,7 +14,7 @@ function unitOptions(current) {
   return opts;
 }
 
-export function ScenePanel({ characters, doc, dispatch, disabled, extra = null }) {
+function ScenePanelView({ characters, doc, dispatch, disabled, extra = null }) {
   if (!characters.length || !doc) return <p className="dim">No characters loaded.</p>;
   return (
     <ul className="character-list">
@@ -50,3 +51,6 @@ export function ScenePanel({ characters, doc, dispatch, disabled, extra = null }
     </ul>
   );
 }
+
+/** Memoised: the page re-renders on every frame of playback, this only when its props change. */
+export const ScenePanel = memo(ScenePanelView);

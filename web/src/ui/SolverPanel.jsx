@@ -1,6 +1,7 @@
 // Solver settings: a quality preset up front (Fast / Balanced / Best); the paper's terms under
 // "Advanced", each with a one-line help: method, solver, keyframes, iterations, collisions,
 // balance, weights. Every change re-solves (the app debounces).
+import { memo } from 'react';
 import { NumberField, Select } from './Slider.jsx';
 import { Toggle } from './Toggle.jsx';
 import { DEFAULT_WEIGHTS } from '../../../core/editor/document.js';
@@ -37,7 +38,7 @@ function QualityPresets({ settings, set, disabled }) {
   );
 }
 
-export function SolverPanel({ settings, dispatch, disabled }) {
+function SolverPanelView({ settings, dispatch, disabled }) {
   if (!settings) return null;
   const set = (patch, key) => dispatch({ type: 'settings', patch }, key);
   const mr = settings.method === 'mr';
@@ -84,3 +85,6 @@ export function SolverPanel({ settings, dispatch, disabled }) {
     </div>
   );
 }
+
+/** Memoised: the page re-renders on every frame of playback, this only when its props change. */
+export const SolverPanel = memo(SolverPanelView);

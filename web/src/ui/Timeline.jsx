@@ -4,6 +4,7 @@
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
 // Under them, once a run has finished, the frames where the naive retarget breaks a contact,
 // slides a foot or interpenetrates (one row each; the legend says how often the result does).
+import { useMemo } from 'react';
 import { FrameField } from './FrameField.jsx';
 import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
 import { BREAK_KINDS, runsOf } from '../model/naive-breaks.js';
@@ -43,20 +44,19 @@ function scrubHandler(last, onSeek) {
 
 /** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below. */
 function BreakTracks({ breaks, last, frameCount, scrub }) {
-  const flagsOf = (frames) => {
+  // once per result, not per frame of playback
+  const rows = useMemo(() => BREAK_KINDS.map(([kind, words, help]) => {
     const flags = new Array(frameCount).fill(false);
-    for (const f of frames) flags[f] = true;
-    return flags;
-  };
-  const rows = BREAK_KINDS.map(([kind, words, help]) => ({ kind, words, help, frames: breaks.naive[kind],
-    mine: breaks.result?.[kind]?.length ?? null }));
+    for (const f of breaks.naive[kind]) flags[f] = true;
+    return { kind, words, help, frames: breaks.naive[kind], runs: runsOf(flags), mine: breaks.result?.[kind]?.length ?? null };
+  }), [breaks, frameCount]);
   return (
     <div className="break-tracks" data-testid="naive-breaks">
       <div className="break-rows" onPointerDown={scrub} onPointerMove={scrub}>
-        {rows.map(({ kind, words, help, frames, mine }) => (
+        {rows.map(({ kind, words, help, frames, runs, mine }) => (
           <div key={kind} className={`track break ${kind}`} data-kind={kind} data-frames={frames.join(',')}
             data-result-frames={mine ?? ''} title={`Naive ${words} on ${frames.length} frames: ${help}`}>
-            {runsOf(flagsOf(frames)).map(([a, b]) => (
+            {runs.map(([a, b]) => (
               <span key={a} className="break-run" style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
             ))}
           </div>

@@ -4,9 +4,9 @@ import { OpenClips } from './OpenClips.jsx';
 import { Pitch } from './DropHint.jsx';
 import { StatusLine } from './StatusLine.jsx';
 import { AboutDialog } from './AboutDialog.jsx';
-import { useState } from 'react';
+import { memo, useState } from 'react';
 
-export function TopBar({ onFiles, onDemo, title, storedShown, actions, status, children }) {
+function TopBarView({ onFiles, onDemo, title, storedShown, actions, status, children }) {
   const [about, setAbout] = useState(false);
   const { undo, redo, canUndo, canRedo, exportAs, canExport, resolve, canResolve, share, canShare } = actions;
   return (
@@ -32,3 +32,6 @@ export function TopBar({ onFiles, onDemo, title, storedShown, actions, status, c
     </header>
   );
 }
+
+/** Memoised: the page re-renders on every frame of playback, this only when its props change. */
+export const TopBar = memo(TopBarView);

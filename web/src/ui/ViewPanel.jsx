@@ -1,9 +1,10 @@
 // "View": which layers the viewer draws, following the pair, the target characters' layers,
 // and resetting the camera.
+import { memo } from 'react';
 import { Toggle } from './Toggle.jsx';
 import { TargetToggles } from './TargetToggles.jsx';
 
-export function ViewPanel({ layers, setLayer, follow, setFollow, disabled, ghostHint, meshHint, plantsHint, targets, solved,
+function ViewPanelView({ layers, setLayer, follow, setFollow, disabled, ghostHint, meshHint, plantsHint, targets, solved,
   onResetCamera, children }) {
   return (
     <>
@@ -22,3 +23,6 @@ export function ViewPanel({ layers, setLayer, follow, setFollow, disabled, ghost
     </>
   );
 }
+
+/** Memoised: the page re-renders on every frame of playback, this only when its props change. */
+export const ViewPanel = memo(ViewPanelView);

@@ -63,7 +63,12 @@ export function Viewport({
     viewer?.setJointEditing({ enabled: editing, selection, onSelect: onSelectJoint, onDragEnd: onDragJoint });
   }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
   // what is drawn, for the data attributes
-  useEffect(() => { if (viewer) setInfo(viewer.info()); }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
+  // a new state only when something drawn changed (not on every frame of playback)
+  useEffect(() => {
+    if (!viewer) return;
+    const next = viewer.info();
+    setInfo((old) => (Object.keys(next).every((k) => k === 'frame' || old[k] === next[k]) ? old : next));
+  }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
     targets, targetMotions, targetGhosts]);
 
   return (
