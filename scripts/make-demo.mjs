@@ -41,7 +41,8 @@ if (synthetic) {
   }
   // the bytes, not the file (the data folder is read-only; its mode would come along)
   for (const f of DEMO_PAIR.files) writeFileSync(join(outDir, f), readFileSync(join(dataDir, f)));
-  writeManifest({ name: DEMO_PAIR.title, files: DEMO_PAIR.files, characters: DEMO_PAIR.characters, credit: DEMO_CREDIT });
+  const { title: name, files, characters } = DEMO_PAIR;
+  writeManifest({ name, files, characters, credit: DEMO_CREDIT });
   writeFileSync(join(outDir, 'README.txt'), [
     `${DEMO_PAIR.title}: ${DEMO_PAIR.files.join(' + ')}, unchanged.`, '',
     `Source: ${DEMO_CREDIT.source}`, `"${DEMO_CREDIT.acknowledgement}"`, DEMO_CREDIT.conversion,

@@ -88,7 +88,8 @@ export function editorReducer(doc, action) {
     case 'mapJoint': { // { character, rig, joint, source }: a mapping entry by hand (another rig starts afresh)
       const old = doc.mappings?.[action.character];
       const joints = old && old.rig === action.rig ? old.joints : {};
-      return setMapping(doc, action.character, { rig: action.rig, joints: { ...joints, [action.joint]: action.source ?? null } });
+      const entry = { [action.joint]: action.source ?? null };
+      return setMapping(doc, action.character, { rig: action.rig, joints: { ...joints, ...entry } });
     }
     case 'resetMapping': return setMapping(doc, action.character, null);
     default: throw new Error(`unknown editor action ${action.type}`);

@@ -137,7 +137,8 @@ function channelName(joints, c) {
  */
 function readMotion(cur, joints, frames, C, framesLine, upTo = frames) {
   const { scan } = cur;
-  const cut = (message, f, line) => new TruncatedMotionError(message, { file: cur.file, line, intactFrames: f, frames });
+  const cut = (message, f, line) => new TruncatedMotionError(message,
+    { file: cur.file, line, intactFrames: f, frames });
   scan.skipSpace();
   const remaining = scan.b.length - scan.i;
   // each value takes at least two bytes (a digit and a separator): a count that cannot fit

@@ -81,10 +81,10 @@ export default function App() {
     naive: view.layers.naive || compare === 'naive' }), [view.layers, compare]);
   const naiveShown = compare === 'naive' && !!nv.positions;
   const vd = useViewerData({ scene, input, positions: naiveShown ? nv.positions : live?.positions ?? null,
-    version: naiveShown ? 0 : rt.version, solver, session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId },
-    frame: playback.frame, meshShown: layers.mesh });
-  const targetView = useTargetView({ targets: tg.targets, scene, figures: vd.figures, motions: tm.motions, layers, colors,
-    floorY: input?.floorY ?? 0, hover: hoverJoint });
+    version: naiveShown ? 0 : rt.version, solver, frame: playback.frame, meshShown: layers.mesh,
+    session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId } });
+  const targetView = useTargetView({ targets: tg.targets, scene, figures: vd.figures, motions: tm.motions, layers,
+    colors, floorY: input?.floorY ?? 0, hover: hoverJoint });
   useSolveInputProbe(rt.input, rt.scene);
 
   // playback, seeking, posture edits, keyboard
@@ -101,14 +101,16 @@ export default function App() {
   // export and share
   const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, limbIK: layers.limbIK,
     setMessage });
-  const share = useShare({ project, doc, live, targets: tg.targets, finished, solveUnderway: sr.underway, rt, setMessage });
+  const share = useShare({ project, doc, live, targets: tg.targets, finished, solveUnderway: sr.underway, rt,
+    setMessage });
 
   const task = progressTask({ others: [exp.task, share.task, busy, tg.task, tm.task],
     phase: sr.phase, live, solveStartedAt: rt.solveStartedAt, preprocessStartedAt: rt.preprocessStartedAt });
   const frameState = frameStateAt(live, frame, frameCount);
   const sceneState = project.state === 'ready' && scene ? 'ready' : project.state;
   const characterList = useMemo(() => vd.figures.map((f, i) => ({ ...f, color: colors[i] })), [vd.figures, colors]);
-  const title = sceneState === 'ready' ? project.title : sceneState === 'loading' ? `${busy?.label ?? 'Loading'}…` : '';
+  const loadingTitle = `${busy?.label ?? 'Loading'}…`;
+  const title = sceneState === 'ready' ? project.title : sceneState === 'loading' ? loadingTitle : '';
   // the page re-renders on every frame of playback: what the memoised panels get stays the same object
   const canExport = !!live && !exp.task;
   const canResolve = !!scene && !!rt.controller && (holding || rt.phase !== 'solving');
@@ -119,8 +121,9 @@ export default function App() {
   }), [editor.undo, editor.redo, editor.canUndo, editor.canRedo, exp.run, canExport, sr.resolve, canResolve,
     share.onShare, canShare]);
   const meshError = layers.mesh ? vd.mesh.error : null, solveError = rt.scene === scene ? rt.error : null;
-  const status = useMemo(() => ({ isolated: typeof window !== 'undefined' && window.crossOriginIsolated === true, solver,
-    sceneError: project.error, meshError, solveError }), [solver, project.error, meshError, solveError]);
+  const isolated = typeof window !== 'undefined' && window.crossOriginIsolated === true;
+  const status = useMemo(() => ({ isolated, solver, sceneError: project.error, meshError, solveError }),
+    [isolated, solver, project.error, meshError, solveError]);
   const targetCard = useCallback((i, name) => (
     <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
       onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, src) => tg.edit(i, j, src)}
@@ -196,7 +199,8 @@ export default function App() {
         <aside className="side-panel right" aria-label="View, edits and measures">
           <Panel title="View">
             <ViewPanel layers={view.layers} setLayer={view.setLayer} follow={view.follow} setFollow={view.setFollow}
-              disabled={!scene} ghostHint={compare === 'both' ? 'showing the naive retarget' : null} meshHint={vd.meshHint}
+              disabled={!scene} meshHint={vd.meshHint}
+              ghostHint={compare === 'both' ? 'showing the naive retarget' : null}
               plantsHint={layers.plants && !result ? 'after the first solve' : null}
               targets={tg.targets.some(Boolean)} solved={!!finished} onResetCamera={view.resetCamera} />
           </Panel>

@@ -4,7 +4,9 @@
 export function progressTask({ others, phase, live, solveStartedAt, preprocessStartedAt }) {
   const task = others.find(Boolean);
   if (task) return task;
-  if (phase === 'preprocessing') return { label: 'Preprocessing the scene', fraction: null, since: preprocessStartedAt ?? 0 };
+  if (phase === 'preprocessing') {
+    return { label: 'Preprocessing the scene', fraction: null, since: preprocessStartedAt ?? 0 };
+  }
   if (phase === 'solving' && live) {
     const windows = live.windows.length;
     const solved = live.windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0);

@@ -13,7 +13,8 @@ export function usePostureEdits({ projectId, input, edits, dispatch, playheadRef
   const onSelectJoint = useCallback((sel) => {
     setSelection(sel);
     const f = playheadRef.current;
-    const e = sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint && x.frame === f);
+    const e = sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint
+      && x.frame === f);
     setSelectedEdit(e ? e.id : null);
   }, [playheadRef]);
 
@@ -33,7 +34,9 @@ export function usePostureEdits({ projectId, input, edits, dispatch, playheadRef
   }, [input, dispatch, playheadRef]);
 
   // an undone or deleted edit is no longer selected
-  useEffect(() => { if (selectedEdit && !edits.some((e) => e.id === selectedEdit)) setSelectedEdit(null); }, [edits, selectedEdit]);
+  useEffect(() => {
+    if (selectedEdit && !edits.some((e) => e.id === selectedEdit)) setSelectedEdit(null);
+  }, [edits, selectedEdit]);
   const selectEdit = useCallback((id) => {
     setSelectedEdit(id);
     const e = editsRef.current.find((x) => x.id === id);

@@ -64,21 +64,27 @@ export function useProject() {
     setBusy({ label: `Reading ${files.length} file${files.length > 1 ? 's' : ''}`, since: performance.now() });
     try {
       const { characters, files: kept, problems, truncated, takeInfo } = await loadClipFiles(files, { takes, intact });
-      const words = { text: problems.map((p) => p.plain).join('\n'), detail: problems.map((p) => p.detail).filter(Boolean).join('\n') };
+      const words = { text: problems.map((p) => p.plain).join('\n'),
+        detail: problems.map((p) => p.detail).filter(Boolean).join('\n') };
       // a cut-off file: offer its whole frames (with the pair's other files), open nothing yet
       if (truncated.length) {
         const more = Object.fromEntries(truncated.map((t) => [t.file, t.intactFrames]));
-        const label = truncated.length === 1 ? `Open its ${truncated[0].intactFrames} whole frames` : 'Open their whole frames';
-        setMessage({ tone: 'bad', ...words, action: { label, run: () => open(files, { takes, said, intact: { ...intact, ...more } }) } });
+        const label = truncated.length === 1 ? `Open its ${truncated[0].intactFrames} whole frames`
+          : 'Open their whole frames';
+        const run = () => open(files, { takes, said, intact: { ...intact, ...more } });
+        setMessage({ tone: 'bad', ...words, action: { label, run } });
         return;
       }
       if (!characters.length) { setMessage({ tone: 'bad', ...words }); return; }
-      setProject((p) => ({ state: 'ready', characters, files: kept, title: kept.map((f) => f.name).join(' + '), error: null,
-        id: p.id + 1, share: null, takes, takeInfo }));
+      const title = kept.map((f) => f.name).join(' + ');
+      setProject((p) => ({ state: 'ready', characters, files: kept, title, error: null, id: p.id + 1, share: null, takes,
+        takeInfo }));
       const cut = Object.entries(intact).map(([f, n]) => `${f}: the first ${n} frames`);
       const opened = `Opened ${kept.map((f) => f.name).join(', ')}${cut.length ? ` (${cut.join('; ')})` : ''}`;
       // one bad file of a pair does not stop the good one
-      if (problems.length) setMessage({ tone: 'bad', text: `${words.text}\n${opened}; the others are not open.`, detail: words.detail });
+      if (problems.length) {
+        setMessage({ tone: 'bad', text: `${words.text}\n${opened}; the others are not open.`, detail: words.detail });
+      }
       else setMessage({ tone: 'ok', text: said ?? opened });
       leaveSharePath();
     } finally { setBusy(null); }

@@ -20,7 +20,8 @@ export function useProjectDocument({ project, setMessage }) {
     let d = initialDocument({ characters }, id, { scales });
     if (share) {
       try { d = documentFromShare({ characters }, share.doc, id); } catch (e) {
-        setMessage({ tone: 'bad', text: `The shared document does not fit its clips; opened them with the defaults.\n${e?.message ?? e}` });
+        setMessage({ tone: 'bad', text: 'The shared document does not fit its clips; opened them with the defaults.',
+          detail: String(e?.message ?? e) });
       }
     }
     reset(d);
@@ -31,7 +32,9 @@ export function useProjectDocument({ project, setMessage }) {
   const docKey = doc ? holdKeyOf(doc) : '';
   const holding = !!(hold && doc && hold.projectId === id && hold.key === docKey);
   // any change of the scene geometry or the settings lets go of the stored result
-  useEffect(() => { if (hold && doc && hold.projectId === id && hold.key !== docKey) setHold(null); }, [hold, doc, docKey, id]);
+  useEffect(() => {
+    if (hold && doc && hold.projectId === id && hold.key !== docKey) setHold(null);
+  }, [hold, doc, docKey, id]);
   const release = useCallback(() => setHold(null), []);
   return { editor, doc, holding, release };
 }

@@ -32,7 +32,8 @@ export function useSolveResult({ solver, scene, input, settings, playheadRef, sh
   const live = holding ? stored : rtLive;
   const finished = holding ? !!stored?.report : !!(rtLive?.report && rt.phase === 'done' && rt.upToDate);
   const underway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
-    && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving' || (!holding && !rt.upToDate));
+    && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving'
+      || (!holding && !rt.upToDate));
   const resolve = holding ? release : rt.resolve;
   return { rt, live, stored, finished, underway, resolve, phase: rt.scene === scene ? rt.phase : 'idle' };
 }

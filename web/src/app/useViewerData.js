@@ -13,7 +13,8 @@ export function useViewerData({ scene, input, positions, version, solver, sessio
   const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []),
     // by the input's shape, not its identity (see above)
     [scene, frameCount, vertices]); // eslint-disable-line react-hooks/exhaustive-deps
-  const frames = useMemo(() => (positions && scene ? scene.characters.map((_, c) => jointFrames(input, c, positions)) : null),
+  const frames = useMemo(
+    () => (positions && scene ? scene.characters.map((_, c) => jointFrames(input, c, positions)) : null),
     // the live result streams into the same array: version says it changed
     [positions, version]); // eslint-disable-line react-hooks/exhaustive-deps
   const track = useMemo(() => (input ? vertexTrack(input, positions ?? input.positions) : null),
@@ -28,7 +29,8 @@ export function useViewerData({ scene, input, positions, version, solver, sessio
     }
     return null;
     // a new session (sceneId) is a fresh cache of edges
-  }, [ready, controller, sceneId, solver.state, solver.client, input]); // eslint-disable-line react-hooks/exhaustive-deps
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- sceneId: see above
+  }, [ready, controller, sceneId, solver.state, solver.client, input]);
   const mesh = useMeshEdges({ fetchEdges, frame, enabled: meshShown });
   let meshHint = null;
   if (meshShown) {

@@ -28,7 +28,8 @@ export async function loadClipFiles(files, { takes = {}, intact = {} } = {}) {
       if (scene.takes?.length > 1) takeInfo.push({ file: file.name, takes: scene.takes, take: scene.take });
     } catch (e) {
       const { plain, detail } = errorWords(e, file.name);
-      problems.push({ file: file.name, plain, detail: detail.includes(file.name) ? detail : `${file.name}: ${detail}` });
+      const named = detail.includes(file.name) ? detail : `${file.name}: ${detail}`;
+      problems.push({ file: file.name, plain, detail: named });
       if (e?.name === 'TruncatedMotionError' && e.intactFrames > 1) {
         truncated.push({ file: file.name, intactFrames: e.intactFrames, frames: e.frames });
       }

@@ -9,7 +9,7 @@ const RULES = [
   [(e) => /expected '?HIERARCHY|not a text BVH file/.test(e?.message), () => 'This file is not a BVH motion file.'],
   [(e) => /no skeleton/.test(e?.message), () => 'This file has no skeleton to retarget.'],
   [(e) => /no animation|no frames/.test(e?.message), () => 'This file has a skeleton but no motion.'],
-  [(e) => /more than the limit|more than the limits|the limit\b/.test(e?.message), () => 'This file is larger than Duet accepts.'],
+  [(e) => /more than the limits?|the limit\b/.test(e?.message), () => 'This file is larger than Duet accepts.'],
   [(e) => /is not supported/.test(e?.message), () => 'This file\'s version is not one Duet can read.'],
   [(e) => /damaged/.test(e?.message), () => 'This file looks damaged.'],
 ];

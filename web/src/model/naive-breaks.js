@@ -11,7 +11,8 @@ import {
 // under them nearly everywhere, naive does not
 export const BREAK_MM = Object.freeze({ contact: 25, slide: 20, overlap: PENETRATION_FRAME_MM });
 export const BREAK_KINDS = Object.freeze([
-  ['contact', 'breaks a contact', `the distance between touching body parts drifts by more than ${BREAK_MM.contact} mm`],
+  ['contact', 'breaks a contact',
+    `the distance between touching body parts drifts by more than ${BREAK_MM.contact} mm`],
   ['slide', 'slides a foot', `a planted foot slides more than ${BREAK_MM.slide} mm`],
   ['overlap', 'interpenetrates', `the bodies' capsules overlap by more than ${BREAK_MM.overlap} mm`],
 ]);

@@ -34,14 +34,17 @@ export function AboutDialog({ open, onClose, isolated, solver }) {
       <ul className="engine-status" data-testid="engine-status">
         <li>{isolated ? 'Cross-origin isolated' : 'Not cross-origin isolated: WASM threads unavailable'}</li>
         {solver.state === 'ready' && (
-          <li title={solver.version}>WASM {shortVersion(solver.version)} · {solver.threads} thread{solver.threads === 1 ? '' : 's'}</li>
+          <li title={solver.version}>
+            WASM {shortVersion(solver.version)} · {solver.threads} thread{solver.threads === 1 ? '' : 's'}
+          </li>
         )}
         {solver.state === 'loading' && <li>Solver loading…</li>}
         {solver.state === 'error' && <li>Solver error: {solver.error}</li>}
       </ul>
       <h3>Credits</h3>
       <p data-testid="demo-credit">
-        The demo is {DEMO_PAIR.title.replace(/^Demo: /, '')}, from the {DEMO_CREDIT.source}. “{DEMO_CREDIT.acknowledgement}”
+        The demo is {DEMO_PAIR.title.replace(/^Demo: /, '')}, from the {DEMO_CREDIT.source}.
+        {' '}“{DEMO_CREDIT.acknowledgement}”
         {' '}{DEMO_CREDIT.conversion}
       </p>
       <p>Built with Eigen, CGAL, spade, Emscripten, React, three.js and Fastify.</p>

@@ -9,7 +9,9 @@ export function MessageBar({ message, onClose }) {
         <pre>{message.text}</pre>
         {message.detail && <pre className="message-detail" data-testid="message-detail">{message.detail}</pre>}
         {message.action && (
-          <button type="button" className="small-button message-action" onClick={message.action.run}>{message.action.label}</button>
+          <button type="button" className="small-button message-action" onClick={message.action.run}>
+            {message.action.label}
+          </button>
         )}
       </div>
       <button type="button" className="icon-button" aria-label="Dismiss message" onClick={onClose}>✕</button>

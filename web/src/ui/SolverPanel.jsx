@@ -33,7 +33,9 @@ function QualityPresets({ settings, set, disabled }) {
           </label>
         ))}
       </div>
-      <p className="field-hint">{current ? QUALITY_PRESETS.find((p) => p.key === current).help : 'Custom: set under Advanced'}</p>
+      <p className="field-hint">
+        {current ? QUALITY_PRESETS.find((p) => p.key === current).help : 'Custom: set under Advanced'}
+      </p>
     </fieldset>
   );
 }
@@ -48,37 +50,50 @@ function SolverPanelView({ settings, dispatch, disabled }) {
       <QualityPresets settings={settings} set={set} disabled={disabled} />
       <details className="advanced">
         <summary>Advanced</summary>
-        <Select label="Method" value={settings.method} disabled={disabled} hint="MR solves keyframes first, then windows between them; SP the whole clip at once"
+        <Select label="Method" value={settings.method} disabled={disabled}
+          hint="MR solves keyframes first, then windows between them; SP the whole clip at once"
           options={[['mr', 'Multiresolution (MR)'], ['sp', 'Spacetime (SP)']]} onChange={(v) => set({ method: v })} />
-        <Select label="Solver" value={settings.solver} disabled={disabled} hint="Local-global is fast; Gauss-Newton reaches lower errors, slowly"
-          options={[['lg', 'Local-global (fast)'], ['gn', 'Gauss-Newton (precise, 10-50x slower)']]} onChange={(v) => set({ solver: v })} />
+        <Select label="Solver" value={settings.solver} disabled={disabled}
+          hint="Local-global is fast; Gauss-Newton reaches lower errors, slowly"
+          options={[['lg', 'Local-global (fast)'], ['gn', 'Gauss-Newton (precise, 10-50x slower)']]}
+          onChange={(v) => set({ solver: v })} />
         {mr && (
           <>
             <Select label="Keyframe method" value={settings.keyframeMethod} disabled={disabled}
               hint="How keyframes are picked: every few frames (FD) or where the motion turns (CS)"
-              options={[['fd', 'Frame decimation (FD)'], ['cs', 'Curve simplification (CS)']]} onChange={(v) => set({ keyframeMethod: v })} />
-            <Select label="Keyframes by" value={settings.keyframeMode} disabled={disabled} hint="Give the widest gap between keyframes, or their number"
+              options={[['fd', 'Frame decimation (FD)'], ['cs', 'Curve simplification (CS)']]}
+              onChange={(v) => set({ keyframeMethod: v })} />
+            <Select label="Keyframes by" value={settings.keyframeMode} disabled={disabled}
+              hint="Give the widest gap between keyframes, or their number"
               options={[['gap', 'Maximum gap'], ['count', 'Count']]} onChange={(v) => set({ keyframeMode: v })} />
             {settings.keyframeMode === 'count'
-              ? <NumberField label="Keyframe count" value={settings.keyframes} min={2} max={2000} disabled={disabled} hint="More keyframes: slower Lv0, closer result"
+              ? <NumberField label="Keyframe count" value={settings.keyframes} min={2} max={2000} disabled={disabled}
+                hint="More keyframes: slower Lv0, closer result"
                 onChange={(v) => set({ keyframes: int(2)(v) }, 'keyframes')} />
-              : <NumberField label="Maximum gap (frames)" value={settings.maxGap} min={1} max={200} disabled={disabled} hint="Frames between keyframes at most"
+              : <NumberField label="Maximum gap (frames)" value={settings.maxGap} min={1} max={200} disabled={disabled}
+                hint="Frames between keyframes at most"
                 onChange={(v) => set({ maxGap: int(1)(v) }, 'maxGap')} />}
-            <NumberField label="Lv0 iterations" value={settings.lv0} min={0} max={200} disabled={disabled} hint="Iterations on the keyframes (the coarse level)"
+            <NumberField label="Lv0 iterations" value={settings.lv0} min={0} max={200} disabled={disabled}
+              hint="Iterations on the keyframes (the coarse level)"
               onChange={(v) => set({ lv0: int(0)(v) }, 'lv0')} />
-            <NumberField label="Lv1 iterations" value={settings.lv1} min={0} max={200} disabled={disabled} hint="Iterations on each window between keyframes"
+            <NumberField label="Lv1 iterations" value={settings.lv1} min={0} max={200} disabled={disabled}
+              hint="Iterations on each window between keyframes"
               onChange={(v) => set({ lv1: int(0)(v) }, 'lv1')} />
           </>
         )}
-        {!mr && <NumberField label="SP iterations" value={settings.spIterations} min={0} max={200} disabled={disabled} hint="Iterations on the whole clip"
+        {!mr && <NumberField label="SP iterations" value={settings.spIterations} min={0} max={200} disabled={disabled}
+          hint="Iterations on the whole clip"
           onChange={(v) => set({ spIterations: int(0)(v) }, 'sp')} />}
-        <Toggle label="Collisions" checked={settings.collisions} disabled={disabled} onChange={(v) => set({ collisions: v })}
+        <Toggle label="Collisions" checked={settings.collisions} disabled={disabled}
+          onChange={(v) => set({ collisions: v })}
           hint="keep the bodies from passing through each other" />
-        <Toggle label="Balance constraint" checked={settings.balance} disabled={disabled} onChange={(v) => set({ balance: v })}
+        <Toggle label="Balance constraint" checked={settings.balance} disabled={disabled}
+          onChange={(v) => set({ balance: v })}
           hint="keep each centre of gravity over its feet" />
         {Object.keys(DEFAULT_WEIGHTS).map((k) => (
-          <NumberField key={k} label={`${WEIGHTS[k]?.[0] ?? k} weight`} value={settings.weights[k]} min={0} max={1000} step="any"
-            disabled={disabled} hint={WEIGHTS[k]?.[1]} onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)} />
+          <NumberField key={k} label={`${WEIGHTS[k]?.[0] ?? k} weight`} value={settings.weights[k]} min={0} max={1000}
+            step="any" disabled={disabled} hint={WEIGHTS[k]?.[1]}
+            onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)} />
         ))}
         <button type="button" className="small-button" disabled={disabled} onClick={() => dispatch({ type: 'resetWeights' })}>Default weights</button>
       </details>

@@ -48,7 +48,8 @@ function BreakTracks({ breaks, last, frameCount, scrub }) {
   const rows = useMemo(() => BREAK_KINDS.map(([kind, words, help]) => {
     const flags = new Array(frameCount).fill(false);
     for (const f of breaks.naive[kind]) flags[f] = true;
-    return { kind, words, help, frames: breaks.naive[kind], runs: runsOf(flags), mine: breaks.result?.[kind]?.length ?? null };
+    const mine = breaks.result?.[kind]?.length ?? null;
+    return { kind, words, help, frames: breaks.naive[kind], runs: runsOf(flags), mine };
   }), [breaks, frameCount]);
   return (
     <div className="break-tracks" data-testid="naive-breaks">
@@ -57,7 +58,8 @@ function BreakTracks({ breaks, last, frameCount, scrub }) {
           <div key={kind} className={`track break ${kind}`} data-kind={kind} data-frames={frames.join(',')}
             data-result-frames={mine ?? ''} title={`Naive ${words} on ${frames.length} frames: ${help}`}>
             {runs.map(([a, b]) => (
-              <span key={a} className="break-run" style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
+              <span key={a} className="break-run"
+                style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
             ))}
           </div>
         ))}

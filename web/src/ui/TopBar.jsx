@@ -6,6 +6,10 @@ import { StatusLine } from './StatusLine.jsx';
 import { AboutDialog } from './AboutDialog.jsx';
 import { memo, useState } from 'react';
 
+function Action({ children, ...props }) {
+  return <button type="button" className="small-button" {...props}>{children}</button>;
+}
+
 function TopBarView({ onFiles, onDemo, title, storedShown, actions, status, children }) {
   const [about, setAbout] = useState(false);
   const { undo, redo, canUndo, canRedo, exportAs, canExport, resolve, canResolve, share, canShare } = actions;
@@ -15,13 +19,17 @@ function TopBarView({ onFiles, onDemo, title, storedShown, actions, status, chil
       <Pitch />
       <OpenClips onFiles={onFiles} onDemo={onDemo} />
       <span className="scene-title">{title}</span>
-      {storedShown && <span className="stored-badge" data-testid="stored-result"
-        title="The shared positions and measures, as stored; nothing has been solved here yet">Shared result, as stored</span>}
+      {storedShown && (
+        <span className="stored-badge" data-testid="stored-result"
+          title="The shared positions and measures, as stored; nothing has been solved here yet">
+          Shared result, as stored
+        </span>
+      )}
       <div className="topbar-actions">
-        <button type="button" className="small-button" onClick={undo} disabled={!canUndo} title="Ctrl+Z">Undo</button>
-        <button type="button" className="small-button" onClick={redo} disabled={!canRedo} title="Ctrl+Shift+Z">Redo</button>
-        <button type="button" className="small-button" onClick={() => exportAs('bvh')} disabled={!canExport}>Export BVH</button>
-        <button type="button" className="small-button" onClick={() => exportAs('gltf')} disabled={!canExport}>Export glTF</button>
+        <Action onClick={undo} disabled={!canUndo} title="Ctrl+Z">Undo</Action>
+        <Action onClick={redo} disabled={!canRedo} title="Ctrl+Shift+Z">Redo</Action>
+        <Action onClick={() => exportAs('bvh')} disabled={!canExport}>Export BVH</Action>
+        <Action onClick={() => exportAs('gltf')} disabled={!canExport}>Export glTF</Action>
         <button type="button" className="small-button" onClick={resolve} disabled={!canResolve}
           title="Run the solver again with these settings">Re-solve</button>
         <button type="button" className="small-button" onClick={share} disabled={!canShare}>Share</button>

@@ -4,18 +4,22 @@ import { memo } from 'react';
 import { Toggle } from './Toggle.jsx';
 import { TargetToggles } from './TargetToggles.jsx';
 
-function ViewPanelView({ layers, setLayer, follow, setFollow, disabled, ghostHint, meshHint, plantsHint, targets, solved,
-  onResetCamera, children }) {
+function ViewPanelView({
+  layers, setLayer, follow, setFollow, disabled, ghostHint, meshHint, plantsHint, targets, solved, onResetCamera, children,
+}) {
+  const toggle = (key, label, hint = null) => (
+    <Toggle label={label} checked={layers[key]} onChange={setLayer(key)} disabled={disabled} hint={hint} />
+  );
   return (
     <>
       {children}
       <div className="toggles">
         <Toggle label="Original motion (ghost)" checked={layers.ghost} onChange={setLayer('ghost')}
           disabled={disabled || !!ghostHint} hint={ghostHint} />
-        <Toggle label="Interaction mesh" checked={layers.mesh} onChange={setLayer('mesh')} disabled={disabled} hint={meshHint} />
-        <Toggle label="Planted feet" checked={layers.plants} onChange={setLayer('plants')} disabled={disabled} hint={plantsHint} />
-        <Toggle label="Collision capsules" checked={layers.capsules} onChange={setLayer('capsules')} disabled={disabled} />
-        <Toggle label="Centre of gravity and support" checked={layers.balance} onChange={setLayer('balance')} disabled={disabled} />
+        {toggle('mesh', 'Interaction mesh', meshHint)}
+        {toggle('plants', 'Planted feet', plantsHint)}
+        {toggle('capsules', 'Collision capsules')}
+        {toggle('balance', 'Centre of gravity and support')}
         <Toggle label="Follow the pair" checked={follow} onChange={setFollow} disabled={disabled} />
       </div>
       {targets && <TargetToggles layers={layers} setLayer={setLayer} solved={solved} />}
