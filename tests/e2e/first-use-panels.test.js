@@ -153,8 +153,13 @@ test('a cut-off BVH offers to open its whole frames, and opens them', async () =
   const whole = Number(/(\d+) of its/.exec(await msg.innerText())[1]);
   assert.ok(whole > 100 && whole < 304, `${whole} whole frames`);
   assert.equal(await page.getByRole('slider', { name: '23_07 scale', exact: true }).count(), 0, 'nothing opened yet');
+  const drawn = await page.evaluate(() => window.duetView.renders());
   await msg.getByRole('button', { name: `Open its ${whole} whole frames` }).click();
   await page.getByRole('slider', { name: '23_07 scale', exact: true }).waitFor({ timeout: 30_000 });
+  await page.locator('.viewport[data-characters="2"]').waitFor();
+  // the screenshot after the viewer has drawn the new pair (a busy machine may take a while)
+  await page.waitForFunction((n) => window.duetView.renders() > n + 1, drawn, { timeout: 30_000 });
+  await page.waitForTimeout(500);
   assert.match(await msg.innerText(), new RegExp(`23_07\\.bvh: the first ${whole} frames`));
   saveArtifact('panels-truncated.png', await page.screenshot());
   await openDemo();
