@@ -80,6 +80,7 @@ async function phases(browser, url) {
       && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout: 300_000, polling: 100 });
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
     await solved();
+    await page.waitForTimeout(3000); // what follows a finished run (the keyframe curve, the naive marks) settles
     const rows = { frames: await page.evaluate(() => window.duetView.track().frames) };
     rows.paused = await measure(page, cdp, PHASE_S);
     await page.getByRole('button', { name: 'Play', exact: true }).click();
