@@ -28,7 +28,8 @@ export class UnsupportedFormatError extends Error {
 export class TruncatedMotionError extends FormatError {
   constructor(message, { file = '', line = 0, intactFrames = 0, frames = 0 } = {}) {
     super(message, { file, line });
-    this.name = 'TruncatedMotionError';
+    // name stays 'FormatError': callers across processes (the server's readers) know it by name
+    this.truncated = true;
     this.intactFrames = intactFrames;
     this.frames = frames;
   }

@@ -26,6 +26,7 @@ test('wherever the motion is cut, the error says how many frames are whole', () 
       const e = cutAt(n);
       assert.ok(e instanceof TruncatedMotionError, `${where} after ${k} lines: ${e?.message}`);
       assert.ok(e instanceof FormatError, 'still a FormatError (servers answer 400)');
+      assert.equal(e.name, 'FormatError', 'and named so (the server\'s reader processes pass it on by name)');
       assert.equal(e.intactFrames, k, `${where} after ${k} lines`);
       assert.equal(e.frames, whole.frameCount);
       assert.match(e.message, /^lead\.bvh:\d+: /);

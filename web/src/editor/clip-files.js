@@ -30,7 +30,7 @@ export async function loadClipFiles(files, { takes = {}, intact = {} } = {}) {
       const { plain, detail } = errorWords(e, file.name);
       const named = detail.includes(file.name) ? detail : `${file.name}: ${detail}`;
       problems.push({ file: file.name, plain, detail: named });
-      if (e?.name === 'TruncatedMotionError' && e.intactFrames > 1) {
+      if (e?.truncated === true && e.intactFrames > 1) { // TruncatedMotionError
         truncated.push({ file: file.name, intactFrames: e.intactFrames, frames: e.frames });
       }
     }

@@ -3,7 +3,7 @@
 // the reader's message as it is (file, line, what was expected).
 
 const RULES = [
-  [(e) => e?.name === 'TruncatedMotionError',
+  [(e) => e?.truncated === true, // TruncatedMotionError
     (e) => `This file is cut off: ${e.intactFrames} of its ${e.frames} frames are whole.`],
   [(e) => e?.name === 'UnsupportedFormatError', () => 'Duet opens BVH and FBX motion files; this is neither.'],
   [(e) => /expected '?HIERARCHY|not a text BVH file/.test(e?.message), () => 'This file is not a BVH motion file.'],
