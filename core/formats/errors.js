@@ -19,3 +19,18 @@ export class UnsupportedFormatError extends Error {
     this.file = fileName;
   }
 }
+
+/**
+ * A motion that stops early (a cut-off download or copy): the frames before the cut are whole.
+ * intactFrames: how many frame lines are complete; frames: what the header says. Reading the
+ * file again with { intactFrames } (parseBVH) opens those.
+ */
+export class TruncatedMotionError extends FormatError {
+  constructor(message, { file = '', line = 0, intactFrames = 0, frames = 0 } = {}) {
+    super(message, { file, line });
+    // name stays 'FormatError': callers across processes (the server's readers) know it by name
+    this.truncated = true;
+    this.intactFrames = intactFrames;
+    this.frames = frames;
+  }
+}

@@ -2,8 +2,12 @@
 // window's state (pending, solving, solved), keyframe markers and posture-edit markers with
 // their fade ranges, over the scrub slider ("Timeline"). |< and >| jump to the start and end,
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
+// Under them, once a run has finished, the frames where the naive retarget breaks a contact,
+// slides a foot or interpenetrates (one row each; the legend says how often the result does).
+import { useMemo } from 'react';
 import { FrameField } from './FrameField.jsx';
-import { markFrames, previousMark, nextMark } from '../app/timeline-marks.js';
+import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
+import { BREAK_KINDS, runsOf } from '../model/naive-breaks.js';
 
 function PlayIcon() {
   return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z" fill="currentColor" /></svg>;
@@ -38,9 +42,43 @@ function scrubHandler(last, onSeek) {
   };
 }
 
+/** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below. */
+function BreakTracks({ breaks, last, frameCount, scrub }) {
+  // once per result, not per frame of playback
+  const rows = useMemo(() => BREAK_KINDS.map(([kind, words, help]) => {
+    const flags = new Array(frameCount).fill(false);
+    for (const f of breaks.naive[kind]) flags[f] = true;
+    const mine = breaks.result?.[kind]?.length ?? null;
+    return { kind, words, help, frames: breaks.naive[kind], runs: runsOf(flags), mine };
+  }), [breaks, frameCount]);
+  return (
+    <div className="break-tracks" data-testid="naive-breaks">
+      <div className="break-rows" onPointerDown={scrub} onPointerMove={scrub}>
+        {rows.map(({ kind, words, help, frames, runs, mine }) => (
+          <div key={kind} className={`track break ${kind}`} data-kind={kind} data-frames={frames.join(',')}
+            data-result-frames={mine ?? ''} title={`Naive ${words} on ${frames.length} frames: ${help}`}>
+            {runs.map(([a, b]) => (
+              <span key={a} className="break-run"
+                style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
+            ))}
+          </div>
+        ))}
+      </div>
+      <p className="break-legend">
+        <span className="dim">Naive</span>
+        {rows.map(({ kind, words, frames, mine }) => (
+          <span key={kind} className={`break-key ${kind}`}><i aria-hidden="true" />{words}: {frames.length} frames
+            {mine !== null && <span className="dim"> (result {mine})</span>}</span>
+        ))}
+      </p>
+    </div>
+  );
+}
+
 export function Timeline({
   frame, frameCount, fps, playing, onToggle, onSeek, loop, onLoop, speed, onSpeed, disabled,
   windows = [], windowState = null, solving = false, keyframes = [], edits = [], selectedEdit = null, frameState = 'original',
+  breaks = null,
 }) {
   const last = Math.max(0, frameCount - 1);
   const seconds = (f) => (fps > 0 ? f / fps : 0).toFixed(2);
@@ -90,6 +128,7 @@ export function Timeline({
             ))}
           </div>
         </div>
+        {breaks && <BreakTracks breaks={breaks} last={last} frameCount={frameCount} scrub={scrub} />}
         <input
           className="timeline"
           type="range"

@@ -4,11 +4,13 @@
 //   data-ghosts, data-capsules, data-plants, data-balance, data-selection ("c:j" or ""),
 //   data-targets (characters drawn as their target character), data-skinned (of those, with a
 //   skinned mesh), data-target-ghosts (target rest poses drawn), data-highlight (figures with
-//   the mapped chains coloured). window.duetView.targetBox(c): the screen rectangle of
+//   the mapped chains coloured), data-chain-joints (capture joints coloured).
+//   window.duetView.targetBox(c): the screen rectangle of
 //   character c's target as drawn now (CSS pixels) or null.
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
-// [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }).
+// [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
+// window.duetView.renders() how many frames the viewer has drawn.
 import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
@@ -24,9 +26,11 @@ export function Viewport({
   trackRef.current = track;
 
   useEffect(() => {
-    const v = createViewer(canvasRef.current);
+    let renders = 0; // frames the viewer has drawn (bench/playback.mjs counts them)
+    const v = createViewer(canvasRef.current, { onRender: () => { renders += 1; } });
     setViewer(v);
     window.duetView = {
+      renders: () => renders,
       projectJoint: (c, j) => v.projectJoint(c, j),
       info: () => v.info(),
       targetBox: (c) => v.targetScreenBox(c),
@@ -60,7 +64,12 @@ export function Viewport({
     viewer?.setJointEditing({ enabled: editing, selection, onSelect: onSelectJoint, onDragEnd: onDragJoint });
   }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
   // what is drawn, for the data attributes
-  useEffect(() => { if (viewer) setInfo(viewer.info()); }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
+  // a new state only when something drawn changed (not on every frame of playback)
+  useEffect(() => {
+    if (!viewer) return;
+    const next = viewer.info();
+    setInfo((old) => (Object.keys(next).every((k) => k === 'frame' || old[k] === next[k]) ? old : next));
+  }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
     targets, targetMotions, targetGhosts, props]);
 
   return (
@@ -79,6 +88,7 @@ export function Viewport({
       data-skinned={info.skinned ?? 0}
       data-target-ghosts={info.targetGhosts ?? 0}
       data-highlight={(sourceColors ?? []).filter(Boolean).length}
+      data-chain-joints={(sourceColors ?? []).reduce((n, list) => n + (list ?? []).filter(Boolean).length, 0)}
     >
       <canvas ref={canvasRef} className="viewport-canvas" aria-label="3D view of the characters" />
       {children}

@@ -1,0 +1,35 @@
+// The last finished run of the current scene, kept while the next one streams: its report, the
+// per-character bone error per frame, the iteration series, the scales it was solved at, and
+// the keyframe-count curve (asked of the session once per result). Cleared on a new scene.
+import { useEffect, useState } from 'react';
+import { iterationSeries, keyframeCounts } from '../model/measures.js';
+
+/**
+ * run: the settings the report was solved with (not the document's now); positions: the run's
+ * result (final once the report is there).
+ */
+export function useRunResult({ scene, input, report, positions, run, controller, sessionReady }) {
+  const [result, setResult] = useState(null);
+  const [curve, setCurve] = useState(null);
+  useEffect(() => { setResult(null); setCurve(null); }, [scene]);
+  useEffect(() => {
+    if (!report) return;
+    setResult({
+      report,
+      perCharacter: report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
+      iterations: iterationSeries(report),
+      scale: run?.scale ?? null,
+      scales: run ? { scale: run.scale, segmentScale: run.segmentScale } : null,
+      positions,
+    });
+    // a new report (with its positions and settings) is a new result; nothing else is
+  }, [report]); // eslint-disable-line react-hooks/exhaustive-deps
+  const frames = input?.frames ?? 0;
+  useEffect(() => {
+    if (!result || curve || !sessionReady || !controller || !frames) return undefined;
+    let alive = true;
+    controller.keyframeCurve(keyframeCounts(frames)).then((c) => { if (alive) setCurve(c); }, () => {});
+    return () => { alive = false; };
+  }, [result, curve, sessionReady, controller, frames]);
+  return { result, curve };
+}
