@@ -3,7 +3,7 @@
 // with the data's acknowledgement). Deterministic: the same bytes on every run.
 //   node scripts/make-demo.mjs [outDir]              the CMU pair of core/demo/demo-defaults.js,
 //                                                    copied unchanged from DUET_DATA_DIR
-//                                                    (default ../shared/data/cmu)
+//                                                    (default public/capture, where the pair ships)
 //   node scripts/make-demo.mjs --synthetic [outDir]  the synthetic dance of core/demo/make-demo-scene.js
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -16,7 +16,8 @@ const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const args = process.argv.slice(2);
 const synthetic = args.includes('--synthetic');
 const outDir = resolve(args.find((a) => !a.startsWith('--')) ?? join(root, 'public', 'demo'));
-const dataDir = process.env.DUET_DATA_DIR || resolve(root, '../shared/data/cmu');
+// the pair is shipped in public/capture/ (the one CMU pair the product may carry, with CMU's credit)
+const dataDir = process.env.DUET_DATA_DIR || resolve(root, 'public/capture');
 
 function writeManifest(manifest) {
   writeFileSync(join(outDir, 'scene.json'), JSON.stringify(manifest, null, 2) + '\n');
