@@ -17,6 +17,7 @@ import { UsageError } from './errors.js';
 import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 import { characterIndex, parseTargets, rigOutputs } from './rig-targets.js';
+import { solveWeights } from '../../core/rig/solve-defaults.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // DUET_NATIVE_ENGINE: another build of the engine (benchmarks of a before/after pair)
@@ -174,6 +175,7 @@ export async function retargetCommand(args) {
     })),
   };
   const targets = await parseTargets(o.target, o.map, scene);
+  settings.weights = solveWeights(settings.weights, targets.some(Boolean));
   const input = buildSolverInput(scene, { fps, start, end, targets });
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;

@@ -70,7 +70,7 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
       throw std::invalid_argument("a posture edit names a vertex or frame out of range");
   Targets t;
   const int V = s.vertices, F = s.frames;
-  std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0);
+  std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0), userSum(pre.meshVertices, 0.0);
   for (size_t i = 0; i < s.bones.size(); i++) {
     const double user = boneScaleOf(s.bones[i], st), k = user * s.bones[i].lengthScale;
     t.boneScale.push_back(k);
@@ -79,16 +79,19 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     t.boneRadius.push_back(user * s.bones[i].radius);
     for (int v : {s.bones[i].a, s.bones[i].b}) {
       sum[v] += k;
+      userSum[v] += user;
       count[v] += 1;
     }
   }
   t.vertexScale.assign(pre.meshVertices, 1.0);
+  t.contactScale.assign(pre.meshVertices, 1.0);
   for (int v = 0; v < V; v++) {
-    if (count[v] > 0)
+    if (count[v] > 0) {
       t.vertexScale[v] = sum[v] / count[v];
-    else {
+      t.contactScale[v] = userSum[v] / count[v];
+    } else {
       const int c = s.vertexCharacter[v];
-      t.vertexScale[v] = c < int(st.scale.size()) ? st.scale[c] : 1.0;
+      t.vertexScale[v] = t.contactScale[v] = c < int(st.scale.size()) ? st.scale[c] : 1.0;
     }
   }
   t.naive = naiveRetarget(s, st);

@@ -23,6 +23,10 @@ struct Targets {
   std::vector<double> boneLength;   // per bone, metres
   std::vector<double> boneRadius;   // per bone, metres
   std::vector<double> vertexScale;  // per mesh vertex: mean boneScale of its bones (ground: 1)
+  // per mesh vertex: mean user scale (radiusScale) of its bones. Contacts keep the capture's
+  // distances times this: a target rig's proportions (lengthScale) move its joints, not the gap
+  // between two performers' hands (the measure, metrics.h, compares with the capture's gap).
+  std::vector<double> contactScale;
   std::vector<double> naive;        // frames * vertices * 3
   std::vector<uint8_t> planted;     // frames * vertices
   std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)

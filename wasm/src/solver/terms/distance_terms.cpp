@@ -5,6 +5,11 @@
 
 namespace duet {
 
+// the factor a contact's reference distance is kept at: its two vertices' user scales
+static double contactScale(const Targets& t, const Preprocessed::Contact& c) {
+  return 0.5 * (t.contactScale[c.a] + t.contactScale[c.b]);
+}
+
 double distanceResidual(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double l, Eigen::Vector3d* n) {
   const Eigen::Vector3d d = a - b;
   const double len = d.norm();
@@ -80,7 +85,7 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
       Eigen::Vector3d dir = s.at(t, c.a) - s.at(t, c.b);
       const double len = dir.norm();
       if (len < 1e-9) continue;  // no direction to hold the distance along
-      const double target = c.distance * step.morphed(0.5 * (tg.vertexScale[c.a] + tg.vertexScale[c.b]));
+      const double target = c.distance * step.morphed(contactScale(tg, c));
       const Eigen::Vector3d r = dir * (target / len);
       step.eq.scatter(s, t, c.a, w, r.data());
       step.eq.scatter(s, t, c.b, -w, r.data());
@@ -94,7 +99,7 @@ double ContactTerm::energy(const ProblemState& s) const {
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     for (const Preprocessed::Contact& c : s.ctx.pre->contacts[s.frameOf(t)]) {
-      const double target = c.distance * edgeScale(*s.ctx.targets, c.a, c.b, s.V);
+      const double target = c.distance * contactScale(*s.ctx.targets, c);
       const double r = distanceResidual(s.at(t, c.a), s.at(t, c.b), target);
       e += w_ * c.weight * r * r;
     }

@@ -6,7 +6,8 @@
 //     = Preprocessed::boneWeight (relative residuals: a finger is held like a femur)
 //   E_C = wC sum_frames sum_contacts gamma (|x_a - x_b| - s d_ref)^2                 (metres^2)
 //     pairs of different characters closer than 25 cm in the reference keep their distance
-//     scaled by their vertices' mean scale, gamma = Contact::weight (ours; BENCHMARKS.md)
+//     scaled by their vertices' mean user scale s (Targets::contactScale: not a target rig's
+//     lengthScale), gamma = Contact::weight (ours; BENCHMARKS.md)
 // Local step: the current direction n of d = x_a - x_b gives the target l n (w |d - l n|^2,
 // constant matrix); Gauss-Newton linearises along n. During a morph l moves from the reference.
 #pragma once
