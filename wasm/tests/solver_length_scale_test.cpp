@@ -39,6 +39,9 @@ TEST(LengthScale, SceneFactorsReachTheSameBoneLengthsAsTheUsersScale) {
   Settings user, mine;
   user.scale = {1.2, 1.2};
   mine.scale = {1.0, 1.0};
+  // without contacts: those keep the capture's gap times the user's scale only
+  // (ContactsScaleByTheUsersScaleNotTheRigs), so the two solves differ there by design
+  user.weights.contact = mine.weights.contact = 0;
   const RetargetResult a = rUser.run(user), b = rOwn.run(mine);
   const Targets ta = makeTargets(plain, rUser.preprocessed(), user), tb = makeTargets(own, rOwn.preprocessed(), mine);
   for (size_t i = 0; i < plain.bones.size(); i++) EXPECT_DOUBLE_EQ(ta.boneLength[i], tb.boneLength[i]);
@@ -61,6 +64,10 @@ TEST(LengthScale, MixedProportionsReachEveryBonesOwnTarget) {
   Retargeter r(s), rUser(plain);
   Settings st, user;
   st.scale = user.scale = {1.0, 1.0};
+  // the bones compared without contacts (ContactsScaleByTheUsersScaleNotTheRigs); the contacts
+  // measured on a solve with them
+  Settings withContacts = st;
+  st.weights.contact = user.weights.contact = 0;
   for (int c = 0; c < 2; c++)
     user.segmentScale.push_back({bySegment[c][0], bySegment[c][1], bySegment[c][2], bySegment[c][3]});
   const RetargetResult res = r.run(st), resUser = rUser.run(user);
@@ -93,7 +100,8 @@ TEST(LengthScale, MixedProportionsReachEveryBonesOwnTarget) {
     EXPECT_NEAR(e[i], eu[i], 0.01) << "bone " << i;
     EXPECT_LT(e[i], 1.5 * worstUniform) << "bone " << i;
   }
-  EXPECT_LT(m.contactErrorMm, naive.contactErrorMm);
+  const Metrics mc = measure(s, r.preprocessed(), tg, r.run(withContacts).positions.data());
+  EXPECT_LT(mc.contactErrorMm, naive.contactErrorMm);
 }
 
 TEST(LengthScale, TheSceneBufferCarriesItAndReadsOldBuffersAsOne) {
@@ -115,4 +123,24 @@ TEST(LengthScale, TheSceneBufferCarriesItAndReadsOldBuffersAsOne) {
   ASSERT_EQ(old.bones.size(), s.bones.size());
   for (const Bone& b : old.bones) EXPECT_EQ(b.lengthScale, 1.0);
   EXPECT_EQ(old.positions, s.positions);
+}
+
+// Contacts keep the capture's distance times the user's scale: a target rig's proportions
+// (lengthScale) move its joints, not the gap between two performers (metrics.h measures that gap
+// against the capture's); with lengthScale 1 the contacts scale as before.
+TEST(LengthScale, ContactsScaleByTheUsersScaleNotTheRigs) {
+  SceneInput s = fixture::twoCharacterScene();
+  for (Bone& b : s.bones) b.lengthScale = 1.4;
+  Retargeter r(s);
+  Settings st;
+  st.scale = {1.1, 0.9};
+  const Targets tg = makeTargets(s, r.preprocessed(), st);
+  for (int v = 0; v < s.vertices; v++) {
+    const double user = st.scale[s.vertexCharacter[v]];
+    EXPECT_NEAR(tg.contactScale[v], user, 1e-12) << "vertex " << v;
+    EXPECT_NEAR(tg.vertexScale[v], 1.4 * user, 1e-12) << "vertex " << v;
+  }
+  const Targets plain =
+      makeTargets(fixture::twoCharacterScene(), Retargeter(fixture::twoCharacterScene()).preprocessed(), st);
+  for (int v = 0; v < s.vertices; v++) EXPECT_DOUBLE_EQ(plain.contactScale[v], plain.vertexScale[v]) << "vertex " << v;
 }
