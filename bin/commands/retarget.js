@@ -175,8 +175,8 @@ export async function retargetCommand(args) {
     })),
   };
   const targets = await parseTargets(o.target, o.map, scene);
-  settings.weights = solveWeights(settings.weights, targets.some(Boolean));
   const input = buildSolverInput(scene, { fps, start, end, targets });
+  settings.weights = solveWeights(settings.weights, input.bones);
   if (!o.quiet) process.stderr.write(`duet: ${C} characters, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });

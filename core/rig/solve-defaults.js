@@ -1,15 +1,24 @@
 // The solver weights a retarget onto users' rigs starts from, over the solver's own defaults
-// (wasm/src/solver/types.h); a user's --weight (or the editor's field) still wins.
+// (wasm/src/solver/types.h), where a rig asks for other proportions than the capture's (some
+// bone's lengthScale not 1: the capture's own skeleton as the rig solves as today's scaled copy);
+// a user's --weight (or the editor's field) still wins.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
+// Tuned on CMU 18_01 and 22_07, figures on all five takes in core/rig/README.md (bench/rigs.mjs):
 // contact 3000 (solver default 60): a rig's proportions no longer scale the contacts' target
-// distances (Targets::contactScale), and the close pairs of some takes are 20-25 cm apart in the
-// capture, where the contact falloff (1 - d / 25 cm)^2 leaves 0-4 % of the weight. Tuned on CMU
-// 18_01 and 22_07 (bench/rigs.mjs, 30 / 60 / 300 / 1000 / 3000: 18_01's contact error 102 / 96 /
-// 59 / 23 / 14 mm against the naive copy's 45.6); figures on all takes in core/rig/README.md.
-export const RIG_WEIGHTS = Object.freeze({ contact: 3000 });
+//   distances (Targets::contactScale), and the close pairs of some takes are 20-25 cm apart in the
+//   capture, where the falloff (1 - d / 25 cm)^2 leaves 0-4 % of the weight; 30 / 60 / 300 / 1000
+//   / 3000 gave 18_01 102 / 96 / 59 / 23 / 14 mm against the naive copy's 45.6.
+// acceleration 0.2 (the paper's; solver default 15): the term holds the acceleration of the
+//   displacement from the naive retarget, the capture scaled bone by bone, which is not the rig's
+//   shape: at 15 it fights the rig shape term (18_01 mapped bones max 2.2 / 1.0 %, planted feet
+//   4.1 mm max; at 2: 1.6 / 0.5 %, 2.0 mm; at 0.2: 0.8 / 0.3 %, 0.8 mm).
+export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });
 
-/** The weights of a solve: the rig defaults when any character has a target rig, then the user's. */
-export function solveWeights(userWeights, hasRigs) {
-  return { ...(hasRigs ? RIG_WEIGHTS : {}), ...userWeights };
+const EPS = 1e-6;
+
+/** The weights of a solve over the solver input's bones: the rig defaults where a rig changes a length, then the user's. */
+export function solveWeights(userWeights, bones) {
+  const ownProportions = bones.some((b) => Math.abs((b.lengthScale ?? 1) - 1) > EPS);
+  return { ...(ownProportions ? RIG_WEIGHTS : {}), ...userWeights };
 }

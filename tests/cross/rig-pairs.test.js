@@ -15,17 +15,15 @@ const probe = encodeSolverInput({ frames: 0, vertices: 0, fps: 30, floorY: 0, po
   vertexCharacter: [], bones: [], characters: [] });
 const lengthScaleSolver = new TextDecoder().decode(probe.subarray(0, 8)) === 'DUETSCN2';
 
-// Measured with the rig shape term (branch rigshape, bench/rigs.mjs, default iterations): the
-// rigs' joints land within 1-5 mm of the solve, mapped bones within 1.1 % on the Mixamo, mannequin
-// and VRM rigs, planted feet 0.2-0.7 mm mean, contacts 4-8x better than the naive copy on 18_05,
-// 22_07 and 22_17; still not met on every take: the mean contact error
-// on 18_01 and 22_12 (pairs 20-25 cm apart in the capture, which the solver's contact term weights
-// near zero, (1 - d / 25 cm)^2; the solve keeps them worse than the naive copy), Rigify's mapped
-// bones (3-4 %: the capsule term pushes them off the rig's shape; 0.2-1.3 % with --no-collisions),
-// planted feet up to 1.1-3 mm on three takes,
-// and 22_17's overlap (77 mm, as the naive copy's 76: the rigs' capsules). Reported as todo
-// (run, shown, counted as skipped, never as passed) until every bar holds.
-const NOT_MET = 'issue #11 bars not all met on the rigs (contacts of far pairs, Rigify bones, feet; bench/rigs.mjs)';
+// Measured with contactScale and the rig contact weight 3000 (branch rigcontact, bench/rigs.mjs,
+// core/rig/README.md): the contacts now beat the naive copy at least 3x on every take (18_01 14.0
+// vs 45.6 mm, 18_05 6.7 vs 464, 22_07 3.0 vs 57, 22_12 9.4 vs 54, 22_17 17.1 vs 100). Still not
+// met: mapped bones 1.8-5.1 % max (Rigify and VRM the worst: the capsule term against the rig's
+// shape), planted feet 4-12 mm max (--limb-ik: 1.6-1.9 mm on 18_01 and 22_07), overlap on 22_12
+// (15 mm vs the input's 10: the rigs' fatter capsules at the capture's gaps) and 18_05 (50 vs 33)
+// and 22_17 (92 mm vs 0, as the naive copy's 79: the rigs' own capsules). Reported as todo (run,
+// shown, counted as skipped, never as passed) until every bar holds.
+const NOT_MET = 'issue #11 bars not all met on the rigs (mapped bones, feet, overlap; bench/rigs.mjs)';
 
 cmuTakes().forEach((pair, i) => {
   const rigs = [RIGS[i % RIGS.length], RIGS[(i + 1) % RIGS.length]];
