@@ -15,19 +15,22 @@ const probe = encodeSolverInput({ frames: 0, vertices: 0, fps: 30, floorY: 0, po
   vertexCharacter: [], bones: [], characters: [] });
 const lengthScaleSolver = new TextDecoder().decode(probe.subarray(0, 8)) === 'DUETSCN2';
 
-// Measured with contactScale and the rig contact weight 3000 (branch rigcontact, bench/rigs.mjs,
-// core/rig/README.md): the contacts now beat the naive copy at least 3x on every take (18_01 14.0
-// vs 45.6 mm, 18_05 6.7 vs 464, 22_07 3.0 vs 57, 22_12 9.4 vs 54, 22_17 17.1 vs 100). Still not
-// met: mapped bones 1.8-5.1 % max (Rigify and VRM the worst: the capsule term against the rig's
-// shape), planted feet 4-12 mm max (--limb-ik: 1.6-1.9 mm on 18_01 and 22_07), overlap on 22_12
-// (15 mm vs the input's 10: the rigs' fatter capsules at the capture's gaps) and 18_05 (50 vs 33)
-// and 22_17 (92 mm vs 0, as the naive copy's 79: the rigs' own capsules). Reported as todo (run,
-// shown, counted as skipped, never as passed) until every bar holds.
+// Measured with contactScale and the rig weights (core/rig/solve-defaults.js: contact 3000,
+// acceleration 0.2; branch rigcontact, bench/rigs.mjs, core/rig/README.md): the contacts beat the
+// naive copy at least 3x on every take (18_01 13.1 vs 45.6 mm, 18_05 6.4 vs 464, 22_07 2.8 vs 57,
+// 22_12 9.4 vs 54, 22_17 14.8 vs 100), and 18_01 meets every bar (mapped bones 0.8 / 0.3 %, feet
+// 0.8 mm, overlap 0.1 mm). Still not met on the others: mapped bones (Rigify 3.0-5.1 %, VRM 2.2 %
+// on 22_12: the capsule term against the rig's shape), planted feet 1.0-2.8 mm max, overlap on
+// 18_05 (52 mm vs the input's 33), 22_12 (16 vs 10: the rigs' fatter capsules at the capture's
+// gaps) and 22_17 (83 vs 0, the naive copy's 79: the rigs' own capsules). Those are reported as
+// todo (run, shown, counted as skipped, never as passed) until every bar holds.
+const MET = new Set(['18_01']);
 const NOT_MET = 'issue #11 bars not all met on the rigs (mapped bones, feet, overlap; bench/rigs.mjs)';
 
 cmuTakes().forEach((pair, i) => {
   const rigs = [RIGS[i % RIGS.length], RIGS[(i + 1) % RIGS.length]];
-  const options = lengthScaleSolver ? { todo: NOT_MET }
+  const met = pair.some((f) => MET.has(f.replace(/^.*\//, '').replace(/\.bvh$/, '')));
+  const options = lengthScaleSolver ? (met ? {} : { todo: NOT_MET })
     : { skip: 'the solver does not take lengthScale (scene codec DUETSCN1)' };
   test(`${pair.map((f) => f.replace(/^.*\//, '')).join(' + ')} onto ${rigs.join(' + ')}`, options, () => {
     const r = figures(runPair(pair, rigs));
