@@ -21,6 +21,7 @@ import { characterIndex, parseTargets, rigOutputs } from './rig-targets.js';
 import { parseProps } from './props.js';
 import { exportedProps, propFiles } from '../../core/solver/export-props.js';
 import { exportTimes } from '../../core/solver/export-frames.js';
+import { solveWeights } from '../../core/rig/solve-defaults.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // DUET_NATIVE_ENGINE: another build of the engine (benchmarks of a before/after pair)
@@ -155,6 +156,7 @@ export async function retargetCommand(args) {
   const targets = await parseTargets(o.target, o.map, scene);
   scene.props = parseProps(o.prop, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });
+  settings.weights = solveWeights(settings.weights, input.bones);
   const P = scene.props.length;
   if (!o.quiet) process.stderr.write(`duet: ${C} characters${P ? `, ${P} prop${P > 1 ? 's' : ''}` : ''}, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
