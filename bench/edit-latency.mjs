@@ -67,22 +67,33 @@ window.drag = async ({ vertex, playhead, start, moves, singles }) => {
 window.pageReady = true;
 `;
 
-const q = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
+const q = (xs, p) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(p * s.length))];
+};
 const files = ['22', '23'].map((s) => path.join(repoRoot, 'build/long', `long-10s-${s}.bvh`));
-if (!files.every((f) => fs.existsSync(f))) execFileSync(process.execPath, [path.join(repoRoot, 'scripts/make-long-take.mjs'), '--seconds', '10'], { stdio: 'inherit' });
+if (!files.every((f) => fs.existsSync(f)))
+  execFileSync(process.execPath, [path.join(repoRoot, 'scripts/make-long-take.mjs'), '--seconds', '10'], {
+    stdio: 'inherit',
+  });
 const scene = await loadScene(files);
 const input = buildSolverInput(scene, { fps: 30 });
 const playhead = Math.floor(input.frames / 2);
 // the right hand of the first performer
 const hand = scene.characters[0].joints.findIndex((j) => j.name === 'RightHand');
 const vertex = input.vertexInfo.jointToVertex[0][hand];
-const start = Array.from(input.positions.subarray((playhead * input.vertices + vertex) * 3, (playhead * input.vertices + vertex) * 3 + 3));
-const r = await withSolverPage(input, PAGE_JS, (page) => page.evaluate((a) => window.drag(a), { vertex, playhead, start, moves: 50, singles: 50 }));
+const start = Array.from(
+  input.positions.subarray((playhead * input.vertices + vertex) * 3, (playhead * input.vertices + vertex) * 3 + 3),
+);
+const r = await withSolverPage(input, PAGE_JS, (page) =>
+  page.evaluate((a) => window.drag(a), { vertex, playhead, start, moves: 50, singles: 50 }),
+);
 const shown = r.dragged.filter((d) => d.ms !== null).map((d) => d.ms);
 const lines = [
   `# Duet: edit latency (solver worker, headless Chromium)\n`,
   `${new Date().toISOString().slice(0, 16)}Z, ${os.availableParallelism()} cores, load average ${os.loadavg()[0].toFixed(1)}, ${r.threads} threads; 10 s take (${input.frames} frames at 30 fps), vertex ${vertex}, playhead ${playhead}; MR (10,5), scale 1.1/0.9.\n`,
-  `| | count | median ms | p95 ms | max ms |`, `|---|---|---|---|---|`,
+  `| | count | median ms | p95 ms | max ms |`,
+  `|---|---|---|---|---|`,
   `| drag: 50 moves 16 ms apart, move to its window under the playhead | ${shown.length} shown, ${r.dragged.filter((d) => d.dropped).length} dropped | ${q(shown, 0.5)?.toFixed(1)} | ${q(shown, 0.95)?.toFixed(1)} | ${Math.max(...shown).toFixed(1)} |`,
   `| the drag's last move (the release) | 1 | ${r.dragged.at(-1).ms?.toFixed(1)} | - | - |`,
   `| 50 single drags, release to its window | ${r.released.length} | ${q(r.released, 0.5).toFixed(1)} | ${q(r.released, 0.95).toFixed(1)} | ${Math.max(...r.released).toFixed(1)} |`,

@@ -7,7 +7,9 @@ const ms = [];
 const failures = [];
 let slowest = { ms: 0, atS: null };
 let loading = true;
-parentPort.on('message', () => { loading = false; });
+parentPort.on('message', () => {
+  loading = false;
+});
 const start = performance.now();
 while (loading) {
   const t0 = performance.now();

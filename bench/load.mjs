@@ -54,8 +54,11 @@ function procStats(pid) {
 }
 function childPids(pid) {
   try {
-    return fs.readdirSync(`/proc/${pid}/task`).flatMap((t) =>
-      fs.readFileSync(`/proc/${pid}/task/${t}/children`, 'utf8').trim().split(/\s+/).filter(Boolean).map(Number));
+    return fs
+      .readdirSync(`/proc/${pid}/task`)
+      .flatMap((t) =>
+        fs.readFileSync(`/proc/${pid}/task/${t}/children`, 'utf8').trim().split(/\s+/).filter(Boolean).map(Number),
+      );
   } catch {
     return [];
   }
@@ -66,10 +69,14 @@ function tempFiles(dir) {
 }
 function sample(pid, dataDir) {
   const server = procStats(pid);
-  const children = childPids(pid).map((c) => ({ pid: c, ...procStats(c) })).filter((c) => c.rssKb !== undefined);
+  const children = childPids(pid)
+    .map((c) => ({ pid: c, ...procStats(c) }))
+    .filter((c) => c.rssKb !== undefined);
   return {
-    fds: server?.fds ?? null, rssMb: server ? server.rssKb / 1024 : null,
-    readers: children.length, readersRssMb: children.reduce((s, c) => s + (c.rssKb || 0), 0) / 1024,
+    fds: server?.fds ?? null,
+    rssMb: server ? server.rssKb / 1024 : null,
+    readers: children.length,
+    readersRssMb: children.reduce((s, c) => s + (c.rssKb || 0), 0) / 1024,
     tempFiles: tempFiles(dataDir).length,
   };
 }
@@ -91,7 +98,8 @@ async function upload(url, file) {
 function drip(port) {
   return new Promise((resolve) => {
     const boundary = 'duetdrip';
-    const head = `--${boundary}\r\nContent-Disposition: form-data; name="file"; filename="drip.bvh"\r\n` +
+    const head =
+      `--${boundary}\r\nContent-Disposition: form-data; name="file"; filename="drip.bvh"\r\n` +
       'Content-Type: application/octet-stream\r\n\r\nHIERARCHY\n';
     const socket = net.connect(port, '127.0.0.1');
     const t0 = performance.now();
@@ -100,18 +108,29 @@ function drip(port) {
     let timer;
     socket.on('connect', () => {
       // A Content-Length the drip will never reach: the server waits for the body it announced.
-      socket.write(`POST /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 1000000\r\n` +
-        `Content-Type: multipart/form-data; boundary=${boundary}\r\n\r\n${head}`);
+      socket.write(
+        `POST /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 1000000\r\n` +
+          `Content-Type: multipart/form-data; boundary=${boundary}\r\n\r\n${head}`,
+      );
       timer = setInterval(() => {
-        if (socket.writable) { socket.write('0 0 '); sent += 4; }
+        if (socket.writable) {
+          socket.write('0 0 ');
+          sent += 4;
+        }
       }, 200);
     });
-    socket.on('data', (d) => { answer += d; });
+    socket.on('data', (d) => {
+      answer += d;
+    });
     socket.on('error', () => {}); // a reset is one way to be dropped; 'close' follows
     socket.on('close', () => {
       clearInterval(timer);
-      resolve({ dropped: true, afterMs: performance.now() - t0, bytesDripped: sent,
-        status: Number(/^HTTP\/1\.1 (\d+)/.exec(answer)?.[1]) || null });
+      resolve({
+        dropped: true,
+        afterMs: performance.now() - t0,
+        bytesDripped: sent,
+        status: Number(/^HTTP\/1\.1 (\d+)/.exec(answer)?.[1]) || null,
+      });
     });
     // Never drip past the run: a server that never drops the client is reported as such.
     setTimeout(() => {
@@ -123,15 +142,18 @@ function drip(port) {
   });
 }
 
-const pct = (sorted, p) => sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] : null;
+const pct = (sorted, p) => (sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))] : null);
 const counts = (xs) => xs.reduce((m, x) => ({ ...m, [x]: (m[x] || 0) + 1 }), {});
 
 const dataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-bench-load-'));
 const cmu = cmuFiles().map((f) => ({ name: path.basename(f), bytes: fs.readFileSync(f) }));
 const largest = cmu.reduce((a, b) => (b.bytes.length > a.bytes.length ? b : a));
 const worst = { name: 'worst-case.bvh', bytes: worstCaseBvh(largest.bytes, MAX_UPLOAD_MB) };
-const server = await startServer({ DATA_DIR: dataDir, MAX_UPLOAD_MB: String(MAX_UPLOAD_MB),
-  REQUEST_TIMEOUT_MS: String(REQUEST_TIMEOUT_MS) });
+const server = await startServer({
+  DATA_DIR: dataDir,
+  MAX_UPLOAD_MB: String(MAX_UPLOAD_MB),
+  REQUEST_TIMEOUT_MS: String(REQUEST_TIMEOUT_MS),
+});
 const watchdog = setTimeout(() => {
   console.error(`the run took over ${RUN_MS} ms; stopping the server`);
   server.child.kill('SIGKILL');
@@ -148,9 +170,13 @@ try {
     for (const k of Object.keys(peak)) peak[k] = Math.max(peak[k], s[k] ?? 0);
   }, 50);
 
-  const poller = new Worker(new URL('./health-poller.js', import.meta.url),
-    { workerData: { url: server.url, everyMs: HEALTH_EVERY_MS } });
-  const polled = new Promise((resolve, reject) => { poller.once('message', resolve); poller.once('error', reject); });
+  const poller = new Worker(new URL('./health-poller.js', import.meta.url), {
+    workerData: { url: server.url, everyMs: HEALTH_EVERY_MS },
+  });
+  const polled = new Promise((resolve, reject) => {
+    poller.once('message', resolve);
+    poller.once('error', reject);
+  });
 
   const t0 = performance.now();
   const [uploads, worstResult, drips] = await Promise.all([
@@ -167,19 +193,45 @@ try {
   const lat = health.ms.sort((a, b) => a - b);
   const upMs = uploads.map((u) => u.ms).sort((a, b) => a - b);
   const result = {
-    date: new Date().toISOString(), cores: os.availableParallelism(), loadAverage: os.loadavg()[0],
+    date: new Date().toISOString(),
+    cores: os.availableParallelism(),
+    loadAverage: os.loadavg()[0],
     settings: { uploads: UPLOADS, drips: DRIPS, maxUploadMb: MAX_UPLOAD_MB, requestTimeoutMs: REQUEST_TIMEOUT_MS },
     loadSeconds,
-    health: { polls: lat.length + health.failures.length, failures: counts(health.failures),
-      p50Ms: pct(lat, 0.5), p95Ms: pct(lat, 0.95), p99Ms: pct(lat, 0.99), maxMs: lat.at(-1) ?? null,
-      slowestAtS: health.slowestAtS },
-    uploads: { statuses: counts(uploads.map((u) => u.status)), p50Ms: pct(upMs, 0.5), maxMs: upMs.at(-1),
-      errors: uploads.filter((u) => u.status !== 201).slice(0, 3).map((u) => u.error) },
-    worstCase: { mb: worst.bytes.length / 1048576, status: worstResult.status, ms: worstResult.ms,
-      error: worstResult.error },
-    drips: { dropped: drips.filter((d) => d.dropped).length, of: DRIPS, statuses: counts(drips.map((d) => d.status)),
-      afterMs: drips.map((d) => d.afterMs).filter(Boolean).sort((a, b) => a - b),
-      bytesDripped: drips.map((d) => d.bytesDripped) },
+    health: {
+      polls: lat.length + health.failures.length,
+      failures: counts(health.failures),
+      p50Ms: pct(lat, 0.5),
+      p95Ms: pct(lat, 0.95),
+      p99Ms: pct(lat, 0.99),
+      maxMs: lat.at(-1) ?? null,
+      slowestAtS: health.slowestAtS,
+    },
+    uploads: {
+      statuses: counts(uploads.map((u) => u.status)),
+      p50Ms: pct(upMs, 0.5),
+      maxMs: upMs.at(-1),
+      errors: uploads
+        .filter((u) => u.status !== 201)
+        .slice(0, 3)
+        .map((u) => u.error),
+    },
+    worstCase: {
+      mb: worst.bytes.length / 1048576,
+      status: worstResult.status,
+      ms: worstResult.ms,
+      error: worstResult.error,
+    },
+    drips: {
+      dropped: drips.filter((d) => d.dropped).length,
+      of: DRIPS,
+      statuses: counts(drips.map((d) => d.status)),
+      afterMs: drips
+        .map((d) => d.afterMs)
+        .filter(Boolean)
+        .sort((a, b) => a - b),
+      bytesDripped: drips.map((d) => d.bytesDripped),
+    },
     server: { before, peak, after },
     tempFilesAfter: after.tempFiles,
   };
@@ -205,7 +257,9 @@ try {
     '',
     '| server | open fds | RSS MB | reader children | readers RSS MB | temp files |',
     '|---|---|---|---|---|---|',
-    row('before', before), row('peak', peak), row('after (+2 s)', after),
+    row('before', before),
+    row('peak', peak),
+    row('after (+2 s)', after),
     '',
     'Peak is the largest of each column over 50 ms samples, not one instant.',
   ].join('\n');

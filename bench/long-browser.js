@@ -53,9 +53,15 @@ window.pageReady = true;
  */
 function treeRssMiB(rootPid = process.pid) {
   const out = execFileSync('ps', ['-e', '-o', 'pid=,ppid='], { encoding: 'utf8' });
-  const rows = out.trim().split('\n').map((l) => l.trim().split(/\s+/).map(Number));
+  const rows = out
+    .trim()
+    .split('\n')
+    .map((l) => l.trim().split(/\s+/).map(Number));
   const kids = new Map();
-  for (const [pid, ppid] of rows) { if (!kids.has(ppid)) kids.set(ppid, []); kids.get(ppid).push(pid); }
+  for (const [pid, ppid] of rows) {
+    if (!kids.has(ppid)) kids.set(ppid, []);
+    kids.get(ppid).push(pid);
+  }
   let kib = 0;
   const stack = [...(kids.get(rootPid) || [])];
   while (stack.length) {
@@ -63,7 +69,9 @@ function treeRssMiB(rootPid = process.pid) {
     try {
       const m = /^Pss:\s+(\d+) kB/m.exec(fs.readFileSync(`/proc/${p}/smaps_rollup`, 'utf8'));
       if (m) kib += Number(m[1]);
-    } catch { /* the process has ended */ }
+    } catch {
+      /* the process has ended */
+    }
     stack.push(...(kids.get(p) || []));
   }
   return kib / 1024;
@@ -73,23 +81,62 @@ export async function longBrowserTiming(input, settings, playhead) {
   const scene = Buffer.from(encodeSolverInput(input));
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://x').pathname;
-    const headers = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cache-Control': 'no-store' };
-    if (url === '/') { res.writeHead(200, { ...headers, 'Content-Type': 'text/html' }); res.end('<script type="module" src="/page.js"></script>'); return; }
-    if (url === '/page.js') { res.writeHead(200, { ...headers, 'Content-Type': 'text/javascript' }); res.end(PAGE_JS); return; }
-    if (url === '/scene.bin') { res.writeHead(200, { ...headers, 'Content-Type': 'application/octet-stream' }); res.end(scene); return; }
+    const headers = {
+      'Cross-Origin-Opener-Policy': 'same-origin',
+      'Cross-Origin-Embedder-Policy': 'require-corp',
+      'Cache-Control': 'no-store',
+    };
+    if (url === '/') {
+      res.writeHead(200, { ...headers, 'Content-Type': 'text/html' });
+      res.end('<script type="module" src="/page.js"></script>');
+      return;
+    }
+    if (url === '/page.js') {
+      res.writeHead(200, { ...headers, 'Content-Type': 'text/javascript' });
+      res.end(PAGE_JS);
+      return;
+    }
+    if (url === '/scene.bin') {
+      res.writeHead(200, { ...headers, 'Content-Type': 'application/octet-stream' });
+      res.end(scene);
+      return;
+    }
     let file = null;
-    if (url.startsWith('/wasm/')) file = path.join(process.env.DUET_WASM_DIR ? path.dirname(process.env.DUET_WASM_DIR) : path.join(repoRoot, 'public'), url);
+    if (url.startsWith('/wasm/'))
+      file = path.join(
+        process.env.DUET_WASM_DIR ? path.dirname(process.env.DUET_WASM_DIR) : path.join(repoRoot, 'public'),
+        url,
+      );
     else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
     else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
-    if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end(); return; }
+    if (!file || !fs.existsSync(file)) {
+      res.writeHead(404, headers);
+      res.end();
+      return;
+    }
     res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
     res.end(fs.readFileSync(file));
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', headless: true,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'] });
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
+  });
   let peakMiB = 0;
-  const sampler = setInterval(() => { try { peakMiB = Math.max(peakMiB, treeRssMiB()); } catch { /* ps failed */ } }, 100);
+  const sampler = setInterval(() => {
+    try {
+      peakMiB = Math.max(peakMiB, treeRssMiB());
+    } catch {
+      /* ps failed */
+    }
+  }, 100);
   try {
     const page = await browser.newPage();
     await page.goto(`http://127.0.0.1:${server.address().port}/`);

@@ -22,9 +22,13 @@ import { writeBVHStream } from '../core/formats/bvh-stream.js';
 import { longBrowserTiming } from './long-browser.js';
 import { lengthPlotSvg } from './length-svg.js';
 
-const arg = (name, fallback) => { const i = process.argv.indexOf(`--${name}`); return i > 0 ? process.argv[i + 1] : fallback; };
+const arg = (name, fallback) => {
+  const i = process.argv.indexOf(`--${name}`);
+  return i > 0 ? process.argv[i + 1] : fallback;
+};
 const SECONDS = arg('seconds', '10,60,600').split(',').map(Number);
-const BROWSER = !process.argv.includes('--no-browser'), NATIVE = !process.argv.includes('--no-native');
+const BROWSER = !process.argv.includes('--no-browser'),
+  NATIVE = !process.argv.includes('--no-native');
 const outDir = path.join(repoRoot, 'build/bench');
 const OUT = arg('out', 'long-takes');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-long-'));
@@ -32,32 +36,48 @@ fs.mkdirSync(outDir, { recursive: true });
 const MR = { method: 'mr', lv0: 10, lv1: 5 };
 const SCALE = [1.1, 0.9];
 const lines = [];
-const say = (s = '') => { lines.push(s); console.log(s); };
+const say = (s = '') => {
+  lines.push(s);
+  console.log(s);
+};
 const f1 = (v) => (v === null || v === undefined ? '-' : v.toFixed(1));
 const f3 = (v) => (v === null || v === undefined ? '-' : v.toFixed(3));
 
 function takeFiles(seconds) {
   const files = ['22', '23'].map((s) => path.join(repoRoot, 'build/long', `long-${seconds}s-${s}.bvh`));
   if (!files.every((f) => fs.existsSync(f))) {
-    execFileSync(process.execPath, [path.join(repoRoot, 'scripts/make-long-take.mjs'), '--seconds', String(seconds)], { stdio: 'inherit' });
+    execFileSync(process.execPath, [path.join(repoRoot, 'scripts/make-long-take.mjs'), '--seconds', String(seconds)], {
+      stdio: 'inherit',
+    });
   }
   return files;
 }
 
 /** A fresh duet-native process under /usr/bin/time: its report and peak RSS (MiB). */
 function nativeSolve(bytes, settings) {
-  const scene = path.join(tmp, 'scene.bin'), st = path.join(tmp, 'settings.txt'), pos = path.join(tmp, 'positions.bin');
+  const scene = path.join(tmp, 'scene.bin'),
+    st = path.join(tmp, 'settings.txt'),
+    pos = path.join(tmp, 'positions.bin');
   fs.writeFileSync(scene, bytes);
   fs.writeFileSync(st, settings);
-  const r = spawnSync('/usr/bin/time', ['-f', 'maxrss %M', NATIVE_ENGINE, 'solve', scene, st, pos, '--quiet'], { encoding: 'utf8', maxBuffer: 1 << 28 });
+  const r = spawnSync('/usr/bin/time', ['-f', 'maxrss %M', NATIVE_ENGINE, 'solve', scene, st, pos, '--quiet'], {
+    encoding: 'utf8',
+    maxBuffer: 1 << 28,
+  });
   if (r.status !== 0) throw new Error(`duet-native: ${r.stderr}`);
   const rss = Number(/maxrss (\d+)/.exec(r.stderr)[1]) / 1024;
   const b = fs.readFileSync(pos);
-  return { report: JSON.parse(r.stdout), rssMiB: rss, positions: new Float64Array(b.buffer, b.byteOffset, b.length / 8) };
+  return {
+    report: JSON.parse(r.stdout),
+    rssMiB: rss,
+    positions: new Float64Array(b.buffer, b.byteOffset, b.length / 8),
+  };
 }
 
 const rows = [];
-say(`# Duet: long takes\n\n${new Date().toISOString().slice(0, 16)}Z, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, load average ${os.loadavg()[0].toFixed(1)} at the start, Node ${process.version}. Takes made by scripts/make-long-take.mjs (CMU 22/23 takes 07, 17, 12 concatenated with blended seams, 120 fps), solved at 30 fps, MR (10,5), scale 1.1/0.9, ${os.availableParallelism()} threads, playhead in the middle. One run per length (a 10-minute take is long to repeat on a shared machine).\n`);
+say(
+  `# Duet: long takes\n\n${new Date().toISOString().slice(0, 16)}Z, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, load average ${os.loadavg()[0].toFixed(1)} at the start, Node ${process.version}. Takes made by scripts/make-long-take.mjs (CMU 22/23 takes 07, 17, 12 concatenated with blended seams, 120 fps), solved at 30 fps, MR (10,5), scale 1.1/0.9, ${os.availableParallelism()} threads, playhead in the middle. One run per length (a 10-minute take is long to repeat on a shared machine).\n`,
+);
 for (const seconds of SECONDS) {
   const files = takeFiles(seconds);
   const tl = performance.now();
@@ -67,42 +87,79 @@ for (const seconds of SECONDS) {
   const bytes = encodeSolverInput(input);
   const playhead = Math.floor(input.frames / 2);
   const settings = { ...MR, scale: SCALE, threads: os.availableParallelism(), playhead };
-  const row = { seconds, frames: input.frames, loadMs, megabytes: files.reduce((n, f) => n + fs.statSync(f).size / 1e6, 0) };
-  if (NATIVE) try {
-    const n = nativeSolve(bytes, settingsText(settings));
-    const t = n.report.timing;
-    const te = performance.now();
-    const { characters } = retargetedCharacters(scene, input, n.positions, { scale: SCALE });
-    for (const ch of characters) await writeBVHStream(ch, fs.createWriteStream(path.join(tmp, `${ch.name}.bvh`)));
-    row.native = { ...t, rssMiB: n.rssMiB, exportMs: performance.now() - te, msPerFrame: (t.preprocessMs + t.totalMs) / input.frames };
-    console.log(`native ${seconds} s: ${JSON.stringify(row.native)}`);
-  } catch (e) { row.nativeError = e.message; console.log(`native ${seconds} s: ${e.message}`); }
-  if (BROWSER) try {
-    const b = await longBrowserTiming(input, MR, playhead);
-    row.browser = { ...b, msPerFrameCold: (b.setSceneMs + b.cold.doneMs) / input.frames, msPerFrameWarm: b.warm.doneMs / input.frames };
-    delete row.browser.cold.report; delete row.browser.warm.report;
-    console.log(`chromium ${seconds} s: ${JSON.stringify(row.browser)}`);
-  } catch (e) { row.browserError = e.message; console.log(`chromium ${seconds} s: ${e.message}`); }
+  const row = {
+    seconds,
+    frames: input.frames,
+    loadMs,
+    megabytes: files.reduce((n, f) => n + fs.statSync(f).size / 1e6, 0),
+  };
+  if (NATIVE)
+    try {
+      const n = nativeSolve(bytes, settingsText(settings));
+      const t = n.report.timing;
+      const te = performance.now();
+      const { characters } = retargetedCharacters(scene, input, n.positions, { scale: SCALE });
+      for (const ch of characters) await writeBVHStream(ch, fs.createWriteStream(path.join(tmp, `${ch.name}.bvh`)));
+      row.native = {
+        ...t,
+        rssMiB: n.rssMiB,
+        exportMs: performance.now() - te,
+        msPerFrame: (t.preprocessMs + t.totalMs) / input.frames,
+      };
+      console.log(`native ${seconds} s: ${JSON.stringify(row.native)}`);
+    } catch (e) {
+      row.nativeError = e.message;
+      console.log(`native ${seconds} s: ${e.message}`);
+    }
+  if (BROWSER)
+    try {
+      const b = await longBrowserTiming(input, MR, playhead);
+      row.browser = {
+        ...b,
+        msPerFrameCold: (b.setSceneMs + b.cold.doneMs) / input.frames,
+        msPerFrameWarm: b.warm.doneMs / input.frames,
+      };
+      delete row.browser.cold.report;
+      delete row.browser.warm.report;
+      console.log(`chromium ${seconds} s: ${JSON.stringify(row.browser)}`);
+    } catch (e) {
+      row.browserError = e.message;
+      console.log(`chromium ${seconds} s: ${e.message}`);
+    }
   rows.push(row);
 }
 
 const base = rows[0];
 say('## Native (duet-native, a fresh process)\n');
-say('| Take | Frames | BVH MB | load ms | preprocess ms | Lv0 chunks | total solve ms | ms/frame | ratio to 10 s | peak RSS MiB | export ms |');
+say(
+  '| Take | Frames | BVH MB | load ms | preprocess ms | Lv0 chunks | total solve ms | ms/frame | ratio to 10 s | peak RSS MiB | export ms |',
+);
 say('|---|---|---|---|---|---|---|---|---|---|---|');
 for (const r of rows.filter((x) => x.native || x.nativeError)) {
   const n = r.native;
-  if (!n) { say(`| ${r.seconds} s | ${r.frames} | ${f1(r.megabytes)} | ${f1(r.loadMs)} | ${r.nativeError} |`); continue; }
-  say(`| ${r.seconds} s | ${r.frames} | ${f1(r.megabytes)} | ${f1(r.loadMs)} | ${f1(n.preprocessMs)} | ${n.lv0Chunks ?? 1} | ${f1(n.preprocessMs + n.totalMs)} | ${f3(n.msPerFrame)} | ${(base.native ? n.msPerFrame / base.native.msPerFrame : NaN).toFixed(2)} | ${f1(n.rssMiB)} | ${f1(n.exportMs)} |`);
+  if (!n) {
+    say(`| ${r.seconds} s | ${r.frames} | ${f1(r.megabytes)} | ${f1(r.loadMs)} | ${r.nativeError} |`);
+    continue;
+  }
+  say(
+    `| ${r.seconds} s | ${r.frames} | ${f1(r.megabytes)} | ${f1(r.loadMs)} | ${f1(n.preprocessMs)} | ${n.lv0Chunks ?? 1} | ${f1(n.preprocessMs + n.totalMs)} | ${f3(n.msPerFrame)} | ${(base.native ? n.msPerFrame / base.native.msPerFrame : NaN).toFixed(2)} | ${f1(n.rssMiB)} | ${f1(n.exportMs)} |`,
+  );
 }
 if (rows.some((x) => x.browser)) {
   say('\n## Chromium (the solver worker, WASM)\n');
-  say('| Take | setScene ms | first solve ms | ms/frame cold | ratio | after a scale change: preview at playhead ms | solved window at playhead ms | whole take ms | ms/frame | ratio | total (setScene + first solve) s | peak MiB (PSS) | idle page MiB |');
+  say(
+    '| Take | setScene ms | first solve ms | ms/frame cold | ratio | after a scale change: preview at playhead ms | solved window at playhead ms | whole take ms | ms/frame | ratio | total (setScene + first solve) s | peak MiB (PSS) | idle page MiB |',
+  );
   say('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
   for (const r of rows.filter((x) => x.browser || x.browserError)) {
     const b = r.browser;
-    if (!b) { say(`| ${r.seconds} s | ${r.browserError} |`); continue; }
-    say(`| ${r.seconds} s | ${f1(b.setSceneMs)} | ${f1(b.cold.doneMs)} | ${f3(b.msPerFrameCold)} | ${(base.browser ? b.msPerFrameCold / base.browser.msPerFrameCold : NaN).toFixed(2)} | ${f1(b.warm.previewMs)} | ${f1(b.warm.windowMs)} | ${f1(b.warm.doneMs)} | ${f3(b.msPerFrameWarm)} | ${(base.browser ? b.msPerFrameWarm / base.browser.msPerFrameWarm : NaN).toFixed(2)} | ${((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2)} | ${f1(b.peakMiB)} | ${f1(b.idleMiB)} |`);
+    if (!b) {
+      say(`| ${r.seconds} s | ${r.browserError} |`);
+      continue;
+    }
+    say(
+      `| ${r.seconds} s | ${f1(b.setSceneMs)} | ${f1(b.cold.doneMs)} | ${f3(b.msPerFrameCold)} | ${(base.browser ? b.msPerFrameCold / base.browser.msPerFrameCold : NaN).toFixed(2)} | ${f1(b.warm.previewMs)} | ${f1(b.warm.windowMs)} | ${f1(b.warm.doneMs)} | ${f3(b.msPerFrameWarm)} | ${(base.browser ? b.msPerFrameWarm / base.browser.msPerFrameWarm : NaN).toFixed(2)} | ${((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2)} | ${f1(b.peakMiB)} | ${f1(b.idleMiB)} |`,
+    );
   }
 }
 const series = [];

@@ -22,7 +22,10 @@ import { pingPongInput } from './long-input.js';
 import { fidelityMarkdown, fidelityRows } from './fidelity.js';
 
 const args = process.argv.slice(2);
-const opt = (name, def) => { const i = args.indexOf(`--${name}`); return i >= 0 ? args[i + 1] : def; };
+const opt = (name, def) => {
+  const i = args.indexOf(`--${name}`);
+  return i >= 0 ? args[i + 1] : def;
+};
 const repeat = Number(opt('repeat', 3));
 const only = opt('take', null);
 const fidelityOnly = args.includes('--fidelity-only');
@@ -31,18 +34,24 @@ fs.mkdirSync(outDir, { recursive: true });
 
 const SCALINGS = [0.1, 0.15, 0.2];
 const SP_ITERATIONS = [10, 20, 30];
-const MR_ITERATIONS = [[10, 5], [15, 5], [10, 10]];
+const MR_ITERATIONS = [
+  [10, 5],
+  [15, 5],
+  [10, 10],
+];
 const fmt = (v, d = 2) => (v === null || v === undefined ? '-' : Number(v).toFixed(d));
 
 const results = [];
 const fidelity = [];
 const figure3 = [];
 const equalTime = [];
-let longest = null, longestTake = '';
-let md = `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
+let longest = null,
+  longestTake = '';
+let md =
+  `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
   `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs in one process (ms; after the first run the factorisations are reused, as after a slider change).\n` +
   'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
-  'Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper\'s iteration, full steps) or no AA (plain local-global).\n';
+  "Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper's iteration, full steps) or no AA (plain local-global).\n";
 
 for (const [A, B] of cmuTakes()) {
   const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
@@ -50,10 +59,13 @@ for (const [A, B] of cmuTakes()) {
   const scene = await loadScene([A, B]);
   const input = buildSolverInput(scene, { fps: 30 });
   const bytes = encodeSolverInput(input);
-  if (!longest || input.frames > longest.frames) { longest = input; longestTake = take; }
+  if (!longest || input.frames > longest.frames) {
+    longest = input;
+    longestTake = take;
+  }
   const sceneFile = path.join(outDir, `${take}.scene.bin`);
   fs.writeFileSync(sceneFile, bytes);
-  fidelity.push(...await fidelityRows(take, [A, B], scene, input, bytes, repeat));
+  fidelity.push(...(await fidelityRows(take, [A, B], scene, input, bytes, repeat)));
   if (fidelityOnly) continue;
   // Figure 3: reconstruction error against keyframe count
   const counts = [];
@@ -62,7 +74,10 @@ for (const [A, B] of cmuTakes()) {
   for (const method of ['fd', 'cs']) {
     const r = spawnSync(NATIVE_ENGINE, ['keyframes', sceneFile, method, counts.join(',')], { encoding: 'utf8' });
     if (r.status !== 0) throw new Error(r.stderr);
-    curve[method] = r.stdout.trim().split('\n').map((l) => JSON.parse(l));
+    curve[method] = r.stdout
+      .trim()
+      .split('\n')
+      .map((l) => JSON.parse(l));
   }
   figure3.push(curve);
   const kfCounts = [Math.round(input.frames / 8), Math.round(input.frames / 5)];
@@ -70,38 +85,87 @@ for (const [A, B] of cmuTakes()) {
     const base = { scale: [1 + s, 1 - s], threads: 1 };
     const rows = [];
     const run = async (label, settings) => {
-      const { report } = await runNativeEngine(bytes, settingsText({ ...base, ...settings }), { quiet: true, repeat: settings.solver === 'gn' ? 1 : repeat });
+      const { report } = await runNativeEngine(bytes, settingsText({ ...base, ...settings }), {
+        quiet: true,
+        repeat: settings.solver === 'gn' ? 1 : repeat,
+      });
       rows.push({ label, settings, report });
-      process.stderr.write(`${take} +-${s * 100}% ${label}: bone ${report.metrics.boneErrorPct.toFixed(3)}% in ${report.timing.totalMs.toFixed(1)} ms\n`);
+      process.stderr.write(
+        `${take} +-${s * 100}% ${label}: bone ${report.metrics.boneErrorPct.toFixed(3)}% in ${report.timing.totalMs.toFixed(1)} ms\n`,
+      );
       return report;
     };
     for (const n of SP_ITERATIONS) await run(`SP ${n}`, { method: 'sp', spIterations: n });
-    for (const k of kfCounts) for (const [l0, l1] of MR_ITERATIONS) await run(`MR ${k} kf (${l0},${l1})`, { method: 'mr', keyframes: k, maxGap: 1000000, lv0: l0, lv1: l1 });
-    await run(`MR ${kfCounts[0]} kf (10,5) no Anderson`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, anderson: 0 });
+    for (const k of kfCounts)
+      for (const [l0, l1] of MR_ITERATIONS)
+        await run(`MR ${k} kf (${l0},${l1})`, { method: 'mr', keyframes: k, maxGap: 1000000, lv0: l0, lv1: l1 });
+    await run(`MR ${kfCounts[0]} kf (10,5) no Anderson`, {
+      method: 'mr',
+      keyframes: kfCounts[0],
+      maxGap: 1000000,
+      lv0: 10,
+      lv1: 5,
+      anderson: 0,
+    });
     await run('SP 10 GN', { method: 'sp', spIterations: 10, solver: 'gn' });
     await run('SP 10 GN plain', { method: 'sp', spIterations: 10, solver: 'gn', backtracking: false });
-    await run(`MR ${kfCounts[0]} kf (10,5) GN`, { method: 'mr', keyframes: kfCounts[0], maxGap: 1000000, lv0: 10, lv1: 5, solver: 'gn' });
+    await run(`MR ${kfCounts[0]} kf (10,5) GN`, {
+      method: 'mr',
+      keyframes: kfCounts[0],
+      maxGap: 1000000,
+      lv0: 10,
+      lv1: 5,
+      solver: 'gn',
+    });
     // equal time: SP's bone error after each iteration against the time spent (warm, as the
     // table's times: the second of two runs in one process), both solvers at +-20 %
     const trace = { take, scaling: s, sp: {}, mr: [] };
     for (const solver of s === 0.2 ? ['lg', 'gn'] : ['lg']) {
-      const { report } = await runNativeEngine(bytes, settingsText({ ...base, method: 'sp', spIterations: 30, solver }), { quiet: true, repeat: solver === 'gn' ? 1 : 2 });
+      const { report } = await runNativeEngine(
+        bytes,
+        settingsText({ ...base, method: 'sp', spIterations: 30, solver }),
+        { quiet: true, repeat: solver === 'gn' ? 1 : 2 },
+      );
       trace.sp[solver] = report.stats.sp.map((x) => ({ ms: x.ms, boneErrorPct: x.boneErrorPct }));
     }
-    for (const r of rows) if (r.settings.method === 'mr') trace.mr.push({ label: r.label, solver: r.settings.solver ?? 'lg', ms: r.report.timing.totalMs, boneErrorPct: r.report.metrics.boneErrorPct });
+    for (const r of rows)
+      if (r.settings.method === 'mr')
+        trace.mr.push({
+          label: r.label,
+          solver: r.settings.solver ?? 'lg',
+          ms: r.report.timing.totalMs,
+          boneErrorPct: r.report.metrics.boneErrorPct,
+        });
     equalTime.push(trace);
     const naive = rows[0].report.naive;
-    results.push({ take, frames: input.frames, scaling: s, naive, rows: rows.map((r) => ({ label: r.label, settings: r.settings, metrics: r.report.metrics, timing: r.report.timing, keyframes: r.report.keyframes.length })) });
-    md += `\n## ${take} (${input.frames} frames), scaled +${s * 100}% / -${s * 100}%\n\n` +
+    results.push({
+      take,
+      frames: input.frames,
+      scaling: s,
+      naive,
+      rows: rows.map((r) => ({
+        label: r.label,
+        settings: r.settings,
+        metrics: r.report.metrics,
+        timing: r.report.timing,
+        keyframes: r.report.keyframes.length,
+      })),
+    });
+    md +=
+      `\n## ${take} (${input.frames} frames), scaled +${s * 100}% / -${s * 100}%\n\n` +
       '| Method | Keyframes | Lv0 | Lv1 | Bone length error (%) | Joint velocity difference | Lv0 (ms) | Total (ms) | Contact (mm) | Penetration max (mm) | Foot slide max (mm) | Laplacian energy |\n' +
       '|---|---|---|---|---|---|---|---|---|---|---|---|\n' +
       `| Naive | - | - | - | ${fmt(naive.boneErrorPct)} | ${fmt(naive.jointVelocityDiff, 4)} | - | - | ${fmt(naive.contactErrorMm, 1)} | ${fmt(naive.penetrationMaxMm, 1)} | ${fmt(naive.footSlideMaxMm, 1)} | ${fmt(naive.laplacianEnergy, 3)} |\n`;
     for (const r of rows) {
-      const m = r.report.metrics, t = r.report.timing, st = r.settings;
-      const gn = st.solver === 'gn' ? (st.backtracking === false ? ', GN plain' : ', GN') : st.anderson === 0 ? ', no AA' : '';
-      md += st.method === 'sp'
-        ? `| SP${gn ? ` (${gn.slice(2)})` : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
-        : `| MR (FD${gn}) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
+      const m = r.report.metrics,
+        t = r.report.timing,
+        st = r.settings;
+      const gn =
+        st.solver === 'gn' ? (st.backtracking === false ? ', GN plain' : ', GN') : st.anderson === 0 ? ', no AA' : '';
+      md +=
+        st.method === 'sp'
+          ? `| SP${gn ? ` (${gn.slice(2)})` : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
+          : `| MR (FD${gn}) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
     }
   }
 }
@@ -109,44 +173,72 @@ for (const [A, B] of cmuTakes()) {
 // speed on a 10 s clip (ping-pong of the longest take), one thread
 if (longest && !fidelityOnly) {
   const bytes10 = encodeSolverInput(pingPongInput(longest, 300));
-  md += `\n## Speed, native, one thread, 10 s clip (300 frames, ping-pong of ${longestTake}), +10 % / -10 %\n\n` +
+  md +=
+    `\n## Speed, native, one thread, 10 s clip (300 frames, ping-pong of ${longestTake}), +10 % / -10 %\n\n` +
     'Cold: a fresh process (preprocess, then the first solve, factorisations included; fastest of 3). ' +
     'Warm: the same solve again in that process (factorisations reused, as after a slider change).\n\n' +
     '| Method | Solver | Bone length error (%) | Cold (ms) | Warm (ms) | cold x MR (10,5) local-global |\n|---|---|---|---|---|---|\n';
   const speed = [];
-  for (const [label, st] of [['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }], ['SP 10', { method: 'sp', spIterations: 10 }],
-    ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5, solver: 'gn' }], ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn' }],
-    ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn', backtracking: false }]]) {
+  for (const [label, st] of [
+    ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }],
+    ['SP 10', { method: 'sp', spIterations: 10 }],
+    ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5, solver: 'gn' }],
+    ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn' }],
+    ['SP 10', { method: 'sp', spIterations: 10, solver: 'gn', backtracking: false }],
+  ]) {
     const text = settingsText({ scale: [1.1, 0.9], threads: 1, ...st });
     const gn = st.solver === 'gn';
     const colds = [];
     let report;
-    for (let i = 0; i < (gn ? 1 : 3); i++) { ({ report } = await runNativeEngine(bytes10, text, { quiet: true, repeat: 1 })); colds.push(report.timing.totalMs); }
+    for (let i = 0; i < (gn ? 1 : 3); i++) {
+      ({ report } = await runNativeEngine(bytes10, text, { quiet: true, repeat: 1 }));
+      colds.push(report.timing.totalMs);
+    }
     const warm = gn ? null : (await runNativeEngine(bytes10, text, { quiet: true, repeat: 4 })).report.timing.totalMs;
-    speed.push({ label, solver: st.solver === 'gn' ? (st.backtracking === false ? 'Gauss-Newton, plain (the paper\'s)' : 'Gauss-Newton') : 'local-global', boneErrorPct: report.metrics.boneErrorPct, coldMs: Math.min(...colds), warmMs: warm });
+    speed.push({
+      label,
+      solver:
+        st.solver === 'gn'
+          ? st.backtracking === false
+            ? "Gauss-Newton, plain (the paper's)"
+            : 'Gauss-Newton'
+          : 'local-global',
+      boneErrorPct: report.metrics.boneErrorPct,
+      coldMs: Math.min(...colds),
+      warmMs: warm,
+    });
     process.stderr.write(`10 s ${label} ${st.solver ?? 'lg'}: cold ${Math.min(...colds).toFixed(0)} ms\n`);
   }
-  for (const r of speed) md += `| ${r.label} | ${r.solver} | ${fmt(r.boneErrorPct)} | ${fmt(r.coldMs, 1)} | ${fmt(r.warmMs, 1)} | ${fmt(r.coldMs / speed[0].coldMs, 1)} |\n`;
+  for (const r of speed)
+    md += `| ${r.label} | ${r.solver} | ${fmt(r.boneErrorPct)} | ${fmt(r.coldMs, 1)} | ${fmt(r.warmMs, 1)} | ${fmt(r.coldMs / speed[0].coldMs, 1)} |\n`;
   results.push({ speed10s: speed });
 }
 
 // SP's bone error when it has spent as long as MR (10,5): its per-iteration trace, read at MR's
 // time (the last iteration finished by then)
-if (!fidelityOnly) md += '\n## Equal time: MR (10,5) against SP after the same time (local-global, warm)\n\n' +
-  '| Take | Scaling | MR (10,5) ms | MR bone (%) | SP iterations done by then | SP bone then (%) | SP iterations to reach MR\'s bone error | their ms |\n|---|---|---|---|---|---|---|---|\n';
+if (!fidelityOnly)
+  md +=
+    '\n## Equal time: MR (10,5) against SP after the same time (local-global, warm)\n\n' +
+    "| Take | Scaling | MR (10,5) ms | MR bone (%) | SP iterations done by then | SP bone then (%) | SP iterations to reach MR's bone error | their ms |\n|---|---|---|---|---|---|---|---|\n";
 for (const t of equalTime) {
   const mr = t.mr.find((m) => m.label.endsWith('kf (10,5)'));
   const sp = t.sp.lg;
   const done = sp.filter((p) => p.ms <= mr.ms);
   const reach = sp.findIndex((p) => p.boneErrorPct <= mr.boneErrorPct);
-  md += `| ${t.take} | +-${Math.round(t.scaling * 100)} % | ${fmt(mr.ms, 1)} | ${fmt(mr.boneErrorPct, 3)} | ${done.length} | ${done.length ? fmt(done[done.length - 1].boneErrorPct, 3) : 'none'} | ` +
+  md +=
+    `| ${t.take} | +-${Math.round(t.scaling * 100)} % | ${fmt(mr.ms, 1)} | ${fmt(mr.boneErrorPct, 3)} | ${done.length} | ${done.length ? fmt(done[done.length - 1].boneErrorPct, 3) : 'none'} | ` +
     `${reach >= 0 ? reach + 1 : '> 30'} | ${reach >= 0 ? fmt(sp[reach].ms, 1) : '-'} |\n`;
 }
 
 md += fidelityMarkdown(fidelity);
 
-if (!fidelityOnly) md += '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
-for (const c of figure3) c.fd.forEach((p, i) => { md += `| ${c.take} | ${p.count} | ${fmt(p.error, 4)} | ${fmt(c.cs[i].error, 4)} |\n`; });
+if (!fidelityOnly)
+  md +=
+    '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
+for (const c of figure3)
+  c.fd.forEach((p, i) => {
+    md += `| ${c.take} | ${p.count} | ${fmt(p.error, 4)} | ${fmt(c.cs[i].error, 4)} |\n`;
+  });
 fs.writeFileSync(path.join(outDir, 'paper.md'), md);
 fs.writeFileSync(path.join(outDir, 'paper.json'), JSON.stringify({ results, figure3, equalTime, fidelity }, null, 1));
 fs.writeFileSync(path.join(outDir, 'figure3.svg'), figure3Svg(figure3));

@@ -27,46 +27,82 @@ const ROUNDS = Number(arg('rounds', BASELINE ? 2 : 1));
 /** vite preview of one build folder (COOP/COEP from web/vite.config.js) -> { url, stop }. */
 async function preview(dir) {
   const port = await freePort();
-  const child = spawn(process.execPath, [path.join(REPO_ROOT, 'node_modules/vite/bin/vite.js'), 'preview', '--config',
-    'web/vite.config.js', '--outDir', path.resolve(REPO_ROOT, dir), '--host', '127.0.0.1', '--port', String(port),
-    '--strictPort', '--bypass-lock'], { cwd: REPO_ROOT, stdio: ['ignore', 'ignore', 'pipe'] }); // two builds at once
+  const child = spawn(
+    process.execPath,
+    [
+      path.join(REPO_ROOT, 'node_modules/vite/bin/vite.js'),
+      'preview',
+      '--config',
+      'web/vite.config.js',
+      '--outDir',
+      path.resolve(REPO_ROOT, dir),
+      '--host',
+      '127.0.0.1',
+      '--port',
+      String(port),
+      '--strictPort',
+      '--bypass-lock',
+    ],
+    { cwd: REPO_ROOT, stdio: ['ignore', 'ignore', 'pipe'] },
+  ); // two builds at once
   let log = '';
-  child.stderr.on('data', (d) => { log += d; });
+  child.stderr.on('data', (d) => {
+    log += d;
+  });
   const url = `http://127.0.0.1:${port}`;
   for (let i = 0; ; i++) {
-    try { if ((await fetch(url)).ok) break; } catch { /* not yet */ }
+    try {
+      if ((await fetch(url)).ok) break;
+    } catch {
+      /* not yet */
+    }
     if (child.exitCode !== null || i > 200) throw new Error(`vite preview of ${dir} did not start: ${log}`);
     await new Promise((r) => setTimeout(r, 150));
   }
-  const stop = () => new Promise((r) => {
-    if (child.exitCode !== null || child.signalCode !== null) { r(); return; }
-    child.once('exit', r);
-    child.kill('SIGTERM');
-  });
+  const stop = () =>
+    new Promise((r) => {
+      if (child.exitCode !== null || child.signalCode !== null) {
+        r();
+        return;
+      }
+      child.once('exit', r);
+      child.kill('SIGTERM');
+    });
   return { url, stop };
 }
 
 async function measure(page, cdp, seconds) {
-  const task = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'TaskDuration').value;
+  const task = async () =>
+    (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'TaskDuration').value;
   await page.evaluate(() => {
     window.benchRaf = 0;
     window.benchFrames = new Set();
-    const loop = () => { window.benchRaf += 1; window.benchFrames.add(document.querySelector('.viewport').dataset.frame);
-      window.benchLoop = requestAnimationFrame(loop); };
+    const loop = () => {
+      window.benchRaf += 1;
+      window.benchFrames.add(document.querySelector('.viewport').dataset.frame);
+      window.benchLoop = requestAnimationFrame(loop);
+    };
     window.benchLoop = requestAnimationFrame(loop);
   });
   const r0 = await page.evaluate(() => window.duetView.renders());
-  const t0 = await task(), w0 = Date.now();
+  const t0 = await task(),
+    w0 = Date.now();
   await page.waitForTimeout(seconds * 1000);
-  const t1 = await task(), w1 = Date.now();
+  const t1 = await task(),
+    w1 = Date.now();
   const out = await page.evaluate(() => {
     cancelAnimationFrame(window.benchLoop);
     return { raf: window.benchRaf, shown: window.benchFrames.size, renders: window.duetView.renders() };
   });
-  const s = (w1 - w0) / 1000, drawn = out.renders - r0;
+  const s = (w1 - w0) / 1000,
+    drawn = out.renders - r0;
   return {
-    seconds: s, drawnPerS: drawn / s, shownPerS: out.shown / s, rafPerS: out.raf / s,
-    mainMsPerS: ((t1 - t0) * 1000) / s, mainMsPerDrawn: drawn ? ((t1 - t0) * 1000) / drawn : null,
+    seconds: s,
+    drawnPerS: drawn / s,
+    shownPerS: out.shown / s,
+    rafPerS: out.raf / s,
+    mainMsPerS: ((t1 - t0) * 1000) / s,
+    mainMsPerDrawn: drawn ? ((t1 - t0) * 1000) / drawn : null,
   };
 }
 
@@ -76,8 +112,14 @@ async function phases(browser, url) {
   try {
     const cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
-    const solved = () => page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
-      && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout: 300_000, polling: 100 });
+    const solved = () =>
+      page.waitForFunction(
+        () =>
+          document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+          document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+        null,
+        { timeout: 300_000, polling: 100 },
+      );
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
     await solved();
     await page.waitForTimeout(3000); // what follows a finished run (the keyframe curve, the naive marks) settles
@@ -88,7 +130,9 @@ async function phases(browser, url) {
     // a solve while playing: a new scale re-solves (the phase covers the solve's first seconds)
     const solves = await page.evaluate(() => Number(document.querySelector('.app').dataset.solves));
     await page.getByRole('slider', { name: 'Lead scale', exact: true }).fill('1.25');
-    await page.waitForFunction((n) => Number(document.querySelector('.app').dataset.solves) > n, solves, { timeout: 30_000 });
+    await page.waitForFunction((n) => Number(document.querySelector('.app').dataset.solves) > n, solves, {
+      timeout: 30_000,
+    });
     rows.solving = await measure(page, cdp, PHASE_S);
     rows.solveOutlasted = await page.evaluate(() => document.querySelector('.app')?.dataset.solvePhase === 'solving');
     return rows;
@@ -121,33 +165,53 @@ const mean = (list, phase, key) => {
   const xs = list.map((r) => r[phase][key]).filter((x) => x !== null);
   return xs.length ? xs.reduce((a, x) => a + x, 0) / xs.length : null;
 };
-const figures = builds.map(([name, dir], b) => ({ name, dir, rounds: runs[b], mean: Object.fromEntries(['paused', 'playing', 'solving']
-  .map((phase) => [phase, Object.fromEntries(['drawnPerS', 'shownPerS', 'rafPerS', 'mainMsPerS', 'mainMsPerDrawn']
-    .map((k) => [k, mean(runs[b], phase, k)]))])) }));
+const figures = builds.map(([name, dir], b) => ({
+  name,
+  dir,
+  rounds: runs[b],
+  mean: Object.fromEntries(
+    ['paused', 'playing', 'solving'].map((phase) => [
+      phase,
+      Object.fromEntries(
+        ['drawnPerS', 'shownPerS', 'rafPerS', 'mainMsPerS', 'mainMsPerDrawn'].map((k) => [k, mean(runs[b], phase, k)]),
+      ),
+    ]),
+  ),
+}));
 if (process.argv.includes('--json')) {
   console.log(JSON.stringify(figures, null, 2));
 } else {
   const f = (x, d = 1) => (x === null || x === undefined ? '–' : x.toFixed(d));
-  console.log(`playback on the demo (${runs[0][0].frames} solver frames at 30 fps), headless Chromium, SwiftShader,`
-    + ` ${PHASE_S} s a phase, ${ROUNDS} round(s), mean over rounds`);
-  console.log('| build | phase | drawn frames/s | playback frames shown/s | rAF/s | main-thread ms/s | main-thread ms/drawn frame |');
+  console.log(
+    `playback on the demo (${runs[0][0].frames} solver frames at 30 fps), headless Chromium, SwiftShader,` +
+      ` ${PHASE_S} s a phase, ${ROUNDS} round(s), mean over rounds`,
+  );
+  console.log(
+    '| build | phase | drawn frames/s | playback frames shown/s | rAF/s | main-thread ms/s | main-thread ms/drawn frame |',
+  );
   console.log('|---|---|---|---|---|---|---|');
   for (const { name, mean: m } of figures) {
     for (const phase of ['paused', 'playing', 'solving']) {
       const r = m[phase];
-      console.log(`| ${name} | ${phase} | ${f(r.drawnPerS)} | ${f(r.shownPerS)} | ${f(r.rafPerS)} | ${f(r.mainMsPerS, 0)} | ${f(r.mainMsPerDrawn)} |`);
+      console.log(
+        `| ${name} | ${phase} | ${f(r.drawnPerS)} | ${f(r.shownPerS)} | ${f(r.rafPerS)} | ${f(r.mainMsPerS, 0)} | ${f(r.mainMsPerDrawn)} |`,
+      );
     }
   }
   for (const { name, mean: m } of figures) {
     const extra = m.playing.mainMsPerS - m.paused.mainMsPerS;
-    console.log(`${name}: playing costs ${f(extra, 0)} ms/s of main-thread time more than paused,`
-      + ` ${f(m.playing.mainMsPerDrawn)} ms per drawn frame while playing`);
+    console.log(
+      `${name}: playing costs ${f(extra, 0)} ms/s of main-thread time more than paused,` +
+        ` ${f(m.playing.mainMsPerDrawn)} ms per drawn frame while playing`,
+    );
   }
   if (figures.length === 2) {
     const [a, c] = figures.map((x) => x.mean);
     const ratio = (x, y) => (x && y ? (y / x).toFixed(2) : '–');
-    console.log(`current / baseline: drawn frames/s playing x${ratio(a.playing.drawnPerS, c.playing.drawnPerS)},`
-      + ` during a solve x${ratio(a.solving.drawnPerS, c.solving.drawnPerS)};`
-      + ` main-thread ms per drawn frame playing x${ratio(a.playing.mainMsPerDrawn, c.playing.mainMsPerDrawn)}`);
+    console.log(
+      `current / baseline: drawn frames/s playing x${ratio(a.playing.drawnPerS, c.playing.drawnPerS)},` +
+        ` during a solve x${ratio(a.solving.drawnPerS, c.solving.drawnPerS)};` +
+        ` main-thread ms per drawn frame playing x${ratio(a.playing.mainMsPerDrawn, c.playing.mainMsPerDrawn)}`,
+    );
   }
 }

@@ -11,8 +11,14 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solve
 import { runNativeEngine } from '../bin/commands/retarget.js';
 
 const args = process.argv.slice(2);
-const weights = Object.fromEntries((args[args.indexOf('--weights') + 1] && args.includes('--weights')
-  ? args[args.indexOf('--weights') + 1].split(',') : []).map((kv) => kv.split('=')).map(([k, v]) => [k, Number(v)]));
+const weights = Object.fromEntries(
+  (args[args.indexOf('--weights') + 1] && args.includes('--weights')
+    ? args[args.indexOf('--weights') + 1].split(',')
+    : []
+  )
+    .map((kv) => kv.split('='))
+    .map(([k, v]) => [k, Number(v)]),
+);
 const only = args.includes('--case') ? args[args.indexOf('--case') + 1].split(',') : PROP_SCENES;
 
 export async function solveProps(name, scale, { props = true, balance = false, extra = {}, scales = null } = {}) {
@@ -20,32 +26,57 @@ export async function solveProps(name, scale, { props = true, balance = false, e
   const scene = makeScene(made.characters);
   scene.props = props ? made.props : [];
   const input = buildSolverInput(scene, { fps: 30 });
-  const text = settingsText({ scale: scales ?? made.characters.map(() => scale), threads: 1, balance, weights: { ...weights, ...extra } });
+  const text = settingsText({
+    scale: scales ?? made.characters.map(() => scale),
+    threads: 1,
+    balance,
+    weights: { ...weights, ...extra },
+  });
   const { report } = await runNativeEngine(encodeSolverInput(input), text, { quiet: true });
   return report;
 }
 
 const f = (v, d = 1) => Number(v).toFixed(d);
 if (import.meta.url === `file://${process.argv[1]}`) {
-  console.log('| case | scale | contact change mm (naive) | pairs | deepest mm (input) | fixed moved mm | rigidity % | bone err % | ms |');
+  console.log(
+    '| case | scale | contact change mm (naive) | pairs | deepest mm (input) | fixed moved mm | rigidity % | bone err % | ms |',
+  );
   console.log('|---|---|---|---|---|---|---|---|---|');
-  for (const name of only) for (const scale of [1.2, 0.8]) {
-    const r = await solveProps(name, scale);
-    const p = r.props.result, n = r.props.naive;
-    console.log(`| ${name} | ${scale} | ${f(p.contactChangeMm)} (${f(n.contactChangeMm)}) | ${p.contactPairs} | ${f(p.penetrationMaxMm)} `
-      + `(${f(p.referencePenetrationMaxMm)}) | ${f(p.fixedDisplacementMaxMm, 3)} | ${f(p.rigidityMaxPct, 3)} | ${f(r.metrics.boneErrorPct, 2)} | ${f(r.timing.totalMs, 0)} |`);
-  }
-  if (only.includes('carry')) {
-    console.log('\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), and the sitter 10 % larger'
-      + ' (a stool it rests on is support), balance off and on, with and without the prop');
-    console.log('| case | scales | props | balance | supported share (naive; input) | worst mm (naive; input) | body-frames | contact change mm |');
-    console.log('|---|---|---|---|---|---|---|---|');
-    for (const [name, scales] of [['carry', [1.1, 1.1]], ['carry', [1.1, 1]], ['sit', [1.1]]]) for (const props of [true, false]) for (const balance of [false, true]) {
-      const r = await solveProps(name, 1.1, { props, balance, scales });
-      const b = r.balance.result, n = r.balance.naive, i = r.balance.input;
-      console.log(`| ${name} | ${scales.join(', ')} | ${props ? 'yes' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% `
-        + `(${f(100 * n.supportedShare)}%; ${f(100 * i.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}; ${f(i.worstMm)}) | ${b.frames} `
-        + `| ${props ? f(r.props.result.contactChangeMm) : '-'} |`);
+  for (const name of only)
+    for (const scale of [1.2, 0.8]) {
+      const r = await solveProps(name, scale);
+      const p = r.props.result,
+        n = r.props.naive;
+      console.log(
+        `| ${name} | ${scale} | ${f(p.contactChangeMm)} (${f(n.contactChangeMm)}) | ${p.contactPairs} | ${f(p.penetrationMaxMm)} ` +
+          `(${f(p.referencePenetrationMaxMm)}) | ${f(p.fixedDisplacementMaxMm, 3)} | ${f(p.rigidityMaxPct, 3)} | ${f(r.metrics.boneErrorPct, 2)} | ${f(r.timing.totalMs, 0)} |`,
+      );
     }
+  if (only.includes('carry')) {
+    console.log(
+      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), and the sitter 10 % larger' +
+        ' (a stool it rests on is support), balance off and on, with and without the prop',
+    );
+    console.log(
+      '| case | scales | props | balance | supported share (naive; input) | worst mm (naive; input) | body-frames | contact change mm |',
+    );
+    console.log('|---|---|---|---|---|---|---|---|');
+    for (const [name, scales] of [
+      ['carry', [1.1, 1.1]],
+      ['carry', [1.1, 1]],
+      ['sit', [1.1]],
+    ])
+      for (const props of [true, false])
+        for (const balance of [false, true]) {
+          const r = await solveProps(name, 1.1, { props, balance, scales });
+          const b = r.balance.result,
+            n = r.balance.naive,
+            i = r.balance.input;
+          console.log(
+            `| ${name} | ${scales.join(', ')} | ${props ? 'yes' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% ` +
+              `(${f(100 * n.supportedShare)}%; ${f(100 * i.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}; ${f(i.worstMm)}) | ${b.frames} ` +
+              `| ${props ? f(r.props.result.contactChangeMm) : '-'} |`,
+          );
+        }
   }
 }

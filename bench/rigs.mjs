@@ -12,8 +12,12 @@ import { spawnSync } from 'node:child_process';
 import { cmuTakes, repoRoot } from '../tests/data-dir.js';
 
 const RIGS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
-const arg = (k, d) => { const i = process.argv.indexOf(`--${k}`); return i > 0 ? process.argv[i + 1] : d; };
-const engine = arg('engine', 'native'), only = arg('take', null);
+const arg = (k, d) => {
+  const i = process.argv.indexOf(`--${k}`);
+  return i > 0 ? process.argv[i + 1] : d;
+};
+const engine = arg('engine', 'native'),
+  only = arg('take', null);
 const OWN = new Set(['--engine', '--take']);
 const passed = process.argv.slice(2).filter((a, i, all) => !OWN.has(a) && !OWN.has(all[i - 1]));
 export const RIG_OPTIONS = ['--clean-foot-skate'];
@@ -26,8 +30,23 @@ export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = RI
   const dir = fs.mkdtempSync(path.join(outDir, 'rigs-'));
   const report = path.join(dir, 'report.json');
   const rig = (n) => path.join(repoRoot, 'tests/fixtures/rigs', `${n}.glb`);
-  const args = ['retarget', A, B, '--target', `0=${rig(rigA)}`, '--target', `1=${rig(rigB)}`, '--engine', eng,
-    '--out', dir, '--report', report, '--quiet', ...extra];
+  const args = [
+    'retarget',
+    A,
+    B,
+    '--target',
+    `0=${rig(rigA)}`,
+    '--target',
+    `1=${rig(rigB)}`,
+    '--engine',
+    eng,
+    '--out',
+    dir,
+    '--report',
+    report,
+    '--quiet',
+    ...extra,
+  ];
   const r = spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(r.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
@@ -39,15 +58,22 @@ export function runPair([A, B], [rigA, rigB], { engine: eng = engine, extra = RI
 export function figures(rep) {
   const m = rep.rigMetrics;
   return {
-    take: rep.characters.map((c) => c.name).join('+'), rigs: rep.characters.map((c) => c.target.rig).join('+'),
-    contactMm: m.result.contactErrorMm, naiveContactMm: m.naive.contactErrorMm,
+    take: rep.characters.map((c) => c.name).join('+'),
+    rigs: rep.characters.map((c) => c.target.rig).join('+'),
+    contactMm: m.result.contactErrorMm,
+    naiveContactMm: m.naive.contactErrorMm,
     contactPairFrames: m.result.contactPairFrames,
-    boneMeanPct: m.solved.boneError.map((b) => b.meanPct), boneMaxPct: m.solved.boneError.map((b) => b.maxPct),
+    boneMeanPct: m.solved.boneError.map((b) => b.meanPct),
+    boneMaxPct: m.solved.boneError.map((b) => b.maxPct),
     mappedBoneMaxPct: m.solved.mappedBoneError?.map((b) => b.maxPct) ?? [],
-    footSlideMm: m.result.footSlideMm, footSlideMaxMm: m.result.footSlideMaxMm, naiveFootSlideMm: m.naive.footSlideMm,
-    penetrationMm: m.result.penetrationMaxMm, naivePenetrationMm: m.naive.penetrationMaxMm,
+    footSlideMm: m.result.footSlideMm,
+    footSlideMaxMm: m.result.footSlideMaxMm,
+    naiveFootSlideMm: m.naive.footSlideMm,
+    penetrationMm: m.result.penetrationMaxMm,
+    naivePenetrationMm: m.naive.penetrationMaxMm,
     inputPenetrationMm: m.reference.penetrationMaxMm,
-    rigDeviationMm: rep.characters.map((c) => c.target.rigMaxDeviationMm), totalMs: rep.timing.totalMs,
+    rigDeviationMm: rep.characters.map((c) => c.target.rigMaxDeviationMm),
+    totalMs: rep.timing.totalMs,
   };
 }
 
@@ -62,13 +88,24 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     process.stderr.write(`${row.take} on ${row.rigs}: ${contact}\n`);
   });
   const f = (x, d = 1) => (x === null || x === undefined ? '-' : x.toFixed(d));
-  const head = ['take', 'rigs', 'contact error mm (naive copy)', 'bone error vs rig mean % (max; max of mapped bones)',
-    'foot slide mm mean/max (naive)', 'deepest overlap mm (naive, input)', 'rig vs solve max mm'];
-  const cells = (r) => [r.take, r.rigs, `${f(r.contactMm)} (${f(r.naiveContactMm)})`,
+  const head = [
+    'take',
+    'rigs',
+    'contact error mm (naive copy)',
+    'bone error vs rig mean % (max; max of mapped bones)',
+    'foot slide mm mean/max (naive)',
+    'deepest overlap mm (naive, input)',
+    'rig vs solve max mm',
+  ];
+  const cells = (r) => [
+    r.take,
+    r.rigs,
+    `${f(r.contactMm)} (${f(r.naiveContactMm)})`,
     r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)}; ${f(r.mappedBoneMaxPct[k], 1)})`).join(', '),
     `${f(r.footSlideMm, 2)}/${f(r.footSlideMaxMm, 1)} (${f(r.naiveFootSlideMm, 1)})`,
     `${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)})`,
-    r.rigDeviationMm.map((x) => f(x)).join(', ')];
+    r.rigDeviationMm.map((x) => f(x)).join(', '),
+  ];
   const line = (xs) => `| ${xs.join(' | ')} |`;
   const md = [line(head), line(head.map(() => '---')), ...rows.map((r) => line(cells(r)))];
   fs.writeFileSync(path.join(outDir, 'rigs.md'), `${md.join('\n')}\n`);

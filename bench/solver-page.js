@@ -10,15 +10,23 @@ import { repoRoot } from '../tests/data-dir.js';
 import { encodeSolverInput } from '../core/solver/solver-input.js';
 
 const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm' };
-const wasmRoot = () => (process.env.DUET_WASM_DIR ? path.dirname(process.env.DUET_WASM_DIR) : path.join(repoRoot, 'public'));
+const wasmRoot = () =>
+  process.env.DUET_WASM_DIR ? path.dirname(process.env.DUET_WASM_DIR) : path.join(repoRoot, 'public');
 
 /** withSolverPage(input, pageJs, fn(page, browser)) -> fn's result. */
 export async function withSolverPage(input, pageJs, fn) {
   const scene = Buffer.from(encodeSolverInput(input));
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://x').pathname;
-    const headers = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp', 'Cache-Control': 'no-store' };
-    const send = (type, body) => { res.writeHead(200, { ...headers, 'Content-Type': type }); res.end(body); };
+    const headers = {
+      'Cross-Origin-Opener-Policy': 'same-origin',
+      'Cross-Origin-Embedder-Policy': 'require-corp',
+      'Cache-Control': 'no-store',
+    };
+    const send = (type, body) => {
+      res.writeHead(200, { ...headers, 'Content-Type': type });
+      res.end(body);
+    };
     if (url === '/') return send('text/html', '<script type="module" src="/page.js"></script>');
     if (url === '/page.js') return send('text/javascript', pageJs);
     if (url === '/scene.bin') return send('application/octet-stream', scene);
@@ -26,12 +34,25 @@ export async function withSolverPage(input, pageJs, fn) {
     if (url.startsWith('/wasm/')) file = path.join(wasmRoot(), url);
     else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
     else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
-    if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end(); return; }
+    if (!file || !fs.existsSync(file)) {
+      res.writeHead(404, headers);
+      res.end();
+      return;
+    }
     send(TYPES[path.extname(file)] || 'application/octet-stream', fs.readFileSync(file));
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', headless: true,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'] });
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
+  });
   try {
     const page = await browser.newPage();
     await page.goto(`http://127.0.0.1:${server.address().port}/`);

@@ -20,9 +20,21 @@ fs.mkdirSync(outDir, { recursive: true });
 const cmu = cmuFiles().map((f) => ({ name: path.basename(f), bytes: fs.readFileSync(f) }));
 function clip(i) {
   if (i % 10 === 0) return cmu[(i / 10) % cmu.length];
-  const lines = ['HIERARCHY', 'ROOT Hips', '{', '  OFFSET 0 0 0',
-    '  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation', '  End Site', '  {',
-    '    OFFSET 0 10 0', '  }', '}', 'MOTION', `Frames: ${20 + (i % 50)}`, 'Frame Time: 0.033333'];
+  const lines = [
+    'HIERARCHY',
+    'ROOT Hips',
+    '{',
+    '  OFFSET 0 0 0',
+    '  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation',
+    '  End Site',
+    '  {',
+    '    OFFSET 0 10 0',
+    '  }',
+    '}',
+    'MOTION',
+    `Frames: ${20 + (i % 50)}`,
+    'Frame Time: 0.033333',
+  ];
   for (let f = 0; f < 20 + (i % 50); f++) lines.push(`${f} ${i} 0 0 0 0`);
   return { name: `b${i}.bvh`, bytes: Buffer.from(lines.join('\n') + '\n') };
 }
@@ -32,19 +44,21 @@ async function run(urls) {
   let next = 0;
   let failed = 0;
   const t0 = performance.now();
-  await Promise.all(Array.from({ length: CONCURRENCY }, async () => {
-    while (next < N) {
-      const i = next++;
-      const c = clip(i);
-      const form = new FormData();
-      form.append('file', new Blob([c.bytes]), c.name);
-      const s = performance.now();
-      const res = await fetch(`${urls[i % urls.length]}/api/clips`, { method: 'POST', body: form });
-      await res.arrayBuffer();
-      if (res.status !== 201) failed++;
-      lat.push(performance.now() - s);
-    }
-  }));
+  await Promise.all(
+    Array.from({ length: CONCURRENCY }, async () => {
+      while (next < N) {
+        const i = next++;
+        const c = clip(i);
+        const form = new FormData();
+        form.append('file', new Blob([c.bytes]), c.name);
+        const s = performance.now();
+        const res = await fetch(`${urls[i % urls.length]}/api/clips`, { method: 'POST', body: form });
+        await res.arrayBuffer();
+        if (res.status !== 201) failed++;
+        lat.push(performance.now() - s);
+      }
+    }),
+  );
   const secs = (performance.now() - t0) / 1000;
   lat.sort((a, b) => a - b);
   const q = (p) => lat[Math.min(lat.length - 1, Math.floor(p * lat.length))];
@@ -65,8 +79,11 @@ async function withServers(count, env, fn) {
 const rows = [];
 const dataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-bench-'));
 try {
-  rows.push({ store: 'embedded (SQLite + files)', processes: 1,
-    ...(await withServers(1, () => ({ DATA_DIR: dataDir }), run)) });
+  rows.push({
+    store: 'embedded (SQLite + files)',
+    processes: 1,
+    ...(await withServers(1, () => ({ DATA_DIR: dataDir }), run)),
+  });
 } finally {
   fs.rmSync(dataDir, { recursive: true, force: true });
 }
@@ -86,8 +103,11 @@ const md = [
   '',
   '| store | processes | uploads/s | p50 ms | p95 ms | failed |',
   '|---|---|---|---|---|---|',
-  ...rows.map((r) => `| ${r.store} | ${r.processes} | ${r.uploadsPerSecond.toFixed(1)} | ${r.p50Ms.toFixed(1)} | ` +
-    `${r.p95Ms.toFixed(1)} | ${r.failed} |`),
+  ...rows.map(
+    (r) =>
+      `| ${r.store} | ${r.processes} | ${r.uploadsPerSecond.toFixed(1)} | ${r.p50Ms.toFixed(1)} | ` +
+      `${r.p95Ms.toFixed(1)} | ${r.failed} |`,
+  ),
   '',
   'The embedded store is one process by design (SQLite and the data folder belong to it).',
 ].join('\n');

@@ -23,7 +23,10 @@ fs.mkdirSync(outDir, { recursive: true });
 const MR = { method: 'mr', lv0: 10, lv1: 5 };
 const f1 = (v) => (v === null || v === undefined ? '-' : v.toFixed(1));
 const lines = [];
-const say = (s = '') => { lines.push(s); console.log(s); };
+const say = (s = '') => {
+  lines.push(s);
+  console.log(s);
+};
 
 // cold: the first solve of a freshly preprocessed scene; warm: a re-solve with the
 // factorisations reused. Each is the fastest of three, as this machine is shared and noisy.
@@ -32,7 +35,8 @@ const fastest = (timings) => timings.sort((a, b) => a.totalMs - b.totalMs)[0];
 
 async function nativeTimes(bytes, settings) {
   const colds = [];
-  for (let i = 0; i < COLD_RUNS; i++) colds.push((await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 1 })).report.timing);
+  for (let i = 0; i < COLD_RUNS; i++)
+    colds.push((await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 1 })).report.timing);
   const warm = (await runNativeEngine(bytes, settingsText(settings), { quiet: true, repeat: 4 })).report.timing;
   return { cold: fastest(colds), warm };
 }
@@ -40,21 +44,26 @@ async function nativeTimes(bytes, settings) {
 function wasmTimes(module, bytes, settings) {
   const text = settingsText(settings);
   const colds = [];
-  let warm = null, preprocessMs = 0;
+  let warm = null,
+    preprocessMs = 0;
   for (let i = 0; i < COLD_RUNS; i++) {
     const solver = createWasmSolver(module, bytes);
     try {
       colds.push(solver.run(text).report.timing);
       preprocessMs = solver.preprocessMs;
       if (i === COLD_RUNS - 1) warm = fastest([1, 2, 3].map(() => solver.run(text).report.timing));
-    } finally { solver.dispose(); }
+    } finally {
+      solver.dispose();
+    }
   }
   return { cold: fastest(colds), warm, preprocessMs };
 }
 
 const module = await loadDuetModule({ poolSize: Math.max(2, os.availableParallelism()) });
 try {
-  say(`# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n`);
+  say(
+    `# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n`,
+  );
   say('## 1. WASM / native, MR (10,5), one thread\n');
   say('| Take | Frames | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
   say('|---|---|---|---|---|---|---|---|');
@@ -74,7 +83,9 @@ try {
     const st = { ...MR, scale: [1.1, 0.9], threads: 1 };
     const n = await nativeTimes(bytes, st);
     const w = wasmTimes(module, bytes, st);
-    say(`| ${take} | ${input.frames} | ${f1(n.cold.totalMs)} | ${f1(w.cold.totalMs)} | ${(w.cold.totalMs / n.cold.totalMs).toFixed(2)} | ${f1(n.warm.totalMs)} | ${f1(w.warm.totalMs)} | ${(w.warm.totalMs / n.warm.totalMs).toFixed(2)} |`);
+    say(
+      `| ${take} | ${input.frames} | ${f1(n.cold.totalMs)} | ${f1(w.cold.totalMs)} | ${(w.cold.totalMs / n.cold.totalMs).toFixed(2)} | ${f1(n.warm.totalMs)} | ${f1(w.warm.totalMs)} | ${(w.warm.totalMs / n.warm.totalMs).toFixed(2)} |`,
+    );
   }
 
   say('\n## 2. Lv1 speed-up from 1 to 2 threads (20 s ping-pong of the longest take, warm)\n');
@@ -89,11 +100,15 @@ try {
   say(`| WASM | ${f1(w1.lv1Ms)} | ${f1(w2.lv1Ms)} | ${(w1.lv1Ms / w2.lv1Ms).toFixed(2)} |`);
 
   say('\n## 3. Cost against clip length, native, one thread, MR (10,5)\n');
-  say('| Clip (s) | Frames | preprocess | Lv0 | Lv1 | total cold | total warm | Lv1 ms/frame/iteration |\n|---|---|---|---|---|---|---|---|');
+  say(
+    '| Clip (s) | Frames | preprocess | Lv0 | Lv1 | total cold | total warm | Lv1 ms/frame/iteration |\n|---|---|---|---|---|---|---|---|',
+  );
   for (const seconds of [5, 10, 20, 40]) {
     const inp = pingPongInput(longest, seconds * 30);
     const t = await nativeTimes(encodeSolverInput(inp), { ...MR, scale: [1.1, 0.9], threads: 1 });
-    say(`| ${seconds} | ${inp.frames} | ${f1(t.cold.preprocessMs)} | ${f1(t.cold.lv0Ms)} | ${f1(t.cold.lv1Ms)} | ${f1(t.cold.totalMs)} | ${f1(t.warm.totalMs)} | ${(t.warm.lv1Ms / (inp.frames * 5)).toFixed(3)} |`);
+    say(
+      `| ${seconds} | ${inp.frames} | ${f1(t.cold.preprocessMs)} | ${f1(t.cold.lv0Ms)} | ${f1(t.cold.lv1Ms)} | ${f1(t.cold.totalMs)} | ${f1(t.warm.totalMs)} | ${(t.warm.lv1Ms / (inp.frames * 5)).toFixed(3)} |`,
+    );
   }
 
   say('\n## 4. In headless Chromium, 10 s clip (ping-pong of the longest take), after a scale change\n');
@@ -104,7 +119,9 @@ try {
   say(`| whole MR (10,5) | ${f1(b.doneMs)} ms | 3470 ms |`);
   say(`| Lv1 per frame per iteration | ${(b.lv1Ms / (300 * 5)).toFixed(3)} ms | 6.12 ms |`);
   say(`| real-time factor (clip s solved per wall s) | ${(10 / (b.doneMs / 1000)).toFixed(1)} | - |`);
-  say(`| keeps ahead of 30 fps playback from the first frame | ${b.aheadOfPlayback ? 'yes' : 'no'} (every window solved before playback reaches it, starting when Lv0 is done) | - |`);
+  say(
+    `| keeps ahead of 30 fps playback from the first frame | ${b.aheadOfPlayback ? 'yes' : 'no'} (every window solved before playback reaches it, starting when Lv0 is done) | - |`,
+  );
   say(`| threads | ${b.threads} | - |`);
 
   say('\n## 5. Memory: 60 s clip in the fixed 512 MiB module\n');
@@ -114,7 +131,9 @@ try {
     const solver = createWasmSolver(module, encodeSolverInput(long60));
     const r = solver.run(settingsText({ ...MR, scale: [1.1, 0.9], threads: 2 }));
     solver.dispose();
-    say(`60 s (1800 frames): solved in ${f1(r.report.timing.totalMs)} ms within the ${(heapBefore / 1048576).toFixed(0)} MiB heap.`);
+    say(
+      `60 s (1800 frames): solved in ${f1(r.report.timing.totalMs)} ms within the ${(heapBefore / 1048576).toFixed(0)} MiB heap.`,
+    );
   } catch (e) {
     say(`60 s (1800 frames): ${e.message}`);
   }

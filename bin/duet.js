@@ -18,10 +18,19 @@ commands:
   worker                                                    solve queued batch jobs (needs DATABASE_URL)`;
 
 // `duet ... | head` closes stdout early: that is the reader's choice, not an error.
-process.stdout.on('error', (e) => { if (e.code === 'EPIPE') process.exit(0); throw e; });
+process.stdout.on('error', (e) => {
+  if (e.code === 'EPIPE') process.exit(0);
+  throw e;
+});
 
 const [cmd, ...args] = process.argv.slice(2);
-const commands = { retarget: retargetCommand, info: infoCommand, map: mapCommand, batch: batchCommand, worker: workerCommand };
+const commands = {
+  retarget: retargetCommand,
+  info: infoCommand,
+  map: mapCommand,
+  batch: batchCommand,
+  worker: workerCommand,
+};
 if (!cmd || cmd === '--help' || cmd === '-h') {
   console.log(USAGE);
   process.exit(cmd ? 0 : 2);

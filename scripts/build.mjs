@@ -39,7 +39,13 @@ for (const a of args) {
   }
 }
 if (flag('help')) {
-  console.log(fs.readFileSync(fileURLToPath(import.meta.url), 'utf8').split('\n').slice(1, 20).join('\n'));
+  console.log(
+    fs
+      .readFileSync(fileURLToPath(import.meta.url), 'utf8')
+      .split('\n')
+      .slice(1, 20)
+      .join('\n'),
+  );
   process.exit(0);
 }
 const FORCE = flag('force');
@@ -122,7 +128,9 @@ function run(step, cmd, argv, { cwd = root, env = {} } = {}) {
       const tail = ((r.stdout || '') + (r.stderr || '')).trimEnd().split('\n').slice(-25).join('\n');
       console.error(tail);
     }
-    throw new BuildError(`${path.basename(cmd)} exited with ${r.status ?? r.signal} (log: ${path.relative(root, log)})`);
+    throw new BuildError(
+      `${path.basename(cmd)} exited with ${r.status ?? r.signal} (log: ${path.relative(root, log)})`,
+    );
   }
   return r;
 }
@@ -133,7 +141,9 @@ function which(cmd) {
     try {
       fs.accessSync(p, fs.constants.X_OK);
       return p;
-    } catch { /* next */ }
+    } catch {
+      /* next */
+    }
   }
   return null;
 }
@@ -161,8 +171,10 @@ function copyIfChanged(src, dst) {
 // the tools
 
 const home = os.homedir();
-const rustupCargo = [process.env.CARGO_HOME && path.join(process.env.CARGO_HOME, 'bin', 'cargo'),
-  path.join(home, '.cargo', 'bin', 'cargo')].find((p) => p && fs.existsSync(p));
+const rustupCargo = [
+  process.env.CARGO_HOME && path.join(process.env.CARGO_HOME, 'bin', 'cargo'),
+  path.join(home, '.cargo', 'bin', 'cargo'),
+].find((p) => p && fs.existsSync(p));
 const hostCargo = rustupCargo || which('cargo');
 const debCargo = '/usr/bin/cargo';
 const debRustc = '/usr/bin/rustc';
@@ -179,8 +191,15 @@ const SPADE_INPUTS = ['wasm/spade/Cargo.toml', 'wasm/spade/Cargo.lock', 'wasm/sp
 const spadeHostLib = B('spade-host', 'release', 'libduet_spade.a');
 const spadeWasmLib = B('spade-wasm', 'wasm32-unknown-unknown', 'release', 'libduet_spade.a');
 // the settings schema, the boundary's codes and their generator make the engine's generated headers
-const ENGINE_INPUTS = ['wasm/CMakeLists.txt', 'wasm/cmake', 'wasm/src', 'wasm/tools', 'core/solver/settings-schema.js',
-  'core/solver/engine-codes.js', 'scripts/gen-engine-headers.mjs'];
+const ENGINE_INPUTS = [
+  'wasm/CMakeLists.txt',
+  'wasm/cmake',
+  'wasm/src',
+  'wasm/tools',
+  'core/solver/settings-schema.js',
+  'core/solver/engine-codes.js',
+  'scripts/gen-engine-headers.mjs',
+];
 
 const steps = [
   {
@@ -189,8 +208,10 @@ const steps = [
     inputs: () => fingerprint(SPADE_INPUTS, { tool: hostCargo && version(hostCargo) }),
     build() {
       if (!hostCargo) throw new BuildError('cargo not found (run scripts/setup.sh)');
-      run('spade-host', hostCargo, ['build', '--release', '-j', JOBS, '--target-dir', B('spade-host')],
-        { cwd: R('wasm/spade'), env: { CARGO_TERM_COLOR: 'never' } });
+      run('spade-host', hostCargo, ['build', '--release', '-j', JOBS, '--target-dir', B('spade-host')], {
+        cwd: R('wasm/spade'),
+        env: { CARGO_TERM_COLOR: 'never' },
+      });
     },
   },
   {
@@ -199,25 +220,56 @@ const steps = [
     inputs: () => fingerprint(SPADE_INPUTS, { tool: version(debRustc), flags: debEnv.RUSTFLAGS }),
     build() {
       if (!fs.existsSync(debCargo) || !fs.existsSync(debRustc)) {
-        throw new BuildError('Debian cargo/rustc missing (apt-get install rustc-web cargo-web rust-web-src lld-22; scripts/setup.sh does)');
+        throw new BuildError(
+          'Debian cargo/rustc missing (apt-get install rustc-web cargo-web rust-web-src lld-22; scripts/setup.sh does)',
+        );
       }
-      run('spade-wasm', debCargo, ['-Zbuild-std=std,panic_abort', 'rustc', '--release', '-j', JOBS,
-        '--target', 'wasm32-unknown-unknown', '--lib', '--crate-type', 'staticlib', '--target-dir', B('spade-wasm')],
-      { cwd: R('wasm/spade'), env: debEnv });
+      run(
+        'spade-wasm',
+        debCargo,
+        [
+          '-Zbuild-std=std,panic_abort',
+          'rustc',
+          '--release',
+          '-j',
+          JOBS,
+          '--target',
+          'wasm32-unknown-unknown',
+          '--lib',
+          '--crate-type',
+          'staticlib',
+          '--target-dir',
+          B('spade-wasm'),
+        ],
+        { cwd: R('wasm/spade'), env: debEnv },
+      );
     },
   },
   {
     name: 'native',
     outputs: [B('native', 'duet-native'), B('native', 'libduet_core.a')],
-    inputs: () => fingerprint([...ENGINE_INPUTS, 'wasm/tests', 'build/spade-host/release/libduet_spade.a'],
-      { cxx: version('c++'), cmake: version('cmake') }),
+    inputs: () =>
+      fingerprint([...ENGINE_INPUTS, 'wasm/tests', 'build/spade-host/release/libduet_spade.a'], {
+        cxx: version('c++'),
+        cmake: version('cmake'),
+      }),
     build() {
       const dir = B('native');
-      const cacheOk = fs.existsSync(path.join(dir, 'build.ninja')) &&
+      const cacheOk =
+        fs.existsSync(path.join(dir, 'build.ninja')) &&
         fs.readFileSync(path.join(dir, 'CMakeCache.txt'), 'utf8').includes(`DUET_SPADE_LIB:FILEPATH=${spadeHostLib}`);
       if (!cacheOk) {
-        run('native', 'cmake', ['-S', R('wasm'), '-B', dir, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=Release',
-          `-DDUET_SPADE_LIB=${spadeHostLib}`, '-DDUET_BUILD_TESTS=ON']);
+        run('native', 'cmake', [
+          '-S',
+          R('wasm'),
+          '-B',
+          dir,
+          '-G',
+          'Ninja',
+          '-DCMAKE_BUILD_TYPE=Release',
+          `-DDUET_SPADE_LIB=${spadeHostLib}`,
+          '-DDUET_BUILD_TESTS=ON',
+        ]);
       }
       run('native', 'cmake', ['--build', dir, '-j', JOBS]);
     },
@@ -225,20 +277,45 @@ const steps = [
   {
     name: 'wasm',
     outputs: ['duet.js', 'duet.mjs', 'duet.wasm', 'duet.worker.js', 'package.json'].map((f) => R('public', 'wasm', f)),
-    inputs: () => fingerprint([...ENGINE_INPUTS, 'build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a'],
-      { emcc: version('emcc'), pool: POOL }),
+    inputs: () =>
+      fingerprint([...ENGINE_INPUTS, 'build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a'], {
+        emcc: version('emcc'),
+        pool: POOL,
+      }),
     build() {
-      if (!which('emcc') || !which('emcmake')) throw new BuildError('emcc not found (apt-get install emscripten; scripts/setup.sh does)');
+      if (!which('emcc') || !which('emcmake'))
+        throw new BuildError('emcc not found (apt-get install emscripten; scripts/setup.sh does)');
       const dir = B('wasm');
       const env = { NODE_PATH: nodePath() };
-      const cache = fs.existsSync(path.join(dir, 'CMakeCache.txt')) ? fs.readFileSync(path.join(dir, 'CMakeCache.txt'), 'utf8') : '';
-      if (!fs.existsSync(path.join(dir, 'build.ninja')) || !cache.includes(`DUET_SPADE_LIB:FILEPATH=${spadeWasmLib}`) ||
-          !cache.includes(`DUET_PTHREAD_POOL_SIZE:STRING=${POOL}\n`)) {
-        run('wasm', 'emcmake', ['cmake', '-S', R('wasm'), '-B', dir, '-G', 'Ninja', '-DCMAKE_BUILD_TYPE=Release',
-          `-DDUET_SPADE_LIB=${spadeWasmLib}`, `-DDUET_PTHREAD_POOL_SIZE=${POOL}`], { env });
+      const cache = fs.existsSync(path.join(dir, 'CMakeCache.txt'))
+        ? fs.readFileSync(path.join(dir, 'CMakeCache.txt'), 'utf8')
+        : '';
+      if (
+        !fs.existsSync(path.join(dir, 'build.ninja')) ||
+        !cache.includes(`DUET_SPADE_LIB:FILEPATH=${spadeWasmLib}`) ||
+        !cache.includes(`DUET_PTHREAD_POOL_SIZE:STRING=${POOL}\n`)
+      ) {
+        run(
+          'wasm',
+          'emcmake',
+          [
+            'cmake',
+            '-S',
+            R('wasm'),
+            '-B',
+            dir,
+            '-G',
+            'Ninja',
+            '-DCMAKE_BUILD_TYPE=Release',
+            `-DDUET_SPADE_LIB=${spadeWasmLib}`,
+            `-DDUET_PTHREAD_POOL_SIZE=${POOL}`,
+          ],
+          { env },
+        );
       }
       run('wasm', 'cmake', ['--build', dir, '-j', JOBS], { env });
-      for (const f of ['duet.js', 'duet.wasm', 'duet.worker.js']) copyIfChanged(path.join(dir, f), R('public', 'wasm', f));
+      for (const f of ['duet.js', 'duet.wasm', 'duet.worker.js'])
+        copyIfChanged(path.join(dir, f), R('public', 'wasm', f));
       // duet.mjs: the same script as an ES module, for module workers under a CSP without
       // 'unsafe-eval' (a module worker cannot importScripts). The pthread workers keep duet.js.
       const mjs = fs.readFileSync(path.join(dir, 'duet.js'), 'utf8') + '\nexport default createDuetModule;\n';
@@ -271,8 +348,9 @@ const steps = [
       if (!fs.existsSync(vite)) throw new BuildError('node_modules/vite missing (run scripts/setup.sh)');
       const fp = fingerprint(['web', 'core', 'public', 'package-lock.json'], { node: process.version });
       if (upToDate('web', fp, [B('web', 'index.html')])) return 'up to date';
-      run('web', process.execPath, [vite, 'build', '--config', config, '--outDir', B('web'), '--emptyOutDir'],
-        { env: { NODE_ENV: 'production' } });
+      run('web', process.execPath, [vite, 'build', '--config', config, '--outDir', B('web'), '--emptyOutDir'], {
+        env: { NODE_ENV: 'production' },
+      });
       stamp('web', fingerprint(['web', 'core', 'public', 'package-lock.json'], { node: process.version }));
       return 'built';
     },
@@ -296,7 +374,8 @@ for (const step of steps) {
         what = 'up to date';
       } else {
         step.build();
-        for (const o of step.outputs) if (!fs.existsSync(o)) throw new BuildError(`expected output ${path.relative(root, o)} is missing`);
+        for (const o of step.outputs)
+          if (!fs.existsSync(o)) throw new BuildError(`expected output ${path.relative(root, o)} is missing`);
         stamp(step.name, step.inputs()); // re-read: the build itself may touch inputs (Cargo.lock)
         what = 'built';
       }

@@ -32,7 +32,9 @@ function parseBinary(u8) {
   const headerSize = wide ? 25 : 13;
 
   function array(at, type) {
-    const count = dv.getUint32(at, true), encoding = dv.getUint32(at + 4, true), length = dv.getUint32(at + 8, true);
+    const count = dv.getUint32(at, true),
+      encoding = dv.getUint32(at + 4, true),
+      length = dv.getUint32(at + 8, true);
     let data = u8.subarray(at + 12, at + 12 + length);
     if (encoding === 1) data = new Uint8Array(inflateSync(data));
     const view = new DataView(data.buffer, data.byteOffset, data.byteLength);
@@ -67,20 +69,40 @@ function parseBinary(u8) {
         continue;
       }
       switch (type) {
-        case 'Y': props.push({ type: 'n', v: String(dv.getInt16(p, true)) }); p += 2; break;
-        case 'C': props.push({ type: 'bool', v: u8[p] ? 'T' : 'F' }); p += 1; break;
-        case 'I': props.push({ type: 'n', v: String(dv.getInt32(p, true)) }); p += 4; break;
-        case 'F': props.push({ type: 'n', v: float32Text(dv.getFloat32(p, true)) }); p += 4; break;
-        case 'D': props.push({ type: 'n', v: String(dv.getFloat64(p, true)) }); p += 8; break;
-        case 'L': props.push({ type: 'n', v: dv.getBigInt64(p, true).toString() }); p += 8; break;
-        case 'S': case 'R': {
+        case 'Y':
+          props.push({ type: 'n', v: String(dv.getInt16(p, true)) });
+          p += 2;
+          break;
+        case 'C':
+          props.push({ type: 'bool', v: u8[p] ? 'T' : 'F' });
+          p += 1;
+          break;
+        case 'I':
+          props.push({ type: 'n', v: String(dv.getInt32(p, true)) });
+          p += 4;
+          break;
+        case 'F':
+          props.push({ type: 'n', v: float32Text(dv.getFloat32(p, true)) });
+          p += 4;
+          break;
+        case 'D':
+          props.push({ type: 'n', v: String(dv.getFloat64(p, true)) });
+          p += 8;
+          break;
+        case 'L':
+          props.push({ type: 'n', v: dv.getBigInt64(p, true).toString() });
+          p += 8;
+          break;
+        case 'S':
+        case 'R': {
           const n = dv.getUint32(p, true);
           const bytes = u8.subarray(p + 4, p + 4 + n);
           props.push(type === 'S' ? { type: 'str', v: new TextDecoder().decode(bytes) } : { type: 'raw' });
           p += 4 + n;
           break;
         }
-        default: throw new Error(`unknown property type ${type} in ${name}`);
+        default:
+          throw new Error(`unknown property type ${type} in ${name}`);
       }
     }
     const children = [];
@@ -139,15 +161,22 @@ function write(nodes, depth, out) {
 export function fbxToAscii(u8) {
   const { version, nodes } = parseBinary(u8);
   const v = `${Math.floor(version / 1000)}.${Math.floor(version / 100) % 10}.0`;
-  const out = [`; FBX ${v} project file`, '; Converted from binary by Duet scripts/fbx-to-ascii.mjs',
-    '; ----------------------------------------------------', ''];
+  const out = [
+    `; FBX ${v} project file`,
+    '; Converted from binary by Duet scripts/fbx-to-ascii.mjs',
+    '; ----------------------------------------------------',
+    '',
+  ];
   write(nodes, 0, out);
   return out.join('\n') + '\n';
 }
 
 if (process.argv[1] && process.argv[1].endsWith('fbx-to-ascii.mjs')) {
   const [input, output] = process.argv.slice(2);
-  if (!input || !output) { console.error('usage: node scripts/fbx-to-ascii.mjs IN.fbx OUT.fbx'); process.exit(2); }
+  if (!input || !output) {
+    console.error('usage: node scripts/fbx-to-ascii.mjs IN.fbx OUT.fbx');
+    process.exit(2);
+  }
   writeFileSync(output, fbxToAscii(new Uint8Array(readFileSync(input))));
   console.log(`fbx-to-ascii: wrote ${output}`);
 }

@@ -21,10 +21,14 @@ const pad4 = (n) => (n + 3) & ~3;
 export function bigRigGLB(vertices = 300_000) {
   const rows = Math.max(2, Math.ceil(vertices / COLUMNS));
   const n = rows * COLUMNS;
-  const positions = new Float32Array(3 * n), joints = new Uint16Array(4 * n), weights = new Float32Array(4 * n);
+  const positions = new Float32Array(3 * n),
+    joints = new Uint16Array(4 * n),
+    weights = new Float32Array(4 * n);
   for (let r = 0; r < rows; r++) {
     const y = (HEIGHT * r) / (rows - 1);
-    const s = (y / HEIGHT) * (JOINTS - 1), lo = Math.min(JOINTS - 2, Math.floor(s)), t = s - lo;
+    const s = (y / HEIGHT) * (JOINTS - 1),
+      lo = Math.min(JOINTS - 2, Math.floor(s)),
+      t = s - lo;
     for (let c = 0; c < COLUMNS; c++) {
       const v = r * COLUMNS + c;
       positions.set([(c / (COLUMNS - 1) - 0.5) * 0.4, y, 0], 3 * v);
@@ -49,9 +53,13 @@ export function bigRigGLB(vertices = 300_000) {
   const parts = [positions, joints, weights, indices, ibm];
   const offsets = [];
   let length = 0;
-  for (const p of parts) { offsets.push(length); length += pad4(p.byteLength); }
+  for (const p of parts) {
+    offsets.push(length);
+    length += pad4(p.byteLength);
+  }
   const views = parts.map((p, i) => ({ buffer: 0, byteOffset: offsets[i], byteLength: p.byteLength }));
-  const min = [-0.2, 0, 0], max = [0.2, HEIGHT, 0];
+  const min = [-0.2, 0, 0],
+    max = [0.2, HEIGHT, 0];
   const json = {
     asset: { version: '2.0', generator: 'duet scripts/make-big-rig.mjs' },
     scene: 0,
@@ -79,18 +87,25 @@ export function bigRigGLB(vertices = 300_000) {
   const total = 12 + 8 + jsonLength + 8 + length;
   const out = new Uint8Array(total);
   const dv = new DataView(out.buffer);
-  dv.setUint32(0, 0x46546c67, true); dv.setUint32(4, 2, true); dv.setUint32(8, total, true);
-  dv.setUint32(12, jsonLength, true); dv.setUint32(16, 0x4e4f534a, true);
+  dv.setUint32(0, 0x46546c67, true);
+  dv.setUint32(4, 2, true);
+  dv.setUint32(8, total, true);
+  dv.setUint32(12, jsonLength, true);
+  dv.setUint32(16, 0x4e4f534a, true);
   out.fill(0x20, 20, 20 + jsonLength); // JSON chunks are padded with spaces
   out.set(text, 20);
   const bin = 20 + jsonLength;
-  dv.setUint32(bin, length, true); dv.setUint32(bin + 4, 0x004e4942, true);
+  dv.setUint32(bin, length, true);
+  dv.setUint32(bin + 4, 0x004e4942, true);
   parts.forEach((p, i) => out.set(new Uint8Array(p.buffer, p.byteOffset, p.byteLength), bin + 8 + offsets[i]));
   return out;
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  const arg = (name, d) => { const i = process.argv.indexOf(name); return i > 0 ? process.argv[i + 1] : d; };
+  const arg = (name, d) => {
+    const i = process.argv.indexOf(name);
+    return i > 0 ? process.argv[i + 1] : d;
+  };
   const vertices = Number(arg('--vertices', 300_000));
   const out = arg('--out', path.join(os.tmpdir(), `duet-big-rig-${vertices}.glb`));
   writeFileSync(out, bigRigGLB(vertices));

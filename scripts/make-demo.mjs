@@ -36,18 +36,27 @@ if (synthetic) {
 } else {
   const missing = DEMO_PAIR.files.filter((f) => !existsSync(join(dataDir, f)));
   if (missing.length) {
-    console.error(`make-demo: ${missing.join(', ')} not found in ${dataDir} (set DUET_DATA_DIR to the CMU folder, `
-      + 'or pass --synthetic for the synthetic dance)');
+    console.error(
+      `make-demo: ${missing.join(', ')} not found in ${dataDir} (set DUET_DATA_DIR to the CMU folder, ` +
+        'or pass --synthetic for the synthetic dance)',
+    );
     process.exit(1);
   }
   // the bytes, not the file (the data folder is read-only; its mode would come along)
   for (const f of DEMO_PAIR.files) writeFileSync(join(outDir, f), readFileSync(join(dataDir, f)));
   const { title: name, files, characters } = DEMO_PAIR;
   writeManifest({ name, files, characters, credit: DEMO_CREDIT });
-  writeFileSync(join(outDir, 'README.txt'), [
-    `${DEMO_PAIR.title}: ${DEMO_PAIR.files.join(' + ')}, unchanged.`, '',
-    `Source: ${DEMO_CREDIT.source}`, `"${DEMO_CREDIT.acknowledgement}"`, DEMO_CREDIT.conversion,
-    `Terms: ${DEMO_CREDIT.terms}`, '',
-  ].join('\n'));
+  writeFileSync(
+    join(outDir, 'README.txt'),
+    [
+      `${DEMO_PAIR.title}: ${DEMO_PAIR.files.join(' + ')}, unchanged.`,
+      '',
+      `Source: ${DEMO_CREDIT.source}`,
+      `"${DEMO_CREDIT.acknowledgement}"`,
+      DEMO_CREDIT.conversion,
+      `Terms: ${DEMO_CREDIT.terms}`,
+      '',
+    ].join('\n'),
+  );
   console.log(`copied ${DEMO_PAIR.files.join(', ')} from ${dataDir}; wrote scene.json and README.txt to ${outDir}`);
 }

@@ -25,7 +25,10 @@ function trim(character) {
 }
 
 const out = process.argv[2];
-if (!out) { console.error('usage: make-fbx-source-bvh.mjs <out-dir>'); process.exit(2); }
+if (!out) {
+  console.error('usage: make-fbx-source-bvh.mjs <out-dir>');
+  process.exit(2);
+}
 mkdirSync(out, { recursive: true });
 const scene = makeDemoScene({ fps: FPS });
 if (scene.frameCount < FIRST + FRAMES) throw new Error('the demo scene is shorter than expected');

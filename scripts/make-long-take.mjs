@@ -38,7 +38,9 @@ export function longTake(pairs, frames, blend) {
   const joints = pairs[0][0].joints;
   const rotation = new Uint8Array(C);
   for (const j of joints) {
-    j.channels.forEach((c, k) => { rotation[j.channelOffset + k] = c.endsWith('rotation') ? 1 : 0; });
+    j.channels.forEach((c, k) => {
+      rotation[j.channelOffset + k] = c.endsWith('rotation') ? 1 : 0;
+    });
   }
   const root = joints.find((j) => j.parent < 0);
   const px = root.channelOffset + root.channels.indexOf('Xposition');
@@ -54,12 +56,14 @@ export function longTake(pairs, frames, blend) {
     // move this take so its first frame's centre is the motion's centre where the overlap starts
     const [cx, cz] = written === 0 ? [0, 0] : centre(out[0], out[1], start);
     const [ox, oz] = centre(a.motion, b.motion, 0);
-    const dx = written === 0 ? 0 : cx - ox, dz = written === 0 ? 0 : cz - oz;
+    const dx = written === 0 ? 0 : cx - ox,
+      dz = written === 0 ? 0 : cz - oz;
     const n = Math.min(a.frameCount, frames - start);
     [a, b].forEach((ch, p) => {
       const o = out[p];
       for (let f = 0; f < n; f++) {
-        const src = f * C, dst = (start + f) * C;
+        const src = f * C,
+          dst = (start + f) * C;
         const s = f < overlap ? (f + 1) / (overlap + 1) : 1;
         const w = s * s * (3 - 2 * s);
         for (let c = 0; c < C; c++) {
@@ -80,10 +84,12 @@ async function main() {
   const blend = Number(option('blend', '60'));
   const outDir = path.resolve(repoRoot, option('out', 'build/long'));
   if (!(seconds > 0)) throw new Error('--seconds must be a positive number');
-  const pairs = TAKES.map((take) => SUBJECTS.map((s) => {
-    const file = path.join(cmuDir, `${s}_${take}.bvh`);
-    return parseBVH(fs.readFileSync(file), { file });
-  }));
+  const pairs = TAKES.map((take) =>
+    SUBJECTS.map((s) => {
+      const file = path.join(cmuDir, `${s}_${take}.bvh`);
+      return parseBVH(fs.readFileSync(file), { file });
+    }),
+  );
   const fps = Math.round(1 / pairs[0][0].frameTime);
   const frames = Math.round(seconds * fps);
   const motions = longTake(pairs, frames, blend);
@@ -93,11 +99,16 @@ async function main() {
     const file = path.join(outDir, `long-${seconds}s-${SUBJECTS[p]}.bvh`);
     const ch = { ...base, name: `long-${seconds}s-${SUBJECTS[p]}`, motion: motions[p], frameCount: frames };
     await writeBVHStream(ch, fs.createWriteStream(file));
-    console.log(`${path.relative(repoRoot, file)}: ${frames} frames at ${fps} fps (${seconds} s), ` +
-      `${(fs.statSync(file).size / 1e6).toFixed(1)} MB`);
+    console.log(
+      `${path.relative(repoRoot, file)}: ${frames} frames at ${fps} fps (${seconds} s), ` +
+        `${(fs.statSync(file).size / 1e6).toFixed(1)} MB`,
+    );
   }
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {
-  main().catch((e) => { console.error(`make-long-take: ${e.message}`); process.exit(1); });
+  main().catch((e) => {
+    console.error(`make-long-take: ${e.message}`);
+    process.exit(1);
+  });
 }

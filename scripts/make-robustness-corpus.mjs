@@ -31,7 +31,8 @@ export function rng(seed) {
   };
 }
 
-const BVH_HEAD = 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\n' +
+const BVH_HEAD =
+  'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\n' +
   'CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation\n' +
   'JOINT Chest\n{\nOFFSET 0 10 0\nCHANNELS 3 Zrotation Yrotation Xrotation\nEnd Site\n{\nOFFSET 0 5 0\n}\n}\n}\n';
 const ROWS = ['0 0 0 0 0 0 0 0 0', '1 1 1 1 1 1 1 1 1'];
@@ -51,8 +52,11 @@ function handCases() {
     ['frame-time-1e300.bvh', small({ frameTime: '1e300' }), /frame time in seconds from 0\.001 to 1/],
     ['frame-time-1e-300.bvh', small({ frameTime: '1e-300' }), /frame time in seconds from 0\.001 to 1/],
     ['offset-1e308.bvh', small({ offset: '1e308 0 0' }), /OFFSET x value from -1000000 to 1000000/],
-    ['value-1e308.bvh', small({ rows: [ROWS[0], '1e308 1 1 1 1 1 1 1 1'] }),
-      /frame 2, channel 1 of 9: Xposition of Hips/],
+    [
+      'value-1e308.bvh',
+      small({ rows: [ROWS[0], '1e308 1 1 1 1 1 1 1 1'] }),
+      /frame 2, channel 1 of 9: Xposition of Hips/,
+    ],
     ['frames-1e9.bvh', small({ frames: 1000000000 }), new RegExp(`more than the limit of ${LIMITS.maxFrames}`)],
     ['frames-too-many.bvh', small({ frames: 300000 }), /Frames: 300000, but the motion has 2 frame lines/],
     ['hex-0x10.bvh', small({ offset: '0x10 0 0' }), /a decimal number\), found '0x10'/],
@@ -73,13 +77,19 @@ function fbxHandCases() {
     if (!text.includes(from)) throw new Error(`fixture lacks ${from}`);
     return Buffer.from(text.replace(from, to), 'latin1');
   };
-  const rate = (r) => edit('"TimeMode", "enum", "", "",11\n\t\tP: "CustomFrameRate", "double", "Number", "",-1',
-    `"TimeMode", "enum", "", "",14\n\t\tP: "CustomFrameRate", "double", "Number", "",${r}`);
+  const rate = (r) =>
+    edit(
+      '"TimeMode", "enum", "", "",11\n\t\tP: "CustomFrameRate", "double", "Number", "",-1',
+      `"TimeMode", "enum", "", "",14\n\t\tP: "CustomFrameRate", "double", "Number", "",${r}`,
+    );
   return [
     ['fbx-rate-1e300.fbx', rate('1e300'), /a frame rate of 1e\+300 fps is outside 1-1000 fps/],
     ['fbx-rate-1e-300.fbx', rate('1e-300'), /a frame rate of 1e-300 fps is outside 1-1000 fps/],
-    ['fbx-take-1e6-s.fbx', edit('"Time", "",7697693000', '"Time", "",46186158000000000'),
-      /the take spans \d+ frames of \d+ bones, more than the limits/],
+    [
+      'fbx-take-1e6-s.fbx',
+      edit('"Time", "",7697693000', '"Time", "",46186158000000000'),
+      /the take spans \d+ frames of \d+ bones, more than the limits/,
+    ],
     ['fbx-key-1e30.fbx', edit('a: 0,4,8,12,16', 'a: 0,4,8,12,1e30'), /in frame \d+ is .*outside \+-1000000/],
     ['fbx-key-nan.fbx', edit('a: 0,4,8,12,16', 'a: 0,4,8,12,nan'), /in frame \d+ is NaN, outside/],
   ];
@@ -116,7 +126,8 @@ function bvhMutants(name, bytes, rand, n) {
   for (let k = 0; k < n.lines; k++) {
     const l = lines.slice();
     const at = Math.floor(rand() * l.length);
-    if (k % 2) l.splice(at, 1); else l.splice(at, 0, l[at]);
+    if (k % 2) l.splice(at, 1);
+    else l.splice(at, 0, l[at]);
     out.push([`line-${k % 2 ? 'lost' : 'twice'}-${at + 1}`, Buffer.from(l.join('\n'), 'latin1')]);
   }
   return out.map(([how, b]) => ({ file: `${name.replace(/\.bvh$/, '')}.${how}.bvh`, from: name, how, bytes: b }));
@@ -148,8 +159,11 @@ const BVH_SOURCES = [
   ['22_17.bvh', { cuts: 8, flips: 12, numbers: 12, lines: 4 }],
 ];
 const FBX_SOURCES = [
-  ['two-bone-ascii.fbx', 20], ['no-skeleton.fbx', 8], ['no-animation.fbx', 8],
-  ['demo-lead.fbx', 16], ['demo-duet.fbx', 6],
+  ['two-bone-ascii.fbx', 20],
+  ['no-skeleton.fbx', 8],
+  ['no-animation.fbx', 8],
+  ['demo-lead.fbx', 16],
+  ['demo-duet.fbx', 6],
 ];
 
 export function makeCorpus(outDir, { seed = 1 } = {}) {
@@ -175,7 +189,10 @@ export function makeCorpus(outDir, { seed = 1 } = {}) {
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
-  const arg = (k, d) => { const i = process.argv.indexOf(`--${k}`); return i > 0 ? process.argv[i + 1] : d; };
+  const arg = (k, d) => {
+    const i = process.argv.indexOf(`--${k}`);
+    return i > 0 ? process.argv[i + 1] : d;
+  };
   const out = path.resolve(arg('out', path.join(root, 'build/robustness')));
   const { dir, cases } = makeCorpus(out, { seed: Number(arg('seed', 1)) });
   console.log(`${cases.length} cases in ${dir}`);

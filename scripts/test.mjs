@@ -63,8 +63,15 @@ function run(cmd, args, opts = {}) {
       child.kill('SIGTERM');
       setTimeout(() => child.kill('SIGKILL'), 10000).unref();
     }, SUITE_TIMEOUT_MS);
-    child.on('error', (err) => { clearTimeout(timer); resolve({ code: -1, error: err }); });
-    child.on('exit', (code, signal) => { clearTimeout(timer); current = null; resolve({ code: code ?? 1, signal }); });
+    child.on('error', (err) => {
+      clearTimeout(timer);
+      resolve({ code: -1, error: err });
+    });
+    child.on('exit', (code, signal) => {
+      clearTimeout(timer);
+      current = null;
+      resolve({ code: code ?? 1, signal });
+    });
   });
 }
 
@@ -80,8 +87,16 @@ async function ctestSuite() {
   }
   const junit = path.join(results, 'ctest.xml');
   fs.rmSync(junit, { force: true });
-  const r = await run('ctest', ['--test-dir', dir, '--output-on-failure', '--no-tests=error',
-    '--output-junit', junit, '-j', process.env.DUET_JOBS || '2']);
+  const r = await run('ctest', [
+    '--test-dir',
+    dir,
+    '--output-on-failure',
+    '--no-tests=error',
+    '--output-junit',
+    junit,
+    '-j',
+    process.env.DUET_JOBS || '2',
+  ]);
   if (r.error) return { error: `cannot run ctest: ${r.error.code || r.error.message}` };
   if (!fs.existsSync(junit)) return { error: `ctest exited with ${r.code} and wrote no results` };
   const xml = fs.readFileSync(junit, 'utf8');
@@ -110,7 +125,10 @@ async function formatSuite() {
   let failed = 0;
   for (const f of files.sort()) {
     const r = await run('clang-format', ['--dry-run', '--Werror', '--ferror-limit=3', path.relative(root, f)]);
-    if (r.error) return { error: `cannot run clang-format: ${r.error.code || r.error.message} (apt-get install clang-format; scripts/setup.sh does)` };
+    if (r.error)
+      return {
+        error: `cannot run clang-format: ${r.error.code || r.error.message} (apt-get install clang-format; scripts/setup.sh does)`,
+      };
     if (r.code !== 0) failed += 1;
   }
   return { passed: files.length - failed, failed, skipped: 0 };
@@ -149,13 +167,17 @@ async function lintSuite() {
     if (!r.messages.length) continue;
     failed += 1;
     for (const m of r.messages) {
-      console.log(`eslint: ${path.relative(root, r.filePath)}:${m.line}:${m.column} ${m.message} (${m.ruleId ?? 'parse'})`);
+      console.log(
+        `eslint: ${path.relative(root, r.filePath)}:${m.line}:${m.column} ${m.message} (${m.ruleId ?? 'parse'})`,
+      );
     }
   }
   const listed = path.join(results, 'prettier.txt');
   const out = fs.openSync(listed, 'w');
   const typed = lintFiles(/\.ts$/).filter((f) => f !== 'eslint.config.js');
-  const pr = await run(bin('prettier'), ['--list-different', ...files, ...typed], { stdio: ['ignore', out, 'inherit'] });
+  const pr = await run(bin('prettier'), ['--list-different', ...files, ...typed], {
+    stdio: ['ignore', out, 'inherit'],
+  });
   fs.closeSync(out);
   if (pr.error) return { error: `cannot run prettier: ${pr.error.code || pr.error.message} (npm ci installs it)` };
   const unformatted = fs.readFileSync(listed, 'utf8').split('\n').filter(Boolean);
@@ -187,10 +209,19 @@ async function nodeSuite(name, files, extra = [], env = null) {
   if (files.length === 0) return { none: true };
   const tap = path.join(results, `${name}.tap`);
   fs.rmSync(tap, { force: true });
-  const r = await run(process.execPath, ['--test', ...extra,
-    '--test-reporter=spec', '--test-reporter-destination=stdout',
-    '--test-reporter=tap', `--test-reporter-destination=${tap}`,
-    ...files.map((f) => path.relative(root, f))], env ? { env: { ...process.env, ...env } } : {});
+  const r = await run(
+    process.execPath,
+    [
+      '--test',
+      ...extra,
+      '--test-reporter=spec',
+      '--test-reporter-destination=stdout',
+      '--test-reporter=tap',
+      `--test-reporter-destination=${tap}`,
+      ...files.map((f) => path.relative(root, f)),
+    ],
+    env ? { env: { ...process.env, ...env } } : {},
+  );
   if (r.error) return { error: `cannot run node: ${r.error.message}` };
   const counts = parseTap(tap);
   if (!counts) return { error: `node --test exited with ${r.code ?? r.signal} and reported no counts` };
@@ -206,8 +237,10 @@ async function studioSuite() {
   const { startStudioServices } = await import('../tests/services/studio.js');
   const t0 = performance.now();
   const services = await startStudioServices();
-  console.log(`test: PostgreSQL at ${services.pg.url}, S3 at ${services.s3.endpoint} ` +
-    `(started in ${((performance.now() - t0) / 1000).toFixed(1)} s)`);
+  console.log(
+    `test: PostgreSQL at ${services.pg.url}, S3 at ${services.s3.endpoint} ` +
+      `(started in ${((performance.now() - t0) / 1000).toFixed(1)} s)`,
+  );
   try {
     const files = [
       ...collect(path.join(root, 'server', 'test')).filter((f) => !EMBEDDED_ONLY.has(path.basename(f))),
@@ -227,12 +260,22 @@ const suites = [
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
   ['server-pg', 'server/test + server/test-studio on PostgreSQL + S3 (SeaweedFS)', studioSuite],
   ['cross', 'tests/cross', () => nodeSuite('cross', collect(path.join(root, 'tests', 'cross')))],
-  ['robustness', 'tests/robustness (generated corpus)',
-    () => nodeSuite('robustness', collect(path.join(root, 'tests', 'robustness')))],
+  [
+    'robustness',
+    'tests/robustness (generated corpus)',
+    () => nodeSuite('robustness', collect(path.join(root, 'tests', 'robustness'))),
+  ],
   ['wasm-js', 'wasm/test-js', () => nodeSuite('wasm-js', collect(path.join(root, 'wasm', 'test-js')))],
-  ['e2e', 'tests/e2e (Playwright, Chromium)', () => nodeSuite('e2e',
-    collect(path.join(root, 'tests', 'e2e')).filter((f) => path.dirname(f) === path.join(root, 'tests', 'e2e')),
-    ['--test-concurrency=1'])],
+  [
+    'e2e',
+    'tests/e2e (Playwright, Chromium)',
+    () =>
+      nodeSuite(
+        'e2e',
+        collect(path.join(root, 'tests', 'e2e')).filter((f) => path.dirname(f) === path.join(root, 'tests', 'e2e')),
+        ['--test-concurrency=1'],
+      ),
+  ],
 ];
 
 const summary = [];
@@ -250,14 +293,18 @@ for (const [name, label, fn] of suites) {
   summary.push([name, res]);
 }
 
-let passed = 0, failed = 0, skipped = 0;
+let passed = 0,
+  failed = 0,
+  skipped = 0;
 console.log('\n=== summary ===');
 for (const [name, r] of summary) {
   if (r.none) {
     console.log(`  ${name.padEnd(9)} no test files`);
     continue;
   }
-  const p = r.passed || 0, f = r.failed || 0, s = r.skipped || 0;
+  const p = r.passed || 0,
+    f = r.failed || 0,
+    s = r.skipped || 0;
   passed += p;
   failed += f;
   skipped += s;

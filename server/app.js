@@ -83,7 +83,10 @@ export async function buildApp({
     summarize = inThread(readClipFile);
   } else {
     const pool = parsePool({
-      workers: Math.max(1, parseWorkers), timeoutMs: parseTimeoutMs, memoryMb: parseMemoryMb, log: app.log,
+      workers: Math.max(1, parseWorkers),
+      timeoutMs: parseTimeoutMs,
+      memoryMb: parseMemoryMb,
+      log: app.log,
     });
     app.addHook('onClose', () => pool.close());
     summarize = pool.summarize;
@@ -118,8 +121,17 @@ export async function buildApp({
   return app;
 }
 
-const STORAGE_KEYS = ['databaseUrl', 'databaseSchema', 'databasePoolMax', 's3Endpoint', 's3Bucket', 's3Region',
-  's3Prefix', 'orphanGraceMs', 'sweepIntervalMs'];
+const STORAGE_KEYS = [
+  'databaseUrl',
+  'databaseSchema',
+  'databasePoolMax',
+  's3Endpoint',
+  's3Bucket',
+  's3Region',
+  's3Prefix',
+  'orphanGraceMs',
+  'sweepIntervalMs',
+];
 const storageDefaults = () => Object.fromEntries(STORAGE_KEYS.map((k) => [k, DEFAULTS[k]]));
 
 export { REPO_ROOT, VERSION };

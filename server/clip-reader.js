@@ -57,9 +57,12 @@ export async function readUpload(summarize, bytes, fileName, log, kind = 'clip')
     if (err?.name === 'FormatError' && !WRAPPED_INTERNAL.test(String(err.reason ?? ''))) throw err;
     log?.warn({ err, file: fileName }, 'the clip reader failed on an upload');
     const kind = String(fileName).toLowerCase().endsWith('.fbx') ? 'an FBX' : 'a BVH';
-    throw new ApiError(400, 'malformed_file',
+    throw new ApiError(
+      400,
+      'malformed_file',
       `${shownName(fileName)}: could not be read as ${kind} file; it is damaged or truncated.`,
-      { file: shownName(fileName), line: null });
+      { file: shownName(fileName), line: null },
+    );
   }
   if (summary.characters.length === 0) {
     throw new ApiError(400, 'malformed_file', `${shownName(fileName)}: the file holds no character.`, {
@@ -71,16 +74,17 @@ export async function readUpload(summarize, bytes, fileName, log, kind = 'clip')
 }
 
 /** summarize() for readUpload with a reader run in this thread (tests that replace the reader); rigs as the children do. */
-export const inThread = (readClipFile) => async (bytes, fileName, kind = 'clip') => (kind === 'rig'
-  ? summarizeRig(await readRigFile(bytes, fileName)) : sceneSummary(await readClipFile(bytes, fileName)));
+export const inThread =
+  (readClipFile) =>
+  async (bytes, fileName, kind = 'clip') =>
+    kind === 'rig'
+      ? summarizeRig(await readRigFile(bytes, fileName))
+      : sceneSummary(await readClipFile(bytes, fileName));
 
 /** The metadata the server keeps about a clip, from the reader's Scene (no character: []). */
 export function sceneSummary(scene) {
   const characters = Array.isArray(scene?.characters) ? scene.characters : [];
-  const joints = characters.reduce(
-    (n, c) => n + (Array.isArray(c.joints) ? jointCount(c) : 0),
-    0,
-  );
+  const joints = characters.reduce((n, c) => n + (Array.isArray(c.joints) ? jointCount(c) : 0), 0);
   const frames = Number(scene?.frameCount ?? characters[0]?.frameCount ?? 0);
   const fps = Number(scene?.fps ?? (characters[0]?.frameTime ? 1 / characters[0].frameTime : 0));
   return {

@@ -22,11 +22,22 @@ export class ApiError extends Error {
 export const notFound = (what, id) => new ApiError(404, 'not_found', `No ${what} with id "${id}".`);
 
 const WORD_BY_STATUS = {
-  400: 'bad_request', 401: 'unauthorized', 403: 'forbidden', 404: 'not_found',
-  405: 'method_not_allowed', 406: 'not_acceptable', 408: 'timeout', 409: 'conflict',
-  411: 'length_required', 413: 'payload_too_large', 414: 'uri_too_long',
-  415: 'unsupported_media_type', 422: 'unprocessable', 429: 'rate_limited',
-  431: 'headers_too_large', 503: 'unavailable',
+  400: 'bad_request',
+  401: 'unauthorized',
+  403: 'forbidden',
+  404: 'not_found',
+  405: 'method_not_allowed',
+  406: 'not_acceptable',
+  408: 'timeout',
+  409: 'conflict',
+  411: 'length_required',
+  413: 'payload_too_large',
+  414: 'uri_too_long',
+  415: 'unsupported_media_type',
+  422: 'unprocessable',
+  429: 'rate_limited',
+  431: 'headers_too_large',
+  503: 'unavailable',
 };
 
 // A full disk or quota (files), a full database (SQLite).
@@ -86,8 +97,12 @@ export function formatErrorBody(err) {
   const msg = String(err.message || 'malformed file');
   const detail = where && !msg.includes(String(err.file || '\u0000')) ? `${where}: ${msg}` : msg;
   // The reader uses line 0 for "no particular line" (binary files).
-  return { error: 'malformed_file', detail: shownName(detail), file: err.file ? shownName(err.file) : null,
-    line: err.line > 0 ? err.line : null };
+  return {
+    error: 'malformed_file',
+    detail: shownName(detail),
+    file: err.file ? shownName(err.file) : null,
+    line: err.line > 0 ? err.line : null,
+  };
 }
 
 /** Installs the error handler and the 404 handler on a Fastify instance. */
@@ -101,6 +116,8 @@ export function installErrorHandlers(app, { maxUploadMb }) {
     reply.code(statusCode).type('application/json; charset=utf-8').send(body);
   });
   app.setNotFoundHandler((request, reply) => {
-    reply.code(404).send({ error: 'not_found', detail: `No route for ${request.method} ${request.url.split('?')[0]}.` });
+    reply
+      .code(404)
+      .send({ error: 'not_found', detail: `No route for ${request.method} ${request.url.split('?')[0]}.` });
   });
 }

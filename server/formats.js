@@ -19,7 +19,10 @@ export const RIG_FORMATS = {
 
 /** 'bvh' | 'fbx' | null from a file name ('glb' | 'gltf' too for kind 'rig'). */
 export function formatOfName(fileName, kind = 'clip') {
-  const ext = path.extname(String(fileName || '')).slice(1).toLowerCase();
+  const ext = path
+    .extname(String(fileName || ''))
+    .slice(1)
+    .toLowerCase();
   return Object.hasOwn(kind === 'rig' ? RIG_FORMATS : CLIP_FORMATS, ext) ? ext : null;
 }
 
@@ -34,6 +37,11 @@ export function contentTypeOf(format) {
  * a storage path (that is the sha256).
  */
 export function cleanClipName(fileName) {
-  const name = storedName(String(fileName || '').split(/[\\/]/).pop() || '', { keepEnd: true }).trim();
+  const name = storedName(
+    String(fileName || '')
+      .split(/[\\/]/)
+      .pop() || '',
+    { keepEnd: true },
+  ).trim();
   return name === '' || name === '.' || name === '..' ? 'clip' : name;
 }

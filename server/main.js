@@ -49,7 +49,8 @@ try {
   if (!fs.existsSync(path.join(staticDir, 'index.html'))) {
     app.log.warn(`${staticDir} has no built app: run \`npm run build\` (the API works meanwhile)`);
   }
-  const shown = host === '0.0.0.0' || host === '::' ? address.replace(/\/\/[^:/]+|\/\/\[[^\]]+\]/, '//localhost') : address;
+  const shown =
+    host === '0.0.0.0' || host === '::' ? address.replace(/\/\/[^:/]+|\/\/\[[^\]]+\]/, '//localhost') : address;
   console.log(`Duet server listening on ${shown} (data in ${dataDir})`);
 } catch (err) {
   app.log.error({ err }, 'could not start');

@@ -29,5 +29,7 @@ export function storedName(s, opts) {
 
 /** A name as shown: bidi controls removed, broken surrogates replaced by U+FFFD. */
 export function shownName(s) {
-  return String(s ?? '').replace(BIDI_CONTROLS, '').replace(LONE_SURROGATE, '\ufffd');
+  return String(s ?? '')
+    .replace(BIDI_CONTROLS, '')
+    .replace(LONE_SURROGATE, '\ufffd');
 }

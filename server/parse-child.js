@@ -11,16 +11,19 @@ process.on('disconnect', () => process.exit(0));
 // 'disconnect' is only seen between reads, and one read may run for a long time inside the
 // reader; a watchdog thread (its own event loop) notices a dead parent mid-read too and ends
 // this process, so a SIGKILLed server leaves no reader behind.
-const watchdog = new Worker(`
+const watchdog = new Worker(
+  `
   const { workerData: { ppid, self } } = require('node:worker_threads');
   setInterval(() => {
     try { process.kill(ppid, 0); } catch (err) { if (err.code === 'ESRCH') process.kill(self, 'SIGKILL'); }
   }, 500);
-`, {
-  eval: true,
-  workerData: { ppid: process.ppid, self: process.pid },
-  resourceLimits: { maxOldGenerationSizeMb: 8 },
-});
+`,
+  {
+    eval: true,
+    workerData: { ppid: process.ppid, self: process.pid },
+    resourceLimits: { maxOldGenerationSizeMb: 8 },
+  },
+);
 watchdog.unref();
 
 const readClipFile = await loadClipReader();
@@ -30,8 +33,11 @@ process.on('message', async ({ id, bytes, name, kind }) => {
   try {
     // A rig (a character to retarget onto) goes through the same limits as a clip: its reader
     // (three's GLTF/FBX loaders) can take as much memory and time as a motion file's.
-    msg = { id, summary: kind === 'rig' ? summarizeRig(await readRigFile(bytes, name))
-      : sceneSummary(await readClipFile(bytes, name)) };
+    msg = {
+      id,
+      summary:
+        kind === 'rig' ? summarizeRig(await readRigFile(bytes, name)) : sceneSummary(await readClipFile(bytes, name)),
+    };
   } catch (err) {
     const { name: errName = 'Error', message = String(err), reason, file, line } = err ?? {};
     msg = { id, error: { name: errName, message, reason, file, line, stack: err?.stack } };

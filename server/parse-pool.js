@@ -51,7 +51,9 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
     c.channel?.unref();
     c.stderr.unref?.();
     c.stderr.setEncoding('utf8');
-    c.stderr.on('data', (d) => { c.stderrTail = (c.stderrTail + d).slice(-STDERR_KEEP); });
+    c.stderr.on('data', (d) => {
+      c.stderrTail = (c.stderrTail + d).slice(-STDERR_KEEP);
+    });
     c.on('message', (msg) => {
       if (msg?.ready) {
         c.ready = true;
@@ -99,12 +101,22 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
         job.reject(shuttingDown());
       } else if (OUT_OF_MEMORY.test(c.stderrTail)) {
         log?.warn({ file: job.name, code, signal }, 'reading an upload ran out of memory');
-        job.reject(new ApiError(413, 'too_complex',
-          `${shownName(job.name)}: reading this file needs more memory than the server allows (${memoryMb} MB).`));
+        job.reject(
+          new ApiError(
+            413,
+            'too_complex',
+            `${shownName(job.name)}: reading this file needs more memory than the server allows (${memoryMb} MB).`,
+          ),
+        );
       } else {
         log?.error({ err, code, signal, stderr: c.stderrTail, file: job.name }, 'parse child died');
-        job.reject(new ApiError(500, 'reader_failed',
-          `${shownName(job.name)}: the process reading this file stopped unexpectedly; please try again.`));
+        job.reject(
+          new ApiError(
+            500,
+            'reader_failed',
+            `${shownName(job.name)}: the process reading this file stopped unexpectedly; please try again.`,
+          ),
+        );
       }
     } else if (!closed && !c.killedByUs) {
       log?.warn({ err, code, signal, stderr: c.stderrTail }, 'an idle parse child died');
@@ -130,8 +142,13 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
       c.job = job;
       job.timer = setTimeout(() => {
         job.timedOut = true;
-        job.reject(new ApiError(400, 'parse_timeout',
-          `${shownName(job.name)}: reading the file took longer than ${timeoutMs / 1000} s; it was refused.`));
+        job.reject(
+          new ApiError(
+            400,
+            'parse_timeout',
+            `${shownName(job.name)}: reading the file took longer than ${timeoutMs / 1000} s; it was refused.`,
+          ),
+        );
         c.killedByUs = true;
         c.kill('SIGKILL'); // a read can be stuck in synchronous code: no gentler signal reaches it
       }, timeoutMs);

@@ -27,7 +27,10 @@ export const shareBodySchema = {
       required: ['clips'],
       properties: {
         clips: {
-          type: 'array', minItems: 1, maxItems: L.maxClips, items: { type: 'string', minLength: 1, maxLength: 64 },
+          type: 'array',
+          minItems: 1,
+          maxItems: L.maxClips,
+          items: { type: 'string', minLength: 1, maxLength: 64 },
         },
         files: { type: 'array', maxItems: L.maxClips, items: { type: 'string', maxLength: L.maxNameLength } },
         title: { type: 'string', maxLength: L.maxNameLength },
@@ -53,8 +56,10 @@ export const shareBodySchema = {
 export function shareSchemaError(errors, dataVar) {
   const e = errors[0] || {};
   const where = `${dataVar}${e.instancePath || ''}`.replace(/\//g, '.');
-  const extra = e.keyword === 'additionalProperty' || e.params?.additionalProperty
-    ? ` (${JSON.stringify(e.params.additionalProperty)})` : '';
+  const extra =
+    e.keyword === 'additionalProperty' || e.params?.additionalProperty
+      ? ` (${JSON.stringify(e.params.additionalProperty)})`
+      : '';
   return new ApiError(400, 'invalid_share', `${where} ${e.message || 'is not valid'}${extra}.`);
 }
 
@@ -78,13 +83,19 @@ export function checkJsonLimits(value, { skip = () => false } = {}) {
       }
     } else if (v !== null && typeof v === 'object') {
       if (depth >= L.maxDepth) {
-        throw new ApiError(400, 'too_deep',
-          `The share nests deeper than ${L.maxDepth} levels (at ${shorten(pathOf(e))}).`);
+        throw new ApiError(
+          400,
+          'too_deep',
+          `The share nests deeper than ${L.maxDepth} levels (at ${shorten(pathOf(e))}).`,
+        );
       }
       for (const key of Object.keys(v)) {
         if (key.length > L.maxStringLength) {
-          throw new ApiError(400, 'string_too_long',
-            `A key in ${shorten(pathOf(e))} is longer than ${L.maxStringLength} characters.`);
+          throw new ApiError(
+            400,
+            'string_too_long',
+            `A key in ${shorten(pathOf(e))} is longer than ${L.maxStringLength} characters.`,
+          );
         }
         stack.push({ v: v[key], depth: depth + 1, up: e, key: Array.isArray(v) ? `[${key}]` : key });
       }

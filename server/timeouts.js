@@ -10,8 +10,11 @@ const CLIENT_ERRORS = {
 
 function clientErrorHandler(err, socket) {
   if (err.code === 'ECONNRESET' || socket.destroyed) return;
-  const [status, error, detail] = CLIENT_ERRORS[err.code] ||
-    [400, 'bad_request', `The request could not be parsed as HTTP/1.1 (${err.code || 'parse error'}).`];
+  const [status, error, detail] = CLIENT_ERRORS[err.code] || [
+    400,
+    'bad_request',
+    `The request could not be parsed as HTTP/1.1 (${err.code || 'parse error'}).`,
+  ];
   this.log.info({ code: err.code, status }, 'client error');
   const body = JSON.stringify({ error, detail });
   let answered = false;
@@ -19,9 +22,11 @@ function clientErrorHandler(err, socket) {
     if (answered) return;
     answered = true;
     if (socket.writable) {
-      socket.end(`HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\n` +
-        'Content-Type: application/json; charset=utf-8\r\n' +
-        `Content-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`);
+      socket.end(
+        `HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\n` +
+          'Content-Type: application/json; charset=utf-8\r\n' +
+          `Content-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`,
+      );
     }
     // end() lets the answer reach the client; the socket goes when the client closes its side
     // (HTTP sockets are half-open) or after a second, whatever the client still sends.

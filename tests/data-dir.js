@@ -8,7 +8,11 @@ export const cmuDir = process.env.DUET_DATA_DIR || path.resolve(repoRoot, '../sh
 
 /** Every .bvh file in the CMU folder, sorted. */
 export function cmuFiles() {
-  return fs.readdirSync(cmuDir).filter((f) => f.toLowerCase().endsWith('.bvh')).sort().map((f) => path.join(cmuDir, f));
+  return fs
+    .readdirSync(cmuDir)
+    .filter((f) => f.toLowerCase().endsWith('.bvh'))
+    .sort()
+    .map((f) => path.join(cmuDir, f));
 }
 
 /** Paired two-subject takes: [[A.bvh, B.bvh], ...] grouped by take number (NN_MM.bvh). */

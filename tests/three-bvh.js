@@ -35,20 +35,32 @@ export function threeBvhPositions(text) {
  * then the frame counts must agree). -> { maxM, meanM, worst: { frame, bone } }.
  */
 export function bvhDeviation(textA, textB, unitMeters, frameOf = null) {
-  const a = threeBvhPositions(textA), b = threeBvhPositions(textB);
+  const a = threeBvhPositions(textA),
+    b = threeBvhPositions(textB);
   if ((!frameOf && a.frames !== b.frames) || a.bones !== b.bones) {
     throw new Error(`shapes differ: ${a.frames}x${a.bones} vs ${b.frames}x${b.bones}`);
   }
   const J = a.bones;
-  let maxM = 0, sum = 0, worst = null;
+  let maxM = 0,
+    sum = 0,
+    worst = null;
   for (let f = 0; f < b.frames; f++) {
     const g = frameOf ? frameOf(f) : f;
     for (let j = 0; j < J; j++) {
-      const p = (g * J + j) * 3, q = (f * J + j) * 3;
-      const d = unitMeters * Math.hypot(a.positions[p] - b.positions[q], a.positions[p + 1] - b.positions[q + 1],
-        a.positions[p + 2] - b.positions[q + 2]);
+      const p = (g * J + j) * 3,
+        q = (f * J + j) * 3;
+      const d =
+        unitMeters *
+        Math.hypot(
+          a.positions[p] - b.positions[q],
+          a.positions[p + 1] - b.positions[q + 1],
+          a.positions[p + 2] - b.positions[q + 2],
+        );
       sum += d;
-      if (d > maxM) { maxM = d; worst = { frame: f, bone: j }; }
+      if (d > maxM) {
+        maxM = d;
+        worst = { frame: f, bone: j };
+      }
     }
   }
   return { maxM, meanM: sum / (b.frames * J), worst };

@@ -21,10 +21,18 @@ const isolationHeaders = {
 // serves those files as the demo scene, so the page can be worked on without the demo
 // script. Nothing is copied into the repository and the production build ignores this.
 function devDemoFallback() {
-  const list = (process.env.DUET_DEV_BVH || '').split(',').map((s) => s.trim()).filter(Boolean);
-  const files = list.flatMap((p) => (existsSync(p) && !p.endsWith('.bvh')
-    ? readdirSync(p).filter((f) => f.endsWith('.bvh')).slice(0, 2).map((f) => path.join(p, f))
-    : [p]));
+  const list = (process.env.DUET_DEV_BVH || '')
+    .split(',')
+    .map((s) => s.trim())
+    .filter(Boolean);
+  const files = list.flatMap((p) =>
+    existsSync(p) && !p.endsWith('.bvh')
+      ? readdirSync(p)
+          .filter((f) => f.endsWith('.bvh'))
+          .slice(0, 2)
+          .map((f) => path.join(p, f))
+      : [p],
+  );
   const middleware = (req, res, next) => {
     if (!files.length || existsSync(path.join(publicDir, 'demo/scene.json'))) return next();
     const url = (req.url || '').split('?')[0];
@@ -40,8 +48,12 @@ function devDemoFallback() {
   };
   return {
     name: 'duet-dev-demo-fallback',
-    configureServer(server) { server.middlewares.use(middleware); },
-    configurePreviewServer(server) { server.middlewares.use(middleware); },
+    configureServer(server) {
+      server.middlewares.use(middleware);
+    },
+    configurePreviewServer(server) {
+      server.middlewares.use(middleware);
+    },
   };
 }
 

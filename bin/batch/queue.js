@@ -22,8 +22,13 @@ export function jobId(batch, take) {
 }
 
 export async function openQueue(settings, log = console) {
-  const boss = new PgBoss({ connectionString: settings.databaseUrl, schema: settings.jobsSchema, max: 4,
-    maintenanceIntervalSeconds: settings.jobMaintenanceSeconds, monitorStateIntervalSeconds: 60 });
+  const boss = new PgBoss({
+    connectionString: settings.databaseUrl,
+    schema: settings.jobsSchema,
+    max: 4,
+    maintenanceIntervalSeconds: settings.jobMaintenanceSeconds,
+    monitorStateIntervalSeconds: 60,
+  });
   boss.on('error', (err) => log.error(`duet: job queue: ${err.message}`));
   await boss.start();
   await boss.createQueue(QUEUE, { retryLimit: settings.jobRetryLimit, expireInSeconds: settings.jobExpireSeconds });
@@ -32,8 +37,9 @@ export async function openQueue(settings, log = console) {
 
 export async function openResults(settings, log = { info() {}, warn() {} }) {
   if (!settings.databaseUrl || !settings.s3Bucket || !settings.s3Endpoint) {
-    throw new Error('a queued batch needs DATABASE_URL, S3_ENDPOINT and S3_BUCKET ' +
-      '(without DATABASE_URL it runs locally)');
+    throw new Error(
+      'a queued batch needs DATABASE_URL, S3_ENDPOINT and S3_BUCKET ' + '(without DATABASE_URL it runs locally)',
+    );
   }
   const meta = await openPgMetadata({ url: settings.databaseUrl, schema: settings.databaseSchema, poolMax: 3, log });
   const client = s3Client({ endpoint: settings.s3Endpoint, region: settings.s3Region });
@@ -46,9 +52,11 @@ export async function openResults(settings, log = { info() {}, warn() {} }) {
     async addTakes(batch, takes, args) {
       const added = [];
       for (const t of takes) {
-        const rows = await sql(`INSERT INTO batch_takes (batch, take, files, args, queued_at) VALUES ($1,$2,$3,$4,$5)
-          ON CONFLICT DO NOTHING RETURNING take`, [batch, t.take, JSON.stringify(t.files), JSON.stringify(args),
-          new Date().toISOString()]);
+        const rows = await sql(
+          `INSERT INTO batch_takes (batch, take, files, args, queued_at) VALUES ($1,$2,$3,$4,$5)
+          ON CONFLICT DO NOTHING RETURNING take`,
+          [batch, t.take, JSON.stringify(t.files), JSON.stringify(args), new Date().toISOString()],
+        );
         if (rows.length) added.push(t);
       }
       return added;
@@ -62,9 +70,18 @@ export async function openResults(settings, log = { info() {}, warn() {} }) {
         if (!(await bucket.has(sha))) await bucket.put(sha, bytes);
         shas[name] = sha;
       }
-      const rows = await sql(`INSERT INTO batch_results (batch, take, files, report, worker, finished_at)
-        VALUES ($1,$2,$3,$4,$5,$6) ON CONFLICT DO NOTHING RETURNING take`, [batch, take, JSON.stringify(shas),
-        JSON.stringify(report), `${os.hostname()}:${process.pid}`, new Date().toISOString()]);
+      const rows = await sql(
+        `INSERT INTO batch_results (batch, take, files, report, worker, finished_at)
+        VALUES ($1,$2,$3,$4,$5,$6) ON CONFLICT DO NOTHING RETURNING take`,
+        [
+          batch,
+          take,
+          JSON.stringify(shas),
+          JSON.stringify(report),
+          `${os.hostname()}:${process.pid}`,
+          new Date().toISOString(),
+        ],
+      );
       return rows.length === 1;
     },
     results: (batch) =>

@@ -14,8 +14,9 @@ export async function runTake(files, args) {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-take-'));
   try {
     const report = path.join(out, 'report.json');
-    const child = spawn(process.execPath, [duet, 'retarget', ...files, ...args, '--out', out, '--report', report],
-      { stdio: ['ignore', 'ignore', 'pipe'] });
+    const child = spawn(process.execPath, [duet, 'retarget', ...files, ...args, '--out', out, '--report', report], {
+      stdio: ['ignore', 'ignore', 'pipe'],
+    });
     let err = '';
     child.stderr.on('data', (d) => (err = (err + d).slice(-4000)));
     const code = await new Promise((resolve) => child.once('exit', (c, s) => resolve(c ?? s)));

@@ -30,13 +30,22 @@ export function findTakes(inputs) {
     byTake.get(take).push(f);
   }
   if (byTake.size === 0) throw new Error(`no .bvh or .fbx clips in ${inputs.join(', ')}`);
-  return [...byTake.entries()].sort(([a], [b]) => a.localeCompare(b))
+  return [...byTake.entries()]
+    .sort(([a], [b]) => a.localeCompare(b))
     .map(([take, fs2]) => ({ take, files: fs2.sort() }));
 }
 
 // Recipe keys that `duet retarget` takes as options (the output and report are the batch's):
 // the solver's from the settings schema, and the scene's.
-const OPTIONS = new Set([...SOLVER_OPTIONS.map((s) => s.cli.name), 'scale', 'segment-scale', 'fps', 'start', 'end', 'take']);
+const OPTIONS = new Set([
+  ...SOLVER_OPTIONS.map((s) => s.cli.name),
+  'scale',
+  'segment-scale',
+  'fps',
+  'start',
+  'end',
+  'take',
+]);
 
 /**
  * A recipe (JSON: { "scale": [1.1, 0.9], "lv0": 10, "balance": true, ... }) as `duet retarget`

@@ -23,7 +23,10 @@ const SPEC = { recipe: 'v', name: 'v', out: 'v', jobs: 'v', status: 'flag', help
 
 export async function batchCommand(args) {
   const o = parseArgs(args, SPEC);
-  if (o.help) { console.log(HELP); return 0; }
+  if (o.help) {
+    console.log(HELP);
+    return 0;
+  }
   const settings = settingsFromEnv(process.env);
   const name = o.name ?? 'batch';
   if (settings.databaseUrl) return o.status ? queuedStatus(settings, name) : enqueue(settings, name, o);
@@ -45,8 +48,10 @@ async function enqueue(settings, name, o) {
       await boss.send(QUEUE, { batch: name, take: t.take, files: t.files, args }, { id: jobId(name, t.take) });
     }
     const old = takes.length - added.length;
-    console.log(`batch ${name}: queued ${added.length} take(s)${old ? `, ${old} already in the batch` : ''}; ` +
-      `\`duet batch --status --name ${name}\` follows them`);
+    console.log(
+      `batch ${name}: queued ${added.length} take(s)${old ? `, ${old} already in the batch` : ''}; ` +
+        `\`duet batch --status --name ${name}\` follows them`,
+    );
     return 0;
   } finally {
     await boss.stop({ graceful: false, wait: true });
@@ -54,8 +59,14 @@ async function enqueue(settings, name, o) {
   }
 }
 
-const STATE = { created: 'queued', retry: 'queued', active: 'running', completed: 'done', failed: 'failed',
-  cancelled: 'failed' };
+const STATE = {
+  created: 'queued',
+  retry: 'queued',
+  active: 'running',
+  completed: 'done',
+  failed: 'failed',
+  cancelled: 'failed',
+};
 
 async function queuedStatus(settings, name) {
   const { openQueue, openResults, jobId, QUEUE } = await import('../batch/queue.js');
@@ -70,7 +81,7 @@ async function queuedStatus(settings, name) {
       let state = 'done';
       if (!done.has(t.take)) {
         const job = await boss.getJobById(QUEUE, jobId(name, t.take), { includeArchive: true });
-        state = job ? STATE[job.state] ?? job.state : 'lost';
+        state = job ? (STATE[job.state] ?? job.state) : 'lost';
         if (state === 'done') state = 'running'; // its job ended but the row is not there yet
         if (job?.state === 'failed') state += `: ${job.output?.message ?? 'error'}`;
       }
@@ -78,7 +89,11 @@ async function queuedStatus(settings, name) {
       const key = state.split(':')[0];
       counts[key] = (counts[key] || 0) + 1;
     }
-    console.log(`batch ${name}: ${Object.entries(counts).map(([k, v]) => `${v} ${k}`).join(', ')}`);
+    console.log(
+      `batch ${name}: ${Object.entries(counts)
+        .map(([k, v]) => `${v} ${k}`)
+        .join(', ')}`,
+    );
     return 0;
   } finally {
     await boss.stop({ graceful: false, wait: true });

@@ -4,7 +4,10 @@
 
 /** A problem with the command line itself. */
 export class UsageError extends Error {
-  constructor(message) { super(message); this.name = 'UsageError'; }
+  constructor(message) {
+    super(message);
+    this.name = 'UsageError';
+  }
 }
 
 /** A problem with one named file (an input that cannot be read, an output that cannot be written). */

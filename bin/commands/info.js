@@ -12,9 +12,11 @@ export async function infoCommand(files) {
       console.log(`${file}: takes ${takes.join(', ')}`);
     }
     for (const c of scene.characters) {
-      console.log(`${file}: ${c.name}: ${jointCount(c)} joints, ${endSiteCount(c)} end sites, ${c.frameCount} frames ` +
-        `at ${(1 / c.frameTime).toFixed(2)} fps, ${c.unitMeters} m per unit` +
-        `${c.restFrame ? ', rest frame left out' : ''}`);
+      console.log(
+        `${file}: ${c.name}: ${jointCount(c)} joints, ${endSiteCount(c)} end sites, ${c.frameCount} frames ` +
+          `at ${(1 / c.frameTime).toFixed(2)} fps, ${c.unitMeters} m per unit` +
+          `${c.restFrame ? ', rest frame left out' : ''}`,
+      );
     }
   }
   return 0;

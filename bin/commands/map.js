@@ -12,7 +12,10 @@ const HELP = `usage: duet map RIG_FILE --source CLIP [--character C] [--take T]
 
 export async function mapCommand(args) {
   const o = parseArgs(args, { source: 'v', character: 'v', take: 'v', help: 'flag' });
-  if (o.help) { console.log(HELP); return 0; }
+  if (o.help) {
+    console.log(HELP);
+    return 0;
+  }
   if (o._.length !== 1) throw new Error(`name one rig file\n${HELP}`);
   if (!o.source) throw new Error('--source CLIP is required (the capture the rig will be driven by)');
   const take = o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take };
@@ -23,7 +26,9 @@ export async function mapCommand(args) {
   let mapping;
   try {
     mapping = autoMap(scene.characters[c], rig);
-  } catch (e) { throw new Error(`${path.basename(file)}: ${e.message}`, { cause: e }); }
+  } catch (e) {
+    throw new Error(`${path.basename(file)}: ${e.message}`, { cause: e });
+  }
   console.log(JSON.stringify(mapping, null, 2));
   return 0;
 }

@@ -65,7 +65,9 @@ export function prepareOutputs({ folder, files = [] }) {
   }
   const staged = []; // [temporary, final]
   let done = false;
-  const discard = () => { if (!done) for (const [tmp] of staged) fs.rmSync(tmp, { force: true }); };
+  const discard = () => {
+    if (!done) for (const [tmp] of staged) fs.rmSync(tmp, { force: true });
+  };
   process.once('exit', discard);
   const stage = (file, text) => {
     // text outputs (BVH) are checked here; binary ones (a GLB) are their maker's to check
@@ -75,7 +77,11 @@ export function prepareOutputs({ folder, files = [] }) {
     fs.mkdirSync(path.dirname(path.resolve(file)), { recursive: true });
     const tmp = `${file}.${process.pid}.partial`;
     staged.push([tmp, file]);
-    try { fs.writeFileSync(tmp, text); } catch (e) { throw new FileError(file, `cannot write: ${e.message}`); }
+    try {
+      fs.writeFileSync(tmp, text);
+    } catch (e) {
+      throw new FileError(file, `cannot write: ${e.message}`);
+    }
     return file;
   };
   return {
@@ -87,7 +93,11 @@ export function prepareOutputs({ folder, files = [] }) {
     },
     commit() {
       for (const [tmp, file] of staged) {
-        try { fs.renameSync(tmp, file); } catch (e) { throw new FileError(file, `cannot write: ${e.message}`); }
+        try {
+          fs.renameSync(tmp, file);
+        } catch (e) {
+          throw new FileError(file, `cannot write: ${e.message}`);
+        }
       }
       done = true;
       process.removeListener('exit', discard);

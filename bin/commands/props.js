@@ -10,14 +10,17 @@ export function parseProps(values = [], scene) {
   const names = new Set(scene.characters.map((c) => c.name));
   return values.map((value) => {
     const [file, ...options] = value.split(':');
-    let kind = null, scaleWith = null;
+    let kind = null,
+      scaleWith = null;
     for (const opt of options) {
       if (opt === 'fixed' || opt === 'moving') kind = opt;
       else if (opt.startsWith('scale=')) scaleWith = characterIndex(opt.slice(6), scene.characters, '--prop scale');
       else throw new Error(`--prop ${value}: unknown option '${opt}' (fixed, moving, scale=C)`);
     }
     let bytes;
-    try { bytes = fs.readFileSync(file); } catch (e) {
+    try {
+      bytes = fs.readFileSync(file);
+    } catch (e) {
       throw new FileError(file, `cannot read: ${e.code === 'ENOENT' ? 'no such file' : e.message}`);
     }
     let prop;
@@ -29,7 +32,8 @@ export function parseProps(values = [], scene) {
     if (kind) prop.kind = kind;
     if (scaleWith !== null && prop.kind === 'fixed') throw new Error(`--prop ${value}: a fixed prop does not scale`);
     prop.scaleWith = scaleWith;
-    let n = prop.name, k = 2;
+    let n = prop.name,
+      k = 2;
     while (names.has(n)) n = `${prop.name}-${k++}`;
     names.add(n);
     return { ...prop, name: n, source: { ...prop.source, path: file } };

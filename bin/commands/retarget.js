@@ -53,9 +53,24 @@ ${solverOptionHelp()}
 
 const SPEC = {
   ...solverOptionSpec(),
-  scale: 'v', 'segment-scale': 'v', fps: 'v', start: 'v', end: 'v', engine: 'v',
-  take: 'v', 'print-plants': 'flag', out: 'v', report: 'v', help: 'flag', quiet: 'flag',
-  target: 'list', map: 'list', 'limb-ik': 'flag', 'export-fps': 'v', weight: 'list', prop: 'list',
+  scale: 'v',
+  'segment-scale': 'v',
+  fps: 'v',
+  start: 'v',
+  end: 'v',
+  engine: 'v',
+  take: 'v',
+  'print-plants': 'flag',
+  out: 'v',
+  report: 'v',
+  help: 'flag',
+  quiet: 'flag',
+  target: 'list',
+  map: 'list',
+  'limb-ik': 'flag',
+  'export-fps': 'v',
+  weight: 'list',
+  prop: 'list',
 };
 
 export async function loadScene(files, readOptions = {}) {
@@ -65,10 +80,17 @@ export async function loadScene(files, readOptions = {}) {
     for (const c of scene.characters) characters.push({ ...c, source: { ...c.source, path: file } });
   }
   const names = new Set();
-  for (const c of characters) { let n = c.name, k = 2; while (names.has(n)) n = `${c.name}-${k++}`; c.name = n; names.add(n); }
+  for (const c of characters) {
+    let n = c.name,
+      k = 2;
+    while (names.has(n)) n = `${c.name}-${k++}`;
+    c.name = n;
+    names.add(n);
+  }
   const scene = makeScene(characters);
   // a clip at another frame rate is resampled onto the scene's: say so, it changes its frames
-  for (const r of scene.resampled) process.stderr.write(`duet: ${r.name} resampled from ${r.fromFps} to ${r.toFps} fps\n`);
+  for (const r of scene.resampled)
+    process.stderr.write(`duet: ${r.name} resampled from ${r.fromFps} to ${r.toFps} fps\n`);
   return scene;
 }
 
@@ -80,7 +102,8 @@ function segmentScales(values, characters) {
     const c = characterIndex(m[1], characters, '--segment-scale');
     for (const part of m[2].split(',')) {
       const [seg, f] = part.split(':');
-      if (!SEGMENTS.includes(seg)) throw new Error(`--segment-scale: unknown segment '${seg}' (${SEGMENTS.join(', ')})`);
+      if (!SEGMENTS.includes(seg))
+        throw new Error(`--segment-scale: unknown segment '${seg}' (${SEGMENTS.join(', ')})`);
       out[c][seg] = numberOption(f, 'segment-scale', { min: 0.5, max: 1.5 });
     }
   }
@@ -88,26 +111,52 @@ function segmentScales(values, characters) {
 }
 
 export function runNativeEngine(sceneBytes, settings, { quiet = false, repeat = 1 } = {}) {
-  if (!fs.existsSync(NATIVE_ENGINE)) throw new Error(`the native engine is not built (${path.relative(process.cwd(), NATIVE_ENGINE)}): run npm run build`);
+  if (!fs.existsSync(NATIVE_ENGINE))
+    throw new Error(
+      `the native engine is not built (${path.relative(process.cwd(), NATIVE_ENGINE)}): run npm run build`,
+    );
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-'));
-  const sceneFile = path.join(dir, 'scene.bin'), settingsFile = path.join(dir, 'settings.txt'), outFile = path.join(dir, 'positions.bin');
+  const sceneFile = path.join(dir, 'scene.bin'),
+    settingsFile = path.join(dir, 'settings.txt'),
+    outFile = path.join(dir, 'positions.bin');
   fs.writeFileSync(sceneFile, sceneBytes);
   fs.writeFileSync(settingsFile, settings);
   return new Promise((resolve, reject) => {
-    const child = spawn(NATIVE_ENGINE, ['solve', sceneFile, settingsFile, outFile, '--repeat', String(repeat)], { stdio: ['ignore', 'pipe', 'pipe'] });
-    let stdout = '', stderr = '';
-    child.stdout.on('data', (d) => { stdout += d; });
+    const child = spawn(NATIVE_ENGINE, ['solve', sceneFile, settingsFile, outFile, '--repeat', String(repeat)], {
+      stdio: ['ignore', 'pipe', 'pipe'],
+    });
+    let stdout = '',
+      stderr = '';
+    child.stdout.on('data', (d) => {
+      stdout += d;
+    });
     child.stderr.on('data', (d) => {
       stderr += d;
-      if (!quiet) for (const line of String(d).split('\n')) if (line.startsWith('progress')) process.stderr.write(`${line}\n`);
+      if (!quiet)
+        for (const line of String(d).split('\n')) if (line.startsWith('progress')) process.stderr.write(`${line}\n`);
     });
     child.on('error', reject);
     child.on('close', (code) => {
       try {
-        if (code !== 0) throw new Error((stderr.split('\n').filter((l) => l && !l.startsWith('progress')).pop() || `native engine exited with ${code}`).replace(/^duet-native solve: /, ''));
+        if (code !== 0)
+          throw new Error(
+            (
+              stderr
+                .split('\n')
+                .filter((l) => l && !l.startsWith('progress'))
+                .pop() || `native engine exited with ${code}`
+            ).replace(/^duet-native solve: /, ''),
+          );
         const buf = fs.readFileSync(outFile);
-        resolve({ report: JSON.parse(stdout), positions: new Float64Array(buf.buffer, buf.byteOffset, buf.byteLength / 8) });
-      } catch (e) { reject(e); } finally { fs.rmSync(dir, { recursive: true, force: true }); }
+        resolve({
+          report: JSON.parse(stdout),
+          positions: new Float64Array(buf.buffer, buf.byteOffset, buf.byteLength / 8),
+        });
+      } catch (e) {
+        reject(e);
+      } finally {
+        fs.rmSync(dir, { recursive: true, force: true });
+      }
     });
   });
 }
@@ -130,7 +179,10 @@ export async function runWasmEngine(sceneBytes, settings, { threads } = {}) {
 
 export async function retargetCommand(args) {
   const o = parseArgs(args, SPEC);
-  if (o.help) { console.log(HELP); return 0; }
+  if (o.help) {
+    console.log(HELP);
+    return 0;
+  }
   if (!o._.length) throw new UsageError('name at least one clip (A.bvh B.bvh ...)');
   if (!o.out) throw new Error('--out DIR is required');
   const outputs = prepareOutputs({ folder: o.out, files: o.report ? [o.report] : [] }); // before the solve
@@ -140,59 +192,114 @@ export async function retargetCommand(args) {
   const method = solved.method;
   if (o.keyframes && o['max-gap']) throw new Error('give --keyframes or --max-gap, not both');
 
-  const scene = await loadScene(o._, o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take });
+  const scene = await loadScene(
+    o._,
+    o.take === undefined ? {} : { take: /^\d+$/.test(o.take) ? Number(o.take) : o.take },
+  );
   const C = scene.characters.length;
-  const scale = o.scale ? o.scale.split(',').map((v) => numberOption(v, 'scale', { min: 0.5, max: 1.5 })) : scene.characters.map(() => 1);
+  const scale = o.scale
+    ? o.scale.split(',').map((v) => numberOption(v, 'scale', { min: 0.5, max: 1.5 }))
+    : scene.characters.map(() => 1);
   if (scale.length !== C) throw new Error(`--scale needs ${C} values, one per character (got ${scale.length})`);
   const segs = segmentScales(o['segment-scale'] ? o['segment-scale'].split(/;(?=[^,:]+=)/) : [], scene.characters);
   const fps = o.fps ? numberOption(o.fps, 'fps', { min: 1, max: 240 }) : 30;
   const exportFps = o['export-fps'] ? numberOption(o['export-fps'], 'export-fps', { min: 1, max: 240 }) : scene.fps;
   const start = o.start ? numberOption(o.start, 'start', { min: 0, max: scene.frameCount - 1, integer: true }) : 0;
-  const end = o.end ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true }) : scene.frameCount - 1;
+  const end = o.end
+    ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true })
+    : scene.frameCount - 1;
   const threads = solved.threads ?? os.availableParallelism();
   // a keyframe count lifts the gap limit (the count decides)
-  const settings = { ...solved, scale, segmentScale: segs, threads, maxGap: o.keyframes ? 1000000 : solved.maxGap,
-    weights: { ...solved.weights, ...weightOptions(o.weight) } };
+  const settings = {
+    ...solved,
+    scale,
+    segmentScale: segs,
+    threads,
+    maxGap: o.keyframes ? 1000000 : solved.maxGap,
+    weights: { ...solved.weights, ...weightOptions(o.weight) },
+  };
   const targets = await parseTargets(o.target, o.map, scene);
   scene.props = parseProps(o.prop, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });
   settings.weights = solveWeights(settings.weights, input.bones);
   const P = scene.props.length;
-  if (!o.quiet) process.stderr.write(`duet: ${C} characters${P ? `, ${P} prop${P > 1 ? 's' : ''}` : ''}, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`);
+  if (!o.quiet)
+    process.stderr.write(
+      `duet: ${C} characters${P ? `, ${P} prop${P > 1 ? 's' : ''}` : ''}, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`,
+    );
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
-  const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), { quiet: o.quiet, threads });
+  const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), {
+    quiet: o.quiet,
+    threads,
+  });
 
   // every output is made in memory first, then staged: a failure leaves no half-written set of files
-  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions,
-    { scale, segmentScale: segs, exportFps, end });
+  const { characters: fitted, maxDeviationM } = retargetedCharacters(scene, input, positions, {
+    scale,
+    segmentScale: segs,
+    exportFps,
+    end,
+  });
   const worstDeviation = maxDeviationM;
   const hasRigs = targets.some(Boolean);
-  const rigs = hasRigs ? await rigOutputs(scene, input, positions, targets, {
-    exportFps, end, plants: report.plants, scale, segmentScale: segs, outDir: o.out, limbIK: Boolean(o['limb-ik']) })
+  const rigs = hasRigs
+    ? await rigOutputs(scene, input, positions, targets, {
+        exportFps,
+        end,
+        plants: report.plants,
+        scale,
+        segmentScale: segs,
+        outDir: o.out,
+        limbIK: Boolean(o['limb-ik']),
+      })
     : null;
   const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);
   if (rigs) files.push(...rigs.files);
   const times = exportTimes(scene, input, { exportFps, end });
-  for (const [name, bytes] of propFiles(exportedProps(input, positions, times), 1 / exportFps)) files.push([path.join(o.out, name), bytes]);
+  for (const [name, bytes] of propFiles(exportedProps(input, positions, times), 1 / exportFps))
+    files.push([path.join(o.out, name), bytes]);
   const written = files.map(([file, bytes]) => outputs.stage(file, bytes));
   const full = {
-    method, solver: settings.solver, engine, threads: report.threads, frames: input.frames, fps,
-    export: { fps: exportFps, frames: fitted[0]?.frameCount ?? 0 }, cleanFootSkate: settings.cleanFootSkate,
+    method,
+    solver: settings.solver,
+    engine,
+    threads: report.threads,
+    frames: input.frames,
+    fps,
+    export: { fps: exportFps, frames: fitted[0]?.frameCount ?? 0 },
+    cleanFootSkate: settings.cleanFootSkate,
     characters: scene.characters.map((ch, c) => ({
-      name: ch.name, file: ch.source.path, scale: scale[c], segmentScale: segs[c], ...(rigs?.characters[c] ? { target: rigs.characters[c] } : {}),
+      name: ch.name,
+      file: ch.source.path,
+      scale: scale[c],
+      segmentScale: segs[c],
+      ...(rigs?.characters[c] ? { target: rigs.characters[c] } : {}),
     })),
     keyframes: report.keyframes,
     iterations: method === 'sp' ? { sp: settings.spIterations } : { lv0: settings.lv0, lv1: settings.lv1 },
     metrics: { ...report.metrics, exportMaxDeviationMm: worstDeviation * 1000 },
-    naive: report.naive, fidelity: report.fidelity,
-    ...(P ? { props: { ...report.props, list: scene.props.map((p) => ({ name: p.name, file: p.source.path, kind: p.kind, scaleWith: p.scaleWith })) } } : {}),
+    naive: report.naive,
+    fidelity: report.fidelity,
+    ...(P
+      ? {
+          props: {
+            ...report.props,
+            list: scene.props.map((p) => ({ name: p.name, file: p.source.path, kind: p.kind, scaleWith: p.scaleWith })),
+          },
+        }
+      : {}),
     balance: report.balance,
     ...(rigs ? { rigMetrics: rigs.metrics } : {}),
     timing: {
       ...report.timing,
-      lv1MsPerFrameIteration: method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,
+      lv1MsPerFrameIteration:
+        method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,
     },
-    weights: report.weights, stats: report.stats, plants: report.plants, windows: report.windows, outputs: written,
+    weights: report.weights,
+    stats: report.stats,
+    plants: report.plants,
+    windows: report.windows,
+    outputs: written,
   };
   if (o.report) outputs.stageJSON(o.report, full);
   outputs.commit(); // every output made and checked: now they take their names
@@ -201,36 +308,53 @@ export async function retargetCommand(args) {
     for (const [vertex, first, last] of report.plants) {
       const c = v.characterOf[vertex];
       const joint = scene.characters[c].joints[v.vertexJoint[vertex]].name;
-      console.log(`plant ${scene.characters[c].name} ${joint}: frames ${first}-${last} (${(first / fps).toFixed(2)}-${(last / fps).toFixed(2)} s)`);
+      console.log(
+        `plant ${scene.characters[c].name} ${joint}: frames ${first}-${last} (${(first / fps).toFixed(2)}-${(last / fps).toFixed(2)} s)`,
+      );
     }
   }
   if (!o.quiet) {
     const m = full.metrics;
     const f = report.fidelity;
-    process.stderr.write(`duet: the input's own foot skate inside its ${f.plantPhases} plant phases: mean ${f.inputFootSlideMm.toFixed(1)} mm, ` +
-      `max ${f.inputFootSlideMaxMm.toFixed(1)} mm (${settings.cleanFootSkate ? 'removed: --clean-foot-skate' : 'kept; --clean-foot-skate removes it'})\n`);
-    if (f.identity) process.stderr.write(`duet: every scale 1: the result is the input within ${f.identityMaxMm.toFixed(3)} mm (max over joints and frames)\n`);
-    process.stderr.write(`duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`);
+    process.stderr.write(
+      `duet: the input's own foot skate inside its ${f.plantPhases} plant phases: mean ${f.inputFootSlideMm.toFixed(1)} mm, ` +
+        `max ${f.inputFootSlideMaxMm.toFixed(1)} mm (${settings.cleanFootSkate ? 'removed: --clean-foot-skate' : 'kept; --clean-foot-skate removes it'})\n`,
+    );
+    if (f.identity)
+      process.stderr.write(
+        `duet: every scale 1: the result is the input within ${f.identityMaxMm.toFixed(3)} mm (max over joints and frames)\n`,
+      );
+    process.stderr.write(
+      `duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`,
+    );
     if (P) {
-      const r = report.props.result, n = report.props.naive;
-      process.stderr.write(`duet: props: contact points' distance change ${r.contactChangeMm.toFixed(1)} mm (naive ${n.contactChangeMm.toFixed(1)} mm, `
-        + `${r.contactPairs} pairs), deepest capsule in a prop ${r.penetrationMaxMm.toFixed(1)} mm (input ${r.referencePenetrationMaxMm.toFixed(1)} mm), `
-        + `fixed props moved ${r.fixedDisplacementMaxMm.toFixed(2)} mm, moving props' rigidity ${r.rigidityMaxPct.toFixed(3)}%\n`);
+      const r = report.props.result,
+        n = report.props.naive;
+      process.stderr.write(
+        `duet: props: contact points' distance change ${r.contactChangeMm.toFixed(1)} mm (naive ${n.contactChangeMm.toFixed(1)} mm, ` +
+          `${r.contactPairs} pairs), deepest capsule in a prop ${r.penetrationMaxMm.toFixed(1)} mm (input ${r.referencePenetrationMaxMm.toFixed(1)} mm), ` +
+          `fixed props moved ${r.fixedDisplacementMaxMm.toFixed(2)} mm, moving props' rigidity ${r.rigidityMaxPct.toFixed(3)}%\n`,
+      );
     }
     if (settings.balance) {
       const b = report.balance.result;
-      process.stderr.write(`duet: balance: centre of gravity over the support polygon in ${(100 * b.supportedShare).toFixed(1)}% of ${b.frames} `
-        + `body-frames (worst ${b.worstMm.toFixed(1)} mm off; naive ${(100 * report.balance.naive.supportedShare).toFixed(1)}%)\n`);
+      process.stderr.write(
+        `duet: balance: centre of gravity over the support polygon in ${(100 * b.supportedShare).toFixed(1)}% of ${b.frames} ` +
+          `body-frames (worst ${b.worstMm.toFixed(1)} mm off; naive ${(100 * report.balance.naive.supportedShare).toFixed(1)}%)\n`,
+      );
     }
     if (rigs) {
       const r = rigs.metrics;
-      const bone = r.solved.boneError.map((b) => `${scene.characters[b.character].name} ${b.meanPct.toFixed(2)}% `
-        + `(max ${b.maxPct.toFixed(2)}%)`).join(', ');
+      const bone = r.solved.boneError
+        .map((b) => `${scene.characters[b.character].name} ${b.meanPct.toFixed(2)}% ` + `(max ${b.maxPct.toFixed(2)}%)`)
+        .join(', ');
       const mm = (v, d = 1) => (v === null || v === undefined ? '-' : v.toFixed(d));
-      process.stderr.write(`duet: on the rigs: contact error ${mm(r.result.contactErrorMm)} mm (naive rotation copy `
-        + `${mm(r.naive.contactErrorMm)} mm), bone error against the rigs' lengths ${bone}, foot slide `
-        + `${mm(r.result.footSlideMm, 2)} mm, deepest overlap ${mm(r.result.penetrationMaxMm)} mm `
-        + `(input ${mm(r.reference.penetrationMaxMm)} mm)\n`);
+      process.stderr.write(
+        `duet: on the rigs: contact error ${mm(r.result.contactErrorMm)} mm (naive rotation copy ` +
+          `${mm(r.naive.contactErrorMm)} mm), bone error against the rigs' lengths ${bone}, foot slide ` +
+          `${mm(r.result.footSlideMm, 2)} mm, deepest overlap ${mm(r.result.penetrationMaxMm)} mm ` +
+          `(input ${mm(r.reference.penetrationMaxMm)} mm)\n`,
+      );
     }
   }
   return 0;

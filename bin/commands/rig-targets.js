@@ -22,7 +22,9 @@ export function characterIndex(key, characters, option) {
 }
 
 function readBytes(file, what) {
-  try { return fs.readFileSync(file); } catch (e) {
+  try {
+    return fs.readFileSync(file);
+  } catch (e) {
     throw new Error(`cannot read ${what} ${file}: ${e.code === 'ENOENT' ? 'no such file' : e.message}`, { cause: e });
   }
 }
@@ -38,7 +40,11 @@ export async function loadRig(file) {
 /** A mapping file (the JSON `duet map` prints) -> its object, errors naming the file. */
 export function loadMapping(file) {
   const text = readBytes(file, 'the mapping').toString('utf8');
-  try { return JSON.parse(text); } catch (e) { throw new Error(`${file}: not a JSON mapping (${e.message})`, { cause: e }); }
+  try {
+    return JSON.parse(text);
+  } catch (e) {
+    throw new Error(`${file}: not a JSON mapping (${e.message})`, { cause: e });
+  }
 }
 
 /**
@@ -63,11 +69,15 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
     const mapFile = maps.get(c);
     try {
       mapping = mapFile ? loadMapping(mapFile) : autoMap(ch, rig);
-    } catch (e) { throw new Error(`${file}: ${e.message}`, { cause: e }); }
+    } catch (e) {
+      throw new Error(`${file}: ${e.message}`, { cause: e });
+    }
     let targetToSource;
     try {
       targetToSource = validateMapping(mapping, ch, rig);
-    } catch (e) { throw new Error(`${mapFile ?? file}: ${e.message}`, { cause: e }); }
+    } catch (e) {
+      throw new Error(`${mapFile ?? file}: ${e.message}`, { cause: e });
+    }
     targets[c] = { file, rig, mapping, targetToSource };
   }
   for (const c of maps.keys()) {
@@ -78,12 +88,16 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
 
 /** Reference positions of characters without a rig, scaled about their root's ground point (the naive retarget). */
 function scaledReference(input, scale) {
-  const out = Float64Array.from(input.positions), V = input.vertices, v = input.vertexInfo;
+  const out = Float64Array.from(input.positions),
+    V = input.vertices,
+    v = input.vertexInfo;
   input.characters.forEach((ch, c) => {
     const s = scale[c] ?? 1;
     for (let f = 0; f < input.frames; f++) {
       const r = (f * V + ch.root) * 3;
-      const cx = input.positions[r], cz = input.positions[r + 2], cy = input.floorY;
+      const cx = input.positions[r],
+        cz = input.positions[r + 2],
+        cy = input.floorY;
       for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
         const o = (f * V + k) * 3;
         out[o] = cx + (out[o] - cx) * s;
@@ -102,50 +116,81 @@ function scaledReference(input, scale) {
  * exportFps (default the capture's) over the frames plain exports take (export-frames.js); the
  * measures are taken at the solver's frames.
  */
-export async function rigOutputs(scene, input, positions, targets, { exportFps = scene.fps, end, plants, scale,
-  segmentScale = [], outDir, limbIK = false }) {
+export async function rigOutputs(
+  scene,
+  input,
+  positions,
+  targets,
+  { exportFps = scene.fps, end, plants, scale, segmentScale = [], outDir, limbIK = false },
+) {
   const files = [];
   const times = exportTimes(scene, input, { exportFps, end });
   const exported = exportVertexPositions(input, positions, times);
-  const solvedEntries = [], naiveEntries = [];
+  const solvedEntries = [],
+    naiveEntries = [];
   const characters = [];
   for (const [c, t] of targets.entries()) {
-    if (!t) { characters.push(null); solvedEntries.push(null); naiveEntries.push(null); continue; }
+    if (!t) {
+      characters.push(null);
+      solvedEntries.push(null);
+      naiveEntries.push(null);
+      continue;
+    }
     const ch = scene.characters[c];
     const rig = scaleRig(t.rig, ch, t.targetToSource, scale[c] ?? 1, segmentScale[c] ?? {});
     const tr = rigTransfer(ch, rig, t.targetToSource, input.vertexInfo.jointToVertex[c]);
-    const common = { frames: input.frames, refFrameOf: (f) => input.frameMap[f], vertices: input.vertices,
-      floorY: input.floorY };
+    const common = {
+      frames: input.frames,
+      refFrameOf: (f) => input.frameMap[f],
+      vertices: input.vertices,
+      floorY: input.floorY,
+    };
     const motion = rigMotion(tr, { ...common, positions, limbIK });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });
-    const written = rigMotion(tr, { ...common, frames: times.length, refFrameOf: (k) => times[k], positions: exported,
-      limbIK });
+    const written = rigMotion(tr, {
+      ...common,
+      frames: times.length,
+      refFrameOf: (k) => times[k],
+      positions: exported,
+      limbIK,
+    });
     const fps = exportFps;
     const bvh = writeBVH(rigCharacter(rig, written, { fps, name: ch.name, animated: [tr.hips] }));
     const glb = await rigGLB(rig, written, { fps, hips: tr.hips, name: `${ch.name} on ${rig.name}` });
     files.push([path.join(outDir, `${ch.name}.bvh`), bvh], [path.join(outDir, `${ch.name}.glb`), glb]);
     // how far the rig's joints are from the solved positions (the rig keeps its own bone lengths);
     // a joint off its vertex's place (a clavicle in the chest's vertex) has no solved place
-    const J = rig.joints.length, j2v = input.vertexInfo.jointToVertex[c];
+    const J = rig.joints.length,
+      j2v = input.vertexInfo.jointToVertex[c];
     let worst = 0;
     for (let f = 0; f < input.frames; f++) {
       t.targetToSource.forEach((s, j) => {
         if (s < 0 || tr.anchors[j] >= 0) return;
-        const o = (f * J + j) * 3, p = (f * input.vertices + j2v[s]) * 3;
-        const d = Math.hypot(motion.world[o] - positions[p], motion.world[o + 1] - positions[p + 1],
-          motion.world[o + 2] - positions[p + 2]);
+        const o = (f * J + j) * 3,
+          p = (f * input.vertices + j2v[s]) * 3;
+        const d = Math.hypot(
+          motion.world[o] - positions[p],
+          motion.world[o + 1] - positions[p + 1],
+          motion.world[o + 2] - positions[p + 2],
+        );
         worst = Math.max(worst, d);
       });
     }
     characters.push({
-      file: t.file, rig: t.rig.name, joints: t.rig.joints.length, mesh: Boolean(t.rig.mesh),
+      file: t.file,
+      rig: t.rig.name,
+      joints: t.rig.joints.length,
+      mesh: Boolean(t.rig.mesh),
       warnings: t.rig.warnings ?? [],
-      mapping: t.mapping, rigMaxDeviationMm: worst * 1000,
+      mapping: t.mapping,
+      rigMaxDeviationMm: worst * 1000,
       // per capture bone: the rig joints it spans, both lengths, the ratio and the skin's radius (null: none)
-      lengthTargets: (input.lengthTargets[c]?.segments ?? [])
-        .map((sg, i) => ({ ...sg, skinRadiusM: input.lengthTargets[c].radii[i] })),
+      lengthTargets: (input.lengthTargets[c]?.segments ?? []).map((sg, i) => ({
+        ...sg,
+        skinRadiusM: input.lengthTargets[c].radii[i],
+      })),
     });
   }
   const naiveOthers = scaledReference(input, scale);

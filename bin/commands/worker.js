@@ -12,7 +12,10 @@ const HELP = `usage: duet worker
 
 export async function workerCommand(args) {
   const o = parseArgs(args, { help: 'flag' });
-  if (o.help) { console.log(HELP); return 0; }
+  if (o.help) {
+    console.log(HELP);
+    return 0;
+  }
   const settings = settingsFromEnv(process.env);
   if (!settings.databaseUrl) throw new Error('duet worker needs DATABASE_URL (the job queue lives in PostgreSQL)');
   const { openQueue, openResults, QUEUE } = await import('../batch/queue.js');

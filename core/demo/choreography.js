@@ -23,7 +23,8 @@ function makeBeats() {
     beats.push({ t0: t, dur, t1: t + dur, side, step });
     t += dur;
   };
-  push(0.9, false); push(0.9, false);
+  push(0.9, false);
+  push(0.9, false);
   for (let k = 0; k < 8; k++) push(0.6, true);
   push(0.9, false);
   return beats;
@@ -37,7 +38,7 @@ export const SWING = [0.15, 0.85];
 /** Weight side W(t): +1 on the couple-left feet, -1 on the couple-right feet, 0 centred. */
 export function weightSide(t) {
   for (const b of BEATS) {
-    if (t >= b.t0 && t < b.t1) return b.side * Math.sin(Math.PI * (t - b.t0) / b.dur);
+    if (t >= b.t0 && t < b.t1) return b.side * Math.sin((Math.PI * (t - b.t0)) / b.dur);
   }
   return 0;
 }
@@ -80,7 +81,11 @@ export function footState(t, swings, home) {
       const u = (t - s.t0) / (s.t1 - s.t0);
       const e = smootherstep(u);
       return {
-        pos: [plant.pos[0] + (target.pos[0] - plant.pos[0]) * e, plant.pos[1], plant.pos[2] + (target.pos[2] - plant.pos[2]) * e],
+        pos: [
+          plant.pos[0] + (target.pos[0] - plant.pos[0]) * e,
+          plant.pos[1],
+          plant.pos[2] + (target.pos[2] - plant.pos[2]) * e,
+        ],
         yaw: plant.yaw + (target.yaw - plant.yaw) * e,
         swing: u,
       };

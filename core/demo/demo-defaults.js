@@ -18,9 +18,11 @@ export const DEMO_PAIR = Object.freeze({
 /** CMU's acknowledgement (../shared/data/cmu/README.txt), shown in the About view and written beside the demo. */
 export const DEMO_CREDIT = Object.freeze({
   source: 'CMU Graphics Lab Motion Capture Database, http://mocap.cs.cmu.edu/',
-  acknowledgement: 'The data used in this project was obtained from mocap.cs.cmu.edu. '
-    + 'The database was created with funding from NSF EIA-0196217.',
+  acknowledgement:
+    'The data used in this project was obtained from mocap.cs.cmu.edu. ' +
+    'The database was created with funding from NSF EIA-0196217.',
   conversion: 'BVH conversion by Bruce Hahne ("cgspeed", cmuconvert-mb2).',
-  terms: 'Free to use for research and may be included in commercially sold products; the data itself may not be '
-    + 'resold directly (even converted).',
+  terms:
+    'Free to use for research and may be included in commercially sold products; the data itself may not be ' +
+    'resold directly (even converted).',
 });

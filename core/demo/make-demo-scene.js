@@ -12,15 +12,35 @@ import { add, clamp, madd, mulMM, mulMV, normalize, rotX, rotY, rotZ, sub, trans
 export const DEMO_TITLE = 'Demo: slow dance (sway and turn)';
 
 /** Root-to-root distance along the facing direction, and each partner's shift to their own left. */
-const SPACING = 0.40;
+const SPACING = 0.4;
 const STAGGER = 0.035;
 const SWAY = 0.035; // lateral hip shift towards the weighted foot, m (x scale)
 const LIFT = 0.06; // swing-foot clearance, m (x scale)
 const TOE_OUT = 7; // degrees
 
 const CAST = [
-  { key: 'lead', name: 'Lead', file: 'demo-lead.bvh', height: 1.8, coupleSign: 1, lean: [3, 6], protract: 12, shrug: 0 },
-  { key: 'follow', name: 'Follow', file: 'demo-follow.bvh', height: 1.62, coupleSign: -1, lean: [0, -3], protract: 6, shrug: 6, hipWidth: 1.06, shoulderWidth: 0.94 },
+  {
+    key: 'lead',
+    name: 'Lead',
+    file: 'demo-lead.bvh',
+    height: 1.8,
+    coupleSign: 1,
+    lean: [3, 6],
+    protract: 12,
+    shrug: 0,
+  },
+  {
+    key: 'follow',
+    name: 'Follow',
+    file: 'demo-follow.bvh',
+    height: 1.62,
+    coupleSign: -1,
+    lean: [0, -3],
+    protract: 6,
+    shrug: 6,
+    hipWidth: 1.06,
+    shoulderWidth: 0.94,
+  },
 ];
 
 const yawDir = (deg) => mulMV(rotY(deg), [0, 0, 1]);
@@ -29,7 +49,8 @@ const leftDir = (deg) => mulMV(rotY(deg), [1, 0, 0]);
 /** Ground position (y = 0) and yaw of each partner at score time t. */
 function placement(t) {
   const h = coupleHeading(t);
-  const f = yawDir(h), l = leftDir(h);
+  const f = yawDir(h),
+    l = leftDir(h);
   return {
     heading: h,
     lead: { ground: madd(madd([0, 0, 0], f, -SPACING / 2), l, STAGGER), yaw: h },
@@ -85,7 +106,8 @@ function corePose(actor, t) {
     const m = side === 'Left' ? 1 : -1;
     const off = mulMV(hipsR, [m * dims.hip[0], dims.hip[1], dims.hip[2]]);
     const a = feet[side].ankle;
-    const dx = root[0] + off[0] - a[0], dz = root[2] + off[2] - a[2];
+    const dx = root[0] + off[0] - a[0],
+      dz = root[2] + off[2] - a[2];
     const yMax = a[1] - off[1] + Math.sqrt(Math.max(0, maxLeg * maxLeg - dx * dx - dz * dz));
     y = Math.min(y, yMax);
   }
@@ -109,15 +131,16 @@ function corePose(actor, t) {
 
 /** Head and neck turn to look at the partner's eyes. */
 function aimHead(pose, actor, partnerPose, partner, t) {
-  const s = actor.s, ps = partner.s;
+  const s = actor.s,
+    ps = partner.s;
   const chest = pose.world('Spine1');
   const eyes = add(pose.pos('Head'), mulMV(chest, [0, 0.09 * s, 0.07 * s]));
   const target = add(partnerPose.pos('Head'), mulMV(partnerPose.world('Spine1'), [0, 0.09 * ps, 0.07 * ps]));
   const l = mulMV(transpose(chest), sub(target, eyes));
-  const yaw = Math.atan2(l[0], l[2]) * 180 / Math.PI;
+  const yaw = (Math.atan2(l[0], l[2]) * 180) / Math.PI;
   // The eyes do part of the work: the head turns at most 28 degrees up or down.
-  const pitch = clamp(Math.atan2(-l[1], Math.hypot(l[0], l[2])) * 180 / Math.PI, -28, 28);
-  const tilt = 3 * Math.sin(2 * Math.PI * t / 3.2 + (actor.spec.coupleSign > 0 ? 0 : 1.3));
+  const pitch = clamp((Math.atan2(-l[1], Math.hypot(l[0], l[2])) * 180) / Math.PI, -28, 28);
+  const tilt = 3 * Math.sin((2 * Math.PI * t) / 3.2 + (actor.spec.coupleSign > 0 ? 0 : 1.3));
   pose.setLocal('Neck1', mulMM(rotY(0.4 * yaw), rotX(0.4 * pitch)));
   pose.setLocal('Head', mulMM(rotZ(tilt), mulMM(rotY(0.6 * yaw), rotX(0.6 * pitch))));
 }
@@ -129,7 +152,10 @@ function leadArms(pose, actor, fPose, follow) {
   const fs = follow.s;
   const R = pose.world('Hips');
   const out = {};
-  for (const [side, m] of [['Left', 1], ['Right', -1]]) {
+  for (const [side, m] of [
+    ['Left', 1],
+    ['Right', -1],
+  ]) {
     // Lead's left hand goes to her right side (her -x), and vice versa.
     const knuckle = add(base, mulMV(FW, [-m * 0.05 * fs, 0.06 * fs, -0.058 * fs]));
     const handDir = mulMV(FW, normalize([m, -0.05, -0.3]));
@@ -149,7 +175,10 @@ function followArms(pose, actor, lPose, lead) {
   const NW = lPose.world('Neck1');
   const neck = add(lPose.pos('Neck1'), mulMV(NW, [0, 0.8 * lead.dims.head[1], 0.8 * lead.dims.head[2]]));
   const out = {};
-  for (const [side, m] of [['Left', 1], ['Right', -1]]) {
+  for (const [side, m] of [
+    ['Left', 1],
+    ['Right', -1],
+  ]) {
     // Her left hand goes to the right side of his neck (his -x), and vice versa.
     const knuckle = add(neck, mulMV(NW, [-m * 0.03 * ls, 0, -0.05 * ls]));
     const handDir = mulMV(LW, normalize([m * 0.6, -0.15, -0.8]));
@@ -171,7 +200,9 @@ export function demoPoses(t, actors = makeActors()) {
   return { lead, follow, ik };
 }
 
-export function makeActors() { return CAST.map(makeActor); }
+export function makeActors() {
+  return CAST.map(makeActor);
+}
 
 /**
  * makeDemoScene({ seconds = 8, fps = 30 }) -> Scene with two characters ('Lead', 'Follow'),

@@ -3,8 +3,22 @@
 // Includes the analytic two-bone IK used for legs and arms.
 
 import {
-  IDENTITY, add, clamp, cross, dot, fromAxes, length, madd, matrixToEulerZYX, mulMM, mulMV,
-  normalize, perpTo, scale, sub, transpose,
+  IDENTITY,
+  add,
+  clamp,
+  cross,
+  dot,
+  fromAxes,
+  length,
+  madd,
+  matrixToEulerZYX,
+  mulMM,
+  mulMV,
+  normalize,
+  perpTo,
+  scale,
+  sub,
+  transpose,
 } from './vec.js';
 
 export class Pose {
@@ -19,21 +33,33 @@ export class Pose {
     return j;
   }
   /** World rotation of a joint: its own if set, else inherited from its parent. */
-  world(name) { return this.worldOf(typeof name === 'number' ? name : this.i(name)); }
+  world(name) {
+    return this.worldOf(typeof name === 'number' ? name : this.i(name));
+  }
   worldOf(j) {
     for (let k = j; k >= 0; k = this.sk.joints[k].parent) if (this.W[k]) return this.W[k];
     return IDENTITY;
   }
-  setWorld(name, R) { this.W[this.i(name)] = R; return R; }
+  setWorld(name, R) {
+    this.W[this.i(name)] = R;
+    return R;
+  }
   /** Sets a joint's rotation relative to its parent's world rotation. */
-  setLocal(name, R) { const j = this.i(name); return (this.W[j] = mulMM(this.worldOf(this.sk.joints[j].parent), R)); }
-  pos(name) { return this.posOf(typeof name === 'number' ? name : this.i(name)); }
+  setLocal(name, R) {
+    const j = this.i(name);
+    return (this.W[j] = mulMM(this.worldOf(this.sk.joints[j].parent), R));
+  }
+  pos(name) {
+    return this.posOf(typeof name === 'number' ? name : this.i(name));
+  }
   posOf(j) {
     const joint = this.sk.joints[j];
     if (joint.parent < 0) return this.rootPos;
     return add(this.posOf(joint.parent), mulMV(this.worldOf(joint.parent), joint.offset));
   }
-  allPositions() { return this.sk.joints.map((_, j) => this.posOf(j)); }
+  allPositions() {
+    return this.sk.joints.map((_, j) => this.posOf(j));
+  }
 
   /** Channel values for this pose; prev (the previous frame's values) keeps Euler angles continuous. */
   toChannels(prev = null) {
@@ -45,10 +71,16 @@ export class Pose {
       const parentW = joint.parent < 0 ? IDENTITY : this.worldOf(joint.parent);
       const local = mulMM(transpose(parentW), this.worldOf(j));
       let o = joint.channelOffset;
-      if (joint.parent < 0) { out[o++] = this.rootPos[0]; out[o++] = this.rootPos[1]; out[o++] = this.rootPos[2]; }
+      if (joint.parent < 0) {
+        out[o++] = this.rootPos[0];
+        out[o++] = this.rootPos[1];
+        out[o++] = this.rootPos[2];
+      }
       const p = prev ? [prev[o], prev[o + 1], prev[o + 2]] : null;
       const [z, y, x] = matrixToEulerZYX(local, p);
-      out[o] = z; out[o + 1] = y; out[o + 2] = x;
+      out[o] = z;
+      out[o + 1] = y;
+      out[o + 2] = x;
     }
     return out;
   }
@@ -119,6 +151,6 @@ export function solveArm(pose, side, knuckle, handDir, palmDir, elbowDir) {
   pose.setWorld(`${side}ForeArm`, fromAxes(xF, yF, cross(xF, yF)));
   pose.setWorld(`${side}Hand`, handR);
   // Forearm twist relative to the elbow hinge, for sanity checks (degrees, 0 = T-pose palm down).
-  const twist = Math.atan2(dot(cross(yU, yF), xF), dot(yU, yF)) * 180 / Math.PI;
+  const twist = (Math.atan2(dot(cross(yU, yF), xF), dot(yU, yF)) * 180) / Math.PI;
   return { ...ik, twist };
 }

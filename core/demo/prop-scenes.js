@@ -7,7 +7,7 @@
 // Pure and deterministic: makePropScene(name) -> { characters, props } (Scene characters, Props).
 import { bodyDimensions, makeSkeleton } from './skeleton.js';
 import { Pose, solveArm, solveLeg } from './pose.js';
-import { add, madd, mulMM, mulMV, rotX, rotY, rotZ, smoothstep } from './vec.js';
+import { add, madd, mulMV, rotX, rotY, rotZ, smoothstep } from './vec.js';
 
 export const PROP_SCENES = ['carry', 'sit', 'wall'];
 const FPS = 30;
@@ -25,7 +25,10 @@ function body(a, { ground, yaw, drop = 0, shift = [0, 0], lean = 0 }) {
   pose.rootPos = add([ground[0], 0, ground[1]], mulMV(R, [shift[0], dims.standingHipsY - 0.004 * s - drop, shift[1]]));
   pose.setWorld('Hips', R);
   pose.setLocal('Spine', rotX(lean));
-  for (const [side, m] of [['Left', 1], ['Right', -1]]) {
+  for (const [side, m] of [
+    ['Left', 1],
+    ['Right', -1],
+  ]) {
     const ankle = add([ground[0], 0, ground[1]], mulMV(R, [m * 0.1 * s, dims.ankleHeight, dims.hip[2]]));
     solveLeg(pose, side, ankle, mulMV(R, [0, 0, 1]), R);
   }
@@ -38,40 +41,73 @@ function hangArm(pose, side) {
 }
 
 const localPoint = (prop, f, p) => {
-  const o = f * 12, q = prop.pose;
+  const o = f * 12,
+    q = prop.pose;
   return [0, 1, 2].map((r) => q[o + 3 * r] * p[0] + q[o + 3 * r + 1] * p[1] + q[o + 3 * r + 2] * p[2] + q[o + 9 + r]);
 };
-const localDir = (prop, f, d) => [0, 1, 2].map((r) => prop.pose[f * 12 + 3 * r] * d[0] + prop.pose[f * 12 + 3 * r + 1] * d[1] + prop.pose[f * 12 + 3 * r + 2] * d[2]);
+const localDir = (prop, f, d) =>
+  [0, 1, 2].map(
+    (r) =>
+      prop.pose[f * 12 + 3 * r] * d[0] + prop.pose[f * 12 + 3 * r + 1] * d[1] + prop.pose[f * 12 + 3 * r + 2] * d[2],
+  );
 
 function staticProp(name, box, translation) {
   const pose = Float64Array.from([1, 0, 0, 0, 1, 0, 0, 0, 1, ...translation]);
-  return { name, source: { file: `${name}.glb`, format: 'glb' }, kind: 'fixed', scaleWith: null, box, frameTime: 1 / FPS, frameCount: 1, pose };
+  return {
+    name,
+    source: { file: `${name}.glb`, format: 'glb' },
+    kind: 'fixed',
+    scaleWith: null,
+    box,
+    frameTime: 1 / FPS,
+    frameCount: 1,
+    pose,
+  };
 }
 
 function character(name, a, poses) {
   const frameCount = poses.length;
   const motion = new Float64Array(frameCount * a.sk.channelCount);
   let prev = null;
-  poses.forEach((p, f) => { const ch = p.toChannels(prev); motion.set(ch, f * ch.length); prev = ch; });
+  poses.forEach((p, f) => {
+    const ch = p.toChannels(prev);
+    motion.set(ch, f * ch.length);
+    prev = ch;
+  });
   return {
-    name, source: { file: `${name}.bvh`, format: 'bvh' }, unitMeters: 1, frameTime: 1 / FPS, frameCount,
-    channelCount: a.sk.channelCount, joints: a.sk.joints.map((j) => ({ ...j, offset: [...j.offset], channels: [...j.channels] })),
-    motion, restFrame: null,
+    name,
+    source: { file: `${name}.bvh`, format: 'bvh' },
+    unitMeters: 1,
+    frameTime: 1 / FPS,
+    frameCount,
+    channelCount: a.sk.channelCount,
+    joints: a.sk.joints.map((j) => ({ ...j, offset: [...j.offset], channels: [...j.channels] })),
+    motion,
+    restFrame: null,
   };
 }
 
 function carry() {
   const frames = 4 * FPS;
-  const A = actor(1.8), B = actor(1.65);
+  const A = actor(1.8),
+    B = actor(1.65);
   const half = [0.2, 0.15, 0.25];
   const pose = new Float64Array(frames * 12);
   for (let f = 0; f < frames; f++) {
     const t = f / FPS;
-    const R = rotY(6 * Math.sin(2 * Math.PI * t / 4));
-    pose.set([...R, 0.08 * Math.sin(2 * Math.PI * t / 2), 0.92 + 0.1 * smoothstep(t / 1.5), 0], f * 12);
+    const R = rotY(6 * Math.sin((2 * Math.PI * t) / 4));
+    pose.set([...R, 0.08 * Math.sin((2 * Math.PI * t) / 2), 0.92 + 0.1 * smoothstep(t / 1.5), 0], f * 12);
   }
-  const box = { name: 'box', source: { file: 'box.glb', format: 'glb' }, kind: 'moving', scaleWith: null,
-    box: { min: half.map((h) => -h), max: [...half] }, frameTime: 1 / FPS, frameCount: frames, pose };
+  const box = {
+    name: 'box',
+    source: { file: 'box.glb', format: 'glb' },
+    kind: 'moving',
+    scaleWith: null,
+    box: { min: half.map((h) => -h), max: [...half] },
+    frameTime: 1 / FPS,
+    frameCount: frames,
+    pose,
+  };
   const cast = [
     { a: A, ground: [0, -0.5], yaw: 0, end: -1 },
     { a: B, ground: [0, 0.5], yaw: 180, end: 1 },
@@ -84,7 +120,10 @@ function carry() {
       const local = mulMV(rotY(-c.yaw), [boxX, 0, 0]);
       const p = body(c.a, { ground: c.ground, yaw: c.yaw, shift: [0.4 * local[0], 0], lean: 8, drop: 0.02 * c.a.s });
       const r = 0.035 * c.a.s;
-      for (const [side, m] of [['Left', 1], ['Right', -1]]) {
+      for (const [side, m] of [
+        ['Left', 1],
+        ['Right', -1],
+      ]) {
         const faceX = m * (c.yaw === 0 ? 1 : -1); // the body's left is the box's +x for A, -x for B
         const knuckle = localPoint(box, f, [faceX * (half[0] + r), 0, c.end * (half[2] - 0.05)]);
         const handDir = localDir(box, f, [0, 0, -c.end]);
@@ -99,9 +138,12 @@ function carry() {
 
 function sit() {
   const frames = 6 * FPS;
-  const a = actor(1.75), s = a.s;
-  const seat = 0.46, ankleZ = 0;
-  const sitZ = ankleZ - 0.47 * s, standZ = ankleZ - a.dims.hip[2];
+  const a = actor(1.75),
+    s = a.s;
+  const seat = 0.46,
+    ankleZ = 0;
+  const sitZ = ankleZ - 0.47 * s,
+    standZ = ankleZ - a.dims.hip[2];
   // the stool: under the hips and thighs of the sitting body; the thigh capsules rest on its top
   const stool = staticProp('stool', { min: [-0.23, -seat, -0.2], max: [0.23, 0, 0.22] }, [0, seat, sitZ]);
   const poses = [];
@@ -109,12 +151,18 @@ function sit() {
     const t = f / FPS;
     const down = smoothstep((t - 1) / 1.5) * (1 - smoothstep((t - 4) / 1.5));
     const back = smoothstep((t - 0.8) / 1.2) * (1 - smoothstep((t - 4.3) / 1.2));
-    const lean = 25 * Math.sin(Math.PI * Math.min(1, Math.max(0, (t - 1) / 1.5))) + 25 * Math.sin(Math.PI * Math.min(1, Math.max(0, (t - 4) / 1.5)));
+    const lean =
+      25 * Math.sin(Math.PI * Math.min(1, Math.max(0, (t - 1) / 1.5))) +
+      25 * Math.sin(Math.PI * Math.min(1, Math.max(0, (t - 4) / 1.5)));
     const hipsY = a.dims.standingHipsY - 0.004 * s;
     const drop = down * (hipsY - (seat + 0.12 * s));
     const p = body(a, { ground: [0, ankleZ - a.dims.hip[2]], yaw: 0, drop, shift: [0, back * (sitZ - standZ)], lean });
-    for (const [side, m] of [['Left', 1], ['Right', -1]]) {
-      const hip = p.pos(`${side}UpLeg`), knee = p.pos(`${side}Leg`);
+    for (const [side, m] of [
+      ['Left', 1],
+      ['Right', -1],
+    ]) {
+      const hip = p.pos(`${side}UpLeg`),
+        knee = p.pos(`${side}Leg`);
       const knuckle = add(madd(hip, [knee[0] - hip[0], knee[1] - hip[1], knee[2] - hip[2]], 0.75), [0, 0.09 * s, 0]);
       solveArm(p, side, knuckle, [0, -0.3, 1], [0, -1, 0], [m, -0.3, -1]);
     }
@@ -125,14 +173,16 @@ function sit() {
 
 function wall() {
   const frames = 4 * FPS;
-  const a = actor(1.7), s = a.s;
-  const face = 0.6, handY = 1.3;
+  const a = actor(1.7),
+    s = a.s;
+  const face = 0.6,
+    handY = 1.3;
   const wallProp = staticProp('wall', { min: [0, -1, -0.8], max: [0.1, 1, 0.8] }, [face, handY, 0]);
   const poses = [];
   for (let f = 0; f < frames; f++) {
     const t = f / FPS;
-    const lean = 0.06 * (1 - Math.cos(2 * Math.PI * t / 2));
-    const p = body(a, { ground: [0, 0], yaw: 0, shift: [lean, 0.02 * Math.sin(2 * Math.PI * t / 4)] });
+    const lean = 0.06 * (1 - Math.cos((2 * Math.PI * t) / 2));
+    const p = body(a, { ground: [0, 0], yaw: 0, shift: [lean, 0.02 * Math.sin((2 * Math.PI * t) / 4)] });
     p.setLocal('Spine1', rotZ(-25 * lean));
     solveArm(p, 'Left', [face - 0.035 * s, handY, 0.0], [0, 1, 0.15], [1, 0, 0], [0.2, -1, -0.6]);
     hangArm(p, 'Right');

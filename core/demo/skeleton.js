@@ -50,14 +50,24 @@ export function makeSkeleton(d) {
   let channelOffset = 0;
   const add = (name, parent, offset, isEndSite = false) => {
     const channels = isEndSite ? [] : parent < 0 ? ROOT_CHANNELS : JOINT_CHANNELS;
-    joints.push({ name, parent, offset: offset.map((v) => Math.round(v * 1e6) / 1e6), channels: [...channels], channelOffset, isEndSite });
+    joints.push({
+      name,
+      parent,
+      offset: offset.map((v) => Math.round(v * 1e6) / 1e6),
+      channels: [...channels],
+      channelOffset,
+      isEndSite,
+    });
     channelOffset += channels.length;
     return joints.length - 1;
   };
   const endSite = (parent, offset) => add(`${joints[parent].name}_End`, parent, offset, true);
 
   const hips = add('Hips', -1, [0, 0, 0]);
-  for (const [side, hj, m] of [['Left', 'LHipJoint', (v) => v], ['Right', 'RHipJoint', mirror]]) {
+  for (const [side, hj, m] of [
+    ['Left', 'LHipJoint', (v) => v],
+    ['Right', 'RHipJoint', mirror],
+  ]) {
     const hipJoint = add(hj, hips, [0, 0, 0]);
     const upLeg = add(`${side}UpLeg`, hipJoint, m(d.hip));
     const leg = add(`${side}Leg`, upLeg, [0, -d.thigh, 0]);
@@ -72,7 +82,10 @@ export function makeSkeleton(d) {
   const neck1 = add('Neck1', neck, d.neck1);
   const head = add('Head', neck1, d.head);
   endSite(head, d.headEnd);
-  for (const [side, thumbName, m] of [['Left', 'LThumb', (v) => v], ['Right', 'RThumb', mirror]]) {
+  for (const [side, thumbName, m] of [
+    ['Left', 'LThumb', (v) => v],
+    ['Right', 'RThumb', mirror],
+  ]) {
     const shoulder = add(`${side}Shoulder`, spine1, [0, 0, 0]);
     const arm = add(`${side}Arm`, shoulder, m(d.shoulder));
     const fore = add(`${side}ForeArm`, arm, m([d.upperArm, 0, 0]));

@@ -24,8 +24,14 @@ export const perpTo = (v, n) => normalize(madd(v, n, -dot(v, n)));
 
 export const clamp = (x, lo, hi) => Math.min(hi, Math.max(lo, x));
 /** 0 -> 0, 1 -> 1 with zero slope at both ends; clamped outside. */
-export function smoothstep(t) { t = clamp(t, 0, 1); return t * t * (3 - 2 * t); }
-export function smootherstep(t) { t = clamp(t, 0, 1); return t * t * t * (t * (6 * t - 15) + 10); }
+export function smoothstep(t) {
+  t = clamp(t, 0, 1);
+  return t * t * (3 - 2 * t);
+}
+export function smootherstep(t) {
+  t = clamp(t, 0, 1);
+  return t * t * t * (t * (6 * t - 15) + 10);
+}
 
 export const IDENTITY = Object.freeze([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 
@@ -47,20 +53,40 @@ export const mulMV = (m, v) => [
 ];
 export const transpose = (m) => [m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]];
 
-export function rotX(deg) { const c = Math.cos(deg * DEG), s = Math.sin(deg * DEG); return [1, 0, 0, 0, c, -s, 0, s, c]; }
-export function rotY(deg) { const c = Math.cos(deg * DEG), s = Math.sin(deg * DEG); return [c, 0, s, 0, 1, 0, -s, 0, c]; }
-export function rotZ(deg) { const c = Math.cos(deg * DEG), s = Math.sin(deg * DEG); return [c, -s, 0, s, c, 0, 0, 0, 1]; }
+export function rotX(deg) {
+  const c = Math.cos(deg * DEG),
+    s = Math.sin(deg * DEG);
+  return [1, 0, 0, 0, c, -s, 0, s, c];
+}
+export function rotY(deg) {
+  const c = Math.cos(deg * DEG),
+    s = Math.sin(deg * DEG);
+  return [c, 0, s, 0, 1, 0, -s, 0, c];
+}
+export function rotZ(deg) {
+  const c = Math.cos(deg * DEG),
+    s = Math.sin(deg * DEG);
+  return [c, -s, 0, s, c, 0, 0, 0, 1];
+}
 /** Rz(z) * Ry(y) * Rx(x): the BVH "Zrotation Yrotation Xrotation" order. */
 export const eulerZYXToMatrix = (z, y, x) => mulMM(rotZ(z), mulMM(rotY(y), rotX(x)));
 
 /** Rotation of angle deg about the unit axis (Rodrigues). */
 export function axisAngle(axis, deg) {
   const [x, y, z] = normalize(axis);
-  const c = Math.cos(deg * DEG), s = Math.sin(deg * DEG), t = 1 - c;
+  const c = Math.cos(deg * DEG),
+    s = Math.sin(deg * DEG),
+    t = 1 - c;
   return [
-    t * x * x + c, t * x * y - s * z, t * x * z + s * y,
-    t * x * y + s * z, t * y * y + c, t * y * z - s * x,
-    t * x * z - s * y, t * y * z + s * x, t * z * z + c,
+    t * x * x + c,
+    t * x * y - s * z,
+    t * x * z + s * y,
+    t * x * y + s * z,
+    t * y * y + c,
+    t * y * z - s * x,
+    t * x * z - s * y,
+    t * y * z + s * x,
+    t * z * z + c,
   ];
 }
 

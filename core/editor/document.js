@@ -17,8 +17,9 @@ export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
 const EDITOR_SETTINGS = SETTINGS.filter((s) => s.ui);
 const uiDefault = (s) => s.ui.default ?? s.default;
 
-export const DEFAULT_WEIGHTS = Object.fromEntries(EDITOR_SETTINGS.filter((s) => s.key.startsWith('w.'))
-  .map((s) => [s.key.slice(2), uiDefault(s)]));
+export const DEFAULT_WEIGHTS = Object.fromEntries(
+  EDITOR_SETTINGS.filter((s) => s.key.startsWith('w.')).map((s) => [s.key.slice(2), uiDefault(s)]),
+);
 
 export const DEFAULT_SETTINGS = {
   ...Object.fromEntries(EDITOR_SETTINGS.filter((s) => !s.key.startsWith('w.')).map((s) => [s.key, uiDefault(s)])),
@@ -59,39 +60,64 @@ function setCharacter(doc, index, patch) {
 }
 
 function setMapping(doc, index, mapping) {
-  const mappings = doc.characters.map((_, i) => (i === index ? mapping : doc.mappings?.[i] ?? null));
+  const mappings = doc.characters.map((_, i) => (i === index ? mapping : (doc.mappings?.[i] ?? null)));
   return { ...doc, mappings };
 }
 
 export function editorReducer(doc, action) {
   switch (action.type) {
-    case 'rename': return setCharacter(doc, action.index, { name: String(action.name) });
-    case 'units': return setCharacter(doc, action.index, { unitMeters: Number(action.unitMeters) });
-    case 'offset': return setCharacter(doc, action.index, { offset: Math.round(Number(action.offset) || 0) });
-    case 'scale': return setCharacter(doc, action.index, { scale: clamp(Number(action.scale), 0.5, 1.5) });
+    case 'rename':
+      return setCharacter(doc, action.index, { name: String(action.name) });
+    case 'units':
+      return setCharacter(doc, action.index, { unitMeters: Number(action.unitMeters) });
+    case 'offset':
+      return setCharacter(doc, action.index, { offset: Math.round(Number(action.offset) || 0) });
+    case 'scale':
+      return setCharacter(doc, action.index, { scale: clamp(Number(action.scale), 0.5, 1.5) });
     case 'segmentScale': {
       const c = doc.characters[action.index];
-      return setCharacter(doc, action.index, { segmentScale: { ...c.segmentScale, [action.segment]: clamp(Number(action.value), 0.5, 1.5) } });
+      return setCharacter(doc, action.index, {
+        segmentScale: { ...c.segmentScale, [action.segment]: clamp(Number(action.value), 0.5, 1.5) },
+      });
     }
-    case 'settings': return { ...doc, settings: { ...doc.settings, ...action.patch } };
-    case 'weight': return { ...doc, settings: { ...doc.settings, weights: { ...doc.settings.weights, [action.name]: Math.max(0, Number(action.value) || 0) } } };
-    case 'resetWeights': return { ...doc, settings: { ...doc.settings, weights: DEFAULT_WEIGHTS } };
+    case 'settings':
+      return { ...doc, settings: { ...doc.settings, ...action.patch } };
+    case 'weight':
+      return {
+        ...doc,
+        settings: {
+          ...doc.settings,
+          weights: { ...doc.settings.weights, [action.name]: Math.max(0, Number(action.value) || 0) },
+        },
+      };
+    case 'resetWeights':
+      return { ...doc, settings: { ...doc.settings, weights: DEFAULT_WEIGHTS } };
     case 'addEdit': {
-      const edit = { fadeIn: EDIT_FADE_FRAMES, fadeOut: EDIT_FADE_FRAMES, weight: 0, ...action.edit, id: action.edit.id ?? nextEditId++ };
+      const edit = {
+        fadeIn: EDIT_FADE_FRAMES,
+        fadeOut: EDIT_FADE_FRAMES,
+        weight: 0,
+        ...action.edit,
+        id: action.edit.id ?? nextEditId++,
+      };
       nextEditId = Math.max(nextEditId, edit.id + 1);
       return { ...doc, edits: [...doc.edits, edit] };
     }
     case 'updateEdit':
       return { ...doc, edits: doc.edits.map((e) => (e.id === action.id ? { ...e, ...action.patch } : e)) };
-    case 'removeEdit': return { ...doc, edits: doc.edits.filter((e) => e.id !== action.id) };
-    case 'mapJoint': { // { character, rig, joint, source }: a mapping entry by hand (another rig starts afresh)
+    case 'removeEdit':
+      return { ...doc, edits: doc.edits.filter((e) => e.id !== action.id) };
+    case 'mapJoint': {
+      // { character, rig, joint, source }: a mapping entry by hand (another rig starts afresh)
       const old = doc.mappings?.[action.character];
       const joints = old && old.rig === action.rig ? old.joints : {};
       const entry = { [action.joint]: action.source ?? null };
       return setMapping(doc, action.character, { rig: action.rig, joints: { ...joints, ...entry } });
     }
-    case 'resetMapping': return setMapping(doc, action.character, null);
-    default: throw new Error(`unknown editor action ${action.type}`);
+    case 'resetMapping':
+      return setMapping(doc, action.character, null);
+    default:
+      throw new Error(`unknown editor action ${action.type}`);
   }
 }
 
@@ -115,7 +141,12 @@ export function solverSettings(doc) {
     cleanFootSkate: s.cleanFootSkate,
     weights: { ...s.weights },
     edits: doc.edits.map((e) => ({
-      vertex: e.vertex, frame: e.frame, target: e.target, fadeIn: e.fadeIn, fadeOut: e.fadeOut, weight: e.weight || 0,
+      vertex: e.vertex,
+      frame: e.frame,
+      target: e.target,
+      fadeIn: e.fadeIn,
+      fadeOut: e.fadeOut,
+      weight: e.weight || 0,
     })),
   };
 }
@@ -128,7 +159,11 @@ export function sceneKey(doc) {
 /** What a share stores of the document's characters (everything the document holds per character). */
 export function sharedCharacters(doc) {
   return doc.characters.map(({ name, unitMeters, offset, scale, segmentScale }) => ({
-    name, unitMeters, offset, scale, segmentScale: { ...segmentScale },
+    name,
+    unitMeters,
+    offset,
+    scale,
+    segmentScale: { ...segmentScale },
   }));
 }
 
@@ -160,13 +195,25 @@ export function documentFromShare(scene, shared, projectId = 0) {
   for (const k of Object.keys(DEFAULT_SETTINGS)) {
     if (k !== 'weights' && typeof st[k] === typeof DEFAULT_SETTINGS[k]) settings[k] = st[k];
   }
-  for (const [k, allowed] of Object.entries(SETTING_CHOICES)) if (!allowed.includes(settings[k])) settings[k] = DEFAULT_SETTINGS[k];
+  for (const [k, allowed] of Object.entries(SETTING_CHOICES))
+    if (!allowed.includes(settings[k])) settings[k] = DEFAULT_SETTINGS[k];
   settings.weights = { ...DEFAULT_WEIGHTS };
-  for (const k of Object.keys(DEFAULT_WEIGHTS)) settings.weights[k] = Math.max(0, finite(st.weights?.[k], DEFAULT_WEIGHTS[k]));
+  for (const k of Object.keys(DEFAULT_WEIGHTS))
+    settings.weights[k] = Math.max(0, finite(st.weights?.[k], DEFAULT_WEIGHTS[k]));
   const edits = (Array.isArray(shared?.edits) ? shared.edits : [])
-    .filter((e) => e && Number.isInteger(e.vertex) && Number.isInteger(e.frame) && Array.isArray(e.target) && e.target.length === 3)
+    .filter(
+      (e) =>
+        e &&
+        Number.isInteger(e.vertex) &&
+        Number.isInteger(e.frame) &&
+        Array.isArray(e.target) &&
+        e.target.length === 3,
+    )
     .map((e, i) => ({
-      fadeIn: EDIT_FADE_FRAMES, fadeOut: EDIT_FADE_FRAMES, weight: 0, ...e,
+      fadeIn: EDIT_FADE_FRAMES,
+      fadeOut: EDIT_FADE_FRAMES,
+      weight: 0,
+      ...e,
       id: Number.isFinite(e.id) ? e.id : i + 1,
       target: e.target.map(Number),
     }));

@@ -14,14 +14,27 @@ const PROGRESS_FRAMES = 4096; // frames read between two onProgress calls
 
 /** Words of the hierarchy and header, with errors that name the file, line and field. */
 class Cursor {
-  constructor(scan, file) { this.scan = scan; this.file = file; }
-  error(message, line = this.scan.line) { return new FormatError(message, { file: this.file, line }); }
+  constructor(scan, file) {
+    this.scan = scan;
+    this.file = file;
+  }
+  error(message, line = this.scan.line) {
+    return new FormatError(message, { file: this.file, line });
+  }
   fail(expected, tok) {
     const found = tok ? `'${tok.s.length > SHOWN ? tok.s.slice(0, SHOWN) + '...' : tok.s}'` : 'end of file';
     throw this.error(`expected ${expected}, found ${found}`, tok ? tok.line : this.scan.line);
   }
-  next(expected) { const tok = this.scan.word(); if (!tok) this.fail(expected, null); return tok; }
-  expect(word) { const tok = this.next(`'${word}'`); if (tok.s !== word) this.fail(`'${word}'`, tok); return tok; }
+  next(expected) {
+    const tok = this.scan.word();
+    if (!tok) this.fail(expected, null);
+    return tok;
+  }
+  expect(word) {
+    const tok = this.next(`'${word}'`);
+    if (tok.s !== word) this.fail(`'${word}'`, tok);
+    return tok;
+  }
   /** A strict decimal number within [min, max]: '0x10', 'nan', '1e400' are refused by name. */
   number(field, min = -LIMITS.maxAbsValue, max = LIMITS.maxAbsValue) {
     this.scan.skipSpace();
@@ -54,7 +67,12 @@ function readOffset(cur) {
 function readJoint(cur, joints, parent, state) {
   const nameTok = cur.next('a joint name');
   const joint = {
-    name: nameTok.s, parent, offset: [0, 0, 0], channels: [], channelOffset: state.channels, isEndSite: false,
+    name: nameTok.s,
+    parent,
+    offset: [0, 0, 0],
+    channels: [],
+    channelOffset: state.channels,
+    isEndSite: false,
   };
   cur.expect('{');
   joint.offset = readOffset(cur);
@@ -91,14 +109,21 @@ function readHierarchy(cur) {
   for (;;) {
     if (open.length === 0) {
       const tok = cur.scan.word();
-      if (tok && tok.s === 'ROOT') { readJoint(cur, joints, -1, state); open.push(joints.length - 1); continue; }
+      if (tok && tok.s === 'ROOT') {
+        readJoint(cur, joints, -1, state);
+        open.push(joints.length - 1);
+        continue;
+      }
       if (joints.length === 0) cur.fail("'ROOT'", tok);
       if (!tok || tok.s !== 'MOTION') cur.fail("'MOTION'", tok);
       return { joints, channelCount: state.channels };
     }
     const tok = cur.next("'JOINT', 'End Site' or '}'");
     const parent = open[open.length - 1];
-    if (tok.s === '}') { open.pop(); continue; }
+    if (tok.s === '}') {
+      open.pop();
+      continue;
+    }
     if (tok.s === 'JOINT') {
       if (open.length >= LIMITS.maxDepth) {
         throw cur.error(`the hierarchy is nested deeper than ${LIMITS.maxDepth} joints, the limit`, tok.line);
@@ -113,8 +138,12 @@ function readHierarchy(cur) {
       const offset = readOffset(cur);
       cur.expect('}');
       const end = {
-        name: `${joints[parent].name}_End`, parent, offset, channels: [],
-        channelOffset: state.channels, isEndSite: true,
+        name: `${joints[parent].name}_End`,
+        parent,
+        offset,
+        channels: [],
+        channelOffset: state.channels,
+        isEndSite: true,
       };
       addJoint(cur, joints, end, tok.line);
       continue;
@@ -138,8 +167,8 @@ function channelName(joints, c) {
  */
 function readMotion(cur, joints, frames, C, framesLine, onProgress, upTo = frames) {
   const { scan } = cur;
-  const cut = (message, f, line) => new TruncatedMotionError(message,
-    { file: cur.file, line, intactFrames: f, frames });
+  const cut = (message, f, line) =>
+    new TruncatedMotionError(message, { file: cur.file, line, intactFrames: f, frames });
   scan.skipSpace();
   const remaining = scan.b.length - scan.i;
   // each value takes at least two bytes (a digit and a separator): a count that cannot fit
@@ -182,7 +211,10 @@ function readMotion(cur, joints, frames, C, framesLine, onProgress, upTo = frame
     }
     if (!scan.atLineEnd()) {
       let n = C;
-      while (!scan.atLineEnd()) { scan.wordBounds(); n++; }
+      while (!scan.atLineEnd()) {
+        scan.wordBounds();
+        n++;
+      }
       throw cur.error(`expected ${C} values on this frame line, found ${n}`, line);
     }
   }
@@ -198,7 +230,10 @@ function readMotion(cur, joints, frames, C, framesLine, onProgress, upTo = frame
  * and clearly a different pose from the next frame. CMU conversions put one first.
  */
 export function looksLikeRestFrame(joints, frame0, frame1) {
-  let rot = 0, zeros = 0, integral = true, maxDiff = 0;
+  let rot = 0,
+    zeros = 0,
+    integral = true,
+    maxDiff = 0;
   for (const j of joints) {
     j.channels.forEach((c, k) => {
       if (!ROTATION_CHANNELS.has(c)) return;
@@ -244,23 +279,35 @@ export function parseBVH(text, options = {}) {
     const what = `Frames: ${frames} at ${frameTime} s a frame is ${(frames * frameTime).toFixed(0)} s`;
     throw cur.error(`${what}, more than the limit of ${LIMITS.maxSeconds} s`, framesLine);
   }
-  const upTo = Number.isInteger(options.intactFrames) && options.intactFrames > 0
-    ? Math.min(frames, options.intactFrames) : frames;
+  const upTo =
+    Number.isInteger(options.intactFrames) && options.intactFrames > 0
+      ? Math.min(frames, options.intactFrames)
+      : frames;
   const values = readMotion(cur, joints, frames, channelCount, framesLine, options.onProgress, upTo);
 
   let motion = values;
   let frameCount = upTo;
   let restFrame = null;
-  if (!options.keepRestFrame && upTo >= 2 &&
-      looksLikeRestFrame(joints, values.subarray(0, channelCount), values.subarray(channelCount, 2 * channelCount))) {
+  if (
+    !options.keepRestFrame &&
+    upTo >= 2 &&
+    looksLikeRestFrame(joints, values.subarray(0, channelCount), values.subarray(channelCount, 2 * channelCount))
+  ) {
     restFrame = values.slice(0, channelCount);
     motion = values.subarray(channelCount); // no copy of the whole motion
     frameCount = upTo - 1;
   }
   const name = options.name ?? (file ? file.replace(/^.*[\\/]/, '').replace(/\.[^.]*$/, '') : 'character');
   const character = {
-    name, source: { file, format: 'bvh' }, unitMeters: 1, frameTime, frameCount, channelCount,
-    joints, motion, restFrame,
+    name,
+    source: { file, format: 'bvh' },
+    unitMeters: 1,
+    frameTime,
+    frameCount,
+    channelCount,
+    joints,
+    motion,
+    restFrame,
   };
   character.unitMeters = options.unitMeters ?? detectUnitMeters(character);
   return character;
@@ -287,7 +334,9 @@ export function writeBVH(character, options = {}) {
 export function* bvhChunks(character, { includeRestFrame = true, framesPerChunk = 2048, onFrames } = {}) {
   const { joints } = character;
   const children = joints.map(() => []);
-  joints.forEach((j, i) => { if (j.parent >= 0) children[j.parent].push(i); });
+  joints.forEach((j, i) => {
+    if (j.parent >= 0) children[j.parent].push(i);
+  });
   const out = ['HIERARCHY'];
   const write = (i, depth) => {
     const j = joints[i];
@@ -302,7 +351,9 @@ export function* bvhChunks(character, { includeRestFrame = true, framesPerChunk 
     for (const c of children[i]) write(c, depth + 1);
     out.push(`${pad}}`);
   };
-  joints.forEach((j, i) => { if (j.parent < 0) write(i, 0); });
+  joints.forEach((j, i) => {
+    if (j.parent < 0) write(i, 0);
+  });
   const rest = includeRestFrame && character.restFrame ? [character.restFrame] : [];
   const C = character.channelCount;
   out.push('MOTION', `Frames: ${character.frameCount + rest.length}`, `Frame Time: ${character.frameTime}`);

@@ -3,7 +3,7 @@
 
 export class FormatError extends Error {
   constructor(message, { file = '', line = 0 } = {}) {
-    const where = file ? (line ? `${file}:${line}: ` : `${file}: `) : (line ? `line ${line}: ` : '');
+    const where = file ? (line ? `${file}:${line}: ` : `${file}: `) : line ? `line ${line}: ` : '';
     super(where + message);
     this.name = 'FormatError';
     this.file = file;

@@ -15,8 +15,23 @@ export const BINARY_MAGIC = 'Kaydara FBX Binary  \0';
 
 /** FBX TimeMode enum (FbxTime::EMode) -> frames per second; 0 and 14 use CustomFrameRate. */
 export const TIME_MODE_FPS = {
-  1: 120, 2: 100, 3: 60, 4: 50, 5: 48, 6: 30, 7: 30, 8: 30 / 1.001, 9: 30 / 1.001, 10: 25,
-  11: 24, 12: 1000, 13: 24 / 1.001, 15: 96, 16: 72, 17: 60 / 1.001, 18: 120 / 1.001,
+  1: 120,
+  2: 100,
+  3: 60,
+  4: 50,
+  5: 48,
+  6: 30,
+  7: 30,
+  8: 30 / 1.001,
+  9: 30 / 1.001,
+  10: 25,
+  11: 24,
+  12: 1000,
+  13: 24 / 1.001,
+  15: 96,
+  16: 72,
+  17: 60 / 1.001,
+  18: 120 / 1.001,
 };
 
 /** FBX time ticks per second (KTime). */
@@ -62,10 +77,17 @@ function readBinary(u8, file) {
   const version = dv.getUint32(23, true);
   const wide = version >= 7500;
   const headerSize = wide ? 25 : 13;
-  const fail = (what) => { throw new FormatError(`damaged binary FBX (${what})`, { file }); };
+  const fail = (what) => {
+    throw new FormatError(`damaged binary FBX (${what})`, { file });
+  };
   const u64 = (at) => dv.getUint32(at, true) + dv.getUint32(at + 4, true) * 2 ** 32;
   const result = {
-    format: 'binary', version, globals: {}, stacks: [], models: [], geometries: [],
+    format: 'binary',
+    version,
+    globals: {},
+    stacks: [],
+    models: [],
+    geometries: [],
     patches: { upAxis: null },
   };
 
@@ -87,17 +109,39 @@ function readBinary(u8, file) {
     for (let k = 0; k < node.count; k++) {
       const type = String.fromCharCode(u8[p]);
       p += 1;
-      let value, at = p, length;
+      let value,
+        at = p,
+        length;
       switch (type) {
-        case 'Y': value = dv.getInt16(p, true); length = 2; break;
-        case 'C': value = u8[p] !== 0; length = 1; break;
-        case 'I': value = dv.getInt32(p, true); length = 4; break;
-        case 'F': value = dv.getFloat32(p, true); length = 4; break;
-        case 'D': value = dv.getFloat64(p, true); length = 8; break;
-        case 'L': value = Number(dv.getBigInt64(p, true)); length = 8; break;
-        case 'S': case 'R': {
+        case 'Y':
+          value = dv.getInt16(p, true);
+          length = 2;
+          break;
+        case 'C':
+          value = u8[p] !== 0;
+          length = 1;
+          break;
+        case 'I':
+          value = dv.getInt32(p, true);
+          length = 4;
+          break;
+        case 'F':
+          value = dv.getFloat32(p, true);
+          length = 4;
+          break;
+        case 'D':
+          value = dv.getFloat64(p, true);
+          length = 8;
+          break;
+        case 'L':
+          value = Number(dv.getBigInt64(p, true));
+          length = 8;
+          break;
+        case 'S':
+        case 'R': {
           const n = dv.getUint32(p, true);
-          at = p + 4; length = n;
+          at = p + 4;
+          length = n;
           if (type === 'S') {
             let stop = at;
             while (stop < at + n && u8[stop] !== 0) stop++;
@@ -109,9 +153,17 @@ function readBinary(u8, file) {
           value = null;
           break;
         }
-        case 'f': case 'd': case 'l': case 'i': case 'b': case 'c':
-          length = 12 + dv.getUint32(p + 8, true); value = null; break;
-        default: fail(`unknown property type '${type}'`);
+        case 'f':
+        case 'd':
+        case 'l':
+        case 'i':
+        case 'b':
+        case 'c':
+          length = 12 + dv.getUint32(p + 8, true);
+          value = null;
+          break;
+        default:
+          fail(`unknown property type '${type}'`);
       }
       out.push({ type, value, at, length });
       p = at + length;
@@ -159,7 +211,11 @@ function readBinary(u8, file) {
           const pl = props(obj);
           if (pl.length >= 2 && pl[1].type === 'S') {
             result.models.push({
-              id: pl[0].value, name: pl[1].value, type: pl[2]?.value ?? '', at: pl[1].at, length: pl[1].length,
+              id: pl[0].value,
+              name: pl[1].value,
+              type: pl[2]?.value ?? '',
+              at: pl[1].at,
+              length: pl[1].length,
               typeAt: pl[2]?.type === 'S' ? pl[2].at : -1,
             });
           }
@@ -218,11 +274,17 @@ function splitValues(text, base) {
 function readAscii(u8, file) {
   const text = latin1(u8);
   const result = {
-    format: 'ascii', version: 0, globals: {}, stacks: [], models: [], geometries: [],
+    format: 'ascii',
+    version: 0,
+    globals: {},
+    stacks: [],
+    models: [],
+    geometries: [],
     patches: { upAxis: null },
   };
   const path = [];
-  let stack = null, geometryId = null;
+  let stack = null,
+    geometryId = null;
   let lineStart = 0;
   while (lineStart < text.length) {
     let lineEnd = text.indexOf('\n', lineStart);
@@ -232,7 +294,10 @@ function readAscii(u8, file) {
     lineStart = lineEnd + 1;
     const trimmed = line.trim();
     if (trimmed === '' || trimmed[0] === ';') continue;
-    if (trimmed[0] === '}') { path.pop(); continue; }
+    if (trimmed[0] === '}') {
+      path.pop();
+      continue;
+    }
     const m = /^(\s*)(\w+):(.*)$/.exec(line);
     if (!m) continue; // continuation of a long array
     const key = m[2];
@@ -269,9 +334,17 @@ function readAscii(u8, file) {
       const sep = /^\w+::/.exec(raw);
       const skip = sep ? sep[0].length : 0;
       if (key === 'Model') {
-        const at = vals[1].at + skip, length = raw.length - skip;
+        const at = vals[1].at + skip,
+          length = raw.length - skip;
         const name = new TextDecoder().decode(u8.subarray(at, at + length));
-        result.models.push({ id: Number(vals[0]?.value), name, type: vals[2]?.value ?? '', at, length, typeAt: vals[2]?.quoted ? vals[2].at : -1 });
+        result.models.push({
+          id: Number(vals[0]?.value),
+          name,
+          type: vals[2]?.value ?? '',
+          at,
+          length,
+          typeAt: vals[2]?.quoted ? vals[2].at : -1,
+        });
       } else {
         stack = { name: raw.slice(skip), localStart: null, localStop: null };
         result.stacks.push(stack);

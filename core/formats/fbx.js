@@ -70,10 +70,16 @@ function prepareBytes(u8, header) {
   const seen = new Set();
   for (const m of header.models) {
     const key = sanitize(m.name);
-    if (!seen.has(key)) { seen.add(key); continue; }
+    if (!seen.has(key)) {
+      seen.add(key);
+      continue;
+    }
     const bytes = writable();
     const variant = uniqueVariant(bytes, m, taken, sanitize);
-    if (variant !== null) { taken.add(variant); seen.add(variant); }
+    if (variant !== null) {
+      taken.add(variant);
+      seen.add(variant);
+    }
   }
   // the loader wants an ArrayBuffer holding exactly the file (the caller's bytes are never written)
   if (out) return out.buffer;
@@ -110,7 +116,8 @@ function uniqueVariant(bytes, model, taken, sanitize) {
   const { at, length } = model;
   const decode = () => new TextDecoder().decode(bytes.subarray(at, at + length));
   const positions = [];
-  for (let i = length - 1; i >= 0; i--) if (/[A-Za-z0-9_]/.test(String.fromCharCode(bytes[at + i]))) positions.push(at + i);
+  for (let i = length - 1; i >= 0; i--)
+    if (/[A-Za-z0-9_]/.test(String.fromCharCode(bytes[at + i]))) positions.push(at + i);
   for (const p of positions) {
     const old = bytes[p];
     for (const ch of NAME_POOL) {
@@ -122,15 +129,18 @@ function uniqueVariant(bytes, model, taken, sanitize) {
   }
   for (let a = 0; a < positions.length; a++) {
     for (let b = a + 1; b < positions.length; b++) {
-      const oa = bytes[positions[a]], ob = bytes[positions[b]];
+      const oa = bytes[positions[a]],
+        ob = bytes[positions[b]];
       for (const ca of NAME_POOL) {
         for (const cb of NAME_POOL) {
-          bytes[positions[a]] = ca.charCodeAt(0); bytes[positions[b]] = cb.charCodeAt(0);
+          bytes[positions[a]] = ca.charCodeAt(0);
+          bytes[positions[b]] = cb.charCodeAt(0);
           const name = sanitize(decode());
           if (!taken.has(name)) return name;
         }
       }
-      bytes[positions[a]] = oa; bytes[positions[b]] = ob;
+      bytes[positions[a]] = oa;
+      bytes[positions[b]] = ob;
     }
   }
   return null; // cannot happen for names of two or more letters; the tracks may then mix
@@ -140,10 +150,16 @@ function uniqueVariant(bytes, model, taken, sanitize) {
 function stubTextureLoader() {
   return {
     path: '',
-    setPath(p) { this.path = p; return this; },
-    setCrossOrigin() { return this; },
+    setPath(p) {
+      this.path = p;
+      return this;
+    },
+    setCrossOrigin() {
+      return this;
+    },
     load(url) {
-      if (typeof url === 'string' && url.startsWith('blob:') && typeof URL.revokeObjectURL === 'function') URL.revokeObjectURL(url);
+      if (typeof url === 'string' && url.startsWith('blob:') && typeof URL.revokeObjectURL === 'function')
+        URL.revokeObjectURL(url);
       return new Texture();
     },
   };
@@ -165,8 +181,10 @@ export function loadWithThree(u8, header, file) {
   } catch (e) {
     // The loader's own messages are about its internals (DataView offsets, zlib): they stay out
     // of the message a user or the server's answer shows, and ride along as `cause` for a debugger.
-    const err = new FormatError('could not read the FBX: the file is damaged, or holds content the reader does not support',
-      { file });
+    const err = new FormatError(
+      'could not read the FBX: the file is damaged, or holds content the reader does not support',
+      { file },
+    );
     err.cause = e;
     throw err;
   }
@@ -191,14 +209,17 @@ function mul(a, b, out = new Float64Array(9)) {
   return out;
 }
 
-function mulT(a, b, out = new Float64Array(9)) { // a * b^T
+function mulT(a, b, out = new Float64Array(9)) {
+  // a * b^T
   for (let r = 0; r < 3; r++) {
-    for (let c = 0; c < 3; c++) out[3 * r + c] = a[3 * r] * b[3 * c] + a[3 * r + 1] * b[3 * c + 1] + a[3 * r + 2] * b[3 * c + 2];
+    for (let c = 0; c < 3; c++)
+      out[3 * r + c] = a[3 * r] * b[3 * c] + a[3 * r + 1] * b[3 * c + 1] + a[3 * r + 2] * b[3 * c + 2];
   }
   return out;
 }
 
-function tMul(a, b, out = new Float64Array(9)) { // a^T * b
+function tMul(a, b, out = new Float64Array(9)) {
+  // a^T * b
   for (let r = 0; r < 3; r++) {
     for (let c = 0; c < 3; c++) out[3 * r + c] = a[r] * b[c] + a[3 + r] * b[3 + c] + a[6 + r] * b[6 + c];
   }
@@ -206,7 +227,9 @@ function tMul(a, b, out = new Float64Array(9)) { // a^T * b
 }
 
 function apply(a, v, out, o = 0) {
-  const x = v[0], y = v[1], z = v[2];
+  const x = v[0],
+    y = v[1],
+    z = v[2];
   out[o] = a[0] * x + a[1] * y + a[2] * z;
   out[o + 1] = a[3] * x + a[4] * y + a[5] * z;
   out[o + 2] = a[6] * x + a[7] * y + a[8] * z;
@@ -243,7 +266,11 @@ function findSkeletons(root) {
     // root bones directly under the loader's own top group are separate skeletons
     const owner = o.parent && !(o.parent === root && root.ID === undefined) ? o.parent : o;
     let g = byOwner.get(owner);
-    if (!g) { g = { owner: owner === o ? null : owner, roots: [] }; byOwner.set(owner, g); groups.push(g); }
+    if (!g) {
+      g = { owner: owner === o ? null : owner, roots: [] };
+      byOwner.set(owner, g);
+      groups.push(g);
+    }
     g.roots.push(o);
   });
   return groups;
@@ -254,7 +281,8 @@ function originalName(obj, names) {
 }
 
 function uniqueName(name, used) {
-  let n = name || 'character', k = 2;
+  let n = name || 'character',
+    k = 2;
   while (used.has(n)) n = `${name || 'character'} ${k++}`;
   used.add(n);
   return n;
@@ -266,7 +294,11 @@ function bindTracks(root, clip) {
   const bound = [];
   for (const track of clip.tracks) {
     let parsed;
-    try { parsed = PropertyBinding.parseTrackName(track.name); } catch { continue; }
+    try {
+      parsed = PropertyBinding.parseTrackName(track.name);
+    } catch {
+      continue;
+    }
     const prop = parsed.propertyName;
     if (prop !== 'position' && prop !== 'quaternion' && prop !== 'scale') continue;
     const node = root.name === parsed.nodeName ? root : root.getObjectByName(parsed.nodeName);
@@ -311,7 +343,10 @@ export function parseFBX(bytes, options = {}) {
   if (options.take !== undefined && options.take !== null) {
     takeIndex = typeof options.take === 'number' ? options.take : takes.indexOf(String(options.take));
     if (!(takeIndex >= 0 && takeIndex < takes.length)) {
-      throw new FormatError(`the FBX has no take ${JSON.stringify(options.take)} (takes: ${takes.map((t) => JSON.stringify(t)).join(', ')})`, { file });
+      throw new FormatError(
+        `the FBX has no take ${JSON.stringify(options.take)} (takes: ${takes.map((t) => JSON.stringify(t)).join(', ')})`,
+        { file },
+      );
     }
   }
   const stack = header.stacks[takeIndex];
@@ -323,13 +358,23 @@ export function parseFBX(bytes, options = {}) {
   let start = stack.localStart ?? 0;
   let stop = stack.localStop ?? start;
   if (!(stop > start)) {
-    let lo = Infinity, hi = -Infinity;
-    for (const t of clip.tracks) if (t.times.length) { lo = Math.min(lo, t.times[0]); hi = Math.max(hi, t.times[t.times.length - 1]); }
-    if (hi >= lo) { start = stack.localStart ?? lo; stop = Math.max(hi, start); }
+    let lo = Infinity,
+      hi = -Infinity;
+    for (const t of clip.tracks)
+      if (t.times.length) {
+        lo = Math.min(lo, t.times[0]);
+        hi = Math.max(hi, t.times[t.times.length - 1]);
+      }
+    if (hi >= lo) {
+      start = stack.localStart ?? lo;
+      stop = Math.max(hi, start);
+    }
   }
   const frameCount = Math.max(1, Math.floor((stop - start) * fps + 1e-6) + 1);
   let boneCount = 0;
-  root.traverse((o) => { if (o.isBone) boneCount++; });
+  root.traverse((o) => {
+    if (o.isBone) boneCount++;
+  });
   checkSampling({ fps, frameCount, bones: boneCount }, file); // before the sampling buffers exist
 
   // rest pose, as loaded
@@ -351,13 +396,26 @@ export function parseFBX(bytes, options = {}) {
     };
     for (const r of g.roots) visit(r, -1);
     const restR = bones.map((b) => rotationOf(b.matrixWorld, new Float64Array(9)));
-    const restP = bones.map((b) => { const e = b.matrixWorld.elements; return apply(A, [e[12], e[13], e[14]], new Float64Array(3)); });
-    return { group: g, bones, parentOf, restR, restP, P: new Float64Array(frameCount * 3 * bones.length), R: new Float64Array(frameCount * 9 * bones.length) };
+    const restP = bones.map((b) => {
+      const e = b.matrixWorld.elements;
+      return apply(A, [e[12], e[13], e[14]], new Float64Array(3));
+    });
+    return {
+      group: g,
+      bones,
+      parentOf,
+      restR,
+      restP,
+      P: new Float64Array(frameCount * 3 * bones.length),
+      R: new Float64Array(frameCount * 9 * bones.length),
+    };
   });
 
   // sample the take
   const bound = bindTracks(root, clip);
-  const Rm = new Float64Array(9), D = new Float64Array(9), T = new Float64Array(9);
+  const Rm = new Float64Array(9),
+    D = new Float64Array(9),
+    T = new Float64Array(9);
   for (let f = 0; f < frameCount; f++) {
     const t = start + f / fps;
     for (const { node, prop, interpolant } of bound) node[prop].fromArray(interpolant.evaluate(t));
@@ -369,20 +427,29 @@ export function parseFBX(bytes, options = {}) {
         apply(A, [e[12], e[13], e[14]], c.P, (f * J + j) * 3);
         mulT(rotationOf(b.matrixWorld, Rm), c.restR[j], D); // world turn since rest, file axes
         mul(A, D, T);
-        mulT(T, A, D);                                   // ... in Y-up axes
+        mulT(T, A, D); // ... in Y-up axes
         c.R.set(D, (f * J + j) * 9);
       });
     }
   }
-  for (const [o, p, q, s] of rest) { o.position.copy(p); o.quaternion.copy(q); o.scale.copy(s); }
+  for (const [o, p, q, s] of rest) {
+    o.position.copy(p);
+    o.quaternion.copy(q);
+    o.scale.copy(s);
+  }
   root.updateMatrixWorld(true);
 
   const usedNames = new Set();
-  const characters = chars.map((c) => buildCharacter(c, {
-    file, fps, frameCount, unitMeters,
-    name: uniqueName(c.group.owner ? originalName(c.group.owner, names) : originalName(c.bones[0], names), usedNames),
-    names,
-  }));
+  const characters = chars.map((c) =>
+    buildCharacter(c, {
+      file,
+      fps,
+      frameCount,
+      unitMeters,
+      name: uniqueName(c.group.owner ? originalName(c.group.owner, names) : originalName(c.bones[0], names), usedNames),
+      names,
+    }),
+  );
   return { characters, takes, take: stack.name, fps };
 }
 
@@ -390,11 +457,18 @@ function buildCharacter(c, { file, fps, frameCount, unitMeters, name, names }) {
   const { bones, parentOf, restP, P, R } = c;
   const J = bones.length;
   const hasChildren = parentOf.map(() => false);
-  parentOf.forEach((p) => { if (p >= 0) hasChildren[p] = true; });
+  parentOf.forEach((p) => {
+    if (p >= 0) hasChildren[p] = true;
+  });
 
   // rest offsets (world axes) and whether each joint's translation from its parent moves
-  let lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (const p of restP) for (let a = 0; a < 3; a++) { lo[a] = Math.min(lo[a], p[a]); hi[a] = Math.max(hi[a], p[a]); }
+  let lo = [Infinity, Infinity, Infinity],
+    hi = [-Infinity, -Infinity, -Infinity];
+  for (const p of restP)
+    for (let a = 0; a < 3; a++) {
+      lo[a] = Math.min(lo[a], p[a]);
+      hi[a] = Math.max(hi[a], p[a]);
+    }
   const extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) || 1;
   const tol = 1e-4 * extent;
   const offsets = bones.map((_, j) => {
@@ -412,7 +486,8 @@ function buildCharacter(c, { file, fps, frameCount, unitMeters, name, names }) {
       const Rp = R.subarray((f * J + p) * 9, (f * J + p) * 9 + 9);
       const o = (f * J + j) * 3;
       for (let a = 0; a < 3; a++) local[o + a] = Rp[a] * d[0] + Rp[3 + a] * d[1] + Rp[6 + a] * d[2];
-      if (Math.hypot(local[o] - offsets[j][0], local[o + 1] - offsets[j][1], local[o + 2] - offsets[j][2]) > tol) moves[j] = true;
+      if (Math.hypot(local[o] - offsets[j][0], local[o + 1] - offsets[j][1], local[o + 2] - offsets[j][2]) > tol)
+        moves[j] = true;
     }
   }
 
@@ -424,11 +499,16 @@ function buildCharacter(c, { file, fps, frameCount, unitMeters, name, names }) {
     const isEndSite = p >= 0 && !hasChildren[j] && !moves[j] && END_MARKER.test(jointName(j));
     let channels;
     if (isEndSite) channels = [];
-    else if (p < 0 || moves[j]) channels = ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Yrotation', 'Xrotation'];
+    else if (p < 0 || moves[j])
+      channels = ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Yrotation', 'Xrotation'];
     else channels = ['Zrotation', 'Yrotation', 'Xrotation'];
     joints.push({
       name: isEndSite ? `${jointName(p)}_End` : jointName(j),
-      parent: p, offset: offsets[j], channels, channelOffset: channelCount, isEndSite,
+      parent: p,
+      offset: offsets[j],
+      channels,
+      channelOffset: channelCount,
+      isEndSite,
     });
     channelCount += channels.length;
   }
@@ -454,12 +534,21 @@ function buildCharacter(c, { file, fps, frameCount, unitMeters, name, names }) {
       else tMul(R.subarray((f * J + p) * 9, (f * J + p) * 9 + 9), Rj, rel);
       const e = continuous(matrixToEuler(rel, 'ZYX'), prev[j]);
       prev[j] = e;
-      motion[k] = e[0]; motion[k + 1] = e[1]; motion[k + 2] = e[2];
+      motion[k] = e[0];
+      motion[k + 1] = e[1];
+      motion[k + 2] = e[2];
     }
   }
 
   return {
-    name, source: { file, format: 'fbx' }, unitMeters, frameTime: 1 / fps, frameCount, channelCount,
-    joints, motion, restFrame: null,
+    name,
+    source: { file, format: 'fbx' },
+    unitMeters,
+    frameTime: 1 / fps,
+    frameCount,
+    channelCount,
+    joints,
+    motion,
+    restFrame: null,
   };
 }

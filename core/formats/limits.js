@@ -34,7 +34,9 @@ export const LIMITS = Object.freeze({
  */
 export function checkCharacter(ch, file) {
   const L = LIMITS;
-  const fail = (what) => { throw new FormatError(`${ch.name}: ${what}`, { file }); };
+  const fail = (what) => {
+    throw new FormatError(`${ch.name}: ${what}`, { file });
+  };
   if (!(ch.frameTime >= L.minFrameTime && ch.frameTime <= L.maxFrameTime)) {
     fail(`a frame rate of ${1 / ch.frameTime} fps is outside ${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`);
   }
@@ -50,7 +52,8 @@ export function checkCharacter(ch, file) {
       fail(`the offset of ${j.name} (${j.offset}) is outside +-${L.maxAbsValue}`);
     }
   }
-  const C = ch.channelCount, m = ch.motion;
+  const C = ch.channelCount,
+    m = ch.motion;
   for (let k = 0; k < m.length; k++) {
     if (!(Math.abs(m[k]) <= L.maxAbsValue)) {
       const j = ch.joints.find((jt) => k % C >= jt.channelOffset && k % C < jt.channelOffset + jt.channels.length);
@@ -70,7 +73,10 @@ export function checkSampling({ fps, frameCount, bones }, file) {
   // the sampler keeps a world position and rotation (12 values) per bone and frame
   const long = !(frameCount <= L.maxFrames) || !(frameCount <= L.maxSeconds * fps);
   if (long || !(frameCount * bones * 12 <= L.maxValues)) {
-    throw new FormatError(`the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +
-      `(${L.maxFrames} frames, ${L.maxSeconds} s, ${L.maxValues} values)`, { file });
+    throw new FormatError(
+      `the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +
+        `(${L.maxFrames} frames, ${L.maxSeconds} s, ${L.maxValues} values)`,
+      { file },
+    );
   }
 }

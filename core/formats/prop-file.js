@@ -31,7 +31,8 @@ export function readPropFile(bytes, fileName, { fps = 30, unitMeters = 1 } = {})
 function minimumEdges(box) {
   for (let k = 0; k < 3; k++) {
     const grow = Math.max(0, MIN_EDGE_M - (box.max[k] - box.min[k])) / 2;
-    box.min[k] -= grow; box.max[k] += grow;
+    box.min[k] -= grow;
+    box.max[k] += grow;
   }
   return box;
 }
@@ -39,21 +40,36 @@ function minimumEdges(box) {
 function bvhProp(u8, file, unitMeters) {
   const ch = parseBVH(new TextDecoder().decode(u8), { file, unitMeters, keepRestFrame: true });
   const moving = ch.joints.filter((j) => !j.isEndSite);
-  if (moving.length !== 1) throw new FormatError(`a BVH prop has a single root joint (this one has ${moving.length} joints)`, { file });
+  if (moving.length !== 1)
+    throw new FormatError(`a BVH prop has a single root joint (this one has ${moving.length} joints)`, { file });
   const root = ch.joints[0];
   const box = { min: [0, 0, 0], max: [0, 0, 0] };
-  for (const j of ch.joints) if (j.isEndSite) for (let k = 0; k < 3; k++) {
-    box.min[k] = Math.min(box.min[k], j.offset[k] * unitMeters);
-    box.max[k] = Math.max(box.max[k], j.offset[k] * unitMeters);
-  }
+  for (const j of ch.joints)
+    if (j.isEndSite)
+      for (let k = 0; k < 3; k++) {
+        box.min[k] = Math.min(box.min[k], j.offset[k] * unitMeters);
+        box.max[k] = Math.max(box.max[k], j.offset[k] * unitMeters);
+      }
   const pose = new Float64Array(ch.frameCount * 12);
-  const R = new Float64Array(9), t = new Float64Array(3);
+  const R = new Float64Array(9),
+    t = new Float64Array(3);
   for (let f = 0; f < ch.frameCount; f++) {
-    jointLocalTransform({ ...root, offset: [0, 0, 0] }, ch.motion.subarray(f * ch.channelCount, (f + 1) * ch.channelCount), R, t);
+    jointLocalTransform(
+      { ...root, offset: [0, 0, 0] },
+      ch.motion.subarray(f * ch.channelCount, (f + 1) * ch.channelCount),
+      R,
+      t,
+    );
     pose.set(R, f * 12);
     for (let k = 0; k < 3; k++) pose[f * 12 + 9 + k] = (t[k] + root.offset[k]) * unitMeters;
   }
-  return { kind: ch.frameCount > 1 ? 'moving' : 'fixed', box: minimumEdges(box), frameTime: ch.frameTime, frameCount: ch.frameCount, pose };
+  return {
+    kind: ch.frameCount > 1 ? 'moving' : 'fixed',
+    box: minimumEdges(box),
+    frameTime: ch.frameTime,
+    frameCount: ch.frameCount,
+    pose,
+  };
 }
 
 // ---- glTF ----
@@ -74,27 +90,54 @@ function accessorFloats(json, bin, index, file) {
   if (start + stride * (a.count - 1) + 4 * n > bin.length) throw fail('runs past its buffer');
   const dv = new DataView(bin.buffer, bin.byteOffset, bin.byteLength);
   const out = new Float64Array(a.count * n);
-  for (let i = 0; i < a.count; i++) for (let k = 0; k < n; k++) out[i * n + k] = dv.getFloat32(start + i * stride + 4 * k, true);
+  for (let i = 0; i < a.count; i++)
+    for (let k = 0; k < n; k++) out[i * n + k] = dv.getFloat32(start + i * stride + 4 * k, true);
   return { values: out, n, count: a.count };
 }
 
 const quatToMatrix = ([x, y, z, w]) => [
-  1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
-  2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
-  2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)];
+  1 - 2 * (y * y + z * z),
+  2 * (x * y - z * w),
+  2 * (x * z + y * w),
+  2 * (x * y + z * w),
+  1 - 2 * (x * x + z * z),
+  2 * (y * z - x * w),
+  2 * (x * z - y * w),
+  2 * (y * z + x * w),
+  1 - 2 * (x * x + y * y),
+];
 
 // a node's local transform as a 4x4 column-major matrix (glTF's layout)
 function nodeMatrix(node, trs = {}) {
   if (node.matrix && !trs.t && !trs.r && !trs.s) return node.matrix;
-  const t = trs.t ?? node.translation ?? [0, 0, 0], r = trs.r ?? node.rotation ?? [0, 0, 0, 1], s = trs.s ?? node.scale ?? [1, 1, 1];
+  const t = trs.t ?? node.translation ?? [0, 0, 0],
+    r = trs.r ?? node.rotation ?? [0, 0, 0, 1],
+    s = trs.s ?? node.scale ?? [1, 1, 1];
   const R = quatToMatrix(r);
-  return [R[0] * s[0], R[3] * s[0], R[6] * s[0], 0, R[1] * s[1], R[4] * s[1], R[7] * s[1], 0,
-    R[2] * s[2], R[5] * s[2], R[8] * s[2], 0, t[0], t[1], t[2], 1];
+  return [
+    R[0] * s[0],
+    R[3] * s[0],
+    R[6] * s[0],
+    0,
+    R[1] * s[1],
+    R[4] * s[1],
+    R[7] * s[1],
+    0,
+    R[2] * s[2],
+    R[5] * s[2],
+    R[8] * s[2],
+    0,
+    t[0],
+    t[1],
+    t[2],
+    1,
+  ];
 }
 
 function mul4(a, b) {
   const o = new Array(16).fill(0);
-  for (let c = 0; c < 4; c++) for (let r = 0; r < 4; r++) for (let k = 0; k < 4; k++) o[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
+  for (let c = 0; c < 4; c++)
+    for (let r = 0; r < 4; r++) for (let k = 0; k < 4; k++) o[c * 4 + r] += a[k * 4 + r] * b[c * 4 + k];
   return o;
 }
 
@@ -103,7 +146,8 @@ function sampleChannel(times, values, n, path, t) {
   while (i + 1 < times.length && times[i + 1] <= t) i++;
   const j = Math.min(i + 1, times.length - 1);
   const w = j > i ? Math.min(1, Math.max(0, (t - times[i]) / (times[j] - times[i]))) : 0;
-  const a = Array.from(values.subarray(i * n, i * n + n)), b = Array.from(values.subarray(j * n, j * n + n));
+  const a = Array.from(values.subarray(i * n, i * n + n)),
+    b = Array.from(values.subarray(j * n, j * n + n));
   if (path !== 'rotation') return a.map((x, k) => x * (1 - w) + b[k] * w);
   const d = a.reduce((s, x, k) => s + x * b[k], 0);
   const q = a.map((x, k) => x * (1 - w) + (d < 0 ? -b[k] : b[k]) * w); // nlerp: the frames are close
@@ -113,7 +157,11 @@ function sampleChannel(times, values, n, path, t) {
 
 function gltfProp(u8, file, fps) {
   let container;
-  try { container = readContainer(u8, file); } catch (e) { throw new FormatError(e.message.replace(`${file}: `, ''), { file }); }
+  try {
+    container = readContainer(u8, file);
+  } catch (e) {
+    throw new FormatError(e.message.replace(`${file}: `, ''), { file });
+  }
   const { json, bin } = container;
   const nodes = json.nodes ?? [];
   const index = nodes.findIndex((n) => n.mesh !== undefined);
@@ -122,7 +170,10 @@ function gltfProp(u8, file, fps) {
   for (const prim of json.meshes?.[nodes[index].mesh]?.primitives ?? []) {
     const a = json.accessors?.[prim.attributes?.POSITION];
     if (!a?.min || !a?.max) throw new FormatError('its mesh positions have no min/max (glTF requires them)', { file });
-    for (let k = 0; k < 3; k++) { box.min[k] = Math.min(box.min[k], a.min[k]); box.max[k] = Math.max(box.max[k], a.max[k]); }
+    for (let k = 0; k < 3; k++) {
+      box.min[k] = Math.min(box.min[k], a.min[k]);
+      box.max[k] = Math.max(box.max[k], a.max[k]);
+    }
   }
   if (!Number.isFinite(box.min[0])) throw new FormatError('its mesh has no positions', { file });
   const parent = new Map();
@@ -131,7 +182,10 @@ function gltfProp(u8, file, fps) {
   for (const ch of json.animations?.[0]?.channels ?? []) {
     if (ch.target?.node !== index || !['translation', 'rotation', 'scale'].includes(ch.target.path)) continue;
     const sampler = json.animations[0].samplers[ch.sampler];
-    channels[ch.target.path] = { times: accessorFloats(json, bin, sampler.input, file).values, ...accessorFloats(json, bin, sampler.output, file) };
+    channels[ch.target.path] = {
+      times: accessorFloats(json, bin, sampler.input, file).values,
+      ...accessorFloats(json, bin, sampler.output, file),
+    };
   }
   const duration = Math.max(0, ...Object.values(channels).map((c) => c.times[c.times.length - 1]));
   const frameCount = Object.keys(channels).length ? Math.floor(duration * fps + 1e-6) + 1 : 1;
@@ -141,8 +195,10 @@ function gltfProp(u8, file, fps) {
   const pose = new Float64Array(frameCount * 12);
   for (let f = 0; f < frameCount; f++) {
     const trs = {};
-    if (channels.translation) trs.t = sampleChannel(channels.translation.times, channels.translation.values, 3, 'translation', f / fps);
-    if (channels.rotation) trs.r = sampleChannel(channels.rotation.times, channels.rotation.values, 4, 'rotation', f / fps);
+    if (channels.translation)
+      trs.t = sampleChannel(channels.translation.times, channels.translation.values, 3, 'translation', f / fps);
+    if (channels.rotation)
+      trs.r = sampleChannel(channels.rotation.times, channels.rotation.values, 4, 'rotation', f / fps);
     if (channels.scale) trs.s = sampleChannel(channels.scale.times, channels.scale.values, 3, 'scale', f / fps);
     const m = mul4(above, nodeMatrix(nodes[index], trs));
     for (let r = 0; r < 3; r++) {
@@ -151,9 +207,15 @@ function gltfProp(u8, file, fps) {
     }
   }
   // a scaled node: the scale goes into the box, the pose keeps a rotation
-  const sx = Math.hypot(pose[0], pose[3], pose[6]), sy = Math.hypot(pose[1], pose[4], pose[7]), sz = Math.hypot(pose[2], pose[5], pose[8]);
+  const sx = Math.hypot(pose[0], pose[3], pose[6]),
+    sy = Math.hypot(pose[1], pose[4], pose[7]),
+    sz = Math.hypot(pose[2], pose[5], pose[8]);
   const sc = [sx, sy, sz];
-  for (let f = 0; f < frameCount; f++) for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) pose[f * 12 + 3 * r + c] /= sc[c] || 1;
-  for (let k = 0; k < 3; k++) { box.min[k] *= sc[k]; box.max[k] *= sc[k]; }
+  for (let f = 0; f < frameCount; f++)
+    for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) pose[f * 12 + 3 * r + c] /= sc[c] || 1;
+  for (let k = 0; k < 3; k++) {
+    box.min[k] *= sc[k];
+    box.max[k] *= sc[k];
+  }
   return { kind: frameCount > 1 ? 'moving' : 'fixed', box: minimumEdges(box), frameTime: 1 / fps, frameCount, pose };
 }

@@ -40,7 +40,8 @@ async function readScene(bytes, fileName, options) {
   if (!format) throw new UnsupportedFormatError(fileName);
   const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
   if (format === 'bvh') {
-    if (u8.indexOf(0) !== -1) throw new FormatError('not a text BVH file (binary data found)', { file: fileName, line: 1 });
+    if (u8.indexOf(0) !== -1)
+      throw new FormatError('not a text BVH file (binary data found)', { file: fileName, line: 1 });
     return makeScene([parseBVH(u8, { ...options, file: fileName })]);
   }
   let parseFBX;
@@ -50,12 +51,18 @@ async function readScene(bytes, fileName, options) {
     throw new FormatError(`FBX support is not available (${e.message})`, { file: fileName });
   }
   const head = new TextDecoder('latin1').decode(u8.subarray(0, 32));
-  if (!head.startsWith(FBX_BINARY_MAGIC) && !/^\s*;|FBXHeaderExtension/.test(new TextDecoder('latin1').decode(u8.subarray(0, 2048)))) {
-    throw new FormatError('not an FBX file (no binary FBX header and no ASCII FBX header)', { file: fileName, line: 0 });
+  if (
+    !head.startsWith(FBX_BINARY_MAGIC) &&
+    !/^\s*;|FBXHeaderExtension/.test(new TextDecoder('latin1').decode(u8.subarray(0, 2048)))
+  ) {
+    throw new FormatError('not an FBX file (no binary FBX header and no ASCII FBX header)', {
+      file: fileName,
+      line: 0,
+    });
   }
   const result = parseFBX(u8, { ...options, file: fileName });
   const scene = makeScene(result.characters, { fps: result.fps });
-  scene.takes = result.takes;   // the file's animation stacks, for a chooser
-  scene.take = result.take;     // the one read
+  scene.takes = result.takes; // the file's animation stacks, for a chooser
+  scene.take = result.take; // the one read
   return scene;
 }

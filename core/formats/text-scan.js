@@ -14,22 +14,44 @@ const isDigit = (c) => c >= 48 && c <= 57;
  * else Number() on the already validated text.
  */
 export function strictDecimal(b, s, e) {
-  let i = s, neg = false;
-  if (b[i] === 43 || b[i] === 45) { neg = b[i] === 45; i++; }
-  let mant = 0, sig = 0, exp10 = 0, digits = 0;
+  let i = s,
+    neg = false;
+  if (b[i] === 43 || b[i] === 45) {
+    neg = b[i] === 45;
+    i++;
+  }
+  let mant = 0,
+    sig = 0,
+    exp10 = 0,
+    digits = 0;
   for (; i < e && isDigit(b[i]); i++, digits++) {
-    if (sig < 15) { mant = mant * 10 + (b[i] - 48); if (mant) sig++; } else { sig++; exp10++; }
+    if (sig < 15) {
+      mant = mant * 10 + (b[i] - 48);
+      if (mant) sig++;
+    } else {
+      sig++;
+      exp10++;
+    }
   }
   if (i < e && b[i] === 46) {
     for (i++; i < e && isDigit(b[i]); i++, digits++) {
-      if (sig < 15) { mant = mant * 10 + (b[i] - 48); if (mant) sig++; exp10--; } else sig++;
+      if (sig < 15) {
+        mant = mant * 10 + (b[i] - 48);
+        if (mant) sig++;
+        exp10--;
+      } else sig++;
     }
   }
   if (digits === 0) return NaN;
   if (i < e && (b[i] === 101 || b[i] === 69)) {
     i++;
-    let eneg = false, ev = 0, ed = 0;
-    if (b[i] === 43 || b[i] === 45) { eneg = b[i] === 45; i++; }
+    let eneg = false,
+      ev = 0,
+      ed = 0;
+    if (b[i] === 43 || b[i] === 45) {
+      eneg = b[i] === 45;
+      i++;
+    }
     for (; i < e && isDigit(b[i]); i++, ed++) if (ev < 1e6) ev = ev * 10 + (b[i] - 48);
     if (ed === 0) return NaN;
     exp10 += eneg ? -ev : ev;
@@ -59,13 +81,15 @@ export class TextScanner {
 
   /** Skips whitespace, counting lines (LF, CRLF and a lone CR each end one). */
   skipSpace() {
-    const b = this.b, n = b.length;
+    const b = this.b,
+      n = b.length;
     let i = this.i;
     for (; i < n; i++) {
       const c = b[i];
       if (c === 10) this.line++;
-      else if (c === 13) { if (b[i + 1] !== 10) this.line++; }
-      else if (!isSpace(c)) break;
+      else if (c === 13) {
+        if (b[i + 1] !== 10) this.line++;
+      } else if (!isSpace(c)) break;
     }
     this.i = i;
   }
@@ -76,7 +100,9 @@ export class TextScanner {
     while (this.i < b.length && (b[this.i] === 32 || b[this.i] === 9)) this.i++;
   }
 
-  atEnd() { return this.i >= this.b.length; }
+  atEnd() {
+    return this.i >= this.b.length;
+  }
 
   /** At a line end (LF, CR) or the end of the file, after blanks. */
   atLineEnd() {
@@ -88,7 +114,8 @@ export class TextScanner {
   /** The next word as [start, end) byte offsets (after whitespace), or null at the end. */
   wordBounds() {
     this.skipSpace();
-    const b = this.b, s = this.i;
+    const b = this.b,
+      s = this.i;
     let i = s;
     while (i < b.length && !isSpace(b[i])) i++;
     this.i = i;
@@ -112,10 +139,14 @@ export class TextScanner {
   /** Non-blank lines from here to the end (for a frame count that does not fit). */
   countLines() {
     const b = this.b;
-    let lines = 0, blank = true;
+    let lines = 0,
+      blank = true;
     for (let i = this.i; i < b.length; i++) {
       const c = b[i];
-      if (c === 10 || c === 13) { if (!blank) lines++; blank = true; } else if (c !== 32 && c !== 9) blank = false;
+      if (c === 10 || c === 13) {
+        if (!blank) lines++;
+        blank = true;
+      } else if (c !== 32 && c !== 9) blank = false;
     }
     return blank ? lines : lines + 1;
   }

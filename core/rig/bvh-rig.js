@@ -11,7 +11,10 @@ import { NO_SKELETON, rigError } from './limits.js';
 /** Row-major 3x3 rotation -> [x, y, z, w]. */
 function quaternionOf(R) {
   const m = new Matrix4().set(R[0], R[1], R[2], 0, R[3], R[4], R[5], 0, R[6], R[7], R[8], 0, 0, 0, 0, 1);
-  return new Quaternion().setFromRotationMatrix(m).toArray().map((v) => Math.round(v * 1e12) / 1e12 || 0);
+  return new Quaternion()
+    .setFromRotationMatrix(m)
+    .toArray()
+    .map((v) => Math.round(v * 1e12) / 1e12 || 0);
 }
 
 const metres = (v, s) => Math.round(v * s * 1e9) / 1e9 || 0;

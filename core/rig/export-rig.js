@@ -12,7 +12,8 @@ const CM = 0.01; // BVH files are written in centimetres (what Blender and Motio
 
 /** World rotations (9 per joint) of one frame of rigMotion's local quaternions. */
 function worldRotations(rig, quaternions, f) {
-  const J = rig.joints.length, W = new Float64Array(9 * J);
+  const J = rig.joints.length,
+    W = new Float64Array(9 * J);
   rig.joints.forEach((j, t) => {
     const L = quatToMatrix(quaternions.subarray((f * J + t) * 4, (f * J + t) * 4 + 4));
     W.set(j.parent < 0 ? L : mul3(W.subarray(9 * j.parent, 9 * j.parent + 9), L), 9 * t);
@@ -28,17 +29,24 @@ function worldRotations(rig, quaternions, f) {
  * position channels on the roots and on the joint whose translation is animated (the hips).
  */
 export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] } = {}) {
-  const rest = rigRestPose(rig), J = rig.joints.length;
+  const rest = rigRestPose(rig),
+    J = rig.joints.length;
   const kids = rig.joints.map(() => []);
-  rig.joints.forEach((j, t) => { if (j.parent >= 0) kids[j.parent].push(t); });
-  const joints = [], index = new Int32Array(J);
+  rig.joints.forEach((j, t) => {
+    if (j.parent >= 0) kids[j.parent].push(t);
+  });
+  const joints = [],
+    index = new Int32Array(J);
   let channels = 0;
   const moving = new Set(animated);
   const visit = (t, parent) => {
     const j = rig.joints[t];
-    const offset = j.parent < 0 ? [...rest.positions.subarray(3 * t, 3 * t + 3)].map((v) => v / CM)
-      : [0, 1, 2].map((k) => (rest.positions[3 * t + k] - rest.positions[3 * j.parent + k]) / CM);
-    if (j.isEndSite && parent >= 0 && !kids[t].length) { // a BVH rig's End Site stays one
+    const offset =
+      j.parent < 0
+        ? [...rest.positions.subarray(3 * t, 3 * t + 3)].map((v) => v / CM)
+        : [0, 1, 2].map((k) => (rest.positions[3 * t + k] - rest.positions[3 * j.parent + k]) / CM);
+    if (j.isEndSite && parent >= 0 && !kids[t].length) {
+      // a BVH rig's End Site stays one
       joints.push({ name: j.name, parent, offset, channels: [], channelOffset: channels, isEndSite: true });
       return;
     }
@@ -52,11 +60,19 @@ export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] 
     if (!kids[t].length) {
       const len = Math.hypot(...offset);
       const tip = len > 1e-6 ? offset.map((v) => v * 0.5) : [0, 1, 0];
-      joints.push({ name: `${j.name}_End`, parent: me, offset: tip, channels: [], channelOffset: channels,
-        isEndSite: true });
+      joints.push({
+        name: `${j.name}_End`,
+        parent: me,
+        offset: tip,
+        channels: [],
+        channelOffset: channels,
+        isEndSite: true,
+      });
     }
   };
-  rig.joints.forEach((j, t) => { if (j.parent < 0) visit(t, -1); });
+  rig.joints.forEach((j, t) => {
+    if (j.parent < 0) visit(t, -1);
+  });
   const out = new Float64Array(motion.frames * channels);
   const Q = rig.joints.map((_, t) => rest.rotations.subarray(9 * t, 9 * t + 9));
   for (let f = 0; f < motion.frames; f++) {
@@ -64,7 +80,8 @@ export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] 
     const D = rig.joints.map((_, t) => mul3(W.subarray(9 * t, 9 * t + 9), transpose3(Q[t]))); // world turn from rest
     for (const bj of joints) {
       if (bj.isEndSite) continue;
-      const t = bj.rig, p = rig.joints[t].parent;
+      const t = bj.rig,
+        p = rig.joints[t].parent;
       const local = p < 0 ? D[t] : mul3(transpose3(D[p]), D[t]);
       const [z, y, x] = matrixToEuler(local, 'ZYX');
       const row = f * channels + bj.channelOffset;
@@ -75,13 +92,22 @@ export function rigCharacter(rig, motion, { fps, name = rig.name, animated = [] 
         const rel = p < 0 ? [...w] : apply3(transpose3(D[p]), fromParent);
         for (; k < 3; k++) out[row + k] = rel[k] / CM - bj.offset[k];
       }
-      out[row + k] = z; out[row + k + 1] = y; out[row + k + 2] = x;
+      out[row + k] = z;
+      out[row + k + 1] = y;
+      out[row + k + 2] = x;
     }
   }
   for (const j of joints) delete j.rig;
   return {
-    name, source: { file: `${name}.bvh`, format: 'bvh' }, unitMeters: CM, frameTime: 1 / fps,
-    frameCount: motion.frames, channelCount: channels, joints, motion: out, restFrame: null,
+    name,
+    source: { file: `${name}.bvh`, format: 'bvh' },
+    unitMeters: CM,
+    frameTime: 1 / fps,
+    frameCount: motion.frames,
+    channelCount: channels,
+    joints,
+    motion: out,
+    restFrame: null,
   };
 }
 
@@ -97,7 +123,8 @@ export function rigScene(rig) {
   });
   rig.joints.forEach((j, t) => (j.parent < 0 ? scene.add(bones[t]) : bones[j.parent].add(bones[t])));
   if (rig.mesh) {
-    const m = rig.mesh, g = new THREE.BufferGeometry();
+    const m = rig.mesh,
+      g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(m.positions), 3));
     if (m.normals) g.setAttribute('normal', new THREE.BufferAttribute(Float32Array.from(m.normals), 3));
     g.setAttribute('skinIndex', new THREE.Uint16BufferAttribute(Uint16Array.from(m.skinIndex), 4));
@@ -115,7 +142,8 @@ export function rigScene(rig) {
 
 /** The rig's motion as a three AnimationClip (tracks by bone uuid: rig names may hold ':' or '.'). */
 export function rigClip(rig, bones, motion, { fps, name = 'retarget', hips }) {
-  const J = rig.joints.length, times = Float32Array.from({ length: motion.frames }, (_, f) => f / fps);
+  const J = rig.joints.length,
+    times = Float32Array.from({ length: motion.frames }, (_, f) => f / fps);
   const tracks = bones.map((b, t) => {
     const v = new Float32Array(motion.frames * 4);
     for (let f = 0; f < motion.frames; f++) {

@@ -14,11 +14,19 @@ export function readFBXRig(bytes, { file = '', maxVertices = RIG_LIMITS.maxVerti
   const u8 = toU8(bytes);
   const damaged = (e) => rigError('damaged', `is a damaged or unreadable FBX (${e.reason ?? e.message})`, file);
   let header, root;
-  try { header = readFBXHeader(u8, file); } catch (e) { throw damaged(e); }
+  try {
+    header = readFBXHeader(u8, file);
+  } catch (e) {
+    throw damaged(e);
+  }
   // control points are at most the welded vertices: over the limit here is over it for sure
   const points = header.geometries.reduce((a, g) => a + g.vertices, 0);
   if (points > maxVertices) throw tooManyVertices(file, points, maxVertices);
-  try { root = loadWithThree(u8, header, file); } catch (e) { throw damaged(e); }
+  try {
+    root = loadWithThree(u8, header, file);
+  } catch (e) {
+    throw damaged(e);
+  }
   const names = new Map(header.models.map((m) => [m.id, m.name]));
   const unit = header.globals.UnitScaleFactor > 0 ? header.globals.UnitScaleFactor : 1;
   return rigFromScene(root, {

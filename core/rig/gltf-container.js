@@ -23,7 +23,11 @@ function decodeDataUri(uri, damaged) {
   const comma = uri.indexOf(',');
   if (comma < 0 || !/;base64$/.test(uri.slice(0, comma))) throw damaged('a data: URI buffer that is not base64');
   let text;
-  try { text = atob(uri.slice(comma + 1)); } catch { throw damaged('a data: URI buffer that does not decode'); }
+  try {
+    text = atob(uri.slice(comma + 1));
+  } catch {
+    throw damaged('a data: URI buffer that does not decode');
+  }
   const out = new Uint8Array(text.length);
   for (let i = 0; i < text.length; i++) out[i] = text.charCodeAt(i);
   return out;
@@ -32,11 +36,13 @@ function decodeDataUri(uri, damaged) {
 /** readContainer(u8, file) -> { json, bin: Uint8Array | null } with every buffer in bin. */
 export function readContainer(u8, file) {
   const damaged = (why) => rigError('damaged', `is a damaged glTF (${why})`, file);
-  let text, bin = null;
+  let text,
+    bin = null;
   if (isGLB(u8)) {
     if (u8.length < 20) throw damaged('the GLB header is cut off');
     const dv = new DataView(u8.buffer, u8.byteOffset, u8.byteLength);
-    const version = dv.getUint32(4, true), length = dv.getUint32(8, true);
+    const version = dv.getUint32(4, true),
+      length = dv.getUint32(8, true);
     if (version !== 2) throw rigError('unsupported', `is a glTF ${version} file (glTF 2.0 is supported)`, file);
     if (length > u8.length) throw damaged(`the file is ${u8.length} bytes, its header says ${length}: it is cut off`);
     const jsonLength = dv.getUint32(12, true);
@@ -52,7 +58,11 @@ export function readContainer(u8, file) {
     text = new TextDecoder().decode(u8);
   }
   let json;
-  try { json = JSON.parse(text); } catch (e) { throw damaged(`its JSON does not parse: ${e.message}`); }
+  try {
+    json = JSON.parse(text);
+  } catch (e) {
+    throw damaged(`its JSON does not parse: ${e.message}`);
+  }
   if (!json || typeof json !== 'object' || !json.asset) throw damaged('no "asset" in its JSON');
   const major = parseInt(String(json.asset.version ?? ''), 10);
   const version = json.asset.version ?? '(no version)';
@@ -83,7 +93,10 @@ function mergeBuffers(json, glbBin, damaged, file) {
   if (parts.length === 1 && !buffers[0].uri) return glbBin;
   const starts = [];
   let length = 0;
-  for (const p of parts) { starts.push(length); length += pad4(p.length); }
+  for (const p of parts) {
+    starts.push(length);
+    length += pad4(p.length);
+  }
   const out = new Uint8Array(length);
   parts.forEach((p, i) => out.set(p, starts[i]));
   for (const v of json.bufferViews ?? []) {
@@ -99,9 +112,14 @@ function mergeBuffers(json, glbBin, damaged, file) {
 export function forRig(json) {
   const out = { ...json };
   for (const key of ['materials', 'textures', 'images', 'samplers', 'cameras', 'animations']) delete out[key];
-  const without = (object, key) => { const copy = { ...object }; delete copy[key]; return copy; };
+  const without = (object, key) => {
+    const copy = { ...object };
+    delete copy[key];
+    return copy;
+  };
   out.meshes = (json.meshes ?? []).map((m) => ({
-    ...m, primitives: (m.primitives ?? []).map((p) => without(p, 'material')),
+    ...m,
+    primitives: (m.primitives ?? []).map((p) => without(p, 'material')),
   }));
   const drop = ['KHR_materials_', 'KHR_texture_', 'EXT_texture_', 'KHR_lights_punctual', 'VRMC_', 'VRM'];
   const keep = (x) => !drop.some((d) => x.startsWith(d));
@@ -119,15 +137,20 @@ export function forRig(json) {
 /** One GLB (ArrayBuffer) from JSON and its single binary buffer. */
 export function toGLB(json, bin) {
   const text = new TextEncoder().encode(JSON.stringify(json));
-  const jl = pad4(text.length), bl = bin ? pad4(bin.length) : 0;
+  const jl = pad4(text.length),
+    bl = bin ? pad4(bin.length) : 0;
   const out = new Uint8Array(20 + jl + (bin ? 8 + bl : 0));
   const dv = new DataView(out.buffer);
-  dv.setUint32(0, GLB_MAGIC, true); dv.setUint32(4, 2, true); dv.setUint32(8, out.length, true);
-  dv.setUint32(12, jl, true); dv.setUint32(16, CHUNK_JSON, true);
+  dv.setUint32(0, GLB_MAGIC, true);
+  dv.setUint32(4, 2, true);
+  dv.setUint32(8, out.length, true);
+  dv.setUint32(12, jl, true);
+  dv.setUint32(16, CHUNK_JSON, true);
   out.fill(0x20, 20, 20 + jl); // the JSON chunk is padded with spaces
   out.set(text, 20);
   if (bin) {
-    dv.setUint32(20 + jl, bl, true); dv.setUint32(24 + jl, CHUNK_BIN, true);
+    dv.setUint32(20 + jl, bl, true);
+    dv.setUint32(24 + jl, CHUNK_BIN, true);
     out.set(bin, 28 + jl);
   }
   return out.buffer;

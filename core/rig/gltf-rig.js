@@ -37,13 +37,21 @@ function parse(buffer, file) {
 /** Without a skin nothing marks joints: the largest tree of nodes that are not meshes, cameras or lights. */
 function nodeTreeJoints(scene) {
   const plain = (o) => o !== scene && !o.isMesh && !o.isCamera && !o.isLight && !o.isSkinnedMesh;
-  let best = null, bestSize = 0;
+  let best = null,
+    bestSize = 0;
   for (const top of scene.children) {
     if (!plain(top)) continue;
     const members = new Set();
-    const walk = (o) => { if (!plain(o)) return; members.add(o); o.children.forEach(walk); };
+    const walk = (o) => {
+      if (!plain(o)) return;
+      members.add(o);
+      o.children.forEach(walk);
+    };
     walk(top);
-    if (members.size > bestSize) { best = members; bestSize = members.size; }
+    if (members.size > bestSize) {
+      best = members;
+      bestSize = members.size;
+    }
   }
   return bestSize >= RIG_LIMITS.minTreeJoints ? best : null;
 }
@@ -59,7 +67,9 @@ export async function readGLTFRig(u8, { file = '', maxVertices = RIG_LIMITS.maxV
   const warnings = [];
   let isJoint = (o) => o.isBone === true;
   let hasBone = false;
-  gltf.scene.traverse((o) => { hasBone ||= o.isBone === true; });
+  gltf.scene.traverse((o) => {
+    hasBone ||= o.isBone === true;
+  });
   if (!hasBone) {
     const tree = nodeTreeJoints(gltf.scene);
     if (!tree) throw rigError('no-skeleton', NO_SKELETON, file);
@@ -67,6 +77,12 @@ export async function readGLTFRig(u8, { file = '', maxVertices = RIG_LIMITS.maxV
     warnings.push(`the file has no skin: its node tree of ${tree.size} nodes is taken as the skeleton`);
   }
   return rigFromScene(gltf.scene, {
-    file, isJoint, nameOf: (o) => o.userData.name ?? o.name, axis: IDENTITY, unitMeters: 1, maxVertices, warnings,
+    file,
+    isJoint,
+    nameOf: (o) => o.userData.name ?? o.name,
+    axis: IDENTITY,
+    unitMeters: 1,
+    maxVertices,
+    warnings,
   });
 }

@@ -12,8 +12,12 @@ import { rigFromCharacter, rigRestPose } from './rig.js';
 const dist = (P, i, Q, j) => Math.hypot(P[3 * i] - Q[3 * j], P[3 * i + 1] - Q[3 * j + 1], P[3 * i + 2] - Q[3 * j + 2]);
 
 function heightOf(P) {
-  let lo = Infinity, hi = -Infinity;
-  for (let i = 1; i < P.length; i += 3) { lo = Math.min(lo, P[i]); hi = Math.max(hi, P[i]); }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (let i = 1; i < P.length; i += 3) {
+    lo = Math.min(lo, P[i]);
+    hi = Math.max(hi, P[i]);
+  }
   return Math.max(hi - lo, 1e-6);
 }
 
@@ -38,15 +42,22 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     atVertex.get(v).push(t);
   });
   const tDepth = [];
-  tj.forEach((j, t) => { tDepth[t] = j.parent < 0 ? 0 : tDepth[j.parent] + 1; });
+  tj.forEach((j, t) => {
+    tDepth[t] = j.parent < 0 ? 0 : tDepth[j.parent] + 1;
+  });
   const kids = src.map(() => []);
-  src.forEach((j, i) => { if (j.parent >= 0) kids[j.parent].push(i); });
+  src.forEach((j, i) => {
+    if (j.parent >= 0) kids[j.parent].push(i);
+  });
   const vertexJoint = new Map(); // vertex -> its first (representative) source joint
-  src.forEach((_, i) => { if (!vertexJoint.has(jointToVertex[i])) vertexJoint.set(jointToVertex[i], i); });
+  src.forEach((_, i) => {
+    if (!vertexJoint.has(jointToVertex[i])) vertexJoint.set(jointToVertex[i], i);
+  });
   const heightRatio = heightOf(Pt) / heightOf(Ps);
 
   const scaleOfJoint = new Float64Array(src.length).fill(1);
-  const segments = [], segmentOfJoint = new Map();
+  const segments = [],
+    segmentOfJoint = new Map();
   src.forEach((j, i) => {
     if (j.parent < 0 || jointToVertex[i] === jointToVertex[j.parent]) return;
     // the anchor above: the first ancestor whose vertex has a target joint
@@ -56,7 +67,8 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
     let down = -1;
     for (const queue = [i]; queue.length && down < 0;) {
       const x = queue.shift();
-      if (atVertex.has(jointToVertex[x])) down = x; else queue.push(...kids[x]);
+      if (atVertex.has(jointToVertex[x])) down = x;
+      else queue.push(...kids[x]);
     }
     if (up < 0 || down < 0) {
       // nothing of the rig below (or above): the ratio of the bone above this one
@@ -67,7 +79,8 @@ export function rigLengthTargets(character, jointToVertex, rig, targetToSource) 
       segments.push({ joint: j.name, from, to: null, ratio: scaleOfJoint[i], inherited: true });
       return;
     }
-    const U = jointToVertex[up], D = jointToVertex[down];
+    const U = jointToVertex[up],
+      D = jointToVertex[down];
     const pair = targetPair(tj, tDepth, targetToSource, jointToVertex, atVertex.get(D), U);
     const sourceM = chainLength(src, jointToVertex, Ps, down, U);
     const targetM = pair ? dist(Pt, pair[1], Pt, pair[0]) : sourceM * heightRatio;

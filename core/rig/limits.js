@@ -5,9 +5,9 @@
 import { FormatError } from '../formats/errors.js';
 
 export const RIG_LIMITS = Object.freeze({
-  maxVertices: 200_000,   // skinned vertices over all meshes (a game character has 5k-60k)
-  maxJoints: 1_024,       // more than any humanoid rig with face and finger bones
-  minTreeJoints: 3,       // a glTF node tree without a skin counts as a skeleton from this size
+  maxVertices: 200_000, // skinned vertices over all meshes (a game character has 5k-60k)
+  maxJoints: 1_024, // more than any humanoid rig with face and finger bones
+  minTreeJoints: 3, // a glTF node tree without a skin counts as a skeleton from this size
   bindTolerance: { metres: 1e-3, degrees: 1 }, // bind pose vs rest pose, for the warning
 });
 
@@ -26,6 +26,9 @@ export function rigError(code, reason, file) {
 export const NO_SKELETON = 'has no skeleton (no bones or joints): load a rigged character';
 
 export function tooManyVertices(file, count, max) {
-  return rigError('too-many-vertices', `has ${count} vertices; the limit is ${max}: ` +
-    'decimate the mesh (a retarget target needs a few thousand)', file);
+  return rigError(
+    'too-many-vertices',
+    `has ${count} vertices; the limit is ${max}: ` + 'decimate the mesh (a retarget target needs a few thousand)',
+    file,
+  );
 }

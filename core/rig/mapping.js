@@ -26,14 +26,23 @@ const ancestorsOf = (joints, j) => {
  */
 export function classifySkeleton(joints, positions, label = 'skeleton') {
   const byName = classifyByName(joints);
-  const slots = {}, chains = { spine: [], neck: [] }, reasons = {};
+  const slots = {},
+    chains = { spine: [], neck: [] },
+    reasons = {};
   byName.forEach((c, j) => {
     if (c.kind !== 'slot') return;
-    if (CHAIN_SLOTS.includes(c.slot)) { chains[c.slot].push(j); reasons[j] = c.rule; return; }
-    if (slots[c.slot] === undefined) { slots[c.slot] = j; reasons[j] = c.rule; }
+    if (CHAIN_SLOTS.includes(c.slot)) {
+      chains[c.slot].push(j);
+      reasons[j] = c.rule;
+      return;
+    }
+    if (slots[c.slot] === undefined) {
+      slots[c.slot] = j;
+      reasons[j] = c.rule;
+    }
   });
-  const missing = () => REQUIRED_SLOTS.filter((s) => (CHAIN_SLOTS.includes(s) ? !chains[s].length
-    : slots[s] === undefined));
+  const missing = () =>
+    REQUIRED_SLOTS.filter((s) => (CHAIN_SLOTS.includes(s) ? !chains[s].length : slots[s] === undefined));
   let topo = null;
   if (missing().length || !chains.neck.length) {
     topo = topologySlots(joints, positions);
@@ -43,7 +52,9 @@ export function classifySkeleton(joints, positions, label = 'skeleton') {
       if (taken.has(j) && slot !== 'hips' && slot !== 'head') continue;
       // a topology slot wins over a name chain (Rigify calls its hips and neck "spine")
       for (const ch of CHAIN_SLOTS) chains[ch] = chains[ch].filter((x) => x !== j);
-      slots[slot] = j; reasons[j] = topo.reasons[j]; taken.add(j);
+      slots[slot] = j;
+      reasons[j] = topo.reasons[j];
+      taken.add(j);
     }
     if (!chains.spine.length) chains.spine = topo.chains.spine.filter((j) => !taken.has(j));
     if (!chains.neck.length && slots.head !== undefined) {
@@ -80,11 +91,22 @@ export function classifySkeleton(joints, positions, label = 'skeleton') {
 
 /** Per joint: is it at its parent's place in the rest pose (CMU's LowerBack, Neck, LeftShoulder)? */
 function coincidentWithParent(rig, positions) {
-  let lo = Infinity, hi = -Infinity;
-  for (let i = 1; i < positions.length; i += 3) { lo = Math.min(lo, positions[i]); hi = Math.max(hi, positions[i]); }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (let i = 1; i < positions.length; i += 3) {
+    lo = Math.min(lo, positions[i]);
+    hi = Math.max(hi, positions[i]);
+  }
   const tiny = 1e-3 * Math.max(hi - lo, 1e-6);
-  return rig.joints.map((j, i) => j.parent >= 0 && Math.hypot(positions[3 * i] - positions[3 * j.parent],
-    positions[3 * i + 1] - positions[3 * j.parent + 1], positions[3 * i + 2] - positions[3 * j.parent + 2]) < tiny);
+  return rig.joints.map(
+    (j, i) =>
+      j.parent >= 0 &&
+      Math.hypot(
+        positions[3 * i] - positions[3 * j.parent],
+        positions[3 * i + 1] - positions[3 * j.parent + 1],
+        positions[3 * i + 2] - positions[3 * j.parent + 2],
+      ) < tiny,
+  );
 }
 
 /**
@@ -99,12 +121,13 @@ function pairChain(ch, tc, sc, tZero, sZero, reasons, setPair) {
   const dt = same ? tc : tc.filter((t) => !tZero[t]);
   const ds = same ? sc : sc.filter((s) => !sZero[s]);
   tc.forEach((t) => {
-    const k = dt.indexOf(t), slot = `${ch}${tc.indexOf(t)}`;
+    const k = dt.indexOf(t),
+      slot = `${ch}${tc.indexOf(t)}`;
     if (!ds.length) return setPair(t, -1, slot, `${ch} chain: no source chain, follows parent`);
     if (k < 0) return setPair(t, -1, slot, `${ch} chain: at its parent's place, follows parent`);
     const counts = `${dt.length} vs ${ds.length} joints`;
-    if (dt.length === ds.length) return setPair(t, ds[k], slot, 
-      `${ch} chain joint ${k + 1} of ${dt.length}: ${reasons[t]}`);
+    if (dt.length === ds.length)
+      return setPair(t, ds[k], slot, `${ch} chain joint ${k + 1} of ${dt.length}: ${reasons[t]}`);
     // the end first: a one-joint chain is where the chain's branches leave (Rigify's chest)
     if (k === dt.length - 1) return setPair(t, ds[ds.length - 1], slot, `${ch} chain end (${counts}): ${reasons[t]}`);
     if (k === 0) return setPair(t, ds[0], slot, `${ch} chain start (${counts}): ${reasons[t]}`);
@@ -116,11 +139,14 @@ function pairChain(ch, tc, sc, tZero, sZero, reasons, setPair) {
 export function autoMap(sourceCharacter, rig) {
   checkRig(rig);
   const src = rigFromCharacter(sourceCharacter);
-  const sRest = rigRestPose(src).positions, tRest = rigRestPose(rig).positions;
+  const sRest = rigRestPose(src).positions,
+    tRest = rigRestPose(rig).positions;
   const S = classifySkeleton(src.joints, sRest, `the source ${sourceCharacter.name}`);
   const T = classifySkeleton(rig.joints, tRest, `the target ${rig.name}`);
   const entry = rig.joints.map(() => null);
-  const setPair = (t, s, slot, reason) => { entry[t] = { source: s >= 0 ? src.joints[s].name : null, slot, reason }; };
+  const setPair = (t, s, slot, reason) => {
+    entry[t] = { source: s >= 0 ? src.joints[s].name : null, slot, reason };
+  };
   const bySlot = (targetSlots, sourceSlots) => {
     for (const [slot, t] of Object.entries(targetSlots)) {
       const s = sourceSlots[slot];
@@ -129,20 +155,27 @@ export function autoMap(sourceCharacter, rig) {
     }
   };
   bySlot(T.slots, S.slots);
-  const tZero = coincidentWithParent(rig, tRest), sZero = coincidentWithParent(src, sRest);
+  const tZero = coincidentWithParent(rig, tRest),
+    sZero = coincidentWithParent(src, sRest);
   for (const ch of CHAIN_SLOTS) pairChain(ch, T.chains[ch], S.chains[ch], tZero, sZero, T.reasons, setPair);
   bySlot(T.ends, S.ends);
   const aboveHips = ancestorsOf(rig.joints, T.slots.hips);
-  const KIND_REASON = { helper: 'twist/roll/helper bone: follows parent', finger: 'finger: follows parent',
-    end: 'end/tip: follows parent', unknown: 'no slot: follows parent',
-    slot: 'second joint of its slot: follows parent' };
+  const KIND_REASON = {
+    helper: 'twist/roll/helper bone: follows parent',
+    finger: 'finger: follows parent',
+    end: 'end/tip: follows parent',
+    unknown: 'no slot: follows parent',
+    slot: 'second joint of its slot: follows parent',
+  };
   rig.joints.forEach((j, t) => {
     if (entry[t]) return;
     const reason = aboveHips.has(t) ? 'above the hips: keeps its rest' : KIND_REASON[T.kinds[t].kind];
     entry[t] = { source: null, slot: null, reason };
   });
   const joints = {};
-  rig.joints.forEach((j, t) => { joints[j.name] = entry[t]; });
+  rig.joints.forEach((j, t) => {
+    joints[j.name] = entry[t];
+  });
   return { format: MAPPING_FORMAT, source: sourceCharacter.name, target: rig.name, joints };
 }
 
@@ -162,7 +195,10 @@ export function validateMapping(mapping, sourceCharacter, rig) {
   const out = new Int32Array(rig.joints.length).fill(-1);
   for (const [name, e] of Object.entries(mapping.joints)) {
     const t = tgtIndex.get(name);
-    if (t === undefined) { problems.push(`no target joint '${name}' in ${rig.name}`); continue; }
+    if (t === undefined) {
+      problems.push(`no target joint '${name}' in ${rig.name}`);
+      continue;
+    }
     const s = typeof e === 'string' || e === null ? e : e?.source;
     if (s === null || s === undefined) continue;
     if (!srcIndex.has(s)) {

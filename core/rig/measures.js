@@ -21,12 +21,16 @@ const dist3 = (P, i, j) => Math.hypot(P[i] - P[j], P[i + 1] - P[j + 1], P[i + 2]
  * vertices come from `others` (F*V*3).
  */
 export function rigVertexPositions(input, characters, others, carried) {
-  const V = input.vertices, F = input.frames, v = input.vertexInfo;
+  const V = input.vertices,
+    F = input.frames,
+    v = input.vertexInfo;
   const out = Float64Array.from(others);
   characters.forEach((entry, c) => {
     if (!entry) return;
     const { transfer: tr, motion } = entry;
-    const J = tr.rig.joints.length, joints = tr.character.joints, j2v = v.jointToVertex[c];
+    const J = tr.rig.joints.length,
+      joints = tr.character.joints,
+      j2v = v.jointToVertex[c];
     const chosen = new Map();
     tr.targetToSource.forEach((s, t) => {
       if (s < 0) return;
@@ -38,8 +42,12 @@ export function rigVertexPositions(input, characters, others, carried) {
     for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
       let a = v.vertexJoint[k];
       while (a >= 0 && !chosen.has(j2v[a])) a = joints[a].parent;
-      if (a < 0) { for (let f = 0; f < F; f++) out.fill(NaN, (f * V + k) * 3, (f * V + k) * 3 + 3); continue; }
-      const anchor = j2v[a], t = chosen.get(anchor).t;
+      if (a < 0) {
+        for (let f = 0; f < F; f++) out.fill(NaN, (f * V + k) * 3, (f * V + k) * 3 + 3);
+        continue;
+      }
+      const anchor = j2v[a],
+        t = chosen.get(anchor).t;
       for (let f = 0; f < F; f++) {
         for (let d = 0; d < 3; d++) {
           const offset = anchor === k ? 0 : carried[(f * V + k) * 3 + d] - carried[(f * V + anchor) * 3 + d];
@@ -56,8 +64,11 @@ export function rigVertexPositions(input, characters, others, carried) {
  * the reference (metres; NaN positions skipped): contactErrorMm and its per-frame series.
  */
 function contactDrift(input, positions) {
-  const V = input.vertices, ch = input.vertexCharacter, ref = input.positions;
-  const sum = new Float64Array(input.frames), count = new Uint32Array(input.frames);
+  const V = input.vertices,
+    ch = input.vertexCharacter,
+    ref = input.positions;
+  const sum = new Float64Array(input.frames),
+    count = new Uint32Array(input.frames);
   for (let f = 0; f < input.frames; f++) {
     const o = f * V * 3;
     for (let a = 0; a < V; a++) {
@@ -67,7 +78,8 @@ function contactDrift(input, positions) {
         if (r >= CONTACT_THRESHOLD_M) continue;
         const d = dist3(positions, o + 3 * a, o + 3 * b);
         if (!Number.isFinite(d)) continue;
-        sum[f] += Math.abs(d - r); count[f]++;
+        sum[f] += Math.abs(d - r);
+        count[f]++;
       }
     }
   }
@@ -77,7 +89,8 @@ function contactDrift(input, positions) {
 /** Mean change of inter-character distances of pairs within 0.25 m in the reference (mm); NaN vertices skipped. */
 export function contactErrorMm(input, positions) {
   const { sum, count } = contactDrift(input, positions);
-  const total = sum.reduce((x, y) => x + y, 0), n = count.reduce((x, y) => x + y, 0);
+  const total = sum.reduce((x, y) => x + y, 0),
+    n = count.reduce((x, y) => x + y, 0);
   return { contactErrorMm: n ? (total / n) * 1000 : null, contactPairFrames: n };
 }
 
@@ -93,7 +106,8 @@ export function contactErrorPerFrameMm(input, positions) {
  * mean (eq. 5) and worst, in %, per character.
  */
 export function boneErrorPct(input, positions, { scale = [], segmentScale = [] } = {}, only = () => true) {
-  const V = input.vertices, ref = input.positions;
+  const V = input.vertices,
+    ref = input.positions;
   const per = new Map();
   for (const b of input.bones) {
     if (!only(b)) continue;
@@ -107,12 +121,17 @@ export function boneErrorPct(input, positions, { scale = [], segmentScale = [] }
       const l = Math.hypot(...[0, 1, 2].map((k) => positions[o + 3 * b.a + k] - positions[o + 3 * b.b + k]));
       if (!Number.isFinite(l)) continue;
       const err = Math.abs(l - target) / target;
-      e.sum += err; e.n++; e.max = Math.max(e.max, err);
+      e.sum += err;
+      e.n++;
+      e.max = Math.max(e.max, err);
     }
     per.set(b.character, e);
   }
   return [...per.entries()].map(([character, e]) => ({
-    character, meanPct: (e.sum / Math.max(1, e.n)) * 100, maxPct: e.max * 100 }));
+    character,
+    meanPct: (e.sum / Math.max(1, e.n)) * 100,
+    maxPct: e.max * 100,
+  }));
 }
 
 /** Each plant phase's horizontal drift from its start, frame by frame: onFrame(frame, metres); returns the worst. */
@@ -131,11 +150,15 @@ function plantDrift(positions, V, [vert, first, last], onFrame = null) {
 
 /** Planted vertices' horizontal drift from the phase start (mm): mean and max over phases. */
 export function footSlideMm(input, positions, plants) {
-  let sum = 0, max = 0, n = 0;
+  let sum = 0,
+    max = 0,
+    n = 0;
   for (const plant of plants) {
     const worst = plantDrift(positions, input.vertices, plant);
     if (!Number.isFinite(worst)) continue;
-    sum += worst; max = Math.max(max, worst); n++;
+    sum += worst;
+    max = Math.max(max, worst);
+    n++;
   }
   return { footSlideMm: n ? (sum / n) * 1000 : 0, footSlideMaxMm: max * 1000 };
 }
@@ -144,29 +167,48 @@ export function footSlideMm(input, positions, plants) {
 export function footSlidePerFrameMm(input, positions, plants) {
   const out = new Float64Array(input.frames);
   for (const plant of plants) {
-    plantDrift(positions, input.vertices, plant, (f, d) => { out[f] = Math.max(out[f], d * 1000); });
+    plantDrift(positions, input.vertices, plant, (f, d) => {
+      out[f] = Math.max(out[f], d * 1000);
+    });
   }
   return out;
 }
 
 /** Closest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9). */
 function segmentDistance(p1, q1, p2, q2) {
-  const d1 = q1.map((x, k) => x - p1[k]), d2 = q2.map((x, k) => x - p2[k]), r = p1.map((x, k) => x - p2[k]);
+  const d1 = q1.map((x, k) => x - p1[k]),
+    d2 = q2.map((x, k) => x - p2[k]),
+    r = p1.map((x, k) => x - p2[k]);
   const dot = (u, w) => u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-  const a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
+  const a = dot(d1, d1),
+    e = dot(d2, d2),
+    f = dot(d2, r);
   let s, t;
   if (a < 1e-12 && e < 1e-12) return Math.sqrt(dot(r, r));
-  if (a < 1e-12) { s = 0; t = Math.min(1, Math.max(0, f / e)); } else {
+  if (a < 1e-12) {
+    s = 0;
+    t = Math.min(1, Math.max(0, f / e));
+  } else {
     const c = dot(d1, r);
-    if (e < 1e-12) { t = 0; s = Math.min(1, Math.max(0, -c / a)); } else {
-      const b = dot(d1, d2), den = a * e - b * b;
+    if (e < 1e-12) {
+      t = 0;
+      s = Math.min(1, Math.max(0, -c / a));
+    } else {
+      const b = dot(d1, d2),
+        den = a * e - b * b;
       s = den > 1e-12 ? Math.min(1, Math.max(0, (b * f - c * e) / den)) : 0;
       t = (b * s + f) / e;
-      if (t < 0) { t = 0; s = Math.min(1, Math.max(0, -c / a)); }
-      else if (t > 1) { t = 1; s = Math.min(1, Math.max(0, (b - c) / a)); }
+      if (t < 0) {
+        t = 0;
+        s = Math.min(1, Math.max(0, -c / a));
+      } else if (t > 1) {
+        t = 1;
+        s = Math.min(1, Math.max(0, (b - c) / a));
+      }
     }
   }
-  const c1 = p1.map((x, k) => x + d1[k] * s), c2 = p2.map((x, k) => x + d2[k] * t);
+  const c1 = p1.map((x, k) => x + d1[k] * s),
+    c2 = p2.map((x, k) => x + d2[k] * t);
   return Math.hypot(c1[0] - c2[0], c1[1] - c2[1], c1[2] - c2[2]);
 }
 
@@ -175,15 +217,19 @@ function segmentDistance(p1, q1, p2, q2) {
  * with the solver's bones and `radii` (per bone, metres; default the input's own radii).
  */
 export function penetrationPerFrameMm(input, positions, radii = null) {
-  const V = input.vertices, bones = input.bones, B = bones.length;
+  const V = input.vertices,
+    bones = input.bones,
+    B = bones.length;
   const radius = radii ?? bones.map((b) => b.radius);
   const out = new Float64Array(input.frames);
   // per bone its midpoint and half length: pairs whose bounding spheres are apart are skipped
-  const mid = new Float64Array(3 * B), half = new Float64Array(B);
+  const mid = new Float64Array(3 * B),
+    half = new Float64Array(B);
   for (let f = 0; f < input.frames; f++) {
     const o = f * V * 3;
     for (let i = 0; i < B; i++) {
-      const a = o + 3 * bones[i].a, b = o + 3 * bones[i].b;
+      const a = o + 3 * bones[i].a,
+        b = o + 3 * bones[i].b;
       for (let d = 0; d < 3; d++) mid[3 * i + d] = (positions[a + d] + positions[b + d]) / 2;
       half[i] = dist3(positions, a, b) / 2;
     }
@@ -196,8 +242,15 @@ export function penetrationPerFrameMm(input, positions, radii = null) {
         if (Q.character === A.character || !Number.isFinite(mid[3 * j] + half[j])) continue;
         const reach = half[i] + half[j] + radius[i] + radius[j] - worst;
         if (dist3(mid, 3 * i, 3 * j) >= reach) continue; // cannot overlap deeper than the worst so far
-        const depth = radius[i] + radius[j] - segmentDistance(at(positions, o + 3 * A.a), at(positions, o + 3 * A.b),
-          at(positions, o + 3 * Q.a), at(positions, o + 3 * Q.b));
+        const depth =
+          radius[i] +
+          radius[j] -
+          segmentDistance(
+            at(positions, o + 3 * A.a),
+            at(positions, o + 3 * A.b),
+            at(positions, o + 3 * Q.a),
+            at(positions, o + 3 * Q.b),
+          );
         worst = Math.max(worst, depth);
       }
     }
@@ -212,8 +265,10 @@ export const PENETRATION_FRAME_MM = 1;
 /** Deepest overlap of capsules of different characters over the clip (mm), and the frames over 1 mm. */
 export function penetrationMaxMm(input, positions, radii = null) {
   const per = penetrationPerFrameMm(input, positions, radii);
-  return { penetrationMaxMm: per.reduce((x, y) => Math.max(x, y), 0),
-    penetrationFrames: per.reduce((n, x) => n + (x > PENETRATION_FRAME_MM ? 1 : 0), 0) };
+  return {
+    penetrationMaxMm: per.reduce((x, y) => Math.max(x, y), 0),
+    penetrationFrames: per.reduce((n, x) => n + (x > PENETRATION_FRAME_MM ? 1 : 0), 0),
+  };
 }
 
 /**
@@ -231,8 +286,12 @@ export function isMappedBone(input, b) {
 export function rigMeasures(input, positions, plants, scales, { bones = true } = {}) {
   return {
     ...contactErrorMm(input, positions),
-    ...(bones ? { boneError: boneErrorPct(input, positions, scales),
-      mappedBoneError: boneErrorPct(input, positions, scales, (b) => isMappedBone(input, b)) } : {}),
+    ...(bones
+      ? {
+          boneError: boneErrorPct(input, positions, scales),
+          mappedBoneError: boneErrorPct(input, positions, scales, (b) => isMappedBone(input, b)),
+        }
+      : {}),
     ...footSlideMm(input, positions, plants),
     ...penetrationMaxMm(input, positions),
   };

@@ -21,11 +21,16 @@ import { applyLimbIK, twoBoneIK } from './limb-ik.js';
 import { offPlaceAnchors, rigidPoints } from './shape.js';
 
 // the limbs two-bone IK places on the solve: [root, mid, end] slots of the capture
-const LIMBS = ['left', 'right'].flatMap((s) => [[`${s}Thigh`, `${s}Shin`, `${s}Foot`],
-  [`${s}UpperArm`, `${s}Forearm`, `${s}Hand`]]);
+const LIMBS = ['left', 'right'].flatMap((s) => [
+  [`${s}Thigh`, `${s}Shin`, `${s}Foot`],
+  [`${s}UpperArm`, `${s}Forearm`, `${s}Hand`],
+]);
 
 const I3 = Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
-const unit = (v) => { const n = Math.hypot(...v); return n > 1e-12 ? v.map((x) => x / n) : null; };
+const unit = (v) => {
+  const n = Math.hypot(...v);
+  return n > 1e-12 ? v.map((x) => x / n) : null;
+};
 const sub = (P, i, Q, j) => [P[3 * i] - Q[3 * j], P[3 * i + 1] - Q[3 * j + 1], P[3 * i + 2] - Q[3 * j + 2]];
 
 /**
@@ -51,12 +56,19 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
     let p = j.parent;
     while (p >= 0 && targetToSource[p] < 0) p = rig.joints[p].parent;
     const inherited = p >= 0 ? align[p] : I3;
-    if (targetToSource[t] < 0) { align[t] = inherited; return; }
-    const as = [], bs = [];
+    if (targetToSource[t] < 0) {
+      align[t] = inherited;
+      return;
+    }
+    const as = [],
+      bs = [];
     for (const c of alignDirs[t]) {
       const a = unit(sub(srcRest, targetToSource[c], srcRest, targetToSource[t]));
       const b = unit(sub(rest.positions, c, rest.positions, t));
-      if (a && b) { as.push(a); bs.push(b); }
+      if (a && b) {
+        as.push(a);
+        bs.push(b);
+      }
     }
     align[t] = as.length === 1 ? swingRotation(as[0], bs[0]) : as.length > 1 ? fitRotation(as, bs) : inherited;
   });
@@ -67,13 +79,19 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
     return { p: apply3(Rp, sub(rest.positions, t, rest.positions, j.parent)), R: mul3(Rp, R) };
   });
   // the naive root motion scales with the hips' height over the feet (rest poses)
-  const low = (P) => { let lo = Infinity; for (let i = 1; i < P.length; i += 3) lo = Math.min(lo, P[i]); return lo; };
+  const low = (P) => {
+    let lo = Infinity;
+    for (let i = 1; i < P.length; i += 3) lo = Math.min(lo, P[i]);
+    return lo;
+  };
   const srcHips = targetToSource[hips];
-  const legRatio = (rest.positions[3 * hips + 1] - low(rest.positions))
-    / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
+  const legRatio =
+    (rest.positions[3 * hips + 1] - low(rest.positions)) / Math.max(1e-9, srcRest[3 * srcHips + 1] - low(srcRest));
   // rig joints of each limb (mapped from the capture's limb slots), root above mid above end
   let slots = {};
-  try { slots = classifySkeleton(character.joints, srcRest, `the source ${character.name}`).slots; } catch {
+  try {
+    slots = classifySkeleton(character.joints, srcRest, `the source ${character.name}`).slots;
+  } catch {
     // a capture that is no humanoid by its own names and shape (a user mapping drives it): no limb IK
   }
   const rigJointOf = (slot) => (slots[slot] === undefined ? -1 : targetToSource.indexOf(slots[slot]));
@@ -81,11 +99,24 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
     for (let x = rig.joints[b].parent; x >= 0; x = rig.joints[x].parent) if (x === a) return true;
     return false;
   };
-  const limbs = LIMBS.map((l) => l.map(rigJointOf))
-    .filter(([r, m, e]) => r >= 0 && m >= 0 && e >= 0 && above(r, m) && above(m, e));
+  const limbs = LIMBS.map((l) => l.map(rigJointOf)).filter(
+    ([r, m, e]) => r >= 0 && m >= 0 && e >= 0 && above(r, m) && above(m, e),
+  );
   return {
-    rig, character, targetToSource, jointToVertex, rest, srcRest, dirs, alignDirs, anchors, align, localRest, hips,
-    legRatio, limbs,
+    rig,
+    character,
+    targetToSource,
+    jointToVertex,
+    rest,
+    srcRest,
+    dirs,
+    alignDirs,
+    anchors,
+    align,
+    localRest,
+    hips,
+    legRatio,
+    limbs,
   };
 }
 
@@ -97,15 +128,20 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
  */
 function captureDelta(tr, t, srcPos, srcR) {
   const { targetToSource: t2s, character: ch, srcRest } = tr;
-  const s = t2s[t], dirs = tr.alignDirs[t];
+  const s = t2s[t],
+    dirs = tr.alignDirs[t];
   const carrier = dirs.length === 1 ? ch.joints[t2s[dirs[0]]].parent : s;
   const D = srcR.subarray(9 * carrier, 9 * carrier + 9);
   if (!dirs.length) return D;
-  const as = [], bs = [];
+  const as = [],
+    bs = [];
   for (const c of dirs) {
     const a = unit(apply3(D, sub(srcRest, t2s[c], srcRest, s)));
     const b = unit(sub(srcPos, t2s[c], srcPos, s));
-    if (a && b) { as.push(a); bs.push(b); }
+    if (a && b) {
+      as.push(a);
+      bs.push(b);
+    }
   }
   if (!as.length) return D;
   return mul3(as.length === 1 ? swingRotation(as[0], bs[0]) : fitRotation(as, bs), D);
@@ -121,19 +157,27 @@ function captureDelta(tr, t, srcPos, srcR) {
  * them it is the naive copy: rotations from the capture, the hips' motion scaled by legRatio
  * about the floor.
  */
-export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0,
-  limbIK = false }) {
+export function rigMotion(
+  tr,
+  { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0, limbIK = false },
+) {
   const { rig, character: ch, targetToSource: t2s, jointToVertex: j2v } = tr;
-  const J = rig.joints.length, S = ch.joints.length, u = ch.unitMeters;
-  const quaternions = new Float64Array(frames * J * 4), hipsLocal = new Float64Array(frames * 3);
+  const J = rig.joints.length,
+    S = ch.joints.length,
+    u = ch.unitMeters;
+  const quaternions = new Float64Array(frames * J * 4),
+    hipsLocal = new Float64Array(frames * 3);
   const world = new Float64Array(frames * J * 3);
-  const srcPos = new Float64Array(3 * S), srcR = new Float64Array(9 * S);
-  const W = new Float64Array(9 * J), x = new Float64Array(3 * J);
+  const srcPos = new Float64Array(3 * S),
+    srcR = new Float64Array(9 * S);
+  const W = new Float64Array(9 * J),
+    x = new Float64Array(3 * J);
   let hipsPos = null;
   // forward kinematics: mapped joints keep their world rotation, the others their rest local one
   const fk = () => {
     for (let t = 0; t < J; t++) {
-      const p = rig.joints[t].parent, lr = tr.localRest[t];
+      const p = rig.joints[t].parent,
+        lr = tr.localRest[t];
       const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
       const pos = t === tr.hips ? hipsPos : apply3(Wp, lr.p).map((v, k) => v + (p >= 0 ? x[3 * p + k] : 0));
       x.set(pos, 3 * t);
@@ -149,29 +193,35 @@ export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null,
     };
     const s0 = t2s[tr.hips];
     const r = [srcPos[3 * s0] * u, srcPos[3 * s0 + 1] * u, srcPos[3 * s0 + 2] * u];
-    hipsPos = positions ? solved(s0)
-      : [r[0] * tr.legRatio, floorY + (r[1] - floorY) * tr.legRatio, r[2] * tr.legRatio];
+    hipsPos = positions ? solved(s0) : [r[0] * tr.legRatio, floorY + (r[1] - floorY) * tr.legRatio, r[2] * tr.legRatio];
     // parents before children: each mapped joint's place is known when its rotation is fitted
     for (let t = 0; t < J; t++) {
-      const p = rig.joints[t].parent, lr = tr.localRest[t];
+      const p = rig.joints[t].parent,
+        lr = tr.localRest[t];
       const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
       x.set(t === tr.hips ? hipsPos : apply3(Wp, lr.p).map((v, k) => v + (p >= 0 ? x[3 * p + k] : 0)), 3 * t);
-      if (t2s[t] < 0) { W.set(mul3(Wp, lr.R), 9 * t); continue; }
+      if (t2s[t] < 0) {
+        W.set(mul3(Wp, lr.R), 9 * t);
+        continue;
+      }
       const Q = tr.rest.rotations.subarray(9 * t, 9 * t + 9);
       const D = captureDelta(tr, t, srcPos, srcR);
       const M = mul3(D, transpose3(tr.align[t]));
       let Wt = mul3(M, Q);
       if (positions && tr.dirs[t].length) {
-        const as = [], bs = [];
+        const as = [],
+          bs = [];
         // solved to solved, as fit-rotations.js (the capture itself reproduces it); a joint off
         // its vertex's place from the vertex plus its offset from the joint there
         const a0 = tr.anchors[t];
-        const from = a0 < 0 ? solved(t2s[t])
-          : solved(t2s[a0]).map((v, k) => v + x[3 * t + k] - x[3 * a0 + k]);
+        const from = a0 < 0 ? solved(t2s[t]) : solved(t2s[a0]).map((v, k) => v + x[3 * t + k] - x[3 * a0 + k]);
         for (const c of tr.dirs[t]) {
           const a = unit(apply3(M, sub(tr.rest.positions, c, tr.rest.positions, t)));
           const b = unit(solved(t2s[c]).map((v, k) => v - from[k]));
-          if (a && b) { as.push(a); bs.push(b); }
+          if (a && b) {
+            as.push(a);
+            bs.push(b);
+          }
         }
         if (as.length === 1) Wt = mul3(swingRotation(as[0], bs[0]), Wt);
         else if (as.length > 1) Wt = mul3(fitRotation(as, bs), Wt);
@@ -181,25 +231,49 @@ export function rigMotion(tr, { frames, refFrameOf = (f) => f, positions = null,
     if (positions && limbIK) {
       for (const [root, mid, end] of tr.limbs) {
         const at = (t) => [x[3 * t], x[3 * t + 1], x[3 * t + 2]];
-        const sH = solved(t2s[root]), sK = solved(t2s[mid]), sA = solved(t2s[end]);
-        const plane = [0, 1, 2].map((k) => [(sH[1] - sK[1]) * (sA[2] - sK[2]) - (sH[2] - sK[2]) * (sA[1] - sK[1]),
-          (sH[2] - sK[2]) * (sA[0] - sK[0]) - (sH[0] - sK[0]) * (sA[2] - sK[2]),
-          (sH[0] - sK[0]) * (sA[1] - sK[1]) - (sH[1] - sK[1]) * (sA[0] - sK[0])][k]);
+        const sH = solved(t2s[root]),
+          sK = solved(t2s[mid]),
+          sA = solved(t2s[end]);
+        const plane = [0, 1, 2].map(
+          (k) =>
+            [
+              (sH[1] - sK[1]) * (sA[2] - sK[2]) - (sH[2] - sK[2]) * (sA[1] - sK[1]),
+              (sH[2] - sK[2]) * (sA[0] - sK[0]) - (sH[0] - sK[0]) * (sA[2] - sK[2]),
+              (sH[0] - sK[0]) * (sA[1] - sK[1]) - (sH[1] - sK[1]) * (sA[0] - sK[0]),
+            ][k],
+        );
         const ik = twoBoneIK(at(root), at(mid), at(end), sA, plane);
-        if (ik) { applyLimbIK(W, root, mid, ik); fk(); }
+        if (ik) {
+          applyLimbIK(W, root, mid, ik);
+          fk();
+        }
       }
     }
     for (let t = 0; t < J; t++) {
       const p = rig.joints[t].parent;
       const Wp = p >= 0 ? W.subarray(9 * p, 9 * p + 9) : I3;
-      const q = matrixToQuat(mul3(transpose3(Wp), W.subarray(9 * t, 9 * t + 9))), o = (f * J + t) * 4;
+      const q = matrixToQuat(mul3(transpose3(Wp), W.subarray(9 * t, 9 * t + 9))),
+        o = (f * J + t) * 4;
       // the same hemisphere as the previous frame's, so keyframe interpolation takes the short way
-      if (f > 0 && q[0] * quaternions[o - 4 * J] + q[1] * quaternions[o - 4 * J + 1] + q[2] * quaternions[o - 4 * J + 2]
-        + q[3] * quaternions[o - 4 * J + 3] < 0) for (let k = 0; k < 4; k++) q[k] = -q[k];
+      if (
+        f > 0 &&
+        q[0] * quaternions[o - 4 * J] +
+          q[1] * quaternions[o - 4 * J + 1] +
+          q[2] * quaternions[o - 4 * J + 2] +
+          q[3] * quaternions[o - 4 * J + 3] <
+          0
+      )
+        for (let k = 0; k < 4; k++) q[k] = -q[k];
       quaternions.set(q, o);
       if (t === tr.hips) {
         const xp = p >= 0 ? [x[3 * p], x[3 * p + 1], x[3 * p + 2]] : [0, 0, 0];
-        hipsLocal.set(apply3(transpose3(Wp), hipsPos.map((v, k) => v - xp[k])), f * 3);
+        hipsLocal.set(
+          apply3(
+            transpose3(Wp),
+            hipsPos.map((v, k) => v - xp[k]),
+          ),
+          f * 3,
+        );
       }
     }
     world.set(x, f * J * 3);

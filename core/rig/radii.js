@@ -8,7 +8,8 @@
 const MIN_VERTICES = 8; // fewer skin vertices than this say nothing about a bone's thickness
 
 function segmentDistance(p, a, b) {
-  const d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], w = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+  const d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
+    w = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
   const L = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
   const t = L > 1e-12 ? Math.min(1, Math.max(0, (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]) / L)) : 0;
   return Math.hypot(w[0] - t * d[0], w[1] - t * d[1], w[2] - t * d[2]);
@@ -21,9 +22,12 @@ function segmentDistance(p, a, b) {
 export function meshRadii(rig, targetToSource, segments) {
   const m = rig.mesh;
   if (!m) return segments.map(() => null);
-  const J = rig.joints.length, N = m.positions.length / 3;
+  const J = rig.joints.length,
+    N = m.positions.length / 3;
   const kids = rig.joints.map(() => []);
-  rig.joints.forEach((j, t) => { if (j.parent >= 0) kids[j.parent].push(t); });
+  rig.joints.forEach((j, t) => {
+    if (j.parent >= 0) kids[j.parent].push(t);
+  });
   const mappedBelow = new Array(J).fill(false);
   for (let t = J - 1; t >= 0; t--) {
     if (targetToSource[t] >= 0) mappedBelow[t] = true;
@@ -44,7 +48,10 @@ export function meshRadii(rig, targetToSource, segments) {
     if (!s.pair) return null;
     const [tU, tD] = s.pair;
     const path = [];
-    for (let x = rig.joints[tD].parent; x >= 0; x = rig.joints[x].parent) { path.push(x); if (x === tU) break; }
+    for (let x = rig.joints[tD].parent; x >= 0; x = rig.joints[x].parent) {
+      path.push(x);
+      if (x === tU) break;
+    }
     const branching = (x) => kids[x].filter((c) => mappedBelow[c]).length > 1;
     let own = path.filter((x) => !branching(x));
     if (!own.length) own = path;

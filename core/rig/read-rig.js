@@ -23,7 +23,10 @@ function toU8(bytes) {
 export function rigFormat(u8) {
   if (isGLB(u8)) return 'glb';
   if (isBinaryFBX(u8) || isAsciiFBX(u8)) return 'fbx';
-  const head = new TextDecoder('latin1').decode(u8.subarray(0, 256)).replace(/^\u00EF\u00BB\u00BF/, '').trimStart();
+  const head = new TextDecoder('latin1')
+    .decode(u8.subarray(0, 256))
+    .replace(/^\u00EF\u00BB\u00BF/, '')
+    .trimStart();
   if (head.startsWith('HIERARCHY')) return 'bvh';
   if (head.startsWith('{')) return 'gltf';
   return null;

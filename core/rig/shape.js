@@ -20,8 +20,12 @@ const AT_PLACE = 1e-3;
 const distance = (P, a, b) => Math.hypot(P[3 * a] - P[3 * b], P[3 * a + 1] - P[3 * b + 1], P[3 * a + 2] - P[3 * b + 2]);
 
 function heightOf(P) {
-  let lo = Infinity, hi = -Infinity;
-  for (let i = 1; i < P.length; i += 3) { lo = Math.min(lo, P[i]); hi = Math.max(hi, P[i]); }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (let i = 1; i < P.length; i += 3) {
+    lo = Math.min(lo, P[i]);
+    hi = Math.max(hi, P[i]);
+  }
   return Math.max(hi - lo, 1e-6);
 }
 
@@ -33,9 +37,12 @@ function heightOf(P) {
  * copy's rest alignment has always used: a chest's neck, not its shoulders).
  */
 export function rigidPoints(rig, targetToSource, vertexOf, rest = rigRestPose(rig), { offPlace = true } = {}) {
-  const P = rest.positions, tol = AT_PLACE * heightOf(P);
+  const P = rest.positions,
+    tol = AT_PLACE * heightOf(P);
   const kids = rig.joints.map(() => []);
-  rig.joints.forEach((j, t) => { if (j.parent >= 0) kids[j.parent].push(t); });
+  rig.joints.forEach((j, t) => {
+    if (j.parent >= 0) kids[j.parent].push(t);
+  });
   const away = (a, b) => distance(P, a, b) >= tol;
   return rig.joints.map((_, t) => {
     if (targetToSource[t] < 0) return [];
@@ -58,7 +65,8 @@ export function rigidPoints(rig, targetToSource, vertexOf, rest = rigRestPose(ri
  * vertex: the chest), else -1.
  */
 export function offPlaceAnchors(rig, targetToSource, vertexOf, rest = rigRestPose(rig)) {
-  const P = rest.positions, tol = AT_PLACE * heightOf(P);
+  const P = rest.positions,
+    tol = AT_PLACE * heightOf(P);
   const away = (a, b) => distance(P, a, b) >= tol;
   const anchor = new Array(rig.joints.length).fill(-1);
   rig.joints.forEach((j, t) => {
@@ -82,7 +90,9 @@ export function offPlaceAnchors(rig, targetToSource, vertexOf, rest = rigRestPos
  * at a fixed distance); a bone of the capture's own length is the bone term's, as in a scaled copy.
  */
 export function rigShapeClusters(character, jointToVertex, rig, targetToSource, bones = []) {
-  const rest = rigRestPose(rig), P = rest.positions, src = character.joints;
+  const rest = rigRestPose(rig),
+    P = rest.positions,
+    src = character.joints;
   const Ps = rigRestPose(rigFromCharacter(character)).positions;
   const vOf = (t) => (targetToSource[t] >= 0 ? jointToVertex[targetToSource[t]] : -1);
   const key = (a, b) => `${Math.min(a, b)},${Math.max(a, b)}`;
@@ -92,7 +102,9 @@ export function rigShapeClusters(character, jointToVertex, rig, targetToSource, 
   const anchors = offPlaceAnchors(rig, targetToSource, vOf, rest);
   rigidPoints(rig, targetToSource, vOf, rest).forEach((pts, t) => {
     if (anchors[t] >= 0) return;
-    const root = vOf(t), seen = new Set([root]), points = [];
+    const root = vOf(t),
+      seen = new Set([root]),
+      points = [];
     for (const c of pts) {
       const vertex = vOf(c);
       if (seen.has(vertex)) continue; // two rig joints in one vertex: the first (shallowest) holds it

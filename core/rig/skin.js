@@ -13,12 +13,25 @@ const CORNERS_PER_VERTEX = 8;
 
 /** The 4x4 that takes file world coordinates to metres, Y up: unitMeters * axis (row-major 3x3). */
 export function worldConversion(axis, unitMeters) {
-  const a = axis, s = unitMeters;
+  const a = axis,
+    s = unitMeters;
   return new Matrix4().set(
-    s * a[0], s * a[1], s * a[2], 0,
-    s * a[3], s * a[4], s * a[5], 0,
-    s * a[6], s * a[7], s * a[8], 0,
-    0, 0, 0, 1,
+    s * a[0],
+    s * a[1],
+    s * a[2],
+    0,
+    s * a[3],
+    s * a[4],
+    s * a[5],
+    0,
+    s * a[6],
+    s * a[7],
+    s * a[8],
+    0,
+    0,
+    0,
+    0,
+    1,
   );
 }
 
@@ -26,7 +39,12 @@ export function worldConversion(axis, unitMeters) {
 function collectJoints(root, isJoint) {
   const objects = [];
   const index = new Map();
-  root.traverse((o) => { if (isJoint(o)) { index.set(o, objects.length); objects.push(o); } });
+  root.traverse((o) => {
+    if (isJoint(o)) {
+      index.set(o, objects.length);
+      objects.push(o);
+    }
+  });
   const parent = objects.map((o) => {
     for (let a = o.parent; a; a = a.parent) if (index.has(a)) return index.get(a);
     return -1;
@@ -60,7 +78,8 @@ function pickSkeleton(all, meshes, warnings) {
   const dropped = keep.filter((k) => !k).length;
   if (dropped) warnings.push(`${dropped} joints of other skeletons that no mesh uses are left out`);
   const remap = new Map();
-  const objects = [], parent = [];
+  const objects = [],
+    parent = [];
   all.objects.forEach((o, j) => {
     if (!keep[j]) return;
     remap.set(j, objects.length);
@@ -75,14 +94,19 @@ const r6 = (v) => Math.round(v * 1e9) / 1e9 || 0; // drops float noise below a n
 
 function restJoints(skeleton, C, nameOf) {
   const world = skeleton.objects.map((o) => {
-    const p = new Vector3(), q = new Quaternion(), s = new Vector3();
+    const p = new Vector3(),
+      q = new Quaternion(),
+      s = new Vector3();
     new Matrix4().multiplyMatrices(C, o.matrixWorld).decompose(p, q, s);
     return new Matrix4().compose(p, q, new Vector3(1, 1, 1));
   });
   return skeleton.objects.map((o, j) => {
-    const p = new Vector3(), q = new Quaternion(), s = new Vector3();
+    const p = new Vector3(),
+      q = new Quaternion(),
+      s = new Vector3();
     world[j].decompose(p, q, s);
-    const lp = new Vector3(), lq = new Quaternion();
+    const lp = new Vector3(),
+      lq = new Quaternion();
     const par = skeleton.parent[j];
     const local = par < 0 ? world[j].clone() : new Matrix4().copy(world[par]).invert().multiply(world[j]);
     local.decompose(lp, lq, s);
@@ -98,8 +122,12 @@ function restJoints(skeleton, C, nameOf) {
 
 /** How far the file's bind pose is from its rest pose: worst bone offset (metres) and turn (degrees). */
 function bindDeviation(mesh, unitMeters) {
-  let metres = 0, degrees = 0;
-  const k = new Matrix4(), p = new Vector3(), q = new Quaternion(), s = new Vector3();
+  let metres = 0,
+    degrees = 0;
+  const k = new Matrix4(),
+    p = new Vector3(),
+    q = new Quaternion(),
+    s = new Vector3();
   mesh.skeleton.bones.forEach((b, i) => {
     k.multiplyMatrices(b.matrixWorld, mesh.skeleton.boneInverses[i]).decompose(p, q, s);
     metres = Math.max(metres, p.length() * unitMeters);
@@ -111,12 +139,18 @@ function bindDeviation(mesh, unitMeters) {
 /** One mesh's vertices skinned into the rest pose, converted, appended to out. */
 function appendMesh(mesh, skeleton, C, out, warnings) {
   const g = mesh.geometry;
-  const pos = g.attributes.position, nrm = g.attributes.normal;
-  const si = g.attributes.skinIndex, sw = g.attributes.skinWeight;
-  const n = pos.count, base = out.count;
+  const pos = g.attributes.position,
+    nrm = g.attributes.normal;
+  const si = g.attributes.skinIndex,
+    sw = g.attributes.skinWeight;
+  const n = pos.count,
+    base = out.count;
   // per bone: file world <- mesh local at the rest pose (three's skinning sum, then C)
-  const K = mesh.skeleton.bones.map((b, i) => new Matrix4().multiplyMatrices(C, b.matrixWorld)
-    .multiply(mesh.skeleton.boneInverses[i]).multiply(mesh.bindMatrix).elements);
+  const K = mesh.skeleton.bones.map(
+    (b, i) =>
+      new Matrix4().multiplyMatrices(C, b.matrixWorld).multiply(mesh.skeleton.boneInverses[i]).multiply(mesh.bindMatrix)
+        .elements,
+  );
   const joint = mesh.skeleton.bones.map((b) => skeleton.index.get(b));
   const S = new Float64Array(16);
   let unweighted = 0;
@@ -124,7 +158,13 @@ function appendMesh(mesh, skeleton, C, out, warnings) {
     const ids = [si.getX(v), si.getY(v), si.getZ(v), si.getW(v)];
     const ws = [sw.getX(v), sw.getY(v), sw.getZ(v), sw.getW(v)];
     let total = ws.reduce((a, b) => a + b, 0);
-    if (!(total > 0)) { unweighted++; ids.fill(0); ws.fill(0); ws[0] = 1; total = 1; }
+    if (!(total > 0)) {
+      unweighted++;
+      ids.fill(0);
+      ws.fill(0);
+      ws[0] = 1;
+      total = 1;
+    }
     S.fill(0);
     for (let k = 0; k < 4; k++) {
       const w = ws[k] / total;
@@ -132,11 +172,16 @@ function appendMesh(mesh, skeleton, C, out, warnings) {
       out.skinWeight[4 * (base + v) + k] = w;
       if (w > 0) for (let e = 0; e < 16; e++) S[e] += w * K[ids[k]][e];
     }
-    const x = pos.getX(v), y = pos.getY(v), z = pos.getZ(v), o = 3 * (base + v);
+    const x = pos.getX(v),
+      y = pos.getY(v),
+      z = pos.getZ(v),
+      o = 3 * (base + v);
     for (let r = 0; r < 3; r++) out.positions[o + r] = S[r] * x + S[4 + r] * y + S[8 + r] * z + S[12 + r];
     if (nrm) {
       // exact for rotations and uniform scales, which is what skeletons hold
-      const a = nrm.getX(v), b = nrm.getY(v), c = nrm.getZ(v);
+      const a = nrm.getX(v),
+        b = nrm.getY(v),
+        c = nrm.getZ(v);
       const t = [0, 1, 2].map((r) => S[r] * a + S[4 + r] * b + S[8 + r] * c);
       const len = Math.hypot(t[0], t[1], t[2]) || 1;
       for (let r = 0; r < 3; r++) out.normals[o + r] = t[r] / len;
@@ -182,7 +227,10 @@ export function rigFromScene(root, options) {
   if (!all.objects.length) throw rigError('no-skeleton', NO_SKELETON, file);
   const skinned = [];
   let unskinned = 0;
-  root.traverse((o) => { if (o.isSkinnedMesh && o.skeleton) skinned.push(o); else if (o.isMesh) unskinned++; });
+  root.traverse((o) => {
+    if (o.isSkinnedMesh && o.skeleton) skinned.push(o);
+    else if (o.isMesh) unskinned++;
+  });
   const skeleton = pickSkeleton(all, skinned, warnings);
   if (skeleton.objects.length > RIG_LIMITS.maxJoints) {
     const n = skeleton.objects.length;
@@ -204,15 +252,21 @@ export function rigFromScene(root, options) {
     const d = bindDeviation(m, unitMeters);
     const tol = RIG_LIMITS.bindTolerance;
     if (d.metres > tol.metres || d.degrees > tol.degrees) {
-      warnings.push(`${m.name || 'a mesh'} was bound in another pose than the rest pose ` +
-        `(up to ${(d.metres * 1000).toFixed(1)} mm, ${d.degrees.toFixed(1)} degrees): ` +
-        'it is shown deformed into the rest pose');
+      warnings.push(
+        `${m.name || 'a mesh'} was bound in another pose than the rest pose ` +
+          `(up to ${(d.metres * 1000).toFixed(1)} mm, ${d.degrees.toFixed(1)} degrees): ` +
+          'it is shown deformed into the rest pose',
+      );
     }
   }
   const hasNormals = meshes.every((m) => m.geometry.attributes.normal);
   let out = {
-    count: 0, positions: new Float32Array(3 * count), normals: hasNormals ? new Float32Array(3 * count) : null,
-    skinIndex: new Uint16Array(4 * count), skinWeight: new Float32Array(4 * count), indices: [],
+    count: 0,
+    positions: new Float32Array(3 * count),
+    normals: hasNormals ? new Float32Array(3 * count) : null,
+    skinIndex: new Uint16Array(4 * count),
+    skinWeight: new Float32Array(4 * count),
+    indices: [],
   };
   for (const m of meshes) appendMesh(m, skeleton, C, out, warnings);
   out = merge ? mergeCorners(out) : { ...out, indices: Uint32Array.from(out.indices) };
@@ -222,8 +276,12 @@ export function rigFromScene(root, options) {
   return {
     joints,
     mesh: {
-      positions: out.positions, normals: out.normals, indices: out.indices,
-      skinIndex: out.skinIndex, skinWeight: out.skinWeight, inverseBind: inverseBinds(joints),
+      positions: out.positions,
+      normals: out.normals,
+      indices: out.indices,
+      skinIndex: out.skinIndex,
+      skinWeight: out.skinWeight,
+      inverseBind: inverseBinds(joints),
     },
     warnings,
   };

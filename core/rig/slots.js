@@ -5,14 +5,41 @@
 // is taken out, and the rest, lower-cased and joined, is matched against the rules in order.
 
 /** Slots of one side (prefixed left/right: leftUpperArm) and of the trunk. */
-export const SIDED_SLOTS = ['hipJoint', 'thigh', 'shin', 'foot', 'toe', 'shoulder', 'upperArm', 'forearm', 'hand',
-  'fingerBase', 'index1', 'thumb1'];
+export const SIDED_SLOTS = [
+  'hipJoint',
+  'thigh',
+  'shin',
+  'foot',
+  'toe',
+  'shoulder',
+  'upperArm',
+  'forearm',
+  'hand',
+  'fingerBase',
+  'index1',
+  'thumb1',
+];
 export const TRUNK_SLOTS = ['hips', 'spine', 'neck', 'head'];
 /** Chain slots: several joints in a row (spine0, spine1, ... in the mapping). */
 export const CHAIN_SLOTS = ['spine', 'neck'];
 /** What a humanoid needs; a target without one of these is refused with its name. */
-export const REQUIRED_SLOTS = ['hips', 'spine', 'head', 'leftThigh', 'rightThigh', 'leftShin', 'rightShin', 'leftFoot',
-  'rightFoot', 'leftUpperArm', 'rightUpperArm', 'leftForearm', 'rightForearm', 'leftHand', 'rightHand'];
+export const REQUIRED_SLOTS = [
+  'hips',
+  'spine',
+  'head',
+  'leftThigh',
+  'rightThigh',
+  'leftShin',
+  'rightShin',
+  'leftFoot',
+  'rightFoot',
+  'leftUpperArm',
+  'rightUpperArm',
+  'leftForearm',
+  'rightForearm',
+  'leftHand',
+  'rightHand',
+];
 
 // [slot, pattern on the side-less base name]. The first match wins.
 export const NAME_RULES = [
@@ -35,8 +62,22 @@ export const NAME_RULES = [
 ];
 
 // Tokens that make a joint a helper: it follows its parent, whatever else its name says.
-const HELPER_TOKENS = new Set(['twist', 'roll', 'ik', 'pole', 'target', 'helper', 'corrective', 'socket', 'attach',
-  'weapon', 'prop', 'mch', 'bend', 'share']);
+const HELPER_TOKENS = new Set([
+  'twist',
+  'roll',
+  'ik',
+  'pole',
+  'target',
+  'helper',
+  'corrective',
+  'socket',
+  'attach',
+  'weapon',
+  'prop',
+  'mch',
+  'bend',
+  'share',
+]);
 const FINGER_TOKENS = new Set(['index', 'middle', 'ring', 'pinky', 'little', 'finger', 'thumb']);
 const END_TOKENS = new Set(['end', 'top', 'tip', 'nub']);
 const DROP_TOKENS = new Set(['j', 'bip', 'c', 'def', 'org', 'jnt', 'bn']);
@@ -75,7 +116,9 @@ export const slotName = (side, slot) => (side ? `${side}${slot[0].toUpperCase()}
 export function classifyByName(joints) {
   const hasChild = joints.map(() => false);
   // End Site children do not count: a BVH's HeadTop_End JOINT with an End Site is still a tip
-  joints.forEach((j) => { if (j.parent >= 0 && !j.isEndSite) hasChild[j.parent] = true; });
+  joints.forEach((j) => {
+    if (j.parent >= 0 && !j.isEndSite) hasChild[j.parent] = true;
+  });
   return joints.map((j, i) => {
     const { side, tokens, base } = splitSide(j.name);
     if (tokens.some((t) => HELPER_TOKENS.has(t))) return { kind: 'helper', rule: 'twist/roll/helper name' };

@@ -7,12 +7,18 @@ import { axisRotation, identity3, mul3 } from './rotation.js';
 /** Local rotation (row-major 3x3) and translation of joint j in one frame of channel values. */
 export function jointLocalTransform(joint, frameValues, R = new Float64Array(9), t = new Float64Array(3)) {
   identity3(R);
-  t[0] = joint.offset[0]; t[1] = joint.offset[1]; t[2] = joint.offset[2];
-  const tmp = new Float64Array(9), acc = new Float64Array(9);
+  t[0] = joint.offset[0];
+  t[1] = joint.offset[1];
+  t[2] = joint.offset[2];
+  const tmp = new Float64Array(9),
+    acc = new Float64Array(9);
   for (let k = 0; k < joint.channels.length; k++) {
     const c = joint.channels[k];
     const v = frameValues[joint.channelOffset + k];
-    if (c[1] === 'p') { t[c.charCodeAt(0) - 88] += v; continue; } // Xposition..Zposition
+    if (c[1] === 'p') {
+      t[c.charCodeAt(0) - 88] += v;
+      continue;
+    } // Xposition..Zposition
     axisRotation(c[0], v, tmp);
     mul3(R, tmp, acc);
     R.set(acc);
@@ -33,14 +39,18 @@ export function forwardKinematics(character, f, out = new Float64Array(3 * chara
 /** The same for one explicit frame of channel values (e.g. a rest frame). */
 export function forwardKinematicsOfFrame(joints, frame, out = new Float64Array(3 * joints.length), worldR = null) {
   const Rw = worldR ?? new Float64Array(9 * joints.length);
-  const R = new Float64Array(9), t = new Float64Array(3), tmp = new Float64Array(9);
+  const R = new Float64Array(9),
+    t = new Float64Array(3),
+    tmp = new Float64Array(9);
   for (let j = 0; j < joints.length; j++) {
     const joint = joints[j];
     jointLocalTransform(joint, frame, R, t);
     const p = joint.parent;
     if (p < 0) {
       Rw.set(R, 9 * j);
-      out[3 * j] = t[0]; out[3 * j + 1] = t[1]; out[3 * j + 2] = t[2];
+      out[3 * j] = t[0];
+      out[3 * j + 1] = t[1];
+      out[3 * j + 2] = t[2];
       continue;
     }
     const Rp = Rw.subarray(9 * p, 9 * p + 9);

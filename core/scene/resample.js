@@ -9,17 +9,30 @@ const DEG = Math.PI / 180;
 
 /** Quaternion [w, x, y, z] of R = R_a1 R_a2 R_a3 (axes in channel order, degrees). */
 function eulerToQuat(axes, angles, out) {
-  let w = 1, x = 0, y = 0, z = 0;
+  let w = 1,
+    x = 0,
+    y = 0,
+    z = 0;
   for (let k = 0; k < axes.length; k++) {
-    const h = (angles[k] * DEG) / 2, c = Math.cos(h), s = Math.sin(h);
-    const bx = axes[k] === 0 ? s : 0, by = axes[k] === 1 ? s : 0, bz = axes[k] === 2 ? s : 0;
+    const h = (angles[k] * DEG) / 2,
+      c = Math.cos(h),
+      s = Math.sin(h);
+    const bx = axes[k] === 0 ? s : 0,
+      by = axes[k] === 1 ? s : 0,
+      bz = axes[k] === 2 ? s : 0;
     const nw = w * c - x * bx - y * by - z * bz;
     const nx = w * bx + x * c + y * bz - z * by;
     const ny = w * by - x * bz + y * c + z * bx;
     const nz = w * bz + x * by - y * bx + z * c;
-    w = nw; x = nx; y = ny; z = nz;
+    w = nw;
+    x = nx;
+    y = ny;
+    z = nz;
   }
-  out[0] = w; out[1] = x; out[2] = y; out[3] = z;
+  out[0] = w;
+  out[1] = x;
+  out[2] = y;
+  out[3] = z;
   return out;
 }
 
@@ -27,9 +40,11 @@ function slerp(a, b, t, out) {
   let d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
   const s = d < 0 ? -1 : 1; // the shorter way round
   d *= s;
-  let wa = 1 - t, wb = t * s;
+  let wa = 1 - t,
+    wb = t * s;
   if (d < 0.9999) {
-    const th = Math.acos(d), sn = Math.sin(th);
+    const th = Math.acos(d),
+      sn = Math.sin(th);
     wa = Math.sin((1 - t) * th) / sn;
     wb = (Math.sin(t * th) / sn) * s;
   }
@@ -41,9 +56,15 @@ function slerp(a, b, t, out) {
 
 function quatToMatrix(q, m) {
   const [w, x, y, z] = q;
-  m[0] = 1 - 2 * (y * y + z * z); m[1] = 2 * (x * y - w * z); m[2] = 2 * (x * z + w * y);
-  m[3] = 2 * (x * y + w * z); m[4] = 1 - 2 * (x * x + z * z); m[5] = 2 * (y * z - w * x);
-  m[6] = 2 * (x * z - w * y); m[7] = 2 * (y * z + w * x); m[8] = 1 - 2 * (x * x + y * y);
+  m[0] = 1 - 2 * (y * y + z * z);
+  m[1] = 2 * (x * y - w * z);
+  m[2] = 2 * (x * z + w * y);
+  m[3] = 2 * (x * y + w * z);
+  m[4] = 1 - 2 * (x * x + z * z);
+  m[5] = 2 * (y * z - w * x);
+  m[6] = 2 * (x * z - w * y);
+  m[7] = 2 * (y * z + w * x);
+  m[8] = 1 - 2 * (x * x + y * y);
   return m;
 }
 
@@ -72,25 +93,40 @@ export function resampleCharacter(character, fps) {
   const ratio = 1 / (character.frameTime * fps); // source frames per target frame
   const N = resampledFrameCount(character, fps);
   const out = new Float64Array(N * C);
-  const groups = joints.filter((j) => !j.isEndSite).map((j) => {
-    const rot = [];
-    j.channels.forEach((c, k) => { if (c.endsWith('rotation')) rot.push(k); });
-    const slerped = rot.length === 3 ? rot.map((k) => j.channelOffset + k) : [];
-    const order = slerped.length ? rot.map((k) => j.channels[k][0]).join('') : '';
-    return { slerped, order, axes: rot.map((k) => 'XYZ'.indexOf(j.channels[k][0])) };
-  });
+  const groups = joints
+    .filter((j) => !j.isEndSite)
+    .map((j) => {
+      const rot = [];
+      j.channels.forEach((c, k) => {
+        if (c.endsWith('rotation')) rot.push(k);
+      });
+      const slerped = rot.length === 3 ? rot.map((k) => j.channelOffset + k) : [];
+      const order = slerped.length ? rot.map((k) => j.channels[k][0]).join('') : '';
+      return { slerped, order, axes: rot.map((k) => 'XYZ'.indexOf(j.channels[k][0])) };
+    });
   const isSlerped = new Uint8Array(C);
   for (const g of groups) for (const c of g.slerped) isSlerped[c] = 1;
-  const qa = new Float64Array(4), qb = new Float64Array(4), q = new Float64Array(4), m = new Float64Array(9);
-  const ea = [0, 0, 0], eb = [0, 0, 0];
+  const qa = new Float64Array(4),
+    qb = new Float64Array(4),
+    q = new Float64Array(4),
+    m = new Float64Array(9);
+  const ea = [0, 0, 0],
+    eb = [0, 0, 0];
   for (let i = 0; i < N; i++) {
     const t = Math.min(i * ratio, F - 1);
-    const f0 = Math.floor(t), f1 = Math.min(f0 + 1, F - 1), w = t - f0;
-    const a = f0 * C, b = f1 * C, o = i * C;
+    const f0 = Math.floor(t),
+      f1 = Math.min(f0 + 1, F - 1),
+      w = t - f0;
+    const a = f0 * C,
+      b = f1 * C,
+      o = i * C;
     for (let c = 0; c < C; c++) if (!isSlerped[c]) out[o + c] = motion[a + c] * (1 - w) + motion[b + c] * w;
     for (const g of groups) {
       if (!g.slerped.length) continue;
-      for (let k = 0; k < 3; k++) { ea[k] = motion[a + g.slerped[k]]; eb[k] = motion[b + g.slerped[k]]; }
+      for (let k = 0; k < 3; k++) {
+        ea[k] = motion[a + g.slerped[k]];
+        eb[k] = motion[b + g.slerped[k]];
+      }
       slerp(eulerToQuat(g.axes, ea, qa), eulerToQuat(g.axes, eb, qb), w, q);
       // the linear blend of the neighbours' angles picks which equivalent angles to write
       const ref = [0, 1, 2].map((k) => ea[k] * (1 - w) + eb[k] * w);

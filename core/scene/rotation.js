@@ -5,7 +5,8 @@
 const DEG = Math.PI / 180;
 
 export function identity3(out = new Float64Array(9)) {
-  out.fill(0); out[0] = out[4] = out[8] = 1;
+  out.fill(0);
+  out[0] = out[4] = out[8] = 1;
   return out;
 }
 
@@ -21,11 +22,26 @@ export function mul3(a, b, out = new Float64Array(9)) {
 
 /** Rotation about one axis ('X' | 'Y' | 'Z') by deg degrees. */
 export function axisRotation(axis, deg, out = new Float64Array(9)) {
-  const a = deg * DEG, c = Math.cos(a), s = Math.sin(a);
+  const a = deg * DEG,
+    c = Math.cos(a),
+    s = Math.sin(a);
   identity3(out);
-  if (axis === 'X') { out[4] = c; out[5] = -s; out[7] = s; out[8] = c; }
-  else if (axis === 'Y') { out[0] = c; out[2] = s; out[6] = -s; out[8] = c; }
-  else { out[0] = c; out[1] = -s; out[3] = s; out[4] = c; }
+  if (axis === 'X') {
+    out[4] = c;
+    out[5] = -s;
+    out[7] = s;
+    out[8] = c;
+  } else if (axis === 'Y') {
+    out[0] = c;
+    out[2] = s;
+    out[6] = -s;
+    out[8] = c;
+  } else {
+    out[0] = c;
+    out[1] = -s;
+    out[3] = s;
+    out[4] = c;
+  }
   return out;
 }
 
@@ -37,9 +53,11 @@ export function axisRotation(axis, deg, out = new Float64Array(9)) {
 export function matrixToEuler(m, order) {
   // Map the order onto the canonical R = R_i R_j R_k decomposition.
   const idx = { X: 0, Y: 1, Z: 2 };
-  const i = idx[order[0]], j = idx[order[1]], k = idx[order[2]];
+  const i = idx[order[0]],
+    j = idx[order[1]],
+    k = idx[order[2]];
   // parity: +1 if (i,j,k) is an even permutation of (0,1,2)
-  const even = (j === (i + 1) % 3) ? 1 : -1;
+  const even = j === (i + 1) % 3 ? 1 : -1;
   const M = (r, c) => m[r * 3 + c];
   // For R = R_i(a) R_j(b) R_k(c): R[i][k] = even * sin(b)
   const sb = Math.max(-1, Math.min(1, even * M(i, k)));

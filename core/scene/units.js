@@ -19,8 +19,12 @@ export function restPoseExtent(character) {
   const p = forwardKinematicsOfFrame(character.joints, frame);
   let best = 0;
   for (let a = 0; a < 3; a++) {
-    let lo = Infinity, hi = -Infinity;
-    for (let j = 0; j < character.joints.length; j++) { lo = Math.min(lo, p[3 * j + a]); hi = Math.max(hi, p[3 * j + a]); }
+    let lo = Infinity,
+      hi = -Infinity;
+    for (let j = 0; j < character.joints.length; j++) {
+      lo = Math.min(lo, p[3 * j + a]);
+      hi = Math.max(hi, p[3 * j + a]);
+    }
     best = Math.max(best, hi - lo);
   }
   return best;
@@ -30,10 +34,14 @@ export function restPoseExtent(character) {
 export function detectUnitMeters(character) {
   const extent = restPoseExtent(character);
   if (!(extent > 0)) return 1;
-  let best = UNIT_CANDIDATES[0], bestErr = Infinity;
+  let best = UNIT_CANDIDATES[0],
+    bestErr = Infinity;
   for (const u of UNIT_CANDIDATES) {
     const err = Math.abs(Math.log((extent * u.meters) / HUMAN_SIZE_M));
-    if (err < bestErr) { bestErr = err; best = u; }
+    if (err < bestErr) {
+      bestErr = err;
+      best = u;
+    }
   }
   return best.meters;
 }

@@ -54,9 +54,13 @@ export function sceneVertices(scene) {
     const m = mergeCoincidentJoints(ch);
     const global = Int32Array.from(m.jointToVertex, (v) => v + base);
     jointToVertex.push(global);
-    m.vertexJoint.forEach((j) => { characterOf.push(c); vertexJoint.push(j); });
+    m.vertexJoint.forEach((j) => {
+      characterOf.push(c);
+      vertexJoint.push(j);
+    });
     ch.joints.forEach((j, i) => {
-      if (j.parent >= 0 && global[i] !== global[j.parent]) bones.push({ a: global[j.parent], b: global[i], character: c, joint: i });
+      if (j.parent >= 0 && global[i] !== global[j.parent])
+        bones.push({ a: global[j.parent], b: global[i], character: c, joint: i });
     });
     positions.push({ all: characterPositionsMeters(ch), J: ch.joints.length, vertexJoint: m.vertexJoint, base });
   });
@@ -67,10 +71,20 @@ export function sceneVertices(scene) {
       const off = frame * p.J * 3;
       p.vertexJoint.forEach((j, v) => {
         const o = 3 * (p.base + v);
-        out[o] = p.all[off + 3 * j]; out[o + 1] = p.all[off + 3 * j + 1]; out[o + 2] = p.all[off + 3 * j + 2];
+        out[o] = p.all[off + 3 * j];
+        out[o + 1] = p.all[off + 3 * j + 1];
+        out[o + 2] = p.all[off + 3 * j + 2];
       });
     }
     return out;
   };
-  return { count, characterOf: Int32Array.from(characterOf), vertexJoint, jointToVertex, firstVertex, bones, positionsAt };
+  return {
+    count,
+    characterOf: Int32Array.from(characterOf),
+    vertexJoint,
+    jointToVertex,
+    firstVertex,
+    bones,
+    positionsAt,
+  };
 }

@@ -17,11 +17,22 @@ function tokenBook(key) {
   const storage = typeof localStorage !== 'undefined' ? localStorage : null;
   const read = () => {
     if (!storage) return memory.get(key) ?? {};
-    try { return JSON.parse(storage.getItem(key) ?? '{}') ?? {}; } catch { return {}; }
+    try {
+      return JSON.parse(storage.getItem(key) ?? '{}') ?? {};
+    } catch {
+      return {};
+    }
   };
   const write = (book) => {
-    if (!storage) { memory.set(key, book); return; }
-    try { storage.setItem(key, JSON.stringify(book)); } catch { memory.set(key, book); } // quota, private mode
+    if (!storage) {
+      memory.set(key, book);
+      return;
+    }
+    try {
+      storage.setItem(key, JSON.stringify(book));
+    } catch {
+      memory.set(key, book);
+    } // quota, private mode
   };
   return {
     get: (id) => {
@@ -29,7 +40,11 @@ function tokenBook(key) {
       return Object.hasOwn(book, id) ? book[id] : null;
     },
     set: (id, token) => write({ ...read(), [id]: token }),
-    forget: (id) => { const book = read(); delete book[id]; write(book); },
+    forget: (id) => {
+      const book = read();
+      delete book[id];
+      write(book);
+    },
   };
 }
 const clipTokens = tokenBook(CLIP_TOKENS);
@@ -62,7 +77,12 @@ export function base64ToFloat32(b64) {
 async function check(res, what) {
   if (res.ok) return res.json();
   let detail = `${res.status} ${res.statusText}`;
-  try { const body = await res.json(); detail = body.detail || body.error || detail; } catch { /* not JSON */ }
+  try {
+    const body = await res.json();
+    detail = body.detail || body.error || detail;
+  } catch {
+    /* not JSON */
+  }
   throw new Error(`${what}: ${detail}`);
 }
 
@@ -96,10 +116,15 @@ export async function uploadClips(files, { base = '', kind = 'clip' } = {}) {
  * named after the clips in scene.clips (so the server checks them as it checks clips), their
  * ids listed in scene.rigs.
  */
-export async function createShare({ files, rigs = [], scene = {}, settings = {}, edits = [], result = null },
-  { base = '' } = {}) {
+export async function createShare(
+  { files, rigs = [], scene = {}, settings = {}, edits = [], result = null },
+  { base = '' } = {},
+) {
   const encoded = result && {
-    encoding: 'f32-base64', frames: result.frames, vertices: result.vertices, data: float32ToBase64(result.positions),
+    encoding: 'f32-base64',
+    frames: result.frames,
+    vertices: result.vertices,
+    data: float32ToBase64(result.positions),
   };
   const post = (clipIds, rigIds) => {
     const clips = [...clipIds, ...rigIds];
@@ -108,25 +133,34 @@ export async function createShare({ files, rigs = [], scene = {}, settings = {},
       headers: { 'content-type': 'application/json' },
       body: JSON.stringify({
         scene: {
-          ...scene, clips, files: [...files, ...rigs].map((f) => f.name), ...(rigIds.length ? { rigs: rigIds } : {}),
+          ...scene,
+          clips,
+          files: [...files, ...rigs].map((f) => f.name),
+          ...(rigIds.length ? { rigs: rigIds } : {}),
         },
         clipTokens: Object.fromEntries(clips.map((id) => [id, clipTokens.get(id)]).filter(([, t]) => t)),
-        settings, edits, result: encoded,
+        settings,
+        edits,
+        result: encoded,
       }),
     });
   };
-  const upload = async () => [await uploadClips(files, { base }),
-    rigs.length ? await uploadClips(rigs, { base, kind: 'rig' }) : []];
+  const upload = async () => [
+    await uploadClips(files, { base }),
+    rigs.length ? await uploadClips(rigs, { base, kind: 'rig' }) : [],
+  ];
   let [clipIds, rigIds] = await upload();
   let res = await post(clipIds, rigIds);
   if (res.status === 404 || res.status === 403) {
     // A clip this page uploaded earlier was deleted since, or its token is gone (storage
     // cleared): upload those files again, once, as new clips.
     const stale = new Set();
-    await Promise.all([...clipIds, ...rigIds].map(async (id) => {
-      const gone = (await fetch(`${base}/api/clips/${encodeURIComponent(id)}`)).status === 404;
-      if (gone || !clipTokens.get(id)) stale.add(id);
-    }));
+    await Promise.all(
+      [...clipIds, ...rigIds].map(async (id) => {
+        const gone = (await fetch(`${base}/api/clips/${encodeURIComponent(id)}`)).status === 404;
+        if (gone || !clipTokens.get(id)) stale.add(id);
+      }),
+    );
     for (const [hash, id] of KNOWN) if (stale.has(id)) KNOWN.delete(hash);
     [clipIds, rigIds] = await upload();
     res = await post(clipIds, rigIds);
@@ -140,7 +174,8 @@ export async function createShare({ files, rigs = [], scene = {}, settings = {},
 export async function deleteShare(id, { base = '', token = shareTokens.get(id) } = {}) {
   if (!token) throw new Error('share: this browser holds no owner token for that share');
   const res = await fetch(`${base}/api/shares/${encodeURIComponent(id)}`, {
-    method: 'DELETE', headers: { authorization: `Bearer ${token}` },
+    method: 'DELETE',
+    headers: { authorization: `Bearer ${token}` },
   });
   const done = await check(res, 'share');
   shareTokens.forget(id);
@@ -156,21 +191,28 @@ export async function loadShare(id, { base = '' } = {}) {
   const removed = share.removedClips ?? [];
   if (removed.length) {
     const names = removed.map((c) => share.scene.files?.[share.scene.clips.indexOf(c)] ?? c);
-    throw new Error(`share: clip removed by its owner (${names.join(', ')}); `
-      + 'the shared result cannot be shown without it');
+    throw new Error(
+      `share: clip removed by its owner (${names.join(', ')}); ` + 'the shared result cannot be shown without it',
+    );
   }
-  const files = await Promise.all(share.scene.clips.map(async (clipId, i) => {
-    const res = await fetch(`${base}/api/clips/${encodeURIComponent(clipId)}/file`);
-    if (!res.ok) throw new Error(`share: clip ${clipId} is no longer stored`);
-    return { name: share.scene.files?.[i] ?? `${clipId}.bvh`, bytes: new Uint8Array(await res.arrayBuffer()) };
-  }));
-  const result = share.result ? { frames: share.result.frames, vertices: share.result.vertices, positions: base64ToFloat32(share.result.data) } : null;
+  const files = await Promise.all(
+    share.scene.clips.map(async (clipId, i) => {
+      const res = await fetch(`${base}/api/clips/${encodeURIComponent(clipId)}/file`);
+      if (!res.ok) throw new Error(`share: clip ${clipId} is no longer stored`);
+      return { name: share.scene.files?.[i] ?? `${clipId}.bvh`, bytes: new Uint8Array(await res.arrayBuffer()) };
+    }),
+  );
+  const result = share.result
+    ? { frames: share.result.frames, vertices: share.result.vertices, positions: base64ToFloat32(share.result.data) }
+    : null;
   const rigIds = Array.isArray(share.scene.rigs) ? share.scene.rigs : [];
   const isRig = share.scene.clips.map((c) => rigIds.includes(c));
-  const rigs = rigIds.map((rid) => {
-    const i = share.scene.clips.indexOf(rid);
-    return { id: rid, name: files[i]?.name ?? `${rid}.glb`, bytes: files[i]?.bytes };
-  }).filter((r) => r.bytes);
+  const rigs = rigIds
+    .map((rid) => {
+      const i = share.scene.clips.indexOf(rid);
+      return { id: rid, name: files[i]?.name ?? `${rid}.glb`, bytes: files[i]?.bytes };
+    })
+    .filter((r) => r.bytes);
   return { ...share, result, files: files.filter((_, i) => !isRig[i]), rigs };
 }
 

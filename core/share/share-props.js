@@ -8,8 +8,14 @@ const POSE_DIGITS = 1e6; // micrometres and micro-units of rotation: far below w
 /** Props (core/scene/prop.js) -> the JSON a share's scene holds. */
 export function sharedProps(props = []) {
   return props.map((p) => ({
-    name: p.name, file: p.source?.file ?? p.name, format: p.source?.format ?? 'glb', kind: p.kind, scaleWith: p.scaleWith ?? null,
-    box: { min: [...p.box.min], max: [...p.box.max] }, frameTime: p.frameTime, frameCount: p.frameCount,
+    name: p.name,
+    file: p.source?.file ?? p.name,
+    format: p.source?.format ?? 'glb',
+    kind: p.kind,
+    scaleWith: p.scaleWith ?? null,
+    box: { min: [...p.box.min], max: [...p.box.max] },
+    frameTime: p.frameTime,
+    frameCount: p.frameCount,
     pose: Array.from(p.pose, (v) => Math.round(v * POSE_DIGITS) / POSE_DIGITS),
   }));
 }
@@ -28,12 +34,21 @@ export function propsFromShare(list, characterCount) {
     if (p.scaleWith !== null && !(Number.isInteger(p.scaleWith) && p.scaleWith >= 0 && p.scaleWith < characterCount)) {
       throw bad('scales with a character the scene does not have');
     }
-    if (!p.box || !vec3(p.box.min) || !vec3(p.box.max) || p.box.min.some((v, k) => !(v < p.box.max[k]))) throw bad('has no box');
-    if (!(Number.isInteger(p.frameCount) && p.frameCount >= 1) || !(finite(p.frameTime) && p.frameTime > 0)) throw bad('has no frames');
-    if (!Array.isArray(p.pose) || p.pose.length !== 12 * p.frameCount || !p.pose.every(finite)) throw bad('has a broken motion');
+    if (!p.box || !vec3(p.box.min) || !vec3(p.box.max) || p.box.min.some((v, k) => !(v < p.box.max[k])))
+      throw bad('has no box');
+    if (!(Number.isInteger(p.frameCount) && p.frameCount >= 1) || !(finite(p.frameTime) && p.frameTime > 0))
+      throw bad('has no frames');
+    if (!Array.isArray(p.pose) || p.pose.length !== 12 * p.frameCount || !p.pose.every(finite))
+      throw bad('has a broken motion');
     return {
-      name: p.name, source: { file: String(p.file ?? p.name), format: String(p.format ?? 'glb') }, kind: p.kind, scaleWith: p.scaleWith,
-      box: { min: [...p.box.min], max: [...p.box.max] }, frameTime: p.frameTime, frameCount: p.frameCount, pose: Float64Array.from(p.pose),
+      name: p.name,
+      source: { file: String(p.file ?? p.name), format: String(p.format ?? 'glb') },
+      kind: p.kind,
+      scaleWith: p.scaleWith,
+      box: { min: [...p.box.min], max: [...p.box.max] },
+      frameTime: p.frameTime,
+      frameCount: p.frameCount,
+      pose: Float64Array.from(p.pose),
     };
   });
 }

@@ -37,7 +37,9 @@ export function boneKind(joints, jointIndex) {
 export function findFeet(joints) {
   const feet = [];
   for (const side of [/^(left|l)[_ ]?|[_ .]l$/i, /^(right|r)[_ ]?|[_ .]r$/i]) {
-    const ankle = joints.findIndex((j) => !j.isEndSite && side.test(j.name.replace(/(foot|ankle).*/i, '')) && /(foot|ankle)$/i.test(j.name));
+    const ankle = joints.findIndex(
+      (j) => !j.isEndSite && side.test(j.name.replace(/(foot|ankle).*/i, '')) && /(foot|ankle)$/i.test(j.name),
+    );
     if (ankle < 0) continue;
     const toe = joints.findIndex((j, i) => !j.isEndSite && j.parent === ankle && /toe/i.test(j.name) && i !== ankle);
     feet.push({ ankle, toe });

@@ -13,7 +13,8 @@ export function solvedPropPoses(input, positions) {
     const poses = new Float64Array(input.frames * 12);
     const pts = new Float64Array(PROP_POINTS * 3);
     for (let i = 0; i < input.frames; i++) {
-      for (let k = 0; k < PROP_POINTS; k++) for (let a = 0; a < 3; a++) pts[3 * k + a] = positions[(i * V + p.points[k]) * 3 + a];
+      for (let k = 0; k < PROP_POINTS; k++)
+        for (let a = 0; a < 3; a++) pts[3 * k + a] = positions[(i * V + p.points[k]) * 3 + a];
       poses.set(fitPropPose(p.prop, pts), i * 12);
     }
     return poses;
@@ -43,7 +44,8 @@ export function propCharacter(prop, poses, frameTime) {
   const motion = new Float64Array(frames * 6);
   let prev = null;
   for (let f = 0; f < frames; f++) {
-    const R = poses.subarray(f * 12, f * 12 + 9), t = poses.subarray(f * 12 + 9, f * 12 + 12);
+    const R = poses.subarray(f * 12, f * 12 + 9),
+      t = poses.subarray(f * 12 + 9, f * 12 + 12);
     const m = prop.box.min;
     for (let r = 0; r < 3; r++) motion[f * 6 + r] = R[3 * r] * m[0] + R[3 * r + 1] * m[1] + R[3 * r + 2] * m[2] + t[r];
     const e = matrixToEuler(R, 'ZYX');
@@ -52,10 +54,23 @@ export function propCharacter(prop, poses, frameTime) {
     prev = e;
   }
   return {
-    name: prop.name, source: { file: `${prop.name}.bvh`, format: 'bvh' }, unitMeters: 1, frameTime, frameCount: frames,
-    channelCount: 6, restFrame: null, motion,
+    name: prop.name,
+    source: { file: `${prop.name}.bvh`, format: 'bvh' },
+    unitMeters: 1,
+    frameTime,
+    frameCount: frames,
+    channelCount: 6,
+    restFrame: null,
+    motion,
     joints: [
-      { name: prop.name, parent: -1, offset: [0, 0, 0], channels: ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Yrotation', 'Xrotation'], channelOffset: 0, isEndSite: false },
+      {
+        name: prop.name,
+        parent: -1,
+        offset: [0, 0, 0],
+        channels: ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Yrotation', 'Xrotation'],
+        channelOffset: 0,
+        isEndSite: false,
+      },
       { name: `${prop.name}_End`, parent: 0, offset: size, channels: [], channelOffset: 6, isEndSite: true },
     ],
   };
@@ -66,7 +81,8 @@ export function propFiles(exported, frameTime) {
   const files = [];
   for (const { prop, poses } of exported) {
     files.push([`${prop.name}.glb`, writePropGLB(prop, { poses, frameTime })]);
-    if (prop.kind === 'moving') files.push([`${prop.name}.bvh`, writeBVH(propCharacter(prop, poses, frameTime), { includeRestFrame: false })]);
+    if (prop.kind === 'moving')
+      files.push([`${prop.name}.bvh`, writeBVH(propCharacter(prop, poses, frameTime), { includeRestFrame: false })]);
   }
   return files;
 }

@@ -21,31 +21,65 @@ export function swingRotation(a, b) {
     const ax = [a[1] * p[2] - a[2] * p[1], a[2] * p[0] - a[0] * p[2], a[0] * p[1] - a[1] * p[0]];
     const n = Math.hypot(...ax);
     const [x, y, z] = ax.map((q) => q / n);
-    return Float64Array.of(2 * x * x - 1, 2 * x * y, 2 * x * z, 2 * x * y, 2 * y * y - 1, 2 * y * z, 2 * x * z, 2 * y * z, 2 * z * z - 1);
+    return Float64Array.of(
+      2 * x * x - 1,
+      2 * x * y,
+      2 * x * z,
+      2 * x * y,
+      2 * y * y - 1,
+      2 * y * z,
+      2 * x * z,
+      2 * y * z,
+      2 * z * z - 1,
+    );
   }
   const k = 1 / (1 + c);
   return Float64Array.of(
-    c + k * v[0] * v[0], k * v[0] * v[1] - v[2], k * v[0] * v[2] + v[1],
-    k * v[1] * v[0] + v[2], c + k * v[1] * v[1], k * v[1] * v[2] - v[0],
-    k * v[2] * v[0] - v[1], k * v[2] * v[1] + v[0], c + k * v[2] * v[2]);
+    c + k * v[0] * v[0],
+    k * v[0] * v[1] - v[2],
+    k * v[0] * v[2] + v[1],
+    k * v[1] * v[0] + v[2],
+    c + k * v[1] * v[1],
+    k * v[1] * v[2] - v[0],
+    k * v[2] * v[0] - v[1],
+    k * v[2] * v[1] + v[0],
+    c + k * v[2] * v[2],
+  );
 }
 
 /** Least-squares rotation R minimising sum |R a_i - b_i|^2 (Horn's quaternion method). */
 export function fitRotation(as, bs) {
   const S = new Float64Array(9);
-  as.forEach((a, i) => { const b = bs[i]; for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) S[3 * r + c] += a[r] * b[c]; });
+  as.forEach((a, i) => {
+    const b = bs[i];
+    for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) S[3 * r + c] += a[r] * b[c];
+  });
   const [xx, xy, xz, yx, yy, yz, zx, zy, zz] = S;
   const N = [
     [xx + yy + zz, yz - zy, zx - xz, xy - yx],
     [yz - zy, xx - yy - zz, xy + yx, zx + xz],
     [zx - xz, xy + yx, -xx + yy - zz, yz + zy],
-    [xy - yx, zx + xz, yz + zy, -xx - yy + zz]];
+    [xy - yx, zx + xz, yz + zy, -xx - yy + zz],
+  ];
   // largest eigenvector by power iteration on N + shift I (shift keeps it positive)
-  const shift = Math.abs(xx) + Math.abs(yy) + Math.abs(zz) + Math.abs(xy) + Math.abs(xz) + Math.abs(yx) + Math.abs(yz) + Math.abs(zx) + Math.abs(zy) + 1e-12;
+  const shift =
+    Math.abs(xx) +
+    Math.abs(yy) +
+    Math.abs(zz) +
+    Math.abs(xy) +
+    Math.abs(xz) +
+    Math.abs(yx) +
+    Math.abs(yz) +
+    Math.abs(zx) +
+    Math.abs(zy) +
+    1e-12;
   let q = [1, 0, 0, 0];
   for (let it = 0; it < 200; it++) {
     const n = [0, 0, 0, 0];
-    for (let r = 0; r < 4; r++) { for (let c = 0; c < 4; c++) n[r] += N[r][c] * q[c]; n[r] += shift * q[r]; }
+    for (let r = 0; r < 4; r++) {
+      for (let c = 0; c < 4; c++) n[r] += N[r][c] * q[c];
+      n[r] += shift * q[r];
+    }
     const len = Math.hypot(...n);
     const next = n.map((x) => x / len);
     const d = Math.abs(next[0] - q[0]) + Math.abs(next[1] - q[1]) + Math.abs(next[2] - q[2]) + Math.abs(next[3] - q[3]);
@@ -54,17 +88,29 @@ export function fitRotation(as, bs) {
   }
   const [w, x, y, z] = q;
   return Float64Array.of(
-    1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-    2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-    2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y));
+    1 - 2 * (y * y + z * z),
+    2 * (x * y - w * z),
+    2 * (x * z + w * y),
+    2 * (x * y + w * z),
+    1 - 2 * (x * x + z * z),
+    2 * (y * z - w * x),
+    2 * (x * z - w * y),
+    2 * (y * z + w * x),
+    1 - 2 * (x * x + y * y),
+  );
 }
 
-const unit = (v) => { const n = Math.hypot(...v); return n > 1e-12 ? v.map((x) => x / n) : null; };
+const unit = (v) => {
+  const n = Math.hypot(...v);
+  return n > 1e-12 ? v.map((x) => x / n) : null;
+};
 
 /** Children reached through zero-length offsets: the joints that give a joint its direction. */
 function effectiveChildren(joints, coincident) {
   const kids = joints.map(() => []);
-  joints.forEach((j, i) => { if (j.parent >= 0) kids[j.parent].push(i); });
+  joints.forEach((j, i) => {
+    if (j.parent >= 0) kids[j.parent].push(i);
+  });
   const eff = joints.map(() => []);
   const walk = (root, j) => {
     for (const c of kids[j]) {
@@ -84,7 +130,8 @@ function effectiveChildren(joints, coincident) {
  */
 export function fitCharacterMotion(character, jointScale, solvedJointPositions, frames, refFrameOf = (f) => f) {
   const { joints, channelCount } = character;
-  const J = joints.length, s = character.unitMeters;
+  const J = joints.length,
+    s = character.unitMeters;
   const eff = effectiveChildren(joints, coincidentOffsetTest(character));
   const out = {
     ...character,
@@ -93,7 +140,8 @@ export function fitCharacterMotion(character, jointScale, solvedJointPositions, 
     motion: new Float64Array(frames * channelCount),
     restFrame: character.restFrame ? character.restFrame.slice() : null,
   };
-  const refPos = new Float64Array(3 * J), refR = new Float64Array(9 * J);
+  const refPos = new Float64Array(3 * J),
+    refR = new Float64Array(9 * J);
   const worldR = new Float64Array(9 * J);
   for (let f = 0; f < frames; f++) {
     const refFrame = Math.min(Math.round(refFrameOf(f)), character.frameCount - 1);
@@ -104,27 +152,46 @@ export function fitCharacterMotion(character, jointScale, solvedJointPositions, 
       const joint = joints[j];
       const Rref = refR.subarray(9 * j, 9 * j + 9);
       let W = Rref;
-      const as = [], bs = [];
+      const as = [],
+        bs = [];
       for (const c of eff[j]) {
-        const a = unit([refPos[3 * c] - refPos[3 * j], refPos[3 * c + 1] - refPos[3 * j + 1], refPos[3 * c + 2] - refPos[3 * j + 2]]);
+        const a = unit([
+          refPos[3 * c] - refPos[3 * j],
+          refPos[3 * c + 1] - refPos[3 * j + 1],
+          refPos[3 * c + 2] - refPos[3 * j + 2],
+        ]);
         const b = unit([p[3 * c] - p[3 * j], p[3 * c + 1] - p[3 * j + 1], p[3 * c + 2] - p[3 * j + 2]]);
-        if (a && b) { as.push(a); bs.push(b); }
+        if (a && b) {
+          as.push(a);
+          bs.push(b);
+        }
       }
       if (as.length === 1) W = mul3(swingRotation(as[0], bs[0]), Rref);
       else if (as.length > 1) W = mul3(fitRotation(as, bs), Rref);
       worldR.set(W, 9 * j);
       if (joint.isEndSite) continue;
-      const parentR = joint.parent >= 0 ? worldR.subarray(9 * joint.parent, 9 * joint.parent + 9) : Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
+      const parentR =
+        joint.parent >= 0
+          ? worldR.subarray(9 * joint.parent, 9 * joint.parent + 9)
+          : Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
       const local = mul3(transpose3(parentR), W);
-      const order = joint.channels.filter((c) => c.endsWith('rotation')).map((c) => c[0]).join('');
+      const order = joint.channels
+        .filter((c) => c.endsWith('rotation'))
+        .map((c) => c[0])
+        .join('');
       const angles = order.length === 3 ? matrixToEuler(local, order) : [];
       let r = 0;
       joint.channels.forEach((c, k) => {
-        if (c.endsWith('rotation')) { row[joint.channelOffset + k] = angles[r++] ?? 0; return; }
+        if (c.endsWith('rotation')) {
+          row[joint.channelOffset + k] = angles[r++] ?? 0;
+          return;
+        }
         // position channels: the root's solved position (file units) minus its offset
         const axis = c.charCodeAt(0) - 88;
         if (joint.parent < 0) row[joint.channelOffset + k] = p[3 * j + axis] / s - out.joints[j].offset[axis];
-        else row[joint.channelOffset + k] = character.motion[refFrame * channelCount + joint.channelOffset + k] * jointScale[j];
+        else
+          row[joint.channelOffset + k] =
+            character.motion[refFrame * channelCount + joint.channelOffset + k] * jointScale[j];
       });
     }
   }
@@ -140,9 +207,15 @@ export function exportDeviation(fitted, solvedJointPositions) {
     forwardKinematics(fitted, f, q);
     const p = solvedJointPositions(f);
     for (let j = 0; j < J; j++) {
-      worst = Math.max(worst, Math.hypot(q[3 * j] * fitted.unitMeters - p[3 * j], q[3 * j + 1] * fitted.unitMeters - p[3 * j + 1], q[3 * j + 2] * fitted.unitMeters - p[3 * j + 2]));
+      worst = Math.max(
+        worst,
+        Math.hypot(
+          q[3 * j] * fitted.unitMeters - p[3 * j],
+          q[3 * j + 1] * fitted.unitMeters - p[3 * j + 1],
+          q[3 * j + 2] * fitted.unitMeters - p[3 * j + 2],
+        ),
+      );
     }
   }
   return worst;
 }
-

@@ -22,7 +22,8 @@ export function scaledRadii(input, settings) {
 /** naiveRetarget(input, settings { scale[], segmentScale[] }) -> Float64Array(frames * vertices * 3). */
 export function naiveRetarget(input, settings = {}) {
   const { frames: F, vertices: V, positions: ref, bones, characters, floorY } = input;
-  const scale = settings.scale ?? [], segmentScale = settings.segmentScale ?? [];
+  const scale = settings.scale ?? [],
+    segmentScale = settings.segmentScale ?? [];
   const out = new Float64Array(ref.length);
   const done = new Uint8Array(V);
   const legFactor = characters.map((_, c) => {
@@ -50,7 +51,9 @@ export function naiveRetarget(input, settings = {}) {
     });
     for (let v = 0; v < V; v++) {
       if (done[v]) continue;
-      const c = input.vertexCharacter[v], r = o + 3 * characters[c].root, s = scale[c] ?? 1;
+      const c = input.vertexCharacter[v],
+        r = o + 3 * characters[c].root,
+        s = scale[c] ?? 1;
       for (let d = 0; d < 3; d++) out[o + 3 * v + d] = out[r + d] + s * (ref[o + 3 * v + d] - ref[r + d]);
     }
   }

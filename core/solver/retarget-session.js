@@ -15,7 +15,9 @@
 //   lv0Ms (the whole preview), firstWindowMs, doneMs } }
 import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
 
-export const FRAME_REFERENCE = 0, FRAME_PREVIEW = 1, FRAME_SOLVED = 2;
+export const FRAME_REFERENCE = 0,
+  FRAME_PREVIEW = 1,
+  FRAME_SOLVED = 2;
 
 export function createRetargetSession(client) {
   let input = null;
@@ -23,12 +25,17 @@ export function createRetargetSession(client) {
   const listeners = new Set();
   const jobs = new Map(); // job id -> { resolve, reject }
   let lastJob = 0;
-  const notify = () => { for (const cb of listeners) cb(live); };
+  const notify = () => {
+    for (const cb of listeners) cb(live);
+  };
 
   client.onSolveEvent((msg) => {
     if (!live || msg.job !== live.job) {
       const j = jobs.get(msg.job);
-      if (j && (msg.event === 'cancelled' || msg.event === 'done' || msg.event === 'error')) { jobs.delete(msg.job); j.resolve(null); }
+      if (j && (msg.event === 'cancelled' || msg.event === 'done' || msg.event === 'error')) {
+        jobs.delete(msg.job);
+        j.resolve(null);
+      }
       return;
     }
     const j = jobs.get(msg.job);
@@ -87,9 +94,16 @@ export function createRetargetSession(client) {
   });
 
   return {
-    get input() { return input; },
-    get live() { return live; },
-    onChange(cb) { listeners.add(cb); return () => listeners.delete(cb); },
+    get input() {
+      return input;
+    },
+    get live() {
+      return live;
+    },
+    onChange(cb) {
+      listeners.add(cb);
+      return () => listeners.delete(cb);
+    },
 
     /** Preprocesses the scene in the worker (once per scene); a solver input already built
      *  from the scene can be passed as `input`. A run in flight is cancelled. */
@@ -107,30 +121,51 @@ export function createRetargetSession(client) {
       const job = ++lastJob;
       const text = settingsText({ ...settings, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
       let resolve, reject;
-      const done = new Promise((res, rej) => { resolve = res; reject = rej; });
+      const done = new Promise((res, rej) => {
+        resolve = res;
+        reject = rej;
+      });
       done.catch(() => {});
       jobs.set(job, { resolve, reject });
       live = {
-        job, frames: input.frames, vertices: input.vertices,
-        positions: Float32Array.from(input.positions), frameState: new Uint8Array(input.frames),
-        windows: [], windowState: new Uint8Array(0), keyframes: [], report: null, error: null,
+        job,
+        frames: input.frames,
+        vertices: input.vertices,
+        positions: Float32Array.from(input.positions),
+        frameState: new Uint8Array(input.frames),
+        windows: [],
+        windowState: new Uint8Array(0),
+        keyframes: [],
+        report: null,
+        error: null,
         timing: { previewMs: null, lv0Ms: null, firstWindowMs: null, doneMs: null },
       };
       notify();
-      const started = client.request('solve', { job, settings: text, playhead: Math.round(playhead) }).then(() => job, (e) => {
-        jobs.delete(job);
-        reject(e);
-        throw e;
-      });
+      const started = client.request('solve', { job, settings: text, playhead: Math.round(playhead) }).then(
+        () => job,
+        (e) => {
+          jobs.delete(job);
+          reject(e);
+          throw e;
+        },
+      );
       started.catch(() => {});
       return { job, started, done };
     },
 
-    seek(frame) { return client.request('playhead', { frame: Math.round(frame) }); },
+    seek(frame) {
+      return client.request('playhead', { frame: Math.round(frame) });
+    },
     /** FD and CS reconstruction error (eq. 4) for each keyframe count: { counts, fd, cs }. */
-    keyframeCurve(counts) { return client.request('keyframeCurve', { counts }); },
+    keyframeCurve(counts) {
+      return client.request('keyframeCurve', { counts });
+    },
     /** The interaction mesh of a solver frame (scene vertices, then ground points). */
-    async meshEdges(frame) { return (await client.request('sceneMeshEdges', { frame: Math.round(frame) })).edges; },
-    cancel() { return client.request('cancel'); },
+    async meshEdges(frame) {
+      return (await client.request('sceneMeshEdges', { frame: Math.round(frame) })).edges;
+    },
+    cancel() {
+      return client.request('cancel');
+    },
   };
 }

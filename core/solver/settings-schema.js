@@ -173,7 +173,7 @@ export const SETTINGS = [
     unit: 'keyframes',
     cpp: 'lv0Overlap',
     // tuned on the 60 s take: overlap 6 left 17.9 mm max against one problem, 16 left 3.5 mm (wasm/BENCHMARKS.md)
-    help: "keyframes of context on each side of an Lv0 chunk",
+    help: 'keyframes of context on each side of an Lv0 chunk',
   },
   {
     key: 'collisions',

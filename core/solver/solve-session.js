@@ -31,8 +31,8 @@ const POLL_MS = 2;
 
 export function createSolveSession(post) {
   let solver = null;
-  let run = null;       // { job, windows, sent: Uint8Array, lv0Sent, t0 }
-  let queued = null;    // { job, settings, playhead }
+  let run = null; // { job, windows, sent: Uint8Array, lv0Sent, t0 }
+  let queued = null; // { job, settings, playhead }
 
   // One 'preview' event per run of adjacent windows whose preview became final since the last poll.
   function sendPreviews(states, ms) {
@@ -41,9 +41,15 @@ export function createSolveSession(post) {
       if (run.previewed[w] || states[w] === WINDOW_STATE.pending) continue;
       let end = w;
       run.previewed[w] = 1;
-      while (end + 1 < W && !run.previewed[end + 1] && states[end + 1] !== WINDOW_STATE.pending &&
-        run.windows[2 * (end + 1)] === run.windows[2 * end + 1]) run.previewed[++end] = 1;
-      const first = run.windows[2 * w], last = run.windows[2 * end + 1];
+      while (
+        end + 1 < W &&
+        !run.previewed[end + 1] &&
+        states[end + 1] !== WINDOW_STATE.pending &&
+        run.windows[2 * (end + 1)] === run.windows[2 * end + 1]
+      )
+        run.previewed[++end] = 1;
+      const first = run.windows[2 * w],
+        last = run.windows[2 * end + 1];
       const positions = solver.liveFrames(first, last);
       post({ type: 'solveEvent', job: run.job, event: 'preview', first, last, positions, ms }, [positions.buffer]);
       w = end;
@@ -58,8 +64,13 @@ export function createSolveSession(post) {
       const { windows, keyframes } = solver.start(settings, playhead);
       const W = windows.length / 2;
       run = {
-        job, windows, sent: new Uint8Array(W), taken: new Uint8Array(W), previewed: new Uint8Array(W),
-        lv0Sent: false, t0: performance.now(),
+        job,
+        windows,
+        sent: new Uint8Array(W),
+        taken: new Uint8Array(W),
+        previewed: new Uint8Array(W),
+        lv0Sent: false,
+        t0: performance.now(),
       };
       post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
       setTimeout(poll, POLL_MS);
@@ -94,9 +105,12 @@ export function createSolveSession(post) {
       }
       if (run.sent[w] || state !== WINDOW_STATE.solved) continue;
       run.sent[w] = 1;
-      const first = run.windows[2 * w] + 1, last = run.windows[2 * w + 1] - 1;
+      const first = run.windows[2 * w] + 1,
+        last = run.windows[2 * w + 1] - 1;
       const positions = solver.liveFrames(first, last);
-      post({ type: 'solveEvent', job: run.job, event: 'window', index: w, first, last, positions, ms }, [positions.buffer]);
+      post({ type: 'solveEvent', job: run.job, event: 'window', index: w, first, last, positions, ms }, [
+        positions.buffer,
+      ]);
     }
     if (runStopped(stage)) {
       const job = run.job;
@@ -116,7 +130,10 @@ export function createSolveSession(post) {
   return {
     async setScene(module, msg) {
       // a new scene ends the work on the old one: drop what is queued, stop what runs
-      if (queued) { post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []); queued = null; }
+      if (queued) {
+        post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []);
+        queued = null;
+      }
       if (run) {
         solver.cancel();
         while (run) await new Promise((r) => setTimeout(r, POLL_MS));
@@ -151,7 +168,10 @@ export function createSolveSession(post) {
       return { reply: { edges }, transfer: [edges.buffer] };
     },
     cancel() {
-      if (queued) { post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []); queued = null; }
+      if (queued) {
+        post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []);
+        queued = null;
+      }
       if (run) solver.cancel();
       return { reply: {} };
     },

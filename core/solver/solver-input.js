@@ -31,11 +31,15 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
   for (let t = start; t <= end + 1e-9; t += step) frameMap.push(t);
   const frames = frameMap.length;
   const props = propVertices(scene, v.count);
-  const bodyCount = v.count, count = v.count + props.count;
+  const bodyCount = v.count,
+    count = v.count + props.count;
   const positions = new Float64Array(frames * count * 3);
-  const a = new Float64Array(3 * v.count), b = new Float64Array(3 * v.count);
+  const a = new Float64Array(3 * v.count),
+    b = new Float64Array(3 * v.count);
   frameMap.forEach((t, i) => {
-    const f0 = Math.floor(t), f1 = Math.min(f0 + 1, scene.frameCount - 1), w = t - f0;
+    const f0 = Math.floor(t),
+      f1 = Math.min(f0 + 1, scene.frameCount - 1),
+      w = t - f0;
     v.positionsAt(f0, a);
     if (w > 1e-9) {
       v.positionsAt(f1, b);
@@ -58,8 +62,12 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
   const characters = scene.characters.map((ch, c) => {
     const map = v.jointToVertex[c];
     // character height from its first frame, for radius scaling
-    let lo = Infinity, hi = -Infinity;
-    for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) { lo = Math.min(lo, positions[k * 3 + 1]); hi = Math.max(hi, positions[k * 3 + 1]); }
+    let lo = Infinity,
+      hi = -Infinity;
+    for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
+      lo = Math.min(lo, positions[k * 3 + 1]);
+      hi = Math.max(hi, positions[k * 3 + 1]);
+    }
     const size = Math.max(0.5, hi - lo) / ADULT_HEIGHT_M;
     return {
       root: map[0],
@@ -79,24 +87,49 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
     const skin = lt ? lt.radii[lt.segmentOfJoint.get(bone.joint)] : null;
     const radius = skin ?? kind.radius * characters[bone.character].size * (lt ? lt.heightRatio : 1);
     return {
-      a: bone.a, b: bone.b, character: bone.character, joint: bone.joint, segment: SEGMENTS.indexOf(kind.segment), radius,
-      mass: kind.mass, lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
+      a: bone.a,
+      b: bone.b,
+      character: bone.character,
+      joint: bone.joint,
+      segment: SEGMENTS.indexOf(kind.segment),
+      radius,
+      mass: kind.mass,
+      lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
   });
   // the rigs' rigid shapes (rig/shape.js), for the solver's rig shape term
-  const shapeClusters = scene.characters.flatMap((ch, c) => (!targets[c] ? []
-    : rigShapeClusters(ch, v.jointToVertex[c], targets[c].rig, targets[c].targetToSource,
-      bones.filter((b) => b.character === c)).map((cl) => ({ character: c, ...cl }))));
+  const shapeClusters = scene.characters.flatMap((ch, c) =>
+    !targets[c]
+      ? []
+      : rigShapeClusters(
+          ch,
+          v.jointToVertex[c],
+          targets[c].rig,
+          targets[c].targetToSource,
+          bones.filter((b) => b.character === c),
+        ).map((cl) => ({ character: c, ...cl })),
+  );
   const C = scene.characters.length;
   const vertexCharacter = new Int32Array(count);
   vertexCharacter.set(v.characterOf);
   props.list.forEach((p, k) => vertexCharacter.fill(C + k, p.first, p.first + PROP_POINTS));
   return {
-    frames, vertices: count, fps, positions, vertexCharacter, bones,
-    characters: characters.map(({ root, feet }) => ({ root, feet }))
-      .concat(props.list.map((p) => ({ root: p.first, feet: [] }))), floorY, frameMap,
-    vertexInfo: v, lengthTargets, bodyVertices: bodyCount,
-    props: props.list.map((p, k) => ({ ...p, character: C + k })), shapeClusters,
+    frames,
+    vertices: count,
+    fps,
+    positions,
+    vertexCharacter,
+    bones,
+    characters: characters
+      .map(({ root, feet }) => ({ root, feet }))
+      .concat(props.list.map((p) => ({ root: p.first, feet: [] }))),
+    floorY,
+    frameMap,
+    vertexInfo: v,
+    lengthTargets,
+    bodyVertices: bodyCount,
+    props: props.list.map((p, k) => ({ ...p, character: C + k })),
+    shapeClusters,
   };
 }
 
@@ -111,52 +144,101 @@ export function propVertices(scene, base) {
   const list = props.map((prop, k) => {
     const first = base + k * PROP_POINTS;
     const scaleWith = prop.kind === 'moving' && Number.isInteger(prop.scaleWith) ? prop.scaleWith : -1;
-    return { first, fixed: prop.kind === 'fixed', scaleWith, points: Array.from({ length: PROP_POINTS }, (_, i) => first + i), prop };
+    return {
+      first,
+      fixed: prop.kind === 'fixed',
+      scaleWith,
+      points: Array.from({ length: PROP_POINTS }, (_, i) => first + i),
+      prop,
+    };
   });
-  const positionsAt = (t, out) => props.forEach((p, k) => transformPoints(propPoseAt(p, t), local[k], out.subarray(k * PROP_POINTS * 3, (k + 1) * PROP_POINTS * 3)));
+  const positionsAt = (t, out) =>
+    props.forEach((p, k) =>
+      transformPoints(propPoseAt(p, t), local[k], out.subarray(k * PROP_POINTS * 3, (k + 1) * PROP_POINTS * 3)),
+    );
   return { list, count: props.length * PROP_POINTS, positionsAt };
 }
 
 /** The scene buffer, in the layout of scene-codec.js (SCENE_LAYOUT; the engine's decodeScene reads it). */
 export function encodeSolverInput(input) {
-  const C = input.characters.length, B = input.bones.length, V = input.vertices;
+  const C = input.characters.length,
+    B = input.bones.length,
+    V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
   const clusters = input.shapeClusters ?? [];
   const points = clusters.reduce((n, c) => n + c.points.length, 0);
   const shapeBytes = clusters.length ? 8 + 4 + clusters.length * 12 + points * 32 : 0;
   const props = input.props ?? [];
   const propBytes = props.length ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length, 0) : 0;
-  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + shapeBytes + propBytes;
+  const size =
+    8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + shapeBytes + propBytes;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
   for (const ch of SCENE_MAGIC) dv.setUint8(o++, ch.charCodeAt(0));
-  const i32 = (x) => { dv.setInt32(o, x, true); o += 4; };
-  const f64 = (x) => { dv.setFloat64(o, x, true); o += 8; };
-  i32(input.frames); i32(V); i32(C); i32(B);
-  f64(input.fps); f64(input.floorY);
+  const i32 = (x) => {
+    dv.setInt32(o, x, true);
+    o += 4;
+  };
+  const f64 = (x) => {
+    dv.setFloat64(o, x, true);
+    o += 8;
+  };
+  i32(input.frames);
+  i32(V);
+  i32(C);
+  i32(B);
+  f64(input.fps);
+  f64(input.floorY);
   new Float64Array(buf, o, input.positions.length).set(input.positions); // o is a multiple of 8 here
   o += input.positions.length * 8;
   for (let k = 0; k < V; k++) i32(input.vertexCharacter[k]);
   // lengthScale: the target rig's rest length / the capture's (own characters); 1 = the capture's
   for (const b of input.bones) {
-    i32(b.a); i32(b.b); i32(b.character); i32(b.segment); f64(b.radius); f64(b.mass); f64(b.lengthScale ?? 1);
+    i32(b.a);
+    i32(b.b);
+    i32(b.character);
+    i32(b.segment);
+    f64(b.radius);
+    f64(b.mass);
+    f64(b.lengthScale ?? 1);
   }
-  for (const c of input.characters) { i32(c.root); i32(c.feet.length); for (const f of c.feet) { i32(f.ankle); i32(f.toe); } }
+  for (const c of input.characters) {
+    i32(c.root);
+    i32(c.feet.length);
+    for (const f of c.feet) {
+      i32(f.ankle);
+      i32(f.toe);
+    }
+  }
   if (clusters.length) {
     // section RSHP (solver_codec.h): the rigs' rigid shapes
     for (const ch of 'RSHP') dv.setUint8(o++, ch.charCodeAt(0));
-    i32(shapeBytes - 8); i32(clusters.length);
+    i32(shapeBytes - 8);
+    i32(clusters.length);
     for (const c of clusters) {
-      i32(c.character); i32(c.root); i32(c.points.length);
-      for (const p of c.points) { i32(p.vertex); i32(p.segment); p.offset.forEach(f64); }
+      i32(c.character);
+      i32(c.root);
+      i32(c.points.length);
+      for (const p of c.points) {
+        i32(p.vertex);
+        i32(p.segment);
+        p.offset.forEach(f64);
+      }
     }
   }
   if (props.length) {
     // section PROP (solver_codec.h): count, per prop character, fixed, scaleWith, points
     for (const ch of 'PROP') dv.setUint8(o++, ch.charCodeAt(0));
-    i32(propBytes - 8); i32(props.length);
-    for (const p of props) { i32(p.character); i32(p.fixed ? 1 : 0); i32(p.scaleWith); i32(p.points.length); p.points.forEach(i32); }
+    i32(propBytes - 8);
+    i32(props.length);
+    for (const p of props) {
+      i32(p.character);
+      i32(p.fixed ? 1 : 0);
+      i32(p.scaleWith);
+      i32(p.points.length);
+      p.points.forEach(i32);
+    }
   }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);

@@ -16,7 +16,8 @@ const statusName = (status) => (status === RUN_STATUS.cancelled ? 'cancelled' : 
  */
 export function createWasmSolver(module, sceneBytes) {
   const ptr = module._malloc(sceneBytes.length);
-  if (!ptr) throw new Error(`the scene (${(sceneBytes.length / 1048576).toFixed(1)} MiB) does not fit in the solver's memory`);
+  if (!ptr)
+    throw new Error(`the scene (${(sceneBytes.length / 1048576).toFixed(1)} MiB) does not fit in the solver's memory`);
   module.HEAPU8.set(sceneBytes, ptr);
   const handle = module._duet_solver_create(ptr, sceneBytes.length);
   module._free(ptr);
@@ -40,7 +41,8 @@ export function createWasmSolver(module, sceneBytes) {
     return status;
   };
   return {
-    frames, vertices,
+    frames,
+    vertices,
     preprocessMs: module._duet_solver_preprocess_ms(handle),
     /** Synchronous solve: { status: 'done' | 'cancelled', report, positions, preview }. */
     run(settings) {
@@ -53,9 +55,13 @@ export function createWasmSolver(module, sceneBytes) {
       };
     },
     /** Safe from another thread that shares the module's memory. */
-    cancel() { Atomics.store(module.HEAP32, cancelIndex, 1); },
+    cancel() {
+      Atomics.store(module.HEAP32, cancelIndex, 1);
+    },
     /** Reconstruction error (eq. 4) of count keyframes by 'fd' or 'cs'. */
-    keyframeError(method, count) { return module._duet_solver_keyframe_error(handle, KEYFRAME_METHOD[method] ?? -1, count); },
+    keyframeError(method, count) {
+      return module._duet_solver_keyframe_error(handle, KEYFRAME_METHOD[method] ?? -1, count);
+    },
     meshEdges(frame) {
       let cap = 1024;
       for (;;) {
@@ -84,10 +90,16 @@ export function createWasmSolver(module, sceneBytes) {
       };
     },
     /** The run's STAGE code (engine-codes.js: idle, keyframes, lv0, lv1, done, cancelled, error). */
-    stage() { return Atomics.load(module.HEAP32, module._duet_solver_stage(handle) >> 2); },
-    setPlayhead(frame) { Atomics.store(module.HEAP32, module._duet_solver_playhead(handle) >> 2, frame | 0); },
+    stage() {
+      return Atomics.load(module.HEAP32, module._duet_solver_stage(handle) >> 2);
+    },
+    setPlayhead(frame) {
+      Atomics.store(module.HEAP32, module._duet_solver_playhead(handle) >> 2, frame | 0);
+    },
     /** Window w's WINDOW_STATE code (pending, solving, solved). */
-    windowState(w) { return Atomics.load(module.HEAP32, (module._duet_solver_window_states(handle) >> 2) + w); },
+    windowState(w) {
+      return Atomics.load(module.HEAP32, (module._duet_solver_window_states(handle) >> 2) + w);
+    },
     /** Frames [first, last] of the live buffer as a Float32Array copy (metres). */
     liveFrames(first, last) {
       const base = module._duet_solver_live(handle);
@@ -98,8 +110,13 @@ export function createWasmSolver(module, sceneBytes) {
     finish() {
       const status = module._duet_solver_finish(handle);
       if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
-      return { status: statusName(status), report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle) ) || 'null') };
+      return {
+        status: statusName(status),
+        report: JSON.parse(module.UTF8ToString(module._duet_solver_report(handle)) || 'null'),
+      };
     },
-    dispose() { module._duet_solver_destroy(handle); },
+    dispose() {
+      module._duet_solver_destroy(handle);
+    },
   };
 }

@@ -30,9 +30,13 @@
 const MAX_POOL = 16;
 
 const isNode =
-  typeof process === 'object' && process !== null && typeof process.versions === 'object' &&
-  typeof process.versions.node === 'string' && typeof window === 'undefined' &&
-  typeof importScripts !== 'function' && typeof WorkerGlobalScope === 'undefined';
+  typeof process === 'object' &&
+  process !== null &&
+  typeof process.versions === 'object' &&
+  typeof process.versions.node === 'string' &&
+  typeof window === 'undefined' &&
+  typeof importScripts !== 'function' &&
+  typeof WorkerGlobalScope === 'undefined';
 
 function clampPool(n) {
   n = Math.floor(Number(n));
@@ -42,19 +46,30 @@ function clampPool(n) {
 
 async function loadInNode(opts) {
   // Variable specifiers keep bundlers (Vite) from trying to resolve Node built-ins.
-  const nm = 'node:module', nf = 'node:fs', np = 'node:path', no = 'node:os', nu = 'node:url';
+  const nm = 'node:module',
+    nf = 'node:fs',
+    np = 'node:path',
+    no = 'node:os',
+    nu = 'node:url';
   const [{ createRequire }, fs, path, os, url] = await Promise.all([
-    import(/* @vite-ignore */ nm), import(/* @vite-ignore */ nf), import(/* @vite-ignore */ np),
-    import(/* @vite-ignore */ no), import(/* @vite-ignore */ nu),
+    import(/* @vite-ignore */ nm),
+    import(/* @vite-ignore */ nf),
+    import(/* @vite-ignore */ np),
+    import(/* @vite-ignore */ no),
+    import(/* @vite-ignore */ nu),
   ]);
   const here = path.dirname(url.fileURLToPath(import.meta.url));
   const defaultDir = process.env.DUET_WASM_DIR || path.resolve(here, '../../public/wasm');
   const scriptPath = opts.scriptUrl
-    ? (String(opts.scriptUrl).startsWith('file:') ? url.fileURLToPath(opts.scriptUrl) : path.resolve(String(opts.scriptUrl)))
+    ? String(opts.scriptUrl).startsWith('file:')
+      ? url.fileURLToPath(opts.scriptUrl)
+      : path.resolve(String(opts.scriptUrl))
     : path.join(defaultDir, 'duet.js');
   const dir = path.dirname(scriptPath);
   const wasmPath = opts.wasmUrl
-    ? (String(opts.wasmUrl).startsWith('file:') ? url.fileURLToPath(opts.wasmUrl) : path.resolve(String(opts.wasmUrl)))
+    ? String(opts.wasmUrl).startsWith('file:')
+      ? url.fileURLToPath(opts.wasmUrl)
+      : path.resolve(String(opts.wasmUrl))
     : path.join(dir, 'duet.wasm');
   if (!fs.existsSync(scriptPath)) {
     throw new Error(`duet WASM module not found at ${scriptPath}: run node scripts/build.mjs`);
@@ -63,11 +78,15 @@ async function loadInNode(opts) {
   const factory = require(scriptPath);
   const poolSize = clampPool(opts.poolSize ?? (os.availableParallelism ? os.availableParallelism() : os.cpus().length));
   const wasmBinary = opts.wasmBinary ?? fs.readFileSync(wasmPath);
-  return { factory, poolSize, moduleArgs: {
-    wasmBinary,
-    locateFile: (p) => path.join(dir, p),
-    mainScriptUrlOrBlob: scriptPath,
-  } };
+  return {
+    factory,
+    poolSize,
+    moduleArgs: {
+      wasmBinary,
+      locateFile: (p) => path.join(dir, p),
+      mainScriptUrlOrBlob: scriptPath,
+    },
+  };
 }
 
 function defaultScriptUrl() {
@@ -75,15 +94,20 @@ function defaultScriptUrl() {
   try {
     // Vite replaces import.meta.env.BASE_URL at build time; elsewhere it is undefined.
     base = (import.meta.env && import.meta.env.BASE_URL) || '/';
-  } catch { /* not under Vite */ }
-  const origin = (typeof self !== 'undefined' && self.location) ? self.location.href : undefined;
+  } catch {
+    /* not under Vite */
+  }
+  const origin = typeof self !== 'undefined' && self.location ? self.location.href : undefined;
   return new URL(`${base.replace(/\/?$/, '/')}wasm/duet.js`, origin).href;
 }
 
 async function loadInBrowser(opts) {
   const scriptUrl = new URL(opts.scriptUrl || defaultScriptUrl(), self.location.href).href;
   const wasmUrl = opts.wasmUrl ? new URL(opts.wasmUrl, self.location.href).href : null;
-  if (typeof SharedArrayBuffer === 'undefined' || (typeof crossOriginIsolated !== 'undefined' && !crossOriginIsolated)) {
+  if (
+    typeof SharedArrayBuffer === 'undefined' ||
+    (typeof crossOriginIsolated !== 'undefined' && !crossOriginIsolated)
+  ) {
     throw new Error('WASM threads need a cross-origin-isolated page (COOP: same-origin, COEP: require-corp)');
   }
   let factory;
@@ -93,12 +117,16 @@ async function loadInBrowser(opts) {
     try {
       importScripts(scriptUrl);
       factory = self.createDuetModule;
-    } catch { factory = undefined; }
+    } catch {
+      factory = undefined;
+    }
   }
   if (typeof factory !== 'function') {
     // Module worker: import the ES-module copy (duet.mjs, written by scripts/build.mjs).
     // CSP-safe ('self'), unlike evaluating the text.
-    const mjsUrl = opts.moduleUrl ? new URL(opts.moduleUrl, self.location.href).href : scriptUrl.replace(/\.js($|\?)/, '.mjs$1');
+    const mjsUrl = opts.moduleUrl
+      ? new URL(opts.moduleUrl, self.location.href).href
+      : scriptUrl.replace(/\.js($|\?)/, '.mjs$1');
     try {
       factory = (await import(/* @vite-ignore */ mjsUrl)).default;
     } catch (e) {
@@ -113,23 +141,32 @@ async function loadInBrowser(opts) {
     const text = await res.text();
     // Emscripten tells a worker by typeof importScripts == 'function' (it never calls it in
     // the main module); give it a binding in case the global one is missing.
-    const shim = typeof importScripts === 'function' ? importScripts
-      : function importScripts() { throw new Error('importScripts is not available here'); };
+    const shim =
+      typeof importScripts === 'function'
+        ? importScripts
+        : function importScripts() {
+            throw new Error('importScripts is not available here');
+          };
     try {
       factory = new Function('importScripts', `${text}\n;return createDuetModule;`)(shim);
     } catch (e) {
-      throw new Error(`cannot load the WASM module script: ${importError ? importError.message : ''} / ${e.message}`,
-        { cause: e });
+      throw new Error(`cannot load the WASM module script: ${importError ? importError.message : ''} / ${e.message}`, {
+        cause: e,
+      });
     }
   }
   if (typeof factory !== 'function') throw new Error(`${scriptUrl} did not define createDuetModule`);
   const hw = (typeof navigator !== 'undefined' && navigator.hardwareConcurrency) || 4;
   const poolSize = clampPool(opts.poolSize ?? hw);
-  return { factory, poolSize, moduleArgs: {
-    locateFile: (p) => (wasmUrl && p.endsWith('.wasm') ? wasmUrl : new URL(p, scriptUrl).href),
-    mainScriptUrlOrBlob: scriptUrl,
-    ...(opts.wasmBinary ? { wasmBinary: opts.wasmBinary } : {}),
-  } };
+  return {
+    factory,
+    poolSize,
+    moduleArgs: {
+      locateFile: (p) => (wasmUrl && p.endsWith('.wasm') ? wasmUrl : new URL(p, scriptUrl).href),
+      mainScriptUrlOrBlob: scriptUrl,
+      ...(opts.wasmBinary ? { wasmBinary: opts.wasmBinary } : {}),
+    },
+  };
 }
 
 export async function loadDuetModule(opts = {}) {
@@ -150,7 +187,10 @@ export async function loadDuetModule(opts = {}) {
 const scratch = new WeakMap();
 function buffer(module, slot, bytes) {
   let s = scratch.get(module);
-  if (!s) { s = {}; scratch.set(module, s); }
+  if (!s) {
+    s = {};
+    scratch.set(module, s);
+  }
   const b = s[slot];
   if (b && b.bytes >= bytes) return b.ptr;
   if (b) module._free(b.ptr);

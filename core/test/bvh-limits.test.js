@@ -13,13 +13,16 @@ const clip = ({ offset = '0 0 0', frames = 2, frameTime = '0.01', lines = ['1 2'
   `MOTION\nFrames: ${frames}\nFrame Time: ${frameTime}\n${lines.join('\n')}\n`;
 
 function refused(text, message, line) {
-  assert.throws(() => parseBVH(text, { file: 'bad.bvh' }), (e) => {
-    assert.ok(e instanceof FormatError, `a FormatError, got ${e?.name}: ${e?.message}`);
-    assert.equal(e.file, 'bad.bvh');
-    assert.match(e.message, message);
-    if (line !== undefined) assert.equal(e.line, line, e.message);
-    return true;
-  });
+  assert.throws(
+    () => parseBVH(text, { file: 'bad.bvh' }),
+    (e) => {
+      assert.ok(e instanceof FormatError, `a FormatError, got ${e?.name}: ${e?.message}`);
+      assert.equal(e.file, 'bad.bvh');
+      assert.match(e.message, message);
+      if (line !== undefined) assert.equal(e.line, line, e.message);
+      return true;
+    },
+  );
 }
 
 test('the frame time is between 1/1000 s and 1 s', () => {
@@ -33,8 +36,11 @@ test('the frame time is between 1/1000 s and 1 s', () => {
 
 test('numbers have a strict decimal syntax: hex, nan, infinity and the like are refused', () => {
   refused(clip({ offset: '0x10 0 0' }), /OFFSET x value \(a decimal number\), found '0x10'/, 4);
-  refused(clip({ lines: ['1 0x10', '3 4'] }),
-    /a number \(frame 1, channel 2 of 2: Yrotation of Hips\), found '0x10'/, 14);
+  refused(
+    clip({ lines: ['1 0x10', '3 4'] }),
+    /a number \(frame 1, channel 2 of 2: Yrotation of Hips\), found '0x10'/,
+    14,
+  );
   for (const bad of ['nan', 'NaN', 'Infinity', '-Infinity', '1e', '.', '-', '1.2.3', '1_0', '1,5', '0b1', '+-1']) {
     refused(clip({ lines: [`1 ${bad}`, '3 4'] }), /expected a number/, 14);
   }
@@ -46,8 +52,11 @@ test('offsets and channel values are finite and within the stated bound', () => 
   const bound = LIMITS.maxAbsValue;
   refused(clip({ offset: '1e308 0 0' }), new RegExp(`OFFSET x value from -${bound} to ${bound}, found '1e308'`), 4);
   refused(clip({ offset: '0 1e400 0' }), /OFFSET y value from/, 4);
-  refused(clip({ lines: ['1 2', '1e308 4'] }),
-    /a value from -1000000 to 1000000 \(frame 2, channel 1 of 2: Xposition of Hips\), found '1e308'/, 15);
+  refused(
+    clip({ lines: ['1 2', '1e308 4'] }),
+    /a value from -1000000 to 1000000 \(frame 2, channel 1 of 2: Xposition of Hips\), found '1e308'/,
+    15,
+  );
   refused(clip({ lines: ['1 2', '3 -1e7'] }), /frame 2, channel 2 of 2/, 15);
 });
 
@@ -57,7 +66,11 @@ test('the frame count matches the motion lines and is bounded before anything is
   refused(clip({ frames: 3 }), /Frames: 3, but the motion has 2 frame lines/, 12);
   refused(clip({ frames: 1 }), /Frames: 1, but the motion has more frame lines \(line 15 on\)/);
   refused(clip({ frames: '1e9' }), /frame count after Frames:, found '1e9'/, 12);
-  refused(clip({ frames: 4000, frameTime: '1' }), new RegExp(`4000 s, more than the limit of ${LIMITS.maxSeconds} s`), 12);
+  refused(
+    clip({ frames: 4000, frameTime: '1' }),
+    new RegExp(`4000 s, more than the limit of ${LIMITS.maxSeconds} s`),
+    12,
+  );
   refused(clip({ lines: ['1 2 3', '4 5'] }), /expected 2 values on this frame line, found 3/, 14);
   refused(clip({ lines: ['1', '4 5'] }), /expected 2 values on this frame line, found 1/, 14);
   refused(clip({ lines: ['1 2 3 4'] }), /expected 2 values on this frame line, found 4/, 14);
@@ -77,8 +90,11 @@ test('more frames x channels than the limit is refused before allocating', () =>
   const six = 'CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation';
   let text = `HIERARCHY\nROOT R\n{\nOFFSET 0 0 0\n${six}\n`;
   for (let k = 0; k < 40; k++) text += `JOINT J${k}\n{\nOFFSET 0 1 0\n${six}\n}\n`;
-  refused(`${text}}\nMOTION\nFrames: 400000\nFrame Time: 0.01\n0\n`,
-    new RegExp(`400000 frames of 246 channels is more than the limit of ${LIMITS.maxValues} values`), 208);
+  refused(
+    `${text}}\nMOTION\nFrames: 400000\nFrame Time: 0.01\n0\n`,
+    new RegExp(`400000 frames of 246 channels is more than the limit of ${LIMITS.maxValues} values`),
+    208,
+  );
 });
 
 test('more joints than the limit is a clear error', () => {
@@ -89,7 +105,7 @@ test('more joints than the limit is a clear error', () => {
 
 test('strictDecimal gives exactly what Number gives for every decimal it accepts', () => {
   let seed = 11;
-  const rnd = (n) => ((seed = (seed * 48271) % 2147483647) % n);
+  const rnd = (n) => (seed = (seed * 48271) % 2147483647) % n;
   const bytes = (s) => new TextEncoder().encode(s);
   for (let k = 0; k < 20000; k++) {
     const digits = (n) => Array.from({ length: n }, () => rnd(10)).join('');

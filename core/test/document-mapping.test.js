@@ -5,7 +5,12 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { editorReducer, initialDocument } from '../editor/document.js';
 
-const scene = { characters: [{ name: 'A', unitMeters: 1 }, { name: 'B', unitMeters: 1 }] };
+const scene = {
+  characters: [
+    { name: 'A', unitMeters: 1 },
+    { name: 'B', unitMeters: 1 },
+  ],
+};
 
 test('mapJoint records entries per character and rig; resetMapping clears them; nothing else moves', () => {
   const d0 = initialDocument(scene);

@@ -5,20 +5,37 @@ import assert from 'node:assert/strict';
 import { initialDocument } from '../editor/document.js';
 import { DEMO_SCALES } from '../demo/demo-defaults.js';
 
-const scene = { characters: [{ name: 'A', unitMeters: 0.01 }, { name: 'B', unitMeters: 0.01 }] };
+const scene = {
+  characters: [
+    { name: 'A', unitMeters: 0.01 },
+    { name: 'B', unitMeters: 0.01 },
+  ],
+};
 
 test('a scene opens at scale 1 unless scales are given', () => {
-  assert.deepEqual(initialDocument(scene).characters.map((c) => c.scale), [1, 1]);
-  assert.deepEqual(initialDocument(scene, 3, { scales: DEMO_SCALES }).characters.map((c) => c.scale), DEMO_SCALES);
+  assert.deepEqual(
+    initialDocument(scene).characters.map((c) => c.scale),
+    [1, 1],
+  );
+  assert.deepEqual(
+    initialDocument(scene, 3, { scales: DEMO_SCALES }).characters.map((c) => c.scale),
+    DEMO_SCALES,
+  );
   assert.notDeepEqual(DEMO_SCALES, [1, 1], 'the demo opens retargeted');
 });
 
-test('starting scales are clamped to the sliders\' range; a missing one is 1', () => {
-  assert.deepEqual(initialDocument(scene, 0, { scales: [9, 'x'] }).characters.map((c) => c.scale), [1.5, 1]);
-  assert.deepEqual(initialDocument(scene, 0, { scales: [0.1] }).characters.map((c) => c.scale), [0.5, 1]);
+test("starting scales are clamped to the sliders' range; a missing one is 1", () => {
+  assert.deepEqual(
+    initialDocument(scene, 0, { scales: [9, 'x'] }).characters.map((c) => c.scale),
+    [1.5, 1],
+  );
+  assert.deepEqual(
+    initialDocument(scene, 0, { scales: [0.1] }).characters.map((c) => c.scale),
+    [0.5, 1],
+  );
 });
 
-test('the clean-foot-skate toggle is off by default and reaches the solver\'s settings text', async () => {
+test("the clean-foot-skate toggle is off by default and reaches the solver's settings text", async () => {
   const { editorReducer, solverSettings } = await import('../editor/document.js');
   const { settingsText } = await import('../solver/solver-input.js');
   const doc = initialDocument(scene);

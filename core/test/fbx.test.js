@@ -26,8 +26,10 @@ function maxError(source, character, frameOf = (f) => f) {
   assert.equal(character.frameCount, source.frameCount, 'frame count');
   const index = new Map(character.joints.map((j, i) => [j.name, i]));
   for (const j of source.joints) assert.ok(index.has(j.name), `joint ${j.name} is in the FBX`);
-  const a = characterPositionsMeters(source), b = characterPositionsMeters(character);
-  const JA = source.joints.length, JB = character.joints.length;
+  const a = characterPositionsMeters(source),
+    b = characterPositionsMeters(character);
+  const JA = source.joints.length,
+    JB = character.joints.length;
   let max = 0;
   for (let f = 0; f < character.frameCount; f++) {
     const g = frameOf(f);
@@ -36,7 +38,8 @@ function maxError(source, character, frameOf = (f) => f) {
       const d = Math.hypot(
         a[(g * JA + i) * 3] - b[(f * JB + k) * 3],
         a[(g * JA + i) * 3 + 1] - b[(f * JB + k) * 3 + 1],
-        a[(g * JA + i) * 3 + 2] - b[(f * JB + k) * 3 + 2]);
+        a[(g * JA + i) * 3 + 2] - b[(f * JB + k) * 3 + 2],
+      );
       max = Math.max(max, d);
     });
   }
@@ -66,8 +69,16 @@ test('one character (Blender, metres with UnitScaleFactor 100): every joint with
   assert.equal(c.unitMeters, 1);
   assert.ok(Math.abs(c.frameTime - 1 / 30) < 1e-12);
   sameHierarchy(source, c);
-  assert.deepEqual(c.joints[0].channels, ['Xposition', 'Yposition', 'Zposition', 'Zrotation', 'Yrotation', 'Xrotation']);
-  for (const j of c.joints.slice(1)) assert.deepEqual(j.channels, j.isEndSite ? [] : ['Zrotation', 'Yrotation', 'Xrotation']);
+  assert.deepEqual(c.joints[0].channels, [
+    'Xposition',
+    'Yposition',
+    'Zposition',
+    'Zrotation',
+    'Yrotation',
+    'Xrotation',
+  ]);
+  for (const j of c.joints.slice(1))
+    assert.deepEqual(j.channels, j.isEndSite ? [] : ['Zrotation', 'Yrotation', 'Xrotation']);
   assert.equal(c.motion.length, c.frameCount * c.channelCount);
   assert.ok(maxError(source, c) < MM, `max error ${maxError(source, c)} m`);
 });
@@ -107,8 +118,10 @@ test('Z-up FBX with two takes: takes listed, first by default, either chosen by 
     const err = maxError(source, back.characters[0], (f) => n - 1 - f);
     assert.ok(err < MM, `reversed take: max error ${err} m`);
   }
-  assert.throws(() => parseFBX(file, { file: 'zup.fbx', take: 'Nope' }),
-    (e) => e instanceof FormatError && /no take "Nope"/.test(e.message) && e.message.includes(takes[0]));
+  assert.throws(
+    () => parseFBX(file, { file: 'zup.fbx', take: 'Nope' }),
+    (e) => e instanceof FormatError && /no take "Nope"/.test(e.message) && e.message.includes(takes[0]),
+  );
 });
 
 test('sampling at another frame rate', () => {
@@ -117,7 +130,8 @@ test('sampling at another frame rate', () => {
   const c = r.characters[0];
   assert.equal(c.frameCount, 30); // 59 frames of 1/30 s at 15 fps, both ends kept
   const source = bvh('demo-lead.bvh');
-  const a = characterPositionsMeters(source), b = characterPositionsMeters(c);
+  const a = characterPositionsMeters(source),
+    b = characterPositionsMeters(c);
   const J = source.joints.length;
   // frame f at 15 fps is BVH frame 2f; the Hips are joint 0 in both
   for (const f of [0, 7, 29]) {
@@ -134,22 +148,33 @@ test('hand-written ASCII FBX (Z up, inches, 24 fps, camera and Null ignored) mat
   const [c] = r.characters;
   assert.equal(c.name, 'Rig');
   assert.equal(c.unitMeters, 0.0254);
-  assert.deepEqual(c.joints.map((j) => [j.name, j.parent, j.isEndSite]),
-    [['Hip', -1, false], ['Knee', 0, false], ['Knee_End', 1, true]]);
+  assert.deepEqual(
+    c.joints.map((j) => [j.name, j.parent, j.isEndSite]),
+    [
+      ['Hip', -1, false],
+      ['Knee', 0, false],
+      ['Knee_End', 1, true],
+    ],
+  );
   assert.equal(c.frameCount, 5);
   // In the file (Z up, inches): Hip at (4f, 0, 40) turning 22.5f degrees about Z; Knee 10 along
   // the Hip's X, turning -15f degrees about its Y; the end 16 down the Knee's -Z. Y up is
   // (x, z, -y) of the file's (x, y, z).
   const rad = Math.PI / 180;
   for (let f = 0; f < 5; f++) {
-    const a = 22.5 * f * rad, b = -15 * f * rad;
+    const a = 22.5 * f * rad,
+      b = -15 * f * rad;
     const hip = [4 * f, 0, 40];
     const knee = [hip[0] + 10 * Math.cos(a), hip[1] + 10 * Math.sin(a), hip[2]];
     const e = [-16 * Math.sin(b), 0, -16 * Math.cos(b)]; // Ry(b) (0, 0, -16)
     const end = [knee[0] + Math.cos(a) * e[0], knee[1] + Math.sin(a) * e[0], knee[2] + e[2]];
     const expected = [hip, knee, end].flatMap(([x, y, z]) => [x, z, -y]);
     const got = forwardKinematics(c, f);
-    for (let k = 0; k < 9; k++) assert.ok(Math.abs(got[k] - expected[k]) * c.unitMeters < 1e-5, `frame ${f} value ${k}: ${got[k]} vs ${expected[k]}`);
+    for (let k = 0; k < 9; k++)
+      assert.ok(
+        Math.abs(got[k] - expected[k]) * c.unitMeters < 1e-5,
+        `frame ${f} value ${k}: ${got[k]} vs ${expected[k]}`,
+      );
   }
 });
 
@@ -163,16 +188,28 @@ test('the same bytes work as an ArrayBuffer, a Uint8Array and a Node Buffer', ()
 
 test('errors: not an FBX, no skeleton, no animation', () => {
   const isFormatError = (re) => (e) => e instanceof FormatError && re.test(e.message);
-  assert.throws(() => parseFBX(bytes('demo-lead.bvh'), { file: 'demo-lead.bvh' }),
-    isFormatError(/^demo-lead\.bvh: not an FBX file/));
+  assert.throws(
+    () => parseFBX(bytes('demo-lead.bvh'), { file: 'demo-lead.bvh' }),
+    isFormatError(/^demo-lead\.bvh: not an FBX file/),
+  );
   assert.throws(() => parseFBX(new Uint8Array(0), { file: 'empty.fbx' }), isFormatError(/not an FBX file/));
-  assert.throws(() => parseFBX(new TextEncoder().encode('hello\nworld\n'), { file: 'x.fbx' }), isFormatError(/not an FBX file/));
-  assert.throws(() => parseFBX(bytes('no-skeleton.fbx'), { file: 'no-skeleton.fbx' }),
-    isFormatError(/^no-skeleton\.fbx: the FBX has no skeleton/));
-  assert.throws(() => parseFBX(bytes('no-animation.fbx'), { file: 'no-animation.fbx' }),
-    isFormatError(/^no-animation\.fbx: the FBX has no animation/));
+  assert.throws(
+    () => parseFBX(new TextEncoder().encode('hello\nworld\n'), { file: 'x.fbx' }),
+    isFormatError(/not an FBX file/),
+  );
+  assert.throws(
+    () => parseFBX(bytes('no-skeleton.fbx'), { file: 'no-skeleton.fbx' }),
+    isFormatError(/^no-skeleton\.fbx: the FBX has no skeleton/),
+  );
+  assert.throws(
+    () => parseFBX(bytes('no-animation.fbx'), { file: 'no-animation.fbx' }),
+    isFormatError(/^no-animation\.fbx: the FBX has no animation/),
+  );
   assert.deepEqual(listFBXTakes(bytes('no-animation.fbx')), []);
   // a binary FBX cut short is a FormatError too, not a RangeError
   const cut = bytes('demo-lead.fbx').slice(0, 20000);
-  assert.throws(() => parseFBX(cut, { file: 'cut.fbx' }), (e) => e instanceof FormatError && /^cut\.fbx: /.test(e.message));
+  assert.throws(
+    () => parseFBX(cut, { file: 'cut.fbx' }),
+    (e) => e instanceof FormatError && /^cut\.fbx: /.test(e.message),
+  );
 });

@@ -15,19 +15,36 @@ import { buildSolverInput, encodeSolverInput } from '../solver/solver-input.js';
 function turningProp(frames = 5) {
   const pose = new Float64Array(frames * 12);
   for (let f = 0; f < frames; f++) {
-    const a = 0.4 * f, c = Math.cos(a), s = Math.sin(a);
+    const a = 0.4 * f,
+      c = Math.cos(a),
+      s = Math.sin(a);
     pose.set([c, 0, s, 0, 1, 0, -s, 0, c, 0.1 * f, 1 + 0.02 * f, -0.3], f * 12);
   }
-  return { name: 'crate', kind: 'moving', scaleWith: null, box: { min: [-0.2, -0.1, -0.3], max: [0.25, 0.15, 0.3] }, frameTime: 1 / 30, frameCount: frames, pose };
+  return {
+    name: 'crate',
+    kind: 'moving',
+    scaleWith: null,
+    box: { min: [-0.2, -0.1, -0.3], max: [0.25, 0.15, 0.3] },
+    frameTime: 1 / 30,
+    frameCount: frames,
+    pose,
+  };
 }
 
-const close = (a, b, eps, what) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) < eps, `${what}[${i}]: ${x} vs ${b[i]}`));
+const close = (a, b, eps, what) =>
+  a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) < eps, `${what}[${i}]: ${x} vs ${b[i]}`));
 
 test('sample points: 26 lattice points, the 8 corners first in bit order', () => {
   const box = { min: [-1, -2, -3], max: [1, 2, 3] };
   const p = propLocalPoints(box);
   assert.equal(p.length, PROP_POINTS * 3);
-  for (let c = 0; c < 8; c++) close(Array.from(p.subarray(3 * c, 3 * c + 3)), [c & 1 ? 1 : -1, c & 2 ? 2 : -2, c & 4 ? 3 : -3], 1e-12, `corner ${c}`);
+  for (let c = 0; c < 8; c++)
+    close(
+      Array.from(p.subarray(3 * c, 3 * c + 3)),
+      [c & 1 ? 1 : -1, c & 2 ? 2 : -2, c & 4 ? 3 : -3],
+      1e-12,
+      `corner ${c}`,
+    );
   const keys = new Set();
   for (let i = 0; i < PROP_POINTS; i++) keys.add(Array.from(p.subarray(3 * i, 3 * i + 3)).join());
   assert.equal(keys.size, PROP_POINTS, 'no point twice');
@@ -52,7 +69,8 @@ test('a one-root BVH prop (the export) reads back as the same motion', () => {
   const text = writeBVH(propCharacter(prop, prop.pose, prop.frameTime), { includeRestFrame: false });
   const back = readPropFile(new TextEncoder().encode(text), 'crate.bvh');
   assert.equal(back.frameCount, prop.frameCount);
-  const local = propLocalPoints(prop.box), localBack = propLocalPoints(back.box);
+  const local = propLocalPoints(prop.box),
+    localBack = propLocalPoints(back.box);
   for (let f = 0; f < prop.frameCount; f++) {
     const a = transformPoints(prop.pose.subarray(f * 12, f * 12 + 12), local);
     const b = transformPoints(back.pose.subarray(f * 12, f * 12 + 12), localBack);
@@ -90,11 +108,20 @@ test('the solver input: prop points after the bodies, one character each, the pr
   assert.ok(input.vertexCharacter.slice(plain.vertices).every((c) => c === 2));
   // the bodies' positions are unchanged by the prop
   for (let i = 0; i < input.frames; i += 17) {
-    close(Array.from(input.positions.subarray(i * input.vertices * 3, (i * input.vertices + plain.vertices) * 3)),
-      Array.from(plain.positions.subarray(i * plain.vertices * 3, (i + 1) * plain.vertices * 3)), 1e-12, `frame ${i}`);
+    close(
+      Array.from(input.positions.subarray(i * input.vertices * 3, (i * input.vertices + plain.vertices) * 3)),
+      Array.from(plain.positions.subarray(i * plain.vertices * 3, (i + 1) * plain.vertices * 3)),
+      1e-12,
+      `frame ${i}`,
+    );
   }
   const bytes = encodeSolverInput(input);
-  const tail = new TextDecoder().decode(bytes.subarray(bytes.length - 12 - (16 + 4 * PROP_POINTS), bytes.length - 8 - (16 + 4 * PROP_POINTS)));
+  const tail = new TextDecoder().decode(
+    bytes.subarray(bytes.length - 12 - (16 + 4 * PROP_POINTS), bytes.length - 8 - (16 + 4 * PROP_POINTS)),
+  );
   assert.equal(tail, 'PROP');
-  assert.equal(encodeSolverInput(plain).length + 8 + 12 + 16 + 4 * PROP_POINTS + PROP_POINTS * (3 * 8 * input.frames + 4), bytes.length);
+  assert.equal(
+    encodeSolverInput(plain).length + 8 + 12 + 16 + 4 * PROP_POINTS + PROP_POINTS * (3 * 8 * input.frames + 4),
+    bytes.length,
+  );
 });

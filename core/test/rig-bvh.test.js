@@ -20,20 +20,29 @@ const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 function expectedAPose() {
   const heads = new Map(DESIGN.joints.map((j) => [j.name, j.head]));
   const parent = new Map(DESIGN.joints.map((j) => [j.name, j.parent]));
-  const below = (name, arm) => { for (let n = name; n; n = parent.get(n)) if (n === arm) return true; return false; };
+  const below = (name, arm) => {
+    for (let n = name; n; n = parent.get(n)) if (n === arm) return true;
+    return false;
+  };
   const out = new Map(heads);
-  for (const [arm, sign] of [['mixamorig:LeftArm', -1], ['mixamorig:RightArm', 1]]) {
-    const o = heads.get(arm), c = Math.SQRT1_2, s = sign * Math.SQRT1_2;
+  for (const [arm, sign] of [
+    ['mixamorig:LeftArm', -1],
+    ['mixamorig:RightArm', 1],
+  ]) {
+    const o = heads.get(arm),
+      c = Math.SQRT1_2,
+      s = sign * Math.SQRT1_2;
     for (const [name, p] of heads) {
       if (name === arm || !below(name, arm)) continue;
-      const x = p[0] - o[0], y = p[1] - o[1];
+      const x = p[0] - o[0],
+        y = p[1] - o[1];
       out.set(name, [o[0] + c * x - s * y, o[1] + s * x + c * y, p[2]]);
     }
   }
   return out;
 }
 
-test('mixamo-apose.bvh: the rest pose is frame 1 (A-pose arms), in metres, with the design\'s names', async () => {
+test("mixamo-apose.bvh: the rest pose is frame 1 (A-pose arms), in metres, with the design's names", async () => {
   const rig = await load();
   assert.equal(rig.source.format, 'bvh');
   assert.equal(rig.mesh, null);
@@ -55,8 +64,13 @@ test('mixamo-apose.bvh: the rest pose is frame 1 (A-pose arms), in metres, with 
 test('mixamo-apose.bvh: End Sites are joints of their own, marked, at the bone tips', async () => {
   const rig = await load();
   const ends = rig.joints.filter((j) => j.isEndSite);
-  assert.deepEqual(ends.map((j) => j.name).sort(), ['mixamorig:HeadTop_End_End', 'mixamorig:LeftHand_End',
-    'mixamorig:LeftToe_End_End', 'mixamorig:RightHand_End', 'mixamorig:RightToe_End_End']);
+  assert.deepEqual(ends.map((j) => j.name).sort(), [
+    'mixamorig:HeadTop_End_End',
+    'mixamorig:LeftHand_End',
+    'mixamorig:LeftToe_End_End',
+    'mixamorig:RightHand_End',
+    'mixamorig:RightToe_End_End',
+  ]);
   const top = ends.find((j) => j.name === 'mixamorig:HeadTop_End_End');
   const design = DESIGN.joints.find((d) => d.name === 'mixamorig:HeadTop_End');
   assert.ok(dist(top.restWorld.position, design.tail) < MM);
@@ -66,10 +80,15 @@ test('mixamo-apose.bvh: restLocal composes to restWorld and the arm frames are t
   const rig = await load();
   const world = [];
   rig.joints.forEach((j, i) => {
-    const local = new Matrix4().compose(new Vector3(...j.restLocal.position), new Quaternion(...j.restLocal.quaternion),
-      new Vector3(1, 1, 1));
+    const local = new Matrix4().compose(
+      new Vector3(...j.restLocal.position),
+      new Quaternion(...j.restLocal.quaternion),
+      new Vector3(1, 1, 1),
+    );
     world[i] = j.parent < 0 ? local : world[j.parent].clone().multiply(local);
-    const p = new Vector3(), q = new Quaternion(), s = new Vector3();
+    const p = new Vector3(),
+      q = new Quaternion(),
+      s = new Vector3();
     world[i].decompose(p, q, s);
     assert.ok(dist(p.toArray(), j.restWorld.position) < 1e-9, j.name);
     assert.ok(Math.abs(Math.abs(q.dot(new Quaternion(...j.restWorld.quaternion))) - 1) < 1e-9, j.name);

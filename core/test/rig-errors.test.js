@@ -74,7 +74,10 @@ test('snake.glb: a skeleton that is not a humanoid still reads (the mapping refu
   const rig = await readRig(bytes('snake.glb'), { file: 'snake.glb' });
   assert.equal(rig.joints.length, 12);
   assert.equal(rig.joints.filter((j) => j.parent === -1).length, 1);
-  assert.ok(rig.joints.every((j, i) => j.parent === i - 1), 'one chain, no branches');
+  assert.ok(
+    rig.joints.every((j, i) => j.parent === i - 1),
+    'one chain, no branches',
+  );
 });
 
 test('a 300,000-vertex GLB is refused quickly with the vertex limit; a raised limit reads it', async () => {
@@ -88,8 +91,11 @@ test('a 300,000-vertex GLB is refused quickly with the vertex limit; a raised li
     const e = await failure(u8, 'big.glb');
     const ms = performance.now() - t;
     assert.equal(e.code, 'too-many-vertices');
-    assert.equal(e.message, `big.glb has 300000 vertices; the limit is ${RIG_LIMITS.maxVertices}: ` +
-      'decimate the mesh (a retarget target needs a few thousand)');
+    assert.equal(
+      e.message,
+      `big.glb has 300000 vertices; the limit is ${RIG_LIMITS.maxVertices}: ` +
+        'decimate the mesh (a retarget target needs a few thousand)',
+    );
     assert.ok(ms < 500, `refused in ${ms.toFixed(0)} ms, before decoding the mesh`);
     const rig = await readRig(u8, { file: 'big.glb', maxVertices: 400_000 });
     assert.equal(rig.mesh.positions.length / 3, 300_000);
@@ -109,7 +115,10 @@ test('a small limit applies to FBX meshes too, binary and ASCII, before the load
   }
   // the count comes from the Geometry's array header, not from a parse
   const { readFBXHeader } = await import('../formats/fbx-header.js');
-  assert.deepEqual(readFBXHeader(bytes('vrm.fbx')).geometries.map((g) => g.vertices), [1040]);
+  assert.deepEqual(
+    readFBXHeader(bytes('vrm.fbx')).geometries.map((g) => g.vertices),
+    [1040],
+  );
 });
 
 for (const source of ['mixamo.glb', 'vrm.fbx', 'mixamo-apose.bvh']) {
@@ -125,7 +134,10 @@ for (const source of ['mixamo.glb', 'vrm.fbx', 'mixamo-apose.bvh']) {
 test('garbage bytes: damaged for a rig extension, unsupported for any other', async () => {
   const noise = new Uint8Array(4096);
   let x = 12345;
-  for (let i = 0; i < noise.length; i++) { x = (x * 1103515245 + 12345) >>> 0; noise[i] = x >>> 24; }
+  for (let i = 0; i < noise.length; i++) {
+    x = (x * 1103515245 + 12345) >>> 0;
+    noise[i] = x >>> 24;
+  }
   for (const file of ['hero.glb', 'hero.fbx', 'hero.bvh', 'hero.gltf']) {
     const e = await failure(noise, file);
     assert.equal(e.code, 'damaged');
@@ -138,11 +150,16 @@ test('garbage bytes: damaged for a rig extension, unsupported for any other', as
 test('a GLB whose JSON is broken, and a glTF that needs a second file, are refused', async () => {
   const glb = bytes('mixamo.glb');
   const broken = glb.slice();
-  broken[22] = 0x7b; broken[23] = 0x7b; // '{{' inside the JSON chunk
+  broken[22] = 0x7b;
+  broken[23] = 0x7b; // '{{' inside the JSON chunk
   assert.equal((await failure(broken, 'broken.glb')).code, 'damaged');
-  const external = new TextEncoder().encode(JSON.stringify({
-    asset: { version: '2.0' }, buffers: [{ uri: 'body.bin', byteLength: 10 }], nodes: [{ name: 'a' }],
-  }));
+  const external = new TextEncoder().encode(
+    JSON.stringify({
+      asset: { version: '2.0' },
+      buffers: [{ uri: 'body.bin', byteLength: 10 }],
+      nodes: [{ name: 'a' }],
+    }),
+  );
   const e = await failure(external, 'hero.gltf');
   assert.equal(e.code, 'unsupported');
   assert.match(e.message, /external file "body\.bin"/);

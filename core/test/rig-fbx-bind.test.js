@@ -13,7 +13,7 @@ import { fbxToAscii } from '../../scripts/fbx-to-ascii.mjs';
 
 const FILE = fileURLToPath(new URL('../../tests/fixtures/rigs/rigify.fbx', import.meta.url));
 
-test('rigify.fbx with the hand moved off its bind pose: a warning, and the hand\'s skin follows the bone', async () => {
+test("rigify.fbx with the hand moved off its bind pose: a warning, and the hand's skin follows the bone", async () => {
   const bytes = new Uint8Array(readFileSync(FILE));
   const lines = fbxToAscii(bytes).split('\n');
   const model = lines.findIndex((l) => l.includes('"Model::DEF-hand.L", "LimbNode"'));

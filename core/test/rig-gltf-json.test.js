@@ -23,14 +23,19 @@ function split(u8) {
 /** A GLB from JSON and a binary chunk (both padded to 4 bytes as the format requires). */
 function join(json, bin) {
   const text = new TextEncoder().encode(JSON.stringify(json));
-  const jl = (text.length + 3) & ~3, bl = (bin.length + 3) & ~3;
+  const jl = (text.length + 3) & ~3,
+    bl = (bin.length + 3) & ~3;
   const out = new Uint8Array(28 + jl + bl);
   const dv = new DataView(out.buffer);
-  dv.setUint32(0, 0x46546c67, true); dv.setUint32(4, 2, true); dv.setUint32(8, out.length, true);
-  dv.setUint32(12, jl, true); dv.setUint32(16, 0x4e4f534a, true);
+  dv.setUint32(0, 0x46546c67, true);
+  dv.setUint32(4, 2, true);
+  dv.setUint32(8, out.length, true);
+  dv.setUint32(12, jl, true);
+  dv.setUint32(16, 0x4e4f534a, true);
   out.fill(0x20, 20, 20 + jl);
   out.set(text, 20);
-  dv.setUint32(20 + jl, bl, true); dv.setUint32(24 + jl, 0x004e4942, true);
+  dv.setUint32(20 + jl, bl, true);
+  dv.setUint32(24 + jl, 0x004e4942, true);
   out.set(bin, 28 + jl);
   return out;
 }
@@ -79,7 +84,8 @@ test('a textured GLB (an embedded PNG, a material) reads in Node, as the untextu
   const png = Buffer.from(PNG, 'base64');
   const at = (bin.length + 3) & ~3;
   const both = new Uint8Array(at + png.length);
-  both.set(bin); both.set(png, at);
+  both.set(bin);
+  both.set(png, at);
   json.bufferViews.push({ buffer: 0, byteOffset: at, byteLength: png.length });
   json.buffers[0].byteLength = both.length;
   json.images = [{ bufferView: json.bufferViews.length - 1, mimeType: 'image/png' }];
@@ -100,8 +106,11 @@ test('a Draco-compressed glTF is refused with a reason, not a loader crash', asy
   json.extensionsRequired = ['KHR_draco_mesh_compression'];
   await assert.rejects(readRig(join(json, bin), { file: 'draco.glb' }), (e) => {
     assert.equal(e.code, 'unsupported');
-    assert.equal(e.message, 'draco.glb uses KHR_draco_mesh_compression, which the character reader cannot decode: ' +
-      'export it uncompressed');
+    assert.equal(
+      e.message,
+      'draco.glb uses KHR_draco_mesh_compression, which the character reader cannot decode: ' +
+        'export it uncompressed',
+    );
     return true;
   });
 });
@@ -117,7 +126,10 @@ test('two skinned meshes on one skeleton are merged into one mesh, indices offse
   assert.equal(two.mesh.positions.length / 3, 2 * n);
   assert.deepEqual(two.mesh.positions.subarray(3 * n), one.mesh.positions);
   const second = Array.from(two.mesh.indices.subarray(one.mesh.indices.length));
-  assert.deepEqual(second, Array.from(one.mesh.indices, (i) => i + n));
+  assert.deepEqual(
+    second,
+    Array.from(one.mesh.indices, (i) => i + n),
+  );
   assert.deepEqual(two.mesh.skinIndex.subarray(4 * n), one.mesh.skinIndex);
 });
 
@@ -129,8 +141,10 @@ test('a glTF with no skin at all: its node tree is the skeleton, with a warning'
   assert.equal(rig.joints.length, 26);
   assert.equal(rig.joints[0].name, 'bones_only');
   assert.equal(rig.joints.find((j) => j.name === 'mixamorig:Hips').parent, 0);
-  assert.deepEqual(rig.warnings, ['the file has no skin: its node tree of 26 nodes is taken as the skeleton',
-    'the file has no mesh: only the skeleton is read']);
+  assert.deepEqual(rig.warnings, [
+    'the file has no skin: its node tree of 26 nodes is taken as the skeleton',
+    'the file has no mesh: only the skeleton is read',
+  ]);
   const mixamo = await readRig(glb('mixamo.glb'), { file: 'mixamo.glb' });
   const hand = (r) => r.joints.find((j) => j.name === 'mixamorig:LeftHand').restWorld.position;
   assert.deepEqual(hand(rig), hand(mixamo));
@@ -138,9 +152,12 @@ test('a glTF with no skin at all: its node tree is the skeleton, with a warning'
 
 test('a glTF 1.0 file and a glTF with nodes but no scene are refused with their reasons', async () => {
   const old = new TextEncoder().encode(JSON.stringify({ asset: { version: '1.0' }, nodes: [{}] }));
-  await assert.rejects(readRig(old, { file: 'old.gltf' }), (e) => e.code === 'unsupported' &&
-    e.message === 'old.gltf is a glTF 1.0 file (glTF 2.0 is supported)');
+  await assert.rejects(
+    readRig(old, { file: 'old.gltf' }),
+    (e) => e.code === 'unsupported' && e.message === 'old.gltf is a glTF 1.0 file (glTF 2.0 is supported)',
+  );
   const { json, bin } = split(glb('snake.glb'));
-  delete json.scenes; delete json.scene;
+  delete json.scenes;
+  delete json.scene;
   await assert.rejects(readRig(join(json, bin), { file: 'unseen.glb' }), (e) => e.code === 'no-skeleton');
 });

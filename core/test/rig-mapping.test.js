@@ -13,8 +13,8 @@ import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
 import { mannequinRig, mixamoRig, rigifyRig, stripNames, turnedStripped, vrmRig } from './rig-tables.js';
 
 const source = parseBVH(fs.readFileSync(cmuFiles()[0], 'utf8'), { file: 'a.bvh', name: 'A' });
-const mirror = (slots) => slots.replace(/left/g, 'right').replace(/Left/g, 'Right').replace(/_l\b/g, '_r')
-  .replace(/\.L\b/g, '.R');
+const mirror = (slots) =>
+  slots.replace(/left/g, 'right').replace(/Left/g, 'Right').replace(/_l\b/g, '_r').replace(/\.L\b/g, '.R');
 
 // slot=targetJoint for the trunk and the left side; the right side is the mirror image
 const EXPECTED = {
@@ -47,10 +47,23 @@ const EXPECTED = {
   ].join(' '),
 };
 // the source joint each slot takes (CMU names); chain joints between the ends take none
-const SLOT_SOURCE = { hips: 'Hips', head: 'Head', headEnd: 'Head_End', neck0: 'Neck1', leftShoulder: 'LeftShoulder',
-  leftUpperArm: 'LeftArm', leftForearm: 'LeftForeArm', leftHand: 'LeftHand', leftIndex1: 'LeftHandIndex1',
-  leftThumb1: 'LThumb', leftThigh: 'LeftUpLeg', leftShin: 'LeftLeg', leftFoot: 'LeftFoot', leftToe: 'LeftToeBase',
-  leftToeEnd: 'LeftToeBase_End' };
+const SLOT_SOURCE = {
+  hips: 'Hips',
+  head: 'Head',
+  headEnd: 'Head_End',
+  neck0: 'Neck1',
+  leftShoulder: 'LeftShoulder',
+  leftUpperArm: 'LeftArm',
+  leftForearm: 'LeftForeArm',
+  leftHand: 'LeftHand',
+  leftIndex1: 'LeftHandIndex1',
+  leftThumb1: 'LThumb',
+  leftThigh: 'LeftUpLeg',
+  leftShin: 'LeftLeg',
+  leftFoot: 'LeftFoot',
+  leftToe: 'LeftToeBase',
+  leftToeEnd: 'LeftToeBase_End',
+};
 
 // the fixture rigs (tests/fixtures/rigs, made in Blender), as readRig gives them
 const FIXTURE_EXPECTED = {
@@ -80,14 +93,22 @@ const FIXTURE_EXPECTED = {
     'leftShin=leftLowerLeg leftFoot=leftFoot leftToe=leftToes',
   ].join(' '),
 };
-const fixture = (name, ext = 'glb') => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.${ext}`),
-  { file: `${name}.${ext}` });
+const fixture = (name, ext = 'glb') =>
+  readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.${ext}`), { file: `${name}.${ext}` });
 
-const slotsOf = (mapping) => Object.entries(mapping.joints).filter(([, e]) => e.slot)
-  .map(([n, e]) => `${e.slot}=${n}`).sort();
+const slotsOf = (mapping) =>
+  Object.entries(mapping.joints)
+    .filter(([, e]) => e.slot)
+    .map(([n, e]) => `${e.slot}=${n}`)
+    .sort();
 
 function checkSlots(m, expected, label) {
-  const want = [...expected.split(' '), ...mirror(expected).split(' ').filter((x) => /^right/.test(x))].sort();
+  const want = [
+    ...expected.split(' '),
+    ...mirror(expected)
+      .split(' ')
+      .filter((x) => /^right/.test(x)),
+  ].sort();
   assert.deepEqual(slotsOf(m), want, label);
   for (const [slot, src] of Object.entries(SLOT_SOURCE)) {
     const e = Object.values(m.joints).find((x) => x.slot === slot);
@@ -129,15 +150,23 @@ test('name rules: twist and helper bones follow their parent', () => {
 test('the capture skeleton maps onto itself joint for joint', () => {
   const m = autoMap(source, rigFromCharacter(source));
   for (const j of source.joints) assert.equal(m.joints[j.name].source, j.name, j.name);
-  assert.deepEqual(Array.from(validateMapping(m, source, rigFromCharacter(source))), source.joints.map((_, i) => i));
+  assert.deepEqual(
+    Array.from(validateMapping(m, source, rigFromCharacter(source))),
+    source.joints.map((_, i) => i),
+  );
 });
 
 test('topology fallback: names stripped (and the rig facing -Z), the same slots', async () => {
   const rigs = [mixamoRig(), mannequinRig(), await fixture('mixamo'), await fixture('mannequin'), await fixture('vrm')];
-  for (const [rig, strip] of rigs.flatMap((r) => [[r, stripNames], [r, turnedStripped]])) {
-    const named = autoMap(source, rig), stripped = autoMap(source, strip(rig));
+  for (const [rig, strip] of rigs.flatMap((r) => [
+    [r, stripNames],
+    [r, turnedStripped],
+  ])) {
+    const named = autoMap(source, rig),
+      stripped = autoMap(source, strip(rig));
     const byIndex = (m) => Object.values(m.joints).map((e) => e.source);
-    const namedSrc = byIndex(named), strippedSrc = byIndex(stripped);
+    const namedSrc = byIndex(named),
+      strippedSrc = byIndex(stripped);
     let compared = 0;
     Object.values(named.joints).forEach((e, i) => {
       // the slots the skeleton itself says: trunk and limbs (not fingers and tips, which need names)
@@ -151,9 +180,15 @@ test('topology fallback: names stripped (and the rig facing -Z), the same slots'
 });
 
 test('a non-humanoid target is refused, naming what is missing', async () => {
-  const snake = makeRig('snake', [['a', null, [0, 0.1, 0]], ['b', 'a', [0, 0.1, 0.5]], ['c', 'b', [0, 0.1, 1]]]);
-  assert.throws(() => autoMap(source, snake),
-    /the target snake is not a humanoid skeleton: found no hips, spine, head, leftThigh.*two leg chains/);
+  const snake = makeRig('snake', [
+    ['a', null, [0, 0.1, 0]],
+    ['b', 'a', [0, 0.1, 0.5]],
+    ['c', 'b', [0, 0.1, 1]],
+  ]);
+  assert.throws(
+    () => autoMap(source, snake),
+    /the target snake is not a humanoid skeleton: found no hips, spine, head, leftThigh.*two leg chains/,
+  );
   const oneLeg = mixamoRig();
   oneLeg.joints = oneLeg.joints.filter((j) => !/Right(UpLeg|Leg|Foot|Toe)/.test(j.name));
   const keep = new Map(mixamoRig().joints.map((j, i) => [i, j.name]));
@@ -163,10 +198,13 @@ test('a non-humanoid target is refused, naming what is missing', async () => {
   assert.throws(() => autoMap(source, { name: 'empty', joints: [] }), /no skeleton/);
   const snakeFixture = await fixture('snake');
   assert.throws(() => autoMap(source, snakeFixture), /the target snake is not a humanoid skeleton: found no hips/);
-  for (const ext of ['glb', 'fbx']) { // four legs and a tail: legs, but no arms and hands
+  for (const ext of ['glb', 'fbx']) {
+    // four legs and a tail: legs, but no arms and hands
     const quadruped = await fixture('quadruped', ext);
-    assert.throws(() => autoMap(source, quadruped),
-      /the target quadruped is not a humanoid skeleton: found no .*leftHand/);
+    assert.throws(
+      () => autoMap(source, quadruped),
+      /the target quadruped is not a humanoid skeleton: found no .*leftHand/,
+    );
   }
 });
 
@@ -177,8 +215,10 @@ test('validateMapping names joints that do not exist and reversed pairs', () => 
   const bad = structuredClone(m);
   bad.joints['mixamorig:Tail'] = { source: 'Hips' };
   bad.joints['mixamorig:LeftArm'].source = 'LeftWing';
-  assert.throws(() => validateMapping(bad, source, rig), (e) => /no target joint 'mixamorig:Tail'/.test(e.message)
-    && /no source joint 'LeftWing'/.test(e.message));
+  assert.throws(
+    () => validateMapping(bad, source, rig),
+    (e) => /no target joint 'mixamorig:Tail'/.test(e.message) && /no source joint 'LeftWing'/.test(e.message),
+  );
   const swapped = structuredClone(m);
   swapped.joints['mixamorig:LeftArm'].source = 'LeftHand';
   swapped.joints['mixamorig:LeftHand'].source = 'LeftArm';
@@ -189,12 +229,28 @@ test('validateMapping names joints that do not exist and reversed pairs', () => 
 });
 
 test('side conventions: Left, L_, .L, _l, l_ and camelCase, and names without a side', () => {
-  const left = ['LeftArm', 'L_Arm', 'upper_arm.L', 'upperarm_l', 'l_arm', 'leftUpperArm', 'LThumb', 'Arm_L', 'arm.l',
-    'J_Bip_L_UpperArm', 'mixamorig:LeftArm', 'DEF-upper_arm.L', 'Bip01 L UpperArm'];
+  const left = [
+    'LeftArm',
+    'L_Arm',
+    'upper_arm.L',
+    'upperarm_l',
+    'l_arm',
+    'leftUpperArm',
+    'LThumb',
+    'Arm_L',
+    'arm.l',
+    'J_Bip_L_UpperArm',
+    'mixamorig:LeftArm',
+    'DEF-upper_arm.L',
+    'Bip01 L UpperArm',
+  ];
   for (const n of left) {
     assert.equal(splitSide(n).side, 'left', n);
-    const right = n.replace(/Left/, 'Right').replace(/left/, 'right')
-      .replace(/\bL\b|(?<=_)L|L(?=[_A-Z])|(?<=\.)L/, 'R').replace(/_l$|\.l$|^l_/, (m) => m.replace('l', 'r'));
+    const right = n
+      .replace(/Left/, 'Right')
+      .replace(/left/, 'right')
+      .replace(/\bL\b|(?<=_)L|L(?=[_A-Z])|(?<=\.)L/, 'R')
+      .replace(/_l$|\.l$|^l_/, (m) => m.replace('l', 'r'));
     assert.equal(splitSide(right).side, 'right', right);
   }
   for (const n of ['LowerBack', 'Lower_Leg', 'pelvis', 'spine_01', 'Head', 'neck']) {

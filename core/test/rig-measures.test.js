@@ -6,14 +6,20 @@ import { boneErrorPct, contactErrorMm, footSlideMm, penetrationMaxMm } from '../
 
 // character 0: vertices 0-1 (a bone along y), character 1: vertices 2-3, 0.2 m away in x
 function input(frames) {
-  const V = 4, positions = new Float64Array(frames * V * 3);
+  const V = 4,
+    positions = new Float64Array(frames * V * 3);
   for (let f = 0; f < frames; f++) {
     positions.set([0, 0, 0, 0, 1, 0, 0.2, 0, 0, 0.2, 1, 0], f * V * 3);
   }
   return {
-    frames, vertices: V, positions, vertexCharacter: Int32Array.of(0, 0, 1, 1),
-    bones: [{ a: 0, b: 1, character: 0, segment: 0, radius: 0.05, lengthScale: 1.1 },
-      { a: 2, b: 3, character: 1, segment: 0, radius: 0.12, lengthScale: 1 }],
+    frames,
+    vertices: V,
+    positions,
+    vertexCharacter: Int32Array.of(0, 0, 1, 1),
+    bones: [
+      { a: 0, b: 1, character: 0, segment: 0, radius: 0.05, lengthScale: 1.1 },
+      { a: 2, b: 3, character: 1, segment: 0, radius: 0.12, lengthScale: 1 },
+    ],
   };
 }
 
@@ -29,7 +35,7 @@ test('contact error: the mean change of inter-character distances under 0.25 m, 
   assert.equal(contactErrorMm(inp, moved).contactPairFrames, 3);
 });
 
-test('bone error against lengthScale x reference x the settings\' scales', () => {
+test("bone error against lengthScale x reference x the settings' scales", () => {
   const inp = input(1);
   const [c0, c1] = boneErrorPct(inp, inp.positions);
   assert.ok(Math.abs(c0.meanPct - (0.1 / 1.1) * 100) < 1e-9); // target 1.1 m, length 1 m
@@ -43,7 +49,9 @@ test('bone error against lengthScale x reference x the settings\' scales', () =>
 test('foot slide: the largest horizontal drift from the phase start, vertical motion ignored', () => {
   const inp = input(3);
   const p = Float64Array.from(inp.positions);
-  p[(1 * 4 + 0) * 3] += 0.003; p[(2 * 4 + 0) * 3 + 2] += 0.004; p[(2 * 4 + 0) * 3 + 1] += 0.5;
+  p[(1 * 4 + 0) * 3] += 0.003;
+  p[(2 * 4 + 0) * 3 + 2] += 0.004;
+  p[(2 * 4 + 0) * 3 + 1] += 0.5;
   const r = footSlideMm(inp, p, [[0, 0, 2]]);
   assert.ok(Math.abs(r.footSlideMaxMm - 4) < 1e-9 && Math.abs(r.footSlideMm - 4) < 1e-9, JSON.stringify(r));
 });

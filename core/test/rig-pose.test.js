@@ -17,8 +17,8 @@ import { cmuFiles, repoRoot } from '../../tests/data-dir.js';
 
 const source = parseBVH(fs.readFileSync(cmuFiles()[0], 'utf8'), { file: 'a.bvh', name: 'A' });
 const scene = makeScene([source]);
-const fixture = (name) => readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.glb`),
-  { file: `${name}.glb` });
+const fixture = (name) =>
+  readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/${name}.glb`), { file: `${name}.glb` });
 const setup = (rig, opts = {}) => {
   const targetToSource = validateMapping(autoMap(source, rig), source, rig);
   const end = opts.end ?? scene.frameCount - 1;
@@ -42,13 +42,19 @@ test('lengthScale: 1 on every bone for the capture itself', () => {
 test('lengthScale: the rig rest distance over the capture bone, through twist bones; fingers inherit', async () => {
   const rig = await fixture('mannequin');
   const { input } = setup(rig, { end: 20 });
-  const P = rigRestPose(rig).positions, name = (n) => rig.joints.findIndex((j) => j.name === n);
+  const P = rigRestPose(rig).positions,
+    name = (n) => rig.joints.findIndex((j) => j.name === n);
   const d = (a, b) => Math.hypot(...minus(at(P, 3 * name(a)), at(P, 3 * name(b))));
   const capture = (j) => Math.hypot(...source.joints[j].offset) * source.unitMeters;
   const bone = (n) => input.bones.find((b) => source.joints[b.joint].name === n);
-  const want = { LeftForeArm: d('upperarm_l', 'lowerarm_l'), LeftHand: d('lowerarm_l', 'hand_l'),
-    LeftLeg: d('thigh_l', 'calf_l'), RightFoot: d('calf_r', 'foot_r'), LeftArm: d('spine_03', 'upperarm_l'),
-    Head: d('neck_01', 'head') };
+  const want = {
+    LeftForeArm: d('upperarm_l', 'lowerarm_l'),
+    LeftHand: d('lowerarm_l', 'hand_l'),
+    LeftLeg: d('thigh_l', 'calf_l'),
+    RightFoot: d('calf_r', 'foot_r'),
+    LeftArm: d('spine_03', 'upperarm_l'),
+    Head: d('neck_01', 'head'),
+  };
   for (const [n, m] of Object.entries(want)) {
     const b = bone(n);
     const got = b.lengthScale * capture(b.joint);
@@ -58,7 +64,8 @@ test('lengthScale: the rig rest distance over the capture bone, through twist bo
   assert.equal(bone('LeftHandIndex1').lengthScale, bone('LeftHand').lengthScale);
   // capsule radii the skin does not give (capture fingers) scale with the rig's height against the capture's
   const ref = buildSolverInput(scene, { fps: 30, end: 20 });
-  const lt = input.lengthTargets[0], k = lt.heightRatio;
+  const lt = input.lengthTargets[0],
+    k = lt.heightRatio;
   assert.ok(Math.abs(k - 1) > 0.01, `height ratio ${k}`);
   let unskinned = 0;
   input.bones.forEach((b, i) => {
@@ -74,9 +81,11 @@ for (const name of ['mannequin', 'rigify', 'mixamo', 'vrm']) {
     const rig = await fixture(name);
     const { input, tr, targetToSource } = setup(rig);
     const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], floorY: input.floorY });
-    const J = rig.joints.length, S = source.joints.length;
+    const J = rig.joints.length,
+      S = source.joints.length;
     const p = new Float64Array(3 * S);
-    let worst = 0, checked = 0;
+    let worst = 0,
+      checked = 0;
     for (let f = 0; f < input.frames; f++) {
       forwardKinematics(source, Math.round(input.frameMap[f]), p);
       rig.joints.forEach((_, t) => {
@@ -95,9 +104,13 @@ for (const name of ['mannequin', 'rigify', 'mixamo', 'vrm']) {
 
 /** The capture's own skeleton in an A-pose (arms 45 degrees down) with its joint axes turned at random. */
 function aPoseCapture() {
-  const base = rigFromCharacter(source), P = rigRestPose(base).positions;
+  const base = rigFromCharacter(source),
+    P = rigRestPose(base).positions;
   let seed = 7;
-  const rnd = () => { seed = (seed * 16807) % 2147483647; return seed / 2147483647 - 0.5; };
+  const rnd = () => {
+    seed = (seed * 16807) % 2147483647;
+    return seed / 2147483647 - 0.5;
+  };
   const under = (j, root) => {
     for (let x = j; x >= 0; x = base.joints[x].parent) if (x === root) return true;
     return false;
@@ -107,21 +120,30 @@ function aPoseCapture() {
     let q = at(P, 3 * i);
     pivots.forEach((pv, s) => {
       if (!under(i, pv) || i === pv) return;
-      const c = at(P, 3 * pv), a = ((s === 0 ? -45 : 45) * Math.PI) / 180, x = q[0] - c[0], y = q[1] - c[1];
+      const c = at(P, 3 * pv),
+        a = ((s === 0 ? -45 : 45) * Math.PI) / 180,
+        x = q[0] - c[0],
+        y = q[1] - c[1];
       q = [c[0] + x * Math.cos(a) - y * Math.sin(a), c[1] + x * Math.sin(a) + y * Math.cos(a), q[2]];
     });
-    const r = [rnd(), rnd(), rnd(), rnd() + 1], n = Math.hypot(...r);
+    const r = [rnd(), rnd(), rnd(), rnd() + 1],
+      n = Math.hypot(...r);
     return [j.name, j.parent < 0 ? null : base.joints[j.parent].name, q, r.map((v) => v / n)];
   });
   return makeRig('capture-apose', rows);
 }
 
-test('solved path: an A-pose rig with the capture\'s lengths lands on the solved positions', () => {
+test("solved path: an A-pose rig with the capture's lengths lands on the solved positions", () => {
   const rig = aPoseCapture();
   const { input, tr, targetToSource } = setup(rig);
-  const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], positions: input.positions,
-    vertices: input.vertices });
-  const J = rig.joints.length, j2v = input.vertexInfo.jointToVertex[0];
+  const m = rigMotion(tr, {
+    frames: input.frames,
+    refFrameOf: (f) => input.frameMap[f],
+    positions: input.positions,
+    vertices: input.vertices,
+  });
+  const J = rig.joints.length,
+    j2v = input.vertexInfo.jointToVertex[0];
   let worst = 0;
   for (let f = 0; f < input.frames; f++) {
     targetToSource.forEach((s, t) => {
@@ -142,7 +164,7 @@ test('solved path: an A-pose rig with the capture\'s lengths lands on the solved
   }
 });
 
-test('capsule radii from the skin: the fixtures\' limb tubes as Blender made them', async () => {
+test("capsule radii from the skin: the fixtures' limb tubes as Blender made them", async () => {
   const truth = JSON.parse(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/rigs.json`, 'utf8'));
   for (const name of ['mixamo', 'mannequin', 'rigify', 'vrm']) {
     const rig = await fixture(name);
@@ -150,8 +172,17 @@ test('capsule radii from the skin: the fixtures\' limb tubes as Blender made the
     const lt = input.lengthTargets[0];
     const tube = new Map(truth[name].joints.map((j) => [j.name, j.radius]));
     let checked = 0;
-    const limbs = ['LeftLeg', 'LeftFoot', 'RightLeg', 'RightFoot', 'LeftForeArm', 'LeftHand', 'RightForeArm',
-      'RightHand', 'Head'];
+    const limbs = [
+      'LeftLeg',
+      'LeftFoot',
+      'RightLeg',
+      'RightFoot',
+      'LeftForeArm',
+      'LeftHand',
+      'RightForeArm',
+      'RightHand',
+      'Head',
+    ];
     for (const n of limbs) {
       const j = source.joints.findIndex((x) => x.name === n);
       const s = lt.segments[lt.segmentOfJoint.get(j)];
@@ -169,25 +200,37 @@ test('capsule radii from the skin: the fixtures\' limb tubes as Blender made the
   input.bones.forEach((b, i) => assert.ok(Math.abs(b.radius - ref.bones[i].radius) < 1e-12));
 });
 
-test('limb IK: the rig\'s ankles and wrists land on solved ones the rig can reach', () => {
+test("limb IK: the rig's ankles and wrists land on solved ones the rig can reach", () => {
   const rig = aPoseCapture();
   const { input, tr, targetToSource } = setup(rig, { end: 60 });
   // every solved ankle and wrist 2 cm closer to its hip or shoulder: reachable, off the rig's plain aim
-  const positions = Float64Array.from(input.positions), V = input.vertices, j2v = input.vertexInfo.jointToVertex[0];
+  const positions = Float64Array.from(input.positions),
+    V = input.vertices,
+    j2v = input.vertexInfo.jointToVertex[0];
   const names = (n) => source.joints.findIndex((j) => j.name === n);
-  const ends = [['LeftUpLeg', 'LeftFoot'], ['RightUpLeg', 'RightFoot'], ['LeftArm', 'LeftHand'],
-    ['RightArm', 'RightHand']];
+  const ends = [
+    ['LeftUpLeg', 'LeftFoot'],
+    ['RightUpLeg', 'RightFoot'],
+    ['LeftArm', 'LeftHand'],
+    ['RightArm', 'RightHand'],
+  ];
   for (let f = 0; f < input.frames; f++) {
     for (const [root, end] of ends) {
-      const r = (f * V + j2v[names(root)]) * 3, e = (f * V + j2v[names(end)]) * 3;
+      const r = (f * V + j2v[names(root)]) * 3,
+        e = (f * V + j2v[names(end)]) * 3;
       const d = Math.hypot(...minus(at(positions, e), at(positions, r)));
       for (let k = 0; k < 3; k++) positions[e + k] -= ((positions[e + k] - positions[r + k]) / d) * 0.02;
     }
   }
   const J = rig.joints.length;
   const error = (limbIK) => {
-    const m = rigMotion(tr, { frames: input.frames, refFrameOf: (f) => input.frameMap[f], positions, vertices: V,
-      limbIK });
+    const m = rigMotion(tr, {
+      frames: input.frames,
+      refFrameOf: (f) => input.frameMap[f],
+      positions,
+      vertices: V,
+      limbIK,
+    });
     let worst = 0;
     for (let f = 0; f < input.frames; f++) {
       for (const [, end] of ends) {

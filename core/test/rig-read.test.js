@@ -57,14 +57,19 @@ for (const name of [...HUMANOIDS, 'snake', 'quadruped']) {
 
     test(`${name}.${ext}: restLocal composes to restWorld; inverseBind inverts it`, async () => {
       const rig = await load(`${name}.${ext}`);
-      const p = new Vector3(), q = new Quaternion(), s = new Vector3();
+      const p = new Vector3(),
+        q = new Quaternion(),
+        s = new Vector3();
       rig.joints.forEach((joint, j) => {
         composed(rig, j).decompose(p, q, s);
         assert.ok(dist(p.toArray(), joint.restWorld.position) < 1e-6, `${joint.name} position`);
         const turn = Math.abs(q.dot(new Quaternion(...joint.restWorld.quaternion)));
         assert.ok(Math.abs(turn - 1) < 1e-6, `${joint.name} turn`);
-        const w = new Matrix4().compose(new Vector3(...joint.restWorld.position),
-          new Quaternion(...joint.restWorld.quaternion), new Vector3(1, 1, 1));
+        const w = new Matrix4().compose(
+          new Vector3(...joint.restWorld.position),
+          new Quaternion(...joint.restWorld.quaternion),
+          new Vector3(1, 1, 1),
+        );
         const product = w.multiply(new Matrix4().fromArray(rig.mesh.inverseBind, 16 * j)).elements;
         const identity = new Matrix4().elements;
         product.forEach((v, k) => assert.ok(Math.abs(v - identity[k]) < 1e-5, `${joint.name} inverseBind`));
@@ -83,18 +88,23 @@ for (const name of [...HUMANOIDS, 'snake', 'quadruped']) {
       assert.equal(mesh.inverseBind.length, 16 * joints.length);
       let blended = 0;
       for (let v = 0; v < n; v++) {
-        let sum = 0, used = 0;
+        let sum = 0,
+          used = 0;
         for (let k = 0; k < 4; k++) {
           const w = mesh.skinWeight[4 * v + k];
           sum += w;
-          if (w > 0) { used++; assert.ok(mesh.skinIndex[4 * v + k] < joints.length, 'skin index is a joint'); }
+          if (w > 0) {
+            used++;
+            assert.ok(mesh.skinIndex[4 * v + k] < joints.length, 'skin index is a joint');
+          }
         }
         assert.ok(Math.abs(sum - 1) < 1e-6, `vertex ${v} weights sum to ${sum}`);
         if (used > 1) blended++;
       }
       assert.ok(blended > 0, 'some vertices blend two joints (the weights were carried, not flattened)');
       for (const i of mesh.indices) assert.ok(i < n);
-      let lo = Infinity, hi = -Infinity;
+      let lo = Infinity,
+        hi = -Infinity;
       for (let v = 0; v < n; v++) {
         lo = Math.min(lo, mesh.positions[3 * v + 1]);
         hi = Math.max(hi, mesh.positions[3 * v + 1]);
@@ -136,10 +146,14 @@ for (const name of [...HUMANOIDS, 'snake', 'quadruped']) {
 }
 
 function segmentDistance(p, a, b) {
-  const ab = [0, 1, 2].map((i) => b[i] - a[i]), ap = [0, 1, 2].map((i) => p[i] - a[i]);
+  const ab = [0, 1, 2].map((i) => b[i] - a[i]),
+    ap = [0, 1, 2].map((i) => p[i] - a[i]);
   const len2 = ab[0] ** 2 + ab[1] ** 2 + ab[2] ** 2;
   const t = len2 > 0 ? Math.max(0, Math.min(1, (ab[0] * ap[0] + ab[1] * ap[1] + ab[2] * ap[2]) / len2)) : 0;
-  return dist(p, [0, 1, 2].map((i) => a[i] + t * ab[i]));
+  return dist(
+    p,
+    [0, 1, 2].map((i) => a[i] + t * ab[i]),
+  );
 }
 
 /** Heights above the ground: the top of the mesh, and the designed joint heights. */
@@ -155,14 +169,15 @@ test('the humanoids have their designed heights and the designed differences bet
   assert.ok(heights.mannequin > 1.84 && heights.rigify < 1.56, 'a tall and a short rig');
   // rigify: short legs, long torso; the hip joint is well below half the height
   const leg = async (name, thigh) => byName(await load(`${name}.fbx`)).get(thigh).restWorld.position[1] / heights[name];
-  assert.ok(await leg('rigify', 'DEF-thigh.L') < 0.46);
-  assert.ok(await leg('mixamo', 'mixamorig:LeftUpLeg') > 0.5);
+  assert.ok((await leg('rigify', 'DEF-thigh.L')) < 0.46);
+  assert.ok((await leg('mixamo', 'mixamorig:LeftUpLeg')) > 0.5);
 });
 
 /** Angle (degrees) of the upper arm below the horizontal, from the shoulder and wrist joints. */
 async function armDrop(file, shoulder, wrist) {
   const j = byName(await load(file));
-  const a = j.get(shoulder).restWorld.position, b = j.get(wrist).restWorld.position;
+  const a = j.get(shoulder).restWorld.position,
+    b = j.get(wrist).restWorld.position;
   return (Math.atan2(a[1] - b[1], Math.hypot(b[0] - a[0], b[2] - a[2])) * 180) / Math.PI;
 }
 
@@ -178,10 +193,14 @@ test('A-pose rigs hold their arms measurably lower than T-pose rigs', async () =
   }
 });
 
-test('the front is +Z and the character\'s left is +X in every format and axis convention', async () => {
+test("the front is +Z and the character's left is +X in every format and axis convention", async () => {
   // mannequin.fbx is Z up, mixamo.fbx centimetres: both must come out the same way round
-  for (const [file, left, toe] of [['mannequin.fbx', 'hand_l', 'ball_l'], ['mixamo.fbx', 'mixamorig:LeftHand',
-    'mixamorig:LeftToeBase'], ['rigify.glb', 'DEF-hand.L', 'DEF-toe.L'], ['vrm.glb', 'leftHand', 'leftToes']]) {
+  for (const [file, left, toe] of [
+    ['mannequin.fbx', 'hand_l', 'ball_l'],
+    ['mixamo.fbx', 'mixamorig:LeftHand', 'mixamorig:LeftToeBase'],
+    ['rigify.glb', 'DEF-hand.L', 'DEF-toe.L'],
+    ['vrm.glb', 'leftHand', 'leftToes'],
+  ]) {
     const j = byName(await load(file));
     assert.ok(j.get(left).restWorld.position[0] > 0.3, `${file}: left hand at +X`);
     assert.ok(j.get(toe).restWorld.position[2] > 0.1, `${file}: toes point to +Z`);
@@ -209,7 +228,10 @@ test('mannequin-ascii.fbx (ASCII FBX 7.4, Z up) reads as the binary mannequin.fb
   assert.match(head, /^; FBX 7\.4\.0 project file/);
   assert.equal(text.source.format, 'fbx');
   assert.deepEqual(text.warnings, []);
-  assert.deepEqual(text.joints.map((j) => [j.name, j.parent]), binary.joints.map((j) => [j.name, j.parent]));
+  assert.deepEqual(
+    text.joints.map((j) => [j.name, j.parent]),
+    binary.joints.map((j) => [j.name, j.parent]),
+  );
   text.joints.forEach((j, i) => {
     assert.ok(dist(j.restWorld.position, binary.joints[i].restWorld.position) < 1e-6, j.name);
   });

@@ -32,7 +32,10 @@ function worstResidual(input, clusters = input.shapeClusters) {
     const P = input.positions.subarray(f * input.vertices * 3, (f + 1) * input.vertices * 3);
     for (const c of clusters) {
       const ds = c.points.map((p) => sub(P, p.vertex, c.root));
-      const R = fitRotation(c.points.map((p) => p.offset), ds);
+      const R = fitRotation(
+        c.points.map((p) => p.offset),
+        ds,
+      );
       c.points.forEach((p, i) => {
         const r = apply(R, p.offset);
         worst = Math.max(worst, Math.hypot(ds[i][0] - r[0], ds[i][1] - r[1], ds[i][2] - r[2]));
@@ -60,12 +63,20 @@ test('a fixture rig: the pelvis holds the legs and the spine, the chest the neck
   const rig = await readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/mixamo.glb`), { file: 'mixamo.glb' });
   const input = setup(rig, 10);
   const vertexOf = (name) => input.vertexInfo.jointToVertex[0][source.joints.findIndex((j) => j.name === name)];
-  const P = rigRestPose(rig).positions, t = (n) => rig.joints.findIndex((j) => j.name === `mixamorig:${n}`);
+  const P = rigRestPose(rig).positions,
+    t = (n) => rig.joints.findIndex((j) => j.name === `mixamorig:${n}`);
   const of = (root) => input.shapeClusters.find((c) => c.root === vertexOf(root));
-  const pelvis = of('Hips'), chest = of('Spine1');
-  assert.deepEqual(new Set(pelvis.points.map((p) => p.vertex)),
-    new Set([vertexOf('LeftUpLeg'), vertexOf('RightUpLeg'), vertexOf('Spine')]));
-  for (const arm of ['LeftArm', 'RightArm']) assert.ok(chest.points.some((p) => p.vertex === vertexOf(arm)), arm);
+  const pelvis = of('Hips'),
+    chest = of('Spine1');
+  assert.deepEqual(
+    new Set(pelvis.points.map((p) => p.vertex)),
+    new Set([vertexOf('LeftUpLeg'), vertexOf('RightUpLeg'), vertexOf('Spine')]),
+  );
+  for (const arm of ['LeftArm', 'RightArm'])
+    assert.ok(
+      chest.points.some((p) => p.vertex === vertexOf(arm)),
+      arm,
+    );
   const leg = pelvis.points.find((p) => p.vertex === vertexOf('LeftUpLeg'));
   const want = sub(P, t('LeftUpLeg'), t('Hips'));
   assert.ok(Math.hypot(...leg.offset.map((x, k) => x - want[k])) < 1e-9);

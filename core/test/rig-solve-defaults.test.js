@@ -6,12 +6,12 @@ import { RIG_WEIGHTS, solveWeights } from '../rig/solve-defaults.js';
 
 const bones = (...scales) => scales.map((lengthScale) => ({ lengthScale }));
 
-test('a rig of the capture\'s own proportions keeps the solver\'s default weights', () => {
+test("a rig of the capture's own proportions keeps the solver's default weights", () => {
   assert.deepEqual(solveWeights({}, bones(1, 1, 1)), {});
   assert.deepEqual(solveWeights({ bone: 8 }, [{}, {}]), { bone: 8 });
 });
 
-test('a rig of other proportions starts from the rig weights; the user\'s override them', () => {
+test("a rig of other proportions starts from the rig weights; the user's override them", () => {
   assert.deepEqual(solveWeights({}, bones(1, 1.42, 1)), { ...RIG_WEIGHTS });
   const w = solveWeights({ contact: 60 }, bones(0.9));
   assert.equal(w.contact, 60);

@@ -23,7 +23,9 @@ const rigOf = (name) => readRig(new Uint8Array(readFileSync(DIR + name)), { file
 function skinnedMeshes(root) {
   const out = [];
   root.updateMatrixWorld(true);
-  root.traverse((o) => { if (o.isSkinnedMesh) out.push(o); });
+  root.traverse((o) => {
+    if (o.isSkinnedMesh) out.push(o);
+  });
   return out;
 }
 

@@ -17,9 +17,15 @@ test('Euler angles round-trip through matrices in all six orders', () => {
   for (const order of ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']) {
     for (let n = 0; n < 50; n++) {
       const ang = [rnd(), rnd() / 2, rnd()];
-      const m = mul3(mul3(axisRotation(order[0], ang[0]), axisRotation(order[1], ang[1])), axisRotation(order[2], ang[2]));
+      const m = mul3(
+        mul3(axisRotation(order[0], ang[0]), axisRotation(order[1], ang[1])),
+        axisRotation(order[2], ang[2]),
+      );
       const back = matrixToEuler(m, order);
-      const m2 = mul3(mul3(axisRotation(order[0], back[0]), axisRotation(order[1], back[1])), axisRotation(order[2], back[2]));
+      const m2 = mul3(
+        mul3(axisRotation(order[0], back[0]), axisRotation(order[1], back[1])),
+        axisRotation(order[2], back[2]),
+      );
       for (let k = 0; k < 9; k++) assert.ok(Math.abs(m[k] - m2[k]) < 1e-9, `${order} ${ang}`);
     }
   }
@@ -45,8 +51,12 @@ test('a CMU take opens as one scene of two characters in one world frame', () =>
     }
   }
   // people stand on the floor and are human-sized in metres
-  let minY = Infinity, maxY = -Infinity;
-  for (let i = 0; i < v.count; i++) { minY = Math.min(minY, p[3 * i + 1]); maxY = Math.max(maxY, p[3 * i + 1]); }
+  let minY = Infinity,
+    maxY = -Infinity;
+  for (let i = 0; i < v.count; i++) {
+    minY = Math.min(minY, p[3 * i + 1]);
+    maxY = Math.max(maxY, p[3 * i + 1]);
+  }
   assert.ok(minY > -0.1 && minY < 0.15, `feet near the floor: ${minY}`);
   assert.ok(maxY > 1.4 && maxY < 2.1, `heads at human height: ${maxY}`);
   assert.ok(v.bones.length >= 2 * 20, `bones ${v.bones.length}`);
@@ -54,9 +64,13 @@ test('a CMU take opens as one scene of two characters in one world frame', () =>
 });
 
 test('units: metres, centimetres and CMU units are told apart by size', () => {
-  const mk = (h) => ({ channelCount: 0, joints: [
-    { name: 'a', parent: -1, offset: [0, 0, 0], channels: [], channelOffset: 0, isEndSite: false },
-    { name: 'b', parent: 0, offset: [0, h, 0], channels: [], channelOffset: 0, isEndSite: true }] });
+  const mk = (h) => ({
+    channelCount: 0,
+    joints: [
+      { name: 'a', parent: -1, offset: [0, 0, 0], channels: [], channelOffset: 0, isEndSite: false },
+      { name: 'b', parent: 0, offset: [0, h, 0], channels: [], channelOffset: 0, isEndSite: true },
+    ],
+  });
   assert.equal(detectUnitMeters(mk(1.75)), 1);
   assert.equal(detectUnitMeters(mk(175)), 0.01);
   assert.equal(detectUnitMeters(mk(1750)), 0.001);
@@ -71,7 +85,10 @@ test('readClipFile: BVH bytes give a scene; other types and binary junk are refu
   await assert.rejects(readClipFile(bytes, 'notes.txt'), UnsupportedFormatError);
   const junk = new Uint8Array(4096).map((_, i) => (i * 7919) % 256);
   await assert.rejects(readClipFile(junk, 'junk.bvh'), FormatError);
-  await assert.rejects(readClipFile(new TextEncoder().encode('HIERARCHY\nROOT'), 'short.bvh'), /short\.bvh:\d+: expected/);
+  await assert.rejects(
+    readClipFile(new TextEncoder().encode('HIERARCHY\nROOT'), 'short.bvh'),
+    /short\.bvh:\d+: expected/,
+  );
 });
 
 test('jointCount: the joints with channels, End Sites counted apart (CMU: 31 and 7)', () => {

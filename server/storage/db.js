@@ -45,7 +45,12 @@ export function openDatabase(file) {
   db.exec(SCHEMA);
   // Data folders made before shares had owner tokens: add the column (old shares keep null,
   // so nobody can delete them through the API).
-  if (!db.prepare('PRAGMA table_info(shares)').all().some((c) => c.name === 'token_hash')) {
+  if (
+    !db
+      .prepare('PRAGMA table_info(shares)')
+      .all()
+      .some((c) => c.name === 'token_hash')
+  ) {
     db.exec('ALTER TABLE shares ADD COLUMN token_hash TEXT');
   }
   return db;

@@ -7,8 +7,10 @@ import { openStore } from './store.js';
 export async function openStorage({ dataDir, log, fsp, databaseUrl, s3Bucket, ...studio }) {
   if (!databaseUrl && !s3Bucket) return openStore(dataDir, log, { fsp });
   if (!databaseUrl || !s3Bucket || !studio.s3Endpoint) {
-    throw new Error('DATABASE_URL, S3_ENDPOINT and S3_BUCKET go together (PostgreSQL for metadata, the bucket ' +
-      'for bytes); set all three, or none for the embedded store under DATA_DIR.');
+    throw new Error(
+      'DATABASE_URL, S3_ENDPOINT and S3_BUCKET go together (PostgreSQL for metadata, the bucket ' +
+        'for bytes); set all three, or none for the embedded store under DATA_DIR.',
+    );
   }
   const { openPgS3Store } = await import('./pg-s3.js'); // the embedded default loads no pg or AWS code
   return openPgS3Store({ databaseUrl, s3Bucket, log, ...studio });

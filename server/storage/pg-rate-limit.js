@@ -19,13 +19,15 @@ export function pgRateLimitStore(pool) {
     incr(key, cb, timeWindow) {
       pool.query(INCR, [key, timeWindow]).then(
         ({ rows: [r] }) => cb(null, { current: r.count, ttl: r.ttl }),
-        (err) => cb(err));
+        (err) => cb(err),
+      );
     }
 
     read(key, cb, timeWindow) {
       pool.query(READ, [key, timeWindow]).then(
         ({ rows: [r] }) => cb(null, r ? { current: r.count, ttl: r.ttl } : { current: 0, ttl: timeWindow }),
-        (err) => cb(err));
+        (err) => cb(err),
+      );
     }
 
     child() {

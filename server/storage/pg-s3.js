@@ -15,8 +15,18 @@ import { TEMP_PREFIX } from './blobs.js';
 import { guarded } from './unavailable.js';
 import { pgRateLimitStore } from './pg-rate-limit.js';
 
-export async function openPgS3Store({ databaseUrl, databaseSchema, databasePoolMax, s3Endpoint, s3Bucket: bucket,
-  s3Region, s3Prefix = '', orphanGraceMs, sweepIntervalMs, log = console }) {
+export async function openPgS3Store({
+  databaseUrl,
+  databaseSchema,
+  databasePoolMax,
+  s3Endpoint,
+  s3Bucket: bucket,
+  s3Region,
+  s3Prefix = '',
+  orphanGraceMs,
+  sweepIntervalMs,
+  log = console,
+}) {
   const meta = await openPgMetadata({ url: databaseUrl, schema: databaseSchema, poolMax: databasePoolMax, log });
   const client = s3Client({ endpoint: s3Endpoint, region: s3Region });
   try {
@@ -33,8 +43,10 @@ export async function openPgS3Store({ databaseUrl, databaseSchema, databasePoolM
   async function sweep({ graceMs = orphanGraceMs } = {}) {
     const cutoff = Date.now() - graceMs;
     const removed = [];
-    for (const [kind, bucketOf, referenced] of [['clips', clips, () => q.allClipShas()],
-      ['shares', shares, () => q.allShareFiles()]]) {
+    for (const [kind, bucketOf, referenced] of [
+      ['clips', clips, () => q.allClipShas()],
+      ['shares', shares, () => q.allShareFiles()],
+    ]) {
       // Rows first, then the listing: an object listed but newer than the cutoff is skipped anyway.
       const refs = await referenced();
       for (const o of await bucketOf.listWithTimes()) {
@@ -57,9 +69,12 @@ export async function openPgS3Store({ databaseUrl, databaseSchema, databasePoolM
   }
 
   await sweep();
-  const timer = sweepIntervalMs > 0 ? setInterval(() => {
-    sweep().catch((err) => log.warn?.({ err: err.message }, 'sweep failed; next try at the next interval'));
-  }, sweepIntervalMs) : null;
+  const timer =
+    sweepIntervalMs > 0
+      ? setInterval(() => {
+          sweep().catch((err) => log.warn?.({ err: err.message }, 'sweep failed; next try at the next interval'));
+        }, sweepIntervalMs)
+      : null;
   timer?.unref();
 
   return {

@@ -49,7 +49,9 @@ export async function openPgMetadata({ url, schema = 'public', poolMax = 10, log
       await client.query('COMMIT');
       return out;
     } catch (err) {
-      await client.query('ROLLBACK').catch(() => { broken = true; });
+      await client.query('ROLLBACK').catch(() => {
+        broken = true;
+      });
       throw err;
     } finally {
       client.release(broken);
@@ -65,26 +67,43 @@ export async function openPgMetadata({ url, schema = 'public', poolMax = 10, log
 
   const clipRow = (r) => r && { ...r, size: Number(r.size), characters: JSON.parse(r.characters) };
   const q = {
-    insertClips: (rows) => tx(async () => {
-      for (const r of rows) {
-        await query(`INSERT INTO clips (id, token_hash, name, format, characters, joints, frames, fps, size, sha256,
-          uploaded_at) VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11)`, [r.id, r.token_hash, r.name, r.format,
-          r.characters, r.joints, r.frames, r.fps, r.size, r.sha256, r.uploaded_at]);
-      }
-    }),
+    insertClips: (rows) =>
+      tx(async () => {
+        for (const r of rows) {
+          await query(
+            `INSERT INTO clips (id, token_hash, name, format, characters, joints, frames, fps, size, sha256,
+          uploaded_at) VALUES ($1,$2,$3,$4,$5,$6,$7,$8,$9,$10,$11)`,
+            [
+              r.id,
+              r.token_hash,
+              r.name,
+              r.format,
+              r.characters,
+              r.joints,
+              r.frames,
+              r.fps,
+              r.size,
+              r.sha256,
+              r.uploaded_at,
+            ],
+          );
+        }
+      }),
     getClip: async (id) =>
       clipRow((await query(`SELECT ${CLIP_COLUMNS}, token_hash FROM clips WHERE id = $1`, [id]))[0]) || null,
     /** Deletes a clip and its links to shares; returns how many shares named it. */
-    deleteClip: (id) => tx(async () => {
-      const [{ n }] = await query('SELECT COUNT(*)::int AS n FROM share_clips WHERE clip_id = $1', [id]);
-      await query('DELETE FROM share_clips WHERE clip_id = $1', [id]);
-      await query('DELETE FROM clips WHERE id = $1', [id]);
-      return n;
-    }),
-    deleteShare: (id) => tx(async () => {
-      await query('DELETE FROM share_clips WHERE share_id = $1', [id]);
-      return (await db().query('DELETE FROM shares WHERE id = $1', [id])).rowCount > 0;
-    }),
+    deleteClip: (id) =>
+      tx(async () => {
+        const [{ n }] = await query('SELECT COUNT(*)::int AS n FROM share_clips WHERE clip_id = $1', [id]);
+        await query('DELETE FROM share_clips WHERE clip_id = $1', [id]);
+        await query('DELETE FROM clips WHERE id = $1', [id]);
+        return n;
+      }),
+    deleteShare: (id) =>
+      tx(async () => {
+        await query('DELETE FROM share_clips WHERE share_id = $1', [id]);
+        return (await db().query('DELETE FROM shares WHERE id = $1', [id])).rowCount > 0;
+      }),
     clipTokenHash: async (id) =>
       (await query('SELECT token_hash FROM clips WHERE id = $1', [id]))[0]?.token_hash ?? null,
     shaInUse: async (sha) => (await query('SELECT 1 FROM clips WHERE sha256 = $1 LIMIT 1', [sha])).length > 0,
@@ -99,19 +118,25 @@ export async function openPgMetadata({ url, schema = 'public', poolMax = 10, log
       return ids.filter((id) => !found.has(id));
     },
     /** `check` runs first inside the transaction (a promise here) and may throw to abort it. */
-    insertShare: (row, clipIds, check) => tx(async () => {
-      await check?.();
-      await query(`INSERT INTO shares (id, doc, result_file, result_bytes, created_at, token_hash)
+    insertShare: (row, clipIds, check) =>
+      tx(async () => {
+        await check?.();
+        await query(
+          `INSERT INTO shares (id, doc, result_file, result_bytes, created_at, token_hash)
         VALUES ($1,$2,$3,$4,$5,$6)`,
-      [row.id, row.doc, row.result_file, row.result_bytes, row.created_at, row.token_hash]);
-      for (const clipId of clipIds) {
-        await query('INSERT INTO share_clips (share_id, clip_id) VALUES ($1, $2) ON CONFLICT DO NOTHING',
-          [row.id, clipId]);
-      }
-    }),
+          [row.id, row.doc, row.result_file, row.result_bytes, row.created_at, row.token_hash],
+        );
+        for (const clipId of clipIds) {
+          await query('INSERT INTO share_clips (share_id, clip_id) VALUES ($1, $2) ON CONFLICT DO NOTHING', [
+            row.id,
+            clipId,
+          ]);
+        }
+      }),
     getShare: async (id) => {
-      const r = (await query(
-        'SELECT id, doc, result_file, result_bytes, created_at, token_hash FROM shares WHERE id = $1', [id]))[0];
+      const r = (
+        await query('SELECT id, doc, result_file, result_bytes, created_at, token_hash FROM shares WHERE id = $1', [id])
+      )[0];
       return r ? { ...r, result_bytes: r.result_bytes === null ? null : Number(r.result_bytes) } : null;
     },
     allShareFiles: async () =>

@@ -10,8 +10,14 @@ import { PassThrough } from 'node:stream';
 import { once } from 'node:events';
 import { randomBytes } from 'node:crypto';
 import {
-  S3Client, GetObjectCommand, HeadObjectCommand, DeleteObjectCommand, CopyObjectCommand,
-  ListObjectsV2Command, CreateBucketCommand, HeadBucketCommand,
+  S3Client,
+  GetObjectCommand,
+  HeadObjectCommand,
+  DeleteObjectCommand,
+  CopyObjectCommand,
+  ListObjectsV2Command,
+  CreateBucketCommand,
+  HeadBucketCommand,
 } from '@aws-sdk/client-s3';
 import { Upload } from '@aws-sdk/lib-storage';
 import { TEMP_PREFIX } from './blobs.js';
@@ -51,8 +57,13 @@ export function s3Bucket(client, bucket, prefix, kind) {
   const del = (key) => client.send(new DeleteObjectCommand({ Bucket: bucket, Key: key }));
 
   function startUpload(key, body) {
-    const up = new Upload({ client, params: { Bucket: bucket, Key: key, Body: body }, partSize: PART_SIZE,
-      queueSize: QUEUE_SIZE, leavePartsOnError: false });
+    const up = new Upload({
+      client,
+      params: { Bucket: bucket, Key: key, Body: body },
+      partSize: PART_SIZE,
+      queueSize: QUEUE_SIZE,
+      leavePartsOnError: false,
+    });
     const done = up.done();
     done.catch(() => {}); // observed by whoever awaits it; never an unhandled rejection
     return { up, done };
@@ -62,8 +73,9 @@ export function s3Bucket(client, bucket, prefix, kind) {
     const out = [];
     let token;
     do {
-      const page = await client.send(new ListObjectsV2Command({ Bucket: bucket, Prefix: base,
-        ContinuationToken: token }));
+      const page = await client.send(
+        new ListObjectsV2Command({ Bucket: bucket, Prefix: base, ContinuationToken: token }),
+      );
       for (const o of page.Contents || []) out.push({ name: o.Key.slice(base.length), modified: o.LastModified });
       token = page.IsTruncated ? page.NextContinuationToken : undefined;
     } while (token);
@@ -93,8 +105,9 @@ export function s3Bucket(client, bucket, prefix, kind) {
         flush,
         async commit(name) {
           await flush();
-          await client.send(new CopyObjectCommand({ Bucket: bucket, Key: keyOf(name),
-            CopySource: encodeURI(`${bucket}/${tempKey}`) }));
+          await client.send(
+            new CopyObjectCommand({ Bucket: bucket, Key: keyOf(name), CopySource: encodeURI(`${bucket}/${tempKey}`) }),
+          );
           await del(tempKey).catch(() => {}); // a leftover temp key is the sweep's
         },
         async discard() {

@@ -19,8 +19,14 @@ const native = path.join(repoRoot, 'build', 'native', 'duet-native');
 const ns = namespace();
 // A killed worker's job comes back after JOB_EXPIRE_SECONDS: short here, yet well above one take's
 // solve on a busy machine (a live job taken for dead would be run twice, which is allowed but slow).
-const env = { ...process.env, ...ns, JOBS_SCHEMA: `jobs_${ns.DATABASE_SCHEMA}`, JOB_EXPIRE_SECONDS: '20',
-  JOB_RETRY_LIMIT: '10', JOB_MAINTENANCE_SECONDS: '1' };
+const env = {
+  ...process.env,
+  ...ns,
+  JOBS_SCHEMA: `jobs_${ns.DATABASE_SCHEMA}`,
+  JOB_EXPIRE_SECONDS: '20',
+  JOB_RETRY_LIMIT: '10',
+  JOB_MAINTENANCE_SECONDS: '1',
+};
 // Small on purpose (the first 2 s, 15 fps): the subject is the queue, not the solver.
 const recipe = { scale: [1.1, 0.9], end: 240, lv0: 3, lv1: 2, fps: 15 };
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-batch-test-'));
@@ -69,10 +75,14 @@ test('duet batch + two workers, one killed mid-job: one result per take, equal t
   a.kill('SIGKILL'); // mid-job: its duet retarget is running
   await new Promise((r) => a.once('exit', r));
 
-  const status = await until('every take done', () => {
-    const s = cli(['batch', '--status', '--name', 'cmu']);
-    return new RegExp(`${takes.length} done`).test(s.stdout) && s.stdout;
-  }, 240_000);
+  const status = await until(
+    'every take done',
+    () => {
+      const s = cli(['batch', '--status', '--name', 'cmu']);
+      return new RegExp(`${takes.length} done`).test(s.stdout) && s.stdout;
+    },
+    240_000,
+  );
   for (const t of takes) {
     assert.match(status, new RegExp(`${path.basename(t[0]).split('_')[1].replace('.bvh', '')}\\tdone`));
   }
@@ -86,15 +96,21 @@ test('duet batch + two workers, one killed mid-job: one result per take, equal t
     for (const row of rows) {
       const files = takes.find((t) => path.basename(t[0]).includes(`_${row.take}.`));
       const ref = path.join(tmp, `ref-${row.take}`);
-      const r = spawnSync(process.execPath, [duet, 'retarget', ...files, ...recipeArgs(recipe), '--out', ref],
-        { encoding: 'utf8' });
+      const r = spawnSync(process.execPath, [duet, 'retarget', ...files, ...recipeArgs(recipe), '--out', ref], {
+        encoding: 'utf8',
+      });
       assert.equal(r.status, 0, r.stderr);
       const stored = JSON.parse(row.files);
-      const refNames = fs.readdirSync(ref).filter((n) => n.endsWith('.bvh')).sort();
+      const refNames = fs
+        .readdirSync(ref)
+        .filter((n) => n.endsWith('.bvh'))
+        .sort();
       assert.deepEqual(Object.keys(stored).sort(), refNames, `take ${row.take}: the same files`);
       for (const n of refNames) {
-        assert.ok((await results.read(stored[n])).equals(fs.readFileSync(path.join(ref, n))),
-          `take ${row.take}: ${n} differs from duet retarget's`);
+        assert.ok(
+          (await results.read(stored[n])).equals(fs.readFileSync(path.join(ref, n))),
+          `take ${row.take}: ${n} differs from duet retarget's`,
+        );
       }
     }
   } finally {

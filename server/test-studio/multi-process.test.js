@@ -34,30 +34,45 @@ test('a clip uploaded through one process is read, shared and deleted through th
   const meta = await (await fetch(`${b.url}/api/clips/${c.id}`)).json();
   assert.equal(meta.sha256, sha(takes[0].bytes));
   assert.ok((await bytesOf(b.url, c.id)).equals(takes[0].bytes));
-  const made = await fetch(`${b.url}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' },
-    body: JSON.stringify({ scene: { clips: [c.id] }, clipTokens: { [c.id]: c.token },
-      result: { encoding: 'f32-base64', frames: 1,
-        data: Buffer.from(new Float32Array([1, 2]).buffer).toString('base64') } }) });
+  const made = await fetch(`${b.url}/api/shares`, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({
+      scene: { clips: [c.id] },
+      clipTokens: { [c.id]: c.token },
+      result: {
+        encoding: 'f32-base64',
+        frames: 1,
+        data: Buffer.from(new Float32Array([1, 2]).buffer).toString('base64'),
+      },
+    }),
+  });
   assert.equal(made.status, 201);
   const share = await made.json();
   const back = await (await fetch(`${a.url}/api/shares/${share.id}`)).json();
   assert.deepEqual(back.scene.clips, [c.id]);
   assert.equal(Buffer.from(back.result.data, 'base64').length, 8);
-  const del = await fetch(`${b.url}/api/clips/${c.id}`,
-    { method: 'DELETE', headers: { authorization: `Bearer ${c.token}` } });
+  const del = await fetch(`${b.url}/api/clips/${c.id}`, {
+    method: 'DELETE',
+    headers: { authorization: `Bearer ${c.token}` },
+  });
   assert.equal(del.status, 200);
   assert.equal((await fetch(`${a.url}/api/clips/${c.id}`)).status, 404);
   assert.deepEqual((await (await fetch(`${a.url}/api/shares/${share.id}`)).json()).removedClips, [c.id]);
-  const gone = await fetch(`${a.url}/api/shares/${share.id}`,
-    { method: 'DELETE', headers: { 'x-share-token': share.token } });
+  const gone = await fetch(`${a.url}/api/shares/${share.id}`, {
+    method: 'DELETE',
+    headers: { 'x-share-token': share.token },
+  });
   assert.equal(gone.status, 200);
   assert.equal((await fetch(`${b.url}/api/shares/${share.id}/result`)).status, 404);
 });
 
 test('200 parallel uploads over both processes: every file read back byte-exact from the other', async () => {
-  const files = Array.from({ length: 200 }, (_, i) => (i % 10 === 0
-    ? { name: takes[i % takes.length].name, bytes: takes[i % takes.length].bytes } // shared content too
-    : { name: `tiny-${i}.bvh`, bytes: tinyBvh(2 + i) }));
+  const files = Array.from({ length: 200 }, (_, i) =>
+    i % 10 === 0
+      ? { name: takes[i % takes.length].name, bytes: takes[i % takes.length].bytes } // shared content too
+      : { name: `tiny-${i}.bvh`, bytes: tinyBvh(2 + i) },
+  );
   const results = await Promise.all(files.map((f, i) => upload(i % 2 ? b.url : a.url, [f])));
   results.forEach((r, i) => assert.equal(r.res.status, 201, `upload ${i}: ${JSON.stringify(r.body)}`));
   const back = await Promise.all(results.map((r, i) => bytesOf(i % 2 ? a.url : b.url, r.body.clips[0].id)));
@@ -73,7 +88,8 @@ test('SIGKILL mid-upload three times: no row without its object, orphans swept, 
     const victim = round === 0 ? a : await startServer({ ...ns, ORPHAN_GRACE_MS: String(GRACE_MS) });
     // Uploads in flight on the victim (some get their bytes stored, some a row, some neither).
     const inFlight = Array.from({ length: 40 }, (_, i) =>
-      upload(victim.url, [{ name: `k${round}-${i}.bvh`, bytes: tinyBvh(300 + round * 100 + i) }]).catch(() => null));
+      upload(victim.url, [{ name: `k${round}-${i}.bvh`, bytes: tinyBvh(300 + round * 100 + i) }]).catch(() => null),
+    );
     await new Promise((r) => setTimeout(r, 80 + round * 60));
     victim.child.kill('SIGKILL');
     await victim.exited;
@@ -98,6 +114,10 @@ test('SIGKILL mid-upload three times: no row without its object, orphans swept, 
   a = await startServer({ ...ns, ORPHAN_GRACE_MS: String(GRACE_MS) });
   const rows = new Set(await look.rowShas());
   const objects = await look.objects();
-  assert.deepEqual(objects.filter((n) => !rows.has(n)), [], 'orphans left after the sweep');
+  assert.deepEqual(
+    objects.filter((n) => !rows.has(n)),
+    [],
+    'orphans left after the sweep',
+  );
   for (const s of rows) assert.ok(objects.includes(s), `a row without its object (${s})`);
 });

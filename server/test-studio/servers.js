@@ -18,8 +18,11 @@ export function namespace() {
 
 /** Direct looks at the shared store of one namespace (rows and objects), as a checker. */
 export function inspect(ns) {
-  const pool = new pg.Pool({ connectionString: process.env.DATABASE_URL, max: 2,
-    options: `-c search_path=${ns.DATABASE_SCHEMA}` });
+  const pool = new pg.Pool({
+    connectionString: process.env.DATABASE_URL,
+    max: 2,
+    options: `-c search_path=${ns.DATABASE_SCHEMA}`,
+  });
   const s3 = new S3Client({ endpoint: process.env.S3_ENDPOINT, region: 'us-east-1', forcePathStyle: true });
   return {
     rowShas: async () => (await pool.query('SELECT sha256 FROM clips')).rows.map((r) => r.sha256),
@@ -29,8 +32,9 @@ export function inspect(ns) {
       const names = [];
       let token;
       do {
-        const page = await s3.send(new ListObjectsV2Command({ Bucket: process.env.S3_BUCKET, Prefix: prefix,
-          ContinuationToken: token }));
+        const page = await s3.send(
+          new ListObjectsV2Command({ Bucket: process.env.S3_BUCKET, Prefix: prefix, ContinuationToken: token }),
+        );
         for (const o of page.Contents || []) names.push(o.Key.slice(prefix.length));
         token = page.IsTruncated ? page.NextContinuationToken : undefined;
       } while (token);
@@ -38,8 +42,9 @@ export function inspect(ns) {
     },
     put: async (kind, name, body) => {
       const { PutObjectCommand } = await import('@aws-sdk/client-s3');
-      await s3.send(new PutObjectCommand({ Bucket: process.env.S3_BUCKET, Key: `${ns.S3_PREFIX}${kind}/${name}`,
-        Body: body }));
+      await s3.send(
+        new PutObjectCommand({ Bucket: process.env.S3_BUCKET, Key: `${ns.S3_PREFIX}${kind}/${name}`, Body: body }),
+      );
     },
     close: async () => {
       s3.destroy();

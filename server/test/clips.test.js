@@ -73,7 +73,10 @@ test('one request with several files (any field names) answers one entry per fil
   const files = takes.slice(0, 3).map((t, i) => ({ name: t.name, bytes: t.bytes, field: ['a', 'clip', 'x[]'][i] }));
   const { res, body } = await upload(s.url, files);
   assert.equal(res.status, 201, JSON.stringify(body));
-  assert.deepEqual(body.clips.map((c) => c.name), files.map((f) => f.name));
+  assert.deepEqual(
+    body.clips.map((c) => c.name),
+    files.map((f) => f.name),
+  );
   assert.equal(new Set(body.clips.map((c) => c.id)).size, 3);
   for (const [i, c] of body.clips.entries()) {
     assert.ok((await fileBytes(c.id)).bytes.equals(files[i].bytes));
@@ -106,12 +109,18 @@ test('delete needs the owner token; shared bytes stay until the last clip naming
   let res = await fetch(`${s.url}/api/clips/${a.id}`, { method: 'DELETE' });
   assert.equal(res.status, 401);
   assert.equal((await res.json()).error, 'token_required');
-  res = await fetch(`${s.url}/api/clips/${a.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${b.token}` } });
+  res = await fetch(`${s.url}/api/clips/${a.id}`, {
+    method: 'DELETE',
+    headers: { authorization: `Bearer ${b.token}` },
+  });
   assert.equal(res.status, 403, "another clip's token must not work");
   assert.equal((await res.json()).error, 'forbidden');
   assert.equal((await getJson(`${s.url}/api/clips/${a.id}`)).res.status, 200, 'still there');
 
-  res = await fetch(`${s.url}/api/clips/${a.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${a.token}` } });
+  res = await fetch(`${s.url}/api/clips/${a.id}`, {
+    method: 'DELETE',
+    headers: { authorization: `Bearer ${a.token}` },
+  });
   assert.equal(res.status, 200);
   assert.deepEqual(await res.json(), { id: a.id, deleted: true, shares: 0 });
   assert.equal((await getJson(`${s.url}/api/clips/${a.id}`)).res.status, 404);
@@ -134,13 +143,20 @@ test('the last clip with some content takes its file with it', async () => {
   const c = (await upload(s.url, [{ name: 'only.bvh', bytes }])).body.clips[0];
   const stored = () => hasBlob(s.dataDir, 'clips', sha(bytes));
   assert.ok(await stored());
-  const res = await fetch(`${s.url}/api/clips/${c.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${c.token}` } });
+  const res = await fetch(`${s.url}/api/clips/${c.id}`, {
+    method: 'DELETE',
+    headers: { authorization: `Bearer ${c.token}` },
+  });
   assert.equal(res.status, 200);
   assert.equal(await stored(), false);
 });
 
 test('unknown clip ids answer 404 JSON', async () => {
-  for (const p of ['/api/clips/AAAAAAAAAAAAAAAAAAAAAA', '/api/clips/AAAAAAAAAAAAAAAAAAAAAA/file', '/api/clips/..%2f..%2fetc']) {
+  for (const p of [
+    '/api/clips/AAAAAAAAAAAAAAAAAAAAAA',
+    '/api/clips/AAAAAAAAAAAAAAAAAAAAAA/file',
+    '/api/clips/..%2f..%2fetc',
+  ]) {
     const { res, body } = await getJson(`${s.url}${p}`);
     assert.equal(res.status, 404, p);
     assert.equal(body.error, 'not_found');
@@ -150,12 +166,17 @@ test('unknown clip ids answer 404 JSON', async () => {
 
 const fbxDir = path.join(repoRoot, 'tests', 'fixtures', 'fbx');
 const fbxFixtures = ['demo-duet.fbx', 'two-bone-ascii.fbx'].map((n) => path.join(fbxDir, n));
-test('FBX fixtures (binary with two characters, ASCII) upload and come back byte-identical; a skeleton-less FBX is 400',
-  { skip: !fbxFixtures.every((f) => fs.existsSync(f)) && `FBX fixtures missing in ${fbxDir}` }, async () => {
+test(
+  'FBX fixtures (binary with two characters, ASCII) upload and come back byte-identical; a skeleton-less FBX is 400',
+  { skip: !fbxFixtures.every((f) => fs.existsSync(f)) && `FBX fixtures missing in ${fbxDir}` },
+  async () => {
     const files = fbxFixtures.map((f) => ({ name: path.basename(f), bytes: fs.readFileSync(f) }));
     const { res, body } = await upload(s.url, files);
     assert.equal(res.status, 201, JSON.stringify(body));
-    assert.deepEqual(body.clips.map((c) => c.format), ['fbx', 'fbx']);
+    assert.deepEqual(
+      body.clips.map((c) => c.format),
+      ['fbx', 'fbx'],
+    );
     assert.equal(body.clips[0].characters.length, 2, 'demo-duet.fbx holds two characters');
     for (const [i, c] of body.clips.entries()) {
       const { res: fr, bytes } = await fileBytes(c.id);
@@ -169,4 +190,5 @@ test('FBX fixtures (binary with two characters, ASCII) upload and come back byte
       assert.equal(bad.body.error, 'malformed_file');
       assert.match(bad.body.detail, /no-skeleton\.fbx/);
     }
-  });
+  },
+);

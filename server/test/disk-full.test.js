@@ -9,8 +9,8 @@ import path from 'node:path';
 import { startApp, upload, rmrf, getJson, tinyBvh, cmuTakes } from './helpers.js';
 
 const disk = { full: null, writtenWhileFull: 0 }; // full: null | 'ENOSPC' | 'EDQUOT'
-const noSpace = (code) => Object.assign(new Error(`${code}: no space left on device, write`),
-  { code, errno: -28, syscall: 'write' });
+const noSpace = (code) =>
+  Object.assign(new Error(`${code}: no space left on device, write`), { code, errno: -28, syscall: 'write' });
 
 // Writes succeed for a first few bytes once full, so a failure can land mid-upload.
 const faultyFs = {
@@ -25,7 +25,11 @@ const faultyFs = {
             return target.write(buf, ...rest);
           };
         }
-        if (prop === 'sync') return async () => { if (disk.full) throw noSpace(disk.full); return target.sync(); };
+        if (prop === 'sync')
+          return async () => {
+            if (disk.full) throw noSpace(disk.full);
+            return target.sync();
+          };
         const v = Reflect.get(target, prop);
         return typeof v === 'function' ? v.bind(target) : v;
       },
@@ -40,11 +44,13 @@ const takes = cmuTakes();
 before(async () => {
   s = await startApp({ blobFs: faultyFs });
   const { body } = await upload(s.url, [
-    { name: 'kept.bvh', bytes: tinyBvh(4) }, { name: 'gone.bvh', bytes: tinyBvh(5) },
+    { name: 'kept.bvh', bytes: tinyBvh(4) },
+    { name: 'gone.bvh', bytes: tinyBvh(5) },
   ]);
   kept = body.clips;
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' },
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
     body: JSON.stringify({ scene: { clips: [kept[0].id] }, clipTokens: { [kept[0].id]: kept[0].token } }),
   });
   share = await res.json();
@@ -55,7 +61,10 @@ after(async () => {
 });
 
 const folder = (name) => fs.readdirSync(path.join(s.dataDir, name)).sort();
-const fill = (code) => { disk.full = code; disk.writtenWhileFull = 0; };
+const fill = (code) => {
+  disk.full = code;
+  disk.writtenWhileFull = 0;
+};
 
 for (const code of ['ENOSPC', 'EDQUOT']) {
   test(`${code}: an upload (small, or large and failing mid-body) answers 507; nothing is left`, async () => {
@@ -63,7 +72,8 @@ for (const code of ['ENOSPC', 'EDQUOT']) {
     const rows = s.app.store.q.allClipShas().size;
     fill(code);
     try {
-      for (const bytes of [tinyBvh(3), takes[0].bytes]) { // 1 write; then hundreds of chunks
+      for (const bytes of [tinyBvh(3), takes[0].bytes]) {
+        // 1 write; then hundreds of chunks
         const { res, body } = await upload(s.url, [{ name: 'new.bvh', bytes }]);
         assert.equal(res.status, 507, JSON.stringify(body));
         assert.deepEqual(body, { error: 'insufficient_storage', detail: body.detail });
@@ -83,9 +93,13 @@ for (const code of ['ENOSPC', 'EDQUOT']) {
     let res;
     try {
       res = await fetch(`${s.url}/api/shares`, {
-        method: 'POST', headers: { 'content-type': 'application/json' },
-        body: JSON.stringify({ scene: { clips: [kept[0].id] }, clipTokens: { [kept[0].id]: kept[0].token },
-          result: { encoding: 'f32-base64', data } }),
+        method: 'POST',
+        headers: { 'content-type': 'application/json' },
+        body: JSON.stringify({
+          scene: { clips: [kept[0].id] },
+          clipTokens: { [kept[0].id]: kept[0].token },
+          result: { encoding: 'f32-base64', data },
+        }),
       });
     } finally {
       disk.full = null;

@@ -16,7 +16,8 @@ let boom; // set to make the injected reader throw like a bug inside it
 before(async () => {
   const { readClipFile } = await import('../../core/formats/read-clip.js');
   s = await startApp({
-    maxUploadMb: MAX_MB, readClipFile: (bytes, name) => (boom ? boom() : readClipFile(bytes, name)),
+    maxUploadMb: MAX_MB,
+    readClipFile: (bytes, name) => (boom ? boom() : readClipFile(bytes, name)),
   });
 });
 after(async () => {
@@ -51,7 +52,9 @@ function rawExchange(bytes, ms = 1500) {
     };
     const bound = setTimeout(() => sock.destroy(), ms);
     sock.setEncoding('latin1');
-    sock.on('data', (d) => { text += d; });
+    sock.on('data', (d) => {
+      text += d;
+    });
     sock.on('error', () => {});
     sock.on('close', done);
     sock.write(bytes);
@@ -60,8 +63,10 @@ function rawExchange(bytes, ms = 1500) {
 
 test('a body longer than its Content-Length: the request is answered, then the extra bytes get a 400', async () => {
   const json = '{"scene":{"clips":["AAAAAAAAAAAAAAAAAAAAAA"]}}';
-  const rs = await rawExchange(`POST /api/shares HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n` +
-    `Content-Length: ${json.length}\r\n\r\n${json}{"and": "more bytes than declared"}\r\n\r\n`);
+  const rs = await rawExchange(
+    `POST /api/shares HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n` +
+      `Content-Length: ${json.length}\r\n\r\n${json}{"and": "more bytes than declared"}\r\n\r\n`,
+  );
   assert.equal(rs.length, 2, JSON.stringify(rs));
   assert.equal(rs[0].status, 404);
   assertShape(rs[0].body, 404, 'clip_not_found');
@@ -73,7 +78,10 @@ test('bytes past a request arriving while a download is streamed: the download c
   const take = cmuTakes()[0];
   const { body } = await upload(s.url, [{ name: take.name, bytes: take.bytes }]);
   const id = body.clips[0].id;
-  const rs = await rawExchange(`GET /api/clips/${id}/file HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\nNOT HTTP AT ALL\r\n\r\n`, 4000);
+  const rs = await rawExchange(
+    `GET /api/clips/${id}/file HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\nNOT HTTP AT ALL\r\n\r\n`,
+    4000,
+  );
   assert.equal(rs.length, 2, rs.map((r) => r.status).join(', '));
   assert.equal(rs[0].status, 200);
   assert.ok(Buffer.from(rs[0].raw, 'latin1').equals(take.bytes), 'the whole file, byte for byte');
@@ -82,30 +90,55 @@ test('bytes past a request arriving while a download is streamed: the download c
 });
 
 test('an oversized chunked upload gets 413, not a reset (well-formed, and cut off mid-part)', async () => {
-  for (const [mb, closed] of [[1.5, true], [8, true], [3, false]]) {
-    const head = new TextEncoder().encode('--B\r\nContent-Disposition: form-data; name="f"; filename="big.bvh"\r\n\r\n');
+  for (const [mb, closed] of [
+    [1.5, true],
+    [8, true],
+    [3, false],
+  ]) {
+    const head = new TextEncoder().encode(
+      '--B\r\nContent-Disposition: form-data; name="f"; filename="big.bvh"\r\n\r\n',
+    );
     let sent = 0;
     let stage = 0;
     const body = new ReadableStream({
       pull(c) {
-        if (stage === 0) { stage = 1; c.enqueue(head); return; }
-        if (sent < mb * 1024 * 1024) { sent += 65536; c.enqueue(new Uint8Array(65536).fill(0x31)); return; }
-        if (closed && stage === 1) { stage = 2; c.enqueue(new TextEncoder().encode('\r\n--B--\r\n')); return; }
+        if (stage === 0) {
+          stage = 1;
+          c.enqueue(head);
+          return;
+        }
+        if (sent < mb * 1024 * 1024) {
+          sent += 65536;
+          c.enqueue(new Uint8Array(65536).fill(0x31));
+          return;
+        }
+        if (closed && stage === 1) {
+          stage = 2;
+          c.enqueue(new TextEncoder().encode('\r\n--B--\r\n'));
+          return;
+        }
         c.close();
       },
     });
     const res = await fetch(`${s.url}/api/clips`, {
-      method: 'POST', body, duplex: 'half', headers: { 'content-type': 'multipart/form-data; boundary=B' },
+      method: 'POST',
+      body,
+      duplex: 'half',
+      headers: { 'content-type': 'multipart/form-data; boundary=B' },
     });
     assert.equal(res.status, 413, `${mb} MB, ${closed ? 'closed' : 'cut off'}`);
     assertShape(await res.json(), 413, 'payload_too_large');
   }
 });
 
-test('a truncated or damaged FBX is 400 malformed_file without the parser\'s internals', async () => {
+test("a truncated or damaged FBX is 400 malformed_file without the parser's internals", async () => {
   const fbx = fs.readFileSync(fbxPath);
   // Single bytes that make three.js's loader fail inside DataView, a typed array and zlib.
-  const damaged = [[168359, 154], [9245, 88], [185517, 203]].map(([at, v]) => {
+  const damaged = [
+    [168359, 154],
+    [9245, 88],
+    [185517, 203],
+  ].map(([at, v]) => {
     const b = Buffer.from(fbx);
     b[at] = v;
     return b;
@@ -121,7 +154,9 @@ test('a truncated or damaged FBX is 400 malformed_file without the parser\'s int
 });
 
 test('an exception inside the reader is a 400 about the file, not a 500 with its message', async () => {
-  boom = () => { throw new TypeError("Cannot read properties of undefined (reading 'joints') in parseHierarchy"); };
+  boom = () => {
+    throw new TypeError("Cannot read properties of undefined (reading 'joints') in parseHierarchy");
+  };
   try {
     const { res, body } = await upload(s.url, [{ name: 'odd.bvh', bytes: tinyBvh() }]);
     assert.equal(res.status, 400);

@@ -14,9 +14,16 @@ export const cmuDir = process.env.DUET_DATA_DIR || path.resolve(repoRoot, '../sh
 
 /** [{ name, path, bytes }] for every *.bvh in the CMU folder. */
 export function cmuTakes() {
-  const names = fs.readdirSync(cmuDir).filter((n) => n.toLowerCase().endsWith('.bvh')).sort();
+  const names = fs
+    .readdirSync(cmuDir)
+    .filter((n) => n.toLowerCase().endsWith('.bvh'))
+    .sort();
   if (names.length === 0) throw new Error(`no .bvh files in ${cmuDir}`);
-  return names.map((name) => ({ name, path: path.join(cmuDir, name), bytes: fs.readFileSync(path.join(cmuDir, name)) }));
+  return names.map((name) => ({
+    name,
+    path: path.join(cmuDir, name),
+    bytes: fs.readFileSync(path.join(cmuDir, name)),
+  }));
 }
 
 export function tempDataDir() {
@@ -53,11 +60,24 @@ export function rmrf(dir) {
 /** A small valid BVH (one joint, two frames) for tests that do not need real motion. */
 export function tinyBvh(frames = 2) {
   const lines = [
-    'HIERARCHY', 'ROOT Hips', '{', '  OFFSET 0 0 0',
+    'HIERARCHY',
+    'ROOT Hips',
+    '{',
+    '  OFFSET 0 0 0',
     '  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation',
-    '  JOINT Chest', '  {', '    OFFSET 0 10 0', '    CHANNELS 3 Zrotation Yrotation Xrotation',
-    '    End Site', '    {', '      OFFSET 0 10 0', '    }', '  }', '}',
-    'MOTION', `Frames: ${frames}`, 'Frame Time: 0.033333',
+    '  JOINT Chest',
+    '  {',
+    '    OFFSET 0 10 0',
+    '    CHANNELS 3 Zrotation Yrotation Xrotation',
+    '    End Site',
+    '    {',
+    '      OFFSET 0 10 0',
+    '    }',
+    '  }',
+    '}',
+    'MOTION',
+    `Frames: ${frames}`,
+    'Frame Time: 0.033333',
   ];
   for (let i = 0; i < frames; i++) lines.push(`${i} 30 0 0 ${i} 0 0 0 0`);
   return Buffer.from(lines.join('\n') + '\n');

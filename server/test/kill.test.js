@@ -24,13 +24,19 @@ test('SIGKILL mid-upload: restart is clean, earlier clips and shares intact; SIG
   try {
     await server.ready;
     assert.match(server.output(), new RegExp(`listening on http://127\\.0\\.0\\.1:${port}`));
-    const { res, body } = await upload(url, takes.slice(0, 2).map((t) => ({ name: t.name, bytes: t.bytes })));
+    const { res, body } = await upload(
+      url,
+      takes.slice(0, 2).map((t) => ({ name: t.name, bytes: t.bytes })),
+    );
     assert.equal(res.status, 201);
     const earlier = body.clips;
     const shareRes = await fetch(`${url}/api/shares`, {
-      method: 'POST', headers: { 'content-type': 'application/json' },
-      body: JSON.stringify({ scene: { clips: earlier.map((c) => c.id) },
-        clipTokens: Object.fromEntries(earlier.map((c) => [c.id, c.token])) }),
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({
+        scene: { clips: earlier.map((c) => c.id) },
+        clipTokens: Object.fromEntries(earlier.map((c) => [c.id, c.token])),
+      }),
     });
     assert.equal(shareRes.status, 201);
     const share = await shareRes.json();
@@ -38,7 +44,10 @@ test('SIGKILL mid-upload: restart is clean, earlier clips and shares intact; SIG
     // A large, slow upload: the start of a real take, then more bytes trickling in.
     const boundary = 'duetKillBoundary';
     const req = http.request({
-      host: '127.0.0.1', port, method: 'POST', path: '/api/clips',
+      host: '127.0.0.1',
+      port,
+      method: 'POST',
+      path: '/api/clips',
       headers: { 'content-type': `multipart/form-data; boundary=${boundary}` },
     });
     req.on('error', () => {}); // the server dies under it
@@ -60,8 +69,11 @@ test('SIGKILL mid-upload: restart is clean, earlier clips and shares intact; SIG
 
     server = startServer(env);
     await server.ready;
-    assert.deepEqual(fs.readdirSync(clipsDir).sort(), earlier.map((_, i) => sha(takes[i].bytes)).sort(),
-      'only the earlier clips remain in the clips folder');
+    assert.deepEqual(
+      fs.readdirSync(clipsDir).sort(),
+      earlier.map((_, i) => sha(takes[i].bytes)).sort(),
+      'only the earlier clips remain in the clips folder',
+    );
     const db = new Database(path.join(dataDir, 'duet.sqlite'), { readonly: true, fileMustExist: true });
     try {
       const rows = db.prepare('SELECT id, sha256, name FROM clips ORDER BY name').all();
@@ -78,7 +90,10 @@ test('SIGKILL mid-upload: restart is clean, earlier clips and shares intact; SIG
     }
     const back = await getJson(`${url}/api/shares/${share.id}`);
     assert.equal(back.res.status, 200);
-    assert.deepEqual(back.body.scene.clips, earlier.map((c) => c.id));
+    assert.deepEqual(
+      back.body.scene.clips,
+      earlier.map((c) => c.id),
+    );
     // The same upload now works.
     const again = await upload(url, [{ name: takes[2].name, bytes: takes[2].bytes }]);
     assert.equal(again.res.status, 201);

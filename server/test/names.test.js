@@ -9,7 +9,9 @@ import { truncateName, shownName } from '../names.js';
 const LONE_SURROGATE = /[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/;
 const BIDI = /[\u202a-\u202e\u2066-\u2069]/;
 let s;
-before(async () => { s = await startApp(); });
+before(async () => {
+  s = await startApp();
+});
 after(async () => {
   await s.close();
   rmrf(s.dataDir);
@@ -62,11 +64,31 @@ test('truncateName and shownName on their own', () => {
 test('clip answers carry exactly the documented fields (response schemas), never the token hash', async () => {
   const { body } = await upload(s.url, [{ name: 'fields.bvh', bytes: tinyBvh() }]);
   const c = body.clips[0];
-  assert.deepEqual(Object.keys(c).sort(),
-    ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'token']);
+  assert.deepEqual(Object.keys(c).sort(), [
+    'characters',
+    'format',
+    'fps',
+    'frames',
+    'id',
+    'joints',
+    'name',
+    'sha256',
+    'size',
+    'token',
+  ]);
   const meta = await getJson(`${s.url}/api/clips/${c.id}`);
-  assert.deepEqual(Object.keys(meta.body).sort(),
-    ['characters', 'format', 'fps', 'frames', 'id', 'joints', 'name', 'sha256', 'size', 'uploadedAt']);
+  assert.deepEqual(Object.keys(meta.body).sort(), [
+    'characters',
+    'format',
+    'fps',
+    'frames',
+    'id',
+    'joints',
+    'name',
+    'sha256',
+    'size',
+    'uploadedAt',
+  ]);
   assert.equal(JSON.stringify(meta.body).includes((await s.app.store.q.getClip(c.id)).token_hash), false);
 });
 
@@ -74,10 +96,14 @@ test("a share's title, file names and character names come back without bidi con
   const { body } = await upload(s.url, [{ name: 'a.bvh', bytes: tinyBvh() }]);
   const c = body.clips[0];
   const scene = {
-    clips: [c.id], title: 'duet\u202E4pm.exe', files: ['a\u2066.bvh'], characters: [{ name: 'Lead\u202D' }],
+    clips: [c.id],
+    title: 'duet\u202E4pm.exe',
+    files: ['a\u2066.bvh'],
+    characters: [{ name: 'Lead\u202D' }],
   };
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' },
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
     body: JSON.stringify({ scene, clipTokens: { [c.id]: c.token } }),
   });
   assert.equal(res.status, 201);

@@ -4,9 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import {
-  startApp, startServer, upload, rmrf, tinyBvh, largeBadBvh, freePort, tempDataDir,
-} from './helpers.js';
+import { startApp, startServer, upload, rmrf, tinyBvh, largeBadBvh, freePort, tempDataDir } from './helpers.js';
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const hasProc = fs.existsSync('/proc/self/stat');
@@ -30,14 +28,24 @@ function readerPids(ppid) {
     const s = stat(name);
     if (!s || s[0] === 'Z' || Number(s[1]) !== ppid) continue;
     let cmd;
-    try { cmd = fs.readFileSync(`/proc/${name}/cmdline`, 'utf8'); } catch { continue; }
+    try {
+      cmd = fs.readFileSync(`/proc/${name}/cmdline`, 'utf8');
+    } catch {
+      continue;
+    }
     if (cmd.includes('parse-child.js')) out.push(Number(name));
   }
   return out;
 }
 
-const alive = (pid) => { const s = stat(pid); return s !== null && s[0] !== 'Z'; };
-const cpuTicks = (pid) => { const s = stat(pid); return s ? Number(s[11]) + Number(s[12]) : 0; };
+const alive = (pid) => {
+  const s = stat(pid);
+  return s !== null && s[0] !== 'Z';
+};
+const cpuTicks = (pid) => {
+  const s = stat(pid);
+  return s ? Number(s[11]) + Number(s[12]) : 0;
+};
 
 /** Waits (up to `ms`) for `fn()` to be truthy; -> its last value. */
 async function until(fn, ms = 20_000) {
@@ -57,8 +65,10 @@ const slow = largeBadBvh(48);
 /** Waits until the reader `pid` has burnt CPU since `base` ticks: it is reading, not idle. */
 const busy = (pid, base) => until(() => cpuTicks(pid) > base + 20);
 
-test('a reader killed from outside mid-read: its upload is a 500 in the error shape; the next one works',
-  { skip }, async () => {
+test(
+  'a reader killed from outside mid-read: its upload is a 500 in the error shape; the next one works',
+  { skip },
+  async () => {
     const app = await startApp({ parseWorkers: 1 });
     try {
       const warm = await upload(app.url, [{ name: 'warm.bvh', bytes: tinyBvh() }]);
@@ -85,7 +95,8 @@ test('a reader killed from outside mid-read: its upload is a 500 in the error sh
       await app.close();
       rmrf(app.dataDir);
     }
-  });
+  },
+);
 
 test('app close leaves no reader process alive, idle or busy', { skip }, async () => {
   const app = await startApp({ parseWorkers: 2 });

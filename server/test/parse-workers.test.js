@@ -8,9 +8,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { execFile } from 'node:child_process';
-import {
-  startApp, upload, rmrf, tinyBvh, largeBadBvh, freePort, startServer, tempDataDir,
-} from './helpers.js';
+import { startApp, upload, rmrf, tinyBvh, largeBadBvh, freePort, startServer, tempDataDir } from './helpers.js';
 
 const HEALTH_BUDGET_MS = 100;
 // On this shared 2-core machine (load average near 20 while others build) an idle server's
@@ -30,8 +28,10 @@ function heapHeavyFbx(mb) {
   const text = fs.readFileSync(new URL('../../tests/fixtures/fbx/two-bone-ascii.fbx', import.meta.url), 'latin1');
   const count = Math.floor((mb * 1024 * 1024) / 8);
   const values = Array.from({ length: count }, (_, i) => (i % 1000) / 10).join(',');
-  return Buffer.from(text.replace(/KeyValueFloat: \*5 \{\s*a: [^\n]*/, `KeyValueFloat: *${count} {\n\t\t\ta: ${values}`),
-    'latin1');
+  return Buffer.from(
+    text.replace(/KeyValueFloat: \*5 \{\s*a: [^\n]*/, `KeyValueFloat: *${count} {\n\t\t\ta: ${values}`),
+    'latin1',
+  );
 }
 let server;
 let url;
@@ -72,7 +72,9 @@ after(async () => {
 test('/api/health answers in under 100 ms (95th percentile; none blocked) while a 16 MB bad BVH is read', async () => {
   let done = false;
   const t0 = performance.now();
-  const up = uploadFromChild(bigFile, 'big-bad.bvh').finally(() => { done = true; });
+  const up = uploadFromChild(bigFile, 'big-bad.bvh').finally(() => {
+    done = true;
+  });
   const latencies = [];
   while (!done) {
     const t = performance.now();
@@ -85,13 +87,18 @@ test('/api/health answers in under 100 ms (95th percentile; none blocked) while 
   const took = performance.now() - t0;
   assert.equal(status, 400, JSON.stringify(body));
   assert.equal(body.error, 'malformed_file');
-  assert.match(body.detail, /big-bad\.bvh:\d+: /, 'the reader\'s own message, with the line');
+  assert.match(body.detail, /big-bad\.bvh:\d+: /, "the reader's own message, with the line");
   const sorted = [...latencies].sort((x, y) => x - y);
   const worst = sorted.at(-1);
-  console.log(`# upload answered in ${took.toFixed(0)} ms; ${latencies.length} health checks, ` +
-    `median ${sorted[sorted.length >> 1].toFixed(1)} ms, p95 ${sorted[Math.floor(sorted.length * 0.95)].toFixed(1)} ms, ` +
-    `worst ${worst.toFixed(1)} ms`);
-  assert.ok(latencies.length >= 10, `the read overlapped ${latencies.length} health checks (took ${took.toFixed(0)} ms)`);
+  console.log(
+    `# upload answered in ${took.toFixed(0)} ms; ${latencies.length} health checks, ` +
+      `median ${sorted[sorted.length >> 1].toFixed(1)} ms, p95 ${sorted[Math.floor(sorted.length * 0.95)].toFixed(1)} ms, ` +
+      `worst ${worst.toFixed(1)} ms`,
+  );
+  assert.ok(
+    latencies.length >= 10,
+    `the read overlapped ${latencies.length} health checks (took ${took.toFixed(0)} ms)`,
+  );
   const p95 = sorted[Math.floor(sorted.length * 0.95)];
   assert.ok(p95 < HEALTH_BUDGET_MS, `95th percentile /api/health ${p95.toFixed(1)} ms`);
   assert.ok(worst < BLOCKED_MS, `worst /api/health ${worst.toFixed(1)} ms: ${latencies.map((l) => l.toFixed(0))}`);

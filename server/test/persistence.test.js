@@ -13,15 +13,23 @@ test('close and rebuild on the same DATA_DIR: clips, bytes, shares and tokens su
   const dataDir = tempDataDir();
   try {
     let s = await startApp({ dataDir });
-    const { res, body } = await upload(s.url, takes.map((t) => ({ name: t.name, bytes: t.bytes })));
+    const { res, body } = await upload(
+      s.url,
+      takes.map((t) => ({ name: t.name, bytes: t.bytes })),
+    );
     assert.equal(res.status, 201);
     const clips = body.clips;
     const result = Buffer.from(new Float32Array([1.5, -2.25, 3.125, 4]).buffer);
     const shareRes = await fetch(`${s.url}/api/shares`, {
-      method: 'POST', headers: { 'content-type': 'application/json' },
-      body: JSON.stringify({ scene: { clips: [clips[0].id, clips[1].id] }, settings: { k: 1 }, edits: [],
+      method: 'POST',
+      headers: { 'content-type': 'application/json' },
+      body: JSON.stringify({
+        scene: { clips: [clips[0].id, clips[1].id] },
+        settings: { k: 1 },
+        edits: [],
         clipTokens: { [clips[0].id]: clips[0].token, [clips[1].id]: clips[1].token },
-        result: { encoding: 'f32-base64', frames: 1, data: result.toString('base64') } }),
+        result: { encoding: 'f32-base64', frames: 1, data: result.toString('base64') },
+      }),
     });
     assert.equal(shareRes.status, 201);
     const share = await shareRes.json();
@@ -43,11 +51,16 @@ test('close and rebuild on the same DATA_DIR: clips, bytes, shares and tokens su
       assert.deepEqual(back.body.settings, { k: 1 });
       // The owner token still works after a restart (only its hash was stored).
       const last = clips.at(-1);
-      const del = await fetch(`${s.url}/api/clips/${last.id}`, { method: 'DELETE', headers: { authorization: `Bearer ${last.token}` } });
+      const del = await fetch(`${s.url}/api/clips/${last.id}`, {
+        method: 'DELETE',
+        headers: { authorization: `Bearer ${last.token}` },
+      });
       assert.equal(del.status, 200);
       // ...and so does the share's.
-      const gone = await fetch(`${s.url}/api/shares/${share.id}`,
-        { method: 'DELETE', headers: { 'x-share-token': share.token } });
+      const gone = await fetch(`${s.url}/api/shares/${share.id}`, {
+        method: 'DELETE',
+        headers: { 'x-share-token': share.token },
+      });
       assert.equal(gone.status, 200);
       assert.equal((await fetch(`${s.url}/api/shares/${share.id}`)).status, 404);
     } finally {

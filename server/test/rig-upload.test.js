@@ -10,8 +10,13 @@ import { startApp, rmrf, repoRoot } from './helpers.js';
 
 const rig = (name) => ({ name, bytes: fs.readFileSync(path.join(repoRoot, 'tests/fixtures/rigs', name)) });
 let s;
-before(async () => { s = await startApp(); });
-after(async () => { await s.close(); rmrf(s.dataDir); });
+before(async () => {
+  s = await startApp();
+});
+after(async () => {
+  await s.close();
+  rmrf(s.dataDir);
+});
 
 async function send(files, kind) {
   const form = new FormData();
@@ -25,9 +30,18 @@ test('kind=rig: GLB, FBX and BVH characters are stored and come back byte-identi
   const files = [rig('mannequin.glb'), rig('mixamo.fbx'), rig('mixamo-apose.bvh')];
   const { res, body } = await send(files, 'rig');
   assert.equal(res.status, 201, JSON.stringify(body));
-  assert.deepEqual(body.clips.map((c) => c.format), ['glb', 'fbx', 'bvh']);
-  assert.deepEqual(body.clips.map((c) => c.joints), [31, 25, 25]);
-  assert.deepEqual(body.clips.map((c) => c.characters), [['mannequin'], ['mixamo'], ['mixamo-apose']]);
+  assert.deepEqual(
+    body.clips.map((c) => c.format),
+    ['glb', 'fbx', 'bvh'],
+  );
+  assert.deepEqual(
+    body.clips.map((c) => c.joints),
+    [31, 25, 25],
+  );
+  assert.deepEqual(
+    body.clips.map((c) => c.characters),
+    [['mannequin'], ['mixamo'], ['mixamo-apose']],
+  );
   for (const [i, c] of body.clips.entries()) {
     assert.match(c.token, /^[A-Za-z0-9_-]{40,}$/);
     const got = await fetch(`${s.url}/api/clips/${c.id}/file`);
@@ -37,7 +51,7 @@ test('kind=rig: GLB, FBX and BVH characters are stored and come back byte-identi
   }
 });
 
-test('kind=rig: a file with no skeleton is refused with the reader\'s message', async () => {
+test("kind=rig: a file with no skeleton is refused with the reader's message", async () => {
   const { res, body } = await send([rig('no-skeleton.glb')], 'rig');
   assert.equal(res.status, 400);
   assert.match(body.detail, /no-skeleton\.glb has no skeleton/);

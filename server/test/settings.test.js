@@ -25,9 +25,12 @@ test('defaults without the environment, numbers and text from it, a bad number n
 test('main.js exits 2 on a bad setting, and runs with the timeouts it was given', async () => {
   const unused = tempDataDir();
   const bad = await new Promise((resolve) => {
-    execFile(process.execPath, [path.join(repoRoot, 'server', 'main.js')],
+    execFile(
+      process.execPath,
+      [path.join(repoRoot, 'server', 'main.js')],
       { env: { ...process.env, REQUEST_TIMEOUT_MS: 'abc', DATA_DIR: unused }, timeout: 20_000 },
-      (err, stdout, stderr) => resolve({ code: err?.code ?? 0, stderr }));
+      (err, stdout, stderr) => resolve({ code: err?.code ?? 0, stderr }),
+    );
   });
   rmrf(unused);
   assert.equal(bad.code, 2);
@@ -45,7 +48,9 @@ test('main.js exits 2 on a bad setting, and runs with the timeouts it was given'
     const answer = await new Promise((resolve) => {
       const sock = net.connect(port, '127.0.0.1', () => sock.write('GET /api/health HTTP/1.1\r\n'));
       let text = '';
-      sock.on('data', (d) => { text += d; });
+      sock.on('data', (d) => {
+        text += d;
+      });
       sock.on('close', () => resolve(text));
       sock.on('error', () => {});
       setTimeout(() => sock.destroy(), 5000);

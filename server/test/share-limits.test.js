@@ -25,7 +25,11 @@ async function post(json) {
     body: typeof json === 'string' ? json : JSON.stringify(json),
   });
   const body = await res.json();
-  assert.deepEqual(Object.keys(body).sort(), res.ok ? Object.keys(body).sort() : ['detail', 'error'], JSON.stringify(body));
+  assert.deepEqual(
+    Object.keys(body).sort(),
+    res.ok ? Object.keys(body).sort() : ['detail', 'error'],
+    JSON.stringify(body),
+  );
   return { status: res.status, body };
 }
 const nested = (depth, open, close) => `${open.repeat(depth)}1${close.repeat(depth)}`;
@@ -33,7 +37,10 @@ const withRaw = (key, raw) => JSON.stringify(base()).replace(/}$/, `,"${key}":${
 
 test('a deeply nested share (objects or arrays, 10 to 100 000 levels) is 400 too_deep, not 500', async () => {
   for (const depth of [SHARE_LIMITS.maxDepth + 1, 10_000, 100_000]) {
-    for (const [key, raw] of [['settings', nested(depth, '{"a":', '}')], ['edits', nested(depth, '[', ']')]]) {
+    for (const [key, raw] of [
+      ['settings', nested(depth, '{"a":', '}')],
+      ['edits', nested(depth, '[', ']')],
+    ]) {
       const { status, body } = await post(withRaw(key, raw));
       assert.equal(status, 400, `${key} ${depth} deep: ${JSON.stringify(body)}`);
       assert.equal(body.error, 'too_deep');
@@ -82,7 +89,10 @@ test('the shape is checked by schema: types as sent, no unknown top-level fields
     [{ ...base(), settings: [] }, /body\.settings must be object/],
     [{ ...base(), clipTokens: { [clip.id]: 5 } }, /must be string/],
     [{ ...base(), owner: 'me' }, /must NOT have additional properties \("owner"\)/],
-    [{ ...base(), scene: { clips: Array(SHARE_LIMITS.maxClips + 1).fill(clip.id) } }, /must NOT have more than 64 items/],
+    [
+      { ...base(), scene: { clips: Array(SHARE_LIMITS.maxClips + 1).fill(clip.id) } },
+      /must NOT have more than 64 items/,
+    ],
     [[1, 2], /must be a JSON object/],
     ['"just a string"', /must be a JSON object/],
   ];

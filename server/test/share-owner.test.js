@@ -7,7 +7,9 @@ import { startApp, upload, rmrf, getJson, tinyBvh } from './helpers.js';
 import { hasBlob } from './stored.js';
 
 let s;
-before(async () => { s = await startApp(); });
+before(async () => {
+  s = await startApp();
+});
 after(async () => {
   await s.close();
   rmrf(s.dataDir);
@@ -15,13 +17,16 @@ after(async () => {
 
 const postShare = async (body) => {
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(body),
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify(body),
   });
   return { res, body: await res.json() };
 };
 const del = async (what, id, token) => {
   const res = await fetch(`${s.url}/api/${what}/${id}`, {
-    method: 'DELETE', headers: token ? { authorization: `Bearer ${token}` } : {},
+    method: 'DELETE',
+    headers: token ? { authorization: `Bearer ${token}` } : {},
   });
   return { res, body: await res.json() };
 };
@@ -31,7 +36,9 @@ async function myClip(frames = 3) {
   return body.clips[0];
 }
 const result = {
-  encoding: 'f32-base64', frames: 1, data: Buffer.from(new Float32Array([1, 2, 3]).buffer).toString('base64'),
+  encoding: 'f32-base64',
+  frames: 1,
+  data: Buffer.from(new Float32Array([1, 2, 3]).buffer).toString('base64'),
 };
 
 test("a stranger's share naming my clip is refused (403); my own share with my token is made", async () => {
@@ -64,7 +71,11 @@ test("a stranger's share naming my clip is refused (403); my own share with my t
   const back = await getJson(`${s.url}/api/shares/${body.id}`);
   assert.equal(back.body.token, undefined, 'the token is never shown again');
   assert.equal(back.body.clipTokens, undefined, 'clip tokens are not stored in the share');
-  assert.doesNotMatch((await s.app.store.q.getShare(body.id)).doc, new RegExp(theirs.token), 'nor written to the database');
+  assert.doesNotMatch(
+    (await s.app.store.q.getShare(body.id)).doc,
+    new RegExp(theirs.token),
+    'nor written to the database',
+  );
   assert.notEqual((await s.app.store.q.getShare(body.id)).token_hash, body.token, 'stored hashed');
 });
 
@@ -105,7 +116,9 @@ test('deleting a clip that shares name: the clip goes, the shares say which clip
   const b = await myClip(7);
   const tokens = { [a.id]: a.token, [b.id]: b.token };
   const { body: share } = await postShare({
-    scene: { clips: [a.id, b.id], files: ['a.bvh', 'b.bvh'] }, clipTokens: tokens, result,
+    scene: { clips: [a.id, b.id], files: ['a.bvh', 'b.bvh'] },
+    clipTokens: tokens,
+    result,
   });
   assert.ok(share.id, JSON.stringify(share));
   const before = await getJson(`${s.url}/api/shares/${share.id}`);

@@ -11,7 +11,12 @@ let s;
 let clips;
 before(async () => {
   s = await startApp();
-  const { res, body } = await upload(s.url, cmuTakes().slice(0, 2).map((t) => ({ name: t.name, bytes: t.bytes })));
+  const { res, body } = await upload(
+    s.url,
+    cmuTakes()
+      .slice(0, 2)
+      .map((t) => ({ name: t.name, bytes: t.bytes })),
+  );
   assert.equal(res.status, 201);
   clips = body.clips;
 });
@@ -25,7 +30,8 @@ test('a share keeps its props: the box and its motion come back within a microme
   box.name = 'box\u202e'; // a bidi control: shown safely
   const scene = { clips: clips.map((c) => c.id), props: sharedProps([{ ...box, scaleWith: 1 }]) };
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' },
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
     body: JSON.stringify({ scene, clipTokens: Object.fromEntries(clips.map((c) => [c.id, c.token])) }),
   });
   const made = await res.json();

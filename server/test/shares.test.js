@@ -13,7 +13,9 @@ let clips;
 const postShare = async (body) => {
   const clipTokens = Object.fromEntries(clips.map((c) => [c.id, c.token]));
   const res = await fetch(`${s.url}/api/shares`, {
-    method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify({ clipTokens, ...body }),
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({ clipTokens, ...body }),
   });
   return { res, body: await res.json() };
 };
@@ -21,13 +23,18 @@ const postShare = async (body) => {
 function sampleResult(frames = 12, vertices = 62) {
   const f = new Float32Array(frames * vertices * 3);
   for (let i = 0; i < f.length; i++) f[i] = Math.sin(i * 0.37) * 100 + i * 1e-3;
-  f[0] = -0; f[1] = Number.MIN_VALUE; f[2] = 3.4e38; // edge values survive as bits
+  f[0] = -0;
+  f[1] = Number.MIN_VALUE;
+  f[2] = 3.4e38; // edge values survive as bits
   return { floats: f, data: Buffer.from(f.buffer).toString('base64') };
 }
 
 before(async () => {
   s = await startApp();
-  const { res, body } = await upload(s.url, takes.slice(0, 2).map((t) => ({ name: t.name, bytes: t.bytes })));
+  const { res, body } = await upload(
+    s.url,
+    takes.slice(0, 2).map((t) => ({ name: t.name, bytes: t.bytes })),
+  );
   assert.equal(res.status, 201);
   clips = body.clips;
 });
@@ -87,7 +94,10 @@ test('share ids are distinct and random', async () => {
 
 test('a share names clips; it does not copy them', async () => {
   const before = await blobNames(s.dataDir, 'clips');
-  const { res } = await postShare({ scene: { clips: [clips[0].id, clips[1].id] }, result: { encoding: 'f32-base64', data: sampleResult(2, 2).data } });
+  const { res } = await postShare({
+    scene: { clips: [clips[0].id, clips[1].id] },
+    result: { encoding: 'f32-base64', data: sampleResult(2, 2).data },
+  });
   assert.equal(res.status, 201);
   assert.deepEqual(await blobNames(s.dataDir, 'clips'), before);
 });
@@ -111,8 +121,17 @@ test('malformed shares are refused with 400 and a clear error word', async () =>
     [{ scene: { clips: [clips[0].id] }, edits: {} }, 'invalid_share'],
     [{ scene: { clips: [clips[0].id] }, result: { encoding: 'json', data: [1, 2] } }, 'unsupported_encoding'],
     [{ scene: { clips: [clips[0].id] }, result: { encoding: 'f32-base64', data: 'not base64!' } }, 'invalid_share'],
-    [{ scene: { clips: [clips[0].id] }, result: { encoding: 'f32-base64', data: Buffer.alloc(3).toString('base64') } }, 'invalid_share'], // not whole floats
-    [{ scene: { clips: [clips[0].id] }, result: { encoding: 'f32-base64', frames: 3, data: Buffer.alloc(16).toString('base64') } }, 'invalid_share'],
+    [
+      { scene: { clips: [clips[0].id] }, result: { encoding: 'f32-base64', data: Buffer.alloc(3).toString('base64') } },
+      'invalid_share',
+    ], // not whole floats
+    [
+      {
+        scene: { clips: [clips[0].id] },
+        result: { encoding: 'f32-base64', frames: 3, data: Buffer.alloc(16).toString('base64') },
+      },
+      'invalid_share',
+    ],
   ];
   for (const [share, error] of cases) {
     const { res, body } = await postShare(share);
@@ -120,7 +139,11 @@ test('malformed shares are refused with 400 and a clear error word', async () =>
     assert.equal(body.error, error, JSON.stringify(share));
     assert.equal(typeof body.detail, 'string');
   }
-  const bad = await fetch(`${s.url}/api/shares`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"scene":' });
+  const bad = await fetch(`${s.url}/api/shares`, {
+    method: 'POST',
+    headers: { 'content-type': 'application/json' },
+    body: '{"scene":',
+  });
   assert.equal(bad.status, 400);
   const badBody = await bad.json();
   assert.equal(typeof badBody.error, 'string');

@@ -15,9 +15,12 @@ before(async () => {
   // build/web as Vite leaves it: the app, then public/ copied in (README.md included).
   webDir = tempDataDir();
   for (const [rel, text] of [
-    ['index.html', '<!doctype html><title>Duet</title>'], ['assets/index-Bx3k9_Qa.js', 'console.log(1)'],
-    ['demo/scene.json', '{"name":"demo"}'], ['wasm/duet.js', '// engine'],
-    ['README.md', fs.readFileSync(path.join(repoRoot, 'public', 'README.md'))], ['demo/NOTES.MD', '# notes'],
+    ['index.html', '<!doctype html><title>Duet</title>'],
+    ['assets/index-Bx3k9_Qa.js', 'console.log(1)'],
+    ['demo/scene.json', '{"name":"demo"}'],
+    ['wasm/duet.js', '// engine'],
+    ['README.md', fs.readFileSync(path.join(repoRoot, 'public', 'README.md'))],
+    ['demo/NOTES.MD', '# notes'],
   ]) {
     fs.mkdirSync(path.dirname(path.join(webDir, rel)), { recursive: true });
     fs.writeFileSync(path.join(webDir, rel), text);
@@ -36,7 +39,9 @@ function rawGet(rawPath) {
     const req = http.request({ host: '127.0.0.1', port: new URL(s.url).port, path: rawPath, method: 'GET' }, (res) => {
       let body = '';
       res.setEncoding('utf8');
-      res.on('data', (d) => { body += d; });
+      res.on('data', (d) => {
+        body += d;
+      });
       res.on('end', () => resolve({ status: res.statusCode, body }));
     });
     req.on('error', reject);
@@ -45,8 +50,12 @@ function rawGet(rawPath) {
 }
 
 test('the app and the files public/ adds are served', async () => {
-  for (const [p, text] of [['/', 'Duet'], ['/assets/index-Bx3k9_Qa.js', 'console.log'], ['/demo/scene.json', 'demo'],
-    ['/wasm/duet.js', 'engine']]) {
+  for (const [p, text] of [
+    ['/', 'Duet'],
+    ['/assets/index-Bx3k9_Qa.js', 'console.log'],
+    ['/demo/scene.json', 'demo'],
+    ['/wasm/duet.js', 'engine'],
+  ]) {
     const r = await rawGet(p);
     assert.equal(r.status, 200, p);
     assert.match(r.body, new RegExp(text), p);
@@ -54,14 +63,30 @@ test('the app and the files public/ adds are served', async () => {
 });
 
 test('documentation and anything outside build/web answer 404 { error, detail }', async () => {
-  const paths = ['/README.md', '/readme.md', '/demo/NOTES.MD', '/README.md?x=1', '/../README.md', '/%2e%2e/README.md',
-    '/assets/..%2f..%2fREADME.md', '/..%2f..%2fpackage.json', '/../../package.json', '/server/README.md',
-    '/%2e%2e/%2e%2e/server/app.js', '/.git/config'];
+  const paths = [
+    '/README.md',
+    '/readme.md',
+    '/demo/NOTES.MD',
+    '/README.md?x=1',
+    '/../README.md',
+    '/%2e%2e/README.md',
+    '/assets/..%2f..%2fREADME.md',
+    '/..%2f..%2fpackage.json',
+    '/../../package.json',
+    '/server/README.md',
+    '/%2e%2e/%2e%2e/server/app.js',
+    '/.git/config',
+  ];
   for (const p of paths) {
     const r = await rawGet(p);
     assert.ok(r.status === 404 || r.status === 403 || r.status === 400, `${p}: ${r.status}`);
-    assert.ok(!r.body.includes(repoReadme.slice(0, 200)) && !/Static files the web app serves/.test(r.body)
-      && !/"name": "duet"/.test(r.body) && !/buildApp/.test(r.body), `${p} leaked a file`);
+    assert.ok(
+      !r.body.includes(repoReadme.slice(0, 200)) &&
+        !/Static files the web app serves/.test(r.body) &&
+        !/"name": "duet"/.test(r.body) &&
+        !/buildApp/.test(r.body),
+      `${p} leaked a file`,
+    );
     const body = JSON.parse(r.body);
     assert.deepEqual(Object.keys(body).sort(), ['detail', 'error'], p);
   }

@@ -40,8 +40,9 @@ export async function blobNames(dataDir, kind) {
   let token;
   const prefix = `${tag(dataDir)}/${kind}/`;
   do {
-    const page = await s3().send(new ListObjectsV2Command({ Bucket: process.env.S3_BUCKET, Prefix: prefix,
-      ContinuationToken: token }));
+    const page = await s3().send(
+      new ListObjectsV2Command({ Bucket: process.env.S3_BUCKET, Prefix: prefix, ContinuationToken: token }),
+    );
     for (const o of page.Contents || []) names.push(o.Key.slice(prefix.length));
     token = page.IsTruncated ? page.NextContinuationToken : undefined;
   } while (token);

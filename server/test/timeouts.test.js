@@ -12,18 +12,23 @@ import { blobNames } from './stored.js';
 const LIMITS = { requestTimeoutMs: 1500, headersTimeoutMs: 800, idleTimeoutMs: 700, maxUploadsPerClient: 2 };
 const CLIENT_BOUND_MS = 8000; // no client below lives longer than this, whatever the server does
 let s;
-before(async () => { s = await startApp(LIMITS); });
+before(async () => {
+  s = await startApp(LIMITS);
+});
 after(async () => {
   await s.close();
   rmrf(s.dataDir);
 });
 
 const BOUNDARY = 'duetDrip';
-const HEAD = 'POST /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\n' +
+const HEAD =
+  'POST /api/clips HTTP/1.1\r\nHost: 127.0.0.1\r\n' +
   `Content-Type: multipart/form-data; boundary=${BOUNDARY}\r\nTransfer-Encoding: chunked\r\n\r\n`;
 const chunk = (text) => `${Buffer.byteLength(text).toString(16)}\r\n${text}\r\n`;
-const PART = `--${BOUNDARY}\r\nContent-Disposition: form-data; name="f"; filename="drip.bvh"\r\n` +
-  'Content-Type: application/octet-stream\r\n\r\n' + tinyBvh(2).toString().slice(0, 80);
+const PART =
+  `--${BOUNDARY}\r\nContent-Disposition: form-data; name="f"; filename="drip.bvh"\r\n` +
+  'Content-Type: application/octet-stream\r\n\r\n' +
+  tinyBvh(2).toString().slice(0, 80);
 
 /**
  * Opens a raw connection, writes `first`, then `drip()` every `everyMs` until the server closes
@@ -42,12 +47,17 @@ function client(first, { everyMs = 0, drip = () => chunk('0') } = {}) {
       resolve({ closedAfterMs, response });
     };
     const bound = setTimeout(() => finish(null), CLIENT_BOUND_MS);
-    sock.on('data', (d) => { response += d; });
+    sock.on('data', (d) => {
+      response += d;
+    });
     sock.on('error', () => {});
     sock.on('close', () => finish(Date.now() - t0));
     sock.on('connect', () => {
       sock.write(first);
-      if (everyMs) timer = setInterval(() => { if (sock.writable) sock.write(drip()); }, everyMs);
+      if (everyMs)
+        timer = setInterval(() => {
+          if (sock.writable) sock.write(drip());
+        }, everyMs);
     });
   });
 }
@@ -64,11 +74,17 @@ test('an upload dripping a byte every 100 ms is cut at the request timeout; its 
   const r = await client(HEAD + chunk(PART), { everyMs: 100, drip: () => chunk('0') });
   t.diagnostic(`dripping upload closed after ${r.closedAfterMs} ms; answer ${r.response.split('\r\n')[0] || 'none'}`);
   assert.notEqual(r.closedAfterMs, null, `the server kept the dripping upload open for ${CLIENT_BOUND_MS} ms`);
-  assert.ok(r.closedAfterMs >= LIMITS.requestTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1500,
-    `closed after ${r.closedAfterMs} ms (request timeout ${LIMITS.requestTimeoutMs} ms)`);
-  if (r.response) { // when it answers, it answers in the API's shape
+  assert.ok(
+    r.closedAfterMs >= LIMITS.requestTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1500,
+    `closed after ${r.closedAfterMs} ms (request timeout ${LIMITS.requestTimeoutMs} ms)`,
+  );
+  if (r.response) {
+    // when it answers, it answers in the API's shape
     assert.match(r.response, /^HTTP\/1\.1 408/);
-    assert.deepEqual(Object.keys(JSON.parse(r.response.slice(r.response.indexOf('\r\n\r\n') + 4))), ['error', 'detail']);
+    assert.deepEqual(Object.keys(JSON.parse(r.response.slice(r.response.indexOf('\r\n\r\n') + 4))), [
+      'error',
+      'detail',
+    ]);
   }
   assert.deepEqual(await noTempFilesSoon(), [], 'no partial bytes left');
   assert.equal(await rowCount(), rows, 'no clip row');
@@ -78,15 +94,19 @@ test('a stalled upload (nothing sent after the first bytes) is dropped at the id
   const r = await client(HEAD + chunk(PART));
   t.diagnostic(`stalled upload dropped after ${r.closedAfterMs} ms`);
   assert.notEqual(r.closedAfterMs, null, 'the stalled upload was never dropped');
-  assert.ok(r.closedAfterMs >= LIMITS.idleTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1000,
-    `dropped after ${r.closedAfterMs} ms (idle timeout ${LIMITS.idleTimeoutMs} ms)`);
+  assert.ok(
+    r.closedAfterMs >= LIMITS.idleTimeoutMs - 100 && r.closedAfterMs < LIMITS.requestTimeoutMs + 1000,
+    `dropped after ${r.closedAfterMs} ms (idle timeout ${LIMITS.idleTimeoutMs} ms)`,
+  );
   assert.deepEqual(await noTempFilesSoon(), [], 'no partial bytes left');
 });
 
 test('headers dripped in slowly get a 408 { error, detail } at the headers timeout', async () => {
   let n = 0;
-  const r = await client('GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\n',
-    { everyMs: 100, drip: () => `X-Slow-${n++}: 1\r\n` });
+  const r = await client('GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\n', {
+    everyMs: 100,
+    drip: () => `X-Slow-${n++}: 1\r\n`,
+  });
   assert.notEqual(r.closedAfterMs, null, 'the slow headers held the connection');
   assert.ok(r.closedAfterMs < LIMITS.headersTimeoutMs + 1500, `closed after ${r.closedAfterMs} ms`);
   assert.match(r.response, /^HTTP\/1\.1 408 /);

@@ -33,8 +33,17 @@ test('duet batch on a local pool: one result per take, identical to duet retarge
       const ref = path.join(tmp, `ref-${i}`);
       const rr = cli(['retarget', ...files, ...recipeArgs(recipe), '--out', ref]);
       assert.equal(rr.status, 0, rr.stderr);
-      const bvhs = fs.readdirSync(ref).filter((n) => n.endsWith('.bvh')).sort();
-      assert.deepEqual(fs.readdirSync(path.join(out, take)).filter((n) => n.endsWith('.bvh')).sort(), bvhs);
+      const bvhs = fs
+        .readdirSync(ref)
+        .filter((n) => n.endsWith('.bvh'))
+        .sort();
+      assert.deepEqual(
+        fs
+          .readdirSync(path.join(out, take))
+          .filter((n) => n.endsWith('.bvh'))
+          .sort(),
+        bvhs,
+      );
       for (const n of bvhs) {
         assert.ok(fs.readFileSync(path.join(out, take, n)).equals(fs.readFileSync(path.join(ref, n))), `${take}/${n}`);
       }
@@ -46,7 +55,13 @@ test('duet batch on a local pool: one result per take, identical to duet retarge
     assert.equal(again.stdout.trim(), '', 'a second run finds every take done');
     const status = cli(['batch', '--status', '--out', out]);
     assert.equal(status.stdout.trim().split('\n').length, takes.length);
-    assert.ok(status.stdout.trim().split('\n').every((l) => /\tdone$/.test(l)), status.stdout);
+    assert.ok(
+      status.stdout
+        .trim()
+        .split('\n')
+        .every((l) => /\tdone$/.test(l)),
+      status.stdout,
+    );
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
   }

@@ -39,7 +39,7 @@ test('every scale 1: the written BVH is the input within 1 mm on every joint of 
   }
 });
 
-test('the export has the input\'s frame rate and frame count by default; --export-fps chooses another', () => {
+test("the export has the input's frame rate and frame count by default; --export-fps chooses another", () => {
   const input = parseBVH(fs.readFileSync(A, 'utf8'));
   const { out, report } = retarget([A, B], ['--scale', '1.1,0.9']);
   assert.equal(report.frames, Math.floor((input.frameCount - 1) / 4) + 1, 'the solver ran at 30 fps');
@@ -53,7 +53,7 @@ test('the export has the input\'s frame rate and frame count by default; --expor
   assert.equal(low.report.export.fps, 30);
 });
 
-test('a sharp 120 fps flick between the solver\'s frames survives retargeting', () => {
+test("a sharp 120 fps flick between the solver's frames survives retargeting", () => {
   // RightForeArm turned 50 degrees for two capture frames (scene frames 101-102; the solver at
   // 30 fps sees frames 100 and 104 only)
   const text = fs.readFileSync(A, 'utf8');
@@ -61,7 +61,7 @@ test('a sharp 120 fps flick between the solver\'s frames survives retargeting', 
   const joint = ch.joints.find((j) => j.name === 'RightForeArm');
   const column = joint.channelOffset + joint.channels.findIndex((c) => c.endsWith('rotation'));
   const lines = text.split(/\r?\n/);
-  const first = lines.findIndex((l) => l.startsWith('Frame Time')) + 1;  // the T-pose line, then scene frame 0
+  const first = lines.findIndex((l) => l.startsWith('Frame Time')) + 1; // the T-pose line, then scene frame 0
   for (const f of [101, 102]) {
     const values = lines[first + 1 + f].trim().split(/\s+/);
     values[column] = String(Number(values[column]) + 50);
@@ -76,7 +76,9 @@ test('a sharp 120 fps flick between the solver\'s frames survives retargeting', 
     const p = threeBvhPositions(bvhText);
     const h = p.names.indexOf('RightHand');
     const at = (f) => [0, 1, 2].map((k) => p.positions[((1 + f) * p.bones + h) * 3 + k]);
-    const a = at(100), b = at(104), x = at(101);
+    const a = at(100),
+      b = at(104),
+      x = at(101);
     return ch.unitMeters * Math.hypot(...x.map((v, k) => v - (0.75 * a[k] + 0.25 * b[k])));
   };
   const before = flick(fs.readFileSync(flicked, 'utf8'));
@@ -85,13 +87,13 @@ test('a sharp 120 fps flick between the solver\'s frames survives retargeting', 
   assert.ok(after > 0.8 * before && after < 1.4 * before, `flick ${before.toFixed(3)} m in, ${after.toFixed(3)} m out`);
 });
 
-test('--clean-foot-skate holds planted feet still; by default they keep the input\'s own small slide', () => {
+test("--clean-foot-skate holds planted feet still; by default they keep the input's own small slide", () => {
   const plain = retarget([A, B], ['--scale', '1,1', '--end', '240']).report;
   const clean = retarget([A, B], ['--scale', '1,1', '--end', '240', '--clean-foot-skate']).report;
   assert.equal(clean.cleanFootSkate, true);
   assert.ok(plain.fidelity.inputFootSlideMaxMm > 2, `the input's own skate: ${plain.fidelity.inputFootSlideMaxMm} mm`);
   const unchanged = Math.abs(plain.metrics.footSlideMaxMm - plain.fidelity.inputFootSlideMaxMm);
-  assert.ok(unchanged < 0.5, 'default: the input\'s slide, unchanged');
+  assert.ok(unchanged < 0.5, "default: the input's slide, unchanged");
   assert.ok(clean.metrics.footSlideMaxMm < 1, `cleaned: ${clean.metrics.footSlideMaxMm} mm`);
   assert.ok(clean.fidelity.identityMaxMm > 1, 'cleaning changes the motion (it is not the identity)');
 });

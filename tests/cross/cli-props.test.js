@@ -14,7 +14,9 @@ import { repoRoot } from '../data-dir.js';
 import { readPropFile } from '../../core/formats/prop-file.js';
 
 const data = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-props-'));
-const made = spawnSync(process.execPath, [path.join(repoRoot, 'scripts/make-prop-scenes.mjs'), data], { encoding: 'utf8' });
+const made = spawnSync(process.execPath, [path.join(repoRoot, 'scripts/make-prop-scenes.mjs'), data], {
+  encoding: 'utf8',
+});
 const cli = (args) => spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], { encoding: 'utf8' });
 const CASES = {
   carry: { people: ['carrier-a.bvh', 'carrier-b.bvh'], props: ['box.glb'] },
@@ -26,8 +28,21 @@ function retarget(name, scale, extra = []) {
   const c = CASES[name];
   const out = fs.mkdtempSync(path.join(os.tmpdir(), `duet-props-${name}-`));
   const report = path.join(out, 'report.json');
-  const args = ['retarget', ...c.people.map((f) => path.join(data, f)), ...c.props.flatMap((p) => ['--prop', path.join(data, p)]),
-    '--scale', c.people.map(() => scale).join(','), '--out', out, '--report', report, '--engine', 'native', '--quiet', ...extra];
+  const args = [
+    'retarget',
+    ...c.people.map((f) => path.join(data, f)),
+    ...c.props.flatMap((p) => ['--prop', path.join(data, p)]),
+    '--scale',
+    c.people.map(() => scale).join(','),
+    '--out',
+    out,
+    '--report',
+    report,
+    '--engine',
+    'native',
+    '--quiet',
+    ...extra,
+  ];
   const r = cli(args);
   assert.equal(r.status, 0, r.stderr);
   return { out, report: JSON.parse(fs.readFileSync(report, 'utf8')) };
@@ -35,21 +50,29 @@ function retarget(name, scale, extra = []) {
 
 test('the generator writes the three scenes', () => {
   assert.equal(made.status, 0, made.stderr);
-  for (const c of Object.values(CASES)) for (const f of [...c.people, ...c.props]) assert.ok(fs.existsSync(path.join(data, f.split(':')[0])), f);
+  for (const c of Object.values(CASES))
+    for (const f of [...c.people, ...c.props]) assert.ok(fs.existsSync(path.join(data, f.split(':')[0])), f);
 });
 
-for (const name of Object.keys(CASES)) for (const scale of [1.2, 0.8]) {
-  test(`${name} at ${scale}: contacts kept, no deeper capsule, fixed props still, moving props rigid`, () => {
-    const { report } = retarget(name, scale);
-    const r = report.props.result, n = report.props.naive;
-    assert.ok(r.contactPairs > 0, 'the scene has prop contacts');
-    assert.ok(r.contactChangeMm <= n.contactChangeMm / 3, `contact change ${r.contactChangeMm} mm, naive ${n.contactChangeMm} mm`);
-    assert.ok(r.penetrationMaxMm <= r.referencePenetrationMaxMm + 0.5,
-      `deepest capsule in a prop ${r.penetrationMaxMm} mm, input ${r.referencePenetrationMaxMm} mm`);
-    assert.ok(r.fixedDisplacementMaxMm < 1e-6, `a fixed prop moved ${r.fixedDisplacementMaxMm} mm`);
-    assert.ok(r.rigidityMaxPct <= 0.1, `rigidity ${r.rigidityMaxPct} %`);
-  });
-}
+for (const name of Object.keys(CASES))
+  for (const scale of [1.2, 0.8]) {
+    test(`${name} at ${scale}: contacts kept, no deeper capsule, fixed props still, moving props rigid`, () => {
+      const { report } = retarget(name, scale);
+      const r = report.props.result,
+        n = report.props.naive;
+      assert.ok(r.contactPairs > 0, 'the scene has prop contacts');
+      assert.ok(
+        r.contactChangeMm <= n.contactChangeMm / 3,
+        `contact change ${r.contactChangeMm} mm, naive ${n.contactChangeMm} mm`,
+      );
+      assert.ok(
+        r.penetrationMaxMm <= r.referencePenetrationMaxMm + 0.5,
+        `deepest capsule in a prop ${r.penetrationMaxMm} mm, input ${r.referencePenetrationMaxMm} mm`,
+      );
+      assert.ok(r.fixedDisplacementMaxMm < 1e-6, `a fixed prop moved ${r.fixedDisplacementMaxMm} mm`);
+      assert.ok(r.rigidityMaxPct <= 0.1, `rigidity ${r.rigidityMaxPct} %`);
+    });
+  }
 
 test('the carried box is exported as a GLB node and a one-root BVH that read back as the solved motion', () => {
   const { out, report } = retarget('carry', 1.2, ['--export-fps', '30']);
@@ -58,11 +81,19 @@ test('the carried box is exported as a GLB node and a one-root BVH that read bac
   assert.equal(glb.frameCount, report.frames);
   assert.equal(bvh.frameCount, report.frames);
   const input = readPropFile(fs.readFileSync(path.join(data, 'box.glb')), 'box.glb', { fps: 30 });
-  let moved = 0, apart = 0;
+  let moved = 0,
+    apart = 0;
   for (let f = 0; f < glb.frameCount; f++) {
     // the box's centre: the GLB's node origin; the BVH's root sits on the box's min corner
-    const c = (p) => [0, 1, 2].map((r) => p.pose[f * 12 + 9 + r] + [0, 1, 2].reduce((s, k) => s + p.pose[f * 12 + 3 * r + k] * 0.5 * (p.box.min[k] + p.box.max[k]), 0));
-    const a = c(glb), b = c(bvh), i = c(input);
+    const c = (p) =>
+      [0, 1, 2].map(
+        (r) =>
+          p.pose[f * 12 + 9 + r] +
+          [0, 1, 2].reduce((s, k) => s + p.pose[f * 12 + 3 * r + k] * 0.5 * (p.box.min[k] + p.box.max[k]), 0),
+      );
+    const a = c(glb),
+      b = c(bvh),
+      i = c(input);
     apart = Math.max(apart, Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
     moved = Math.max(moved, Math.hypot(a[0] - i[0], a[1] - i[1], a[2] - i[2]));
   }
@@ -73,7 +104,16 @@ test('the carried box is exported as a GLB node and a one-root BVH that read bac
 test('a bad --prop is a clear error', () => {
   const one = path.join(data, 'sitter.bvh');
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-props-bad-'));
-  let r = cli(['retarget', one, '--prop', `${path.join(data, 'stool.glb')}:wobbly`, '--out', out, '--engine', 'native']);
+  let r = cli([
+    'retarget',
+    one,
+    '--prop',
+    `${path.join(data, 'stool.glb')}:wobbly`,
+    '--out',
+    out,
+    '--engine',
+    'native',
+  ]);
   assert.notEqual(r.status, 0);
   assert.match(r.stderr, /unknown option 'wobbly'/);
   r = cli(['retarget', one, '--prop', one, '--out', out, '--engine', 'native']);

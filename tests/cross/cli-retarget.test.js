@@ -16,13 +16,54 @@ const cli = (args) => spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet
 test('duet retarget writes scaled BVH files and a full report', () => {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-cli-'));
   const report = path.join(out, 'report.json');
-  const r = cli(['retarget', A, B, '--scale', '1.1,0.9', '--end', '240', '--out', out, '--report', report, '--threads', '2']);
+  const r = cli([
+    'retarget',
+    A,
+    B,
+    '--scale',
+    '1.1,0.9',
+    '--end',
+    '240',
+    '--out',
+    out,
+    '--report',
+    report,
+    '--threads',
+    '2',
+  ]);
   assert.equal(r.status, 0, r.stderr);
   assert.match(r.stderr, /duet: 2 characters, 61 frames at 30 fps/);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
-  for (const k of ['method', 'solver', 'weights', 'engine', 'threads', 'frames', 'fps', 'characters', 'keyframes', 'iterations', 'metrics', 'naive', 'timing']) assert.ok(k in rep, k);
-  for (const k of ['boneErrorPct', 'jointVelocityDiff', 'jointVelocityUnit', 'contactErrorMm', 'penetrationMaxMm', 'penetrationFrames', 'footSlideMm', 'laplacianEnergy', 'exportMaxDeviationMm']) assert.ok(k in rep.metrics, k);
-  for (const k of ['preprocessMs', 'keyframesMs', 'lv0Ms', 'lv1Ms', 'totalMs', 'lv1MsPerFrameIteration']) assert.ok(k in rep.timing, k);
+  for (const k of [
+    'method',
+    'solver',
+    'weights',
+    'engine',
+    'threads',
+    'frames',
+    'fps',
+    'characters',
+    'keyframes',
+    'iterations',
+    'metrics',
+    'naive',
+    'timing',
+  ])
+    assert.ok(k in rep, k);
+  for (const k of [
+    'boneErrorPct',
+    'jointVelocityDiff',
+    'jointVelocityUnit',
+    'contactErrorMm',
+    'penetrationMaxMm',
+    'penetrationFrames',
+    'footSlideMm',
+    'laplacianEnergy',
+    'exportMaxDeviationMm',
+  ])
+    assert.ok(k in rep.metrics, k);
+  for (const k of ['preprocessMs', 'keyframesMs', 'lv0Ms', 'lv1Ms', 'totalMs', 'lv1MsPerFrameIteration'])
+    assert.ok(k in rep.timing, k);
   assert.equal(rep.frames, 61); // frames 0..240 at 120 fps -> 30 fps
   assert.equal(rep.solver, 'lg');
   // per character and frame, consistent with the per-character means
@@ -31,17 +72,23 @@ test('duet retarget writes scaled BVH files and a full report', () => {
   perFrame.forEach((series, c) => {
     assert.equal(series.length, 61);
     const mean = series.reduce((a, b) => a + b, 0) / series.length;
-    assert.ok(Math.abs(mean - rep.metrics.boneErrorPctPerCharacter[c]) < 1e-6, `character ${c}: ${mean} vs ${rep.metrics.boneErrorPctPerCharacter[c]}`);
+    assert.ok(
+      Math.abs(mean - rep.metrics.boneErrorPctPerCharacter[c]) < 1e-6,
+      `character ${c}: ${mean} vs ${rep.metrics.boneErrorPctPerCharacter[c]}`,
+    );
   });
   // the editor starts from the solver's own defaults (one set of defaults, checked here)
   for (const [k, v] of Object.entries(DEFAULT_WEIGHTS)) assert.equal(rep.weights[k], v, `weight ${k}`);
   assert.ok(rep.metrics.contactErrorMm < rep.naive.contactErrorMm, 'contacts kept better than naive');
   // planted feet follow the scaled input foot: they slide no more than it does (scaled)
-  assert.ok(rep.metrics.footSlideMaxMm <= 1.1 * rep.fidelity.inputFootSlideMaxMm + 0.5, `planted feet slide ${rep.metrics.footSlideMaxMm} mm`);
+  assert.ok(
+    rep.metrics.footSlideMaxMm <= 1.1 * rep.fidelity.inputFootSlideMaxMm + 0.5,
+    `planted feet slide ${rep.metrics.footSlideMaxMm} mm`,
+  );
   const src = [A, B].map((f) => parseBVH(fs.readFileSync(f, 'utf8')));
   rep.characters.forEach((c, i) => {
     const back = parseBVH(fs.readFileSync(path.join(out, `${c.name}.bvh`), 'utf8'));
-    assert.equal(back.frameCount, 241, 'the capture\'s frames 0..240 at its own rate');
+    assert.equal(back.frameCount, 241, "the capture's frames 0..240 at its own rate");
     assert.equal(back.frameTime, src[i].frameTime);
     back.joints.forEach((j, k) => {
       const want = Math.hypot(...src[i].joints[k].offset) * (j.parent < 0 ? 1 : c.scale);
@@ -55,15 +102,43 @@ test('duet retarget --solver gn: Gauss-Newton iterations reach a lower bone erro
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-cli-gn-'));
   const run = (solver) => {
     const report = path.join(out, `${solver}.json`);
-    const r = cli(['retarget', A, B, '--scale', '1.2,0.8', '--end', '120', '--method', 'sp', '--iterations', '6', '--solver', solver, '--engine', 'native', '--out', out, '--report', report, '--quiet']);
+    const r = cli([
+      'retarget',
+      A,
+      B,
+      '--scale',
+      '1.2,0.8',
+      '--end',
+      '120',
+      '--method',
+      'sp',
+      '--iterations',
+      '6',
+      '--solver',
+      solver,
+      '--engine',
+      'native',
+      '--out',
+      out,
+      '--report',
+      report,
+      '--quiet',
+    ]);
     assert.equal(r.status, 0, r.stderr);
     return JSON.parse(fs.readFileSync(report, 'utf8'));
   };
-  const gn = run('gn'), lg = run('lg');
+  const gn = run('gn'),
+    lg = run('lg');
   assert.equal(gn.solver, 'gn');
   assert.equal(gn.stats.sp.length, 6);
-  assert.ok(gn.metrics.boneErrorPct < lg.metrics.boneErrorPct, `GN ${gn.metrics.boneErrorPct} % vs LG ${lg.metrics.boneErrorPct} %`);
-  assert.ok(gn.stats.sp.every((s, i) => i === 0 || s.ms > gn.stats.sp[i - 1].ms), 'per-iteration times grow');
+  assert.ok(
+    gn.metrics.boneErrorPct < lg.metrics.boneErrorPct,
+    `GN ${gn.metrics.boneErrorPct} % vs LG ${lg.metrics.boneErrorPct} %`,
+  );
+  assert.ok(
+    gn.stats.sp.every((s, i) => i === 0 || s.ms > gn.stats.sp[i - 1].ms),
+    'per-iteration times grow',
+  );
   const bad = cli(['retarget', A, B, '--solver', 'newton', '--out', out]);
   assert.notEqual(bad.status, 0);
   assert.match(bad.stderr, /--solver must be lg or gn/);
@@ -73,15 +148,36 @@ test('duet retarget --print-plants lists each foot phase', () => {
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-plants-'));
   const r = cli(['retarget', A, B, '--scale', '1.1,0.9', '--end', '240', '--out', out, '--print-plants', '--quiet']);
   assert.equal(r.status, 0, r.stderr);
-  const lines = r.stdout.trim().split('\n').filter((l) => l.startsWith('plant '));
+  const lines = r.stdout
+    .trim()
+    .split('\n')
+    .filter((l) => l.startsWith('plant '));
   assert.ok(lines.length >= 2, r.stdout);
-  for (const l of lines) assert.match(l, /^plant \S+ (Left|Right)(Foot|ToeBase): frames \d+-\d+ \(\d+\.\d\d-\d+\.\d\d s\)$/);
+  for (const l of lines)
+    assert.match(l, /^plant \S+ (Left|Right)(Foot|ToeBase): frames \d+-\d+ \(\d+\.\d\d-\d+\.\d\d s\)$/);
 });
 
 test('the wasm and native engines give the same retargeted motion', () => {
   const outs = ['wasm', 'native'].map((engine) => {
     const out = fs.mkdtempSync(path.join(os.tmpdir(), `duet-${engine}-`));
-    const r = cli(['retarget', A, B, '--scale', '1.15,0.85', '--end', '300', '--out', out, '--report', path.join(out, 'r.json'), '--engine', engine, '--threads', engine === 'wasm' ? '2' : '1', '--quiet']);
+    const r = cli([
+      'retarget',
+      A,
+      B,
+      '--scale',
+      '1.15,0.85',
+      '--end',
+      '300',
+      '--out',
+      out,
+      '--report',
+      path.join(out, 'r.json'),
+      '--engine',
+      engine,
+      '--threads',
+      engine === 'wasm' ? '2' : '1',
+      '--quiet',
+    ]);
     assert.equal(r.status, 0, r.stderr);
     return out;
   });
@@ -90,7 +186,10 @@ test('the wasm and native engines give the same retargeted motion', () => {
   assert.equal(n.engine, 'native');
   assert.deepEqual(w.keyframes, n.keyframes);
   for (const k of ['boneErrorPct', 'contactErrorMm', 'laplacianEnergy', 'jointVelocityDiff']) {
-    assert.ok(Math.abs(w.metrics[k] - n.metrics[k]) <= 1e-9 * Math.max(1, Math.abs(n.metrics[k])), `${k}: ${w.metrics[k]} vs ${n.metrics[k]}`);
+    assert.ok(
+      Math.abs(w.metrics[k] - n.metrics[k]) <= 1e-9 * Math.max(1, Math.abs(n.metrics[k])),
+      `${k}: ${w.metrics[k]} vs ${n.metrics[k]}`,
+    );
   }
   for (const c of w.characters) {
     const a = parseBVH(fs.readFileSync(path.join(outs[0], `${c.name}.bvh`), 'utf8'));
@@ -106,7 +205,17 @@ test('duet retarget opens a two-skeleton FBX like two BVH files', () => {
   const bvh = ['demo-lead.bvh', 'demo-follow.bvh'].map((f) => path.join(repoRoot, 'tests/fixtures/fbx', f));
   const outs = [[fbx], bvh].map((inputs) => {
     const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-fbx-'));
-    const r = cli(['retarget', ...inputs, '--scale', '1.1,0.9', '--out', out, '--report', path.join(out, 'r.json'), '--quiet']);
+    const r = cli([
+      'retarget',
+      ...inputs,
+      '--scale',
+      '1.1,0.9',
+      '--out',
+      out,
+      '--report',
+      path.join(out, 'r.json'),
+      '--quiet',
+    ]);
     assert.equal(r.status, 0, r.stderr);
     return JSON.parse(fs.readFileSync(path.join(out, 'r.json'), 'utf8'));
   });
@@ -114,7 +223,10 @@ test('duet retarget opens a two-skeleton FBX like two BVH files', () => {
   assert.equal(fromFbx.characters.length, 2);
   assert.equal(fromFbx.frames, fromBvh.frames);
   // the same motion in, the same retargeting out (FBX positions match the BVH within 1 mm)
-  assert.ok(Math.abs(fromFbx.metrics.boneErrorPct - fromBvh.metrics.boneErrorPct) < 0.01, `${fromFbx.metrics.boneErrorPct} vs ${fromBvh.metrics.boneErrorPct}`);
+  assert.ok(
+    Math.abs(fromFbx.metrics.boneErrorPct - fromBvh.metrics.boneErrorPct) < 0.01,
+    `${fromFbx.metrics.boneErrorPct} vs ${fromBvh.metrics.boneErrorPct}`,
+  );
   assert.ok(Math.abs(fromFbx.naive.contactErrorMm - fromBvh.naive.contactErrorMm) < 1);
 });
 
@@ -129,9 +241,11 @@ test('duet retarget --take chooses an FBX animation stack', () => {
     return parseBVH(fs.readFileSync(path.join(out, 'demo-lead.bvh'), 'utf8'));
   });
   // the second take is the first played backwards: its first frame is the first take's last
-  const C = motion[0].channelCount, F = motion[0].frameCount;
+  const C = motion[0].channelCount,
+    F = motion[0].frameCount;
   let worst = 0;
-  for (let k = 0; k < 3; k++) worst = Math.max(worst, Math.abs(motion[1].motion[k] - motion[0].motion[(F - 1) * C + k]));
+  for (let k = 0; k < 3; k++)
+    worst = Math.max(worst, Math.abs(motion[1].motion[k] - motion[0].motion[(F - 1) * C + k]));
   assert.ok(worst < 0.02, `root position differs by ${worst}`);
   const bad = cli(['retarget', fbx, '--take', 'nosuch', '--out', '/tmp/x']);
   assert.equal(bad.status, 1);

@@ -40,7 +40,9 @@ async function glbJoints(file, names, frames, fps) {
   const gltf = await new Promise((res, rej) => new GLTFLoader().parse(buffer, '', res, rej));
   const mixer = new THREE.AnimationMixer(gltf.scene);
   const action = mixer.clipAction(gltf.animations[0]);
-  action.setLoop(THREE.LoopOnce); action.clampWhenFinished = true; action.play();
+  action.setLoop(THREE.LoopOnce);
+  action.clampWhenFinished = true;
+  action.play();
   const nodes = new Map();
   gltf.scene.traverse((o) => nodes.set(o.userData.name ?? o.name, o));
   const out = new Map(names.map((n) => [n, new Float64Array(3 * frames)]));
@@ -48,7 +50,10 @@ async function glbJoints(file, names, frames, fps) {
   for (let f = 0; f < frames; f++) {
     mixer.setTime(f / fps);
     gltf.scene.updateMatrixWorld(true);
-    for (const n of names) { nodes.get(n).getWorldPosition(v); out.get(n).set([v.x, v.y, v.z], 3 * f); }
+    for (const n of names) {
+      nodes.get(n).getWorldPosition(v);
+      out.get(n).set([v.x, v.y, v.z], 3 * f);
+    }
   }
   return { out, skinned: Boolean(gltf.scene.getObjectByProperty('isSkinnedMesh', true)) };
 }
@@ -74,9 +79,24 @@ test('duet map prints the mapping that --map reads back', () => {
   const mapFile = path.join(out, 'map.json');
   fs.writeFileSync(mapFile, JSON.stringify(m));
   const report = path.join(out, 'report.json');
-  const run = cli(['retarget', A, B, '--target', `0=${path.join(rigs, 'mannequin.glb')}`, '--map', `0=${mapFile}`,
-    '--end', '60',
-    '--out', out, '--report', report, '--quiet', '--threads', '2']);
+  const run = cli([
+    'retarget',
+    A,
+    B,
+    '--target',
+    `0=${path.join(rigs, 'mannequin.glb')}`,
+    '--map',
+    `0=${mapFile}`,
+    '--end',
+    '60',
+    '--out',
+    out,
+    '--report',
+    report,
+    '--quiet',
+    '--threads',
+    '2',
+  ]);
   assert.equal(run.status, 0, run.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
   assert.equal(rep.characters[0].target.rig, 'mannequin');
@@ -97,8 +117,10 @@ test('bad rigs and mappings: one clear line naming the file, non-zero exit, noth
     assert.ok(!fs.existsSync(out), 'no output directory');
   };
   bad(['--target', `0=${path.join(rigs, 'no-skeleton.glb')}`], /no-skeleton\.glb has no skeleton/);
-  bad(['--target', `1=${path.join(rigs, 'snake.glb')}`],
-    /snake\.glb: the target snake is not a humanoid skeleton: found no hips/);
+  bad(
+    ['--target', `1=${path.join(rigs, 'snake.glb')}`],
+    /snake\.glb: the target snake is not a humanoid skeleton: found no hips/,
+  );
   bad(['--target', `0=${path.join(rigs, 'missing.glb')}`], /cannot read the rig .*missing\.glb: no such file/);
   bad(['--target', `7=${path.join(rigs, 'mixamo.glb')}`], /--target: no character '7'/);
   const mapFile = path.join(path.dirname(out), 'bad-map.json');
@@ -116,12 +138,24 @@ test('bad rigs and mappings: one clear line naming the file, non-zero exit, noth
   assert.match(r.stderr, /duet map: snake\.glb: the target snake is not a humanoid skeleton/);
 });
 
-test('identity: the capture\'s own BVH as target: lengthScale 1, today\'s scaled-copy output within 1 mm', () => {
-  const out = tmp('identity'), plain = tmp('plain');
+test("identity: the capture's own BVH as target: lengthScale 1, today's scaled-copy output within 1 mm", () => {
+  const out = tmp('identity'),
+    plain = tmp('plain');
   const report = path.join(out, 'report.json');
   // the user's uniform and per-segment scale on top: the rig grows with it as today's skeleton does
-  const args = [A, B, '--end', '120', '--threads', '2', '--quiet', '--scale', '1.1,0.9',
-    '--segment-scale', '0=arms:1.2'];
+  const args = [
+    A,
+    B,
+    '--end',
+    '120',
+    '--threads',
+    '2',
+    '--quiet',
+    '--scale',
+    '1.1,0.9',
+    '--segment-scale',
+    '0=arms:1.2',
+  ];
   const r = cli(['retarget', ...args, '--target', `0=${A}`, '--target', `1=${B}`, '--out', out, '--report', report]);
   assert.equal(r.status, 0, r.stderr);
   // the rigs' files are written at the capture's rate, as the plain export
@@ -133,7 +167,8 @@ test('identity: the capture\'s own BVH as target: lengthScale 1, today\'s scaled
   }
   let worst = 0;
   for (const c of rep.characters) {
-    const mine = bvhJoints(path.join(out, `${c.name}.bvh`)), today = bvhJoints(path.join(plain, `${c.name}.bvh`));
+    const mine = bvhJoints(path.join(out, `${c.name}.bvh`)),
+      today = bvhJoints(path.join(plain, `${c.name}.bvh`));
     assert.equal(mine.frames, today.frames);
     for (const [name, track] of today.out) {
       if (mine.out.has(name)) worst = Math.max(worst, maxDistance(track, mine.out.get(name)));
@@ -142,16 +177,34 @@ test('identity: the capture\'s own BVH as target: lengthScale 1, today\'s scaled
   assert.ok(worst < 1e-3, `worst ${(worst * 1000).toFixed(3)} mm`);
 });
 
-test('round trip: the GLB read by three\'s GLTFLoader matches the BVH export and the solve', async () => {
+test("round trip: the GLB read by three's GLTFLoader matches the BVH export and the solve", async () => {
   const out = tmp('glb');
   const report = path.join(out, 'report.json');
-  const r = cli(['retarget', A, B, '--target', `0=${path.join(rigs, 'vrm.glb')}`, '--target', `1=${B}`, '--end', '120',
-    '--out', out, '--report', report, '--threads', '2', '--quiet']);
+  const r = cli([
+    'retarget',
+    A,
+    B,
+    '--target',
+    `0=${path.join(rigs, 'vrm.glb')}`,
+    '--target',
+    `1=${B}`,
+    '--end',
+    '120',
+    '--out',
+    out,
+    '--report',
+    report,
+    '--threads',
+    '2',
+    '--quiet',
+  ]);
   assert.equal(r.status, 0, r.stderr);
   const rep = JSON.parse(fs.readFileSync(report, 'utf8'));
   for (const c of rep.characters) {
     const bvh = bvhJoints(path.join(out, `${c.name}.bvh`));
-    const mapped = Object.entries(c.target.mapping.joints).filter(([, e]) => e.source).map(([n]) => n);
+    const mapped = Object.entries(c.target.mapping.joints)
+      .filter(([, e]) => e.source)
+      .map(([n]) => n);
     const glb = await glbJoints(path.join(out, `${c.name}.glb`), mapped, bvh.frames, bvh.fps);
     let worst = 0;
     for (const n of mapped) worst = Math.max(worst, maxDistance(glb.out.get(n), bvh.out.get(n)));

@@ -15,7 +15,12 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/so
 import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 
-const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.bvh': 'text/plain' };
+const TYPES = {
+  '.js': 'text/javascript',
+  '.mjs': 'text/javascript',
+  '.wasm': 'application/wasm',
+  '.bvh': 'text/plain',
+};
 const [A, B] = cmuTakes().find((t) => t[0].includes('22_17')) ?? cmuTakes()[0];
 
 const PAGE_JS = `
@@ -70,13 +75,17 @@ before(async () => {
     const url = new URL(req.url, 'http://x').pathname;
     const isolated = !req.url.includes('plain=1') && !(req.headers.referer || '').includes('plain=1');
     const headers = {
-      ...(isolated ? { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' } : {}),
+      ...(isolated
+        ? { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' }
+        : {}),
       'Cache-Control': 'no-store',
       'Content-Security-Policy': "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'",
     };
     if (url === '/' || url === '/page.js') {
       res.writeHead(200, { ...headers, 'Content-Type': url === '/' ? 'text/html' : 'text/javascript' });
-      res.end(url === '/' ? '<!doctype html><meta charset="utf-8"><script type="module" src="/page.js"></script>' : PAGE_JS);
+      res.end(
+        url === '/' ? '<!doctype html><meta charset="utf-8"><script type="module" src="/page.js"></script>' : PAGE_JS,
+      );
       return;
     }
     let file = null;
@@ -84,14 +93,27 @@ before(async () => {
     else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
     else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
     else if (url.startsWith('/data/')) file = [A, B].find((f) => path.basename(f) === path.basename(url)) ?? null;
-    if (!file || !fs.existsSync(file)) { res.writeHead(404, headers); res.end('not found'); return; }
+    if (!file || !fs.existsSync(file)) {
+      res.writeHead(404, headers);
+      res.end('not found');
+      return;
+    }
     res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
     res.end(fs.readFileSync(file));
   });
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   base = `http://127.0.0.1:${server.address().port}`;
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', headless: true,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'] });
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
+  });
   page = await browser.newPage();
   page.on('pageerror', (e) => console.error('page error:', e.message));
   await page.goto(base + '/');
@@ -116,8 +138,13 @@ test('the browser streams Lv0 then every window, and ends where Node ends', asyn
   // the stream: windows go from pending to solved, never back
   const last = r.order[r.order.length - 1];
   assert.equal(last, '2'.repeat(r.windows.length));
-  assert.ok(r.order.some((o) => o.includes('1')), 'windows are seen being solved (state 1) before they are done');
-  console.log(`browser: ${info.frames} frames, preprocess ${info.preprocessMs.toFixed(0)} ms, Lv0 at ${r.timing.lv0Ms.toFixed(0)} ms, first window ${r.timing.firstWindowMs.toFixed(0)} ms, done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s per wall s), threads ${info.info.poolSize}`);
+  assert.ok(
+    r.order.some((o) => o.includes('1')),
+    'windows are seen being solved (state 1) before they are done',
+  );
+  console.log(
+    `browser: ${info.frames} frames, preprocess ${info.preprocessMs.toFixed(0)} ms, Lv0 at ${r.timing.lv0Ms.toFixed(0)} ms, first window ${r.timing.firstWindowMs.toFixed(0)} ms, done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s per wall s), threads ${info.info.poolSize}`,
+  );
   // same module in Node
   const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
   const module = await loadDuetModule({ poolSize: 2 });
@@ -129,7 +156,9 @@ test('the browser streams Lv0 then every window, and ends where Node ends', asyn
     for (let i = 0; i < out.positions.length; i++) worst = Math.max(worst, Math.abs(out.positions[i] - r.positions[i]));
     assert.ok(worst < 1e-6, `browser and Node differ by ${worst} m`);
     assert.ok(Math.abs(out.report.metrics.boneErrorPct - r.report.metrics.boneErrorPct) < 1e-9);
-  } finally { disposeDuetModule(module); }
+  } finally {
+    disposeDuetModule(module);
+  }
 });
 
 test('a new setting cancels the run in flight and the new one completes', async () => {
@@ -140,7 +169,10 @@ test('a new setting cancels the run in flight and the new one completes', async 
 
 test('after a seek the window under the playhead is solved next', async () => {
   const r = await page.evaluate((s) => window.solveOnce({ ...s, lv1: 20 }, 150), { ...SETTINGS, threads: 1 });
-  const target = r.windows.findIndex(([k0, k1]) => 150 > k0 && 150 < k1) >= 0 ? r.windows.findIndex(([k0, k1]) => 150 > k0 && 150 < k1) : r.windows.findIndex(([, k1]) => k1 > 150);
+  const target =
+    r.windows.findIndex(([k0, k1]) => 150 > k0 && 150 < k1) >= 0
+      ? r.windows.findIndex(([k0, k1]) => 150 > k0 && 150 < k1)
+      : r.windows.findIndex(([, k1]) => k1 > 150);
   // the first snapshot where the target window is solved: few windows before it may be solved
   const snap = r.order.find((o) => o[target] === '2');
   const solvedBefore = [...snap].filter((c, i) => c === '2' && i < target).length;
@@ -162,7 +194,12 @@ test('a page that is not cross-origin isolated gets a clear message, not a hang'
   const r = await plain.evaluate(async () => {
     const { createSolverClient } = await import('/src/solver/solver-client.js');
     const client = createSolverClient();
-    try { await client.ready; return { isolated: crossOriginIsolated, error: null }; } catch (e) { return { isolated: crossOriginIsolated, error: e.message }; }
+    try {
+      await client.ready;
+      return { isolated: crossOriginIsolated, error: null };
+    } catch (e) {
+      return { isolated: crossOriginIsolated, error: e.message };
+    }
   });
   await plain.close();
   assert.equal(r.isolated, false);
@@ -177,17 +214,23 @@ test('SP runs through the same stream and ends with a report', async () => {
 });
 
 test('a new scene cancels the run in flight', async () => {
-  const r = await page.evaluate(async (files) => {
-    const job = window.session.solve({ method: 'mr', scale: [1.2, 0.8], lv1: 40 });
-    await job.started;
-    const chars = [];
-    for (const f of files) chars.push((await import('/core/formats/bvh.js')).parseBVH(await (await fetch('/data/' + f)).text(), { file: f }));
-    const { makeScene } = await import('/core/scene/scene.js');
-    const s = await window.session.setScene(makeScene(chars), { fps: 30 });
-    const report = await job.done;
-    const again = await window.session.solve({ method: 'mr', scale: [1.1, 0.9] }).done;
-    return { report, frames: s.frames, again: again && again.metrics.boneErrorPct };
-  }, [path.basename(A), path.basename(B)]);
+  const r = await page.evaluate(
+    async (files) => {
+      const job = window.session.solve({ method: 'mr', scale: [1.2, 0.8], lv1: 40 });
+      await job.started;
+      const chars = [];
+      for (const f of files)
+        chars.push(
+          (await import('/core/formats/bvh.js')).parseBVH(await (await fetch('/data/' + f)).text(), { file: f }),
+        );
+      const { makeScene } = await import('/core/scene/scene.js');
+      const s = await window.session.setScene(makeScene(chars), { fps: 30 });
+      const report = await job.done;
+      const again = await window.session.solve({ method: 'mr', scale: [1.1, 0.9] }).done;
+      return { report, frames: s.frames, again: again && again.metrics.boneErrorPct };
+    },
+    [path.basename(A), path.basename(B)],
+  );
   assert.equal(r.report, null, 'the old run ended as cancelled');
   assert.ok(r.frames > 0);
   assert.ok(r.again > 0, 'the new scene solves');

@@ -11,8 +11,16 @@ import { cmuTakes } from '../data-dir.js';
 import { figures, runPair } from '../../bench/rigs.mjs';
 
 const RIGS = ['mixamo', 'mannequin', 'rigify', 'vrm'];
-const probe = encodeSolverInput({ frames: 0, vertices: 0, fps: 30, floorY: 0, positions: new Float64Array(0),
-  vertexCharacter: [], bones: [], characters: [] });
+const probe = encodeSolverInput({
+  frames: 0,
+  vertices: 0,
+  fps: 30,
+  floorY: 0,
+  positions: new Float64Array(0),
+  vertexCharacter: [],
+  bones: [],
+  characters: [],
+});
 const lengthScaleSolver = new TextDecoder().decode(probe.subarray(0, 8)) === 'DUETSCN2';
 
 // Measured with contactScale and the rig weights (core/rig/solve-defaults.js: contact 3000,
@@ -30,7 +38,10 @@ const NOT_MET = 'issue #11 bars not all met on the rigs (mapped bones, feet, ove
 cmuTakes().forEach((pair, i) => {
   const rigs = [RIGS[i % RIGS.length], RIGS[(i + 1) % RIGS.length]];
   const met = pair.some((f) => MET.has(f.replace(/^.*\//, '').replace(/\.bvh$/, '')));
-  const options = lengthScaleSolver ? (met ? {} : { todo: NOT_MET })
+  const options = lengthScaleSolver
+    ? met
+      ? {}
+      : { todo: NOT_MET }
     : { skip: 'the solver does not take lengthScale (scene codec DUETSCN1)' };
   test(`${pair.map((f) => f.replace(/^.*\//, '')).join(' + ')} onto ${rigs.join(' + ')}`, options, () => {
     const r = figures(runPair(pair, rigs));

@@ -38,7 +38,10 @@ test('lengthScale crosses the codec: 1.2 per bone reaches the bone lengths of sc
       return out.positions;
     };
     const user = meanBoneLengths(input, solve(input, [1.2, 1.2]));
-    const own = meanBoneLengths(input, solve({ ...input, bones: input.bones.map((b) => ({ ...b, lengthScale: 1.2 })) }, [1, 1]));
+    const own = meanBoneLengths(
+      input,
+      solve({ ...input, bones: input.bones.map((b) => ({ ...b, lengthScale: 1.2 })) }, [1, 1]),
+    );
     const rel = user.map((l, i) => Math.abs(own[i] - l) / l);
     assert.ok(Math.max(...rel) < 1e-3, `largest relative difference of a bone's mean length ${Math.max(...rel)}`);
     const ones = encodeSolverInput({ ...input, bones: input.bones.map((b) => ({ ...b, lengthScale: 1 })) });

@@ -9,7 +9,13 @@ import os from 'node:os';
 import path from 'node:path';
 import { buildApp } from '../../server/app.js';
 import {
-  createShare, loadShare, shareIdFromPath, uploadClips, clipToken, shareToken, deleteShare,
+  createShare,
+  loadShare,
+  shareIdFromPath,
+  uploadClips,
+  clipToken,
+  shareToken,
+  deleteShare,
 } from '../../core/share/share-api.js';
 import { cmuTakes } from '../data-dir.js';
 
@@ -24,11 +30,16 @@ test('share round trip through the server', async () => {
     assert.equal(ids.length, 2);
     assert.deepEqual(await uploadClips(files, { base }), ids, 'the same bytes map to the same clips');
     const positions = Float32Array.from({ length: 3 * 4 * 5 }, (_, i) => Math.sin(i) * 1.7);
-    const share = await createShare({
-      files, scene: { names: ['A', 'B'] }, settings: { method: 'mr', scale: [1.1, 0.9] },
-      edits: [{ vertex: 3, frame: 10, target: [0.1, 1.2, 0.3] }],
-      result: { positions, frames: 5, vertices: 4 },
-    }, { base });
+    const share = await createShare(
+      {
+        files,
+        scene: { names: ['A', 'B'] },
+        settings: { method: 'mr', scale: [1.1, 0.9] },
+        edits: [{ vertex: 3, frame: 10, target: [0.1, 1.2, 0.3] }],
+        result: { positions, frames: 5, vertices: 4 },
+      },
+      { base },
+    );
     assert.match(share.url, /^\/s\/[A-Za-z0-9_-]{22,}$/);
     assert.equal(shareIdFromPath(share.url), share.id);
     const back = await loadShare(share.id, { base });
@@ -37,11 +48,16 @@ test('share round trip through the server', async () => {
     assert.deepEqual(back.scene.names, ['A', 'B']);
     assert.deepEqual(Array.from(back.result.positions), Array.from(positions));
     assert.equal(back.files.length, 2);
-    back.files.forEach((f, i) => assert.ok(Buffer.from(f.bytes).equals(Buffer.from(files[i].bytes)), `${f.name} bytes`));
+    back.files.forEach((f, i) =>
+      assert.ok(Buffer.from(f.bytes).equals(Buffer.from(files[i].bytes)), `${f.name} bytes`),
+    );
     await assert.rejects(loadShare('A'.repeat(22), { base }), /share: /);
 
     // Tokens: the share was accepted because it presented the clips' tokens; its own is kept.
-    assert.ok(ids.every((id) => /^[A-Za-z0-9_-]{40,}$/.test(clipToken(id))), 'the clip tokens are kept');
+    assert.ok(
+      ids.every((id) => /^[A-Za-z0-9_-]{40,}$/.test(clipToken(id))),
+      'the clip tokens are kept',
+    );
     assert.equal(shareToken(share.id), share.token);
     assert.deepEqual(await deleteShare(share.id, { base }), { id: share.id, deleted: true });
     assert.equal(shareToken(share.id), null, 'forgotten once deleted');
@@ -49,10 +65,15 @@ test('share round trip through the server', async () => {
 
     // The clip owner deletes a clip a share names: the share says which clip is gone.
     const second = await createShare({ files, result: { positions, frames: 5, vertices: 4 } }, { base });
-    const del = await fetch(`${base}/api/clips/${ids[1]}`,
-      { method: 'DELETE', headers: { authorization: `Bearer ${clipToken(ids[1])}` } });
+    const del = await fetch(`${base}/api/clips/${ids[1]}`, {
+      method: 'DELETE',
+      headers: { authorization: `Bearer ${clipToken(ids[1])}` },
+    });
     assert.equal(del.status, 200);
-    await assert.rejects(loadShare(second.id, { base }), new RegExp(`clip removed by its owner \\(${files[1].name}\\)`));
+    await assert.rejects(
+      loadShare(second.id, { base }),
+      new RegExp(`clip removed by its owner \\(${files[1].name}\\)`),
+    );
     // Sharing the same files again uploads the deleted one anew instead of naming it.
     const third = await createShare({ files }, { base });
     const back3 = await loadShare(third.id, { base });

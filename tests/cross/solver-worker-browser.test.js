@@ -18,7 +18,13 @@ import { cmuFiles } from '../data-dir.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const CHROMIUM = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
-const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm', '.html': 'text/html', '.json': 'application/json' };
+const TYPES = {
+  '.js': 'text/javascript',
+  '.mjs': 'text/javascript',
+  '.wasm': 'application/wasm',
+  '.html': 'text/html',
+  '.json': 'application/json',
+};
 
 const PAGE = `<!doctype html><meta charset="utf-8"><title>solver worker</title>
 <script type="module" src="/page.js"></script>`;
@@ -86,7 +92,13 @@ before(async () => {
   browser = await chromium.launch({
     executablePath: CHROMIUM,
     headless: true,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
   });
 });
 
@@ -96,14 +108,17 @@ after(async () => {
 });
 
 test('solver worker in Chromium answers ready, meshEdges, supportPolygon and errors like the Node module', async (t) => {
-  assert.ok(fs.existsSync(path.join(repoRoot, 'public/wasm/duet.js')), 'public/wasm/duet.js missing: run node scripts/build.mjs');
+  assert.ok(
+    fs.existsSync(path.join(repoRoot, 'public/wasm/duet.js')),
+    'public/wasm/duet.js missing: run node scripts/build.mjs',
+  );
   const page = await browser.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(base + '/');
   await page.waitForFunction(() => window.pageReady === true);
   let seed = 3;
-  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   const points = Array.from({ length: 62 * 3 }, rnd);
   const r = await page.evaluate((p) => window.run(p), points);
   t.diagnostic(`worker ready: ${JSON.stringify(r.info)}`);

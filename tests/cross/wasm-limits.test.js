@@ -25,8 +25,10 @@ test('60 s at 30 fps solves; 10 minutes is admitted; an hour is refused with a c
     assert.equal(long.frames, 18000);
     long.dispose();
     const t0 = Date.now();
-    assert.throws(() => createWasmSolver(module, encodeSolverInput(pingPongInput(input, 108000))),
-      /too large for the solver's memory \(108000 frames x \d+ vertices\): use a shorter range/);
+    assert.throws(
+      () => createWasmSolver(module, encodeSolverInput(pingPongInput(input, 108000))),
+      /too large for the solver's memory \(108000 frames x \d+ vertices\): use a shorter range/,
+    );
     assert.ok(Date.now() - t0 < 5000, 'refused before preprocessing');
     // the module is still usable afterwards
     const again = createWasmSolver(module, encodeSolverInput(input));

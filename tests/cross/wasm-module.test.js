@@ -6,12 +6,21 @@ import os from 'node:os';
 import { after, before, test } from 'node:test';
 
 import {
-  disposeDuetModule, duetThreads, duetVersion, interactionMeshEdges, loadDuetModule, supportPolygon,
+  disposeDuetModule,
+  duetThreads,
+  duetVersion,
+  interactionMeshEdges,
+  loadDuetModule,
+  supportPolygon,
 } from '../../core/solver/wasm-module.js';
 
 let module;
-before(async () => { module = await loadDuetModule(); });
-after(() => { if (module) disposeDuetModule(module); });
+before(async () => {
+  module = await loadDuetModule();
+});
+after(() => {
+  if (module) disposeDuetModule(module);
+});
 
 const pairs = (u32) => Array.from({ length: u32.length / 2 }, (_, k) => [u32[2 * k], u32[2 * k + 1]]);
 
@@ -25,13 +34,26 @@ test('version, threads and pool size', () => {
 test('mesh edges of a tetrahedron plus a duplicate point', () => {
   const e = interactionMeshEdges(module, new Float64Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0]));
   assert.ok(e instanceof Uint32Array);
-  assert.deepEqual(pairs(e), [[0, 1], [0, 2], [0, 3], [0, 4], [1, 2], [1, 3], [2, 3]]);
+  assert.deepEqual(pairs(e), [
+    [0, 1],
+    [0, 2],
+    [0, 3],
+    [0, 4],
+    [1, 2],
+    [1, 3],
+    [2, 3],
+  ]);
 });
 
 test('edge buffer grows when the mesh has more than 8n edges (neighbourly moment curve)', () => {
   const n = 30;
   const p = new Float64Array(3 * n);
-  for (let i = 0; i < n; i++) { const s = (i + 1) / n; p[3 * i] = s; p[3 * i + 1] = s * s; p[3 * i + 2] = s * s * s; }
+  for (let i = 0; i < n; i++) {
+    const s = (i + 1) / n;
+    p[3 * i] = s;
+    p[3 * i + 1] = s * s;
+    p[3 * i + 2] = s * s * s;
+  }
   const e = interactionMeshEdges(module, p);
   assert.equal(e.length / 2, (n * (n - 1)) / 2);
   // and a small call afterwards still works with the grown buffers
@@ -42,7 +64,10 @@ test('empty and degenerate inputs', () => {
   assert.equal(interactionMeshEdges(module, new Float64Array(0)).length, 0);
   assert.equal(interactionMeshEdges(module, new Float64Array([1, 2, 3])).length, 0);
   // collinear: a chain
-  assert.deepEqual(pairs(interactionMeshEdges(module, new Float64Array([0, 0, 0, 2, 0, 0, 1, 0, 0]))), [[0, 2], [1, 2]]);
+  assert.deepEqual(pairs(interactionMeshEdges(module, new Float64Array([0, 0, 0, 2, 0, 0, 1, 0, 0]))), [
+    [0, 2],
+    [1, 2],
+  ]);
 });
 
 test('invalid input throws', () => {
@@ -59,7 +84,7 @@ test('support polygon (spade) in the same module', () => {
 
 test('random skeleton-sized frames: same edges on repeated calls', () => {
   let seed = 7;
-  const rnd = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const rnd = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
   const p = Float64Array.from({ length: 62 * 3 }, rnd);
   const a = interactionMeshEdges(module, p);
   const b = interactionMeshEdges(module, p);

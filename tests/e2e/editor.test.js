@@ -24,11 +24,19 @@ const slider = (name) => page.getByRole('slider', { name, exact: true });
 const take = cmuTakes().find((t) => t[0].includes('22_07')) ?? cmuTakes()[0];
 
 async function solved(timeout = 90_000) {
-  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
-    && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout, polling: 50 });
+  await page.waitForFunction(
+    () =>
+      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+    null,
+    { timeout, polling: 50 },
+  );
 }
 async function solving(timeout = 10_000) {
-  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'solving', null, { timeout, polling: 20 });
+  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'solving', null, {
+    timeout,
+    polling: 20,
+  });
 }
 const metric = async (key, col = 0) => Number(await page.locator(`tr[data-metric="${key}"] td`).nth(col).innerText());
 const dataset = () => viewport().evaluate((e) => ({ ...e.dataset }));
@@ -52,15 +60,23 @@ test('demo: the solve streams its windows and the measures show beside the naive
   const windows = Number(await track.getAttribute('data-windows'));
   assert.ok(windows >= 3, `windows on the timeline: ${windows}`);
   assert.equal(Number(await track.getAttribute('data-solved')), windows, 'every window solved');
-  assert.ok(await page.locator('.track .keyframe').count() >= 3, 'keyframe markers');
-  const bone = await metric('boneErrorPct'), naiveBone = await metric('boneErrorPct', 1);
+  assert.ok((await page.locator('.track .keyframe').count()) >= 3, 'keyframe markers');
+  const bone = await metric('boneErrorPct'),
+    naiveBone = await metric('boneErrorPct', 1);
   t.diagnostic(`bone error ${bone} % (naive ${naiveBone} %)`);
   assert.ok(Number.isFinite(bone) && Number.isFinite(naiveBone));
-  for (const key of ['contactErrorMm', 'penetrationMaxMm', 'referencePenetrationMaxMm', 'footSlideMm', 'jointVelocityDiff']) {
+  for (const key of [
+    'contactErrorMm',
+    'penetrationMaxMm',
+    'referencePenetrationMaxMm',
+    'footSlideMm',
+    'jointVelocityDiff',
+  ]) {
     assert.ok(Number.isFinite(await metric(key)), `${key} shown`);
     assert.ok(Number.isFinite(await metric(key, 1)), `naive ${key} shown`);
   }
-  const pen = await metric('penetrationMaxMm'), inputPen = await metric('referencePenetrationMaxMm');
+  const pen = await metric('penetrationMaxMm'),
+    inputPen = await metric('referencePenetrationMaxMm');
   t.diagnostic(`deepest capsule overlap ${pen} mm, in the input ${inputPen} mm`);
   assert.ok(pen <= inputPen + 1, 'no deeper overlap than the input motion has');
   await page.getByRole('img', { name: 'Bone length error over time' }).waitFor();
@@ -74,7 +90,13 @@ test('demo: a scale change re-solves while playback goes on, preview first; undo
   const before0 = await metric('boneErrorPct');
   await page.getByRole('button', { name: 'Play', exact: true }).click();
   const states = new Set();
-  const poll = setInterval(async () => { try { states.add(await page.getByTestId('frame-state').getAttribute('data-state')); } catch { /* closing */ } }, 30);
+  const poll = setInterval(async () => {
+    try {
+      states.add(await page.getByTestId('frame-state').getAttribute('data-state'));
+    } catch {
+      /* closing */
+    }
+  }, 30);
   await slider('Lead scale').fill('1.3');
   await solving();
   const f0 = Number(await viewport().getAttribute('data-frame'));
@@ -91,7 +113,11 @@ test('demo: a scale change re-solves while playback goes on, preview first; undo
   await page.getByRole('button', { name: 'Pause', exact: true }).click();
 
   await page.keyboard.press('Control+z');
-  assert.equal(await slider('Lead scale').inputValue(), String(DEMO_SCALES[0]), 'back to the scale the demo opens with');
+  assert.equal(
+    await slider('Lead scale').inputValue(),
+    String(DEMO_SCALES[0]),
+    'back to the scale the demo opens with',
+  );
   await page.keyboard.press('Control+Shift+z');
   assert.equal(await slider('Lead scale').inputValue(), '1.3');
   await page.keyboard.press('Control+z');
@@ -113,53 +139,69 @@ test('demo: keyboard plays, pauses and steps', async () => {
   await page.locator('.viewport[data-frame="0"]').waitFor({ timeout: 3000 });
 });
 
-test('demo: the Gauss-Newton solver re-solves to a lower bone error; local-global comes back', { timeout: 180_000 }, async (t) => {
-  await slider('Lead scale').fill('1.3'); // the demo opens at DEMO_SCALES: a change starts a solve
-  await solving();
-  await solved();
-  const lg = await metric('boneErrorPct');
-  await page.locator('.solver-settings > details.advanced > summary').click(); // the paper's terms are under Advanced
-  const solver = page.getByRole('combobox', { name: 'Solver', exact: true });
-  await solver.selectOption('gn');
-  await solving();
-  const t0 = Date.now();
-  await solved(150_000);
-  const gn = await metric('boneErrorPct');
-  t.diagnostic(`bone error at 1.3: local-global ${lg} %, Gauss-Newton ${gn} % (${Date.now() - t0} ms)`);
-  assert.ok(gn < lg, `Gauss-Newton ${gn} % < local-global ${lg} %`);
-  await solver.selectOption('lg');
-  await solving();
-  await solved();
-  assert.equal(await metric('boneErrorPct'), lg, 'the same local-global result again');
-  await slider('Lead scale').fill(String(DEMO_SCALES[0]));
-  await solving();
-  await solved();
-});
+test(
+  'demo: the Gauss-Newton solver re-solves to a lower bone error; local-global comes back',
+  { timeout: 180_000 },
+  async (t) => {
+    await slider('Lead scale').fill('1.3'); // the demo opens at DEMO_SCALES: a change starts a solve
+    await solving();
+    await solved();
+    const lg = await metric('boneErrorPct');
+    await page.locator('.solver-settings > details.advanced > summary').click(); // the paper's terms are under Advanced
+    const solver = page.getByRole('combobox', { name: 'Solver', exact: true });
+    await solver.selectOption('gn');
+    await solving();
+    const t0 = Date.now();
+    await solved(150_000);
+    const gn = await metric('boneErrorPct');
+    t.diagnostic(`bone error at 1.3: local-global ${lg} %, Gauss-Newton ${gn} % (${Date.now() - t0} ms)`);
+    assert.ok(gn < lg, `Gauss-Newton ${gn} % < local-global ${lg} %`);
+    await solver.selectOption('lg');
+    await solving();
+    await solved();
+    assert.equal(await metric('boneErrorPct'), lg, 'the same local-global result again');
+    await slider('Lead scale').fill(String(DEMO_SCALES[0]));
+    await solving();
+    await solved();
+  },
+);
 
-test('demo: "Clean foot skate" holds planted feet still; off, they follow the input again', { timeout: 180_000 }, async () => {
-  const slide = await metric('footSlideMaxMm');
-  assert.ok(slide > 1, `the demo's planted feet follow its input (${slide} mm)`);
-  const toggle = page.getByRole('checkbox', { name: 'Clean foot skate', exact: true });
-  assert.equal(await toggle.isChecked(), false, 'off by default');
-  await toggle.check();
-  await solving();
-  await solved();
-  assert.ok(await metric('footSlideMaxMm') < 0.1, 'planted feet held still');
-  await toggle.uncheck();
-  await solving();
-  await solved();
-  assert.equal(await metric('footSlideMaxMm'), slide, 'the same result again');
-});
+test(
+  'demo: "Clean foot skate" holds planted feet still; off, they follow the input again',
+  { timeout: 180_000 },
+  async () => {
+    const slide = await metric('footSlideMaxMm');
+    assert.ok(slide > 1, `the demo's planted feet follow its input (${slide} mm)`);
+    const toggle = page.getByRole('checkbox', { name: 'Clean foot skate', exact: true });
+    assert.equal(await toggle.isChecked(), false, 'off by default');
+    await toggle.check();
+    await solving();
+    await solved();
+    assert.ok((await metric('footSlideMaxMm')) < 0.1, 'planted feet held still');
+    await toggle.uncheck();
+    await solving();
+    await solved();
+    assert.equal(await metric('footSlideMaxMm'), slide, 'the same result again');
+  },
+);
 
 test('demo: ghost, collision capsules, planted feet and centre of gravity draw over the figures', async (t) => {
   await page.getByRole('slider', { name: 'Timeline' }).fill('60');
   await page.locator('.viewport[data-frame="60"]').waitFor();
   await page.waitForTimeout(150);
   const plain = await shot();
-  for (const name of ['Original motion (ghost)', 'Collision capsules', 'Planted feet', 'Centre of gravity and support']) {
+  for (const name of [
+    'Original motion (ghost)',
+    'Collision capsules',
+    'Planted feet',
+    'Centre of gravity and support',
+  ]) {
     await page.getByRole('checkbox', { name }).check();
   }
-  await page.waitForFunction(() => Number(document.querySelector('.viewport')?.dataset.balance) >= 2, null, { timeout: 5000, polling: 50 });
+  await page.waitForFunction(() => Number(document.querySelector('.viewport')?.dataset.balance) >= 2, null, {
+    timeout: 5000,
+    polling: 50,
+  });
   const d = await dataset();
   t.diagnostic(JSON.stringify(d));
   assert.ok(Number(d.ghosts) >= 2, 'ghosts drawn');
@@ -171,7 +213,12 @@ test('demo: ghost, collision capsules, planted feet and centre of gravity draw o
   const diff = await probe.diff(plain, layered);
   assert.ok(diff.fraction > 0.01, `the layers change the picture (${diff.fraction})`);
   saveArtifact('editor-demo-layers.png', await page.screenshot());
-  for (const name of ['Original motion (ghost)', 'Collision capsules', 'Planted feet', 'Centre of gravity and support']) {
+  for (const name of [
+    'Original motion (ghost)',
+    'Collision capsules',
+    'Planted feet',
+    'Centre of gravity and support',
+  ]) {
     await page.getByRole('checkbox', { name }).uncheck();
   }
   await page.getByRole('button', { name: 'Reset camera' }).click();
@@ -179,7 +226,11 @@ test('demo: ghost, collision capsules, planted feet and centre of gravity draw o
 
 test('a bad file says which file and what is wrong, and the scene stays as it was', async () => {
   const title = await page.locator('.scene-title').innerText();
-  await page.getByLabel('Open clips').setInputFiles([{ name: 'broken.bvh', mimeType: 'text/plain', buffer: Buffer.from('HIERARCHY\nROOT Hips\n{\n OFFSET 0 0\n') }]);
+  await page
+    .getByLabel('Open clips')
+    .setInputFiles([
+      { name: 'broken.bvh', mimeType: 'text/plain', buffer: Buffer.from('HIERARCHY\nROOT Hips\n{\n OFFSET 0 0\n') },
+    ]);
   const msg = page.getByTestId('message');
   await msg.waitFor({ timeout: 5000 });
   const text = await msg.innerText();
@@ -198,7 +249,9 @@ test('CMU take: both files through "Open clips", scales 1.1 / 0.9, metrics appea
   await slider(`${a} scale`).fill('1.1');
   await slider(`${b} scale`).fill('0.9');
   const t0 = Date.now();
-  await page.locator('[data-testid="measures"][data-scale="1.1,0.9"][data-stale="false"]').waitFor({ timeout: 150_000 });
+  await page
+    .locator('[data-testid="measures"][data-scale="1.1,0.9"][data-stale="false"]')
+    .waitFor({ timeout: 150_000 });
   await solved(150_000);
   t.diagnostic(`CMU solve done ${Date.now() - t0} ms after the scale change`);
   assert.ok(Number.isFinite(await metric('boneErrorPct')));
@@ -207,53 +260,64 @@ test('CMU take: both files through "Open clips", scales 1.1 / 0.9, metrics appea
   saveArtifact('editor-cmu-solved.png', await page.screenshot());
 });
 
-test('CMU take: drag a hand with the gizmo adds an edit that re-solves; undo removes it', { timeout: 180_000 }, async (t) => {
-  const ch = parseBVH(fs.readFileSync(take[0], 'utf8'), { file: path.basename(take[0]) });
-  const hand = ch.joints.findIndex((j) => j.name === 'LeftHand');
-  assert.ok(hand > 0);
-  await page.getByRole('slider', { name: 'Timeline' }).fill('40');
-  await page.locator('.viewport[data-frame="40"]').waitFor();
-  await page.waitForTimeout(200);
-  const box = await canvas().boundingBox();
-  const p = await page.evaluate(([c, j]) => window.duetView.projectJoint(c, j), [0, hand]);
-  const x = box.x + p.x, y = box.y + p.y;
-  await page.mouse.click(x, y);
-  await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 5000 });
-  await page.waitForTimeout(150);
-  const beforeDrag = await shot();
-  await page.mouse.move(x + 1, y + 1);
-  await page.mouse.move(x, y);
-  await page.mouse.down();
-  for (let k = 1; k <= 10; k++) await page.mouse.move(x + 3 * k, y - 5 * k);
-  await page.mouse.up();
-  const rows = page.locator('.edit-list li');
-  await rows.first().waitFor({ timeout: 5000 });
-  assert.equal(await rows.count(), 1);
-  assert.match(await rows.first().innerText(), /LeftHand @ 40/);
-  assert.ok(await page.locator('.track .edit-mark').count() === 1, 'edit marker on the timeline');
-  await solving(10_000).catch(() => {});
-  await solved(150_000);
-  await page.waitForTimeout(200);
-  const afterDrag = await shot();
-  const diff = await probe.diff(beforeDrag, afterDrag);
-  t.diagnostic(`the edit changed ${diff.fraction.toFixed(4)} of the canvas`);
-  assert.ok(diff.fraction > 0.0005, 'the edited pose is drawn');
-  saveArtifact('editor-cmu-edit.png', await page.screenshot());
+test(
+  'CMU take: drag a hand with the gizmo adds an edit that re-solves; undo removes it',
+  { timeout: 180_000 },
+  async (t) => {
+    const ch = parseBVH(fs.readFileSync(take[0], 'utf8'), { file: path.basename(take[0]) });
+    const hand = ch.joints.findIndex((j) => j.name === 'LeftHand');
+    assert.ok(hand > 0);
+    await page.getByRole('slider', { name: 'Timeline' }).fill('40');
+    await page.locator('.viewport[data-frame="40"]').waitFor();
+    await page.waitForTimeout(200);
+    const box = await canvas().boundingBox();
+    const p = await page.evaluate(([c, j]) => window.duetView.projectJoint(c, j), [0, hand]);
+    const x = box.x + p.x,
+      y = box.y + p.y;
+    await page.mouse.click(x, y);
+    await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 5000 });
+    await page.waitForTimeout(150);
+    const beforeDrag = await shot();
+    await page.mouse.move(x + 1, y + 1);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let k = 1; k <= 10; k++) await page.mouse.move(x + 3 * k, y - 5 * k);
+    await page.mouse.up();
+    const rows = page.locator('.edit-list li');
+    await rows.first().waitFor({ timeout: 5000 });
+    assert.equal(await rows.count(), 1);
+    assert.match(await rows.first().innerText(), /LeftHand @ 40/);
+    assert.ok((await page.locator('.track .edit-mark').count()) === 1, 'edit marker on the timeline');
+    await solving(10_000).catch(() => {});
+    await solved(150_000);
+    await page.waitForTimeout(200);
+    const afterDrag = await shot();
+    const diff = await probe.diff(beforeDrag, afterDrag);
+    t.diagnostic(`the edit changed ${diff.fraction.toFixed(4)} of the canvas`);
+    assert.ok(diff.fraction > 0.0005, 'the edited pose is drawn');
+    saveArtifact('editor-cmu-edit.png', await page.screenshot());
 
-  await page.keyboard.press('Control+z');
-  await page.locator('.edit-list').waitFor({ state: 'detached', timeout: 5000 });
-  assert.equal(await page.locator('.track .edit-mark').count(), 0);
-  await solved(150_000);
-});
+    await page.keyboard.press('Control+z');
+    await page.locator('.edit-list').waitFor({ state: 'detached', timeout: 5000 });
+    assert.equal(await page.locator('.track .edit-mark').count(), 0);
+    await solved(150_000);
+  },
+);
 
 test('CMU take: Export BVH downloads one file per character with the scaled bones', { timeout: 120_000 }, async () => {
   const scales = [1.1, 0.9];
   const downloads = [];
   const got = new Promise((resolve) => {
-    page.on('download', (d) => { downloads.push(d); if (downloads.length === 2) resolve(); });
+    page.on('download', (d) => {
+      downloads.push(d);
+      if (downloads.length === 2) resolve();
+    });
   });
   await page.getByRole('button', { name: 'Export BVH' }).click();
-  await Promise.race([got, new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000))]);
+  await Promise.race([
+    got,
+    new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000)),
+  ]);
   page.removeAllListeners('download');
   const names = downloads.map((d) => d.suggestedFilename()).sort();
   const exported = (f) => `${path.basename(f, '.bvh')}_retargeted.bvh`; // never the input's own name
@@ -275,7 +339,10 @@ test('CMU take: Export BVH downloads one file per character with the scaled bone
 });
 
 test('CMU take: Export glTF downloads one binary glTF with the animation', { timeout: 120_000 }, async () => {
-  const [d] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }), page.getByRole('button', { name: 'Export glTF' }).click()]);
+  const [d] = await Promise.all([
+    page.waitForEvent('download', { timeout: 60_000 }),
+    page.getByRole('button', { name: 'Export glTF' }).click(),
+  ]);
   assert.match(d.suggestedFilename(), /\.glb$/);
   const buf = fs.readFileSync(await d.path());
   assert.equal(buf.subarray(0, 4).toString('latin1'), 'glTF');

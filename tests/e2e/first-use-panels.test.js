@@ -21,8 +21,13 @@ let server, browser, page, errors;
 const appData = async () => page.locator('.app').evaluate((e) => ({ ...e.dataset }));
 
 async function solved(timeout = 150_000) {
-  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
-    && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout, polling: 50 });
+  await page.waitForFunction(
+    () =>
+      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+    null,
+    { timeout, polling: 50 },
+  );
 }
 async function openDemo() {
   await page.getByRole('button', { name: 'Demo scene' }).click();
@@ -33,7 +38,9 @@ async function openDemo() {
 async function axe(label, t) {
   await page.evaluate(AXE);
   const result = await page.evaluate(() => window.axe.run(document, { resultTypes: ['violations'] }));
-  const list = result.violations.map((v) => `${v.impact} ${v.id} (${v.nodes.length}): ${v.nodes[0]?.target?.join(' ')}`);
+  const list = result.violations.map(
+    (v) => `${v.impact} ${v.id} (${v.nodes.length}): ${v.nodes[0]?.target?.join(' ')}`,
+  );
   t.diagnostic(`axe ${label}: ${list.length ? list.join('; ') : 'no violations'}`);
   return result.violations;
 }
@@ -50,7 +57,7 @@ after(async () => {
   await server?.stop();
 });
 
-test('About says what Duet does, the method, the engine, CMU\'s credit and the licence', async () => {
+test("About says what Duet does, the method, the engine, CMU's credit and the licence", async () => {
   await page.locator('.status-line[data-solver-state="ready"]').waitFor({ timeout: 60_000 });
   assert.doesNotMatch(await page.locator('.topbar').innerText(), /isolated|thread/, 'the engine is not in the header');
   await page.getByRole('button', { name: 'About' }).click();
@@ -61,7 +68,7 @@ test('About says what Duet does, the method, the engine, CMU\'s credit and the l
   assert.match(text, /multiresolution Interaction Mesh/);
   assert.match(text, /Cross-origin isolated/);
   assert.match(text, /\d+ threads?/);
-  assert.ok(text.includes(DEMO_CREDIT.acknowledgement), 'CMU\'s acknowledgement, word for word');
+  assert.ok(text.includes(DEMO_CREDIT.acknowledgement), "CMU's acknowledgement, word for word");
   assert.match(text, /GPL-3\.0-or-later/);
   saveArtifact('panels-about.png', await page.screenshot());
   await page.keyboard.press('Escape');
@@ -80,7 +87,9 @@ test('quality presets: Balanced is the declared defaults; Fast and Best set the 
   await quality.getByText('Fast', { exact: true }).click();
   await page.locator('[data-testid="quality"][data-preset="fast"]').waitFor();
   assert.ok(Number(await lv0.inputValue()) < DEFAULT_SETTINGS.lv0, 'fewer Lv0 iterations');
-  assert.ok(Number(await page.getByRole('spinbutton', { name: 'Maximum gap (frames)' }).inputValue()) > DEFAULT_SETTINGS.maxGap);
+  assert.ok(
+    Number(await page.getByRole('spinbutton', { name: 'Maximum gap (frames)' }).inputValue()) > DEFAULT_SETTINGS.maxGap,
+  );
   await page.waitForFunction((n) => Number(document.querySelector('.app').dataset.solves) > n, solves);
   await quality.getByText('Best', { exact: true }).click();
   assert.equal(await solver.inputValue(), 'gn', 'Best is Gauss-Newton');
@@ -99,15 +108,25 @@ test('quality presets: Balanced is the declared defaults; Fast and Best set the 
 });
 
 /** Selects whose chosen option's text is wider than the room inside them. */
-const cutSelects = () => page.evaluate(() => [...document.querySelectorAll('select')].filter((s) => s.offsetParent)
-  .map((s) => {
-    const ctx = document.createElement('canvas').getContext('2d');
-    const cs = getComputedStyle(s);
-    ctx.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
-    const text = s.selectedOptions[0]?.text ?? '';
-    const room = s.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) - 16; // the arrow
-    return { label: s.getAttribute('aria-label') || s.labels?.[0]?.textContent || s.id, text, need: ctx.measureText(text).width, room };
-  }).filter((x) => x.need > x.room));
+const cutSelects = () =>
+  page.evaluate(() =>
+    [...document.querySelectorAll('select')]
+      .filter((s) => s.offsetParent)
+      .map((s) => {
+        const ctx = document.createElement('canvas').getContext('2d');
+        const cs = getComputedStyle(s);
+        ctx.font = `${cs.fontWeight} ${cs.fontSize} ${cs.fontFamily}`;
+        const text = s.selectedOptions[0]?.text ?? '';
+        const room = s.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) - 16; // the arrow
+        return {
+          label: s.getAttribute('aria-label') || s.labels?.[0]?.textContent || s.id,
+          text,
+          need: ctx.measureText(text).width,
+          room,
+        };
+      })
+      .filter((x) => x.need > x.room),
+  );
 
 test('no dropdown label is cut short, at 1366 px and on the phone', async (t) => {
   const wide = await cutSelects();
@@ -130,10 +149,14 @@ test('no dropdown label is cut short, at 1366 px and on the phone', async (t) =>
   }
 });
 
-test('a bad file in plain words first, the reader\'s line under them; the good file of the pair opens', async () => {
+test("a bad file in plain words first, the reader's line under them; the good file of the pair opens", async () => {
   const good = { name: '22_07.bvh', mimeType: 'text/plain', buffer: fs.readFileSync(path.join(cmuDir, '22_07.bvh')) };
-  await page.getByLabel('Open clips').setInputFiles([good,
-    { name: 'notes.bvh', mimeType: 'text/plain', buffer: Buffer.from('shopping: milk, eggs\n') }]);
+  await page
+    .getByLabel('Open clips')
+    .setInputFiles([
+      good,
+      { name: 'notes.bvh', mimeType: 'text/plain', buffer: Buffer.from('shopping: milk, eggs\n') },
+    ]);
   const msg = page.getByTestId('message');
   await msg.waitFor({ timeout: 20_000 });
   const [plain] = (await msg.locator('pre').first().innerText()).split('\n');
@@ -147,9 +170,12 @@ test('a cut-off BVH offers to open its whole frames, and opens them', async () =
   const cutBytes = fs.readFileSync(path.join(cmuDir, '23_07.bvh')).subarray(0, 150_000);
   await page.getByLabel('Open clips').setInputFiles([
     { name: '22_07.bvh', mimeType: 'text/plain', buffer: fs.readFileSync(path.join(cmuDir, '22_07.bvh')) },
-    { name: '23_07.bvh', mimeType: 'text/plain', buffer: cutBytes }]);
+    { name: '23_07.bvh', mimeType: 'text/plain', buffer: cutBytes },
+  ]);
   const msg = page.getByTestId('message');
-  await page.getByText(/23_07\.bvh: This file is cut off: \d+ of its 304 frames are whole\./).waitFor({ timeout: 20_000 });
+  await page
+    .getByText(/23_07\.bvh: This file is cut off: \d+ of its 304 frames are whole\./)
+    .waitFor({ timeout: 20_000 });
   const whole = Number(/(\d+) of its/.exec(await msg.innerText())[1]);
   assert.ok(whole > 100 && whole < 304, `${whole} whole frames`);
   assert.equal(await page.getByRole('slider', { name: '23_07 scale', exact: true }).count(), 0, 'nothing opened yet');
@@ -166,7 +192,9 @@ test('a cut-off BVH offers to open its whole frames, and opens them', async () =
 });
 
 test('joint-mapping edits are undo steps; a mapping row highlights its chain alone', { timeout: 240_000 }, async () => {
-  await page.getByLabel('Lead target character').setInputFiles(path.join(REPO_ROOT, 'tests/fixtures/rigs/mannequin.glb'));
+  await page
+    .getByLabel('Lead target character')
+    .setInputFiles(path.join(REPO_ROOT, 'tests/fixtures/rigs/mannequin.glb'));
   await page.locator('[data-testid="target-Lead"][data-target="mannequin.glb"]').waitFor({ timeout: 60_000 });
   await page.getByTestId('target-Lead').getByText('Joint mapping').click();
   const table = page.getByTestId('mapping-Lead');
@@ -201,12 +229,26 @@ test('axe: no critical or serious violation on the solved demo, About open or no
   await solved();
   const bad = (list) => list.filter((v) => v.impact === 'critical' || v.impact === 'serious');
   const main = await axe('editor', t);
-  assert.deepEqual(bad(main).map((v) => v.id), []);
-  assert.deepEqual(main.map((v) => `${v.impact} ${v.id}`), [], 'none at all (the two side panels have their own names)');
+  assert.deepEqual(
+    bad(main).map((v) => v.id),
+    [],
+  );
+  assert.deepEqual(
+    main.map((v) => `${v.impact} ${v.id}`),
+    [],
+    'none at all (the two side panels have their own names)',
+  );
   await page.getByRole('button', { name: 'About' }).click();
   await page.getByRole('dialog', { name: 'About Duet' }).waitFor();
   const about = await axe('About open', t);
-  assert.deepEqual(bad(about).map((v) => v.id), []);
+  assert.deepEqual(
+    bad(about).map((v) => v.id),
+    [],
+  );
   await page.keyboard.press('Escape');
-  assert.deepEqual(errors.filter((e) => !/HTTP 4\d\d/.test(e)), [], 'no page errors');
+  assert.deepEqual(
+    errors.filter((e) => !/HTTP 4\d\d/.test(e)),
+    [],
+    'no page errors',
+  );
 });

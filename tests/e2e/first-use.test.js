@@ -22,8 +22,13 @@ const lastFrame = async () => Number((await page.getByTestId('frame-readout').in
 const metric = async (key, col) => Number(await page.locator(`tr[data-metric="${key}"] td`).nth(col).innerText());
 
 async function solved(timeout = 120_000) {
-  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
-    && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout, polling: 50 });
+  await page.waitForFunction(
+    () =>
+      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+    null,
+    { timeout, polling: 50 },
+  );
 }
 
 before(async () => {
@@ -46,8 +51,10 @@ test('the demo opens retargeted and the result beats naive on the measures', { t
   await solved();
   assert.match(await page.getByTestId('pitch').innerText(), /two-person motion capture to new body sizes/);
   assert.match(await page.getByTestId('drop-hint').innerText(), /one BVH per performer \(or one FBX with both\)/);
-  const contact = await metric('contactErrorMm', 0), naiveContact = await metric('contactErrorMm', 1);
-  const pen = await metric('penetrationMaxMm', 0), naivePen = await metric('penetrationMaxMm', 1);
+  const contact = await metric('contactErrorMm', 0),
+    naiveContact = await metric('contactErrorMm', 1);
+  const pen = await metric('penetrationMaxMm', 0),
+    naivePen = await metric('penetrationMaxMm', 1);
   t.diagnostic(`contact error ${contact} mm (naive ${naiveContact}), deepest overlap ${pen} mm (naive ${naivePen})`);
   assert.ok(contact < naiveContact, 'the contacts are kept better than by scaling alone');
   assert.ok(pen <= naivePen, 'no deeper overlap than naive');
@@ -58,14 +65,23 @@ test('the demo opens retargeted and the result beats naive on the measures', { t
 });
 
 test('every measure says what it measures, that lower is better, its unit and how it compares', async () => {
-  const rows = await page.locator('table.metrics tbody tr').evaluateAll((trs) => trs.map((tr) => {
-    const th = tr.querySelector('th');
-    const desc = document.getElementById(th.getAttribute('aria-describedby') ?? '')?.textContent ?? '';
-    const tds = tr.querySelectorAll('td');
-    return { key: tr.dataset.metric, title: th.title, desc, unit: th.querySelector('.dim')?.textContent.trim() ?? '',
-      verdict: tr.dataset.verdict, word: tds[2].textContent,
-      result: Number(tds[0].textContent), naive: Number(tds[1].textContent) };
-  }));
+  const rows = await page.locator('table.metrics tbody tr').evaluateAll((trs) =>
+    trs.map((tr) => {
+      const th = tr.querySelector('th');
+      const desc = document.getElementById(th.getAttribute('aria-describedby') ?? '')?.textContent ?? '';
+      const tds = tr.querySelectorAll('td');
+      return {
+        key: tr.dataset.metric,
+        title: th.title,
+        desc,
+        unit: th.querySelector('.dim')?.textContent.trim() ?? '',
+        verdict: tr.dataset.verdict,
+        word: tds[2].textContent,
+        result: Number(tds[0].textContent),
+        naive: Number(tds[1].textContent),
+      };
+    }),
+  );
   assert.ok(rows.length >= 10, `${rows.length} rows`);
   for (const r of rows) {
     assert.ok(r.unit, `${r.key} has a unit`);
@@ -84,7 +100,8 @@ test('every measure says what it measures, that lower is better, its unit and ho
 
 test('Space, arrows, Shift+arrows, Home and End drive the transport while a scale slider has focus', async () => {
   const s = slider('Lead scale');
-  const before = await s.inputValue(), runs = await solves();
+  const before = await s.inputValue(),
+    runs = await solves();
   await s.focus();
   await page.keyboard.press('Home');
   await atFrame(0);
@@ -207,8 +224,10 @@ test('a typed scale sets the slider (clamped to its range); the height in cm fol
   assert.equal(await slider('Lead scale').inputValue(), '1.35');
   await page.locator('[data-testid="measures"][data-scale^="1.35,"][data-stale="false"]').waitFor({ timeout: 150_000 });
   const cm1 = Number(await height.getAttribute('data-cm'));
-  assert.ok(Math.abs(cm1 - (cm0 * 1.35) / DEMO_SCALES[0]) <= 1,
-    `height ${cm0} cm at ${DEMO_SCALES[0]} -> ${cm1} cm at 1.35`);
+  assert.ok(
+    Math.abs(cm1 - (cm0 * 1.35) / DEMO_SCALES[0]) <= 1,
+    `height ${cm0} cm at ${DEMO_SCALES[0]} -> ${cm1} cm at 1.35`,
+  );
   assert.ok(cm1 > 150 && cm1 < 300, `a human height: ${cm1} cm`);
   await value.fill('7');
   await value.press('Enter');
@@ -231,26 +250,37 @@ test('exports are named after the characters and the scene, never as the inputs'
   await page.waitForFunction(() => /Exported .*\.glb/.test(document.body.innerText), null, { timeout: 60_000 });
   await page.waitForTimeout(500);
   page.removeAllListeners('download');
-  assert.deepEqual(downloads.sort(),
-    [exportName(sceneStem(DEMO_PAIR.title), 'glb'), 'Follow_retargeted.bvh', 'Lead_retargeted.bvh']);
+  assert.deepEqual(downloads.sort(), [
+    exportName(sceneStem(DEMO_PAIR.title), 'glb'),
+    'Follow_retargeted.bvh',
+    'Lead_retargeted.bvh',
+  ]);
   assert.match(downloads[0], /^Demo_rush_up_arm_wrestle/, 'named after the scene');
 
   // the demo's own clips opened as a user's: they open at 1.00, and the glTF is named after them
   const manifest = await (await fetch(`${server.url}/demo/scene.json`)).json();
-  const files = await Promise.all(manifest.files.map(async (f) => ({
-    name: f, mimeType: 'text/plain', buffer: Buffer.from(await (await fetch(`${server.url}/demo/${f}`)).arrayBuffer()),
-  })));
+  const files = await Promise.all(
+    manifest.files.map(async (f) => ({
+      name: f,
+      mimeType: 'text/plain',
+      buffer: Buffer.from(await (await fetch(`${server.url}/demo/${f}`)).arrayBuffer()),
+    })),
+  );
   await page.getByLabel('Open clips').setInputFiles(files);
   const stems = manifest.files.map((f) => f.replace(/\.bvh$/, ''));
   await slider(`${stems[0]} scale`).waitFor({ timeout: 30_000 });
-  assert.equal(await slider(`${stems[0]} scale`).inputValue(), '1', 'a user\'s clips open at 1.00');
+  assert.equal(await slider(`${stems[0]} scale`).inputValue(), '1', "a user's clips open at 1.00");
   assert.equal(await slider(`${stems[1]} scale`).inputValue(), '1');
   await page.locator('.app[data-result="solving"], .app[data-result="solved"]').waitFor({ timeout: 60_000 });
-  const [d] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }),
-    page.getByRole('button', { name: 'Export glTF' }).click()]);
+  const [d] = await Promise.all([
+    page.waitForEvent('download', { timeout: 60_000 }),
+    page.getByRole('button', { name: 'Export glTF' }).click(),
+  ]);
   assert.equal(d.suggestedFilename(), `${stems.join('-')}_retargeted.glb`);
-  const [b] = await Promise.all([page.waitForEvent('download', { timeout: 60_000 }),
-    page.getByRole('button', { name: 'Export BVH' }).click()]);
+  const [b] = await Promise.all([
+    page.waitForEvent('download', { timeout: 60_000 }),
+    page.getByRole('button', { name: 'Export BVH' }).click(),
+  ]);
   assert.equal(b.suggestedFilename(), `${stems[0]}_retargeted.bvh`);
   assert.ok(!manifest.files.includes(b.suggestedFilename()));
 });
@@ -265,12 +295,13 @@ test('landing without the demo: the drop hint, highlighted while files are held 
   assert.match(await hint.innerText(), /Drop one BVH per performer \(or one FBX with both\)/);
   assert.match(await p.getByTestId('pitch').innerText(), /Retargets/);
   saveArtifact('first-use-empty.png', await p.screenshot());
-  const drag = (type) => p.evaluate((t) => {
-    const dt = new DataTransfer();
-    dt.items.add(new File(['x'], 'a.bvh', { type: 'text/plain' }));
-    const e = new DragEvent(t, { dataTransfer: dt, bubbles: true, cancelable: true });
-    document.querySelector('.viewport').dispatchEvent(e);
-  }, type);
+  const drag = (type) =>
+    p.evaluate((t) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File(['x'], 'a.bvh', { type: 'text/plain' }));
+      const e = new DragEvent(t, { dataTransfer: dt, bubbles: true, cancelable: true });
+      document.querySelector('.viewport').dispatchEvent(e);
+    }, type);
   await drag('dragenter');
   await p.locator('.app[data-dragging="true"] [data-testid="drop-hint"][data-mode="dragging"]').waitFor();
   const outline = await p.locator('.viewport').evaluate((e) => getComputedStyle(e).outlineStyle);
@@ -288,11 +319,16 @@ test('phone (390x844): no horizontal scroll, every control at least 24 px', { ti
   saveArtifact('first-use-phone.png', await p.screenshot({ fullPage: true }));
   const width = await p.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 390, `the page is ${width} px wide`);
-  const small = await p.evaluate(() => [...document.querySelectorAll('button, input, select, summary, label.file-button')]
-    .filter((e) => !e.classList.contains('visually-hidden') && e.getClientRects().length)
-    .map((e) => ({ e, r: e.getBoundingClientRect() }))
-    .filter(({ r }) => r.width < 23.5 || r.height < 23.5)
-    .map(({ e, r }) => `${e.tagName} ${e.getAttribute('aria-label') ?? e.textContent.trim().slice(0, 20)} ${r.width}x${r.height}`));
+  const small = await p.evaluate(() =>
+    [...document.querySelectorAll('button, input, select, summary, label.file-button')]
+      .filter((e) => !e.classList.contains('visually-hidden') && e.getClientRects().length)
+      .map((e) => ({ e, r: e.getBoundingClientRect() }))
+      .filter(({ r }) => r.width < 23.5 || r.height < 23.5)
+      .map(
+        ({ e, r }) =>
+          `${e.tagName} ${e.getAttribute('aria-label') ?? e.textContent.trim().slice(0, 20)} ${r.width}x${r.height}`,
+      ),
+  );
   assert.deepEqual(small, [], 'targets under 24 px');
   await context.close();
 });

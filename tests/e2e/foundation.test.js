@@ -36,10 +36,14 @@ test('the page is cross-origin isolated', async () => {
 
 test('the WASM module loads in its worker and reports a version and threads', async () => {
   const status = page.locator('.status-line');
-  await page.waitForFunction(() => {
-    const s = document.querySelector('.status-line')?.dataset.solverState;
-    return s === 'ready' || s === 'error';
-  }, null, { timeout: 60_000 });
+  await page.waitForFunction(
+    () => {
+      const s = document.querySelector('.status-line')?.dataset.solverState;
+      return s === 'ready' || s === 'error';
+    },
+    null,
+    { timeout: 60_000 },
+  );
   assert.equal(await status.getAttribute('data-solver-state'), 'ready', `solver failed: ${await status.innerText()}`);
   await page.getByRole('button', { name: 'About' }).click();
   const about = page.getByTestId('about');
@@ -60,17 +64,28 @@ test('the demo scene loads and both characters are drawn in their colours', asyn
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
   const count = Number(await viewport().getAttribute('data-characters'));
   assert.ok(count >= 2, `characters drawn: ${count}`);
-  const colors = await page.locator('.character-list .swatch').evaluateAll(
-    (els) => els.map((e) => `#${getComputedStyle(e).backgroundColor.match(/\d+/g).slice(0, 3).map((v) => Number(v).toString(16).padStart(2, '0')).join('')}`),
+  const colors = await page.locator('.character-list .swatch').evaluateAll((els) =>
+    els.map(
+      (e) =>
+        `#${getComputedStyle(e)
+          .backgroundColor.match(/\d+/g)
+          .slice(0, 3)
+          .map((v) => Number(v).toString(16).padStart(2, '0'))
+          .join('')}`,
+    ),
   );
   assert.equal(colors.length, count);
   await page.waitForTimeout(300);
   const png = await shot();
   const stats = await probe.stats(png, { colors });
-  t.diagnostic(`foreground ${stats.foregroundFraction.toFixed(3)}, ${stats.distinctColors} colours, per character ${stats.colorFractions.map((f) => f.toFixed(3))}`);
+  t.diagnostic(
+    `foreground ${stats.foregroundFraction.toFixed(3)}, ${stats.distinctColors} colours, per character ${stats.colorFractions.map((f) => f.toFixed(3))}`,
+  );
   assert.ok(stats.foregroundFraction > 0.05, `canvas is not blank (foreground ${stats.foregroundFraction})`);
   assert.ok(stats.distinctColors > 50, `shaded, not flat (${stats.distinctColors} colours)`);
-  stats.colorFractions.forEach((f, i) => assert.ok(f > 0.002, `character ${i} (${colors[i]}) covers ${f} of the canvas`));
+  stats.colorFractions.forEach((f, i) =>
+    assert.ok(f > 0.002, `character ${i} (${colors[i]}) covers ${f} of the canvas`),
+  );
   saveArtifact('foundation-paused.png', await page.screenshot());
 });
 
@@ -117,12 +132,18 @@ test('the timeline scrubs to a frame and shows its number and time', async () =>
 
 test('"Interaction mesh" overlays the mesh edges computed by the solver', async (t) => {
   const status = page.locator('.status-line');
-  assert.equal(await status.getAttribute('data-solver-state'), 'ready', `needs the solver: ${await status.innerText()}`);
+  assert.equal(
+    await status.getAttribute('data-solver-state'),
+    'ready',
+    `needs the solver: ${await status.innerText()}`,
+  );
   assert.equal(await viewport().getAttribute('data-mesh-edges'), '0');
   const a = await shot();
   const toggle = page.getByRole('checkbox', { name: 'Interaction mesh' });
   await toggle.check();
-  await page.waitForFunction(() => Number(document.querySelector('.viewport')?.dataset.meshEdges) > 0, null, { timeout: 30_000 });
+  await page.waitForFunction(() => Number(document.querySelector('.viewport')?.dataset.meshEdges) > 0, null, {
+    timeout: 30_000,
+  });
   const edges = Number(await viewport().getAttribute('data-mesh-edges'));
   assert.ok(edges > 0, `edges drawn: ${edges}`);
   await page.waitForTimeout(200);

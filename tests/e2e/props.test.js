@@ -8,7 +8,6 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
@@ -21,20 +20,35 @@ let server, browser, page, errors;
 const view = () => page.locator('.viewport').evaluate((e) => ({ ...e.dataset }));
 const solves = () => page.locator('.app').evaluate((e) => Number(e.dataset.solves));
 async function solved(timeout = 120_000) {
-  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done'
-    && document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false', null, { timeout, polling: 50 });
+  await page.waitForFunction(
+    () =>
+      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+    null,
+    { timeout, polling: 50 },
+  );
 }
 async function downloadsOf(button, n) {
   const downloads = [];
-  const got = new Promise((resolve) => { page.on('download', (d) => { downloads.push(d); if (downloads.length === n) resolve(); }); });
+  const got = new Promise((resolve) => {
+    page.on('download', (d) => {
+      downloads.push(d);
+      if (downloads.length === n) resolve();
+    });
+  });
   await page.getByRole('button', { name: button }).click();
   const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
-  try { await Promise.race([got, late]); } finally { page.removeAllListeners('download'); }
+  try {
+    await Promise.race([got, late]);
+  } finally {
+    page.removeAllListeners('download');
+  }
   return downloads;
 }
-const parseGLB = (buf) => new Promise((resolve, reject) => {
-  new GLTFLoader().parse(buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength), '', resolve, reject);
-});
+const parseGLB = (buf) =>
+  new Promise((resolve, reject) => {
+    new GLTFLoader().parse(buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength), '', resolve, reject);
+  });
 
 // the generator's carried box, moved 1.5 m to the dancers' side
 function boxFile() {
@@ -63,14 +77,17 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
   const n0 = await solves();
   await page.getByTestId('prop-file').setInputFiles(boxFile());
   await page.getByTestId('prop-card').waitFor({ timeout: 20_000 });
-  await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n0, { timeout: 60_000 });
+  await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n0, {
+    timeout: 60_000,
+  });
   await solved();
   assert.equal((await view()).props, '1', 'the box is drawn');
   const track = await page.evaluate(() => window.duetView.track());
   assert.equal(track.vertices, before0 + 26, 'its 26 sample points are solver vertices');
   // the drawn box moves: its first point at two frames
   const at = (f) => track.positions.slice((f * track.vertices + before0) * 3, (f * track.vertices + before0) * 3 + 3);
-  const a = at(0), b = at(30);
+  const a = at(0),
+    b = at(30);
   assert.ok(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) > 0.01, 'the box moves');
   saveArtifact('props-box.png', await page.screenshot());
 
@@ -79,7 +96,10 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
   const node = gltf.scene.getObjectByName('prop-box');
   assert.ok(node?.isMesh, 'the glTF has the box node');
   const tracks = gltf.animations[0].tracks.map((t) => t.name);
-  assert.ok(tracks.includes('prop-box.position') && tracks.includes('prop-box.quaternion'), tracks.filter((t) => t.startsWith('prop')).join());
+  assert.ok(
+    tracks.includes('prop-box.position') && tracks.includes('prop-box.quaternion'),
+    tracks.filter((t) => t.startsWith('prop')).join(),
+  );
 
   const bvhs = await downloadsOf('Export BVH', 3);
   const names = bvhs.map((d) => d.suggestedFilename()).sort();
@@ -91,9 +111,13 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
   // fixed: a new solve; removed: back to the dancers alone
   const n1 = await solves();
   await page.getByLabel('box kind').selectOption('fixed');
-  await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n1, { timeout: 60_000 });
+  await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n1, {
+    timeout: 60_000,
+  });
   await solved();
   await page.getByTestId('prop-card').getByRole('button', { name: 'Remove' }).click();
-  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.props === '0', null, { timeout: 20_000 });
+  await page.waitForFunction(() => document.querySelector('.viewport')?.dataset.props === '0', null, {
+    timeout: 20_000,
+  });
   assert.deepEqual(errors, [], 'no page errors');
 });

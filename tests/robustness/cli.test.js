@@ -19,13 +19,22 @@ const [A, B] = cmuTakes()[0];
 
 function cli(args) {
   return new Promise((resolve) => {
-    const child = spawn(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args],
-      { stdio: ['ignore', 'pipe', 'pipe'] });
-    let stdout = '', stderr = '';
-    child.stdout.on('data', (d) => { stdout += d; });
-    child.stderr.on('data', (d) => { stderr += d; });
+    const child = spawn(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], {
+      stdio: ['ignore', 'pipe', 'pipe'],
+    });
+    let stdout = '',
+      stderr = '';
+    child.stdout.on('data', (d) => {
+      stdout += d;
+    });
+    child.stderr.on('data', (d) => {
+      stderr += d;
+    });
     const timer = setTimeout(() => child.kill('SIGKILL'), CLI_MS);
-    child.on('close', (status, signal) => { clearTimeout(timer); resolve({ status, signal, stdout, stderr }); });
+    child.on('close', (status, signal) => {
+      clearTimeout(timer);
+      resolve({ status, signal, stdout, stderr });
+    });
   });
 }
 
@@ -53,10 +62,18 @@ test(`duet info on ${picked.length} corpus cases: exit 0, or 1 with a line namin
           assert.ok(oneErrorLine(r).startsWith(`duet info: ${file}`), r.stderr);
           if (c.reason) assert.match(r.stderr, new RegExp(c.reason));
         } else {
-          assert.ok(r.stdout.split('\n').filter(Boolean).every((l) => l.startsWith(`${file}: `)), r.stdout);
+          assert.ok(
+            r.stdout
+              .split('\n')
+              .filter(Boolean)
+              .every((l) => l.startsWith(`${file}: `)),
+            r.stdout,
+          );
           assert.doesNotMatch(r.stdout, /NaN|Infinity/);
         }
-      } catch (e) { failures.push(`${c.file}: ${e.message}`); }
+      } catch (e) {
+        failures.push(`${c.file}: ${e.message}`);
+      }
     }
   };
   await Promise.all([work(), work()]);
@@ -75,7 +92,10 @@ test('duet retarget --engine native: a 60 fps clip beside a 120 fps one keeps it
   // B at 60 fps: every other frame line, twice the frame time
   const text = fs.readFileSync(B, 'utf8').split('\n');
   const at = text.findIndex((l) => l.startsWith('Frame Time'));
-  const rows = text.slice(at + 1).filter(Boolean).filter((_, i) => i % 2 === 0);
+  const rows = text
+    .slice(at + 1)
+    .filter(Boolean)
+    .filter((_, i) => i % 2 === 0);
   const slow = path.join(tmp, 'slow60.bvh');
   const header = text.slice(0, at - 1);
   fs.writeFileSync(slow, [...header, `Frames: ${rows.length}`, 'Frame Time: .0166667', ...rows, ''].join('\n'));
@@ -114,7 +134,8 @@ test('duet retarget: an output folder that is a file, or a report under a file, 
   const file = path.join(tmp, 'a-file');
   fs.writeFileSync(file, 'x');
   const bad = [
-    ['--out', file], ['--out', path.join(file, 'sub')],
+    ['--out', file],
+    ['--out', path.join(file, 'sub')],
     ['--out', path.join(tmp, 'ok'), '--report', path.join(file, 'r.json')],
   ];
   for (const args of bad) {
@@ -131,14 +152,20 @@ test('outputs are staged: a report that fails its check leaves none of the BVH f
   const outputs = prepareOutputs({ folder: dir, files: [path.join(dir, 'report.json')] });
   outputs.stage(path.join(dir, 'a.bvh'), 'HIERARCHY\n');
   outputs.stage(path.join(dir, 'b.bvh'), 'HIERARCHY\n');
-  assert.throws(() => outputs.stageJSON(path.join(dir, 'report.json'), { metrics: { boneErrorPct: NaN } }),
-    /report\.json: not written: metrics\.boneErrorPct is not a finite number/);
+  assert.throws(
+    () => outputs.stageJSON(path.join(dir, 'report.json'), { metrics: { boneErrorPct: NaN } }),
+    /report\.json: not written: metrics\.boneErrorPct is not a finite number/,
+  );
   assert.throws(() => outputs.stage(path.join(dir, 'c.bvh'), '0 NaN 1\n'), /c\.bvh: not written/);
   outputs.discard();
   assert.deepEqual(fs.readdirSync(dir), [], 'no final and no temporary file');
   const ok = prepareOutputs({ folder: dir });
   ok.stage(path.join(dir, 'a.bvh'), 'x');
-  assert.deepEqual(fs.readdirSync(dir).filter((f) => f === 'a.bvh'), [], 'not under its name before commit');
+  assert.deepEqual(
+    fs.readdirSync(dir).filter((f) => f === 'a.bvh'),
+    [],
+    'not under its name before commit',
+  );
   ok.commit();
   assert.deepEqual(fs.readdirSync(dir), ['a.bvh']);
 });

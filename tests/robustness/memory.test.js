@@ -32,8 +32,10 @@ test('reading a 24 MB BVH of zero frames peaks under 8x the file plus Node', () 
   const { base, peak, frames: read } = JSON.parse(r.stdout);
   assert.equal(read, frames, 'every frame read');
   const ratio = (peak - base) / size;
-  console.log(`${(size / MB).toFixed(1)} MB file: peak RSS ${(peak / MB).toFixed(0)} MB ` +
-    `(Node alone ${(base / MB).toFixed(0)} MB), ` +
-    `${ratio.toFixed(1)}x the file above Node's own`);
+  console.log(
+    `${(size / MB).toFixed(1)} MB file: peak RSS ${(peak / MB).toFixed(0)} MB ` +
+      `(Node alone ${(base / MB).toFixed(0)} MB), ` +
+      `${ratio.toFixed(1)}x the file above Node's own`,
+  );
   assert.ok(ratio < 8, `the reader took ${ratio.toFixed(1)}x the file`);
 });

@@ -30,8 +30,13 @@ parentPort.on('message', async ({ path, name }) => {
     out = { kind: 'ok', frames: scene.frameCount, characters: scene.characters.length, problem: problem(scene) };
   } catch (e) {
     out = {
-      kind: 'error', name: e?.name, formatError: e instanceof FormatError || e instanceof UnsupportedFormatError,
-      file: e?.file, line: e?.line, reason: e?.reason ?? null, message: String(e?.message ?? e),
+      kind: 'error',
+      name: e?.name,
+      formatError: e instanceof FormatError || e instanceof UnsupportedFormatError,
+      file: e?.file,
+      line: e?.line,
+      reason: e?.reason ?? null,
+      message: String(e?.message ?? e),
     };
   }
   parentPort.postMessage(out);

@@ -17,8 +17,9 @@ const corpus = makeCorpus(path.join(os.tmpdir(), `duet-robustness-${process.pid}
 
 class Reader {
   start() {
-    this.worker = new Worker(new URL('./read-worker.js', import.meta.url),
-      { resourceLimits: { maxOldGenerationSizeMb: WORKER_MB } });
+    this.worker = new Worker(new URL('./read-worker.js', import.meta.url), {
+      resourceLimits: { maxOldGenerationSizeMb: WORKER_MB },
+    });
     this.worker.unref();
   }
   read(file) {
@@ -27,19 +28,29 @@ class Reader {
     return new Promise((resolve) => {
       const done = (r) => {
         clearTimeout(timer);
-        w.off('message', done); w.off('error', crash); w.off('exit', crash);
+        w.off('message', done);
+        w.off('error', crash);
+        w.off('exit', crash);
         resolve(r);
       };
       const crash = (e) => {
         this.worker = null;
         done({ kind: 'crash', message: String(e?.message ?? `worker exited ${e}`) });
       };
-      const timer = setTimeout(() => { this.worker = null; w.terminate(); done({ kind: 'hang' }); }, CASE_MS);
-      w.on('message', done); w.once('error', crash); w.once('exit', crash);
+      const timer = setTimeout(() => {
+        this.worker = null;
+        w.terminate();
+        done({ kind: 'hang' });
+      }, CASE_MS);
+      w.on('message', done);
+      w.once('error', crash);
+      w.once('exit', crash);
       w.postMessage({ path: path.join(corpus.dir, file), name: file });
     });
   }
-  stop() { if (this.worker) this.worker.terminate(); }
+  stop() {
+    if (this.worker) this.worker.terminate();
+  }
 }
 
 const readers = [new Reader(), new Reader()];
@@ -48,7 +59,9 @@ let next = 0;
 const results = corpus.cases.map(() => null);
 const pending = corpus.cases.map(() => {
   let resolve;
-  const p = new Promise((res) => { resolve = res; });
+  const p = new Promise((res) => {
+    resolve = res;
+  });
   p.resolve = resolve;
   return p;
 });
@@ -90,8 +103,9 @@ test('the corpus is the size it says, and every case answered', async () => {
   // mutants that still read must exist (bit flips in numbers): the check above then ran on them
   assert.ok(accepted >= 5, `${accepted} cases read as valid scenes`);
   const slowest = results.reduce((a, r, i) => (r.ms > a.ms ? { ms: r.ms, file: corpus.cases[i].file } : a), { ms: 0 });
-  console.log(`${corpus.cases.length} cases, ${accepted} valid scenes, slowest ${slowest.file} ` +
-    `${slowest.ms.toFixed(0)} ms`);
+  console.log(
+    `${corpus.cases.length} cases, ${accepted} valid scenes, slowest ${slowest.file} ` + `${slowest.ms.toFixed(0)} ms`,
+  );
 });
 
 test.after(() => fs.rmSync(corpus.dir, { recursive: true, force: true }));

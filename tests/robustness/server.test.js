@@ -77,13 +77,20 @@ async function post(c, signal, bytes = fs.readFileSync(path.join(corpus.dir, c.f
   const res = await fetch(`${server.url}/api/clips`, { method: 'POST', body: form, signal });
   const text = await res.text();
   let body = null;
-  try { body = JSON.parse(text); } catch { /* asserted below: every answer is JSON */ }
+  try {
+    body = JSON.parse(text);
+  } catch {
+    /* asserted below: every answer is JSON */
+  }
   return { status: res.status, body, text };
 }
 
 // The unmutated sources must be accepted: otherwise a sample refused whole (seed 1's is) would
 // pass against a server that refuses everything, and the 201 checks below would never run.
-for (const [file, dir] of [['18_01.bvh', cmuDir], ['two-bone-ascii.fbx', 'tests/fixtures/fbx']]) {
+for (const [file, dir] of [
+  ['18_01.bvh', cmuDir],
+  ['two-bone-ascii.fbx', 'tests/fixtures/fbx'],
+]) {
   test(`the unmutated ${file} is accepted with finite metadata`, async () => {
     const r = await post({ file }, AbortSignal.timeout(CASE_MS), fs.readFileSync(path.resolve(repoRoot, dir, file)));
     assert.equal(r.status, 201, r.text.slice(0, 300));

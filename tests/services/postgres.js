@@ -31,10 +31,21 @@ export async function startPostgres({ maxConnections = 300 } = {}) {
   const port = await freePort();
   asPostgres(initdb, ['-D', data, '-U', 'postgres', '-A', 'trust', '--no-sync', '-E', 'UTF8', '--locale=C.UTF-8']);
   // Tests only: no fsync (the data is thrown away), sockets in the temp folder, TCP on loopback.
-  const opts = `-p ${port} -k ${dir} -c listen_addresses=127.0.0.1 -c fsync=off -c synchronous_commit=off ` +
+  const opts =
+    `-p ${port} -k ${dir} -c listen_addresses=127.0.0.1 -c fsync=off -c synchronous_commit=off ` +
     `-c full_page_writes=off -c max_connections=${maxConnections}`;
-  asPostgres(path.join(PG_BIN, 'pg_ctl'),
-    ['-D', data, '-o', opts, '-l', path.join(dir, 'log'), '-w', '-t', '60', 'start']);
+  asPostgres(path.join(PG_BIN, 'pg_ctl'), [
+    '-D',
+    data,
+    '-o',
+    opts,
+    '-l',
+    path.join(dir, 'log'),
+    '-w',
+    '-t',
+    '60',
+    'start',
+  ]);
   let stopped = false;
   return {
     url: `postgres://postgres@127.0.0.1:${port}/postgres`,

@@ -15,14 +15,24 @@ export const S3_CREDENTIALS = { accessKeyId: 'duet-test', secretAccessKey: 'duet
 
 /** The weed binary's path; builds it when missing (minutes, once per machine). */
 export function weedBinary() {
-  return execFileSync('bash', [path.join(root, 'scripts', 'build-weed.sh')],
-    { encoding: 'utf8', stdio: ['ignore', 'pipe', 'inherit'] })
-    .trim().split('\n').pop();
+  return execFileSync('bash', [path.join(root, 'scripts', 'build-weed.sh')], {
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'inherit'],
+  })
+    .trim()
+    .split('\n')
+    .pop();
 }
 
 async function waitReady(endpoint, bucket, proc, timeoutMs) {
-  const client = new S3Client({ endpoint, region: 'us-east-1', forcePathStyle: true, credentials: S3_CREDENTIALS,
-    maxAttempts: 1, requestHandler: { connectionTimeout: 1000, requestTimeout: 5000, throwOnRequestTimeout: true } });
+  const client = new S3Client({
+    endpoint,
+    region: 'us-east-1',
+    forcePathStyle: true,
+    credentials: S3_CREDENTIALS,
+    maxAttempts: 1,
+    requestHandler: { connectionTimeout: 1000, requestTimeout: 5000, throwOnRequestTimeout: true },
+  });
   const t0 = Date.now();
   let last;
   try {
@@ -52,9 +62,23 @@ export async function startSeaweed({ bucket = 'duet', timeoutMs = 90_000 } = {})
   const bin = weedBinary();
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-weed-'));
   const config = path.join(dir, 's3.json');
-  fs.writeFileSync(config, JSON.stringify({ identities: [{ name: 'duet', credentials: [{
-    accessKey: S3_CREDENTIALS.accessKeyId, secretKey: S3_CREDENTIALS.secretAccessKey }],
-  actions: ['Admin', 'Read', 'Write', 'List', 'Tagging'] }] }));
+  fs.writeFileSync(
+    config,
+    JSON.stringify({
+      identities: [
+        {
+          name: 'duet',
+          credentials: [
+            {
+              accessKey: S3_CREDENTIALS.accessKeyId,
+              secretKey: S3_CREDENTIALS.secretAccessKey,
+            },
+          ],
+          actions: ['Admin', 'Read', 'Write', 'List', 'Tagging'],
+        },
+      ],
+    }),
+  );
   const ports = [];
   while (ports.length < 4) ports.push(await freePortPair());
   const [master, volume, filer, s3] = ports;
@@ -65,10 +89,24 @@ export async function startSeaweed({ bucket = 'duet', timeoutMs = 90_000 } = {})
   async function start() {
     fs.mkdirSync(path.join(dir, 'data'), { recursive: true });
     const log = fs.openSync(logFile, 'a');
-    proc = spawn(bin, ['server', `-dir=${path.join(dir, 'data')}`, '-ip=127.0.0.1', '-ip.bind=127.0.0.1',
-      `-master.port=${master}`, `-volume.port=${volume}`, `-filer.port=${filer}`, '-s3', `-s3.port=${s3}`,
-      `-s3.config=${config}`, '-master.volumeSizeLimitMB=64', '-volume.max=50'],
-    { stdio: ['ignore', log, log] });
+    proc = spawn(
+      bin,
+      [
+        'server',
+        `-dir=${path.join(dir, 'data')}`,
+        '-ip=127.0.0.1',
+        '-ip.bind=127.0.0.1',
+        `-master.port=${master}`,
+        `-volume.port=${volume}`,
+        `-filer.port=${filer}`,
+        '-s3',
+        `-s3.port=${s3}`,
+        `-s3.config=${config}`,
+        '-master.volumeSizeLimitMB=64',
+        '-volume.max=50',
+      ],
+      { stdio: ['ignore', log, log] },
+    );
     fs.closeSync(log);
     try {
       await waitReady(endpoint, bucket, proc, timeoutMs);
@@ -97,8 +135,13 @@ export async function startSeaweed({ bucket = 'duet', timeoutMs = 90_000 } = {})
     bucket,
     dir,
     // What a server process needs to use this store.
-    env: { S3_ENDPOINT: endpoint, S3_BUCKET: bucket, AWS_REGION: 'us-east-1',
-      AWS_ACCESS_KEY_ID: S3_CREDENTIALS.accessKeyId, AWS_SECRET_ACCESS_KEY: S3_CREDENTIALS.secretAccessKey },
+    env: {
+      S3_ENDPOINT: endpoint,
+      S3_BUCKET: bucket,
+      AWS_REGION: 'us-east-1',
+      AWS_ACCESS_KEY_ID: S3_CREDENTIALS.accessKeyId,
+      AWS_SECRET_ACCESS_KEY: S3_CREDENTIALS.secretAccessKey,
+    },
     start,
     stop: () => stop({ keepData: true }),
     destroy: () => stop({ keepData: false }),

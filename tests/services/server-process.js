@@ -10,9 +10,16 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '.
 export async function startServer(env = {}) {
   const port = await freePort();
   const child = spawn(process.execPath, [path.join(root, 'server', 'main.js')], {
-    env: { ...process.env, LOG_LEVEL: 'warn', HOST: '127.0.0.1', PORT: String(port),
+    env: {
+      ...process.env,
+      LOG_LEVEL: 'warn',
+      HOST: '127.0.0.1',
+      PORT: String(port),
       // Many parallel uploads from one address: the per-client limits are not the subject.
-      MAX_UPLOADS_PER_CLIENT: '0', WRITE_RATE_LIMIT_MAX: '0', ...env },
+      MAX_UPLOADS_PER_CLIENT: '0',
+      WRITE_RATE_LIMIT_MAX: '0',
+      ...env,
+    },
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   let out = '';
@@ -33,7 +40,10 @@ export async function startServer(env = {}) {
     });
   });
   return {
-    url: `http://127.0.0.1:${port}`, child, exited, output: () => out,
+    url: `http://127.0.0.1:${port}`,
+    child,
+    exited,
+    output: () => out,
     async stop(signal = 'SIGTERM') {
       if (child.exitCode === null && child.signalCode === null) child.kill(signal);
       return exited;

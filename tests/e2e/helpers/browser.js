@@ -28,7 +28,9 @@ export async function openPage(browser, url, { viewport = { width: 1280, height:
     consoleLines.push(`${msg.type()}: ${msg.text()}`);
     if (msg.type() === 'error') errors.push(`console: ${msg.text()}`);
   });
-  page.on('response', (res) => { if (res.status() >= 400) errors.push(`HTTP ${res.status()}: ${res.url()}`); });
+  page.on('response', (res) => {
+    if (res.status() >= 400) errors.push(`HTTP ${res.status()}: ${res.url()}`);
+  });
   page.on('requestfailed', (req) => errors.push(`requestfailed: ${req.url()} ${req.failure()?.errorText ?? ''}`));
   await page.goto(url, { waitUntil: 'load' });
   return { page, context, errors, consoleLines };

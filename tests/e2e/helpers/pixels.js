@@ -27,7 +27,11 @@ function inPageAnalysis() {
       if (B.width !== A.width || B.height !== A.height) return { fraction: 1, sizeMismatch: true };
       let changed = 0;
       for (let i = 0; i < 4 * n; i += 4) {
-        const d = Math.max(Math.abs(A.data[i] - B.data[i]), Math.abs(A.data[i + 1] - B.data[i + 1]), Math.abs(A.data[i + 2] - B.data[i + 2]));
+        const d = Math.max(
+          Math.abs(A.data[i] - B.data[i]),
+          Math.abs(A.data[i + 1] - B.data[i + 1]),
+          Math.abs(A.data[i + 2] - B.data[i + 2]),
+        );
         if (d > 24) changed++;
       }
       return { fraction: changed / n, changed, pixels: n };
@@ -39,32 +43,51 @@ function inPageAnalysis() {
       const key = ((A.data[i] >> 3) << 10) | ((A.data[i + 1] >> 3) << 5) | (A.data[i + 2] >> 3);
       hist.set(key, (hist.get(key) ?? 0) + 1);
     }
-    let bgKey = 0, bgCount = -1;
-    for (const [k, c] of hist) if (c > bgCount) { bgKey = k; bgCount = c; }
+    let bgKey = 0,
+      bgCount = -1;
+    for (const [k, c] of hist)
+      if (c > bgCount) {
+        bgKey = k;
+        bgCount = c;
+      }
     const bg = [(bgKey >> 10) << 3, ((bgKey >> 5) & 31) << 3, (bgKey & 31) << 3];
     let foreground = 0;
     const near = (colors ?? []).map(() => 0);
     const hue = (r, g, bl) => {
-      const mx = Math.max(r, g, bl), mn = Math.min(r, g, bl);
+      const mx = Math.max(r, g, bl),
+        mn = Math.min(r, g, bl);
       if (mx - mn < 1e-6) return { h: 0, s: 0, v: mx };
       let h;
-      if (mx === r) h = ((g - bl) / (mx - mn)) % 6; else if (mx === g) h = (bl - r) / (mx - mn) + 2; else h = (r - g) / (mx - mn) + 4;
+      if (mx === r) h = ((g - bl) / (mx - mn)) % 6;
+      else if (mx === g) h = (bl - r) / (mx - mn) + 2;
+      else h = (r - g) / (mx - mn) + 4;
       return { h: (h * 60 + 360) % 360, s: (mx - mn) / mx, v: mx };
     };
-    const targets = (colors ?? []).map((c) => hue(parseInt(c.slice(1, 3), 16), parseInt(c.slice(3, 5), 16), parseInt(c.slice(5, 7), 16)));
+    const targets = (colors ?? []).map((c) =>
+      hue(parseInt(c.slice(1, 3), 16), parseInt(c.slice(3, 5), 16), parseInt(c.slice(5, 7), 16)),
+    );
     for (let i = 0; i < 4 * n; i += 4) {
-      const r = A.data[i], g = A.data[i + 1], bl = A.data[i + 2];
+      const r = A.data[i],
+        g = A.data[i + 1],
+        bl = A.data[i + 2];
       if (Math.max(Math.abs(r - bg[0]), Math.abs(g - bg[1]), Math.abs(bl - bg[2])) > 24) foreground++;
       if (targets.length) {
         const p = hue(r, g, bl);
         if (p.s > 0.35 && p.v > 60) {
-          targets.forEach((t, k) => { const dh = Math.abs(p.h - t.h); if (Math.min(dh, 360 - dh) < 18) near[k]++; });
+          targets.forEach((t, k) => {
+            const dh = Math.abs(p.h - t.h);
+            if (Math.min(dh, 360 - dh) < 18) near[k]++;
+          });
         }
       }
     }
     return {
-      width: A.width, height: A.height, background: bg, distinctColors: hist.size,
-      foregroundFraction: foreground / n, colorFractions: near.map((c) => c / n),
+      width: A.width,
+      height: A.height,
+      background: bg,
+      distinctColors: hist.size,
+      foregroundFraction: foreground / n,
+      colorFractions: near.map((c) => c / n),
     };
   };
 }

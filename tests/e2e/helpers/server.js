@@ -52,17 +52,29 @@ export async function startServer({ kind = process.env.DUET_E2E_SERVER || 'node'
   }
   const port = await freePort();
   const dataDir = mkdtempSync(path.join(os.tmpdir(), 'duet-e2e-'));
-  const args = kind === 'preview'
-    ? [path.join(REPO_ROOT, 'node_modules/vite/bin/vite.js'), 'preview', '--config', 'web/vite.config.js',
-      '--host', '127.0.0.1', '--port', String(port), '--strictPort']
-    : [path.join(REPO_ROOT, 'server/main.js')];
+  const args =
+    kind === 'preview'
+      ? [
+          path.join(REPO_ROOT, 'node_modules/vite/bin/vite.js'),
+          'preview',
+          '--config',
+          'web/vite.config.js',
+          '--host',
+          '127.0.0.1',
+          '--port',
+          String(port),
+          '--strictPort',
+        ]
+      : [path.join(REPO_ROOT, 'server/main.js')];
   const child = spawn(process.execPath, args, {
     cwd: REPO_ROOT,
     env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, LOG_LEVEL: 'warn', ...env },
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   let log = '';
-  const keep = (chunk) => { log = (log + chunk).slice(-20_000); };
+  const keep = (chunk) => {
+    log = (log + chunk).slice(-20_000);
+  };
   child.stdout.on('data', keep);
   child.stderr.on('data', keep);
   const url = `http://127.0.0.1:${port}`;

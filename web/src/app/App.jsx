@@ -58,7 +58,11 @@ export default function App() {
   const pr = useProps({ project, setMessage }); // props (issue #18)
   const [hoverJoint, setHoverJoint] = useState(null); // { character, joint }: a mapping row under the pointer
   const { scene, input, names, colors, jointNames, bones, bodies } = useSceneInput({
-    characters: project.characters, doc, targets: tg.solver, props: pr.props });
+    characters: project.characters,
+    doc,
+    targets: tg.solver,
+    props: pr.props,
+  });
   const view = useViewLayers();
 
   const frameCount = input?.frames ?? 0;
@@ -68,52 +72,152 @@ export default function App() {
   playheadRef.current = playback.frame;
 
   const settings = useMemo(() => (doc ? solverSettings(doc) : null), [doc]);
-  const sr = useSolveResult({ solver, scene, input, settings, playheadRef, share: project.share, holding, release,
-    setMessage });
+  const sr = useSolveResult({
+    solver,
+    scene,
+    input,
+    settings,
+    playheadRef,
+    share: project.share,
+    holding,
+    release,
+    setMessage,
+  });
   const { rt, live, finished } = sr;
   const sessionReady = !!(rt.scene === scene && rt.sceneId > 0 && rt.phase !== 'preprocessing' && rt.controller);
-  const { result, curve } = useRunResult({ scene, input, report: live?.report ?? null, positions: live?.positions,
-    run: holding ? settings : rt.settings, controller: rt.controller, sessionReady });
+  const { result, curve } = useRunResult({
+    scene,
+    input,
+    report: live?.report ?? null,
+    positions: live?.positions,
+    run: holding ? settings : rt.settings,
+    controller: rt.controller,
+    sessionReady,
+  });
 
-  const scales = useMemo(() => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null), [settings]);
-  const tm = useTargetMotions({ targets: tg.targets, key: tg.key, scene, input, live, finished, scales,
-    limbIK: view.layers.limbIK, setMessage });
+  const scales = useMemo(
+    () => (settings ? { scale: settings.scale, segmentScale: settings.segmentScale } : null),
+    [settings],
+  );
+  const tm = useTargetMotions({
+    targets: tg.targets,
+    key: tg.key,
+    scene,
+    input,
+    live,
+    finished,
+    scales,
+    limbIK: view.layers.limbIK,
+    setMessage,
+  });
   // naive vs solved: the naive retarget instead of the result, or as a ghost over it
   const nv = useNaiveView({ scene, input, settings, result, targetMotions: tm.motions, targets: tg.targets });
   const { compare } = view;
-  const layers = useMemo(() => ({ ...view.layers, ghost: view.layers.ghost || compare === 'both',
-    naive: view.layers.naive || compare === 'naive' }), [view.layers, compare]);
+  const layers = useMemo(
+    () => ({
+      ...view.layers,
+      ghost: view.layers.ghost || compare === 'both',
+      naive: view.layers.naive || compare === 'naive',
+    }),
+    [view.layers, compare],
+  );
   const naiveShown = compare === 'naive' && !!nv.positions;
-  const vd = useViewerData({ scene, input, positions: naiveShown ? nv.positions : live?.positions ?? null,
-    version: naiveShown ? 0 : rt.version, solver, frame: playback.frame, meshShown: layers.mesh,
-    session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId } });
-  const targetView = useTargetView({ targets: tg.targets, scene, figures: vd.figures, motions: tm.motions, layers,
-    colors, floorY: input?.floorY ?? 0, hover: hoverJoint });
+  const vd = useViewerData({
+    scene,
+    input,
+    positions: naiveShown ? nv.positions : (live?.positions ?? null),
+    version: naiveShown ? 0 : rt.version,
+    solver,
+    frame: playback.frame,
+    meshShown: layers.mesh,
+    session: { ready: sessionReady, controller: rt.controller, sceneId: rt.sceneId },
+  });
+  const targetView = useTargetView({
+    targets: tg.targets,
+    scene,
+    figures: vd.figures,
+    motions: tm.motions,
+    layers,
+    colors,
+    floorY: input?.floorY ?? 0,
+    hover: hoverJoint,
+  });
   useSolveInputProbe(rt.input, rt.scene);
-  const livePositions = live?.positions ?? null, liveVersion = rt.version;
-  const propViews = useMemo(() => (input?.props?.length
-    ? solvedPropPoses(input, livePositions ?? input.positions).map((poses, k) => ({ ...input.props[k].prop, poses }))
-    : []), [input, livePositions, liveVersion]); // the live positions fill in place: a new view per version
+  // the live positions fill in place: a new view per version
+  const liveView = useMemo(
+    () => (live ? { positions: live.positions, version: rt.version } : null),
+    [live, rt.version],
+  );
+  const propViews = useMemo(
+    () =>
+      input?.props?.length
+        ? solvedPropPoses(input, liveView ? liveView.positions : input.positions).map((poses, k) => ({
+            ...input.props[k].prop,
+            poses,
+          }))
+        : [],
+    [input, liveView],
+  );
 
   // playback, seeking, posture edits, keyboard
   const { seek, frame } = playback;
   const controller = rt.controller;
-  const userSeek = useCallback((f) => { seek(f); controller?.seek(f); }, [seek, controller]);
-  const step = useCallback((d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0), [userSeek, frame, frameCount]);
+  const userSeek = useCallback(
+    (f) => {
+      seek(f);
+      controller?.seek(f);
+    },
+    [seek, controller],
+  );
+  const step = useCallback(
+    (d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0),
+    [userSeek, frame, frameCount],
+  );
   const edits = useMemo(() => doc?.edits ?? [], [doc]);
   const pe = usePostureEdits({ projectId: project.id, input, edits, dispatch, playheadRef });
   const marks = useMemo(() => markFrames(live?.keyframes, edits), [live?.keyframes, edits]);
-  useKeyboard({ onToggle: playback.toggle, onStep: step, onSeek: userSeek, onUndo: editor.undo, onRedo: editor.redo,
-    onDeselect: pe.deselect, frame, frameCount, marks });
+  useKeyboard({
+    onToggle: playback.toggle,
+    onStep: step,
+    onSeek: userSeek,
+    onUndo: editor.undo,
+    onRedo: editor.redo,
+    onDeselect: pe.deselect,
+    frame,
+    frameCount,
+    marks,
+  });
 
   // export and share
-  const exp = useExport({ live, scene, input, doc, title: project.title, targets: tg.targets, limbIK: layers.limbIK,
-    setMessage });
-  const share = useShare({ project, doc, live, targets: tg.targets, props: pr.props, finished, solveUnderway: sr.underway, rt,
-    setMessage });
+  const exp = useExport({
+    live,
+    scene,
+    input,
+    doc,
+    title: project.title,
+    targets: tg.targets,
+    limbIK: layers.limbIK,
+    setMessage,
+  });
+  const share = useShare({
+    project,
+    doc,
+    live,
+    targets: tg.targets,
+    props: pr.props,
+    finished,
+    solveUnderway: sr.underway,
+    rt,
+    setMessage,
+  });
 
-  const task = progressTask({ others: [exp.task, share.task, busy, tg.task, tm.task],
-    phase: sr.phase, live, solveStartedAt: rt.solveStartedAt, preprocessStartedAt: rt.preprocessStartedAt });
+  const task = progressTask({
+    others: [exp.task, share.task, busy, tg.task, tm.task],
+    phase: sr.phase,
+    live,
+    solveStartedAt: rt.solveStartedAt,
+    preprocessStartedAt: rt.preprocessStartedAt,
+  });
   const frameState = frameStateAt(live, frame, frameCount);
   const sceneState = project.state === 'ready' && scene ? 'ready' : project.state;
   const characterList = useMemo(() => vd.figures.map((f, i) => ({ ...f, color: colors[i] })), [vd.figures, colors]);
@@ -123,20 +227,55 @@ export default function App() {
   const canExport = !!live && !exp.task;
   const canResolve = !!scene && !!rt.controller && (holding || rt.phase !== 'solving');
   const canShare = !!scene && !share.task;
-  const actions = useMemo(() => ({
-    undo: editor.undo, redo: editor.redo, canUndo: editor.canUndo, canRedo: editor.canRedo,
-    exportAs: exp.run, canExport, resolve: sr.resolve, canResolve, share: share.onShare, canShare,
-  }), [editor.undo, editor.redo, editor.canUndo, editor.canRedo, exp.run, canExport, sr.resolve, canResolve,
-    share.onShare, canShare]);
-  const meshError = layers.mesh ? vd.mesh.error : null, solveError = rt.scene === scene ? rt.error : null;
+  const actions = useMemo(
+    () => ({
+      undo: editor.undo,
+      redo: editor.redo,
+      canUndo: editor.canUndo,
+      canRedo: editor.canRedo,
+      exportAs: exp.run,
+      canExport,
+      resolve: sr.resolve,
+      canResolve,
+      share: share.onShare,
+      canShare,
+    }),
+    [
+      editor.undo,
+      editor.redo,
+      editor.canUndo,
+      editor.canRedo,
+      exp.run,
+      canExport,
+      sr.resolve,
+      canResolve,
+      share.onShare,
+      canShare,
+    ],
+  );
+  const meshError = layers.mesh ? vd.mesh.error : null,
+    solveError = rt.scene === scene ? rt.error : null;
   const isolated = typeof window !== 'undefined' && window.crossOriginIsolated === true;
-  const status = useMemo(() => ({ isolated, solver, sceneError: project.error, meshError, solveError }),
-    [isolated, solver, project.error, meshError, solveError]);
-  const targetCard = useCallback((i, name) => (
-    <TargetPanel name={name} target={tg.targets[i]} sourceJoints={jointNames[i] ?? []} disabled={!scene}
-      onLoad={(f) => tg.load(i, f)} onClear={() => tg.clear(i)} onEdit={(j, src) => tg.edit(i, j, src)}
-      onReset={() => tg.reset(i)} onHover={(joint) => setHoverJoint(joint ? { character: i, joint } : null)} />
-  ), [tg, jointNames, scene]);
+  const status = useMemo(
+    () => ({ isolated, solver, sceneError: project.error, meshError, solveError }),
+    [isolated, solver, project.error, meshError, solveError],
+  );
+  const targetCard = useCallback(
+    (i, name) => (
+      <TargetPanel
+        name={name}
+        target={tg.targets[i]}
+        sourceJoints={jointNames[i] ?? []}
+        disabled={!scene}
+        onLoad={(f) => tg.load(i, f)}
+        onClear={() => tg.clear(i)}
+        onEdit={(j, src) => tg.edit(i, j, src)}
+        onReset={() => tg.reset(i)}
+        onHover={(joint) => setHoverJoint(joint ? { character: i, joint } : null)}
+      />
+    ),
+    [tg, jointNames, scene],
+  );
 
   return (
     <div
@@ -151,8 +290,14 @@ export default function App() {
       data-compare={compare}
       {...drop.handlers}
     >
-      <TopBar onFiles={openFiles} onDemo={loadDemo} title={title} storedShown={holding && !!sr.stored} actions={actions}
-        status={status} />
+      <TopBar
+        onFiles={openFiles}
+        onDemo={loadDemo}
+        title={title}
+        storedShown={holding && !!sr.stored}
+        actions={actions}
+        status={status}
+      />
       <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
       <ShareLink link={share.link} onClose={share.clearLink} onDelete={share.onDelete} />
@@ -165,16 +310,27 @@ export default function App() {
           )}
           <Panel title="Characters">
             <ScenePanel characters={characterList} doc={doc} dispatch={dispatch} disabled={!scene} extra={targetCard} />
-            <PropsPanel props={pr.props} names={names} disabled={!scene} onAdd={pr.add} onUpdate={pr.update}
-              onRemove={pr.remove} />
+            <PropsPanel
+              props={pr.props}
+              names={names}
+              disabled={!scene}
+              onAdd={pr.add}
+              onUpdate={pr.update}
+              onRemove={pr.remove}
+            />
           </Panel>
           <Panel title="Solver">
             <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
           </Panel>
           {scene && (
             <Panel title="Clip">
-              <ClipFacts frames={frameCount} fps={fps} sourceFrames={scene.frameCount} sourceFps={scene.fps}
-                vertices={input?.vertices} />
+              <ClipFacts
+                frames={frameCount}
+                fps={fps}
+                sourceFrames={scene.frameCount}
+                sourceFps={scene.fps}
+                vertices={input?.vertices}
+              />
             </Panel>
           )}
         </aside>
@@ -205,24 +361,48 @@ export default function App() {
           <DropHint empty={!scene} dragging={drop.dragging} />
           {scene && <CompareSwitch value={compare} onChange={view.setCompare} />}
           <span className={`frame-badge ${naiveShown ? 'naive' : frameState}`} aria-hidden="true">
-            {naiveShown ? 'Naive retarget' : BADGE[frameState]}</span>
+            {naiveShown ? 'Naive retarget' : BADGE[frameState]}
+          </span>
         </Viewport>
         <aside className="side-panel right" aria-label="View, edits and measures">
           <Panel title="View">
-            <ViewPanel layers={view.layers} setLayer={view.setLayer} follow={view.follow} setFollow={view.setFollow}
-              disabled={!scene} meshHint={vd.meshHint}
+            <ViewPanel
+              layers={view.layers}
+              setLayer={view.setLayer}
+              follow={view.follow}
+              setFollow={view.setFollow}
+              disabled={!scene}
+              meshHint={vd.meshHint}
               ghostHint={compare === 'both' ? 'showing the naive retarget' : null}
               plantsHint={layers.plants && !result ? 'after the first solve' : null}
-              targets={tg.targets.some(Boolean)} solved={!!finished} onResetCamera={view.resetCamera} />
+              targets={tg.targets.some(Boolean)}
+              solved={!!finished}
+              onResetCamera={view.resetCamera}
+            />
           </Panel>
           <Panel title="Posture edits">
-            <EditsPanel edits={edits} names={names} jointNames={jointNames} selectedId={pe.selectedEdit}
-              onSelect={pe.selectEdit} dispatch={dispatch} onGoTo={userSeek} />
+            <EditsPanel
+              edits={edits}
+              names={names}
+              jointNames={jointNames}
+              selectedId={pe.selectedEdit}
+              onSelect={pe.selectEdit}
+              dispatch={dispatch}
+              onGoTo={userSeek}
+            />
           </Panel>
           <Panel title="Measures">
-            <MeasuresPanel report={result?.report} stale={rt.phase === 'solving'} perCharacter={result?.perCharacter}
-              names={names} colors={colors} curve={curve} iterations={result?.iterations} frame={playback.frame}
-              scale={result?.scale} />
+            <MeasuresPanel
+              report={result?.report}
+              stale={rt.phase === 'solving'}
+              perCharacter={result?.perCharacter}
+              names={names}
+              colors={colors}
+              curve={curve}
+              iterations={result?.iterations}
+              frame={playback.frame}
+              scale={result?.scale}
+            />
           </Panel>
         </aside>
       </main>

@@ -33,14 +33,16 @@ export async function loadSceneManifest(url = DEMO_SCENE_URL, { signal } = {}) {
   if (!files.length) throw new Error(`${url} lists no files`);
   const names = Array.isArray(manifest.characters) ? manifest.characters : [];
   const sourceFiles = [];
-  const characters = await Promise.all(files.map(async (item, i) => {
-    const { path, name } = entryOf(item, names[i]);
-    const fileUrl = new URL(path, manifestUrl);
-    const text = await (await fetchOk(fileUrl, 'clip', signal)).text();
-    const file = fileUrl.pathname.replace(/^.*\//, '');
-    sourceFiles[i] = { name: file, bytes: new TextEncoder().encode(text) }; // in the characters' order (shares rely on it)
-    return parseBVH(text, name ? { file, name } : { file });
-  }));
+  const characters = await Promise.all(
+    files.map(async (item, i) => {
+      const { path, name } = entryOf(item, names[i]);
+      const fileUrl = new URL(path, manifestUrl);
+      const text = await (await fetchOk(fileUrl, 'clip', signal)).text();
+      const file = fileUrl.pathname.replace(/^.*\//, '');
+      sourceFiles[i] = { name: file, bytes: new TextEncoder().encode(text) }; // in the characters' order (shares rely on it)
+      return parseBVH(text, name ? { file, name } : { file });
+    }),
+  );
   const scene = makeScene(characters, manifest.fps ? { fps: manifest.fps } : {});
   return { scene, manifest, files: sourceFiles };
 }

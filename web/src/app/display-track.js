@@ -6,13 +6,19 @@ import { characterColor } from './colors.js';
 /** Joint frames of character c from a vertex track: Float32Array(frames * J * 3). */
 export function jointFrames(input, c, positions, out = null) {
   const map = input.vertexInfo.jointToVertex[c];
-  const J = map.length, V = input.vertices, F = input.frames;
+  const J = map.length,
+    V = input.vertices,
+    F = input.frames;
   const frames = out && out.length === F * J * 3 ? out : new Float32Array(F * J * 3);
   for (let f = 0; f < F; f++) {
-    const vb = f * V * 3, jb = f * J * 3;
+    const vb = f * V * 3,
+      jb = f * J * 3;
     for (let j = 0; j < J; j++) {
-      const o = vb + 3 * map[j], d = jb + 3 * j;
-      frames[d] = positions[o]; frames[d + 1] = positions[o + 1]; frames[d + 2] = positions[o + 2];
+      const o = vb + 3 * map[j],
+        d = jb + 3 * j;
+      frames[d] = positions[o];
+      frames[d + 1] = positions[o + 1];
+      frames[d + 2] = positions[o + 2];
     }
   }
   return frames;

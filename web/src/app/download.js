@@ -14,7 +14,11 @@ export function download(name, data, type = 'application/octet-stream') {
 
 /** A file-name-safe version of a character or scene name. */
 export function safeName(name) {
-  return String(name || 'character').replace(/[^\w.-]+/g, '_').replace(/^_+|_+$/g, '') || 'character';
+  return (
+    String(name || 'character')
+      .replace(/[^\w.-]+/g, '_')
+      .replace(/^_+|_+$/g, '') || 'character'
+  );
 }
 
 const CLIP_EXTENSION = /\.(bvh|fbx)$/i;
@@ -34,6 +38,8 @@ export function exportName(stem, ext, taken = null) {
 
 /** A scene's file stem from its title: "22_17.bvh + 23_17.bvh" -> "22_17-23_17"; a demo's name as it is. */
 export function sceneStem(title) {
-  const parts = String(title || 'duet-scene').split(/\s+\+\s+/).map((p) => p.trim().replace(CLIP_EXTENSION, ''));
+  const parts = String(title || 'duet-scene')
+    .split(/\s+\+\s+/)
+    .map((p) => p.trim().replace(CLIP_EXTENSION, ''));
   return parts.filter(Boolean).join('-') || 'duet-scene';
 }

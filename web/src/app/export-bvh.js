@@ -9,7 +9,9 @@ export function retargetedScene(scene, input, positions, doc) {
     scale: doc.characters.map((c) => c.scale),
     segmentScale: doc.characters.map((c) => ({ ...c.segmentScale })),
   });
-  out.characters.forEach((c, i) => { c.name = doc.characters[i]?.name ?? c.name; });
+  out.characters.forEach((c, i) => {
+    c.name = doc.characters[i]?.name ?? c.name;
+  });
   return out;
 }
 

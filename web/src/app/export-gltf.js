@@ -44,9 +44,12 @@ function characterNodes(ch, index, tracks) {
     } else roots.push(nodes[i]);
   });
 
-  const F = ch.frameCount, C = ch.channelCount;
+  const F = ch.frameCount,
+    C = ch.channelCount;
   const times = Float32Array.from({ length: F }, (_, f) => f * ch.frameTime);
-  const R = new Float64Array(9), t = new Float64Array(3), q = new THREE.Quaternion();
+  const R = new Float64Array(9),
+    t = new Float64Array(3),
+    q = new THREE.Quaternion();
   ch.joints.forEach((j, i) => {
     if (j.isEndSite || !j.channels.length) return;
     const quats = new Float32Array(4 * F);
@@ -55,7 +58,11 @@ function characterNodes(ch, index, tracks) {
     for (let f = 0; f < F; f++) {
       jointLocalTransform(j, ch.motion.subarray(f * C, (f + 1) * C), R, t);
       localQuaternion(R, q).toArray(quats, 4 * f);
-      if (pos) { pos[3 * f] = t[0] * s; pos[3 * f + 1] = t[1] * s; pos[3 * f + 2] = t[2] * s; }
+      if (pos) {
+        pos[3 * f] = t[0] * s;
+        pos[3 * f + 1] = t[1] * s;
+        pos[3 * f + 2] = t[2] * s;
+      }
     }
     tracks.push(new THREE.QuaternionKeyframeTrack(`${nodes[i].name}.quaternion`, times, quats));
     if (pos) tracks.push(new THREE.VectorKeyframeTrack(`${nodes[i].name}.position`, times, pos));

@@ -10,11 +10,15 @@ export function addPropNodes(root, props, frameTime, tracks) {
     const size = [0, 1, 2].map((k) => prop.box.max[k] - prop.box.min[k]);
     const geometry = new THREE.BoxGeometry(...size);
     geometry.translate(...[0, 1, 2].map((k) => 0.5 * (prop.box.min[k] + prop.box.max[k])));
-    const mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: prop.kind === 'fixed' ? '#8a94a6' : '#c98a3d' }));
+    const mesh = new THREE.Mesh(
+      geometry,
+      new THREE.MeshStandardMaterial({ color: prop.kind === 'fixed' ? '#8a94a6' : '#c98a3d' }),
+    );
     mesh.name = `prop-${String(prop.name).replace(/[^\w-]+/g, '_')}`;
     const frames = poses.length / 12;
     const times = Float32Array.from({ length: frames }, (_, f) => f * frameTime);
-    const pos = new Float32Array(3 * frames), quat = new Float32Array(4 * frames);
+    const pos = new Float32Array(3 * frames),
+      quat = new Float32Array(4 * frames);
     const q = new THREE.Quaternion();
     for (let f = 0; f < frames; f++) {
       const p = poses.subarray(f * 12, f * 12 + 12);

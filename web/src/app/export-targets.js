@@ -14,13 +14,29 @@ import { exportTimes, exportVertexPositions } from '../../../core/solver/export-
  * The motion on target t of character c for a vertex track (solved positions; or, with
  * frameMap, the vertices at those scene frames: exportVertexPositions).
  */
-export function fitTarget(t, c, { scene, input, positions, scale = 1, segmentScale = {}, limbIK = false,
-  frameMap = input.frameMap }, opts) {
-  return getRigClient().motion(t.key, {
-    character: scene.characters[c], targetToSource: t.targetToSource, jointToVertex: input.vertexInfo.jointToVertex[c],
-    frames: frameMap.length, frameMap, vertices: input.vertices, floorY: input.floorY, positions,
-    scale, segmentScale, limbIK,
-  }, opts);
+export function fitTarget(
+  t,
+  c,
+  { scene, input, positions, scale = 1, segmentScale = {}, limbIK = false, frameMap = input.frameMap },
+  opts,
+) {
+  return getRigClient().motion(
+    t.key,
+    {
+      character: scene.characters[c],
+      targetToSource: t.targetToSource,
+      jointToVertex: input.vertexInfo.jointToVertex[c],
+      frames: frameMap.length,
+      frameMap,
+      vertices: input.vertices,
+      floorY: input.floorY,
+      positions,
+      scale,
+      segmentScale,
+      limbIK,
+    },
+    opts,
+  );
 }
 
 /**
@@ -29,17 +45,26 @@ export function fitTarget(t, c, { scene, input, positions, scale = 1, segmentSca
  * mapping. scales: { scale, segmentScale } per character (the rig's bones grow with them, as the
  * solver's length targets did; the skin keeps its bind and stretches); limbIK as in the view.
  */
-export async function exportTargets(kind, { targets, names, scene, input, positions, scales, limbIK },
-  { onProgress } = {}) {
+export async function exportTargets(
+  kind,
+  { targets, names, scene, input, positions, scales, limbIK },
+  { onProgress } = {},
+) {
   const written = [];
   // at the capture's frames, as the plain exports (export-bvh.js): the solved change added to the input there
-  const frameMap = exportTimes(scene, input), fps = scene.fps;
+  const frameMap = exportTimes(scene, input),
+    fps = scene.fps;
   const exported = exportVertexPositions(input, positions, frameMap);
   for (const [c, t] of targets.entries()) {
     if (!t?.targetToSource) continue;
-    const scale = scales.scale[c] ?? 1, segmentScale = scales.segmentScale[c] ?? {};
-    const motion = await fitTarget(t, c, { scene, input, positions: exported, frameMap, scale, segmentScale, limbIK },
-      { onProgress });
+    const scale = scales.scale[c] ?? 1,
+      segmentScale = scales.segmentScale[c] ?? {};
+    const motion = await fitTarget(
+      t,
+      c,
+      { scene, input, positions: exported, frameMap, scale, segmentScale, limbIK },
+      { onProgress },
+    );
     const rig = scaleRig(t.rig, scene.characters[c], t.targetToSource, scale, segmentScale);
     const base = safeName(names[c] ?? t.rig.name);
     if (kind === 'gltf') {

@@ -33,10 +33,17 @@ export function createMeshEdgeFeed({ fetchEdges, onEdges, onError }) {
     want(frame) {
       if (disposed) return;
       const hit = cache.get(frame);
-      if (hit) { wanted = null; onEdges(hit, frame); return; }
+      if (hit) {
+        wanted = null;
+        onEdges(hit, frame);
+        return;
+      }
       wanted = frame;
       pump();
     },
-    dispose() { disposed = true; cache.clear(); },
+    dispose() {
+      disposed = true;
+      cache.clear();
+    },
   };
 }

@@ -10,8 +10,11 @@ export function progressTask({ others, phase, live, solveStartedAt, preprocessSt
   if (phase === 'solving' && live) {
     const windows = live.windows.length;
     const solved = live.windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0);
-    return { label: 'Solving', since: solveStartedAt,
-      fraction: (live.timing.lv0Ms !== null ? 0.15 : 0) + 0.85 * (windows ? solved / windows : 0) };
+    return {
+      label: 'Solving',
+      since: solveStartedAt,
+      fraction: (live.timing.lv0Ms !== null ? 0.15 : 0) + 0.85 * (windows ? solved / windows : 0),
+    };
   }
   return null;
 }

@@ -32,25 +32,46 @@ export function createRetargetController(client, { threads, onState }) {
     const job = currentJob;
     currentJob = null;
     if (!job) return;
-    try { await session.cancel(); } catch { /* the worker may be gone */ }
-    try { await job.done; } catch { /* an error ends it too */ }
+    try {
+      await session.cancel();
+    } catch {
+      /* the worker may be gone */
+    }
+    try {
+      await job.done;
+    } catch {
+      /* an error ends it too */
+    }
   }
 
   function startSolve(settings, playhead) {
     const job = session.solve(settings, { playhead, threads });
     currentJob = job;
     emit({ phase: 'solving', live: session.live, error: null, solveStartedAt: performance.now(), settings });
-    job.started.catch((e) => { if (currentJob === job) emit({ phase: 'error', error: e.message }); });
-    job.done.catch((e) => { if (currentJob === job) emit({ phase: 'error', error: e.message }); });
+    job.started.catch((e) => {
+      if (currentJob === job) emit({ phase: 'error', error: e.message });
+    });
+    job.done.catch((e) => {
+      if (currentJob === job) emit({ phase: 'error', error: e.message });
+    });
   }
 
   return {
     session,
-    get state() { return state; },
+    get state() {
+      return state;
+    },
     async setScene(scene, prebuiltInput) {
       const token = ++sceneToken;
       pendingSolve = null;
-      emit({ phase: 'preprocessing', scene, input: null, live: null, error: null, preprocessStartedAt: performance.now() });
+      emit({
+        phase: 'preprocessing',
+        scene,
+        input: null,
+        live: null,
+        error: null,
+        preprocessStartedAt: performance.now(),
+      });
       await stopRun();
       if (token !== sceneToken) return null;
       const p = session.setScene(scene, { fps: 30, input: prebuiltInput });
@@ -60,7 +81,11 @@ export function createRetargetController(client, { threads, onState }) {
         const info = await p;
         if (token !== sceneToken) return null;
         emit({ phase: 'idle', sceneId: token, preprocessMs: info.preprocessMs });
-        if (pendingSolve) { const { settings, playhead } = pendingSolve; pendingSolve = null; startSolve(settings, playhead); }
+        if (pendingSolve) {
+          const { settings, playhead } = pendingSolve;
+          pendingSolve = null;
+          startSolve(settings, playhead);
+        }
         return info;
       } catch (e) {
         if (token === sceneToken) emit({ phase: 'error', error: e.message });
@@ -68,12 +93,24 @@ export function createRetargetController(client, { threads, onState }) {
       }
     },
     solve(settings, playhead = 0) {
-      if (state.phase === 'preprocessing' || !state.input) { pendingSolve = { settings, playhead }; return; }
+      if (state.phase === 'preprocessing' || !state.input) {
+        pendingSolve = { settings, playhead };
+        return;
+      }
       startSolve(settings, playhead);
     },
-    seek(frame) { if (currentJob) session.seek(frame).catch(() => {}); },
-    keyframeCurve(counts) { return session.keyframeCurve(counts); },
-    meshEdges(frame) { return session.meshEdges(frame); },
-    dispose() { disposed = true; stopRun(); },
+    seek(frame) {
+      if (currentJob) session.seek(frame).catch(() => {});
+    },
+    keyframeCurve(counts) {
+      return session.keyframeCurve(counts);
+    },
+    meshEdges(frame) {
+      return session.meshEdges(frame);
+    },
+    dispose() {
+      disposed = true;
+      stopRun();
+    },
   };
 }

@@ -62,13 +62,15 @@ export function shareErrorText(e) {
   if (/too large|payload_too_large|413|too_many_parts/i.test(m)) {
     return `Could not share: the server refuses something this large (${m.replace(/^(upload|share): /, '')}).`;
   }
-  if (/rate_limited|429|too many requests/i.test(m)) return 'Could not share: too many requests just now. Try again in a minute.';
+  if (/rate_limited|429|too many requests/i.test(m))
+    return 'Could not share: too many requests just now. Try again in a minute.';
   return `Could not share: ${m}`;
 }
 
 export async function shareResult({ files, doc, live, title, takes, targets, props }, { onStage = () => {} } = {}) {
   if (!doc || !files?.length) return { ok: false, message: 'Nothing to share: open clips first.' };
-  if (!live?.report) return { ok: false, message: 'Only a finished result can be shared: wait for the solve to finish.' };
+  if (!live?.report)
+    return { ok: false, message: 'Only a finished result can be shared: wait for the solve to finish.' };
   const payload = sharePayload({ files, doc, live, title, takes, targets, props });
   try {
     onStage('Uploading the clips');

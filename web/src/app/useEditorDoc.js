@@ -5,10 +5,14 @@ import { editorReducer } from '../../../core/editor/document.js';
 
 function reduce(h, a) {
   switch (a.kind) {
-    case 'reset': return createHistory(a.doc);
-    case 'undo': return undo(h);
-    case 'redo': return redo(h);
-    default: return h.present ? pushHistory(h, editorReducer(h.present, a.action), { key: a.key ?? null }) : h;
+    case 'reset':
+      return createHistory(a.doc);
+    case 'undo':
+      return undo(h);
+    case 'redo':
+      return redo(h);
+    default:
+      return h.present ? pushHistory(h, editorReducer(h.present, a.action), { key: a.key ?? null }) : h;
   }
 }
 
@@ -18,5 +22,14 @@ export function useEditorDoc() {
   const reset = useCallback((doc) => send({ kind: 'reset', doc }), []);
   const doUndo = useCallback(() => send({ kind: 'undo' }), []);
   const doRedo = useCallback(() => send({ kind: 'redo' }), []);
-  return { doc: history.present, dispatch, reset, undo: doUndo, redo: doRedo, canUndo: canUndo(history), canRedo: canRedo(history), steps: history.past.length };
+  return {
+    doc: history.present,
+    dispatch,
+    reset,
+    undo: doUndo,
+    redo: doRedo,
+    canUndo: canUndo(history),
+    canRedo: canRedo(history),
+    steps: history.past.length,
+  };
 }

@@ -21,11 +21,16 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
     try {
       const names = doc.characters.map((c) => c.name);
       const onRig = targets.map((t) => !!t?.targetToSource);
-      const scales = { scale: doc.characters.map((c) => c.scale),
-        segmentScale: doc.characters.map((c) => c.segmentScale) };
+      const scales = {
+        scale: doc.characters.map((c) => c.scale),
+        segmentScale: doc.characters.map((c) => c.segmentScale),
+      };
       const positions = live.positions;
-      const done = await exportTargets(kind, { targets, names, scene, input, positions, scales, limbIK },
-        { onProgress: (fraction) => setTask({ label, since, fraction }) });
+      const done = await exportTargets(
+        kind,
+        { targets, names, scene, input, positions, scales, limbIK },
+        { onProgress: (fraction) => setTask({ label, since, fraction }) },
+      );
       // the props at the characters' export frames (the capture's), as solved (issue 18)
       const props = input.props?.length ? exportedProps(input, positions, exportTimes(scene, input)) : [];
       if (onRig.some((x) => !x) || props.length) {
@@ -34,10 +39,14 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
         retargeted.props = props;
         retargeted.propFrameTime = scene.characters[0].frameTime;
         if (kind === 'bvh') {
-          done.push(...await exportBVH(retargeted));
+          done.push(...(await exportBVH(retargeted)));
           for (const { prop, poses } of props.filter((p) => p.prop.kind === 'moving')) {
             const name = exportName(prop.name, 'bvh');
-            download(name, writeBVH(propCharacter(prop, poses, retargeted.propFrameTime), { includeRestFrame: false }), 'text/plain');
+            download(
+              name,
+              writeBVH(propCharacter(prop, poses, retargeted.propFrameTime), { includeRestFrame: false }),
+              'text/plain',
+            );
             done.push(name);
           }
         } else done.push(await exportGLTF(retargeted, title || 'duet-scene'));
@@ -46,7 +55,9 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
       setMessage({ tone: 'ok', text: `Exported ${done.join(', ')}${unfinished}` });
     } catch (e) {
       setMessage({ tone: 'bad', text: `Export failed: ${e?.message ?? e}` });
-    } finally { setTask(null); }
+    } finally {
+      setTask(null);
+    }
   };
   return { run, task };
 }

@@ -11,8 +11,12 @@ const TEXT_INPUT = /^(text|number|search|email|url|password|tel)$/;
 
 function keepsKeys(t) {
   if (!(t instanceof HTMLElement)) return false;
-  return t.isContentEditable || t.tagName === 'TEXTAREA' || t.tagName === 'SELECT'
-    || (t.tagName === 'INPUT' && TEXT_INPUT.test(t.type));
+  return (
+    t.isContentEditable ||
+    t.tagName === 'TEXTAREA' ||
+    t.tagName === 'SELECT' ||
+    (t.tagName === 'INPUT' && TEXT_INPUT.test(t.type))
+  );
 }
 
 /** The transport action of a key, or null. */
@@ -29,7 +33,15 @@ function transportAction(e) {
 }
 
 export function useKeyboard({
-  onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, frame = 0, frameCount = 0, marks = [],
+  onToggle,
+  onStep,
+  onSeek,
+  onUndo,
+  onRedo,
+  onDeselect,
+  frame = 0,
+  frameCount = 0,
+  marks = [],
 }) {
   // the newest values, read when a key comes (the listeners stay put)
   const latest = useRef(null);
@@ -44,8 +56,13 @@ export function useKeyboard({
       if (e.ctrlKey || e.metaKey) {
         if (typing) return;
         const k = e.key.toLowerCase();
-        if (k === 'z' && !e.shiftKey) { e.preventDefault(); h.onUndo?.(); }
-        else if ((k === 'z' && e.shiftKey) || k === 'y') { e.preventDefault(); h.onRedo?.(); }
+        if (k === 'z' && !e.shiftKey) {
+          e.preventDefault();
+          h.onUndo?.();
+        } else if ((k === 'z' && e.shiftKey) || k === 'y') {
+          e.preventDefault();
+          h.onRedo?.();
+        }
         return;
       }
       if (typing) return;
@@ -67,7 +84,9 @@ export function useKeyboard({
       }
     };
     // Space clicks a focused button and flips a checkbox on key-up: that is refused too
-    const onKeyUp = (e) => { if ((e.code === 'Space' || e.key === ' ') && !keepsKeys(e.target)) e.preventDefault(); };
+    const onKeyUp = (e) => {
+      if ((e.code === 'Space' || e.key === ' ') && !keepsKeys(e.target)) e.preventDefault();
+    };
     // capture: before React's handlers and before the focused control acts
     window.addEventListener('keydown', onKey, true);
     window.addEventListener('keyup', onKeyUp, true);

@@ -8,14 +8,20 @@ export function useMeshEdges({ fetchEdges, frame, enabled }) {
   const feedRef = useRef(null);
 
   useEffect(() => {
-    if (!fetchEdges) { setResult({ edges: null, frame: null, error: null }); return undefined; }
+    if (!fetchEdges) {
+      setResult({ edges: null, frame: null, error: null });
+      return undefined;
+    }
     const feed = createMeshEdgeFeed({
       fetchEdges,
       onEdges: (edges, f) => setResult({ edges, frame: f, error: null }),
       onError: (e) => setResult((r) => ({ ...r, error: e?.message ?? String(e) })),
     });
     feedRef.current = feed;
-    return () => { feed.dispose(); feedRef.current = null; };
+    return () => {
+      feed.dispose();
+      feedRef.current = null;
+    };
   }, [fetchEdges]);
 
   useEffect(() => {

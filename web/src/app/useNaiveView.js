@@ -4,6 +4,7 @@
 // finished, the frames where naive breaks a contact, slides a foot or interpenetrates, and where
 // the result does (at the run's scales, with the run's plants).
 import { useMemo } from 'react';
+import { useKeyed } from './useKeyed.js';
 import { viewerFigures, vertexTrack } from './display-track.js';
 import { naiveRetarget, scaledRadii } from '../../../core/solver/naive-retarget.js';
 import { breakFrames } from '../model/naive-breaks.js';
@@ -11,9 +12,9 @@ import { breakFrames } from '../model/naive-breaks.js';
 const scalesOf = (s) => (s ? { scale: s.scale, segmentScale: s.segmentScale } : null);
 
 export function useNaiveView({ scene, input, settings, result, targetMotions, targets }) {
-  const scalesKey = JSON.stringify(scalesOf(settings));
-  const positions = useMemo(() => (input && settings ? naiveRetarget(input, scalesOf(settings)) : null),
-    [input, scalesKey]); // eslint-disable-line react-hooks/exhaustive-deps -- the scales by value
+  // the scales by value: a new settings object with the same scales keeps the naive positions
+  const scales = useKeyed(scalesOf(settings), JSON.stringify(scalesOf(settings)));
+  const positions = useMemo(() => (input && scales ? naiveRetarget(input, scales) : null), [input, scales]);
   const track = useMemo(() => (positions ? vertexTrack(input, positions) : null), [input, positions]);
   const figures = useMemo(() => {
     if (!scene || !positions) return null;
@@ -22,8 +23,13 @@ export function useNaiveView({ scene, input, settings, result, targetMotions, ta
       const naive = targets?.[c] && targetMotions?.[c]?.naive;
       if (!naive?.world) return fig;
       const joints = targets[c].rig.joints;
-      return { ...fig, jointNames: joints.map((j) => j.name), parents: Int32Array.from(joints, (j) => j.parent),
-        frames: Float32Array.from(naive.world), frameCount: input.frames };
+      return {
+        ...fig,
+        jointNames: joints.map((j) => j.name),
+        parents: Int32Array.from(joints, (j) => j.parent),
+        frames: Float32Array.from(naive.world),
+        frameCount: input.frames,
+      };
     });
   }, [scene, input, positions, targets, targetMotions]);
 
@@ -32,8 +38,10 @@ export function useNaiveView({ scene, input, settings, result, targetMotions, ta
     const scales = result?.scales;
     if (!result?.report || !input || !scales) return null;
     const opts = { plants: result.report.plants ?? [], radii: scaledRadii(input, scales) };
-    return { naive: breakFrames(input, naiveRetarget(input, scales), opts),
-      result: result.positions ? breakFrames(input, result.positions, opts) : null };
+    return {
+      naive: breakFrames(input, naiveRetarget(input, scales), opts),
+      result: result.positions ? breakFrames(input, result.positions, opts) : null,
+    };
   }, [result, input]);
   return { positions, track, figures, breaks };
 }

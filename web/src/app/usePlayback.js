@@ -26,22 +26,33 @@ export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
     const tick = () => {
       let f = startFrame + Math.floor(((performance.now() - startTime) / 1000) * fps * speed);
       if (f >= frameCount) {
-        if (!loop) { frameRef.current = frameCount - 1; setFrame(frameCount - 1); setPlaying(false); return; }
+        if (!loop) {
+          frameRef.current = frameCount - 1;
+          setFrame(frameCount - 1);
+          setPlaying(false);
+          return;
+        }
         f %= frameCount;
       }
-      if (f !== frameRef.current) { frameRef.current = f; setFrame(f); }
+      if (f !== frameRef.current) {
+        frameRef.current = f;
+        setFrame(f);
+      }
       timer = setTimeout(tick, Math.max(4, 1000 / (fps * speed) / 2));
     };
     timer = setTimeout(tick, 0);
     return () => clearTimeout(timer);
   }, [playing, fps, frameCount, origin, loop, speed]);
 
-  const seek = useCallback((f) => {
-    const clamped = Math.max(0, Math.min(Math.max(0, frameCount - 1), Math.round(f)));
-    frameRef.current = clamped;
-    setFrame(clamped);
-    setOrigin((o) => o + 1);
-  }, [frameCount]);
+  const seek = useCallback(
+    (f) => {
+      const clamped = Math.max(0, Math.min(Math.max(0, frameCount - 1), Math.round(f)));
+      frameRef.current = clamped;
+      setFrame(clamped);
+      setOrigin((o) => o + 1);
+    },
+    [frameCount],
+  );
 
   const play = useCallback(() => setPlaying(true), []);
   const pause = useCallback(() => setPlaying(false), []);

@@ -6,32 +6,41 @@ import { useCallback, useEffect, useRef, useState } from 'react';
 export function usePostureEdits({ projectId, input, edits, dispatch, playheadRef }) {
   const [selection, setSelection] = useState(null);
   const [selectedEdit, setSelectedEdit] = useState(null);
-  useEffect(() => { setSelection(null); setSelectedEdit(null); }, [projectId]);
+  useEffect(() => {
+    setSelection(null);
+    setSelectedEdit(null);
+  }, [projectId]);
   const editsRef = useRef(edits);
   editsRef.current = edits;
 
-  const onSelectJoint = useCallback((sel) => {
-    setSelection(sel);
-    const f = playheadRef.current;
-    const e = sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint
-      && x.frame === f);
-    setSelectedEdit(e ? e.id : null);
-  }, [playheadRef]);
+  const onSelectJoint = useCallback(
+    (sel) => {
+      setSelection(sel);
+      const f = playheadRef.current;
+      const e =
+        sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint && x.frame === f);
+      setSelectedEdit(e ? e.id : null);
+    },
+    [playheadRef],
+  );
 
-  const onDragJoint = useCallback(({ character, joint, position }) => {
-    if (!input) return;
-    const vertex = input.vertexInfo.jointToVertex[character][joint];
-    const f = playheadRef.current;
-    const existing = editsRef.current.find((e) => e.vertex === vertex && e.frame === f);
-    if (existing) {
-      dispatch({ type: 'updateEdit', id: existing.id, patch: { target: position } });
-      setSelectedEdit(existing.id);
-    } else {
-      const id = Date.now();
-      dispatch({ type: 'addEdit', edit: { id, character, joint, vertex, frame: f, target: position } });
-      setSelectedEdit(id);
-    }
-  }, [input, dispatch, playheadRef]);
+  const onDragJoint = useCallback(
+    ({ character, joint, position }) => {
+      if (!input) return;
+      const vertex = input.vertexInfo.jointToVertex[character][joint];
+      const f = playheadRef.current;
+      const existing = editsRef.current.find((e) => e.vertex === vertex && e.frame === f);
+      if (existing) {
+        dispatch({ type: 'updateEdit', id: existing.id, patch: { target: position } });
+        setSelectedEdit(existing.id);
+      } else {
+        const id = Date.now();
+        dispatch({ type: 'addEdit', edit: { id, character, joint, vertex, frame: f, target: position } });
+        setSelectedEdit(id);
+      }
+    },
+    [input, dispatch, playheadRef],
+  );
 
   // an undone or deleted edit is no longer selected
   useEffect(() => {

@@ -19,9 +19,14 @@ export function useProjectDocument({ project, setMessage }) {
     if (!characters) return;
     let d = initialDocument({ characters }, id, { scales });
     if (share) {
-      try { d = documentFromShare({ characters }, share.doc, id); } catch (e) {
-        setMessage({ tone: 'bad', text: 'The shared document does not fit its clips; opened them with the defaults.',
-          detail: String(e?.message ?? e) });
+      try {
+        d = documentFromShare({ characters }, share.doc, id);
+      } catch (e) {
+        setMessage({
+          tone: 'bad',
+          text: 'The shared document does not fit its clips; opened them with the defaults.',
+          detail: String(e?.message ?? e),
+        });
       }
     }
     reset(d);

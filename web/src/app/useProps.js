@@ -17,32 +17,47 @@ export function useProps({ project, setMessage }) {
   }, [project.id]); // eslint-disable-line react-hooks/exhaustive-deps
   const [own, setOwn] = useState({ id: null, list: [] });
   const props = own.id === project.id ? own.list : initial;
-  const change = useCallback((fn) => setOwn((o) => ({ id: project.id, list: fn(o.id === project.id ? o.list : initial) })),
-    [project.id, initial]);
+  const change = useCallback(
+    (fn) => setOwn((o) => ({ id: project.id, list: fn(o.id === project.id ? o.list : initial) })),
+    [project.id, initial],
+  );
 
-  const add = useCallback(async (file) => {
-    const chars = project.characters ?? [];
-    if (!chars.length) return;
-    try {
-      const bytes = new Uint8Array(await file.arrayBuffer());
-      const prop = readPropFile(bytes, file.name, { fps: 1 / chars[0].frameTime, unitMeters: chars[0].unitMeters });
-      change((list) => {
-        const names = new Set(list.map((p) => p.name));
-        let name = prop.name, k = 2;
-        while (names.has(name)) name = `${prop.name}-${k++}`;
-        return [...list, { ...prop, name }];
-      });
-      setMessage({ tone: 'ok', text: `Added prop ${prop.name} (${prop.kind}, ${prop.frameCount} frame${prop.frameCount > 1 ? 's' : ''})` });
-    } catch (e) {
-      setMessage({ tone: 'bad', text: `Could not add the prop: ${e?.message ?? e}` });
-    }
-  }, [project.characters, change, setMessage]);
-  const update = useCallback((index, patch) => change((list) => list.map((p, i) => {
-    if (i !== index) return p;
-    const next = { ...p, ...patch };
-    if (next.kind === 'fixed') next.scaleWith = null; // the environment does not grow
-    return next;
-  })), [change]);
+  const add = useCallback(
+    async (file) => {
+      const chars = project.characters ?? [];
+      if (!chars.length) return;
+      try {
+        const bytes = new Uint8Array(await file.arrayBuffer());
+        const prop = readPropFile(bytes, file.name, { fps: 1 / chars[0].frameTime, unitMeters: chars[0].unitMeters });
+        change((list) => {
+          const names = new Set(list.map((p) => p.name));
+          let name = prop.name,
+            k = 2;
+          while (names.has(name)) name = `${prop.name}-${k++}`;
+          return [...list, { ...prop, name }];
+        });
+        setMessage({
+          tone: 'ok',
+          text: `Added prop ${prop.name} (${prop.kind}, ${prop.frameCount} frame${prop.frameCount > 1 ? 's' : ''})`,
+        });
+      } catch (e) {
+        setMessage({ tone: 'bad', text: `Could not add the prop: ${e?.message ?? e}` });
+      }
+    },
+    [project.characters, change, setMessage],
+  );
+  const update = useCallback(
+    (index, patch) =>
+      change((list) =>
+        list.map((p, i) => {
+          if (i !== index) return p;
+          const next = { ...p, ...patch };
+          if (next.kind === 'fixed') next.scaleWith = null; // the environment does not grow
+          return next;
+        }),
+      ),
+    [change],
+  );
   const remove = useCallback((index) => change((list) => list.filter((_, i) => i !== index)), [change]);
   return { props, add, update, remove };
 }

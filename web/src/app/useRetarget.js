@@ -18,14 +18,25 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
 
   useEffect(() => {
     if (solver.state !== 'ready' || !solver.client) return undefined;
-    const rc = createRetargetController(solver.client, { threads: solver.poolSize ?? solver.threads, onState: setState });
+    const rc = createRetargetController(solver.client, {
+      threads: solver.poolSize ?? solver.threads,
+      onState: setState,
+    });
     setController(rc);
-    return () => { rc.dispose(); setController(null); };
+    return () => {
+      rc.dispose();
+      setController(null);
+    };
   }, [solver.client, solver.state, solver.poolSize, solver.threads]);
 
   useEffect(() => {
     if (!controller || !scene) return;
-    controller.setScene(scene, input).then((info) => { if (info) sceneReady.current += 1; }, () => {});
+    controller.setScene(scene, input).then(
+      (info) => {
+        if (info) sceneReady.current += 1;
+      },
+      () => {},
+    );
   }, [controller, scene, input]);
 
   const settingsKey = settings ? JSON.stringify(settings) : '';

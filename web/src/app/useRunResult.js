@@ -11,7 +11,10 @@ import { iterationSeries, keyframeCounts } from '../model/measures.js';
 export function useRunResult({ scene, input, report, positions, run, controller, sessionReady }) {
   const [result, setResult] = useState(null);
   const [curve, setCurve] = useState(null);
-  useEffect(() => { setResult(null); setCurve(null); }, [scene]);
+  useEffect(() => {
+    setResult(null);
+    setCurve(null);
+  }, [scene]);
   useEffect(() => {
     if (!report) return;
     setResult({
@@ -28,8 +31,15 @@ export function useRunResult({ scene, input, report, positions, run, controller,
   useEffect(() => {
     if (!result || curve || !sessionReady || !controller || !frames) return undefined;
     let alive = true;
-    controller.keyframeCurve(keyframeCounts(frames)).then((c) => { if (alive) setCurve(c); }, () => {});
-    return () => { alive = false; };
+    controller.keyframeCurve(keyframeCounts(frames)).then(
+      (c) => {
+        if (alive) setCurve(c);
+      },
+      () => {},
+    );
+    return () => {
+      alive = false;
+    };
   }, [result, curve, sessionReady, controller, frames]);
   return { result, curve };
 }

@@ -12,7 +12,10 @@ export function useScene(url = DEMO_SCENE_URL) {
     setLoaded({ state: 'loading', scene: null, manifest: null, error: null });
     loadSceneManifest(url, { signal: ctrl.signal }).then(
       ({ scene, manifest }) => setLoaded({ state: 'ready', scene, manifest, error: null }),
-      (e) => { if (!ctrl.signal.aborted) setLoaded({ state: 'error', scene: null, manifest: null, error: e?.message ?? String(e) }); },
+      (e) => {
+        if (!ctrl.signal.aborted)
+          setLoaded({ state: 'error', scene: null, manifest: null, error: e?.message ?? String(e) });
+      },
     );
     return () => ctrl.abort();
   }, [url]);

@@ -22,15 +22,31 @@ export function useSceneInput({ characters, doc, targets, props }) {
   const names = useMemo(() => docCharacters?.map((c) => c.name) ?? [], [docCharacters]);
   const colors = useMemo(() => (scene ? scene.characters.map((_, i) => characterColor(i)) : []), [scene]);
   const jointNames = useMemo(() => scene?.characters.map((c) => c.joints.map((j) => j.name)) ?? [], [scene]);
-  const bones = useMemo(() => (input && docCharacters ? input.bones.map((b) => ({
-    a: b.a, b: b.b, character: b.character,
-    radius: b.radius * (docCharacters[b.character]?.scale ?? 1)
-      * (docCharacters[b.character]?.segmentScale[SEGMENTS[b.segment]] ?? 1),
-  })) : []), [input, docCharacters]);
-  const bodies = useMemo(() => (input ? input.characters.map((ch, c) => ({
-    color: colors[c],
-    bones: input.bones.filter((b) => b.character === c),
-    feet: ch.feet.flatMap((f) => [f.ankle, f.toe]).filter((v) => v >= 0),
-  })) : []), [input, colors]);
+  const bones = useMemo(
+    () =>
+      input && docCharacters
+        ? input.bones.map((b) => ({
+            a: b.a,
+            b: b.b,
+            character: b.character,
+            radius:
+              b.radius *
+              (docCharacters[b.character]?.scale ?? 1) *
+              (docCharacters[b.character]?.segmentScale[SEGMENTS[b.segment]] ?? 1),
+          }))
+        : [],
+    [input, docCharacters],
+  );
+  const bodies = useMemo(
+    () =>
+      input
+        ? input.characters.map((ch, c) => ({
+            color: colors[c],
+            bones: input.bones.filter((b) => b.character === c),
+            feet: ch.feet.flatMap((f) => [f.ankle, f.toe]).filter((v) => v >= 0),
+          }))
+        : [],
+    [input, colors],
+  );
   return { scene, input, names, colors, jointNames, bones, bodies };
 }

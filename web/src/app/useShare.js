@@ -14,32 +14,51 @@ export function useShare({ project, doc, live, targets, props = [], finished, so
     setTask({ label: 'Sharing', fraction: null, since });
     try {
       const { files, title, takes } = project;
-      const r = await shareResult({ files, doc, live, title, takes, targets, props },
-        { onStage: (label) => setTask({ label, fraction: null, since }) });
-      if (r.ok) { setLink(r.link); setMessage(null); } else setMessage({ tone: 'bad', text: r.message });
-    } finally { setTask(null); }
+      const r = await shareResult(
+        { files, doc, live, title, takes, targets, props },
+        { onStage: (label) => setTask({ label, fraction: null, since }) },
+      );
+      if (r.ok) {
+        setLink(r.link);
+        setMessage(null);
+      } else setMessage({ tone: 'bad', text: r.message });
+    } finally {
+      setTask(null);
+    }
   };
   const onShare = () => {
     if (task) return;
-    if (finished) { whenDone.current = false; run(); return; }
+    if (finished) {
+      whenDone.current = false;
+      run();
+      return;
+    }
     if (solveUnderway) {
       whenDone.current = true;
       setMessage({ tone: 'wait', text: 'The solve is still running: the link is made as soon as it has finished.' });
       return;
     }
-    setMessage({ tone: 'bad',
-      text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).' });
+    setMessage({
+      tone: 'bad',
+      text: 'Only a finished result can be shared, and there is none (the solve failed or the solver is unavailable).',
+    });
   };
   // a share asked for during a solve runs when it has finished, with the newest state
   const onSettled = useEffectEvent((done, phase) => {
     if (!whenDone.current) return;
-    if (done) { whenDone.current = false; run(); } else if (phase === 'error') {
+    if (done) {
+      whenDone.current = false;
+      run();
+    } else if (phase === 'error') {
       whenDone.current = false;
       setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
     }
   });
   useEffect(() => onSettled(finished, rt.phase), [finished, rt.phase]);
-  useEffect(() => { whenDone.current = false; setLink(null); }, [project.id]);
+  useEffect(() => {
+    whenDone.current = false;
+    setLink(null);
+  }, [project.id]);
   const onDelete = async () => {
     const r = await deleteSharedLink(link);
     if (r.ok) setLink(null);

@@ -8,14 +8,28 @@ import { useRetarget } from './useRetarget.js';
 /** A share's stored result as a finished live result, when it fits the solver input. */
 export function storedLive(share, input) {
   const r = share?.result;
-  if (!r || !input || r.frames !== input.frames || r.vertices !== input.vertices
-    || r.positions.length !== input.frames * input.vertices * 3) return null;
+  if (
+    !r ||
+    !input ||
+    r.frames !== input.frames ||
+    r.vertices !== input.vertices ||
+    r.positions.length !== input.frames * input.vertices * 3
+  )
+    return null;
   const windows = Array.isArray(share.run?.windows) ? share.run.windows : [];
   return {
-    job: 0, stored: true, frames: r.frames, vertices: r.vertices, positions: r.positions,
-    frameState: new Uint8Array(r.frames).fill(2), windows, windowState: new Uint8Array(windows.length).fill(2),
-    keyframes: Array.isArray(share.run?.keyframes) ? share.run.keyframes : [], report: share.run?.report ?? null,
-    error: null, timing: { lv0Ms: null, firstWindowMs: null, doneMs: null },
+    job: 0,
+    stored: true,
+    frames: r.frames,
+    vertices: r.vertices,
+    positions: r.positions,
+    frameState: new Uint8Array(r.frames).fill(2),
+    windows,
+    windowState: new Uint8Array(windows.length).fill(2),
+    keyframes: Array.isArray(share.run?.keyframes) ? share.run.keyframes : [],
+    report: share.run?.report ?? null,
+    error: null,
+    timing: { lv0Ms: null, firstWindowMs: null, doneMs: null },
   };
 }
 
@@ -31,9 +45,15 @@ export function useSolveResult({ solver, scene, input, settings, playheadRef, sh
   const rtLive = mine && rt.live && rt.live.vertices === input?.vertices ? rt.live : null;
   const live = holding ? stored : rtLive;
   const finished = holding ? !!stored?.report : !!(rtLive?.report && rt.phase === 'done' && rt.upToDate);
-  const underway = !finished && !!scene && solver.state !== 'error' && rt.phase !== 'error'
-    && (solver.state === 'loading' || rt.phase === 'preprocessing' || rt.phase === 'solving'
-      || (!holding && !rt.upToDate));
+  const underway =
+    !finished &&
+    !!scene &&
+    solver.state !== 'error' &&
+    rt.phase !== 'error' &&
+    (solver.state === 'loading' ||
+      rt.phase === 'preprocessing' ||
+      rt.phase === 'solving' ||
+      (!holding && !rt.upToDate));
   const resolve = holding ? release : rt.resolve;
   return { rt, live, stored, finished, underway, resolve, phase: rt.scene === scene ? rt.phase : 'idle' };
 }

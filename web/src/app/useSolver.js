@@ -17,10 +17,18 @@ export function useSolver() {
     }
     setSolver({ client, state: 'loading', version: null, threads: null, error: null });
     client.ready.then(
-      ({ threads, version, poolSize }) => { if (live) setSolver({ client, state: 'ready', version, threads, poolSize, error: null }); },
-      (e) => { if (live) setSolver({ client: null, state: 'error', version: null, threads: null, error: e?.message ?? String(e) }); },
+      ({ threads, version, poolSize }) => {
+        if (live) setSolver({ client, state: 'ready', version, threads, poolSize, error: null });
+      },
+      (e) => {
+        if (live)
+          setSolver({ client: null, state: 'error', version: null, threads: null, error: e?.message ?? String(e) });
+      },
     );
-    return () => { live = false; client.dispose(); };
+    return () => {
+      live = false;
+      client.dispose();
+    };
   }, []);
 
   return solver;

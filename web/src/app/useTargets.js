@@ -7,7 +7,13 @@ import { useCallback, useEffect, useMemo, useState } from 'react';
 import { getRigClient } from '../rig/rig-client.js';
 import { useKeyed } from './useKeyed.js';
 import {
-  alignedRestPose, chainColors, mappingFromShare, solverTargets, sourceOfCharacter, targetsKey, withHandEdits,
+  alignedRestPose,
+  chainColors,
+  mappingFromShare,
+  solverTargets,
+  sourceOfCharacter,
+  targetsKey,
+  withHandEdits,
   withMapping,
 } from '../model/targets.js';
 
@@ -19,7 +25,10 @@ export async function readTarget(file, bytes, character, sharedMapping = null) {
   const key = `rig${nextKey++}`;
   const rc = getRigClient();
   const { rig, mapping, mapError } = await rc.read(key, bytes, file, sourceOfCharacter(character));
-  if (mapError) { rc.drop(key); throw new Error(`${file}: ${mapError}; the performer keeps its scaled copy`); }
+  if (mapError) {
+    rc.drop(key);
+    throw new Error(`${file}: ${mapError}; the performer keeps its scaled copy`);
+  }
   const edited = sharedMapping ? mappingFromShare(mapping, sharedMapping) : mapping;
   return withMapping({ key, file, bytes, rig, auto: mapping }, character, edited);
 }
@@ -34,14 +43,22 @@ export function useTargets({ project, setMessage, mappings = null, dispatch }) {
   const [state, setState] = useState({ projectId: -1, targets: [] });
   const [task, setTask] = useState(null);
   const characters = project.characters;
-  const loaded = useMemo(() => (state.projectId === project.id ? state.targets : (characters ?? []).map(() => null)),
-    [state, project.id, characters]);
-  const targets = useMemo(() => loaded.map((t, c) => withHandEdits(t, characters?.[c], mappings?.[c])),
-    [loaded, characters, mappings]);
-  const setTargets = useCallback((fn) => setState((s) => {
-    const base = s.projectId === project.id ? s.targets : (characters ?? []).map(() => null);
-    return { projectId: project.id, targets: fn(base) };
-  }), [project.id, characters]);
+  const loaded = useMemo(
+    () => (state.projectId === project.id ? state.targets : (characters ?? []).map(() => null)),
+    [state, project.id, characters],
+  );
+  const targets = useMemo(
+    () => loaded.map((t, c) => withHandEdits(t, characters?.[c], mappings?.[c])),
+    [loaded, characters, mappings],
+  );
+  const setTargets = useCallback(
+    (fn) =>
+      setState((s) => {
+        const base = s.projectId === project.id ? s.targets : (characters ?? []).map(() => null);
+        return { projectId: project.id, targets: fn(base) };
+      }),
+    [project.id, characters],
+  );
 
   // a share brings its rigs and mappings: read them as a fresh load would
   useEffect(() => {
@@ -50,57 +67,84 @@ export function useTargets({ project, setMessage, mappings = null, dispatch }) {
     let alive = true;
     const since = performance.now();
     setTask({ label: 'Reading the shared characters', fraction: null, since });
-    Promise.all(shared.map((s, c) => (s && characters[c]
-      ? readTarget(s.file, s.bytes, characters[c], s.mapping).catch((e) => ({ error: e.message })) : null)))
+    Promise.all(
+      shared.map((s, c) =>
+        s && characters[c]
+          ? readTarget(s.file, s.bytes, characters[c], s.mapping).catch((e) => ({ error: e.message }))
+          : null,
+      ),
+    )
       .then((list) => {
         if (!alive) return;
         const bad = list.filter((t) => t?.error).map((t) => t.error);
         if (bad.length) setMessage({ tone: 'bad', text: `A shared character could not be read: ${bad.join('; ')}` });
         setState({ projectId: project.id, targets: list.map((t) => (t && !t.error ? t : null)) });
       })
-      .finally(() => { if (alive) setTask(null); });
-    return () => { alive = false; };
+      .finally(() => {
+        if (alive) setTask(null);
+      });
+    return () => {
+      alive = false;
+    };
   }, [project.id, project.share, characters, setMessage]); // all three change with the project
 
-  const load = useCallback(async (c, file) => {
-    if (!file || !characters?.[c]) return;
-    setTask({ label: `Reading ${file.name}`, fraction: null, since: performance.now() });
-    try {
-      const bytes = new Uint8Array(await file.arrayBuffer());
-      const t = await readTarget(file.name, bytes, characters[c]);
-      setTargets((list) => list.map((x, i) => (i === c ? t : x)));
-      const warn = t.rig.warnings?.length ? ` (${t.rig.warnings.join('; ')})` : '';
-      const broken = t.mappingError ? ` The mapping needs fixing: ${t.mappingError}` : '';
-      const what = `${t.rig.joints.length} joints${t.rig.mesh ? ', skinned mesh' : ', no mesh'}`;
-      setMessage({ tone: warn || broken ? 'bad' : 'ok', text: `${file.name}: ${what}${warn}.${broken}` });
-    } catch (e) {
-      setMessage({ tone: 'bad', text: e?.message ?? String(e) });
-    } finally { setTask(null); }
-  }, [characters, setTargets, setMessage]);
+  const load = useCallback(
+    async (c, file) => {
+      if (!file || !characters?.[c]) return;
+      setTask({ label: `Reading ${file.name}`, fraction: null, since: performance.now() });
+      try {
+        const bytes = new Uint8Array(await file.arrayBuffer());
+        const t = await readTarget(file.name, bytes, characters[c]);
+        setTargets((list) => list.map((x, i) => (i === c ? t : x)));
+        const warn = t.rig.warnings?.length ? ` (${t.rig.warnings.join('; ')})` : '';
+        const broken = t.mappingError ? ` The mapping needs fixing: ${t.mappingError}` : '';
+        const what = `${t.rig.joints.length} joints${t.rig.mesh ? ', skinned mesh' : ', no mesh'}`;
+        setMessage({ tone: warn || broken ? 'bad' : 'ok', text: `${file.name}: ${what}${warn}.${broken}` });
+      } catch (e) {
+        setMessage({ tone: 'bad', text: e?.message ?? String(e) });
+      } finally {
+        setTask(null);
+      }
+    },
+    [characters, setTargets, setMessage],
+  );
 
-  const clear = useCallback((c) => {
-    setTargets((list) => list.map((x, i) => {
-      if (i === c && x) getRigClient().drop(x.key);
-      return i === c ? null : x;
-    }));
-  }, [setTargets]);
-  const edit = useCallback((c, joint, source) => {
-    const rig = loaded[c]?.key;
-    if (rig) dispatch({ type: 'mapJoint', character: c, rig, joint, source });
-  }, [loaded, dispatch]);
+  const clear = useCallback(
+    (c) => {
+      setTargets((list) =>
+        list.map((x, i) => {
+          if (i === c && x) getRigClient().drop(x.key);
+          return i === c ? null : x;
+        }),
+      );
+    },
+    [setTargets],
+  );
+  const edit = useCallback(
+    (c, joint, source) => {
+      const rig = loaded[c]?.key;
+      if (rig) dispatch({ type: 'mapJoint', character: c, rig, joint, source });
+    },
+    [loaded, dispatch],
+  );
   // back to the automatic mapping: the hand edits go (one undo step) and the loaded mapping is the auto one
-  const reset = useCallback((c) => {
-    dispatch({ type: 'resetMapping', character: c });
-    setTargets((list) => list.map((x, i) => (i === c && x ? withMapping(x, characters[c], x.auto) : x)));
-  }, [dispatch, setTargets, characters]);
+  const reset = useCallback(
+    (c) => {
+      dispatch({ type: 'resetMapping', character: c });
+      setTargets((list) => list.map((x, i) => (i === c && x ? withMapping(x, characters[c], x.auto) : x)));
+    },
+    [dispatch, setTargets, characters],
+  );
 
   const key = targetsKey(targets);
   // a new list only when what the solver gets changes (key), not on every edit that keeps it
   const keyed = useKeyed(targets, key);
   const solver = useMemo(() => solverTargets(keyed), [keyed]);
   // one object while nothing changes (the characters panel is memoised on it)
-  return useMemo(() => ({ targets, solver, key, load, clear, edit, reset, task }),
-    [targets, solver, key, load, clear, edit, reset, task]);
+  return useMemo(
+    () => ({ targets, solver, key, load, clear, edit, reset, task }),
+    [targets, solver, key, load, clear, edit, reset, task],
+  );
 }
 
 /**
@@ -118,17 +162,27 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
   const keyedTargets = useKeyed(targets, key);
   const keyedScales = useKeyed(scales, JSON.stringify(scales));
   useEffect(() => {
-    const targets = keyedTargets, scales = keyedScales;
-    if (!scene || !input) { setMotions([]); return undefined; }
+    const targets = keyedTargets,
+      scales = keyedScales;
+    if (!scene || !input) {
+      setMotions([]);
+      return undefined;
+    }
     let alive = true;
     const since = performance.now();
     const jobs = targets.map(async (t, c) => {
       if (!t?.targetToSource) return null;
       const fields = {
-        character: scene.characters[c], targetToSource: t.targetToSource,
+        character: scene.characters[c],
+        targetToSource: t.targetToSource,
         jointToVertex: input.vertexInfo.jointToVertex[c],
-        frames: input.frames, frameMap: input.frameMap, vertices: input.vertices, floorY: input.floorY,
-        scale: scales?.scale[c] ?? 1, segmentScale: scales?.segmentScale[c] ?? {}, limbIK,
+        frames: input.frames,
+        frameMap: input.frameMap,
+        vertices: input.vertices,
+        floorY: input.floorY,
+        scale: scales?.scale[c] ?? 1,
+        segmentScale: scales?.segmentScale[c] ?? {},
+        limbIK,
       };
       const onProgress = (fraction) => {
         if (!alive || performance.now() - since < SLOW_MS || fraction >= 1) return;
@@ -137,13 +191,26 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
       const rc = getRigClient();
       const naive = await rc.motion(t.key, fields, { onProgress });
       const solved = solvedKey
-        ? await rc.motion(t.key, { ...fields, positions: solvedKey.positions }, { onProgress }) : null;
+        ? await rc.motion(t.key, { ...fields, positions: solvedKey.positions }, { onProgress })
+        : null;
       return { naive, solved };
     });
-    Promise.all(jobs).then((m) => { if (alive) setMotions(Object.assign(m, { limbIK })); }, (e) => {
-      if (alive) setMessage({ tone: 'bad', text: `Could not fit the motion onto the character: ${e?.message ?? e}` });
-    }).finally(() => { if (alive) setTask((x) => (x?.label?.startsWith('Fitting') ? null : x)); });
-    return () => { alive = false; };
+    Promise.all(jobs)
+      .then(
+        (m) => {
+          if (alive) setMotions(Object.assign(m, { limbIK }));
+        },
+        (e) => {
+          if (alive)
+            setMessage({ tone: 'bad', text: `Could not fit the motion onto the character: ${e?.message ?? e}` });
+        },
+      )
+      .finally(() => {
+        if (alive) setTask((x) => (x?.label?.startsWith('Fitting') ? null : x));
+      });
+    return () => {
+      alive = false;
+    };
   }, [scene, input, keyedTargets, solvedKey, keyedScales, limbIK, setMessage]);
 
   return { motions, task, limbIK: !!motions.limbIK }; // limbIK: what the motions shown were fitted with
@@ -153,10 +220,16 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
 export function useSolveInputProbe(input, scene) {
   useEffect(() => {
     window.duetSolveInput = {
-      lengthScales: (c) => (input && scene ? input.bones.filter((b) => b.character === c)
-        .map((b) => ({ name: scene.characters[c].joints[b.joint].name, lengthScale: b.lengthScale })) : null),
+      lengthScales: (c) =>
+        input && scene
+          ? input.bones
+              .filter((b) => b.character === c)
+              .map((b) => ({ name: scene.characters[c].joints[b.joint].name, lengthScale: b.lengthScale }))
+          : null,
     };
-    return () => { delete window.duetSolveInput; };
+    return () => {
+      delete window.duetSolveInput;
+    };
   }, [input, scene]);
 }
 
@@ -176,34 +249,62 @@ function hoveredChain(target, all, joint) {
 export function useTargetView({ targets, scene, figures, motions, layers, colors, floorY, hover = null }) {
   // by rig: a mapping edit keeps the rig (and the mesh drawn)
   const rigs = useKeyed(targets, targets.map((t) => t?.key ?? '-').join('|'));
-  const view = useMemo(() => rigs.map((t, c) => (t ? {
-    name: t.rig.name, color: colors[c] ?? '#9aa7b8', mesh: t.rig.mesh,
-    joints: t.rig.joints.map((j) => ({
-      name: j.name, parent: j.parent, position: j.restLocal.position, quaternion: j.restLocal.quaternion,
-    })),
-  } : null)), [rigs, colors]);
+  const view = useMemo(
+    () =>
+      rigs.map((t, c) =>
+        t
+          ? {
+              name: t.rig.name,
+              color: colors[c] ?? '#9aa7b8',
+              mesh: t.rig.mesh,
+              joints: t.rig.joints.map((j) => ({
+                name: j.name,
+                parent: j.parent,
+                position: j.restLocal.position,
+                quaternion: j.restLocal.quaternion,
+              })),
+            }
+          : null,
+      ),
+    [rigs, colors],
+  );
   // a mapping row under the pointer: only its chain keeps its colour on that performer's two skeletons
-  const chains = useMemo(() => targets.map((t, c) => {
-    if (!t || !scene) return null;
-    const all = chainColors(t, scene.characters[c]);
-    return hover?.character === c ? hoveredChain(t, all, hover.joint) : all;
-  }), [targets, scene, hover]);
-  const ghosts = useMemo(() => targets.map((t, c) => {
-    if (!t || !scene || !figures[c]) return null;
-    const J = scene.characters[c].joints.length;
-    return {
-      name: `${t.rig.name}-rest`, jointNames: t.rig.joints.map((j) => j.name),
-      parents: Int32Array.from(t.rig.joints, (j) => j.parent),
-      positions: alignedRestPose(t, scene.characters[c], figures[c].frames.subarray(0, 3 * J), floorY),
-      colors: layers.chains ? chains[c]?.target : null,
-    };
-  }), [targets, scene, figures, floorY, layers.chains, chains]);
-  const shown = useMemo(() => targets.map((t, c) => {
-    const m = motions[c];
-    if (!t || !m) return null;
-    return layers.naive ? m.naive : m.solved;
-  }), [targets, motions, layers.naive]);
-  const sourceColors = useMemo(() => (layers.chains ? chains.map((x) => x?.source ?? null) : null),
-    [chains, layers.chains]);
+  const chains = useMemo(
+    () =>
+      targets.map((t, c) => {
+        if (!t || !scene) return null;
+        const all = chainColors(t, scene.characters[c]);
+        return hover?.character === c ? hoveredChain(t, all, hover.joint) : all;
+      }),
+    [targets, scene, hover],
+  );
+  const ghosts = useMemo(
+    () =>
+      targets.map((t, c) => {
+        if (!t || !scene || !figures[c]) return null;
+        const J = scene.characters[c].joints.length;
+        return {
+          name: `${t.rig.name}-rest`,
+          jointNames: t.rig.joints.map((j) => j.name),
+          parents: Int32Array.from(t.rig.joints, (j) => j.parent),
+          positions: alignedRestPose(t, scene.characters[c], figures[c].frames.subarray(0, 3 * J), floorY),
+          colors: layers.chains ? chains[c]?.target : null,
+        };
+      }),
+    [targets, scene, figures, floorY, layers.chains, chains],
+  );
+  const shown = useMemo(
+    () =>
+      targets.map((t, c) => {
+        const m = motions[c];
+        if (!t || !m) return null;
+        return layers.naive ? m.naive : m.solved;
+      }),
+    [targets, motions, layers.naive],
+  );
+  const sourceColors = useMemo(
+    () => (layers.chains ? chains.map((x) => x?.source ?? null) : null),
+    [chains, layers.chains],
+  );
   return { targets: view, motions: shown, ghosts, sourceColors };
 }

@@ -4,9 +4,17 @@
 import { useCallback, useState } from 'react';
 
 export const DEFAULT_LAYERS = Object.freeze({
-  mesh: false, ghost: false, capsules: false, plants: false, balance: false,
+  mesh: false,
+  ghost: false,
+  capsules: false,
+  plants: false,
+  balance: false,
   // the performers' own characters (issue #11)
-  targets: true, naive: false, restGhost: true, chains: true, limbIK: false,
+  targets: true,
+  naive: false,
+  restGhost: true,
+  chains: true,
+  limbIK: false,
 });
 
 export function useViewLayers() {

@@ -6,19 +6,26 @@
 import { useMemo } from 'react';
 import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
 import { useMeshEdges } from './useMeshEdges.js';
+import { useKeyed } from './useKeyed.js';
 
 /** positions: the vertex track shown (the result, or null for the input); version bumps as it streams in. */
 export function useViewerData({ scene, input, positions, version, solver, session, frame, meshShown }) {
-  const frameCount = input?.frames, vertices = input?.vertices;
-  const figures = useMemo(() => (scene && input ? viewerFigures(scene, input, input.positions) : []),
-    // by the input's shape, not its identity (see above)
-    [scene, frameCount, vertices]); // eslint-disable-line react-hooks/exhaustive-deps
+  // by the input's shape, not its identity (see above)
+  const figureInput = useKeyed(input, [scene, input?.frames, input?.vertices]);
+  const figures = useMemo(
+    () => (scene && figureInput ? viewerFigures(scene, figureInput, figureInput.positions) : []),
+    [scene, figureInput],
+  );
+  // the live result streams into the same array: a new view per version
+  const shown = useMemo(() => (positions ? { positions, version } : null), [positions, version]);
   const frames = useMemo(
-    () => (positions && scene ? scene.characters.map((_, c) => jointFrames(input, c, positions)) : null),
-    // the live result streams into the same array: version says it changed
-    [positions, version]); // eslint-disable-line react-hooks/exhaustive-deps
-  const track = useMemo(() => (input ? vertexTrack(input, positions ?? input.positions) : null),
-    [input, positions, version]); // eslint-disable-line react-hooks/exhaustive-deps
+    () => (shown && scene ? scene.characters.map((_, c) => jointFrames(input, c, shown.positions)) : null),
+    [shown, scene, input],
+  );
+  const track = useMemo(
+    () => (input ? vertexTrack(input, shown ? shown.positions : input.positions) : null),
+    [input, shown],
+  );
 
   const { ready, controller, sceneId } = session;
   const fetchEdges = useMemo(() => {
@@ -35,7 +42,7 @@ export function useViewerData({ scene, input, positions, version, solver, sessio
   let meshHint = null;
   if (meshShown) {
     if (solver.state !== 'ready') meshHint = solver.state === 'error' ? 'solver unavailable' : 'waiting for solver…';
-    else meshHint = mesh.edges ? `${mesh.edges.length >> 1} edges · ${vertices ?? 0} vertices` : 'computing…';
+    else meshHint = mesh.edges ? `${mesh.edges.length >> 1} edges · ${input?.vertices ?? 0} vertices` : 'computing…';
   }
   return { figures, frames, track, mesh, meshHint };
 }

@@ -30,7 +30,8 @@ export async function loadClipFiles(files, { takes = {}, intact = {} } = {}) {
       const { plain, detail } = errorWords(e, file.name);
       const named = detail.includes(file.name) ? detail : `${file.name}: ${detail}`;
       problems.push({ file: file.name, plain, detail: named });
-      if (e?.truncated === true && e.intactFrames > 1) { // TruncatedMotionError
+      if (e?.truncated === true && e.intactFrames > 1) {
+        // TruncatedMotionError
         truncated.push({ file: file.name, intactFrames: e.intactFrames, frames: e.frames });
       }
     }
@@ -39,7 +40,8 @@ export async function loadClipFiles(files, { takes = {}, intact = {} } = {}) {
   // unique names
   const names = new Set();
   for (const c of characters) {
-    let n = c.name, k = 2;
+    let n = c.name,
+      k = 2;
     while (names.has(n)) n = `${c.name}-${k++}`;
     c.name = n;
     names.add(n);

@@ -29,7 +29,13 @@ export function resetHistory(present) {
 
 export function undo(h) {
   if (!h.past.length) return h;
-  return { past: h.past.slice(0, -1), present: h.past[h.past.length - 1], future: [h.present, ...h.future], lastKey: null, lastTime: 0 };
+  return {
+    past: h.past.slice(0, -1),
+    present: h.past[h.past.length - 1],
+    future: [h.present, ...h.future],
+    lastKey: null,
+    lastTime: 0,
+  };
 }
 
 export function redo(h) {

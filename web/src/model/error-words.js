@@ -3,14 +3,16 @@
 // the reader's message as it is (file, line, what was expected).
 
 const RULES = [
-  [(e) => e?.truncated === true, // TruncatedMotionError
-    (e) => `This file is cut off: ${e.intactFrames} of its ${e.frames} frames are whole.`],
+  [
+    (e) => e?.truncated === true, // TruncatedMotionError
+    (e) => `This file is cut off: ${e.intactFrames} of its ${e.frames} frames are whole.`,
+  ],
   [(e) => e?.name === 'UnsupportedFormatError', () => 'Duet opens BVH and FBX motion files; this is neither.'],
   [(e) => /expected '?HIERARCHY|not a text BVH file/.test(e?.message), () => 'This file is not a BVH motion file.'],
   [(e) => /no skeleton/.test(e?.message), () => 'This file has no skeleton to retarget.'],
   [(e) => /no animation|no frames/.test(e?.message), () => 'This file has a skeleton but no motion.'],
   [(e) => /more than the limits?|the limit\b/.test(e?.message), () => 'This file is larger than Duet accepts.'],
-  [(e) => /is not supported/.test(e?.message), () => 'This file\'s version is not one Duet can read.'],
+  [(e) => /is not supported/.test(e?.message), () => "This file's version is not one Duet can read."],
   [(e) => /damaged/.test(e?.message), () => 'This file looks damaged.'],
 ];
 

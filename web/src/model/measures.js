@@ -35,18 +35,35 @@ export function keyframeCounts(frames) {
 // [key, label, unit, digits, what it measures]; every row is lower-is-better except the input's
 // own overlap, which is the yardstick for the result's (no better/worse there).
 export const METRIC_ROWS = [
-  ['boneErrorPct', 'Bone length error', '%', 2, 'how far bone lengths stray from the scaled skeleton\'s'],
-  ['jointVelocityDiff', 'Joint velocity change', '(m/s)²', 3, 'how much the joints\' velocities differ from the capture\'s'],
+  ['boneErrorPct', 'Bone length error', '%', 2, "how far bone lengths stray from the scaled skeleton's"],
+  [
+    'jointVelocityDiff',
+    'Joint velocity change',
+    '(m/s)²',
+    3,
+    "how much the joints' velocities differ from the capture's",
+  ],
   ['contactErrorMm', 'Contact distance error', 'mm', 1, 'how far the distances between touching body parts drift'],
-  ['penetrationMaxMm', 'Deepest penetration', 'mm', 1, 'the deepest overlap of the two bodies\' capsules'],
-  ['penetrationFrames', 'Frames with penetration', 'frames', 0, 'the frames where the bodies overlap by more than 1 mm'],
+  ['penetrationMaxMm', 'Deepest penetration', 'mm', 1, "the deepest overlap of the two bodies' capsules"],
+  [
+    'penetrationFrames',
+    'Frames with penetration',
+    'frames',
+    0,
+    'the frames where the bodies overlap by more than 1 mm',
+  ],
   // capsules are coarse: hands resting on a back already overlap in the input, so the result is
   // judged against the input's own overlap
-  ['referencePenetrationMaxMm', 'Deepest penetration in the input', 'mm', 1,
-    'the deepest overlap already in the captured motion: the yardstick for the result\'s, not a score'],
+  [
+    'referencePenetrationMaxMm',
+    'Deepest penetration in the input',
+    'mm',
+    1,
+    "the deepest overlap already in the captured motion: the yardstick for the result's, not a score",
+  ],
   ['footSlideMm', 'Foot slide (mean)', 'mm', 1, 'how far a planted foot slides, on average'],
   ['footSlideMaxMm', 'Foot slide (max)', 'mm', 1, 'the furthest a planted foot slides'],
-  ['laplacianEnergy', 'Laplacian energy', 'm²', 3, 'how much the interaction mesh\'s local shape is deformed'],
+  ['laplacianEnergy', 'Laplacian energy', 'm²', 3, "how much the interaction mesh's local shape is deformed"],
 ];
 /** Rows that are a reference, not a score (not compared with naive). */
 export const REFERENCE_METRICS = new Set(['referencePenetrationMaxMm']);

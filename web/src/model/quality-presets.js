@@ -10,12 +10,24 @@ const half = (n) => Math.max(1, Math.round(n / 2));
 const base = { method: D.method, keyframeMode: D.keyframeMode, keyframeMethod: D.keyframeMethod };
 
 export const QUALITY_PRESETS = Object.freeze([
-  { key: 'fast', label: 'Fast', help: 'Half the iterations and keyframes twice as far apart: quickest to see a result',
-    patch: { ...base, solver: 'lg', maxGap: D.maxGap * 2, lv0: half(D.lv0), lv1: half(D.lv1) } },
-  { key: 'balanced', label: 'Balanced', help: 'The defaults: local-global iterations, a keyframe every few frames',
-    patch: { ...base, solver: D.solver, maxGap: D.maxGap, lv0: D.lv0, lv1: D.lv1 } },
-  { key: 'best', label: 'Best', help: 'Gauss-Newton, the paper\'s solver: the lowest errors, 10-50x slower',
-    patch: { ...base, solver: 'gn', maxGap: D.maxGap, lv0: D.lv0, lv1: D.lv1 } },
+  {
+    key: 'fast',
+    label: 'Fast',
+    help: 'Half the iterations and keyframes twice as far apart: quickest to see a result',
+    patch: { ...base, solver: 'lg', maxGap: D.maxGap * 2, lv0: half(D.lv0), lv1: half(D.lv1) },
+  },
+  {
+    key: 'balanced',
+    label: 'Balanced',
+    help: 'The defaults: local-global iterations, a keyframe every few frames',
+    patch: { ...base, solver: D.solver, maxGap: D.maxGap, lv0: D.lv0, lv1: D.lv1 },
+  },
+  {
+    key: 'best',
+    label: 'Best',
+    help: "Gauss-Newton, the paper's solver: the lowest errors, 10-50x slower",
+    patch: { ...base, solver: 'gn', maxGap: D.maxGap, lv0: D.lv0, lv1: D.lv1 },
+  },
 ]);
 
 /** The preset the settings are on, or null (changed by hand under Advanced). */

@@ -55,16 +55,29 @@ export function mappingRows(target, query = '') {
     .map((j, index) => {
       const e = target.mapping.joints[j.name] ?? {};
       const auto = target.auto.joints[j.name]?.source ?? null;
-      return { index, joint: j.name, source: e.source ?? null, slot: e.slot ?? null, reason: e.reason ?? '',
-        edited: (e.source ?? null) !== auto, isEndSite: !!j.isEndSite };
+      return {
+        index,
+        joint: j.name,
+        source: e.source ?? null,
+        slot: e.slot ?? null,
+        reason: e.reason ?? '',
+        edited: (e.source ?? null) !== auto,
+        isEndSite: !!j.isEndSite,
+      };
     })
-    .filter((r) => !r.isEndSite
-      && (!q || r.joint.toLowerCase().includes(q) || (r.source ?? 'unmapped').toLowerCase().includes(q)));
+    .filter(
+      (r) =>
+        !r.isEndSite && (!q || r.joint.toLowerCase().includes(q) || (r.source ?? 'unmapped').toLowerCase().includes(q)),
+    );
 }
 
 // Chains by slot name: the same colour on both skeletons shows what follows what.
 export const CHAIN_COLORS = {
-  leftArm: '#3fb950', rightArm: '#f0883e', leftLeg: '#58a6ff', rightLeg: '#d2a8ff', trunk: '#e3b341',
+  leftArm: '#3fb950',
+  rightArm: '#f0883e',
+  leftLeg: '#58a6ff',
+  rightLeg: '#d2a8ff',
+  trunk: '#e3b341',
 };
 export function chainOf(slot) {
   if (!slot) return null;
@@ -100,7 +113,9 @@ export function chainColors(target, character) {
  * sourceFrame0: the capture's joint positions at frame 0 (metres, 3 per joint). -> Float32Array(3J)
  */
 export function alignedRestPose(target, character, sourceFrame0, floorY = 0) {
-  const rig = target.rig, P = rigRestPose(rig).positions, J = rig.joints.length;
+  const rig = target.rig,
+    P = rigRestPose(rig).positions,
+    J = rig.joints.length;
   const src = new Map(character.joints.map((j, i) => [j.name, i]));
   const bySlot = {};
   rig.joints.forEach((j, t) => {
@@ -110,19 +125,26 @@ export function alignedRestPose(target, character, sourceFrame0, floorY = 0) {
   const at = (A, i) => [A[3 * i], A[3 * i + 1], A[3 * i + 2]];
   const hips = bySlot.hips ?? { t: 0, s: 0 };
   let yaw = 0;
-  const l = bySlot.leftThigh?.s, r = bySlot.rightThigh?.s;
+  const l = bySlot.leftThigh?.s,
+    r = bySlot.rightThigh?.s;
   if (l !== undefined && r !== undefined) {
-    const left = at(sourceFrame0, l), right = at(sourceFrame0, r);
-    const ax = left[0] - right[0], az = left[2] - right[2];
+    const left = at(sourceFrame0, l),
+      right = at(sourceFrame0, r);
+    const ax = left[0] - right[0],
+      az = left[2] - right[2];
     // forward = left x up = (-az, 0, ax) in a Y-up frame; the rig's forward is +Z (yaw 0)
     yaw = Math.atan2(-az, ax);
   }
   let low = Infinity;
   for (let t = 0; t < J; t++) low = Math.min(low, P[3 * t + 1]);
-  const h = at(P, hips.t), c = hips.s !== undefined ? at(sourceFrame0, hips.s) : [0, 0, 0];
-  const cos = Math.cos(yaw), sin = Math.sin(yaw), out = new Float32Array(3 * J);
+  const h = at(P, hips.t),
+    c = hips.s !== undefined ? at(sourceFrame0, hips.s) : [0, 0, 0];
+  const cos = Math.cos(yaw),
+    sin = Math.sin(yaw),
+    out = new Float32Array(3 * J);
   for (let t = 0; t < J; t++) {
-    const x = P[3 * t] - h[0], z = P[3 * t + 2] - h[2];
+    const x = P[3 * t] - h[0],
+      z = P[3 * t + 2] - h[2];
     out[3 * t] = c[0] + cos * x + sin * z;
     out[3 * t + 1] = P[3 * t + 1] - low + floorY;
     out[3 * t + 2] = c[2] - sin * x + cos * z;
@@ -132,11 +154,19 @@ export function alignedRestPose(target, character, sourceFrame0, floorY = 0) {
 
 /** What a share stores of the targets (the rig files are uploaded with the clips). */
 export function sharedTargets(targets) {
-  return targets.map((t) => (t ? {
-    file: t.file,
-    mapping: { format: t.mapping.format, source: t.mapping.source, target: t.mapping.target,
-      joints: Object.fromEntries(Object.entries(t.mapping.joints).map(([k, e]) => [k, e.source ?? null])) },
-  } : null));
+  return targets.map((t) =>
+    t
+      ? {
+          file: t.file,
+          mapping: {
+            format: t.mapping.format,
+            source: t.mapping.source,
+            target: t.mapping.target,
+            joints: Object.fromEntries(Object.entries(t.mapping.joints).map(([k, e]) => [k, e.source ?? null])),
+          },
+        }
+      : null,
+  );
 }
 
 /** A shared mapping (target joint -> source joint or null) over the auto one, for the entries it names. */

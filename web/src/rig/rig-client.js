@@ -14,7 +14,10 @@ export function createRigClient() {
     const msg = e.data || {};
     const p = pending.get(msg.id);
     if (!p) return;
-    if (msg.type === 'progress') { p.onProgress?.(msg.fraction); return; }
+    if (msg.type === 'progress') {
+      p.onProgress?.(msg.fraction);
+      return;
+    }
     pending.delete(msg.id);
     if (msg.ok) p.resolve(msg);
     else p.reject(Object.assign(new Error(msg.error), { code: msg.code }));
@@ -25,11 +28,12 @@ export function createRigClient() {
     for (const p of pending.values()) p.reject(err);
     pending.clear();
   };
-  const request = (type, fields, transfer = [], onProgress) => new Promise((resolve, reject) => {
-    const id = nextId++;
-    pending.set(id, { resolve, reject, onProgress });
-    worker.postMessage({ type, id, ...fields }, transfer);
-  });
+  const request = (type, fields, transfer = [], onProgress) =>
+    new Promise((resolve, reject) => {
+      const id = nextId++;
+      pending.set(id, { resolve, reject, onProgress });
+      worker.postMessage({ type, id, ...fields }, transfer);
+    });
   return {
     read: (key, bytes, file, source) => request('read', { key, bytes, file, source }),
     motion: (key, fields, { onProgress } = {}) => request('motion', { key, ...fields }, [], onProgress),

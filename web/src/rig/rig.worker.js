@@ -28,19 +28,27 @@ function fitMotion(msg) {
   if (!loaded) throw new Error('the rig is no longer loaded');
   const rig = scaleRig(loaded, msg.character, msg.targetToSource, msg.scale ?? 1, msg.segmentScale ?? {});
   const tr = rigTransfer(msg.character, rig, msg.targetToSource, msg.jointToVertex);
-  const F = msg.frames, J = rig.joints.length, V = msg.vertices;
-  const quaternions = new Float64Array(F * J * 4), hipsLocal = new Float64Array(F * 3);
+  const F = msg.frames,
+    J = rig.joints.length,
+    V = msg.vertices;
+  const quaternions = new Float64Array(F * J * 4),
+    hipsLocal = new Float64Array(F * 3);
   const world = new Float64Array(F * J * 3);
   for (let f0 = 0; f0 < F; f0 += CHUNK) {
     const n = Math.min(CHUNK, F - f0);
     const part = rigMotion(tr, {
-      frames: n, refFrameOf: (f) => msg.frameMap[f0 + f], vertices: V, floorY: msg.floorY,
-      positions: msg.positions ? msg.positions.subarray(f0 * V * 3, (f0 + n) * V * 3) : null, limbIK: !!msg.limbIK,
+      frames: n,
+      refFrameOf: (f) => msg.frameMap[f0 + f],
+      vertices: V,
+      floorY: msg.floorY,
+      positions: msg.positions ? msg.positions.subarray(f0 * V * 3, (f0 + n) * V * 3) : null,
+      limbIK: !!msg.limbIK,
     });
     // rigMotion keeps each quaternion in the previous frame's hemisphere; do the same across pieces
     if (f0 > 0) {
       for (let t = 0; t < J; t++) {
-        const a = ((f0 - 1) * J + t) * 4, b = t * 4;
+        const a = ((f0 - 1) * J + t) * 4,
+          b = t * 4;
         let dot = 0;
         for (let k = 0; k < 4; k++) dot += quaternions[a + k] * part.quaternions[b + k];
         if (dot >= 0) continue;
@@ -53,8 +61,14 @@ function fitMotion(msg) {
     self.postMessage({ type: 'progress', id: msg.id, fraction: (f0 + n) / F });
   }
   return {
-    reply: { frames: F, quaternions, hipsLocal, world, hips: tr.hips,
-      restPositions: Float64Array.from(rig.joints.flatMap((j) => j.restLocal.position)) },
+    reply: {
+      frames: F,
+      quaternions,
+      hipsLocal,
+      world,
+      hips: tr.hips,
+      restPositions: Float64Array.from(rig.joints.flatMap((j) => j.restLocal.position)),
+    },
     transfer: [quaternions.buffer, hipsLocal.buffer, world.buffer],
   };
 }
@@ -63,14 +77,22 @@ async function handle(msg) {
   if (msg.type === 'read') {
     const rig = await readRig(msg.bytes, { file: msg.file });
     rigs.set(msg.key, rig);
-    let mapping = null, mapError = null;
+    let mapping = null,
+      mapError = null;
     if (msg.source) {
-      try { mapping = autoMap(msg.source, rig); } catch (e) { mapError = e?.message ?? String(e); }
+      try {
+        mapping = autoMap(msg.source, rig);
+      } catch (e) {
+        mapError = e?.message ?? String(e);
+      }
     }
     return { reply: { rig, mapping, mapError } };
   }
   if (msg.type === 'motion') return fitMotion(msg);
-  if (msg.type === 'drop') { rigs.delete(msg.key); return null; }
+  if (msg.type === 'drop') {
+    rigs.delete(msg.key);
+    return null;
+  }
   throw new Error(`unknown rig request ${msg.type}`);
 }
 

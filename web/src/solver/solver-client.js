@@ -13,13 +13,17 @@
 // options: { worker? (an existing Worker, for tests), scriptUrl?, wasmUrl?, poolSize? }.
 
 export function createSolverClient(options = {}) {
-  const worker = options.worker ||
+  const worker =
+    options.worker ||
     new Worker(new URL('./solver.worker.js', import.meta.url), { type: 'module', name: 'duet-solver' });
   let nextId = 1;
   let disposed = false;
   const pending = new Map();
   let readyResolve, readyReject;
-  const ready = new Promise((resolve, reject) => { readyResolve = resolve; readyReject = reject; });
+  const ready = new Promise((resolve, reject) => {
+    readyResolve = resolve;
+    readyReject = reject;
+  });
   ready.catch(() => {}); // an unobserved failure is reported through every request anyway
 
   function failAll(err) {
@@ -36,7 +40,12 @@ export function createSolverClient(options = {}) {
       return;
     }
     if (msg.type === 'ready') {
-      readyResolve({ threads: msg.threads, version: msg.version, poolSize: msg.poolSize, crossOriginIsolated: msg.crossOriginIsolated });
+      readyResolve({
+        threads: msg.threads,
+        version: msg.version,
+        poolSize: msg.poolSize,
+        crossOriginIsolated: msg.crossOriginIsolated,
+      });
       return;
     }
     if (msg.type === 'error' && (msg.id === null || msg.id === undefined)) {
@@ -45,7 +54,10 @@ export function createSolverClient(options = {}) {
     }
     const p = pending.get(msg.id);
     if (!p) return;
-    if (msg.type === 'progress') { p.onProgress?.(msg.fraction); return; }
+    if (msg.type === 'progress') {
+      p.onProgress?.(msg.fraction);
+      return;
+    }
     pending.delete(msg.id);
     if (msg.type === 'error') p.reject(new Error(msg.message));
     else p.resolve(msg);
@@ -72,7 +84,10 @@ export function createSolverClient(options = {}) {
     worker,
     request,
     /** Streamed retargeting events (see solve-session.js); returns an unsubscribe function. */
-    onSolveEvent(cb) { solveListeners.add(cb); return () => solveListeners.delete(cb); },
+    onSolveEvent(cb) {
+      solveListeners.add(cb);
+      return () => solveListeners.delete(cb);
+    },
     async meshEdges(positions) {
       const copy = Float64Array.from(positions); // transferred: the caller keeps its array
       const msg = await request('meshEdges', { positions: copy }, [copy.buffer]);

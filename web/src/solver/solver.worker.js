@@ -26,7 +26,13 @@
 //   setScene / solve / playhead / cancel and the streamed solveEvent messages: solve-session.js.
 // Handlers for further request types register in `handlers`:
 // handler(module, msg) -> { reply, transfer? } or a promise of it.
-import { disposeDuetModule, duetThreads, interactionMeshEdges, loadDuetModule, supportPolygon } from '../../../core/solver/wasm-module.js';
+import {
+  disposeDuetModule,
+  duetThreads,
+  interactionMeshEdges,
+  loadDuetModule,
+  supportPolygon,
+} from '../../../core/solver/wasm-module.js';
 import { createSolveSession } from '../../../core/solver/solve-session.js';
 import { readClipFile } from '../../../core/formats/read-clip.js';
 import { bvhChunks } from '../../../core/formats/bvh.js';
@@ -93,4 +99,6 @@ async function onMessage(msg) {
   }
 }
 
-self.onmessage = (e) => { onMessage(e.data || {}); };
+self.onmessage = (e) => {
+  onMessage(e.data || {});
+};

@@ -4,8 +4,13 @@
 export function figureHeightM(figure) {
   const J = figure?.parents?.length ?? 0;
   if (!J || !figure.frames || figure.frames.length < 3 * J) return null;
-  let lo = Infinity, hi = -Infinity;
-  for (let j = 0; j < J; j++) { const y = figure.frames[3 * j + 1]; lo = Math.min(lo, y); hi = Math.max(hi, y); }
+  let lo = Infinity,
+    hi = -Infinity;
+  for (let j = 0; j < J; j++) {
+    const y = figure.frames[3 * j + 1];
+    lo = Math.min(lo, y);
+    hi = Math.max(hi, y);
+  }
   return hi > lo ? hi - lo : null;
 }
 
@@ -14,8 +19,12 @@ export function CharacterHeight({ figure, name, scale, index }) {
   if (h === null) return null;
   const cm = Math.round(h * scale * 100);
   return (
-    <p className="character-height dim" data-testid={`height-${index}`} data-cm={cm}
-      title={`The height of ${name} at this scale (${Math.round(h * 100)} cm at 1.00)`}>
+    <p
+      className="character-height dim"
+      data-testid={`height-${index}`}
+      data-cm={cm}
+      title={`The height of ${name} at this scale (${Math.round(h * 100)} cm at 1.00)`}
+    >
       Height ≈ <strong>{cm}</strong> cm
     </p>
   );

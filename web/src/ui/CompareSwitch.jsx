@@ -11,8 +11,15 @@ export function CompareSwitch({ value, onChange, disabled }) {
     <div className="compare-switch" role="radiogroup" aria-label="Show" data-testid="compare-switch" data-mode={value}>
       {COMPARE_MODES.map(([key, label, help]) => (
         <label key={key} className={value === key ? 'on' : undefined} title={help}>
-          <input type="radio" className="visually-hidden" name="compare" value={key} checked={value === key}
-            disabled={disabled} onChange={() => onChange(key)} />
+          <input
+            type="radio"
+            className="visually-hidden"
+            name="compare"
+            value={key}
+            checked={value === key}
+            disabled={disabled}
+            onChange={() => onChange(key)}
+          />
           {label}
         </label>
       ))}

@@ -4,11 +4,19 @@ export const DROP_HINT = 'Drop one BVH per performer (or one FBX with both) to r
 
 export function DropHint({ empty, dragging }) {
   if (!empty && !dragging) {
-    return <p className="drop-reminder" data-testid="drop-hint" data-mode="reminder">{DROP_HINT}</p>;
+    return (
+      <p className="drop-reminder" data-testid="drop-hint" data-mode="reminder">
+        {DROP_HINT}
+      </p>
+    );
   }
   return (
-    <div className={`drop-hint${dragging ? ' dragging' : ''}`} data-testid="drop-hint"
-      data-mode={dragging ? 'dragging' : 'empty'} role="note">
+    <div
+      className={`drop-hint${dragging ? ' dragging' : ''}`}
+      data-testid="drop-hint"
+      data-mode={dragging ? 'dragging' : 'empty'}
+      role="note"
+    >
       <strong>{dragging ? 'Drop the clips to open them' : 'No clips open'}</strong>
       <span>{DROP_HINT}</span>
       <span className="dim">Or press “Demo scene” to see a captured arm wrestle retargeted to new sizes.</span>

@@ -9,18 +9,34 @@ export function FrameField({ frame, last, onSeek, disabled }) {
   const commit = () => {
     const text = (draft ?? '').trim();
     const f = /^\d+$/.test(text) ? Number(text) : NaN;
-    if (Number.isInteger(f) && f >= 0 && f <= last) { setRefused(false); onSeek(f); } else setRefused(true);
+    if (Number.isInteger(f) && f >= 0 && f <= last) {
+      setRefused(false);
+      onSeek(f);
+    } else setRefused(true);
     setDraft(null);
   };
   return (
-    <input className={`frame-field${refused ? ' refused' : ''}`} type="text" inputMode="numeric" aria-label="Frame"
-      aria-invalid={refused} title={refused ? `A whole frame from 0 to ${last}` : 'Type a frame and press Enter'}
-      value={draft ?? String(frame)} disabled={disabled} size={Math.max(3, String(last).length)}
+    <input
+      className={`frame-field${refused ? ' refused' : ''}`}
+      type="text"
+      inputMode="numeric"
+      aria-label="Frame"
+      aria-invalid={refused}
+      title={refused ? `A whole frame from 0 to ${last}` : 'Type a frame and press Enter'}
+      value={draft ?? String(frame)}
+      disabled={disabled}
+      size={Math.max(3, String(last).length)}
       onChange={(e) => setDraft(e.target.value)}
       onKeyDown={(e) => {
-        if (e.key === 'Enter') { e.preventDefault(); commit(); }
-        else if (e.key === 'Escape') { setDraft(null); e.currentTarget.blur(); }
+        if (e.key === 'Enter') {
+          e.preventDefault();
+          commit();
+        } else if (e.key === 'Escape') {
+          setDraft(null);
+          e.currentTarget.blur();
+        }
       }}
-      onBlur={() => setDraft(null)} />
+      onBlur={() => setDraft(null)}
+    />
   );
 }

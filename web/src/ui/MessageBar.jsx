@@ -4,17 +4,27 @@
 export function MessageBar({ message, onClose }) {
   if (!message) return null;
   return (
-    <div className={`message message-${message.tone}`} role={message.tone === 'bad' ? 'alert' : 'status'} data-testid="message">
+    <div
+      className={`message message-${message.tone}`}
+      role={message.tone === 'bad' ? 'alert' : 'status'}
+      data-testid="message"
+    >
       <div className="message-body">
         <pre>{message.text}</pre>
-        {message.detail && <pre className="message-detail" data-testid="message-detail">{message.detail}</pre>}
+        {message.detail && (
+          <pre className="message-detail" data-testid="message-detail">
+            {message.detail}
+          </pre>
+        )}
         {message.action && (
           <button type="button" className="small-button message-action" onClick={message.action.run}>
             {message.action.label}
           </button>
         )}
       </div>
-      <button type="button" className="icon-button" aria-label="Dismiss message" onClick={onClose}>✕</button>
+      <button type="button" className="icon-button" aria-label="Dismiss message" onClick={onClose}>
+        ✕
+      </button>
     </div>
   );
 }

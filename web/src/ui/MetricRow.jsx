@@ -10,7 +10,8 @@ function value(v, digits) {
 /** Result vs naive at the shown precision: 'better' | 'worse' | 'same' | null (not comparable). */
 export function compare(result, naive, digits) {
   if (![result, naive].every((v) => typeof v === 'number' && Number.isFinite(v))) return null;
-  const r = Number(result.toFixed(digits)), n = Number(naive.toFixed(digits));
+  const r = Number(result.toFixed(digits)),
+    n = Number(naive.toFixed(digits));
   return r < n ? 'better' : r > n ? 'worse' : 'same';
 }
 
@@ -23,8 +24,11 @@ export function MetricRow({ id, label, unit, digits, help, result, naive, refere
   return (
     <tr data-metric={id} data-verdict={verdict ?? 'none'} className={verdict ? `verdict-${verdict}` : undefined}>
       <th scope="row" title={tip} aria-describedby={descId}>
-        {label}<span className="dim"> {unit}</span>
-        <span id={descId} className="visually-hidden">{tip}</span>
+        {label}
+        <span className="dim"> {unit}</span>
+        <span id={descId} className="visually-hidden">
+          {tip}
+        </span>
       </th>
       <td>{value(result, digits)}</td>
       <td>{value(naive, digits)}</td>

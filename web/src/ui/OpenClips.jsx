@@ -7,10 +7,24 @@ export function OpenClips({ onFiles, onDemo }) {
   const input = useRef(null);
   return (
     <div className="open-clips">
-      <label htmlFor={id} className="small-button file-button">Open clips</label>
-      <input id={id} ref={input} type="file" multiple accept=".bvh,.fbx" className="visually-hidden"
-        onChange={(e) => { onFiles(e.target.files); e.target.value = ''; }} />
-      <button type="button" className="small-button" onClick={onDemo}>Demo scene</button>
+      <label htmlFor={id} className="small-button file-button">
+        Open clips
+      </label>
+      <input
+        id={id}
+        ref={input}
+        type="file"
+        multiple
+        accept=".bvh,.fbx"
+        className="visually-hidden"
+        onChange={(e) => {
+          onFiles(e.target.files);
+          e.target.value = '';
+        }}
+      />
+      <button type="button" className="small-button" onClick={onDemo}>
+        Demo scene
+      </button>
     </div>
   );
 }

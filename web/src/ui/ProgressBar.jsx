@@ -8,9 +8,15 @@ export function ProgressBar({ task }) {
   const [shown, setShown] = useState(false);
   const since = task ? task.since : null; // a new task (or stage) keeps its start
   useEffect(() => {
-    if (since === null) { setShown(false); return undefined; }
+    if (since === null) {
+      setShown(false);
+      return undefined;
+    }
     const wait = DELAY_MS - (performance.now() - since);
-    if (wait <= 0) { setShown(true); return undefined; }
+    if (wait <= 0) {
+      setShown(true);
+      return undefined;
+    }
     setShown(false);
     const t = setTimeout(() => setShown(true), wait);
     return () => clearTimeout(t);
@@ -18,10 +24,23 @@ export function ProgressBar({ task }) {
   if (!task || !shown) return <div className="progress idle" aria-hidden="true" />;
   const pct = task.fraction === null || task.fraction === undefined ? null : Math.round(100 * task.fraction);
   return (
-    <div className="progress" role="progressbar" aria-label={task.label} aria-valuemin={0} aria-valuemax={100}
-      aria-valuenow={pct ?? undefined} data-testid="progress">
-      <div className={`progress-fill${pct === null ? ' indeterminate' : ''}`} style={pct === null ? undefined : { width: `${pct}%` }} />
-      <span className="progress-label">{task.label}{pct !== null ? ` ${pct}%` : '…'}</span>
+    <div
+      className="progress"
+      role="progressbar"
+      aria-label={task.label}
+      aria-valuemin={0}
+      aria-valuemax={100}
+      aria-valuenow={pct ?? undefined}
+      data-testid="progress"
+    >
+      <div
+        className={`progress-fill${pct === null ? ' indeterminate' : ''}`}
+        style={pct === null ? undefined : { width: `${pct}%` }}
+      />
+      <span className="progress-label">
+        {task.label}
+        {pct !== null ? ` ${pct}%` : '…'}
+      </span>
     </div>
   );
 }

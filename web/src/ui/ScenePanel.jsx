@@ -26,23 +26,53 @@ function ScenePanelView({ characters, doc, dispatch, disabled, extra = null }) {
           <li key={i} className="character-card">
             <div className="character-head">
               <i className="swatch" style={{ background: c.color }} aria-hidden="true" />
-              <input className="character-name" aria-label={`Character ${i + 1} name`} value={name}
-                onChange={(e) => dispatch({ type: 'rename', index: i, name: e.target.value }, `rename:${i}`)} />
+              <input
+                className="character-name"
+                aria-label={`Character ${i + 1} name`}
+                value={name}
+                onChange={(e) => dispatch({ type: 'rename', index: i, name: e.target.value }, `rename:${i}`)}
+              />
               <span className="dim">{c.parents.length} joints</span>
             </div>
-            <Slider label={`${name} scale`} value={d.scale} min={0.5} max={1.5} step={0.01} disabled={disabled}
-              onChange={(v) => dispatch({ type: 'scale', index: i, scale: v }, `scale:${i}`)} />
+            <Slider
+              label={`${name} scale`}
+              value={d.scale}
+              min={0.5}
+              max={1.5}
+              step={0.01}
+              disabled={disabled}
+              onChange={(v) => dispatch({ type: 'scale', index: i, scale: v }, `scale:${i}`)}
+            />
             <CharacterHeight figure={c} name={name} scale={d.scale} index={i} />
             <details className="segments">
               <summary>Segments, units, time offset</summary>
               {SEGMENTS.map((s) => (
-                <Slider key={s} label={`${name} ${s} scale`} value={d.segmentScale[s]} min={0.5} max={1.5} step={0.01} disabled={disabled}
-                  onChange={(v) => dispatch({ type: 'segmentScale', index: i, segment: s, value: v }, `seg:${i}:${s}`)} />
+                <Slider
+                  key={s}
+                  label={`${name} ${s} scale`}
+                  value={d.segmentScale[s]}
+                  min={0.5}
+                  max={1.5}
+                  step={0.01}
+                  disabled={disabled}
+                  onChange={(v) => dispatch({ type: 'segmentScale', index: i, segment: s, value: v }, `seg:${i}:${s}`)}
+                />
               ))}
-              <Select label={`${name} units`} value={String(d.unitMeters)} options={unitOptions(d.unitMeters)} disabled={disabled}
-                onChange={(v) => dispatch({ type: 'units', index: i, unitMeters: Number(v) })} />
-              <NumberField label={`${name} time offset (frames)`} value={d.offset} min={-10000} max={10000} disabled={disabled}
-                onChange={(v) => dispatch({ type: 'offset', index: i, offset: v }, `offset:${i}`)} />
+              <Select
+                label={`${name} units`}
+                value={String(d.unitMeters)}
+                options={unitOptions(d.unitMeters)}
+                disabled={disabled}
+                onChange={(v) => dispatch({ type: 'units', index: i, unitMeters: Number(v) })}
+              />
+              <NumberField
+                label={`${name} time offset (frames)`}
+                value={d.offset}
+                min={-10000}
+                max={10000}
+                disabled={disabled}
+                onChange={(v) => dispatch({ type: 'offset', index: i, offset: v }, `offset:${i}`)}
+              />
             </details>
             {extra?.(i, name)}
           </li>

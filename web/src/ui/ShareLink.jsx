@@ -11,14 +11,19 @@ async function copyText(text, input) {
     try {
       input?.select();
       return document.execCommand('copy');
-    } catch { return false; }
+    } catch {
+      return false;
+    }
   }
 }
 
 export function ShareLink({ link, onClose, onDelete }) {
   const inputRef = useRef(null);
   const [copied, setCopied] = useState(null); // null | 'Copied' | 'Copy failed: select the link and copy it'
-  useEffect(() => { setCopied(null); inputRef.current?.select(); }, [link]);
+  useEffect(() => {
+    setCopied(null);
+    inputRef.current?.select();
+  }, [link]);
   if (!link) return null;
   const copy = async () => {
     const ok = await copyText(link, inputRef.current);
@@ -27,13 +32,31 @@ export function ShareLink({ link, onClose, onDelete }) {
   return (
     <div className="share-link" data-testid="share-link">
       <label htmlFor="share-link-field">Share link</label>
-      <input id="share-link-field" ref={inputRef} type="text" readOnly value={link}
-        onFocus={(e) => e.target.select()} />
-      <button type="button" className="small-button" onClick={copy}>Copy link</button>
-      <span className="share-copied" role="status" aria-live="polite">{copied ?? ''}</span>
-      <a className="dim" href={link} target="_blank" rel="noreferrer">Open</a>
-      {onDelete && <button type="button" className="small-button" onClick={onDelete}>Delete link</button>}
-      <button type="button" className="icon-button" aria-label="Close share link" onClick={onClose}>✕</button>
+      <input
+        id="share-link-field"
+        ref={inputRef}
+        type="text"
+        readOnly
+        value={link}
+        onFocus={(e) => e.target.select()}
+      />
+      <button type="button" className="small-button" onClick={copy}>
+        Copy link
+      </button>
+      <span className="share-copied" role="status" aria-live="polite">
+        {copied ?? ''}
+      </span>
+      <a className="dim" href={link} target="_blank" rel="noreferrer">
+        Open
+      </a>
+      {onDelete && (
+        <button type="button" className="small-button" onClick={onDelete}>
+          Delete link
+        </button>
+      )}
+      <button type="button" className="icon-button" aria-label="Close share link" onClick={onClose}>
+        ✕
+      </button>
     </div>
   );
 }

@@ -7,7 +7,15 @@ import { useId, useState } from 'react';
 const decimalsOf = (step) => (String(step).split('.')[1] ?? '').length;
 
 export function Slider({
-  label, value, min, max, step = 0.01, onChange, disabled, format = (v) => v.toFixed(2), className = '',
+  label,
+  value,
+  min,
+  max,
+  step = 0.01,
+  onChange,
+  disabled,
+  format = (v) => v.toFixed(2),
+  className = '',
 }) {
   const id = useId();
   const [draft, setDraft] = useState(null); // text while typing
@@ -23,22 +31,47 @@ export function Slider({
   return (
     <div className={`slider ${className}`}>
       <label htmlFor={id}>{label}</label>
-      <input id={id} type="range" min={min} max={max} step={step} value={value} disabled={disabled}
-        onChange={(e) => onChange(Number(e.target.value))} aria-valuetext={format(value)} />
-      <input className="slider-value" type="number" min={min} max={max} step={step} aria-label={`${label} value`}
-        disabled={disabled} title={`${min} to ${max}; Enter to apply`} value={draft ?? format(value)}
-        onChange={(e) => setDraft(e.target.value)} onBlur={commit}
+      <input
+        id={id}
+        type="range"
+        min={min}
+        max={max}
+        step={step}
+        value={value}
+        disabled={disabled}
+        onChange={(e) => onChange(Number(e.target.value))}
+        aria-valuetext={format(value)}
+      />
+      <input
+        className="slider-value"
+        type="number"
+        min={min}
+        max={max}
+        step={step}
+        aria-label={`${label} value`}
+        disabled={disabled}
+        title={`${min} to ${max}; Enter to apply`}
+        value={draft ?? format(value)}
+        onChange={(e) => setDraft(e.target.value)}
+        onBlur={commit}
         onKeyDown={(e) => {
-          if (e.key === 'Enter') { e.preventDefault(); commit(); }
-          else if (e.key === 'Escape') setDraft(null);
-        }} />
+          if (e.key === 'Enter') {
+            e.preventDefault();
+            commit();
+          } else if (e.key === 'Escape') setDraft(null);
+        }}
+      />
     </div>
   );
 }
 
 /** A one-line help under a field, its accessible description. */
 function Hint({ id, children }) {
-  return children ? <span id={id} className="field-hint">{children}</span> : null;
+  return children ? (
+    <span id={id} className="field-hint">
+      {children}
+    </span>
+  ) : null;
 }
 
 /** A labelled number field that commits on change; hint: one line of help under it. */
@@ -47,9 +80,20 @@ export function NumberField({ label, value, min, max, step = 1, onChange, disabl
   return (
     <div className="number-field">
       <label htmlFor={id}>{label}</label>
-      <input id={id} type="number" min={min} max={max} step={step} value={value} disabled={disabled}
+      <input
+        id={id}
+        type="number"
+        min={min}
+        max={max}
+        step={step}
+        value={value}
+        disabled={disabled}
         aria-describedby={hint ? `${id}-hint` : undefined}
-        onChange={(e) => { const v = Number(e.target.value); if (e.target.value !== '' && Number.isFinite(v)) onChange(v); }} />
+        onChange={(e) => {
+          const v = Number(e.target.value);
+          if (e.target.value !== '' && Number.isFinite(v)) onChange(v);
+        }}
+      />
       <Hint id={`${id}-hint`}>{hint}</Hint>
     </div>
   );
@@ -61,9 +105,18 @@ export function Select({ label, value, options, onChange, disabled, hint }) {
   return (
     <div className="number-field select-field">
       <label htmlFor={id}>{label}</label>
-      <select id={id} value={value} disabled={disabled} onChange={(e) => onChange(e.target.value)}
-        aria-describedby={hint ? `${id}-hint` : undefined}>
-        {options.map(([v, t]) => <option key={v} value={v}>{t}</option>)}
+      <select
+        id={id}
+        value={value}
+        disabled={disabled}
+        onChange={(e) => onChange(e.target.value)}
+        aria-describedby={hint ? `${id}-hint` : undefined}
+      >
+        {options.map(([v, t]) => (
+          <option key={v} value={v}>
+            {t}
+          </option>
+        ))}
       </select>
       <Hint id={`${id}-hint`}>{hint}</Hint>
     </div>

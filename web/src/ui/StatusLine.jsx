@@ -2,7 +2,12 @@
 // loading, an error), and the "About" button that opens the engine's full state. The data
 // attributes keep the engine's state for tests and tools.
 function Item({ tone, children, ...rest }) {
-  return <span className={`status-item status-${tone}`} {...rest}><i className="dot" aria-hidden="true" />{children}</span>;
+  return (
+    <span className={`status-item status-${tone}`} {...rest}>
+      <i className="dot" aria-hidden="true" />
+      {children}
+    </span>
+  );
 }
 
 /** "duet-engine 0.1.0 (wasm, pthreads, ...)" -> "duet-engine 0.1.0"; the rest is in the tooltip. */
@@ -27,8 +32,14 @@ export function StatusLine({ isolated, solver, sceneError, meshError, solveError
       {sceneError && <Item tone="bad">Scene error: {sceneError}</Item>}
       {meshError && <Item tone="bad">Mesh error: {meshError}</Item>}
       {solveError && <Item tone="bad">Solve error: {solveError}</Item>}
-      <button type="button" className="small-button about-button" onClick={onAbout}
-        title="What Duet does, the method, the engine, credits and licence">About</button>
+      <button
+        type="button"
+        className="small-button about-button"
+        onClick={onAbout}
+        title="What Duet does, the method, the engine, credits and licence"
+      >
+        About
+      </button>
     </div>
   );
 }

@@ -7,7 +7,11 @@ export function TakePicker({ takeInfo, onChoose }) {
         <label key={file} className="field">
           <span>{file} take</span>
           <select aria-label={`${file} take`} value={take} onChange={(e) => onChoose(file, e.target.value)}>
-            {takes.map((t) => <option key={t} value={t}>{t}</option>)}
+            {takes.map((t) => (
+              <option key={t} value={t}>
+                {t}
+              </option>
+            ))}
           </select>
         </label>
       ))}

@@ -16,28 +16,63 @@ export function TargetPanel({ name, target, sourceJoints, onLoad, onClear, onEdi
     if (e.dataTransfer.files?.[0]) onLoad(e.dataTransfer.files[0]);
   };
   return (
-    <div className={`target ${over ? 'drop-over' : ''}`} data-testid={`target-${name}`}
-      data-target={target ? target.file : ''} onDrop={drop} onDragLeave={() => setOver(false)}
-      onDragOver={(e) => { e.preventDefault(); e.stopPropagation(); setOver(true); }}>
+    <div
+      className={`target ${over ? 'drop-over' : ''}`}
+      data-testid={`target-${name}`}
+      data-target={target ? target.file : ''}
+      onDrop={drop}
+      onDragLeave={() => setOver(false)}
+      onDragOver={(e) => {
+        e.preventDefault();
+        e.stopPropagation();
+        setOver(true);
+      }}
+    >
       <div className="target-head">
         <span className="target-label">Target</span>
-        <span className="target-file" title={target?.file}>{target ? target.rig.name : 'Scaled copy'}</span>
-        {target && <span className="dim">{target.rig.joints.length} joints{target.rig.mesh ? '' : ', no mesh'}</span>}
+        <span className="target-file" title={target?.file}>
+          {target ? target.rig.name : 'Scaled copy'}
+        </span>
+        {target && (
+          <span className="dim">
+            {target.rig.joints.length} joints{target.rig.mesh ? '' : ', no mesh'}
+          </span>
+        )}
       </div>
       <div className="target-actions">
         <label htmlFor={id} className={`small-button file-button ${disabled ? 'disabled' : ''}`}>
           Load character…
         </label>
-        <input id={id} type="file" accept={TARGET_ACCEPT} className="visually-hidden"
-          aria-label={`${name} target character`} disabled={disabled}
-          onChange={(e) => { const f = e.target.files?.[0]; e.target.value = ''; if (f) onLoad(f); }} />
-        {target && <button type="button" className="small-button" onClick={onClear}>Use scaled copy</button>}
+        <input
+          id={id}
+          type="file"
+          accept={TARGET_ACCEPT}
+          className="visually-hidden"
+          aria-label={`${name} target character`}
+          disabled={disabled}
+          onChange={(e) => {
+            const f = e.target.files?.[0];
+            e.target.value = '';
+            if (f) onLoad(f);
+          }}
+        />
+        {target && (
+          <button type="button" className="small-button" onClick={onClear}>
+            Use scaled copy
+          </button>
+        )}
       </div>
       {target && (
         <details className="mapping-details">
           <summary>Joint mapping{target.targetToSource ? '' : ' (not usable)'}</summary>
-          <MappingTable name={name} target={target} sourceJoints={sourceJoints} onEdit={onEdit} onReset={onReset}
-            onHover={onHover} />
+          <MappingTable
+            name={name}
+            target={target}
+            sourceJoints={sourceJoints}
+            onEdit={onEdit}
+            onReset={onReset}
+            onHover={onHover}
+          />
         </details>
       )}
     </div>

@@ -10,26 +10,56 @@ import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
 import { BREAK_KINDS, runsOf } from '../model/naive-breaks.js';
 
 function PlayIcon() {
-  return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z" fill="currentColor" /></svg>;
+  return (
+    <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true">
+      <path d="M4 2.5v11l9-5.5z" fill="currentColor" />
+    </svg>
+  );
 }
 function MarkIcon({ back }) {
   const flip = back ? { transform: 'scaleX(-1)' } : undefined;
-  return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" style={flip}>
-    <path d="M2 3v10l6-5zM12 4l4 4-4 4-4-4z" fill="currentColor" /></svg>;
+  return (
+    <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" style={flip}>
+      <path d="M2 3v10l6-5zM12 4l4 4-4 4-4-4z" fill="currentColor" />
+    </svg>
+  );
 }
 function StepIcon({ back }) {
-  return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true" style={back ? { transform: 'scaleX(-1)' } : undefined}><path d="M3 3v10l7-5zM11 3h2v10h-2z" fill="currentColor" /></svg>;
+  return (
+    <svg
+      viewBox="0 0 16 16"
+      width="14"
+      height="14"
+      aria-hidden="true"
+      style={back ? { transform: 'scaleX(-1)' } : undefined}
+    >
+      <path d="M3 3v10l7-5zM11 3h2v10h-2z" fill="currentColor" />
+    </svg>
+  );
 }
 function LoopIcon() {
-  return <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true"><path d="M4 5h7V3l3 3-3 3V7H4v2H2V7a2 2 0 0 1 2-2zm8 6H5v2l-3-3 3-3v2h7V7h2v2a2 2 0 0 1-2 2z" fill="currentColor" /></svg>;
+  return (
+    <svg viewBox="0 0 16 16" width="14" height="14" aria-hidden="true">
+      <path
+        d="M4 5h7V3l3 3-3 3V7H4v2H2V7a2 2 0 0 1 2-2zm8 6H5v2l-3-3 3-3v2h7V7h2v2a2 2 0 0 1-2 2z"
+        fill="currentColor"
+      />
+    </svg>
+  );
 }
 function PauseIcon() {
-  return <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true"><path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z" fill="currentColor" /></svg>;
+  return (
+    <svg viewBox="0 0 16 16" width="16" height="16" aria-hidden="true">
+      <path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z" fill="currentColor" />
+    </svg>
+  );
 }
 
 const SPEEDS = [0.25, 0.5, 1, 1.5, 2];
 
-function pct(f, last) { return `${last > 0 ? (100 * f) / last : 0}%`; }
+function pct(f, last) {
+  return `${last > 0 ? (100 * f) / last : 0}%`;
+}
 
 /** Pointer on the window strip -> the frame under it (press and drag scrubs). */
 function scrubHandler(last, onSeek) {
@@ -45,21 +75,34 @@ function scrubHandler(last, onSeek) {
 /** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below. */
 function BreakTracks({ breaks, last, frameCount, scrub }) {
   // once per result, not per frame of playback
-  const rows = useMemo(() => BREAK_KINDS.map(([kind, words, help]) => {
-    const flags = new Array(frameCount).fill(false);
-    for (const f of breaks.naive[kind]) flags[f] = true;
-    const mine = breaks.result?.[kind]?.length ?? null;
-    return { kind, words, help, frames: breaks.naive[kind], runs: runsOf(flags), mine };
-  }), [breaks, frameCount]);
+  const rows = useMemo(
+    () =>
+      BREAK_KINDS.map(([kind, words, help]) => {
+        const flags = new Array(frameCount).fill(false);
+        for (const f of breaks.naive[kind]) flags[f] = true;
+        const mine = breaks.result?.[kind]?.length ?? null;
+        return { kind, words, help, frames: breaks.naive[kind], runs: runsOf(flags), mine };
+      }),
+    [breaks, frameCount],
+  );
   return (
     <div className="break-tracks" data-testid="naive-breaks">
       <div className="break-rows" onPointerDown={scrub} onPointerMove={scrub}>
         {rows.map(({ kind, words, help, frames, runs, mine }) => (
-          <div key={kind} className={`track break ${kind}`} data-kind={kind} data-frames={frames.join(',')}
-            data-result-frames={mine ?? ''} title={`Naive ${words} on ${frames.length} frames: ${help}`}>
+          <div
+            key={kind}
+            className={`track break ${kind}`}
+            data-kind={kind}
+            data-frames={frames.join(',')}
+            data-result-frames={mine ?? ''}
+            title={`Naive ${words} on ${frames.length} frames: ${help}`}
+          >
             {runs.map(([a, b]) => (
-              <span key={a} className="break-run"
-                style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }} />
+              <span
+                key={a}
+                className="break-run"
+                style={{ left: pct(a, last), width: `max(2px, calc(${pct(b, last)} - ${pct(a, last)}))` }}
+              />
             ))}
           </div>
         ))}
@@ -67,8 +110,11 @@ function BreakTracks({ breaks, last, frameCount, scrub }) {
       <p className="break-legend">
         <span className="dim">Naive</span>
         {rows.map(({ kind, words, frames, mine }) => (
-          <span key={kind} className={`break-key ${kind}`}><i aria-hidden="true" />{words}: {frames.length} frames
-            {mine !== null && <span className="dim"> (result {mine})</span>}</span>
+          <span key={kind} className={`break-key ${kind}`}>
+            <i aria-hidden="true" />
+            {words}: {frames.length} frames
+            {mine !== null && <span className="dim"> (result {mine})</span>}
+          </span>
         ))}
       </p>
     </div>
@@ -76,54 +122,145 @@ function BreakTracks({ breaks, last, frameCount, scrub }) {
 }
 
 export function Timeline({
-  frame, frameCount, fps, playing, onToggle, onSeek, loop, onLoop, speed, onSpeed, disabled,
-  windows = [], windowState = null, solving = false, keyframes = [], edits = [], selectedEdit = null, frameState = 'original',
+  frame,
+  frameCount,
+  fps,
+  playing,
+  onToggle,
+  onSeek,
+  loop,
+  onLoop,
+  speed,
+  onSpeed,
+  disabled,
+  windows = [],
+  windowState = null,
+  solving = false,
+  keyframes = [],
+  edits = [],
+  selectedEdit = null,
+  frameState = 'original',
   breaks = null,
 }) {
   const last = Math.max(0, frameCount - 1);
   const seconds = (f) => (fps > 0 ? f / fps : 0).toFixed(2);
   const solved = windowState ? windowState.reduce((n, s) => n + (s === 2 ? 1 : 0), 0) : 0;
   const marks = markFrames(keyframes, edits);
-  const prevMark = previousMark(marks, frame), followingMark = nextMark(marks, frame);
+  const prevMark = previousMark(marks, frame),
+    followingMark = nextMark(marks, frame);
   const scrub = disabled ? undefined : scrubHandler(last, onSeek);
   return (
     <div className="transport">
       <div className="transport-buttons">
-        <button type="button" className="icon-button" aria-label="Go to start" title="Go to start (Home)"
-          onClick={() => onSeek(0)} disabled={disabled}><StepIcon back /></button>
-        <button type="button" className="icon-button" aria-label="Previous keyframe or edit"
+        <button
+          type="button"
+          className="icon-button"
+          aria-label="Go to start"
+          title="Go to start (Home)"
+          onClick={() => onSeek(0)}
+          disabled={disabled}
+        >
+          <StepIcon back />
+        </button>
+        <button
+          type="button"
+          className="icon-button"
+          aria-label="Previous keyframe or edit"
           title="Previous keyframe or edit ([)"
-          onClick={() => onSeek(prevMark)} disabled={disabled || prevMark === null}><MarkIcon back /></button>
-        <button type="button" className="play-button" onClick={onToggle} disabled={disabled}
-          title="Play / pause (Space)">
+          onClick={() => onSeek(prevMark)}
+          disabled={disabled || prevMark === null}
+        >
+          <MarkIcon back />
+        </button>
+        <button
+          type="button"
+          className="play-button"
+          onClick={onToggle}
+          disabled={disabled}
+          title="Play / pause (Space)"
+        >
           {playing ? <PauseIcon /> : <PlayIcon />}
           <span>{playing ? 'Pause' : 'Play'}</span>
         </button>
-        <button type="button" className="icon-button" aria-label="Next keyframe or edit"
+        <button
+          type="button"
+          className="icon-button"
+          aria-label="Next keyframe or edit"
           title="Next keyframe or edit (])"
-          onClick={() => onSeek(followingMark)} disabled={disabled || followingMark === null}><MarkIcon /></button>
-        <button type="button" className="icon-button" aria-label="Go to end" title="Go to end (End)"
-          onClick={() => onSeek(last)} disabled={disabled}><StepIcon /></button>
-        <button type="button" className={`icon-button${loop ? ' on' : ''}`} aria-label="Loop" aria-pressed={loop} onClick={() => onLoop(!loop)}><LoopIcon /></button>
+          onClick={() => onSeek(followingMark)}
+          disabled={disabled || followingMark === null}
+        >
+          <MarkIcon />
+        </button>
+        <button
+          type="button"
+          className="icon-button"
+          aria-label="Go to end"
+          title="Go to end (End)"
+          onClick={() => onSeek(last)}
+          disabled={disabled}
+        >
+          <StepIcon />
+        </button>
+        <button
+          type="button"
+          className={`icon-button${loop ? ' on' : ''}`}
+          aria-label="Loop"
+          aria-pressed={loop}
+          onClick={() => onLoop(!loop)}
+        >
+          <LoopIcon />
+        </button>
         <select aria-label="Speed" value={speed} onChange={(e) => onSpeed(Number(e.target.value))}>
-          {SPEEDS.map((s) => <option key={s} value={s}>{s}×</option>)}
+          {SPEEDS.map((s) => (
+            <option key={s} value={s}>
+              {s}×
+            </option>
+          ))}
         </select>
       </div>
       <div className="timeline-stack">
         <div className="tracks" aria-hidden="true">
-          <div className="track windows" data-testid="window-track" data-windows={windows.length} data-solved={solved}
-            onPointerDown={scrub} onPointerMove={scrub}>
+          <div
+            className="track windows"
+            data-testid="window-track"
+            data-windows={windows.length}
+            data-solved={solved}
+            onPointerDown={scrub}
+            onPointerMove={scrub}
+          >
             {windows.map(([k0, k1], i) => {
-              const state = windowState?.[i] === 2 ? 'solved' : windowState?.[i] === 1 && solving ? 'solving' : 'pending';
-              return <span key={i} className={`win ${state}`} data-state={state} style={{ left: pct(k0, last), width: `calc(${pct(k1, last)} - ${pct(k0, last)})` }} />;
+              const state =
+                windowState?.[i] === 2 ? 'solved' : windowState?.[i] === 1 && solving ? 'solving' : 'pending';
+              return (
+                <span
+                  key={i}
+                  className={`win ${state}`}
+                  data-state={state}
+                  style={{ left: pct(k0, last), width: `calc(${pct(k1, last)} - ${pct(k0, last)})` }}
+                />
+              );
             })}
           </div>
           <div className="track marks" data-testid="mark-track" data-marks={marks.join(',')}>
-            {keyframes.map((k) => <span key={k} className="keyframe" style={{ left: pct(k, last) }} />)}
+            {keyframes.map((k) => (
+              <span key={k} className="keyframe" style={{ left: pct(k, last) }} />
+            ))}
             {edits.map((e) => (
-              <span key={e.id} className={`edit-range${e.id === selectedEdit ? ' selected' : ''}`}
-                style={{ left: pct(Math.max(0, e.frame - e.fadeIn), last), width: `calc(${pct(Math.min(last, e.frame + e.fadeOut), last)} - ${pct(Math.max(0, e.frame - e.fadeIn), last)})` }}>
-                <i className="edit-mark" style={{ left: `${(100 * Math.min(e.fadeIn, e.frame)) / Math.max(1, Math.min(last, e.frame + e.fadeOut) - Math.max(0, e.frame - e.fadeIn))}%` }} />
+              <span
+                key={e.id}
+                className={`edit-range${e.id === selectedEdit ? ' selected' : ''}`}
+                style={{
+                  left: pct(Math.max(0, e.frame - e.fadeIn), last),
+                  width: `calc(${pct(Math.min(last, e.frame + e.fadeOut), last)} - ${pct(Math.max(0, e.frame - e.fadeIn), last)})`,
+                }}
+              >
+                <i
+                  className="edit-mark"
+                  style={{
+                    left: `${(100 * Math.min(e.fadeIn, e.frame)) / Math.max(1, Math.min(last, e.frame + e.fadeOut) - Math.max(0, e.frame - e.fadeIn))}%`,
+                  }}
+                />
               </span>
             ))}
           </div>
@@ -149,7 +286,8 @@ export function Timeline({
           <span className="dim"> / {last}</span>
         </span>
         <span className="readout-time" data-testid="time-readout">
-          <strong>{seconds(frame)} s</strong><span className="dim"> / {seconds(last)} s</span>
+          <strong>{seconds(frame)} s</strong>
+          <span className="dim"> / {seconds(last)} s</span>
         </span>
         <span className={`frame-state ${frameState}`} data-testid="frame-state" data-state={frameState}>
           {frameState === 'preview' ? 'Lv0 preview' : frameState === 'solved' ? 'Solved' : 'Original'}

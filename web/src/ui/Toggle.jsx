@@ -5,7 +5,13 @@ export function Toggle({ label, checked, onChange, disabled, hint }) {
   const id = useId();
   return (
     <div className="toggle">
-      <input id={id} type="checkbox" checked={checked} disabled={disabled} onChange={(e) => onChange(e.target.checked)} />
+      <input
+        id={id}
+        type="checkbox"
+        checked={checked}
+        disabled={disabled}
+        onChange={(e) => onChange(e.target.checked)}
+      />
       <label htmlFor={id}>{label}</label>
       {hint && <span className="toggle-hint">{hint}</span>}
     </div>

@@ -7,7 +7,11 @@ import { AboutDialog } from './AboutDialog.jsx';
 import { memo, useState } from 'react';
 
 function Action({ children, ...props }) {
-  return <button type="button" className="small-button" {...props}>{children}</button>;
+  return (
+    <button type="button" className="small-button" {...props}>
+      {children}
+    </button>
+  );
 }
 
 function TopBarView({ onFiles, onDemo, title, storedShown, actions, status, children }) {
@@ -20,19 +24,39 @@ function TopBarView({ onFiles, onDemo, title, storedShown, actions, status, chil
       <OpenClips onFiles={onFiles} onDemo={onDemo} />
       <span className="scene-title">{title}</span>
       {storedShown && (
-        <span className="stored-badge" data-testid="stored-result"
-          title="The shared positions and measures, as stored; nothing has been solved here yet">
+        <span
+          className="stored-badge"
+          data-testid="stored-result"
+          title="The shared positions and measures, as stored; nothing has been solved here yet"
+        >
           Shared result, as stored
         </span>
       )}
       <div className="topbar-actions">
-        <Action onClick={undo} disabled={!canUndo} title="Ctrl+Z">Undo</Action>
-        <Action onClick={redo} disabled={!canRedo} title="Ctrl+Shift+Z">Redo</Action>
-        <Action onClick={() => exportAs('bvh')} disabled={!canExport}>Export BVH</Action>
-        <Action onClick={() => exportAs('gltf')} disabled={!canExport}>Export glTF</Action>
-        <button type="button" className="small-button" onClick={resolve} disabled={!canResolve}
-          title="Run the solver again with these settings">Re-solve</button>
-        <button type="button" className="small-button" onClick={share} disabled={!canShare}>Share</button>
+        <Action onClick={undo} disabled={!canUndo} title="Ctrl+Z">
+          Undo
+        </Action>
+        <Action onClick={redo} disabled={!canRedo} title="Ctrl+Shift+Z">
+          Redo
+        </Action>
+        <Action onClick={() => exportAs('bvh')} disabled={!canExport}>
+          Export BVH
+        </Action>
+        <Action onClick={() => exportAs('gltf')} disabled={!canExport}>
+          Export glTF
+        </Action>
+        <button
+          type="button"
+          className="small-button"
+          onClick={resolve}
+          disabled={!canResolve}
+          title="Run the solver again with these settings"
+        >
+          Re-solve
+        </button>
+        <button type="button" className="small-button" onClick={share} disabled={!canShare}>
+          Share
+        </button>
         {children}
       </div>
       <StatusLine {...status} onAbout={() => setAbout(true)} />

@@ -5,7 +5,18 @@ import { Toggle } from './Toggle.jsx';
 import { TargetToggles } from './TargetToggles.jsx';
 
 function ViewPanelView({
-  layers, setLayer, follow, setFollow, disabled, ghostHint, meshHint, plantsHint, targets, solved, onResetCamera, children,
+  layers,
+  setLayer,
+  follow,
+  setFollow,
+  disabled,
+  ghostHint,
+  meshHint,
+  plantsHint,
+  targets,
+  solved,
+  onResetCamera,
+  children,
 }) {
   const toggle = (key, label, hint = null) => (
     <Toggle label={label} checked={layers[key]} onChange={setLayer(key)} disabled={disabled} hint={hint} />
@@ -14,8 +25,13 @@ function ViewPanelView({
     <>
       {children}
       <div className="toggles">
-        <Toggle label="Original motion (ghost)" checked={layers.ghost} onChange={setLayer('ghost')}
-          disabled={disabled || !!ghostHint} hint={ghostHint} />
+        <Toggle
+          label="Original motion (ghost)"
+          checked={layers.ghost}
+          onChange={setLayer('ghost')}
+          disabled={disabled || !!ghostHint}
+          hint={ghostHint}
+        />
         {toggle('mesh', 'Interaction mesh', meshHint)}
         {toggle('plants', 'Planted feet', plantsHint)}
         {toggle('capsules', 'Collision capsules')}
@@ -23,7 +39,9 @@ function ViewPanelView({
         <Toggle label="Follow the pair" checked={follow} onChange={setFollow} disabled={disabled} />
       </div>
       {targets && <TargetToggles layers={layers} setLayer={setLayer} solved={solved} />}
-      <button type="button" className="small-button" onClick={onResetCamera} disabled={disabled}>Reset camera</button>
+      <button type="button" className="small-button" onClick={onResetCamera} disabled={disabled}>
+        Reset camera
+      </button>
     </>
   );
 }

@@ -15,9 +15,30 @@ import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
 export function Viewport({
-  figures, frames, ghost, frame, track, trackColors, floorY, meshEdges, layers, bones, plants, bodies, follow,
-  selection, onSelectJoint, onDragJoint, editing = true, cameraResetToken = 0, children,
-  targets = null, targetMotions = null, targetGhosts = null, sourceColors = null, props = null,
+  figures,
+  frames,
+  ghost,
+  frame,
+  track,
+  trackColors,
+  floorY,
+  meshEdges,
+  layers,
+  bones,
+  plants,
+  bodies,
+  follow,
+  selection,
+  onSelectJoint,
+  onDragJoint,
+  editing = true,
+  cameraResetToken = 0,
+  children,
+  targets = null,
+  targetMotions = null,
+  targetGhosts = null,
+  sourceColors = null,
+  props = null,
 }) {
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
@@ -27,7 +48,11 @@ export function Viewport({
 
   useEffect(() => {
     let renders = 0; // frames the viewer has drawn (bench/playback.mjs counts them)
-    const v = createViewer(canvasRef.current, { onRender: () => { renders += 1; } });
+    const v = createViewer(canvasRef.current, {
+      onRender: () => {
+        renders += 1;
+      },
+    });
     setViewer(v);
     window.duetView = {
       renders: () => renders,
@@ -40,26 +65,64 @@ export function Viewport({
         return t ? { frames: t.frames, vertices: t.count, positions: Array.from(t.positions) } : null;
       },
     };
-    return () => { v.dispose(); setViewer(null); delete window.duetView; };
+    return () => {
+      v.dispose();
+      setViewer(null);
+      delete window.duetView;
+    };
   }, []);
 
-  useEffect(() => { viewer?.setCharacters(figures ?? []); }, [viewer, figures]);
-  useEffect(() => { if (frames) viewer?.setCharacterFrames(frames); }, [viewer, frames, figures]);
-  useEffect(() => { viewer?.setGhost(ghost ?? null); }, [viewer, ghost]);
-  useEffect(() => { if (track) viewer?.setTrack(track, trackColors, floorY); }, [viewer, track, trackColors, floorY]);
-  useEffect(() => { viewer?.setMeshEdges(meshEdges ?? null); }, [viewer, meshEdges, track]);
-  useEffect(() => { viewer?.setBones(bones ?? []); }, [viewer, bones]);
-  useEffect(() => { viewer?.setPlants(plants ?? []); }, [viewer, plants]);
-  useEffect(() => { viewer?.setBodies(bodies ?? []); }, [viewer, bodies]);
-  useEffect(() => { viewer?.setTargets(targets ?? []); }, [viewer, targets]);
-  useEffect(() => { viewer?.setTargetMotions(targetMotions ?? []); }, [viewer, targets, targetMotions, figures]);
-  useEffect(() => { viewer?.setTargetGhosts(targetGhosts ?? []); }, [viewer, targetGhosts]);
-  useEffect(() => { viewer?.setSourceColors(sourceColors ?? []); }, [viewer, sourceColors, figures]);
-  useEffect(() => { viewer?.setLayers(layers); }, [viewer, layers]);
-  useEffect(() => { viewer?.setProps(props ?? []); }, [viewer, props]);
-  useEffect(() => { viewer?.setFollow(follow); }, [viewer, follow]);
-  useEffect(() => { viewer?.setFrame(frame); }, [viewer, frame]);
-  useEffect(() => { if (cameraResetToken) viewer?.frameCamera(); }, [viewer, cameraResetToken]);
+  useEffect(() => {
+    viewer?.setCharacters(figures ?? []);
+  }, [viewer, figures]);
+  useEffect(() => {
+    if (frames) viewer?.setCharacterFrames(frames);
+  }, [viewer, frames, figures]);
+  useEffect(() => {
+    viewer?.setGhost(ghost ?? null);
+  }, [viewer, ghost]);
+  useEffect(() => {
+    if (track) viewer?.setTrack(track, trackColors, floorY);
+  }, [viewer, track, trackColors, floorY]);
+  useEffect(() => {
+    viewer?.setMeshEdges(meshEdges ?? null);
+  }, [viewer, meshEdges, track]);
+  useEffect(() => {
+    viewer?.setBones(bones ?? []);
+  }, [viewer, bones]);
+  useEffect(() => {
+    viewer?.setPlants(plants ?? []);
+  }, [viewer, plants]);
+  useEffect(() => {
+    viewer?.setBodies(bodies ?? []);
+  }, [viewer, bodies]);
+  useEffect(() => {
+    viewer?.setTargets(targets ?? []);
+  }, [viewer, targets]);
+  useEffect(() => {
+    viewer?.setTargetMotions(targetMotions ?? []);
+  }, [viewer, targets, targetMotions, figures]);
+  useEffect(() => {
+    viewer?.setTargetGhosts(targetGhosts ?? []);
+  }, [viewer, targetGhosts]);
+  useEffect(() => {
+    viewer?.setSourceColors(sourceColors ?? []);
+  }, [viewer, sourceColors, figures]);
+  useEffect(() => {
+    viewer?.setLayers(layers);
+  }, [viewer, layers]);
+  useEffect(() => {
+    viewer?.setProps(props ?? []);
+  }, [viewer, props]);
+  useEffect(() => {
+    viewer?.setFollow(follow);
+  }, [viewer, follow]);
+  useEffect(() => {
+    viewer?.setFrame(frame);
+  }, [viewer, frame]);
+  useEffect(() => {
+    if (cameraResetToken) viewer?.frameCamera();
+  }, [viewer, cameraResetToken]);
   useEffect(() => {
     viewer?.setJointEditing({ enabled: editing, selection, onSelect: onSelectJoint, onDragEnd: onDragJoint });
   }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
@@ -69,8 +132,23 @@ export function Viewport({
     if (!viewer) return;
     const next = viewer.info();
     setInfo((old) => (Object.keys(next).every((k) => k === 'frame' || old[k] === next[k]) ? old : next));
-  }, [viewer, frame, frames, meshEdges, layers, plants, bones, bodies, ghost, selection, figures,
-    targets, targetMotions, targetGhosts, props]);
+  }, [
+    viewer,
+    frame,
+    frames,
+    meshEdges,
+    layers,
+    plants,
+    bones,
+    bodies,
+    ghost,
+    selection,
+    figures,
+    targets,
+    targetMotions,
+    targetGhosts,
+    props,
+  ]);
 
   return (
     <div

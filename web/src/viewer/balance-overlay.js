@@ -10,9 +10,17 @@ function hull(points) {
   const p = points.slice().sort((u, w) => u[0] - w[0] || u[1] - w[1]);
   if (p.length < 3) return p;
   const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-  const lower = [], upper = [];
-  for (const q of p) { while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop(); lower.push(q); }
-  for (let i = p.length - 1; i >= 0; i--) { const q = p[i]; while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop(); upper.push(q); }
+  const lower = [],
+    upper = [];
+  for (const q of p) {
+    while (lower.length >= 2 && cross(lower[lower.length - 2], lower[lower.length - 1], q) <= 0) lower.pop();
+    lower.push(q);
+  }
+  for (let i = p.length - 1; i >= 0; i--) {
+    const q = p[i];
+    while (upper.length >= 2 && cross(upper[upper.length - 2], upper[upper.length - 1], q) <= 0) upper.pop();
+    upper.push(q);
+  }
   return lower.slice(0, -1).concat(upper.slice(0, -1));
 }
 
@@ -21,20 +29,45 @@ export function createBalanceOverlay() {
   group.name = 'balance';
   group.visible = false;
   let parts = [];
-  let track = null, bodies = [], plants = [], frame = 0, floorY = 0, scratch = new Float64Array(0);
+  let track = null,
+    bodies = [],
+    plants = [],
+    frame = 0,
+    floorY = 0,
+    scratch = new Float64Array(0);
 
   function rebuild() {
-    for (const p of parts) { group.remove(p.sphere, p.drop, p.poly); p.sphere.geometry.dispose(); p.sphere.material.dispose(); p.drop.geometry.dispose(); p.drop.material.dispose(); p.poly.geometry.dispose(); p.poly.material.dispose(); }
+    for (const p of parts) {
+      group.remove(p.sphere, p.drop, p.poly);
+      p.sphere.geometry.dispose();
+      p.sphere.material.dispose();
+      p.drop.geometry.dispose();
+      p.drop.material.dispose();
+      p.poly.geometry.dispose();
+      p.poly.material.dispose();
+    }
     parts = bodies.map((b) => {
       const color = new THREE.Color(b.color).lerp(new THREE.Color(0xffffff), 0.35);
-      const sphere = new THREE.Mesh(new THREE.SphereGeometry(0.045, 16, 12), new THREE.MeshBasicMaterial({ color, depthTest: false }));
+      const sphere = new THREE.Mesh(
+        new THREE.SphereGeometry(0.045, 16, 12),
+        new THREE.MeshBasicMaterial({ color, depthTest: false }),
+      );
       sphere.renderOrder = 12;
-      const drop = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]), new THREE.LineBasicMaterial({ color, depthTest: false }));
+      const drop = new THREE.Line(
+        new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+        new THREE.LineBasicMaterial({ color, depthTest: false }),
+      );
       drop.renderOrder = 12;
-      const poly = new THREE.LineLoop(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color, depthTest: false }));
+      const poly = new THREE.LineLoop(
+        new THREE.BufferGeometry(),
+        new THREE.LineBasicMaterial({ color, depthTest: false }),
+      );
       poly.renderOrder = 12;
       poly.geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * 32), 3));
-      for (const o of [sphere, drop, poly]) { o.frustumCulled = false; group.add(o); }
+      for (const o of [sphere, drop, poly]) {
+        o.frustumCulled = false;
+        group.add(o);
+      }
       return { sphere, drop, poly };
     });
     update();
@@ -46,7 +79,10 @@ export function createBalanceOverlay() {
     const p = track.positionsAt(frame, scratch);
     bodies.forEach((body, i) => {
       const part = parts[i];
-      let m = 0, x = 0, y = 0, z = 0;
+      let m = 0,
+        x = 0,
+        y = 0,
+        z = 0;
       for (const bone of body.bones) {
         const w = bone.mass;
         m += w;
@@ -54,10 +90,16 @@ export function createBalanceOverlay() {
         y += w * 0.5 * (p[3 * bone.a + 1] + p[3 * bone.b + 1]);
         z += w * 0.5 * (p[3 * bone.a + 2] + p[3 * bone.b + 2]);
       }
-      if (m > 0) { x /= m; y /= m; z /= m; }
+      if (m > 0) {
+        x /= m;
+        y /= m;
+        z /= m;
+      }
       part.sphere.position.set(x, y, z);
       const d = part.drop.geometry.getAttribute('position');
-      d.setXYZ(0, x, y, z); d.setXYZ(1, x, floorY + 0.005, z); d.needsUpdate = true;
+      d.setXYZ(0, x, y, z);
+      d.setXYZ(1, x, floorY + 0.005, z);
+      d.needsUpdate = true;
       const planted = plants.length
         ? body.feet.filter((v) => plants.some(([pv, a, b]) => pv === v && frame >= a && frame <= b))
         : body.feet.filter((v) => p[3 * v + 1] - floorY < NEAR_FLOOR);
@@ -72,12 +114,33 @@ export function createBalanceOverlay() {
 
   return {
     object: group,
-    setTrack(t, floor = 0) { track = t; floorY = floor; update(); },
-    setBodies(list) { bodies = list ?? []; rebuild(); },
-    setPlants(list) { plants = list ?? []; update(); },
-    setFrame(f) { frame = f; update(); },
-    setVisible(on) { group.visible = !!on; update(); },
-    get count() { return group.visible ? bodies.length : 0; },
-    dispose() { bodies = []; rebuild(); },
+    setTrack(t, floor = 0) {
+      track = t;
+      floorY = floor;
+      update();
+    },
+    setBodies(list) {
+      bodies = list ?? [];
+      rebuild();
+    },
+    setPlants(list) {
+      plants = list ?? [];
+      update();
+    },
+    setFrame(f) {
+      frame = f;
+      update();
+    },
+    setVisible(on) {
+      group.visible = !!on;
+      update();
+    },
+    get count() {
+      return group.visible ? bodies.length : 0;
+    },
+    dispose() {
+      bodies = [];
+      rebuild();
+    },
   };
 }

@@ -10,8 +10,10 @@ export function frameCameraOn({ box, figures, camera, controls, stage, fog }) {
     if (axis.lengthSq() > 1e-4) side = axis.normalize();
   }
   // Horizontal normal to the pair axis (so neither hides the other), turned a little.
-  const toCamera = new THREE.Vector3(-side.z, 0, side.x)
-    .applyAxisAngle(new THREE.Vector3(0, 1, 0), THREE.MathUtils.degToRad(25));
+  const toCamera = new THREE.Vector3(-side.z, 0, side.x).applyAxisAngle(
+    new THREE.Vector3(0, 1, 0),
+    THREE.MathUtils.degToRad(25),
+  );
   const elevation = THREE.MathUtils.degToRad(14);
   toCamera.multiplyScalar(Math.cos(elevation)).setY(Math.sin(elevation)).normalize();
 
@@ -27,7 +29,9 @@ export function frameCameraOn({ box, figures, camera, controls, stage, fog }) {
   const corner = new THREE.Vector3();
   for (let k = 0; k < 8; k++) {
     corner.set(k & 1 ? box.max.x : box.min.x, k & 2 ? box.max.y : box.min.y, k & 4 ? box.max.z : box.min.z).sub(target);
-    const x = Math.abs(corner.dot(right)) * margin, y = Math.abs(corner.dot(up)) * margin, z = corner.dot(forward);
+    const x = Math.abs(corner.dot(right)) * margin,
+      y = Math.abs(corner.dot(up)) * margin,
+      z = corner.dot(forward);
     dist = Math.max(dist, x / tanH - z, y / tanV - z);
   }
   camera.position.copy(target).addScaledVector(toCamera, dist);

@@ -45,7 +45,9 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   for (let j = 0; j < J; j++) {
     const p = parents[j];
     if (p < 0) continue;
-    const dx = frames[3 * j] - frames[3 * p], dy = frames[3 * j + 1] - frames[3 * p + 1], dz = frames[3 * j + 2] - frames[3 * p + 2];
+    const dx = frames[3 * j] - frames[3 * p],
+      dy = frames[3 * j + 1] - frames[3 * p + 1],
+      dz = frames[3 * j + 2] - frames[3 * p + 2];
     if (Math.hypot(dx, dy, dz) < MIN_BONE) continue;
     bones.push({ parent: p, child: j, radius: boneRadius(names[p] ?? '') * radiusScale });
   }
@@ -53,7 +55,11 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   const color = new THREE.Color(character.color);
   // white material, colour per instance: a bone can take its own colour (setJointColors)
   const material = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
-  if (opacity < 1) { material.transparent = true; material.opacity = opacity; material.depthWrite = false; }
+  if (opacity < 1) {
+    material.transparent = true;
+    material.opacity = opacity;
+    material.depthWrite = false;
+  }
   const cylinders = new THREE.InstancedMesh(UNIT_CYLINDER, material, Math.max(1, bones.length));
   const spheres = new THREE.InstancedMesh(UNIT_SPHERE, material, Math.max(1, 2 * bones.length));
   cylinders.count = bones.length;
@@ -83,8 +89,13 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   group.name = character.name ?? 'character';
   group.add(cylinders, spheres);
 
-  const a = new THREE.Vector3(), b = new THREE.Vector3(), mid = new THREE.Vector3();
-  const dir = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3(), m4 = new THREE.Matrix4();
+  const a = new THREE.Vector3(),
+    b = new THREE.Vector3(),
+    mid = new THREE.Vector3();
+  const dir = new THREE.Vector3(),
+    q = new THREE.Quaternion(),
+    s = new THREE.Vector3(),
+    m4 = new THREE.Matrix4();
   const noRotation = new THREE.Quaternion();
 
   let current = 0;
@@ -98,7 +109,8 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
       b.fromArray(frames, base + 3 * child);
       dir.subVectors(b, a);
       const len = dir.length();
-      if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len)); else q.identity();
+      if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len));
+      else q.identity();
       mid.addVectors(a, b).multiplyScalar(0.5);
       cylinders.setMatrixAt(i, m4.compose(mid, q, s.set(radius, len, radius)));
       s.setScalar(radius);
@@ -134,7 +146,10 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   function centroidAt(frame, out = new THREE.Vector3()) {
     const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
     out.set(0, 0, 0);
-    for (let j = 0; j < J; j++) out.x += frames[(f * J + j) * 3], out.y += frames[(f * J + j) * 3 + 1], out.z += frames[(f * J + j) * 3 + 2];
+    for (let j = 0; j < J; j++)
+      ((out.x += frames[(f * J + j) * 3]),
+        (out.y += frames[(f * J + j) * 3 + 1]),
+        (out.z += frames[(f * J + j) * 3 + 2]));
     return out.multiplyScalar(1 / Math.max(1, J));
   }
 
@@ -146,8 +161,19 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
 
   setFrame(0);
   return {
-    object: group, setFrame, setFrames, setJointColors, jointAt, bounds, centroidAt, dispose,
-    boneCount: bones.length, jointCount: J, material,
-    setVisible(on) { group.visible = !!on; },
+    object: group,
+    setFrame,
+    setFrames,
+    setJointColors,
+    jointAt,
+    bounds,
+    centroidAt,
+    dispose,
+    boneCount: bones.length,
+    jointCount: J,
+    material,
+    setVisible(on) {
+      group.visible = !!on;
+    },
   };
 }

@@ -11,15 +11,39 @@ export function createCollisionCapsules() {
   const group = new THREE.Group();
   group.name = 'collision-capsules';
   group.visible = false;
-  const material = new THREE.MeshBasicMaterial({ color: 0x9fe0ff, transparent: true, opacity: 0.16, depthWrite: false, wireframe: false });
-  const wire = new THREE.MeshBasicMaterial({ color: 0x9fe0ff, transparent: true, opacity: 0.35, depthWrite: false, wireframe: true });
+  const material = new THREE.MeshBasicMaterial({
+    color: 0x9fe0ff,
+    transparent: true,
+    opacity: 0.16,
+    depthWrite: false,
+    wireframe: false,
+  });
+  const wire = new THREE.MeshBasicMaterial({
+    color: 0x9fe0ff,
+    transparent: true,
+    opacity: 0.35,
+    depthWrite: false,
+    wireframe: true,
+  });
   let meshes = [];
-  let track = null, bones = [], frame = 0, scratch = new Float64Array(0);
-  const a = new THREE.Vector3(), b = new THREE.Vector3(), mid = new THREE.Vector3(), dir = new THREE.Vector3();
-  const q = new THREE.Quaternion(), s = new THREE.Vector3(), m4 = new THREE.Matrix4(), noRot = new THREE.Quaternion();
+  let track = null,
+    bones = [],
+    frame = 0,
+    scratch = new Float64Array(0);
+  const a = new THREE.Vector3(),
+    b = new THREE.Vector3(),
+    mid = new THREE.Vector3(),
+    dir = new THREE.Vector3();
+  const q = new THREE.Quaternion(),
+    s = new THREE.Vector3(),
+    m4 = new THREE.Matrix4(),
+    noRot = new THREE.Quaternion();
 
   function rebuild() {
-    for (const m of meshes) { group.remove(m); m.dispose(); }
+    for (const m of meshes) {
+      group.remove(m);
+      m.dispose();
+    }
     meshes = [];
     if (!bones.length) return;
     const n = bones.length;
@@ -27,7 +51,11 @@ export function createCollisionCapsules() {
     const cylWire = new THREE.InstancedMesh(CYL, wire, n);
     const sph = new THREE.InstancedMesh(SPH, material, 2 * n);
     meshes = [cyl, cylWire, sph];
-    for (const m of meshes) { m.frustumCulled = false; m.renderOrder = 3; group.add(m); }
+    for (const m of meshes) {
+      m.frustumCulled = false;
+      m.renderOrder = 3;
+      group.add(m);
+    }
     update();
   }
 
@@ -37,13 +65,16 @@ export function createCollisionCapsules() {
     const p = track.positionsAt(frame, scratch);
     const [cyl, cylWire, sph] = meshes;
     bones.forEach((bone, i) => {
-      a.fromArray(p, 3 * bone.a); b.fromArray(p, 3 * bone.b);
+      a.fromArray(p, 3 * bone.a);
+      b.fromArray(p, 3 * bone.b);
       dir.subVectors(b, a);
       const len = dir.length();
-      if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len)); else q.identity();
+      if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len));
+      else q.identity();
       mid.addVectors(a, b).multiplyScalar(0.5);
       m4.compose(mid, q, s.set(bone.radius, len, bone.radius));
-      cyl.setMatrixAt(i, m4); cylWire.setMatrixAt(i, m4);
+      cyl.setMatrixAt(i, m4);
+      cylWire.setMatrixAt(i, m4);
       s.setScalar(bone.radius);
       sph.setMatrixAt(2 * i, m4.compose(a, noRot, s));
       sph.setMatrixAt(2 * i + 1, m4.compose(b, noRot, s));
@@ -53,11 +84,29 @@ export function createCollisionCapsules() {
 
   return {
     object: group,
-    setTrack(t) { track = t; update(); },
-    setBones(list) { bones = list ?? []; rebuild(); },
-    setFrame(f) { frame = f; update(); },
-    setVisible(on) { group.visible = !!on; update(); },
-    get count() { return group.visible ? bones.length : 0; },
-    dispose() { for (const m of meshes) m.dispose(); material.dispose(); wire.dispose(); },
+    setTrack(t) {
+      track = t;
+      update();
+    },
+    setBones(list) {
+      bones = list ?? [];
+      rebuild();
+    },
+    setFrame(f) {
+      frame = f;
+      update();
+    },
+    setVisible(on) {
+      group.visible = !!on;
+      update();
+    },
+    get count() {
+      return group.visible ? bones.length : 0;
+    },
+    dispose() {
+      for (const m of meshes) m.dispose();
+      material.dispose();
+      wire.dispose();
+    },
   };
 }

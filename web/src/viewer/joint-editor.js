@@ -42,15 +42,20 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
 
   function pick(clientX, clientY) {
     const r = canvas.getBoundingClientRect();
-    const x = clientX - r.left, y = clientY - r.top;
-    let best = null, bestD = PICK_PX;
+    const x = clientX - r.left,
+      y = clientY - r.top;
+    let best = null,
+      bestD = PICK_PX;
     const w = new THREE.Vector3();
     figures.forEach((fig, c) => {
       for (let j = 0; j < fig.jointCount; j++) {
         const s = screenOf(fig.jointAt(j, w));
         if (!s.inFront) continue;
         const d = Math.hypot(s.x - x, s.y - y);
-        if (d < bestD) { bestD = d; best = { character: c, joint: j }; }
+        if (d < bestD) {
+          bestD = d;
+          best = { character: c, joint: j };
+        }
       }
     });
     return best;
@@ -58,7 +63,11 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
 
   function place() {
     const fig = selected && figures[selected.character];
-    if (!fig || selected.joint >= fig.jointCount) { gizmo.detach(); marker.visible = false; return; }
+    if (!fig || selected.joint >= fig.jointCount) {
+      gizmo.detach();
+      marker.visible = false;
+      return;
+    }
     if (!gizmo.dragging) fig.jointAt(selected.joint, proxy.position);
     marker.position.copy(proxy.position);
     marker.scale.setScalar(0.025 * Math.max(1, camera.position.distanceTo(proxy.position) / 4));
@@ -71,9 +80,13 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     const p = proxy.position;
     callbacks.onDragEnd?.({ ...selected, position: [p.x, p.y, p.z] });
   });
-  gizmo.addEventListener('objectChange', () => { marker.position.copy(proxy.position); });
+  gizmo.addEventListener('objectChange', () => {
+    marker.position.copy(proxy.position);
+  });
 
-  const onDown = (e) => { if (e.button === 0) down = { x: e.clientX, y: e.clientY, onGizmo: gizmo.axis !== null }; };
+  const onDown = (e) => {
+    if (e.button === 0) down = { x: e.clientX, y: e.clientY, onGizmo: gizmo.axis !== null };
+  };
   const onUp = (e) => {
     if (!down || e.button !== 0) return;
     const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
@@ -88,18 +101,40 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
 
   return {
     gizmo,
-    setCallbacks(cb) { callbacks = cb ?? {}; },
-    setFigures(list) { figures = list; place(); },
-    setSelection(sel) {
-      selected = sel && Number.isInteger(sel.character) ? { character: sel.character, joint: sel.joint } : null;
-      if (!selected) { gizmo.detach(); marker.visible = false; return; }
+    setCallbacks(cb) {
+      callbacks = cb ?? {};
+    },
+    setFigures(list) {
+      figures = list;
       place();
     },
-    get selection() { return selected; },
-    get dragging() { return gizmo.dragging; },
-    setEnabled(on) { enabled = !!on; gizmo.enabled = enabled; if (!enabled) { gizmo.detach(); marker.visible = false; } else place(); },
+    setSelection(sel) {
+      selected = sel && Number.isInteger(sel.character) ? { character: sel.character, joint: sel.joint } : null;
+      if (!selected) {
+        gizmo.detach();
+        marker.visible = false;
+        return;
+      }
+      place();
+    },
+    get selection() {
+      return selected;
+    },
+    get dragging() {
+      return gizmo.dragging;
+    },
+    setEnabled(on) {
+      enabled = !!on;
+      gizmo.enabled = enabled;
+      if (!enabled) {
+        gizmo.detach();
+        marker.visible = false;
+      } else place();
+    },
     /** Follow the joint after a frame change or a new solve (not while dragging). */
-    update() { if (selected) place(); },
+    update() {
+      if (selected) place();
+    },
     /** Screen position (CSS pixels in the canvas) of a joint, for tools and tests. */
     projectJoint(character, joint) {
       const fig = figures[character];
@@ -110,9 +145,11 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     dispose() {
       canvas.removeEventListener('pointerdown', onDown, true);
       canvas.removeEventListener('pointerup', onUp);
-      gizmo.detach(); gizmo.dispose();
+      gizmo.detach();
+      gizmo.dispose();
       scene.remove(helper, proxy, marker);
-      marker.geometry.dispose(); marker.material.dispose();
+      marker.geometry.dispose();
+      marker.material.dispose();
     },
   };
 }

@@ -24,17 +24,32 @@ export function createMeshOverlay() {
   group.visible = false;
 
   const lineGeometry = new THREE.BufferGeometry();
-  const lines = new THREE.LineSegments(lineGeometry, new THREE.LineBasicMaterial({
-    vertexColors: true, transparent: true, opacity: 0.75, depthTest: false, depthWrite: false,
-  }));
+  const lines = new THREE.LineSegments(
+    lineGeometry,
+    new THREE.LineBasicMaterial({
+      vertexColors: true,
+      transparent: true,
+      opacity: 0.75,
+      depthTest: false,
+      depthWrite: false,
+    }),
+  );
   lines.frustumCulled = false;
   lines.renderOrder = 10;
 
   const pointGeometry = new THREE.BufferGeometry();
-  const points = new THREE.Points(pointGeometry, new THREE.PointsMaterial({
-    color: 0xffffff, size: 4, sizeAttenuation: false, transparent: true, opacity: 0.9,
-    depthTest: false, depthWrite: false,
-  }));
+  const points = new THREE.Points(
+    pointGeometry,
+    new THREE.PointsMaterial({
+      color: 0xffffff,
+      size: 4,
+      sizeAttenuation: false,
+      transparent: true,
+      opacity: 0.9,
+      depthTest: false,
+      depthWrite: false,
+    }),
+  );
   points.frustumCulled = false;
   points.renderOrder = 11;
   group.add(lines, points);
@@ -51,16 +66,22 @@ export function createMeshOverlay() {
     const col = new Float32Array(Math.max(1, E) * 6);
     const tint = colors.map((c) => new THREE.Color(c).lerp(new THREE.Color(0xffffff), 0.45));
     for (let e = 0; e < E; e++) {
-      const i = edges[2 * e], k = edges[2 * e + 1];
-      const ci = vertices.characterOf[i], ck = vertices.characterOf[k];
+      const i = edges[2 * e],
+        k = edges[2 * e + 1];
+      const ci = vertices.characterOf[i],
+        ck = vertices.characterOf[k];
       const c = ci !== ck ? CROSS_COLOR : (tint[ci] ?? CROSS_COLOR);
-      c.toArray(col, 6 * e); c.toArray(col, 6 * e + 3);
+      c.toArray(col, 6 * e);
+      c.toArray(col, 6 * e + 3);
     }
     lineGeometry.setAttribute('position', new THREE.BufferAttribute(pos, 3).setUsage(THREE.DynamicDrawUsage));
     lineGeometry.setAttribute('color', new THREE.BufferAttribute(col, 3));
     lineGeometry.setDrawRange(0, 2 * E);
     const V = vertices ? vertices.count : 0;
-    pointGeometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(Math.max(1, V) * 3), 3).setUsage(THREE.DynamicDrawUsage));
+    pointGeometry.setAttribute(
+      'position',
+      new THREE.BufferAttribute(new Float32Array(Math.max(1, V) * 3), 3).setUsage(THREE.DynamicDrawUsage),
+    );
     pointGeometry.setDrawRange(0, V);
     update();
   }
@@ -77,9 +98,15 @@ export function createMeshOverlay() {
     const pos = lineGeometry.getAttribute('position');
     if (!pos) return;
     for (let e = 0; e < E; e++) {
-      const i = 3 * edges[2 * e], k = 3 * edges[2 * e + 1], o = 6 * e;
-      pos.array[o] = p[i]; pos.array[o + 1] = p[i + 1]; pos.array[o + 2] = p[i + 2];
-      pos.array[o + 3] = p[k]; pos.array[o + 4] = p[k + 1]; pos.array[o + 5] = p[k + 2];
+      const i = 3 * edges[2 * e],
+        k = 3 * edges[2 * e + 1],
+        o = 6 * e;
+      pos.array[o] = p[i];
+      pos.array[o + 1] = p[i + 1];
+      pos.array[o + 2] = p[i + 2];
+      pos.array[o + 3] = p[k];
+      pos.array[o + 4] = p[k + 1];
+      pos.array[o + 5] = p[k + 2];
     }
     pos.needsUpdate = true;
   }
@@ -88,7 +115,10 @@ export function createMeshOverlay() {
     object: group,
     /** The vertex track the edges index into, and one colour per character. */
     setVertices(v, characterColors = []) {
-      vertices = v; colors = characterColors; edges = null; rebuild();
+      vertices = v;
+      colors = characterColors;
+      edges = null;
+      rebuild();
     },
     /** Edges (vertex index pairs) to draw, or null for none. Returns the number drawn. */
     setEdges(e) {
@@ -96,12 +126,21 @@ export function createMeshOverlay() {
       rebuild();
       return edges ? edges.length >> 1 : 0;
     },
-    setFrame(f) { frame = f; update(); },
-    setVisible(on) { group.visible = !!on; },
-    get edgeCount() { return edges && vertices ? edges.length >> 1 : 0; },
+    setFrame(f) {
+      frame = f;
+      update();
+    },
+    setVisible(on) {
+      group.visible = !!on;
+    },
+    get edgeCount() {
+      return edges && vertices ? edges.length >> 1 : 0;
+    },
     dispose() {
-      lineGeometry.dispose(); lines.material.dispose();
-      pointGeometry.dispose(); points.material.dispose();
+      lineGeometry.dispose();
+      lines.material.dispose();
+      pointGeometry.dispose();
+      points.material.dispose();
     },
   };
 }

@@ -6,14 +6,26 @@ const RING = new THREE.RingGeometry(0.05, 0.075, 28).rotateX(-Math.PI / 2);
 const MAX = 64;
 
 export function createPlantsOverlay() {
-  const material = new THREE.MeshBasicMaterial({ color: 0x7dffb0, transparent: true, opacity: 0.9, depthWrite: false, side: THREE.DoubleSide });
+  const material = new THREE.MeshBasicMaterial({
+    color: 0x7dffb0,
+    transparent: true,
+    opacity: 0.9,
+    depthWrite: false,
+    side: THREE.DoubleSide,
+  });
   const rings = new THREE.InstancedMesh(RING, material, MAX);
   rings.count = 0;
   rings.frustumCulled = false;
   rings.renderOrder = 4;
   rings.visible = false;
-  let track = null, plants = [], frame = 0, floorY = 0, scratch = new Float64Array(0), shown = 0;
-  const m4 = new THREE.Matrix4(), v = new THREE.Vector3();
+  let track = null,
+    plants = [],
+    frame = 0,
+    floorY = 0,
+    scratch = new Float64Array(0),
+    shown = 0;
+  const m4 = new THREE.Matrix4(),
+    v = new THREE.Vector3();
 
   function update() {
     shown = 0;
@@ -32,11 +44,29 @@ export function createPlantsOverlay() {
 
   return {
     object: rings,
-    setTrack(t, floor = 0) { track = t; floorY = floor; update(); },
-    setPlants(list) { plants = list ?? []; update(); },
-    setFrame(f) { frame = f; update(); },
-    setVisible(on) { rings.visible = !!on; update(); },
-    get count() { return rings.visible ? shown : 0; },
-    dispose() { rings.dispose(); material.dispose(); },
+    setTrack(t, floor = 0) {
+      track = t;
+      floorY = floor;
+      update();
+    },
+    setPlants(list) {
+      plants = list ?? [];
+      update();
+    },
+    setFrame(f) {
+      frame = f;
+      update();
+    },
+    setVisible(on) {
+      rings.visible = !!on;
+      update();
+    },
+    get count() {
+      return rings.visible ? shown : 0;
+    },
+    dispose() {
+      rings.dispose();
+      material.dispose();
+    },
   };
 }

@@ -12,19 +12,30 @@ export function createPropMeshes() {
   let items = [];
   const m4 = new THREE.Matrix4();
   const clear = () => {
-    for (const it of items) { object.remove(it.mesh); it.mesh.geometry.dispose(); it.mesh.material.dispose(); }
+    for (const it of items) {
+      object.remove(it.mesh);
+      it.mesh.geometry.dispose();
+      it.mesh.material.dispose();
+    }
     items = [];
   };
   return {
     object,
-    get count() { return items.length; },
+    get count() {
+      return items.length;
+    },
     setProps(list) {
       clear();
       items = (list ?? []).map((p) => {
         const size = [0, 1, 2].map((k) => Math.max(1e-3, p.box.max[k] - p.box.min[k]));
         const geometry = new THREE.BoxGeometry(...size);
         geometry.translate(...[0, 1, 2].map((k) => 0.5 * (p.box.min[k] + p.box.max[k])));
-        const material = new THREE.MeshStandardMaterial({ color: COLORS[p.kind] ?? COLORS.moving, roughness: 0.7, transparent: true, opacity: 0.8 });
+        const material = new THREE.MeshStandardMaterial({
+          color: COLORS[p.kind] ?? COLORS.moving,
+          roughness: 0.7,
+          transparent: true,
+          opacity: 0.8,
+        });
         const mesh = new THREE.Mesh(geometry, material);
         mesh.name = `prop-${p.name}`;
         mesh.castShadow = true;
@@ -35,8 +46,26 @@ export function createPropMeshes() {
     },
     setFrame(frame) {
       for (const it of items) {
-        const f = Math.min(it.frames - 1, Math.max(0, Math.round(frame))) * 12, q = it.poses;
-        m4.set(q[f], q[f + 1], q[f + 2], q[f + 9], q[f + 3], q[f + 4], q[f + 5], q[f + 10], q[f + 6], q[f + 7], q[f + 8], q[f + 11], 0, 0, 0, 1);
+        const f = Math.min(it.frames - 1, Math.max(0, Math.round(frame))) * 12,
+          q = it.poses;
+        m4.set(
+          q[f],
+          q[f + 1],
+          q[f + 2],
+          q[f + 9],
+          q[f + 3],
+          q[f + 4],
+          q[f + 5],
+          q[f + 10],
+          q[f + 6],
+          q[f + 7],
+          q[f + 8],
+          q[f + 11],
+          0,
+          0,
+          0,
+          1,
+        );
         it.mesh.matrix.copy(m4);
         it.mesh.matrixWorldNeedsUpdate = true;
       }

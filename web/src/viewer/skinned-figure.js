@@ -23,7 +23,9 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
   joints.forEach((j, t) => (j.parent < 0 ? group.add(bones[t]) : bones[j.parent].add(bones[t])));
   const rest = bones.map((b) => ({ p: b.position.clone(), q: b.quaternion.clone() }));
 
-  let skinned = null, material = null, capsules = null;
+  let skinned = null,
+    material = null,
+    capsules = null;
   if (mesh) {
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(mesh.positions, 3));
@@ -45,7 +47,8 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
     group.add(skinned);
   }
 
-  let motion = null, current = 0;
+  let motion = null,
+    current = 0;
   const parents = Int32Array.from(joints, (j) => j.parent);
   const jointNames = joints.map((j) => j.name);
 
@@ -53,7 +56,10 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
     current = frame;
     if (!motion) return;
     const f = Math.max(0, Math.min(motion.frames - 1, frame | 0));
-    if (capsules) { capsules.setFrame(f); return; }
+    if (capsules) {
+      capsules.setFrame(f);
+      return;
+    }
     for (let t = 0; t < J; t++) {
       bones[t].quaternion.fromArray(motion.quaternions, (f * J + t) * 4);
       if (t === motion.hips) bones[t].position.fromArray(motion.hipsLocal, f * 3);
@@ -67,28 +73,45 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
   function setMotion(next) {
     motion = next;
     if (!skinned) {
-      if (capsules) { group.remove(capsules.object); capsules.dispose(); capsules = null; }
+      if (capsules) {
+        group.remove(capsules.object);
+        capsules.dispose();
+        capsules = null;
+      }
       if (next) {
         const frames = Float32Array.from(next.world);
         capsules = createCapsuleFigure({ name, color, jointNames, parents, frames, frameCount: next.frames });
         group.add(capsules.object);
       }
     }
-    if (!next) bones.forEach((b, t) => { b.position.copy(rest[t].p); b.quaternion.copy(rest[t].q); });
+    if (!next)
+      bones.forEach((b, t) => {
+        b.position.copy(rest[t].p);
+        b.quaternion.copy(rest[t].q);
+      });
     setFrame(current);
   }
 
   const v = new THREE.Vector3();
   /** The posed joints' screen rectangle in CSS pixels ({ x, y, width, height }), for tools and tests. */
   function screenBox(camera, canvas) {
-    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-    const w = canvas.clientWidth, h = canvas.clientHeight;
+    let x0 = Infinity,
+      y0 = Infinity,
+      x1 = -Infinity,
+      y1 = -Infinity;
+    const w = canvas.clientWidth,
+      h = canvas.clientHeight;
     const f = motion ? Math.max(0, Math.min(motion.frames - 1, current | 0)) : 0;
     for (let t = 0; t < J; t++) {
-      if (capsules) v.fromArray(motion.world, (f * J + t) * 3); else bones[t].getWorldPosition(v);
+      if (capsules) v.fromArray(motion.world, (f * J + t) * 3);
+      else bones[t].getWorldPosition(v);
       v.project(camera);
-      const px = (v.x * 0.5 + 0.5) * w, py = (0.5 - v.y * 0.5) * h;
-      x0 = Math.min(x0, px); y0 = Math.min(y0, py); x1 = Math.max(x1, px); y1 = Math.max(y1, py);
+      const px = (v.x * 0.5 + 0.5) * w,
+        py = (0.5 - v.y * 0.5) * h;
+      x0 = Math.min(x0, px);
+      y0 = Math.min(y0, py);
+      x1 = Math.max(x1, px);
+      y1 = Math.max(y1, py);
     }
     const pad = 0.12 * Math.max(x1 - x0, y1 - y0);
     return { x: x0 - pad, y: y0 - pad, width: x1 - x0 + 2 * pad, height: y1 - y0 + 2 * pad };
@@ -108,8 +131,18 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
   }
 
   return {
-    object: group, setFrame, setMotion, screenBox, bounds, dispose,
-    hasMesh: !!skinned, get playing() { return !!motion; },
-    setVisible(on) { group.visible = !!on; },
+    object: group,
+    setFrame,
+    setMotion,
+    screenBox,
+    bounds,
+    dispose,
+    hasMesh: !!skinned,
+    get playing() {
+      return !!motion;
+    },
+    setVisible(on) {
+      group.visible = !!on;
+    },
   };
 }

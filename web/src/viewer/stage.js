@@ -60,7 +60,8 @@ export function createStage(scene) {
       const flat = new THREE.Vector3(toCamera.x, 0, toCamera.z);
       if (flat.lengthSq() < 1e-6) flat.set(0, 0, 1);
       flat.normalize().applyAxisAngle(new THREE.Vector3(0, 1, 0), THREE.MathUtils.degToRad(40));
-      const up = Math.sin(THREE.MathUtils.degToRad(55)), out = Math.cos(THREE.MathUtils.degToRad(55));
+      const up = Math.sin(THREE.MathUtils.degToRad(55)),
+        out = Math.cos(THREE.MathUtils.degToRad(55));
       lightDir.set(flat.x * out, up, flat.z * out);
       rimDir.set(-flat.x * 0.8, 0.45, -flat.z * 0.8).normalize();
     }
@@ -68,8 +69,12 @@ export function createStage(scene) {
     key.target.position.copy(center);
     key.position.copy(center).addScaledVector(lightDir, radius * 3);
     const cam = key.shadow.camera;
-    cam.left = -radius; cam.right = radius; cam.top = radius; cam.bottom = -radius;
-    cam.near = 0.1; cam.far = radius * 6;
+    cam.left = -radius;
+    cam.right = radius;
+    cam.top = radius;
+    cam.bottom = -radius;
+    cam.near = 0.1;
+    cam.far = radius * 6;
     cam.updateProjectionMatrix();
     // Whole metres keep the 1 m texture cells on whole-metre world coordinates.
     ground.position.x = Math.round(center.x);
@@ -77,19 +82,26 @@ export function createStage(scene) {
   }
 
   function dispose() {
-    ground.geometry.dispose(); ground.material.dispose(); gridTexture.dispose();
+    ground.geometry.dispose();
+    ground.material.dispose();
+    gridTexture.dispose();
     key.shadow.map?.dispose();
   }
 
   return {
     fitTo,
     /** Sharper grid at grazing angles (call once the renderer is known). */
-    setMaxAnisotropy(n) { gridTexture.anisotropy = Math.min(8, n); gridTexture.needsUpdate = true; },
+    setMaxAnisotropy(n) {
+      gridTexture.anisotropy = Math.min(8, n);
+      gridTexture.needsUpdate = true;
+    },
     dispose,
   };
 }
 
-function hex(c) { return `#${c.toString(16).padStart(6, '0')}`; }
+function hex(c) {
+  return `#${c.toString(16).padStart(6, '0')}`;
+}
 
 /** One 1 m grid cell: ground colour, minor lines every 20 cm, a major line on the border. */
 function makeGridTexture() {
@@ -105,8 +117,10 @@ function makeGridTexture() {
     g.fillRect(0, k * 100 - 1, size, 2);
   }
   g.fillStyle = hex(STAGE_COLORS.gridMajor);
-  g.fillRect(0, 0, 3, size); g.fillRect(size - 3, 0, 3, size);
-  g.fillRect(0, 0, size, 3); g.fillRect(0, size - 3, size, 3);
+  g.fillRect(0, 0, 3, size);
+  g.fillRect(size - 3, 0, 3, size);
+  g.fillRect(0, 0, size, 3);
+  g.fillRect(0, size - 3, size, 3);
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
   texture.wrapS = texture.wrapT = THREE.RepeatWrapping;

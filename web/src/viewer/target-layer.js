@@ -15,9 +15,17 @@ export function createTargetLayer() {
   object.add(ghostGroup);
   let figures = []; // per character: skinned figure | null
   let ghosts = []; // per character: capsule figure | null
-  let showTargets = true, showGhosts = true, frame = 0;
+  let showTargets = true,
+    showGhosts = true,
+    frame = 0;
 
-  const clearAll = (list, group) => list.forEach((f) => { if (f) { group.remove(f.object); f.dispose(); } });
+  const clearAll = (list, group) =>
+    list.forEach((f) => {
+      if (f) {
+        group.remove(f.object);
+        f.dispose();
+      }
+    });
 
   return {
     object,
@@ -25,7 +33,12 @@ export function createTargetLayer() {
     setTargets(list) {
       clearAll(figures, object);
       figures = (list ?? []).map((t) => (t ? createSkinnedFigure(t) : null));
-      figures.forEach((f) => { if (f) { object.add(f.object); f.setFrame(frame); } });
+      figures.forEach((f) => {
+        if (f) {
+          object.add(f.object);
+          f.setFrame(frame);
+        }
+      });
       this.apply();
     },
     /** [motion | null] per character (skinned-figure.js setMotion). */
@@ -38,12 +51,16 @@ export function createTargetLayer() {
       clearAll(ghosts, ghostGroup);
       ghosts = (list ?? []).map((g) => {
         if (!g) return null;
-        const fig = createCapsuleFigure({ ...g, color: '#d9dee8', frames: g.positions, frameCount: 1 },
-          { opacity: 0.45, castShadow: false });
+        const fig = createCapsuleFigure(
+          { ...g, color: '#d9dee8', frames: g.positions, frameCount: 1 },
+          { opacity: 0.45, castShadow: false },
+        );
         fig.setJointColors(g.colors ?? null);
         return fig;
       });
-      ghosts.forEach((g) => { if (g) ghostGroup.add(g.object); });
+      ghosts.forEach((g) => {
+        if (g) ghostGroup.add(g.object);
+      });
       this.apply();
     },
     setLayers({ targets, restGhost }) {
@@ -51,15 +68,24 @@ export function createTargetLayer() {
       if (restGhost !== undefined) showGhosts = !!restGhost;
       this.apply();
     },
-    setFrame(f) { frame = f; figures.forEach((x) => x?.setFrame(f)); },
+    setFrame(f) {
+      frame = f;
+      figures.forEach((x) => x?.setFrame(f));
+    },
     /** Is character i drawn as its target now (its capsules are then hidden)? */
-    replaces(i) { return showTargets && !!figures[i]?.playing; },
+    replaces(i) {
+      return showTargets && !!figures[i]?.playing;
+    },
     apply() {
       figures.forEach((f, i) => f?.setVisible(this.replaces(i)));
       ghosts.forEach((g, i) => g?.setVisible(showGhosts && !this.replaces(i)));
     },
-    screenBox(i, camera, canvas) { return this.replaces(i) ? figures[i].screenBox(camera, canvas) : null; },
-    bounds(i) { return figures[i]?.playing ? figures[i].bounds() : null; },
+    screenBox(i, camera, canvas) {
+      return this.replaces(i) ? figures[i].screenBox(camera, canvas) : null;
+    },
+    bounds(i) {
+      return figures[i]?.playing ? figures[i].bounds() : null;
+    },
     info() {
       const shown = figures.map((_, i) => this.replaces(i));
       return {
@@ -68,6 +94,11 @@ export function createTargetLayer() {
         targetGhosts: ghosts.filter((g, i) => g && showGhosts && !shown[i]).length,
       };
     },
-    dispose() { clearAll(figures, object); clearAll(ghosts, ghostGroup); figures = []; ghosts = []; },
+    dispose() {
+      clearAll(figures, object);
+      clearAll(ghosts, ghostGroup);
+      figures = [];
+      ghosts = [];
+    },
   };
 }

@@ -32,7 +32,12 @@ import { createPropMeshes } from './prop-meshes.js';
 const GHOST_COLOR = '#d9dee8';
 
 export function createViewer(canvas, { onRender } = {}) {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance', preserveDrawingBuffer: false });
+  const renderer = new THREE.WebGLRenderer({
+    canvas,
+    antialias: true,
+    powerPreference: 'high-performance',
+    preserveDrawingBuffer: false,
+  });
   renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
   renderer.shadowMap.enabled = true;
   renderer.shadowMap.type = THREE.PCFShadowMap;
@@ -56,8 +61,12 @@ export function createViewer(canvas, { onRender } = {}) {
   controls.target.set(0, 0.9, 0);
   controls.addEventListener('change', requestRender);
   let userMovedCamera = false; // until then, resizing re-frames the characters
-  controls.addEventListener('start', () => { userMovedCamera = true; });
-  joints.gizmo.addEventListener('dragging-changed', (e) => { controls.enabled = !e.value; });
+  controls.addEventListener('start', () => {
+    userMovedCamera = true;
+  });
+  joints.gizmo.addEventListener('dragging-changed', (e) => {
+    controls.enabled = !e.value;
+  });
 
   const figuresGroup = new THREE.Group();
   const ghostGroup = new THREE.Group();
@@ -71,7 +80,15 @@ export function createViewer(canvas, { onRender } = {}) {
 
   let figures = [];
   let ghosts = [];
-  let layers = { mesh: false, ghost: false, capsules: false, plants: false, balance: false, targets: true, restGhost: true };
+  let layers = {
+    mesh: false,
+    ghost: false,
+    capsules: false,
+    plants: false,
+    balance: false,
+    targets: true,
+    restGhost: true,
+  };
   let follow = false;
   let followAnchor = null;
   let frame = 0;
@@ -91,7 +108,8 @@ export function createViewer(canvas, { onRender } = {}) {
   }
 
   function resize() {
-    const w = canvas.clientWidth, h = canvas.clientHeight;
+    const w = canvas.clientWidth,
+      h = canvas.clientHeight;
     if (!w || !h) return;
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
@@ -113,7 +131,8 @@ export function createViewer(canvas, { onRender } = {}) {
 
   function pairCentre() {
     if (!figures.length) return null;
-    const c = new THREE.Vector3(), t = new THREE.Vector3();
+    const c = new THREE.Vector3(),
+      t = new THREE.Vector3();
     for (const f of figures) c.add(f.centroidAt(frame, t));
     return c.multiplyScalar(1 / figures.length).setY(0);
   }
@@ -130,12 +149,20 @@ export function createViewer(canvas, { onRender } = {}) {
   }
 
   // a character drawn as its target hides its capsules
-  function showFigures() { figures.forEach((f, i) => f.setVisible(!targets.replaces(i))); }
+  function showFigures() {
+    figures.forEach((f, i) => f.setVisible(!targets.replaces(i)));
+  }
 
   function setCharacters(characters) {
-    for (const f of figures) { figuresGroup.remove(f.object); f.dispose(); }
+    for (const f of figures) {
+      figuresGroup.remove(f.object);
+      f.dispose();
+    }
     figures = (characters ?? []).map((c) => createCapsuleFigure(c));
-    for (const f of figures) { figuresGroup.add(f.object); f.setFrame(frame); }
+    for (const f of figures) {
+      figuresGroup.add(f.object);
+      f.setFrame(frame);
+    }
     joints.setFigures(figures);
     userMovedCamera = false;
     resize();
@@ -151,7 +178,10 @@ export function createViewer(canvas, { onRender } = {}) {
     for (const fig of figures) fig.setFrame(f);
     for (const g of ghosts) g.setFrame(f);
     targets.setFrame(f);
-    mesh.setFrame(f); capsules.setFrame(f); plants.setFrame(f); balance.setFrame(f);
+    mesh.setFrame(f);
+    capsules.setFrame(f);
+    plants.setFrame(f);
+    balance.setFrame(f);
     applyFollow();
     joints.update();
     requestRender();
@@ -163,57 +193,127 @@ export function createViewer(canvas, { onRender } = {}) {
   return {
     setCharacters,
     /** The props: [{ name, kind, box, poses (12 per solver frame) }]. */
-    setProps(list) { propMeshes.setProps(list); propMeshes.setFrame(frame); requestRender(); },
+    setProps(list) {
+      propMeshes.setProps(list);
+      propMeshes.setFrame(frame);
+      requestRender();
+    },
     setFrame,
     /** New motion for the current figures (same skeletons): [frames per character]. */
     setCharacterFrames(list) {
-      figures.forEach((f, i) => { if (list?.[i]) f.setFrames(list[i]); });
+      figures.forEach((f, i) => {
+        if (list?.[i]) f.setFrames(list[i]);
+      });
       joints.update();
       requestRender();
     },
     /** The original motion as translucent figures ([{ parents, jointNames, frames, frameCount }] or null). */
     setGhost(characters) {
-      for (const g of ghosts) { ghostGroup.remove(g.object); g.dispose(); }
-      ghosts = (characters ?? []).map((c) => createCapsuleFigure({ ...c, color: GHOST_COLOR }, { opacity: 0.3, castShadow: false, radiusScale: 1.02 }));
-      for (const g of ghosts) { ghostGroup.add(g.object); g.setFrame(frame); }
+      for (const g of ghosts) {
+        ghostGroup.remove(g.object);
+        g.dispose();
+      }
+      ghosts = (characters ?? []).map((c) =>
+        createCapsuleFigure({ ...c, color: GHOST_COLOR }, { opacity: 0.3, castShadow: false, radiusScale: 1.02 }),
+      );
+      for (const g of ghosts) {
+        ghostGroup.add(g.object);
+        g.setFrame(frame);
+      }
       ghostGroup.visible = layers.ghost;
       requestRender();
     },
     /** Back to the automatic view of the whole clip. */
-    frameCamera() { userMovedCamera = false; frameCamera(); },
-    setFollow(on) { follow = !!on; followAnchor = pairCentre(); requestRender(); },
+    frameCamera() {
+      userMovedCamera = false;
+      frameCamera();
+    },
+    setFollow(on) {
+      follow = !!on;
+      followAnchor = pairCentre();
+      requestRender();
+    },
     /** The vertex track the overlays draw from: { count, characterOf, positionsAt }. */
     setTrack(track, colors = [], floorY = 0) {
-      mesh.setVertices(track, colors); mesh.setFrame(frame);
-      capsules.setTrack(track); plants.setTrack(track, floorY); balance.setTrack(track, floorY);
+      mesh.setVertices(track, colors);
+      mesh.setFrame(frame);
+      capsules.setTrack(track);
+      plants.setTrack(track, floorY);
+      balance.setTrack(track, floorY);
       requestRender();
     },
     /** Backwards-compatible name for setTrack. */
-    setMeshVertices(track, colors = []) { mesh.setVertices(track, colors); mesh.setFrame(frame); requestRender(); },
+    setMeshVertices(track, colors = []) {
+      mesh.setVertices(track, colors);
+      mesh.setFrame(frame);
+      requestRender();
+    },
     /** Edges as vertex index pairs (Uint32Array) or null. Returns how many are drawn. */
-    setMeshEdges(edges) { const n = mesh.setEdges(edges); mesh.setFrame(frame); requestRender(); return n; },
-    setMeshVisible(on) { layers = { ...layers, mesh: !!on }; mesh.setVisible(on); requestRender(); },
-    setBones(bones) { capsules.setBones(bones); capsules.setFrame(frame); requestRender(); },
-    setPlants(list) { plants.setPlants(list); balance.setPlants(list); requestRender(); },
-    setBodies(bodies) { balance.setBodies(bodies); balance.setFrame(frame); requestRender(); },
+    setMeshEdges(edges) {
+      const n = mesh.setEdges(edges);
+      mesh.setFrame(frame);
+      requestRender();
+      return n;
+    },
+    setMeshVisible(on) {
+      layers = { ...layers, mesh: !!on };
+      mesh.setVisible(on);
+      requestRender();
+    },
+    setBones(bones) {
+      capsules.setBones(bones);
+      capsules.setFrame(frame);
+      requestRender();
+    },
+    setPlants(list) {
+      plants.setPlants(list);
+      balance.setPlants(list);
+      requestRender();
+    },
+    setBodies(bodies) {
+      balance.setBodies(bodies);
+      balance.setFrame(frame);
+      requestRender();
+    },
     /** The performers' target characters: [{ name, color, joints, mesh } | null] per character. */
-    setTargets(list) { targets.setTargets(list); showFigures(); requestRender(); },
+    setTargets(list) {
+      targets.setTargets(list);
+      showFigures();
+      requestRender();
+    },
     /** Their motion: [{ frames, quaternions, hipsLocal, world, hips } | null] per character. */
-    setTargetMotions(list) { targets.setMotions(list); targets.setFrame(frame); showFigures(); requestRender(); },
+    setTargetMotions(list) {
+      targets.setMotions(list);
+      targets.setFrame(frame);
+      showFigures();
+      requestRender();
+    },
     /** Their rest poses over the capture: [{ jointNames, parents, positions, colors } | null]. */
-    setTargetGhosts(list) { targets.setGhosts(list); requestRender(); },
+    setTargetGhosts(list) {
+      targets.setGhosts(list);
+      requestRender();
+    },
     /** Colours per joint of the capture figures (the mapped chains), or null per character. */
-    setSourceColors(list) { figures.forEach((f, i) => f.setJointColors(list?.[i] ?? null)); requestRender(); },
+    setSourceColors(list) {
+      figures.forEach((f, i) => f.setJointColors(list?.[i] ?? null));
+      requestRender();
+    },
     /** The screen rectangle (CSS pixels) of character i's target as drawn now, or null. */
-    targetScreenBox(i) { return targets.screenBox(i, camera, canvas); },
+    targetScreenBox(i) {
+      return targets.screenBox(i, camera, canvas);
+    },
     setLayers(next) {
       layers = { ...layers, ...next };
-      targets.setLayers(layers); showFigures();
+      targets.setLayers(layers);
+      showFigures();
       mesh.setVisible(layers.mesh);
       ghostGroup.visible = !!layers.ghost;
-      capsules.setVisible(layers.capsules); capsules.setFrame(frame);
-      plants.setVisible(layers.plants); plants.setFrame(frame);
-      balance.setVisible(layers.balance); balance.setFrame(frame);
+      capsules.setVisible(layers.capsules);
+      capsules.setFrame(frame);
+      plants.setVisible(layers.plants);
+      plants.setFrame(frame);
+      balance.setVisible(layers.balance);
+      balance.setFrame(frame);
       requestRender();
     },
     /** Joint picking and the gizmo: { enabled, selection, onSelect, onDragEnd }. */
@@ -223,7 +323,9 @@ export function createViewer(canvas, { onRender } = {}) {
       joints.setSelection(enabled ? selection : null);
       requestRender();
     },
-    projectJoint(character, joint) { return joints.projectJoint(character, joint); },
+    projectJoint(character, joint) {
+      return joints.projectJoint(character, joint);
+    },
     info() {
       return {
         characters: figures.length,
@@ -248,7 +350,10 @@ export function createViewer(canvas, { onRender } = {}) {
       for (const f of figures) f.dispose();
       for (const g of ghosts) g.dispose();
       targets.dispose();
-      mesh.dispose(); capsules.dispose(); plants.dispose(); balance.dispose();
+      mesh.dispose();
+      capsules.dispose();
+      plants.dispose();
+      balance.dispose();
       stage.dispose();
       renderer.dispose();
     },
