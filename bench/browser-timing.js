@@ -1,14 +1,8 @@
 // Times on-the-fly retargeting in headless Chromium: serves web/src, core and public/wasm with the
 // isolation headers, loads a solver input, solves once (warm-up), changes the scale and times
 // Lv0, the first window and the whole run as the page sees them.
-import fs from 'node:fs';
-import http from 'node:http';
-import path from 'node:path';
-import { chromium } from 'playwright-core';
-import { repoRoot } from '../tests/data-dir.js';
-import { encodeSolverInput } from '../core/solver/solver-input.js';
+import { withSolverPage } from './solver-page.js';
 
-const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm' };
 const PAGE_JS = `
 import { createSolverClient } from '/src/solver/solver-client.js';
 import { settingsText } from '/core/solver/solver-input.js';
@@ -44,62 +38,9 @@ window.pageReady = true;
 `;
 
 export async function browserTiming(input, settings) {
-  const scene = Buffer.from(encodeSolverInput(input));
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://x').pathname;
-    const headers = {
-      'Cross-Origin-Opener-Policy': 'same-origin',
-      'Cross-Origin-Embedder-Policy': 'require-corp',
-      'Cache-Control': 'no-store',
-    };
-    if (url === '/') {
-      res.writeHead(200, { ...headers, 'Content-Type': 'text/html' });
-      res.end('<script type="module" src="/page.js"></script>');
-      return;
-    }
-    if (url === '/page.js') {
-      res.writeHead(200, { ...headers, 'Content-Type': 'text/javascript' });
-      res.end(PAGE_JS);
-      return;
-    }
-    if (url === '/scene.bin') {
-      res.writeHead(200, { ...headers, 'Content-Type': 'application/octet-stream' });
-      res.end(scene);
-      return;
-    }
-    let file = null;
-    if (url.startsWith('/wasm/')) file = path.join(repoRoot, 'public', url);
-    else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
-    else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
-    if (!file || !fs.existsSync(file)) {
-      res.writeHead(404, headers);
-      res.end();
-      return;
-    }
-    res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
-    res.end(fs.readFileSync(file));
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
-  try {
-    const page = await browser.newPage();
-    await page.goto(`http://127.0.0.1:${server.address().port}/`);
-    await page.waitForFunction(() => window.pageReady === true);
+  return withSolverPage(input, PAGE_JS, async (page) => {
     const t = await page.evaluate(([s, f, fps]) => window.time(s, f, fps), [settings, input.frames, input.fps]);
     if (t.error) throw new Error(t.error);
     return t;
-  } finally {
-    await browser.close();
-    server.close();
-  }
+  });
 }

@@ -4,14 +4,9 @@
 // first shows a preview and a solved window, and when the whole take is done. Chromium's
 // memory (the proportional set size of every process of the browser) is sampled while it runs.
 import fs from 'node:fs';
-import http from 'node:http';
-import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { chromium } from 'playwright-core';
-import { repoRoot } from '../tests/data-dir.js';
-import { encodeSolverInput } from '../core/solver/solver-input.js';
+import { withSolverPage } from './solver-page.js';
 
-const TYPES = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.wasm': 'application/wasm' };
 const PAGE_JS = `
 import { createSolverClient } from '/src/solver/solver-client.js';
 import { settingsText } from '/core/solver/solver-input.js';
@@ -78,57 +73,6 @@ function treeRssMiB(rootPid = process.pid) {
 }
 
 export async function longBrowserTiming(input, settings, playhead) {
-  const scene = Buffer.from(encodeSolverInput(input));
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://x').pathname;
-    const headers = {
-      'Cross-Origin-Opener-Policy': 'same-origin',
-      'Cross-Origin-Embedder-Policy': 'require-corp',
-      'Cache-Control': 'no-store',
-    };
-    if (url === '/') {
-      res.writeHead(200, { ...headers, 'Content-Type': 'text/html' });
-      res.end('<script type="module" src="/page.js"></script>');
-      return;
-    }
-    if (url === '/page.js') {
-      res.writeHead(200, { ...headers, 'Content-Type': 'text/javascript' });
-      res.end(PAGE_JS);
-      return;
-    }
-    if (url === '/scene.bin') {
-      res.writeHead(200, { ...headers, 'Content-Type': 'application/octet-stream' });
-      res.end(scene);
-      return;
-    }
-    let file = null;
-    if (url.startsWith('/wasm/'))
-      file = path.join(
-        process.env.DUET_WASM_DIR ? path.dirname(process.env.DUET_WASM_DIR) : path.join(repoRoot, 'public'),
-        url,
-      );
-    else if (url.startsWith('/src/')) file = path.join(repoRoot, 'web', url);
-    else if (url.startsWith('/core/')) file = path.join(repoRoot, url);
-    if (!file || !fs.existsSync(file)) {
-      res.writeHead(404, headers);
-      res.end();
-      return;
-    }
-    res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] || 'application/octet-stream' });
-    res.end(fs.readFileSync(file));
-  });
-  await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
   let peakMiB = 0;
   const sampler = setInterval(() => {
     try {
@@ -138,17 +82,14 @@ export async function longBrowserTiming(input, settings, playhead) {
     }
   }, 100);
   try {
-    const page = await browser.newPage();
-    await page.goto(`http://127.0.0.1:${server.address().port}/`);
-    await page.waitForFunction(() => window.pageReady === true);
-    const idleMiB = treeRssMiB();
-    const t = await page.evaluate(([s, p]) => window.time(s, p), [settings, playhead]);
-    if (t.cold.error || t.warm.error) throw new Error(t.cold.error || t.warm.error);
-    peakMiB = Math.max(peakMiB, treeRssMiB());
-    return { ...t, peakMiB, idleMiB };
+    return await withSolverPage(input, PAGE_JS, async (page) => {
+      const idleMiB = treeRssMiB();
+      const t = await page.evaluate(([s, p]) => window.time(s, p), [settings, playhead]);
+      if (t.cold.error || t.warm.error) throw new Error(t.cold.error || t.warm.error);
+      peakMiB = Math.max(peakMiB, treeRssMiB());
+      return { ...t, peakMiB, idleMiB };
+    });
   } finally {
     clearInterval(sampler);
-    await browser.close();
-    server.close();
   }
 }
