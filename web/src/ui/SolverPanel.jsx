@@ -189,21 +189,6 @@ function SolverPanelView({ settings, dispatch, disabled }) {
             onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)}
           />
         ))}
-        {WEIGHTS.map((s) => {
-          const k = s.key.slice(2);
-          return (
-            <NumberField
-              key={k}
-              label={`${s.ui.label} weight`}
-              value={settings.weights[k]}
-              min={s.min}
-              max={s.ui.max}
-              step="any"
-              disabled={disabled}
-              onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)}
-            />
-          );
-        })}
         <button
           type="button"
           className="small-button"
