@@ -19,7 +19,8 @@
 /** Frames a posture edit fades in and out over (the editor's new edits, the engine's default). */
 export const EDIT_FADE_FRAMES = 10;
 
-const weight = (name, def, label, help, ui = true) => ({
+// hint: the editor's one line of help beside the field (the weight is shown there), or false (it is not)
+const weight = (name, def, label, help, hint = false) => ({
   key: `w.${name}`,
   type: 'number',
   default: def,
@@ -29,7 +30,7 @@ const weight = (name, def, label, help, ui = true) => ({
   help,
   cpp: `weights.${name}`,
   js: `weights.${name}`,
-  ...(ui ? { ui: { label, max: 1000 } } : {}),
+  ...(hint ? { ui: { label, max: 1000, hint } } : {}),
 });
 
 export const SETTINGS = [
@@ -41,7 +42,7 @@ export const SETTINGS = [
     choices: { mr: 'Multiresolution (MR)', sp: 'Spacetime (SP)' },
     cpp: { field: 'method', enum: { mr: 'Method::MR', sp: 'Method::SP' } },
     cli: { name: 'method' },
-    ui: { label: 'Method' },
+    ui: { label: 'Method', hint: 'MR solves keyframes first, then windows between them; SP the whole clip at once' },
   },
   {
     key: 'solver',
@@ -51,7 +52,7 @@ export const SETTINGS = [
     choices: { lg: 'Local-global (fast)', gn: 'Gauss-Newton (precise, 10-50x slower)' },
     cpp: { field: 'solver', enum: { lg: 'Solver::LocalGlobal', gn: 'Solver::GaussNewton' } },
     cli: { name: 'solver' },
-    ui: { label: 'Solver' },
+    ui: { label: 'Solver', hint: 'Local-global is fast; Gauss-Newton reaches lower errors, slowly' },
   },
   {
     key: 'backtracking',
@@ -80,7 +81,7 @@ export const SETTINGS = [
     cpp: 'spIterations',
     help: 'SP iterations',
     cli: { name: 'iterations' },
-    ui: { label: 'SP iterations', max: 200 },
+    ui: { label: 'SP iterations', max: 200, hint: 'Iterations on the whole clip' },
   },
   {
     key: 'lv0',
@@ -92,7 +93,7 @@ export const SETTINGS = [
     cpp: 'lv0Iterations',
     help: 'MR iterations on the keyframes (Lv0)',
     cli: { name: 'lv0' },
-    ui: { label: 'Lv0 iterations', max: 200 },
+    ui: { label: 'Lv0 iterations', max: 200, hint: 'Iterations on the keyframes (the coarse level)' },
   },
   {
     key: 'lv1',
@@ -104,7 +105,7 @@ export const SETTINGS = [
     cpp: 'lv1Iterations',
     help: 'MR iterations per window between keyframes (Lv1)',
     cli: { name: 'lv1' },
-    ui: { label: 'Lv1 iterations', max: 200 },
+    ui: { label: 'Lv1 iterations', max: 200, hint: 'Iterations on each window between keyframes' },
   },
   {
     key: 'morphFraction',
@@ -128,7 +129,10 @@ export const SETTINGS = [
       enum: { fd: 'KeyframeMethod::FrameDecimation', cs: 'KeyframeMethod::CurveSimplification' },
     },
     cli: { name: 'keyframe-method' },
-    ui: { label: 'Keyframe method' },
+    ui: {
+      label: 'Keyframe method',
+      hint: 'How keyframes are picked: every few frames (FD) or where the motion turns (CS)',
+    },
   },
   {
     key: 'keyframes',
@@ -140,7 +144,7 @@ export const SETTINGS = [
     cpp: 'keyframeCount',
     help: 'keyframe count (0: as few as the maximum gap allows)',
     cli: { name: 'keyframes', min: 2, help: 'keyframe count', defaultText: 'none: --max-gap decides' },
-    ui: { label: 'Keyframe count', min: 2, max: 2000, default: 20 },
+    ui: { label: 'Keyframe count', min: 2, max: 2000, default: 20, hint: 'More keyframes: slower Lv0, closer result' },
   },
   {
     key: 'maxGap',
@@ -152,7 +156,7 @@ export const SETTINGS = [
     cpp: 'maxGap',
     help: 'the widest gap between keyframes',
     cli: { name: 'max-gap' },
-    ui: { label: 'Maximum gap (frames)', max: 200 },
+    ui: { label: 'Maximum gap (frames)', max: 200, hint: 'Frames between keyframes at most' },
   },
   {
     key: 'lv0Chunk',
@@ -182,7 +186,7 @@ export const SETTINGS = [
     cpp: 'collisions',
     help: 'capsule collisions between the bodies',
     cli: { name: 'no-collisions', negate: true, help: 'switch capsule collisions off' },
-    ui: { label: 'Collisions' },
+    ui: { label: 'Collisions', hint: 'keep the bodies from passing through each other' },
   },
   {
     key: 'balance',
@@ -191,7 +195,7 @@ export const SETTINGS = [
     cpp: 'balance',
     help: 'keep each centre of gravity over its support polygon',
     cli: { name: 'balance' },
-    ui: { label: 'Balance constraint' },
+    ui: { label: 'Balance constraint', hint: 'keep each centre of gravity over its feet' },
   },
   {
     key: 'cleanFootSkate',
@@ -203,7 +207,10 @@ export const SETTINGS = [
       name: 'clean-foot-skate',
       help: "hold planted feet still at their phase's mean (removes the input's own skate)",
     },
-    ui: { label: 'Clean foot skate' },
+    ui: {
+      label: 'Clean foot skate',
+      hint: "planted feet held still, the input's own skate removed (off: feet follow the input)",
+    },
   },
   {
     key: 'rotationInvariant',
@@ -240,17 +247,59 @@ export const SETTINGS = [
     cpp: 'playhead',
     help: 'Lv1 windows are scheduled from this frame, in playback order',
   },
-  weight('laplacian', 0.05, 'Laplacian', 'Laplacian deformation energy (the paper leaves its scale open)'),
+  weight(
+    'laplacian',
+    0.05,
+    'Laplacian',
+    'Laplacian deformation energy (the paper leaves its scale open)',
+    "keeps the interaction mesh's local shape (the paper's main term)",
+  ),
   // 0.2 (the paper's) -> 15: measured from the naive retarget, it holds the input's detail at the scaled size (detail
   // kept at +-20 % 0.83-0.84 -> 0.91-0.92 on the tuning takes 18_01, 22_12; wasm/BENCHMARKS.md, "Fidelity, second part")
-  weight('acceleration', 15, 'Acceleration', 'acceleration of the displacement from the naive retarget (paper: 0.2)'),
-  weight('velocity', 0.3, 'Velocity', 'velocity of the displacement: holds the low-frequency drift'),
-  weight('bone', 4, 'Bone length', 'bone lengths (paper: 4)'),
-  weight('collision', 5, 'Collision', 'capsule interpenetration (paper: 5)'),
-  weight('balance', 5, 'Balance', 'centre of gravity over the support polygon (paper: 5)'),
-  weight('position', 0.02, 'Position (layout)', 'morph targets (root layout), scaled with the Laplacian'),
-  weight('contact', 60, 'Contact', 'distance of close inter-character pairs'),
-  weight('edit', 4, 'Posture edit', "user posture edits (an edit's own weight overrides it)"),
+  weight(
+    'acceleration',
+    15,
+    'Acceleration',
+    'acceleration of the displacement from the naive retarget (paper: 0.2)',
+    "keeps the motion as smooth as the capture's",
+  ),
+  weight(
+    'velocity',
+    0.3,
+    'Velocity',
+    'velocity of the displacement: holds the low-frequency drift',
+    "keeps the joints' speeds close to the capture's",
+  ),
+  weight('bone', 4, 'Bone length', 'bone lengths (paper: 4)', 'holds the bones at their scaled lengths'),
+  weight('collision', 5, 'Collision', 'capsule interpenetration (paper: 5)', "pushes the bodies' capsules apart"),
+  weight(
+    'balance',
+    5,
+    'Balance',
+    'centre of gravity over the support polygon (paper: 5)',
+    'keeps each centre of gravity over the feet (with Balance on)',
+  ),
+  weight(
+    'position',
+    0.02,
+    'Position (layout)',
+    'morph targets (root layout), scaled with the Laplacian',
+    'keeps each performer near where naive scaling puts them',
+  ),
+  weight(
+    'contact',
+    60,
+    'Contact',
+    'distance of close inter-character pairs',
+    'holds touching body parts at their captured distance',
+  ),
+  weight(
+    'edit',
+    4,
+    'Posture edit',
+    "user posture edits (an edit's own weight overrides it)",
+    'how strongly a posture edit pulls its joint',
+  ),
   weight('ground', 1, 'Ground', 'rows of the fixed ground points in the Laplacian', false),
   weight('approach', 4, 'Approach', 'feet eased into and out of their plants', false),
   // tuned on 18_01 and 22_07 (20 to 10000), 100 and 1000 run on all five takes: wasm/README.md
