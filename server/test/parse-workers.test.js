@@ -107,7 +107,8 @@ test('/api/health answers in under 100 ms (95th percentile; none blocked) while 
 test('a read past the time limit is refused (400 parse_timeout); the next upload is read by a new reader', async () => {
   const quick = await startApp({ parseWorkers: 1, parseTimeoutMs: 200 });
   try {
-    const { res, body } = await upload(quick.url, [{ name: 'slow.bvh', bytes: big }]);
+    // 48 MB: the streaming reader reads the 16 MB file in about 0.2-0.3 s, at the limit itself
+    const { res, body } = await upload(quick.url, [{ name: 'slow.bvh', bytes: largeBadBvh(48) }]);
     assert.equal(res.status, 400, JSON.stringify(body));
     assert.deepEqual(Object.keys(body).sort(), ['detail', 'error']);
     assert.equal(body.error, 'parse_timeout');
