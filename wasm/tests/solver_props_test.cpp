@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "api/solver_codec.h"
-#include "api/solver_codec.h"
 #include "geometry/prop_box.h"
 #include "solver/prop_metrics.h"
 #include "solver/retarget.h"

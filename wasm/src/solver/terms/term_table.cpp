@@ -6,9 +6,9 @@
 #include "solver/terms/distance_terms.h"
 #include "solver/terms/laplacian_term.h"
 #include "solver/terms/point_terms.h"
-#include "solver/terms/rig_shape_term.h"
 #include "solver/terms/prop_collision_term.h"
 #include "solver/terms/prop_rigidity_term.h"
+#include "solver/terms/rig_shape_term.h"
 #include "solver/terms/temporal_terms.h"
 
 namespace duet {
