@@ -2,6 +2,7 @@
 // scene, animated when an animation moves that node), or a BVH with a single root (its motion;
 // the box spans its rest joints: the root and its End Sites). Pure: bytes in, plain object out.
 import { readContainer } from '../rig/gltf-container.js';
+import { quatToMatrix } from '../rig/rig.js';
 import { parseBVH } from './bvh.js';
 import { FormatError } from './errors.js';
 import { jointLocalTransform } from '../scene/fk.js';
@@ -94,18 +95,6 @@ function accessorFloats(json, bin, index, file) {
     for (let k = 0; k < n; k++) out[i * n + k] = dv.getFloat32(start + i * stride + 4 * k, true);
   return { values: out, n, count: a.count };
 }
-
-const quatToMatrix = ([x, y, z, w]) => [
-  1 - 2 * (y * y + z * z),
-  2 * (x * y - z * w),
-  2 * (x * z + y * w),
-  2 * (x * y + z * w),
-  1 - 2 * (x * x + z * z),
-  2 * (y * z - x * w),
-  2 * (x * z - y * w),
-  2 * (y * z + x * w),
-  1 - 2 * (x * x + y * y),
-];
 
 // a node's local transform as a 4x4 column-major matrix (glTF's layout)
 function nodeMatrix(node, trs = {}) {
