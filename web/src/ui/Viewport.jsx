@@ -7,12 +7,17 @@
 //   the mapped chains coloured), data-chain-joints (capture joints coloured).
 //   window.duetView.targetBox(c): the screen rectangle of
 //   character c's target as drawn now (CSS pixels) or null.
+//   data-hover ("c:j" of the joint under the pointer, or ""), whose name shows in the
+//   .joint-hover label beside it.
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
+// window.duetView.jointPosition(c, j) its world position as drawn ({ shown, motion }: shown is
+// the drag's preview while one is up, motion the frames of the result);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
 // window.duetView.renders() how many frames the viewer has drawn.
 import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
+import './viewport-hover.css';
 
 export function Viewport({
   figures,
@@ -43,6 +48,7 @@ export function Viewport({
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
   const [info, setInfo] = useState({});
+  const [hover, setHover] = useState(null);
   const trackRef = useRef(track);
   trackRef.current = track;
 
@@ -57,6 +63,7 @@ export function Viewport({
     window.duetView = {
       renders: () => renders,
       projectJoint: (c, j) => v.projectJoint(c, j),
+      jointPosition: (c, j) => v.jointPosition(c, j),
       info: () => v.info(),
       targetBox: (c) => v.targetScreenBox(c),
       positions: (f) => (trackRef.current ? Array.from(trackRef.current.positionsAt(f)) : null),
@@ -124,7 +131,13 @@ export function Viewport({
     if (cameraResetToken) viewer?.frameCamera();
   }, [viewer, cameraResetToken]);
   useEffect(() => {
-    viewer?.setJointEditing({ enabled: editing, selection, onSelect: onSelectJoint, onDragEnd: onDragJoint });
+    viewer?.setJointEditing({
+      enabled: editing,
+      selection,
+      onSelect: onSelectJoint,
+      onDragEnd: onDragJoint,
+      onHover: setHover,
+    });
   }, [viewer, editing, selection, onSelectJoint, onDragJoint, figures]);
   // what is drawn, for the data attributes
   // a new state only when something drawn changed (not on every frame of playback)
@@ -162,6 +175,7 @@ export function Viewport({
       data-plants={info.plants ?? 0}
       data-balance={info.balance ?? 0}
       data-selection={info.selection ? `${info.selection.character}:${info.selection.joint}` : ''}
+      data-hover={hover ? `${hover.character}:${hover.joint}` : ''}
       data-targets={info.targets ?? 0}
       data-skinned={info.skinned ?? 0}
       data-target-ghosts={info.targetGhosts ?? 0}
@@ -169,6 +183,11 @@ export function Viewport({
       data-chain-joints={(sourceColors ?? []).reduce((n, list) => n + (list ?? []).filter(Boolean).length, 0)}
     >
       <canvas ref={canvasRef} className="viewport-canvas" aria-label="3D view of the characters" />
+      {hover && (
+        <div className="joint-hover" data-testid="joint-hover" style={{ left: hover.x, top: hover.y }}>
+          {hover.name}
+        </div>
+      )}
       {children}
     </div>
   );

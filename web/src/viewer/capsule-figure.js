@@ -99,14 +99,16 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   const noRotation = new THREE.Quaternion();
 
   let current = 0;
+  let pose = null; // one frame's positions (J * 3) drawn instead of the motion: a drag's preview
   function setFrame(frame) {
     current = frame;
     const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
-    const base = f * J * 3;
+    const src = pose ?? frames,
+      base = pose ? 0 : f * J * 3;
     for (let i = 0; i < bones.length; i++) {
       const { parent, child, radius } = bones[i];
-      a.fromArray(frames, base + 3 * parent);
-      b.fromArray(frames, base + 3 * child);
+      a.fromArray(src, base + 3 * parent);
+      b.fromArray(src, base + 3 * child);
       dir.subVectors(b, a);
       const len = dir.length();
       if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len));
@@ -128,10 +130,28 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     setFrame(current);
   }
 
-  /** World position of joint j in the frame shown now. */
+  /** World position of joint j as drawn now (the preview pose, if any). */
   function jointAt(j, out = new THREE.Vector3()) {
+    if (pose) return out.fromArray(pose, 3 * j);
+    return motionJointAt(j, out);
+  }
+
+  /** World position of joint j in the motion's frame shown now (whatever the preview). */
+  function motionJointAt(j, out = new THREE.Vector3()) {
     const f = Math.max(0, Math.min(frameCount - 1, current | 0));
     return out.fromArray(frames, (f * J + j) * 3);
+  }
+
+  /** The motion's positions (J * 3) of the frame shown now, a copy. */
+  function framePositions() {
+    const f = Math.max(0, Math.min(frameCount - 1, current | 0));
+    return frames.slice(f * J * 3, (f + 1) * J * 3);
+  }
+
+  /** Draw this pose (J * 3 positions) instead of the motion, or the motion again (null). */
+  function setPose(next) {
+    pose = next;
+    setFrame(current);
   }
 
   /** Box3 of every joint over every frame. */
@@ -166,6 +186,14 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     setFrames,
     setJointColors,
     jointAt,
+    motionJointAt,
+    framePositions,
+    setPose,
+    get posed() {
+      return pose !== null;
+    },
+    jointName: (j) => names[j] ?? `joint ${j}`,
+    parents,
     bounds,
     centroidAt,
     dispose,

@@ -1,7 +1,12 @@
-// Posture editing in the view: a click near a joint selects it (screen-space pick), a
-// TransformControls gizmo on the selected joint drags it in 3D. Reports through callbacks
-// only: onSelect({ character, joint } | null), onDragEnd({ character, joint, position: [x,y,z] }).
-// Plain data in: figures with jointAt(j) and jointCount; knows nothing about edits or React.
+// Posture editing in the view: a joint under the pointer is highlighted (and the cursor says it
+// can be picked), a click near a joint selects it (screen-space pick), a TransformControls gizmo
+// on the selected joint drags it in 3D. Reports through callbacks only:
+//   onHover({ character, joint, name, x, y } | null)   x, y: the joint on the canvas (CSS px)
+//   onSelect({ character, joint } | null)
+//   onDragMove({ character, joint, position: [x,y,z] })  every pointer move of a drag
+//   onDragEnd({ character, joint, position: [x,y,z] })
+// Plain data in: figures with jointAt(j), jointName(j) and jointCount; knows nothing about
+// edits or React.
 import * as THREE from 'three';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 
@@ -26,9 +31,18 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
   marker.renderOrder = 20;
   marker.visible = false;
   scene.add(marker);
+  const hoverMarker = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 16, 12),
+    new THREE.MeshBasicMaterial({ color: 0xffd166, transparent: true, opacity: 0.9, depthTest: false }),
+  );
+  hoverMarker.name = 'joint-hover';
+  hoverMarker.renderOrder = 21;
+  hoverMarker.visible = false;
+  scene.add(hoverMarker);
 
   let figures = [];
   let selected = null; // { character, joint }
+  let hovered = null; // { character, joint }
   let enabled = true;
   let down = null;
   let callbacks = {};
@@ -70,7 +84,7 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     }
     if (!gizmo.dragging) fig.jointAt(selected.joint, proxy.position);
     marker.position.copy(proxy.position);
-    marker.scale.setScalar(0.025 * Math.max(1, camera.position.distanceTo(proxy.position) / 4));
+    marker.scale.setScalar(markerScale(proxy.position));
     marker.visible = true;
     if (gizmo.object !== proxy) gizmo.attach(proxy);
   }
@@ -82,9 +96,45 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
   });
   gizmo.addEventListener('objectChange', () => {
     marker.position.copy(proxy.position);
+    if (!selected || !gizmo.dragging) return;
+    const p = proxy.position;
+    callbacks.onDragMove?.({ ...selected, position: [p.x, p.y, p.z] });
+  });
+  gizmo.addEventListener('dragging-changed', (e) => {
+    canvas.style.cursor = e.value ? 'grabbing' : '';
+    if (e.value) setHover(null);
   });
 
+  const markerScale = (at) => 0.025 * Math.max(1, camera.position.distanceTo(at) / 4);
+  function setHover(hit) {
+    const same = hit && hovered && hit.character === hovered.character && hit.joint === hovered.joint;
+    if (same || (!hit && !hovered)) return;
+    hovered = hit;
+    const fig = hit && figures[hit.character];
+    hoverMarker.visible = !!fig;
+    if (fig) {
+      fig.jointAt(hit.joint, hoverMarker.position);
+      hoverMarker.scale.setScalar(markerScale(hoverMarker.position) * 1.35);
+    }
+    onChange?.();
+    if (!fig) return callbacks.onHover?.(null);
+    const s = screenOf(hoverMarker.position);
+    callbacks.onHover?.({ ...hit, name: fig.jointName(hit.joint), x: s.x, y: s.y });
+  }
+  // the gizmo's own pointermove listener ran first (it was made first): its axis is current
+  const onMove = (e) => {
+    if (!enabled || gizmo.dragging || e.buttons) return;
+    const hit = gizmo.axis !== null ? null : pick(e.clientX, e.clientY);
+    setHover(hit);
+    canvas.style.cursor = gizmo.axis !== null ? 'grab' : hit ? 'pointer' : '';
+  };
+  const onLeave = () => {
+    setHover(null);
+    if (!gizmo.dragging) canvas.style.cursor = '';
+  };
+
   const onDown = (e) => {
+    setHover(null); // the view may turn under the pointer now
     if (e.button === 0) down = { x: e.clientX, y: e.clientY, onGizmo: gizmo.axis !== null };
   };
   const onUp = (e) => {
@@ -98,6 +148,8 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
   };
   canvas.addEventListener('pointerdown', onDown, true);
   canvas.addEventListener('pointerup', onUp);
+  canvas.addEventListener('pointermove', onMove);
+  canvas.addEventListener('pointerleave', onLeave);
 
   return {
     gizmo,
@@ -105,6 +157,7 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
       callbacks = cb ?? {};
     },
     setFigures(list) {
+      setHover(null);
       figures = list;
       place();
     },
@@ -126,6 +179,7 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     setEnabled(on) {
       enabled = !!on;
       gizmo.enabled = enabled;
+      if (!enabled) setHover(null);
       if (!enabled) {
         gizmo.detach();
         marker.visible = false;
@@ -134,6 +188,10 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     /** Follow the joint after a frame change or a new solve (not while dragging). */
     update() {
       if (selected) place();
+      if (hovered) figures[hovered.character]?.jointAt(hovered.joint, hoverMarker.position);
+    },
+    get hover() {
+      return hovered;
     },
     /** Screen position (CSS pixels in the canvas) of a joint, for tools and tests. */
     projectJoint(character, joint) {
@@ -145,11 +203,15 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     dispose() {
       canvas.removeEventListener('pointerdown', onDown, true);
       canvas.removeEventListener('pointerup', onUp);
+      canvas.removeEventListener('pointermove', onMove);
+      canvas.removeEventListener('pointerleave', onLeave);
       gizmo.detach();
       gizmo.dispose();
-      scene.remove(helper, proxy, marker);
-      marker.geometry.dispose();
-      marker.material.dispose();
+      scene.remove(helper, proxy, marker, hoverMarker);
+      for (const m of [marker, hoverMarker]) {
+        m.geometry.dispose();
+        m.material.dispose();
+      }
     },
   };
 }

@@ -10,7 +10,9 @@
 //   viewer.setTrack({ count, characterOf, positionsAt }, colors, floorY)  // overlays' vertices
 //   viewer.setMeshEdges(edges); viewer.setBones(bones); viewer.setPlants(plants); viewer.setBodies(bodies)
 //   viewer.setLayers({ mesh, ghost, capsules, plants, balance }); viewer.setFollow(on)
-//   viewer.setJointEditing({ selection, onSelect, onDragEnd })
+//   viewer.setJointEditing({ selection, onSelect, onDragEnd, onHover })
+//     while a joint is dragged its figure shows the IK preview (drag-preview.js) until the next
+//     solve's frames arrive (setCharacterFrames) or the playhead moves
 //   viewer.setTargets([...]); viewer.setTargetMotions([...]); viewer.setTargetGhosts([...])
 //   viewer.setSourceColors([colors | null, ...])   (target-layer.js: the user's own characters)
 //   viewer.setLayers({ targets, restGhost })      targets: draw a character as its target
@@ -28,6 +30,7 @@ import { createJointEditor } from './joint-editor.js';
 import { frameCameraOn } from './camera-framing.js';
 import { createTargetLayer } from './target-layer.js';
 import { createPropMeshes } from './prop-meshes.js';
+import { createDragPreview } from './drag-preview.js';
 
 const GHOST_COLOR = '#d9dee8';
 
@@ -67,6 +70,7 @@ export function createViewer(canvas, { onRender } = {}) {
   joints.gizmo.addEventListener('dragging-changed', (e) => {
     controls.enabled = !e.value;
   });
+  const preview = createDragPreview(() => figures, requestRender);
 
   const figuresGroup = new THREE.Group();
   const ghostGroup = new THREE.Group();
@@ -158,6 +162,7 @@ export function createViewer(canvas, { onRender } = {}) {
       figuresGroup.remove(f.object);
       f.dispose();
     }
+    preview.forget();
     figures = (characters ?? []).map((c) => createCapsuleFigure(c));
     for (const f of figures) {
       figuresGroup.add(f.object);
@@ -173,6 +178,7 @@ export function createViewer(canvas, { onRender } = {}) {
   scene.add(propMeshes.object);
 
   function setFrame(f) {
+    if (f !== frame && !joints.dragging) preview.clear(); // the preview is of the edited frame
     frame = f;
     propMeshes.setFrame(f);
     for (const fig of figures) fig.setFrame(f);
@@ -201,9 +207,11 @@ export function createViewer(canvas, { onRender } = {}) {
     setFrame,
     /** New motion for the current figures (same skeletons): [frames per character]. */
     setCharacterFrames(list) {
+      if (!joints.dragging) preview.clear(); // the solve landed: it replaces the preview
       figures.forEach((f, i) => {
         if (list?.[i]) f.setFrames(list[i]);
       });
+      if (joints.dragging) preview.rebase();
       joints.update();
       requestRender();
     },
@@ -317,14 +325,28 @@ export function createViewer(canvas, { onRender } = {}) {
       requestRender();
     },
     /** Joint picking and the gizmo: { enabled, selection, onSelect, onDragEnd }. */
-    setJointEditing({ enabled = true, selection = null, onSelect, onDragEnd } = {}) {
-      joints.setCallbacks({ onSelect, onDragEnd });
+    setJointEditing({ enabled = true, selection = null, onSelect, onDragEnd, onHover } = {}) {
+      joints.setCallbacks({
+        onSelect,
+        onHover,
+        onDragMove: preview.show,
+        onDragEnd: (e) => {
+          preview.show(e);
+          onDragEnd?.(e);
+        },
+      });
       joints.setEnabled(enabled);
       joints.setSelection(enabled ? selection : null);
       requestRender();
     },
     projectJoint(character, joint) {
       return joints.projectJoint(character, joint);
+    },
+    /** World position of a joint as drawn now (the drag's preview, if any) and in the motion. */
+    jointPosition(character, joint) {
+      const fig = figures[character];
+      if (!fig || joint >= fig.jointCount) return null;
+      return { shown: fig.jointAt(joint).toArray(), motion: fig.motionJointAt(joint).toArray() };
     },
     info() {
       return {
@@ -338,6 +360,7 @@ export function createViewer(canvas, { onRender } = {}) {
         props: propMeshes.count,
         selection: joints.selection,
         dragging: joints.dragging,
+        preview: figures.some((f) => f.posed),
         ...targets.info(),
       };
     },

@@ -1,0 +1,131 @@
+// End-to-end: posture edits in the view (issue #17). On the demo (one CMU pair, solved at the
+// demo's scales): the pointer over a joint highlights it, shows its name and changes the
+// cursor; while a hand is dragged (pointer down, several moves, before the release) the drawn
+// hand follows the pointer and the arm bends with it (the IK preview, bone lengths kept);
+// after the release the edit re-solves and the view shows the solved result, not the preview.
+// Screenshots: tests/artifacts/posture-*.png.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer } from './helpers/server.js';
+import { launchBrowser, openPage } from './helpers/browser.js';
+import { saveArtifact } from './helpers/artifacts.js';
+import { parseBVH } from '../../core/formats/bvh.js';
+
+let server, browser, page, joints, errors;
+const FRAME = 60;
+const canvas = () => page.locator('canvas.viewport-canvas');
+const viewport = () => page.locator('.viewport');
+const project = (c, j) => page.evaluate(([c, j]) => window.duetView.projectJoint(c, j), [c, j]);
+const position = (c, j) => page.evaluate(([c, j]) => window.duetView.jointPosition(c, j), [c, j]);
+const dist = (a, b) => Math.hypot(...a.map((v, k) => v - b[k]));
+
+async function solved(timeout = 150_000) {
+  await page.waitForFunction(
+    () =>
+      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+    null,
+    { timeout, polling: 50 },
+  );
+}
+
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openPage(browser, `${server.url}/`, { viewport: { width: 1366, height: 768 } }));
+  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  const manifest = await (await fetch(`${server.url}/demo/scene.json`)).json();
+  const text = await (await fetch(`${server.url}/demo/${manifest.files[0]}`)).text();
+  joints = parseBVH(text, { file: manifest.files[0] }).joints;
+  await solved();
+  await page.getByRole('slider', { name: 'Timeline' }).fill(String(FRAME));
+  await page.locator(`.viewport[data-frame="${FRAME}"]`).waitFor();
+  await page.waitForTimeout(200);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+});
+
+test('the pointer over a joint highlights it, names it and changes the cursor', async () => {
+  const hand = joints.findIndex((j) => j.name === 'LeftHand');
+  const box = await canvas().boundingBox();
+  const p = await project(0, hand);
+  await page.mouse.move(box.x + 5, box.y + 5);
+  assert.equal(await viewport().getAttribute('data-hover'), '');
+  assert.equal(await canvas().evaluate((c) => getComputedStyle(c).cursor), 'auto');
+  await page.mouse.move(box.x + p.x, box.y + p.y);
+  const hovered = await viewport().getAttribute('data-hover');
+  const [c, j] = hovered.split(':').map(Number);
+  assert.equal(c, 0, `hovering character ${c}`);
+  // the nearest joint to the pointer: the hand, or a finger joint drawn on top of it
+  assert.ok(dist(Object.values(await project(c, j)), [p.x, p.y]) < 16, `hovered joint ${j} is under the pointer`);
+  const label = page.getByTestId('joint-hover');
+  assert.equal(await label.innerText(), joints[j].name);
+  assert.equal(await canvas().evaluate((e) => getComputedStyle(e).cursor), 'pointer');
+  saveArtifact('posture-hover.png', await page.screenshot());
+  await page.mouse.move(box.x + 5, box.y + 5);
+  await label.waitFor({ state: 'detached', timeout: 2000 });
+});
+
+test('while a hand is dragged the arm follows the pointer; after the release the solve is shown', async (t) => {
+  const hand = joints.findIndex((j) => j.name === 'LeftHand');
+  const elbow = joints[hand].parent;
+  const box = await canvas().boundingBox();
+  const p = await project(0, hand);
+  const x = box.x + p.x,
+    y = box.y + p.y;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.up();
+  await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 5000 });
+  await page.waitForTimeout(150);
+  const start = await position(0, hand);
+  const startElbow = await position(0, elbow);
+  const upper = dist(startElbow.shown, start.shown);
+
+  await page.mouse.move(x + 1, y + 1);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  const steps = 8;
+  for (let k = 1; k <= steps; k++) {
+    await page.mouse.move(x + 3 * k, y - 5 * k);
+    await page.waitForTimeout(30);
+    const s = await project(0, hand);
+    const off = Math.hypot(box.x + s.x - (x + 3 * k), box.y + s.y - (y - 5 * k));
+    assert.ok(off < 6, `move ${k}: the drawn hand is ${off.toFixed(1)} px from the pointer`);
+  }
+  const during = await position(0, hand);
+  const duringElbow = await position(0, elbow);
+  t.diagnostic(
+    `before release: hand moved ${(1000 * dist(during.shown, start.shown)).toFixed(0)} mm, ` +
+      `elbow ${(1000 * dist(duringElbow.shown, startElbow.shown)).toFixed(0)} mm, forearm ` +
+      `${(1000 * upper).toFixed(1)} -> ${(1000 * dist(duringElbow.shown, during.shown)).toFixed(1)} mm`,
+  );
+  assert.ok(dist(during.shown, start.shown) > 0.02, 'the drawn hand moved with the pointer');
+  assert.ok(dist(during.motion, start.motion) < 1e-9, 'not yet solved: the result is as before');
+  assert.ok(dist(duringElbow.shown, startElbow.shown) > 0.002, 'the elbow follows the hand');
+  assert.ok(Math.abs(dist(duringElbow.shown, during.shown) - upper) < 0.002, 'the forearm keeps its length');
+  assert.equal(await page.locator('.edit-list li').count(), 0, 'no edit before the release');
+  saveArtifact('posture-dragging.png', await page.screenshot());
+  await page.mouse.up();
+
+  await page.locator('.edit-list li').first().waitFor({ timeout: 5000 });
+  const target = during.shown;
+  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'solving', null, {
+    timeout: 10_000,
+    polling: 20,
+  });
+  await solved();
+  await page.waitForTimeout(200);
+  const after = await position(0, hand);
+  t.diagnostic(
+    `solved: the hand ${(1000 * dist(after.motion, target)).toFixed(0)} mm from the dragged point, ` +
+      `${(1000 * dist(start.motion, target)).toFixed(0)} mm before the edit`,
+  );
+  assert.ok(dist(after.shown, after.motion) < 1e-9, 'the view shows the solved result, not the preview');
+  assert.ok(dist(after.motion, target) < dist(start.motion, target) / 2, 'the solve moved the hand to the edit');
+  saveArtifact('posture-solved.png', await page.screenshot());
+  assert.deepEqual(errors, []);
+});
