@@ -51,22 +51,23 @@ after(async () => {
 test('the pointer over a joint highlights it, names it and changes the cursor', async () => {
   const hand = joints.findIndex((j) => j.name === 'LeftHand');
   const box = await canvas().boundingBox();
-  const p = await project(0, hand);
   await page.mouse.move(box.x + 5, box.y + 5);
   assert.equal(await viewport().getAttribute('data-hover'), '');
   assert.equal(await canvas().evaluate((c) => getComputedStyle(c).cursor), 'auto');
+  const p = await project(0, hand);
   await page.mouse.move(box.x + p.x, box.y + p.y);
-  const hovered = await viewport().getAttribute('data-hover');
-  const [c, j] = hovered.split(':').map(Number);
+  const [c, j] = (await viewport().getAttribute('data-hover')).split(':').map(Number);
+  // the joint drawn nearest the pointer: the hand (CMU's finger base and thumb sit on it, 0 mm away)
   assert.equal(c, 0, `hovering character ${c}`);
-  // the nearest joint to the pointer: the hand, or a finger joint drawn on top of it
-  assert.ok(dist(Object.values(await project(c, j)), [p.x, p.y]) < 16, `hovered joint ${j} is under the pointer`);
+  assert.ok(dist(Object.values(await project(c, j)), [p.x, p.y]) < 1, `${joints[j].name} is under the pointer`);
   const label = page.getByTestId('joint-hover');
   assert.equal(await label.innerText(), joints[j].name);
+  assert.equal(joints[j].name, 'LeftHand');
   assert.equal(await canvas().evaluate((e) => getComputedStyle(e).cursor), 'pointer');
   saveArtifact('posture-hover.png', await page.screenshot());
   await page.mouse.move(box.x + 5, box.y + 5);
   await label.waitFor({ state: 'detached', timeout: 2000 });
+  assert.equal(await canvas().evaluate((e) => getComputedStyle(e).cursor), 'auto');
 });
 
 test('while a hand is dragged the arm follows the pointer; after the release the solve is shown', async (t) => {
