@@ -6,10 +6,11 @@ import { exportJointTracks, exportTimes } from './export-frames.js';
 
 /**
  * retargetedCharacters(scene, input, positions, { scale, segmentScale, exportFps, end }) ->
- *   { characters: Character[], maxDeviationM }
+ *   { characters: Character[], maxDeviationM, jointTracks }
  * input: buildSolverInput's result; positions: frames*vertices*3 (metres, any typed array).
  * The motion is written at exportFps (default: the scene's, the capture's own frames) over the
- * solved range up to scene frame `end` (export-frames.js).
+ * solved range up to scene frame `end` (export-frames.js). jointTracks: per character the solver's
+ * joints at those frames (k -> Float64Array(3 J), metres), what the rotations were fitted to.
  */
 export function retargetedCharacters(scene, input, positions, options) {
   const { scale, segmentScale = [], exportFps = scene.fps, end } = options;
@@ -26,5 +27,5 @@ export function retargetedCharacters(scene, input, positions, options) {
     maxDeviationM = Math.max(maxDeviationM, exportDeviation(fitted, joints));
     return fitted;
   });
-  return { characters, maxDeviationM };
+  return { characters, maxDeviationM, jointTracks: tracks };
 }

@@ -1,6 +1,7 @@
 // End-to-end: the glTF export of the capture skeleton is a rig (issue #17). On the solved demo,
 // Export glTF gives one GLB in which each character is a skeleton (its joints named as in the
-// input) with its capsules skinned to it and the animation on the joints. Read back two ways:
+// input) with its capsules skinned to it and the animation on the joints (rotations, and
+// translations that put each joint on the solver's: web/src/app/export-gltf.js). Read back two ways:
 // three.js's GLTFLoader (the skinned meshes, their bones, the clip played with an
 // AnimationMixer) and Blender's own glTF importer (scripts/blender/gltf_joints.py: the
 // armatures and their bones' heads); at a few frames both put every joint within 1 mm of the

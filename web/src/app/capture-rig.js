@@ -5,7 +5,7 @@
 // the capsules the view draws (capsule-figure.js radii) in one mesh, each capsule skinned
 // rigidly (weight 1) to the bone's parent joint. No React here.
 import * as THREE from 'three';
-import { jointLocalTransform } from '../../../core/scene/fk.js';
+import { forwardKinematics, jointLocalTransform } from '../../../core/scene/fk.js';
 import { matrixToQuat } from '../../../core/rig/rig.js';
 import { boneRadius } from '../viewer/capsule-figure.js';
 
@@ -65,12 +65,37 @@ function capsuleMesh(joints, P) {
 }
 
 /**
- * captureRig(ch) -> { rig, motion, hips, extraPositions }: ch a scene Character (the retargeted
- * one of core/solver/export-motion.js). motion: { frames, quaternions (4 per joint per frame,
- * the local rotation), hipsLocal (3 per frame, metres) } as rigClip reads them; hips the first
- * root's index; extraPositions: [{ joint, values }] for any other joint with position channels.
+ * The local translation of every joint (3 per joint per frame, metres) that puts it on the
+ * solver's joint, under the character's own rotations: t_j = R_parent^T (p_j - p_parent).
  */
-export function captureRig(ch) {
+function solvedTranslations(ch, solved) {
+  const J = ch.joints.length,
+    F = ch.frameCount;
+  const out = new Float32Array(F * J * 3),
+    W = new Float64Array(9 * J);
+  for (let f = 0; f < F; f++) {
+    forwardKinematics(ch, f, undefined, W);
+    const p = solved(f);
+    ch.joints.forEach((j, i) => {
+      const o = (f * J + i) * 3,
+        q = j.parent;
+      if (q < 0) return out.set(p.subarray(3 * i, 3 * i + 3), o);
+      const d = [0, 1, 2].map((k) => p[3 * i + k] - p[3 * q + k]);
+      for (let k = 0; k < 3; k++) out[o + k] = W[9 * q + k] * d[0] + W[9 * q + 3 + k] * d[1] + W[9 * q + 6 + k] * d[2];
+    });
+  }
+  return out;
+}
+
+/**
+ * captureRig(ch, solved?) -> { rig, motion, hips, extraPositions }: ch a scene Character (the
+ * retargeted one of core/solver/export-motion.js). motion: { frames, quaternions (4 per joint per
+ * frame, the local rotation), hipsLocal (3 per frame, metres) } as rigClip reads them; hips the
+ * first root's index; extraPositions: [{ joint, values }] for the other joints that move: with
+ * solved (frame -> the solver's joints, 3 per joint, metres) every joint, onto the solve; without,
+ * those with position channels.
+ */
+export function captureRig(ch, solved = null) {
   const s = ch.unitMeters,
     J = ch.joints.length,
     F = ch.frameCount,
@@ -112,7 +137,18 @@ export function captureRig(ch) {
       if (pos) for (let k = 0; k < 3; k++) pos[3 * f + k] = t[k] * s;
     });
   }
+  if (solved) {
+    const T = solvedTranslations(ch, solved);
+    ch.joints.forEach((_, i) => {
+      const v = new Float32Array(3 * F);
+      for (let f = 0; f < F; f++) v.set(T.subarray((f * J + i) * 3, (f * J + i) * 3 + 3), 3 * f);
+      local.set(i, v);
+    });
+  }
   const hipsLocal = local.get(hips) ?? Float32Array.from({ length: 3 * F }, (_, k) => P[3 * hips + (k % 3)]);
-  const extraPositions = moving.filter((i) => i !== hips).map((joint) => ({ joint, values: local.get(joint) }));
+  const extraPositions = [...local.keys()]
+    .filter((i) => i !== hips)
+    .sort((a, b) => a - b)
+    .map((joint) => ({ joint, values: local.get(joint) }));
   return { rig, motion: { frames: F, quaternions, hipsLocal }, hips, extraPositions };
 }

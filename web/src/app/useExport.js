@@ -36,6 +36,7 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
       if (onRig.some((x) => !x) || props.length) {
         const retargeted = retargetedScene(scene, input, live.positions, doc);
         retargeted.characters = retargeted.characters.filter((_, c) => !onRig[c]);
+        retargeted.jointTracks = retargeted.jointTracks.filter((_, c) => !onRig[c]);
         retargeted.props = props;
         retargeted.propFrameTime = scene.characters[0].frameTime;
         if (kind === 'bvh') {
