@@ -89,13 +89,20 @@ test("the demo's input has no penetration deeper than 5 mm and the result beats 
   assert.ok(rows.boneErrorPct[0] < 0.5, `bone error ${rows.boneErrorPct[0]} %`);
 });
 
-// Issue #17 asks for a result better than naive on every measure. After the fidelity work (#13:
-// acceleration weight 15, measured from the naive retarget) the demo's joint velocity difference
-// is 0.006 (m/s)^2 against naive's 0.005 at 1.2 / 0.85: not met yet. Run and shown as todo
-// (counted as skipped, never as passed) until the velocity term is retuned for it.
+// Issue #17 asks for a result better than naive on every measure. The demo's joint velocity
+// difference is 0.0055 (m/s)^2 against naive's 0.0051 at 1.2 / 0.85 (native, default settings).
+// Where it comes from (duet-native velocity): the Lead's toe tips (RightToeBase_End,
+// LeftToeBase_End) add 0.00042 of the 0.0005, on frames 5-17, 33-35 and 152-156: the Lv0
+// keyframes leave them turned 5-7 cm off the naive pose (Lv0 starts from the unscaled input
+// and stops after 10 iterations, while the scaled body is still growing; the leaf bones trail
+// it) and Lv1 interpolates the swing between keyframes. Not the contact pulls (contact weight 0:
+// 0.00554). Lv0 30 iterations: 0.0049 (20: 0.0051), better on most measures of the five CMU
+// takes but three times Lv0's time; Lv0 from the naive retarget: 0.0049 here, much worse on
+// 22_07 (bone error 0.19 -> 0.54 % at +-20 %). Neither is the default yet: run and shown as todo
+// (counted as skipped, never as passed) until one is.
 test(
   "the demo's joint velocity difference is below naive's",
-  { todo: 'issue #17: 0.006 against naive 0.005 (m/s)^2 since the acceleration weight 15 of #13' },
+  { todo: 'issue #17: 0.0055 against naive 0.0051 (m/s)^2: the Lv0 keyframes leave the toe tips turned' },
   async () => {
     assert.equal(
       await verdict('jointVelocityDiff'),

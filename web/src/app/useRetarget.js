@@ -6,6 +6,7 @@
 // scene is still preprocessed); when it turns false the current settings are solved.
 import { useCallback, useEffect, useRef, useState } from 'react';
 import { createRetargetController } from './retarget-controller.js';
+import { solveThreads } from '../../../core/solver/solve-threads.js';
 
 const DEBOUNCE_MS = 120;
 
@@ -19,7 +20,8 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
   useEffect(() => {
     if (solver.state !== 'ready' || !solver.client) return undefined;
     const rc = createRetargetController(solver.client, {
-      threads: solver.poolSize ?? solver.threads,
+      // a core stays with the render loop (core/solver/solve-threads.js)
+      threads: solveThreads(solver.poolSize ?? solver.threads, navigator.hardwareConcurrency),
       onState: setState,
     });
     setController(rc);
