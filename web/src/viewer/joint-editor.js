@@ -185,10 +185,10 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
         marker.visible = false;
       } else place();
     },
-    /** Follow the joint after a frame change or a new solve (not while dragging). */
+    /** Follow the joint after a frame change or a new solve (not while dragging); drop the hover. */
     update() {
       if (selected) place();
-      if (hovered) figures[hovered.character]?.jointAt(hovered.joint, hoverMarker.position);
+      setHover(null); // the joint has moved from under the pointer (and its label with it)
     },
     get hover() {
       return hovered;
