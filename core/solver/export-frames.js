@@ -30,9 +30,9 @@ export function exportTimes(scene, input, { exportFps = scene.fps, end } = {}) {
 export function exportJointTracks(scene, input, positions, times) {
   const V = input.vertices,
     map = input.frameMap;
-  // solver frame interval and weight of each export time
+  // solver frame interval and weight of each export time (times ascend: one pass, not one per time)
+  let i = 0;
   const at = times.map((t) => {
-    let i = 0;
     while (i + 1 < map.length && map[i + 1] <= t + 1e-9) i++;
     const j = Math.min(i + 1, map.length - 1);
     const w = j > i ? Math.min(1, Math.max(0, (t - map[i]) / (map[j] - map[i]))) : 0;

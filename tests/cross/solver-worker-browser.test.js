@@ -46,12 +46,13 @@ window.files = async (bytes, name) => {
   const client = createSolverClient();
   try {
     const readProgress = [], writeProgress = [];
-    const scene = await client.readClip(new Uint8Array(bytes), name, { onProgress: (f) => readProgress.push(f) });
+    const { scene, bytes: back } = await client.readClip(new Uint8Array(bytes), name, { onProgress: (f) => readProgress.push(f) });
     const blob = await client.writeBVH(scene.characters[0], { onProgress: (f) => writeProgress.push(f), framesPerChunk: 100 });
     let bad = null;
-    try { await client.readClip(new TextEncoder().encode('HIERARCHY ROOT'), 'bad.bvh'); } catch (e) { bad = e.message; }
+    let badFile = null;
+    try { await client.readClip(new TextEncoder().encode('HIERARCHY ROOT'), 'bad.bvh'); } catch (e) { bad = e.message; badFile = e.file; }
     return { frames: scene.frameCount, motion: Array.from(scene.characters[0].motion.slice(0, 200)),
-      text: await blob.text(), readProgress, writeProgress, bad };
+      text: await blob.text(), readProgress, writeProgress, bad, badFile, bytesBack: back.length };
   } finally { client.dispose(); }
 };
 window.pageReady = true;
@@ -153,5 +154,7 @@ test('the worker reads a clip and writes a BVH off the page, with progress, as N
   assert.ok(r.readProgress.length >= 2 && r.readProgress.at(-1) === 1, `read progress ${r.readProgress}`);
   assert.ok(r.writeProgress.length > 2 && r.writeProgress.at(-1) === 1, `write progress ${r.writeProgress}`);
   assert.match(r.bad ?? '', /bad\.bvh/);
+  assert.equal(r.badFile, 'bad.bvh', "the reader's error keeps its fields across the worker");
+  assert.equal(r.bytesBack, bytes.length, 'the file bytes come back from the worker');
   await page.close();
 });

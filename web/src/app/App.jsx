@@ -48,11 +48,14 @@ import { solvedPropPoses } from '../../../core/solver/export-props.js';
 const BADGE = { preview: 'Lv0 preview', solved: 'Solved', original: 'Original' };
 
 export default function App() {
-  const { project, message, setMessage, busy, loadDemo, openFiles, chooseTake } = useProject();
+  const solver = useSolver();
+  // opened files are read in the solver worker (a long take never freezes the page)
+  const { project, message, setMessage, busy, loadDemo, openFiles, chooseTake } = useProject({
+    readClip: solver.client?.readClip,
+  });
   const drop = useFileDrop(openFiles);
   const { editor, doc, holding, release } = useProjectDocument({ project, setMessage });
   const { dispatch } = editor;
-  const solver = useSolver();
   // the performers' own characters (issue #11); their mapping edits are document changes
   const tg = useTargets({ project, setMessage, mappings: doc?.mappings ?? null, dispatch });
   const pr = useProps({ project, setMessage }); // props (issue #18)
@@ -198,6 +201,7 @@ export default function App() {
     targets: tg.targets,
     limbIK: layers.limbIK,
     setMessage,
+    retargetBVH: solver.client?.retargetBVH,
   });
   const share = useShare({
     project,

@@ -1,8 +1,9 @@
 // "Export BVH" / "Export glTF": the retargeted characters as files. A performer with a target
 // character is exported on its own rig (export-targets.js); the others as before, one BVH
-// each or together in one .glb. Reports through the message bar; returns the progress task.
+// each (fitted and written in the solver worker when there is one: retargetBVH) or together
+// in one .glb. Reports through the message bar; returns the progress task.
 import { useState } from 'react';
-import { retargetedScene, exportBVH } from './export-bvh.js';
+import { retargetedScene, exportBVH, exportBVHInWorker } from './export-bvh.js';
 import { exportGLTF } from './export-gltf.js';
 import { exportTargets } from './export-targets.js';
 import { exportedProps, propCharacter } from '../../../core/solver/export-props.js';
@@ -10,7 +11,7 @@ import { exportTimes } from '../../../core/solver/export-frames.js';
 import { writeBVH } from '../../../core/formats/bvh.js';
 import { download, exportName } from './download.js';
 
-export function useExport({ live, scene, input, doc, title, targets, limbIK, setMessage }) {
+export function useExport({ live, scene, input, doc, title, targets, limbIK, setMessage, retargetBVH = null }) {
   const [task, setTask] = useState(null);
   const run = async (kind) => {
     if (!live || !scene) return;
@@ -33,7 +34,11 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
       );
       // the props at the characters' export frames (the capture's), as solved (issue 18)
       const props = input.props?.length ? exportedProps(input, positions, exportTimes(scene, input)) : [];
-      if (onRig.some((x) => !x) || props.length) {
+      const onProgress = (fraction) => setTask({ label, since, fraction });
+      if (kind === 'bvh' && retargetBVH && onRig.some((x) => !x) && !props.length) {
+        const kept = onRig.map((x) => !x);
+        done.push(...(await exportBVHInWorker(retargetBVH, { scene, input, positions, doc, kept }, { onProgress })));
+      } else if (onRig.some((x) => !x) || props.length) {
         const retargeted = retargetedScene(scene, input, live.positions, doc);
         retargeted.characters = retargeted.characters.filter((_, c) => !onRig[c]);
         retargeted.props = props;

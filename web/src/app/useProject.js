@@ -46,7 +46,13 @@ export async function readShare(id) {
   };
 }
 
-export function useProject() {
+/**
+ * useProject({ readClip }): readClip(bytes, name, { onProgress, ...options }) -> { scene, bytes }
+ * reads opened files (the solver worker's, off the page's thread; none: on this thread).
+ */
+export function useProject({ readClip = null } = {}) {
+  const readRef = useRef(readClip);
+  readRef.current = readClip;
   const [project, setProject] = useState({
     state: 'loading',
     characters: null,
@@ -95,9 +101,22 @@ export function useProject() {
   const openFiles = useCallback(async function open(fileList, { takes = {}, said, intact = {} } = {}) {
     const files = Array.from(fileList ?? []);
     if (!files.length) return;
-    setBusy({ label: `Reading ${files.length} file${files.length > 1 ? 's' : ''}`, since: performance.now() });
+    const label = `Reading ${files.length} file${files.length > 1 ? 's' : ''}`,
+      since = performance.now();
+    setBusy({ label, since, fraction: 0 });
     try {
-      const { characters, files: kept, problems, truncated, takeInfo } = await loadClipFiles(files, { takes, intact });
+      const {
+        characters,
+        files: kept,
+        problems,
+        truncated,
+        takeInfo,
+      } = await loadClipFiles(files, {
+        takes,
+        intact,
+        read: readRef.current ?? undefined,
+        onProgress: (fraction) => setBusy({ label, since, fraction }),
+      });
       const words = {
         text: problems.map((p) => p.plain).join('\n'),
         detail: problems

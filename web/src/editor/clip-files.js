@@ -4,25 +4,33 @@
 import { readClipFile } from '../../../core/formats/read-clip.js';
 import { errorWords } from '../model/error-words.js';
 
+/** Reads a clip on this thread: the reader's signature (the solver worker's readClip has it too). */
+async function readHere(bytes, name, { onProgress, ...options } = {}) {
+  return { scene: await readClipFile(bytes, name, { ...options, onProgress }), bytes };
+}
+
 /**
  * files: File[] (or { name, arrayBuffer() }), { takes: { [fileName]: take index or name },
- * intact: { [fileName]: frames } (open only that many frames of a cut-off BVH) } ->
+ * intact: { [fileName]: frames } (open only that many frames of a cut-off BVH),
+ * read: (bytes, name, { onProgress, ...options }) -> { scene, bytes } (default: on this thread;
+ * the editor passes the solver worker's, so a 50 MB BVH never freezes the page),
+ * onProgress: (fraction of all the files read) } ->
  * { characters, files: [{ name, bytes }], errors: string[] (plain words, then the reader's
  * line), problems: [{ file, plain, detail }], truncated: [{ file, intactFrames, frames }],
  * takeInfo: [{ file, takes, take }] } (takeInfo: the FBX files with more than one take).
  */
-export async function loadClipFiles(files, { takes = {}, intact = {} } = {}) {
+export async function loadClipFiles(files, { takes = {}, intact = {}, read = readHere, onProgress } = {}) {
   const characters = [];
   const kept = [];
   const problems = [];
   const truncated = [];
   const takeInfo = [];
-  for (const file of files) {
+  for (const [i, file] of files.entries()) {
     try {
-      const bytes = new Uint8Array(await file.arrayBuffer());
       const options = takes[file.name] === undefined ? {} : { take: takes[file.name] };
       if (intact[file.name]) options.intactFrames = intact[file.name];
-      const scene = await readClipFile(bytes, file.name, options);
+      if (onProgress) options.onProgress = (f) => onProgress((i + f) / files.length);
+      const { scene, bytes } = await read(new Uint8Array(await file.arrayBuffer()), file.name, options);
       for (const c of scene.characters) characters.push(c);
       kept.push({ name: file.name, bytes });
       if (scene.takes?.length > 1) takeInfo.push({ file: file.name, takes: scene.takes, take: scene.take });

@@ -6,8 +6,9 @@
 //   const poly = await solver.supportPolygon(xz);      // Float64Array -> Float64Array (CCW)
 //   solver.dispose();
 //
-//   const scene = await solver.readClip(bytes, 'take.bvh', { onProgress });  // off the page's thread
+//   const { scene, bytes } = await solver.readClip(bytes, 'take.bvh', { onProgress });  // off the page's thread
 //   const blob = await solver.writeBVH(character, { onProgress });          // BVH in pieces
+//   const blobs = await solver.retargetBVH({ scene, input, positions, scale, segmentScale }, { onProgress })
 // Also: solver.request(type, fields, transfer, onProgress?) for request types added to solver.worker.js,
 // and solver.worker (the Worker). See solver.worker.js for the message protocol.
 // options: { worker? (an existing Worker, for tests), scriptUrl?, wasmUrl?, poolSize? }.
@@ -59,7 +60,8 @@ export function createSolverClient(options = {}) {
       return;
     }
     pending.delete(msg.id);
-    if (msg.type === 'error') p.reject(new Error(msg.message));
+    // a reader's error keeps what the message bar reads (file, line, a cut-off file's frames)
+    if (msg.type === 'error') p.reject(Object.assign(new Error(msg.message), msg.fields || {}));
     else p.resolve(msg);
   };
   worker.onerror = (e) => {
@@ -98,14 +100,36 @@ export function createSolverClient(options = {}) {
       const msg = await request('supportPolygon', { points: copy }, [copy.buffer]);
       return msg.polygon;
     },
-    /** A clip file read in the worker: bytes (transferred) -> Scene; onProgress(fraction). */
+    /**
+     * A clip file read in the worker: bytes (transferred there and back) -> { scene, bytes };
+     * onProgress(fraction). Rejects with the reader's error fields (file, line, truncated, ...).
+     */
     async readClip(bytes, name, { onProgress, ...options } = {}) {
       const msg = await request('readClip', { bytes, name, options }, [bytes.buffer], onProgress);
-      return msg.scene;
+      return { scene: msg.scene, bytes: msg.bytes };
     },
     /** A character's BVH made in the worker, in pieces: -> Blob; onProgress(fraction). */
     async writeBVH(character, { onProgress, ...options } = {}) {
       return (await request('writeBVH', { character, options }, [], onProgress)).blob;
+    },
+    /**
+     * The solved take as one BVH Blob per character, fitted and written in the worker.
+     * job: { scene, input, positions, scale, segmentScale } (copied: the caller keeps its own).
+     */
+    async retargetBVH({ scene, input, positions, scale, segmentScale }, { onProgress } = {}) {
+      const fields = {
+        scene: { fps: scene.fps, frameCount: scene.frameCount, characters: scene.characters },
+        input: {
+          frameMap: input.frameMap,
+          vertices: input.vertices,
+          positions: input.positions,
+          vertexInfo: { jointToVertex: input.vertexInfo.jointToVertex },
+        },
+        positions,
+        scale,
+        segmentScale,
+      };
+      return (await request('retargetBVH', fields, [], onProgress)).blobs;
     },
     dispose() {
       if (disposed) return;

@@ -1,0 +1,165 @@
+// End-to-end: a long generated take in the editor (issue #14). The take is made at test time by
+// scripts/make-long-take.mjs (CMU 22/23 takes with blended seams, 120 fps) into a temporary
+// folder and removed afterwards; DUET_E2E_LONG_SECONDS sets its length (default 600: the
+// issue's 10 minutes). Both files open through "Open clips" and are read in the solver worker
+// with the progress bar moving; the take solves, the playhead goes to the last frame, which
+// shows solved, and "Export BVH" fits and writes both files in the worker, again with the bar
+// moving. The bar's steps are recorded in the page as they are drawn: a page frozen by the read
+// or the export would draw none between 0 and 100 %. The main thread's longest tasks are
+// reported (diagnostics, not asserted: timing belongs to the benchmarks).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { startServer, REPO_ROOT } from './helpers/server.js';
+import { launchBrowser, openPage } from './helpers/browser.js';
+import { parseBVH } from '../../core/formats/bvh.js';
+
+const SECONDS = Number(process.env.DUET_E2E_LONG_SECONDS || 600);
+const SOLVE_MS = Math.max(120_000, SECONDS * 1000); // a 10-minute take solves in 1.5-3 min here
+let server, browser, page, errors, dir, files;
+
+/** The progress bar's { label, value } steps and the main thread's long tasks, recorded in the page. */
+function recordProgress() {
+  window.duetBars = [];
+  window.duetLongTasks = [];
+  const seen = new Set();
+  const look = () => {
+    const bar = document.querySelector('[data-testid="progress"]');
+    if (!bar) return;
+    const step = `${bar.getAttribute('aria-label')}|${bar.getAttribute('aria-valuenow')}`;
+    if (seen.has(step)) return;
+    seen.add(step);
+    window.duetBars.push({
+      label: bar.getAttribute('aria-label'),
+      value: Number(bar.getAttribute('aria-valuenow')),
+      at: performance.now(),
+    });
+  };
+  new MutationObserver(look).observe(document.body, { subtree: true, childList: true, attributes: true });
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) window.duetLongTasks.push({ at: e.startTime, ms: e.duration });
+  }).observe({ type: 'longtask', buffered: false });
+}
+
+const bars = (label) => page.evaluate((l) => window.duetBars.filter((b) => b.label === l), label);
+const longestTask = (from) =>
+  page.evaluate((t) => Math.max(0, ...window.duetLongTasks.filter((x) => x.at >= t).map((x) => x.ms)), from);
+const now = () => page.evaluate(() => performance.now());
+
+before(async () => {
+  dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-long-e2e-'));
+  const t0 = Date.now();
+  execFileSync(
+    process.execPath,
+    [path.join(REPO_ROOT, 'scripts/make-long-take.mjs'), '--seconds', String(SECONDS), '--out', dir],
+    {
+      stdio: 'ignore',
+    },
+  );
+  files = ['22', '23'].map((s) => path.join(dir, `long-${SECONDS}s-${s}.bvh`));
+  console.log(`# generated ${SECONDS} s take in ${Date.now() - t0} ms: ${files.map((f) => fs.statSync(f).size)} bytes`);
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openPage(browser, `${server.url}/`));
+  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  await page.evaluate(recordProgress);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+  if (dir) fs.rmSync(dir, { recursive: true, force: true });
+});
+
+test(
+  `a ${SECONDS} s take opens with a progress bar, solves, scrubs to its end and exports`,
+  {
+    timeout: 4 * SOLVE_MS,
+  },
+  async (t) => {
+    // load: read in the solver worker, the bar moving
+    const t0 = Date.now(),
+      p0 = await now();
+    await page.getByLabel('Open clips').setInputFiles(files);
+    await page.locator('.scene-title', { hasText: path.basename(files[1]) }).waitFor({ timeout: 120_000 });
+    const loadMs = Date.now() - t0;
+    const reading = await bars('Reading 2 files');
+    t.diagnostic(`opened in ${loadMs} ms; bar steps ${reading.map((b) => b.value).join(' ')}; longest main-thread task
+    ${Math.round(await longestTask(p0))} ms`);
+    assert.ok(reading.length >= 2, `the reading bar was drawn at two or more steps (${reading.length})`);
+    const values = reading.map((b) => b.value);
+    assert.ok(
+      values.some((v) => v > 0 && v < 100),
+      `a step between 0 and 100 % (${values})`,
+    );
+    assert.deepEqual(
+      values,
+      [...values].sort((a, b) => a - b),
+      'the bar only moves forward',
+    );
+
+    // solve
+    const last = Number(await page.getByRole('slider', { name: 'Timeline' }).getAttribute('max'));
+    assert.equal(last + 1, SECONDS * 30, 'the take is solved at 30 fps');
+    await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done', null, {
+      timeout: SOLVE_MS,
+      polling: 250,
+    });
+    const solveMs = Date.now() - t0 - loadMs;
+    t.diagnostic(`solved ${solveMs} ms after it opened`);
+    const track = page.getByTestId('window-track');
+    assert.equal(await track.getAttribute('data-solved'), await track.getAttribute('data-windows'), 'every window');
+
+    // scrub to the end: the last frame is drawn and solved
+    await page.getByRole('slider', { name: 'Timeline' }).focus();
+    await page.keyboard.press('End');
+    await page.locator(`.viewport[data-frame="${last}"]`).waitFor({ timeout: 10_000 });
+    assert.match(await page.locator('.frame-badge').innerText(), /Solved/);
+
+    // export: fitted and written in the worker, the bar moving, one file per performer
+    const downloads = [];
+    const got = new Promise((resolve) => {
+      page.on('download', (d) => {
+        downloads.push(d);
+        if (downloads.length === 2) resolve();
+      });
+    });
+    const t1 = Date.now(),
+      p1 = await now();
+    await page.getByRole('button', { name: 'Export BVH' }).click();
+    await Promise.race([
+      got,
+      new Promise((_, rej) => setTimeout(() => rej(new Error(`${downloads.length} downloads`)), 2 * SOLVE_MS)),
+    ]);
+    const exportMs = Date.now() - t1;
+    const exporting = await bars('Exporting BVH');
+    t.diagnostic(`exported in ${exportMs} ms; bar steps ${exporting.map((b) => b.value).join(' ')}; longest
+    main-thread task ${Math.round(await longestTask(p1))} ms`);
+    assert.ok(exporting.filter((b) => b.value > 0 && b.value < 100).length >= 2, 'the export bar moved');
+    assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), [
+      `long-${SECONDS}s-22_retargeted.bvh`,
+      `long-${SECONDS}s-23_retargeted.bvh`,
+    ]);
+    // at scale 1 the export is the input, frame for frame to the end (issue #13: within 1 mm)
+    for (const d of downloads) {
+      const i = d.suggestedFilename().includes('-22_') ? 0 : 1;
+      const out = parseBVH(fs.readFileSync(await d.path(), 'utf8'), { file: d.suggestedFilename() });
+      const ref = parseBVH(fs.readFileSync(files[i], 'utf8'), { file: path.basename(files[i]) });
+      assert.equal(out.frameCount, ref.frameCount, `${d.suggestedFilename()}: every capture frame`);
+      let worst = 0;
+      for (let f = 0; f < out.frameCount; f += 997) {
+        for (let k = 0; k < 3; k++) {
+          const a = out.motion[f * out.channelCount + k],
+            b = ref.motion[f * ref.channelCount + k];
+          worst = Math.max(worst, Math.abs(a - b) * ref.unitMeters);
+        }
+      }
+      t.diagnostic(`${d.suggestedFilename()}: root position off the input by at most ${(worst * 1000).toFixed(3)} mm`);
+      assert.ok(worst < 0.001, `${d.suggestedFilename()}: the root follows the input (${worst} m)`);
+    }
+    assert.deepEqual(errors, []);
+  },
+);
