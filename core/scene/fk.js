@@ -4,14 +4,19 @@
 
 import { axisRotation, identity3, mul3 } from './rotation.js';
 
+// Scratch of jointLocalTransform: it runs per joint per frame (millions of times for a long take),
+// where two fresh arrays per call made forward kinematics mostly allocation and garbage collection.
+const TMP = new Float64Array(9),
+  ACC = new Float64Array(9);
+
 /** Local rotation (row-major 3x3) and translation of joint j in one frame of channel values. */
 export function jointLocalTransform(joint, frameValues, R = new Float64Array(9), t = new Float64Array(3)) {
   identity3(R);
   t[0] = joint.offset[0];
   t[1] = joint.offset[1];
   t[2] = joint.offset[2];
-  const tmp = new Float64Array(9),
-    acc = new Float64Array(9);
+  const tmp = TMP,
+    acc = ACC;
   for (let k = 0; k < joint.channels.length; k++) {
     const c = joint.channels[k];
     const v = frameValues[joint.channelOffset + k];
