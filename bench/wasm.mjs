@@ -1,12 +1,16 @@
 // npm run bench:wasm: the WebAssembly engine against the native one, and in Chromium.
 //  1. WASM/native time for MR (10,5), one thread, on every CMU take at 30 fps: the first solve
 //     of a scene (cold) and a re-solve after a scale change (warm: factorisations reused).
+//     1b. per stage (preprocessing: mesh and Laplacians; Lv0; Lv1), cold in a fresh process of
+//     each engine (bench/wasm-cold.mjs for WASM: what a user's first solve pays) and warm.
+//     `node bench/wasm.mjs --stages` prints only this table (build/bench/wasm-stages.md).
 //  2. Lv1 speed-up from 1 to 2 threads (native and WASM), on a 20 s ping-pong of the longest take.
 //  3. Cost against clip length (5, 10, 20, 40 s ping-pong), native, one thread.
 //  4. In headless Chromium, a 10 s clip: after a scale change, when Lv0 is done, when the first
 //     window arrives, when the whole MR (10,5) is done; the real-time factor.
 //  5. Memory: a 60 s two-character clip in the module's fixed 512 MiB.
 // Prints a markdown report (also build/bench/wasm.md) with the paper's figures beside ours.
+import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -47,7 +51,7 @@ function wasmTimes(module, bytes, settings) {
   let warm = null,
     preprocessMs = 0;
   for (let i = 0; i < COLD_RUNS; i++) {
-    const solver = createWasmSolver(module, bytes);
+    const solver = createWasmSolver(module, bytes, { threads: settings.threads });
     try {
       colds.push(solver.run(text).report.timing);
       preprocessMs = solver.preprocessMs;
@@ -59,11 +63,80 @@ function wasmTimes(module, bytes, settings) {
   return { cold: fastest(colds), warm, preprocessMs };
 }
 
+const STAGES = [
+  ['preprocessing', 'preprocessMs'],
+  ['Lv0', 'lv0Ms'],
+  ['Lv1', 'lv1Ms'],
+  ['solve (Lv0, Lv1 and the rest)', 'totalMs'],
+];
+
+/** WASM cold per stage: the fastest of three fresh Node processes (bench/wasm-cold.mjs). */
+function wasmColdTimes(bytes, settings) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-wasm-cold-'));
+  try {
+    fs.writeFileSync(path.join(dir, 'scene.bin'), bytes);
+    fs.writeFileSync(path.join(dir, 'settings.txt'), settingsText(settings));
+    const runs = [];
+    for (let i = 0; i < COLD_RUNS; i++) {
+      const out = execFileSync(
+        process.execPath,
+        [
+          path.join(repoRoot, 'bench/wasm-cold.mjs'),
+          path.join(dir, 'scene.bin'),
+          path.join(dir, 'settings.txt'),
+          String(settings.threads),
+        ],
+        { encoding: 'utf8' },
+      );
+      runs.push(JSON.parse(out.trim().split('\n').at(-1)));
+    }
+    return fastest(runs);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+/** Section 1b: each stage cold (fresh processes) and warm, WASM against native. */
+async function stagesTable(module) {
+  say('\n## 1b. Per stage, WASM / native, MR (10,5), one thread: cold = a fresh process, warm = a re-solve\n');
+  say('Each cold figure is the fastest of three fresh processes; ratio = WASM / native.\n');
+  say('| Take | Stage | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
+  say('|---|---|---|---|---|---|---|---|');
+  for (const [A, B] of cmuTakes()) {
+    const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
+    const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
+    const st = { ...MR, scale: [1.1, 0.9], threads: 1 };
+    const n = await nativeTimes(bytes, st);
+    const wc = wasmColdTimes(bytes, st);
+    const w = wasmTimes(module, bytes, st);
+    const ww = { ...w.warm, preprocessMs: w.preprocessMs }; // a warm run does not preprocess again
+    const nw = { ...n.warm, preprocessMs: n.cold.preprocessMs };
+    for (const [stage, key] of STAGES) {
+      const r = (a, b) => (a[key] / b[key]).toFixed(2);
+      say(
+        `| ${take} | ${stage} | ${f1(n.cold[key])} | ${f1(wc[key])} | ${r(wc, n.cold)} | ${f1(nw[key])} | ${f1(ww[key])} | ${r(ww, nw)} |`,
+      );
+    }
+  }
+  say(
+    "\nWarm preprocessing: WASM in a process that has preprocessed scenes before; native its fresh process's (native code pays no compilation).",
+  );
+}
+
+const STAGES_ONLY = process.argv.includes('--stages'); // only section 1b
 const module = await loadDuetModule({ poolSize: Math.max(2, os.availableParallelism()) });
 try {
   say(
     `# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n`,
   );
+  if (STAGES_ONLY) await stagesTable(module);
+  else await allSections();
+} finally {
+  disposeDuetModule(module);
+}
+fs.writeFileSync(path.join(outDir, STAGES_ONLY ? 'wasm-stages.md' : 'wasm.md'), lines.join('\n') + '\n');
+
+async function allSections() {
   say('## 1. WASM / native, MR (10,5), one thread\n');
   say('| Take | Frames | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
   say('|---|---|---|---|---|---|---|---|');
@@ -87,6 +160,8 @@ try {
       `| ${take} | ${input.frames} | ${f1(n.cold.totalMs)} | ${f1(w.cold.totalMs)} | ${(w.cold.totalMs / n.cold.totalMs).toFixed(2)} | ${f1(n.warm.totalMs)} | ${f1(w.warm.totalMs)} | ${(w.warm.totalMs / n.warm.totalMs).toFixed(2)} |`,
     );
   }
+
+  await stagesTable(module);
 
   say('\n## 2. Lv1 speed-up from 1 to 2 threads (20 s ping-pong of the longest take, warm)\n');
   const long20 = pingPongInput(longest, 600);
@@ -137,7 +212,4 @@ try {
   } catch (e) {
     say(`60 s (1800 frames): ${e.message}`);
   }
-} finally {
-  disposeDuetModule(module);
 }
-fs.writeFileSync(path.join(outDir, 'wasm.md'), lines.join('\n') + '\n');

@@ -80,4 +80,8 @@ export interface WasmSolver {
 }
 
 /** Preprocesses the scene buffer (scene-codec.js layout); throws with the engine's message. */
-export function createWasmSolver(module: DuetModule, sceneBytes: Uint8Array): WasmSolver;
+export function createWasmSolver(
+  module: DuetModule,
+  sceneBytes: Uint8Array,
+  options?: { threads?: number },
+): WasmSolver;

@@ -8,18 +8,20 @@ import { KEYFRAME_METHOD, RUN_STATUS } from './engine-codes.js';
 const statusName = (status) => (status === RUN_STATUS.cancelled ? 'cancelled' : 'done');
 
 /**
- * createWasmSolver(module, sceneBytes) -> solver; throws with the engine's message. Checked
- * against wasm-engine.d.ts (`npm run typecheck`).
+ * createWasmSolver(module, sceneBytes, { threads }) -> solver; throws with the engine's message.
+ * threads: workers for the preprocessing (the per-frame mesh and Laplacian), default the
+ * module's pthread pool. Checked against wasm-engine.d.ts (`npm run typecheck`).
  * @param {import('./wasm-module.js').DuetModule} module
  * @param {Uint8Array} sceneBytes
+ * @param {{ threads?: number }} [options]
  * @returns {import('./wasm-engine.js').WasmSolver}
  */
-export function createWasmSolver(module, sceneBytes) {
+export function createWasmSolver(module, sceneBytes, { threads = module.duetPoolSize ?? 1 } = {}) {
   const ptr = module._malloc(sceneBytes.length);
   if (!ptr)
     throw new Error(`the scene (${(sceneBytes.length / 1048576).toFixed(1)} MiB) does not fit in the solver's memory`);
   module.HEAPU8.set(sceneBytes, ptr);
-  const handle = module._duet_solver_create(ptr, sceneBytes.length);
+  const handle = module._duet_solver_create(ptr, sceneBytes.length, threads);
   module._free(ptr);
   if (!handle) throw new Error(module.UTF8ToString(module._duet_last_error()));
   const frames = module._duet_solver_frames(handle);

@@ -28,7 +28,7 @@ export interface DuetModule {
   _duet_support_polygon(xy: Ptr, n: number, outXy: Ptr, maxPoints: number): number;
   _duet_last_error(): Ptr;
 
-  _duet_solver_create(scene: Ptr, length: number): Handle;
+  _duet_solver_create(scene: Ptr, length: number, threads: number): Handle;
   _duet_solver_destroy(h: Handle): void;
   _duet_solver_frames(h: Handle): number;
   _duet_solver_vertices(h: Handle): number;

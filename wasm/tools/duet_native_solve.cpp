@@ -49,7 +49,7 @@ int duetNativeSolve(int argc, char** argv) {
     ProgressFn progress = [&](const Progress& p) {
       if (!quiet) std::fprintf(stderr, "progress %s %d/%d\n", p.stage.c_str(), p.done, p.total);
     };
-    Retargeter r(std::move(scene), st.groundPoints, progress);
+    Retargeter r(std::move(scene), st.groundPoints, progress, st.threads);  // preprocessing on the solve's threads
     RetargetResult best;
     for (int k = 0; k < repeat; k++) {
       RetargetResult res = r.run(st, k == 0 ? progress : ProgressFn());

@@ -72,7 +72,7 @@ extern "C" {
 
 const char* duet_last_error(void) { return lastError.c_str(); }
 
-void* duet_solver_create(const uint8_t* scene, int length) {
+void* duet_solver_create(const uint8_t* scene, int length, int threads) {
   try {
     if (!scene || length <= 0) throw std::invalid_argument("no scene data");
     auto h = std::make_unique<SolverHandle>();
@@ -85,12 +85,18 @@ void* duet_solver_create(const uint8_t* scene, int length) {
     // factorised systems (SystemCache) and one Lv0 chunk or Lv1 window per pthread of the pool
     // (one per logical core, solver/lv0_chunks.h: dense blocks of up to 60 keyframes).
     const size_t perFrame = size_t(s.vertices) * 3 * 8 * 12 + size_t(s.vertices + 9) * 220;
-    const size_t threads = size_t(std::clamp(emscripten_num_logical_cores(), 1, 16));
-    const size_t inFlight = (size_t(128) << 20) + threads * 60 * 3 * size_t(s.vertices) * s.vertices * 8 * 2;
+    const size_t cores = size_t(std::clamp(emscripten_num_logical_cores(), 1, 16));
+    const size_t inFlight = (size_t(128) << 20) + cores * 60 * 3 * size_t(s.vertices) * s.vertices * 8 * 2;
     const size_t heap = emscripten_get_heap_size();
     if (size_t(s.frames) * perFrame + inFlight > heap / 10 * 8) throw std::bad_alloc();
 #endif
-    h->retargeter = std::make_unique<duet::Retargeter>(std::move(s), true);
+#ifdef __EMSCRIPTEN__
+    const int logicalCores = emscripten_num_logical_cores();
+#else
+    const int logicalCores = int(std::thread::hardware_concurrency());
+#endif
+    const int workers = std::clamp(threads, 1, std::clamp(logicalCores, 1, 16));
+    h->retargeter = std::make_unique<duet::Retargeter>(std::move(s), true, nullptr, workers);
     return h.release();
   } catch (const std::bad_alloc&) {
     int32_t frames = 0, vertices = 0;  // from the buffer's header (api/solver_codec.h)

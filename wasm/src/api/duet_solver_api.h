@@ -16,7 +16,9 @@
 extern "C" {
 #endif
 
-DUET_API void* duet_solver_create(const uint8_t* scene, int length);
+// threads: workers for the preprocessing's per-frame mesh and Laplacian (WASM: at most the
+// module's pthread pool; clamped to 1..the logical cores).
+DUET_API void* duet_solver_create(const uint8_t* scene, int length, int threads);
 DUET_API void duet_solver_destroy(void* handle);
 DUET_API const char* duet_last_error(void);
 

@@ -2,11 +2,15 @@
 #include "solver/preprocess.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "mesh/interaction_mesh.h"
 #include "solver/capsules.h"
@@ -84,7 +88,53 @@ static std::vector<double> groundGrid(const SceneInput& s) {
   return g;
 }
 
-Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn& progress, bool relativeBoneWeights) {
+// One frame's interaction mesh, its Laplacian and the reference Laplacian coordinates.
+static void meshFrame(const SceneInput& s, Preprocessed& pre, int f, std::vector<double>& xyz) {
+  const int M = pre.meshVertices;
+  meshPositions(s, pre, f, xyz.data());
+  const auto edges = interactionMeshEdges(xyz.data(), M);
+  pre.meshEdgeCount[f] = int(edges.size());
+  pre.laplacian[f] = laplacianOperator(xyz.data(), M, edges);
+  const auto d = laplacianCoordinates(pre.laplacian[f], xyz.data());
+  std::copy(d.begin(), d.end(), pre.delta.begin() + size_t(f) * M * 3);
+}
+
+// Every frame's mesh (meshFrame). Frames are independent, so `threads` workers (this thread one
+// of them) take the next frame from a shared counter and write only that frame's slots: the
+// result does not depend on the thread count. Only this thread reports progress (the callback
+// may call into JS); the first failure stops the others and is rethrown here.
+static void meshFrames(const SceneInput& s, Preprocessed& pre, int threads, const ProgressFn& progress) {
+  std::atomic<int> next{0}, done{0};
+  std::exception_ptr failure;
+  std::mutex failureMutex;
+  auto work = [&](bool reports) {
+    std::vector<double> xyz(size_t(pre.meshVertices) * 3);
+    int reported = 0;
+    try {
+      for (int f = next++; f < s.frames; f = next++) {
+        meshFrame(s, pre, f, xyz);
+        const int n = ++done;
+        if (reports && progress && (n - reported >= 32 || n == s.frames)) {
+          progress({"preprocess", n, s.frames});
+          reported = n;
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) failure = std::current_exception();
+      next = s.frames;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::min(threads, s.frames); i++) pool.emplace_back(work, false);
+  work(true);
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (progress) progress({"preprocess", s.frames, s.frames});
+}
+
+Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn& progress, bool relativeBoneWeights,
+                        int threads) {
   validateScene(s);
   const auto t0 = std::chrono::steady_clock::now();
   Preprocessed pre;
@@ -97,16 +147,7 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
   pre.laplacian.resize(s.frames);
   pre.meshEdgeCount.resize(s.frames);
   pre.delta.resize(size_t(s.frames) * M * 3);
-  std::vector<double> xyz(M * 3);
-  for (int f = 0; f < s.frames; f++) {
-    meshPositions(s, pre, f, xyz.data());
-    const auto edges = interactionMeshEdges(xyz.data(), M);
-    pre.meshEdgeCount[f] = int(edges.size());
-    pre.laplacian[f] = laplacianOperator(xyz.data(), M, edges);
-    const auto d = laplacianCoordinates(pre.laplacian[f], xyz.data());
-    std::copy(d.begin(), d.end(), pre.delta.begin() + size_t(f) * M * 3);
-    if (progress && (f % 32 == 0 || f == s.frames - 1)) progress({"preprocess", f + 1, s.frames});
-  }
+  meshFrames(s, pre, threads, progress);
   // reference bone lengths
   for (const Bone& b : s.bones) {
     double sum = 0;

@@ -46,8 +46,10 @@ struct Preprocessed {
 // positions of mesh vertices in frame f: the scene's, then the ground points.
 void meshPositions(const SceneInput& scene, const Preprocessed& pre, int f, double* out);
 
+// threads: workers for the per-frame mesh and Laplacian (frames are independent; the result
+// does not depend on the count). At most the pthreads the caller may start (WASM: the pool).
 Preprocessed preprocess(const SceneInput& scene, bool groundPoints, const ProgressFn& progress = nullptr,
-                        bool relativeBoneWeights = true);
+                        bool relativeBoneWeights = true, int threads = 1);
 
 // Throws std::invalid_argument with a clear message when the arrays do not fit together.
 void validateScene(const SceneInput& scene);

@@ -21,8 +21,8 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 }  // namespace
 
-Retargeter::Retargeter(SceneInput scene, bool groundPoints, const ProgressFn& progress)
-    : scene_(std::move(scene)), pre_(preprocess(scene_, groundPoints, progress)) {}
+Retargeter::Retargeter(SceneInput scene, bool groundPoints, const ProgressFn& progress, int threads)
+    : scene_(std::move(scene)), pre_(preprocess(scene_, groundPoints, progress, true, threads)) {}
 
 std::vector<int> Retargeter::keyframes(const Settings& st) {
   const int method = int(st.keyframeMethod);

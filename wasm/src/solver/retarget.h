@@ -57,7 +57,9 @@ struct RunControl {
 
 class Retargeter {
  public:
-  explicit Retargeter(SceneInput scene, bool groundPoints = true, const ProgressFn& progress = nullptr);
+  // threads: workers for the preprocessing's per-frame mesh and Laplacian (preprocess.h)
+  explicit Retargeter(SceneInput scene, bool groundPoints = true, const ProgressFn& progress = nullptr,
+                      int threads = 1);
 
   const SceneInput& scene() const { return scene_; }
   const Preprocessed& preprocessed() const { return pre_; }
