@@ -9,6 +9,7 @@ import { forwardKinematics } from '../scene/fk.js';
 import { matrixToEuler, mul3 } from '../scene/rotation.js';
 import { coincidentOffsetTest } from '../scene/vertices.js';
 
+const IDENTITY = Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
 const transpose3 = (m) => Float64Array.of(m[0], m[3], m[6], m[1], m[4], m[7], m[2], m[5], m[8]);
 
 /** Rotation (row-major 3x3) taking unit vector a onto unit vector b by the shortest arc. */
@@ -73,20 +74,30 @@ export function fitRotation(as, bs) {
     Math.abs(zx) +
     Math.abs(zy) +
     1e-12;
-  let q = [1, 0, 0, 0];
+  // scalars, no arrays per step: an export runs this per joint per frame, up to 200 steps each
+  // (the same operations in the same order as n = (N + shift I) q, q = n / |n|)
+  let w = 1,
+    x = 0,
+    y = 0,
+    z = 0;
+  const row = (r) => 0 + N[r][0] * w + N[r][1] * x + N[r][2] * y + N[r][3] * z;
   for (let it = 0; it < 200; it++) {
-    const n = [0, 0, 0, 0];
-    for (let r = 0; r < 4; r++) {
-      for (let c = 0; c < 4; c++) n[r] += N[r][c] * q[c];
-      n[r] += shift * q[r];
-    }
-    const len = Math.hypot(...n);
-    const next = n.map((x) => x / len);
-    const d = Math.abs(next[0] - q[0]) + Math.abs(next[1] - q[1]) + Math.abs(next[2] - q[2]) + Math.abs(next[3] - q[3]);
-    q = next;
+    const n0 = row(0) + shift * w,
+      n1 = row(1) + shift * x,
+      n2 = row(2) + shift * y,
+      n3 = row(3) + shift * z;
+    const len = Math.hypot(n0, n1, n2, n3);
+    const q0 = n0 / len,
+      q1 = n1 / len,
+      q2 = n2 / len,
+      q3 = n3 / len;
+    const d = Math.abs(q0 - w) + Math.abs(q1 - x) + Math.abs(q2 - y) + Math.abs(q3 - z);
+    w = q0;
+    x = q1;
+    y = q2;
+    z = q3;
     if (d < 1e-15) break;
   }
-  const [w, x, y, z] = q;
   return Float64Array.of(
     1 - 2 * (y * y + z * z),
     2 * (x * y - w * z),
@@ -143,6 +154,13 @@ export function fitCharacterMotion(character, jointScale, solvedJointPositions, 
   const refPos = new Float64Array(3 * J),
     refR = new Float64Array(9 * J);
   const worldR = new Float64Array(9 * J);
+  // per joint, once: its rotation channels' axis order ("ZYX")
+  const orders = joints.map((joint) =>
+    joint.channels
+      .filter((c) => c.endsWith('rotation'))
+      .map((c) => c[0])
+      .join(''),
+  );
   for (let f = 0; f < frames; f++) {
     const refFrame = Math.min(Math.round(refFrameOf(f)), character.frameCount - 1);
     forwardKinematics(character, refFrame, refPos, refR);
@@ -170,15 +188,9 @@ export function fitCharacterMotion(character, jointScale, solvedJointPositions, 
       else if (as.length > 1) W = mul3(fitRotation(as, bs), Rref);
       worldR.set(W, 9 * j);
       if (joint.isEndSite) continue;
-      const parentR =
-        joint.parent >= 0
-          ? worldR.subarray(9 * joint.parent, 9 * joint.parent + 9)
-          : Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
+      const parentR = joint.parent >= 0 ? worldR.subarray(9 * joint.parent, 9 * joint.parent + 9) : IDENTITY;
       const local = mul3(transpose3(parentR), W);
-      const order = joint.channels
-        .filter((c) => c.endsWith('rotation'))
-        .map((c) => c[0])
-        .join('');
+      const order = orders[j];
       const angles = order.length === 3 ? matrixToEuler(local, order) : [];
       let r = 0;
       joint.channels.forEach((c, k) => {
