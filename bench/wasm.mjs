@@ -102,6 +102,12 @@ async function stagesTable(module) {
   say('Each cold figure is the fastest of three fresh processes; ratio = WASM / native.\n');
   say('| Take | Stage | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
   say('|---|---|---|---|---|---|---|---|');
+  {
+    // warm-up of this process (its warm figures): the first take's solves pay the JIT's tiers
+    const [A, B] = cmuTakes()[0];
+    const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
+    wasmTimes(module, bytes, { ...MR, scale: [1.1, 0.9], threads: 1 });
+  }
   for (const [A, B] of cmuTakes()) {
     const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
     const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
