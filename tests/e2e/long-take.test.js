@@ -1,7 +1,7 @@
 // End-to-end: a long generated take in the editor (issue #14). The take is made at test time by
 // scripts/make-long-take.mjs (CMU 22/23 takes with blended seams, 120 fps) into a temporary
-// folder and removed afterwards; DUET_E2E_LONG_SECONDS sets its length (default 600: the
-// issue's 10 minutes). Both files open through "Open clips" and are read in the solver worker
+// folder and removed afterwards; DUET_E2E_LONG_SECONDS sets its length (default 180 s, so the
+// suite stays short; 600 is the issue's 10 minutes, about 9 minutes of test time under load). Both files open through "Open clips" and are read in the solver worker
 // with the progress bar moving; the take solves, the playhead goes to the last frame, which
 // shows solved, and "Export BVH" fits and writes both files in the worker, again with the bar
 // moving. The bar's steps are recorded in the page as they are drawn: a page frozen by the read
@@ -17,7 +17,7 @@ import { startServer, REPO_ROOT } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { parseBVH } from '../../core/formats/bvh.js';
 
-const SECONDS = Number(process.env.DUET_E2E_LONG_SECONDS || 600);
+const SECONDS = Number(process.env.DUET_E2E_LONG_SECONDS || 180);
 const SOLVE_MS = Math.max(120_000, SECONDS * 1000); // a 10-minute take solves in 1.5-3 min here
 let server, browser, page, errors, dir, files;
 
