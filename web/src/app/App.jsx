@@ -26,23 +26,14 @@ import { markFrames } from '../model/timeline-marks.js';
 import { solverSettings } from '../../../core/editor/document.js';
 import { Viewport } from '../ui/Viewport.jsx';
 import { Timeline } from '../ui/Timeline.jsx';
-import { Panel } from '../ui/Panel.jsx';
-import { ScenePanel } from '../ui/ScenePanel.jsx';
-import { SolverPanel } from '../ui/SolverPanel.jsx';
-import { EditsPanel } from '../ui/EditsPanel.jsx';
-import { MeasuresPanel } from '../ui/MeasuresPanel.jsx';
 import { ProgressBar } from '../ui/ProgressBar.jsx';
-import { TakePicker } from '../ui/TakePicker.jsx';
 import { MessageBar } from '../ui/MessageBar.jsx';
 import { ShareLink } from '../ui/ShareLink.jsx';
-import { TargetPanel } from '../ui/TargetPanel.jsx';
 import { DropHint } from '../ui/DropHint.jsx';
 import { TopBar } from '../ui/TopBar.jsx';
-import { ViewPanel } from '../ui/ViewPanel.jsx';
-import { ClipFacts } from '../ui/ClipFacts.jsx';
 import { CompareSwitch } from '../ui/CompareSwitch.jsx';
-import { PropsPanel } from '../ui/PropsPanel.jsx';
 import { useProps } from './useProps.js';
+import { LeftPanels, RightPanels } from './SidePanels.jsx';
 import { solvedPropPoses } from '../../../core/solver/export-props.js';
 
 const BADGE = { preview: 'Lv0 preview', solved: 'Solved', original: 'Original' };
@@ -260,22 +251,6 @@ export default function App() {
     () => ({ isolated, solver, sceneError: project.error, meshError, solveError }),
     [isolated, solver, project.error, meshError, solveError],
   );
-  const targetCard = useCallback(
-    (i, name) => (
-      <TargetPanel
-        name={name}
-        target={tg.targets[i]}
-        sourceJoints={jointNames[i] ?? []}
-        disabled={!scene}
-        onLoad={(f) => tg.load(i, f)}
-        onClear={() => tg.clear(i)}
-        onEdit={(j, src) => tg.edit(i, j, src)}
-        onReset={() => tg.reset(i)}
-        onHover={(joint) => setHoverJoint(joint ? { character: i, joint } : null)}
-      />
-    ),
-    [tg, jointNames, scene],
-  );
 
   return (
     <div
@@ -302,38 +277,22 @@ export default function App() {
       <MessageBar message={message} onClose={() => setMessage(null)} />
       <ShareLink link={share.link} onClose={share.clearLink} onDelete={share.onDelete} />
       <main className="workspace">
-        <aside className="side-panel left" aria-label="Characters and solver">
-          {project.takeInfo?.length > 0 && (
-            <Panel title="Takes">
-              <TakePicker takeInfo={project.takeInfo} onChoose={chooseTake} />
-            </Panel>
-          )}
-          <Panel title="Characters">
-            <ScenePanel characters={characterList} doc={doc} dispatch={dispatch} disabled={!scene} extra={targetCard} />
-            <PropsPanel
-              props={pr.props}
-              names={names}
-              disabled={!scene}
-              onAdd={pr.add}
-              onUpdate={pr.update}
-              onRemove={pr.remove}
-            />
-          </Panel>
-          <Panel title="Solver">
-            <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
-          </Panel>
-          {scene && (
-            <Panel title="Clip">
-              <ClipFacts
-                frames={frameCount}
-                fps={fps}
-                sourceFrames={scene.frameCount}
-                sourceFps={scene.fps}
-                vertices={input?.vertices}
-              />
-            </Panel>
-          )}
-        </aside>
+        <LeftPanels
+          project={project}
+          chooseTake={chooseTake}
+          characterList={characterList}
+          doc={doc}
+          dispatch={dispatch}
+          scene={scene}
+          input={input}
+          tg={tg}
+          pr={pr}
+          names={names}
+          jointNames={jointNames}
+          setHoverJoint={setHoverJoint}
+          frameCount={frameCount}
+          fps={fps}
+        />
         <Viewport
           figures={vd.figures}
           frames={vd.frames}
@@ -364,47 +323,26 @@ export default function App() {
             {naiveShown ? 'Naive retarget' : BADGE[frameState]}
           </span>
         </Viewport>
-        <aside className="side-panel right" aria-label="View, edits and measures">
-          <Panel title="View">
-            <ViewPanel
-              layers={view.layers}
-              setLayer={view.setLayer}
-              follow={view.follow}
-              setFollow={view.setFollow}
-              disabled={!scene}
-              meshHint={vd.meshHint}
-              ghostHint={compare === 'both' ? 'showing the naive retarget' : null}
-              plantsHint={layers.plants && !result ? 'after the first solve' : null}
-              targets={tg.targets.some(Boolean)}
-              solved={!!finished}
-              onResetCamera={view.resetCamera}
-            />
-          </Panel>
-          <Panel title="Posture edits">
-            <EditsPanel
-              edits={edits}
-              names={names}
-              jointNames={jointNames}
-              selectedId={pe.selectedEdit}
-              onSelect={pe.selectEdit}
-              dispatch={dispatch}
-              onGoTo={userSeek}
-            />
-          </Panel>
-          <Panel title="Measures">
-            <MeasuresPanel
-              report={result?.report}
-              stale={rt.phase === 'solving'}
-              perCharacter={result?.perCharacter}
-              names={names}
-              colors={colors}
-              curve={curve}
-              iterations={result?.iterations}
-              frame={playback.frame}
-              scale={result?.scale}
-            />
-          </Panel>
-        </aside>
+        <RightPanels
+          view={view}
+          vd={vd}
+          compare={compare}
+          layers={layers}
+          scene={scene}
+          result={result}
+          finished={finished}
+          tg={tg}
+          edits={edits}
+          names={names}
+          jointNames={jointNames}
+          pe={pe}
+          dispatch={dispatch}
+          userSeek={userSeek}
+          rt={rt}
+          colors={colors}
+          curve={curve}
+          frame={playback.frame}
+        />
       </main>
       <footer className="transport-bar">
         <Timeline
