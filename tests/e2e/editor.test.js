@@ -8,30 +8,20 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startServer } from './helpers/server.js';
-import { launchBrowser, openPage } from './helpers/browser.js';
-import { createPixelProbe } from './helpers/pixels.js';
+import { closeEditor, openEditor, waitSolved } from './helpers/editor.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
 import { parseBVH } from '../../core/formats/bvh.js';
 import { DEMO_SCALES } from '../../core/demo/demo-defaults.js';
 
-let server, browser, probe, page, errors;
+let editor, probe, page, errors;
 const canvas = () => page.locator('canvas.viewport-canvas');
 const shot = () => canvas().screenshot();
 const viewport = () => page.locator('.viewport');
 const slider = (name) => page.getByRole('slider', { name, exact: true });
 const take = cmuTakes().find((t) => t[0].includes('22_07')) ?? cmuTakes()[0];
 
-async function solved(timeout = 90_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (timeout = 90_000) => waitSolved(page, timeout);
 async function solving(timeout = 10_000) {
   await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'solving', null, {
     timeout,
@@ -42,17 +32,11 @@ const metric = async (key, col = 0) => Number(await page.locator(`tr[data-metric
 const dataset = () => viewport().evaluate((e) => ({ ...e.dataset }));
 
 before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  probe = await createPixelProbe(browser);
-  ({ page, errors } = await openPage(browser, `${server.url}/`));
-  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  editor = await openEditor({ pixels: true });
+  ({ probe, page, errors } = editor);
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+after(() => closeEditor(editor));
 
 test('demo: the solve streams its windows and the measures show beside the naive retarget', async (t) => {
   await solved();

@@ -8,47 +8,16 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
-import { startServer } from './helpers/server.js';
-import { launchBrowser, openPage } from './helpers/browser.js';
+import { closeEditor, downloadsOf, openEditor, parseGLB, waitSolved } from './helpers/editor.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { makePropScene } from '../../core/demo/prop-scenes.js';
 import { writePropGLB } from '../../core/formats/prop-gltf-write.js';
 import { readPropFile } from '../../core/formats/prop-file.js';
 
-let server, browser, page, errors;
+let editor, page, errors;
 const view = () => page.locator('.viewport').evaluate((e) => ({ ...e.dataset }));
 const solves = () => page.locator('.app').evaluate((e) => Number(e.dataset.solves));
-async function solved(timeout = 120_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
-async function downloadsOf(button, n) {
-  const downloads = [];
-  const got = new Promise((resolve) => {
-    page.on('download', (d) => {
-      downloads.push(d);
-      if (downloads.length === n) resolve();
-    });
-  });
-  await page.getByRole('button', { name: button }).click();
-  const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
-  try {
-    await Promise.race([got, late]);
-  } finally {
-    page.removeAllListeners('download');
-  }
-  return downloads;
-}
-const parseGLB = (buf) =>
-  new Promise((resolve, reject) => {
-    new GLTFLoader().parse(buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength), '', resolve, reject);
-  });
+const solved = (timeout = 120_000) => waitSolved(page, timeout);
 
 // the generator's carried box, moved 1.5 m to the dancers' side
 function boxFile() {
@@ -60,15 +29,10 @@ function boxFile() {
 }
 
 before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  ({ page, errors } = await openPage(browser, `${server.url}/`));
-  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  editor = await openEditor();
+  ({ page, errors } = editor);
 });
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+after(() => closeEditor(editor));
 
 test('Add prop: the box joins the scene, is solved, drawn, and exported', { timeout: 300_000 }, async () => {
   await solved();
@@ -91,7 +55,7 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
   assert.ok(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) > 0.01, 'the box moves');
   saveArtifact('props-box.png', await page.screenshot());
 
-  const [glb] = await downloadsOf('Export glTF', 1);
+  const [glb] = await downloadsOf(page, 'Export glTF', 1);
   const gltf = await parseGLB(fs.readFileSync(await glb.path()));
   const node = gltf.scene.getObjectByName('prop-box');
   assert.ok(node?.isMesh, 'the glTF has the box node');
@@ -101,7 +65,7 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
     tracks.filter((t) => t.startsWith('prop')).join(),
   );
 
-  const bvhs = await downloadsOf('Export BVH', 3);
+  const bvhs = await downloadsOf(page, 'Export BVH', 3);
   const names = bvhs.map((d) => d.suggestedFilename()).sort();
   assert.ok(names.includes('box_retargeted.bvh'), names.join());
   const boxBvh = bvhs.find((d) => d.suggestedFilename() === 'box_retargeted.bvh');

@@ -5,42 +5,27 @@
 // the solve plays as the skinned meshes (pixels change between frames in the mesh's screen
 // area), the capsules and the naive copy one click away; Export glTF gives a GLB per character
 // that three's GLTFLoader reads in Node with the rig's joints, skin and an animation; Export
-// BVH is in the rig's hierarchy. Bad files (no skeleton, not a humanoid, no skin, 300,000
-// vertices) say why and leave the scene as it was. A phone-sized characters panel.
-// Screenshots go to tests/artifacts/targets-*.png.
+// BVH is in the rig's hierarchy; a share link carries the rigs and the mapping. Bad files and a
+// phone-sized panel: targets-files.test.js. Screenshots go to tests/artifacts/targets-*.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
-import { startServer } from './helpers/server.js';
-import { launchBrowser, openPage } from './helpers/browser.js';
-import { createPixelProbe } from './helpers/pixels.js';
+import { openPage } from './helpers/browser.js';
+import { closeEditor, downloadsOf, openEditor, parseGLB, waitSolved } from './helpers/editor.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { repoRoot } from '../data-dir.js';
 import { parseBVH } from '../../core/formats/bvh.js';
-import { bigRigGLB } from '../../scripts/make-big-rig.mjs';
 
 const RIGS = path.join(repoRoot, 'tests/fixtures/rigs');
 const rigFile = (name) => path.join(RIGS, name);
-let server, browser, probe, page, errors;
-const viewport = () => page.locator('.viewport');
-const view = () => viewport().evaluate((e) => ({ ...e.dataset }));
+let editor, server, browser, probe, page, errors;
+const view = () => page.locator('.viewport').evaluate((e) => ({ ...e.dataset }));
 const appData = () => page.locator('.app').evaluate((e) => ({ ...e.dataset }));
 const targetCard = (name) => page.getByTestId(`target-${name}`);
 const lengthScales = (c) => page.evaluate((i) => window.duetSolveInput.lengthScales(i), c);
 const scaleOf = (list, joint) => list.find((b) => b.name === joint)?.lengthScale;
-
-async function solved(timeout = 120_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (timeout = 120_000) => waitSolved(page, timeout);
 async function loadTarget(name, file) {
   await page.getByLabel(`${name} target character`).setInputFiles(rigFile(file));
   await page.locator(`[data-testid="target-${name}"][data-target="${file}"]`).waitFor({ timeout: 60_000 });
@@ -74,42 +59,13 @@ const foreArm = (changed, a) =>
     [changed, a],
     { timeout: 20_000 },
   );
-/** Clicks a button and collects `n` downloads. */
-async function downloadsOf(button, n) {
-  const downloads = [];
-  const got = new Promise((resolve) => {
-    page.on('download', (d) => {
-      downloads.push(d);
-      if (downloads.length === n) resolve();
-    });
-  });
-  await page.getByRole('button', { name: button }).click();
-  const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
-  try {
-    await Promise.race([got, late]);
-  } finally {
-    page.removeAllListeners('download');
-  }
-  return downloads;
-}
-const parseGLB = (buf) =>
-  new Promise((resolve, reject) => {
-    const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength);
-    new GLTFLoader().parse(ab, '', resolve, reject);
-  });
 
 before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  probe = await createPixelProbe(browser);
-  ({ page, errors } = await openPage(browser, `${server.url}/`));
-  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  editor = await openEditor({ pixels: true });
+  ({ server, browser, probe, page, errors } = editor);
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+after(() => closeEditor(editor));
 
 test(
   'a target rig per performer: GLB and FBX, mapped automatically, rest poses drawn over the capture',
@@ -252,7 +208,7 @@ test(
     timeout: 120_000,
   },
   async () => {
-    const downloads = await downloadsOf('Export glTF', 2);
+    const downloads = await downloadsOf(page, 'Export glTF', 2);
     assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), ['Follow.glb', 'Lead.glb']);
     const frames = Number(await page.getByRole('slider', { name: 'Timeline', exact: true }).getAttribute('max')) + 1;
     const expect = {
@@ -286,7 +242,7 @@ test(
 );
 
 test("Export BVH: each character in its rig's hierarchy and joint names", { timeout: 120_000 }, async () => {
-  const downloads = await downloadsOf('Export BVH', 2);
+  const downloads = await downloadsOf(page, 'Export BVH', 2);
   const lead = downloads.find((d) => d.suggestedFilename() === 'Lead.bvh');
   const bvh = parseBVH(fs.readFileSync(await lead.path(), 'utf8'), { file: 'Lead.bvh' });
   const names = bvh.joints.filter((j) => !j.isEndSite).map((j) => j.name);
@@ -350,100 +306,6 @@ test(
       assert.deepEqual(other.errors, []);
     } finally {
       await other.context.close();
-    }
-  },
-);
-
-test(
-  'bad character files say why and leave the scene and the targets as they were',
-  {
-    timeout: 180_000,
-  },
-  async (t) => {
-    const before1 = { title: await page.locator('.scene-title').innerText(), view: await view() };
-    const msg = page.getByTestId('message');
-    const tryFile = async (file, pattern) => {
-      await page.getByLabel('Lead target character').setInputFiles(file);
-      await page.waitForFunction(
-        (re) => new RegExp(re).test(document.querySelector('[data-testid="message"]')?.textContent ?? ''),
-        pattern.source,
-        { timeout: 60_000 },
-      );
-      const text = await msg.innerText();
-      t.diagnostic(text);
-      const kept = await targetCard('Lead').getAttribute('data-target');
-      assert.equal(kept, 'mannequin.glb', `${path.basename(file)}: the target stays`);
-      assert.equal((await appData()).sceneState, 'ready');
-      assert.equal(await page.locator('.scene-title').innerText(), before1.title, 'the scene stays');
-      assert.equal((await view()).characters, '2');
-      return text;
-    };
-    assert.match(
-      await tryFile(rigFile('no-skeleton.glb'), /no-skeleton\.glb has no skeleton/),
-      /load a rigged character/,
-    );
-    assert.match(await tryFile(rigFile('snake.glb'), /not a humanoid skeleton/), /snake.*found no hips/);
-    const big = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'duet-big-')), 'big.glb');
-    fs.writeFileSync(big, bigRigGLB(300_000));
-    const t0 = Date.now();
-    assert.match(await tryFile(big, /big\.glb has 300000 vertices/), /limit is 200000/);
-    t.diagnostic(`300,000 vertices refused in ${Date.now() - t0} ms`);
-    fs.rmSync(path.dirname(big), { recursive: true, force: true });
-    saveArtifact('targets-bad-file.png', await page.screenshot());
-    // a GLB whose mesh is not skinned: the skeleton is a target, the message says the body is left out
-    await page.getByLabel('Follow target character').setInputFiles(rigFile('no-skin.glb'));
-    await page.locator('[data-testid="target-Follow"][data-target="no-skin.glb"]').waitFor({ timeout: 30_000 });
-    assert.match(await msg.innerText(), /no-skin\.glb: 25 joints, no mesh \(the mesh is not skinned to the skeleton/);
-    assert.equal(await targetCard('Lead').getAttribute('data-target'), 'mannequin.glb');
-    await solved(150_000);
-    await page.waitForFunction(
-      () =>
-        document.querySelector('.viewport')?.dataset.targets === '2' &&
-        document.querySelector('.viewport')?.dataset.skinned === '1',
-      null,
-      { timeout: 60_000 },
-    );
-    saveArtifact('targets-no-skin.png', await page.screenshot());
-  },
-);
-
-test(
-  'phone-sized viewport: the characters panel with a target loaded fits, no horizontal scroll',
-  {
-    timeout: 120_000,
-  },
-  async () => {
-    const phone = await openPage(browser, `${server.url}/`, {
-      viewport: { width: 390, height: 844 },
-      deviceScaleFactor: 2,
-    });
-    try {
-      const p = phone.page;
-      await p.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
-      await p.getByLabel('Lead target character').setInputFiles(rigFile('mannequin.glb'));
-      await p.locator('[data-testid="target-Lead"][data-target="mannequin.glb"]').waitFor({ timeout: 60_000 });
-      await p.getByTestId('target-Lead').getByText('Joint mapping').click();
-      const table = p.getByTestId('mapping-Lead');
-      await table.waitFor();
-      await table.scrollIntoViewIfNeeded();
-      const widths = await p.evaluate(() => ({
-        doc: document.documentElement.scrollWidth,
-        body: document.body.scrollWidth,
-        inner: window.innerWidth,
-      }));
-      const fits = widths.doc <= widths.inner && widths.body <= widths.inner;
-      assert.ok(fits, `no sideways scroll: ${JSON.stringify(widths)}`);
-      const box = await table.boundingBox();
-      assert.ok(box.x >= 0 && box.x + box.width <= 390 + 0.5, `the mapping table fits: ${JSON.stringify(box)}`);
-      // the panel is not squeezed: the whole table is laid out (the page scrolls down to it)
-      assert.ok(box.height > 25 * 18, `every row of the table has its height: ${JSON.stringify(box)}`);
-      const select = await p.getByLabel('Lead pelvis source').boundingBox();
-      assert.ok(select.width >= 80 && select.x + select.width <= 390, `usable dropdowns: ${JSON.stringify(select)}`);
-      saveArtifact('targets-phone.png', await p.screenshot());
-      saveArtifact('targets-phone-panel.png', await p.locator('section[aria-label="Characters"]').screenshot());
-      assert.deepEqual(phone.errors, []);
-    } finally {
-      await phone.context.close();
     }
   },
 );

@@ -1,0 +1,59 @@
+// The editor page as the end-to-end tests open it: the real server, Chromium, the page at `url`
+// with its scene ready; then the waits and readers several test files need.
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { startServer } from './server.js';
+import { launchBrowser, openPage } from './browser.js';
+import { createPixelProbe } from './pixels.js';
+
+/** -> { server, browser, probe (null unless `pixels`), page, errors, close() } */
+export async function openEditor({ pixels = false, url = '/' } = {}) {
+  const server = await startServer();
+  const browser = await launchBrowser();
+  const probe = pixels ? await createPixelProbe(browser) : null;
+  const { page, errors } = await openPage(browser, `${server.url}${url}`);
+  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  return { server, browser, probe, page, errors };
+}
+
+/** Closes what openEditor started (either may be missing when it failed half way). */
+export async function closeEditor(editor) {
+  await editor?.browser?.close();
+  await editor?.server?.stop();
+}
+
+/** Waits until the solve is done and the measures are the finished run's. */
+export function waitSolved(page, timeout) {
+  return page.waitForFunction(
+    () =>
+      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
+      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
+    null,
+    { timeout, polling: 50 },
+  );
+}
+
+/** Clicks a button and collects `n` downloads. */
+export async function downloadsOf(page, button, n) {
+  const downloads = [];
+  const got = new Promise((resolve) => {
+    page.on('download', (d) => {
+      downloads.push(d);
+      if (downloads.length === n) resolve();
+    });
+  });
+  await page.getByRole('button', { name: button }).click();
+  const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
+  try {
+    await Promise.race([got, late]);
+  } finally {
+    page.removeAllListeners('download');
+  }
+  return downloads;
+}
+
+/** A downloaded GLB (a Buffer) read by three's GLTFLoader. */
+export const parseGLB = (buf) =>
+  new Promise((resolve, reject) => {
+    const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength);
+    new GLTFLoader().parse(ab, '', resolve, reject);
+  });
