@@ -5,9 +5,15 @@
 //   const session = createRetargetSession(client);
 //   const info = await session.setScene(scene, { fps: 30 });   // solver frames, vertex map
 //   session.onChange((live) => redraw(live));                 // after every streamed piece
-//   const job = session.solve({ scale: [1.1, 0.9], ... });     // settings object (solver-input.js)
+//   const job = session.solve({ scale: [1.1, 0.9], ... }, { signal });  // settings (solver-input.js)
 //   const report = await job.done;                             // null if cancelled
 //   session.seek(frame);                                       // solve the window under the playhead next
+//
+// Cancellation is one token per solve, an AbortSignal: the caller's `signal` (the editor's solve
+// session) joined with the session's own (aborted by the next solve, a new scene or cancel()).
+// When it aborts, the worker is told to abort its side of the token (core/solver/solve-session.js,
+// which stops the engine and its pthreads), job.done resolves null, and none of that job's
+// events reaches `live` or a listener again.
 //
 // live: { frames, vertices, positions: Float32Array (metres), frameState: Uint8Array
 //   (0 reference, 1 preview, 2 solved), windows: [[k0, k1], ...], windowState: Uint8Array
@@ -23,22 +29,16 @@ export function createRetargetSession(client) {
   let input = null;
   let live = null;
   const listeners = new Set();
-  const jobs = new Map(); // job id -> { resolve, reject }
+  const jobs = new Map(); // job id -> { resolve, reject, signal }: the jobs whose token is not aborted
   let lastJob = 0;
+  let current = null; // the AbortController of the latest solve
   const notify = () => {
     for (const cb of listeners) cb(live);
   };
 
   client.onSolveEvent((msg) => {
-    if (!live || msg.job !== live.job) {
-      const j = jobs.get(msg.job);
-      if (j && (msg.event === 'cancelled' || msg.event === 'done' || msg.event === 'error')) {
-        jobs.delete(msg.job);
-        j.resolve(null);
-      }
-      return;
-    }
     const j = jobs.get(msg.job);
+    if (!j || j.signal.aborted) return; // a cancelled solve's results never get past here
     const V3 = live.vertices * 3;
     switch (msg.event) {
       case 'started':
@@ -76,16 +76,16 @@ export function createRetargetSession(client) {
         live.report = msg.report;
         live.timing.doneMs = msg.ms;
         jobs.delete(msg.job);
-        j?.resolve(msg.report);
+        j.resolve(msg.report);
         break;
-      case 'cancelled':
+      case 'cancelled': // the worker stopped it on its own
         jobs.delete(msg.job);
-        j?.resolve(null);
+        j.resolve(null);
         return;
       case 'error':
         live.error = msg.message;
         jobs.delete(msg.job);
-        j?.reject(new Error(msg.message));
+        j.reject(new Error(msg.message));
         break;
       default:
         return;
@@ -108,6 +108,7 @@ export function createRetargetSession(client) {
     /** Preprocesses the scene in the worker (once per scene); a solver input already built
      *  from the scene can be passed as `input`. A run in flight is cancelled. */
     async setScene(scene, { fps = 30, start, end, input: prebuilt } = {}) {
+      current?.abort();
       input = prebuilt ?? buildSolverInput(scene, { fps, start, end });
       const bytes = encodeSolverInput(input);
       const reply = await client.request('setScene', { scene: bytes }, [bytes.buffer]);
@@ -115,9 +116,14 @@ export function createRetargetSession(client) {
       return { ...reply, input };
     },
 
-    /** Starts a solve with a settings object; the previous one is cancelled. */
-    solve(settings, { playhead = 0, threads } = {}) {
+    /** Starts a solve with a settings object; the previous one is cancelled. `signal` (an
+     *  AbortSignal) cancels this one when aborted. */
+    solve(settings, { playhead = 0, threads, signal } = {}) {
       if (!input) throw new Error('no scene: call setScene first');
+      current?.abort();
+      const own = new AbortController();
+      current = own;
+      const token = signal ? AbortSignal.any([signal, own.signal]) : own.signal;
       const job = ++lastJob;
       const text = settingsText({ ...settings, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
       let resolve, reject;
@@ -126,7 +132,22 @@ export function createRetargetSession(client) {
         reject = rej;
       });
       done.catch(() => {});
-      jobs.set(job, { resolve, reject });
+      if (token.aborted) {
+        // cancelled before it started: the worker never hears of it
+        resolve(null);
+        return { job, started: Promise.resolve(job), done };
+      }
+      jobs.set(job, { resolve, reject, signal: token });
+      token.addEventListener(
+        'abort',
+        () => {
+          own.abort(); // a caller's abort ends the session's side too
+          if (!jobs.delete(job)) return; // it had ended already
+          resolve(null);
+          client.request('cancel', { job }).catch(() => {}); // the worker may be gone
+        },
+        { once: true },
+      );
       live = {
         job,
         frames: input.frames,
@@ -164,8 +185,9 @@ export function createRetargetSession(client) {
     async meshEdges(frame) {
       return (await client.request('sceneMeshEdges', { frame: Math.round(frame) })).edges;
     },
+    /** Cancels the solve in flight (as aborting its signal does). */
     cancel() {
-      return client.request('cancel');
+      current?.abort();
     },
   };
 }

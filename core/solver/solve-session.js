@@ -1,6 +1,8 @@
 // The solver worker's side of on-the-fly retargeting (the paper's section 5.3): one scene at a
-// time, one run at a time. A new solve cancels the run in flight (it stops within one
-// iteration) and starts when that one has ended. While a run goes on, the worker watches the
+// time, one run at a time. Each solve has a token (an AbortSignal, the page's solve session on
+// this side of the worker boundary): aborting it drops the solve while it waits, or stops its run
+// and the module's pthreads within one iteration (wasm-engine.js start). A new solve, a new scene
+// and 'cancel' abort the token in flight; the next run starts when that one has ended. While a run goes on, the worker watches the
 // module's shared memory and streams to the page, as soon as each is final: the Lv0 preview
 // (keyframes solved, in-betweens interpolated) of each run of windows whose Lv0 chunks are
 // solved (a long take's Lv0 comes in chunks, from the playhead outward: solver/multiresolution.h),
@@ -11,7 +13,7 @@
 //        (a run in flight is cancelled first and its job ends with 'cancelled')
 //   { type: 'solve', id, job, settings: string, playhead } -> { job }   (job: the page's number)
 //   { type: 'playhead', id, frame }                -> {}   (reorders the windows not yet taken)
-//   { type: 'cancel', id }                         -> {}
+//   { type: 'cancel', id, job? }                   -> {}   (aborts that job's token, or the one in flight)
 //   { type: 'keyframeCurve', id, counts: number[] } -> { fd: number[], cs: number[] } (eq. 4, m^2)
 //   { type: 'sceneMeshEdges', id, frame }          -> { edges: Uint32Array } (the preprocessed mesh)
 // Events (worker -> page), no id:
@@ -32,7 +34,25 @@ const POLL_MS = 2;
 export function createSolveSession(post) {
   let solver = null;
   let run = null; // { job, windows, sent: Uint8Array, lv0Sent, t0 }
-  let queued = null; // { job, settings, playhead }
+  let queued = null; // { job, settings, playhead, signal }
+  const tokens = new Map(); // job -> AbortController, from the solve request to the end of its run
+
+  const cancelled = (job) => post({ type: 'solveEvent', job, event: 'cancelled', report: null, ms: 0 }, []);
+  /** Aborts every token in flight (the run's and the queued one's); an aborted queued solve ends here. */
+  function abortAll() {
+    for (const token of tokens.values()) token.abort();
+  }
+  function enqueue(job, settings, playhead) {
+    const token = new AbortController();
+    tokens.set(job, token);
+    queued = { job, settings, playhead, signal: token.signal };
+    token.signal.addEventListener('abort', () => {
+      if (queued?.job !== job) return; // running: the engine stops it, poll() reports it
+      queued = null;
+      tokens.delete(job);
+      cancelled(job);
+    });
+  }
 
   // One 'preview' event per run of adjacent windows whose preview became final since the last poll.
   function sendPreviews(states, ms) {
@@ -58,10 +78,10 @@ export function createSolveSession(post) {
 
   function startQueued() {
     if (!queued || run) return;
-    const { job, settings, playhead } = queued;
+    const { job, settings, playhead, signal } = queued;
     queued = null;
     try {
-      const { windows, keyframes } = solver.start(settings, playhead);
+      const { windows, keyframes } = solver.start(settings, playhead, signal);
       const W = windows.length / 2;
       run = {
         job,
@@ -75,6 +95,7 @@ export function createSolveSession(post) {
       post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
       setTimeout(poll, POLL_MS);
     } catch (e) {
+      tokens.delete(job);
       post({ type: 'solveEvent', job, event: 'error', message: e.message }, []);
       startQueued();
     }
@@ -115,6 +136,7 @@ export function createSolveSession(post) {
     if (runStopped(stage)) {
       const job = run.job;
       run = null;
+      tokens.delete(job);
       try {
         const { status, report } = solver.finish();
         post({ type: 'solveEvent', job, event: status, report, ms }, []);
@@ -130,14 +152,8 @@ export function createSolveSession(post) {
   return {
     async setScene(module, msg) {
       // a new scene ends the work on the old one: drop what is queued, stop what runs
-      if (queued) {
-        post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []);
-        queued = null;
-      }
-      if (run) {
-        solver.cancel();
-        while (run) await new Promise((r) => setTimeout(r, POLL_MS));
-      }
+      abortAll();
+      while (run) await new Promise((r) => setTimeout(r, POLL_MS));
       if (solver) solver.dispose();
       solver = null;
       solver = createWasmSolver(module, msg.scene);
@@ -146,10 +162,9 @@ export function createSolveSession(post) {
     solve(module, msg) {
       if (!solver) throw new Error('no scene: send setScene first');
       const job = msg.job;
-      if (queued) post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []);
-      queued = { job, settings: msg.settings, playhead: msg.playhead ?? 0 };
-      if (run) solver.cancel();
-      else startQueued();
+      abortAll();
+      enqueue(job, msg.settings, msg.playhead ?? 0);
+      startQueued(); // at once when nothing runs; else when the aborted run has stopped (poll)
       return { reply: { job } };
     },
     playhead(module, msg) {
@@ -167,12 +182,9 @@ export function createSolveSession(post) {
       const edges = solver.meshEdges(msg.frame);
       return { reply: { edges }, transfer: [edges.buffer] };
     },
-    cancel() {
-      if (queued) {
-        post({ type: 'solveEvent', job: queued.job, event: 'cancelled', report: null, ms: 0 }, []);
-        queued = null;
-      }
-      if (run) solver.cancel();
+    cancel(module, msg) {
+      if (msg?.job === undefined) abortAll();
+      else tokens.get(msg.job)?.abort();
       return { reply: {} };
     },
   };

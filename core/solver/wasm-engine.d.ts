@@ -61,13 +61,14 @@ export interface WasmSolver {
   readonly preprocessMs: number;
   /** Synchronous solve with a settings text (settingsText). Throws the engine's message. */
   run(settings: string): RunResult;
-  /** Safe from another thread that shares the module's memory. */
-  cancel(): void;
   /** Reconstruction error (eq. 4, m^2) of count keyframes. */
   keyframeError(method: 'fd' | 'cs', count: number): number;
   meshEdges(frame: number): Uint32Array;
-  /** Asynchronous run (pthread); watch stage(), windowState(w), liveFrames(); finish() once runStopped(stage()). */
-  start(settings: string, playhead?: number): StartedRun;
+  /**
+   * Asynchronous run (pthread); watch stage(), windowState(w), liveFrames(); finish() once runStopped(stage()).
+   * Aborting `signal` (the solve session's token) stops the run and its pthreads within one iteration.
+   */
+  start(settings: string, playhead?: number, signal?: AbortSignal): StartedRun;
   /** A STAGE code. */
   stage(): number;
   setPlayhead(frame: number): void;

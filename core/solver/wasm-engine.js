@@ -25,6 +25,7 @@ export function createWasmSolver(module, sceneBytes) {
   const frames = module._duet_solver_frames(handle);
   const vertices = module._duet_solver_vertices(handle);
   const cancelIndex = module._duet_solver_cancel_flag(handle) >> 2;
+  let unlisten = () => {}; // removes the abort listener of the asynchronous run's token
   const n = frames * vertices * 3;
   /** @param {number} p */
   const readF64 = (p) => (p ? new Float64Array(module.HEAPF64.buffer, p, n).slice() : null);
@@ -54,10 +55,6 @@ export function createWasmSolver(module, sceneBytes) {
         preview: readF64(module._duet_solver_preview(handle)),
       };
     },
-    /** Safe from another thread that shares the module's memory. */
-    cancel() {
-      Atomics.store(module.HEAP32, cancelIndex, 1);
-    },
     /** Reconstruction error (eq. 4) of count keyframes by 'fd' or 'cs'. */
     keyframeError(method, count) {
       return module._duet_solver_keyframe_error(handle, KEYFRAME_METHOD[method] ?? -1, count);
@@ -76,10 +73,21 @@ export function createWasmSolver(module, sceneBytes) {
     /**
      * Asynchronous run (pthread): returns { windows: Int32Array of [k0, k1] pairs } at once; then
      * watch stage(), windowState(w), liveFrames(); call finish() once runStopped(stage()).
+     * `signal` (an AbortSignal, the solve session's token) cancels the run when aborted.
      */
-    start(settings, playhead = 0) {
+    start(settings, playhead = 0, signal = undefined) {
       withSettings(settings, module._duet_solver_start);
       this.setPlayhead(playhead);
+      // the solve session's token: its abort stops the run and the pthreads solving its windows
+      // within one iteration (the engine reads the flag between iterations)
+      if (signal) {
+        const stop = () => Atomics.store(module.HEAP32, cancelIndex, 1);
+        if (signal.aborted) stop();
+        else {
+          signal.addEventListener('abort', stop, { once: true });
+          unlisten = () => signal.removeEventListener('abort', stop);
+        }
+      }
       const count = module._duet_solver_window_count(handle);
       const wp = module._duet_solver_windows(handle);
       const kc = module._duet_solver_keyframe_count(handle);
@@ -108,6 +116,8 @@ export function createWasmSolver(module, sceneBytes) {
     },
     /** Once runStopped(stage()): joins the run; { status, report } (status 'done' | 'cancelled'). */
     finish() {
+      unlisten(); // a later abort of this run's token must not stop the next run
+      unlisten = () => {};
       const status = module._duet_solver_finish(handle);
       if (status < 0) throw new Error(module.UTF8ToString(module._duet_last_error()));
       return {

@@ -13,47 +13,42 @@ import { createRetargetSession } from '../../../core/solver/retarget-session.js'
 export function createRetargetController(client, { threads, onState }) {
   const session = createRetargetSession(client);
   let state = { phase: 'idle', input: null, live: null, error: null, sceneId: 0, solveStartedAt: 0, version: 0 };
-  let currentJob = null;
-  let sceneToken = 0;
+  // the solve session's token: one AbortController per solve, handed to the session (which hands
+  // it on to the worker, the engine and its pthreads); aborted by the next solve, a new scene or
+  // dispose. What a solve streams reaches onState only while its token stands.
+  let solveToken = null;
+  let sceneToken = null; // the same for the scene being preprocessed: a newer scene aborts it
+  let scenes = 0;
   let pendingSolve = null; // { settings, playhead } asked for while a scene is loading
-  let disposed = false;
+  const life = new AbortController(); // dispose() aborts it
 
   const emit = (patch) => {
     state = { ...state, ...patch, version: state.version + 1 };
-    if (!disposed) onState(state);
+    if (!life.signal.aborted) onState(state);
   };
 
   session.onChange((live) => {
-    if (!live || !currentJob || live.job !== currentJob.job) return;
+    if (!live || !solveToken || solveToken.signal.aborted) return;
     emit({ live, phase: live.report ? 'done' : live.error ? 'error' : 'solving', error: live.error ?? null });
   });
 
-  async function stopRun() {
-    const job = currentJob;
-    currentJob = null;
-    if (!job) return;
-    try {
-      await session.cancel();
-    } catch {
-      /* the worker may be gone */
-    }
-    try {
-      await job.done;
-    } catch {
-      /* an error ends it too */
-    }
+  function stopRun() {
+    solveToken?.abort();
+    solveToken = null;
   }
 
   function startSolve(settings, playhead) {
-    const job = session.solve(settings, { playhead, threads });
-    currentJob = job;
+    stopRun();
+    const token = new AbortController();
+    const { signal } = token;
+    const job = session.solve(settings, { playhead, threads, signal: AbortSignal.any([signal, life.signal]) });
+    solveToken = token; // after solve(): its first notify is the empty live, emitted below
     emit({ phase: 'solving', live: session.live, error: null, solveStartedAt: performance.now(), settings });
-    job.started.catch((e) => {
-      if (currentJob === job) emit({ phase: 'error', error: e.message });
-    });
-    job.done.catch((e) => {
-      if (currentJob === job) emit({ phase: 'error', error: e.message });
-    });
+    const failed = (e) => {
+      if (!signal.aborted) emit({ phase: 'error', error: e.message });
+    };
+    job.started.catch(failed);
+    job.done.catch(failed);
   }
 
   return {
@@ -62,7 +57,11 @@ export function createRetargetController(client, { threads, onState }) {
       return state;
     },
     async setScene(scene, prebuiltInput) {
-      const token = ++sceneToken;
+      sceneToken?.abort();
+      const token = new AbortController();
+      sceneToken = token;
+      const { signal } = token;
+      const id = ++scenes;
       pendingSolve = null;
       emit({
         phase: 'preprocessing',
@@ -72,15 +71,14 @@ export function createRetargetController(client, { threads, onState }) {
         error: null,
         preprocessStartedAt: performance.now(),
       });
-      await stopRun();
-      if (token !== sceneToken) return null;
+      stopRun();
       const p = session.setScene(scene, { fps: 30, input: prebuiltInput });
       const input = session.input; // built synchronously, before the worker preprocesses
       emit({ input });
       try {
         const info = await p;
-        if (token !== sceneToken) return null;
-        emit({ phase: 'idle', sceneId: token, preprocessMs: info.preprocessMs });
+        if (signal.aborted) return null;
+        emit({ phase: 'idle', sceneId: id, preprocessMs: info.preprocessMs });
         if (pendingSolve) {
           const { settings, playhead } = pendingSolve;
           pendingSolve = null;
@@ -88,7 +86,7 @@ export function createRetargetController(client, { threads, onState }) {
         }
         return info;
       } catch (e) {
-        if (token === sceneToken) emit({ phase: 'error', error: e.message });
+        if (!signal.aborted) emit({ phase: 'error', error: e.message });
         throw e;
       }
     },
@@ -100,7 +98,7 @@ export function createRetargetController(client, { threads, onState }) {
       startSolve(settings, playhead);
     },
     seek(frame) {
-      if (currentJob) session.seek(frame).catch(() => {});
+      if (solveToken) session.seek(frame).catch(() => {});
     },
     keyframeCurve(counts) {
       return session.keyframeCurve(counts);
@@ -109,8 +107,8 @@ export function createRetargetController(client, { threads, onState }) {
       return session.meshEdges(frame);
     },
     dispose() {
-      disposed = true;
-      stopRun();
+      life.abort(); // the run in flight with it (its token follows life's)
+      sceneToken?.abort();
     },
   };
 }
