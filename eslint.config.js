@@ -33,11 +33,10 @@ export default [
     rules: {
       ...reactHooks.configs['recommended-latest'].rules,
       'react-hooks/exhaustive-deps': 'error',
-      // Off until web/src/app is split by concern (issue #12; another branch does it): these two
-      // React Compiler checks flag the reset-on-change effects (19) and the latest-value refs
-      // written in render (6) that the split replaces; everything else of the set is on.
-      'react-hooks/set-state-in-effect': 'off',
-      'react-hooks/refs': 'off',
+      // state reset on a new key: useKeyedState (web/src/app/useKeyed.js) while rendering; values
+      // the callbacks read: refs written in layout effects, or effect events
+      'react-hooks/set-state-in-effect': 'error',
+      'react-hooks/refs': 'error',
     },
   },
 ];

@@ -4,7 +4,7 @@
 // the stored result (useSolveResult) -> the last finished run (useRunResult) -> viewer
 // (useViewerData), timeline, measures, export (useExport), share (useShare). A shared result
 // (/s/<id>) shows the stored positions and report as they are until "Re-solve" or a change.
-import { useCallback, useMemo, useRef, useState } from 'react';
+import { useCallback, useMemo, useState } from 'react';
 import { useProject } from './useProject.js';
 import { useProjectDocument } from './useProjectDocument.js';
 import { useSceneInput, SOLVER_FPS } from './useSceneInput.js';
@@ -59,8 +59,7 @@ export default function App() {
   const frameCount = input?.frames ?? 0;
   const fps = input?.fps ?? SOLVER_FPS;
   const playback = usePlayback({ fps, frameCount });
-  const playheadRef = useRef(0);
-  playheadRef.current = playback.frame;
+  const playheadRef = playback.frameRef;
 
   const settings = useMemo(() => (doc ? solverSettings(doc) : null), [doc]);
   const sr = useSolveResult({

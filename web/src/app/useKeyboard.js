@@ -4,7 +4,7 @@
 // Ctrl+Shift+Z (or Ctrl+Y) redoes. They win over a focused button, toggle or slider (which
 // would otherwise click, flip or move and re-solve); text fields and selects keep their keys,
 // and an open dialog all of them.
-import { useEffect, useRef } from 'react';
+import { useEffect, useEffectEvent } from 'react';
 import { previousMark, nextMark } from '../model/timeline-marks.js';
 
 const TEXT_INPUT = /^(text|number|search|email|url|password|tel)$/;
@@ -43,55 +43,54 @@ export function useKeyboard({
   frameCount = 0,
   marks = [],
 }) {
-  // the newest values, read when a key comes (the listeners stay put)
-  const latest = useRef(null);
-  latest.current = { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, frame, frameCount, marks };
-  useEffect(() => {
-    const onKey = (e) => {
-      const h = latest.current;
-      const t = e.target;
-      if (e.defaultPrevented || e.altKey) return;
-      if (document.querySelector('dialog[open]')) return; // a modal view (About) has the keys: Esc closes it
-      const typing = keepsKeys(t);
-      if (e.ctrlKey || e.metaKey) {
-        if (typing) return;
-        const k = e.key.toLowerCase();
-        if (k === 'z' && !e.shiftKey) {
-          e.preventDefault();
-          h.onUndo?.();
-        } else if ((k === 'z' && e.shiftKey) || k === 'y') {
-          e.preventDefault();
-          h.onRedo?.();
-        }
-        return;
-      }
+  // an effect event: it reads the newest values when a key comes, while the listeners stay put
+  const onKey = useEffectEvent((e) => {
+    const h = { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, frame, frameCount, marks };
+    const t = e.target;
+    if (e.defaultPrevented || e.altKey) return;
+    if (document.querySelector('dialog[open]')) return; // a modal view (About) has the keys: Esc closes it
+    const typing = keepsKeys(t);
+    if (e.ctrlKey || e.metaKey) {
       if (typing) return;
-      const a = transportAction(e);
-      if (!a) return;
-      // a focused button, checkbox or range input does not get the key as well
-      e.preventDefault();
-      e.stopPropagation();
-      if (e.repeat && a.kind === 'toggle') return;
-      const last = Math.max(0, h.frameCount - 1);
-      if (a.kind === 'toggle') h.onToggle?.();
-      else if (a.kind === 'step') h.onStep?.(a.by);
-      else if (a.kind === 'start') h.onSeek?.(0);
-      else if (a.kind === 'end') h.onSeek?.(last);
-      else if (a.kind === 'deselect') h.onDeselect?.();
-      else {
-        const to = a.kind === 'previousMark' ? previousMark(h.marks, h.frame) : nextMark(h.marks, h.frame);
-        if (to !== null) h.onSeek?.(to);
+      const k = e.key.toLowerCase();
+      if (k === 'z' && !e.shiftKey) {
+        e.preventDefault();
+        h.onUndo?.();
+      } else if ((k === 'z' && e.shiftKey) || k === 'y') {
+        e.preventDefault();
+        h.onRedo?.();
       }
-    };
+      return;
+    }
+    if (typing) return;
+    const a = transportAction(e);
+    if (!a) return;
+    // a focused button, checkbox or range input does not get the key as well
+    e.preventDefault();
+    e.stopPropagation();
+    if (e.repeat && a.kind === 'toggle') return;
+    const last = Math.max(0, h.frameCount - 1);
+    if (a.kind === 'toggle') h.onToggle?.();
+    else if (a.kind === 'step') h.onStep?.(a.by);
+    else if (a.kind === 'start') h.onSeek?.(0);
+    else if (a.kind === 'end') h.onSeek?.(last);
+    else if (a.kind === 'deselect') h.onDeselect?.();
+    else {
+      const to = a.kind === 'previousMark' ? previousMark(h.marks, h.frame) : nextMark(h.marks, h.frame);
+      if (to !== null) h.onSeek?.(to);
+    }
+  });
+  useEffect(() => {
     // Space clicks a focused button and flips a checkbox on key-up: that is refused too
     const onKeyUp = (e) => {
       if ((e.code === 'Space' || e.key === ' ') && !keepsKeys(e.target)) e.preventDefault();
     };
     // capture: before React's handlers and before the focused control acts
-    window.addEventListener('keydown', onKey, true);
+    const onKeyDown = (e) => onKey(e);
+    window.addEventListener('keydown', onKeyDown, true);
     window.addEventListener('keyup', onKeyUp, true);
     return () => {
-      window.removeEventListener('keydown', onKey, true);
+      window.removeEventListener('keydown', onKeyDown, true);
       window.removeEventListener('keyup', onKeyUp, true);
     };
   }, []);

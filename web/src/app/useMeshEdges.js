@@ -1,17 +1,19 @@
 // React glue for the mesh edge feed: while `enabled`, keeps `edges` close to `frame`.
 // A new fetchEdges (another scene, or the solver session became ready) starts a fresh cache.
-import { useEffect, useRef, useState } from 'react';
+import { useEffect, useRef } from 'react';
 import { createMeshEdgeFeed } from './mesh-edge-feed.js';
+import { useKeyedState } from './useKeyed.js';
+
+const NONE = { edges: null, frame: null, error: null };
 
 export function useMeshEdges({ fetchEdges, frame, enabled }) {
-  const [result, setResult] = useState({ edges: null, frame: null, error: null });
+  // nothing while there is no feed; a feed after none starts empty, a feed after another keeps the
+  // last edges until its own come (mesh-overlay.js drops pairs that do not fit the track)
+  const [result, setResult] = useKeyedState(NONE, !!fetchEdges);
   const feedRef = useRef(null);
 
   useEffect(() => {
-    if (!fetchEdges) {
-      setResult({ edges: null, frame: null, error: null });
-      return undefined;
-    }
+    if (!fetchEdges) return undefined;
     const feed = createMeshEdgeFeed({
       fetchEdges,
       onEdges: (edges, f) => setResult({ edges, frame: f, error: null }),
@@ -22,11 +24,11 @@ export function useMeshEdges({ fetchEdges, frame, enabled }) {
       feed.dispose();
       feedRef.current = null;
     };
-  }, [fetchEdges]);
+  }, [fetchEdges, setResult]);
 
   useEffect(() => {
     if (enabled) feedRef.current?.want(frame);
   }, [enabled, frame, fetchEdges]);
 
-  return result;
+  return fetchEdges ? result : NONE;
 }

@@ -1,6 +1,6 @@
 // Playback clock: the current frame, playing or paused, seeking, loop and speed. Real time at
 // the timeline's fps times speed; at the end it loops or stops. Holds no scene data.
-import { useCallback, useEffect, useRef, useState } from 'react';
+import { useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
 
 export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
   const [frame, setFrame] = useState(0);
@@ -8,12 +8,15 @@ export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
   const [loop, setLoop] = useState(true);
   const [speed, setSpeed] = useState(1);
   const [origin, setOrigin] = useState(0); // bumps to restart the clock from the current frame
+  // the frame as the clock, seeks and the callbacks that read the playhead see it (frameRef is
+  // also returned: a solve or an edit starts at the playhead without re-rendering on each frame)
   const frameRef = useRef(0);
-  frameRef.current = frame;
+  useLayoutEffect(() => {
+    frameRef.current = frame;
+  }, [frame]);
 
-  useEffect(() => {
-    if (frame >= frameCount && frameCount > 0) setFrame(0);
-  }, [frameCount, frame]);
+  // a shorter clip: back to its start (while rendering, so no frame past its end is shown)
+  if (frame >= frameCount && frameCount > 0) setFrame(0);
 
   useEffect(() => {
     if (!playing || frameCount < 2 || !(fps > 0)) return undefined;
@@ -58,5 +61,5 @@ export function usePlayback({ fps = 30, frameCount = 0 } = {}) {
   const pause = useCallback(() => setPlaying(false), []);
   const toggle = useCallback(() => setPlaying((p) => !p), []);
 
-  return { frame, playing, play, pause, toggle, seek, loop, setLoop, speed, setSpeed };
+  return { frame, frameRef, playing, play, pause, toggle, seek, loop, setLoop, speed, setSpeed };
 }

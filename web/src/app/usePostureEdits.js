@@ -1,17 +1,19 @@
 // Posture edits in the view: the selected joint and edit, picking a joint (selects the edit at
 // the playhead, if any), dragging one (adds an edit at the playhead or moves the one there,
 // with the document's default fades), choosing an edit in the list. Cleared on a new project.
-import { useCallback, useEffect, useRef, useState } from 'react';
+import { useCallback, useLayoutEffect, useRef } from 'react';
+import { useKeyedState } from './useKeyed.js';
 
 export function usePostureEdits({ projectId, input, edits, dispatch, playheadRef }) {
-  const [selection, setSelection] = useState(null);
-  const [selectedEdit, setSelectedEdit] = useState(null);
-  useEffect(() => {
-    setSelection(null);
-    setSelectedEdit(null);
-  }, [projectId]);
-  const editsRef = useRef(edits);
-  editsRef.current = edits;
+  const [selection, setSelection] = useKeyedState(null, projectId);
+  const [chosenEdit, setSelectedEdit] = useKeyedState(null, projectId);
+  // an undone or deleted edit is no longer selected
+  const selectedEdit = chosenEdit !== null && edits.some((e) => e.id === chosenEdit) ? chosenEdit : null;
+  if (chosenEdit !== selectedEdit) setSelectedEdit(null);
+  const editsRef = useRef(edits); // the edits the callbacks below see, without new callbacks per edit
+  useLayoutEffect(() => {
+    editsRef.current = edits;
+  }, [edits]);
 
   const onSelectJoint = useCallback(
     (sel) => {
@@ -21,7 +23,7 @@ export function usePostureEdits({ projectId, input, edits, dispatch, playheadRef
         sel && editsRef.current.find((x) => x.character === sel.character && x.joint === sel.joint && x.frame === f);
       setSelectedEdit(e ? e.id : null);
     },
-    [playheadRef],
+    [playheadRef, setSelection, setSelectedEdit],
   );
 
   const onDragJoint = useCallback(
@@ -39,18 +41,17 @@ export function usePostureEdits({ projectId, input, edits, dispatch, playheadRef
         setSelectedEdit(id);
       }
     },
-    [input, dispatch, playheadRef],
+    [input, dispatch, playheadRef, setSelectedEdit],
   );
 
-  // an undone or deleted edit is no longer selected
-  useEffect(() => {
-    if (selectedEdit && !edits.some((e) => e.id === selectedEdit)) setSelectedEdit(null);
-  }, [edits, selectedEdit]);
-  const selectEdit = useCallback((id) => {
-    setSelectedEdit(id);
-    const e = editsRef.current.find((x) => x.id === id);
-    if (e) setSelection({ character: e.character, joint: e.joint });
-  }, []);
+  const selectEdit = useCallback(
+    (id) => {
+      setSelectedEdit(id);
+      const e = editsRef.current.find((x) => x.id === id);
+      if (e) setSelection({ character: e.character, joint: e.joint });
+    },
+    [setSelection, setSelectedEdit],
+  );
   const deselect = useCallback(() => onSelectJoint(null), [onSelectJoint]);
   return { selection, selectedEdit, onSelectJoint, onDragJoint, selectEdit, deselect };
 }

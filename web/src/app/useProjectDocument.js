@@ -3,7 +3,8 @@
 // holds its stored result (nothing is solved) until release() or a change of the geometry or
 // the settings. -> { editor (useEditorDoc), doc (null until it belongs to this project),
 // holding, release() }.
-import { useCallback, useEffect, useState } from 'react';
+import { useCallback, useEffect, useMemo } from 'react';
+import { useKeyedState } from './useKeyed.js';
 import { useEditorDoc } from './useEditorDoc.js';
 import { initialDocument, documentFromShare, sceneKey, solverSettings } from '../../../core/editor/document.js';
 
@@ -12,34 +13,38 @@ const holdKeyOf = (doc) => `${sceneKey(doc)}#${JSON.stringify(solverSettings(doc
 export function useProjectDocument({ project, setMessage }) {
   const editor = useEditorDoc();
   const { reset } = editor;
-  const [hold, setHold] = useState(null); // { projectId, key } while the stored result is shown
   // share and scales are set with the project (a new id), so listing them re-runs nothing extra
   const { id, characters, share, scales } = project;
-  useEffect(() => {
-    if (!characters) return;
-    let d = initialDocument({ characters }, id, { scales });
-    if (share) {
-      try {
-        d = documentFromShare({ characters }, share.doc, id);
-      } catch (e) {
-        setMessage({
-          tone: 'bad',
-          text: 'The shared document does not fit its clips; opened them with the defaults.',
-          detail: String(e?.message ?? e),
-        });
-      }
+  // the project's starting document (a share's rebuilt, or the defaults with why it is not)
+  const start = useMemo(() => {
+    if (!characters) return null;
+    const fresh = initialDocument({ characters }, id, { scales });
+    if (!share) return { doc: fresh, error: null };
+    try {
+      return { doc: documentFromShare({ characters }, share.doc, id), error: null };
+    } catch (e) {
+      return { doc: fresh, error: String(e?.message ?? e) };
     }
-    reset(d);
-    setHold(share?.result ? { projectId: id, key: holdKeyOf(d) } : null);
-  }, [id, characters, share, scales, reset, setMessage]);
+  }, [id, characters, share, scales]);
+  useEffect(() => {
+    if (!start) return;
+    if (start.error)
+      setMessage({
+        tone: 'bad',
+        text: 'The shared document does not fit its clips; opened them with the defaults.',
+        detail: start.error,
+      });
+    reset(start.doc);
+  }, [start, reset, setMessage]);
 
+  // the stored result is held from the start of a shared project until release() or the first
+  // change of the scene geometry or the settings (kept let go, even if an undo comes back)
+  const [released, setReleased] = useKeyedState(false, start);
   const doc = editor.doc && editor.doc.projectId === id ? editor.doc : null;
   const docKey = doc ? holdKeyOf(doc) : '';
-  const holding = !!(hold && doc && hold.projectId === id && hold.key === docKey);
-  // any change of the scene geometry or the settings lets go of the stored result
-  useEffect(() => {
-    if (hold && doc && hold.projectId === id && hold.key !== docKey) setHold(null);
-  }, [hold, doc, docKey, id]);
-  const release = useCallback(() => setHold(null), []);
+  const holdKey = share?.result && start ? holdKeyOf(start.doc) : null;
+  const holding = !released && holdKey !== null && !!doc && holdKey === docKey;
+  if (!released && holdKey !== null && doc && holdKey !== docKey) setReleased(true);
+  const release = useCallback(() => setReleased(true), [setReleased]);
   return { editor, doc, holding, release };
 }

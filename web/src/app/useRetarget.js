@@ -4,7 +4,7 @@
 // resolve() (run the solver again with the current settings) and upToDate.
 // hold: while true nothing is solved automatically (a shared result is shown as stored; the
 // scene is still preprocessed); when it turns false the current settings are solved.
-import { useCallback, useEffect, useRef, useState } from 'react';
+import { useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { createRetargetController } from './retarget-controller.js';
 
 const DEBOUNCE_MS = 120;
@@ -22,6 +22,8 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
       threads: solver.poolSize ?? solver.threads,
       onState: setState,
     });
+    // the controller subscribes to the worker's events: it lives as long as this effect
+    // eslint-disable-next-line react-hooks/set-state-in-effect -- an external object made and disposed here
     setController(rc);
     return () => {
       rc.dispose();
@@ -40,8 +42,10 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
   }, [controller, scene, input]);
 
   const settingsKey = settings ? JSON.stringify(settings) : '';
-  const settingsRef = useRef(settings);
-  settingsRef.current = settings;
+  const settingsRef = useRef(settings); // what resolve() solves, without a new resolve per settings object
+  useLayoutEffect(() => {
+    settingsRef.current = settings;
+  }, [settings]);
   const resolve = useCallback(() => {
     if (!controller || !settingsRef.current) return;
     controller.solve(settingsRef.current, playheadRef?.current ?? 0);

@@ -2,6 +2,7 @@
 // per-character bone error per frame, the iteration series, the scales it was solved at, and
 // the keyframe-count curve (asked of the session once per result). Cleared on a new scene.
 import { useEffect, useState } from 'react';
+import { useKeyedState } from './useKeyed.js';
 import { iterationSeries, keyframeCounts } from '../model/measures.js';
 
 /**
@@ -9,24 +10,22 @@ import { iterationSeries, keyframeCounts } from '../model/measures.js';
  * result (final once the report is there).
  */
 export function useRunResult({ scene, input, report, positions, run, controller, sessionReady }) {
-  const [result, setResult] = useState(null);
-  const [curve, setCurve] = useState(null);
-  useEffect(() => {
-    setResult(null);
-    setCurve(null);
-  }, [scene]);
-  useEffect(() => {
-    if (!report) return;
-    setResult({
-      report,
-      perCharacter: report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
-      iterations: iterationSeries(report),
-      scale: run?.scale ?? null,
-      scales: run ? { scale: run.scale, segmentScale: run.segmentScale } : null,
-      positions,
-    });
-    // a new report (with its positions and settings) is a new result; nothing else is
-  }, [report]); // eslint-disable-line react-hooks/exhaustive-deps
+  const [result, setResult] = useKeyedState(null, scene);
+  const [curve, setCurve] = useKeyedState(null, scene);
+  // a new report (with its positions and settings) is a new result; nothing else is
+  const [seen, setSeen] = useState(report);
+  if (report !== seen) {
+    setSeen(report);
+    if (report)
+      setResult({
+        report,
+        perCharacter: report.metrics?.boneErrorPctPerCharacterPerFrame ?? null,
+        iterations: iterationSeries(report),
+        scale: run?.scale ?? null,
+        scales: run ? { scale: run.scale, segmentScale: run.segmentScale } : null,
+        positions,
+      });
+  }
   const frames = input?.frames ?? 0;
   useEffect(() => {
     if (!result || curve || !sessionReady || !controller || !frames) return undefined;
@@ -40,6 +39,6 @@ export function useRunResult({ scene, input, report, positions, run, controller,
     return () => {
       alive = false;
     };
-  }, [result, curve, sessionReady, controller, frames]);
+  }, [result, curve, sessionReady, controller, frames, setCurve]);
   return { result, curve };
 }

@@ -3,10 +3,11 @@
 // Returns { onShare, task (progress while uploading), link, clearLink, onDelete (the link's "Delete link") }.
 import { useEffect, useEffectEvent, useRef, useState } from 'react';
 import { deleteSharedLink, shareResult } from './share.js';
+import { useKeyedState } from './useKeyed.js';
 
 export function useShare({ project, doc, live, targets, props = [], finished, solveUnderway, rt, setMessage }) {
   const [task, setTask] = useState(null); // progress task while uploading
-  const [link, setLink] = useState(null);
+  const [link, setLink] = useKeyedState(null, project.id); // a new project has no link yet
   const whenDone = useRef(false);
   const run = async () => {
     setLink(null);
@@ -54,10 +55,10 @@ export function useShare({ project, doc, live, targets, props = [], finished, so
       setMessage({ tone: 'bad', text: `Could not share: the solve failed (${rt.error ?? 'unknown error'}).` });
     }
   });
+  // eslint-disable-next-line react-hooks/set-state-in-effect -- the upload starts as the solve ends
   useEffect(() => onSettled(finished, rt.phase), [finished, rt.phase]);
   useEffect(() => {
-    whenDone.current = false;
-    setLink(null);
+    whenDone.current = false; // nor a share waiting for its solve
   }, [project.id]);
   const onDelete = async () => {
     const r = await deleteSharedLink(link);

@@ -7,16 +7,17 @@ export function useSolver() {
   const [solver, setSolver] = useState({ client: null, state: 'loading', version: null, threads: null, error: null });
 
   useEffect(() => {
-    let client;
-    let live = true;
+    let client = null;
+    let ready;
     try {
       client = createSolverClient();
+      ready = client.ready;
     } catch (e) {
-      setSolver({ client: null, state: 'error', version: null, threads: null, error: e?.message ?? String(e) });
-      return undefined;
+      ready = Promise.reject(e); // reported like a module that cannot load
     }
-    setSolver({ client, state: 'loading', version: null, threads: null, error: null });
-    client.ready.then(
+    let live = true;
+    // the state changes when the worker answers (the client is not usable before it is ready)
+    ready.then(
       ({ threads, version, poolSize }) => {
         if (live) setSolver({ client, state: 'ready', version, threads, poolSize, error: null });
       },
@@ -27,7 +28,7 @@ export function useSolver() {
     );
     return () => {
       live = false;
-      client.dispose();
+      client?.dispose();
     };
   }, []);
 

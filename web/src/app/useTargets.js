@@ -5,7 +5,9 @@
 // work and the messages. A file that cannot be a target says why and changes nothing.
 import { useCallback, useEffect, useMemo, useState } from 'react';
 import { getRigClient } from '../rig/rig-client.js';
-import { useKeyed } from './useKeyed.js';
+import { useKeyed, useKeyedState } from './useKeyed.js';
+
+const NO_MOTIONS = [];
 import {
   alignedRestPose,
   chainColors,
@@ -66,6 +68,7 @@ export function useTargets({ project, setMessage, mappings = null, dispatch }) {
     if (!characters || !shared?.some(Boolean)) return undefined;
     let alive = true;
     const since = performance.now();
+    // eslint-disable-next-line react-hooks/set-state-in-effect -- the progress of the reading started here
     setTask({ label: 'Reading the shared characters', fraction: null, since });
     Promise.all(
       shared.map((s, c) =>
@@ -155,7 +158,7 @@ export function useTargets({ project, setMessage, mappings = null, dispatch }) {
  * limbIK puts the rigs' wrists and ankles on the solved ones (rigMotion's two-bone IK).
  */
 export function useTargetMotions({ targets, key, scene, input, live, finished, scales, limbIK, setMessage }) {
-  const [motions, setMotions] = useState([]);
+  const [motions, setMotions] = useKeyedState(NO_MOTIONS, !!(scene && input));
   const [task, setTask] = useState(null);
   const solvedKey = finished && live ? live : null;
   // the targets by their key, the scales by value (a new settings object each render)
@@ -164,10 +167,7 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
   useEffect(() => {
     const targets = keyedTargets,
       scales = keyedScales;
-    if (!scene || !input) {
-      setMotions([]);
-      return undefined;
-    }
+    if (!scene || !input) return undefined;
     let alive = true;
     const since = performance.now();
     const jobs = targets.map(async (t, c) => {
@@ -211,9 +211,10 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
     return () => {
       alive = false;
     };
-  }, [scene, input, keyedTargets, solvedKey, keyedScales, limbIK, setMessage]);
+  }, [scene, input, keyedTargets, solvedKey, keyedScales, limbIK, setMessage, setMotions]);
 
-  return { motions, task, limbIK: !!motions.limbIK }; // limbIK: what the motions shown were fitted with
+  const shown = scene && input ? motions : NO_MOTIONS; // none without a scene, and none kept from before it
+  return { motions: shown, task, limbIK: !!shown.limbIK }; // limbIK: what the motions shown were fitted with
 }
 
 /** window.duetSolveInput.lengthScales(c): [{ name, lengthScale }] per bone, the length targets the solver was given. */

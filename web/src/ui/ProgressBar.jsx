@@ -5,23 +5,14 @@ import { useEffect, useState } from 'react';
 const DELAY_MS = 500;
 
 export function ProgressBar({ task }) {
-  const [shown, setShown] = useState(false);
   const since = task ? task.since : null; // a new task (or stage) keeps its start
+  const [shownFor, setShownFor] = useState(null); // the start of the task that has waited long enough
   useEffect(() => {
-    if (since === null) {
-      setShown(false);
-      return undefined;
-    }
-    const wait = DELAY_MS - (performance.now() - since);
-    if (wait <= 0) {
-      setShown(true);
-      return undefined;
-    }
-    setShown(false);
-    const t = setTimeout(() => setShown(true), wait);
+    if (since === null) return undefined;
+    const t = setTimeout(() => setShownFor(since), Math.max(0, DELAY_MS - (performance.now() - since)));
     return () => clearTimeout(t);
   }, [since]);
-  if (!task || !shown) return <div className="progress idle" aria-hidden="true" />;
+  if (!task || shownFor !== since) return <div className="progress idle" aria-hidden="true" />;
   const pct = task.fraction === null || task.fraction === undefined ? null : Math.round(100 * task.fraction);
   return (
     <div

@@ -19,15 +19,16 @@ async function copyText(text, input) {
 
 export function ShareLink({ link, onClose, onDelete }) {
   const inputRef = useRef(null);
-  const [copied, setCopied] = useState(null); // null | 'Copied' | 'Copy failed: select the link and copy it'
+  // 'Copied' | 'Copy failed: select the link and copy it', said of one link (a new link: nothing)
+  const [said, setSaid] = useState({ link: null, text: null });
+  const copied = said.link === link ? said.text : null;
   useEffect(() => {
-    setCopied(null);
     inputRef.current?.select();
   }, [link]);
   if (!link) return null;
   const copy = async () => {
     const ok = await copyText(link, inputRef.current);
-    setCopied(ok ? 'Copied' : 'Copy failed: select the link and copy it');
+    setSaid({ link, text: ok ? 'Copied' : 'Copy failed: select the link and copy it' });
   };
   return (
     <div className="share-link" data-testid="share-link">

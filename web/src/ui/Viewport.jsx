@@ -11,7 +11,7 @@
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
 // window.duetView.renders() how many frames the viewer has drawn.
-import { useEffect, useRef, useState } from 'react';
+import { useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
 export function Viewport({
@@ -43,8 +43,10 @@ export function Viewport({
   const canvasRef = useRef(null);
   const [viewer, setViewer] = useState(null);
   const [info, setInfo] = useState({});
-  const trackRef = useRef(track);
-  trackRef.current = track;
+  const trackRef = useRef(track); // the track window.duetView reads (tests), without a new viewer per track
+  useLayoutEffect(() => {
+    trackRef.current = track;
+  }, [track]);
 
   useEffect(() => {
     let renders = 0; // frames the viewer has drawn (bench/playback.mjs counts them)
@@ -131,6 +133,8 @@ export function Viewport({
   useEffect(() => {
     if (!viewer) return;
     const next = viewer.info();
+    // read back from the viewer (an external system) once the effects above have drawn
+    // eslint-disable-next-line react-hooks/set-state-in-effect -- see the line above
     setInfo((old) => (Object.keys(next).every((k) => k === 'frame' || old[k] === next[k]) ? old : next));
   }, [
     viewer,
