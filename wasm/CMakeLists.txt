@@ -41,13 +41,15 @@ set(DUET_GENERATED "${CMAKE_BINARY_DIR}/generated")
 set(DUET_SCHEMA_GEN "${CMAKE_CURRENT_SOURCE_DIR}/../scripts/gen-engine-headers.mjs")
 add_custom_command(
   OUTPUT "${DUET_GENERATED}/settings_defaults.h" "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h"
+         "${DUET_GENERATED}/scene_layout.h"
   COMMAND "${DUET_NODE}" "${DUET_SCHEMA_GEN}" "${DUET_GENERATED}"
   DEPENDS "${DUET_SCHEMA_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-schema.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/engine-codes.js"
+          "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/scene-codec.js"
   COMMENT "settings schema -> ${DUET_GENERATED}"
   VERBATIM)
 add_custom_target(duet_settings_schema DEPENDS "${DUET_GENERATED}/settings_defaults.h"
-  "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h")
+  "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h" "${DUET_GENERATED}/scene_layout.h")
 
 # CGAL: header-only, no GMP (the same exact number types natively and in WASM).
 set(DUET_DEFINES CGAL_DISABLE_GMP DUET_ENGINE_VERSION="${PROJECT_VERSION}")

@@ -4,7 +4,10 @@
 // decodeScene / encodeScene (wasm/src/api/solver_codec.cpp) read and write it. readScene below
 // reads any buffer by the layout alone; tests/cross/scene-codec.test.js checks that the JS
 // encoder, the C++ decoder + encoder and this reader agree byte for byte and value for value.
-// A new section: append an entry here (and to both codecs), never reorder.
+// A new field of the fixed part: append an entry here (and to both codecs), never reorder. After the
+// characters come the optional tagged sections of SCENE_SECTIONS, each "TAG" + i32 byte length + its
+// fields, in any order; their tags and limits reach the C++ decoder through the generated
+// scene_layout.h (scripts/gen-engine-headers.mjs), so a new section is an entry there too.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
 export const SCENE_MAGIC = 'DUETSCN2';
@@ -51,9 +54,64 @@ export const SCENE_LAYOUT = [
   },
 ];
 
+// The optional sections: { tag (4 ASCII letters), name (the scene's key readScene fills), cpp (the
+// generated constants' prefix), fields }; a field's { min, max } are the decoders' limits.
+export const SCENE_SECTIONS = [
+  {
+    tag: 'RSHP',
+    name: 'shapeClusters',
+    cpp: 'Shapes',
+    doc: "the target rigs' rigid shapes (ShapeCluster, wasm/src/solver/types.h)",
+    fields: [
+      { name: 'clusterCount', type: 'i32', min: 0, max: 100000 },
+      {
+        name: 'clusters',
+        count: (s) => s.clusterCount,
+        record: [
+          { name: 'character', type: 'i32' },
+          { name: 'root', type: 'i32', unit: 'vertex' },
+          { name: 'pointCount', type: 'i32', min: 1, max: 64 },
+          {
+            name: 'points',
+            count: (c) => c.pointCount,
+            record: [
+              { name: 'vertex', type: 'i32' },
+              { name: 'segment', type: 'i32', unit: 'index in SEGMENTS (body-model.js)' },
+              { name: 'offset', type: 'f64', unit: "metres, x y z in the segment's frame", count: () => 3 },
+            ],
+          },
+        ],
+      },
+    ],
+  },
+  {
+    tag: 'PROP',
+    name: 'props',
+    cpp: 'Props',
+    doc: 'the props (Prop, wasm/src/solver/types.h)',
+    fields: [
+      { name: 'propCount', type: 'i32', min: 0, max: 64 },
+      {
+        name: 'props',
+        count: (s) => s.propCount,
+        record: [
+          { name: 'character', type: 'i32', unit: 'the character index the prop is solved as' },
+          { name: 'fixed', type: 'i32', unit: '1 fixed in the world, 0 moving' },
+          { name: 'scaleWith', type: 'i32', unit: 'the character whose scale it follows, -1 none' },
+          { name: 'pointCount', type: 'i32', min: 8, max: 4096 },
+          { name: 'points', type: 'i32', unit: 'vertex', count: (p) => p.pointCount },
+        ],
+      },
+    ],
+  },
+];
+
 const SIZE = { i32: 4, f64: 8 };
 
-/** readScene(bytes) -> { frames, vertices, ..., bones: [...], characters: [...] } by SCENE_LAYOUT; throws on a bad buffer. */
+/**
+ * readScene(bytes) -> { frames, vertices, ..., bones: [...], characters: [...], and per optional section
+ * present its name: { clusterCount, clusters } ... } by SCENE_LAYOUT and SCENE_SECTIONS; throws on a bad buffer.
+ */
 export function readScene(bytes) {
   const dv = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const magic = String.fromCharCode(...bytes.subarray(0, 8));
@@ -79,6 +137,17 @@ export function readScene(bytes) {
     return into;
   };
   const scene = read(SCENE_LAYOUT, {});
-  if (o !== bytes.byteLength) throw new Error(`scene buffer has ${bytes.byteLength - o} trailing bytes`);
+  while (o < bytes.byteLength) {
+    if (o + 8 > bytes.byteLength) throw new Error(`scene buffer has ${bytes.byteLength - o} trailing bytes`);
+    const tag = String.fromCharCode(...bytes.subarray(o, o + 4));
+    o += 4;
+    const length = one('i32'),
+      end = o + length;
+    const section = SCENE_SECTIONS.find((x) => x.tag === tag);
+    if (!section) throw new Error(`scene buffer has an unknown section '${tag}'`);
+    if (length < 0 || end > bytes.byteLength) throw new Error(`scene section ${tag} ends early`);
+    scene[section.name] = read(section.fields, {});
+    if (o !== end) throw new Error(`scene section ${tag} has the wrong length (${o - end + length} of ${length})`);
+  }
   return scene;
 }

@@ -212,7 +212,7 @@ export function encodeSolverInput(input) {
     }
   }
   if (clusters.length) {
-    // section RSHP (solver_codec.h): the rigs' rigid shapes
+    // section RSHP (SCENE_SECTIONS, scene-codec.js): the rigs' rigid shapes
     for (const ch of 'RSHP') dv.setUint8(o++, ch.charCodeAt(0));
     i32(shapeBytes - 8);
     i32(clusters.length);
@@ -228,7 +228,7 @@ export function encodeSolverInput(input) {
     }
   }
   if (props.length) {
-    // section PROP (solver_codec.h): count, per prop character, fixed, scaleWith, points
+    // section PROP (SCENE_SECTIONS, scene-codec.js): count, per prop character, fixed, scaleWith, points
     for (const ch of 'PROP') dv.setUint8(o++, ch.charCodeAt(0));
     i32(propBytes - 8);
     i32(props.length);

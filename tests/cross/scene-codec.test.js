@@ -11,7 +11,7 @@ import path from 'node:path';
 import { cmuTakes } from '../data-dir.js';
 import { NATIVE_ENGINE, loadScene } from '../../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput } from '../../core/solver/solver-input.js';
-import { SCENE_LAYOUT, SCENE_MAGIC, readScene } from '../../core/solver/scene-codec.js';
+import { SCENE_LAYOUT, SCENE_MAGIC, SCENE_SECTIONS, readScene } from '../../core/solver/scene-codec.js';
 
 const [A, B] = cmuTakes()[0];
 
@@ -71,6 +71,71 @@ test('the C++ codec decodes and re-encodes the JS bytes unchanged', async () => 
     assert.equal(bad.status, 1);
     assert.match(bad.stderr, /ends early|trailing/);
     assert.throws(() => readScene(bytes.subarray(0, bytes.length - 1)), /ends early/);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+// The optional sections (SCENE_SECTIONS): a rig's rigid shapes (RSHP) and two props (PROP) on the
+// same scene. A field added, dropped or moved on one side only (the JS encoder, the layout, the
+// C++ decoder or encoder) fails here: the bytes differ or the layout reads other values.
+test('the optional sections RSHP and PROP: the layout reads what both codecs write', async () => {
+  assert.ok(fs.existsSync(NATIVE_ENGINE), `${NATIVE_ENGINE} is built (node scripts/build.mjs)`);
+  const input = await smallInput();
+  const V = input.vertices;
+  input.shapeClusters = [
+    {
+      character: 0,
+      root: 1,
+      points: [
+        { vertex: 2, segment: 1, offset: [0.125, -0.25, 0.5] },
+        { vertex: 4, segment: 2, offset: [1.5, 2.25, -3] },
+      ],
+    },
+    { character: 1, root: V - 1, points: [{ vertex: V - 2, segment: 0, offset: [0.01, 0.02, 0.03] }] },
+  ];
+  const pts = (from) => Array.from({ length: 8 }, (_, i) => from + i);
+  input.props = [
+    { character: 2, fixed: true, scaleWith: -1, points: pts(10) },
+    { character: 3, fixed: false, scaleWith: 1, points: pts(V - 8) },
+  ];
+  const bytes = encodeSolverInput(input);
+  const s = readScene(bytes);
+  const tags = SCENE_SECTIONS.map((x) => x.tag);
+  assert.deepEqual(tags, ['RSHP', 'PROP'], 'the sections the engine knows');
+  assert.equal(s.shapeClusters.clusterCount, 2);
+  s.shapeClusters.clusters.forEach((c, k) => {
+    const want = input.shapeClusters[k];
+    assert.deepEqual([c.character, c.root, c.pointCount], [want.character, want.root, want.points.length]);
+    c.points.forEach((p, i) => {
+      assert.deepEqual([p.vertex, p.segment], [want.points[i].vertex, want.points[i].segment]);
+      assert.deepEqual(Array.from(p.offset), want.points[i].offset);
+    });
+  });
+  assert.equal(s.props.propCount, 2);
+  s.props.props.forEach((p, k) => {
+    const want = input.props[k];
+    assert.deepEqual(
+      [p.character, p.fixed, p.scaleWith, p.pointCount],
+      [want.character, want.fixed ? 1 : 0, want.scaleWith, 8],
+    );
+    assert.deepEqual(Array.from(p.points), want.points);
+  });
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-codec-'));
+  try {
+    const inFile = path.join(dir, 'in.bin'),
+      outFile = path.join(dir, 'out.bin');
+    fs.writeFileSync(inFile, bytes);
+    const r = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
+    assert.equal(r.status, 0, r.stderr);
+    const back = new Uint8Array(fs.readFileSync(outFile));
+    assert.ok(Buffer.from(back).equals(Buffer.from(bytes)), 'C++ encodeScene(decodeScene(js)) == js, sections too');
+    // the limits are the layout's: one point short of a prop's minimum is refused by name
+    const min = SCENE_SECTIONS[1].fields[1].record.find((f) => f.name === 'pointCount').min;
+    fs.writeFileSync(inFile, encodeSolverInput({ ...input, props: [{ ...input.props[0], points: pts(0).slice(1) }] }));
+    const bad = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
+    assert.equal(bad.status, 1);
+    assert.match(bad.stderr, new RegExp(`a prop needs ${min} to \\d+ sample points`));
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
   }

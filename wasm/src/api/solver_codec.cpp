@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "scene_layout.h"  // generated from core/solver/scene-codec.js (build/*/generated)
 #include "solver/terms/term_table.h"
 
 namespace duet {
@@ -102,11 +103,14 @@ void json(std::ostringstream& o, const Metrics& m) {
   o << "]}";
 }
 
-// Section "RSHP", the target rigs' rigid shapes (types.h ShapeCluster): i32 clusters; per
-// cluster i32 character, root, points; per point i32 vertex, segment, f64 offset x, y, z.
+namespace L = scene_layout;
+
+// Section RSHP, the target rigs' rigid shapes (types.h ShapeCluster), in the order and limits of
+// SCENE_SECTIONS (core/solver/scene-codec.js; scene_layout.h has the field order).
 void decodeShapeClusters(Reader& r, SceneInput& s) {
   const int n = r.get<int32_t>();
-  if (n < 0 || n > 100000) throw std::invalid_argument("scene section RSHP: cluster count out of range");
+  if (n < L::kShapesClusterCountMin || n > L::kShapesClusterCountMax)
+    throw std::invalid_argument("scene section RSHP: cluster count out of range");
   const auto vertex = [&](int v) {
     if (v < 0 || v >= s.vertices) throw std::invalid_argument("scene section RSHP: a vertex out of range");
     return v;
@@ -116,7 +120,8 @@ void decodeShapeClusters(Reader& r, SceneInput& s) {
     c.character = r.get<int32_t>();
     c.root = vertex(r.get<int32_t>());
     const int points = r.get<int32_t>();
-    if (c.character < 0 || c.character >= int(s.characters.size()) || points < 1 || points > 64)
+    if (c.character < 0 || c.character >= int(s.characters.size()) || points < L::kShapesPointCountMin ||
+        points > L::kShapesPointCountMax)
       throw std::invalid_argument("scene section RSHP: a cluster's character or point count out of range");
     for (int i = 0; i < points; i++) {
       ShapePoint p;
@@ -131,7 +136,7 @@ void decodeShapeClusters(Reader& r, SceneInput& s) {
 }
 
 void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
-  for (char ch : std::string("RSHP")) out.push_back(uint8_t(ch));
+  for (char ch : std::string(L::kShapesTag)) out.push_back(uint8_t(ch));
   const size_t lengthAt = out.size();
   put<int32_t>(out, 0);
   put<int32_t>(out, int32_t(s.shapeClusters.size()));
@@ -149,25 +154,27 @@ void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
   std::memcpy(out.data() + lengthAt, &length, 4);
 }
 
-// Section "PROP", the props: i32 count; per prop i32 character, fixed, scaleWith, points; i32 point
-// vertices[points] (Prop, types.h).
+// Section PROP, the props (Prop, types.h), in the order and limits of SCENE_SECTIONS.
 void decodeProps(Reader& r, SceneInput& s) {
   const int count = r.get<int32_t>();
-  if (count < 0 || count > 64) throw std::invalid_argument("the scene has an unreasonable number of props");
+  if (count < L::kPropsPropCountMin || count > L::kPropsPropCountMax)
+    throw std::invalid_argument("the scene has an unreasonable number of props");
   for (int k = 0; k < count; k++) {
     Prop p;
     p.character = r.get<int32_t>();
     p.fixed = r.get<int32_t>() != 0;
     p.scaleWith = r.get<int32_t>();
     const int n = r.get<int32_t>();
-    if (n < 8 || n > 4096) throw std::invalid_argument("a prop needs 8 to 4096 sample points");
+    if (n < L::kPropsPointCountMin || n > L::kPropsPointCountMax)
+      throw std::invalid_argument("a prop needs " + std::to_string(L::kPropsPointCountMin) + " to " +
+                                  std::to_string(L::kPropsPointCountMax) + " sample points");
     for (int i = 0; i < n; i++) p.points.push_back(r.get<int32_t>());
     s.props.push_back(std::move(p));
   }
 }
 
 void encodeProps(const SceneInput& s, std::vector<uint8_t>& out) {
-  for (char ch : std::string("PROP")) out.push_back(uint8_t(ch));
+  for (char ch : std::string(L::kPropsTag)) out.push_back(uint8_t(ch));
   const size_t lengthAt = out.size();
   put<int32_t>(out, 0);
   put<int32_t>(out, int32_t(s.props.size()));
@@ -188,7 +195,7 @@ void encodeProps(const SceneInput& s, std::vector<uint8_t>& out) {
 SceneInput decodeScene(const uint8_t* bytes, size_t size) {
   Reader r{bytes, size};
   const bool v1 = size >= 8 && std::memcmp(bytes, "DUETSCN1", 8) == 0;
-  if (!v1 && (size < 8 || std::memcmp(bytes, "DUETSCN2", 8) != 0))
+  if (!v1 && (size < 8 || std::memcmp(bytes, L::kMagic, 8) != 0))
     throw std::invalid_argument("not a Duet scene buffer (bad magic)");
   r.i = 8;
   SceneInput s;
@@ -237,9 +244,9 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     const int32_t length = r.get<int32_t>();
     if (length < 0 || r.i + size_t(length) > size) throw std::invalid_argument("scene section " + tag + " ends early");
     const size_t end = r.i + size_t(length);
-    if (tag == "RSHP")
+    if (tag == L::kShapesTag)
       decodeShapeClusters(r, s);
-    else if (tag == "PROP")
+    else if (tag == L::kPropsTag)
       decodeProps(r, s);
     else
       throw std::invalid_argument("scene buffer has an unknown section '" + tag + "'");
@@ -249,8 +256,7 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
 }
 
 std::vector<uint8_t> encodeScene(const SceneInput& s) {
-  const char* magic = "DUETSCN2";
-  std::vector<uint8_t> out(magic, magic + 8);
+  std::vector<uint8_t> out(L::kMagic, L::kMagic + 8);
   put<int32_t>(out, s.frames);
   put<int32_t>(out, s.vertices);
   put<int32_t>(out, int32_t(s.characters.size()));
