@@ -12,6 +12,7 @@ import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
 import { scaleRig } from '../../core/rig/scale-rig.js';
 import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
 import { exportTimes, exportVertexPositions } from '../../core/solver/export-frames.js';
+import { naiveRetarget } from '../../core/solver/naive-retarget.js';
 
 /** The character index of C (an index or a name), as --segment-scale takes it. */
 export function characterIndex(key, characters, option) {
@@ -84,29 +85,6 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
     if (!targets[c]) throw new Error(`--map: character '${scene.characters[c].name}' has no --target`);
   }
   return targets;
-}
-
-/** Reference positions of characters without a rig, scaled about their root's ground point (the naive retarget). */
-function scaledReference(input, scale) {
-  const out = Float64Array.from(input.positions),
-    V = input.vertices,
-    v = input.vertexInfo;
-  input.characters.forEach((ch, c) => {
-    const s = scale[c] ?? 1;
-    for (let f = 0; f < input.frames; f++) {
-      const r = (f * V + ch.root) * 3;
-      const cx = input.positions[r],
-        cz = input.positions[r + 2],
-        cy = input.floorY;
-      for (let k = v.firstVertex[c]; k < v.firstVertex[c + 1]; k++) {
-        const o = (f * V + k) * 3;
-        out[o] = cx + (out[o] - cx) * s;
-        out[o + 1] = cy + (out[o + 1] - cy) * s;
-        out[o + 2] = cz + (out[o + 2] - cz) * s;
-      }
-    }
-  });
-  return out;
 }
 
 /**
@@ -193,7 +171,7 @@ export async function rigOutputs(
       })),
     });
   }
-  const naiveOthers = scaledReference(input, scale);
+  const naiveOthers = naiveRetarget(input, { scale, segmentScale }); // the characters without a rig
   const resultOnRigs = rigVertexPositions(input, solvedEntries, positions, positions);
   const naiveOnRigs = rigVertexPositions(input, naiveEntries, naiveOthers, input.positions);
   const metrics = {

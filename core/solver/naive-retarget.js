@@ -4,7 +4,8 @@
 // root keeps its ground position and stands as high as the legs have grown (the character's
 // scale x its legs' segment scale x the mean lengthScale of its leg bones); each bone's vector
 // is scaled by scale x segmentScale x lengthScale; a vertex no bone reaches is scaled about its
-// character's root. tests/e2e/first-use checks that its measures equal the report's naive ones.
+// character's root. tests/cross/naive-retarget.test.js holds it to the C++ one (positions equal); the
+// editor's Naive view and the CLI's --target measures (bin/commands/rig-targets.js) call it.
 import { SEGMENTS } from './body-model.js';
 
 const LEGS = SEGMENTS.indexOf('legs');

@@ -127,6 +127,7 @@ int duetNativeSolve(int argc, char** argv);      // duet_native_solve.cpp
 int duetNativeKeyframes(int argc, char** argv);  // duet_native_solve.cpp
 int duetNativeVelocity(int argc, char** argv);   // duet_native_velocity.cpp
 int duetNativeScene(int argc, char** argv);      // duet_native_scene.cpp
+int duetNativeNaive(int argc, char** argv);      // duet_native_scene.cpp
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
@@ -139,6 +140,7 @@ int main(int argc, char** argv) {
   if (cmd == "keyframes") return duetNativeKeyframes(argc - 1, argv + 1);
   if (cmd == "velocity") return duetNativeVelocity(argc - 1, argv + 1);
   if (cmd == "scene") return duetNativeScene(argc - 1, argv + 1);
+  if (cmd == "naive") return duetNativeNaive(argc - 1, argv + 1);
   bool bin = false, timing = false;
   for (int i = 2; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--bin"))
