@@ -4,7 +4,8 @@
 // clusters' bind matrices and SkinnedMeshes; its meshes are unindexed triangle corners, which
 // are welded back into shared vertices here.
 
-import { axisMatrix, loadWithThree, toU8 } from '../formats/fbx.js';
+import { axisMatrix } from '../formats/fbx.js';
+import { loadWithThree, toU8 } from '../formats/fbx-loader.js';
 import { readFBXHeader } from '../formats/fbx-header.js';
 import { RIG_LIMITS, rigError, tooManyVertices } from './limits.js';
 import { rigFromScene } from './skin.js';
