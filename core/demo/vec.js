@@ -2,6 +2,8 @@
 // Vectors are [x, y, z]; rotations are row-major 3x3 arrays (column vectors), the same
 // convention as ../scene/rotation.js. Angles in degrees unless a name says otherwise.
 
+import { axisAngleMatrix } from '../scene/rotation.js';
+
 export const DEG = Math.PI / 180;
 
 export const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
@@ -73,21 +75,7 @@ export const eulerZYXToMatrix = (z, y, x) => mulMM(rotZ(z), mulMM(rotY(y), rotX(
 
 /** Rotation of angle deg about the unit axis (Rodrigues). */
 export function axisAngle(axis, deg) {
-  const [x, y, z] = normalize(axis);
-  const c = Math.cos(deg * DEG),
-    s = Math.sin(deg * DEG),
-    t = 1 - c;
-  return [
-    t * x * x + c,
-    t * x * y - s * z,
-    t * x * z + s * y,
-    t * x * y + s * z,
-    t * y * y + c,
-    t * y * z - s * x,
-    t * x * z - s * y,
-    t * y * z + s * x,
-    t * z * z + c,
-  ];
+  return Array.from(axisAngleMatrix(normalize(axis), deg * DEG));
 }
 
 const wrapNear = (a, ref) => a + 360 * Math.round((ref - a) / 360);

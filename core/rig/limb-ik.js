@@ -5,7 +5,7 @@
 // limb can reach it, so planted feet and hand contacts stay where the solver put them. The
 // foot's (hand's) own world rotation is not changed.
 
-import { mul3 } from '../scene/rotation.js';
+import { axisAngleMatrix, mul3 } from '../scene/rotation.js';
 import { swingRotation } from '../solver/fit-rotations.js';
 
 const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -16,25 +16,6 @@ const unit = (a) => {
   const n = norm(a);
   return n > 1e-12 ? a.map((v) => v / n) : null;
 };
-
-/** Row-major rotation by angle (radians) about unit axis n. */
-function axisAngle(n, angle) {
-  const c = Math.cos(angle),
-    s = Math.sin(angle),
-    t = 1 - c,
-    [x, y, z] = n;
-  return Float64Array.of(
-    t * x * x + c,
-    t * x * y - s * z,
-    t * x * z + s * y,
-    t * x * y + s * z,
-    t * y * y + c,
-    t * y * z - s * x,
-    t * x * z - s * y,
-    t * y * z + s * x,
-    t * z * z + c,
-  );
-}
 
 /**
  * twoBoneIK(H, K, A, T, plane) -> { bend, aim } rotations (row-major) or null: `bend` turns the
@@ -52,7 +33,7 @@ export function twoBoneIK(H, K, A, T, plane) {
   const want = Math.acos(Math.max(-1, Math.min(1, (a * a + b * b - d * d) / (2 * a * b))));
   const now = Math.acos(Math.max(-1, Math.min(1, dot(u, v) / (a * b))));
   const n = unit(cross(u, v)) ?? (plane ? unit(plane) : null);
-  const bend = n ? axisAngle(n, want - now) : Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
+  const bend = n ? axisAngleMatrix(n, want - now) : Float64Array.of(1, 0, 0, 0, 1, 0, 0, 0, 1);
   const v1 = [0, 1, 2].map((k) => bend[3 * k] * v[0] + bend[3 * k + 1] * v[1] + bend[3 * k + 2] * v[2]);
   const A1 = [K[0] + v1[0], K[1] + v1[1], K[2] + v1[2]];
   const from = unit(sub(A1, H)),

@@ -45,6 +45,24 @@ export function axisRotation(axis, deg, out = new Float64Array(9)) {
   return out;
 }
 
+/** Rotation by `angle` radians about the unit axis n (Rodrigues' formula), row-major. */
+export function axisAngleMatrix([x, y, z], angle) {
+  const c = Math.cos(angle),
+    s = Math.sin(angle),
+    t = 1 - c;
+  return Float64Array.of(
+    t * x * x + c,
+    t * x * y - s * z,
+    t * x * z + s * y,
+    t * x * y + s * z,
+    t * y * y + c,
+    t * y * z - s * x,
+    t * x * z - s * y,
+    t * y * z + s * x,
+    t * z * z + c,
+  );
+}
+
 /**
  * Euler angles (degrees) for rotation matrix m in the given axis order (e.g. 'ZYX' meaning
  * R = Rz * Ry * Rx). Inverse of composing axisRotation in that order; any of the six

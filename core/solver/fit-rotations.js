@@ -5,6 +5,7 @@
 // from the solved root. Offsets of the scaled skeleton are the reference offsets times the
 // bone's scale. Units: the character's file units on the way out.
 
+import { quatToMatrix } from '../rig/rig.js';
 import { forwardKinematics } from '../scene/fk.js';
 import { matrixToEuler, mul3 } from '../scene/rotation.js';
 import { coincidentOffsetTest } from '../scene/vertices.js';
@@ -86,18 +87,8 @@ export function fitRotation(as, bs) {
     q = next;
     if (d < 1e-15) break;
   }
-  const [w, x, y, z] = q;
-  return Float64Array.of(
-    1 - 2 * (y * y + z * z),
-    2 * (x * y - w * z),
-    2 * (x * z + w * y),
-    2 * (x * y + w * z),
-    1 - 2 * (x * x + z * z),
-    2 * (y * z - w * x),
-    2 * (x * z - w * y),
-    2 * (y * z + w * x),
-    1 - 2 * (x * x + y * y),
-  );
+  const [w, x, y, z] = q; // Horn's order: w first
+  return quatToMatrix([x, y, z, w]);
 }
 
 const unit = (v) => {

@@ -3,6 +3,7 @@
 // planted ones when plants are known, else those near the floor). Plain data in:
 // bodies [{ color, bones: [{ a, b, mass }], feet: [vertex, ...] }], a vertex track, floor height.
 import * as THREE from 'three';
+import { trackOverlay } from './track-overlay.js';
 
 const NEAR_FLOOR = 0.06; // metres: a foot vertex this close to the floor supports
 
@@ -29,12 +30,9 @@ export function createBalanceOverlay() {
   group.name = 'balance';
   group.visible = false;
   let parts = [];
-  let track = null,
-    bodies = [],
-    plants = [],
-    frame = 0,
-    floorY = 0,
-    scratch = new Float64Array(0);
+  let bodies = [],
+    plants = [];
+  const { at, update, handle } = trackOverlay(group, (p) => draw(p));
 
   function rebuild() {
     for (const p of parts) {
@@ -73,10 +71,9 @@ export function createBalanceOverlay() {
     update();
   }
 
-  function update() {
-    if (!track || !group.visible) return;
-    if (scratch.length !== 3 * track.count) scratch = new Float64Array(3 * track.count);
-    const p = track.positionsAt(frame, scratch);
+  function draw(p) {
+    if (!p) return;
+    const { frame, floorY } = at;
     bodies.forEach((body, i) => {
       const part = parts[i];
       let m = 0,
@@ -112,13 +109,8 @@ export function createBalanceOverlay() {
     });
   }
 
-  return {
-    object: group,
-    setTrack(t, floor = 0) {
-      track = t;
-      floorY = floor;
-      update();
-    },
+  return handle({
+    count: () => bodies.length,
     setBodies(list) {
       bodies = list ?? [];
       rebuild();
@@ -127,20 +119,9 @@ export function createBalanceOverlay() {
       plants = list ?? [];
       update();
     },
-    setFrame(f) {
-      frame = f;
-      update();
-    },
-    setVisible(on) {
-      group.visible = !!on;
-      update();
-    },
-    get count() {
-      return group.visible ? bodies.length : 0;
-    },
     dispose() {
       bodies = [];
       rebuild();
     },
-  };
+  });
 }

@@ -2,6 +2,7 @@
 // wire-like shells over the figures. Plain data in: a vertex track { count, positionsAt } and
 // bones [{ a, b, radius, character }] (vertex indices, metres).
 import * as THREE from 'three';
+import { trackOverlay } from './track-overlay.js';
 
 const CYL = new THREE.CylinderGeometry(1, 1, 1, 12, 1, true);
 const SPH = new THREE.SphereGeometry(1, 12, 8);
@@ -26,10 +27,8 @@ export function createCollisionCapsules() {
     wireframe: true,
   });
   let meshes = [];
-  let track = null,
-    bones = [],
-    frame = 0,
-    scratch = new Float64Array(0);
+  const { update, handle } = trackOverlay(group, (p) => draw(p));
+  let bones = [];
   const a = new THREE.Vector3(),
     b = new THREE.Vector3(),
     mid = new THREE.Vector3(),
@@ -59,10 +58,8 @@ export function createCollisionCapsules() {
     update();
   }
 
-  function update() {
-    if (!track || !meshes.length || !group.visible) return;
-    if (scratch.length !== 3 * track.count) scratch = new Float64Array(3 * track.count);
-    const p = track.positionsAt(frame, scratch);
+  function draw(p) {
+    if (!p || !meshes.length) return;
     const [cyl, cylWire, sph] = meshes;
     bones.forEach((bone, i) => {
       a.fromArray(p, 3 * bone.a);
@@ -82,31 +79,16 @@ export function createCollisionCapsules() {
     for (const m of meshes) m.instanceMatrix.needsUpdate = true;
   }
 
-  return {
-    object: group,
-    setTrack(t) {
-      track = t;
-      update();
-    },
+  return handle({
+    count: () => bones.length,
     setBones(list) {
       bones = list ?? [];
       rebuild();
-    },
-    setFrame(f) {
-      frame = f;
-      update();
-    },
-    setVisible(on) {
-      group.visible = !!on;
-      update();
-    },
-    get count() {
-      return group.visible ? bones.length : 0;
     },
     dispose() {
       for (const m of meshes) m.dispose();
       material.dispose();
       wire.dispose();
     },
-  };
+  });
 }

@@ -1,6 +1,7 @@
 // Planted feet: a flat ring on the floor under every foot vertex that the solver holds in
 // place at this frame (report.plants: [vertex, first, last] in solver frames).
 import * as THREE from 'three';
+import { trackOverlay } from './track-overlay.js';
 
 const RING = new THREE.RingGeometry(0.05, 0.075, 28).rotateX(-Math.PI / 2);
 const MAX = 64;
@@ -18,55 +19,33 @@ export function createPlantsOverlay() {
   rings.frustumCulled = false;
   rings.renderOrder = 4;
   rings.visible = false;
-  let track = null,
-    plants = [],
-    frame = 0,
-    floorY = 0,
-    scratch = new Float64Array(0),
+  let plants = [],
     shown = 0;
   const m4 = new THREE.Matrix4(),
     v = new THREE.Vector3();
 
-  function update() {
+  const { at, update, handle } = trackOverlay(rings, (p) => {
     shown = 0;
-    if (track && rings.visible) {
-      if (scratch.length !== 3 * track.count) scratch = new Float64Array(3 * track.count);
-      const p = track.positionsAt(frame, scratch);
+    if (p) {
       for (const [vertex, first, last] of plants) {
-        if (frame < first || frame > last || shown >= MAX || vertex >= track.count) continue;
-        v.set(p[3 * vertex], floorY + 0.004, p[3 * vertex + 2]);
+        if (at.frame < first || at.frame > last || shown >= MAX || vertex >= at.track.count) continue;
+        v.set(p[3 * vertex], at.floorY + 0.004, p[3 * vertex + 2]);
         rings.setMatrixAt(shown++, m4.makeTranslation(v.x, v.y, v.z));
       }
     }
     rings.count = shown;
     rings.instanceMatrix.needsUpdate = true;
-  }
+  });
 
-  return {
-    object: rings,
-    setTrack(t, floor = 0) {
-      track = t;
-      floorY = floor;
-      update();
-    },
+  return handle({
+    count: () => shown,
     setPlants(list) {
       plants = list ?? [];
       update();
-    },
-    setFrame(f) {
-      frame = f;
-      update();
-    },
-    setVisible(on) {
-      rings.visible = !!on;
-      update();
-    },
-    get count() {
-      return rings.visible ? shown : 0;
     },
     dispose() {
       rings.dispose();
       material.dispose();
     },
-  };
+  });
 }
