@@ -23,6 +23,24 @@ async function smallInput() {
   return input;
 }
 
+/** The engine's decodeScene then encodeScene on the bytes (duet-native scene): { status, stderr, bytes }. */
+function cppRoundTrip(bytes) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-codec-'));
+  try {
+    const inFile = path.join(dir, 'in.bin'),
+      outFile = path.join(dir, 'out.bin');
+    fs.writeFileSync(inFile, bytes);
+    const r = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
+    return {
+      status: r.status,
+      stderr: r.stderr,
+      bytes: r.status === 0 ? new Uint8Array(fs.readFileSync(outFile)) : null,
+    };
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
 test('the layout reader reads what the JS encoder writes, field by field', async () => {
   const input = await smallInput();
   const bytes = encodeSolverInput(input);
@@ -55,25 +73,15 @@ test('the layout reader reads what the JS encoder writes, field by field', async
 test('the C++ codec decodes and re-encodes the JS bytes unchanged', async () => {
   assert.ok(fs.existsSync(NATIVE_ENGINE), `${NATIVE_ENGINE} is built (node scripts/build.mjs)`);
   const bytes = encodeSolverInput(await smallInput());
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-codec-'));
-  try {
-    const inFile = path.join(dir, 'in.bin'),
-      outFile = path.join(dir, 'out.bin');
-    fs.writeFileSync(inFile, bytes);
-    const r = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
-    assert.equal(r.status, 0, r.stderr);
-    const back = new Uint8Array(fs.readFileSync(outFile));
-    assert.equal(back.length, bytes.length);
-    assert.ok(Buffer.from(back).equals(Buffer.from(bytes)), 'C++ encodeScene(decodeScene(js)) == js');
-    // a buffer one byte short is refused by both readers
-    fs.writeFileSync(inFile, bytes.subarray(0, bytes.length - 1));
-    const bad = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
-    assert.equal(bad.status, 1);
-    assert.match(bad.stderr, /ends early|trailing/);
-    assert.throws(() => readScene(bytes.subarray(0, bytes.length - 1)), /ends early/);
-  } finally {
-    fs.rmSync(dir, { recursive: true, force: true });
-  }
+  const r = cppRoundTrip(bytes);
+  assert.equal(r.status, 0, r.stderr);
+  assert.equal(r.bytes.length, bytes.length);
+  assert.ok(Buffer.from(r.bytes).equals(Buffer.from(bytes)), 'C++ encodeScene(decodeScene(js)) == js');
+  // a buffer one byte short is refused by both readers
+  const bad = cppRoundTrip(bytes.subarray(0, bytes.length - 1));
+  assert.equal(bad.status, 1);
+  assert.match(bad.stderr, /ends early|trailing/);
+  assert.throws(() => readScene(bytes.subarray(0, bytes.length - 1)), /ends early/);
 });
 
 // The optional sections (SCENE_SECTIONS): a rig's rigid shapes (RSHP) and two props (PROP) on the
@@ -121,22 +129,12 @@ test('the optional sections RSHP and PROP: the layout reads what both codecs wri
     );
     assert.deepEqual(Array.from(p.points), want.points);
   });
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-codec-'));
-  try {
-    const inFile = path.join(dir, 'in.bin'),
-      outFile = path.join(dir, 'out.bin');
-    fs.writeFileSync(inFile, bytes);
-    const r = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
-    assert.equal(r.status, 0, r.stderr);
-    const back = new Uint8Array(fs.readFileSync(outFile));
-    assert.ok(Buffer.from(back).equals(Buffer.from(bytes)), 'C++ encodeScene(decodeScene(js)) == js, sections too');
-    // the limits are the layout's: one point short of a prop's minimum is refused by name
-    const min = SCENE_SECTIONS[1].fields[1].record.find((f) => f.name === 'pointCount').min;
-    fs.writeFileSync(inFile, encodeSolverInput({ ...input, props: [{ ...input.props[0], points: pts(0).slice(1) }] }));
-    const bad = spawnSync(NATIVE_ENGINE, ['scene', inFile, outFile], { encoding: 'utf8' });
-    assert.equal(bad.status, 1);
-    assert.match(bad.stderr, new RegExp(`a prop needs ${min} to \\d+ sample points`));
-  } finally {
-    fs.rmSync(dir, { recursive: true, force: true });
-  }
+  const r = cppRoundTrip(bytes);
+  assert.equal(r.status, 0, r.stderr);
+  assert.ok(Buffer.from(r.bytes).equals(Buffer.from(bytes)), 'C++ encodeScene(decodeScene(js)) == js, sections too');
+  // the limits are the layout's: one point short of a prop's minimum is refused by name
+  const min = SCENE_SECTIONS[1].fields[1].record.find((f) => f.name === 'pointCount').min;
+  const bad = cppRoundTrip(encodeSolverInput({ ...input, props: [{ ...input.props[0], points: pts(0).slice(1) }] }));
+  assert.equal(bad.status, 1);
+  assert.match(bad.stderr, new RegExp(`a prop needs ${min} to \\d+ sample points`));
 });
