@@ -5,6 +5,7 @@
 // from the solved root. Offsets of the scaled skeleton are the reference offsets times the
 // bone's scale. Units: the character's file units on the way out.
 
+import { quatToMatrix } from '../rig/rig.js';
 import { forwardKinematics } from '../scene/fk.js';
 import { matrixToEuler, mul3 } from '../scene/rotation.js';
 import { coincidentOffsetTest } from '../scene/vertices.js';
@@ -98,17 +99,7 @@ export function fitRotation(as, bs) {
     z = q3;
     if (d < 1e-15) break;
   }
-  return Float64Array.of(
-    1 - 2 * (y * y + z * z),
-    2 * (x * y - w * z),
-    2 * (x * z + w * y),
-    2 * (x * y + w * z),
-    1 - 2 * (x * x + z * z),
-    2 * (y * z - w * x),
-    2 * (x * z - w * y),
-    2 * (y * z + w * x),
-    1 - 2 * (x * x + y * y),
-  );
+  return quatToMatrix([x, y, z, w]); // Horn's order is w first, rig.js takes [x, y, z, w]
 }
 
 const unit = (v) => {

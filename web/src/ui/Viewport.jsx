@@ -15,7 +15,7 @@
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
 // window.duetView.renders() how many frames the viewer has drawn.
-import { useEffect, useRef, useState } from 'react';
+import { useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 import './viewport-hover.css';
 
@@ -49,8 +49,10 @@ export function Viewport({
   const [viewer, setViewer] = useState(null);
   const [info, setInfo] = useState({});
   const [hover, setHover] = useState(null);
-  const trackRef = useRef(track);
-  trackRef.current = track;
+  const trackRef = useRef(track); // the track window.duetView reads (tests), without a new viewer per track
+  useLayoutEffect(() => {
+    trackRef.current = track;
+  }, [track]);
 
   useEffect(() => {
     let renders = 0; // frames the viewer has drawn (bench/playback.mjs counts them)
@@ -144,6 +146,8 @@ export function Viewport({
   useEffect(() => {
     if (!viewer) return;
     const next = viewer.info();
+    // read back from the viewer (an external system) once the effects above have drawn
+    // eslint-disable-next-line react-hooks/set-state-in-effect -- see the line above
     setInfo((old) => (Object.keys(next).every((k) => k === 'frame' || old[k] === next[k]) ? old : next));
   }, [
     viewer,
