@@ -147,7 +147,7 @@ function write(nodes, depth, out) {
       continue;
     }
     const values = n.props.map((p) => (p.type === 'str' ? textString(p.v) : p.v)).join(', ');
-    if (n.children.length || (n.hasList && !n.props.length)) {
+    if (n.children.length || n.hasList) {
       out.push(`${tab}${n.name}: ${values} {`.replace(': {', ':  {'));
       write(n.children, depth + 1, out);
       out.push(`${tab}}`);

@@ -35,6 +35,7 @@ import { FormatError } from './errors.js';
 import { fileFrameRate, readFBXHeader } from './fbx-header.js';
 import { matrixToEuler } from '../scene/rotation.js';
 import { checkSampling } from './limits.js';
+import { takeSpan } from './fbx-take.js';
 
 const END_MARKER = /(?:[_\s.:-](?:end|nub|site|tip)|[a-z0-9](?:End|Nub|Site|Tip))$/i;
 
@@ -290,7 +291,8 @@ function uniqueName(name, used) {
 
 // ---------------------------------------------------------------- sampling
 
-function bindTracks(root, clip) {
+/** The clip's position / quaternion / scale tracks bound to their nodes (also ../formats/prop-fbx.js). */
+export function bindTracks(root, clip) {
   const bound = [];
   for (const track of clip.tracks) {
     let parsed;
@@ -355,21 +357,7 @@ export function parseFBX(bytes, options = {}) {
 
   const fileFps = fileFrameRate(header.globals);
   const fps = options.fps > 0 ? options.fps : fileFps;
-  let start = stack.localStart ?? 0;
-  let stop = stack.localStop ?? start;
-  if (!(stop > start)) {
-    let lo = Infinity,
-      hi = -Infinity;
-    for (const t of clip.tracks)
-      if (t.times.length) {
-        lo = Math.min(lo, t.times[0]);
-        hi = Math.max(hi, t.times[t.times.length - 1]);
-      }
-    if (hi >= lo) {
-      start = stack.localStart ?? lo;
-      stop = Math.max(hi, start);
-    }
-  }
+  const { start, stop } = takeSpan(stack, clip);
   const frameCount = Math.max(1, Math.floor((stop - start) * fps + 1e-6) + 1);
   let boneCount = 0;
   root.traverse((o) => {

@@ -1,9 +1,10 @@
-// Props' files -> a plain Prop (core/scene/prop.js): a GLB/glTF with a mesh (its node placed in the
-// scene, animated when an animation moves that node), or a BVH with a single root (its motion;
+// Props' files -> a plain Prop (core/scene/prop.js): a GLB/glTF or an FBX (prop-fbx.js) with a mesh
+// (its node placed in the scene, animated when an animation moves that node), or a BVH with a single root (its motion;
 // the box spans its rest joints: the root and its End Sites). Pure: bytes in, plain object out.
 import { readContainer } from '../rig/gltf-container.js';
 import { quatToMatrix } from '../rig/rig.js';
 import { parseBVH } from './bvh.js';
+import { fbxProp } from './prop-fbx.js';
 import { FormatError } from './errors.js';
 import { jointLocalTransform } from '../scene/fk.js';
 
@@ -12,7 +13,7 @@ const MAX_FRAMES = 100000;
 
 export function propFormat(fileName) {
   const ext = fileName.toLowerCase().replace(/^.*\./, '');
-  return ['glb', 'gltf', 'bvh'].includes(ext) ? ext : null;
+  return ['glb', 'gltf', 'fbx', 'bvh'].includes(ext) ? ext : null;
 }
 
 /**
@@ -22,10 +23,16 @@ export function propFormat(fileName) {
  */
 export function readPropFile(bytes, fileName, { fps = 30, unitMeters = 1 } = {}) {
   const format = propFormat(fileName);
-  if (!format) throw new FormatError('unsupported prop file type (expected .glb, .gltf or .bvh)', { file: fileName });
+  if (!format)
+    throw new FormatError('unsupported prop file type (expected .glb, .gltf, .fbx or .bvh)', { file: fileName });
   const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
   const name = fileName.replace(/^.*[\\/]/, '').replace(/\.[^.]*$/, '');
-  const prop = format === 'bvh' ? bvhProp(u8, fileName, unitMeters) : gltfProp(u8, fileName, fps);
+  const prop =
+    format === 'bvh'
+      ? bvhProp(u8, fileName, unitMeters)
+      : format === 'fbx'
+        ? fbxMinimum(fbxProp(u8, fileName, { fps, maxFrames: MAX_FRAMES }))
+        : gltfProp(u8, fileName, fps);
   return { name, source: { file: fileName, format }, scaleWith: null, ...prop };
 }
 
@@ -36,6 +43,10 @@ function minimumEdges(box) {
     box.max[k] += grow;
   }
   return box;
+}
+
+function fbxMinimum(prop) {
+  return { ...prop, box: minimumEdges(prop.box) };
 }
 
 function bvhProp(u8, file, unitMeters) {
