@@ -4,7 +4,9 @@
 // distance change, deepest capsule in a prop against the input's, fixed props' displacement,
 // moving props' rigidity); then the paper's section 6.4 case: the carry retargeted to 10 % larger
 // carriers with balance on, with and without the box: the share of body-frames whose centre of
-// gravity is over the support polygon, and the worst distance. Options: --weights k=v,... (w.*).
+// gravity is over the support polygon, and the worst distance; the lean (the carry with the hips
+// pushed back to within millimetres of the heels) is the one that strains balance: its centre of
+// gravity leaves the polygon at 10 % larger with balance off. Options: --weights k=v,... (w.*).
 import { makePropScene, PROP_SCENES } from '../core/demo/prop-scenes.js';
 import { makeScene } from '../core/scene/scene.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
@@ -19,6 +21,9 @@ const weights = Object.fromEntries(
     .map((kv) => kv.split('='))
     .map(([k, v]) => [k, Number(v)]),
 );
+// w.balance tuned on the lean case alone (the smallest weight that holds it within the measure's
+// 1 mm on every frame: 20; the paper's 5 leaves 2 mm), reported on every 6.4 case
+const BALANCE_TUNED = { balance: 20 };
 const only = args.includes('--case') ? args[args.indexOf('--case') + 1].split(',') : PROP_SCENES;
 
 export async function solveProps(name, scale, { props = true, balance = false, extra = {}, scales = null } = {}) {
@@ -54,26 +59,30 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     }
   if (only.includes('carry')) {
     console.log(
-      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), and the sitter 10 % larger' +
+      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), the lean (a carry bent over' +
+        ' the box, the hips pushed forward in turn) with both 10 % larger, and the sitter 10 % larger' +
         ' (a stool it rests on is support), balance off and on, with and without the prop',
     );
     console.log(
-      '| case | scales | props | balance | supported share (naive; input) | worst mm (naive; input) | body-frames | contact change mm |',
+      '| case | scales | props | balance (w) | supported share (naive; input) | worst mm (naive; input) | body-frames | contact change mm |',
     );
     console.log('|---|---|---|---|---|---|---|---|');
-    for (const [name, scales] of [
-      ['carry', [1.1, 1.1]],
-      ['carry', [1.1, 1]],
-      ['sit', [1.1]],
+    for (const [name, scales, extra] of [
+      ['carry', [1.1, 1.1], {}],
+      ['carry', [1.1, 1], {}],
+      ['lean', [1.1, 1.1], {}],
+      ['lean', [1.1, 1.1], BALANCE_TUNED],
+      ['sit', [1.1], {}],
+      ['sit', [1.1], BALANCE_TUNED],
     ])
       for (const props of [true, false])
         for (const balance of [false, true]) {
-          const r = await solveProps(name, 1.1, { props, balance, scales });
+          const r = await solveProps(name, 1.1, { props, balance, scales, extra });
           const b = r.balance.result,
             n = r.balance.naive,
             i = r.balance.input;
           console.log(
-            `| ${name} | ${scales.join(', ')} | ${props ? 'yes' : 'none'} | ${balance ? 'on' : 'off'} | ${f(100 * b.supportedShare)}% ` +
+            `| ${name} | ${scales.join(', ')} | ${props ? 'yes' : 'none'} | ${balance ? `on (${extra.balance ?? 'default'})` : 'off'} | ${f(100 * b.supportedShare)}% ` +
               `(${f(100 * n.supportedShare)}%; ${f(100 * i.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}; ${f(i.worstMm)}) | ${b.frames} ` +
               `| ${props ? f(r.props.result.contactChangeMm) : '-'} |`,
           );

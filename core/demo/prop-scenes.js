@@ -1,6 +1,10 @@
 // Synthetic scenes with props (issue 18's test data), made with the demo's skeleton and IK:
 //   carry  two people (1.80 m, 1.65 m) face to face carry a box (40 x 30 x 50 cm) between their
 //          hands, lifting it and swaying it side to side; the box is a moving prop
+//   lean   the same carry with each carrier's hips pushed back 2 cm in turn (leaning back against
+//          the load), so that their centre of gravity comes within a few millimetres of their
+//          heels: at 10 % larger it leaves the support polygon unless balance holds it (the
+//          paper's section 6.4 case; the carry itself keeps it mid-foot at any scale)
 //   sit    a person (1.75 m) sits down on a stool (a fixed prop), stays, and stands up
 //   wall   a person (1.70 m) leans a hand on a wall (a fixed prop) and sways
 // Each hand is put on the prop's surface by the arm IK, so the input's contacts are exact.
@@ -9,8 +13,9 @@ import { bodyDimensions, makeSkeleton } from './skeleton.js';
 import { Pose, solveArm, solveLeg } from './pose.js';
 import { add, madd, mulMV, rotX, rotY, rotZ, smoothstep } from './vec.js';
 
-export const PROP_SCENES = ['carry', 'sit', 'wall'];
+export const PROP_SCENES = ['carry', 'lean', 'sit', 'wall'];
 const FPS = 30;
+const LEAN = { reach: -0.02, names: ['reacher-a', 'reacher-b', 'load'] };
 
 function actor(height) {
   const dims = bodyDimensions(height);
@@ -87,7 +92,9 @@ function character(name, a, poses) {
   };
 }
 
-function carry() {
+// lean: the bodies bent forward (degrees), apart: each stands this far from the box's centre (m),
+// reach: the largest forward shift of the hips (m), A's at t = 1 s, B's at t = 3 s
+function carry({ lean = 8, apart = 0.5, reach = 0, boxY = 0.92, names = ['carrier-a', 'carrier-b', 'box'] } = {}) {
   const frames = 4 * FPS;
   const A = actor(1.8),
     B = actor(1.65);
@@ -96,11 +103,11 @@ function carry() {
   for (let f = 0; f < frames; f++) {
     const t = f / FPS;
     const R = rotY(6 * Math.sin((2 * Math.PI * t) / 4));
-    pose.set([...R, 0.08 * Math.sin((2 * Math.PI * t) / 2), 0.92 + 0.1 * smoothstep(t / 1.5), 0], f * 12);
+    pose.set([...R, 0.08 * Math.sin((2 * Math.PI * t) / 2), boxY + 0.1 * smoothstep(t / 1.5), 0], f * 12);
   }
   const box = {
-    name: 'box',
-    source: { file: 'box.glb', format: 'glb' },
+    name: names[2],
+    source: { file: `${names[2]}.glb`, format: 'glb' },
     kind: 'moving',
     scaleWith: null,
     box: { min: half.map((h) => -h), max: [...half] },
@@ -109,8 +116,8 @@ function carry() {
     pose,
   };
   const cast = [
-    { a: A, ground: [0, -0.5], yaw: 0, end: -1 },
-    { a: B, ground: [0, 0.5], yaw: 180, end: 1 },
+    { a: A, ground: [0, -apart], yaw: 0, end: -1, phase: 0 },
+    { a: B, ground: [0, apart], yaw: 180, end: 1, phase: Math.PI },
   ];
   const poses = cast.map(() => []);
   for (let f = 0; f < frames; f++) {
@@ -118,7 +125,8 @@ function carry() {
     cast.forEach((c, k) => {
       const R = rotY(c.yaw);
       const local = mulMV(rotY(-c.yaw), [boxX, 0, 0]);
-      const p = body(c.a, { ground: c.ground, yaw: c.yaw, shift: [0.4 * local[0], 0], lean: 8, drop: 0.02 * c.a.s });
+      const forward = reach * 0.5 * (1 - Math.cos((2 * Math.PI * f) / (2 * FPS) + c.phase)) ** 2;
+      const p = body(c.a, { ground: c.ground, yaw: c.yaw, shift: [0.4 * local[0], forward], lean, drop: 0.02 * c.a.s });
       const r = 0.035 * c.a.s;
       for (const [side, m] of [
         ['Left', 1],
@@ -133,7 +141,7 @@ function carry() {
       poses[k].push(p);
     });
   }
-  return { characters: [character('carrier-a', A, poses[0]), character('carrier-b', B, poses[1])], props: [box] };
+  return { characters: [character(names[0], A, poses[0]), character(names[1], B, poses[1])], props: [box] };
 }
 
 function sit() {
@@ -191,8 +199,10 @@ function wall() {
   return { characters: [character('leaner', a, poses)], props: [wallProp] };
 }
 
-export function makePropScene(name) {
+/** makePropScene(name, tune): tune overrides the lean scene's shape (its keys: LEAN's; for tuning). */
+export function makePropScene(name, tune = {}) {
   if (name === 'carry') return carry();
+  if (name === 'lean') return carry({ ...LEAN, ...tune });
   if (name === 'sit') return sit();
   if (name === 'wall') return wall();
   throw new Error(`makePropScene: no scene '${name}' (${PROP_SCENES.join(', ')})`);
