@@ -20,18 +20,19 @@ const made = spawnSync(process.execPath, [path.join(repoRoot, 'scripts/make-prop
 const cli = (args) => spawnSync(process.execPath, [path.join(repoRoot, 'bin/duet.js'), ...args], { encoding: 'utf8' });
 const CASES = {
   carry: { people: ['carrier-a.bvh', 'carrier-b.bvh'], props: ['box.glb'] },
+  lean: { people: ['reacher-a.bvh', 'reacher-b.bvh'], props: ['load.glb'] },
   sit: { people: ['sitter.bvh'], props: ['stool.glb:fixed'] },
   wall: { people: ['leaner.bvh'], props: ['wall.glb:fixed'] },
 };
 
-function retarget(name, scale, extra = []) {
+function retarget(name, scale, extra = [], { props = true } = {}) {
   const c = CASES[name];
   const out = fs.mkdtempSync(path.join(os.tmpdir(), `duet-props-${name}-`));
   const report = path.join(out, 'report.json');
   const args = [
     'retarget',
     ...c.people.map((f) => path.join(data, f)),
-    ...c.props.flatMap((p) => ['--prop', path.join(data, p)]),
+    ...(props ? c.props.flatMap((p) => ['--prop', path.join(data, p)]) : []),
     '--scale',
     c.people.map(() => scale).join(','),
     '--out',
@@ -121,4 +122,64 @@ test('a bad --prop is a clear error', () => {
   assert.match(r.stderr, /single root joint/);
   r = cli(['retarget', one, '--prop', path.join(data, 'missing.glb'), '--out', out, '--engine', 'native']);
   assert.match(r.stderr, /no such file/);
+});
+
+test('an FBX prop (the Blender-made crate) joins a retarget; an FBX with no mesh is a clear error, nothing written', () => {
+  const fixtures = path.join(repoRoot, 'tests/fixtures/props');
+  const one = path.join(data, 'sitter.bvh');
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-props-fbx-'));
+  const report = path.join(out, 'report.json');
+  let r = cli([
+    'retarget',
+    one,
+    '--prop',
+    path.join(fixtures, 'crate.fbx'),
+    '--out',
+    out,
+    '--report',
+    report,
+    '--engine',
+    'native',
+    '--quiet',
+  ]);
+  assert.equal(r.status, 0, r.stderr);
+  const got = JSON.parse(fs.readFileSync(report, 'utf8'));
+  assert.deepEqual(
+    got.props.list.map((p) => [p.name, p.kind]),
+    [['crate', 'moving']],
+  );
+  assert.ok(fs.existsSync(path.join(out, 'crate.glb')), 'the crate exported as a GLB');
+  const bad = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-props-fbx-bad-'));
+  r = cli(['retarget', one, '--prop', path.join(fixtures, 'no-mesh.fbx'), '--out', bad, '--engine', 'native']);
+  assert.notEqual(r.status, 0);
+  assert.match(r.stderr, /no-mesh\.fbx.*has no mesh to use as a prop/);
+  assert.deepEqual(fs.readdirSync(bad), [], 'nothing written');
+});
+
+// The paper's section 6.4 on the lean (the carry with the hips pushed back to the heels): at 10 %
+// larger, balance off, the load pulls each centre of gravity off the support polygon; balance on, at
+// the weight bench:props tuned on this case (20), it stays over it on every frame, with the load and
+// without it (without the load the solve already keeps it there: the load is what strains it).
+test('lean at 1.1 with the load: off balance without the term, balanced on every frame with it', () => {
+  const off = retarget('lean', 1.1).report.balance;
+  assert.equal(off.input.supportedShare, 1, 'the input is balanced on every frame');
+  assert.ok(off.result.supportedShare < 0.95, `balance off: ${off.result.supportedShare} supported`);
+  assert.ok(off.result.worstMm > 5, `balance off: worst ${off.result.worstMm} mm`);
+  const on = retarget('lean', 1.1, ['--balance', '--weight', 'balance=20']).report.balance;
+  assert.equal(
+    on.result.supportedShare,
+    1,
+    `balance on: ${on.result.supportedShare} supported, worst ${on.result.worstMm} mm`,
+  );
+});
+
+test('lean at 1.1 without the load: balanced on every frame with the term', (t) => {
+  const off = retarget('lean', 1.1, [], { props: false }).report.balance;
+  t.diagnostic(`balance off: ${off.result.supportedShare} supported, worst ${off.result.worstMm} mm`);
+  const on = retarget('lean', 1.1, ['--balance', '--weight', 'balance=20'], { props: false }).report.balance;
+  assert.equal(
+    on.result.supportedShare,
+    1,
+    `balance on: ${on.result.supportedShare} supported, worst ${on.result.worstMm} mm`,
+  );
 });
