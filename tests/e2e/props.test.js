@@ -6,14 +6,11 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import os from 'node:os';
-import path from 'node:path';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
-import { makePropScene } from '../../core/demo/prop-scenes.js';
-import { writePropGLB } from '../../core/formats/prop-gltf-write.js';
+import { boxFile } from './helpers/prop-box.js';
 import { readPropFile } from '../../core/formats/prop-file.js';
 
 let server, browser, page, errors;
@@ -49,15 +46,6 @@ const parseGLB = (buf) =>
   new Promise((resolve, reject) => {
     new GLTFLoader().parse(buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength), '', resolve, reject);
   });
-
-// the generator's carried box, moved 1.5 m to the dancers' side
-function boxFile() {
-  const [box] = makePropScene('carry').props;
-  for (let f = 0; f < box.frameCount; f++) box.pose[f * 12 + 9] += 1.5;
-  const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'duet-e2e-props-')), 'box.glb');
-  fs.writeFileSync(file, writePropGLB(box));
-  return file;
-}
 
 before(async () => {
   server = await startServer();

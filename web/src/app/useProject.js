@@ -3,7 +3,8 @@
 // wrong). A share that cannot be loaded says why and falls back to the demo.
 // project.scales: the document's starting scales (the demo's; null: 1 each).
 // project.share (only for a shared result): { id, url, doc: { characters, settings, edits },
-//   result: { frames, vertices, positions: Float32Array } | null, run: { report, windows, keyframes } }
+//   result: { frames, vertices, positions: Float32Array } | null, run: { report, windows, keyframes },
+//   targets, props (the shared scene.props, JSON) }
 import { useCallback, useEffect, useRef, useState } from 'react';
 import { loadSceneManifest, DEMO_SCALES } from './demo-scene.js';
 import { loadClipFiles } from '../editor/clip-files.js';
@@ -34,6 +35,8 @@ export async function readShare(id) {
       doc: { characters: scene.characters, settings: share.settings, edits: share.edits },
       result: share.result,
       run: { report: scene.report ?? null, windows: scene.windows ?? [], keyframes: scene.keyframes ?? [] },
+      // the scene's props as shared (core/share/share-props.js; useProps checks and reads them)
+      props: scene.props ?? null,
       // the performers' own characters: { file, bytes, mapping } per character or null (useTargets reads them)
       targets: Array.isArray(scene.targets)
         ? scene.targets.map((t) =>

@@ -9,7 +9,7 @@ import { propsFromShare } from '../../../core/share/share-props.js';
 export function useProps({ project, setMessage }) {
   const initial = useMemo(() => {
     try {
-      return propsFromShare(project.share?.doc?.scene?.props, project.characters?.length ?? 0);
+      return propsFromShare(project.share?.props, project.characters?.length ?? 0);
     } catch (e) {
       setMessage({ tone: 'bad', text: `${e.message}; opened without props.` });
       return [];

@@ -58,7 +58,7 @@ export function PropsPanel({ props, names, disabled, onAdd, onUpdate, onRemove }
       <input
         ref={input}
         type="file"
-        accept=".glb,.gltf,.bvh"
+        accept=".glb,.gltf,.fbx,.bvh"
         hidden
         data-testid="prop-file"
         onChange={(e) => {

@@ -10,7 +10,8 @@
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
-// window.duetView.renders() how many frames the viewer has drawn.
+// window.duetView.renders() how many frames the viewer has drawn, window.duetView.props() the props
+// drawn now ([{ name, kind, box, matrix }], matrix column-major 4x4, metres).
 import { useEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 
@@ -58,6 +59,7 @@ export function Viewport({
       renders: () => renders,
       projectJoint: (c, j) => v.projectJoint(c, j),
       info: () => v.info(),
+      props: () => v.drawnProps(),
       targetBox: (c) => v.targetScreenBox(c),
       positions: (f) => (trackRef.current ? Array.from(trackRef.current.positionsAt(f)) : null),
       track: () => {

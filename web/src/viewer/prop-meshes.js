@@ -1,6 +1,7 @@
 // The scene's props as translucent boxes that follow their pose per solver frame (issue 18).
 //   const props = createPropMeshes(); scene.add(props.object);
 //   props.setProps([{ name, box: { min, max }, poses: Float64Array(frames * 12), kind }]); props.setFrame(f)
+//   props.drawn() -> [{ name, kind, box, matrix }]: what is drawn now (matrix: the mesh's 4x4, column-major)
 // poses: R (row-major 3x3) then t per frame, metres (core/scene/prop.js), as solved or as read.
 import * as THREE from 'three';
 
@@ -41,7 +42,7 @@ export function createPropMeshes() {
         mesh.castShadow = true;
         mesh.matrixAutoUpdate = false;
         object.add(mesh);
-        return { mesh, poses: p.poses, frames: p.poses.length / 12 };
+        return { mesh, name: p.name, kind: p.kind, box: p.box, poses: p.poses, frames: p.poses.length / 12 };
       });
     },
     setFrame(frame) {
@@ -69,6 +70,9 @@ export function createPropMeshes() {
         it.mesh.matrix.copy(m4);
         it.mesh.matrixWorldNeedsUpdate = true;
       }
+    },
+    drawn() {
+      return items.map((it) => ({ name: it.name, kind: it.kind, box: it.box, matrix: [...it.mesh.matrix.elements] }));
     },
     dispose: clear,
   };

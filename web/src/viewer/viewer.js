@@ -323,6 +323,10 @@ export function createViewer(canvas, { onRender } = {}) {
       joints.setSelection(enabled ? selection : null);
       requestRender();
     },
+    /** The props as drawn at the current frame (prop-meshes.js drawn()). */
+    drawnProps() {
+      return propMeshes.drawn();
+    },
     projectJoint(character, joint) {
       return joints.projectJoint(character, joint);
     },
