@@ -11,6 +11,8 @@ import { makePropScene, PROP_SCENES } from '../core/demo/prop-scenes.js';
 import { makeScene } from '../core/scene/scene.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
 import { runNativeEngine } from '../bin/commands/retarget.js';
+import { readPropFile } from '../core/formats/prop-file.js';
+import { writePropGLB } from '../core/formats/prop-gltf-write.js';
 
 const args = process.argv.slice(2);
 const weights = Object.fromEntries(
@@ -29,7 +31,10 @@ const only = args.includes('--case') ? args[args.indexOf('--case') + 1].split(',
 export async function solveProps(name, scale, { props = true, balance = false, extra = {}, scales = null } = {}) {
   const made = makePropScene(name);
   const scene = makeScene(made.characters);
-  scene.props = props ? made.props : [];
+  // through the GLB file, as `duet retarget --prop` reads it: a mesh prop's samples and hull
+  scene.props = props
+    ? made.props.map((p) => ({ ...readPropFile(writePropGLB(p), `${p.name}.glb`, { fps: 30 }), kind: p.kind }))
+    : [];
   const input = buildSolverInput(scene, { fps: 30 });
   const text = settingsText({
     scale: scales ?? made.characters.map(() => scale),

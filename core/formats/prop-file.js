@@ -7,9 +7,11 @@ import { parseBVH } from './bvh.js';
 import { fbxProp } from './prop-fbx.js';
 import { FormatError } from './errors.js';
 import { jointLocalTransform } from '../scene/fk.js';
+import { meshShape } from '../scene/prop-shape.js';
 
 const MIN_EDGE_M = 0.02; // a flat prop (a wall drawn as a plane) still has a box to keep limbs out of
 const MAX_FRAMES = 100000;
+const MAX_HULL_VERTICES = 200000; // a bigger mesh collides as its box (the hull would take seconds)
 
 export function propFormat(fileName) {
   const ext = fileName.toLowerCase().replace(/^.*\./, '');
@@ -33,7 +35,10 @@ export function readPropFile(bytes, fileName, { fps = 30, unitMeters = 1 } = {})
       : format === 'fbx'
         ? fbxMinimum(fbxProp(u8, fileName, { fps, maxFrames: MAX_FRAMES }))
         : gltfProp(u8, fileName, fps);
-  return { name, source: { file: fileName, format }, scaleWith: null, ...prop };
+  // a mesh: sample points over its hull and the hull's planes (core/scene/prop-shape.js)
+  const { vertices, ...rest } = prop;
+  const shape = meshShape(vertices, rest.box);
+  return { name, source: { file: fileName, format }, scaleWith: null, ...rest, ...(shape ?? {}) };
 }
 
 function minimumEdges(box) {
@@ -167,6 +172,7 @@ function gltfProp(u8, file, fps) {
   const index = nodes.findIndex((n) => n.mesh !== undefined);
   if (index < 0) throw new FormatError('has no mesh to use as a prop', { file });
   const box = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+  const vertices = [];
   for (const prim of json.meshes?.[nodes[index].mesh]?.primitives ?? []) {
     const a = json.accessors?.[prim.attributes?.POSITION];
     if (!a?.min || !a?.max) throw new FormatError('its mesh positions have no min/max (glTF requires them)', { file });
@@ -174,6 +180,8 @@ function gltfProp(u8, file, fps) {
       box.min[k] = Math.min(box.min[k], a.min[k]);
       box.max[k] = Math.max(box.max[k], a.max[k]);
     }
+    if (a.count <= MAX_HULL_VERTICES)
+      vertices.push(...accessorFloats(json, bin, prim.attributes.POSITION, file).values);
   }
   if (!Number.isFinite(box.min[0])) throw new FormatError('its mesh has no positions', { file });
   const parent = new Map();
@@ -217,5 +225,12 @@ function gltfProp(u8, file, fps) {
     box.min[k] *= sc[k];
     box.max[k] *= sc[k];
   }
-  return { kind: frameCount > 1 ? 'moving' : 'fixed', box: minimumEdges(box), frameTime: 1 / fps, frameCount, pose };
+  return {
+    kind: frameCount > 1 ? 'moving' : 'fixed',
+    box: minimumEdges(box),
+    frameTime: 1 / fps,
+    frameCount,
+    pose,
+    vertices: Float64Array.from(vertices, (v, i) => v * sc[i % 3]),
+  };
 }

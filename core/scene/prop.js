@@ -9,6 +9,9 @@
 //   box: { min: [x, y, z], max: [x, y, z] },   // its bounding box in its own frame, metres
 //   frameTime, frameCount,     // its motion (1 frame: placed, static)
 //   pose: Float64Array(frameCount * 12),       // per frame R (row-major 3x3) then t: world = R p + t
+//   samples?: Float64Array(n * 3),   // a mesh prop's sample points (prop-shape.js): the box's 8 corners,
+//                                    // then points of its hull's surface; absent: the box's 26 (propLocalPoints)
+//   hull?: Float64Array(planes * 4), // its convex hull, a . s <= b in box fractions; absent: the box itself
 // }
 
 /** Sample points of a box: the 3 x 3 x 3 lattice of its corners, edge midpoints and face centres
@@ -28,7 +31,12 @@ export function propLocalPoints(box) {
   return Float64Array.from(out);
 }
 
-export const PROP_POINTS = 26;
+export const PROP_POINTS = 26; // a box's lattice
+
+/** The prop's sample points in its own frame: its mesh's (prop.samples) or its box's lattice. */
+export function propPoints(prop) {
+  return prop.samples ?? propLocalPoints(prop.box);
+}
 
 /** The prop's pose at scene frame t (fractional: blended; a static prop has one pose). */
 export function propPoseAt(prop, t) {
@@ -74,11 +82,11 @@ function orthonormalPose(p) {
 
 /**
  * fitPropPose(prop, points) -> pose (12): the rigid pose that puts the box's local corners on the
- * solved world points (Float64Array of PROP_POINTS * 3): its axes from the mean of each direction's
+ * solved world points (Float64Array of propPoints(prop).length, the corners first): its axes from the mean of each direction's
  * four box edges, made orthonormal, its translation from the points' centroids.
  */
 export function fitPropPose(prop, points) {
-  const local = propLocalPoints(prop.box);
+  const local = propPoints(prop);
   const P = local.length / 3;
   const axis = (k) => {
     const v = [0, 0, 0];

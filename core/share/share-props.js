@@ -17,6 +17,8 @@ export function sharedProps(props = []) {
     frameTime: p.frameTime,
     frameCount: p.frameCount,
     pose: Array.from(p.pose, (v) => Math.round(v * POSE_DIGITS) / POSE_DIGITS),
+    // a mesh prop's sample points and hull (core/scene/prop-shape.js), as read: the solve's points
+    ...(p.samples ? { samples: Array.from(p.samples), hull: Array.from(p.hull ?? []) } : {}),
   }));
 }
 
@@ -40,6 +42,7 @@ export function propsFromShare(list, characterCount) {
       throw bad('has no frames');
     if (!Array.isArray(p.pose) || p.pose.length !== 12 * p.frameCount || !p.pose.every(finite))
       throw bad('has a broken motion');
+    const shape = p.samples === undefined ? {} : sharedShape(p, bad);
     return {
       name: p.name,
       source: { file: String(p.file ?? p.name), format: String(p.format ?? 'glb') },
@@ -49,6 +52,19 @@ export function propsFromShare(list, characterCount) {
       frameTime: p.frameTime,
       frameCount: p.frameCount,
       pose: Float64Array.from(p.pose),
+      ...shape,
     };
   });
+}
+
+const MAX_SAMPLES = 4096; // the solver's limit on a prop's points (api/solver_codec.cpp)
+
+function sharedShape(p, bad) {
+  const { samples, hull } = p;
+  if (!Array.isArray(samples) || samples.length % 3 || samples.length < 24 || samples.length > 3 * MAX_SAMPLES)
+    throw bad('has broken sample points');
+  if (!samples.every(finite)) throw bad('has broken sample points');
+  if (!Array.isArray(hull) || hull.length % 4 || hull.length > 4 * MAX_SAMPLES || !hull.every(finite))
+    throw bad('has a broken hull');
+  return { samples: Float64Array.from(samples), hull: Float64Array.from(hull) };
 }

@@ -1,7 +1,7 @@
 // Solved prop points -> each prop's motion for export: its rigid pose fitted per solver frame
 // (core/scene/prop.js fitPropPose), sampled at the export frames, written as a GLB node (all
 // props) and as a BVH with one root (moving props). Values flow one way: solve -> pose -> file.
-import { PROP_POINTS, fitPropPose, propPoseAt } from '../scene/prop.js';
+import { fitPropPose, propPoseAt } from '../scene/prop.js';
 import { matrixToEuler } from '../scene/rotation.js';
 import { writeBVH } from '../formats/bvh.js';
 import { writePropGLB } from '../formats/prop-gltf-write.js';
@@ -11,10 +11,10 @@ export function solvedPropPoses(input, positions) {
   const V = input.vertices;
   return (input.props ?? []).map((p) => {
     const poses = new Float64Array(input.frames * 12);
-    const pts = new Float64Array(PROP_POINTS * 3);
+    const n = p.points.length;
+    const pts = new Float64Array(n * 3);
     for (let i = 0; i < input.frames; i++) {
-      for (let k = 0; k < PROP_POINTS; k++)
-        for (let a = 0; a < 3; a++) pts[3 * k + a] = positions[(i * V + p.points[k]) * 3 + a];
+      for (let k = 0; k < n; k++) for (let a = 0; a < 3; a++) pts[3 * k + a] = positions[(i * V + p.points[k]) * 3 + a];
       poses.set(fitPropPose(p.prop, pts), i * 12);
     }
     return poses;

@@ -9,7 +9,7 @@ import { meshRadii } from '../rig/radii.js';
 import { rigShapeClusters } from '../rig/shape.js';
 import { EDIT_FADE_FRAMES, SETTINGS, readSetting, settingValueText } from './settings-schema.js';
 import { SCENE_MAGIC } from './scene-codec.js';
-import { PROP_POINTS, propLocalPoints, propPoseAt, transformPoints } from '../scene/prop.js';
+import { propPoints, propPoseAt, transformPoints } from '../scene/prop.js';
 
 /** Reference height used for the radii in body-model.js. */
 const ADULT_HEIGHT_M = 1.75;
@@ -112,7 +112,7 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
   const C = scene.characters.length;
   const vertexCharacter = new Int32Array(count);
   vertexCharacter.set(v.characterOf);
-  props.list.forEach((p, k) => vertexCharacter.fill(C + k, p.first, p.first + PROP_POINTS));
+  props.list.forEach((p, k) => vertexCharacter.fill(C + k, p.first, p.first + p.points.length));
   return {
     frames,
     vertices: count,
@@ -134,29 +134,37 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
 }
 
 /**
- * The props' sample points (core/scene/prop.js) after the bodies' vertices: list[k] = { first,
- * fixed, scaleWith (-1: none), points (vertex indices, the box corners first), prop };
- * positionsAt(t, out) writes every prop's points at scene frame t.
+ * The props' sample points (core/scene/prop.js propPoints) after the bodies' vertices: list[k] = {
+ * first, fixed, scaleWith (-1: none), points (vertex indices, the box corners first), hull (planes
+ * a . s <= b in box fractions, 4 numbers each; empty: the box), prop }; positionsAt(t, out) writes
+ * every prop's points at scene frame t.
  */
 export function propVertices(scene, base) {
   const props = scene.props ?? [];
-  const local = props.map((p) => propLocalPoints(p.box));
+  const local = props.map((p) => propPoints(p));
+  const starts = [];
+  let count = 0;
+  for (const l of local) {
+    starts.push(count);
+    count += l.length / 3;
+  }
   const list = props.map((prop, k) => {
-    const first = base + k * PROP_POINTS;
+    const first = base + starts[k];
     const scaleWith = prop.kind === 'moving' && Number.isInteger(prop.scaleWith) ? prop.scaleWith : -1;
     return {
       first,
       fixed: prop.kind === 'fixed',
       scaleWith,
-      points: Array.from({ length: PROP_POINTS }, (_, i) => first + i),
+      points: Array.from({ length: local[k].length / 3 }, (_, i) => first + i),
+      hull: Array.from(prop.hull ?? []),
       prop,
     };
   });
   const positionsAt = (t, out) =>
     props.forEach((p, k) =>
-      transformPoints(propPoseAt(p, t), local[k], out.subarray(k * PROP_POINTS * 3, (k + 1) * PROP_POINTS * 3)),
+      transformPoints(propPoseAt(p, t), local[k], out.subarray(starts[k] * 3, starts[k] * 3 + local[k].length)),
     );
-  return { list, count: props.length * PROP_POINTS, positionsAt };
+  return { list, count, positionsAt };
 }
 
 /** The scene buffer, in the layout of scene-codec.js (SCENE_LAYOUT; the engine's decodeScene reads it). */
@@ -169,7 +177,9 @@ export function encodeSolverInput(input) {
   const points = clusters.reduce((n, c) => n + c.points.length, 0);
   const shapeBytes = clusters.length ? 8 + 4 + clusters.length * 12 + points * 32 : 0;
   const props = input.props ?? [];
-  const propBytes = props.length ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length, 0) : 0;
+  const propBytes = props.length
+    ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length + 4 + 8 * (p.hull?.length ?? 0), 0)
+    : 0;
   const size =
     8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + shapeBytes + propBytes;
   const buf = new ArrayBuffer(size);
@@ -228,7 +238,7 @@ export function encodeSolverInput(input) {
     }
   }
   if (props.length) {
-    // section PROP (solver_codec.h): count, per prop character, fixed, scaleWith, points
+    // section PROP (solver_codec.h): count, per prop character, fixed, scaleWith, points, hull planes
     for (const ch of 'PROP') dv.setUint8(o++, ch.charCodeAt(0));
     i32(propBytes - 8);
     i32(props.length);
@@ -238,6 +248,8 @@ export function encodeSolverInput(input) {
       i32(p.scaleWith);
       i32(p.points.length);
       p.points.forEach(i32);
+      i32((p.hull?.length ?? 0) / 4);
+      (p.hull ?? []).forEach(f64);
     }
   }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);

@@ -9,12 +9,15 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { readPropFile } from '../formats/prop-file.js';
+import { fbxProp } from '../formats/prop-fbx.js';
 import { FormatError } from '../formats/errors.js';
 import { transformPoints } from '../scene/prop.js';
 
 const DIR = path.join(path.dirname(fileURLToPath(import.meta.url)), '../../tests/fixtures/props');
 const facts = JSON.parse(fs.readFileSync(path.join(DIR, 'props.json'), 'utf8'));
 const read = (file) => readPropFile(fs.readFileSync(path.join(DIR, file)), file, { fps: 30 });
+// the reader's mesh vertices (readPropFile keeps only the samples and hull made from them)
+const readMesh = (file) => fbxProp(fs.readFileSync(path.join(DIR, file)), file, { fps: 30 });
 const MATCH_M = 1e-4; // float32 keys and vertices in the file; Blender's positions rounded to 1e-6
 
 /** the worst distance from a Blender vertex to the nearest of the reader's, over every frame */
@@ -39,13 +42,14 @@ for (const file of ['crate.fbx', 'crate-ascii.fbx']) {
     assert.equal(prop.source.format, 'fbx');
     assert.equal(prop.kind, 'moving');
     assert.equal(prop.frameCount, frames.length);
-    assert.equal(prop.vertices.length / 3, 8, 'a cube: 8 welded vertices');
+    const mesh = readMesh(file);
+    assert.equal(mesh.vertices.length / 3, 8, 'a cube: 8 welded vertices');
     const size = [0, 1, 2].map((k) => prop.box.max[k] - prop.box.min[k]).sort();
     assert.deepEqual(
       size.map((v) => v.toFixed(4)),
       ['0.3000', '0.4000', '0.5000'],
     );
-    const worst = worstVertex(prop, frames);
+    const worst = worstVertex(mesh, frames);
     assert.ok(worst < MATCH_M, `worst vertex ${worst} m`);
     // the motion: carried 1.16 m (Blender: (0, -1, 0.6) -> (1, -0.5, 0.9)) and turned a quarter
     const first = prop.pose.subarray(0, 12),
@@ -70,8 +74,9 @@ test('stool.fbx: a static mesh is a fixed prop, placed as Blender placed it', ()
   const prop = read('stool.fbx');
   assert.equal(prop.kind, 'fixed');
   assert.equal(prop.frameCount, 1);
-  assert.equal(prop.vertices.length / 3, 24, 'a 12-sided cylinder');
-  const worst = worstVertex(prop, facts['stool.fbx'].frames);
+  const mesh = readMesh('stool.fbx');
+  assert.equal(mesh.vertices.length / 3, 24, 'a 12-sided cylinder');
+  const worst = worstVertex(mesh, facts['stool.fbx'].frames);
   assert.ok(worst < MATCH_M, `worst vertex ${worst} m`);
 });
 

@@ -117,11 +117,22 @@ test('the solver input: prop points after the bodies, one character each, the pr
   }
   const bytes = encodeSolverInput(input);
   const tail = new TextDecoder().decode(
-    bytes.subarray(bytes.length - 12 - (16 + 4 * PROP_POINTS), bytes.length - 8 - (16 + 4 * PROP_POINTS)),
+    bytes.subarray(bytes.length - 12 - (20 + 4 * PROP_POINTS), bytes.length - 8 - (20 + 4 * PROP_POINTS)),
   );
   assert.equal(tail, 'PROP');
   assert.equal(
-    encodeSolverInput(plain).length + 8 + 12 + 16 + 4 * PROP_POINTS + PROP_POINTS * (3 * 8 * input.frames + 4),
+    encodeSolverInput(plain).length + 8 + 12 + 20 + 4 * PROP_POINTS + PROP_POINTS * (3 * 8 * input.frames + 4),
     bytes.length,
+  );
+  // the box read from its GLB (a mesh): 32 points over its hull, the hull's 6 planes in the section
+  scene.props = [readPropFile(writePropGLB(props[0]), 'box.glb', { fps: 30 })];
+  const mesh = buildSolverInput(scene, { fps: 30 });
+  const n = mesh.props[0].points.length;
+  assert.equal(n, 32);
+  assert.equal(mesh.props[0].hull.length, 6 * 4);
+  assert.equal(mesh.vertices, plain.vertices + n);
+  assert.equal(
+    encodeSolverInput(mesh).length,
+    encodeSolverInput(plain).length + 8 + 12 + 20 + 4 * n + 6 * 32 + n * (3 * 8 * mesh.frames + 4),
   );
 });

@@ -9,7 +9,6 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { boxFile } from './helpers/prop-box.js';
-import { PROP_POINTS } from '../../core/scene/prop.js';
 
 // The drawn matrix is fitted from the stored float32 positions on both pages; the first page's
 // own track is float32 too, so the fits agree to rounding (1e-5 m is far below anything drawn).
@@ -54,6 +53,7 @@ test('a solved scene with a prop is shared', { timeout: 300_000 }, async (t) => 
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
   await solved(page);
   const n0 = await solvesOf(page);
+  first.bodies = (await page.evaluate(() => window.duetView.track())).vertices; // the vertices before the prop's
   await page.getByTestId('prop-file').setInputFiles(boxFile());
   await page.getByTestId('prop-card').waitFor({ timeout: 20_000 });
   await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n0, {
@@ -107,12 +107,10 @@ test('the link in a fresh context draws the prop at the same solved position', {
   const stored = await page.evaluate(() => window.duetView.track());
   assert.equal(stored.vertices, first.track.vertices);
   assert.equal(stored.frames, first.track.frames);
-  // the prop's sample points are the last solver vertices: the stored ones, bit for bit
+  // the prop's sample points are the solver vertices after the bodies': the stored ones, bit for bit
   const V = stored.vertices;
   const propPoints = (tr) =>
-    Array.from({ length: tr.frames }, (_, f) =>
-      tr.positions.slice((f * V + V - PROP_POINTS) * 3, (f + 1) * V * 3),
-    ).flat();
+    Array.from({ length: tr.frames }, (_, f) => tr.positions.slice((f * V + first.bodies) * 3, (f + 1) * V * 3)).flat();
   assert.equal(maxDiff(propPoints(stored), propPoints(first.track)), 0, "the prop's solved points, bit for bit");
   let worst = 0;
   for (let k = 0; k < first.frames.length; k++) {

@@ -11,6 +11,7 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { boxFile } from './helpers/prop-box.js';
+import { MESH_SAMPLE_POINTS } from '../../core/scene/prop-shape.js';
 import { readPropFile } from '../../core/formats/prop-file.js';
 
 let server, browser, page, errors;
@@ -71,7 +72,11 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
   await solved();
   assert.equal((await view()).props, '1', 'the box is drawn');
   const track = await page.evaluate(() => window.duetView.track());
-  assert.equal(track.vertices, before0 + 26, 'its 26 sample points are solver vertices');
+  assert.equal(
+    track.vertices,
+    before0 + MESH_SAMPLE_POINTS,
+    `its ${MESH_SAMPLE_POINTS} sample points are solver vertices`,
+  );
   // the drawn box moves: its first point at two frames
   const at = (f) => track.positions.slice((f * track.vertices + before0) * 3, (f * track.vertices + before0) * 3 + 3);
   const a = at(0),
@@ -109,3 +114,34 @@ test('Add prop: the box joins the scene, is solved, drawn, and exported', { time
   });
   assert.deepEqual(errors, [], 'no page errors');
 });
+
+test(
+  'FBX props: a bad one says why and leaves the scene as it was; the Blender crate joins it',
+  { timeout: 180_000 },
+  async () => {
+    const fixtures = new URL('../fixtures/props/', import.meta.url).pathname;
+    await solved();
+    const before = await page.evaluate(() => window.duetView.track().vertices);
+    const cards = await page.getByTestId('prop-card').count();
+    const n0 = await solves();
+    await page.getByTestId('prop-file').setInputFiles(`${fixtures}no-mesh.fbx`);
+    const msg = page.getByTestId('message');
+    await msg.filter({ hasText: 'no-mesh.fbx' }).waitFor({ timeout: 20_000 });
+    assert.match(await msg.innerText(), /Could not add the prop: no-mesh\.fbx: has no mesh to use as a prop/);
+    assert.equal(await page.getByTestId('prop-card').count(), cards, 'no prop added');
+    await page.waitForTimeout(1500); // longer than the re-solve debounce
+    assert.equal(await solves(), n0, 'nothing re-solved');
+    assert.equal(await page.evaluate(() => window.duetView.track().vertices), before, 'the scene as it was');
+    assert.equal(await page.locator('.app').evaluate((e) => e.dataset.sceneState), 'ready');
+
+    await page.getByTestId('prop-file').setInputFiles(`${fixtures}crate.fbx`);
+    await page.getByTestId('prop-card').nth(cards).waitFor({ timeout: 20_000 });
+    assert.equal(await page.getByLabel('crate kind').inputValue(), 'moving', 'an animated FBX node is a moving prop');
+    await page.waitForFunction((n) => Number(document.querySelector('.app')?.dataset.solves) > n, n0, {
+      timeout: 60_000,
+    });
+    await solved();
+    assert.equal(await page.evaluate(() => window.duetView.track().vertices), before + MESH_SAMPLE_POINTS);
+    assert.deepEqual(errors, [], 'no page errors');
+  },
+);

@@ -6,6 +6,7 @@
 
 #include "api/solver_codec.h"
 #include "geometry/prop_box.h"
+#include "geometry/prop_shape.h"
 #include "solver/prop_metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
@@ -93,8 +94,47 @@ TEST(Props, BoxSignedDistance) {
   Eigen::Vector3d q(0, 0, 0);
   for (int k = 0; k < 8; k++) q += w[k] * c[k];
   EXPECT_NEAR((q - Eigen::Vector3d(0.5, 2, 0)).norm(), 0.0, 1e-12);
-  const SegmentBoxPoint sp = nearestSegmentBoxPoint(box, {-3, 0, 0}, {3, 0, 0});
+  const SegmentBoxPoint sp = nearestSegmentShapePoint(shapeFromCorners(c, {}), {-3, 0, 0}, {3, 0, 0});
   EXPECT_NEAR(sp.box.distance, -1.0, 1e-9);
+}
+
+TEST(Props, HullSignedDistance) {
+  // a 2 m cube cut by x + y <= 1 in box fractions: a wedge; the box's own 6 planes as well
+  std::array<Eigen::Vector3d, 8> c;
+  for (int k = 0; k < 8; k++) c[k] = Eigen::Vector3d(k & 1 ? 2 : 0, k & 2 ? 2 : 0, k & 4 ? 2 : 0);
+  std::vector<std::array<double, 4>> hull = {{1, 1, 0, 1}};
+  for (int k = 0; k < 3; k++) {
+    std::array<double, 4> hi{0, 0, 0, 1}, lo{0, 0, 0, 0};
+    hi[k] = 1;
+    lo[k] = -1;
+    hull.push_back(hi);
+    hull.push_back(lo);
+  }
+  const PropShape shape = shapeFromCorners(c, hull);
+  // inside the box, outside the wedge: the cut's plane is (x + y) / sqrt(2) <= sqrt(2)
+  const BoxPoint out = nearestShapePoint(shape, {1.6, 1.6, 1});
+  EXPECT_NEAR(out.distance, 3.2 / std::sqrt(2.0) - std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(out.face, 6);
+  EXPECT_NEAR((shapeNormal(shape, out.face) - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 0.0, 1e-12);
+  for (double s : out.fraction) EXPECT_NEAR(s, 0.5, 1e-12);  // projected on the cut at (1, 1, 1)
+  // inside the wedge: minus the distance to its nearest face (z = 0 here)
+  const BoxPoint in = nearestShapePoint(shape, {0.5, 0.5, 0.2});
+  EXPECT_NEAR(in.distance, -0.2, 1e-12);
+  EXPECT_EQ(in.face, 6 + 6);  // the -z plane
+  // the box alone says the same point is deep inside
+  EXPECT_LT(nearestBoxPoint(shape.box, {1.6, 1.6, 1}).distance, -0.3);
+  // a capsule's axis across the cut: deepest where the cut and the x = 0 and y = 0 faces are
+  // equally near, x = y = (2 - 2x) / sqrt(2), x = 2 / (2 + sqrt(2))
+  const SegmentBoxPoint sp = nearestSegmentShapePoint(shape, {0.2, 0.2, 1}, {1.8, 1.8, 1});
+  EXPECT_NEAR(sp.box.distance, -2 / (2 + std::sqrt(2.0)), 1e-4);  // the search's step: 2.3 m / 16 / 2^12
+  // outside near the wedge's corner edge (the cut, x = 2 and y = 0 meet at (2, 0)): the Euclidean distance to it,
+  // not the farthest plane's
+  const BoxPoint edge = nearestShapePoint(shape, {2.5, 0.1, 1});
+  EXPECT_NEAR(edge.distance, std::hypot(0.5, 0.1), 1e-6);  // the farthest plane, x = 2, says 0.5
+  const auto we = cornerWeights(edge.fraction);
+  Eigen::Vector3d qe(0, 0, 0);
+  for (int k = 0; k < 8; k++) qe += we[k] * c[k];
+  EXPECT_NEAR((qe - Eigen::Vector3d(2, 0, 1)).norm(), 0.0, 1e-6);
 }
 
 TEST(Props, TheBalanceMeasureSeesABodyOffItsFeet) {

@@ -150,7 +150,7 @@ void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
 }
 
 // Section "PROP", the props: i32 count; per prop i32 character, fixed, scaleWith, points; i32 point
-// vertices[points] (Prop, types.h).
+// vertices[points]; i32 planes; f64 (a_x, a_y, a_z, b)[planes], its hull (Prop, types.h).
 void decodeProps(Reader& r, SceneInput& s) {
   const int count = r.get<int32_t>();
   if (count < 0 || count > 64) throw std::invalid_argument("the scene has an unreasonable number of props");
@@ -162,6 +162,13 @@ void decodeProps(Reader& r, SceneInput& s) {
     const int n = r.get<int32_t>();
     if (n < 8 || n > 4096) throw std::invalid_argument("a prop needs 8 to 4096 sample points");
     for (int i = 0; i < n; i++) p.points.push_back(r.get<int32_t>());
+    const int planes = r.get<int32_t>();
+    if (planes < 0 || planes > 4096) throw std::invalid_argument("a prop's hull has an unreasonable number of planes");
+    for (int j = 0; j < planes; j++) {
+      std::array<double, 4> plane;
+      for (double& x : plane) x = r.get<double>();
+      p.hull.push_back(plane);
+    }
     s.props.push_back(std::move(p));
   }
 }
@@ -177,6 +184,9 @@ void encodeProps(const SceneInput& s, std::vector<uint8_t>& out) {
     put<int32_t>(out, p.scaleWith);
     put<int32_t>(out, int32_t(p.points.size()));
     for (int v : p.points) put<int32_t>(out, v);
+    put<int32_t>(out, int32_t(p.hull.size()));
+    for (const std::array<double, 4>& plane : p.hull)
+      for (double x : plane) put<double>(out, x);
   }
   const int32_t length = int32_t(out.size() - lengthAt - 4);
   std::memcpy(out.data() + lengthAt, &length, 4);

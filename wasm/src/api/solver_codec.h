@@ -11,8 +11,9 @@
 //   per character: i32 root, feet; per foot: i32 ankle, toe.
 //   then optional sections, each char[4] tag, i32 byte length, its bytes, in any order (an unknown
 //   tag is an error): "RSHP" the target rigs' rigid shapes (SceneInput::shapeClusters); "PROP" the
-//   props: i32 props; per prop i32 character, fixed, scaleWith, points, i32 vertex[points] (Prop,
-//   types.h; the props' characters follow the bodies').
+//   props: i32 props; per prop i32 character, fixed, scaleWith, points, i32 vertex[points], i32 planes,
+//   f64 (a_x, a_y, a_z, b)[planes] its hull (none: its box) (Prop, types.h; the props' characters
+//   follow the bodies').
 // Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
 //   bad values are errors that name the key.
 // Report: JSON (keyframes, windows, per-iteration stats, timing, metrics of the result and of

@@ -6,8 +6,6 @@
 
 namespace duet {
 
-constexpr int kSegmentSamples = 9;  // along a capsule's axis, before refining around the best
-
 PropBox boxFromCorners(const std::array<Eigen::Vector3d, 8>& c) {
   PropBox box;
   box.origin = c[0];
@@ -67,23 +65,6 @@ std::array<double, 8> cornerWeights(const std::array<double, 3>& s) {
 
 Eigen::Vector3d outwardNormal(const PropBox& box, int face) {
   return face % 2 ? box.axis[face / 2] : Eigen::Vector3d(-box.axis[face / 2]);
-}
-
-SegmentBoxPoint nearestSegmentBoxPoint(const PropBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  SegmentBoxPoint best{0, nearestBoxPoint(box, a)};
-  auto tryAt = [&](double u) {
-    const BoxPoint p = nearestBoxPoint(box, a + u * (b - a));
-    if (p.distance < best.box.distance) best = {u, p};
-  };
-  for (int i = 1; i < kSegmentSamples; i++) tryAt(double(i) / (kSegmentSamples - 1));
-  // the distance along a segment is convex outside and piecewise linear inside: bisect around the best
-  double step = 0.5 / (kSegmentSamples - 1);
-  for (int it = 0; it < 12; it++, step *= 0.5) {
-    const double u0 = best.u;
-    tryAt(std::max(0.0, u0 - step));
-    tryAt(std::min(1.0, u0 + step));
-  }
-  return best;
 }
 
 }  // namespace duet

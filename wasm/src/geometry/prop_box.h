@@ -37,12 +37,11 @@ std::array<double, 8> cornerWeights(const std::array<double, 3>& fraction);
 
 Eigen::Vector3d outwardNormal(const PropBox& box, int face);
 
-// The deepest point of segment [a, b] in the box, or its nearest outside (samples along the segment,
-// then a local refinement): u in [0, 1] and the box point there.
+// A point of a capsule's axis (u in [0, 1] from a to b) and the prop's point nearest it
+// (geometry/prop_shape.h nearestSegmentShapePoint).
 struct SegmentBoxPoint {
   double u = 0;
   BoxPoint box;
 };
-SegmentBoxPoint nearestSegmentBoxPoint(const PropBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 }  // namespace duet

@@ -5,7 +5,7 @@
 #include <array>
 #include <sstream>
 
-#include "geometry/prop_box.h"
+#include "geometry/prop_shape.h"
 #include "geometry/support_polygon.h"
 #include "solver/prop_support.h"
 #include "solver/terms/balance_term.h"
@@ -23,10 +23,10 @@ double deepest(const SceneInput& s, const double* p, int f, const std::vector<do
   for (const Prop& prop : s.props) {
     std::array<Eigen::Vector3d, 8> c;
     for (int k = 0; k < 8; k++) c[k] = at(p, s.vertices, f, prop.points[k]);
-    const PropBox box = boxFromCorners(c);
+    const PropShape shape = shapeFromCorners(c, prop.hull);
     for (size_t i = 0; i < s.bones.size(); i++) {
       const double d =
-          nearestSegmentBoxPoint(box, at(p, s.vertices, f, s.bones[i].a), at(p, s.vertices, f, s.bones[i].b))
+          nearestSegmentShapePoint(shape, at(p, s.vertices, f, s.bones[i].a), at(p, s.vertices, f, s.bones[i].b))
               .box.distance;
       worst = std::max(worst, radius[i] - d);
     }

@@ -3,7 +3,7 @@
 //
 // contactChangeMm     pairs (prop point, body vertex) closer than kPropContactRadius in the
 //                     reference frame: mean | |p_a - p_b| - |r_a - r_b| | over pairs and frames (mm)
-// penetrationMaxMm    deepest capsule-box overlap r - d (geometry/prop_box.h) of a body bone into a
+// penetrationMaxMm    deepest capsule-prop overlap r - d (geometry/prop_shape.h: hull or box) of a body bone into a
 //                     prop, scaled radii; referencePenetrationMaxMm: the input's, unscaled radii (mm)
 // fixedDisplacementMaxMm  largest |p - r| of a fixed prop's point (mm)
 // rigidityMaxPct      moving props: largest | |p_a - p_b| - k |r_a - r_b| | / (k |r_a - r_b|) over

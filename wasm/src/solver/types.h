@@ -55,13 +55,17 @@ struct ShapeCluster {
 // A prop: a rigid object in the scene (a carried box, a chair, a wall). It is a character without
 // bones or feet whose vertices are sample points of its box: points[0..7] are the box corners,
 // corner k at +x if bit 0 of k, +y if bit 1, +z if bit 2 (in the box's own frame); the rest are
-// more points on its surface. A moving prop is solved as a rigid body (its points' distances held,
-// x the scale of character scaleWith, or 1 when -1); a fixed prop never moves (hard constraint).
+// more points on its surface (a mesh prop's: spread over its hull). A moving prop is solved as a rigid body (its
+// points' distances held, x the scale of character scaleWith, or 1 when -1); a fixed prop never moves (hard
+// constraint).
 struct Prop {
   int character = 0;  // the SceneInput::characters entry the prop's vertices belong to
   bool fixed = false;
   int scaleWith = -1;       // a body character, or -1: the prop keeps its size
   std::vector<int> points;  // vertex indices, at least the 8 corners
+  // its mesh's convex hull, planes a . s <= b (a, b) in the box's fractions s (geometry/prop_shape.h);
+  // none: the box is its shape
+  std::vector<std::array<double, 4>> hull;
 };
 
 // The reference motion: every frame's vertex positions for all characters in one world frame.

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "geometry/prop_box.h"
+#include "geometry/prop_shape.h"
 
 namespace duet {
 namespace {
@@ -12,10 +12,10 @@ constexpr double kSlotSpacing = 0.15;  // along the capsule (u), between two of 
 constexpr double kSlotReach = 0.03;    // metres on the box: a point slid further is a new contact
 
 template <class P>
-PropBox boxOf(const Prop& prop, P position) {
+PropShape shapeOf(const Prop& prop, P position) {
   std::array<Eigen::Vector3d, 8> c;
   for (int k = 0; k < 8; k++) c[k] = position(prop.points[k]);
-  return boxFromCorners(c);
+  return shapeFromCorners(c, prop.hull);
 }
 
 // c - q, the box point blended from the corners, and the coefficients of that linear form
@@ -40,7 +40,7 @@ Gap gapOf(const ProblemState& s, int t, const Prop& prop, const Bone& bone, doub
   return gap;
 }
 
-// the separating direction n = +-(c - q) / |c - q| (+ when c is outside the box point's face) and
+// the separating direction n = +-(c - q) / |c - q| (+ when c is outside the shape point's face) and
 // the signed distance d along it (c - q = d n), or 0 when c sits on q (no direction to push along)
 bool separation(const Gap& gap, const Eigen::Vector3d& faceNormal, Eigen::Vector3d* n, double* d) {
   const double len = gap.g.norm();
@@ -64,8 +64,8 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
     std::vector<Active>& active = active_[b];
     for (int pi = 0; pi < P; pi++) {
       const Prop& prop = sc.props[pi];
-      const PropBox box = boxOf(prop, [&](int v) { return s.at(t, v); });
-      const PropBox ref = boxOf(prop, [&](int v) { return Eigen::Vector3d(s.reference(f, v)); });
+      const PropShape shape = shapeOf(prop, [&](int v) { return s.at(t, v); });
+      const PropShape ref = shapeOf(prop, [&](int v) { return Eigen::Vector3d(s.reference(f, v)); });
       Eigen::Array3d lo = s.at(t, prop.points[0]).array(), hi = lo;
       for (int k = 1; k < 8; k++) {
         lo = lo.min(s.at(t, prop.points[k]).array());
@@ -82,10 +82,10 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
           if ((chi < lo).any() || (hi < clo).any()) continue;  // broad phase: the boxes apart
         }
         const Eigen::Vector3d ra(s.reference(f, bone.a)), rc(s.reference(f, bone.b));
-        const double inputDepth = std::max(0.0, bone.radius - nearestSegmentBoxPoint(ref, ra, rc).box.distance);
+        const double inputDepth = std::max(0.0, bone.radius - nearestSegmentShapePoint(ref, ra, rc).box.distance);
         const double allowed = r - inputDepth;
         // a new point of contact joins where the capsule is deepest now, unless one is held near it
-        const SegmentBoxPoint near = nearestSegmentBoxPoint(box, a, c);
+        const SegmentBoxPoint near = nearestSegmentShapePoint(shape, a, c);
         const std::array<double, 8> wNear = cornerWeights(near.box.fraction);
         const bool held = std::any_of(active.begin(), active.end(), [&](const Active& q) {
           if (q.prop != pi || q.bone != bi || std::abs(q.u - near.u) >= kSlotSpacing) return false;
@@ -102,7 +102,7 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
           const Gap gap = gapOf(s, t, prop, bone, q.u, q.fraction);
           Eigen::Vector3d n;
           double d;
-          if (!separation(gap, outwardNormal(box, q.face), &n, &d)) continue;
+          if (!separation(gap, shapeNormal(shape, q.face), &n, &d)) continue;
           if (d < allowed) step.activeCollisions++;
           const Eigen::Vector3d target = std::max(d, allowed) * n;
           step.eq.add(s, gap.coefs, gap.count, w_, target.data());
@@ -128,11 +128,11 @@ double PropCollisionTerm::energy(const ProblemState& s) const {
     const int t = s.blockNode[b];
     for (const Active& q : active_[b]) {
       const Prop& prop = sc.props[q.prop];
-      const PropBox box = boxOf(prop, [&](int v) { return s.at(t, v); });
+      const PropShape shape = shapeOf(prop, [&](int v) { return s.at(t, v); });
       Eigen::Vector3d n;
       double d;
       const Gap gap = gapOf(s, t, prop, sc.bones[q.bone], q.u, q.fraction);
-      if (!separation(gap, outwardNormal(box, q.face), &n, &d)) continue;
+      if (!separation(gap, shapeNormal(shape, q.face), &n, &d)) continue;
       if (d < q.allowed) e += w_ * (q.allowed - d) * (q.allowed - d);
     }
   }

@@ -1,8 +1,9 @@
-// Duet solver - the bodies' capsules kept out of the props' boxes.
+// Duet solver - the bodies' capsules kept out of the props' shapes: a mesh prop's convex hull, else its box.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 //   E_P = wK sum_frames sum_active (bone, prop) (max(0, s - d))^2                       (metres^2)
-//   d = +-|c - q|: the capsule's axis point c = a + u (b - a) against the box point
+//   d = +-|c - q|: the capsule's axis point c = a + u (b - a) against the shape's point q (on the
+//   box, or projected on the hull's nearest / farthest plane: geometry/prop_shape.h), held as
 //   q = sum_k w_k corner_k (trilinear weights of its fractions on the box, geometry/prop_box.h),
 //   + when c is on the outer side of q's face, - inside; n = (c - q) / d. s = r - max(0, r_ref - d_ref): the capsule
 //   radius r (Targets::boneRadius under the morph) less the input's own depth at that frame (r_ref, d_ref: unscaled
