@@ -64,8 +64,8 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     }
   if (only.includes('carry')) {
     console.log(
-      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), the lean (a carry bent over' +
-        ' the box, the hips pushed forward in turn) with both 10 % larger, and the sitter 10 % larger' +
+      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), the lean (the carry with the hips' +
+        ' pushed back to the heels in turn) with both 10 % larger, and the sitter 10 % larger' +
         ' (a stool it rests on is support), balance off and on, with and without the prop',
     );
     console.log(
