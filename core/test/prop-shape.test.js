@@ -61,7 +61,10 @@ test("a share carries a mesh prop's samples and hull, and refuses broken ones", 
   const prop = readPropFile(bytes, 'stool.fbx');
   const [back] = propsFromShare(JSON.parse(JSON.stringify(sharedProps([prop]))), 1);
   // (JSON writes -0 as 0: the values, not their signs of zero)
-  assert.ok(back.samples.every((v, i) => v === prop.samples[i]), 'the same samples');
+  assert.ok(
+    back.samples.every((v, i) => v === prop.samples[i]),
+    'the same samples',
+  );
   assert.ok(back.hull.every((v, i) => v === prop.hull[i]) && back.hull.length === prop.hull.length, 'the same hull');
   const [json] = sharedProps([prop]);
   assert.throws(() => propsFromShare([{ ...json, samples: [1, 2] }], 1), /prop 1 has broken sample points/);
