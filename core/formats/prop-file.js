@@ -1,18 +1,21 @@
-// Props' files -> a plain Prop (core/scene/prop.js): a GLB/glTF with a mesh (its node placed in the
-// scene, animated when an animation moves that node), or a BVH with a single root (its motion;
+// Props' files -> a plain Prop (core/scene/prop.js): a GLB/glTF or an FBX (prop-fbx.js) with a mesh
+// (its node placed in the scene, animated when an animation moves that node), or a BVH with a single root (its motion;
 // the box spans its rest joints: the root and its End Sites). Pure: bytes in, plain object out.
 import { readContainer } from '../rig/gltf-container.js';
 import { quatToMatrix } from '../rig/rig.js';
 import { parseBVH } from './bvh.js';
+import { fbxProp } from './prop-fbx.js';
 import { FormatError } from './errors.js';
 import { jointLocalTransform } from '../scene/fk.js';
+import { meshShape } from '../scene/prop-shape.js';
 
 const MIN_EDGE_M = 0.02; // a flat prop (a wall drawn as a plane) still has a box to keep limbs out of
 const MAX_FRAMES = 100000;
+const MAX_HULL_VERTICES = 200000; // a bigger mesh collides as its box (the hull would take seconds)
 
 export function propFormat(fileName) {
   const ext = fileName.toLowerCase().replace(/^.*\./, '');
-  return ['glb', 'gltf', 'bvh'].includes(ext) ? ext : null;
+  return ['glb', 'gltf', 'fbx', 'bvh'].includes(ext) ? ext : null;
 }
 
 /**
@@ -22,11 +25,20 @@ export function propFormat(fileName) {
  */
 export function readPropFile(bytes, fileName, { fps = 30, unitMeters = 1 } = {}) {
   const format = propFormat(fileName);
-  if (!format) throw new FormatError('unsupported prop file type (expected .glb, .gltf or .bvh)', { file: fileName });
+  if (!format)
+    throw new FormatError('unsupported prop file type (expected .glb, .gltf, .fbx or .bvh)', { file: fileName });
   const u8 = bytes instanceof Uint8Array ? bytes : new Uint8Array(bytes);
   const name = fileName.replace(/^.*[\\/]/, '').replace(/\.[^.]*$/, '');
-  const prop = format === 'bvh' ? bvhProp(u8, fileName, unitMeters) : gltfProp(u8, fileName, fps);
-  return { name, source: { file: fileName, format }, scaleWith: null, ...prop };
+  const prop =
+    format === 'bvh'
+      ? bvhProp(u8, fileName, unitMeters)
+      : format === 'fbx'
+        ? fbxMinimum(fbxProp(u8, fileName, { fps, maxFrames: MAX_FRAMES }))
+        : gltfProp(u8, fileName, fps);
+  // a mesh: sample points over its hull and the hull's planes (core/scene/prop-shape.js)
+  const { vertices, ...rest } = prop;
+  const shape = meshShape(vertices, rest.box);
+  return { name, source: { file: fileName, format }, scaleWith: null, ...rest, ...(shape ?? {}) };
 }
 
 function minimumEdges(box) {
@@ -36,6 +48,10 @@ function minimumEdges(box) {
     box.max[k] += grow;
   }
   return box;
+}
+
+function fbxMinimum(prop) {
+  return { ...prop, box: minimumEdges(prop.box) };
 }
 
 function bvhProp(u8, file, unitMeters) {
@@ -156,6 +172,7 @@ function gltfProp(u8, file, fps) {
   const index = nodes.findIndex((n) => n.mesh !== undefined);
   if (index < 0) throw new FormatError('has no mesh to use as a prop', { file });
   const box = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
+  const vertices = [];
   for (const prim of json.meshes?.[nodes[index].mesh]?.primitives ?? []) {
     const a = json.accessors?.[prim.attributes?.POSITION];
     if (!a?.min || !a?.max) throw new FormatError('its mesh positions have no min/max (glTF requires them)', { file });
@@ -163,6 +180,8 @@ function gltfProp(u8, file, fps) {
       box.min[k] = Math.min(box.min[k], a.min[k]);
       box.max[k] = Math.max(box.max[k], a.max[k]);
     }
+    if (a.count <= MAX_HULL_VERTICES)
+      vertices.push(...accessorFloats(json, bin, prim.attributes.POSITION, file).values);
   }
   if (!Number.isFinite(box.min[0])) throw new FormatError('its mesh has no positions', { file });
   const parent = new Map();
@@ -206,5 +225,12 @@ function gltfProp(u8, file, fps) {
     box.min[k] *= sc[k];
     box.max[k] *= sc[k];
   }
-  return { kind: frameCount > 1 ? 'moving' : 'fixed', box: minimumEdges(box), frameTime: 1 / fps, frameCount, pose };
+  return {
+    kind: frameCount > 1 ? 'moving' : 'fixed',
+    box: minimumEdges(box),
+    frameTime: 1 / fps,
+    frameCount,
+    pose,
+    vertices: Float64Array.from(vertices, (v, i) => v * sc[i % 3]),
+  };
 }

@@ -100,6 +100,13 @@ export const SCENE_SECTIONS = [
           { name: 'scaleWith', type: 'i32', unit: 'the character whose scale it follows, -1 none' },
           { name: 'pointCount', type: 'i32', min: 8, max: 4096 },
           { name: 'points', type: 'i32', unit: 'vertex', count: (p) => p.pointCount },
+          { name: 'planeCount', type: 'i32', min: 0, max: 4096 },
+          {
+            name: 'planes',
+            type: 'f64',
+            unit: "hull planes a.s <= b as a_x a_y a_z b, s the point's fractions on the prop's box",
+            count: (p) => p.planeCount * 4,
+          },
         ],
       },
     ],

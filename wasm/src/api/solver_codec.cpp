@@ -154,7 +154,8 @@ void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
   std::memcpy(out.data() + lengthAt, &length, 4);
 }
 
-// Section PROP, the props (Prop, types.h), in the order and limits of SCENE_SECTIONS.
+// Section PROP, the props (Prop, types.h), in the order and limits of SCENE_SECTIONS: per prop its
+// sample vertices, then its hull as planes a.s <= b (f64 a_x, a_y, a_z, b each).
 void decodeProps(Reader& r, SceneInput& s) {
   const int count = r.get<int32_t>();
   if (count < L::kPropsPropCountMin || count > L::kPropsPropCountMax)
@@ -169,6 +170,14 @@ void decodeProps(Reader& r, SceneInput& s) {
       throw std::invalid_argument("a prop needs " + std::to_string(L::kPropsPointCountMin) + " to " +
                                   std::to_string(L::kPropsPointCountMax) + " sample points");
     for (int i = 0; i < n; i++) p.points.push_back(r.get<int32_t>());
+    const int planes = r.get<int32_t>();
+    if (planes < L::kPropsPlaneCountMin || planes > L::kPropsPlaneCountMax)
+      throw std::invalid_argument("a prop's hull has an unreasonable number of planes");
+    for (int j = 0; j < planes; j++) {
+      std::array<double, 4> plane;
+      for (double& x : plane) x = r.get<double>();
+      p.hull.push_back(plane);
+    }
     s.props.push_back(std::move(p));
   }
 }
@@ -184,6 +193,9 @@ void encodeProps(const SceneInput& s, std::vector<uint8_t>& out) {
     put<int32_t>(out, p.scaleWith);
     put<int32_t>(out, int32_t(p.points.size()));
     for (int v : p.points) put<int32_t>(out, v);
+    put<int32_t>(out, int32_t(p.hull.size()));
+    for (const std::array<double, 4>& plane : p.hull)
+      for (double x : plane) put<double>(out, x);
   }
   const int32_t length = int32_t(out.size() - lengthAt - 4);
   std::memcpy(out.data() + lengthAt, &length, 4);

@@ -14,7 +14,8 @@
 // the drag's preview while one is up, motion the frames of the result);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
-// window.duetView.renders() how many frames the viewer has drawn.
+// window.duetView.renders() how many frames the viewer has drawn, window.duetView.props() the props
+// drawn now ([{ name, kind, box, matrix }], matrix column-major 4x4, metres).
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { createViewer } from '../viewer/viewer.js';
 import './viewport-hover.css';
@@ -67,6 +68,7 @@ export function Viewport({
       projectJoint: (c, j) => v.projectJoint(c, j),
       jointPosition: (c, j) => v.jointPosition(c, j),
       info: () => v.info(),
+      props: () => v.drawnProps(),
       targetBox: (c) => v.targetScreenBox(c),
       positions: (f) => (trackRef.current ? Array.from(trackRef.current.positionsAt(f)) : null),
       track: () => {
