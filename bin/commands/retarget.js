@@ -21,7 +21,7 @@ import { characterIndex, parseTargets, rigOutputs } from './rig-targets.js';
 import { parseProps } from './props.js';
 import { exportedProps, propFiles } from '../../core/solver/export-props.js';
 import { exportTimes } from '../../core/solver/export-frames.js';
-import { solveWeights } from '../../core/rig/solve-defaults.js';
+import { solveSettings } from '../../core/rig/solve-defaults.js';
 
 const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 // DUET_NATIVE_ENGINE: another build of the engine (benchmarks of a before/after pair)
@@ -177,6 +177,27 @@ export async function runWasmEngine(sceneBytes, settings, { threads } = {}) {
   }
 }
 
+/**
+ * The parsed options -> the settings object the engine gets for this solver input (the rig
+ * weights of a rig scene under the user's --weight, core/rig/solve-defaults.js, as the editor).
+ */
+export function retargetSettings(o, input, { scale, segmentScale, threads }) {
+  const solved = solverOptionValues(o);
+  // a keyframe count lifts the gap limit (the count decides)
+  const settings = {
+    ...solved,
+    scale,
+    segmentScale,
+    threads,
+    maxGap: o.keyframes ? 1000000 : solved.maxGap,
+    weights: { ...solved.weights, ...weightOptions(o.weight) },
+  };
+  return solveSettings(settings, input);
+}
+
+/** The command line -> parseArgs' object (the options retargetCommand reads). */
+export const parseRetargetArgs = (args) => parseArgs(args, SPEC);
+
 export async function retargetCommand(args) {
   const o = parseArgs(args, SPEC);
   if (o.help) {
@@ -209,19 +230,10 @@ export async function retargetCommand(args) {
     ? numberOption(o.end, 'end', { min: start, max: scene.frameCount - 1, integer: true })
     : scene.frameCount - 1;
   const threads = solved.threads ?? os.availableParallelism();
-  // a keyframe count lifts the gap limit (the count decides)
-  const settings = {
-    ...solved,
-    scale,
-    segmentScale: segs,
-    threads,
-    maxGap: o.keyframes ? 1000000 : solved.maxGap,
-    weights: { ...solved.weights, ...weightOptions(o.weight) },
-  };
   const targets = await parseTargets(o.target, o.map, scene);
   scene.props = parseProps(o.prop, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });
-  settings.weights = solveWeights(settings.weights, input.bones);
+  const settings = retargetSettings(o, input, { scale, segmentScale: segs, threads });
   const P = scene.props.length;
   if (!o.quiet)
     process.stderr.write(

@@ -9,6 +9,7 @@
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
 // No React here.
 import { EDIT_FADE_FRAMES, SETTINGS } from '../solver/settings-schema.js';
+import { userWeights } from '../rig/solve-defaults.js';
 
 export const SEGMENT_NAMES = ['arms', 'legs', 'spine', 'head'];
 
@@ -139,7 +140,9 @@ export function solverSettings(doc) {
     collisions: s.collisions,
     balance: s.balance,
     cleanFootSkate: s.cleanFootSkate,
-    weights: { ...s.weights },
+    // only the weights the user changed: the rest are the engine's defaults, or on a rig scene
+    // the rig's (core/rig/solve-defaults.js solveSettings, which the session applies)
+    weights: userWeights(s.weights),
     edits: doc.edits.map((e) => ({
       vertex: e.vertex,
       frame: e.frame,

@@ -1,7 +1,9 @@
 // The solver weights a retarget onto users' rigs starts from, over the solver's own defaults
 // (wasm/src/solver/types.h), where a rig asks for other proportions than the capture's (some
 // bone's lengthScale not 1: the capture's own skeleton as the rig solves as today's scaled copy);
-// a user's --weight (or the editor's field) still wins.
+// a user's --weight (or a weight the user changed in the editor) still wins. solveSettings is
+// the one place they are applied: the CLI (bin/commands/retarget.js) and the editor's session
+// (core/solver/retarget-session.js) both call it on the solver input they send the scene of.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Tuned on CMU 18_01 and 22_07, figures on all five takes in core/rig/README.md (bench/rigs.mjs):
@@ -13,12 +15,39 @@
 //   displacement from the naive retarget, the capture scaled bone by bone, which is not the rig's
 //   shape: at 15 it fights the rig shape term (18_01 mapped bones max 2.2 / 1.0 %, planted feet
 //   4.1 mm max; at 2: 1.6 / 0.5 %, 2.0 mm; at 0.2: 0.8 / 0.3 %, 0.8 mm).
+import { SETTINGS } from '../solver/settings-schema.js';
+
 export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });
 
 const EPS = 1e-6;
 
+/** Whether the solver input's bones take other proportions than the capture's (a user's rig). */
+export function hasOwnProportions(bones) {
+  return bones.some((b) => Math.abs((b.lengthScale ?? 1) - 1) > EPS);
+}
+
 /** The weights of a solve over the solver input's bones: the rig defaults where a rig changes a length, then the user's. */
 export function solveWeights(userWeights, bones) {
-  const ownProportions = bones.some((b) => Math.abs((b.lengthScale ?? 1) - 1) > EPS);
-  return { ...(ownProportions ? RIG_WEIGHTS : {}), ...userWeights };
+  return { ...(hasOwnProportions(bones) ? RIG_WEIGHTS : {}), ...userWeights };
+}
+
+const SCHEMA_WEIGHTS = Object.fromEntries(
+  SETTINGS.filter((s) => s.key.startsWith('w.')).map((s) => [s.key.slice(2), s.default]),
+);
+
+/**
+ * The weights a user set, of a set holding every weight (the editor's document: untouched ones
+ * at their default): those that differ from the schema's (the engine's) defaults. A weight typed
+ * back to its plain default reads as untouched, so on a rig scene it takes the rig's.
+ */
+export function userWeights(weights = {}) {
+  return Object.fromEntries(Object.entries(weights).filter(([k, v]) => v !== SCHEMA_WEIGHTS[k]));
+}
+
+/**
+ * solveSettings(settings, input) -> the settings object the engine gets for this solver input:
+ * its weights the rig defaults (where the input's rigs change lengths) under the user's.
+ */
+export function solveSettings(settings, input) {
+  return { ...settings, weights: solveWeights(settings.weights ?? {}, input.bones) };
 }

@@ -14,6 +14,7 @@
 //   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { previewMs (the first preview),
 //   lv0Ms (the whole preview), firstWindowMs, doneMs } }
 import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
+import { solveSettings } from '../rig/solve-defaults.js';
 
 export const FRAME_REFERENCE = 0,
   FRAME_PREVIEW = 1,
@@ -119,7 +120,9 @@ export function createRetargetSession(client) {
     solve(settings, { playhead = 0, threads } = {}) {
       if (!input) throw new Error('no scene: call setScene first');
       const job = ++lastJob;
-      const text = settingsText({ ...settings, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
+      // the scene's rig weights under the user's, as the CLI (core/rig/solve-defaults.js)
+      const own = solveSettings(settings, input);
+      const text = settingsText({ ...own, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
       let resolve, reject;
       const done = new Promise((res, rej) => {
         resolve = res;
