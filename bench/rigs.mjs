@@ -65,13 +65,20 @@ export function figures(rep) {
     contactPairFrames: m.result.contactPairFrames,
     boneMeanPct: m.solved.boneError.map((b) => b.meanPct),
     boneMaxPct: m.solved.boneError.map((b) => b.maxPct),
-    mappedBoneMaxPct: m.solved.mappedBoneError?.map((b) => b.maxPct) ?? [],
+    // the rigs' mapped bones in the rigs' own motion (what the user gets, by forward kinematics)
+    mappedBoneMaxPct: m.result.mappedBoneError?.map((b) => b.maxPct) ?? [],
+    // the solver's vertices against the rigs' lengths (how far the solve is from the rigs' shape)
+    solvedMappedBoneMaxPct: m.solved.mappedBoneError?.map((b) => b.maxPct) ?? [],
     footSlideMm: m.result.footSlideMm,
     footSlideMaxMm: m.result.footSlideMaxMm,
     naiveFootSlideMm: m.naive.footSlideMm,
     penetrationMm: m.result.penetrationMaxMm,
     naivePenetrationMm: m.naive.penetrationMaxMm,
-    inputPenetrationMm: m.reference.penetrationMaxMm,
+    // the input's own interaction: the capture with its own capsules (older reports: on the rigs' capsules)
+    inputPenetrationMm: (m.capture ?? m.reference).penetrationMaxMm,
+    inputOnRigCapsulesMm: m.reference.penetrationMaxMm,
+    solvedPenetrationMm: m.solved.penetrationMaxMm,
+    solvedFootSlideMaxMm: m.solved.footSlideMaxMm,
     rigDeviationMm: rep.characters.map((c) => c.target.rigMaxDeviationMm),
     totalMs: rep.timing.totalMs,
   };
@@ -92,18 +99,22 @@ if (import.meta.url === `file://${process.argv[1]}`) {
     'take',
     'rigs',
     'contact error mm (naive copy)',
-    'bone error vs rig mean % (max; max of mapped bones)',
+    'solve bone error vs rig mean % (max; max of mapped bones)',
+    'rig mapped bones max %',
     'foot slide mm mean/max (naive)',
-    'deepest overlap mm (naive, input)',
+    'deepest overlap mm (naive, input; capture on rig capsules)',
     'rig vs solve max mm',
   ];
   const cells = (r) => [
     r.take,
     r.rigs,
     `${f(r.contactMm)} (${f(r.naiveContactMm)})`,
-    r.boneMeanPct.map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)}; ${f(r.mappedBoneMaxPct[k], 1)})`).join(', '),
+    r.boneMeanPct
+      .map((x, k) => `${f(x, 2)} (${f(r.boneMaxPct[k], 1)}; ${f(r.solvedMappedBoneMaxPct[k], 1)})`)
+      .join(', '),
+    r.mappedBoneMaxPct.map((x) => f(x, 4)).join(', '),
     `${f(r.footSlideMm, 2)}/${f(r.footSlideMaxMm, 1)} (${f(r.naiveFootSlideMm, 1)})`,
-    `${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)})`,
+    `${f(r.penetrationMm)} (${f(r.naivePenetrationMm)}, ${f(r.inputPenetrationMm)}; ${f(r.inputOnRigCapsulesMm)})`,
     r.rigDeviationMm.map((x) => f(x)).join(', '),
   ];
   const line = (xs) => `| ${xs.join(' | ')} |`;

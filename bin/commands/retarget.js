@@ -37,6 +37,8 @@ const HELP = `usage: duet retarget A.bvh [B.bvh ...] --scale 1.1,0.9 --out DIR [
   --map C=mapping.json    character C's joint mapping (the JSON duet map prints) instead of the automatic one
   --limb-ik               put the rigs' ankles and wrists on the solved ones (two-bone IK; the knees and elbows
                           then take the solve's length residuals)
+  --no-foot-lock          leave the rigs' legs as fitted (default: on a rig of other proportions than the capture's,
+                          two-bone IK puts the ankles, and planted toes, on the solved ones: planted feet stand still)
   --segment-scale C=arms:1.1,legs:0.9   per-segment scale of character C (index or name); repeatable, comma list
 ${solverOptionHelp()}
   --fps F                 solver frame rate (default 30)
@@ -68,6 +70,7 @@ const SPEC = {
   target: 'list',
   map: 'list',
   'limb-ik': 'flag',
+  'no-foot-lock': 'flag',
   'export-fps': 'v',
   weight: 'list',
   prop: 'list',
@@ -263,6 +266,7 @@ export async function retargetCommand(args) {
         segmentScale: segs,
         outDir: o.out,
         limbIK: Boolean(o['limb-ik']),
+        footLock: !o['no-foot-lock'],
       })
     : null;
   const files = fitted.filter((ch, c) => !targets[c]).map((ch) => [path.join(o.out, `${ch.name}.bvh`), writeBVH(ch)]);

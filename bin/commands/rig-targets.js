@@ -10,7 +10,9 @@ import { autoMap, validateMapping } from '../../core/rig/mapping.js';
 import { rigMotion, rigTransfer } from '../../core/rig/pose.js';
 import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
 import { scaleRig } from '../../core/rig/scale-rig.js';
-import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
+import { penetrationMaxMm, rigBoneErrorPct, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
+import { rigRestPose } from '../../core/rig/rig.js';
+import { hasOwnProportions } from '../../core/rig/solve-defaults.js';
 import { exportTimes, exportVertexPositions } from '../../core/solver/export-frames.js';
 
 /** The character index of C (an index or a name), as --segment-scale takes it. */
@@ -86,6 +88,25 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
   return targets;
 }
 
+/** The solver's plant phases ([vertex, first, last]) -> f -> the Set of vertices planted at solver frame f. */
+export function plantedAt(plants = [], frames) {
+  const at = Array.from({ length: frames }, () => new Set());
+  for (const [vertex, first, last] of plants) for (let f = first; f <= last && f < frames; f++) at[f].add(vertex);
+  return (f) => at[f] ?? new Set();
+}
+
+/** The solver frame whose scene frame (frameMap, increasing) is nearest to scene frame t. */
+function nearestFrame(frameMap, t) {
+  let lo = 0,
+    hi = frameMap.length - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (frameMap[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  return Math.abs(frameMap[hi] - t) < Math.abs(frameMap[lo] - t) ? hi : lo;
+}
+
 /** Reference positions of characters without a rig, scaled about their root's ground point (the naive retarget). */
 function scaledReference(input, scale) {
   const out = Float64Array.from(input.positions),
@@ -110,7 +131,8 @@ function scaledReference(input, scale) {
 }
 
 /**
- * rigOutputs(scene, input, positions, targets, { exportFps, end, plants, scale, segmentScale, outDir, limbIK }) ->
+ * rigOutputs(scene, input, positions, targets, { exportFps, end, plants, scale, segmentScale, outDir, limbIK,
+ * footLock }) ->
  * { files: [[path, bytes]], characters: report entries per character (null without a rig),
  * metrics }. The rigs are exported with the user's scale on their bones (scale-rig.js), at
  * exportFps (default the capture's) over the frames plain exports take (export-frames.js); the
@@ -121,14 +143,15 @@ export async function rigOutputs(
   input,
   positions,
   targets,
-  { exportFps = scene.fps, end, plants, scale, segmentScale = [], outDir, limbIK = false },
+  { exportFps = scene.fps, end, plants, scale, segmentScale = [], outDir, limbIK = false, footLock = true },
 ) {
   const files = [];
   const times = exportTimes(scene, input, { exportFps, end });
   const exported = exportVertexPositions(input, positions, times);
   const solvedEntries = [],
     naiveEntries = [];
-  const characters = [];
+  const characters = [],
+    rigBones = [];
   for (const [c, t] of targets.entries()) {
     if (!t) {
       characters.push(null);
@@ -145,7 +168,11 @@ export async function rigOutputs(
       vertices: input.vertices,
       floorY: input.floorY,
     };
-    const motion = rigMotion(tr, { ...common, positions, limbIK });
+    // the foot lock on a rig of other proportions than the capture's (the capture's own
+    // skeleton as the rig reproduces the scaled copy exactly, without IK)
+    const own = footLock && hasOwnProportions(input.bones.filter((b) => b.character === c));
+    const planted = own ? plantedAt(plants, input.frames) : null;
+    const motion = rigMotion(tr, { ...common, positions, limbIK, footLock: planted });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });
@@ -155,6 +182,8 @@ export async function rigOutputs(
       refFrameOf: (k) => times[k],
       positions: exported,
       limbIK,
+      // an export frame takes the plants of the solver frame nearest to it
+      footLock: planted && ((k) => planted(nearestFrame(input.frameMap, times[k]))),
     });
     const fps = exportFps;
     const bvh = writeBVH(rigCharacter(rig, written, { fps, name: ch.name, animated: [tr.hips] }));
@@ -178,6 +207,9 @@ export async function rigOutputs(
         worst = Math.max(worst, d);
       });
     }
+    // the rig's own bones as the user gets them: every mapped segment's rig joints in the motion
+    const pairs = (input.lengthTargets[c]?.segments ?? []).filter((sg) => sg.pair).map((sg) => sg.pair);
+    rigBones.push({ character: c, ...rigBoneErrorPct(motion.world, input.frames, rigRestPose(rig).positions, pairs) });
     characters.push({
       file: t.file,
       rig: t.rig.name,
@@ -199,9 +231,20 @@ export async function rigOutputs(
   const metrics = {
     // the solver's vertices against the rigs' lengths; the rigs' joints (what the user gets) for the rest
     solved: rigMeasures(input, positions, plants, { scale, segmentScale }),
-    result: rigMeasures(input, resultOnRigs, plants, { scale, segmentScale }, { bones: false }),
+    result: {
+      ...rigMeasures(input, resultOnRigs, plants, { scale, segmentScale }, { bones: false }),
+      mappedBoneError: rigBones,
+    },
     naive: rigMeasures(input, naiveOnRigs, plants, { scale, segmentScale }, { bones: false }),
+    // the capture's poses with the rigs' capsules
     reference: penetrationMaxMm(input, input.positions),
+    // the input's own interaction: the capture with its own capsules (the body model at the
+    // capture's size), what must not get deeper on the rigs
+    capture: penetrationMaxMm(
+      input,
+      input.positions,
+      input.bones.map((b) => b.captureRadius ?? b.radius),
+    ),
   };
   return { files, characters, metrics };
 }

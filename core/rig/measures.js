@@ -282,6 +282,33 @@ export function isMappedBone(input, b) {
   return Boolean(sg?.pair);
 }
 
+/**
+ * Bone error of a rig's own motion (what the user gets: the rig's joints by forward kinematics,
+ * core/rig/pose.js): per mapped segment of the rig (lengths.js: the two rig joints a capture
+ * bone's length target spans) |l - l_rest| / l_rest, l the distance of the two joints in the
+ * motion (world, F*J*3), l_rest in the rig's rest pose (restPositions, J*3, the user's scale on
+ * it); mean and worst in %.
+ */
+export function rigBoneErrorPct(world, frames, restPositions, pairs) {
+  const J = restPositions.length / 3;
+  let sum = 0,
+    n = 0,
+    max = 0;
+  for (const [a, b] of pairs) {
+    const rest = Math.hypot(...[0, 1, 2].map((k) => restPositions[3 * a + k] - restPositions[3 * b + k]));
+    if (rest < 1e-6) continue;
+    for (let f = 0; f < frames; f++) {
+      const o = f * J * 3;
+      const l = Math.hypot(...[0, 1, 2].map((k) => world[o + 3 * a + k] - world[o + 3 * b + k]));
+      const err = Math.abs(l - rest) / rest;
+      sum += err;
+      n++;
+      max = Math.max(max, err);
+    }
+  }
+  return { meanPct: (sum / Math.max(1, n)) * 100, maxPct: max * 100, bones: pairs.length };
+}
+
 /** Every measure above for one set of positions (bone errors only where the bones are the solver's). */
 export function rigMeasures(input, positions, plants, scales, { bones = true } = {}) {
   return {

@@ -99,7 +99,7 @@ export function rigTransfer(character, rig, targetToSource, jointToVertex) {
     for (let x = rig.joints[b].parent; x >= 0; x = rig.joints[x].parent) if (x === a) return true;
     return false;
   };
-  const limbs = LIMBS.map((l) => l.map(rigJointOf)).filter(
+  const limbs = LIMBS.map((l) => Object.assign(l.map(rigJointOf), { leg: l[2].endsWith('Foot') })).filter(
     ([r, m, e]) => r >= 0 && m >= 0 && e >= 0 && above(r, m) && above(m, e),
   );
   return {
@@ -148,18 +148,21 @@ function captureDelta(tr, t, srcPos, srcR) {
 }
 
 /**
- * rigMotion(transfer, { frames, refFrameOf, positions?, vertices, floorY, limbIK }) -> { frames,
+ * rigMotion(transfer, { frames, refFrameOf, positions?, vertices, floorY, limbIK, footLock }) -> { frames,
  * quaternions: Float64Array(F*J*4) local [x,y,z,w], hipsLocal: Float64Array(F*3), world:
  * Float64Array(F*J*3) metres }. With positions (solved, F*V*3) the rig follows the solve (and
  * with limbIK its ankles and wrists land on the solved ones, limb-ik.js; off by default, so the
  * capture's own skeleton reproduces fit-rotations.js exactly: IK moves the solve's length
- * residuals from the feet into the knees); without
+ * residuals from the feet into the knees). footLock (f -> Set of the solver vertices planted at
+ * solver frame f, or null) puts the legs' ankles on the solved ones in every frame and, while a
+ * toe is planted and its ankle is not, the toe instead (the ankle aimed so that the rig's own
+ * foot ends on the solved toe): the rig's planted feet stand as still as the solve's. Without
  * them it is the naive copy: rotations from the capture, the hips' motion scaled by legRatio
  * about the floor.
  */
 export function rigMotion(
   tr,
-  { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0, limbIK = false },
+  { frames, refFrameOf = (f) => f, positions = null, vertices = 0, floorY = 0, limbIK = false, footLock = null },
 ) {
   const { rig, character: ch, targetToSource: t2s, jointToVertex: j2v } = tr;
   const J = rig.joints.length,
@@ -228,12 +231,22 @@ export function rigMotion(
       }
       W.set(Wt, 9 * t);
     }
-    if (positions && limbIK) {
-      for (const [root, mid, end] of tr.limbs) {
+    if (positions && (limbIK || footLock)) {
+      const planted = footLock ? footLock(f) : null;
+      for (const limb of tr.limbs) {
+        if (!limbIK && !limb.leg) continue;
+        const [root, mid, end] = limb;
         const at = (t) => [x[3 * t], x[3 * t + 1], x[3 * t + 2]];
         const sH = solved(t2s[root]),
-          sK = solved(t2s[mid]),
-          sA = solved(t2s[end]);
+          sK = solved(t2s[mid]);
+        let sA = solved(t2s[end]);
+        // a planted toe whose ankle is not: the ankle where the rig's foot (its world rotation
+        // stays) puts the toe on the solved one
+        const toe = limb.leg && planted ? tr.dirs[end][0] : undefined;
+        if (toe !== undefined && planted.has(j2v[t2s[toe]]) && !planted.has(j2v[t2s[end]])) {
+          const sT = solved(t2s[toe]);
+          sA = sT.map((v, k) => v - (x[3 * toe + k] - x[3 * end + k]));
+        }
         const plane = [0, 1, 2].map(
           (k) =>
             [

@@ -21,7 +21,8 @@ const ADULT_HEIGHT_M = 1.75;
  * targets[c] = { rig, targetToSource } retargets character c onto a user's rig (core/rig): each
  * bone gets lengthScale = the rig's length / the capture's (1 without a target; the settings'
  * scale and segmentScale multiply on top in the solver) and a radius from the rig's skin
- * (rig/radii.js), else the body model's scaled with the rig's height.
+ * (rig/radii.js), else the body model's scaled with the rig's height; captureRadius is the body
+ * model's radius at the capture's own size (the input's capsules, for the report's measures).
  * lengthTargets[c] is rigLengthTargets' result (or null), for the report.
  */
 export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1, targets = [] } = {}) {
@@ -85,7 +86,8 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
     const lt = lengthTargets[bone.character];
     // a rig's skin gives the radius where it covers the bone; else the body model's, scaled
     const skin = lt ? lt.radii[lt.segmentOfJoint.get(bone.joint)] : null;
-    const radius = skin ?? kind.radius * characters[bone.character].size * (lt ? lt.heightRatio : 1);
+    const captureRadius = kind.radius * characters[bone.character].size;
+    const radius = skin ?? captureRadius * (lt ? lt.heightRatio : 1);
     return {
       a: bone.a,
       b: bone.b,
@@ -93,6 +95,7 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       joint: bone.joint,
       segment: SEGMENTS.indexOf(kind.segment),
       radius,
+      captureRadius, // the capture's own capsule (the input's interaction is measured with it; not encoded)
       mass: kind.mass,
       lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
