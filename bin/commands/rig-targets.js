@@ -7,7 +7,7 @@ import '../../core/rig/node-file-reader.js';
 import { writeBVH } from '../../core/formats/bvh.js';
 import { readRig } from '../../core/rig/read-rig.js';
 import { autoMap, validateMapping } from '../../core/rig/mapping.js';
-import { rigMotion, rigTransfer } from '../../core/rig/pose.js';
+import { footLockAt, rigMotion, rigTransfer } from '../../core/rig/pose.js';
 import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
 import { scaleRig } from '../../core/rig/scale-rig.js';
 import { penetrationMaxMm, rigBoneErrorPct, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
@@ -88,25 +88,6 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
   return targets;
 }
 
-/** The solver's plant phases ([vertex, first, last]) -> f -> the Set of vertices planted at solver frame f. */
-export function plantedAt(plants = [], frames) {
-  const at = Array.from({ length: frames }, () => new Set());
-  for (const [vertex, first, last] of plants) for (let f = first; f <= last && f < frames; f++) at[f].add(vertex);
-  return (f) => at[f] ?? new Set();
-}
-
-/** The solver frame whose scene frame (frameMap, increasing) is nearest to scene frame t. */
-function nearestFrame(frameMap, t) {
-  let lo = 0,
-    hi = frameMap.length - 1;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (frameMap[mid] <= t) lo = mid;
-    else hi = mid;
-  }
-  return Math.abs(frameMap[hi] - t) < Math.abs(frameMap[lo] - t) ? hi : lo;
-}
-
 /** Reference positions of characters without a rig, scaled about their root's ground point (the naive retarget). */
 function scaledReference(input, scale) {
   const out = Float64Array.from(input.positions),
@@ -171,8 +152,12 @@ export async function rigOutputs(
     // the foot lock on a rig of other proportions than the capture's (the capture's own
     // skeleton as the rig reproduces the scaled copy exactly, without IK)
     const own = footLock && hasOwnProportions(input.bones.filter((b) => b.character === c));
-    const planted = own ? plantedAt(plants, input.frames) : null;
-    const motion = rigMotion(tr, { ...common, positions, limbIK, footLock: planted });
+    const motion = rigMotion(tr, {
+      ...common,
+      positions,
+      limbIK,
+      footLock: own ? footLockAt(plants, input.frameMap) : null,
+    });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });
@@ -182,8 +167,7 @@ export async function rigOutputs(
       refFrameOf: (k) => times[k],
       positions: exported,
       limbIK,
-      // an export frame takes the plants of the solver frame nearest to it
-      footLock: planted && ((k) => planted(nearestFrame(input.frameMap, times[k]))),
+      footLock: own ? footLockAt(plants, input.frameMap, times) : null,
     });
     const fps = exportFps;
     const bvh = writeBVH(rigCharacter(rig, written, { fps, name: ch.name, animated: [tr.hips] }));

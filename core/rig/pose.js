@@ -148,6 +148,30 @@ function captureDelta(tr, t, srcPos, srcR) {
 }
 
 /**
+ * footLockAt(plants, solverFrameMap, frameMap = solverFrameMap) -> k -> the Set of solver vertices
+ * planted at frame k of frameMap (rigMotion's footLock): plants are the solver's phases
+ * ([vertex, first, last] in solver frames, solverFrameMap their scene frames); a frame of another
+ * track (an export at the capture's rate) takes the plants of the solver frame nearest to it.
+ */
+export function footLockAt(plants = [], solverFrameMap, frameMap = solverFrameMap) {
+  const F = solverFrameMap.length;
+  const at = Array.from({ length: F }, () => new Set());
+  for (const [vertex, first, last] of plants) for (let f = first; f <= last && f < F; f++) at[f].add(vertex);
+  const nearest = (t) => {
+    let lo = 0,
+      hi = F - 1;
+    while (hi - lo > 1) {
+      const mid = (lo + hi) >> 1;
+      if (solverFrameMap[mid] <= t) lo = mid;
+      else hi = mid;
+    }
+    return Math.abs(solverFrameMap[hi] - t) < Math.abs(solverFrameMap[lo] - t) ? hi : lo;
+  };
+  const of = frameMap === solverFrameMap ? null : Int32Array.from(frameMap, nearest);
+  return (k) => at[of ? of[k] : k] ?? new Set();
+}
+
+/**
  * rigMotion(transfer, { frames, refFrameOf, positions?, vertices, floorY, limbIK, footLock }) -> { frames,
  * quaternions: Float64Array(F*J*4) local [x,y,z,w], hipsLocal: Float64Array(F*3), world:
  * Float64Array(F*J*3) metres }. With positions (solved, F*V*3) the rig follows the solve (and

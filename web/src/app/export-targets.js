@@ -9,6 +9,7 @@ import { writeBVH } from '../../../core/formats/bvh.js';
 import { getRigClient } from '../rig/rig-client.js';
 import { download, safeName } from './download.js';
 import { exportTimes, exportVertexPositions } from '../../../core/solver/export-frames.js';
+import { hasOwnProportions } from '../../../core/rig/solve-defaults.js';
 
 /**
  * The motion on target t of character c for a vertex track (solved positions; or, with
@@ -17,9 +18,11 @@ import { exportTimes, exportVertexPositions } from '../../../core/solver/export-
 export function fitTarget(
   t,
   c,
-  { scene, input, positions, scale = 1, segmentScale = {}, limbIK = false, frameMap = input.frameMap },
+  { scene, input, positions, scale = 1, segmentScale = {}, limbIK = false, frameMap = input.frameMap, plants = null },
   opts,
 ) {
+  // the foot lock on a rig of other proportions than the capture's, as the CLI (core/rig/pose.js)
+  const own = hasOwnProportions(input.bones.filter((b) => b.character === c));
   return getRigClient().motion(
     t.key,
     {
@@ -34,6 +37,7 @@ export function fitTarget(
       scale,
       segmentScale,
       limbIK,
+      ...(own && plants ? { plants, solverFrameMap: input.frameMap } : {}),
     },
     opts,
   );
@@ -43,11 +47,12 @@ export function fitTarget(
  * exportTargets(kind, { targets, names, scene, input, positions, scales }) -> file names written.
  * kind 'gltf': <name>.glb per target; 'bvh': <name>.bvh per target. Only targets with a usable
  * mapping. scales: { scale, segmentScale } per character (the rig's bones grow with them, as the
- * solver's length targets did; the skin keeps its bind and stretches); limbIK as in the view.
+ * solver's length targets did; the skin keeps its bind and stretches); limbIK as in the view;
+ * plants: the solve's plant phases (the foot lock).
  */
 export async function exportTargets(
   kind,
-  { targets, names, scene, input, positions, scales, limbIK },
+  { targets, names, scene, input, positions, scales, limbIK, plants },
   { onProgress } = {},
 ) {
   const written = [];
@@ -62,7 +67,7 @@ export async function exportTargets(
     const motion = await fitTarget(
       t,
       c,
-      { scene, input, positions: exported, frameMap, scale, segmentScale, limbIK },
+      { scene, input, positions: exported, frameMap, scale, segmentScale, limbIK, plants },
       { onProgress },
     );
     const rig = scaleRig(t.rig, scene.characters[c], t.targetToSource, scale, segmentScale);

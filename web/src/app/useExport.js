@@ -28,7 +28,7 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
       const positions = live.positions;
       const done = await exportTargets(
         kind,
-        { targets, names, scene, input, positions, scales, limbIK },
+        { targets, names, scene, input, positions, scales, limbIK, plants: live.report?.plants ?? null },
         { onProgress: (fraction) => setTask({ label, since, fraction }) },
       );
       // the props at the characters' export frames (the capture's), as solved (issue 18)

@@ -6,6 +6,7 @@
 import { useCallback, useEffect, useMemo, useState } from 'react';
 import { getRigClient } from '../rig/rig-client.js';
 import { useKeyed } from './useKeyed.js';
+import { hasOwnProportions } from '../../../core/rig/solve-defaults.js';
 import {
   alignedRestPose,
   chainColors,
@@ -190,8 +191,11 @@ export function useTargetMotions({ targets, key, scene, input, live, finished, s
       };
       const rc = getRigClient();
       const naive = await rc.motion(t.key, fields, { onProgress });
+      // the foot lock on a rig of other proportions than the capture's, as the CLI (core/rig/pose.js)
+      const plants = hasOwnProportions(input.bones.filter((b) => b.character === c)) ? solvedKey?.report?.plants : null;
+      const lock = plants ? { plants, solverFrameMap: input.frameMap } : {};
       const solved = solvedKey
-        ? await rc.motion(t.key, { ...fields, positions: solvedKey.positions }, { onProgress })
+        ? await rc.motion(t.key, { ...fields, ...lock, positions: solvedKey.positions }, { onProgress })
         : null;
       return { naive, solved };
     });

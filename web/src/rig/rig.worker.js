@@ -7,17 +7,19 @@
 //        (the rig is kept under `key` for later 'motion' requests; source: a character's
 //         name, joints, unitMeters, channelCount for autoMap)
 //   { type: 'motion', id, key, character, targetToSource, jointToVertex, frames, frameMap,
-//     positions?, vertices, floorY, scale, segmentScale, limbIK }
+//     positions?, vertices, floorY, scale, segmentScale, limbIK, plants?, solverFrameMap? }
 //     -> { frames, quaternions, hipsLocal, world, hips, restPositions }
 //        (positions: solved vertex track; without it the naive rotation copy. The rig's bones
 //         grow with the character's scale and segment scales as the solver's targets do,
 //         core/rig/scale-rig.js; restPositions: its joints' rest offsets, 3 per joint; limbIK:
-//         wrists and ankles put on the solved ones by two-bone IK, core/rig/pose.js)
+//         wrists and ankles put on the solved ones by two-bone IK, core/rig/pose.js; plants: the
+//         solver's plant phases, solverFrameMap its frames' scene frames: the foot lock, given
+//         on a rig of other proportions than the capture's, core/rig/pose.js footLockAt)
 //   { type: 'drop', key }  forgets a rig
 // Progress of a long 'motion': { type: 'progress', id, fraction }.
 import { readRig } from '../../../core/rig/read-rig.js';
 import { autoMap } from '../../../core/rig/mapping.js';
-import { rigTransfer, rigMotion } from '../../../core/rig/pose.js';
+import { footLockAt, rigTransfer, rigMotion } from '../../../core/rig/pose.js';
 import { scaleRig } from '../../../core/rig/scale-rig.js';
 
 const rigs = new Map(); // key -> Rig
@@ -34,6 +36,7 @@ function fitMotion(msg) {
   const quaternions = new Float64Array(F * J * 4),
     hipsLocal = new Float64Array(F * 3);
   const world = new Float64Array(F * J * 3);
+  const lock = msg.positions && msg.plants ? footLockAt(msg.plants, msg.solverFrameMap, msg.frameMap) : null;
   for (let f0 = 0; f0 < F; f0 += CHUNK) {
     const n = Math.min(CHUNK, F - f0);
     const part = rigMotion(tr, {
@@ -43,6 +46,7 @@ function fitMotion(msg) {
       floorY: msg.floorY,
       positions: msg.positions ? msg.positions.subarray(f0 * V * 3, (f0 + n) * V * 3) : null,
       limbIK: !!msg.limbIK,
+      footLock: lock && ((f) => lock(f0 + f)),
     });
     // rigMotion keeps each quaternion in the previous frame's hemisphere; do the same across pieces
     if (f0 > 0) {
