@@ -25,8 +25,8 @@ const probe = encodeSolverInput({
 });
 const lengthScaleSolver = new TextDecoder().decode(probe.subarray(0, 8)) === 'DUETSCN2';
 
-// Measured (branch rigbars, bench/rigs.mjs, native; weights tuned on 18_01 and 22_17 in
-// core/rig/solve-defaults.js): the contacts beat the naive copy at least 3x on every take (18_01
+// Measured (branch rigbars, bench/rigs.mjs, native; the weights of core/rig/solve-defaults.js,
+// tuned on 18_01 and 22_07 on branch rigcontact, unchanged): the contacts beat the naive copy at least 3x on every take (18_01
 // 13.1 vs 45.6 mm, 18_05 6.4 vs 464, 22_07 2.8 vs 57, 22_12 9.4 vs 54, 22_17 14.8 vs 100); the
 // rigs' mapped bones hold their rest lengths within 0.2 % (forward kinematics; the solve itself
 // is 0.3-5.1 % off them on short Rigify/VRM bones); planted feet 0.0-0.8 mm (the foot lock).
