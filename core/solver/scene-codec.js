@@ -4,7 +4,9 @@
 // decodeScene / encodeScene (wasm/src/api/solver_codec.cpp) read and write it. readScene below
 // reads any buffer by the layout alone; tests/cross/scene-codec.test.js checks that the JS
 // encoder, the C++ decoder + encoder and this reader agree byte for byte and value for value.
-// A new section: append an entry here (and to both codecs), never reorder.
+// A new section: append an entry here (and to both codecs), never reorder. Optional tagged
+// sections follow the characters (solver_codec.h): RSHP, PROP, and CRAD (the capture's own capsule
+// radii: i32 bones, f64 per bone; written only where a rig's skin changed a radius).
 // SPDX-License-Identifier: GPL-3.0-or-later
 
 export const SCENE_MAGIC = 'DUETSCN2';

@@ -95,7 +95,7 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       joint: bone.joint,
       segment: SEGMENTS.indexOf(kind.segment),
       radius,
-      captureRadius, // the capture's own capsule (the input's interaction is measured with it; not encoded)
+      captureRadius, // the capture's own capsule (the input's interaction is measured with it; section CRAD)
       mass: kind.mass,
       lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
@@ -173,8 +173,21 @@ export function encodeSolverInput(input) {
   const shapeBytes = clusters.length ? 8 + 4 + clusters.length * 12 + points * 32 : 0;
   const props = input.props ?? [];
   const propBytes = props.length ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length, 0) : 0;
+  // the capture's own radii, where a rig's skin changed some radius (section CRAD)
+  const captureRadii = input.bones.some((b) => (b.captureRadius ?? b.radius) !== b.radius);
+  const captureBytes = captureRadii ? 12 + 8 * B : 0;
   const size =
-    8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + shapeBytes + propBytes;
+    8 +
+    16 +
+    16 +
+    input.positions.length * 8 +
+    V * 4 +
+    B * (16 + 24) +
+    C * 8 +
+    feet * 8 +
+    shapeBytes +
+    propBytes +
+    captureBytes;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
@@ -242,6 +255,13 @@ export function encodeSolverInput(input) {
       i32(p.points.length);
       p.points.forEach(i32);
     }
+  }
+  if (captureRadii) {
+    // section CRAD (solver_codec.h): bones, per bone the capture's own capsule radius
+    for (const ch of 'CRAD') dv.setUint8(o++, ch.charCodeAt(0));
+    i32(captureBytes - 8);
+    i32(B);
+    for (const b of input.bones) f64(b.captureRadius ?? b.radius);
   }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);

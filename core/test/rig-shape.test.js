@@ -1,7 +1,7 @@
 // The rigs' rigid shapes (rig/shape.js) the solver's rig shape term holds: the capture's own
 // skeleton as a rig gives the solver none, and every shape of it holds in every reference frame
 // (the identity costs nothing); a fixture rig's pelvis and chest hold its legs, spine, neck and arms at the rig's
-// rest offsets; the clusters reach the scene buffer as section RSHP.
+// rest offsets; the clusters reach the scene buffer as section RSHP (the capture's radii as CRAD).
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -87,5 +87,9 @@ test('a fixture rig: the pelvis holds the legs and the spine, the chest the neck
   const plain = encodeSolverInput({ ...input, shapeClusters: [] }).length;
   const bytes = encodeSolverInput(input);
   assert.equal(bytes.length - plain, 12 + 12 * input.shapeClusters.length + 32 * points);
-  assert.equal(new TextDecoder().decode(bytes.subarray(plain, plain + 4)), 'RSHP');
+  // then section CRAD (the rig's skin changes the radii): 12 bytes and the capture's radius per bone
+  const crad = 12 + 8 * input.bones.length;
+  const tag = (at) => new TextDecoder().decode(bytes.subarray(at, at + 4));
+  assert.equal(tag(plain - crad), 'RSHP');
+  assert.equal(tag(bytes.length - crad), 'CRAD');
 });

@@ -11,6 +11,7 @@
 #include "api/solver_codec.h"
 #include "solver/metrics.h"
 #include "solver/retarget.h"
+#include "solver/terms/capsule_term.h"
 #include "solver_fixture.h"
 
 using namespace duet;
@@ -123,6 +124,26 @@ TEST(LengthScale, TheSceneBufferCarriesItAndReadsOldBuffersAsOne) {
   ASSERT_EQ(old.bones.size(), s.bones.size());
   for (const Bone& b : old.bones) EXPECT_EQ(b.lengthScale, 1.0);
   EXPECT_EQ(old.positions, s.positions);
+}
+
+// A rig's capsules (its skin) are fatter than the capture's: the scene carries the capture's own
+// radii (section CRAD), and a pair may overlap on the rigs as deep as the capture has it, no deeper.
+TEST(LengthScale, TheCaptureRadiiCrossInTheSceneAndBoundTheAllowedOverlap) {
+  SceneInput s = fixture::twoCharacterScene(4);
+  const SceneInput plain = decodeScene(encodeScene(s).data(), encodeScene(s).size());
+  for (const Bone& b : plain.bones) EXPECT_LT(b.captureRadius, 0) << "no section: the radius stands for it";
+  for (size_t i = 0; i < s.bones.size(); i++) s.bones[i].captureRadius = 0.5 * s.bones[i].radius + 0.001 * double(i);
+  const std::vector<uint8_t> bytes = encodeScene(s);
+  const SceneInput back = decodeScene(bytes.data(), bytes.size());
+  for (size_t i = 0; i < s.bones.size(); i++) EXPECT_EQ(back.bones[i].captureRadius, s.bones[i].captureRadius);
+  std::vector<uint8_t> bad(bytes);
+  bad[bad.size() - 8 * s.bones.size() - 4] ^= 1;  // the bone count of section CRAD
+  EXPECT_THROW(decodeScene(bad.data(), bad.size()), std::invalid_argument);
+  // capture radii 0.05 + 0.05 at 0.07 apart: 3 cm of the capture's own overlap; rig radii 0.1 + 0.1
+  EXPECT_NEAR(allowedCapsuleDistance(0.2, 0.1, 0.07), 0.17, 1e-12);
+  EXPECT_NEAR(allowedCapsuleDistance(0.2, 0.1, 0.3), 0.2, 1e-12);    // apart in the capture: the rig's sum
+  EXPECT_NEAR(allowedCapsuleDistance(0.1, 0.1, 0.07), 0.07, 1e-12);  // no rig: min(r1 + r2, d_ref), as before
+  EXPECT_EQ(allowedCapsuleDistance(0.05, 0.2, 0.0), 0.0);
 }
 
 // Contacts keep the capture's distance times the user's scale: a target rig's proportions

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "api/solver_codec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iterator>
@@ -149,6 +150,25 @@ void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out) {
   std::memcpy(out.data() + lengthAt, &length, 4);
 }
 
+// Section "CRAD", the capture's own capsule radii (Bone::captureRadius): i32 bones; f64 radius
+// per bone (metres). Written where a rig's skin changed some radius; without it each is radius.
+void decodeCaptureRadii(Reader& r, SceneInput& s) {
+  if (r.get<int32_t>() != int32_t(s.bones.size()))
+    throw std::invalid_argument("scene section CRAD: not one radius per bone");
+  for (Bone& b : s.bones) {
+    b.captureRadius = r.get<double>();
+    if (!(b.captureRadius >= 0 && b.captureRadius < 10))
+      throw std::invalid_argument("scene section CRAD: a radius out of range");
+  }
+}
+
+void encodeCaptureRadii(const SceneInput& s, std::vector<uint8_t>& out) {
+  for (char ch : std::string("CRAD")) out.push_back(uint8_t(ch));
+  put<int32_t>(out, int32_t(4 + 8 * s.bones.size()));
+  put<int32_t>(out, int32_t(s.bones.size()));
+  for (const Bone& b : s.bones) put<double>(out, b.captureRadius < 0 ? b.radius : b.captureRadius);
+}
+
 // Section "PROP", the props: i32 count; per prop i32 character, fixed, scaleWith, points; i32 point
 // vertices[points] (Prop, types.h).
 void decodeProps(Reader& r, SceneInput& s) {
@@ -241,6 +261,8 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
       decodeShapeClusters(r, s);
     else if (tag == "PROP")
       decodeProps(r, s);
+    else if (tag == "CRAD")
+      decodeCaptureRadii(r, s);
     else
       throw std::invalid_argument("scene buffer has an unknown section '" + tag + "'");
     if (r.i != end) throw std::invalid_argument("scene section " + tag + " has the wrong length");
@@ -278,6 +300,8 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
   }
   if (!s.shapeClusters.empty()) encodeShapeClusters(s, out);
   if (!s.props.empty()) encodeProps(s, out);
+  if (std::any_of(s.bones.begin(), s.bones.end(), [](const Bone& b) { return b.captureRadius >= 0; }))
+    encodeCaptureRadii(s, out);
   return out;
 }
 

@@ -12,7 +12,8 @@
 //   then optional sections, each char[4] tag, i32 byte length, its bytes, in any order (an unknown
 //   tag is an error): "RSHP" the target rigs' rigid shapes (SceneInput::shapeClusters); "PROP" the
 //   props: i32 props; per prop i32 character, fixed, scaleWith, points, i32 vertex[points] (Prop,
-//   types.h; the props' characters follow the bodies').
+//   types.h; the props' characters follow the bodies'); "CRAD" the capture's own capsule radii:
+//   i32 bones, f64 radius[bones] (Bone::captureRadius; written only where a rig changed a radius).
 // Settings: text, one "key=value" a line (see parseSettings for the keys); unknown keys and
 //   bad values are errors that name the key.
 // Report: JSON (keyframes, windows, per-iteration stats, timing, metrics of the result and of

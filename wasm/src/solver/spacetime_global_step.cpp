@@ -12,8 +12,9 @@ namespace duet {
 // (A0 + sum_j w_j u_j u_j^T) x = b by the Woodbury identity around A0's factors:
 //   x = x0 - Z (W^-1 + U^T Z)^-1 U^T x0,  x0 = A0^-1 b,  Z = A0^-1 U,
 // per coordinate over the terms acting on it. A term's coefficients stay fixed while it is
-// active (capsule pairs keep their closest points, balance its mass weights), so its column of Z
-// is solved once, when it joins; an iteration then costs one solve and k x k algebra.
+// active (capsule pairs keep their closest points, and a pair whose points move is a new term
+// with a new key; balance its mass weights), so its column of Z is solved once, when it joins;
+// an iteration then costs one solve and k x k algebra.
 void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b) {
   const int B = int(b.size());
   std::vector<int> column(extra_.size());
@@ -74,7 +75,7 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
 }
 
 // Many active terms: factorise A0 + terms (y alone, and x/z with the balance terms). The
-// factors serve until the set of terms grows.
+// factors serve until the set of terms changes (a pair joins, or its closest points move).
 void SpacetimeProblem::refactorWithExtras() {
   std::vector<Eigen::MatrixXd> unused(state_.blockSize.size());
   for (size_t k = 0; k < unused.size(); k++) unused[k].setZero(state_.blockSize[k], 3);
@@ -93,7 +94,14 @@ void SpacetimeProblem::refactorWithExtras() {
       if (e.mask != 7) eq.add(state_, e.coefs.data(), int(e.coefs.size()), e.w, nullptr);
     if (!cxz_.factorize(Ay)) throw std::runtime_error("the spacetime system is not positive definite");
   }
-  factoredTerms_ = int(extra_.size());
+  factoredKeys_ = extraKeys();
+  factored_ = true;
+}
+
+std::vector<int64_t> SpacetimeProblem::extraKeys() const {
+  std::vector<int64_t> keys;
+  for (const Extra& e : extra_) keys.push_back(e.key);
+  return keys;
 }
 
 void SpacetimeProblem::solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const {

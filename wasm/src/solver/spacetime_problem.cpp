@@ -173,7 +173,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     } else if (int(extra_.size()) <= kMaxWoodburyTerms) {
       solveWoodbury(chol0, rhs);
     } else {
-      if (int(extra_.size()) != factoredTerms_) refactorWithExtras();
+      if (!factored_ || extraKeys() != factoredKeys_) refactorWithExtras();
       solveWithFactors(rhs);
     }
     extrapolated = false;

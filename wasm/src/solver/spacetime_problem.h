@@ -101,9 +101,11 @@ class SpacetimeProblem {
   std::shared_ptr<const ConstantSystem> system_;  // constant part of the normal matrix, factorised
   std::vector<Eigen::MatrixXd> rhs0_;             // constant part of the right-hand side (3 columns)
   std::vector<Extra> extra_;                      // this iteration's capsule and balance terms
-  std::vector<Directional> directional_;          // Gauss-Newton: this iteration's linearised terms
-  BlockBandedCholesky cy_, cxz_;                  // factors of A0 + extra terms
-  int factoredTerms_ = -1;
+  std::vector<int64_t> extraKeys() const;
+  std::vector<Directional> directional_;  // Gauss-Newton: this iteration's linearised terms
+  BlockBandedCholesky cy_, cxz_;          // factors of A0 + extra terms
+  std::vector<int64_t> factoredKeys_;     // the extra terms in cy_, cxz_ (their keys)
+  bool factored_ = false;
   bool xzSeparate_ = false;
   std::unordered_map<int64_t, int> zColumn_;  // term key -> its column of z_
   std::vector<Eigen::MatrixXd> z_;            // per block: A0^-1 u of every term seen so far

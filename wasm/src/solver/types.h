@@ -25,6 +25,9 @@ struct Bone {
   double radius = 0.05;      // capsule radius before the user's scale (metres)
   double mass = 0.0;         // fraction of the character's body mass carried by this segment
   double lengthScale = 1.0;  // the target rig's rest length / the capture's reference length
+  // the capture's own capsule radius (metres, before the user's scale): the input's overlaps are
+  // measured with it; below 0: the same as radius (scenes without a rig, or without section CRAD)
+  double captureRadius = -1.0;
 };
 
 // A foot: the vertices that touch the floor. ankle is the heel proxy, toe the ball of the foot.

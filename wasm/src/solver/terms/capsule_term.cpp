@@ -6,6 +6,17 @@
 #include "solver/capsules.h"
 
 namespace duet {
+namespace {
+// closest points of an active pair move when others are this much closer (metres), at most so
+// many times per pair and problem (each move is a new term: a Woodbury column or a refactorisation)
+constexpr double kMoveSlack = 0.005;
+constexpr int kMaxMoves = 8;
+}  // namespace
+
+// s: the capsules' radius sum less the capture's own overlap of the pair at this frame
+double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double referenceDistance) {
+  return std::max(0.0, radiusSum - std::max(0.0, captureRadiusSum - referenceDistance));
+}
 
 void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
   if (!on_ || step.iteration == 0) return;
@@ -40,16 +51,26 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       const Eigen::Vector3d ra(s.reference(f, P.a)), rb(s.reference(f, P.b)), rc(s.reference(f, Q.a)),
           rd(s.reference(f, Q.b));
       const double dref = closestSegmentPoints(ra, rb, rc, rd).distance;
-      // never farther apart than the input has the pair at this frame: the capsule model is
-      // fatter than real limbs, and limbs the capture has in contact overlap by centimetres,
-      // which the contact term and the Laplacian keep; held at the grown distance (d_ref times
-      // the pair's scale above 1) such pairs fought both (the demo's embrace). A shrunk pair may
-      // come as close as its scaled distance (the bones scale it, boneScale, not the radii).
+      // never closer than the capture has the pair at this frame, with its own capsules: the
+      // capsule model is fatter than real limbs, and limbs the capture has in contact overlap by
+      // centimetres, which the contact term and the Laplacian keep; held at the grown distance
+      // (d_ref times the pair's scale above 1) such pairs fought both (the demo's embrace). A
+      // shrunk pair may come as close as its scaled distance (the bones scale it, not the radii).
       const double pairScale = 0.5 * (step.morphed(tg.boneScale[i]) + step.morphed(tg.boneScale[j]));
-      const double allowed = std::min(ri + rj, dref * std::min(1.0, pairScale));
+      const double qi = step.morphed(tg.radiusScale[i]) * (P.captureRadius < 0 ? P.radius : P.captureRadius);
+      const double qj = step.morphed(tg.radiusScale[j]) * (Q.captureRadius < 0 ? Q.radius : Q.captureRadius);
+      const double allowed = allowedCapsuleDistance(ri + rj, qi + qj, dref * std::min(1.0, pairScale));
       if (!wasActive && cl.distance >= allowed) continue;
-      if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed});
+      if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed, 0});
       found->allowed = allowed;
+      if (wasActive && cl.distance < allowed && found->moves < kMaxMoves) {
+        const Eigen::Vector3d held = a + found->u * (bb - a) - (c + found->v * (d - c));
+        if (held.norm() - cl.distance > kMoveSlack) {
+          found->u = cl.u;
+          found->v = cl.v;
+          found->moves++;
+        }
+      }
       const double u = found->u, v = found->v;
       const Eigen::Vector3d pa = a + u * (bb - a), pb = c + v * (d - c);
       Eigen::Vector3d n = pa - pb;
@@ -61,7 +82,7 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
       const Eigen::Vector3d r = sep * n;
       step.eq.add(s, kk, 4, w_, r.data());
-      const int64_t key = int64_t(b) * int64_t(pre.capsulePairs.size()) + int64_t(pi);
+      const int64_t key = (int64_t(found->moves) * s.blocks() + b) * int64_t(pre.capsulePairs.size()) + int64_t(pi);
       step.extra->push_back({std::vector<Coef>(kk, kk + 4), w_, 7, key});
       step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w_, n});
     }

@@ -2,21 +2,29 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 //   E_K = wK sum_active (max(0, s - |c1 - c2|))^2                                    (metres^2)
-//   c1 = a + u (b - a), c2 = c + v (d - c) at the closest points (u, v) found when the pair
-//   joined; s = min(r1 + r2, d_ref min(1, pair scale)), d_ref the pair's segment distance in
-//   the reference frame: only overlap beyond the input's own is penalised (pairs the capture has
-//   in contact may stay as close as they are there; shrunk pairs as their scaled distance).
-//   Radii: Targets::boneRadius under the morph.
+//   c1 = a + u (b - a), c2 = c + v (d - c) at the pair's closest points (u, v);
+//   s = r1 + r2 - max(0, q1 + q2 - d_ref min(1, pair scale)): only overlap beyond the input's
+//   own is penalised. r the capsules' radii (Targets::boneRadius under the morph: a rig's skin),
+//   q the capture's own (Bone::captureRadius under the user's scale), d_ref the pair's segment
+//   distance in the reference frame: a pair the capture has overlapping by q1 + q2 - d_ref may
+//   overlap as deep on the rigs, and no deeper; pairs apart in the capture keep r1 + r2. Without
+//   a rig (q = r) s = min(r1 + r2, d_ref min(1, pair scale)); a shrunk pair as its scaled distance.
 // A pair joins when its capsules overlap (not on the first iteration: the initial guess has
-// unscaled bodies with scaled radii) and then keeps its term, on the same closest points, for
-// the rest of the problem: held at its distance once separated, so the active set does not flip
-// between iterations and the system changes only when a pair joins. Local step: target
-// max(|g|, s) n along n = g / |g|, g = c1 - c2; Gauss-Newton linearises along n.
+// unscaled bodies with scaled radii) and then keeps its term for the rest of the problem: held
+// at its distance once separated, so the active set does not flip between iterations. Its
+// closest points stay those of its joining while they still are (the system changes only when a
+// pair joins), and move (a new term, kMaxMoves times at most) when the segments have slid so
+// that other points overlap deeper: limbs that cross in their middle (forearms of a longer rig)
+// slid past the points held apart at the ends. Local step: target max(|g|, s) n along
+// n = g / |g|, g = c1 - c2; Gauss-Newton linearises along n.
 #pragma once
 
 #include "solver/terms/term.h"
 
 namespace duet {
+
+// s of the formula: radiusSum r1 + r2, captureRadiusSum q1 + q2, referenceDistance d_ref (scaled)
+double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double referenceDistance);
 
 class CapsuleTerm : public WeightedTerm {
  public:
@@ -31,6 +39,7 @@ class CapsuleTerm : public WeightedTerm {
     int pair;
     double u, v;
     double allowed;  // s of the last local step
+    int moves;       // times its closest points moved (part of its term's key)
   };
   bool on_;
   std::vector<std::vector<Active>> active_;  // per block
