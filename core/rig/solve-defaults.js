@@ -51,3 +51,17 @@ export function userWeights(weights = {}) {
 export function solveSettings(settings, input) {
   return { ...settings, weights: solveWeights(settings.weights ?? {}, input.bones) };
 }
+
+/**
+ * What the editor's weight fields show for a document's weights (every weight, untouched ones at
+ * the schema's default) on a solver input's bones: the weights the solve gets (the user's, else
+ * the rig's, else the default) and the keys that are the rig's defaults (for the fields' hint).
+ */
+export function shownWeights(weights, bones = []) {
+  const user = userWeights(weights);
+  const rig = hasOwnProportions(bones) ? RIG_WEIGHTS : {};
+  return {
+    values: { ...weights, ...rig, ...user },
+    fromRig: new Set(Object.keys(rig).filter((k) => !(k in user))),
+  };
+}

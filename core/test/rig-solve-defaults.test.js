@@ -2,7 +2,8 @@
 // the rig keeps the solver's defaults (the identity bar), and a user's weight always wins.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { RIG_WEIGHTS, solveWeights } from '../rig/solve-defaults.js';
+import { RIG_WEIGHTS, shownWeights, solveWeights } from '../rig/solve-defaults.js';
+import { SETTINGS } from '../solver/settings-schema.js';
 
 const bones = (...scales) => scales.map((lengthScale) => ({ lengthScale }));
 
@@ -16,4 +17,19 @@ test("a rig of other proportions starts from the rig weights; the user's overrid
   const w = solveWeights({ contact: 60 }, bones(0.9));
   assert.equal(w.contact, 60);
   assert.equal(w.acceleration, RIG_WEIGHTS.acceleration);
+});
+
+test("the editor's fields show the weights a rig scene's solve gets, and which are the rig's", () => {
+  const defaults = Object.fromEntries(
+    SETTINGS.filter((s) => s.key.startsWith('w.')).map((s) => [s.key.slice(2), s.default]),
+  );
+  const rig = shownWeights(defaults, bones(1, 1.42));
+  assert.deepEqual(rig.values, { ...defaults, ...RIG_WEIGHTS });
+  assert.deepEqual([...rig.fromRig].sort(), Object.keys(RIG_WEIGHTS).sort());
+  const changed = shownWeights({ ...defaults, contact: 700 }, bones(1.42));
+  assert.equal(changed.values.contact, 700);
+  assert.ok(!changed.fromRig.has('contact'));
+  const own = shownWeights(defaults, bones(1, 1));
+  assert.deepEqual(own.values, defaults);
+  assert.equal(own.fromRig.size, 0);
 });

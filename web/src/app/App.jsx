@@ -320,7 +320,7 @@ export default function App() {
             />
           </Panel>
           <Panel title="Solver">
-            <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
+            <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} bones={rt.input?.bones} />
           </Panel>
           {scene && (
             <Panel title="Clip">

@@ -6,6 +6,7 @@ import { NumberField, Select } from './Slider.jsx';
 import { Toggle } from './Toggle.jsx';
 import { SETTING, SETTINGS } from '../../../core/solver/settings-schema.js';
 import { QUALITY_PRESETS, presetOf } from '../model/quality-presets.js';
+import { shownWeights } from '../../../core/rig/solve-defaults.js';
 
 // Labels, ranges, words and hints of the controls: core/solver/settings-schema.js (entries with a ui).
 const WEIGHT_FIELDS = SETTINGS.filter((s) => s.ui && s.key.startsWith('w.'));
@@ -83,9 +84,11 @@ function QualityPresets({ settings, set, disabled }) {
   );
 }
 
-function SolverPanelView({ settings, dispatch, disabled }) {
+// bones: the solver input's (their lengthScale tells a rig scene, whose solve takes the rig weights)
+function SolverPanelView({ settings, dispatch, disabled, bones }) {
   if (!settings) return null;
   const set = (patch, key) => dispatch({ type: 'settings', patch }, key);
+  const shown = shownWeights(settings.weights, bones ?? []);
   const mr = settings.method === 'mr';
   const field = { settings, set, disabled };
   return (
@@ -120,16 +123,18 @@ function SolverPanelView({ settings, dispatch, disabled }) {
         <SettingToggle name="cleanFootSkate" {...field} />
         {WEIGHT_FIELDS.map((s) => {
           const k = s.key.slice(2);
+          // on a rig scene the rig's defaults are applied (core/rig/solve-defaults.js): show them
+          const rigDefault = shown.fromRig.has(k);
           return (
             <NumberField
               key={k}
               label={`${s.ui.label} weight`}
-              value={settings.weights[k]}
+              value={shown.values[k]}
               min={s.min}
               max={s.ui.max}
               step="any"
               disabled={disabled}
-              hint={s.ui.hint}
+              hint={rigDefault ? `${s.ui.hint} (the rigs' default; without a rig ${s.default})` : s.ui.hint}
               onChange={(v) => dispatch({ type: 'weight', name: k, value: v }, `w:${k}`)}
             />
           );
