@@ -7,10 +7,12 @@ import '../../core/rig/node-file-reader.js';
 import { writeBVH } from '../../core/formats/bvh.js';
 import { readRig } from '../../core/rig/read-rig.js';
 import { autoMap, validateMapping } from '../../core/rig/mapping.js';
-import { rigMotion, rigTransfer } from '../../core/rig/pose.js';
+import { footLockAt, rigMotion, rigTransfer } from '../../core/rig/pose.js';
 import { rigCharacter, rigGLB } from '../../core/rig/export-rig.js';
 import { scaleRig } from '../../core/rig/scale-rig.js';
-import { penetrationMaxMm, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
+import { penetrationMaxMm, rigBoneErrorPct, rigMeasures, rigVertexPositions } from '../../core/rig/measures.js';
+import { rigRestPose } from '../../core/rig/rig.js';
+import { hasOwnProportions } from '../../core/rig/solve-defaults.js';
 import { exportTimes, exportVertexPositions } from '../../core/solver/export-frames.js';
 import { naiveRetarget } from '../../core/solver/naive-retarget.js';
 
@@ -88,7 +90,8 @@ export async function parseTargets(targetItems = [], mapItems = [], scene) {
 }
 
 /**
- * rigOutputs(scene, input, positions, targets, { exportFps, end, plants, scale, segmentScale, outDir, limbIK }) ->
+ * rigOutputs(scene, input, positions, targets, { exportFps, end, plants, scale, segmentScale, outDir, limbIK,
+ * footLock }) ->
  * { files: [[path, bytes]], characters: report entries per character (null without a rig),
  * metrics }. The rigs are exported with the user's scale on their bones (scale-rig.js), at
  * exportFps (default the capture's) over the frames plain exports take (export-frames.js); the
@@ -99,14 +102,15 @@ export async function rigOutputs(
   input,
   positions,
   targets,
-  { exportFps = scene.fps, end, plants, scale, segmentScale = [], outDir, limbIK = false },
+  { exportFps = scene.fps, end, plants, scale, segmentScale = [], outDir, limbIK = false, footLock = true },
 ) {
   const files = [];
   const times = exportTimes(scene, input, { exportFps, end });
   const exported = exportVertexPositions(input, positions, times);
   const solvedEntries = [],
     naiveEntries = [];
-  const characters = [];
+  const characters = [],
+    rigBones = [];
   for (const [c, t] of targets.entries()) {
     if (!t) {
       characters.push(null);
@@ -123,7 +127,15 @@ export async function rigOutputs(
       vertices: input.vertices,
       floorY: input.floorY,
     };
-    const motion = rigMotion(tr, { ...common, positions, limbIK });
+    // the foot lock on a rig of other proportions than the capture's (the capture's own
+    // skeleton as the rig reproduces the scaled copy exactly, without IK)
+    const own = footLock && hasOwnProportions(input.bones.filter((b) => b.character === c));
+    const motion = rigMotion(tr, {
+      ...common,
+      positions,
+      limbIK,
+      footLock: own ? footLockAt(plants, input.frameMap) : null,
+    });
     const naive = rigMotion(tr, common);
     solvedEntries.push({ transfer: tr, motion });
     naiveEntries.push({ transfer: tr, motion: naive });
@@ -133,6 +145,7 @@ export async function rigOutputs(
       refFrameOf: (k) => times[k],
       positions: exported,
       limbIK,
+      footLock: own ? footLockAt(plants, input.frameMap, times) : null,
     });
     const fps = exportFps;
     const bvh = writeBVH(rigCharacter(rig, written, { fps, name: ch.name, animated: [tr.hips] }));
@@ -156,6 +169,9 @@ export async function rigOutputs(
         worst = Math.max(worst, d);
       });
     }
+    // the rig's own bones as the user gets them: every mapped segment's rig joints in the motion
+    const pairs = (input.lengthTargets[c]?.segments ?? []).filter((sg) => sg.pair).map((sg) => sg.pair);
+    rigBones.push({ character: c, ...rigBoneErrorPct(motion.world, input.frames, rigRestPose(rig).positions, pairs) });
     characters.push({
       file: t.file,
       rig: t.rig.name,
@@ -177,9 +193,20 @@ export async function rigOutputs(
   const metrics = {
     // the solver's vertices against the rigs' lengths; the rigs' joints (what the user gets) for the rest
     solved: rigMeasures(input, positions, plants, { scale, segmentScale }),
-    result: rigMeasures(input, resultOnRigs, plants, { scale, segmentScale }, { bones: false }),
+    result: {
+      ...rigMeasures(input, resultOnRigs, plants, { scale, segmentScale }, { bones: false }),
+      mappedBoneError: rigBones,
+    },
     naive: rigMeasures(input, naiveOnRigs, plants, { scale, segmentScale }, { bones: false }),
+    // the capture's poses with the rigs' capsules
     reference: penetrationMaxMm(input, input.positions),
+    // the input's own interaction: the capture with its own capsules (the body model at the
+    // capture's size), what must not get deeper on the rigs
+    capture: penetrationMaxMm(
+      input,
+      input.positions,
+      input.bones.map((b) => b.captureRadius ?? b.radius),
+    ),
   };
   return { files, characters, metrics };
 }

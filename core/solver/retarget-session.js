@@ -20,6 +20,7 @@
 //   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { previewMs (the first preview),
 //   lv0Ms (the whole preview), firstWindowMs, doneMs } }
 import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
+import { solveSettings } from '../rig/solve-defaults.js';
 
 export const FRAME_REFERENCE = 0,
   FRAME_PREVIEW = 1,
@@ -125,7 +126,9 @@ export function createRetargetSession(client) {
       current = own;
       const token = signal ? AbortSignal.any([signal, own.signal]) : own.signal;
       const job = ++lastJob;
-      const text = settingsText({ ...settings, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
+      // the scene's rig weights under the user's, as the CLI (core/rig/solve-defaults.js)
+      const applied = solveSettings(settings, input);
+      const text = settingsText({ ...applied, threads: threads ?? settings.threads, playhead: Math.round(playhead) });
       let resolve, reject;
       const done = new Promise((res, rej) => {
         resolve = res;

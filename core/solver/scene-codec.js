@@ -111,6 +111,16 @@ export const SCENE_SECTIONS = [
       },
     ],
   },
+  {
+    tag: 'CRAD',
+    name: 'captureRadii',
+    cpp: 'CaptureRadii',
+    doc: "the capture's own capsule radii (Bone::captureRadius), written where a rig's skin changed a radius",
+    fields: [
+      { name: 'boneCount', type: 'i32', unit: "equal to the scene's bones" },
+      { name: 'radii', type: 'f64', unit: 'metres, per bone', count: (s) => s.boneCount },
+    ],
+  },
 ];
 
 const SIZE = { i32: 4, f64: 8 };

@@ -21,7 +21,8 @@ const ADULT_HEIGHT_M = 1.75;
  * targets[c] = { rig, targetToSource } retargets character c onto a user's rig (core/rig): each
  * bone gets lengthScale = the rig's length / the capture's (1 without a target; the settings'
  * scale and segmentScale multiply on top in the solver) and a radius from the rig's skin
- * (rig/radii.js), else the body model's scaled with the rig's height.
+ * (rig/radii.js), else the body model's scaled with the rig's height; captureRadius is the body
+ * model's radius at the capture's own size (the input's capsules, for the report's measures).
  * lengthTargets[c] is rigLengthTargets' result (or null), for the report.
  */
 export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scene.frameCount - 1, targets = [] } = {}) {
@@ -85,7 +86,8 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
     const lt = lengthTargets[bone.character];
     // a rig's skin gives the radius where it covers the bone; else the body model's, scaled
     const skin = lt ? lt.radii[lt.segmentOfJoint.get(bone.joint)] : null;
-    const radius = skin ?? kind.radius * characters[bone.character].size * (lt ? lt.heightRatio : 1);
+    const captureRadius = kind.radius * characters[bone.character].size;
+    const radius = skin ?? captureRadius * (lt ? lt.heightRatio : 1);
     return {
       a: bone.a,
       b: bone.b,
@@ -93,6 +95,7 @@ export function buildSolverInput(scene, { fps = scene.fps, start = 0, end = scen
       joint: bone.joint,
       segment: SEGMENTS.indexOf(kind.segment),
       radius,
+      captureRadius, // the capture's own capsule (the input's interaction is measured with it; section CRAD)
       mass: kind.mass,
       lengthScale: lt ? lt.scaleOfJoint[bone.joint] : 1,
     };
@@ -180,8 +183,21 @@ export function encodeSolverInput(input) {
   const propBytes = props.length
     ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length + 4 + 8 * (p.hull?.length ?? 0), 0)
     : 0;
+  // the capture's own radii, where a rig's skin changed some radius (section CRAD)
+  const captureRadii = input.bones.some((b) => (b.captureRadius ?? b.radius) !== b.radius);
+  const captureBytes = captureRadii ? 12 + 8 * B : 0;
   const size =
-    8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + shapeBytes + propBytes;
+    8 +
+    16 +
+    16 +
+    input.positions.length * 8 +
+    V * 4 +
+    B * (16 + 24) +
+    C * 8 +
+    feet * 8 +
+    shapeBytes +
+    propBytes +
+    captureBytes;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
@@ -251,6 +267,13 @@ export function encodeSolverInput(input) {
       i32((p.hull?.length ?? 0) / 4);
       (p.hull ?? []).forEach(f64);
     }
+  }
+  if (captureRadii) {
+    // section CRAD (solver_codec.h): bones, per bone the capture's own capsule radius
+    for (const ch of 'CRAD') dv.setUint8(o++, ch.charCodeAt(0));
+    i32(captureBytes - 8);
+    i32(B);
+    for (const b of input.bones) f64(b.captureRadius ?? b.radius);
   }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);

@@ -64,7 +64,7 @@ export function LeftPanels({
         />
       </Panel>
       <Panel title="Solver">
-        <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} />
+        <SolverPanel settings={doc?.settings} dispatch={dispatch} disabled={!scene} bones={input?.bones} />
       </Panel>
       {scene && (
         <Panel title="Clip">
