@@ -20,6 +20,7 @@ import { figure3Svg } from './figure3-svg.js';
 import { equalTimeSvg } from './equal-time-svg.js';
 import { pingPongInput } from './long-input.js';
 import { fidelityMarkdown, fidelityRows } from './fidelity.js';
+import { embraceCase, takeCases, tightMarkdown, tightRows } from './tight-contacts.js';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => {
@@ -29,6 +30,7 @@ const opt = (name, def) => {
 const repeat = Number(opt('repeat', 3));
 const only = opt('take', null);
 const fidelityOnly = args.includes('--fidelity-only');
+const tightOnly = args.includes('--tight');
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
 
@@ -52,6 +54,39 @@ let md =
   `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs in one process (ms; after the first run the factorisations are reused, as after a slider change).\n` +
   'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
   "Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper's iteration, full steps) or no AA (plain local-global).\n";
+
+if (tightOnly) {
+  // --tight [--take T] [--polish-bar X] [--polish-iterations N]: only the tight-contact table
+  const polish = {};
+  if (opt('polish-bar', null) !== null) polish.polishBoneError = Number(opt('polish-bar'));
+  if (opt('polish-iterations', null) !== null) polish.polishIterations = Number(opt('polish-iterations'));
+  const cases = [];
+  for (const [A, B] of cmuTakes()) {
+    const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
+    if (only && !take.includes(only)) continue;
+    cases.push(...takeCases(take, encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }))));
+  }
+  if (!only || 'synthetic embrace'.includes(only)) cases.push(embraceCase());
+  const rows = await tightRows(cases, repeat, polish);
+  const table =
+    `Settings of the polish run: ${JSON.stringify(polish)} (else the defaults); times: fastest of ${repeat}.\n` +
+    tightMarkdown(rows);
+  fs.writeFileSync(path.join(outDir, 'tight.md'), table);
+  fs.writeFileSync(
+    path.join(outDir, 'tight.json'),
+    JSON.stringify(
+      rows.map((r) => ({
+        ...r,
+        off: r.off.metrics,
+        on: { metrics: r.on.metrics, fidelity: r.on.fidelity, timing: r.on.timing, polish: r.on.polish },
+      })),
+      null,
+      1,
+    ),
+  );
+  console.log(table);
+  process.exit(0);
+}
 
 for (const [A, B] of cmuTakes()) {
   const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;

@@ -108,6 +108,28 @@ export const SETTINGS = [
     ui: { label: 'Lv1 iterations', max: 200, hint: 'Iterations on each window between keyframes' },
   },
   {
+    key: 'polishBoneError',
+    type: 'number',
+    default: 0,
+    min: 0,
+    max: 1,
+    unit: 'share of the scale change',
+    cpp: 'polishBoneError',
+    help:
+      'MR: Gauss-Newton polish of the Lv1 windows whose bone error stays above this share of the largest ' +
+      'bone scale change (0.02: 0.2 % at +-10 %, the goal of issue #13; 0: off, the default: it costs 3-6x)',
+  },
+  {
+    key: 'polishIterations',
+    type: 'int',
+    default: 2,
+    min: 0,
+    max: 100,
+    unit: 'iterations',
+    cpp: 'polishIterations',
+    help: 'MR: Gauss-Newton iterations of a polished window',
+  },
+  {
     key: 'morphFraction',
     type: 'number',
     default: 0,

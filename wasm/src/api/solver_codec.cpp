@@ -361,7 +361,9 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
   }
   o << "]},\"timing\":{\"preprocessMs\":" << pre.milliseconds << ",\"keyframesMs\":" << r.keyframesMs
     << ",\"lv0Chunks\":" << r.lv0Chunks << ",\"lv0Ms\":" << r.lv0Ms << ",\"lv1Ms\":" << r.lv1Ms
-    << ",\"spMs\":" << r.spMs << ",\"totalMs\":" << r.totalMs << "},\"plants\":[";
+    << ",\"spMs\":" << r.spMs << ",\"polishMs\":" << r.polishMs << ",\"totalMs\":" << r.totalMs
+    << "},\"polish\":{\"windowsAboveBar\":" << r.windowsAbovePolishBar << ",\"windowsPolished\":" << r.windowsPolished
+    << "},\"plants\":[";
   bool first = true;
   for (size_t v = 0; v < pre.plants.size(); v++)
     for (auto [a, b] : pre.plants[v]) {

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "solver/lv0_chunks.h"
+#include "solver/polish.h"
 #include "solver/spacetime_problem.h"
 
 namespace duet {
@@ -279,6 +280,8 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
   res.cancelled = stop && (windowsDone < W || chunksDone < C);
   if (chunksDone < C) res.lv0Ms = msSince(tLv0);
   res.lv1Ms = lv1Started ? msSince(tLv1) : 0;
+  // the Gauss-Newton polish of windows still above the bone error bar (polish.h)
+  if (!res.cancelled && !polishWindows(ctx, targets, res, progress, cancel, control)) res.cancelled = true;
 }
 
 }  // namespace duet

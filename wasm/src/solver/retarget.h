@@ -36,6 +36,9 @@ struct RetargetResult {
   // when Lv0 has several chunks); lv0Chunks: how many
   double keyframesMs = 0, lv0Ms = 0, lv1Ms = 0, spMs = 0, totalMs = 0;
   int lv0Chunks = 0;
+  // MR's polish (polish.h): windows above the bone error bar, those re-solved, and its time
+  int windowsAbovePolishBar = 0, windowsPolished = 0;
+  double polishMs = 0;
   int threads = 1;
   bool cancelled = false;
 };
