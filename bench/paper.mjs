@@ -9,7 +9,8 @@
 // clip. Prints markdown tables shaped like the paper's Tables 1-4; writes
 // build/bench/paper.{md,json}, figure3.svg and equal-time.svg. Times are the fastest of --repeat
 // runs (default 3); Gauss-Newton runs once (seconds per run). Then the fidelity tables (issue
-// #13, bench/fidelity.js); --fidelity-only runs just those.
+// #13, bench/fidelity.js); --fidelity-only runs just those; --tight only the tight-contact table
+// (bench/tight-contacts.js).
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -56,10 +57,10 @@ let md =
   "Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper's iteration, full steps) or no AA (plain local-global).\n";
 
 if (tightOnly) {
-  // --tight [--take T] [--polish-bar X] [--polish-iterations N]: only the tight-contact table
-  const polish = {};
-  if (opt('polish-bar', null) !== null) polish.polishBoneError = Number(opt('polish-bar'));
-  if (opt('polish-iterations', null) !== null) polish.polishIterations = Number(opt('polish-iterations'));
+  // --tight [--take T] [--bar X] [--lv0-max N]: only the tight-contact table (settings to tune)
+  const tuned = {};
+  if (opt('bar', null) !== null) tuned.boneErrorBar = Number(opt('bar'));
+  if (opt('lv0-max', null) !== null) tuned.lv0Max = Number(opt('lv0-max'));
   const cases = [];
   for (const [A, B] of cmuTakes()) {
     const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
@@ -67,23 +68,13 @@ if (tightOnly) {
     cases.push(...takeCases(take, encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }))));
   }
   if (!only || 'synthetic embrace'.includes(only)) cases.push(embraceCase());
-  const rows = await tightRows(cases, repeat, polish);
+  const rows = await tightRows(cases, repeat, tuned);
   const table =
-    `Settings of the polish run: ${JSON.stringify(polish)} (else the defaults); times: fastest of ${repeat}.\n` +
-    tightMarkdown(rows);
+    `Settings over the defaults: ${JSON.stringify(tuned)}; times: fastest of ${repeat}.\n` + tightMarkdown(rows);
   fs.writeFileSync(path.join(outDir, 'tight.md'), table);
-  fs.writeFileSync(
-    path.join(outDir, 'tight.json'),
-    JSON.stringify(
-      rows.map((r) => ({
-        ...r,
-        off: r.off.metrics,
-        on: { metrics: r.on.metrics, fidelity: r.on.fidelity, timing: r.on.timing, polish: r.on.polish },
-      })),
-      null,
-      1,
-    ),
-  );
+  const brief = (x) => ({ metrics: x.metrics, fidelity: x.fidelity, timing: x.timing, polish: x.polish });
+  const json = rows.map((r) => ({ ...r, before: brief(r.before), now: brief(r.now), polish: brief(r.polish) }));
+  fs.writeFileSync(path.join(outDir, 'tight.json'), JSON.stringify(json, null, 1));
   console.log(table);
   process.exit(0);
 }

@@ -1,21 +1,19 @@
-// bench:paper --tight (issue #13, tight contacts): MR at the default settings with the
-// Gauss-Newton window polish off (polishBoneError 0: the solver before it) and on (POLISH_BAR),
-// on every take at +-10/15/20 %, the demo (22/23 #17 at its opening 1.2 / 0.85) and the old
-// synthetic demo's embrace (core/demo/make-demo-scene.js, 8 s at 30 fps, lead 1.2: its input's
-// capsules overlap 73 mm). Bone error, detail kept, border ratio, time and its ratio to the
-// polish-off run of the same case (both in this run), windows above the bar and polished.
+// bench:paper --tight (issue #13, tight contacts): MR as before the bone error bar (boneErrorBar 0:
+// Lv0 stops at its iterations, no polish), at the defaults (Lv0 chunks above the bar iterate on,
+// up to lv0Max) and with the Gauss-Newton window polish on (polishIterations 2), on every take at
+// +-10/15/20 %, the demo (22/23 #17 at its opening 1.2 / 0.85) and the old synthetic demo's
+// embrace (core/demo/make-demo-scene.js, 8 s at 30 fps, lead 1.2: its input's capsules overlap
+// 73 mm). Bone error, detail kept, border ratio, time and its ratio to the "before" run of the
+// same case (all in this run, one thread), Lv0 iterations, windows above the bar and polished.
 import { runNativeEngine } from '../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
 import { makeDemoScene } from '../core/demo/make-demo-scene.js';
 import { DEMO_SCALES } from '../core/demo/demo-defaults.js';
-import { SETTINGS } from '../core/solver/settings-schema.js';
 
 const fmt = (v, d = 2) => (v === null || v === undefined ? '-' : Number(v).toFixed(d));
-// the polish run's bar: the default, or while the polish is off by default, issue #13's goal
-export const POLISH_BAR = SETTINGS.find((s) => s.key === 'polishBoneError').default || 0.02;
 
-/** The goal of issue #13: bone error at most 2 % of the scale change (0.2 % at +-10 %). */
-export const goalPct = (scale) => 2 * 100 * 0.01 * Math.max(...scale.map((s) => Math.abs(s - 1)));
+/** The goal of issue #13: bone error at most 2 % of the scale change (0.2 % at +-10 %), in percent. */
+export const goalPct = (scale) => 2 * Math.max(...scale.map((s) => Math.abs(s - 1)));
 
 /** The cases of one take: its scalings, plus the demo's opening when it is the demo pair. */
 export function takeCases(take, bytes) {
@@ -35,24 +33,25 @@ export function embraceCase() {
   return { take: 'synthetic embrace', label: '1.2 / 1', scale: [1.2, 1], bytes: encodeSolverInput(input) };
 }
 
-async function solve(c, polishBoneError, repeat, extra) {
-  const text = settingsText({ scale: c.scale, threads: 1, polishBoneError, ...extra });
+async function solve(c, settings, repeat) {
+  const text = settingsText({ scale: c.scale, threads: 1, ...settings });
   const { report } = await runNativeEngine(c.bytes, text, { quiet: true, repeat });
   return report;
 }
 
-/** Each case with the polish off and on (polish: other settings of the "on" run, for tuning). */
-export async function tightRows(cases, repeat, polish = {}) {
+/** Each case before, at the defaults (tuned: settings over the defaults) and with the polish. */
+export async function tightRows(cases, repeat, tuned = {}) {
   const rows = [];
   for (const c of cases) {
-    const off = await solve(c, 0, repeat, {});
-    const on = await solve(c, polish.polishBoneError ?? POLISH_BAR, repeat, polish);
-    const r = { take: c.take, label: c.label, goal: goalPct(c.scale), off, on };
+    const before = await solve(c, { boneErrorBar: 0 }, repeat);
+    const now = await solve(c, tuned, repeat);
+    const polish = await solve(c, { polishIterations: 2, ...tuned }, repeat);
+    const r = { take: c.take, label: c.label, goal: goalPct(c.scale), before, now, polish };
     rows.push(r);
+    const b = (x) => fmt(x.metrics.boneErrorPct, 3);
     process.stderr.write(
-      `tight ${c.take} ${c.label}: bone ${fmt(off.metrics.boneErrorPct, 3)} -> ${fmt(on.metrics.boneErrorPct, 3)} %` +
-        ` (goal ${fmt(r.goal, 1)}), x${fmt(on.timing.totalMs / off.timing.totalMs)} time, ` +
-        `${on.polish.windowsPolished}/${on.polish.windowsAboveBar} windows\n`,
+      `tight ${c.take} ${c.label}: bone ${b(before)} -> ${b(now)} x${fmt(now.timing.totalMs / before.timing.totalMs)}` +
+        ` (polish ${b(polish)} x${fmt(polish.timing.totalMs / before.timing.totalMs)}), goal ${fmt(r.goal, 1)}\n`,
     );
   }
   return rows;
@@ -62,9 +61,9 @@ const row = (cells) => `| ${cells.join(' | ')} |\n`;
 
 export function tightMarkdown(rows) {
   let md =
-    '\n## Tight contacts (issue #13): MR (default) without -> with the Gauss-Newton window polish\n\n' +
+    '\n## Tight contacts (issue #13): MR before -> at the defaults (Gauss-Newton polish on)\n\n' +
     'Goal: bone error at most 2 % of the scale change (0.2 % at +-10 %, 0.4 % at +-20 %) at no more than 2x the ' +
-    'time of the polish-off run (same run, one thread).\n\n' +
+    'time of the "before" run (boneErrorBar 0). Times: the solve (report totalMs), one thread.\n\n' +
     row([
       'Take',
       'Scaling',
@@ -75,23 +74,25 @@ export function tightMarkdown(rows) {
       'Border ratio',
       'ms',
       'Time ratio',
+      'Lv0 iterations',
       'Windows polished / above bar',
     ]) +
-    row(Array(10).fill('---'));
+    row(Array(11).fill('---'));
   for (const r of rows) {
-    const a = r.off,
-      b = r.on;
+    const [a, b, p] = [r.before, r.now, r.polish];
+    const three = (f, d) => `${fmt(f(a), d)} -> ${fmt(f(b), d)} (${fmt(f(p), d)})`;
     md += row([
       r.take,
       r.label,
-      `${fmt(a.metrics.boneErrorPct, 3)} -> ${fmt(b.metrics.boneErrorPct, 3)}`,
+      three((x) => x.metrics.boneErrorPct, 3),
       fmt(r.goal, 1),
-      b.metrics.boneErrorPct <= r.goal ? 'yes' : 'no',
-      `${fmt(a.fidelity.detailKept, 3)} -> ${fmt(b.fidelity.detailKept, 3)}`,
-      `${fmt(a.fidelity.borderAccelerationRatio)} -> ${fmt(b.fidelity.borderAccelerationRatio)}`,
-      `${fmt(a.timing.totalMs, 0)} -> ${fmt(b.timing.totalMs, 0)}`,
-      fmt(b.timing.totalMs / a.timing.totalMs),
-      `${b.polish.windowsPolished} / ${b.polish.windowsAboveBar} of ${b.windows.length}`,
+      `${b.metrics.boneErrorPct <= r.goal ? 'yes' : 'no'} (${p.metrics.boneErrorPct <= r.goal ? 'yes' : 'no'})`,
+      three((x) => x.fidelity.detailKept, 3),
+      three((x) => x.fidelity.borderAccelerationRatio, 2),
+      three((x) => x.timing.totalMs, 0),
+      `${fmt(b.timing.totalMs / a.timing.totalMs)} (${fmt(p.timing.totalMs / a.timing.totalMs)})`,
+      `${a.stats.lv0.length} -> ${b.stats.lv0.length}`,
+      `${p.polish.windowsPolished} / ${p.polish.windowsAboveBar} of ${p.windows.length}`,
     ]);
   }
   return md;

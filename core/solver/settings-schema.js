@@ -108,26 +108,36 @@ export const SETTINGS = [
     ui: { label: 'Lv1 iterations', max: 200, hint: 'Iterations on each window between keyframes' },
   },
   {
-    key: 'polishBoneError',
+    key: 'boneErrorBar',
     type: 'number',
-    default: 0,
+    default: 0.02,
     min: 0,
     max: 1,
     unit: 'share of the scale change',
-    cpp: 'polishBoneError',
+    cpp: 'boneErrorBar',
     help:
-      'MR: Gauss-Newton polish of the Lv1 windows whose bone error stays above this share of the largest ' +
-      'bone scale change (0.02: 0.2 % at +-10 %, the goal of issue #13; 0: off, the default: it costs 3-6x)',
+      'MR: the bone error bar, this share of the largest bone scale change (0.02: 0.2 % at +-10 %, 0.4 % at +-20 %, ' +
+      'the goal of issue #13): Lv0 chunks above it iterate on (lv0Max), windows above it are polished (polish); 0: none',
+  },
+  {
+    key: 'lv0Max',
+    type: 'int',
+    default: 20,
+    min: 0,
+    max: 1000,
+    unit: 'iterations',
+    cpp: 'lv0MaxIterations',
+    help: 'MR: Lv0 chunks whose keyframes stay above the bone error bar after lv0 iterations iterate on until below it, up to this many',
   },
   {
     key: 'polishIterations',
     type: 'int',
-    default: 2,
+    default: 0,
     min: 0,
     max: 100,
     unit: 'iterations',
     cpp: 'polishIterations',
-    help: 'MR: Gauss-Newton iterations of a polished window',
+    help: 'MR: Gauss-Newton iterations on each Lv1 window above the bone error bar (0: off, the default: it costs 3-8x)',
   },
   {
     key: 'morphFraction',

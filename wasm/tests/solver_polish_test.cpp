@@ -15,11 +15,13 @@ using namespace duet;
 
 namespace {
 
-Settings mrScaled(double polishBoneError) {
+Settings mrScaled(int polishIterations) {
   Settings st;
   st.method = Method::MR;
   st.scale = {1.3, 0.8};
-  st.polishBoneError = polishBoneError;
+  st.boneErrorBar = 0.002;
+  st.lv0MaxIterations = 0;
+  st.polishIterations = polishIterations;
   return st;
 }
 
@@ -45,7 +47,7 @@ int inputOverlaps(const SceneInput& s, const Preprocessed& pre) {
 
 TEST(Polish, WindowsAboveTheBarArePolishedAndTheBoneErrorFalls) {
   Retargeter r(fixture::twoCharacterScene(90));
-  const Settings off = mrScaled(0), on = mrScaled(0.002);
+  const Settings off = mrScaled(0), on = mrScaled(2);
   const RetargetResult a = r.run(off), b = r.run(on);
   EXPECT_EQ(a.windowsAbovePolishBar, 0);
   EXPECT_EQ(a.windowsPolished, 0);
@@ -70,7 +72,7 @@ TEST(Polish, WindowsAboveTheBarArePolishedAndTheBoneErrorFalls) {
 
 TEST(Polish, NoWindowIsPolishedAtTheInputsScale) {
   Retargeter r(fixture::twoCharacterScene(60));
-  Settings st = mrScaled(0.02);
+  Settings st = mrScaled(2);
   st.scale = {1.0, 1.0};
   const RetargetResult res = r.run(st);
   EXPECT_EQ(res.windowsAbovePolishBar, 0);
@@ -155,4 +157,23 @@ TEST(Capsules, OverlapBeyondTheInputsIsPenalised) {
   }
   EXPECT_GT(depth[0], 0.05) << "without capsules the shift is not all undone";
   EXPECT_LT(depth[1], 0.5 * depth[0]);
+}
+
+// Lv0 chunks whose keyframes stay above the bar iterate on up to lv0Max, lowering the objective
+// (on this fixture not the bone error, which the other terms pull against; on the tight embrace
+// of bench:paper --tight it falls, 0.87 -> 0.61 %); with no bar they stop at lv0.
+TEST(Polish, Lv0AboveTheBarIteratesOn) {
+  Retargeter r(fixture::twoCharacterScene(90));
+  Settings st = mrScaled(0);
+  st.lv0Iterations = 10;
+  st.lv0MaxIterations = 20;
+  const RetargetResult longer = r.run(st);
+  st.boneErrorBar = 0;
+  const RetargetResult plain = r.run(st);
+  ASSERT_EQ(plain.lv0Stats.size(), 10u);
+  ASSERT_GT(plain.lv0Stats.back().boneErrorPct, 100 * 0.002 * 0.3) << "the case must be above the bar";
+  EXPECT_GT(longer.lv0Stats.size(), 10u);
+  EXPECT_LE(longer.lv0Stats.size(), 20u);
+  ASSERT_GE(plain.lv0Stats.back().energy, 0);
+  EXPECT_LT(longer.lv0Stats.back().energy, plain.lv0Stats.back().energy);
 }

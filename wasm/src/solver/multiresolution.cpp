@@ -26,9 +26,13 @@ void mergeStats(std::vector<IterationStats>& into, const std::vector<IterationSt
     into = add;
     return;
   }
-  for (size_t i = 0; i < into.size() && i < add.size(); i++) {
+  // chunks above the bone error bar iterate longer: a stopped chunk stays at its last iteration
+  const size_t n = std::max(into.size(), add.size());
+  const IterationStats lastInto = into.back();
+  into.resize(n, lastInto);
+  for (size_t i = 0; i < n && !add.empty(); i++) {
     IterationStats& a = into[i];
-    const IterationStats& b = add[i];
+    const IterationStats& b = add[std::min(i, add.size() - 1)];
     a.boneErrorPct = (a.boneErrorPct * keysSoFar + b.boneErrorPct * addKeys) / double(keysSoFar + addKeys);
     if (a.energy >= 0 && b.energy >= 0) a.energy += b.energy;
     a.ms = std::max(a.ms, b.ms);
@@ -200,7 +204,12 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // acceleration: MR (10,5) at +-20 % on 22_07, 0.18 vs 0.42 % bone error, 2.4 vs 8.9 mm)
     SpacetimeProblem p(ctx, nodes, ref);
     CancelFn c2 = [&]() { return stop || (cancel && cancel()); };
-    auto stats = p.solve(st.lv0Iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2);
+    // keyframes above the bone error bar (tight contacts: local-global converges slowly there, and
+    // Lv1 holds every window to its keyframes) iterate on, up to lv0Max, until they are below it
+    const double bar = polishBarPct(st, targets);
+    const int iterations = bar > 0 ? std::max(st.lv0Iterations, st.lv0MaxIterations) : st.lv0Iterations;
+    auto below = [&](const IterationStats& is) { return is.iteration >= st.lv0Iterations && is.boneErrorPct <= bar; };
+    auto stats = p.solve(iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2, below);
     if (p.cancelled()) return false;
     std::lock_guard<std::mutex> lock(mutex);
     for (int i = ch.ownFirst; i <= ch.ownLast; i++)

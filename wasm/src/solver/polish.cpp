@@ -33,7 +33,7 @@ double boneErrorPctOf(const SceneInput& scene, const Targets& targets, const dou
 double polishBarPct(const Settings& st, const Targets& targets) {
   double change = 0;
   for (double s : targets.boneScale) change = std::max(change, std::abs(s - 1.0));
-  return 100.0 * st.polishBoneError * change;
+  return 100.0 * st.boneErrorBar * change;
 }
 
 bool polishWindows(const SolveContext& ctx, const Targets& targets, RetargetResult& res, const ProgressFn& progress,

@@ -3,7 +3,7 @@
 // reach the bone error Gauss-Newton reaches, while the rest of the take costs nothing more.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The bar is Settings::polishBoneError times the largest bone scale change, in percent of the
+// The bar is Settings::boneErrorBar times the largest bone scale change, in percent of the
 // bone length (0.02: 0.2 % at +-10 %, 0.4 % at +-20 %, issue #13's goal); a window's bone error
 // is the mean over its frames k0..k1 (keyframes included: Lv0 is often the limit). Red and
 // black as Lv1 (multiresolution.h): the even windows above the bar first, with their keyframes

@@ -85,6 +85,22 @@ double SpacetimeProblem::objective() const {
   return e;
 }
 
+double SpacetimeProblem::boneErrorPct() const {
+  const SceneInput& s = *state_.ctx.scene;
+  const Targets& tg = *state_.ctx.targets;
+  double err = 0;
+  int count = 0;
+  for (int b = 0; b < state_.blocks(); b++) {
+    const int t = state_.blockNode[b];
+    for (size_t i = 0; i < s.bones.size(); i++) {
+      const double len = (state_.at(t, s.bones[i].a) - state_.at(t, s.bones[i].b)).norm();
+      err += std::abs(len - tg.boneLength[i]) / tg.boneLength[i];
+      count++;
+    }
+  }
+  return count ? 100.0 * err / count : 0.0;
+}
+
 double SpacetimeProblem::safeguardEnergy() const {
   double e = objective();
   for (const NamedTerm& t : terms_)
@@ -109,10 +125,8 @@ SpacetimeProblem::LocalStepStats SpacetimeProblem::localStep(int it, double mu, 
 }
 
 std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIterations, double* out,
-                                                    const CancelFn& cancel) {
-  const SceneInput& s = *state_.ctx.scene;
+                                                    const CancelFn& cancel, const StopFn& stopWhen) {
   const Settings& st = *state_.ctx.settings;
-  const Targets& tg = *state_.ctx.targets;
   const int B = state_.blocks();
   std::vector<IterationStats> stats;
   if (B == 0) return stats;
@@ -184,19 +198,17 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
       scatterTo(next, rhs);
     }
     state_.setFreePositions(rhs);
-    double err = 0;
-    int count = 0;
-    for (int b = 0; b < B; b++) {
-      const int t = state_.blockNode[b];
-      for (size_t i = 0; i < s.bones.size(); i++) {
-        const double len = (state_.at(t, s.bones[i].a) - state_.at(t, s.bones[i].b)).norm();
-        err += std::abs(len - tg.boneLength[i]) / tg.boneLength[i];
-        count++;
-      }
-    }
     IterationStats is;
+    is.iteration = it + 1;
+    is.boneErrorPct = boneErrorPct();
+    const bool stopping = stopWhen && it + 1 < iterations && stopWhen(is);
+    if (stopping && extrapolated) {  // end on a plain update, as the last iteration does
+      scatterTo(plain, rhs);
+      state_.setFreePositions(rhs);
+      is.boneErrorPct = boneErrorPct();
+    }
     // the objective costs about a tenth of an iteration: every iteration when traced, else the last
-    if (st.traceEnergy || it + 1 == iterations) {
+    if (st.traceEnergy || it + 1 == iterations || stopping) {
       is.energy = 0;
       for (const NamedTerm& t : terms_) {
         const double e = t.term->energy(state_);
@@ -204,12 +216,11 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
         if (t.use == EnergyUse::Objective) is.energy += e;
       }
     }
-    is.iteration = it + 1;
     is.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - setUp_).count();
-    is.boneErrorPct = count ? 100.0 * err / count : 0.0;
     is.activeCollisions = local.activeCollisions;
     is.activeBalance = local.activeBalance;
     stats.push_back(is);
+    if (stopping) break;
   }
   for (int b = 0; out && b < B; b++) {
     const int t = state_.blockNode[b];

@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -71,14 +72,18 @@ class SpacetimeProblem {
   // body over the first morphIterations (0: scaled from the start). Writes the free frames to
   // out (frames * vertices * 3; null: read them from state()). Returns per-iteration statistics; stops early when
   // cancel() says so (cancelled() then reports true).
-  std::vector<IterationStats> solve(int iterations, int morphIterations, double* out,
-                                    const CancelFn& cancel = nullptr);
+  // stopWhen: asked after every iteration but the last; true ends the solve there (on a plain
+  // local-global update, not an accelerated one).
+  using StopFn = std::function<bool(const IterationStats&)>;
+  std::vector<IterationStats> solve(int iterations, int morphIterations, double* out, const CancelFn& cancel = nullptr,
+                                    const StopFn& stopWhen = nullptr);
 
   bool cancelled() const { return cancelled_; }
   // The terms, in the table's order, and the objective: what the report and the tests read.
   const std::vector<NamedTerm>& terms() const { return terms_; }
   const ProblemState& state() const { return state_; }
-  double objective() const;  // sum of the EnergyUse::Objective terms' energies
+  double objective() const;     // sum of the EnergyUse::Objective terms' energies
+  double boneErrorPct() const;  // mean relative bone length error of the free frames (percent)
 
  private:
   struct LocalStepStats {

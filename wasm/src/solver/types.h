@@ -120,7 +120,8 @@ struct Settings {
   int spIterations = settings_defaults::spIterations;
   int lv0Iterations = settings_defaults::lv0Iterations;
   int lv1Iterations = settings_defaults::lv1Iterations;
-  double polishBoneError = settings_defaults::polishBoneError;
+  double boneErrorBar = settings_defaults::boneErrorBar;
+  int lv0MaxIterations = settings_defaults::lv0MaxIterations;
   int polishIterations = settings_defaults::polishIterations;
   double morphFraction = settings_defaults::morphFraction;
   KeyframeMethod keyframeMethod = settings_defaults::keyframeMethod;
