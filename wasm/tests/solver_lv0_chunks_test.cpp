@@ -64,6 +64,9 @@ TEST(Lv0Chunks, CloseToOneProblem) {
   Retargeter r(fixture::twoCharacterScene(300));
   Settings st = chunked();
   st.threads = 2;
+  // the same iterations in every chunk and the whole (above the bone error bar, each chunk, and
+  // the whole, would iterate on until its own keyframes are below it)
+  st.boneErrorBar = 0;
   const RetargetResult parts = r.run(st);
   st.lv0Chunk = 100000;
   const RetargetResult whole = r.run(st);
