@@ -117,7 +117,7 @@ export const SETTINGS = [
     cpp: 'boneErrorBar',
     help:
       'MR: the bone error bar, this share of the largest bone scale change (0.02: 0.2 % at +-10 %, 0.4 % at +-20 %, ' +
-      'the goal of issue #13): Lv0 chunks above it iterate on (lv0Max), windows above it are polished (polish); 0: none',
+      'the goal of issue #13): Lv0 chunks above it run on to lv0Max, windows above it are polished (polishIterations); 0: none',
   },
   {
     key: 'lv0Max',
@@ -127,7 +127,7 @@ export const SETTINGS = [
     max: 1000,
     unit: 'iterations',
     cpp: 'lv0MaxIterations',
-    help: 'MR: Lv0 chunks whose keyframes stay above the bone error bar after lv0 iterations iterate on until below it, up to this many',
+    help: 'MR: Lv0 chunks whose keyframes are above the bone error bar after lv0 iterations run on to this many',
   },
   {
     key: 'polishIterations',

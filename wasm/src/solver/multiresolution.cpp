@@ -204,11 +204,13 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // acceleration: MR (10,5) at +-20 % on 22_07, 0.18 vs 0.42 % bone error, 2.4 vs 8.9 mm)
     SpacetimeProblem p(ctx, nodes, ref);
     CancelFn c2 = [&]() { return stop || (cancel && cancel()); };
-    // keyframes above the bone error bar (tight contacts: local-global converges slowly there, and
-    // Lv1 holds every window to its keyframes) iterate on, up to lv0Max, until they are below it
+    // keyframes above the bone error bar after lv0 iterations (tight contacts: local-global
+    // converges slowly there, and Lv1 holds every window to its keyframes) run on to lv0Max, in
+    // one solve (Anderson's history kept); decided once, at lv0, so inputs a hair apart (an FBX
+    // and its BVH) take the same iterations unless they straddle the bar exactly there
     const double bar = polishBarPct(st, targets);
     const int iterations = bar > 0 ? std::max(st.lv0Iterations, st.lv0MaxIterations) : st.lv0Iterations;
-    auto below = [&](const IterationStats& is) { return is.iteration >= st.lv0Iterations && is.boneErrorPct <= bar; };
+    auto below = [&](const IterationStats& is) { return is.iteration == st.lv0Iterations && is.boneErrorPct <= bar; };
     auto stats = p.solve(iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2, below);
     if (p.cancelled()) return false;
     std::lock_guard<std::mutex> lock(mutex);
