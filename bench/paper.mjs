@@ -9,7 +9,8 @@
 // clip. Prints markdown tables shaped like the paper's Tables 1-4; writes
 // build/bench/paper.{md,json}, figure3.svg and equal-time.svg. Times are the fastest of --repeat
 // runs (default 3); Gauss-Newton runs once (seconds per run). Then the fidelity tables (issue
-// #13, bench/fidelity.js); --fidelity-only runs just those.
+// #13, bench/fidelity.js); --fidelity-only runs just those; --tight only the tight-contact table
+// (bench/tight-contacts.js).
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
@@ -20,6 +21,7 @@ import { figure3Svg } from './figure3-svg.js';
 import { equalTimeSvg } from './equal-time-svg.js';
 import { pingPongInput } from './long-input.js';
 import { fidelityMarkdown, fidelityRows } from './fidelity.js';
+import { embraceCase, takeCases, tightMarkdown, tightRows } from './tight-contacts.js';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => {
@@ -29,6 +31,7 @@ const opt = (name, def) => {
 const repeat = Number(opt('repeat', 3));
 const only = opt('take', null);
 const fidelityOnly = args.includes('--fidelity-only');
+const tightOnly = args.includes('--tight');
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
 
@@ -52,6 +55,29 @@ let md =
   `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs in one process (ms; after the first run the factorisations are reused, as after a slider change).\n` +
   'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
   "Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper's iteration, full steps) or no AA (plain local-global).\n";
+
+if (tightOnly) {
+  // --tight [--take T] [--bar X] [--lv0-max N]: only the tight-contact table (settings to tune)
+  const tuned = {};
+  if (opt('bar', null) !== null) tuned.boneErrorBar = Number(opt('bar'));
+  if (opt('lv0-max', null) !== null) tuned.lv0Max = Number(opt('lv0-max'));
+  const cases = [];
+  for (const [A, B] of cmuTakes()) {
+    const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
+    if (only && !take.includes(only)) continue;
+    cases.push(...takeCases(take, encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }))));
+  }
+  if (!only || 'synthetic embrace'.includes(only)) cases.push(embraceCase());
+  const rows = await tightRows(cases, repeat, tuned);
+  const table =
+    `Settings over the defaults: ${JSON.stringify(tuned)}; times: fastest of ${repeat}.\n` + tightMarkdown(rows);
+  fs.writeFileSync(path.join(outDir, 'tight.md'), table);
+  const brief = (x) => ({ metrics: x.metrics, fidelity: x.fidelity, timing: x.timing, polish: x.polish });
+  const json = rows.map((r) => ({ ...r, before: brief(r.before), now: brief(r.now), polish: brief(r.polish) }));
+  fs.writeFileSync(path.join(outDir, 'tight.json'), JSON.stringify(json, null, 1));
+  console.log(table);
+  process.exit(0);
+}
 
 for (const [A, B] of cmuTakes()) {
   const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;

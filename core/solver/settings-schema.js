@@ -108,6 +108,38 @@ export const SETTINGS = [
     ui: { label: 'Lv1 iterations', max: 200, hint: 'Iterations on each window between keyframes' },
   },
   {
+    key: 'boneErrorBar',
+    type: 'number',
+    default: 0.02,
+    min: 0,
+    max: 1,
+    unit: 'share of the scale change',
+    cpp: 'boneErrorBar',
+    help:
+      'MR: the bone error bar, this share of the largest bone scale change (0.02: 0.2 % at +-10 %, 0.4 % at +-20 %, ' +
+      'the goal of issue #13): Lv0 chunks above it run on to lv0Max, windows above it are polished (polishIterations); 0: none',
+  },
+  {
+    key: 'lv0Max',
+    type: 'int',
+    default: 20,
+    min: 0,
+    max: 1000,
+    unit: 'iterations',
+    cpp: 'lv0MaxIterations',
+    help: 'MR: Lv0 chunks whose keyframes are above the bone error bar after lv0 iterations run on to this many',
+  },
+  {
+    key: 'polishIterations',
+    type: 'int',
+    default: 0,
+    min: 0,
+    max: 100,
+    unit: 'iterations',
+    cpp: 'polishIterations',
+    help: 'MR: Gauss-Newton iterations on each Lv1 window above the bone error bar (0: off, the default: it costs 3-8x)',
+  },
+  {
     key: 'morphFraction',
     type: 'number',
     default: 0,

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "solver/lv0_chunks.h"
+#include "solver/polish.h"
 #include "solver/spacetime_problem.h"
 
 namespace duet {
@@ -25,9 +26,13 @@ void mergeStats(std::vector<IterationStats>& into, const std::vector<IterationSt
     into = add;
     return;
   }
-  for (size_t i = 0; i < into.size() && i < add.size(); i++) {
+  // chunks above the bone error bar iterate longer: a stopped chunk stays at its last iteration
+  const size_t n = std::max(into.size(), add.size());
+  const IterationStats lastInto = into.back();
+  into.resize(n, lastInto);
+  for (size_t i = 0; i < n && !add.empty(); i++) {
     IterationStats& a = into[i];
-    const IterationStats& b = add[i];
+    const IterationStats& b = add[std::min(i, add.size() - 1)];
     a.boneErrorPct = (a.boneErrorPct * keysSoFar + b.boneErrorPct * addKeys) / double(keysSoFar + addKeys);
     if (a.energy >= 0 && b.energy >= 0) a.energy += b.energy;
     a.ms = std::max(a.ms, b.ms);
@@ -199,7 +204,14 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // acceleration: MR (10,5) at +-20 % on 22_07, 0.18 vs 0.42 % bone error, 2.4 vs 8.9 mm)
     SpacetimeProblem p(ctx, nodes, ref);
     CancelFn c2 = [&]() { return stop || (cancel && cancel()); };
-    auto stats = p.solve(st.lv0Iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2);
+    // keyframes above the bone error bar after lv0 iterations (tight contacts: local-global
+    // converges slowly there, and Lv1 holds every window to its keyframes) run on to lv0Max, in
+    // one solve (Anderson's history kept); decided once, at lv0, so inputs a hair apart (an FBX
+    // and its BVH) take the same iterations unless they straddle the bar exactly there
+    const double bar = polishBarPct(st, targets);
+    const int iterations = bar > 0 ? std::max(st.lv0Iterations, st.lv0MaxIterations) : st.lv0Iterations;
+    auto below = [&](const IterationStats& is) { return is.iteration == st.lv0Iterations && is.boneErrorPct <= bar; };
+    auto stats = p.solve(iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2, below);
     if (p.cancelled()) return false;
     std::lock_guard<std::mutex> lock(mutex);
     for (int i = ch.ownFirst; i <= ch.ownLast; i++)
@@ -279,6 +291,8 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
   res.cancelled = stop && (windowsDone < W || chunksDone < C);
   if (chunksDone < C) res.lv0Ms = msSince(tLv0);
   res.lv1Ms = lv1Started ? msSince(tLv1) : 0;
+  // the Gauss-Newton polish of windows still above the bone error bar (polish.h)
+  if (!res.cancelled && !polishWindows(ctx, targets, res, progress, cancel, control)) res.cancelled = true;
 }
 
 }  // namespace duet
