@@ -3,7 +3,8 @@
 // three's FBXLoader is prepared exactly as the capture and rig readers prepare it (fbx.js
 // loadWithThree); the world is turned into Y up and metres as the capture reader turns it
 // (axisMatrix, UnitScaleFactor), so a prop and a clip from the same file line up.
-import { axisMatrix, bindTracks, loadWithThree, toU8 } from './fbx.js';
+import { axisMatrix, bindTracks } from './fbx.js';
+import { loadWithThree, toU8 } from './fbx-loader.js';
 import { readFBXHeader } from './fbx-header.js';
 import { takeSpan } from './fbx-take.js';
 import { FormatError } from './errors.js';
