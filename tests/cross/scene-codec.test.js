@@ -84,10 +84,10 @@ test('the C++ codec decodes and re-encodes the JS bytes unchanged', async () => 
   assert.throws(() => readScene(bytes.subarray(0, bytes.length - 1)), /ends early/);
 });
 
-// The optional sections (SCENE_SECTIONS): a rig's rigid shapes (RSHP) and two props (PROP) on the
-// same scene. A field added, dropped or moved on one side only (the JS encoder, the layout, the
+// The optional sections (SCENE_SECTIONS): a rig's rigid shapes (RSHP), two props (PROP, one with a
+// hull) and the capture's own capsule radii (CRAD) on the same scene. A field added, dropped or moved on one side only (the JS encoder, the layout, the
 // C++ decoder or encoder) fails here: the bytes differ or the layout reads other values.
-test('the optional sections RSHP and PROP: the layout reads what both codecs write', async () => {
+test('the optional sections RSHP, PROP and CRAD: the layout reads what both codecs write', async () => {
   assert.ok(fs.existsSync(NATIVE_ENGINE), `${NATIVE_ENGINE} is built (node scripts/build.mjs)`);
   const input = await smallInput();
   const V = input.vertices;
@@ -105,12 +105,13 @@ test('the optional sections RSHP and PROP: the layout reads what both codecs wri
   const pts = (from) => Array.from({ length: 8 }, (_, i) => from + i);
   input.props = [
     { character: 2, fixed: true, scaleWith: -1, points: pts(10) },
-    { character: 3, fixed: false, scaleWith: 1, points: pts(V - 8) },
+    { character: 3, fixed: false, scaleWith: 1, points: pts(V - 8), hull: [1, 0, 0, 0.75, 0, -1, 0.5, 0.25] },
   ];
+  input.bones = input.bones.map((b, i) => ({ ...b, captureRadius: i === 1 ? b.radius * 0.5 : b.radius }));
   const bytes = encodeSolverInput(input);
   const s = readScene(bytes);
   const tags = SCENE_SECTIONS.map((x) => x.tag);
-  assert.deepEqual(tags, ['RSHP', 'PROP'], 'the sections the engine knows');
+  assert.deepEqual(tags, ['RSHP', 'PROP', 'CRAD'], 'the sections the engine knows');
   assert.equal(s.shapeClusters.clusterCount, 2);
   s.shapeClusters.clusters.forEach((c, k) => {
     const want = input.shapeClusters[k];
@@ -128,7 +129,13 @@ test('the optional sections RSHP and PROP: the layout reads what both codecs wri
       [want.character, want.fixed ? 1 : 0, want.scaleWith, 8],
     );
     assert.deepEqual(Array.from(p.points), want.points);
+    assert.deepEqual(Array.from(p.planes), want.hull ?? []);
   });
+  assert.equal(s.captureRadii.boneCount, input.bones.length);
+  assert.deepEqual(
+    Array.from(s.captureRadii.radii),
+    input.bones.map((b) => b.captureRadius),
+  );
   const r = cppRoundTrip(bytes);
   assert.equal(r.status, 0, r.stderr);
   assert.ok(Buffer.from(r.bytes).equals(Buffer.from(bytes)), 'C++ encodeScene(decodeScene(js)) == js, sections too');
