@@ -23,9 +23,9 @@ const weights = Object.fromEntries(
     .map((kv) => kv.split('='))
     .map(([k, v]) => [k, Number(v)]),
 );
-// w.balance tuned on the lean case alone (the smallest weight that holds it within the measure's
-// 1 mm on every frame: 20; the paper's 5 leaves 2 mm), reported on every 6.4 case
-const BALANCE_TUNED = { balance: 20 };
+// w.balance's default (20, settings-schema.js) was tuned on the lean case alone (the smallest weight
+// that holds it within the measure's 1 mm on every frame); the paper's 5, which leaves 2 mm, beside it
+const BALANCE_PAPER = { balance: 5 };
 const only = args.includes('--case') ? args[args.indexOf('--case') + 1].split(',') : PROP_SCENES;
 
 export async function solveProps(name, scale, { props = true, balance = false, extra = {}, scales = null } = {}) {
@@ -76,9 +76,9 @@ if (import.meta.url === `file://${process.argv[1]}`) {
       ['carry', [1.1, 1.1], {}],
       ['carry', [1.1, 1], {}],
       ['lean', [1.1, 1.1], {}],
-      ['lean', [1.1, 1.1], BALANCE_TUNED],
+      ['lean', [1.1, 1.1], BALANCE_PAPER],
       ['sit', [1.1], {}],
-      ['sit', [1.1], BALANCE_TUNED],
+      ['sit', [1.1], BALANCE_PAPER],
     ])
       for (const props of [true, false])
         for (const balance of [false, true]) {

@@ -304,11 +304,13 @@ export const SETTINGS = [
   ),
   weight('bone', 4, 'Bone length', 'bone lengths (paper: 4)', 'holds the bones at their scaled lengths'),
   weight('collision', 5, 'Collision', 'capsule interpenetration (paper: 5)', "pushes the bodies' capsules apart"),
+  // 5 (the paper's) -> 20, used only with Balance on: at 5 the lean carry at 1.1 x stays over its support
+  // polygon on 91.7 % of frames, at 20 on all (tuned on that scene; the sit, judged only, 87.8 -> 90.6 %)
   weight(
     'balance',
-    5,
+    20,
     'Balance',
-    'centre of gravity over the support polygon (paper: 5)',
+    'centre of gravity over the support polygon, with Balance on (paper: 5)',
     'keeps each centre of gravity over the feet (with Balance on)',
   ),
   weight(

@@ -158,14 +158,14 @@ test('an FBX prop (the Blender-made crate) joins a retarget; an FBX with no mesh
 
 // The paper's section 6.4 on the lean (the carry with the hips pushed back to the heels): at 10 %
 // larger, balance off, the load pulls each centre of gravity off the support polygon; balance on, at
-// the weight bench:props tuned on this case (20), it stays over it on every frame, with the load and
+// its default weight (20, tuned on this case by bench:props), it stays over it on every frame, with the load and
 // without it (without the load the solve already keeps it there: the load is what strains it).
 test('lean at 1.1 with the load: off balance without the term, balanced on every frame with it', () => {
   const off = retarget('lean', 1.1).report.balance;
   assert.equal(off.input.supportedShare, 1, 'the input is balanced on every frame');
   assert.ok(off.result.supportedShare < 0.95, `balance off: ${off.result.supportedShare} supported`);
   assert.ok(off.result.worstMm > 5, `balance off: worst ${off.result.worstMm} mm`);
-  const on = retarget('lean', 1.1, ['--balance', '--weight', 'balance=20']).report.balance;
+  const on = retarget('lean', 1.1, ['--balance']).report.balance;
   assert.equal(
     on.result.supportedShare,
     1,
@@ -176,7 +176,7 @@ test('lean at 1.1 with the load: off balance without the term, balanced on every
 test('lean at 1.1 without the load: balanced on every frame with the term', (t) => {
   const off = retarget('lean', 1.1, [], { props: false }).report.balance;
   t.diagnostic(`balance off: ${off.result.supportedShare} supported, worst ${off.result.worstMm} mm`);
-  const on = retarget('lean', 1.1, ['--balance', '--weight', 'balance=20'], { props: false }).report.balance;
+  const on = retarget('lean', 1.1, ['--balance'], { props: false }).report.balance;
   assert.equal(
     on.result.supportedShare,
     1,
