@@ -15,20 +15,13 @@ import { saveArtifact } from './helpers/artifacts.js';
 import { cmuDir } from '../data-dir.js';
 import { DEMO_CREDIT } from '../../core/demo/demo-defaults.js';
 import { DEFAULT_SETTINGS } from '../../core/editor/document.js';
+import { waitSolved } from './helpers/editor.js';
 
 const AXE = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 let server, browser, page, errors;
 const appData = async () => page.locator('.app').evaluate((e) => ({ ...e.dataset }));
 
-async function solved(timeout = 150_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (timeout = 150_000) => waitSolved(page, timeout);
 async function openDemo() {
   await page.getByRole('button', { name: 'Demo scene' }).click();
   await page.getByRole('slider', { name: 'Lead scale', exact: true }).waitFor({ timeout: 60_000 });

@@ -11,6 +11,7 @@ import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { DEMO_PAIR, DEMO_SCALES } from '../../core/demo/demo-defaults.js';
 import { exportName, sceneStem } from '../../web/src/app/download.js';
+import { waitSolved } from './helpers/editor.js';
 
 let server, browser, page;
 const slider = (name) => page.getByRole('slider', { name, exact: true });
@@ -21,15 +22,7 @@ const solves = async () => Number(await page.locator('.app').getAttribute('data-
 const lastFrame = async () => Number((await page.getByTestId('frame-readout').innerText()).match(/\/\s*(\d+)/)[1]);
 const metric = async (key, col) => Number(await page.locator(`tr[data-metric="${key}"] td`).nth(col).innerText());
 
-async function solved(timeout = 120_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (timeout = 120_000) => waitSolved(page, timeout);
 
 before(async () => {
   server = await startServer();

@@ -17,10 +17,10 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { startServer, REPO_ROOT } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { DEMO_PAIR, DEMO_SCALES } from '../../core/demo/demo-defaults.js';
-import { parseBVH } from '../../core/formats/bvh.js';
 import { makeScene } from '../../core/scene/scene.js';
 import { buildSolverInput } from '../../core/solver/solver-input.js';
 import { exportJointTracks, exportTimes } from '../../core/solver/export-frames.js';
+import { demoCharacters, waitSolved } from './helpers/editor.js';
 
 const TOLERANCE_M = 0.001;
 let server, browser, page, glbFile, scene, tracks, frames, errors;
@@ -48,22 +48,11 @@ before(async () => {
   browser = await launchBrowser();
   ({ page, errors } = await openPage(browser, `${server.url}/`, { viewport: { width: 1366, height: 768 } }));
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
-  const manifest = await (await fetch(`${server.url}/demo/scene.json`)).json();
-  const characters = await Promise.all(
-    manifest.files.map(async (f, i) =>
-      parseBVH(await (await fetch(`${server.url}/demo/${f}`)).text(), { file: f, name: manifest.characters[i] }),
-    ),
-  );
+  const characters = await demoCharacters(server.url);
   scene = makeScene(characters);
   const input = buildSolverInput(scene, { fps: 30 });
   await page.locator(`[data-testid="measures"][data-scale="${DEMO_SCALES.join(',')}"]`).waitFor({ timeout: 150_000 });
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout: 150_000 },
-  );
+  await waitSolved(page, 150_000);
   const shown = await page.evaluate(() => window.duetView.track());
   assert.equal(shown.positions.length, input.positions.length);
   const times = exportTimes(scene, input);

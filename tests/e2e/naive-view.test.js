@@ -10,11 +10,11 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { DEMO_SCALES } from '../../core/demo/demo-defaults.js';
-import { parseBVH } from '../../core/formats/bvh.js';
 import { makeScene } from '../../core/scene/scene.js';
 import { buildSolverInput } from '../../core/solver/solver-input.js';
 import { naiveRetarget } from '../../core/solver/naive-retarget.js';
 import { contactErrorMm, penetrationMaxMm } from '../../core/rig/measures.js';
+import { demoCharacters, waitSolved } from './helpers/editor.js';
 
 let server, browser, page, input;
 const metric = async (key, col) => Number(await page.locator(`tr[data-metric="${key}"] td`).nth(col).innerText());
@@ -26,21 +26,10 @@ before(async () => {
   ({ page } = await openPage(browser, `${server.url}/`, { viewport: { width: 1366, height: 768 } }));
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
   // the demo as the page reads it (demo-scene.js: parseBVH each file, one scene, 30 fps solver frames)
-  const manifest = await (await fetch(`${server.url}/demo/scene.json`)).json();
-  const characters = await Promise.all(
-    manifest.files.map(async (f, i) =>
-      parseBVH(await (await fetch(`${server.url}/demo/${f}`)).text(), { file: f, name: manifest.characters[i] }),
-    ),
-  );
+  const characters = await demoCharacters(server.url);
   input = buildSolverInput(makeScene(characters), { fps: 30 });
   await page.locator(`[data-testid="measures"][data-scale="${DEMO_SCALES.join(',')}"]`).waitFor({ timeout: 150_000 });
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout: 150_000 },
-  );
+  await waitSolved(page, 150_000);
 });
 
 after(async () => {

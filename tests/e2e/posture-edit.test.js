@@ -10,6 +10,7 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { parseBVH } from '../../core/formats/bvh.js';
+import { waitSolved } from './helpers/editor.js';
 
 let server, browser, page, joints, errors;
 const FRAME = 60;
@@ -19,15 +20,7 @@ const project = (c, j) => page.evaluate(([c, j]) => window.duetView.projectJoint
 const position = (c, j) => page.evaluate(([c, j]) => window.duetView.jointPosition(c, j), [c, j]);
 const dist = (a, b) => Math.hypot(...a.map((v, k) => v - b[k]));
 
-async function solved(timeout = 150_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (timeout = 150_000) => waitSolved(page, timeout);
 
 before(async () => {
   server = await startServer();

@@ -9,6 +9,7 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { boxFile } from './helpers/prop-box.js';
+import { waitSolved } from './helpers/editor.js';
 
 // The drawn matrix is fitted from the stored float32 positions on both pages; the first page's
 // own track is float32 too, so the fits agree to rounding (1e-5 m is far below anything drawn).
@@ -19,15 +20,7 @@ const first = {};
 const shared = {};
 
 const solvesOf = (page) => page.locator('.app').evaluate((e) => Number(e.dataset.solves));
-async function solved(page, timeout = 150_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (page, timeout = 150_000) => waitSolved(page, timeout);
 async function drawnAt(page, frame) {
   await page.getByRole('slider', { name: 'Timeline' }).fill(String(frame));
   await page.locator(`.viewport[data-frame="${frame}"]`).waitFor({ timeout: 5000 });

@@ -15,6 +15,7 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
+import { waitSolved } from './helpers/editor.js';
 
 // Positions are stored as float32: a value of order 1 m carries about 6e-8 m of rounding, and a
 // re-solve in float64 stored again as float32 may land one or two ulps away; 1e-5 m absolute is
@@ -30,15 +31,7 @@ const [nameA, nameB] = take.map((f) => path.basename(f, '.bvh'));
 const slider = (page, name) => page.getByRole('slider', { name, exact: true });
 const appData = (page) => page.locator('.app').evaluate((e) => ({ ...e.dataset }));
 const track = (page) => page.evaluate(() => window.duetView.track());
-async function solved(page, timeout = 150_000) {
-  await page.waitForFunction(
-    () =>
-      document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-      document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-    null,
-    { timeout, polling: 50 },
-  );
-}
+const solved = (page, timeout = 150_000) => waitSolved(page, timeout);
 /** Every number of the measures table, by row: { metric: [result, naive] } (the text shown). */
 const measures = (page) =>
   page

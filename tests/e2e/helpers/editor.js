@@ -4,6 +4,7 @@ import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { startServer } from './server.js';
 import { launchBrowser, openPage } from './browser.js';
 import { createPixelProbe } from './pixels.js';
+import { parseBVH } from '../../../core/formats/bvh.js';
 
 /** -> { server, browser, probe (null unless `pixels`), page, errors, close() } */
 export async function openEditor({ pixels = false, url = '/' } = {}) {
@@ -57,3 +58,13 @@ export const parseGLB = (buf) =>
     const ab = buf.buffer.slice(buf.byteOffset, buf.byteOffset + buf.byteLength);
     new GLTFLoader().parse(ab, '', resolve, reject);
   });
+
+/** The demo's characters as the page reads them (demo-scene.js: its manifest, then parseBVH each file). */
+export async function demoCharacters(serverUrl) {
+  const manifest = await (await fetch(`${serverUrl}/demo/scene.json`)).json();
+  return Promise.all(
+    manifest.files.map(async (f, i) =>
+      parseBVH(await (await fetch(`${serverUrl}/demo/${f}`)).text(), { file: f, name: manifest.characters[i] }),
+    ),
+  );
+}
