@@ -304,8 +304,7 @@ export const SETTINGS = [
   ),
   weight('bone', 4, 'Bone length', 'bone lengths (paper: 4)', 'holds the bones at their scaled lengths'),
   weight('collision', 5, 'Collision', 'capsule interpenetration (paper: 5)', "pushes the bodies' capsules apart"),
-  // 5 (the paper's) -> 20, used only with Balance on: at 5 the lean carry at 1.1 x stays over its support
-  // polygon on 91.7 % of frames, at 20 on all (tuned on that scene; the sit, judged only, 87.8 -> 90.6 %)
+  // 5 (paper) -> 20, only with Balance on: the lean carry at 1.1 x supported on 92.5 -> 100 % of frames (bench:props)
   weight(
     'balance',
     20,
