@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
-import { chromium } from 'playwright-core';
+import { launchBrowser } from '../tests/e2e/helpers/browser.js';
 import { repoRoot } from '../tests/data-dir.js';
 import { encodeSolverInput } from '../core/solver/solver-input.js';
 
@@ -42,17 +42,7 @@ export async function withSolverPage(input, pageJs, fn) {
     send(TYPES[path.extname(file)] || 'application/octet-stream', fs.readFileSync(file));
   });
   await new Promise((r) => server.listen(0, '127.0.0.1', r));
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
+  const browser = await launchBrowser();
   try {
     const page = await browser.newPage();
     await page.goto(`http://127.0.0.1:${server.address().port}/`);
