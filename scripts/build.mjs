@@ -197,7 +197,9 @@ const ENGINE_INPUTS = [
   'wasm/src',
   'wasm/tools',
   'core/solver/settings-schema.js',
+  'core/solver/settings-weights.js',
   'core/solver/engine-codes.js',
+  'core/solver/scene-codec.js',
   'scripts/gen-engine-headers.mjs',
 ];
 

@@ -44,6 +44,7 @@ add_custom_command(
          "${DUET_GENERATED}/scene_layout.h"
   COMMAND "${DUET_NODE}" "${DUET_SCHEMA_GEN}" "${DUET_GENERATED}"
   DEPENDS "${DUET_SCHEMA_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-schema.js"
+          "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-weights.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/engine-codes.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/scene-codec.js"
   COMMENT "settings schema -> ${DUET_GENERATED}"
