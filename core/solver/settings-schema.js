@@ -118,6 +118,18 @@ export const SETTINGS = [
     help: 'MR: Lv0 chunks whose keyframes are above the bone error bar after lv0 iterations run on to this many',
   },
   {
+    key: 'boneWeightAboveBar',
+    type: 'number',
+    default: 2,
+    min: 1,
+    max: 100,
+    unit: 'factor',
+    cpp: 'boneWeightAboveBar',
+    help:
+      'MR: an Lv0 chunk above the bone error bar after lv0 iterations runs on to lv0Max with the bone weight times ' +
+      'this, and so do the Lv1 windows between its keyframes (tight contacts; 1: the same weight)',
+  },
+  {
     key: 'polishIterations',
     type: 'int',
     default: 0,

@@ -129,6 +129,7 @@ struct Settings {
   int lv1Iterations = settings_defaults::lv1Iterations;
   double boneErrorBar = settings_defaults::boneErrorBar;
   int lv0MaxIterations = settings_defaults::lv0MaxIterations;
+  double boneWeightAboveBar = settings_defaults::boneWeightAboveBar;
   int polishIterations = settings_defaults::polishIterations;
   double morphFraction = settings_defaults::morphFraction;
   KeyframeMethod keyframeMethod = settings_defaults::keyframeMethod;
