@@ -110,7 +110,9 @@ export const SETTINGS = [
   {
     key: 'lv0Max',
     type: 'int',
-    default: 20,
+    // 20 -> 30 with boneWeightAboveBar: room for a third stage (x8), which the embrace at 0.8 / 1 and
+    // 1.2 / 0.85 needs; a chunk below the bar stops at lv0 (every CMU take), at 1.2 / 1 at 20 (BENCHMARKS.md)
+    default: 30,
     min: 0,
     max: 1000,
     unit: 'iterations',
@@ -126,8 +128,9 @@ export const SETTINGS = [
     unit: 'factor',
     cpp: 'boneWeightAboveBar',
     help:
-      'MR: an Lv0 chunk above the bone error bar after lv0 iterations runs on to lv0Max with the bone weight times ' +
-      'this, and so do the Lv1 windows between its keyframes (tight contacts; 1: the same weight)',
+      'MR: an Lv0 chunk above the bone error bar after lv0 iterations runs on in stages of 5 iterations up to lv0Max, ' +
+      'each with the bone weight times this once more, until below the bar; its Lv1 windows take its last weight ' +
+      '(tight contacts; 1: the same weight throughout)',
   },
   {
     key: 'polishIterations',

@@ -167,6 +167,7 @@ TEST(Polish, Lv0AboveTheBarIteratesOn) {
   Settings st = mrScaled(0);
   st.lv0Iterations = 10;
   st.lv0MaxIterations = 20;
+  st.boneWeightAboveBar = 1;  // the same objective throughout (the staged weights: the next test)
   const RetargetResult longer = r.run(st);
   st.boneErrorBar = 0;
   const RetargetResult plain = r.run(st);
@@ -176,4 +177,34 @@ TEST(Polish, Lv0AboveTheBarIteratesOn) {
   EXPECT_LE(longer.lv0Stats.size(), 20u);
   ASSERT_GE(plain.lv0Stats.back().energy, 0);
   EXPECT_LT(longer.lv0Stats.back().energy, plain.lv0Stats.back().energy);
+}
+
+// With boneWeightAboveBar the chunk runs on in stages of a heavier bone weight (the penalty
+// method's continuation) and its windows take the last one: the bone error of the whole result
+// falls below what the same iterations of the settings' objective leave, and is below what the
+// plain solve leaves. A case below the bar after lv0 iterations is solved exactly as without it.
+TEST(Polish, Lv0AboveTheBarRunsOnWithHeavierBones) {
+  Retargeter r(fixture::twoCharacterScene(90));
+  Settings st = mrScaled(0);
+  st.lv0Iterations = 10;
+  st.lv0MaxIterations = 20;
+  st.boneWeightAboveBar = 2;
+  const RetargetResult staged = r.run(st);
+  st.boneWeightAboveBar = 1;
+  const RetargetResult same = r.run(st);
+  st.boneErrorBar = 0;
+  const RetargetResult plain = r.run(st);
+  const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
+  auto whole = [&](const RetargetResult& x) { return boneErrorPctOf(r.scene(), tg, x.positions.data(), 0, 89); };
+  EXPECT_GT(staged.lv0Stats.size(), 10u);
+  EXPECT_LE(staged.lv0Stats.size(), 20u);
+  EXPECT_LT(whole(staged), 0.9 * whole(same));
+  EXPECT_LT(whole(staged), 0.9 * whole(plain));
+
+  st.boneErrorBar = 1;  // a bar of 30 %: every chunk is below it
+  const RetargetResult belowOne = r.run(st);
+  st.boneWeightAboveBar = 2;
+  const RetargetResult belowTwo = r.run(st);
+  EXPECT_EQ(belowTwo.lv0Stats.size(), 10u);
+  EXPECT_EQ(belowOne.positions, belowTwo.positions);
 }

@@ -115,12 +115,20 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
       std::copy(out + size_t(k0) * frameSize, out + size_t(k1 + 1) * frameSize, control->live + k0 * frameSize);
   };
 
-  // tight contacts: the objective of the keyframes above the bone error bar after lv0 iterations
-  Settings heavySettings = st;
-  heavySettings.weights.bone *= st.boneWeightAboveBar;
-  SolveContext heavyCtx = ctx;
-  heavyCtx.settings = &heavySettings;
-  std::vector<char> heavyKey(K, 0);  // written under the lock before any window reads it
+  // tight contacts, the penalty method's continuation: a chunk above the bone error bar after
+  // lv0 iterations runs on in stages of kBoneStage iterations, each with the bone weight times
+  // boneWeightAboveBar once more, until it is below the bar or at lv0Max; level k is the
+  // objective of stage k (0: the settings'), and a window takes the higher of its keys' levels
+  constexpr int kBoneStage = 5;
+  const int levels =
+      1 + (st.boneWeightAboveBar > 1 ? std::max(0, st.lv0MaxIterations - st.lv0Iterations) : 0) / kBoneStage;
+  std::vector<Settings> levelSettings(levels, st);
+  std::vector<SolveContext> levelCtx(levels, ctx);
+  for (int k = 0; k < levels; k++) {
+    levelSettings[k].weights.bone *= std::pow(st.boneWeightAboveBar, k);
+    levelCtx[k].settings = &levelSettings[k];
+  }
+  std::vector<int> keyLevel(K, 0);  // written under the lock before any window reads it
 
   std::mutex mutex;
   std::condition_variable wake;
@@ -217,31 +225,33 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // one solve (Anderson's history kept); decided once, at lv0, so inputs a hair apart (an FBX
     // and its BVH) take the same iterations unless they straddle the bar exactly there
     const double bar = polishBarPct(st, targets);
-    const bool reweigh = st.boneWeightAboveBar > 1;  // else: the same problem runs on (Anderson's history kept)
-    const int iterations = bar > 0 && !reweigh ? std::max(st.lv0Iterations, st.lv0MaxIterations) : st.lv0Iterations;
+    // with boneWeightAboveBar 1 the same problem runs on (Anderson's history kept)
+    const int iterations = bar > 0 && levels == 1 ? std::max(st.lv0Iterations, st.lv0MaxIterations) : st.lv0Iterations;
     auto below = [&](const IterationStats& is) { return is.iteration == st.lv0Iterations && is.boneErrorPct <= bar; };
     auto stats = p.solve(iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2, below);
     if (p.cancelled()) return false;
     // local-global's fixed point itself is above the bar there (the contacts pull the bones:
     // BENCHMARKS.md, "Tight contacts, second part"), so more iterations of the same objective
-    // cannot reach it: the chunk runs on from its result with the heavier bone weight
-    std::unique_ptr<SpacetimeProblem> heavy;
-    if (reweigh && bar > 0 && st.lv0MaxIterations > st.lv0Iterations && p.boneErrorPct() > bar) {
+    // cannot reach it: each stage starts from the last one's result with a heavier bone weight
+    std::unique_ptr<SpacetimeProblem> staged;
+    int level = 0;
+    while (bar > 0 && level + 1 < levels && (staged ? staged->boneErrorPct() : p.boneErrorPct()) > bar) {
       std::vector<double> start(scene.positions);
+      const ProblemState& from = staged ? staged->state() : p.state();
       for (int i = ch.first; i <= ch.last; i++)
-        std::copy_n(p.state().pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i]) * frameSize);
-      heavy = std::make_unique<SpacetimeProblem>(heavyCtx, nodes, start.data());
-      for (IterationStats is : heavy->solve(st.lv0MaxIterations - st.lv0Iterations, 0, nullptr, c2)) {
-        is.iteration += st.lv0Iterations;
-        is.ms += stats.back().ms;
+        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i]) * frameSize);
+      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data());
+      const IterationStats last = stats.back();
+      for (IterationStats is : staged->solve(kBoneStage, 0, nullptr, c2)) {
+        is.iteration += last.iteration;
+        is.ms += last.ms;
         stats.push_back(is);
       }
-      if (heavy->cancelled()) return false;
+      if (staged->cancelled()) return false;
     }
-    const ProblemState& solvedState = heavy ? heavy->state() : p.state();
+    const ProblemState& solvedState = staged ? staged->state() : p.state();
     std::lock_guard<std::mutex> lock(mutex);
-    if (heavy)
-      for (int i = ch.ownFirst; i <= ch.ownLast; i++) heavyKey[i] = 1;
+    for (int i = ch.ownFirst; i <= ch.ownLast; i++) keyLevel[i] = level;
     for (int i = ch.ownFirst; i <= ch.ownLast; i++)
       std::copy_n(solvedState.pos(i - ch.first, 0), frameSize, res.preview.begin() + size_t(keys[i]) * frameSize);
     mergeStats(res.lv0Stats, stats, ch.ownLast - ch.ownFirst + 1, keysMerged);
@@ -266,9 +276,9 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     if (k1 + 1 < scene.frames) nodes.push_back({k1 + 1, false});
     // free frames start from the preview (final: segmentsReady; no other window writes them);
     // context frames are the preview's for an even window, its solved neighbours' for an odd one
-    // between keyframes of a chunk that ran on with the heavier bone weight: the same objective
+    // between keyframes of a chunk that ran on with heavier bone weights: its last objective
     const int i = windowKey[w];
-    SpacetimeProblem p(heavyKey[i] || heavyKey[i + 1] ? heavyCtx : ctx, nodes, res.positions.data());
+    SpacetimeProblem p(levelCtx[std::max(keyLevel[i], keyLevel[i + 1])], nodes, res.positions.data());
     CancelFn c2 = [&]() { return stop || (cancel && cancel()); };
     auto stats = p.solve(st.lv1Iterations, 0, res.positions.data(), c2);
     if (p.cancelled()) return false;
