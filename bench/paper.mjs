@@ -21,7 +21,7 @@ import { figure3Svg } from './figure3-svg.js';
 import { equalTimeSvg } from './equal-time-svg.js';
 import { pingPongInput } from './long-input.js';
 import { fidelityMarkdown, fidelityRows } from './fidelity.js';
-import { embraceCase, takeCases, tightMarkdown, tightRows } from './tight-contacts.js';
+import { embraceCases, takeCases, tightMarkdown, tightRows } from './tight-contacts.js';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => {
@@ -67,13 +67,13 @@ if (tightOnly) {
     if (only && !take.includes(only)) continue;
     cases.push(...takeCases(take, encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }))));
   }
-  if (!only || 'synthetic embrace'.includes(only)) cases.push(embraceCase());
+  if (!only || 'synthetic embrace'.includes(only)) cases.push(...embraceCases());
   const rows = await tightRows(cases, repeat, tuned);
   const table =
     `Settings over the defaults: ${JSON.stringify(tuned)}; times: fastest of ${repeat}.\n` + tightMarkdown(rows);
   fs.writeFileSync(path.join(outDir, 'tight.md'), table);
   const brief = (x) => ({ metrics: x.metrics, fidelity: x.fidelity, timing: x.timing, polish: x.polish });
-  const json = rows.map((r) => ({ ...r, before: brief(r.before), now: brief(r.now), polish: brief(r.polish) }));
+  const json = rows.map((r) => ({ ...r, before: brief(r.before), now: brief(r.now), first: brief(r.first) }));
   fs.writeFileSync(path.join(outDir, 'tight.json'), JSON.stringify(json, null, 1));
   console.log(table);
   process.exit(0);
