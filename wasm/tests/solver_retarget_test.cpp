@@ -27,7 +27,8 @@ TEST(Retarget, BoneErrorFallsWithIterationsAndEndsSmall) {
     Settings st = scaled(m);
     st.spIterations = 20;
     st.lv0Iterations = 20;
-    st.anderson = 0;  // plain local-global: each step lowers the error (acceleration trades that for speed)
+    st.anderson = 0;      // plain local-global: each step lowers the error (acceleration trades that for speed)
+    st.boneErrorBar = 0;  // exactly lv0 iterations of one objective (the bar's stages: solver_polish_test.cpp)
     const RetargetResult res = r.run(st);
     const auto& stats = m == Method::SP ? res.spStats : res.lv0Stats;
     ASSERT_EQ(int(stats.size()), 20);

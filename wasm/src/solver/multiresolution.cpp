@@ -233,6 +233,7 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // local-global's fixed point itself is above the bar there (the contacts pull the bones:
     // BENCHMARKS.md, "Tight contacts, second part"), so more iterations of the same objective
     // cannot reach it: each stage starts from the last one's result with a heavier bone weight
+    // (its statistics' energies are of that stage's objective)
     std::unique_ptr<SpacetimeProblem> staged;
     int level = 0;
     while (bar > 0 && level + 1 < levels && (staged ? staged->boneErrorPct() : p.boneErrorPct()) > bar) {
@@ -241,7 +242,7 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
       for (int i = ch.first; i <= ch.last; i++)
         std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i]) * frameSize);
       staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data());
-      const IterationStats last = stats.back();
+      const IterationStats last = stats.empty() ? IterationStats{} : stats.back();  // lv0 may be 0
       for (IterationStats is : staged->solve(kBoneStage, 0, nullptr, c2)) {
         is.iteration += last.iteration;
         is.ms += last.ms;
