@@ -3,9 +3,10 @@
 // heavier bone weight, up to lv0Max) and as the first bar had it (boneWeightAboveBar 1, lv0Max 20:
 // the same objective iterated on; the Gauss-Newton polish, polishIterations, is off), on every take at
 // +-10/15/20 %, the demo (22/23 #17 at its opening 1.2 / 0.85) and the old synthetic demo's
-// embrace (core/demo/make-demo-scene.js, 8 s at 30 fps, lead 1.2: its input's capsules overlap
-// 73 mm). Bone error, detail kept, border ratio, time and its ratio to the "before" run of the
-// same case (all in this run, one thread), Lv0 iterations (before -> defaults (first bar)).
+// embrace (core/demo/make-demo-scene.js, 8 s at 30 fps, at 1.1 / 1, 1 / 1.1, 1.1 / 0.9, 1.2 / 1 and
+// three more: its input's capsules overlap 73 mm). Bone error, detail kept, border ratio, time and
+// its ratio to the "before" run of the same case (all in this run, one thread), Lv0 iterations
+// (before -> defaults (first bar)).
 import { runNativeEngine } from '../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
 import { makeDemoScene } from '../core/demo/make-demo-scene.js';
@@ -29,10 +30,16 @@ export function takeCases(take, bytes) {
   return cases;
 }
 
-/** The embrace at 1.2 / 1 (the goal's case), then either character at 1.2 or 0.8 and both changed. */
+/**
+ * The embrace at the +-10 % analogues (either character at 1.1, both changed: goal 0.2 %), at 1.2 / 1 (the
+ * issue's case), then either character at 1.2 or 0.8 and both changed.
+ */
 export function embraceCases() {
   const bytes = encodeSolverInput(buildSolverInput(makeDemoScene({ seconds: 8, fps: 30 }), { fps: 30 }));
   const scales = [
+    [1.1, 1],
+    [1, 1.1],
+    [1.1, 0.9],
     [1.2, 1],
     [1, 1.2],
     [0.8, 1],
