@@ -13,11 +13,8 @@ mkdir -p "$OUT"
 
 node scripts/make-fbx-source-bvh.mjs "$OUT"
 
-fbx() {
-  blender --background --factory-startup --python scripts/blender/bvh_to_fbx.py -- "$@" \
-    > "$OUT/.blender.log" 2>&1 || { cat "$OUT/.blender.log"; exit 1; }
-  grep '^bvh_to_fbx:' "$OUT/.blender.log"
-}
+source scripts/blender/run.sh
+fbx() { run_blender bvh_to_fbx.py "$@"; }
 
 # one character: data in metres, UnitScaleFactor 100 (Blender's "FBX Units Scale")
 fbx --out "$OUT/demo-lead.fbx" --fbx-units units "$OUT/demo-lead.bvh"
@@ -29,5 +26,4 @@ fbx --out "$OUT/demo-lead-takes-zup.fbx" --axis-up Z --reverse-take "$OUT/demo-l
 fbx --out "$OUT/no-skeleton.fbx" --cube
 fbx --out "$OUT/no-animation.fbx" --no-action "$OUT/demo-lead.bvh"
 
-rm -f "$OUT/.blender.log"
 ls -l "$OUT"

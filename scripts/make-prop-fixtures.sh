@@ -9,10 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=tests/fixtures/props
 mkdir -p "$OUT"
-LOG=$(mktemp)
-blender --background --factory-startup --python scripts/blender/make_props.py -- --out "$OUT" \
-  > "$LOG" 2>&1 || { cat "$LOG"; rm -f "$LOG"; exit 1; }
-grep '^make_props:' "$LOG"
-rm -f "$LOG"
+source scripts/blender/run.sh
+run_blender make_props.py --out "$OUT"
 node scripts/fbx-to-ascii.mjs "$OUT/crate.fbx" "$OUT/crate-ascii.fbx"
 ls -l "$OUT"

@@ -5,7 +5,8 @@
 # binary by scripts/fbx-to-ascii.mjs); the negative fixtures; a BVH;
 # rigs.json, the designed numbers the tests compare with.
 #
-#   bash scripts/make-rig-fixtures.sh      (needs: blender python3-numpy; apt-get install blender python3-numpy)
+#   bash scripts/make-rig-fixtures.sh
+#   (needs: blender python3-numpy; apt-get install blender python3-numpy)
 #
 # The 300,000-vertex GLB of the limits test is not kept here: scripts/make-big-rig.mjs writes
 # it on demand. Blender is not needed to run the tests.
@@ -13,11 +14,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=tests/fixtures/rigs
 mkdir -p "$OUT"
-LOG=$(mktemp)
-blender --background --factory-startup --python scripts/blender/make_rigs.py -- --out "$OUT" \
-  > "$LOG" 2>&1 || { cat "$LOG"; rm -f "$LOG"; exit 1; }
-grep '^make_rigs:' "$LOG"
-rm -f "$LOG"
+source scripts/blender/run.sh
+run_blender make_rigs.py --out "$OUT"
 # Blender writes only binary FBX: the ASCII fixture is the Z-up mannequin rewritten as text
 node scripts/fbx-to-ascii.mjs "$OUT/mannequin.fbx" "$OUT/mannequin-ascii.fbx"
 ls -l "$OUT"
