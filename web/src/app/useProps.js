@@ -3,18 +3,20 @@
 // (core/share/share-props.js). Per project: a new project starts with its share's props or none.
 // Returns { props, add(file), update(index, patch), remove(index) }.
 import { useCallback, useMemo, useState } from 'react';
+import { useKeyed } from './useKeyed.js';
 import { readPropFile } from '../../../core/formats/prop-file.js';
 import { propsFromShare } from '../../../core/share/share-props.js';
 
 export function useProps({ project, setMessage }) {
+  const opened = useKeyed(project, project.id); // the project as it was opened: its share's props
   const initial = useMemo(() => {
     try {
-      return propsFromShare(project.share?.props, project.characters?.length ?? 0);
+      return propsFromShare(opened.share?.props, opened.characters?.length ?? 0);
     } catch (e) {
       setMessage({ tone: 'bad', text: `${e.message}; opened without props.` });
       return [];
     }
-  }, [project.id]); // eslint-disable-line react-hooks/exhaustive-deps
+  }, [opened, setMessage]);
   const [own, setOwn] = useState({ id: null, list: [] });
   const props = own.id === project.id ? own.list : initial;
   const change = useCallback(

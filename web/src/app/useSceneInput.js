@@ -3,6 +3,7 @@
 // colours, joint names, the collision capsules at the document's scales, the bodies for balance.
 import { useMemo } from 'react';
 import { characterColor } from './colors.js';
+import { useKeyed } from './useKeyed.js';
 import { editedScene } from '../editor/edited-scene.js';
 import { sceneKey } from '../../../core/editor/document.js';
 import { buildSolverInput } from '../../../core/solver/solver-input.js';
@@ -13,10 +14,12 @@ export const SOLVER_FPS = 30;
 export function useSceneInput({ characters, doc, targets, props }) {
   const geometryKey = doc ? sceneKey(doc) : '';
   const docCharacters = doc?.characters;
+  // the document's characters as of their last unit or offset change (sceneKey): a scale or a
+  // setting changes the document, not the scene (editedScene reads units and offsets alone)
+  const sceneCharacters = useKeyed(docCharacters, geometryKey);
   const scene = useMemo(
-    () => (docCharacters && characters ? { ...editedScene(characters, docCharacters), props } : null),
-    // by geometryKey: a scale or a setting changes the document, not the scene
-    [characters, geometryKey, props], // eslint-disable-line react-hooks/exhaustive-deps
+    () => (sceneCharacters && characters ? { ...editedScene(characters, sceneCharacters), props } : null),
+    [characters, sceneCharacters, props],
   );
   const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets }) : null), [scene, targets]);
   const names = useMemo(() => docCharacters?.map((c) => c.name) ?? [], [docCharacters]);
