@@ -19,11 +19,15 @@ window.time = async (settings, frames, fps) => {
       const ms = performance.now() - t0;
       if (m.event === 'started') t.list = Array.from(m.windows);
       if (m.event === 'lv0') t.lv0Ms = ms;
-      if (m.event === 'window') { t.windows.push({ first: m.first, ms }); if (t.firstWindowMs === undefined) t.firstWindowMs = ms; }
+      if (m.event === 'window') {
+        t.windows.push({ first: m.first, ms });
+        if (t.firstWindowMs === undefined) t.firstWindowMs = ms;
+      }
       if (m.event === 'done') { t.doneMs = ms; t.report = m.report; off(); resolve(t); }
       if (m.event === 'error') { off(); resolve({ error: m.message }); }
     });
-    client.request('solve', { job, settings: settingsText({ ...settings, scale, threads: info.poolSize }), playhead: 0 });
+    const text = settingsText({ ...settings, scale, threads: info.poolSize });
+    client.request('solve', { job, settings: text, playhead: 0 });
   });
   await run([1.05, 0.95], 1);
   const t = await run([1.1, 0.9], 2);

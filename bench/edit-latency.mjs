@@ -15,6 +15,7 @@ import { repoRoot } from '../tests/data-dir.js';
 import { loadScene } from '../bin/commands/retarget.js';
 import { buildSolverInput } from '../core/solver/solver-input.js';
 import { withSolverPage } from './solver-page.js';
+import { tableHeader, tableRow } from './markdown.js';
 
 const PAGE_JS = `
 import { createSolverClient } from '/src/solver/solver-client.js';
@@ -62,7 +63,8 @@ window.drag = async ({ vertex, playhead, start, moves, singles }) => {
     await new Promise((r) => setTimeout(r, 30));
   }
   client.dispose();
-  return { threads: info.poolSize, dragged: dragged.map((j) => ({ ms: j.windowMs ?? null, dropped: Boolean(j.dropped) })), released };
+  const moves = dragged.map((j) => ({ ms: j.windowMs ?? null, dropped: Boolean(j.dropped) }));
+  return { threads: info.poolSize, dragged: moves, released };
 };
 window.pageReady = true;
 `;
@@ -91,12 +93,21 @@ const r = await withSolverPage(input, PAGE_JS, (page) =>
 const shown = r.dragged.filter((d) => d.ms !== null).map((d) => d.ms);
 const lines = [
   `# Duet: edit latency (solver worker, headless Chromium)\n`,
-  `${new Date().toISOString().slice(0, 16)}Z, ${os.availableParallelism()} cores, load average ${os.loadavg()[0].toFixed(1)}, ${r.threads} threads; 10 s take (${input.frames} frames at 30 fps), vertex ${vertex}, playhead ${playhead}; MR (10,5), scale 1.1/0.9.\n`,
-  `| | count | median ms | p95 ms | max ms |`,
-  `|---|---|---|---|---|`,
-  `| drag: 50 moves 16 ms apart, move to its window under the playhead | ${shown.length} shown, ${r.dragged.filter((d) => d.dropped).length} dropped | ${q(shown, 0.5)?.toFixed(1)} | ${q(shown, 0.95)?.toFixed(1)} | ${Math.max(...shown).toFixed(1)} |`,
+  `${new Date().toISOString().slice(0, 16)}Z, ${os.availableParallelism()} cores, ` +
+    `load average ${os.loadavg()[0].toFixed(1)}, ${r.threads} threads; ` +
+    `10 s take (${input.frames} frames at 30 fps), vertex ${vertex}, playhead ${playhead}; MR (10,5), scale 1.1/0.9.\n`,
+  tableHeader(['', 'count', 'median ms', 'p95 ms', 'max ms']),
+  tableRow([
+    'drag: 50 moves 16 ms apart, move to its window under the playhead',
+    `${shown.length} shown, ${r.dragged.filter((d) => d.dropped).length} dropped`,
+    ...[q(shown, 0.5)?.toFixed(1), q(shown, 0.95)?.toFixed(1), Math.max(...shown).toFixed(1)],
+  ]),
   `| the drag's last move (the release) | 1 | ${r.dragged.at(-1).ms?.toFixed(1)} | - | - |`,
-  `| 50 single drags, release to its window | ${r.released.length} | ${q(r.released, 0.5).toFixed(1)} | ${q(r.released, 0.95).toFixed(1)} | ${Math.max(...r.released).toFixed(1)} |`,
+  tableRow([
+    '50 single drags, release to its window',
+    r.released.length,
+    ...[q(r.released, 0.5).toFixed(1), q(r.released, 0.95).toFixed(1), Math.max(...r.released).toFixed(1)],
+  ]),
 ];
 console.log(lines.join('\n'));
 fs.mkdirSync(path.join(repoRoot, 'build/bench'), { recursive: true });

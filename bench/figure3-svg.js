@@ -1,5 +1,7 @@
 // The paper's Figure 3 as an SVG: reconstruction error (log scale) against keyframe count,
 // Frame Decimation solid, Curve Simplification dashed, one colour per take.
+import { axesEnd, el, gridY, legendBar, polyline, svgStart } from './svg.js';
+
 const COLOURS = ['#e4572e', '#17bebb', '#ffc914', '#76b041', '#8e6c8a', '#2e86ab'];
 
 export function figure3Svg(curves, { width = 720, height = 420 } = {}) {
@@ -12,25 +14,23 @@ export function figure3Svg(curves, { width = 720, height = 420 } = {}) {
   const X = (v) => pad.l + ((v - xMin) / Math.max(1, xMax - xMin)) * (width - pad.l - pad.r);
   const Y = (e) => pad.t + (1 - (Math.log10(e) - yLo) / Math.max(1e-9, yHi - yLo)) * (height - pad.t - pad.b);
   const line = (pts, colour, dash) =>
-    `<polyline fill="none" stroke="${colour}" stroke-width="2"${dash ? ' stroke-dasharray="6 4"' : ''} points="${pts
-      .filter((p) => p.error > 0)
-      .map((p) => `${X(p.count).toFixed(1)},${Y(p.error).toFixed(1)}`)
-      .join(' ')}"/>`;
-  let svg = `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" font-family="sans-serif" font-size="12">`;
-  svg += `<rect width="100%" height="100%" fill="white"/><text x="${width / 2}" y="18" text-anchor="middle" font-size="14">Reconstruction error vs keyframes (FD solid, CS dashed)</text>`;
-  for (let d = Math.ceil(yLo); d <= Math.floor(yHi); d++) {
-    svg += `<line x1="${pad.l}" x2="${width - pad.r}" y1="${Y(10 ** d)}" y2="${Y(10 ** d)}" stroke="#ddd"/><text x="${pad.l - 6}" y="${Y(10 ** d) + 4}" text-anchor="end">1e${d}</text>`;
-  }
+    polyline(
+      pts.filter((p) => p.error > 0).map((p) => [X(p.count), Y(p.error)]),
+      colour,
+      dash,
+    );
+  const title = 'Reconstruction error vs keyframes (FD solid, CS dashed)';
+  let svg = svgStart({ width, height, fontSize: 12, title });
+  for (let d = Math.ceil(yLo); d <= Math.floor(yHi); d++) svg += gridY(pad.l, width - pad.r, Y(10 ** d), `1e${d}`);
   for (let x = Math.ceil(xMin / 10) * 10; x <= xMax; x += 10)
-    svg += `<text x="${X(x)}" y="${height - pad.b + 18}" text-anchor="middle">${x}</text>`;
-  svg += `<text x="${width / 2}" y="${height - 10}" text-anchor="middle">keyframes</text><text transform="translate(16 ${height / 2}) rotate(-90)" text-anchor="middle">error (m^2, eq. 4)</text>`;
+    svg += el('text', { x: X(x), y: height - pad.b + 18, 'text-anchor': 'middle' }, x);
+  svg += el('text', { x: width / 2, y: height - 10, 'text-anchor': 'middle' }, 'keyframes');
+  const yTitle = { transform: `translate(16 ${height / 2}) rotate(-90)`, 'text-anchor': 'middle' };
+  svg += el('text', yTitle, 'error (m^2, eq. 4)');
   curves.forEach((c, i) => {
     const col = COLOURS[i % COLOURS.length];
     svg += line(c.fd, col, false) + line(c.cs, col, true);
-    svg += `<rect x="${width - pad.r - 170}" y="${pad.t + 8 + 16 * i}" width="12" height="3" fill="${col}"/><text x="${width - pad.r - 152}" y="${pad.t + 13 + 16 * i}">${c.take}</text>`;
+    svg += legendBar(width - pad.r - 170, pad.t + 8 + 16 * i, col, c.take);
   });
-  return (
-    svg +
-    `<line x1="${pad.l}" y1="${height - pad.b}" x2="${width - pad.r}" y2="${height - pad.b}" stroke="black"/><line x1="${pad.l}" y1="${pad.t}" x2="${pad.l}" y2="${height - pad.b}" stroke="black"/></svg>\n`
-  );
+  return svg + axesEnd(pad, width, height);
 }

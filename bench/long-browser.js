@@ -24,8 +24,10 @@ window.time = async (settings, playhead) => {
       if (m.job !== job) return;
       const ms = performance.now() - t0;
       // a window's event holds its in-betweens; the keyframes either side are its too
-      const covers = m.first - (m.event === 'window' ? 1 : 0) <= playhead && playhead <= m.last + (m.event === 'window' ? 1 : 0);
-      if ((m.event === 'preview' || (m.event === 'lv0' && m.positions)) && t.previewMs === undefined && (covers || m.event === 'lv0')) t.previewMs = ms;
+      const edge = m.event === 'window' ? 1 : 0;
+      const covers = m.first - edge <= playhead && playhead <= m.last + edge;
+      const preview = m.event === 'preview' || (m.event === 'lv0' && m.positions);
+      if (preview && t.previewMs === undefined && (covers || m.event === 'lv0')) t.previewMs = ms;
       if (m.event === 'window' && covers && t.windowMs === undefined) t.windowMs = ms;
       if (m.event === 'window' && t.firstWindowMs === undefined) t.firstWindowMs = ms;
       if (m.event === 'done') { t.doneMs = ms; t.report = m.report; off(); resolve(t); }

@@ -21,6 +21,7 @@ import { retargetedCharacters } from '../core/solver/export-motion.js';
 import { writeBVHStream } from '../core/formats/bvh-stream.js';
 import { longBrowserTiming } from './long-browser.js';
 import { lengthPlotSvg } from './length-svg.js';
+import { tableHeader, tableRow } from './markdown.js';
 
 const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -76,7 +77,12 @@ function nativeSolve(bytes, settings) {
 
 const rows = [];
 say(
-  `# Duet: long takes\n\n${new Date().toISOString().slice(0, 16)}Z, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, load average ${os.loadavg()[0].toFixed(1)} at the start, Node ${process.version}. Takes made by scripts/make-long-take.mjs (CMU 22/23 takes 07, 17, 12 concatenated with blended seams, 120 fps), solved at 30 fps, MR (10,5), scale 1.1/0.9, ${os.availableParallelism()} threads, playhead in the middle. One run per length (a 10-minute take is long to repeat on a shared machine).\n`,
+  `# Duet: long takes\n\n${new Date().toISOString().slice(0, 16)}Z, ${os.cpus()[0]?.model ?? ''}, ` +
+    `${os.availableParallelism()} cores, load average ${os.loadavg()[0].toFixed(1)} at the start, ` +
+    `Node ${process.version}. Takes made by scripts/make-long-take.mjs ` +
+    '(CMU 22/23 takes 07, 17, 12 concatenated with blended seams, 120 fps), solved at 30 fps, MR (10,5), ' +
+    `scale 1.1/0.9, ${os.availableParallelism()} threads, playhead in the middle. ` +
+    'One run per length (a 10-minute take is long to repeat on a shared machine).\n',
 );
 for (const seconds of SECONDS) {
   const files = takeFiles(seconds);
@@ -132,34 +138,70 @@ for (const seconds of SECONDS) {
 const base = rows[0];
 say('## Native (duet-native, a fresh process)\n');
 say(
-  '| Take | Frames | BVH MB | load ms | preprocess ms | Lv0 chunks | total solve ms | ms/frame | ratio to 10 s | peak RSS MiB | export ms |',
+  tableHeader([
+    'Take',
+    'Frames',
+    'BVH MB',
+    'load ms',
+    'preprocess ms',
+    'Lv0 chunks',
+    'total solve ms',
+    'ms/frame',
+    'ratio to 10 s',
+    'peak RSS MiB',
+    'export ms',
+  ]),
 );
-say('|---|---|---|---|---|---|---|---|---|---|---|');
 for (const r of rows.filter((x) => x.native || x.nativeError)) {
   const n = r.native;
   if (!n) {
     say(`| ${r.seconds} s | ${r.frames} | ${f1(r.megabytes)} | ${f1(r.loadMs)} | ${r.nativeError} |`);
     continue;
   }
+  const ratio = (base.native ? n.msPerFrame / base.native.msPerFrame : NaN).toFixed(2);
   say(
-    `| ${r.seconds} s | ${r.frames} | ${f1(r.megabytes)} | ${f1(r.loadMs)} | ${f1(n.preprocessMs)} | ${n.lv0Chunks ?? 1} | ${f1(n.preprocessMs + n.totalMs)} | ${f3(n.msPerFrame)} | ${(base.native ? n.msPerFrame / base.native.msPerFrame : NaN).toFixed(2)} | ${f1(n.rssMiB)} | ${f1(n.exportMs)} |`,
+    tableRow([
+      ...[`${r.seconds} s`, r.frames, f1(r.megabytes), f1(r.loadMs), f1(n.preprocessMs), n.lv0Chunks ?? 1],
+      ...[f1(n.preprocessMs + n.totalMs), f3(n.msPerFrame), ratio, f1(n.rssMiB), f1(n.exportMs)],
+    ]),
   );
 }
 if (rows.some((x) => x.browser)) {
   say('\n## Chromium (the solver worker, WASM)\n');
   say(
-    '| Take | setScene ms | first solve ms | ms/frame cold | ratio | after a scale change: preview at playhead ms | solved window at playhead ms | whole take ms | ms/frame | ratio | total (setScene + first solve) s | peak MiB (PSS) | idle page MiB |',
+    tableHeader([
+      'Take',
+      'setScene ms',
+      'first solve ms',
+      'ms/frame cold',
+      'ratio',
+      'after a scale change: preview at playhead ms',
+      'solved window at playhead ms',
+      'whole take ms',
+      'ms/frame',
+      'ratio',
+      'total (setScene + first solve) s',
+      'peak MiB (PSS)',
+      'idle page MiB',
+    ]),
   );
-  say('|---|---|---|---|---|---|---|---|---|---|---|---|---|');
   for (const r of rows.filter((x) => x.browser || x.browserError)) {
     const b = r.browser;
     if (!b) {
       say(`| ${r.seconds} s | ${r.browserError} |`);
       continue;
     }
-    say(
-      `| ${r.seconds} s | ${f1(b.setSceneMs)} | ${f1(b.cold.doneMs)} | ${f3(b.msPerFrameCold)} | ${(base.browser ? b.msPerFrameCold / base.browser.msPerFrameCold : NaN).toFixed(2)} | ${f1(b.warm.previewMs)} | ${f1(b.warm.windowMs)} | ${f1(b.warm.doneMs)} | ${f3(b.msPerFrameWarm)} | ${(base.browser ? b.msPerFrameWarm / base.browser.msPerFrameWarm : NaN).toFixed(2)} | ${((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2)} | ${f1(b.peakMiB)} | ${f1(b.idleMiB)} |`,
-    );
+    const ratio = (key) => (base.browser ? b[key] / base.browser[key] : NaN).toFixed(2);
+    const cold = [f1(b.setSceneMs), f1(b.cold.doneMs), f3(b.msPerFrameCold), ratio('msPerFrameCold')];
+    const warm = [
+      f1(b.warm.previewMs),
+      f1(b.warm.windowMs),
+      f1(b.warm.doneMs),
+      f3(b.msPerFrameWarm),
+      ratio('msPerFrameWarm'),
+    ];
+    const total = ((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2);
+    say(tableRow([`${r.seconds} s`, ...cold, ...warm, total, f1(b.peakMiB), f1(b.idleMiB)]));
   }
 }
 const series = [];

@@ -22,6 +22,7 @@ import { equalTimeSvg } from './equal-time-svg.js';
 import { pingPongInput } from './long-input.js';
 import { fidelityMarkdown, fidelityRows } from './fidelity.js';
 import { embraceCase, takeCases, tightMarkdown, tightRows } from './tight-contacts.js';
+import { tableHeader, tableRow } from './markdown.js';
 
 const args = process.argv.slice(2);
 const opt = (name, def) => {
@@ -52,9 +53,13 @@ let longest = null,
   longestTake = '';
 let md =
   `# Duet: the paper's experiments\n\nNative engine, one thread, 30 fps, ${new Date().toISOString().slice(0, 10)}, ` +
-  `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. Times: fastest of ${repeat} runs in one process (ms; after the first run the factorisations are reused, as after a slider change).\n` +
-  'Joint velocity difference: eq. 6 in (m/s)^2. Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
-  "Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), GN plain (the paper's iteration, full steps) or no AA (plain local-global).\n";
+  `${process.platform} ${(await import('node:os')).cpus()[0]?.model ?? ''}. ` +
+  `Times: fastest of ${repeat} runs in one process ` +
+  '(ms; after the first run the factorisations are reused, as after a slider change).\n' +
+  'Joint velocity difference: eq. 6 in (m/s)^2. ' +
+  'Contact: mean change of inter-character vertex distances under 25 cm (mm).\n' +
+  'Solver: local-global with Anderson acceleration unless marked GN (Gauss-Newton with backtracking), ' +
+  "GN plain (the paper's iteration, full steps) or no AA (plain local-global).\n";
 
 if (tightOnly) {
   // --tight [--take T] [--bar X] [--lv0-max N]: only the tight-contact table (settings to tune)
@@ -117,7 +122,8 @@ for (const [A, B] of cmuTakes()) {
       });
       rows.push({ label, settings, report });
       process.stderr.write(
-        `${take} +-${s * 100}% ${label}: bone ${report.metrics.boneErrorPct.toFixed(3)}% in ${report.timing.totalMs.toFixed(1)} ms\n`,
+        `${take} +-${s * 100}% ${label}: bone ${report.metrics.boneErrorPct.toFixed(3)}% ` +
+          `in ${report.timing.totalMs.toFixed(1)} ms\n`,
       );
       return report;
     };
@@ -179,9 +185,28 @@ for (const [A, B] of cmuTakes()) {
     });
     md +=
       `\n## ${take} (${input.frames} frames), scaled +${s * 100}% / -${s * 100}%\n\n` +
-      '| Method | Keyframes | Lv0 | Lv1 | Bone length error (%) | Joint velocity difference | Lv0 (ms) | Total (ms) | Contact (mm) | Penetration max (mm) | Foot slide max (mm) | Laplacian energy |\n' +
-      '|---|---|---|---|---|---|---|---|---|---|---|---|\n' +
-      `| Naive | - | - | - | ${fmt(naive.boneErrorPct)} | ${fmt(naive.jointVelocityDiff, 4)} | - | - | ${fmt(naive.contactErrorMm, 1)} | ${fmt(naive.penetrationMaxMm, 1)} | ${fmt(naive.footSlideMaxMm, 1)} | ${fmt(naive.laplacianEnergy, 3)} |\n`;
+      tableHeader([
+        'Method',
+        'Keyframes',
+        'Lv0',
+        'Lv1',
+        'Bone length error (%)',
+        'Joint velocity difference',
+        'Lv0 (ms)',
+        'Total (ms)',
+        'Contact (mm)',
+        'Penetration max (mm)',
+        'Foot slide max (mm)',
+        'Laplacian energy',
+      ]) +
+      '\n';
+    // one row: the run's settings and times, and its measures m (report.metrics)
+    const line = (method, keyframes, lv0, lv1, m, lv0Ms, totalMs) =>
+      tableRow([
+        ...[method, keyframes, lv0, lv1, fmt(m.boneErrorPct), fmt(m.jointVelocityDiff, 4), lv0Ms, totalMs],
+        ...[fmt(m.contactErrorMm, 1), fmt(m.penetrationMaxMm, 1), fmt(m.footSlideMaxMm, 1), fmt(m.laplacianEnergy, 3)],
+      ]) + '\n';
+    md += line('Naive', '-', '-', '-', naive, '-', '-');
     for (const r of rows) {
       const m = r.report.metrics,
         t = r.report.timing,
@@ -190,8 +215,8 @@ for (const [A, B] of cmuTakes()) {
         st.solver === 'gn' ? (st.backtracking === false ? ', GN plain' : ', GN') : st.anderson === 0 ? ', no AA' : '';
       md +=
         st.method === 'sp'
-          ? `| SP${gn ? ` (${gn.slice(2)})` : ''} | - | ${st.spIterations} | - | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | - | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`
-          : `| MR (FD${gn}) | ${r.report.keyframes.length} | ${st.lv0} | ${st.lv1} | ${fmt(m.boneErrorPct)} | ${fmt(m.jointVelocityDiff, 4)} | ${fmt(t.lv0Ms, 1)} | ${fmt(t.totalMs, 1)} | ${fmt(m.contactErrorMm, 1)} | ${fmt(m.penetrationMaxMm, 1)} | ${fmt(m.footSlideMaxMm, 1)} | ${fmt(m.laplacianEnergy, 3)} |\n`;
+          ? line(`SP${gn ? ` (${gn.slice(2)})` : ''}`, '-', st.spIterations, '-', m, '-', fmt(t.totalMs, 1))
+          : line(`MR (FD${gn})`, r.report.keyframes.length, st.lv0, st.lv1, m, fmt(t.lv0Ms, 1), fmt(t.totalMs, 1));
     }
   }
 }
@@ -203,7 +228,15 @@ if (longest && !fidelityOnly) {
     `\n## Speed, native, one thread, 10 s clip (300 frames, ping-pong of ${longestTake}), +10 % / -10 %\n\n` +
     'Cold: a fresh process (preprocess, then the first solve, factorisations included; fastest of 3). ' +
     'Warm: the same solve again in that process (factorisations reused, as after a slider change).\n\n' +
-    '| Method | Solver | Bone length error (%) | Cold (ms) | Warm (ms) | cold x MR (10,5) local-global |\n|---|---|---|---|---|---|\n';
+    tableHeader([
+      'Method',
+      'Solver',
+      'Bone length error (%)',
+      'Cold (ms)',
+      'Warm (ms)',
+      'cold x MR (10,5) local-global',
+    ]) +
+    '\n';
   const speed = [];
   for (const [label, st] of [
     ['MR (10,5)', { method: 'mr', lv0: 10, lv1: 5 }],
@@ -236,7 +269,15 @@ if (longest && !fidelityOnly) {
     process.stderr.write(`10 s ${label} ${st.solver ?? 'lg'}: cold ${Math.min(...colds).toFixed(0)} ms\n`);
   }
   for (const r of speed)
-    md += `| ${r.label} | ${r.solver} | ${fmt(r.boneErrorPct)} | ${fmt(r.coldMs, 1)} | ${fmt(r.warmMs, 1)} | ${fmt(r.coldMs / speed[0].coldMs, 1)} |\n`;
+    md +=
+      tableRow([
+        r.label,
+        r.solver,
+        fmt(r.boneErrorPct),
+        fmt(r.coldMs, 1),
+        fmt(r.warmMs, 1),
+        fmt(r.coldMs / speed[0].coldMs, 1),
+      ]) + '\n';
   results.push({ speed10s: speed });
 }
 
@@ -245,22 +286,34 @@ if (longest && !fidelityOnly) {
 if (!fidelityOnly)
   md +=
     '\n## Equal time: MR (10,5) against SP after the same time (local-global, warm)\n\n' +
-    "| Take | Scaling | MR (10,5) ms | MR bone (%) | SP iterations done by then | SP bone then (%) | SP iterations to reach MR's bone error | their ms |\n|---|---|---|---|---|---|---|---|\n";
+    tableHeader([
+      'Take',
+      'Scaling',
+      'MR (10,5) ms',
+      'MR bone (%)',
+      'SP iterations done by then',
+      'SP bone then (%)',
+      "SP iterations to reach MR's bone error",
+      'their ms',
+    ]) +
+    '\n';
 for (const t of equalTime) {
   const mr = t.mr.find((m) => m.label.endsWith('kf (10,5)'));
   const sp = t.sp.lg;
   const done = sp.filter((p) => p.ms <= mr.ms);
   const reach = sp.findIndex((p) => p.boneErrorPct <= mr.boneErrorPct);
-  md +=
-    `| ${t.take} | +-${Math.round(t.scaling * 100)} % | ${fmt(mr.ms, 1)} | ${fmt(mr.boneErrorPct, 3)} | ${done.length} | ${done.length ? fmt(done[done.length - 1].boneErrorPct, 3) : 'none'} | ` +
-    `${reach >= 0 ? reach + 1 : '> 30'} | ${reach >= 0 ? fmt(sp[reach].ms, 1) : '-'} |\n`;
+  const spThen = done.length ? fmt(done[done.length - 1].boneErrorPct, 3) : 'none';
+  const cells = [t.take, `+-${Math.round(t.scaling * 100)} %`, fmt(mr.ms, 1), fmt(mr.boneErrorPct, 3), done.length];
+  md += tableRow([...cells, spThen, reach >= 0 ? reach + 1 : '> 30', reach >= 0 ? fmt(sp[reach].ms, 1) : '-']) + '\n';
 }
 
 md += fidelityMarkdown(fidelity);
 
 if (!fidelityOnly)
   md +=
-    '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n| Take | Keyframes | FD | CS |\n|---|---|---|---|\n';
+    '\n## Figure 3: reconstruction error (eq. 4, m^2) against keyframe count\n\n' +
+    tableHeader(['Take', 'Keyframes', 'FD', 'CS']) +
+    '\n';
 for (const c of figure3)
   c.fd.forEach((p, i) => {
     md += `| ${c.take} | ${p.count} | ${fmt(p.error, 4)} | ${fmt(c.cs[i].error, 4)} |\n`;

@@ -15,6 +15,7 @@ import { spawn } from 'node:child_process';
 import path from 'node:path';
 import { freePort, REPO_ROOT, BUILD_DIR } from '../tests/e2e/helpers/server.js';
 import { launchBrowser, openPage } from '../tests/e2e/helpers/browser.js';
+import { tableHeader, tableRow } from './markdown.js';
 
 const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -186,16 +187,19 @@ if (process.argv.includes('--json')) {
     `playback on the demo (${runs[0][0].frames} solver frames at 30 fps), headless Chromium, SwiftShader,` +
       ` ${PHASE_S} s a phase, ${ROUNDS} round(s), mean over rounds`,
   );
-  console.log(
-    '| build | phase | drawn frames/s | playback frames shown/s | rAF/s | main-thread ms/s | main-thread ms/drawn frame |',
-  );
-  console.log('|---|---|---|---|---|---|---|');
+  const columns = [
+    'drawn frames/s',
+    'playback frames shown/s',
+    'rAF/s',
+    'main-thread ms/s',
+    'main-thread ms/drawn frame',
+  ];
+  console.log(tableHeader(['build', 'phase', ...columns]));
   for (const { name, mean: m } of figures) {
     for (const phase of ['paused', 'playing', 'solving']) {
       const r = m[phase];
-      console.log(
-        `| ${name} | ${phase} | ${f(r.drawnPerS)} | ${f(r.shownPerS)} | ${f(r.rafPerS)} | ${f(r.mainMsPerS, 0)} | ${f(r.mainMsPerDrawn)} |`,
-      );
+      const rates = [f(r.drawnPerS), f(r.shownPerS), f(r.rafPerS), f(r.mainMsPerS, 0), f(r.mainMsPerDrawn)];
+      console.log(tableRow([name, phase, ...rates]));
     }
   }
   for (const { name, mean: m } of figures) {

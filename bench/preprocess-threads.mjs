@@ -13,6 +13,7 @@ import { loadScene, NATIVE_ENGINE } from '../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
 import { createWasmSolver } from '../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../core/solver/wasm-module.js';
+import { tableRow } from './markdown.js';
 
 const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -77,9 +78,9 @@ try {
       best.nN = Math.min(best.nN, nativePreprocessMs(bytes, POOL));
     }
     const x = (a, b) => (a / b).toFixed(2);
-    say(
-      `| ${seconds} s | ${input.frames} | ${best.w1.toFixed(0)} | ${best.wN.toFixed(0)} | ${x(best.w1, best.wN)} | ${best.n1.toFixed(0)} | ${best.nN.toFixed(0)} | ${x(best.n1, best.nN)} | ${edges.size === 1 ? 'yes' : 'no'} |`,
-    );
+    const wasm = [best.w1.toFixed(0), best.wN.toFixed(0), x(best.w1, best.wN)];
+    const native = [best.n1.toFixed(0), best.nN.toFixed(0), x(best.n1, best.nN)];
+    say(tableRow([`${seconds} s`, input.frames, ...wasm, ...native, edges.size === 1 ? 'yes' : 'no']));
   }
 } finally {
   disposeDuetModule(module);

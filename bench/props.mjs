@@ -13,6 +13,7 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solve
 import { runNativeEngine } from '../bin/commands/retarget.js';
 import { readPropFile } from '../core/formats/prop-file.js';
 import { writePropGLB } from '../core/formats/prop-gltf-write.js';
+import { tableHeader, tableRow } from './markdown.js';
 
 const args = process.argv.slice(2);
 const weights = Object.fromEntries(
@@ -48,30 +49,27 @@ export async function solveProps(name, scale, { props = true, balance = false, e
 
 const f = (v, d = 1) => Number(v).toFixed(d);
 if (import.meta.url === `file://${process.argv[1]}`) {
-  console.log(
-    '| case | scale | contact change mm (naive) | pairs | deepest mm (input) | fixed moved mm | rigidity % | bone err % | ms |',
-  );
-  console.log('|---|---|---|---|---|---|---|---|---|');
+  const moved = ['fixed moved mm', 'rigidity %', 'bone err %', 'ms'];
+  console.log(tableHeader(['case', 'scale', 'contact change mm (naive)', 'pairs', 'deepest mm (input)', ...moved]));
   for (const name of only)
     for (const scale of [1.2, 0.8]) {
       const r = await solveProps(name, scale);
       const p = r.props.result,
         n = r.props.naive;
-      console.log(
-        `| ${name} | ${scale} | ${f(p.contactChangeMm)} (${f(n.contactChangeMm)}) | ${p.contactPairs} | ${f(p.penetrationMaxMm)} ` +
-          `(${f(p.referencePenetrationMaxMm)}) | ${f(p.fixedDisplacementMaxMm, 3)} | ${f(p.rigidityMaxPct, 3)} | ${f(r.metrics.boneErrorPct, 2)} | ${f(r.timing.totalMs, 0)} |`,
-      );
+      const contact = `${f(p.contactChangeMm)} (${f(n.contactChangeMm)})`;
+      const deepest = `${f(p.penetrationMaxMm)} (${f(p.referencePenetrationMaxMm)})`;
+      const rest = [f(p.fixedDisplacementMaxMm, 3), f(p.rigidityMaxPct, 3), f(r.metrics.boneErrorPct, 2)];
+      console.log(tableRow([name, scale, contact, p.contactPairs, deepest, ...rest, f(r.timing.totalMs, 0)]));
     }
   if (only.includes('carry')) {
     console.log(
-      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), the lean (the carry with the hips' +
+      '\nSection 6.4: the carry with 10 % larger carriers (both, or the first only), ' +
+        'the lean (the carry with the hips' +
         ' pushed back to the heels in turn) with both 10 % larger, and the sitter 10 % larger' +
         ' (a stool it rests on is support), balance off and on, with and without the prop',
     );
-    console.log(
-      '| case | scales | props | balance (w) | supported share (naive; input) | worst mm (naive; input) | body-frames | contact change mm |',
-    );
-    console.log('|---|---|---|---|---|---|---|---|');
+    const shares = ['supported share (naive; input)', 'worst mm (naive; input)', 'body-frames', 'contact change mm'];
+    console.log(tableHeader(['case', 'scales', 'props', 'balance (w)', ...shares]));
     for (const [name, scales, extra] of [
       ['carry', [1.1, 1.1], {}],
       ['carry', [1.1, 1], {}],
@@ -86,11 +84,11 @@ if (import.meta.url === `file://${process.argv[1]}`) {
           const b = r.balance.result,
             n = r.balance.naive,
             i = r.balance.input;
-          console.log(
-            `| ${name} | ${scales.join(', ')} | ${props ? 'yes' : 'none'} | ${balance ? `on (${extra.balance ?? 'default'})` : 'off'} | ${f(100 * b.supportedShare)}% ` +
-              `(${f(100 * n.supportedShare)}%; ${f(100 * i.supportedShare)}%) | ${f(b.worstMm)} (${f(n.worstMm)}; ${f(i.worstMm)}) | ${b.frames} ` +
-              `| ${props ? f(r.props.result.contactChangeMm) : '-'} |`,
-          );
+          const share = `${f(100 * b.supportedShare)}% (${f(100 * n.supportedShare)}%; ${f(100 * i.supportedShare)}%)`;
+          const worst = `${f(b.worstMm)} (${f(n.worstMm)}; ${f(i.worstMm)})`;
+          const on = balance ? `on (${extra.balance ?? 'default'})` : 'off';
+          const contact = props ? f(r.props.result.contactChangeMm) : '-';
+          console.log(tableRow([name, scales.join(', '), props ? 'yes' : 'none', on, share, worst, b.frames, contact]));
         }
   }
 }

@@ -86,7 +86,8 @@ for (const b of input.bones.filter((x) => x.character === 0)) {
     sum += e;
     max = Math.max(max, e);
   }
+  const mean = ((100 * sum) / input.frames).toFixed(2);
   console.log(
-    `${ch.joints[b.joint].name.padEnd(34)}${(tgt * 1000).toFixed(1).padStart(8)}   ${((100 * sum) / input.frames).toFixed(2)} (${(100 * max).toFixed(2)})`,
+    `${ch.joints[b.joint].name.padEnd(34)}${(tgt * 1000).toFixed(1).padStart(8)}   ${mean} (${(100 * max).toFixed(2)})`,
   );
 }

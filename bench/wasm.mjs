@@ -21,6 +21,7 @@ import { createWasmSolver } from '../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../core/solver/wasm-module.js';
 import { pingPongInput } from './long-input.js';
 import { browserTiming } from './browser-timing.js';
+import { tableHeader, tableRow } from './markdown.js';
 
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
@@ -119,13 +120,13 @@ async function stagesTable(module) {
     const nw = { ...n.warm, preprocessMs: n.cold.preprocessMs };
     for (const [stage, key] of STAGES) {
       const r = (a, b) => (a[key] / b[key]).toFixed(2);
-      say(
-        `| ${take} | ${stage} | ${f1(n.cold[key])} | ${f1(wc[key])} | ${r(wc, n.cold)} | ${f1(nw[key])} | ${f1(ww[key])} | ${r(ww, nw)} |`,
-      );
+      const cold = [f1(n.cold[key]), f1(wc[key]), r(wc, n.cold)];
+      say(tableRow([take, stage, ...cold, f1(nw[key]), f1(ww[key]), r(ww, nw)]));
     }
   }
   say(
-    "\nWarm preprocessing: WASM in a process that has preprocessed scenes before; native its fresh process's (native code pays no compilation).",
+    '\nWarm preprocessing: WASM in a process that has preprocessed scenes before; ' +
+      "native its fresh process's (native code pays no compilation).",
   );
 }
 
@@ -133,7 +134,9 @@ const STAGES_ONLY = process.argv.includes('--stages'); // only section 1b
 const module = await loadDuetModule({ poolSize: Math.max(2, os.availableParallelism()) });
 try {
   say(
-    `# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n`,
+    `# Duet: WebAssembly engine benchmark\n\n${new Date().toISOString().slice(0, 10)}, ${os.cpus()[0]?.model ?? ''}, ` +
+      `${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: ` +
+      'cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n',
   );
   if (STAGES_ONLY) await stagesTable(module);
   else await allSections();
@@ -162,9 +165,8 @@ async function allSections() {
     const st = { ...MR, scale: [1.1, 0.9], threads: 1 };
     const n = await nativeTimes(bytes, st);
     const w = wasmTimes(module, bytes, st);
-    say(
-      `| ${take} | ${input.frames} | ${f1(n.cold.totalMs)} | ${f1(w.cold.totalMs)} | ${(w.cold.totalMs / n.cold.totalMs).toFixed(2)} | ${f1(n.warm.totalMs)} | ${f1(w.warm.totalMs)} | ${(w.warm.totalMs / n.warm.totalMs).toFixed(2)} |`,
-    );
+    const pair = (run) => [f1(n[run].totalMs), f1(w[run].totalMs), (w[run].totalMs / n[run].totalMs).toFixed(2)];
+    say(tableRow([take, input.frames, ...pair('cold'), ...pair('warm')]));
   }
 
   await stagesTable(module);
@@ -182,14 +184,22 @@ async function allSections() {
 
   say('\n## 3. Cost against clip length, native, one thread, MR (10,5)\n');
   say(
-    '| Clip (s) | Frames | preprocess | Lv0 | Lv1 | total cold | total warm | Lv1 ms/frame/iteration |\n|---|---|---|---|---|---|---|---|',
+    tableHeader([
+      'Clip (s)',
+      'Frames',
+      'preprocess',
+      'Lv0',
+      'Lv1',
+      'total cold',
+      'total warm',
+      'Lv1 ms/frame/iteration',
+    ]),
   );
   for (const seconds of [5, 10, 20, 40]) {
     const inp = pingPongInput(longest, seconds * 30);
     const t = await nativeTimes(encodeSolverInput(inp), { ...MR, scale: [1.1, 0.9], threads: 1 });
-    say(
-      `| ${seconds} | ${inp.frames} | ${f1(t.cold.preprocessMs)} | ${f1(t.cold.lv0Ms)} | ${f1(t.cold.lv1Ms)} | ${f1(t.cold.totalMs)} | ${f1(t.warm.totalMs)} | ${(t.warm.lv1Ms / (inp.frames * 5)).toFixed(3)} |`,
-    );
+    const cold = [f1(t.cold.preprocessMs), f1(t.cold.lv0Ms), f1(t.cold.lv1Ms), f1(t.cold.totalMs)];
+    say(tableRow([seconds, inp.frames, ...cold, f1(t.warm.totalMs), (t.warm.lv1Ms / (inp.frames * 5)).toFixed(3)]));
   }
 
   say('\n## 4. In headless Chromium, 10 s clip (ping-pong of the longest take), after a scale change\n');
@@ -200,9 +210,10 @@ async function allSections() {
   say(`| whole MR (10,5) | ${f1(b.doneMs)} ms | 3470 ms |`);
   say(`| Lv1 per frame per iteration | ${(b.lv1Ms / (300 * 5)).toFixed(3)} ms | 6.12 ms |`);
   say(`| real-time factor (clip s solved per wall s) | ${(10 / (b.doneMs / 1000)).toFixed(1)} | - |`);
-  say(
-    `| keeps ahead of 30 fps playback from the first frame | ${b.aheadOfPlayback ? 'yes' : 'no'} (every window solved before playback reaches it, starting when Lv0 is done) | - |`,
-  );
+  const ahead =
+    `${b.aheadOfPlayback ? 'yes' : 'no'} ` +
+    '(every window solved before playback reaches it, starting when Lv0 is done)';
+  say(tableRow(['keeps ahead of 30 fps playback from the first frame', ahead, '-']));
   say(`| threads | ${b.threads} | - |`);
 
   say('\n## 5. Memory: 60 s clip in the fixed 512 MiB module\n');
@@ -212,9 +223,8 @@ async function allSections() {
     const solver = createWasmSolver(module, encodeSolverInput(long60));
     const r = solver.run(settingsText({ ...MR, scale: [1.1, 0.9], threads: 2 }));
     solver.dispose();
-    say(
-      `60 s (1800 frames): solved in ${f1(r.report.timing.totalMs)} ms within the ${(heapBefore / 1048576).toFixed(0)} MiB heap.`,
-    );
+    const heap = `${(heapBefore / 1048576).toFixed(0)} MiB`;
+    say(`60 s (1800 frames): solved in ${f1(r.report.timing.totalMs)} ms within the ${heap} heap.`);
   } catch (e) {
     say(`60 s (1800 frames): ${e.message}`);
   }
