@@ -5,11 +5,11 @@
 #   bash scripts/setup.sh [--test]
 #
 # - Debian packages for the engine build (emscripten, Eigen, CGAL, Boost, Debian's Rust with
-#   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, clang-format, pkg-config); with --test
-#   also chromium for the Playwright tests, and postgresql-15 for the server-pg suite.
+#   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, clang-format, pkg-config);
+#   with --test also chromium for the Playwright tests, and postgresql-15 for the server-pg suite.
+#   Checked with dpkg -s; apt-get runs only when something is missing.
 # - With --test: SeaweedFS's weed (the S3 store of the server-pg suite), built once per machine
-#   into ~/.cache/duet by scripts/build-weed.sh (minutes the first time, nothing afterwards). Checked with dpkg -s; apt-get runs only when
-#   something is missing.
+#   into ~/.cache/duet by scripts/build-weed.sh (minutes the first time, nothing afterwards).
 # - rustup's host toolchain is used when present (~/.cargo/bin); otherwise Debian's cargo
 #   builds the host crate too.
 # - npm ci only when node_modules is missing or older than package-lock.json; then checks

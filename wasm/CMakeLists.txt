@@ -21,12 +21,17 @@ endif()
 
 set(DUET_SPADE_LIB "" CACHE FILEPATH "libduet_spade.a for this target (built by scripts/build.mjs)")
 set(DUET_EIGEN_INCLUDE_DIR "/usr/include/eigen3" CACHE PATH "Eigen 3 headers")
-set(DUET_PTHREAD_POOL_SIZE "4" CACHE STRING "WASM: pthread workers created when the module starts, unless Module.duetPoolSize says otherwise")
-set(DUET_WASM_MEMORY "1073741824" CACHE STRING "WASM: fixed linear memory in bytes (no growth: growth with threads makes JS heap access slow); 1 GiB holds a 10-minute take, pages are committed only when touched")
-set(DUET_WASM_EXCEPTIONS "js" CACHE STRING "WASM: C++ exceptions, js (-fexceptions, default) or wasm (-fwasm-exceptions: with -pthread in emcc 3.1.6 catch clauses do not match types, CGAL breaks)")
+set(DUET_PTHREAD_POOL_SIZE "4" CACHE STRING
+  "WASM: pthread workers created when the module starts, unless Module.duetPoolSize says otherwise")
+# No memory growth: growth with threads makes JS heap access slow. 1 GiB holds a 10-minute take;
+# pages are committed only when touched.
+set(DUET_WASM_MEMORY "1073741824" CACHE STRING "WASM: fixed linear memory in bytes")
+# wasm (-fwasm-exceptions): with -pthread in emcc 3.1.6 catch clauses do not match types, CGAL breaks
+set(DUET_WASM_EXCEPTIONS "js" CACHE STRING "WASM: C++ exceptions, js (-fexceptions, default) or wasm")
 
 if(NOT DUET_SPADE_LIB OR NOT EXISTS "${DUET_SPADE_LIB}")
-  message(FATAL_ERROR "DUET_SPADE_LIB='${DUET_SPADE_LIB}' is missing: build the spade crate first (node scripts/build.mjs does)")
+  message(FATAL_ERROR
+    "DUET_SPADE_LIB='${DUET_SPADE_LIB}' is missing: build the spade crate first (node scripts/build.mjs does)")
 endif()
 
 # Everything under src/ is the engine (the solver files the lead adds are picked up on the next build).
@@ -40,8 +45,8 @@ find_program(DUET_NODE NAMES node nodejs REQUIRED)
 set(DUET_GENERATED "${CMAKE_BINARY_DIR}/generated")
 set(DUET_SCHEMA_GEN "${CMAKE_CURRENT_SOURCE_DIR}/../scripts/gen-engine-headers.mjs")
 add_custom_command(
-  OUTPUT "${DUET_GENERATED}/settings_defaults.h" "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h"
-         "${DUET_GENERATED}/scene_layout.h"
+  OUTPUT "${DUET_GENERATED}/settings_defaults.h" "${DUET_GENERATED}/settings_table.inc"
+         "${DUET_GENERATED}/engine_codes.h" "${DUET_GENERATED}/scene_layout.h"
   COMMAND "${DUET_NODE}" "${DUET_SCHEMA_GEN}" "${DUET_GENERATED}"
   DEPENDS "${DUET_SCHEMA_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-schema.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-weights.js"
@@ -82,8 +87,8 @@ if(EMSCRIPTEN)
   set(DUET_WASM_FLAGS -pthread ${DUET_EH} -msimd128)
 
   add_executable(duet ${DUET_SOURCES})
-  target_include_directories(duet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_GENERATED}" "${DUET_EIGEN_INCLUDE_DIR}"
-    "${DUET_SYSDEPS}")
+  target_include_directories(duet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_GENERATED}"
+    "${DUET_EIGEN_INCLUDE_DIR}" "${DUET_SYSDEPS}")
   add_dependencies(duet duet_settings_schema)
   target_compile_definitions(duet PRIVATE ${DUET_DEFINES})
   target_compile_options(duet PRIVATE ${DUET_WASM_FLAGS} -O3)
@@ -108,7 +113,8 @@ if(EMSCRIPTEN)
 else()
   find_package(Threads REQUIRED)
   add_library(duet_core STATIC ${DUET_SOURCES} ${DUET_HEADERS})
-  target_include_directories(duet_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_GENERATED}" "${DUET_EIGEN_INCLUDE_DIR}")
+  target_include_directories(duet_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src" "${DUET_GENERATED}"
+    "${DUET_EIGEN_INCLUDE_DIR}")
   add_dependencies(duet_core duet_settings_schema)
   target_compile_definitions(duet_core PUBLIC ${DUET_DEFINES})
   target_compile_options(duet_core PRIVATE -Wall -Wextra)
