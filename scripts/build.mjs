@@ -4,9 +4,9 @@
 //   node scripts/build.mjs [--force] [--verbose] [--only=step,step] [--pool-size=N]
 //
 // Steps (each skipped when its inputs match the stamp in build/stamps/<step>.json):
-//   spade-host  wasm/spade for the host (rustup's cargo)      -> build/spade-host/release/libduet_spade.a
+//   spade-host  wasm/spade for the host (rustup's cargo)  -> build/spade-host/release/libduet_spade.a
 //   spade-wasm  wasm/spade for wasm32 (Debian's cargo, -Zbuild-std, atomics+bulk-memory)
-//                                                             -> build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a
+//               -> build/spade-wasm/wasm32-unknown-unknown/release/libduet_spade.a
 //   native      CMake/Ninja Release in build/native: libduet_core.a, duet_tests (ctest), duet-native
 //   wasm        emcmake CMake/Ninja in build/wasm -> public/wasm/{duet.js,duet.mjs,duet.wasm,duet.worker.js}
 //   demo        node scripts/make-demo.mjs when public/demo is missing or older than core/demo/**

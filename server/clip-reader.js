@@ -73,7 +73,10 @@ export async function readUpload(summarize, bytes, fileName, log, kind = 'clip')
   return summary;
 }
 
-/** summarize() for readUpload with a reader run in this thread (tests that replace the reader); rigs as the children do. */
+/**
+ * summarize() for readUpload with a reader run in this thread (tests that replace the reader);
+ * rigs as the children do.
+ */
 export const inThread =
   (readClipFile) =>
   async (bytes, fileName, kind = 'clip') =>

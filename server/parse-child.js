@@ -1,7 +1,8 @@
 // Child process of parse-pool.js (forked with --max-old-space-size): reads uploaded clips with
-// the project's readers (clips, and rigs with kind 'rig') and sends back only what the server keeps (the summary), or the reader's
-// error as plain fields. A process, not a thread, because V8 may abort the whole process when a
-// heap limit is reached (nodejs/node#47224): here that kills this child, never the server.
+// the project's readers (clips, and rigs with kind 'rig') and sends back only what the server
+// keeps (the summary), or the reader's error as plain fields. A process, not a thread, because V8
+// may abort the whole process when a heap limit is reached (nodejs/node#47224): here that kills
+// this child, never the server.
 import { Worker } from 'node:worker_threads';
 import { loadClipReader, readRigFile, sceneSummary, summarizeRig } from './clip-reader.js';
 

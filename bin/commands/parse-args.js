@@ -31,9 +31,8 @@ export function numberOption(value, name, { min = -Infinity, max = Infinity, int
     v > max ||
     (integer && !Number.isInteger(v))
   ) {
-    throw new Error(
-      `--${name} must be ${integer ? 'a whole number' : 'a number'}${Number.isFinite(min) ? ` from ${min}` : ''}${Number.isFinite(max) ? ` to ${max}` : ''} (got '${value}')`,
-    );
+    const range = `${Number.isFinite(min) ? ` from ${min}` : ''}${Number.isFinite(max) ? ` to ${max}` : ''}`;
+    throw new Error(`--${name} must be ${integer ? 'a whole number' : 'a number'}${range} (got '${value}')`);
   }
   return v;
 }

@@ -240,7 +240,8 @@ export async function retargetCommand(args) {
   const P = scene.props.length;
   if (!o.quiet)
     process.stderr.write(
-      `duet: ${C} characters${P ? `, ${P} prop${P > 1 ? 's' : ''}` : ''}, ${input.frames} frames at ${fps} fps, ${input.vertices} vertices, engine ${engine}\n`,
+      `duet: ${C} characters${P ? `, ${P} prop${P > 1 ? 's' : ''}` : ''}, ${input.frames} frames at ${fps} fps, ` +
+        `${input.vertices} vertices, engine ${engine}\n`,
     );
   const run = engine === 'native' ? runNativeEngine : runWasmEngine;
   const { report, positions } = await run(encodeSolverInput(input), settingsText(settings), {
@@ -324,39 +325,46 @@ export async function retargetCommand(args) {
     for (const [vertex, first, last] of report.plants) {
       const c = v.characterOf[vertex];
       const joint = scene.characters[c].joints[v.vertexJoint[vertex]].name;
-      console.log(
-        `plant ${scene.characters[c].name} ${joint}: frames ${first}-${last} (${(first / fps).toFixed(2)}-${(last / fps).toFixed(2)} s)`,
-      );
+      const seconds = `${(first / fps).toFixed(2)}-${(last / fps).toFixed(2)} s`;
+      console.log(`plant ${scene.characters[c].name} ${joint}: frames ${first}-${last} (${seconds})`);
     }
   }
   if (!o.quiet) {
     const m = full.metrics;
     const f = report.fidelity;
+    const skate = settings.cleanFootSkate ? 'removed: --clean-foot-skate' : 'kept; --clean-foot-skate removes it';
     process.stderr.write(
-      `duet: the input's own foot skate inside its ${f.plantPhases} plant phases: mean ${f.inputFootSlideMm.toFixed(1)} mm, ` +
-        `max ${f.inputFootSlideMaxMm.toFixed(1)} mm (${settings.cleanFootSkate ? 'removed: --clean-foot-skate' : 'kept; --clean-foot-skate removes it'})\n`,
+      `duet: the input's own foot skate inside its ${f.plantPhases} plant phases: ` +
+        `mean ${f.inputFootSlideMm.toFixed(1)} mm, max ${f.inputFootSlideMaxMm.toFixed(1)} mm (${skate})\n`,
     );
     if (f.identity)
       process.stderr.write(
-        `duet: every scale 1: the result is the input within ${f.identityMaxMm.toFixed(3)} mm (max over joints and frames)\n`,
+        `duet: every scale 1: the result is the input within ${f.identityMaxMm.toFixed(3)} mm ` +
+          '(max over joints and frames)\n',
       );
     process.stderr.write(
-      `duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`,
+      `duet: bone error ${m.boneErrorPct.toFixed(3)}% (naive ${full.naive.boneErrorPct.toFixed(3)}%), ` +
+        `contact error ${m.contactErrorMm.toFixed(1)} mm (naive ${full.naive.contactErrorMm.toFixed(1)} mm), ` +
+        `total ${report.timing.totalMs.toFixed(1)} ms; wrote ${written.join(', ')}\n`,
     );
     if (P) {
       const r = report.props.result,
         n = report.props.naive;
       process.stderr.write(
-        `duet: props: contact points' distance change ${r.contactChangeMm.toFixed(1)} mm (naive ${n.contactChangeMm.toFixed(1)} mm, ` +
-          `${r.contactPairs} pairs), deepest capsule in a prop ${r.penetrationMaxMm.toFixed(1)} mm (input ${r.referencePenetrationMaxMm.toFixed(1)} mm), ` +
-          `fixed props moved ${r.fixedDisplacementMaxMm.toFixed(2)} mm, moving props' rigidity ${r.rigidityMaxPct.toFixed(3)}%\n`,
+        `duet: props: contact points' distance change ${r.contactChangeMm.toFixed(1)} mm ` +
+          `(naive ${n.contactChangeMm.toFixed(1)} mm, ${r.contactPairs} pairs), ` +
+          `deepest capsule in a prop ${r.penetrationMaxMm.toFixed(1)} mm ` +
+          `(input ${r.referencePenetrationMaxMm.toFixed(1)} mm), ` +
+          `fixed props moved ${r.fixedDisplacementMaxMm.toFixed(2)} mm, ` +
+          `moving props' rigidity ${r.rigidityMaxPct.toFixed(3)}%\n`,
       );
     }
     if (settings.balance) {
       const b = report.balance.result;
       process.stderr.write(
-        `duet: balance: centre of gravity over the support polygon in ${(100 * b.supportedShare).toFixed(1)}% of ${b.frames} ` +
-          `body-frames (worst ${b.worstMm.toFixed(1)} mm off; naive ${(100 * report.balance.naive.supportedShare).toFixed(1)}%)\n`,
+        'duet: balance: centre of gravity over the support polygon in ' +
+          `${(100 * b.supportedShare).toFixed(1)}% of ${b.frames} body-frames (worst ${b.worstMm.toFixed(1)} mm off; ` +
+          `naive ${(100 * report.balance.naive.supportedShare).toFixed(1)}%)\n`,
       );
     }
     if (rigs) {

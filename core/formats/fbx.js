@@ -191,10 +191,8 @@ export function parseFBX(bytes, options = {}) {
   if (options.take !== undefined && options.take !== null) {
     takeIndex = typeof options.take === 'number' ? options.take : takes.indexOf(String(options.take));
     if (!(takeIndex >= 0 && takeIndex < takes.length)) {
-      throw new FormatError(
-        `the FBX has no take ${JSON.stringify(options.take)} (takes: ${takes.map((t) => JSON.stringify(t)).join(', ')})`,
-        { file },
-      );
+      const names = takes.map((t) => JSON.stringify(t)).join(', ');
+      throw new FormatError(`the FBX has no take ${JSON.stringify(options.take)} (takes: ${names})`, { file });
     }
   }
   const stack = header.stacks[takeIndex];

@@ -26,7 +26,10 @@ export function hasOwnProportions(bones) {
   return bones.some((b) => Math.abs((b.lengthScale ?? 1) - 1) > EPS);
 }
 
-/** The weights of a solve over the solver input's bones: the rig defaults where a rig changes a length, then the user's. */
+/**
+ * The weights of a solve over the solver input's bones: the rig defaults where a rig changes a
+ * length, then the user's.
+ */
 export function solveWeights(userWeights, bones) {
   return { ...(hasOwnProportions(bones) ? RIG_WEIGHTS : {}), ...userWeights };
 }

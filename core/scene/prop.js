@@ -82,8 +82,9 @@ function orthonormalPose(p) {
 
 /**
  * fitPropPose(prop, points) -> pose (12): the rigid pose that puts the box's local corners on the
- * solved world points (Float64Array of propPoints(prop).length, the corners first): its axes from the mean of each direction's
- * four box edges, made orthonormal, its translation from the points' centroids.
+ * solved world points (Float64Array of propPoints(prop).length, the corners first): its axes from
+ * the mean of each direction's four box edges, made orthonormal, its translation from the points'
+ * centroids.
  */
 export function fitPropPose(prop, points) {
   const local = propPoints(prop);

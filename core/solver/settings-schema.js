@@ -105,7 +105,8 @@ export const SETTINGS = [
     cpp: 'boneErrorBar',
     help:
       'MR: the bone error bar, this share of the largest bone scale change (0.02: 0.2 % at +-10 %, 0.4 % at +-20 %, ' +
-      'the goal of issue #13): Lv0 chunks above it run on to lv0Max, windows above it are polished (polishIterations); 0: none',
+      'the goal of issue #13): Lv0 chunks above it run on to lv0Max, windows above it are polished ' +
+      '(polishIterations); 0: none',
   },
   {
     key: 'lv0Max',
@@ -125,7 +126,9 @@ export const SETTINGS = [
     max: 100,
     unit: 'iterations',
     cpp: 'polishIterations',
-    help: 'MR: Gauss-Newton iterations on each Lv1 window above the bone error bar (0: off, the default: it costs 3-8x)',
+    help:
+      'MR: Gauss-Newton iterations on each Lv1 window above the bone error bar ' +
+      '(0: off, the default: it costs 3-8x)',
   },
   {
     key: 'morphFraction',
@@ -186,7 +189,9 @@ export const SETTINGS = [
     max: 1000000,
     unit: 'keyframes',
     cpp: 'lv0Chunk',
-    help: 'Lv0 of a long take in chunks of about this many keyframes (a take of at most lv0Chunk + 2 lv0Overlap is one problem)',
+    help:
+      'Lv0 of a long take in chunks of about this many keyframes ' +
+      '(a take of at most lv0Chunk + 2 lv0Overlap is one problem)',
   },
   {
     key: 'lv0Overlap',
@@ -222,7 +227,9 @@ export const SETTINGS = [
     type: 'bool',
     default: false,
     cpp: 'cleanFootSkate',
-    help: "hold planted feet still at their phase's mean (removes the input's own foot skate; off: they follow the scaled input)",
+    help:
+      "hold planted feet still at their phase's mean " +
+      "(removes the input's own foot skate; off: they follow the scaled input)",
     cli: {
       name: 'clean-foot-skate',
       help: "hold planted feet still at their phase's mean (removes the input's own skate)",
@@ -319,9 +326,8 @@ export function settingValueText(entry, v) {
   }
   const n = Number(v);
   if (!Number.isFinite(n) || n < entry.min || n > entry.max || (entry.type === 'int' && !Number.isInteger(n))) {
-    throw new Error(
-      `setting '${entry.key}' must be ${entry.type === 'int' ? 'a whole number' : 'a number'} from ${entry.min} to ${entry.max} (got ${v})`,
-    );
+    const kind = entry.type === 'int' ? 'a whole number' : 'a number';
+    throw new Error(`setting '${entry.key}' must be ${kind} from ${entry.min} to ${entry.max} (got ${v})`);
   }
   return String(n);
 }

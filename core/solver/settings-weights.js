@@ -24,8 +24,9 @@ export const WEIGHT_SETTINGS = [
     'Laplacian deformation energy (the paper leaves its scale open)',
     "keeps the interaction mesh's local shape (the paper's main term)",
   ),
-  // 0.2 (the paper's) -> 15: measured from the naive retarget, it holds the input's detail at the scaled size (detail
-  // kept at +-20 % 0.83-0.84 -> 0.91-0.92 on the tuning takes 18_01, 22_12; wasm/BENCHMARKS.md, "Fidelity, second part")
+  // 0.2 (the paper's) -> 15: measured from the naive retarget, it holds the input's detail at the
+  // scaled size (detail kept at +-20 % 0.83-0.84 -> 0.91-0.92 on the tuning takes 18_01, 22_12;
+  // wasm/BENCHMARKS.md, "Fidelity, second part")
   weight(
     'acceleration',
     15,

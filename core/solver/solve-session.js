@@ -2,11 +2,12 @@
 // time, one run at a time. Each solve has a token (an AbortSignal, the page's solve session on
 // this side of the worker boundary): aborting it drops the solve while it waits, or stops its run
 // and the module's pthreads within one iteration (wasm-engine.js start). A new solve, a new scene
-// and 'cancel' abort the token in flight; the next run starts when that one has ended. While a run goes on, the worker watches the
-// module's shared memory and streams to the page, as soon as each is final: the Lv0 preview
-// (keyframes solved, in-betweens interpolated) of each run of windows whose Lv0 chunks are
-// solved (a long take's Lv0 comes in chunks, from the playhead outward: solver/multiresolution.h),
-// every Lv1 window, 'lv0' when the whole preview is done, then the report.
+// and 'cancel' abort the token in flight; the next run starts when that one has ended. While a
+// run goes on, the worker watches the module's shared memory and streams to the page, as soon as
+// each is final: the Lv0 preview (keyframes solved, in-betweens interpolated) of each run of
+// windows whose Lv0 chunks are solved (a long take's Lv0 comes in chunks, from the playhead
+// outward: solver/multiresolution.h), every Lv1 window, 'lv0' when the whole preview is done,
+// then the report.
 //
 // Requests (page -> worker), replies by id:
 //   { type: 'setScene', id, scene: Uint8Array }  -> { frames, vertices, preprocessMs }

@@ -57,7 +57,28 @@ test('keepRestFrame keeps the T-pose as frame 0', () => {
 
 test('per-joint channel orders are honoured', () => {
   const bvh = (order) =>
-    `HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition ${order}\nJOINT B\n{\nOFFSET 0 1 0\nCHANNELS 3 Xrotation Yrotation Zrotation\nEnd Site\n{\nOFFSET 1 0 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 90 0 0 0 90 0\n`;
+    [
+      'HIERARCHY',
+      'ROOT A',
+      '{',
+      'OFFSET 0 0 0',
+      `CHANNELS 6 Xposition Yposition Zposition ${order}`,
+      'JOINT B',
+      '{',
+      'OFFSET 0 1 0',
+      'CHANNELS 3 Xrotation Yrotation Zrotation',
+      'End Site',
+      '{',
+      'OFFSET 1 0 0',
+      '}',
+      '}',
+      '}',
+      'MOTION',
+      'Frames: 1',
+      'Frame Time: 0.1',
+      '0 0 0 90 0 0 0 90 0',
+      '',
+    ].join('\n');
   const zyx = parseBVH(bvh('Zrotation Yrotation Xrotation'));
   const xyz = parseBVH(bvh('Xrotation Yrotation Zrotation'));
   const p1 = forwardKinematics(zyx, 0),
@@ -74,6 +95,8 @@ test('per-joint channel orders are honoured', () => {
   );
 });
 
+// a root with two channels, up to its motion's frame count (line 8 is the first line after it)
+const HIPS_XY = 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\n';
 const MALFORMED = [
   ['empty file', '', /expected 'HIERARCHY', found end of file/, 1],
   ['missing brace', 'HIERARCHY\nROOT Hips\nOFFSET 0 0 0\n', /expected '\{', found 'OFFSET'/, 3],
@@ -97,19 +120,19 @@ const MALFORMED = [
   ],
   [
     'truncated frames',
-    'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 3\nFrame Time: 0.1\n1 2\n3 4\n',
+    `${HIPS_XY}Frames: 3\nFrame Time: 0.1\n1 2\n3 4\n`,
     /Frames: 3, but the motion has 2 frame lines/,
     8,
   ],
   [
     'short line',
-    'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n1\n2 3\n4\n',
+    `${HIPS_XY}Frames: 2\nFrame Time: 0.1\n1\n2 3\n4\n`,
     /expected 2 values on this frame line, found 1/,
     10,
   ],
   [
     'not a number',
-    'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Yrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 abc\n',
+    `${HIPS_XY}Frames: 1\nFrame Time: 0.1\n1 abc\n`,
     /expected a number \(frame 1, channel 2 of 2: Yrotation of Hips\), found 'abc'/,
     10,
   ],

@@ -54,7 +54,8 @@ test("scripts/make-demo.mjs ships the CMU pair unchanged, with CMU's acknowledge
       new RegExp(DEMO_CREDIT.acknowledgement.slice(0, 40).replace(/\./g, '\\.')),
       "the acknowledgement is CMU's words",
     );
-    execFileSync(process.execPath, [join(repo, 'scripts', 'make-demo.mjs'), dir], { stdio: 'pipe' }); // a re-run overwrites
+    // a re-run overwrites
+    execFileSync(process.execPath, [join(repo, 'scripts', 'make-demo.mjs'), dir], { stdio: 'pipe' });
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

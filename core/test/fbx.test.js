@@ -140,7 +140,7 @@ test('sampling at another frame rate', () => {
   }
 });
 
-test('hand-written ASCII FBX (Z up, inches, 24 fps, camera and Null ignored) matches positions worked out by hand', () => {
+test('hand-written ASCII FBX (Z up, inches, 24 fps, camera and Null ignored): positions as worked out by hand', () => {
   const r = parseFBX(bytes('two-bone-ascii.fbx'), { file: 'two-bone-ascii.fbx' });
   assert.deepEqual(r.takes, ['Walk']);
   assert.equal(r.fps, 24);

@@ -59,7 +59,7 @@ test('the capture itself as the rig: no cluster for the solver; every shape of i
   }
 });
 
-test('a fixture rig: the pelvis holds the legs and the spine, the chest the neck and the arms, at rest offsets', async () => {
+test('a fixture rig: the pelvis holds the legs and spine, the chest the neck and arms, at rest offsets', async () => {
   const rig = await readRig(fs.readFileSync(`${repoRoot}/tests/fixtures/rigs/mixamo.glb`), { file: 'mixamo.glb' });
   const input = setup(rig, 10);
   const vertexOf = (name) => input.vertexInfo.jointToVertex[0][source.joints.findIndex((j) => j.name === name)];

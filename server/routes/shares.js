@@ -30,7 +30,8 @@ export function parseShare(body) {
       throw new ApiError(
         400,
         'unsupported_encoding',
-        `result.encoding must be "f32-base64" (base64 of a little-endian Float32Array), not ${JSON.stringify(result.encoding)}.`,
+        'result.encoding must be "f32-base64" (base64 of a little-endian Float32Array), ' +
+          `not ${JSON.stringify(result.encoding)}.`,
       );
     }
     if (typeof data !== 'string' || data.length % 4 !== 0 || !BASE64.test(data)) {

@@ -16,7 +16,8 @@ export default async function staticRoutes(app, { staticDir }) {
       throw new ApiError(
         503,
         'not_built',
-        `The web app is not built (no index.html in ${staticDir || 'the static folder'}): run \`npm run build\`, then restart the server.`,
+        `The web app is not built (no index.html in ${staticDir || 'the static folder'}): ` +
+          'run `npm run build`, then restart the server.',
       );
     };
     app.get('/', notBuilt);

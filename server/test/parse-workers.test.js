@@ -92,7 +92,8 @@ test('/api/health answers in under 100 ms (95th percentile; none blocked) while 
   const worst = sorted.at(-1);
   console.log(
     `# upload answered in ${took.toFixed(0)} ms; ${latencies.length} health checks, ` +
-      `median ${sorted[sorted.length >> 1].toFixed(1)} ms, p95 ${sorted[Math.floor(sorted.length * 0.95)].toFixed(1)} ms, ` +
+      `median ${sorted[sorted.length >> 1].toFixed(1)} ms, ` +
+      `p95 ${sorted[Math.floor(sorted.length * 0.95)].toFixed(1)} ms, ` +
       `worst ${worst.toFixed(1)} ms`,
   );
   assert.ok(

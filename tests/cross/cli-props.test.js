@@ -124,7 +124,7 @@ test('a bad --prop is a clear error', () => {
   assert.match(r.stderr, /no such file/);
 });
 
-test('an FBX prop (the Blender-made crate) joins a retarget; an FBX with no mesh is a clear error, nothing written', () => {
+test('an FBX prop (the Blender-made crate) joins a retarget; an FBX with no mesh: a clear error, no output', () => {
   const fixtures = path.join(repoRoot, 'tests/fixtures/props');
   const one = path.join(data, 'sitter.bvh');
   const out = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-props-fbx-'));

@@ -36,7 +36,8 @@ window.setup = async (files) => {
   window.session = createRetargetSession(client);
   const t0 = performance.now();
   const s = await session.setScene(makeScene(chars), { fps: 30 });
-  return { info, frames: s.frames, vertices: s.vertices, preprocessMs: s.preprocessMs, setSceneMs: performance.now() - t0 };
+  const setSceneMs = performance.now() - t0;
+  return { info, frames: s.frames, vertices: s.vertices, preprocessMs: s.preprocessMs, setSceneMs };
 };
 window.solveOnce = async (settings, seekTo) => {
   const order = [];
@@ -47,7 +48,8 @@ window.solveOnce = async (settings, seekTo) => {
   const report = await job.done;
   off();
   const live = session.live;
-  return { ms: performance.now() - t0, timing: live.timing, windows: live.windows, order, report, positions: Array.from(live.positions) };
+  const positions = Array.from(live.positions);
+  return { ms: performance.now() - t0, timing: live.timing, windows: live.windows, order, report, positions };
 };
 window.restart = async (a, b) => {
   const first = session.solve(a);
@@ -133,7 +135,10 @@ test('the browser streams Lv0 then every window, and ends where Node ends', asyn
     'windows are seen being solved (state 1) before they are done',
   );
   console.log(
-    `browser: ${info.frames} frames, preprocess ${info.preprocessMs.toFixed(0)} ms, Lv0 at ${r.timing.lv0Ms.toFixed(0)} ms, first window ${r.timing.firstWindowMs.toFixed(0)} ms, done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s per wall s), threads ${info.info.poolSize}`,
+    `browser: ${info.frames} frames, preprocess ${info.preprocessMs.toFixed(0)} ms, ` +
+      `Lv0 at ${r.timing.lv0Ms.toFixed(0)} ms, first window ${r.timing.firstWindowMs.toFixed(0)} ms, ` +
+      `done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s ` +
+      `per wall s), threads ${info.info.poolSize}`,
   );
   // same module in Node
   const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });

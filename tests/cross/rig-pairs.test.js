@@ -26,15 +26,15 @@ const probe = encodeSolverInput({
 const lengthScaleSolver = new TextDecoder().decode(probe.subarray(0, 8)) === 'DUETSCN2';
 
 // Measured (branch rigbars, bench/rigs.mjs, native; the weights of core/rig/solve-defaults.js,
-// tuned on 18_01 and 22_07 on branch rigcontact, unchanged): the contacts beat the naive copy at least 3x on every take (18_01
-// 13.1 vs 45.6 mm, 18_05 6.4 vs 464, 22_07 2.8 vs 57, 22_12 9.4 vs 54, 22_17 14.8 vs 100); the
-// rigs' mapped bones hold their rest lengths within 0.2 % (forward kinematics; the solve itself
-// is 0.3-5.1 % off them on short Rigify/VRM bones); planted feet 0.0-0.8 mm (the foot lock).
-// 18_01 and 22_07 meet every bar. Still not met: overlap on 18_05 (51 mm vs the capture's own
-// 3.6), 22_12 (16 vs 0) and 22_17 (81 vs 0), with the capsule term allowing only the capture's
-// own overlap (capsule_term.h): at collision weight 5 against contact 3000, and 4 Lv1 iterations
-// with capsules, the term loses (core/rig/README.md: what was tried). Those are todo (run, shown, counted as
-// skipped, never as passed) until every bar holds.
+// tuned on 18_01 and 22_07 on branch rigcontact, unchanged): the contacts beat the naive copy at
+// least 3x on every take (18_01 13.1 vs 45.6 mm, 18_05 6.4 vs 464, 22_07 2.8 vs 57, 22_12 9.4 vs
+// 54, 22_17 14.8 vs 100); the rigs' mapped bones hold their rest lengths within 0.2 % (forward
+// kinematics; the solve itself is 0.3-5.1 % off them on short Rigify/VRM bones); planted feet
+// 0.0-0.8 mm (the foot lock). 18_01 and 22_07 meet every bar. Still not met: overlap on 18_05 (51
+// mm vs the capture's own 3.6), 22_12 (16 vs 0) and 22_17 (81 vs 0), with the capsule term allowing
+// only the capture's own overlap (capsule_term.h): at collision weight 5 against contact 3000, and
+// 4 Lv1 iterations with capsules, the term loses (core/rig/README.md: what was tried). Those are
+// todo (run, shown, counted as skipped, never as passed) until every bar holds.
 const MET = new Set(['18_01', '22_07']);
 const NOT_MET = "issue #11 bars not all met on the rigs (overlap deeper than the capture's own; bench/rigs.mjs)";
 

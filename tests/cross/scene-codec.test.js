@@ -85,8 +85,9 @@ test('the C++ codec decodes and re-encodes the JS bytes unchanged', async () => 
 });
 
 // The optional sections (SCENE_SECTIONS): a rig's rigid shapes (RSHP), two props (PROP, one with a
-// hull) and the capture's own capsule radii (CRAD) on the same scene. A field added, dropped or moved on one side only (the JS encoder, the layout, the
-// C++ decoder or encoder) fails here: the bytes differ or the layout reads other values.
+// hull) and the capture's own capsule radii (CRAD) on the same scene. A field added, dropped or
+// moved on one side only (the JS encoder, the layout, the C++ decoder or encoder) fails here: the
+// bytes differ or the layout reads other values.
 test('the optional sections RSHP, PROP and CRAD: the layout reads what both codecs write', async () => {
   assert.ok(fs.existsSync(NATIVE_ENGINE), `${NATIVE_ENGINE} is built (node scripts/build.mjs)`);
   const input = await smallInput();

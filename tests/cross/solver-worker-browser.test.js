@@ -45,11 +45,17 @@ window.files = async (bytes, name) => {
   const client = createSolverClient();
   try {
     const readProgress = [], writeProgress = [];
-    const { scene, bytes: back } = await client.readClip(new Uint8Array(bytes), name, { onProgress: (f) => readProgress.push(f) });
-    const blob = await client.writeBVH(scene.characters[0], { onProgress: (f) => writeProgress.push(f), framesPerChunk: 100 });
+    const onRead = (f) => readProgress.push(f), onWrite = (f) => writeProgress.push(f);
+    const { scene, bytes: back } = await client.readClip(new Uint8Array(bytes), name, { onProgress: onRead });
+    const blob = await client.writeBVH(scene.characters[0], { onProgress: onWrite, framesPerChunk: 100 });
     let bad = null;
     let badFile = null;
-    try { await client.readClip(new TextEncoder().encode('HIERARCHY ROOT'), 'bad.bvh'); } catch (e) { bad = e.message; badFile = e.file; }
+    try {
+      await client.readClip(new TextEncoder().encode('HIERARCHY ROOT'), 'bad.bvh');
+    } catch (e) {
+      bad = e.message;
+      badFile = e.file;
+    }
     return { frames: scene.frameCount, motion: Array.from(scene.characters[0].motion.slice(0, 200)),
       text: await blob.text(), readProgress, writeProgress, bad, badFile, bytesBack: back.length };
   } finally { client.dispose(); }
@@ -97,7 +103,7 @@ after(async () => {
   if (server) server.close();
 });
 
-test('solver worker in Chromium answers ready, meshEdges, supportPolygon and errors like the Node module', async (t) => {
+test('the solver worker in Chromium: ready, meshEdges, supportPolygon and errors as in the Node module', async (t) => {
   assert.ok(
     fs.existsSync(path.join(repoRoot, 'public/wasm/duet.js')),
     'public/wasm/duet.js missing: run node scripts/build.mjs',

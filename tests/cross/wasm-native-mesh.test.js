@@ -83,7 +83,8 @@ test('WASM and native engines build the same interaction mesh for every frame of
       for (let k = 0; k < w.length; k++) {
         if (w[k] !== nat[k])
           assert.fail(
-            `frame ${f}: first difference at edge ${k >> 1}: WASM (${w[k & ~1]},${w[k | 1]}) native (${nat[k & ~1]},${nat[k | 1]})`,
+            `frame ${f}: first difference at edge ${k >> 1}: ` +
+              `WASM (${w[k & ~1]},${w[k | 1]}) native (${nat[k & ~1]},${nat[k | 1]})`,
           );
       }
       for (let k = 0; k < w.length; k += 2) assert.ok(w[k] < w[k + 1] && w[k + 1] < n, `frame ${f}: bad edge`);
@@ -92,7 +93,8 @@ test('WASM and native engines build the same interaction mesh for every frame of
     assert.equal(off, out.length, 'native output has trailing bytes');
     t.diagnostic(`edges per frame: mean ${(totalEdges / frames).toFixed(1)}`);
     t.diagnostic(
-      `mesh time per frame: WASM ${wasmMs.toFixed(3)} ms (Node, incl. copies), native ${nativeMs ? nativeMs[1] : '?'} ms`,
+      `mesh time per frame: WASM ${wasmMs.toFixed(3)} ms (Node, incl. copies), ` +
+        `native ${nativeMs ? nativeMs[1] : '?'} ms`,
     );
   } finally {
     disposeDuetModule(module);

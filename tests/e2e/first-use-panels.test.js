@@ -68,7 +68,7 @@ test("About says what Duet does, the method, the engine, CMU's credit and the li
   await about.waitFor({ state: 'hidden' });
 });
 
-test('quality presets: Balanced is the declared defaults; Fast and Best set the advanced settings; undoable', async () => {
+test('quality presets: Balanced is the declared defaults; Fast and Best set the advanced ones; undoable', async () => {
   await solved();
   const quality = page.getByTestId('quality');
   assert.equal(await quality.getAttribute('data-preset'), 'balanced');

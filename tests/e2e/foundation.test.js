@@ -79,7 +79,8 @@ test('the demo scene loads and both characters are drawn in their colours', asyn
   const png = await shot();
   const stats = await probe.stats(png, { colors });
   t.diagnostic(
-    `foreground ${stats.foregroundFraction.toFixed(3)}, ${stats.distinctColors} colours, per character ${stats.colorFractions.map((f) => f.toFixed(3))}`,
+    `foreground ${stats.foregroundFraction.toFixed(3)}, ${stats.distinctColors} colours, ` +
+      `per character ${stats.colorFractions.map((f) => f.toFixed(3))}`,
   );
   assert.ok(stats.foregroundFraction > 0.05, `canvas is not blank (foreground ${stats.foregroundFraction})`);
   assert.ok(stats.distinctColors > 50, `shaded, not flat (${stats.distinctColors} colours)`);

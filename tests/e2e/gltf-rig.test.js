@@ -71,7 +71,7 @@ after(async () => {
   await server?.stop();
 });
 
-test("three's GLTFLoader: a skinned skeleton per character, joints named as in the input, on the solver's joints", async (t) => {
+test("three's GLTFLoader: a skinned skeleton per character, joints named as input, on the solver's", async (t) => {
   const gltf = await parseGLB(fs.readFileSync(glbFile));
   const meshes = [];
   gltf.scene.traverse((o) => o.isSkinnedMesh && meshes.push(o));

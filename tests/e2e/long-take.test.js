@@ -1,12 +1,13 @@
 // End-to-end: a long generated take in the editor (issue #14). The take is made at test time by
-// scripts/make-long-take.mjs (CMU 22/23 takes with blended seams, 120 fps) into a temporary
-// folder and removed afterwards; DUET_E2E_LONG_SECONDS sets its length (default 180 s, so the
-// suite stays short; 600 is the issue's 10 minutes, about 9 minutes of test time under load). Both files open through "Open clips" and are read in the solver worker
-// with the progress bar moving; the take solves, the playhead goes to the last frame, which
-// shows solved, and "Export BVH" fits and writes both files in the worker, again with the bar
-// moving. The bar's steps are recorded in the page as they are drawn: a page frozen by the read
-// or the export would draw none between 0 and 100 %. The main thread's longest tasks are
-// reported (diagnostics, not asserted: timing belongs to the benchmarks).
+// scripts/make-long-take.mjs (CMU 22/23 takes with blended seams, 120 fps) into a temporary folder
+// and removed afterwards; DUET_E2E_LONG_SECONDS sets its length (default 180 s, so the suite stays
+// short; 600 is the issue's 10 minutes, about 9 minutes of test time under load). Both files open
+// through "Open clips" and are read in the solver worker with the progress bar moving; the take
+// solves, the playhead goes to the last frame, which shows solved, and "Export BVH" fits and writes
+// both files in the worker, again with the bar moving. The bar's steps are recorded in the page as
+// they are drawn: a page frozen by the read or the export would draw none between 0 and 100 %. The
+// main thread's longest tasks are reported (diagnostics, not asserted: timing belongs to the
+// benchmarks).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';

@@ -41,7 +41,8 @@ test("the demo's input has no penetration deeper than 5 mm and the result beats 
   const js = penetrationMaxMm(input, input.positions);
   const reported = await metric('referencePenetrationMaxMm', 0);
   t.diagnostic(
-    `input: deepest overlap ${reported} mm (report), ${js.penetrationMaxMm.toFixed(1)} mm on ${js.penetrationFrames} frames (core/rig/measures)`,
+    `input: deepest overlap ${reported} mm (report), ` +
+      `${js.penetrationMaxMm.toFixed(1)} mm on ${js.penetrationFrames} frames (core/rig/measures)`,
   );
   assert.ok(reported <= 5, `the report's input overlap ${reported} mm`);
   assert.ok(js.penetrationMaxMm <= 5, `the served files' overlap ${js.penetrationMaxMm} mm`);
@@ -101,7 +102,7 @@ test(
   },
 );
 
-test('Naive shows the naive retarget: core/solver/naive-retarget.js, measured as the report measures naive', async (t) => {
+test('Naive shows the naive retarget (core/solver/naive-retarget.js), measured as the report does', async (t) => {
   const solved = await page.evaluate(() => window.duetView.track());
   await page.getByTestId('compare-switch').getByText('Naive', { exact: true }).click();
   await page.locator('.app[data-compare="naive"]').waitFor();
@@ -116,7 +117,8 @@ test('Naive shows the naive retarget: core/solver/naive-retarget.js, measured as
     moved = Math.max(moved, Math.abs(shown.positions[k] - solved.positions[k]));
   }
   t.diagnostic(
-    `naive drawn vs naive-retarget.js: ${(worst * 1000).toFixed(4)} mm; naive vs solved up to ${(moved * 1000).toFixed(0)} mm`,
+    `naive drawn vs naive-retarget.js: ${(worst * 1000).toFixed(4)} mm; ` +
+      `naive vs solved up to ${(moved * 1000).toFixed(0)} mm`,
   );
   assert.ok(worst < 1e-6, "the page draws naive-retarget.js's positions");
   assert.ok(moved > 0.05, 'and they are not the result');

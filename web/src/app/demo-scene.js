@@ -39,7 +39,8 @@ export async function loadSceneManifest(url = DEMO_SCENE_URL, { signal } = {}) {
       const fileUrl = new URL(path, manifestUrl);
       const text = await (await fetchOk(fileUrl, 'clip', signal)).text();
       const file = fileUrl.pathname.replace(/^.*\//, '');
-      sourceFiles[i] = { name: file, bytes: new TextEncoder().encode(text) }; // in the characters' order (shares rely on it)
+      // in the characters' order (shares rely on it)
+      sourceFiles[i] = { name: file, bytes: new TextEncoder().encode(text) };
       return parseBVH(text, name ? { file, name } : { file });
     }),
   );

@@ -4,7 +4,10 @@ import { retargetedCharacters } from '../../../core/solver/export-motion.js';
 import { writeBVH } from '../../../core/formats/bvh.js';
 import { download, exportName } from './download.js';
 
-/** retargetedScene(scene, input, positions, doc) -> { characters (named as in the document), maxDeviationM, jointTracks } */
+/**
+ * retargetedScene(scene, input, positions, doc)
+ *   -> { characters (named as in the document), maxDeviationM, jointTracks }
+ */
 export function retargetedScene(scene, input, positions, doc) {
   const out = retargetedCharacters(scene, input, positions, {
     scale: doc.characters.map((c) => c.scale),

@@ -185,7 +185,9 @@ export function useProject({ readClip = null } = {}) {
       const why = e?.message ?? String(e);
       setMessage({
         tone: 'bad',
-        text: `Could not open the shared result: ${why.replace(/^share: /, '').replace(/\.?$/, '.')} Showing the demo scene instead.`,
+        text:
+          `Could not open the shared result: ${why.replace(/^share: /, '').replace(/\.?$/, '.')} ` +
+          'Showing the demo scene instead.',
       });
       return false;
     } finally {

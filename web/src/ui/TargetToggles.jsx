@@ -1,7 +1,8 @@
 // View switches for the performers' target characters (shown once one is loaded): the target
 // characters or the capsules (one click), the naive rotation copy instead of the solved motion,
 // wrists and ankles put on the solved ones (two-bone IK, the CLI's --limb-ik: the rig keeps its
-// bone lengths, elbows and knees bend), the target's rest pose over the capture (beside the capsules), and the mapped chains in colour.
+// bone lengths, elbows and knees bend), the target's rest pose over the capture (beside the
+// capsules), and the mapped chains in colour.
 import { Toggle } from './Toggle.jsx';
 
 export function TargetToggles({ layers, setLayer, solved }) {

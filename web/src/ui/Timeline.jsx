@@ -61,6 +61,16 @@ function pct(f, last) {
   return `${last > 0 ? (100 * f) / last : 0}%`;
 }
 
+/** An edit's range on the track (its fade in to its fade out, within the take) and its mark in it. */
+function editStyles(e, last) {
+  const from = Math.max(0, e.frame - e.fadeIn),
+    to = Math.min(last, e.frame + e.fadeOut);
+  return {
+    range: { left: pct(from, last), width: `calc(${pct(to, last)} - ${pct(from, last)})` },
+    mark: { left: `${(100 * Math.min(e.fadeIn, e.frame)) / Math.max(1, to - from)}%` },
+  };
+}
+
 /** Pointer on the window strip -> the frame under it (press and drag scrubs). */
 function scrubHandler(last, onSeek) {
   return (e) => {
@@ -250,17 +260,9 @@ export function Timeline({
               <span
                 key={e.id}
                 className={`edit-range${e.id === selectedEdit ? ' selected' : ''}`}
-                style={{
-                  left: pct(Math.max(0, e.frame - e.fadeIn), last),
-                  width: `calc(${pct(Math.min(last, e.frame + e.fadeOut), last)} - ${pct(Math.max(0, e.frame - e.fadeIn), last)})`,
-                }}
+                style={editStyles(e, last).range}
               >
-                <i
-                  className="edit-mark"
-                  style={{
-                    left: `${(100 * Math.min(e.fadeIn, e.frame)) / Math.max(1, Math.min(last, e.frame + e.fadeOut) - Math.max(0, e.frame - e.fadeIn))}%`,
-                  }}
-                />
+                <i className="edit-mark" style={editStyles(e, last).mark} />
               </span>
             ))}
           </div>
