@@ -3,10 +3,14 @@
 //
 // The recommended JavaScript rules everywhere; React's hooks rules (the rules of hooks, the
 // effect dependency lists and the React Compiler's checks) on the editor. Formatting is
-// Prettier's job (.prettierrc.json), so no stylistic rule is enabled here.
+// Prettier's job (.prettierrc.json), so the one stylistic rule is max-len, at Prettier's printWidth:
+// Prettier wraps code but never a comment, a string or a template literal.
+import fs from 'node:fs';
 import js from '@eslint/js';
 import reactHooks from 'eslint-plugin-react-hooks';
 import globals from 'globals';
+
+const { printWidth } = JSON.parse(fs.readFileSync(new URL('./.prettierrc.json', import.meta.url), 'utf8'));
 
 export default [
   {
@@ -25,6 +29,7 @@ export default [
     linterOptions: { reportUnusedDisableDirectives: 'error' },
     rules: {
       'no-unused-vars': ['error', { argsIgnorePattern: '^_', caughtErrors: 'none', ignoreRestSiblings: true }],
+      'max-len': ['error', { code: printWidth, tabWidth: 2 }],
     },
   },
   {

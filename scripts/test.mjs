@@ -2,10 +2,12 @@
 // Duet test runner (what `npm test` runs after setup and build).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   node scripts/test.mjs [--only=suite,suite]     suites: native, format, lint, core, server, server-pg, cross, robustness, wasm-js, e2e
+//   node scripts/test.mjs [--only=suite,suite]
+//   suites: native, format, lint, core, server, server-pg, cross, robustness, wasm-js, e2e
 //
 // In order: ctest in build/native (GoogleTests); clang-format --dry-run --Werror over the C++ of
-// wasm/src, wasm/tests and wasm/tools (wasm/.clang-format; one test per file); ESLint and Prettier over
+// wasm/src, wasm/tests and wasm/tools (wasm/.clang-format; one test per file) and the line limit
+// over the source ESLint does not read (scripts/line-limit.mjs); ESLint and Prettier over
 // the JavaScript (lintSuite); node --test over the *.test.js files under
 // core/test, server/test, tests/cross, tests/robustness and wasm/test-js (one suite each; the files are
 // collected here since Node 20's --test does not expand globs); the Playwright end-to-end
@@ -21,6 +23,7 @@ import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { LINE_LIMIT, checkedFiles, longLines } from './line-limit.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const results = path.join(root, 'build', 'test-results');
@@ -109,7 +112,8 @@ async function ctestSuite() {
 }
 
 // The engine's C++ against wasm/.clang-format: one test per file, failed if clang-format would
-// change it (its messages name the lines).
+// change it (its messages name the lines); then one test per file of scripts/line-limit.mjs's,
+// failed by a line over the limit (the JavaScript's is ESLint's max-len, in the lint suite).
 async function formatSuite() {
   const files = [];
   for (const dir of ['src', 'tests', 'tools']) {
@@ -125,13 +129,20 @@ async function formatSuite() {
   let failed = 0;
   for (const f of files.sort()) {
     const r = await run('clang-format', ['--dry-run', '--Werror', '--ferror-limit=3', path.relative(root, f)]);
-    if (r.error)
-      return {
-        error: `cannot run clang-format: ${r.error.code || r.error.message} (apt-get install clang-format; scripts/setup.sh does)`,
-      };
+    if (r.error) {
+      const why = r.error.code || r.error.message;
+      return { error: `cannot run clang-format: ${why} (apt-get install clang-format; scripts/setup.sh does)` };
+    }
     if (r.code !== 0) failed += 1;
   }
-  return { passed: files.length - failed, failed, skipped: 0 };
+  const limited = checkedFiles();
+  for (const f of limited) {
+    const long = longLines(f);
+    for (const { line, length } of long)
+      console.log(`line-limit: ${f}:${line} has ${length} characters (${LINE_LIMIT})`);
+    if (long.length) failed += 1;
+  }
+  return { passed: files.length + limited.length - failed, failed, skipped: 0 };
 }
 
 // ESLint (eslint.config.js) and Prettier (.prettierrc.json) over the JavaScript of LINT_DIRS
@@ -254,7 +265,7 @@ async function studioSuite() {
 
 const suites = [
   ['native', 'ctest (GoogleTest, build/native)', ctestSuite],
-  ['format', 'clang-format (wasm/src, wasm/tests, wasm/tools)', formatSuite],
+  ['format', 'clang-format (wasm/src, wasm/tests, wasm/tools), line limit (scripts/line-limit.mjs)', formatSuite],
   ['lint', 'ESLint + Prettier (core, web, server, bin, bench, scripts, tests)', lintSuite],
   ['core', 'core/test', () => nodeSuite('core', collect(path.join(root, 'core', 'test')))],
   ['server', 'server/test', () => nodeSuite('server', collect(path.join(root, 'server', 'test')))],
