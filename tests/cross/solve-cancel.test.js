@@ -122,6 +122,29 @@ test("the session: an aborted signal drops the job's events, resolves it null an
   assert.ok((await next.done).metrics.boneErrorPct < 1);
 });
 
+test('the session: a signal aborted before the solve starts: the worker never hears of it', async () => {
+  events.length = 0;
+  const requests = [];
+  const client = localClient();
+  const request = client.request;
+  client.request = (type, fields) => (requests.push(type), request(type, fields));
+  const session = createRetargetSession(client);
+  await session.setScene(scene, { fps: 30 });
+  const token = new AbortController();
+  token.abort();
+  let changes = 0;
+  session.onChange(() => changes++);
+  const job = session.solve(LONG, { playhead: 0, signal: token.signal });
+  assert.equal(await job.done, null, 'done resolves null');
+  await new Promise((r) => setTimeout(r, 50));
+  assert.deepEqual(of(job.job), [], 'the worker posted nothing for it');
+  assert.deepEqual(requests, ['setScene'], 'no solve (nor cancel) request left the page');
+  assert.equal(changes, 0, 'no listener heard of it');
+  // the session is not stuck on the dropped solve: the next one runs to the end
+  const next = session.solve(SHORT, { playhead: 0 });
+  assert.ok((await next.done).metrics.boneErrorPct < 1);
+});
+
 test('the worker: a solve aborted while it waits never starts; dispose aborts the run in flight', async () => {
   events.length = 0;
   const states = [];
@@ -150,4 +173,10 @@ test('the worker: a solve aborted while it waits never starts; dispose aborts th
   rc.dispose();
   await until(() => of(disposed).at(-1).event === 'cancelled');
   assert.equal(states.length, seen, 'nothing reaches onState after dispose');
+});
+
+test("cancelled runs hand the module's pthreads back: the pool is the same size and idle after them", () => {
+  const { unusedWorkers, runningWorkers } = module.PThread; // Emscripten's pool (poolSize: 2 above)
+  assert.equal(runningWorkers.length, 0, 'no pthread left running by a cancelled run');
+  assert.equal(unusedWorkers.length, 2, 'none lost, none added');
 });
