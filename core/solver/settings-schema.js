@@ -282,6 +282,21 @@ export const LIST_SETTINGS = [
     help: `vertex,frame,x,y,z,fadeIn,fadeOut[,weight]: a posture edit (fades default ${EDIT_FADE_FRAMES})`,
     js: 'edits',
   },
+  {
+    key: 'pin',
+    help:
+      'a,b,from,to,fadeIn,fadeOut[,weight[,distance]]: hold vertices a and b at their captured distance (scaled, ' +
+      'or distance metres) over frames from-to (wasm/src/solver/terms/pin_contact_term.h)',
+    js: 'pins',
+    // `duet retarget --pin` (bin/commands/pins.js reads the joints' names into vertices)
+    cli: {
+      name: 'pin',
+      arg: 'A:JOINT,B:JOINT,FROM-TO[,FADE]',
+      help:
+        `hold joint JOINT of character A (index or name) at its captured distance (scaled) from B's over ` +
+        `solver frames FROM-TO, fading over FADE frames (default ${EDIT_FADE_FRAMES}) outside; repeatable`,
+    },
+  },
 ];
 
 export const SETTING = Object.fromEntries(SETTINGS.map((s) => [s.key, s]));

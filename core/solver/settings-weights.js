@@ -79,4 +79,6 @@ export const WEIGHT_SETTINGS = [
   weight('rigid', 1000, 'Prop rigidity', "a moving prop's point distances (terms/prop_rigidity_term.h)", false),
   // capsules out of props: they face the props' contacts (60); residual depth 0.1-0.2 mm (bench/props.mjs)
   weight('propCollision', 1000, 'Prop collision', 'capsules out of the props (terms/prop_collision_term.h)', false),
+  // a pinned pair against the scaling: 100 holds the demo's hand on the shoulder at 1.2/0.85 (tests/cross/pin.test.js)
+  weight('pin', 100, 'Pinned contact', "user-pinned joint pairs (a pin's own weight overrides it)", false),
 ];

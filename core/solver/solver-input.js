@@ -298,5 +298,9 @@ export function settingsText(s) {
     const fade = [e.fadeIn ?? EDIT_FADE_FRAMES, e.fadeOut ?? EDIT_FADE_FRAMES];
     lines.push(`edit=${[e.vertex, e.frame, ...e.target, ...fade, e.weight ?? 0].join(',')}`);
   }
+  for (const p of s.pins ?? []) {
+    const fade = [p.fadeIn ?? EDIT_FADE_FRAMES, p.fadeOut ?? EDIT_FADE_FRAMES];
+    lines.push(`pin=${[p.a, p.b, p.from, p.to, ...fade, p.weight ?? 0, p.distance ?? 0].join(',')}`);
+  }
   return lines.join('\n') + '\n';
 }

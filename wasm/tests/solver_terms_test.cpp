@@ -23,7 +23,8 @@ namespace {
 
 // A small problem whose every term is active: uneven node spacing with fixed end nodes (the
 // temporal terms' fixed share), scaled bodies starting unscaled and shaken (bones and contacts
-// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit, and a
+// off target, capsules overlapping), character 0 pushed off its feet (balance), one edit, one
+// pin across the characters (its range and both fades inside the problem), and a
 // moving box around character 0's left hand (its rigidity shaken, the hand's capsule inside it).
 struct TermScene {
   SceneInput scene = fixture::twoCharacterScene(30);
@@ -61,6 +62,7 @@ struct TermScene {
     st.scale = {1.3, 0.8, 1.0};
     st.balance = true;
     st.edits.push_back({5, 13, {0.3, 1.5, 0.1}, 3, 3, 0.0});
+    st.pins.push_back({7, 17 + 8, 12, 13, 1, 2, 0.0, 0.0});  // a hand on the other's shoulder
     tg = makeTargets(scene, pre, st);
     source = scene.positions;
     std::mt19937 rng(7);
@@ -232,9 +234,9 @@ TEST(Terms, TheReportedObjectiveIsTheSumOfTheTermsEnergies) {
   }
   EXPECT_EQ(stats.back().energy, problem.objective());
   EXPECT_GT(stats.back().termEnergy[0], 0.0);
-  // every term with a constant part is in the sum, the approach and the edit terms too, and the
-  // scene exercises them (a plant ends inside the problem, an edit at frame 13)
-  for (const char* name : {"approach", "edit"}) {
+  // every term with a constant part is in the sum, the approach, edit and pin terms too, and the
+  // scene exercises them (a plant ends inside the problem, an edit at frame 13, a pin 12-13)
+  for (const char* name : {"approach", "edit", "pin"}) {
     size_t k = 0;
     while (k < termTable().size() && termTable()[k].name != std::string(name)) k++;
     ASSERT_LT(k, termTable().size()) << name;

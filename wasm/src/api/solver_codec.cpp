@@ -229,6 +229,20 @@ Settings parseSettings(const std::string& text, int characters) {
       e.fadeOut = std::max(0, int(v[6]));
       if (v.size() == 8) e.weight = v[7];
       st.edits.push_back(e);
+    } else if (key == "pin") {  // a,b,from,to,fadeIn,fadeOut[,weight[,distance]]
+      const auto v = numbers(key, value);
+      if (v.size() < 6 || v.size() > 8)
+        throw std::invalid_argument("setting 'pin' is a,b,from,to,fadeIn,fadeOut[,weight[,distance]]");
+      PinContact p;
+      p.a = int(v[0]);
+      p.b = int(v[1]);
+      p.from = int(v[2]);
+      p.to = int(v[3]);
+      p.fadeIn = std::max(0, int(v[4]));
+      p.fadeOut = std::max(0, int(v[5]));
+      if (v.size() > 6) p.weight = v[6];
+      if (v.size() > 7) p.distance = v[7];
+      st.pins.push_back(p);
     } else {
       throw std::invalid_argument("unknown setting '" + key + "'");
     }

@@ -68,6 +68,10 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
   for (const PositionEdit& e : st.edits)
     if (e.vertex < 0 || e.vertex >= s.vertices || e.frame < 0 || e.frame >= s.frames)
       throw std::invalid_argument("a posture edit names a vertex or frame out of range");
+  for (const PinContact& p : st.pins)
+    if (p.a < 0 || p.a >= s.vertices || p.b < 0 || p.b >= s.vertices || p.a == p.b || p.from < 0 || p.to < p.from ||
+        p.to >= s.frames)
+      throw std::invalid_argument("a pin names a vertex or frame range out of range (or one vertex twice)");
   Targets t;
   const int V = s.vertices, F = s.frames;
   std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0), userSum(pre.meshVertices, 0.0);

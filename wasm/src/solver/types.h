@@ -95,6 +95,16 @@ struct PositionEdit {
   double weight = 0.0;  // 0 means "use Weights::edit"
 };
 
+// A user's pinned contact: vertices a and b (of any characters) held at their captured distance
+// over frames [from, to], fading like an edit (solver/terms/pin_contact_term.h has the formula).
+struct PinContact {
+  int a = 0, b = 0;
+  int from = 0, to = 0;
+  int fadeIn = settings_defaults::editFadeFrames, fadeOut = settings_defaults::editFadeFrames;
+  double weight = 0.0;    // 0 means "use Weights::pin"
+  double distance = 0.0;  // metres; 0 means "the input's distance at each frame, scaled"
+};
+
 // Energy and constraint weights (the paper's: acceleration 0.2, bone 4, collision 5,
 // balance 5, position 0.4; Laplacian deformation 1; the velocity term is ours). The values and
 // their reasons: core/solver/settings-schema.js (w.*) and wasm/BENCHMARKS.md.
@@ -113,6 +123,7 @@ struct Weights {
   double rigShape = settings_defaults::weights_rigShape;
   double rigid = settings_defaults::weights_rigid;
   double propCollision = settings_defaults::weights_propCollision;
+  double pin = settings_defaults::weights_pin;
 };
 
 // The solver's settings. Every scalar one is declared in core/solver/settings-schema.js (its
@@ -144,6 +155,7 @@ struct Settings {
   bool traceEnergy = settings_defaults::traceEnergy;
   Weights weights;
   std::vector<PositionEdit> edits;
+  std::vector<PinContact> pins;
   int threads = settings_defaults::threads;
   int playhead = settings_defaults::playhead;
 };

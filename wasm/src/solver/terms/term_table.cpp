@@ -5,6 +5,7 @@
 #include "solver/terms/capsule_term.h"
 #include "solver/terms/distance_terms.h"
 #include "solver/terms/laplacian_term.h"
+#include "solver/terms/pin_contact_term.h"
 #include "solver/terms/point_terms.h"
 #include "solver/terms/prop_collision_term.h"
 #include "solver/terms/prop_rigidity_term.h"
@@ -43,6 +44,7 @@ const std::vector<TermRow>& termTable() {
       {"rigShape", EnergyUse::Objective, make<RigShapeTerm>},
       {"propRigidity", EnergyUse::Objective, make<PropRigidityTerm>},
       {"propCollision", EnergyUse::Safeguard, make<PropCollisionTerm>},
+      {"pin", EnergyUse::Objective, make<PinContactTerm>},
   };
   return table;
 }
