@@ -19,6 +19,8 @@ import { createWasmSolver } from '../../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 import { characterIndex, parseTargets, rigOutputs } from './rig-targets.js';
 import { parseProps } from './props.js';
+import { parsePins } from './pins.js';
+import { pinDistanceError } from '../../core/solver/pins.js';
 import { exportedProps, propFiles } from '../../core/solver/export-props.js';
 import { exportTimes } from '../../core/solver/export-frames.js';
 import { solveSettings } from '../../core/rig/solve-defaults.js';
@@ -236,7 +238,10 @@ export async function retargetCommand(args) {
   const targets = await parseTargets(o.target, o.map, scene);
   scene.props = parseProps(o.prop, scene);
   const input = buildSolverInput(scene, { fps, start, end, targets });
-  const settings = retargetSettings(o, input, { scale, segmentScale: segs, threads });
+  const settings = {
+    ...retargetSettings(o, input, { scale, segmentScale: segs, threads }),
+    pins: parsePins(o.pin, scene, input),
+  };
   const P = scene.props.length;
   if (!o.quiet)
     process.stderr.write(
@@ -311,6 +316,9 @@ export async function retargetCommand(args) {
       lv1MsPerFrameIteration:
         method === 'mr' && settings.lv1 > 0 ? report.timing.lv1Ms / (input.frames * settings.lv1) : null,
     },
+    ...(settings.pins.length
+      ? { pins: settings.pins.map((p) => ({ ...p, ...pinDistanceError(input, positions, p, settings) })) }
+      : {}),
     weights: report.weights,
     stats: report.stats,
     plants: report.plants,
@@ -352,6 +360,11 @@ export async function retargetCommand(args) {
           `fixed props moved ${r.fixedDisplacementMaxMm.toFixed(2)} mm, moving props' rigidity ${r.rigidityMaxPct.toFixed(3)}%\n`,
       );
     }
+    for (const [k, p] of (full.pins ?? []).entries())
+      process.stderr.write(
+        `duet: pin ${k + 1} (frames ${p.from}-${p.to}): distance held within ${p.meanMm.toFixed(1)} mm on average, ` +
+          `${p.maxMm.toFixed(1)} mm at worst\n`,
+      );
     if (settings.balance) {
       const b = report.balance.result;
       process.stderr.write(

@@ -1,13 +1,18 @@
 // The solver settings `duet retarget` takes as options, read from core/solver/settings-schema.js
 // (the entries with a `cli`): the parser's spec, the --help lines and the parsed values.
-import { SETTINGS } from '../../core/solver/settings-schema.js';
+import { LIST_SETTINGS, SETTINGS } from '../../core/solver/settings-schema.js';
 import { numberOption } from './parse-args.js';
 
 export const SOLVER_OPTIONS = SETTINGS.filter((s) => s.cli);
+// the list settings the command takes (repeatable options; the command reads their items)
+export const LIST_OPTIONS = LIST_SETTINGS.filter((s) => s.cli);
 
-/** { name: 'v' | 'flag' } for parseArgs. */
+/** { name: 'v' | 'flag' | 'list' } for parseArgs. */
 export function solverOptionSpec() {
-  return Object.fromEntries(SOLVER_OPTIONS.map((s) => [s.cli.name, s.type === 'bool' ? 'flag' : 'v']));
+  return Object.fromEntries([
+    ...SOLVER_OPTIONS.map((s) => [s.cli.name, s.type === 'bool' ? 'flag' : 'v']),
+    ...LIST_OPTIONS.map((s) => [s.cli.name, 'list']),
+  ]);
 }
 
 const ARG = { int: ' N', number: ' F', bool: '' };
@@ -23,7 +28,9 @@ export function solverOptionHelp() {
     else if (s.type !== 'bool')
       tail = ` (${min} to ${max}${s.unit ? ` ${s.unit}` : ''}, default ${s.cli.defaultText ?? s.default})`;
     return `  ${`--${s.cli.name}${arg}`.padEnd(24)}${s.cli.help ?? s.help}${tail}`;
-  }).join('\n');
+  })
+    .concat(LIST_OPTIONS.map((s) => `  --${s.cli.name} ${s.cli.arg}\n${' '.repeat(26)}${s.cli.help}`))
+    .join('\n');
 }
 
 /**
