@@ -4,6 +4,8 @@
 //     settings: { method, solver: 'lg'|'gn', keyframeMethod, keyframeMode: 'count'|'gap', keyframes, maxGap,
 //                 lv0, lv1, spIterations, collisions, balance, cleanFootSkate, weights: {...} },
 //     edits: [{ id, character, joint, vertex, frame, target: [x,y,z], fadeIn, fadeOut, weight }],
+//     pins: [{ id, a: { character, joint, vertex }, b: {...}, from, to, fadeIn, fadeOut }]: pinned contacts
+//           (wasm/src/solver/terms/pin_contact_term.h), a and b held at their captured distance over from-to,
 //     mappings: per character null or { rig (the target's key), joints: { [target joint]: source joint | null } }:
 //               the joint-mapping entries changed by hand over the loaded mapping of that rig }
 // editorReducer(doc, action) -> doc; solverSettings(doc) -> the solver's settings object.
@@ -50,11 +52,13 @@ export function initialDocument(scene, projectId = 0, { scales = null } = {}) {
     })),
     settings: DEFAULT_SETTINGS,
     edits: [],
+    pins: [],
     mappings: scene.characters.map(() => null),
   };
 }
 
 let nextEditId = 1;
+let nextPinId = 1;
 
 function setCharacter(doc, index, patch) {
   return { ...doc, characters: doc.characters.map((c, i) => (i === index ? { ...c, ...patch } : c)) };
@@ -108,6 +112,20 @@ export function editorReducer(doc, action) {
       return { ...doc, edits: doc.edits.map((e) => (e.id === action.id ? { ...e, ...action.patch } : e)) };
     case 'removeEdit':
       return { ...doc, edits: doc.edits.filter((e) => e.id !== action.id) };
+    case 'addPin': {
+      const pin = {
+        fadeIn: EDIT_FADE_FRAMES,
+        fadeOut: EDIT_FADE_FRAMES,
+        ...action.pin,
+        id: action.pin.id ?? nextPinId++,
+      };
+      nextPinId = Math.max(nextPinId, pin.id + 1);
+      return { ...doc, pins: [...(doc.pins ?? []), pin] };
+    }
+    case 'updatePin':
+      return { ...doc, pins: (doc.pins ?? []).map((p) => (p.id === action.id ? { ...p, ...action.patch } : p)) };
+    case 'removePin':
+      return { ...doc, pins: (doc.pins ?? []).filter((p) => p.id !== action.id) };
     case 'mapJoint': {
       // { character, rig, joint, source }: a mapping entry by hand (another rig starts afresh)
       const old = doc.mappings?.[action.character];
@@ -150,6 +168,14 @@ export function solverSettings(doc) {
       fadeIn: e.fadeIn,
       fadeOut: e.fadeOut,
       weight: e.weight || 0,
+    })),
+    pins: (doc.pins ?? []).map((p) => ({
+      a: p.a.vertex,
+      b: p.b.vertex,
+      from: Math.min(p.from, p.to),
+      to: Math.max(p.from, p.to),
+      fadeIn: p.fadeIn,
+      fadeOut: p.fadeOut,
     })),
   };
 }
@@ -221,5 +247,26 @@ export function documentFromShare(scene, shared, projectId = 0) {
       target: e.target.map(Number),
     }));
   for (const e of edits) nextEditId = Math.max(nextEditId, e.id + 1);
-  return { projectId, characters, settings, edits };
+  const pins = sharedPins(shared?.pins);
+  for (const p of pins) nextPinId = Math.max(nextPinId, p.id + 1);
+  return { projectId, characters, settings, edits, pins };
+}
+
+const pinEnd = (e) =>
+  e && Number.isInteger(e.character) && Number.isInteger(e.joint) && Number.isInteger(e.vertex) && e.vertex >= 0;
+
+/** A share's pins that name two joints and a frame range (fades at the default where they are not numbers). */
+function sharedPins(pins) {
+  return (Array.isArray(pins) ? pins : [])
+    .filter((p) => p && pinEnd(p.a) && pinEnd(p.b) && p.a.vertex !== p.b.vertex)
+    .filter((p) => Number.isInteger(p.from) && Number.isInteger(p.to) && p.from >= 0 && p.to >= 0)
+    .map((p, i) => ({
+      id: Number.isFinite(p.id) ? p.id : i + 1,
+      a: { character: p.a.character, joint: p.a.joint, vertex: p.a.vertex },
+      b: { character: p.b.character, joint: p.b.joint, vertex: p.b.vertex },
+      from: Math.min(p.from, p.to),
+      to: Math.max(p.from, p.to),
+      fadeIn: Math.max(0, Math.round(finite(p.fadeIn, EDIT_FADE_FRAMES))),
+      fadeOut: Math.max(0, Math.round(finite(p.fadeOut, EDIT_FADE_FRAMES))),
+    }));
 }

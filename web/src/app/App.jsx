@@ -16,6 +16,7 @@ import { useViewerData } from './useViewerData.js';
 import { useViewLayers } from './useViewLayers.js';
 import { useNaiveView } from './useNaiveView.js';
 import { usePostureEdits } from './usePostureEdits.js';
+import { usePins } from './usePins.js';
 import { useKeyboard } from './useKeyboard.js';
 import { useFileDrop } from './useFileDrop.js';
 import { useExport } from './useExport.js';
@@ -168,6 +169,16 @@ export default function App() {
   );
   const edits = useMemo(() => doc?.edits ?? [], [doc]);
   const pe = usePostureEdits({ projectId: project.id, input, edits, dispatch, playheadRef });
+  const pins = usePins({
+    projectId: project.id,
+    input,
+    selection: pe.selection,
+    dispatch,
+    playheadRef,
+    fps,
+    frameCount,
+    onSelectJoint: pe.onSelectJoint,
+  });
   const marks = useMemo(() => markFrames(live?.keyframes, edits), [live?.keyframes, edits]);
   useKeyboard({
     onToggle: playback.toggle,
@@ -175,7 +186,7 @@ export default function App() {
     onSeek: userSeek,
     onUndo: editor.undo,
     onRedo: editor.redo,
-    onDeselect: pe.deselect,
+    onDeselect: pins.picking ? pins.cancel : pe.deselect,
     frame,
     frameCount,
     marks,
@@ -311,7 +322,7 @@ export default function App() {
           bodies={bodies}
           follow={view.follow}
           selection={pe.selection}
-          onSelectJoint={pe.onSelectJoint}
+          onSelectJoint={pins.onSelectJoint}
           onDragJoint={pe.onDragJoint}
           cameraResetToken={view.cameraReset}
           targets={targetView.targets}
@@ -339,6 +350,8 @@ export default function App() {
           names={names}
           jointNames={jointNames}
           pe={pe}
+          pins={pins}
+          pinList={doc?.pins}
           dispatch={dispatch}
           userSeek={userSeek}
           rt={rt}

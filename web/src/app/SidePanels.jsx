@@ -6,6 +6,7 @@ import { Panel } from '../ui/Panel.jsx';
 import { ScenePanel } from '../ui/ScenePanel.jsx';
 import { SolverPanel } from '../ui/SolverPanel.jsx';
 import { EditsPanel } from '../ui/EditsPanel.jsx';
+import { PinsPanel } from '../ui/PinsPanel.jsx';
 import { MeasuresPanel } from '../ui/MeasuresPanel.jsx';
 import { TakePicker } from '../ui/TakePicker.jsx';
 import { TargetPanel } from '../ui/TargetPanel.jsx';
@@ -94,6 +95,8 @@ export function RightPanels({
   names,
   jointNames,
   pe,
+  pins,
+  pinList = [],
   dispatch,
   userSeek,
   rt,
@@ -127,6 +130,19 @@ export function RightPanels({
           onSelect={pe.selectEdit}
           dispatch={dispatch}
           onGoTo={userSeek}
+        />
+      </Panel>
+      <Panel title="Pinned contacts">
+        <PinsPanel
+          pins={pinList}
+          names={names}
+          jointNames={jointNames}
+          selection={pe.selection}
+          picking={pins.picking}
+          onStart={pins.start}
+          onCancel={pins.cancel}
+          dispatch={dispatch}
+          errors={result?.pinErrors}
         />
       </Panel>
       <Panel title="Measures">

@@ -11,7 +11,8 @@
 //     onStage(label) is called before each network step (for the progress bar).
 //
 // The share: scene = { characters (everything the document holds per character), title, fps,
-// report (the run's measures, shown at once when the share is opened), windows, keyframes,
+// pins (doc.pins: the pinned contacts; in the scene, which the server stores as it is), report (the
+// run's measures, shown at once when the share is opened), windows, keyframes,
 // solverSettings (what the solver was given, for tools) } (+ clips, files from share-api),
 // settings = doc.settings, edits = doc.edits, result = the solved positions (Float32).
 // The performers' own characters (targets, issue #11) go as rig uploads (`rigs`) and
@@ -39,6 +40,7 @@ export function sharePayload({ files, doc, live, title = '', takes = {}, targets
       ...(rigs.length ? { targets: shared } : {}),
       ...(props.length ? { props: sharedProps(props) } : {}),
       characters: sharedCharacters(doc),
+      pins: doc.pins ?? [],
       title,
       takes,
       fps: SHARE_FPS,

@@ -2,7 +2,7 @@
 // A bad file leaves the current project as it was and sets `message` (which file, what is
 // wrong). A share that cannot be loaded says why and falls back to the demo.
 // project.scales: the document's starting scales (the demo's; null: 1 each).
-// project.share (only for a shared result): { id, url, doc: { characters, settings, edits },
+// project.share (only for a shared result): { id, url, doc: { characters, settings, edits, pins },
 //   result: { frames, vertices, positions: Float32Array } | null, run: { report, windows, keyframes },
 //   targets, props (the shared scene.props, JSON) }
 import { useCallback, useEffect, useRef, useState } from 'react';
@@ -32,7 +32,7 @@ export async function readShare(id) {
     share: {
       id,
       url: share.url ?? `/s/${id}`,
-      doc: { characters: scene.characters, settings: share.settings, edits: share.edits },
+      doc: { characters: scene.characters, settings: share.settings, edits: share.edits, pins: scene.pins },
       result: share.result,
       run: { report: scene.report ?? null, windows: scene.windows ?? [], keyframes: scene.keyframes ?? [] },
       // the scene's props as shared (core/share/share-props.js; useProps checks and reads them)

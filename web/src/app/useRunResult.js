@@ -4,6 +4,13 @@
 import { useEffect, useState } from 'react';
 import { useKeyedState } from './useKeyed.js';
 import { iterationSeries, keyframeCounts } from '../model/measures.js';
+import { pinDistanceError } from '../../../core/solver/pins.js';
+
+/** The run's pins, by `a-b-from-to`: how closely its positions hold each one's distance ({ meanMm, maxMm }). */
+const pinErrors = (input, positions, run) =>
+  Object.fromEntries(
+    (run?.pins ?? []).map((p) => [`${p.a}-${p.b}-${p.from}-${p.to}`, pinDistanceError(input, positions, p, run)]),
+  );
 
 /**
  * run: the settings the report was solved with (not the document's now); positions: the run's
@@ -24,6 +31,7 @@ export function useRunResult({ scene, input, report, positions, run, controller,
         scale: run?.scale ?? null,
         scales: run ? { scale: run.scale, segmentScale: run.segmentScale } : null,
         positions,
+        pinErrors: input && positions ? pinErrors(input, positions, run) : {},
       });
   }
   const frames = input?.frames ?? 0;
