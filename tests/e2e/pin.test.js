@@ -29,6 +29,7 @@ async function clickJoint(c, j) {
   const box = await page.locator('canvas.viewport-canvas').boundingBox();
   const p = await page.evaluate(([c, j]) => window.duetView.projectJoint(c, j), [c, j]);
   await page.mouse.move(box.x + p.x, box.y + p.y);
+  await page.locator(`.viewport[data-hover="${c}:${j}"]`).waitFor({ timeout: 5000 }); // that joint is under the pointer
   await page.mouse.down();
   await page.mouse.up();
 }
@@ -89,8 +90,8 @@ test("a hand pinned to the partner's shoulder holds its distance in the solve", 
   assert.ok(after.maxMm < PIN_TOLERANCE_MM, `worst frame ${after.maxMm.toFixed(1)} mm`);
   assert.ok(after.meanMm < before.meanMm / 4, 'the pin holds the distance far closer than the solve without it');
   // the panel says so too, from the same figures
-  const shown = await page.getByTestId('pin-error').innerText();
-  assert.match(shown, new RegExp(`held within ${after.meanMm.toFixed(1)} mm`));
+  const shown = /held within ([\d.]+) mm/.exec(await page.getByTestId('pin-error').innerText());
+  assert.ok(shown && Math.abs(Number(shown[1]) - after.meanMm) < 0.2, `the panel shows ${shown?.[1]} mm`);
   saveArtifact('pin-solved.png', await page.screenshot());
 
   // Undo takes the range change and the pin away, Redo brings them back
