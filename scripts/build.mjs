@@ -201,6 +201,7 @@ const ENGINE_INPUTS = [
   'core/solver/engine-codes.js',
   'core/solver/scene-codec.js',
   'scripts/gen-engine-headers.mjs',
+  'scripts/scene-sections-cpp.mjs',
 ];
 
 const steps = [

@@ -8,8 +8,10 @@
 //                             "settings" and "weights"), included by wasm/src/api/solver_codec.cpp
 //   OUT/engine_codes.h        enum RunStage, WindowState, RunStatus, KeyframeMethodCode: the numbers
 //                             the shared memory and the C API carry (solver/retarget.h, api/)
-//   OUT/scene_layout.h        the scene buffer's magic, its optional sections' tags and limits
-//                             (core/solver/scene-codec.js), read by api/solver_codec.cpp
+//   OUT/scene_layout.h        the scene buffer's magic (core/solver/scene-codec.js), read by
+//                             api/solver_codec.cpp
+//   OUT/scene_sections.inc    the optional sections' decoders and encoders, from SCENE_SECTIONS
+//                             (scripts/scene-sections-cpp.mjs), included by api/scene_sections.cpp
 // CMake runs it at build time (wasm/CMakeLists.txt); by hand: node scripts/gen-engine-headers.mjs OUT
 // A file is rewritten only when its text changes (no needless rebuilds).
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -18,6 +20,7 @@ import path from 'node:path';
 import { EDIT_FADE_FRAMES, SETTINGS } from '../core/solver/settings-schema.js';
 import { KEYFRAME_METHOD, RUN_STATUS, STAGE, WINDOW_STATE } from '../core/solver/engine-codes.js';
 import { SCENE_MAGIC, SCENE_SECTIONS } from '../core/solver/scene-codec.js';
+import { sceneSectionsInclude } from './scene-sections-cpp.mjs';
 
 const out = process.argv[2];
 if (!out) {
@@ -138,26 +141,20 @@ function codesHeader() {
   ].join('\n');
 }
 
-// The scene buffer's magic and its optional sections' tags and limits (core/solver/scene-codec.js),
-// with each section's field order as a comment: the C++ decoder reads the constants.
+// The scene buffer's magic (core/solver/scene-codec.js), with each optional section's field order as
+// a comment; the sections' codec itself is scene_sections.inc (scripts/scene-sections-cpp.mjs).
 function sceneLayoutHeader() {
-  const cap = (n) => n[0].toUpperCase() + n.slice(1);
   const shape = (fields) =>
     fields
-      .map((f) => (f.record ? `${f.name}[] { ${shape(f.record)} }` : `${f.type} ${f.name}${f.count ? '[]' : ''}`))
+      .map((f, _, all) => {
+        if (f.record) return `${f.name}[] { ${shape(f.record)} }`;
+        const array = f.count || f.fixed || all.some((g) => g.lengthOf === f.name);
+        return `${f.type} ${f.name}${array ? '[]' : ''}`;
+      })
       .join(', ');
-  const limits = (prefix, fields) =>
-    fields.flatMap((f) => [
-      ...(f.min === undefined ? [] : [`constexpr int k${prefix}${cap(f.name)}Min = ${f.min};`]),
-      ...(f.max === undefined ? [] : [`constexpr int k${prefix}${cap(f.name)}Max = ${f.max};`]),
-      ...(f.record ? limits(prefix, f.record) : []),
-    ]);
   const lines = [HEAD, '// The scene buffer (wasm/src/api/solver_codec.cpp decodeScene).', '#pragma once', ''];
   lines.push('namespace duet::scene_layout {', '', `constexpr char kMagic[] = "${SCENE_MAGIC}";`);
-  for (const sec of SCENE_SECTIONS) {
-    lines.push('', `// section ${sec.tag}, ${sec.doc}: ${shape(sec.fields)}`);
-    lines.push(`constexpr char k${sec.cpp}Tag[] = "${sec.tag}";`, ...limits(sec.cpp, sec.fields));
-  }
+  for (const sec of SCENE_SECTIONS) lines.push('', `// section ${sec.tag}, ${sec.doc}: ${shape(sec.fields)}`);
   lines.push('', '}  // namespace duet::scene_layout', '');
   return lines.join('\n');
 }
@@ -168,6 +165,7 @@ const files = [
   ['settings_table.inc', tableInclude()],
   ['engine_codes.h', codesHeader()],
   ['scene_layout.h', sceneLayoutHeader()],
+  ['scene_sections.inc', sceneSectionsInclude(SCENE_SECTIONS, HEAD)],
 ];
 for (const [name, text] of files) {
   const file = path.join(out, name);

@@ -35,22 +35,24 @@ file(GLOB_RECURSE DUET_HEADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sr
 
 # The settings' defaults, parser and report echo, generated from core/solver/settings-schema.js
 # (the one declaration the CLI, the editor and settingsText read too), and the boundary's codes
-# from core/solver/engine-codes.js, by a Node script.
+# from core/solver/engine-codes.js, and the scene sections' codec from core/solver/scene-codec.js, by a Node script.
 find_program(DUET_NODE NAMES node nodejs REQUIRED)
 set(DUET_GENERATED "${CMAKE_BINARY_DIR}/generated")
 set(DUET_SCHEMA_GEN "${CMAKE_CURRENT_SOURCE_DIR}/../scripts/gen-engine-headers.mjs")
 add_custom_command(
   OUTPUT "${DUET_GENERATED}/settings_defaults.h" "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h"
-         "${DUET_GENERATED}/scene_layout.h"
+         "${DUET_GENERATED}/scene_layout.h" "${DUET_GENERATED}/scene_sections.inc"
   COMMAND "${DUET_NODE}" "${DUET_SCHEMA_GEN}" "${DUET_GENERATED}"
-  DEPENDS "${DUET_SCHEMA_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-schema.js"
+  DEPENDS "${DUET_SCHEMA_GEN}" "${CMAKE_CURRENT_SOURCE_DIR}/../scripts/scene-sections-cpp.mjs"
+          "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-schema.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/settings-weights.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/engine-codes.js"
           "${CMAKE_CURRENT_SOURCE_DIR}/../core/solver/scene-codec.js"
   COMMENT "settings schema -> ${DUET_GENERATED}"
   VERBATIM)
 add_custom_target(duet_settings_schema DEPENDS "${DUET_GENERATED}/settings_defaults.h"
-  "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h" "${DUET_GENERATED}/scene_layout.h")
+  "${DUET_GENERATED}/settings_table.inc" "${DUET_GENERATED}/engine_codes.h" "${DUET_GENERATED}/scene_layout.h"
+  "${DUET_GENERATED}/scene_sections.inc")
 
 # CGAL: header-only, no GMP (the same exact number types natively and in WASM).
 set(DUET_DEFINES CGAL_DISABLE_GMP DUET_ENGINE_VERSION="${PROJECT_VERSION}")

@@ -8,7 +8,7 @@ import { rigLengthTargets } from '../rig/lengths.js';
 import { meshRadii } from '../rig/radii.js';
 import { rigShapeClusters } from '../rig/shape.js';
 import { EDIT_FADE_FRAMES, SETTINGS, readSetting, settingValueText } from './settings-schema.js';
-import { SCENE_MAGIC } from './scene-codec.js';
+import { SCENE_MAGIC, SCENE_SECTIONS, writeSceneSection } from './scene-codec.js';
 import { propPoints, propPoseAt, transformPoints } from '../scene/prop.js';
 
 /** Reference height used for the radii in body-model.js. */
@@ -176,28 +176,10 @@ export function encodeSolverInput(input) {
     B = input.bones.length,
     V = input.vertices;
   const feet = input.characters.reduce((n, c) => n + c.feet.length, 0);
-  const clusters = input.shapeClusters ?? [];
-  const points = clusters.reduce((n, c) => n + c.points.length, 0);
-  const shapeBytes = clusters.length ? 8 + 4 + clusters.length * 12 + points * 32 : 0;
-  const props = input.props ?? [];
-  const propBytes = props.length
-    ? 12 + props.reduce((n, p) => n + 16 + 4 * p.points.length + 4 + 8 * (p.hull?.length ?? 0), 0)
-    : 0;
-  // the capture's own radii, where a rig's skin changed some radius (section CRAD)
-  const captureRadii = input.bones.some((b) => (b.captureRadius ?? b.radius) !== b.radius);
-  const captureBytes = captureRadii ? 12 + 8 * B : 0;
-  const size =
-    8 +
-    16 +
-    16 +
-    input.positions.length * 8 +
-    V * 4 +
-    B * (16 + 24) +
-    C * 8 +
-    feet * 8 +
-    shapeBytes +
-    propBytes +
-    captureBytes;
+  // the optional sections (SCENE_SECTIONS), each written by walking its declaration
+  const sections = SCENE_SECTIONS.map((section) => writeSceneSection(section, input)).filter(Boolean);
+  const sectionBytes = sections.reduce((n, bytes) => n + bytes.length, 0);
+  const size = 8 + 16 + 16 + input.positions.length * 8 + V * 4 + B * (16 + 24) + C * 8 + feet * 8 + sectionBytes;
   const buf = new ArrayBuffer(size);
   const dv = new DataView(buf);
   let o = 0;
@@ -237,43 +219,9 @@ export function encodeSolverInput(input) {
       i32(f.toe);
     }
   }
-  if (clusters.length) {
-    // section RSHP (SCENE_SECTIONS, scene-codec.js): the rigs' rigid shapes
-    for (const ch of 'RSHP') dv.setUint8(o++, ch.charCodeAt(0));
-    i32(shapeBytes - 8);
-    i32(clusters.length);
-    for (const c of clusters) {
-      i32(c.character);
-      i32(c.root);
-      i32(c.points.length);
-      for (const p of c.points) {
-        i32(p.vertex);
-        i32(p.segment);
-        p.offset.forEach(f64);
-      }
-    }
-  }
-  if (props.length) {
-    // section PROP (SCENE_SECTIONS, scene-codec.js): count, per prop character, fixed, scaleWith, points, planes
-    for (const ch of 'PROP') dv.setUint8(o++, ch.charCodeAt(0));
-    i32(propBytes - 8);
-    i32(props.length);
-    for (const p of props) {
-      i32(p.character);
-      i32(p.fixed ? 1 : 0);
-      i32(p.scaleWith);
-      i32(p.points.length);
-      p.points.forEach(i32);
-      i32((p.hull?.length ?? 0) / 4);
-      (p.hull ?? []).forEach(f64);
-    }
-  }
-  if (captureRadii) {
-    // section CRAD (solver_codec.h): bones, per bone the capture's own capsule radius
-    for (const ch of 'CRAD') dv.setUint8(o++, ch.charCodeAt(0));
-    i32(captureBytes - 8);
-    i32(B);
-    for (const b of input.bones) f64(b.captureRadius ?? b.radius);
+  for (const bytes of sections) {
+    new Uint8Array(buf, o, bytes.length).set(bytes);
+    o += bytes.length;
   }
   if (o !== size) throw new Error(`scene buffer size mismatch (${o} != ${size})`);
   return new Uint8Array(buf);

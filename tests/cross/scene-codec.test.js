@@ -11,7 +11,14 @@ import path from 'node:path';
 import { cmuTakes } from '../data-dir.js';
 import { NATIVE_ENGINE, loadScene } from '../../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput } from '../../core/solver/solver-input.js';
-import { SCENE_LAYOUT, SCENE_MAGIC, SCENE_SECTIONS, readScene } from '../../core/solver/scene-codec.js';
+import {
+  SCENE_LAYOUT,
+  SCENE_MAGIC,
+  SCENE_SECTIONS,
+  readScene,
+  writeSceneSection,
+} from '../../core/solver/scene-codec.js';
+import { sceneSectionsInclude } from '../../scripts/scene-sections-cpp.mjs';
 
 const [A, B] = cmuTakes()[0];
 
@@ -143,5 +150,35 @@ test('the optional sections RSHP, PROP and CRAD: the layout reads what both code
   const min = SCENE_SECTIONS[1].fields[1].record.find((f) => f.name === 'pointCount').min;
   const bad = cppRoundTrip(encodeSolverInput({ ...input, props: [{ ...input.props[0], points: pts(0).slice(1) }] }));
   assert.equal(bad.status, 1);
-  assert.match(bad.stderr, new RegExp(`a prop needs ${min} to \\d+ sample points`));
+  assert.match(bad.stderr, new RegExp(`scene section PROP: pointCount is ${min - 1}, not within ${min} to \\d+`));
+});
+
+// Both codecs of the optional sections come from SCENE_SECTIONS: the engine's from the text
+// scripts/scene-sections-cpp.mjs generates (the build's copy is that text), the JS writer by walking it.
+// Two fields of RSHP swapped in the declaration swap them on both sides.
+test('the sections codec is the declaration: a change to it changes the C++ and the JS bytes alike', async () => {
+  const generated = fs.readFileSync(path.join(path.dirname(NATIVE_ENGINE), 'generated/scene_sections.inc'), 'utf8');
+  assert.ok(generated.endsWith(sceneSectionsInclude(SCENE_SECTIONS)), 'the build compiled the current declaration');
+  const rshp = SCENE_SECTIONS[0],
+    record = rshp.fields[1].record;
+  const swapped = {
+    ...rshp,
+    fields: [rshp.fields[0], { ...rshp.fields[1], record: [record[1], record[0], ...record.slice(2)] }],
+  };
+  const before = sceneSectionsInclude([rshp]),
+    after = sceneSectionsInclude([swapped]);
+  const at = (text, s) => text.indexOf(s);
+  assert.ok(at(before, 'e0.character = ') < at(before, 'e0.root = '), 'C++ reads character, then root');
+  assert.ok(at(after, 'e0.root = ') < at(after, 'e0.character = '), 'the swapped declaration: root, then character');
+  assert.ok(at(after, 'int32_t(e0.root)') < at(after, 'int32_t(e0.character)'), 'and writes them so');
+  const input = { shapeClusters: [{ character: 1, root: 7, points: [{ vertex: 2, segment: 0, offset: [0, 0, 0] }] }] };
+  const dv = (bytes) => new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const a = dv(writeSceneSection(rshp, input)),
+    b = dv(writeSceneSection(swapped, input));
+  assert.deepEqual([a.getInt32(12, true), a.getInt32(16, true)], [1, 7], 'JS writes character, then root');
+  assert.deepEqual(
+    [b.getInt32(12, true), b.getInt32(16, true)],
+    [7, 1],
+    'the swapped declaration: root, then character',
+  );
 });

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The scene buffer's optional tagged sections (SCENE_SECTIONS in core/solver/scene-codec.js): RSHP
-// the target rigs' rigid shapes, PROP the props, CRAD the capture's own capsule radii. Each decoder
-// reads a section's fields (after its tag and length) into the scene; each encoder writes its tag,
-// length and fields. The field order and limits are the layout's (generated scene_layout.h).
+// the target rigs' rigid shapes, PROP the props, CRAD the capture's own capsule radii. Their codec is
+// generated from that declaration (scripts/scene-sections-cpp.mjs -> scene_sections.inc): the field
+// order, limits and checks are the declaration's; api/scene_sections.cpp holds only the checks it names.
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "api/byte_io.h"
@@ -13,11 +14,9 @@
 
 namespace duet {
 
-void decodeShapeClusters(Reader& r, SceneInput& s);
-void encodeShapeClusters(const SceneInput& s, std::vector<uint8_t>& out);
-void decodeProps(Reader& r, SceneInput& s);
-void encodeProps(const SceneInput& s, std::vector<uint8_t>& out);
-void decodeCaptureRadii(Reader& r, SceneInput& s);
-void encodeCaptureRadii(const SceneInput& s, std::vector<uint8_t>& out);
+// One section's fields (after its tag and length) into the scene; false for a tag no section has.
+bool decodeSceneSection(const std::string& tag, Reader& r, SceneInput& s);
+// Every section the scene has, each with its tag and length, in the declaration's order.
+void encodeSceneSections(const SceneInput& s, std::vector<uint8_t>& out);
 
 }  // namespace duet

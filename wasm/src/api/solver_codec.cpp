@@ -145,13 +145,7 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     const int32_t length = r.get<int32_t>();
     if (length < 0 || r.i + size_t(length) > size) throw std::invalid_argument("scene section " + tag + " ends early");
     const size_t end = r.i + size_t(length);
-    if (tag == L::kShapesTag)
-      decodeShapeClusters(r, s);
-    else if (tag == L::kPropsTag)
-      decodeProps(r, s);
-    else if (tag == L::kCaptureRadiiTag)
-      decodeCaptureRadii(r, s);
-    else
+    if (!decodeSceneSection(tag, r, s))  // api/scene_sections.h: SCENE_SECTIONS' codec, generated
       throw std::invalid_argument("scene buffer has an unknown section '" + tag + "'");
     if (r.i != end) throw std::invalid_argument("scene section " + tag + " has the wrong length");
   }
@@ -185,10 +179,7 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
       put<int32_t>(out, f.toe);
     }
   }
-  if (!s.shapeClusters.empty()) encodeShapeClusters(s, out);
-  if (!s.props.empty()) encodeProps(s, out);
-  if (std::any_of(s.bones.begin(), s.bones.end(), [](const Bone& b) { return b.captureRadius >= 0; }))
-    encodeCaptureRadii(s, out);
+  encodeSceneSections(s, out);
   return out;
 }
 
