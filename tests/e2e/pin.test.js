@@ -8,8 +8,9 @@
 // removes it. Screenshot: tests/artifacts/pin-solved.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { openEditor, closeEditor, waitSolved, demoCharacters } from './helpers/editor.js';
-import { openPage } from './helpers/browser.js';
+import { waitSolved, demoCharacters } from './helpers/editor.js';
+import { startServer } from './helpers/server.js';
+import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { makeScene } from '../../core/scene/scene.js';
 import { buildSolverInput } from '../../core/solver/solver-input.js';
@@ -21,13 +22,25 @@ const PIN_TOLERANCE_MM = 15;
 const FROM = 60,
   TO = 120;
 
+// the posture-edit test's window: at the default one the view shifts under the pointer on a click
+const VIEWPORT = { width: 1366, height: 768 };
 let editor, page, input, hand, shoulder;
 const solved = (p = page) => waitSolved(p, 180_000);
 const pinRows = (p = page) => p.locator('.pin-list li');
 
+const project = (c, j) => page.evaluate(([c, j]) => window.duetView.projectJoint(c, j), [c, j]);
+
+/** Clicks joint j of character c once the view has stopped moving. */
 async function clickJoint(c, j) {
+  let p = await project(c, j);
+  for (let k = 0; k < 50; k++) {
+    await page.waitForTimeout(100);
+    const q = await project(c, j);
+    const still = Math.hypot(q.x - p.x, q.y - p.y) < 0.25;
+    p = q;
+    if (still) break;
+  }
   const box = await page.locator('canvas.viewport-canvas').boundingBox();
-  const p = await page.evaluate(([c, j]) => window.duetView.projectJoint(c, j), [c, j]);
   await page.mouse.move(box.x + p.x, box.y + p.y);
   await page.locator(`.viewport[data-hover="${c}:${j}"]`).waitFor({ timeout: 5000 }); // that joint is under the pointer
   await page.mouse.down();
@@ -48,8 +61,11 @@ async function trackError(p) {
 }
 
 before(async () => {
-  editor = await openEditor();
+  const server = await startServer();
+  const browser = await launchBrowser();
+  editor = { server, browser, ...(await openPage(browser, `${server.url}/`, { viewport: VIEWPORT })) };
   ({ page } = editor);
+  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
   const characters = await demoCharacters(editor.server.url);
   input = buildSolverInput(makeScene(characters), { fps: 30 });
   hand = characters[0].joints.findIndex((j) => j.name === 'LeftHand');
@@ -57,7 +73,10 @@ before(async () => {
   await solved();
 });
 
-after(() => closeEditor(editor));
+after(async () => {
+  await editor?.browser?.close();
+  await editor?.server?.stop();
+});
 
 test("a hand pinned to the partner's shoulder holds its distance in the solve", { timeout: 400_000 }, async (t) => {
   const before = await trackError(page);
@@ -113,7 +132,7 @@ test('a share link reproduces the pin; its remove button removes it', { timeout:
   const field = page.getByRole('textbox', { name: 'Share link' });
   await field.waitFor({ timeout: 180_000 });
   const link = await field.inputValue();
-  const shared = await openPage(editor.browser, link);
+  const shared = await openPage(editor.browser, link, { viewport: VIEWPORT });
   const p = shared.page;
   await p.locator('.app[data-scene-state="ready"][data-result="stored"]').waitFor({ timeout: 60_000 });
   await pinRows(p).first().waitFor();
