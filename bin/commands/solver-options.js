@@ -17,6 +17,16 @@ export function solverOptionSpec() {
 
 const ARG = { int: ' N', number: ' F', bool: '' };
 
+/** text in lines of at most `width` characters, each indented by `indent` spaces */
+function wrap(text, indent, width) {
+  const lines = [''];
+  for (const word of text.split(' ')) {
+    if (lines.at(-1) && lines.at(-1).length + word.length + 1 > width) lines.push('');
+    lines[lines.length - 1] += (lines.at(-1) ? ' ' : '') + word;
+  }
+  return lines.map((l) => ' '.repeat(indent) + l).join('\n');
+}
+
 /** One --help line per option: name, argument, help, range and default. */
 export function solverOptionHelp() {
   return SOLVER_OPTIONS.map((s) => {
@@ -29,7 +39,7 @@ export function solverOptionHelp() {
       tail = ` (${min} to ${max}${s.unit ? ` ${s.unit}` : ''}, default ${s.cli.defaultText ?? s.default})`;
     return `  ${`--${s.cli.name}${arg}`.padEnd(24)}${s.cli.help ?? s.help}${tail}`;
   })
-    .concat(LIST_OPTIONS.map((s) => `  --${s.cli.name} ${s.cli.arg}\n${' '.repeat(26)}${s.cli.help}`))
+    .concat(LIST_OPTIONS.map((s) => `  --${s.cli.name} ${s.cli.arg}\n${wrap(s.cli.help, 26, 92)}`))
     .join('\n');
 }
 
