@@ -1,16 +1,31 @@
 // The solver settings `duet retarget` takes as options, read from core/solver/settings-schema.js
 // (the entries with a `cli`): the parser's spec, the --help lines and the parsed values.
-import { SETTINGS } from '../../core/solver/settings-schema.js';
+import { LIST_SETTINGS, SETTINGS } from '../../core/solver/settings-schema.js';
 import { numberOption } from './parse-args.js';
 
 export const SOLVER_OPTIONS = SETTINGS.filter((s) => s.cli);
+// the list settings the command takes (repeatable options; the command reads their items)
+export const LIST_OPTIONS = LIST_SETTINGS.filter((s) => s.cli);
 
-/** { name: 'v' | 'flag' } for parseArgs. */
+/** { name: 'v' | 'flag' | 'list' } for parseArgs. */
 export function solverOptionSpec() {
-  return Object.fromEntries(SOLVER_OPTIONS.map((s) => [s.cli.name, s.type === 'bool' ? 'flag' : 'v']));
+  return Object.fromEntries([
+    ...SOLVER_OPTIONS.map((s) => [s.cli.name, s.type === 'bool' ? 'flag' : 'v']),
+    ...LIST_OPTIONS.map((s) => [s.cli.name, 'list']),
+  ]);
 }
 
 const ARG = { int: ' N', number: ' F', bool: '' };
+
+/** text in lines of at most `width` characters, each indented by `indent` spaces */
+function wrap(text, indent, width) {
+  const lines = [''];
+  for (const word of text.split(' ')) {
+    if (lines.at(-1) && lines.at(-1).length + word.length + 1 > width) lines.push('');
+    lines[lines.length - 1] += (lines.at(-1) ? ' ' : '') + word;
+  }
+  return lines.map((l) => ' '.repeat(indent) + l).join('\n');
+}
 
 /** One --help line per option: name, argument, help, range and default. */
 export function solverOptionHelp() {
@@ -23,7 +38,9 @@ export function solverOptionHelp() {
     else if (s.type !== 'bool')
       tail = ` (${min} to ${max}${s.unit ? ` ${s.unit}` : ''}, default ${s.cli.defaultText ?? s.default})`;
     return `  ${`--${s.cli.name}${arg}`.padEnd(24)}${s.cli.help ?? s.help}${tail}`;
-  }).join('\n');
+  })
+    .concat(LIST_OPTIONS.map((s) => `  --${s.cli.name} ${s.cli.arg}\n${wrap(s.cli.help, 26, 92)}`))
+    .join('\n');
 }
 
 /**

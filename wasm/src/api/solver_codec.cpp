@@ -145,13 +145,7 @@ SceneInput decodeScene(const uint8_t* bytes, size_t size) {
     const int32_t length = r.get<int32_t>();
     if (length < 0 || r.i + size_t(length) > size) throw std::invalid_argument("scene section " + tag + " ends early");
     const size_t end = r.i + size_t(length);
-    if (tag == L::kShapesTag)
-      decodeShapeClusters(r, s);
-    else if (tag == L::kPropsTag)
-      decodeProps(r, s);
-    else if (tag == L::kCaptureRadiiTag)
-      decodeCaptureRadii(r, s);
-    else
+    if (!decodeSceneSection(tag, r, s))  // api/scene_sections.h: SCENE_SECTIONS' codec, generated
       throw std::invalid_argument("scene buffer has an unknown section '" + tag + "'");
     if (r.i != end) throw std::invalid_argument("scene section " + tag + " has the wrong length");
   }
@@ -185,10 +179,7 @@ std::vector<uint8_t> encodeScene(const SceneInput& s) {
       put<int32_t>(out, f.toe);
     }
   }
-  if (!s.shapeClusters.empty()) encodeShapeClusters(s, out);
-  if (!s.props.empty()) encodeProps(s, out);
-  if (std::any_of(s.bones.begin(), s.bones.end(), [](const Bone& b) { return b.captureRadius >= 0; }))
-    encodeCaptureRadii(s, out);
+  encodeSceneSections(s, out);
   return out;
 }
 
@@ -229,6 +220,20 @@ Settings parseSettings(const std::string& text, int characters) {
       e.fadeOut = std::max(0, int(v[6]));
       if (v.size() == 8) e.weight = v[7];
       st.edits.push_back(e);
+    } else if (key == "pin") {  // a,b,from,to,fadeIn,fadeOut[,weight[,distance]]
+      const auto v = numbers(key, value);
+      if (v.size() < 6 || v.size() > 8)
+        throw std::invalid_argument("setting 'pin' is a,b,from,to,fadeIn,fadeOut[,weight[,distance]]");
+      PinContact p;
+      p.a = int(v[0]);
+      p.b = int(v[1]);
+      p.from = int(v[2]);
+      p.to = int(v[3]);
+      p.fadeIn = std::max(0, int(v[4]));
+      p.fadeOut = std::max(0, int(v[5]));
+      if (v.size() > 6) p.weight = v[6];
+      if (v.size() > 7) p.distance = v[7];
+      st.pins.push_back(p);
     } else {
       throw std::invalid_argument("unknown setting '" + key + "'");
     }
