@@ -26,6 +26,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
  * @param {object} opts
  * @param {string} opts.dataDir            folder for duet.sqlite, clips/, shares/ (created)
  * @param {number} [opts.maxUploadMb]      upload limit (MiB); larger uploads get 413
+ * @param {number} [opts.maxFrames]        frames of one clip (MAX_FRAMES); longer clips get 400
  * @param {string} [opts.staticDir]        the built web app (build/web); missing -> 503 on /
  * @param {boolean|object} [opts.logger]   Fastify logger option
  * @param {{max:number,timeWindowMs:number}|false} [opts.writeRateLimit]  per-IP limit on POST/DELETE
@@ -39,6 +40,7 @@ const VERSION = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'package.json'),
 export async function buildApp({
   dataDir,
   maxUploadMb = DEFAULTS.maxUploadMb,
+  maxFrames = DEFAULTS.maxFrames,
   staticDir = null,
   logger = false,
   writeRateLimit = { max: DEFAULTS.writeRateLimitMax, timeWindowMs: DEFAULTS.writeRateLimitWindowMs },
@@ -56,6 +58,7 @@ export async function buildApp({
 } = {}) {
   if (!dataDir) throw new Error('buildApp: dataDir is required');
   if (!(maxUploadMb > 0)) throw new Error('buildApp: maxUploadMb must be a positive number');
+  if (!(Number.isInteger(maxFrames) && maxFrames > 0)) throw new Error('buildApp: maxFrames must be a whole number');
   fs.mkdirSync(dataDir, { recursive: true });
   const maxUploadBytes = Math.floor(maxUploadMb * 1024 * 1024);
 
@@ -80,12 +83,13 @@ export async function buildApp({
   app.addHook('onClose', async () => store.close());
   let summarize;
   if (readClipFile) {
-    summarize = inThread(readClipFile);
+    summarize = inThread(readClipFile, { maxFrames });
   } else {
     const pool = parsePool({
       workers: Math.max(1, parseWorkers),
       timeoutMs: parseTimeoutMs,
       memoryMb: parseMemoryMb,
+      maxFrames,
       log: app.log,
     });
     app.addHook('onClose', () => pool.close());
@@ -113,7 +117,16 @@ export async function buildApp({
 
   await app.register(multipart, { throwFileSizeLimit: true });
 
-  const ctx = { store, summarize, maxUploadBytes, maxUploadMb, version: VERSION, staticDir, maxUploadsPerClient };
+  const ctx = {
+    store,
+    summarize,
+    maxUploadBytes,
+    maxUploadMb,
+    maxFrames,
+    version: VERSION,
+    staticDir,
+    maxUploadsPerClient,
+  };
   healthRoutes(app, ctx);
   clipRoutes(app, ctx);
   shareRoutes(app, ctx);

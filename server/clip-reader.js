@@ -75,11 +75,11 @@ export async function readUpload(summarize, bytes, fileName, log, kind = 'clip')
 
 /** summarize() for readUpload with a reader run in this thread (tests that replace the reader); rigs as the children do. */
 export const inThread =
-  (readClipFile) =>
+  (readClipFile, options = {}) =>
   async (bytes, fileName, kind = 'clip') =>
     kind === 'rig'
       ? summarizeRig(await readRigFile(bytes, fileName))
-      : sceneSummary(await readClipFile(bytes, fileName));
+      : sceneSummary(await readClipFile(bytes, fileName, options));
 
 /** The metadata the server keeps about a clip, from the reader's Scene (no character: []). */
 export function sceneSummary(scene) {

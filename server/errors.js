@@ -2,6 +2,10 @@
 // The client never sees a stack trace; unexpected errors are logged and answered with 500.
 import { shownName } from './names.js';
 
+/** The words of a 413: the limit and the setting that raises it (settings.js maxUploadMb). */
+export const uploadTooLargeText = (maxUploadMb) =>
+  `The upload is larger than the limit of ${maxUploadMb} MB (the server's MAX_UPLOAD_MB setting).`;
+
 export class ApiError extends Error {
   /**
    * @param {number} statusCode HTTP status
@@ -68,7 +72,7 @@ export function toErrorResponse(err, { maxUploadMb } = {}) {
   if (code === 'FST_REQ_FILE_TOO_LARGE' || code === 'FST_ERR_CTP_BODY_TOO_LARGE') {
     return {
       statusCode: 413,
-      body: { error: 'payload_too_large', detail: `The upload is larger than the limit of ${maxUploadMb} MB.` },
+      body: { error: 'payload_too_large', detail: uploadTooLargeText(maxUploadMb) },
     };
   }
   if (code === 'FST_FILES_LIMIT' || code === 'FST_PARTS_LIMIT' || code === 'FST_FIELDS_LIMIT') {

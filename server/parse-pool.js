@@ -4,6 +4,7 @@
 // (nodejs/node#47224), which an ASCII FBX with millions of keys does. Each child has a heap
 // limit (--max-old-space-size) and each read a time limit; a child that passes either, or dies
 // any other way, is replaced, and its upload refused.
+import { FRAME_LIMIT } from '../core/formats/limits.js';
 import { fork } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { ApiError } from './errors.js';
@@ -21,7 +22,7 @@ const shuttingDown = () => new ApiError(503, 'unavailable', 'The server is shutt
  * @returns {{ summarize(bytes: Uint8Array, name: string, kind?: 'clip'|'rig'): Promise<object>, close(): Promise<void>,
  *   pids(): number[] }}
  */
-export function parsePool({ workers, timeoutMs, memoryMb, log }) {
+export function parsePool({ workers, timeoutMs, memoryMb, maxFrames, log }) {
   const all = new Set(); // every live child
   const idle = []; // ready children without a job
   const queue = []; // jobs waiting for a child: { bytes, name, resolve, reject }
@@ -34,6 +35,8 @@ export function parsePool({ workers, timeoutMs, memoryMb, log }) {
     const c = fork(CHILD_PATH, [], {
       // Only the heap limit: the server's own flags (--inspect, --test, ...) are not for readers.
       execArgv: [`--max-old-space-size=${memoryMb}`],
+      // The reader's frame limit: the server's setting, whatever the environment said.
+      env: maxFrames ? { ...process.env, [FRAME_LIMIT.env]: String(maxFrames) } : process.env,
       // Structured clone over the pipe: the upload's bytes cross as a Uint8Array, not as JSON.
       serialization: 'advanced',
       stdio: ['ignore', 'ignore', 'pipe', 'ipc'],

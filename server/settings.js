@@ -1,12 +1,15 @@
 // Every server setting, its environment variable and its default, declared once. main.js reads
 // them from the environment; buildApp() takes the same names as options and falls back to
-// these defaults; server/README.md documents them.
+// these defaults; server/README.md documents them. MAX_FRAMES is the readers' own setting
+// (core/formats/limits.js FRAME_LIMIT: the CLI reads it too); the server checks and passes it on.
+import { FRAME_LIMIT } from '../core/formats/limits.js';
 
 export const SETTINGS = {
   port: { env: 'PORT', default: 8080 },
   host: { env: 'HOST', default: '0.0.0.0', text: true },
   dataDir: { env: 'DATA_DIR', default: null, text: true }, // null: <repo>/data (main.js)
   maxUploadMb: { env: 'MAX_UPLOAD_MB', default: 64 },
+  maxFrames: { env: FRAME_LIMIT.env, default: FRAME_LIMIT.default }, // frames of one clip an upload may hold
   writeRateLimitMax: { env: 'WRITE_RATE_LIMIT_MAX', default: 300 }, // 0: no limit
   writeRateLimitWindowMs: { env: 'WRITE_RATE_LIMIT_WINDOW_MS', default: 60_000 },
   logLevel: { env: 'LOG_LEVEL', default: 'warn', text: true },

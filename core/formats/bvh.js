@@ -3,7 +3,7 @@
 
 import { FormatError, TruncatedMotionError } from './errors.js';
 import { detectUnitMeters } from '../scene/units.js';
-import { LIMITS } from './limits.js';
+import { LIMITS, frameLimit, tooManyFrames } from './limits.js';
 import { TextScanner, strictDecimal } from './text-scan.js';
 
 const POSITION_CHANNELS = new Set(['Xposition', 'Yposition', 'Zposition']);
@@ -264,7 +264,9 @@ export function parseBVH(text, options = {}) {
   const cur = new Cursor(new TextScanner(bytes), file);
   const { joints, channelCount } = readHierarchy(cur);
   const framesLine = cur.expect('Frames:').line;
-  const frames = cur.integer('the frame count after Frames:', LIMITS.maxFrames);
+  const maxFrames = frameLimit(options);
+  const frames = cur.integer('the frame count after Frames:', Infinity);
+  if (frames > maxFrames) throw cur.error(`the motion ${tooManyFrames(frames, maxFrames)}`, framesLine);
   const ft1 = cur.next("'Frame Time:'");
   if (ft1.s !== 'Frame') cur.fail("'Frame Time:'", ft1);
   cur.expect('Time:');

@@ -209,7 +209,7 @@ export function parseFBX(bytes, options = {}) {
   root.traverse((o) => {
     if (o.isBone) boneCount++;
   });
-  checkSampling({ fps, frameCount, bones: boneCount }, file); // before the sampling buffers exist
+  checkSampling({ fps, frameCount, bones: boneCount }, file, options); // before the sampling buffers exist
 
   // rest pose, as loaded
   const rest = [];

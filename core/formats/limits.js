@@ -8,12 +8,19 @@
 
 import { FormatError } from './errors.js';
 
+/**
+ * The deployment setting of the frame limit: its environment variable (the CLI, the server and
+ * its reader processes read it; the server tells the editor through GET /api/limits) and its
+ * default. The editor and tests pass `maxFrames` to readClipFile instead.
+ */
+export const FRAME_LIMIT = Object.freeze({ env: 'MAX_FRAMES', default: 500000 });
+
 export const LIMITS = Object.freeze({
   /** Seconds per frame: 1000 fps to 1 fps. Outside this a timeline cannot be built sensibly. */
   minFrameTime: 0.001,
   maxFrameTime: 1,
-  /** Frames of one clip (an hour at 120 fps fits; 69 minutes). */
-  maxFrames: 500000,
+  /** Frames of one clip (an hour at 120 fps fits; 69 minutes): FRAME_LIMIT's default. */
+  maxFrames: FRAME_LIMIT.default,
   /** Seconds of one clip: with the CLI's --fps up to 240 the solver input stays finite in size. */
   maxSeconds: 3600,
   /** Joints of one file, End Sites included. */
@@ -27,22 +34,47 @@ export const LIMITS = Object.freeze({
   maxAbsValue: 1e6,
 });
 
+let fromEnv = null;
+
+/** The frame limit a process runs with: MAX_FRAMES from its environment, else the default. */
+export function frameLimitFromEnv(env = globalThis.process?.env ?? {}) {
+  const raw = env[FRAME_LIMIT.env];
+  if (raw === undefined || raw === '') return FRAME_LIMIT.default;
+  const n = Number(raw);
+  if (!Number.isInteger(n) || n < 1) {
+    throw new Error(`${FRAME_LIMIT.env} must be a whole number of frames (1 or more), got ${JSON.stringify(raw)}`);
+  }
+  return n;
+}
+
+/** options.maxFrames (a reader's caller's), else this process's setting (read once). */
+export function frameLimit(options = {}) {
+  if (options.maxFrames !== undefined && options.maxFrames !== null) return options.maxFrames;
+  fromEnv ??= frameLimitFromEnv();
+  return fromEnv;
+}
+
+/** The words of a frame count over the limit, naming the limit and the setting that raises it. */
+export function tooManyFrames(frames, max) {
+  return `has ${frames} frames, more than the limit of ${max} frames (the ${FRAME_LIMIT.env} setting)`;
+}
+
 /**
- * checkCharacter(character, file): the same bounds on a reader's result (FBX values come
+ * checkCharacter(character, file, options): the same bounds on a reader's result (FBX values come
  * from three's loader, not from text this module reads), so every format is held to them.
  * Throws FormatError naming the file, the character and the field.
  */
-export function checkCharacter(ch, file) {
+export function checkCharacter(ch, file, options = {}) {
   const L = LIMITS;
+  const maxFrames = frameLimit(options);
   const fail = (what) => {
     throw new FormatError(`${ch.name}: ${what}`, { file });
   };
   if (!(ch.frameTime >= L.minFrameTime && ch.frameTime <= L.maxFrameTime)) {
     fail(`a frame rate of ${1 / ch.frameTime} fps is outside ${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`);
   }
-  if (!(ch.frameCount >= 1 && ch.frameCount <= L.maxFrames)) {
-    fail(`${ch.frameCount} frames is outside 1-${L.maxFrames}`);
-  }
+  if (!(ch.frameCount >= 1)) fail(`${ch.frameCount} frames: a clip needs 1 or more`);
+  if (!(ch.frameCount <= maxFrames)) fail(`the motion ${tooManyFrames(ch.frameCount, maxFrames)}`);
   if (!(ch.frameCount * ch.frameTime <= L.maxSeconds)) {
     fail(`${(ch.frameCount * ch.frameTime).toFixed(0)} s of motion is more than the limit of ${L.maxSeconds} s`);
   }
@@ -64,18 +96,19 @@ export function checkCharacter(ch, file) {
 }
 
 /** The frames an FBX take would be sampled to, refused before any sampling buffer exists. */
-export function checkSampling({ fps, frameCount, bones }, file) {
+export function checkSampling({ fps, frameCount, bones }, file, options = {}) {
   const L = LIMITS;
+  const maxFrames = frameLimit(options);
   if (!(fps >= 1 / L.maxFrameTime && fps <= 1 / L.minFrameTime)) {
     const range = `${1 / L.maxFrameTime}-${1 / L.minFrameTime} fps`;
     throw new FormatError(`a frame rate of ${fps} fps is outside ${range}`, { file });
   }
   // the sampler keeps a world position and rotation (12 values) per bone and frame
-  const long = !(frameCount <= L.maxFrames) || !(frameCount <= L.maxSeconds * fps);
-  if (long || !(frameCount * bones * 12 <= L.maxValues)) {
+  if (!(frameCount <= maxFrames)) throw new FormatError(`the take ${tooManyFrames(frameCount, maxFrames)}`, { file });
+  if (!(frameCount <= L.maxSeconds * fps) || !(frameCount * bones * 12 <= L.maxValues)) {
     throw new FormatError(
       `the take spans ${frameCount} frames of ${bones} bones, more than the limits ` +
-        `(${L.maxFrames} frames, ${L.maxSeconds} s, ${L.maxValues} values)`,
+        `(${L.maxSeconds} s, ${L.maxValues} values)`,
       { file },
     );
   }

@@ -17,7 +17,8 @@ export function clipFormat(fileName) {
 
 /**
  * readClipFile(bytes, fileName, options) -> Scene (one character per BVH; FBX may hold several).
- * options: keepRestFrame, unitMeters (BVH); take (FBX: index or name, first by default), fps.
+ * options: keepRestFrame, unitMeters (BVH); take (FBX: index or name, first by default), fps;
+ * maxFrames (the frame limit; default: this process's MAX_FRAMES setting, core/formats/limits.js).
  * An FBX scene also carries `takes` (all names) and `take` (the one read).
  * Every error is a FormatError (or UnsupportedFormatError) naming the file; every character
  * read is held to core/formats/limits.js.
@@ -31,7 +32,7 @@ export async function readClipFile(bytes, fileName, options = {}) {
     // a reader's own failure (a RangeError deep in a loader, say) still names the file
     throw new FormatError(`could not read the file (${e?.name ?? 'Error'}: ${e?.message ?? e})`, { file: fileName });
   }
-  for (const c of scene.characters) checkCharacter(c, fileName);
+  for (const c of scene.characters) checkCharacter(c, fileName, options);
   return scene;
 }
 

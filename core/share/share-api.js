@@ -86,6 +86,19 @@ async function check(res, what) {
   throw new Error(`${what}: ${detail}`);
 }
 
+const LIMITS_ASKED = new Map(); // base -> promise of the server's { maxUploadMb, maxFrames } (or {})
+
+/** The server's limits (GET /api/limits), asked once per server; {} from one that does not say. */
+export function serverLimits(base = '') {
+  if (!LIMITS_ASKED.has(base)) {
+    const asked = fetch(`${base}/api/limits`)
+      .then((res) => (res.ok ? res.json() : {}))
+      .catch(() => ({}));
+    LIMITS_ASKED.set(base, asked);
+  }
+  return LIMITS_ASKED.get(base);
+}
+
 /**
  * uploadClips([{ name, bytes: Uint8Array }], { base, kind }) -> [clipId] in the same order; files
  * already uploaded from this page are not sent again. kind 'rig': the files are characters

@@ -6,7 +6,7 @@
 //   GET    /api/clips/:id/file   the exact uploaded bytes
 //   DELETE /api/clips/:id        owner token in `Authorization: Bearer <t>` or `x-clip-token`
 import { createHash } from 'node:crypto';
-import { ApiError, notFound } from '../errors.js';
+import { ApiError, notFound, uploadTooLargeText } from '../errors.js';
 import { randomId, newToken, sha256Hex, tokenMatches, looksLikeId, tokenFrom } from '../ids.js';
 import { formatOfName, contentTypeOf, cleanClipName, CLIP_FORMATS, RIG_FORMATS } from '../formats.js';
 import { readUpload } from '../clip-reader.js';
@@ -59,8 +59,7 @@ export function clipJson(row) {
 }
 
 export default function clipRoutes(app, { store, summarize, maxUploadBytes, maxUploadMb, maxUploadsPerClient }) {
-  const tooLarge = () =>
-    new ApiError(413, 'payload_too_large', `The upload is larger than the limit of ${maxUploadMb} MB.`);
+  const tooLarge = () => new ApiError(413, 'payload_too_large', uploadTooLargeText(maxUploadMb));
   const accepted = Object.keys(CLIP_FORMATS)
     .map((e) => '.' + e)
     .join(', ');

@@ -258,13 +258,16 @@ test('a failed share says why: too large (413), server unreachable', { timeout: 
     route.fulfill({
       status: 413,
       contentType: 'application/json',
-      body: JSON.stringify({ error: 'payload_too_large', detail: 'The upload is larger than the limit of 64 MB.' }),
+      body: JSON.stringify({ error: 'payload_too_large', detail: uploadTooLargeText(64) }), // the server's words
     }),
   );
   await page.getByRole('button', { name: 'Share', exact: true }).click();
   const msg = page.getByTestId('message');
   await msg.waitFor({ timeout: 10_000 });
-  assert.match(await msg.innerText(), /Could not share: .*larger than the limit of 64 MB/);
+  assert.match(
+    await msg.innerText(),
+    /Could not share: The upload is larger than the limit of 64 MB \(the server's MAX_UPLOAD_MB setting\)/,
+  );
   assert.equal(await page.getByRole('textbox', { name: 'Share link' }).count(), 0);
   await context.unroute('**/api/shares');
 

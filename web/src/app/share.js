@@ -59,6 +59,8 @@ export function shareErrorText(e) {
   if (e instanceof TypeError || /failed to fetch|networkerror|load failed/i.test(m)) {
     return 'Could not share: the server cannot be reached. Check the connection and try again.';
   }
+  // the limit and its setting, as the server (413) or share-api (before sending) words them
+  if (/MAX_UPLOAD_MB/.test(m)) return `Could not share: ${m.replace(/^(upload|share): /, '')}`;
   if (/too large|payload_too_large|413|too_many_parts/i.test(m)) {
     return `Could not share: the server refuses something this large (${m.replace(/^(upload|share): /, '')}).`;
   }

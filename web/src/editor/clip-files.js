@@ -3,6 +3,7 @@
 // caller can open the good files of a pair and keep its scene when none is good. No React here.
 import { readClipFile } from '../../../core/formats/read-clip.js';
 import { errorWords } from '../model/error-words.js';
+import { serverLimits } from '../../../core/share/share-api.js';
 
 /** Reads a clip on this thread: the reader's signature (the solver worker's readClip has it too). */
 async function readHere(bytes, name, { onProgress, ...options } = {}) {
@@ -14,12 +15,14 @@ async function readHere(bytes, name, { onProgress, ...options } = {}) {
  * intact: { [fileName]: frames } (open only that many frames of a cut-off BVH),
  * read: (bytes, name, { onProgress, ...options }) -> { scene, bytes } (default: on this thread;
  * the editor passes the solver worker's, so a 50 MB BVH never freezes the page),
- * onProgress: (fraction of all the files read) } ->
+ * onProgress: (fraction of all the files read), limits: { maxFrames? } (default: the server's,
+ * GET /api/limits) } ->
  * { characters, files: [{ name, bytes }], errors: string[] (plain words, then the reader's
  * line), problems: [{ file, plain, detail }], truncated: [{ file, intactFrames, frames }],
  * takeInfo: [{ file, takes, take }] } (takeInfo: the FBX files with more than one take).
  */
-export async function loadClipFiles(files, { takes = {}, intact = {}, read = readHere, onProgress } = {}) {
+export async function loadClipFiles(files, { takes = {}, intact = {}, read = readHere, onProgress, limits } = {}) {
+  const { maxFrames } = limits ?? (await serverLimits());
   const characters = [];
   const kept = [];
   const problems = [];
@@ -29,6 +32,7 @@ export async function loadClipFiles(files, { takes = {}, intact = {}, read = rea
     try {
       const options = takes[file.name] === undefined ? {} : { take: takes[file.name] };
       if (intact[file.name]) options.intactFrames = intact[file.name];
+      if (maxFrames) options.maxFrames = maxFrames;
       if (onProgress) options.onProgress = (f) => onProgress((i + f) / files.length);
       const { scene, bytes } = await read(new Uint8Array(await file.arrayBuffer()), file.name, options);
       for (const c of scene.characters) characters.push(c);
