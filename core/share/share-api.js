@@ -1,5 +1,5 @@
 // Shares through the server's API (server/README.md): upload the clips a scene names (once per
-// file: the server stores content-addressed), create a share with the settings, the posture
+// file: the server stores content-addressed; in as few requests as its MAX_UPLOAD_MB allows), create a share with the settings, the posture
 // edits and the solved result (Float32 positions as base64), open one again, delete one.
 // Runs in the browser and in Node 20 (fetch, FormData and Blob are global there).
 //
@@ -100,22 +100,57 @@ export function serverLimits(base = '') {
 }
 
 /**
+ * The files in requests of at most maxBytes together (the server's MAX_UPLOAD_MB counts all the
+ * files of one request), in order; one file larger than that alone is an Error naming the limit
+ * and the setting (the server would refuse it with 413 after it was sent).
+ */
+export function uploadGroups(files, maxBytes) {
+  const groups = [];
+  let group = [],
+    bytes = 0;
+  for (const f of files) {
+    if (f.bytes.length > maxBytes) {
+      const mb = (n) => (n / (1024 * 1024)).toFixed(1).replace(/\.0$/, '');
+      throw new Error(
+        `upload: ${f.name} is ${mb(f.bytes.length)} MB, more than the limit of ${mb(maxBytes)} MB ` +
+          `(the server's MAX_UPLOAD_MB setting)`,
+      );
+    }
+    if (group.length && bytes + f.bytes.length > maxBytes) {
+      groups.push(group);
+      group = [];
+      bytes = 0;
+    }
+    group.push(f);
+    bytes += f.bytes.length;
+  }
+  if (group.length) groups.push(group);
+  return groups;
+}
+
+/**
  * uploadClips([{ name, bytes: Uint8Array }], { base, kind }) -> [clipId] in the same order; files
  * already uploaded from this page are not sent again. kind 'rig': the files are characters
- * (GLB/glTF/FBX/BVH rigs, checked by the server with core/rig/read-rig.js).
+ * (GLB/glTF/FBX/BVH rigs, checked by the server with core/rig/read-rig.js). The files go in as
+ * few requests as the server's MAX_UPLOAD_MB allows (a 10-minute pair is two 48 MB files: two
+ * requests under the default 64 MB); a server that does not state it gets them all in one.
  */
 export async function uploadClips(files, { base = '', kind = 'clip' } = {}) {
   const hashes = (await Promise.all(files.map((f) => sha256Hex(f.bytes)))).map((h) => `${kind}:${h}`);
   const missing = files.filter((f, i) => !KNOWN.has(hashes[i]));
   if (missing.length) {
-    const form = new FormData();
-    if (kind !== 'clip') form.append('kind', kind); // before the files: the server reads it first
-    missing.forEach((f) => form.append('clips', new Blob([f.bytes]), f.name));
-    const { clips } = await check(await fetch(`${base}/api/clips`, { method: 'POST', body: form }), 'upload');
-    clips.forEach((c, i) => {
-      KNOWN.set(hashes[files.indexOf(missing[i])], c.id);
-      clipTokens.set(c.id, c.token);
-    });
+    const { maxUploadMb } = await serverLimits(base);
+    const groups = maxUploadMb > 0 ? uploadGroups(missing, Math.floor(maxUploadMb * 1024 * 1024)) : [missing];
+    for (const group of groups) {
+      const form = new FormData();
+      if (kind !== 'clip') form.append('kind', kind); // before the files: the server reads it first
+      group.forEach((f) => form.append('clips', new Blob([f.bytes]), f.name));
+      const { clips } = await check(await fetch(`${base}/api/clips`, { method: 'POST', body: form }), 'upload');
+      clips.forEach((c, i) => {
+        KNOWN.set(hashes[files.indexOf(group[i])], c.id);
+        clipTokens.set(c.id, c.token);
+      });
+    }
   }
   return hashes.map((h) => KNOWN.get(h));
 }

@@ -13,6 +13,8 @@ import {
   loadShare,
   shareIdFromPath,
   uploadClips,
+  uploadGroups,
+  serverLimits,
   clipToken,
   shareToken,
   deleteShare,
@@ -80,6 +82,54 @@ test('share round trip through the server', async () => {
     assert.notEqual(back3.scene.clips[1], ids[1], 'a new clip for the deleted one');
     assert.equal(back3.scene.clips[0], ids[0], 'the clip still stored is named again');
   } finally {
+    await app.close();
+  }
+});
+
+/** A valid BVH of `frames` frames (about 20 bytes each). */
+function bvhOf(frames, seed) {
+  const head = 'HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n';
+  const lines = Array.from({ length: frames }, (_, f) => `${seed} ${f % 97} ${(f * 7) % 89}`);
+  const text = `${head}End Site\n{\nOFFSET 0 1 0\n}\n}\nMOTION\nFrames: ${frames}\nFrame Time: 0.01\n${lines.join('\n')}\n`;
+  return new TextEncoder().encode(text);
+}
+
+test("clips go in as few requests as the server's MAX_UPLOAD_MB allows; one file over it is refused naming it", async () => {
+  const dataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-share-groups-'));
+  const app = await buildApp({ dataDir, logger: false, maxUploadMb: 1 });
+  await app.listen({ port: 0, host: '127.0.0.1' });
+  const base = `http://127.0.0.1:${app.server.address().port}`;
+  const posts = [];
+  const fetch0 = globalThis.fetch;
+  globalThis.fetch = (url, init) => {
+    if (String(url).endsWith('/api/clips') && init?.method === 'POST') posts.push(url);
+    return fetch0(url, init);
+  };
+  try {
+    assert.deepEqual(await serverLimits(base), { maxUploadMb: 1, maxFrames: 500000 });
+    // three files of about 0.45 MB: together over 1 MB, two fit one request
+    const files = [1, 2, 3].map((k) => ({ name: `t${k}.bvh`, bytes: bvhOf(58000, k) }));
+    assert.ok(files.every((f) => f.bytes.length > 0.4e6 && f.bytes.length < 0.5e6));
+    const ids = await uploadClips(files, { base });
+    assert.equal(posts.length, 2, 'two requests of at most 1 MB');
+    assert.equal(new Set(ids).size, 3);
+    for (const [i, id] of ids.entries()) {
+      const back = new Uint8Array(await (await fetch0(`${base}/api/clips/${id}/file`)).arrayBuffer());
+      assert.ok(Buffer.from(back).equals(Buffer.from(files[i].bytes)), `${files[i].name} stored as sent`);
+    }
+    const big = { name: 'big.bvh', bytes: bvhOf(170000, 4) };
+    posts.length = 0;
+    await assert.rejects(
+      uploadClips([big], { base }),
+      /upload: big\.bvh is 1\.\d MB, more than the limit of 1 MB \(the server's MAX_UPLOAD_MB setting\)/,
+    );
+    assert.equal(posts.length, 0, 'not sent');
+    assert.deepEqual(
+      uploadGroups(files, 1024 * 1024).map((g) => g.map((f) => f.name)),
+      [['t1.bvh', 't2.bvh'], ['t3.bvh']],
+    );
+  } finally {
+    globalThis.fetch = fetch0;
     await app.close();
   }
 });
