@@ -2,12 +2,37 @@
 // world_j = world_parent * T(offset_j + position channels) * R_j, R_j the product of the
 // joint's rotation channels in file order (BVH semantics; see README.md).
 
-import { axisRotation, identity3, mul3 } from './rotation.js';
+import { identity3, mul3 } from './rotation.js';
 
-// Scratch of jointLocalTransform: it runs per joint per frame (millions of times for a long take),
-// where two fresh arrays per call made forward kinematics mostly allocation and garbage collection.
-const TMP = new Float64Array(9),
-  ACC = new Float64Array(9);
+const DEG = Math.PI / 180;
+
+/**
+ * R = R * (rotation about axis a of deg degrees), in place: only two columns change. The same
+ * products and sums, in the same order, as mul3(R, axisRotation(a, deg)) without its zero terms
+ * (x + 0 is x), so the result is the same to the bit, at a third of the work: this runs per
+ * rotation channel per joint per frame, tens of millions of times for a long take.
+ */
+function rotateColumns(R, a, deg) {
+  const ang = deg * DEG,
+    c = Math.cos(ang),
+    s = Math.sin(ang);
+  // the two columns (i, j) the axis turns: X turns (1, 2), Y (2, 0) as in axisRotation's out[2] = s, Z (0, 1)
+  const i = a === 'X' ? 1 : a === 'Y' ? 0 : 0,
+    j = a === 'X' ? 2 : a === 'Y' ? 2 : 1;
+  for (let r = 0; r < 9; r += 3) {
+    const u = R[r + i],
+      w = R[r + j];
+    if (a === 'Y') {
+      // Ry = [[c, 0, s], [0, 1, 0], [-s, 0, c]]: col0 = u c + w (-s), col2 = u s + w c
+      R[r + i] = u * c + w * -s;
+      R[r + j] = u * s + w * c;
+    } else {
+      // Rx = [[1, 0, 0], [0, c, -s], [0, s, c]], Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
+      R[r + i] = u * c + w * s;
+      R[r + j] = u * -s + w * c;
+    }
+  }
+}
 
 /** Local rotation (row-major 3x3) and translation of joint j in one frame of channel values. */
 export function jointLocalTransform(joint, frameValues, R = new Float64Array(9), t = new Float64Array(3)) {
@@ -15,8 +40,6 @@ export function jointLocalTransform(joint, frameValues, R = new Float64Array(9),
   t[0] = joint.offset[0];
   t[1] = joint.offset[1];
   t[2] = joint.offset[2];
-  const tmp = TMP,
-    acc = ACC;
   for (let k = 0; k < joint.channels.length; k++) {
     const c = joint.channels[k];
     const v = frameValues[joint.channelOffset + k];
@@ -24,9 +47,7 @@ export function jointLocalTransform(joint, frameValues, R = new Float64Array(9),
       t[c.charCodeAt(0) - 88] += v;
       continue;
     } // Xposition..Zposition
-    axisRotation(c[0], v, tmp);
-    mul3(R, tmp, acc);
-    R.set(acc);
+    rotateColumns(R, c[0], v);
   }
   return { R, t };
 }

@@ -2,7 +2,7 @@
 // coincide in every frame merged into one vertex (a zero offset and no position channels:
 // CMU's LHipJoint, LowerBack, Neck, LeftShoulder, finger bases), End Sites included.
 
-import { characterPositionsMeters } from './fk.js';
+import { forwardKinematics } from './fk.js';
 import { restPoseExtent } from './units.js';
 
 // Offsets shorter than this share of the skeleton's size are the same point: exporters write
@@ -62,18 +62,28 @@ export function sceneVertices(scene) {
       if (j.parent >= 0 && global[i] !== global[j.parent])
         bones.push({ a: global[j.parent], b: global[i], character: c, joint: i });
     });
-    positions.push({ all: characterPositionsMeters(ch), J: ch.joints.length, vertexJoint: m.vertexJoint, base });
+    // forward kinematics per frame asked for, not of every frame up front: the solver input
+    // samples a 120 fps take at 30 fps, and a long take's joints would be 50 MB per character
+    const J = ch.joints.length;
+    positions.push({
+      ch,
+      frame: new Float64Array(3 * J),
+      worldR: new Float64Array(9 * J),
+      vertexJoint: m.vertexJoint,
+      base,
+    });
   });
   firstVertex.push(characterOf.length);
   const count = characterOf.length;
   const positionsAt = (frame, out = new Float64Array(3 * count)) => {
     for (const p of positions) {
-      const off = frame * p.J * 3;
+      const s = p.ch.unitMeters;
+      forwardKinematics(p.ch, frame, p.frame, p.worldR);
       p.vertexJoint.forEach((j, v) => {
         const o = 3 * (p.base + v);
-        out[o] = p.all[off + 3 * j];
-        out[o + 1] = p.all[off + 3 * j + 1];
-        out[o + 2] = p.all[off + 3 * j + 2];
+        out[o] = p.frame[3 * j] * s;
+        out[o + 1] = p.frame[3 * j + 1] * s;
+        out[o + 2] = p.frame[3 * j + 2] * s;
       });
     }
     return out;
