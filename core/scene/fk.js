@@ -2,9 +2,12 @@
 // world_j = world_parent * T(offset_j + position channels) * R_j, R_j the product of the
 // joint's rotation channels in file order (BVH semantics; see README.md).
 
-import { identity3, mul3 } from './rotation.js';
+import { identity3 } from './rotation.js';
 
 const DEG = Math.PI / 180;
+// forwardKinematicsOfFrame's scratch (it runs once per frame: one joint's local transform at a time)
+const SCRATCH_R = new Float64Array(9),
+  SCRATCH_T = new Float64Array(3);
 
 /**
  * R = R * (rotation about axis a of deg degrees), in place: only two columns change. The same
@@ -65,9 +68,8 @@ export function forwardKinematics(character, f, out = new Float64Array(3 * chara
 /** The same for one explicit frame of channel values (e.g. a rest frame). */
 export function forwardKinematicsOfFrame(joints, frame, out = new Float64Array(3 * joints.length), worldR = null) {
   const Rw = worldR ?? new Float64Array(9 * joints.length);
-  const R = new Float64Array(9),
-    t = new Float64Array(3),
-    tmp = new Float64Array(9);
+  const R = SCRATCH_R,
+    t = SCRATCH_T;
   for (let j = 0; j < joints.length; j++) {
     const joint = joints[j];
     jointLocalTransform(joint, frame, R, t);
@@ -79,12 +81,18 @@ export function forwardKinematicsOfFrame(joints, frame, out = new Float64Array(3
       out[3 * j + 2] = t[2];
       continue;
     }
-    const Rp = Rw.subarray(9 * p, 9 * p + 9);
+    // Rw_j = Rw_p * R: mul3's products and sums in its order, by offset (a subarray per joint
+    // and frame was most of a long take's forward kinematics)
+    const P = 9 * p,
+      J = 9 * j;
     for (let r = 0; r < 3; r++) {
-      out[3 * j + r] = out[3 * p + r] + Rp[3 * r] * t[0] + Rp[3 * r + 1] * t[1] + Rp[3 * r + 2] * t[2];
+      out[3 * j + r] = out[3 * p + r] + Rw[P + 3 * r] * t[0] + Rw[P + 3 * r + 1] * t[1] + Rw[P + 3 * r + 2] * t[2];
     }
-    mul3(Rp, R, tmp);
-    Rw.set(tmp, 9 * j);
+    for (let r = 0; r < 3; r++) {
+      for (let c = 0; c < 3; c++) {
+        Rw[J + r * 3 + c] = Rw[P + r * 3] * R[c] + Rw[P + r * 3 + 1] * R[3 + c] + Rw[P + r * 3 + 2] * R[6 + c];
+      }
+    }
   }
   return out;
 }
