@@ -4,7 +4,7 @@
 // suite stays short; 600 is the issue's 10 minutes, about 9 minutes of test time under load). Both files open through "Open clips" and are read in the solver worker
 // with the progress bar moving; the take solves, the playhead goes to the last frame, which
 // shows solved, and "Export BVH" fits and writes both files in the worker, again with the bar
-// moving. The bar's steps are recorded in the page as they are drawn: a page frozen by the read
+// moving, and so does "Export glTF" (its own worker). The bar's steps are recorded in the page as they are drawn: a page frozen by the read
 // or the export would draw none between 0 and 100 %. The main thread's longest tasks are
 // reported (diagnostics, not asserted: timing belongs to the benchmarks).
 import { test, before, after } from 'node:test';
@@ -160,6 +160,30 @@ test(
       t.diagnostic(`${d.suggestedFilename()}: root position off the input by at most ${(worst * 1000).toFixed(3)} mm`);
       assert.ok(worst < 0.001, `${d.suggestedFilename()}: the root follows the input (${worst} m)`);
     }
+
+    // glTF: fitted and made in a worker of its own (gltf.worker.js), the bar moving, one .glb
+    const t2 = Date.now(),
+      p2 = await now();
+    const [glb] = await Promise.all([
+      page.waitForEvent('download', { timeout: 2 * SOLVE_MS }),
+      page.getByRole('button', { name: 'Export glTF' }).click(),
+    ]);
+    const gltfMs = Date.now() - t2;
+    const gltfBars = await bars('Exporting glTF');
+    t.diagnostic(`glTF exported in ${gltfMs} ms; bar steps ${gltfBars.map((b) => b.value).join(' ')}; longest
+    main-thread task ${Math.round(await longestTask(p2))} ms`);
+    assert.ok(gltfBars.filter((b) => b.value > 0 && b.value < 100).length >= 2, 'the glTF export bar moved');
+    assert.equal(glb.suggestedFilename(), `long-${SECONDS}s-22-long-${SECONDS}s-23_retargeted.glb`);
+    const buf = fs.readFileSync(await glb.path());
+    assert.equal(buf.subarray(0, 4).toString('latin1'), 'glTF');
+    const gltf = JSON.parse(buf.subarray(20, 20 + buf.readUInt32LE(12)).toString('utf8'));
+    assert.equal(gltf.animations.length, 1);
+    const input = gltf.accessors[gltf.animations[0].samplers[0].input];
+    assert.equal(input.count, SECONDS * 120, 'a key at every capture frame');
+    assert.ok(
+      Math.abs(input.max[0] - (SECONDS * 120 - 1) / 120) < 1e-3,
+      `the clip ends at the take's end (${input.max})`,
+    );
     assert.deepEqual(errors, []);
   },
 );

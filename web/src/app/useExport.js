@@ -1,10 +1,12 @@
 // "Export BVH" / "Export glTF": the retargeted characters as files. A performer with a target
 // character is exported on its own rig (export-targets.js); the others as before, one BVH
 // each (fitted and written in the solver worker when there is one: retargetBVH) or together
-// in one .glb. Reports through the message bar; returns the progress task.
+// in one .glb (fitted and made in a worker of its own where workers exist: gltf.worker.js).
+// Reports through the message bar; returns the progress task.
 import { useState } from 'react';
 import { retargetedScene, exportBVH, exportBVHInWorker } from './export-bvh.js';
 import { exportGLTF } from './export-gltf.js';
+import { exportGLTFInWorker } from './gltf-export-client.js';
 import { exportTargets } from './export-targets.js';
 import { exportedProps, propCharacter } from '../../../core/solver/export-props.js';
 import { exportTimes } from '../../../core/solver/export-frames.js';
@@ -38,6 +40,10 @@ export function useExport({ live, scene, input, doc, title, targets, limbIK, set
       if (kind === 'bvh' && retargetBVH && onRig.some((x) => !x) && !props.length) {
         const kept = onRig.map((x) => !x);
         done.push(...(await exportBVHInWorker(retargetBVH, { scene, input, positions, doc, kept }, { onProgress })));
+      } else if (kind === 'gltf' && typeof Worker !== 'undefined' && (onRig.some((x) => !x) || props.length)) {
+        const kept = onRig.map((x) => !x);
+        const job = { scene, input, positions, doc, kept, props, title };
+        done.push(await exportGLTFInWorker(job, { onProgress }));
       } else if (onRig.some((x) => !x) || props.length) {
         const retargeted = retargetedScene(scene, input, live.positions, doc);
         retargeted.characters = retargeted.characters.filter((_, c) => !onRig[c]);
