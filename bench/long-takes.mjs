@@ -7,7 +7,9 @@
 //    (rotations fitted, BVH streamed to a file);
 //  - Chromium (the editor's solver worker): setScene (preprocessing), a first solve (cold), then
 //    a scale change: first preview and first solved window at the playhead, the whole take,
-//    ms per frame and its ratio to 10 s, peak resident memory of the browser's processes.
+//    ms per frame and its ratio to 10 s, peak resident memory of the browser's processes;
+//  - the editor (build/web on the real server): opening both files through "Open clips", the time
+//    until the take is on the timeline and the longest main-thread task meanwhile (long-editor.js).
 // Options: --seconds 10,60,600; --no-browser; --no-native; --out NAME (long-takes). DUET_NATIVE_ENGINE and
 // DUET_WASM_DIR run another build (a before/after pair).
 import fs from 'node:fs';
@@ -20,6 +22,7 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solve
 import { retargetedCharacters } from '../core/solver/export-motion.js';
 import { writeBVHStream } from '../core/formats/bvh-stream.js';
 import { longBrowserTiming } from './long-browser.js';
+import { editorOpenTiming } from './long-editor.js';
 import { lengthPlotSvg } from './length-svg.js';
 
 const arg = (name, fallback) => {
@@ -126,6 +129,14 @@ for (const seconds of SECONDS) {
       row.browserError = e.message;
       console.log(`chromium ${seconds} s: ${e.message}`);
     }
+  if (BROWSER)
+    try {
+      row.editor = await editorOpenTiming(files, input.frames); // the timeline runs on solver frames
+      console.log(`editor ${seconds} s: ${JSON.stringify(row.editor)}`);
+    } catch (e) {
+      row.editorError = e.message;
+      console.log(`editor ${seconds} s: ${e.message}`);
+    }
   rows.push(row);
 }
 
@@ -160,6 +171,18 @@ if (rows.some((x) => x.browser)) {
     say(
       `| ${r.seconds} s | ${f1(b.setSceneMs)} | ${f1(b.cold.doneMs)} | ${f3(b.msPerFrameCold)} | ${(base.browser ? b.msPerFrameCold / base.browser.msPerFrameCold : NaN).toFixed(2)} | ${f1(b.warm.previewMs)} | ${f1(b.warm.windowMs)} | ${f1(b.warm.doneMs)} | ${f3(b.msPerFrameWarm)} | ${(base.browser ? b.msPerFrameWarm / base.browser.msPerFrameWarm : NaN).toFixed(2)} | ${((b.setSceneMs + b.cold.doneMs) / 1000).toFixed(2)} | ${f1(b.peakMiB)} | ${f1(b.idleMiB)} |`,
     );
+  }
+}
+if (rows.some((x) => x.editor || x.editorError)) {
+  say('\n## Opening in the editor (the built page and the server; main-thread long tasks, over 50 ms)\n');
+  say(
+    '| Take | open ms (files given -> on the timeline) | longest main-thread task ms | long tasks, total ms | long tasks |',
+  );
+  say('|---|---|---|---|---|');
+  for (const r of rows.filter((x) => x.editor || x.editorError)) {
+    const e = r.editor;
+    if (!e) say(`| ${r.seconds} s | ${r.editorError} |`);
+    else say(`| ${r.seconds} s | ${e.openMs} | ${f1(e.longestTaskMs)} | ${f1(e.longTasksMs)} | ${e.count} |`);
   }
 }
 const series = [];
