@@ -1,5 +1,5 @@
 // End-to-end: a deployment's frame limit (issue 14). The server runs with MAX_FRAMES=5000; the
-// editor asks it (GET /api/limits) and refuses a 60 s take at 120 fps (7200 frames, made by
+// editor asks it (GET /api/limits) and refuses a 60 s take at 120 fps (7201 frames with its T-pose line, made by
 // scripts/make-long-take.mjs) in the message bar, naming the limit and the setting, and keeps
 // the scene it had.
 import { test, before, after } from 'node:test';
@@ -45,7 +45,7 @@ test(
     await msg.waitFor({ timeout: 60_000 });
     const text = await msg.innerText();
     assert.match(text, /long-60s-22\.bvh: This take has more frames than this Duet is set to accept/);
-    assert.match(text, /has 7200 frames, more than the limit of 5000 frames \(the MAX_FRAMES setting\)/);
+    assert.match(text, /has 7201 frames, more than the limit of 5000 frames \(the MAX_FRAMES setting\)/);
     assert.equal(await page.locator('.scene-title').innerText(), title, 'the scene it had stays');
   },
 );
