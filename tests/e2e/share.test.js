@@ -16,6 +16,7 @@ import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
 import { waitSolved } from './helpers/editor.js';
+import { uploadTooLargeText } from '../../server/errors.js';
 
 // Positions are stored as float32: a value of order 1 m carries about 6e-8 m of rounding, and a
 // re-solve in float64 stored again as float32 may land one or two ulps away; 1e-5 m absolute is

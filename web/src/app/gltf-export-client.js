@@ -21,10 +21,7 @@ export function glbInWorker(job, { onProgress } = {}) {
  * The characters kept[c] of the solved take (and the props) as <scene>_retargeted.glb, fitted
  * and written in the worker. Returns the file name.
  */
-export async function exportGLTFInWorker(
-  { scene, input, positions, doc, kept, props, title },
-  { onProgress } = {},
-) {
+export async function exportGLTFInWorker({ scene, input, positions, doc, kept, props, title }, { onProgress } = {}) {
   const pick = (list) => list.filter((_, c) => kept[c]);
   const stem = sceneStem(title || 'duet-scene');
   const glb = await glbInWorker(
