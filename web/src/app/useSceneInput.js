@@ -1,10 +1,7 @@
 // Clips + the document's units, offsets and scales -> the edited scene -> the solver input (the
 // timeline runs on solver frames), and what the panels and the viewer read of them: names,
 // colours, joint names, the collision capsules at the document's scales, the bodies for balance.
-// A long take's input is built in a worker (solver-input-client.js): until it is there, scene and
-// input are both null (the editor shows no scene, as before a first one), so they always match.
-import { useEffect, useMemo, useState } from 'react';
-import { buildsInWorker, solverInputInWorker } from './solver-input-client.js';
+import { useMemo } from 'react';
 import { characterColor } from './colors.js';
 import { editedScene } from '../editor/edited-scene.js';
 import { sceneKey } from '../../../core/editor/document.js';
@@ -16,31 +13,12 @@ export const SOLVER_FPS = 30;
 export function useSceneInput({ characters, doc, targets, props }) {
   const geometryKey = doc ? sceneKey(doc) : '';
   const docCharacters = doc?.characters;
-  const edited = useMemo(
+  const scene = useMemo(
     () => (docCharacters && characters ? { ...editedScene(characters, docCharacters), props } : null),
     // by geometryKey: a scale or a setting changes the document, not the scene
     [characters, geometryKey, props], // eslint-disable-line react-hooks/exhaustive-deps
   );
-  const inWorker = buildsInWorker(edited, SOLVER_FPS, targets);
-  const here = useMemo(
-    () => (edited && !inWorker ? buildSolverInput(edited, { fps: SOLVER_FPS, targets }) : null),
-    [edited, targets, inWorker],
-  );
-  const [built, setBuilt] = useState(null); // { scene, input } from the worker
-  useEffect(() => {
-    if (!inWorker) return undefined;
-    let current = true;
-    solverInputInWorker(edited, SOLVER_FPS)
-      .catch(() => buildSolverInput(edited, { fps: SOLVER_FPS })) // the worker failed: here, as before
-      .then((input) => current && setBuilt({ scene: edited, input }))
-      .catch((e) => console.error('the solver input could not be built', e));
-    return () => {
-      current = false;
-    };
-  }, [edited, inWorker]);
-  const fromWorker = inWorker && built?.scene === edited ? built : null;
-  const scene = inWorker ? (fromWorker?.scene ?? null) : edited;
-  const input = inWorker ? (fromWorker?.input ?? null) : here;
+  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets }) : null), [scene, targets]);
   const names = useMemo(() => docCharacters?.map((c) => c.name) ?? [], [docCharacters]);
   const colors = useMemo(() => (scene ? scene.characters.map((_, i) => characterColor(i)) : []), [scene]);
   const jointNames = useMemo(() => scene?.characters.map((c) => c.joints.map((j) => j.name)) ?? [], [scene]);
