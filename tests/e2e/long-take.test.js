@@ -85,6 +85,12 @@ test(
       p0 = await now();
     await page.getByLabel('Open clips').setInputFiles(files);
     await page.locator('.scene-title', { hasText: path.basename(files[1]) }).waitFor({ timeout: 120_000 });
+    // the solver input of a long take is built in a worker: the timeline shows the take once it is there
+    await page.waitForFunction(
+      (n) => Number(document.querySelector('[aria-label="Timeline"]')?.getAttribute('max')) === n - 1,
+      SECONDS * 30,
+      { timeout: 120_000, polling: 100 },
+    );
     const loadMs = Date.now() - t0;
     const reading = await bars('Reading 2 files');
     t.diagnostic(`opened in ${loadMs} ms; bar steps ${reading.map((b) => b.value).join(' ')}; longest main-thread task
