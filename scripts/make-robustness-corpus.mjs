@@ -88,7 +88,9 @@ function fbxHandCases() {
     [
       'fbx-take-1e6-s.fbx',
       edit('"Time", "",7697693000', '"Time", "",46186158000000000'),
-      /the take spans \d+ frames of \d+ bones, more than the limits/,
+      new RegExp(
+        `the take has \\d+ frames, more than the limit of ${LIMITS.maxFrames} frames \\(the MAX_FRAMES setting\\)`,
+      ),
     ],
     ['fbx-key-1e30.fbx', edit('a: 0,4,8,12,16', 'a: 0,4,8,12,1e30'), /in frame \d+ is .*outside \+-1000000/],
     ['fbx-key-nan.fbx', edit('a: 0,4,8,12,16', 'a: 0,4,8,12,nan'), /in frame \d+ is NaN, outside/],
