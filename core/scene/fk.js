@@ -2,12 +2,40 @@
 // world_j = world_parent * T(offset_j + position channels) * R_j, R_j the product of the
 // joint's rotation channels in file order (BVH semantics; see README.md).
 
-import { axisRotation, identity3, mul3 } from './rotation.js';
+import { identity3 } from './rotation.js';
 
-// Scratch of jointLocalTransform: it runs per joint per frame (millions of times for a long take),
-// where two fresh arrays per call made forward kinematics mostly allocation and garbage collection.
-const TMP = new Float64Array(9),
-  ACC = new Float64Array(9);
+const DEG = Math.PI / 180;
+// forwardKinematicsOfFrame's scratch (it runs once per frame: one joint's local transform at a time)
+const SCRATCH_R = new Float64Array(9),
+  SCRATCH_T = new Float64Array(3);
+
+/**
+ * R = R * (rotation about axis a of deg degrees), in place: only two columns change. The same
+ * products and sums, in the same order, as mul3(R, axisRotation(a, deg)) without its zero terms
+ * (x + 0 is x), so the result is the same to the bit, at a third of the work: this runs per
+ * rotation channel per joint per frame, tens of millions of times for a long take.
+ */
+function rotateColumns(R, a, deg) {
+  const ang = deg * DEG,
+    c = Math.cos(ang),
+    s = Math.sin(ang);
+  // the two columns (i, j) the axis turns: X turns (1, 2), Y (2, 0) as in axisRotation's out[2] = s, Z (0, 1)
+  const i = a === 'X' ? 1 : a === 'Y' ? 0 : 0,
+    j = a === 'X' ? 2 : a === 'Y' ? 2 : 1;
+  for (let r = 0; r < 9; r += 3) {
+    const u = R[r + i],
+      w = R[r + j];
+    if (a === 'Y') {
+      // Ry = [[c, 0, s], [0, 1, 0], [-s, 0, c]]: col0 = u c + w (-s), col2 = u s + w c
+      R[r + i] = u * c + w * -s;
+      R[r + j] = u * s + w * c;
+    } else {
+      // Rx = [[1, 0, 0], [0, c, -s], [0, s, c]], Rz = [[c, -s, 0], [s, c, 0], [0, 0, 1]]
+      R[r + i] = u * c + w * s;
+      R[r + j] = u * -s + w * c;
+    }
+  }
+}
 
 /** Local rotation (row-major 3x3) and translation of joint j in one frame of channel values. */
 export function jointLocalTransform(joint, frameValues, R = new Float64Array(9), t = new Float64Array(3)) {
@@ -15,8 +43,6 @@ export function jointLocalTransform(joint, frameValues, R = new Float64Array(9),
   t[0] = joint.offset[0];
   t[1] = joint.offset[1];
   t[2] = joint.offset[2];
-  const tmp = TMP,
-    acc = ACC;
   for (let k = 0; k < joint.channels.length; k++) {
     const c = joint.channels[k];
     const v = frameValues[joint.channelOffset + k];
@@ -24,9 +50,7 @@ export function jointLocalTransform(joint, frameValues, R = new Float64Array(9),
       t[c.charCodeAt(0) - 88] += v;
       continue;
     } // Xposition..Zposition
-    axisRotation(c[0], v, tmp);
-    mul3(R, tmp, acc);
-    R.set(acc);
+    rotateColumns(R, c[0], v);
   }
   return { R, t };
 }
@@ -44,9 +68,8 @@ export function forwardKinematics(character, f, out = new Float64Array(3 * chara
 /** The same for one explicit frame of channel values (e.g. a rest frame). */
 export function forwardKinematicsOfFrame(joints, frame, out = new Float64Array(3 * joints.length), worldR = null) {
   const Rw = worldR ?? new Float64Array(9 * joints.length);
-  const R = new Float64Array(9),
-    t = new Float64Array(3),
-    tmp = new Float64Array(9);
+  const R = SCRATCH_R,
+    t = SCRATCH_T;
   for (let j = 0; j < joints.length; j++) {
     const joint = joints[j];
     jointLocalTransform(joint, frame, R, t);
@@ -58,12 +81,18 @@ export function forwardKinematicsOfFrame(joints, frame, out = new Float64Array(3
       out[3 * j + 2] = t[2];
       continue;
     }
-    const Rp = Rw.subarray(9 * p, 9 * p + 9);
+    // Rw_j = Rw_p * R: mul3's products and sums in its order, by offset (a subarray per joint
+    // and frame was most of a long take's forward kinematics)
+    const P = 9 * p,
+      J = 9 * j;
     for (let r = 0; r < 3; r++) {
-      out[3 * j + r] = out[3 * p + r] + Rp[3 * r] * t[0] + Rp[3 * r + 1] * t[1] + Rp[3 * r + 2] * t[2];
+      out[3 * j + r] = out[3 * p + r] + Rw[P + 3 * r] * t[0] + Rw[P + 3 * r + 1] * t[1] + Rw[P + 3 * r + 2] * t[2];
     }
-    mul3(Rp, R, tmp);
-    Rw.set(tmp, 9 * j);
+    for (let r = 0; r < 3; r++) {
+      for (let c = 0; c < 3; c++) {
+        Rw[J + r * 3 + c] = Rw[P + r * 3] * R[c] + Rw[P + r * 3 + 1] * R[3 + c] + Rw[P + r * 3 + 2] * R[6 + c];
+      }
+    }
   }
   return out;
 }
