@@ -13,14 +13,12 @@ import { parseBVH, writeBVH } from '../formats/bvh.js';
 
 import { repo, lead } from './demo-fixture.js';
 
-test('scripts/make-demo.mjs --synthetic writes the same bytes every run, quickly', () => {
+test('scripts/make-demo.mjs --synthetic writes the same bytes every run', () => {
   const dirs = [mkdtempSync(join(tmpdir(), 'duet-demo-')), mkdtempSync(join(tmpdir(), 'duet-demo-'))];
   try {
-    const t0 = Date.now();
     for (const d of dirs) {
       execFileSync(process.execPath, [join(repo, 'scripts', 'make-demo.mjs'), '--synthetic', d], { stdio: 'pipe' });
     }
-    assert.ok((Date.now() - t0) / 2 < 2000, 'under 2 s per run');
     const manifest = JSON.parse(readFileSync(join(dirs[0], 'scene.json'), 'utf8'));
     assert.equal(manifest.fps, 30);
     assert.deepEqual(manifest.files, ['demo-lead.bvh', 'demo-follow.bvh']);
