@@ -6,6 +6,27 @@
 
 namespace duet {
 
+namespace {
+// A planted vertex moved to its target carries its free descendants along (x += the plant's
+// move): else the first local step reads a bone from the moved vertex to a child left where the
+// source had it, and a leaf (the toe tip, held by nothing stiffer than the Laplacian) keeps
+// that turn for many iterations: measured on CMU 22/23 #17 at 1.2 / 0.85, the Lead's toe tips
+// 55-87 degrees off the naive pose after Lv0's 10 iterations, 3-5 cm still after 60. Bones run
+// parent before child (core/solver/solver-input.js walks each hierarchy from its root).
+void carryFromPlants(const SceneInput& s, const uint8_t* planted, const double* source, double* x) {
+  std::vector<Eigen::Vector3d> move(s.vertices, Eigen::Vector3d::Zero());
+  std::vector<char> moved(planted, planted + s.vertices);
+  for (int v = 0; v < s.vertices; v++)
+    if (planted[v]) move[v] = Eigen::Vector3d(x + 3 * v) - Eigen::Vector3d(source + 3 * v);
+  for (const Bone& b : s.bones) {
+    if (!moved[b.a] || moved[b.b]) continue;
+    moved[b.b] = 1;
+    move[b.b] = move[b.a];
+    for (int c = 0; c < 3; c++) x[3 * b.b + c] += move[b.a][c];
+  }
+}
+}  // namespace
+
 ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode> problemNodes, const double* source)
     : ctx(context), nodes(std::move(problemNodes)) {
   const SceneInput& s = *ctx.scene;
@@ -34,6 +55,7 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
         variable[size_t(t) * M + v] = n++;
       }
     }
+    carryFromPlants(s, &tg.planted[size_t(f) * V], source + size_t(f) * V * 3, pos(t, 0));
     nodeBlock[t] = int(blockNode.size());
     blockNode.push_back(t);
     blockSize.push_back(n);
