@@ -270,3 +270,26 @@ TEST(Terms, LocalGlobalAndGaussNewtonReachTheSameMinimum) {
   EXPECT_LT(worst, 1e-3) << "metres";
   std::printf("energy: local-global %.9g, Gauss-Newton %.9g; largest position difference %.2g m\n", elg, egn, worst);
 }
+
+// A planted vertex moved to its target carries its free descendants (the toe under a planted
+// ankle) by the same move in the initial guess; its parent and the rest stay at the source.
+TEST(ProblemStateStart, APlantedVertexCarriesItsFreeDescendants) {
+  SceneInput scene = fixture::twoCharacterScene(4);
+  const Preprocessed pre = preprocess(scene, true);
+  Settings st;
+  Targets tg = makeTargets(scene, pre, st);
+  const int V = scene.vertices, f = 2, ankle = 12, toe = 15, knee = 11;
+  const Eigen::Vector3d move(0.05, 0.0, -0.03);
+  std::fill(tg.planted.begin() + size_t(f) * V, tg.planted.begin() + size_t(f + 1) * V, uint8_t(0));
+  tg.planted[size_t(f) * V + ankle] = 1;
+  const Eigen::Vector3d at = Eigen::Vector3d(&scene.positions[(size_t(f) * V + ankle) * 3]) + move;
+  std::copy_n(at.data(), 3, &tg.plantTarget[(size_t(f) * V + ankle) * 3]);
+  const SolveContext ctx{&scene, &pre, &st, &tg, nullptr};
+  ProblemState s(ctx, {{f, true}}, scene.positions.data());
+  auto source = [&](int v) { return Eigen::Vector3d(&scene.positions[(size_t(f) * V + v) * 3]); };
+  EXPECT_LT((s.at(0, ankle) - at).norm(), 1e-12);
+  EXPECT_LT((s.at(0, toe) - (source(toe) + move)).norm(), 1e-12);
+  EXPECT_LT((s.at(0, knee) - source(knee)).norm(), 1e-12);
+  EXPECT_LT((s.at(0, 17 + toe) - source(17 + toe)).norm(), 1e-12);
+  EXPECT_GE(s.var(0, toe), 0);  // still free: only its start moved
+}
