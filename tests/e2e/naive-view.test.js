@@ -62,8 +62,8 @@ test("the demo's input has no penetration deeper than 5 mm and the result beats 
       .map(([k, [r, n]]) => `${k} ${r} (naive ${n})`)
       .join('; '),
   );
-  // every measure the naive retarget can lose on, it loses (the joint velocity difference: the todo test below)
-  for (const key of ['contactErrorMm', 'footSlideMm', 'footSlideMaxMm', 'laplacianEnergy']) {
+  // every measure the naive retarget can lose on, it loses
+  for (const key of ['contactErrorMm', 'footSlideMm', 'footSlideMaxMm', 'laplacianEnergy', 'jointVelocityDiff']) {
     assert.equal(await verdict(key), 'better', `${key}: ${rows[key][0]} vs naive ${rows[key][1]}`);
   }
   assert.ok(
@@ -78,28 +78,17 @@ test("the demo's input has no penetration deeper than 5 mm and the result beats 
   assert.ok(rows.boneErrorPct[0] < 0.5, `bone error ${rows.boneErrorPct[0]} %`);
 });
 
-// Issue #17 asks for a result better than naive on every measure. The demo's joint velocity
-// difference is 0.0055 (m/s)^2 against naive's 0.0051 at 1.2 / 0.85 (native, default settings).
-// Where it comes from (duet-native velocity): the Lead's toe tips (RightToeBase_End,
-// LeftToeBase_End) add 0.00042 of the 0.0005, on frames 5-17, 33-35 and 152-156: the Lv0
-// keyframes leave them turned 5-7 cm off the naive pose (Lv0 starts from the unscaled input
-// and stops after 10 iterations, while the scaled body is still growing; the leaf bones trail
-// it) and Lv1 interpolates the swing between keyframes. Not the contact pulls (contact weight 0:
-// 0.00554). Lv0 30 iterations: 0.0049 (20: 0.0051), better on most measures of the five CMU
-// takes but three times Lv0's time; Lv0 from the naive retarget: 0.0049 here, much worse on
-// 22_07 (bone error 0.19 -> 0.54 % at +-20 %). Neither is the default yet: run and shown as todo
-// (counted as skipped, never as passed) until one is.
-test(
-  "the demo's joint velocity difference is below naive's",
-  { todo: 'issue #17: 0.0055 against naive 0.0051 (m/s)^2: the Lv0 keyframes leave the toe tips turned' },
-  async () => {
-    assert.equal(
-      await verdict('jointVelocityDiff'),
-      'better',
-      `jointVelocityDiff ${await metric('jointVelocityDiff', 0)} vs naive ${await metric('jointVelocityDiff', 1)}`,
-    );
-  },
-);
+// Issue #17 asks for a result better than naive on every measure, the joint velocity difference
+// included: 0.0048 against naive's 0.0051 (m/s)^2 at 1.2 / 0.85 (native, default settings). It was
+// 0.0055 while a planted toe base moved to its target left the toe tip at the reference, so the
+// Lead's toe tips started (and, the tip held only by the Laplacian, stayed) turned 55-87 degrees;
+// a plant now carries its free descendants (wasm/src/solver/problem_state.cpp).
+test("the demo's joint velocity difference is below naive's", async (t) => {
+  const [result, naive] = [await metric('jointVelocityDiff', 0), await metric('jointVelocityDiff', 1)];
+  t.diagnostic(`jointVelocityDiff ${result} (naive ${naive}) (m/s)^2`);
+  assert.equal(await verdict('jointVelocityDiff'), 'better', `jointVelocityDiff ${result} vs naive ${naive}`);
+  assert.ok(result < naive, `${result} < ${naive}`);
+});
 
 test('Naive shows the naive retarget: core/solver/naive-retarget.js, measured as the report measures naive', async (t) => {
   const solved = await page.evaluate(() => window.duetView.track());
