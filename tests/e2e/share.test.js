@@ -7,7 +7,8 @@
 // The sharing page keeps the clips' and the share's owner tokens; after the owner deletes a
 // clip the link says "clip removed", and the share's token deletes the share; sharing again
 // uploads the deleted clip anew, and "Delete link" deletes that share.
-// Screenshots go to tests/artifacts/share-*.png.
+// The header fits at 1280, 1366, 1920 and 390 px with the badge and without (helpers/header.js).
+// Screenshots go to tests/artifacts/share-*.png and header-{shared,plain}-<width>.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
@@ -16,6 +17,7 @@ import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
 import { waitSolved } from './helpers/editor.js';
+import { headerAt, headerMisfits } from './helpers/header.js';
 
 // Positions are stored as float32: a value of order 1 m carries about 6e-8 m of rounding, and a
 // re-solve in float64 stored again as float32 may land one or two ulps away; 1e-5 m absolute is
@@ -205,6 +207,12 @@ test(
     assert.equal(data.result, 'stored');
     assert.equal(data.undo, '0', 'the undo history starts fresh');
     saveArtifact('share-opened.png', await page.screenshot());
+    // the header with the "Shared result, as stored" badge at 1280, 1366, 1920 and 390 px
+    const header = await headerAt(page, 'shared');
+    t.diagnostic(
+      `header with the badge: ${header.map((r) => `${r.width} px ${r.headerPx} px high, pitch ${r.pitchLines} line(s)`).join('; ')}`,
+    );
+    assert.deepEqual(headerMisfits(header), [], 'the header fits with the badge');
   },
 );
 
@@ -224,6 +232,11 @@ test(
     assert.equal(data.solves, '1');
     assert.equal(data.result, 'solved');
     assert.equal(await page.getByTestId('stored-result').count(), 0, 'no longer the stored result');
+    const header = await headerAt(page, 'plain');
+    t.diagnostic(
+      `header without the badge: ${header.map((r) => `${r.width} px ${r.headerPx} px high, pitch ${r.pitchLines} line(s)`).join('; ')}`,
+    );
+    assert.deepEqual(headerMisfits(header), [], 'the header fits without the badge');
     const again = await track(page);
     const worst = maxDiff(again.positions, first.track.positions);
     t.diagnostic(`re-solve vs stored: max |dx| = ${worst.toExponential(2)} m over ${again.positions.length} values`);
