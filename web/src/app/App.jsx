@@ -34,6 +34,7 @@ import { TopBar } from '../ui/TopBar.jsx';
 import { CompareSwitch } from '../ui/CompareSwitch.jsx';
 import { useProps } from './useProps.js';
 import { LeftPanels, RightPanels } from './SidePanels.jsx';
+import { useLatestCallback } from './useLatestCallback.js';
 import { solvedPropPoses } from '../../../core/solver/export-props.js';
 
 const BADGE = { preview: 'Lv0 preview', solved: 'Solved', original: 'Original' };
@@ -221,17 +222,19 @@ export default function App() {
   const canExport = !!live && !exp.task;
   const canResolve = !!scene && !!rt.controller && (holding || rt.phase !== 'solving');
   const canShare = !!scene && !share.task;
+  const exportAs = useLatestCallback(exp.run),
+    onShare = useLatestCallback(share.onShare);
   const actions = useMemo(
     () => ({
       undo: editor.undo,
       redo: editor.redo,
       canUndo: editor.canUndo,
       canRedo: editor.canRedo,
-      exportAs: exp.run,
+      exportAs,
       canExport,
       resolve: sr.resolve,
       canResolve,
-      share: share.onShare,
+      share: onShare,
       canShare,
     }),
     [
@@ -239,11 +242,11 @@ export default function App() {
       editor.redo,
       editor.canUndo,
       editor.canRedo,
-      exp.run,
+      exportAs,
       canExport,
       sr.resolve,
       canResolve,
-      share.onShare,
+      onShare,
       canShare,
     ],
   );

@@ -41,8 +41,9 @@ export function useProjectDocument({ project, setMessage }) {
   // change of the scene geometry or the settings (kept let go, even if an undo comes back)
   const [released, setReleased] = useKeyedState(false, start);
   const doc = editor.doc && editor.doc.projectId === id ? editor.doc : null;
-  const docKey = doc ? holdKeyOf(doc) : '';
-  const holdKey = share?.result && start ? holdKeyOf(start.doc) : null;
+  // memoised: the page re-renders on every frame of playback, the keys change with the documents
+  const docKey = useMemo(() => (doc ? holdKeyOf(doc) : ''), [doc]);
+  const holdKey = useMemo(() => (share?.result && start ? holdKeyOf(start.doc) : null), [share?.result, start]);
   const holding = !released && holdKey !== null && !!doc && holdKey === docKey;
   if (!released && holdKey !== null && doc && holdKey !== docKey) setReleased(true);
   const release = useCallback(() => setReleased(true), [setReleased]);

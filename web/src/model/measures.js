@@ -40,7 +40,7 @@ export const METRIC_ROWS = [
     'jointVelocityDiff',
     'Joint velocity change',
     '(m/s)²',
-    3,
+    4, // values near 0.005: 3 decimals would be one significant digit, and 0.0048 and 0.0051 the same
     "how much the joints' velocities differ from the capture's",
   ],
   ['contactErrorMm', 'Contact distance error', 'mm', 1, 'how far the distances between touching body parts drift'],

@@ -4,7 +4,7 @@
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
 // Under them, once a run has finished, the frames where the naive retarget breaks a contact,
 // slides a foot or interpenetrates (one row each; the legend says how often the result does).
-import { useMemo } from 'react';
+import { memo, useMemo } from 'react';
 import { FrameField } from './FrameField.jsx';
 import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
 import { BREAK_KINDS, runsOf } from '../model/naive-breaks.js';
@@ -72,8 +72,9 @@ function scrubHandler(last, onSeek) {
   };
 }
 
-/** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below. */
-function BreakTracks({ breaks, last, frameCount, scrub }) {
+/** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below.
+ * Memoised: its props change with the result, not with the frame. */
+const BreakTracks = memo(function BreakTracks({ breaks, last, frameCount, scrub }) {
   // once per result, not per frame of playback
   const rows = useMemo(
     () =>
@@ -119,7 +120,7 @@ function BreakTracks({ breaks, last, frameCount, scrub }) {
       </p>
     </div>
   );
-}
+});
 
 export function Timeline({
   frame,
@@ -148,7 +149,8 @@ export function Timeline({
   const marks = markFrames(keyframes, edits);
   const prevMark = previousMark(marks, frame),
     followingMark = nextMark(marks, frame);
-  const scrub = disabled ? undefined : scrubHandler(last, onSeek);
+  // one handler per timeline length: the memoised break rows do not re-render on every frame
+  const scrub = useMemo(() => (disabled ? undefined : scrubHandler(last, onSeek)), [disabled, last, onSeek]);
   return (
     <div className="transport">
       <div className="transport-buttons">
