@@ -5,7 +5,8 @@
 // while a solve runs (a scale change re-solves). For each: frames the viewer drew per second,
 // playback frames shown per second, requestAnimationFrame callbacks per second, and the main
 // thread's task time (Chrome's Performance.getMetrics TaskDuration) per second and per drawn
-// frame; playing minus paused is what playback costs. With --baseline DIR (another vite build
+// frame, and per frame the page committed (data-frame set, drawn or not); playing minus paused
+// per committed frame is what playback costs a frame. With --baseline DIR (another vite build
 // of the editor, e.g. of an older commit: npx vite build --config web/vite.config.js --outDir
 // ../build/web-baseline) both builds are measured in the same run, alternating, --rounds times,
 // served by vite preview with the isolation headers; the ratios are the figures to read on a
@@ -83,6 +84,13 @@ async function measure(page, cdp, seconds) {
       window.benchLoop = requestAnimationFrame(loop);
     };
     window.benchLoop = requestAnimationFrame(loop);
+    // every frame the page commits (React sets data-frame), drawn or not: the per-frame work is
+    // counted against these, so the figure does not hang on how fast software WebGL draws
+    window.benchCommits = 0;
+    window.benchObserver = new MutationObserver((list) => {
+      window.benchCommits += list.length;
+    });
+    window.benchObserver.observe(document.querySelector('.viewport'), { attributeFilter: ['data-frame'] });
   });
   const r0 = await page.evaluate(() => window.duetView.renders());
   const t0 = await task(),
@@ -92,7 +100,9 @@ async function measure(page, cdp, seconds) {
     w1 = Date.now();
   const out = await page.evaluate(() => {
     cancelAnimationFrame(window.benchLoop);
-    return { raf: window.benchRaf, shown: window.benchFrames.size, renders: window.duetView.renders() };
+    window.benchObserver.disconnect();
+    const commits = window.benchCommits;
+    return { raf: window.benchRaf, shown: window.benchFrames.size, renders: window.duetView.renders(), commits };
   });
   const s = (w1 - w0) / 1000,
     drawn = out.renders - r0;
@@ -103,6 +113,7 @@ async function measure(page, cdp, seconds) {
     rafPerS: out.raf / s,
     mainMsPerS: ((t1 - t0) * 1000) / s,
     mainMsPerDrawn: drawn ? ((t1 - t0) * 1000) / drawn : null,
+    committedPerS: out.commits / s,
   };
 }
 
@@ -122,7 +133,16 @@ async function phases(browser, url) {
       );
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
     await solved();
-    await page.waitForTimeout(3000); // what follows a finished run (the keyframe curve, the naive marks) settles
+    // what follows a finished run (the keyframe curve, the naive marks) settles: up to 30 s, until
+    // the main thread is busy under 50 ms in a second (on a loaded machine 3 s were not enough)
+    const taskNow = async () =>
+      (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'TaskDuration').value;
+    for (let i = 0, last = await taskNow(); i < 30; i++) {
+      await page.waitForTimeout(1000);
+      const now = await taskNow();
+      if (now - last < 0.05) break;
+      last = now;
+    }
     const rows = { frames: await page.evaluate(() => window.duetView.track().frames) };
     rows.paused = await measure(page, cdp, PHASE_S);
     await page.getByRole('button', { name: 'Play', exact: true }).click();
@@ -173,7 +193,10 @@ const figures = builds.map(([name, dir], b) => ({
     ['paused', 'playing', 'solving'].map((phase) => [
       phase,
       Object.fromEntries(
-        ['drawnPerS', 'shownPerS', 'rafPerS', 'mainMsPerS', 'mainMsPerDrawn'].map((k) => [k, mean(runs[b], phase, k)]),
+        ['drawnPerS', 'shownPerS', 'rafPerS', 'mainMsPerS', 'mainMsPerDrawn', 'committedPerS'].map((k) => [
+          k,
+          mean(runs[b], phase, k),
+        ]),
       ),
     ]),
   ),
@@ -198,6 +221,16 @@ if (process.argv.includes('--json')) {
       );
     }
   }
+  // the figure to read on a busy machine: main-thread time per played frame (each frame the
+  // page commits, drawn or not), over what the paused page spends in the same time
+  const perPlayed = (m, phase) =>
+    m[phase].committedPerS > 0 ? (m[phase].mainMsPerS - m.paused.mainMsPerS) / m[phase].committedPerS : null;
+  for (const { name, mean: m } of figures)
+    console.log(
+      `${name}: main-thread ms per played frame over paused: playing ${f(perPlayed(m, 'playing'))}` +
+        ` (${f(m.playing.committedPerS)} frames/s committed), during a solve ${f(perPlayed(m, 'solving'))}` +
+        ` (${f(m.solving.committedPerS)} frames/s committed); paused ${f(m.paused.mainMsPerS, 0)} ms/s`,
+    );
   for (const { name, mean: m } of figures) {
     const extra = m.playing.mainMsPerS - m.paused.mainMsPerS;
     console.log(
