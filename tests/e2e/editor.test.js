@@ -346,7 +346,7 @@ test('Share makes a link for the finished result', async () => {
   await page.getByRole('button', { name: 'Share', exact: true }).click();
   const field = page.getByRole('textbox', { name: 'Share link' });
   await field.waitFor({ timeout: 30_000 });
-  assert.match(await field.inputValue(), /\/s\/[A-Za-z0-9_-]{22}$/);
+  assert.match(await field.inputValue(), /\/s\/[A-Za-z0-9_-]{22}#frame=\d+$/);
 });
 
 test('no page errors or failed requests', () => {

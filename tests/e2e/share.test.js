@@ -32,6 +32,7 @@ const [nameA, nameB] = take.map((f) => path.basename(f, '.bvh'));
 
 const slider = (page, name) => page.getByRole('slider', { name, exact: true });
 const appData = (page) => page.locator('.app').evaluate((e) => ({ ...e.dataset }));
+const shareId = (link) => new URL(link).pathname.replace(/^\/s\//, '');
 const track = (page) => page.evaluate(() => window.duetView.track());
 const solved = (page, timeout = 150_000) => waitSolved(page, timeout);
 /** Every number of the measures table, by row: { metric: [result, naive] } (the text shown). */
@@ -115,7 +116,11 @@ test(
     assert.equal(data.solvePhase, 'done', 'the link is made from the finished run');
     assert.equal(await page.locator('[data-testid="measures"]').getAttribute('data-scale'), '1.1,0.9');
     first.link = await field.inputValue();
-    assert.match(first.link, new RegExp(`^${server.url}/s/[A-Za-z0-9_-]{22}$`), `an absolute link: ${first.link}`);
+    assert.match(
+      first.link,
+      new RegExp(`^${server.url}/s/[A-Za-z0-9_-]{22}#frame=\\d+$`),
+      `an absolute link, with the frame it opens at: ${first.link}`,
+    );
     assert.equal(await field.getAttribute('readonly'), '', 'the field is read-only');
     first.measures = await measures(page);
     first.track = await track(page);
@@ -131,7 +136,7 @@ test(
     assert.equal(await page.evaluate(() => navigator.clipboard.readText()), first.link);
 
     // the share holds the document and the report (server API)
-    const id = first.link.replace(/^.*\/s\//, '');
+    const id = shareId(first.link);
     const body = await (await fetch(`${server.url}/api/shares/${id}`)).json();
     assert.deepEqual(
       body.scene.characters.map((c) => [c.name, c.scale]),
@@ -319,7 +324,7 @@ test(
   { timeout: 90_000 },
   async () => {
     const { page } = first;
-    const id = first.link.replace(/^.*\/s\//, '');
+    const id = shareId(first.link);
     const books = await page.evaluate(() => ({
       clips: JSON.parse(localStorage.getItem('duet.clipTokens') ?? '{}'),
       shares: JSON.parse(localStorage.getItem('duet.shareTokens') ?? '{}'),

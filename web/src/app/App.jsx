@@ -21,6 +21,7 @@ import { useFileDrop } from './useFileDrop.js';
 import { useExport } from './useExport.js';
 import { useTargets, useTargetMotions, useTargetView, useSolveInputProbe } from './useTargets.js';
 import { useShare } from './useShare.js';
+import { useSharedFrame } from './useSharedFrame.js';
 import { progressTask, frameStateAt } from './progress-task.js';
 import { markFrames } from '../model/timeline-marks.js';
 import { solverSettings } from '../../../core/editor/document.js';
@@ -167,6 +168,7 @@ export default function App() {
     (d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0),
     [userSeek, frame, frameCount],
   );
+  useSharedFrame({ project, frameCount, seek });
   const edits = useMemo(() => doc?.edits ?? [], [doc]);
   const pe = usePostureEdits({ projectId: project.id, input, edits, dispatch, playheadRef });
   const marks = useMemo(() => markFrames(live?.keyframes, edits), [live?.keyframes, edits]);
@@ -204,6 +206,7 @@ export default function App() {
     solveUnderway: sr.underway,
     rt,
     setMessage,
+    playheadRef,
   });
 
   const task = progressTask({

@@ -1,11 +1,24 @@
 // "Share": makes a link for the finished result (share.js does the work). Pressed while a solve
 // runs, it says so and makes the link as soon as the run has finished (or says why it cannot).
 // Returns { onShare, task (progress while uploading), link, clearLink, onDelete (the link's "Delete link") }.
+// The link names the playhead's frame when it is made (share-frame.js): it opens there.
 import { useEffect, useEffectEvent, useRef, useState } from 'react';
 import { deleteSharedLink, shareResult } from './share.js';
 import { useKeyedState } from './useKeyed.js';
+import { linkAtFrame } from './share-frame.js';
 
-export function useShare({ project, doc, live, targets, props = [], finished, solveUnderway, rt, setMessage }) {
+export function useShare({
+  project,
+  doc,
+  live,
+  targets,
+  props = [],
+  finished,
+  solveUnderway,
+  rt,
+  setMessage,
+  playheadRef,
+}) {
   const [task, setTask] = useState(null); // progress task while uploading
   const [link, setLink] = useKeyedState(null, project.id); // a new project has no link yet
   const whenDone = useRef(false);
@@ -20,7 +33,7 @@ export function useShare({ project, doc, live, targets, props = [], finished, so
         { onStage: (label) => setTask({ label, fraction: null, since }) },
       );
       if (r.ok) {
-        setLink(r.link);
+        setLink(linkAtFrame(r.link, playheadRef?.current ?? 0));
         setMessage(null);
       } else setMessage({ tone: 'bad', text: r.message });
     } finally {
