@@ -179,6 +179,7 @@ export default function App() {
     onUndo: editor.undo,
     onRedo: editor.redo,
     onDeselect: pe.deselect,
+    onFrameSelection: view.frameOnSelection,
     frame,
     frameCount,
     marks,
@@ -320,6 +321,7 @@ export default function App() {
           onSelectJoint={pe.onSelectJoint}
           onDragJoint={pe.onDragJoint}
           cameraResetToken={view.cameraReset}
+          frameSelectionToken={view.frameSelection}
           targets={targetView.targets}
           targetMotions={targetView.motions}
           targetGhosts={targetView.ghosts}

@@ -1,6 +1,7 @@
 // Page-wide shortcuts, as animators know them from Blender, Maya and MotionBuilder: Space
 // plays/pauses, arrows step a frame (Shift: 10), Home/End jump to the start/end, [ and ] to
-// the previous/next keyframe or edit, Esc deselects the edited joint, Ctrl+Z undoes,
+// the previous/next keyframe or edit, Esc deselects the edited joint, F frames the selection (the
+// selected joint, else both characters), Ctrl+Z undoes,
 // Ctrl+Shift+Z (or Ctrl+Y) redoes. They win over a focused button, toggle or slider (which
 // would otherwise click, flip or move and re-solve); text fields and selects keep their keys,
 // and an open dialog all of them.
@@ -29,6 +30,7 @@ function transportAction(e) {
   if (e.key === '[') return { kind: 'previousMark' };
   if (e.key === ']') return { kind: 'nextMark' };
   if (e.key === 'Escape') return { kind: 'deselect' };
+  if (e.key === 'f' || e.key === 'F') return { kind: 'frameSelection' };
   return null;
 }
 
@@ -39,13 +41,14 @@ export function useKeyboard({
   onUndo,
   onRedo,
   onDeselect,
+  onFrameSelection,
   frame = 0,
   frameCount = 0,
   marks = [],
 }) {
   // an effect event: it reads the newest values when a key comes, while the listeners stay put
   const onKey = useEffectEvent((e) => {
-    const h = { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, frame, frameCount, marks };
+    const h = { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, onFrameSelection, frame, frameCount, marks };
     const t = e.target;
     if (e.defaultPrevented || e.altKey) return;
     if (document.querySelector('dialog[open]')) return; // a modal view (About) has the keys: Esc closes it
@@ -75,6 +78,7 @@ export function useKeyboard({
     else if (a.kind === 'start') h.onSeek?.(0);
     else if (a.kind === 'end') h.onSeek?.(last);
     else if (a.kind === 'deselect') h.onDeselect?.();
+    else if (a.kind === 'frameSelection') h.onFrameSelection?.();
     else {
       const to = a.kind === 'previousMark' ? previousMark(h.marks, h.frame) : nextMark(h.marks, h.frame);
       if (to !== null) h.onSeek?.(to);

@@ -24,5 +24,18 @@ export function useViewLayers() {
   const [cameraReset, setCameraReset] = useState(0);
   const setLayer = useCallback((k) => (v) => setLayers((l) => ({ ...l, [k]: v })), []);
   const resetCamera = useCallback(() => setCameraReset((n) => n + 1), []);
-  return { layers, setLayer, compare, setCompare, follow, setFollow, cameraReset, resetCamera };
+  const [frameSelection, setFrameSelection] = useState(0); // F: bumps to frame the selection
+  const frameOnSelection = useCallback(() => setFrameSelection((n) => n + 1), []);
+  return {
+    layers,
+    setLayer,
+    compare,
+    setCompare,
+    follow,
+    setFollow,
+    cameraReset,
+    resetCamera,
+    frameSelection,
+    frameOnSelection,
+  };
 }

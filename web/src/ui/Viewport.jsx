@@ -12,6 +12,7 @@
 // window.duetView.projectJoint(c, j) gives a joint's position in the canvas (CSS pixels);
 // window.duetView.jointPosition(c, j) its world position as drawn ({ shown, motion }: shown is
 // the drag's preview while one is up, motion the frames of the result);
+// window.duetView.camera() the orbit camera ({ target, position }, world metres; F frames the selection);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
 // window.duetView.renders() how many frames the viewer has drawn, window.duetView.props() the props
@@ -39,6 +40,7 @@ export function Viewport({
   onDragJoint,
   editing = true,
   cameraResetToken = 0,
+  frameSelectionToken = 0,
   children,
   targets = null,
   targetMotions = null,
@@ -67,6 +69,7 @@ export function Viewport({
       renders: () => renders,
       projectJoint: (c, j) => v.projectJoint(c, j),
       jointPosition: (c, j) => v.jointPosition(c, j),
+      camera: () => v.cameraState(),
       info: () => v.info(),
       props: () => v.drawnProps(),
       targetBox: (c) => v.targetScreenBox(c),
@@ -134,6 +137,9 @@ export function Viewport({
   useEffect(() => {
     if (cameraResetToken) viewer?.frameCamera();
   }, [viewer, cameraResetToken]);
+  useEffect(() => {
+    if (frameSelectionToken) viewer?.frameSelection();
+  }, [viewer, frameSelectionToken]);
   useEffect(() => {
     viewer?.setJointEditing({
       enabled: editing,

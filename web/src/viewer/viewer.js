@@ -27,7 +27,7 @@ import { createCollisionCapsules } from './collision-capsules.js';
 import { createPlantsOverlay } from './plants-overlay.js';
 import { createBalanceOverlay } from './balance-overlay.js';
 import { createJointEditor } from './joint-editor.js';
-import { frameCameraOn } from './camera-framing.js';
+import { frameCameraOn, frameSphereOn, selectionSphere } from './camera-framing.js';
 import { createTargetLayer } from './target-layer.js';
 import { createPropMeshes } from './prop-meshes.js';
 import { createDragPreview } from './drag-preview.js';
@@ -133,6 +133,15 @@ export function createViewer(canvas, { onRender } = {}) {
     requestRender();
   }
 
+  function frameSelection() {
+    const sphere = selectionSphere(figures, joints.selection);
+    if (!sphere) return;
+    frameSphereOn({ ...sphere, camera, controls });
+    userMovedCamera = true; // a resize keeps this view
+    followAnchor = pairCentre();
+    requestRender();
+  }
+
   function pairCentre() {
     if (!figures.length) return null;
     const c = new THREE.Vector3(),
@@ -230,6 +239,14 @@ export function createViewer(canvas, { onRender } = {}) {
       }
       ghostGroup.visible = layers.ghost;
       requestRender();
+    },
+    /** F: the camera on the selected joint, else on both characters, at the distance that fits. */
+    frameSelection() {
+      frameSelection();
+    },
+    /** The orbit camera now: { target, position } (world metres), for tests. */
+    cameraState() {
+      return { target: controls.target.toArray(), position: camera.position.toArray() };
     },
     /** Back to the automatic view of the whole clip. */
     frameCamera() {
