@@ -180,6 +180,9 @@ export default function App() {
     onRedo: editor.redo,
     onDeselect: pe.deselect,
     onFrameSelection: view.frameOnSelection,
+    onSetIn: playback.setIn,
+    onSetOut: playback.setOut,
+    range: playback.range,
     frame,
     frameCount,
     marks,
@@ -368,6 +371,10 @@ export default function App() {
           onLoop={playback.setLoop}
           speed={playback.speed}
           onSpeed={playback.setSpeed}
+          range={playback.range}
+          onSetIn={playback.setIn}
+          onSetOut={playback.setOut}
+          onClearRange={playback.clearRange}
           disabled={!scene}
           windows={live?.windows ?? []}
           windowState={live?.windowState}

@@ -1,5 +1,6 @@
 // Page-wide shortcuts, as animators know them from Blender, Maya and MotionBuilder: Space
-// plays/pauses, arrows step a frame (Shift: 10), Home/End jump to the start/end, [ and ] to
+// plays/pauses, arrows step a frame (Shift: 10), Home/End jump to the start/end (the play range's
+// in/out when set), I and O set the in and out at the playhead, [ and ] to
 // the previous/next keyframe or edit, Esc deselects the edited joint, F frames the selection (the
 // selected joint, else both characters), Ctrl+Z undoes,
 // Ctrl+Shift+Z (or Ctrl+Y) redoes. They win over a focused button, toggle or slider (which
@@ -31,6 +32,8 @@ function transportAction(e) {
   if (e.key === ']') return { kind: 'nextMark' };
   if (e.key === 'Escape') return { kind: 'deselect' };
   if (e.key === 'f' || e.key === 'F') return { kind: 'frameSelection' };
+  if (e.key === 'i' || e.key === 'I') return { kind: 'setIn' };
+  if (e.key === 'o' || e.key === 'O') return { kind: 'setOut' };
   return null;
 }
 
@@ -42,13 +45,30 @@ export function useKeyboard({
   onRedo,
   onDeselect,
   onFrameSelection,
+  onSetIn,
+  onSetOut,
+  range = null,
   frame = 0,
   frameCount = 0,
   marks = [],
 }) {
   // an effect event: it reads the newest values when a key comes, while the listeners stay put
   const onKey = useEffectEvent((e) => {
-    const h = { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, onFrameSelection, frame, frameCount, marks };
+    const h = {
+      onToggle,
+      onStep,
+      onSeek,
+      onUndo,
+      onRedo,
+      onDeselect,
+      onFrameSelection,
+      onSetIn,
+      onSetOut,
+      range,
+      frame,
+      frameCount,
+      marks,
+    };
     const t = e.target;
     if (e.defaultPrevented || e.altKey) return;
     if (document.querySelector('dialog[open]')) return; // a modal view (About) has the keys: Esc closes it
@@ -75,8 +95,10 @@ export function useKeyboard({
     const last = Math.max(0, h.frameCount - 1);
     if (a.kind === 'toggle') h.onToggle?.();
     else if (a.kind === 'step') h.onStep?.(a.by);
-    else if (a.kind === 'start') h.onSeek?.(0);
-    else if (a.kind === 'end') h.onSeek?.(last);
+    else if (a.kind === 'start') h.onSeek?.(h.range?.in ?? 0);
+    else if (a.kind === 'end') h.onSeek?.(h.range?.out ?? last);
+    else if (a.kind === 'setIn') h.onSetIn?.(h.frame);
+    else if (a.kind === 'setOut') h.onSetOut?.(h.frame);
     else if (a.kind === 'deselect') h.onDeselect?.();
     else if (a.kind === 'frameSelection') h.onFrameSelection?.();
     else {

@@ -4,6 +4,8 @@
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
 // Under them, once a run has finished, the frames where the naive retarget breaks a contact,
 // slides a foot or interpenetrates (one row each; the legend says how often the result does).
+// The play range: In / Out set it at the playhead (keys I, O), Clear drops it; it is drawn as a
+// band over the tracks, and playback loops within it (usePlayback).
 import { memo, useMemo } from 'react';
 import { FrameField } from './FrameField.jsx';
 import { markFrames, previousMark, nextMark } from '../model/timeline-marks.js';
@@ -133,6 +135,10 @@ export function Timeline({
   onLoop,
   speed,
   onSpeed,
+  range = { in: null, out: null },
+  onSetIn,
+  onSetOut,
+  onClearRange,
   disabled,
   windows = [],
   windowState = null,
@@ -221,8 +227,49 @@ export function Timeline({
           ))}
         </select>
       </div>
+      <div className="range-buttons" data-testid="play-range" data-in={range.in ?? ''} data-out={range.out ?? ''}>
+        <button
+          type="button"
+          className={`icon-button${range.in !== null ? ' on' : ''}`}
+          title="Set the play range's in at the playhead (I)"
+          onClick={() => onSetIn?.(frame)}
+          disabled={disabled}
+        >
+          In
+        </button>
+        <button
+          type="button"
+          className={`icon-button${range.out !== null ? ' on' : ''}`}
+          title="Set the play range's out at the playhead (O)"
+          onClick={() => onSetOut?.(frame)}
+          disabled={disabled}
+        >
+          Out
+        </button>
+        <button
+          type="button"
+          className="icon-button"
+          aria-label="Clear play range"
+          title="Clear the play range: play the whole clip"
+          onClick={onClearRange}
+          disabled={disabled || (range.in === null && range.out === null)}
+        >
+          ×
+        </button>
+      </div>
       <div className="timeline-stack">
         <div className="tracks" aria-hidden="true">
+          {(range.in !== null || range.out !== null) && (
+            <div className="track range">
+              <span
+                className="play-range"
+                style={{
+                  left: pct(range.in ?? 0, last),
+                  width: `calc(${pct(range.out ?? last, last)} - ${pct(range.in ?? 0, last)})`,
+                }}
+              />
+            </div>
+          )}
           <div
             className="track windows"
             data-testid="window-track"
