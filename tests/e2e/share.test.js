@@ -7,7 +7,8 @@
 // The sharing page keeps the clips' and the share's owner tokens; after the owner deletes a
 // clip the link says "clip removed", and the share's token deletes the share; sharing again
 // uploads the deleted clip anew, and "Delete link" deletes that share.
-// Screenshots go to tests/artifacts/share-*.png.
+// The header fits at 1280, 1366, 1920 and 390 px with the badge and without (helpers/header.js).
+// Screenshots go to tests/artifacts/share-*.png and header-{shared,plain}-<width>.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
@@ -17,6 +18,7 @@ import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
 import { waitSolved } from './helpers/editor.js';
 import { uploadTooLargeText } from '../../server/errors.js';
+import { headerAt, headerMisfits, headerSummary } from './helpers/header.js';
 
 // Positions are stored as float32: a value of order 1 m carries about 6e-8 m of rounding, and a
 // re-solve in float64 stored again as float32 may land one or two ulps away; 1e-5 m absolute is
@@ -31,6 +33,7 @@ const [nameA, nameB] = take.map((f) => path.basename(f, '.bvh'));
 
 const slider = (page, name) => page.getByRole('slider', { name, exact: true });
 const appData = (page) => page.locator('.app').evaluate((e) => ({ ...e.dataset }));
+const shareId = (link) => new URL(link).pathname.replace(/^\/s\//, '');
 const track = (page) => page.evaluate(() => window.duetView.track());
 const solved = (page, timeout = 150_000) => waitSolved(page, timeout);
 /** Every number of the measures table, by row: { metric: [result, naive] } (the text shown). */
@@ -114,7 +117,11 @@ test(
     assert.equal(data.solvePhase, 'done', 'the link is made from the finished run');
     assert.equal(await page.locator('[data-testid="measures"]').getAttribute('data-scale'), '1.1,0.9');
     first.link = await field.inputValue();
-    assert.match(first.link, new RegExp(`^${server.url}/s/[A-Za-z0-9_-]{22}$`), `an absolute link: ${first.link}`);
+    assert.match(
+      first.link,
+      new RegExp(`^${server.url}/s/[A-Za-z0-9_-]{22}#frame=\\d+$`),
+      `an absolute link, with the frame it opens at: ${first.link}`,
+    );
     assert.equal(await field.getAttribute('readonly'), '', 'the field is read-only');
     first.measures = await measures(page);
     first.track = await track(page);
@@ -130,7 +137,7 @@ test(
     assert.equal(await page.evaluate(() => navigator.clipboard.readText()), first.link);
 
     // the share holds the document and the report (server API)
-    const id = first.link.replace(/^.*\/s\//, '');
+    const id = shareId(first.link);
     const body = await (await fetch(`${server.url}/api/shares/${id}`)).json();
     assert.deepEqual(
       body.scene.characters.map((c) => [c.name, c.scale]),
@@ -206,6 +213,10 @@ test(
     assert.equal(data.result, 'stored');
     assert.equal(data.undo, '0', 'the undo history starts fresh');
     saveArtifact('share-opened.png', await page.screenshot());
+    // the header with the "Shared result, as stored" badge at 1280, 1366, 1920 and 390 px
+    const header = await headerAt(page, 'shared');
+    t.diagnostic(`header with the badge: ${headerSummary(header)}`);
+    assert.deepEqual(headerMisfits(header), [], 'the header fits with the badge');
   },
 );
 
@@ -225,6 +236,9 @@ test(
     assert.equal(data.solves, '1');
     assert.equal(data.result, 'solved');
     assert.equal(await page.getByTestId('stored-result').count(), 0, 'no longer the stored result');
+    const header = await headerAt(page, 'plain');
+    t.diagnostic(`header without the badge: ${headerSummary(header)}`);
+    assert.deepEqual(headerMisfits(header), [], 'the header fits without the badge');
     const again = await track(page);
     const worst = maxDiff(again.positions, first.track.positions);
     t.diagnostic(`re-solve vs stored: max |dx| = ${worst.toExponential(2)} m over ${again.positions.length} values`);
@@ -310,7 +324,7 @@ test(
   { timeout: 90_000 },
   async () => {
     const { page } = first;
-    const id = first.link.replace(/^.*\/s\//, '');
+    const id = shareId(first.link);
     const books = await page.evaluate(() => ({
       clips: JSON.parse(localStorage.getItem('duet.clipTokens') ?? '{}'),
       shares: JSON.parse(localStorage.getItem('duet.shareTokens') ?? '{}'),

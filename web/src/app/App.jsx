@@ -22,6 +22,7 @@ import { useFileDrop } from './useFileDrop.js';
 import { useExport } from './useExport.js';
 import { useTargets, useTargetMotions, useTargetView, useSolveInputProbe } from './useTargets.js';
 import { useShare } from './useShare.js';
+import { useSharedFrame } from './useSharedFrame.js';
 import { progressTask, frameStateAt } from './progress-task.js';
 import { markFrames } from '../model/timeline-marks.js';
 import { solverSettings } from '../../../core/editor/document.js';
@@ -35,6 +36,7 @@ import { TopBar } from '../ui/TopBar.jsx';
 import { CompareSwitch } from '../ui/CompareSwitch.jsx';
 import { useProps } from './useProps.js';
 import { LeftPanels, RightPanels } from './SidePanels.jsx';
+import { useLatestCallback } from './useLatestCallback.js';
 import { solvedPropPoses } from '../../../core/solver/export-props.js';
 
 const BADGE = { preview: 'Lv0 preview', solved: 'Solved', original: 'Original' };
@@ -167,6 +169,7 @@ export default function App() {
     (d) => userSeek(frameCount ? (frame + d + frameCount) % frameCount : 0),
     [userSeek, frame, frameCount],
   );
+  useSharedFrame({ project, frameCount, seek });
   const edits = useMemo(() => doc?.edits ?? [], [doc]);
   const pe = usePostureEdits({ projectId: project.id, input, edits, dispatch, playheadRef });
   const pins = usePins({
@@ -187,6 +190,10 @@ export default function App() {
     onUndo: editor.undo,
     onRedo: editor.redo,
     onDeselect: pins.picking ? pins.cancel : pe.deselect,
+    onFrameSelection: view.frameOnSelection,
+    onSetIn: playback.setIn,
+    onSetOut: playback.setOut,
+    range: playback.range,
     frame,
     frameCount,
     marks,
@@ -214,6 +221,7 @@ export default function App() {
     solveUnderway: sr.underway,
     rt,
     setMessage,
+    playheadRef,
   });
 
   const task = progressTask({
@@ -232,17 +240,19 @@ export default function App() {
   const canExport = !!live && !exp.task;
   const canResolve = !!scene && !!rt.controller && (holding || rt.phase !== 'solving');
   const canShare = !!scene && !share.task;
+  const exportAs = useLatestCallback(exp.run),
+    onShare = useLatestCallback(share.onShare);
   const actions = useMemo(
     () => ({
       undo: editor.undo,
       redo: editor.redo,
       canUndo: editor.canUndo,
       canRedo: editor.canRedo,
-      exportAs: exp.run,
+      exportAs,
       canExport,
       resolve: sr.resolve,
       canResolve,
-      share: share.onShare,
+      share: onShare,
       canShare,
     }),
     [
@@ -250,11 +260,11 @@ export default function App() {
       editor.redo,
       editor.canUndo,
       editor.canRedo,
-      exp.run,
+      exportAs,
       canExport,
       sr.resolve,
       canResolve,
-      share.onShare,
+      onShare,
       canShare,
     ],
   );
@@ -325,6 +335,7 @@ export default function App() {
           onSelectJoint={pins.onSelectJoint}
           onDragJoint={pe.onDragJoint}
           cameraResetToken={view.cameraReset}
+          frameSelectionToken={view.frameSelection}
           targets={targetView.targets}
           targetMotions={targetView.motions}
           targetGhosts={targetView.ghosts}
@@ -373,6 +384,10 @@ export default function App() {
           onLoop={playback.setLoop}
           speed={playback.speed}
           onSpeed={playback.setSpeed}
+          range={playback.range}
+          onSetIn={playback.setIn}
+          onSetOut={playback.setOut}
+          onClearRange={playback.clearRange}
           disabled={!scene}
           windows={live?.windows ?? []}
           windowState={live?.windowState}
