@@ -36,7 +36,7 @@ import { TopBar } from '../ui/TopBar.jsx';
 import { CompareSwitch } from '../ui/CompareSwitch.jsx';
 import { useProps } from './useProps.js';
 import { LeftPanels, RightPanels } from './SidePanels.jsx';
-import { useLatestCallback } from './useLatestCallback.js';
+import { useTopBar } from './useTopBar.js';
 import { solvedPropPoses } from '../../../core/solver/export-props.js';
 
 const BADGE = { preview: 'Lv0 preview', solved: 'Solved', original: 'Original' };
@@ -236,45 +236,20 @@ export default function App() {
   const characterList = useMemo(() => vd.figures.map((f, i) => ({ ...f, color: colors[i] })), [vd.figures, colors]);
   const loadingTitle = `${busy?.label ?? 'Loading'}…`;
   const title = sceneState === 'ready' ? project.title : sceneState === 'loading' ? loadingTitle : '';
-  // the page re-renders on every frame of playback: what the memoised panels get stays the same object
-  const canExport = !!live && !exp.task;
-  const canResolve = !!scene && !!rt.controller && (holding || rt.phase !== 'solving');
-  const canShare = !!scene && !share.task;
-  const exportAs = useLatestCallback(exp.run),
-    onShare = useLatestCallback(share.onShare);
-  const actions = useMemo(
-    () => ({
-      undo: editor.undo,
-      redo: editor.redo,
-      canUndo: editor.canUndo,
-      canRedo: editor.canRedo,
-      exportAs,
-      canExport,
-      resolve: sr.resolve,
-      canResolve,
-      share: onShare,
-      canShare,
-    }),
-    [
-      editor.undo,
-      editor.redo,
-      editor.canUndo,
-      editor.canRedo,
-      exportAs,
-      canExport,
-      sr.resolve,
-      canResolve,
-      onShare,
-      canShare,
-    ],
-  );
-  const meshError = layers.mesh ? vd.mesh.error : null,
-    solveError = rt.scene === scene ? rt.error : null;
-  const isolated = typeof window !== 'undefined' && window.crossOriginIsolated === true;
-  const status = useMemo(
-    () => ({ isolated, solver, sceneError: project.error, meshError, solveError }),
-    [isolated, solver, project.error, meshError, solveError],
-  );
+  const { actions, status } = useTopBar({
+    editor,
+    exp,
+    share,
+    sr,
+    scene,
+    live,
+    holding,
+    rt,
+    solver,
+    project,
+    layers,
+    vd,
+  });
 
   return (
     <div

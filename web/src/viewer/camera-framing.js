@@ -82,3 +82,12 @@ export function frameSphereOn({ centre, radius, camera, controls }) {
   camera.updateProjectionMatrix();
   controls.update();
 }
+
+/** The mean of the figures' centroids at a frame, on the floor (y = 0), metres; null with no figure. */
+export function figuresCentre(figures, frame) {
+  if (!figures.length) return null;
+  const c = new THREE.Vector3(),
+    t = new THREE.Vector3();
+  for (const f of figures) c.add(f.centroidAt(frame, t));
+  return c.multiplyScalar(1 / figures.length).setY(0);
+}

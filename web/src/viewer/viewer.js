@@ -27,7 +27,7 @@ import { createCollisionCapsules } from './collision-capsules.js';
 import { createPlantsOverlay } from './plants-overlay.js';
 import { createBalanceOverlay } from './balance-overlay.js';
 import { createJointEditor } from './joint-editor.js';
-import { frameCameraOn, frameSphereOn, selectionSphere } from './camera-framing.js';
+import { figuresCentre, frameCameraOn, frameSphereOn, selectionSphere } from './camera-framing.js';
 import { createTargetLayer } from './target-layer.js';
 import { createPropMeshes } from './prop-meshes.js';
 import { createDragPreview } from './drag-preview.js';
@@ -142,13 +142,7 @@ export function createViewer(canvas, { onRender } = {}) {
     requestRender();
   }
 
-  function pairCentre() {
-    if (!figures.length) return null;
-    const c = new THREE.Vector3(),
-      t = new THREE.Vector3();
-    for (const f of figures) c.add(f.centroidAt(frame, t));
-    return c.multiplyScalar(1 / figures.length).setY(0);
-  }
+  const pairCentre = () => figuresCentre(figures, frame);
 
   function applyFollow() {
     if (!follow || !figures.length) return;
@@ -241,9 +235,7 @@ export function createViewer(canvas, { onRender } = {}) {
       requestRender();
     },
     /** F: the camera on the selected joint, else on both characters, at the distance that fits. */
-    frameSelection() {
-      frameSelection();
-    },
+    frameSelection,
     /** The orbit camera now: { target, position } (world metres), for tests. */
     cameraState() {
       return { target: controls.target.toArray(), position: camera.position.toArray() };
