@@ -13,6 +13,7 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
   const Targets& tg = *ctx.targets;
   V = s.vertices;
   M = pre.meshVertices;
+  startsFromReference = source == s.positions.data();
   const int N = int(nodes.size());
   xyz.assign(size_t(N) * M * 3, 0.0);
   variable.assign(size_t(N) * M, -1);

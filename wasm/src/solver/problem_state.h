@@ -55,6 +55,9 @@ struct ProblemState {
   std::vector<int> nodeBlock;  // node -> block (-1 for fixed nodes)
   std::vector<int> blockNode;  // block -> node
   std::vector<int> blockSize;
+  // the free nodes start from the capture itself (Lv0, SP): unscaled bodies, so terms that
+  // compare the geometry with the scaled radii (the capsules) wait for the first update
+  bool startsFromReference = false;
 
   int blocks() const { return int(blockNode.size()); }
   int frameOf(int node) const { return nodes[node].frame; }

@@ -18,8 +18,27 @@ double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double 
   return std::max(0.0, radiusSum - std::max(0.0, captureRadiusSum - referenceDistance));
 }
 
+double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f) {
+  const Targets& tg = *s.ctx.targets;
+  const Bone &P = s.ctx.scene->bones[i], &Q = s.ctx.scene->bones[j];
+  auto morphed = [mu](double scale) { return 1.0 + mu * (scale - 1.0); };
+  const Eigen::Vector3d ra(s.reference(f, P.a)), rb(s.reference(f, P.b)), rc(s.reference(f, Q.a)),
+      rd(s.reference(f, Q.b));
+  const double dref = closestSegmentPoints(ra, rb, rc, rd).distance;
+  // never closer than the capture has the pair at this frame, with its own capsules: the
+  // capsule model is fatter than real limbs, and limbs the capture has in contact overlap by
+  // centimetres, which the contact term and the Laplacian keep; held at the grown distance
+  // (d_ref times the pair's scale above 1) such pairs fought both (the demo's embrace). A
+  // shrunk pair may come as close as its scaled distance (the bones scale it, not the radii).
+  const double pairScale = 0.5 * (morphed(tg.boneScale[i]) + morphed(tg.boneScale[j]));
+  const double ri = morphed(tg.radiusScale[i]) * P.radius, rj = morphed(tg.radiusScale[j]) * Q.radius;
+  const double qi = morphed(tg.radiusScale[i]) * (P.captureRadius < 0 ? P.radius : P.captureRadius);
+  const double qj = morphed(tg.radiusScale[j]) * (Q.captureRadius < 0 ? Q.radius : Q.captureRadius);
+  return allowedCapsuleDistance(ri + rj, qi + qj, dref * std::min(1.0, pairScale));
+}
+
 void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
-  if (!on_ || step.iteration == 0) return;
+  if (!on_ || (step.iteration == 0 && s.startsFromReference)) return;
   const SceneInput& sc = *s.ctx.scene;
   const Preprocessed& pre = *s.ctx.pre;
   const Targets& tg = *s.ctx.targets;
@@ -48,18 +67,7 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       const Eigen::Vector3d a = s.at(t, P.a), bb = s.at(t, P.b), c = s.at(t, Q.a), d = s.at(t, Q.b);
       const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
       if (!wasActive && cl.distance >= ri + rj) continue;
-      const Eigen::Vector3d ra(s.reference(f, P.a)), rb(s.reference(f, P.b)), rc(s.reference(f, Q.a)),
-          rd(s.reference(f, Q.b));
-      const double dref = closestSegmentPoints(ra, rb, rc, rd).distance;
-      // never closer than the capture has the pair at this frame, with its own capsules: the
-      // capsule model is fatter than real limbs, and limbs the capture has in contact overlap by
-      // centimetres, which the contact term and the Laplacian keep; held at the grown distance
-      // (d_ref times the pair's scale above 1) such pairs fought both (the demo's embrace). A
-      // shrunk pair may come as close as its scaled distance (the bones scale it, not the radii).
-      const double pairScale = 0.5 * (step.morphed(tg.boneScale[i]) + step.morphed(tg.boneScale[j]));
-      const double qi = step.morphed(tg.radiusScale[i]) * (P.captureRadius < 0 ? P.radius : P.captureRadius);
-      const double qj = step.morphed(tg.radiusScale[j]) * (Q.captureRadius < 0 ? Q.radius : Q.captureRadius);
-      const double allowed = allowedCapsuleDistance(ri + rj, qi + qj, dref * std::min(1.0, pairScale));
+      const double allowed = allowedPairDistance(s, step.mu, i, j, f);
       if (!wasActive && cl.distance >= allowed) continue;
       if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed, 0});
       found->allowed = allowed;
