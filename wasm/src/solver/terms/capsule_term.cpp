@@ -18,7 +18,7 @@ double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double 
   return std::max(0.0, radiusSum - std::max(0.0, captureRadiusSum - referenceDistance));
 }
 
-double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f) {
+double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f, double* referenceDistance) {
   const Targets& tg = *s.ctx.targets;
   const Bone &P = s.ctx.scene->bones[i], &Q = s.ctx.scene->bones[j];
   auto morphed = [mu](double scale) { return 1.0 + mu * (scale - 1.0); };
@@ -34,6 +34,7 @@ double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f
   const double ri = morphed(tg.radiusScale[i]) * P.radius, rj = morphed(tg.radiusScale[j]) * Q.radius;
   const double qi = morphed(tg.radiusScale[i]) * (P.captureRadius < 0 ? P.radius : P.captureRadius);
   const double qj = morphed(tg.radiusScale[j]) * (Q.captureRadius < 0 ? Q.radius : Q.captureRadius);
+  if (referenceDistance) *referenceDistance = dref * std::min(1.0, pairScale);
   return allowedCapsuleDistance(ri + rj, qi + qj, dref * std::min(1.0, pairScale));
 }
 

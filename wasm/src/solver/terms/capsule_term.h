@@ -25,8 +25,9 @@ namespace duet {
 
 // s of the formula: radiusSum r1 + r2, captureRadiusSum q1 + q2, referenceDistance d_ref (scaled)
 double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double referenceDistance);
-// s for bones i and j at frame f under the morph mu (0 reference body, 1 scaled), metres
-double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f);
+// s for bones i and j at frame f under the morph mu (0 reference body, 1 scaled), metres; and
+// the formula's d_ref min(1, pair scale) into referenceDistance
+double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f, double* referenceDistance = nullptr);
 
 class CapsuleTerm : public WeightedTerm {
  public:

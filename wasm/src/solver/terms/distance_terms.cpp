@@ -78,18 +78,22 @@ void ContactTerm::addConstant(const ProblemState& s, NormalEquations& eq) const 
   }
 }
 
-double ContactTerm::capsuleFloor(const ProblemState& s, const Preprocessed::Contact& c, int f, double mu) const {
+double ContactTerm::capsuleGap(const ProblemState& s, const Preprocessed::Contact& c, int f, double mu) const {
   if (!collisions_ || c.a >= int(vertexBones_.size()) || c.b >= int(vertexBones_.size())) return 0;
   const size_t B = s.ctx.scene->bones.size();
-  double floor = 0;
+  double gap = 0;
   for (int i : vertexBones_[c.a])
-    for (int j : vertexBones_[c.b])
-      if (checked_[size_t(i) * B + j]) floor = std::max(floor, allowedPairDistance(s, mu, i, j, f));
-  return floor;
+    for (int j : vertexBones_[c.b]) {
+      if (!checked_[size_t(i) * B + j]) continue;
+      double reference = 0;
+      const double allowed = allowedPairDistance(s, mu, i, j, f, &reference);
+      gap = std::max(gap, allowed - reference);
+    }
+  return gap;
 }
 
-void ContactTerm::prepareFloors(const ProblemState& s, double mu) {
-  if (!collisions_ || mu == floorMu_) return;
+void ContactTerm::prepareGaps(const ProblemState& s, double mu) {
+  if (!collisions_ || mu == gapMu_) return;
   const std::vector<Bone>& bones = s.ctx.scene->bones;
   if (vertexBones_.empty()) {
     vertexBones_.resize(s.V);
@@ -101,18 +105,18 @@ void ContactTerm::prepareFloors(const ProblemState& s, double mu) {
     for (const auto& [i, j] : s.ctx.pre->capsulePairs)
       checked_[i * bones.size() + j] = checked_[j * bones.size() + i] = 1;
   }
-  floor_.resize(s.blocks());
+  gap_.resize(s.blocks());
   for (int b = 0; b < s.blocks(); b++) {
     const int f = s.frameOf(s.blockNode[b]);
-    floor_[b].clear();
-    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f]) floor_[b].push_back(capsuleFloor(s, c, f, mu));
+    gap_[b].clear();
+    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f]) gap_[b].push_back(capsuleGap(s, c, f, mu));
   }
-  floorMu_ = mu;
+  gapMu_ = mu;
 }
 
 void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
   const Targets& tg = *s.ctx.targets;
-  prepareFloors(s, step.mu);
+  prepareGaps(s, step.mu);
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[s.frameOf(t)];
@@ -123,7 +127,7 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
       const double len = dir.norm();
       if (len < 1e-9) continue;  // no direction to hold the distance along
       const double scaled = c.distance * step.morphed(contactScale(tg, c));
-      const double target = collisions_ ? std::max(scaled, floor_[b][k]) : scaled;
+      const double target = collisions_ ? scaled + gap_[b][k] : scaled;
       const Eigen::Vector3d r = dir * (target / len);
       step.eq.scatter(s, t, c.a, w, r.data());
       step.eq.scatter(s, t, c.b, -w, r.data());
@@ -138,11 +142,11 @@ double ContactTerm::energy(const ProblemState& s) const {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
     const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[f];
-    const bool cached = floorMu_ == 1.0 && b < int(floor_.size());  // the floors of the last local step
+    const bool cached = gapMu_ == 1.0 && b < int(gap_.size());  // the gaps of the last local step
     for (size_t k = 0; k < contacts.size(); k++) {
       const Preprocessed::Contact& c = contacts[k];
-      const double floor = cached ? floor_[b][k] : capsuleFloor(s, c, f, 1.0);
-      const double target = std::max(c.distance * contactScale(*s.ctx.targets, c), floor);
+      const double gap = cached ? gap_[b][k] : capsuleGap(s, c, f, 1.0);
+      const double target = c.distance * contactScale(*s.ctx.targets, c) + gap;
       const double r = distanceResidual(s.at(t, c.a), s.at(t, c.b), target);
       e += w_ * c.weight * r * r;
     }

@@ -7,11 +7,12 @@
 //   E_C = wC sum_frames sum_contacts gamma (|x_a - x_b| - s d_ref)^2                 (metres^2)
 //     pairs of different characters closer than 25 cm in the reference keep their distance
 //     scaled by their vertices' mean user scale s (Targets::contactScale: not a target rig's
-//     lengthScale), gamma = Contact::weight (ours; BENCHMARKS.md); with collisions on, the
-//     target is at least s_ij of every capsule pair (i, j) of a bone at x_a and one at x_b
-//     (capsule_term.h: the rigs' radii less the capture's own overlap at this frame): a
-//     segment is never farther from the other than its end points, so a closer target
-//     fought the capsule term (the rigs' skins are fatter than the capture's capsules)
+//     lengthScale), gamma = Contact::weight (ours; BENCHMARKS.md); with collisions on, the target
+//     grows by max(0, s_ij - d_ij) over the capsule pairs (i, j) of a bone at x_a and one at x_b
+//     (capsule_term.h: s the rigs' radii less the capture's own overlap, d the pair's reference
+//     segment distance, scaled): where the rigs' skins are fatter than the capture's capsules
+//     the contacts give way by what the capsules need, rather than fight the capsule term (a
+//     hand clasp's contacts hold the hands' segments at the capture's distance)
 // Local step: the current direction n of d = x_a - x_b gives the target l n (w |d - l n|^2,
 // constant matrix); Gauss-Newton linearises along n. During a morph l moves from the reference.
 #pragma once
@@ -39,14 +40,14 @@ class ContactTerm : public WeightedTerm {
   double energy(const ProblemState& s) const override;
 
  private:
-  // the capsules' floor of a contact's target at frame f under the morph mu (0: none)
-  double capsuleFloor(const ProblemState& s, const Preprocessed::Contact& c, int f, double mu) const;
-  void prepareFloors(const ProblemState& s, double mu);
+  // what a contact's target grows by at frame f under the morph mu (0: nothing)
+  double capsuleGap(const ProblemState& s, const Preprocessed::Contact& c, int f, double mu) const;
+  void prepareGaps(const ProblemState& s, double mu);
   bool collisions_;
   std::vector<std::vector<int>> vertexBones_;  // per scene vertex: the bones ending at it
   std::vector<char> checked_;                  // bones x bones: a capsule pair the capsule term checks
-  std::vector<std::vector<double>> floor_;     // per block, per contact of its frame
-  double floorMu_ = -1;
+  std::vector<std::vector<double>> gap_;       // per block, per contact of its frame
+  double gapMu_ = -1;
 };
 
 }  // namespace duet
