@@ -15,9 +15,18 @@
 //   displacement from the naive retarget, the capture scaled bone by bone, which is not the rig's
 //   shape: at 15 it fights the rig shape term (18_01 mapped bones max 2.2 / 1.0 %, planted feet
 //   4.1 mm max; at 2: 1.6 / 0.5 %, 2.0 mm; at 0.2: 0.8 / 0.3 %, 0.8 mm).
+// Tuned on CMU 18_05, 22_12 and 22_17 (the takes whose overlap was over the capture's own),
+// checked on 18_01 and 22_07 (branch rigover, figures in core/rig/README.md):
+// collision 100 (solver default 5) and lv1 10 (default 5): against contact 3000 the capsules lost
+//   (a pair crossing by 76 mm on 22_17), and Lv1's few iterations left the pairs that join late
+//   overlapped; deepest overlap 18_05 / 22_12 / 22_17 at collision 5: 9.9 / 11.0 / 76.2 mm, 50:
+//   6.0 / 8.4 / 25.7, 50 with lv1 10: 6.0 / 6.6 / 13.9, 100 with lv1 10: 3.2 / 8.0 / 10.1 (the
+//   capture's own 3.6 / 0 / 0); collision 250 put planted feet at 1.0-1.2 mm (over the 1 mm bar).
 import { SETTINGS } from '../solver/settings-schema.js';
 
-export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });
+export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2, collision: 100 });
+// the solver settings (not weights) a rig solve starts from, as the weights: a value the user set wins
+export const RIG_ITERATIONS = Object.freeze({ lv1: 10 });
 
 const EPS = 1e-6;
 
@@ -34,6 +43,19 @@ export function solveWeights(userWeights, bones) {
 const SCHEMA_WEIGHTS = Object.fromEntries(
   SETTINGS.filter((s) => s.key.startsWith('w.')).map((s) => [s.key.slice(2), s.default]),
 );
+const SCHEMA_DEFAULT = Object.fromEntries(SETTINGS.map((s) => [s.key, s.default]));
+
+/**
+ * The iteration settings of a solve over the solver input's bones: the rig's (RIG_ITERATIONS) where
+ * a rig changes a length and the setting is absent or at its schema default (untouched), else the
+ * settings' own.
+ */
+export function solveIterations(settings, bones) {
+  if (!hasOwnProportions(bones)) return {};
+  return Object.fromEntries(
+    Object.entries(RIG_ITERATIONS).filter(([k]) => settings[k] === undefined || settings[k] === SCHEMA_DEFAULT[k]),
+  );
+}
 
 /**
  * The weights a user set, of a set holding every weight (the editor's document: untouched ones
@@ -46,10 +68,15 @@ export function userWeights(weights = {}) {
 
 /**
  * solveSettings(settings, input) -> the settings object the engine gets for this solver input:
- * its weights the rig defaults (where the input's rigs change lengths) under the user's.
+ * its weights the rig defaults (where the input's rigs change lengths) under the user's, and
+ * the rig's Lv1 iterations where the user left them at the default.
  */
 export function solveSettings(settings, input) {
-  return { ...settings, weights: solveWeights(settings.weights ?? {}, input.bones) };
+  return {
+    ...settings,
+    ...solveIterations(settings, input.bones),
+    weights: solveWeights(settings.weights ?? {}, input.bones),
+  };
 }
 
 /**

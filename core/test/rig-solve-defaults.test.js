@@ -2,7 +2,7 @@
 // the rig keeps the solver's defaults (the identity bar), and a user's weight always wins.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { RIG_WEIGHTS, shownWeights, solveWeights } from '../rig/solve-defaults.js';
+import { RIG_ITERATIONS, RIG_WEIGHTS, shownWeights, solveSettings, solveWeights } from '../rig/solve-defaults.js';
 import { SETTINGS } from '../solver/settings-schema.js';
 
 const bones = (...scales) => scales.map((lengthScale) => ({ lengthScale }));
@@ -32,4 +32,13 @@ test("the editor's fields show the weights a rig scene's solve gets, and which a
   const own = shownWeights(defaults, bones(1, 1));
   assert.deepEqual(own.values, defaults);
   assert.equal(own.fromRig.size, 0);
+});
+
+test("a rig of other proportions takes the rig's Lv1 iterations unless the user set them", () => {
+  const rigInput = { bones: bones(1, 1.42) };
+  assert.equal(solveSettings({ lv1: 5 }, rigInput).lv1, RIG_ITERATIONS.lv1);
+  assert.equal(solveSettings({}, rigInput).lv1, RIG_ITERATIONS.lv1);
+  assert.equal(solveSettings({ lv1: 7 }, rigInput).lv1, 7);
+  assert.equal(solveSettings({ lv1: 5 }, { bones: bones(1, 1) }).lv1, 5);
+  assert.equal(solveSettings({ lv1: 5 }, rigInput).weights.collision, RIG_WEIGHTS.collision);
 });

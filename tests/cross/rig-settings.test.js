@@ -11,7 +11,7 @@ import { parseTargets } from '../../bin/commands/rig-targets.js';
 import { buildSolverInput, settingsText } from '../../core/solver/solver-input.js';
 import { createRetargetSession } from '../../core/solver/retarget-session.js';
 import { editorReducer, initialDocument, solverSettings } from '../../core/editor/document.js';
-import { RIG_WEIGHTS } from '../../core/rig/solve-defaults.js';
+import { RIG_ITERATIONS, RIG_WEIGHTS } from '../../core/rig/solve-defaults.js';
 
 const [A, B] = cmuTakes()[0];
 const rig = (n) => path.join(repoRoot, 'tests/fixtures/rigs', `${n}.glb`);
@@ -25,6 +25,13 @@ const weightLines = (text) =>
       .filter((l) => l.startsWith('w.'))
       .map((l) => l.slice(2).split('=')),
   );
+
+/** The value of one key=value line of a settings text (undefined: absent). */
+const settingLine = (text, key) =>
+  text
+    .split('\n')
+    .find((l) => l.startsWith(`${key}=`))
+    ?.slice(key.length + 1);
 
 /** The settings text the CLI sends for these options. */
 async function cliText(extra, { rigs }) {
@@ -64,11 +71,22 @@ async function editorText(actions, { rigs }) {
 }
 
 test("a rig scene: the editor sends the CLI's weights (the rig defaults)", async () => {
-  const cli = weightLines(await cliText([], { rigs: true }));
-  const editor = weightLines(await editorText([], { rigs: true }));
-  assert.deepEqual(editor, cli);
+  const cliSent = await cliText([], { rigs: true });
+  const editorSent = await editorText([], { rigs: true });
+  const cli = weightLines(cliSent);
+  assert.deepEqual(weightLines(editorSent), cli);
   assert.equal(Number(cli.contact), RIG_WEIGHTS.contact);
   assert.equal(Number(cli.acceleration), RIG_WEIGHTS.acceleration);
+  assert.equal(Number(cli.collision), RIG_WEIGHTS.collision);
+  assert.equal(Number(settingLine(cliSent, 'lv1')), RIG_ITERATIONS.lv1);
+  assert.equal(settingLine(editorSent, 'lv1'), settingLine(cliSent, 'lv1'));
+});
+
+test('a rig scene with Lv1 iterations the user set: both send the user\'s', async () => {
+  const cliSent = await cliText(['--lv1', '7'], { rigs: true });
+  const editorSent = await editorText([{ type: 'settings', patch: { lv1: 7 } }], { rigs: true });
+  assert.equal(settingLine(cliSent, 'lv1'), '7');
+  assert.equal(settingLine(editorSent, 'lv1'), '7');
 });
 
 test("a rig scene with a weight the user set: both send the user's over the rig's", async () => {
