@@ -82,7 +82,7 @@ test("a rig scene: the editor sends the CLI's weights (the rig defaults)", async
   assert.equal(settingLine(editorSent, 'lv1'), settingLine(cliSent, 'lv1'));
 });
 
-test('a rig scene with Lv1 iterations the user set: both send the user\'s', async () => {
+test("a rig scene with Lv1 iterations the user set: both send the user's", async () => {
   const cliSent = await cliText(['--lv1', '7'], { rigs: true });
   const editorSent = await editorText([{ type: 'settings', patch: { lv1: 7 } }], { rigs: true });
   assert.equal(settingLine(cliSent, 'lv1'), '7');

@@ -6,7 +6,7 @@ import { NumberField, Select } from './Slider.jsx';
 import { Toggle } from './Toggle.jsx';
 import { SETTING, SETTINGS } from '../../../core/solver/settings-schema.js';
 import { QUALITY_PRESETS, presetOf } from '../model/quality-presets.js';
-import { shownWeights } from '../../../core/rig/solve-defaults.js';
+import { shownWeights, solveIterations } from '../../../core/rig/solve-defaults.js';
 
 // Labels, ranges, words and hints of the controls: core/solver/settings-schema.js (entries with a ui).
 const WEIGHT_FIELDS = SETTINGS.filter((s) => s.ui && s.key.startsWith('w.'));
@@ -84,11 +84,13 @@ function QualityPresets({ settings, set, disabled }) {
   );
 }
 
-// bones: the solver input's (their lengthScale tells a rig scene, whose solve takes the rig weights)
+// bones: the solver input's (their lengthScale tells a rig scene, whose solve takes the rig weights and Lv1)
 function SolverPanelView({ settings, dispatch, disabled, bones }) {
   if (!settings) return null;
   const set = (patch, key) => dispatch({ type: 'settings', patch }, key);
   const shown = shownWeights(settings.weights, bones ?? []);
+  // the iterations the solve gets: on a rig scene the rig's where the user left the default
+  const iterations = { ...settings, ...solveIterations(settings, bones ?? []) };
   const mr = settings.method === 'mr';
   const field = { settings, set, disabled };
   return (
@@ -114,7 +116,7 @@ function SolverPanelView({ settings, dispatch, disabled, bones }) {
             />
             <SettingNumber name={settings.keyframeMode === 'count' ? 'keyframes' : 'maxGap'} {...field} />
             <SettingNumber name="lv0" {...field} />
-            <SettingNumber name="lv1" {...field} />
+            <SettingNumber name="lv1" {...field} settings={iterations} />
           </>
         )}
         {!mr && <SettingNumber name="spIterations" debounceKey="sp" {...field} />}
