@@ -11,12 +11,13 @@
 //   a rig (q = r) s = min(r1 + r2, d_ref min(1, pair scale)); a shrunk pair as its scaled distance.
 // A pair joins when its capsules overlap (not on the first iteration of a problem that starts
 // from the capture, Lv0: unscaled bodies with scaled radii; Lv1's windows start from the scaled
-// preview, and a pair waiting one of their few iterations stayed overlapped) and then keeps its term for the rest of
-// the problem: held at its distance once separated, so the active set does not flip between iterations. Its closest
-// points stay those of its joining while they still are (the system changes only when a pair joins), and move (a new
-// term, kMaxMoves times at most) when the segments have slid so that other points overlap deeper: limbs that cross in
-// their middle (forearms of a longer rig) slid past the points held apart at the ends. Local step: target max(|g|, s)
-// n along n = g / |g|, g = c1 - c2; Gauss-Newton linearises along n.
+// preview, and a pair waiting one of their few iterations stayed overlapped) and then keeps its
+// term for the rest of the problem: held at its distance once separated, so the active set does
+// not flip between iterations. Its closest points stay those of its joining while they still
+// are (the system changes only when a pair joins), and move (a new term, kMaxMoves times at
+// most) when the segments have slid so that other points overlap deeper: limbs that cross in
+// their middle (forearms of a longer rig) slid past the points held apart at the ends. Local
+// step: target max(|g|, s) n along n = g / |g|, g = c1 - c2; Gauss-Newton linearises along n.
 #pragma once
 
 #include "solver/terms/term.h"

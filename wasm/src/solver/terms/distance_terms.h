@@ -4,11 +4,11 @@
 //   E_B = wB sum_frames sum_bones beta_i (|x_a - x_b| - l_i)^2                      (metres^2)
 //     l_i = Targets::boneLength (user scale x lengthScale x reference length), beta_i
 //     = Preprocessed::boneWeight (relative residuals: a finger is held like a femur)
-//   E_C = wC sum_frames sum_contacts gamma (|x_a - x_b| - s d_ref)^2                 (metres^2)
+//   E_C = wC sum_frames sum_contacts gamma (|x_a - x_b| - s d_ref - g)^2             (metres^2)
 //     pairs of different characters closer than 25 cm in the reference keep their distance
 //     scaled by their vertices' mean user scale s (Targets::contactScale: not a target rig's
 //     lengthScale), gamma = Contact::weight (ours; BENCHMARKS.md); with collisions on, the target
-//     grows by max(0, s_ij - d_ij) over the capsule pairs (i, j) of a bone at x_a and one at x_b
+//     grows by g = max(0, s_ij - d_ij) over the capsule pairs (i, j) of a bone at x_a and one at x_b
 //     (capsule_term.h: s the rigs' radii less the capture's own overlap, d the pair's reference
 //     segment distance, scaled): where the rigs' skins are fatter than the capture's capsules
 //     the contacts give way by what the capsules need, rather than fight the capsule term (a
