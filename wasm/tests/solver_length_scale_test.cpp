@@ -12,6 +12,7 @@
 #include "solver/metrics.h"
 #include "solver/retarget.h"
 #include "solver/terms/capsule_term.h"
+#include "solver/terms/distance_terms.h"
 #include "solver_fixture.h"
 
 using namespace duet;
@@ -164,4 +165,33 @@ TEST(LengthScale, ContactsScaleByTheUsersScaleNotTheRigs) {
   const Targets plain =
       makeTargets(fixture::twoCharacterScene(), Retargeter(fixture::twoCharacterScene()).preprocessed(), st);
   for (int v = 0; v < s.vertices; v++) EXPECT_DOUBLE_EQ(plain.contactScale[v], plain.vertexScale[v]) << "vertex " << v;
+}
+
+// Where a rig's capsules need more room than the capture's segments leave (fatter skins), the
+// contacts between those bones' vertices give way by the difference (distance_terms.h): at the
+// capture's own poses the contact energy is then above zero; without a rig (capture radii the
+// radii) the contacts keep the capture's distance exactly, and the capsules' floor is that distance.
+TEST(LengthScale, ContactsGiveWayWhereTheRigsCapsulesNeedMoreRoom) {
+  auto contactEnergyAtReference = [](const SceneInput& s) {
+    Retargeter r(s);
+    Settings st;
+    st.scale = {1.0, 1.0};
+    const Targets tg = makeTargets(s, r.preprocessed(), st);
+    std::vector<ProblemNode> nodes;
+    for (int f = 0; f < s.frames; f++) nodes.push_back({f, true});
+    ProblemState state(SolveContext{&s, &r.preprocessed(), &st, &tg, nullptr}, nodes, s.positions.data());
+    size_t contacts = 0;
+    for (const auto& perFrame : r.preprocessed().contacts) contacts += perFrame.size();
+    EXPECT_GT(contacts, 0u) << "the fixture's performers come close";
+    ContactTerm term(st);
+    return term.energy(state);
+  };
+  SceneInput plain = fixture::twoCharacterScene(8);
+  EXPECT_NEAR(contactEnergyAtReference(plain), 0.0, 1e-18) << "no rig: the capture's own distances";
+  SceneInput fat = plain;
+  for (Bone& b : fat.bones) {
+    b.captureRadius = b.radius;
+    b.radius *= 3;
+  }
+  EXPECT_GT(contactEnergyAtReference(fat), 1e-6) << "rig skins 3x the capture's: the contacts move apart";
 }

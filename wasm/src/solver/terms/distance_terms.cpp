@@ -78,13 +78,28 @@ void ContactTerm::addConstant(const ProblemState& s, NormalEquations& eq) const 
   }
 }
 
-double ContactTerm::capsuleGap(const ProblemState& s, const Preprocessed::Contact& c, int f, double mu) const {
-  if (!collisions_ || c.a >= int(vertexBones_.size()) || c.b >= int(vertexBones_.size())) return 0;
+ContactTerm::BoneAdjacency ContactTerm::adjacencyOf(const ProblemState& s) {
+  const std::vector<Bone>& bones = s.ctx.scene->bones;
+  BoneAdjacency adj;
+  adj.vertexBones.resize(s.V);
+  for (size_t i = 0; i < bones.size(); i++) {
+    adj.vertexBones[bones[i].a].push_back(int(i));
+    adj.vertexBones[bones[i].b].push_back(int(i));
+  }
+  adj.checked.assign(bones.size() * bones.size(), 0);
+  for (const auto& [i, j] : s.ctx.pre->capsulePairs)
+    adj.checked[i * bones.size() + j] = adj.checked[j * bones.size() + i] = 1;
+  return adj;
+}
+
+double ContactTerm::capsuleGap(const ProblemState& s, const BoneAdjacency& adj, const Preprocessed::Contact& c, int f,
+                               double mu) {
+  if (c.a >= int(adj.vertexBones.size()) || c.b >= int(adj.vertexBones.size())) return 0;
   const size_t B = s.ctx.scene->bones.size();
   double gap = 0;
-  for (int i : vertexBones_[c.a])
-    for (int j : vertexBones_[c.b]) {
-      if (!checked_[size_t(i) * B + j]) continue;
+  for (int i : adj.vertexBones[c.a])
+    for (int j : adj.vertexBones[c.b]) {
+      if (!adj.checked[size_t(i) * B + j]) continue;
       double reference = 0;
       const double allowed = allowedPairDistance(s, mu, i, j, f, &reference);
       gap = std::max(gap, allowed - reference);
@@ -94,22 +109,13 @@ double ContactTerm::capsuleGap(const ProblemState& s, const Preprocessed::Contac
 
 void ContactTerm::prepareGaps(const ProblemState& s, double mu) {
   if (!collisions_ || mu == gapMu_) return;
-  const std::vector<Bone>& bones = s.ctx.scene->bones;
-  if (vertexBones_.empty()) {
-    vertexBones_.resize(s.V);
-    for (size_t i = 0; i < bones.size(); i++) {
-      vertexBones_[bones[i].a].push_back(int(i));
-      vertexBones_[bones[i].b].push_back(int(i));
-    }
-    checked_.assign(bones.size() * bones.size(), 0);
-    for (const auto& [i, j] : s.ctx.pre->capsulePairs)
-      checked_[i * bones.size() + j] = checked_[j * bones.size() + i] = 1;
-  }
+  if (adjacency_.vertexBones.empty()) adjacency_ = adjacencyOf(s);
   gap_.resize(s.blocks());
   for (int b = 0; b < s.blocks(); b++) {
     const int f = s.frameOf(s.blockNode[b]);
     gap_[b].clear();
-    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f]) gap_[b].push_back(capsuleGap(s, c, f, mu));
+    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f])
+      gap_[b].push_back(capsuleGap(s, adjacency_, c, f, mu));
   }
   gapMu_ = mu;
 }
@@ -137,15 +143,17 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
 }
 
 double ContactTerm::energy(const ProblemState& s) const {
+  // the gaps of the last local step at the full morph, else (before one) computed here
+  const bool cached = gapMu_ == 1.0 && int(gap_.size()) == s.blocks();
+  const BoneAdjacency adj = collisions_ && !cached ? adjacencyOf(s) : BoneAdjacency{};
   double e = 0;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
     const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[f];
-    const bool cached = gapMu_ == 1.0 && b < int(gap_.size());  // the gaps of the last local step
     for (size_t k = 0; k < contacts.size(); k++) {
       const Preprocessed::Contact& c = contacts[k];
-      const double gap = cached ? gap_[b][k] : capsuleGap(s, c, f, 1.0);
+      const double gap = !collisions_ ? 0.0 : cached ? gap_[b][k] : capsuleGap(s, adj, c, f, 1.0);
       const double target = c.distance * contactScale(*s.ctx.targets, c) + gap;
       const double r = distanceResidual(s.at(t, c.a), s.at(t, c.b), target);
       e += w_ * c.weight * r * r;

@@ -40,13 +40,18 @@ class ContactTerm : public WeightedTerm {
   double energy(const ProblemState& s) const override;
 
  private:
-  // what a contact's target grows by at frame f under the morph mu (0: nothing)
-  double capsuleGap(const ProblemState& s, const Preprocessed::Contact& c, int f, double mu) const;
+  struct BoneAdjacency {
+    std::vector<std::vector<int>> vertexBones;  // per scene vertex: the bones ending at it
+    std::vector<char> checked;                  // bones x bones: a capsule pair the capsule term checks
+  };
+  static BoneAdjacency adjacencyOf(const ProblemState& s);
+  // g of the formula: what a contact's target grows by at frame f under the morph mu
+  static double capsuleGap(const ProblemState& s, const BoneAdjacency& adj, const Preprocessed::Contact& c, int f,
+                           double mu);
   void prepareGaps(const ProblemState& s, double mu);
   bool collisions_;
-  std::vector<std::vector<int>> vertexBones_;  // per scene vertex: the bones ending at it
-  std::vector<char> checked_;                  // bones x bones: a capsule pair the capsule term checks
-  std::vector<std::vector<double>> gap_;       // per block, per contact of its frame
+  BoneAdjacency adjacency_;
+  std::vector<std::vector<double>> gap_;  // per block, per contact of its frame
   double gapMu_ = -1;
 };
 
