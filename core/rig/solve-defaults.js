@@ -15,16 +15,18 @@
 //   displacement from the naive retarget, the capture scaled bone by bone, which is not the rig's
 //   shape: at 15 it fights the rig shape term (18_01 mapped bones max 2.2 / 1.0 %, planted feet
 //   4.1 mm max; at 2: 1.6 / 0.5 %, 2.0 mm; at 0.2: 0.8 / 0.3 %, 0.8 mm).
-// Tuned on CMU 18_05, 22_12 and 22_17 (the takes whose overlap was over the capture's own),
-// checked on 18_01 and 22_07 (branch rigover, figures in core/rig/README.md):
-// collision 100 (solver default 5) and lv1 10 (default 5): against contact 3000 the capsules lost
-//   (a pair crossing by 76 mm on 22_17), and Lv1's few iterations left the pairs that join late
-//   overlapped; deepest overlap 18_05 / 22_12 / 22_17 at collision 5: 9.9 / 11.0 / 76.2 mm, 50:
-//   6.0 / 8.4 / 25.7, 50 with lv1 10: 6.0 / 6.6 / 13.9, 100 with lv1 10: 3.2 / 8.0 / 10.1 (the
-//   capture's own 3.6 / 0 / 0); collision 250 put planted feet at 1.0-1.2 mm (over the 1 mm bar).
+// Tuned on CMU 18_05, 22_12 and 22_17 (overlap over the capture's own) and 18_05, 22_07 (Rigify's
+// bones in the solve), figures on all five takes in core/rig/README.md (branch rigover):
+// lv1 10 (solver default 5), collision at the solver's 5: with contacts that give way and capsules
+//   that join on Lv1's first iteration, collision 100 (lv1 10) brought the deepest overlap 18_05 /
+//   22_12 / 22_17 to 3.2 / 8.0 / 10.1 mm (the capture's own 3.6 / 0 / 0) but pressed Rigify's short
+//   Spine1 segment to 35 % off its length in the solve, the rig's joints 40 mm from the solved
+//   vertices (18_05, 22_07); collision 25: 7.8 / 7.4 / 21.3 mm, Rigify 13.3 %, 30.6 mm (18_05);
+//   collision 5: 9.9 / 8.6 / 50.3 mm (before those, at lv1 5: 51.2 / 15.6 / 80.7),
+//   solve mapped bones within 3.9 %, rig vs solve within 6.6 mm on all five takes.
 import { SETTINGS } from '../solver/settings-schema.js';
 
-export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2, collision: 100 });
+export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });
 // the solver settings (not weights) a rig solve starts from, as the weights: a value the user set wins
 export const RIG_ITERATIONS = Object.freeze({ lv1: 10 });
 

@@ -40,5 +40,7 @@ test("a rig of other proportions takes the rig's Lv1 iterations unless the user 
   assert.equal(solveSettings({}, rigInput).lv1, RIG_ITERATIONS.lv1);
   assert.equal(solveSettings({ lv1: 7 }, rigInput).lv1, 7);
   assert.equal(solveSettings({ lv1: 5 }, { bones: bones(1, 1) }).lv1, 5);
-  assert.equal(solveSettings({ lv1: 5 }, rigInput).weights.collision, RIG_WEIGHTS.collision);
+  // collision is not a rig default: the engine's own (solve-defaults.js)
+  assert.equal(solveSettings({ lv1: 5 }, rigInput).weights.collision, undefined);
+  assert.equal(solveSettings({ lv1: 5, weights: { collision: 100 } }, rigInput).weights.collision, 100);
 });

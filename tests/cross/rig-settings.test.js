@@ -77,7 +77,8 @@ test("a rig scene: the editor sends the CLI's weights (the rig defaults)", async
   assert.deepEqual(weightLines(editorSent), cli);
   assert.equal(Number(cli.contact), RIG_WEIGHTS.contact);
   assert.equal(Number(cli.acceleration), RIG_WEIGHTS.acceleration);
-  assert.equal(Number(cli.collision), RIG_WEIGHTS.collision);
+  // collision is not sent: the engine's own default (solve-defaults.js: 100 pressed Rigify's spine)
+  assert.equal(cli.collision, undefined);
   assert.equal(Number(settingLine(cliSent, 'lv1')), RIG_ITERATIONS.lv1);
   assert.equal(settingLine(editorSent, 'lv1'), settingLine(cliSent, 'lv1'));
 });
