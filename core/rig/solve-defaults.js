@@ -15,9 +15,20 @@
 //   displacement from the naive retarget, the capture scaled bone by bone, which is not the rig's
 //   shape: at 15 it fights the rig shape term (18_01 mapped bones max 2.2 / 1.0 %, planted feet
 //   4.1 mm max; at 2: 1.6 / 0.5 %, 2.0 mm; at 0.2: 0.8 / 0.3 %, 0.8 mm).
+// Tuned on CMU 18_05, 22_12 and 22_17 (overlap over the capture's own) and 18_05, 22_07 (Rigify's
+// bones in the solve), figures on all five takes in core/rig/README.md (branch rigover):
+// lv1 10 (solver default 5), collision at the solver's 5: with contacts that give way and capsules
+//   that join on Lv1's first iteration, collision 100 (lv1 10) brought the deepest overlap 18_05 /
+//   22_12 / 22_17 to 3.2 / 8.0 / 10.1 mm (the capture's own 3.6 / 0 / 0) but pressed Rigify's short
+//   Spine1 segment to 35 % off its length in the solve, the rig's joints 40 mm from the solved
+//   vertices (18_05, 22_07); collision 25: 7.8 / 7.4 / 21.3 mm, Rigify 13.3 %, 30.6 mm (18_05);
+//   collision 5: 9.9 / 8.6 / 50.3 mm (before those, at lv1 5: 51.2 / 15.6 / 80.7),
+//   solve mapped bones within 3.9 %, rig vs solve within 6.6 mm on all five takes.
 import { SETTINGS } from '../solver/settings-schema.js';
 
 export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });
+// the solver settings (not weights) a rig solve starts from, as the weights: a value the user set wins
+export const RIG_ITERATIONS = Object.freeze({ lv1: 10 });
 
 const EPS = 1e-6;
 
@@ -37,6 +48,19 @@ export function solveWeights(userWeights, bones) {
 const SCHEMA_WEIGHTS = Object.fromEntries(
   SETTINGS.filter((s) => s.key.startsWith('w.')).map((s) => [s.key.slice(2), s.default]),
 );
+const SCHEMA_DEFAULT = Object.fromEntries(SETTINGS.map((s) => [s.key, s.default]));
+
+/**
+ * The iteration settings of a solve over the solver input's bones: the rig's (RIG_ITERATIONS) where
+ * a rig changes a length and the setting is absent or at its schema default (untouched), else the
+ * settings' own.
+ */
+export function solveIterations(settings, bones) {
+  if (!hasOwnProportions(bones)) return {};
+  return Object.fromEntries(
+    Object.entries(RIG_ITERATIONS).filter(([k]) => settings[k] === undefined || settings[k] === SCHEMA_DEFAULT[k]),
+  );
+}
 
 /**
  * The weights a user set, of a set holding every weight (the editor's document: untouched ones
@@ -49,10 +73,15 @@ export function userWeights(weights = {}) {
 
 /**
  * solveSettings(settings, input) -> the settings object the engine gets for this solver input:
- * its weights the rig defaults (where the input's rigs change lengths) under the user's.
+ * its weights the rig defaults (where the input's rigs change lengths) under the user's, and
+ * the rig's Lv1 iterations where the user left them at the default.
  */
 export function solveSettings(settings, input) {
-  return { ...settings, weights: solveWeights(settings.weights ?? {}, input.bones) };
+  return {
+    ...settings,
+    ...solveIterations(settings, input.bones),
+    weights: solveWeights(settings.weights ?? {}, input.bones),
+  };
 }
 
 /**

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "solver/terms/capsule_term.h"
+
 namespace duet {
 
 // the factor a contact's reference distance is kept at: its two vertices' user scales
@@ -76,16 +78,62 @@ void ContactTerm::addConstant(const ProblemState& s, NormalEquations& eq) const 
   }
 }
 
+ContactTerm::BoneAdjacency ContactTerm::adjacencyOf(const ProblemState& s) {
+  const std::vector<Bone>& bones = s.ctx.scene->bones;
+  BoneAdjacency adj;
+  adj.vertexBones.resize(s.V);
+  for (size_t i = 0; i < bones.size(); i++) {
+    adj.vertexBones[bones[i].a].push_back(int(i));
+    adj.vertexBones[bones[i].b].push_back(int(i));
+  }
+  adj.checked.assign(bones.size() * bones.size(), 0);
+  for (const auto& [i, j] : s.ctx.pre->capsulePairs)
+    adj.checked[i * bones.size() + j] = adj.checked[j * bones.size() + i] = 1;
+  return adj;
+}
+
+double ContactTerm::capsuleGap(const ProblemState& s, const BoneAdjacency& adj, const Preprocessed::Contact& c, int f,
+                               double mu) {
+  if (c.a >= int(adj.vertexBones.size()) || c.b >= int(adj.vertexBones.size())) return 0;
+  const size_t B = s.ctx.scene->bones.size();
+  double gap = 0;
+  for (int i : adj.vertexBones[c.a])
+    for (int j : adj.vertexBones[c.b]) {
+      if (!adj.checked[size_t(i) * B + j]) continue;
+      double reference = 0;
+      const double allowed = allowedPairDistance(s, mu, i, j, f, &reference);
+      gap = std::max(gap, allowed - reference);
+    }
+  return gap;
+}
+
+void ContactTerm::prepareGaps(const ProblemState& s, double mu) {
+  if (!collisions_ || mu == gapMu_) return;
+  if (adjacency_.vertexBones.empty()) adjacency_ = adjacencyOf(s);
+  gap_.resize(s.blocks());
+  for (int b = 0; b < s.blocks(); b++) {
+    const int f = s.frameOf(s.blockNode[b]);
+    gap_[b].clear();
+    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f])
+      gap_[b].push_back(capsuleGap(s, adjacency_, c, f, mu));
+  }
+  gapMu_ = mu;
+}
+
 void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
   const Targets& tg = *s.ctx.targets;
+  prepareGaps(s, step.mu);
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
-    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[s.frameOf(t)]) {
+    const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[s.frameOf(t)];
+    for (size_t k = 0; k < contacts.size(); k++) {
+      const Preprocessed::Contact& c = contacts[k];
       const double w = w_ * c.weight;
       Eigen::Vector3d dir = s.at(t, c.a) - s.at(t, c.b);
       const double len = dir.norm();
       if (len < 1e-9) continue;  // no direction to hold the distance along
-      const double target = c.distance * step.morphed(contactScale(tg, c));
+      const double scaled = c.distance * step.morphed(contactScale(tg, c));
+      const double target = collisions_ ? scaled + gap_[b][k] : scaled;
       const Eigen::Vector3d r = dir * (target / len);
       step.eq.scatter(s, t, c.a, w, r.data());
       step.eq.scatter(s, t, c.b, -w, r.data());
@@ -95,11 +143,18 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
 }
 
 double ContactTerm::energy(const ProblemState& s) const {
+  // the gaps of the last local step at the full morph, else (before one) computed here
+  const bool cached = gapMu_ == 1.0 && int(gap_.size()) == s.blocks();
+  const BoneAdjacency adj = collisions_ && !cached ? adjacencyOf(s) : BoneAdjacency{};
   double e = 0;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
-    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[s.frameOf(t)]) {
-      const double target = c.distance * contactScale(*s.ctx.targets, c);
+    const int f = s.frameOf(t);
+    const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[f];
+    for (size_t k = 0; k < contacts.size(); k++) {
+      const Preprocessed::Contact& c = contacts[k];
+      const double gap = !collisions_ ? 0.0 : cached ? gap_[b][k] : capsuleGap(s, adj, c, f, 1.0);
+      const double target = c.distance * contactScale(*s.ctx.targets, c) + gap;
       const double r = distanceResidual(s.at(t, c.a), s.at(t, c.b), target);
       e += w_ * c.weight * r * r;
     }
