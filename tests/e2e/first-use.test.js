@@ -6,12 +6,11 @@
 // (highlighted on drag-over). Screenshots: tests/artifacts/first-use-*.png.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer } from './helpers/server.js';
-import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { DEMO_PAIR, DEMO_SCALES } from '../../core/demo/demo-defaults.js';
 import { exportName, sceneStem } from '../../web/src/app/download.js';
-import { waitSolved } from './helpers/editor.js';
+import { openEditor, closeEditor, waitSolved } from './helpers/editor.js';
+import { openPage } from './helpers/browser.js';
 
 let server, browser, page;
 const slider = (name) => page.getByRole('slider', { name, exact: true });
@@ -24,17 +23,13 @@ const metric = async (key, col) => Number(await page.locator(`tr[data-metric="${
 
 const solved = (timeout = 120_000) => waitSolved(page, timeout);
 
+let editor;
 before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  ({ page } = await openPage(browser, `${server.url}/`));
-  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  editor = await openEditor();
+  ({ server, browser, page } = editor);
 });
 
-after(async () => {
-  await browser?.close();
-  await server?.stop();
-});
+after(() => closeEditor(editor));
 
 test('the demo opens retargeted and the result beats naive on the measures', { timeout: 180_000 }, async (t) => {
   assert.equal(await slider('Lead scale').inputValue(), String(DEMO_SCALES[0]));

@@ -8,10 +8,10 @@ import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { startServer, REPO_ROOT } from './helpers/server.js';
-import { launchBrowser, openPage } from './helpers/browser.js';
+import { REPO_ROOT } from './helpers/server.js';
+import { openEditor, closeEditor } from './helpers/editor.js';
 
-let server, browser, page, dir, files;
+let editor, page, dir, files;
 
 before(async () => {
   dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-limits-e2e-'));
@@ -23,15 +23,12 @@ before(async () => {
     },
   );
   files = ['22', '23'].map((s) => path.join(dir, `long-60s-${s}.bvh`));
-  server = await startServer({ env: { MAX_FRAMES: '5000' } });
-  browser = await launchBrowser();
-  ({ page } = await openPage(browser, `${server.url}/`));
-  await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  editor = await openEditor({ env: { MAX_FRAMES: '5000' } });
+  ({ page } = editor);
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.stop();
+  await closeEditor(editor);
   if (dir) fs.rmSync(dir, { recursive: true, force: true });
 });
 

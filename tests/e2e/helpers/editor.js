@@ -7,8 +7,8 @@ import { createPixelProbe } from './pixels.js';
 import { parseBVH } from '../../../core/formats/bvh.js';
 
 /** -> { server, browser, probe (null unless `pixels`), page, errors, close() } */
-export async function openEditor({ pixels = false, url = '/' } = {}) {
-  const server = await startServer();
+export async function openEditor({ pixels = false, url = '/', env } = {}) {
+  const server = await startServer(env ? { env } : undefined);
   const browser = await launchBrowser();
   const probe = pixels ? await createPixelProbe(browser) : null;
   const { page, errors } = await openPage(browser, `${server.url}${url}`);

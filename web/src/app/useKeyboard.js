@@ -37,38 +37,14 @@ function transportAction(e) {
   return null;
 }
 
-export function useKeyboard({
-  onToggle,
-  onStep,
-  onSeek,
-  onUndo,
-  onRedo,
-  onDeselect,
-  onFrameSelection,
-  onSetIn,
-  onSetOut,
-  range = null,
-  frame = 0,
-  frameCount = 0,
-  marks = [],
-}) {
+/**
+ * handlers: { onToggle, onStep, onSeek, onUndo, onRedo, onDeselect, onFrameSelection, onSetIn, onSetOut,
+ * range (null or { in, out }), frame, frameCount, marks }; a missing handler leaves its key alone.
+ */
+export function useKeyboard(handlers) {
   // an effect event: it reads the newest values when a key comes, while the listeners stay put
   const onKey = useEffectEvent((e) => {
-    const h = {
-      onToggle,
-      onStep,
-      onSeek,
-      onUndo,
-      onRedo,
-      onDeselect,
-      onFrameSelection,
-      onSetIn,
-      onSetOut,
-      range,
-      frame,
-      frameCount,
-      marks,
-    };
+    const h = { range: null, frame: 0, frameCount: 0, marks: [], ...handlers };
     const t = e.target;
     if (e.defaultPrevented || e.altKey) return;
     if (document.querySelector('dialog[open]')) return; // a modal view (About) has the keys: Esc closes it

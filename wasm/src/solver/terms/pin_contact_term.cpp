@@ -33,47 +33,30 @@ void PinContactTerm::appendKey(const ProblemState& s, std::string& key) const {
 }
 
 void PinContactTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
-  for (int b = 0; b < s.blocks(); b++) {
-    const int t = s.blockNode[b];
-    for (const PinContact& p : *pins_) {
-      const double w = pinWeight(p, w_, s.frameOf(t));
-      if (w == 0) continue;
-      Coef kk[2] = {{t, p.a, 1.0}, {t, p.b, -1.0}};
-      eq.add(s, kk, 2, w, nullptr);
-    }
-  }
+  forEachPinRow(s, [&](int t, int, const PinContact& p, double w) {
+    Coef kk[2] = {{t, p.a, 1.0}, {t, p.b, -1.0}};
+    eq.add(s, kk, 2, w, nullptr);
+  });
 }
 
 void PinContactTerm::localStep(const ProblemState& s, LocalStep& step) {
-  for (int b = 0; b < s.blocks(); b++) {
-    const int t = s.blockNode[b];
-    const int f = s.frameOf(t);
-    for (const PinContact& p : *pins_) {
-      const double w = pinWeight(p, w_, f);
-      if (w == 0) continue;
-      const Eigen::Vector3d dir = s.at(t, p.a) - s.at(t, p.b);
-      const double len = dir.norm();
-      if (len < 1e-9) continue;  // no direction to hold the distance along
-      const Eigen::Vector3d r = dir * (pinDistance(s, p, f, step.mu) / len);
-      step.eq.scatter(s, t, p.a, w, r.data());
-      step.eq.scatter(s, t, p.b, -w, r.data());
-      step.linearise({{{t, p.a, 1.0}, {t, p.b, -1.0}}, 2, w, dir / len});
-    }
-  }
+  forEachPinRow(s, [&](int t, int f, const PinContact& p, double w) {
+    const Eigen::Vector3d dir = s.at(t, p.a) - s.at(t, p.b);
+    const double len = dir.norm();
+    if (len < 1e-9) return;  // no direction to hold the distance along
+    const Eigen::Vector3d r = dir * (pinDistance(s, p, f, step.mu) / len);
+    step.eq.scatter(s, t, p.a, w, r.data());
+    step.eq.scatter(s, t, p.b, -w, r.data());
+    step.linearise({{{t, p.a, 1.0}, {t, p.b, -1.0}}, 2, w, dir / len});
+  });
 }
 
 double PinContactTerm::energy(const ProblemState& s) const {
   double e = 0;
-  for (int b = 0; b < s.blocks(); b++) {
-    const int t = s.blockNode[b];
-    const int f = s.frameOf(t);
-    for (const PinContact& p : *pins_) {
-      const double w = pinWeight(p, w_, f);
-      if (w == 0) continue;
-      const double r = distanceResidual(s.at(t, p.a), s.at(t, p.b), pinDistance(s, p, f, 1.0));
-      e += w * r * r;
-    }
-  }
+  forEachPinRow(s, [&](int t, int f, const PinContact& p, double w) {
+    const double r = distanceResidual(s.at(t, p.a), s.at(t, p.b), pinDistance(s, p, f, 1.0));
+    e += w * r * r;
+  });
   return e;
 }
 

@@ -33,6 +33,18 @@ class PinContactTerm : public WeightedTerm {
  private:
   // l_p(f) at morph mu (1: the scaled target)
   double pinDistance(const ProblemState& s, const PinContact& p, int f, double mu) const;
+  // fn(node t, frame f, pin p, weight w) for every pin row with a weight in this problem
+  template <class Fn>
+  void forEachPinRow(const ProblemState& s, Fn&& fn) const {
+    for (int b = 0; b < s.blocks(); b++) {
+      const int t = s.blockNode[b];
+      const int f = s.frameOf(t);
+      for (const PinContact& p : *pins_) {
+        const double w = pinWeight(p, w_, f);
+        if (w != 0) fn(t, f, p, w);
+      }
+    }
+  }
   const std::vector<PinContact>* pins_;
 };
 
