@@ -2,21 +2,21 @@
 // holds at each frame of its range, and how far a solved motion is from it. The CLI's report, the editor's
 // pins panel and the tests read these. No DOM here.
 // SPDX-License-Identifier: GPL-3.0-or-later
-import { SEGMENTS } from './body-model.js';
+import { userScaleOf } from './naive-retarget.js';
 
 /**
  * Targets::contactScale of vertex v (solver/targets.cpp): the mean over the bones that touch it of their
  * user scale (the character's scale times its segment's), or the character's scale when no bone does.
  */
-export function contactScale(input, v, { scale = [], segmentScale = [] } = {}) {
+export function contactScale(input, v, settings = {}) {
   let sum = 0,
     count = 0;
   for (const b of input.bones) {
     if (b.a !== v && b.b !== v) continue;
-    sum += (scale[b.character] ?? 1) * (segmentScale[b.character]?.[SEGMENTS[b.segment]] ?? 1);
+    sum += userScaleOf(b, settings);
     count++;
   }
-  return count ? sum / count : (scale[input.vertexCharacter[v]] ?? 1);
+  return count ? sum / count : (settings.scale?.[input.vertexCharacter[v]] ?? 1);
 }
 
 const distanceAt = (p, V, f, a, b) => {
