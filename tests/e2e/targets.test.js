@@ -131,10 +131,15 @@ test(
     assert.ok(Number((await appData()).solves) > solves, 'the edit started a new solve');
     saveArtifact('targets-mapping-edited.png', await page.screenshot());
     // corrected back by hand: the automatic target again
+    const before = Number((await appData()).solves);
     await page.getByLabel('Lead lowerarm_l source').selectOption('LeftForeArm');
     assert.equal(await row.getAttribute('data-edited'), 'false');
     await foreArm(false, auto);
     await table.getByRole('searchbox').fill('');
+    // the re-solve starts after the settings debounce: "done" before it is the edited solve's
+    await page.waitForFunction((n) => Number(document.querySelector('.app').dataset.solves) > n, before, {
+      timeout: 30_000,
+    });
     await solved(150_000);
   },
 );
@@ -145,6 +150,7 @@ test(
     timeout: 180_000,
   },
   async (t) => {
+    await solved(150_000);
     await viewIs('skinned', '2', 60_000);
     assert.equal((await view()).targets, '2');
     const boxAt = async (frame) => {
