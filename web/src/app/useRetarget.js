@@ -15,6 +15,7 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
   const [controller, setController] = useState(null);
   const sceneReady = useRef(0);
   const [asked, setAsked] = useState(''); // the settings of the last solve asked for
+  const [askedInput, setAskedInput] = useState(null); // and its solver input (a mapping edit makes a new one)
   const [solves, setSolves] = useState(0); // solves started on this page (tests read it)
 
   useEffect(() => {
@@ -45,13 +46,16 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
 
   const settingsKey = settings ? JSON.stringify(settings) : '';
   const settingsRef = useRef(settings); // what resolve() solves, without a new resolve per settings object
+  const inputRef = useRef(input);
   useLayoutEffect(() => {
     settingsRef.current = settings;
-  }, [settings]);
+    inputRef.current = input;
+  }, [settings, input]);
   const resolve = useCallback(() => {
     if (!controller || !settingsRef.current) return;
     controller.solve(settingsRef.current, playheadRef?.current ?? 0);
     setAsked(JSON.stringify(settingsRef.current));
+    setAskedInput(inputRef.current);
     setSolves((n) => n + 1);
   }, [controller, playheadRef]);
 
@@ -63,7 +67,8 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
     return () => clearTimeout(t);
   }, [resolve, scene, input, settingsKey, hold]);
 
-  // upToDate: the live result (when done) belongs to the current settings, not to the ones
-  // before a change that is still in its debounce
-  return { ...state, controller, resolve, solves, upToDate: !!settingsKey && asked === settingsKey };
+  // upToDate: the live result (when done) belongs to the current settings and solver input, not
+  // to the ones before a change that is still in its debounce
+  const upToDate = !!settingsKey && asked === settingsKey && askedInput === input;
+  return { ...state, controller, resolve, solves, upToDate };
 }

@@ -55,5 +55,8 @@ export function useSolveResult({ solver, scene, input, settings, playheadRef, sh
       rt.phase === 'solving' ||
       (!holding && !rt.upToDate));
   const resolve = holding ? release : rt.resolve;
-  return { rt, live, stored, finished, underway, resolve, phase: rt.scene === scene ? rt.phase : 'idle' };
+  // 'done' only for this scene's, input's and settings' result: a finished run of the ones before a
+  // change still in its debounce is 'queued' (the page's data-solve-phase, which tests wait on)
+  const phase = rt.scene !== scene ? 'idle' : rt.phase === 'done' && !holding && !finished ? 'queued' : rt.phase;
+  return { rt, live, stored, finished, underway, resolve, phase };
 }
