@@ -1,7 +1,10 @@
 // node bench/wasm-cold.mjs <scene.bin> <settings.txt> [threads]: one solve in this fresh process (what a
 // user's first solve pays: module compilation, the first tier of the JIT, the pthread pool
-// started), printed as one JSON line { loadMs, preprocessMs, lv0Ms, lv1Ms, totalMs }. Started by
-// bench/wasm.mjs for its cold per-stage table.
+// started), then the same scene preprocessed again and re-solved three times (warm: this process
+// has run the code before; the re-solves reuse the factorisations). Prints one JSON line
+// { loadMs, preprocessMs, lv0Ms, lv1Ms, totalMs, warm: { preprocessMs, lv0Ms, lv1Ms, totalMs } }
+// (warm: the fastest re-solve). The module is the one DUET_WASM_DIR names (default public/wasm).
+// Started by bench/wasm.mjs for its per-stage table.
 import fs from 'node:fs';
 import { createWasmSolver } from '../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../core/solver/wasm-module.js';
@@ -10,13 +13,25 @@ const [sceneFile, settingsFile, threads = '1'] = process.argv.slice(2);
 const t0 = performance.now();
 const module = await loadDuetModule({ poolSize: 2 });
 const loadMs = performance.now() - t0;
-const solver = createWasmSolver(module, new Uint8Array(fs.readFileSync(sceneFile)), {
-  threads: Number(threads),
-});
+const scene = new Uint8Array(fs.readFileSync(sceneFile));
+const settings = fs.readFileSync(settingsFile, 'utf8');
+const solve = (solver) => solver.run(settings).report.timing;
+const withSolver = (fn) => {
+  const solver = createWasmSolver(module, scene, { threads: Number(threads) });
+  try {
+    return fn(solver);
+  } finally {
+    solver.dispose();
+  }
+};
 try {
-  const { lv0Ms, lv1Ms, totalMs } = solver.run(fs.readFileSync(settingsFile, 'utf8')).report.timing;
-  console.log(JSON.stringify({ loadMs, preprocessMs: solver.preprocessMs, lv0Ms, lv1Ms, totalMs }));
+  const cold = withSolver((solver) => ({ ...solve(solver), preprocessMs: solver.preprocessMs }));
+  const warm = withSolver((solver) => {
+    const runs = [1, 2, 3].map(() => solve(solver)).sort((a, b) => a.totalMs - b.totalMs);
+    return { ...runs[0], preprocessMs: solver.preprocessMs };
+  });
+  const stages = ({ preprocessMs, lv0Ms, lv1Ms, totalMs }) => ({ preprocessMs, lv0Ms, lv1Ms, totalMs });
+  console.log(JSON.stringify({ loadMs, ...stages(cold), warm: stages(warm) }));
 } finally {
-  solver.dispose();
   disposeDuetModule(module);
 }

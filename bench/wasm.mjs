@@ -3,7 +3,8 @@
 //     of a scene (cold) and a re-solve after a scale change (warm: factorisations reused).
 //     1b. per stage (preprocessing: mesh and Laplacians; Lv0; Lv1), cold in a fresh process of
 //     each engine (bench/wasm-cold.mjs for WASM: what a user's first solve pays) and warm.
-//     `node bench/wasm.mjs --stages` prints only this table (build/bench/wasm-stages.md).
+//     `node bench/wasm.mjs --stages` prints only this table (build/bench/wasm-stages.md);
+//     `--baseline=DIR` adds another build's rows (DIR/wasm: its public/wasm, DIR/duet-native), runs alternated.
 //  2. Lv1 speed-up from 1 to 2 threads (native and WASM), on a 20 s ping-pong of the longest take.
 //  3. Cost against clip length (5, 10, 20, 40 s ping-pong), native, one thread.
 //  4. In headless Chromium, a 10 s clip: after a scale change, when Lv0 is done, when the first
@@ -15,7 +16,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { cmuTakes, repoRoot } from '../tests/data-dir.js';
-import { loadScene, runNativeEngine } from '../bin/commands/retarget.js';
+import { loadScene, NATIVE_ENGINE, runNativeEngine } from '../bin/commands/retarget.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solver/solver-input.js';
 import { createWasmSolver } from '../core/solver/wasm-engine.js';
 import { disposeDuetModule, loadDuetModule } from '../core/solver/wasm-module.js';
@@ -71,63 +72,86 @@ const STAGES = [
   ['solve (Lv0, Lv1 and the rest)', 'totalMs'],
 ];
 
-/** WASM cold per stage: the fastest of three fresh Node processes (bench/wasm-cold.mjs). */
-function wasmColdTimes(bytes, settings) {
+/**
+ * One fresh Node process on the WASM module in wasmDir (null: public/wasm), bench/wasm-cold.mjs:
+ * its first solve (cold) and, after it, re-solves of the same scene preprocessed again (warm).
+ */
+function wasmProcessTimes(dir, wasmDir) {
+  const env = wasmDir ? { ...process.env, DUET_WASM_DIR: wasmDir } : process.env;
+  const args = ['scene.bin', 'settings.txt'].map((f) => path.join(dir, f));
+  const script = path.join(repoRoot, 'bench/wasm-cold.mjs');
+  const out = execFileSync(process.execPath, [script, ...args, '1'], { encoding: 'utf8', env });
+  return JSON.parse(out.trim().split('\n').at(-1));
+}
+
+/**
+ * Per stage, for each build (after: this tree's; before: --baseline=DIR, a copy of another
+ * build's public/wasm in DIR/wasm and its duet-native in DIR/duet-native), runs alternated so
+ * that both see the same load: COLD_RUNS rounds of [native cold, WASM fresh process] per build.
+ */
+async function stageTimes(bytes, settings, builds) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-wasm-cold-'));
+  const text = settingsText(settings);
   try {
     fs.writeFileSync(path.join(dir, 'scene.bin'), bytes);
-    fs.writeFileSync(path.join(dir, 'settings.txt'), settingsText(settings));
-    const runs = [];
+    fs.writeFileSync(path.join(dir, 'settings.txt'), text);
+    const runs = builds.map(() => ({ native: [], wasm: [], nativeWarm: null }));
     for (let i = 0; i < COLD_RUNS; i++) {
-      const out = execFileSync(
-        process.execPath,
-        [
-          path.join(repoRoot, 'bench/wasm-cold.mjs'),
-          path.join(dir, 'scene.bin'),
-          path.join(dir, 'settings.txt'),
-          String(settings.threads),
-        ],
-        { encoding: 'utf8' },
-      );
-      runs.push(JSON.parse(out.trim().split('\n').at(-1)));
+      for (const [b, build] of builds.entries()) {
+        const engine = build.native;
+        runs[b].native.push((await runNativeEngine(bytes, text, { quiet: true, engine })).report.timing);
+        runs[b].wasm.push(wasmProcessTimes(dir, build.wasm));
+      }
     }
-    return fastest(runs);
+    for (const [b, build] of builds.entries()) {
+      const engine = build.native;
+      runs[b].nativeWarm = (await runNativeEngine(bytes, text, { quiet: true, repeat: 4, engine })).report.timing;
+    }
+    return runs.map((r) => {
+      const nativeCold = fastest(r.native);
+      const wasmCold = fastest(r.wasm);
+      const wasmWarm = fastest(r.wasm.map((w) => w.warm));
+      // native preprocessing runs once per process: its warm figure is its cold one
+      const nativeWarm = { ...r.nativeWarm, preprocessMs: nativeCold.preprocessMs };
+      return { nativeCold, wasmCold, nativeWarm, wasmWarm };
+    });
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
   }
 }
 
-/** Section 1b: each stage cold (fresh processes) and warm, WASM against native. */
-async function stagesTable(module) {
-  say('\n## 1b. Per stage, WASM / native, MR (10,5), one thread: cold = a fresh process, warm = a re-solve\n');
-  say('Each cold figure is the fastest of three fresh processes; ratio = WASM / native.\n');
-  say('| Take | Stage | native cold | WASM cold | ratio cold | native warm | WASM warm | ratio warm |');
-  say('|---|---|---|---|---|---|---|---|');
-  {
-    // warm-up of this process (its warm figures): the first take's solves pay the JIT's tiers
-    const [A, B] = cmuTakes()[0];
-    const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
-    wasmTimes(module, bytes, { ...MR, scale: [1.1, 0.9], threads: 1 });
+/** Section 1b: each stage cold (fresh processes) and warm, WASM against native, per build. */
+async function stagesTable() {
+  const baseline = process.argv.find((a) => a.startsWith('--baseline='))?.slice('--baseline='.length);
+  const builds = [{ name: 'after', wasm: null, native: NATIVE_ENGINE }];
+  if (baseline) {
+    const dir = path.resolve(baseline);
+    builds.unshift({ name: 'before', wasm: path.join(dir, 'wasm'), native: path.join(dir, 'duet-native') });
   }
+  say('\n## 1b. Per stage, WASM / native, MR (10,5), one thread: cold = a fresh process, warm = a re-solve\n');
+  say(
+    'Each cold figure is the fastest of three fresh processes; warm = in the same WASM process, the scene ' +
+      'preprocessed again and re-solved (fastest of three), native `--repeat 4`; ratio = WASM / native.' +
+      (baseline ? ` Builds: before = ${baseline}, after = this tree, runs alternated.\n` : '\n'),
+  );
+  const head = ['Take', 'Stage', 'native cold', 'WASM cold', 'ratio cold', 'native warm', 'WASM warm', 'ratio warm'];
+  const load = () => os.loadavg()[0].toFixed(1);
+  const loadAtStart = load();
+  say(tableHeader(baseline ? [head[0], 'Build', ...head.slice(1)] : head));
   for (const [A, B] of cmuTakes()) {
     const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
     const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
-    const st = { ...MR, scale: [1.1, 0.9], threads: 1 };
-    const n = await nativeTimes(bytes, st);
-    const wc = wasmColdTimes(bytes, st);
-    const w = wasmTimes(module, bytes, st);
-    const ww = { ...w.warm, preprocessMs: w.preprocessMs }; // a warm run does not preprocess again
-    const nw = { ...n.warm, preprocessMs: n.cold.preprocessMs };
+    const times = await stageTimes(bytes, { ...MR, scale: [1.1, 0.9], threads: 1 }, builds);
     for (const [stage, key] of STAGES) {
-      const r = (a, b) => (a[key] / b[key]).toFixed(2);
-      const cold = [f1(n.cold[key]), f1(wc[key]), r(wc, n.cold)];
-      say(tableRow([take, stage, ...cold, f1(nw[key]), f1(ww[key]), r(ww, nw)]));
+      for (const [b, { nativeCold, wasmCold, nativeWarm, wasmWarm }] of times.entries()) {
+        const r = (a, n) => (a[key] / n[key]).toFixed(2);
+        const cold = [f1(nativeCold[key]), f1(wasmCold[key]), r(wasmCold, nativeCold)];
+        const warm = [f1(nativeWarm[key]), f1(wasmWarm[key]), r(wasmWarm, nativeWarm)];
+        say(tableRow([take, ...(baseline ? [builds[b].name] : []), stage, ...cold, ...warm]));
+      }
     }
   }
-  say(
-    '\nWarm preprocessing: WASM in a process that has preprocessed scenes before; ' +
-      "native its fresh process's (native code pays no compilation).",
-  );
+  say(`\nLoad average (1 min): ${loadAtStart} at the start, ${load()} at the end.`);
 }
 
 const STAGES_ONLY = process.argv.includes('--stages'); // only section 1b
@@ -138,7 +162,7 @@ try {
       `${os.availableParallelism()} cores, Node ${process.version}. Times in ms, each the fastest of three: ` +
       'cold = first solve of a freshly preprocessed scene, warm = a re-solve with the factorisations reused.\n',
   );
-  if (STAGES_ONLY) await stagesTable(module);
+  if (STAGES_ONLY) await stagesTable();
   else await allSections();
 } finally {
   disposeDuetModule(module);
@@ -169,7 +193,7 @@ async function allSections() {
     say(tableRow([take, input.frames, ...pair('cold'), ...pair('warm')]));
   }
 
-  await stagesTable(module);
+  await stagesTable();
 
   say('\n## 2. Lv1 speed-up from 1 to 2 threads (20 s ping-pong of the longest take, warm)\n');
   const long20 = pingPongInput(longest, 600);

@@ -115,11 +115,9 @@ function segmentScales(values, characters) {
   return out;
 }
 
-export function runNativeEngine(sceneBytes, settings, { quiet = false, repeat = 1 } = {}) {
-  if (!fs.existsSync(NATIVE_ENGINE))
-    throw new Error(
-      `the native engine is not built (${path.relative(process.cwd(), NATIVE_ENGINE)}): run npm run build`,
-    );
+export function runNativeEngine(sceneBytes, settings, { quiet = false, repeat = 1, engine = NATIVE_ENGINE } = {}) {
+  if (!fs.existsSync(engine))
+    throw new Error(`the native engine is not built (${path.relative(process.cwd(), engine)}): run npm run build`);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-'));
   const sceneFile = path.join(dir, 'scene.bin'),
     settingsFile = path.join(dir, 'settings.txt'),
@@ -127,7 +125,7 @@ export function runNativeEngine(sceneBytes, settings, { quiet = false, repeat = 
   fs.writeFileSync(sceneFile, sceneBytes);
   fs.writeFileSync(settingsFile, settings);
   return new Promise((resolve, reject) => {
-    const child = spawn(NATIVE_ENGINE, ['solve', sceneFile, settingsFile, outFile, '--repeat', String(repeat)], {
+    const child = spawn(engine, ['solve', sceneFile, settingsFile, outFile, '--repeat', String(repeat)], {
       stdio: ['ignore', 'pipe', 'pipe'],
     });
     let stdout = '',
