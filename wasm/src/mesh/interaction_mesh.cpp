@@ -16,10 +16,48 @@ namespace duet {
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
-using Tds = CGAL::Triangulation_data_structure_3<Vb>;
-using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
+
+// The sign of CGAL's orientationC2 of p, q, r projected on the axes u, v: (q-p)_u (r-p)_v -
+// (q-p)_v (r-p)_u. When a factor of each product is zero (a difference of doubles rounds to zero
+// only when it is zero) the determinant is exactly zero, and that is answered here: the floor's
+// points share one height, so the projections of their facets are such zeros. CGAL's interval
+// filter cannot certify them in WASM (it widens every result by an ulp, a zero too, as WASM has no
+// rounding modes), and each then costs an emulated C++ exception and exact multiprecision.
+CGAL::Orientation projectedOrientation(const Point& p, const Point& q, const Point& r, int u, int v) {
+  const double a = q[u] - p[u], b = q[v] - p[v], c = r[u] - p[u], d = r[v] - p[v];
+  if ((a == 0 || d == 0) && (b == 0 || c == 0)) return CGAL::COLLINEAR;
+  using P2 = K::Point_2;
+  return K().orientation_2_object()(P2(p[u], p[v]), P2(q[u], q[v]), P2(r[u], r[v]));
+}
+
+// EPICK with its coplanar orientation (CGAL's coplanar_orientationC3, the same exact signs, through
+// the first projection in which p, q, r are not collinear) answering exact zeros without the filter.
+struct MeshTraits : K {
+  struct Coplanar_orientation_3 {
+    using result_type = CGAL::Orientation;
+    static constexpr int kAxes[3][2] = {{0, 1}, {1, 2}, {0, 2}};  // xy, yz, xz, CGAL's order
+    CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r) const {
+      CGAL::Orientation o = CGAL::COLLINEAR;
+      for (const auto& [u, v] : kAxes)
+        if ((o = projectedOrientation(p, q, r, u, v)) != CGAL::COLLINEAR) break;
+      return o;
+    }
+    // s (coplanar with p, q, r) on r's side of the line pq: POSITIVE, the other side: NEGATIVE
+    CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
+      for (const auto& [u, v] : kAxes) {
+        const CGAL::Orientation o = projectedOrientation(p, q, r, u, v);
+        if (o != CGAL::COLLINEAR || (u == 0 && v == 2)) return o * projectedOrientation(p, q, s, u, v);
+      }
+      return CGAL::COLLINEAR;
+    }
+  };
+  Coplanar_orientation_3 coplanar_orientation_3_object() const { return {}; }
+};
+
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, MeshTraits>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<MeshTraits, Tds>;
 
 struct Prepared {
   std::vector<int> rep;   // rep[i] = representative (lowest index) of point i's duplicate group
@@ -60,15 +98,51 @@ Prepared prepare(const double* xyz, int n) {
   return out;
 }
 
+using IndexedPoint = std::pair<Point, int>;
+
+// Moves to the front four points spanning a large tetrahedron (the first point, the farthest from
+// it, the farthest from their line, the farthest from their plane), when the points span 3D.
+// Started from these the triangulation is 3D at once: neighbouring skeleton joints are often
+// (nearly) collinear, and a start from them spends its time in the 2D phase's coplanar
+// predicates, whose interval filter fails on such points and falls back to exact arithmetic
+// (in WASM through an emulated C++ exception each time, CGAL's way of leaving the filter).
+void bigTetrahedronFirst(std::vector<IndexedPoint>& pts) {
+  if (pts.size() < 5) return;
+  using Vec = K::Vector_3;
+  const Point& a = pts[0].first;
+  auto farthest = [&](auto&& measure) {
+    size_t best = 0;
+    double bestValue = 0;
+    for (size_t i = 1; i < pts.size(); ++i) {
+      const double v = measure(pts[i].first - a);
+      if (v > bestValue) best = i, bestValue = v;
+    }
+    return best;
+  };
+  const size_t b = farthest([](const Vec& v) { return v.squared_length(); });
+  const Vec ab = pts[b].first - a;
+  const size_t c = farthest([&](const Vec& v) { return CGAL::cross_product(ab, v).squared_length(); });
+  const Vec normal = CGAL::cross_product(ab, pts[c].first - a);
+  const size_t d = farthest([&](const Vec& v) { return std::abs(normal * v); });
+  if (b == 0 || c == 0 || d == 0) return;  // coplanar (or fewer distinct directions): keep the order
+  std::vector<IndexedPoint> ordered{pts[0], pts[b], pts[c], pts[d]};
+  ordered.reserve(pts.size());
+  for (size_t i = 1; i < pts.size(); ++i)
+    if (i != b && i != c && i != d) ordered.push_back(pts[i]);
+  pts.swap(ordered);
+}
+
 void triangulate(const double* xyz, const Prepared& pr, Delaunay& dt) {
-  std::vector<std::pair<Point, int>> pts;
+  std::vector<IndexedPoint> pts;
   pts.reserve(pr.reps.size());
   for (int i : pr.reps) pts.emplace_back(Point(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]), i);
-  // A deterministic spatial order (no random shuffle), then incremental insertion with the
-  // previous vertex as the location hint. For the Delaunay triangulation the result does not
-  // depend on this order; it only makes the insertion fast.
-  using Traits = CGAL::Spatial_sort_traits_adapter_3<K, CGAL::First_of_pair_property_map<std::pair<Point, int>>>;
+  // A deterministic spatial order (no random shuffle) after a large first tetrahedron, then
+  // incremental insertion with the previous vertex as the location hint. For the Delaunay
+  // triangulation the result does not depend on this order (CGAL's symbolic perturbation
+  // settles degenerate cases by the points, not the order); it only makes the insertion fast.
+  using Traits = CGAL::Spatial_sort_traits_adapter_3<K, CGAL::First_of_pair_property_map<IndexedPoint>>;
   CGAL::hilbert_sort(pts.begin(), pts.end(), Traits());
+  bigTetrahedronFirst(pts);
   Delaunay::Vertex_handle hint;
   for (const auto& [p, idx] : pts) {
     Delaunay::Vertex_handle v = (hint == Delaunay::Vertex_handle()) ? dt.insert(p) : dt.insert(p, hint);
