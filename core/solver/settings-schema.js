@@ -147,6 +147,19 @@ export const SETTINGS = [
       '(0: off, the default: it costs 3-8x)',
   },
   {
+    key: 'separationIterations',
+    type: 'int',
+    default: 0,
+    min: 0,
+    max: 100,
+    unit: 'iterations',
+    cpp: 'separationIterations',
+    help:
+      'MR: iterations on the frames whose capsules of different characters still overlap deeper than the ' +
+      'collision term allows, at the separation weight (0: off; solves onto rigs of other proportions: 10)',
+    cli: { name: 'separation' },
+  },
+  {
     key: 'morphFraction',
     type: 'number',
     default: 0,

@@ -277,8 +277,9 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
   }
   o << "]},\"timing\":{\"preprocessMs\":" << pre.milliseconds << ",\"keyframesMs\":" << r.keyframesMs
     << ",\"lv0Chunks\":" << r.lv0Chunks << ",\"lv0Ms\":" << r.lv0Ms << ",\"lv1Ms\":" << r.lv1Ms
-    << ",\"spMs\":" << r.spMs << ",\"polishMs\":" << r.polishMs << ",\"totalMs\":" << r.totalMs
-    << "},\"polish\":{\"windowsAboveBar\":" << r.windowsAbovePolishBar << ",\"windowsPolished\":" << r.windowsPolished
+    << ",\"spMs\":" << r.spMs << ",\"polishMs\":" << r.polishMs << ",\"separationMs\":" << r.separationMs
+    << ",\"totalMs\":" << r.totalMs << "},\"polish\":{\"windowsAboveBar\":" << r.windowsAbovePolishBar
+    << ",\"windowsPolished\":" << r.windowsPolished << "},\"separation\":{\"runs\":" << r.separationRuns
     << "},\"plants\":[";
   bool first = true;
   for (size_t v = 0; v < pre.plants.size(); v++)

@@ -12,6 +12,7 @@
 
 #include "solver/lv0_chunks.h"
 #include "solver/polish.h"
+#include "solver/separation.h"
 #include "solver/spacetime_problem.h"
 
 namespace duet {
@@ -334,6 +335,8 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
   res.lv1Ms = lv1Started ? msSince(tLv1) : 0;
   // the Gauss-Newton polish of windows still above the bone error bar (polish.h)
   if (!res.cancelled && !polishWindows(ctx, targets, res, progress, cancel, control)) res.cancelled = true;
+  // the frames still overlapping, at the separation weight (separation.h)
+  if (!res.cancelled && !separateOverlaps(ctx, res, progress, cancel, control)) res.cancelled = true;
 }
 
 }  // namespace duet

@@ -39,6 +39,9 @@ struct RetargetResult {
   // MR's polish (polish.h): windows above the bone error bar, those re-solved, and its time
   int windowsAbovePolishBar = 0, windowsPolished = 0;
   double polishMs = 0;
+  // MR's separation pass (separation.h): runs of frames re-solved, and its time
+  int separationRuns = 0;
+  double separationMs = 0;
   int threads = 1;
   bool cancelled = false;
 };

@@ -114,6 +114,7 @@ struct Weights {
   double velocity = settings_defaults::weights_velocity;
   double bone = settings_defaults::weights_bone;
   double collision = settings_defaults::weights_collision;
+  double separation = settings_defaults::weights_separation;
   double balance = settings_defaults::weights_balance;
   double position = settings_defaults::weights_position;
   double edit = settings_defaults::weights_edit;
@@ -142,6 +143,7 @@ struct Settings {
   int lv0MaxIterations = settings_defaults::lv0MaxIterations;
   double boneWeightAboveBar = settings_defaults::boneWeightAboveBar;
   int polishIterations = settings_defaults::polishIterations;
+  int separationIterations = settings_defaults::separationIterations;
   double morphFraction = settings_defaults::morphFraction;
   KeyframeMethod keyframeMethod = settings_defaults::keyframeMethod;
   int keyframeCount = settings_defaults::keyframeCount;
@@ -151,6 +153,9 @@ struct Settings {
   bool collisions = settings_defaults::collisions;
   bool balance = settings_defaults::balance;
   bool groundPoints = true;  // not a setting: the tests switch the ground rows off
+  // not a setting: MR's separation pass (separation.h) weighs capsule pairs of different characters by
+  // Weights::separation
+  bool separating = false;
   bool rotationInvariant = settings_defaults::rotationInvariant;
   bool cleanFootSkate = settings_defaults::cleanFootSkate;
   bool traceEnergy = settings_defaults::traceEnergy;

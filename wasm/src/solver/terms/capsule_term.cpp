@@ -90,10 +90,11 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       if (dist < allowed) step.activeCollisions++;
       Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
       const Eigen::Vector3d r = sep * n;
-      step.eq.add(s, kk, 4, w_, r.data());
+      const double w = P.character == Q.character ? w_ : between_;
+      step.eq.add(s, kk, 4, w, r.data());
       const int64_t key = (int64_t(found->moves) * s.blocks() + b) * int64_t(pre.capsulePairs.size()) + int64_t(pi);
-      step.extra->push_back({std::vector<Coef>(kk, kk + 4), w_, 7, key});
-      step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w_, n});
+      step.extra->push_back({std::vector<Coef>(kk, kk + 4), w, 7, key});
+      step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w, n});
     }
   }
 }
@@ -110,7 +111,7 @@ double CapsuleTerm::energy(const ProblemState& s) const {
       const Eigen::Vector3d pb = s.at(t, Q.a) + q.v * (s.at(t, Q.b) - s.at(t, Q.a));
       const double dist = (pa - pb).norm();
       if (dist < 1e-9 || dist >= q.allowed) continue;
-      e += w_ * (q.allowed - dist) * (q.allowed - dist);
+      e += (P.character == Q.character ? w_ : between_) * (q.allowed - dist) * (q.allowed - dist);
     }
   }
   return e;
