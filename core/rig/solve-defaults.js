@@ -28,7 +28,7 @@ import { SETTINGS } from '../solver/settings-schema.js';
 
 export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });
 // the solver settings (not weights) a rig solve starts from, as the weights: a value the user set wins
-export const RIG_ITERATIONS = Object.freeze({ lv1: 10, separationIterations: 10 });
+export const RIG_ITERATIONS = Object.freeze({ lv1: 10, separationIterations: 30 });
 
 const EPS = 1e-6;
 

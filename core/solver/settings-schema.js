@@ -156,7 +156,7 @@ export const SETTINGS = [
     cpp: 'separationIterations',
     help:
       'MR: iterations on the frames whose capsules of different characters still overlap deeper than the ' +
-      'collision term allows, at the separation weight (0: off; solves onto rigs of other proportions: 10)',
+      'collision term allows, at the separation weight (0: off; solves onto rigs of other proportions: 30)',
     cli: { name: 'separation' },
   },
   {

@@ -44,7 +44,7 @@ export const WEIGHT_SETTINGS = [
   weight('bone', 4, 'Bone length', 'bone lengths (paper: 4)', 'holds the bones at their scaled lengths'),
   weight('collision', 5, 'Collision', 'capsule interpenetration (paper: 5)', "pushes the bodies' capsules apart"),
   // the collision weight of MR's separation pass (solver/separation.h), on the frames still overlapping
-  weight('separation', 100, 'Separation', 'collision weight of the separation pass (separationIterations)', false),
+  weight('separation', 1000, 'Separation', 'collision weight of the separation pass (separationIterations)', false),
   // 5 (paper) -> 20, only with Balance on: the lean carry at 1.1 x supported on 92.5 -> 100 % of frames (bench:props)
   weight(
     'balance',

@@ -11,7 +11,17 @@ namespace {
 // many times per pair and problem (each move is a new term: a Woodbury column or a refactorisation)
 constexpr double kMoveSlack = 0.005;
 constexpr int kMaxMoves = 8;
+// the separation pass (separation.h) is after the last millimetres: its pairs' points follow closer
+constexpr double kSeparatingMoveSlack = 0.0005;
+constexpr int kSeparatingMaxMoves = 32;
 }  // namespace
+
+CapsuleTerm::CapsuleTerm(const Settings& st)
+    : WeightedTerm(st.weights.collision),
+      between_(st.separating ? st.weights.separation : st.weights.collision),
+      moveSlack_(st.separating ? kSeparatingMoveSlack : kMoveSlack),
+      maxMoves_(st.separating ? kSeparatingMaxMoves : kMaxMoves),
+      on_(st.collisions) {}
 
 // s: the capsules' radius sum less the capture's own overlap of the pair at this frame
 double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double referenceDistance) {
@@ -72,9 +82,9 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       if (!wasActive && cl.distance >= allowed) continue;
       if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed, 0});
       found->allowed = allowed;
-      if (wasActive && cl.distance < allowed && found->moves < kMaxMoves) {
+      if (wasActive && cl.distance < allowed && found->moves < maxMoves_) {
         const Eigen::Vector3d held = a + found->u * (bb - a) - (c + found->v * (d - c));
-        if (held.norm() - cl.distance > kMoveSlack) {
+        if (held.norm() - cl.distance > moveSlack_) {
           found->u = cl.u;
           found->v = cl.v;
           found->moves++;

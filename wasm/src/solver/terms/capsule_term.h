@@ -32,10 +32,7 @@ double allowedPairDistance(const ProblemState& s, double mu, int i, int j, int f
 
 class CapsuleTerm : public WeightedTerm {
  public:
-  explicit CapsuleTerm(const Settings& st)
-      : WeightedTerm(st.weights.collision),
-        between_(st.separating ? st.weights.separation : st.weights.collision),
-        on_(st.collisions) {}
+  explicit CapsuleTerm(const Settings& st);
   // its rows come and go with the active set (Extra, not the constant part): no share in the key
   void appendKey(const ProblemState&, std::string&) const override {}
   void localStep(const ProblemState& s, LocalStep& step) override;
@@ -48,7 +45,9 @@ class CapsuleTerm : public WeightedTerm {
     double allowed;  // s of the last local step
     int moves;       // times its closest points moved (part of its term's key)
   };
-  double between_;  // the weight of pairs of different characters
+  double between_;    // the weight of pairs of different characters
+  double moveSlack_;  // metres: an active pair's points move when others are this much closer
+  int maxMoves_;      // at most so many times per pair and problem
   bool on_;
   std::vector<std::vector<Active>> active_;  // per block
   std::vector<Eigen::Array3d> boxLo_, boxHi_;
