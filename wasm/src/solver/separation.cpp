@@ -18,6 +18,8 @@ namespace {
 constexpr double kExcessM = 0.0005;
 // frames either side of an overlapping one that the run frees too
 constexpr int kMarginFrames = 4;
+// rounds at most (each over the runs still overlapping)
+constexpr int kRounds = 3;
 }  // namespace
 
 std::vector<double> separationExcess(const SolveContext& ctx, const double* positions) {
@@ -38,37 +40,38 @@ std::vector<double> separationExcess(const SolveContext& ctx, const double* posi
   return excess;
 }
 
-bool separateOverlaps(const SolveContext& ctx, RetargetResult& res, const ProgressFn& progress, const CancelFn& cancel,
-                      RunControl* control) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const SceneInput& scene = *ctx.scene;
-  const Settings& st = *ctx.settings;
-  if (st.separationIterations <= 0 || !st.collisions || scene.frames < 2) return true;
-  const size_t frameSize = size_t(scene.vertices) * 3;
-  const std::vector<double> excess = separationExcess(ctx, res.positions.data());
-  // runs of frames above the bar, widened; runs that touch (their context frames) merge
+std::vector<std::pair<int, int>> separationRuns(const std::vector<double>& excess) {
+  const int F = int(excess.size());
   std::vector<std::pair<int, int>> runs;
-  for (int f = 0; f < scene.frames; f++) {
+  for (int f = 0; f < F; f++) {
     if (excess[f] <= kExcessM) continue;
-    const int a = std::max(0, f - kMarginFrames), b = std::min(scene.frames - 1, f + kMarginFrames);
-    if (!runs.empty() && a <= runs.back().second + 3)
+    const int a = std::max(0, f - kMarginFrames), b = std::min(F - 1, f + kMarginFrames);
+    // runs closer than their context frames merge: no run writes a frame another reads
+    if (!runs.empty() && a <= runs.back().second + 4)
       runs.back().second = b;
     else
       runs.emplace_back(a, b);
   }
-  if (runs.empty()) return true;
-  Settings sep = st;
-  sep.separating = true;
-  SolveContext sctx = ctx;
-  sctx.settings = &sep;
+  return runs;
+}
+
+namespace {
+// One round: every run of the current overlaps solved (in parallel), each kept where it lowers
+// the run's deepest excess. Returns the runs kept, -1 when cancelled.
+int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetResult& res, const ProgressFn& progress,
+                    const CancelFn& cancel, RunControl* control) {
+  const SceneInput& scene = *ctx.scene;
+  const size_t frameSize = size_t(scene.vertices) * 3;
+  const std::vector<std::pair<int, int>> runs = separationRuns(separationExcess(ctx, res.positions.data()));
+  const int R = int(runs.size());
+  if (!R) return 0;
   std::mutex mutex;
   std::exception_ptr failure;
   std::atomic<bool> stop{false};
   std::atomic<int> next{0};
-  int done = 0;
-  const int R = int(runs.size());
+  int done = 0, kept = 0;
   auto deepest = [&](const double* p, int f0, int f1) {
-    const std::vector<double> e = separationExcess(ctx, p);  // whole take: cheap next to a solve
+    const std::vector<double> e = separationExcess(ctx, p);  // the whole take: cheap next to a solve
     return *std::max_element(e.begin() + f0, e.begin() + f1 + 1);
   };
   auto solveRun = [&](int r) {
@@ -77,29 +80,22 @@ bool separateOverlaps(const SolveContext& ctx, RetargetResult& res, const Progre
     for (int f = std::max(0, f0 - 2); f < f0; f++) nodes.push_back({f, false});
     for (int f = f0; f <= f1; f++) nodes.push_back({f, true});
     for (int f = f1 + 1; f <= std::min(scene.frames - 1, f1 + 2); f++) nodes.push_back({f, false});
-    // runs are at least three frames apart: none writes a frame another reads
+    // the problem reads only its own frames and context, which no other run writes
     SpacetimeProblem p(sctx, nodes, res.positions.data());
     CancelFn c2 = [&]() { return stop.load() || (cancel && cancel()); };
-    p.solve(st.separationIterations, 0, nullptr, c2);
+    p.solve(sctx.settings->separationIterations, 0, nullptr, c2);
     if (p.cancelled()) return false;
-    const int first = std::min(f0, 2);  // nodes before the run's first frame
-    std::vector<double> mine;
-    {
-      std::lock_guard<std::mutex> lock(mutex);  // other runs write their frames under the lock
-      mine = res.positions;
-    }
+    const int first = std::min(f0, 2);        // nodes before the run's first frame
+    std::lock_guard<std::mutex> lock(mutex);  // other runs write their frames under the lock
+    std::vector<double> mine(res.positions);
     for (int f = f0; f <= f1; f++)
       std::copy_n(p.state().pos(f - f0 + first, 0), frameSize, mine.begin() + size_t(f) * frameSize);
-    const double after = deepest(mine.data(), f0, f1);
-    std::lock_guard<std::mutex> lock(mutex);
     done++;
-    if (after < deepest(res.positions.data(), f0, f1)) {
-      std::copy(mine.begin() + size_t(f0) * frameSize, mine.begin() + size_t(f1 + 1) * frameSize,
-                res.positions.begin() + size_t(f0) * frameSize);
-      if (control && control->live)
-        std::copy(mine.begin() + size_t(f0) * frameSize, mine.begin() + size_t(f1 + 1) * frameSize,
-                  control->live + size_t(f0) * frameSize);
-      res.separationRuns++;
+    if (deepest(mine.data(), f0, f1) < deepest(res.positions.data(), f0, f1)) {
+      const auto from = mine.begin() + size_t(f0) * frameSize, to = mine.begin() + size_t(f1 + 1) * frameSize;
+      std::copy(from, to, res.positions.begin() + size_t(f0) * frameSize);
+      if (control && control->live) std::copy(from, to, control->live + size_t(f0) * frameSize);
+      kept++;
     }
     if (progress) progress({"separation", done, R, f0, f1});
     return true;
@@ -121,8 +117,28 @@ bool separateOverlaps(const SolveContext& ctx, RetargetResult& res, const Progre
   worker();
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
+  return stop ? -1 : kept;
+}
+}  // namespace
+
+bool separateOverlaps(const SolveContext& ctx, RetargetResult& res, const ProgressFn& progress, const CancelFn& cancel,
+                      RunControl* control) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Settings& st = *ctx.settings;
+  if (st.separationIterations <= 0 || !st.collisions || ctx.scene->frames < 2) return true;
+  Settings sep = st;
+  sep.separating = true;
+  SolveContext sctx = ctx;
+  sctx.settings = &sep;
+  // a round starts from the last one's result: pairs it separated may have pushed others in
+  for (int round = 0; round < kRounds; round++) {
+    const int kept = separationRound(sctx, ctx, res, progress, cancel, control);
+    if (kept < 0) return false;
+    if (kept == 0) break;
+    res.separationRuns += kept;
+  }
   res.separationMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return !stop;
+  return true;
 }
 
 }  // namespace duet

@@ -18,7 +18,8 @@
 // context (the acceleration term reads them), every term as in Lv1, the collision weight
 // Weights::separation, Settings::separationIterations local-global iterations (capsules join on
 // the first: the run starts from the solved motion). A run keeps its result only where it lowers
-// the run's deepest excess. Off (the engine's default) with separationIterations 0; the rig
+// the run's deepest excess; up to kRounds rounds, each over the runs still overlapping after the
+// last. Off (the engine's default) with separationIterations 0; the rig
 // solves' defaults (core/rig/solve-defaults.js) switch it on.
 #pragma once
 
@@ -30,8 +31,11 @@ namespace duet {
 // characters in positions (metres, 0: none).
 std::vector<double> separationExcess(const SolveContext& ctx, const double* positions);
 
+// The runs of frames [f0, f1] a round solves: frames above kExcessM widened by kMarginFrames.
+std::vector<std::pair<int, int>> separationRuns(const std::vector<double>& excess);
+
 // Re-solves res.positions (and control->live) where the excess stays; fills res.separationRuns
-// and separationMs. Returns false when cancelled.
+// (runs kept, over the rounds) and separationMs. Returns false when cancelled.
 bool separateOverlaps(const SolveContext& ctx, RetargetResult& res, const ProgressFn& progress, const CancelFn& cancel,
                       RunControl* control);
 
