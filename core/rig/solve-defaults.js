@@ -24,6 +24,15 @@
 //   vertices (18_05, 22_07); collision 25: 7.8 / 7.4 / 21.3 mm, Rigify 13.3 %, 30.6 mm (18_05);
 //   collision 5: 9.9 / 8.6 / 50.3 mm (before those, at lv1 5: 51.2 / 15.6 / 80.7),
 //   solve mapped bones within 3.9 %, rig vs solve within 6.6 mm on all five takes.
+// Tuned on CMU 18_05, 22_12 and 22_17 (18_01, 22_07 held out), branch overlap:
+// separationIterations 30 (engine default 0: off) at w.separation 1000: MR's separation pass
+//   (wasm/src/solver/separation.h) re-solves only the frames still overlapping after Lv1, with the
+//   pairs of different characters at 1000, so the rest of the take keeps collision 5. Overlap
+//   18_05 / 22_12 / 22_17 10.0 / 8.6 / 50.2 -> 2.7 / 0.5 / 0.5 mm (the capture's own 3.6 / 0 / 0);
+//   10 iterations at 100: 2.9 / 4.4 / 4.8 with every pair raised, which pressed Rigify's Spine1 to
+//   35 % off in the solve (its own capsules: only pairs of different characters are raised now);
+//   those pairs raised at 100: 8.2 / 1.7 / 4.8; 1000 and 30: 2.6 / 0.6 / 3.1 until the pass's
+//   closest points followed within 0.5 mm (Lv1's 5 mm slack left 2-3 mm on 22_17's fingers).
 import { SETTINGS } from '../solver/settings-schema.js';
 
 export const RIG_WEIGHTS = Object.freeze({ contact: 3000, acceleration: 0.2 });

@@ -92,6 +92,16 @@ ContactTerm::BoneAdjacency ContactTerm::adjacencyOf(const ProblemState& s) {
   return adj;
 }
 
+bool ContactTerm::radiiDiffer(const SceneInput& scene) {
+  return std::any_of(scene.bones.begin(), scene.bones.end(),
+                     [](const Bone& b) { return b.captureRadius >= 0 && b.captureRadius != b.radius; });
+}
+
+const ContactTerm::BoneAdjacency& ContactTerm::adjacency(const ProblemState& s) const {
+  if (adjacency_.vertexBones.empty()) adjacency_ = adjacencyOf(s);
+  return adjacency_;
+}
+
 double ContactTerm::capsuleGap(const ProblemState& s, const BoneAdjacency& adj, const Preprocessed::Contact& c, int f,
                                double mu) {
   if (c.a >= int(adj.vertexBones.size()) || c.b >= int(adj.vertexBones.size())) return 0;
@@ -108,14 +118,13 @@ double ContactTerm::capsuleGap(const ProblemState& s, const BoneAdjacency& adj, 
 }
 
 void ContactTerm::prepareGaps(const ProblemState& s, double mu) {
-  if (!collisions_ || mu == gapMu_) return;
-  if (adjacency_.vertexBones.empty()) adjacency_ = adjacencyOf(s);
+  if (!gapsOn(s) || mu == gapMu_) return;
+  const BoneAdjacency& adj = adjacency(s);
   gap_.resize(s.blocks());
   for (int b = 0; b < s.blocks(); b++) {
     const int f = s.frameOf(s.blockNode[b]);
     gap_[b].clear();
-    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f])
-      gap_[b].push_back(capsuleGap(s, adjacency_, c, f, mu));
+    for (const Preprocessed::Contact& c : s.ctx.pre->contacts[f]) gap_[b].push_back(capsuleGap(s, adj, c, f, mu));
   }
   gapMu_ = mu;
 }
@@ -123,6 +132,7 @@ void ContactTerm::prepareGaps(const ProblemState& s, double mu) {
 void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
   const Targets& tg = *s.ctx.targets;
   prepareGaps(s, step.mu);
+  const bool gaps = gapsOn(s);
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[s.frameOf(t)];
@@ -133,7 +143,7 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
       const double len = dir.norm();
       if (len < 1e-9) continue;  // no direction to hold the distance along
       const double scaled = c.distance * step.morphed(contactScale(tg, c));
-      const double target = collisions_ ? scaled + gap_[b][k] : scaled;
+      const double target = gaps ? scaled + gap_[b][k] : scaled;
       const Eigen::Vector3d r = dir * (target / len);
       step.eq.scatter(s, t, c.a, w, r.data());
       step.eq.scatter(s, t, c.b, -w, r.data());
@@ -144,8 +154,7 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
 
 double ContactTerm::energy(const ProblemState& s) const {
   // the gaps of the last local step at the full morph, else (before one) computed here
-  const bool cached = gapMu_ == 1.0 && int(gap_.size()) == s.blocks();
-  const BoneAdjacency adj = collisions_ && !cached ? adjacencyOf(s) : BoneAdjacency{};
+  const bool gaps = gapsOn(s), cached = gapMu_ == 1.0 && int(gap_.size()) == s.blocks();
   double e = 0;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
@@ -153,7 +162,7 @@ double ContactTerm::energy(const ProblemState& s) const {
     const std::vector<Preprocessed::Contact>& contacts = s.ctx.pre->contacts[f];
     for (size_t k = 0; k < contacts.size(); k++) {
       const Preprocessed::Contact& c = contacts[k];
-      const double gap = !collisions_ ? 0.0 : cached ? gap_[b][k] : capsuleGap(s, adj, c, f, 1.0);
+      const double gap = !gaps ? 0.0 : cached ? gap_[b][k] : capsuleGap(s, adjacency(s), c, f, 1.0);
       const double target = c.distance * contactScale(*s.ctx.targets, c) + gap;
       const double r = distanceResidual(s.at(t, c.a), s.at(t, c.b), target);
       e += w_ * c.weight * r * r;

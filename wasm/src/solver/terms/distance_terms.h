@@ -12,7 +12,8 @@
 //     (capsule_term.h: s the rigs' radii less the capture's own overlap, d the pair's reference
 //     segment distance, scaled): where the rigs' skins are fatter than the capture's capsules
 //     the contacts give way by what the capsules need, rather than fight the capsule term (a
-//     hand clasp's contacts hold the hands' segments at the capture's distance)
+//     hand clasp's contacts hold the hands' segments at the capture's distance; g is 0, and not computed,
+//     where every capsule is the capture's own: a scaled copy)
 // Local step: the current direction n of d = x_a - x_b gives the target l n (w |d - l n|^2,
 // constant matrix); Gauss-Newton linearises along n. During a morph l moves from the reference.
 #pragma once
@@ -45,12 +46,17 @@ class ContactTerm : public WeightedTerm {
     std::vector<char> checked;                  // bones x bones: a capsule pair the capsule term checks
   };
   static BoneAdjacency adjacencyOf(const ProblemState& s);
+  // whether any capsule is fatter or thinner than the capture's (a rig's skin): else every g is 0
+  static bool radiiDiffer(const SceneInput& scene);
+  // the adjacency, built on first use (a term belongs to one problem, solved on one thread)
+  const BoneAdjacency& adjacency(const ProblemState& s) const;
+  bool gapsOn(const ProblemState& s) const { return collisions_ && radiiDiffer(*s.ctx.scene); }
   // g of the formula: what a contact's target grows by at frame f under the morph mu
   static double capsuleGap(const ProblemState& s, const BoneAdjacency& adj, const Preprocessed::Contact& c, int f,
                            double mu);
   void prepareGaps(const ProblemState& s, double mu);
   bool collisions_;
-  BoneAdjacency adjacency_;
+  mutable BoneAdjacency adjacency_;
   std::vector<std::vector<double>> gap_;  // per block, per contact of its frame
   double gapMu_ = -1;
 };
