@@ -30,7 +30,7 @@
 //   pairs of different characters at 1000, so the rest of the take keeps collision 5. Overlap
 //   18_05 / 22_12 / 22_17 10.0 / 8.6 / 50.2 -> 2.7 / 0.5 / 0.5 mm (the capture's own 3.6 / 0 / 0);
 //   10 iterations at 100: 2.9 / 4.4 / 4.8 with every pair raised, which pressed Rigify's Spine1 to
-//   35 % off in the solve (its own capsules: only pairs of different characters are raised now);
+//   35 % off in the solve (pairs within a body raised too: now only those of different characters);
 //   those pairs raised at 100: 8.2 / 1.7 / 4.8; 1000 and 30: 2.6 / 0.6 / 3.1 until the pass's
 //   closest points followed within 0.5 mm (Lv1's 5 mm slack left 2-3 mm on 22_17's fingers).
 import { SETTINGS } from '../solver/settings-schema.js';
