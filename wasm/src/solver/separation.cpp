@@ -24,6 +24,7 @@ constexpr int kRounds = 3;
 
 std::vector<double> separationExcess(const SolveContext& ctx, const double* positions) {
   const SceneInput& sc = *ctx.scene;
+  const Targets& tg = *ctx.targets;
   const ProblemState s(ctx, {}, positions);  // no nodes: the capsule allowance reads only the scene
   std::vector<double> excess(sc.frames, 0.0);
   for (int f = 0; f < sc.frames; f++) {
@@ -33,7 +34,8 @@ std::vector<double> separationExcess(const SolveContext& ctx, const double* posi
       const Bone &P = sc.bones[i], &Q = sc.bones[j];
       if (P.character == Q.character) continue;
       const double d = closestSegmentPoints(at(P.a), at(P.b), at(Q.a), at(Q.b)).distance;
-      if (d >= P.radius * 4 + Q.radius * 4) continue;  // far apart whatever the user's scale
+      // the allowance is at most the capsules' radius sum: pairs apart by that need no reference
+      if (d >= tg.radiusScale[i] * P.radius + tg.radiusScale[j] * Q.radius) continue;
       excess[f] = std::max(excess[f], allowedPairDistance(s, 1.0, i, j, f) - d);
     }
   }
