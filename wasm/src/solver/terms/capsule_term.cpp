@@ -11,7 +11,17 @@ namespace {
 // many times per pair and problem (each move is a new term: a Woodbury column or a refactorisation)
 constexpr double kMoveSlack = 0.005;
 constexpr int kMaxMoves = 8;
+// the separation pass (separation.h) is after the last millimetres: its pairs' points follow closer
+constexpr double kSeparatingMoveSlack = 0.0005;
+constexpr int kSeparatingMaxMoves = 32;
 }  // namespace
+
+CapsuleTerm::CapsuleTerm(const Settings& st)
+    : WeightedTerm(st.weights.collision),
+      between_(st.separating ? st.weights.separation : st.weights.collision),
+      moveSlack_(st.separating ? kSeparatingMoveSlack : kMoveSlack),
+      maxMoves_(st.separating ? kSeparatingMaxMoves : kMaxMoves),
+      on_(st.collisions) {}
 
 // s: the capsules' radius sum less the capture's own overlap of the pair at this frame
 double allowedCapsuleDistance(double radiusSum, double captureRadiusSum, double referenceDistance) {
@@ -72,9 +82,9 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       if (!wasActive && cl.distance >= allowed) continue;
       if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed, 0});
       found->allowed = allowed;
-      if (wasActive && cl.distance < allowed && found->moves < kMaxMoves) {
+      if (wasActive && cl.distance < allowed && found->moves < maxMoves_) {
         const Eigen::Vector3d held = a + found->u * (bb - a) - (c + found->v * (d - c));
-        if (held.norm() - cl.distance > kMoveSlack) {
+        if (held.norm() - cl.distance > moveSlack_) {
           found->u = cl.u;
           found->v = cl.v;
           found->moves++;
@@ -90,10 +100,11 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       if (dist < allowed) step.activeCollisions++;
       Coef kk[4] = {{t, P.a, 1 - u}, {t, P.b, u}, {t, Q.a, -(1 - v)}, {t, Q.b, -v}};
       const Eigen::Vector3d r = sep * n;
-      step.eq.add(s, kk, 4, w_, r.data());
+      const double w = P.character == Q.character ? w_ : between_;
+      step.eq.add(s, kk, 4, w, r.data());
       const int64_t key = (int64_t(found->moves) * s.blocks() + b) * int64_t(pre.capsulePairs.size()) + int64_t(pi);
-      step.extra->push_back({std::vector<Coef>(kk, kk + 4), w_, 7, key});
-      step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w_, n});
+      step.extra->push_back({std::vector<Coef>(kk, kk + 4), w, 7, key});
+      step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w, n});
     }
   }
 }
@@ -110,7 +121,7 @@ double CapsuleTerm::energy(const ProblemState& s) const {
       const Eigen::Vector3d pb = s.at(t, Q.a) + q.v * (s.at(t, Q.b) - s.at(t, Q.a));
       const double dist = (pa - pb).norm();
       if (dist < 1e-9 || dist >= q.allowed) continue;
-      e += w_ * (q.allowed - dist) * (q.allowed - dist);
+      e += (P.character == Q.character ? w_ : between_) * (q.allowed - dist) * (q.allowed - dist);
     }
   }
   return e;
