@@ -22,23 +22,31 @@ constexpr int kMarginFrames = 4;
 constexpr int kRounds = 3;
 }  // namespace
 
-std::vector<double> separationExcess(const SolveContext& ctx, const double* positions) {
+namespace {
+// The excess of frame f, its positions at x (frame-major, 3 per vertex); s only answers the
+// capsule allowance, which reads the scene, not the positions.
+double frameExcess(const SolveContext& ctx, const ProblemState& s, const double* x, int f) {
   const SceneInput& sc = *ctx.scene;
   const Targets& tg = *ctx.targets;
-  const ProblemState s(ctx, {}, positions);  // no nodes: the capsule allowance reads only the scene
-  std::vector<double> excess(sc.frames, 0.0);
-  for (int f = 0; f < sc.frames; f++) {
-    const double* x = positions + size_t(f) * sc.vertices * 3;
-    auto at = [&](int v) { return Eigen::Vector3d(x[3 * v], x[3 * v + 1], x[3 * v + 2]); };
-    for (const auto& [i, j] : ctx.pre->capsulePairs) {
-      const Bone &P = sc.bones[i], &Q = sc.bones[j];
-      if (P.character == Q.character) continue;
-      const double d = closestSegmentPoints(at(P.a), at(P.b), at(Q.a), at(Q.b)).distance;
-      // the allowance is at most the capsules' radius sum: pairs apart by that need no reference
-      if (d >= tg.radiusScale[i] * P.radius + tg.radiusScale[j] * Q.radius) continue;
-      excess[f] = std::max(excess[f], allowedPairDistance(s, 1.0, i, j, f) - d);
-    }
+  auto at = [&](int v) { return Eigen::Vector3d(x[3 * v], x[3 * v + 1], x[3 * v + 2]); };
+  double excess = 0;
+  for (const auto& [i, j] : ctx.pre->capsulePairs) {
+    const Bone &P = sc.bones[i], &Q = sc.bones[j];
+    if (P.character == Q.character) continue;
+    const double d = closestSegmentPoints(at(P.a), at(P.b), at(Q.a), at(Q.b)).distance;
+    // the allowance is at most the capsules' radius sum: pairs apart by that need no reference
+    if (d >= tg.radiusScale[i] * P.radius + tg.radiusScale[j] * Q.radius) continue;
+    excess = std::max(excess, allowedPairDistance(s, 1.0, i, j, f) - d);
   }
+  return excess;
+}
+}  // namespace
+
+std::vector<double> separationExcess(const SolveContext& ctx, const double* positions) {
+  const SceneInput& sc = *ctx.scene;
+  const ProblemState s(ctx, {}, positions);  // no nodes
+  std::vector<double> excess(sc.frames, 0.0);
+  for (int f = 0; f < sc.frames; f++) excess[f] = frameExcess(ctx, s, positions + size_t(f) * sc.vertices * 3, f);
   return excess;
 }
 
@@ -72,9 +80,12 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
   std::atomic<bool> stop{false};
   std::atomic<int> next{0};
   int done = 0, kept = 0;
-  auto deepest = [&](const double* p, int f0, int f1) {
-    const std::vector<double> e = separationExcess(ctx, p);  // the whole take: cheap next to a solve
-    return *std::max_element(e.begin() + f0, e.begin() + f1 + 1);
+  const ProblemState allowance(ctx, {}, res.positions.data());  // no nodes: read-only, shared by the runs
+  // the deepest excess of frames f0..f1, frame f's positions at frame(f): only the run's frames are read
+  auto deepest = [&](auto&& frame, int f0, int f1) {
+    double e = 0;
+    for (int f = f0; f <= f1; f++) e = std::max(e, frameExcess(ctx, allowance, frame(f), f));
+    return e;
   };
   auto solveRun = [&](int r) {
     const auto [f0, f1] = runs[r];
@@ -87,16 +98,16 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
     CancelFn c2 = [&]() { return stop.load() || (cancel && cancel()); };
     p.solve(sctx.settings->separationIterations, 0, nullptr, c2);
     if (p.cancelled()) return false;
-    const int first = std::min(f0, 2);        // nodes before the run's first frame
+    const int first = std::min(f0, 2);  // nodes before the run's first frame
+    auto solved = [&](int f) { return p.state().pos(f - f0 + first, 0); };
+    auto before = [&](int f) { return res.positions.data() + size_t(f) * frameSize; };
     std::lock_guard<std::mutex> lock(mutex);  // other runs write their frames under the lock
-    std::vector<double> mine(res.positions);
-    for (int f = f0; f <= f1; f++)
-      std::copy_n(p.state().pos(f - f0 + first, 0), frameSize, mine.begin() + size_t(f) * frameSize);
     done++;
-    if (deepest(mine.data(), f0, f1) < deepest(res.positions.data(), f0, f1)) {
-      const auto from = mine.begin() + size_t(f0) * frameSize, to = mine.begin() + size_t(f1 + 1) * frameSize;
-      std::copy(from, to, res.positions.begin() + size_t(f0) * frameSize);
-      if (control && control->live) std::copy(from, to, control->live + size_t(f0) * frameSize);
+    if (deepest(solved, f0, f1) < deepest(before, f0, f1)) {
+      for (int f = f0; f <= f1; f++) {
+        std::copy_n(solved(f), frameSize, before(f));
+        if (control && control->live) std::copy_n(solved(f), frameSize, control->live + size_t(f) * frameSize);
+      }
       kept++;
     }
     if (progress) progress({"separation", done, R, f0, f1});
