@@ -88,7 +88,7 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
     return e;
   };
   auto solveRun = [&](int r) {
-    const auto [f0, f1] = runs[r];
+    const int f0 = runs[r].first, f1 = runs[r].second;  // not a structured binding: the lambdas below read them
     std::vector<SpacetimeProblem::Node> nodes;
     for (int f = std::max(0, f0 - 2); f < f0; f++) nodes.push_back({f, false});
     for (int f = f0; f <= f1; f++) nodes.push_back({f, true});
