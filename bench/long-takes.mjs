@@ -10,7 +10,8 @@
 //    ms per frame and its ratio to 10 s, peak resident memory of the browser's processes;
 //  - the editor (build/web on the real server): opening both files through "Open clips", the time
 //    until the take is on the timeline and the longest main-thread task meanwhile (long-editor.js).
-// Options: --seconds 10,60,600; --no-browser; --no-native; --out NAME (long-takes). DUET_NATIVE_ENGINE and
+// Options: --seconds 10,60,600; --no-browser; --no-native; --no-editor (Chromium's solver worker
+// only); --out NAME (long-takes). DUET_NATIVE_ENGINE and
 // DUET_WASM_DIR run another build (a before/after pair).
 import fs from 'node:fs';
 import os from 'node:os';
@@ -32,7 +33,8 @@ const arg = (name, fallback) => {
 };
 const SECONDS = arg('seconds', '10,60,600').split(',').map(Number);
 const BROWSER = !process.argv.includes('--no-browser'),
-  NATIVE = !process.argv.includes('--no-native');
+  NATIVE = !process.argv.includes('--no-native'),
+  EDITOR = BROWSER && !process.argv.includes('--no-editor');
 const outDir = path.join(repoRoot, 'build/bench');
 const OUT = arg('out', 'long-takes');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-long-'));
@@ -135,7 +137,7 @@ for (const seconds of SECONDS) {
       row.browserError = e.message;
       console.log(`chromium ${seconds} s: ${e.message}`);
     }
-  if (BROWSER)
+  if (EDITOR)
     try {
       row.editor = await editorOpenTiming(files, input.frames); // the timeline runs on solver frames
       console.log(`editor ${seconds} s: ${JSON.stringify(row.editor)}`);

@@ -53,9 +53,10 @@ struct SolverHandle {
 // asynchronous entry points share it). Returns 0 done, 1 cancelled.
 int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control) {
   const duet::Retargeter& r = *h.retargeter;
+  h.result = {};  // the last run's motion goes before this one's is made (a long take's peak memory)
+  duet::Targets tg;
   h.result = h.retargeter->run(
-      st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, control);
-  const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
+      st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, control, &tg);
   const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
   h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
@@ -192,9 +193,11 @@ int duet_solver_start(void* handle, const char* settingsText) {
   try {
     if (h.thread.joinable()) throw std::runtime_error("a run is still going on: finish it first");
     duet::Settings st = duet::parseSettings(settingsText, h.retargeter->scene());
-    duet::makeTargets(h.retargeter->scene(), h.retargeter->preprocessed(), st);  // validates now, not on the thread
+    duet::validateSettings(h.retargeter->scene(), st);  // now, not on the thread
     const duet::SceneInput& s = h.retargeter->scene();
-    h.live.assign(s.positions.begin(), s.positions.end());
+    // Once per scene, not per run: the reader reads a window's frames only once its state says
+    // they are written (previewed, solved), so a frame not yet written may hold the last run's.
+    if (h.live.size() != s.positions.size()) h.live.assign(s.positions.begin(), s.positions.end());
     const auto keys = st.method == duet::Method::MR ? h.retargeter->keyframes(st) : std::vector<int>{};
     const auto w = duet::lv1Windows(keys);
     h.keyframes.assign(keys.begin(), keys.end());

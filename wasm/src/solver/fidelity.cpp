@@ -14,29 +14,35 @@ double dist(const double* a, const double* b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// hf(x) for every frame and vertex of one motion (see the header)
-std::vector<double> highFrequency(const double* p, int F, int V, double fps) {
-  const int half = std::max(1, int(std::lround(0.5 * kDetailSeconds * fps)));
-  std::vector<double> out(size_t(F) * V * 3);
-  for (int f = 0; f < F; f++) {
-    const int h = std::min({half, f, F - 1 - f});
-    for (int v = 0; v < V; v++) {
-      for (int c = 0; c < 3; c++) {
-        double m = 0;
-        for (int g = f - h; g <= f + h; g++) m += at(p, V, g, v)[c];
-        out[(size_t(f) * V + v) * 3 + c] = at(p, V, f, v)[c] - m / (2 * h + 1);
-      }
-    }
-  }
-  return out;
+// A motion read by frame, vertex and coordinate: the measures below read the solved motion, the
+// naive retarget and the keyframe interpolation through it, computing what they need as they
+// sum (a long take's frames x vertices arrays are 24 MB each: three of them were the peak of the
+// solver worker's memory after a run). A template, so the reads inline as array reads did.
+auto stored(const double* p, int V) {
+  return [p, V](int f, int v, int c) { return p[(size_t(f) * V + v) * 3 + c]; };
 }
 
-double detailKeptOf(const std::vector<double>& hfX, const std::vector<double>& hfN) {
+// hf(x) at frame f, vertex v, coordinate c (see the header)
+template <class Motion>
+double highFrequencyAt(const Motion& p, int F, int half, int f, int v, int c) {
+  const int h = std::min({half, f, F - 1 - f});
+  double m = 0;
+  for (int g = f - h; g <= f + h; g++) m += p(g, v, c);
+  return p(f, v, c) - m / (2 * h + 1);
+}
+
+// kept(X) against N (see the header), summed over frames, vertices, coordinates in that order
+template <class MotionX, class MotionN>
+double detailKeptOf(const MotionX& x, const MotionN& n, int F, int V, double fps) {
+  const int half = std::max(1, int(std::lround(0.5 * kDetailSeconds * fps)));
   double err = 0, norm = 0;
-  for (size_t i = 0; i < hfN.size(); i++) {
-    err += (hfX[i] - hfN[i]) * (hfX[i] - hfN[i]);
-    norm += hfN[i] * hfN[i];
-  }
+  for (int f = 0; f < F; f++)
+    for (int v = 0; v < V; v++)
+      for (int c = 0; c < 3; c++) {
+        const double hfX = highFrequencyAt(x, F, half, f, v, c), hfN = highFrequencyAt(n, F, half, f, v, c);
+        err += (hfX - hfN) * (hfX - hfN);
+        norm += hfN * hfN;
+      }
   return norm > 0 ? 1.0 - std::sqrt(err / norm) : 1.0;
 }
 
@@ -131,20 +137,24 @@ Fidelity measureFidelity(const SceneInput& s, const Preprocessed& pre, const Tar
   out.inputFootSlideMm = out.plantPhases ? 1000 * slide / out.plantPhases : 0;
   out.plantSpeedMean = speedFrames ? speed / speedFrames : 0;
   // detail against the naive retarget
-  const std::vector<double> hfN = highFrequency(tg.naive.data(), F, V, s.fps);
-  out.detailKept = detailKeptOf(highFrequency(x, F, V, s.fps), hfN);
-  out.detailKeptNaive = detailKeptOf(hfN, hfN);
+  const auto naive = stored(tg.naive.data(), V);
+  out.detailKept = detailKeptOf(stored(x, V), naive, F, V, s.fps);
+  out.detailKeptNaive = detailKeptOf(naive, naive, F, V, s.fps);
   if (st.method == Method::MR && res.keyframes.size() >= 2 && res.positions.size() == s.positions.size()) {
-    std::vector<double> interp(res.positions);
-    const size_t n = size_t(V) * 3;
-    for (size_t i = 0; i + 1 < res.keyframes.size(); i++) {
-      const int k0 = res.keyframes[i], k1 = res.keyframes[i + 1];
-      for (int f = k0 + 1; f < k1; f++) {
-        const double a = double(f - k0) / double(k1 - k0);
-        for (size_t q = 0; q < n; q++) interp[f * n + q] = (1 - a) * x[k0 * n + q] + a * x[k1 * n + q];
+    // the keyframes' postures linearly in between: frame f reads keyframes k0[f], k1[f] at share a[f]
+    std::vector<int> k0(F, -1), k1(F, -1);
+    std::vector<double> a(F, 0.0);
+    for (size_t i = 0; i + 1 < res.keyframes.size(); i++)
+      for (int f = res.keyframes[i] + 1; f < res.keyframes[i + 1]; f++) {
+        k0[f] = res.keyframes[i], k1[f] = res.keyframes[i + 1];
+        a[f] = double(f - k0[f]) / double(k1[f] - k0[f]);
       }
-    }
-    out.detailKeptInterpolation = detailKeptOf(highFrequency(interp.data(), F, V, s.fps), hfN);
+    const auto interp = [&](int f, int v, int c) {
+      const size_t q = size_t(v) * 3 + c, n = size_t(V) * 3;
+      if (k0[f] < 0) return x[f * n + q];
+      return (1 - a[f]) * x[k0[f] * n + q] + a[f] * x[k1[f] * n + q];
+    };
+    out.detailKeptInterpolation = detailKeptOf(interp, naive, F, V, s.fps);
     out.borderRatio = borderRatioOf(x, F, V, s.fps, res.windows, &out.borders);
     out.referenceBorderRatio = borderRatioOf(ref, F, V, s.fps, res.windows, nullptr);
   }

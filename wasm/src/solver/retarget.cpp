@@ -54,12 +54,12 @@ std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keys) {
 }
 
 RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel,
-                               RunControl* control) {
+                               RunControl* control, Targets* targetsOut) {
   auto setStage = [&](RunStage s) {
     if (control) control->stage.store(s);
   };
   const auto tStart = Clock::now();
-  const Targets targets = makeTargets(scene_, pre_, st);
+  Targets targets = makeTargets(scene_, pre_, st);
   SolveContext ctx{&scene_, &pre_, &st, &targets, &systems_};
   const int F = scene_.frames, V = scene_.vertices;
   const size_t frameSize = size_t(V) * 3;
@@ -96,6 +96,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     res.spMs = msSince(t0);
     res.totalMs = msSince(tStart);
     if (control && control->live) std::copy(res.positions.begin(), res.positions.end(), control->live);
+    if (targetsOut) *targetsOut = std::move(targets);
     setStage(res.cancelled ? kStageCancelled : kStageDone);
     return res;
   }
@@ -113,6 +114,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     throw;
   }
   res.totalMs = msSince(tStart);
+  if (targetsOut) *targetsOut = std::move(targets);
   setStage(res.cancelled ? kStageCancelled : kStageDone);
   return res;
 }

@@ -68,8 +68,10 @@ class Retargeter {
   const Preprocessed& preprocessed() const { return pre_; }
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
+  // targetsOut: the run's targets (makeTargets) are moved there at the end, for the caller's
+  // measures (a long take's are 50 MB and cost a pass over every frame: made once per run)
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr, const CancelFn& cancel = nullptr,
-                     RunControl* control = nullptr);
+                     RunControl* control = nullptr, Targets* targetsOut = nullptr);
 
  private:
   SceneInput scene_;

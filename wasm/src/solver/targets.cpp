@@ -57,7 +57,7 @@ std::vector<double> naiveRetarget(const SceneInput& s, const Settings& st) {
   return out;
 }
 
-Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings& st) {
+void validateSettings(const SceneInput& s, const Settings& st) {
   const int C = int(s.characters.size());
   if (!st.scale.empty() && int(st.scale.size()) != C) throw std::invalid_argument("give one scale per character");
   for (double k : st.scale)
@@ -72,6 +72,10 @@ Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings
     if (p.a < 0 || p.a >= s.vertices || p.b < 0 || p.b >= s.vertices || p.a == p.b || p.from < 0 || p.to < p.from ||
         p.to >= s.frames)
       throw std::invalid_argument("a pin names a vertex or frame range out of range (or one vertex twice)");
+}
+
+Targets makeTargets(const SceneInput& s, const Preprocessed& pre, const Settings& st) {
+  validateSettings(s, st);
   Targets t;
   const int V = s.vertices, F = s.frames;
   std::vector<double> sum(pre.meshVertices, 0.0), count(pre.meshVertices, 0.0), userSum(pre.meshVertices, 0.0);

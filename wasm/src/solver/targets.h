@@ -55,6 +55,10 @@ double boneScaleOf(const Bone& b, const Settings& settings);
 
 std::vector<double> naiveRetarget(const SceneInput& scene, const Settings& settings);
 
+// Throws std::invalid_argument for settings that do not fit the scene (what makeTargets checks
+// first; alone, it costs nothing per frame).
+void validateSettings(const SceneInput& scene, const Settings& settings);
+
 // Throws std::invalid_argument for settings that do not fit the scene.
 Targets makeTargets(const SceneInput& scene, const Preprocessed& pre, const Settings& settings);
 
