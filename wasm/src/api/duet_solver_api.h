@@ -46,7 +46,9 @@ DUET_API double duet_solver_keyframe_error(void* handle, int method, int count);
 
 // Asynchronous runs, for the browser's solver worker: start returns at once (the run goes on
 // on a pthread), and the caller watches shared memory: duet_solver_live() (frames*vertices*3:
-// the Lv0 preview as soon as Lv0 is done, then each Lv1 window when it is solved),
+// the Lv0 preview as soon as Lv0 is done, then each Lv1 window when it is solved; allocated once
+// per scene: a frame is this run's once its window's state says so, before that it may hold the
+// last run's),
 // duet_solver_window_states() (WindowState: 0 pending, 1 solving, 2 solved; duet_solver_window_count()
 // windows, whose [k0, k1] pairs are at duet_solver_windows()), duet_solver_stage() (RunStage: 0 idle,
 // 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error). Storing a frame in

@@ -159,7 +159,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
       segmentDone[i] = 1;
       if (segmentWindow[i] >= 0) setState(segmentWindow[i], kWindowPreviewed);
     }
-    if (K == 1) std::copy_n(res.preview.begin(), frameSize, res.positions.begin());
+    if (K == 1) {  // one keyframe, no segment: its frame is the result, and the live buffer's
+      std::copy_n(res.preview.begin(), frameSize, res.positions.begin());
+      if (control && control->live) std::copy_n(res.preview.begin(), frameSize, control->live);
+    }
   };
   // Lv1 red and black: an even window is solved between the preview's context frames; an odd
   // window only once both its neighbours are solved, so its context frames (k0 - 1, k1 + 1) are
