@@ -9,9 +9,13 @@
 //    a scale change: first preview and first solved window at the playhead, the whole take,
 //    ms per frame and its ratio to 10 s, peak resident memory of the browser's processes;
 //  - the editor (build/web on the real server): opening both files through "Open clips", the time
-//    until the take is on the timeline and the longest main-thread task meanwhile (long-editor.js).
-// Options: --seconds 10,60,600; --no-browser; --no-native; --out NAME (long-takes). DUET_NATIVE_ENGINE and
-// DUET_WASM_DIR run another build (a before/after pair).
+//    until the take is on the timeline, the solve, Export BVH and Export glTF, and the main thread's
+//    long tasks in each (long-editor.js).
+// Options: --seconds 10,60,600; --no-browser; --no-native; --editor-only (the editor alone);
+// --baseline DIR (the editor of another build folder too, in the same run: both through vite
+// preview, the baseline first); --profile (the editor's main thread profiled: the functions in its
+// busy stretches over 200 ms; build with --minify false for names); --out NAME (long-takes).
+// DUET_NATIVE_ENGINE and DUET_WASM_DIR run another build (a before/after pair).
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -22,7 +26,8 @@ import { buildSolverInput, encodeSolverInput, settingsText } from '../core/solve
 import { retargetedCharacters } from '../core/solver/export-motion.js';
 import { writeBVHStream } from '../core/formats/bvh-stream.js';
 import { longBrowserTiming } from './long-browser.js';
-import { editorOpenTiming } from './long-editor.js';
+import { editorOpenTiming, editorTiming } from './long-editor.js';
+import { preview } from './preview-server.js';
 import { lengthPlotSvg } from './length-svg.js';
 import { tableHeader, tableRow } from './markdown.js';
 
@@ -31,8 +36,12 @@ const arg = (name, fallback) => {
   return i > 0 ? process.argv[i + 1] : fallback;
 };
 const SECONDS = arg('seconds', '10,60,600').split(',').map(Number);
+const EDITOR_ONLY = process.argv.includes('--editor-only');
 const BROWSER = !process.argv.includes('--no-browser'),
-  NATIVE = !process.argv.includes('--no-native');
+  NATIVE = !process.argv.includes('--no-native') && !EDITOR_ONLY,
+  WORKER = BROWSER && !EDITOR_ONLY;
+const BASELINE = arg('baseline', null);
+const PROFILE = process.argv.includes('--profile');
 const outDir = path.join(repoRoot, 'build/bench');
 const OUT = arg('out', 'long-takes');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-long-'));
@@ -120,7 +129,7 @@ for (const seconds of SECONDS) {
       row.nativeError = e.message;
       console.log(`native ${seconds} s: ${e.message}`);
     }
-  if (BROWSER)
+  if (WORKER)
     try {
       const b = await longBrowserTiming(input, MR, playhead);
       row.browser = {
@@ -135,13 +144,34 @@ for (const seconds of SECONDS) {
       row.browserError = e.message;
       console.log(`chromium ${seconds} s: ${e.message}`);
     }
-  if (BROWSER)
+  // the timeline runs on solver frames
+  const builds = BASELINE
+    ? [
+        ['baseline', BASELINE],
+        ['current', 'build/web'],
+      ]
+    : [['current', null]];
+  for (const [name, dir] of BROWSER ? builds : [])
     try {
-      row.editor = await editorOpenTiming(files, input.frames); // the timeline runs on solver frames
-      console.log(`editor ${seconds} s: ${JSON.stringify(row.editor)}`);
-    } catch (e) {
-      row.editorError = e.message;
-      console.log(`editor ${seconds} s: ${e.message}`);
+      const options = { profile: PROFILE };
+      let e;
+      if (dir) {
+        const server = await preview(dir);
+        try {
+          e = await editorTiming(server.url, files, input.frames, options);
+        } finally {
+          await server.stop();
+        }
+      } else e = await editorOpenTiming(files, input.frames, options);
+      (row.editors ??= []).push({ name, ...e });
+      console.log(`editor ${name} ${seconds} s: ${JSON.stringify({ ...e, stretches: undefined })}`);
+      for (const st of e.stretches ?? []) {
+        const fns = st.top.map((x) => `${x.fn} ${x.ms}`).join(' < ');
+        console.log(`  ${st.ms.toFixed(0)} ms at ${(st.atMs / 1000).toFixed(1)} s: ${fns}`);
+      }
+    } catch (err) {
+      (row.editors ??= []).push({ name, error: err.message });
+      console.log(`editor ${name} ${seconds} s: ${err.message}`);
     }
   rows.push(row);
 }
@@ -215,18 +245,31 @@ if (rows.some((x) => x.browser)) {
     say(tableRow([`${r.seconds} s`, ...cold, ...warm, total, f1(b.peakMiB), f1(b.idleMiB)]));
   }
 }
-if (rows.some((x) => x.editor || x.editorError)) {
-  say('\n## Opening in the editor (the built page and the server; main-thread long tasks, over 50 ms)\n');
+if (rows.some((x) => x.editors)) {
+  say('\n## The editor (the built page; main-thread long tasks, over 50 ms, per phase)\n');
   say(
-    '| Take | open ms (files given -> on the timeline) | longest main-thread task ms | long tasks, total ms | ' +
-      'long tasks |',
+    'open: the files given -> the take on the timeline (+2 s); solve: until done; BVH / glTF: the click -> ' +
+      "the downloads. Per phase: its time, the longest task, the long tasks' total, their count.\n",
   );
-  say('|---|---|---|---|---|');
-  for (const r of rows.filter((x) => x.editor || x.editorError)) {
-    const e = r.editor;
-    if (!e) say(`| ${r.seconds} s | ${r.editorError} |`);
-    else say(`| ${r.seconds} s | ${e.openMs} | ${f1(e.longestTaskMs)} | ${f1(e.longTasksMs)} | ${e.count} |`);
-  }
+  const PHASES = [
+    ['open', 'openMs'],
+    ['solve', 'solveMs'],
+    ['bvh', 'bvhMs'],
+    ['gltf', 'gltfMs'],
+  ];
+  say(tableHeader(['Take', 'build', ...PHASES.map(([p]) => `${p}: ms / longest / total / count`)]));
+  for (const r of rows.filter((x) => x.editors))
+    for (const e of r.editors) {
+      if (e.error) {
+        say(`| ${r.seconds} s | ${e.name} | ${e.error} |`);
+        continue;
+      }
+      const cell = ([p, key]) => {
+        const t = e.phases[p];
+        return t ? `${e[key]} / ${f1(t.longestTaskMs)} / ${f1(t.longTasksMs)} / ${t.count}` : '-';
+      };
+      say(tableRow([`${r.seconds} s`, e.name, ...PHASES.map(cell)]));
+    }
 }
 const series = [];
 const curve = (pick) => rows.filter((r) => pick(r) !== undefined).map((r) => [r.seconds, pick(r)]);

@@ -12,9 +12,9 @@
 // served by vite preview with the isolation headers; the ratios are the figures to read on a
 // busy machine.
 //   node bench/playback.mjs [--seconds 5] [--baseline build/web-baseline] [--rounds 2] [--json]
-import { spawn } from 'node:child_process';
 import path from 'node:path';
-import { freePort, REPO_ROOT, BUILD_DIR } from '../tests/e2e/helpers/server.js';
+import { REPO_ROOT, BUILD_DIR } from '../tests/e2e/helpers/server.js';
+import { preview } from './preview-server.js';
 import { launchBrowser, openPage } from '../tests/e2e/helpers/browser.js';
 import { tableHeader, tableRow } from './markdown.js';
 
@@ -25,53 +25,6 @@ const arg = (name, fallback) => {
 const PHASE_S = Number(arg('seconds', 5));
 const BASELINE = arg('baseline', null);
 const ROUNDS = Number(arg('rounds', BASELINE ? 2 : 1));
-
-/** vite preview of one build folder (COOP/COEP from web/vite.config.js) -> { url, stop }. */
-async function preview(dir) {
-  const port = await freePort();
-  const child = spawn(
-    process.execPath,
-    [
-      path.join(REPO_ROOT, 'node_modules/vite/bin/vite.js'),
-      'preview',
-      '--config',
-      'web/vite.config.js',
-      '--outDir',
-      path.resolve(REPO_ROOT, dir),
-      '--host',
-      '127.0.0.1',
-      '--port',
-      String(port),
-      '--strictPort',
-      '--bypass-lock',
-    ],
-    { cwd: REPO_ROOT, stdio: ['ignore', 'ignore', 'pipe'] },
-  ); // two builds at once
-  let log = '';
-  child.stderr.on('data', (d) => {
-    log += d;
-  });
-  const url = `http://127.0.0.1:${port}`;
-  for (let i = 0; ; i++) {
-    try {
-      if ((await fetch(url)).ok) break;
-    } catch {
-      /* not yet */
-    }
-    if (child.exitCode !== null || i > 200) throw new Error(`vite preview of ${dir} did not start: ${log}`);
-    await new Promise((r) => setTimeout(r, 150));
-  }
-  const stop = () =>
-    new Promise((r) => {
-      if (child.exitCode !== null || child.signalCode !== null) {
-        r();
-        return;
-      }
-      child.once('exit', r);
-      child.kill('SIGTERM');
-    });
-  return { url, stop };
-}
 
 async function measure(page, cdp, seconds) {
   const task = async () =>

@@ -107,11 +107,12 @@ export function createRetargetSession(client) {
     },
 
     /** Preprocesses the scene in the worker (once per scene); a solver input already built
-     *  from the scene can be passed as `input`. A run in flight is cancelled. */
-    async setScene(scene, { fps = 30, start, end, input: prebuilt } = {}) {
+     *  from the scene can be passed as `input`, and its encoded `bytes` (transferred to the
+     *  worker: once moved they are empty, and the input is encoded again). A run in flight is cancelled. */
+    async setScene(scene, { fps = 30, start, end, input: prebuilt, bytes: encoded } = {}) {
       current?.abort();
       input = prebuilt ?? buildSolverInput(scene, { fps, start, end });
-      const bytes = encodeSolverInput(input);
+      const bytes = prebuilt && encoded?.byteLength ? encoded : encodeSolverInput(input);
       const reply = await client.request('setScene', { scene: bytes }, [bytes.buffer]);
       live = null;
       return { ...reply, input };

@@ -54,7 +54,7 @@ export default function App() {
   const tg = useTargets({ project, setMessage, mappings: doc?.mappings ?? null, dispatch });
   const pr = useProps({ project, setMessage }); // props (issue #18)
   const [hoverJoint, setHoverJoint] = useState(null); // { character, joint }: a mapping row under the pointer
-  const { scene, input, names, colors, jointNames, bones, bodies } = useSceneInput({
+  const { scene, input, names, colors, jointNames, bones, bodies, inputClient } = useSceneInput({
     characters: project.characters,
     doc,
     targets: tg.solver,
@@ -107,7 +107,16 @@ export default function App() {
     setMessage,
   });
   // naive vs solved: the naive retarget instead of the result, or as a ghost over it
-  const nv = useNaiveView({ scene, input, settings, result, targetMotions: tm.motions, targets: tg.targets });
+  const nv = useNaiveView({
+    scene,
+    input,
+    settings,
+    result,
+    targetMotions: tm.motions,
+    targets: tg.targets,
+    inputClient,
+    ghostShown: view.compare === 'both',
+  });
   const { compare } = view;
   const layers = useMemo(
     () => ({

@@ -72,7 +72,8 @@ export function createRetargetController(client, { threads, onState }) {
         preprocessStartedAt: performance.now(),
       });
       stopRun();
-      const p = session.setScene(scene, { fps: 30, input: prebuiltInput });
+      // an input from the take worker comes encoded (solver-input-client.js)
+      const p = session.setScene(scene, { fps: 30, input: prebuiltInput, bytes: prebuiltInput?.bytes });
       const input = session.input; // built synchronously, before the worker preprocesses
       emit({ input });
       try {

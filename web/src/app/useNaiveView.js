@@ -3,7 +3,9 @@
 // copy's joints for a performer on a target rig, else the scaled copy), and, once a run has
 // finished, the frames where naive breaks a contact, slides a foot or interpenetrates, and where
 // the result does (at the run's scales, with the run's plants).
-import { useMemo } from 'react';
+// An input built in the take worker has both computed there (inputClient: solver-input-client.js);
+// until they are back there is no naive track and no break rows.
+import { useEffect, useMemo, useState } from 'react';
 import { useKeyed } from './useKeyed.js';
 import { viewerFigures, vertexTrack } from './display-track.js';
 import { naiveRetarget, scaledRadii } from '../../../core/solver/naive-retarget.js';
@@ -11,13 +13,38 @@ import { breakFrames } from '../model/naive-breaks.js';
 
 const scalesOf = (s) => (s ? { scale: s.scale, segmentScale: s.segmentScale } : null);
 
-export function useNaiveView({ scene, input, settings, result, targetMotions, targets }) {
+/** compute() here, or ask() of the take worker (-> a promise); null while it is not there. */
+function useOffThread(key, compute, ask) {
+  const here = useMemo(() => (ask ? null : compute?.()), [key]); // eslint-disable-line react-hooks/exhaustive-deps
+  const [got, setGot] = useState(null); // { key, value }
+  useEffect(() => {
+    if (!ask) return undefined;
+    let current = true;
+    ask().then(
+      (value) => current && setGot({ key, value }),
+      (e) => console.error(e),
+    );
+    return () => {
+      current = false;
+    };
+  }, [key]); // eslint-disable-line react-hooks/exhaustive-deps
+  return ask ? (got?.key === key ? got.value : null) : (here ?? null);
+}
+
+/** ghostShown: the ghost figures are asked for ("Both"): their joint frames are made only then. */
+export function useNaiveView({ scene, input, settings, result, targetMotions, targets, inputClient, ghostShown }) {
   // the scales by value: a new settings object with the same scales keeps the naive positions
   const scales = useKeyed(scalesOf(settings), JSON.stringify(scalesOf(settings)));
-  const positions = useMemo(() => (input && scales ? naiveRetarget(input, scales) : null), [input, scales]);
+  const inWorker = !!input && !!inputClient?.holds(input);
+  const naiveKey = useMemo(() => (input && scales ? { input, scales } : null), [input, scales]);
+  const positions = useOffThread(
+    naiveKey,
+    naiveKey && (() => naiveRetarget(input, scales)),
+    naiveKey && inWorker && (() => inputClient.naive(input, scales)),
+  );
   const track = useMemo(() => (positions ? vertexTrack(input, positions) : null), [input, positions]);
   const figures = useMemo(() => {
-    if (!scene || !positions) return null;
+    if (!scene || !positions || !ghostShown) return null;
     const scaled = viewerFigures(scene, input, positions);
     return scaled.map((fig, c) => {
       const naive = targets?.[c] && targetMotions?.[c]?.naive;
@@ -31,17 +58,31 @@ export function useNaiveView({ scene, input, settings, result, targetMotions, ta
         frameCount: input.frames,
       };
     });
-  }, [scene, input, positions, targets, targetMotions]);
+  }, [scene, input, positions, targets, targetMotions, ghostShown]);
 
   // marks: only for a finished run, at its scales (a slider drag does not recompute them)
-  const breaks = useMemo(() => {
-    const scales = result?.scales;
-    if (!result?.report || !input || !scales) return null;
-    const opts = { plants: result.report.plants ?? [], radii: scaledRadii(input, scales) };
-    return {
-      naive: breakFrames(input, naiveRetarget(input, scales), opts),
-      result: result.positions ? breakFrames(input, result.positions, opts) : null,
-    };
-  }, [result, input]);
+  const breaksKey = useMemo(
+    () => (result?.report && input && result.scales ? { result, input } : null),
+    [result, input],
+  );
+  const breaks = useOffThread(
+    breaksKey,
+    breaksKey &&
+      (() => {
+        const opts = { plants: result.report.plants ?? [], radii: scaledRadii(input, result.scales) };
+        return {
+          naive: breakFrames(input, naiveRetarget(input, result.scales), opts),
+          result: result.positions ? breakFrames(input, result.positions, opts) : null,
+        };
+      }),
+    breaksKey &&
+      inWorker &&
+      (() =>
+        inputClient.breaks(input, {
+          scales: result.scales,
+          plants: result.report.plants ?? [],
+          positions: result.positions ?? null,
+        })),
+  );
   return { positions, track, figures, breaks };
 }

@@ -1,7 +1,12 @@
 // Clips + the document's units, offsets and scales -> the edited scene -> the solver input (the
 // timeline runs on solver frames), and what the panels and the viewer read of them: names,
 // colours, joint names, the collision capsules at the document's scales, the bodies for balance.
-import { useMemo } from 'react';
+// The input of a scene without props or rig targets is built in the take worker
+// (solver-input-client.js): until it is there, the last pair built of the same clips stays (a new
+// offset or unit), else scene and input are both null (the editor shows no scene, as before a first
+// one), so they always match. `inputClient` is that worker's handle.
+import { useEffect, useMemo, useState } from 'react';
+import { buildsInWorker, createSolverInputClient } from './solver-input-client.js';
 import { characterColor } from './colors.js';
 import { useKeyed } from './useKeyed.js';
 import { editedScene } from '../editor/edited-scene.js';
@@ -17,11 +22,33 @@ export function useSceneInput({ characters, doc, targets, props }) {
   // the document's characters as of their last unit or offset change (sceneKey): a scale or a
   // setting changes the document, not the scene (editedScene reads units and offsets alone)
   const sceneCharacters = useKeyed(docCharacters, geometryKey);
-  const scene = useMemo(
+  const edited = useMemo(
     () => (sceneCharacters && characters ? { ...editedScene(characters, sceneCharacters), props } : null),
     [characters, sceneCharacters, props],
   );
-  const input = useMemo(() => (scene ? buildSolverInput(scene, { fps: SOLVER_FPS, targets }) : null), [scene, targets]);
+  const [client] = useState(() => (typeof Worker !== 'undefined' ? createSolverInputClient() : null));
+  useEffect(() => () => client?.dispose(), [client]);
+  const inWorker = !!client && buildsInWorker(edited, targets);
+  const here = useMemo(
+    () => (edited && !inWorker ? buildSolverInput(edited, { fps: SOLVER_FPS, targets }) : null),
+    [edited, targets, inWorker],
+  );
+  const [built, setBuilt] = useState(null); // { characters, scene, input } from the worker
+  useEffect(() => {
+    if (!inWorker) return undefined;
+    let current = true;
+    client
+      .build(edited, SOLVER_FPS)
+      .catch(() => buildSolverInput(edited, { fps: SOLVER_FPS })) // the worker failed: here, as before
+      .then((input) => current && setBuilt({ characters, scene: edited, input }))
+      .catch((e) => console.error('the solver input could not be built', e));
+    return () => {
+      current = false;
+    };
+  }, [client, edited, inWorker, characters]);
+  const fromWorker = inWorker && (built?.scene === edited || built?.characters === characters) ? built : null;
+  const scene = inWorker ? (fromWorker?.scene ?? null) : edited;
+  const input = inWorker ? (fromWorker?.input ?? null) : here;
   const names = useMemo(() => docCharacters?.map((c) => c.name) ?? [], [docCharacters]);
   const colors = useMemo(() => (scene ? scene.characters.map((_, i) => characterColor(i)) : []), [scene]);
   const jointNames = useMemo(() => scene?.characters.map((c) => c.joints.map((j) => j.name)) ?? [], [scene]);
@@ -51,5 +78,5 @@ export function useSceneInput({ characters, doc, targets, props }) {
         : [],
     [input, colors],
   );
-  return { scene, input, names, colors, jointNames, bones, bodies };
+  return { scene, input, names, colors, jointNames, bones, bodies, inputClient: client };
 }

@@ -4,7 +4,7 @@
 // and the interaction mesh at the playhead (from the session once it is ready, else from the
 // solver module on the input).
 import { useMemo } from 'react';
-import { viewerFigures, jointFrames, vertexTrack } from './display-track.js';
+import { viewerFigures, vertexTrack } from './display-track.js';
 import { useMeshEdges } from './useMeshEdges.js';
 import { useKeyed } from './useKeyed.js';
 
@@ -16,10 +16,18 @@ export function useViewerData({ scene, input, positions, version, solver, sessio
     () => (scene && figureInput ? viewerFigures(scene, figureInput, figureInput.positions) : []),
     [scene, figureInput],
   );
-  // the live result streams into the same array: a new view per version
+  // the live result streams into the same array: a new view per version, drawn from the vertex
+  // track as it is (no copy of every frame per streamed piece)
   const shown = useMemo(() => (positions ? { positions, version } : null), [positions, version]);
   const frames = useMemo(
-    () => (shown && scene ? scene.characters.map((_, c) => jointFrames(input, c, shown.positions)) : null),
+    () =>
+      shown && scene
+        ? scene.characters.map((_, c) => ({
+            frames: shown.positions,
+            vertexOf: input.vertexInfo.jointToVertex[c],
+            stride: input.vertices,
+          }))
+        : null,
     [shown, scene, input],
   );
   const track = useMemo(

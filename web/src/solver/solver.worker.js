@@ -21,7 +21,9 @@
 //   { type: 'readClip', id, bytes: Uint8Array, name, options? } -> { type: 'readClip', id, scene, bytes }
 //        a clip file read off the page's thread (core/formats/read-clip.js), with
 //        { type: 'progress', id, fraction } on the way (BVH: as the motion is read); the bytes
-//        come back (transferred both ways: a 50 MB file is never held twice), and so do the motions.
+//        come back (transferred both ways: a 50 MB file is never held twice); the motions come in
+//        shared memory where the page is cross-origin isolated (shared-arrays.js: any worker the page
+//        hands the scene to then reads them without a copy on the page's thread), else transferred.
 //        A reader's error keeps its fields (file, line, truncated, intactFrames, frames) in `fields`.
 //   { type: 'writeBVH', id, character, options? } -> { type: 'writeBVH', id, blob: Blob }
 //        BVH text made in pieces into a Blob (never one string), with progress as above
@@ -44,16 +46,18 @@ import { createSolveSession } from '../../../core/solver/solve-session.js';
 import { readClipFile } from '../../../core/formats/read-clip.js';
 import { bvhChunks } from '../../../core/formats/bvh.js';
 import { retargetedCharacters } from '../../../core/solver/export-motion.js';
+import { shareMotions } from './shared-arrays.js';
 
 let modulePromise = null;
 const NO_MODULE = new Set(['readClip', 'writeBVH', 'retargetBVH']); // file work that needs no engine
 const FIT_SHARE = 0.85; // of a retarget export's progress: the rotation fit (the rest: the text)
 const ERROR_FIELDS = ['name', 'file', 'line', 'truncated', 'intactFrames', 'frames'];
 
-/** The buffers of a read scene's motions, to transfer (each character owns its own). */
+/** The buffers of a read scene's motions, to transfer (each character owns its own; shared ones are not moved). */
 function motionBuffers(scene) {
   const out = new Set();
-  for (const c of scene.characters ?? []) if (ArrayBuffer.isView(c.motion)) out.add(c.motion.buffer);
+  for (const c of scene.characters ?? [])
+    if (ArrayBuffer.isView(c.motion) && c.motion.buffer instanceof ArrayBuffer) out.add(c.motion.buffer);
   return [...out];
 }
 
@@ -78,7 +82,7 @@ export const handlers = {
   },
   async readClip(module, msg) {
     const onProgress = (fraction) => self.postMessage({ type: 'progress', id: msg.id, fraction });
-    const scene = await readClipFile(msg.bytes, msg.name, { ...(msg.options || {}), onProgress });
+    const scene = shareMotions(await readClipFile(msg.bytes, msg.name, { ...(msg.options || {}), onProgress }));
     onProgress(1);
     return { reply: { scene, bytes: msg.bytes }, transfer: [msg.bytes.buffer, ...motionBuffers(scene)] };
   },

@@ -2,7 +2,11 @@
 // end), all in two InstancedMeshes so a figure costs two draw calls whatever its joint count.
 // Input is plain data (no scene model, no React):
 //   { name, color, jointNames: string[], parents: ArrayLike<number>,
-//     frames: Float64Array(frameCount * J * 3) world positions in metres, frameCount }
+//     frames: Float64Array(frameCount * J * 3) world positions in metres, frameCount,
+//     vertexOf?, stride? }
+// or frames as a vertex track (frameCount * stride * 3) with joint j at vertex vertexOf[j]: the
+// solver's positions as they stream in, drawn with no copy per streamed piece (a long take's copy
+// of every frame would cost the page tens of milliseconds per piece).
 import * as THREE from 'three';
 
 const UNIT_CYLINDER = new THREE.CylinderGeometry(1, 1, 1, 24, 1, true);
@@ -39,15 +43,19 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   let { frames, frameCount } = character;
   const names = character.jointNames ?? [];
   const J = parents.length;
+  let vertexOf = character.vertexOf ?? null,
+    stride = character.stride ?? J;
+  /** Where joint j of frame f starts in `frames`. */
+  const at = (f, j) => (f * stride + (vertexOf ? vertexOf[j] : j)) * 3;
 
   // Bones: (parent, child) pairs long enough to see (measured on the first frame).
   const bones = [];
   for (let j = 0; j < J; j++) {
     const p = parents[j];
     if (p < 0) continue;
-    const dx = frames[3 * j] - frames[3 * p],
-      dy = frames[3 * j + 1] - frames[3 * p + 1],
-      dz = frames[3 * j + 2] - frames[3 * p + 2];
+    const dx = frames[at(0, j)] - frames[at(0, p)],
+      dy = frames[at(0, j) + 1] - frames[at(0, p) + 1],
+      dz = frames[at(0, j) + 2] - frames[at(0, p) + 2];
     if (Math.hypot(dx, dy, dz) < MIN_BONE) continue;
     bones.push({ parent: p, child: j, radius: boneRadius(names[p] ?? '') * radiusScale });
   }
@@ -103,12 +111,15 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   function setFrame(frame) {
     current = frame;
     const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
-    const src = pose ?? frames,
-      base = pose ? 0 : f * J * 3;
     for (let i = 0; i < bones.length; i++) {
       const { parent, child, radius } = bones[i];
-      a.fromArray(src, base + 3 * parent);
-      b.fromArray(src, base + 3 * child);
+      if (pose) {
+        a.fromArray(pose, 3 * parent);
+        b.fromArray(pose, 3 * child);
+      } else {
+        a.fromArray(frames, at(f, parent));
+        b.fromArray(frames, at(f, child));
+      }
       dir.subVectors(b, a);
       const len = dir.length();
       if (len > 1e-9) q.setFromUnitVectors(Y, dir.multiplyScalar(1 / len));
@@ -123,10 +134,13 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     spheres.instanceMatrix.needsUpdate = true;
   }
 
-  /** New motion for the same skeleton (a re-solve): same bones, new positions. */
-  function setFrames(next, count = frameCount) {
+  /** New motion for the same skeleton (a re-solve): same bones, new positions (a vertex track with
+   *  { vertexOf, stride }, or joint frames without). */
+  function setFrames(next, count = frameCount, layout = {}) {
     frames = next;
     frameCount = count;
+    vertexOf = layout.vertexOf ?? null;
+    stride = layout.stride ?? J;
     setFrame(current);
   }
 
@@ -139,13 +153,15 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   /** World position of joint j in the motion's frame shown now (whatever the preview). */
   function motionJointAt(j, out = new THREE.Vector3()) {
     const f = Math.max(0, Math.min(frameCount - 1, current | 0));
-    return out.fromArray(frames, (f * J + j) * 3);
+    return out.fromArray(frames, at(f, j));
   }
 
   /** The motion's positions (J * 3) of the frame shown now, a copy. */
   function framePositions() {
     const f = Math.max(0, Math.min(frameCount - 1, current | 0));
-    return frames.slice(f * J * 3, (f + 1) * J * 3);
+    const out = new Float64Array(J * 3);
+    for (let j = 0; j < J; j++) for (let d = 0; d < 3; d++) out[3 * j + d] = frames[at(f, j) + d];
+    return out;
   }
 
   /** Draw this pose (J * 3 positions) instead of the motion, or the motion again (null). */
@@ -158,7 +174,7 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   function bounds(box = new THREE.Box3()) {
     box.makeEmpty();
     const v = new THREE.Vector3();
-    for (let k = 0; k < frameCount * J; k++) box.expandByPoint(v.fromArray(frames, 3 * k));
+    for (let f = 0; f < frameCount; f++) for (let j = 0; j < J; j++) box.expandByPoint(v.fromArray(frames, at(f, j)));
     return box;
   }
 
@@ -167,9 +183,7 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     const f = Math.max(0, Math.min(frameCount - 1, frame | 0));
     out.set(0, 0, 0);
     for (let j = 0; j < J; j++)
-      ((out.x += frames[(f * J + j) * 3]),
-        (out.y += frames[(f * J + j) * 3 + 1]),
-        (out.z += frames[(f * J + j) * 3 + 2]));
+      ((out.x += frames[at(f, j)]), (out.y += frames[at(f, j) + 1]), (out.z += frames[at(f, j) + 2]));
     return out.multiplyScalar(1 / Math.max(1, J));
   }
 

@@ -5,7 +5,7 @@
 // callers hand it plain arrays and push state one way:
 //   const viewer = createViewer(canvas);
 //   viewer.setCharacters([{ name, color, jointNames, parents, frames, frameCount }]);
-//   viewer.setCharacterFrames([frames, ...]);     // a new solve: same skeletons, new motion
+//   viewer.setCharacterFrames([frames | { frames, vertexOf, stride }, ...]);  // new motion (capsule-figure.js)
 //   viewer.setGhost([...] | null); viewer.setFrame(f);
 //   viewer.setTrack({ count, characterOf, positionsAt }, colors, floorY)  // overlays' vertices
 //   viewer.setMeshEdges(edges); viewer.setBones(bones); viewer.setPlants(plants); viewer.setBodies(bodies)
@@ -115,7 +115,11 @@ export function createViewer(canvas, { onRender } = {}) {
     const w = canvas.clientWidth,
       h = canvas.clientHeight;
     if (!w || !h) return;
-    renderer.setSize(w, h, false);
+    // a canvas given its size again still reallocates its drawing buffer, and that waits on the GPU
+    // process (seconds with software GL on a busy machine): only a new size is set
+    const ratio = renderer.getPixelRatio();
+    if (canvas.width !== Math.floor(w * ratio) || canvas.height !== Math.floor(h * ratio))
+      renderer.setSize(w, h, false);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
     if (!userMovedCamera && figures.length) frameCamera();
@@ -208,11 +212,13 @@ export function createViewer(canvas, { onRender } = {}) {
       requestRender();
     },
     setFrame,
-    /** New motion for the current figures (same skeletons): [frames per character]. */
+    /** New motion, same skeletons: per character joint frames or { frames, vertexOf, stride }. */
     setCharacterFrames(list) {
       if (!joints.dragging) preview.clear(); // the solve landed: it replaces the preview
       figures.forEach((f, i) => {
-        if (list?.[i]) f.setFrames(list[i]);
+        const e = list?.[i];
+        if (ArrayBuffer.isView(e)) f.setFrames(e);
+        else if (e) f.setFrames(e.frames, undefined, e);
       });
       if (joints.dragging) preview.rebase();
       joints.update();
@@ -257,12 +263,6 @@ export function createViewer(canvas, { onRender } = {}) {
       capsules.setTrack(track);
       plants.setTrack(track, floorY);
       balance.setTrack(track, floorY);
-      requestRender();
-    },
-    /** Backwards-compatible name for setTrack. */
-    setMeshVertices(track, colors = []) {
-      mesh.setVertices(track, colors);
-      mesh.setFrame(frame);
       requestRender();
     },
     /** Edges as vertex index pairs (Uint32Array) or null. Returns how many are drawn. */
