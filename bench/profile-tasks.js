@@ -28,7 +28,7 @@ function frameName(cf) {
   return `${cf.functionName || '(anonymous)'}${file ? ` ${file}:${cf.lineNumber + 1}` : ''}`;
 }
 
-export function busyStretches(profile, { minMs = 200, top = 8 } = {}) {
+export function busyStretches(profile, { minMs = 200, top = 14 } = {}) {
   const byId = new Map(profile.nodes.map((n) => [n.id, n]));
   const parent = new Map();
   for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);

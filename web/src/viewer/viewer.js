@@ -33,6 +33,8 @@ import { createPropMeshes } from './prop-meshes.js';
 import { createDragPreview } from './drag-preview.js';
 
 const GHOST_COLOR = '#d9dee8';
+const BUFFER_SLACK = 0.2; // of the canvas's width or height: how far its drawing buffer may be off
+const bufferSize = new THREE.Vector2();
 
 export function createViewer(canvas, { onRender } = {}) {
   const renderer = new THREE.WebGLRenderer({
@@ -115,12 +117,12 @@ export function createViewer(canvas, { onRender } = {}) {
     const w = canvas.clientWidth,
       h = canvas.clientHeight;
     if (!w || !h) return;
-    // a canvas given its size again still reallocates its drawing buffer, and that waits on the GPU
-    // process (seconds with software GL on a busy machine): only a new size is set
-    const ratio = renderer.getPixelRatio();
-    if (canvas.width !== Math.floor(w * ratio) || canvas.height !== Math.floor(h * ratio))
-      renderer.setSize(w, h, false);
-    camera.aspect = w / h;
+    // a new drawing buffer waits until the GPU process has drawn every frame queued (seconds with
+    // software GL on a busy machine): the buffer is stretched over small changes of the layout (the
+    // progress bar, a message, the break rows) and follows the canvas only past BUFFER_SLACK
+    const had = renderer.getSize(bufferSize);
+    if (Math.abs(had.x - w) > BUFFER_SLACK * w || Math.abs(had.y - h) > BUFFER_SLACK * h) renderer.setSize(w, h, false);
+    camera.aspect = w / h; // the camera's aspect is the box's: the stretched picture keeps its proportions
     camera.updateProjectionMatrix();
     if (!userMovedCamera && figures.length) frameCamera();
     requestRender();
