@@ -177,22 +177,23 @@ for (const seconds of SECONDS) {
 }
 
 const base = rows[0];
-say('## Native (duet-native, a fresh process)\n');
-say(
-  tableHeader([
-    'Take',
-    'Frames',
-    'BVH MB',
-    'load ms',
-    'preprocess ms',
-    'Lv0 chunks',
-    'total solve ms',
-    'ms/frame',
-    'ratio to 10 s',
-    'peak RSS MiB',
-    'export ms',
-  ]),
-);
+if (NATIVE) say('## Native (duet-native, a fresh process)\n');
+if (NATIVE)
+  say(
+    tableHeader([
+      'Take',
+      'Frames',
+      'BVH MB',
+      'load ms',
+      'preprocess ms',
+      'Lv0 chunks',
+      'total solve ms',
+      'ms/frame',
+      'ratio to 10 s',
+      'peak RSS MiB',
+      'export ms',
+    ]),
+  );
 for (const r of rows.filter((x) => x.native || x.nativeError)) {
   const n = r.native;
   if (!n) {

@@ -55,6 +55,8 @@ export function useNaiveView({ scene, input, settings, result, targetMotions, ta
         jointNames: joints.map((j) => j.name),
         parents: Int32Array.from(joints, (j) => j.parent),
         frames: Float32Array.from(naive.world),
+        vertexOf: null, // the rig's joint frames, J * 3 each
+        stride: joints.length,
         frameCount: input.frames,
       };
     });

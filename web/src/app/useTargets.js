@@ -292,7 +292,7 @@ export function useTargetView({ targets, scene, figures, motions, layers, colors
           name: `${t.rig.name}-rest`,
           jointNames: t.rig.joints.map((j) => j.name),
           parents: Int32Array.from(t.rig.joints, (j) => j.parent),
-          positions: alignedRestPose(t, scene.characters[c], figures[c].frames.subarray(0, 3 * J), floorY),
+          positions: alignedRestPose(t, scene.characters[c], figures[c].firstFrame.subarray(0, 3 * J), floorY),
           colors: layers.chains ? chains[c]?.target : null,
         };
       }),

@@ -3,11 +3,12 @@
 // choosing the scale ("a 1.70 m actor as a 1.90 m one"), not a measurement of the mesh.
 export function figureHeightM(figure) {
   const J = figure?.parents?.length ?? 0;
-  if (!J || !figure.frames || figure.frames.length < 3 * J) return null;
+  const first = figure?.firstFrame;
+  if (!J || !first || first.length < 3 * J) return null;
   let lo = Infinity,
     hi = -Infinity;
   for (let j = 0; j < J; j++) {
-    const y = figure.frames[3 * j + 1];
+    const y = first[3 * j + 1];
     lo = Math.min(lo, y);
     hi = Math.max(hi, y);
   }
