@@ -2,6 +2,7 @@
 // server, or another build folder through vite preview), both files through "Open clips", then the
 // solve, "Export BVH" (two downloads) and "Export glTF" (one). The page's main thread is watched
 // with a PerformanceObserver for long tasks (over 50 ms: Chromium's 'longtask' entries), per phase:
+// The files are given once the demo has been drawn (the page's first frame compiles three's shaders).
 //   open    the files given -> the take on the timeline, and two seconds more (what the opening set
 //           off on the main thread: naive view, figures; the solve has started by then)
 //   solve   from there until the solve is done
@@ -60,6 +61,10 @@ export async function editorTiming(url, files, frames, { exports = true, profile
   try {
     const { page } = await openPage(browser, `${url}/`);
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
+    // the demo drawn first, as a user sees it before opening a file: the page's first frame compiles
+    // three's shaders (seconds under SwiftShader), which is not the opening's work
+    await page.waitForFunction(() => window.duetView?.renders() > 0, null, { timeout: 120_000, polling: 100 });
+    await page.waitForTimeout(1000);
     await page.evaluate(watchLongTasks);
     const profiler = profile ? await startProfile(page) : null;
     const marks = [await page.evaluate(() => performance.now())];

@@ -56,6 +56,8 @@ export async function exportTargets(
   { onProgress } = {},
 ) {
   const written = [];
+  // nothing to fit: no forward kinematics of every capture frame (seconds on a long take)
+  if (!targets.some((t) => t?.targetToSource)) return written;
   // at the capture's frames, as the plain exports (export-bvh.js): the solved change added to the input there
   const frameMap = exportTimes(scene, input),
     fps = scene.fps;
