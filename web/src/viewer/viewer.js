@@ -5,7 +5,7 @@
 // callers hand it plain arrays and push state one way:
 //   const viewer = createViewer(canvas);
 //   viewer.setCharacters([{ name, color, jointNames, parents, frames, frameCount }]);
-//   viewer.setCharacterFrames([frames, ...]);     // a new solve: same skeletons, new motion
+//   viewer.setCharacterFrames([frames | { frames, vertexOf, stride }, ...]);  // new motion (capsule-figure.js)
 //   viewer.setGhost([...] | null); viewer.setFrame(f);
 //   viewer.setTrack({ count, characterOf, positionsAt }, colors, floorY)  // overlays' vertices
 //   viewer.setMeshEdges(edges); viewer.setBones(bones); viewer.setPlants(plants); viewer.setBodies(bodies)
@@ -33,6 +33,8 @@ import { createPropMeshes } from './prop-meshes.js';
 import { createDragPreview } from './drag-preview.js';
 
 const GHOST_COLOR = '#d9dee8';
+const BUFFER_SLACK = 0.2; // of the canvas's width or height: how far its drawing buffer may be off
+const bufferSize = new THREE.Vector2();
 
 export function createViewer(canvas, { onRender } = {}) {
   const renderer = new THREE.WebGLRenderer({
@@ -115,8 +117,12 @@ export function createViewer(canvas, { onRender } = {}) {
     const w = canvas.clientWidth,
       h = canvas.clientHeight;
     if (!w || !h) return;
-    renderer.setSize(w, h, false);
-    camera.aspect = w / h;
+    // a new drawing buffer waits until the GPU process has drawn every frame queued (seconds with
+    // software GL on a busy machine): the buffer is stretched over small changes of the layout (the
+    // progress bar, a message, the break rows) and follows the canvas only past BUFFER_SLACK
+    const had = renderer.getSize(bufferSize);
+    if (Math.abs(had.x - w) > BUFFER_SLACK * w || Math.abs(had.y - h) > BUFFER_SLACK * h) renderer.setSize(w, h, false);
+    camera.aspect = w / h; // the camera's aspect is the box's: the stretched picture keeps its proportions
     camera.updateProjectionMatrix();
     if (!userMovedCamera && figures.length) frameCamera();
     requestRender();
@@ -208,11 +214,13 @@ export function createViewer(canvas, { onRender } = {}) {
       requestRender();
     },
     setFrame,
-    /** New motion for the current figures (same skeletons): [frames per character]. */
+    /** New motion, same skeletons: per character joint frames or { frames, vertexOf, stride }. */
     setCharacterFrames(list) {
       if (!joints.dragging) preview.clear(); // the solve landed: it replaces the preview
       figures.forEach((f, i) => {
-        if (list?.[i]) f.setFrames(list[i]);
+        const e = list?.[i];
+        if (ArrayBuffer.isView(e)) f.setFrames(e);
+        else if (e) f.setFrames(e.frames, undefined, e);
       });
       if (joints.dragging) preview.rebase();
       joints.update();
@@ -257,12 +265,6 @@ export function createViewer(canvas, { onRender } = {}) {
       capsules.setTrack(track);
       plants.setTrack(track, floorY);
       balance.setTrack(track, floorY);
-      requestRender();
-    },
-    /** Backwards-compatible name for setTrack. */
-    setMeshVertices(track, colors = []) {
-      mesh.setVertices(track, colors);
-      mesh.setFrame(frame);
       requestRender();
     },
     /** Edges as vertex index pairs (Uint32Array) or null. Returns how many are drawn. */
