@@ -73,6 +73,7 @@ export function createRetargetSession(client) {
         if (live.timing.firstWindowMs === null) live.timing.firstWindowMs = msg.ms;
         break;
       case 'done':
+        if (msg.positions) live.positions.set(msg.positions); // frames revised after their windows
         live.frameState.fill(FRAME_SOLVED);
         live.report = msg.report;
         live.timing.doneMs = msg.ms;

@@ -25,7 +25,8 @@
 //        (every chunk done; positions only when no preview came before: a take without windows)
 //   { type: 'solveEvent', job, event: 'solving', index, ms }   (a thread took the window)
 //   { type: 'solveEvent', job, event: 'window', index, first, last, positions: Float32Array, ms }
-//   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, ms }
+//   { type: 'solveEvent', job, event: 'done' | 'cancelled', report, positions?, ms } (positions: the
+//   whole take, when the polish or the separation pass revised frames after their windows)
 //   { type: 'solveEvent', job, event: 'error', message }
 import { createWasmSolver } from './wasm-engine.js';
 import { WINDOW_STATE, previewReady, runStopped } from './engine-codes.js';
@@ -140,7 +141,11 @@ export function createSolveSession(post) {
       tokens.delete(job);
       try {
         const { status, report } = solver.finish();
-        post({ type: 'solveEvent', job, event: status, report, ms }, []);
+        // the polish and the separation pass revise frames after their windows were sent: the
+        // whole take then goes with 'done' (the viewer, the share and the exports read live.positions)
+        const revised = (report?.polish?.windowsPolished ?? 0) > 0 || (report?.separation?.runs ?? 0) > 0;
+        const positions = status === 'done' && revised ? solver.liveFrames(0, solver.frames - 1) : null;
+        post({ type: 'solveEvent', job, event: status, report, positions, ms }, positions ? [positions.buffer] : []);
       } catch (e) {
         post({ type: 'solveEvent', job, event: 'error', message: e.message }, []);
       }

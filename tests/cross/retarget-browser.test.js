@@ -156,6 +156,26 @@ test('the browser streams Lv0 then every window, and ends where Node ends', asyn
   }
 });
 
+test('frames revised after their windows were sent (the separation pass) reach the page with done', async () => {
+  // both performers 1.3x: the arm wrestle's capsules overlap after Lv1 and the pass re-solves those
+  // frames (rig solves run it by default; the polish revises windows the same way)
+  const settings = { ...SETTINGS, scale: [1.3, 1.3], separationIterations: 10 };
+  const r = await page.evaluate((s) => window.solveOnce(s), settings);
+  assert.ok(r.report.separation.runs > 0, 'the pass revised frames');
+  const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
+  const module = await loadDuetModule({ poolSize: 2 });
+  try {
+    const solver = createWasmSolver(module, encodeSolverInput(input));
+    const out = solver.run(settingsText({ ...settings, threads: 1 }));
+    solver.dispose();
+    let worst = 0;
+    for (let i = 0; i < out.positions.length; i++) worst = Math.max(worst, Math.abs(out.positions[i] - r.positions[i]));
+    assert.ok(worst < 1e-6, `the page's positions and Node's differ by ${worst} m`);
+  } finally {
+    disposeDuetModule(module);
+  }
+});
+
 test('a new setting cancels the run in flight and the new one completes', async () => {
   const r = await page.evaluate((s) => window.restart({ ...s, scale: [1.2, 0.8], lv1: 30 }, s), SETTINGS);
   assert.equal(r.firstReport, null, 'the first run was cancelled');
