@@ -81,6 +81,9 @@ test("a rig scene: the editor sends the CLI's weights (the rig defaults)", async
   assert.equal(cli.collision, undefined);
   assert.equal(Number(settingLine(cliSent, 'lv1')), RIG_ITERATIONS.lv1);
   assert.equal(settingLine(editorSent, 'lv1'), settingLine(cliSent, 'lv1'));
+  // the separation pass (issue #11's overlap bar) runs in the editor's rig solves as in the CLI's
+  assert.equal(Number(settingLine(cliSent, 'separationIterations')), RIG_ITERATIONS.separationIterations);
+  assert.equal(settingLine(editorSent, 'separationIterations'), settingLine(cliSent, 'separationIterations'));
 });
 
 test("a rig scene with Lv1 iterations the user set: both send the user's", async () => {
