@@ -1,14 +1,14 @@
 // React glue for the retarget controller: one controller per solver client; a new scene is
 // preprocessed once; every settings change re-solves after a short debounce (slider drags),
-// from the playhead. Returns the controller's state (phase, input, live, version) and
-// resolve() (run the solver again with the current settings) and upToDate.
+// a posture edit's release at once (core/editor/solve-delay.js), from the playhead. Returns the
+// controller's state (phase, input, live, version) and resolve() (run the solver again with the
+// current settings) and upToDate.
 // hold: while true nothing is solved automatically (a shared result is shown as stored; the
 // scene is still preprocessed); when it turns false the current settings are solved.
 import { useCallback, useEffect, useLayoutEffect, useRef, useState } from 'react';
 import { createRetargetController } from './retarget-controller.js';
 import { solveThreads } from '../../../core/solver/solve-threads.js';
-
-const DEBOUNCE_MS = 120;
+import { solveDelay } from '../../../core/editor/solve-delay.js';
 
 export function useRetarget({ solver, scene, input, settings, playheadRef, hold = false }) {
   const [state, setState] = useState({ phase: 'idle', input: null, live: null, error: null, sceneId: 0, version: 0 });
@@ -47,6 +47,7 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
   const settingsKey = settings ? JSON.stringify(settings) : '';
   const settingsRef = useRef(settings); // what resolve() solves, without a new resolve per settings object
   const inputRef = useRef(input);
+  const askedRef = useRef(null); // the settings and input of the last solve (what a change is measured from)
   useLayoutEffect(() => {
     settingsRef.current = settings;
     inputRef.current = input;
@@ -54,16 +55,19 @@ export function useRetarget({ solver, scene, input, settings, playheadRef, hold 
   const resolve = useCallback(() => {
     if (!controller || !settingsRef.current) return;
     controller.solve(settingsRef.current, playheadRef?.current ?? 0);
+    askedRef.current = { settings: settingsRef.current, input: inputRef.current };
     setAsked(JSON.stringify(settingsRef.current));
     setAskedInput(inputRef.current);
     setSolves((n) => n + 1);
   }, [controller, playheadRef]);
 
   // every settings change (by value), and a new input (another target character's bone lengths,
-  // a new scene for the solver too), re-solves after the debounce
+  // a new scene for the solver too), re-solves after the debounce; a posture edit alone at once
   useEffect(() => {
     if (!scene || !settingsKey || hold) return undefined;
-    const t = setTimeout(resolve, DEBOUNCE_MS);
+    const sameInput = inputRef.current === askedRef.current?.input;
+    const delay = sameInput ? solveDelay(askedRef.current?.settings, settingsRef.current) : solveDelay(null, null);
+    const t = setTimeout(resolve, delay);
     return () => clearTimeout(t);
   }, [resolve, scene, input, settingsKey, hold]);
 
