@@ -123,3 +123,48 @@ test('while a hand is dragged the arm follows the pointer; after the release the
   saveArtifact('posture-solved.png', await page.screenshot());
   assert.deepEqual(errors, []);
 });
+
+// Issue #14, part 2: 50 drags of one hand in pairs, the second of each pair started as soon as
+// the first is released (its solve then still runs and must be dropped, not shown): after each
+// pair, once solved, the view shows the solved result and it is the pair's last drag's solve,
+// not the first's. The two drags of a pair go opposite ways (a zigzag of 40 px), so a stale
+// result would lie nearer the other target.
+test('50 drags of a hand: every final position is the one solved and shown, no stale result wins', async (t) => {
+  const hand = joints.findIndex((j) => j.name === 'LeftHand');
+  const box = await canvas().boundingBox();
+  const p0 = await project(0, hand);
+  await page.mouse.move(box.x + p0.x, box.y + p0.y);
+  await page.mouse.down();
+  await page.mouse.up();
+  await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 5000 });
+  const drag = async (dx, dy) => {
+    const p = await project(0, hand);
+    const x = box.x + p.x,
+      y = box.y + p.y;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let k = 1; k <= 4; k++) await page.mouse.move(x + (dx * k) / 4, y + (dy * k) / 4);
+    const target = (await position(0, hand)).shown; // the drawn hand at the release: the edit's target
+    await page.mouse.up();
+    return target;
+  };
+  const solves0 = Number(await page.locator('.app').getAttribute('data-solves'));
+  let worst = 0;
+  for (let pair = 0; pair < 25; pair++) {
+    const s = pair % 2 ? 1 : -1;
+    const first = await drag(40 * s, -10);
+    const last = await drag(-40 * s, 10);
+    await solved();
+    const shown = await position(0, hand);
+    assert.ok(dist(shown.shown, shown.motion) < 1e-9, `pair ${pair}: the view shows the solved result`);
+    const toLast = dist(shown.motion, last),
+      toFirst = dist(shown.motion, first);
+    assert.ok(dist(first, last) > 0.05, `pair ${pair}: the two targets lie apart`);
+    assert.ok(toLast < toFirst, `pair ${pair}: the solved hand is the last drag's (${toLast} m vs ${toFirst} m)`);
+    worst = Math.max(worst, toLast / toFirst);
+  }
+  const solves = Number(await page.locator('.app').getAttribute('data-solves')) - solves0;
+  t.diagnostic(`${solves} solves asked for 50 drags; solved hand / other target distance ratio at most ${worst}`);
+  assert.equal(await page.locator('.edit-list li').count(), 1, 'one edit, moved by every drag');
+  assert.deepEqual(errors, []);
+});
