@@ -3,10 +3,12 @@
 // one hand's target 50 times, one move every 16 ms (a 60 Hz pointer), each move a new solve with
 // the edit at the playhead; the page records, per move, the time from posting it to the first
 // solved window under the playhead of that move's solve, and whether it was dropped (cancelled
-// by a later move) instead. Then 50 single drags (move, release, wait): release-to-window.
-// What it leaves out: the editor's own work and the frame rendered by three.js (the e2e
-// editor is another helper's); the figures are message passing + solve + message back.
-// Writes build/bench/edit-latency.md.
+// by a later move) instead. Then 50 single drags each after the previous run ended (a user's
+// pace), and 50 each 30 ms after the previous one's window (that run still going: the new solve
+// waits for it to stop): release-to-window, with the steps (the engine start, the worker to the
+// Lv0 preview and to the window, the messages). The editor and its drawn frame:
+// bench/edit-latency-editor.mjs. --baseline=DIR: another build's WASM files, run alternately
+// (--rounds=N, 2 by default then). Writes build/bench/edit-latency.md.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -28,15 +30,20 @@ window.drag = async ({ vertex, playhead, start, moves, singles }) => {
   const base = { method: 'mr', lv0: 10, lv1: 5, scale: [1.1, 0.9], threads: info.poolSize };
   const jobs = new Map();
   let next = 1;
+  const covers = (m) => m.first - 1 <= playhead && playhead <= m.last + 1;
   client.onSolveEvent((m) => {
     const j = jobs.get(m.job);
     if (!j) return;
-    const hit = m.event === 'window' && m.first - 1 <= playhead && playhead <= m.last + 1;
-    if (hit && j.windowMs === undefined) { j.windowMs = performance.now() - j.t0; j.resolve(); }
+    const now = performance.now() - j.t0;
+    if (m.event === 'started') { j.startedAt = now; j.startMs = m.startMs; }
+    if (m.event === 'preview' && covers(m) && j.previewMs === undefined) j.previewMs = m.ms;
+    const hit = m.event === 'window' && covers(m);
+    if (hit && j.windowMs === undefined) { j.windowMs = now; j.workerMs = m.ms; j.show(); }
+    if (m.event === 'done') j.timing = m.report?.timing;
     // dropped: cancelled by a later move before it showed anything (after its window, a later
     // move cancelling the rest of its run is the normal course)
-    if (m.event === 'cancelled') { if (j.windowMs === undefined) j.dropped = true; j.resolve(); }
-    if (m.event === 'done' || m.event === 'error') j.resolve();
+    if (m.event === 'cancelled') { if (j.windowMs === undefined) j.dropped = true; j.show(); j.resolve(); }
+    if (m.event === 'done' || m.event === 'error') { j.show(); j.resolve(); }
   });
   const solve = (dx) => {
     const job = next++;
@@ -44,6 +51,7 @@ window.drag = async ({ vertex, playhead, start, moves, singles }) => {
     const settings = { ...base, edits: [{ vertex, frame: playhead, target, fadeIn: 10, fadeOut: 10 }] };
     const j = { t0: performance.now() };
     j.done = new Promise((r) => { j.resolve = r; });
+    j.shown = new Promise((r) => { j.show = r; });
     jobs.set(job, j);
     client.request('solve', { job, settings: settingsText(settings), playhead });
     return j;
@@ -55,16 +63,26 @@ window.drag = async ({ vertex, playhead, start, moves, singles }) => {
     await new Promise((r) => setTimeout(r, 16));
   }
   await Promise.all(dragged.map((j) => j.done));
-  const released = [];
-  for (let i = 0; i < singles; i++) {
-    const j = solve(0.1 * ((i % 10) + 1) / 10);
-    await j.done;
-    released.push(j.windowMs);
-    await new Promise((r) => setTimeout(r, 30));
-  }
+  // single drags: each after the previous run has ended (a user's pace: the whole 10 s take is
+  // solved well within a second), or 30 ms after the previous one's window (its run still going:
+  // the new solve waits for it to stop)
+  const singleDrags = async (untilDone) => {
+    const out = [];
+    for (let i = 0; i < singles; i++) {
+      const j = solve(0.1 * ((i % 10) + 1) / 10);
+      await (untilDone ? j.done : j.shown);
+      const { windowMs, startedAt, startMs, previewMs, workerMs, timing } = j;
+      out.push({ windowMs, startedAt, startMs, previewMs, workerMs, timing });
+      await new Promise((r) => setTimeout(r, 30));
+    }
+    await Promise.all([...jobs.values()].map((x) => x.done));
+    return out;
+  };
+  const released = await singleDrags(true);
+  const overlapping = await singleDrags(false);
   client.dispose();
-  const moves = dragged.map((j) => ({ ms: j.windowMs ?? null, dropped: Boolean(j.dropped) }));
-  return { threads: info.poolSize, dragged: moves, released };
+  const perMove = dragged.map((j) => ({ ms: j.windowMs ?? null, dropped: Boolean(j.dropped) }));
+  return { threads: info.poolSize, dragged: perMove, released, overlapping };
 };
 window.pageReady = true;
 `;
@@ -87,28 +105,102 @@ const vertex = input.vertexInfo.jointToVertex[0][hand];
 const start = Array.from(
   input.positions.subarray((playhead * input.vertices + vertex) * 3, (playhead * input.vertices + vertex) * 3 + 3),
 );
-const r = await withSolverPage(input, PAGE_JS, (page) =>
-  page.evaluate((a) => window.drag(a), { vertex, playhead, start, moves: 50, singles: 50 }),
-);
-const shown = r.dragged.filter((d) => d.ms !== null).map((d) => d.ms);
+// --baseline=DIR: another build's WASM files (DIR/duet.js ...), run alternately with this one's
+const baseline = process.argv.find((a) => a.startsWith('--baseline='))?.slice(11);
+const rounds = Number(process.argv.find((a) => a.startsWith('--rounds='))?.slice(9) ?? (baseline ? 2 : 1));
+const variants = baseline
+  ? [
+      ['before', path.resolve(baseline)],
+      ['after', process.env.DUET_WASM_DIR],
+    ]
+  : [['', null]];
+const results = new Map(variants.map(([name]) => [name, []]));
+for (let round = 0; round < rounds; round++)
+  for (const [name, dir] of variants) {
+    if (dir) process.env.DUET_WASM_DIR = dir;
+    else delete process.env.DUET_WASM_DIR;
+    const run = (page) => {
+      page.on('console', (m) => process.env.DEBUG_PAGE && console.log('page:', m.text()));
+      page.on('crash', () => console.log('the page crashed'));
+      page.on('pageerror', (e) => console.log('page error:', e.message));
+      return page.evaluate((a) => window.drag(a), {
+        vertex,
+        playhead,
+        start,
+        moves: Number(process.env.MOVES ?? 50),
+        singles: Number(process.env.SINGLES ?? 50),
+      });
+    };
+    results.get(name).push(await withSolverPage(input, PAGE_JS, run));
+  }
+
+const f1 = (x) => (x === undefined || x === null || Number.isNaN(x) ? '-' : x.toFixed(1));
+const stats = (xs) => [xs.length, f1(q(xs, 0.5)), f1(q(xs, 0.95)), f1(Math.max(...xs))];
+const median = (xs) => f1(q(xs, 0.5));
+const threads = results.values().next().value[0].threads;
 const lines = [
   `# Duet: edit latency (solver worker, headless Chromium)\n`,
   `${new Date().toISOString().slice(0, 16)}Z, ${os.availableParallelism()} cores, ` +
-    `load average ${os.loadavg()[0].toFixed(1)}, ${r.threads} threads; ` +
-    `10 s take (${input.frames} frames at 30 fps), vertex ${vertex}, playhead ${playhead}; MR (10,5), scale 1.1/0.9.\n`,
-  tableHeader(['', 'count', 'median ms', 'p95 ms', 'max ms']),
-  tableRow([
-    'drag: 50 moves 16 ms apart, move to its window under the playhead',
-    `${shown.length} shown, ${r.dragged.filter((d) => d.dropped).length} dropped`,
-    ...[q(shown, 0.5)?.toFixed(1), q(shown, 0.95)?.toFixed(1), Math.max(...shown).toFixed(1)],
-  ]),
-  `| the drag's last move (the release) | 1 | ${r.dragged.at(-1).ms?.toFixed(1)} | - | - |`,
-  tableRow([
-    '50 single drags, release to its window',
-    r.released.length,
-    ...[q(r.released, 0.5).toFixed(1), q(r.released, 0.95).toFixed(1), Math.max(...r.released).toFixed(1)],
+    `load average ${os.loadavg()[0].toFixed(1)}, ${threads} threads; ` +
+    `10 s take (${input.frames} frames at 30 fps), vertex ${vertex}, playhead ${playhead}; MR (10,5), scale 1.1/0.9; ` +
+    `${rounds} round(s)${baseline ? ', before and after alternated' : ''}.\n`,
+  tableHeader(['build', 'case', 'count', 'median ms', 'p95 ms', 'max ms']),
+];
+const breakdown = [
+  '',
+  'Single drags after the previous run ended, medians (ms): from the post to the `started` event (the message ' +
+    'in, the engine start), the engine start alone (settings, targets, keyframes), the worker from the run start to ' +
+    'the Lv0 preview under the playhead and to its window, the rest (messages both ways, the 2 ms poll), and the ' +
+    "finished run's whole Lv0 and total.\n",
+  tableHeader([
+    'build',
+    'to started',
+    'engine start',
+    'worker: preview',
+    'worker: window',
+    'messages',
+    'Lv0 all',
+    'run',
   ]),
 ];
+for (const [name, runs] of results) {
+  const dragged = runs.flatMap((r) => r.dragged);
+  const shown = dragged.filter((d) => d.ms !== null).map((d) => d.ms);
+  const released = runs.flatMap((r) => r.released);
+  const overlapping = runs.flatMap((r) => r.overlapping);
+  const dropped = dragged.filter((d) => d.dropped).length;
+  lines.push(
+    tableRow([
+      name,
+      `drag: ${runs.length} x 50 moves 16 ms apart: ${shown.length} shown, ${dropped} dropped`,
+      ...stats(shown),
+    ]),
+    tableRow([name, "the drag's last move (the release)", ...stats(runs.map((r) => r.dragged.at(-1).ms))]),
+    tableRow([
+      name,
+      'single drags, previous run ended: release to its window',
+      ...stats(released.map((x) => x.windowMs)),
+    ]),
+    tableRow([
+      name,
+      "single drags 30 ms after the previous one's window (its run cancelled)",
+      ...stats(overlapping.map((x) => x.windowMs)),
+    ]),
+  );
+  breakdown.push(
+    tableRow([
+      name,
+      median(released.map((x) => x.startedAt)),
+      median(released.map((x) => x.startMs)),
+      median(released.map((x) => x.previewMs)),
+      median(released.map((x) => x.workerMs)),
+      median(released.map((x) => x.windowMs - x.startMs - x.workerMs)),
+      median(released.map((x) => x.timing?.lv0Ms)),
+      median(released.map((x) => x.timing?.totalMs)),
+    ]),
+  );
+}
+lines.push(...breakdown);
 console.log(lines.join('\n'));
 fs.mkdirSync(path.join(repoRoot, 'build/bench'), { recursive: true });
 fs.writeFileSync(path.join(repoRoot, 'build/bench/edit-latency.md'), lines.join('\n') + '\n');

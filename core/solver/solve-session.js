@@ -18,7 +18,8 @@
 //   { type: 'keyframeCurve', id, counts: number[] } -> { fd: number[], cs: number[] } (eq. 4, m^2)
 //   { type: 'sceneMeshEdges', id, frame }          -> { edges: Uint32Array } (the preprocessed mesh)
 // Events (worker -> page), no id:
-//   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...], keyframes: Int32Array }
+//   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...], keyframes: Int32Array,
+//     startMs }   (startMs: the engine's start on this thread: settings parse, targets, keyframes)
 //   { type: 'solveEvent', job, event: 'preview', first, last, positions: Float32Array, ms }
 //        (frames first..last of the Lv0 preview, keyframes included; before any window in them)
 //   { type: 'solveEvent', job, event: 'lv0', positions?: Float32Array (frames*vertices*3), ms }
@@ -82,7 +83,9 @@ export function createSolveSession(post) {
     const { job, settings, playhead, signal } = queued;
     queued = null;
     try {
+      const t0 = performance.now();
       const { windows, keyframes } = solver.start(settings, playhead, signal);
+      const startMs = performance.now() - t0;
       const W = windows.length / 2;
       run = {
         job,
@@ -93,7 +96,7 @@ export function createSolveSession(post) {
         lv0Sent: false,
         t0: performance.now(),
       };
-      post({ type: 'solveEvent', job, event: 'started', windows, keyframes }, []);
+      post({ type: 'solveEvent', job, event: 'started', windows, keyframes, startMs }, []);
       setTimeout(poll, POLL_MS);
     } catch (e) {
       tokens.delete(job);
