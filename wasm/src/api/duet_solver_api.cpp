@@ -55,6 +55,12 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
   const duet::Retargeter& r = *h.retargeter;
   h.result = h.retargeter->run(
       st, nullptr, [&h]() { return h.cancel.load(std::memory_order_relaxed) != 0; }, control);
+  // a cancelled run in the background was replaced by a newer solve, which waits for this thread:
+  // its measures (every frame, twice) would only delay that solve (an edit's, issue #14)
+  if (control && h.result.cancelled) {
+    h.report = "{\"cancelled\":true}";
+    return duet::kRunCancelled;
+  }
   const duet::Targets tg = duet::makeTargets(r.scene(), r.preprocessed(), st);
   const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
   const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
