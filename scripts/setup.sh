@@ -6,7 +6,8 @@
 #
 # - Debian packages for the engine build (emscripten, Eigen, CGAL, Boost, Debian's Rust with
 #   the std sources for wasm32, lld, GoogleTest, CMake, Ninja, g++, clang-format, pkg-config);
-#   with --test also chromium for the Playwright tests, and postgresql-15 for the server-pg suite.
+#   with --test also chromium for the Playwright tests, postgresql-15 for the server-pg suite, and
+#   blender with python3-numpy (its glTF importer reads our exported GLB back in an e2e test).
 #   Checked with dpkg -s; apt-get runs only when something is missing.
 # - With --test: SeaweedFS's weed (the S3 store of the server-pg suite), built once per machine
 #   into ~/.cache/duet by scripts/build-weed.sh (minutes the first time, nothing afterwards).
@@ -38,7 +39,7 @@ fi
 # Keep this list in step with the Dockerfile.
 PKGS=(emscripten libeigen3-dev libcgal-dev libboost-dev rustc-web cargo-web rust-web-src lld-22
       googletest libgtest-dev cmake ninja-build g++ clang-format ca-certificates)
-if [ "$WANT_TEST" -eq 1 ]; then PKGS+=(chromium postgresql-15); fi
+if [ "$WANT_TEST" -eq 1 ]; then PKGS+=(chromium postgresql-15 blender python3-numpy); fi
 
 missing=()
 for p in "${PKGS[@]}"; do
@@ -112,6 +113,7 @@ echo "  c++    $(v c++ --version)"
 if [ "$WANT_TEST" -eq 1 ]; then
   echo "  chromium $(v chromium --version)"
   echo "  postgres $(v /usr/lib/postgresql/15/bin/postgres --version)"
+  echo "  blender  $(v blender --version)"
   t0=$SECONDS
   WEED=$(bash scripts/build-weed.sh) || die "building SeaweedFS failed (scripts/build-weed.sh)"
   echo "  weed     $(v "$WEED" version) ($WEED, $((SECONDS - t0)) s)"

@@ -59,10 +59,13 @@ test('naive and break frames from the held input equal those made on the page', 
   assert.ok(breaks.naive.contact.length + breaks.naive.overlap.length > 0, 'naive breaks somewhere at these scales');
 });
 
-test('an input the worker no longer holds is refused with a message', () => {
+test('the input shown while the next is built stays held; a released one is refused with a message', () => {
   const { id } = ask('build', { scene, fps: 30 });
-  ask('build', { scene, fps: 30 });
+  const next = ask('build', { scene, fps: 30 });
+  assert.ok(ask('naive', { input: id, scales: { scale: [1, 1] } }).positions.length > 0, 'the first is still held');
+  ask('release', { input: id });
   assert.throws(() => ask('naive', { input: id, scales: { scale: [1, 1] } }), /no longer held/);
+  assert.ok(ask('naive', { input: next.id, scales: { scale: [1, 1] } }).positions.length > 0, 'the next one is');
 });
 
 test('cross-origin isolated, the positions come on shared memory (no copy on the page)', () => {

@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { closeEditor, openEditor, waitSolved } from './helpers/editor.js';
+import { closeEditor, downloadsOf, openEditor, waitSolved } from './helpers/editor.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { cmuTakes } from '../data-dir.js';
 import { parseBVH } from '../../core/formats/bvh.js';
@@ -295,19 +295,7 @@ test(
 
 test('CMU take: Export BVH downloads one file per character with the scaled bones', { timeout: 120_000 }, async () => {
   const scales = [1.1, 0.9];
-  const downloads = [];
-  const got = new Promise((resolve) => {
-    page.on('download', (d) => {
-      downloads.push(d);
-      if (downloads.length === 2) resolve();
-    });
-  });
-  await page.getByRole('button', { name: 'Export BVH' }).click();
-  await Promise.race([
-    got,
-    new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000)),
-  ]);
-  page.removeAllListeners('download');
+  const downloads = await downloadsOf(page, 'Export BVH', 2);
   const names = downloads.map((d) => d.suggestedFilename()).sort();
   const exported = (f) => `${path.basename(f, '.bvh')}_retargeted.bvh`; // never the input's own name
   assert.deepEqual(names, take.map(exported).sort());

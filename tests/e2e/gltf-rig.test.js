@@ -133,6 +133,7 @@ test("Blender's glTF importer: an armature per character with the input's joints
     ],
     { encoding: 'utf8', timeout: 180_000 },
   );
+  assert.ifError(r.error); // blender missing or timed out (scripts/setup.sh --test installs it)
   assert.equal(r.status, 0, `blender failed: ${r.stderr.slice(-2000)}`);
   const got = JSON.parse(fs.readFileSync(out, 'utf8'));
   const list = Object.values(got.characters);

@@ -16,6 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { startServer, REPO_ROOT } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
+import { downloadsOf } from './helpers/editor.js';
 import { parseBVH } from '../../core/formats/bvh.js';
 
 const SECONDS = Number(process.env.DUET_E2E_LONG_SECONDS || 180);
@@ -127,20 +128,9 @@ test(
     assert.match(await page.locator('.frame-badge').innerText(), /Solved/);
 
     // export: fitted and written in the worker, the bar moving, one file per performer
-    const downloads = [];
-    const got = new Promise((resolve) => {
-      page.on('download', (d) => {
-        downloads.push(d);
-        if (downloads.length === 2) resolve();
-      });
-    });
     const t1 = Date.now(),
       p1 = await now();
-    await page.getByRole('button', { name: 'Export BVH' }).click();
-    await Promise.race([
-      got,
-      new Promise((_, rej) => setTimeout(() => rej(new Error(`${downloads.length} downloads`)), 2 * SOLVE_MS)),
-    ]);
+    const downloads = await downloadsOf(page, 'Export BVH', 2, 2 * SOLVE_MS);
     const exportMs = Date.now() - t1;
     const exporting = await bars('Exporting BVH');
     t.diagnostic(`exported in ${exportMs} ms; bar steps ${exporting.map((b) => b.value).join(' ')}; longest

@@ -33,8 +33,8 @@ export function waitSolved(page, timeout) {
   );
 }
 
-/** Clicks a button and collects `n` downloads. */
-export async function downloadsOf(page, button, n) {
+/** Clicks a button and collects `n` downloads (rejects after timeoutMs). */
+export async function downloadsOf(page, button, n, timeoutMs = 60_000) {
   const downloads = [];
   const got = new Promise((resolve) => {
     page.on('download', (d) => {
@@ -43,10 +43,14 @@ export async function downloadsOf(page, button, n) {
     });
   });
   await page.getByRole('button', { name: button }).click();
-  const late = new Promise((_, rej) => setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), 60_000));
+  let timer;
+  const late = new Promise((_, rej) => {
+    timer = setTimeout(() => rej(new Error(`only ${downloads.length} downloads`)), timeoutMs);
+  });
   try {
     await Promise.race([got, late]);
   } finally {
+    clearTimeout(timer); // a pending timer would keep the test file's process alive that long
     page.removeAllListeners('download');
   }
   return downloads;

@@ -6,6 +6,7 @@
 //   const input = await client.build(scene, fps);   // input.bytes: the encoded scene (solver-input.js)
 //   client.holds(input)  -> is this input the worker's (naive and breaks can go there)?
 //   await client.naive(input, scales); await client.breaks(input, { scales, plants, positions });
+//   client.release(input)  -> the page no longer shows it: the worker lets it go
 import { sceneVertices } from '../../../core/scene/vertices.js';
 
 /** Does this scene's input go to the worker? Props and rig targets stay here (not plain data). */
@@ -56,6 +57,12 @@ export function createSolverInputClient() {
     async breaks(input, { scales, plants, positions }) {
       const { naive, result } = await request('breaks', { input: held.get(input), scales, plants, positions });
       return { naive, result };
+    },
+    release(input) {
+      const id = held.get(input);
+      if (id === undefined) return;
+      held.delete(input);
+      request('release', { input: id }).catch(() => {});
     },
     dispose() {
       worker.terminate();

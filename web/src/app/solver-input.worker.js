@@ -7,7 +7,9 @@
 //        its positions on shared memory (shared-arrays.js; else a copy, transferred), vertexInfo
 //        without positionsAt (a function does not cross: the client puts it back), and
 //        encodeSolverInput's bytes (transferred: the solver worker's setScene takes them as they are).
-//        The input stays here, as `id`, for the requests below.
+//        The input stays here, as `id`, for the requests below, until it is released: the page
+//        keeps showing an input while the next one is built (a new offset), so both are held then.
+//   { type: 'release', id, input: id } -> {}   (the page no longer shows that input)
 //   { type: 'naive', id, input: id, scales }  -> { id, positions }   (naiveRetarget, transferred)
 //   { type: 'breaks', id, input: id, scales, plants, positions } -> { id, naive, result }
 //        (breakFrames of naive at the run's scales and of the run's positions; result null without them)
@@ -17,7 +19,13 @@ import { naiveRetarget, scaledRadii } from '../../../core/solver/naive-retarget.
 import { breakFrames } from '../model/naive-breaks.js';
 import { canShare, shared } from '../solver/shared-arrays.js';
 
-let held = { id: 0, input: null }; // the last input built: what naive and breaks read
+const held = new Map(); // id -> an input built here and not yet released: what naive and breaks read
+
+function heldInput(id) {
+  const input = held.get(id);
+  if (!input) throw new Error('that solver input is no longer held');
+  return input;
+}
 
 /** A typed array for the reply and the transfer list that moves it (none when it is shared). */
 function sendable(array, keep) {
@@ -32,7 +40,7 @@ const handlers = {
     const bytes = encodeSolverInput(input);
     const positions = sendable(input.positions, true);
     if (canShare()) input.positions = positions.array; // the page and this worker read one array
-    held = { id, input };
+    held.set(id, input);
     const { positionsAt, ...vertexInfo } = input.vertexInfo;
     return {
       reply: { input: { ...input, positions: positions.array, vertexInfo }, bytes },
@@ -40,20 +48,23 @@ const handlers = {
     };
   },
   naive({ input, scales }) {
-    if (held.id !== input) throw new Error('that solver input is no longer held');
-    const { array, transfer } = sendable(naiveRetarget(held.input, scales), false);
+    const { array, transfer } = sendable(naiveRetarget(heldInput(input), scales), false);
     return { reply: { positions: array }, transfer };
   },
   breaks({ input, scales, plants, positions }) {
-    if (held.id !== input) throw new Error('that solver input is no longer held');
-    const opts = { plants, radii: scaledRadii(held.input, scales) };
+    const solverInput = heldInput(input);
+    const opts = { plants, radii: scaledRadii(solverInput, scales) };
     return {
       reply: {
-        naive: breakFrames(held.input, naiveRetarget(held.input, scales), opts),
-        result: positions ? breakFrames(held.input, positions, opts) : null,
+        naive: breakFrames(solverInput, naiveRetarget(solverInput, scales), opts),
+        result: positions ? breakFrames(solverInput, positions, opts) : null,
       },
       transfer: [],
     };
+  },
+  release({ input }) {
+    held.delete(input);
+    return { reply: {}, transfer: [] };
   },
 };
 

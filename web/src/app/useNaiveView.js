@@ -22,7 +22,7 @@ function useOffThread(key, compute, ask) {
     let current = true;
     ask().then(
       (value) => current && setGot({ key, value }),
-      (e) => console.error(e),
+      (e) => current && console.error(e), // a stale ask's input may be released by then
     );
     return () => {
       current = false;

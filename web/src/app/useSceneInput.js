@@ -46,6 +46,8 @@ export function useSceneInput({ characters, doc, targets, props }) {
       current = false;
     };
   }, [client, edited, inWorker, characters]);
+  // an input the page stops showing is let go in the worker (requests made with it came before)
+  useEffect(() => () => built && client?.release(built.input), [client, built]);
   const fromWorker = inWorker && (built?.scene === edited || built?.characters === characters) ? built : null;
   const scene = inWorker ? (fromWorker?.scene ?? null) : edited;
   const input = inWorker ? (fromWorker?.input ?? null) : here;
