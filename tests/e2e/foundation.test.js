@@ -62,6 +62,8 @@ test('the WASM module loads in its worker and reports a version and threads', as
 
 test('the demo scene loads and both characters are drawn in their colours', async (t) => {
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  // the figures are drawn once the scene's motion is in the viewer, a render after "ready"
+  await page.locator('.viewport:not([data-characters="0"])').waitFor({ timeout: 10_000 });
   const count = Number(await viewport().getAttribute('data-characters'));
   assert.ok(count >= 2, `characters drawn: ${count}`);
   const colors = await page.locator('.character-list .swatch').evaluateAll((els) =>

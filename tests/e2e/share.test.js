@@ -306,7 +306,8 @@ test('an unknown share says so and shows the demo', { timeout: 90_000 }, async (
     );
     const manifest = await (await fetch(`${server.url}/demo/scene.json`)).json();
     assert.equal(await page.locator('.scene-title').innerText(), manifest.name ?? 'Demo');
-    assert.equal(await page.locator('.viewport').getAttribute('data-characters'), '2');
+    // the figures are drawn once the scene's motion is in the viewer, a render after "ready"
+    await page.locator('.viewport[data-characters="2"]').waitFor({ timeout: 10_000 });
     assert.notEqual((await appData(page)).result, 'stored');
     assert.deepEqual(
       errors.filter((e) => !e.includes('/api/shares/AAAAAAAAAAAAAAAAAAAAAA') && !/status of 404/.test(e)),
