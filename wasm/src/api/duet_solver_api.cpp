@@ -171,9 +171,9 @@ double duet_solver_keyframe_error(void* handle, int method, int count) {
 
 int duet_solver_mesh_edges(void* handle, int frame, int* edges_out, int max_edges) {
   if (!handle || !edges_out) return -1;
-  const duet::Preprocessed& pre = get(handle)->retargeter->preprocessed();
-  if (frame < 0 || frame >= pre.frames) return -1;
-  const duet::LaplacianOperator& L = pre.laplacian[frame];
+  const duet::Retargeter& r = *get(handle)->retargeter;
+  if (frame < 0 || frame >= r.preprocessed().frames) return -1;
+  const duet::LaplacianOperator L = duet::frameLaplacian(r.scene(), r.preprocessed(), frame);
   int n = 0;
   for (int j = 0; j < L.n; j++)
     for (int e = L.start[j]; e < L.start[j + 1]; e++)

@@ -287,7 +287,7 @@ std::string reportJson(const RetargetResult& r, const Metrics& m, const Metrics&
       o << (first ? "" : ",") << '[' << v << ',' << a << ',' << b << ']';
       first = false;
     }
-  o << "],\"meshEdgesPerFrame\":" << (pre.meshEdgeCount.empty() ? 0 : pre.meshEdgeCount[0]) << ",\"metrics\":";
+  o << "],\"meshEdgesPerFrame\":" << (pre.meshes.frames() ? pre.meshes.edgeCount(0) : 0) << ",\"metrics\":";
   json(o, m);
   o << ",\"naive\":";
   json(o, naive);

@@ -122,7 +122,7 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     std::copy(pre.ground.begin(), pre.ground.end(), mesh.begin() + V * 3);
     std::copy_n(ref + size_t(f) * V * 3, V * 3, refMesh.begin());
     std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V * 3);
-    const LaplacianOperator& L = pre.laplacian[f];
+    const LaplacianOperator L = frameLaplacian(s, pre, f);
     for (int r = 0; r < M; r++) {
       for (int c = 0; c < 3; c++) {
         double lx = mesh[3 * r + c], d = 0;

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <set>
@@ -88,15 +89,22 @@ static std::vector<double> groundGrid(const SceneInput& s) {
   return g;
 }
 
-// One frame's interaction mesh, its Laplacian and the reference Laplacian coordinates.
-static void meshFrame(const SceneInput& s, Preprocessed& pre, int f, std::vector<double>& xyz) {
-  const int M = pre.meshVertices;
+LaplacianOperator frameLaplacian(const SceneInput& s, const Preprocessed& pre, int f) {
+  std::vector<double> xyz(size_t(pre.meshVertices) * 3);
   meshPositions(s, pre, f, xyz.data());
-  const auto edges = interactionMeshEdges(xyz.data(), M);
-  pre.meshEdgeCount[f] = int(edges.size());
-  pre.laplacian[f] = laplacianOperator(xyz.data(), M, edges);
-  const auto d = laplacianCoordinates(pre.laplacian[f], xyz.data());
-  std::copy(d.begin(), d.end(), pre.delta.begin() + size_t(f) * M * 3);
+  return laplacianOperator(xyz.data(), pre.meshVertices, pre.meshes.edges(f));
+}
+
+// One frame's interaction mesh, as the uint16 ends of its edges (frame_meshes.h).
+static void meshFrame(const SceneInput& s, const Preprocessed& pre, int f, std::vector<double>& xyz,
+                      std::vector<uint16_t>& out) {
+  meshPositions(s, pre, f, xyz.data());
+  const auto edges = interactionMeshEdges(xyz.data(), pre.meshVertices);
+  out.resize(2 * edges.size());
+  for (size_t e = 0; e < edges.size(); e++) {
+    out[2 * e] = uint16_t(edges[e].first);
+    out[2 * e + 1] = uint16_t(edges[e].second);
+  }
 }
 
 // Every frame's mesh (meshFrame). Frames are independent, so `threads` workers (this thread one
@@ -104,6 +112,7 @@ static void meshFrame(const SceneInput& s, Preprocessed& pre, int f, std::vector
 // result does not depend on the thread count. Only this thread reports progress (the callback
 // may call into JS); the first failure stops the others and is rethrown here.
 static void meshFrames(const SceneInput& s, Preprocessed& pre, int threads, const ProgressFn& progress) {
+  std::vector<std::vector<uint16_t>> edges(size_t(s.frames));
   std::atomic<int> next{0}, done{0};
   std::exception_ptr failure;
   std::mutex failureMutex;
@@ -112,7 +121,7 @@ static void meshFrames(const SceneInput& s, Preprocessed& pre, int threads, cons
     int reported = 0;
     try {
       for (int f = next++; f < s.frames; f = next++) {
-        meshFrame(s, pre, f, xyz);
+        meshFrame(s, pre, f, xyz, edges[size_t(f)]);
         const int n = ++done;
         if (reports && progress && (n - reported >= 32 || n == s.frames)) {
           progress({"preprocess", n, s.frames});
@@ -130,6 +139,7 @@ static void meshFrames(const SceneInput& s, Preprocessed& pre, int threads, cons
   work(true);
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  pre.meshes = FrameMeshes(edges);
   if (progress) progress({"preprocess", s.frames, s.frames});
 }
 
@@ -143,10 +153,9 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
   if (groundPoints) pre.ground = groundGrid(s);
   pre.groundCount = int(pre.ground.size() / 3);
   pre.meshVertices = pre.vertices + pre.groundCount;
-  const int M = pre.meshVertices;
-  pre.laplacian.resize(s.frames);
-  pre.meshEdgeCount.resize(s.frames);
-  pre.delta.resize(size_t(s.frames) * M * 3);
+  if (pre.meshVertices > FrameMeshes::kMaxVertices)
+    throw std::invalid_argument("the scene has more vertices than its interaction mesh can hold (" +
+                                std::to_string(FrameMeshes::kMaxVertices) + ")");
   meshFrames(s, pre, threads, progress);
   // reference bone lengths
   for (const Bone& b : s.bones) {

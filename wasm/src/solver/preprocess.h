@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "solver/frame_meshes.h"
 #include "solver/laplacian.h"
 #include "solver/types.h"
 
@@ -14,14 +15,13 @@ namespace duet {
 
 struct Preprocessed {
   int frames = 0;
-  int vertices = 0;                          // scene vertices
-  int groundCount = 0;                       // fixed points on the floor, appended after the scene vertices
-  int meshVertices = 0;                      // vertices + groundCount
-  std::vector<double> ground;                // groundCount * 3
-  std::vector<LaplacianOperator> laplacian;  // per frame, over mesh vertices
-  std::vector<int> meshEdgeCount;            // per frame
-  std::vector<double> delta;                 // frames * meshVertices * 3, reference
-  std::vector<double> boneLength;            // per bone, mean over the reference frames
+  int vertices = 0;            // scene vertices
+  int groundCount = 0;         // fixed points on the floor, appended after the scene vertices
+  int meshVertices = 0;        // vertices + groundCount
+  std::vector<double> ground;  // groundCount * 3
+  // per frame, over mesh vertices: its Laplacian operator is frameLaplacian's (made when needed)
+  FrameMeshes meshes;
+  std::vector<double> boneLength;  // per bone, mean over the reference frames
   // Per-bone weight factor (mean length / length)^2, at least 0.3: the bone residual becomes
   // relative, as the bone-length error (eq. 5) is, so a 3 cm finger bone is held as firmly as a
   // 40 cm femur; the floor keeps long bones from going slack (measured, BENCHMARKS.md).
@@ -45,6 +45,10 @@ struct Preprocessed {
 
 // positions of mesh vertices in frame f: the scene's, then the ground points.
 void meshPositions(const SceneInput& scene, const Preprocessed& pre, int f, double* out);
+
+// Frame f's Laplacian operator over the mesh vertices, its weights from the reference positions
+// (frame_meshes.h says why it is made on demand, not kept per frame).
+LaplacianOperator frameLaplacian(const SceneInput& scene, const Preprocessed& pre, int f);
 
 // threads: workers for the per-frame mesh and Laplacian (frames are independent; the result
 // does not depend on the count). At most the pthreads the caller may start (WASM: the pool).
