@@ -29,8 +29,9 @@ class FrameMeshes {
 
   int frames() const { return start_.empty() ? 0 : int(start_.size() - 1); }
   int edgeCount(int f) const { return int((start_[f + 1] - start_[f]) / 2); }
-  // frame f's edges (i < j, the mesh's order)
+  // frame f's edges (i < j, the mesh's order), and as uint16 ends a0 b0 a1 b1 ...
   std::vector<std::pair<int, int>> edges(int f) const;
+  const uint16_t* ends(int f) const { return ends_.data() + start_[f]; }
   size_t bytes() const { return start_.size() * sizeof(size_t) + ends_.size() * sizeof(uint16_t); }
 
  private:

@@ -1,40 +1,57 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "solver/laplacian.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace duet {
 
-LaplacianOperator laplacianOperator(const double* xyz, int n, const std::vector<std::pair<int, int>>& edges) {
+namespace {
+
+// edge(i) -> (a, b). Each edge's inverse length is worked out once for both of its rows: the
+// squared differences of (a, b) and (b, a) are the same doubles, so the weights are those of
+// one length per row entry.
+template <class Edge>
+LaplacianOperator build(const double* xyz, int n, int edgeCount, Edge edge) {
   LaplacianOperator L;
   L.n = n;
-  std::vector<int> degree(n, 0);
-  for (auto [a, b] : edges) {
-    degree[a]++;
-    degree[b]++;
-  }
   L.start.assign(n + 1, 0);
-  for (int j = 0; j < n; j++) L.start[j + 1] = L.start[j] + degree[j];
+  for (int i = 0; i < edgeCount; i++) {
+    const auto [a, b] = edge(i);
+    L.start[a + 1]++;
+    L.start[b + 1]++;
+  }
+  for (int j = 0; j < n; j++) L.start[j + 1] += L.start[j];
   L.neighbour.assign(L.start[n], 0);
   L.weight.assign(L.start[n], 0.0);
   std::vector<int> fill(L.start.begin(), L.start.end() - 1);
-  for (auto [a, b] : edges) {
+  for (int i = 0; i < edgeCount; i++) {
+    const auto [a, b] = edge(i);
+    const double d = std::sqrt((xyz[3 * a] - xyz[3 * b]) * (xyz[3 * a] - xyz[3 * b]) +
+                               (xyz[3 * a + 1] - xyz[3 * b + 1]) * (xyz[3 * a + 1] - xyz[3 * b + 1]) +
+                               (xyz[3 * a + 2] - xyz[3 * b + 2]) * (xyz[3 * a + 2] - xyz[3 * b + 2]));
+    const double inverse = 1.0 / std::max(d, 1e-6);
+    L.weight[fill[a]] = inverse;
     L.neighbour[fill[a]++] = b;
+    L.weight[fill[b]] = inverse;
     L.neighbour[fill[b]++] = a;
   }
   for (int j = 0; j < n; j++) {
     double sum = 0;
-    for (int e = L.start[j]; e < L.start[j + 1]; e++) {
-      const int k = L.neighbour[e];
-      const double d = std::sqrt((xyz[3 * j] - xyz[3 * k]) * (xyz[3 * j] - xyz[3 * k]) +
-                                 (xyz[3 * j + 1] - xyz[3 * k + 1]) * (xyz[3 * j + 1] - xyz[3 * k + 1]) +
-                                 (xyz[3 * j + 2] - xyz[3 * k + 2]) * (xyz[3 * j + 2] - xyz[3 * k + 2]));
-      L.weight[e] = 1.0 / std::max(d, 1e-6);
-      sum += L.weight[e];
-    }
+    for (int e = L.start[j]; e < L.start[j + 1]; e++) sum += L.weight[e];
     for (int e = L.start[j]; e < L.start[j + 1]; e++) L.weight[e] /= sum;
   }
   return L;
+}
+
+}  // namespace
+
+LaplacianOperator laplacianOperator(const double* xyz, int n, const std::vector<std::pair<int, int>>& edges) {
+  return build(xyz, n, int(edges.size()), [&](int i) { return edges[size_t(i)]; });
+}
+
+LaplacianOperator laplacianOperator(const double* xyz, int n, const uint16_t* ends, int edgeCount) {
+  return build(xyz, n, edgeCount, [&](int i) { return std::pair<int, int>(ends[2 * i], ends[2 * i + 1]); });
 }
 
 std::vector<double> laplacianCoordinates(const LaplacianOperator& L, const double* xyz) {

@@ -7,6 +7,7 @@
 // reference frame and stay fixed while the solver moves the vertices.
 #pragma once
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -22,6 +23,8 @@ struct LaplacianOperator {
 
 // Weights from positions xyz (n points) and undirected edges.
 LaplacianOperator laplacianOperator(const double* xyz, int n, const std::vector<std::pair<int, int>>& edges);
+// The same from edges as uint16 ends a0 b0 a1 b1 ... (solver/frame_meshes.h): the same weights.
+LaplacianOperator laplacianOperator(const double* xyz, int n, const uint16_t* ends, int edgeCount);
 
 // delta_j = L(p_j) for every row, as 3n values.
 std::vector<double> laplacianCoordinates(const LaplacianOperator& L, const double* xyz);

@@ -92,7 +92,7 @@ static std::vector<double> groundGrid(const SceneInput& s) {
 LaplacianOperator frameLaplacian(const SceneInput& s, const Preprocessed& pre, int f) {
   std::vector<double> xyz(size_t(pre.meshVertices) * 3);
   meshPositions(s, pre, f, xyz.data());
-  return laplacianOperator(xyz.data(), pre.meshVertices, pre.meshes.edges(f));
+  return laplacianOperator(xyz.data(), pre.meshVertices, pre.meshes.ends(f), pre.meshes.edgeCount(f));
 }
 
 // One frame's interaction mesh, as the uint16 ends of its edges (frame_meshes.h).

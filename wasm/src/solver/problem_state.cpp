@@ -63,6 +63,14 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
   }
 }
 
+const LaplacianOperator& ProblemState::laplacian(int b) const {
+  if (laplacians_.empty()) {
+    laplacians_.reserve(blockNode.size());
+    for (int node : blockNode) laplacians_.push_back(frameLaplacian(*ctx.scene, *ctx.pre, nodes[node].frame));
+  }
+  return laplacians_[size_t(b)];
+}
+
 std::vector<Eigen::MatrixXd> ProblemState::freePositions() const {
   std::vector<Eigen::MatrixXd> m(blockSize.size());
   for (size_t b = 0; b < blockSize.size(); b++) {

@@ -60,6 +60,9 @@ struct ProblemState {
   bool startsFromReference = false;
 
   int blocks() const { return int(blockNode.size()); }
+  // block b's Laplacian operator (frameLaplacian, preprocess.h: the scene keeps only the meshes),
+  // made for every block at the first call and shared by the terms that read it
+  const LaplacianOperator& laplacian(int b) const;
   int frameOf(int node) const { return nodes[node].frame; }
   double* pos(int node, int v) { return &xyz[(size_t(node) * M + v) * 3]; }
   const double* pos(int node, int v) const { return &xyz[(size_t(node) * M + v) * 3]; }
@@ -74,6 +77,9 @@ struct ProblemState {
   // the free vertices' positions, per block n x 3 (the layout of the right-hand sides)
   std::vector<Eigen::MatrixXd> freePositions() const;
   void setFreePositions(const std::vector<Eigen::MatrixXd>& m);
+
+ private:
+  mutable std::vector<LaplacianOperator> laplacians_;  // per block, once asked for
 };
 
 // The normal equations terms add to: A X = rhs, one matrix for x, y and z (n x 3 right-hand

@@ -35,20 +35,11 @@ LaplacianTerm::LaplacianTerm(const Settings& st, Rows rows)
       rows_(rows),
       rotates_(rows == SceneVertices && st.rotationInvariant) {}
 
-const LaplacianOperator& LaplacianTerm::op(const ProblemState& s, int b) const {
-  if (ops_.empty()) {
-    ops_.reserve(size_t(s.blocks()));
-    for (int k = 0; k < s.blocks(); k++)
-      ops_.push_back(frameLaplacian(*s.ctx.scene, *s.ctx.pre, s.frameOf(s.blockNode[k])));
-  }
-  return ops_[size_t(b)];
-}
-
 void LaplacianTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
   std::vector<Coef> k;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
-    const LaplacianOperator& L = op(s, b);
+    const LaplacianOperator& L = s.laplacian(b);
     for (int r = first(s); r < last(s); r++) {
       k.clear();
       k.push_back({t, r, 1.0});
@@ -71,7 +62,7 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
     std::copy_n(s.reference(f, 0), V * 3, refMesh_.begin());
     std::copy(pre.ground.begin(), pre.ground.end(), refMesh_.begin() + V * 3);
     const double* ref = refMesh_.data();
-    const LaplacianOperator& L = op(s, b);
+    const LaplacianOperator& L = s.laplacian(b);
     for (int r = first(s); r < last(s); r++) {
       Eigen::Vector3d dv(0, 0, 0);
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
@@ -101,7 +92,7 @@ double LaplacianTerm::energy(const ProblemState& s) const {
   double e = 0;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
-    const LaplacianOperator& L = op(s, b);
+    const LaplacianOperator& L = s.laplacian(b);
     for (int r = first(s); r < last(s); r++) {
       Eigen::Vector3d res = s.at(t, r) - target_[size_t(b) * s.M + r];
       for (int k = L.start[r]; k < L.start[r + 1]; k++) res -= L.weight[k] * s.at(t, L.neighbour[k]);

@@ -30,15 +30,11 @@ class LaplacianTerm : public WeightedTerm {
  private:
   int first(const ProblemState& s) const { return rows_ == SceneVertices ? 0 : s.V; }
   int last(const ProblemState& s) const { return rows_ == SceneVertices ? s.V : s.M; }
-  // block b's Laplacian operator, made for every block at the first call (the scene keeps only the
-  // meshes: frame_meshes.h)
-  const LaplacianOperator& op(const ProblemState& s, int b) const;
   Rows rows_;
   bool rotates_;
   std::vector<Eigen::Vector3d> target_;       // per block and row: this iteration's delta'
   std::vector<Eigen::Quaterniond> rotation_;  // per block and row: the fitted rotation (warm start)
   std::vector<double> refMesh_;
-  mutable std::vector<LaplacianOperator> ops_;  // per block
 };
 
 // The rotation R maximising tr(R^T A), warm-started from q (exposed for its test).
