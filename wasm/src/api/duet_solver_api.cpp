@@ -86,12 +86,14 @@ void* duet_solver_create(const uint8_t* scene, int length, int threads) {
     duet::SceneInput s = duet::decodeScene(scene, size_t(length));
 #ifdef __EMSCRIPTEN__
     // The module's memory is fixed: refuse clearly, before preprocessing, what cannot fit. Per
-    // frame: about 12 copies of the positions (scene, targets, preview, live, result, measures)
-    // and the mesh with its Laplacian (the native engine holds 24 KB a frame for 56 vertices, this
-    // counts 30); beside them, bounded by the tasks in flight and not by the take, the cache of
-    // factorised systems (SystemCache) and one Lv0 chunk or Lv1 window per pthread of the pool
-    // (one per logical core, solver/lv0_chunks.h: dense blocks of up to 60 keyframes).
-    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 12 + size_t(s.vertices + 9) * 220;
+    // frame: about 10 copies of the positions (scene, the input buffer while it is decoded, naive
+    // retarget and plant targets, preview, live, result), counted as 12, and the mesh, 4 bytes an
+    // edge (solver/frame_meshes.h; 6 edges a vertex on the CMU takes, counted as 8): the 10-minute
+    // take's heap top is 384 MiB, 128 of them the cache below; beside them, bounded by the tasks in
+    // flight and not by the take, the cache of factorised systems (SystemCache) and one Lv0 chunk or
+    // Lv1 window per pthread of the pool (one per logical core, solver/lv0_chunks.h: dense blocks of
+    // up to 60 keyframes).
+    const size_t perFrame = size_t(s.vertices) * 3 * 8 * 12 + size_t(s.vertices + 9) * 8 * 4;
     const size_t cores = size_t(std::clamp(emscripten_num_logical_cores(), 1, 16));
     const size_t inFlight = (size_t(128) << 20) + cores * 60 * 3 * size_t(s.vertices) * s.vertices * 8 * 2;
     const size_t heap = emscripten_get_heap_size();
