@@ -110,11 +110,16 @@ export function createWasmSolver(module, sceneBytes, { threads = module.duetPool
     windowState(w) {
       return Atomics.load(module.HEAP32, (module._duet_solver_window_states(handle) >> 2) + w);
     },
-    /** Frames [first, last] of the live buffer as a Float32Array copy (metres). */
+    /**
+     * Frames [first, last] of the live buffer as a Float32Array copy (metres): one typed-array set,
+     * no intermediate list of numbers (a whole take's is 3 million of them).
+     */
     liveFrames(first, last) {
       const base = module._duet_solver_live(handle);
       const from = base + first * vertices * 3 * 8;
-      return Float32Array.from(new Float64Array(module.HEAPF64.buffer, from, (last - first + 1) * vertices * 3));
+      const out = new Float32Array((last - first + 1) * vertices * 3);
+      out.set(new Float64Array(module.HEAPF64.buffer, from, out.length));
+      return out;
     },
     /** Once runStopped(stage()): joins the run; { status, report } (status 'done' | 'cancelled'). */
     finish() {
