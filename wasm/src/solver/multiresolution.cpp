@@ -241,14 +241,11 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     std::unique_ptr<SpacetimeProblem> staged;
     int level = 0;
     while (bar > 0 && level + 1 < levels && (staged ? staged->boneErrorPct() : p.boneErrorPct()) > bar) {
-      // a problem reads its source only at its nodes' frames: the next stage's start spans the
-      // chunk's frames, not the take (a whole-take copy was 24 MB a stage on a 10-minute take)
-      const size_t first = size_t(keys[ch.first]) * frameSize, end = size_t(keys[ch.last] + 1) * frameSize;
-      std::vector<double> start(scene.positions.begin() + first, scene.positions.begin() + end);
+      std::vector<double> start(scene.positions);
       const ProblemState& from = staged ? staged->state() : p.state();
       for (int i = ch.first; i <= ch.last; i++)
-        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + (size_t(keys[i]) * frameSize - first));
-      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data() - first);
+        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i]) * frameSize);
+      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data());
       const IterationStats last = stats.empty() ? IterationStats{} : stats.back();  // lv0 may be 0
       for (IterationStats is : staged->solve(kBoneStage, 0, nullptr, c2)) {
         is.iteration += last.iteration;
