@@ -89,7 +89,7 @@ void* duet_solver_create(const uint8_t* scene, int length, int threads) {
     // frame: about 10 copies of the positions (scene, the input buffer while it is decoded, naive
     // retarget and plant targets, preview, live, result), counted as 12, and the mesh, 4 bytes an
     // edge (solver/frame_meshes.h; 6 edges a vertex on the CMU takes, counted as 8): the 10-minute
-    // take's heap top is 384 MiB, 128 of them the cache below; beside them, bounded by the tasks in
+    // take's heap top is about 430 MiB, 128 of them the cache below; beside them, bounded by the tasks in
     // flight and not by the take, the cache of factorised systems (SystemCache) and one Lv0 chunk or
     // Lv1 window per pthread of the pool (one per logical core, solver/lv0_chunks.h: dense blocks of
     // up to 60 keyframes).
