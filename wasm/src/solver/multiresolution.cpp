@@ -240,12 +240,16 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // (its statistics' energies are of that stage's objective)
     std::unique_ptr<SpacetimeProblem> staged;
     int level = 0;
+    // the stage reads only its keyframes: a buffer of the chunk's frames, not a copy of the take
+    // (24 MB on 10 minutes, per stage and chunk: the playhead's first window waited for it)
+    const int spanFirst = keys[ch.first];
+    std::vector<double> start;
     while (bar > 0 && level + 1 < levels && (staged ? staged->boneErrorPct() : p.boneErrorPct()) > bar) {
-      std::vector<double> start(scene.positions);
+      start.assign(size_t(keys[ch.last] - spanFirst + 1) * frameSize, 0.0);
       const ProblemState& from = staged ? staged->state() : p.state();
       for (int i = ch.first; i <= ch.last; i++)
-        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i]) * frameSize);
-      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data());
+        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i] - spanFirst) * frameSize);
+      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data(), spanFirst);
       const IterationStats last = stats.empty() ? IterationStats{} : stats.back();  // lv0 may be 0
       for (IterationStats is : staged->solve(kBoneStage, 0, nullptr, c2)) {
         is.iteration += last.iteration;

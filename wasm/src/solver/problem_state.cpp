@@ -27,14 +27,15 @@ void carryFromPlants(const SceneInput& s, const uint8_t* planted, const double* 
 }
 }  // namespace
 
-ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode> problemNodes, const double* source)
+ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode> problemNodes, const double* source,
+                           int sourceFirst)
     : ctx(context), nodes(std::move(problemNodes)) {
   const SceneInput& s = *ctx.scene;
   const Preprocessed& pre = *ctx.pre;
   const Targets& tg = *ctx.targets;
   V = s.vertices;
   M = pre.meshVertices;
-  startsFromReference = source == s.positions.data();
+  startsFromReference = source == s.positions.data() && sourceFirst == 0;
   const int N = int(nodes.size());
   xyz.assign(size_t(N) * M * 3, 0.0);
   variable.assign(size_t(N) * M, -1);
@@ -42,9 +43,11 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
   for (int t = 0; t < N; t++) {
     const int f = nodes[t].frame;
     if (f < 0 || f >= s.frames) throw std::invalid_argument("a problem node lies outside the clip");
+    if (f < sourceFirst) throw std::invalid_argument("a problem node lies before its source's first frame");
     if (t > 0 && f <= nodes[t - 1].frame)
       throw std::invalid_argument("problem nodes must be in increasing frame order");
-    std::copy_n(source + size_t(f) * V * 3, V * 3, pos(t, 0));
+    const double* from = source + size_t(f - sourceFirst) * V * 3;
+    std::copy_n(from, V * 3, pos(t, 0));
     std::copy(pre.ground.begin(), pre.ground.end(), pos(t, V));
     if (!nodes[t].free) continue;
     if (!blockNode.empty() && blockNode.back() != t - 1) throw std::invalid_argument("free nodes must be consecutive");
@@ -56,7 +59,7 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
         variable[size_t(t) * M + v] = n++;
       }
     }
-    carryFromPlants(s, &tg.planted[size_t(f) * V], source + size_t(f) * V * 3, pos(t, 0));
+    carryFromPlants(s, &tg.planted[size_t(f) * V], from, pos(t, 0));
     nodeBlock[t] = int(blockNode.size());
     blockNode.push_back(t);
     blockSize.push_back(n);

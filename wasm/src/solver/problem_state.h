@@ -43,8 +43,10 @@ struct Coef {
 
 struct ProblemState {
   // source: frames * vertices * 3 positions; fixed nodes read their values from it and free
-  // nodes their initial guess (planted vertices are then set to their plant targets).
-  ProblemState(const SolveContext& ctx, std::vector<ProblemNode> nodes, const double* source);
+  // nodes their initial guess (planted vertices are then set to their plant targets). Frame f
+  // is at source + (f - sourceFirst) * vertices * 3: a buffer of only the frames a problem reads
+  // (a Lv0 chunk's stage) need not span the take.
+  ProblemState(const SolveContext& ctx, std::vector<ProblemNode> nodes, const double* source, int sourceFirst = 0);
 
   SolveContext ctx;
   std::vector<ProblemNode> nodes;

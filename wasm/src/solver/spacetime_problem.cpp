@@ -37,8 +37,9 @@ void SystemCache::store(const std::string& key, std::shared_ptr<const ConstantSy
   map_[key] = std::move(system);
 }
 
-SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> nodes, const double* source)
-    : state_(ctx, std::move(nodes), source), terms_(makeTerms(*ctx.settings)) {
+SpacetimeProblem::SpacetimeProblem(const SolveContext& ctx, std::vector<Node> nodes, const double* source,
+                                   int sourceFirst)
+    : state_(ctx, std::move(nodes), source, sourceFirst), terms_(makeTerms(*ctx.settings)) {
   if (ctx.settings->solver == Solver::GaussNewton) {
     // dense 3n x 3n diagonal and two off-diagonal blocks per frame, matrix and factors
     double bytes = 0;

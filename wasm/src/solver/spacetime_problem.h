@@ -65,8 +65,9 @@ class SpacetimeProblem {
   using Node = ProblemNode;
 
   // source: frames * vertices * 3 positions; fixed nodes read their values from it and free
-  // nodes their initial guess (planted vertices are then set to their plant targets).
-  SpacetimeProblem(const SolveContext& ctx, std::vector<Node> nodes, const double* source);
+  // nodes their initial guess (planted vertices are then set to their plant targets); frame f
+  // at source + (f - sourceFirst) * vertices * 3 (ProblemState).
+  SpacetimeProblem(const SolveContext& ctx, std::vector<Node> nodes, const double* source, int sourceFirst = 0);
 
   // Runs the iterations; morph ramps bone targets and layout from the reference to the scaled
   // body over the first morphIterations (0: scaled from the start). Writes the free frames to
