@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "solver/frame_targets.h"
 #include "solver/lv0_chunks.h"
 #include "solver/polish.h"
 #include "solver/separation.h"
@@ -96,6 +97,7 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     const int k0 = keys[i], k1 = keys[i + 1];
     const int km = keys[std::max(0, i - 1)], kp = keys[std::min(K - 1, i + 2)];
     const double h = k1 - k0;
+    if (ctx.frameTargets) ctx.frameTargets->ensure(km, kp);
     auto disp = [&](int k, size_t q) { return out[k * frameSize + q] - origin[k * frameSize + q]; };
     for (int f = k0 + 1; f < k1; f++) {
       const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
@@ -340,6 +342,8 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
   res.cancelled = stop && (windowsDone < W || chunksDone < C);
   if (chunksDone < C) res.lv0Ms = msSince(tLv0);
   res.lv1Ms = lv1Started ? msSince(tLv1) : 0;
+  // the polish, the separation pass and the measures read every frame's targets
+  if (!res.cancelled && ctx.frameTargets) ctx.frameTargets->ensure(0, scene.frames - 1);
   // the Gauss-Newton polish of windows still above the bone error bar (polish.h)
   if (!res.cancelled && !polishWindows(ctx, targets, res, progress, cancel, control)) res.cancelled = true;
   // the frames still overlapping, at the separation weight (separation.h)

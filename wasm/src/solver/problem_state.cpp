@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "solver/frame_targets.h"
+
 namespace duet {
 
 namespace {
@@ -37,6 +39,7 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
   M = pre.meshVertices;
   startsFromReference = source == s.positions.data() && sourceFirst == 0;
   const int N = int(nodes.size());
+  if (ctx.frameTargets && N > 0) ctx.frameTargets->ensure(nodes.front().frame, nodes.back().frame);
   xyz.assign(size_t(N) * M * 3, 0.0);
   variable.assign(size_t(N) * M, -1);
   nodeBlock.assign(N, -1);

@@ -20,6 +20,7 @@
 namespace duet {
 
 class SystemCache;
+class FrameTargets;
 
 struct SolveContext {
   const SceneInput* scene = nullptr;
@@ -27,6 +28,8 @@ struct SolveContext {
   const Settings* settings = nullptr;
   const Targets* targets = nullptr;
   SystemCache* cache = nullptr;  // optional
+  // optional: makes the targets' per-frame arrays on demand (a problem asks for its frames')
+  FrameTargets* frameTargets = nullptr;
 };
 
 struct ProblemNode {

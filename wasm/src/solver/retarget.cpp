@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "solver/frame_targets.h"
 #include "solver/keyframes.h"
 #include "solver/multiresolution.h"
 #include "solver/spacetime_problem.h"
@@ -59,10 +60,19 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     if (control) control->stage.store(s);
   };
   const auto tStart = Clock::now();
-  Targets targets = makeTargets(scene_, pre_, st);
-  SolveContext ctx{&scene_, &pre_, &st, &targets, &systems_};
-  const int F = scene_.frames, V = scene_.vertices;
-  const size_t frameSize = size_t(V) * 3;
+  const int F = scene_.frames;
+  // the per-frame targets are made as problems ask for their frames (frame_targets.h): the
+  // playhead's chunk does not wait for the whole take's
+  Targets targets = boneTargets(scene_, pre_, st);
+  FrameTargets frameTargets(scene_, pre_, st, targets);
+  SolveContext ctx{&scene_, &pre_, &st, &targets, &systems_, &frameTargets};
+  // every frame's for the caller (the measures); not for a cancelled asynchronous run, whose
+  // caller drops them and whose newer solve waits for this thread
+  auto handOut = [&](bool cancelled) {
+    if (!targetsOut) return;
+    if (!(cancelled && control)) frameTargets.ensure(0, F - 1);
+    *targetsOut = std::move(targets);
+  };
   RetargetResult res;
   res.positions = scene_.positions;
   // SP and Lv0 start from the reference (contacts exact, bodies unscaled): measured to keep
@@ -96,7 +106,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     res.spMs = msSince(t0);
     res.totalMs = msSince(tStart);
     if (control && control->live) std::copy(res.positions.begin(), res.positions.end(), control->live);
-    if (targetsOut) *targetsOut = std::move(targets);
+    handOut(res.cancelled);
     setStage(res.cancelled ? kStageCancelled : kStageDone);
     return res;
   }
@@ -114,7 +124,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     throw;
   }
   res.totalMs = msSince(tStart);
-  if (targetsOut) *targetsOut = std::move(targets);
+  handOut(res.cancelled);
   setStage(res.cancelled ? kStageCancelled : kStageDone);
   return res;
 }

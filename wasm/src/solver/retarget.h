@@ -72,7 +72,8 @@ class Retargeter {
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
   // targetsOut: the run's targets (makeTargets) are moved there at the end, for the caller's
-  // measures (a long take's are 50 MB and cost a pass over every frame: made once per run)
+  // measures (a long take's are 50 MB and cost a pass over every frame: made once per run, the
+  // per-frame part as the problems ask for it; a cancelled run with control hands out only those)
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr, const CancelFn& cancel = nullptr,
                      RunControl* control = nullptr, Targets* targetsOut = nullptr);
 

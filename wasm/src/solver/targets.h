@@ -54,12 +54,20 @@ inline double edgeScale(const Targets& t, int r, int q, int sceneVertices) {
 double boneScaleOf(const Bone& b, const Settings& settings);
 
 std::vector<double> naiveRetarget(const SceneInput& scene, const Settings& settings);
+// One frame of it into out (vertices * 3); legFactor from legFactors, done is scratch.
+std::vector<double> legFactors(const SceneInput& scene);
+void naiveFrame(const SceneInput& scene, const Settings& settings, const std::vector<double>& legFactor, int frame,
+                double* out, std::vector<char>& done);
 
 // Throws std::invalid_argument for settings that do not fit the scene (what makeTargets checks
 // first; alone, it costs nothing per frame).
 void validateSettings(const SceneInput& scene, const Settings& settings);
 
-// Throws std::invalid_argument for settings that do not fit the scene.
+// The per-bone and per-vertex targets; the per-frame arrays allocated but not made yet
+// (FrameTargets makes them, frame range by frame range). Throws as makeTargets.
+Targets boneTargets(const SceneInput& scene, const Preprocessed& pre, const Settings& settings);
+
+// Every target over every frame. Throws std::invalid_argument for settings that do not fit the scene.
 Targets makeTargets(const SceneInput& scene, const Preprocessed& pre, const Settings& settings);
 
 }  // namespace duet
