@@ -136,7 +136,7 @@ TEST(Fidelity, DetailMeasureSeesLostDetailAndBordersSeeSeams) {
   EXPECT_GT(fid.borderRatio, 0);
   // the naive retarget itself as a "result": all its detail, and a seam put into it at one border
   RetargetResult naive = res;
-  naive.positions = tg.naive;
+  naive.positions.assign(tg.naive.begin(), tg.naive.end());
   const Fidelity smooth = measureFidelity(r.scene(), r.preprocessed(), tg, st, naive);
   EXPECT_NEAR(smooth.detailKept, 1.0, 1e-12);
   // seams: a displacement of +-1 cm alternating at the keyframes, linear in between (a velocity
@@ -161,7 +161,7 @@ TEST(Fidelity, HeelAndBallTargetsKeepTheFootAndDoNotJumpBetweenPieces) {
   st.scale = {1.2, 0.8};
   const Targets tg = makeTargets(s, pre, st);
   const int V = s.vertices;
-  auto at = [&](const std::vector<double>& p, int f, int v, int c) { return p[(size_t(f) * V + v) * 3 + c]; };
+  auto at = [&](const auto& p, int f, int v, int c) { return p[(size_t(f) * V + v) * 3 + c]; };
   int both = 0, steps = 0;
   for (int f = 1; f < s.frames; f++) {
     for (int v : {kLeftAnkle, kLeftToe}) {

@@ -76,7 +76,7 @@ int duetNativeVelocity(int argc, char** argv) {
     const int F = s.frames, V = s.vertices;
     const double fps = s.fps;
     const double norm = 1.0 / (double(F) * V);  // eq. 6's normalisation (metrics.cpp)
-    auto P = [&](const std::vector<double>& x, int f, int v, int c) { return x[(size_t(f) * V + v) * 3 + c]; };
+    auto P = [&](const double* x, int f, int v, int c) { return x[(size_t(f) * V + v) * 3 + c]; };
 
     // per vertex role
     std::vector<int> contact(V, 0);
@@ -102,8 +102,8 @@ int duetNativeVelocity(int argc, char** argv) {
       for (int v = 0; v < V; v++) {
         double e = 0, n = 0, u2 = 0, udn = 0;
         for (int c = 0; c < 3; c++) {
-          const double dv = fps * (P(res.positions, f, v, c) - P(res.positions, f - 1, v, c));
-          const double dn = fps * (P(tg.naive, f, v, c) - P(tg.naive, f - 1, v, c));
+          const double dv = fps * (P(res.positions.data(), f, v, c) - P(res.positions.data(), f - 1, v, c));
+          const double dn = fps * (P(tg.naive.data(), f, v, c) - P(tg.naive.data(), f - 1, v, c));
           const double dr =
               fps * (s.positions[(size_t(f) * V + v) * 3 + c] - s.positions[(size_t(f - 1) * V + v) * 3 + c]);
           e += (dv - dr) * (dv - dr);
@@ -140,8 +140,8 @@ int duetNativeVelocity(int argc, char** argv) {
           for (int c = 0; c < 3; c++) {
             const double dr =
                 fps * (s.positions[(size_t(f) * V + v) * 3 + c] - s.positions[(size_t(f - 1) * V + v) * 3 + c]);
-            mean[c] += fps * (P(res.positions, f, v, c) - P(res.positions, f - 1, v, c)) - dr;
-            meanN[c] += fps * (P(tg.naive, f, v, c) - P(tg.naive, f - 1, v, c)) - dr;
+            mean[c] += fps * (P(res.positions.data(), f, v, c) - P(res.positions.data(), f - 1, v, c)) - dr;
+            meanN[c] += fps * (P(tg.naive.data(), f, v, c) - P(tg.naive.data(), f - 1, v, c)) - dr;
           }
         }
         for (int c = 0; c < 3; c++) {
@@ -185,15 +185,16 @@ int duetNativeVelocity(int argc, char** argv) {
     for (int f = 1; f < F; f++) std::printf("%s%.1f", f > 1 ? " " : "", 1000 * perFrame[f].total * norm);
     // whole-body displacement from the reference (mean over a character's vertices), cm
     for (size_t ch = 0; ch < s.characters.size(); ch++) {
-      for (const auto* x : {&res.positions, &tg.naive}) {
+      for (const double* x : {res.positions.data(), tg.naive.data()}) {
         for (int c = 0; c < 3; c++) {
-          std::printf("\nchar %zu %s body displacement %c (cm):", ch, x == &tg.naive ? "naive " : "solved", "xyz"[c]);
+          std::printf("\nchar %zu %s body displacement %c (cm):", ch, x == tg.naive.data() ? "naive " : "solved",
+                      "xyz"[c]);
           for (int f = 0; f < F; f++) {
             double d = 0;
             int n = 0;
             for (int v = 0; v < V; v++)
               if (s.vertexCharacter[v] == int(ch)) {
-                d += P(*x, f, v, c) - s.positions[(size_t(f) * V + v) * 3 + c];
+                d += P(x, f, v, c) - s.positions[(size_t(f) * V + v) * 3 + c];
                 n++;
               }
             std::printf(" %.1f", 100 * d / n);

@@ -66,6 +66,9 @@ void FrameTargets::makeNaive(int first, int last) {
   for (int f = first; f <= last; f++)
     if (!naiveDone_[f]) {
       naiveFrame(s_, st_, legFactor_, f, t_.naive.data() + size_t(f) * frameSize, done_);
+      // plant targets are 0 where nothing plants (the arrays come uninitialised); a group or a
+      // fixed prop writes its own after this
+      std::fill_n(t_.plantTarget.data() + size_t(f) * frameSize, frameSize, 0.0);
       naiveDone_[f] = 1;
     }
 }

@@ -109,9 +109,9 @@ Targets boneTargets(const SceneInput& s, const Preprocessed& pre, const Settings
       t.vertexScale[v] = t.contactScale[v] = c < int(st.scale.size()) ? st.scale[c] : 1.0;
     }
   }
-  t.naive.assign(size_t(F) * V * 3, 0.0);
+  t.naive.resize(size_t(F) * V * 3);  // uninitialised: FrameTargets makes each frame before it is read
   t.planted.assign(size_t(F) * V, 0);
-  t.plantTarget.assign(size_t(F) * V * 3, 0.0);
+  t.plantTarget.resize(size_t(F) * V * 3);
   t.approach.assign(F, {});
   return t;
 }

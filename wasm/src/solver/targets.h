@@ -6,12 +6,39 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "solver/preprocess.h"
 #include "solver/types.h"
 
 namespace duet {
+
+// An allocator whose resize leaves the elements uninitialised. A long take's per-frame targets
+// are 48 MB: zeroing them before the run touched every page (15-17 ms natively on 10 minutes,
+// before the playhead's chunk could start); FrameTargets writes each frame before it is read.
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+using FrameArray = std::vector<double, UninitialisedAllocator<double>>;
 
 // A bone's target length is userScale x lengthScale x its reference length: the user's scale
 // (character x segment, the settings) times the scene's own factor (the target rig's rest length
@@ -27,9 +54,9 @@ struct Targets {
   // distances times this: a target rig's proportions (lengthScale) move its joints, not the gap
   // between two performers' hands (the measure, metrics.h, compares with the capture's gap).
   std::vector<double> contactScale;
-  std::vector<double> naive;        // frames * vertices * 3
-  std::vector<uint8_t> planted;     // frames * vertices
-  std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)
+  FrameArray naive;              // frames * vertices * 3
+  std::vector<uint8_t> planted;  // frames * vertices
+  FrameArray plantTarget;        // frames * vertices * 3 (valid where planted; else 0 once made)
   // Soft targets that carry a foot into and out of its plant: in the few frames around a phase
   // the foot is pulled toward its naive path shifted by the plant's offset, fading out, so the
   // fixed plant position is not a jump (a velocity spike) from the free motion.

@@ -30,7 +30,7 @@ void LayoutTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
 
 void LayoutTerm::localStep(const ProblemState& s, LocalStep& step) {
   const SceneInput& sc = *s.ctx.scene;
-  const std::vector<double>& naive = s.ctx.targets->naive;
+  const FrameArray& naive = s.ctx.targets->naive;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
