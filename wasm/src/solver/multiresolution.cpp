@@ -74,7 +74,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
       segmentWindow[i] = int(windowKey.size());
       windowKey.push_back(i);
     }
-  res.preview = scene.positions;
+  // written frame by frame as chunks and segments are solved (no whole-take copy before the
+  // playhead's chunk); what a cancelled run leaves unwritten is the reference, as it always was
+  res.preview.resize(scene.positions.size());
+  std::vector<char> previewWritten(scene.frames, 0);
   const bool liveStates = control && control->windowState && control->windowCapacity >= W;
   if (liveStates) std::fill(control->windowState, control->windowState + W, int32_t(kWindowPending));
   const auto setState = [&](int w, int s) {
@@ -100,6 +103,7 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     if (ctx.frameTargets) ctx.frameTargets->ensure(km, kp);
     auto disp = [&](int k, size_t q) { return out[k * frameSize + q] - origin[k * frameSize + q]; };
     for (int f = k0 + 1; f < k1; f++) {
+      previewWritten[f] = 1;
       const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
       const double h00 = 2 * a3 - 3 * a2 + 1, h10 = a3 - 2 * a2 + a, h01 = -2 * a3 + 3 * a2, h11 = a3 - a2;
       for (size_t q = 0; q < frameSize; q++) {
@@ -263,8 +267,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     const ProblemState& solvedState = staged ? staged->state() : p.state();
     std::lock_guard<std::mutex> lock(mutex);
     for (int i = ch.ownFirst; i <= ch.ownLast; i++) keyLevel[i] = level;
-    for (int i = ch.ownFirst; i <= ch.ownLast; i++)
+    for (int i = ch.ownFirst; i <= ch.ownLast; i++) {
       std::copy_n(solvedState.pos(i - ch.first, 0), frameSize, res.preview.begin() + size_t(keys[i]) * frameSize);
+      previewWritten[keys[i]] = 1;
+    }
     mergeStats(res.lv0Stats, stats, ch.ownLast - ch.ownFirst + 1, keysMerged);
     keysMerged += ch.ownLast - ch.ownFirst + 1;
     chunkState[c] = 2;
@@ -339,6 +345,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     for (auto& th : pool) th.join();
   }
   if (failure) std::rethrow_exception(failure);
+  for (int f = 0; f < scene.frames; f++)
+    if (!previewWritten[f])
+      std::copy_n(scene.positions.begin() + size_t(f) * frameSize, frameSize,
+                  res.preview.begin() + size_t(f) * frameSize);
   res.cancelled = stop && (windowsDone < W || chunksDone < C);
   if (chunksDone < C) res.lv0Ms = msSince(tLv0);
   res.lv1Ms = lv1Started ? msSince(tLv1) : 0;

@@ -27,7 +27,7 @@ namespace duet {
 
 struct RetargetResult {
   std::vector<double> positions;             // frames * vertices * 3: the solved motion
-  std::vector<double> preview;               // MR: the Lv0 keyframes with interpolated in-betweens
+  FrameArray preview;                        // MR: the Lv0 keyframes with interpolated in-betweens
   std::vector<int> keyframes;                // MR
   std::vector<std::pair<int, int>> windows;  // MR: [k0, k1] of each Lv1 window
   std::vector<IterationStats> spStats, lv0Stats;

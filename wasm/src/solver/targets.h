@@ -6,39 +6,13 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
-#include <new>
-#include <type_traits>
-#include <utility>
 #include <vector>
 
+#include "solver/frame_array.h"
 #include "solver/preprocess.h"
 #include "solver/types.h"
 
 namespace duet {
-
-// An allocator whose resize leaves the elements uninitialised. A long take's per-frame targets
-// are 48 MB: zeroing them before the run touched every page (15-17 ms natively on 10 minutes,
-// before the playhead's chunk could start); FrameTargets writes each frame before it is read.
-template <class T>
-struct UninitialisedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitialisedAllocator<U>;
-  };
-  UninitialisedAllocator() = default;
-  template <class U>
-  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
-  template <class U>
-  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... A>
-  void construct(U* p, A&&... a) {
-    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
-  }
-};
-using FrameArray = std::vector<double, UninitialisedAllocator<double>>;
 
 // A bone's target length is userScale x lengthScale x its reference length: the user's scale
 // (character x segment, the settings) times the scene's own factor (the target rig's rest length
