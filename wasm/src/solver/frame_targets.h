@@ -1,11 +1,11 @@
 // Duet solver - the per-frame part of the targets (naive retarget, plants, approaches), made
 // for a range of frames when a problem first needs it. Made over the whole take before the run
-// (240-315 ms natively on a 10-minute take, under load), they were work the playhead's first
-// window waited for though it reads a few hundred frames of them; now the playhead's Lv0 chunk
-// makes its own frames' and the rest come with their chunks and windows. A plant group (a
-// foot's phases that overlap or touch) is made whole with its first frame's block, so the
-// values do not depend on the order the blocks are made in: the same as makeTargets' over the
-// take, bit for bit (makeTargets is this over every frame).
+// (14-33 ms natively, 28 ms in WASM on a 10-minute take, under load), they were work the
+// playhead's first window waited for though it reads a few hundred frames of them; now the
+// playhead's Lv0 chunk makes its own frames' and the rest come with their chunks and windows. A
+// plant group (a foot's phases that overlap or touch) is made whole by the first block that
+// reaches it, so the values do not depend on the order the blocks are made in: the same as
+// makeTargets' over the take, bit for bit (makeTargets is this over every frame).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
