@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "solver/frame_targets.h"
 #include "solver/lv0_chunks.h"
 #include "solver/polish.h"
 #include "solver/separation.h"
@@ -73,7 +74,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
       segmentWindow[i] = int(windowKey.size());
       windowKey.push_back(i);
     }
-  res.preview = scene.positions;
+  // written frame by frame as chunks and segments are solved (no whole-take copy before the
+  // playhead's chunk); what a cancelled run leaves unwritten is the reference, as it always was
+  res.preview.resize(scene.positions.size());
+  std::vector<char> previewWritten(scene.frames, 0);
   const bool liveStates = control && control->windowState && control->windowCapacity >= W;
   if (liveStates) std::fill(control->windowState, control->windowState + W, int32_t(kWindowPending));
   const auto setState = [&](int w, int s) {
@@ -96,8 +100,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     const int k0 = keys[i], k1 = keys[i + 1];
     const int km = keys[std::max(0, i - 1)], kp = keys[std::min(K - 1, i + 2)];
     const double h = k1 - k0;
+    if (ctx.frameTargets) ctx.frameTargets->ensure(km, kp);
     auto disp = [&](int k, size_t q) { return out[k * frameSize + q] - origin[k * frameSize + q]; };
     for (int f = k0 + 1; f < k1; f++) {
+      previewWritten[f] = 1;
       const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
       const double h00 = 2 * a3 - 3 * a2 + 1, h10 = a3 - 2 * a2 + a, h01 = -2 * a3 + 3 * a2, h11 = a3 - a2;
       for (size_t q = 0; q < frameSize; q++) {
@@ -240,12 +246,16 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     // (its statistics' energies are of that stage's objective)
     std::unique_ptr<SpacetimeProblem> staged;
     int level = 0;
+    // the stage reads only its keyframes: a buffer of the chunk's frames, not a copy of the take
+    // (24 MB on 10 minutes, per stage and chunk: the playhead's first window waited for it)
+    const int spanFirst = keys[ch.first];
+    std::vector<double> start;
     while (bar > 0 && level + 1 < levels && (staged ? staged->boneErrorPct() : p.boneErrorPct()) > bar) {
-      std::vector<double> start(scene.positions);
+      start.assign(size_t(keys[ch.last] - spanFirst + 1) * frameSize, 0.0);
       const ProblemState& from = staged ? staged->state() : p.state();
       for (int i = ch.first; i <= ch.last; i++)
-        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i]) * frameSize);
-      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data());
+        std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i] - spanFirst) * frameSize);
+      staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data(), spanFirst);
       const IterationStats last = stats.empty() ? IterationStats{} : stats.back();  // lv0 may be 0
       for (IterationStats is : staged->solve(kBoneStage, 0, nullptr, c2)) {
         is.iteration += last.iteration;
@@ -257,8 +267,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     const ProblemState& solvedState = staged ? staged->state() : p.state();
     std::lock_guard<std::mutex> lock(mutex);
     for (int i = ch.ownFirst; i <= ch.ownLast; i++) keyLevel[i] = level;
-    for (int i = ch.ownFirst; i <= ch.ownLast; i++)
+    for (int i = ch.ownFirst; i <= ch.ownLast; i++) {
       std::copy_n(solvedState.pos(i - ch.first, 0), frameSize, res.preview.begin() + size_t(keys[i]) * frameSize);
+      previewWritten[keys[i]] = 1;
+    }
     mergeStats(res.lv0Stats, stats, ch.ownLast - ch.ownFirst + 1, keysMerged);
     keysMerged += ch.ownLast - ch.ownFirst + 1;
     chunkState[c] = 2;
@@ -333,9 +345,15 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     for (auto& th : pool) th.join();
   }
   if (failure) std::rethrow_exception(failure);
+  for (int f = 0; f < scene.frames; f++)
+    if (!previewWritten[f])
+      std::copy_n(scene.positions.begin() + size_t(f) * frameSize, frameSize,
+                  res.preview.begin() + size_t(f) * frameSize);
   res.cancelled = stop && (windowsDone < W || chunksDone < C);
   if (chunksDone < C) res.lv0Ms = msSince(tLv0);
   res.lv1Ms = lv1Started ? msSince(tLv1) : 0;
+  // the polish, the separation pass and the measures read every frame's targets
+  if (!res.cancelled && ctx.frameTargets) ctx.frameTargets->ensure(0, scene.frames - 1);
   // the Gauss-Newton polish of windows still above the bone error bar (polish.h)
   if (!res.cancelled && !polishWindows(ctx, targets, res, progress, cancel, control)) res.cancelled = true;
   // the frames still overlapping, at the separation weight (separation.h)

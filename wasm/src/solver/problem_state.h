@@ -20,6 +20,7 @@
 namespace duet {
 
 class SystemCache;
+class FrameTargets;
 
 struct SolveContext {
   const SceneInput* scene = nullptr;
@@ -27,6 +28,8 @@ struct SolveContext {
   const Settings* settings = nullptr;
   const Targets* targets = nullptr;
   SystemCache* cache = nullptr;  // optional
+  // optional: makes the targets' per-frame arrays on demand (a problem asks for its frames')
+  FrameTargets* frameTargets = nullptr;
 };
 
 struct ProblemNode {
@@ -43,8 +46,10 @@ struct Coef {
 
 struct ProblemState {
   // source: frames * vertices * 3 positions; fixed nodes read their values from it and free
-  // nodes their initial guess (planted vertices are then set to their plant targets).
-  ProblemState(const SolveContext& ctx, std::vector<ProblemNode> nodes, const double* source);
+  // nodes their initial guess (planted vertices are then set to their plant targets). Frame f
+  // is at source + (f - sourceFirst) * vertices * 3: a buffer of only the frames a problem reads
+  // (a Lv0 chunk's stage) need not span the take.
+  ProblemState(const SolveContext& ctx, std::vector<ProblemNode> nodes, const double* source, int sourceFirst = 0);
 
   SolveContext ctx;
   std::vector<ProblemNode> nodes;

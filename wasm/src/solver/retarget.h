@@ -27,7 +27,7 @@ namespace duet {
 
 struct RetargetResult {
   std::vector<double> positions;             // frames * vertices * 3: the solved motion
-  std::vector<double> preview;               // MR: the Lv0 keyframes with interpolated in-betweens
+  FrameArray preview;                        // MR: the Lv0 keyframes with interpolated in-betweens
   std::vector<int> keyframes;                // MR
   std::vector<std::pair<int, int>> windows;  // MR: [k0, k1] of each Lv1 window
   std::vector<IterationStats> spStats, lv0Stats;
@@ -72,7 +72,8 @@ class Retargeter {
 
   std::vector<int> keyframes(const Settings& settings);  // cached per (method, count, maxGap)
   // targetsOut: the run's targets (makeTargets) are moved there at the end, for the caller's
-  // measures (a long take's are 50 MB and cost a pass over every frame: made once per run)
+  // measures (a long take's are 50 MB and cost a pass over every frame: made once per run, the
+  // per-frame part as the problems ask for it; a cancelled run with control hands out only those)
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr, const CancelFn& cancel = nullptr,
                      RunControl* control = nullptr, Targets* targetsOut = nullptr);
 

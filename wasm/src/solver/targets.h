@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/frame_array.h"
 #include "solver/preprocess.h"
 #include "solver/types.h"
 
@@ -27,9 +28,9 @@ struct Targets {
   // distances times this: a target rig's proportions (lengthScale) move its joints, not the gap
   // between two performers' hands (the measure, metrics.h, compares with the capture's gap).
   std::vector<double> contactScale;
-  std::vector<double> naive;        // frames * vertices * 3
-  std::vector<uint8_t> planted;     // frames * vertices
-  std::vector<double> plantTarget;  // frames * vertices * 3 (valid where planted)
+  FrameArray naive;              // frames * vertices * 3
+  std::vector<uint8_t> planted;  // frames * vertices
+  FrameArray plantTarget;        // frames * vertices * 3 (valid where planted; else 0 once made)
   // Soft targets that carry a foot into and out of its plant: in the few frames around a phase
   // the foot is pulled toward its naive path shifted by the plant's offset, fading out, so the
   // fixed plant position is not a jump (a velocity spike) from the free motion.
@@ -54,12 +55,20 @@ inline double edgeScale(const Targets& t, int r, int q, int sceneVertices) {
 double boneScaleOf(const Bone& b, const Settings& settings);
 
 std::vector<double> naiveRetarget(const SceneInput& scene, const Settings& settings);
+// One frame of it into out (vertices * 3); legFactor from legFactors, done is scratch.
+std::vector<double> legFactors(const SceneInput& scene);
+void naiveFrame(const SceneInput& scene, const Settings& settings, const std::vector<double>& legFactor, int frame,
+                double* out, std::vector<char>& done);
 
 // Throws std::invalid_argument for settings that do not fit the scene (what makeTargets checks
 // first; alone, it costs nothing per frame).
 void validateSettings(const SceneInput& scene, const Settings& settings);
 
-// Throws std::invalid_argument for settings that do not fit the scene.
+// The per-bone and per-vertex targets; the per-frame arrays allocated but not made yet
+// (FrameTargets makes them, frame range by frame range). Throws as makeTargets.
+Targets boneTargets(const SceneInput& scene, const Preprocessed& pre, const Settings& settings);
+
+// Every target over every frame. Throws std::invalid_argument for settings that do not fit the scene.
 Targets makeTargets(const SceneInput& scene, const Preprocessed& pre, const Settings& settings);
 
 }  // namespace duet
