@@ -17,6 +17,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { repoRoot } from '../tests/data-dir.js';
 import { launchBrowser } from '../tests/e2e/helpers/browser.js';
+import { waitSolved } from '../tests/e2e/helpers/editor.js';
 import { buildApp } from '../server/app.js';
 import { parseBVH } from '../core/formats/bvh.js';
 import { tableHeader, tableRow } from './markdown.js';
@@ -95,14 +96,7 @@ async function measure(staticDir) {
     const page = await context.newPage();
     await page.goto(`${address}/`);
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
-    const solved = () =>
-      page.waitForFunction(
-        () =>
-          document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-          document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-        null,
-        { timeout: 150_000, polling: 20 },
-      );
+    const solved = () => waitSolved(page, 150_000, 20);
     await solved();
     await page.getByRole('slider', { name: 'Timeline' }).fill(String(FRAME));
     await page.locator(`.viewport[data-frame="${FRAME}"]`).waitFor();

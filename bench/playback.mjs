@@ -16,6 +16,7 @@ import path from 'node:path';
 import { REPO_ROOT, BUILD_DIR } from '../tests/e2e/helpers/server.js';
 import { preview } from './preview-server.js';
 import { launchBrowser, openPage } from '../tests/e2e/helpers/browser.js';
+import { waitSolved } from '../tests/e2e/helpers/editor.js';
 import { tableHeader, tableRow } from './markdown.js';
 
 const arg = (name, fallback) => {
@@ -77,14 +78,7 @@ async function phases(browser, url) {
   try {
     const cdp = await context.newCDPSession(page);
     await cdp.send('Performance.enable');
-    const solved = () =>
-      page.waitForFunction(
-        () =>
-          document.querySelector('.app')?.dataset.solvePhase === 'done' &&
-          document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
-        null,
-        { timeout: 300_000, polling: 100 },
-      );
+    const solved = () => waitSolved(page, 300_000, 100);
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
     await solved();
     // what follows a finished run (the keyframe curve, the naive marks) settles: up to 30 s, until

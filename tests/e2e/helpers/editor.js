@@ -23,13 +23,13 @@ export async function closeEditor(editor) {
 }
 
 /** Waits until the solve is done and the measures are the finished run's. */
-export function waitSolved(page, timeout) {
+export function waitSolved(page, timeout, polling = 50) {
   return page.waitForFunction(
     () =>
       document.querySelector('.app')?.dataset.solvePhase === 'done' &&
       document.querySelector('[data-testid="measures"]')?.dataset.stale === 'false',
     null,
-    { timeout, polling: 50 },
+    { timeout, polling },
   );
 }
 
