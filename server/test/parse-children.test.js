@@ -47,12 +47,12 @@ const cpuTicks = (pid) => {
   return s ? Number(s[11]) + Number(s[12]) : 0;
 };
 
-/** Waits (up to `ms`) for `fn()` to be truthy; -> its last value. */
-async function until(fn, ms = 20_000) {
+/** Waits (up to `ms`, looking every `step` ms) for `fn()` to be truthy; -> its last value. */
+async function until(fn, ms = 20_000, step = 50) {
   const end = Date.now() + ms;
   let v = fn();
   while (!v && Date.now() < end) {
-    await sleep(50);
+    await sleep(step);
     v = fn();
   }
   return v;
@@ -62,8 +62,12 @@ async function until(fn, ms = 20_000) {
 // streaming BVH reader gets through 16 MB in well under a second on a quiet machine.
 const slow = largeBadBvh(48);
 
-/** Waits until the reader `pid` has burnt CPU since `base` ticks: it is reading, not idle. */
-const busy = (pid, base) => until(() => cpuTicks(pid) > base + 20);
+/**
+ * Waits until the reader `pid` has burnt CPU since `base` ticks: it is reading, not idle. A few
+ * ticks (10 ms each), looked at every 5 ms: on a quiet machine the whole read takes a few tenths of
+ * a second, and a kill after 20 ticks came once the reader had already answered (CI saw a 400).
+ */
+const busy = (pid, base) => until(() => cpuTicks(pid) > base + 2, 20_000, 5);
 
 test(
   'a reader killed from outside mid-read: its upload is a 500 in the error shape; the next one works',
