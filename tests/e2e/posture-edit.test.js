@@ -137,13 +137,15 @@ test('50 drags of a hand: every final position is the one solved and shown, no s
   await page.mouse.down();
   await page.mouse.up();
   await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 5000 });
-  const drag = async (dx, dy) => {
+  // from the hand as drawn now to the canvas point (ex, ey): the two drags of a pair end 80 px
+  // apart whether the second starts from the first's preview, its solve or the result before it
+  const dragTo = async (ex, ey) => {
     const p = await project(0, hand);
     const x = box.x + p.x,
       y = box.y + p.y;
     await page.mouse.move(x, y);
     await page.mouse.down();
-    for (let k = 1; k <= 4; k++) await page.mouse.move(x + (dx * k) / 4, y + (dy * k) / 4);
+    for (let k = 1; k <= 4; k++) await page.mouse.move(x + ((box.x + ex - x) * k) / 4, y + ((box.y + ey - y) * k) / 4);
     const target = (await position(0, hand)).shown; // the drawn hand at the release: the edit's target
     await page.mouse.up();
     return target;
@@ -152,8 +154,10 @@ test('50 drags of a hand: every final position is the one solved and shown, no s
   let worst = 0;
   for (let pair = 0; pair < 25; pair++) {
     const s = pair % 2 ? 1 : -1;
-    const first = await drag(40 * s, -10);
-    const last = await drag(-40 * s, 10);
+    // about the hand's first place on screen: a solved hand lands a few mm off its target, and
+    // pairs that started where the last one ended walked the hand off the canvas
+    const first = await dragTo(p0.x + 40 * s, p0.y - 10);
+    const last = await dragTo(p0.x - 40 * s, p0.y + 10);
     await solved();
     const shown = await position(0, hand);
     assert.ok(dist(shown.shown, shown.motion) < 1e-9, `pair ${pair}: the view shows the solved result`);
