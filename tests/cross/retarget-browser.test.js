@@ -119,6 +119,27 @@ after(async () => {
 
 const SETTINGS = { method: 'mr', scale: [1.1, 0.9], lv0: 10, lv1: 5 };
 
+/** The same take solved by the same module in Node, on one thread: { positions, report }. */
+async function solveInNode(settings) {
+  const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
+  const module = await loadDuetModule({ poolSize: 2 });
+  try {
+    const solver = createWasmSolver(module, encodeSolverInput(input));
+    const out = solver.run(settingsText({ ...settings, threads: 1 }));
+    solver.dispose();
+    return out;
+  } finally {
+    disposeDuetModule(module);
+  }
+}
+
+/** The largest |a[i] - b[i]| (metres). */
+function worstDifference(a, b) {
+  let worst = 0;
+  for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i] - b[i]));
+  return worst;
+}
+
 test('the browser streams Lv0 then every window, and ends where Node ends', async () => {
   const info = await page.evaluate((f) => window.setup(f), [path.basename(A), path.basename(B)]);
   assert.ok(info.info.crossOriginIsolated);
@@ -140,20 +161,10 @@ test('the browser streams Lv0 then every window, and ends where Node ends', asyn
       `done ${r.timing.doneMs.toFixed(0)} ms (${(info.frames / 30 / (r.timing.doneMs / 1000)).toFixed(1)} clip s ` +
       `per wall s), threads ${info.info.poolSize}`,
   );
-  // same module in Node
-  const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
-  const module = await loadDuetModule({ poolSize: 2 });
-  try {
-    const solver = createWasmSolver(module, encodeSolverInput(input));
-    const out = solver.run(settingsText({ ...SETTINGS, threads: 1 }));
-    solver.dispose();
-    let worst = 0;
-    for (let i = 0; i < out.positions.length; i++) worst = Math.max(worst, Math.abs(out.positions[i] - r.positions[i]));
-    assert.ok(worst < 1e-6, `browser and Node differ by ${worst} m`);
-    assert.ok(Math.abs(out.report.metrics.boneErrorPct - r.report.metrics.boneErrorPct) < 1e-9);
-  } finally {
-    disposeDuetModule(module);
-  }
+  const out = await solveInNode(SETTINGS);
+  const worst = worstDifference(out.positions, r.positions);
+  assert.ok(worst < 1e-6, `browser and Node differ by ${worst} m`);
+  assert.ok(Math.abs(out.report.metrics.boneErrorPct - r.report.metrics.boneErrorPct) < 1e-9);
 });
 
 test('frames revised after their windows were sent (the separation pass) reach the page with done', async () => {
@@ -162,18 +173,8 @@ test('frames revised after their windows were sent (the separation pass) reach t
   const settings = { ...SETTINGS, scale: [1.3, 1.3], separationIterations: 10 };
   const r = await page.evaluate((s) => window.solveOnce(s), settings);
   assert.ok(r.report.separation.runs > 0, 'the pass revised frames');
-  const input = buildSolverInput(await loadScene([A, B]), { fps: 30 });
-  const module = await loadDuetModule({ poolSize: 2 });
-  try {
-    const solver = createWasmSolver(module, encodeSolverInput(input));
-    const out = solver.run(settingsText({ ...settings, threads: 1 }));
-    solver.dispose();
-    let worst = 0;
-    for (let i = 0; i < out.positions.length; i++) worst = Math.max(worst, Math.abs(out.positions[i] - r.positions[i]));
-    assert.ok(worst < 1e-6, `the page's positions and Node's differ by ${worst} m`);
-  } finally {
-    disposeDuetModule(module);
-  }
+  const worst = worstDifference((await solveInNode(settings)).positions, r.positions);
+  assert.ok(worst < 1e-6, `the page's positions and Node's differ by ${worst} m`);
 });
 
 test('a new setting cancels the run in flight and the new one completes', async () => {

@@ -28,7 +28,11 @@ function recordProgress() {
   window.duetBars = [];
   window.duetLongTasks = [];
   const seen = new Set();
+  window.duetTasks = []; // { label, at }: the task under way (shown or still within the bar's delay)
   const look = () => {
+    const task = document.querySelector('[data-testid="progress"]')?.getAttribute('aria-label');
+    const label = task ?? document.querySelector('.progress[data-waiting]')?.dataset.waiting ?? null;
+    if (window.duetTasks.at(-1)?.label !== label) window.duetTasks.push({ label, at: performance.now() });
     const bar = document.querySelector('[data-testid="progress"]');
     if (!bar) return;
     const step = `${bar.getAttribute('aria-label')}|${bar.getAttribute('aria-valuenow')}`;
@@ -47,6 +51,18 @@ function recordProgress() {
 }
 
 const bars = (label) => page.evaluate((l) => window.duetBars.filter((b) => b.label === l), label);
+/** How long the task `label` was under way (ms), from its first sight to the next task or none. */
+const taskMs = (label) =>
+  page.evaluate((l) => {
+    const list = window.duetTasks;
+    const i = list.findIndex((x) => x.label === l);
+    if (i < 0) return 0;
+    const end = list.slice(i + 1).find((x) => x.label !== l);
+    return (end?.at ?? performance.now()) - list[i].at;
+  }, label);
+// the bar shows work that has lasted longer than this (web/src/ui/ProgressBar.jsx), and two steps
+// need some time after it
+const BAR_DUE_MS = 1000;
 const longestTask = (from) =>
   page.evaluate((t) => Math.max(0, ...window.duetLongTasks.filter((x) => x.at >= t).map((x) => x.ms)), from);
 const now = () => page.evaluate(() => performance.now());
@@ -97,17 +113,21 @@ test(
     const reading = await bars('Reading 2 files');
     t.diagnostic(`opened in ${loadMs} ms; bar steps ${reading.map((b) => b.value).join(' ')}; longest main-thread task
     ${Math.round(await longestTask(p0))} ms`);
-    assert.ok(reading.length >= 2, `the reading bar was drawn at two or more steps (${reading.length})`);
-    const values = reading.map((b) => b.value);
-    assert.ok(
-      values.some((v) => v > 0 && v < 100),
-      `a step between 0 and 100 % (${values})`,
-    );
-    assert.deepEqual(
-      values,
-      [...values].sort((a, b) => a - b),
-      'the bar only moves forward',
-    );
+    const readMs = await taskMs('Reading 2 files');
+    assert.ok(readMs > 0, 'the read was under way as a task of the bar');
+    if (readMs > BAR_DUE_MS) {
+      assert.ok(reading.length >= 2, `the reading bar was drawn at two or more steps (${reading.length})`);
+      const values = reading.map((b) => b.value);
+      assert.ok(
+        values.some((v) => v > 0 && v < 100),
+        `a step between 0 and 100 % (${values})`,
+      );
+      assert.deepEqual(
+        values,
+        [...values].sort((a, b) => a - b),
+        'the bar only moves forward',
+      );
+    } else t.diagnostic(`read in ${Math.round(readMs)} ms: too short for the bar to show (by design)`);
 
     // solve
     const last = Number(await page.getByRole('slider', { name: 'Timeline' }).getAttribute('max'));
@@ -135,7 +155,8 @@ test(
     const exporting = await bars('Exporting BVH');
     t.diagnostic(`exported in ${exportMs} ms; bar steps ${exporting.map((b) => b.value).join(' ')}; longest
     main-thread task ${Math.round(await longestTask(p1))} ms`);
-    assert.ok(exporting.filter((b) => b.value > 0 && b.value < 100).length >= 2, 'the export bar moved');
+    const moved = (list) => list.filter((b) => b.value > 0 && b.value < 100).length >= 2;
+    if ((await taskMs('Exporting BVH')) > BAR_DUE_MS) assert.ok(moved(exporting), 'the export bar moved');
     assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), [
       `long-${SECONDS}s-22_retargeted.bvh`,
       `long-${SECONDS}s-23_retargeted.bvh`,
@@ -169,7 +190,7 @@ test(
     const gltfBars = await bars('Exporting glTF');
     t.diagnostic(`glTF exported in ${gltfMs} ms; bar steps ${gltfBars.map((b) => b.value).join(' ')}; longest
     main-thread task ${Math.round(await longestTask(p2))} ms`);
-    assert.ok(gltfBars.filter((b) => b.value > 0 && b.value < 100).length >= 2, 'the glTF export bar moved');
+    if ((await taskMs('Exporting glTF')) > BAR_DUE_MS) assert.ok(moved(gltfBars), 'the glTF export bar moved');
     assert.equal(glb.suggestedFilename(), `long-${SECONDS}s-22-long-${SECONDS}s-23_retargeted.glb`);
     const buf = fs.readFileSync(await glb.path());
     assert.equal(buf.subarray(0, 4).toString('latin1'), 'glTF');

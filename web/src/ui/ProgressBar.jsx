@@ -12,7 +12,9 @@ export function ProgressBar({ task }) {
     const t = setTimeout(() => setShownFor(since), Math.max(0, DELAY_MS - (performance.now() - since)));
     return () => clearTimeout(t);
   }, [since]);
-  if (!task || shownFor !== since) return <div className="progress idle" aria-hidden="true" />;
+  // data-waiting: the task under way that has not been shown yet (tests tell "too short to show" from "frozen")
+  if (!task || shownFor !== since)
+    return <div className="progress idle" aria-hidden="true" data-waiting={task?.label ?? undefined} />;
   const pct = task.fraction === null || task.fraction === undefined ? null : Math.round(100 * task.fraction);
   return (
     <div
