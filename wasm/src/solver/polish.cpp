@@ -5,10 +5,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <mutex>
-#include <thread>
 
+#include "solver/parallel_tasks.h"
 #include "solver/spacetime_problem.h"
 
 namespace duet {
@@ -63,12 +62,10 @@ bool polishWindows(const SolveContext& ctx, const Targets& targets, RetargetResu
   gn.backtracking = true;
   SolveContext gctx = ctx;
   gctx.settings = &gn;
-  std::mutex mutex;
-  std::exception_ptr failure;
-  std::atomic<bool> stop{false};
+  std::mutex mutex;  // the windows write their frames under it
   int done = 0;
   const int total = res.windowsAbovePolishBar;
-  auto polish = [&](int w) {
+  auto polish = [&](int w, const std::atomic<bool>& stop) {
     const auto [k0, k1] = res.windows[w];
     const bool even = w % 2 == 0;
     const bool free0 = even && keyFree(w, k0), free1 = even && keyFree(w, k1);
@@ -97,31 +94,16 @@ bool polishWindows(const SolveContext& ctx, const Targets& targets, RetargetResu
     if (progress) progress({"polish", done, total, k0, k1});
     return true;
   };
-  for (int colour = 0; colour < 2 && !stop; colour++) {
+  bool whole = true;
+  for (int colour = 0; colour < 2 && whole; colour++) {
     std::vector<int> todo;
     for (int w = colour; w < W; w += 2)
       if (above[w]) todo.push_back(w);
-    std::atomic<int> next{0};
-    auto worker = [&]() {
-      for (int i; !stop && (i = next.fetch_add(1)) < int(todo.size());) {
-        try {
-          if (!polish(todo[i])) stop = true;
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mutex);
-          if (!failure) failure = std::current_exception();
-          stop = true;
-        }
-      }
-    };
-    const int threads = std::max(1, std::min(res.threads, int(todo.size())));
-    std::vector<std::thread> pool;
-    for (int i = 1; i < threads; i++) pool.emplace_back(worker);
-    worker();
-    for (auto& th : pool) th.join();
+    whole = forEachTask(int(todo.size()), res.threads,
+                        [&](int i, const std::atomic<bool>& stop) { return polish(todo[i], stop); });
   }
-  if (failure) std::rethrow_exception(failure);
   res.polishMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return !stop;
+  return whole;
 }
 
 }  // namespace duet

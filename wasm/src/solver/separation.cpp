@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "solver/capsules.h"
+#include "solver/parallel_tasks.h"
 #include "solver/spacetime_problem.h"
 #include "solver/terms/capsule_term.h"
 
@@ -20,6 +19,8 @@ constexpr double kExcessM = 0.0005;
 constexpr int kMarginFrames = 4;
 // rounds at most (each over the runs still overlapping)
 constexpr int kRounds = 3;
+// fixed frames either side of a run's problem (its acceleration reads two)
+constexpr int kContextFrames = 2;
 }  // namespace
 
 namespace {
@@ -57,7 +58,7 @@ std::vector<std::pair<int, int>> separationRuns(const std::vector<double>& exces
     if (excess[f] <= kExcessM) continue;
     const int a = std::max(0, f - kMarginFrames), b = std::min(F - 1, f + kMarginFrames);
     // runs closer than their context frames merge: no run writes a frame another reads
-    if (!runs.empty() && a <= runs.back().second + 4)
+    if (!runs.empty() && a <= runs.back().second + 2 * kContextFrames)
       runs.back().second = b;
     else
       runs.emplace_back(a, b);
@@ -75,10 +76,7 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
   const std::vector<std::pair<int, int>> runs = separationRuns(separationExcess(ctx, res.positions.data()));
   const int R = int(runs.size());
   if (!R) return 0;
-  std::mutex mutex;
-  std::exception_ptr failure;
-  std::atomic<bool> stop{false};
-  std::atomic<int> next{0};
+  std::mutex mutex;  // the runs write their frames under it
   int done = 0, kept = 0;
   const ProblemState allowance(ctx, {}, res.positions.data());  // no nodes: read-only, shared by the runs
   // the deepest excess of frames f0..f1, frame f's positions at frame(f): only the run's frames are read
@@ -87,18 +85,18 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
     for (int f = f0; f <= f1; f++) e = std::max(e, frameExcess(ctx, allowance, frame(f), f));
     return e;
   };
-  auto solveRun = [&](int r) {
+  auto solveRun = [&](int r, const std::atomic<bool>& stop) {
     const int f0 = runs[r].first, f1 = runs[r].second;  // not a structured binding: the lambdas below read them
     std::vector<SpacetimeProblem::Node> nodes;
-    for (int f = std::max(0, f0 - 2); f < f0; f++) nodes.push_back({f, false});
+    for (int f = std::max(0, f0 - kContextFrames); f < f0; f++) nodes.push_back({f, false});
     for (int f = f0; f <= f1; f++) nodes.push_back({f, true});
-    for (int f = f1 + 1; f <= std::min(scene.frames - 1, f1 + 2); f++) nodes.push_back({f, false});
+    for (int f = f1 + 1; f <= std::min(scene.frames - 1, f1 + kContextFrames); f++) nodes.push_back({f, false});
     // the problem reads only its own frames and context, which no other run writes
     SpacetimeProblem p(sctx, nodes, res.positions.data());
     CancelFn c2 = [&]() { return stop.load() || (cancel && cancel()); };
     p.solve(sctx.settings->separationIterations, 0, nullptr, c2);
     if (p.cancelled()) return false;
-    const int first = std::min(f0, 2);  // nodes before the run's first frame
+    const int first = std::min(f0, kContextFrames);  // nodes before the run's first frame
     auto solved = [&](int f) { return p.state().pos(f - f0 + first, 0); };
     auto before = [&](int f) { return res.positions.data() + size_t(f) * frameSize; };
     std::lock_guard<std::mutex> lock(mutex);  // other runs write their frames under the lock
@@ -113,24 +111,7 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
     if (progress) progress({"separation", done, R, f0, f1});
     return true;
   };
-  auto worker = [&]() {
-    for (int i; !stop && (i = next.fetch_add(1)) < R;) {
-      try {
-        if (!solveRun(i)) stop = true;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  const int threads = std::max(1, std::min(res.threads, R));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; i++) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
-  return stop ? -1 : kept;
+  return forEachTask(R, res.threads, solveRun) ? kept : -1;
 }
 }  // namespace
 
