@@ -13,9 +13,13 @@ import { breakFrames } from '../model/naive-breaks.js';
 
 const scalesOf = (s) => (s ? { scale: s.scale, segmentScale: s.segmentScale } : null);
 
-/** compute() here, or ask() of the take worker (-> a promise); null while it is not there. */
+/**
+ * compute() here, or ask() of the take worker (-> a promise); null while it is not there. Both are
+ * new closures every render over what `key` holds, so `key` alone decides when they run again.
+ */
 function useOffThread(key, compute, ask) {
-  const here = useMemo(() => (ask ? null : compute?.()), [key]); // eslint-disable-line react-hooks/exhaustive-deps
+  // eslint-disable-next-line react-hooks/exhaustive-deps -- compute and ask read what key holds
+  const here = useMemo(() => (ask ? null : compute?.()), [key]);
   const [got, setGot] = useState(null); // { key, value }
   useEffect(() => {
     if (!ask) return undefined;
@@ -27,7 +31,8 @@ function useOffThread(key, compute, ask) {
     return () => {
       current = false;
     };
-  }, [key]); // eslint-disable-line react-hooks/exhaustive-deps
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- ask reads what key holds
+  }, [key]);
   return ask ? (got?.key === key ? got.value : null) : (here ?? null);
 }
 
