@@ -4,9 +4,33 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Cholesky>
-
 namespace duet {
+namespace {
+
+// Solves H x = b for a symmetric 3 x 3 H (its lower triangle read) by Cholesky: the operations of
+// Eigen's LLT<Matrix3d> (unblocked, lower) and its two triangular solves, in their order, so the
+// result is the same to the bit, without the decomposition object's norm and bookkeeping (a
+// rotation fit runs about 70,000 times a solve). False when H is not positive definite.
+inline bool solveSymmetric3(const Eigen::Matrix3d& H, const Eigen::Vector3d& b, Eigen::Vector3d& x) {
+  double l00 = H(0, 0);
+  if (l00 <= 0) return false;
+  l00 = std::sqrt(l00);
+  const double l10 = H(1, 0) / l00, l20 = H(2, 0) / l00;
+  double l11 = H(1, 1) - l10 * l10;
+  if (l11 <= 0) return false;
+  l11 = std::sqrt(l11);
+  const double l21 = (H(2, 1) - l20 * l10) / l11;
+  double l22 = H(2, 2) - (l20 * l20 + l21 * l21);
+  if (l22 <= 0) return false;
+  l22 = std::sqrt(l22);
+  const double y0 = b.x() / l00, y1 = (b.y() - l10 * y0) / l11, y2 = (b.z() - (l20 * y0 + l21 * y1)) / l22;
+  x.z() = y2 / l22;
+  x.y() = (y1 - l21 * x.z()) / l11;
+  x.x() = (y0 - (l10 * x.y() + l20 * x.z())) / l00;
+  return true;
+}
+
+}  // namespace
 
 // Newton steps on R <- exp([w]) R: with M = R A^T the gradient is omega = sum_i R_i x A_i
 // (columns) and the Hessian sym(M) - tr(M) I, so w = (tr(M) I - sym(M))^-1 omega. Mueller et al.
@@ -19,10 +43,9 @@ void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
     const Eigen::Matrix3d M = R * A.transpose();
     const double tr = M.trace();
     const Eigen::Matrix3d H = tr * Eigen::Matrix3d::Identity() - 0.5 * (M + M.transpose());
-    const Eigen::LLT<Eigen::Matrix3d> llt(H);
     // far from the maximum H need not be positive definite: a scaled gradient step there
-    const Eigen::Vector3d w = llt.info() == Eigen::Success ? Eigen::Vector3d(llt.solve(omega))
-                                                           : Eigen::Vector3d(omega / (std::abs(tr) + 1e-12));
+    Eigen::Vector3d w;
+    if (!solveSymmetric3(H, omega, w)) w = omega / (std::abs(tr) + 1e-12);
     if (w.norm() < 1e-7) break;
     // first-order rotation step (no trigonometry): the fixed point, omega = 0, is the same
     q = Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()) * q;
