@@ -33,21 +33,20 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
   Ldiag_.resize(T);
   L1_.resize(T);
   L2_.resize(T);
-  Eigen::MatrixXd S;
+  Eigen::MatrixXd S, C;
   for (int t = 0; t < T; t++) {
-    // S = A_tt - L_{t,t-1} L_{t,t-1}^T - L_{t,t-2} L_{t,t-2}^T
+    // S = A_tt - L_{t,t-1} L_{t,t-1}^T - L_{t,t-2} L_{t,t-2}^T; the factorisation reads S's lower
+    // triangle only, so a rank update computes half of each product
     S = A.diag[t];
-    if (t >= 1) S.noalias() -= L1_[t - 1] * L1_[t - 1].transpose();
-    if (t >= 2) S.noalias() -= L2_[t - 2] * L2_[t - 2].transpose();
-    Eigen::LLT<Eigen::MatrixXd> llt(S);
+    if (t >= 1) S.selfadjointView<Eigen::Lower>().rankUpdate(L1_[t - 1], -1.0);
+    if (t >= 2) S.selfadjointView<Eigen::Lower>().rankUpdate(L2_[t - 2], -1.0);
+    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(S);  // in place: S's lower triangle becomes L_tt
     if (llt.info() != Eigen::Success) return false;
-    Ldiag_[t] = llt.matrixL();
+    Ldiag_[t].swap(S);  // its upper triangle is never read
     const auto Ltt = Ldiag_[t].triangularView<Eigen::Lower>();
     if (t + 1 < T) {
-      // L_{t+1,t} = (A_{t+1,t} - L_{t+1,t-1} L_{t,t-1}^T) L_tt^{-T}
       Eigen::MatrixXd B = A.up1[t].transpose();
       if (t >= 1) B.noalias() -= L2_[t - 1] * L1_[t - 1].transpose();
-      // X L_tt^T = B  <=>  L_tt X^T = B^T
       L1_[t] = Ltt.solve(B.transpose()).transpose();
     } else {
       L1_[t].resize(0, 0);
