@@ -102,29 +102,46 @@ void ProblemState::setFreePositions(const std::vector<Eigen::MatrixXd>& m) {
 }
 
 void NormalEquations::add(const ProblemState& s, const Coef* k, int n, double w, const double* target, int mask) {
+  // each coefficient's unknown and block looked up once, not once per pair (a Laplacian row has
+  // about 13 coefficients: 169 pairs); the sums are the same, in the same order
+  constexpr int kOnStack = 32;
+  int varOnStack[kOnStack], blockOnStack[kOnStack];
+  std::vector<int> varOnHeap, blockOnHeap;
+  int *var = varOnStack, *block = blockOnStack;
+  if (n > kOnStack) {
+    varOnHeap.resize(n);
+    blockOnHeap.resize(n);
+    var = varOnHeap.data();
+    block = blockOnHeap.data();
+  }
   double fixedSum[3] = {0, 0, 0};
   for (int a = 0; a < n; a++) {
-    if (s.var(k[a].node, k[a].vertex) >= 0) continue;
+    var[a] = s.var(k[a].node, k[a].vertex);
+    if (var[a] >= 0) {
+      block[a] = s.nodeBlock[k[a].node];
+      continue;
+    }
     const double* p = s.pos(k[a].node, k[a].vertex);
     for (int c = 0; c < 3; c++) fixedSum[c] += k[a].c * p[c];
   }
   for (int a = 0; a < n; a++) {
-    const int i = s.var(k[a].node, k[a].vertex);
+    const int i = var[a];
     if (i < 0) continue;
-    const int ba = s.nodeBlock[k[a].node];
+    const int ba = block[a];
+    const double wa = w * k[a].c;
     for (int c = 0; c < 3; c++) {
       if (!(mask & (1 << c))) continue;
       double r = 0;
       if (target) r += target[c];
       r -= fixedSum[c];
-      (*rhs)[ba](i, c) += w * k[a].c * r;
+      (*rhs)[ba](i, c) += wa * r;
     }
     if (!A) continue;
     for (int b = 0; b < n; b++) {
-      const int j = s.var(k[b].node, k[b].vertex);
+      const int j = var[b];
       if (j < 0) continue;
-      const int bb = s.nodeBlock[k[b].node];
-      const double v = w * k[a].c * k[b].c;
+      const int bb = block[b];
+      const double v = wa * k[b].c;
       // bb < ba: the symmetric entry is added when the pair comes in the other order
       if (bb == ba)
         A->diag[ba](i, j) += v;
