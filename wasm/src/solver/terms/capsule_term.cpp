@@ -55,6 +55,7 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
   const Targets& tg = *s.ctx.targets;
   const std::vector<Bone>& bones = sc.bones;
   active_.resize(s.blocks());
+  activeIndex_.resize(s.blocks());
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
@@ -68,10 +69,11 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       boxHi_[i] = a.cwiseMax(c).array() + r;
     }
     std::vector<Active>& active = active_[b];
+    std::vector<int>& activeIndex = activeIndex_[b];
+    activeIndex.resize(pre.capsulePairs.size(), -1);
     for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
       const auto [i, j] = pre.capsulePairs[pi];
-      auto found = std::find_if(active.begin(), active.end(), [&](const Active& q) { return q.pair == int(pi); });
-      const bool wasActive = found != active.end();
+      const bool wasActive = activeIndex[pi] >= 0;
       if (!wasActive && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
       const Bone &P = bones[i], &Q = bones[j];
       const double ri = step.morphed(tg.radiusScale[i]) * P.radius, rj = step.morphed(tg.radiusScale[j]) * Q.radius;
@@ -80,7 +82,11 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       if (!wasActive && cl.distance >= ri + rj) continue;
       const double allowed = allowedPairDistance(s, step.mu, i, j, f);
       if (!wasActive && cl.distance >= allowed) continue;
-      if (!wasActive) found = active.insert(active.end(), {int(pi), cl.u, cl.v, allowed, 0});
+      if (!wasActive) {
+        activeIndex[pi] = int(active.size());
+        active.push_back({int(pi), cl.u, cl.v, allowed, 0});
+      }
+      Active* const found = &active[activeIndex[pi]];
       found->allowed = allowed;
       if (wasActive && cl.distance < allowed && found->moves < maxMoves_) {
         const Eigen::Vector3d held = a + found->u * (bb - a) - (c + found->v * (d - c));

@@ -50,6 +50,9 @@ class CapsuleTerm : public WeightedTerm {
   int maxMoves_;      // at most so many times per pair and problem
   bool on_;
   std::vector<std::vector<Active>> active_;  // per block
+  // per block and capsule pair: its index in active_ or -1 (a search of the active list for each
+  // of the hundreds of pairs, every iteration, was most of the term's time)
+  std::vector<std::vector<int>> activeIndex_;
   std::vector<Eigen::Array3d> boxLo_, boxHi_;
 };
 
