@@ -86,6 +86,16 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
     std::copy(pre.ground.begin(), pre.ground.end(), refMesh_.begin() + V * 3);
     const double* ref = refMesh_.data();
     const LaplacianOperator& L = s.laplacian(b);
+    // NormalEquations::scatter with this block's unknowns and right-hand side looked up once
+    const int* variable = &s.variable[size_t(t) * M];
+    Eigen::MatrixXd& rhs = (*step.eq.rhs)[b];
+    auto scatterRow = [&](int vertex, double wc, const Eigen::Vector3d& d) {
+      const int i = variable[vertex];
+      if (i < 0) return;
+      rhs(i, 0) += wc * d.x();
+      rhs(i, 1) += wc * d.y();
+      rhs(i, 2) += wc * d.z();
+    };
     for (int r = first(s); r < last(s); r++) {
       Eigen::Vector3d dv(0, 0, 0);
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
@@ -104,9 +114,8 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
         dv = q * dv;
       }
       target_[size_t(b) * M + r] = dv;
-      const double* d = dv.data();
-      step.eq.scatter(s, t, r, w_, d);
-      for (int e = L.start[r]; e < L.start[r + 1]; e++) step.eq.scatter(s, t, L.neighbour[e], -w_ * L.weight[e], d);
+      scatterRow(r, w_, dv);
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) scatterRow(L.neighbour[e], -w_ * L.weight[e], dv);
     }
   }
 }
