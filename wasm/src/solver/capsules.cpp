@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace duet {
 
@@ -50,6 +51,35 @@ bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, dou
     const double lo1 = std::min(a[k], b[k]) - ra, hi1 = std::max(a[k], b[k]) + ra;
     const double lo2 = std::min(c[k], d[k]) - rc, hi2 = std::max(c[k], d[k]) + rc;
     if (hi1 < lo2 || hi2 < lo1) return false;
+  }
+  return true;
+}
+
+bool overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
+                         const std::vector<int>& pairOf, std::vector<int>& pairs, std::vector<int>& order) {
+  const int n = int(lo.size());
+  for (int i = 0; i < n; i++)
+    if (!lo[i].allFinite() || !hi[i].allFinite() || (lo[i] > hi[i]).any()) return false;
+  if (int(order.size()) != n) {
+    order.resize(n);
+    std::iota(order.begin(), order.end(), 0);
+  }
+  for (int a = 1; a < n; a++) {  // insertion sort: few moves from the last frame's order
+    const int i = order[a];
+    int b = a;
+    for (; b > 0 && lo[order[b - 1]].x() > lo[i].x(); b--) order[b] = order[b - 1];
+    order[b] = i;
+  }
+  for (int a = 0; a < n; a++) {
+    const int i = order[a];
+    for (int b = a + 1; b < n; b++) {
+      const int j = order[b];
+      if (lo[j].x() > hi[i].x()) break;  // and every later box starts further right
+      const int pair = pairOf[size_t(i) * n + j];
+      if (pair < 0 || hi[i].y() < lo[j].y() || hi[j].y() < lo[i].y() || hi[i].z() < lo[j].z() || hi[j].z() < lo[i].z())
+        continue;
+      pairs.push_back(pair);
+    }
   }
   return true;
 }

@@ -2,6 +2,7 @@
 #include "solver/terms/capsule_term.h"
 
 #include <algorithm>
+#include <numeric>
 
 #include "solver/capsules.h"
 
@@ -56,6 +57,14 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
   const std::vector<Bone>& bones = sc.bones;
   active_.resize(s.blocks());
   activeIndex_.resize(s.blocks());
+  const size_t n = bones.size();
+  if (pairOf_.size() != n * n) {
+    pairOf_.assign(n * n, -1);
+    for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
+      const auto [i, j] = pre.capsulePairs[pi];
+      pairOf_[i * n + j] = pairOf_[j * n + i] = int(pi);
+    }
+  }
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
@@ -71,10 +80,22 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
     std::vector<Active>& active = active_[b];
     std::vector<int>& activeIndex = activeIndex_[b];
     activeIndex.resize(pre.capsulePairs.size(), -1);
-    for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
+    // the pairs to look at, in pair order (the order their rows are added in): the active ones
+    // and those whose boxes overlap; every pair when the sweep cannot order the boxes
+    visit_.clear();
+    const bool swept = overlappingBoxPairs(boxLo_, boxHi_, pairOf_, visit_, sweepOrder_);
+    if (swept) {
+      for (const Active& q : active) visit_.push_back(q.pair);
+      std::sort(visit_.begin(), visit_.end());
+      visit_.erase(std::unique(visit_.begin(), visit_.end()), visit_.end());
+    } else {
+      visit_.resize(pre.capsulePairs.size());
+      std::iota(visit_.begin(), visit_.end(), 0);
+    }
+    for (const int pi : visit_) {
       const auto [i, j] = pre.capsulePairs[pi];
       const bool wasActive = activeIndex[pi] >= 0;
-      if (!wasActive && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
+      if (!wasActive && !swept && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
       const Bone &P = bones[i], &Q = bones[j];
       const double ri = step.morphed(tg.radiusScale[i]) * P.radius, rj = step.morphed(tg.radiusScale[j]) * Q.radius;
       const Eigen::Vector3d a = s.at(t, P.a), bb = s.at(t, P.b), c = s.at(t, Q.a), d = s.at(t, Q.b);

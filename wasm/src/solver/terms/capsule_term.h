@@ -53,6 +53,9 @@ class CapsuleTerm : public WeightedTerm {
   // per block and capsule pair: its index in active_ or -1 (a search of the active list for each
   // of the hundreds of pairs, every iteration, was most of the term's time)
   std::vector<std::vector<int>> activeIndex_;
+  // the broad phase (overlappingBoxPairs): bone pair -> capsule pair, the boxes' order, the
+  // pairs of this block to look at
+  std::vector<int> pairOf_, sweepOrder_, visit_;
   std::vector<Eigen::Array3d> boxLo_, boxHi_;
 };
 
