@@ -78,6 +78,9 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
   const int B = s.blocks(), M = s.M, V = s.V;
   target_.resize(size_t(B) * M);
   if (rotates_ && rotation_.empty()) rotation_.assign(size_t(B) * M, Eigen::Quaterniond::Identity());
+  const bool restKnown = restMu_ == step.mu && restTarget_.size() == size_t(B) * M;
+  restTarget_.resize(size_t(B) * M);
+  restMu_ = step.mu;
   refMesh_.resize(size_t(M) * 3);
   for (int b = 0; b < B; b++) {
     const int t = s.blockNode[b];
@@ -97,17 +100,19 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
       rhs(i, 2) += wc * d.z();
     };
     for (int r = first(s); r < last(s); r++) {
-      Eigen::Vector3d dv(0, 0, 0);
+      Eigen::Vector3d& rest = restTarget_[size_t(b) * M + r];
+      if (!restKnown) rest.setZero();
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
       const Eigen::Vector3d pr = s.at(t, r);
-      for (int e = L.start[r]; e < L.start[r + 1]; e++) {
-        const int q = L.neighbour[e];
-        const double sc = step.morphed(edgeScale(tg, r, q, V)) * L.weight[e];
-        const Eigen::Vector3d refEdge(ref[3 * r] - ref[3 * q], ref[3 * r + 1] - ref[3 * q + 1],
-                                      ref[3 * r + 2] - ref[3 * q + 2]);
-        dv += sc * refEdge;
-        if (rotates_) cov.noalias() += (L.weight[e] * (pr - s.at(t, q))) * refEdge.transpose();
-      }
+      if (!restKnown || rotates_)
+        for (int e = L.start[r]; e < L.start[r + 1]; e++) {
+          const int q = L.neighbour[e];
+          const Eigen::Vector3d refEdge(ref[3 * r] - ref[3 * q], ref[3 * r + 1] - ref[3 * q + 1],
+                                        ref[3 * r + 2] - ref[3 * q + 2]);
+          if (!restKnown) rest += (step.morphed(edgeScale(tg, r, q, V)) * L.weight[e]) * refEdge;
+          if (rotates_) cov.noalias() += (L.weight[e] * (pr - s.at(t, q))) * refEdge.transpose();
+        }
+      Eigen::Vector3d dv = rest;
       if (rotates_) {
         Eigen::Quaterniond& q = rotation_[size_t(b) * M + r];
         fitRotation(cov, q);

@@ -32,7 +32,11 @@ class LaplacianTerm : public WeightedTerm {
   int last(const ProblemState& s) const { return rows_ == SceneVertices ? s.V : s.M; }
   Rows rows_;
   bool rotates_;
-  std::vector<Eigen::Vector3d> target_;       // per block and row: this iteration's delta'
+  std::vector<Eigen::Vector3d> target_;  // per block and row: this iteration's delta'
+  // per block and row: delta' before the fitted rotation, for the morph restMu_ (it depends on
+  // the reference, the scales and the morph, not on the positions: the same every iteration)
+  std::vector<Eigen::Vector3d> restTarget_;
+  double restMu_ = -1;
   std::vector<Eigen::Quaterniond> rotation_;  // per block and row: the fitted rotation (warm start)
   std::vector<double> refMesh_;
 };
