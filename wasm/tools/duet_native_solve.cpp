@@ -1,11 +1,13 @@
 // duet-native solve: the native engine of the `duet retarget` CLI and the benchmarks.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-//   duet-native solve SCENE.bin SETTINGS.txt [OUT_POSITIONS.bin] [--repeat N]
+//   duet-native solve SCENE.bin SETTINGS.txt [OUT_POSITIONS.bin] [--repeat N] [--quiet] [--measures-ms]
 // SCENE.bin: the scene buffer (api/solver_codec.h), SETTINGS.txt: key=value lines. Prints the
 // report JSON on stdout; writes the solved positions (f64, frames*vertices*3) when asked.
 // Progress lines go to stderr. --repeat N runs the solve N times (benchmarks: the report's
-// timing is the fastest run). Exit status: 0 ok, 1 bad input, 2 usage.
+// timing is the fastest run). --measures-ms prints the wall time of what follows the solve (the
+// measures and the report: not in the report's timing, which they would follow) on stderr as
+// "measures MS". Exit status: 0 ok, 1 bad input, 2 usage.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,17 +30,19 @@ int duetNativeSolve(int argc, char** argv) {
   using namespace duet;
   std::vector<std::string> args;
   int repeat = 1;
-  bool quiet = false;
+  bool quiet = false, measuresMs = false;
   for (int i = 1; i < argc; i++) {
     if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--quiet"))
       quiet = true;
+    else if (!std::strcmp(argv[i], "--measures-ms"))
+      measuresMs = true;
     else
       args.push_back(argv[i]);
   }
   if (args.size() < 2) {
-    std::fprintf(stderr, "usage: duet-native solve SCENE.bin SETTINGS.txt [OUT.bin] [--repeat N] [--quiet]\n");
+    std::fprintf(stderr, "usage: duet-native solve SCENE.bin SETTINGS.txt [OUT.bin] [--repeat N] [--quiet] [--measures-ms]\n");
     return 2;
   }
   try {
@@ -55,12 +59,17 @@ int duetNativeSolve(int argc, char** argv) {
       RetargetResult res = r.run(st, k == 0 ? progress : ProgressFn());
       if (k == 0 || res.totalMs < best.totalMs) best = std::move(res);
     }
+    const auto t0 = std::chrono::steady_clock::now();
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
     const Metrics m = measure(r.scene(), r.preprocessed(), tg, best.positions.data());
     const Metrics naive = measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
     const std::string report = withFidelity(reportJson(best, m, naive, r.preprocessed(), st),
                                             measureFidelity(r.scene(), r.preprocessed(), tg, st, best));
-    std::cout << withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data()) << std::endl;
+    const std::string full = withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data());
+    if (measuresMs)
+      std::fprintf(stderr, "measures %.3f\n",
+                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    std::cout << full << std::endl;
     if (args.size() >= 3) {
       std::ofstream out(args[2], std::ios::binary);
       out.write(reinterpret_cast<const char*>(best.positions.data()),
