@@ -42,7 +42,8 @@ int duetNativeSolve(int argc, char** argv) {
       args.push_back(argv[i]);
   }
   if (args.size() < 2) {
-    std::fprintf(stderr, "usage: duet-native solve SCENE.bin SETTINGS.txt [OUT.bin] [--repeat N] [--quiet] [--measures-ms]\n");
+    std::fprintf(stderr,
+                 "usage: duet-native solve SCENE.bin SETTINGS.txt [OUT.bin] [--repeat N] [--quiet] [--measures-ms]\n");
     return 2;
   }
   try {
@@ -61,9 +62,9 @@ int duetNativeSolve(int argc, char** argv) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
-    const Metrics m = measure(r.scene(), r.preprocessed(), tg, best.positions.data());
-    const Metrics naive = measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
-    const std::string report = withFidelity(reportJson(best, m, naive, r.preprocessed(), st),
+    const std::vector<Metrics> m =
+        measureMotions(r.scene(), r.preprocessed(), tg, {best.positions.data(), tg.naive.data()});
+    const std::string report = withFidelity(reportJson(best, m[0], m[1], r.preprocessed(), st),
                                             measureFidelity(r.scene(), r.preprocessed(), tg, st, best));
     const std::string full = withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data());
     if (measuresMs)

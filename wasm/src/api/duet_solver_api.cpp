@@ -63,9 +63,9 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
     h.report = "{\"cancelled\":true}";
     return duet::kRunCancelled;
   }
-  const duet::Metrics m = duet::measure(r.scene(), r.preprocessed(), tg, h.result.positions.data());
-  const duet::Metrics naive = duet::measure(r.scene(), r.preprocessed(), tg, tg.naive.data());
-  h.report = duet::reportJson(h.result, m, naive, r.preprocessed(), st);
+  const std::vector<duet::Metrics> m =
+      duet::measureMotions(r.scene(), r.preprocessed(), tg, {h.result.positions.data(), tg.naive.data()});
+  h.report = duet::reportJson(h.result, m[0], m[1], r.preprocessed(), st);
   h.report = duet::withFidelity(h.report, duet::measureFidelity(r.scene(), r.preprocessed(), tg, st, h.result));
   h.report = duet::withPropMeasures(h.report, r.scene(), r.preprocessed(), tg, h.result.positions.data());
   return h.result.cancelled ? duet::kRunCancelled : duet::kRunDone;

@@ -13,27 +13,56 @@ inline Eigen::Vector3d at(const double* p, int V, int f, int v) {
   return {q[0], q[1], q[2]};
 }
 
+// a capsule's axis-aligned box in one frame (metres), as capsuleBoxesOverlap bounds it: each bone's
+// once per frame, where that test bounded both bones of each of a frame's ~700 pairs
+struct CapsuleBox {
+  double lo[3], hi[3];
+};
+
+std::vector<CapsuleBox> capsuleBoxes(const SceneInput& s, const double* p, int f, const std::vector<double>& radius) {
+  std::vector<CapsuleBox> boxes(s.bones.size());
+  for (size_t i = 0; i < s.bones.size(); i++) {
+    const Eigen::Vector3d a = at(p, s.vertices, f, s.bones[i].a), b = at(p, s.vertices, f, s.bones[i].b);
+    for (int k = 0; k < 3; k++) {
+      boxes[i].lo[k] = std::min(a[k], b[k]) - radius[i];
+      boxes[i].hi[k] = std::max(a[k], b[k]) + radius[i];
+    }
+  }
+  return boxes;
+}
+
+bool boxesOverlap(const CapsuleBox& P, const CapsuleBox& Q) {
+  for (int k = 0; k < 3; k++)
+    if (P.hi[k] < Q.lo[k] || Q.hi[k] < P.lo[k]) return false;
+  return true;
+}
+
+// the capsule pairs of different characters (pre.capsulePairs also holds a character's own)
+std::vector<std::pair<int, int>> interCharacterPairs(const SceneInput& s, const Preprocessed& pre) {
+  std::vector<std::pair<int, int>> out;
+  for (auto [i, j] : pre.capsulePairs)
+    if (s.bones[i].character != s.bones[j].character) out.emplace_back(i, j);
+  return out;
+}
+
 // deepest inter-character capsule overlap in frame f (metres, <= 0 means none)
-double deepestOverlap(const SceneInput& s, const Preprocessed& pre, const double* p, int f,
+double deepestOverlap(const SceneInput& s, const std::vector<std::pair<int, int>>& pairs, const double* p, int f,
                       const std::vector<double>& radius) {
+  const std::vector<CapsuleBox> boxes = capsuleBoxes(s, p, f, radius);
   double worst = 0;
-  for (auto [i, j] : pre.capsulePairs) {
+  for (auto [i, j] : pairs) {
+    if (!boxesOverlap(boxes[i], boxes[j])) continue;
     const Bone &P = s.bones[i], &Q = s.bones[j];
-    if (P.character == Q.character) continue;
     const Eigen::Vector3d a = at(p, s.vertices, f, P.a), b = at(p, s.vertices, f, P.b);
     const Eigen::Vector3d c = at(p, s.vertices, f, Q.a), d = at(p, s.vertices, f, Q.b);
-    if (!capsuleBoxesOverlap(a, b, radius[i], c, d, radius[j])) continue;
     worst = std::max(worst, radius[i] + radius[j] - closestSegmentPoints(a, b, c, d).distance);
   }
   return worst;
 }
-}  // namespace
 
-Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p, double threshold) {
-  Metrics m;
-  const int F = s.frames, V = s.vertices;
-  const double* ref = s.positions.data();
-  const int C = int(s.characters.size());
+// eq. 5 per frame, per character and frame, and their means
+void measureBoneError(const SceneInput& s, const Targets& tg, const double* p, Metrics& m) {
+  const int F = s.frames, V = s.vertices, C = int(s.characters.size());
   double total = 0;
   m.boneErrorPctPerFrame.assign(F, 0.0);
   m.boneErrorPctPerCharacterFrame.assign(C, std::vector<double>(F, 0.0));
@@ -57,7 +86,12 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     for (double v : m.boneErrorPctPerCharacterFrame[c]) sum += v;
     m.boneErrorPctPerCharacter.push_back(F > 0 ? sum / F : 0);
   }
+}
 
+// eq. 6, (m/s)^2
+double jointVelocityDiff(const SceneInput& s, const double* p) {
+  const int F = s.frames, V = s.vertices;
+  const double* ref = s.positions.data();
   const double dt = 1.0 / s.fps;
   double vel = 0;
   for (int f = 1; f < F; f++) {
@@ -69,35 +103,38 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     }
     vel += sum / V;
   }
-  m.jointVelocityDiff = F > 1 ? vel / F : 0;
+  return F > 1 ? vel / F : 0;
+}
 
-  double contact = 0;
-  long pairs = 0;
-  for (int f = 0; f < F; f++) {
-    for (int a = 0; a < V; a++) {
-      for (int b = a + 1; b < V; b++) {
-        if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
-        const double dr = (at(ref, V, f, a) - at(ref, V, f, b)).norm();
-        if (dr >= threshold) continue;
-        contact += std::abs((at(p, V, f, a) - at(p, V, f, b)).norm() - dr);
-        pairs++;
-      }
+// an inter-character vertex pair closer than the threshold in the reference frame, r = |r_a - r_b|
+struct ReferenceContact {
+  int a, b;
+  double r;
+};
+
+// frame f's reference contacts, by a, then b (the order the error sums in); per frame, as a long
+// take's every pair would be megabytes
+void referenceContacts(const SceneInput& s, int f, double threshold, std::vector<ReferenceContact>& out) {
+  const int V = s.vertices;
+  const double* ref = s.positions.data();
+  out.clear();
+  for (int a = 0; a < V; a++)
+    for (int b = a + 1; b < V; b++) {
+      if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
+      const double dr = (at(ref, V, f, a) - at(ref, V, f, b)).norm();
+      if (dr < threshold) out.push_back({a, b, dr});
     }
-  }
-  m.contactPairs = int(pairs);
-  m.contactErrorMm = pairs ? 1000.0 * contact / pairs : 0;
+}
 
-  std::vector<double> refRadius;
-  for (const Bone& b : s.bones) refRadius.push_back(b.radius);
-  for (int f = 0; f < F; f++) {
-    const double o = deepestOverlap(s, pre, p, f, tg.boneRadius);
-    m.penetrationMaxMm = std::max(m.penetrationMaxMm, 1000.0 * o);
-    if (o > 0.001) m.penetrationFrames++;
-    const double r = deepestOverlap(s, pre, ref, f, refRadius);
-    m.referencePenetrationMaxMm = std::max(m.referencePenetrationMaxMm, 1000.0 * r);
-    if (r > 0.001) m.referencePenetrationFrames++;
-  }
+// sum over frame f's reference contacts of | |p_a - p_b| - r | (m), added to *sum in their order
+void addContactError(const SceneInput& s, const std::vector<ReferenceContact>& contacts, const double* p, int f,
+                     double* sum) {
+  for (const ReferenceContact& k : contacts)
+    *sum += std::abs((at(p, s.vertices, f, k.a) - at(p, s.vertices, f, k.b)).norm() - k.r);
+}
 
+void measureFootSlide(const SceneInput& s, const Preprocessed& pre, const double* p, Metrics& m) {
+  const int V = s.vertices;
   double slide = 0;
   int phases = 0;
   for (int v = 0; v < V; v++) {
@@ -114,28 +151,84 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     }
   }
   m.footSlideMm = phases ? 1000.0 * slide / phases : 0;
+}
 
-  const int M = pre.meshVertices;
-  std::vector<double> mesh(M * 3), refMesh(M * 3);
-  for (int f = 0; f < F; f++) {
-    std::copy_n(p + size_t(f) * V * 3, V * 3, mesh.begin());
-    std::copy(pre.ground.begin(), pre.ground.end(), mesh.begin() + V * 3);
-    std::copy_n(ref + size_t(f) * V * 3, V * 3, refMesh.begin());
-    std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V * 3);
+// frame f's scene vertices followed by the ground points: the Laplacian mesh's vertices (m)
+void frameMesh(const SceneInput& s, const Preprocessed& pre, const double* p, int f, std::vector<double>& mesh) {
+  std::copy_n(p + size_t(f) * s.vertices * 3, s.vertices * 3, mesh.begin());
+  std::copy(pre.ground.begin(), pre.ground.end(), mesh.begin() + s.vertices * 3);
+}
+
+// the Laplacian energy of each motion; each frame's operator and scaled targets delta' once
+void measureLaplacianEnergy(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
+                            const std::vector<const double*>& motions, std::vector<Metrics>& out) {
+  const int M = pre.meshVertices, V = s.vertices;
+  std::vector<double> mesh(M * 3), refMesh(M * 3), target(M * 3);
+  for (int f = 0; f < s.frames; f++) {
+    frameMesh(s, pre, s.positions.data(), f, refMesh);
     const LaplacianOperator L = frameLaplacian(s, pre, f);
-    for (int r = 0; r < M; r++) {
+    for (int r = 0; r < M; r++)
       for (int c = 0; c < 3; c++) {
-        double lx = mesh[3 * r + c], d = 0;
+        double d = 0;
         for (int e = L.start[r]; e < L.start[r + 1]; e++) {
           const int q = L.neighbour[e];
-          lx -= L.weight[e] * mesh[3 * q + c];
           d += L.weight[e] * edgeScale(tg, r, q, V) * (refMesh[3 * r + c] - refMesh[3 * q + c]);
         }
-        m.laplacianEnergy += (lx - d) * (lx - d);
+        target[3 * r + c] = d;
       }
+    for (size_t k = 0; k < motions.size(); k++) {
+      frameMesh(s, pre, motions[k], f, mesh);
+      for (int r = 0; r < M; r++)
+        for (int c = 0; c < 3; c++) {
+          double lx = mesh[3 * r + c];
+          for (int e = L.start[r]; e < L.start[r + 1]; e++) lx -= L.weight[e] * mesh[3 * L.neighbour[e] + c];
+          out[k].laplacianEnergy += (lx - target[3 * r + c]) * (lx - target[3 * r + c]);
+        }
     }
   }
-  return m;
+}
+}  // namespace
+
+std::vector<Metrics> measureMotions(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
+                                    const std::vector<const double*>& motions, double threshold) {
+  const size_t K = motions.size();
+  std::vector<Metrics> out(K);
+  for (size_t k = 0; k < K; k++) {
+    measureBoneError(s, tg, motions[k], out[k]);
+    out[k].jointVelocityDiff = jointVelocityDiff(s, motions[k]);
+    measureFootSlide(s, pre, motions[k], out[k]);
+  }
+
+  const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
+  std::vector<double> refRadius, contact(K, 0.0);
+  for (const Bone& b : s.bones) refRadius.push_back(b.radius);
+  std::vector<ReferenceContact> contacts;
+  long contactPairs = 0;
+  for (int f = 0; f < s.frames; f++) {
+    referenceContacts(s, f, threshold, contacts);
+    contactPairs += long(contacts.size());
+    const double r = deepestOverlap(s, pairs, s.positions.data(), f, refRadius);
+    for (size_t k = 0; k < K; k++) {
+      Metrics& m = out[k];
+      addContactError(s, contacts, motions[k], f, &contact[k]);
+      const double o = deepestOverlap(s, pairs, motions[k], f, tg.boneRadius);
+      m.penetrationMaxMm = std::max(m.penetrationMaxMm, 1000.0 * o);
+      if (o > 0.001) m.penetrationFrames++;
+      m.referencePenetrationMaxMm = std::max(m.referencePenetrationMaxMm, 1000.0 * r);
+      if (r > 0.001) m.referencePenetrationFrames++;
+    }
+  }
+  for (size_t k = 0; k < K; k++) {
+    out[k].contactPairs = int(contactPairs);
+    out[k].contactErrorMm = contactPairs ? 1000.0 * contact[k] / contactPairs : 0;
+  }
+
+  measureLaplacianEnergy(s, pre, tg, motions, out);
+  return out;
+}
+
+Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p, double threshold) {
+  return measureMotions(s, pre, tg, {p}, threshold).front();
 }
 
 }  // namespace duet

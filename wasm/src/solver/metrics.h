@@ -42,4 +42,10 @@ struct Metrics {
 Metrics measure(const SceneInput& scene, const Preprocessed& pre, const Targets& targets, const double* positions,
                 double contactThreshold = 0.25);
 
+// measure() of each motion (the result and the naive retarget), in one pass over the frames: what
+// depends on the reference only (its contact pairs and overlaps, each frame's Laplacian and its
+// scaled targets delta') is computed once. Each motion's sums run in measure()'s order.
+std::vector<Metrics> measureMotions(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
+                                    const std::vector<const double*>& motions, double contactThreshold = 0.25);
+
 }  // namespace duet
