@@ -31,19 +31,30 @@ double highFrequencyAt(const Motion& p, int F, int half, int f, int v, int c) {
   return p(f, v, c) - m / (2 * h + 1);
 }
 
-// kept(X) against N (see the header), summed over frames, vertices, coordinates in that order
-template <class MotionX, class MotionN>
-double detailKeptOf(const MotionX& x, const MotionN& n, int F, int V, double fps) {
+// kept(X) of the result X, of N itself and (interp non-null) of the interpolation I against N (see
+// the header) in one pass: hf(N) once for the three. Each error and the norm sum over frames,
+// vertices, coordinates in that order; N's own error (hf(N) - hf(N))^2 is kept, as it says what a
+// non-finite N makes of the measure.
+template <class MotionX, class MotionI, class MotionN>
+void measureDetailKept(const MotionX& x, const MotionI* interp, const MotionN& n, int F, int V, double fps,
+                       Fidelity& out) {
   const int half = std::max(1, int(std::lround(0.5 * kDetailSeconds * fps)));
-  double err = 0, norm = 0;
+  double errX = 0, errN = 0, errI = 0, norm = 0;
   for (int f = 0; f < F; f++)
     for (int v = 0; v < V; v++)
       for (int c = 0; c < 3; c++) {
-        const double hfX = highFrequencyAt(x, F, half, f, v, c), hfN = highFrequencyAt(n, F, half, f, v, c);
-        err += (hfX - hfN) * (hfX - hfN);
+        const double hfN = highFrequencyAt(n, F, half, f, v, c), hfX = highFrequencyAt(x, F, half, f, v, c);
+        errX += (hfX - hfN) * (hfX - hfN);
+        errN += (hfN - hfN) * (hfN - hfN);
         norm += hfN * hfN;
+        if (!interp) continue;
+        const double hfI = highFrequencyAt(*interp, F, half, f, v, c);
+        errI += (hfI - hfN) * (hfI - hfN);
       }
-  return norm > 0 ? 1.0 - std::sqrt(err / norm) : 1.0;
+  auto kept = [norm](double err) { return norm > 0 ? 1.0 - std::sqrt(err / norm) : 1.0; };
+  out.detailKept = kept(errX);
+  out.detailKeptNaive = kept(errN);
+  if (interp) out.detailKeptInterpolation = kept(errI);
 }
 
 // J_f (see the header), m/s^2 per frame
@@ -138,23 +149,22 @@ Fidelity measureFidelity(const SceneInput& s, const Preprocessed& pre, const Tar
   out.plantSpeedMean = speedFrames ? speed / speedFrames : 0;
   // detail against the naive retarget
   const auto naive = stored(tg.naive.data(), V);
-  out.detailKept = detailKeptOf(stored(x, V), naive, F, V, s.fps);
-  out.detailKeptNaive = detailKeptOf(naive, naive, F, V, s.fps);
-  if (st.method == Method::MR && res.keyframes.size() >= 2 && res.positions.size() == s.positions.size()) {
-    // the keyframes' postures linearly in between: frame f reads keyframes k0[f], k1[f] at share a[f]
-    std::vector<int> k0(F, -1), k1(F, -1);
-    std::vector<double> a(F, 0.0);
-    for (size_t i = 0; i + 1 < res.keyframes.size(); i++)
-      for (int f = res.keyframes[i] + 1; f < res.keyframes[i + 1]; f++) {
-        k0[f] = res.keyframes[i], k1[f] = res.keyframes[i + 1];
-        a[f] = double(f - k0[f]) / double(k1[f] - k0[f]);
-      }
-    const auto interp = [&](int f, int v, int c) {
-      const size_t q = size_t(v) * 3 + c, n = size_t(V) * 3;
-      if (k0[f] < 0) return x[f * n + q];
-      return (1 - a[f]) * x[k0[f] * n + q] + a[f] * x[k1[f] * n + q];
-    };
-    out.detailKeptInterpolation = detailKeptOf(interp, naive, F, V, s.fps);
+  const bool mr = st.method == Method::MR && res.keyframes.size() >= 2 && res.positions.size() == s.positions.size();
+  // the keyframes' postures linearly in between: frame f reads keyframes k0[f], k1[f] at share a[f]
+  std::vector<int> k0(F, -1), k1(F, -1);
+  std::vector<double> a(F, 0.0);
+  for (size_t i = 0; mr && i + 1 < res.keyframes.size(); i++)
+    for (int f = res.keyframes[i] + 1; f < res.keyframes[i + 1]; f++) {
+      k0[f] = res.keyframes[i], k1[f] = res.keyframes[i + 1];
+      a[f] = double(f - k0[f]) / double(k1[f] - k0[f]);
+    }
+  const auto interp = [&](int f, int v, int c) {
+    const size_t q = size_t(v) * 3 + c, n = size_t(V) * 3;
+    if (k0[f] < 0) return x[f * n + q];
+    return (1 - a[f]) * x[k0[f] * n + q] + a[f] * x[k1[f] * n + q];
+  };
+  measureDetailKept(stored(x, V), mr ? &interp : nullptr, naive, F, V, s.fps, out);
+  if (mr) {
     out.borderRatio = borderRatioOf(x, F, V, s.fps, res.windows, &out.borders);
     out.referenceBorderRatio = borderRatioOf(ref, F, V, s.fps, res.windows, nullptr);
   }
