@@ -77,33 +77,47 @@ PropMetrics measureProps(const SceneInput& s, const Targets& tg, const double* p
   return m;
 }
 
-BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p) {
-  BalanceMetrics m;
+std::vector<BalanceMetrics> measureBalances(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
+                                            const std::vector<const double*>& motions) {
   const int V = s.vertices;
-  int inside = 0;
+  std::vector<BalanceMetrics> out(motions.size());
+  std::vector<int> inside(motions.size(), 0);
+  std::vector<Eigen::Vector2d> pts;
   for (int f = 0; f < s.frames; f++) {
     for (size_t c = 0; c < s.characters.size(); c++) {
       if (pre.massWeights[c].empty()) continue;
-      std::vector<Eigen::Vector2d> pts;
+      std::vector<int> planted;
       for (const Foot& foot : s.characters[c].feet)
-        for (int v : {foot.ankle, foot.toe}) {
-          if (v < 0 || !tg.planted[size_t(f) * V + v]) continue;
+        for (int v : {foot.ankle, foot.toe})
+          if (v >= 0 && tg.planted[size_t(f) * V + v]) planted.push_back(v);
+      const std::vector<int> resting = restingVertices(s, int(c), f);
+      if (planted.empty() && resting.empty()) continue;
+      for (size_t k = 0; k < motions.size(); k++) {
+        const double* p = motions[k];
+        pts.clear();
+        for (int v : planted) {
           const Eigen::Vector3d q = at(p, V, f, v);
           for (int sx : {-1, 1})
             for (int sz : {-1, 1}) pts.emplace_back(q.x() + sx * kFootHalfWidth, q.z() + sz * kFootHalfWidth);
         }
-      for (int v : restingVertices(s, int(c), f)) pts.emplace_back(at(p, V, f, v).x(), at(p, V, f, v).z());
-      if (pts.empty()) continue;
-      Eigen::Vector2d cog(0, 0);
-      for (auto [v, w] : pre.massWeights[c]) cog += w * Eigen::Vector2d(at(p, V, f, v).x(), at(p, V, f, v).z());
-      const double mm = 1000 * (closestPointInPolygon(supportPolygon(pts), cog) - cog).norm();
-      m.frames++;
-      if (mm <= kBalanceToleranceMm) inside++;
-      m.worstMm = std::max(m.worstMm, mm);
+        for (int v : resting) pts.emplace_back(at(p, V, f, v).x(), at(p, V, f, v).z());
+        Eigen::Vector2d cog(0, 0);
+        for (auto [v, w] : pre.massWeights[c]) cog += w * Eigen::Vector2d(at(p, V, f, v).x(), at(p, V, f, v).z());
+        const double mm = 1000 * (closestPointInPolygon(supportPolygon(pts), cog) - cog).norm();
+        BalanceMetrics& m = out[k];
+        m.frames++;
+        if (mm <= kBalanceToleranceMm) inside[k]++;
+        m.worstMm = std::max(m.worstMm, mm);
+      }
     }
   }
-  m.supportedShare = m.frames ? double(inside) / m.frames : 1;
-  return m;
+  for (size_t k = 0; k < motions.size(); k++)
+    out[k].supportedShare = out[k].frames ? double(inside[k]) / out[k].frames : 1;
+  return out;
+}
+
+BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p) {
+  return measureBalances(s, pre, tg, {p}).front();
 }
 
 std::string withPropMeasures(const std::string& report, const SceneInput& s, const Preprocessed& pre,
@@ -128,12 +142,13 @@ std::string withPropMeasures(const std::string& report, const SceneInput& s, con
     props(measureProps(s, tg, tg.naive.data()));
     o << '}';
   }
+  const std::vector<BalanceMetrics> b = measureBalances(s, pre, tg, {positions, tg.naive.data(), s.positions.data()});
   o << ",\"balance\":{\"result\":";
-  balance(measureBalance(s, pre, tg, positions));
+  balance(b[0]);
   o << ",\"naive\":";
-  balance(measureBalance(s, pre, tg, tg.naive.data()));
+  balance(b[1]);
   o << ",\"input\":";
-  balance(measureBalance(s, pre, tg, s.positions.data()));
+  balance(b[2]);
   o << '}';
   const size_t close = report.find_last_of('}');
   if (close == std::string::npos) return report;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "solver/preprocess.h"
 #include "solver/targets.h"
@@ -43,6 +44,10 @@ struct BalanceMetrics {
 PropMetrics measureProps(const SceneInput& scene, const Targets& targets, const double* positions);
 BalanceMetrics measureBalance(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
                               const double* positions);
+// measureBalance of each motion (the result, the naive retarget, the input) in one pass: each
+// frame's planted contacts and resting vertices (from the targets and the reference) found once
+std::vector<BalanceMetrics> measureBalances(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
+                                            const std::vector<const double*>& motions);
 
 // The report with "props":{"result":..,"naive":..} (when the scene has props) and
 // "balance":{"result":..,"naive":..,"input":..} added as its last fields.
