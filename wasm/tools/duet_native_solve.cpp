@@ -7,7 +7,9 @@
 // Progress lines go to stderr. --repeat N runs the solve N times (benchmarks: the report's
 // timing is the fastest run). --measures-ms prints the wall time of what follows the solve (the
 // measures and the report: not in the report's timing, which they would follow) on stderr as
-// "measures MS". Exit status: 0 ok, 1 bad input, 2 usage.
+// "measures MS" (with the targets they read), then times them again as the next solve of the scene
+// would pay them ("measures-again MS": the reference's part kept, the targets the run's). Exit status: 0 ok, 1 bad
+// input, 2 usage.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -60,16 +62,25 @@ int duetNativeSolve(int argc, char** argv) {
       RetargetResult res = r.run(st, k == 0 ? progress : ProgressFn());
       if (k == 0 || res.totalMs < best.totalMs) best = std::move(res);
     }
+    auto msSince = [](auto t0) {
+      return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    };
     const auto t0 = std::chrono::steady_clock::now();
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
-    const std::vector<Metrics> m =
-        measureMotions(r.scene(), r.preprocessed(), tg, {best.positions.data(), tg.naive.data()});
-    const std::string report = withFidelity(reportJson(best, m[0], m[1], r.preprocessed(), st),
-                                            measureFidelity(r.scene(), r.preprocessed(), tg, st, best));
-    const std::string full = withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data());
-    if (measuresMs)
-      std::fprintf(stderr, "measures %.3f\n",
-                   std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    auto measured = [&]() {  // what runInto (api/duet_solver_api.cpp) does after each solve
+      const std::vector<Metrics> m = measureMotions(r.scene(), r.preprocessed(), tg, r.referenceMeasures(),
+                                                    {best.positions.data(), tg.naive.data()});
+      const std::string report = withFidelity(reportJson(best, m[0], m[1], r.preprocessed(), st),
+                                              measureFidelity(r.scene(), r.preprocessed(), tg, st, best));
+      return withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data());
+    };
+    const std::string full = measured();
+    if (measuresMs) {
+      std::fprintf(stderr, "measures %.3f\n", msSince(t0));
+      const auto t1 = std::chrono::steady_clock::now();
+      measured();  // as the next solve of the scene pays them: the reference's part kept, the targets its own
+      std::fprintf(stderr, "measures-again %.3f\n", msSince(t1));
+    }
     std::cout << full << std::endl;
     if (args.size() >= 3) {
       std::ofstream out(args[2], std::ios::binary);

@@ -64,7 +64,8 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
     return duet::kRunCancelled;
   }
   const std::vector<duet::Metrics> m =
-      duet::measureMotions(r.scene(), r.preprocessed(), tg, {h.result.positions.data(), tg.naive.data()});
+      duet::measureMotions(r.scene(), r.preprocessed(), tg, h.retargeter->referenceMeasures(),
+                           {h.result.positions.data(), tg.naive.data()});
   h.report = duet::reportJson(h.result, m[0], m[1], r.preprocessed(), st);
   h.report = duet::withFidelity(h.report, duet::measureFidelity(r.scene(), r.preprocessed(), tg, st, h.result));
   h.report = duet::withPropMeasures(h.report, r.scene(), r.preprocessed(), tg, h.result.positions.data());

@@ -106,31 +106,15 @@ double jointVelocityDiff(const SceneInput& s, const double* p) {
   return F > 1 ? vel / F : 0;
 }
 
-// an inter-character vertex pair closer than the threshold in the reference frame, r = |r_a - r_b|
-struct ReferenceContact {
-  int a, b;
-  double r;
-};
-
-// frame f's reference contacts, by a, then b (the order the error sums in); per frame, as a long
-// take's every pair would be megabytes
-void referenceContacts(const SceneInput& s, int f, double threshold, std::vector<ReferenceContact>& out) {
-  const int V = s.vertices;
-  const double* ref = s.positions.data();
-  out.clear();
-  for (int a = 0; a < V; a++)
-    for (int b = a + 1; b < V; b++) {
-      if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
-      const double dr = (at(ref, V, f, a) - at(ref, V, f, b)).norm();
-      if (dr < threshold) out.push_back({a, b, dr});
+// sum over the frames' reference contacts of | |p_a - p_b| - r | (m), in their order
+double contactErrorSum(const SceneInput& s, const ReferenceMeasures& ref, const double* p) {
+  double sum = 0;
+  for (int f = 0; f < s.frames; f++)
+    for (size_t i = ref.contactStart[f]; i < ref.contactStart[f + 1]; i++) {
+      const ReferenceContact& k = ref.contacts[i];
+      sum += std::abs((at(p, s.vertices, f, k.a) - at(p, s.vertices, f, k.b)).norm() - k.r);
     }
-}
-
-// sum over frame f's reference contacts of | |p_a - p_b| - r | (m), added to *sum in their order
-void addContactError(const SceneInput& s, const std::vector<ReferenceContact>& contacts, const double* p, int f,
-                     double* sum) {
-  for (const ReferenceContact& k : contacts)
-    *sum += std::abs((at(p, s.vertices, f, k.a) - at(p, s.vertices, f, k.b)).norm() - k.r);
+  return sum;
 }
 
 void measureFootSlide(const SceneInput& s, const Preprocessed& pre, const double* p, Metrics& m) {
@@ -189,46 +173,59 @@ void measureLaplacianEnergy(const SceneInput& s, const Preprocessed& pre, const 
 }
 }  // namespace
 
+ReferenceMeasures measureReference(const SceneInput& s, const Preprocessed& pre, double threshold) {
+  ReferenceMeasures ref;
+  ref.contactThreshold = threshold;
+  const int V = s.vertices;
+  const double* r = s.positions.data();
+  ref.contactStart.push_back(0);
+  for (int f = 0; f < s.frames; f++) {
+    for (int a = 0; a < V; a++)
+      for (int b = a + 1; b < V; b++) {
+        if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
+        const double dr = (at(r, V, f, a) - at(r, V, f, b)).norm();
+        if (dr < threshold) ref.contacts.push_back({a, b, dr});
+      }
+    ref.contactStart.push_back(ref.contacts.size());
+  }
+  const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
+  std::vector<double> radius;
+  for (const Bone& b : s.bones) radius.push_back(b.radius);
+  for (int f = 0; f < s.frames; f++) {
+    const double o = deepestOverlap(s, pairs, r, f, radius);
+    ref.penetrationMaxMm = std::max(ref.penetrationMaxMm, 1000.0 * o);
+    if (o > 0.001) ref.penetrationFrames++;
+  }
+  return ref;
+}
+
 std::vector<Metrics> measureMotions(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
-                                    const std::vector<const double*>& motions, double threshold) {
+                                    const ReferenceMeasures& ref, const std::vector<const double*>& motions) {
   const size_t K = motions.size();
   std::vector<Metrics> out(K);
-  for (size_t k = 0; k < K; k++) {
-    measureBoneError(s, tg, motions[k], out[k]);
-    out[k].jointVelocityDiff = jointVelocityDiff(s, motions[k]);
-    measureFootSlide(s, pre, motions[k], out[k]);
-  }
-
   const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
-  std::vector<double> refRadius, contact(K, 0.0);
-  for (const Bone& b : s.bones) refRadius.push_back(b.radius);
-  std::vector<ReferenceContact> contacts;
-  long contactPairs = 0;
-  for (int f = 0; f < s.frames; f++) {
-    referenceContacts(s, f, threshold, contacts);
-    contactPairs += long(contacts.size());
-    const double r = deepestOverlap(s, pairs, s.positions.data(), f, refRadius);
-    for (size_t k = 0; k < K; k++) {
-      Metrics& m = out[k];
-      addContactError(s, contacts, motions[k], f, &contact[k]);
+  for (size_t k = 0; k < K; k++) {
+    Metrics& m = out[k];
+    measureBoneError(s, tg, motions[k], m);
+    m.jointVelocityDiff = jointVelocityDiff(s, motions[k]);
+    measureFootSlide(s, pre, motions[k], m);
+    for (int f = 0; f < s.frames; f++) {
       const double o = deepestOverlap(s, pairs, motions[k], f, tg.boneRadius);
       m.penetrationMaxMm = std::max(m.penetrationMaxMm, 1000.0 * o);
       if (o > 0.001) m.penetrationFrames++;
-      m.referencePenetrationMaxMm = std::max(m.referencePenetrationMaxMm, 1000.0 * r);
-      if (r > 0.001) m.referencePenetrationFrames++;
     }
+    const size_t pairsInContact = ref.contacts.size();
+    m.contactPairs = int(pairsInContact);
+    m.contactErrorMm = pairsInContact ? 1000.0 * contactErrorSum(s, ref, motions[k]) / double(pairsInContact) : 0;
+    m.referencePenetrationMaxMm = ref.penetrationMaxMm;
+    m.referencePenetrationFrames = ref.penetrationFrames;
   }
-  for (size_t k = 0; k < K; k++) {
-    out[k].contactPairs = int(contactPairs);
-    out[k].contactErrorMm = contactPairs ? 1000.0 * contact[k] / contactPairs : 0;
-  }
-
   measureLaplacianEnergy(s, pre, tg, motions, out);
   return out;
 }
 
 Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p, double threshold) {
-  return measureMotions(s, pre, tg, {p}, threshold).front();
+  return measureMotions(s, pre, tg, measureReference(s, pre, threshold), {p}).front();
 }
 
 }  // namespace duet

@@ -42,10 +42,28 @@ struct Metrics {
 Metrics measure(const SceneInput& scene, const Preprocessed& pre, const Targets& targets, const double* positions,
                 double contactThreshold = 0.25);
 
+// An inter-character vertex pair closer than the contact threshold in a reference frame, r = |r_a - r_b| (m).
+struct ReferenceContact {
+  int a, b;
+  double r;
+};
+
+// What the measures read of the reference alone: the same for every run of a scene (Retargeter
+// keeps it). Frame f's contacts are contacts[contactStart[f] .. contactStart[f + 1]), by a then b.
+struct ReferenceMeasures {
+  double contactThreshold = 0.25;
+  std::vector<size_t> contactStart;
+  std::vector<ReferenceContact> contacts;
+  double penetrationMaxMm = 0;  // the reference's own overlaps, unscaled radii
+  int penetrationFrames = 0;
+};
+
+ReferenceMeasures measureReference(const SceneInput& scene, const Preprocessed& pre, double contactThreshold = 0.25);
+
 // measure() of each motion (the result and the naive retarget), in one pass over the frames: what
-// depends on the reference only (its contact pairs and overlaps, each frame's Laplacian and its
-// scaled targets delta') is computed once. Each motion's sums run in measure()'s order.
+// depends on the reference only is read from ref, each frame's Laplacian and its scaled targets
+// delta' are made once. Each motion's sums run in measure()'s order.
 std::vector<Metrics> measureMotions(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
-                                    const std::vector<const double*>& motions, double contactThreshold = 0.25);
+                                    const ReferenceMeasures& ref, const std::vector<const double*>& motions);
 
 }  // namespace duet

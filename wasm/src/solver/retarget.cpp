@@ -54,6 +54,11 @@ std::vector<std::pair<int, int>> lv1Windows(const std::vector<int>& keys) {
   return w;
 }
 
+const ReferenceMeasures& Retargeter::referenceMeasures() {
+  if (!reference_) reference_ = std::make_unique<ReferenceMeasures>(measureReference(scene_, pre_));
+  return *reference_;
+}
+
 RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, const CancelFn& cancel,
                                RunControl* control, Targets* targetsOut) {
   auto setStage = [&](RunStage s) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "engine_codes.h"  // generated from core/solver/engine-codes.js (build/*/generated)
+#include "solver/metrics.h"
 #include "solver/preprocess.h"
 #include "solver/spacetime_problem.h"
 #include "solver/targets.h"
@@ -76,6 +77,9 @@ class Retargeter {
   // per-frame part as the problems ask for it; a cancelled run with control hands out only those)
   RetargetResult run(const Settings& settings, const ProgressFn& progress = nullptr, const CancelFn& cancel = nullptr,
                      RunControl* control = nullptr, Targets* targetsOut = nullptr);
+  // the measures' reference-only part (metrics.h), made by the first run's measures and kept: a
+  // re-solve's are then the motions' own (on a long take the contact search is V^2 per frame)
+  const ReferenceMeasures& referenceMeasures();
 
  private:
   SceneInput scene_;
@@ -87,6 +91,7 @@ class Retargeter {
     double ms;
   };
   std::vector<KeyCache> keyCache_;
+  std::unique_ptr<ReferenceMeasures> reference_;
 };
 
 // Lv1 windows in playback order from the playhead, wrapping around to the start.
