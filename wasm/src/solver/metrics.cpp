@@ -151,23 +151,24 @@ void measureLaplacianEnergy(const SceneInput& s, const Preprocessed& pre, const 
   for (int f = 0; f < s.frames; f++) {
     frameMesh(s, pre, s.positions.data(), f, refMesh);
     const LaplacianOperator L = frameLaplacian(s, pre, f);
-    for (int r = 0; r < M; r++)
-      for (int c = 0; c < 3; c++) {
-        double d = 0;
-        for (int e = L.start[r]; e < L.start[r + 1]; e++) {
-          const int q = L.neighbour[e];
-          d += L.weight[e] * edgeScale(tg, r, q, V) * (refMesh[3 * r + c] - refMesh[3 * q + c]);
-        }
-        target[3 * r + c] = d;
+    for (int r = 0; r < M; r++) {  // x, y, z together: one walk of the row, each coordinate's sum in its order
+      double d[3] = {0, 0, 0};
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) {
+        const int q = L.neighbour[e];
+        const double w = L.weight[e] * edgeScale(tg, r, q, V);
+        for (int c = 0; c < 3; c++) d[c] += w * (refMesh[3 * r + c] - refMesh[3 * q + c]);
       }
+      std::copy_n(d, 3, &target[3 * r]);
+    }
     for (size_t k = 0; k < motions.size(); k++) {
       frameMesh(s, pre, motions[k], f, mesh);
-      for (int r = 0; r < M; r++)
-        for (int c = 0; c < 3; c++) {
-          double lx = mesh[3 * r + c];
-          for (int e = L.start[r]; e < L.start[r + 1]; e++) lx -= L.weight[e] * mesh[3 * L.neighbour[e] + c];
-          out[k].laplacianEnergy += (lx - target[3 * r + c]) * (lx - target[3 * r + c]);
-        }
+      for (int r = 0; r < M; r++) {
+        double lx[3] = {mesh[3 * r], mesh[3 * r + 1], mesh[3 * r + 2]};
+        for (int e = L.start[r]; e < L.start[r + 1]; e++)
+          for (int c = 0; c < 3; c++) lx[c] -= L.weight[e] * mesh[3 * L.neighbour[e] + c];
+        for (int c = 0; c < 3; c++)
+          out[k].laplacianEnergy += (lx[c] - target[3 * r + c]) * (lx[c] - target[3 * r + c]);
+      }
     }
   }
 }
