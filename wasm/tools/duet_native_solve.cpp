@@ -19,12 +19,10 @@
 #include <string>
 #include <vector>
 
+#include "api/measured_report.h"
 #include "api/solver_codec.h"
 #include "duet_native_io.h"
-#include "solver/fidelity.h"
 #include "solver/keyframes.h"
-#include "solver/metrics.h"
-#include "solver/prop_metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
 
@@ -67,13 +65,7 @@ int duetNativeSolve(int argc, char** argv) {
     };
     const auto t0 = std::chrono::steady_clock::now();
     const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
-    auto measured = [&]() {  // what runInto (api/duet_solver_api.cpp) does after each solve
-      const std::vector<Metrics> m = measureMotions(r.scene(), r.preprocessed(), tg, r.referenceMeasures(),
-                                                    {best.positions.data(), tg.naive.data()});
-      const std::string report = withFidelity(reportJson(best, m[0], m[1], r.preprocessed(), st),
-                                              measureFidelity(r.scene(), r.preprocessed(), tg, st, best));
-      return withPropMeasures(report, r.scene(), r.preprocessed(), tg, best.positions.data());
-    };
+    auto measured = [&]() { return measuredReport(r, tg, st, best); };
     const std::string full = measured();
     if (measuresMs) {
       std::fprintf(stderr, "measures %.3f\n", msSince(t0));

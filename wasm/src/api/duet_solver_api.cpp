@@ -15,11 +15,9 @@
 #include <emscripten/threading.h>
 #endif
 
+#include "api/measured_report.h"
 #include "api/solver_codec.h"
-#include "solver/fidelity.h"
 #include "solver/keyframes.h"
-#include "solver/metrics.h"
-#include "solver/prop_metrics.h"
 #include "solver/retarget.h"
 #include "solver/targets.h"
 
@@ -52,7 +50,6 @@ struct SolverHandle {
 // Runs the solve, then the measures and the report, into h (the synchronous and the
 // asynchronous entry points share it). Returns 0 done, 1 cancelled.
 int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control) {
-  const duet::Retargeter& r = *h.retargeter;
   h.result = {};  // the last run's motion goes before this one's is made (a long take's peak memory)
   duet::Targets tg;
   h.result = h.retargeter->run(
@@ -63,12 +60,7 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
     h.report = "{\"cancelled\":true}";
     return duet::kRunCancelled;
   }
-  const std::vector<duet::Metrics> m =
-      duet::measureMotions(r.scene(), r.preprocessed(), tg, h.retargeter->referenceMeasures(),
-                           {h.result.positions.data(), tg.naive.data()});
-  h.report = duet::reportJson(h.result, m[0], m[1], r.preprocessed(), st);
-  h.report = duet::withFidelity(h.report, duet::measureFidelity(r.scene(), r.preprocessed(), tg, st, h.result));
-  h.report = duet::withPropMeasures(h.report, r.scene(), r.preprocessed(), tg, h.result.positions.data());
+  h.report = duet::measuredReport(*h.retargeter, tg, st, h.result);
   return h.result.cancelled ? duet::kRunCancelled : duet::kRunDone;
 }
 

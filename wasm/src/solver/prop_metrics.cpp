@@ -120,8 +120,15 @@ BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, cons
   return measureBalances(s, pre, tg, {p}).front();
 }
 
-std::string withPropMeasures(const std::string& report, const SceneInput& s, const Preprocessed& pre,
-                             const Targets& tg, const double* positions) {
+PropReport measurePropReport(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
+                             const double* positions) {
+  PropReport out;
+  if (!s.props.empty()) out.props = {measureProps(s, tg, positions), measureProps(s, tg, tg.naive.data())};
+  out.balance = measureBalances(s, pre, tg, {positions, tg.naive.data(), s.positions.data()});
+  return out;
+}
+
+std::string withPropMeasures(const std::string& report, const SceneInput& s, const PropReport& measures) {
   std::ostringstream o;
   o.precision(9);
   auto props = [&](const PropMetrics& m) {
@@ -137,18 +144,17 @@ std::string withPropMeasures(const std::string& report, const SceneInput& s, con
   };
   if (!s.props.empty()) {
     o << ",\"props\":{\"count\":" << s.props.size() << ",\"contactRadius\":" << kPropContactRadius << ",\"result\":";
-    props(measureProps(s, tg, positions));
+    props(measures.props[0]);
     o << ",\"naive\":";
-    props(measureProps(s, tg, tg.naive.data()));
+    props(measures.props[1]);
     o << '}';
   }
-  const std::vector<BalanceMetrics> b = measureBalances(s, pre, tg, {positions, tg.naive.data(), s.positions.data()});
   o << ",\"balance\":{\"result\":";
-  balance(b[0]);
+  balance(measures.balance[0]);
   o << ",\"naive\":";
-  balance(b[1]);
+  balance(measures.balance[1]);
   o << ",\"input\":";
-  balance(b[2]);
+  balance(measures.balance[2]);
   o << '}';
   const size_t close = report.find_last_of('}');
   if (close == std::string::npos) return report;

@@ -49,9 +49,17 @@ BalanceMetrics measureBalance(const SceneInput& scene, const Preprocessed& pre, 
 std::vector<BalanceMetrics> measureBalances(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
                                             const std::vector<const double*>& motions);
 
+// A run's prop measures (the result's and the naive retarget's, when the scene has props) and
+// balance measures (the result's, the naive retarget's, the input's).
+struct PropReport {
+  std::vector<PropMetrics> props;
+  std::vector<BalanceMetrics> balance;
+};
+PropReport measurePropReport(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
+                             const double* positions);
+
 // The report with "props":{"result":..,"naive":..} (when the scene has props) and
 // "balance":{"result":..,"naive":..,"input":..} added as its last fields.
-std::string withPropMeasures(const std::string& report, const SceneInput& scene, const Preprocessed& pre,
-                             const Targets& targets, const double* positions);
+std::string withPropMeasures(const std::string& report, const SceneInput& scene, const PropReport& measures);
 
 }  // namespace duet
