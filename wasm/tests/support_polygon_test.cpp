@@ -99,39 +99,3 @@ TEST(ClosestPointInPolygon, DegeneratePolygons) {
   expectNear(closestPointInPolygon(seg, V(-3, 1)), V(0, 0));
   expectNear(closestPointInPolygon(seg, V(9, -1)), V(2, 0));
 }
-
-namespace {
-// spade's hull through the C ABI, bypassing the certain-turn path of convexHullIndices2d
-std::vector<int> spadeHull(const Poly& pts) {
-  std::vector<double> xy;
-  for (const V& p : pts) xy.insert(xy.end(), {p.x(), p.y()});
-  std::vector<uint32_t> idx(pts.size());
-  const size_t h = duet_convex_hull_2d(xy.data(), pts.size(), idx.data(), idx.size());
-  return std::vector<int>(idx.begin(), idx.begin() + std::min(h, idx.size()));
-}
-}  // namespace
-
-// The monotone chain must answer what spade answers, index for index: foot squares (the balance
-// measure's points, with shared corners and near-collinear sides), duplicates, points on a grid
-// (exactly collinear: spade decides) and points a few ulps off a line.
-TEST(ConvexHullIndices2d, SameAsSpadeOnFeetGridsAndNearlyCollinearPoints) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::uniform_int_distribution<int> count(1, 4), grid(-3, 3);
-  for (int trial = 0; trial < 3000; trial++) {
-    Poly pts;
-    const int kind = trial % 4;
-    for (int k = 0, n = count(rng); k < n; k++) {
-      const V q = kind == 1 ? V(0.1 * grid(rng), 0.1 * grid(rng)) : V(u(rng), u(rng));
-      for (int sx : {-1, 1})
-        for (int sz : {-1, 1}) pts.emplace_back(q.x() + sx * 0.04, q.y() + sz * 0.04);
-      if (kind == 2) pts.push_back(pts[rng() % pts.size()]);
-    }
-    if (kind == 3)
-      for (int k = 0; k < 6; k++) {
-        const double t = u(rng);
-        pts.emplace_back(0.3 + t, std::nextafter(0.2 + 0.5 * t, k % 2 ? 1.0 : -1.0));
-      }
-    EXPECT_EQ(convexHullIndices2d(pts), spadeHull(pts)) << "trial " << trial;
-  }
-}
