@@ -13,27 +13,56 @@ inline Eigen::Vector3d at(const double* p, int V, int f, int v) {
   return {q[0], q[1], q[2]};
 }
 
+// a capsule's axis-aligned box in one frame (metres), as capsuleBoxesOverlap bounds it: each bone's
+// once per frame, where that test bounded both bones of each of a frame's ~700 pairs
+struct CapsuleBox {
+  double lo[3], hi[3];
+};
+
+std::vector<CapsuleBox> capsuleBoxes(const SceneInput& s, const double* p, int f, const std::vector<double>& radius) {
+  std::vector<CapsuleBox> boxes(s.bones.size());
+  for (size_t i = 0; i < s.bones.size(); i++) {
+    const Eigen::Vector3d a = at(p, s.vertices, f, s.bones[i].a), b = at(p, s.vertices, f, s.bones[i].b);
+    for (int k = 0; k < 3; k++) {
+      boxes[i].lo[k] = std::min(a[k], b[k]) - radius[i];
+      boxes[i].hi[k] = std::max(a[k], b[k]) + radius[i];
+    }
+  }
+  return boxes;
+}
+
+bool boxesOverlap(const CapsuleBox& P, const CapsuleBox& Q) {
+  for (int k = 0; k < 3; k++)
+    if (P.hi[k] < Q.lo[k] || Q.hi[k] < P.lo[k]) return false;
+  return true;
+}
+
+// the capsule pairs of different characters (pre.capsulePairs also holds a character's own)
+std::vector<std::pair<int, int>> interCharacterPairs(const SceneInput& s, const Preprocessed& pre) {
+  std::vector<std::pair<int, int>> out;
+  for (auto [i, j] : pre.capsulePairs)
+    if (s.bones[i].character != s.bones[j].character) out.emplace_back(i, j);
+  return out;
+}
+
 // deepest inter-character capsule overlap in frame f (metres, <= 0 means none)
-double deepestOverlap(const SceneInput& s, const Preprocessed& pre, const double* p, int f,
+double deepestOverlap(const SceneInput& s, const std::vector<std::pair<int, int>>& pairs, const double* p, int f,
                       const std::vector<double>& radius) {
+  const std::vector<CapsuleBox> boxes = capsuleBoxes(s, p, f, radius);
   double worst = 0;
-  for (auto [i, j] : pre.capsulePairs) {
+  for (auto [i, j] : pairs) {
+    if (!boxesOverlap(boxes[i], boxes[j])) continue;
     const Bone &P = s.bones[i], &Q = s.bones[j];
-    if (P.character == Q.character) continue;
     const Eigen::Vector3d a = at(p, s.vertices, f, P.a), b = at(p, s.vertices, f, P.b);
     const Eigen::Vector3d c = at(p, s.vertices, f, Q.a), d = at(p, s.vertices, f, Q.b);
-    if (!capsuleBoxesOverlap(a, b, radius[i], c, d, radius[j])) continue;
     worst = std::max(worst, radius[i] + radius[j] - closestSegmentPoints(a, b, c, d).distance);
   }
   return worst;
 }
-}  // namespace
 
-Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p, double threshold) {
-  Metrics m;
-  const int F = s.frames, V = s.vertices;
-  const double* ref = s.positions.data();
-  const int C = int(s.characters.size());
+// eq. 5 per frame, per character and frame, and their means
+void measureBoneError(const SceneInput& s, const Targets& tg, const double* p, Metrics& m) {
+  const int F = s.frames, V = s.vertices, C = int(s.characters.size());
   double total = 0;
   m.boneErrorPctPerFrame.assign(F, 0.0);
   m.boneErrorPctPerCharacterFrame.assign(C, std::vector<double>(F, 0.0));
@@ -57,7 +86,12 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     for (double v : m.boneErrorPctPerCharacterFrame[c]) sum += v;
     m.boneErrorPctPerCharacter.push_back(F > 0 ? sum / F : 0);
   }
+}
 
+// eq. 6, (m/s)^2
+double jointVelocityDiff(const SceneInput& s, const double* p) {
+  const int F = s.frames, V = s.vertices;
+  const double* ref = s.positions.data();
   const double dt = 1.0 / s.fps;
   double vel = 0;
   for (int f = 1; f < F; f++) {
@@ -69,35 +103,22 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     }
     vel += sum / V;
   }
-  m.jointVelocityDiff = F > 1 ? vel / F : 0;
+  return F > 1 ? vel / F : 0;
+}
 
-  double contact = 0;
-  long pairs = 0;
-  for (int f = 0; f < F; f++) {
-    for (int a = 0; a < V; a++) {
-      for (int b = a + 1; b < V; b++) {
-        if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
-        const double dr = (at(ref, V, f, a) - at(ref, V, f, b)).norm();
-        if (dr >= threshold) continue;
-        contact += std::abs((at(p, V, f, a) - at(p, V, f, b)).norm() - dr);
-        pairs++;
-      }
+// sum over the frames' reference contacts of | |p_a - p_b| - r | (m), in their order
+double contactErrorSum(const SceneInput& s, const ReferenceMeasures& ref, const double* p) {
+  double sum = 0;
+  for (int f = 0; f < s.frames; f++)
+    for (size_t i = ref.contactStart[f]; i < ref.contactStart[f + 1]; i++) {
+      const ReferenceContact& k = ref.contacts[i];
+      sum += std::abs((at(p, s.vertices, f, k.a) - at(p, s.vertices, f, k.b)).norm() - k.r);
     }
-  }
-  m.contactPairs = int(pairs);
-  m.contactErrorMm = pairs ? 1000.0 * contact / pairs : 0;
+  return sum;
+}
 
-  std::vector<double> refRadius;
-  for (const Bone& b : s.bones) refRadius.push_back(b.radius);
-  for (int f = 0; f < F; f++) {
-    const double o = deepestOverlap(s, pre, p, f, tg.boneRadius);
-    m.penetrationMaxMm = std::max(m.penetrationMaxMm, 1000.0 * o);
-    if (o > 0.001) m.penetrationFrames++;
-    const double r = deepestOverlap(s, pre, ref, f, refRadius);
-    m.referencePenetrationMaxMm = std::max(m.referencePenetrationMaxMm, 1000.0 * r);
-    if (r > 0.001) m.referencePenetrationFrames++;
-  }
-
+void measureFootSlide(const SceneInput& s, const Preprocessed& pre, const double* p, Metrics& m) {
+  const int V = s.vertices;
   double slide = 0;
   int phases = 0;
   for (int v = 0; v < V; v++) {
@@ -114,28 +135,98 @@ Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
     }
   }
   m.footSlideMm = phases ? 1000.0 * slide / phases : 0;
+}
 
-  const int M = pre.meshVertices;
-  std::vector<double> mesh(M * 3), refMesh(M * 3);
-  for (int f = 0; f < F; f++) {
-    std::copy_n(p + size_t(f) * V * 3, V * 3, mesh.begin());
-    std::copy(pre.ground.begin(), pre.ground.end(), mesh.begin() + V * 3);
-    std::copy_n(ref + size_t(f) * V * 3, V * 3, refMesh.begin());
-    std::copy(pre.ground.begin(), pre.ground.end(), refMesh.begin() + V * 3);
+// frame f's scene vertices followed by the ground points: the Laplacian mesh's vertices (m)
+void frameMesh(const SceneInput& s, const Preprocessed& pre, const double* p, int f, std::vector<double>& mesh) {
+  std::copy_n(p + size_t(f) * s.vertices * 3, s.vertices * 3, mesh.begin());
+  std::copy(pre.ground.begin(), pre.ground.end(), mesh.begin() + s.vertices * 3);
+}
+
+// the Laplacian energy of each motion; each frame's operator and scaled targets delta' once
+void measureLaplacianEnergy(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
+                            const std::vector<const double*>& motions, std::vector<Metrics>& out) {
+  const int M = pre.meshVertices, V = s.vertices;
+  std::vector<double> mesh(M * 3), refMesh(M * 3), target(M * 3);
+  for (int f = 0; f < s.frames; f++) {
+    frameMesh(s, pre, s.positions.data(), f, refMesh);
     const LaplacianOperator L = frameLaplacian(s, pre, f);
-    for (int r = 0; r < M; r++) {
-      for (int c = 0; c < 3; c++) {
-        double lx = mesh[3 * r + c], d = 0;
-        for (int e = L.start[r]; e < L.start[r + 1]; e++) {
-          const int q = L.neighbour[e];
-          lx -= L.weight[e] * mesh[3 * q + c];
-          d += L.weight[e] * edgeScale(tg, r, q, V) * (refMesh[3 * r + c] - refMesh[3 * q + c]);
-        }
-        m.laplacianEnergy += (lx - d) * (lx - d);
+    for (int r = 0; r < M; r++) {  // x, y, z together: one walk of the row, each coordinate's sum in its order
+      double d[3] = {0, 0, 0};
+      for (int e = L.start[r]; e < L.start[r + 1]; e++) {
+        const int q = L.neighbour[e];
+        const double w = L.weight[e] * edgeScale(tg, r, q, V);
+        for (int c = 0; c < 3; c++) d[c] += w * (refMesh[3 * r + c] - refMesh[3 * q + c]);
+      }
+      std::copy_n(d, 3, &target[3 * r]);
+    }
+    for (size_t k = 0; k < motions.size(); k++) {
+      frameMesh(s, pre, motions[k], f, mesh);
+      for (int r = 0; r < M; r++) {
+        double lx[3] = {mesh[3 * r], mesh[3 * r + 1], mesh[3 * r + 2]};
+        for (int e = L.start[r]; e < L.start[r + 1]; e++)
+          for (int c = 0; c < 3; c++) lx[c] -= L.weight[e] * mesh[3 * L.neighbour[e] + c];
+        for (int c = 0; c < 3; c++)
+          out[k].laplacianEnergy += (lx[c] - target[3 * r + c]) * (lx[c] - target[3 * r + c]);
       }
     }
   }
-  return m;
+}
+}  // namespace
+
+ReferenceMeasures measureReference(const SceneInput& s, const Preprocessed& pre, double threshold) {
+  ReferenceMeasures ref;
+  ref.contactThreshold = threshold;
+  const int V = s.vertices;
+  const double* r = s.positions.data();
+  ref.contactStart.push_back(0);
+  for (int f = 0; f < s.frames; f++) {
+    for (int a = 0; a < V; a++)
+      for (int b = a + 1; b < V; b++) {
+        if (s.vertexCharacter[a] == s.vertexCharacter[b]) continue;
+        const double dr = (at(r, V, f, a) - at(r, V, f, b)).norm();
+        if (dr < threshold) ref.contacts.push_back({a, b, dr});
+      }
+    ref.contactStart.push_back(ref.contacts.size());
+  }
+  const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
+  std::vector<double> radius;
+  for (const Bone& b : s.bones) radius.push_back(b.radius);
+  for (int f = 0; f < s.frames; f++) {
+    const double o = deepestOverlap(s, pairs, r, f, radius);
+    ref.penetrationMaxMm = std::max(ref.penetrationMaxMm, 1000.0 * o);
+    if (o > 0.001) ref.penetrationFrames++;
+  }
+  return ref;
+}
+
+std::vector<Metrics> measureMotions(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
+                                    const ReferenceMeasures& ref, const std::vector<const double*>& motions) {
+  const size_t K = motions.size();
+  std::vector<Metrics> out(K);
+  const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
+  for (size_t k = 0; k < K; k++) {
+    Metrics& m = out[k];
+    measureBoneError(s, tg, motions[k], m);
+    m.jointVelocityDiff = jointVelocityDiff(s, motions[k]);
+    measureFootSlide(s, pre, motions[k], m);
+    for (int f = 0; f < s.frames; f++) {
+      const double o = deepestOverlap(s, pairs, motions[k], f, tg.boneRadius);
+      m.penetrationMaxMm = std::max(m.penetrationMaxMm, 1000.0 * o);
+      if (o > 0.001) m.penetrationFrames++;
+    }
+    const size_t pairsInContact = ref.contacts.size();
+    m.contactPairs = int(pairsInContact);
+    m.contactErrorMm = pairsInContact ? 1000.0 * contactErrorSum(s, ref, motions[k]) / double(pairsInContact) : 0;
+    m.referencePenetrationMaxMm = ref.penetrationMaxMm;
+    m.referencePenetrationFrames = ref.penetrationFrames;
+  }
+  measureLaplacianEnergy(s, pre, tg, motions, out);
+  return out;
+}
+
+Metrics measure(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* p, double threshold) {
+  return measureMotions(s, pre, tg, measureReference(s, pre, threshold), {p}).front();
 }
 
 }  // namespace duet
