@@ -24,7 +24,7 @@ std::string measuredReport(Retargeter& r, const Targets& tg, const Settings& st,
   forEachTask(3, res.threads, [&](int task, const std::atomic<bool>&) {
     if (task == 0) metrics = measureMotions(s, pre, tg, ref, {res.positions.data(), tg.naive.data()});
     if (task == 1) fidelity = measureFidelity(s, pre, tg, st, res);
-    if (task == 2) props = measurePropReport(s, pre, tg, res.positions.data());
+    if (task == 2) props = measurePropReport(s, pre, tg, res.positions.data(), &r.inputBalance());
     return true;
   });
   return withPropMeasures(withFidelity(reportJson(res, metrics[0], metrics[1], pre, st), fidelity), s, props);

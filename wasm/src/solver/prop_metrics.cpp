@@ -120,11 +120,17 @@ BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, cons
   return measureBalances(s, pre, tg, {p}).front();
 }
 
-PropReport measurePropReport(const SceneInput& s, const Preprocessed& pre, const Targets& tg,
-                             const double* positions) {
+PropReport measurePropReport(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* positions,
+                             InputBalance* input) {
   PropReport out;
   if (!s.props.empty()) out.props = {measureProps(s, tg, positions), measureProps(s, tg, tg.naive.data())};
+  if (input && input->known && input->planted == tg.planted) {
+    out.balance = measureBalances(s, pre, tg, {positions, tg.naive.data()});
+    out.balance.push_back(input->balance);
+    return out;
+  }
   out.balance = measureBalances(s, pre, tg, {positions, tg.naive.data(), s.positions.data()});
+  if (input) *input = {tg.planted, out.balance[2], true};
   return out;
 }
 

@@ -15,6 +15,7 @@
 //                     share of those frames within kBalanceToleranceMm, and the worst distance (mm)
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -55,8 +56,18 @@ struct PropReport {
   std::vector<PropMetrics> props;
   std::vector<BalanceMetrics> balance;
 };
+// The input's balance, kept with the planted flags it was measured under: they come from the
+// scene's plants, so its re-solves meet the same flags and reuse it (its support polygons are a
+// third of the measures' work, spade's hull of every planted body and frame).
+struct InputBalance {
+  std::vector<uint8_t> planted;
+  BalanceMetrics balance;
+  bool known = false;
+};
+// input: the scene's InputBalance, measured here when unknown or made under other flags (null:
+// measured every time).
 PropReport measurePropReport(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
-                             const double* positions);
+                             const double* positions, InputBalance* input = nullptr);
 
 // The report with "props":{"result":..,"naive":..} (when the scene has props) and
 // "balance":{"result":..,"naive":..,"input":..} added as its last fields.

@@ -20,6 +20,7 @@
 #include "engine_codes.h"  // generated from core/solver/engine-codes.js (build/*/generated)
 #include "solver/metrics.h"
 #include "solver/preprocess.h"
+#include "solver/prop_metrics.h"
 #include "solver/spacetime_problem.h"
 #include "solver/targets.h"
 #include "solver/types.h"
@@ -80,6 +81,8 @@ class Retargeter {
   // the measures' reference-only part (metrics.h), made by the first run's measures and kept: a
   // re-solve's are then the motions' own (on a long take the contact search is V^2 per frame)
   const ReferenceMeasures& referenceMeasures();
+  // the input's balance measure, kept the same way (prop_metrics.h)
+  InputBalance& inputBalance() { return inputBalance_; }
 
  private:
   SceneInput scene_;
@@ -92,6 +95,7 @@ class Retargeter {
   };
   std::vector<KeyCache> keyCache_;
   std::unique_ptr<ReferenceMeasures> reference_;
+  InputBalance inputBalance_;
 };
 
 // Lv1 windows in playback order from the playhead, wrapping around to the start.
