@@ -38,6 +38,20 @@ export function boneRadius(parentName = '') {
   return 0.04;
 }
 
+// One white material per opacity, colour per instance (a bone can take its own colour:
+// setJointColors), shared by every figure and never disposed: three frees a shader program with
+// the last material that uses it, and relinking it for the next take's figures blocked the page
+// for 0.1-2 s under SwiftShader (getProgramInfoLog on its first draw).
+const MATERIALS = new Map();
+export function figureMaterial(opacity = 1) {
+  if (!MATERIALS.has(opacity)) {
+    const m = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
+    if (opacity < 1) Object.assign(m, { transparent: true, opacity, depthWrite: false });
+    MATERIALS.set(opacity, m);
+  }
+  return MATERIALS.get(opacity);
+}
+
 export function createCapsuleFigure(character, { opacity = 1, castShadow = true, radiusScale = 1 } = {}) {
   const { parents } = character;
   let { frames, frameCount } = character;
@@ -61,13 +75,7 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   }
 
   const color = new THREE.Color(character.color);
-  // white material, colour per instance: a bone can take its own colour (setJointColors)
-  const material = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
-  if (opacity < 1) {
-    material.transparent = true;
-    material.opacity = opacity;
-    material.depthWrite = false;
-  }
+  const material = figureMaterial(opacity);
   const cylinders = new THREE.InstancedMesh(UNIT_CYLINDER, material, Math.max(1, bones.length));
   const spheres = new THREE.InstancedMesh(UNIT_SPHERE, material, Math.max(1, 2 * bones.length));
   cylinders.count = bones.length;
@@ -188,7 +196,6 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   }
 
   function dispose() {
-    material.dispose();
     cylinders.dispose();
     spheres.dispose();
   }
@@ -213,7 +220,6 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     dispose,
     boneCount: bones.length,
     jointCount: J,
-    material,
     setVisible(on) {
       group.visible = !!on;
     },
