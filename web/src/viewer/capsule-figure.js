@@ -8,6 +8,7 @@
 // solver's positions as they stream in, drawn with no copy per streamed piece (a long take's copy
 // of every frame would cost the page tens of milliseconds per piece).
 import * as THREE from 'three';
+import { sharedMaterial } from './shared-materials.js';
 
 const UNIT_CYLINDER = new THREE.CylinderGeometry(1, 1, 1, 24, 1, true);
 const UNIT_SPHERE = new THREE.SphereGeometry(1, 24, 16);
@@ -38,18 +39,13 @@ export function boneRadius(parentName = '') {
   return 0.04;
 }
 
-// One white material per opacity, colour per instance (a bone can take its own colour:
-// setJointColors), shared by every figure and never disposed: three frees a shader program with
-// the last material that uses it, and relinking it for the next take's figures blocked the page
-// for 0.1-2 s under SwiftShader (getProgramInfoLog on its first draw).
-const MATERIALS = new Map();
+/** One white material per opacity, colour per instance: a bone can take its own colour (setJointColors). */
 export function figureMaterial(opacity = 1) {
-  if (!MATERIALS.has(opacity)) {
+  return sharedMaterial(`capsules ${opacity}`, () => {
     const m = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
     if (opacity < 1) Object.assign(m, { transparent: true, opacity, depthWrite: false });
-    MATERIALS.set(opacity, m);
-  }
-  return MATERIALS.get(opacity);
+    return m;
+  });
 }
 
 export function createCapsuleFigure(character, { opacity = 1, castShadow = true, radiusScale = 1 } = {}) {

@@ -4,6 +4,7 @@
 //   props.drawn() -> [{ name, kind, box, matrix }]: what is drawn now (matrix: the mesh's 4x4, column-major)
 // poses: R (row-major 3x3) then t per frame, metres (core/scene/prop.js), as solved or as read.
 import * as THREE from 'three';
+import { sharedMaterial } from './shared-materials.js';
 
 const COLORS = { moving: '#c98a3d', fixed: '#8a94a6' };
 
@@ -16,7 +17,6 @@ export function createPropMeshes() {
     for (const it of items) {
       object.remove(it.mesh);
       it.mesh.geometry.dispose();
-      it.mesh.material.dispose();
     }
     items = [];
   };
@@ -31,11 +31,9 @@ export function createPropMeshes() {
         const size = [0, 1, 2].map((k) => Math.max(1e-3, p.box.max[k] - p.box.min[k]));
         const geometry = new THREE.BoxGeometry(...size);
         geometry.translate(...[0, 1, 2].map((k) => 0.5 * (p.box.min[k] + p.box.max[k])));
-        const material = new THREE.MeshStandardMaterial({
-          color: COLORS[p.kind] ?? COLORS.moving,
-          roughness: 0.7,
-          transparent: true,
-          opacity: 0.8,
+        const color = COLORS[p.kind] ?? COLORS.moving;
+        const material = sharedMaterial(`prop ${color}`, () => {
+          return new THREE.MeshStandardMaterial({ color, roughness: 0.7, transparent: true, opacity: 0.8 });
         });
         const mesh = new THREE.Mesh(geometry, material);
         mesh.name = `prop-${p.name}`;

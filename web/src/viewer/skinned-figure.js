@@ -8,6 +8,7 @@
 //     restPositions? (3J: the bones' offsets when the character is scaled; the skin stretches) })
 import * as THREE from 'three';
 import { createCapsuleFigure } from './capsule-figure.js';
+import { sharedMaterial } from './shared-materials.js';
 
 export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints, mesh }) {
   const J = joints.length;
@@ -24,7 +25,6 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
   const rest = bones.map((b) => ({ p: b.position.clone(), q: b.quaternion.clone() }));
 
   let skinned = null,
-    material = null,
     capsules = null;
   if (mesh) {
     const g = new THREE.BufferGeometry();
@@ -34,7 +34,11 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
     g.setAttribute('skinWeight', new THREE.BufferAttribute(mesh.skinWeight, 4));
     g.setIndex(new THREE.BufferAttribute(mesh.indices, 1));
     if (!mesh.normals) g.computeVertexNormals();
-    material = new THREE.MeshStandardMaterial({ color: new THREE.Color(color), roughness: 0.6, metalness: 0.05 });
+    const hex = new THREE.Color(color).getHexString();
+    const material = sharedMaterial(
+      `skin ${hex}`,
+      () => new THREE.MeshStandardMaterial({ color: `#${hex}`, roughness: 0.6, metalness: 0.05 }),
+    );
     skinned = new THREE.SkinnedMesh(g, material);
     skinned.name = `${name}-body`;
     skinned.castShadow = true;
@@ -126,7 +130,6 @@ export function createSkinnedFigure({ name = 'target', color = '#9aa7b8', joints
   function dispose() {
     skinned?.geometry.dispose();
     skinned?.skeleton.dispose();
-    material?.dispose();
     capsules?.dispose();
   }
 
