@@ -3,6 +3,7 @@
 // planted ones when plants are known, else those near the floor). Plain data in:
 // bodies [{ color, bones: [{ a, b, mass }], feet: [vertex, ...] }], a vertex track, floor height.
 import * as THREE from 'three';
+import { sharedMaterial } from './shared-materials.js';
 import { trackOverlay } from './track-overlay.js';
 
 const NEAR_FLOOR = 0.06; // metres: a foot vertex this close to the floor supports
@@ -38,28 +39,28 @@ export function createBalanceOverlay() {
     for (const p of parts) {
       group.remove(p.sphere, p.drop, p.poly);
       p.sphere.geometry.dispose();
-      p.sphere.material.dispose();
       p.drop.geometry.dispose();
-      p.drop.material.dispose();
       p.poly.geometry.dispose();
-      p.poly.material.dispose();
     }
     parts = bodies.map((b) => {
       const color = new THREE.Color(b.color).lerp(new THREE.Color(0xffffff), 0.35);
-      const sphere = new THREE.Mesh(
-        new THREE.SphereGeometry(0.045, 16, 12),
-        new THREE.MeshBasicMaterial({ color, depthTest: false }),
+      const hex = color.getHexString();
+      const fill = sharedMaterial(
+        `balance fill ${hex}`,
+        () => new THREE.MeshBasicMaterial({ color, depthTest: false }),
       );
+      const line = sharedMaterial(
+        `balance line ${hex}`,
+        () => new THREE.LineBasicMaterial({ color, depthTest: false }),
+      );
+      const sphere = new THREE.Mesh(new THREE.SphereGeometry(0.045, 16, 12), fill);
       sphere.renderOrder = 12;
       const drop = new THREE.Line(
         new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
-        new THREE.LineBasicMaterial({ color, depthTest: false }),
+        line,
       );
       drop.renderOrder = 12;
-      const poly = new THREE.LineLoop(
-        new THREE.BufferGeometry(),
-        new THREE.LineBasicMaterial({ color, depthTest: false }),
-      );
+      const poly = new THREE.LineLoop(new THREE.BufferGeometry(), line);
       poly.renderOrder = 12;
       poly.geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * 32), 3));
       for (const o of [sphere, drop, poly]) {
