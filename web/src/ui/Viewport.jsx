@@ -15,6 +15,7 @@
 // window.duetView.camera() the orbit camera ({ target, position }, world metres; F frames the selection);
 // window.duetView.positions(frame) the vertex positions drawn at a solver frame (metres,
 // [x, y, z] per vertex, flat), window.duetView.track() all of them ({ frames, vertices, positions }),
+// window.duetView.shaders() the shader programs (program-warmup.js info(): held, linked, "id material" per program),
 // window.duetView.renders() how many frames the viewer has drawn, window.duetView.props() the props
 // drawn now ([{ name, kind, box, matrix }], matrix column-major 4x4, metres).
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
@@ -71,6 +72,7 @@ export function Viewport({
       jointPosition: (c, j) => v.jointPosition(c, j),
       camera: () => v.cameraState(),
       info: () => v.info(),
+      shaders: () => v.shaders(),
       props: () => v.drawnProps(),
       targetBox: (c) => v.targetScreenBox(c),
       positions: (f) => (trackRef.current ? Array.from(trackRef.current.positionsAt(f)) : null),

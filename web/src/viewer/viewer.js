@@ -31,29 +31,22 @@ import { figuresCentre, frameCameraOn, frameSphereOn, selectionSphere } from './
 import { createTargetLayer } from './target-layer.js';
 import { createPropMeshes } from './prop-meshes.js';
 import { createDragPreview } from './drag-preview.js';
+import { createRenderer } from './renderer.js';
+import { createProgramWarmup } from './program-warmup.js';
 
 const GHOST_COLOR = '#d9dee8';
 const BUFFER_SLACK = 0.2; // of the canvas's width or height: how far its drawing buffer may be off
 const bufferSize = new THREE.Vector2();
 
 export function createViewer(canvas, { onRender } = {}) {
-  const renderer = new THREE.WebGLRenderer({
-    canvas,
-    antialias: true,
-    powerPreference: 'high-performance',
-    preserveDrawingBuffer: false,
-  });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-  renderer.shadowMap.enabled = true;
-  renderer.shadowMap.type = THREE.PCFShadowMap;
-  renderer.toneMapping = THREE.ACESFilmicToneMapping;
-  renderer.toneMappingExposure = 1.0;
+  const renderer = createRenderer(canvas);
 
   const scene = new THREE.Scene();
   const stage = createStage(scene);
   stage.setMaxAnisotropy(renderer.capabilities.getMaxAnisotropy());
   const camera = new THREE.PerspectiveCamera(40, 1, 0.05, 200);
   camera.position.set(3, 2, 5);
+  const warmup = createProgramWarmup({ renderer, scene, camera, onReady: requestRender });
 
   // The gizmo listens first, so a drag on it never turns the camera.
   const joints = createJointEditor({ camera, canvas, scene, onChange: requestRender });
@@ -103,6 +96,13 @@ export function createViewer(canvas, { onRender } = {}) {
 
   function requestRender() {
     if (!raf && !disposed) raf = requestAnimationFrame(renderNow);
+  }
+  // new content: what is hidden gets its programs linked at idle, before a layer shows it; a new
+  // object drawn at once (root) waits off screen while a program it needs is linked
+  function changed(root = null) {
+    warmup.hold(root);
+    warmup.prepare();
+    requestRender();
   }
 
   function renderNow() {
@@ -177,6 +177,7 @@ export function createViewer(canvas, { onRender } = {}) {
       figuresGroup.add(f.object);
       f.setFrame(frame);
     }
+    changed(figuresGroup);
     joints.setFigures(figures);
     userMovedCamera = false;
     resize();
@@ -211,7 +212,7 @@ export function createViewer(canvas, { onRender } = {}) {
     setProps(list) {
       propMeshes.setProps(list);
       propMeshes.setFrame(frame);
-      requestRender();
+      changed(propMeshes.object);
     },
     setFrame,
     /** New motion, same skeletons: per character joint frames or { frames, vertexOf, stride }. */
@@ -240,7 +241,7 @@ export function createViewer(canvas, { onRender } = {}) {
         g.setFrame(frame);
       }
       ghostGroup.visible = layers.ghost;
-      requestRender();
+      changed(ghostGroup);
     },
     /** F: the camera on the selected joint, else on both characters, at the distance that fits. */
     frameSelection,
@@ -265,13 +266,13 @@ export function createViewer(canvas, { onRender } = {}) {
       capsules.setTrack(track);
       plants.setTrack(track, floorY);
       balance.setTrack(track, floorY);
-      requestRender();
+      changed();
     },
     /** Edges as vertex index pairs (Uint32Array) or null. Returns how many are drawn. */
     setMeshEdges(edges) {
       const n = mesh.setEdges(edges);
       mesh.setFrame(frame);
-      requestRender();
+      changed();
       return n;
     },
     setMeshVisible(on) {
@@ -282,23 +283,23 @@ export function createViewer(canvas, { onRender } = {}) {
     setBones(bones) {
       capsules.setBones(bones);
       capsules.setFrame(frame);
-      requestRender();
+      changed();
     },
     setPlants(list) {
       plants.setPlants(list);
       balance.setPlants(list);
-      requestRender();
+      changed();
     },
     setBodies(bodies) {
       balance.setBodies(bodies);
       balance.setFrame(frame);
-      requestRender();
+      changed();
     },
     /** The performers' target characters: [{ name, color, joints, mesh } | null] per character. */
     setTargets(list) {
       targets.setTargets(list);
       showFigures();
-      requestRender();
+      changed(targets.object);
     },
     /** Their motion: [{ frames, quaternions, hipsLocal, world, hips } | null] per character. */
     setTargetMotions(list) {
@@ -310,7 +311,7 @@ export function createViewer(canvas, { onRender } = {}) {
     /** Their rest poses over the capture: [{ jointNames, parents, positions, colors } | null]. */
     setTargetGhosts(list) {
       targets.setGhosts(list);
-      requestRender();
+      changed(targets.object);
     },
     /** Colours per joint of the capture figures (the mapped chains), or null per character. */
     setSourceColors(list) {
@@ -363,6 +364,8 @@ export function createViewer(canvas, { onRender } = {}) {
       if (!fig || joint >= fig.jointCount) return null;
       return { shown: fig.jointAt(joint).toArray(), motion: fig.motionJointAt(joint).toArray() };
     },
+    /** Shader programs (program-warmup.js info()), for tests. */
+    shaders: () => warmup.info(),
     info() {
       return {
         characters: figures.length,
@@ -381,6 +384,7 @@ export function createViewer(canvas, { onRender } = {}) {
     },
     dispose() {
       disposed = true;
+      warmup.dispose();
       if (raf) cancelAnimationFrame(raf);
       resizeObserver.disconnect();
       joints.dispose();
