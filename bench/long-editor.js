@@ -2,7 +2,7 @@
 // server, or another build folder through vite preview), both files through "Open clips", then the
 // solve, "Export BVH" (two downloads) and "Export glTF" (one). The page's main thread is watched
 // with a PerformanceObserver for long tasks (over 50 ms: Chromium's 'longtask' entries), per phase:
-// The files are given once the demo has been drawn (the page's first frame compiles three's shaders).
+// The files are given once the demo's characters have been drawn (their first frame links three's shaders).
 //   open    the files given -> the take on the timeline, and two seconds more (what the opening set
 //           off on the main thread: naive view, figures; the solve has started by then)
 //   solve   from there until the solve is done
@@ -61,9 +61,12 @@ export async function editorTiming(url, files, frames, { exports = true, profile
   try {
     const { page } = await openPage(browser, `${url}/`);
     await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 120_000 });
-    // the demo drawn first, as a user sees it before opening a file: the page's first frame compiles
-    // three's shaders (seconds under SwiftShader), which is not the opening's work
-    await page.waitForFunction(() => window.duetView?.renders() > 0, null, { timeout: 120_000, polling: 100 });
+    // the demo drawn first, as a user sees it before opening a file: its first frames link three's
+    // shader programs (seconds under SwiftShader), which is not the opening's work; the stage is drawn
+    // before the characters (seconds apart on a busy machine), so a frame with them is waited for
+    await page.waitForFunction(() => window.duetView?.info().characters > 0, null, { timeout: 120_000, polling: 100 });
+    const drawn = await page.evaluate(() => window.duetView.renders());
+    await page.waitForFunction((n) => window.duetView.renders() > n, drawn, { timeout: 120_000, polling: 100 });
     await page.waitForTimeout(1000);
     await page.evaluate(watchLongTasks);
     const profiler = profile ? await startProfile(page) : null;
