@@ -8,6 +8,7 @@
 // solver's positions as they stream in, drawn with no copy per streamed piece (a long take's copy
 // of every frame would cost the page tens of milliseconds per piece).
 import * as THREE from 'three';
+import { sharedMaterial } from './shared-materials.js';
 
 const UNIT_CYLINDER = new THREE.CylinderGeometry(1, 1, 1, 24, 1, true);
 const UNIT_SPHERE = new THREE.SphereGeometry(1, 24, 16);
@@ -38,6 +39,15 @@ export function boneRadius(parentName = '') {
   return 0.04;
 }
 
+/** One white material per opacity, colour per instance: a bone can take its own colour (setJointColors). */
+export function figureMaterial(opacity = 1) {
+  return sharedMaterial(`capsules ${opacity}`, () => {
+    const m = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
+    if (opacity < 1) Object.assign(m, { transparent: true, opacity, depthWrite: false });
+    return m;
+  });
+}
+
 export function createCapsuleFigure(character, { opacity = 1, castShadow = true, radiusScale = 1 } = {}) {
   const { parents } = character;
   let { frames, frameCount } = character;
@@ -61,13 +71,7 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   }
 
   const color = new THREE.Color(character.color);
-  // white material, colour per instance: a bone can take its own colour (setJointColors)
-  const material = new THREE.MeshStandardMaterial({ color: 0xffffff, roughness: 0.55, metalness: 0.05 });
-  if (opacity < 1) {
-    material.transparent = true;
-    material.opacity = opacity;
-    material.depthWrite = false;
-  }
+  const material = figureMaterial(opacity);
   const cylinders = new THREE.InstancedMesh(UNIT_CYLINDER, material, Math.max(1, bones.length));
   const spheres = new THREE.InstancedMesh(UNIT_SPHERE, material, Math.max(1, 2 * bones.length));
   cylinders.count = bones.length;
@@ -188,7 +192,6 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
   }
 
   function dispose() {
-    material.dispose();
     cylinders.dispose();
     spheres.dispose();
   }
@@ -213,7 +216,6 @@ export function createCapsuleFigure(character, { opacity = 1, castShadow = true,
     dispose,
     boneCount: bones.length,
     jointCount: J,
-    material,
     setVisible(on) {
       group.visible = !!on;
     },
