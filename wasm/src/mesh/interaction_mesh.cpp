@@ -155,21 +155,38 @@ void triangulate(const double* xyz, const Prepared& pr, Delaunay& dt) {
 
 std::vector<std::pair<int, int>> interactionMeshEdges(const double* xyz, int n) {
   Prepared pr = prepare(xyz, n);
-  std::vector<std::pair<int, int>> edges;
+  // adjacency[i * n + j], i < j: the edge (i, j) is in the mesh. Marking every cell's six edges and then
+  // reading the rows in order gives the sorted unique list directly: no edge circulators (CGAL's
+  // finite_edges picks each edge's canonical cell by turning around it), no sort.
+  std::vector<unsigned char> adjacency(size_t(n) * size_t(n), 0);
+  size_t marked = 0;
+  auto mark = [&](int a, int b) {
+    unsigned char& m = adjacency[size_t(std::min(a, b)) * size_t(n) + size_t(std::max(a, b))];
+    marked += !m;
+    m = 1;
+  };
   if (pr.reps.size() >= 2) {
     Delaunay dt;
     triangulate(xyz, pr, dt);
-    edges.reserve(dt.number_of_finite_edges() + (n - pr.reps.size()));
-    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-      int a = e->first->vertex(e->second)->info();
-      int b = e->first->vertex(e->third)->info();
-      edges.emplace_back(std::min(a, b), std::max(a, b));
+    if (dt.dimension() == 3) {  // every finite edge is then an edge of a finite cell
+      for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+        const int v[4] = {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()};
+        mark(v[0], v[1]), mark(v[0], v[2]), mark(v[0], v[3]), mark(v[1], v[2]), mark(v[1], v[3]), mark(v[2], v[3]);
+      }
+    } else {
+      for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+        mark(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
     }
   }
   for (int i = 0; i < n; ++i)
-    if (pr.rep[i] != i) edges.emplace_back(pr.rep[i], i);  // rep < i by construction
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    if (pr.rep[i] != i) mark(pr.rep[i], i);
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(marked);
+  for (int i = 0; i < n; ++i) {
+    const unsigned char* row = adjacency.data() + size_t(i) * size_t(n);
+    for (int j = i + 1; j < n; ++j)
+      if (row[j]) edges.emplace_back(i, j);
+  }
   return edges;
 }
 
