@@ -1,6 +1,7 @@
 // The interaction mesh against CGAL's own Delaunay_triangulation_3 (EPICK, its default predicates,
 // the points inserted in input order): interaction_mesh.cpp inserts a large tetrahedron first and
-// answers the coplanar orientation's exact zeros itself (for speed in WASM); neither may change
+// answers the coplanar orientation's exact zeros itself (for speed in WASM) and the in-circle and
+// in-sphere tests of axis-aligned rectangles' corners (exactly cocircular) too; none may change
 // an edge. Inputs full of the degeneracies those paths meet: a floor grid at one height under
 // bodies, collinear chains, a cube lattice (cospherical everywhere: CGAL's symbolic perturbation).
 // SPDX-License-Identifier: GPL-3.0-or-later
@@ -11,6 +12,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -69,6 +71,33 @@ TEST(InteractionMeshCgal, SameEdgesAsCgalOnALattice) {
   for (int x = 0; x < 4; ++x)
     for (int z = 0; z < 4; ++z) plane.insert(plane.end(), {0.1 * x, 2.0, 0.3 * z});
   EXPECT_EQ(meshEdges(plane), cgalEdges(plane));
+}
+
+// Rectangles in planes normal to each axis (grids with unequal spacings), next to near-rectangles (one
+// corner moved by an ulp: not cocircular, which the rectangle test must not claim) and an isosceles
+// trapezoid (cocircular, not a rectangle: left to CGAL), among random points.
+TEST(InteractionMeshCgal, SameEdgesAsCgalAroundRectanglesInEveryAxisPlane) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> p;
+    for (int i = 0; i < 25; ++i) p.insert(p.end(), {u(rng), u(rng), u(rng)});
+    for (int axis = 0; axis < 3; ++axis) {
+      const double at = axis == 1 ? -1.2 : 1.2;
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) {
+          double q[3];
+          q[axis] = at;
+          q[(axis + 1) % 3] = -0.9 + 0.7 * i;
+          q[(axis + 2) % 3] = -0.8 + 0.45 * k;
+          if (seed % 2 == 0 && i == 2 && k == 2) q[(axis + 1) % 3] = std::nextafter(q[(axis + 1) % 3], 9.0);
+          p.insert(p.end(), q, q + 3);
+        }
+    }
+    for (double z : {-0.5, 0.5}) p.insert(p.end(), {-0.3 - 0.2 * z, 1.5, z});  // a trapezoid at y = 1.5
+    for (double z : {-0.5, 0.5}) p.insert(p.end(), {0.3 + 0.2 * z, 1.5, z});
+    EXPECT_EQ(meshEdges(p), cgalEdges(p)) << "seed " << seed;
+  }
 }
 
 }  // namespace

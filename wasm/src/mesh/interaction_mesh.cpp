@@ -31,6 +31,28 @@ CGAL::Orientation projectedOrientation(const Point& p, const Point& q, const Poi
   return K().orientation_2_object()(P2(p[u], p[v]), P2(q[u], q[v]), P2(r[u], r[v]));
 }
 
+// Whether the four points lie in a plane normal to a coordinate axis and are the corners of a rectangle
+// with sides along the other two axes, as the ground grid's points are (compared exactly: each of the two
+// other coordinates takes two values, twice each, at four distinct points). They are then exactly
+// cocircular, and any fifth point is on a sphere through them: the in-circle and in-sphere determinants
+// are exactly zero, which the filters cannot certify and CGAL computes with MP_Float.
+bool axisRectangle(const Point& p0, const Point& p1, const Point& p2, const Point& p3) {
+  const Point* p[4] = {&p0, &p1, &p2, &p3};
+  for (int a = 0; a < 3; ++a) {
+    const double c = p0[a];
+    if (p1[a] != c || p2[a] != c || p3[a] != c) continue;
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    const double u0 = p0[u];
+    const int m = p1[u] == u0 ? 1 : p2[u] == u0 ? 2 : p3[u] == u0 ? 3 : 0;  // p0's partner along u
+    if (m == 0) continue;
+    const int x = m == 1 ? 2 : 1, y = m == 3 ? 2 : 3;  // the other two
+    const Point &pm = *p[m], &px = *p[x], &py = *p[y];
+    if (px[u] != py[u] || px[u] == u0 || pm[v] == p0[v] || px[v] == py[v]) continue;
+    if ((px[v] == p0[v] && py[v] == pm[v]) || (px[v] == pm[v] && py[v] == p0[v])) return true;
+  }
+  return false;
+}
+
 // EPICK with its coplanar orientation (CGAL's coplanar_orientationC3, the same exact signs, through
 // the first projection in which p, q, r are not collinear) answering exact zeros without the filter.
 struct MeshTraits : K {
@@ -53,6 +75,43 @@ struct MeshTraits : K {
     }
   };
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return {}; }
+
+  // K's in-circle test of four coplanar points, a rectangle's corners answered as cocircular
+  struct Coplanar_side_of_bounded_circle_3 {
+    using result_type = CGAL::Bounded_side;
+    CGAL::Bounded_side operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
+      if (axisRectangle(p, q, r, s)) return CGAL::ON_BOUNDARY;
+      return K().coplanar_side_of_bounded_circle_3_object()(p, q, r, s);
+    }
+  };
+  Coplanar_side_of_bounded_circle_3 coplanar_side_of_bounded_circle_3_object() const { return {}; }
+
+  // K's in-sphere test, answered as on the sphere when four of the five points are a rectangle's corners
+  struct Side_of_oriented_sphere_3 {
+    using result_type = CGAL::Oriented_side;
+    CGAL::Oriented_side operator()(const Point& p, const Point& q, const Point& r, const Point& s,
+                                   const Point& t) const {
+      const Point* pts[5] = {&p, &q, &r, &s, &t};
+      for (int a = 0; a < 3; ++a) {
+        // four of the five include two of p, q, r: their shared coordinate, if any, is the four's
+        const double c = p[a] == q[a] || p[a] == r[a] ? p[a] : q[a];
+        if (c != r[a] && c != p[a]) continue;
+        int equal = 0, left = -1;
+        for (int i = 0; i < 5; ++i)
+          if ((*pts[i])[a] == c)
+            ++equal;
+          else
+            left = i;
+        if (equal != 4) continue;
+        const Point* four[4];
+        for (int i = 0, k = 0; i < 5; ++i)
+          if (i != left) four[k++] = pts[i];
+        if (axisRectangle(*four[0], *four[1], *four[2], *four[3])) return CGAL::ON_ORIENTED_BOUNDARY;
+      }
+      return K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
+    }
+  };
+  Side_of_oriented_sphere_3 side_of_oriented_sphere_3_object() const { return {}; }
 };
 
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, MeshTraits>;
