@@ -100,4 +100,25 @@ TEST(InteractionMeshCgal, SameEdgesAsCgalAroundRectanglesInEveryAxisPlane) {
   }
 }
 
+// More points than the edge matrix takes (interaction_mesh.cpp sorts their edges instead): bodies over
+// a floor grid, and the same with duplicates, each tied to its representative only.
+TEST(InteractionMeshCgal, SameEdgesAsCgalBeyondTheMatrixSize) {
+  std::vector<double> p = bodiesOverFloor(1, 0.0);  // its spine and grid once, the other seeds' bodies
+  for (unsigned seed = 2; seed <= 15; ++seed) {
+    const auto more = bodiesOverFloor(seed, 0.0);
+    p.insert(p.end(), more.begin(), more.begin() + 3 * 40);
+  }
+  ASSERT_GT(p.size() / 3, 600u);
+  const Edges distinct = cgalEdges(p);
+  EXPECT_EQ(meshEdges(p), distinct);
+  const int n = int(p.size() / 3);
+  Edges withDuplicates = distinct;
+  for (int i : {0, 5, n - 1}) {
+    p.insert(p.end(), p.begin() + 3 * i, p.begin() + 3 * i + 3);
+    withDuplicates.emplace_back(i, int(p.size() / 3) - 1);
+  }
+  std::sort(withDuplicates.begin(), withDuplicates.end());
+  EXPECT_EQ(meshEdges(p), withDuplicates);
+}
+
 }  // namespace

@@ -210,13 +210,42 @@ void triangulate(const double* xyz, const Prepared& pr, Delaunay& dt) {
   }
 }
 
+// Calls mark(a, b) (input indices, either order, an edge possibly more than once) for every edge of dt.
+// In 3D every finite edge is an edge of a finite cell: the cells' six edges each need no edge
+// circulator (CGAL's finite_edges turns around each edge to pick its canonical cell).
+template <class Mark>
+void visitEdges(const Delaunay& dt, Mark&& mark) {
+  if (dt.dimension() == 3) {
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+      const int v[4] = {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()};
+      mark(v[0], v[1]), mark(v[0], v[2]), mark(v[0], v[3]), mark(v[1], v[2]), mark(v[1], v[3]), mark(v[2], v[3]);
+    }
+  } else {
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+      mark(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
+  }
+}
+
+// Up to this many points the edges go through an n x n byte matrix (256 KiB at most), beyond through a sort.
+constexpr int kMatrixPoints = 512;
+
 }  // namespace
 
 std::vector<std::pair<int, int>> interactionMeshEdges(const double* xyz, int n) {
   Prepared pr = prepare(xyz, n);
-  // adjacency[i * n + j], i < j: the edge (i, j) is in the mesh. Marking every cell's six edges and then
-  // reading the rows in order gives the sorted unique list directly: no edge circulators (CGAL's
-  // finite_edges picks each edge's canonical cell by turning around it), no sort.
+  Delaunay dt;
+  if (pr.reps.size() >= 2) triangulate(xyz, pr, dt);
+  std::vector<std::pair<int, int>> edges;
+  if (n > kMatrixPoints) {
+    visitEdges(dt, [&](int a, int b) { edges.emplace_back(std::min(a, b), std::max(a, b)); });
+    for (int i = 0; i < n; ++i)
+      if (pr.rep[i] != i) edges.emplace_back(pr.rep[i], i);  // rep < i by construction
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return edges;
+  }
+  // adjacency[i * n + j], i < j: the edge (i, j) is in the mesh. Reading the rows in order gives the
+  // sorted unique list without a sort.
   std::vector<unsigned char> adjacency(size_t(n) * size_t(n), 0);
   size_t marked = 0;
   auto mark = [&](int a, int b) {
@@ -224,22 +253,9 @@ std::vector<std::pair<int, int>> interactionMeshEdges(const double* xyz, int n) 
     marked += !m;
     m = 1;
   };
-  if (pr.reps.size() >= 2) {
-    Delaunay dt;
-    triangulate(xyz, pr, dt);
-    if (dt.dimension() == 3) {  // every finite edge is then an edge of a finite cell
-      for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-        const int v[4] = {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()};
-        mark(v[0], v[1]), mark(v[0], v[2]), mark(v[0], v[3]), mark(v[1], v[2]), mark(v[1], v[3]), mark(v[2], v[3]);
-      }
-    } else {
-      for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
-        mark(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
-    }
-  }
+  visitEdges(dt, mark);
   for (int i = 0; i < n; ++i)
     if (pr.rep[i] != i) mark(pr.rep[i], i);
-  std::vector<std::pair<int, int>> edges;
   edges.reserve(marked);
   for (int i = 0; i < n; ++i) {
     const unsigned char* row = adjacency.data() + size_t(i) * size_t(n);
