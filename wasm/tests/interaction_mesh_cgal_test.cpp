@@ -1,9 +1,10 @@
 // The interaction mesh against CGAL's own Delaunay_triangulation_3 (EPICK, its default predicates,
-// the points inserted in input order): interaction_mesh.cpp inserts a large tetrahedron first and
-// answers the coplanar orientation's exact zeros itself (for speed in WASM) and the in-circle and
-// in-sphere tests of axis-aligned rectangles' corners (exactly cocircular) too; none may change
-// an edge. Inputs full of the degeneracies those paths meet: a floor grid at one height under
-// bodies, collinear chains, a cube lattice (cospherical everywhere: CGAL's symbolic perturbation).
+// the points inserted in input order): interaction_mesh.cpp inserts a large tetrahedron first,
+// answers the coplanar orientation's exact zeros itself (for speed in WASM), and so the in-circle
+// and in-sphere tests of axis-aligned rectangles' corners (exactly cocircular) and the orientations
+// of three points on an axis-parallel line (a grid row) and a fourth; none may change an edge.
+// Inputs full of the degeneracies those paths meet: a floor grid at one height under bodies,
+// collinear chains, a cube lattice (cospherical everywhere: CGAL's symbolic perturbation).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 

@@ -112,6 +112,24 @@ struct MeshTraits : K {
     }
   };
   Side_of_oriented_sphere_3 side_of_oriented_sphere_3_object() const { return {}; }
+
+  // K's orientation, answered as coplanar when three of the four points are on a line along an axis (a
+  // row or column of the ground grid): the determinant is then exactly zero, which the filters cannot
+  // certify when the fourth point is off the line.
+  struct Orientation_3 {
+    using result_type = CGAL::Orientation;
+    CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
+      for (int a = 0; a < 3; ++a) {
+        const int u = (a + 1) % 3, v = (a + 2) % 3;
+        auto onLine = [u, v](const Point& x, const Point& y) { return x[u] == y[u] && x[v] == y[v]; };
+        // three of the four include two of p, q, r, on the three's line
+        const Point* x = onLine(p, q) || onLine(p, r) ? &p : onLine(q, r) ? &q : nullptr;
+        if (x && onLine(*x, p) + onLine(*x, q) + onLine(*x, r) + onLine(*x, s) >= 3) return CGAL::COPLANAR;
+      }
+      return K().orientation_3_object()(p, q, r, s);
+    }
+  };
+  Orientation_3 orientation_3_object() const { return {}; }
 };
 
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, MeshTraits>;
