@@ -31,6 +31,14 @@ CGAL::Orientation projectedOrientation(const Point& p, const Point& q, const Poi
   return K().orientation_2_object()(P2(p[u], p[v]), P2(q[u], q[v]), P2(r[u], r[v]));
 }
 
+// Whether two of p, q, r have a coordinate in common: the tests below need it, and most points have
+// none. Bitwise, a single branch: this runs before nearly every in-sphere and orientation test.
+bool twoShareACoordinate(const Point& p, const Point& q, const Point& r) {
+  bool share = false;
+  for (int a = 0; a < 3; ++a) share |= (p[a] == q[a]) | (p[a] == r[a]) | (q[a] == r[a]);
+  return share;
+}
+
 // Whether the four points lie in a plane normal to a coordinate axis and are the corners of a rectangle
 // with sides along the other two axes, as the ground grid's points are (compared exactly: each of the two
 // other coordinates takes two values, twice each, at four distinct points). They are then exactly
@@ -91,6 +99,8 @@ struct MeshTraits : K {
     using result_type = CGAL::Oriented_side;
     CGAL::Oriented_side operator()(const Point& p, const Point& q, const Point& r, const Point& s,
                                    const Point& t) const {
+      // four of the five include two of p, q, r, sharing the four's coordinate
+      if (!twoShareACoordinate(p, q, r)) return K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
       const Point* pts[5] = {&p, &q, &r, &s, &t};
       for (int a = 0; a < 3; ++a) {
         // four of the five include two of p, q, r: their shared coordinate, if any, is the four's
@@ -119,6 +129,8 @@ struct MeshTraits : K {
   struct Orientation_3 {
     using result_type = CGAL::Orientation;
     CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
+      // three of the four on a line include two of p, q, r, sharing two coordinates
+      if (!twoShareACoordinate(p, q, r)) return K().orientation_3_object()(p, q, r, s);
       for (int a = 0; a < 3; ++a) {
         const int u = (a + 1) % 3, v = (a + 2) % 3;
         auto onLine = [u, v](const Point& x, const Point& y) { return x[u] == y[u] && x[v] == y[v]; };
