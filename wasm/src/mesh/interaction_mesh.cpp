@@ -31,6 +31,36 @@ CGAL::Orientation projectedOrientation(const Point& p, const Point& q, const Poi
   return K().orientation_2_object()(P2(p[u], p[v]), P2(q[u], q[v]), P2(r[u], r[v]));
 }
 
+// Whether two of p, q, r have a coordinate in common: the tests below need it, and most points have
+// none. Bitwise, a single branch: this runs before nearly every in-sphere and orientation test.
+bool twoShareACoordinate(const Point& p, const Point& q, const Point& r) {
+  bool share = false;
+  for (int a = 0; a < 3; ++a) share |= (p[a] == q[a]) | (p[a] == r[a]) | (q[a] == r[a]);
+  return share;
+}
+
+// Whether the four points lie in a plane normal to a coordinate axis and are the corners of a rectangle
+// with sides along the other two axes, as the ground grid's points are (compared exactly: each of the two
+// other coordinates takes two values, twice each, at four distinct points). They are then exactly
+// cocircular, and any fifth point is on a sphere through them: the in-circle and in-sphere determinants
+// are exactly zero, which the filters cannot certify and CGAL computes with MP_Float.
+bool axisRectangle(const Point& p0, const Point& p1, const Point& p2, const Point& p3) {
+  const Point* p[4] = {&p0, &p1, &p2, &p3};
+  for (int a = 0; a < 3; ++a) {
+    const double c = p0[a];
+    if (p1[a] != c || p2[a] != c || p3[a] != c) continue;
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    const double u0 = p0[u];
+    const int m = p1[u] == u0 ? 1 : p2[u] == u0 ? 2 : p3[u] == u0 ? 3 : 0;  // p0's partner along u
+    if (m == 0) continue;
+    const int x = m == 1 ? 2 : 1, y = m == 3 ? 2 : 3;  // the other two
+    const Point &pm = *p[m], &px = *p[x], &py = *p[y];
+    if (px[u] != py[u] || px[u] == u0 || pm[v] == p0[v] || px[v] == py[v]) continue;
+    if ((px[v] == p0[v] && py[v] == pm[v]) || (px[v] == pm[v] && py[v] == p0[v])) return true;
+  }
+  return false;
+}
+
 // EPICK with its coplanar orientation (CGAL's coplanar_orientationC3, the same exact signs, through
 // the first projection in which p, q, r are not collinear) answering exact zeros without the filter.
 struct MeshTraits : K {
@@ -53,6 +83,65 @@ struct MeshTraits : K {
     }
   };
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return {}; }
+
+  // K's in-circle test of four coplanar points, a rectangle's corners answered as cocircular
+  struct Coplanar_side_of_bounded_circle_3 {
+    using result_type = CGAL::Bounded_side;
+    CGAL::Bounded_side operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
+      if (axisRectangle(p, q, r, s)) return CGAL::ON_BOUNDARY;
+      return K().coplanar_side_of_bounded_circle_3_object()(p, q, r, s);
+    }
+  };
+  Coplanar_side_of_bounded_circle_3 coplanar_side_of_bounded_circle_3_object() const { return {}; }
+
+  // K's in-sphere test, answered as on the sphere when four of the five points are a rectangle's corners
+  struct Side_of_oriented_sphere_3 {
+    using result_type = CGAL::Oriented_side;
+    CGAL::Oriented_side operator()(const Point& p, const Point& q, const Point& r, const Point& s,
+                                   const Point& t) const {
+      // four of the five include two of p, q, r, sharing the four's coordinate
+      if (!twoShareACoordinate(p, q, r)) return K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
+      const Point* pts[5] = {&p, &q, &r, &s, &t};
+      for (int a = 0; a < 3; ++a) {
+        // four of the five include two of p, q, r: their shared coordinate, if any, is the four's
+        const double c = p[a] == q[a] || p[a] == r[a] ? p[a] : q[a];
+        if (c != r[a] && c != p[a]) continue;
+        int equal = 0, left = -1;
+        for (int i = 0; i < 5; ++i)
+          if ((*pts[i])[a] == c)
+            ++equal;
+          else
+            left = i;
+        if (equal != 4) continue;
+        const Point* four[4];
+        for (int i = 0, k = 0; i < 5; ++i)
+          if (i != left) four[k++] = pts[i];
+        if (axisRectangle(*four[0], *four[1], *four[2], *four[3])) return CGAL::ON_ORIENTED_BOUNDARY;
+      }
+      return K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
+    }
+  };
+  Side_of_oriented_sphere_3 side_of_oriented_sphere_3_object() const { return {}; }
+
+  // K's orientation, answered as coplanar when three of the four points are on a line along an axis (a
+  // row or column of the ground grid): the determinant is then exactly zero, which the filters cannot
+  // certify when the fourth point is off the line.
+  struct Orientation_3 {
+    using result_type = CGAL::Orientation;
+    CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
+      // three of the four on a line include two of p, q, r, sharing two coordinates
+      if (!twoShareACoordinate(p, q, r)) return K().orientation_3_object()(p, q, r, s);
+      for (int a = 0; a < 3; ++a) {
+        const int u = (a + 1) % 3, v = (a + 2) % 3;
+        auto onLine = [u, v](const Point& x, const Point& y) { return x[u] == y[u] && x[v] == y[v]; };
+        // three of the four include two of p, q, r, on the three's line
+        const Point* x = onLine(p, q) || onLine(p, r) ? &p : onLine(q, r) ? &q : nullptr;
+        if (x && onLine(*x, p) + onLine(*x, q) + onLine(*x, r) + onLine(*x, s) >= 3) return CGAL::COPLANAR;
+      }
+      return K().orientation_3_object()(p, q, r, s);
+    }
+  };
+  Orientation_3 orientation_3_object() const { return {}; }
 };
 
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, MeshTraits>;
@@ -151,25 +240,58 @@ void triangulate(const double* xyz, const Prepared& pr, Delaunay& dt) {
   }
 }
 
+// Calls mark(a, b) (input indices, either order, an edge possibly more than once) for every edge of dt.
+// In 3D every finite edge is an edge of a finite cell: the cells' six edges each need no edge
+// circulator (CGAL's finite_edges turns around each edge to pick its canonical cell).
+template <class Mark>
+void visitEdges(const Delaunay& dt, Mark&& mark) {
+  if (dt.dimension() == 3) {
+    for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+      const int v[4] = {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()};
+      mark(v[0], v[1]), mark(v[0], v[2]), mark(v[0], v[3]), mark(v[1], v[2]), mark(v[1], v[3]), mark(v[2], v[3]);
+    }
+  } else {
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+      mark(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
+  }
+}
+
+// Up to this many points the edges go through an n x n byte matrix (256 KiB at most), beyond through a sort.
+constexpr int kMatrixPoints = 512;
+
 }  // namespace
 
 std::vector<std::pair<int, int>> interactionMeshEdges(const double* xyz, int n) {
   Prepared pr = prepare(xyz, n);
+  Delaunay dt;
+  if (pr.reps.size() >= 2) triangulate(xyz, pr, dt);
   std::vector<std::pair<int, int>> edges;
-  if (pr.reps.size() >= 2) {
-    Delaunay dt;
-    triangulate(xyz, pr, dt);
-    edges.reserve(dt.number_of_finite_edges() + (n - pr.reps.size()));
-    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-      int a = e->first->vertex(e->second)->info();
-      int b = e->first->vertex(e->third)->info();
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
+  if (n > kMatrixPoints) {
+    visitEdges(dt, [&](int a, int b) { edges.emplace_back(std::min(a, b), std::max(a, b)); });
+    for (int i = 0; i < n; ++i)
+      if (pr.rep[i] != i) edges.emplace_back(pr.rep[i], i);  // rep < i by construction
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return edges;
   }
+  // adjacency[i * n + j], i < j: the edge (i, j) is in the mesh. Reading the rows in order gives the
+  // sorted unique list without a sort.
+  std::vector<unsigned char> adjacency(size_t(n) * size_t(n), 0);
+  size_t marked = 0;
+  auto mark = [&](int a, int b) {
+    unsigned char& m = adjacency[size_t(std::min(a, b)) * size_t(n) + size_t(std::max(a, b))];
+    marked += !m;
+    m = 1;
+  };
+  visitEdges(dt, mark);
   for (int i = 0; i < n; ++i)
-    if (pr.rep[i] != i) edges.emplace_back(pr.rep[i], i);  // rep < i by construction
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    if (pr.rep[i] != i) mark(pr.rep[i], i);
+  edges.reserve(marked);
+  for (int i = 0; i < n; ++i) {
+    const unsigned char* row = adjacency.data() + size_t(i) * size_t(n);
+    for (int j = i + 1; j < n; ++j)
+      if (row[j]) edges.emplace_back(i, j);
+  }
   return edges;
 }
 
