@@ -198,9 +198,15 @@ test(
     assert.equal(gltf.animations.length, 1);
     const input = gltf.accessors[gltf.animations[0].samplers[0].input];
     assert.equal(input.count, SECONDS * 120, 'a key at every capture frame');
+    // the file's own frame time (CMU's 0.0083333 s, not 1/120: 2.4 ms apart at the 10-minute take's end)
+    const head = Buffer.alloc(1 << 16);
+    const fd = fs.openSync(files[0], 'r');
+    fs.readSync(fd, head, 0, head.length, 0);
+    fs.closeSync(fd);
+    const frameTime = Number(/Frame Time:\s*([\d.eE+-]+)/.exec(head.toString('latin1'))[1]);
     assert.ok(
-      Math.abs(input.max[0] - (SECONDS * 120 - 1) / 120) < 1e-3,
-      `the clip ends at the take's end (${input.max})`,
+      Math.abs(input.max[0] - (SECONDS * 120 - 1) * frameTime) < 1e-3,
+      `the clip ends at the take's end (${input.max}, frame time ${frameTime} s)`,
     );
     assert.deepEqual(errors, []);
   },
