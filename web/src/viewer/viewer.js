@@ -19,7 +19,6 @@
 //   viewer.setProps([{ name, box, poses, kind }])   the scene's props (prop-meshes.js)
 // It renders on demand (after a change or while the camera is moving), not in a busy loop.
 import * as THREE from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { createStage } from './stage.js';
 import { createCapsuleFigure } from './capsule-figure.js';
 import { createMeshOverlay } from './mesh-overlay.js';
@@ -33,6 +32,7 @@ import { createPropMeshes } from './prop-meshes.js';
 import { createDragPreview } from './drag-preview.js';
 import { createRenderer } from './renderer.js';
 import { createProgramWarmup } from './program-warmup.js';
+import { createOrbitControls } from './orbit-controls.js';
 
 const GHOST_COLOR = '#d9dee8';
 const BUFFER_SLACK = 0.2; // of the canvas's width or height: how far its drawing buffer may be off
@@ -50,17 +50,10 @@ export function createViewer(canvas, { onRender } = {}) {
 
   // The gizmo listens first, so a drag on it never turns the camera.
   const joints = createJointEditor({ camera, canvas, scene, onChange: requestRender });
-  const controls = new OrbitControls(camera, canvas);
-  controls.enableDamping = true;
-  controls.dampingFactor = 0.12;
-  controls.maxPolarAngle = Math.PI * 0.495; // stay above the floor
-  controls.minDistance = 0.5;
-  controls.maxDistance = 40;
-  controls.target.set(0, 0.9, 0);
-  controls.addEventListener('change', requestRender);
   let userMovedCamera = false; // until then, resizing re-frames the characters
-  controls.addEventListener('start', () => {
-    userMovedCamera = true;
+  const controls = createOrbitControls(camera, canvas, {
+    onChange: requestRender,
+    onStart: () => (userMovedCamera = true),
   });
   joints.gizmo.addEventListener('dragging-changed', (e) => {
     controls.enabled = !e.value;
