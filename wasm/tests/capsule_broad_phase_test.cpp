@@ -13,8 +13,8 @@ using namespace duet;
 
 namespace {
 
-bool boxesOverlap(const Eigen::Array3d& loA, const Eigen::Array3d& hiA, const Eigen::Array3d& loB,
-                  const Eigen::Array3d& hiB) {
+bool overlapOnEveryAxis(const Eigen::Array3d& loA, const Eigen::Array3d& hiA, const Eigen::Array3d& loB,
+                        const Eigen::Array3d& hiB) {
   return !((hiA < loB).any() || (hiB < loA).any());
 }
 
@@ -48,28 +48,43 @@ TEST(CapsuleBroadPhase, FindsTheSamePairsAsTestingEachPair) {
               Eigen::Array3d(size(rng), size(rng), size(rng)) * (i % 3 != 0);
     }
     std::vector<int> found;
-    ASSERT_TRUE(overlappingBoxPairs(lo, hi, pairOf, found, order));
+    overlappingBoxPairs(lo, hi, pairOf, found, order);
     std::sort(found.begin(), found.end());
     std::vector<int> expected;
     for (size_t p = 0; p < pairs.size(); p++)
-      if (boxesOverlap(lo[pairs[p].first], hi[pairs[p].first], lo[pairs[p].second], hi[pairs[p].second]))
+      if (overlapOnEveryAxis(lo[pairs[p].first], hi[pairs[p].first], lo[pairs[p].second], hi[pairs[p].second]))
         expected.push_back(int(p));
     EXPECT_EQ(found, expected) << "frame " << frame;
     EXPECT_FALSE(expected.empty());
   }
 }
 
-TEST(CapsuleBroadPhase, DeclinesBoxesItCannotOrder) {
+TEST(CapsuleBroadPhase, TestsEachPairWhenTheBoxesHaveNoOrder) {
   std::vector<std::pair<int, int>> pairs;
-  const std::vector<int> pairOf = pairTable(4, pairs);
-  std::vector<Eigen::Array3d> lo(4, Eigen::Array3d::Zero()), hi(4, Eigen::Array3d::Ones());
-  std::vector<int> found, order;
-  lo[2].y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_FALSE(overlappingBoxPairs(lo, hi, pairOf, found, order));
-  lo[2].y() = 2;  // above its hi
-  EXPECT_FALSE(overlappingBoxPairs(lo, hi, pairOf, found, order));
-  EXPECT_TRUE(found.empty());
-  lo[2].y() = 0;
-  EXPECT_TRUE(overlappingBoxPairs(lo, hi, pairOf, found, order));
-  EXPECT_EQ(found.size(), pairs.size());
+  const std::vector<int> pairOf = pairTable(5, pairs);
+  std::vector<Eigen::Array3d> lo(5, Eigen::Array3d::Zero()), hi(5, Eigen::Array3d::Ones());
+  lo[4] = Eigen::Array3d(0, 3, 0), hi[4] = Eigen::Array3d(1, 4, 1);  // above the others
+  std::vector<int> order;
+  auto found = [&]() {
+    std::vector<int> out;
+    overlappingBoxPairs(lo, hi, pairOf, out, order);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  auto expected = [&]() {
+    std::vector<int> out;
+    for (size_t p = 0; p < pairs.size(); p++)
+      if (!((hi[pairs[p].first] < lo[pairs[p].second]).any() || (hi[pairs[p].second] < lo[pairs[p].first]).any()))
+        out.push_back(int(p));
+    return out;
+  };
+  const std::vector<int> ordered = found();
+  EXPECT_EQ(ordered, expected());
+  hi[2].y() = std::numeric_limits<double>::quiet_NaN();  // a NaN side is apart from nothing: box 4 too
+  EXPECT_EQ(found(), expected());
+  EXPECT_GT(found().size(), ordered.size());
+  hi[2].y() = 1;
+  lo[2].y() = 2;  // above its hi: apart from box 0 along y
+  EXPECT_EQ(found(), expected());
+  EXPECT_LT(found().size(), ordered.size());
 }

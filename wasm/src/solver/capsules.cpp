@@ -45,21 +45,39 @@ SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vecto
   return out;
 }
 
-bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, const Eigen::Vector3d& c,
-                         const Eigen::Vector3d& d, double rc) {
-  for (int k = 0; k < 3; k++) {
-    const double lo1 = std::min(a[k], b[k]) - ra, hi1 = std::max(a[k], b[k]) + ra;
-    const double lo2 = std::min(c[k], d[k]) - rc, hi2 = std::max(c[k], d[k]) + rc;
-    if (hi1 < lo2 || hi2 < lo1) return false;
+void capsuleBoxes(const std::vector<Bone>& bones, const double* frame, const std::vector<double>& radius,
+                  std::vector<Eigen::Array3d>& lo, std::vector<Eigen::Array3d>& hi) {
+  lo.resize(bones.size());
+  hi.resize(bones.size());
+  for (size_t i = 0; i < bones.size(); i++) {
+    const Eigen::Vector3d a(frame + 3 * bones[i].a), c(frame + 3 * bones[i].b);
+    lo[i] = a.cwiseMin(c).array() - radius[i];
+    hi[i] = a.cwiseMax(c).array() + radius[i];
   }
-  return true;
 }
 
-bool overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
+std::vector<int> pairIndex(int n, const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<int> index(size_t(n) * n, -1);
+  for (size_t k = 0; k < pairs.size(); k++) {
+    const auto [i, j] = pairs[k];
+    index[size_t(i) * n + j] = index[size_t(j) * n + i] = int(k);
+  }
+  return index;
+}
+
+void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
                          const std::vector<int>& pairOf, std::vector<int>& pairs, std::vector<int>& order) {
   const int n = int(lo.size());
-  for (int i = 0; i < n; i++)
-    if (!lo[i].allFinite() || !hi[i].allFinite() || (lo[i] > hi[i]).any()) return false;
+  bool sortable = true;
+  for (int i = 0; i < n; i++) sortable &= lo[i].allFinite() && hi[i].allFinite() && !(lo[i] > hi[i]).any();
+  if (!sortable) {
+    for (int i = 0; i < n; i++)
+      for (int j = i + 1; j < n; j++) {
+        const int pair = pairOf[size_t(i) * n + j];
+        if (pair >= 0 && boxesOverlap(lo[i], hi[i], lo[j], hi[j])) pairs.push_back(pair);
+      }
+    return;
+  }
   if (int(order.size()) != n) {
     order.resize(n);
     std::iota(order.begin(), order.end(), 0);
@@ -81,7 +99,6 @@ bool overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vecto
       pairs.push_back(pair);
     }
   }
-  return true;
 }
 
 }  // namespace duet

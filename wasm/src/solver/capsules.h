@@ -6,9 +6,12 @@
 // the parameters (u, v) in [0, 1] of the closest points a + u (b - a) and c + v (d - c).
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "solver/types.h"
 
 namespace duet {
 
@@ -20,17 +23,28 @@ struct SegmentClosest {
 SegmentClosest closestSegmentPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                                     const Eigen::Vector3d& d);
 
-// Axis-aligned boxes of the two capsules overlap (the broad phase).
-bool capsuleBoxesOverlap(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double ra, const Eigen::Vector3d& c,
-                         const Eigen::Vector3d& d, double rc);
+// Each bone's capsule box in one frame, [min(a, b) - r, max(a, b) + r] on every axis (metres):
+// frame holds the frame's vertex positions (3 a vertex), radius[i] is bone i's radius.
+void capsuleBoxes(const std::vector<Bone>& bones, const double* frame, const std::vector<double>& radius,
+                  std::vector<Eigen::Array3d>& lo, std::vector<Eigen::Array3d>& hi);
+
+// Boxes [loA, hiA] and [loB, hiB] overlap on all three axes (closed intervals).
+inline bool boxesOverlap(const Eigen::Array3d& loA, const Eigen::Array3d& hiA, const Eigen::Array3d& loB,
+                         const Eigen::Array3d& hiB) {
+  return !((hiA < loB).any() || (hiB < loA).any());
+}
+
+// The table overlappingBoxPairs reads: entry i * n + j (and j * n + i) is k for pairs[k] = (i, j),
+// -1 for bones not paired.
+std::vector<int> pairIndex(int n, const std::vector<std::pair<int, int>>& pairs);
 
 // The broad phase of many capsules at once: appends to pairs pairOf[i * n + j] for every two
 // boxes [lo, hi] (n of them) that overlap on all three axes, closed intervals (the pairs a test
-// of each pair keeps), in no particular order, by a sweep over x in order of lo.x; pairOf holds
-// -1 for pairs not asked about. order: the boxes' order of the last call, sorted again from
-// there (consecutive frames keep it nearly sorted). A box that is not finite (or has lo > hi)
-// has no order to sweep in: returns false, nothing appended, and the caller tests every pair.
-bool overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
+// of each pair keeps), in no particular order; pairOf holds -1 for pairs not asked about. A sweep
+// over x in order of lo.x; order: the boxes' order of the last call, sorted again from there
+// (consecutive frames keep it nearly sorted). Boxes that are not finite (or have lo > hi) have no
+// order to sweep in: then each asked pair is tested.
+void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
                          const std::vector<int>& pairOf, std::vector<int>& pairs, std::vector<int>& order);
 
 }  // namespace duet

@@ -13,45 +13,28 @@ inline Eigen::Vector3d at(const double* p, int V, int f, int v) {
   return {q[0], q[1], q[2]};
 }
 
-// a capsule's axis-aligned box in one frame (metres), as capsuleBoxesOverlap bounds it: each bone's
-// once per frame, where that test bounded both bones of each of a frame's ~700 pairs
-struct CapsuleBox {
-  double lo[3], hi[3];
+// The capsule pairs of different characters (pre.capsulePairs also holds a character's own), with
+// deepestOverlap's boxes (capsules.h) as scratch.
+struct OverlapPairs {
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<Eigen::Array3d> lo, hi;
 };
 
-std::vector<CapsuleBox> capsuleBoxes(const SceneInput& s, const double* p, int f, const std::vector<double>& radius) {
-  std::vector<CapsuleBox> boxes(s.bones.size());
-  for (size_t i = 0; i < s.bones.size(); i++) {
-    const Eigen::Vector3d a = at(p, s.vertices, f, s.bones[i].a), b = at(p, s.vertices, f, s.bones[i].b);
-    for (int k = 0; k < 3; k++) {
-      boxes[i].lo[k] = std::min(a[k], b[k]) - radius[i];
-      boxes[i].hi[k] = std::max(a[k], b[k]) + radius[i];
-    }
-  }
-  return boxes;
-}
-
-bool boxesOverlap(const CapsuleBox& P, const CapsuleBox& Q) {
-  for (int k = 0; k < 3; k++)
-    if (P.hi[k] < Q.lo[k] || Q.hi[k] < P.lo[k]) return false;
-  return true;
-}
-
-// the capsule pairs of different characters (pre.capsulePairs also holds a character's own)
-std::vector<std::pair<int, int>> interCharacterPairs(const SceneInput& s, const Preprocessed& pre) {
-  std::vector<std::pair<int, int>> out;
+OverlapPairs interCharacterPairs(const SceneInput& s, const Preprocessed& pre) {
+  OverlapPairs out;
   for (auto [i, j] : pre.capsulePairs)
-    if (s.bones[i].character != s.bones[j].character) out.emplace_back(i, j);
+    if (s.bones[i].character != s.bones[j].character) out.pairs.emplace_back(i, j);
   return out;
 }
 
-// deepest inter-character capsule overlap in frame f (metres, <= 0 means none)
-double deepestOverlap(const SceneInput& s, const std::vector<std::pair<int, int>>& pairs, const double* p, int f,
+// deepest inter-character capsule overlap in frame f (metres, <= 0 means none); each bone's box once
+// per frame, where a test of each pair bounded both of its bones
+double deepestOverlap(const SceneInput& s, OverlapPairs& op, const double* p, int f,
                       const std::vector<double>& radius) {
-  const std::vector<CapsuleBox> boxes = capsuleBoxes(s, p, f, radius);
+  capsuleBoxes(s.bones, p + size_t(f) * s.vertices * 3, radius, op.lo, op.hi);
   double worst = 0;
-  for (auto [i, j] : pairs) {
-    if (!boxesOverlap(boxes[i], boxes[j])) continue;
+  for (auto [i, j] : op.pairs) {
+    if (!boxesOverlap(op.lo[i], op.hi[i], op.lo[j], op.hi[j])) continue;
     const Bone &P = s.bones[i], &Q = s.bones[j];
     const Eigen::Vector3d a = at(p, s.vertices, f, P.a), b = at(p, s.vertices, f, P.b);
     const Eigen::Vector3d c = at(p, s.vertices, f, Q.a), d = at(p, s.vertices, f, Q.b);
@@ -189,7 +172,7 @@ ReferenceMeasures measureReference(const SceneInput& s, const Preprocessed& pre,
       }
     ref.contactStart.push_back(ref.contacts.size());
   }
-  const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
+  OverlapPairs pairs = interCharacterPairs(s, pre);
   std::vector<double> radius;
   for (const Bone& b : s.bones) radius.push_back(b.radius);
   for (int f = 0; f < s.frames; f++) {
@@ -204,7 +187,7 @@ std::vector<Metrics> measureMotions(const SceneInput& s, const Preprocessed& pre
                                     const ReferenceMeasures& ref, const std::vector<const double*>& motions) {
   const size_t K = motions.size();
   std::vector<Metrics> out(K);
-  const std::vector<std::pair<int, int>> pairs = interCharacterPairs(s, pre);
+  OverlapPairs pairs = interCharacterPairs(s, pre);
   for (size_t k = 0; k < K; k++) {
     Metrics& m = out[k];
     measureBoneError(s, tg, motions[k], m);

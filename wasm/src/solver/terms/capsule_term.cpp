@@ -2,7 +2,6 @@
 #include "solver/terms/capsule_term.h"
 
 #include <algorithm>
-#include <numeric>
 
 #include "solver/capsules.h"
 
@@ -57,47 +56,28 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
   const std::vector<Bone>& bones = sc.bones;
   active_.resize(s.blocks());
   activeIndex_.resize(s.blocks());
-  const size_t n = bones.size();
-  if (pairOf_.size() != n * n) {
-    pairOf_.assign(n * n, -1);
-    for (size_t pi = 0; pi < pre.capsulePairs.size(); pi++) {
-      const auto [i, j] = pre.capsulePairs[pi];
-      pairOf_[i * n + j] = pairOf_[j * n + i] = int(pi);
-    }
-  }
+  if (pairOf_.size() != bones.size() * bones.size()) pairOf_ = pairIndex(int(bones.size()), pre.capsulePairs);
+  radius_.resize(bones.size());
+  for (size_t i = 0; i < bones.size(); i++) radius_[i] = step.morphed(tg.radiusScale[i]) * bones[i].radius;
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
-    // broad phase: one box per capsule
-    boxLo_.resize(bones.size());
-    boxHi_.resize(bones.size());
-    for (size_t i = 0; i < bones.size(); i++) {
-      const double r = step.morphed(tg.radiusScale[i]) * bones[i].radius;
-      const Eigen::Vector3d a = s.at(t, bones[i].a), c = s.at(t, bones[i].b);
-      boxLo_[i] = a.cwiseMin(c).array() - r;
-      boxHi_[i] = a.cwiseMax(c).array() + r;
-    }
+    capsuleBoxes(bones, s.pos(t, 0), radius_, boxLo_, boxHi_);
     std::vector<Active>& active = active_[b];
     std::vector<int>& activeIndex = activeIndex_[b];
     activeIndex.resize(pre.capsulePairs.size(), -1);
     // the pairs to look at, in pair order (the order their rows are added in): the active ones
-    // and those whose boxes overlap; every pair when the sweep cannot order the boxes
+    // and those whose boxes overlap
     visit_.clear();
-    const bool swept = overlappingBoxPairs(boxLo_, boxHi_, pairOf_, visit_, sweepOrder_);
-    if (swept) {
-      for (const Active& q : active) visit_.push_back(q.pair);
-      std::sort(visit_.begin(), visit_.end());
-      visit_.erase(std::unique(visit_.begin(), visit_.end()), visit_.end());
-    } else {
-      visit_.resize(pre.capsulePairs.size());
-      std::iota(visit_.begin(), visit_.end(), 0);
-    }
+    overlappingBoxPairs(boxLo_, boxHi_, pairOf_, visit_, sweepOrder_);
+    for (const Active& q : active) visit_.push_back(q.pair);
+    std::sort(visit_.begin(), visit_.end());
+    visit_.erase(std::unique(visit_.begin(), visit_.end()), visit_.end());
     for (const int pi : visit_) {
       const auto [i, j] = pre.capsulePairs[pi];
       const bool wasActive = activeIndex[pi] >= 0;
-      if (!wasActive && !swept && ((boxHi_[i] < boxLo_[j]).any() || (boxHi_[j] < boxLo_[i]).any())) continue;
       const Bone &P = bones[i], &Q = bones[j];
-      const double ri = step.morphed(tg.radiusScale[i]) * P.radius, rj = step.morphed(tg.radiusScale[j]) * Q.radius;
+      const double ri = radius_[i], rj = radius_[j];
       const Eigen::Vector3d a = s.at(t, P.a), bb = s.at(t, P.b), c = s.at(t, Q.a), d = s.at(t, Q.b);
       const SegmentClosest cl = closestSegmentPoints(a, bb, c, d);
       if (!wasActive && cl.distance >= ri + rj) continue;

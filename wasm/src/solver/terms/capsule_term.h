@@ -54,8 +54,9 @@ class CapsuleTerm : public WeightedTerm {
   // of the hundreds of pairs, every iteration, was most of the term's time)
   std::vector<std::vector<int>> activeIndex_;
   // the broad phase (overlappingBoxPairs): bone pair -> capsule pair, the boxes' order, the
-  // pairs of this block to look at
+  // pairs of this block to look at; this step's capsule radii (the morph's)
   std::vector<int> pairOf_, sweepOrder_, visit_;
+  std::vector<double> radius_;
   std::vector<Eigen::Array3d> boxLo_, boxHi_;
 };
 
