@@ -7,7 +7,7 @@
 // Progress lines go to stderr. --repeat N runs the solve N times (benchmarks: the report's
 // timing is the fastest run). --measures-ms prints the wall time of what follows the solve (the
 // measures and the report: not in the report's timing, which they would follow) on stderr as
-// "measures MS" (with the targets they read), then times them again as the next solve of the scene
+// "measures MS", then times them again as the next solve of the scene
 // would pay them ("measures-again MS": the reference's part kept, the targets the run's). Exit status: 0 ok, 1 bad
 // input, 2 usage.
 #include <chrono>
@@ -56,15 +56,15 @@ int duetNativeSolve(int argc, char** argv) {
     };
     Retargeter r(std::move(scene), st.groundPoints, progress, st.threads);  // preprocessing on the solve's threads
     RetargetResult best;
+    Targets tg;  // the first run's, for the measures (every run of the same settings makes the same)
     for (int k = 0; k < repeat; k++) {
-      RetargetResult res = r.run(st, k == 0 ? progress : ProgressFn());
+      RetargetResult res = r.run(st, k == 0 ? progress : ProgressFn(), nullptr, nullptr, k == 0 ? &tg : nullptr);
       if (k == 0 || res.totalMs < best.totalMs) best = std::move(res);
     }
     auto msSince = [](auto t0) {
       return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     };
     const auto t0 = std::chrono::steady_clock::now();
-    const Targets tg = makeTargets(r.scene(), r.preprocessed(), st);
     auto measured = [&]() { return measuredReport(r, tg, st, best); };
     const std::string full = measured();
     if (measuresMs) {
