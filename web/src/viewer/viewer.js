@@ -265,7 +265,7 @@ export function createViewer(canvas, { onRender } = {}) {
     setMeshEdges(edges) {
       const n = mesh.setEdges(edges);
       mesh.setFrame(frame);
-      changed();
+      requestRender(); // the playhead's edges, every frame while shown: new data, never a new program
       return n;
     },
     setMeshVisible(on) {
