@@ -62,12 +62,24 @@ async function until(fn, ms = 20_000, step = 50) {
 // streaming BVH reader gets through 16 MB in well under a second on a quiet machine.
 const slow = largeBadBvh(48);
 
+/** The process `pid`'s resident memory in bytes (/proc/<pid>/status VmRSS); 0 once it is gone. */
+function residentBytes(pid) {
+  try {
+    return 1024 * Number(/^VmRSS:\s+(\d+) kB$/m.exec(fs.readFileSync(`/proc/${pid}/status`, 'utf8'))?.[1] ?? 0);
+  } catch {
+    return 0;
+  }
+}
+
 /**
- * Waits until the reader `pid` has burnt CPU since `base` ticks: it is reading, not idle. A few
- * ticks (10 ms each), looked at every 5 ms: on a quiet machine the whole read takes a few tenths of
- * a second, and a kill after 20 ticks came once the reader had already answered (CI saw a 400).
+ * Waits until the reader `pid` holds the slow upload: its resident memory grew by the upload's size
+ * since `base` (residentBytes), so the job is its own and it is taking it in (the bytes come over
+ * the IPC channel, which /proc's read counters do not see). CPU ticks were not that sign: the
+ * reader's own work after the warm-up upload could pass a few ticks before the job came, and a kill
+ * then hit an idle reader (CI saw the upload read by its replacement, a 400). Looked at every 5 ms:
+ * taking in and reading the 48 MB takes the reader tenths of a second.
  */
-const busy = (pid, base) => until(() => cpuTicks(pid) > base + 2, 20_000, 5);
+const busy = (pid, base) => until(() => residentBytes(pid) >= base + slow.length, 20_000, 5);
 
 test(
   'a reader killed from outside mid-read: its upload is a 500 in the error shape; the next one works',
@@ -79,7 +91,7 @@ test(
       assert.equal(warm.res.status, 201, JSON.stringify(warm.body));
       const [pid] = readerPids(process.pid);
       assert.ok(pid, 'a reader process is running');
-      const base = cpuTicks(pid);
+      const base = residentBytes(pid);
       const up = upload(app.url, [{ name: 'victim.bvh', bytes: slow }]);
       assert.ok(await busy(pid, base), 'the reader started reading');
       process.kill(pid, 'SIGKILL');
@@ -137,7 +149,7 @@ test('a server killed with SIGKILL mid-read leaves no reader behind', { skip }, 
     assert.equal(warm.res.status, 201, JSON.stringify(warm.body));
     pids = readerPids(server.child.pid);
     assert.equal(pids.length, 1, 'the server runs one reader');
-    const base = cpuTicks(pids[0]);
+    const base = residentBytes(pids[0]);
     const up = upload(url, [{ name: 'long.bvh', bytes: slow }]).catch((err) => ({ err }));
     assert.ok(await busy(pids[0], base), 'the reader started reading');
     server.child.kill('SIGKILL');
