@@ -1,7 +1,8 @@
 // Times a long take in headless Chromium as the editor's solver worker sees it: the solver input
 // is sent to the worker (setScene: preprocessing), solved once (cold), then the scale changes
 // with the playhead in the middle of the take; the page records when the playhead's frame
-// first shows a preview and a solved window, and when the whole take is done. Chromium's
+// first shows a draft (its Lv0 chunk before the bone stages), the final preview and a solved
+// window, and when the whole take is done. Chromium's
 // memory (the proportional set size of every process of the browser) is sampled while it runs.
 import fs from 'node:fs';
 import { execFileSync } from 'node:child_process';
@@ -26,7 +27,9 @@ window.time = async (settings, playhead) => {
       // a window's event holds its in-betweens; the keyframes either side are its too
       const edge = m.event === 'window' ? 1 : 0;
       const covers = m.first - edge <= playhead && playhead <= m.last + edge;
-      const preview = m.event === 'preview' || (m.event === 'lv0' && m.positions);
+      // a draft: the playhead's Lv0 chunk before its bone stages (the final preview follows)
+      if (m.event === 'preview' && m.draft && covers && t.draftMs === undefined) t.draftMs = ms;
+      const preview = (m.event === 'preview' && !m.draft) || (m.event === 'lv0' && m.positions);
       if (preview && t.previewMs === undefined && (covers || m.event === 'lv0')) t.previewMs = ms;
       if (m.event === 'window' && covers && t.windowMs === undefined) t.windowMs = ms;
       if (m.event === 'window' && t.firstWindowMs === undefined) t.firstWindowMs = ms;

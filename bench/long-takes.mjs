@@ -6,7 +6,7 @@
 //    stages, ms per frame (preprocessing included) and its ratio to 10 s, peak RSS, export
 //    (rotations fitted, BVH streamed to a file);
 //  - Chromium (the editor's solver worker): setScene (preprocessing), a first solve (cold), then
-//    a scale change: first preview and first solved window at the playhead, the whole take,
+//    a scale change: first draft, final preview and solved window at the playhead, the whole take,
 //    ms per frame and its ratio to 10 s, peak resident memory of the browser's processes;
 //  - the editor (build/web on the real server): opening both files through "Open clips", the time
 //    until the take is on the timeline, the solve, Export BVH and Export glTF, and the main thread's
@@ -219,7 +219,8 @@ if (rows.some((x) => x.browser)) {
       'first solve ms',
       'ms/frame cold',
       'ratio',
-      'after a scale change: preview at playhead ms',
+      'after a scale change: draft at playhead ms',
+      'final preview at playhead ms',
       'solved window at playhead ms',
       'whole take ms',
       'ms/frame',
@@ -238,6 +239,7 @@ if (rows.some((x) => x.browser)) {
     const ratio = (key) => (base.browser ? b[key] / base.browser[key] : NaN).toFixed(2);
     const cold = [f1(b.setSceneMs), f1(b.cold.doneMs), f3(b.msPerFrameCold), ratio('msPerFrameCold')];
     const warm = [
+      f1(b.warm.draftMs),
       f1(b.warm.previewMs),
       f1(b.warm.windowMs),
       f1(b.warm.doneMs),

@@ -17,8 +17,8 @@
 //
 // live: { frames, vertices, positions: Float32Array (metres), frameState: Uint8Array
 //   (0 reference, 1 preview, 2 solved), windows: [[k0, k1], ...], windowState: Uint8Array
-//   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { previewMs (the first preview),
-//   lv0Ms (the whole preview), firstWindowMs, doneMs } }
+//   (0 pending, 1 solving, 2 solved), keyframes, job, timing: { draftMs (the first draft preview),
+//   previewMs (the first final preview), lv0Ms (the whole preview), firstWindowMs, doneMs } }
 import { buildSolverInput, encodeSolverInput, settingsText } from './solver-input.js';
 import { solveSettings } from '../rig/solve-defaults.js';
 
@@ -49,11 +49,14 @@ export function createRetargetSession(client) {
         live.keyframes = Array.from(msg.keyframes);
         break;
       case 'preview':
-        // frames first..last hold no solved window yet (the worker sends a preview first)
+        // frames first..last hold no solved window yet (the worker sends a preview first); a
+        // draft's keyframes are not final either
         live.positions.set(msg.positions, msg.first * V3);
         live.frameState.fill(FRAME_PREVIEW, msg.first, msg.last + 1);
-        for (const k of live.keyframes) if (k >= msg.first && k <= msg.last) live.frameState[k] = FRAME_SOLVED;
-        if (live.timing.previewMs === null) live.timing.previewMs = msg.ms;
+        if (!msg.draft)
+          for (const k of live.keyframes) if (k >= msg.first && k <= msg.last) live.frameState[k] = FRAME_SOLVED;
+        if (msg.draft && live.timing.draftMs === null) live.timing.draftMs = msg.ms;
+        if (!msg.draft && live.timing.previewMs === null) live.timing.previewMs = msg.ms;
         break;
       case 'lv0':
         if (msg.positions) {
@@ -164,7 +167,7 @@ export function createRetargetSession(client) {
         keyframes: [],
         report: null,
         error: null,
-        timing: { previewMs: null, lv0Ms: null, firstWindowMs: null, doneMs: null },
+        timing: { draftMs: null, previewMs: null, lv0Ms: null, firstWindowMs: null, doneMs: null },
       };
       notify();
       const started = client.request('solve', { job, settings: text, playhead: Math.round(playhead) }).then(

@@ -20,8 +20,9 @@
 // Events (worker -> page), no id:
 //   { type: 'solveEvent', job, event: 'started', windows: Int32Array [k0, k1, ...], keyframes: Int32Array,
 //     startMs }   (startMs: the engine's start on this thread: settings parse, targets, keyframes)
-//   { type: 'solveEvent', job, event: 'preview', first, last, positions: Float32Array, ms }
-//        (frames first..last of the Lv0 preview, keyframes included; before any window in them)
+//   { type: 'solveEvent', job, event: 'preview', first, last, positions: Float32Array, draft, ms }
+//        (frames first..last of the Lv0 preview, keyframes included; before any window in them;
+//        draft: their chunk's keyframes before its bone stages, the final preview follows)
 //   { type: 'solveEvent', job, event: 'lv0', positions?: Float32Array (frames*vertices*3), ms }
 //        (every chunk done; positions only when no preview came before: a take without windows)
 //   { type: 'solveEvent', job, event: 'solving', index, ms }   (a thread took the window)
@@ -30,7 +31,7 @@
 //   whole take, when the polish or the separation pass revised frames after their windows)
 //   { type: 'solveEvent', job, event: 'error', message }
 import { createWasmSolver } from './wasm-engine.js';
-import { WINDOW_STATE, previewReady, runStopped } from './engine-codes.js';
+import { WINDOW_STATE, previewLevel, previewReady, runStopped } from './engine-codes.js';
 
 const POLL_MS = 2;
 
@@ -57,24 +58,29 @@ export function createSolveSession(post) {
     });
   }
 
-  // One 'preview' event per run of adjacent windows whose preview became final since the last poll.
+  // One 'preview' event per run of adjacent windows whose preview came further since the last poll:
+  // a draft (their Lv0 chunk before its bone stages, draft: true), then the final one.
   function sendPreviews(states, ms) {
     const W = states.length;
     for (let w = 0; w < W; w++) {
-      if (run.previewed[w] || states[w] === WINDOW_STATE.pending) continue;
+      const level = previewLevel(states[w]);
+      if (level <= run.previewed[w]) continue;
       let end = w;
-      run.previewed[w] = 1;
+      run.previewed[w] = level;
       while (
         end + 1 < W &&
-        !run.previewed[end + 1] &&
-        states[end + 1] !== WINDOW_STATE.pending &&
+        run.previewed[end + 1] < level &&
+        previewLevel(states[end + 1]) === level &&
         run.windows[2 * (end + 1)] === run.windows[2 * end + 1]
       )
-        run.previewed[++end] = 1;
+        run.previewed[++end] = level;
       const first = run.windows[2 * w],
         last = run.windows[2 * end + 1];
       const positions = solver.liveFrames(first, last);
-      post({ type: 'solveEvent', job: run.job, event: 'preview', first, last, positions, ms }, [positions.buffer]);
+      const draft = level === 1;
+      post({ type: 'solveEvent', job: run.job, event: 'preview', first, last, positions, draft, ms }, [
+        positions.buffer,
+      ]);
       w = end;
     }
   }

@@ -12,6 +12,7 @@
 
 #include "solver/frame_targets.h"
 #include "solver/lv0_chunks.h"
+#include "solver/lv0_preview.h"
 #include "solver/polish.h"
 #include "solver/separation.h"
 #include "solver/spacetime_problem.h"
@@ -84,39 +85,19 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     if (liveStates) __atomic_store_n(&control->windowState[w], s, __ATOMIC_SEQ_CST);
   };
 
-  // The preview of segment i (frames keys[i]..keys[i+1]): the keyframe displacements by cubic
-  // Hermite curves with Catmull-Rom tangents m_i = (d_{i+1} - d_{i-1}) / (t_{i+1} - t_{i-1})
-  // (one-sided at the ends), so the displacement is C1 across keyframes and the fixed context
-  // frames either side of a window border lie on one smooth curve (linear interpolation kinks
-  // at every keyframe, and both windows were held to that kink); planted vertices sit at their
-  // plant targets. Needs the Lv0 result of keys i-1..i+2. The displacement is from the naive
-  // retarget, as in the temporal terms: the in-between frames start with the input's detail at
-  // the scaled size (from the input, they carried its unscaled detail, and Lv1's few iterations
-  // kept much of it).
+  // The final preview of segment i (lv0_preview.h): needs the Lv0 result of keys i-1..i+2.
   const double* ref = scene.positions.data();
-  const double* origin = targets.naive.data();
+  auto keyRows = [&](const double* base, int i, const double* rows[4]) {
+    for (int j = 0; j < 4; j++) rows[j] = base + size_t(keys[std::clamp(i - 1 + j, 0, K - 1)]) * frameSize;
+  };
   auto previewSegment = [&](int i) {
     double* out = res.preview.data();
     const int k0 = keys[i], k1 = keys[i + 1];
-    const int km = keys[std::max(0, i - 1)], kp = keys[std::min(K - 1, i + 2)];
-    const double h = k1 - k0;
-    if (ctx.frameTargets) ctx.frameTargets->ensure(km, kp);
-    auto disp = [&](int k, size_t q) { return out[k * frameSize + q] - origin[k * frameSize + q]; };
-    for (int f = k0 + 1; f < k1; f++) {
-      previewWritten[f] = 1;
-      const double a = double(f - k0) / h, a2 = a * a, a3 = a2 * a;
-      const double h00 = 2 * a3 - 3 * a2 + 1, h10 = a3 - 2 * a2 + a, h01 = -2 * a3 + 3 * a2, h11 = a3 - a2;
-      for (size_t q = 0; q < frameSize; q++) {
-        const double m0 = (disp(k1, q) - disp(km, q)) / double(k1 - km);
-        const double m1 = (disp(kp, q) - disp(k0, q)) / double(kp - k0);
-        out[f * frameSize + q] =
-            origin[f * frameSize + q] + h00 * disp(k0, q) + h10 * h * m0 + h01 * disp(k1, q) + h11 * h * m1;
-      }
-    }
-    for (int f = k0 + 1; f < k1; f++)
-      for (int v = 0; v < V; v++)
-        if (targets.planted[size_t(f) * V + v])
-          std::copy_n(&targets.plantTarget[(size_t(f) * V + v) * 3], 3, &out[(size_t(f) * V + v) * 3]);
+    if (ctx.frameTargets) ctx.frameTargets->ensure(keys[std::max(0, i - 1)], keys[std::min(K - 1, i + 2)]);
+    const double* rows[4];
+    keyRows(out, i, rows);
+    hermiteSegment(scene, targets, keys, i, rows, out);
+    for (int f = k0 + 1; f < k1; f++) previewWritten[f] = 1;
     std::copy(out + size_t(k0) * frameSize, out + size_t(k1 + 1) * frameSize, res.positions.begin() + k0 * frameSize);
     if (control && control->live)
       std::copy(out + size_t(k0) * frameSize, out + size_t(k1 + 1) * frameSize, control->live + k0 * frameSize);
@@ -169,6 +150,26 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     if (K == 1) {  // one keyframe, no segment: its frame is the result, and the live buffer's
       std::copy_n(res.preview.begin(), frameSize, res.positions.begin());
       if (control && control->live) std::copy_n(res.preview.begin(), frameSize, control->live);
+    }
+  };
+  // A chunk that runs on in bone stages shows its keyframes as its first lv0 iterations left them
+  // (a draft, lv0_preview.h) on the segments it holds whole that no final preview has reached:
+  // to the live buffer only, so the results are those of a run without drafts (under the lock)
+  const bool drafts = liveStates && control->live;
+  auto publishDraft = [&](const Lv0Chunk& ch, const ProblemState& from) {
+    const int lo = ch.first == 0 ? 0 : ch.first + 1, hi = ch.last == K - 1 ? K - 2 : ch.last - 2;
+    auto row = [&](int i) { return from.pos(std::clamp(i, 0, K - 1) - ch.first, 0); };
+    double* live = control->live;
+    for (int i = lo; i <= hi; i++) {
+      if (segmentDone[i]) continue;
+      if (ctx.frameTargets) ctx.frameTargets->ensure(keys[std::max(0, i - 1)], keys[std::min(K - 1, i + 2)]);
+      const double* rows[4] = {row(i - 1), row(i), row(i + 1), row(i + 2)};
+      hermiteSegment(scene, targets, keys, i, rows, live);
+      for (int j : {i, i + 1})  // a keyframe a final preview wrote stays
+        if ((j == 0 || !segmentDone[j - 1]) && (j > K - 2 || !segmentDone[j]))
+          std::copy_n(rows[j - i + 1], frameSize, live + size_t(keys[j]) * frameSize);
+      const int w = segmentWindow[i];
+      if (w >= 0 && control->windowState[w] == kWindowPending) setState(w, kWindowDrafted);
     }
   };
   // Lv1 red and black: an even window is solved between the preview's context frames; an odd
@@ -240,6 +241,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     auto below = [&](const IterationStats& is) { return is.iteration == st.lv0Iterations && is.boneErrorPct <= bar; };
     auto stats = p.solve(iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2, below);
     if (p.cancelled()) return false;
+    if (drafts && bar > 0 && levels > 1 && p.boneErrorPct() > bar) {
+      std::lock_guard<std::mutex> lock(mutex);
+      publishDraft(ch, p.state());
+    }
     // local-global's fixed point itself is above the bar there (the contacts pull the bones:
     // BENCHMARKS.md, "Tight contacts, second part"), so more iterations of the same objective
     // cannot reach it: each stage starts from the last one's result with a heavier bone weight

@@ -53,9 +53,9 @@ struct RetargetResult {
 // results land in caller-owned memory as soon as they are final.
 struct RunControl {
   std::atomic<int> playhead{0};
-  double* live = nullptr;  // frames * vertices * 3: the Lv0 preview, then each solved window
-  // per window: a WindowState (engine_codes.h): pending, previewed (its preview, frames k0..k1, is in
-  // live), solving, solved; sized by the caller
+  double* live = nullptr;  // frames * vertices * 3: Lv0 drafts, the Lv0 preview, then each solved window
+  // per window: a WindowState (engine_codes.h): pending, drafted (a draft of its preview, frames
+  // k0..k1, is in live: lv0_preview.h), previewed (its final preview is), solving, solved; sized by the caller
   int32_t* windowState = nullptr;
   int windowCapacity = 0;
   // a RunStage (engine_codes.h, from core/solver/engine-codes.js); lv0: Lv1 windows may already run
