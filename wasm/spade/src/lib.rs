@@ -1,6 +1,7 @@
 //! duet-spade: Duet's planar (ground-plane) geometry, built on spade's 2D Delaunay
-//! triangulation and exposed through a plain C ABI so the C++ engine can link it both
-//! natively and inside the Emscripten (pthreads) WebAssembly module.
+//! triangulation, and the interaction mesh's exact 3D predicates (`predicates`, the robust
+//! crate), exposed through a plain C ABI so the C++ engine can link it both natively and
+//! inside the Emscripten (pthreads) WebAssembly module.
 //!
 //! C ABI (see wasm/src/geometry/support_polygon.h for the C++ wrapper):
 //!
@@ -20,6 +21,8 @@
 //! - points with a non-finite coordinate (or beyond spade's allowed range) are ignored;
 //!   tiny coordinates are flushed with `spade::mitigate_underflow`.
 //! The function never panics on any input (a null pointer with n > 0 returns 0).
+
+pub mod predicates;
 
 use spade::{DelaunayTriangulation, Point2, Triangulation};
 

@@ -12,6 +12,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "mesh/robust_predicates.h"
+
 namespace duet {
 namespace {
 
@@ -100,7 +102,7 @@ struct MeshTraits : K {
     CGAL::Oriented_side operator()(const Point& p, const Point& q, const Point& r, const Point& s,
                                    const Point& t) const {
       // four of the five include two of p, q, r, sharing the four's coordinate
-      if (!twoShareACoordinate(p, q, r)) return K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
+      if (!twoShareACoordinate(p, q, r)) return exactSideOfOrientedSphere(p, q, r, s, t);
       const Point* pts[5] = {&p, &q, &r, &s, &t};
       for (int a = 0; a < 3; ++a) {
         // four of the five include two of p, q, r: their shared coordinate, if any, is the four's
@@ -118,7 +120,7 @@ struct MeshTraits : K {
           if (i != left) four[k++] = pts[i];
         if (axisRectangle(*four[0], *four[1], *four[2], *four[3])) return CGAL::ON_ORIENTED_BOUNDARY;
       }
-      return K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
+      return exactSideOfOrientedSphere(p, q, r, s, t);
     }
   };
   Side_of_oriented_sphere_3 side_of_oriented_sphere_3_object() const { return {}; }
@@ -130,7 +132,7 @@ struct MeshTraits : K {
     using result_type = CGAL::Orientation;
     CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
       // three of the four on a line include two of p, q, r, sharing two coordinates
-      if (!twoShareACoordinate(p, q, r)) return K().orientation_3_object()(p, q, r, s);
+      if (!twoShareACoordinate(p, q, r)) return exactOrientation(p, q, r, s);
       for (int a = 0; a < 3; ++a) {
         const int u = (a + 1) % 3, v = (a + 2) % 3;
         auto onLine = [u, v](const Point& x, const Point& y) { return x[u] == y[u] && x[v] == y[v]; };
@@ -138,7 +140,7 @@ struct MeshTraits : K {
         const Point* x = onLine(p, q) || onLine(p, r) ? &p : onLine(q, r) ? &q : nullptr;
         if (x && onLine(*x, p) + onLine(*x, q) + onLine(*x, r) + onLine(*x, s) >= 3) return CGAL::COPLANAR;
       }
-      return K().orientation_3_object()(p, q, r, s);
+      return exactOrientation(p, q, r, s);
     }
   };
   Orientation_3 orientation_3_object() const { return {}; }
