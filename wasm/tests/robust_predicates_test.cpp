@@ -73,3 +73,30 @@ TEST(RobustPredicates, SideOfOrientedSphereAsCgal) {
   EXPECT_GT(sides[0], 100);
   EXPECT_GT(sides[1], 100);
 }
+
+// the 2D ones on the lattice's points projected on a coordinate plane (collinear and cocircular
+// quadruples), against CGAL's orientation and its coplanar in-circle test in the plane z = 0.1
+TEST(RobustPredicates, PlaneTestsAsCgal) {
+  std::vector<Point> pts;
+  for (int x = 0; x < 4; x++)
+    for (int y = 0; y < 4; y++) pts.emplace_back(0.1 * x + (x == 3 ? 0.013 : 0.0), 0.1 * y, 0.1);
+  std::mt19937 rng(17);
+  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
+  auto xy = [](const Point& p, double out[2]) { out[0] = p.x(), out[1] = p.y(); };
+  int counts[3] = {0, 0, 0};
+  for (int n = 0; n < 20000; n++) {
+    const Point &p = pts[pick(rng)], &q = pts[pick(rng)], &r = pts[pick(rng)], &t = pts[pick(rng)];
+    double a[2], b[2], c[2], d[2];
+    xy(p, a), xy(q, b), xy(r, c), xy(t, d);
+    using P2 = K::Point_2;
+    const CGAL::Orientation o = K().orientation_2_object()(P2(a[0], a[1]), P2(b[0], b[1]), P2(c[0], c[1]));
+    ASSERT_EQ(exactOrientation2(a, b, c), o);
+    if (o == CGAL::COLLINEAR) continue;  // no circle (CGAL's precondition)
+    const CGAL::Bounded_side expected = K().coplanar_side_of_bounded_circle_3_object()(p, q, r, t);
+    ASSERT_EQ(exactSideOfBoundedCircle(a, b, c, d), expected) << p << " | " << q << " | " << r << " | " << t;
+    counts[expected + 1]++;
+  }
+  EXPECT_GT(counts[0], 100);  // unbounded side
+  EXPECT_GT(counts[1], 100);  // on the circle
+  EXPECT_GT(counts[2], 100);  // bounded side
+}

@@ -20,17 +20,11 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 
-// The sign of CGAL's orientationC2 of p, q, r projected on the axes u, v: (q-p)_u (r-p)_v -
-// (q-p)_v (r-p)_u. When a factor of each product is zero (a difference of doubles rounds to zero
-// only when it is zero) the determinant is exactly zero, and that is answered here: the floor's
-// points share one height, so the projections of their facets are such zeros. CGAL's interval
-// filter cannot certify them in WASM (it widens every result by an ulp, a zero too, as WASM has no
-// rounding modes), and each then costs an emulated C++ exception and exact multiprecision.
+// The orientation of p, q, r projected on the axes u, v: the sign of (q-p)_u (r-p)_v - (q-p)_v (r-p)_u,
+// exactly (robust_predicates.h), as CGAL's orientationC2 of the projections.
 CGAL::Orientation projectedOrientation(const Point& p, const Point& q, const Point& r, int u, int v) {
-  const double a = q[u] - p[u], b = q[v] - p[v], c = r[u] - p[u], d = r[v] - p[v];
-  if ((a == 0 || d == 0) && (b == 0 || c == 0)) return CGAL::COLLINEAR;
-  using P2 = K::Point_2;
-  return K().orientation_2_object()(P2(p[u], p[v]), P2(q[u], q[v]), P2(r[u], r[v]));
+  const double a[2] = {p[u], p[v]}, b[2] = {q[u], q[v]}, c[2] = {r[u], r[v]};
+  return exactOrientation2(a, b, c);
 }
 
 // Whether two of p, q, r have a coordinate in common: the tests below need it, and most points have
@@ -86,11 +80,20 @@ struct MeshTraits : K {
   };
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return {}; }
 
-  // K's in-circle test of four coplanar points, a rectangle's corners answered as cocircular
+  // the in-circle test of four coplanar points: a rectangle's corners answered as cocircular, points in a plane
+  // normal to an axis by the exact 2D test, others by K's
   struct Coplanar_side_of_bounded_circle_3 {
     using result_type = CGAL::Bounded_side;
     CGAL::Bounded_side operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {
       if (axisRectangle(p, q, r, s)) return CGAL::ON_BOUNDARY;
+      // in a plane normal to an axis (the floor's) the projection on the other two is an isometry:
+      // the plane's circle is the projections' circle, and the 2D test is exact
+      for (int a = 0; a < 3; ++a)
+        if (p[a] == q[a] && p[a] == r[a] && p[a] == s[a]) {
+          const int u = (a + 1) % 3, v = (a + 2) % 3;
+          const double p2[2] = {p[u], p[v]}, q2[2] = {q[u], q[v]}, r2[2] = {r[u], r[v]}, s2[2] = {s[u], s[v]};
+          return exactSideOfBoundedCircle(p2, q2, r2, s2);
+        }
       return K().coplanar_side_of_bounded_circle_3_object()(p, q, r, s);
     }
   };

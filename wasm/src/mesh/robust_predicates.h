@@ -17,6 +17,8 @@ extern "C" {
 // CGAL's try blocks a call the compiler must assume may throw goes through a JS trampoline in WASM.
 double duet_orient3d(const double* a, const double* b, const double* c, const double* d) noexcept;
 double duet_insphere(const double* a, const double* b, const double* c, const double* d, const double* e) noexcept;
+double duet_orient2d(const double* a, const double* b, const double* c) noexcept;
+double duet_incircle(const double* a, const double* b, const double* c, const double* d) noexcept;
 }
 
 namespace duet {
@@ -46,6 +48,21 @@ CGAL::Oriented_side exactSideOfOrientedSphere(const Point& p, const Point& q, co
   xyz(p, a), xyz(q, b), xyz(r, c), xyz(s, d), xyz(t, e);
   const double v = duet_insphere(a, b, c, d, e);
   return v < 0 ? CGAL::ON_POSITIVE_SIDE : v > 0 ? CGAL::ON_NEGATIVE_SIDE : CGAL::ON_ORIENTED_BOUNDARY;
+}
+
+// CGAL::orientation(p, q, r) of 2D points (x, y pairs): POSITIVE (left turn) when p, q, r are
+// counter-clockwise, as Shewchuk's orient2d.
+inline CGAL::Orientation exactOrientation2(const double p[2], const double q[2], const double r[2]) {
+  const double o = duet_orient2d(p, q, r);
+  return o > 0 ? CGAL::POSITIVE : o < 0 ? CGAL::NEGATIVE : CGAL::ZERO;
+}
+
+// CGAL's side_of_bounded_circle(p, q, r, t) of 2D points, p q r not collinear: ON_BOUNDED_SIDE when
+// t is inside their circle, whatever their order (incircle's sign is flipped for a clockwise p q r).
+inline CGAL::Bounded_side exactSideOfBoundedCircle(const double p[2], const double q[2], const double r[2],
+                                                   const double t[2]) {
+  const double s = duet_incircle(p, q, r, t) * (duet_orient2d(p, q, r) > 0 ? 1 : -1);
+  return s > 0 ? CGAL::ON_BOUNDED_SIDE : s < 0 ? CGAL::ON_UNBOUNDED_SIDE : CGAL::ON_BOUNDARY;
 }
 
 }  // namespace duet
