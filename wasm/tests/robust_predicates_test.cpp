@@ -1,11 +1,13 @@
 // The interaction mesh's exact predicates (mesh/robust_predicates.h: Shewchuk's, from the robust
 // crate) against CGAL's Epick on the same points: the same sign, in general position and on the
-// exact degeneracies the floor's grid makes (coplanar, cospherical and collinear points).
+// exact degeneracies the floor's grid makes (coplanar, cospherical, collinear, cocircular points).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <array>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -18,8 +20,8 @@ using namespace duet;
 namespace {
 
 // general points, and points of a 3 x 3 x 3 lattice with a spacing of 0.1 m (many coplanar,
-// collinear and cospherical quadruples), both with a few exact duplicates of the lattice's
-std::vector<Point> samplePoints() {
+// collinear and cospherical quadruples)
+std::vector<Point> spacePoints() {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<Point> pts;
@@ -30,73 +32,62 @@ std::vector<Point> samplePoints() {
   return pts;
 }
 
+// Draws five points of pts 20,000 times; compare(draw) asserts the two predicates agree and
+// returns CGAL's answer, -1, 0 or 1 (or 2: not applicable, CGAL's precondition fails). Each of the
+// three answers must have come more than 100 times: the draws covered both sides and the zeros.
+void expectAgreement(const std::vector<Point>& pts, unsigned seed,
+                     const std::function<int(const std::array<const Point*, 5>&)>& compare) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
+  int counts[4] = {0, 0, 0, 0};
+  for (int n = 0; n < 20000 && !testing::Test::HasFailure(); n++) {
+    std::array<const Point*, 5> draw;
+    for (const Point*& p : draw) p = &pts[pick(rng)];
+    counts[compare(draw) + 1]++;
+  }
+  for (int answer = 0; answer < 3; answer++) EXPECT_GT(counts[answer], 100) << "answer " << answer - 1;
+}
+
 }  // namespace
 
 TEST(RobustPredicates, OrientationAsCgal) {
-  const std::vector<Point> pts = samplePoints();
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
-  int zeros = 0, signs[2] = {0, 0};
-  for (int n = 0; n < 20000; n++) {
-    const Point &p = pts[pick(rng)], &q = pts[pick(rng)], &r = pts[pick(rng)], &s = pts[pick(rng)];
+  expectAgreement(spacePoints(), 11, [](const std::array<const Point*, 5>& d) {
+    const Point &p = *d[0], &q = *d[1], &r = *d[2], &s = *d[3];
     const CGAL::Orientation expected = K().orientation_3_object()(p, q, r, s);
-    ASSERT_EQ(exactOrientation(p, q, r, s), expected) << p << " | " << q << " | " << r << " | " << s;
-    if (expected == CGAL::ZERO)
-      zeros++;
-    else
-      signs[expected == CGAL::POSITIVE]++;
-  }
-  // the draw covered both signs and the degenerate case
-  EXPECT_GT(zeros, 100);
-  EXPECT_GT(signs[0], 100);
-  EXPECT_GT(signs[1], 100);
+    EXPECT_EQ(exactOrientation(p, q, r, s), expected) << p << " | " << q << " | " << r << " | " << s;
+    return int(expected);
+  });
 }
 
 TEST(RobustPredicates, SideOfOrientedSphereAsCgal) {
-  const std::vector<Point> pts = samplePoints();
-  std::mt19937 rng(13);
-  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
-  int on = 0, sides[2] = {0, 0};
-  for (int n = 0; n < 20000; n++) {
-    const Point &p = pts[pick(rng)], &q = pts[pick(rng)], &r = pts[pick(rng)], &s = pts[pick(rng)];
-    const Point& t = pts[pick(rng)];
-    if (K().orientation_3_object()(p, q, r, s) == CGAL::ZERO) continue;  // no sphere (CGAL's precondition)
+  expectAgreement(spacePoints(), 13, [](const std::array<const Point*, 5>& d) {
+    const Point &p = *d[0], &q = *d[1], &r = *d[2], &s = *d[3], &t = *d[4];
+    if (K().orientation_3_object()(p, q, r, s) == CGAL::ZERO) return 2;  // no sphere
     const CGAL::Oriented_side expected = K().side_of_oriented_sphere_3_object()(p, q, r, s, t);
-    ASSERT_EQ(exactSideOfOrientedSphere(p, q, r, s, t), expected)
+    EXPECT_EQ(exactSideOfOrientedSphere(p, q, r, s, t), expected)
         << p << " | " << q << " | " << r << " | " << s << " | " << t;
-    if (expected == CGAL::ON_ORIENTED_BOUNDARY)
-      on++;
-    else
-      sides[expected == CGAL::ON_POSITIVE_SIDE]++;
-  }
-  EXPECT_GT(on, 100);
-  EXPECT_GT(sides[0], 100);
-  EXPECT_GT(sides[1], 100);
+    return int(expected);
+  });
 }
 
-// the 2D ones on the lattice's points projected on a coordinate plane (collinear and cocircular
-// quadruples), against CGAL's orientation and its coplanar in-circle test in the plane z = 0.1
+// the 2D ones on points of the plane z = 0.1 (a 4 x 4 grid, its last column moved off the
+// spacing: collinear, cocircular and general quadruples), against CGAL's orientation of the
+// projections and its coplanar in-circle test
 TEST(RobustPredicates, PlaneTestsAsCgal) {
   std::vector<Point> pts;
   for (int x = 0; x < 4; x++)
     for (int y = 0; y < 4; y++) pts.emplace_back(0.1 * x + (x == 3 ? 0.013 : 0.0), 0.1 * y, 0.1);
-  std::mt19937 rng(17);
-  std::uniform_int_distribution<size_t> pick(0, pts.size() - 1);
-  auto xy = [](const Point& p, double out[2]) { out[0] = p.x(), out[1] = p.y(); };
-  int counts[3] = {0, 0, 0};
-  for (int n = 0; n < 20000; n++) {
-    const Point &p = pts[pick(rng)], &q = pts[pick(rng)], &r = pts[pick(rng)], &t = pts[pick(rng)];
-    double a[2], b[2], c[2], d[2];
-    xy(p, a), xy(q, b), xy(r, c), xy(t, d);
+  auto xy = [](const Point& p) { return std::array<double, 2>{p.x(), p.y()}; };
+  expectAgreement(pts, 17, [&](const std::array<const Point*, 5>& d) {
+    const Point &p = *d[0], &q = *d[1], &r = *d[2], &t = *d[3];
+    const auto a = xy(p), b = xy(q), c = xy(r), e = xy(t);
     using P2 = K::Point_2;
     const CGAL::Orientation o = K().orientation_2_object()(P2(a[0], a[1]), P2(b[0], b[1]), P2(c[0], c[1]));
-    ASSERT_EQ(exactOrientation2(a, b, c), o);
-    if (o == CGAL::COLLINEAR) continue;  // no circle (CGAL's precondition)
+    EXPECT_EQ(exactOrientation2(a.data(), b.data(), c.data()), o);
+    if (o == CGAL::COLLINEAR) return 2;  // no circle
     const CGAL::Bounded_side expected = K().coplanar_side_of_bounded_circle_3_object()(p, q, r, t);
-    ASSERT_EQ(exactSideOfBoundedCircle(a, b, c, d), expected) << p << " | " << q << " | " << r << " | " << t;
-    counts[expected + 1]++;
-  }
-  EXPECT_GT(counts[0], 100);  // unbounded side
-  EXPECT_GT(counts[1], 100);  // on the circle
-  EXPECT_GT(counts[2], 100);  // bounded side
+    EXPECT_EQ(exactSideOfBoundedCircle(a.data(), b.data(), c.data(), e.data()), expected)
+        << p << " | " << q << " | " << r << " | " << t;
+    return int(expected);
+  });
 }
