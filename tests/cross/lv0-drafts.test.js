@@ -24,6 +24,7 @@ const SETTINGS = {
   lv0Chunk: 8,
   lv0Overlap: 3,
   boneErrorBar: 0.001,
+  lv0Max: 40, // up to six bone stages: each chunk's draft stands long enough for the 2 ms poll to see it
   threads: 2,
 };
 
