@@ -87,15 +87,18 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
 
   // The final preview of segment i (lv0_preview.h): needs the Lv0 result of keys i-1..i+2.
   const double* ref = scene.positions.data();
-  auto keyRows = [&](const double* base, int i, const double* rows[4]) {
-    for (int j = 0; j < 4; j++) rows[j] = base + size_t(keys[std::clamp(i - 1 + j, 0, K - 1)]) * frameSize;
+  // the rows of the four keyframes segment i reads (key indices i - 1 .. i + 2, clamped; keyRow(j):
+  // key j's positions), their frames' targets made
+  auto segmentRows = [&](int i, auto&& keyRow, const double* rows[4]) {
+    if (ctx.frameTargets) ctx.frameTargets->ensure(keys[std::max(0, i - 1)], keys[std::min(K - 1, i + 2)]);
+    for (int j = 0; j < 4; j++) rows[j] = keyRow(std::clamp(i - 1 + j, 0, K - 1));
   };
   auto previewSegment = [&](int i) {
     double* out = res.preview.data();
     const int k0 = keys[i], k1 = keys[i + 1];
-    if (ctx.frameTargets) ctx.frameTargets->ensure(keys[std::max(0, i - 1)], keys[std::min(K - 1, i + 2)]);
     const double* rows[4];
-    keyRows(out, i, rows);
+    segmentRows(
+        i, [&](int j) { return out + size_t(keys[j]) * frameSize; }, rows);
     hermiteSegment(scene, targets, keys, i, rows, out);
     for (int f = k0 + 1; f < k1; f++) previewWritten[f] = 1;
     std::copy(out + size_t(k0) * frameSize, out + size_t(k1 + 1) * frameSize, res.positions.begin() + k0 * frameSize);
@@ -152,18 +155,18 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
       if (control && control->live) std::copy_n(res.preview.begin(), frameSize, control->live);
     }
   };
-  // A chunk that runs on in bone stages shows its keyframes as its first lv0 iterations left them
+  // A chunk that runs on in bone stages shows its keyframes as its lv0 iterations left them
   // (a draft, lv0_preview.h) on the segments it holds whole that no final preview has reached:
   // to the live buffer only, so the results are those of a run without drafts (under the lock)
   const bool drafts = liveStates && control->live;
   auto publishDraft = [&](const Lv0Chunk& ch, const ProblemState& from) {
     const int lo = ch.first == 0 ? 0 : ch.first + 1, hi = ch.last == K - 1 ? K - 2 : ch.last - 2;
-    auto row = [&](int i) { return from.pos(std::clamp(i, 0, K - 1) - ch.first, 0); };
     double* live = control->live;
     for (int i = lo; i <= hi; i++) {
       if (segmentDone[i]) continue;
-      if (ctx.frameTargets) ctx.frameTargets->ensure(keys[std::max(0, i - 1)], keys[std::min(K - 1, i + 2)]);
-      const double* rows[4] = {row(i - 1), row(i), row(i + 1), row(i + 2)};
+      const double* rows[4];
+      segmentRows(
+          i, [&](int j) { return from.pos(j - ch.first, 0); }, rows);
       hermiteSegment(scene, targets, keys, i, rows, live);
       for (int j : {i, i + 1})  // a keyframe a final preview wrote stays
         if ((j == 0 || !segmentDone[j - 1]) && (j > K - 2 || !segmentDone[j]))
@@ -241,10 +244,6 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     auto below = [&](const IterationStats& is) { return is.iteration == st.lv0Iterations && is.boneErrorPct <= bar; };
     auto stats = p.solve(iterations, morphIterationsOf(st.lv0Iterations, st.morphFraction), nullptr, c2, below);
     if (p.cancelled()) return false;
-    if (drafts && bar > 0 && levels > 1 && p.boneErrorPct() > bar) {
-      std::lock_guard<std::mutex> lock(mutex);
-      publishDraft(ch, p.state());
-    }
     // local-global's fixed point itself is above the bar there (the contacts pull the bones:
     // BENCHMARKS.md, "Tight contacts, second part"), so more iterations of the same objective
     // cannot reach it: each stage starts from the last one's result with a heavier bone weight
@@ -258,6 +257,10 @@ void runMultiresolution(const SolveContext& ctx, const Targets& targets, Retarge
     while (bar > 0 && level + 1 < levels && (staged ? staged->boneErrorPct() : p.boneErrorPct()) > bar) {
       start.assign(size_t(keys[ch.last] - spanFirst + 1) * frameSize, 0.0);
       const ProblemState& from = staged ? staged->state() : p.state();
+      if (!staged && drafts) {  // before the first stage
+        std::lock_guard<std::mutex> lock(mutex);
+        publishDraft(ch, from);
+      }
       for (int i = ch.first; i <= ch.last; i++)
         std::copy_n(from.pos(i - ch.first, 0), frameSize, start.begin() + size_t(keys[i] - spanFirst) * frameSize);
       staged = std::make_unique<SpacetimeProblem>(levelCtx[++level], nodes, start.data(), spanFirst);
