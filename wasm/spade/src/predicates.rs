@@ -1,5 +1,5 @@
 //! Shewchuk's adaptive exact predicates (the `robust` crate, spade's own) for the interaction
-//! mesh's 3D Delaunay triangulation (wasm/src/mesh/robust_predicates.h): exact signs without
+//! mesh's Delaunay triangulation (wasm/src/mesh/robust_predicates.h): exact signs without
 //! interval arithmetic, so without rounding modes (WebAssembly has none) or C++ exceptions.
 //!
 //! ```c
@@ -25,6 +25,13 @@ unsafe fn coord(p: *const f64) -> Coord3D<f64> {
         y: s[1],
         z: s[2],
     }
+}
+
+/// # Safety
+/// `p` must point to two readable doubles.
+unsafe fn coord2(p: *const f64) -> robust::Coord<f64> {
+    let s = core::slice::from_raw_parts(p, 2);
+    robust::Coord { x: s[0], y: s[1] }
 }
 
 /// C ABI: see the module documentation.
@@ -63,11 +70,7 @@ pub unsafe extern "C" fn duet_insphere(
 /// Each pointer must point to two readable doubles.
 #[no_mangle]
 pub unsafe extern "C" fn duet_orient2d(a: *const f64, b: *const f64, c: *const f64) -> f64 {
-    let p = |q: *const f64| {
-        let s = core::slice::from_raw_parts(q, 2);
-        robust::Coord { x: s[0], y: s[1] }
-    };
-    robust::orient2d(p(a), p(b), p(c))
+    robust::orient2d(coord2(a), coord2(b), coord2(c))
 }
 
 /// C ABI: the sign of `robust::incircle` of four points of two doubles (x, y) each: positive
@@ -83,9 +86,5 @@ pub unsafe extern "C" fn duet_incircle(
     c: *const f64,
     d: *const f64,
 ) -> f64 {
-    let p = |q: *const f64| {
-        let s = core::slice::from_raw_parts(q, 2);
-        robust::Coord { x: s[0], y: s[1] }
-    };
-    robust::incircle(p(a), p(b), p(c), p(d))
+    robust::incircle(coord2(a), coord2(b), coord2(c), coord2(d))
 }

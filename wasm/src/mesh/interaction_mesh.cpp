@@ -39,7 +39,8 @@ bool twoShareACoordinate(const Point& p, const Point& q, const Point& r) {
 // with sides along the other two axes, as the ground grid's points are (compared exactly: each of the two
 // other coordinates takes two values, twice each, at four distinct points). They are then exactly
 // cocircular, and any fifth point is on a sphere through them: the in-circle and in-sphere determinants
-// are exactly zero, which the filters cannot certify and CGAL computes with MP_Float.
+// are exactly zero, which a filter cannot certify: the exact predicates would reach the sign only in
+// their last, slowest stage (the shortcuts still save 9-23 % of WASM preprocessing, BENCHMARKS.md).
 bool axisRectangle(const Point& p0, const Point& p1, const Point& p2, const Point& p3) {
   const Point* p[4] = {&p0, &p1, &p2, &p3};
   for (int a = 0; a < 3; ++a) {
@@ -57,8 +58,10 @@ bool axisRectangle(const Point& p0, const Point& p1, const Point& p2, const Poin
   return false;
 }
 
-// EPICK with its coplanar orientation (CGAL's coplanar_orientationC3, the same exact signs, through
-// the first projection in which p, q, r are not collinear) answering exact zeros without the filter.
+// EPICK with its orientation, in-sphere and coplanar tests by Shewchuk's exact predicates
+// (robust_predicates.h) and the floor grid's exact zeros answered before them; the coplanar orientation
+// is CGAL's coplanar_orientationC3 (the same exact signs, through the first projection in which p, q, r
+// are not collinear).
 struct MeshTraits : K {
   struct Coplanar_orientation_3 {
     using result_type = CGAL::Orientation;
@@ -99,7 +102,7 @@ struct MeshTraits : K {
   };
   Coplanar_side_of_bounded_circle_3 coplanar_side_of_bounded_circle_3_object() const { return {}; }
 
-  // K's in-sphere test, answered as on the sphere when four of the five points are a rectangle's corners
+  // the exact in-sphere test, answered as on the sphere when four of the five points are a rectangle's corners
   struct Side_of_oriented_sphere_3 {
     using result_type = CGAL::Oriented_side;
     CGAL::Oriented_side operator()(const Point& p, const Point& q, const Point& r, const Point& s,
@@ -128,9 +131,9 @@ struct MeshTraits : K {
   };
   Side_of_oriented_sphere_3 side_of_oriented_sphere_3_object() const { return {}; }
 
-  // K's orientation, answered as coplanar when three of the four points are on a line along an axis (a
-  // row or column of the ground grid): the determinant is then exactly zero, which the filters cannot
-  // certify when the fourth point is off the line.
+  // the exact orientation, answered as coplanar when three of the four points are on a line along an axis
+  // (a row or column of the ground grid): the determinant is then exactly zero, which no filter certifies
+  // when the fourth point is off the line.
   struct Orientation_3 {
     using result_type = CGAL::Orientation;
     CGAL::Orientation operator()(const Point& p, const Point& q, const Point& r, const Point& s) const {

@@ -1,5 +1,5 @@
-// Duet - the interaction mesh's exact 3D predicates: Shewchuk's adaptive orient3d and insphere
-// (the `robust` crate, through wasm/spade's C ABI), with CGAL's sign conventions.
+// Duet - the interaction mesh's exact predicates: Shewchuk's adaptive orient3d, insphere, orient2d
+// and incircle (the `robust` crate, through wasm/spade's C ABI), with CGAL's sign conventions.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // CGAL's Epick answers a predicate by a static floating-point filter, then interval arithmetic,
