@@ -112,6 +112,9 @@ test('while a hand is dragged the arm follows the pointer; after the release the
     polling: 20,
   });
   await solved();
+  // the last run's break rows stay under the view until the new run's are made (stale meanwhile)
+  assert.equal(await page.getByTestId('naive-breaks').count(), 1, 'the break rows kept their place');
+  await page.locator('[data-testid="naive-breaks"]:not([data-stale])').waitFor({ timeout: 10_000 });
   await page.waitForTimeout(200);
   const after = await position(0, hand);
   t.diagnostic(
@@ -133,23 +136,60 @@ test('50 drags of a hand: every final position is the one solved and shown, no s
   const hand = joints.findIndex((j) => j.name === 'LeftHand');
   const box = await canvas().boundingBox();
   const p0 = await project(0, hand);
-  await page.mouse.move(box.x + p0.x, box.y + p0.y);
-  await page.mouse.down();
-  await page.mouse.up();
-  await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 5000 });
+  // a click on the hand as drawn now, again while a result moving it lands between the
+  // projection and the click (the click then picks nothing)
+  const select = async () => {
+    for (let attempt = 0; attempt < 5; attempt++) {
+      const p = await project(0, hand);
+      await page.mouse.move(box.x + p.x, box.y + p.y);
+      await page.mouse.down();
+      await page.mouse.up();
+      try {
+        await page.locator(`.viewport[data-selection="0:${hand}"]`).waitFor({ timeout: 2000 });
+        return;
+      } catch {
+        // the click picked nothing: project again
+      }
+    }
+    throw new Error('the hand could not be selected in five clicks');
+  };
+  await select();
+  const missed = {}; // presses retried, by the handle they took (none: 'null')
+  // Presses the centre of the hand's gizmo (its free move) where it is drawn now. A result of the
+  // running solve can move the gizmo between the projection and the press, which then misses it
+  // or takes one of its axes: that press is let go unmoved, the hand selected again and the press
+  // retried, so every drag counted is a free drag to its target.
+  const grab = async () => {
+    for (let attempt = 0; attempt < 5; attempt++) {
+      const p = await project(0, hand);
+      const x = box.x + p.x,
+        y = box.y + p.y;
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      const axis = await page.evaluate(() => window.duetView.info().dragAxis);
+      if (axis === 'XYZ') return { x, y };
+      await page.mouse.up();
+      missed[axis] = (missed[axis] ?? 0) + 1;
+      await select();
+    }
+    throw new Error('the hand could not be grabbed in five presses');
+  };
   // from the hand as drawn now to the canvas point (ex, ey): the two drags of a pair end 80 px
   // apart whether the second starts from the first's preview, its solve or the result before it
   const dragTo = async (ex, ey) => {
-    const p = await project(0, hand);
-    const x = box.x + p.x,
-      y = box.y + p.y;
-    await page.mouse.move(x, y);
-    await page.mouse.down();
+    const { x, y } = await grab();
     for (let k = 1; k <= 4; k++) await page.mouse.move(x + ((box.x + ex - x) * k) / 4, y + ((box.y + ey - y) * k) / 4);
     const target = (await position(0, hand)).shown; // the drawn hand at the release: the edit's target
     await page.mouse.up();
     return target;
   };
+  // every size the canvas takes during the drags: the timeline's rows under it keep their place
+  // while each re-solve runs, so the view does not jump (and the hand stays under the pointer)
+  await page.evaluate(() => {
+    const c = document.querySelector('canvas.viewport-canvas');
+    window.__canvasSizes = new Set();
+    new ResizeObserver(() => window.__canvasSizes.add(`${c.clientWidth}x${c.clientHeight}`)).observe(c);
+  });
   const solves0 = Number(await page.locator('.app').getAttribute('data-solves'));
   let worst = 0;
   for (let pair = 0; pair < 25; pair++) {
@@ -168,7 +208,12 @@ test('50 drags of a hand: every final position is the one solved and shown, no s
     worst = Math.max(worst, toLast / toFirst);
   }
   const solves = Number(await page.locator('.app').getAttribute('data-solves')) - solves0;
-  t.diagnostic(`${solves} solves asked for 50 drags; solved hand / other target distance ratio at most ${worst}`);
+  t.diagnostic(
+    `${solves} solves asked for 50 drags (presses retried: ${JSON.stringify(missed)}); ` +
+      `solved hand / other target distance ratio at most ${worst}`,
+  );
+  const sizes = await page.evaluate(() => [...window.__canvasSizes]);
+  assert.equal(sizes.length, 1, `the view kept one size through 50 re-solves (${sizes.join(', ')})`);
   assert.equal(await page.locator('.edit-list li').count(), 1, 'one edit, moved by every drag');
   assert.deepEqual(errors, []);
 });

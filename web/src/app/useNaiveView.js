@@ -4,7 +4,8 @@
 // finished, the frames where naive breaks a contact, slides a foot or interpenetrates, and where
 // the result does (at the run's scales, with the run's plants).
 // An input built in the take worker has both computed there (inputClient: solver-input-client.js);
-// until they are back there is no naive track and no break rows.
+// until they are back there is no naive track and no break rows (after a first run: the last
+// run's rows, stale).
 import { useEffect, useMemo, useState } from 'react';
 import { useKeyed } from './useKeyed.js';
 import { viewerFigures, vertexTrack } from './display-track.js';
@@ -72,7 +73,7 @@ export function useNaiveView({ scene, input, settings, result, targetMotions, ta
     () => (result?.report && input && result.scales ? { result, input } : null),
     [result, input],
   );
-  const breaks = useOffThread(
+  const fresh = useOffThread(
     breaksKey,
     breaksKey &&
       (() => {
@@ -90,6 +91,15 @@ export function useNaiveView({ scene, input, settings, result, targetMotions, ta
           plants: result.report.plants ?? [],
           positions: result.positions ?? null,
         })),
+  );
+  // While a new run's marks are made (its solve, then the worker), the last ones of this input stay,
+  // marked stale: the rows keep their place, so the view above them does not jump twice per edit
+  // (and a joint pressed in that moment is where it is drawn).
+  const [held, setHeld] = useState(null); // { input, breaks }: the last fresh marks
+  if (fresh && held?.breaks !== fresh) setHeld({ input, breaks: fresh }); // React's "state from the last render"
+  const breaks = useMemo(
+    () => fresh ?? (held?.input === input ? { ...held.breaks, stale: true } : null),
+    [fresh, held, input],
   );
   return { positions, track, figures, breaks };
 }

@@ -99,7 +99,11 @@ const BreakTracks = memo(function BreakTracks({ breaks, last, frameCount, scrub 
     [breaks, frameCount],
   );
   return (
-    <div className="break-tracks" data-testid="naive-breaks">
+    <div
+      className={`break-tracks${breaks.stale ? ' stale' : ''}`}
+      data-testid="naive-breaks"
+      data-stale={breaks.stale ? 'true' : undefined}
+    >
       <div className="break-rows" onPointerDown={scrub} onPointerMove={scrub}>
         {rows.map(({ kind, words, help, frames, runs, mine }) => (
           <div

@@ -176,6 +176,10 @@ export function createJointEditor({ camera, canvas, scene, onChange }) {
     get dragging() {
       return gizmo.dragging;
     },
+    /** The gizmo handle being dragged ('XYZ' is the free move in the view plane), else null. */
+    get dragAxis() {
+      return gizmo.dragging ? gizmo.axis : null;
+    },
     setEnabled(on) {
       enabled = !!on;
       gizmo.enabled = enabled;

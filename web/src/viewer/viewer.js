@@ -371,6 +371,7 @@ export function createViewer(canvas, { onRender } = {}) {
         props: propMeshes.count,
         selection: joints.selection,
         dragging: joints.dragging,
+        dragAxis: joints.dragAxis,
         preview: figures.some((f) => f.posed),
         ...targets.info(),
       };
