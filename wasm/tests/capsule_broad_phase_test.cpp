@@ -88,3 +88,52 @@ TEST(CapsuleBroadPhase, TestsEachPairWhenTheBoxesHaveNoOrder) {
   EXPECT_EQ(found(), expected());
   EXPECT_LT(found().size(), ordered.size());
 }
+
+// CapsulePairBoxes (the measures' and the separation pass's broad phase over the pairs of
+// different characters): it keeps every pair whose capsules overlap, and only pairs whose boxes do.
+TEST(CapsuleBroadPhase, PairBoxesKeepEveryOverlappingPairOfDifferentCharacters) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> at(-0.6, 0.6), radius(0.02, 0.12);
+  const int bonesPerCharacter = 12, n = 2 * bonesPerCharacter;
+  std::vector<Bone> bones(n);
+  std::vector<double> r(n);
+  std::vector<std::pair<int, int>> all;
+  for (int i = 0; i < n; i++) {
+    bones[i].a = 2 * i, bones[i].b = 2 * i + 1;  // each bone its own two vertices
+    bones[i].character = i / bonesPerCharacter;
+    r[i] = radius(rng);
+    for (int j = i + 1; j < n; j++) all.push_back({i, j});
+  }
+  const std::vector<std::pair<int, int>> between = interCharacterPairs(bones, all);
+  ASSERT_EQ(between.size(), size_t(bonesPerCharacter * bonesPerCharacter));
+  CapsulePairBoxes boxes(between);
+  std::vector<double> frame(size_t(2 * n) * 3);
+  int overlapping = 0, apart = 0;
+  for (int f = 0; f < 40; f++) {
+    for (double& x : frame) x = at(rng);
+    // each bone of the second character just inside its twin's reach (an axis' width of 0.1 % of
+    // their radius sum): a broad phase that cuts its boxes short drops those pairs
+    for (int i = 0; i < bonesPerCharacter; i++) {
+      const int j = i + bonesPerCharacter, axis = int(rng() % 3);
+      const double shift = (rng() % 2 ? 1 : -1) * 0.999 * (r[i] + r[j]);
+      for (int e : {0, 1})
+        for (int c = 0; c < 3; c++)
+          frame[3 * (2 * j + e) + c] = frame[3 * (2 * i + e) + c] + (c == axis ? shift : 0.0);
+    }
+    const std::vector<int>& kept = boxes.overlapping(bones, frame.data(), r);
+    EXPECT_TRUE(std::is_sorted(kept.begin(), kept.end()));
+    for (size_t k = 0; k < between.size(); k++) {
+      const auto [i, j] = between[k];
+      auto v = [&](int q) { return Eigen::Vector3d(frame[3 * q], frame[3 * q + 1], frame[3 * q + 2]); };
+      const double d = closestSegmentPoints(v(bones[i].a), v(bones[i].b), v(bones[j].a), v(bones[j].b)).distance;
+      const bool isKept = std::binary_search(kept.begin(), kept.end(), int(k));
+      if (d < r[i] + r[j]) {
+        EXPECT_TRUE(isKept) << "frame " << f << ": overlapping pair " << i << "-" << j << " dropped";
+        overlapping++;
+      }
+      if (!isKept) apart++;
+    }
+  }
+  EXPECT_GT(overlapping, 0);
+  EXPECT_GT(apart, 0);  // the boxes rule pairs out
+}

@@ -101,4 +101,23 @@ void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vecto
   }
 }
 
+std::vector<std::pair<int, int>> interCharacterPairs(const std::vector<Bone>& bones,
+                                                     const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [i, j] : pairs)
+    if (bones[i].character != bones[j].character) out.emplace_back(i, j);
+  return out;
+}
+
+const std::vector<int>& CapsulePairBoxes::overlapping(const std::vector<Bone>& bones, const double* frame,
+                                                      const std::vector<double>& radius) {
+  capsuleBoxes(bones, frame, radius, lo_, hi_);
+  hits_.clear();
+  for (size_t k = 0; k < pairs_.size(); k++) {
+    const auto [i, j] = pairs_[k];
+    if (boxesOverlap(lo_[i], hi_[i], lo_[j], hi_[j])) hits_.push_back(int(k));
+  }
+  return hits_;
+}
+
 }  // namespace duet

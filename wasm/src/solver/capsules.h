@@ -47,4 +47,29 @@ std::vector<int> pairIndex(int n, const std::vector<std::pair<int, int>>& pairs)
 void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
                          const std::vector<int>& pairOf, std::vector<int>& pairs, std::vector<int>& order);
 
+// The pairs of bones of different characters among pairs (bone indices).
+std::vector<std::pair<int, int>> interCharacterPairs(const std::vector<Bone>& bones,
+                                                     const std::vector<std::pair<int, int>>& pairs);
+
+// The broad phase of a list of capsule pairs, frame after frame: each bone's box in the frame
+// (capsuleBoxes), then a box test of each pair. A pair whose boxes are apart is apart by more than
+// its radius sum, so a test of the pair's distance against anything up to that sum only needs the
+// pairs given. For lists far sparser than all bones' pairs (those of different characters):
+// there a test of each pair costs less than overlappingBoxPairs' sweep, which serves the capsule
+// term's list of nearly all pairs (callgrind, 22_17). One per thread (its boxes are scratch).
+class CapsulePairBoxes {
+ public:
+  explicit CapsulePairBoxes(std::vector<std::pair<int, int>> pairs) : pairs_(std::move(pairs)) {}
+  const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
+  // indices into pairs() in ascending order; frame holds the frame's vertex positions (3 a
+  // vertex), radius[i] is bone i's radius (metres)
+  const std::vector<int>& overlapping(const std::vector<Bone>& bones, const double* frame,
+                                      const std::vector<double>& radius);
+
+ private:
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<int> hits_;
+  std::vector<Eigen::Array3d> lo_, hi_;
+};
+
 }  // namespace duet

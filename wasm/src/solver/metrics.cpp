@@ -13,28 +13,13 @@ inline Eigen::Vector3d at(const double* p, int V, int f, int v) {
   return {q[0], q[1], q[2]};
 }
 
-// The capsule pairs of different characters (pre.capsulePairs also holds a character's own), with
-// deepestOverlap's boxes (capsules.h) as scratch.
-struct OverlapPairs {
-  std::vector<std::pair<int, int>> pairs;
-  std::vector<Eigen::Array3d> lo, hi;
-};
-
-OverlapPairs interCharacterPairs(const SceneInput& s, const Preprocessed& pre) {
-  OverlapPairs out;
-  for (auto [i, j] : pre.capsulePairs)
-    if (s.bones[i].character != s.bones[j].character) out.pairs.emplace_back(i, j);
-  return out;
-}
-
-// deepest inter-character capsule overlap in frame f (metres, <= 0 means none); each bone's box once
-// per frame, where a test of each pair bounded both of its bones
-double deepestOverlap(const SceneInput& s, OverlapPairs& op, const double* p, int f,
+// deepest inter-character capsule overlap in frame f (metres, <= 0 means none): only pairs whose
+// boxes overlap can overlap
+double deepestOverlap(const SceneInput& s, CapsulePairBoxes& op, const double* p, int f,
                       const std::vector<double>& radius) {
-  capsuleBoxes(s.bones, p + size_t(f) * s.vertices * 3, radius, op.lo, op.hi);
   double worst = 0;
-  for (auto [i, j] : op.pairs) {
-    if (!boxesOverlap(op.lo[i], op.hi[i], op.lo[j], op.hi[j])) continue;
+  for (int k : op.overlapping(s.bones, p + size_t(f) * s.vertices * 3, radius)) {
+    const auto [i, j] = op.pairs()[k];
     const Bone &P = s.bones[i], &Q = s.bones[j];
     const Eigen::Vector3d a = at(p, s.vertices, f, P.a), b = at(p, s.vertices, f, P.b);
     const Eigen::Vector3d c = at(p, s.vertices, f, Q.a), d = at(p, s.vertices, f, Q.b);
@@ -172,7 +157,7 @@ ReferenceMeasures measureReference(const SceneInput& s, const Preprocessed& pre,
       }
     ref.contactStart.push_back(ref.contacts.size());
   }
-  OverlapPairs pairs = interCharacterPairs(s, pre);
+  CapsulePairBoxes pairs(interCharacterPairs(s.bones, pre.capsulePairs));
   std::vector<double> radius;
   for (const Bone& b : s.bones) radius.push_back(b.radius);
   for (int f = 0; f < s.frames; f++) {
@@ -187,7 +172,7 @@ std::vector<Metrics> measureMotions(const SceneInput& s, const Preprocessed& pre
                                     const ReferenceMeasures& ref, const std::vector<const double*>& motions) {
   const size_t K = motions.size();
   std::vector<Metrics> out(K);
-  OverlapPairs pairs = interCharacterPairs(s, pre);
+  CapsulePairBoxes pairs(interCharacterPairs(s.bones, pre.capsulePairs));
   for (size_t k = 0; k < K; k++) {
     Metrics& m = out[k];
     measureBoneError(s, tg, motions[k], m);

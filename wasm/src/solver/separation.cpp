@@ -24,30 +24,46 @@ constexpr int kContextFrames = 2;
 }  // namespace
 
 namespace {
-// The excess of frame f, its positions at x (frame-major, 3 per vertex); s only answers the
-// capsule allowance, which reads the scene, not the positions.
-double frameExcess(const SolveContext& ctx, const ProblemState& s, const double* x, int f) {
-  const SceneInput& sc = *ctx.scene;
-  const Targets& tg = *ctx.targets;
-  auto at = [&](int v) { return Eigen::Vector3d(x[3 * v], x[3 * v + 1], x[3 * v + 2]); };
-  double excess = 0;
-  for (const auto& [i, j] : ctx.pre->capsulePairs) {
-    const Bone &P = sc.bones[i], &Q = sc.bones[j];
-    if (P.character == Q.character) continue;
-    const double d = closestSegmentPoints(at(P.a), at(P.b), at(Q.a), at(Q.b)).distance;
-    // the allowance is at most the capsules' radius sum: pairs apart by that need no reference
-    if (d >= tg.radiusScale[i] * P.radius + tg.radiusScale[j] * Q.radius) continue;
-    excess = std::max(excess, allowedPairDistance(s, 1.0, i, j, f) - d);
+// The excess of a frame: how far the deepest pair of different characters comes inside its
+// allowed distance (metres). allowance only answers the capsule allowance, which reads the scene,
+// not the positions. The allowance is at most a pair's radius sum, so only pairs whose boxes
+// overlap are measured (CapsulePairBoxes). One per thread.
+class FrameExcess {
+ public:
+  FrameExcess(const SolveContext& ctx, const ProblemState& allowance)
+      : ctx_(ctx), allowance_(allowance), pairs_(interCharacterPairs(ctx.scene->bones, ctx.pre->capsulePairs)) {
+    for (size_t i = 0; i < ctx.scene->bones.size(); i++)
+      radius_.push_back(ctx.targets->radiusScale[i] * ctx.scene->bones[i].radius);
   }
-  return excess;
-}
+  // frame f, its positions at x (3 per vertex)
+  double operator()(const double* x, int f) {
+    const std::vector<Bone>& bones = ctx_.scene->bones;
+    auto at = [&](int v) { return Eigen::Vector3d(x[3 * v], x[3 * v + 1], x[3 * v + 2]); };
+    double excess = 0;
+    for (int k : pairs_.overlapping(bones, x, radius_)) {
+      const auto [i, j] = pairs_.pairs()[k];
+      const Bone &P = bones[i], &Q = bones[j];
+      const double d = closestSegmentPoints(at(P.a), at(P.b), at(Q.a), at(Q.b)).distance;
+      if (d >= radius_[i] + radius_[j]) continue;
+      excess = std::max(excess, allowedPairDistance(allowance_, 1.0, i, j, f) - d);
+    }
+    return excess;
+  }
+
+ private:
+  const SolveContext& ctx_;
+  const ProblemState& allowance_;
+  CapsulePairBoxes pairs_;      // of different characters
+  std::vector<double> radius_;  // the capsules' radii at the targets' scale
+};
 }  // namespace
 
 std::vector<double> separationExcess(const SolveContext& ctx, const double* positions) {
   const SceneInput& sc = *ctx.scene;
   const ProblemState s(ctx, {}, positions);  // no nodes
   std::vector<double> excess(sc.frames, 0.0);
-  for (int f = 0; f < sc.frames; f++) excess[f] = frameExcess(ctx, s, positions + size_t(f) * sc.vertices * 3, f);
+  FrameExcess frameExcess(ctx, s);
+  for (int f = 0; f < sc.frames; f++) excess[f] = frameExcess(positions + size_t(f) * sc.vertices * 3, f);
   return excess;
 }
 
@@ -81,8 +97,9 @@ int separationRound(const SolveContext& sctx, const SolveContext& ctx, RetargetR
   const ProblemState allowance(ctx, {}, res.positions.data());  // no nodes: read-only, shared by the runs
   // the deepest excess of frames f0..f1, frame f's positions at frame(f): only the run's frames are read
   auto deepest = [&](auto&& frame, int f0, int f1) {
+    FrameExcess frameExcess(ctx, allowance);
     double e = 0;
-    for (int f = f0; f <= f1; f++) e = std::max(e, frameExcess(ctx, allowance, frame(f), f));
+    for (int f = f0; f <= f1; f++) e = std::max(e, frameExcess(frame(f), f));
     return e;
   };
   auto solveRun = [&](int r, const std::atomic<bool>& stop) {
