@@ -147,7 +147,13 @@ test(
     await page.locator(`.viewport[data-frame="${last}"]`).waitFor({ timeout: 10_000 });
     assert.match(await page.locator('.frame-badge').innerText(), /Solved/);
 
-    // export: fitted and written in the worker, the bar moving, one file per performer
+    // export: fitted and written in the worker, the bar moving, one file per performer; the bar
+    // hangs over the workspace, so the view keeps its size while it shows
+    await page.evaluate(() => {
+      const c = document.querySelector('canvas.viewport-canvas');
+      window.duetCanvasSizes = new Set([`${c.clientWidth}x${c.clientHeight}`]);
+      new ResizeObserver(() => window.duetCanvasSizes.add(`${c.clientWidth}x${c.clientHeight}`)).observe(c);
+    });
     const t1 = Date.now(),
       p1 = await now();
     const downloads = await downloadsOf(page, 'Export BVH', 2, 2 * SOLVE_MS);
@@ -157,6 +163,8 @@ test(
     main-thread task ${Math.round(await longestTask(p1))} ms`);
     const moved = (list) => list.filter((b) => b.value > 0 && b.value < 100).length >= 2;
     if ((await taskMs('Exporting BVH')) > BAR_DUE_MS) assert.ok(moved(exporting), 'the export bar moved');
+    const sizes = await page.evaluate(() => [...window.duetCanvasSizes]);
+    assert.equal(sizes.length, 1, `the view kept its size under the bar (${sizes.join(', ')})`);
     assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), [
       `long-${SECONDS}s-22_retargeted.bvh`,
       `long-${SECONDS}s-23_retargeted.bvh`,

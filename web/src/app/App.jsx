@@ -281,9 +281,9 @@ export default function App() {
         actions={actions}
         status={status}
       />
-      <ProgressBar task={task} />
       <MessageBar message={message} onClose={() => setMessage(null)} />
       <ShareLink link={share.link} onClose={share.clearLink} onDelete={share.onDelete} />
+      <ProgressBar task={task} />
       <main className="workspace">
         <LeftPanels
           project={project}

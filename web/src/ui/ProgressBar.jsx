@@ -1,5 +1,7 @@
 // A progress bar for work that has taken longer than half a second: { label, fraction (0..1 or
-// null for indeterminate), since (performance.now() when it started) }.
+// null for indeterminate), since (performance.now() when it started) }. It keeps the idle strip's
+// height in the layout and hangs over the top of the workspace while shown: the view under it
+// does not move (a joint pressed while a task starts stays under the pointer).
 import { useEffect, useState } from 'react';
 
 const DELAY_MS = 500;
@@ -26,14 +28,16 @@ export function ProgressBar({ task }) {
       aria-valuenow={pct ?? undefined}
       data-testid="progress"
     >
-      <div
-        className={`progress-fill${pct === null ? ' indeterminate' : ''}`}
-        style={pct === null ? undefined : { width: `${pct}%` }}
-      />
-      <span className="progress-label">
-        {task.label}
-        {pct !== null ? ` ${pct}%` : '…'}
-      </span>
+      <div className="progress-panel">
+        <div
+          className={`progress-fill${pct === null ? ' indeterminate' : ''}`}
+          style={pct === null ? undefined : { width: `${pct}%` }}
+        />
+        <span className="progress-label">
+          {task.label}
+          {pct !== null ? ` ${pct}%` : '…'}
+        </span>
+      </div>
     </div>
   );
 }

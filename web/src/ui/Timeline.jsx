@@ -3,7 +3,9 @@
 // their fade ranges, over the scrub slider ("Timeline"). |< and >| jump to the start and end,
 // the diamonds to the previous/next keyframe or edit; the window strip scrubs when clicked.
 // Under them, once a run has finished, the frames where the naive retarget breaks a contact,
-// slides a foot or interpenetrates (one row each; the legend says how often the result does).
+// slides a foot or interpenetrates (one row each; the legend says how often the result does);
+// before that the rows stand empty, and while the next run's are made the last run's stay (stale),
+// so the view above never changes size for them.
 // The play range: In / Out set it at the playhead (keys I, O), Clear drops it; it is drawn as a
 // band over the tracks, and playback loops within it (usePlayback).
 import { memo, useMemo } from 'react';
@@ -84,6 +86,15 @@ function scrubHandler(last, onSeek) {
   };
 }
 
+// Before a scene's first run has its marks: the rows, empty, so that the view above them keeps
+// its size when the marks come (seconds after the solve on a long take)
+const PENDING_BREAKS = Object.freeze({
+  naive: Object.fromEntries(BREAK_KINDS.map(([kind]) => [kind, []])),
+  result: null,
+  stale: true,
+  pending: true,
+});
+
 /** Where naive breaks the interaction: a row per kind, runs of frames as bars; counts in the legend below.
  * Memoised: its props change with the result, not with the frame. */
 const BreakTracks = memo(function BreakTracks({ breaks, last, frameCount, scrub }) {
@@ -103,16 +114,18 @@ const BreakTracks = memo(function BreakTracks({ breaks, last, frameCount, scrub 
       className={`break-tracks${breaks.stale ? ' stale' : ''}`}
       data-testid="naive-breaks"
       data-stale={breaks.stale ? 'true' : undefined}
+      data-pending={breaks.pending ? 'true' : undefined}
+      title={breaks.pending ? 'Measured once the solve has finished' : undefined}
     >
       <div className="break-rows" onPointerDown={scrub} onPointerMove={scrub}>
         {rows.map(({ kind, words, help, frames, runs, mine }) => (
           <div
             key={kind}
             className={`track break ${kind}`}
-            data-kind={kind}
+            data-kind={breaks.pending ? undefined : kind}
             data-frames={frames.join(',')}
             data-result-frames={mine ?? ''}
-            title={`Naive ${words} on ${frames.length} frames: ${help}`}
+            title={breaks.pending ? undefined : `Naive ${words} on ${frames.length} frames: ${help}`}
           >
             {runs.map(([a, b]) => (
               <span
@@ -129,8 +142,8 @@ const BreakTracks = memo(function BreakTracks({ breaks, last, frameCount, scrub 
         {rows.map(({ kind, words, frames, mine }) => (
           <span key={kind} className={`break-key ${kind}`}>
             <i aria-hidden="true" />
-            {words}: {frames.length} frames
-            {mine !== null && <span className="dim"> (result {mine})</span>}
+            {words}: {breaks.pending ? '…' : frames.length} frames
+            {(mine !== null || breaks.pending) && <span className="dim"> (result {mine ?? '…'})</span>}
           </span>
         ))}
       </p>
@@ -320,7 +333,9 @@ export function Timeline({
             ))}
           </div>
         </div>
-        {breaks && <BreakTracks breaks={breaks} last={last} frameCount={frameCount} scrub={scrub} />}
+        {(breaks || !disabled) && (
+          <BreakTracks breaks={breaks ?? PENDING_BREAKS} last={last} frameCount={frameCount} scrub={scrub} />
+        )}
         <input
           className="timeline"
           type="range"
