@@ -6,7 +6,7 @@ import path from 'node:path';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { writeBVH } from '../../core/formats/bvh.js';
-import { makeScene } from '../../core/scene/scene.js';
+import { makeScene, uniqueCharacterNames } from '../../core/scene/scene.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
 import { SEGMENTS } from '../../core/solver/body-model.js';
 import { retargetedCharacters } from '../../core/solver/export-motion.js';
@@ -84,14 +84,7 @@ export async function loadScene(files, readOptions = {}) {
     const scene = await readClipArg(file, readOptions);
     for (const c of scene.characters) characters.push({ ...c, source: { ...c.source, path: file } });
   }
-  const names = new Set();
-  for (const c of characters) {
-    let n = c.name,
-      k = 2;
-    while (names.has(n)) n = `${c.name}-${k++}`;
-    c.name = n;
-    names.add(n);
-  }
+  uniqueCharacterNames(characters);
   const scene = makeScene(characters);
   // a clip at another frame rate is resampled onto the scene's: say so, it changes its frames
   for (const r of scene.resampled)

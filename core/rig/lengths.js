@@ -11,7 +11,8 @@ import { rigFromCharacter, rigRestPose } from './rig.js';
 
 const dist = (P, i, Q, j) => Math.hypot(P[3 * i] - Q[3 * j], P[3 * i + 1] - Q[3 * j + 1], P[3 * i + 2] - Q[3 * j + 2]);
 
-function heightOf(P) {
+/** The vertical extent of the positions P (x y z per point; metres), at least 1 um. */
+export function heightOf(P) {
   let lo = Infinity,
     hi = -Infinity;
   for (let i = 1; i < P.length; i += 3) {

@@ -12,22 +12,12 @@
 
 import { SEGMENTS, boneKind } from '../solver/body-model.js';
 import { rigFromCharacter, rigRestPose } from './rig.js';
-import { chainLength } from './lengths.js';
+import { chainLength, heightOf } from './lengths.js';
 
 // A joint of the same vertex closer than this share of the rig's height is at its parent's place
 const AT_PLACE = 1e-3;
 
 const distance = (P, a, b) => Math.hypot(P[3 * a] - P[3 * b], P[3 * a + 1] - P[3 * b + 1], P[3 * a + 2] - P[3 * b + 2]);
-
-function heightOf(P) {
-  let lo = Infinity,
-    hi = -Infinity;
-  for (let i = 1; i < P.length; i += 3) {
-    lo = Math.min(lo, P[i]);
-    hi = Math.max(hi, P[i]);
-  }
-  return Math.max(hi - lo, 1e-6);
-}
 
 /**
  * rigidPoints(rig, targetToSource, vertexOf, rest?, { offPlace }) -> per rig joint the rig joints

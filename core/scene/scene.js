@@ -22,6 +22,19 @@ export function makeScene(characters, { fps } = {}) {
   return { fps: rate, frameCount, characters: chars, resampled };
 }
 
+/** Renames characters in place so no two share a name: a repeat of "A" becomes "A-2", "A-3", ... */
+export function uniqueCharacterNames(characters) {
+  const names = new Set();
+  for (const c of characters) {
+    let n = c.name,
+      k = 2;
+    while (names.has(n)) n = `${c.name}-${k++}`;
+    c.name = n;
+    names.add(n);
+  }
+  return characters;
+}
+
 /** Duration of the scene in seconds. */
 export function sceneDuration(scene) {
   return scene.frameCount / scene.fps;

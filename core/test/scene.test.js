@@ -6,7 +6,7 @@ import { parseBVH } from '../formats/bvh.js';
 import { readClipFile } from '../formats/read-clip.js';
 import { FormatError, UnsupportedFormatError } from '../formats/errors.js';
 import { axisRotation, matrixToEuler, mul3 } from '../scene/rotation.js';
-import { endSiteCount, jointCount, makeScene } from '../scene/scene.js';
+import { endSiteCount, jointCount, makeScene, uniqueCharacterNames } from '../scene/scene.js';
 import { sceneVertices } from '../scene/vertices.js';
 import { detectUnitMeters } from '../scene/units.js';
 import { cmuTakes } from '../../tests/data-dir.js';
@@ -96,4 +96,13 @@ test('jointCount: the joints with channels, End Sites counted apart (CMU: 31 and
   assert.equal(a.joints.length, 38);
   assert.equal(jointCount(a), 31);
   assert.equal(endSiteCount(a), 7);
+});
+
+test('uniqueCharacterNames: a repeated name gets -2, -3 in order; distinct names stay', () => {
+  const chars = ['A', 'B', 'A', 'A', 'A-2'].map((name) => ({ name }));
+  assert.equal(uniqueCharacterNames(chars), chars, 'renames in place');
+  assert.deepEqual(
+    chars.map((c) => c.name),
+    ['A', 'B', 'A-2', 'A-3', 'A-2-2'],
+  );
 });

@@ -4,6 +4,7 @@
 import { readClipFile } from '../../../core/formats/read-clip.js';
 import { errorWords } from '../model/error-words.js';
 import { serverLimits } from '../../../core/share/share-api.js';
+import { uniqueCharacterNames } from '../../../core/scene/scene.js';
 
 /** Reads a clip on this thread: the reader's signature (the solver worker's readClip has it too). */
 async function readHere(bytes, name, { onProgress, ...options } = {}) {
@@ -49,15 +50,7 @@ export async function loadClipFiles(files, { takes = {}, intact = {}, read = rea
     }
   }
   if (!problems.length && !characters.length) problems.push({ file: '', plain: 'No clips to open.', detail: '' });
-  // unique names
-  const names = new Set();
-  for (const c of characters) {
-    let n = c.name,
-      k = 2;
-    while (names.has(n)) n = `${c.name}-${k++}`;
-    c.name = n;
-    names.add(n);
-  }
+  uniqueCharacterNames(characters);
   const errors = problems.map((p) => (p.detail ? `${p.plain}\n${p.detail}` : p.plain));
   return { characters, files: kept, errors, problems, truncated, takeInfo };
 }
