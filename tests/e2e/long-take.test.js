@@ -16,7 +16,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { startServer, REPO_ROOT } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
-import { downloadsOf } from './helpers/editor.js';
+import { downloadsOf, recordCanvasSizes } from './helpers/editor.js';
 import { parseBVH } from '../../core/formats/bvh.js';
 
 const SECONDS = Number(process.env.DUET_E2E_LONG_SECONDS || 180);
@@ -149,11 +149,7 @@ test(
 
     // export: fitted and written in the worker, the bar moving, one file per performer; the bar
     // hangs over the workspace, so the view keeps its size while it shows
-    await page.evaluate(() => {
-      const c = document.querySelector('canvas.viewport-canvas');
-      window.duetCanvasSizes = new Set([`${c.clientWidth}x${c.clientHeight}`]);
-      new ResizeObserver(() => window.duetCanvasSizes.add(`${c.clientWidth}x${c.clientHeight}`)).observe(c);
-    });
+    const canvasSizes = await recordCanvasSizes(page);
     const t1 = Date.now(),
       p1 = await now();
     const downloads = await downloadsOf(page, 'Export BVH', 2, 2 * SOLVE_MS);
@@ -163,7 +159,7 @@ test(
     main-thread task ${Math.round(await longestTask(p1))} ms`);
     const moved = (list) => list.filter((b) => b.value > 0 && b.value < 100).length >= 2;
     if ((await taskMs('Exporting BVH')) > BAR_DUE_MS) assert.ok(moved(exporting), 'the export bar moved');
-    const sizes = await page.evaluate(() => [...window.duetCanvasSizes]);
+    const sizes = await canvasSizes();
     assert.equal(sizes.length, 1, `the view kept its size under the bar (${sizes.join(', ')})`);
     assert.deepEqual(downloads.map((d) => d.suggestedFilename()).sort(), [
       `long-${SECONDS}s-22_retargeted.bvh`,

@@ -10,7 +10,7 @@ import { startServer } from './helpers/server.js';
 import { launchBrowser, openPage } from './helpers/browser.js';
 import { saveArtifact } from './helpers/artifacts.js';
 import { parseBVH } from '../../core/formats/bvh.js';
-import { waitSolved } from './helpers/editor.js';
+import { recordCanvasSizes, waitSolved } from './helpers/editor.js';
 
 let server, browser, page, joints, errors;
 const FRAME = 60;
@@ -185,11 +185,7 @@ test('50 drags of a hand: every final position is the one solved and shown, no s
   };
   // every size the canvas takes during the drags: the timeline's rows under it keep their place
   // while each re-solve runs, so the view does not jump (and the hand stays under the pointer)
-  await page.evaluate(() => {
-    const c = document.querySelector('canvas.viewport-canvas');
-    window.__canvasSizes = new Set();
-    new ResizeObserver(() => window.__canvasSizes.add(`${c.clientWidth}x${c.clientHeight}`)).observe(c);
-  });
+  const canvasSizes = await recordCanvasSizes(page);
   const solves0 = Number(await page.locator('.app').getAttribute('data-solves'));
   let worst = 0;
   for (let pair = 0; pair < 25; pair++) {
@@ -212,7 +208,7 @@ test('50 drags of a hand: every final position is the one solved and shown, no s
     `${solves} solves asked for 50 drags (presses retried: ${JSON.stringify(missed)}); ` +
       `solved hand / other target distance ratio at most ${worst}`,
   );
-  const sizes = await page.evaluate(() => [...window.__canvasSizes]);
+  const sizes = await canvasSizes();
   assert.equal(sizes.length, 1, `the view kept one size through 50 re-solves (${sizes.join(', ')})`);
   assert.equal(await page.locator('.edit-list li').count(), 1, 'one edit, moved by every drag');
   assert.deepEqual(errors, []);

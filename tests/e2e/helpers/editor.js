@@ -72,3 +72,17 @@ export async function demoCharacters(serverUrl) {
     ),
   );
 }
+
+/**
+ * Records every size the view's canvas takes from now on; the returned function reads them
+ * ("WxH" strings, the size at the call first).
+ */
+export async function recordCanvasSizes(page) {
+  await page.evaluate(() => {
+    const c = document.querySelector('canvas.viewport-canvas');
+    const sizes = new Set([`${c.clientWidth}x${c.clientHeight}`]);
+    new ResizeObserver(() => sizes.add(`${c.clientWidth}x${c.clientHeight}`)).observe(c);
+    window.duetCanvasSizes = sizes;
+  });
+  return () => page.evaluate(() => [...window.duetCanvasSizes]);
+}
