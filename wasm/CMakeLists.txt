@@ -84,8 +84,8 @@ if(EMSCRIPTEN)
   else()
     set(DUET_EH -fwasm-exceptions)
   endif()
-  # -msimd128: 128-bit SIMD (every browser with WASM threads has it); Eigen's loops and the
-  # compiler's vectoriser use it (bench/wasm.mjs measures the stages)
+  # -msimd128: 128-bit SIMD (every browser with WASM threads has it) for the compiler's
+  # vectoriser and, through -msse2 below, Eigen's kernels (bench/wasm.mjs measures the stages)
   set(DUET_WASM_FLAGS -pthread ${DUET_EH} -msimd128)
 
   add_executable(duet ${DUET_SOURCES})
@@ -94,6 +94,24 @@ if(EMSCRIPTEN)
   add_dependencies(duet duet_settings_schema)
   target_compile_definitions(duet PRIVATE ${DUET_DEFINES})
   target_compile_options(duet PRIVATE ${DUET_WASM_FLAGS} -O3)
+  # Eigen 3.4 has no WASM packet math and runs scalar code here. With -msse2 it takes its SSE2
+  # path, whose intrinsics Emscripten maps onto WASM SIMD: the dense blocks (factorisations,
+  # products) run two doubles at a time, as natively (x86-64's baseline is SSE2). Measured: the
+  # constant systems' factorisation -24 %, a re-solve of the 60 s take -8 % (BENCHMARKS.md).
+  # -fgnuc-version=5.99 keeps Eigen from its GCC workarounds in x86 inline assembly (those for
+  # GCC < 6.3 and >= 6.0; clang says GCC 4.2 by default). CGAL's files are left out: its FPU.h
+  # reads __SSE2__ as x86 and emits x86 assembly. The alignment is pinned so that an Eigen type
+  # has one layout in every file.
+  set(DUET_SSE_EXCLUDED "${CMAKE_CURRENT_SOURCE_DIR}/src/mesh/interaction_mesh.cpp"
+    "${CMAKE_CURRENT_SOURCE_DIR}/src/api/duet_c_api.cpp")
+  set(DUET_SSE_SOURCES ${DUET_SOURCES})
+  list(REMOVE_ITEM DUET_SSE_SOURCES ${DUET_SSE_EXCLUDED})
+  set_source_files_properties(${DUET_SSE_SOURCES} PROPERTIES COMPILE_OPTIONS "-msse2;-fgnuc-version=5.99")
+  # Eigen includes <mmintrin.h> (MMX), which Emscripten does not have; none of it is used.
+  set(DUET_SSE_SHIM "${CMAKE_BINARY_DIR}/sse-shim")
+  file(WRITE "${DUET_SSE_SHIM}/mmintrin.h" "#pragma once\n#include <xmmintrin.h>\n")
+  target_include_directories(duet PRIVATE "${DUET_SSE_SHIM}")
+  target_compile_definitions(duet PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
   target_link_libraries(duet PRIVATE duet_spade)
   set(DUET_EXPORTED_RUNTIME "ccall,cwrap,UTF8ToString,HEAP8,HEAPU8,HEAP32,HEAPU32,HEAPF64")
   target_link_options(duet PRIVATE
