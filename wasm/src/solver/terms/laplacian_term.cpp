@@ -36,7 +36,13 @@ inline bool solveSymmetric3(const Eigen::Matrix3d& H, const Eigen::Vector3d& b, 
 // (columns) and the Hessian sym(M) - tr(M) I, so w = (tr(M) I - sym(M))^-1 omega. Mueller et al.
 // 2016 take the scalar tr(M) for the matrix: that converges linearly (11 of 12 allowed steps on
 // average here), Newton in two or three.
+//
+// The loop ends on a step under kStop (not applied). A Newton step under kFinal ends it once
+// applied: the next is then under 1e-12 rad on every input measured (BENCHMARKS.md, "Rotation
+// fits"), so the evaluation that would only find it under kStop is skipped and q is the same to
+// the bit: 1.58 evaluations a fit on 22_17 (was 2.18), 1.71 on the 60 s take (was 2.23).
 void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
+  constexpr double kStop = 1e-7, kFinal = 1e-4;
   for (int it = 0; it < 12; it++) {
     const Eigen::Matrix3d R = q.toRotationMatrix();
     const Eigen::Vector3d omega = R.col(0).cross(A.col(0)) + R.col(1).cross(A.col(1)) + R.col(2).cross(A.col(2));
@@ -45,11 +51,14 @@ void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q) {
     const Eigen::Matrix3d H = tr * Eigen::Matrix3d::Identity() - 0.5 * (M + M.transpose());
     // far from the maximum H need not be positive definite: a scaled gradient step there
     Eigen::Vector3d w;
-    if (!solveSymmetric3(H, omega, w)) w = omega / (std::abs(tr) + 1e-12);
-    if (w.norm() < 1e-7) break;
+    const bool newton = solveSymmetric3(H, omega, w);
+    if (!newton) w = omega / (std::abs(tr) + 1e-12);
+    const double step = w.norm();
+    if (step < kStop) break;
     // first-order rotation step (no trigonometry): the fixed point, omega = 0, is the same
     q = Eigen::Quaterniond(1.0, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()) * q;
     q.normalize();
+    if (newton && step < kFinal) break;
   }
 }
 
