@@ -108,7 +108,7 @@ void measureFootSlide(const SceneInput& s, const Preprocessed& pre, const double
 // frame f's scene vertices followed by the ground points: the Laplacian mesh's vertices (m)
 void frameMesh(const SceneInput& s, const Preprocessed& pre, const double* p, int f, std::vector<double>& mesh) {
   std::copy_n(p + size_t(f) * s.vertices * 3, s.vertices * 3, mesh.begin());
-  std::copy(pre.ground.begin(), pre.ground.end(), mesh.begin() + s.vertices * 3);
+  std::copy_n(pre.groundAt(f), pre.groundCount * 3, mesh.begin() + s.vertices * 3);
 }
 
 // the Laplacian energy of each motion; each frame's operator and scaled targets delta' once

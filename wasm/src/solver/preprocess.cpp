@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <exception>
 #include <mutex>
 #include <set>
@@ -61,31 +62,57 @@ void validateScene(const SceneInput& s) {
 
 void meshPositions(const SceneInput& s, const Preprocessed& pre, int f, double* out) {
   std::copy_n(s.positions.data() + size_t(f) * s.vertices * 3, s.vertices * 3, out);
-  std::copy(pre.ground.begin(), pre.ground.end(), out + s.vertices * 3);
+  std::copy_n(pre.groundAt(f), pre.groundCount * 3, out + s.vertices * 3);
 }
 
 constexpr double kFloorLevel = 0.15;  // metres above the floor: the feet
 
-// A 3 x 3 grid on the floor over the area the characters' roots cover, 0.5 m beyond it.
-static std::vector<double> groundGrid(const SceneInput& s) {
-  double lo[2] = {1e30, 1e30}, hi[2] = {-1e30, -1e30};
-  for (const CharacterInfo& ch : s.characters) {
-    for (int f = 0; f < s.frames; f++) {
+// Per frame the roots' extent on the floor (x and z), then its running minimum and maximum over
+// the window (monotonic deques: linear in the take's length).
+std::vector<double> groundGrid(const SceneInput& s) {
+  const int F = s.frames;
+  std::vector<double> lo[2], hi[2];
+  for (int a = 0; a < 2; a++) {
+    lo[a].assign(F, 1e30);
+    hi[a].assign(F, -1e30);
+  }
+  for (int f = 0; f < F; f++)
+    for (const CharacterInfo& ch : s.characters) {
       const double* p = s.positions.data() + (size_t(f) * s.vertices + ch.root) * 3;
-      lo[0] = std::min(lo[0], p[0]);
-      hi[0] = std::max(hi[0], p[0]);
-      lo[1] = std::min(lo[1], p[2]);
-      hi[1] = std::max(hi[1], p[2]);
+      for (int a = 0; a < 2; a++) {
+        lo[a][f] = std::min(lo[a][f], p[2 * a]);
+        hi[a][f] = std::max(hi[a][f], p[2 * a]);
+      }
     }
-  }
+  const int H = std::max(0, int(std::lround(kGroundWindowSeconds * s.fps)));
+  // windowed[f] = extreme of series over [f - H, f + H]; better(x, y): x replaces y
+  auto windowed = [&](const std::vector<double>& series, auto better) {
+    std::vector<double> out(F);
+    std::deque<int> q;  // frame indices, their values from best to worst
+    int next = 0;
+    for (int f = 0; f < F; f++) {
+      for (; next < F && next <= f + H; next++) {
+        while (!q.empty() && !better(series[q.back()], series[next])) q.pop_back();
+        q.push_back(next);
+      }
+      while (q.front() < f - H) q.pop_front();
+      out[f] = series[q.front()];
+    }
+    return out;
+  };
+  auto less = [](double x, double y) { return x < y; };
+  auto more = [](double x, double y) { return x > y; };
+  const std::vector<double> wlo[2] = {windowed(lo[0], less), windowed(lo[1], less)};
+  const std::vector<double> whi[2] = {windowed(hi[0], more), windowed(hi[1], more)};
   std::vector<double> g;
-  for (int i = 0; i < 3; i++) {
-    for (int k = 0; k < 3; k++) {
-      g.push_back(lo[0] - 0.5 + (hi[0] - lo[0] + 1.0) * i / 2.0);
-      g.push_back(s.floorY);
-      g.push_back(lo[1] - 0.5 + (hi[1] - lo[1] + 1.0) * k / 2.0);
-    }
-  }
+  g.reserve(size_t(F) * 27);
+  for (int f = 0; f < F; f++)
+    for (int i = 0; i < 3; i++)
+      for (int k = 0; k < 3; k++) {
+        g.push_back(wlo[0][f] - 0.5 + (whi[0][f] - wlo[0][f] + 1.0) * i / 2.0);
+        g.push_back(s.floorY);
+        g.push_back(wlo[1][f] - 0.5 + (whi[1][f] - wlo[1][f] + 1.0) * k / 2.0);
+      }
   return g;
 }
 
@@ -151,7 +178,7 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
   pre.frames = s.frames;
   pre.vertices = s.vertices;
   if (groundPoints) pre.ground = groundGrid(s);
-  pre.groundCount = int(pre.ground.size() / 3);
+  pre.groundCount = s.frames > 0 ? int(pre.ground.size() / 3) / s.frames : 0;
   pre.meshVertices = pre.vertices + pre.groundCount;
   if (pre.meshVertices > FrameMeshes::kMaxVertices)
     throw std::invalid_argument("the scene has more vertices than its interaction mesh can hold (" +

@@ -18,7 +18,8 @@ struct Preprocessed {
   int vertices = 0;            // scene vertices
   int groundCount = 0;         // fixed points on the floor, appended after the scene vertices
   int meshVertices = 0;        // vertices + groundCount
-  std::vector<double> ground;  // groundCount * 3
+  std::vector<double> ground;  // frames * groundCount * 3 (groundGrid)
+  const double* groundAt(int f) const { return ground.data() + size_t(f) * groundCount * 3; }
   // per frame, over mesh vertices: its Laplacian operator is frameLaplacian's (made when needed)
   FrameMeshes meshes;
   std::vector<double> boneLength;  // per bone, mean over the reference frames
@@ -42,6 +43,14 @@ struct Preprocessed {
   double contactRadius = 0.25;
   double milliseconds = 0;
 };
+
+// Frame f's ground points: a 3 x 3 grid on the floor over the area the characters' roots cover
+// within kGroundWindowSeconds of f, 0.5 m beyond it (frames * 9 * 3 values, metres). A take no
+// longer than the window has one grid, over all of it; a longer one a grid that follows the
+// characters, so that a part of a long take is anchored as the same motion alone would be (over
+// the whole of a 10-minute take that walks 96 m the grid's points stood 48 m apart).
+constexpr double kGroundWindowSeconds = 10.0;
+std::vector<double> groundGrid(const SceneInput& scene);
 
 // positions of mesh vertices in frame f: the scene's, then the ground points.
 void meshPositions(const SceneInput& scene, const Preprocessed& pre, int f, double* out);

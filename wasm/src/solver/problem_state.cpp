@@ -51,7 +51,7 @@ ProblemState::ProblemState(const SolveContext& context, std::vector<ProblemNode>
       throw std::invalid_argument("problem nodes must be in increasing frame order");
     const double* from = source + size_t(f - sourceFirst) * V * 3;
     std::copy_n(from, V * 3, pos(t, 0));
-    std::copy(pre.ground.begin(), pre.ground.end(), pos(t, V));
+    std::copy_n(pre.groundAt(f), pre.groundCount * 3, pos(t, V));
     if (!nodes[t].free) continue;
     if (!blockNode.empty() && blockNode.back() != t - 1) throw std::invalid_argument("free nodes must be consecutive");
     int n = 0;

@@ -95,7 +95,7 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
     std::copy_n(s.reference(f, 0), V * 3, refMesh_.begin());
-    std::copy(pre.ground.begin(), pre.ground.end(), refMesh_.begin() + V * 3);
+    std::copy_n(pre.groundAt(f), pre.groundCount * 3, refMesh_.begin() + V * 3);
     const double* ref = refMesh_.data();
     const LaplacianOperator& L = s.laplacian(b);
     // NormalEquations::scatter with this block's unknowns and right-hand side looked up once
