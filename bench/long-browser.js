@@ -11,7 +11,7 @@ import { withSolverPage } from './solver-page.js';
 const PAGE_JS = `
 import { createSolverClient } from '/src/solver/solver-client.js';
 import { settingsText } from '/core/solver/solver-input.js';
-window.time = async (settings, playhead) => {
+window.time = async (settings, playhead, rescales) => {
   const client = createSolverClient();
   const info = await client.ready;
   const bytes = new Uint8Array(await (await fetch('/scene.bin')).arrayBuffer());
@@ -39,9 +39,10 @@ window.time = async (settings, playhead) => {
     client.request('solve', { job, settings: settingsText({ ...settings, scale, threads: info.poolSize }), playhead });
   });
   const cold = await run([1.05, 0.95], 1);
-  const warm = await run([1.1, 0.9], 2);
+  const warms = [];
+  for (let i = 0; i < rescales; i++) warms.push(await run(i % 2 ? [1.05, 0.95] : [1.1, 0.9], 2 + i));
   client.dispose();
-  return { setSceneMs, preprocessMs: scene.preprocessMs, frames: scene.frames, cold, warm, threads: info.poolSize };
+  return { setSceneMs, preprocessMs: scene.preprocessMs, frames: scene.frames, cold, warms, threads: info.poolSize };
 };
 window.pageReady = true;
 `;
@@ -77,7 +78,13 @@ function treeRssMiB(rootPid = process.pid) {
   return kib / 1024;
 }
 
-export async function longBrowserTiming(input, settings, playhead) {
+/**
+ * longBrowserTiming(input, settings, playhead, rescales = 1): the first solve (cold), then `rescales`
+ * scale changes (1.1/0.9 and 1.05/0.95 in turn); `warm` is the one whose whole take took the median
+ * time (a short take's re-solve is over in tens of ms, so one run of it is at the host's mercy),
+ * `warmDoneMs` all of them.
+ */
+export async function longBrowserTiming(input, settings, playhead, rescales = 1) {
   let peakMiB = 0;
   const sampler = setInterval(() => {
     try {
@@ -89,10 +96,14 @@ export async function longBrowserTiming(input, settings, playhead) {
   try {
     return await withSolverPage(input, PAGE_JS, async (page) => {
       const idleMiB = treeRssMiB();
-      const t = await page.evaluate(([s, p]) => window.time(s, p), [settings, playhead]);
-      if (t.cold.error || t.warm.error) throw new Error(t.cold.error || t.warm.error);
+      const t = await page.evaluate(([s, p, n]) => window.time(s, p, n), [settings, playhead, rescales]);
+      const failed = [t.cold, ...t.warms].find((r) => r.error);
+      if (failed) throw new Error(failed.error);
       peakMiB = Math.max(peakMiB, treeRssMiB());
-      return { ...t, peakMiB, idleMiB };
+      const byTime = [...t.warms].sort((a, b) => a.doneMs - b.doneMs);
+      const { warms, ...rest } = t;
+      const warm = byTime[(byTime.length - 1) >> 1];
+      return { ...rest, warm, warmDoneMs: warms.map((w) => w.doneMs), peakMiB, idleMiB };
     });
   } finally {
     clearInterval(sampler);

@@ -50,6 +50,10 @@ const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-long-'));
 fs.mkdirSync(outDir, { recursive: true });
 const MR = { method: 'mr', lv0: 10, lv1: 5 };
 const SCALE = [1.1, 0.9];
+// Chromium re-solves a take this short (at most about half a second) SHORT_RESCALES times and
+// reports the median: one run of a 10 s re-solve (60-125 ms) moved by 2x with the host's load
+const SHORT_SECONDS = 60,
+  SHORT_RESCALES = 5;
 const lines = [];
 const say = (s = '') => {
   lines.push(s);
@@ -133,7 +137,7 @@ for (const seconds of SECONDS) {
     }
   if (WORKER)
     try {
-      const b = await longBrowserTiming(input, MR, playhead);
+      const b = await longBrowserTiming(input, MR, playhead, seconds <= SHORT_SECONDS ? SHORT_RESCALES : 1);
       row.browser = {
         ...b,
         msPerFrameCold: (b.setSceneMs + b.cold.doneMs) / input.frames,
@@ -212,6 +216,10 @@ for (const r of rows.filter((x) => x.native || x.nativeError)) {
 }
 if (rows.some((x) => x.browser)) {
   say('\n## Chromium (the solver worker, WASM)\n');
+  say(
+    `After a scale change: takes up to ${SHORT_SECONDS} s re-solved ${SHORT_RESCALES} times (1.1/0.9 and ` +
+      '1.05/0.95 in turn), the run with the median whole-take time; longer takes once.\n',
+  );
   say(
     tableHeader([
       'Take',
