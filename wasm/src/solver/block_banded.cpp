@@ -60,6 +60,12 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
   return true;
 }
 
+size_t BlockBandedCholesky::bytes() const {
+  size_t n = 0;
+  for (size_t t = 0; t < Ldiag_.size(); t++) n += size_t(Ldiag_[t].size() + L1_[t].size() + L2_[t].size());
+  return n * sizeof(double);
+}
+
 // Column by column: a solve has three right-hand sides (x, y, z), too few for Eigen's
 // matrix-matrix kernels to pay for packing the factors on every call; matrix-vector products
 // and triangular vector solves read the factors as they are.

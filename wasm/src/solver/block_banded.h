@@ -34,6 +34,7 @@ class BlockBandedCholesky {
   bool factorize(const BlockBandedMatrix& A);
   // Solves A x = b in place (b: one matrix per block, n_t rows, k columns).
   void solveInPlace(std::vector<Eigen::MatrixXd>& b) const;
+  size_t bytes() const;  // of the factors' blocks
 
  private:
   std::vector<Eigen::MatrixXd> Ldiag_;  // lower-triangular factors of the diagonal blocks

@@ -102,7 +102,7 @@ void assembleGaussNewton(const ProblemState& s, const BlockBandedMatrix& A0, con
 // positive definite, so the caller can take the local-global step instead.
 bool SpacetimeProblem::solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs) {
   std::vector<Eigen::MatrixXd> r;
-  assembleGaussNewton(state_, system_->A, rhs, extra_, directional_, gnMatrix_, r);
+  assembleGaussNewton(state_, constantMatrix(), rhs, extra_, directional_, gnMatrix_, r);
   if (!gnFactors_.factorize(gnMatrix_)) return false;
   gnFactors_.solveInPlace(r);
   for (int b = 0; b < state_.blocks(); b++)

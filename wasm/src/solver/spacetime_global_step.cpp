@@ -79,7 +79,7 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
 void SpacetimeProblem::refactorWithExtras() {
   std::vector<Eigen::MatrixXd> unused(state_.blockSize.size());
   for (size_t k = 0; k < unused.size(); k++) unused[k].setZero(state_.blockSize[k], 3);
-  BlockBandedMatrix Ay = system_->A;
+  BlockBandedMatrix Ay = constantMatrix();
   NormalEquations eq{&Ay, &unused};  // the right-hand side is not needed
   xzSeparate_ = false;
   for (const Extra& e : extra_) {

@@ -28,9 +28,7 @@ std::shared_ptr<const ConstantSystem> SystemCache::find(const std::string& key) 
 }
 
 void SystemCache::store(const std::string& key, std::shared_ptr<const ConstantSystem> system) {
-  size_t bytes = 0;
-  for (int t = 0; t < system->A.blocks(); t++)
-    bytes += 2 * sizeof(double) * size_t(system->A.diag[t].size() + system->A.up1[t].size() + system->A.up2[t].size());
+  const size_t bytes = system->chol.bytes();
   std::lock_guard<std::mutex> lock(mutex_);
   if (bytes_ + bytes > maxBytes_ || map_.count(key)) return;
   bytes_ += bytes;
@@ -64,19 +62,35 @@ std::string SpacetimeProblem::systemKey() const {
 }
 
 void SpacetimeProblem::buildConstantPart(bool withMatrix) {
-  auto sys = withMatrix ? std::make_shared<ConstantSystem>() : nullptr;
-  if (withMatrix) sys->A.resize(state_.blockSize);
-  rhs0_.resize(state_.blockSize.size());
-  for (size_t b = 0; b < state_.blockSize.size(); b++) {
-    rhs0_[b].setZero(state_.blockSize[b], 3);
-    if (withMatrix) sys->A.diag[b].diagonal().array() += kTikhonov;
+  if (withMatrix) {
+    A0_.resize(state_.blockSize);
+    for (size_t b = 0; b < state_.blockSize.size(); b++) A0_.diag[b].diagonal().array() += kTikhonov;
   }
-  NormalEquations eq{withMatrix ? &sys->A : nullptr, &rhs0_};
+  rhs0_.resize(state_.blockSize.size());
+  for (size_t b = 0; b < state_.blockSize.size(); b++) rhs0_[b].setZero(state_.blockSize[b], 3);
+  NormalEquations eq{withMatrix ? &A0_ : nullptr, &rhs0_};
   for (const NamedTerm& t : terms_) t.term->addConstant(state_, eq);
   if (withMatrix) {
-    if (!sys->chol.factorize(sys->A)) throw std::runtime_error("the spacetime system is not positive definite");
+    auto sys = std::make_shared<ConstantSystem>();
+    if (!sys->chol.factorize(A0_)) throw std::runtime_error("the spacetime system is not positive definite");
     system_ = std::move(sys);
+    haveA0_ = true;
   }
+}
+
+const BlockBandedMatrix& SpacetimeProblem::constantMatrix() {
+  if (haveA0_) return A0_;
+  // the terms' matrix entries do not depend on the right-hand side: the same A0 as at the factorisation
+  A0_.resize(state_.blockSize);
+  std::vector<Eigen::MatrixXd> unused(state_.blockSize.size());
+  for (size_t b = 0; b < state_.blockSize.size(); b++) {
+    A0_.diag[b].diagonal().array() += kTikhonov;
+    unused[b].setZero(state_.blockSize[b], 3);
+  }
+  NormalEquations eq{&A0_, &unused};
+  for (const NamedTerm& t : terms_) t.term->addConstant(state_, eq);
+  haveA0_ = true;
+  return A0_;
 }
 
 double SpacetimeProblem::objective() const {

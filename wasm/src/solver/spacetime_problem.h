@@ -33,11 +33,11 @@
 
 namespace duet {
 
-// The constant part of a problem's normal matrix and its factors. It depends on the frames,
-// the planted vertices, the weights and the posture edits, not on the scale factors: a slider
-// change reuses it (SystemCache).
+// The factors of a problem's constant normal matrix. They depend on the frames, the planted
+// vertices, the weights and the posture edits, not on the scale factors: a slider change reuses
+// them (SystemCache). The matrix itself is not kept with them (half the bytes: twice the problems
+// in the cache); the few solves that read it (many active terms, Gauss-Newton) assemble it again.
 struct ConstantSystem {
-  BlockBandedMatrix A;
   BlockBandedCholesky chol;
 };
 
@@ -92,6 +92,7 @@ class SpacetimeProblem {
   };
   LocalStepStats localStep(int it, double mu, std::vector<Eigen::MatrixXd>& rhs);
   void buildConstantPart(bool withMatrix);
+  const BlockBandedMatrix& constantMatrix();  // A0, assembled again when the factors came from the cache
   std::string systemKey() const;
   double safeguardEnergy() const;  // the objective and the active-set terms
   void solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b);
@@ -105,8 +106,10 @@ class SpacetimeProblem {
   ProblemState state_;
   std::vector<NamedTerm> terms_;
   std::shared_ptr<const ConstantSystem> system_;  // constant part of the normal matrix, factorised
-  std::vector<Eigen::MatrixXd> rhs0_;             // constant part of the right-hand side (3 columns)
-  std::vector<Extra> extra_;                      // this iteration's capsule and balance terms
+  BlockBandedMatrix A0_;                          // that matrix (constantMatrix)
+  bool haveA0_ = false;
+  std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
+  std::vector<Extra> extra_;           // this iteration's capsule and balance terms
   std::vector<int64_t> extraKeys() const;
   std::vector<Directional> directional_;  // Gauss-Newton: this iteration's linearised terms
   BlockBandedCholesky cy_, cxz_;          // factors of A0 + extra terms
