@@ -61,35 +61,32 @@ std::string SpacetimeProblem::systemKey() const {
   return k;
 }
 
-void SpacetimeProblem::buildConstantPart(bool withMatrix) {
-  if (withMatrix) {
-    A0_.resize(state_.blockSize);
-    for (size_t b = 0; b < state_.blockSize.size(); b++) A0_.diag[b].diagonal().array() += kTikhonov;
+// A (when not null) and rhs: the constant terms' sums, A with the Tikhonov diagonal; a term's
+// matrix entries do not depend on the right-hand side, so A is the same with rhs0_ or a scratch
+void SpacetimeProblem::assembleConstant(BlockBandedMatrix* A, std::vector<Eigen::MatrixXd>& rhs) const {
+  if (A) {
+    A->resize(state_.blockSize);
+    for (size_t b = 0; b < state_.blockSize.size(); b++) A->diag[b].diagonal().array() += kTikhonov;
   }
-  rhs0_.resize(state_.blockSize.size());
-  for (size_t b = 0; b < state_.blockSize.size(); b++) rhs0_[b].setZero(state_.blockSize[b], 3);
-  NormalEquations eq{withMatrix ? &A0_ : nullptr, &rhs0_};
+  rhs.resize(state_.blockSize.size());
+  for (size_t b = 0; b < state_.blockSize.size(); b++) rhs[b].setZero(state_.blockSize[b], 3);
+  NormalEquations eq{A, &rhs};
   for (const NamedTerm& t : terms_) t.term->addConstant(state_, eq);
-  if (withMatrix) {
-    auto sys = std::make_shared<ConstantSystem>();
-    if (!sys->chol.factorize(A0_)) throw std::runtime_error("the spacetime system is not positive definite");
-    system_ = std::move(sys);
-    haveA0_ = true;
-  }
+}
+
+void SpacetimeProblem::buildConstantPart(bool withMatrix) {
+  assembleConstant(withMatrix ? &A0_ : nullptr, rhs0_);
+  if (!withMatrix) return;
+  auto sys = std::make_shared<ConstantSystem>();
+  if (!sys->chol.factorize(A0_)) throw std::runtime_error("the spacetime system is not positive definite");
+  system_ = std::move(sys);
 }
 
 const BlockBandedMatrix& SpacetimeProblem::constantMatrix() {
-  if (haveA0_) return A0_;
-  // the terms' matrix entries do not depend on the right-hand side: the same A0 as at the factorisation
-  A0_.resize(state_.blockSize);
-  std::vector<Eigen::MatrixXd> unused(state_.blockSize.size());
-  for (size_t b = 0; b < state_.blockSize.size(); b++) {
-    A0_.diag[b].diagonal().array() += kTikhonov;
-    unused[b].setZero(state_.blockSize[b], 3);
+  if (A0_.blocks() != state_.blocks()) {  // the factors came from the cache
+    std::vector<Eigen::MatrixXd> unused;
+    assembleConstant(&A0_, unused);
   }
-  NormalEquations eq{&A0_, &unused};
-  for (const NamedTerm& t : terms_) t.term->addConstant(state_, eq);
-  haveA0_ = true;
   return A0_;
 }
 

@@ -91,6 +91,7 @@ class SpacetimeProblem {
     int activeCollisions = 0, activeBalance = 0;
   };
   LocalStepStats localStep(int it, double mu, std::vector<Eigen::MatrixXd>& rhs);
+  void assembleConstant(BlockBandedMatrix* A, std::vector<Eigen::MatrixXd>& rhs) const;
   void buildConstantPart(bool withMatrix);
   const BlockBandedMatrix& constantMatrix();  // A0, assembled again when the factors came from the cache
   std::string systemKey() const;
@@ -106,10 +107,9 @@ class SpacetimeProblem {
   ProblemState state_;
   std::vector<NamedTerm> terms_;
   std::shared_ptr<const ConstantSystem> system_;  // constant part of the normal matrix, factorised
-  BlockBandedMatrix A0_;                          // that matrix (constantMatrix)
-  bool haveA0_ = false;
-  std::vector<Eigen::MatrixXd> rhs0_;  // constant part of the right-hand side (3 columns)
-  std::vector<Extra> extra_;           // this iteration's capsule and balance terms
+  BlockBandedMatrix A0_;                          // that matrix (empty until assembled: constantMatrix)
+  std::vector<Eigen::MatrixXd> rhs0_;             // constant part of the right-hand side (3 columns)
+  std::vector<Extra> extra_;                      // this iteration's capsule and balance terms
   std::vector<int64_t> extraKeys() const;
   std::vector<Directional> directional_;  // Gauss-Newton: this iteration's linearised terms
   BlockBandedCholesky cy_, cxz_;          // factors of A0 + extra terms
