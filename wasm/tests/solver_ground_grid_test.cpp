@@ -14,7 +14,7 @@
 using namespace duet;
 
 namespace {
-constexpr int kGrid = 9 * 3;
+constexpr int kGrid = kGroundPoints * 3;
 
 // the fixture's pair, both walking along z at `speed` m/s
 SceneInput walkingScene(int frames, double speed) {

@@ -105,7 +105,7 @@ std::vector<double> groundGrid(const SceneInput& s) {
   const std::vector<double> wlo[2] = {windowed(lo[0], less), windowed(lo[1], less)};
   const std::vector<double> whi[2] = {windowed(hi[0], more), windowed(hi[1], more)};
   std::vector<double> g;
-  g.reserve(size_t(F) * 27);
+  g.reserve(size_t(F) * kGroundPoints * 3);
   for (int f = 0; f < F; f++)
     for (int i = 0; i < 3; i++)
       for (int k = 0; k < 3; k++) {
@@ -178,7 +178,7 @@ Preprocessed preprocess(const SceneInput& s, bool groundPoints, const ProgressFn
   pre.frames = s.frames;
   pre.vertices = s.vertices;
   if (groundPoints) pre.ground = groundGrid(s);
-  pre.groundCount = s.frames > 0 ? int(pre.ground.size() / 3) / s.frames : 0;
+  pre.groundCount = groundPoints ? kGroundPoints : 0;
   pre.meshVertices = pre.vertices + pre.groundCount;
   if (pre.meshVertices > FrameMeshes::kMaxVertices)
     throw std::invalid_argument("the scene has more vertices than its interaction mesh can hold (" +

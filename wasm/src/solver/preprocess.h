@@ -45,11 +45,12 @@ struct Preprocessed {
 };
 
 // Frame f's ground points: a 3 x 3 grid on the floor over the area the characters' roots cover
-// within kGroundWindowSeconds of f, 0.5 m beyond it (frames * 9 * 3 values, metres). A take no
+// within kGroundWindowSeconds of f, 0.5 m beyond it (frames * kGroundPoints * 3 values, metres). A take no
 // longer than the window has one grid, over all of it; a longer one a grid that follows the
 // characters, so that a part of a long take is anchored as the same motion alone would be (over
 // the whole of a 10-minute take that walks 96 m the grid's points stood 48 m apart).
 constexpr double kGroundWindowSeconds = 10.0;
+constexpr int kGroundPoints = 9;  // a frame's 3 x 3 grid
 std::vector<double> groundGrid(const SceneInput& scene);
 
 // positions of mesh vertices in frame f: the scene's, then the ground points.
