@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "solver/block_banded.h"
 
+#include "solver/lower_triangular.h"
+
 namespace duet {
 
 void BlockBandedMatrix::resize(const std::vector<int>& sizes) {
@@ -28,31 +30,103 @@ void BlockBandedMatrix::multiply(const std::vector<Eigen::MatrixXd>& x, std::vec
   }
 }
 
+namespace {
+// U = sum_j value_j e_{row_j} e_j^T (row_j -1: column j is zero), or not that shape
+struct ColumnSelection {
+  bool selects = false;
+  bool zero = true;
+  std::vector<int> row;
+  std::vector<double> value;
+};
+
+ColumnSelection columnSelection(const Eigen::MatrixXd& U) {
+  ColumnSelection s;
+  s.row.assign(size_t(U.cols()), -1);
+  s.value.assign(size_t(U.cols()), 0.0);
+  for (Eigen::Index j = 0; j < U.cols(); j++)
+    for (Eigen::Index i = 0; i < U.rows(); i++) {
+      if (U(i, j) == 0.0) continue;
+      if (s.row[size_t(j)] >= 0) return s;  // a second nonzero in the column
+      s.row[size_t(j)] = int(i);
+      s.value[size_t(j)] = U(i, j);
+      s.zero = false;
+    }
+  s.selects = true;
+  return s;
+}
+
+// S -= U^T G U on S's lower triangle, G symmetric (its lower triangle is read)
+void subtractSelectedGramian(const ColumnSelection& u, const Eigen::MatrixXd& G, Eigen::MatrixXd& S) {
+  const Eigen::Index m = S.cols();
+  for (Eigen::Index k = 0; k < m; k++) {
+    const int rk = u.row[size_t(k)];
+    if (rk < 0) continue;
+    for (Eigen::Index j = k; j < m; j++) {
+      const int rj = u.row[size_t(j)];
+      if (rj < 0) continue;
+      S(j, k) -= u.value[size_t(j)] * u.value[size_t(k)] * (rj >= rk ? G(rj, rk) : G(rk, rj));
+    }
+  }
+}
+}  // namespace
+
 bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
   const int T = A.blocks();
   Ldiag_.resize(T);
   L1_.resize(T);
   L2_.resize(T);
-  Eigen::MatrixXd S, C;
+  std::vector<ColumnSelection> up2(T);
+  Eigen::MatrixXd S, P, M;  // M: L_{t-1,t-1}^-1 while block t is factorised (selecting blocks)
+  Eigen::MatrixXd gram[2];  // M^T M of the blocks t - 2 and t - 1 (index t % 2)
   for (int t = 0; t < T; t++) {
     // S = A_tt - L_{t,t-1} L_{t,t-1}^T - L_{t,t-2} L_{t,t-2}^T; the factorisation reads S's lower
     // triangle only, so a rank update computes half of each product
     S = A.diag[t];
     if (t >= 1) S.selfadjointView<Eigen::Lower>().rankUpdate(L1_[t - 1], -1.0);
-    if (t >= 2) S.selfadjointView<Eigen::Lower>().rankUpdate(L2_[t - 2], -1.0);
+    if (t >= 2 && up2[t - 2].selects) {
+      if (!up2[t - 2].zero) subtractSelectedGramian(up2[t - 2], gram[t % 2], S);
+    } else if (t >= 2) {
+      S.selfadjointView<Eigen::Lower>().rankUpdate(L2_[t - 2], -1.0);
+    }
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(S);  // in place: S's lower triangle becomes L_tt
     if (llt.info() != Eigen::Success) return false;
     Ldiag_[t].swap(S);  // its upper triangle is never read
     const auto Ltt = Ldiag_[t].triangularView<Eigen::Lower>();
     if (t + 1 < T) {
-      Eigen::MatrixXd B = A.up1[t].transpose();
-      if (t >= 1) B.noalias() -= L2_[t - 1] * L1_[t - 1].transpose();
-      L1_[t] = Ltt.solve(B.transpose()).transpose();
+      // B = A_{t+1,t} - L_{t+1,t-1} L_{t,t-1}^T, then L_{t+1,t} = B L_tt^-T
+      Eigen::MatrixXd& B = L1_[t];
+      B = A.up1[t].transpose();
+      if (t >= 1 && up2[t - 1].selects) {
+        const ColumnSelection& u = up2[t - 1];
+        if (!u.zero) {
+          P.noalias() = L1_[t - 1] * M.triangularView<Eigen::Lower>();
+          for (Eigen::Index j = 0; j < B.rows(); j++)
+            if (u.row[size_t(j)] >= 0) B.row(j) -= u.value[size_t(j)] * P.col(u.row[size_t(j)]).transpose();
+        }
+      } else if (t >= 1) {
+        B.noalias() -= L2_[t - 1] * L1_[t - 1].transpose();
+      }
+      Ldiag_[t].triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(B);
     } else {
       L1_[t].resize(0, 0);
     }
     if (t + 2 < T) {
-      L2_[t] = Ltt.solve(Eigen::MatrixXd(A.up2[t])).transpose();
+      up2[t] = columnSelection(A.up2[t]);
+      const ColumnSelection& u = up2[t];
+      if (!u.selects) {
+        L2_[t] = Ltt.solve(Eigen::MatrixXd(A.up2[t])).transpose();
+      } else {
+        L2_[t].setZero(A.up2[t].cols(), A.size[t]);
+        if (!u.zero) {
+          M.resize(A.size[t], A.size[t]);
+          lowerTriangularInverse(Ldiag_[t], M);
+          Eigen::MatrixXd& G = gram[t % 2];
+          G.resize(A.size[t], A.size[t]);
+          lowerGramian(M, G);
+          for (Eigen::Index j = 0; j < L2_[t].rows(); j++)
+            if (u.row[size_t(j)] >= 0) L2_[t].row(j) = u.value[size_t(j)] * M.col(u.row[size_t(j)]).transpose();
+        }
+      }
     } else {
       L2_[t].resize(0, 0);
     }

@@ -8,6 +8,12 @@
 // the matrix's real shape, so a block Cholesky A = L L^T with dense Eigen blocks beats a
 // general sparse factorization here. Block t has size n_t (the frame's free vertices); the
 // same matrix serves x, y and z, and solves take three right-hand-side columns at once.
+//
+// The blocks two frames apart come from the acceleration term alone, which couples a vertex
+// with itself: A_{t,t+2} has at most one nonzero per column, U = sum_j u_j e_{r_j} e_j^T. Then
+// L_{t+2,t} = U^T L_tt^-T holds scaled columns of M = L_tt^-1, L_{t+2,t} L_{t+2,t}^T = U^T (M^T M) U
+// and L_{t+2,t} L_{t+1,t}^T = U^T (L_{t+1,t} M)^T, which lower_triangular.h computes in a third of
+// the flops of the dense products (a block without that shape takes the dense ones).
 #pragma once
 
 #include <Eigen/Cholesky>
