@@ -42,7 +42,8 @@ TEST(LowerTriangular, InverseAndGramianMatchTheDenseOnes) {
 
 // A spacetime-like system: dense diagonal blocks of varying size, dense blocks one frame out,
 // and two frames out a scaled selection (a vertex coupled with itself; some vertices absent),
-// except one block with a dense coupling and one with none. Solved against a dense LDLT.
+// except one block with a dense coupling and one with none. Solved against a dense LDLT, with
+// right-hand sides dense and zero in their first blocks (the forward pass starts later for those).
 TEST(BlockBanded, CholeskyOfAnAccelerationBandMatchesTheDenseSolve) {
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> U(-1, 1);
@@ -84,14 +85,19 @@ TEST(BlockBanded, CholeskyOfAnAccelerationBandMatchesTheDenseSolve) {
     if (t + 1 < T) A.up1[t] = Dense.block(off[t], off[t + 1], sizes[t], sizes[t + 1]);
     if (t + 2 < T) A.up2[t] = Dense.block(off[t], off[t + 2], sizes[t], sizes[t + 2]);
   }
-  const Eigen::MatrixXd b = Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return U(rng); });
+  // three dense columns, then Woodbury-like ones: nonzero in one block only (4: in the first), or none
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 6);
+  b.leftCols(3) = Eigen::MatrixXd::NullaryExpr(n, 3, [&]() { return U(rng); });
+  b.block(off[4], 3, sizes[4], 1) = Eigen::VectorXd::NullaryExpr(sizes[4], [&]() { return U(rng); });
+  b.block(off[0], 4, sizes[0], 1) = Eigen::VectorXd::NullaryExpr(sizes[0], [&]() { return U(rng); });
   std::vector<Eigen::MatrixXd> rhs;
-  for (int t = 0; t < T; t++) rhs.push_back(b.block(off[t], 0, sizes[t], 3));
+  for (int t = 0; t < T; t++) rhs.push_back(b.block(off[t], 0, sizes[t], 6));
   BlockBandedCholesky chol;
   ASSERT_TRUE(chol.factorize(A));
   chol.solveInPlace(rhs);
   const Eigen::MatrixXd x = Dense.ldlt().solve(b);
-  for (int t = 0; t < T; t++) EXPECT_LT((rhs[t] - x.block(off[t], 0, sizes[t], 3)).norm(), 1e-10 * x.norm()) << t;
+  for (int t = 0; t < T; t++) EXPECT_LT((rhs[t] - x.block(off[t], 0, sizes[t], 6)).norm(), 1e-10 * x.norm()) << t;
+  for (int t = 0; t < T; t++) EXPECT_EQ(rhs[t].col(5).norm(), 0.0) << t;
   // the factors' bytes: the dense L_tt, L_{t+1,t} and L_{t+2,t} blocks
   size_t expected = 0;
   for (int t = 0; t < T; t++) {

@@ -143,15 +143,21 @@ size_t BlockBandedCholesky::bytes() const {
 // Column by column: a solve has three right-hand sides (x, y, z), too few for Eigen's
 // matrix-matrix kernels to pay for packing the factors on every call; matrix-vector products
 // and triangular vector solves read the factors as they are.
+//
+// A column that is zero in its first blocks (the Woodbury columns of a capsule pair or a balance
+// term: nonzero in its frames only) stays zero there in the forward pass: it starts at its first
+// nonzero block, with the same result to the bit.
 void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
   const int T = int(Ldiag_.size());
   const Eigen::Index cols = T ? b[0].cols() : 0;
   for (Eigen::Index c = 0; c < cols; c++) {
+    int first = 0;
+    while (first < T && b[first].col(c).isZero(0.0)) first++;
     // forward: L y = b
-    for (int t = 0; t < T; t++) {
+    for (int t = first; t < T; t++) {
       auto bt = b[t].col(c);
-      if (t >= 1) bt.noalias() -= L1_[t - 1] * b[t - 1].col(c);
-      if (t >= 2) bt.noalias() -= L2_[t - 2] * b[t - 2].col(c);
+      if (t >= first + 1) bt.noalias() -= L1_[t - 1] * b[t - 1].col(c);
+      if (t >= first + 2) bt.noalias() -= L2_[t - 2] * b[t - 2].col(c);
       Ldiag_[t].triangularView<Eigen::Lower>().solveInPlace(bt);
     }
     // backward: L^T x = y
