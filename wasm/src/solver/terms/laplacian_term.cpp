@@ -7,26 +7,20 @@
 namespace duet {
 namespace {
 
-// Solves H x = b for a symmetric 3 x 3 H (its lower triangle read) by Cholesky: the operations of
-// Eigen's LLT<Matrix3d> (unblocked, lower) and its two triangular solves, in their order, so the
-// result is the same to the bit, without the decomposition object's norm and bookkeeping (a
-// rotation fit runs about 70,000 times a solve). False when H is not positive definite.
+// Solves H x = b for a symmetric 3 x 3 H (its lower triangle read) by its adjugate: one division,
+// where a Cholesky factorisation chains three square roots and six divisions (a rotation fit runs
+// about 70,000 times a solve and its time is that chain's latency). False when H is not positive
+// definite (Sylvester: its leading minors H00, H00 H11 - H10^2 and det H positive).
 inline bool solveSymmetric3(const Eigen::Matrix3d& H, const Eigen::Vector3d& b, Eigen::Vector3d& x) {
-  double l00 = H(0, 0);
-  if (l00 <= 0) return false;
-  l00 = std::sqrt(l00);
-  const double l10 = H(1, 0) / l00, l20 = H(2, 0) / l00;
-  double l11 = H(1, 1) - l10 * l10;
-  if (l11 <= 0) return false;
-  l11 = std::sqrt(l11);
-  const double l21 = (H(2, 1) - l20 * l10) / l11;
-  double l22 = H(2, 2) - (l20 * l20 + l21 * l21);
-  if (l22 <= 0) return false;
-  l22 = std::sqrt(l22);
-  const double y0 = b.x() / l00, y1 = (b.y() - l10 * y0) / l11, y2 = (b.z() - (l20 * y0 + l21 * y1)) / l22;
-  x.z() = y2 / l22;
-  x.y() = (y1 - l21 * x.z()) / l11;
-  x.x() = (y0 - (l10 * x.y() + l20 * x.z())) / l00;
+  const double h00 = H(0, 0), h10 = H(1, 0), h20 = H(2, 0), h11 = H(1, 1), h21 = H(2, 1), h22 = H(2, 2);
+  const double a00 = h11 * h22 - h21 * h21, a01 = h20 * h21 - h10 * h22, a02 = h10 * h21 - h11 * h20;
+  const double a11 = h00 * h22 - h20 * h20, a12 = h10 * h20 - h00 * h21, a22 = h00 * h11 - h10 * h10;
+  const double det = h00 * a00 + h10 * a01 + h20 * a02;
+  if (!(h00 > 0 && a22 > 0 && det > 0)) return false;
+  const double inv = 1.0 / det;
+  x.x() = (a00 * b.x() + a01 * b.y() + a02 * b.z()) * inv;
+  x.y() = (a01 * b.x() + a11 * b.y() + a12 * b.z()) * inv;
+  x.z() = (a02 * b.x() + a12 * b.y() + a22 * b.z()) * inv;
   return true;
 }
 

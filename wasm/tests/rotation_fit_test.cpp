@@ -1,0 +1,82 @@
+// Tests of the Laplacian term's rotation fit (terms/laplacian_term.h): R = argmax tr(R^T A) over
+// rotations, against the rotation of A's singular value decomposition (Kabsch: U diag(1, 1, det)
+// V^T with A = U S V^T), warm-started as the solver starts it (the last iteration's rotation) and
+// from the identity, for full-rank neighbourhoods and planar ones (rank 2: a flat ring of edges).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include "solver/terms/laplacian_term.h"
+
+using namespace duet;
+
+namespace {
+
+// the fit ends on a step under 1e-7 rad (not applied): 8e-8 and 9e-8 at worst in the two tests
+constexpr double kFitAccuracy = 3e-7;
+
+Eigen::Matrix3d kabschRotation(const Eigen::Matrix3d& A) {
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() > 0 ? 1.0 : -1.0;
+  return svd.matrixU() * D * svd.matrixV().transpose();
+}
+
+Eigen::Quaterniond randomRotation(std::mt19937& rng, double maxAngle) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(maxAngle * std::abs(u(rng)), axis));
+}
+
+// A = R_true S: S symmetric positive semi-definite with eigenvalues in [0.2, 2] (0 for one of
+// them when planar), the covariance of a neighbourhood turned by R_true and stretched by S.
+Eigen::Matrix3d covariance(std::mt19937& rng, const Eigen::Quaterniond& truth, bool planar) {
+  std::uniform_real_distribution<double> sigma(0.2, 2.0);
+  const Eigen::Matrix3d Q = randomRotation(rng, 3.14159).toRotationMatrix();
+  const Eigen::Vector3d s(sigma(rng), sigma(rng), planar ? 0.0 : sigma(rng));
+  return truth.toRotationMatrix() * Q * s.asDiagonal() * Q.transpose();
+}
+
+}  // namespace
+
+TEST(RotationFit, WarmStartedItFindsTheRotationOfTheSvd) {
+  std::mt19937 rng(7);
+  for (int i = 0; i < 2000; i++) {
+    const bool planar = i % 3 == 0;
+    const Eigen::Quaterniond truth = randomRotation(rng, 3.14159);
+    const Eigen::Matrix3d A = covariance(rng, truth, planar);
+    // the solver's start: the previous iteration's rotation, a few degrees off
+    Eigen::Quaterniond q = randomRotation(rng, 0.2) * truth;
+    fitRotation(A, q);
+    const double err = (q.toRotationMatrix() - kabschRotation(A)).cwiseAbs().maxCoeff();
+    ASSERT_LT(err, kFitAccuracy) << "case " << i << (planar ? " (planar)" : "");
+    EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+  }
+}
+
+TEST(RotationFit, FromTheIdentityItFindsRotationsUpToNinetyDegrees) {
+  std::mt19937 rng(11);
+  for (int i = 0; i < 2000; i++) {
+    const bool planar = i % 4 == 0;
+    const Eigen::Quaterniond truth = randomRotation(rng, 1.5);
+    const Eigen::Matrix3d A = covariance(rng, truth, planar);
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    fitRotation(A, q);
+    const double err = (q.toRotationMatrix() - kabschRotation(A)).cwiseAbs().maxCoeff();
+    ASSERT_LT(err, kFitAccuracy) << "case " << i << (planar ? " (planar)" : "");
+  }
+}
+
+TEST(RotationFit, AnExactRotationIsKeptAsItIs) {
+  std::mt19937 rng(3);
+  for (int i = 0; i < 100; i++) {
+    const Eigen::Quaterniond truth = randomRotation(rng, 3.14159);
+    Eigen::Quaterniond q = truth;
+    fitRotation(truth.toRotationMatrix(), q);
+    EXPECT_LT((q.toRotationMatrix() - truth.toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-14);
+  }
+}
