@@ -98,12 +98,14 @@ TEST(BlockBanded, CholeskyOfAnAccelerationBandMatchesTheDenseSolve) {
   const Eigen::MatrixXd x = Dense.ldlt().solve(b);
   for (int t = 0; t < T; t++) EXPECT_LT((rhs[t] - x.block(off[t], 0, sizes[t], 6)).norm(), 1e-10 * x.norm()) << t;
   for (int t = 0; t < T; t++) EXPECT_EQ(rhs[t].col(5).norm(), 0.0) << t;
-  // the factors' bytes: the dense L_tt, L_{t+1,t} and L_{t+2,t} blocks
+  // the factors' bytes: the dense L_tt^-1 and L_{t+1,t}, the dense L_{t+2,t} of the band that does
+  // not select (3), a row and a value per column of the others (5's is zero)
   size_t expected = 0;
   for (int t = 0; t < T; t++) {
-    expected += size_t(sizes[t]) * sizes[t];
-    if (t + 1 < T) expected += size_t(sizes[t + 1]) * sizes[t];
-    if (t + 2 < T) expected += size_t(sizes[t + 2]) * sizes[t];
+    expected += size_t(sizes[t]) * sizes[t] * sizeof(double);
+    if (t + 1 < T) expected += size_t(sizes[t + 1]) * sizes[t] * sizeof(double);
+    if (t + 2 < T && t == 3) expected += size_t(sizes[t + 2]) * sizes[t] * sizeof(double);
+    if (t + 2 < T && t != 3) expected += size_t(sizes[t + 2]) * (sizeof(int) + sizeof(double));
   }
-  EXPECT_EQ(chol.bytes(), expected * sizeof(double));
+  EXPECT_EQ(chol.bytes(), expected);
 }

@@ -30,23 +30,14 @@ void BlockBandedMatrix::multiply(const std::vector<Eigen::MatrixXd>& x, std::vec
   }
 }
 
-namespace {
-// U = sum_j value_j e_{row_j} e_j^T (row_j -1: column j is zero), or not that shape
-struct ColumnSelection {
-  bool selects = false;
-  bool zero = true;
-  std::vector<int> row;
-  std::vector<double> value;
-};
-
-ColumnSelection columnSelection(const Eigen::MatrixXd& U) {
+BlockBandedCholesky::ColumnSelection BlockBandedCholesky::columnSelection(const Eigen::MatrixXd& U) {
   ColumnSelection s;
   s.row.assign(size_t(U.cols()), -1);
   s.value.assign(size_t(U.cols()), 0.0);
   for (Eigen::Index j = 0; j < U.cols(); j++)
     for (Eigen::Index i = 0; i < U.rows(); i++) {
       if (U(i, j) == 0.0) continue;
-      if (s.row[size_t(j)] >= 0) return s;  // a second nonzero in the column
+      if (s.row[size_t(j)] >= 0) return ColumnSelection();  // a second nonzero in the column
       s.row[size_t(j)] = int(i);
       s.value[size_t(j)] = U(i, j);
       s.zero = false;
@@ -55,8 +46,10 @@ ColumnSelection columnSelection(const Eigen::MatrixXd& U) {
   return s;
 }
 
+namespace {
 // S -= U^T G U on S's lower triangle, G symmetric (its lower triangle is read)
-void subtractSelectedGramian(const ColumnSelection& u, const Eigen::MatrixXd& G, Eigen::MatrixXd& S) {
+template <class Selection>
+void subtractSelectedGramian(const Selection& u, const Eigen::MatrixXd& G, Eigen::MatrixXd& S) {
   const Eigen::Index m = S.cols();
   for (Eigen::Index k = 0; k < m; k++) {
     const int rk = u.row[size_t(k)];
@@ -72,63 +65,57 @@ void subtractSelectedGramian(const ColumnSelection& u, const Eigen::MatrixXd& G,
 
 bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
   const int T = A.blocks();
-  Ldiag_.resize(T);
+  Minv_.resize(T);
   L1_.resize(T);
   L2_.resize(T);
-  std::vector<ColumnSelection> up2(T);
-  Eigen::MatrixXd S, P, M;  // M: L_{t-1,t-1}^-1 while block t is factorised (selecting blocks)
+  up2_.assign(T, ColumnSelection());
+  Eigen::MatrixXd S, P;
   Eigen::MatrixXd gram[2];  // M^T M of the blocks t - 2 and t - 1 (index t % 2)
   for (int t = 0; t < T; t++) {
     // S = A_tt - L_{t,t-1} L_{t,t-1}^T - L_{t,t-2} L_{t,t-2}^T; the factorisation reads S's lower
     // triangle only, so a rank update computes half of each product
     S = A.diag[t];
     if (t >= 1) S.selfadjointView<Eigen::Lower>().rankUpdate(L1_[t - 1], -1.0);
-    if (t >= 2 && up2[t - 2].selects) {
-      if (!up2[t - 2].zero) subtractSelectedGramian(up2[t - 2], gram[t % 2], S);
+    if (t >= 2 && up2_[t - 2].selects) {
+      if (!up2_[t - 2].zero) subtractSelectedGramian(up2_[t - 2], gram[t % 2], S);
     } else if (t >= 2) {
       S.selfadjointView<Eigen::Lower>().rankUpdate(L2_[t - 2], -1.0);
     }
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(S);  // in place: S's lower triangle becomes L_tt
     if (llt.info() != Eigen::Success) return false;
-    Ldiag_[t].swap(S);  // its upper triangle is never read
-    const auto Ltt = Ldiag_[t].triangularView<Eigen::Lower>();
+    const auto Ltt = S.triangularView<Eigen::Lower>();
+    Eigen::MatrixXd& M = Minv_[t];
+    M.resize(A.size[t], A.size[t]);
+    lowerTriangularInverse(S, M);
     if (t + 1 < T) {
       // B = A_{t+1,t} - L_{t+1,t-1} L_{t,t-1}^T, then L_{t+1,t} = B L_tt^-T
       Eigen::MatrixXd& B = L1_[t];
       B = A.up1[t].transpose();
-      if (t >= 1 && up2[t - 1].selects) {
-        const ColumnSelection& u = up2[t - 1];
+      if (t >= 1 && up2_[t - 1].selects) {
+        const ColumnSelection& u = up2_[t - 1];
         if (!u.zero) {
-          P.noalias() = L1_[t - 1] * M.triangularView<Eigen::Lower>();
+          P.noalias() = L1_[t - 1] * Minv_[t - 1].triangularView<Eigen::Lower>();
           for (Eigen::Index j = 0; j < B.rows(); j++)
             if (u.row[size_t(j)] >= 0) B.row(j) -= u.value[size_t(j)] * P.col(u.row[size_t(j)]).transpose();
         }
       } else if (t >= 1) {
         B.noalias() -= L2_[t - 1] * L1_[t - 1].transpose();
       }
-      Ldiag_[t].triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(B);
+      S.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(B);
     } else {
       L1_[t].resize(0, 0);
     }
+    L2_[t].resize(0, 0);
     if (t + 2 < T) {
-      up2[t] = columnSelection(A.up2[t]);
-      const ColumnSelection& u = up2[t];
+      up2_[t] = columnSelection(A.up2[t]);
+      const ColumnSelection& u = up2_[t];
       if (!u.selects) {
         L2_[t] = Ltt.solve(Eigen::MatrixXd(A.up2[t])).transpose();
-      } else {
-        L2_[t].setZero(A.up2[t].cols(), A.size[t]);
-        if (!u.zero) {
-          M.resize(A.size[t], A.size[t]);
-          lowerTriangularInverse(Ldiag_[t], M);
-          Eigen::MatrixXd& G = gram[t % 2];
-          G.resize(A.size[t], A.size[t]);
-          lowerGramian(M, G);
-          for (Eigen::Index j = 0; j < L2_[t].rows(); j++)
-            if (u.row[size_t(j)] >= 0) L2_[t].row(j) = u.value[size_t(j)] * M.col(u.row[size_t(j)]).transpose();
-        }
+      } else if (!u.zero) {
+        Eigen::MatrixXd& G = gram[t % 2];
+        G.resize(A.size[t], A.size[t]);
+        lowerGramian(M, G);
       }
-    } else {
-      L2_[t].resize(0, 0);
     }
   }
   return true;
@@ -136,36 +123,67 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
 
 size_t BlockBandedCholesky::bytes() const {
   size_t n = 0;
-  for (size_t t = 0; t < Ldiag_.size(); t++) n += size_t(Ldiag_[t].size() + L1_[t].size() + L2_[t].size());
-  return n * sizeof(double);
+  for (size_t t = 0; t < Minv_.size(); t++) {
+    n += size_t(Minv_[t].size() + L1_[t].size() + L2_[t].size()) * sizeof(double);
+    n += up2_[t].row.size() * (sizeof(int) + sizeof(double));
+  }
+  return n;
 }
 
 // Column by column: a solve has three right-hand sides (x, y, z), too few for Eigen's
 // matrix-matrix kernels to pay for packing the factors on every call; matrix-vector products
-// and triangular vector solves read the factors as they are.
+// read the factors as they are.
+//
+// Forward, L y = b: y_t = M_t (b_t - L_{t,t-1} y_{t-1} - L_{t,t-2} y_{t-2}), with
+// L_{t,t-2} y_{t-2} = U^T z_{t-2}, z = M^T y kept per block. Backward, L^T x = y:
+// x_t = M_t^T (y_t - L_{t+1,t}^T x_{t+1} - M_t (U x_{t+2})).
 //
 // A column that is zero in its first blocks (the Woodbury columns of a capsule pair or a balance
 // term: nonzero in its frames only) stays zero there in the forward pass: it starts at its first
-// nonzero block, with the same result to the bit.
+// nonzero block.
 void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
-  const int T = int(Ldiag_.size());
+  const int T = int(Minv_.size());
   const Eigen::Index cols = T ? b[0].cols() : 0;
+  std::vector<Eigen::VectorXd> z(static_cast<size_t>(T));
+  Eigen::VectorXd tmp;
   for (Eigen::Index c = 0; c < cols; c++) {
     int first = 0;
     while (first < T && b[first].col(c).isZero(0.0)) first++;
-    // forward: L y = b
     for (int t = first; t < T; t++) {
       auto bt = b[t].col(c);
       if (t >= first + 1) bt.noalias() -= L1_[t - 1] * b[t - 1].col(c);
-      if (t >= first + 2) bt.noalias() -= L2_[t - 2] * b[t - 2].col(c);
-      Ldiag_[t].triangularView<Eigen::Lower>().solveInPlace(bt);
+      if (t >= first + 2) {
+        const ColumnSelection& u = up2_[t - 2];
+        if (!u.selects) {
+          bt.noalias() -= L2_[t - 2] * b[t - 2].col(c);
+        } else if (!u.zero) {
+          for (Eigen::Index j = 0; j < bt.size(); j++)
+            if (u.row[size_t(j)] >= 0) bt[j] -= u.value[size_t(j)] * z[t - 2][u.row[size_t(j)]];
+        }
+      }
+      tmp.noalias() = Minv_[t].triangularView<Eigen::Lower>() * bt;
+      bt = tmp;
+      if (t + 2 < T && up2_[t].selects && !up2_[t].zero)
+        z[t].noalias() = Minv_[t].transpose().triangularView<Eigen::Upper>() * bt;
     }
-    // backward: L^T x = y
+    Eigen::VectorXd s;
     for (int t = T - 1; t >= 0; t--) {
       auto bt = b[t].col(c);
       if (t + 1 < T) bt.noalias() -= L1_[t].transpose() * b[t + 1].col(c);
-      if (t + 2 < T) bt.noalias() -= L2_[t].transpose() * b[t + 2].col(c);
-      Ldiag_[t].triangularView<Eigen::Lower>().transpose().solveInPlace(bt);
+      if (t + 2 < T) {
+        const ColumnSelection& u = up2_[t];
+        if (!u.selects) {
+          bt.noalias() -= L2_[t].transpose() * b[t + 2].col(c);
+        } else if (!u.zero) {
+          s.setZero(bt.size());
+          const auto x2 = b[t + 2].col(c);
+          for (Eigen::Index j = 0; j < x2.size(); j++)
+            if (u.row[size_t(j)] >= 0) s[u.row[size_t(j)]] += u.value[size_t(j)] * x2[j];
+          bt.noalias() -= Minv_[t].triangularView<Eigen::Lower>() * s;
+        }
+      }
+      tmp.noalias() = Minv_[t].transpose().triangularView<Eigen::Upper>() * bt;
+      bt = tmp;
     }
   }
 }

@@ -14,6 +14,11 @@
 // L_{t+2,t} = U^T L_tt^-T holds scaled columns of M = L_tt^-1, L_{t+2,t} L_{t+2,t}^T = U^T (M^T M) U
 // and L_{t+2,t} L_{t+1,t}^T = U^T (L_{t+1,t} M)^T, which lower_triangular.h computes in a third of
 // the flops of the dense products (a block without that shape takes the dense ones).
+//
+// The factors kept are M_t = L_tt^-1, L_{t+1,t} and, for a selecting band, U alone: a solve's
+// triangular steps are then products with M (no division, no chain from row to row), and
+// L_{t+2,t} y = U^T (M^T y) and L_{t+2,t}^T x = M (U x) are triangular products of half the flops
+// of a dense L_{t+2,t}'s, which is not stored (a third fewer bytes: more systems in a cache).
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -43,9 +48,19 @@ class BlockBandedCholesky {
   size_t bytes() const;  // of the factors' blocks
 
  private:
-  std::vector<Eigen::MatrixXd> Ldiag_;  // lower-triangular factors of the diagonal blocks
-  std::vector<Eigen::MatrixXd> L1_;     // L_{t+1,t}
-  std::vector<Eigen::MatrixXd> L2_;     // L_{t+2,t}
+  // U = A_{t,t+2} = sum_j value_j e_{row_j} e_j^T (row_j -1: column j is zero), or not that shape
+  struct ColumnSelection {
+    bool selects = false;
+    bool zero = true;
+    std::vector<int> row;
+    std::vector<double> value;
+  };
+  static ColumnSelection columnSelection(const Eigen::MatrixXd& U);
+
+  std::vector<Eigen::MatrixXd> Minv_;  // M_t = L_tt^-1 (lower triangular; the upper part zero)
+  std::vector<Eigen::MatrixXd> L1_;    // L_{t+1,t}
+  std::vector<ColumnSelection> up2_;   // A_{t,t+2} when it selects (then L2_[t] is empty)
+  std::vector<Eigen::MatrixXd> L2_;    // L_{t+2,t} of a band that does not select
 };
 
 }  // namespace duet
