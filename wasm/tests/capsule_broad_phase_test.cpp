@@ -59,6 +59,34 @@ TEST(CapsuleBroadPhase, FindsTheSamePairsAsTestingEachPair) {
   }
 }
 
+// two rows of boxes side by side, apart along z and crowded along x and y (two people facing each
+// other): the sweep runs along z and still finds every pair
+TEST(CapsuleBroadPhase, FindsTheSamePairsWhenTheBoxesSpreadAlongOneAxis) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05), size(0.05, 0.6);
+  const int n = 30;
+  std::vector<std::pair<int, int>> pairs;
+  const std::vector<int> pairOf = pairTable(n, pairs);
+  std::vector<Eigen::Array3d> lo(n), hi(n);
+  std::vector<int> order;
+  for (int frame = 0; frame < 20; frame++) {
+    for (int i = 0; i < n; i++) {
+      lo[i] = Eigen::Array3d(jitter(rng), jitter(rng), (i % 2) * 0.3 + jitter(rng) + 0.01 * frame);
+      hi[i] = lo[i] + Eigen::Array3d(size(rng), size(rng), 0.2 + jitter(rng));
+    }
+    std::vector<int> found;
+    overlappingBoxPairs(lo, hi, pairOf, found, order);
+    std::sort(found.begin(), found.end());
+    std::vector<int> expected;
+    for (size_t p = 0; p < pairs.size(); p++)
+      if (overlapOnEveryAxis(lo[pairs[p].first], hi[pairs[p].first], lo[pairs[p].second], hi[pairs[p].second]))
+        expected.push_back(int(p));
+    EXPECT_EQ(found, expected) << "frame " << frame;
+    EXPECT_FALSE(expected.empty());
+    EXPECT_LT(expected.size(), pairs.size());
+  }
+}
+
 TEST(CapsuleBroadPhase, TestsEachPairWhenTheBoxesHaveNoOrder) {
   std::vector<std::pair<int, int>> pairs;
   const std::vector<int> pairOf = pairTable(5, pairs);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace duet {
@@ -78,6 +79,20 @@ void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vecto
       }
     return;
   }
+  // the axis along which the boxes overlap least (their summed extent over the span of their
+  // bounds): two people side by side overlap along one axis and are apart along another
+  int axis = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 3; c++) {
+    double extent = 0, first = lo[0][c], last = hi[0][c];
+    for (int i = 0; i < n; i++) {
+      extent += hi[i][c] - lo[i][c];
+      first = std::min(first, lo[i][c]);
+      last = std::max(last, hi[i][c]);
+    }
+    const double crowding = extent / std::max(last - first, 1e-12);
+    if (crowding < best) best = crowding, axis = c;
+  }
   if (int(order.size()) != n) {
     order.resize(n);
     std::iota(order.begin(), order.end(), 0);
@@ -85,18 +100,16 @@ void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vecto
   for (int a = 1; a < n; a++) {  // insertion sort: few moves from the last frame's order
     const int i = order[a];
     int b = a;
-    for (; b > 0 && lo[order[b - 1]].x() > lo[i].x(); b--) order[b] = order[b - 1];
+    for (; b > 0 && lo[order[b - 1]][axis] > lo[i][axis]; b--) order[b] = order[b - 1];
     order[b] = i;
   }
   for (int a = 0; a < n; a++) {
     const int i = order[a];
     for (int b = a + 1; b < n; b++) {
       const int j = order[b];
-      if (lo[j].x() > hi[i].x()) break;  // and every later box starts further right
+      if (lo[j][axis] > hi[i][axis]) break;  // and every later box starts further along
       const int pair = pairOf[size_t(i) * n + j];
-      if (pair < 0 || hi[i].y() < lo[j].y() || hi[j].y() < lo[i].y() || hi[i].z() < lo[j].z() || hi[j].z() < lo[i].z())
-        continue;
-      pairs.push_back(pair);
+      if (pair >= 0 && boxesOverlap(lo[i], hi[i], lo[j], hi[j])) pairs.push_back(pair);
     }
   }
 }

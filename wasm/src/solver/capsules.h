@@ -41,8 +41,9 @@ std::vector<int> pairIndex(int n, const std::vector<std::pair<int, int>>& pairs)
 // The broad phase of many capsules at once: appends to pairs pairOf[i * n + j] for every two
 // boxes [lo, hi] (n of them) that overlap on all three axes, closed intervals (the pairs a test
 // of each pair keeps), in no particular order; pairOf holds -1 for pairs not asked about. A sweep
-// over x in order of lo.x; order: the boxes' order of the last call, sorted again from there
-// (consecutive frames keep it nearly sorted). Boxes that are not finite (or have lo > hi) have no
+// along the axis where the boxes crowd least (their summed extent over their span), in order of lo
+// there; order: the boxes' order of the last call, sorted again from there (consecutive frames keep
+// it nearly sorted). Boxes that are not finite (or have lo > hi) have no
 // order to sweep in: then each asked pair is tested.
 void overlappingBoxPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
                          const std::vector<int>& pairOf, std::vector<int>& pairs, std::vector<int>& order);
