@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 
@@ -29,34 +30,54 @@ std::vector<int> pairTable(int n, std::vector<std::pair<int, int>>& pairs) {
   return pairOf;
 }
 
+// the pairs whose boxes overlap, by a test of each pair
+std::vector<int> pairsOverlapping(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
+                                  const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<int> out;
+  for (size_t p = 0; p < pairs.size(); p++)
+    if (overlapOnEveryAxis(lo[pairs[p].first], hi[pairs[p].first], lo[pairs[p].second], hi[pairs[p].second]))
+      out.push_back(int(p));
+  return out;
+}
+
+// the pairs overlappingBoxPairs finds, sorted
+std::vector<int> sweptPairs(const std::vector<Eigen::Array3d>& lo, const std::vector<Eigen::Array3d>& hi,
+                            const std::vector<int>& pairOf, std::vector<int>& order) {
+  std::vector<int> out;
+  overlappingBoxPairs(lo, hi, pairOf, out, order);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// frames of n boxes, box(i, frame, lo, hi) making each: the sweep (its order kept from frame to
+// frame) finds the pairs a test of each pair finds, some pairs but not all of them
+void expectSweepsFindTheOverlappingPairs(int n, int frames,
+                                         const std::function<void(int, int, Eigen::Array3d&, Eigen::Array3d&)>& box) {
+  std::vector<std::pair<int, int>> pairs;
+  const std::vector<int> pairOf = pairTable(n, pairs);
+  std::vector<Eigen::Array3d> lo(n), hi(n);
+  std::vector<int> order;
+  for (int frame = 0; frame < frames; frame++) {
+    for (int i = 0; i < n; i++) box(i, frame, lo[i], hi[i]);
+    const std::vector<int> expected = pairsOverlapping(lo, hi, pairs);
+    EXPECT_EQ(sweptPairs(lo, hi, pairOf, order), expected) << "frame " << frame;
+    EXPECT_FALSE(expected.empty());
+    EXPECT_LT(expected.size(), pairs.size());
+  }
+}
+
 }  // namespace
 
 TEST(CapsuleBroadPhase, FindsTheSamePairsAsTestingEachPair) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> at(-1, 1), size(0, 0.4);
-  const int n = 40;
-  std::vector<std::pair<int, int>> pairs;
-  const std::vector<int> pairOf = pairTable(n, pairs);
-  std::vector<Eigen::Array3d> lo(n), hi(n);
-  std::vector<int> order;
-  for (int frame = 0; frame < 50; frame++) {
-    for (int i = 0; i < n; i++) {
-      // shared and touching faces (closed intervals): some boxes start where others end
-      lo[i] = Eigen::Array3d(at(rng), at(rng), at(rng)).round() * 0.25;
-      if (i % 3) lo[i] = Eigen::Array3d(at(rng), at(rng), at(rng));
-      hi[i] = lo[i] + Eigen::Array3d(size(rng), size(rng), size(rng)).round() * 0.25 * (i % 2) +
-              Eigen::Array3d(size(rng), size(rng), size(rng)) * (i % 3 != 0);
-    }
-    std::vector<int> found;
-    overlappingBoxPairs(lo, hi, pairOf, found, order);
-    std::sort(found.begin(), found.end());
-    std::vector<int> expected;
-    for (size_t p = 0; p < pairs.size(); p++)
-      if (overlapOnEveryAxis(lo[pairs[p].first], hi[pairs[p].first], lo[pairs[p].second], hi[pairs[p].second]))
-        expected.push_back(int(p));
-    EXPECT_EQ(found, expected) << "frame " << frame;
-    EXPECT_FALSE(expected.empty());
-  }
+  expectSweepsFindTheOverlappingPairs(40, 50, [&](int i, int, Eigen::Array3d& lo, Eigen::Array3d& hi) {
+    // shared and touching faces (closed intervals): some boxes start where others end
+    lo = Eigen::Array3d(at(rng), at(rng), at(rng)).round() * 0.25;
+    if (i % 3) lo = Eigen::Array3d(at(rng), at(rng), at(rng));
+    hi = lo + Eigen::Array3d(size(rng), size(rng), size(rng)).round() * 0.25 * (i % 2) +
+         Eigen::Array3d(size(rng), size(rng), size(rng)) * (i % 3 != 0);
+  });
 }
 
 // two rows of boxes side by side, apart along z and crowded along x and y (two people facing each
@@ -64,27 +85,10 @@ TEST(CapsuleBroadPhase, FindsTheSamePairsAsTestingEachPair) {
 TEST(CapsuleBroadPhase, FindsTheSamePairsWhenTheBoxesSpreadAlongOneAxis) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> jitter(-0.05, 0.05), size(0.05, 0.6);
-  const int n = 30;
-  std::vector<std::pair<int, int>> pairs;
-  const std::vector<int> pairOf = pairTable(n, pairs);
-  std::vector<Eigen::Array3d> lo(n), hi(n);
-  std::vector<int> order;
-  for (int frame = 0; frame < 20; frame++) {
-    for (int i = 0; i < n; i++) {
-      lo[i] = Eigen::Array3d(jitter(rng), jitter(rng), (i % 2) * 0.3 + jitter(rng) + 0.01 * frame);
-      hi[i] = lo[i] + Eigen::Array3d(size(rng), size(rng), 0.2 + jitter(rng));
-    }
-    std::vector<int> found;
-    overlappingBoxPairs(lo, hi, pairOf, found, order);
-    std::sort(found.begin(), found.end());
-    std::vector<int> expected;
-    for (size_t p = 0; p < pairs.size(); p++)
-      if (overlapOnEveryAxis(lo[pairs[p].first], hi[pairs[p].first], lo[pairs[p].second], hi[pairs[p].second]))
-        expected.push_back(int(p));
-    EXPECT_EQ(found, expected) << "frame " << frame;
-    EXPECT_FALSE(expected.empty());
-    EXPECT_LT(expected.size(), pairs.size());
-  }
+  expectSweepsFindTheOverlappingPairs(30, 20, [&](int i, int frame, Eigen::Array3d& lo, Eigen::Array3d& hi) {
+    lo = Eigen::Array3d(jitter(rng), jitter(rng), (i % 2) * 0.3 + jitter(rng) + 0.01 * frame);
+    hi = lo + Eigen::Array3d(size(rng), size(rng), 0.2 + jitter(rng));
+  });
 }
 
 TEST(CapsuleBroadPhase, TestsEachPairWhenTheBoxesHaveNoOrder) {

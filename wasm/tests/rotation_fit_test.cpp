@@ -5,6 +5,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -41,34 +42,36 @@ Eigen::Matrix3d covariance(std::mt19937& rng, const Eigen::Quaterniond& truth, b
   return truth.toRotationMatrix() * Q * s.asDiagonal() * Q.transpose();
 }
 
-}  // namespace
-
-TEST(RotationFit, WarmStartedItFindsTheRotationOfTheSvd) {
-  std::mt19937 rng(7);
+// fits of A = R S for 2000 random rotations R up to maxAngle, every planarEvery-th planar, each
+// started from warmStart(R): the rotation of A's SVD to the fit's accuracy, and a unit quaternion
+void expectFitsOfTheSvdRotation(
+    unsigned seed, double maxAngle, int planarEvery,
+    const std::function<Eigen::Quaterniond(std::mt19937&, const Eigen::Quaterniond&)>& warmStart) {
+  std::mt19937 rng(seed);
   for (int i = 0; i < 2000; i++) {
-    const bool planar = i % 3 == 0;
-    const Eigen::Quaterniond truth = randomRotation(rng, 3.14159);
+    const bool planar = i % planarEvery == 0;
+    const Eigen::Quaterniond truth = randomRotation(rng, maxAngle);
     const Eigen::Matrix3d A = covariance(rng, truth, planar);
-    // the solver's start: the previous iteration's rotation, a few degrees off
-    Eigen::Quaterniond q = randomRotation(rng, 0.2) * truth;
+    Eigen::Quaterniond q = warmStart(rng, truth);
     fitRotation(A, q);
     const double err = (q.toRotationMatrix() - kabschRotation(A)).cwiseAbs().maxCoeff();
     ASSERT_LT(err, kFitAccuracy) << "case " << i << (planar ? " (planar)" : "");
-    EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+    ASSERT_NEAR(q.norm(), 1.0, 1e-12);
   }
 }
 
+}  // namespace
+
+TEST(RotationFit, WarmStartedItFindsTheRotationOfTheSvd) {
+  // the solver's start: the previous iteration's rotation, a few degrees off
+  expectFitsOfTheSvdRotation(7, 3.14159, 3, [](std::mt19937& rng, const Eigen::Quaterniond& truth) {
+    return Eigen::Quaterniond(randomRotation(rng, 0.2) * truth);
+  });
+}
+
 TEST(RotationFit, FromTheIdentityItFindsRotationsUpToNinetyDegrees) {
-  std::mt19937 rng(11);
-  for (int i = 0; i < 2000; i++) {
-    const bool planar = i % 4 == 0;
-    const Eigen::Quaterniond truth = randomRotation(rng, 1.5);
-    const Eigen::Matrix3d A = covariance(rng, truth, planar);
-    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-    fitRotation(A, q);
-    const double err = (q.toRotationMatrix() - kabschRotation(A)).cwiseAbs().maxCoeff();
-    ASSERT_LT(err, kFitAccuracy) << "case " << i << (planar ? " (planar)" : "");
-  }
+  expectFitsOfTheSvdRotation(11, 1.5, 4,
+                             [](std::mt19937&, const Eigen::Quaterniond&) { return Eigen::Quaterniond::Identity(); });
 }
 
 TEST(RotationFit, AnExactRotationIsKeptAsItIs) {
