@@ -124,38 +124,57 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
     std::copy_n(pre.groundAt(f), pre.groundCount * 3, refMesh_.begin() + V * 3);
     const double* ref = refMesh_.data();
     const LaplacianOperator& L = s.laplacian(b);
-    // NormalEquations::scatter with this block's unknowns and right-hand side looked up once
+    // NormalEquations::scatter with this block's unknowns and right-hand side looked up once, and
+    // the flags and arrays read into locals: the stores into rhs would otherwise reload them
     const int* variable = &s.variable[size_t(t) * M];
     Eigen::MatrixXd& rhs = (*step.eq.rhs)[b];
+    double* const rhsData = rhs.data();
+    const Eigen::Index ld = rhs.rows();
+    const int* const start = L.start.data();
+    const int* const neighbour = L.neighbour.data();
+    const double* const weight = L.weight.data();
+    const double* const x = s.pos(t, 0);
+    const bool rotates = rotates_;
+    const double w = w_;
     auto scatterRow = [&](int vertex, double wc, const Eigen::Vector3d& d) {
       const int i = variable[vertex];
       if (i < 0) return;
-      rhs(i, 0) += wc * d.x();
-      rhs(i, 1) += wc * d.y();
-      rhs(i, 2) += wc * d.z();
+      rhsData[i] += wc * d.x();
+      rhsData[i + ld] += wc * d.y();
+      rhsData[i + 2 * ld] += wc * d.z();
     };
     for (int r = first(s); r < last(s); r++) {
       Eigen::Vector3d& rest = restTarget_[size_t(b) * M + r];
       if (!restKnown) rest.setZero();
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      const Eigen::Vector3d pr = s.at(t, r);
-      if (!restKnown || rotates_)
-        for (int e = L.start[r]; e < L.start[r + 1]; e++) {
-          const int q = L.neighbour[e];
-          const Eigen::Vector3d refEdge(ref[3 * r] - ref[3 * q], ref[3 * r + 1] - ref[3 * q + 1],
-                                        ref[3 * r + 2] - ref[3 * q + 2]);
-          if (!restKnown) rest += (step.morphed(edgeScale(tg, r, q, V)) * L.weight[e]) * refEdge;
-          if (rotates_) cov.noalias() += (L.weight[e] * (pr - s.at(t, q))) * refEdge.transpose();
+      const Eigen::Vector3d pr(x[3 * r], x[3 * r + 1], x[3 * r + 2]);
+      auto edge = [&](int e) {
+        const int q = neighbour[e];
+        return Eigen::Vector3d(ref[3 * r] - ref[3 * q], ref[3 * r + 1] - ref[3 * q + 1],
+                               ref[3 * r + 2] - ref[3 * q + 2]);
+      };
+      auto addCovariance = [&](int e, const Eigen::Vector3d& refEdge) {
+        const double* pq = x + 3 * neighbour[e];
+        cov.noalias() += (weight[e] * (pr - Eigen::Vector3d(pq[0], pq[1], pq[2]))) * refEdge.transpose();
+      };
+      if (restKnown && rotates) {  // every iteration of a problem but its first
+        for (int e = start[r]; e < start[r + 1]; e++) addCovariance(e, edge(e));
+      } else if (!restKnown) {
+        for (int e = start[r]; e < start[r + 1]; e++) {
+          const Eigen::Vector3d refEdge = edge(e);
+          rest += (step.morphed(edgeScale(tg, r, neighbour[e], V)) * weight[e]) * refEdge;
+          if (rotates) addCovariance(e, refEdge);
         }
+      }
       Eigen::Vector3d dv = rest;
-      if (rotates_) {
+      if (rotates) {
         Eigen::Quaterniond& q = rotation_[size_t(b) * M + r];
         fitRotation(cov, q);
         dv = q * dv;
       }
       target_[size_t(b) * M + r] = dv;
-      scatterRow(r, w_, dv);
-      for (int e = L.start[r]; e < L.start[r + 1]; e++) scatterRow(L.neighbour[e], -w_ * L.weight[e], dv);
+      scatterRow(r, w, dv);
+      for (int e = start[r]; e < start[r + 1]; e++) scatterRow(neighbour[e], -w * weight[e], dv);
     }
   }
 }
