@@ -112,7 +112,7 @@ void CapsuleTerm::localStep(const ProblemState& s, LocalStep& step) {
       step.eq.add(s, kk, 4, w, r.data());
       const int64_t key = (int64_t(found->moves) * s.blocks() + b) * int64_t(pre.capsulePairs.size()) + int64_t(pi);
       step.extra->push_back({std::vector<Coef>(kk, kk + 4), w, 7, key});
-      step.linearise({{kk[0], kk[1], kk[2], kk[3]}, 4, w, n});
+      step.linearise([&] { return Directional{{kk[0], kk[1], kk[2], kk[3]}, 4, w, n}; });
     }
   }
 }

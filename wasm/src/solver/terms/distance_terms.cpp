@@ -50,7 +50,7 @@ void BoneTerm::localStep(const ProblemState& s, LocalStep& step) {
       const double w = w_ * pre.boneWeight[i];
       step.eq.scatter(s, t, bone.a, w, r.data());
       step.eq.scatter(s, t, bone.b, -w, r.data());
-      step.linearise({{{t, bone.a, 1.0}, {t, bone.b, -1.0}}, 2, w, dir / len});
+      step.linearise([&] { return Directional{{{t, bone.a, 1.0}, {t, bone.b, -1.0}}, 2, w, dir / len}; });
     }
   }
 }
@@ -147,7 +147,7 @@ void ContactTerm::localStep(const ProblemState& s, LocalStep& step) {
       const Eigen::Vector3d r = dir * (target / len);
       step.eq.scatter(s, t, c.a, w, r.data());
       step.eq.scatter(s, t, c.b, -w, r.data());
-      step.linearise({{{t, c.a, 1.0}, {t, c.b, -1.0}}, 2, w, dir / len});
+      step.linearise([&] { return Directional{{{t, c.a, 1.0}, {t, c.b, -1.0}}, 2, w, dir / len}; });
     }
   }
 }

@@ -47,7 +47,7 @@ void PinContactTerm::localStep(const ProblemState& s, LocalStep& step) {
     const Eigen::Vector3d r = dir * (pinDistance(s, p, f, step.mu) / len);
     step.eq.scatter(s, t, p.a, w, r.data());
     step.eq.scatter(s, t, p.b, -w, r.data());
-    step.linearise({{{t, p.a, 1.0}, {t, p.b, -1.0}}, 2, w, dir / len});
+    step.linearise([&] { return Directional{{{t, p.a, 1.0}, {t, p.b, -1.0}}, 2, w, dir / len}; });
   });
 }
 

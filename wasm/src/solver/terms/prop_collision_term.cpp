@@ -109,12 +109,14 @@ void PropCollisionTerm::localStep(const ProblemState& s, LocalStep& step) {
           // keys apart from the capsule pairs' (>= 0, < 2^50) and the balance's (< 0)
           const int64_t key = (int64_t(1) << 50) + ((int64_t(b) * P + pi) * B + bi) * kMaxSlots + q.slot;
           step.extra->push_back({std::vector<Coef>(gap.coefs, gap.coefs + gap.count), w_, 7, key});
-          Directional dir{};
-          std::copy_n(gap.coefs, gap.count, dir.coefs);
-          dir.count = gap.count;
-          dir.w = w_;
-          dir.n = n;
-          step.linearise(dir);
+          step.linearise([&] {
+            Directional dir{};
+            std::copy_n(gap.coefs, gap.count, dir.coefs);
+            dir.count = gap.count;
+            dir.w = w_;
+            dir.n = n;
+            return dir;
+          });
         }
       }
     }

@@ -46,7 +46,7 @@ void PropRigidityTerm::localStep(const ProblemState& s, LocalStep& step) {
       const Eigen::Vector3d r = dir * (l / len);
       step.eq.scatter(s, t, va, w_, r.data());
       step.eq.scatter(s, t, vb, -w_, r.data());
-      step.linearise({{{t, va, 1.0}, {t, vb, -1.0}}, 2, w_, dir / len});
+      step.linearise([&] { return Directional{{{t, va, 1.0}, {t, vb, -1.0}}, 2, w_, dir / len}; });
     });
   }
 }

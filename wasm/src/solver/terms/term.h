@@ -58,8 +58,11 @@ struct LocalStep {
   int activeCollisions = 0, activeBalance = 0;      // for the statistics
 
   double morphed(double scale) const { return 1.0 + mu * (scale - 1.0); }
-  void linearise(const Directional& d) const {
-    if (directional) directional->push_back(d);
+  // Gauss-Newton's entry, made by make() only when the solve is Gauss-Newton: a local-global step
+  // would otherwise build (and zero) one for every bone and contact of every iteration
+  template <class Make>
+  void linearise(Make&& make) const {
+    if (directional) directional->push_back(make());
   }
 };
 
