@@ -84,9 +84,11 @@ int runInto(SolverHandle& h, const duet::Settings& st, duet::RunControl* control
   // its measures (every frame, twice) would only delay that solve (an edit's, issue #14)
   if (control && h.result.cancelled) {
     h.report = "{\"cancelled\":true}";
+    control->stage.store(duet::kStageCancelled);
     return duet::kRunCancelled;
   }
   h.report = duet::measuredReport(*h.retargeter, tg, st, h.result);
+  if (control) control->stage.store(h.result.cancelled ? duet::kStageCancelled : duet::kStageDone);
   return h.result.cancelled ? duet::kRunCancelled : duet::kRunDone;
 }
 
@@ -238,6 +240,7 @@ int duet_solver_start(void* handle, const char* settingsText) {
     h.control.windowState = h.windowStates.data();
     h.control.windowCapacity = int(w.size());
     h.control.stage.store(duet::kStageKeyframes);
+    h.control.callerEndsStage = true;  // runInto: done once the report is made
     h.control.playhead.store(st.playhead);
     h.cancel.store(0);
     h.asyncFailure = nullptr;

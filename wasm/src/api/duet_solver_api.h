@@ -53,7 +53,9 @@ DUET_API double duet_solver_keyframe_error(void* handle, int method, int count);
 // windows, whose [k0, k1] pairs are at duet_solver_windows()), duet_solver_stage() (RunStage: 0 idle,
 // 1 keyframes, 2 lv0, 3 lv1, 4 done, 5 cancelled, 6 error). Storing a frame in
 // duet_solver_playhead() reorders the windows not yet taken. After stage 4/5/6 call
-// duet_solver_finish() (joins the thread; then report/positions hold the run's result).
+// duet_solver_finish() (joins the thread; then report/positions hold the run's result). The stage
+// says 4 or 5 only once the run's report is made and it starts no more threads, so that join
+// never waits on a thread the module's main thread has yet to start.
 // Returns 0, or -1 (bad settings: duet_last_error()).
 DUET_API int duet_solver_start(void* handle, const char* settings);
 DUET_API int32_t* duet_solver_stage(void* handle);

@@ -64,6 +64,10 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   auto setStage = [&](RunStage s) {
     if (control) control->stage.store(s);
   };
+  // done or cancelled, unless the caller says it itself once it has measured (RunControl)
+  auto endStage = [&](bool cancelled) {
+    if (!control || !control->callerEndsStage) setStage(cancelled ? kStageCancelled : kStageDone);
+  };
   const auto tStart = Clock::now();
   const int F = scene_.frames;
   // the per-frame targets are made as problems ask for their frames (frame_targets.h): the
@@ -112,7 +116,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
     res.totalMs = msSince(tStart);
     if (control && control->live) std::copy(res.positions.begin(), res.positions.end(), control->live);
     handOut(res.cancelled);
-    setStage(res.cancelled ? kStageCancelled : kStageDone);
+    endStage(res.cancelled);
     return res;
   }
 
@@ -130,7 +134,7 @@ RetargetResult Retargeter::run(const Settings& st, const ProgressFn& progress, c
   }
   res.totalMs = msSince(tStart);
   handOut(res.cancelled);
-  setStage(res.cancelled ? kStageCancelled : kStageDone);
+  endStage(res.cancelled);
   return res;
 }
 

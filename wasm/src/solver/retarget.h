@@ -61,6 +61,10 @@ struct RunControl {
   // a RunStage (engine_codes.h, from core/solver/engine-codes.js); lv0: Lv1 windows may already run
   // beside later chunks; lv1: every chunk of Lv0 done
   std::atomic<int> stage{kStageIdle};
+  // The caller measures the result after run() and stores done or cancelled itself: a reader joins
+  // the run once the stage says it stopped, and in WASM a thread the measures start begins only
+  // when the module's main thread takes it up, which it cannot while it waits in that join.
+  bool callerEndsStage = false;
 };
 
 class Retargeter {
