@@ -112,8 +112,44 @@ export function createSolveSession(post) {
     }
   }
 
+  // A poll that throws (a call into the module, or an event the page cannot take) must not leave
+  // the page waiting for a 'done' that never comes: the run is stopped, joined once it has stopped,
+  // and its job ends with 'error'; the session then takes the next solve.
   function poll() {
     if (!run) return;
+    if (!run.failure) {
+      try {
+        pollRun();
+        return;
+      } catch (e) {
+        if (!run) {
+          startQueued(); // it threw after the run had ended
+          return;
+        }
+        run.failure = e;
+        tokens.get(run.job)?.abort(); // the engine stops within one iteration
+      }
+    }
+    if (!runStopped(solver.stage())) {
+      setTimeout(poll, POLL_MS);
+      return;
+    }
+    const { job, failure } = run;
+    run = null;
+    tokens.delete(job);
+    try {
+      solver.finish();
+    } catch {
+      // the poll's failure is the one to tell
+    }
+    try {
+      post({ type: 'solveEvent', job, event: 'error', message: failure.message }, []);
+    } finally {
+      startQueued();
+    }
+  }
+
+  function pollRun() {
     const stage = solver.stage();
     const ms = performance.now() - run.t0;
     const W = run.sent.length;

@@ -4,7 +4,8 @@
 // them, its events delivered as the page receives them. Each solve has one token (an AbortSignal)
 // from the controller down to the engine. A cancelled solve's results never reach the controller's
 // state or the session's listeners, its run stops (the worker reports it cancelled, the engine
-// joined, windows left unsolved) and the next solve completes. Needs `node scripts/build.mjs`.
+// joined, windows left unsolved) and the next solve completes. A run whose event the page cannot take
+// ends with an error, and the next solve completes. Needs `node scripts/build.mjs`.
 // SPDX-License-Identifier: GPL-3.0-or-later
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
@@ -12,6 +13,7 @@ import { cmuTakes } from '../data-dir.js';
 import { loadScene } from '../../bin/commands/retarget.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 import { createSolveSession } from '../../core/solver/solve-session.js';
+import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
 import { createRetargetSession } from '../../core/solver/retarget-session.js';
 import { createRetargetController } from '../../web/src/app/retarget-controller.js';
 
@@ -21,11 +23,16 @@ const SHORT = { method: 'mr', scale: [1.1, 0.9], lv0: 5, lv1: 3 };
 
 let module, scene;
 const events = []; // every event the worker posted, in order, with the time it was posted (per test)
+let refuse = null; // (msg) => true: the page cannot take that event (posting it throws), once
 
 /** A solver client in this process: solver.worker.js's dispatch without the worker boundary. */
 function localClient() {
   const listeners = new Set();
   const worker = createSolveSession((msg) => {
+    if (refuse?.(msg)) {
+      refuse = null;
+      throw new Error('the page could not take the event');
+    }
     events.push({ ...msg, at: performance.now() });
     queueMicrotask(() => {
       for (const cb of listeners) cb(msg);
@@ -179,4 +186,18 @@ test("cancelled runs hand the module's pthreads back: the pool is the same size 
   const { unusedWorkers, runningWorkers } = module.PThread; // Emscripten's pool (poolSize: 2 above)
   assert.equal(runningWorkers.length, 0, 'no pthread left running by a cancelled run');
   assert.equal(unusedWorkers.length, 2, 'none lost, none added');
+});
+
+test('the session: an event the page cannot take ends its job with an error, and the next solve runs', async () => {
+  events.length = 0;
+  const client = localClient();
+  await client.request('setScene', { scene: encodeSolverInput(buildSolverInput(scene, { fps: 30 })) });
+  refuse = (msg) => msg.event === 'window';
+  await client.request('solve', { job: 1, settings: settingsText({ ...SHORT, threads: 2 }), playhead: 0 });
+  await until(() => of(1, 'error').length === 1);
+  assert.equal(of(1, 'error')[0].message, 'the page could not take the event');
+  assert.equal(of(1, 'done').length, 0);
+  await client.request('solve', { job: 2, settings: settingsText({ ...SHORT, threads: 2 }), playhead: 0 });
+  await until(() => of(2, 'done').length === 1);
+  assert.ok(of(2, 'done')[0].report.metrics.boneErrorPct < 1, 'the next solve completes');
 });
