@@ -30,7 +30,8 @@ void BlockBandedMatrix::multiply(const std::vector<Eigen::MatrixXd>& x, std::vec
   }
 }
 
-BlockBandedCholesky::ColumnSelection BlockBandedCholesky::columnSelection(const Eigen::MatrixXd& U) {
+namespace {
+ColumnSelection columnSelection(const Eigen::MatrixXd& U) {
   ColumnSelection s;
   s.row.assign(size_t(U.cols()), -1);
   s.value.assign(size_t(U.cols()), 0.0);
@@ -46,10 +47,8 @@ BlockBandedCholesky::ColumnSelection BlockBandedCholesky::columnSelection(const 
   return s;
 }
 
-namespace {
 // S -= U^T G U on S's lower triangle, G symmetric (its lower triangle is read)
-template <class Selection>
-void subtractSelectedGramian(const Selection& u, const Eigen::MatrixXd& G, Eigen::MatrixXd& S) {
+void subtractSelectedGramian(const ColumnSelection& u, const Eigen::MatrixXd& G, Eigen::MatrixXd& S) {
   const Eigen::Index m = S.cols();
   for (Eigen::Index k = 0; k < m; k++) {
     const int rk = u.row[size_t(k)];

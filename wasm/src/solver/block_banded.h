@@ -39,6 +39,14 @@ struct BlockBandedMatrix {
   void multiply(const std::vector<Eigen::MatrixXd>& x, std::vector<Eigen::MatrixXd>& y) const;
 };
 
+// U = A_{t,t+2} = sum_j value_j e_{row_j} e_j^T (row_j -1: column j is zero), or not that shape
+struct ColumnSelection {
+  bool selects = false;
+  bool zero = true;
+  std::vector<int> row;
+  std::vector<double> value;
+};
+
 class BlockBandedCholesky {
  public:
   // Returns false when A is not positive definite.
@@ -48,15 +56,6 @@ class BlockBandedCholesky {
   size_t bytes() const;  // of the factors' blocks
 
  private:
-  // U = A_{t,t+2} = sum_j value_j e_{row_j} e_j^T (row_j -1: column j is zero), or not that shape
-  struct ColumnSelection {
-    bool selects = false;
-    bool zero = true;
-    std::vector<int> row;
-    std::vector<double> value;
-  };
-  static ColumnSelection columnSelection(const Eigen::MatrixXd& U);
-
   std::vector<Eigen::MatrixXd> Minv_;  // M_t = L_tt^-1 (lower triangular; the upper part zero)
   std::vector<Eigen::MatrixXd> L1_;    // L_{t+1,t}
   std::vector<ColumnSelection> up2_;   // A_{t,t+2} when it selects (then L2_[t] is empty)

@@ -65,6 +65,9 @@ LaplacianTerm::LaplacianTerm(const Settings& st, Rows rows)
 // same order) with each row's unknowns read from its block's table: a row has about 13 coefficients
 // (the vertex with 1, its neighbours with -weight), and these rows are most of a system's assembly.
 void LaplacianTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
+  std::vector<int> unknown;          // a row's free coefficients: their unknowns
+  std::vector<double> coef;          // and coefficients
+  std::vector<Eigen::Index> offset;  // unknown * stride: entry (i, j) is at i + j * stride
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const LaplacianOperator& L = s.laplacian(b);
@@ -72,9 +75,6 @@ void LaplacianTerm::addConstant(const ProblemState& s, NormalEquations& eq) cons
     Eigen::MatrixXd& rhs = (*eq.rhs)[b];
     Eigen::MatrixXd* A = eq.A ? &eq.A->diag[b] : nullptr;
     const Eigen::Index stride = A ? A->rows() : 0;
-    std::vector<int> unknown;          // the row's free coefficients: their unknowns
-    std::vector<double> coef;          // and coefficients
-    std::vector<Eigen::Index> offset;  // unknown * stride: entry (i, j) is at i + j * stride
     for (int r = first(s); r < last(s); r++) {
       const int begin = L.start[r], end = L.start[r + 1];
       double fixedSum[3] = {0, 0, 0};
