@@ -63,6 +63,20 @@ const taskMs = (label) =>
 // the bar shows work that has lasted longer than this (web/src/ui/ProgressBar.jsx), and two steps
 // need some time after it
 const BAR_DUE_MS = 1000;
+// A bar up this long has been sent several steps (the BVH reader reports every 4,096 frames, five
+// or six times a file of this take): one step drawn in that time is a page that did not draw.
+// Shorter, a busy host's scheduling can fold the steps into one frame.
+const BAR_MOVES_MS = 1500;
+/** How long the bar was shown for the task `label` (ms): from its first step to the task's end. */
+const barShownMs = (label) =>
+  page.evaluate((l) => {
+    const first = window.duetBars.find((b) => b.label === l);
+    if (!first) return 0;
+    const list = window.duetTasks;
+    const i = list.findLastIndex((x) => x.label === l);
+    const end = list.slice(i + 1).find((x) => x.label !== l);
+    return (end?.at ?? performance.now()) - first.at;
+  }, label);
 const longestTask = (from) =>
   page.evaluate((t) => Math.max(0, ...window.duetLongTasks.filter((x) => x.at >= t).map((x) => x.ms)), from);
 const now = () => page.evaluate(() => performance.now());
@@ -83,6 +97,11 @@ before(async () => {
   browser = await launchBrowser();
   ({ page, errors } = await openPage(browser, `${server.url}/`));
   await page.locator('.app[data-scene-state="ready"]').waitFor({ timeout: 60_000 });
+  // the demo's own solve done first: the read is measured against the page, not against it
+  await page.waitForFunction(() => document.querySelector('.app')?.dataset.solvePhase === 'done', null, {
+    timeout: 120_000,
+    polling: 250,
+  });
   await page.evaluate(recordProgress);
 });
 
@@ -113,15 +132,18 @@ test(
     const reading = await bars('Reading 2 files');
     t.diagnostic(`opened in ${loadMs} ms; bar steps ${reading.map((b) => b.value).join(' ')}; longest main-thread task
     ${Math.round(await longestTask(p0))} ms`);
-    const readMs = await taskMs('Reading 2 files');
+    const readMs = await taskMs('Reading 2 files'),
+      shownMs = await barShownMs('Reading 2 files');
+    t.diagnostic(`read ${Math.round(readMs)} ms, the bar shown ${Math.round(shownMs)} ms of it`);
     assert.ok(readMs > 0, 'the read was under way as a task of the bar');
     if (readMs > BAR_DUE_MS) {
-      assert.ok(reading.length >= 2, `the reading bar was drawn at two or more steps (${reading.length})`);
       const values = reading.map((b) => b.value);
       assert.ok(
         values.some((v) => v > 0 && v < 100),
         `a step between 0 and 100 % (${values})`,
       );
+      if (shownMs > BAR_MOVES_MS)
+        assert.ok(reading.length >= 2, `the bar, up ${Math.round(shownMs)} ms, drew two or more steps (${values})`);
       assert.deepEqual(
         values,
         [...values].sort((a, b) => a - b),
