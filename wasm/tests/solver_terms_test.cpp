@@ -321,3 +321,50 @@ TEST(ProblemStateStart, StackedFreePositionsAreTheBlocksInTheRightHandSideLayout
         EXPECT_DOUBLE_EQ(moved, s.var(t, u) >= 0 ? 1.0 : 0.0) << "node " << t << " vertex " << u;
       }
 }
+
+// NormalEquations::add against its formula, A += w c c^T and rhs += w c (target - fixed share) on
+// the masked coordinates, for a row within one block (the addWithinBlock path the Laplacian's and
+// the bones' rows take) and a row across two blocks (the band's off-diagonal block).
+TEST(Terms, NormalEquationsAddTheRowsFormulaWithinAndAcrossBlocks) {
+  const TermScene setup;
+  ProblemState s(setup.ctx(), setup.nodes, setup.source.data());
+  const double w = 0.7, target[3] = {0.2, -0.4, 0.9};
+  const std::vector<std::vector<Coef>> rows = {
+      {{1, 3, 1.0}, {1, 5, -0.25}, {0, 4, -0.5}, {1, 9, -0.25}},  // node 0 is fixed: its share moves to rhs
+      {{1, 3, 1.0}, {2, 3, -1.0}, {0, 3, 0.5}},
+  };
+  for (const std::vector<Coef>& row : rows) {
+    BlockBandedMatrix A;
+    A.resize(s.blockSize);
+    std::vector<Eigen::MatrixXd> rhs;
+    for (int n : s.blockSize) rhs.push_back(Eigen::MatrixXd::Zero(n, 3));
+    NormalEquations eq{&A, &rhs};
+    eq.add(s, row.data(), int(row.size()), w, target, 5);  // x and z only
+    Eigen::Vector3d fixedShare = Eigen::Vector3d::Zero();
+    for (const Coef& k : row)
+      if (s.var(k.node, k.vertex) < 0) fixedShare += k.c * s.at(k.node, k.vertex);
+    std::vector<Eigen::MatrixXd> wantDiag, wantUp1, wantRhs;
+    for (int b = 0; b < s.blocks(); b++) {
+      wantDiag.push_back(Eigen::MatrixXd::Zero(A.diag[b].rows(), A.diag[b].cols()));
+      wantUp1.push_back(Eigen::MatrixXd::Zero(A.up1[b].rows(), A.up1[b].cols()));
+      wantRhs.push_back(Eigen::MatrixXd::Zero(rhs[b].rows(), 3));
+    }
+    for (const Coef& a : row) {
+      const int i = s.var(a.node, a.vertex), ba = s.nodeBlock[a.node];
+      if (i < 0) continue;
+      for (int k : {0, 2}) wantRhs[ba](i, k) += w * a.c * (target[k] - fixedShare[k]);
+      for (const Coef& b : row) {
+        const int j = s.var(b.node, b.vertex), bb = s.nodeBlock[b.node];
+        if (j < 0) continue;
+        if (bb == ba) wantDiag[ba](i, j) += w * a.c * b.c;
+        if (bb == ba + 1) wantUp1[ba](i, j) += w * a.c * b.c;
+      }
+    }
+    for (int b = 0; b < s.blocks(); b++) {
+      EXPECT_LT((A.diag[b] - wantDiag[b]).cwiseAbs().maxCoeff(), 1e-15) << "block " << b;
+      if (wantUp1[b].size()) EXPECT_LT((A.up1[b] - wantUp1[b]).cwiseAbs().maxCoeff(), 1e-15) << "block " << b;
+      EXPECT_LT((rhs[b] - wantRhs[b]).cwiseAbs().maxCoeff(), 1e-15) << "block " << b;
+    }
+    EXPECT_GT(wantRhs[0].cwiseAbs().maxCoeff(), 0.0);  // the row reached the system
+  }
+}

@@ -130,51 +130,86 @@ void ProblemState::setStackedFreePositions(const Eigen::VectorXd& v) {
   });
 }
 
+void NormalEquations::addWithinBlock(int b, const int* var, const double* c, int n, double w, const double residual[3],
+                                     int mask) {
+  Eigen::MatrixXd& r = (*rhs)[b];
+  double* const rhsData = r.data();
+  const Eigen::Index ld = r.rows();
+  for (int a = 0; a < n; a++) {
+    const double wa = w * c[a];
+    for (int k = 0; k < 3; k++)
+      if (mask & (1 << k)) rhsData[var[a] + k * ld] += wa * residual[k];
+  }
+  if (!A) return;
+  // entry (i, j) is at i + j * stride: the column offsets computed once per row, not once per pair
+  constexpr int kOnStack = 32;
+  Eigen::Index offsetOnStack[kOnStack];
+  std::vector<Eigen::Index> offsetOnHeap;
+  Eigen::Index* offset = offsetOnStack;
+  if (n > kOnStack) {
+    offsetOnHeap.resize(n);
+    offset = offsetOnHeap.data();
+  }
+  double* const matrix = A->diag[b].data();
+  const Eigen::Index stride = A->diag[b].rows();
+  for (int e = 0; e < n; e++) offset[e] = var[e] * stride;
+  for (int a = 0; a < n; a++) {
+    const double wa = w * c[a];
+    double* const row = matrix + var[a];
+    for (int e = 0; e < n; e++) row[offset[e]] += wa * c[e];
+  }
+}
+
 void NormalEquations::add(const ProblemState& s, const Coef* k, int n, double w, const double* target, int mask) {
   // each coefficient's unknown and block looked up once, not once per pair (a Laplacian row has
   // about 13 coefficients: 169 pairs); the sums are the same, in the same order
   constexpr int kOnStack = 32;
   int varOnStack[kOnStack], blockOnStack[kOnStack];
+  double coefOnStack[kOnStack];
   std::vector<int> varOnHeap, blockOnHeap;
+  std::vector<double> coefOnHeap;
   int *var = varOnStack, *block = blockOnStack;
+  double* coef = coefOnStack;  // the free coefficients, in order (var and block stay per coefficient)
   if (n > kOnStack) {
     varOnHeap.resize(n);
     blockOnHeap.resize(n);
+    coefOnHeap.resize(n);
     var = varOnHeap.data();
     block = blockOnHeap.data();
+    coef = coefOnHeap.data();
   }
   double fixedSum[3] = {0, 0, 0};
   int oneBlock = -1;  // the block of every free coefficient, or -2 when they are in several
+  int freeCount = 0;
   for (int a = 0; a < n; a++) {
     var[a] = s.var(k[a].node, k[a].vertex);
     if (var[a] >= 0) {
       block[a] = s.nodeBlock[k[a].node];
       oneBlock = oneBlock == -1 || oneBlock == block[a] ? block[a] : -2;
+      coef[freeCount++] = k[a].c;
       continue;
     }
     const double* p = s.pos(k[a].node, k[a].vertex);
     for (int c = 0; c < 3; c++) fixedSum[c] += k[a].c * p[c];
+  }
+  double residual[3];
+  for (int c = 0; c < 3; c++) residual[c] = (target ? target[c] : 0.0) - fixedSum[c];
+  if (oneBlock >= 0) {  // a row within one frame: its diagonal block only
+    // var compacted to the free unknowns (block is not read on this path)
+    int m = 0;
+    for (int a = 0; a < n; a++)
+      if (var[a] >= 0) var[m++] = var[a];
+    addWithinBlock(oneBlock, var, coef, m, w, residual, mask);
+    return;
   }
   for (int a = 0; a < n; a++) {
     const int i = var[a];
     if (i < 0) continue;
     const int ba = block[a];
     const double wa = w * k[a].c;
-    for (int c = 0; c < 3; c++) {
-      if (!(mask & (1 << c))) continue;
-      double r = 0;
-      if (target) r += target[c];
-      r -= fixedSum[c];
-      (*rhs)[ba](i, c) += wa * r;
-    }
+    for (int c = 0; c < 3; c++)
+      if (mask & (1 << c)) (*rhs)[ba](i, c) += wa * residual[c];
     if (!A) continue;
-    if (oneBlock >= 0) {  // a row within one frame (the Laplacian's, the bones'): its diagonal block only
-      double* column = &A->diag[ba](i, 0);
-      const Eigen::Index stride = A->diag[ba].rows();
-      for (int b = 0; b < n; b++)
-        if (var[b] >= 0) column[var[b] * stride] += wa * k[b].c;
-      continue;
-    }
     for (int b = 0; b < n; b++) {
       const int j = var[b];
       if (j < 0) continue;

@@ -100,6 +100,11 @@ struct NormalEquations {
   // w |sum_k c_k x_k - target|^2 on the coordinates in mask (bit c: coordinate c): A += w c c^T
   // over free vertices, rhs += w c (target - the fixed vertices' share). target may be null (0).
   void add(const ProblemState& s, const Coef* k, int n, double w, const double* target, int mask = 7);
+  // The same for a row whose free coefficients all lie in block b: unknowns var[0..n), coefficients
+  // c[0..n), residual = target - the fixed vertices' share (m). A_bb(i, j) += w c_i c_j and
+  // rhs_b(i) += w c_i residual on the coordinates in mask. The Laplacian's, the bones' and most
+  // contacts' rows are such rows, and most of a system's assembly.
+  void addWithinBlock(int b, const int* var, const double* c, int n, double w, const double residual[3], int mask);
   // rhs += wc * target at vertex of node's block (one coefficient of a constant-matrix term)
   void scatter(const ProblemState& s, int node, int vertex, double wc, const double* target) {
     const int i = s.var(node, vertex);

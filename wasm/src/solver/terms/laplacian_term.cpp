@@ -61,48 +61,38 @@ LaplacianTerm::LaplacianTerm(const Settings& st, Rows rows)
       rows_(rows),
       rotates_(rows == SceneVertices && st.rotationInvariant) {}
 
-// The rows' share of the normal equations, as NormalEquations::add sums it (the same sums in the
-// same order) with each row's unknowns read from its block's table: a row has about 13 coefficients
-// (the vertex with 1, its neighbours with -weight), and these rows are most of a system's assembly.
+// The rows' share of the normal equations, as NormalEquations::add sums them, with each row's
+// unknowns read from its block's table: a row has about 13 coefficients (the vertex with 1, its
+// neighbours with -weight), all in its own frame's block.
 void LaplacianTerm::addConstant(const ProblemState& s, NormalEquations& eq) const {
-  std::vector<int> unknown;          // a row's free coefficients: their unknowns
-  std::vector<double> coef;          // and coefficients
-  std::vector<Eigen::Index> offset;  // unknown * stride: entry (i, j) is at i + j * stride
+  std::vector<int> unknown;  // a row's free coefficients: their unknowns
+  std::vector<double> coef;  // and coefficients
   for (int b = 0; b < s.blocks(); b++) {
     const int t = s.blockNode[b];
     const LaplacianOperator& L = s.laplacian(b);
     const int* variable = &s.variable[size_t(t) * s.M];
-    Eigen::MatrixXd& rhs = (*eq.rhs)[b];
-    Eigen::MatrixXd* A = eq.A ? &eq.A->diag[b] : nullptr;
-    const Eigen::Index stride = A ? A->rows() : 0;
     for (int r = first(s); r < last(s); r++) {
       const int begin = L.start[r], end = L.start[r + 1];
+      if (unknown.size() < size_t(end - begin + 1)) {
+        unknown.resize(end - begin + 1);
+        coef.resize(end - begin + 1);
+      }
       double fixedSum[3] = {0, 0, 0};
-      unknown.clear();
-      coef.clear();
-      offset.clear();
+      int n = 0;
       for (int e = begin - 1; e < end; e++) {
         const int v = e < begin ? r : L.neighbour[e];
         const double c = e < begin ? 1.0 : -L.weight[e];
         const int i = variable[v];
         if (i >= 0) {
-          unknown.push_back(i);
-          coef.push_back(c);
-          offset.push_back(i * stride);
+          unknown[n] = i;
+          coef[n++] = c;
           continue;
         }
         const double* p = s.pos(t, v);
         for (int k = 0; k < 3; k++) fixedSum[k] += c * p[k];
       }
-      const int n = int(coef.size());
-      for (int a = 0; a < n; a++) {
-        const int i = unknown[a];
-        const double wa = w_ * coef[a];
-        for (int k = 0; k < 3; k++) rhs(i, k) += wa * (0.0 - fixedSum[k]);
-        if (!A) continue;
-        double* row = A->data() + i;
-        for (int k = 0; k < n; k++) row[offset[k]] += wa * coef[k];
-      }
+      const double residual[3] = {0.0 - fixedSum[0], 0.0 - fixedSum[1], 0.0 - fixedSum[2]};
+      eq.addWithinBlock(b, unknown.data(), coef.data(), n, w_, residual, 7);
     }
   }
 }
