@@ -5,6 +5,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -148,6 +149,7 @@ Eigen::VectorXd numericGradient(ProblemState& s, const Term& term) {
 TEST(Terms, EveryGradientMatchesFiniteDifferencesInBothSolvers) {
   const TermScene setup;
   const std::vector<TermRow>& table = termTable();
+  int energiesFromTheStep = 0;
   for (size_t k = 0; k < table.size(); k++) {
     ProblemState s(setup.ctx(), setup.nodes, setup.source.data());
     std::vector<NamedTerm> terms = makeTerms(setup.st);
@@ -168,6 +170,11 @@ TEST(Terms, EveryGradientMatchesFiniteDifferencesInBothSolvers) {
     term.localStep(s, step);
     const double energy = term.energy(s);
     EXPECT_GT(energy, 0.0) << table[k].name << " is not exercised";
+    // the energy a term leaves from its local step (the Anderson safeguard's) is energy()'s
+    if (!std::isnan(step.energyHere)) {
+      EXPECT_EQ(step.energyHere, energy) << table[k].name;
+      energiesFromTheStep++;
+    }
     const Eigen::VectorXd fd = numericGradient(s, term);
     const Eigen::VectorXd lg = localGlobalGradient(s, A, rhs, extra);
     const Eigen::VectorXd gn = gaussNewtonGradient(s, A, rhs, extra, directional);
@@ -176,6 +183,7 @@ TEST(Terms, EveryGradientMatchesFiniteDifferencesInBothSolvers) {
     EXPECT_LT((lg - fd).cwiseAbs().maxCoeff(), tol) << table[k].name << " (local-global), |g| " << fd.norm();
     EXPECT_LT((gn - fd).cwiseAbs().maxCoeff(), tol) << table[k].name << " (Gauss-Newton), |g| " << fd.norm();
   }
+  EXPECT_GE(energiesFromTheStep, 2);  // the Laplacian's two rows: scene vertices and ground points
 }
 
 // The capture's own skeleton as the rig: a joint's children sit at fixed offsets in its frame,

@@ -113,10 +113,14 @@ double SpacetimeProblem::boneErrorPct() const {
   return count ? 100.0 * err / count : 0.0;
 }
 
-double SpacetimeProblem::safeguardEnergy() const {
-  double e = objective();
-  for (const NamedTerm& t : terms_)
-    if (t.use == EnergyUse::Safeguard) e += t.term->energy(state_);
+double SpacetimeProblem::safeguardEnergyAtLocalStep() const {
+  // the objective's sum first, then the active-set terms: objective()'s order
+  auto energy = [&](size_t k) { return std::isnan(stepEnergy_[k]) ? terms_[k].term->energy(state_) : stepEnergy_[k]; };
+  double e = 0;
+  for (size_t k = 0; k < terms_.size(); k++)
+    if (terms_[k].use == EnergyUse::Objective) e += energy(k);
+  for (size_t k = 0; k < terms_.size(); k++)
+    if (terms_[k].use == EnergyUse::Safeguard) e += energy(k);
   return e;
 }
 
@@ -132,7 +136,12 @@ SpacetimeProblem::LocalStepStats SpacetimeProblem::localStep(int it, double mu, 
   step.eq.rhs = &rhs;
   step.extra = &extra_;
   step.directional = state_.ctx.settings->solver == Solver::GaussNewton ? &directional_ : nullptr;
-  for (const NamedTerm& t : terms_) t.term->localStep(state_, step);
+  stepEnergy_.resize(terms_.size());
+  for (size_t k = 0; k < terms_.size(); k++) {
+    step.energyHere = std::numeric_limits<double>::quiet_NaN();
+    terms_[k].term->localStep(state_, step);
+    stepEnergy_[k] = step.energyHere;
+  }
   return {step.activeCollisions, step.activeBalance};
 }
 
@@ -174,13 +183,13 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     LocalStepStats local = localStep(it, mu, rhs);
     const bool accelerating = accelerate && mu == 1.0;
     if (accelerating) {
-      const double e = safeguardEnergy();
+      const double e = safeguardEnergyAtLocalStep();
       if (extrapolated && e > previousEnergy) {
         // the accelerated point is worse than its predecessor: take the plain update instead
         state_.setStackedFreePositions(plain);
         anderson.reset();
         local = localStep(it, mu, rhs);
-        previousEnergy = safeguardEnergy();
+        previousEnergy = safeguardEnergyAtLocalStep();
       } else {
         previousEnergy = e;
       }

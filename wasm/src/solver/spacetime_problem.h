@@ -95,7 +95,9 @@ class SpacetimeProblem {
   void buildConstantPart(bool withMatrix);
   const BlockBandedMatrix& constantMatrix();  // A0, assembled again when the factors came from the cache
   std::string systemKey() const;
-  double safeguardEnergy() const;  // the objective and the active-set terms
+  // the objective and the active-set terms at the last local step's positions (call it before
+  // they change): the energies the terms left in that step, the others evaluated
+  double safeguardEnergyAtLocalStep() const;
   void solveWoodbury(const BlockBandedCholesky& chol0, std::vector<Eigen::MatrixXd>& b);
   void refactorWithExtras();
   void solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const;
@@ -106,6 +108,7 @@ class SpacetimeProblem {
   std::chrono::steady_clock::time_point setUp_ = std::chrono::steady_clock::now();
   ProblemState state_;
   std::vector<NamedTerm> terms_;
+  std::vector<double> stepEnergy_;                // per term: LocalStep::energyHere of the last local step
   std::shared_ptr<const ConstantSystem> system_;  // constant part of the normal matrix, factorised
   BlockBandedMatrix A0_;                          // that matrix (empty until assembled: constantMatrix)
   std::vector<Eigen::MatrixXd> rhs0_;             // constant part of the right-hand side (3 columns)

@@ -24,6 +24,13 @@ inline bool solveSymmetric3(const Eigen::Matrix3d& H, const Eigen::Vector3d& b, 
   return true;
 }
 
+// A row's residual L_i x - delta' = (x_i - delta') - sum_k w_k x_k, one expression for the
+// energy and the local step's by-product of it (the same value to the bit).
+inline Eigen::Vector3d rowResidual(const Eigen::Vector3d& x, const Eigen::Vector3d& target,
+                                   const Eigen::Vector3d& neighbours) {
+  return (x - target) - neighbours;
+}
+
 }  // namespace
 
 // Newton steps on R <- exp([w]) R: with M = R A^T the gradient is omega = sum_i R_i x A_i
@@ -107,6 +114,7 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
   restTarget_.resize(size_t(B) * M);
   restMu_ = step.mu;
   refMesh_.resize(size_t(M) * 3);
+  double rowsEnergy = 0;  // energy(s) at these positions and targets, summed in its order
   for (int b = 0; b < B; b++) {
     const int t = s.blockNode[b];
     const int f = s.frameOf(t);
@@ -137,24 +145,35 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
       Eigen::Vector3d& rest = restTarget_[size_t(b) * M + r];
       if (!restKnown) rest.setZero();
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d neighbours = Eigen::Vector3d::Zero();  // sum_k w_k x_k, for the energy
       const Eigen::Vector3d pr(x[3 * r], x[3 * r + 1], x[3 * r + 2]);
       auto edge = [&](int e) {
         const int q = neighbour[e];
         return Eigen::Vector3d(ref[3 * r] - ref[3 * q], ref[3 * r + 1] - ref[3 * q + 1],
                                ref[3 * r + 2] - ref[3 * q + 2]);
       };
+      auto addNeighbour = [&](int e) {
+        const double* pq = x + 3 * neighbour[e];
+        neighbours += weight[e] * Eigen::Vector3d(pq[0], pq[1], pq[2]);
+      };
       auto addCovariance = [&](int e, const Eigen::Vector3d& refEdge) {
         const double* pq = x + 3 * neighbour[e];
         cov.noalias() += (weight[e] * (pr - Eigen::Vector3d(pq[0], pq[1], pq[2]))) * refEdge.transpose();
       };
       if (restKnown && rotates) {  // every iteration of a problem but its first
-        for (int e = start[r]; e < start[r + 1]; e++) addCovariance(e, edge(e));
+        for (int e = start[r]; e < start[r + 1]; e++) {
+          addCovariance(e, edge(e));
+          addNeighbour(e);
+        }
       } else if (!restKnown) {
         for (int e = start[r]; e < start[r + 1]; e++) {
           const Eigen::Vector3d refEdge = edge(e);
           rest += (step.morphed(edgeScale(tg, r, neighbour[e], V)) * weight[e]) * refEdge;
           if (rotates) addCovariance(e, refEdge);
+          addNeighbour(e);
         }
+      } else {
+        for (int e = start[r]; e < start[r + 1]; e++) addNeighbour(e);
       }
       Eigen::Vector3d dv = rest;
       if (rotates) {
@@ -163,10 +182,12 @@ void LaplacianTerm::localStep(const ProblemState& s, LocalStep& step) {
         dv = q * dv;
       }
       target_[size_t(b) * M + r] = dv;
+      rowsEnergy += w * rowResidual(pr, dv, neighbours).squaredNorm();
       scatterRow(r, w, dv);
       for (int e = start[r]; e < start[r + 1]; e++) scatterRow(neighbour[e], -w * weight[e], dv);
     }
   }
+  step.energyHere = rowsEnergy;
 }
 
 double LaplacianTerm::energy(const ProblemState& s) const {
@@ -175,9 +196,9 @@ double LaplacianTerm::energy(const ProblemState& s) const {
     const int t = s.blockNode[b];
     const LaplacianOperator& L = s.laplacian(b);
     for (int r = first(s); r < last(s); r++) {
-      Eigen::Vector3d res = s.at(t, r) - target_[size_t(b) * s.M + r];
-      for (int k = L.start[r]; k < L.start[r + 1]; k++) res -= L.weight[k] * s.at(t, L.neighbour[k]);
-      e += w_ * res.squaredNorm();
+      Eigen::Vector3d neighbours = Eigen::Vector3d::Zero();
+      for (int k = L.start[r]; k < L.start[r + 1]; k++) neighbours += L.weight[k] * s.at(t, L.neighbour[k]);
+      e += w_ * rowResidual(s.at(t, r), target_[size_t(b) * s.M + r], neighbours).squaredNorm();
     }
   }
   return e;

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,10 @@ struct LocalStep {
   std::vector<Extra>* extra = nullptr;
   std::vector<Directional>* directional = nullptr;  // null: local-global
   int activeCollisions = 0, activeBalance = 0;      // for the statistics
+  // A term may leave here its energy at the positions the step read, with the targets it has
+  // just made (NaN: not given): the Anderson safeguard reads it right after the step, where the
+  // term would otherwise go over its rows a second time. Reset before each term's step.
+  double energyHere = std::numeric_limits<double>::quiet_NaN();
 
   double morphed(double scale) const { return 1.0 + mu * (scale - 1.0); }
   // Gauss-Newton's entry, made by make() only when the solve is Gauss-Newton: a local-global step
