@@ -5,6 +5,10 @@
 // (the fastest: the factorisations reused). Pure over the module: run by bench/wasm-cold.mjs in
 // a fresh Node process and by bench/wasm-cold-browser.js in a fresh Chromium's worker.
 // Returns { preprocessMs, lv0Ms, lv1Ms, totalMs, warm: { the same } }.
+//
+// firstAfter(module, demo, scene, settings, threads): the scene's first preprocessing and solve
+// in a process whose module has just preprocessed and solved the demo (another take): what a
+// user's own first take pays in the editor, which opens on the demo and solves it.
 import { createWasmSolver } from '../core/solver/wasm-engine.js';
 
 const stages = ({ preprocessMs, lv0Ms, lv1Ms, totalMs }) => ({ preprocessMs, lv0Ms, lv1Ms, totalMs });
@@ -27,4 +31,17 @@ export function coldAndWarmStages(module, scene, settings, threads = 1) {
     return { ...runs[0], preprocessMs: Math.min(preprocessMs, solver.preprocessMs) };
   });
   return { ...stages(cold), warm: stages(warm) };
+}
+
+export function firstAfter(module, demo, scene, settings, threads = 1) {
+  for (const bytes of [demo, scene]) {
+    const solver = createWasmSolver(module, bytes, { threads });
+    try {
+      const timing = solver.run(settings).report.timing;
+      if (bytes === scene) return { ...stages(timing), preprocessMs: solver.preprocessMs };
+    } finally {
+      solver.dispose();
+    }
+  }
+  return null;
 }

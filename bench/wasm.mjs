@@ -3,7 +3,8 @@
 //     of a scene (cold) and a re-solve after a scale change (warm: factorisations reused).
 //     1b. per stage (preprocessing: mesh and Laplacians; Lv0; Lv1), cold in a fresh process of
 //     each engine (WASM: bench/cold-stages.js in Node and in a fresh Chromium's worker, what a
-//     user's first solve pays) and warm.
+//     user's first solve pays), the first solve of the take in a Node process that solved the demo
+//     first (what a user's own first take pays in the editor, which opens on the demo), and warm.
 //     `node bench/wasm.mjs --stages` prints only this table (build/bench/wasm-stages.md);
 //     `--baseline=DIR` adds another build's rows (DIR/wasm: its public/wasm, DIR/duet-native), runs alternated.
 //     1c. `--visits` (only this table, build/bench/wasm-visits.md): a returning visitor in Chromium,
@@ -28,6 +29,7 @@ import { pingPongInput } from './long-input.js';
 import { browserTiming } from './browser-timing.js';
 import { chromiumStages, chromiumVisits } from './wasm-cold-browser.js';
 import { tableHeader, tableRow } from './markdown.js';
+import { DEMO_PAIR } from '../core/demo/demo-defaults.js';
 
 const outDir = path.join(repoRoot, 'build/bench');
 fs.mkdirSync(outDir, { recursive: true });
@@ -81,9 +83,10 @@ const STAGES = [
  * One fresh Node process on the WASM module in wasmDir (null: public/wasm), bench/wasm-cold.mjs:
  * its first solve (cold) and, after it, re-solves of the same scene preprocessed again (warm).
  */
-function wasmProcessTimes(dir, wasmDir) {
+function wasmProcessTimes(dir, wasmDir, { afterDemo = false } = {}) {
   const env = wasmDir ? { ...process.env, DUET_WASM_DIR: wasmDir } : process.env;
   const args = ['scene.bin', 'settings.txt'].map((f) => path.join(dir, f));
+  if (afterDemo) args.push(`--after=${path.join(dir, 'demo.bin')}`);
   const script = path.join(repoRoot, 'bench/wasm-cold.mjs');
   const out = execFileSync(process.execPath, [script, ...args, '1'], { encoding: 'utf8', env });
   return JSON.parse(out.trim().split('\n').at(-1));
@@ -94,18 +97,20 @@ function wasmProcessTimes(dir, wasmDir) {
  * build's public/wasm in DIR/wasm and its duet-native in DIR/duet-native), runs alternated so
  * that both see the same load: COLD_RUNS rounds of [native cold, WASM fresh process] per build.
  */
-async function stageTimes(bytes, settings, builds) {
+async function stageTimes(bytes, settings, builds, demoBytes) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'duet-wasm-cold-'));
   const text = settingsText(settings);
   try {
     fs.writeFileSync(path.join(dir, 'scene.bin'), bytes);
     fs.writeFileSync(path.join(dir, 'settings.txt'), text);
-    const runs = builds.map(() => ({ native: [], wasm: [], chromium: [], nativeWarm: null }));
+    fs.writeFileSync(path.join(dir, 'demo.bin'), demoBytes);
+    const runs = builds.map(() => ({ native: [], wasm: [], afterDemo: [], chromium: [], nativeWarm: null }));
     for (let i = 0; i < COLD_RUNS; i++) {
       for (const [b, build] of builds.entries()) {
         const engine = build.native;
         runs[b].native.push((await runNativeEngine(bytes, text, { quiet: true, engine })).report.timing);
         runs[b].wasm.push(wasmProcessTimes(dir, build.wasm));
+        runs[b].afterDemo.push(wasmProcessTimes(dir, build.wasm, { afterDemo: true }));
         runs[b].chromium.push(await chromiumStages(bytes, text, { wasmDir: build.wasm ?? undefined }));
       }
     }
@@ -124,7 +129,7 @@ async function stageTimes(bytes, settings, builds) {
       const nativeWarm = { ...r.nativeWarm, preprocessMs: nativeCold.preprocessMs };
       const wasm = { cold: fastest(r.wasm), warm: warmOf(r.wasm) };
       const chromium = { cold: fastest(r.chromium), warm: warmOf(r.chromium) };
-      return { nativeCold, nativeWarm, wasm, chromium };
+      return { nativeCold, nativeWarm, wasm, afterDemo: fastest(r.afterDemo), chromium };
     });
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
@@ -144,22 +149,28 @@ async function stagesTable() {
     "Each cold figure is the fastest of three fresh processes: Node (bench/wasm-cold.mjs, the CLI's engine) and " +
       'a freshly launched Chromium (a module worker, bench/wasm-cold-browser.js: what a first visit pays); warm = ' +
       'in the same processes, the scene preprocessed three more times (the fastest) and re-solved (the fastest of ' +
-      'three), native `--repeat 4`; ratios = WASM / native.' +
+      'three), native `--repeat 4`; ratios = WASM / native. "After the demo": the take\'s first solve in a fresh ' +
+      "Node process whose module has solved the demo pair first (the editor opens on it): what a user's own first " +
+      'take pays.' +
       (baseline ? ` Builds: before = ${baseline}, after = this tree, runs alternated.\n` : '\n'),
   );
-  const head = ['Take', 'Stage', 'native cold', 'Node cold', 'ratio', 'Chromium cold', 'ratio'];
+  const head = ['Take', 'Stage', 'native cold', 'Node cold', 'ratio', 'Node after the demo', 'ratio'];
+  head.push('Chromium cold', 'ratio');
   head.push('native warm', 'Node warm', 'ratio', 'Chromium warm', 'ratio');
   const load = () => os.loadavg()[0].toFixed(1);
   const loadAtStart = load();
   say(tableHeader(baseline ? [head[0], 'Build', ...head.slice(1)] : head));
+  const demoFiles = DEMO_PAIR.files.map((f) => path.join(repoRoot, 'public', 'demo', f));
+  const demoBytes = encodeSolverInput(buildSolverInput(await loadScene(demoFiles), { fps: 30 }));
   for (const [A, B] of cmuTakes()) {
     const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
     const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
-    const times = await stageTimes(bytes, { ...MR, scale: [1.1, 0.9], threads: 1 }, builds);
+    const times = await stageTimes(bytes, { ...MR, scale: [1.1, 0.9], threads: 1 }, builds, demoBytes);
     for (const [stage, key] of STAGES) {
-      for (const [b, { nativeCold, nativeWarm, wasm, chromium }] of times.entries()) {
+      for (const [b, { nativeCold, nativeWarm, wasm, afterDemo, chromium }] of times.entries()) {
         const pair = (a, n) => [f1(a[key]), (a[key] / n[key]).toFixed(2)];
-        const cold = [f1(nativeCold[key]), ...pair(wasm.cold, nativeCold), ...pair(chromium.cold, nativeCold)];
+        const cold = [f1(nativeCold[key]), ...pair(wasm.cold, nativeCold), ...pair(afterDemo, nativeCold)];
+        cold.push(...pair(chromium.cold, nativeCold));
         const warm = [f1(nativeWarm[key]), ...pair(wasm.warm, nativeWarm), ...pair(chromium.warm, nativeWarm)];
         say(tableRow([take, ...(baseline ? [builds[b].name] : []), stage, ...cold, ...warm]));
       }
