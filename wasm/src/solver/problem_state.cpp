@@ -131,7 +131,7 @@ void ProblemState::setStackedFreePositions(const Eigen::VectorXd& v) {
 }
 
 void NormalEquations::addWithinBlock(int b, const int* var, const double* c, int n, double w, const double residual[3],
-                                     int mask) {
+                                     int mask) noexcept {
   Eigen::MatrixXd& r = (*rhs)[b];
   double* const rhsData = r.data();
   const Eigen::Index ld = r.rows();
@@ -141,22 +141,20 @@ void NormalEquations::addWithinBlock(int b, const int* var, const double* c, int
       if (mask & (1 << k)) rhsData[var[a] + k * ld] += wa * residual[k];
   }
   if (!A) return;
-  // entry (i, j) is at i + j * stride: the column offsets computed once per row, not once per pair
-  constexpr int kOnStack = 32;
-  Eigen::Index offsetOnStack[kOnStack];
-  std::vector<Eigen::Index> offsetOnHeap;
-  Eigen::Index* offset = offsetOnStack;
-  if (n > kOnStack) {
-    offsetOnHeap.resize(n);
-    offset = offsetOnHeap.data();
-  }
+  // entry (i, j) is at i + j * stride: the column offsets computed once per row (in pieces of
+  // kPiece columns; a row of the solver has fewer), not once per pair
+  constexpr int kPiece = 32;
+  Eigen::Index offset[kPiece];
   double* const matrix = A->diag[b].data();
   const Eigen::Index stride = A->diag[b].rows();
-  for (int e = 0; e < n; e++) offset[e] = var[e] * stride;
-  for (int a = 0; a < n; a++) {
-    const double wa = w * c[a];
-    double* const row = matrix + var[a];
-    for (int e = 0; e < n; e++) row[offset[e]] += wa * c[e];
+  for (int e0 = 0; e0 < n; e0 += kPiece) {
+    const int m = std::min(kPiece, n - e0);
+    for (int e = 0; e < m; e++) offset[e] = var[e0 + e] * stride;
+    for (int a = 0; a < n; a++) {
+      const double wa = w * c[a];
+      double* const row = matrix + var[a];
+      for (int e = 0; e < m; e++) row[offset[e]] += wa * c[e0 + e];
+    }
   }
 }
 

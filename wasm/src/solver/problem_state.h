@@ -103,8 +103,11 @@ struct NormalEquations {
   // The same for a row whose free coefficients all lie in block b: unknowns var[0..n), coefficients
   // c[0..n), residual = target - the fixed vertices' share (m). A_bb(i, j) += w c_i c_j and
   // rhs_b(i) += w c_i residual on the coordinates in mask. The Laplacian's, the bones' and most
-  // contacts' rows are such rows, and most of a system's assembly.
-  void addWithinBlock(int b, const int* var, const double* c, int n, double w, const double residual[3], int mask);
+  // contacts' rows are such rows, and most of a system's assembly. It allocates nothing and
+  // cannot throw: declared so, its callers call it directly in WASM, not through the JS
+  // exception trampoline (invoke_*) a call under a live destructor otherwise takes.
+  void addWithinBlock(int b, const int* var, const double* c, int n, double w, const double residual[3],
+                      int mask) noexcept;
   // rhs += wc * target at vertex of node's block (one coefficient of a constant-matrix term)
   void scatter(const ProblemState& s, int node, int vertex, double wc, const double* target) {
     const int i = s.var(node, vertex);
