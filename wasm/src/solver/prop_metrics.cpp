@@ -121,16 +121,20 @@ BalanceMetrics measureBalance(const SceneInput& s, const Preprocessed& pre, cons
 }
 
 PropReport measurePropReport(const SceneInput& s, const Preprocessed& pre, const Targets& tg, const double* positions,
-                             InputBalance* input) {
+                             InputBalance* input, bool withNaive) {
   PropReport out;
-  if (!s.props.empty()) out.props = {measureProps(s, tg, positions), measureProps(s, tg, tg.naive.data())};
-  if (input && input->known && input->planted == tg.planted) {
-    out.balance = measureBalances(s, pre, tg, {positions, tg.naive.data()});
+  std::vector<const double*> motions = {positions};
+  if (withNaive) motions.push_back(tg.naive.data());
+  if (!s.props.empty())
+    for (const double* p : motions) out.props.push_back(measureProps(s, tg, p));
+  const bool inputKnown = input && input->known && input->planted == tg.planted;
+  if (!inputKnown) motions.push_back(s.positions.data());
+  out.balance = measureBalances(s, pre, tg, motions);
+  if (inputKnown) {
     out.balance.push_back(input->balance);
-    return out;
+  } else if (input) {
+    *input = {tg.planted, out.balance.back(), true};
   }
-  out.balance = measureBalances(s, pre, tg, {positions, tg.naive.data(), s.positions.data()});
-  if (input) *input = {tg.planted, out.balance[2], true};
   return out;
 }
 

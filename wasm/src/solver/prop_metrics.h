@@ -65,9 +65,10 @@ struct InputBalance {
   bool known = false;
 };
 // input: the scene's InputBalance, measured here when unknown or made under other flags (null:
-// measured every time).
+// measured every time). Props and balance list the result, the naive retarget (unless withNaive
+// is false: the caller has its measures, naive_measures.h) and the input (balance only).
 PropReport measurePropReport(const SceneInput& scene, const Preprocessed& pre, const Targets& targets,
-                             const double* positions, InputBalance* input = nullptr);
+                             const double* positions, InputBalance* input = nullptr, bool withNaive = true);
 
 // The report with "props":{"result":..,"naive":..} (when the scene has props) and
 // "balance":{"result":..,"naive":..,"input":..} added as its last fields.

@@ -19,6 +19,7 @@
 
 #include "engine_codes.h"  // generated from core/solver/engine-codes.js (build/*/generated)
 #include "solver/metrics.h"
+#include "solver/naive_measures.h"
 #include "solver/preprocess.h"
 #include "solver/prop_metrics.h"
 #include "solver/spacetime_problem.h"
@@ -87,6 +88,8 @@ class Retargeter {
   const ReferenceMeasures& referenceMeasures();
   // the input's balance measure, kept the same way (prop_metrics.h)
   InputBalance& inputBalance() { return inputBalance_; }
+  // the naive retarget's measures, kept with the scales they were made under (naive_measures.h)
+  NaiveMeasures& naiveMeasures() { return naiveMeasures_; }
 
  private:
   SceneInput scene_;
@@ -100,6 +103,7 @@ class Retargeter {
   std::vector<KeyCache> keyCache_;
   std::unique_ptr<ReferenceMeasures> reference_;
   InputBalance inputBalance_;
+  NaiveMeasures naiveMeasures_;
 };
 
 // Lv1 windows in playback order from the playhead, wrapping around to the start.
