@@ -120,14 +120,17 @@ test('Space plays instead of flipping a focused toggle; text fields keep their k
   await page.keyboard.press('Space');
   await page.getByRole('button', { name: 'Play', exact: true }).waitFor({ timeout: 3000 });
   assert.equal(await toggle.isChecked(), was, 'the toggle did not flip');
+  // from frame 30, not the last: playing on from the last frame wraps to frame 0, which a pause
+  // can land on (CI once did), and 0 is what a click of "Go to start" would show
+  await page.getByRole('slider', { name: 'Timeline' }).fill('30');
+  await atFrame(30);
   await page.getByRole('button', { name: 'Go to start' }).focus();
-  await page.keyboard.press('End');
-  await atFrame(await lastFrame());
   await page.keyboard.press('Space'); // on a focused button: plays, does not click "Go to start"
   await page.getByRole('button', { name: 'Pause', exact: true }).waitFor({ timeout: 3000 });
   await page.keyboard.press('Space');
   await page.getByRole('button', { name: 'Play', exact: true }).waitFor({ timeout: 3000 });
-  assert.notEqual(await frameNow(), 0, 'the focused button was not clicked');
+  const paused = await frameNow();
+  assert.ok(paused >= 30, `the focused button was not clicked (paused at ${paused})`);
   const name = page.getByRole('textbox', { name: 'Character 1 name' });
   const f = await frameNow();
   await name.focus();
