@@ -13,20 +13,26 @@ import { createWasmSolver } from '../core/solver/wasm-engine.js';
 
 const stages = ({ preprocessMs, lv0Ms, lv1Ms, totalMs }) => ({ preprocessMs, lv0Ms, lv1Ms, totalMs });
 
+/** fn(solver) on a fresh solver of scene, disposed after it. */
+function withSolver(module, scene, threads, fn) {
+  const solver = createWasmSolver(module, scene, { threads });
+  try {
+    return fn(solver);
+  } finally {
+    solver.dispose();
+  }
+}
+
+/** A solver's first preprocessing and solve of its scene. */
+const firstSolve = (solver, settings) => ({ ...solver.run(settings).report.timing, preprocessMs: solver.preprocessMs });
+
 export function coldAndWarmStages(module, scene, settings, threads = 1) {
-  const withSolver = (fn) => {
-    const solver = createWasmSolver(module, scene, { threads });
-    try {
-      return fn(solver);
-    } finally {
-      solver.dispose();
-    }
-  };
+  const onScene = (fn) => withSolver(module, scene, threads, fn);
   const solve = (solver) => solver.run(settings).report.timing;
-  const cold = withSolver((solver) => ({ ...solve(solver), preprocessMs: solver.preprocessMs }));
+  const cold = onScene((solver) => firstSolve(solver, settings));
   // the first preprocessing after the cold run still meets functions V8 has not yet optimised
-  const preprocessMs = Math.min(...[1, 2].map(() => withSolver((solver) => solver.preprocessMs)));
-  const warm = withSolver((solver) => {
+  const preprocessMs = Math.min(...[1, 2].map(() => onScene((solver) => solver.preprocessMs)));
+  const warm = onScene((solver) => {
     const runs = [1, 2, 3].map(() => solve(solver)).sort((a, b) => a.totalMs - b.totalMs);
     return { ...runs[0], preprocessMs: Math.min(preprocessMs, solver.preprocessMs) };
   });
@@ -34,14 +40,6 @@ export function coldAndWarmStages(module, scene, settings, threads = 1) {
 }
 
 export function firstAfter(module, demo, scene, settings, threads = 1) {
-  for (const bytes of [demo, scene]) {
-    const solver = createWasmSolver(module, bytes, { threads });
-    try {
-      const timing = solver.run(settings).report.timing;
-      if (bytes === scene) return { ...stages(timing), preprocessMs: solver.preprocessMs };
-    } finally {
-      solver.dispose();
-    }
-  }
-  return null;
+  withSolver(module, demo, threads, (solver) => firstSolve(solver, settings));
+  return stages(withSolver(module, scene, threads, (solver) => firstSolve(solver, settings)));
 }

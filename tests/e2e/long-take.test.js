@@ -44,6 +44,11 @@ function recordProgress() {
       at: performance.now(),
     });
   };
+  // when the task `label` ended: the first other task (or none) after its last sight, or now
+  window.duetTaskEnd = (l) => {
+    const i = window.duetTasks.findLastIndex((x) => x.label === l);
+    return window.duetTasks.slice(i + 1).find((x) => x.label !== l)?.at ?? performance.now();
+  };
   new MutationObserver(look).observe(document.body, { subtree: true, childList: true, attributes: true });
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) window.duetLongTasks.push({ at: e.startTime, ms: e.duration });
@@ -51,14 +56,11 @@ function recordProgress() {
 }
 
 const bars = (label) => page.evaluate((l) => window.duetBars.filter((b) => b.label === l), label);
-/** How long the task `label` was under way (ms), from its first sight to the next task or none. */
+/** How long the task `label` was under way (ms), from its first sight to its end (duetTaskEnd). */
 const taskMs = (label) =>
   page.evaluate((l) => {
-    const list = window.duetTasks;
-    const i = list.findIndex((x) => x.label === l);
-    if (i < 0) return 0;
-    const end = list.slice(i + 1).find((x) => x.label !== l);
-    return (end?.at ?? performance.now()) - list[i].at;
+    const start = window.duetTasks.find((x) => x.label === l);
+    return start ? window.duetTaskEnd(l) - start.at : 0;
   }, label);
 // the bar shows work that has lasted longer than this (web/src/ui/ProgressBar.jsx), and two steps
 // need some time after it
@@ -67,15 +69,11 @@ const BAR_DUE_MS = 1000;
 // or six times a file of this take): one step drawn in that time is a page that did not draw.
 // Shorter, a busy host's scheduling can fold the steps into one frame.
 const BAR_MOVES_MS = 1500;
-/** How long the bar was shown for the task `label` (ms): from its first step to the task's end. */
+/** How long the bar was shown for the task `label` (ms): from its first step to the task's end (duetTaskEnd). */
 const barShownMs = (label) =>
   page.evaluate((l) => {
     const first = window.duetBars.find((b) => b.label === l);
-    if (!first) return 0;
-    const list = window.duetTasks;
-    const i = list.findLastIndex((x) => x.label === l);
-    const end = list.slice(i + 1).find((x) => x.label !== l);
-    return (end?.at ?? performance.now()) - first.at;
+    return first ? window.duetTaskEnd(l) - first.at : 0;
   }, label);
 const longestTask = (from) =>
   page.evaluate((t) => Math.max(0, ...window.duetLongTasks.filter((x) => x.at >= t).map((x) => x.ms)), from);
