@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <random>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -82,4 +83,31 @@ TEST(RotationFit, AnExactRotationIsKeptAsItIs) {
     fitRotation(truth.toRotationMatrix(), q);
     EXPECT_LT((q.toRotationMatrix() - truth.toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-14);
   }
+}
+
+// fitRotations runs four fits side by side and drops the finished ones between passes: each of a
+// batch (every count from 0 to 41, so every number of spare lanes) must come out as it does alone,
+// to the bit, with fits that end after one step, after several and after gradient steps mixed.
+TEST(RotationFit, FitsSideBySideEndAsEachDoesAlone) {
+  std::mt19937 rng(19);
+  std::vector<Eigen::Matrix3d> A;
+  std::vector<Eigen::Quaterniond> start;
+  for (int i = 0; i < 41; i++) {
+    const Eigen::Quaterniond truth = randomRotation(rng, 3.14159);
+    A.push_back(covariance(rng, truth, i % 5 == 0));
+    // near the answer, or far from it (the identity: gradient steps first for large angles)
+    start.push_back(i % 3 == 0 ? Eigen::Quaterniond::Identity()
+                               : Eigen::Quaterniond(randomRotation(rng, 0.05) * truth));
+  }
+  std::vector<Eigen::Quaterniond> alone = start;
+  for (size_t i = 0; i < A.size(); i++) fitRotation(A[i], alone[i]);
+  std::vector<int> scratch;
+  for (int n = 0; n <= int(A.size()); n++) {
+    std::vector<Eigen::Quaterniond> batch(start.begin(), start.begin() + n);
+    fitRotations(A.data(), batch.data(), n, scratch);
+    for (int i = 0; i < n; i++)
+      ASSERT_TRUE(batch[size_t(i)].coeffs() == alone[size_t(i)].coeffs()) << "fit " << i << " of " << n;
+  }
+  // the batch's fits are the rotations, not the starts left as they were
+  EXPECT_GT((alone[1].coeffs() - start[1].coeffs()).norm(), 1e-6);
 }

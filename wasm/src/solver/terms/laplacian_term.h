@@ -12,6 +12,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -39,9 +40,15 @@ class LaplacianTerm : public WeightedTerm {
   double restMu_ = -1;
   std::vector<Eigen::Quaterniond> rotation_;  // per block and row: the fitted rotation (warm start)
   std::vector<double> refMesh_;
+  // per row of the block in hand: its covariance, sum_k w_k x_k, and the fits still running
+  std::vector<Eigen::Matrix3d> cov_;
+  std::vector<Eigen::Vector3d> neighbourSum_;
+  std::vector<int> fitting_;
 };
 
 // The rotation R maximising tr(R^T A), warm-started from q (exposed for its test).
 void fitRotation(const Eigen::Matrix3d& A, Eigen::Quaterniond& q);
+// The same for n fits, q[j] fitted to A[j]; active is scratch space.
+void fitRotations(const Eigen::Matrix3d* A, Eigen::Quaterniond* q, int n, std::vector<int>& active);
 
 }  // namespace duet
