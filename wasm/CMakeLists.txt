@@ -135,6 +135,13 @@ if(EMSCRIPTEN)
     PROPERTIES COMPILE_OPTIONS "${DUET_EH}")
   set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/src/mesh/interaction_mesh.cpp"
     PROPERTIES COMPILE_OPTIONS "${DUET_MESH_EH}")
+  # The block Cholesky's files throw and catch nothing and allocate only into the matrices and the
+  # caller's scratch (block_banded.h), so a bad_alloc passing through them has nothing of theirs to
+  # free: without exception handling their many calls into Eigen's kernels are direct, not JS
+  # trampolines (invoke_*; BENCHMARKS.md, "The block Cholesky without trampolines").
+  set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/src/solver/block_banded.cpp"
+    "${CMAKE_CURRENT_SOURCE_DIR}/src/solver/lower_triangular.cpp"
+    PROPERTIES COMPILE_OPTIONS "${DUET_MESH_EH};-msse2;-fgnuc-version=5.99")
   # Eigen includes <mmintrin.h> (MMX), which Emscripten does not have; none of it is used.
   set(DUET_SSE_SHIM "${CMAKE_BINARY_DIR}/sse-shim")
   file(WRITE "${DUET_SSE_SHIM}/mmintrin.h" "#pragma once\n#include <xmmintrin.h>\n")

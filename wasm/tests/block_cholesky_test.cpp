@@ -27,7 +27,8 @@ TEST(LowerTriangular, InverseAndGramianMatchTheDenseOnes) {
   for (int n : {1, 2, 7, 31, 32, 33, 50, 67, 130}) {
     const Eigen::MatrixXd L = randomCholeskyFactor(n, rng);
     Eigen::MatrixXd M = Eigen::MatrixXd::Constant(n, n, 7.0);  // the upper part must be cleared
-    lowerTriangularInverse(L, M);
+    Eigen::MatrixXd scratch;
+    lowerTriangularInverse(L, M, scratch);
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
     EXPECT_LT((L * M - I).norm(), 1e-12 * n) << n;
     EXPECT_EQ(M.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().norm(), 0.0) << n;
@@ -98,6 +99,25 @@ TEST(BlockBanded, CholeskyOfAnAccelerationBandMatchesTheDenseSolve) {
   const Eigen::MatrixXd x = Dense.ldlt().solve(b);
   for (int t = 0; t < T; t++) EXPECT_LT((rhs[t] - x.block(off[t], 0, sizes[t], 6)).norm(), 1e-10 * x.norm()) << t;
   for (int t = 0; t < T; t++) EXPECT_EQ(rhs[t].col(5).norm(), 0.0) << t;
+  // a caller's scratch serves solve after solve: used first on the last blocks (other sizes, one
+  // column), it gives the solve of a fresh one to the bit
+  SolveScratch scratch;
+  BlockBandedMatrix tail;
+  tail.resize(std::vector<int>(sizes.begin() + 4, sizes.end()));
+  for (int t = 0; t < tail.blocks(); t++) {
+    tail.diag[t] = A.diag[t + 4];
+    tail.up1[t] = A.up1[t + 4];
+    tail.up2[t] = A.up2[t + 4];
+  }
+  BlockBandedCholesky cholTail;
+  ASSERT_TRUE(cholTail.factorize(tail));
+  std::vector<Eigen::MatrixXd> other;
+  for (int t = 4; t < T; t++) other.push_back(b.block(off[t], 1, sizes[t], 1));
+  cholTail.solveInPlace(other, scratch);
+  std::vector<Eigen::MatrixXd> again;
+  for (int t = 0; t < T; t++) again.push_back(b.block(off[t], 0, sizes[t], 6));
+  chol.solveInPlace(again, scratch);
+  for (int t = 0; t < T; t++) EXPECT_TRUE(again[t] == rhs[t]) << t;
   // the factors' bytes: the dense L_tt^-1 and L_{t+1,t}, the dense L_{t+2,t} of the band that does
   // not select (3), a row and a value per column of the others (5's is zero)
   size_t expected = 0;

@@ -31,20 +31,24 @@ void BlockBandedMatrix::multiply(const std::vector<Eigen::MatrixXd>& x, std::vec
 }
 
 namespace {
-ColumnSelection columnSelection(const Eigen::MatrixXd& U) {
-  ColumnSelection s;
+// into s (the factorisation's member: this file keeps nothing of its own, block_banded.h)
+void selectColumns(const Eigen::MatrixXd& U, ColumnSelection& s) {
+  s.selects = false;
+  s.zero = true;
   s.row.assign(size_t(U.cols()), -1);
   s.value.assign(size_t(U.cols()), 0.0);
   for (Eigen::Index j = 0; j < U.cols(); j++)
     for (Eigen::Index i = 0; i < U.rows(); i++) {
       if (U(i, j) == 0.0) continue;
-      if (s.row[size_t(j)] >= 0) return ColumnSelection();  // a second nonzero in the column
+      if (s.row[size_t(j)] >= 0) {  // a second nonzero in the column
+        s = ColumnSelection();
+        return;
+      }
       s.row[size_t(j)] = int(i);
       s.value[size_t(j)] = U(i, j);
       s.zero = false;
     }
   s.selects = true;
-  return s;
 }
 
 // S -= U^T G U on S's lower triangle, G symmetric (its lower triangle is read)
@@ -68,9 +72,10 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
   L1_.resize(T);
   L2_.resize(T);
   up2_.assign(T, ColumnSelection());
-  Eigen::MatrixXd S, P;
-  Eigen::MatrixXd gram[2];  // M^T M of the blocks t - 2 and t - 1 (index t % 2)
-  for (int t = 0; t < T; t++) {
+  Eigen::MatrixXd &S = S_, &P = P_;
+  Eigen::MatrixXd* gram = gram_;  // M^T M of the blocks t - 2 and t - 1 (index t % 2)
+  bool positive = true;
+  for (int t = 0; t < T && positive; t++) {
     // S = A_tt - L_{t,t-1} L_{t,t-1}^T - L_{t,t-2} L_{t,t-2}^T; the factorisation reads S's lower
     // triangle only, so a rank update computes half of each product
     S = A.diag[t];
@@ -81,11 +86,13 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
       S.selfadjointView<Eigen::Lower>().rankUpdate(L2_[t - 2], -1.0);
     }
     Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(S);  // in place: S's lower triangle becomes L_tt
-    if (llt.info() != Eigen::Success) return false;
-    const auto Ltt = S.triangularView<Eigen::Lower>();
+    if (llt.info() != Eigen::Success) {
+      positive = false;
+      break;
+    }
     Eigen::MatrixXd& M = Minv_[t];
     M.resize(A.size[t], A.size[t]);
-    lowerTriangularInverse(S, M);
+    lowerTriangularInverse(S, M, inverseScratch_);
     if (t + 1 < T) {
       // B = A_{t+1,t} - L_{t+1,t-1} L_{t,t-1}^T, then L_{t+1,t} = B L_tt^-T
       Eigen::MatrixXd& B = L1_[t];
@@ -106,10 +113,12 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
     }
     L2_[t].resize(0, 0);
     if (t + 2 < T) {
-      up2_[t] = columnSelection(A.up2[t]);
+      selectColumns(A.up2[t], up2_[t]);
       const ColumnSelection& u = up2_[t];
       if (!u.selects) {
-        L2_[t] = Ltt.solve(Eigen::MatrixXd(A.up2[t])).transpose();
+        // L_{t+2,t} = U^T L_tt^-T
+        L2_[t] = A.up2[t].transpose();
+        S.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(L2_[t]);
       } else if (!u.zero) {
         Eigen::MatrixXd& G = gram[t % 2];
         G.resize(A.size[t], A.size[t]);
@@ -117,7 +126,8 @@ bool BlockBandedCholesky::factorize(const BlockBandedMatrix& A) {
       }
     }
   }
-  return true;
+  for (Eigen::MatrixXd* m : {&S_, &P_, &gram_[0], &gram_[1], &inverseScratch_}) m->resize(0, 0);
+  return positive;
 }
 
 size_t BlockBandedCholesky::bytes() const {
@@ -140,11 +150,12 @@ size_t BlockBandedCholesky::bytes() const {
 // A column that is zero in its first blocks (the Woodbury columns of a capsule pair or a balance
 // term: nonzero in its frames only) stays zero there in the forward pass: it starts at its first
 // nonzero block.
-void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
+void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b, SolveScratch& scratch) const {
   const int T = int(Minv_.size());
   const Eigen::Index cols = T ? b[0].cols() : 0;
-  std::vector<Eigen::VectorXd> z(static_cast<size_t>(T));
-  Eigen::VectorXd tmp;
+  std::vector<Eigen::VectorXd>& z = scratch.z;
+  if (z.size() < size_t(T)) z.resize(size_t(T));
+  Eigen::VectorXd& tmp = scratch.product;
   for (Eigen::Index c = 0; c < cols; c++) {
     int first = 0;
     while (first < T && b[first].col(c).isZero(0.0)) first++;
@@ -165,7 +176,7 @@ void BlockBandedCholesky::solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
       if (t + 2 < T && up2_[t].selects && !up2_[t].zero)
         z[t].noalias() = Minv_[t].transpose().triangularView<Eigen::Upper>() * bt;
     }
-    Eigen::VectorXd s;
+    Eigen::VectorXd& s = scratch.selected;
     for (int t = T - 1; t >= 0; t--) {
       auto bt = b[t].col(c);
       if (t + 1 < T) bt.noalias() -= L1_[t].transpose() * b[t + 1].col(c);

@@ -47,15 +47,32 @@ struct ColumnSelection {
   std::vector<double> value;
 };
 
+// A solve's working vectors, kept by its caller from solve to solve (a factorisation may serve
+// several callers at once, so they are not the factorisation's).
+struct SolveScratch {
+  std::vector<Eigen::VectorXd> z;
+  Eigen::VectorXd product, selected;
+};
+
+// block_banded.cpp is built without exception handling in WASM (wasm/CMakeLists.txt): its
+// functions throw nothing, and what they allocate belongs to the matrices or the caller's scratch,
+// so a bad_alloc passing through them leaves nothing of theirs to free (but Eigen's own buffers
+// for products of blocks over about 120 x 120, which are on the heap and would be lost then).
 class BlockBandedCholesky {
  public:
   // Returns false when A is not positive definite.
   bool factorize(const BlockBandedMatrix& A);
   // Solves A x = b in place (b: one matrix per block, n_t rows, k columns).
-  void solveInPlace(std::vector<Eigen::MatrixXd>& b) const;
+  void solveInPlace(std::vector<Eigen::MatrixXd>& b, SolveScratch& scratch) const;
+  void solveInPlace(std::vector<Eigen::MatrixXd>& b) const {
+    SolveScratch scratch;
+    solveInPlace(b, scratch);
+  }
   size_t bytes() const;  // of the factors' blocks
 
  private:
+  // factorize's working matrices, released when it returns
+  Eigen::MatrixXd S_, P_, gram_[2], inverseScratch_;
   std::vector<Eigen::MatrixXd> Minv_;  // M_t = L_tt^-1 (lower triangular; the upper part zero)
   std::vector<Eigen::MatrixXd> L1_;    // L_{t+1,t}
   std::vector<ColumnSelection> up2_;   // A_{t,t+2} when it selects (then L2_[t] is empty)

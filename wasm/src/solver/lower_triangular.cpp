@@ -5,9 +5,10 @@ namespace duet {
 namespace {
 // Below this size the halves' products cost more in packing than they save in flops.
 constexpr Eigen::Index kDirect = 16;
-}  // namespace
 
-void lowerTriangularInverse(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> M) {
+// X: at least (n - n / 2) x (n / 2); a level uses it after the levels below it are done
+void inverseInto(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> M,
+                 Eigen::Ref<Eigen::MatrixXd> X) {
   const Eigen::Index n = L.rows();
   if (n <= kDirect) {
     // column j of M solves L m = e_j; its first j entries are zero
@@ -23,14 +24,22 @@ void lowerTriangularInverse(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::R
     return;
   }
   const Eigen::Index h = n / 2, r = n - h;
-  lowerTriangularInverse(L.topLeftCorner(h, h), M.topLeftCorner(h, h));
-  lowerTriangularInverse(L.bottomRightCorner(r, r), M.bottomRightCorner(r, r));
+  inverseInto(L.topLeftCorner(h, h), M.topLeftCorner(h, h), X);
+  inverseInto(L.bottomRightCorner(r, r), M.bottomRightCorner(r, r), X);
   M.topRightCorner(h, r).setZero();
-  Eigen::MatrixXd X(r, h);
-  X.noalias() = L.bottomLeftCorner(r, h) * M.topLeftCorner(h, h).triangularView<Eigen::Lower>();
+  auto X21 = X.topLeftCorner(r, h);
+  X21.noalias() = L.bottomLeftCorner(r, h) * M.topLeftCorner(h, h).triangularView<Eigen::Lower>();
   auto M21 = M.bottomLeftCorner(r, h);
-  M21.noalias() = M.bottomRightCorner(r, r).triangularView<Eigen::Lower>() * X;
+  M21.noalias() = M.bottomRightCorner(r, r).triangularView<Eigen::Lower>() * X21;
   M21 = -M21;
+}
+}  // namespace
+
+void lowerTriangularInverse(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> M,
+                            Eigen::MatrixXd& scratch) {
+  const Eigen::Index n = L.rows();
+  if (scratch.rows() < n - n / 2 || scratch.cols() < n / 2) scratch.resize(n - n / 2, n / 2);
+  inverseInto(L, M, scratch);
 }
 
 void lowerGramian(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Ref<Eigen::MatrixXd> G) {

@@ -15,8 +15,11 @@
 namespace duet {
 
 // M = L^-1 for lower-triangular L (only L's lower triangle is read); M's strict upper triangle
-// is set to zero. L's diagonal must be nonzero (a Cholesky factor's is positive).
-void lowerTriangularInverse(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> M);
+// is set to zero. L's diagonal must be nonzero (a Cholesky factor's is positive). scratch: the
+// caller's working matrix (this file is built without exception handling in WASM, as
+// block_banded.h says, and keeps nothing of its own).
+void lowerTriangularInverse(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> M,
+                            Eigen::MatrixXd& scratch);
 
 // The lower triangle of G = M^T M for lower-triangular M (only M's lower triangle is read); G's
 // strict upper triangle is left as it was.

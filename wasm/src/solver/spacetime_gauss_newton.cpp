@@ -104,7 +104,7 @@ bool SpacetimeProblem::solveGaussNewton(std::vector<Eigen::MatrixXd>& rhs) {
   std::vector<Eigen::MatrixXd> r;
   assembleGaussNewton(state_, constantMatrix(), rhs, extra_, directional_, gnMatrix_, r);
   if (!gnFactors_.factorize(gnMatrix_)) return false;
-  gnFactors_.solveInPlace(r);
+  gnFactors_.solveInPlace(r, solveScratch_);
   for (int b = 0; b < state_.blocks(); b++)
     for (int i = 0; i < state_.blockSize[b]; i++)
       for (int c = 0; c < 3; c++) rhs[b](i, c) = r[b](3 * i + c, 0);

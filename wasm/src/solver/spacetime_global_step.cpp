@@ -34,7 +34,7 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
     for (int q = 0; q < n; q++)
       for (const Coef& c : extra_[joining[q]].coefs)
         if (state_.var(c.node, c.vertex) >= 0) u[state_.nodeBlock[c.node]](state_.var(c.node, c.vertex), q) += c.c;
-    chol0.solveInPlace(u);
+    chol0.solveInPlace(u, solveScratch_);
     z_.resize(B);
     for (int k = 0; k < B; k++) {
       z_[k].conservativeResize(state_.blockSize[k], K0 + n);
@@ -45,7 +45,7 @@ void SpacetimeProblem::solveWoodbury(const BlockBandedCholesky& chol0, std::vect
       column[joining[q]] = K0 + q;
     }
   }
-  chol0.solveInPlace(b);
+  chol0.solveInPlace(b, solveScratch_);
   // u^T v: a term's coefficients against column col of the stacked vector v
   auto dot = [&](const Extra& e, const std::vector<Eigen::MatrixXd>& v, int col) {
     double d = 0;
@@ -106,7 +106,7 @@ std::vector<int64_t> SpacetimeProblem::extraKeys() const {
 
 void SpacetimeProblem::solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const {
   if (!xzSeparate_) {
-    cy_.solveInPlace(rhs);
+    cy_.solveInPlace(rhs, solveScratch_);
     return;
   }
   const int B = int(rhs.size());
@@ -117,8 +117,8 @@ void SpacetimeProblem::solveWithFactors(std::vector<Eigen::MatrixXd>& rhs) const
     rxz[k].col(0) = rhs[k].col(0);
     rxz[k].col(1) = rhs[k].col(2);
   }
-  cy_.solveInPlace(ry);
-  cxz_.solveInPlace(rxz);
+  cy_.solveInPlace(ry, solveScratch_);
+  cxz_.solveInPlace(rxz, solveScratch_);
   for (int k = 0; k < B; k++) {
     rhs[k].col(1) = ry[k].col(0);
     rhs[k].col(0) = rxz[k].col(0);

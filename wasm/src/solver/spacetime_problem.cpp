@@ -201,7 +201,7 @@ std::vector<IterationStats> SpacetimeProblem::solve(int iterations, int morphIte
     if (gaussNewton && solveGaussNewton(rhs)) {
       if (st.backtracking) backtrackGaussNewtonStep(rhs);
     } else if (extra_.empty()) {
-      chol0.solveInPlace(rhs);
+      chol0.solveInPlace(rhs, solveScratch_);
     } else if (int(extra_.size()) <= kMaxWoodburyTerms) {
       solveWoodbury(chol0, rhs);
     } else {

@@ -123,6 +123,7 @@ class SpacetimeProblem {
   std::vector<Eigen::MatrixXd> z_;            // per block: A0^-1 u of every term seen so far
   BlockBandedMatrix gnMatrix_;                // the 3n-block Gauss-Newton normal matrix
   BlockBandedCholesky gnFactors_;
+  mutable SolveScratch solveScratch_;  // every solve's working vectors (one problem solves at a time)
   bool cancelled_ = false;
 };
 
