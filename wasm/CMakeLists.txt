@@ -149,8 +149,15 @@ if(EMSCRIPTEN)
   target_compile_definitions(duet PRIVATE EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
   target_link_libraries(duet PRIVATE duet_spade)
   set(DUET_EXPORTED_RUNTIME "ccall,cwrap,UTF8ToString,HEAP8,HEAPU8,HEAP32,HEAPU32,HEAPF64")
+  # wasm-opt inlines every function that has one caller, whatever its size (-ocimfs -1): the
+  # interaction mesh became one 23 KB function and the rotation fits part of a 9 KB local step.
+  # V8 runs a function in its baseline tier until the optimising compile of the whole of it is
+  # done (155 ms for that mesh function), and a long call never changes tier, so a first solve
+  # ran them at baseline speed. Up to 200 of wasm-opt's units only: cold preprocessing -22 %,
+  # the cold solve -12 %, warm -3 % (BENCHMARKS.md, "Smaller functions for V8's first tier").
+  set(DUET_INLINE_ONE_CALLER "-sBINARYEN_EXTRA_PASSES=-ocimfs=200")
   target_link_options(duet PRIVATE
-    ${DUET_WASM_FLAGS} ${DUET_EH} -O3
+    ${DUET_WASM_FLAGS} ${DUET_EH} -O3 ${DUET_INLINE_ONE_CALLER}
     "-sINITIAL_MEMORY=${DUET_WASM_MEMORY}"
     -sALLOW_MEMORY_GROWTH=0
     -sABORTING_MALLOC=0
