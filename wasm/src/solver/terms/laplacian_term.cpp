@@ -85,7 +85,8 @@ inline void rotationSteps(const Lanes (&a)[9], Lanes (&q)[4], bool (&done)[4]) {
   const Lanes a11 = h00 * h22 - h20 * h20, a12 = h10 * h20 - h00 * h21, a22 = h00 * h11 - h10 * h10;
   const Lanes det = (h00 * a00 + h10 * a01) + h20 * a02;
   const Lanes inv = 1.0 / det;
-  const Lanes newton = laneMask((h00 > 0.0) && (a22 > 0.0) && (det > 0.0));
+  const Eigen::Array<bool, 4, 1> isNewton = (h00 > 0.0) && (a22 > 0.0) && (det > 0.0);
+  const Lanes newton = laneMask(isNewton);
   const Lanes gradientScale = tr.abs() + 1e-12;
   const Lanes w[3] = {
       choose(newton, ((a00 * omega[0] + a01 * omega[1]) + a02 * omega[2]) * inv, omega[0] / gradientScale),
@@ -98,12 +99,11 @@ inline void rotationSteps(const Lanes (&a)[9], Lanes (&q)[4], bool (&done)[4]) {
                    (qz - sy * qx) + (sz * qw + sx * qy), (qw - sy * qy) - (sz * qz + sx * qx)};
   const Lanes norm2 = (next[0] * next[0] + next[2] * next[2]) + (next[1] * next[1] + next[3] * next[3]);
   const Lanes norm = norm2.sqrt();
-  const Lanes apply = laneMask(!(step < kStop));
+  const Eigen::Array<bool, 4, 1> stops = step < kStop;
+  const Lanes apply = laneMask(!stops);
   for (int k = 0; k < 4; k++) q[k] = choose(apply, next[k] / norm, q[k]);
-  for (int l = 0; l < 4; l++) {
-    const bool newtonStep = h00[l] > 0.0 && a22[l] > 0.0 && det[l] > 0.0;
-    done[l] = step[l] < kStop || (newtonStep && step[l] < kFinal);
-  }
+  const Eigen::Array<bool, 4, 1> ends = stops || (isNewton && step < kFinal);
+  for (int l = 0; l < 4; l++) done[l] = ends[l];
 }
 
 // A row's residual L_i x - delta' = (x_i - delta') - sum_k w_k x_k, one expression for the
