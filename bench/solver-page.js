@@ -20,12 +20,14 @@ const wasmRoot = (wasmDir = process.env.DUET_WASM_DIR) =>
   wasmDir ? path.dirname(wasmDir) : path.join(repoRoot, 'public');
 
 /**
- * withSolverPage(input (a solver input, or its encoded bytes), pageJs, fn(page, browser), { wasmDir, profileDir })
- * -> fn's result; wasmDir: the WASM files' folder (default DUET_WASM_DIR's, else public/wasm). profileDir: a
- * Chromium profile kept between calls (a returning visitor): the WASM files are then served as the product
- * serves them (no-cache with an ETag, 304 when unchanged), so Chromium may use its code cache for them.
+ * withSolverPage(input (a solver input, or its encoded bytes), pageJs, fn(page, browser),
+ *   { wasmDir, profileDir, args }) -> fn's result; wasmDir: the WASM files' folder (default DUET_WASM_DIR's,
+ * else public/wasm). profileDir: a Chromium profile kept between calls (a returning visitor): the WASM files
+ * are then served as the product serves them (no-cache with an ETag, 304 when unchanged), so Chromium may
+ * use its code cache for them.
+ * args: more Chromium switches for a kept profile (after DUET_BENCH_CHROMIUM_ARGS's).
  */
-export async function withSolverPage(input, pageJs, fn, { wasmDir, profileDir } = {}) {
+export async function withSolverPage(input, pageJs, fn, { wasmDir, profileDir, args = [] } = {}) {
   const scene = Buffer.from(input instanceof Uint8Array ? input : encodeSolverInput(input));
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, 'http://x').pathname;
@@ -68,7 +70,7 @@ export async function withSolverPage(input, pageJs, fn, { wasmDir, profileDir } 
   const context = profileDir
     ? await chromium.launchPersistentContext(profileDir, {
         executablePath: CHROMIUM_PATH,
-        args: [...CHROMIUM_ARGS, ...EXTRA],
+        args: [...CHROMIUM_ARGS, ...EXTRA, ...args],
       })
     : null;
   const browser = context ? null : await launchBrowser();

@@ -9,7 +9,8 @@
 //     `--baseline=DIR` adds another build's rows (DIR/wasm: its public/wasm, DIR/duet-native), runs alternated.
 //     1c. `--visits` (only this table, build/bench/wasm-visits.md): a returning visitor in Chromium,
 //     three visits in one profile (the WASM file revalidated as the server serves it), each visit's
-//     first solve and the size of Chromium's wasm code cache after it.
+//     first solve and the size of Chromium's wasm code cache after it; then the same with V8's caching
+//     delay off (what a returning visitor gets once V8 has written the cache, after a long session).
 //  2. Lv1 speed-up from 1 to 2 threads (native and WASM), on a 20 s ping-pong of the longest take.
 //  3. Cost against clip length (5, 10, 20, 40 s ping-pong), native, one thread.
 //  4. In headless Chromium, a 10 s clip: after a scale change, when Lv0 is done, when the first
@@ -186,14 +187,26 @@ async function visitsTable() {
     'Three visits in one Chromium profile (a new browser each), duet.wasm revalidated (no-cache, ETag) as the ' +
       "server serves it; each visit's first preprocessing and solve (ms), and Chromium's wasm code cache after it.\n",
   );
-  say(tableHeader(['Take', 'Visit', 'load', 'preprocessing', 'Lv0', 'Lv1', 'solve', 'code cache KB']));
+  say(
+    "V8 writes the cache only once 1 MB of optimised code has been compiled, or long after a quiet 2 s (its delay's " +
+      're-check comes in seconds, not milliseconds: BENCHMARKS.md, "Why Chromium does not cache duet.wasm"), so ' +
+      "with the defaults these short visits are all first visits; `delay off` runs Chromium with V8's caching " +
+      'delay off (`--js-flags=--wasm-caching-timeout-ms=0`): the cache a long session leaves, at once.\n',
+  );
+  say(tableHeader(['Take', 'V8 flags', 'Visit', 'load', 'preprocessing', 'Lv0', 'Lv1', 'solve', 'code cache KB']));
+  const series = [
+    ['defaults', []],
+    ['delay off', ['--js-flags=--wasm-caching-timeout-ms=0']],
+  ];
   for (const [A, B] of cmuTakes()) {
     const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
     const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
-    const visits = await chromiumVisits(bytes, settingsText({ ...MR, scale: [1.1, 0.9], threads: 1 }));
-    for (const [v, t] of visits.entries()) {
-      const times = [t.loadMs, t.preprocessMs, t.lv0Ms, t.lv1Ms, t.totalMs].map(f1);
-      say(tableRow([take, v + 1, ...times, Math.round(t.codeCacheKB)]));
+    for (const [flags, args] of series) {
+      const visits = await chromiumVisits(bytes, settingsText({ ...MR, scale: [1.1, 0.9], threads: 1 }), { args });
+      for (const [v, t] of visits.entries()) {
+        const times = [t.loadMs, t.preprocessMs, t.lv0Ms, t.lv1Ms, t.totalMs].map(f1);
+        say(tableRow([take, flags, v + 1, ...times, Math.round(t.codeCacheKB)]));
+      }
     }
   }
 }
