@@ -5,7 +5,9 @@
 // from the controller down to the engine. A cancelled solve's results never reach the controller's
 // state or the session's listeners, its run stops (the worker reports it cancelled, the engine
 // joined, windows left unsolved) and the next solve completes. A run whose event the page cannot take
-// ends with an error, and the next solve completes. Needs `node scripts/build.mjs`.
+// ends with an error, and the next solve completes. The controller hands a run's pieces on at once when
+// they change the frame under the playhead, the others at most every LIVE_EMIT_MS, the end at once.
+// Needs `node scripts/build.mjs`.
 // SPDX-License-Identifier: GPL-3.0-or-later
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
@@ -15,7 +17,7 @@ import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module
 import { createSolveSession } from '../../core/solver/solve-session.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
 import { createRetargetSession } from '../../core/solver/retarget-session.js';
-import { createRetargetController } from '../../web/src/app/retarget-controller.js';
+import { createRetargetController, LIVE_EMIT_MS } from '../../web/src/app/retarget-controller.js';
 
 const [A, B] = cmuTakes().find((t) => t[0].includes('22_17')) ?? cmuTakes()[0];
 const LONG = { method: 'mr', scale: [1.2, 0.8], lv0: 10, lv1: 40 }; // many windows, slow ones
@@ -97,6 +99,46 @@ test('the editor: a new setting aborts the solve in flight; none of its results 
     );
     assert.equal(rc.state.live.job, second);
     assert.ok(rc.state.live.report.metrics.boneErrorPct < 1, 'the second solve completes');
+  } finally {
+    rc.dispose();
+  }
+});
+
+test("the editor: a run's pieces reach the state at once at the playhead, the others every LIVE_EMIT_MS", async () => {
+  events.length = 0;
+  const calls = []; // [time, phase, the playhead frame's state] per onState of the run
+  const PLAYHEAD = 150;
+  let job = null;
+  const rc = createRetargetController(localClient(), {
+    threads: 2,
+    onState: (s) => {
+      if (job !== null && s.live?.job === job) calls.push([performance.now(), s.phase, s.live.frameState[PLAYHEAD]]);
+    },
+  });
+  try {
+    await rc.setScene(scene);
+    rc.solve(LONG, PLAYHEAD);
+    job = rc.state.live.job;
+    await until(() => rc.state.phase === 'done');
+    const pieces = of(job).filter((e) => ['preview', 'lv0', 'solving', 'window'].includes(e.event));
+    const solving = calls.filter(([, phase]) => phase === 'solving');
+    assert.ok(pieces.length > 40, `a run of ${pieces.length} pieces`);
+    assert.ok(solving.length < pieces.length / 2, `${solving.length} states for ${pieces.length} pieces`);
+    // the window under the playhead: in the state in the same turn as its event
+    const mine = of(job, 'window').find((e) => e.first <= PLAYHEAD && PLAYHEAD <= e.last);
+    const shown = calls.find(([, , state]) => state === 2);
+    assert.ok(shown[0] - mine.at < LIVE_EMIT_MS / 2, `shown ${(shown[0] - mine.at).toFixed(1)} ms after its event`);
+    // the others: one state per interval, or one for a change at the playhead
+    for (let i = 1; i < solving.length; i++) {
+      const [t, , state] = solving[i];
+      const [t0, , state0] = solving[i - 1];
+      if (state === state0) assert.ok(t - t0 >= LIVE_EMIT_MS - 2, `states ${(t - t0).toFixed(1)} ms apart`);
+    }
+    // the end at once, with the run's last positions
+    const [end] = calls.at(-1);
+    assert.equal(calls.at(-1)[1], 'done');
+    assert.ok(end - of(job, 'done')[0].at < LIVE_EMIT_MS / 2, 'the report reaches the state at once');
+    assert.equal(rc.state.live, rc.session.live);
   } finally {
     rc.dispose();
   }

@@ -8,7 +8,15 @@
 //   rc.solve(settings, playhead)   starts a run (settings object, solver-input.js)
 //   rc.seek(frame)                 solve the window under the playhead next
 // onState({ phase: 'idle'|'preprocessing'|'solving'|'done'|'error', input, live, error, settings (the run's), ... })
+// A run's streamed pieces reach onState at once when they change the frame under the playhead (a
+// drag's result is never held back), and the others at most every LIVE_EMIT_MS, the latest at the
+// end of each interval; the run's end (report or error) at once. The page renders per onState, and
+// a 10-minute take streams some 2,800 pieces: one render each kept the page's thread busy for 6.7 s
+// of a 9.2 s solve, a core the solver's threads did not have (BENCHMARKS.md, "A long take's pieces
+// reach the page ten times a second").
 import { createRetargetSession } from '../../../core/solver/retarget-session.js';
+
+export const LIVE_EMIT_MS = 100;
 
 export function createRetargetController(client, { threads, onState }) {
   const session = createRetargetSession(client);
@@ -27,21 +35,50 @@ export function createRetargetController(client, { threads, onState }) {
     if (!life.signal.aborted) onState(state);
   };
 
+  let liveAt = -Infinity; // when the run's last piece reached onState
+  let liveTimer = null; // the pending emit of the run's latest piece
+  let playhead = 0; // the frame the run solves first (solve, seek)
+  let playheadState = -1; // its state (retarget-session.js: none, preview, solved) at the last emit
+  const emitLive = (live) => {
+    liveAt = performance.now();
+    playheadState = live.frameState?.[playhead] ?? -1;
+    emit({ live, phase: live.report ? 'done' : live.error ? 'error' : 'solving', error: live.error ?? null });
+  };
+  const dropPendingLive = () => {
+    clearTimeout(liveTimer);
+    liveTimer = null;
+  };
+
   session.onChange((live) => {
     if (!live || !solveToken || solveToken.signal.aborted) return;
-    emit({ live, phase: live.report ? 'done' : live.error ? 'error' : 'solving', error: live.error ?? null });
+    const wait = liveAt + LIVE_EMIT_MS - performance.now();
+    const atPlayhead = (live.frameState?.[playhead] ?? -1) !== playheadState;
+    if (live.report || live.error || atPlayhead || wait <= 0) {
+      dropPendingLive();
+      emitLive(live);
+    } else if (!liveTimer) {
+      const token = solveToken;
+      liveTimer = setTimeout(() => {
+        liveTimer = null;
+        if (solveToken === token && !token.signal.aborted) emitLive(session.live);
+      }, wait);
+    }
   });
 
   function stopRun() {
     solveToken?.abort();
     solveToken = null;
+    dropPendingLive();
+    liveAt = -Infinity; // the next run's first piece goes at once
+    playheadState = -1;
   }
 
-  function startSolve(settings, playhead) {
+  function startSolve(settings, frame) {
     stopRun();
+    playhead = frame;
     const token = new AbortController();
     const { signal } = token;
-    const job = session.solve(settings, { playhead, threads, signal: AbortSignal.any([signal, life.signal]) });
+    const job = session.solve(settings, { playhead: frame, threads, signal: AbortSignal.any([signal, life.signal]) });
     solveToken = token; // after solve(): its first notify is the empty live, emitted below
     emit({ phase: 'solving', live: session.live, error: null, solveStartedAt: performance.now(), settings });
     const failed = (e) => {
@@ -99,6 +136,8 @@ export function createRetargetController(client, { threads, onState }) {
       startSolve(settings, playhead);
     },
     seek(frame) {
+      playhead = frame;
+      playheadState = session.live?.frameState?.[frame] ?? -1;
       if (solveToken) session.seek(frame).catch(() => {});
     },
     keyframeCurve(counts) {
@@ -110,6 +149,7 @@ export function createRetargetController(client, { threads, onState }) {
     dispose() {
       life.abort(); // the run in flight with it (its token follows life's)
       sceneToken?.abort();
+      dropPendingLive();
     },
   };
 }
