@@ -37,11 +37,11 @@ export function createRetargetController(client, { threads, onState }) {
 
   let liveAt = -Infinity; // when the run's last piece reached onState
   let liveTimer = null; // the pending emit of the run's latest piece
-  let playhead = 0; // the frame the run solves first (solve, seek)
+  let playheadFrame = 0; // the frame the run solves first (solve, seek)
   let playheadState = -1; // its state (retarget-session.js: none, preview, solved) at the last emit
   const emitLive = (live) => {
     liveAt = performance.now();
-    playheadState = live.frameState?.[playhead] ?? -1;
+    playheadState = live.frameState?.[playheadFrame] ?? -1;
     emit({ live, phase: live.report ? 'done' : live.error ? 'error' : 'solving', error: live.error ?? null });
   };
   const dropPendingLive = () => {
@@ -52,7 +52,7 @@ export function createRetargetController(client, { threads, onState }) {
   session.onChange((live) => {
     if (!live || !solveToken || solveToken.signal.aborted) return;
     const wait = liveAt + LIVE_EMIT_MS - performance.now();
-    const atPlayhead = (live.frameState?.[playhead] ?? -1) !== playheadState;
+    const atPlayhead = (live.frameState?.[playheadFrame] ?? -1) !== playheadState;
     if (live.report || live.error || atPlayhead || wait <= 0) {
       dropPendingLive();
       emitLive(live);
@@ -73,12 +73,12 @@ export function createRetargetController(client, { threads, onState }) {
     playheadState = -1;
   }
 
-  function startSolve(settings, frame) {
+  function startSolve(settings, playhead) {
     stopRun();
-    playhead = frame;
+    playheadFrame = playhead;
     const token = new AbortController();
     const { signal } = token;
-    const job = session.solve(settings, { playhead: frame, threads, signal: AbortSignal.any([signal, life.signal]) });
+    const job = session.solve(settings, { playhead, threads, signal: AbortSignal.any([signal, life.signal]) });
     solveToken = token; // after solve(): its first notify is the empty live, emitted below
     emit({ phase: 'solving', live: session.live, error: null, solveStartedAt: performance.now(), settings });
     const failed = (e) => {
@@ -136,7 +136,7 @@ export function createRetargetController(client, { threads, onState }) {
       startSolve(settings, playhead);
     },
     seek(frame) {
-      playhead = frame;
+      playheadFrame = frame;
       playheadState = session.live?.frameState?.[frame] ?? -1;
       if (solveToken) session.seek(frame).catch(() => {});
     },
