@@ -201,8 +201,9 @@ async function visitsTable() {
   for (const [A, B] of cmuTakes()) {
     const take = `${path.basename(A, '.bvh')}+${path.basename(B, '.bvh')}`;
     const bytes = encodeSolverInput(buildSolverInput(await loadScene([A, B]), { fps: 30 }));
+    const settings = settingsText({ ...MR, scale: [1.1, 0.9], threads: 1 });
     for (const [flags, args] of series) {
-      const visits = await chromiumVisits(bytes, settingsText({ ...MR, scale: [1.1, 0.9], threads: 1 }), { args });
+      const visits = await chromiumVisits(bytes, settings, { args });
       for (const [v, t] of visits.entries()) {
         const times = [t.loadMs, t.preprocessMs, t.lv0Ms, t.lv1Ms, t.totalMs].map(f1);
         say(tableRow([take, flags, v + 1, ...times, Math.round(t.codeCacheKB)]));

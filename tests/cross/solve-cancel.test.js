@@ -16,7 +16,7 @@ import { loadScene } from '../../bin/commands/retarget.js';
 import { disposeDuetModule, loadDuetModule } from '../../core/solver/wasm-module.js';
 import { createSolveSession } from '../../core/solver/solve-session.js';
 import { buildSolverInput, encodeSolverInput, settingsText } from '../../core/solver/solver-input.js';
-import { createRetargetSession } from '../../core/solver/retarget-session.js';
+import { createRetargetSession, FRAME_SOLVED } from '../../core/solver/retarget-session.js';
 import { createRetargetController, LIVE_EMIT_MS } from '../../web/src/app/retarget-controller.js';
 
 const [A, B] = cmuTakes().find((t) => t[0].includes('22_17')) ?? cmuTakes()[0];
@@ -126,7 +126,7 @@ test("the editor: a run's pieces reach the state at once at the playhead, the ot
     assert.ok(solving.length < pieces.length / 2, `${solving.length} states for ${pieces.length} pieces`);
     // the window under the playhead: in the state in the same turn as its event
     const mine = of(job, 'window').find((e) => e.first <= PLAYHEAD && PLAYHEAD <= e.last);
-    const shown = calls.find(([, , state]) => state === 2);
+    const shown = calls.find(([, , state]) => state === FRAME_SOLVED);
     assert.ok(shown[0] - mine.at < LIVE_EMIT_MS / 2, `shown ${(shown[0] - mine.at).toFixed(1)} ms after its event`);
     // the others: one state per interval, or one for a change at the playhead
     for (let i = 1; i < solving.length; i++) {
@@ -135,8 +135,8 @@ test("the editor: a run's pieces reach the state at once at the playhead, the ot
       if (state === state0) assert.ok(t - t0 >= LIVE_EMIT_MS - 2, `states ${(t - t0).toFixed(1)} ms apart`);
     }
     // the end at once, with the run's last positions
-    const [end] = calls.at(-1);
-    assert.equal(calls.at(-1)[1], 'done');
+    const [end, endPhase] = calls.at(-1);
+    assert.equal(endPhase, 'done');
     assert.ok(end - of(job, 'done')[0].at < LIVE_EMIT_MS / 2, 'the report reaches the state at once');
     assert.equal(rc.state.live, rc.session.live);
   } finally {

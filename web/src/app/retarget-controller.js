@@ -39,9 +39,10 @@ export function createRetargetController(client, { threads, onState }) {
   let liveTimer = null; // the pending emit of the run's latest piece
   let playheadFrame = 0; // the frame the run solves first (solve, seek)
   let playheadState = -1; // its state (retarget-session.js: none, preview, solved) at the last emit
+  const stateAtPlayhead = (live) => live?.frameState?.[playheadFrame] ?? -1;
   const emitLive = (live) => {
     liveAt = performance.now();
-    playheadState = live.frameState?.[playheadFrame] ?? -1;
+    playheadState = stateAtPlayhead(live);
     emit({ live, phase: live.report ? 'done' : live.error ? 'error' : 'solving', error: live.error ?? null });
   };
   const dropPendingLive = () => {
@@ -52,7 +53,7 @@ export function createRetargetController(client, { threads, onState }) {
   session.onChange((live) => {
     if (!live || !solveToken || solveToken.signal.aborted) return;
     const wait = liveAt + LIVE_EMIT_MS - performance.now();
-    const atPlayhead = (live.frameState?.[playheadFrame] ?? -1) !== playheadState;
+    const atPlayhead = stateAtPlayhead(live) !== playheadState;
     if (live.report || live.error || atPlayhead || wait <= 0) {
       dropPendingLive();
       emitLive(live);
@@ -137,7 +138,7 @@ export function createRetargetController(client, { threads, onState }) {
     },
     seek(frame) {
       playheadFrame = frame;
-      playheadState = session.live?.frameState?.[frame] ?? -1;
+      playheadState = stateAtPlayhead(session.live);
       if (solveToken) session.seek(frame).catch(() => {});
     },
     keyframeCurve(counts) {
